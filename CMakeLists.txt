@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(mrtt VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Assigning robots with actions to track targets")
+
+option(MRTT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(MRTT_BUILD_APPS "Build the mrtt command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(MRTT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(BUILD_SHARED_LIBS "Build mrtt as a shared library" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+
+add_library(mrtt_warnings INTERFACE)
+target_compile_options(mrtt_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${MRTT_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(src)
+if(MRTT_BUILD_APPS)
+  add_subdirectory(apps/mrtt)
+endif()
+if(MRTT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/install.cmake)

@@ -1,0 +1,23 @@
+#pragma once
+/// The subcommands of the `mrtt` tool: each registers its options and returns the action to run.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace mrtt::cli {
+
+/// A registered subcommand and what to run when it was given; `run` returns the exit code.
+struct Subcommand {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Subcommand add_solve_command(CLI::App& app);
+Subcommand add_random_instance_command(CLI::App& app);
+
+/// Exit codes shared by every subcommand.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_failure = 1;
+inline constexpr int exit_bad_input = 2;
+
+}  // namespace mrtt::cli

@@ -1,0 +1,61 @@
+#include <iostream>
+
+#include "commands.hpp"
+#include "mrtt/assign/random_instance.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/io/instance_json.hpp"
+#include "mrtt/io/output_file.hpp"
+
+namespace mrtt::cli {
+
+namespace {
+
+struct RandomInstanceArguments {
+  RandomInstanceOptions options;
+  std::string sensor = "default";
+  std::string output;
+  bool force = false;
+};
+
+std::vector<SensorKind> sensor_choice(const std::string& name) {
+  if (name == "default") return {};
+  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
+  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
+    if (name == to_string(kind)) return {kind};
+  throw InvalidInput("--sensor", "unknown sensor \"" + name + "\"");
+}
+
+int run_random_instance(RandomInstanceArguments& args) {
+  args.options.sensors = sensor_choice(args.sensor);
+  const std::string json = instance_to_json(random_instance(args.options));
+  if (args.output.empty() || args.output == "-")
+    std::cout << json;
+  else
+    write_output_file(args.output, json, args.force);
+  return exit_ok;
+}
+
+}  // namespace
+
+Subcommand add_random_instance_command(CLI::App& app) {
+  auto args = std::make_shared<RandomInstanceArguments>();
+  RandomInstanceOptions& o = args->options;
+  CLI::App* command =
+      app.add_subcommand("random-instance", "Write a random instance drawn like the paper's comparison");
+  command->add_option("--robots", o.robots, "Number of robots N")->required()->check(CLI::Range(0, 1000000));
+  command->add_option("--targets", o.targets, "Number of targets M")->required()->check(CLI::Range(0, 1000000));
+  command->add_option("--team-size", o.team_size, "Robots per target n")->required()->check(CLI::Range(1, 1000));
+  command->add_option("--sensor", args->sensor,
+                      "range, bearing, range_bearing, mixed, or default (range_bearing for n = 1, else range)")
+      ->check(CLI::IsMember({"default", "range", "bearing", "range_bearing", "mixed"}))
+      ->capture_default_str();
+  command->add_option("--seed", o.seed, "Random seed")->capture_default_str();
+  command->add_option("--world", o.world, "Side of the square world in metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("-o,--output", args->output, "Write to this file instead of stdout");
+  command->add_flag("--force", args->force, "Overwrite an existing output file");
+  return {command, [args] { return run_random_instance(*args); }};
+}
+
+}  // namespace mrtt::cli

@@ -1,0 +1,36 @@
+#pragma once
+/// The result of an assignment algorithm: which team, with which actions, tracks which target.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mrtt/quality/quality_table.hpp"
+
+namespace mrtt {
+
+struct TeamAssignment {
+  int target = 0;
+  std::vector<int> robots;   ///< increasing robot indices
+  std::vector<int> actions;  ///< action index of each robot, into its action set
+  double quality = 0.0;      ///< w(robots, target)
+};
+
+struct Assignment {
+  std::string algorithm;
+  int team_size = 1;
+  double value = 0.0;    ///< summed quality (for relaxed bounds: the bound)
+  double seconds = 0.0;  ///< wall time, quality table included
+  bool relaxed = false;  ///< true for upper bounds that are not feasible assignments
+  std::vector<TeamAssignment> teams;   ///< ordered by target
+  std::vector<int> idle_robots;        ///< robots in no team
+  std::vector<int> uncovered_targets;  ///< targets without a team
+};
+
+/// Number of targets every feasible assignment covers: min(M, ⌊N / n⌋).
+int covered_target_count(int robots, int targets, int team_size);
+
+/// Assignment giving team `team_of_target[j]` (-1: none) its best joint action for each target j.
+Assignment assignment_from_teams(const QualityTable& table, std::span<const int> team_of_target);
+
+}  // namespace mrtt

@@ -1,0 +1,26 @@
+#pragma once
+/// Random planning steps drawn like the paper's quantitative comparison (Sec. V-C).
+
+#include <cstdint>
+#include <vector>
+
+#include "mrtt/assign/instance.hpp"
+
+namespace mrtt {
+
+struct RandomInstanceOptions {
+  int robots = 4;
+  int targets = 4;
+  int team_size = 1;
+  std::vector<SensorKind> sensors{};///< drawn uniformly per robot; empty: range_bearing for n = 1, else range
+  std::uint64_t seed = 1;
+  double world = 10.0;  ///< side of the square [0, world]² robots and targets are placed in
+};
+
+/// Robots uniform in the world with heading uniform in (−π, π]; targets at uniform true
+/// positions, estimated with an error uniform in (−0.3, 0.3) per coordinate and covariance
+/// 2.1·I; the 9 actions {0, ±1.5} × {0, ±0.7}, dt 0.5, noise base 1e-4 and per_meter 0.1.
+/// The same options give the same instance on every platform.
+Instance random_instance(const RandomInstanceOptions& options);
+
+}  // namespace mrtt

@@ -1,0 +1,17 @@
+#pragma once
+/// The exception every reader and validator throws for bad input.
+
+#include <stdexcept>
+#include <string>
+
+namespace mrtt {
+
+/// Bad user input. `what()` reads "<where>: <problem>", where `where` is a JSON-style path
+/// such as `targets[3].covariance`, optionally prefixed by the file name.
+class InvalidInput : public std::invalid_argument {
+ public:
+  InvalidInput(const std::string& where, const std::string& problem)
+      : std::invalid_argument(where.empty() ? problem : where + ": " + problem) {}
+};
+
+}  // namespace mrtt

@@ -1,0 +1,26 @@
+#pragma once
+/// The quality of one concrete choice: a team of robots, one action each, and a target.
+
+#include <Eigen/Core>
+#include <span>
+
+#include "mrtt/assign/instance.hpp"
+
+namespace mrtt {
+
+/// Pose of `robot` after executing its action number `action`.
+Pose pose_after_action(const Instance& instance, int robot, int action);
+
+/// Information the measurement of `robot` after action `action` adds about `target`
+/// (evaluated at the target's a priori mean).
+Eigen::Matrix2d action_information(const Instance& instance, int robot, int action, int target);
+
+/// P⁺ of `target` if `robots[k]` executes `actions[k]` and measures it (information form).
+Eigen::Matrix2d team_posterior(const Instance& instance, int target, std::span<const int> robots,
+                               std::span<const int> actions);
+
+/// q(S, j) = f(P⁻) − f(P⁺) for that choice, computed directly from the definition.
+double team_quality(const Instance& instance, int target, std::span<const int> robots,
+                    std::span<const int> actions);
+
+}  // namespace mrtt

@@ -1,0 +1,28 @@
+add_library(mrtt
+  model/robot.cpp
+  model/sensor.cpp
+  model/target_motion.cpp
+  estimation/ekf.cpp
+  quality/metric.cpp
+  quality/team_quality.cpp
+  quality/quality_table.cpp
+  assign/instance.cpp
+  assign/lsap.cpp
+  assign/random_instance.cpp
+  assign/assignment.cpp
+  assign/greedy.cpp
+  assign/solve.cpp
+  io/instance_json.cpp
+  io/output_file.cpp
+)
+add_library(mrtt::mrtt ALIAS mrtt)
+target_include_directories(mrtt PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(mrtt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(mrtt PUBLIC cxx_std_20)
+target_link_libraries(mrtt
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:mrtt_warnings>)
+set_target_properties(mrtt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                      EXPORT_NAME mrtt)

@@ -1,0 +1,82 @@
+#include "mrtt/assign/instance.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+
+std::span<const Action> robot_actions(const Instance& instance, int robot) {
+  const auto& own = instance.robots[static_cast<std::size_t>(robot)].actions;
+  return own.empty() ? std::span<const Action>(instance.actions) : std::span<const Action>(own);
+}
+
+namespace {
+
+std::string indexed(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
+
+void require_finite(double value, const std::string& where) {
+  if (!std::isfinite(value)) throw InvalidInput(where, "not a finite number");
+}
+
+void validate_actions(const std::vector<Action>& actions, const std::string& where) {
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    require_finite(actions[k].v, indexed(where, k) + "[0]");
+    require_finite(actions[k].omega, indexed(where, k) + "[1]");
+  }
+}
+
+void validate_noise(const DistanceNoise& noise, const std::string& where) {
+  require_finite(noise.base, where + ".base");
+  require_finite(noise.per_meter, where + ".per_meter");
+  if (noise.base < 0.0) throw InvalidInput(where + ".base", "must be >= 0, got " + std::to_string(noise.base));
+  if (noise.per_meter < 0.0)
+    throw InvalidInput(where + ".per_meter", "must be >= 0, got " + std::to_string(noise.per_meter));
+  if (noise.base == 0.0 && noise.per_meter == 0.0)
+    throw InvalidInput(where, "base and per_meter are both 0 (noise-free sensors give infinite information)");
+}
+
+}  // namespace
+
+void validate_covariance(const Eigen::Matrix2d& covariance, const std::string& where) {
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c)
+      require_finite(covariance(r, c), where + "[" + std::to_string(r) + "][" + std::to_string(c) + "]");
+  const double a = covariance(0, 0), b = covariance(0, 1), c = covariance(1, 1);
+  const double scale = std::abs(a) + std::abs(c) + std::abs(b);
+  if (std::abs(b - covariance(1, 0)) > 1e-9 * scale) throw InvalidInput(where, "not symmetric");
+  if (!(a > 0.0 && a * c - b * b > 0.0)) throw InvalidInput(where, "not positive definite");
+}
+
+void validate(const Instance& instance) {
+  if (instance.team_size < 1)
+    throw InvalidInput("team_size", "must be >= 1, got " + std::to_string(instance.team_size));
+  require_finite(instance.dt, "dt");
+  if (instance.dt <= 0.0) throw InvalidInput("dt", "must be > 0, got " + std::to_string(instance.dt));
+  validate_actions(instance.actions, "actions");
+  validate_noise(instance.sensor_noise.range, "sensor_noise.range");
+  validate_noise(instance.sensor_noise.bearing, "sensor_noise.bearing");
+
+  if (instance.robots.size() < static_cast<std::size_t>(instance.team_size))
+    throw InvalidInput("robots", std::to_string(instance.robots.size()) + " robots cannot form a team of " +
+                                     std::to_string(instance.team_size));
+  for (std::size_t i = 0; i < instance.robots.size(); ++i) {
+    const RobotSpec& robot = instance.robots[i];
+    const std::string where = indexed("robots", i);
+    require_finite(robot.pose.x, where + ".pose[0]");
+    require_finite(robot.pose.y, where + ".pose[1]");
+    require_finite(robot.pose.theta, where + ".pose[2]");
+    validate_actions(robot.actions, where + ".actions");
+    if (robot.actions.empty() && instance.actions.empty())
+      throw InvalidInput(where, "empty action set (no own \"actions\" and the shared list is empty)");
+  }
+  for (std::size_t j = 0; j < instance.targets.size(); ++j) {
+    const std::string where = indexed("targets", j);
+    require_finite(instance.targets[j].mean.x(), where + ".mean[0]");
+    require_finite(instance.targets[j].mean.y(), where + ".mean[1]");
+    validate_covariance(instance.targets[j].covariance, where + ".covariance");
+  }
+}
+
+}  // namespace mrtt

@@ -1,0 +1,43 @@
+#include "mrtt/assign/random_instance.hpp"
+
+#include <numbers>
+
+#include "mrtt/error.hpp"
+#include "uniform_random.hpp"
+
+namespace mrtt {
+
+Instance random_instance(const RandomInstanceOptions& options) {
+  if (options.robots < 0) throw InvalidInput("robots", "must be >= 0");
+  if (options.targets < 0) throw InvalidInput("targets", "must be >= 0");
+  if (!(options.world > 0.0)) throw InvalidInput("world", "must be > 0");
+  std::vector<SensorKind> sensors = options.sensors;
+  if (sensors.empty()) sensors = {options.team_size == 1 ? SensorKind::range_bearing : SensorKind::range};
+
+  Instance instance;
+  instance.team_size = options.team_size;
+  instance.dt = 0.5;
+  instance.metric = Metric::trace;
+  instance.actions = action_grid(std::vector{0.0, 1.5, -1.5}, std::vector{0.0, 0.7, -0.7});
+  instance.sensor_noise = {{1e-4, 0.1}, {1e-4, 0.1}};
+
+  detail::UniformRandom random(options.seed);
+  constexpr double pi = std::numbers::pi;
+  for (int i = 0; i < options.robots; ++i) {
+    RobotSpec robot;
+    robot.pose.x = random.uniform(0.0, options.world);
+    robot.pose.y = random.uniform(0.0, options.world);
+    robot.pose.theta = pi - 2.0 * pi * random.unit();  // (−π, π]
+    robot.sensor = sensors.size() == 1 ? sensors.front() : sensors[random.below(sensors.size())];
+    instance.robots.push_back(robot);
+  }
+  for (int j = 0; j < options.targets; ++j) {
+    const Eigen::Vector2d truth(random.uniform(0.0, options.world), random.uniform(0.0, options.world));
+    const Eigen::Vector2d error(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3));
+    instance.targets.push_back({truth + error, 2.1 * Eigen::Matrix2d::Identity()});
+  }
+  validate(instance);
+  return instance;
+}
+
+}  // namespace mrtt

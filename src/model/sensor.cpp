@@ -1,0 +1,77 @@
+#include "mrtt/model/sensor.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace mrtt {
+
+std::string_view to_string(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::range: return "range";
+    case SensorKind::bearing: return "bearing";
+    case SensorKind::range_bearing: return "range_bearing";
+  }
+  return "unknown";
+}
+
+int measurement_size(SensorKind kind) { return kind == SensorKind::range_bearing ? 2 : 1; }
+
+double wrap_angle(double angle) {
+  constexpr double pi = std::numbers::pi;
+  double wrapped = std::remainder(angle, 2.0 * pi);  // in [-pi, pi]
+  return wrapped <= -pi ? wrapped + 2.0 * pi : wrapped;
+}
+
+namespace {
+
+bool has_range(SensorKind kind) { return kind != SensorKind::bearing; }
+bool has_bearing(SensorKind kind) { return kind != SensorKind::range; }
+
+}  // namespace
+
+Measurement measure(SensorKind kind, const Pose& pose, const Eigen::Vector2d& target) {
+  const Eigen::Vector2d d = target - Eigen::Vector2d(pose.x, pose.y);
+  Measurement z(measurement_size(kind));
+  int row = 0;
+  if (has_range(kind)) z(row++) = d.norm();
+  if (has_bearing(kind)) z(row++) = wrap_angle(std::atan2(d.y(), d.x()) - pose.theta);
+  return z;
+}
+
+MeasurementJacobian measurement_jacobian(SensorKind kind, const Pose& pose, const Eigen::Vector2d& target) {
+  const Eigen::Vector2d d = target - Eigen::Vector2d(pose.x, pose.y);
+  const double r2 = d.squaredNorm();
+  MeasurementJacobian H = MeasurementJacobian::Zero(measurement_size(kind), 2);
+  if (r2 == 0.0) return H;
+  const double r = std::sqrt(r2);
+  int row = 0;
+  if (has_range(kind)) H.row(row++) << d.x() / r, d.y() / r;
+  if (has_bearing(kind)) H.row(row++) << -d.y() / r2, d.x() / r2;
+  return H;
+}
+
+Measurement noise_variances(SensorKind kind, const SensorNoise& noise, double distance) {
+  Measurement variances(measurement_size(kind));
+  int row = 0;
+  if (has_range(kind)) variances(row++) = noise.range.variance(distance);
+  if (has_bearing(kind)) variances(row++) = noise.bearing.variance(distance);
+  return variances;
+}
+
+Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
+                                        const Eigen::Vector2d& target) {
+  const Eigen::Vector2d d = target - Eigen::Vector2d(pose.x, pose.y);
+  const double r2 = d.squaredNorm();
+  if (r2 == 0.0) return Eigen::Matrix2d::Zero();
+  const double r = std::sqrt(r2);
+  // Both rows are scaled unit vectors, radial u = d / r and tangential t = (-d_y, d_x) / r,
+  // so the information is a weighted sum of two rank-one outer products.
+  const Eigen::Vector2d u = d / r;
+  const Eigen::Vector2d t(-u.y(), u.x());
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  if (has_range(kind)) information += u * u.transpose() / noise.range.variance(r);
+  if (has_bearing(kind)) information += t * t.transpose() / (r2 * noise.bearing.variance(r));
+  return information;
+}
+
+}  // namespace mrtt

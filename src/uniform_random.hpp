@@ -1,0 +1,32 @@
+#pragma once
+/// A seeded random stream whose draws are the same on every platform and standard library
+/// (std::uniform_real_distribution is implementation-defined; std::mt19937_64 is not).
+
+#include <cstdint>
+#include <limits>
+#include <random>
+
+namespace mrtt::detail {
+
+class UniformRandom {
+ public:
+  explicit UniformRandom(std::uint64_t seed) : engine_(seed) {}
+
+  /// Uniform in [0, 1) with 53 random bits.
+  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  /// Uniform in [low, high).
+  double uniform(double low, double high) { return low + (high - low) * unit(); }
+  /// Uniform integer in [0, count), count > 0 (rejection sampling, unbiased).
+  std::uint64_t below(std::uint64_t count) {
+    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % count;
+    std::uint64_t draw;
+    do draw = engine_();
+    while (draw >= limit);
+    return draw % count;
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace mrtt::detail

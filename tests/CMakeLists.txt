@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(MRTT_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
+    CACHE PATH "Golden instances and expected values (shared/reference)")
+
+# One test program per module.
+set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instance_json random_instance
+               output_file lsap)
+if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
+  list(APPEND mrtt_tests reference)
+else()
+  message(WARNING "MRTT_REFERENCE_DIR=${MRTT_REFERENCE_DIR} has no expected.json: golden-value tests are not built")
+endif()
+
+foreach(name IN LISTS mrtt_tests)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE mrtt::mrtt GTest::gtest_main nlohmann_json::nlohmann_json mrtt_warnings)
+  target_compile_definitions(test_${name} PRIVATE MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}")
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(MRTT_BUILD_APPS)
+  add_executable(test_cli test_cli.cpp)
+  target_link_libraries(test_cli PRIVATE mrtt::mrtt GTest::gtest_main nlohmann_json::nlohmann_json mrtt_warnings)
+  target_compile_definitions(test_cli PRIVATE MRTT_CLI="$<TARGET_FILE:mrtt_cli>"
+                                              MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}")
+  add_dependencies(test_cli mrtt_cli)
+  gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,145 @@
+// The `mrtt` executable end to end: exit codes, messages and round trips.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/io/instance_json.hpp"
+
+namespace mrtt {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CommandResult {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mrtt-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CommandResult mrtt(const std::string& arguments) const {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string command = std::string(MRTT_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+  fs::path write(const std::string& name, const std::string& contents) const {
+    std::ofstream(dir_ / name) << contents;
+    return dir_ / name;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+  const CommandResult version = mrtt("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("mrtt 0."), std::string::npos);
+  for (const std::string sub : {"solve", "random-instance"}) {
+    const CommandResult help = mrtt(sub + " --help");
+    EXPECT_EQ(help.exit_code, 0) << sub;
+    EXPECT_NE(help.out.find("--"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(mrtt("").exit_code, 2);
+  EXPECT_EQ(mrtt("solve --no-such-option x.json").exit_code, 2);
+  EXPECT_EQ(mrtt("solve --algorithm magic x.json").exit_code, 2);
+}
+
+TEST_F(Cli, RandomInstanceThenSolveForTeamSizes1To3) {
+  for (int n = 1; n <= 3; ++n) {
+    const fs::path instance_path = dir_ / ("instance" + std::to_string(n) + ".json");
+    const std::string args = "--robots " + std::to_string(3 * n + 1) + " --targets 3 --team-size " + std::to_string(n) +
+                             " --seed " + std::to_string(10 + n);
+    ASSERT_EQ(mrtt("random-instance " + args + " -o " + instance_path.string()).exit_code, 0);
+    const CommandResult solved = mrtt("solve --format json --threads 2 " + instance_path.string());
+    ASSERT_EQ(solved.exit_code, 0) << solved.err;
+    const json result = json::parse(solved.out);
+    EXPECT_EQ(result["algorithm"], "greedy");
+    EXPECT_EQ(result["team_size"], n);
+    ASSERT_EQ(result["assignments"].size(), 3u);
+    double sum = 0;
+    for (const json& team : result["assignments"]) {
+      EXPECT_EQ(team["robots"].size(), static_cast<std::size_t>(n));
+      sum += team["quality"].get<double>();
+    }
+    EXPECT_NEAR(result["value"].get<double>(), sum, 1e-12);
+    EXPECT_EQ(result["idle_robots"].size(), 1u);
+    // The same instance through the library gives the same value.
+    const Assignment direct = solve(read_instance_json(instance_path));
+    EXPECT_DOUBLE_EQ(result["value"].get<double>(), direct.value);
+
+    const CommandResult text = mrtt("solve " + instance_path.string());
+    EXPECT_EQ(text.exit_code, 0);
+    EXPECT_NE(text.out.find("total "), std::string::npos);
+    EXPECT_NE(text.out.find("idle robots: "), std::string::npos);
+  }
+}
+
+TEST_F(Cli, StdinAndStdoutPipe) {
+  const CommandResult generated = mrtt("random-instance --robots 4 --targets 2 --team-size 2 --seed 3");
+  ASSERT_EQ(generated.exit_code, 0);
+  const CommandResult piped = mrtt("solve --format json - < " + write("in.json", generated.out).string());
+  EXPECT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(json::parse(piped.out)["assignments"].size(), 2u);
+}
+
+TEST_F(Cli, GreedyValueOfAReferenceInstance) {
+  std::ifstream file(MRTT_REFERENCE_DIR "/expected.json");
+  if (!file) GTEST_SKIP() << "no reference data";
+  const json expected = json::parse(file)[0];
+  const CommandResult run = mrtt("solve --format json " MRTT_REFERENCE_DIR "/" + expected["instance"].get<std::string>());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NEAR(json::parse(run.out)["value"].get<double>(), expected["expected"]["greedy"].get<double>(), 1e-9);
+}
+
+TEST_F(Cli, BadInputExitsWithCode2AndNamesTheField) {
+  const CommandResult missing = mrtt("solve " + (dir_ / "missing.json").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("missing.json: cannot open file"), std::string::npos) << missing.err;
+
+  const fs::path bad = write("bad.json", R"({"robots": [{"pose": [0, 0, 0]}],
+    "targets": [{"mean": [1, 1], "covariance": [[1, 2], [2, 1]]}]})");
+  const CommandResult rejected = mrtt("solve " + bad.string());
+  EXPECT_EQ(rejected.exit_code, 2);
+  EXPECT_NE(rejected.err.find("bad.json: targets[0].covariance: not positive definite"), std::string::npos) << rejected.err;
+  EXPECT_TRUE(rejected.out.empty());
+
+  const CommandResult garbage = mrtt("solve " + write("garbage.json", "{ not json").string());
+  EXPECT_EQ(garbage.exit_code, 2);
+  EXPECT_NE(garbage.err.find("invalid JSON at line 1"), std::string::npos) << garbage.err;
+
+  EXPECT_EQ(mrtt("random-instance --robots 1 --targets 1 --team-size 2").exit_code, 2);
+}
+
+TEST_F(Cli, NeverOverwritesWithoutForce) {
+  const fs::path existing = write("mine.json", "precious");
+  const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--force"), std::string::npos);
+  EXPECT_EQ(slurp(existing), "precious");
+  EXPECT_EQ(mrtt("random-instance --robots 2 --targets 1 --team-size 1 --force -o " + existing.string()).exit_code, 0);
+  EXPECT_NO_THROW(read_instance_json(existing));
+}
+
+}  // namespace
+}  // namespace mrtt

@@ -1,0 +1,168 @@
+#include "mrtt/io/instance_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "mrtt/error.hpp"
+#include "test_support.hpp"
+
+namespace mrtt {
+namespace {
+
+using nlohmann::json;
+
+json valid_instance() {
+  return json::parse(R"({
+    "team_size": 2, "dt": 0.5, "metric": "trace",
+    "actions": [[0, 0], [1.5, 0.7]],
+    "sensor_noise": {"range": {"base": 0.0001, "per_meter": 0.1}, "bearing": {"base": 0.0001, "per_meter": 0.1}},
+    "robots": [{"pose": [1.0, 2.0, 0.3], "sensor": "range"},
+               {"pose": [4.0, 0.5, -1.2], "sensor": "bearing", "actions": [[0, 0], [1, 0]]},
+               {"pose": [0.0, 0.0, 0.0], "sensor": "range_bearing"}],
+    "targets": [{"mean": [3.0, 3.0], "covariance": [[2.1, 0.0], [0.0, 2.1]]}]
+  })");
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_instance_json(text, "in.json");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(InstanceJson, ReadsEveryField) {
+  const Instance instance = parse_instance_json(valid_instance().dump());
+  EXPECT_EQ(instance.team_size, 2);
+  EXPECT_EQ(instance.actions.size(), 2u);
+  ASSERT_EQ(instance.robots.size(), 3u);
+  EXPECT_EQ(instance.robots[1].sensor, SensorKind::bearing);
+  EXPECT_EQ(instance.robots[1].actions[1].v, 1.0);
+  EXPECT_EQ(robot_actions(instance, 0).size(), 2u);
+  EXPECT_EQ(instance.robots[2].pose.theta, 0.0);
+  EXPECT_EQ(instance.targets[0].covariance(1, 1), 2.1);
+}
+
+TEST(InstanceJson, DefaultsForOptionalFields) {
+  const Instance instance = parse_instance_json(R"({"robots": [{"pose": [0, 0, 0]}], "targets": []})");
+  EXPECT_EQ(instance.team_size, 1);
+  EXPECT_EQ(instance.dt, 0.5);
+  EXPECT_EQ(instance.metric, Metric::trace);
+  EXPECT_EQ(instance.actions.size(), 9u);
+  EXPECT_EQ(instance.robots[0].sensor, SensorKind::range_bearing);
+}
+
+TEST(InstanceJson, RoundTripIsExact) {
+  std::mt19937_64 rng(31);
+  for (int k = 0; k < 20; ++k) {
+    const Instance original = test::random_test_instance(rng, 6, 3, 1 + k % 3, static_cast<Metric>(k % 3));
+    const std::string text = instance_to_json(original);
+    const Instance back = parse_instance_json(text);
+    EXPECT_EQ(instance_to_json(back), text);
+    EXPECT_EQ(back.targets[2].covariance, original.targets[2].covariance);
+    EXPECT_EQ(back.robots[5].pose.theta, original.robots[5].pose.theta);
+  }
+}
+
+struct BadCase {
+  std::string pointer;  // JSON pointer to replace, or to remove when `value` is null-string "remove"
+  json value;
+  std::string message;  // expected substring
+};
+
+TEST(InstanceJson, EveryKindOfBadInputNamesItsPath) {
+  const std::vector<BadCase> cases = {
+      {"/team_size", 0, "in.json: team_size: must be >= 1, got 0"},
+      {"/team_size", 1.5, "team_size: expected an integer"},
+      {"/team_size", 4, "robots: 3 robots cannot form a team of 4"},
+      {"/dt", "0.5", "dt: expected a number"},
+      {"/dt", -1, "dt: must be > 0"},
+      {"/metric", "volume", "metric: unknown metric \"volume\""},
+      {"/actions/1", json::array({1}), "actions[1]: expected an array of 2 elements, got 1"},
+      {"/actions/0/1", "fast", "actions[0][1]: expected a number"},
+      {"/actions", json::array(), "robots[0]: empty action set"},
+      {"/robots/1/actions", json::array(), "robots[1].actions: empty action set"},
+      {"/robots/0/pose", json::array({1, 2}), "robots[0].pose: expected an array of 3 elements, got 2"},
+      {"/robots/2/sensor", "lidar", "robots[2].sensor: unknown sensor \"lidar\""},
+      {"/robots/2/colour", "red", "robots[2].colour: unknown key"},
+      {"/robots/0", "robot", "robots[0]: expected an object"},
+      {"/robots", json::object(), "robots: expected an array"},
+      {"/sensor_noise/range/base", -0.1, "sensor_noise.range.base: must be >= 0"},
+      {"/sensor_noise/bearing", json::parse(R"({"base": 0, "per_meter": 0})"), "sensor_noise.bearing: base and per_meter are both 0"},
+      {"/sensor_noise/sonar", json::object(), "sensor_noise.sonar: unknown key"},
+      {"/targets/0/covariance", json::parse("[[1, 0.5], [0.4, 1]]"), "targets[0].covariance: not symmetric"},
+      {"/targets/0/covariance", json::parse("[[1, 2], [2, 1]]"), "targets[0].covariance: not positive definite"},
+      {"/targets/0/covariance", json::parse("[[0, 0], [0, 0]]"), "targets[0].covariance: not positive definite"},
+      {"/targets/0/covariance/1", json::parse("[0]"), "targets[0].covariance[1]: expected an array of 2 elements"},
+      {"/targets/0/mean", json::parse("[1, null]"), "targets[0].mean[1]: expected a number"},
+      {"/extra", 1, "extra: unknown key"},
+  };
+  for (const BadCase& c : cases) {
+    json doc = valid_instance();
+    doc[json::json_pointer(c.pointer)] = c.value;
+    const std::string error = error_of(doc.dump());
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.pointer << " → " << error;
+  }
+}
+
+TEST(InstanceJson, NumbersOutOfDoubleRangeAreRejected) {
+  std::string text = valid_instance().dump();
+  const std::string dt = "\"dt\":0.5";
+  ASSERT_NE(text.find(dt), std::string::npos);
+  EXPECT_NE(error_of(std::string(text).replace(text.find(dt), dt.size(), "\"dt\":1e999")).find("in.json: invalid JSON: number overflow parsing '1e999'"),
+            std::string::npos);
+  const std::string pose = "[1.0,2.0,0.3]";
+  ASSERT_NE(text.find(pose), std::string::npos);
+  EXPECT_NE(error_of(text.replace(text.find(pose), pose.size(), "[1.0,2.0,-1e400]")).find("number overflow"),
+            std::string::npos);
+}
+
+TEST(InstanceJson, MissingRequiredKeys) {
+  for (const std::string pointer : {"/robots", "/targets", "/robots/0/pose", "/targets/0/mean", "/targets/0/covariance"}) {
+    json doc = valid_instance();
+    const json::json_pointer p(pointer);
+    doc[p.parent_pointer()].erase(p.back());
+    const std::string error = error_of(doc.dump());
+    EXPECT_NE(error.find("missing required key \"" + p.back() + "\""), std::string::npos) << error;
+  }
+}
+
+TEST(InstanceJson, SyntaxErrorsGiveLineAndColumn) {
+  const std::string error = error_of("{\n  \"team_size\": 2,\n  \"robots\": [}\n");
+  EXPECT_NE(error.find("in.json: invalid JSON at line 3"), std::string::npos) << error;
+  EXPECT_NE(error_of("").find("invalid JSON"), std::string::npos);
+  EXPECT_NE(error_of("[1, 2]").find("expected an object"), std::string::npos);
+}
+
+TEST(InstanceJson, MissingFileIsReported) {
+  try {
+    read_instance_json("/nonexistent/instance.json");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/instance.json: cannot open file");
+  }
+}
+
+TEST(InstanceJson, AssignmentJsonHasTheDesignedFields) {
+  Assignment a;
+  a.algorithm = "greedy";
+  a.team_size = 2;
+  a.value = 1.5;
+  a.teams = {{0, {1, 4}, {3, 0}, 1.5}};
+  a.idle_robots = {2};
+  a.uncovered_targets = {1};
+  const json out = json::parse(assignment_to_json(a));
+  EXPECT_EQ(out["algorithm"], "greedy");
+  EXPECT_EQ(out["assignments"][0]["robots"], json::array({1, 4}));
+  EXPECT_EQ(out["assignments"][0]["actions"], json::array({3, 0}));
+  EXPECT_EQ(out["idle_robots"], json::array({2}));
+  EXPECT_EQ(out["uncovered_targets"], json::array({1}));
+  EXPECT_FALSE(out.contains("relaxed"));
+  a.relaxed = true;
+  EXPECT_EQ(json::parse(assignment_to_json(a))["relaxed"], true);
+}
+
+}  // namespace
+}  // namespace mrtt

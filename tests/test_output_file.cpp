@@ -1,0 +1,38 @@
+#include "mrtt/io/output_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+namespace {
+
+std::string contents(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+TEST(OutputFile, WritesAndNeverClobbersWithoutPermission) {
+  const auto dir = std::filesystem::temp_directory_path() / ("mrtt-output-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "result.json";
+  write_output_file(path, "first", false);
+  EXPECT_EQ(contents(path), "first");
+  EXPECT_THROW(write_output_file(path, "second", false), InvalidInput);
+  EXPECT_EQ(contents(path), "first");
+  write_output_file(path, "second", true);
+  EXPECT_EQ(contents(path), "second");
+  EXPECT_THROW(write_output_file(dir / "missing" / "x.json", "x", false), InvalidInput);
+  // No temporary file is left behind.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mrtt

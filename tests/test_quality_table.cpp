@@ -1,0 +1,104 @@
+#include "mrtt/quality/quality_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mrtt/error.hpp"
+#include "test_support.hpp"
+
+namespace mrtt {
+namespace {
+
+/// Best joint action by enumerating every combination through the direct formula.
+std::pair<double, std::vector<int>> brute_force_best(const Instance& instance, std::span<const int> team, int target) {
+  const std::size_t n = team.size();
+  std::vector<int> actions(n, 0), best_actions;
+  double best = -std::numeric_limits<double>::infinity();
+  while (true) {
+    const double q = team_quality(instance, target, team, actions);
+    if (q > best) {
+      best = q;
+      best_actions = actions;
+    }
+    std::size_t k = n;
+    while (k > 0 && ++actions[k - 1] == static_cast<int>(robot_actions(instance, team[k - 1]).size())) actions[--k] = 0;
+    if (k == 0) return {best, best_actions};
+  }
+}
+
+TEST(QualityTable, TeamsAreLexicographicCombinations) {
+  std::mt19937_64 rng(1);
+  const QualityTable table = build_quality_table(test::random_test_instance(rng, 5, 1, 3));
+  ASSERT_EQ(table.num_teams(), 10);
+  EXPECT_EQ(std::vector<int>(table.team(0).begin(), table.team(0).end()), (std::vector{0, 1, 2}));
+  EXPECT_EQ(std::vector<int>(table.team(1).begin(), table.team(1).end()), (std::vector{0, 1, 3}));
+  EXPECT_EQ(std::vector<int>(table.team(9).begin(), table.team(9).end()), (std::vector{2, 3, 4}));
+  EXPECT_EQ(count_teams(50, 2), 1225);
+  EXPECT_EQ(count_teams(3, 4), 0);
+  EXPECT_THROW(count_teams(1000, 10), InvalidInput);
+}
+
+TEST(QualityTable, MatchesBruteForceOverJointActions) {
+  std::mt19937_64 rng(2);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + trial % 3;
+    const Metric metric = static_cast<Metric>(trial / 3 % 3);
+    const Instance instance = test::random_test_instance(rng, n + 2, 2, n, metric);
+    const QualityTable table = build_quality_table(instance);
+    for (int t = 0; t < table.num_teams(); ++t) {
+      for (int j = 0; j < table.num_targets; ++j) {
+        const auto [best, actions] = brute_force_best(instance, table.team(t), j);
+        ASSERT_NEAR(table.weight(t, j), best, 1e-9 * std::max(1.0, std::abs(best))) << "trial " << trial;
+        // The reported joint action attains the reported quality.
+        EXPECT_NEAR(team_quality(instance, j, table.team(t), table.actions(t, j)), table.weight(t, j),
+                    1e-9 * std::max(1.0, best));
+        EXPECT_GE(table.weight(t, j), 0.0);
+      }
+    }
+  }
+}
+
+TEST(QualityTable, IdenticalForEveryThreadCount) {
+  std::mt19937_64 rng(3);
+  const Instance instance = test::random_test_instance(rng, 40, 7, 2);
+  const QualityTable one = build_quality_table(instance, {.threads = 1});
+  for (int threads : {2, 3, 8}) {
+    const QualityTable many = build_quality_table(instance, {.threads = threads});
+    EXPECT_EQ(many.quality, one.quality);
+    EXPECT_EQ(many.best_actions, one.best_actions);
+    EXPECT_EQ(many.members, one.members);
+  }
+}
+
+TEST(QualityTable, TiesGoToTheFirstJointAction) {
+  // Every action of a stationary sensor with omega only changes the heading: range-only
+  // information is the same for all of them, so the first action must be reported.
+  Instance instance;
+  instance.actions = action_grid(std::vector{0.0}, std::vector{0.0, 0.5, -0.5});
+  instance.robots = {{{0, 0, 0}, SensorKind::range, {}}, {{5, 5, 1}, SensorKind::range, {}}};
+  instance.targets = {{{2, 1}, Eigen::Matrix2d::Identity()}};
+  instance.team_size = 2;
+  const QualityTable table = build_quality_table(instance);
+  EXPECT_EQ(std::vector<int>(table.actions(0, 0).begin(), table.actions(0, 0).end()), (std::vector{0, 0}));
+}
+
+TEST(QualityTable, RefusesTablesAboveTheMemoryLimit) {
+  std::mt19937_64 rng(4);
+  const Instance instance = test::random_test_instance(rng, 40, 10, 3);
+  try {
+    build_quality_table(instance, {.max_bytes = 1 << 20});
+    FAIL() << "expected a refusal";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+  }
+  EXPECT_GT(quality_table_bytes(40, 10, 3), std::size_t{1} << 20);
+}
+
+TEST(QualityTable, RejectsInvalidInstances) {
+  std::mt19937_64 rng(5);
+  Instance instance = test::random_test_instance(rng, 3, 2, 1);
+  instance.targets[1].covariance(0, 0) = -1;
+  EXPECT_THROW(build_quality_table(instance), InvalidInput);
+}
+
+}  // namespace
+}  // namespace mrtt

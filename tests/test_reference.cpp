@@ -1,0 +1,48 @@
+// Golden values from shared/reference, computed by an independent implementation.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "mrtt/assign/greedy.hpp"
+#include "mrtt/io/instance_json.hpp"
+#include "mrtt/quality/team_quality.hpp"
+
+namespace mrtt {
+namespace {
+
+nlohmann::json expected_values() {
+  std::ifstream file(MRTT_REFERENCE_DIR "/expected.json");
+  return nlohmann::json::parse(file);
+}
+
+double relative_tolerance(double value) { return 1e-9 * std::max(1.0, std::abs(value)); }
+
+TEST(Reference, CoversEveryInstance) { EXPECT_GE(expected_values().size(), 10u); }
+
+TEST(Reference, ProbeQualities) {
+  for (const auto& entry : expected_values()) {
+    const Instance instance = read_instance_json(std::string(MRTT_REFERENCE_DIR "/") + entry["instance"].get<std::string>());
+    ASSERT_FALSE(entry["probes"].empty());
+    for (const auto& probe : entry["probes"]) {
+      const auto robots = probe["robots"].get<std::vector<int>>();
+      const auto actions = probe["actions"].get<std::vector<int>>();
+      const double expected = probe["quality"];
+      EXPECT_NEAR(team_quality(instance, probe["target"], robots, actions), expected, relative_tolerance(expected))
+          << entry["instance"] << " " << probe.dump();
+    }
+  }
+}
+
+TEST(Reference, GreedyValues) {
+  for (const auto& entry : expected_values()) {
+    const Instance instance = read_instance_json(std::string(MRTT_REFERENCE_DIR "/") + entry["instance"].get<std::string>());
+    const double expected = entry["expected"]["greedy"];
+    const Assignment a = greedy(build_quality_table(instance));
+    EXPECT_NEAR(a.value, expected, relative_tolerance(expected)) << entry["instance"];
+    EXPECT_LE(a.value, entry["expected"]["optimal"].get<double>() + 1e-9) << entry["instance"];
+  }
+}
+
+}  // namespace
+}  // namespace mrtt

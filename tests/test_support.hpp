@@ -1,0 +1,91 @@
+#pragma once
+/// Shared helpers for the tests: random instances with every feature, and brute-force oracles.
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "mrtt/assign/instance.hpp"
+#include "mrtt/quality/quality_table.hpp"
+#include "mrtt/quality/team_quality.hpp"
+
+namespace mrtt::test {
+
+inline double uniform(std::mt19937_64& rng, double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(rng);
+}
+
+/// A small random instance with mixed sensors, random covariances and some robots with their own
+/// actions: exercises every code path of the quality table.
+inline Instance random_test_instance(std::mt19937_64& rng, int robots, int targets, int team_size,
+                                     Metric metric = Metric::trace) {
+  Instance instance;
+  instance.team_size = team_size;
+  instance.dt = uniform(rng, 0.2, 1.0);
+  instance.metric = metric;
+  instance.actions = action_grid(std::vector{0.0, 1.5}, std::vector{0.0, 0.7, -0.7});
+  instance.sensor_noise = {{uniform(rng, 1e-4, 1e-2), uniform(rng, 0.01, 0.2)},
+                           {uniform(rng, 1e-4, 1e-2), uniform(rng, 0.01, 0.2)}};
+  const SensorKind kinds[] = {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
+  for (int i = 0; i < robots; ++i) {
+    RobotSpec robot;
+    robot.pose = {uniform(rng, 0, 10), uniform(rng, 0, 10), uniform(rng, -std::numbers::pi, std::numbers::pi)};
+    robot.sensor = kinds[std::uniform_int_distribution<int>(0, 2)(rng)];
+    if (std::uniform_int_distribution<int>(0, 3)(rng) == 0) {
+      const int count = std::uniform_int_distribution<int>(1, 4)(rng);
+      for (int k = 0; k < count; ++k) robot.actions.push_back({uniform(rng, -1.5, 1.5), uniform(rng, -1, 1)});
+    }
+    instance.robots.push_back(robot);
+  }
+  for (int j = 0; j < targets; ++j) {
+    Eigen::Matrix2d A;
+    A << uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1);
+    instance.targets.push_back(
+        {{uniform(rng, 0, 10), uniform(rng, 0, 10)}, A * A.transpose() + uniform(rng, 0.2, 2.0) * Eigen::Matrix2d::Identity()});
+  }
+  return instance;
+}
+
+/// Calls visit(team_of_target) for every assignment of disjoint teams to targets that covers
+/// exactly covered_target_count targets (team index -1: uncovered).
+inline void for_each_feasible_assignment(const QualityTable& table, const std::function<void(const std::vector<int>&)>& visit) {
+  const int M = table.num_targets;
+  const int K = std::min(M, table.num_robots / table.team_size);
+  std::vector<int> team_of_target(static_cast<std::size_t>(M), -1);
+  std::vector<bool> used(static_cast<std::size_t>(table.num_robots), false);
+  std::function<void(int, int)> recurse = [&](int j, int covered) {
+    if (j == M) {
+      if (covered == K) visit(team_of_target);
+      return;
+    }
+    if (M - j > K - covered) recurse(j + 1, covered);  // leave target j uncovered
+    if (covered == K) return;
+    for (int t = 0; t < table.num_teams(); ++t) {
+      const auto team = table.team(t);
+      if (std::any_of(team.begin(), team.end(), [&](int r) { return used[static_cast<std::size_t>(r)]; })) continue;
+      for (int r : team) used[static_cast<std::size_t>(r)] = true;
+      team_of_target[static_cast<std::size_t>(j)] = t;
+      recurse(j + 1, covered + 1);
+      team_of_target[static_cast<std::size_t>(j)] = -1;
+      for (int r : team) used[static_cast<std::size_t>(r)] = false;
+    }
+  };
+  recurse(0, 0);
+}
+
+/// Optimum by enumerating every feasible assignment.
+inline double brute_force_optimum(const QualityTable& table) {
+  double best = -std::numeric_limits<double>::infinity();
+  for_each_feasible_assignment(table, [&](const std::vector<int>& team_of_target) {
+    double value = 0.0;
+    for (int j = 0; j < table.num_targets; ++j)
+      if (team_of_target[static_cast<std::size_t>(j)] >= 0) value += table.weight(team_of_target[static_cast<std::size_t>(j)], j);
+    best = std::max(best, value);
+  });
+  return best;
+}
+
+}  // namespace mrtt::test
