@@ -4,6 +4,8 @@ project(mrtt VERSION 0.1.0 LANGUAGES CXX
 
 option(MRTT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(MRTT_BUILD_APPS "Build the mrtt command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(MRTT_BUILD_EXAMPLES "Build the examples (run as tests)" ${PROJECT_IS_TOP_LEVEL})
+option(MRTT_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
 option(MRTT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build mrtt as a shared library" ON)
 
@@ -25,12 +27,20 @@ add_library(mrtt_warnings INTERFACE)
 target_compile_options(mrtt_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${MRTT_WARNINGS_AS_ERRORS}>:-Werror>)
 
+if(MRTT_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(src)
 if(MRTT_BUILD_APPS)
   add_subdirectory(apps/mrtt)
 endif()
+if(MRTT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(MRTT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 if(MRTT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

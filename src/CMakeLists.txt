@@ -5,12 +5,18 @@ add_library(mrtt
   estimation/ekf.cpp
   quality/metric.cpp
   quality/team_quality.cpp
+  quality/joint_action_sweep.cpp
   quality/quality_table.cpp
   assign/instance.cpp
   assign/lsap.cpp
   assign/random_instance.cpp
   assign/assignment.cpp
+  assign/bounds.cpp
+  assign/exhaustive.cpp
   assign/greedy.cpp
+  assign/optimal.cpp
+  assign/random_assignment.cpp
+  assign/set_packing.cpp
   assign/solve.cpp
   io/instance_json.cpp
   io/output_file.cpp
@@ -23,6 +29,6 @@ target_include_directories(mrtt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(mrtt PUBLIC cxx_std_20)
 target_link_libraries(mrtt
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:mrtt_warnings>)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::CBC $<BUILD_INTERFACE:mrtt_warnings>)
 set_target_properties(mrtt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                       EXPORT_NAME mrtt)

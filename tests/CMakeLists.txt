@@ -6,7 +6,7 @@ set(MRTT_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
 
 # One test program per module.
 set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instance_json random_instance
-               output_file lsap)
+               output_file lsap set_packing optimal exhaustive bounds random_assignment solve)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -129,6 +130,46 @@ TEST_F(Cli, BadInputExitsWithCode2AndNamesTheField) {
   EXPECT_NE(garbage.err.find("invalid JSON at line 1"), std::string::npos) << garbage.err;
 
   EXPECT_EQ(mrtt("random-instance --robots 1 --targets 1 --team-size 2").exit_code, 2);
+}
+
+TEST_F(Cli, AllAlgorithmsForTeamSizes1To3) {
+  for (int n = 1; n <= 3; ++n) {
+    const fs::path instance = dir_ / "all.json";
+    ASSERT_EQ(mrtt("random-instance --force --robots " + std::to_string(2 * n + 2) + " --targets 2 --team-size " +
+                   std::to_string(n) + " -o " + instance.string())
+                  .exit_code,
+              0);
+    const CommandResult text = mrtt("solve --algorithm all " + instance.string());
+    ASSERT_EQ(text.exit_code, 0) << text.err;
+    for (const std::string name : {"greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random"})
+      EXPECT_NE(text.out.find(name), std::string::npos) << name;
+    EXPECT_NE(text.out.find("proven optimal"), std::string::npos);
+    EXPECT_NE(text.out.find("upper bound"), std::string::npos);
+
+    const CommandResult json_run = mrtt("solve --algorithm all --format json " + instance.string());
+    ASSERT_EQ(json_run.exit_code, 0);
+    std::map<std::string, json> by_name;
+    for (const json& result : json::parse(json_run.out)) by_name[result["algorithm"]] = result;
+    ASSERT_EQ(by_name.size(), 6u);
+    const double best = by_name["optimal"]["value"];
+    EXPECT_NEAR(by_name["exhaustive"]["value"].get<double>(), best, 1e-9);
+    EXPECT_EQ(by_name["optimal"]["proven_optimal"], true);
+    EXPECT_EQ(by_name["lp-bound"]["relaxed"], true);
+    EXPECT_GE(by_name["relaxed-hungarian"]["value"].get<double>(), best - 1e-9);
+    EXPECT_LE(by_name["greedy"]["value"].get<double>(), best + 1e-9);
+  }
+}
+
+TEST_F(Cli, ExhaustiveRefusesOversizedInstances) {
+  const fs::path instance = dir_ / "big.json";
+  ASSERT_EQ(mrtt("random-instance --robots 13 --targets 13 --team-size 1 -o " + instance.string()).exit_code, 0);
+  const CommandResult refused = mrtt("solve --algorithm exhaustive " + instance.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("6.23e+09 feasible assignments exceed"), std::string::npos) << refused.err;
+  EXPECT_EQ(mrtt("solve --algorithm exhaustive --max-combinations 100 " + instance.string()).exit_code, 2);
+  const CommandResult all = mrtt("solve --algorithm all --max-combinations 100 " + instance.string());
+  EXPECT_EQ(all.exit_code, 0);
+  EXPECT_NE(all.out.find("skipped"), std::string::npos);
 }
 
 TEST_F(Cli, NeverOverwritesWithoutForce) {

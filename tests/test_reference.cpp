@@ -4,7 +4,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "mrtt/assign/bounds.hpp"
 #include "mrtt/assign/greedy.hpp"
+#include "mrtt/assign/optimal.hpp"
 #include "mrtt/io/instance_json.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
@@ -42,6 +44,27 @@ TEST(Reference, GreedyValues) {
     EXPECT_NEAR(a.value, expected, relative_tolerance(expected)) << entry["instance"];
     EXPECT_LE(a.value, entry["expected"]["optimal"].get<double>() + 1e-9) << entry["instance"];
   }
+}
+
+TEST(Reference, OptimalAndBounds) {
+  int relaxed_checked = 0;
+  for (const auto& entry : expected_values()) {
+    const Instance instance = read_instance_json(std::string(MRTT_REFERENCE_DIR "/") + entry["instance"].get<std::string>());
+    const auto& expected = entry["expected"];
+    const QualityTable table = build_quality_table(instance);
+    const double best = expected["optimal"];
+    const Assignment exact = optimal(table);
+    EXPECT_NEAR(exact.value, best, relative_tolerance(best)) << entry["instance"];
+    EXPECT_TRUE(exact.proven_optimal.value_or(false));
+    const double lp = expected["lp-bound"];
+    EXPECT_NEAR(lp_bound(table).value, lp, 1e-7 * std::max(1.0, lp)) << entry["instance"];  // simplex tolerance
+    if (expected.contains("relaxed-hungarian")) {
+      const double relaxed = expected["relaxed-hungarian"];
+      EXPECT_NEAR(relaxed_hungarian(instance).value, relaxed, relative_tolerance(relaxed)) << entry["instance"];
+      ++relaxed_checked;
+    }
+  }
+  EXPECT_GT(relaxed_checked, 0);
 }
 
 }  // namespace

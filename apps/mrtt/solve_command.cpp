@@ -1,3 +1,4 @@
+#include <iomanip>
 #include <iostream>
 #include <iterator>
 
@@ -15,7 +16,8 @@ struct SolveArguments {
   std::string instance_path;
   std::string algorithm = "greedy";
   std::string format = "text";
-  int threads = 1;
+  SolveOptions options;
+  double time_limit = 0.0;  ///< 0: none
 };
 
 Instance load_instance(const std::string& path) {
@@ -24,11 +26,20 @@ Instance load_instance(const std::string& path) {
   return parse_instance_json(text, "<stdin>");
 }
 
-int run_solve(const SolveArguments& args) {
-  const auto algorithm = parse_algorithm(args.algorithm);
-  if (!algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
+int run_solve(SolveArguments& args) {
+  SolveOptions& options = args.options;
+  if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
   const Instance instance = load_instance(args.instance_path);
-  const Assignment assignment = solve(instance, {.algorithm = *algorithm, .threads = args.threads});
+  if (args.algorithm == "all") {
+    const std::vector<AlgorithmRun> runs = solve_all(instance, options);
+    if (args.format == "json")
+      std::cout << comparison_to_json(runs);
+    else
+      print_comparison(std::cout, runs);
+    return exit_ok;
+  }
+  options.algorithm = *parse_algorithm(args.algorithm);  // checked by CLI11
+  const Assignment assignment = solve(instance, options);
   if (args.format == "json")
     std::cout << assignment_to_json(assignment);
   else
@@ -40,18 +51,30 @@ int run_solve(const SolveArguments& args) {
 
 Subcommand add_solve_command(CLI::App& app) {
   auto args = std::make_shared<SolveArguments>();
+  std::vector<std::string> algorithm_names;
+  for (Algorithm a : all_algorithms()) algorithm_names.emplace_back(to_string(a));
+  algorithm_names.emplace_back("all");
+
   CLI::App* command = app.add_subcommand("solve", "Assign robots with actions to the targets of one planning step");
   command->add_option("instance", args->instance_path, "Instance file (JSON, see docs/formats.md); - reads stdin")
       ->required();
-  command->add_option("--algorithm", args->algorithm, "Assignment algorithm")
-      ->check(CLI::IsMember({"greedy"}))
+  command->add_option("--algorithm", args->algorithm, "Assignment algorithm or bound; all: every one that fits the limits")
+      ->check(CLI::IsMember(algorithm_names))
       ->capture_default_str();
   command->add_option("--format", args->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  command->add_option("--threads", args->threads, "Worker threads (results do not depend on it)")
+  command->add_option("--threads", args->options.threads, "Worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  command->add_option("--time-limit", args->time_limit, "Seconds for the optimal MILP (n >= 2); 0: until proven")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--max-combinations", args->options.max_combinations,
+                      "exhaustive refuses instances with more feasible assignments")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--seed", args->options.seed, "Seed of the random assignment")->capture_default_str();
   return {command, [args] { return run_solve(*args); }};
 }
 

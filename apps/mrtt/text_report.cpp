@@ -40,4 +40,33 @@ void print_text_report(std::ostream& out, const Instance& instance, const Assign
   out << "uncovered targets: " << joined(assignment.uncovered_targets) << '\n';
 }
 
+void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) {
+  double optimum = 0.0;
+  bool have_optimum = false;
+  for (const AlgorithmRun& run : runs)
+    if (run.algorithm == Algorithm::optimal && run.result) {
+      optimum = run.result->value;
+      have_optimum = true;
+    }
+  out << std::left << std::setw(20) << "algorithm" << std::right << std::setw(14) << "value" << std::setw(12)
+      << "/ optimal" << "  " << std::left << std::setw(18) << "kind" << std::right << std::setw(12) << "seconds" << '\n';
+  for (const AlgorithmRun& run : runs) {
+    out << std::left << std::setw(20) << to_string(run.algorithm);
+    if (!run.result) {
+      out << "skipped: " << run.skipped << '\n';
+      continue;
+    }
+    const Assignment& a = *run.result;
+    std::string kind = a.relaxed ? "upper bound" : "assignment";
+    if (a.proven_optimal) kind = *a.proven_optimal ? "proven optimal" : "gap " + std::to_string(*a.gap);
+    out << std::right << std::fixed << std::setprecision(6) << std::setw(14) << a.value << std::setw(12);
+    if (have_optimum && optimum > 0.0)
+      out << std::setprecision(4) << a.value / optimum;
+    else
+      out << "-";
+    out << "  " << std::left << std::setw(18) << kind << std::right << std::setprecision(6) << std::setw(12)
+        << a.seconds << std::defaultfloat << '\n';
+  }
+}
+
 }  // namespace mrtt::cli

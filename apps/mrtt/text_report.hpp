@@ -1,15 +1,20 @@
 #pragma once
-/// Human-readable rendering of an assignment.
+/// Human-readable rendering of assignments and comparisons.
 
 #include <ostream>
+#include <vector>
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/assign/instance.hpp"
+#include "mrtt/assign/solve.hpp"
 
 namespace mrtt::cli {
 
 /// A table (target, robots, actions as [v, ω], quality) followed by the total, idle robots
 /// and uncovered targets.
 void print_text_report(std::ostream& out, const Instance& instance, const Assignment& assignment);
+
+/// One line per algorithm: value, ratio to the optimum, proven / bound / skipped, seconds.
+void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs);
 
 }  // namespace mrtt::cli

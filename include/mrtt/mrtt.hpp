@@ -2,9 +2,15 @@
 /// Umbrella header: everything a user of the library needs.
 
 #include "mrtt/assign/assignment.hpp"
+#include "mrtt/assign/bounds.hpp"
+#include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/instance.hpp"
+#include "mrtt/assign/lsap.hpp"
+#include "mrtt/assign/optimal.hpp"
+#include "mrtt/assign/random_assignment.hpp"
 #include "mrtt/assign/random_instance.hpp"
+#include "mrtt/assign/set_packing.hpp"
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/estimation/ekf.hpp"

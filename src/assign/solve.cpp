@@ -1,29 +1,92 @@
 #include "mrtt/assign/solve.hpp"
 
+#include <array>
 #include <chrono>
 
+#include "mrtt/assign/bounds.hpp"
+#include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
+#include "mrtt/assign/optimal.hpp"
+#include "mrtt/assign/random_assignment.hpp"
+#include "mrtt/error.hpp"
 
 namespace mrtt {
 
-std::string_view to_string(Algorithm algorithm) {
+namespace {
+
+constexpr std::array<std::pair<Algorithm, std::string_view>, 6> algorithm_names{{
+    {Algorithm::greedy, "greedy"},
+    {Algorithm::optimal, "optimal"},
+    {Algorithm::exhaustive, "exhaustive"},
+    {Algorithm::relaxed_hungarian, "relaxed-hungarian"},
+    {Algorithm::lp_bound, "lp-bound"},
+    {Algorithm::random, "random"},
+}};
+constexpr std::array<Algorithm, 6> algorithms{Algorithm::greedy,           Algorithm::optimal,  Algorithm::exhaustive,
+                                              Algorithm::relaxed_hungarian, Algorithm::lp_bound, Algorithm::random};
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+bool needs_table(Algorithm algorithm) {
+  return algorithm != Algorithm::relaxed_hungarian && algorithm != Algorithm::random;
+}
+
+/// Runs one algorithm; `table` is null exactly when the algorithm does not need it.
+Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
   switch (algorithm) {
-    case Algorithm::greedy: return "greedy";
+    case Algorithm::greedy: return greedy(*table);
+    case Algorithm::optimal: return optimal(*table, {options.time_limit_seconds, options.threads});
+    case Algorithm::exhaustive: return exhaustive(*table, options.max_combinations);
+    case Algorithm::relaxed_hungarian: return relaxed_hungarian(instance, options.threads);
+    case Algorithm::lp_bound: return lp_bound(*table);
+    case Algorithm::random: return random_assignment(instance, options.seed);
   }
+  throw std::logic_error("unknown algorithm");
+}
+
+}  // namespace
+
+std::span<const Algorithm> all_algorithms() { return algorithms; }
+
+std::string_view to_string(Algorithm algorithm) {
+  for (const auto& [a, name] : algorithm_names)
+    if (a == algorithm) return name;
   return "unknown";
 }
 
 std::optional<Algorithm> parse_algorithm(std::string_view name) {
-  if (name == "greedy") return Algorithm::greedy;
+  for (const auto& [a, n] : algorithm_names)
+    if (n == name) return a;
   return std::nullopt;
 }
 
 Assignment solve(const Instance& instance, const SolveOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const QualityTable table = build_quality_table(instance, {.threads = options.threads});
-  Assignment result = greedy(table);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto start = Clock::now();
+  validate(instance);
+  std::optional<QualityTable> table;
+  if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads});
+  Assignment result = run(options.algorithm, instance, table ? &*table : nullptr, options);
+  result.seconds = seconds_since(start);
   return result;
+}
+
+std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options) {
+  auto start = Clock::now();
+  const QualityTable table = build_quality_table(instance, {.threads = options.threads});
+  const double table_seconds = seconds_since(start);
+  std::vector<AlgorithmRun> runs;
+  for (Algorithm algorithm : algorithms) {
+    start = Clock::now();
+    try {
+      Assignment result = run(algorithm, instance, needs_table(algorithm) ? &table : nullptr, options);
+      result.seconds = seconds_since(start) + (needs_table(algorithm) ? table_seconds : 0.0);
+      runs.push_back({algorithm, std::move(result), {}});
+    } catch (const InvalidInput& refusal) {
+      runs.push_back({algorithm, std::nullopt, refusal.what()});
+    }
+  }
+  return runs;
 }
 
 }  // namespace mrtt

@@ -1,6 +1,7 @@
 #pragma once
 /// The result of an assignment algorithm: which team, with which actions, tracks which target.
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct Assignment {
   double value = 0.0;    ///< summed quality (for relaxed bounds: the bound)
   double seconds = 0.0;  ///< wall time, quality table included
   bool relaxed = false;  ///< true for upper bounds that are not feasible assignments
+  std::optional<bool> proven_optimal;  ///< set by exact solvers: false when a time limit stopped the search
+  std::optional<double> gap;           ///< relative gap to the best proven bound, when proven_optimal is set
   std::vector<TeamAssignment> teams;   ///< ordered by target
   std::vector<int> idle_robots;        ///< robots in no team
   std::vector<int> uncovered_targets;  ///< targets without a team

@@ -1,26 +1,48 @@
 #pragma once
 /// One call from an instance to an assignment: builds the quality table and runs an algorithm.
 
+#include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/assign/instance.hpp"
 
 namespace mrtt {
 
-enum class Algorithm { greedy };
+enum class Algorithm { greedy, optimal, exhaustive, relaxed_hungarian, lp_bound, random };
 
-/// The CLI spelling: "greedy".
+/// Every algorithm, in the order `solve_all` runs them.
+std::span<const Algorithm> all_algorithms();
+
+/// The CLI spelling: "greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random".
 std::string_view to_string(Algorithm algorithm);
 std::optional<Algorithm> parse_algorithm(std::string_view name);
 
 struct SolveOptions {
   Algorithm algorithm = Algorithm::greedy;
-  int threads = 1;  ///< for the quality table; results do not depend on it
+  int threads = 1;                           ///< quality table and MILP; results do not depend on it
+  std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2; none: until proven
+  double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments
+  std::uint64_t seed = 1;                    ///< random
 };
 
-/// Validates the instance (throws InvalidInput), then assigns. `seconds` covers both steps.
+/// Validates the instance (throws InvalidInput), then assigns. `seconds` covers the quality
+/// table and the algorithm.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});
+
+/// One algorithm's outcome in a comparison: its result, or why it did not run.
+struct AlgorithmRun {
+  Algorithm algorithm;
+  std::optional<Assignment> result;
+  std::string skipped;  ///< the refusal message when result is empty
+};
+
+/// Every algorithm on one instance, sharing one quality table (whose time each result's
+/// `seconds` includes). Algorithms that refuse (exhaustive above max_combinations) are skipped.
+std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {});
 
 }  // namespace mrtt

@@ -7,6 +7,7 @@
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/assign/instance.hpp"
+#include "mrtt/assign/solve.hpp"
 
 namespace mrtt {
 
@@ -24,5 +25,9 @@ std::string instance_to_json(const Instance& instance);
 
 /// DESIGN.md §3's result object.
 std::string assignment_to_json(const Assignment& assignment);
+
+/// `mrtt solve --algorithm all`: a JSON array of result objects, skipped algorithms as
+/// {"algorithm": name, "skipped": reason}.
+std::string comparison_to_json(const std::vector<AlgorithmRun>& runs);
 
 }  // namespace mrtt

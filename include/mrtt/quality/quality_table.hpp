@@ -34,6 +34,10 @@ struct QualityTable {
   }
 };
 
+/// Every team of `team_size` distinct robots as increasing indices, teams in lexicographic order,
+/// flattened (the layout of QualityTable::members).
+std::vector<int> enumerate_teams(int robots, int team_size);
+
 /// Number of teams C(robots, team_size); throws InvalidInput if it does not fit in an int.
 int count_teams(int robots, int team_size);
 

@@ -1,0 +1,21 @@
+#pragma once
+/// The exact optimum on the quality table.
+
+#include <optional>
+
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/quality/quality_table.hpp"
+
+namespace mrtt {
+
+struct OptimalOptions {
+  std::optional<double> time_limit_seconds{};  ///< n ≥ 2 only; none: run to proven optimality
+  int threads = 1;                           ///< MILP search threads (n ≥ 2)
+};
+
+/// n = 1: a rectangular linear sum assignment on w(i, j), polynomial and always proven.
+/// n ≥ 2: the weighted set-packing MILP (one binary per (team, target)) solved with CBC; a
+/// time-limited run returns the best assignment found with proven_optimal false and its gap.
+Assignment optimal(const QualityTable& table, const OptimalOptions& options = {});
+
+}  // namespace mrtt

@@ -1,0 +1,164 @@
+#include "mrtt/assign/bounds.hpp"
+
+#include <algorithm>
+#include <mutex>
+
+#include "mrtt/assign/lsap.hpp"
+#include "mrtt/assign/set_packing.hpp"
+#include "mrtt/quality/team_quality.hpp"
+#include "quality/joint_action_sweep.hpp"
+
+namespace mrtt {
+
+namespace {
+
+/// One (team, joint action) row of the relaxed bound; `action` is the joint action's
+/// lexicographic (mixed-radix) index.
+struct Row {
+  int team;
+  long long action;
+  auto operator<=>(const Row&) const = default;
+};
+
+struct ScoredRow {
+  double score;  ///< smaller is better
+  Row row;
+};
+
+/// Greedy order within one target: better score first, then the lower row. A strict total
+/// order, so the kept top-M set does not depend on how teams were split over threads.
+bool better(const ScoredRow& a, const ScoredRow& b) { return a.score != b.score ? a.score < b.score : a.row < b.row; }
+
+/// The `capacity` best rows of one target, as a heap whose front is the worst kept row.
+class TopRows {
+ public:
+  explicit TopRows(std::size_t capacity) : capacity_(capacity) {}
+  bool would_keep(double numerator, double denominator) const {
+    return rows_.size() < capacity_ || numerator <= rows_.front().score * denominator;
+  }
+  void offer(const ScoredRow& row) {
+    if (rows_.size() < capacity_) {
+      rows_.push_back(row);
+      std::push_heap(rows_.begin(), rows_.end(), better);
+    } else if (better(row, rows_.front())) {
+      std::pop_heap(rows_.begin(), rows_.end(), better);
+      rows_.back() = row;
+      std::push_heap(rows_.begin(), rows_.end(), better);
+    }
+  }
+  const std::vector<ScoredRow>& rows() const { return rows_; }
+
+ private:
+  std::size_t capacity_;
+  std::vector<ScoredRow> rows_;
+};
+
+/// Actions of each member of `team` for the joint action with mixed-radix index `action`.
+std::vector<int> decode_joint_action(const Instance& instance, std::span<const int> team, long long action) {
+  std::vector<int> actions(team.size());
+  for (std::size_t k = team.size(); k-- > 0;) {
+    const long long count = static_cast<long long>(robot_actions(instance, team[k]).size());
+    actions[k] = static_cast<int>(action % count);
+    action /= count;
+  }
+  return actions;
+}
+
+/// Robot lists of the teams, as in QualityTable::members.
+struct Teams {
+  std::vector<int> members;
+  int size;
+  std::span<const int> team(int t) const {
+    return {members.data() + static_cast<std::size_t>(t) * static_cast<std::size_t>(size), static_cast<std::size_t>(size)};
+  }
+};
+
+template <class Score>
+std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const Teams& teams, int threads) {
+  const std::size_t M = input.priors.size();
+  std::vector<TopRows> best(M, TopRows(M));
+  std::mutex merge;
+  detail::sweep_teams_and_targets(
+      input, teams.members, teams.size, threads,
+      [&](std::size_t begin, std::size_t end, int first, int last, const detail::InformationTerms& terms,
+          detail::SearchWorkspace& ws) {
+        std::vector<TopRows> local(static_cast<std::size_t>(last - first), TopRows(M));
+        for (std::size_t t = begin; t < end; ++t) {
+          const std::span<const int> team = teams.team(static_cast<int>(t));
+          for (int j = first; j < last; ++j) {
+            TopRows& top = local[static_cast<std::size_t>(j - first)];
+            detail::for_each_joint_action<Score>(
+                terms, team, j, input.priors[static_cast<std::size_t>(j)], ws,
+                [&](int last_action, double numerator, double denominator) {
+                  if (!top.would_keep(numerator, denominator)) return;
+                  long long action = 0;
+                  for (std::size_t k = 0; k + 1 < team.size(); ++k) action = action * ws.count[k] + ws.choice[k];
+                  action = action * ws.count.back() + last_action;
+                  top.offer({numerator / denominator, {static_cast<int>(t), action}});
+                });
+          }
+        }
+        std::lock_guard lock(merge);
+        for (int j = first; j < last; ++j)
+          for (const ScoredRow& row : local[static_cast<std::size_t>(j - first)].rows())
+            best[static_cast<std::size_t>(j)].offer(row);
+      });
+  return best;
+}
+
+}  // namespace
+
+Assignment relaxed_hungarian(const Instance& instance, int threads) {
+  validate(instance);
+  const Teams teams{enumerate_teams(static_cast<int>(instance.robots.size()), instance.team_size), instance.team_size};
+  const detail::SweepInput input(instance);
+  std::vector<TopRows> best;
+  detail::with_score(instance.metric, [&](auto score) {
+    best = best_rows_per_target<decltype(score)>(input, teams, threads);
+  });
+
+  std::vector<Row> rows;
+  for (const TopRows& top : best)
+    for (const ScoredRow& r : top.rows()) rows.push_back(r.row);
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+
+  const int M = static_cast<int>(instance.targets.size());
+  std::vector<std::vector<int>> row_actions;
+  std::vector<double> weight;
+  weight.reserve(rows.size() * static_cast<std::size_t>(M));
+  for (const Row& row : rows) {
+    row_actions.push_back(decode_joint_action(instance, teams.team(row.team), row.action));
+    for (int j = 0; j < M; ++j) weight.push_back(team_quality(instance, j, teams.team(row.team), row_actions.back()));
+  }
+  const LinearAssignment lsap = solve_linear_assignment(weight, static_cast<int>(rows.size()), M, Sense::maximize);
+
+  Assignment result;
+  result.algorithm = "relaxed-hungarian";
+  result.team_size = instance.team_size;
+  result.relaxed = true;
+  std::vector<bool> busy(instance.robots.size(), false);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const int j = lsap.column_of_row[r];
+    if (j < 0) continue;
+    const auto team = teams.team(rows[r].team);
+    for (int robot : team) busy[static_cast<std::size_t>(robot)] = true;
+    result.teams.push_back({j, {team.begin(), team.end()}, row_actions[r], weight[r * static_cast<std::size_t>(M) + static_cast<std::size_t>(j)]});
+    result.value += result.teams.back().quality;
+  }
+  std::sort(result.teams.begin(), result.teams.end(), [](const auto& a, const auto& b) { return a.target < b.target; });
+  for (std::size_t i = 0; i < busy.size(); ++i)
+    if (!busy[i]) result.idle_robots.push_back(static_cast<int>(i));
+  return result;
+}
+
+Assignment lp_bound(const QualityTable& table) {
+  Assignment result;
+  result.algorithm = "lp-bound";
+  result.team_size = table.team_size;
+  result.relaxed = true;
+  result.value = set_packing_lp_bound({table.num_robots, table.num_targets, table.team_size, table.members, table.quality});
+  return result;
+}
+
+}  // namespace mrtt
