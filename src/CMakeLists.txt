@@ -18,7 +18,10 @@ add_library(mrtt
   assign/random_assignment.cpp
   assign/set_packing.cpp
   assign/solve.cpp
+  experiment/compare.cpp
+  io/comparison_files.cpp
   io/instance_json.cpp
+  io/svg_chart.cpp
   io/output_file.cpp
 )
 add_library(mrtt::mrtt ALIAS mrtt)

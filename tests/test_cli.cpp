@@ -172,6 +172,28 @@ TEST_F(Cli, ExhaustiveRefusesOversizedInstances) {
   EXPECT_NE(all.out.find("skipped"), std::string::npos);
 }
 
+TEST_F(Cli, CompareShardsAndMerge) {
+  const std::string base = "compare --preset paper-sufficient-small --trials 2 --targets 1:3 --algorithms greedy,optimal ";
+  ASSERT_EQ(mrtt(base + "--out " + (dir_ / "single").string()).exit_code, 0);
+  for (int k = 0; k < 2; ++k)
+    ASSERT_EQ(mrtt(base + "--shard " + std::to_string(k) + "/2 --out " + (dir_ / ("s" + std::to_string(k))).string()).exit_code, 0);
+  const CommandResult merged =
+      mrtt("compare-merge " + (dir_ / "s0").string() + " " + (dir_ / "s1").string() + " --out " + (dir_ / "merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  for (const std::string file : {"results.csv", "summary.md", "comparison.svg", "comparison.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "merged" / file)) << file;
+  EXPECT_EQ(slurp(dir_ / "merged" / "comparison.svg"), slurp(dir_ / "single" / "comparison.svg"));
+
+  EXPECT_EQ(mrtt(base + "--out " + (dir_ / "single").string()).exit_code, 2);  // exists, no --force
+  for (const std::string bad : {"--shard 2/2", "--shard x", "--targets 5:1", "--targets a,b", "--algorithms greedy,magic",
+                                "--preset nope"}) {
+    const CommandResult r = mrtt("compare " + bad + " --out " + (dir_ / "bad").string());
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_FALSE(r.err.empty()) << bad;
+  }
+  EXPECT_EQ(mrtt("compare-merge " + (dir_ / "s0").string() + " --out " + (dir_ / "m2").string()).exit_code, 2);
+}
+
 TEST_F(Cli, NeverOverwritesWithoutForce) {
   const fs::path existing = write("mine.json", "precious");
   const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());

@@ -14,6 +14,8 @@ struct Subcommand {
 
 Subcommand add_solve_command(CLI::App& app);
 Subcommand add_random_instance_command(CLI::App& app);
+Subcommand add_compare_command(CLI::App& app);
+Subcommand add_compare_merge_command(CLI::App& app);
 
 /// Exit codes shared by every subcommand.
 inline constexpr int exit_ok = 0;

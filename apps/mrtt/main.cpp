@@ -8,7 +8,8 @@ int main(int argc, char** argv) {
   CLI::App app{"mrtt: assign robots with actions to track targets"};
   app.set_version_flag("--version", std::string("mrtt ") + MRTT_VERSION);
   app.require_subcommand(1);
-  const Subcommand subcommands[] = {add_solve_command(app), add_random_instance_command(app)};
+  const Subcommand subcommands[] = {add_solve_command(app), add_random_instance_command(app), add_compare_command(app),
+                                    add_compare_merge_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,6 @@
 #include "mrtt/assign/solve.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 
@@ -71,15 +72,19 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   return result;
 }
 
-std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options) {
+std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options,
+                                    std::span<const Algorithm> algorithms) {
   auto start = Clock::now();
-  const QualityTable table = build_quality_table(instance, {.threads = options.threads});
+  validate(instance);
+  std::optional<QualityTable> table;
+  if (std::any_of(algorithms.begin(), algorithms.end(), needs_table))
+    table = build_quality_table(instance, {.threads = options.threads});
   const double table_seconds = seconds_since(start);
   std::vector<AlgorithmRun> runs;
   for (Algorithm algorithm : algorithms) {
     start = Clock::now();
     try {
-      Assignment result = run(algorithm, instance, needs_table(algorithm) ? &table : nullptr, options);
+      Assignment result = run(algorithm, instance, needs_table(algorithm) ? &*table : nullptr, options);
       result.seconds = seconds_since(start) + (needs_table(algorithm) ? table_seconds : 0.0);
       runs.push_back({algorithm, std::move(result), {}});
     } catch (const InvalidInput& refusal) {

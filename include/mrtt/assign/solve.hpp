@@ -41,8 +41,10 @@ struct AlgorithmRun {
   std::string skipped;  ///< the refusal message when result is empty
 };
 
-/// Every algorithm on one instance, sharing one quality table (whose time each result's
-/// `seconds` includes). Algorithms that refuse (exhaustive above max_combinations) are skipped.
-std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {});
+/// The given algorithms (default: every one) on one instance, in that order, sharing one quality
+/// table (whose time each result's `seconds` includes). Algorithms that refuse (exhaustive
+/// above max_combinations) are skipped.
+std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {},
+                                    std::span<const Algorithm> algorithms = all_algorithms());
 
 }  // namespace mrtt

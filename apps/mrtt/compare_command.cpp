@@ -1,0 +1,182 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/io/comparison_files.hpp"
+
+namespace mrtt::cli {
+
+namespace {
+
+struct CompareArguments {
+  std::string preset;
+  std::string targets;
+  std::string algorithms;
+  std::string sensor = "default";
+  std::string shard = "0/1";
+  std::string out;
+  double time_limit = 0.0;
+  bool force = false;
+  CompareOptions options;
+};
+
+/// "1:8" (inclusive range) or "1,2,5".
+std::vector<int> parse_targets(const std::string& text) {
+  std::vector<int> values;
+  try {
+    if (const auto colon = text.find(':'); colon != std::string::npos) {
+      const int first = std::stoi(text.substr(0, colon)), last = std::stoi(text.substr(colon + 1));
+      if (first > last) throw InvalidInput("--targets", "empty range \"" + text + "\"");
+      for (int m = first; m <= last; ++m) values.push_back(m);
+    } else {
+      std::stringstream list(text);
+      for (std::string item; std::getline(list, item, ',');) values.push_back(std::stoi(item));
+    }
+  } catch (const std::logic_error&) {
+    throw InvalidInput("--targets", "expected FIRST:LAST or a comma-separated list, got \"" + text + "\"");
+  }
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
+}
+
+std::vector<Algorithm> parse_algorithms(const std::string& text) {
+  std::vector<Algorithm> algorithms;
+  std::stringstream list(text);
+  for (std::string name; std::getline(list, name, ',');) {
+    const auto a = parse_algorithm(name);
+    if (!a) throw InvalidInput("--algorithms", "unknown algorithm \"" + name + "\"");
+    if (std::find(algorithms.begin(), algorithms.end(), *a) == algorithms.end()) algorithms.push_back(*a);
+  }
+  return algorithms;
+}
+
+Shard parse_shard(const std::string& text) {
+  int index = 0, count = 0;
+  char slash = 0;
+  std::stringstream in(text);
+  if (!(in >> index >> slash >> count) || slash != '/' || !in.eof())
+    throw InvalidInput("--shard", "expected i/k, got \"" + text + "\"");
+  return {index, count};
+}
+
+std::vector<SensorKind> parse_sensor(const std::string& name) {
+  if (name == "default") return {};
+  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
+  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
+    if (name == to_string(kind)) return {kind};
+  throw InvalidInput("--sensor", "unknown sensor \"" + name + "\"");
+}
+
+/// A progress bar with an ETA on stderr, only when it is a terminal.
+class ProgressBar {
+ public:
+  ProgressBar() : active_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressBar() {
+    if (active_ && drawn_) std::cerr << '\n';
+  }
+  void operator()(int done, int total) {
+    if (!active_) return;
+    drawn_ = true;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+    const int width = 30, filled = total > 0 ? width * done / total : width;
+    std::fprintf(stderr, "\r[%s%s] %d/%d trials, ETA %.0f s ", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total, eta);
+  }
+
+ private:
+  bool active_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+int run_compare(CompareArguments& args, const CLI::App& command) {
+  CompareOptions options = args.options;
+  if (!args.preset.empty()) {
+    const auto preset = compare_preset(args.preset);
+    if (!preset) throw InvalidInput("--preset", "unknown preset \"" + args.preset + "\"");
+    const CompareOptions given = options;
+    options = *preset;
+    // Explicit options refine the preset.
+    if (command.count("--team-size")) options.team_size = given.team_size;
+    if (command.count("--trials")) options.trials = given.trials;
+    options.seed = given.seed;
+    options.threads = given.threads;
+    options.max_combinations = given.max_combinations;
+  }
+  if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
+  if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
+  options.sensors = parse_sensor(args.sensor);
+  options.shard = parse_shard(args.shard);
+  if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ComparisonRow> rows;
+  {
+    ProgressBar progress;
+    rows = run_comparison(options, std::ref(progress));
+  }
+  write_comparison(args.out, {options, rows}, args.force);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "wrote " << args.out << "/{results.csv, summary.md, comparison.svg, comparison.json}: " << rows.size()
+            << " rows in " << seconds << " s\n";
+  return exit_ok;
+}
+
+}  // namespace
+
+Subcommand add_compare_command(CLI::App& app) {
+  auto args = std::make_shared<CompareArguments>();
+  CompareOptions& o = args->options;
+  CLI::App* command = app.add_subcommand("compare", "Monte-Carlo comparison of the algorithms (the paper's Figs. 8-9)");
+  std::string presets;
+  for (const std::string& name : compare_preset_names()) presets += (presets.empty() ? "" : ", ") + name;
+  command->add_option("--preset", args->preset, "One of: " + presets);
+  command->add_option("--team-size", o.team_size, "Robots per target n (N = n·M robots)")->check(CLI::Range(1, 10))->capture_default_str();
+  command->add_option("--targets", args->targets, "Target counts: FIRST:LAST or a list, e.g. 1:8 or 2,4,8 (default 1:8)");
+  command->add_option("--trials", o.trials, "Trials per target count")->check(CLI::Range(1, 1000000))->capture_default_str();
+  command->add_option("--algorithms", args->algorithms,
+                      "Comma-separated: greedy,optimal,exhaustive,relaxed-hungarian,lp-bound,random (default all)");
+  command->add_option("--sensor", args->sensor, "range, bearing, range_bearing, mixed or default")->capture_default_str();
+  command->add_option("--seed", o.seed, "Seed of the whole comparison")->capture_default_str();
+  command->add_option("--threads", o.threads, "Trials run in parallel (results do not depend on it)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  command->add_option("--shard", args->shard, "Run the deterministic slice i of k (i/k); merge with compare-merge")
+      ->capture_default_str();
+  command->add_option("--max-combinations", o.max_combinations, "exhaustive is skipped above this many assignments")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--time-limit", args->time_limit, "Seconds per optimal MILP (n >= 2); 0: until proven")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--out", args->out, "Output directory")->required();
+  command->add_flag("--force", args->force, "Overwrite existing output files");
+  return {command, [args, command] { return run_compare(*args, *command); }};
+}
+
+Subcommand add_compare_merge_command(CLI::App& app) {
+  auto shards = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
+  CLI::App* command = app.add_subcommand("compare-merge", "Combine the outputs of `compare --shard i/k` runs");
+  command->add_option("shards", *shards, "The shard output directories")->required();
+  command->add_option("--out", *out, "Output directory")->required();
+  command->add_flag("--force", *force, "Overwrite existing output files");
+  return {command, [shards, out, force] {
+            std::vector<StoredComparison> parts;
+            for (const std::string& dir : *shards) parts.push_back(read_comparison(dir));
+            const StoredComparison merged = merge_comparisons(parts);
+            write_comparison(*out, merged, *force);
+            std::cout << "merged " << parts.size() << " shards into " << *out << ": " << merged.rows.size() << " rows\n";
+            return exit_ok;
+          }};
+}
+
+}  // namespace mrtt::cli

@@ -1,0 +1,84 @@
+#pragma once
+/// The Monte-Carlo comparison of the paper's Sec. V-C (Figs. 8–9): random planning steps for a
+/// range of target counts, every algorithm on each, values and times per trial.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/model/sensor.hpp"
+
+namespace mrtt {
+
+/// Which slice of the trials a run computes: the trials whose running index is ≡ index (mod count).
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+
+struct CompareOptions {
+  int team_size = 1;
+  std::vector<int> target_counts{1, 2, 3, 4, 5, 6, 7, 8};  ///< M values; N = n·M robots
+  int trials = 10;                                          ///< per M
+  std::vector<Algorithm> algorithms{all_algorithms().begin(), all_algorithms().end()};
+  std::vector<SensorKind> sensors{};  ///< as RandomInstanceOptions: empty = by team size
+  std::uint64_t seed = 1;
+  int threads = 1;  ///< trials run in parallel; results do not depend on it
+  double max_combinations = 1e9;
+  std::optional<double> time_limit_seconds{};
+  Shard shard{};
+};
+
+/// The paper's four experiments: "paper-sufficient-small" (n = 1, M = 1..8),
+/// "paper-sufficient-large" (n = 1, M = 1..50), "paper-limited-small" (n = 2, M = 1..4),
+/// "paper-limited-large" (n = 2, M = 1..25); 10 trials; the small ones include exhaustive.
+std::optional<CompareOptions> compare_preset(const std::string& name);
+std::vector<std::string> compare_preset_names();
+
+/// One algorithm on one trial. status: "ok" (assignment), "optimal" (proven), "time-limit"
+/// (optimal stopped early), "bound" (relaxed), or "skipped" with the reason in `note`.
+struct ComparisonRow {
+  int targets = 0;
+  int trial = 0;
+  Algorithm algorithm = Algorithm::greedy;
+  double value = 0.0;
+  double seconds = 0.0;
+  std::string status;
+  std::string note;
+};
+
+/// The instance of trial `trial` for `targets` targets: a function of (seed, targets, trial)
+/// only, so every shard, thread count and order sees the same one.
+Instance comparison_instance(const CompareOptions& options, int targets, int trial);
+
+/// Runs this shard's trials (all of them for the default shard), each on one thread, up to
+/// options.threads at a time; rows ordered by (targets, trial, algorithm order).
+/// `progress(done, total)` is called after each trial, from one thread at a time.
+std::vector<ComparisonRow> run_comparison(const CompareOptions& options,
+                                          const std::function<void(int, int)>& progress = {});
+
+/// Orders rows by (targets, trial, position of the algorithm in `algorithms`).
+void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Algorithm>& algorithms);
+
+/// Mean ± sample standard deviation over trials of one algorithm at one M.
+struct Statistic {
+  double mean = 0.0;
+  double std = 0.0;
+  int count = 0;
+};
+
+struct ComparisonSummary {
+  /// statistics[M][algorithm] over the trials that ran (not skipped)
+  std::map<int, std::map<Algorithm, Statistic>> statistics;
+  /// The paper's ratio for each pair that ran at some common M: the mean over those M of
+  /// mean(a) / mean(b). ratio[a][b].
+  std::map<Algorithm, std::map<Algorithm, double>> ratio;
+};
+
+ComparisonSummary summarize(const std::vector<ComparisonRow>& rows);
+
+}  // namespace mrtt

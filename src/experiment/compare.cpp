@@ -1,0 +1,172 @@
+#include "mrtt/experiment/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+
+#include "mrtt/assign/random_instance.hpp"
+#include "mrtt/error.hpp"
+#include "parallel.hpp"
+
+namespace mrtt {
+
+namespace {
+
+/// SplitMix64 finaliser: decorrelates the per-trial seeds derived from (seed, M, trial).
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::vector<int> range(int first, int last) {
+  std::vector<int> values(static_cast<std::size_t>(last - first + 1));
+  std::iota(values.begin(), values.end(), first);
+  return values;
+}
+
+void validate(const CompareOptions& o) {
+  if (o.team_size < 1) throw InvalidInput("--team-size", "must be >= 1");
+  if (o.trials < 1) throw InvalidInput("--trials", "must be >= 1");
+  if (o.target_counts.empty()) throw InvalidInput("--targets", "no target counts");
+  for (int m : o.target_counts)
+    if (m < 1) throw InvalidInput("--targets", "target counts must be >= 1, got " + std::to_string(m));
+  if (o.algorithms.empty()) throw InvalidInput("--algorithms", "no algorithms");
+  if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
+    throw InvalidInput("--shard", "expected i/k with 0 <= i < k, got " + std::to_string(o.shard.index) + "/" +
+                                      std::to_string(o.shard.count));
+}
+
+std::string status_of(const Assignment& a) {
+  if (a.relaxed) return "bound";
+  if (a.proven_optimal) return *a.proven_optimal ? "optimal" : "time-limit";
+  return "ok";
+}
+
+}  // namespace
+
+std::vector<std::string> compare_preset_names() {
+  return {"paper-sufficient-small", "paper-sufficient-large", "paper-limited-small", "paper-limited-large"};
+}
+
+std::optional<CompareOptions> compare_preset(const std::string& name) {
+  CompareOptions o;
+  const bool small = name.ends_with("-small");
+  if (name == "paper-sufficient-small" || name == "paper-sufficient-large") {
+    o.team_size = 1;
+    o.target_counts = small ? range(1, 8) : range(1, 50);
+  } else if (name == "paper-limited-small" || name == "paper-limited-large") {
+    o.team_size = 2;
+    o.target_counts = small ? range(1, 4) : range(1, 25);
+  } else {
+    return std::nullopt;
+  }
+  if (!small) std::erase(o.algorithms, Algorithm::exhaustive);  // the paper's large runs use the bound only
+  return o;
+}
+
+namespace {
+
+std::uint64_t trial_seed(const CompareOptions& options, int targets, int trial) {
+  return mix(mix(mix(options.seed) ^ static_cast<std::uint64_t>(targets)) ^ static_cast<std::uint64_t>(trial));
+}
+
+}  // namespace
+
+Instance comparison_instance(const CompareOptions& options, int targets, int trial) {
+  return random_instance({.robots = options.team_size * targets,
+                          .targets = targets,
+                          .team_size = options.team_size,
+                          .sensors = options.sensors,
+                          .seed = trial_seed(options, targets, trial)});
+}
+
+std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const std::function<void(int, int)>& progress) {
+  validate(options);
+  struct Trial {
+    int targets, trial;
+  };
+  std::vector<Trial> trials;
+  int index = 0;
+  for (int m : options.target_counts)
+    for (int t = 0; t < options.trials; ++t, ++index)
+      if (index % options.shard.count == options.shard.index) trials.push_back({m, t});
+
+  const std::size_t per_trial = options.algorithms.size();
+  std::vector<ComparisonRow> rows(trials.size() * per_trial);
+  std::mutex progress_mutex;
+  int done = 0;
+  detail::parallel_for(trials.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const Instance instance = comparison_instance(options, trials[k].targets, trials[k].trial);
+      SolveOptions solve_options{.threads = 1,
+                                 .time_limit_seconds = options.time_limit_seconds,
+                                 .max_combinations = options.max_combinations,
+                                 .seed = mix(trial_seed(options, trials[k].targets, trials[k].trial))};
+      const std::vector<AlgorithmRun> runs = solve_all(instance, solve_options, options.algorithms);
+      for (std::size_t a = 0; a < per_trial; ++a) {
+        ComparisonRow& row = rows[k * per_trial + a];
+        row.targets = trials[k].targets;
+        row.trial = trials[k].trial;
+        row.algorithm = runs[a].algorithm;
+        if (runs[a].result) {
+          row.value = runs[a].result->value;
+          row.seconds = runs[a].result->seconds;
+          row.status = status_of(*runs[a].result);
+        } else {
+          row.status = "skipped";
+          row.note = runs[a].skipped;
+        }
+      }
+      if (progress) {
+        std::lock_guard lock(progress_mutex);
+        progress(++done, static_cast<int>(trials.size()));
+      }
+    }
+  });
+  sort_comparison_rows(rows, options.algorithms);
+  return rows;
+}
+
+void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Algorithm>& algorithms) {
+  std::vector<std::size_t> rank(all_algorithms().size());
+  for (std::size_t k = 0; k < algorithms.size(); ++k) rank[static_cast<std::size_t>(algorithms[k])] = k;
+  std::stable_sort(rows.begin(), rows.end(), [&](const ComparisonRow& a, const ComparisonRow& b) {
+    if (a.targets != b.targets) return a.targets < b.targets;
+    if (a.trial != b.trial) return a.trial < b.trial;
+    return rank[static_cast<std::size_t>(a.algorithm)] < rank[static_cast<std::size_t>(b.algorithm)];
+  });
+}
+
+ComparisonSummary summarize(const std::vector<ComparisonRow>& rows) {
+  std::map<int, std::map<Algorithm, std::vector<double>>> values;
+  for (const ComparisonRow& row : rows)
+    if (row.status != "skipped") values[row.targets][row.algorithm].push_back(row.value);
+  ComparisonSummary summary;
+  for (const auto& [m, by_algorithm] : values)
+    for (const auto& [algorithm, v] : by_algorithm) {
+      Statistic s;
+      s.count = static_cast<int>(v.size());
+      s.mean = std::accumulate(v.begin(), v.end(), 0.0) / s.count;
+      double squares = 0.0;
+      for (double x : v) squares += (x - s.mean) * (x - s.mean);
+      s.std = s.count > 1 ? std::sqrt(squares / (s.count - 1)) : 0.0;
+      summary.statistics[m][algorithm] = s;
+    }
+  std::map<Algorithm, std::map<Algorithm, std::pair<double, int>>> sums;
+  for (const auto& [m, by_algorithm] : summary.statistics)
+    for (const auto& [a, sa] : by_algorithm)
+      for (const auto& [b, sb] : by_algorithm)
+        if (a != b && sb.mean != 0.0) {
+          auto& [sum, count] = sums[a][b];
+          sum += sa.mean / sb.mean;
+          ++count;
+        }
+  for (const auto& [a, by_b] : sums)
+    for (const auto& [b, sc] : by_b) summary.ratio[a][b] = sc.first / sc.second;
+  return summary;
+}
+
+}  // namespace mrtt

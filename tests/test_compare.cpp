@@ -1,0 +1,154 @@
+#include "mrtt/experiment/compare.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mrtt/error.hpp"
+#include "mrtt/io/comparison_files.hpp"
+
+namespace mrtt {
+namespace {
+
+CompareOptions small_options() {
+  CompareOptions o = *compare_preset("paper-limited-small");
+  o.trials = 3;
+  return o;
+}
+
+/// Everything but the timings.
+std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> results_of(const std::vector<ComparisonRow>& rows) {
+  std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> out;
+  for (const ComparisonRow& r : rows) out.emplace_back(r.targets, r.trial, r.algorithm, r.value, r.status, r.note);
+  return out;
+}
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+TEST(Compare, PresetsAreThePapers) {
+  for (const std::string& name : compare_preset_names()) ASSERT_TRUE(compare_preset(name)) << name;
+  EXPECT_EQ(compare_preset("paper-sufficient-large")->target_counts.back(), 50);
+  EXPECT_EQ(compare_preset("paper-limited-large")->team_size, 2);
+  EXPECT_EQ(compare_preset("paper-limited-large")->target_counts.back(), 25);
+  EXPECT_FALSE(compare_preset("paper-limited-large")->algorithms.empty());
+  EXPECT_FALSE(compare_preset("nope"));
+}
+
+TEST(Compare, ValuesAreConsistentAcrossAlgorithms) {
+  for (const std::string preset : {"paper-sufficient-small", "paper-limited-small"}) {
+    CompareOptions o = *compare_preset(preset);
+    o.trials = 2;
+    const std::vector<ComparisonRow> rows = run_comparison(o);
+    ASSERT_EQ(rows.size(), o.target_counts.size() * 2 * o.algorithms.size());
+    std::map<std::pair<int, int>, std::map<Algorithm, double>> value;
+    for (const ComparisonRow& r : rows) {
+      ASSERT_NE(r.status, "skipped") << r.note;
+      value[{r.targets, r.trial}][r.algorithm] = r.value;
+    }
+    const double n = o.team_size;
+    for (const auto& [key, v] : value) {
+      const double best = v.at(Algorithm::optimal), tolerance = 1e-9 * std::max(1.0, best);
+      EXPECT_NEAR(v.at(Algorithm::exhaustive), best, tolerance);
+      EXPECT_GE(best, v.at(Algorithm::greedy) - tolerance);
+      EXPECT_GE(v.at(Algorithm::greedy), best / (n + 1) - tolerance);
+      EXPECT_GE(best, v.at(Algorithm::random) - tolerance);
+      EXPECT_GE(v.at(Algorithm::lp_bound), best - tolerance);
+      EXPECT_GE(v.at(Algorithm::relaxed_hungarian), best - tolerance);
+    }
+  }
+}
+
+TEST(Compare, SummaryStatisticsAndRatiosFollowTheirDefinitions) {
+  const std::vector<ComparisonRow> rows = run_comparison(small_options());
+  const ComparisonSummary summary = summarize(rows);
+  std::map<int, std::vector<double>> greedy, optimal;
+  for (const ComparisonRow& r : rows) {
+    if (r.algorithm == Algorithm::greedy) greedy[r.targets].push_back(r.value);
+    if (r.algorithm == Algorithm::optimal) optimal[r.targets].push_back(r.value);
+  }
+  double ratio_sum = 0.0;
+  for (const auto& [m, g] : greedy) {
+    const double mean_g = (g[0] + g[1] + g[2]) / 3, mean_o = (optimal[m][0] + optimal[m][1] + optimal[m][2]) / 3;
+    double var = 0.0;
+    for (double x : g) var += (x - mean_g) * (x - mean_g) / 2;
+    const Statistic& s = summary.statistics.at(m).at(Algorithm::greedy);
+    EXPECT_NEAR(s.mean, mean_g, 1e-12);
+    EXPECT_NEAR(s.std, std::sqrt(var), 1e-12);
+    EXPECT_EQ(s.count, 3);
+    ratio_sum += mean_g / mean_o;
+  }
+  EXPECT_NEAR(summary.ratio.at(Algorithm::greedy).at(Algorithm::optimal), ratio_sum / static_cast<double>(greedy.size()), 1e-12);
+}
+
+TEST(Compare, ThreadCountDoesNotChangeResults) {
+  CompareOptions o = small_options();
+  const auto one = results_of(run_comparison(o));
+  o.threads = 2;
+  EXPECT_EQ(results_of(run_comparison(o)), one);
+}
+
+TEST(Compare, ShardsMergedEqualASingleRun) {
+  const auto dir = std::filesystem::temp_directory_path() / "mrtt-compare-shards";
+  std::filesystem::remove_all(dir);
+  CompareOptions o = small_options();
+  o.algorithms = {Algorithm::greedy, Algorithm::optimal, Algorithm::random};
+  const std::vector<ComparisonRow> single = run_comparison(o);
+  write_comparison(dir / "single", {o, single}, false);
+  std::vector<StoredComparison> shards;
+  for (int k = 0; k < 3; ++k) {
+    CompareOptions part = o;
+    part.shard = {k, 3};
+    const auto path = dir / ("shard" + std::to_string(k));
+    write_comparison(path, {part, run_comparison(part)}, false);
+    shards.push_back(read_comparison(path));
+  }
+  const StoredComparison merged = merge_comparisons(shards);
+  EXPECT_EQ(results_of(merged.rows), results_of(single));
+  write_comparison(dir / "merged", merged, false);
+  EXPECT_EQ(slurp(dir / "merged" / "comparison.svg"), slurp(dir / "single" / "comparison.svg"));
+  EXPECT_EQ(slurp(dir / "merged" / "comparison.json"), slurp(dir / "single" / "comparison.json"));
+  const std::string summary = slurp(dir / "merged" / "summary.md");
+  const std::string value_tables = summary.substr(0, summary.find("## Mean seconds"));
+  EXPECT_EQ(value_tables, slurp(dir / "single" / "summary.md").substr(0, value_tables.size()));
+
+  EXPECT_THROW(merge_comparisons({shards[0], shards[1]}), InvalidInput);             // one missing
+  EXPECT_THROW(merge_comparisons({shards[0], shards[0], shards[1]}), InvalidInput);  // one twice
+  StoredComparison other = shards[2];
+  other.options.seed = 99;
+  EXPECT_THROW(merge_comparisons({shards[0], shards[1], other}), InvalidInput);  // another comparison
+  EXPECT_THROW(write_comparison(dir / "single", {o, single}, false), InvalidInput);  // never overwrites
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Compare, BadOptionsAreRejected) {
+  CompareOptions o = small_options();
+  o.shard = {3, 3};
+  EXPECT_THROW(run_comparison(o), InvalidInput);
+  o = small_options();
+  o.target_counts = {};
+  EXPECT_THROW(run_comparison(o), InvalidInput);
+  o = small_options();
+  o.trials = 0;
+  EXPECT_THROW(run_comparison(o), InvalidInput);
+  o = small_options();
+  o.algorithms = {};
+  EXPECT_THROW(run_comparison(o), InvalidInput);
+}
+
+TEST(Compare, InstancesDependOnlyOnSeedTargetsAndTrial) {
+  const CompareOptions o = small_options();
+  const Instance a = comparison_instance(o, 3, 1), b = comparison_instance(o, 3, 1), c = comparison_instance(o, 3, 2);
+  EXPECT_EQ(a.robots[0].pose.x, b.robots[0].pose.x);
+  EXPECT_NE(a.robots[0].pose.x, c.robots[0].pose.x);
+  EXPECT_EQ(a.robots.size(), 6u);
+  EXPECT_EQ(a.robots[0].sensor, SensorKind::range);
+}
+
+}  // namespace
+}  // namespace mrtt
