@@ -53,17 +53,6 @@ class TopRows {
   std::vector<ScoredRow> rows_;
 };
 
-/// Actions of each member of `team` for the joint action with mixed-radix index `action`.
-std::vector<int> decode_joint_action(const Instance& instance, std::span<const int> team, long long action) {
-  std::vector<int> actions(team.size());
-  for (std::size_t k = team.size(); k-- > 0;) {
-    const long long count = static_cast<long long>(robot_actions(instance, team[k]).size());
-    actions[k] = static_cast<int>(action % count);
-    action /= count;
-  }
-  return actions;
-}
-
 /// Robot lists of the teams, as in QualityTable::members.
 struct Teams {
   std::vector<int> members;
@@ -81,27 +70,26 @@ std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const
   detail::sweep_teams_and_targets(
       input, teams.members, teams.size, threads,
       [&](std::size_t begin, std::size_t end, int first, int last, const detail::InformationTerms& terms,
-          detail::SearchWorkspace& ws) {
-        std::vector<TopRows> local(static_cast<std::size_t>(last - first), TopRows(M));
+          const detail::BlockInformation& priors, detail::SearchWorkspace& ws) {
+        const std::size_t B = static_cast<std::size_t>(last - first);
+        std::vector<TopRows> local(B, TopRows(M));
         for (std::size_t t = begin; t < end; ++t) {
-          const std::span<const int> team = teams.team(static_cast<int>(t));
-          for (int j = first; j < last; ++j) {
-            TopRows& top = local[static_cast<std::size_t>(j - first)];
-            detail::for_each_joint_action<Score>(
-                terms, team, j, input.priors[static_cast<std::size_t>(j)], ws,
-                [&](int last_action, double numerator, double denominator) {
-                  if (!top.would_keep(numerator, denominator)) return;
-                  long long action = 0;
-                  for (std::size_t k = 0; k + 1 < team.size(); ++k) action = action * ws.count[k] + ws.choice[k];
-                  action = action * ws.count.back() + last_action;
-                  top.offer({numerator / denominator, {static_cast<int>(t), action}});
-                });
-          }
+          detail::for_each_joint_action(terms, priors, teams.team(static_cast<int>(t)), ws,
+                                        [&](long long index, const detail::BlockInformation& base,
+                                            const detail::BlockInformation& add) {
+                                          for (std::size_t j = 0; j < B; ++j) {
+                                            const double a = base.a[j] + add.a[j], b = base.b[j] + add.b[j],
+                                                         c = base.c[j] + add.c[j];
+                                            const double numerator = Score::numerator(a, b, c);
+                                            const double denominator = Score::denominator(a, b, c);
+                                            if (local[j].would_keep(numerator, denominator))
+                                              local[j].offer({numerator / denominator, {static_cast<int>(t), index}});
+                                          }
+                                        });
         }
         std::lock_guard lock(merge);
-        for (int j = first; j < last; ++j)
-          for (const ScoredRow& row : local[static_cast<std::size_t>(j - first)].rows())
-            best[static_cast<std::size_t>(j)].offer(row);
+        for (std::size_t j = 0; j < B; ++j)
+          for (const ScoredRow& row : local[j].rows()) best[static_cast<std::size_t>(first) + j].offer(row);
       });
   return best;
 }
@@ -128,7 +116,11 @@ Assignment relaxed_hungarian(const Instance& instance, int threads) {
   std::vector<double> weight;
   weight.reserve(rows.size() * static_cast<std::size_t>(M));
   for (const Row& row : rows) {
-    row_actions.push_back(decode_joint_action(instance, teams.team(row.team), row.action));
+    const auto team = teams.team(row.team);
+    std::vector<int> counts, actions(team.size());
+    for (int robot : team) counts.push_back(static_cast<int>(robot_actions(instance, robot).size()));
+    detail::decode_joint_action(row.action, counts, actions);
+    row_actions.push_back(std::move(actions));
     for (int j = 0; j < M; ++j) weight.push_back(team_quality(instance, j, teams.team(row.team), row_actions.back()));
   }
   const LinearAssignment lsap = solve_linear_assignment(weight, static_cast<int>(rows.size()), M, Sense::maximize);

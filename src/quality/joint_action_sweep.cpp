@@ -13,7 +13,6 @@ SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(ins
     for (std::size_t k = 0; k < count; ++k)
       poses[i].push_back(pose_after_action(instance, static_cast<int>(i), static_cast<int>(k)));
     actions += count;
-    max_actions = std::max(max_actions, count);
   }
   for (const Estimate& target : instance.targets) {
     const Eigen::Matrix2d L = target.covariance.inverse();
@@ -27,14 +26,16 @@ SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(ins
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
                                InformationTerms& terms) {
   terms.first_target = first_target;
-  terms.robot_base.clear();
+  terms.block_size = target_count;
+  terms.first_row.clear();
   terms.action_count.clear();
-  std::size_t total = 0;
+  std::size_t rows = 0;
   for (const auto& robot_poses : input.poses) {
-    terms.robot_base.push_back(total);
+    terms.first_row.push_back(rows);
     terms.action_count.push_back(static_cast<int>(robot_poses.size()));
-    total += robot_poses.size() * static_cast<std::size_t>(target_count);
+    rows += robot_poses.size();
   }
+  const std::size_t total = rows * static_cast<std::size_t>(target_count);
   terms.a.resize(total);
   terms.b.resize(total);
   terms.c.resize(total);
@@ -42,18 +43,25 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
   parallel_for(input.poses.size(), threads, 8, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const SensorKind sensor = instance.robots[i].sensor;
-      for (int j = first_target; j < first_target + target_count; ++j) {
-        const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
-        const std::size_t base = terms.offset(static_cast<int>(i), j);
-        for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
+      for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
+        const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
+        for (int j = 0; j < target_count; ++j) {
+          const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(first_target + j)].mean;
           const Eigen::Matrix2d I = measurement_information(sensor, instance.sensor_noise, input.poses[i][k], mean);
-          terms.a[base + k] = I(0, 0);
-          terms.b[base + k] = I(0, 1);
-          terms.c[base + k] = I(1, 1);
+          terms.a[row + static_cast<std::size_t>(j)] = I(0, 0);
+          terms.b[row + static_cast<std::size_t>(j)] = I(0, 1);
+          terms.c[row + static_cast<std::size_t>(j)] = I(1, 1);
         }
       }
     }
   });
+}
+
+void decode_joint_action(long long index, std::span<const int> counts, std::span<int> actions) {
+  for (std::size_t k = counts.size(); k-- > 0;) {
+    actions[k] = static_cast<int>(index % counts[k]);
+    index /= counts[k];
+  }
 }
 
 }  // namespace mrtt::detail

@@ -22,24 +22,39 @@ void fill_table(const detail::SweepInput& input, QualityTable& table, int thread
   detail::sweep_teams_and_targets(
       input, table.members, table.team_size, threads,
       [&](std::size_t begin, std::size_t end, int first, int last, const detail::InformationTerms& terms,
-          detail::SearchWorkspace& ws) {
+          const detail::BlockInformation& priors, detail::SearchWorkspace& ws) {
+        const std::size_t B = static_cast<std::size_t>(last - first);
+        double *best_numerator = ws.best_numerator.data(), *best_denominator = ws.best_denominator.data(),
+               *best_index = ws.best_index.data();
+        std::vector<int> counts(n);
         for (std::size_t t = begin; t < end; ++t) {
           const std::span<const int> team = table.team(static_cast<int>(t));
-          for (int j = first; j < last; ++j) {
-            const std::size_t cell = t * M + static_cast<std::size_t>(j);
-            int* best_actions = table.best_actions.data() + cell * n;
-            double best = std::numeric_limits<double>::infinity();
-            // Strict comparison keeps the lexicographically first optimum.
-            detail::for_each_joint_action<Score>(terms, team, j, input.priors[static_cast<std::size_t>(j)], ws,
-                                                 [&](int last_action, double numerator, double denominator) {
-                                                   if (!(numerator < best * denominator)) return;
-                                                   best = numerator / denominator;
-                                                   std::copy(ws.choice.begin(), ws.choice.end() - 1, best_actions);
-                                                   best_actions[n - 1] = last_action;
-                                                 });
+          std::fill_n(best_numerator, B, std::numeric_limits<double>::infinity());
+          std::fill_n(best_denominator, B, 1.0);
+          std::fill_n(best_index, B, 0.0);
+          detail::for_each_joint_action(terms, priors, team, ws, [&](long long index, const detail::BlockInformation& base,
+                                                                     const detail::BlockInformation& add) {
+            // Branch-free per target so the loop vectorises; strict comparison keeps the
+            // lexicographically first optimum, and cross multiplication avoids the division.
+            const double candidate = static_cast<double>(index);
+            for (std::size_t j = 0; j < B; ++j) {
+              const double a = base.a[j] + add.a[j], b = base.b[j] + add.b[j], c = base.c[j] + add.c[j];
+              const double numerator = Score::numerator(a, b, c), denominator = Score::denominator(a, b, c);
+              const double kept_numerator = best_numerator[j], kept_denominator = best_denominator[j];
+              const bool better = numerator * kept_denominator < kept_numerator * denominator;
+              best_numerator[j] = better ? numerator : kept_numerator;
+              best_denominator[j] = better ? denominator : kept_denominator;
+              best_index[j] = better ? candidate : best_index[j];
+            }
+          });
+          for (std::size_t k = 0; k < n; ++k) counts[k] = terms.action_count[static_cast<std::size_t>(team[k])];
+          for (std::size_t j = 0; j < B; ++j) {
+            const std::size_t target = static_cast<std::size_t>(first) + j, cell = t * M + target;
             // Information only shrinks the covariance: a negative value can only be rounding.
-            table.quality[cell] =
-                std::max(0.0, prior_metric[static_cast<std::size_t>(j)] - Score::posterior_metric(best));
+            table.quality[cell] = std::max(
+                0.0, prior_metric[target] - Score::posterior_metric(best_numerator[j] / best_denominator[j]));
+            detail::decode_joint_action(static_cast<long long>(best_index[j]), counts,
+                                        std::span<int>(table.best_actions.data() + cell * n, n));
           }
         }
       });
