@@ -2,6 +2,9 @@
 // Build with -DMRTT_BUILD_BENCHMARKS=ON; run build/<preset>/bench/bench_assign.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
+#include <numeric>
+
 #include "mrtt/mrtt.hpp"
 
 namespace {
@@ -48,6 +51,61 @@ BENCHMARK(optimal_on_table)
     ->Args({2, 50, 25})
     ->Args({2, 100, 50})
     ->Unit(benchmark::kMillisecond);
+
+/// The way the paper's code evaluates the table: for every (team, joint action, target) a full
+/// covariance-form EKF update with stacked Jacobians, kept here only as the speed baseline.
+double naive_best_total(const mrtt::Instance& instance) {
+  const int N = static_cast<int>(instance.robots.size()), n = instance.team_size;
+  const std::vector<int> members = mrtt::enumerate_teams(N, n);
+  double total = 0.0;
+  std::vector<int> actions(static_cast<std::size_t>(n));
+  for (std::size_t t = 0; t < members.size(); t += static_cast<std::size_t>(n)) {
+    const std::span<const int> team(members.data() + t, static_cast<std::size_t>(n));
+    for (std::size_t j = 0; j < instance.targets.size(); ++j) {
+      const mrtt::Estimate& prior = instance.targets[j];
+      double best = -1e300;
+      std::fill(actions.begin(), actions.end(), 0);
+      while (true) {
+        Eigen::MatrixXd H(0, 2);
+        Eigen::VectorXd variances(0);
+        for (int k = 0; k < n; ++k) {
+          const mrtt::RobotSpec& robot = instance.robots[static_cast<std::size_t>(team[static_cast<std::size_t>(k)])];
+          const mrtt::Pose pose = mrtt::pose_after_action(instance, team[static_cast<std::size_t>(k)], actions[static_cast<std::size_t>(k)]);
+          const mrtt::MeasurementJacobian Hk = mrtt::measurement_jacobian(robot.sensor, pose, prior.mean);
+          const mrtt::Measurement vk = mrtt::noise_variances(robot.sensor, instance.sensor_noise,
+                                                             (prior.mean - Eigen::Vector2d(pose.x, pose.y)).norm());
+          H.conservativeResize(H.rows() + Hk.rows(), 2);
+          H.bottomRows(Hk.rows()) = Hk;
+          variances.conservativeResize(variances.size() + vk.size());
+          variances.tail(vk.size()) = vk;
+        }
+        const Eigen::MatrixXd S = H * prior.covariance * H.transpose() + Eigen::MatrixXd(variances.asDiagonal());
+        const Eigen::MatrixXd K = prior.covariance * H.transpose() * S.inverse();
+        const Eigen::Matrix2d posterior = (Eigen::Matrix2d::Identity() - K * H) * prior.covariance;
+        best = std::max(best, prior.covariance.trace() - posterior.trace());
+        int k = n;
+        while (k > 0 && ++actions[static_cast<std::size_t>(k - 1)] ==
+                            static_cast<int>(mrtt::robot_actions(instance, team[static_cast<std::size_t>(k - 1)]).size()))
+          actions[static_cast<std::size_t>(--k)] = 0;
+        if (k == 0) break;
+      }
+      total += best;
+    }
+  }
+  return total;
+}
+
+// Arguments: team size, robots, targets.
+void naive_quality_table(benchmark::State& state) {
+  const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
+                                                 static_cast<int>(state.range(0)));
+  // The baseline must compute the same table: compare the sums of all w(S, j).
+  const mrtt::QualityTable table = mrtt::build_quality_table(instance);
+  const double expected = std::accumulate(table.quality.begin(), table.quality.end(), 0.0);
+  if (std::abs(naive_best_total(instance) - expected) > 1e-9 * expected) state.SkipWithError("naive table differs");
+  for (auto _ : state) benchmark::DoNotOptimize(naive_best_total(instance));
+}
+BENCHMARK(naive_quality_table)->ArgNames({"n", "N", "M"})->Args({2, 20, 10})->Args({2, 50, 25})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
