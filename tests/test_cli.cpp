@@ -1,5 +1,7 @@
 // The `mrtt` executable end to end: exit codes, messages and round trips.
 #include <gtest/gtest.h>
+
+#include "test_support.hpp"
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -22,12 +24,6 @@ struct CommandResult {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 class Cli : public ::testing::Test {
  protected:
@@ -42,7 +38,7 @@ class Cli : public ::testing::Test {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
     const std::string command = std::string(MRTT_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::slurp(out), test::slurp(err)};
   }
   fs::path write(const std::string& name, const std::string& contents) const {
     std::ofstream(dir_ / name) << contents;
@@ -182,7 +178,7 @@ TEST_F(Cli, CompareShardsAndMerge) {
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   for (const std::string file : {"results.csv", "summary.md", "comparison.svg", "comparison.json"})
     EXPECT_TRUE(fs::exists(dir_ / "merged" / file)) << file;
-  EXPECT_EQ(slurp(dir_ / "merged" / "comparison.svg"), slurp(dir_ / "single" / "comparison.svg"));
+  EXPECT_EQ(test::slurp(dir_ / "merged" / "comparison.svg"), test::slurp(dir_ / "single" / "comparison.svg"));
 
   EXPECT_EQ(mrtt(base + "--out " + (dir_ / "single").string()).exit_code, 2);  // exists, no --force
   for (const std::string bad : {"--shard 2/2", "--shard x", "--targets 5:1", "--targets a,b", "--algorithms greedy,magic",
@@ -199,7 +195,7 @@ TEST_F(Cli, NeverOverwritesWithoutForce) {
   const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("--force"), std::string::npos);
-  EXPECT_EQ(slurp(existing), "precious");
+  EXPECT_EQ(test::slurp(existing), "precious");
   EXPECT_EQ(mrtt("random-instance --robots 2 --targets 1 --team-size 1 --force -o " + existing.string()).exit_code, 0);
   EXPECT_NO_THROW(read_instance_json(existing));
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -24,12 +26,6 @@ std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> r
   return out;
 }
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 TEST(Compare, PresetsAreThePapers) {
   for (const std::string& name : compare_preset_names()) ASSERT_TRUE(compare_preset(name)) << name;
@@ -111,11 +107,11 @@ TEST(Compare, ShardsMergedEqualASingleRun) {
   const StoredComparison merged = merge_comparisons(shards);
   EXPECT_EQ(results_of(merged.rows), results_of(single));
   write_comparison(dir / "merged", merged, false);
-  EXPECT_EQ(slurp(dir / "merged" / "comparison.svg"), slurp(dir / "single" / "comparison.svg"));
-  EXPECT_EQ(slurp(dir / "merged" / "comparison.json"), slurp(dir / "single" / "comparison.json"));
-  const std::string summary = slurp(dir / "merged" / "summary.md");
+  EXPECT_EQ(test::slurp(dir / "merged" / "comparison.svg"), test::slurp(dir / "single" / "comparison.svg"));
+  EXPECT_EQ(test::slurp(dir / "merged" / "comparison.json"), test::slurp(dir / "single" / "comparison.json"));
+  const std::string summary = test::slurp(dir / "merged" / "summary.md");
   const std::string value_tables = summary.substr(0, summary.find("## Mean seconds"));
-  EXPECT_EQ(value_tables, slurp(dir / "single" / "summary.md").substr(0, value_tables.size()));
+  EXPECT_EQ(value_tables, test::slurp(dir / "single" / "summary.md").substr(0, value_tables.size()));
 
   EXPECT_THROW(merge_comparisons({shards[0], shards[1]}), InvalidInput);             // one missing
   EXPECT_THROW(merge_comparisons({shards[0], shards[0], shards[1]}), InvalidInput);  // one twice

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -10,12 +12,6 @@
 namespace mrtt {
 namespace {
 
-std::string contents(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 TEST(OutputFile, WritesAndNeverClobbersWithoutPermission) {
   const auto dir = std::filesystem::temp_directory_path() / ("mrtt-output-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
@@ -23,11 +19,11 @@ TEST(OutputFile, WritesAndNeverClobbersWithoutPermission) {
   std::filesystem::create_directories(dir);
   const auto path = dir / "result.json";
   write_output_file(path, "first", false);
-  EXPECT_EQ(contents(path), "first");
+  EXPECT_EQ(test::slurp(path), "first");
   EXPECT_THROW(write_output_file(path, "second", false), InvalidInput);
-  EXPECT_EQ(contents(path), "first");
+  EXPECT_EQ(test::slurp(path), "first");
   write_output_file(path, "second", true);
-  EXPECT_EQ(contents(path), "second");
+  EXPECT_EQ(test::slurp(path), "second");
   EXPECT_THROW(write_output_file(dir / "missing" / "x.json", "x", false), InvalidInput);
   // No temporary file is left behind.
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);

@@ -2,6 +2,9 @@
 /// Shared helpers for the tests: random instances with every feature, and brute-force oracles.
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -13,6 +16,14 @@
 #include "mrtt/quality/team_quality.hpp"
 
 namespace mrtt::test {
+
+/// A file's whole contents ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
 
 inline double uniform(std::mt19937_64& rng, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(rng);

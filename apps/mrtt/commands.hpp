@@ -3,6 +3,10 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "mrtt/model/sensor.hpp"
 
 namespace mrtt::cli {
 
@@ -16,6 +20,9 @@ Subcommand add_solve_command(CLI::App& app);
 Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
+
+/// --sensor: "default" (empty: by team size), "mixed", or one sensor kind.
+std::vector<SensorKind> sensor_choice(const std::string& name);
 
 /// Exit codes shared by every subcommand.
 inline constexpr int exit_ok = 0;

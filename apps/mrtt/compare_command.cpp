@@ -66,14 +66,6 @@ Shard parse_shard(const std::string& text) {
   return {index, count};
 }
 
-std::vector<SensorKind> parse_sensor(const std::string& name) {
-  if (name == "default") return {};
-  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
-  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
-    if (name == to_string(kind)) return {kind};
-  throw InvalidInput("--sensor", "unknown sensor \"" + name + "\"");
-}
-
 /// A progress bar with an ETA on stderr, only when it is a terminal.
 class ProgressBar {
  public:
@@ -113,7 +105,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
   if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
-  options.sensors = parse_sensor(args.sensor);
+  options.sensors = sensor_choice(args.sensor);
   options.shard = parse_shard(args.shard);
   if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
 

@@ -17,14 +17,6 @@ struct RandomInstanceArguments {
   bool force = false;
 };
 
-std::vector<SensorKind> sensor_choice(const std::string& name) {
-  if (name == "default") return {};
-  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
-  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
-    if (name == to_string(kind)) return {kind};
-  throw InvalidInput("--sensor", "unknown sensor \"" + name + "\"");
-}
-
 int run_random_instance(RandomInstanceArguments& args) {
   args.options.sensors = sensor_choice(args.sensor);
   const std::string json = instance_to_json(random_instance(args.options));
@@ -36,6 +28,13 @@ int run_random_instance(RandomInstanceArguments& args) {
 }
 
 }  // namespace
+
+std::vector<SensorKind> sensor_choice(const std::string& name) {
+  if (name == "default") return {};
+  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
+  if (const auto kind = parse_sensor_kind(name)) return {*kind};
+  throw InvalidInput("--sensor", "unknown sensor \"" + name + "\"");
+}
 
 Subcommand add_random_instance_command(CLI::App& app) {
   auto args = std::make_shared<RandomInstanceArguments>();

@@ -64,13 +64,9 @@ CompareOptions options_from_json(const ordered_json& j, const std::string& where
       o.algorithms.push_back(*a);
     }
     for (const std::string& name : j.at("sensors").get<std::vector<std::string>>()) {
-      bool found = false;
-      for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
-        if (name == to_string(kind)) {
-          o.sensors.push_back(kind);
-          found = true;
-        }
-      if (!found) throw InvalidInput(where, "sensors: unknown sensor \"" + name + "\"");
+      const auto kind = parse_sensor_kind(name);
+      if (!kind) throw InvalidInput(where, "sensors: unknown sensor \"" + name + "\"");
+      o.sensors.push_back(*kind);
     }
     o.seed = j.at("seed").get<std::uint64_t>();
     o.max_combinations = j.at("max_combinations").get<double>();
@@ -166,6 +162,16 @@ std::string comparison_svg(const StoredComparison& c, const ComparisonSummary& s
   return render_svg(chart);
 }
 
+/// "| first | a | b |" and its rule, one column per algorithm.
+std::string table_header(const std::string& first, const std::vector<Algorithm>& algorithms) {
+  std::string header = std::string("| ") + first + " |", rule = "|---|";
+  for (Algorithm a : algorithms) {
+    header.append(" ").append(to_string(a)).append(" |");
+    rule += "---|";
+  }
+  return header + "\n" + rule + "\n";
+}
+
 }  // namespace
 
 std::string comparison_summary_markdown(const StoredComparison& c) {
@@ -174,11 +180,8 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
   std::ostringstream md;
   md << "# Comparison, team size " << o.team_size << "\n\n"
      << o.trials << " trials per M, N = " << o.team_size << "·M robots, seed " << o.seed << ".\n\n"
-     << "## Mean ± std of the total quality\n\n| M |";
-  for (Algorithm a : o.algorithms) md << ' ' << to_string(a) << " |";
-  md << "\n|---|";
-  for (std::size_t k = 0; k < o.algorithms.size(); ++k) md << "---|";
-  md << '\n';
+     << "## Mean ± std of the total quality\n\n"
+     << table_header("M", o.algorithms);
   for (const auto& [m, stats] : summary.statistics) {
     md << "| " << m << " |";
     for (Algorithm a : o.algorithms) {
@@ -188,11 +191,8 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
     }
     md << '\n';
   }
-  md << "\n## Ratios\n\nThe paper's measure: the mean over M of mean(row) / mean(column), over the M where both ran.\n\n|  |";
-  for (Algorithm b : o.algorithms) md << ' ' << to_string(b) << " |";
-  md << "\n|---|";
-  for (std::size_t k = 0; k < o.algorithms.size(); ++k) md << "---|";
-  md << '\n';
+  md << "\n## Ratios\n\nThe paper's measure: the mean over M of mean(row) / mean(column), over the M where both ran.\n\n"
+     << table_header("", o.algorithms);
   for (Algorithm a : o.algorithms) {
     md << "| " << to_string(a) << " |";
     for (Algorithm b : o.algorithms) {
@@ -202,11 +202,7 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
     }
     md << '\n';
   }
-  md << "\n## Mean seconds per trial (quality table included)\n\n| M |";
-  for (Algorithm a : o.algorithms) md << ' ' << to_string(a) << " |";
-  md << "\n|---|";
-  for (std::size_t k = 0; k < o.algorithms.size(); ++k) md << "---|";
-  md << '\n';
+  md << "\n## Mean seconds per trial (quality table included)\n\n" << table_header("M", o.algorithms);
   std::map<int, std::map<Algorithm, std::pair<double, int>>> seconds;
   for (const ComparisonRow& r : c.rows)
     if (r.status != "skipped") {

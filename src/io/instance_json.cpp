@@ -77,8 +77,7 @@ DistanceNoise read_noise(const Node& node) {
 
 SensorKind read_sensor(const Node& node) {
   const std::string name = node.string();
-  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
-    if (name == to_string(kind)) return kind;
+  if (const auto kind = parse_sensor_kind(name)) return *kind;
   node.fail("unknown sensor \"" + name + "\" (expected range, bearing or range_bearing)");
 }
 

@@ -14,6 +14,12 @@ std::string_view to_string(SensorKind kind) {
   return "unknown";
 }
 
+std::optional<SensorKind> parse_sensor_kind(std::string_view name) {
+  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
+    if (name == to_string(kind)) return kind;
+  return std::nullopt;
+}
+
 int measurement_size(SensorKind kind) { return kind == SensorKind::range_bearing ? 2 : 1; }
 
 double wrap_angle(double angle) {

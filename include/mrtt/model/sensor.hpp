@@ -2,6 +2,7 @@
 /// Range, bearing and range-and-bearing sensors: measurement, Jacobian, noise, information.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 
 #include "mrtt/model/robot.hpp"
@@ -12,6 +13,7 @@ enum class SensorKind { range, bearing, range_bearing };
 
 /// "range", "bearing" or "range_bearing".
 std::string_view to_string(SensorKind kind);
+std::optional<SensorKind> parse_sensor_kind(std::string_view name);
 
 /// Number of scalar measurements the sensor returns (1 or 2).
 int measurement_size(SensorKind kind);
