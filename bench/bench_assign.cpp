@@ -39,6 +39,18 @@ void quality_table_only(benchmark::State& state) {
 }
 BENCHMARK(quality_table_only)->ArgNames({"n", "N", "M"})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
 
+// A replanning loop: the same table rebuilt in place every step.
+void quality_table_reused(benchmark::State& state) {
+  const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
+                                                 static_cast<int>(state.range(0)));
+  mrtt::QualityTable table;
+  for (auto _ : state) {
+    mrtt::build_quality_table(instance, table);
+    benchmark::DoNotOptimize(mrtt::greedy(table).value);
+  }
+}
+BENCHMARK(quality_table_reused)->ArgNames({"n", "N", "M"})->Args({2, 20, 10})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
+
 // Arguments: team size, robots, targets (the table is built outside the timing).
 void optimal_on_table(benchmark::State& state) {
   const mrtt::QualityTable table = mrtt::build_quality_table(paper_instance(

@@ -69,6 +69,21 @@ TEST(QualityTable, IdenticalForEveryThreadCount) {
   }
 }
 
+TEST(QualityTable, RebuildingInPlaceEqualsAFreshBuild) {
+  std::mt19937_64 rng(6);
+  QualityTable reused;
+  for (const auto& [N, M, n] : std::vector<std::tuple<int, int, int>>{{8, 3, 2}, {8, 5, 2}, {6, 2, 3}, {9, 4, 1}, {9, 4, 1}}) {
+    const Instance instance = test::random_test_instance(rng, N, M, n, static_cast<Metric>(N % 3));
+    build_quality_table(instance, reused, {.threads = 2});
+    const QualityTable fresh = build_quality_table(instance);
+    EXPECT_EQ(reused.members, fresh.members);
+    EXPECT_EQ(reused.quality, fresh.quality);
+    EXPECT_EQ(reused.best_actions, fresh.best_actions);
+    EXPECT_EQ(reused.num_targets, M);
+    EXPECT_EQ(reused.team_size, n);
+  }
+}
+
 TEST(QualityTable, TiesGoToTheFirstJointAction) {
   // Every action of a stationary sensor with omega only changes the heading: range-only
   // information is the same for all of them, so the first action must be reported.

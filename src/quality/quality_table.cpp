@@ -112,6 +112,12 @@ std::size_t quality_table_bytes(int robots, int targets, int team_size) {
 }
 
 QualityTable build_quality_table(const Instance& instance, const QualityTableOptions& options) {
+  QualityTable table;
+  build_quality_table(instance, table, options);
+  return table;
+}
+
+void build_quality_table(const Instance& instance, QualityTable& table, const QualityTableOptions& options) {
   validate(instance);
   const int N = static_cast<int>(instance.robots.size());
   const int M = static_cast<int>(instance.targets.size());
@@ -123,18 +129,18 @@ QualityTable build_quality_table(const Instance& instance, const QualityTableOpt
                                " and " + std::to_string(M) + " targets needs " + gibibytes(bytes) +
                                ", above the limit of " + gibibytes(limit));
 
-  QualityTable table;
+  if (table.num_robots != N || table.team_size != n ||
+      table.members.size() != static_cast<std::size_t>(count_teams(N, n)) * static_cast<std::size_t>(n))
+    table.members = enumerate_teams(N, n);
   table.team_size = n;
   table.num_robots = N;
   table.num_targets = M;
-  table.members = enumerate_teams(N, n);
   const std::size_t cells = static_cast<std::size_t>(table.num_teams()) * static_cast<std::size_t>(M);
   table.quality.resize(cells);
   table.best_actions.resize(cells * static_cast<std::size_t>(n));
 
   const detail::SweepInput input(instance);
   detail::with_score(instance.metric, [&](auto score) { fill_table<decltype(score)>(input, table, options.threads); });
-  return table;
 }
 
 }  // namespace mrtt

@@ -50,4 +50,8 @@ std::size_t quality_table_bytes(int robots, int targets, int team_size);
 /// instance or a table above `max_bytes`.
 QualityTable build_quality_table(const Instance& instance, const QualityTableOptions& options = {});
 
+/// The same, rebuilt in place: reuses `table`'s buffers (and its team list when N and n are
+/// unchanged), so a replanning loop allocates nothing after its first step.
+void build_quality_table(const Instance& instance, QualityTable& table, const QualityTableOptions& options = {});
+
 }  // namespace mrtt
