@@ -31,6 +31,7 @@ TEST(Robot, UnicycleMovesAlongHeadingThenTurns) {
 
 TEST(Robot, ActionGridIsSpeedMajor) {
   const auto grid = action_grid(std::vector{0.0, 1.5, -1.5}, std::vector{0.0, 0.7, -0.7});
+  EXPECT_EQ(paper_actions().size(), grid.size());
   ASSERT_EQ(grid.size(), 9u);
   EXPECT_EQ(grid[1].v, 0.0);
   EXPECT_EQ(grid[1].omega, 0.7);

@@ -18,7 +18,7 @@ Instance random_instance(const RandomInstanceOptions& options) {
   instance.team_size = options.team_size;
   instance.dt = 0.5;
   instance.metric = Metric::trace;
-  instance.actions = action_grid(std::vector{0.0, 1.5, -1.5}, std::vector{0.0, 0.7, -0.7});
+  instance.actions = paper_actions();
   instance.sensor_noise = {{1e-4, 0.1}, {1e-4, 0.1}};
 
   detail::UniformRandom random(options.seed);

@@ -23,8 +23,11 @@ constexpr std::array<std::pair<Algorithm, std::string_view>, 6> algorithm_names{
     {Algorithm::lp_bound, "lp-bound"},
     {Algorithm::random, "random"},
 }};
-constexpr std::array<Algorithm, 6> algorithms{Algorithm::greedy,           Algorithm::optimal,  Algorithm::exhaustive,
-                                              Algorithm::relaxed_hungarian, Algorithm::lp_bound, Algorithm::random};
+constexpr std::array<Algorithm, algorithm_names.size()> algorithms = [] {
+  std::array<Algorithm, algorithm_names.size()> list{};
+  for (std::size_t k = 0; k < list.size(); ++k) list[k] = algorithm_names[k].first;
+  return list;
+}();
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }

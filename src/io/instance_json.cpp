@@ -114,7 +114,7 @@ Estimate read_target(const Node& node) {
 Instance read_instance(const Node& root) {
   root.object({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets"});
   Instance instance;
-  instance.actions = action_grid(std::vector{0.0, 1.5, -1.5}, std::vector{0.0, 0.7, -0.7});
+  instance.actions = paper_actions();
   if (root.has("team_size")) instance.team_size = root.field("team_size").integer();
   if (root.has("dt")) instance.dt = root.field("dt").number();
   if (root.has("metric")) {

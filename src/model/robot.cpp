@@ -18,4 +18,6 @@ std::vector<Action> action_grid(std::span<const double> speeds, std::span<const 
   return grid;
 }
 
+std::vector<Action> paper_actions() { return action_grid(std::vector{0.0, 1.5, -1.5}, std::vector{0.0, 0.7, -0.7}); }
+
 }  // namespace mrtt

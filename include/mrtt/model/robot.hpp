@@ -26,4 +26,7 @@ Pose step_unicycle(const Pose& pose, const Action& action, double dt);
 /// Every combination {v} × {omega}, v-major: the grid the paper uses for its action sets.
 std::vector<Action> action_grid(std::span<const double> speeds, std::span<const double> turn_rates);
 
+/// The paper's 9 actions {0, 1.5, −1.5} m/s × {0, 0.7, −0.7} rad/s, the default action set.
+std::vector<Action> paper_actions();
+
 }  // namespace mrtt
