@@ -1,0 +1,101 @@
+#pragma once
+/// A closed-loop tracking scenario: the world, the robots, the true targets, the tracker and
+/// the failures, as read from a YAML scenario file (docs/simulation.md documents the format).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mrtt/assign/instance.hpp"
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/model/target_motion.hpp"
+
+namespace mrtt {
+
+/// A target as it really moves, and the tracker's estimate of it at t = 0.
+struct ScenarioTarget {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< true position at t = 0
+  TargetMotion motion = RandomWalk{};                  ///< true motion, before process noise
+  Eigen::Matrix2d process_noise = 1e-3 * Eigen::Matrix2d::Identity();  ///< Q per step (m²)
+  Eigen::Matrix2d initial_covariance = Eigen::Matrix2d::Identity();    ///< P at t = 0
+  /// Estimate minus truth at t = 0; none: drawn from N(0, initial_covariance) with the seed.
+  std::optional<Eigen::Vector2d> initial_error{};
+};
+
+/// What the tracker predicts a target with.
+enum class TrackerMotion {
+  target,       ///< the target's own model (and process noise)
+  random_walk,  ///< a mismatched random walk, to show what a wrong model costs
+};
+
+struct TrackerSettings {
+  Metric metric = Metric::trace;
+  int team_size = 1;
+  Algorithm algorithm = Algorithm::greedy;  ///< one that yields an assignment
+  TrackerMotion motion = TrackerMotion::target;
+  std::optional<Eigen::Matrix2d> process_noise{};  ///< the tracker's Q; none: each target's
+};
+
+/// Robot `robot` is down from step `step` on (it stops, measures nothing, is not planned for)
+/// until step `recover_step`, if given, when it rejoins the planning.
+struct RobotFailure {
+  int robot = 0;
+  int step = 0;
+  std::optional<int> recover_step{};
+};
+
+struct ScenarioOutputs {
+  std::vector<double> snapshot_times{0.0, 30.0, 60.0};  ///< seconds; the top views of snapshots.svg
+  double trail_seconds = 10.0;                          ///< length of the trails drawn behind robots and targets
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  double world_width = 20.0, world_height = 20.0;  ///< the world is [0, width] × [0, height] (m)
+  double dt = 0.5;                                 ///< seconds per step
+  int steps = 200;
+  std::uint64_t seed = 1;  ///< process and measurement noise, initial errors, random robot placement
+  std::vector<Action> actions = paper_actions();   ///< shared action set
+  SensorNoise sensor_noise{};
+  std::vector<RobotSpec> robots{};
+  std::vector<ScenarioTarget> targets{};
+  TrackerSettings tracker{};
+  std::vector<RobotFailure> failures{};
+  ScenarioOutputs outputs{};
+};
+
+/// Throws InvalidInput naming the first offending field: non-finite numbers, non-positive dt or
+/// world size, negative steps, no robots or targets, fewer robots than the team size, a bound
+/// algorithm, covariances that are not symmetric positive definite, failures of unknown robots.
+void validate(const Scenario& scenario);
+
+/// Values given on the command line, applied before robots are placed at random.
+struct ScenarioOverrides {
+  std::optional<std::uint64_t> seed{};
+  std::optional<int> steps{};
+  std::optional<Algorithm> algorithm{};
+};
+
+/// Parses and validates a YAML scenario. `source` names it in errors, which read
+/// "<source>:<line>: <field>: <problem>" (InvalidInput). Robots given as a count are placed
+/// uniformly at random in the world with the (possibly overridden) seed.
+Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {});
+
+/// Reads and parses a scenario file.
+Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides = {});
+
+/// The YAML of the scenarios shipped in scenarios/, compiled into the library, by file stem
+/// ("paper-sufficient", ...); empty when there is none of that name.
+std::optional<std::string_view> builtin_scenario(std::string_view name);
+std::span<const std::string_view> builtin_scenario_names();
+
+/// The scenario with every default filled in and every robot placed, as JSON (a subset of
+/// YAML, so parse_scenario reads it back to the same scenario).
+std::string to_json(const Scenario& scenario);
+
+}  // namespace mrtt

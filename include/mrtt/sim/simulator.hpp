@@ -1,0 +1,98 @@
+#pragma once
+/// The closed tracking loop: predict, plan, act, move, measure, update; one record per step.
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "mrtt/estimation/ekf.hpp"
+#include "mrtt/model/robot.hpp"
+#include "mrtt/sim/scenario.hpp"
+
+namespace mrtt {
+
+enum class RobotStatus {
+  assigned,  ///< in a team: executed its planned action and measured its target
+  idle,      ///< in no team: executed the action with the best single-robot quality for any target
+  failed,    ///< down: did not move, measure or plan
+};
+
+struct RobotRecord {
+  Pose pose{};                ///< after this step's action
+  RobotStatus status = RobotStatus::idle;
+  int action = -1;            ///< executed action, index into the robot's action set; -1 when failed
+  int target = -1;            ///< the target whose team it is in; -1: none
+};
+
+struct TargetRecord {
+  Eigen::Vector2d truth = Eigen::Vector2d::Zero();
+  Estimate estimate{};        ///< after this step's update (only predicted when no team measured it)
+  std::vector<int> robots{};  ///< its team this step, increasing; empty: uncovered
+};
+
+/// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.
+struct StepRecord {
+  int step = 0;
+  double time = 0.0;
+  std::vector<RobotRecord> robots{};
+  std::vector<TargetRecord> targets{};
+  double planned_value = 0.0;     ///< the assignment's summed quality
+  double planning_seconds = 0.0;  ///< quality table and assignment
+};
+
+struct SimulationOptions {
+  int threads = 1;  ///< quality table; results do not depend on it
+  /// Called after every step with (steps done, steps in total), e.g. for a progress bar.
+  std::function<void(int, int)> progress{};
+};
+
+/// A running simulation; `step()` advances it by one planning step.
+class Simulator {
+ public:
+  /// Validates the scenario (InvalidInput) and sets up step 0.
+  explicit Simulator(Scenario scenario, SimulationOptions options = {});
+  ~Simulator();
+  Simulator(Simulator&&) noexcept;
+  Simulator& operator=(Simulator&&) noexcept;
+
+  const Scenario& scenario() const { return scenario_; }
+  const StepRecord& current() const { return current_; }
+  bool done() const { return current_.step >= scenario_.steps; }
+
+  /// One loop iteration; returns the new current record.
+  const StepRecord& step();
+
+ private:
+  Scenario scenario_;
+  SimulationOptions options_;
+  StepRecord current_;
+  // Private state of the loop (random stream, tracker models) lives in the implementation.
+  struct Loop;
+  std::unique_ptr<Loop> loop_;
+};
+
+struct SimulationResult {
+  Scenario scenario{};             ///< as resolved (defaults filled in, robots placed)
+  std::vector<StepRecord> steps{};  ///< steps[k] is step k, k = 0..scenario.steps
+};
+
+/// Runs the whole scenario.
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {});
+
+/// The figures summary.json reports. Traces and errors are means over targets; "mean" values
+/// average over steps 1..T, "final" values are step T's.
+struct SimulationSummary {
+  double mean_trace = 0.0, final_trace = 0.0;
+  double mean_error = 0.0, final_error = 0.0;  ///< the paper's err_T = (1/M) Σ‖ŷ − y‖
+  double median_planning_seconds = 0.0, max_planning_seconds = 0.0;
+};
+
+SimulationSummary summarize(const SimulationResult& result);
+
+/// err_T of one step: the mean over targets of ‖estimate − truth‖.
+double mean_estimation_error(const StepRecord& step);
+/// The mean over targets of tr(P).
+double mean_covariance_trace(const StepRecord& step);
+
+}  // namespace mrtt
