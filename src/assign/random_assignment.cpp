@@ -4,13 +4,13 @@
 #include <numeric>
 
 #include "mrtt/quality/team_quality.hpp"
-#include "uniform_random.hpp"
+#include "portable_random.hpp"
 
 namespace mrtt {
 
 namespace {
 
-std::vector<int> shuffled_indices(std::size_t count, detail::UniformRandom& random) {
+std::vector<int> shuffled_indices(std::size_t count, detail::PortableRandom& random) {
   std::vector<int> indices(count);
   std::iota(indices.begin(), indices.end(), 0);
   for (std::size_t k = count; k > 1; --k) std::swap(indices[k - 1], indices[random.below(k)]);  // Fisher–Yates
@@ -21,7 +21,7 @@ std::vector<int> shuffled_indices(std::size_t count, detail::UniformRandom& rand
 
 Assignment random_assignment(const Instance& instance, std::uint64_t seed) {
   validate(instance);
-  detail::UniformRandom random(seed);
+  detail::PortableRandom random(seed);
   const std::size_t n = static_cast<std::size_t>(instance.team_size);
   const std::vector<int> robots = shuffled_indices(instance.robots.size(), random);
   std::vector<int> targets = shuffled_indices(instance.targets.size(), random);

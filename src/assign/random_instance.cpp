@@ -3,7 +3,7 @@
 #include <numbers>
 
 #include "mrtt/error.hpp"
-#include "uniform_random.hpp"
+#include "portable_random.hpp"
 
 namespace mrtt {
 
@@ -21,7 +21,7 @@ Instance random_instance(const RandomInstanceOptions& options) {
   instance.actions = paper_actions();
   instance.sensor_noise = {{1e-4, 0.1}, {1e-4, 0.1}};
 
-  detail::UniformRandom random(options.seed);
+  detail::PortableRandom random(options.seed);
   constexpr double pi = std::numbers::pi;
   for (int i = 0; i < options.robots; ++i) {
     RobotSpec robot;

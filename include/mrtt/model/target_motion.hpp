@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <variant>
+#include <vector>
 
 namespace mrtt {
 
@@ -20,12 +21,24 @@ struct CircularMotion {
   double turn_rate = 0.0;
 };
 
-using TargetMotion = std::variant<RandomWalk, ConstantVelocity, CircularMotion>;
+/// Along a polyline route at constant speed (m/s), steering towards the route point a
+/// look-ahead of two steps beyond the nearest route point, so a target pushed off the route by
+/// noise returns to it. `loop` closes the route (last point back to the first); an open route
+/// ends at its last point, where the target stops.
+struct WaypointMotion {
+  std::vector<Eigen::Vector2d> points{};
+  double speed = 1.0;
+  bool loop = true;
+};
+
+using TargetMotion = std::variant<RandomWalk, ConstantVelocity, CircularMotion, WaypointMotion>;
 
 /// Position after `dt` seconds: g(y).
 Eigen::Vector2d propagate(const TargetMotion& motion, const Eigen::Vector2d& position, double dt);
 
 /// Jacobian G = ∂g/∂y of `propagate` (it does not depend on the position for these models).
+/// For waypoints it is the identity: the step along the route is treated as a constant
+/// displacement, exact on straight legs away from corners.
 Eigen::Matrix2d motion_jacobian(const TargetMotion& motion, double dt);
 
 }  // namespace mrtt

@@ -1,16 +1,19 @@
 #pragma once
 /// A seeded random stream whose draws are the same on every platform and standard library
-/// (std::uniform_real_distribution is implementation-defined; std::mt19937_64 is not).
+/// (std::uniform_real_distribution and std::normal_distribution are implementation-defined;
+/// std::mt19937_64 is not).
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <limits>
 #include <random>
 
 namespace mrtt::detail {
 
-class UniformRandom {
+class PortableRandom {
  public:
-  explicit UniformRandom(std::uint64_t seed) : engine_(seed) {}
+  explicit PortableRandom(std::uint64_t seed) : engine_(seed) {}
 
   /// Uniform in [0, 1) with 53 random bits.
   double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
@@ -23,6 +26,11 @@ class UniformRandom {
     do draw = engine_();
     while (draw >= limit);
     return draw % count;
+  }
+  /// Standard normal (Box-Muller; one draw per call, so the stream has no hidden cache).
+  double normal() {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - unit()));  // 1 - unit() is in (0, 1]
+    return radius * std::cos(2.0 * std::numbers::pi * unit());
   }
 
  private:
