@@ -11,7 +11,13 @@ namespace mrtt {
 class InvalidInput : public std::invalid_argument {
  public:
   InvalidInput(const std::string& where, const std::string& problem)
-      : std::invalid_argument(where.empty() ? problem : where + ": " + problem) {}
+      : std::invalid_argument(where.empty() ? problem : where + ": " + problem), where_(where), problem_(problem) {}
+
+  const std::string& where() const { return where_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string where_, problem_;
 };
 
 }  // namespace mrtt

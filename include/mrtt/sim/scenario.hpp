@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,6 +73,10 @@ struct Scenario {
 /// algorithm, covariances that are not symmetric positive definite, failures of unknown robots.
 void validate(const Scenario& scenario);
 
+/// The planning instance of the scenario's robots, without targets: team size, dt, metric,
+/// actions and sensor noise.
+Instance planning_instance(const Scenario& scenario);
+
 /// Values given on the command line, applied before robots are placed at random.
 struct ScenarioOverrides {
   std::optional<std::uint64_t> seed{};
@@ -92,7 +95,7 @@ Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverride
 /// The YAML of the scenarios shipped in scenarios/, compiled into the library, by file stem
 /// ("paper-sufficient", ...); empty when there is none of that name.
 std::optional<std::string_view> builtin_scenario(std::string_view name);
-std::span<const std::string_view> builtin_scenario_names();
+std::vector<std::string_view> builtin_scenario_names();
 
 /// The scenario with every default filled in and every robot placed, as JSON (a subset of
 /// YAML, so parse_scenario reads it back to the same scenario).

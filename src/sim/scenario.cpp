@@ -1,0 +1,124 @@
+#include "mrtt/sim/scenario.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "mrtt/error.hpp"
+#include "sim/builtin_scenarios.hpp"
+
+namespace mrtt {
+
+namespace {
+
+std::string indexed(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
+
+void require_finite(double value, const std::string& where) {
+  if (!std::isfinite(value)) throw InvalidInput(where, "not a finite number");
+}
+
+void require_positive(double value, const std::string& where) {
+  require_finite(value, where);
+  if (value <= 0.0) throw InvalidInput(where, "must be > 0, got " + std::to_string(value));
+}
+
+void require_finite(const Eigen::Vector2d& v, const std::string& where) {
+  require_finite(v.x(), where + "[0]");
+  require_finite(v.y(), where + "[1]");
+}
+
+struct ValidateMotion {
+  const std::string& where;
+  void operator()(const RandomWalk&) const {}
+  void operator()(const ConstantVelocity& m) const { require_finite(m.velocity, where + ".velocity"); }
+  void operator()(const CircularMotion& m) const {
+    require_finite(m.center, where + ".center");
+    require_finite(m.turn_rate, where + ".turn_rate");
+  }
+  void operator()(const WaypointMotion& m) const {
+    const std::size_t needed = m.loop ? 3 : 2;
+    if (m.points.size() < needed)
+      throw InvalidInput(where + ".points", std::string(m.loop ? "a looping" : "an open") + " route needs at least " +
+                                                std::to_string(needed) + " points, got " +
+                                                std::to_string(m.points.size()));
+    for (std::size_t k = 0; k < m.points.size(); ++k) require_finite(m.points[k], indexed(where + ".points", k));
+    require_finite(m.speed, where + ".speed");
+    if (m.speed < 0.0) throw InvalidInput(where + ".speed", "must be >= 0, got " + std::to_string(m.speed));
+  }
+};
+
+}  // namespace
+
+Instance planning_instance(const Scenario& scenario) {
+  Instance instance;
+  instance.team_size = scenario.tracker.team_size;
+  instance.dt = scenario.dt;
+  instance.metric = scenario.tracker.metric;
+  instance.actions = scenario.actions;
+  instance.sensor_noise = scenario.sensor_noise;
+  instance.robots = scenario.robots;
+  return instance;
+}
+
+void validate(const Scenario& scenario) {
+  require_positive(scenario.world_width, "world.width");
+  require_positive(scenario.world_height, "world.height");
+  if (scenario.steps < 0) throw InvalidInput("steps", "must be >= 0, got " + std::to_string(scenario.steps));
+  if (scenario.tracker.team_size < 1)
+    throw InvalidInput("tracker.team_size", "must be >= 1, got " + std::to_string(scenario.tracker.team_size));
+  switch (scenario.tracker.algorithm) {
+    case Algorithm::relaxed_hungarian:
+    case Algorithm::lp_bound:
+      throw InvalidInput("tracker.algorithm", std::string(to_string(scenario.tracker.algorithm)) +
+                                                  " is an upper bound, not an assignment robots can execute");
+    default: break;
+  }
+  if (scenario.robots.empty()) throw InvalidInput("robots", "no robots");
+  validate(planning_instance(scenario));  // dt, actions, sensor noise, robot poses, team size
+
+  if (scenario.targets.empty()) throw InvalidInput("targets", "no targets");
+  for (std::size_t j = 0; j < scenario.targets.size(); ++j) {
+    const ScenarioTarget& target = scenario.targets[j];
+    const std::string where = indexed("targets", j);
+    require_finite(target.position, where + ".position");
+    std::visit(ValidateMotion{where}, target.motion);
+    validate_covariance(target.process_noise, where + ".process_noise");
+    validate_covariance(target.initial_covariance, where + ".initial_covariance");
+    if (target.initial_error) require_finite(*target.initial_error, where + ".initial_error");
+  }
+  if (scenario.tracker.process_noise) validate_covariance(*scenario.tracker.process_noise, "tracker.process_noise");
+
+  for (std::size_t k = 0; k < scenario.failures.size(); ++k) {
+    const RobotFailure& failure = scenario.failures[k];
+    const std::string where = indexed("failures", k);
+    if (failure.robot < 0 || static_cast<std::size_t>(failure.robot) >= scenario.robots.size())
+      throw InvalidInput(where + ".robot", "no robot " + std::to_string(failure.robot) + " (there are " +
+                                               std::to_string(scenario.robots.size()) + ")");
+    if (failure.step < 1) throw InvalidInput(where + ".step", "must be >= 1, got " + std::to_string(failure.step));
+    if (failure.recover_step && *failure.recover_step <= failure.step)
+      throw InvalidInput(where + ".recover", "must be after the failure step " + std::to_string(failure.step) +
+                                                 ", got " + std::to_string(*failure.recover_step));
+  }
+  for (std::size_t k = 0; k < scenario.outputs.snapshot_times.size(); ++k) {
+    const double t = scenario.outputs.snapshot_times[k];
+    const std::string where = indexed("outputs.snapshot_times", k);
+    require_finite(t, where);
+    if (t < 0.0) throw InvalidInput(where, "must be >= 0, got " + std::to_string(t));
+  }
+  require_finite(scenario.outputs.trail_seconds, "outputs.trail_seconds");
+  if (scenario.outputs.trail_seconds < 0.0)
+    throw InvalidInput("outputs.trail_seconds", "must be >= 0, got " + std::to_string(scenario.outputs.trail_seconds));
+}
+
+std::optional<std::string_view> builtin_scenario(std::string_view name) {
+  for (const auto& [stem, yaml] : detail::builtin_scenarios())
+    if (stem == name) return yaml;
+  return std::nullopt;
+}
+
+std::vector<std::string_view> builtin_scenario_names() {
+  std::vector<std::string_view> names;
+  for (const auto& [stem, yaml] : detail::builtin_scenarios()) names.push_back(stem);
+  return names;
+}
+
+}  // namespace mrtt

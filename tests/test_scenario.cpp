@@ -1,0 +1,185 @@
+// Scenario files: defaults, placement, the shipped scenarios, round trips, and every kind of error.
+#include "mrtt/sim/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+namespace {
+
+constexpr const char* kMinimal = R"(robots:
+  - {pose: [1, 2, 0.5]}
+targets:
+  - {motion: random_walk, position: [5, 5]}
+)";
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "test.yaml");
+  } catch (const InvalidInput& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, MinimalFileGetsTheDocumentedDefaults) {
+  const Scenario s = parse_scenario(kMinimal, "test.yaml");
+  const Scenario defaults;
+  EXPECT_EQ(s.dt, defaults.dt);
+  EXPECT_EQ(s.steps, 200);
+  EXPECT_EQ(s.world_width, 20.0);
+  EXPECT_EQ(s.actions.size(), 9u);
+  EXPECT_EQ(s.tracker.algorithm, Algorithm::greedy);
+  EXPECT_EQ(s.tracker.team_size, 1);
+  ASSERT_EQ(s.robots.size(), 1u);
+  EXPECT_EQ(s.robots[0].sensor, SensorKind::range_bearing);
+  EXPECT_EQ(s.robots[0].pose.theta, 0.5);
+  ASSERT_EQ(s.targets.size(), 1u);
+  EXPECT_TRUE(s.targets[0].position.isApprox(Eigen::Vector2d(5, 5)));
+  EXPECT_FALSE(s.targets[0].initial_error.has_value());
+  EXPECT_EQ(s.outputs.snapshot_times, (std::vector<double>{0, 30, 60}));
+}
+
+TEST(Scenario, CircularTargetStartsOnItsCircleAtThePhase) {
+  const Scenario s = parse_scenario(R"(robots: [{pose: [0, 0, 0]}]
+targets:
+  - {motion: circular, center: [10, 10], turn_rate: -0.3, speed: 1.2, phase: 1.0}
+)",
+                                    "test.yaml");
+  const auto& circle = std::get<CircularMotion>(s.targets[0].motion);
+  EXPECT_EQ(circle.turn_rate, -0.3);
+  const Eigen::Vector2d expected = Eigen::Vector2d(10, 10) + 4.0 * Eigen::Vector2d(std::cos(1.0), std::sin(1.0));
+  EXPECT_TRUE(s.targets[0].position.isApprox(expected, 1e-12));
+}
+
+TEST(Scenario, RobotCountIsPlacedInTheWorldDeterministicallyWithCycledSensors) {
+  const std::string yaml = R"(world: {width: 30, height: 10}
+seed: 7
+robots: {count: 5, sensor: [range, bearing]}
+targets: [{motion: random_walk, position: [1, 1]}]
+)";
+  const Scenario a = parse_scenario(yaml, "a.yaml"), b = parse_scenario(yaml, "b.yaml");
+  const Scenario c = parse_scenario(yaml, "c.yaml", {.seed = 8});
+  ASSERT_EQ(a.robots.size(), 5u);
+  for (std::size_t i = 0; i < a.robots.size(); ++i) {
+    const Pose& p = a.robots[i].pose;
+    EXPECT_TRUE(p.x >= 0 && p.x <= 30 && p.y >= 0 && p.y <= 10) << i;
+    EXPECT_EQ(a.robots[i].sensor, i % 2 ? SensorKind::bearing : SensorKind::range);
+    EXPECT_EQ(p.x, b.robots[i].pose.x);
+    EXPECT_NE(p.x, c.robots[i].pose.x);
+  }
+  EXPECT_EQ(c.seed, 8u);
+}
+
+TEST(Scenario, OverridesReplaceFileValues) {
+  const Scenario s = parse_scenario(kMinimal, "t.yaml", {.seed = 3, .steps = 12, .algorithm = Algorithm::random});
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_EQ(s.steps, 12);
+  EXPECT_EQ(s.tracker.algorithm, Algorithm::random);
+}
+
+TEST(Scenario, ShippedScenariosParseAndRoundTripThroughJson) {
+  const std::vector<std::string_view> names = builtin_scenario_names();
+  for (const char* expected : {"paper-sufficient", "paper-limited", "bearing-pairs", "mixed-sensors", "large", "failures"})
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  for (const std::string_view name : names) {
+    const Scenario s = parse_scenario(*builtin_scenario(name), std::string(name));
+    EXPECT_EQ(s.name, name);
+    const std::string json = to_json(s);
+    EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json) << name;
+  }
+  EXPECT_FALSE(builtin_scenario("no-such-scenario"));
+}
+
+TEST(Scenario, EveryFeatureRoundTripsThroughJson) {
+  const std::string yaml = R"(name: everything
+world: {width: 12.5, height: 8}
+dt: 0.25
+steps: 17
+seed: 99
+actions: [[0, 0], [1, 0.1]]
+sensor_noise: {range: {base: 0.01, per_meter: 0.02}, bearing: {base: 0.003}}
+robots:
+  - {pose: [1, 2, 0.5], sensor: range, actions: {speeds: [0, 2], turn_rates: [0.3]}}
+  - {pose: [3, 4, -1], sensor: bearing}
+targets:
+  - {motion: waypoints, points: [[0, 0], [4, 0], [4, 4]], speed: 0.7, loop: false, initial_error: [0.1, -0.2]}
+  - {motion: constant_velocity, position: [1, 1], velocity: [0.2, 0], process_noise: [[0.02, 0.001], [0.001, 0.03]]}
+  - {motion: circular, position: [3, 0], center: [0, 0], turn_rate: 0.1, initial_covariance: 2.5}
+tracker: {metric: logdet, team_size: 2, algorithm: optimal, motion: random_walk, process_noise: 0.05}
+failures: [{robot: 1, step: 3, recover: 9}, {robot: 0, step: 5}]
+outputs: {snapshot_times: [0, 2.5], trail_seconds: 3}
+)";
+  const Scenario s = parse_scenario(yaml, "everything.yaml");
+  EXPECT_EQ(s.robots[0].actions.size(), 2u);
+  EXPECT_EQ(s.sensor_noise.bearing.per_meter, SensorNoise{}.bearing.per_meter);  // default kept
+  EXPECT_TRUE(s.targets[0].position.isApprox(Eigen::Vector2d(0, 0)));           // the route's start
+  EXPECT_EQ(s.targets[1].process_noise(0, 1), 0.001);
+  EXPECT_EQ(s.targets[2].initial_covariance(1, 1), 2.5);
+  EXPECT_EQ(s.tracker.motion, TrackerMotion::random_walk);
+  ASSERT_EQ(s.failures.size(), 2u);
+  EXPECT_EQ(s.failures[0].recover_step, 9);
+  EXPECT_FALSE(s.failures[1].recover_step);
+  const std::string json = to_json(s);
+  EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json);
+}
+
+TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
+  const std::string robots = "robots: [{pose: [0, 0, 0]}]\n";
+  const std::string targets = "targets: [{motion: random_walk, position: [1, 1]}]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {robots + targets + "colour: red\n", "test.yaml:3: colour: unknown field"},
+      {"dt: fast\n" + robots + targets, "test.yaml:1: dt: expected a number, got \"fast\""},
+      {"steps: 2.5\n" + robots + targets, "test.yaml:1: steps: expected an integer, got \"2.5\""},
+      {"steps: -1\n" + robots + targets, "test.yaml:1: steps: must be >= 0"},
+      {"dt: .nan\n" + robots + targets, "test.yaml:1: dt: expected a number"},
+      {"dt: 0\n" + robots + targets, "test.yaml:1: dt: must be > 0"},
+      {robots, "test.yaml:1: missing required field \"targets\""},
+      {"robots: {count: 0}\n" + targets, "test.yaml:1: robots.count: must be in [1, 100000]"},
+      {"robots: [{pose: [0, 0]}]\n" + targets, "test.yaml:1: robots[0].pose: expected a list of 3 numbers, got 2"},
+      {"robots: [{pose: [0, 0, 0], sensor: sonar}]\n" + targets, "robots[0].sensor: unknown value \"sonar\""},
+      {robots + "targets: [{motion: teleport, position: [1, 1]}]\n", "targets[0].motion: unknown motion model \"teleport\""},
+      {robots + "targets:\n  - {motion: random_walk, position: [1, 1]}\n  - {motion: random_walk, position: [1, 1],\n     process_noise: [[1, 2], [2, 1]]}\n",
+       "test.yaml:5: targets[1].process_noise: not positive definite"},
+      {robots + "targets: [{motion: circular, center: [0, 0], turn_rate: 1, speed: 1, position: [1, 1]}]\n",
+       "targets[0]: a circular target needs either \"position\" or \"speed\""},
+      {robots + "targets: [{motion: waypoints, points: [[0, 0], [1, 1]], speed: 1}]\n",
+       "targets[0].points: a looping route needs at least 3 points, got 2"},
+      {robots + targets + "tracker: {team_size: 2}\n", "test.yaml:1: robots: 1 robots cannot form a team of 2"},
+      {robots + targets + "tracker: {algorithm: lp-bound}\n", "test.yaml:3: tracker.algorithm: lp-bound is an upper bound"},
+      {robots + targets + "failures: [{robot: 4, step: 3}]\n", "test.yaml:3: failures[0].robot: no robot 4 (there are 1)"},
+      {robots + targets + "failures: [{robot: 0, step: 3, recover: 2}]\n", "failures[0].recover: must be after the failure step 3"},
+      {robots + targets + "sensor_noise: {range: {base: -1}}\n", "test.yaml:3: sensor_noise.range.base: must be >= 0"},
+      {robots + targets + "tracker: {team_size: 99999999999}\n", "tracker.team_size: integer out of range"},
+      {robots + "targets: [{motion: random_walk, position: [1, 1]\n", "test.yaml:3:1: YAML syntax error"},  // unclosed flow mapping
+      {"- just\n- a list\n", "test.yaml:1: expected a mapping"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const std::string message = error_of(yaml);
+    EXPECT_NE(message.find(expected), std::string::npos) << "got: " << message << "\nexpected: " << expected << "\nfor:\n" << yaml;
+  }
+}
+
+TEST(Scenario, ValidateRejectsProgrammaticMistakes) {
+  Scenario s = parse_scenario(kMinimal, "t.yaml");
+  s.targets[0].initial_covariance(0, 1) = 5.0;
+  EXPECT_THROW(validate(s), InvalidInput);
+  s = parse_scenario(kMinimal, "t.yaml");
+  s.targets.clear();
+  EXPECT_THROW(validate(s), InvalidInput);
+}
+
+TEST(Scenario, LoadScenarioReportsAMissingFile) {
+  try {
+    load_scenario("/nonexistent/scenario.yaml");
+    FAIL();
+  } catch (const InvalidInput& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/scenario.yaml: cannot open file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mrtt
