@@ -75,6 +75,13 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   return result;
 }
 
+Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options) {
+  const auto start = Clock::now();
+  Assignment result = run(options.algorithm, instance, needs_table(options.algorithm) ? &table : nullptr, options);
+  result.seconds = seconds_since(start);
+  return result;
+}
+
 std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options,
                                     std::span<const Algorithm> algorithms) {
   auto start = Clock::now();

@@ -34,6 +34,10 @@ struct SolveOptions {
 /// table and the algorithm.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});
 
+/// The algorithm on a quality table already built for `instance`, e.g. one reused across the
+/// steps of a simulation. The instance is not validated again; `seconds` covers the algorithm.
+Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options = {});
+
 /// One algorithm's outcome in a comparison: its result, or why it did not run.
 struct AlgorithmRun {
   Algorithm algorithm;
