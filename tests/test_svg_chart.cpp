@@ -1,6 +1,7 @@
 #include "mrtt/io/svg_chart.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -147,13 +148,12 @@ TEST(SvgChart, OutputIsWellFormedXml) {
   const std::string svg = render_svg(chart);
   EXPECT_TRUE(svg.starts_with("<?xml"));
   EXPECT_EQ(xml_problem(svg), "");
-  if (std::filesystem::exists("/usr/bin/xmllint")) {
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("mrtt-chart-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".svg");
-    std::ofstream(path) << svg;
-    EXPECT_EQ(std::system(("/usr/bin/xmllint --noout " + path.string()).c_str()), 0);
-    std::filesystem::remove(path);
-  }
+#ifdef MRTT_XMLLINT  // a real parser, when CMake found one
+  const auto path = std::filesystem::temp_directory_path() / ("mrtt-chart-" + std::to_string(::getpid()) + ".svg");
+  std::ofstream(path) << svg;
+  EXPECT_EQ(std::system((std::string(MRTT_XMLLINT) + " --noout " + path.string()).c_str()), 0);
+  std::filesystem::remove(path);
+#endif
 }
 
 TEST(SvgChart, OneLinePerSeriesAndLegendNames) {

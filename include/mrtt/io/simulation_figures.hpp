@@ -1,0 +1,26 @@
+#pragma once
+/// The figures of a closed-loop run (the paper's Figs. 4-7) as standalone SVG documents.
+
+#include <string>
+
+#include "mrtt/sim/simulator.hpp"
+
+namespace mrtt {
+
+/// Top views of the world at `scenario.outputs.snapshot_times` (the step nearest each time,
+/// clamped to the run, repeated steps drawn once; the last step when no time is given), side by
+/// side on a shared, equal-aspect metre grid covering the world and everything drawn. Each target
+/// has its own colour, and so do the robots in its team: true position (dot), estimate (cross)
+/// with its 95 % confidence ellipse, the trails of the last `outputs.trail_seconds`, and a thin
+/// line from each team member to the estimate. Robots are triangles pointing along their heading:
+/// filled in their target's colour when assigned, hollow when idle, grey with a cross when failed.
+/// Throws std::invalid_argument, naming the step and robot or target, on an empty result, a
+/// non-finite number or an out-of-range index.
+std::string render_snapshots_svg(const SimulationResult& result);
+
+/// Two panels over time sharing the x axis: tr(P) per target (thin) and its mean (thick; a log
+/// axis when it spans more than two decades), and ‖ŷ − y‖ per target and their mean err_T.
+/// Throws like render_snapshots_svg, and when steps have different numbers of targets.
+std::string render_tracking_svg(const SimulationResult& result);
+
+}  // namespace mrtt

@@ -1,0 +1,498 @@
+#include "mrtt/io/simulation_figures.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "io/svg_writer.hpp"
+#include "mrtt/assign/solve.hpp"
+
+namespace mrtt {
+namespace {
+
+using svg::escape, svg::general, svg::px;
+
+constexpr double kChiSquare95 = 5.991;    // chi-square quantile, 2 dof: the ellipse holds 95 % of the mass
+constexpr double kMapPixels = 300.0;      // the longer side of a snapshot panel
+constexpr std::size_t kMaxColumns = 4;    // snapshot panels per row
+constexpr const char* kFailedFill = "#c8c8c8";
+constexpr const char* kFailedStroke = "#6e6e6e";
+constexpr const char* kIdleStroke = "#333333";
+constexpr const char* kMeanColour = "#222222";
+
+std::string colour(int target) { return svg::kPalette[static_cast<std::size_t>(target) % svg::kPalette.size()]; }
+
+/// Targets get a legend entry each only while the palette does not repeat.
+bool name_targets(std::size_t targets) { return targets <= svg::kPalette.size(); }
+
+std::string title(const SimulationResult& result) {
+  const TrackerSettings& tracker = result.scenario.tracker;
+  return result.scenario.name + " \u2014 " + std::string(to_string(tracker.algorithm)) +
+         ", team size " + std::to_string(tracker.team_size);
+}
+
+/// The first problem, named by step and robot or target, so a broken simulator is easy to find.
+void validate(const SimulationResult& result, const std::string& caller) {
+  if (result.steps.empty()) throw std::invalid_argument(caller + ": the result has no steps");
+  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+    const StepRecord& step = result.steps[k];
+    const int robots = static_cast<int>(step.robots.size()), targets = static_cast<int>(step.targets.size());
+    const auto fail = [&](const std::string& where, const std::string& what) {
+      throw std::invalid_argument(caller + ": step " + std::to_string(k) + where + ": " + what);
+    };
+    const auto finite = [&](double value, const std::string& where, const char* what) {
+      if (!std::isfinite(value)) fail(where, std::string(what) + " is not finite (" + general(value) + ")");
+    };
+    finite(step.time, "", "time");
+    for (int i = 0; i < robots; ++i) {
+      const RobotRecord& robot = step.robots[static_cast<std::size_t>(i)];
+      const std::string where = ", robot " + std::to_string(i);
+      finite(robot.pose.x, where, "pose.x");
+      finite(robot.pose.y, where, "pose.y");
+      finite(robot.pose.theta, where, "pose.theta");
+      if (robot.target < -1 || robot.target >= targets)
+        fail(where, "target " + std::to_string(robot.target) + " out of range");
+    }
+    for (int j = 0; j < targets; ++j) {
+      const TargetRecord& target = step.targets[static_cast<std::size_t>(j)];
+      const std::string where = ", target " + std::to_string(j);
+      finite(target.truth.x(), where, "truth.x");
+      finite(target.truth.y(), where, "truth.y");
+      finite(target.estimate.mean.x(), where, "estimate.x");
+      finite(target.estimate.mean.y(), where, "estimate.y");
+      if (!target.estimate.covariance.allFinite()) fail(where, "covariance is not finite");
+      for (const int member : target.robots)
+        if (member < 0 || member >= robots) fail(where, "team robot " + std::to_string(member) + " out of range");
+    }
+  }
+}
+
+std::string points(const std::vector<Eigen::Vector2d>& pixels) {
+  std::string text;
+  for (const Eigen::Vector2d& p : pixels) {
+    if (!text.empty()) text += ' ';
+    text.append(px(p.x())).append(",").append(px(p.y()));
+  }
+  return text;
+}
+
+// --- snapshots ------------------------------------------------------------------------------
+
+struct Ellipse {
+  double major = 0.0, minor = 0.0;  ///< semi-axes (m)
+  double angle = 0.0;               ///< of the major axis, from +x counter-clockwise (rad)
+};
+
+/// The 95 % confidence ellipse: semi-axes sqrt(χ² λ) along the covariance's eigenvectors.
+Ellipse confidence_ellipse(const Eigen::Matrix2d& covariance) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
+  const Eigen::Vector2d values = eigen.eigenvalues().cwiseMax(0.0);  // increasing; rounding may dip below 0
+  const Eigen::Vector2d axis = eigen.eigenvectors().col(1);
+  return {std::sqrt(kChiSquare95 * values(1)), std::sqrt(kChiSquare95 * values(0)), std::atan2(axis.y(), axis.x())};
+}
+
+/// The step nearest each snapshot time (the first on ties), each step once, in the given order.
+std::vector<std::size_t> snapshot_steps(const SimulationResult& result) {
+  std::vector<std::size_t> chosen;
+  const std::vector<double>& times = result.scenario.outputs.snapshot_times;
+  for (std::size_t n = 0; n < times.size(); ++n) {
+    if (!std::isfinite(times[n]))
+      throw std::invalid_argument("render_snapshots_svg: outputs.snapshot_times[" + std::to_string(n) +
+                                  "] is not finite (" + general(times[n]) + ")");
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < result.steps.size(); ++k)
+      if (std::abs(result.steps[k].time - times[n]) < std::abs(result.steps[best].time - times[n])) best = k;
+    if (std::find(chosen.begin(), chosen.end(), best) == chosen.end()) chosen.push_back(best);
+  }
+  if (chosen.empty()) chosen.push_back(result.steps.size() - 1);
+  return chosen;
+}
+
+/// The first step of the trail that ends at step `last`.
+std::size_t trail_start(const SimulationResult& result, std::size_t last) {
+  const double trail = result.scenario.outputs.trail_seconds;
+  std::size_t first = last;
+  while (first > 0 && result.steps[first - 1].time >= result.steps[last].time - trail - 1e-9) --first;
+  return first;
+}
+
+/// How a robot is drawn at a step: fill and outline.
+struct RobotStyle {
+  std::string fill{}, stroke{};
+  const char* status = "idle";
+};
+
+RobotStyle robot_style(const RobotRecord& robot) {
+  if (robot.status == RobotStatus::failed) return {kFailedFill, kFailedStroke, "failed"};
+  if (robot.status == RobotStatus::assigned && robot.target >= 0) return {colour(robot.target), "#1a1a1a", "assigned"};
+  return {"white", kIdleStroke, "idle"};
+}
+
+/// A robot: a triangle centred on (x, y) pointing along `heading` (page angle, y down), with a
+/// cross over it when failed.
+std::string robot_shape(double x, double y, double heading, const RobotStyle& style, const std::string& tooltip) {
+  const double c = std::cos(heading), s = std::sin(heading);
+  const auto corner = [&](double ahead, double left) { return px(x + ahead * c + left * s) + " " + px(y + ahead * s - left * c); };
+  std::string shape = "<path class=\"robot " + std::string(style.status) + "\" d=\"M" + corner(9.0, 0.0) + "L" +
+                      corner(-5.0, 5.5) + "L" + corner(-5.0, -5.5) + "Z\" fill=\"" + style.fill + "\" stroke=\"" +
+                      style.stroke + "\" stroke-width=\"1\" stroke-linejoin=\"round\">";
+  shape += tooltip.empty() ? "</path>\n" : "<title>" + escape(tooltip) + "</title></path>\n";
+  if (std::string_view(style.status) == "failed")
+    shape += "<path class=\"failed-cross\" d=\"M" + px(x - 6) + " " + px(y - 6) + "l12 12m0 -12l-12 12\" stroke=\"" +
+             std::string(kFailedStroke) + "\" stroke-width=\"1.6\"/>\n";
+  return shape;
+}
+
+std::string target_dot(double x, double y, const std::string& fill, const std::string& tooltip) {
+  std::string dot = "<circle class=\"target\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"4\" fill=\"" + fill +
+                    "\" stroke=\"white\" stroke-width=\"1\">";
+  return dot + (tooltip.empty() ? "</circle>\n" : "<title>" + escape(tooltip) + "</title></circle>\n");
+}
+
+std::string estimate_cross(double x, double y, const std::string& stroke) {
+  return "<path class=\"estimate\" d=\"M" + px(x - 4) + " " + px(y - 4) + "l8 8m0 -8l-8 8\" stroke=\"" + stroke +
+         "\" stroke-width=\"1.8\"/>\n";
+}
+
+/// rx, ry in pixels; `angle` in degrees, clockwise on the page.
+std::string ellipse_shape(double x, double y, double rx, double ry, double angle, const std::string& stroke) {
+  return "<ellipse class=\"ellipse\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" rx=\"" + px(rx) + "\" ry=\"" + px(ry) +
+         "\" transform=\"rotate(" + px(angle) + " " + px(x) + " " + px(y) + ")\" fill=\"" + stroke +
+         "\" fill-opacity=\"0.12\" stroke=\"" + stroke + "\" stroke-width=\"1.2\"/>\n";
+}
+
+/// Everything a panel draws, in metres, so every panel can share one view.
+struct Extent {
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  void add(double x, double y, double rx = 0.0, double ry = 0.0) {
+    x_lo = std::min(x_lo, x - rx);
+    x_hi = std::max(x_hi, x + rx);
+    y_lo = std::min(y_lo, y - ry);
+    y_hi = std::max(y_hi, y + ry);
+  }
+};
+
+Extent drawn_extent(const SimulationResult& result, const std::vector<std::size_t>& shown) {
+  Extent extent;
+  const Scenario& scenario = result.scenario;
+  if (std::isfinite(scenario.world_width) && std::isfinite(scenario.world_height)) {
+    extent.add(0.0, 0.0);
+    extent.add(scenario.world_width, scenario.world_height);
+  }
+  for (const std::size_t last : shown) {
+    for (std::size_t k = trail_start(result, last); k <= last; ++k) {
+      for (const RobotRecord& robot : result.steps[k].robots) extent.add(robot.pose.x, robot.pose.y);
+      for (const TargetRecord& target : result.steps[k].targets) extent.add(target.truth.x(), target.truth.y());
+    }
+    for (const TargetRecord& target : result.steps[last].targets) {
+      // The ellipse's bounding box: its half-widths are sqrt(χ² P_xx), sqrt(χ² P_yy).
+      const Eigen::Matrix2d& p = target.estimate.covariance;
+      extent.add(target.estimate.mean.x(), target.estimate.mean.y(), std::sqrt(kChiSquare95 * std::max(p(0, 0), 0.0)),
+                 std::sqrt(kChiSquare95 * std::max(p(1, 1), 0.0)));
+    }
+  }
+  // A margin keeps markers, which have a size in pixels, inside the frame.
+  const double margin = 0.04 * std::max({extent.x_hi - extent.x_lo, extent.y_hi - extent.y_lo, 1.0});
+  extent.add(0.5 * (extent.x_lo + extent.x_hi), 0.5 * (extent.y_lo + extent.y_hi),
+             0.5 * (extent.x_hi - extent.x_lo) + margin, 0.5 * (extent.y_hi - extent.y_lo) + margin);
+  return extent;
+}
+
+/// One top view: the state at step `last` and the trails since `first`.
+std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot, std::size_t first, std::size_t last) {
+  const StepRecord& now = result.steps[last];
+  const Scenario& scenario = result.scenario;
+  const double scale = plot.width / (plot.x.hi - plot.x.lo);  // pixels per metre, both axes
+  const auto at = [&](double x, double y) { return Eigen::Vector2d(plot.map_x(x), plot.map_y(y)); };
+  std::ostringstream out;
+  out << "<g class=\"panel\" data-step=\"" << last << "\">\n"
+      << "<text class=\"panel-title\" x=\"" << px(plot.left + plot.width / 2) << "\" y=\"" << px(plot.top - 8)
+      << "\" text-anchor=\"middle\" font-size=\"13\">t = " << general(now.time) << " s</text>\n";
+  if (std::isfinite(scenario.world_width) && std::isfinite(scenario.world_height))
+    out << "<rect class=\"world\" x=\"" << px(plot.map_x(0.0)) << "\" y=\"" << px(plot.map_y(scenario.world_height))
+        << "\" width=\"" << px(scenario.world_width * scale) << "\" height=\"" << px(scenario.world_height * scale)
+        << "\" fill=\"#f6f6f6\" stroke=\"#bdbdbd\"/>\n";
+  out << svg::axes(plot, "x (m)", "y (m)");
+
+  // Trails: targets solid; robots thinner, each piece in the colour the robot had then, so a
+  // change of team shows.
+  for (std::size_t j = 0; j < now.targets.size(); ++j) {
+    std::vector<Eigen::Vector2d> trail;
+    for (std::size_t k = first; k <= last; ++k)
+      if (j < result.steps[k].targets.size()) trail.push_back(at(result.steps[k].targets[j].truth.x(), result.steps[k].targets[j].truth.y()));
+    if (trail.size() > 1)
+      out << "<polyline class=\"target-trail\" points=\"" << points(trail) << "\" fill=\"none\" stroke=\""
+          << colour(static_cast<int>(j)) << "\" stroke-width=\"1.6\" stroke-linejoin=\"round\"/>\n";
+  }
+  for (std::size_t i = 0; i < now.robots.size(); ++i) {
+    std::vector<Eigen::Vector2d> piece;
+    std::string piece_colour;
+    const auto flush = [&] {
+      if (piece.size() > 1)
+        out << "<polyline class=\"robot-trail\" points=\"" << points(piece) << "\" fill=\"none\" stroke=\""
+            << piece_colour << "\" stroke-width=\"1\" stroke-opacity=\"0.7\" stroke-linejoin=\"round\"/>\n";
+    };
+    for (std::size_t k = first; k <= last; ++k) {
+      if (i >= result.steps[k].robots.size()) continue;
+      const RobotRecord& robot = result.steps[k].robots[i];
+      const RobotStyle style = robot_style(robot);
+      const std::string c = std::string_view(style.status) == "assigned" ? style.fill : style.stroke;
+      const Eigen::Vector2d p = at(robot.pose.x, robot.pose.y);
+      if (!piece.empty() && c != piece_colour) {  // the segment into step k has step k's colour
+        const Eigen::Vector2d joint = piece.back();
+        flush();
+        piece = {joint};
+      }
+      piece_colour = c;
+      piece.push_back(p);
+    }
+    flush();
+  }
+
+  // Team lines under the markers they join: member to the estimate it plans on.
+  for (std::size_t j = 0; j < now.targets.size(); ++j) {
+    const TargetRecord& target = now.targets[j];
+    const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
+    for (const int member : target.robots) {
+      const Pose& pose = now.robots[static_cast<std::size_t>(member)].pose;
+      out << "<path class=\"team-line\" d=\"M" << px(plot.map_x(pose.x)) << " " << px(plot.map_y(pose.y)) << "L"
+          << px(e.x()) << " " << px(e.y()) << "\" stroke=\"" << colour(static_cast<int>(j))
+          << "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
+    }
+  }
+  for (std::size_t j = 0; j < now.targets.size(); ++j) {
+    const TargetRecord& target = now.targets[j];
+    const Ellipse ellipse = confidence_ellipse(target.estimate.covariance);
+    const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
+    // The page's y axis points down, so a counter-clockwise angle in the world is clockwise-negative.
+    out << ellipse_shape(e.x(), e.y(), ellipse.major * scale, ellipse.minor * scale,
+                         -ellipse.angle * 180.0 / std::numbers::pi, colour(static_cast<int>(j)))
+        << estimate_cross(e.x(), e.y(), colour(static_cast<int>(j)));
+  }
+  for (std::size_t j = 0; j < now.targets.size(); ++j) {
+    const TargetRecord& target = now.targets[j];
+    const Eigen::Vector2d p = at(target.truth.x(), target.truth.y());
+    const double error = (target.estimate.mean - target.truth).norm();
+    out << target_dot(p.x(), p.y(), colour(static_cast<int>(j)),
+                      "target " + std::to_string(j) + ": error " + general(error) + " m, tr(P) " +
+                          general(target.estimate.covariance.trace()) + " m\u00B2");
+  }
+  for (std::size_t i = 0; i < now.robots.size(); ++i) {
+    const RobotRecord& robot = now.robots[i];
+    const RobotStyle style = robot_style(robot);
+    std::string tooltip = "robot " + std::to_string(i) + ": " + style.status;
+    if (robot.target >= 0) tooltip += " to target " + std::to_string(robot.target);
+    out << robot_shape(plot.map_x(robot.pose.x), plot.map_y(robot.pose.y), -robot.pose.theta, style, tooltip);
+  }
+  out << "</g>\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string render_snapshots_svg(const SimulationResult& result) {
+  validate(result, "render_snapshots_svg");
+  const double trail = result.scenario.outputs.trail_seconds;
+  if (!std::isfinite(trail))
+    throw std::invalid_argument("render_snapshots_svg: outputs.trail_seconds is not finite (" + general(trail) + ")");
+  const std::vector<std::size_t> shown = snapshot_steps(result);
+  const Extent extent = drawn_extent(result, shown);
+
+  // One view for all panels: equal metres per pixel on both axes, the same ticks on both.
+  const double span_x = extent.x_hi - extent.x_lo, span_y = extent.y_hi - extent.y_lo;
+  const double scale = kMapPixels / std::max(span_x, span_y);
+  const double step = svg::nice_step(0.0, std::max(span_x, span_y), static_cast<int>(kMapPixels / 50.0), false);
+  svg::Plot view{.width = span_x * scale, .height = span_y * scale,
+                 .x = svg::linear_scale(extent.x_lo, extent.x_hi, step, false),
+                 .y = svg::linear_scale(extent.y_lo, extent.y_hi, step, false)};
+  const double left = 34.0 + svg::kCharWidth * static_cast<double>(view.y.label_chars()), right = 16.0;
+  const double title_h = 40.0, panel_title_h = 22.0, bottom = 54.0;
+  const std::size_t columns = std::min(shown.size(), kMaxColumns), rows = (shown.size() + columns - 1) / columns;
+  const double cell_w = left + view.width + right, cell_h = panel_title_h + view.height + bottom;
+  const double width = std::max(static_cast<double>(columns) * cell_w, 360.0);
+
+  // Legend below the panels, wrapped to the figure's width; samples are 28 px wide.
+  bool any_failed = false, any_idle = false;
+  for (const std::size_t k : shown) {
+    for (const RobotRecord& robot : result.steps[k].robots) {
+      any_failed = any_failed || robot.status == RobotStatus::failed;
+      any_idle = any_idle || std::string_view(robot_style(robot).status) == "idle";
+    }
+  }
+  const std::string c0 = colour(0);
+  struct Entry {
+    std::string label{};
+    std::string (*sample)(double, double, const std::string&) = nullptr;  // draws at the sample's centre
+  };
+  std::vector<Entry> entries;
+  // Plain functions: the legend samples reuse the panels' shapes.
+  entries.push_back({"robot in a team (its target's colour)", [](double x, double y, const std::string& c) {
+                       return robot_shape(x, y, 0.0, RobotStyle{c, "#1a1a1a", "assigned"}, "");
+                     }});
+  if (any_idle)
+    entries.push_back({"idle robot", [](double x, double y, const std::string&) {
+                         return robot_shape(x, y, 0.0, RobotStyle{"white", kIdleStroke, "idle"}, "");
+                       }});
+  if (any_failed)
+    entries.push_back({"failed robot", [](double x, double y, const std::string&) {
+                         return robot_shape(x, y, 0.0, RobotStyle{kFailedFill, kFailedStroke, "failed"}, "");
+                       }});
+  entries.push_back({"true target position", [](double x, double y, const std::string& c) { return target_dot(x, y, c, ""); }});
+  entries.push_back({"estimate, 95 % ellipse", [](double x, double y, const std::string& c) {
+                       return ellipse_shape(x, y, 12.0, 6.0, 0.0, c) + estimate_cross(x, y, c);
+                     }});
+  entries.push_back({"trail, last " + general(trail) + " s", [](double x, double y, const std::string& c) {
+                       return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
+                              "\" stroke-width=\"1.6\"/>\n";
+                     }});
+  entries.push_back({"team member to estimate", [](double x, double y, const std::string& c) {
+                       return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
+                              "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
+                     }});
+  std::size_t targets = 0;
+  for (const std::size_t k : shown) targets = std::max(targets, result.steps[k].targets.size());
+  std::string legend;
+  double lx = 16.0, ly = title_h + static_cast<double>(rows) * cell_h + 4.0;
+  const auto place = [&](const std::string& label, double extra) {
+    const double w = 28.0 + 8.0 + svg::kCharWidth * static_cast<double>(svg::text_length(label)) + extra;
+    if (lx + w > width - 8.0 && lx > 16.0) lx = 16.0, ly += 22.0;
+    const double x = lx;
+    lx += w + 18.0;
+    return x;
+  };
+  for (const Entry& entry : entries) {
+    const double x = place(entry.label, 0.0);
+    legend += entry.sample(x + 14.0, ly, c0) + svg::legend_text(x + 36.0, ly, entry.label);
+  }
+  if (name_targets(targets)) {
+    lx = 16.0, ly += 22.0;
+    for (std::size_t j = 0; j < targets; ++j) {
+      const std::string label = "target " + std::to_string(j);
+      const double x = place(label, -20.0);
+      legend += target_dot(x + 8.0, ly, colour(static_cast<int>(j)), "") + svg::legend_text(x + 16.0, ly, label);
+    }
+  }
+  const double height = ly + 22.0;
+
+  std::ostringstream out;
+  out << svg::open_document(width, height) << svg::kBackground << "<text class=\"title\" x=\"" << px(width / 2)
+      << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">" << escape(title(result))
+      << "</text>\n";
+  for (std::size_t p = 0; p < shown.size(); ++p) {
+    svg::Plot plot = view;
+    plot.left = static_cast<double>(p % columns) * cell_w + left;
+    plot.top = title_h + static_cast<double>(p / columns) * cell_h + panel_title_h;
+    out << snapshot_panel(result, plot, trail_start(result, shown[p]), shown[p]);
+  }
+  out << "<g class=\"legend\">\n" << legend << "</g>\n</svg>\n";
+  return out.str();
+}
+
+// --- tracking -----------------------------------------------------------------------------------
+
+std::string render_tracking_svg(const SimulationResult& result) {
+  validate(result, "render_tracking_svg");
+  const std::size_t targets = result.steps.front().targets.size();
+  for (std::size_t k = 0; k < result.steps.size(); ++k)
+    if (result.steps[k].targets.size() != targets)
+      throw std::invalid_argument("render_tracking_svg: step " + std::to_string(k) + " has " +
+                                  std::to_string(result.steps[k].targets.size()) + " targets, step 0 has " +
+                                  std::to_string(targets));
+
+  // values[panel][series][k]: series 0..M-1 the targets, M their mean.
+  std::vector<std::vector<std::vector<double>>> values(2, std::vector<std::vector<double>>(targets + 1));
+  for (const StepRecord& step : result.steps) {
+    double trace_sum = 0.0, error_sum = 0.0;
+    for (std::size_t j = 0; j < targets; ++j) {
+      const TargetRecord& target = step.targets[j];
+      const double trace = target.estimate.covariance.trace(), error = (target.estimate.mean - target.truth).norm();
+      values[0][j].push_back(trace);
+      values[1][j].push_back(error);
+      trace_sum += trace;
+      error_sum += error;
+    }
+    if (targets > 0) {
+      values[0][targets].push_back(trace_sum / static_cast<double>(targets));
+      values[1][targets].push_back(error_sum / static_cast<double>(targets));
+    }
+  }
+
+  // Layout: title, two panels of equal height sharing the time axis, legends right of each.
+  const double width = 760.0, title_h = 40.0, panel_h = 190.0, gap = 22.0, bottom = 54.0;
+  const double height = title_h + 2.0 * panel_h + gap + bottom;
+  const std::vector<std::string> means = {"mean over targets", "err_T (mean)"};
+  std::size_t name_chars = std::max(svg::text_length(means[0]), svg::text_length(means[1]));
+  if (!name_targets(targets)) name_chars = std::max(name_chars, svg::text_length("each target"));
+  const double legend_w = 56.0 + svg::kCharWidth * static_cast<double>(name_chars);
+
+  std::vector<svg::Plot> plots(2);
+  for (std::size_t panel = 0; panel < 2; ++panel) {
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    for (const auto& series : values[panel])
+      for (const double v : series) lo = std::min(lo, v), hi = std::max(hi, v);
+    svg::Plot& plot = plots[panel];
+    plot.top = title_h + static_cast<double>(panel) * (panel_h + gap);
+    plot.height = panel_h;
+    plot.inset = 4.0;
+    // A trace that starts decades above where it settles is unreadable on a linear axis.
+    if (panel == 0 && lo > 0.0 && hi / lo > 100.0)
+      plot.y = svg::log_scale(lo, hi, static_cast<int>(panel_h / 28.0));
+    else
+      plot.y = svg::nice_scale(0.0, hi > 0.0 ? hi : 1.0, static_cast<int>(panel_h / 40.0), false, true,
+                               "render_tracking_svg");
+  }
+  const double left =
+      34.0 + svg::kCharWidth * static_cast<double>(std::max(plots[0].y.label_chars(), plots[1].y.label_chars()));
+  const double plot_w = width - left - legend_w;
+  const svg::Scale time = svg::nice_scale(result.steps.front().time, result.steps.back().time,
+                                          static_cast<int>(plot_w / 60.0), false, true, "render_tracking_svg");
+
+  std::ostringstream out;
+  out << svg::open_document(width, height) << svg::kBackground << "<text class=\"title\" x=\"" << px(left + plot_w / 2)
+      << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">" << escape(title(result))
+      << "</text>\n";
+  const std::vector<std::string> y_labels = {"tr(P) (m\u00B2)", "error (m)"};
+  for (std::size_t panel = 0; panel < 2; ++panel) {
+    svg::Plot& plot = plots[panel];
+    plot.left = left;
+    plot.width = plot_w;
+    plot.x = time;
+    out << "<g class=\"panel\">\n"
+        << svg::axes(plot, panel == 1 ? "time (s)" : "", y_labels[panel], panel == 1);
+    for (std::size_t s = 0; s < values[panel].size(); ++s) {
+      std::vector<Eigen::Vector2d> line;
+      for (std::size_t k = 0; k < result.steps.size(); ++k)
+        line.emplace_back(plot.map_x(result.steps[k].time), plot.map_y(values[panel][s][k]));
+      const bool mean = s == targets;
+      out << "<polyline class=\"" << (mean ? "mean-line" : "target-line") << "\" points=\"" << points(line)
+          << "\" fill=\"none\" stroke=\"" << (mean ? kMeanColour : colour(static_cast<int>(s)))
+          << "\" stroke-width=\"" << (mean ? "2.6" : "1.1") << "\" stroke-linejoin=\"round\"><title>"
+          << escape(mean ? means[panel] : "target " + std::to_string(s)) << "</title></polyline>\n";
+    }
+    // Legend: a line sample per target (one for all once colours repeat) and the mean.
+    std::vector<std::pair<std::string, std::string>> entries;  // label, colour
+    if (name_targets(targets))
+      for (std::size_t j = 0; j < targets; ++j) entries.emplace_back("target " + std::to_string(j), colour(static_cast<int>(j)));
+    else
+      entries.emplace_back("each target", colour(0));
+    if (targets > 0) entries.emplace_back(means[panel], kMeanColour);
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      const double ly = plot.top + 10.0 + 18.0 * static_cast<double>(e), lx = plot.right() + 14.0;
+      const bool mean = e + 1 == entries.size() && targets > 0;
+      out << "<path class=\"legend-line\" d=\"M" << px(lx) << " " << px(ly) << "h28\" stroke=\"" << entries[e].second
+          << "\" stroke-width=\"" << (mean ? "2.6" : "1.1") << "\"/>\n"
+          << svg::legend_text(lx + 36, ly, entries[e].first);
+    }
+    out << "</g>\n";
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+}  // namespace mrtt

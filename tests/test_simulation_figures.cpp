@@ -1,0 +1,493 @@
+#include "mrtt/io/simulation_figures.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mrtt {
+namespace {
+
+using Attributes = std::map<std::string, std::string>;
+
+/// A hand-made run: M targets on circles, each followed by a team of n robots driving behind it,
+/// estimates converging on the truth with shrinking, rotated covariances; one idle robot, and one
+/// that fails at step `fail_step`.
+SimulationResult circling(int targets, int team_size, int steps, int fail_step = 40) {
+  SimulationResult result;
+  Scenario& scenario = result.scenario;
+  scenario.name = "circles";
+  scenario.dt = 0.5;
+  scenario.steps = steps;
+  scenario.tracker.team_size = team_size;
+  const int robots = targets * team_size + 2;
+  scenario.robots.resize(static_cast<std::size_t>(robots));
+  scenario.targets.resize(static_cast<std::size_t>(targets));
+  for (int k = 0; k <= steps; ++k) {
+    StepRecord step{.step = k, .time = scenario.dt * k};
+    const double t = step.time;
+    for (int j = 0; j < targets; ++j) {
+      const Eigen::Vector2d centre(4.0 + 6.0 * (j % 3), 5.0 + 7.0 * (j / 3));
+      const double phase = 0.12 * t + j;
+      TargetRecord target;
+      target.truth = centre + 2.5 * Eigen::Vector2d(std::cos(phase), std::sin(phase));
+      target.estimate.mean = target.truth + 0.6 * std::exp(-t / 8.0) * Eigen::Vector2d(1.0, -0.5);
+      const double angle = 0.3 * j + 0.01 * k;
+      Eigen::Matrix2d rotation;
+      rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+      const Eigen::Vector2d variances(2.0 * std::exp(-t / 3.0) + 0.004, 0.8 * std::exp(-t / 3.0) + 0.001);
+      target.estimate.covariance = rotation * variances.asDiagonal() * rotation.transpose();
+      step.targets.push_back(target);
+    }
+    for (int i = 0; i < robots; ++i) {
+      RobotRecord robot;
+      const int j = i / team_size;
+      if (j < targets) {
+        // Behind its target on the circle, side by side when it is a pair.
+        const Eigen::Vector2d centre(4.0 + 6.0 * (j % 3), 5.0 + 7.0 * (j / 3));
+        const double phase = 0.12 * t + j - 0.6, radius = 2.5 + 0.8 * (i % team_size);
+        robot.pose = {centre.x() + radius * std::cos(phase), centre.y() + radius * std::sin(phase),
+                      phase + std::numbers::pi / 2};
+        robot.status = RobotStatus::assigned;
+        robot.target = j;
+        step.targets[static_cast<std::size_t>(j)].robots.push_back(i);
+      } else {
+        // Idle robots drift; the failed one stops where it failed.
+        const bool failed = i == robots - 1 && k >= fail_step;
+        const double moving = failed ? scenario.dt * fail_step : t;
+        robot.pose = {18.0 - 0.05 * moving, 1.0 + (i - robots + 2) * 2.0, std::numbers::pi};
+        if (failed) robot.status = RobotStatus::failed;
+      }
+      step.robots.push_back(robot);
+    }
+    result.steps.push_back(step);
+  }
+  return result;
+}
+
+/// Attributes of every start tag that begins with `start` (e.g. `<path class="robot `).
+std::vector<Attributes> tags(const std::string& xml, const std::string& start) {
+  static const std::regex attribute(R"(([\w:-]+)="([^"]*)\")");
+  std::vector<Attributes> found;
+  for (std::size_t i = xml.find(start); i != std::string::npos; i = xml.find(start, i + 1)) {
+    const std::string tag = xml.substr(i, xml.find('>', i) - i);
+    Attributes attributes;
+    for (std::sregex_iterator m(tag.begin(), tag.end(), attribute), end; m != end; ++m)
+      attributes[(*m)[1]] = (*m)[2];
+    found.push_back(attributes);
+  }
+  return found;
+}
+
+std::size_t count(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t i = text.find(needle); i != std::string::npos; i = text.find(needle, i + 1)) ++n;
+  return n;
+}
+
+/// The contents of every `<g class="panel"...>...</g>` (panels hold no nested groups).
+std::vector<std::string> panels(const std::string& svg) {
+  std::vector<std::string> found;
+  for (std::size_t i = svg.find("<g class=\"panel\""); i != std::string::npos; i = svg.find("<g class=\"panel\"", i + 1))
+    found.push_back(svg.substr(i, svg.find("</g>", i) - i));
+  return found;
+}
+
+/// The text of every `<text class="cls" ...>...</text>`, with the tag's attributes.
+std::vector<std::pair<Attributes, std::string>> texts(const std::string& xml, const std::string& cls) {
+  std::vector<std::pair<Attributes, std::string>> found;
+  const std::string start = "<text class=\"" + cls + "\"";
+  const std::vector<Attributes> attributes = tags(xml, start);
+  std::size_t n = 0;
+  for (std::size_t i = xml.find(start); i != std::string::npos; i = xml.find(start, i + 1)) {
+    const std::size_t open = xml.find('>', i) + 1;
+    found.emplace_back(attributes[n++], xml.substr(open, xml.find("</text>", open) - open));
+  }
+  return found;
+}
+
+/// Pixel position as a linear function of data value along one axis, from its tick labels.
+struct AxisMap {
+  double offset = 0.0, scale = 0.0;  ///< pixel = offset + scale · value
+  double pixel(double value) const { return offset + scale * value; }
+  double value(double pixel) const { return (pixel - offset) / scale; }
+};
+
+AxisMap axis_map(const std::string& svg, const std::string& cls, const std::string& coordinate) {
+  const auto ticks = texts(svg, cls);
+  EXPECT_GE(ticks.size(), 2U) << cls;
+  if (ticks.size() < 2) return {};
+  const double v0 = std::stod(ticks.front().second), v1 = std::stod(ticks.back().second);
+  const double p0 = std::stod(ticks.front().first.at(coordinate)), p1 = std::stod(ticks.back().first.at(coordinate));
+  const double scale = (p1 - p0) / (v1 - v0);
+  return {p0 - scale * v0, scale};
+}
+
+std::vector<std::pair<double, double>> polyline_points(const std::string& points) {
+  std::vector<std::pair<double, double>> parsed;
+  std::istringstream in(points);
+  for (std::string pair; in >> pair;) {
+    const std::size_t comma = pair.find(',');
+    parsed.emplace_back(std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1)));
+  }
+  return parsed;
+}
+
+/// The numbers of an SVG path's d attribute (M/L/l/m/h/Z commands only in these figures).
+std::vector<double> path_numbers(const std::string& d) {
+  std::vector<double> values;
+  static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
+  for (std::sregex_iterator m(d.begin(), d.end(), number), end; m != end; ++m) values.push_back(std::stod(m->str()));
+  return values;
+}
+
+std::string message(const std::function<void()>& render) {
+  try {
+    render();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "no exception";
+}
+
+/// Eigenvalues of a symmetric 2x2 matrix, larger first, by the closed form.
+std::pair<double, double> eigenvalues(const Eigen::Matrix2d& p) {
+  const double mean = 0.5 * (p(0, 0) + p(1, 1));
+  const double radius = std::hypot(0.5 * (p(0, 0) - p(1, 1)), p(0, 1));
+  return {mean + radius, mean - radius};
+}
+
+TEST(SnapshotsSvg, OnePanelPerDistinctSnapshotStep) {
+  SimulationResult result = circling(3, 1, 150);  // t = 0 .. 75 s
+  // 30.1 s is nearest to the 30 s step again, -5 s clamps to 0, 1000 s to the last step.
+  result.scenario.outputs.snapshot_times = {0.0, 30.0, 30.1, 60.0, 1000.0, -5.0};
+  const std::string svg = render_snapshots_svg(result);
+  const auto found = tags(svg, "<g class=\"panel\"");
+  ASSERT_EQ(found.size(), 4U);
+  EXPECT_EQ(found[0].at("data-step"), "0");
+  EXPECT_EQ(found[1].at("data-step"), "60");
+  EXPECT_EQ(found[2].at("data-step"), "120");
+  EXPECT_EQ(found[3].at("data-step"), "150");
+  std::vector<std::string> titles;
+  for (const auto& [attributes, text] : texts(svg, "panel-title")) titles.push_back(text);
+  EXPECT_EQ(titles, (std::vector<std::string>{"t = 0 s", "t = 30 s", "t = 60 s", "t = 75 s"}));
+
+  result.scenario.outputs.snapshot_times.clear();  // no times: the final state
+  EXPECT_EQ(tags(render_snapshots_svg(result), "<g class=\"panel\"")[0].at("data-step"), "150");
+}
+
+TEST(SnapshotsSvg, PanelsDrawEveryRobotTargetEllipseAndTeamMember) {
+  for (const int team_size : {1, 2}) {
+    SimulationResult result = circling(4, team_size, 150);
+    result.scenario.outputs.snapshot_times = {0.0, 30.0, 60.0};
+    const std::string svg = render_snapshots_svg(result);
+    const std::vector<std::string> shown = panels(svg);
+    ASSERT_EQ(shown.size(), 3U);
+    const int steps[] = {0, 60, 120};
+    for (std::size_t p = 0; p < shown.size(); ++p) {
+      const StepRecord& step = result.steps[static_cast<std::size_t>(steps[p])];
+      const std::string& panel = shown[p];
+      std::map<std::string, std::size_t> status;
+      for (const RobotRecord& robot : step.robots)
+        ++status[robot.status == RobotStatus::assigned ? "assigned" : robot.status == RobotStatus::idle ? "idle" : "failed"];
+      std::size_t members = 0;
+      for (const TargetRecord& target : step.targets) members += target.robots.size();
+      SCOPED_TRACE("team size " + std::to_string(team_size) + ", panel " + std::to_string(p));
+      EXPECT_EQ(count(panel, "<path class=\"robot "), step.robots.size());
+      for (const char* kind : {"assigned", "idle", "failed"})
+        EXPECT_EQ(count(panel, std::string("<path class=\"robot ") + kind + "\""), status[kind]) << kind;
+      EXPECT_EQ(count(panel, "<path class=\"failed-cross\""), status["failed"]);
+      EXPECT_EQ(count(panel, "<circle class=\"target\""), step.targets.size());
+      EXPECT_EQ(count(panel, "<ellipse class=\"ellipse\""), step.targets.size());
+      EXPECT_EQ(count(panel, "<path class=\"estimate\""), step.targets.size());
+      EXPECT_EQ(count(panel, "<path class=\"team-line\""), members);
+      EXPECT_EQ(members, static_cast<std::size_t>(4 * team_size));
+    }
+    EXPECT_EQ(count(shown[0], "failed"), 0U);  // robot 9 fails at step 40
+    EXPECT_GT(count(shown[1], "failed"), 0U);
+  }
+}
+
+TEST(SnapshotsSvg, TeamsShareTheirTargetsColourAndTargetsDiffer) {
+  SimulationResult result = circling(5, 2, 60);
+  result.scenario.outputs.snapshot_times = {20.0};
+  const std::string panel = panels(render_snapshots_svg(result)).at(0);
+  const auto dots = tags(panel, "<circle class=\"target\"");
+  const auto robots = tags(panel, "<path class=\"robot ");
+  const StepRecord& step = result.steps.back();
+  ASSERT_EQ(dots.size(), 5U);
+  ASSERT_EQ(robots.size(), step.robots.size());
+  for (std::size_t j = 0; j < dots.size(); ++j)
+    for (std::size_t other = 0; other < j; ++other) EXPECT_NE(dots[j].at("fill"), dots[other].at("fill"));
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const RobotRecord& robot = step.robots[i];
+    if (robot.status == RobotStatus::assigned)
+      EXPECT_EQ(robots[i].at("fill"), dots[static_cast<std::size_t>(robot.target)].at("fill")) << "robot " << i;
+    else
+      EXPECT_TRUE(std::none_of(dots.begin(), dots.end(), [&](const Attributes& d) { return d.at("fill") == robots[i].at("fill"); }))
+          << "robot " << i << " is in no team";
+  }
+  const auto lines = tags(panel, "<path class=\"team-line\"");
+  ASSERT_EQ(lines.size(), 10U);
+  for (std::size_t l = 0; l < lines.size(); ++l) EXPECT_EQ(lines[l].at("stroke"), dots[l / 2].at("fill"));
+}
+
+TEST(SnapshotsSvg, EllipseSemiAxesAreSqrtChiSquareTimesEigenvalues) {
+  SimulationResult result = circling(2, 1, 0);
+  Eigen::Matrix2d rotated;
+  const double angle = std::numbers::pi / 6;  // 30°
+  rotated << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  rotated = rotated * Eigen::Vector2d(2.0, 0.5).asDiagonal() * rotated.transpose();
+  result.steps[0].targets[0].estimate.covariance << 4.0, 0.0, 0.0, 1.0;
+  result.steps[0].targets[1].estimate.covariance = rotated;
+  const std::string svg = render_snapshots_svg(result);
+  const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
+  ASSERT_GT(x.scale, 0.0);
+  EXPECT_NEAR(y.scale, -x.scale, 1e-3 * x.scale) << "equal aspect ratio, y up";
+  const auto ellipses = tags(panels(svg).at(0), "<ellipse class=\"ellipse\"");
+  ASSERT_EQ(ellipses.size(), 2U);
+  const double tolerance = 0.02 / x.scale;  // pixel coordinates have two decimals
+  for (std::size_t j = 0; j < 2; ++j) {
+    const TargetRecord& target = result.steps[0].targets[j];
+    const auto [major, minor] = eigenvalues(target.estimate.covariance);
+    EXPECT_NEAR(std::stod(ellipses[j].at("rx")) / x.scale, std::sqrt(5.991 * major), tolerance) << j;
+    EXPECT_NEAR(std::stod(ellipses[j].at("ry")) / x.scale, std::sqrt(5.991 * minor), tolerance) << j;
+    EXPECT_NEAR(x.value(std::stod(ellipses[j].at("cx"))), target.estimate.mean.x(), tolerance);
+    EXPECT_NEAR(y.value(std::stod(ellipses[j].at("cy"))), target.estimate.mean.y(), tolerance);
+  }
+  // On the page y points down: the major axis at +30° in the world is rotated by -30°.
+  const std::string& transform = ellipses[1].at("transform");
+  const double drawn = std::stod(transform.substr(transform.find('(') + 1));
+  EXPECT_NEAR(std::remainder(drawn + 30.0, 180.0), 0.0, 1e-2) << transform;
+  EXPECT_NEAR(std::remainder(std::stod(ellipses[0].at("transform").substr(7)), 180.0), 0.0, 1e-2);
+}
+
+TEST(SnapshotsSvg, RobotsPointAlongTheirHeadingAndSitAtTheirPosition) {
+  SimulationResult result = circling(3, 1, 10);
+  const std::vector<double> headings = {0.0, 1.0, -2.5, std::numbers::pi};
+  for (std::size_t i = 0; i < headings.size(); ++i) result.steps.back().robots[i].pose.theta = headings[i];
+  result.scenario.outputs.snapshot_times = {100.0};
+  const std::string svg = render_snapshots_svg(result);
+  const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
+  const auto robots = tags(panels(svg).at(0), "<path class=\"robot ");
+  ASSERT_EQ(robots.size(), result.steps.back().robots.size());
+  for (std::size_t i = 0; i < headings.size(); ++i) {
+    const std::vector<double> v = path_numbers(robots[i].at("d"));  // tip, then the two back corners
+    ASSERT_EQ(v.size(), 6U);
+    const double forward_x = v[0] - 0.5 * (v[2] + v[4]), forward_y = v[1] - 0.5 * (v[3] + v[5]);
+    EXPECT_NEAR(std::remainder(std::atan2(-forward_y, forward_x) - headings[i], 2 * std::numbers::pi), 0.0, 1e-2) << i;
+    const Pose& pose = result.steps.back().robots[i].pose;
+    EXPECT_NEAR(x.value((v[0] + v[2] + v[4]) / 3.0), pose.x, 4.0 / x.scale) << "centre, within a few pixels";
+    EXPECT_NEAR(y.value((v[1] + v[3] + v[5]) / 3.0), pose.y, 4.0 / x.scale);
+  }
+}
+
+TEST(SnapshotsSvg, TrailsCoverTheLastTrailSeconds) {
+  SimulationResult result = circling(2, 1, 100);
+  result.scenario.outputs.snapshot_times = {0.0, 30.0};
+  result.scenario.outputs.trail_seconds = 10.0;  // 21 steps of 0.5 s
+  std::vector<std::string> shown = panels(render_snapshots_svg(result));
+  ASSERT_EQ(shown.size(), 2U);
+  EXPECT_EQ(count(shown[0], "-trail\""), 0U) << "nothing behind t = 0";
+  const auto trails = tags(shown[1], "<polyline class=\"target-trail\"");
+  ASSERT_EQ(trails.size(), 2U);
+  for (const auto& trail : trails) EXPECT_EQ(polyline_points(trail.at("points")).size(), 21U);
+  EXPECT_EQ(count(shown[1], "<polyline class=\"robot-trail\""), result.steps[60].robots.size());
+  // The last robot fails at step 40 (t = 20 s): its trail up to t = 22 s changes colour there,
+  // in two pieces that meet.
+  result.scenario.outputs.snapshot_times = {22.0};
+  const auto pieces = tags(panels(render_snapshots_svg(result)).at(0), "<polyline class=\"robot-trail\"");
+  ASSERT_EQ(pieces.size(), result.steps[44].robots.size() + 1);
+  const auto before = polyline_points(pieces[pieces.size() - 2].at("points")), after = polyline_points(pieces.back().at("points"));
+  EXPECT_EQ(before.size() + after.size(), 21U + 1U);
+  EXPECT_EQ(before.back(), after.front());
+  EXPECT_NE(pieces[pieces.size() - 2].at("stroke"), pieces.back().at("stroke"));
+  result.scenario.outputs.trail_seconds = 0.0;
+  shown = panels(render_snapshots_svg(result));
+  ASSERT_EQ(shown.size(), 1U);
+  EXPECT_EQ(count(shown[0], "-trail\""), 0U) << "no trails when trail_seconds is 0";
+}
+
+TEST(SnapshotsSvg, ViewCoversTheWorldAndEverythingDrawn) {
+  SimulationResult result = circling(2, 1, 4);
+  result.steps.back().robots[0].pose.x = -7.0;                     // outside the 20 m world
+  result.steps.back().targets[1].estimate.covariance *= 40.0;      // a wide ellipse
+  result.scenario.outputs.snapshot_times = {0.0, 2.0};
+  const std::string svg = render_snapshots_svg(result);
+  const auto frames = tags(svg, "<rect class=\"plot-area\"");
+  ASSERT_EQ(frames.size(), 2U);
+  const auto worlds = tags(svg, "<rect class=\"world\"");
+  ASSERT_EQ(worlds.size(), 2U);
+  EXPECT_EQ(frames[0].at("width"), frames[1].at("width"));
+  const auto inside = [](const Attributes& outer, double x, double y) {
+    const double left = std::stod(outer.at("x")), top = std::stod(outer.at("y"));
+    return x >= left && x <= left + std::stod(outer.at("width")) && y >= top && y <= top + std::stod(outer.at("height"));
+  };
+  const std::vector<std::string> shown = panels(svg);
+  for (std::size_t p = 0; p < 2; ++p) {
+    const Attributes& world = worlds[p];
+    EXPECT_TRUE(inside(frames[p], std::stod(world.at("x")), std::stod(world.at("y"))));
+    EXPECT_TRUE(inside(frames[p], std::stod(world.at("x")) + std::stod(world.at("width")),
+                       std::stod(world.at("y")) + std::stod(world.at("height"))));
+    for (const auto& robot : tags(shown[p], "<path class=\"robot ")) {
+      const std::vector<double> v = path_numbers(robot.at("d"));
+      for (std::size_t c = 0; c < v.size(); c += 2) EXPECT_TRUE(inside(frames[p], v[c], v[c + 1])) << robot.at("d");
+    }
+    for (const auto& ellipse : tags(shown[p], "<ellipse class=\"ellipse\"")) {
+      const double cx = std::stod(ellipse.at("cx")), cy = std::stod(ellipse.at("cy"));
+      const double rx = std::stod(ellipse.at("rx")), ry = std::stod(ellipse.at("ry"));
+      const std::string& transform = ellipse.at("transform");
+      const double angle = std::stod(transform.substr(transform.find('(') + 1)) * std::numbers::pi / 180.0;
+      for (int u = 0; u < 72; ++u) {  // the outline, rotated like SVG does
+        const double a = rx * std::cos(u * std::numbers::pi / 36), b = ry * std::sin(u * std::numbers::pi / 36);
+        const double x = cx + a * std::cos(angle) - b * std::sin(angle), y = cy + a * std::sin(angle) + b * std::cos(angle);
+        EXPECT_TRUE(inside(frames[p], x, y) || inside(frames[p], x - 0.05, y - 0.05) || inside(frames[p], x + 0.05, y + 0.05))
+            << "panel " << p << " ellipse point " << x << ", " << y;
+      }
+    }
+  }
+  const AxisMap x = axis_map(shown[0], "tick-x", "x");
+  EXPECT_LE(x.value(std::stod(frames[0].at("x"))), -7.0);
+}
+
+TEST(TrackingSvg, OneLinePerTargetPlusTheMeanInEachPanel) {
+  const SimulationResult result = circling(3, 2, 80);
+  const std::string svg = render_tracking_svg(result);
+  const std::vector<std::string> shown = panels(svg);
+  ASSERT_EQ(shown.size(), 2U);
+  for (const std::string& panel : shown) {
+    EXPECT_EQ(count(panel, "<polyline class=\"target-line\""), 3U);
+    EXPECT_EQ(count(panel, "<polyline class=\"mean-line\""), 1U);
+    for (const auto& line : tags(panel, "<polyline "))
+      EXPECT_EQ(polyline_points(line.at("points")).size(), result.steps.size());
+  }
+  std::vector<std::string> labels;
+  for (const auto& [attributes, text] : texts(svg, "y-label")) labels.push_back(text);
+  EXPECT_EQ(labels, (std::vector<std::string>{"tr(P) (m\u00B2)", "error (m)"}));
+  ASSERT_EQ(texts(svg, "x-label").size(), 1U);
+  EXPECT_EQ(texts(svg, "x-label")[0].second, "time (s)");
+  EXPECT_EQ(texts(svg, "title")[0].second, "circles \u2014 greedy, team size 2");
+}
+
+TEST(TrackingSvg, ErrorPanelPlotsTheEstimationErrorAndItsMean) {
+  const SimulationResult result = circling(3, 1, 40);
+  const std::string bottom = panels(render_tracking_svg(result)).at(1);
+  const AxisMap t = axis_map(bottom, "tick-x", "x"), e = axis_map(bottom, "tick-y", "y");
+  const auto lines = tags(bottom, "<polyline ");
+  ASSERT_EQ(lines.size(), 4U);
+  const double tolerance = 0.02 / -e.scale;
+  for (std::size_t s = 0; s < 4; ++s) {
+    const auto drawn = polyline_points(lines[s].at("points"));
+    for (std::size_t k = 0; k < result.steps.size(); k += 7) {
+      double expected = 0.0;
+      for (const TargetRecord& target : result.steps[k].targets) {
+        const double error = (target.estimate.mean - target.truth).norm();
+        expected += s == 3 ? error / 3.0 : 0.0;
+      }
+      if (s < 3) expected = (result.steps[k].targets[s].estimate.mean - result.steps[k].targets[s].truth).norm();
+      EXPECT_NEAR(t.value(drawn[k].first), result.steps[k].time, 0.02 / t.scale);
+      EXPECT_NEAR(e.value(drawn[k].second), expected, tolerance) << "series " << s << ", step " << k;
+    }
+  }
+}
+
+TEST(TrackingSvg, TraceUsesALogAxisWhenItFallsByDecades) {
+  // circling's traces fall from 2.8 to 0.005: a log axis with equally spaced powers of ten.
+  const std::string top = panels(render_tracking_svg(circling(2, 1, 60))).at(0);
+  const auto ticks = texts(top, "tick-y");
+  ASSERT_GE(ticks.size(), 3U);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const double value = std::stod(ticks[i].second);
+    EXPECT_NEAR(std::log10(value), std::round(std::log10(value)), 1e-9) << ticks[i].second;
+    if (i >= 2) {
+      EXPECT_NEAR(std::stod(ticks[i].first.at("y")) - std::stod(ticks[i - 1].first.at("y")),
+                  std::stod(ticks[i - 1].first.at("y")) - std::stod(ticks[i - 2].first.at("y")), 0.02);
+    }
+  }
+  EXPECT_EQ(ticks.front().second, "0.001");
+  EXPECT_EQ(ticks.back().second, "10");
+  // A trace that stays within a factor of 100 keeps the linear axis from 0.
+  SimulationResult steady = circling(2, 1, 4);
+  const std::string linear = panels(render_tracking_svg(steady)).at(0);
+  EXPECT_EQ(texts(linear, "tick-y").front().second, "0");
+}
+
+TEST(Figures, NonFiniteOrInconsistentInputThrowsNamingTheStep) {
+  SimulationResult result = circling(3, 1, 20);
+  result.steps[7].targets[1].estimate.covariance(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
+            "render_snapshots_svg: step 7, target 1: covariance is not finite");
+  EXPECT_EQ(message([&] { render_tracking_svg(result); }),
+            "render_tracking_svg: step 7, target 1: covariance is not finite");
+  result = circling(3, 1, 20);
+  result.steps[3].robots[2].pose.x = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(message([&] { render_tracking_svg(result); }), "render_tracking_svg: step 3, robot 2: pose.x is not finite (inf)");
+  result = circling(3, 1, 20);
+  result.steps[12].targets[0].truth.y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
+            "render_snapshots_svg: step 12, target 0: truth.y is not finite (nan)");
+  result = circling(3, 1, 20);
+  result.steps[5].targets[2].robots.push_back(99);
+  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
+            "render_snapshots_svg: step 5, target 2: team robot 99 out of range");
+  result = circling(3, 1, 20);
+  result.steps[9].targets.pop_back();
+  result.steps[9].robots[2].target = -1;
+  EXPECT_EQ(message([&] { render_tracking_svg(result); }), "render_tracking_svg: step 9 has 2 targets, step 0 has 3");
+  result = circling(3, 1, 20);
+  result.scenario.outputs.snapshot_times = {0.0, std::numeric_limits<double>::quiet_NaN()};
+  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
+            "render_snapshots_svg: outputs.snapshot_times[1] is not finite (nan)");
+  EXPECT_EQ(message([&] { render_tracking_svg(SimulationResult{}); }), "render_tracking_svg: the result has no steps");
+}
+
+TEST(Figures, EscapeTheScenarioName) {
+  SimulationResult result = circling(2, 1, 10);
+  result.scenario.name = "a<b & \"c\">";
+  for (const std::string& svg : {render_snapshots_svg(result), render_tracking_svg(result)}) {
+    EXPECT_EQ(svg.find("a<b"), std::string::npos);
+    EXPECT_NE(svg.find(">a&lt;b &amp; &quot;c&quot;&gt; \u2014 greedy, team size 1</text>"), std::string::npos);
+  }
+}
+
+TEST(Figures, DocumentsAreWellFormedSvg) {
+  SimulationResult result = circling(4, 2, 150);
+  result.scenario.name = "x < y & 'z'";
+  const std::vector<std::pair<std::string, std::string>> documents = {
+      {"snapshots", render_snapshots_svg(result)}, {"tracking", render_tracking_svg(result)}};
+  for (const auto& [name, svg] : documents) {
+    EXPECT_TRUE(svg.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\""));
+    const Attributes root = tags(svg, "<svg ").at(0);
+    EXPECT_EQ(root.at("viewBox"), "0 0 " + root.at("width") + " " + root.at("height"));
+    EXPECT_TRUE(svg.ends_with("</svg>\n"));
+  }
+  EXPECT_EQ(render_snapshots_svg(result), documents[0].second) << "deterministic";
+  EXPECT_EQ(render_tracking_svg(result), documents[1].second);
+#ifdef MRTT_XMLLINT
+  for (const auto& [name, svg] : documents) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("mrtt-figures-" + std::to_string(::getpid()) + "-" + name + ".svg");
+    std::ofstream(path) << svg;
+    EXPECT_EQ(std::system((std::string(MRTT_XMLLINT) + " --noout " + path.string()).c_str()), 0) << name;
+    std::filesystem::remove(path);
+  }
+#else
+  GTEST_SKIP() << "xmllint was not found when configuring (Debian: libxml2-utils)";
+#endif
+}
+
+}  // namespace
+}  // namespace mrtt
