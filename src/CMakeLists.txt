@@ -19,12 +19,30 @@ add_library(mrtt
   assign/set_packing.cpp
   assign/solve.cpp
   experiment/compare.cpp
+  sim/scenario.cpp
+  sim/scenario_yaml.cpp
+  sim/scenario_json.cpp
+  sim/simulator.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/sim/builtin_scenarios.cpp
   io/comparison_files.cpp
   io/instance_json.cpp
   io/svg_chart.cpp
+  io/svg_writer.cpp
+  io/simulation_figures.cpp
   io/output_file.cpp
+  io/simulation_files.cpp
+  io/replay_html.cpp
 )
 add_library(mrtt::mrtt ALIAS mrtt)
+
+# The shipped scenarios, compiled in (regenerated when a scenario file changes).
+file(GLOB mrtt_scenarios CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sim/builtin_scenarios.cpp
+  COMMAND ${CMAKE_COMMAND} "-DSCENARIOS=${mrtt_scenarios}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/sim/builtin_scenarios.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenarios.cmake
+  DEPENDS ${mrtt_scenarios} ${PROJECT_SOURCE_DIR}/cmake/embed_scenarios.cmake
+  COMMENT "Embedding scenarios/*.yaml" VERBATIM)
 target_include_directories(mrtt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -32,6 +50,6 @@ target_include_directories(mrtt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(mrtt PUBLIC cxx_std_20)
 target_link_libraries(mrtt
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::CBC $<BUILD_INTERFACE:mrtt_warnings>)
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp PkgConfig::CBC $<BUILD_INTERFACE:mrtt_warnings>)
 set_target_properties(mrtt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                       EXPORT_NAME mrtt)

@@ -6,7 +6,8 @@ set(MRTT_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
 
 # One test program per module.
 set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instance_json random_instance svg_chart
-               output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare)
+               output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare replay_html simulation_figures
+               scenario simulator simulation_files)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()
@@ -19,6 +20,23 @@ foreach(name IN LISTS mrtt_tests)
   target_compile_definitions(test_${name} PRIVATE MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The SVG figures are also checked by a real XML parser, when one is installed.
+find_program(MRTT_XMLLINT xmllint)
+if(MRTT_XMLLINT)
+  target_compile_definitions(test_svg_chart PRIVATE MRTT_XMLLINT="${MRTT_XMLLINT}")
+  target_compile_definitions(test_simulation_figures PRIVATE MRTT_XMLLINT="${MRTT_XMLLINT}")
+else()
+  message(WARNING "xmllint not found (Debian: libxml2-utils): the SVG well-formedness checks are skipped")
+endif()
+
+# The replay page's self-check runs in headless Chromium (Debian package chromium).
+find_program(MRTT_CHROMIUM NAMES chromium chromium-browser)
+if(MRTT_CHROMIUM)
+  target_compile_definitions(test_replay_html PRIVATE MRTT_CHROMIUM="${MRTT_CHROMIUM}")
+else()
+  message(WARNING "chromium not found: the replay page's headless browser test is not built")
+endif()
 
 if(MRTT_BUILD_APPS)
   add_executable(test_cli test_cli.cpp)

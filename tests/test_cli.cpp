@@ -34,9 +34,11 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CommandResult mrtt(const std::string& arguments) const {
+  /// Runs `mrtt arguments`, in `working_directory` when one is given.
+  CommandResult mrtt(const std::string& arguments, const fs::path& working_directory = {}) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string(MRTT_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    std::string command = std::string(MRTT_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    if (!working_directory.empty()) command = "cd '" + working_directory.string() + "' && " + command;
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::slurp(out), test::slurp(err)};
   }
@@ -198,6 +200,65 @@ TEST_F(Cli, NeverOverwritesWithoutForce) {
   EXPECT_EQ(test::slurp(existing), "precious");
   EXPECT_EQ(mrtt("random-instance --robots 2 --targets 1 --team-size 1 --force -o " + existing.string()).exit_code, 0);
   EXPECT_NO_THROW(read_instance_json(existing));
+}
+
+TEST_F(Cli, SimulateWithoutArgumentsRunsThePaperScenarioIntoOut) {
+  const CommandResult run = mrtt("simulate --steps 20", dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const fs::path out = dir_ / "out" / "simulate" / "paper-sufficient";
+  EXPECT_NE(run.out.find(out.lexically_relative(dir_).string()), std::string::npos) << "says where the outputs are:\n" << run.out;
+  for (const char* file : {"steps.csv", "robots.csv", "summary.json", "snapshots.svg", "tracking.svg", "replay.html"})
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+  const json summary = json::parse(test::slurp(out / "summary.json"));
+  EXPECT_EQ(summary["steps"], 20);
+  EXPECT_EQ(summary["scenario"]["robots"].size(), 4U);
+
+  // A second run refuses the now non-empty directory, and replaces the outputs with --force.
+  const std::string steps = test::slurp(out / "steps.csv");
+  const CommandResult again = mrtt("simulate --steps 20 --seed 5 --out " + out.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(test::slurp(out / "steps.csv"), steps);
+  ASSERT_EQ(mrtt("simulate --steps 20 --seed 5 --force --out " + out.string()).exit_code, 0);
+  EXPECT_NE(test::slurp(out / "steps.csv"), steps);
+}
+
+TEST_F(Cli, SimulateAScenarioFileWithOverrides) {
+  const fs::path scenario = write("pair.yaml", R"(name: pair
+robots: {count: 4, sensor: range}
+targets:
+  - {motion: circular, center: [10, 10], turn_rate: 0.2, speed: 1.2, phase: 0}
+  - {motion: random_walk, position: [5, 5]}
+tracker: {team_size: 2}
+)");
+  const CommandResult run = mrtt("simulate " + scenario.string() + " --algorithm random --steps 7 --threads 2 --out " +
+                                 (dir_ / "run").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json summary = json::parse(test::slurp(dir_ / "run" / "summary.json"));
+  EXPECT_EQ(summary["scenario_name"], "pair");
+  EXPECT_EQ(summary["algorithm"], "random");
+  EXPECT_EQ(summary["steps"], 7);
+}
+
+TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
+  const std::map<std::string, std::string> cases = {
+      {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: random_walk, position: [5, 5]}]\ndt: fast\n", "bad.yaml:3"},
+      {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: random_walk, position: [5, 5]}]\nspeed: 3\n", "speed"},
+      {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: orbit, position: [5, 5]}]\n", "orbit"},
+      {"robots: [{pose: [1, 2]}]\ntargets: [{motion: random_walk, position: [5, 5]}]\n", "pose"},
+      {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: random_walk, position: [5, 5]}\n", "bad.yaml:"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const fs::path scenario = write("bad.yaml", yaml);
+    const CommandResult run = mrtt("simulate " + scenario.string() + " --out " + (dir_ / "never").string());
+    EXPECT_EQ(run.exit_code, 2) << yaml;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << yaml << "\n" << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "never")) << "nothing written for a bad scenario";
+  }
+  const CommandResult unknown = mrtt("simulate no-such-scenario");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("paper-limited"), std::string::npos) << "lists the shipped scenarios:\n" << unknown.err;
+  EXPECT_EQ(mrtt("simulate --algorithm magic").exit_code, 2);
 }
 
 }  // namespace

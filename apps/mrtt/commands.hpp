@@ -20,6 +20,7 @@ Subcommand add_solve_command(CLI::App& app);
 Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
+Subcommand add_simulate_command(CLI::App& app);
 
 /// --sensor: "default" (empty: by team size), "mixed", or one sensor kind.
 std::vector<SensorKind> sensor_choice(const std::string& name);

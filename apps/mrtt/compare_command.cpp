@@ -1,12 +1,10 @@
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
+#include "progress_bar.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/io/comparison_files.hpp"
 
@@ -66,29 +64,6 @@ Shard parse_shard(const std::string& text) {
   return {index, count};
 }
 
-/// A progress bar with an ETA on stderr, only when it is a terminal.
-class ProgressBar {
- public:
-  ProgressBar() : active_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
-  ~ProgressBar() {
-    if (active_ && drawn_) std::cerr << '\n';
-  }
-  void operator()(int done, int total) {
-    if (!active_) return;
-    drawn_ = true;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
-    const int width = 30, filled = total > 0 ? width * done / total : width;
-    std::fprintf(stderr, "\r[%s%s] %d/%d trials, ETA %.0f s ", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total, eta);
-  }
-
- private:
-  bool active_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point start_;
-};
-
 int run_compare(CompareArguments& args, const CLI::App& command) {
   CompareOptions options = args.options;
   if (!args.preset.empty()) {
@@ -112,7 +87,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<ComparisonRow> rows;
   {
-    ProgressBar progress;
+    ProgressBar progress("trials");
     rows = run_comparison(options, std::ref(progress));
   }
   write_comparison(args.out, {options, rows}, args.force);

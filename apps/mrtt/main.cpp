@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("mrtt ") + MRTT_VERSION);
   app.require_subcommand(1);
   const Subcommand subcommands[] = {add_solve_command(app), add_random_instance_command(app), add_compare_command(app),
-                                    add_compare_merge_command(app)};
+                                    add_compare_merge_command(app), add_simulate_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

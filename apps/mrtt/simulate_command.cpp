@@ -1,0 +1,92 @@
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/sim/simulator.hpp"
+#include "progress_bar.hpp"
+
+namespace mrtt::cli {
+
+namespace {
+
+struct SimulateArguments {
+  std::string scenario = "paper-sufficient";
+  std::string out;
+  std::string algorithm;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> steps;
+  int threads = 1;
+  bool force = false;
+};
+
+/// "bearing-pairs, failures, ...": the shipped scenarios, for help and error messages.
+std::string shipped_scenarios() {
+  std::string names;
+  for (const std::string_view name : builtin_scenario_names()) {
+    if (!names.empty()) names += ", ";
+    names += name;
+  }
+  return names;
+}
+
+/// A file path, or the name of a shipped scenario when no such file exists.
+Scenario read_scenario(const SimulateArguments& args, const ScenarioOverrides& overrides) {
+  if (std::filesystem::exists(args.scenario)) return load_scenario(args.scenario, overrides);
+  if (const auto yaml = builtin_scenario(args.scenario)) return parse_scenario(*yaml, args.scenario, overrides);
+  throw InvalidInput(args.scenario, "no such file, and not a shipped scenario (" + shipped_scenarios() + ")");
+}
+
+int run_simulate(const SimulateArguments& args) {
+  ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
+  if (!args.algorithm.empty()) {
+    overrides.algorithm = parse_algorithm(args.algorithm);
+    if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
+  }
+  const Scenario scenario = read_scenario(args, overrides);
+  const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
+  // Refuse before simulating, so a long run is not lost to an occupied directory.
+  if (!args.force && std::filesystem::exists(out) &&
+      (!std::filesystem::is_directory(out) || !std::filesystem::is_empty(out)))
+    throw InvalidInput(out.string(), "exists and is not an empty directory (use --force to replace the outputs in it)");
+
+  SimulationResult result;
+  {
+    ProgressBar progress("steps");
+    result = simulate(scenario, {.threads = args.threads, .progress = std::ref(progress)});
+  }
+  const SimulationSummary summary = summarize(result);
+  const auto files = write_simulation_files(result, out, args.force);
+  std::cout << scenario.name << ": " << scenario.robots.size() << " robots, " << scenario.targets.size()
+            << " targets, team size " << scenario.tracker.team_size << ", " << to_string(scenario.tracker.algorithm)
+            << ", " << scenario.steps << " steps of " << scenario.dt << " s\n"
+            << "mean covariance trace " << summary.mean_trace << " (final " << summary.final_trace
+            << "), mean estimation error " << summary.mean_error << " m (final " << summary.final_error << " m)\n"
+            << "planning per step: median " << summary.median_planning_seconds * 1e3 << " ms, max "
+            << summary.max_planning_seconds * 1e3 << " ms\n"
+            << "outputs in " << out.string() << ":";
+  for (const auto& file : files) std::cout << ' ' << file.filename().string();
+  std::cout << '\n';
+  return exit_ok;
+}
+
+}  // namespace
+
+Subcommand add_simulate_command(CLI::App& app) {
+  auto args = std::make_shared<SimulateArguments>();
+  CLI::App* command = app.add_subcommand("simulate", "Closed-loop tracking simulation of a scenario (the paper's Figs. 4-7)");
+  command->add_option("scenario", args->scenario, "Scenario file (YAML, see docs/simulation.md) or a shipped one: " + shipped_scenarios())
+      ->capture_default_str();
+  command->add_option("--out", args->out, "Output directory (default out/simulate/<scenario name>)");
+  command->add_option("--algorithm", args->algorithm, "Overrides tracker.algorithm: greedy, optimal, exhaustive or random");
+  command->add_option("--seed", args->seed, "Overrides the scenario's seed");
+  command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")->check(CLI::NonNegativeNumber);
+  command->add_option("--threads", args->threads, "Threads for the quality table (results do not depend on it)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  command->add_flag("--force", args->force, "Replace the outputs in a non-empty output directory");
+  return {command, [args] { return run_simulate(*args); }};
+}
+
+}  // namespace mrtt::cli

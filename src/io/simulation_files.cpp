@@ -1,0 +1,122 @@
+#include "mrtt/io/simulation_files.hpp"
+
+#include <array>
+#include <charconv>
+#include <nlohmann/json.hpp>
+
+#include "mrtt/error.hpp"
+#include "mrtt/io/output_file.hpp"
+#include "mrtt/io/replay_html.hpp"
+#include "mrtt/io/simulation_figures.hpp"
+
+namespace mrtt {
+
+namespace {
+
+/// Shortest text that reads back to the same double, independent of the locale.
+std::string number(double value) {
+  std::array<char, 32> buffer{};
+  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
+  return std::string(buffer.data(), end);
+}
+
+template <typename Values, typename Format>
+std::string joined(const Values& values, Format format) {
+  std::string text;
+  for (const auto& value : values) {
+    if (!text.empty()) text += ';';
+    text += format(value);
+  }
+  return text;
+}
+
+std::string_view status_name(RobotStatus status) {
+  switch (status) {
+    case RobotStatus::assigned: return "assigned";
+    case RobotStatus::idle: return "idle";
+    case RobotStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+Action executed_action(const Scenario& scenario, int robot, int action) {
+  if (action < 0) return {};
+  const auto& own = scenario.robots[static_cast<std::size_t>(robot)].actions;
+  return (own.empty() ? scenario.actions : own)[static_cast<std::size_t>(action)];
+}
+
+}  // namespace
+
+std::string steps_csv(const SimulationResult& result) {
+  std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions\n";
+  for (const StepRecord& step : result.steps)
+    for (std::size_t j = 0; j < step.targets.size(); ++j) {
+      const TargetRecord& t = step.targets[j];
+      const Eigen::Matrix2d& P = t.estimate.covariance;
+      const auto action_of = [&](int robot) { return std::to_string(step.robots[static_cast<std::size_t>(robot)].action); };
+      csv += std::to_string(step.step) + ',' + number(step.time) + ',' + std::to_string(j) + ',' + number(t.truth.x()) +
+             ',' + number(t.truth.y()) + ',' + number(t.estimate.mean.x()) + ',' + number(t.estimate.mean.y()) + ',' +
+             number(P(0, 0)) + ',' + number(P(0, 1)) + ',' + number(P(1, 1)) + ',' + number(P.trace()) + ',' +
+             number((t.estimate.mean - t.truth).norm()) + ',' +
+             joined(t.robots, [](int r) { return std::to_string(r); }) + ',' + joined(t.robots, action_of) + '\n';
+    }
+  return csv;
+}
+
+std::string robots_csv(const SimulationResult& result) {
+  std::string csv = "step,time,robot,x,y,theta,status,action,v,omega,target\n";
+  for (const StepRecord& step : result.steps)
+    for (std::size_t i = 0; i < step.robots.size(); ++i) {
+      const RobotRecord& r = step.robots[i];
+      const Action a = executed_action(result.scenario, static_cast<int>(i), r.action);
+      csv += std::to_string(step.step) + ',' + number(step.time) + ',' + std::to_string(i) + ',' + number(r.pose.x) +
+             ',' + number(r.pose.y) + ',' + number(r.pose.theta) + ',' + std::string(status_name(r.status)) + ',' +
+             std::to_string(r.action) + ',' + number(a.v) + ',' + number(a.omega) + ',' + std::to_string(r.target) +
+             '\n';
+    }
+  return csv;
+}
+
+std::string summary_json(const SimulationResult& result) {
+  const SimulationSummary s = summarize(result);
+  nlohmann::ordered_json out;
+  out["scenario_name"] = result.scenario.name;
+  out["algorithm"] = to_string(result.scenario.tracker.algorithm);
+  out["steps"] = result.scenario.steps;
+  out["mean_covariance_trace"] = s.mean_trace;
+  out["final_covariance_trace"] = s.final_trace;
+  out["mean_estimation_error"] = s.mean_error;
+  out["final_estimation_error"] = s.final_error;
+  out["planning_seconds"] = {{"median", s.median_planning_seconds}, {"max", s.max_planning_seconds}};
+  out["scenario"] = nlohmann::ordered_json::parse(to_json(result.scenario));
+  return out.dump(2) + "\n";
+}
+
+std::vector<std::filesystem::path> write_simulation_files(const SimulationResult& result,
+                                                          const std::filesystem::path& directory, bool overwrite) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(directory) && !fs::is_directory(directory)) throw InvalidInput(directory.string(), "not a directory");
+  if (!overwrite && fs::exists(directory) && !fs::is_empty(directory))
+    throw InvalidInput(directory.string(), "directory is not empty (use --force to replace the outputs in it)");
+  fs::create_directories(directory, error);
+  if (error) throw InvalidInput(directory.string(), "cannot create directory: " + error.message());
+
+  // Render everything before writing anything, so a failure leaves no partial set of outputs.
+  const std::array<std::pair<const char*, std::string>, 6> files{{
+      {"steps.csv", steps_csv(result)},
+      {"robots.csv", robots_csv(result)},
+      {"summary.json", summary_json(result)},
+      {"snapshots.svg", render_snapshots_svg(result)},
+      {"tracking.svg", render_tracking_svg(result)},
+      {"replay.html", render_replay_html(result)},
+  }};
+  std::vector<fs::path> written;
+  for (const auto& [name, contents] : files) {
+    written.push_back(directory / name);
+    write_output_file(written.back(), contents, /*overwrite=*/true);
+  }
+  return written;
+}
+
+}  // namespace mrtt

@@ -1,0 +1,250 @@
+// The closed loop: one step checked against the formulas it wires together, determinism, the
+// paper's qualitative behaviour, the idle policy, and failures with resilient reassignment.
+#include "mrtt/sim/simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/quality/team_quality.hpp"
+
+namespace mrtt {
+namespace {
+
+Scenario shipped(std::string_view name, const ScenarioOverrides& overrides = {}) {
+  const auto yaml = builtin_scenario(name);
+  if (!yaml) throw std::runtime_error("no shipped scenario " + std::string(name));
+  return parse_scenario(*yaml, std::string(name), overrides);
+}
+
+/// The instance the loop should plan on at the step after `state`: current poses of the given
+/// robots, every estimate predicted with the target's model.
+Instance expected_instance(const Scenario& s, const StepRecord& state, const std::vector<int>& up) {
+  Instance instance = planning_instance(s);
+  instance.robots.clear();
+  for (const int i : up) {
+    RobotSpec robot = s.robots[static_cast<std::size_t>(i)];
+    robot.pose = state.robots[static_cast<std::size_t>(i)].pose;
+    instance.robots.push_back(robot);
+  }
+  for (std::size_t j = 0; j < s.targets.size(); ++j)
+    instance.targets.push_back(predict(state.targets[j].estimate, s.targets[j].motion, s.dt, s.targets[j].process_noise));
+  return instance;
+}
+
+std::vector<int> all_robots(const Scenario& s) {
+  std::vector<int> robots(s.robots.size());
+  std::iota(robots.begin(), robots.end(), 0);
+  return robots;
+}
+
+/// Mean over steps [from, to) of the mean covariance trace.
+double mean_trace(const SimulationResult& result, std::size_t from, std::size_t to) {
+  double sum = 0.0;
+  for (std::size_t k = from; k < to; ++k) sum += mean_covariance_trace(result.steps[k]);
+  return sum / static_cast<double>(to - from);
+}
+
+TEST(Simulator, StepZeroIsTheInitialState) {
+  const Scenario s = shipped("paper-sufficient");
+  const Simulator simulator(s);
+  const StepRecord& start = simulator.current();
+  EXPECT_EQ(start.step, 0);
+  ASSERT_EQ(start.robots.size(), s.robots.size());
+  ASSERT_EQ(start.targets.size(), s.targets.size());
+  for (std::size_t j = 0; j < s.targets.size(); ++j) {
+    EXPECT_EQ(start.targets[j].truth, s.targets[j].position);
+    EXPECT_EQ(start.targets[j].estimate.covariance, s.targets[j].initial_covariance);
+    EXPECT_TRUE(start.targets[j].robots.empty());
+  }
+  for (std::size_t i = 0; i < s.robots.size(); ++i) EXPECT_EQ(start.robots[i].pose.x, s.robots[i].pose.x);
+}
+
+TEST(Simulator, OneStepExecutesThePlanAndUpdatesLikeThePlanningModel) {
+  const Scenario s = shipped("paper-limited");
+  Simulator simulator(s);
+  for (int warm = 0; warm < 5; ++warm) simulator.step();
+  const StepRecord before = simulator.current();
+  const Instance instance = expected_instance(s, before, all_robots(s));
+  const Assignment plan = solve(instance, {.algorithm = Algorithm::greedy});
+  const StepRecord& after = simulator.step();
+
+  EXPECT_EQ(after.step, 6);
+  EXPECT_DOUBLE_EQ(after.time, 6 * s.dt);
+  EXPECT_NEAR(after.planned_value, plan.value, 1e-12 * std::max(1.0, plan.value));
+  ASSERT_EQ(plan.teams.size(), s.targets.size()) << "six robots form three pairs";
+  for (const TeamAssignment& team : plan.teams) {
+    const TargetRecord& target = after.targets[static_cast<std::size_t>(team.target)];
+    EXPECT_EQ(target.robots, team.robots);
+    for (std::size_t k = 0; k < team.robots.size(); ++k) {
+      const RobotRecord& robot = after.robots[static_cast<std::size_t>(team.robots[k])];
+      EXPECT_EQ(robot.status, RobotStatus::assigned);
+      EXPECT_EQ(robot.action, team.actions[k]);
+      EXPECT_EQ(robot.target, team.target);
+      const Pose expected = pose_after_action(instance, team.robots[k], team.actions[k]);
+      EXPECT_DOUBLE_EQ(robot.pose.x, expected.x);
+      EXPECT_DOUBLE_EQ(robot.pose.y, expected.y);
+      EXPECT_DOUBLE_EQ(robot.pose.theta, expected.theta);
+    }
+    // The EKF evaluates its Jacobians and noise at the prior mean, so its covariance is the
+    // planning model's posterior whatever the measurement was.
+    const Eigen::Matrix2d planned = team_posterior(instance, team.target, team.robots, team.actions);
+    EXPECT_TRUE(target.estimate.covariance.isApprox(planned, 1e-9)) << "target " << team.target;
+    EXPECT_NE(target.estimate.mean, instance.targets[static_cast<std::size_t>(team.target)].mean) << "measured";
+  }
+}
+
+TEST(Simulator, RobotsWithoutATeamTakeTheirBestSingleRobotAction) {
+  Scenario s = shipped("paper-sufficient", {.steps = 3});
+  s.robots.push_back({.pose = {10.0, 10.0, 0.3}, .sensor = SensorKind::range_bearing});  // a fifth robot: one idle
+  Simulator simulator(s);
+  const StepRecord before = simulator.current();
+  const Instance instance = expected_instance(s, before, all_robots(s));
+  const StepRecord& after = simulator.step();
+  const auto idle = std::find_if(after.robots.begin(), after.robots.end(),
+                                 [](const RobotRecord& r) { return r.status == RobotStatus::idle; });
+  ASSERT_NE(idle, after.robots.end());
+  EXPECT_EQ(std::count_if(after.robots.begin(), after.robots.end(), [](const RobotRecord& r) { return r.status == RobotStatus::idle; }), 1);
+  const int robot = static_cast<int>(idle - after.robots.begin());
+  EXPECT_EQ(idle->target, -1);
+  double best = -1.0;
+  int best_action = -1;
+  for (int a = 0; a < static_cast<int>(s.actions.size()); ++a)
+    for (int j = 0; j < static_cast<int>(s.targets.size()); ++j) {
+      const double q = team_quality(instance, j, std::span(&robot, 1), std::span(&a, 1));
+      if (q > best) best = q, best_action = a;
+    }
+  EXPECT_EQ(idle->action, best_action);
+  EXPECT_DOUBLE_EQ(idle->pose.x, pose_after_action(instance, robot, best_action).x);
+  for (const TargetRecord& target : after.targets)
+    EXPECT_EQ(std::count(target.robots.begin(), target.robots.end(), robot), 0);
+}
+
+TEST(Simulator, TargetsWithoutATeamAreOnlyPredicted) {
+  Scenario s = shipped("paper-sufficient", {.steps = 3});
+  s.robots.pop_back();  // three robots for four targets
+  Simulator simulator(s);
+  const StepRecord before = simulator.current();
+  const Instance instance = expected_instance(s, before, all_robots(s));
+  const StepRecord& after = simulator.step();
+  int uncovered = 0;
+  for (std::size_t j = 0; j < after.targets.size(); ++j) {
+    if (!after.targets[j].robots.empty()) continue;
+    ++uncovered;
+    EXPECT_EQ(after.targets[j].estimate.mean, instance.targets[j].mean);
+    EXPECT_EQ(after.targets[j].estimate.covariance, instance.targets[j].covariance);
+    EXPECT_GT(after.targets[j].estimate.covariance.trace(), before.targets[j].estimate.covariance.trace());
+  }
+  EXPECT_EQ(uncovered, 1);
+}
+
+TEST(Simulator, SameSeedGivesIdenticalStepsWhateverTheThreadCount) {
+  for (const std::string_view name : {"paper-limited", "mixed-sensors"}) {
+    const Scenario s = shipped(name, {.steps = 60});
+    const std::string one = steps_csv(simulate(s, {.threads = 1}));
+    EXPECT_EQ(one, steps_csv(simulate(s, {.threads = 2}))) << name;
+    EXPECT_EQ(one, steps_csv(simulate(s, {.threads = 1}))) << name;
+    EXPECT_NE(one, steps_csv(simulate(shipped(name, {.seed = s.seed + 1, .steps = 60})))) << name << ": the seed matters";
+  }
+}
+
+TEST(Simulator, PaperScenariosTrackWellAndGreedyBeatsRandom) {
+  for (const std::string_view name : {"paper-sufficient", "paper-limited"}) {
+    const Scenario s = shipped(name);
+    const SimulationResult greedy = simulate(s);
+    ASSERT_EQ(greedy.steps.size(), static_cast<std::size_t>(s.steps) + 1);
+    const double initial = mean_covariance_trace(greedy.steps[0]);
+    const double second_half = mean_trace(greedy, greedy.steps.size() / 2, greedy.steps.size());
+    EXPECT_LT(second_half, 0.1 * initial) << name;
+    const SimulationResult random = simulate(shipped(name, {.algorithm = Algorithm::random}));
+    EXPECT_LT(summarize(greedy).mean_error, summarize(random).mean_error) << name;
+    EXPECT_LT(summarize(greedy).mean_trace, summarize(random).mean_trace) << name;
+  }
+}
+
+TEST(Simulator, AMismatchedRandomWalkTrackerCostsAccuracy) {
+  const Scenario own = shipped("paper-sufficient");
+  Scenario mismatched = own;
+  mismatched.tracker.motion = TrackerMotion::random_walk;
+  EXPECT_LT(summarize(simulate(own)).mean_error, summarize(simulate(mismatched)).mean_error);
+}
+
+TEST(Simulator, FailedRobotsLeaveThePlanningAndTheOthersAreReassigned) {
+  const Scenario s = shipped("failures");
+  ASSERT_FALSE(s.failures.empty());
+  const SimulationResult result = simulate(s);
+  const auto down = [&](int robot, int step) {
+    return std::any_of(s.failures.begin(), s.failures.end(), [&](const RobotFailure& f) {
+      return f.robot == robot && f.step <= step && (!f.recover_step || step < *f.recover_step);
+    });
+  };
+  bool saw_uncovered = false;
+  for (std::size_t k = 1; k < result.steps.size(); ++k) {
+    const StepRecord& step = result.steps[k];
+    std::set<int> members;
+    int up = 0;
+    for (std::size_t i = 0; i < step.robots.size(); ++i) {
+      const int robot = static_cast<int>(i);
+      if (down(robot, step.step)) {
+        EXPECT_EQ(step.robots[i].status, RobotStatus::failed) << "robot " << i << " step " << k;
+        EXPECT_EQ(step.robots[i].pose.x, result.steps[k - 1].robots[i].pose.x) << "a failed robot stays";
+      } else {
+        ++up;
+        EXPECT_NE(step.robots[i].status, RobotStatus::failed);
+      }
+    }
+    int covered = 0;
+    for (const TargetRecord& target : step.targets) {
+      if (target.robots.empty()) continue;
+      ++covered;
+      EXPECT_EQ(static_cast<int>(target.robots.size()), s.tracker.team_size);
+      for (const int r : target.robots) {
+        EXPECT_FALSE(down(r, step.step)) << "robot " << r << " is down at step " << k;
+        EXPECT_TRUE(members.insert(r).second) << "robot " << r << " in two teams";
+      }
+    }
+    const int expected = std::min(static_cast<int>(s.targets.size()), up / s.tracker.team_size);
+    EXPECT_EQ(covered, expected) << "step " << k;
+    saw_uncovered = saw_uncovered || covered < static_cast<int>(s.targets.size());
+    EXPECT_LT(mean_estimation_error(step), 1.5) << "step " << k << ": the error stays bounded";
+  }
+  EXPECT_TRUE(saw_uncovered) << "the scenario should have a step where robots do not suffice";
+  // Once every robot is back, the covariance recovers to its pre-failure level.
+  EXPECT_LT(mean_trace(result, result.steps.size() - 20, result.steps.size()), 2.0 * mean_trace(result, 40, 60));
+}
+
+TEST(Simulator, SummaryAveragesStepsOneToT) {
+  const SimulationResult result = simulate(shipped("paper-sufficient", {.steps = 10}));
+  const SimulationSummary summary = summarize(result);
+  double trace = 0.0, error = 0.0, max_planning = 0.0;
+  for (std::size_t k = 1; k < result.steps.size(); ++k) {
+    trace += mean_covariance_trace(result.steps[k]) / 10.0;
+    error += mean_estimation_error(result.steps[k]) / 10.0;
+    max_planning = std::max(max_planning, result.steps[k].planning_seconds);
+  }
+  EXPECT_NEAR(summary.mean_trace, trace, 1e-12);
+  EXPECT_NEAR(summary.mean_error, error, 1e-12);
+  EXPECT_EQ(summary.final_trace, mean_covariance_trace(result.steps.back()));
+  EXPECT_EQ(summary.max_planning_seconds, max_planning);
+  EXPECT_LE(summary.median_planning_seconds, summary.max_planning_seconds);
+}
+
+TEST(Simulator, ZeroStepsRecordOnlyTheInitialState) {
+  const SimulationResult result = simulate(shipped("paper-sufficient", {.steps = 0}));
+  ASSERT_EQ(result.steps.size(), 1U);
+  EXPECT_EQ(summarize(result).final_trace, mean_covariance_trace(result.steps[0]));
+}
+
+TEST(Simulator, RejectsAnInvalidScenario) {
+  Scenario s = shipped("paper-limited");
+  s.failures.push_back({.robot = 17, .step = 3});
+  EXPECT_THROW(Simulator{s}, InvalidInput);
+}
+
+}  // namespace
+}  // namespace mrtt
