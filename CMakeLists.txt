@@ -45,4 +45,10 @@ if(MRTT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# Python bindings (python/): skipped with a warning when pybind11 or the Python headers are missing.
+option(MRTT_BUILD_PYTHON "Build the Python module mrtt when pybind11 and the Python headers are found" ON)
+if(MRTT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 include(cmake/install.cmake)

@@ -1,0 +1,72 @@
+# The Python package mrtt: the compiled extension mrtt._mrtt plus the pure-Python files around it,
+# laid out in the build tree as they are installed, so that tests import it from there.
+
+# Debian's python3-pybind11 and python3-numpy serve /usr/bin/python3, while an interpreter earlier
+# in PATH (pyenv, a toolchain's own) has neither: look in /usr first unless told which to use.
+# An active virtualenv or conda environment still comes first (FindPython's default).
+if(NOT DEFINED Python3_EXECUTABLE AND NOT DEFINED Python3_ROOT_DIR AND EXISTS /usr/bin/python3)
+  set(Python3_ROOT_DIR /usr)
+endif()
+find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "Python headers or pybind11 not found (Debian: python3-dev python3-pybind11): "
+                  "the Python module is not built")
+  return()
+endif()
+
+pybind11_add_module(mrtt_python MODULE
+  src/module.cpp
+  src/conversions.cpp
+  src/instance.cpp
+  src/solve.cpp
+  src/quality_table.cpp
+  src/simulate.cpp
+  src/compare.cpp)
+# The extension is linked into a shared object, so a static libmrtt must be position independent.
+get_target_property(mrtt_type mrtt TYPE)
+if(mrtt_type STREQUAL "STATIC_LIBRARY")
+  set_target_properties(mrtt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+target_link_libraries(mrtt_python PRIVATE mrtt::mrtt mrtt_warnings)
+target_compile_definitions(mrtt_python PRIVATE MRTT_VERSION="${PROJECT_VERSION}")
+
+set(package_dir "${CMAKE_CURRENT_BINARY_DIR}/mrtt")
+set(package_files mrtt/__init__.py mrtt/_mrtt.pyi mrtt/py.typed)
+foreach(file IN LISTS package_files)
+  configure_file(${file} "${CMAKE_CURRENT_BINARY_DIR}/${file}" COPYONLY)
+endforeach()
+
+# Install next to the interpreter's own site packages: its platlib when that lies under the
+# install prefix (Debian: /usr/local/lib/python3.X/dist-packages), else the usual layout.
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+cmake_path(IS_PREFIX CMAKE_INSTALL_PREFIX "${platlib}" NORMALIZE platlib_under_prefix)
+if(platlib_under_prefix)
+  cmake_path(RELATIVE_PATH platlib BASE_DIRECTORY "${CMAKE_INSTALL_PREFIX}" OUTPUT_VARIABLE python_dir)
+else()
+  set(python_dir "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
+endif()
+set(MRTT_PYTHON_INSTALL_DIR "${python_dir}" CACHE STRING
+    "Where the Python package mrtt is installed, relative to CMAKE_INSTALL_PREFIX")
+
+# The installed extension finds the installed libmrtt relative to itself.
+cmake_path(RELATIVE_PATH CMAKE_INSTALL_LIBDIR BASE_DIRECTORY "${MRTT_PYTHON_INSTALL_DIR}/mrtt"
+           OUTPUT_VARIABLE libdir_from_package)
+set_target_properties(mrtt_python PROPERTIES
+  OUTPUT_NAME _mrtt
+  LIBRARY_OUTPUT_DIRECTORY "${package_dir}"
+  INSTALL_RPATH "$ORIGIN/${libdir_from_package}")
+install(TARGETS mrtt_python LIBRARY DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
+install(FILES ${package_files} DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
+
+# What the tests and examples run with: the build-tree package first on the path.
+set(MRTT_PYTHON_TEST_ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" PYTHONDONTWRITEBYTECODE=1)
+if(MRTT_BUILD_TESTS)
+  add_subdirectory("${PROJECT_SOURCE_DIR}/tests/python" "${PROJECT_BINARY_DIR}/tests/python")
+endif()
+if(MRTT_BUILD_TESTS AND MRTT_BUILD_EXAMPLES)
+  add_subdirectory("${PROJECT_SOURCE_DIR}/examples/python" "${PROJECT_BINARY_DIR}/examples/python")
+endif()

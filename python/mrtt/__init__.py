@@ -1,0 +1,71 @@
+"""Assigning robots with actions to track targets, with the speed of the C++ library mrtt.
+
+One planning step is an :class:`Instance`; :func:`solve` assigns teams of robots with actions
+to its targets, :func:`quality_table` gives the underlying w(S, j) as numpy arrays,
+:func:`simulate` runs the closed tracking loop and :func:`compare` the paper's Monte-Carlo
+comparison. Bad input raises ValueError with the message the ``mrtt`` CLI prints.
+"""
+
+from __future__ import annotations
+
+import enum
+from typing import TYPE_CHECKING, Any
+
+from ._mrtt import (
+    Instance,
+    QualityTable,
+    Result,
+    Simulation,
+    TeamAssignment,
+    __version__,
+    compare,
+    quality_table,
+    random_instance,
+    simulate,
+    solve,
+)
+
+if TYPE_CHECKING:
+    import pandas
+
+__all__ = [
+    "Instance",
+    "QualityTable",
+    "Result",
+    "RobotStatus",
+    "Simulation",
+    "TeamAssignment",
+    "__version__",
+    "compare",
+    "compare_frame",
+    "quality_table",
+    "random_instance",
+    "simulate",
+    "solve",
+]
+
+
+class RobotStatus(enum.IntEnum):
+    """The codes of :attr:`Simulation.status`."""
+
+    ASSIGNED = 0  #: in a team: executed its planned action and measured its target
+    IDLE = 1  #: in no team: executed its best single-robot action
+    FAILED = 2  #: down: did not move, measure or plan
+
+
+def compare_frame(**options: Any) -> pandas.DataFrame:
+    """:func:`compare` (same keyword options) as a pandas DataFrame, one row per result.
+
+    pandas is not a dependency of mrtt: this raises ImportError when it is not installed.
+    """
+    try:
+        import pandas
+    except ImportError as error:
+        raise ImportError(
+            "mrtt.compare_frame needs pandas (Debian: python3-pandas); "
+            "mrtt.compare returns the same rows as dicts"
+        ) from error
+    return pandas.DataFrame(
+        compare(**options),
+        columns=["targets", "trial", "algorithm", "value", "seconds", "status", "note"],
+    )

@@ -1,0 +1,180 @@
+"""Type stubs of the compiled extension mrtt._mrtt (re-exported by the package mrtt)."""
+
+import os
+import pathlib
+from collections.abc import Sequence
+from typing import Any, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+InstanceSource = Union["Instance", dict[str, Any], str, os.PathLike[str]]
+ScenarioSource = Union[dict[str, Any], str, os.PathLike[str]]
+SensorChoice = Union[str, Sequence[str]]
+
+class Instance:
+    """One planning step: robots with their sensors and actions, and the targets' estimates."""
+
+    def __init__(self, source: InstanceSource) -> None: ...
+    @property
+    def team_size(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def metric(self) -> str: ...
+    @property
+    def num_robots(self) -> int: ...
+    @property
+    def num_targets(self) -> int: ...
+    def to_json(self) -> str: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+def random_instance(
+    robots: int,
+    targets: int,
+    team_size: int = 1,
+    *,
+    sensor: SensorChoice = "default",
+    seed: int = 1,
+    world: float = 10.0,
+) -> Instance: ...
+
+class TeamAssignment:
+    """One target's team, with each member's action."""
+
+    @property
+    def target(self) -> int: ...
+    @property
+    def robots(self) -> list[int]: ...
+    @property
+    def actions(self) -> list[int]: ...
+    @property
+    def quality(self) -> float: ...
+
+class Result:
+    """What an algorithm assigned; to_dict() is `mrtt solve --format json`."""
+
+    @property
+    def algorithm(self) -> str: ...
+    @property
+    def team_size(self) -> int: ...
+    @property
+    def value(self) -> float: ...
+    @property
+    def seconds(self) -> float: ...
+    @property
+    def relaxed(self) -> bool: ...
+    @property
+    def proven_optimal(self) -> bool | None: ...
+    @property
+    def gap(self) -> float | None: ...
+    @property
+    def assignments(self) -> list[TeamAssignment]: ...
+    @property
+    def idle_robots(self) -> list[int]: ...
+    @property
+    def uncovered_targets(self) -> list[int]: ...
+    def to_json(self) -> str: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+def solve(
+    instance: InstanceSource,
+    algorithm: str = "greedy",
+    *,
+    threads: int = 1,
+    time_limit: float | None = None,
+    max_combinations: float = 1e9,
+    seed: int = 1,
+) -> Result: ...
+
+class QualityTable:
+    """w(S, j) and the best joint actions; T = C(N, n) teams, M targets."""
+
+    @property
+    def team_size(self) -> int: ...
+    @property
+    def num_robots(self) -> int: ...
+    @property
+    def num_targets(self) -> int: ...
+    @property
+    def num_teams(self) -> int: ...
+    @property
+    def teams(self) -> npt.NDArray[np.int32]:
+        """(T, n), read-only."""
+    @property
+    def actions(self) -> npt.NDArray[np.int32]:
+        """(T, M, n), read-only."""
+    @property
+    def w(self) -> npt.NDArray[np.float64]:
+        """(T, M), read-only."""
+
+def quality_table(instance: InstanceSource, *, threads: int = 1) -> QualityTable: ...
+
+class Simulation:
+    """A finished closed-loop run: T + 1 records, N robots, M targets."""
+
+    @property
+    def time(self) -> npt.NDArray[np.float64]:
+        """(T+1,)"""
+    @property
+    def truth(self) -> npt.NDArray[np.float64]:
+        """(T+1, M, 2)"""
+    @property
+    def estimate(self) -> npt.NDArray[np.float64]:
+        """(T+1, M, 2)"""
+    @property
+    def covariance(self) -> npt.NDArray[np.float64]:
+        """(T+1, M, 2, 2)"""
+    @property
+    def poses(self) -> npt.NDArray[np.float64]:
+        """(T+1, N, 3): x, y, theta."""
+    @property
+    def status(self) -> npt.NDArray[np.int8]:
+        """(T+1, N): mrtt.RobotStatus codes."""
+    @property
+    def action(self) -> npt.NDArray[np.int32]:
+        """(T+1, N): executed action index, -1 for none."""
+    @property
+    def target(self) -> npt.NDArray[np.int32]:
+        """(T+1, N): the target of the robot's team, -1 for none."""
+    @property
+    def planned_value(self) -> npt.NDArray[np.float64]:
+        """(T+1,)"""
+    @property
+    def planning_seconds(self) -> npt.NDArray[np.float64]:
+        """(T+1,)"""
+    @property
+    def steps(self) -> int: ...
+    @property
+    def scenario(self) -> dict[str, Any]: ...
+    @property
+    def summary(self) -> dict[str, float]: ...
+    def save(self, directory: str | os.PathLike[str], *, force: bool = False) -> list[pathlib.Path]: ...
+
+def simulate(
+    scenario: ScenarioSource = "paper-sufficient",
+    *,
+    seed: int | None = None,
+    steps: int | None = None,
+    algorithm: str | None = None,
+    threads: int = 1,
+) -> Simulation: ...
+
+def compare(
+    *,
+    preset: str | None = None,
+    team_size: int | None = None,
+    targets: Sequence[int] | None = None,
+    trials: int | None = None,
+    algorithms: Sequence[str] | None = None,
+    sensor: SensorChoice = "default",
+    seed: int = 1,
+    threads: int = 1,
+    shard: tuple[int, int] = (0, 1),
+    max_combinations: float = 1e9,
+    time_limit: float | None = None,
+    out: str | os.PathLike[str] | None = None,
+    force: bool = False,
+) -> list[dict[str, Any]]: ...

@@ -1,0 +1,71 @@
+#include "conversions.hpp"
+
+#include "mrtt/error.hpp"
+#include "mrtt/io/instance_json.hpp"
+
+namespace mrtt::python {
+
+py::object load_json(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+
+std::string dump_json(py::handle object) {
+  const py::cpp_function as_list([](py::handle value) -> py::object {
+    if (py::hasattr(value, "tolist")) return value.attr("tolist")();
+    throw py::type_error(std::string("not JSON serializable: ") + py::str(py::type::handle_of(value)).cast<std::string>());
+  });
+  return py::module_::import("json").attr("dumps")(object, py::arg("default") = as_list).cast<std::string>();
+}
+
+std::optional<std::string> as_path(py::handle object) {
+  if (py::isinstance<py::str>(object) || py::hasattr(object, "__fspath__"))
+    return py::module_::import("os").attr("fspath")(object).cast<std::string>();
+  return std::nullopt;
+}
+
+Instance to_instance(py::handle source) {
+  if (py::isinstance<Instance>(source)) return source.cast<Instance>();
+  if (py::isinstance<py::dict>(source)) return parse_instance_json(dump_json(source));
+  if (py::isinstance<py::str>(source)) {
+    const std::string text = source.cast<std::string>();
+    // JSON text is an object; anything else names a file.
+    if (const auto first = text.find_first_not_of(" \t\r\n"); first != std::string::npos && text[first] == '{')
+      return parse_instance_json(text);
+  }
+  if (const auto path = as_path(source)) return read_instance_json(*path);
+  throw py::type_error(std::string("expected an mrtt.Instance, a dict, JSON text or a path, got ") +
+                       py::str(py::type::handle_of(source)).cast<std::string>());
+}
+
+Algorithm to_algorithm(const std::string& name, const std::string& where) {
+  if (const auto algorithm = parse_algorithm(name)) return *algorithm;
+  std::string known;
+  for (const Algorithm a : all_algorithms()) known.append(known.empty() ? "" : ", ").append(to_string(a));
+  throw InvalidInput(where, std::string("unknown algorithm \"") + name + "\" (one of " + known + ")");
+}
+
+std::vector<SensorKind> to_sensors(py::handle choice) {
+  const auto kind = [](const std::string& name) {
+    if (const auto parsed = parse_sensor_kind(name)) return *parsed;
+    throw InvalidInput("sensor", std::string("unknown sensor \"") + name + "\" (range, bearing, range_bearing, mixed or default)");
+  };
+  if (!py::isinstance<py::str>(choice)) {
+    std::vector<SensorKind> kinds;
+    for (const py::handle name : choice) kinds.push_back(kind(name.cast<std::string>()));
+    return kinds;
+  }
+  const std::string name = choice.cast<std::string>();
+  if (name == "default") return {};
+  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
+  return {kind(name)};
+}
+
+int checked_threads(int threads) {
+  if (threads < 1) throw InvalidInput("threads", std::string("must be at least 1, got ") + std::to_string(threads));
+  return threads;
+}
+
+std::optional<double> checked_time_limit(std::optional<double> seconds) {
+  if (seconds && !(*seconds > 0.0)) throw InvalidInput("time_limit", "must be positive seconds, or None for no limit");
+  return seconds;
+}
+
+}  // namespace mrtt::python

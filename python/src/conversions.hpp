@@ -1,0 +1,43 @@
+#pragma once
+/// Conversions the bindings share: Python objects to the library's inputs, JSON text to Python.
+
+#include <pybind11/pybind11.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrtt/assign/instance.hpp"
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/model/sensor.hpp"
+
+namespace mrtt::python {
+
+namespace py = pybind11;
+
+/// json.loads: the library's JSON writers become dicts and lists.
+py::object load_json(const std::string& text);
+
+/// json.dumps, with numpy arrays and scalars written as lists and numbers, so that dicts reach the
+/// library's JSON and YAML readers and fail with their messages.
+std::string dump_json(py::handle object);
+
+/// The path of a str or os.PathLike; none for anything else.
+std::optional<std::string> as_path(py::handle object);
+
+/// An mrtt.Instance itself, or what mrtt.Instance(source) builds from a dict, JSON text or a path.
+Instance to_instance(py::handle source);
+
+/// "greedy", "optimal", ... (the CLI's spellings); InvalidInput naming `where` otherwise.
+Algorithm to_algorithm(const std::string& name, const std::string& where);
+
+/// "default" (empty: by team size), "mixed", one sensor kind, or a list of kinds.
+std::vector<SensorKind> to_sensors(py::handle choice);
+
+/// Throws InvalidInput("threads", ...) unless threads ≥ 1.
+int checked_threads(int threads);
+
+/// Throws InvalidInput("time_limit", ...) unless none or positive.
+std::optional<double> checked_time_limit(std::optional<double> seconds);
+
+}  // namespace mrtt::python

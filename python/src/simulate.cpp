@@ -1,0 +1,173 @@
+// mrtt.simulate: the closed tracking loop, its per-step records as numpy arrays.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+
+#include "bindings.hpp"
+#include "conversions.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/sim/simulator.hpp"
+
+namespace mrtt::python {
+
+namespace {
+
+// mrtt.RobotStatus (mrtt/__init__.py) spells these codes.
+static_assert(static_cast<int>(RobotStatus::assigned) == 0 && static_cast<int>(RobotStatus::idle) == 1 &&
+              static_cast<int>(RobotStatus::failed) == 2);
+
+/// A simulation's records, laid out as arrays once, when it finishes.
+struct Simulation {
+  SimulationResult result{};
+  py::array_t<double> time, truth, estimate, covariance, poses, planned_value, planning_seconds;
+  py::array_t<std::int8_t> status;
+  py::array_t<int> action, target;
+};
+
+Simulation to_simulation(SimulationResult result) {
+  const auto steps = static_cast<py::ssize_t>(result.steps.size());
+  const auto robots = static_cast<py::ssize_t>(result.scenario.robots.size());
+  const auto targets = static_cast<py::ssize_t>(result.scenario.targets.size());
+  Simulation s{.time = py::array_t<double>(steps),
+               .truth = py::array_t<double>({steps, targets, py::ssize_t{2}}),
+               .estimate = py::array_t<double>({steps, targets, py::ssize_t{2}}),
+               .covariance = py::array_t<double>({steps, targets, py::ssize_t{2}, py::ssize_t{2}}),
+               .poses = py::array_t<double>({steps, robots, py::ssize_t{3}}),
+               .planned_value = py::array_t<double>(steps),
+               .planning_seconds = py::array_t<double>(steps),
+               .status = py::array_t<std::int8_t>({steps, robots}),
+               .action = py::array_t<int>({steps, robots}),
+               .target = py::array_t<int>({steps, robots})};
+  auto time = s.time.mutable_unchecked<1>();
+  auto truth = s.truth.mutable_unchecked<3>();
+  auto estimate = s.estimate.mutable_unchecked<3>();
+  auto covariance = s.covariance.mutable_unchecked<4>();
+  auto poses = s.poses.mutable_unchecked<3>();
+  auto planned_value = s.planned_value.mutable_unchecked<1>();
+  auto planning_seconds = s.planning_seconds.mutable_unchecked<1>();
+  auto status = s.status.mutable_unchecked<2>();
+  auto action = s.action.mutable_unchecked<2>();
+  auto target = s.target.mutable_unchecked<2>();
+  for (py::ssize_t k = 0; k < steps; ++k) {
+    const StepRecord& step = result.steps[static_cast<std::size_t>(k)];
+    time(k) = step.time;
+    planned_value(k) = step.planned_value;
+    planning_seconds(k) = step.planning_seconds;
+    for (py::ssize_t j = 0; j < targets; ++j) {
+      const TargetRecord& t = step.targets[static_cast<std::size_t>(j)];
+      for (py::ssize_t a = 0; a < 2; ++a) {
+        truth(k, j, a) = t.truth(a);
+        estimate(k, j, a) = t.estimate.mean(a);
+        for (py::ssize_t b = 0; b < 2; ++b) covariance(k, j, a, b) = t.estimate.covariance(a, b);
+      }
+    }
+    for (py::ssize_t i = 0; i < robots; ++i) {
+      const RobotRecord& r = step.robots[static_cast<std::size_t>(i)];
+      poses(k, i, 0) = r.pose.x;
+      poses(k, i, 1) = r.pose.y;
+      poses(k, i, 2) = r.pose.theta;
+      status(k, i) = static_cast<std::int8_t>(r.status);
+      action(k, i) = r.action;
+      target(k, i) = r.target;
+    }
+  }
+  s.result = std::move(result);
+  return s;
+}
+
+/// A scenario file, a shipped scenario's name, YAML text, or a dict (JSON is YAML).
+Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
+  if (py::isinstance<py::dict>(source)) return parse_scenario(dump_json(source), "<dict>", overrides);
+  const auto path = as_path(source);
+  if (!path) throw py::type_error("expected a scenario path, a shipped scenario's name, YAML text or a dict");
+  if (std::filesystem::exists(*path)) return load_scenario(*path, overrides);
+  if (const auto yaml = builtin_scenario(*path)) return parse_scenario(*yaml, *path, overrides);
+  if (py::isinstance<py::str>(source) && path->find('\n') != std::string::npos)
+    return parse_scenario(*path, "<string>", overrides);
+  std::string shipped;
+  for (const std::string_view name : builtin_scenario_names()) shipped.append(shipped.empty() ? "" : ", ").append(name);
+  throw InvalidInput(*path, std::string("no such file, and not a shipped scenario (") + shipped + ") or YAML text");
+}
+
+py::dict summary_dict(const SimulationResult& result) {
+  using namespace pybind11::literals;
+  const SimulationSummary s = summarize(result);
+  return py::dict("mean_trace"_a = s.mean_trace, "final_trace"_a = s.final_trace, "mean_error"_a = s.mean_error,
+                  "final_error"_a = s.final_error, "median_planning_seconds"_a = s.median_planning_seconds,
+                  "max_planning_seconds"_a = s.max_planning_seconds);
+}
+
+}  // namespace
+
+void bind_simulate(py::module_& m) {
+  using namespace pybind11::literals;
+  py::class_<Simulation>(m, "Simulation", R"doc(
+A finished closed-loop run: T + 1 records (step 0 is the initial state), N robots, M targets.
+
+Arrays (fresh copies owned by this object): ``time`` float64 (T+1,); ``truth`` and ``estimate``
+float64 (T+1, M, 2); ``covariance`` float64 (T+1, M, 2, 2); ``poses`` float64 (T+1, N, 3) as
+(x, y, theta) after each step's action; ``status`` int8 (T+1, N), mrtt.RobotStatus codes;
+``action`` int32 (T+1, N), the executed action index (-1: none); ``target`` int32 (T+1, N), the
+target whose team the robot is in (-1: none); ``planned_value`` and ``planning_seconds`` float64
+(T+1,), 0 at step 0.
+)doc")
+      .def_readonly("time", &Simulation::time)
+      .def_readonly("truth", &Simulation::truth)
+      .def_readonly("estimate", &Simulation::estimate)
+      .def_readonly("covariance", &Simulation::covariance)
+      .def_readonly("poses", &Simulation::poses)
+      .def_readonly("status", &Simulation::status)
+      .def_readonly("action", &Simulation::action)
+      .def_readonly("target", &Simulation::target)
+      .def_readonly("planned_value", &Simulation::planned_value)
+      .def_readonly("planning_seconds", &Simulation::planning_seconds)
+      .def_property_readonly("steps", [](const Simulation& s) { return s.result.scenario.steps; },
+                             "T, the number of planning steps.")
+      .def_property_readonly("scenario", [](const Simulation& s) { return load_json(mrtt::to_json(s.result.scenario)); },
+                             "The scenario as resolved (defaults filled in, robots placed), as a dict.")
+      .def_property_readonly("summary", [](const Simulation& s) { return summary_dict(s.result); },
+                             "The figures of summary.json: mean and final covariance trace and estimation "
+                             "error (means over targets), median and max planning seconds.")
+      .def(
+          "save",
+          [](const Simulation& s, const std::filesystem::path& directory, bool force) {
+            const py::gil_scoped_release release;
+            return write_simulation_files(s.result, directory, force);
+          },
+          "directory"_a, py::kw_only(), "force"_a = false,
+          "Writes the files of `mrtt simulate` (steps.csv, robots.csv, summary.json, snapshots.svg, "
+          "tracking.svg, replay.html) into `directory`; returns their paths. Refuses a non-empty "
+          "directory unless force.");
+
+  m.def(
+      "simulate",
+      [](py::handle scenario, std::optional<std::uint64_t> seed, std::optional<int> steps,
+         std::optional<std::string> algorithm, int threads) {
+        const ScenarioOverrides overrides{
+            .seed = seed,
+            .steps = steps,
+            .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
+        const Scenario resolved = to_scenario(scenario, overrides);
+        const SimulationOptions options{.threads = checked_threads(threads)};
+        SimulationResult result;
+        {
+          const py::gil_scoped_release release;
+          result = simulate(resolved, options);
+        }
+        return to_simulation(std::move(result));
+      },
+      "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
+      "algorithm"_a = py::none(), "threads"_a = 1, R"doc(
+Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md).
+
+``scenario`` is a YAML file's path, the name of a shipped scenario ("paper-sufficient",
+"paper-limited", ...), YAML text, or a dict of the same fields. ``seed``, ``steps`` and
+``algorithm`` override the scenario's. ``threads`` parallelises the quality table (results do
+not depend on it). The GIL is released while it runs. Returns an mrtt.Simulation.
+)doc");
+}
+
+}  // namespace mrtt::python

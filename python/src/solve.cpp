@@ -1,0 +1,66 @@
+// mrtt.solve and its result types, mrtt.Result and mrtt.TeamAssignment.
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "conversions.hpp"
+#include "mrtt/io/instance_json.hpp"
+
+namespace mrtt::python {
+
+void bind_solve(py::module_& m) {
+  using namespace pybind11::literals;
+  py::class_<TeamAssignment>(m, "TeamAssignment", "One target's team, with each member's action.")
+      .def_readonly("target", &TeamAssignment::target)
+      .def_readonly("robots", &TeamAssignment::robots, "Robot indices, increasing.")
+      .def_readonly("actions", &TeamAssignment::actions, "Each robot's action index into its action set.")
+      .def_readonly("quality", &TeamAssignment::quality, "w(robots, target).")
+      .def("__repr__", [](const TeamAssignment& t) {
+        return py::str("mrtt.TeamAssignment(target={}, robots={}, actions={}, quality={})")
+            .format(t.target, t.robots, t.actions, t.quality);
+      });
+
+  py::class_<Assignment>(m, "Result", "What an algorithm assigned; to_dict() is `mrtt solve --format json`.")
+      .def_readonly("algorithm", &Assignment::algorithm)
+      .def_readonly("team_size", &Assignment::team_size)
+      .def_readonly("value", &Assignment::value, "Summed quality; for an upper bound, the bound.")
+      .def_readonly("seconds", &Assignment::seconds, "Wall time, quality table included.")
+      .def_readonly("relaxed", &Assignment::relaxed, "True for upper bounds that are not feasible assignments.")
+      .def_readonly("proven_optimal", &Assignment::proven_optimal,
+                    "Set by exact solvers (False when a time limit stopped the search), else None.")
+      .def_readonly("gap", &Assignment::gap, "Relative gap to the best proven bound when proven_optimal is set.")
+      .def_readonly("assignments", &Assignment::teams, "The teams, ordered by target.")
+      .def_readonly("idle_robots", &Assignment::idle_robots)
+      .def_readonly("uncovered_targets", &Assignment::uncovered_targets)
+      .def("to_json", &assignment_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")
+      .def("to_dict", [](const Assignment& a) { return load_json(assignment_to_json(a)); },
+           "The result object of `mrtt solve --format json`, as a dict.")
+      .def("__repr__", [](const Assignment& a) {
+        return py::str("mrtt.Result(algorithm={!r}, value={}, teams={})").format(a.algorithm, a.value, a.teams.size());
+      });
+
+  m.def(
+      "solve",
+      [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
+         double max_combinations, std::uint64_t seed) {
+        const Instance step = to_instance(instance);
+        const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
+                                   .threads = checked_threads(threads),
+                                   .time_limit_seconds = checked_time_limit(time_limit),
+                                   .max_combinations = max_combinations,
+                                   .seed = seed};
+        const py::gil_scoped_release release;
+        return solve(step, options);
+      },
+      "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
+      "max_combinations"_a = 1e9, "seed"_a = 1, R"doc(
+Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
+
+``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
+"greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random". ``threads``
+parallelises the quality table (results do not depend on it); ``time_limit`` (seconds) bounds
+the optimal MILP for team_size ≥ 2; ``max_combinations`` caps exhaustive; ``seed`` is random's.
+The GIL is released while solving.
+)doc");
+}
+
+}  // namespace mrtt::python
