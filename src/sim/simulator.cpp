@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "mrtt/quality/team_quality.hpp"
 #include "portable_random.hpp"
@@ -36,6 +38,16 @@ Measurement noisy_measurement(detail::PortableRandom& random, SensorKind sensor,
   for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * random.normal();
   if (sensor != SensorKind::range) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
   return z;
+}
+
+/// A filter that has left the representable range (e.g. a huge process noise on a target no
+/// robot sees) must stop the run with the step and target, never reach the outputs as NaN or inf.
+void check_estimate(const Estimate& estimate, int step, std::size_t target, const char* stage) {
+  const Eigen::Matrix2d& P = estimate.covariance;
+  if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) return;
+  throw std::runtime_error("step " + std::to_string(step) + ", target " + std::to_string(target) + ": the " +
+                           stage + " estimate is no longer finite and positive definite (covariance trace " +
+                           std::to_string(P.trace()) + ")");
 }
 
 /// The action of an unassigned robot: the best single-robot quality for any target, so it heads
@@ -102,8 +114,10 @@ const StepRecord& Simulator::step() {
     robot.pose = current_.robots[static_cast<std::size_t>(i)].pose;
     instance.robots.push_back(std::move(robot));
   }
-  for (std::size_t j = 0; j < s.targets.size(); ++j)
+  for (std::size_t j = 0; j < s.targets.size(); ++j) {
     instance.targets.push_back(predict(current_.targets[j].estimate, loop.tracker_motion[j], s.dt, loop.tracker_noise[j]));
+    check_estimate(instance.targets.back(), next.step, j, "predicted");
+  }
 
   const auto planning_start = Clock::now();
   Assignment plan;
@@ -152,6 +166,7 @@ const StepRecord& Simulator::step() {
           {sensor, record.pose, noisy_measurement(loop.random, sensor, s.sensor_noise, record.pose, target.truth)});
     }
     target.estimate = update(target.estimate, observations, s.sensor_noise);
+    check_estimate(target.estimate, next.step, static_cast<std::size_t>(team.target), "updated");
   }
   current_ = std::move(next);
   return current_;

@@ -12,19 +12,19 @@
 namespace mrtt {
 
 struct RobotSpec {
-  Pose pose;
+  Pose pose{};
   SensorKind sensor = SensorKind::range_bearing;
-  std::vector<Action> actions;  ///< the robot's own action set; empty: the instance's shared list
+  std::vector<Action> actions{};  ///< the robot's own action set; empty: the instance's shared list
 };
 
 struct Instance {
-  int team_size = 1;              ///< robots per target (n)
-  double dt = 0.5;                ///< seconds each action is held
-  Metric metric = Metric::trace;  ///< f in q = f(P⁻) − f(P⁺)
-  std::vector<Action> actions;    ///< shared action set
-  SensorNoise sensor_noise;
-  std::vector<RobotSpec> robots;
-  std::vector<Estimate> targets;  ///< a priori (already predicted) estimates ŷ⁻, P⁻
+  int team_size = 1;                ///< robots per target (n)
+  double dt = 0.5;                  ///< seconds each action is held
+  Metric metric = Metric::trace;    ///< f in q = f(P⁻) − f(P⁺)
+  std::vector<Action> actions{};    ///< shared action set
+  SensorNoise sensor_noise{};
+  std::vector<RobotSpec> robots{};
+  std::vector<Estimate> targets{};  ///< a priori (already predicted) estimates ŷ⁻, P⁻
 };
 
 /// The actions robot `robot` chooses from: its own list, or the shared one.
