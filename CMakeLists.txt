@@ -6,6 +6,7 @@ option(MRTT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(MRTT_BUILD_APPS "Build the mrtt command-line tool" ${PROJECT_IS_TOP_LEVEL})
 option(MRTT_BUILD_EXAMPLES "Build the examples (run as tests)" ${PROJECT_IS_TOP_LEVEL})
 option(MRTT_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
+option(MRTT_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz/ (clang; see the fuzz preset)" OFF)
 option(MRTT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build mrtt as a shared library" ON)
 
@@ -43,6 +44,9 @@ if(MRTT_BUILD_BENCHMARKS)
 endif()
 if(MRTT_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(MRTT_BUILD_TESTS OR MRTT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Python bindings (python/): skipped with a warning when pybind11 or the Python headers are missing.

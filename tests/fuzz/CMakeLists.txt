@@ -1,0 +1,23 @@
+# Fuzz targets (libFuzzer, clang: the `fuzz` preset) and, in every test build, a replay of their
+# seed corpus and of every input that once crashed them (regressions/<target>/).
+set(mrtt_fuzz_targets instance_json scenario_yaml solve)
+set(mrtt_fuzz_corpus_instance_json corpus/instance_json)
+set(mrtt_fuzz_corpus_scenario_yaml corpus/scenario_yaml)
+set(mrtt_fuzz_corpus_solve corpus/instance_json)
+
+foreach(name IN LISTS mrtt_fuzz_targets)
+  if(MRTT_BUILD_TESTS)
+    add_executable(replay_fuzz_${name} fuzz_${name}.cpp replay_main.cpp)
+    target_link_libraries(replay_fuzz_${name} PRIVATE mrtt::mrtt mrtt_warnings)
+    set(inputs "${CMAKE_CURRENT_SOURCE_DIR}/${mrtt_fuzz_corpus_${name}}")
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
+      list(APPEND inputs "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
+    endif()
+    add_test(NAME FuzzCorpus.${name} COMMAND replay_fuzz_${name} ${inputs})
+  endif()
+  if(MRTT_BUILD_FUZZERS)
+    add_executable(fuzz_${name} fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE mrtt::mrtt mrtt_warnings)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

@@ -1,0 +1,36 @@
+// The scenario YAML reader: any input is a scenario that validates, or InvalidInput. Small
+// scenarios are also simulated for a few steps, which must keep every number finite.
+#include <cmath>
+#include <string_view>
+
+#include "fuzz_target.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/sim/simulator.hpp"
+
+namespace {
+
+bool finite(const mrtt::StepRecord& step) {
+  for (const mrtt::TargetRecord& t : step.targets)
+    if (!t.truth.allFinite() || !t.estimate.mean.allFinite() || !t.estimate.covariance.allFinite()) return false;
+  for (const mrtt::RobotRecord& r : step.robots)
+    if (!std::isfinite(r.pose.x) || !std::isfinite(r.pose.y) || !std::isfinite(r.pose.theta)) return false;
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    mrtt::Scenario scenario = mrtt::parse_scenario(text, "fuzz.yaml");
+    mrtt::validate(scenario);
+    const bool small = scenario.robots.size() <= 8 && scenario.targets.size() <= 4 && scenario.tracker.team_size <= 2 &&
+                       scenario.actions.size() <= 16;
+    if (!small) return 0;
+    mrtt::Simulator simulator(scenario);
+    for (int k = 0; k < 3 && !simulator.done(); ++k)
+      mrtt::fuzz::require(finite(simulator.step()), "a simulated step produced a non-finite number");
+  } catch (const mrtt::InvalidInput&) {
+  }
+  return 0;
+}
