@@ -22,9 +22,9 @@ static_assert(static_cast<int>(RobotStatus::assigned) == 0 && static_cast<int>(R
 /// A simulation's records, laid out as arrays once, when it finishes.
 struct Simulation {
   SimulationResult result{};
-  py::array_t<double> time, truth, estimate, covariance, poses, planned_value, planning_seconds;
-  py::array_t<std::int8_t> status;
-  py::array_t<int> action, target;
+  py::array_t<double> time{}, truth{}, estimate{}, covariance{}, poses{}, planned_value{}, planning_seconds{};
+  py::array_t<std::int8_t> status{};
+  py::array_t<int> action{}, target{};
 };
 
 Simulation to_simulation(SimulationResult result) {
@@ -83,10 +83,11 @@ Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
   if (py::isinstance<py::dict>(source)) return parse_scenario(dump_json(source), "<dict>", overrides);
   const auto path = as_path(source);
   if (!path) throw py::type_error("expected a scenario path, a shipped scenario's name, YAML text or a dict");
-  if (std::filesystem::exists(*path)) return load_scenario(*path, overrides);
-  if (const auto yaml = builtin_scenario(*path)) return parse_scenario(*yaml, *path, overrides);
+  // YAML text spans lines; file names do not.
   if (py::isinstance<py::str>(source) && path->find('\n') != std::string::npos)
     return parse_scenario(*path, "<string>", overrides);
+  if (std::error_code unreadable; std::filesystem::exists(*path, unreadable)) return load_scenario(*path, overrides);
+  if (const auto yaml = builtin_scenario(*path)) return parse_scenario(*yaml, *path, overrides);
   std::string shipped;
   for (const std::string_view name : builtin_scenario_names()) shipped.append(shipped.empty() ? "" : ", ").append(name);
   throw InvalidInput(*path, std::string("no such file, and not a shipped scenario (") + shipped + ") or YAML text");
@@ -95,8 +96,9 @@ Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
 py::dict summary_dict(const SimulationResult& result) {
   using namespace pybind11::literals;
   const SimulationSummary s = summarize(result);
-  return py::dict("mean_trace"_a = s.mean_trace, "final_trace"_a = s.final_trace, "mean_error"_a = s.mean_error,
-                  "final_error"_a = s.final_error, "median_planning_seconds"_a = s.median_planning_seconds,
+  return py::dict("mean_covariance_trace"_a = s.mean_trace, "final_covariance_trace"_a = s.final_trace,
+                  "mean_estimation_error"_a = s.mean_error, "final_estimation_error"_a = s.final_error,
+                  "median_planning_seconds"_a = s.median_planning_seconds,
                   "max_planning_seconds"_a = s.max_planning_seconds);
 }
 
@@ -129,8 +131,8 @@ target whose team the robot is in (-1: none); ``planned_value`` and ``planning_s
       .def_property_readonly("scenario", [](const Simulation& s) { return load_json(mrtt::to_json(s.result.scenario)); },
                              "The scenario as resolved (defaults filled in, robots placed), as a dict.")
       .def_property_readonly("summary", [](const Simulation& s) { return summary_dict(s.result); },
-                             "The figures of summary.json: mean and final covariance trace and estimation "
-                             "error (means over targets), median and max planning seconds.")
+                             "The figures of summary.json, named as there: mean and final covariance trace and "
+                             "estimation error (means over targets), median and max planning seconds.")
       .def(
           "save",
           [](const Simulation& s, const std::filesystem::path& directory, bool force) {

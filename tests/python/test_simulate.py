@@ -1,0 +1,117 @@
+"""mrtt.simulate: sources, documented arrays, determinism, overrides and the CLI's files."""
+
+import json
+
+import numpy as np
+import pytest
+
+import mrtt
+
+SMALL = """
+name: small
+steps: 12
+seed: 3
+robots:
+  - {pose: [2, 2, 0], sensor: range_bearing}
+  - {pose: [8, 2, 1.5], sensor: range_bearing}
+  - {pose: [5, 9, -1.5], sensor: range_bearing}
+targets:
+  - {motion: random_walk, position: [4, 5], process_noise: 0.02}
+  - {motion: constant_velocity, position: [6, 4], velocity: [0.2, 0]}
+"""
+
+
+@pytest.fixture(scope="module")
+def limited():
+    return mrtt.simulate("paper-limited", steps=20)
+
+
+def test_arrays_have_the_documented_shapes_and_dtypes(limited):
+    s, n, m = limited.steps + 1, len(limited.scenario["robots"]), len(limited.scenario["targets"])
+    expected = {
+        "time": ((s,), np.float64), "truth": ((s, m, 2), np.float64), "estimate": ((s, m, 2), np.float64),
+        "covariance": ((s, m, 2, 2), np.float64), "poses": ((s, n, 3), np.float64), "status": ((s, n), np.int8),
+        "action": ((s, n), np.int32), "target": ((s, n), np.int32), "planned_value": ((s,), np.float64),
+        "planning_seconds": ((s,), np.float64),
+    }
+    for name, (shape, dtype) in expected.items():
+        array = getattr(limited, name)
+        assert (array.shape, array.dtype) == (shape, dtype), name
+    assert limited.steps == 20 and (n, m) == (6, 3)
+
+
+def test_records_are_consistent(limited):
+    dt = limited.scenario["dt"]
+    assert np.allclose(limited.time, dt * np.arange(limited.steps + 1))
+    cov = limited.covariance
+    assert np.allclose(cov, cov.transpose(0, 1, 3, 2)) and np.all(np.linalg.eigvalsh(cov) > 0)
+    # Step 0 is the initial state: no plan, nobody in a team.
+    assert np.all(limited.target[0] == -1) and limited.planned_value[0] == 0
+    # Afterwards every target gets a pair of robots (6 robots, 3 targets, team size 2).
+    for k in range(1, limited.steps + 1):
+        assert np.all(limited.status[k] == mrtt.RobotStatus.ASSIGNED)
+        assert sorted(np.bincount(limited.target[k], minlength=3).tolist()) == [2, 2, 2]
+    # Tracking shrinks the covariance from its initial size.
+    trace = np.trace(cov, axis1=2, axis2=3).mean(axis=1)
+    assert trace[-1] < trace[0]
+    summary = limited.summary
+    assert summary["final_covariance_trace"] == pytest.approx(trace[-1])
+    assert summary["mean_covariance_trace"] == pytest.approx(trace[1:].mean())
+    error = np.linalg.norm(limited.estimate - limited.truth, axis=2).mean(axis=1)
+    assert summary["final_estimation_error"] == pytest.approx(error[-1])
+
+
+def test_same_seed_same_run_and_another_seed_another():
+    a, b = mrtt.simulate(SMALL), mrtt.simulate(SMALL, threads=2)
+    for name in ("truth", "estimate", "covariance", "poses", "status", "action", "target", "planned_value"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    c = mrtt.simulate(SMALL, seed=4)
+    assert not np.array_equal(a.truth, c.truth)
+
+
+def test_every_source_gives_the_same_run(tmp_path):
+    path = tmp_path / "small.yaml"
+    path.write_text(SMALL)
+    expected = mrtt.simulate(SMALL).estimate
+    as_dict = mrtt.simulate(SMALL).scenario  # resolved: every default explicit
+    for source in (str(path), path, as_dict):
+        assert np.array_equal(mrtt.simulate(source).estimate, expected)
+
+
+def test_overrides(limited):
+    run = mrtt.simulate("paper-limited", steps=3, algorithm="optimal", seed=7)
+    assert run.steps == 3 and run.truth.shape[0] == 4
+    assert run.scenario["tracker"]["algorithm"] == "optimal" and run.scenario["seed"] == 7
+
+
+def test_failed_robots_are_reported():
+    run = mrtt.simulate("failures")
+    failed = run.status == mrtt.RobotStatus.FAILED
+    assert failed.any()
+    assert np.all(run.action[failed] == -1) and np.all(run.target[failed] == -1)
+    # A failed robot does not move.
+    k, i = np.argwhere(failed[1:])[0] + (1, 0)
+    assert np.array_equal(run.poses[k, i], run.poses[k - 1, i])
+
+
+def test_bad_scenarios_raise_value_errors_naming_the_field():
+    with pytest.raises(ValueError, match="no such file, and not a shipped scenario"):
+        mrtt.simulate("paper-unlimited")
+    with pytest.raises(ValueError, match=r"^<string>:\d+: .*steps"):
+        mrtt.simulate(SMALL.replace("steps: 12", "steps: twelve"))
+    with pytest.raises(ValueError, match="algorithm"):
+        mrtt.simulate("paper-limited", algorithm="lp-bound")
+    with pytest.raises(TypeError):
+        mrtt.simulate(3.5)
+
+
+def test_save_writes_the_cli_files(tmp_path, limited):
+    files = limited.save(tmp_path / "run")
+    assert sorted(f.name for f in files) == sorted(
+        ["steps.csv", "robots.csv", "summary.json", "snapshots.svg", "tracking.svg", "replay.html"])
+    written = json.loads((tmp_path / "run" / "summary.json").read_text())
+    for name in ("mean_covariance_trace", "final_covariance_trace", "mean_estimation_error", "final_estimation_error"):
+        assert written[name] == pytest.approx(limited.summary[name], rel=1e-12)
+    with pytest.raises(ValueError, match="not empty|exists"):
+        limited.save(tmp_path / "run")
+    limited.save(tmp_path / "run", force=True)
