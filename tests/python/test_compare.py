@@ -1,0 +1,83 @@
+"""mrtt.compare and mrtt.compare_frame: the CLI's rows, presets and options."""
+
+import csv
+import importlib.util
+
+import pytest
+
+import mrtt
+
+COLUMNS = ["targets", "trial", "algorithm", "value", "seconds", "status", "note"]
+
+
+def test_rows_equal_the_cli_results(cli, tmp_path):
+    cli("compare", "--team-size", "2", "--targets", "1:3", "--trials", "3", "--algorithms", "greedy,optimal,lp-bound",
+        "--seed", "5", "--out", str(tmp_path))
+    with open(tmp_path / "results.csv", newline="") as file:
+        expected = list(csv.DictReader(file))
+    rows = mrtt.compare(team_size=2, targets=range(1, 4), trials=3, algorithms=["greedy", "optimal", "lp-bound"], seed=5)
+    assert len(rows) == len(expected) == 3 * 3 * 3
+    for row, line in zip(rows, expected):
+        assert list(row) == COLUMNS
+        assert (row["targets"], row["trial"], row["algorithm"], row["status"], row["note"]) == (
+            int(line["targets"]), int(line["trial"]), line["algorithm"], line["status"], line["note"])
+        assert row["value"] == pytest.approx(float(line["value"]), rel=1e-12)
+
+
+def test_out_writes_the_cli_files(tmp_path):
+    mrtt.compare(targets=[1, 2], trials=2, algorithms=["greedy"], out=tmp_path)
+    assert {path.name for path in tmp_path.iterdir()} == {"results.csv", "summary.md", "comparison.svg",
+                                                          "comparison.json"}
+    with pytest.raises(ValueError):
+        mrtt.compare(targets=[1, 2], trials=2, algorithms=["greedy"], out=tmp_path)
+    mrtt.compare(targets=[1, 2], trials=2, algorithms=["greedy"], out=tmp_path, force=True)
+
+
+def test_a_preset_is_refined_by_explicit_options():
+    rows = mrtt.compare(preset="paper-limited-small", trials=2, algorithms=["greedy", "optimal"])
+    assert sorted({row["targets"] for row in rows}) == [1, 2, 3, 4]
+    assert {row["trial"] for row in rows} == {0, 1}
+    # Team size 2 from the preset: greedy is within a third of the optimum on every trial.
+    values = {(row["targets"], row["trial"], row["algorithm"]): row["value"] for row in rows}
+    for (m, trial, algorithm), value in values.items():
+        if algorithm == "greedy":
+            assert values[m, trial, "optimal"] / 3 <= value <= values[m, trial, "optimal"] + 1e-9
+
+
+def test_shards_partition_the_trials_and_threads_do_not_matter():
+    options = dict(targets=[2, 3], trials=3, algorithms=["greedy", "random"], seed=2)
+    whole = mrtt.compare(**options, threads=2)
+    parts = mrtt.compare(**options, shard=(0, 2)) + mrtt.compare(**options, shard=(1, 2))
+    key = lambda row: (row["targets"], row["trial"], row["algorithm"])  # noqa: E731
+    assert sorted((key(r), r["value"]) for r in parts) == sorted((key(r), r["value"]) for r in whole)
+
+
+def test_statuses_and_skips():
+    rows = mrtt.compare(team_size=2, targets=[6], trials=1, algorithms=["exhaustive", "relaxed-hungarian"],
+                        max_combinations=10)
+    assert [(row["algorithm"], row["status"]) for row in rows] == [("exhaustive", "skipped"),
+                                                                   ("relaxed-hungarian", "bound")]
+    assert rows[0]["note"]
+
+
+def test_bad_options_are_value_errors():
+    with pytest.raises(ValueError, match='^preset: unknown preset "paper"'):
+        mrtt.compare(preset="paper")
+    with pytest.raises(ValueError, match='^algorithms: unknown algorithm "fast"'):
+        mrtt.compare(algorithms=["greedy", "fast"])
+    with pytest.raises(ValueError, match="^sensor"):
+        mrtt.compare(sensor="lidar")
+
+
+@pytest.mark.skipif(importlib.util.find_spec("pandas") is None, reason="pandas is not installed")
+def test_compare_frame_is_a_dataframe_of_the_rows():
+    options = dict(targets=[1, 2], trials=2, algorithms=["greedy", "optimal"])
+    frame = mrtt.compare_frame(**options)
+    assert list(frame.columns) == COLUMNS and len(frame) == 8
+    assert frame["value"].tolist() == [row["value"] for row in mrtt.compare(**options)]
+
+
+@pytest.mark.skipif(importlib.util.find_spec("pandas") is not None, reason="pandas is installed")
+def test_compare_frame_without_pandas_says_what_to_install():
+    with pytest.raises(ImportError, match="needs pandas"):
+        mrtt.compare_frame(targets=[1], trials=1)
