@@ -21,16 +21,16 @@ try:
 except ImportError:
     print("matplotlib is not installed: skipping the plot")
 else:
-    fig, (top, bottom) = plt.subplots(1, 2, figsize=(11, 5))
+    fig, (tracks, uncertainty) = plt.subplots(1, 2, figsize=(11, 5))
     for j in range(run.truth.shape[1]):
-        top.plot(run.truth[:, j, 0], run.truth[:, j, 1], label=f"target {j}")
-        top.plot(run.estimate[:, j, 0], run.estimate[:, j, 1], ":", color=top.lines[-1].get_color())
+        tracks.plot(run.truth[:, j, 0], run.truth[:, j, 1], label=f"target {j}")
+        tracks.plot(run.estimate[:, j, 0], run.estimate[:, j, 1], ":", color=tracks.lines[-1].get_color())
     for i in range(run.poses.shape[1]):
-        top.plot(run.poses[:, i, 0], run.poses[:, i, 1], color="0.6", linewidth=0.8)
-    top.set(aspect="equal", title="truth (solid), estimate (dotted), robots (grey)", xlabel="x [m]", ylabel="y [m]")
-    top.legend()
-    bottom.plot(run.time, trace)
-    bottom.set(yscale="log", title="covariance trace per target", xlabel="t [s]", ylabel="tr P [m²]")
+        tracks.plot(run.poses[:, i, 0], run.poses[:, i, 1], color="0.6", linewidth=0.8)
+    tracks.set(aspect="equal", title="truth (solid), estimate (dotted), robots (grey)", xlabel="x [m]", ylabel="y [m]")
+    tracks.legend()
+    uncertainty.plot(run.time, trace)
+    uncertainty.set(yscale="log", title="covariance trace per target", xlabel="t [s]", ylabel="tr P [m²]")
     fig.tight_layout()
     fig.savefig("simulation.png", dpi=100)
     print("wrote simulation.png")
