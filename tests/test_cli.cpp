@@ -261,5 +261,38 @@ TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
   EXPECT_EQ(mrtt("simulate --algorithm magic").exit_code, 2);
 }
 
+TEST_F(Cli, SimulateStopsCleanlyOnSigintAndKeepsTheStepsDone) {
+  // A run far too long to finish; SIGINT after a second. The shell waits for it and reports its status.
+  const fs::path out = dir_ / "run";
+  const std::string command = "sh -c '" + std::string(MRTT_CLI) + " simulate large --steps 1000000 --out " +
+                              out.string() + " 2>" + (dir_ / "stderr").string() + " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << test::slurp(dir_ / "stderr");
+  const std::string err = test::slurp(dir_ / "stderr");
+  EXPECT_NE(err.find("SIGINT: stopped after step"), std::string::npos) << err;
+  const json summary = json::parse(test::slurp(out / "summary.json"));
+  const int completed = summary["steps_completed"];
+  EXPECT_GT(completed, 0);
+  EXPECT_LT(completed, 1000000);
+  EXPECT_EQ(summary["steps"], 1000000);
+  const std::string steps = test::slurp(out / "steps.csv");
+  EXPECT_EQ(std::count(steps.begin(), steps.end(), '\n'), 1 + (completed + 1) * 25) << "complete rows for steps 0..k";
+  for (const char* file : {"robots.csv", "snapshots.svg", "tracking.svg", "replay.html"})
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+}
+
+TEST_F(Cli, CompareWritesNothingWhenInterrupted) {
+  const fs::path out = dir_ / "cmp";
+  const std::string command = "sh -c '" + std::string(MRTT_CLI) + " compare --team-size 2 --targets 20:25 --trials 1000 " +
+                              "--algorithms greedy --out " + out.string() + " 2>" + (dir_ / "stderr").string() +
+                              " & pid=$!; sleep 1; kill -TERM $pid; wait $pid'";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143) << test::slurp(dir_ / "stderr");
+  EXPECT_NE(test::slurp(dir_ / "stderr").find("SIGTERM: stopped after"), std::string::npos) << test::slurp(dir_ / "stderr");
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+}
+
 }  // namespace
 }  // namespace mrtt

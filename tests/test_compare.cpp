@@ -89,6 +89,17 @@ TEST(Compare, ThreadCountDoesNotChangeResults) {
   EXPECT_EQ(results_of(run_comparison(o)), one);
 }
 
+TEST(Compare, AStopRequestEndsTheRunWithTheTrialsDoneSoFar) {
+  const CompareOptions o = small_options();
+  const std::vector<ComparisonRow> all = run_comparison(o);
+  std::stop_source stop;
+  const auto partial = run_comparison(o, [&](int done, int) { if (done == 2) stop.request_stop(); }, stop.get_token());
+  ASSERT_EQ(partial.size(), 2 * o.algorithms.size()) << "one thread: exactly the two trials before the stop";
+  EXPECT_EQ(results_of(partial), results_of({all.begin(), all.begin() + static_cast<std::ptrdiff_t>(partial.size())}));
+  stop.request_stop();
+  EXPECT_TRUE(run_comparison(o, {}, stop.get_token()).empty());
+}
+
 TEST(Compare, ShardsMergedEqualASingleRun) {
   const auto dir = std::filesystem::temp_directory_path() / "mrtt-compare-shards";
   std::filesystem::remove_all(dir);

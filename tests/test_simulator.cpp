@@ -234,6 +234,18 @@ TEST(Simulator, SummaryAveragesStepsOneToT) {
   EXPECT_LE(summary.median_planning_seconds, summary.max_planning_seconds);
 }
 
+TEST(Simulator, AStopRequestEndsTheRunAfterTheCurrentStep) {
+  const Scenario s = shipped("paper-sufficient", {.steps = 50});
+  const SimulationResult full = simulate(s);
+  std::stop_source stop;
+  const SimulationResult partial =
+      simulate(s, {.progress = [&](int done, int) { if (done == 7) stop.request_stop(); }, .stop = stop.get_token()});
+  ASSERT_EQ(partial.steps.size(), 8U);
+  EXPECT_EQ(partial.steps_completed(), 7);
+  EXPECT_EQ(full.steps_completed(), 50);
+  EXPECT_EQ(steps_csv(partial), steps_csv({full.scenario, {full.steps.begin(), full.steps.begin() + 8}}));
+}
+
 TEST(Simulator, ZeroStepsRecordOnlyTheInitialState) {
   const SimulationResult result = simulate(shipped("paper-sufficient", {.steps = 0}));
   ASSERT_EQ(result.steps.size(), 1U);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/io/comparison_files.hpp"
@@ -85,10 +86,18 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
 
   const auto start = std::chrono::steady_clock::now();
+  const InterruptWatcher interrupt;
   std::vector<ComparisonRow> rows;
   {
     ProgressBar progress("trials");
-    rows = run_comparison(options, std::ref(progress));
+    rows = run_comparison(options, std::ref(progress), interrupt.token());
+  }
+  if (interrupt.interrupted()) {
+    // A partial grid would summarise, and merge with other shards, as if it were complete.
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << rows.size() / options.algorithms.size()
+              << " trials; nothing written, so " << args.out
+              << "/{results.csv, summary.md, comparison.svg, comparison.json} are missing (split long runs with --shard)\n";
+    return interrupt.exit_code();
   }
   write_comparison(args.out, {options, rows}, args.force);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

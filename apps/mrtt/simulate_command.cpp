@@ -5,6 +5,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/io/simulation_files.hpp"
 #include "mrtt/sim/simulator.hpp"
+#include "interrupt.hpp"
 #include "progress_bar.hpp"
 
 namespace mrtt::cli {
@@ -51,10 +52,11 @@ int run_simulate(const SimulateArguments& args) {
       (!std::filesystem::is_directory(out) || !std::filesystem::is_empty(out)))
     throw InvalidInput(out.string(), "exists and is not an empty directory (use --force to replace the outputs in it)");
 
+  const InterruptWatcher interrupt;
   SimulationResult result;
   {
     ProgressBar progress("steps");
-    result = simulate(scenario, {.threads = args.threads, .progress = std::ref(progress)});
+    result = simulate(scenario, {.threads = args.threads, .progress = std::ref(progress), .stop = interrupt.token()});
   }
   const SimulationSummary summary = summarize(result);
   const auto files = write_simulation_files(result, out, args.force);
@@ -68,6 +70,11 @@ int run_simulate(const SimulateArguments& args) {
             << "outputs in " << out.string() << ":";
   for (const auto& file : files) std::cout << ' ' << file.filename().string();
   std::cout << '\n';
+  if (result.steps_completed() < scenario.steps) {
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after step " << result.steps_completed() << " of "
+              << scenario.steps << "; the outputs cover steps 0.." << result.steps_completed() << '\n';
+    return interrupt.exit_code();
+  }
   return exit_ok;
 }
 

@@ -83,7 +83,8 @@ Instance comparison_instance(const CompareOptions& options, int targets, int tri
                           .seed = trial_seed(options, targets, trial)});
 }
 
-std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const std::function<void(int, int)>& progress) {
+std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const std::function<void(int, int)>& progress,
+                                          std::stop_token stop) {
   validate(options);
   struct Trial {
     int targets, trial;
@@ -99,7 +100,7 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
   std::mutex progress_mutex;
   int done = 0;
   detail::parallel_for(trials.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
+    for (std::size_t k = begin; k < end && !stop.stop_requested(); ++k) {
       const Instance instance = comparison_instance(options, trials[k].targets, trials[k].trial);
       SolveOptions solve_options{.threads = 1,
                                  .time_limit_seconds = options.time_limit_seconds,
@@ -126,6 +127,7 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
       }
     }
   });
+  std::erase_if(rows, [](const ComparisonRow& row) { return row.status.empty(); });  // trials not run
   sort_comparison_rows(rows, options.algorithms);
   return rows;
 }

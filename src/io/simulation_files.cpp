@@ -83,6 +83,7 @@ std::string summary_json(const SimulationResult& result) {
   out["scenario_name"] = result.scenario.name;
   out["algorithm"] = to_string(result.scenario.tracker.algorithm);
   out["steps"] = result.scenario.steps;
+  out["steps_completed"] = result.steps_completed();  // fewer when the run was interrupted
   out["mean_covariance_trace"] = s.mean_trace;
   out["final_covariance_trace"] = s.final_trace;
   out["mean_estimation_error"] = s.mean_error;

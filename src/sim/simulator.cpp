@@ -176,7 +176,7 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   Simulator simulator(scenario, options);
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);
-  while (!simulator.done()) {
+  while (!simulator.done() && !options.stop.stop_requested()) {
     result.steps.push_back(simulator.step());
     if (options.progress) options.progress(simulator.current().step, scenario.steps);
   }

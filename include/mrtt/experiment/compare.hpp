@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stop_token>
 #include <map>
 #include <optional>
 #include <string>
@@ -57,9 +58,11 @@ Instance comparison_instance(const CompareOptions& options, int targets, int tri
 
 /// Runs this shard's trials (all of them for the default shard), each on one thread, up to
 /// options.threads at a time; rows ordered by (targets, trial, algorithm order).
-/// `progress(done, total)` is called after each trial, from one thread at a time.
+/// `progress(done, total)` is called after each trial, from one thread at a time. Once `stop`
+/// is requested no new trial starts, and the rows of the trials that did not run are left out.
 std::vector<ComparisonRow> run_comparison(const CompareOptions& options,
-                                          const std::function<void(int, int)>& progress = {});
+                                          const std::function<void(int, int)>& progress = {},
+                                          std::stop_token stop = {});
 
 /// Orders rows by (targets, trial, position of the algorithm in `algorithms`).
 void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Algorithm>& algorithms);

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <stop_token>
 #include <vector>
 
 #include "mrtt/estimation/ekf.hpp"
@@ -45,6 +46,9 @@ struct SimulationOptions {
   int threads = 1;  ///< quality table; results do not depend on it
   /// Called after every step with (steps done, steps in total), e.g. for a progress bar.
   std::function<void(int, int)> progress{};
+  /// simulate() ends after the current step once a stop is requested; the result then holds the
+  /// steps done so far.
+  std::stop_token stop{};
 };
 
 /// A running simulation; `step()` advances it by one planning step.
@@ -74,7 +78,10 @@ class Simulator {
 
 struct SimulationResult {
   Scenario scenario{};             ///< as resolved (defaults filled in, robots placed)
-  std::vector<StepRecord> steps{};  ///< steps[k] is step k, k = 0..scenario.steps
+  std::vector<StepRecord> steps{};  ///< steps[k] is step k, k = 0..scenario.steps (fewer when stopped early)
+
+  /// The last step simulated: scenario.steps unless the run was stopped early.
+  int steps_completed() const { return steps.empty() ? 0 : steps.back().step; }
 };
 
 /// Runs the whole scenario.
