@@ -27,11 +27,9 @@ CompareOptions to_options(const CompareArguments& args) {
   CompareOptions options;
   if (args.preset) {
     const auto preset = compare_preset(*args.preset);
-    if (!preset) {
-      std::string known;
-      for (const std::string& name : compare_preset_names()) known.append(known.empty() ? "" : ", ").append(name);
-      throw InvalidInput("preset", std::string("unknown preset \"") + *args.preset + "\" (one of " + known + ")");
-    }
+    if (!preset)
+      throw InvalidInput("preset", std::string("unknown preset \"") + *args.preset + "\" (one of " +
+                                       joined(compare_preset_names()) + ")");
     options = *preset;
   }
   if (args.team_size) options.team_size = *args.team_size;

@@ -37,9 +37,9 @@ Instance to_instance(py::handle source) {
 
 Algorithm to_algorithm(const std::string& name, const std::string& where) {
   if (const auto algorithm = parse_algorithm(name)) return *algorithm;
-  std::string known;
-  for (const Algorithm a : all_algorithms()) known.append(known.empty() ? "" : ", ").append(to_string(a));
-  throw InvalidInput(where, std::string("unknown algorithm \"") + name + "\" (one of " + known + ")");
+  std::vector<std::string_view> known;
+  for (const Algorithm a : all_algorithms()) known.push_back(to_string(a));
+  throw InvalidInput(where, std::string("unknown algorithm \"") + name + "\" (one of " + joined(known) + ")");
 }
 
 std::vector<SensorKind> to_sensors(py::handle choice) {

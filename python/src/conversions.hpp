@@ -34,6 +34,14 @@ Algorithm to_algorithm(const std::string& name, const std::string& where);
 /// "default" (empty: by team size), "mixed", one sensor kind, or a list of kinds.
 std::vector<SensorKind> to_sensors(py::handle choice);
 
+/// "a, b, c": the valid choices, for error messages.
+template <typename Names>
+std::string joined(const Names& names) {
+  std::string text;
+  for (const auto& name : names) text.append(text.empty() ? "" : ", ").append(name);
+  return text;
+}
+
 /// Throws InvalidInput("threads", ...) unless threads ≥ 1.
 int checked_threads(int threads);
 

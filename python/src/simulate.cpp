@@ -88,9 +88,8 @@ Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
     return parse_scenario(*path, "<string>", overrides);
   if (std::error_code unreadable; std::filesystem::exists(*path, unreadable)) return load_scenario(*path, overrides);
   if (const auto yaml = builtin_scenario(*path)) return parse_scenario(*yaml, *path, overrides);
-  std::string shipped;
-  for (const std::string_view name : builtin_scenario_names()) shipped.append(shipped.empty() ? "" : ", ").append(name);
-  throw InvalidInput(*path, std::string("no such file, and not a shipped scenario (") + shipped + ") or YAML text");
+  throw InvalidInput(*path, std::string("no such file, and not a shipped scenario (") +
+                                joined(builtin_scenario_names()) + ") or YAML text");
 }
 
 py::dict summary_dict(const SimulationResult& result) {
