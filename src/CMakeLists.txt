@@ -19,6 +19,7 @@ add_library(mrtt
   assign/set_packing.cpp
   assign/solve.cpp
   experiment/compare.cpp
+  memory_limit.cpp
   sim/scenario.cpp
   sim/scenario_yaml.cpp
   sim/scenario_json.cpp

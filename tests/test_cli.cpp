@@ -192,6 +192,26 @@ TEST_F(Cli, CompareShardsAndMerge) {
   EXPECT_EQ(mrtt("compare-merge " + (dir_ / "s0").string() + " --out " + (dir_ / "m2").string()).exit_code, 2);
 }
 
+TEST_F(Cli, MaxMemoryRefusesBeforeAllocatingAndGivesTheEstimate) {
+  const fs::path instance = dir_ / "big.json";
+  ASSERT_EQ(mrtt("random-instance --robots 40 --targets 10 --team-size 3 -o " + instance.string()).exit_code, 0);
+  const CommandResult refused = mrtt("solve --max-memory 1M " + instance.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("needs 2 MiB, above the limit of 1 MiB (--max-memory)"), std::string::npos) << refused.err;
+  EXPECT_EQ(mrtt("solve --max-memory 8M " + instance.string()).exit_code, 0);
+  const CommandResult bad = mrtt("simulate --max-memory lots --out " + (dir_ / "never").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--max-memory: expected a size"), std::string::npos) << bad.err;
+  const CommandResult simulate = mrtt("simulate large --steps 100000000 --out " + (dir_ / "never").string());
+  EXPECT_EQ(simulate.exit_code, 2);
+  EXPECT_NE(simulate.err.find("need about"), std::string::npos) << simulate.err;
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+  const CommandResult compare = mrtt("compare --team-size 3 --targets 4 --trials 1 --max-memory 1K --out " + (dir_ / "cmp").string());
+  EXPECT_EQ(compare.exit_code, 2);
+  EXPECT_NE(compare.err.find("needs 19.8 KiB, above the limit of 1 KiB"), std::string::npos) << compare.err;
+  EXPECT_FALSE(fs::exists(dir_ / "cmp" / "results.csv"));
+}
+
 TEST_F(Cli, NeverOverwritesWithoutForce) {
   const fs::path existing = write("mine.json", "precious");
   const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());
@@ -264,7 +284,7 @@ TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
 TEST_F(Cli, SimulateStopsCleanlyOnSigintAndKeepsTheStepsDone) {
   // A run far too long to finish; SIGINT after a second. The shell waits for it and reports its status.
   const fs::path out = dir_ / "run";
-  const std::string command = "sh -c '" + std::string(MRTT_CLI) + " simulate large --steps 1000000 --out " +
+  const std::string command = "sh -c '" + std::string(MRTT_CLI) + " simulate large --steps 1000000 --max-memory 1T --out " +
                               out.string() + " 2>" + (dir_ / "stderr").string() + " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));

@@ -103,7 +103,7 @@ TEST(QualityTable, RefusesTablesAboveTheMemoryLimit) {
     build_quality_table(instance, {.max_bytes = 1 << 20});
     FAIL() << "expected a refusal";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("needs 2 MiB, above the limit of 1 MiB"), std::string::npos) << e.what();
   }
   EXPECT_GT(quality_table_bytes(40, 10, 3), std::size_t{1} << 20);
 }

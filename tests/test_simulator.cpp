@@ -246,6 +246,22 @@ TEST(Simulator, AStopRequestEndsTheRunAfterTheCurrentStep) {
   EXPECT_EQ(steps_csv(partial), steps_csv({full.scenario, {full.steps.begin(), full.steps.begin() + 8}}));
 }
 
+TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
+  const Scenario s = shipped("large", {.steps = 40});
+  const std::size_t estimate = simulation_bytes(s);
+  const SimulationResult result = simulate(s, {.max_memory_bytes = estimate});
+  // The estimate covers the records' output text (and the records themselves).
+  EXPECT_GT(estimate, steps_csv(result).size() + robots_csv(result).size());
+  try {
+    simulate(s, {.max_memory_bytes = estimate - 1});
+    ADD_FAILURE() << "ran above the limit";
+  } catch (const InvalidInput& error) {
+    EXPECT_NE(std::string(error.what()).find("40 steps of 50 robots and 25 targets need about"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_GT(simulation_bytes(shipped("large", {.steps = 80})), estimate) << "grows with the steps";
+}
+
 TEST(Simulator, ZeroStepsRecordOnlyTheInitialState) {
   const SimulationResult result = simulate(shipped("paper-sufficient", {.steps = 0}));
   ASSERT_EQ(result.steps.size(), 1U);

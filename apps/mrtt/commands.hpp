@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtt/memory_limit.hpp"
 #include "mrtt/model/sensor.hpp"
 
 namespace mrtt::cli {
@@ -24,6 +25,18 @@ Subcommand add_simulate_command(CLI::App& app);
 
 /// --sensor: "default" (empty: by team size), "mixed", or one sensor kind.
 std::vector<SensorKind> sensor_choice(const std::string& name);
+
+/// --max-memory SIZE (e.g. 4G): registered with the text kept, parsed when the command runs so
+/// that a bad value is reported like any other bad input.
+inline void add_max_memory_option(CLI::App* command, std::string& text) {
+  command->add_option("--max-memory", text,
+                      "Refuse requests estimated to need more memory, e.g. 4G or 512M (default: half the physical memory)");
+}
+
+/// The bytes --max-memory gave; 0 (the default limit) when it was not given.
+inline std::size_t max_memory_bytes(const std::string& text) {
+  return text.empty() ? 0 : parse_bytes(text, "--max-memory");
+}
 
 /// Exit codes shared by every subcommand.
 inline constexpr int exit_ok = 0;

@@ -21,6 +21,7 @@ struct CompareArguments {
   std::string shard = "0/1";
   std::string out;
   double time_limit = 0.0;
+  std::string max_memory;
   bool force = false;
   CompareOptions options;
 };
@@ -84,6 +85,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   options.sensors = sensor_choice(args.sensor);
   options.shard = parse_shard(args.shard);
   if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
+  options.max_memory_bytes = max_memory_bytes(args.max_memory);
 
   const auto start = std::chrono::steady_clock::now();
   const InterruptWatcher interrupt;
@@ -133,6 +135,7 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--time-limit", args->time_limit, "Seconds per optimal MILP (n >= 2); 0: until proven")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--out", args->out, "Output directory")->required();
+  add_max_memory_option(command, args->max_memory);
   command->add_flag("--force", args->force, "Overwrite existing output files");
   return {command, [args, command] { return run_compare(*args, *command); }};
 }

@@ -19,6 +19,7 @@ struct SimulateArguments {
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
   int threads = 1;
+  std::string max_memory;
   bool force = false;
 };
 
@@ -40,6 +41,7 @@ Scenario read_scenario(const SimulateArguments& args, const ScenarioOverrides& o
 }
 
 int run_simulate(const SimulateArguments& args) {
+  const std::size_t max_memory = max_memory_bytes(args.max_memory);
   ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
   if (!args.algorithm.empty()) {
     overrides.algorithm = parse_algorithm(args.algorithm);
@@ -56,7 +58,8 @@ int run_simulate(const SimulateArguments& args) {
   SimulationResult result;
   {
     ProgressBar progress("steps");
-    result = simulate(scenario, {.threads = args.threads, .progress = std::ref(progress), .stop = interrupt.token()});
+    result = simulate(scenario, {.threads = args.threads, .progress = std::ref(progress), .stop = interrupt.token(),
+                                    .max_memory_bytes = max_memory});
   }
   const SimulationSummary summary = summarize(result);
   const auto files = write_simulation_files(result, out, args.force);
@@ -92,6 +95,7 @@ Subcommand add_simulate_command(CLI::App& app) {
   command->add_option("--threads", args->threads, "Threads for the quality table (results do not depend on it)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  add_max_memory_option(command, args->max_memory);
   command->add_flag("--force", args->force, "Replace the outputs in a non-empty output directory");
   return {command, [args] { return run_simulate(*args); }};
 }

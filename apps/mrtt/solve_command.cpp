@@ -18,6 +18,7 @@ struct SolveArguments {
   std::string format = "text";
   SolveOptions options;
   double time_limit = 0.0;  ///< 0: none
+  std::string max_memory;
 };
 
 Instance load_instance(const std::string& path) {
@@ -29,6 +30,7 @@ Instance load_instance(const std::string& path) {
 int run_solve(SolveArguments& args) {
   SolveOptions& options = args.options;
   if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
+  options.max_memory_bytes = max_memory_bytes(args.max_memory);
   const Instance instance = load_instance(args.instance_path);
   if (args.algorithm == "all") {
     const std::vector<AlgorithmRun> runs = solve_all(instance, options);
@@ -75,6 +77,7 @@ Subcommand add_solve_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_option("--seed", args->options.seed, "Seed of the random assignment")->capture_default_str();
+  add_max_memory_option(command, args->max_memory);
   return {command, [args] { return run_solve(*args); }};
 }
 

@@ -69,7 +69,7 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(instance);
   std::optional<QualityTable> table;
-  if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads});
+  if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
   Assignment result = run(options.algorithm, instance, table ? &*table : nullptr, options);
   result.seconds = seconds_since(start);
   return result;
@@ -88,7 +88,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
   validate(instance);
   std::optional<QualityTable> table;
   if (std::any_of(algorithms.begin(), algorithms.end(), needs_table))
-    table = build_quality_table(instance, {.threads = options.threads});
+    table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
   const double table_seconds = seconds_since(start);
   std::vector<AlgorithmRun> runs;
   for (Algorithm algorithm : algorithms) {

@@ -7,6 +7,7 @@
 
 #include "mrtt/assign/random_instance.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
 #include "parallel.hpp"
 
 namespace mrtt {
@@ -97,6 +98,8 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
 
   const std::size_t per_trial = options.algorithms.size();
   std::vector<ComparisonRow> rows(trials.size() * per_trial);
+  const std::size_t per_thread_memory =
+      memory_limit_or_default(options.max_memory_bytes) / static_cast<std::size_t>(std::max(1, options.threads));
   std::mutex progress_mutex;
   int done = 0;
   detail::parallel_for(trials.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
@@ -105,7 +108,8 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
       SolveOptions solve_options{.threads = 1,
                                  .time_limit_seconds = options.time_limit_seconds,
                                  .max_combinations = options.max_combinations,
-                                 .seed = mix(trial_seed(options, trials[k].targets, trials[k].trial))};
+                                 .seed = mix(trial_seed(options, trials[k].targets, trials[k].trial)),
+                                 .max_memory_bytes = per_thread_memory};
       const std::vector<AlgorithmRun> runs = solve_all(instance, solve_options, options.algorithms);
       for (std::size_t a = 0; a < per_trial; ++a) {
         ComparisonRow& row = rows[k * per_trial + a];

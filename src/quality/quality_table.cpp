@@ -1,6 +1,5 @@
 #include "mrtt/quality/quality_table.hpp"
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <string>
 
 #include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
 #include "quality/joint_action_sweep.hpp"
 
 namespace mrtt {
@@ -68,16 +68,6 @@ long double binomial(int n, int k) {
   return count;
 }
 
-std::size_t default_max_bytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page_size <= 0) return std::size_t{8} << 30;
-  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page_size) / 2;
-}
-
-std::string gibibytes(std::size_t bytes) {
-  return std::to_string(static_cast<double>(bytes) / static_cast<double>(std::size_t{1} << 30)) + " GiB";
-}
-
 }  // namespace
 
 std::vector<int> enumerate_teams(int robots, int team_size) {
@@ -123,11 +113,11 @@ void build_quality_table(const Instance& instance, QualityTable& table, const Qu
   const int M = static_cast<int>(instance.targets.size());
   const int n = instance.team_size;
   const std::size_t bytes = quality_table_bytes(N, M, n);
-  const std::size_t limit = options.max_bytes ? options.max_bytes : default_max_bytes();
+  const std::size_t limit = memory_limit_or_default(options.max_bytes);
   if (bytes > limit)
     throw InvalidInput("", "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
-                               " and " + std::to_string(M) + " targets needs " + gibibytes(bytes) +
-                               ", above the limit of " + gibibytes(limit));
+                               " and " + std::to_string(M) + " targets needs " + format_bytes(bytes) +
+                               ", above the limit of " + format_bytes(limit) + " (--max-memory)");
 
   if (table.num_robots != N || table.team_size != n ||
       table.members.size() != static_cast<std::size_t>(count_teams(N, n)) * static_cast<std::size_t>(n))

@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "portable_random.hpp"
 
@@ -122,7 +125,7 @@ const StepRecord& Simulator::step() {
   const auto planning_start = Clock::now();
   Assignment plan;
   if (static_cast<int>(up.size()) >= s.tracker.team_size) {
-    build_quality_table(instance, loop.table, {.threads = options_.threads});
+    build_quality_table(instance, loop.table, {.threads = options_.threads, .max_bytes = options_.max_memory_bytes});
     plan = solve(instance, loop.table,
                  {.algorithm = s.tracker.algorithm, .threads = options_.threads, .seed = s.seed + static_cast<std::uint64_t>(next.step)});
   }
@@ -172,7 +175,24 @@ const StepRecord& Simulator::step() {
   return current_;
 }
 
+std::size_t simulation_bytes(const Scenario& scenario) {
+  // Per step: the records, plus the text of the CSV tables and the replay page, all held at
+  // once while the files are written: about 400 bytes per robot and per target (calibrated on
+  // large.yaml: 8000 steps peak at 281 MB).
+  const double robots = static_cast<double>(scenario.robots.size()), targets = static_cast<double>(scenario.targets.size());
+  const double per_step = static_cast<double>(sizeof(StepRecord)) + robots * (sizeof(RobotRecord) + 400.0) +
+                          targets * (sizeof(TargetRecord) + sizeof(int) * scenario.tracker.team_size + 400.0);
+  const double bytes = (static_cast<double>(std::max(scenario.steps, 0)) + 1.0) * per_step;
+  return bytes >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
+}
+
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
+  const std::size_t bytes = simulation_bytes(scenario), limit = memory_limit_or_default(options.max_memory_bytes);
+  if (bytes > limit)
+    throw InvalidInput("steps", std::to_string(scenario.steps) + " steps of " + std::to_string(scenario.robots.size()) +
+                                    " robots and " + std::to_string(scenario.targets.size()) + " targets need about " +
+                                    format_bytes(bytes) + " for the records and outputs, above the limit of " +
+                                    format_bytes(limit) + " (--max-memory)");
   Simulator simulator(scenario, options);
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);

@@ -28,6 +28,7 @@ struct SolveOptions {
   std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2; none: until proven
   double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments
   std::uint64_t seed = 1;                    ///< random
+  std::size_t max_memory_bytes = 0;          ///< the quality table's limit; 0: half the physical memory
 };
 
 /// Validates the instance (throws InvalidInput), then assigns. `seconds` covers the quality

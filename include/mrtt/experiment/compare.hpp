@@ -32,6 +32,7 @@ struct CompareOptions {
   double max_combinations = 1e9;
   std::optional<double> time_limit_seconds{};
   Shard shard{};
+  std::size_t max_memory_bytes = 0;  ///< shared by the threads' quality tables; 0: half the physical memory
 };
 
 /// The paper's four experiments: "paper-sufficient-small" (n = 1, M = 1..8),

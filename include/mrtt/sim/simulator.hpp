@@ -49,6 +49,9 @@ struct SimulationOptions {
   /// simulate() ends after the current step once a stop is requested; the result then holds the
   /// steps done so far.
   std::stop_token stop{};
+  /// simulate() refuses (InvalidInput) a run whose records and output files would need more;
+  /// also the limit of each step's quality table. 0: half the physical memory.
+  std::size_t max_memory_bytes = 0;
 };
 
 /// A running simulation; `step()` advances it by one planning step.
@@ -83,6 +86,10 @@ struct SimulationResult {
   /// The last step simulated: scenario.steps unless the run was stopped early.
   int steps_completed() const { return steps.empty() ? 0 : steps.back().step; }
 };
+
+/// What simulate() keeps in memory for the whole run, and the text of its output files: an
+/// estimate from the number of steps, robots and targets.
+std::size_t simulation_bytes(const Scenario& scenario);
 
 /// Runs the whole scenario.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {});
