@@ -8,6 +8,6 @@ endfunction()
 file(REMOVE_RECURSE "${PREFIX}" "${PROJECT_BINARY_DIR}/consumer-build")
 run(${CMAKE_COMMAND} --install "${PROJECT_BINARY_DIR}" --prefix "${PREFIX}")
 run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${PROJECT_BINARY_DIR}/consumer-build" -G "${GENERATOR}"
-    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${PROJECT_BINARY_DIR}/consumer-build")
 run("${PROJECT_BINARY_DIR}/consumer-build/consumer")
