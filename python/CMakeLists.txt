@@ -52,15 +52,45 @@ endif()
 set(MRTT_PYTHON_INSTALL_DIR "${python_dir}" CACHE STRING
     "Where the Python package mrtt is installed, relative to CMAKE_INSTALL_PREFIX")
 
-# The installed extension finds the installed libmrtt relative to itself.
+# The installed extension finds the installed libmrtt relative to itself, or by its absolute
+# path from a copy installed elsewhere (below).
 cmake_path(RELATIVE_PATH CMAKE_INSTALL_LIBDIR BASE_DIRECTORY "${MRTT_PYTHON_INSTALL_DIR}/mrtt"
            OUTPUT_VARIABLE libdir_from_package)
 set_target_properties(mrtt_python PROPERTIES
   OUTPUT_NAME _mrtt
   LIBRARY_OUTPUT_DIRECTORY "${package_dir}"
-  INSTALL_RPATH "$ORIGIN/${libdir_from_package}")
+  INSTALL_RPATH "$ORIGIN/${libdir_from_package};${CMAKE_INSTALL_FULL_LIBDIR}")
 install(TARGETS mrtt_python LIBRARY DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
 install(FILES ${package_files} DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
+
+# `python3` as the user types it may be another interpreter than the one built against (pyenv,
+# a toolchain's own). When it is the same version, and so loads the same extension, a plain
+# `cmake --install` (to the configured prefix, not a scratch one) also copies the installed
+# package into its site packages, so that `python3 -c "import mrtt"` works after the install.
+option(MRTT_PYTHON_INSTALL_FOR_PATH_PYTHON "Also install for the python3 first on PATH when it has the same version" ON)
+find_program(MRTT_PATH_PYTHON3 python3 NO_CACHE)
+if(MRTT_PYTHON_INSTALL_FOR_PATH_PYTHON AND MRTT_PATH_PYTHON3)
+  execute_process(COMMAND "${MRTT_PATH_PYTHON3}" -c
+                          "import sys, sysconfig; print(f'{sys.version_info[0]}.{sys.version_info[1]}', sys.executable, sysconfig.get_path('platlib'), sep=chr(10))"
+                  OUTPUT_VARIABLE path_python OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE path_python_failed)
+  string(REPLACE "\n" ";" path_python "${path_python}")
+  list(LENGTH path_python path_python_fields)
+  if(NOT path_python_failed AND path_python_fields EQUAL 3)
+    list(GET path_python 0 path_version)
+    list(GET path_python 1 path_executable)
+    list(GET path_python 2 path_platlib)
+    file(REAL_PATH "${path_executable}" path_executable)
+    file(REAL_PATH "${Python3_EXECUTABLE}" built_executable)
+    if(path_version VERSION_EQUAL "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}"
+       AND NOT path_executable STREQUAL built_executable)
+      message(STATUS "cmake --install also installs the Python module for ${path_executable}, into ${path_platlib}")
+      install(CODE "
+        if(CMAKE_INSTALL_PREFIX STREQUAL \"${CMAKE_INSTALL_PREFIX}\")
+          file(INSTALL \"\${CMAKE_INSTALL_PREFIX}/${MRTT_PYTHON_INSTALL_DIR}/mrtt\" DESTINATION \"${path_platlib}\")
+        endif()")
+    endif()
+  endif()
+endif()
 
 # What the tests and examples run with: the build-tree package first on the path.
 set(MRTT_PYTHON_TEST_ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" PYTHONDONTWRITEBYTECODE=1)
