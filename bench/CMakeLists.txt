@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(bench_assign bench_assign.cpp)
-target_link_libraries(bench_assign PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)
+add_executable(mrtt_benchmarks bench_assign.cpp bench_simulation.cpp)
+target_link_libraries(mrtt_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)

@@ -1,5 +1,5 @@
 // Quality table, greedy and optimal on instances drawn like the paper's comparison.
-// Build with -DMRTT_BUILD_BENCHMARKS=ON; run build/<preset>/bench/bench_assign.
+// Build with the bench preset; run build/bench/bench/mrtt_benchmarks (scripts/bench-report writes docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
