@@ -55,4 +55,10 @@ if(MRTT_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
+# ROS 1 nodes (ros/): skipped with a message when the Debian ROS packages are missing.
+option(MRTT_BUILD_ROS "Build the ROS 1 nodes in ros/ when the ROS packages are found" ON)
+if(MRTT_BUILD_ROS)
+  add_subdirectory(ros)
+endif()
+
 include(cmake/install.cmake)

@@ -1,0 +1,122 @@
+#include "markers.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace mrtt::ros_io {
+namespace {
+
+constexpr double chi2_95_2dof = 5.991;  // P(χ²₂ ≤ 5.991) = 0.95
+constexpr int ellipse_points = 48;
+
+std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0F) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+std_msgs::ColorRGBA target_color(int target) {
+  static const std::array palette{color(0.12F, 0.47F, 0.71F), color(1.0F, 0.50F, 0.05F), color(0.17F, 0.63F, 0.17F),
+                                  color(0.84F, 0.15F, 0.16F), color(0.58F, 0.40F, 0.74F), color(0.55F, 0.34F, 0.29F),
+                                  color(0.89F, 0.47F, 0.76F), color(0.09F, 0.75F, 0.81F)};
+  return palette[static_cast<std::size_t>(target) % palette.size()];
+}
+
+geometry_msgs::Point point(double x, double y) {
+  geometry_msgs::Point p;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+
+visualization_msgs::Marker marker(const std::string& ns, int id, int type, const ros::Time& stamp,
+                                  const std::string& frame_id) {
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame_id;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  return m;
+}
+
+// The 95 % confidence ellipse of a 2-D Gaussian, as a closed line strip.
+std::vector<geometry_msgs::Point> ellipse(const Estimate& estimate) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(estimate.covariance);
+  const Eigen::Matrix2d axes =
+      eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * std::sqrt(chi2_95_2dof);
+  std::vector<geometry_msgs::Point> points;
+  for (int k = 0; k <= ellipse_points; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / ellipse_points;
+    const Eigen::Vector2d p = estimate.mean + axes * Eigen::Vector2d(std::cos(a), std::sin(a));
+    points.push_back(point(p.x(), p.y()));
+  }
+  return points;
+}
+
+}  // namespace
+
+visualization_msgs::MarkerArray plan_markers(const online::Plan& plan, const online::RobotRoster& roster,
+                                             const std::vector<Estimate>& estimates, const ros::Time& stamp,
+                                             const std::string& frame_id) {
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray array;
+
+  std::vector<int> target_of(static_cast<std::size_t>(roster.size()), -1);
+  for (const TeamAssignment& team : plan.assignment.teams)
+    for (int robot : team.robots) target_of[static_cast<std::size_t>(robot)] = team.target;
+
+  for (int i = 0; i < roster.size(); ++i) {
+    const std::optional<Pose> pose = roster.pose(i);
+    if (!pose) continue;
+    Marker m = marker("robots", i, Marker::ARROW, stamp, frame_id);
+    m.pose.position = point(pose->x, pose->y);
+    m.pose.orientation.z = std::sin(pose->theta / 2.0);
+    m.pose.orientation.w = std::cos(pose->theta / 2.0);
+    m.scale.x = 0.8;
+    m.scale.y = m.scale.z = 0.25;
+    const int target = target_of[static_cast<std::size_t>(i)];
+    m.color = roster.up(i, plan.time) ? (target >= 0 ? target_color(target) : color(0.5F, 0.5F, 0.5F))
+                                      : color(0.2F, 0.2F, 0.2F, 0.3F);
+    array.markers.push_back(m);
+  }
+
+  for (std::size_t j = 0; j < estimates.size(); ++j) {
+    const int id = static_cast<int>(j);
+    Marker mean = marker("estimates", id, Marker::SPHERE, stamp, frame_id);
+    mean.pose.position = point(estimates[j].mean.x(), estimates[j].mean.y());
+    mean.scale.x = mean.scale.y = mean.scale.z = 0.3;
+    mean.color = target_color(id);
+    array.markers.push_back(mean);
+
+    Marker outline = marker("ellipses", id, Marker::LINE_STRIP, stamp, frame_id);
+    outline.points = ellipse(estimates[j]);
+    outline.scale.x = 0.06;
+    outline.color = target_color(id);
+    array.markers.push_back(outline);
+  }
+
+  Marker lines = marker("teams", 0, Marker::LINE_LIST, stamp, frame_id);
+  lines.scale.x = 0.04;
+  for (const TeamAssignment& team : plan.assignment.teams)
+    for (int robot : team.robots) {
+      const Pose pose = *roster.pose(robot);
+      const Eigen::Vector2d& target = estimates[static_cast<std::size_t>(team.target)].mean;
+      lines.points.push_back(point(pose.x, pose.y));
+      lines.points.push_back(point(target.x(), target.y()));
+      lines.colors.push_back(target_color(team.target));
+      lines.colors.push_back(target_color(team.target));
+    }
+  lines.color = color(1.0F, 1.0F, 1.0F);
+  array.markers.push_back(lines);
+  return array;
+}
+
+}  // namespace mrtt::ros_io

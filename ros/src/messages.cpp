@@ -1,0 +1,113 @@
+#include "messages.hpp"
+
+#include <cmath>
+
+namespace mrtt::ros_io {
+
+Pose to_pose(const nav_msgs::Odometry& odometry) {
+  const geometry_msgs::Point& p = odometry.pose.pose.position;
+  const geometry_msgs::Quaternion& q = odometry.pose.pose.orientation;
+  return {p.x, p.y, std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
+}
+
+nav_msgs::Odometry to_odometry(const Pose& pose, const ros::Time& stamp, const std::string& frame_id,
+                               const std::string& child_frame_id) {
+  nav_msgs::Odometry odometry;
+  odometry.header.stamp = stamp;
+  odometry.header.frame_id = frame_id;
+  odometry.child_frame_id = child_frame_id;
+  odometry.pose.pose.position.x = pose.x;
+  odometry.pose.pose.position.y = pose.y;
+  odometry.pose.pose.orientation.z = std::sin(pose.theta / 2.0);
+  odometry.pose.pose.orientation.w = std::cos(pose.theta / 2.0);
+  return odometry;
+}
+
+geometry_msgs::Twist to_twist(const Action& action) {
+  geometry_msgs::Twist twist;
+  twist.linear.x = action.v;
+  twist.angular.z = action.omega;
+  return twist;
+}
+
+Action to_action(const geometry_msgs::Twist& twist) { return {twist.linear.x, twist.angular.z}; }
+
+std::optional<online::TargetMeasurement> to_measurement(const mrtt_ros::Measurement& message, int robot) {
+  online::TargetMeasurement m{.stamp = message.header.stamp.toSec(),
+                              .robot = robot,
+                              .target = static_cast<int>(message.target),
+                              .range = message.range,
+                              .bearing = message.bearing,
+                              .range_variance = message.range_variance,
+                              .bearing_variance = message.bearing_variance,
+                              .sensor_pose = {message.sensor_pose.x, message.sensor_pose.y, message.sensor_pose.theta}};
+  switch (message.kind) {
+    case mrtt_ros::Measurement::RANGE: m.kind = SensorKind::range; return m;
+    case mrtt_ros::Measurement::BEARING: m.kind = SensorKind::bearing; return m;
+    case mrtt_ros::Measurement::RANGE_BEARING: m.kind = SensorKind::range_bearing; return m;
+    default: return std::nullopt;
+  }
+}
+
+mrtt_ros::Measurement to_message(const online::TargetMeasurement& m, const std::string& robot_name,
+                                 const std::string& frame_id) {
+  mrtt_ros::Measurement message;
+  message.header.stamp.fromSec(m.stamp);
+  message.header.frame_id = frame_id;
+  message.robot = robot_name;
+  message.target = static_cast<std::uint32_t>(m.target);
+  message.kind = m.kind == SensorKind::range     ? mrtt_ros::Measurement::RANGE
+                 : m.kind == SensorKind::bearing ? mrtt_ros::Measurement::BEARING
+                                                 : mrtt_ros::Measurement::RANGE_BEARING;
+  message.range = m.range;
+  message.bearing = m.bearing;
+  message.range_variance = m.range_variance;
+  message.bearing_variance = m.bearing_variance;
+  message.sensor_pose.x = m.sensor_pose.x;
+  message.sensor_pose.y = m.sensor_pose.y;
+  message.sensor_pose.theta = m.sensor_pose.theta;
+  return message;
+}
+
+mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, const ros::Time& stamp,
+                                     const std::string& frame_id) {
+  mrtt_ros::TargetEstimates message;
+  message.header.stamp = stamp;
+  message.header.frame_id = frame_id;
+  for (const Estimate& estimate : estimates) {
+    geometry_msgs::PoseWithCovariance target;
+    target.pose.position.x = estimate.mean.x();
+    target.pose.position.y = estimate.mean.y();
+    target.pose.orientation.w = 1.0;
+    // Row-major 6x6 over (x, y, z, roll, pitch, yaw): the 2x2 position block.
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) target.covariance[static_cast<std::size_t>(6 * r + c)] = estimate.covariance(r, c);
+    message.targets.push_back(target);
+  }
+  return message;
+}
+
+mrtt_ros::Assignment to_message(const online::Plan& plan, const std::vector<std::string>& robot_names,
+                                const ros::Time& stamp) {
+  mrtt_ros::Assignment message;
+  message.header.stamp = stamp;
+  message.algorithm = plan.assignment.algorithm;
+  message.team_size = static_cast<std::uint32_t>(plan.assignment.team_size);
+  message.value = plan.assignment.value;
+  for (const TeamAssignment& team : plan.assignment.teams) {
+    mrtt_ros::Team out;
+    out.target = static_cast<std::uint32_t>(team.target);
+    out.quality = team.quality;
+    for (int robot : team.robots) {
+      out.robots.push_back(robot_names[static_cast<std::size_t>(robot)]);
+      out.actions.push_back(to_twist(plan.commands[static_cast<std::size_t>(robot)]));
+    }
+    message.teams.push_back(out);
+  }
+  for (int robot : plan.assignment.idle_robots) message.idle_robots.push_back(robot_names[static_cast<std::size_t>(robot)]);
+  for (int robot : plan.failed_robots) message.failed_robots.push_back(robot_names[static_cast<std::size_t>(robot)]);
+  for (int target : plan.assignment.uncovered_targets) message.uncovered_targets.push_back(static_cast<std::uint32_t>(target));
+  return message;
+}
+
+}  // namespace mrtt::ros_io

@@ -1,0 +1,38 @@
+#pragma once
+/// Conversions between the ROS messages and the planner's plain types.
+
+#include <geometry_msgs/Twist.h>
+#include <mrtt_ros/Assignment.h>
+#include <mrtt_ros/Measurement.h>
+#include <mrtt_ros/TargetEstimates.h>
+#include <nav_msgs/Odometry.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "online/planner.hpp"
+#include "online/target_measurement.hpp"
+
+namespace mrtt::ros_io {
+
+/// Planar pose of an odometry message: position x, y and the yaw of its orientation.
+Pose to_pose(const nav_msgs::Odometry& odometry);
+nav_msgs::Odometry to_odometry(const Pose& pose, const ros::Time& stamp, const std::string& frame_id,
+                               const std::string& child_frame_id);
+
+geometry_msgs::Twist to_twist(const Action& action);
+Action to_action(const geometry_msgs::Twist& twist);
+
+/// None for an unknown kind; the robot name is resolved by the caller.
+std::optional<online::TargetMeasurement> to_measurement(const mrtt_ros::Measurement& message, int robot);
+mrtt_ros::Measurement to_message(const online::TargetMeasurement& measurement, const std::string& robot_name,
+                                 const std::string& frame_id);
+
+mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, const ros::Time& stamp,
+                                     const std::string& frame_id);
+/// The plan's assignment with robot names; team actions as twists.
+mrtt_ros::Assignment to_message(const online::Plan& plan, const std::vector<std::string>& robot_names,
+                                const ros::Time& stamp);
+
+}  // namespace mrtt::ros_io

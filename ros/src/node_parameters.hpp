@@ -1,0 +1,21 @@
+#pragma once
+/// The parameters both nodes share: the scenario and the robots' names.
+
+#include <ros/node_handle.h>
+
+#include <string>
+#include <vector>
+
+#include "mrtt/sim/scenario.hpp"
+
+namespace mrtt::ros_io {
+
+/// ~scenario: a scenario file, or the name of a shipped one ("paper-limited"). Throws
+/// InvalidInput when it is missing or invalid.
+Scenario load_scenario_parameter(const ros::NodeHandle& private_nh);
+
+/// ~robots: one name per scenario robot (the topic namespace /<name>/...); default robot0, robot1, ...
+/// Throws InvalidInput when the count does not match or a name is not a valid ROS name.
+std::vector<std::string> robot_names_parameter(const ros::NodeHandle& private_nh, std::size_t count);
+
+}  // namespace mrtt::ros_io

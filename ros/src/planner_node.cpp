@@ -1,0 +1,135 @@
+/// mrtt_planner: tracks the targets from the robots' measurements and assigns the robots with
+/// actions at a fixed rate (docs/ros.md lists its topics and parameters).
+
+#include <geometry_msgs/Twist.h>
+#include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <algorithm>
+#include <exception>
+#include <optional>
+#include <utility>
+
+#include "markers.hpp"
+#include "messages.hpp"
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/error.hpp"
+#include "node_parameters.hpp"
+#include "online/planner.hpp"
+
+namespace mrtt::ros_io {
+namespace {
+
+template <class T>
+T parameter(const ros::NodeHandle& nh, const std::string& name, T fallback) {
+  nh.param(name, fallback, fallback);
+  return fallback;
+}
+
+// ~algorithm, ~team_size and ~metric override the scenario's tracker.
+Scenario tracker_scenario(const ros::NodeHandle& private_nh) {
+  Scenario scenario = load_scenario_parameter(private_nh);
+  TrackerSettings& tracker = scenario.tracker;
+  std::string name;
+  if (private_nh.getParam("algorithm", name)) {
+    const std::optional<Algorithm> algorithm = parse_algorithm(name);
+    if (!algorithm) throw InvalidInput(private_nh.resolveName("algorithm"), std::string("unknown algorithm ") + name);
+    tracker.algorithm = *algorithm;
+  }
+  if (private_nh.getParam("metric", name)) {
+    const std::optional<Metric> metric = parse_metric(name);
+    if (!metric) throw InvalidInput(private_nh.resolveName("metric"), std::string("unknown metric ") + name);
+    tracker.metric = *metric;
+  }
+  tracker.team_size = parameter(private_nh, "team_size", tracker.team_size);
+  return scenario;
+}
+
+online::Planner make_planner(const ros::NodeHandle& private_nh) {
+  Scenario scenario = tracker_scenario(private_nh);
+  const double pose_timeout = parameter(private_nh, "pose_timeout", 3.0 * scenario.dt);
+  return online::Planner(std::move(scenario), pose_timeout);
+}
+
+class PlannerNode {
+ public:
+  PlannerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
+      : planner_(make_planner(private_nh)),
+        names_(robot_names_parameter(private_nh, scenario().robots.size())),
+        frame_id_(parameter<std::string>(private_nh, "frame_id", "world")) {
+    ros::NodeHandle mrtt_nh(nh, "mrtt");
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      odometry_.push_back(nh.subscribe<nav_msgs::Odometry>(
+          names_[i] + "/odom", 10, [this, i](const nav_msgs::Odometry::ConstPtr& m) { on_odometry(static_cast<int>(i), *m); }));
+      commands_.push_back(nh.advertise<geometry_msgs::Twist>(names_[i] + "/cmd_vel", 1));
+    }
+    measurements_ = mrtt_nh.subscribe("measurements", 100, &PlannerNode::on_measurement, this);
+    estimates_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("estimates", 10);
+    assignment_ = mrtt_nh.advertise<mrtt_ros::Assignment>("assignment", 10, /*latch=*/true);
+    markers_ = mrtt_nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
+    const double rate = parameter(private_nh, "rate", 1.0 / scenario().dt);
+    timer_ = nh.createTimer(ros::Duration(1.0 / rate), &PlannerNode::on_timer, this);
+    ROS_INFO("mrtt_planner: %zu robots, %zu targets, %s with teams of %d, planning at %.3g Hz", names_.size(),
+             scenario().targets.size(), std::string(to_string(scenario().tracker.algorithm)).c_str(),
+             scenario().tracker.team_size, rate);
+  }
+
+ private:
+  const Scenario& scenario() const { return planner_.scenario(); }
+
+  void on_odometry(int robot, const nav_msgs::Odometry& message) {
+    if (!planner_.roster().report(robot, to_pose(message), ros::Time::now().toSec()))
+      ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped a non-finite pose of %s", names_[static_cast<std::size_t>(robot)].c_str());
+  }
+
+  void on_measurement(const mrtt_ros::Measurement::ConstPtr& message) {
+    const auto name = std::find(names_.begin(), names_.end(), message->robot);
+    std::optional<online::TargetMeasurement> measurement;
+    if (name != names_.end()) measurement = to_measurement(*message, static_cast<int>(name - names_.begin()));
+    const online::FuseResult result = measurement ? planner_.fuse(*measurement) : online::FuseResult::malformed;
+    if (result == online::FuseResult::malformed)
+      ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped a malformed measurement (robot \"%s\", target %u, kind %u)",
+                        message->robot.c_str(), message->target, message->kind);
+    else if (result == online::FuseResult::out_of_order)
+      ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped an out-of-order measurement of target %u by %s (stamp %.3f)",
+                        message->target, message->robot.c_str(), message->header.stamp.toSec());
+  }
+
+  void on_timer(const ros::TimerEvent&) {
+    const ros::Time now = ros::Time::now();
+    try {
+      const online::Plan plan = planner_.plan(now.toSec());
+      for (std::size_t i = 0; i < commands_.size(); ++i) commands_[i].publish(to_twist(plan.commands[i]));
+      const std::vector<Estimate> estimates = planner_.targets().predicted(now.toSec());
+      estimates_.publish(to_message(estimates, now, frame_id_));
+      assignment_.publish(to_message(plan, names_, now));
+      markers_.publish(plan_markers(plan, planner_.roster(), estimates, now, frame_id_));
+    } catch (const std::exception& error) {
+      ROS_ERROR_THROTTLE(5.0, "mrtt_planner: planning failed, robots not commanded this step: %s", error.what());
+    }
+  }
+
+  online::Planner planner_;
+  std::vector<std::string> names_;
+  std::string frame_id_;
+  std::vector<ros::Subscriber> odometry_{};
+  std::vector<ros::Publisher> commands_{};
+  ros::Subscriber measurements_{};
+  ros::Publisher estimates_{}, assignment_{}, markers_{};
+  ros::Timer timer_{};
+};
+
+}  // namespace
+}  // namespace mrtt::ros_io
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "mrtt_planner");
+  try {
+    mrtt::ros_io::PlannerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const mrtt::InvalidInput& error) {
+    ROS_FATAL("mrtt_planner: %s", error.what());
+    return 2;
+  }
+  return 0;
+}

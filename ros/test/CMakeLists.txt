@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(test_online test_online.cpp)
+target_link_libraries(test_online PRIVATE mrtt_online GTest::gtest_main mrtt_warnings)
+gtest_discover_tests(test_online DISCOVERY_TIMEOUT 60)
+
+add_executable(mrtt_ros_check check_node.cpp)
+target_link_libraries(mrtt_ros_check PRIVATE mrtt_ros_io mrtt_warnings)
+
+# Real time: 65 s of tracking, a failure and a recovery, about 90 s in all.
+add_test(NAME ros_integration
+         COMMAND "${MRTT_ROS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/run_integration.py"
+                 --planner $<TARGET_FILE:mrtt_planner> --world $<TARGET_FILE:mrtt_world>
+                 --check $<TARGET_FILE:mrtt_ros_check> --scenario "${PROJECT_SOURCE_DIR}/scenarios/paper-limited.yaml")
+set_tests_properties(ros_integration PROPERTIES TIMEOUT 600 LABELS ros)
