@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "mrtt/assign/solve.hpp"
+#include "io/svg_writer.hpp"
 
 namespace mrtt {
 namespace {
@@ -448,27 +449,6 @@ double mean_error(const StepRecord& step) {
   return sum / static_cast<double>(step.targets.size());
 }
 
-std::string general(double value) {
-  std::array<char, 40> text{};
-  char* end = std::to_chars(text.data(), text.data() + text.size(), value, std::chars_format::general, 6).ptr;
-  return std::string(text.data(), end);
-}
-
-std::string html_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 /// The run as the page reads it: per step, robots as [x, y, theta, status, target] and targets
 /// as [x, y, estimate x, estimate y, P_xx, P_xy, P_yy] (positions of truth, then estimate).
 ordered_json replay_data(const SimulationResult& result) {
@@ -517,7 +497,7 @@ std::string render_replay_html(const SimulationResult& result) {
   // Invalid UTF-8 in a name becomes U+FFFD rather than an exception: a page is still wanted.
   const std::string json = replay_data(result).dump(-1, ' ', false, ordered_json::error_handler_t::replace);
 
-  const std::string name = html_escape(scenario.name);
+  const std::string name = svg::escape(scenario.name);
   const std::string algorithm(to_string(scenario.tracker.algorithm));
   const std::string team = std::string("team size ").append(std::to_string(scenario.tracker.team_size));
   const std::size_t robots = result.steps.empty() ? scenario.robots.size() : result.steps.front().robots.size();
@@ -531,8 +511,8 @@ std::string render_replay_html(const SimulationResult& result) {
   page.append("</span></h1>\n<p class=\"subtitle\">")
       .append(std::to_string(robots)).append(" robots, ")
       .append(std::to_string(targets)).append(" targets, ")
-      .append(std::to_string(steps)).append(" steps of ").append(general(scenario.dt)).append(" s; world ")
-      .append(general(scenario.world_width)).append(" m \u00D7 ").append(general(scenario.world_height)).append(" m");
+      .append(std::to_string(steps)).append(" steps of ").append(svg::general(scenario.dt)).append(" s; world ")
+      .append(svg::general(scenario.world_width)).append(" m \u00D7 ").append(svg::general(scenario.world_height)).append(" m");
   page.append(kControls);
   // '<' occurs in JSON only inside strings, where \u003c means the same: no "</script>" survives.
   for (const char c : json) {
