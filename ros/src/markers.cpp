@@ -98,13 +98,13 @@ visualization_msgs::MarkerArray plan_markers(const online::Plan& plan, const onl
 
     Marker outline = marker("ellipses", id, Marker::LINE_STRIP, stamp, frame_id);
     outline.points = ellipse(estimates[j]);
-    outline.scale.x = 0.06;
+    outline.scale.x = 0.1;
     outline.color = target_color(id);
     array.markers.push_back(outline);
   }
 
   Marker lines = marker("teams", 0, Marker::LINE_LIST, stamp, frame_id);
-  lines.scale.x = 0.04;
+  lines.scale.x = 0.08;
   for (const TeamAssignment& team : plan.assignment.teams)
     for (int robot : team.robots) {
       const Pose pose = *roster.pose(robot);
