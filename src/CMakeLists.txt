@@ -7,6 +7,7 @@ add_library(mrtt
   quality/team_quality.cpp
   quality/joint_action_sweep.cpp
   quality/quality_table.cpp
+  quality/vector_isa.cpp
   assign/instance.cpp
   assign/lsap.cpp
   assign/random_instance.cpp
@@ -49,6 +50,9 @@ target_include_directories(mrtt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mrtt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(mrtt PUBLIC cxx_std_20)
+# errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
+# The kernels' vector types never cross the library's interface, so GCC's ABI notes do not apply.
+target_compile_options(mrtt PRIVATE -fno-math-errno $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 target_link_libraries(mrtt
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp PkgConfig::CBC $<BUILD_INTERFACE:mrtt_warnings>)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "mrtt/error.hpp"
 #include "test_support.hpp"
 
@@ -37,24 +39,45 @@ TEST(QualityTable, TeamsAreLexicographicCombinations) {
   EXPECT_THROW(count_teams(1000, 10), InvalidInput);
 }
 
+/// Every cell against the brute force: the best quality, and the reported joint action attains it.
+void expect_matches_brute_force(const Instance& instance, const std::string& label) {
+  const QualityTable table = build_quality_table(instance);
+  for (int t = 0; t < table.num_teams(); ++t) {
+    for (int j = 0; j < table.num_targets; ++j) {
+      const auto [best, actions] = brute_force_best(instance, table.team(t), j);
+      ASSERT_NEAR(table.weight(t, j), best, 1e-9 * std::max(1.0, std::abs(best))) << label << " team " << t << " target " << j;
+      EXPECT_NEAR(team_quality(instance, j, table.team(t), table.actions(t, j)), table.weight(t, j),
+                  1e-9 * std::max(1.0, best));
+      EXPECT_GE(table.weight(t, j), 0.0);
+    }
+  }
+}
+
 TEST(QualityTable, MatchesBruteForceOverJointActions) {
   std::mt19937_64 rng(2);
   for (int trial = 0; trial < 60; ++trial) {
     const int n = 1 + trial % 3;
     const Metric metric = static_cast<Metric>(trial / 3 % 3);
-    const Instance instance = test::random_test_instance(rng, n + 2, 2, n, metric);
-    const QualityTable table = build_quality_table(instance);
-    for (int t = 0; t < table.num_teams(); ++t) {
-      for (int j = 0; j < table.num_targets; ++j) {
-        const auto [best, actions] = brute_force_best(instance, table.team(t), j);
-        ASSERT_NEAR(table.weight(t, j), best, 1e-9 * std::max(1.0, std::abs(best))) << "trial " << trial;
-        // The reported joint action attains the reported quality.
-        EXPECT_NEAR(team_quality(instance, j, table.team(t), table.actions(t, j)), table.weight(t, j),
-                    1e-9 * std::max(1.0, best));
-        EXPECT_GE(table.weight(t, j), 0.0);
-      }
-    }
+    expect_matches_brute_force(test::random_test_instance(rng, n + 2, 2, n, metric), "trial " + std::to_string(trial));
   }
+}
+
+TEST(QualityTable, MatchesBruteForceForEveryTargetOfEveryLaneGroup) {
+  // The kernels evaluate targets in groups of 2 to 8 with padded rows: every count around those
+  // sizes must give each real target its own answer.
+  std::mt19937_64 rng(7);
+  for (int targets : {1, 3, 4, 5, 7, 8, 9, 12, 16, 17, 23})
+    for (int n : {1, 2}) {
+      const Metric metric = static_cast<Metric>((targets + n) % 3);
+      expect_matches_brute_force(test::random_test_instance(rng, n + 3, targets, n, metric),
+                                 std::to_string(targets) + " targets, n = " + std::to_string(n));
+    }
+}
+
+TEST(QualityTable, MatchesBruteForceAcrossTargetBlocks) {
+  // About 5000 robot actions: the information terms of 40 targets exceed one block (4 MiB).
+  std::mt19937_64 rng(8);
+  expect_matches_brute_force(test::random_test_instance(rng, 1000, 40, 1), "1000 robots, 40 targets");
 }
 
 TEST(QualityTable, IdenticalForEveryThreadCount) {

@@ -25,5 +25,6 @@
 #include "mrtt/quality/metric.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "mrtt/quality/vector_isa.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/simulator.hpp"

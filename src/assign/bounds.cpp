@@ -73,20 +73,24 @@ std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const
           const detail::BlockInformation& priors, detail::SearchWorkspace& ws) {
         const std::size_t B = static_cast<std::size_t>(last - first);
         std::vector<TopRows> local(B, TopRows(M));
-        for (std::size_t t = begin; t < end; ++t) {
-          detail::for_each_joint_action(terms, priors, teams.team(static_cast<int>(t)), ws,
-                                        [&](long long index, const detail::BlockInformation& base,
-                                            const detail::BlockInformation& add) {
-                                          for (std::size_t j = 0; j < B; ++j) {
-                                            const double a = base.a[j] + add.a[j], b = base.b[j] + add.b[j],
-                                                         c = base.c[j] + add.c[j];
-                                            const double numerator = Score::numerator(a, b, c);
-                                            const double denominator = Score::denominator(a, b, c);
-                                            if (local[j].would_keep(numerator, denominator))
-                                              local[j].offer({numerator / denominator, {static_cast<int>(t), index}});
-                                          }
-                                        });
-        }
+        detail::with_vector_lanes([&](auto lanes) {
+          using L = detail::Lanes<decltype(lanes)::value>;
+          for (std::size_t t = begin; t < end; ++t)
+            detail::for_each_target_group<decltype(lanes)::value>(B, terms.stride, [&](auto group, std::size_t offset) {
+              using Group = decltype(group);
+              detail::for_each_joint_action<Group>(
+                  terms, priors, teams.team(static_cast<int>(t)), offset, ws, [&](long long index, const Group& y) {
+                    for (std::size_t i = 0; i < Group::size && offset + i < B; ++i) {
+                      const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
+                      const double a = y.a[v][lane], b = y.b[v][lane], c = y.c[v][lane];
+                      const double numerator = Score::numerator(a, b, c), denominator = Score::denominator(a, b, c);
+                      TopRows& top = local[offset + i];
+                      if (top.would_keep(numerator, denominator))
+                        top.offer({numerator / denominator, {static_cast<int>(t), index}});
+                    }
+                  });
+            });
+        });
         std::lock_guard lock(merge);
         for (std::size_t j = 0; j < B; ++j)
           for (const ScoredRow& row : local[j].rows()) best[static_cast<std::size_t>(first) + j].offer(row);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "model/information_form.hpp"
+
 namespace mrtt {
 
 std::string_view to_string(SensorKind kind) {
@@ -66,18 +68,9 @@ Measurement noise_variances(SensorKind kind, const SensorNoise& noise, double di
 
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
                                         const Eigen::Vector2d& target) {
-  const Eigen::Vector2d d = target - Eigen::Vector2d(pose.x, pose.y);
-  const double r2 = d.squaredNorm();
-  if (r2 == 0.0) return Eigen::Matrix2d::Zero();
-  const double r = std::sqrt(r2);
-  // Both rows are scaled unit vectors, radial u = d / r and tangential t = (-d_y, d_x) / r,
-  // so the information is a weighted sum of two rank-one outer products.
-  const Eigen::Vector2d u = d / r;
-  const Eigen::Vector2d t(-u.y(), u.x());
-  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
-  if (has_range(kind)) information += u * u.transpose() / noise.range.variance(r);
-  if (has_bearing(kind)) information += t * t.transpose() / (r2 * noise.bearing.variance(r));
-  return information;
+  const detail::Information<> y =
+      detail::information_form(has_range(kind), has_bearing(kind), noise, target.x() - pose.x, target.y() - pose.y);
+  return Eigen::Matrix2d{{y.a, y.b}, {y.b, y.c}};
 }
 
 }  // namespace mrtt

@@ -15,12 +15,16 @@ SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(ins
     actions += count;
   }
   for (const Estimate& target : instance.targets) {
+    target_x.push_back(target.mean.x());
+    target_y.push_back(target.mean.y());
     const Eigen::Matrix2d L = target.covariance.inverse();
     priors.push_back({L(0, 0), 0.5 * (L(0, 1) + L(1, 0)), L(1, 1)});
   }
+  target_x.resize(target_x.size() + max_lane_count), target_y.resize(target_y.size() + max_lane_count);
+  // Whole groups of targets per block, so that only the last block's rows carry padding.
   const std::size_t per_target = std::max<std::size_t>(1, actions * 3 * sizeof(double));
-  targets_per_block = static_cast<int>(std::clamp<std::size_t>((std::size_t{4} << 20) / per_target, 1,
-                                                                std::max<std::size_t>(priors.size(), 1)));
+  const std::size_t fit = (std::size_t{4} << 20) / per_target / max_group_size * max_group_size;
+  targets_per_block = static_cast<int>(std::max<std::size_t>(1, std::min(priors.size(), std::max(fit, max_group_size))));
 }
 
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
@@ -35,25 +39,33 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
     terms.action_count.push_back(static_cast<int>(robot_poses.size()));
     rows += robot_poses.size();
   }
-  const std::size_t total = rows * static_cast<std::size_t>(target_count);
+  terms.stride = padded_to_lanes(static_cast<std::size_t>(target_count));
+  const std::size_t total = rows * terms.stride;
   terms.a.resize(total);
   terms.b.resize(total);
   terms.c.resize(total);
   const Instance& instance = input.instance;
+  const double* x = input.target_x.data() + first_target;
+  const double* y = input.target_y.data() + first_target;
   parallel_for(input.poses.size(), threads, 8, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const SensorKind sensor = instance.robots[i].sensor;
-      for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
-        const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
-        for (int j = 0; j < target_count; ++j) {
-          const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(first_target + j)].mean;
-          const Eigen::Matrix2d I = measurement_information(sensor, instance.sensor_noise, input.poses[i][k], mean);
-          terms.a[row + static_cast<std::size_t>(j)] = I(0, 0);
-          terms.b[row + static_cast<std::size_t>(j)] = I(0, 1);
-          terms.c[row + static_cast<std::size_t>(j)] = I(1, 1);
+    with_vector_lanes([&](auto lanes) {
+      using L = Lanes<decltype(lanes)::value>;
+      for (std::size_t i = begin; i < end; ++i) {
+        const SensorKind sensor = instance.robots[i].sensor;
+        const bool range = sensor != SensorKind::bearing, bearing = sensor != SensorKind::range;
+        for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
+          const Pose& pose = input.poses[i][k];
+          const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
+          double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row;
+          for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
+            const Information<L> term = information_form(range, bearing, instance.sensor_noise,
+                                                          load_lanes<L>(x + j) - pose.x, load_lanes<L>(y + j) - pose.y);
+            store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c);
+          }
+          for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) a[j] = b[j] = c[j] = 0.0;
         }
       }
-    }
+    });
   });
 }
 

@@ -3,45 +3,42 @@
 /// target) information terms, and the enumeration of a team's joint actions on them.
 
 #include <algorithm>
-#include <cmath>
+#include <cstring>
 #include <span>
 #include <vector>
 
+#include "model/information_form.hpp"
 #include "mrtt/assign/instance.hpp"
 #include "parallel.hpp"
+#include "lanes.hpp"
 
 namespace mrtt::detail {
-
-/// Symmetric 2×2 information matrix [[a, b], [b, c]].
-struct Information {
-  double a, b, c;
-};
 
 // Each metric of P⁺ = Y⁻¹ written as a score numerator / denominator of the information Y
 // (denominator > 0) that is smaller for a better team. Candidates are compared by cross
 // multiplication, so the inner loop needs no division, logarithm or square root (but for the
-// largest eigenvalue); `posterior_metric` maps a score back to f(P⁺).
+// largest eigenvalue); `posterior_metric` maps a score back to f(P⁺). T is double or Lanes.
 struct TraceScore {
-  static double numerator(double a, double, double c) { return a + c; }
-  static double denominator(double a, double b, double c) { return a * c - b * b; }
+  template <class T> static T numerator(T a, T, T c) { return a + c; }
+  template <class T> static T denominator(T a, T b, T c) { return a * c - b * b; }
   static double posterior_metric(double score) { return score; }
 };
 struct LogdetScore {
-  static double numerator(double a, double b, double c) { return -(a * c - b * b); }
-  static double denominator(double, double, double) { return 1.0; }
+  template <class T> static T numerator(T a, T b, T c) { return -(a * c - b * b); }
+  template <class T> static T denominator(T, T, T) { return T{} + 1.0; }
   static double posterior_metric(double score) { return -std::log(-score); }
 };
 struct MaxEigenvalueScore {  // λmax(Y⁻¹) = 1 / λmin(Y) = λmax(Y) / det(Y)
-  static double numerator(double a, double b, double c) {
-    return 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  template <class T> static T numerator(T a, T b, T c) {
+    return 0.5 * (a + c) + square_root(0.25 * (a - c) * (a - c) + b * b);
   }
-  static double denominator(double a, double b, double c) { return a * c - b * b; }
+  template <class T> static T denominator(T a, T b, T c) { return a * c - b * b; }
   static double posterior_metric(double score) { return score; }
 };
 
 /// numerator / denominator, for the few places that need the score itself.
 template <class Score>
-double score_of(const Information& y) {
+double score_of(const Information<>& y) {
   return Score::numerator(y.a, y.b, y.c) / Score::denominator(y.a, y.b, y.c);
 }
 
@@ -57,17 +54,18 @@ void with_score(Metric metric, F&& f) {
 
 /// Information terms of every (robot, action, target) for a block of consecutive targets,
 /// structure of arrays with the targets innermost: for one (robot, action) the block's targets
-/// are contiguous, so the kernels' loops over targets vectorise. Blocks keep memory bounded.
+/// are contiguous, padded with zero terms to whole lane groups, so the kernels load a lane
+/// group of targets at once. Blocks keep memory bounded.
 struct InformationTerms {
   std::vector<double> a, b, c;
   std::vector<std::size_t> first_row;  ///< row of (robot, action 0); rows of one robot are consecutive
   std::vector<int> action_count;
   int first_target = 0;
-  int block_size = 0;  ///< targets in this block: the length of every row
+  int block_size = 0;      ///< targets in this block
+  std::size_t stride = 0;  ///< length of every row: block_size padded to whole lane groups
 
   std::size_t row(int robot, int action) const {
-    return (first_row[static_cast<std::size_t>(robot)] + static_cast<std::size_t>(action)) *
-           static_cast<std::size_t>(block_size);
+    return (first_row[static_cast<std::size_t>(robot)] + static_cast<std::size_t>(action)) * stride;
   }
 };
 
@@ -76,7 +74,8 @@ struct SweepInput {
   explicit SweepInput(const Instance& instance);
   const Instance& instance;
   std::vector<std::vector<Pose>> poses;  ///< each robot's pose after each of its actions
-  std::vector<Information> priors;       ///< (P⁻)⁻¹ of each target
+  std::vector<double> target_x, target_y;  ///< target means, padded with zeros by a lane group
+  std::vector<Information<>> priors;     ///< (P⁻)⁻¹ of each target
   int targets_per_block;                 ///< about 4 MiB of information terms per block
 };
 
@@ -85,69 +84,100 @@ struct SweepInput {
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
                                InformationTerms& terms);
 
-/// Summed information of a block of targets: target j's matrix is [[a[j], b[j]], [b[j], c[j]]].
+/// Summed information of a block of targets, rows of `InformationTerms::stride`.
 struct BlockInformation {
   const double* a;
   const double* b;
   const double* c;
 };
 
-/// Per-thread scratch space: the running sums of the enumeration and the kernels' per-target
-/// best candidates, one slot per target of the block.
+/// Information of a group of `vectors` × lane-count consecutive targets, one vector per lane
+/// group, so a kernel over the group runs as many independent dependency chains.
+template <class L, std::size_t vector_count>
+struct GroupInformation {
+  using Vector = L;
+  static constexpr std::size_t vectors = vector_count, size = vectors * lane_count<L>;  ///< size: targets
+  L a[vectors], b[vectors], c[vectors];
+  GroupInformation operator+(const GroupInformation& o) const {
+    GroupInformation sum;
+    for (std::size_t v = 0; v < vectors; ++v)
+      sum.a[v] = a[v] + o.a[v], sum.b[v] = b[v] + o.b[v], sum.c[v] = c[v] + o.c[v];
+    return sum;
+  }
+  static GroupInformation load(const double* a, const double* b, const double* c) {
+    GroupInformation group;
+    for (std::size_t v = 0; v < vectors; ++v) {
+      const std::size_t at = v * lane_count<L>;
+      group.a[v] = load_lanes<L>(a + at), group.b[v] = load_lanes<L>(b + at), group.c[v] = load_lanes<L>(c + at);
+    }
+    return group;
+  }
+};
+
+/// The most targets a group holds (partial sums are kept for that many).
+inline constexpr std::size_t max_group_size = 2 * max_lane_count;
+
+/// Per-thread scratch space of the enumeration.
 struct SearchWorkspace {
-  SearchWorkspace(std::size_t team_size, std::size_t block_size)
-      : choice(team_size), count(team_size), stride(team_size),
-        partial(3 * team_size * block_size), best_numerator(block_size), best_denominator(block_size),
-        best_index(block_size) {}
+  explicit SearchWorkspace(std::size_t team_size)
+      : choice(team_size), count(team_size), stride(team_size), partial(3 * max_group_size * team_size) {}
   std::vector<int> choice, count;
   std::vector<long long> stride;  ///< mixed-radix weight of each member's action in the joint index
   std::vector<double> partial;    ///< level k: priors plus the terms of members 0..k-1, as a, b, c rows
-  std::vector<double> best_numerator, best_denominator, best_index;
 };
 
-/// Calls visit(joint_index, base, last) for every joint action of `team`, in lexicographic order
-/// (joint_index is its mixed-radix rank): target j's information under it is base[j] + last[j]
-/// for j in the block. Members 0..n-2 advance as an odometer with running partial sums, so each
-/// joint action costs the visit's own loop over targets only.
-template <class Visit>
+/// Calls visit(joint_index, information) for every joint action of `team`, in lexicographic
+/// order (joint_index is its mixed-radix rank, so 0, 1, 2, ...), with the information under it
+/// (prior plus every member's term) of the group of targets at `offset` in the block. Members
+/// 0..n-2 advance as an odometer with running partial sums, so each joint action costs one
+/// group's sum, and the visitor can keep its per-target state in registers.
+template <class Group, class Visit>
 void for_each_joint_action(const InformationTerms& terms, const BlockInformation& priors, std::span<const int> team,
-                           SearchWorkspace& ws, Visit&& visit) {
-  const std::size_t n = team.size(), last = n - 1, B = static_cast<std::size_t>(terms.block_size);
+                           std::size_t offset, SearchWorkspace& ws, Visit&& visit) {
+  constexpr std::size_t size = Group::size;
+  const std::size_t n = team.size(), last = n - 1;
+  const auto term = [&](std::size_t k, int action) {
+    const std::size_t at = terms.row(team[k], action) + offset;
+    return Group::load(terms.a.data() + at, terms.b.data() + at, terms.c.data() + at);
+  };
+  const auto level = [&](std::size_t k) {
+    const double* p = ws.partial.data() + 3 * size * k;
+    return Group::load(p, p + size, p + 2 * size);
+  };
+  const auto set_level = [&](std::size_t k, const Group& sum) {
+    double* p = ws.partial.data() + 3 * size * k;
+    std::memcpy(p, sum.a, sizeof sum.a), std::memcpy(p + size, sum.b, sizeof sum.b);
+    std::memcpy(p + 2 * size, sum.c, sizeof sum.c);
+  };
   for (std::size_t k = n; k-- > 0;) {
     ws.count[k] = terms.action_count[static_cast<std::size_t>(team[k])];
     ws.stride[k] = k == last ? 1 : ws.stride[k + 1] * ws.count[k + 1];
     ws.choice[k] = 0;
   }
-  const auto level = [&](std::size_t k) {  // the sums before member k
-    double* p = ws.partial.data() + 3 * k * B;
-    return k == 0 ? priors : BlockInformation{p, p + B, p + 2 * B};
-  };
-  const auto add_member = [&](std::size_t k) {  // level k + 1 = level k + term(k, choice[k])
-    const BlockInformation from = level(k);
-    double* to = ws.partial.data() + 3 * (k + 1) * B;
-    const std::size_t row = terms.row(team[k], ws.choice[k]);
-    const double *ta = terms.a.data() + row, *tb = terms.b.data() + row, *tc = terms.c.data() + row;
-    for (std::size_t j = 0; j < B; ++j) {
-      to[j] = from.a[j] + ta[j];
-      to[B + j] = from.b[j] + tb[j];
-      to[2 * B + j] = from.c[j] + tc[j];
-    }
-  };
+  set_level(0, Group::load(priors.a + offset, priors.b + offset, priors.c + offset));
+  const auto add_member = [&](std::size_t k) { set_level(k + 1, level(k) + term(k, ws.choice[k])); };
   for (std::size_t k = 0; k < last; ++k) add_member(k);
   while (true) {
     long long index = 0;
     for (std::size_t k = 0; k < last; ++k) index += ws.choice[k] * ws.stride[k];
-    const BlockInformation base = level(last);
-    for (int action = 0; action < ws.count[last]; ++action) {
-      const std::size_t row = terms.row(team[last], action);
-      visit(index + action, base, BlockInformation{terms.a.data() + row, terms.b.data() + row, terms.c.data() + row});
-    }
+    const Group base = level(last);
+    for (int action = 0; action < ws.count[last]; ++action) visit(index + action, base + term(last, action));
     std::ptrdiff_t k = static_cast<std::ptrdiff_t>(last) - 1;  // advance the odometer
     while (k >= 0 && ++ws.choice[static_cast<std::size_t>(k)] == ws.count[static_cast<std::size_t>(k)])
       ws.choice[static_cast<std::size_t>(k--)] = 0;
     if (k < 0) return;
     for (std::size_t l = static_cast<std::size_t>(k); l < last; ++l) add_member(l);
   }
+}
+
+/// Calls search(GroupInformation type, offset) over the targets [0, count) of a block with rows
+/// of `stride`: groups of two vectors while they fit in the row, then single vectors.
+template <std::size_t width, class Search>
+void for_each_target_group(std::size_t count, std::size_t stride, Search&& search) {
+  using L = Lanes<width>;
+  std::size_t offset = 0;
+  for (; offset < count && offset + 2 * width <= stride; offset += 2 * width) search(GroupInformation<L, 2>{}, offset);
+  for (; offset < count; offset += width) search(GroupInformation<L, 1>{}, offset);
 }
 
 /// Actions of each member for the joint action of mixed-radix rank `index`.
@@ -168,12 +198,13 @@ void sweep_teams_and_targets(const SweepInput& input, std::span<const int> membe
     compute_information_terms(input, first, last - first, threads, terms);
     prior_a.clear(), prior_b.clear(), prior_c.clear();
     for (int j = first; j < last; ++j) {
-      const Information& p = input.priors[static_cast<std::size_t>(j)];
+      const Information<>& p = input.priors[static_cast<std::size_t>(j)];
       prior_a.push_back(p.a), prior_b.push_back(p.b), prior_c.push_back(p.c);
     }
+    prior_a.resize(terms.stride, 1.0), prior_b.resize(terms.stride, 0.0), prior_c.resize(terms.stride, 1.0);
     const BlockInformation priors{prior_a.data(), prior_b.data(), prior_c.data()};
     parallel_for(teams, threads, 64, [&](std::size_t begin, std::size_t end) {
-      SearchWorkspace ws(static_cast<std::size_t>(team_size), static_cast<std::size_t>(last - first));
+      SearchWorkspace ws(static_cast<std::size_t>(team_size));
       body(begin, end, first, last, terms, priors, ws);
     });
   }

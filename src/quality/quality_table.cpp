@@ -18,45 +18,53 @@ template <class Score>
 void fill_table(const detail::SweepInput& input, QualityTable& table, int threads) {
   const std::size_t M = static_cast<std::size_t>(table.num_targets), n = static_cast<std::size_t>(table.team_size);
   std::vector<double> prior_metric;
-  for (const detail::Information& p : input.priors) prior_metric.push_back(Score::posterior_metric(detail::score_of<Score>(p)));
+  for (const detail::Information<>& p : input.priors) prior_metric.push_back(Score::posterior_metric(detail::score_of<Score>(p)));
   detail::sweep_teams_and_targets(
       input, table.members, table.team_size, threads,
       [&](std::size_t begin, std::size_t end, int first, int last, const detail::InformationTerms& terms,
           const detail::BlockInformation& priors, detail::SearchWorkspace& ws) {
         const std::size_t B = static_cast<std::size_t>(last - first);
-        double *best_numerator = ws.best_numerator.data(), *best_denominator = ws.best_denominator.data(),
-               *best_index = ws.best_index.data();
         std::vector<int> counts(n);
-        for (std::size_t t = begin; t < end; ++t) {
-          const std::span<const int> team = table.team(static_cast<int>(t));
-          std::fill_n(best_numerator, B, std::numeric_limits<double>::infinity());
-          std::fill_n(best_denominator, B, 1.0);
-          std::fill_n(best_index, B, 0.0);
-          detail::for_each_joint_action(terms, priors, team, ws, [&](long long index, const detail::BlockInformation& base,
-                                                                     const detail::BlockInformation& add) {
-            // Branch-free per target so the loop vectorises; strict comparison keeps the
-            // lexicographically first optimum, and cross multiplication avoids the division.
-            const double candidate = static_cast<double>(index);
-            for (std::size_t j = 0; j < B; ++j) {
-              const double a = base.a[j] + add.a[j], b = base.b[j] + add.b[j], c = base.c[j] + add.c[j];
-              const double numerator = Score::numerator(a, b, c), denominator = Score::denominator(a, b, c);
-              const double kept_numerator = best_numerator[j], kept_denominator = best_denominator[j];
-              const bool better = numerator * kept_denominator < kept_numerator * denominator;
-              best_numerator[j] = better ? numerator : kept_numerator;
-              best_denominator[j] = better ? denominator : kept_denominator;
-              best_index[j] = better ? candidate : best_index[j];
-            }
-          });
-          for (std::size_t k = 0; k < n; ++k) counts[k] = terms.action_count[static_cast<std::size_t>(team[k])];
-          for (std::size_t j = 0; j < B; ++j) {
-            const std::size_t target = static_cast<std::size_t>(first) + j, cell = t * M + target;
-            // Information only shrinks the covariance: a negative value can only be rounding.
-            table.quality[cell] = std::max(
-                0.0, prior_metric[target] - Score::posterior_metric(best_numerator[j] / best_denominator[j]));
-            detail::decode_joint_action(static_cast<long long>(best_index[j]), counts,
-                                        std::span<int>(table.best_actions.data() + cell * n, n));
+        detail::with_vector_lanes([&](auto lanes) {
+          using L = detail::Lanes<decltype(lanes)::value>;
+          for (std::size_t t = begin; t < end; ++t) {
+            const std::span<const int> team = table.team(static_cast<int>(t));
+            for (std::size_t k = 0; k < n; ++k) counts[k] = terms.action_count[static_cast<std::size_t>(team[k])];
+            detail::for_each_target_group<decltype(lanes)::value>(B, terms.stride, [&](auto group, std::size_t offset) {
+              using Group = decltype(group);
+              constexpr std::size_t vectors = Group::vectors;
+              // Each target's best candidate stays in registers through the enumeration; strict
+              // comparison keeps the lexicographically first optimum, and cross multiplication
+              // avoids the division. Visits come in index order, so a counter tracks the index.
+              L best_numerator[vectors], best_denominator[vectors], best_index[vectors];
+              for (std::size_t v = 0; v < vectors; ++v) {
+                best_numerator[v] = detail::broadcast<L>(std::numeric_limits<double>::infinity());
+                best_denominator[v] = detail::broadcast<L>(1.0), best_index[v] = L{};
+              }
+              L candidate{};
+              detail::for_each_joint_action<Group>(terms, priors, team, offset, ws, [&](long long, const Group& y) {
+                for (std::size_t v = 0; v < vectors; ++v) {
+                  const L numerator = Score::numerator(y.a[v], y.b[v], y.c[v]);
+                  const L denominator = Score::denominator(y.a[v], y.b[v], y.c[v]);
+                  const auto better = numerator * best_denominator[v] < best_numerator[v] * denominator;
+                  best_numerator[v] = better ? numerator : best_numerator[v];
+                  best_denominator[v] = better ? denominator : best_denominator[v];
+                  best_index[v] = better ? candidate : best_index[v];
+                }
+                candidate += 1.0;
+              });
+              for (std::size_t i = 0; i < Group::size && offset + i < B; ++i) {
+                const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
+                const std::size_t target = static_cast<std::size_t>(first) + offset + i, cell = t * M + target;
+                // Information only shrinks the covariance: a negative value can only be rounding.
+                table.quality[cell] = std::max(0.0, prior_metric[target] - Score::posterior_metric(
+                                                                              best_numerator[v][lane] / best_denominator[v][lane]));
+                detail::decode_joint_action(static_cast<long long>(best_index[v][lane]), counts,
+                                            std::span<int>(table.best_actions.data() + cell * n, n));
+              }
+            });
           }
-        }
+        });
       });
 }
 

@@ -22,7 +22,10 @@ int measurement_size(SensorKind kind);
 struct DistanceNoise {
   double base = 1e-4;
   double per_meter = 0.1;
-  double variance(double distance) const { return base + per_meter * distance; }
+  template <class Distance>  // double, or a vector of them
+  Distance variance(Distance distance) const {
+    return base + per_meter * distance;
+  }
 };
 
 /// Noise of each measurement kind: range in m², bearing in rad².
