@@ -39,17 +39,35 @@ void quality_table_only(benchmark::State& state) {
 }
 BENCHMARK(quality_table_only)->ArgNames({"n", "N", "M"})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
 
-// A replanning loop: the same table rebuilt in place every step.
+// A replanning loop: the same table rebuilt in place every step. Arguments: team size, robots,
+// targets, threads, and whether the AVX2 kernels run (0: the portable ones).
 void quality_table_reused(benchmark::State& state) {
   const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
                                                  static_cast<int>(state.range(0)));
+  const mrtt::VectorIsa isa = state.range(4) ? mrtt::VectorIsa::avx2 : mrtt::VectorIsa::portable;
+  if (!mrtt::supported(isa)) {
+    state.SkipWithError("this processor has no AVX2");
+    return;
+  }
+  const mrtt::VectorIsa saved = mrtt::vector_isa();
+  mrtt::set_vector_isa(isa);
   mrtt::QualityTable table;
   for (auto _ : state) {
-    mrtt::build_quality_table(instance, table);
+    mrtt::build_quality_table(instance, table, {.threads = static_cast<int>(state.range(3))});
     benchmark::DoNotOptimize(mrtt::greedy(table).value);
   }
+  mrtt::set_vector_isa(saved);
 }
-BENCHMARK(quality_table_reused)->ArgNames({"n", "N", "M"})->Args({2, 20, 10})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
+BENCHMARK(quality_table_reused)
+    ->ArgNames({"n", "N", "M", "threads", "avx2"})
+    ->Args({2, 20, 10, 1, 1})
+    ->Args({2, 50, 25, 1, 1})
+    ->Args({2, 50, 25, 2, 1})
+    ->Args({1, 1000, 1000, 1, 1})
+    ->Args({2, 20, 10, 1, 0})
+    ->Args({2, 50, 25, 1, 0})
+    ->Args({1, 1000, 1000, 1, 0})
+    ->Unit(benchmark::kMillisecond);
 
 // Arguments: team size, robots, targets (the table is built outside the timing).
 void optimal_on_table(benchmark::State& state) {
