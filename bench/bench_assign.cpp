@@ -40,13 +40,13 @@ void quality_table_only(benchmark::State& state) {
 BENCHMARK(quality_table_only)->ArgNames({"n", "N", "M"})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
 
 // A replanning loop: the same table rebuilt in place every step. Arguments: team size, robots,
-// targets, threads, and whether the AVX2 kernels run (0: the portable ones).
+// targets, threads, and the kernels' instruction set (0 portable, 1 AVX2, 2 AVX-512).
 void quality_table_reused(benchmark::State& state) {
   const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
                                                  static_cast<int>(state.range(0)));
-  const mrtt::VectorIsa isa = state.range(4) ? mrtt::VectorIsa::avx2 : mrtt::VectorIsa::portable;
+  const auto isa = static_cast<mrtt::VectorIsa>(state.range(4));
   if (!mrtt::supported(isa)) {
-    state.SkipWithError("this processor has no AVX2");
+    state.SkipWithError("this processor cannot run these kernels");
     return;
   }
   const mrtt::VectorIsa saved = mrtt::vector_isa();
@@ -59,14 +59,11 @@ void quality_table_reused(benchmark::State& state) {
   mrtt::set_vector_isa(saved);
 }
 BENCHMARK(quality_table_reused)
-    ->ArgNames({"n", "N", "M", "threads", "avx2"})
-    ->Args({2, 20, 10, 1, 1})
-    ->Args({2, 50, 25, 1, 1})
-    ->Args({2, 50, 25, 2, 1})
-    ->Args({1, 1000, 1000, 1, 1})
-    ->Args({2, 20, 10, 1, 0})
-    ->Args({2, 50, 25, 1, 0})
-    ->Args({1, 1000, 1000, 1, 0})
+    ->ArgNames({"n", "N", "M", "threads", "isa"})
+    ->ArgsProduct({{2}, {50}, {25}, {1, 2}, {2}})
+    ->ArgsProduct({{2}, {20}, {10}, {1}, {0, 1, 2}})
+    ->ArgsProduct({{2}, {50}, {25}, {1}, {0, 1}})
+    ->ArgsProduct({{1}, {1000}, {1000}, {1}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond);
 
 // Arguments: team size, robots, targets (the table is built outside the timing).

@@ -51,8 +51,9 @@ target_include_directories(mrtt PUBLIC
 target_include_directories(mrtt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(mrtt PUBLIC cxx_std_20)
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
+# No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).
 # The kernels' vector types never cross the library's interface, so the compilers' ABI notes do not apply.
-target_compile_options(mrtt PRIVATE -fno-math-errno -Wno-psabi)
+target_compile_options(mrtt PRIVATE -fno-math-errno -ffp-contract=off -Wno-psabi)
 target_link_libraries(mrtt
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp PkgConfig::CBC $<BUILD_INTERFACE:mrtt_warnings>)

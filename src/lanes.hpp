@@ -21,11 +21,15 @@ template <>
 struct LaneVector<4> {
   typedef double type __attribute__((vector_size(4 * sizeof(double))));
 };
+template <>
+struct LaneVector<8> {
+  typedef double type __attribute__((vector_size(8 * sizeof(double))));
+};
 template <std::size_t width>
 using Lanes = typename LaneVector<width>::type;
 
 /// Rows the kernels read are padded to a multiple of the widest lanes.
-inline constexpr std::size_t max_lane_count = 4;
+inline constexpr std::size_t max_lane_count = 8;
 inline std::size_t padded_to_lanes(std::size_t count) {
   return (count + max_lane_count - 1) / max_lane_count * max_lane_count;
 }
@@ -66,13 +70,21 @@ template <class Kernel>
 [[gnu::flatten, gnu::target("avx2")]] void run_avx2(Kernel& kernel) {
   kernel(LaneWidth<4>{});
 }
+template <class Kernel>
+[[gnu::flatten, gnu::target("avx512f")]] void run_avx512(Kernel& kernel) {
+  kernel(LaneWidth<8>{});
+}
 #endif
 
 /// Calls kernel(LaneWidth<w>{}) with the lane count of the current `vector_isa()`.
 template <class Kernel>
 void with_vector_lanes(Kernel&& kernel) {
 #if defined(__x86_64__)
-  if (vector_isa() == VectorIsa::avx2) return run_avx2(kernel);
+  switch (vector_isa()) {
+    case VectorIsa::avx512: return run_avx512(kernel);
+    case VectorIsa::avx2: return run_avx2(kernel);
+    case VectorIsa::portable: break;
+  }
 #endif
   kernel(LaneWidth<2>{});
 }

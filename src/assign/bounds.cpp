@@ -76,7 +76,7 @@ std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const
         detail::with_vector_lanes([&](auto lanes) {
           using L = detail::Lanes<decltype(lanes)::value>;
           for (std::size_t t = begin; t < end; ++t)
-            detail::for_each_target_group<decltype(lanes)::value>(B, terms.stride, [&](auto group, std::size_t offset) {
+            detail::for_each_target_group<decltype(lanes)::value>(B, [&](auto group, std::size_t offset) {
               using Group = decltype(group);
               detail::for_each_joint_action<Group>(
                   terms, priors, teams.team(static_cast<int>(t)), offset, ws, [&](long long index, const Group& y) {

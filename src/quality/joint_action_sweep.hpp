@@ -170,14 +170,15 @@ void for_each_joint_action(const InformationTerms& terms, const BlockInformation
   }
 }
 
-/// Calls search(GroupInformation type, offset) over the targets [0, count) of a block with rows
-/// of `stride`: groups of two vectors while they fit in the row, then single vectors.
+/// Calls search(GroupInformation value, offset) over the targets [0, count) of a block (rows
+/// padded to whole lane groups): groups of two vectors while the second holds a real target,
+/// then a single vector.
 template <std::size_t width, class Search>
-void for_each_target_group(std::size_t count, std::size_t stride, Search&& search) {
+void for_each_target_group(std::size_t count, Search&& search) {
   using L = Lanes<width>;
   std::size_t offset = 0;
-  for (; offset < count && offset + 2 * width <= stride; offset += 2 * width) search(GroupInformation<L, 2>{}, offset);
-  for (; offset < count; offset += width) search(GroupInformation<L, 1>{}, offset);
+  for (; offset + width < count; offset += 2 * width) search(GroupInformation<L, 2>{}, offset);
+  if (offset < count) search(GroupInformation<L, 1>{}, offset);
 }
 
 /// Actions of each member for the joint action of mixed-radix rank `index`.

@@ -30,7 +30,7 @@ void fill_table(const detail::SweepInput& input, QualityTable& table, int thread
           for (std::size_t t = begin; t < end; ++t) {
             const std::span<const int> team = table.team(static_cast<int>(t));
             for (std::size_t k = 0; k < n; ++k) counts[k] = terms.action_count[static_cast<std::size_t>(team[k])];
-            detail::for_each_target_group<decltype(lanes)::value>(B, terms.stride, [&](auto group, std::size_t offset) {
+            detail::for_each_target_group<decltype(lanes)::value>(B, [&](auto group, std::size_t offset) {
               using Group = decltype(group);
               constexpr std::size_t vectors = Group::vectors;
               // Each target's best candidate stays in registers through the enumeration; strict

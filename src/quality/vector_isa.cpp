@@ -9,7 +9,11 @@ namespace mrtt {
 
 namespace {
 
-VectorIsa widest_supported() { return supported(VectorIsa::avx2) ? VectorIsa::avx2 : VectorIsa::portable; }
+VectorIsa widest_supported() {
+  for (VectorIsa isa : {VectorIsa::avx512, VectorIsa::avx2})
+    if (supported(isa)) return isa;
+  return VectorIsa::portable;
+}
 
 std::atomic<VectorIsa>& current() {
   static std::atomic<VectorIsa> isa{widest_supported()};
@@ -18,15 +22,24 @@ std::atomic<VectorIsa>& current() {
 
 }  // namespace
 
-std::string_view to_string(VectorIsa isa) { return isa == VectorIsa::avx2 ? "avx2" : "portable"; }
+std::string_view to_string(VectorIsa isa) {
+  switch (isa) {
+    case VectorIsa::portable: return "portable";
+    case VectorIsa::avx2: return "avx2";
+    case VectorIsa::avx512: return "avx512";
+  }
+  return "unknown";
+}
 
 bool supported(VectorIsa isa) {
-  if (isa == VectorIsa::portable) return true;
+  switch (isa) {
+    case VectorIsa::portable: return true;
 #if defined(__x86_64__)
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
+    case VectorIsa::avx2: return __builtin_cpu_supports("avx2");
+    case VectorIsa::avx512: return __builtin_cpu_supports("avx512f");
 #endif
+    default: return false;
+  }
 }
 
 VectorIsa vector_isa() { return current().load(std::memory_order_relaxed); }

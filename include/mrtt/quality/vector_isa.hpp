@@ -1,7 +1,8 @@
 #pragma once
 /// The instruction set of the quality kernels, chosen at run time: every x86-64 runs the portable
-/// kernels, and those with AVX2 run kernels twice as wide. Both do the same arithmetic in the same
-/// order, so tables, assignments and simulations are bitwise identical whichever runs.
+/// kernels, and those with AVX2 or AVX-512 run kernels two or four times as wide. All do the same
+/// arithmetic in the same order, so tables, assignments and simulations are bitwise identical
+/// whichever runs.
 
 #include <string_view>
 
@@ -10,6 +11,7 @@ namespace mrtt {
 enum class VectorIsa {
   portable,  ///< 2 doubles per vector, the build's baseline (SSE2 on x86-64)
   avx2,      ///< 4 doubles per vector; x86-64 processors with AVX2 only
+  avx512,    ///< 8 doubles per vector; x86-64 processors with AVX-512F only
 };
 
 std::string_view to_string(VectorIsa isa);
