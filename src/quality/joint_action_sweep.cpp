@@ -47,7 +47,10 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
   const Instance& instance = input.instance;
   const double* x = input.target_x.data() + first_target;
   const double* y = input.target_y.data() + first_target;
-  parallel_for(input.poses.size(), threads, 8, [&](std::size_t begin, std::size_t end) {
+  // Starting and joining a thread costs about 60 µs here, the time of some 10⁵ terms: smaller
+  // blocks are computed on the calling thread.
+  const int workers = total < (std::size_t{1} << 17) ? 1 : threads;
+  parallel_for(input.poses.size(), workers, 8, [&](std::size_t begin, std::size_t end) {
     with_vector_lanes([&](auto lanes) {
       using L = Lanes<decltype(lanes)::value>;
       for (std::size_t i = begin; i < end; ++i) {
