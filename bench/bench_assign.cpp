@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <numeric>
+#include <string>
 
 #include "mrtt/mrtt.hpp"
 
@@ -40,30 +41,48 @@ void quality_table_only(benchmark::State& state) {
 BENCHMARK(quality_table_only)->ArgNames({"n", "N", "M"})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
 
 // A replanning loop: the same table rebuilt in place every step. Arguments: team size, robots,
-// targets, threads, and the kernels' instruction set (0 portable, 1 AVX2, 2 AVX-512).
+// targets, threads.
 void quality_table_reused(benchmark::State& state) {
   const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
                                                  static_cast<int>(state.range(0)));
-  const auto isa = static_cast<mrtt::VectorIsa>(state.range(4));
+  mrtt::QualityTable table;
+  for (auto _ : state) {
+    mrtt::build_quality_table(instance, table, {.threads = static_cast<int>(state.range(3))});
+    benchmark::DoNotOptimize(mrtt::greedy(table).value);
+  }
+}
+BENCHMARK(quality_table_reused)
+    ->ArgNames({"n", "N", "M", "threads"})
+    ->Args({2, 20, 10, 1})
+    ->Args({2, 50, 25, 1})
+    ->Args({2, 50, 25, 2})
+    ->Args({1, 1000, 1000, 1})
+    ->Unit(benchmark::kMillisecond);
+
+// The same loop on one thread with the kernels of each instruction set (0 portable, 1 AVX2,
+// 2 AVX-512); those the processor lacks are reported as skipped.
+void quality_table_per_isa(benchmark::State& state) {
+  const auto isa = static_cast<mrtt::VectorIsa>(state.range(3));
   if (!mrtt::supported(isa)) {
     state.SkipWithError("this processor cannot run these kernels");
     return;
   }
   const mrtt::VectorIsa saved = mrtt::vector_isa();
   mrtt::set_vector_isa(isa);
+  const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
+                                                 static_cast<int>(state.range(0)));
   mrtt::QualityTable table;
   for (auto _ : state) {
-    mrtt::build_quality_table(instance, table, {.threads = static_cast<int>(state.range(3))});
+    mrtt::build_quality_table(instance, table);
     benchmark::DoNotOptimize(mrtt::greedy(table).value);
   }
   mrtt::set_vector_isa(saved);
 }
-BENCHMARK(quality_table_reused)
-    ->ArgNames({"n", "N", "M", "threads", "isa"})
-    ->ArgsProduct({{2}, {50}, {25}, {1, 2}, {2}})
-    ->ArgsProduct({{2}, {20}, {10}, {1}, {0, 1, 2}})
-    ->ArgsProduct({{2}, {50}, {25}, {1}, {0, 1}})
-    ->ArgsProduct({{1}, {1000}, {1000}, {1}, {0, 1, 2}})
+BENCHMARK(quality_table_per_isa)
+    ->ArgNames({"n", "N", "M", "isa"})
+    ->ArgsProduct({{2}, {20}, {10}, {0, 1, 2}})
+    ->ArgsProduct({{2}, {50}, {25}, {0, 1, 2}})
+    ->ArgsProduct({{1}, {1000}, {1000}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond);
 
 // Arguments: team size, robots, targets (the table is built outside the timing).
@@ -133,6 +152,12 @@ void naive_quality_table(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(naive_best_total(instance));
 }
 BENCHMARK(naive_quality_table)->ArgNames({"n", "N", "M"})->Args({2, 20, 10})->Args({2, 50, 25})->Unit(benchmark::kMillisecond);
+
+// Which kernels the other benchmarks ran, in the output's context.
+[[maybe_unused]] const bool isa_in_context = [] {
+  benchmark::AddCustomContext("vector_isa", std::string(mrtt::to_string(mrtt::vector_isa())));
+  return true;
+}();
 
 }  // namespace
 
