@@ -12,6 +12,7 @@
 
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/io/instance_json.hpp"
+#include "mrtt/quality/vector_isa.hpp"
 
 namespace mrtt {
 namespace {
@@ -54,6 +55,7 @@ TEST_F(Cli, VersionAndHelp) {
   const CommandResult version = mrtt("--version");
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.out.find("mrtt 0."), std::string::npos);
+  EXPECT_NE(version.out.find("(quality kernels: " + std::string(to_string(vector_isa())) + ")"), std::string::npos);
   for (const std::string sub : {"solve", "random-instance"}) {
     const CommandResult help = mrtt(sub + " --help");
     EXPECT_EQ(help.exit_code, 0) << sub;

@@ -2,11 +2,16 @@
 
 #include "commands.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/quality/vector_isa.hpp"
 
 int main(int argc, char** argv) {
   using namespace mrtt::cli;
   CLI::App app{"mrtt: assign robots with actions to track targets"};
-  app.set_version_flag("--version", std::string("mrtt ") + MRTT_VERSION);
+  app.set_version_flag("--version", std::string("mrtt ")
+                                        .append(MRTT_VERSION)
+                                        .append(" (quality kernels: ")
+                                        .append(mrtt::to_string(mrtt::vector_isa()))
+                                        .append(")"));
   app.require_subcommand(1);
   const Subcommand subcommands[] = {add_solve_command(app), add_random_instance_command(app), add_compare_command(app),
                                     add_compare_merge_command(app), add_simulate_command(app)};
