@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <numeric>
+#include <random>
 #include <string>
 
 #include "mrtt/mrtt.hpp"
@@ -38,7 +39,16 @@ void quality_table_only(benchmark::State& state) {
                                                  static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(mrtt::build_quality_table(instance).quality.data());
 }
-BENCHMARK(quality_table_only)->ArgNames({"n", "N", "M"})->Args({2, 50, 25})->Args({1, 1000, 1000})->Unit(benchmark::kMillisecond);
+BENCHMARK(quality_table_only)
+    ->ArgNames({"n", "N", "M"})
+    ->Args({1, 100, 100})
+    ->Args({1, 1000, 1000})
+    ->Args({2, 20, 10})
+    ->Args({2, 50, 25})
+    ->Args({2, 100, 50})
+    ->Args({2, 200, 100})
+    ->Args({3, 30, 10})
+    ->Unit(benchmark::kMillisecond);
 
 // A replanning loop: the same table rebuilt in place every step. Arguments: team size, robots,
 // targets, threads.
@@ -83,6 +93,39 @@ BENCHMARK(quality_table_per_isa)
     ->ArgsProduct({{2}, {20}, {10}, {0, 1, 2}})
     ->ArgsProduct({{2}, {50}, {25}, {0, 1, 2}})
     ->ArgsProduct({{1}, {1000}, {1000}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
+
+// Greedy alone on a built table. Arguments: team size, robots, targets.
+void greedy_on_table(benchmark::State& state) {
+  const mrtt::QualityTable table = mrtt::build_quality_table(paper_instance(
+      static_cast<int>(state.range(1)), static_cast<int>(state.range(2)), static_cast<int>(state.range(0))));
+  for (auto _ : state) benchmark::DoNotOptimize(mrtt::greedy(table).value);
+}
+BENCHMARK(greedy_on_table)
+    ->ArgNames({"n", "N", "M"})
+    ->Args({2, 50, 25})
+    ->Args({1, 1000, 1000})
+    ->Unit(benchmark::kMillisecond);
+
+// The linear assignment alone on uniform random costs (maximised, as for qualities).
+// Arguments: rows, columns.
+void lsap(benchmark::State& state) {
+  const int rows = static_cast<int>(state.range(0)), cols = static_cast<int>(state.range(1));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<double> cost(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+  for (double& c : cost) c = uniform(rng);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(mrtt::solve_linear_assignment(cost, rows, cols, mrtt::Sense::maximize).total);
+}
+BENCHMARK(lsap)
+    ->ArgNames({"rows", "cols"})
+    ->Args({100, 100})
+    ->Args({500, 500})
+    ->Args({1000, 1000})
+    ->Args({2000, 2000})
+    ->Args({500, 2000})
+    ->Args({2000, 500})
     ->Unit(benchmark::kMillisecond);
 
 // Arguments: team size, robots, targets (the table is built outside the timing).
