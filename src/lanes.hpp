@@ -64,8 +64,8 @@ template <std::size_t width>
 using LaneWidth = std::integral_constant<std::size_t, width>;
 
 #if defined(__x86_64__)
-// flatten inlines the whole kernel into this function, so all of it is compiled for AVX2 while
-// the out-of-line copies of what it calls stay portable.
+// flatten inlines the whole kernel into these functions, so all of it is compiled for AVX2 or
+// AVX-512 while the out-of-line copies of what it calls stay portable.
 template <class Kernel>
 [[gnu::flatten, gnu::target("avx2")]] void run_avx2(Kernel& kernel) {
   kernel(LaneWidth<4>{});
