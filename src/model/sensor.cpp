@@ -30,19 +30,12 @@ double wrap_angle(double angle) {
   return wrapped <= -pi ? wrapped + 2.0 * pi : wrapped;
 }
 
-namespace {
-
-bool has_range(SensorKind kind) { return kind != SensorKind::bearing; }
-bool has_bearing(SensorKind kind) { return kind != SensorKind::range; }
-
-}  // namespace
-
 Measurement measure(SensorKind kind, const Pose& pose, const Eigen::Vector2d& target) {
   const Eigen::Vector2d d = target - Eigen::Vector2d(pose.x, pose.y);
   Measurement z(measurement_size(kind));
   int row = 0;
-  if (has_range(kind)) z(row++) = d.norm();
-  if (has_bearing(kind)) z(row++) = wrap_angle(std::atan2(d.y(), d.x()) - pose.theta);
+  if (measures_range(kind)) z(row++) = d.norm();
+  if (measures_bearing(kind)) z(row++) = wrap_angle(std::atan2(d.y(), d.x()) - pose.theta);
   return z;
 }
 
@@ -53,23 +46,23 @@ MeasurementJacobian measurement_jacobian(SensorKind kind, const Pose& pose, cons
   if (r2 == 0.0) return H;
   const double r = std::sqrt(r2);
   int row = 0;
-  if (has_range(kind)) H.row(row++) << d.x() / r, d.y() / r;
-  if (has_bearing(kind)) H.row(row++) << -d.y() / r2, d.x() / r2;
+  if (measures_range(kind)) H.row(row++) << d.x() / r, d.y() / r;
+  if (measures_bearing(kind)) H.row(row++) << -d.y() / r2, d.x() / r2;
   return H;
 }
 
 Measurement noise_variances(SensorKind kind, const SensorNoise& noise, double distance) {
   Measurement variances(measurement_size(kind));
   int row = 0;
-  if (has_range(kind)) variances(row++) = noise.range.variance(distance);
-  if (has_bearing(kind)) variances(row++) = noise.bearing.variance(distance);
+  if (measures_range(kind)) variances(row++) = noise.range.variance(distance);
+  if (measures_bearing(kind)) variances(row++) = noise.bearing.variance(distance);
   return variances;
 }
 
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
                                         const Eigen::Vector2d& target) {
   const detail::Information<> y =
-      detail::information_form(has_range(kind), has_bearing(kind), noise, target.x() - pose.x, target.y() - pose.y);
+      detail::information_form(kind, noise, target.x() - pose.x, target.y() - pose.y);
   return Eigen::Matrix2d{{y.a, y.b}, {y.b, y.c}};
 }
 

@@ -18,6 +18,10 @@ std::optional<SensorKind> parse_sensor_kind(std::string_view name);
 /// Number of scalar measurements the sensor returns (1 or 2).
 int measurement_size(SensorKind kind);
 
+/// Whether the sensor's measurement has a range row, and a bearing row.
+inline bool measures_range(SensorKind kind) { return kind != SensorKind::bearing; }
+inline bool measures_bearing(SensorKind kind) { return kind != SensorKind::range; }
+
 /// Noise variance that grows linearly with distance: sigma²(r) = base + per_meter · r.
 struct DistanceNoise {
   double base = 1e-4;

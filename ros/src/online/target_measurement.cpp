@@ -5,7 +5,7 @@
 namespace mrtt::online {
 
 bool well_formed(const TargetMeasurement& m) {
-  const bool has_range = m.kind != SensorKind::bearing, has_bearing = m.kind != SensorKind::range;
+  const bool has_range = measures_range(m.kind), has_bearing = measures_bearing(m.kind);
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   return std::isfinite(m.stamp) && std::isfinite(m.sensor_pose.x) && std::isfinite(m.sensor_pose.y) &&
          std::isfinite(m.sensor_pose.theta) &&
