@@ -50,17 +50,20 @@ BENCHMARK(quality_table_only)
     ->Args({3, 30, 10})
     ->Unit(benchmark::kMillisecond);
 
-// A replanning loop: the same table rebuilt in place every step. Arguments: team size, robots,
-// targets, threads.
-void quality_table_reused(benchmark::State& state) {
+// A replanning loop: the same table rebuilt in place every step, on the instance of arguments
+// (team size, robots, targets).
+void rebuild_in_place(benchmark::State& state, int threads) {
   const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
                                                  static_cast<int>(state.range(0)));
   mrtt::QualityTable table;
   for (auto _ : state) {
-    mrtt::build_quality_table(instance, table, {.threads = static_cast<int>(state.range(3))});
+    mrtt::build_quality_table(instance, table, {.threads = threads});
     benchmark::DoNotOptimize(mrtt::greedy(table).value);
   }
 }
+
+// Arguments: team size, robots, targets, threads.
+void quality_table_reused(benchmark::State& state) { rebuild_in_place(state, static_cast<int>(state.range(3))); }
 BENCHMARK(quality_table_reused)
     ->ArgNames({"n", "N", "M", "threads"})
     ->Args({2, 20, 10, 1})
@@ -79,13 +82,7 @@ void quality_table_per_isa(benchmark::State& state) {
   }
   const mrtt::VectorIsa saved = mrtt::vector_isa();
   mrtt::set_vector_isa(isa);
-  const mrtt::Instance instance = paper_instance(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)),
-                                                 static_cast<int>(state.range(0)));
-  mrtt::QualityTable table;
-  for (auto _ : state) {
-    mrtt::build_quality_table(instance, table);
-    benchmark::DoNotOptimize(mrtt::greedy(table).value);
-  }
+  rebuild_in_place(state, 1);
   mrtt::set_vector_isa(saved);
 }
 BENCHMARK(quality_table_per_isa)
