@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Runs `mrtt simulate` on every shipped scenario and compares its output files with stored digests.
+
+The stored copy (simulation_outputs.sha256) holds one SHA-256 per output file, taken with the
+planning times masked: they are wall-clock measurements, the only part of the outputs that may
+differ between two runs. Any other difference in any file means the simulation, or a writer,
+changed its behaviour.
+
+Usage: check_simulation_outputs.py MRTT_CLI SCENARIO_DIR DIGESTS [--update]
+"""
+import hashlib
+import pathlib
+import re
+import subprocess
+import sys
+import tempfile
+
+FILES = ("steps.csv", "robots.csv", "summary.json", "snapshots.svg", "tracking.svg", "replay.html")
+# summary.json: "planning_seconds": {"median": ..., "max": ...}; replay.html: per step "seconds":...
+TIMES = (re.compile(rb'("median": |"max": )[-+0-9.eE]+'), re.compile(rb'("seconds":)[-+0-9.eE]+'))
+
+
+def digest(path: pathlib.Path) -> str:
+    text = path.read_bytes()
+    for pattern in TIMES:
+        text = pattern.sub(rb"\g<1>0", text)
+    return hashlib.sha256(text).hexdigest()
+
+
+def main() -> int:
+    cli, scenario_dir, digests = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+    update = "--update" in sys.argv[4:]
+    actual = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for scenario in sorted(scenario_dir.glob("*.yaml")):
+            out = pathlib.Path(tmp) / scenario.stem
+            subprocess.run([cli, "simulate", str(scenario), "--out", str(out)], check=True,
+                           stdout=subprocess.DEVNULL)
+            for name in FILES:
+                actual[f"{scenario.stem}/{name}"] = digest(out / name)
+    if update:
+        digests.write_text("".join(f"{value}  {key}\n" for key, value in sorted(actual.items())))
+        print(f"wrote {len(actual)} digests to {digests}")
+        return 0
+    stored = dict(reversed(line.split("  ", 1)) for line in digests.read_text().split("\n") if line)
+    failures = [f"{key}: missing from {digests.name}" for key in actual if key not in stored]
+    failures += [f"{key}: no longer written" for key in stored if key not in actual]
+    failures += [f"{key}: differs from the stored copy" for key in actual
+                 if key in stored and stored[key] != actual[key]]
+    for failure in failures:
+        print(failure)
+    print(f"{len(actual) - len(failures)} of {len(actual)} output files as stored")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
