@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 namespace {

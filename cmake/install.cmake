@@ -1,6 +1,6 @@
 include(CMakePackageConfigHelpers)
 
-install(TARGETS mrtt EXPORT mrttTargets
+install(TARGETS mrtt mrtt_core mrtt_format mrtt_report EXPORT mrttTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/mrtt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -26,9 +26,9 @@ pybind11_add_module(mrtt_python MODULE
   src/simulate.cpp
   src/compare.cpp)
 # The extension is linked into a shared object, so a static libmrtt must be position independent.
-get_target_property(mrtt_type mrtt TYPE)
+get_target_property(mrtt_type mrtt_core TYPE)
 if(mrtt_type STREQUAL "STATIC_LIBRARY")
-  set_target_properties(mrtt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(mrtt_core mrtt_format mrtt_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 target_link_libraries(mrtt_python PRIVATE mrtt::mrtt mrtt_warnings)
 target_compile_definitions(mrtt_python PRIVATE MRTT_VERSION="${PROJECT_VERSION}")

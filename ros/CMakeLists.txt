@@ -65,7 +65,7 @@ file(CONFIGURE OUTPUT "${mrtt_ros_generated}/ros/serialization.h" CONTENT "${ser
 add_library(mrtt_online STATIC src/online/target_measurement.cpp src/online/target_bank.cpp
             src/online/robot_roster.cpp src/online/planner.cpp src/online/world.cpp)
 target_include_directories(mrtt_online PUBLIC src)
-target_link_libraries(mrtt_online PUBLIC mrtt::mrtt PRIVATE mrtt_warnings)
+target_link_libraries(mrtt_online PUBLIC mrtt::core mrtt::format PRIVATE mrtt_warnings)
 set_target_properties(mrtt_online PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ROS conversions shared by the nodes.

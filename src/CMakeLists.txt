@@ -1,16 +1,37 @@
-add_library(mrtt
+# Three libraries in layers (docs/architecture.md), behind the one target users link, mrtt::mrtt:
+#   mrtt::core    the computation: models, estimation, quality, assignment, tracking, simulation
+#   mrtt::format  the file formats read and written (instance and result JSON, scenario YAML)
+#   mrtt::report  the figures, tables and the replay page of simulations and comparisons
+# Front ends that draw nothing (ROS) link core and format only.
+
+function(mrtt_library name)
+  add_library(mrtt_${name} ${ARGN})
+  add_library(mrtt::${name} ALIAS mrtt_${name})
+  target_include_directories(mrtt_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(mrtt_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(mrtt_${name} PUBLIC cxx_std_20)
+  target_link_libraries(mrtt_${name} PRIVATE $<BUILD_INTERFACE:mrtt_warnings>)
+  set_target_properties(mrtt_${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                                EXPORT_NAME ${name})
+endfunction()
+
+mrtt_library(core
+  memory_limit.cpp
   model/robot.cpp
   model/sensor.cpp
   model/target_motion.cpp
   estimation/ekf.cpp
-  quality/metric.cpp
+  estimation/metric.cpp
+  problem/instance.cpp
+  problem/random_instance.cpp
   quality/team_quality.cpp
   quality/joint_action_sweep.cpp
   quality/quality_table.cpp
   quality/vector_isa.cpp
-  assign/instance.cpp
+  assign/algorithm.cpp
   assign/lsap.cpp
-  assign/random_instance.cpp
   assign/assignment.cpp
   assign/bounds.cpp
   assign/exhaustive.cpp
@@ -19,43 +40,46 @@ add_library(mrtt
   assign/random_assignment.cpp
   assign/set_packing.cpp
   assign/solve.cpp
-  experiment/compare.cpp
-  memory_limit.cpp
   sim/scenario.cpp
-  sim/scenario_yaml.cpp
-  sim/scenario_json.cpp
   sim/simulator.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/sim/builtin_scenarios.cpp
-  io/comparison_files.cpp
-  io/instance_json.cpp
-  io/svg_chart.cpp
-  io/svg_writer.cpp
-  io/simulation_figures.cpp
-  io/output_file.cpp
-  io/simulation_files.cpp
-  io/replay_html.cpp
+  experiment/compare.cpp
 )
-add_library(mrtt::mrtt ALIAS mrtt)
+# errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
+# No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).
+# The kernels' vector types never cross the library's interface, so the compilers' ABI notes do not apply.
+target_compile_options(mrtt_core PRIVATE -fno-math-errno -ffp-contract=off -Wno-psabi)
+target_link_libraries(mrtt_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE PkgConfig::CBC)
+
+mrtt_library(format
+  format/output_file.cpp
+  format/instance_json.cpp
+  format/result_json.cpp
+  format/scenario_yaml.cpp
+  format/scenario_json.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
+)
+target_link_libraries(mrtt_format PUBLIC mrtt_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
 
 # The shipped scenarios, compiled in (regenerated when a scenario file changes).
 file(GLOB mrtt_scenarios CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
 add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sim/builtin_scenarios.cpp
-  COMMAND ${CMAKE_COMMAND} "-DSCENARIOS=${mrtt_scenarios}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/sim/builtin_scenarios.cpp
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
+  COMMAND ${CMAKE_COMMAND} "-DSCENARIOS=${mrtt_scenarios}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenarios.cmake
   DEPENDS ${mrtt_scenarios} ${PROJECT_SOURCE_DIR}/cmake/embed_scenarios.cmake
   COMMENT "Embedding scenarios/*.yaml" VERBATIM)
-target_include_directories(mrtt PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(mrtt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(mrtt PUBLIC cxx_std_20)
-# errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
-# No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).
-# The kernels' vector types never cross the library's interface, so the compilers' ABI notes do not apply.
-target_compile_options(mrtt PRIVATE -fno-math-errno -ffp-contract=off -Wno-psabi)
-target_link_libraries(mrtt
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp PkgConfig::CBC $<BUILD_INTERFACE:mrtt_warnings>)
-set_target_properties(mrtt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-                                      EXPORT_NAME mrtt)
+
+mrtt_library(report
+  report/svg_writer.cpp
+  report/svg_chart.cpp
+  report/simulation_figures.cpp
+  report/simulation_files.cpp
+  report/replay_html.cpp
+  report/comparison_files.cpp
+)
+target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(mrtt INTERFACE)
+add_library(mrtt::mrtt ALIAS mrtt)
+target_link_libraries(mrtt INTERFACE mrtt_core mrtt_format mrtt_report)
+set_target_properties(mrtt PROPERTIES EXPORT_NAME mrtt)

@@ -46,3 +46,14 @@ if(MRTT_BUILD_APPS)
   add_dependencies(test_cli mrtt_cli)
   gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 endif()
+
+# Every shipped scenario's simulation outputs, byte for byte (planning times masked), against the
+# stored digests in golden/. After a deliberate change of behaviour, rerun with --update and say
+# why in the commit.
+if(MRTT_BUILD_APPS)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME simulation_outputs_as_stored
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_simulation_outputs.py
+                   $<TARGET_FILE:mrtt_cli> ${PROJECT_SOURCE_DIR}/scenarios
+                   ${CMAKE_CURRENT_SOURCE_DIR}/golden/simulation_outputs.sha256)
+endif()

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "mrtt/assign/solve.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
 #include "mrtt/quality/vector_isa.hpp"
 
 namespace mrtt {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "mrtt/error.hpp"
-#include "mrtt/io/comparison_files.hpp"
+#include "mrtt/report/comparison_files.hpp"
 
 namespace mrtt {
 namespace {

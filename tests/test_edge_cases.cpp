@@ -9,7 +9,7 @@
 #include <regex>
 
 #include "mrtt/estimation/ekf.hpp"
-#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/report/simulation_files.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/sim/simulator.hpp"

@@ -1,4 +1,5 @@
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/result_json.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "mrtt/quality/metric.hpp"
+#include "mrtt/estimation/metric.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "mrtt/io/output_file.hpp"
+#include "mrtt/format/output_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "mrtt/assign/optimal.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/result_json.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {

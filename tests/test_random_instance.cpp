@@ -1,9 +1,9 @@
-#include "mrtt/assign/random_instance.hpp"
+#include "mrtt/problem/random_instance.hpp"
 
 #include <gtest/gtest.h>
 
 #include "mrtt/error.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
 
 namespace mrtt {
 namespace {

@@ -7,7 +7,7 @@
 #include "mrtt/assign/bounds.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
 namespace mrtt {

@@ -1,4 +1,4 @@
-#include "mrtt/io/replay_html.hpp"
+#include "mrtt/report/replay_html.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
 // Scenario files: defaults, placement, the shipped scenarios, round trips, and every kind of error.
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/scenario.hpp"
 
 #include <gtest/gtest.h>

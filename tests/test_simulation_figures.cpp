@@ -1,4 +1,4 @@
-#include "mrtt/io/simulation_figures.hpp"
+#include "mrtt/report/simulation_figures.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,6 +1,7 @@
 // What `mrtt simulate` writes: tables that read back to the run, the summary, and a directory
 // policy that never loses a user's file.
-#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
+#include "mrtt/report/simulation_files.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,5 +1,6 @@
 // The closed loop: one step checked against the formulas it wires together, determinism, the
 // paper's qualitative behaviour, the idle policy, and failures with resilient reassignment.
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,7 @@
 
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/report/simulation_files.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
 namespace mrtt {

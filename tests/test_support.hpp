@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
 

@@ -1,4 +1,4 @@
-#include "mrtt/io/svg_chart.hpp"
+#include "mrtt/report/svg_chart.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

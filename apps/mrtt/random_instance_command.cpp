@@ -1,10 +1,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "mrtt/assign/random_instance.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/instance_json.hpp"
-#include "mrtt/io/output_file.hpp"
+#include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/output_file.hpp"
 
 namespace mrtt::cli {
 

@@ -3,7 +3,8 @@
 
 #include "commands.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
+#include "mrtt/report/simulation_files.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "interrupt.hpp"
 #include "progress_bar.hpp"

@@ -5,7 +5,8 @@
 #include "commands.hpp"
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/result_json.hpp"
 #include "text_report.hpp"
 
 namespace mrtt::cli {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "mrtt/assign/assignment.hpp"
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 #include "mrtt/assign/solve.hpp"
 
 namespace mrtt::cli {

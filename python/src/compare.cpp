@@ -8,7 +8,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/comparison_files.hpp"
+#include "mrtt/report/comparison_files.hpp"
 
 namespace mrtt::python {
 

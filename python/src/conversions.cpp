@@ -1,7 +1,7 @@
 #include "conversions.hpp"
 
 #include "mrtt/error.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
 
 namespace mrtt::python {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/model/sensor.hpp"
 

@@ -3,8 +3,8 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
-#include "mrtt/assign/random_instance.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/problem/random_instance.hpp"
+#include "mrtt/format/instance_json.hpp"
 
 namespace mrtt::python {
 

@@ -8,7 +8,8 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
+#include "mrtt/report/simulation_files.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 namespace mrtt::python {

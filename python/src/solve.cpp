@@ -3,7 +3,8 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/result_json.hpp"
 
 namespace mrtt::python {
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/scenario.hpp"
 
 namespace mrtt::ros_io {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "online/planner.hpp"
 #include "online/world.hpp"

@@ -1,7 +1,6 @@
 #include "mrtt/assign/solve.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 
 #include "mrtt/assign/bounds.hpp"
@@ -14,20 +13,6 @@
 namespace mrtt {
 
 namespace {
-
-constexpr std::array<std::pair<Algorithm, std::string_view>, 6> algorithm_names{{
-    {Algorithm::greedy, "greedy"},
-    {Algorithm::optimal, "optimal"},
-    {Algorithm::exhaustive, "exhaustive"},
-    {Algorithm::relaxed_hungarian, "relaxed-hungarian"},
-    {Algorithm::lp_bound, "lp-bound"},
-    {Algorithm::random, "random"},
-}};
-constexpr std::array<Algorithm, algorithm_names.size()> algorithms = [] {
-  std::array<Algorithm, algorithm_names.size()> list{};
-  for (std::size_t k = 0; k < list.size(); ++k) list[k] = algorithm_names[k].first;
-  return list;
-}();
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -50,20 +35,6 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
 }
 
 }  // namespace
-
-std::span<const Algorithm> all_algorithms() { return algorithms; }
-
-std::string_view to_string(Algorithm algorithm) {
-  for (const auto& [a, name] : algorithm_names)
-    if (a == algorithm) return name;
-  return "unknown";
-}
-
-std::optional<Algorithm> parse_algorithm(std::string_view name) {
-  for (const auto& [a, n] : algorithm_names)
-    if (n == name) return a;
-  return std::nullopt;
-}
 
 Assignment solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();

@@ -5,7 +5,7 @@
 #include <mutex>
 #include <numeric>
 
-#include "mrtt/assign/random_instance.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "parallel.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "model/information_form.hpp"
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 #include "parallel.hpp"
 #include "lanes.hpp"
 

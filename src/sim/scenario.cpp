@@ -4,7 +4,6 @@
 #include <string>
 
 #include "mrtt/error.hpp"
-#include "sim/builtin_scenarios.hpp"
 
 namespace mrtt {
 
@@ -107,18 +106,6 @@ void validate(const Scenario& scenario) {
   require_finite(scenario.outputs.trail_seconds, "outputs.trail_seconds");
   if (scenario.outputs.trail_seconds < 0.0)
     throw InvalidInput("outputs.trail_seconds", "must be >= 0, got " + std::to_string(scenario.outputs.trail_seconds));
-}
-
-std::optional<std::string_view> builtin_scenario(std::string_view name) {
-  for (const auto& [stem, yaml] : detail::builtin_scenarios())
-    if (stem == name) return yaml;
-  return std::nullopt;
-}
-
-std::vector<std::string_view> builtin_scenario_names() {
-  std::vector<std::string_view> names;
-  for (const auto& [stem, yaml] : detail::builtin_scenarios()) names.push_back(stem);
-  return names;
 }
 
 }  // namespace mrtt

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mrtt/assign/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "mrtt/quality/team_quality.hpp"

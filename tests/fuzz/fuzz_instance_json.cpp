@@ -3,7 +3,7 @@
 
 #include "fuzz_target.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

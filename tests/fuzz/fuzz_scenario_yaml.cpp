@@ -5,6 +5,7 @@
 
 #include "fuzz_target.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include "fuzz_target.hpp"
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/io/instance_json.hpp"
+#include "mrtt/format/instance_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using mrtt::fuzz::require;

@@ -2,7 +2,7 @@
 /// Upper bounds on the optimum, for judging how close an assignment is.
 
 #include "mrtt/assign/assignment.hpp"
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
 
 namespace mrtt {

@@ -8,19 +8,11 @@
 #include <string_view>
 #include <vector>
 
+#include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
-
-enum class Algorithm { greedy, optimal, exhaustive, relaxed_hungarian, lp_bound, random };
-
-/// Every algorithm, in the order `solve_all` runs them.
-std::span<const Algorithm> all_algorithms();
-
-/// The CLI spelling: "greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random".
-std::string_view to_string(Algorithm algorithm);
-std::optional<Algorithm> parse_algorithm(std::string_view name);
 
 struct SolveOptions {
   Algorithm algorithm = Algorithm::greedy;

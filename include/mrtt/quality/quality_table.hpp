@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
 

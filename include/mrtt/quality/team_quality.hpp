@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <span>
 
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
 

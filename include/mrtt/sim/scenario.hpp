@@ -1,17 +1,15 @@
 #pragma once
 /// A closed-loop tracking scenario: the world, the robots, the true targets, the tracker and
-/// the failures, as read from a YAML scenario file (docs/simulation.md documents the format).
+/// the failures (format/scenario_yaml.hpp reads and writes it; docs/simulation.md documents it).
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "mrtt/assign/instance.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/problem/instance.hpp"
+#include "mrtt/assign/algorithm.hpp"
 #include "mrtt/model/target_motion.hpp"
 
 namespace mrtt {
@@ -76,29 +74,5 @@ void validate(const Scenario& scenario);
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
 /// actions and sensor noise.
 Instance planning_instance(const Scenario& scenario);
-
-/// Values given on the command line, applied before robots are placed at random.
-struct ScenarioOverrides {
-  std::optional<std::uint64_t> seed{};
-  std::optional<int> steps{};
-  std::optional<Algorithm> algorithm{};
-};
-
-/// Parses and validates a YAML scenario. `source` names it in errors, which read
-/// "<source>:<line>: <field>: <problem>" (InvalidInput). Robots given as a count are placed
-/// uniformly at random in the world with the (possibly overridden) seed.
-Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {});
-
-/// Reads and parses a scenario file.
-Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides = {});
-
-/// The YAML of the scenarios shipped in scenarios/, compiled into the library, by file stem
-/// ("paper-sufficient", ...); empty when there is none of that name.
-std::optional<std::string_view> builtin_scenario(std::string_view name);
-std::vector<std::string_view> builtin_scenario_names();
-
-/// The scenario with every default filled in and every robot placed, as JSON (a subset of
-/// YAML, so parse_scenario reads it back to the same scenario).
-std::string to_json(const Scenario& scenario);
 
 }  // namespace mrtt

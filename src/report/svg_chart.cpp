@@ -1,4 +1,4 @@
-#include "mrtt/io/svg_chart.hpp"
+#include "mrtt/report/svg_chart.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/svg_writer.hpp"
+#include "report/svg_writer.hpp"
 
 namespace mrtt {
 namespace {

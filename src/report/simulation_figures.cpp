@@ -1,4 +1,4 @@
-#include "mrtt/io/simulation_figures.hpp"
+#include "mrtt/report/simulation_figures.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/svg_writer.hpp"
+#include "report/svg_writer.hpp"
 #include "mrtt/assign/solve.hpp"
 
 namespace mrtt {

@@ -1,4 +1,4 @@
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 
 #include <cmath>
 #include <string>

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mrtt/sim/scenario.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
 
 namespace mrtt {
 

@@ -1,4 +1,4 @@
-#include "mrtt/io/replay_html.hpp"
+#include "mrtt/report/replay_html.hpp"
 
 #include <array>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "mrtt/assign/solve.hpp"
-#include "io/svg_writer.hpp"
+#include "report/svg_writer.hpp"
 
 namespace mrtt {
 namespace {

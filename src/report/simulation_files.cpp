@@ -1,13 +1,14 @@
-#include "mrtt/io/simulation_files.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
+#include "mrtt/report/simulation_files.hpp"
 
 #include <array>
 #include <charconv>
 #include <nlohmann/json.hpp>
 
 #include "mrtt/error.hpp"
-#include "mrtt/io/output_file.hpp"
-#include "mrtt/io/replay_html.hpp"
-#include "mrtt/io/simulation_figures.hpp"
+#include "mrtt/format/output_file.hpp"
+#include "mrtt/report/replay_html.hpp"
+#include "mrtt/report/simulation_figures.hpp"
 
 namespace mrtt {
 

@@ -1,4 +1,4 @@
-#include "mrtt/assign/random_instance.hpp"
+#include "mrtt/problem/random_instance.hpp"
 
 #include <numbers>
 

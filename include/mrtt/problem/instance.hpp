@@ -7,7 +7,7 @@
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/model/sensor.hpp"
-#include "mrtt/quality/metric.hpp"
+#include "mrtt/estimation/metric.hpp"
 
 namespace mrtt {
 

@@ -13,7 +13,8 @@
 #include <sstream>
 
 #include "mrtt/error.hpp"
-#include "mrtt/sim/scenario.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
+#include "format/builtin_scenarios.hpp"
 #include "portable_random.hpp"
 
 namespace mrtt {
@@ -359,6 +360,18 @@ Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverride
   std::stringstream text;
   text << file.rdbuf();
   return parse_scenario(text.str(), path.string(), overrides);
+}
+
+std::optional<std::string_view> builtin_scenario(std::string_view name) {
+  for (const auto& [stem, yaml] : detail::builtin_scenarios())
+    if (stem == name) return yaml;
+  return std::nullopt;
+}
+
+std::vector<std::string_view> builtin_scenario_names() {
+  std::vector<std::string_view> names;
+  for (const auto& [stem, yaml] : detail::builtin_scenarios()) names.push_back(stem);
+  return names;
 }
 
 }  // namespace mrtt

@@ -1,4 +1,4 @@
-#include "io/svg_writer.hpp"
+#include "report/svg_writer.hpp"
 
 #include <algorithm>
 #include <charconv>

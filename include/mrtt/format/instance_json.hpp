@@ -1,13 +1,11 @@
 #pragma once
-/// The JSON exchange format of `mrtt solve` (DESIGN.md §3): instances in, assignments out.
+/// The JSON exchange format of `mrtt solve` (DESIGN.md §3): instances in and out (result_json.hpp: assignments out).
 
 #include <filesystem>
 #include <string>
 #include <string_view>
 
-#include "mrtt/assign/assignment.hpp"
-#include "mrtt/assign/instance.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
 
@@ -22,12 +20,5 @@ Instance read_instance_json(const std::filesystem::path& path);
 
 /// Every field written explicitly, numbers round-trip exactly.
 std::string instance_to_json(const Instance& instance);
-
-/// DESIGN.md §3's result object.
-std::string assignment_to_json(const Assignment& assignment);
-
-/// `mrtt solve --algorithm all`: a JSON array of result objects, skipped algorithms as
-/// {"algorithm": name, "skipped": reason}.
-std::string comparison_to_json(const std::vector<AlgorithmRun>& runs);
 
 }  // namespace mrtt

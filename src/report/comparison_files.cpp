@@ -1,4 +1,4 @@
-#include "mrtt/io/comparison_files.hpp"
+#include "mrtt/report/comparison_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "mrtt/error.hpp"
-#include "mrtt/io/output_file.hpp"
-#include "mrtt/io/svg_chart.hpp"
+#include "mrtt/format/output_file.hpp"
+#include "mrtt/report/svg_chart.hpp"
 
 namespace mrtt {
 

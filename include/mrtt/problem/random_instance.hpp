@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mrtt/assign/instance.hpp"
+#include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
 

@@ -1,0 +1,40 @@
+#pragma once
+/// Scenario files: YAML in (docs/simulation.md documents the format), JSON out, and the
+/// scenarios shipped in scenarios/, compiled in.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mrtt/sim/scenario.hpp"
+
+namespace mrtt {
+
+/// Values given on the command line, applied before robots are placed at random.
+struct ScenarioOverrides {
+  std::optional<std::uint64_t> seed{};
+  std::optional<int> steps{};
+  std::optional<Algorithm> algorithm{};
+};
+
+/// Parses and validates a YAML scenario. `source` names it in errors, which read
+/// "<source>:<line>: <field>: <problem>" (InvalidInput). Robots given as a count are placed
+/// uniformly at random in the world with the (possibly overridden) seed.
+Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {});
+
+/// Reads and parses a scenario file.
+Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides = {});
+
+/// The YAML of the scenarios shipped in scenarios/, compiled into the library, by file stem
+/// ("paper-sufficient", ...); empty when there is none of that name.
+std::optional<std::string_view> builtin_scenario(std::string_view name);
+std::vector<std::string_view> builtin_scenario_names();
+
+/// The scenario with every default filled in and every robot placed, as JSON (a subset of
+/// YAML, so parse_scenario reads it back to the same scenario).
+std::string to_json(const Scenario& scenario);
+
+}  // namespace mrtt

@@ -1,0 +1,40 @@
+#include "mrtt/format/result_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace mrtt {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json result_json(const Assignment& assignment) {
+  ordered_json teams = ordered_json::array();
+  for (const TeamAssignment& t : assignment.teams)
+    teams.push_back({{"target", t.target}, {"robots", t.robots}, {"actions", t.actions}, {"quality", t.quality}});
+  ordered_json root = {{"algorithm", assignment.algorithm},
+                       {"team_size", assignment.team_size},
+                       {"value", assignment.value},
+                       {"seconds", assignment.seconds}};
+  if (assignment.relaxed) root["relaxed"] = true;
+  if (assignment.proven_optimal) root["proven_optimal"] = *assignment.proven_optimal;
+  if (assignment.gap) root["gap"] = *assignment.gap;
+  root["assignments"] = std::move(teams);
+  root["idle_robots"] = assignment.idle_robots;
+  root["uncovered_targets"] = assignment.uncovered_targets;
+  return root;
+}
+
+}  // namespace
+
+std::string assignment_to_json(const Assignment& assignment) { return result_json(assignment).dump(1) + "\n"; }
+
+std::string comparison_to_json(const std::vector<AlgorithmRun>& runs) {
+  ordered_json list = ordered_json::array();
+  for (const AlgorithmRun& run : runs)
+    list.push_back(run.result ? result_json(*run.result)
+                              : ordered_json{{"algorithm", to_string(run.algorithm)}, {"skipped", run.skipped}});
+  return list.dump(1) + "\n";
+}
+
+}  // namespace mrtt
