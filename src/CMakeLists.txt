@@ -56,6 +56,7 @@ mrtt_library(format
   format/result_json.cpp
   format/scenario_yaml.cpp
   format/scenario_json.cpp
+  format/comparison_store.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
 )
 target_link_libraries(mrtt_format PUBLIC mrtt_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
@@ -75,7 +76,7 @@ mrtt_library(report
   report/simulation_figures.cpp
   report/simulation_files.cpp
   report/replay_html.cpp
-  report/comparison_files.cpp
+  report/comparison_report.cpp
 )
 target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nlohmann_json)
 

@@ -6,7 +6,8 @@ set(MRTT_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
 
 # One test program per module.
 set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instance_json random_instance svg_chart
-               output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare replay_html simulation_figures
+               output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare comparison_store
+               comparison_report replay_html simulation_figures
                scenario simulator simulation_files edge_cases memory_limit vector_isa)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)

@@ -2,13 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include "test_support.hpp"
-
-#include <fstream>
-#include <sstream>
+#include <cmath>
+#include <map>
+#include <tuple>
 
 #include "mrtt/error.hpp"
-#include "mrtt/report/comparison_files.hpp"
 
 namespace mrtt {
 namespace {
@@ -98,39 +96,6 @@ TEST(Compare, AStopRequestEndsTheRunWithTheTrialsDoneSoFar) {
   EXPECT_EQ(results_of(partial), results_of({all.begin(), all.begin() + static_cast<std::ptrdiff_t>(partial.size())}));
   stop.request_stop();
   EXPECT_TRUE(run_comparison(o, {}, stop.get_token()).empty());
-}
-
-TEST(Compare, ShardsMergedEqualASingleRun) {
-  const auto dir = std::filesystem::temp_directory_path() / "mrtt-compare-shards";
-  std::filesystem::remove_all(dir);
-  CompareOptions o = small_options();
-  o.algorithms = {Algorithm::greedy, Algorithm::optimal, Algorithm::random};
-  const std::vector<ComparisonRow> single = run_comparison(o);
-  write_comparison(dir / "single", {o, single}, false);
-  std::vector<StoredComparison> shards;
-  for (int k = 0; k < 3; ++k) {
-    CompareOptions part = o;
-    part.shard = {k, 3};
-    const auto path = dir / ("shard" + std::to_string(k));
-    write_comparison(path, {part, run_comparison(part)}, false);
-    shards.push_back(read_comparison(path));
-  }
-  const StoredComparison merged = merge_comparisons(shards);
-  EXPECT_EQ(results_of(merged.rows), results_of(single));
-  write_comparison(dir / "merged", merged, false);
-  EXPECT_EQ(test::slurp(dir / "merged" / "comparison.svg"), test::slurp(dir / "single" / "comparison.svg"));
-  EXPECT_EQ(test::slurp(dir / "merged" / "comparison.json"), test::slurp(dir / "single" / "comparison.json"));
-  const std::string summary = test::slurp(dir / "merged" / "summary.md");
-  const std::string value_tables = summary.substr(0, summary.find("## Mean seconds"));
-  EXPECT_EQ(value_tables, test::slurp(dir / "single" / "summary.md").substr(0, value_tables.size()));
-
-  EXPECT_THROW(merge_comparisons({shards[0], shards[1]}), InvalidInput);             // one missing
-  EXPECT_THROW(merge_comparisons({shards[0], shards[0], shards[1]}), InvalidInput);  // one twice
-  StoredComparison other = shards[2];
-  other.options.seed = 99;
-  EXPECT_THROW(merge_comparisons({shards[0], shards[1], other}), InvalidInput);  // another comparison
-  EXPECT_THROW(write_comparison(dir / "single", {o, single}, false), InvalidInput);  // never overwrites
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Compare, BadOptionsAreRejected) {

@@ -7,7 +7,7 @@
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/report/comparison_files.hpp"
+#include "mrtt/report/comparison_report.hpp"
 
 namespace mrtt::cli {
 

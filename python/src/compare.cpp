@@ -8,7 +8,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/report/comparison_files.hpp"
+#include "mrtt/report/comparison_report.hpp"
 
 namespace mrtt::python {
 

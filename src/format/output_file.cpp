@@ -33,4 +33,15 @@ void write_output_file(const std::filesystem::path& path, std::string_view conte
   }
 }
 
+void prepare_output_directory(const std::filesystem::path& dir, std::initializer_list<std::string_view> names,
+                              bool overwrite) {
+  if (!overwrite)
+    for (const std::string_view name : names)
+      if (std::filesystem::exists(dir / name))
+        throw InvalidInput((dir / name).string(), "file exists (use --force to overwrite)");
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InvalidInput(dir.string(), "cannot create directory: " + error.message());
+}
+
 }  // namespace mrtt

@@ -1,0 +1,23 @@
+#pragma once
+/// The report of a comparison: summary.md (the tables) and comparison.svg (the paper's
+/// Figs. 8–9), written beside the store's files.
+
+#include <filesystem>
+#include <string>
+
+#include "mrtt/format/comparison_store.hpp"
+
+namespace mrtt {
+
+/// The summary: mean ± std per M and algorithm, the paper's ratios, mean seconds.
+std::string comparison_summary_markdown(const StoredComparison& comparison);
+
+/// Mean ± std of every algorithm against M, and the greedy guarantee OPT / (n + 1).
+std::string comparison_chart_svg(const StoredComparison& comparison);
+
+/// Writes the four files of `mrtt compare` into `dir` (created if missing): the store's
+/// results.csv and comparison.json, and summary.md and comparison.svg. Refuses (InvalidInput)
+/// before writing anything when one exists, unless `overwrite`.
+void write_comparison(const std::filesystem::path& dir, const StoredComparison& comparison, bool overwrite);
+
+}  // namespace mrtt
