@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <tuple>
 
 #include "mrtt/error.hpp"
@@ -73,6 +74,88 @@ TEST_F(ComparisonStore, ShardsMergedEqualASingleRun) {
   StoredComparison other = shards[2];
   other.options.seed = 99;
   EXPECT_THROW(merge_comparisons({shards[0], shards[1], other}), InvalidInput);  // another comparison
+}
+
+/// The message of the InvalidInput that reading `dir` throws; "" when it reads.
+std::string read_error(const fs::path& dir) {
+  try {
+    read_comparison(dir);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
+  const fs::path shard = stored_shard(0, 2);
+  const std::string json = test::slurp(shard / "comparison.json"), csv = test::slurp(shard / "results.csv");
+  const std::string file = (shard / "comparison.json").string();
+  const auto with_options = [&](const std::string& from, const std::string& to) {
+    std::string edited = json;
+    const std::size_t at = edited.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    std::ofstream(shard / "comparison.json") << edited.replace(at, from.size(), to);
+    return read_error(shard);
+  };
+  const std::string shard_field = "\"shard\": [\n  0,\n  2\n ]";
+  // The shard index and count are used as indices when merging: the out-of-range ones crashed it.
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [100000000, 2]"),
+            file + ": shard: expected i/k with 0 <= i < k, got 100000000/2");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 0]"), file + ": shard: expected i/k with 0 <= i < k, got 0/0");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, -5]"), file + ": shard: expected i/k with 0 <= i < k, got 0/-5");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0]"), file + ": shard: expected 2 entries, got 1");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 1e12]"), file + ": shard[1]: expected an integer, got 1000000000000.0");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 10000000000]"), file + ": shard[1]: integer out of range: 10000000000");
+  EXPECT_EQ(with_options("\"trials\": 3", "\"trials\": \"3\""), file + ": trials: expected an integer, got \"3\"");
+  EXPECT_EQ(with_options("\"trials\": 3", "\"trials\": -3"), file + ": trials: must be >= 1");
+  EXPECT_EQ(with_options("\"trials\": 3", "\"trails\": 3"), file + ": trails: unknown field");
+  EXPECT_EQ(with_options("\"greedy\"", "\"fastest\""), file + ": algorithms[0]: unknown algorithm \"fastest\"");
+  EXPECT_EQ(with_options("\"optimal\"", "\"greedy\""), file + ": algorithms[1]: \"greedy\" given twice");
+  EXPECT_EQ(with_options("\"seed\": 1", "\"seed\": -1"), file + ": seed: expected an integer >= 0, got -1");
+  EXPECT_EQ(with_options(json, "[1, 2]"), file + ": expected a JSON object");
+  std::ofstream(shard / "comparison.json") << json;
+  EXPECT_EQ(read_error(shard), "");
+
+  const std::string results = (shard / "results.csv").string();
+  const auto with_rows = [&](const std::string& edited) {
+    std::ofstream(shard / "results.csv") << edited;
+    return read_error(shard);
+  };
+  const std::string first_row = csv.substr(0, csv.find('\n', csv.find('\n') + 1) + 1);
+  const std::string rest = csv.substr(first_row.size());
+  EXPECT_EQ(with_rows(first_row), results + ": 1 rows, but shard 0/2 of this comparison has 6 trials of 3 algorithms")
+      << "a truncated file";
+  EXPECT_EQ(with_rows(first_row + csv.substr(csv.find('\n') + 1)).rfind(results + ":", 0), 0u) << "a row twice";
+  std::string swapped = csv;
+  std::swap(swapped[swapped.find("greedy")], swapped[swapped.find("optimal")]);  // "o" for "g": unknown algorithm
+  EXPECT_NE(with_rows(swapped).find(results + ":2: unknown algorithm"), std::string::npos) << with_rows(swapped);
+  std::string renumbered = csv;
+  renumbered.replace(renumbered.find("\n1,0,") + 1, 3, "7,0");
+  EXPECT_EQ(with_rows(renumbered), results + ":2: expected the row of M = 1, trial 0, greedy here");
+  std::string infinite = csv;
+  const std::size_t value = infinite.find("greedy,") + 7;
+  infinite.replace(value, infinite.find(',', value) - value, "inf");
+  EXPECT_NE(with_rows(infinite).find("value and seconds must be finite numbers"), std::string::npos) << with_rows(infinite);
+  EXPECT_EQ(with_rows(""), results + ":1: not a results.csv header");
+  std::ofstream(shard / "results.csv") << csv;
+  EXPECT_EQ(read_error(shard), "");
+
+  EXPECT_EQ(read_error(dir_ / "nowhere"), (dir_ / "nowhere").string() + ": no such directory");
+  EXPECT_EQ(read_error(shard / "results.csv"), results + ": not a directory");
+}
+
+TEST_F(ComparisonStore, MergeChecksTheShardsItIsGiven) {
+  std::vector<StoredComparison> shards;
+  for (int k = 0; k < 2; ++k) shards.push_back(read_comparison(stored_shard(k, 2)));
+  StoredComparison forged = shards[1];
+  forged.options.shard = {100000000, 2};  // built in code, not read: merge checks it too
+  EXPECT_THROW(merge_comparisons({shards[0], forged}), InvalidInput);
+  forged.options.shard = {1, 0};
+  EXPECT_THROW(merge_comparisons({shards[0], forged}), InvalidInput);
+  forged.options.shard = {1, 2000000000};  // a huge split is refused without allocating for it
+  EXPECT_THROW(merge_comparisons({forged}), InvalidInput);
+  EXPECT_THROW(merge_comparisons({}), InvalidInput);
+  EXPECT_EQ(merge_comparisons(shards).rows.size(), 12u * 3u);
 }
 
 }  // namespace

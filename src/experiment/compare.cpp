@@ -28,18 +28,6 @@ std::vector<int> range(int first, int last) {
   return values;
 }
 
-void validate(const CompareOptions& o) {
-  if (o.team_size < 1) throw InvalidInput("--team-size", "must be >= 1");
-  if (o.trials < 1) throw InvalidInput("--trials", "must be >= 1");
-  if (o.target_counts.empty()) throw InvalidInput("--targets", "no target counts");
-  for (int m : o.target_counts)
-    if (m < 1) throw InvalidInput("--targets", "target counts must be >= 1, got " + std::to_string(m));
-  if (o.algorithms.empty()) throw InvalidInput("--algorithms", "no algorithms");
-  if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
-    throw InvalidInput("--shard", "expected i/k with 0 <= i < k, got " + std::to_string(o.shard.index) + "/" +
-                                      std::to_string(o.shard.count));
-}
-
 std::string status_of(const Assignment& a) {
   if (a.relaxed) return "bound";
   if (a.proven_optimal) return *a.proven_optimal ? "optimal" : "time-limit";
@@ -47,6 +35,18 @@ std::string status_of(const Assignment& a) {
 }
 
 }  // namespace
+
+void validate(const CompareOptions& o) {
+  if (o.team_size < 1) throw InvalidInput("team_size", "must be >= 1");
+  if (o.trials < 1) throw InvalidInput("trials", "must be >= 1");
+  if (o.target_counts.empty()) throw InvalidInput("target_counts", "no target counts");
+  for (int m : o.target_counts)
+    if (m < 1) throw InvalidInput("target_counts", "target counts must be >= 1, got " + std::to_string(m));
+  if (o.algorithms.empty()) throw InvalidInput("algorithms", "no algorithms");
+  if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
+    throw InvalidInput("shard", "expected i/k with 0 <= i < k, got " + std::to_string(o.shard.index) + "/" +
+                                    std::to_string(o.shard.count));
+}
 
 std::vector<std::string> compare_preset_names() {
   return {"paper-sufficient-small", "paper-sufficient-large", "paper-limited-small", "paper-limited-large"};

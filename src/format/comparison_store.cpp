@@ -1,9 +1,15 @@
 #include "mrtt/format/comparison_store.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
+#include <climits>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "mrtt/error.hpp"
@@ -15,9 +21,13 @@ namespace {
 
 using nlohmann::ordered_json;
 
+constexpr std::string_view kResultsHeader = "targets,trial,algorithm,value,seconds,status,note";
+/// ComparisonRow::status
+constexpr std::array<std::string_view, 5> kStatuses = {"ok", "optimal", "time-limit", "bound", "skipped"};
+
 /// One number through printf, independent of any stream's locale.
 std::string printed(const char* format, double value) {
-  char text[48];
+  char text[512];  // "%.6f" of the largest double
   std::snprintf(text, sizeof text, format, value);
   return text;
 }
@@ -43,36 +53,96 @@ ordered_json options_json(const CompareOptions& o) {
   return j;
 }
 
-CompareOptions options_from_json(const ordered_json& j, const std::string& where) {
-  try {
-    CompareOptions o;
-    o.team_size = j.at("team_size").get<int>();
-    o.target_counts = j.at("target_counts").get<std::vector<int>>();
-    o.trials = j.at("trials").get<int>();
-    o.algorithms.clear();
-    for (const std::string& name : j.at("algorithms").get<std::vector<std::string>>()) {
-      const auto a = parse_algorithm(name);
-      if (!a) throw InvalidInput(where, "algorithms: unknown algorithm \"" + name + "\"");
-      o.algorithms.push_back(*a);
-    }
-    for (const std::string& name : j.at("sensors").get<std::vector<std::string>>()) {
-      const auto kind = parse_sensor_kind(name);
-      if (!kind) throw InvalidInput(where, "sensors: unknown sensor \"" + name + "\"");
-      o.sensors.push_back(*kind);
-    }
-    o.seed = j.at("seed").get<std::uint64_t>();
-    o.max_combinations = j.at("max_combinations").get<double>();
-    if (!j.at("time_limit_seconds").is_null()) o.time_limit_seconds = j.at("time_limit_seconds").get<double>();
-    o.shard = {j.at("shard").at(0).get<int>(), j.at("shard").at(1).get<int>()};
-    return o;
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput(where, std::string("malformed: ") + e.what());
+/// The fields of comparison.json, each checked for its type; errors read "<file>: <field>: <problem>".
+class OptionsReader {
+ public:
+  OptionsReader(const ordered_json& root, const std::string& file) : root_(root), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw InvalidInput(file_ + ": " + field, problem);
   }
+
+  const ordered_json& at(const char* key) const {
+    const auto it = root_.find(key);
+    if (it == root_.end()) fail(key, "missing");
+    return *it;
+  }
+
+  int integer(const ordered_json& value, const std::string& field) const {
+    if (!value.is_number_integer()) fail(field, "expected an integer, got " + value.dump());
+    if (value.is_number_unsigned() ? value.get<std::uint64_t>() > std::uint64_t{INT_MAX}
+                                   : value.get<std::int64_t>() < INT_MIN || value.get<std::int64_t>() > INT_MAX)
+      fail(field, "integer out of range: " + value.dump());
+    return static_cast<int>(value.get<std::int64_t>());
+  }
+
+  double number(const ordered_json& value, const std::string& field) const {
+    if (!value.is_number()) fail(field, "expected a number, got " + value.dump());
+    return value.get<double>();
+  }
+
+  const ordered_json& list(const char* key, std::optional<std::size_t> size = {}) const {
+    const ordered_json& value = at(key);
+    if (!value.is_array()) fail(key, "expected a list, got " + value.dump());
+    if (size && value.size() != *size)
+      fail(key, "expected " + std::to_string(*size) + " entries, got " + std::to_string(value.size()));
+    return value;
+  }
+
+  /// Names parsed by `parse` (parse_algorithm, parse_sensor_kind), each at most once.
+  template <typename Parse>
+  auto names(const char* key, Parse parse, const char* what) const {
+    std::vector<std::decay_t<decltype(*parse(std::string_view{}))>> parsed;
+    const ordered_json& entries = list(key);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const std::string field = std::string(key) + "[" + std::to_string(k) + "]";
+      if (!entries[k].is_string()) fail(field, "expected a string, got " + entries[k].dump());
+      const auto value = parse(entries[k].get<std::string>());
+      if (!value) fail(field, std::string("unknown ") + what + " " + entries[k].dump());
+      if (std::find(parsed.begin(), parsed.end(), *value) != parsed.end()) fail(field, entries[k].dump() + " given twice");
+      parsed.push_back(*value);
+    }
+    return parsed;
+  }
+
+ private:
+  const ordered_json& root_;
+  const std::string& file_;
+};
+
+CompareOptions options_from_json(const ordered_json& root, const std::string& file) {
+  if (!root.is_object()) throw InvalidInput(file, "expected a JSON object");
+  const OptionsReader read(root, file);
+  for (const auto& [key, value] : root.items())
+    if (!options_json(CompareOptions{}).contains(key)) read.fail(key, "unknown field");
+  CompareOptions o;
+  o.team_size = read.integer(read.at("team_size"), "team_size");
+  o.target_counts.clear();
+  const ordered_json& counts = read.list("target_counts");
+  for (std::size_t k = 0; k < counts.size(); ++k)
+    o.target_counts.push_back(read.integer(counts[k], "target_counts[" + std::to_string(k) + "]"));
+  o.trials = read.integer(read.at("trials"), "trials");
+  o.algorithms = read.names("algorithms", parse_algorithm, "algorithm");
+  o.sensors = read.names("sensors", parse_sensor_kind, "sensor");
+  if (!read.at("seed").is_number_unsigned()) read.fail("seed", "expected an integer >= 0, got " + read.at("seed").dump());
+  o.seed = read.at("seed").get<std::uint64_t>();
+  o.max_combinations = read.number(read.at("max_combinations"), "max_combinations");
+  if (!(o.max_combinations > 0.0)) read.fail("max_combinations", "must be > 0");
+  if (const ordered_json& limit = read.at("time_limit_seconds"); !limit.is_null())
+    o.time_limit_seconds = read.number(limit, "time_limit_seconds");
+  const ordered_json& shard = read.list("shard", 2);
+  o.shard = {read.integer(shard[0], "shard[0]"), read.integer(shard[1], "shard[1]")};
+  try {
+    validate(o);
+  } catch (const InvalidInput& e) {
+    read.fail(e.where(), e.problem());
+  }
+  return o;
 }
 
 /// Values round-trip exactly, so merged shards reproduce a single run's files.
 std::string results_csv(const std::vector<ComparisonRow>& rows) {
-  std::string csv = "targets,trial,algorithm,value,seconds,status,note\n";
+  std::string csv = std::string(kResultsHeader) + "\n";
   for (const ComparisonRow& r : rows) {
     std::string note = r.note;
     std::replace(note.begin(), note.end(), '"', '\'');
@@ -82,47 +152,83 @@ std::string results_csv(const std::vector<ComparisonRow>& rows) {
   return csv;
 }
 
-std::vector<ComparisonRow> rows_from_csv(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) throw InvalidInput(path.string(), "cannot open file");
-  std::string line;
-  std::getline(file, line);
-  if (line != "targets,trial,algorithm,value,seconds,status,note")
-    throw InvalidInput(path.string() + ":1", "not a results.csv header");
+/// The whole of `text` as a number, nothing before or after it.
+template <typename Number>
+std::optional<Number> parse_number(std::string_view text) {
+  Number value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::vector<ComparisonRow> rows_from_csv(std::string_view text, const std::string& file) {
   std::vector<ComparisonRow> rows;
-  for (int number = 2; std::getline(file, line); ++number) {
-    const std::string where = path.string() + ":" + std::to_string(number);
-    std::vector<std::string> fields;
+  std::size_t line_start = 0;
+  for (int number = 1; line_start < text.size(); ++number) {
+    const std::size_t line_end = std::min(text.find('\n', line_start), text.size());
+    const std::string_view line = text.substr(line_start, line_end - line_start);
+    line_start = line_end + 1;
+    const std::string where = file + ":" + std::to_string(number);
+    if (number == 1) {
+      if (line != kResultsHeader) throw InvalidInput(where, "not a results.csv header");
+      continue;
+    }
+    std::vector<std::string_view> fields;
     std::size_t start = 0;
     for (int k = 0; k < 6; ++k) {
       const std::size_t comma = line.find(',', start);
-      if (comma == std::string::npos) throw InvalidInput(where, "expected 7 comma-separated fields");
+      if (comma == std::string_view::npos) throw InvalidInput(where, "expected 7 comma-separated fields");
       fields.push_back(line.substr(start, comma - start));
       start = comma + 1;
     }
-    std::string note = line.substr(start);
+    const std::string_view note = line.substr(start);
     if (note.size() < 2 || note.front() != '"' || note.back() != '"') throw InvalidInput(where, "note is not quoted");
-    ComparisonRow row;
-    try {
-      row.targets = std::stoi(fields[0]);
-      row.trial = std::stoi(fields[1]);
-      row.value = std::stod(fields[3]);
-      row.seconds = std::stod(fields[4]);
-    } catch (const std::exception&) {
-      throw InvalidInput(where, "malformed number");
-    }
+    const auto targets = parse_number<int>(fields[0]), trial = parse_number<int>(fields[1]);
+    const auto value = parse_number<double>(fields[3]), seconds = parse_number<double>(fields[4]);
+    if (!targets || !trial) throw InvalidInput(where, "targets and trial must be integers");
+    if (!value || !std::isfinite(*value) || !seconds || !std::isfinite(*seconds))
+      throw InvalidInput(where, "value and seconds must be finite numbers");
+    if (*seconds < 0.0) throw InvalidInput(where, "seconds must be >= 0");
     const auto algorithm = parse_algorithm(fields[2]);
-    if (!algorithm) throw InvalidInput(where, "unknown algorithm \"" + fields[2] + "\"");
-    row.algorithm = *algorithm;
-    row.status = fields[5];
-    row.note = note.substr(1, note.size() - 2);
-    rows.push_back(std::move(row));
+    if (!algorithm) throw InvalidInput(where, "unknown algorithm \"" + std::string(fields[2]) + "\"");
+    if (std::find(kStatuses.begin(), kStatuses.end(), fields[5]) == kStatuses.end())
+      throw InvalidInput(where, "unknown status \"" + std::string(fields[5]) + "\"");
+    rows.push_back({*targets, *trial, *algorithm, *value, *seconds, std::string(fields[5]),
+                    std::string(note.substr(1, note.size() - 2))});
   }
+  if (rows.empty() && text.substr(0, text.find('\n')) != kResultsHeader) throw InvalidInput(file + ":1", "not a results.csv header");
   return rows;
 }
 
+/// The rows must be exactly those a run of the options writes: one per algorithm for every trial
+/// of the shard, in order. A truncated or edited file would otherwise merge into wrong means.
+void require_complete_rows(const StoredComparison& c, const std::string& file) {
+  const CompareOptions& o = c.options;
+  const auto total = static_cast<std::uint64_t>(o.target_counts.size()) * static_cast<std::uint64_t>(o.trials);
+  const auto index = static_cast<std::uint64_t>(o.shard.index), count = static_cast<std::uint64_t>(o.shard.count);
+  const std::uint64_t trials = total > index ? (total - 1 - index) / count + 1 : 0;
+  if (c.rows.size() != trials * o.algorithms.size())
+    throw InvalidInput(file, std::to_string(c.rows.size()) + " rows, but shard " + std::to_string(o.shard.index) + "/" +
+                                 std::to_string(o.shard.count) + " of this comparison has " + std::to_string(trials) +
+                                 " trials of " + std::to_string(o.algorithms.size()) + " algorithms");
+  // The shard's trials are the running indices (over M, then trial) that are ≡ index (mod count).
+  std::vector<ComparisonRow> expected;
+  const auto per_m = static_cast<std::uint64_t>(o.trials);
+  for (std::uint64_t running = index; running < total; running += count)
+    for (const Algorithm a : o.algorithms)
+      expected.push_back({o.target_counts[running / per_m], static_cast<int>(running % per_m), a, 0.0, 0.0, {}, {}});
+  sort_comparison_rows(expected, o.algorithms);
+  for (std::size_t r = 0; r < expected.size(); ++r) {
+    const ComparisonRow &want = expected[r], &got = c.rows[r];
+    if (want.targets != got.targets || want.trial != got.trial || want.algorithm != got.algorithm)
+      throw InvalidInput(file + ":" + std::to_string(r + 2),
+                         "expected the row of M = " + std::to_string(want.targets) + ", trial " + std::to_string(want.trial) +
+                             ", " + std::string(to_string(want.algorithm)) + " here");
+  }
+}
+
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw InvalidInput(path.string(), "cannot open file");
   std::ostringstream text;
   text << file.rdbuf();
@@ -131,41 +237,56 @@ std::string read_text(const std::filesystem::path& path) {
 
 }  // namespace
 
+std::string comparison_options_json(const CompareOptions& options) { return options_json(options).dump(1) + "\n"; }
+
+std::string comparison_results_csv(const std::vector<ComparisonRow>& rows) { return results_csv(rows); }
+
 void write_comparison_store(const std::filesystem::path& dir, const StoredComparison& c, bool overwrite) {
   prepare_output_directory(dir, {"results.csv", "comparison.json"}, overwrite);
   write_output_file(dir / "results.csv", results_csv(c.rows), overwrite);
-  write_output_file(dir / "comparison.json", options_json(c.options).dump(1) + "\n", overwrite);
+  write_output_file(dir / "comparison.json", comparison_options_json(c.options), overwrite);
+}
+
+StoredComparison parse_comparison(std::string_view options_json_text, const std::string& json_source,
+                                  std::string_view results_csv_text, const std::string& csv_source) {
+  ordered_json root;
+  try {
+    root = ordered_json::parse(options_json_text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput(json_source, std::string("invalid JSON: ") + e.what());
+  }
+  StoredComparison c{options_from_json(root, json_source), rows_from_csv(results_csv_text, csv_source)};
+  require_complete_rows(c, csv_source);
+  return c;
 }
 
 StoredComparison read_comparison(const std::filesystem::path& dir) {
-  const std::filesystem::path meta = dir / "comparison.json";
-  ordered_json j;
-  try {
-    j = ordered_json::parse(read_text(meta));
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput(meta.string(), std::string("invalid JSON: ") + e.what());
-  }
-  return {options_from_json(j, meta.string()), rows_from_csv(dir / "results.csv")};
+  if (!std::filesystem::exists(dir)) throw InvalidInput(dir.string(), "no such directory");
+  if (!std::filesystem::is_directory(dir)) throw InvalidInput(dir.string(), "not a directory");
+  const std::filesystem::path options = dir / "comparison.json", results = dir / "results.csv";
+  return parse_comparison(read_text(options), options.string(), read_text(results), results.string());
 }
 
 StoredComparison merge_comparisons(const std::vector<StoredComparison>& shards) {
-  if (shards.empty()) throw InvalidInput("compare-merge", "no shard directories");
+  if (shards.empty()) throw InvalidInput("shards", "none given");
   CompareOptions merged = shards.front().options;
   merged.shard = {};
   const int count = shards.front().options.shard.count;
-  std::vector<bool> seen(static_cast<std::size_t>(count), false);
+  const auto name = [count](int index) { return "shard " + std::to_string(index) + "/" + std::to_string(count); };
+  std::set<int> seen;
   for (const StoredComparison& s : shards) {
+    validate(s.options);
     CompareOptions o = s.options;
-    if (o.shard.count != count) throw InvalidInput("compare-merge", "shards of different splits (k differs)");
-    if (seen[static_cast<std::size_t>(o.shard.index)])
-      throw InvalidInput("compare-merge", "shard " + std::to_string(o.shard.index) + "/" + std::to_string(count) + " given twice");
-    seen[static_cast<std::size_t>(o.shard.index)] = true;
+    if (o.shard.count != count)
+      throw InvalidInput("shards", "of different splits: " + name(shards.front().options.shard.index) + " and shard " +
+                                       std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count));
+    if (!seen.insert(o.shard.index).second) throw InvalidInput("shards", name(o.shard.index) + " given twice");
     o.shard = {};
-    if (options_json(o) != options_json(merged)) throw InvalidInput("compare-merge", "shards of different comparisons (options differ)");
+    if (options_json(o) != options_json(merged)) throw InvalidInput("shards", "of different comparisons (options differ)");
   }
+  // The shards are distinct and in [0, count): the first index not seen is at most shards.size().
   for (int k = 0; k < count; ++k)
-    if (!seen[static_cast<std::size_t>(k)])
-      throw InvalidInput("compare-merge", "shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
+    if (!seen.contains(k)) throw InvalidInput("shards", name(k) + " is missing");
   StoredComparison result{merged, {}};
   for (const StoredComparison& s : shards) result.rows.insert(result.rows.end(), s.rows.begin(), s.rows.end());
   sort_comparison_rows(result.rows, merged.algorithms);

@@ -35,6 +35,10 @@ struct CompareOptions {
   std::size_t max_memory_bytes = 0;  ///< shared by the threads' quality tables; 0: half the physical memory
 };
 
+/// Throws InvalidInput naming the field (`trials`, `shard`, ...) unless run_comparison can run
+/// these options.
+void validate(const CompareOptions& options);
+
 /// The paper's four experiments: "paper-sufficient-small" (n = 1, M = 1..8),
 /// "paper-sufficient-large" (n = 1, M = 1..50), "paper-limited-small" (n = 2, M = 1..4),
 /// "paper-limited-large" (n = 2, M = 1..25); 10 trials; the small ones include exhaustive.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mrtt/experiment/compare.hpp"
@@ -21,11 +22,22 @@ struct StoredComparison {
 /// not at all, comparison.json last.
 void write_comparison_store(const std::filesystem::path& dir, const StoredComparison& comparison, bool overwrite);
 
-/// Reads what write_comparison_store wrote; errors name the file and line.
+/// Reads what write_comparison_store wrote. A shard directory is user input: InvalidInput names
+/// the file and the field or line, for a field of the wrong type, options that run_comparison
+/// would refuse, or rows other than exactly those of the shard's trials.
 StoredComparison read_comparison(const std::filesystem::path& dir);
 
+/// read_comparison on the files' text; `json_source` and `csv_source` name them in errors.
+StoredComparison parse_comparison(std::string_view options_json, const std::string& json_source,
+                                  std::string_view results_csv, const std::string& csv_source);
+
+/// The text of comparison.json and of results.csv; numbers round-trip exactly.
+std::string comparison_options_json(const CompareOptions& options);
+std::string comparison_results_csv(const std::vector<ComparisonRow>& rows);
+
 /// Combines the shards of one comparison into what a single run writes. Throws InvalidInput
-/// when they belong to different comparisons, a shard is missing or given twice.
+/// when their options are invalid or belong to different comparisons, or a shard is missing or
+/// given twice.
 StoredComparison merge_comparisons(const std::vector<StoredComparison>& shards);
 
 }  // namespace mrtt
