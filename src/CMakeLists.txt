@@ -52,6 +52,7 @@ target_link_libraries(mrtt_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE Pk
 
 mrtt_library(format
   format/output_file.cpp
+  format/model_json.cpp
   format/instance_json.cpp
   format/result_json.cpp
   format/scenario_yaml.cpp

@@ -120,6 +120,17 @@ TEST(InstanceJson, NumbersOutOfDoubleRangeAreRejected) {
             std::string::npos);
 }
 
+TEST(InstanceJson, IntegersBeyondInt64AreOutOfRangeNotWrapped) {
+  // JSON stores non-negative integers unsigned; read as signed, 2^64 - 1 would become team_size -1.
+  for (const char* big : {"18446744073709551615", "9223372036854775808", "2147483648"}) {
+    json doc = valid_instance();
+    doc.erase("team_size");
+    std::string text = doc.dump();
+    text.insert(1, std::string("\"team_size\":") + big + ",");
+    EXPECT_EQ(error_of(text), "in.json: team_size: integer out of range") << big;
+  }
+}
+
 TEST(InstanceJson, MissingRequiredKeys) {
   for (const std::string pointer : {"/robots", "/targets", "/robots/0/pose", "/targets/0/mean", "/targets/0/covariance"}) {
     json doc = valid_instance();

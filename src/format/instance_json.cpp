@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <fstream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
+#include "format/model_json.hpp"
+#include "format/model_reader.hpp"
+#include "format/path_reader.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -15,125 +18,77 @@ using nlohmann::ordered_json;
 
 namespace {
 
-/// A JSON value with the path that leads to it, for error messages.
-struct Node {
-  const json& value;
-  std::string path;
+/// nlohmann::json seen through a PathReader.
+class JsonTree {
+ public:
+  using Node = const json*;
+  using Reader = detail::PathReader<JsonTree>;
+  static constexpr detail::FormatWords words{.mapping = "an object", .key = "key", .list = "an array",
+                                             .items = "elements", .names_the_kind = true};
 
-  Node operator[](std::size_t i) const { return {value[i], path + "[" + std::to_string(i) + "]"}; }
-  Node field(const std::string& key) const { return {value.at(key), path.empty() ? key : path + "." + key}; }
-  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(path, problem); }
+  void visit(Node, const std::string&) {}
+  std::string where(Node, const std::string& path) const { return path; }
 
-  void object(std::initializer_list<std::string_view> allowed) const {
-    if (!value.is_object()) fail("expected an object");
-    for (const auto& [key, _] : value.items())
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        throw InvalidInput(path.empty() ? key : path + "." + key, "unknown key");
+  bool is_mapping(Node node) const { return node->is_object(); }
+  bool is_list(Node node) const { return node->is_array(); }
+  std::size_t size(Node node) const { return node->size(); }
+  bool has(Node node, const std::string& key) const { return node->contains(key); }
+  Node child(Node node, const std::string& key) const { return &node->at(key); }
+  Node element(Node node, std::size_t i) const { return &(*node)[i]; }
+  template <typename Visit>
+  void for_each_key(Node node, Visit visit) const {
+    for (const auto& [key, value] : node->items()) visit(key, &value);
   }
-  bool has(const std::string& key) const { return value.contains(key); }
-  Node required(const std::string& key) const {
-    if (!has(key)) fail("missing required key \"" + key + "\"");
-    return field(key);
+
+  double number(const Reader& value) const {
+    if (!value.node()->is_number()) value.fail("expected a number");
+    return value.node()->get<double>();
   }
-  double number() const {
-    if (!value.is_number()) fail("expected a number");
-    return value.get<double>();
+  template <typename Integer>
+  Integer integer(const Reader& value) const {
+    const json& node = *value.node();
+    if (!node.is_number_integer()) value.fail("expected an integer");
+    // Non-negative integers are stored unsigned: read each kind as itself, so none wraps around.
+    if (node.is_number_unsigned()) return in_range<Integer>(value, node.get<std::uint64_t>());
+    return in_range<Integer>(value, node.get<std::int64_t>());
   }
-  int integer() const {
-    if (!value.is_number_integer()) fail("expected an integer");
-    const auto v = value.get<std::int64_t>();
-    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) fail("integer out of range");
-    return static_cast<int>(v);
+  std::string string(const Reader& value) const {
+    if (!value.node()->is_string()) value.fail("expected a string");
+    return value.node()->get<std::string>();
   }
-  std::string string() const {
-    if (!value.is_string()) fail("expected a string");
-    return value.get<std::string>();
-  }
-  std::size_t array(std::size_t expected_size = 0) const {
-    if (!value.is_array()) fail("expected an array");
-    if (expected_size && value.size() != expected_size)
-      fail("expected an array of " + std::to_string(expected_size) + " elements, got " + std::to_string(value.size()));
-    return value.size();
+
+ private:
+  template <typename Integer, typename Stored>
+  static Integer in_range(const Reader& value, Stored stored) {
+    if (!std::in_range<Integer>(stored)) value.fail("integer out of range");
+    return static_cast<Integer>(stored);
   }
 };
 
-std::vector<Action> read_actions(const Node& node) {
-  std::vector<Action> actions;
-  for (std::size_t k = 0, n = node.array(); k < n; ++k) {
-    const Node a = node[k];
-    a.array(2);
-    actions.push_back({a[0].number(), a[1].number()});
-  }
-  return actions;
-}
+using Reader = JsonTree::Reader;
 
-DistanceNoise read_noise(const Node& node) {
-  node.object({"base", "per_meter"});
-  DistanceNoise noise;
-  if (node.has("base")) noise.base = node.field("base").number();
-  if (node.has("per_meter")) noise.per_meter = node.field("per_meter").number();
-  return noise;
-}
-
-SensorKind read_sensor(const Node& node) {
-  const std::string name = node.string();
-  if (const auto kind = parse_sensor_kind(name)) return *kind;
-  node.fail("unknown sensor \"" + name + "\" (expected range, bearing or range_bearing)");
-}
-
-RobotSpec read_robot(const Node& node) {
-  node.object({"pose", "sensor", "actions"});
-  RobotSpec robot;
-  const Node pose = node.required("pose");
-  pose.array(3);
-  robot.pose = {pose[0].number(), pose[1].number(), pose[2].number()};
-  if (node.has("sensor")) robot.sensor = read_sensor(node.field("sensor"));
-  if (node.has("actions")) {
-    robot.actions = read_actions(node.field("actions"));
-    if (robot.actions.empty()) node.field("actions").fail("empty action set");
-  }
-  return robot;
-}
-
-Estimate read_target(const Node& node) {
-  node.object({"mean", "covariance"});
+Estimate read_target(const Reader& field) {
+  field.mapping({"mean", "covariance"});
   Estimate target;
-  const Node mean = node.required("mean");
-  mean.array(2);
-  target.mean = {mean[0].number(), mean[1].number()};
-  const Node cov = node.required("covariance");
-  cov.array(2);
-  for (std::size_t r = 0; r < 2; ++r) {
-    cov[r].array(2);
-    for (std::size_t c = 0; c < 2; ++c)
-      target.covariance(static_cast<int>(r), static_cast<int>(c)) = cov[r][c].number();
-  }
+  target.mean = field.required("mean").vector<2>();
+  target.covariance = field.required("covariance").matrix2();
   return target;
 }
 
-Instance read_instance(const Node& root) {
-  root.object({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets"});
+Instance read_instance(const Reader& root) {
+  root.mapping({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets"});
   Instance instance;
   instance.actions = paper_actions();
-  if (root.has("team_size")) instance.team_size = root.field("team_size").integer();
-  if (root.has("dt")) instance.dt = root.field("dt").number();
-  if (root.has("metric")) {
-    const Node node = root.field("metric");
-    const auto metric = parse_metric(node.string());
-    if (!metric) node.fail("unknown metric \"" + node.string() + "\" (expected trace, logdet or max_eigenvalue)");
-    instance.metric = *metric;
-  }
-  if (root.has("actions")) instance.actions = read_actions(root.field("actions"));
-  if (root.has("sensor_noise")) {
-    const Node noise = root.field("sensor_noise");
-    noise.object({"range", "bearing"});
-    if (noise.has("range")) instance.sensor_noise.range = read_noise(noise.field("range"));
-    if (noise.has("bearing")) instance.sensor_noise.bearing = read_noise(noise.field("bearing"));
-  }
-  const Node robots = root.required("robots");
-  for (std::size_t i = 0, n = robots.array(); i < n; ++i) instance.robots.push_back(read_robot(robots[i]));
-  const Node targets = root.required("targets");
-  for (std::size_t j = 0, n = targets.array(); j < n; ++j) instance.targets.push_back(read_target(targets[j]));
+  if (root.has("team_size")) instance.team_size = root["team_size"].integer<int>();
+  if (root.has("dt")) instance.dt = root["dt"].number();
+  if (root.has("metric")) instance.metric = root["metric"].choice(parse_metric, "metric", detail::metric_names);
+  if (root.has("actions")) instance.actions = detail::read_action_list(root["actions"]);
+  if (root.has("sensor_noise")) instance.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], instance.sensor_noise);
+  const Reader robots = root.required("robots");
+  for (std::size_t i = 0, n = robots.list(); i < n; ++i)
+    instance.robots.push_back(detail::read_robot(robots[i], detail::read_action_list<JsonTree>));
+  const Reader targets = root.required("targets");
+  for (std::size_t j = 0, n = targets.list(); j < n; ++j) instance.targets.push_back(read_target(targets[j]));
   validate(instance);
   return instance;
 }
@@ -160,14 +115,6 @@ std::string without_prefix(const std::string& what) {
   return message.rfind("parse error", 0) == 0 && detail != std::string::npos ? message.substr(detail + 2) : message;
 }
 
-ordered_json actions_json(std::span<const Action> actions) {
-  ordered_json list = ordered_json::array();
-  for (const Action& a : actions) list.push_back({a.v, a.omega});
-  return list;
-}
-
-ordered_json noise_json(const DistanceNoise& noise) { return {{"base", noise.base}, {"per_meter", noise.per_meter}}; }
-
 }  // namespace
 
 Instance parse_instance_json(std::string_view text, const std::string& source) {
@@ -180,7 +127,8 @@ Instance parse_instance_json(std::string_view text, const std::string& source) {
     throw InvalidInput(source, std::string("invalid JSON: ") + without_prefix(e.what()));
   }
   try {
-    return read_instance(Node{root, ""});
+    JsonTree tree;
+    return read_instance(Reader(tree, &root, ""));
   } catch (const InvalidInput& e) {
     throw InvalidInput(source, e.what());
   }
@@ -197,26 +145,17 @@ Instance read_instance_json(const std::filesystem::path& path) {
 
 std::string instance_to_json(const Instance& instance) {
   ordered_json robots = ordered_json::array();
-  for (const RobotSpec& r : instance.robots) {
-    ordered_json robot = {{"pose", {r.pose.x, r.pose.y, r.pose.theta}}, {"sensor", to_string(r.sensor)}};
-    if (!r.actions.empty()) robot["actions"] = actions_json(r.actions);
-    robots.push_back(std::move(robot));
-  }
+  for (const RobotSpec& robot : instance.robots) robots.push_back(detail::robot_json(robot));
   ordered_json targets = ordered_json::array();
-  for (const Estimate& t : instance.targets) {
-    const Eigen::Matrix2d& P = t.covariance;
-    targets.push_back({{"mean", {t.mean.x(), t.mean.y()}},
-                       {"covariance", {{P(0, 0), P(0, 1)}, {P(1, 0), P(1, 1)}}}});
-  }
+  for (const Estimate& t : instance.targets)
+    targets.push_back({{"mean", detail::vector2_json(t.mean)}, {"covariance", detail::matrix2_json(t.covariance)}});
   const ordered_json root = {{"team_size", instance.team_size},
-                     {"dt", instance.dt},
-                     {"metric", to_string(instance.metric)},
-                     {"actions", actions_json(instance.actions)},
-                     {"sensor_noise",
-                      {{"range", noise_json(instance.sensor_noise.range)},
-                       {"bearing", noise_json(instance.sensor_noise.bearing)}}},
-                     {"robots", std::move(robots)},
-                     {"targets", std::move(targets)}};
+                             {"dt", instance.dt},
+                             {"metric", to_string(instance.metric)},
+                             {"actions", detail::actions_json(instance.actions)},
+                             {"sensor_noise", detail::sensor_noise_json(instance.sensor_noise)},
+                             {"robots", std::move(robots)},
+                             {"targets", std::move(targets)}};
   return root.dump(1) + "\n";
 }
 

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "format/model_json.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 
 namespace mrtt {
@@ -11,35 +12,25 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json vector2(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
-ordered_json matrix2(const Eigen::Matrix2d& m) {
-  return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}};
-}
-
-ordered_json actions(const std::vector<Action>& list) {
-  ordered_json out = ordered_json::array();
-  for (const Action& a : list) out.push_back({a.v, a.omega});
-  return out;
-}
-
-ordered_json noise(const DistanceNoise& n) { return {{"base", n.base}, {"per_meter", n.per_meter}}; }
+using detail::matrix2_json;
+using detail::vector2_json;
 
 struct MotionFields {
   ordered_json& out;
   void operator()(const RandomWalk&) const { out["motion"] = "random_walk"; }
   void operator()(const ConstantVelocity& m) const {
     out["motion"] = "constant_velocity";
-    out["velocity"] = vector2(m.velocity);
+    out["velocity"] = vector2_json(m.velocity);
   }
   void operator()(const CircularMotion& m) const {
     out["motion"] = "circular";
-    out["center"] = vector2(m.center);
+    out["center"] = vector2_json(m.center);
     out["turn_rate"] = m.turn_rate;
   }
   void operator()(const WaypointMotion& m) const {
     out["motion"] = "waypoints";
     ordered_json points = ordered_json::array();
-    for (const Eigen::Vector2d& p : m.points) points.push_back(vector2(p));
+    for (const Eigen::Vector2d& p : m.points) points.push_back(vector2_json(p));
     out["points"] = points;
     out["speed"] = m.speed;
     out["loop"] = m.loop;
@@ -59,21 +50,16 @@ std::string to_json(const Scenario& scenario) {
   out["dt"] = scenario.dt;
   out["steps"] = scenario.steps;
   out["seed"] = scenario.seed;
-  out["actions"] = actions(scenario.actions);
-  out["sensor_noise"] = {{"range", noise(scenario.sensor_noise.range)},
-                         {"bearing", noise(scenario.sensor_noise.bearing)}};
-  for (const RobotSpec& robot : scenario.robots) {
-    ordered_json r = {{"pose", {robot.pose.x, robot.pose.y, robot.pose.theta}}, {"sensor", to_string(robot.sensor)}};
-    if (!robot.actions.empty()) r["actions"] = actions(robot.actions);
-    out["robots"].push_back(r);
-  }
+  out["actions"] = detail::actions_json(scenario.actions);
+  out["sensor_noise"] = detail::sensor_noise_json(scenario.sensor_noise);
+  for (const RobotSpec& robot : scenario.robots) out["robots"].push_back(detail::robot_json(robot));
   for (const ScenarioTarget& target : scenario.targets) {
     ordered_json t;
     std::visit(MotionFields{t}, target.motion);
-    t["position"] = vector2(target.position);
-    t["process_noise"] = matrix2(target.process_noise);
-    t["initial_covariance"] = matrix2(target.initial_covariance);
-    if (target.initial_error) t["initial_error"] = vector2(*target.initial_error);
+    t["position"] = vector2_json(target.position);
+    t["process_noise"] = matrix2_json(target.process_noise);
+    t["initial_covariance"] = matrix2_json(target.initial_covariance);
+    if (target.initial_error) t["initial_error"] = vector2_json(*target.initial_error);
     out["targets"].push_back(t);
   }
   ordered_json& tracker = out["tracker"];
@@ -81,7 +67,7 @@ std::string to_json(const Scenario& scenario) {
   tracker["team_size"] = scenario.tracker.team_size;
   tracker["algorithm"] = to_string(scenario.tracker.algorithm);
   tracker["motion"] = tracker_motion_name(scenario.tracker.motion);
-  if (scenario.tracker.process_noise) tracker["process_noise"] = matrix2(*scenario.tracker.process_noise);
+  if (scenario.tracker.process_noise) tracker["process_noise"] = matrix2_json(*scenario.tracker.process_noise);
   out["failures"] = ordered_json::array();
   for (const RobotFailure& f : scenario.failures) {
     ordered_json failure = {{"robot", f.robot}, {"step", f.step}};

@@ -1,0 +1,35 @@
+#include "format/model_json.hpp"
+
+namespace mrtt::detail {
+
+using nlohmann::ordered_json;
+
+ordered_json vector2_json(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+
+ordered_json matrix2_json(const Eigen::Matrix2d& m) { return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}}; }
+
+ordered_json actions_json(std::span<const Action> actions) {
+  ordered_json list = ordered_json::array();
+  for (const Action& a : actions) list.push_back({a.v, a.omega});
+  return list;
+}
+
+namespace {
+
+ordered_json distance_noise_json(const DistanceNoise& noise) {
+  return {{"base", noise.base}, {"per_meter", noise.per_meter}};
+}
+
+}  // namespace
+
+ordered_json sensor_noise_json(const SensorNoise& noise) {
+  return {{"range", distance_noise_json(noise.range)}, {"bearing", distance_noise_json(noise.bearing)}};
+}
+
+ordered_json robot_json(const RobotSpec& robot) {
+  ordered_json out = {{"pose", {robot.pose.x, robot.pose.y, robot.pose.theta}}, {"sensor", to_string(robot.sensor)}};
+  if (!robot.actions.empty()) out["actions"] = actions_json(robot.actions);
+  return out;
+}
+
+}  // namespace mrtt::detail

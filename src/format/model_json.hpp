@@ -1,0 +1,22 @@
+#pragma once
+// JSON writers of the values that the instance and the scenario files share, so that both write
+// them alike and their readers (model_reader.hpp) read them back.
+
+#include <nlohmann/json.hpp>
+#include <span>
+
+#include "mrtt/problem/instance.hpp"
+
+namespace mrtt::detail {
+
+nlohmann::ordered_json vector2_json(const Eigen::Vector2d& v);
+/// [[a, b], [c, d]], row by row.
+nlohmann::ordered_json matrix2_json(const Eigen::Matrix2d& m);
+/// [[v, omega], ...]
+nlohmann::ordered_json actions_json(std::span<const Action> actions);
+/// {range: {base, per_meter}, bearing: {base, per_meter}}
+nlohmann::ordered_json sensor_noise_json(const SensorNoise& noise);
+/// {pose, sensor, actions}, the actions only when the robot has its own.
+nlohmann::ordered_json robot_json(const RobotSpec& robot);
+
+}  // namespace mrtt::detail
