@@ -17,6 +17,18 @@ function(mrtt_library name)
                                                 EXPORT_NAME ${name})
 endfunction()
 
+# Generates OUTPUT (in the build tree), which compiles FILES into the library as string literals:
+# mrtt::detail::FUNCTION(), declared in HEADER, lists them by NAME_PART (NAME_WE or NAME) of their
+# file names. Regenerated when a file changes.
+function(mrtt_embed output header function name_part)
+  add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${output}
+    COMMAND ${CMAKE_COMMAND} "-DFILES=${ARGN}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${output} -DHEADER=${header}
+            -DFUNCTION=${function} -DNAME=${name_part} -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+    DEPENDS ${ARGN} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+    COMMENT "Embedding ${function}" VERBATIM)
+endfunction()
+
 mrtt_library(core
   memory_limit.cpp
   model/robot.cpp
@@ -64,12 +76,7 @@ target_link_libraries(mrtt_format PUBLIC mrtt_core PRIVATE nlohmann_json::nlohma
 
 # The shipped scenarios, compiled in (regenerated when a scenario file changes).
 file(GLOB mrtt_scenarios CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
-  COMMAND ${CMAKE_COMMAND} "-DSCENARIOS=${mrtt_scenarios}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_scenarios.cmake
-  DEPENDS ${mrtt_scenarios} ${PROJECT_SOURCE_DIR}/cmake/embed_scenarios.cmake
-  COMMENT "Embedding scenarios/*.yaml" VERBATIM)
+mrtt_embed(format/builtin_scenarios.cpp format/builtin_scenarios.hpp builtin_scenarios NAME_WE ${mrtt_scenarios})
 
 mrtt_library(report
   report/svg_writer.cpp
@@ -77,9 +84,15 @@ mrtt_library(report
   report/simulation_figures.cpp
   report/simulation_files.cpp
   report/replay_html.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report/replay_assets.cpp
   report/comparison_report.cpp
 )
 target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nlohmann_json)
+# The replay page's HTML, CSS and JS, kept as files of their own and compiled in.
+mrtt_embed(report/replay_assets.cpp report/replay_assets.hpp replay_assets NAME
+           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.html ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.css
+           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.js)
+
 
 add_library(mrtt INTERFACE)
 add_library(mrtt::mrtt ALIAS mrtt)

@@ -182,6 +182,16 @@ TEST(ReplayHtml, NameCannotCloseTheScriptOrInjectMarkup) {
   EXPECT_EQ(page_data(page)["name"], result.scenario.name);                 // \u003c reads back as '<'
 }
 
+TEST(ReplayHtml, PlaceholdersInTheNameStayLiteral) {
+  // The page is a template with {{key}} holes: a value that looks like one is not filled in again.
+  SimulationResult result = synthetic_result(2, 1, 3);
+  result.scenario.name = "{{script}} {{data}}";
+  const std::string page = render_replay_html(result);
+  EXPECT_NE(page.find("<h1>{{script}} {{data}} <span class=\"meta\">"), std::string::npos);
+  EXPECT_EQ(count(page, "'use strict'"), 1U);
+  EXPECT_EQ(page_data(page)["name"], result.scenario.name);
+}
+
 TEST(ReplayHtml, NumbersAreCompactAndLocaleFree) {
   SimulationResult result = synthetic_result(2, 1, 1);
   result.steps[1].robots[0].pose.x = 10.0 / 3.0;
