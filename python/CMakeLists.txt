@@ -66,23 +66,32 @@ install(FILES ${package_files} DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
 # `python3` as the user types it may be another interpreter than the one built against (pyenv,
 # a toolchain's own). When it is the same version, and so loads the same extension, a plain
 # `cmake --install` (to the configured prefix, not a scratch one) also copies the installed
-# package into its site packages, so that `python3 -c "import mrtt"` works after the install.
+# package into its site packages, so that `python3 -c "import mrtt"` works after the install;
+# unless it lacks numpy, which the install then says.
 option(MRTT_PYTHON_INSTALL_FOR_PATH_PYTHON "Also install for the python3 first on PATH when it has the same version" ON)
 find_program(MRTT_PATH_PYTHON3 python3 NO_CACHE)
 if(MRTT_PYTHON_INSTALL_FOR_PATH_PYTHON AND MRTT_PATH_PYTHON3)
   execute_process(COMMAND "${MRTT_PATH_PYTHON3}" -c
-                          "import sys, sysconfig; print(f'{sys.version_info[0]}.{sys.version_info[1]}', sys.executable, sysconfig.get_path('platlib'), sep=chr(10))"
+                          "import importlib.util, sys, sysconfig; print(f'{sys.version_info[0]}.{sys.version_info[1]}', sys.executable, sysconfig.get_path('platlib'), importlib.util.find_spec('numpy') is not None, sep=chr(10))"
                   OUTPUT_VARIABLE path_python OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE path_python_failed)
   string(REPLACE "\n" ";" path_python "${path_python}")
   list(LENGTH path_python path_python_fields)
-  if(NOT path_python_failed AND path_python_fields EQUAL 3)
+  if(NOT path_python_failed AND path_python_fields EQUAL 4)
     list(GET path_python 0 path_version)
     list(GET path_python 1 path_executable)
     list(GET path_python 2 path_platlib)
+    list(GET path_python 3 path_has_numpy)
     file(REAL_PATH "${path_executable}" path_executable)
     file(REAL_PATH "${Python3_EXECUTABLE}" built_executable)
     if(path_version VERSION_EQUAL "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}"
-       AND NOT path_executable STREQUAL built_executable)
+       AND NOT path_executable STREQUAL built_executable AND NOT path_has_numpy)
+      # mrtt imports numpy when it loads: a copy there could only fail to import.
+      string(CONCAT why "the Python module is not installed for ${path_executable}: it cannot import numpy "
+                        "(${path_executable} -m pip install numpy, then install again)")
+      message(STATUS "cmake --install: ${why}")
+      install(CODE "message(STATUS \"${why}\")")
+    elseif(path_version VERSION_EQUAL "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}"
+           AND NOT path_executable STREQUAL built_executable)
       message(STATUS "cmake --install also installs the Python module for ${path_executable}, into ${path_platlib}")
       install(CODE "
         if(CMAKE_INSTALL_PREFIX STREQUAL \"${CMAKE_INSTALL_PREFIX}\")

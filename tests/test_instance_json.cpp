@@ -77,7 +77,7 @@ TEST(InstanceJson, EveryKindOfBadInputNamesItsPath) {
   const std::vector<BadCase> cases = {
       {"/team_size", 0, "in.json: team_size: must be >= 1, got 0"},
       {"/team_size", 1.5, "team_size: expected an integer"},
-      {"/team_size", 4, "robots: 3 robots cannot form a team of 4"},
+      {"/team_size", 4, "team_size: 4 is larger than the 3 robots"},
       {"/dt", "0.5", "dt: expected a number"},
       {"/dt", -1, "dt: must be > 0"},
       {"/metric", "volume", "metric: unknown metric \"volume\""},
@@ -152,8 +152,29 @@ TEST(InstanceJson, MissingFileIsReported) {
   try {
     read_instance_json("/nonexistent/instance.json");
     FAIL();
-  } catch (const InvalidInput& e) {
+  } catch (const IoError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/instance.json: cannot open file");
+    EXPECT_EQ(e.path(), "/nonexistent/instance.json");
+    EXPECT_EQ(e.code(), std::errc::no_such_file_or_directory);
+  }
+}
+
+TEST(InstanceJson, ErrorsKeepTheFileAndPathInWhereAndOnlyTheProblemInProblem) {
+  json instance = valid_instance();
+  instance["targets"][0]["covariance"] = {{1.0, 0.0}, {0.0, -1.0}};
+  try {
+    parse_instance_json(instance.dump(), "in.json");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.where(), "in.json: targets[0].covariance");
+    EXPECT_EQ(e.problem(), "not positive definite");
+    EXPECT_EQ(std::string(e.what()), "in.json: targets[0].covariance: not positive definite");
+  }
+  try {
+    parse_instance_json(instance.dump());
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.where(), "targets[0].covariance");
   }
 }
 

@@ -149,7 +149,7 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
        "targets[0]: a circular target needs either \"position\" or \"speed\""},
       {robots + "targets: [{motion: waypoints, points: [[0, 0], [1, 1]], speed: 1}]\n",
        "targets[0].points: a looping route needs at least 3 points, got 2"},
-      {robots + targets + "tracker: {team_size: 2}\n", "test.yaml:1: robots: 1 robots cannot form a team of 2"},
+      {robots + targets + "tracker: {team_size: 2}\n", "test.yaml:3: tracker.team_size: 2 is larger than the 1 robot"},
       {robots + targets + "tracker: {algorithm: lp-bound}\n", "test.yaml:3: tracker.algorithm: lp-bound is an upper bound"},
       {robots + targets + "failures: [{robot: 4, step: 3}]\n", "test.yaml:3: failures[0].robot: no robot 4 (there are 1)"},
       {robots + targets + "failures: [{robot: 0, step: 3, recover: 2}]\n", "failures[0].recover: must be after the failure step 3"},
@@ -177,8 +177,9 @@ TEST(Scenario, LoadScenarioReportsAMissingFile) {
   try {
     load_scenario("/nonexistent/scenario.yaml");
     FAIL();
-  } catch (const InvalidInput& error) {
-    EXPECT_NE(std::string(error.what()).find("/nonexistent/scenario.yaml: cannot open file"), std::string::npos);
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()), "/nonexistent/scenario.yaml: cannot open file");
+    EXPECT_EQ(error.code(), std::errc::no_such_file_or_directory);
   }
 }
 

@@ -454,6 +454,19 @@ TEST(Figures, NonFiniteOrInconsistentInputThrowsNamingTheStep) {
   EXPECT_EQ(message([&] { render_tracking_svg(SimulationResult{}); }), "render_tracking_svg: the result has no steps");
 }
 
+TEST(Figures, RecordsWithoutTargetsOrRobotsGiveEmptyFigures) {
+  SimulationResult result = circling(0, 1, 20);  // two robots, no target: the mean was read but never filled
+  for (const std::string& svg : {render_snapshots_svg(result), render_tracking_svg(result)}) {
+    EXPECT_TRUE(svg.ends_with("</svg>\n"));
+    EXPECT_EQ(svg.find("target-line"), std::string::npos);
+    EXPECT_EQ(svg.find("mean-line"), std::string::npos);
+  }
+  for (StepRecord& step : result.steps) step.robots.clear();
+  result.scenario.robots.clear();
+  EXPECT_TRUE(render_snapshots_svg(result).ends_with("</svg>\n"));
+  EXPECT_TRUE(render_tracking_svg(result).ends_with("</svg>\n"));
+}
+
 TEST(Figures, EscapeTheScenarioName) {
   SimulationResult result = circling(2, 1, 10);
   result.scenario.name = "a<b & \"c\">";

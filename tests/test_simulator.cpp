@@ -154,6 +154,19 @@ TEST(Simulator, SameSeedGivesIdenticalStepsWhateverTheThreadCount) {
   }
 }
 
+TEST(Simulator, GivingOneTargetItsInitialErrorLeavesEveryOtherDrawAsItWas) {
+  const Scenario drawn = shipped("paper-limited", {.steps = 20});
+  Scenario given = drawn;
+  given.targets[0].initial_error = Eigen::Vector2d(0.5, -0.25);
+  const SimulationResult a = simulate(drawn), b = simulate(given);
+  EXPECT_EQ(b.steps[0].targets[0].estimate.mean, given.targets[0].position + *given.targets[0].initial_error);
+  for (std::size_t j = 1; j < drawn.targets.size(); ++j)
+    EXPECT_EQ(a.steps[0].targets[j].estimate.mean, b.steps[0].targets[j].estimate.mean) << "target " << j;
+  for (std::size_t k = 0; k < a.steps.size(); ++k)
+    for (std::size_t j = 0; j < drawn.targets.size(); ++j)
+      EXPECT_EQ(a.steps[k].targets[j].truth, b.steps[k].targets[j].truth) << "the truth's noise, step " << k;
+}
+
 TEST(Simulator, PaperScenariosTrackWellAndGreedyBeatsRandom) {
   for (const std::string_view name : {"paper-sufficient", "paper-limited"}) {
     const Scenario s = shipped(name);
@@ -256,9 +269,12 @@ TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
   try {
     simulate(s, {.max_memory_bytes = estimate - 1});
     ADD_FAILURE() << "ran above the limit";
-  } catch (const InvalidInput& error) {
+  } catch (const LimitExceeded& error) {
     EXPECT_NE(std::string(error.what()).find("40 steps of 50 robots and 25 targets need about"), std::string::npos)
         << error.what();
+    EXPECT_EQ(error.kind(), Limit::memory_bytes);
+    EXPECT_EQ(error.needed(), static_cast<double>(estimate));
+    EXPECT_EQ(error.limit(), static_cast<double>(estimate - 1));
   }
   EXPECT_GT(simulation_bytes(shipped("large", {.steps = 80})), estimate) << "grows with the steps";
 }

@@ -3,19 +3,34 @@
 One planning step is an :class:`Instance`; :func:`solve` assigns teams of robots with actions
 to its targets, :func:`quality_table` gives the underlying w(S, j) as numpy arrays,
 :func:`simulate` runs the closed tracking loop and :func:`compare` the paper's Monte-Carlo
-comparison. Bad input raises ValueError with the message the ``mrtt`` CLI prints.
+comparison. Bad input raises ValueError with the message the ``mrtt`` CLI prints; a request
+above a limit raises :class:`LimitExceeded` (a ValueError), a file that cannot be read or
+written OSError (FileNotFoundError, FileExistsError, ...), a solver failure :class:`SolverError`.
 """
 
 from __future__ import annotations
 
 import enum
+import sys
 from typing import TYPE_CHECKING, Any
+
+# The extension returns numpy arrays: without numpy, fail here, saying what to install.
+try:
+    import numpy  # noqa: F401
+except ImportError as missing:
+    raise ImportError(
+        f"mrtt needs numpy, which {sys.executable} cannot import ({missing}): install it for this "
+        f"interpreter with `{sys.executable} -m pip install numpy`, or use /usr/bin/python3 with "
+        "Debian's python3-numpy"
+    ) from missing
 
 from ._mrtt import (
     Instance,
+    LimitExceeded,
     QualityTable,
     Result,
     Simulation,
+    SolverError,
     TeamAssignment,
     __version__,
     compare,
@@ -30,10 +45,12 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Instance",
+    "LimitExceeded",
     "QualityTable",
     "Result",
     "RobotStatus",
     "Simulation",
+    "SolverError",
     "TeamAssignment",
     "__version__",
     "compare",

@@ -19,7 +19,8 @@ namespace py = pybind11;
 py::object load_json(const std::string& text);
 
 /// json.dumps, with numpy arrays and scalars written as lists and numbers, so that dicts reach the
-/// library's JSON and YAML readers and fail with their messages.
+/// library's JSON and YAML readers and fail with their messages. A NaN or infinity, which JSON
+/// cannot hold, is InvalidInput naming its field: `robots[0].pose[0]: not a finite number`.
 std::string dump_json(py::handle object);
 
 /// The path of a str or os.PathLike; none for anything else.
@@ -31,8 +32,11 @@ Instance to_instance(py::handle source);
 /// "greedy", "optimal", ... (the CLI's spellings); InvalidInput naming `where` otherwise.
 Algorithm to_algorithm(const std::string& name, const std::string& where);
 
-/// "default" (empty: by team size), "mixed", one sensor kind, or a list of kinds.
+/// What parse_sensor_choice reads ("default", "mixed", one sensor kind), or a list of kinds.
 std::vector<SensorKind> to_sensors(py::handle choice);
+
+/// max_memory=: None (0, the default limit), a byte count ≥ 1, or a size such as "4G".
+std::size_t to_max_memory(py::handle limit);
 
 /// "a, b, c": the valid choices, for error messages.
 template <typename Names>

@@ -7,9 +7,8 @@
 
 namespace mrtt {
 
-std::span<const Action> robot_actions(const Instance& instance, int robot) {
-  const auto& own = instance.robots[static_cast<std::size_t>(robot)].actions;
-  return own.empty() ? std::span<const Action>(instance.actions) : std::span<const Action>(own);
+std::span<const Action> robot_actions(const RobotSpec& robot, std::span<const Action> shared) {
+  return robot.actions.empty() ? shared : std::span<const Action>(robot.actions);
 }
 
 namespace {
@@ -59,8 +58,9 @@ void validate(const Instance& instance) {
   validate_noise(instance.sensor_noise.bearing, "sensor_noise.bearing");
 
   if (instance.robots.size() < static_cast<std::size_t>(instance.team_size))
-    throw InvalidInput("robots", std::to_string(instance.robots.size()) + " robots cannot form a team of " +
-                                     std::to_string(instance.team_size));
+    throw InvalidInput("team_size", std::to_string(instance.team_size) + " is larger than the " +
+                                        std::to_string(instance.robots.size()) +
+                                        (instance.robots.size() == 1 ? " robot" : " robots"));
   for (std::size_t i = 0; i < instance.robots.size(); ++i) {
     const RobotSpec& robot = instance.robots[i];
     const std::string where = indexed("robots", i);

@@ -1,5 +1,6 @@
 #include "mrtt/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -58,6 +59,26 @@ Instance planning_instance(const Scenario& scenario) {
   return instance;
 }
 
+PlannerSettings planner_settings(const Scenario& scenario) {
+  return {.algorithm = scenario.tracker.algorithm, .seed = scenario.seed};
+}
+
+std::vector<TargetModel> tracker_models(const Scenario& scenario) {
+  std::vector<TargetModel> models;
+  for (const ScenarioTarget& target : scenario.targets) {
+    const bool own_model = scenario.tracker.motion == TrackerMotion::target;
+    models.push_back({own_model ? target.motion : TargetMotion{RandomWalk{}},
+                      scenario.tracker.process_noise.value_or(target.process_noise)});
+  }
+  return models;
+}
+
+bool is_down(const Scenario& scenario, int robot, int step) {
+  return std::any_of(scenario.failures.begin(), scenario.failures.end(), [&](const RobotFailure& f) {
+    return f.robot == robot && f.step <= step && (!f.recover_step || step < *f.recover_step);
+  });
+}
+
 void validate(const Scenario& scenario) {
   require_positive(scenario.world_width, "world.width");
   require_positive(scenario.world_height, "world.height");
@@ -72,7 +93,12 @@ void validate(const Scenario& scenario) {
     default: break;
   }
   if (scenario.robots.empty()) throw InvalidInput("robots", "no robots");
-  validate(planning_instance(scenario));  // dt, actions, sensor noise, robot poses, team size
+  try {
+    validate(planning_instance(scenario));  // dt, actions, sensor noise, robot poses, team size
+  } catch (const InvalidInput& e) {
+    if (e.where() != "team_size") throw;
+    throw InvalidInput("tracker.team_size", e.problem());  // where a scenario sets it
+  }
 
   if (scenario.targets.empty()) throw InvalidInput("targets", "no targets");
   for (std::size_t j = 0; j < scenario.targets.size(); ++j) {

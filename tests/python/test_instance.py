@@ -42,7 +42,7 @@ def test_numpy_arrays_are_accepted_in_dicts():
     [
         ({"targets": [{"mean": [0, 0], "covariance": [[1, 0], [0, -1]]}]}, "targets[0].covariance: not positive definite"),
         ({"team_size": 0}, "team_size"),
-        ({"team_size": 3}, "robots: 2 robots cannot form a team of 3"),
+        ({"team_size": 3}, "team_size: 3 is larger than the 2 robots"),
         ({"metric": "volume"}, "metric"),
         ({"colour": "red"}, "colour"),
         ({"robots": [{"pose": [0, 0], "sensor": "range"}]}, "robots[0].pose"),
@@ -53,6 +53,14 @@ def test_bad_input_raises_value_error_naming_the_field(change, message):
     with pytest.raises(ValueError) as error:
         mrtt.Instance(dict(STEP, **change))
     assert message in str(error.value)
+
+
+@pytest.mark.parametrize("number", [float("nan"), float("inf"), np.float64("-inf"), np.array([np.nan, 0.0, 0.0])])
+def test_a_non_finite_number_in_a_dict_names_its_field(number):
+    pose = number if isinstance(number, np.ndarray) else [number, 0.0, 0.0]
+    step = dict(STEP, robots=[{"pose": pose, "sensor": "range"}, STEP["robots"][1]])
+    with pytest.raises(ValueError, match=r"^robots\[0\]\.pose\[0\]: not a finite number$"):  # was a JSON syntax error
+        mrtt.Instance(step)
 
 
 def test_errors_carry_the_cli_message(cli_path, tmp_path):
@@ -66,9 +74,10 @@ def test_errors_carry_the_cli_message(cli_path, tmp_path):
     assert str(path) in str(error.value) and "dt" in str(error.value)
 
 
-def test_missing_file_and_malformed_json_are_value_errors(tmp_path):
-    with pytest.raises(ValueError, match="no-such.json"):
+def test_a_missing_file_is_file_not_found_and_malformed_json_a_value_error(tmp_path):
+    with pytest.raises(FileNotFoundError, match="cannot open file") as error:
         mrtt.Instance(tmp_path / "no-such.json")
+    assert error.value.filename == str(tmp_path / "no-such.json")
     with pytest.raises(ValueError):
         mrtt.Instance('{"team_size": ')
 
@@ -92,9 +101,11 @@ def test_option_errors_name_the_argument():
         mrtt.random_instance(4, 2, 1, sensor="sonar")
 
 
-def test_exhaustive_refusal_is_a_value_error():
-    with pytest.raises(ValueError, match="optimal"):
+def test_exhaustive_refusal_names_the_keyword_arguments():
+    with pytest.raises(mrtt.LimitExceeded, match='max_combinations=, or use algorithm="optimal"$') as refusal:
         mrtt.solve(mrtt.random_instance(20, 10, 2, seed=1), "exhaustive", max_combinations=10)
+    assert isinstance(refusal.value, ValueError)
+    assert (refusal.value.keyword, refusal.value.limit) == ("max_combinations", 10.0)
 
 
 def test_random_instance_draws_the_requested_step():

@@ -2,7 +2,10 @@
 
 import ast
 import inspect
+import os
 import pathlib
+import subprocess
+import sys
 
 import mrtt
 from mrtt import _mrtt
@@ -46,3 +49,33 @@ def test_robot_status_codes_match_the_simulation():
     # Idle robots execute an action but belong to no team; assigned ones always have a target.
     assigned = run.status == mrtt.RobotStatus.ASSIGNED
     assert (run.target[assigned] >= 0).all() and (run.target[~assigned] == -1).all()
+
+
+def run_python(*args: str) -> subprocess.CompletedProcess:
+    """This interpreter on `args`, importing mrtt from where this test does."""
+    package_dir = str(pathlib.Path(mrtt.__file__).parent.parent)
+    env = dict(os.environ, PYTHONPATH=package_dir)
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True, env=env, timeout=120)
+
+
+def test_without_numpy_import_fails_at_once_saying_what_to_install():
+    # -S: no site packages, so no numpy; PYTHONPATH still finds mrtt.
+    run = run_python("-S", "-c", "import mrtt")
+    assert run.returncode == 1, run.stderr  # a Python exception, not a signal
+    assert "ImportError: mrtt needs numpy" in run.stderr
+    assert "pip install numpy" in run.stderr
+
+
+def test_an_array_that_cannot_be_made_raises_instead_of_crashing():
+    # numpy imported with mrtt, then made unavailable: every array of a Simulation fails to allocate.
+    code = (
+        "import sys, mrtt\n"
+        "sys.modules['numpy.core.multiarray'] = None\n"
+        "try:\n"
+        "    mrtt.simulate('paper-limited', steps=2)\n"
+        "except ImportError:\n"
+        "    print('raised')\n"
+    )
+    run = run_python("-c", code)
+    assert run.returncode == 0, f"exit {run.returncode}: {run.stderr}"  # was SIGABRT: a double free
+    assert run.stdout == "raised\n"
