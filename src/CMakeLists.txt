@@ -52,7 +52,10 @@ mrtt_library(core
   assign/random_assignment.cpp
   assign/set_packing.cpp
   assign/solve.cpp
+  tracking/target_bank.cpp
+  tracking/planner.cpp
   sim/scenario.cpp
+  sim/world.cpp
   sim/simulator.cpp
   experiment/compare.cpp
 )
@@ -92,7 +95,6 @@ target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nloh
 mrtt_embed(report/replay_assets.cpp report/replay_assets.hpp replay_assets NAME
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.html ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.css
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.js)
-
 
 add_library(mrtt INTERFACE)
 add_library(mrtt::mrtt ALIAS mrtt)

@@ -8,7 +8,7 @@ set(MRTT_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
 set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instance_json random_instance svg_chart
                output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare comparison_store
                comparison_report replay_html simulation_figures
-               scenario simulator simulation_files edge_cases memory_limit vector_isa)
+               scenario target_bank planner world simulator simulation_files edge_cases memory_limit vector_isa)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()
@@ -58,3 +58,7 @@ if(MRTT_BUILD_APPS)
                    $<TARGET_FILE:mrtt_cli> ${PROJECT_SOURCE_DIR}/scenarios
                    ${CMAKE_CURRENT_SOURCE_DIR}/golden/simulation_outputs.sha256)
 endif()
+
+# The library's layers (docs/architecture.md): no folder includes a folder above it.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME library_layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})

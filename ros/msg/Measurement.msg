@@ -9,9 +9,9 @@ uint8 BEARING=1
 uint8 RANGE_BEARING=2
 uint8 kind                    # which of range / bearing are set
 
+# The planner weighs a measurement by the scenario's noise model at its estimate of the target,
+# the model it plans with, so the message carries no variance.
 float64 range                 # m (RANGE, RANGE_BEARING)
 float64 bearing               # rad, relative to the robot's heading, in (-pi, pi] (BEARING, RANGE_BEARING)
-float64 range_variance        # m^2, > 0 when range is set
-float64 bearing_variance      # rad^2, > 0 when bearing is set
 
 geometry_msgs/Pose2D sensor_pose   # the robot's pose when it measured

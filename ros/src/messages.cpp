@@ -32,40 +32,39 @@ geometry_msgs::Twist to_twist(const Action& action) {
 
 Action to_action(const geometry_msgs::Twist& twist) { return {twist.linear.x, twist.angular.z}; }
 
-std::optional<online::TargetMeasurement> to_measurement(const mrtt_ros::Measurement& message, int robot) {
-  online::TargetMeasurement m{.stamp = message.header.stamp.toSec(),
-                              .robot = robot,
-                              .target = static_cast<int>(message.target),
-                              .range = message.range,
-                              .bearing = message.bearing,
-                              .range_variance = message.range_variance,
-                              .bearing_variance = message.bearing_variance,
-                              .sensor_pose = {message.sensor_pose.x, message.sensor_pose.y, message.sensor_pose.theta}};
+std::optional<TargetObservation> to_observation(const mrtt_ros::Measurement& message, int robot) {
+  TargetObservation m{.stamp = message.header.stamp.toSec(),
+                      .target = static_cast<int>(message.target),
+                      .robot = robot,
+                      .observation = {.pose = {message.sensor_pose.x, message.sensor_pose.y, message.sensor_pose.theta}}};
+  Observation& z = m.observation;
   switch (message.kind) {
-    case mrtt_ros::Measurement::RANGE: m.kind = SensorKind::range; return m;
-    case mrtt_ros::Measurement::BEARING: m.kind = SensorKind::bearing; return m;
-    case mrtt_ros::Measurement::RANGE_BEARING: m.kind = SensorKind::range_bearing; return m;
+    case mrtt_ros::Measurement::RANGE: z.sensor = SensorKind::range; break;
+    case mrtt_ros::Measurement::BEARING: z.sensor = SensorKind::bearing; break;
+    case mrtt_ros::Measurement::RANGE_BEARING: z.sensor = SensorKind::range_bearing; break;
     default: return std::nullopt;
   }
+  z.value.resize(measurement_size(z.sensor));
+  if (measures_range(z.sensor)) z.value(0) = message.range;
+  if (measures_bearing(z.sensor)) z.value(z.value.size() - 1) = message.bearing;
+  return m;
 }
 
-mrtt_ros::Measurement to_message(const online::TargetMeasurement& m, const std::string& robot_name,
-                                 const std::string& frame_id) {
+mrtt_ros::Measurement to_message(const TargetObservation& m, const std::string& robot_name, const std::string& frame_id) {
+  const Observation& z = m.observation;
   mrtt_ros::Measurement message;
   message.header.stamp.fromSec(m.stamp);
   message.header.frame_id = frame_id;
   message.robot = robot_name;
   message.target = static_cast<std::uint32_t>(m.target);
-  message.kind = m.kind == SensorKind::range     ? mrtt_ros::Measurement::RANGE
-                 : m.kind == SensorKind::bearing ? mrtt_ros::Measurement::BEARING
-                                                 : mrtt_ros::Measurement::RANGE_BEARING;
-  message.range = m.range;
-  message.bearing = m.bearing;
-  message.range_variance = m.range_variance;
-  message.bearing_variance = m.bearing_variance;
-  message.sensor_pose.x = m.sensor_pose.x;
-  message.sensor_pose.y = m.sensor_pose.y;
-  message.sensor_pose.theta = m.sensor_pose.theta;
+  message.kind = z.sensor == SensorKind::range     ? mrtt_ros::Measurement::RANGE
+                 : z.sensor == SensorKind::bearing ? mrtt_ros::Measurement::BEARING
+                                                   : mrtt_ros::Measurement::RANGE_BEARING;
+  if (measures_range(z.sensor)) message.range = z.value(0);
+  if (measures_bearing(z.sensor)) message.bearing = z.value(z.value.size() - 1);
+  message.sensor_pose.x = z.pose.x;
+  message.sensor_pose.y = z.pose.y;
+  message.sensor_pose.theta = z.pose.theta;
   return message;
 }
 

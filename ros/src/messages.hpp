@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "online/planner.hpp"
-#include "online/target_measurement.hpp"
+#include "mrtt/tracking/target_bank.hpp"
 
 namespace mrtt::ros_io {
 
@@ -25,8 +25,8 @@ geometry_msgs::Twist to_twist(const Action& action);
 Action to_action(const geometry_msgs::Twist& twist);
 
 /// None for an unknown kind; the robot name is resolved by the caller.
-std::optional<online::TargetMeasurement> to_measurement(const mrtt_ros::Measurement& message, int robot);
-mrtt_ros::Measurement to_message(const online::TargetMeasurement& measurement, const std::string& robot_name,
+std::optional<TargetObservation> to_observation(const mrtt_ros::Measurement& message, int robot);
+mrtt_ros::Measurement to_message(const TargetObservation& measurement, const std::string& robot_name,
                                  const std::string& frame_id);
 
 mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, const ros::Time& stamp,

@@ -12,7 +12,7 @@
 
 #include "markers.hpp"
 #include "messages.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/assign/algorithm.hpp"
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
 #include "online/planner.hpp"
@@ -45,10 +45,15 @@ Scenario tracker_scenario(const ros::NodeHandle& private_nh) {
   return scenario;
 }
 
+// ~time_limit (s, default dt / 2): optimal returns the best assignment found by then, so that a
+// plan is ready within its step.
 online::Planner make_planner(const ros::NodeHandle& private_nh) {
   Scenario scenario = tracker_scenario(private_nh);
   const double pose_timeout = parameter(private_nh, "pose_timeout", 3.0 * scenario.dt);
-  return online::Planner(std::move(scenario), pose_timeout);
+  const double time_limit = parameter(private_nh, "time_limit", 0.5 * scenario.dt);
+  if (!(time_limit > 0.0))
+    throw InvalidInput(private_nh.resolveName("time_limit"), "must be > 0 seconds, got " + std::to_string(time_limit));
+  return online::Planner(std::move(scenario), pose_timeout, time_limit);
 }
 
 class PlannerNode {
@@ -84,13 +89,13 @@ class PlannerNode {
 
   void on_measurement(const mrtt_ros::Measurement::ConstPtr& message) {
     const auto name = std::find(names_.begin(), names_.end(), message->robot);
-    std::optional<online::TargetMeasurement> measurement;
-    if (name != names_.end()) measurement = to_measurement(*message, static_cast<int>(name - names_.begin()));
-    const online::FuseResult result = measurement ? planner_.fuse(*measurement) : online::FuseResult::malformed;
-    if (result == online::FuseResult::malformed)
+    std::optional<TargetObservation> measurement;
+    if (name != names_.end()) measurement = to_observation(*message, static_cast<int>(name - names_.begin()));
+    const FuseResult result = measurement ? planner_.receive(*measurement) : FuseResult::malformed;
+    if (result == FuseResult::malformed)
       ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped a malformed measurement (robot \"%s\", target %u, kind %u)",
                         message->robot.c_str(), message->target, message->kind);
-    else if (result == online::FuseResult::out_of_order)
+    else if (result == FuseResult::out_of_order)
       ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped an out-of-order measurement of target %u by %s (stamp %.3f)",
                         message->target, message->robot.c_str(), message->header.stamp.toSec());
   }
@@ -100,7 +105,7 @@ class PlannerNode {
     try {
       const online::Plan plan = planner_.plan(now.toSec());
       for (std::size_t i = 0; i < commands_.size(); ++i) commands_[i].publish(to_twist(plan.commands[i]));
-      const std::vector<Estimate> estimates = planner_.targets().predicted(now.toSec());
+      const std::vector<Estimate> estimates = planner_.targets()->predicted(now.toSec());
       estimates_.publish(to_message(estimates, now, frame_id_));
       assignment_.publish(to_message(plan, names_, now));
       markers_.publish(plan_markers(plan, planner_.roster(), estimates, now, frame_id_));

@@ -10,7 +10,7 @@
 #include "messages.hpp"
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
-#include "online/world.hpp"
+#include "mrtt/sim/world.hpp"
 
 namespace mrtt::ros_io {
 namespace {
@@ -21,8 +21,7 @@ class WorldNode {
       : world_(load_scenario_parameter(private_nh)),
         names_(robot_names_parameter(private_nh, world_.robots().size())),
         frame_id_(private_nh.param<std::string>("frame_id", "world")),
-        commands_(names_.size()),
-        target_of_robot_(names_.size(), -1) {
+        commands_(names_.size()) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
@@ -38,13 +37,17 @@ class WorldNode {
   }
 
  private:
+  // The teams measure their targets in the assignment's order, as in the simulator.
   void on_assignment(const mrtt_ros::Assignment::ConstPtr& message) {
-    std::fill(target_of_robot_.begin(), target_of_robot_.end(), -1);
-    for (const mrtt_ros::Team& team : message->teams)
+    teams_.clear();
+    for (const mrtt_ros::Team& team : message->teams) {
+      TeamAssignment& measuring = teams_.emplace_back(TeamAssignment{.target = static_cast<int>(team.target)});
       for (const std::string& robot : team.robots) {
         const auto name = std::find(names_.begin(), names_.end(), robot);
-        if (name != names_.end()) target_of_robot_[static_cast<std::size_t>(name - names_.begin())] = static_cast<int>(team.target);
+        if (name != names_.end()) measuring.robots.push_back(static_cast<int>(name - names_.begin()));
       }
+      if (measuring.target >= static_cast<int>(world_.targets().size())) teams_.pop_back();
+    }
     if (!start_) {
       start_ = ros::Time::now();
       ROS_INFO("mrtt_world: first assignment received, the world starts moving");
@@ -57,7 +60,8 @@ class WorldNode {
 
   void on_timer(const ros::TimerEvent&) {
     if (start_) {
-      for (online::TargetMeasurement m : world_.advance(commands_, target_of_robot_)) {
+      world_.advance(commands_);
+      for (TargetObservation m : world_.observe(teams_)) {
         m.stamp = (*start_ + ros::Duration(m.stamp)).toSec();
         measurements_.publish(to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_));
       }
@@ -79,11 +83,11 @@ class WorldNode {
     truth_.publish(truth);
   }
 
-  online::World world_;
+  World world_;
   std::vector<std::string> names_;
   std::string frame_id_;
   std::vector<Action> commands_;
-  std::vector<int> target_of_robot_;
+  std::vector<TeamAssignment> teams_{};
   std::optional<ros::Time> start_{};
   std::vector<ros::Publisher> odometry_{};
   std::vector<ros::Subscriber> command_subscribers_{};

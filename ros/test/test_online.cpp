@@ -1,4 +1,4 @@
-// The planner's and the world's bookkeeping, without ROS.
+// The planner node's state without ROS, and the ROS planner path against the simulator.
 
 #include <gtest/gtest.h>
 
@@ -6,20 +6,20 @@
 #include <limits>
 
 #include "mrtt/format/scenario_yaml.hpp"
-#include "mrtt/sim/scenario.hpp"
+#include "mrtt/sim/simulator.hpp"
+#include "mrtt/sim/world.hpp"
 #include "online/planner.hpp"
-#include "online/world.hpp"
 
 namespace mrtt::online {
 namespace {
 
-Scenario paper_limited() { return parse_scenario(*builtin_scenario("paper-limited"), "paper-limited"); }
+Scenario shipped(const char* name) { return parse_scenario(*builtin_scenario(name), name); }
 
-TargetMeasurement range_of(const World& world, int robot, int target, double stamp) {
+TargetObservation range_of(const World& world, int robot, int target, double stamp) {
   const Pose pose = world.robots()[static_cast<std::size_t>(robot)];
-  return {.stamp = stamp, .robot = robot, .target = target, .kind = SensorKind::range,
-          .range = (world.targets()[static_cast<std::size_t>(target)] - Eigen::Vector2d(pose.x, pose.y)).norm(),
-          .range_variance = 0.01, .sensor_pose = pose};
+  Measurement range(1);
+  range << (world.targets()[static_cast<std::size_t>(target)] - Eigen::Vector2d(pose.x, pose.y)).norm();
+  return {.stamp = stamp, .target = target, .robot = robot, .observation = {SensorKind::range, pose, range}};
 }
 
 TEST(RobotRoster, RobotsAreUpWhileTheirPosesAreFresh) {
@@ -36,33 +36,37 @@ TEST(RobotRoster, RobotsAreUpWhileTheirPosesAreFresh) {
   EXPECT_DOUBLE_EQ(roster.pose(0)->x, 1.0);
 }
 
-TEST(TargetBank, DropsMalformedAndOutOfOrderMeasurements) {
-  const Scenario scenario = paper_limited();
-  Planner planner(scenario, 1.0);
+TEST(Planner, DropsMalformedAndOutOfOrderMeasurements) {
+  const Scenario scenario = shipped("paper-limited");
+  Planner planner(scenario, 1.0, std::nullopt);
   const World world(scenario);
-  EXPECT_EQ(planner.fuse(range_of(world, 0, 0, 0.0)), FuseResult::out_of_order);  // clock not started
+  EXPECT_EQ(planner.receive(range_of(world, 0, 0, 0.0)), FuseResult::out_of_order);  // clock not started
   planner.plan(0.0);
-  EXPECT_EQ(planner.fuse(range_of(world, 0, 0, 1.0)), FuseResult::fused);
-  EXPECT_EQ(planner.fuse(range_of(world, 1, 0, 1.0)), FuseResult::fused);  // same stamp is fine
-  EXPECT_EQ(planner.fuse(range_of(world, 0, 0, 0.5)), FuseResult::out_of_order);
-  EXPECT_EQ(planner.fuse(range_of(world, 0, 1, 0.5)), FuseResult::fused);  // other targets keep their own time
+  EXPECT_EQ(planner.receive(range_of(world, 0, 0, 1.0)), FuseResult::fused);
+  EXPECT_EQ(planner.receive(range_of(world, 1, 0, 1.0)), FuseResult::fused);  // same stamp: one stacked update
+  EXPECT_EQ(planner.receive(range_of(world, 0, 1, 0.5)), FuseResult::fused);
+  planner.plan(1.0);
+  EXPECT_DOUBLE_EQ(planner.targets()->time(0), 1.0);
+  EXPECT_DOUBLE_EQ(planner.targets()->time(1), 0.5);  // every target keeps its own time
+  EXPECT_DOUBLE_EQ(planner.targets()->time(2), 0.0);
+  EXPECT_EQ(planner.receive(range_of(world, 0, 0, 0.5)), FuseResult::out_of_order);
 
-  TargetMeasurement bad = range_of(world, 0, 2, 2.0);
-  bad.range_variance = 0.0;
-  EXPECT_EQ(planner.fuse(bad), FuseResult::malformed);
+  TargetObservation bad = range_of(world, 0, 2, 2.0);
+  bad.observation.value(0) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(planner.receive(bad), FuseResult::malformed);
+  bad = range_of(world, 0, 3, 2.0);  // no target 3
+  EXPECT_EQ(planner.receive(bad), FuseResult::malformed);
   bad = range_of(world, 0, 2, 2.0);
-  bad.range = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(planner.fuse(bad), FuseResult::malformed);
-  bad = range_of(world, 0, 3, 2.0);
-  EXPECT_EQ(planner.fuse(bad), FuseResult::malformed);
+  bad.observation.sensor = SensorKind::range_bearing;  // one value for two rows
+  EXPECT_EQ(planner.receive(bad), FuseResult::malformed);
   bad = range_of(world, 0, 2, 2.0);
-  bad.kind = SensorKind::bearing;  // no bearing variance
-  EXPECT_EQ(planner.fuse(bad), FuseResult::malformed);
+  bad.observation.pose.theta = std::nan("");
+  EXPECT_EQ(planner.receive(bad), FuseResult::malformed);
 }
 
-TEST(Planner, PlansOnlyForRobotsUpAndReassignsTheRest) {
-  const Scenario scenario = paper_limited();
-  Planner planner(scenario, 1.0);
+TEST(Planner, PlansOnlyForRobotsUpAndGivesTheRestTheIdlePolicy) {
+  const Scenario scenario = shipped("paper-limited");
+  Planner planner(scenario, 1.0, std::nullopt);
   const World world(scenario);
   for (int i = 0; i < 6; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
 
@@ -79,13 +83,17 @@ TEST(Planner, PlansOnlyForRobotsUpAndReassignsTheRest) {
   EXPECT_EQ(five.assignment.uncovered_targets.size(), 1U);
   for (const TeamAssignment& team : five.assignment.teams)
     for (int robot : team.robots) EXPECT_NE(robot, 4);
-  EXPECT_EQ(five.commands[4].v, 0.0);
+  EXPECT_EQ(five.commands[4].v, 0.0);  // down: stays
   EXPECT_EQ(five.commands[4].omega, 0.0);
-  EXPECT_EQ(five.assignment.idle_robots.size(), 1U);
+  ASSERT_EQ(five.assignment.idle_robots.size(), 1U);
+
+  // The idle robot takes the idle policy (PlannerAndWorld checks it is the simulator's): it moves.
+  const Action idle = five.commands[static_cast<std::size_t>(five.assignment.idle_robots[0])];
+  EXPECT_TRUE(idle.v != 0.0 || idle.omega != 0.0);
 }
 
 TEST(Planner, NoTeamWhenTooFewRobotsAreUp) {
-  Planner planner(paper_limited(), 1.0);
+  Planner planner(shipped("paper-limited"), 1.0, std::nullopt);
   planner.roster().report(0, {1, 1, 0}, 0.0);
   const Plan plan = planner.plan(0.1);
   EXPECT_TRUE(plan.assignment.teams.empty());
@@ -93,46 +101,67 @@ TEST(Planner, NoTeamWhenTooFewRobotsAreUp) {
   EXPECT_EQ(plan.assignment.uncovered_targets.size(), 3U);
 }
 
-// The whole loop without ROS: plan, act, measure, fuse; the estimates converge on the truth.
-TEST(PlannerAndWorld, TrackTheTargetsInClosedLoop) {
-  const Scenario scenario = paper_limited();
-  Planner planner(scenario, 1.0);
+TEST(Planner, OptimalStopsAtTheTimeLimit) {
+  Scenario scenario = shipped("large");  // 50 robots in pairs over 25 targets: CBC needs far longer than 1 µs
+  scenario.tracker.algorithm = Algorithm::optimal;
+  Planner planner(scenario, 1.0, 1e-6);
+  const World world(scenario);
+  for (int i = 0; i < 50; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
+  const Plan plan = planner.plan(0.0);
+  ASSERT_TRUE(plan.assignment.proven_optimal.has_value());
+  EXPECT_FALSE(*plan.assignment.proven_optimal);
+  EXPECT_EQ(plan.assignment.teams.size(), 25U);  // still a whole assignment: the best found
+}
+
+// The ROS planner path (odometry into the roster, measurements received one at a time, one plan
+// per tick) and the simulator, fed the same world, plan the same teams and actions and hold the
+// same estimates, bit for bit, step after step; failures included.
+void expect_same_as_simulator(const char* name) {
+  SCOPED_TRACE(name);
+  const Scenario scenario = shipped(name);
+  Simulator simulator(scenario);
+  Planner planner(scenario, 0.25 * scenario.dt, std::nullopt);
   World world(scenario);
-  const double initial_trace = planner.targets().estimate(0).covariance.trace();
-  for (int k = 0; k < 120; ++k) {
-    for (int i = 0; i < 6; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], world.time());
-    const Plan plan = planner.plan(world.time());
-    std::vector<int> target_of(6, -1);
-    for (const TeamAssignment& team : plan.assignment.teams)
-      for (int robot : team.robots) target_of[static_cast<std::size_t>(robot)] = team.target;
-    for (const TargetMeasurement& m : world.advance(plan.commands, target_of))
-      ASSERT_EQ(planner.fuse(m), FuseResult::fused);
-  }
-  for (int j = 0; j < 3; ++j) {
-    const Estimate& estimate = planner.targets().estimate(j);
-    EXPECT_LT(estimate.covariance.trace(), 0.25 * initial_trace) << "target " << j;
-    EXPECT_LT((estimate.mean - world.targets()[static_cast<std::size_t>(j)]).norm(), 1.0) << "target " << j;
+  const Instance fleet = planning_instance(scenario);
+  const auto robots = static_cast<int>(scenario.robots.size());
+  for (int k = 1; k <= 80; ++k) {
+    const double now = world.time();
+    for (int i = 0; i < robots; ++i)  // a robot down for the step to come sends no odometry
+      if (!is_down(scenario, i, k)) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], now);
+    const Plan plan = planner.plan(now);
+    if (k > 1)
+      for (int j = 0; j < planner.targets()->size(); ++j) {
+        const Estimate ros = planner.targets()->predicted(j, now);
+        const Estimate& sim = simulator.current().targets[static_cast<std::size_t>(j)].estimate;
+        ASSERT_EQ(ros.mean, sim.mean) << "step " << k - 1 << ", target " << j;
+        ASSERT_EQ(ros.covariance, sim.covariance) << "step " << k - 1 << ", target " << j;
+      }
+
+    const StepRecord& record = simulator.step();
+    for (const TargetRecord& target : record.targets) {
+      const auto j = static_cast<int>(&target - record.targets.data());
+      const auto team = std::find_if(plan.assignment.teams.begin(), plan.assignment.teams.end(),
+                                     [&](const TeamAssignment& t) { return t.target == j; });
+      ASSERT_EQ(team == plan.assignment.teams.end() ? std::vector<int>{} : team->robots, target.robots)
+          << "step " << k << ", target " << j;
+    }
+    for (int i = 0; i < robots; ++i) {
+      const RobotRecord& robot = record.robots[static_cast<std::size_t>(i)];
+      const Action executed = robot.action < 0 ? Action{} : robot_actions(fleet, i)[static_cast<std::size_t>(robot.action)];
+      ASSERT_EQ(plan.commands[static_cast<std::size_t>(i)].v, executed.v) << "step " << k << ", robot " << i;
+      ASSERT_EQ(plan.commands[static_cast<std::size_t>(i)].omega, executed.omega) << "step " << k << ", robot " << i;
+    }
+
+    world.advance(plan.commands);
+    for (const TargetObservation& measurement : world.observe(plan.assignment.teams))
+      ASSERT_EQ(planner.receive(measurement), FuseResult::fused);
   }
 }
 
-TEST(World, FailedRobotsNeitherMoveNorMeasure) {
-  Scenario scenario = paper_limited();
-  scenario.failures.push_back({.robot = 1, .step = 1, .recover_step = 3});
-  World world(scenario);
-  const std::vector<Action> forward(6, Action{1.5, 0.0});
-  const std::vector<int> target_of{0, 0, 1, 1, 2, 2};
-  const Pose before = world.robots()[1];
-  for (int k = 1; k <= 2; ++k) {
-    const std::vector<TargetMeasurement> measurements = world.advance(forward, target_of);
-    EXPECT_FALSE(world.up(1));
-    EXPECT_EQ(measurements.size(), 5U);
-    for (const TargetMeasurement& m : measurements) EXPECT_NE(m.robot, 1);
-  }
-  EXPECT_EQ(world.robots()[1].x, before.x);
-  EXPECT_EQ(world.advance(forward, target_of).size(), 6U);  // recovered at step 3
-  EXPECT_TRUE(world.up(1));
-  EXPECT_NE(world.robots()[1].y, before.y);
-  EXPECT_DOUBLE_EQ(world.time(), 1.5);
+TEST(PlannerAndWorld, PlanAndTrackAsTheSimulatorDoes) {
+  expect_same_as_simulator("paper-limited");
+  expect_same_as_simulator("failures");
+  expect_same_as_simulator("mixed-sensors");
 }
 
 }  // namespace

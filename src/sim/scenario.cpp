@@ -1,5 +1,6 @@
 #include "mrtt/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -56,6 +57,26 @@ Instance planning_instance(const Scenario& scenario) {
   instance.sensor_noise = scenario.sensor_noise;
   instance.robots = scenario.robots;
   return instance;
+}
+
+PlannerSettings planner_settings(const Scenario& scenario) {
+  return {.algorithm = scenario.tracker.algorithm, .seed = scenario.seed};
+}
+
+std::vector<TargetModel> tracker_models(const Scenario& scenario) {
+  std::vector<TargetModel> models;
+  for (const ScenarioTarget& target : scenario.targets) {
+    const bool own_model = scenario.tracker.motion == TrackerMotion::target;
+    models.push_back({own_model ? target.motion : TargetMotion{RandomWalk{}},
+                      scenario.tracker.process_noise.value_or(target.process_noise)});
+  }
+  return models;
+}
+
+bool is_down(const Scenario& scenario, int robot, int step) {
+  return std::any_of(scenario.failures.begin(), scenario.failures.end(), [&](const RobotFailure& f) {
+    return f.robot == robot && f.step <= step && (!f.recover_step || step < *f.recover_step);
+  });
 }
 
 void validate(const Scenario& scenario) {

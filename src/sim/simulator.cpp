@@ -1,48 +1,17 @@
 #include "mrtt/sim/simulator.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "mrtt/assign/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
-#include "mrtt/quality/team_quality.hpp"
-#include "portable_random.hpp"
+#include "mrtt/sim/world.hpp"
 
 namespace mrtt {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-/// A draw from N(0, covariance) through its Cholesky factor.
-Eigen::Vector2d gaussian(detail::PortableRandom& random, const Eigen::Matrix2d& cholesky_factor) {
-  const double a = random.normal(), b = random.normal();
-  return cholesky_factor * Eigen::Vector2d(a, b);
-}
-
-Eigen::Matrix2d cholesky_factor(const Eigen::Matrix2d& covariance) { return covariance.llt().matrixL(); }
-
-bool is_down(const Scenario& scenario, int robot, int step) {
-  return std::any_of(scenario.failures.begin(), scenario.failures.end(), [&](const RobotFailure& f) {
-    return f.robot == robot && f.step <= step && (!f.recover_step || step < *f.recover_step);
-  });
-}
-
-/// A noisy measurement of the true target position, with the sensor's distance-dependent noise.
-Measurement noisy_measurement(detail::PortableRandom& random, SensorKind sensor, const SensorNoise& noise,
-                              const Pose& pose, const Eigen::Vector2d& truth) {
-  Measurement z = measure(sensor, pose, truth);
-  const Measurement variances = noise_variances(sensor, noise, (truth - Eigen::Vector2d(pose.x, pose.y)).norm());
-  for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * random.normal();
-  if (sensor != SensorKind::range) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
-  return z;
-}
 
 /// A filter that has left the representable range (e.g. a huge process noise on a target no
 /// robot sees) must stop the run with the step and target, never reach the outputs as NaN or inf.
@@ -54,45 +23,27 @@ void check_estimate(const Estimate& estimate, int step, std::size_t target, cons
                            std::to_string(P.trace()) + ")");
 }
 
-/// The action of an unassigned robot: the best single-robot quality for any target, so it heads
-/// where it will be useful (first such action on ties, e.g. when nothing is in reach).
-int idle_action(const Instance& instance, int robot) {
-  int best_action = 0;
-  double best = -1.0;
-  const int actions = static_cast<int>(robot_actions(instance, robot).size());
-  for (int a = 0; a < actions; ++a)
-    for (int j = 0; j < static_cast<int>(instance.targets.size()); ++j) {
-      const double q = team_quality(instance, j, std::span(&robot, 1), std::span(&a, 1));
-      if (q > best) best = q, best_action = a;
-    }
-  return best_action;
-}
-
 }  // namespace
 
-/// What the loop carries from step to step besides the public record.
+/// The tracking core and the world it runs in.
 struct Simulator::Loop {
-  detail::PortableRandom random;
-  std::vector<TargetMotion> tracker_motion;
-  std::vector<Eigen::Matrix2d> tracker_noise;
-  std::vector<Eigen::Matrix2d> truth_noise_factor;
-  QualityTable table;  // buffers reused from step to step
+  World world;
+  TargetBank targets;
+  Planner planner;
 };
 
 Simulator::Simulator(Scenario scenario, SimulationOptions options)
     : scenario_(std::move(scenario)), options_(std::move(options)) {
-  validate(scenario_);
-  loop_ = std::make_unique<Loop>(Loop{detail::PortableRandom(scenario_.seed), {}, {}, {}, {}});
-  for (const RobotSpec& robot : scenario_.robots) current_.robots.push_back({robot.pose, RobotStatus::idle, -1, -1});
-  for (const ScenarioTarget& target : scenario_.targets) {
-    const bool own_model = scenario_.tracker.motion == TrackerMotion::target;
-    loop_->tracker_motion.push_back(own_model ? target.motion : TargetMotion{RandomWalk{}});
-    loop_->tracker_noise.push_back(scenario_.tracker.process_noise.value_or(target.process_noise));
-    loop_->truth_noise_factor.push_back(cholesky_factor(target.process_noise));
-    const Eigen::Vector2d error =
-        target.initial_error.value_or(gaussian(loop_->random, cholesky_factor(target.initial_covariance)));
-    current_.targets.push_back({target.position, {target.position + error, target.initial_covariance}, {}});
-  }
+  World world(scenario_);  // validates
+  TargetBank targets(tracker_models(scenario_), world.initial_estimates(), scenario_.sensor_noise, scenario_.dt);
+  PlannerSettings settings = planner_settings(scenario_);
+  settings.threads = options_.threads;
+  settings.max_memory_bytes = options_.max_memory_bytes;
+  loop_ = std::make_unique<Loop>(Loop{std::move(world), std::move(targets), Planner(planning_instance(scenario_), settings)});
+  const World& w = loop_->world;
+  for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
+  for (std::size_t j = 0; j < w.targets().size(); ++j)
+    current_.targets.push_back({w.targets()[j], w.initial_estimates()[j], {}});
 }
 
 Simulator::~Simulator() = default;
@@ -101,76 +52,39 @@ Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 
 const StepRecord& Simulator::step() {
   if (done()) return current_;
-  const Scenario& s = scenario_;
   Loop& loop = *loop_;
   StepRecord next;
   next.step = current_.step + 1;
-  next.time = next.step * s.dt;
+  next.time = next.step * scenario_.dt;
 
-  // Predict every target; plan with the robots that are up.
-  Instance instance = planning_instance(s);
-  instance.robots.clear();
-  std::vector<int> up;  // instance robot -> scenario robot
-  for (int i = 0; i < static_cast<int>(s.robots.size()); ++i) {
-    if (is_down(s, i, next.step)) continue;
-    up.push_back(i);
-    RobotSpec robot = s.robots[static_cast<std::size_t>(i)];
-    robot.pose = current_.robots[static_cast<std::size_t>(i)].pose;
-    instance.robots.push_back(std::move(robot));
-  }
-  for (std::size_t j = 0; j < s.targets.size(); ++j) {
-    instance.targets.push_back(predict(current_.targets[j].estimate, loop.tracker_motion[j], s.dt, loop.tracker_noise[j]));
-    check_estimate(instance.targets.back(), next.step, j, "predicted");
-  }
+  // Predict every target to the step's end, when the measurements are taken; plan with the
+  // robots that are up.
+  loop.targets.predict_to(next.time);
+  for (int j = 0; j < loop.targets.size(); ++j)
+    check_estimate(loop.targets.estimate(j), next.step, static_cast<std::size_t>(j), "predicted");
+  std::vector<std::optional<Pose>> poses(scenario_.robots.size());
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (!is_down(scenario_, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
+  const Plan plan = loop.planner.plan(next.step, poses, loop.targets.estimates());
+  next.planning_seconds = plan.seconds;
+  next.planned_value = plan.assignment.value;
 
-  const auto planning_start = Clock::now();
-  Assignment plan;
-  if (static_cast<int>(up.size()) >= s.tracker.team_size) {
-    build_quality_table(instance, loop.table, {.threads = options_.threads, .max_bytes = options_.max_memory_bytes});
-    plan = solve(instance, loop.table,
-                 {.algorithm = s.tracker.algorithm, .threads = options_.threads, .seed = s.seed + static_cast<std::uint64_t>(next.step)});
-  }
-  next.planning_seconds = std::chrono::duration<double>(Clock::now() - planning_start).count();
-  next.planned_value = plan.value;
+  // Act and move; each team measures its target; each target's filter takes the stacked measurements.
+  std::vector<Action> actions(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (plan.robots[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), plan.robots[i].action);
+  loop.world.advance(actions);
+  loop.targets.fuse(loop.world.observe(plan.assignment.teams));
 
-  // Act: planned actions for team members, the idle policy for the others; down robots stay.
-  next.robots.resize(s.robots.size());
-  for (std::size_t i = 0; i < s.robots.size(); ++i)
-    next.robots[i] = {current_.robots[i].pose, RobotStatus::failed, -1, -1};
-  std::vector<int> planned(up.size(), -1);
-  for (const TeamAssignment& team : plan.teams)
-    for (std::size_t k = 0; k < team.robots.size(); ++k) {
-      const auto r = static_cast<std::size_t>(team.robots[k]);
-      planned[r] = team.actions[k];
-      next.robots[static_cast<std::size_t>(up[r])].target = team.target;
-    }
-  for (std::size_t r = 0; r < up.size(); ++r) {
-    RobotRecord& robot = next.robots[static_cast<std::size_t>(up[r])];
-    robot.status = planned[r] >= 0 ? RobotStatus::assigned : RobotStatus::idle;
-    robot.action = planned[r] >= 0 ? planned[r] : idle_action(instance, static_cast<int>(r));
-    robot.pose = pose_after_action(instance, static_cast<int>(r), robot.action);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const RobotCommand& command = plan.robots[i];
+    next.robots.push_back({loop.world.robots()[i], command.status, command.action, command.target});
   }
-
-  // The targets move; each team measures its target; each target's filter takes the stacked measurements.
-  next.targets.resize(s.targets.size());
-  for (std::size_t j = 0; j < s.targets.size(); ++j) {
-    next.targets[j].truth = propagate(s.targets[j].motion, current_.targets[j].truth, s.dt) +
-                            gaussian(loop.random, loop.truth_noise_factor[j]);
-    next.targets[j].estimate = instance.targets[j];
-  }
-  for (const TeamAssignment& team : plan.teams) {
-    TargetRecord& target = next.targets[static_cast<std::size_t>(team.target)];
-    std::vector<Observation> observations;
-    for (const int r : team.robots) {
-      const int robot = up[static_cast<std::size_t>(r)];
-      const RobotRecord& record = next.robots[static_cast<std::size_t>(robot)];
-      const SensorKind sensor = s.robots[static_cast<std::size_t>(robot)].sensor;
-      target.robots.push_back(robot);
-      observations.push_back(
-          {sensor, record.pose, noisy_measurement(loop.random, sensor, s.sensor_noise, record.pose, target.truth)});
-    }
-    target.estimate = update(target.estimate, observations, s.sensor_noise);
-    check_estimate(target.estimate, next.step, static_cast<std::size_t>(team.target), "updated");
+  for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
+    next.targets.push_back({loop.world.targets()[j], loop.targets.estimate(static_cast<int>(j)), {}});
+  for (const TeamAssignment& team : plan.assignment.teams) {
+    next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
+    check_estimate(loop.targets.estimate(team.target), next.step, static_cast<std::size_t>(team.target), "updated");
   }
   current_ = std::move(next);
   return current_;

@@ -11,6 +11,8 @@
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/model/target_motion.hpp"
+#include "mrtt/tracking/planner.hpp"
+#include "mrtt/tracking/target_bank.hpp"
 
 namespace mrtt {
 
@@ -74,5 +76,15 @@ void validate(const Scenario& scenario);
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
 /// actions and sensor noise.
 Instance planning_instance(const Scenario& scenario);
+
+/// The tracker's algorithm, with the scenario's seed.
+PlannerSettings planner_settings(const Scenario& scenario);
+
+/// How the tracker predicts each target: its own model and process noise, or the tracker's
+/// random walk and Q where the scenario says so.
+std::vector<TargetModel> tracker_models(const Scenario& scenario);
+
+/// The failure schedule: whether robot `robot` is down at step `step`.
+bool is_down(const Scenario& scenario, int robot, int step);
 
 }  // namespace mrtt

@@ -1,5 +1,6 @@
 #pragma once
 /// The closed tracking loop: predict, plan, act, move, measure, update; one record per step.
+/// It wires the tracking core (a target bank and a planner) to a simulated world.
 
 #include <Eigen/Core>
 #include <functional>
@@ -12,12 +13,6 @@
 #include "mrtt/sim/scenario.hpp"
 
 namespace mrtt {
-
-enum class RobotStatus {
-  assigned,  ///< in a team: executed its planned action and measured its target
-  idle,      ///< in no team: executed the action with the best single-robot quality for any target
-  failed,    ///< down: did not move, measure or plan
-};
 
 struct RobotRecord {
   Pose pose{};                ///< after this step's action
@@ -74,7 +69,7 @@ class Simulator {
   Scenario scenario_;
   SimulationOptions options_;
   StepRecord current_;
-  // Private state of the loop (random stream, tracker models) lives in the implementation.
+  // The world, the tracker's target bank and its planner live in the implementation.
   struct Loop;
   std::unique_ptr<Loop> loop_;
 };

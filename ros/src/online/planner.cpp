@@ -1,66 +1,54 @@
 #include "planner.hpp"
 
-#include <algorithm>
 #include <utility>
 
-#include "mrtt/assign/solve.hpp"
-#include "mrtt/sim/simulator.hpp"
+#include "mrtt/sim/world.hpp"
 
 namespace mrtt::online {
+
 namespace {
 
-std::vector<Estimate> initial_estimates(const Scenario& scenario) {
-  const StepRecord start = Simulator(scenario).current();  // validates; the scenario's t = 0
-  std::vector<Estimate> estimates;
-  for (const TargetRecord& target : start.targets) estimates.push_back(target.estimate);
-  return estimates;
-}
-
-// Maps the instance's robot indices (positions in `up`) back to the scenario's.
-void to_scenario_indices(Assignment& assignment, const std::vector<int>& up) {
-  for (TeamAssignment& team : assignment.teams)
-    for (int& robot : team.robots) robot = up[robot];
-  for (int& robot : assignment.idle_robots) robot = up[robot];
+PlannerSettings settings(const Scenario& scenario, std::optional<double> time_limit_seconds) {
+  PlannerSettings settings = planner_settings(scenario);
+  settings.time_limit_seconds = time_limit_seconds;
+  return settings;
 }
 
 }  // namespace
 
-Planner::Planner(Scenario scenario, double pose_timeout)
-    : scenario_(std::move(scenario)),
+Planner::Planner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds)
+    : scenario_((validate(scenario), std::move(scenario))),
       roster_(static_cast<int>(scenario_.robots.size()), pose_timeout),
-      targets_(scenario_, initial_estimates(scenario_)) {}
+      planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)) {}
+
+FuseResult Planner::receive(const TargetObservation& measurement) {
+  if (!targets_) return FuseResult::out_of_order;  // before the clock started
+  const FuseResult result = targets_->admissible(measurement);
+  if (result == FuseResult::fused) pending_.push_back(measurement);
+  return result;
+}
 
 Plan Planner::plan(double now) {
-  if (!targets_.started()) targets_.start(now);
-  Plan plan{.time = now,
-            .commands = std::vector<Action>(scenario_.robots.size()),
-            .predicted = targets_.predicted(now + scenario_.dt)};
-  const std::vector<int> up = roster_.up_robots(now);
+  if (!targets_)
+    targets_.emplace(tracker_models(scenario_), initial_estimates(scenario_), scenario_.sensor_noise, scenario_.dt, now);
+  targets_->fuse(pending_);
+  pending_.clear();
+
+  Plan plan{.time = now, .predicted = targets_->predicted(now + scenario_.dt)};
+  std::vector<std::optional<Pose>> poses(scenario_.robots.size());
   for (int i = 0; i < roster_.size(); ++i)
-    if (!std::ranges::binary_search(up, i)) plan.failed_robots.push_back(i);
-
-  plan.assignment.algorithm = std::string(to_string(scenario_.tracker.algorithm));
-  plan.assignment.team_size = scenario_.tracker.team_size;
-  if (static_cast<int>(up.size()) < scenario_.tracker.team_size) {
-    // Too few robots for one team: nothing to plan, every target uncovered.
-    plan.assignment.idle_robots = up;
-    for (int j = 0; j < targets_.size(); ++j) plan.assignment.uncovered_targets.push_back(j);
-    return plan;
+    if (roster_.up(i, now)) poses[static_cast<std::size_t>(i)] = roster_.pose(i);
+  mrtt::Plan core = planner_.plan(++step_, poses, plan.predicted);
+  plan.assignment = std::move(core.assignment);
+  plan.commands.resize(scenario_.robots.size());
+  for (int i = 0; i < roster_.size(); ++i) {
+    const RobotCommand& command = core.robots[static_cast<std::size_t>(i)];
+    if (command.status == RobotStatus::failed) {
+      plan.failed_robots.push_back(i);
+    } else {
+      plan.commands[static_cast<std::size_t>(i)] = planner_.action(i, command.action);
+    }
   }
-
-  Instance instance = planning_instance(scenario_);
-  instance.robots.clear();
-  for (int i : up) {
-    RobotSpec robot = scenario_.robots[i];
-    robot.pose = *roster_.pose(i);
-    instance.robots.push_back(std::move(robot));
-  }
-  instance.targets = plan.predicted;
-  plan.assignment = solve(instance, {.algorithm = scenario_.tracker.algorithm});
-  for (const TeamAssignment& team : plan.assignment.teams)
-    for (std::size_t k = 0; k < team.robots.size(); ++k)
-      plan.commands[up[team.robots[k]]] = robot_actions(instance, team.robots[k])[team.actions[k]];
-  to_scenario_indices(plan.assignment, up);
   return plan;
 }
 

@@ -1,21 +1,21 @@
 #pragma once
-/// The planner's bookkeeping, without ROS: robot poses and liveness, one EKF per target, and
-/// each planning step's assignment of the robots that are up.
+/// The planner node's state, without ROS: which robots are up (their odometry), the library's
+/// target bank and planner, and the measurements received since the last plan.
 
+#include <optional>
 #include <vector>
 
-#include "mrtt/assign/assignment.hpp"
 #include "mrtt/sim/scenario.hpp"
+#include "mrtt/tracking/planner.hpp"
+#include "mrtt/tracking/target_bank.hpp"
 #include "robot_roster.hpp"
-#include "target_bank.hpp"
 
 namespace mrtt::online {
 
 struct Plan {
   double time = 0.0;
-  /// Robot indices are the scenario's (not the instance's of the robots up).
-  Assignment assignment{};
-  std::vector<Action> commands{};     ///< per robot: its team action; zero when idle or down
+  Assignment assignment{};            ///< robot indices are the scenario's
+  std::vector<Action> commands{};     ///< per robot: its team action, the idle policy's, or zero when down
   std::vector<int> failed_robots{};   ///< down: no pose within the timeout
   std::vector<Estimate> predicted{};  ///< the estimates planned with, at time + dt
 };
@@ -23,24 +23,30 @@ struct Plan {
 class Planner {
  public:
   /// `scenario` gives the robots' sensors and actions, the noise, dt, the tracker settings and
-  /// the targets' priors (validated: InvalidInput).
-  Planner(Scenario scenario, double pose_timeout);
+  /// the targets' priors (validated: InvalidInput). Optimal stops at `time_limit_seconds`.
+  Planner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds);
 
   const Scenario& scenario() const { return scenario_; }
   RobotRoster& roster() { return roster_; }
   const RobotRoster& roster() const { return roster_; }
-  const TargetBank& targets() const { return targets_; }
+  /// None before the first plan, which starts the targets' clock.
+  const std::optional<TargetBank>& targets() const { return targets_; }
 
-  FuseResult fuse(const TargetMeasurement& measurement) { return targets_.fuse(measurement); }
+  /// Keeps a measurement for the next plan, which fuses all of them in one stacked update per
+  /// target and stamp. `fused` means kept; malformed and out-of-order ones are dropped.
+  FuseResult receive(const TargetObservation& measurement);
 
   /// Plans the step [now, now + dt] for the robots up at `now`, with the estimates predicted to
-  /// now + dt, when the measurements will be taken. The first call starts the targets' clock.
+  /// now + dt, when the measurements will be taken.
   Plan plan(double now);
 
  private:
   Scenario scenario_;
   RobotRoster roster_;
-  TargetBank targets_;
+  mrtt::Planner planner_;
+  std::optional<TargetBank> targets_{};
+  std::vector<TargetObservation> pending_{};
+  int step_ = 0;
 };
 
 }  // namespace mrtt::online

@@ -1,0 +1,62 @@
+#pragma once
+/// The simulated world of a scenario: where the robots and targets really are. Robots execute
+/// the actions they are given (unless down, by the scenario's failure schedule), targets move by
+/// their own models and process noise, and robots measure with the sensors' distance-dependent
+/// noise. One seeded stream (PortableRandom) draws everything, so a seed gives the same world
+/// with every compiler and standard library. The simulator and the ROS world node both run it.
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/estimation/ekf.hpp"
+#include "mrtt/sim/scenario.hpp"
+#include "mrtt/tracking/target_bank.hpp"
+
+namespace mrtt {
+
+/// The tracker's estimates at t = 0, as World draws them: each target's truth plus its initial
+/// error (given, or drawn from N(0, initial_covariance)), with the initial covariance.
+/// Validates the scenario (InvalidInput).
+std::vector<Estimate> initial_estimates(const Scenario& scenario);
+
+class World {
+ public:
+  /// The scenario's step 0; validates it (InvalidInput).
+  explicit World(Scenario scenario);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  const Scenario& scenario() const { return scenario_; }
+  int step() const { return step_; }
+  double time() const { return step_ * scenario_.dt; }
+  const std::vector<Pose>& robots() const { return robots_; }
+  const std::vector<Eigen::Vector2d>& targets() const { return targets_; }
+  /// Whether robot `robot` is up at the current step.
+  bool up(int robot) const { return !is_down(scenario_, robot, step_); }
+
+  /// The tracker's estimates at t = 0 (initial_estimates(scenario)); drawn first from the world's stream.
+  const std::vector<Estimate>& initial_estimates() const { return initial_estimates_; }
+
+  /// One step of dt: every robot up at the new step executes `actions[i]` (robots beyond the
+  /// span stay), and the targets move.
+  void advance(std::span<const Action> actions);
+
+  /// Each team's robots that are up measure the team's target from where they are now, in team
+  /// order; stamped time().
+  std::vector<TargetObservation> observe(std::span<const TeamAssignment> teams);
+
+ private:
+  Scenario scenario_;
+  int step_ = 0;
+  std::vector<Pose> robots_{};
+  std::vector<Eigen::Vector2d> targets_{};
+  std::vector<Estimate> initial_estimates_{};
+  struct Noise;  // the random stream and the Cholesky factors of the targets' Q
+  std::unique_ptr<Noise> noise_;
+};
+
+}  // namespace mrtt

@@ -1,0 +1,72 @@
+#pragma once
+/// One planning step of a tracking loop, from what the tracker knows: the poses of the robots
+/// that are up and the targets' predicted estimates. Shared by the simulator and the ROS
+/// planner, so both plan alike: the same algorithm, seeds, idle policy and time limit.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "mrtt/assign/algorithm.hpp"
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/model/robot.hpp"
+#include "mrtt/problem/instance.hpp"
+#include "mrtt/quality/quality_table.hpp"
+
+namespace mrtt {
+
+struct PlannerSettings {
+  Algorithm algorithm = Algorithm::greedy;  ///< one that yields an assignment (not a bound)
+  int threads = 1;                          ///< quality table and MILP; plans do not depend on it
+  std::uint64_t seed = 1;                   ///< step k plans with seed + k (the random algorithm)
+  std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
+  std::size_t max_memory_bytes = 0;            ///< the quality table's limit; 0: half the physical memory
+};
+
+enum class RobotStatus {
+  assigned,  ///< in a team: executes its planned action and measures its target
+  idle,      ///< in no team: the idle policy (idle_action)
+  failed,    ///< down: does not move, measure or plan
+};
+
+struct RobotCommand {
+  RobotStatus status = RobotStatus::failed;
+  int action = -1;  ///< index into the robot's action set; -1 when down
+  int target = -1;  ///< the target of its team; -1: none
+};
+
+struct Plan {
+  Assignment assignment{};             ///< robot indices are the fleet's, not those of the robots up
+  std::vector<RobotCommand> robots{};  ///< per fleet robot
+  double seconds = 0.0;                ///< quality table, assignment and idle policy
+};
+
+/// The action of a robot in no team: the one with the best single-robot quality for any target,
+/// so that it heads where it will be useful (the first such action on ties, e.g. when nothing
+/// is in reach).
+int idle_action(const Instance& instance, int robot);
+
+class Planner {
+ public:
+  /// `fleet` holds the step's constants: team size, dt, metric, shared actions, sensor noise,
+  /// and every robot's sensor and own actions (its poses and targets are not used).
+  Planner(Instance fleet, PlannerSettings settings = {});
+
+  const Instance& fleet() const { return fleet_; }
+  const PlannerSettings& settings() const { return settings_; }
+  /// The command of robot `robot`'s action number `action`.
+  const Action& action(int robot, int action) const;
+
+  /// Plans step `step` for the robots with a pose (none: down) and the targets' a priori
+  /// estimates. With fewer robots up than one team needs, every robot up is idle. The quality
+  /// table's buffers are reused from call to call.
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets);
+
+ private:
+  Instance fleet_;
+  PlannerSettings settings_;
+  QualityTable table_{};
+};
+
+}  // namespace mrtt

@@ -1,0 +1,91 @@
+#include "mrtt/sim/world.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <utility>
+
+#include "portable_random.hpp"
+
+namespace mrtt {
+
+namespace {
+
+Eigen::Matrix2d cholesky_factor(const Eigen::Matrix2d& covariance) { return covariance.llt().matrixL(); }
+
+/// A draw from N(0, L Lᵀ).
+Eigen::Vector2d gaussian(detail::PortableRandom& random, const Eigen::Matrix2d& cholesky) {
+  const double a = random.normal(), b = random.normal();
+  return cholesky * Eigen::Vector2d(a, b);
+}
+
+/// The first draws of the world's stream.
+std::vector<Estimate> draw_initial_estimates(const Scenario& scenario, detail::PortableRandom& random) {
+  std::vector<Estimate> estimates;
+  for (const ScenarioTarget& target : scenario.targets) {
+    // The error is drawn even when it is given, so that giving one target its error leaves
+    // every other target's draw, and the rest of the run's noise, as it was.
+    const Eigen::Vector2d drawn = gaussian(random, cholesky_factor(target.initial_covariance));
+    estimates.push_back({target.position + target.initial_error.value_or(drawn), target.initial_covariance});
+  }
+  return estimates;
+}
+
+}  // namespace
+
+std::vector<Estimate> initial_estimates(const Scenario& scenario) {
+  validate(scenario);
+  detail::PortableRandom random(scenario.seed);
+  return draw_initial_estimates(scenario, random);
+}
+
+struct World::Noise {
+  detail::PortableRandom random;
+  std::vector<Eigen::Matrix2d> process_factors;  ///< Cholesky factors of the targets' Q
+};
+
+World::World(Scenario scenario) : scenario_(std::move(scenario)) {
+  validate(scenario_);
+  noise_ = std::make_unique<Noise>(Noise{detail::PortableRandom(scenario_.seed), {}});
+  for (const RobotSpec& robot : scenario_.robots) robots_.push_back(robot.pose);
+  initial_estimates_ = draw_initial_estimates(scenario_, noise_->random);
+  for (const ScenarioTarget& target : scenario_.targets) {
+    targets_.push_back(target.position);
+    noise_->process_factors.push_back(cholesky_factor(target.process_noise));
+  }
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::advance(std::span<const Action> actions) {
+  ++step_;  // a robot down at the new step neither moves into it nor measures in it
+  for (std::size_t i = 0; i < robots_.size() && i < actions.size(); ++i)
+    if (up(static_cast<int>(i))) robots_[i] = step_unicycle(robots_[i], actions[i], scenario_.dt);
+  for (std::size_t j = 0; j < targets_.size(); ++j)
+    targets_[j] = propagate(scenario_.targets[j].motion, targets_[j], scenario_.dt) +
+                  gaussian(noise_->random, noise_->process_factors[j]);
+}
+
+std::vector<TargetObservation> World::observe(std::span<const TeamAssignment> teams) {
+  std::vector<TargetObservation> observations;
+  for (const TeamAssignment& team : teams) {
+    const Eigen::Vector2d& truth = targets_[static_cast<std::size_t>(team.target)];
+    for (const int robot : team.robots) {
+      if (!up(robot)) continue;
+      const Pose& pose = robots_[static_cast<std::size_t>(robot)];
+      const SensorKind sensor = scenario_.robots[static_cast<std::size_t>(robot)].sensor;
+      // Additive Gaussian noise of the sensor's variance at the true distance, as DESIGN.md §2
+      // models it; a range is not clamped at zero, which would bias the filter.
+      Measurement z = measure(sensor, pose, truth);
+      const Measurement variances =
+          noise_variances(sensor, scenario_.sensor_noise, (truth - Eigen::Vector2d(pose.x, pose.y)).norm());
+      for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * noise_->random.normal();
+      if (measures_bearing(sensor)) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
+      observations.push_back({time(), team.target, robot, {sensor, pose, z}});
+    }
+  }
+  return observations;
+}
+
+}  // namespace mrtt

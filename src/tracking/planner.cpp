@@ -1,0 +1,74 @@
+#include "mrtt/tracking/planner.hpp"
+
+#include <chrono>
+#include <utility>
+
+#include "mrtt/assign/solve.hpp"
+#include "mrtt/quality/team_quality.hpp"
+
+namespace mrtt {
+
+int idle_action(const Instance& instance, int robot) {
+  int best_action = 0;
+  double best = -1.0;
+  const int actions = static_cast<int>(robot_actions(instance, robot).size());
+  for (int a = 0; a < actions; ++a)
+    for (int j = 0; j < static_cast<int>(instance.targets.size()); ++j) {
+      const double q = team_quality(instance, j, std::span(&robot, 1), std::span(&a, 1));
+      if (q > best) best = q, best_action = a;
+    }
+  return best_action;
+}
+
+Planner::Planner(Instance fleet, PlannerSettings settings) : fleet_(std::move(fleet)), settings_(settings) {}
+
+const Action& Planner::action(int robot, int action) const {
+  return robot_actions(fleet_, robot)[static_cast<std::size_t>(action)];
+}
+
+Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets) {
+  const auto start = std::chrono::steady_clock::now();
+  // The step's instance holds the robots up; up[r] is instance robot r's index in the fleet.
+  Instance instance = fleet_;
+  instance.robots.clear();
+  instance.targets.assign(targets.begin(), targets.end());
+  std::vector<int> up;
+  for (std::size_t i = 0; i < poses.size() && i < fleet_.robots.size(); ++i) {
+    if (!poses[i]) continue;
+    up.push_back(static_cast<int>(i));
+    instance.robots.push_back(fleet_.robots[i]);
+    instance.robots.back().pose = *poses[i];
+  }
+
+  Plan plan;
+  if (static_cast<int>(up.size()) >= fleet_.team_size) {
+    build_quality_table(instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
+    plan.assignment = solve(instance, table_,
+                            {.algorithm = settings_.algorithm,
+                             .threads = settings_.threads,
+                             .time_limit_seconds = settings_.time_limit_seconds,
+                             .seed = settings_.seed + static_cast<std::uint64_t>(step),
+                             .max_memory_bytes = settings_.max_memory_bytes});
+  } else {
+    plan.assignment = {.algorithm = std::string(to_string(settings_.algorithm)), .team_size = fleet_.team_size};
+    for (std::size_t r = 0; r < up.size(); ++r) plan.assignment.idle_robots.push_back(static_cast<int>(r));
+    for (std::size_t j = 0; j < targets.size(); ++j) plan.assignment.uncovered_targets.push_back(static_cast<int>(j));
+  }
+
+  plan.robots.assign(fleet_.robots.size(), RobotCommand{});
+  for (const TeamAssignment& team : plan.assignment.teams)
+    for (std::size_t k = 0; k < team.robots.size(); ++k)
+      plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {
+          RobotStatus::assigned, team.actions[k], team.target};
+  for (std::size_t r = 0; r < up.size(); ++r) {
+    RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
+    if (command.status != RobotStatus::assigned) command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r)), -1};
+  }
+  for (TeamAssignment& team : plan.assignment.teams)
+    for (int& robot : team.robots) robot = up[static_cast<std::size_t>(robot)];
+  for (int& robot : plan.assignment.idle_robots) robot = up[static_cast<std::size_t>(robot)];
+  plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return plan;
+}
+
+}  // namespace mrtt
