@@ -35,6 +35,7 @@ mrtt_library(core
   model/sensor.cpp
   model/target_motion.cpp
   estimation/ekf.cpp
+  estimation/confidence_ellipse.cpp
   estimation/metric.cpp
   problem/instance.cpp
   problem/random_instance.cpp
@@ -73,6 +74,7 @@ mrtt_library(format
   format/scenario_yaml.cpp
   format/scenario_json.cpp
   format/comparison_store.cpp
+  format/scenario_source.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
 )
 target_link_libraries(mrtt_format PUBLIC mrtt_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

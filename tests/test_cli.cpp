@@ -113,10 +113,11 @@ TEST_F(Cli, GreedyValueOfAReferenceInstance) {
   EXPECT_NEAR(json::parse(run.out)["value"].get<double>(), expected["expected"]["greedy"].get<double>(), 1e-9);
 }
 
-TEST_F(Cli, BadInputExitsWithCode2AndNamesTheField) {
+TEST_F(Cli, AFileThatCannotBeReadExitsWithCode4) {
   const CommandResult missing = mrtt("solve " + (dir_ / "missing.json").string());
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("missing.json: cannot open file"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.exit_code, 4);
+  EXPECT_NE(missing.err.find("missing.json: no such file"), std::string::npos) << missing.err;
+}
 
   const fs::path bad = write("bad.json", R"({"robots": [{"pose": [0, 0, 0]}],
     "targets": [{"mean": [1, 1], "covariance": [[1, 2], [2, 1]]}]})");
@@ -164,9 +165,12 @@ TEST_F(Cli, ExhaustiveRefusesOversizedInstances) {
   const fs::path instance = dir_ / "big.json";
   ASSERT_EQ(mrtt("random-instance --robots 13 --targets 13 --team-size 1 -o " + instance.string()).exit_code, 0);
   const CommandResult refused = mrtt("solve --algorithm exhaustive " + instance.string());
-  EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find("6.23e+09 feasible assignments exceed"), std::string::npos) << refused.err;
-  EXPECT_EQ(mrtt("solve --algorithm exhaustive --max-combinations 100 " + instance.string()).exit_code, 2);
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.err.find("6.23e+09 feasible assignments, above the limit of 1e+09; raise the limit with "
+                             "--max-combinations, or use --algorithm optimal"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(mrtt("solve --algorithm exhaustive --max-combinations 100 " + instance.string()).exit_code, 3);
   const CommandResult all = mrtt("solve --algorithm all --max-combinations 100 " + instance.string());
   EXPECT_EQ(all.exit_code, 0);
   EXPECT_NE(all.out.find("skipped"), std::string::npos);
@@ -184,7 +188,7 @@ TEST_F(Cli, CompareShardsAndMerge) {
     EXPECT_TRUE(fs::exists(dir_ / "merged" / file)) << file;
   EXPECT_EQ(test::slurp(dir_ / "merged" / "comparison.svg"), test::slurp(dir_ / "single" / "comparison.svg"));
 
-  EXPECT_EQ(mrtt(base + "--out " + (dir_ / "single").string()).exit_code, 2);  // exists, no --force
+  EXPECT_EQ(mrtt(base + "--out " + (dir_ / "single").string()).exit_code, 4);  // exists, no --force
   for (const std::string bad : {"--shard 2/2", "--shard x", "--targets 5:1", "--targets a,b", "--algorithms greedy,magic",
                                 "--preset nope"}) {
     const CommandResult r = mrtt("compare " + bad + " --out " + (dir_ / "bad").string());
@@ -198,18 +202,20 @@ TEST_F(Cli, MaxMemoryRefusesBeforeAllocatingAndGivesTheEstimate) {
   const fs::path instance = dir_ / "big.json";
   ASSERT_EQ(mrtt("random-instance --robots 40 --targets 10 --team-size 3 -o " + instance.string()).exit_code, 0);
   const CommandResult refused = mrtt("solve --max-memory 1M " + instance.string());
-  EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find("needs 2 MiB, above the limit of 1 MiB (--max-memory)"), std::string::npos) << refused.err;
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.err.find("needs 2 MiB, above the limit of 1 MiB; raise the limit with --max-memory"),
+            std::string::npos)
+      << refused.err;
   EXPECT_EQ(mrtt("solve --max-memory 8M " + instance.string()).exit_code, 0);
   const CommandResult bad = mrtt("simulate --max-memory lots --out " + (dir_ / "never").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--max-memory: expected a size"), std::string::npos) << bad.err;
   const CommandResult simulate = mrtt("simulate large --steps 100000000 --out " + (dir_ / "never").string());
-  EXPECT_EQ(simulate.exit_code, 2);
+  EXPECT_EQ(simulate.exit_code, 3);
   EXPECT_NE(simulate.err.find("need about"), std::string::npos) << simulate.err;
   EXPECT_FALSE(fs::exists(dir_ / "never"));
   const CommandResult compare = mrtt("compare --team-size 3 --targets 4 --trials 1 --max-memory 1K --out " + (dir_ / "cmp").string());
-  EXPECT_EQ(compare.exit_code, 2);
+  EXPECT_EQ(compare.exit_code, 3);
   EXPECT_NE(compare.err.find("needs 19.8 KiB, above the limit of 1 KiB"), std::string::npos) << compare.err;
   EXPECT_FALSE(fs::exists(dir_ / "cmp" / "results.csv"));
 }
@@ -217,8 +223,27 @@ TEST_F(Cli, MaxMemoryRefusesBeforeAllocatingAndGivesTheEstimate) {
 TEST_F(Cli, NeverOverwritesWithoutForce) {
   const fs::path existing = write("mine.json", "precious");
   const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());
-  EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find("--force"), std::string::npos);
+TEST_F(Cli, TimeLimitIsPositiveSecondsOrLeftOut) {
+  const fs::path instance = dir_ / "pairs.json";
+  ASSERT_EQ(mrtt("random-instance --robots 6 --targets 3 --team-size 2 -o " + instance.string()).exit_code, 0);
+  for (const std::string seconds : {"0", "-1"}) {
+    const CommandResult refused = mrtt("solve --algorithm optimal --time-limit " + seconds + " " + instance.string());
+    EXPECT_EQ(refused.exit_code, 2) << seconds;
+    EXPECT_NE(refused.err.find("--time-limit: must be positive seconds"), std::string::npos) << refused.err;
+    EXPECT_EQ(mrtt("compare --trials 1 --targets 1 --time-limit " + seconds + " --out " + (dir_ / "never").string())
+                  .exit_code,
+              2);
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+  const CommandResult limited = mrtt("solve --algorithm optimal --format json --time-limit 60 " + instance.string());
+  const CommandResult unlimited = mrtt("solve --algorithm optimal --format json " + instance.string());
+  ASSERT_EQ(limited.exit_code, 0) << limited.err;
+  ASSERT_EQ(unlimited.exit_code, 0) << unlimited.err;
+  EXPECT_EQ(json::parse(limited.out)["value"], json::parse(unlimited.out)["value"]);
+}
+
+  EXPECT_EQ(refused.exit_code, 4);
+  EXPECT_NE(refused.err.find("mine.json: file exists (use --force to overwrite)"), std::string::npos) << refused.err;
   EXPECT_EQ(test::slurp(existing), "precious");
   EXPECT_EQ(mrtt("random-instance --robots 2 --targets 1 --team-size 1 --force -o " + existing.string()).exit_code, 0);
   EXPECT_NO_THROW(read_instance_json(existing));
@@ -238,7 +263,7 @@ TEST_F(Cli, SimulateWithoutArgumentsRunsThePaperScenarioIntoOut) {
   // A second run refuses the now non-empty directory, and replaces the outputs with --force.
   const std::string steps = test::slurp(out / "steps.csv");
   const CommandResult again = mrtt("simulate --steps 20 --seed 5 --out " + out.string());
-  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.exit_code, 4);
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   EXPECT_EQ(test::slurp(out / "steps.csv"), steps);
   ASSERT_EQ(mrtt("simulate --steps 20 --seed 5 --force --out " + out.string()).exit_code, 0);
@@ -286,6 +311,13 @@ TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
 TEST_F(Cli, SimulateStopsCleanlyOnSigintAndKeepsTheStepsDone) {
   // A run far too long to finish; SIGINT after a second. The shell waits for it and reports its status.
   const fs::path out = dir_ / "run";
+TEST_F(Cli, SimulateTakesAFileOfAShippedScenariosNameOverTheShippedOne) {
+  write("failures", "name: mine\nrobots: {count: 2}\ntargets: [{motion: random_walk, position: [5, 5]}]\n");
+  const CommandResult run = mrtt("simulate failures --steps 2 --out " + (dir_ / "run").string(), dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(json::parse(test::slurp(dir_ / "run" / "summary.json"))["scenario_name"], "mine");
+}
+
   const std::string command = "sh -c '" + std::string(MRTT_CLI) + " simulate large --steps 1000000 --max-memory 1T --out " +
                               out.string() + " 2>" + (dir_ / "stderr").string() + " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
   const int status = std::system(command.c_str());

@@ -27,10 +27,11 @@ TEST(Exhaustive, RefusesOversizedInstancesWithTheCount) {
   try {
     exhaustive(table, 1000);
     FAIL() << "expected a refusal";
-  } catch (const InvalidInput& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("3.63e+05 feasible assignments"), std::string::npos) << message;
-    EXPECT_NE(message.find("optimal"), std::string::npos) << message;
+  } catch (const LimitExceeded& e) {
+    EXPECT_EQ(std::string(e.what()), "exhaustive: 3.63e+05 feasible assignments, above the limit of 1e+03");
+    EXPECT_EQ(e.kind(), Limit::assignments);
+    EXPECT_EQ(e.needed(), count_assignments(9, 9, 1));
+    EXPECT_EQ(e.limit(), 1000.0);
   }
   EXPECT_NO_THROW(exhaustive(table, 4e5));
 }

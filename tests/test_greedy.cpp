@@ -82,23 +82,40 @@ TEST(Greedy, SameChoicesAsThePapersRoundByRoundAlgorithm) {
   }
 }
 
-TEST(Greedy, TiesGoToTheLowerTeamThenTarget) {
+/// A table of single robots (team t = robot t) with w(t, j) = quality[t · M + j].
+QualityTable single_robot_table(int robots, int targets, std::vector<double> quality) {
   QualityTable table;
   table.team_size = 1;
-  table.num_robots = 3;
-  table.num_targets = 2;
-  table.members = {0, 1, 2};
-  table.quality = {1.0, 1.0, 1.0, 1.0, 2.0, 0.5};
-  table.best_actions.assign(6, 0);
-  const Assignment a = greedy(table);
-  // (2, 0) is largest; of the equal cells left, (0, 1) has the lowest team index.
-  ASSERT_EQ(a.teams.size(), 2u);
-  EXPECT_EQ(a.teams[0].target, 0);
-  EXPECT_EQ(a.teams[0].robots, std::vector{2});
-  EXPECT_EQ(a.teams[1].target, 1);
-  EXPECT_EQ(a.teams[1].robots, std::vector{0});
-  EXPECT_EQ(a.idle_robots, std::vector{1});
-  EXPECT_DOUBLE_EQ(a.value, 3.0);
+  table.num_robots = robots;
+  table.num_targets = targets;
+  for (int r = 0; r < robots; ++r) table.members.push_back(r);
+  table.quality = std::move(quality);
+  table.best_actions.assign(table.quality.size(), 0);
+  return table;
+}
+
+/// The robot each target got, -1 when uncovered.
+std::vector<int> robot_of_target(const Assignment& a, int targets) {
+  std::vector<int> robot(static_cast<std::size_t>(targets), -1);
+  for (const TeamAssignment& t : a.teams) robot[static_cast<std::size_t>(t.target)] = t.robots.front();
+  return robot;
+}
+
+TEST(Greedy, TiesGoToTheLowerTeamThenTarget) {
+  // Within a target: (2, 0) is largest; of the equal cells left for target 1, robot 0's is first.
+  const Assignment within = greedy(single_robot_table(3, 2, {1.0, 1.0, 1.0, 1.0, 2.0, 0.5}));
+  EXPECT_EQ(robot_of_target(within, 2), (std::vector{2, 0}));
+  EXPECT_EQ(within.idle_robots, std::vector{1});
+  EXPECT_DOUBLE_EQ(within.value, 3.0);
+
+  // Between targets, same team: robot 0 is worth 2 to both; the lower target takes it.
+  EXPECT_EQ(robot_of_target(greedy(single_robot_table(2, 2, {2.0, 2.0, 1.0, 1.0})), 2), (std::vector{0, 1}));
+
+  // Between targets, different teams: (0, 1) and (1, 0) tie at 3; the lower team comes first,
+  // so target 1 takes robot 0, and target 0 then robot 1 (its tie with robot 2 again by team).
+  // Target first would give target 0 robot 1 and target 1 robot 2.
+  EXPECT_EQ(robot_of_target(greedy(single_robot_table(3, 2, {1.0, 3.0, 3.0, 1.0, 3.0, 3.0})), 2),
+            (std::vector{1, 0}));
 }
 
 TEST(Greedy, FewerRobotsThanTeamsLeavesTargetsUncovered) {

@@ -10,10 +10,11 @@
 #include <limits>
 #include <numeric>
 #include <random>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "mrtt/error.hpp"
 
 namespace mrtt {
 namespace {
@@ -117,7 +118,7 @@ void expect_matches_brute_force(std::uint64_t seed, int cases, Draw&& draw, doub
 std::string error_message(const Matrix& m) {
   try {
     solve(m, Sense::minimize);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InvalidInput& e) {
     return e.what();
   }
   return "no exception";
@@ -218,9 +219,9 @@ TEST(Lsap, RejectsEntriesThatCouldOverflowThePotentials) {
 
 TEST(Lsap, RejectsSizeMismatch) {
   const std::vector<double> five(5, 1.0);
-  EXPECT_THROW(solve_linear_assignment(five, 2, 3), std::invalid_argument);
-  EXPECT_THROW(solve_linear_assignment(five, 0, 5), std::invalid_argument);
-  EXPECT_THROW(solve_linear_assignment(five, -1, -5), std::invalid_argument);
+  EXPECT_THROW(solve_linear_assignment(five, 2, 3), InvalidInput);
+  EXPECT_THROW(solve_linear_assignment(five, 0, 5), InvalidInput);
+  EXPECT_THROW(solve_linear_assignment(five, -1, -5), InvalidInput);
   EXPECT_NO_THROW(solve_linear_assignment(five, 5, 1));
 }
 

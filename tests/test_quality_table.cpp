@@ -125,8 +125,12 @@ TEST(QualityTable, RefusesTablesAboveTheMemoryLimit) {
   try {
     build_quality_table(instance, {.max_bytes = 1 << 20});
     FAIL() << "expected a refusal";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("needs 2 MiB, above the limit of 1 MiB"), std::string::npos) << e.what();
+  } catch (const LimitExceeded& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "the quality table for 40 robots in teams of 3 and 10 targets needs 2 MiB, above the limit of 1 MiB");
+    EXPECT_EQ(e.kind(), Limit::memory_bytes);
+    EXPECT_EQ(e.needed(), static_cast<double>(quality_table_bytes(40, 10, 3)));
+    EXPECT_EQ(e.limit(), static_cast<double>(1 << 20));
   }
   EXPECT_GT(quality_table_bytes(40, 10, 3), std::size_t{1} << 20);
 }

@@ -51,5 +51,19 @@ TEST(RandomInstance, RejectsImpossibleRequests) {
   EXPECT_THROW(random_instance({.robots = 4, .targets = 1, .team_size = 1, .world = 0}), InvalidInput);
 }
 
+TEST(RandomInstance, SensorChoiceSpellings) {
+  EXPECT_EQ(parse_sensor_choice("default", "sensor"), std::vector<SensorKind>{});
+  EXPECT_EQ(parse_sensor_choice("mixed", "sensor"),
+            (std::vector{SensorKind::range, SensorKind::bearing, SensorKind::range_bearing}));
+  EXPECT_EQ(parse_sensor_choice("bearing", "sensor"), std::vector{SensorKind::bearing});
+  try {
+    parse_sensor_choice("sonar", "--sensor");
+    FAIL();
+  } catch (const InvalidInput& error) {
+    EXPECT_EQ(error.where(), "--sensor");
+    EXPECT_NE(error.problem().find("\"sonar\""), std::string::npos) << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -1,8 +1,11 @@
 // Golden values from shared/reference, computed by an independent implementation.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 
 #include "mrtt/assign/bounds.hpp"
 #include "mrtt/assign/greedy.hpp"
@@ -20,7 +23,27 @@ nlohmann::json expected_values() {
 
 double relative_tolerance(double value) { return 1e-9 * std::max(1.0, std::abs(value)); }
 
-TEST(Reference, CoversEveryInstance) { EXPECT_GE(expected_values().size(), 10u); }
+// Every instance file in the directory has its expectations, each listed instance exists and
+// parses, and each entry carries every value the tests below compare, so that none of them can
+// pass by skipping an instance.
+TEST(Reference, EveryInstanceFileHasEveryExpectedValue) {
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(MRTT_REFERENCE_DIR)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".json" && name != "expected.json" && name != "models.json") files.insert(name);
+  }
+  std::set<std::string> listed;
+  for (const auto& entry : expected_values()) {
+    const std::string name = entry.at("instance").get<std::string>();
+    EXPECT_TRUE(listed.insert(name).second) << name << " listed twice";
+    EXPECT_NO_THROW(read_instance_json(std::string(MRTT_REFERENCE_DIR "/") + name)) << name;
+    for (const char* value : {"greedy", "optimal", "lp-bound"})
+      EXPECT_TRUE(entry.at("expected").contains(value)) << name << " has no " << value;
+    EXPECT_FALSE(entry.at("probes").empty()) << name;
+  }
+  EXPECT_EQ(listed, files);
+  EXPECT_GE(files.size(), 10u);
+}
 
 TEST(Reference, ProbeQualities) {
   for (const auto& entry : expected_values()) {

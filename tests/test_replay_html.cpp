@@ -14,6 +14,7 @@
 #include <regex>
 #include <string>
 
+#include "mrtt/estimation/confidence_ellipse.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -99,6 +100,7 @@ TEST(ReplayHtml, DataHasOneFramePerStepWithEveryRobotAndTarget) {
   EXPECT_EQ(data["team_size"], 2);
   EXPECT_DOUBLE_EQ(data["dt"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(data["trail_seconds"].get<double>(), 5.0);
+  EXPECT_EQ(data["ellipse_chi_square"].get<double>(), chi_square_95_2dof);  // the page draws what the figures do
   EXPECT_EQ(data["statuses"], json::parse(R"(["assigned", "idle", "failed"])"));
   ASSERT_EQ(data["steps"].size(), result.steps.size());
   ASSERT_EQ(data["trace"].size(), result.steps.size());

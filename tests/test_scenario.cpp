@@ -177,8 +177,9 @@ TEST(Scenario, LoadScenarioReportsAMissingFile) {
   try {
     load_scenario("/nonexistent/scenario.yaml");
     FAIL();
-  } catch (const InvalidInput& error) {
-    EXPECT_NE(std::string(error.what()).find("/nonexistent/scenario.yaml: cannot open file"), std::string::npos);
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()), "/nonexistent/scenario.yaml: no such file");
+    EXPECT_EQ(error.code(), std::errc::no_such_file_or_directory);
   }
 }
 

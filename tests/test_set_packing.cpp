@@ -6,11 +6,13 @@
 #include <bit>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <random>
 #include <span>
-#include <stdexcept>
 #include <vector>
+
+#include "mrtt/error.hpp"
 
 namespace {
 
@@ -144,7 +146,7 @@ TEST(SetPacking, MatchesBruteForceOnRandomProblems) {
                                       << " teams=" << in.teams());
     const std::optional<double> best = brute_force(in);
     if (!best) {
-      EXPECT_THROW(mrtt::solve_set_packing(in.problem()), std::runtime_error);
+      EXPECT_THROW(mrtt::solve_set_packing(in.problem()), mrtt::InvalidInput);
       continue;
     }
     const SetPackingSolution s = mrtt::solve_set_packing(in.problem());
@@ -284,10 +286,10 @@ TEST(SetPacking, NothingToAssign) {
   EXPECT_EQ(s.value, 0.0);
   EXPECT_TRUE(s.proven_optimal);
   EXPECT_EQ(mrtt::set_packing_lp_bound({3, 0, 2, members, {}}), 0.0);
-  // Robots exist but no team was offered.
-  EXPECT_THROW(mrtt::solve_set_packing({2, 2, 2, {}, {}}), std::runtime_error);
+  // Robots exist but no team was offered: the input has no packing, not the solver's failure.
+  EXPECT_THROW(mrtt::solve_set_packing({2, 2, 2, {}, {}}), mrtt::InvalidInput);
   // Two targets need two disjoint teams, only one team exists.
-  EXPECT_THROW(mrtt::solve_set_packing({4, 2, 2, members, weight}), std::runtime_error);
+  EXPECT_THROW(mrtt::solve_set_packing({4, 2, 2, members, weight}), mrtt::InvalidInput);
 }
 
 TEST(SetPacking, InvalidInputThrows) {
@@ -295,26 +297,32 @@ TEST(SetPacking, InvalidInputThrows) {
   const std::vector<double> weight = {1.0, 2.0, 3.0, 4.0};
   const auto solve = [](const SetPackingProblem& p) { return mrtt::solve_set_packing(p); };
   EXPECT_NO_THROW(solve({3, 2, 2, members, weight}));
-  EXPECT_THROW(solve({3, 2, 0, members, weight}), std::invalid_argument);
-  EXPECT_THROW(solve({-1, 2, 2, members, weight}), std::invalid_argument);
-  EXPECT_THROW(solve({3, 2, 3, members, weight}), std::invalid_argument);  // 4 % 3 != 0
-  EXPECT_THROW(solve({3, 3, 2, members, weight}), std::invalid_argument);  // weight size
-  EXPECT_THROW(solve({2, 2, 2, members, weight}), std::invalid_argument);  // robot 2 ≥ N
+  EXPECT_THROW(solve({3, 2, 0, members, weight}), mrtt::InvalidInput);
+  EXPECT_THROW(solve({-1, 2, 2, members, weight}), mrtt::InvalidInput);
+  EXPECT_THROW(solve({3, 2, 3, members, weight}), mrtt::InvalidInput);  // 4 % 3 != 0
+  EXPECT_THROW(solve({3, 3, 2, members, weight}), mrtt::InvalidInput);  // weight size
+  EXPECT_THROW(solve({2, 2, 2, members, weight}), mrtt::InvalidInput);  // robot 2 ≥ N
   const std::vector<int> negative = {0, -1, 1, 2};
-  EXPECT_THROW(solve({3, 2, 2, negative, weight}), std::invalid_argument);
+  EXPECT_THROW(solve({3, 2, 2, negative, weight}), mrtt::InvalidInput);
   const std::vector<int> repeated = {0, 0, 1, 2};
-  EXPECT_THROW(solve({3, 2, 2, repeated, weight}), std::invalid_argument);
+  EXPECT_THROW(solve({3, 2, 2, repeated, weight}), mrtt::InvalidInput);
   const std::vector<double> nan = {1.0, NAN, 3.0, 4.0};
-  EXPECT_THROW(solve({3, 2, 2, members, nan}), std::invalid_argument);
-  EXPECT_THROW(mrtt::set_packing_lp_bound({3, 3, 2, members, weight}), std::invalid_argument);
+  EXPECT_THROW(solve({3, 2, 2, members, nan}), mrtt::InvalidInput);
+  EXPECT_THROW(mrtt::set_packing_lp_bound({3, 3, 2, members, weight}), mrtt::InvalidInput);
   mrtt::SetPackingOptions options;
   options.threads = 0;
   EXPECT_THROW(mrtt::solve_set_packing({3, 2, 2, members, weight}, options),
-               std::invalid_argument);
-  options = {};
-  options.time_limit_seconds = -1.0;
-  EXPECT_THROW(mrtt::solve_set_packing({3, 2, 2, members, weight}, options),
-               std::invalid_argument);
+               mrtt::InvalidInput);
+  for (const double seconds : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN()}) {  // none means no limit; a given one must be > 0
+    options = {};
+    options.time_limit_seconds = seconds;
+    try {
+      mrtt::solve_set_packing({3, 2, 2, members, weight}, options);
+      ADD_FAILURE() << "accepted a time limit of " << seconds;
+    } catch (const mrtt::InvalidInput& error) {
+      EXPECT_EQ(error.where(), "time_limit_seconds");
+    }
+  }
 }
 
 }  // namespace

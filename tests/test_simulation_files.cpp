@@ -144,8 +144,9 @@ TEST(SimulationFiles, RefusesANonEmptyDirectoryAndWithOverwriteReplacesOnlyItsOw
   try {
     write_simulation_files(result, dir.path, false);
     ADD_FAILURE() << "wrote into a non-empty directory";
-  } catch (const InvalidInput& error) {
-    EXPECT_NE(std::string(error.what()).find("--force"), std::string::npos) << error.what();
+  } catch (const IoError& error) {
+    EXPECT_EQ(error.code(), std::errc::file_exists) << error.what();
+    EXPECT_EQ(error.path(), dir.path.string());
   }
   EXPECT_EQ(read(dir.path / "steps.csv"), "old");
   write_simulation_files(result, dir.path, true);
@@ -157,7 +158,7 @@ TEST(SimulationFiles, RefusesAFileWhereTheDirectoryShouldBe) {
   const TempDir dir;
   fs::create_directories(dir.path);
   std::ofstream(dir.path / "out") << "a file";
-  EXPECT_THROW(write_simulation_files(short_run(1), dir.path / "out", true), InvalidInput);
+  EXPECT_THROW(write_simulation_files(short_run(1), dir.path / "out", true), IoError);
   EXPECT_EQ(read(dir.path / "out"), "a file");
 }
 

@@ -269,9 +269,12 @@ TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
   try {
     simulate(s, {.max_memory_bytes = estimate - 1});
     ADD_FAILURE() << "ran above the limit";
-  } catch (const InvalidInput& error) {
+  } catch (const LimitExceeded& error) {
     EXPECT_NE(std::string(error.what()).find("40 steps of 50 robots and 25 targets need about"), std::string::npos)
         << error.what();
+    EXPECT_EQ(error.kind(), Limit::memory_bytes);
+    EXPECT_EQ(error.needed(), static_cast<double>(estimate));
+    EXPECT_EQ(error.limit(), static_cast<double>(estimate - 1));
   }
   EXPECT_GT(simulation_bytes(shipped("large", {.steps = 80})), estimate) << "grows with the steps";
 }

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "mrtt/assign/exhaustive.hpp"
+#include "mrtt/error.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -42,11 +46,52 @@ TEST(Solve, SolveAllSkipsWhatDoesNotFit) {
   const auto exhaustive = std::find_if(runs.begin(), runs.end(), [](const auto& r) { return r.algorithm == Algorithm::exhaustive; });
   ASSERT_NE(exhaustive, runs.end());
   EXPECT_FALSE(exhaustive->result);
-  EXPECT_NE(exhaustive->skipped.find("max-combinations"), std::string::npos);
+  EXPECT_NE(exhaustive->skipped.find("above the limit of 10"), std::string::npos) << exhaustive->skipped;
+  EXPECT_EQ(exhaustive->skipped.find("--"), std::string::npos) << "names a CLI flag: " << exhaustive->skipped;
   for (const AlgorithmRun& run : runs)
     if (run.algorithm != Algorithm::exhaustive) {
       EXPECT_TRUE(run.result);
     }
+}
+
+TEST(Solve, ExhaustiveRefusesWithTheNumbersOfTheLimit) {
+  std::mt19937_64 rng(83);
+  const Instance instance = test::random_test_instance(rng, 6, 3, 2);
+  try {
+    solve(instance, {.algorithm = Algorithm::exhaustive, .max_combinations = 10});
+    FAIL() << "exhaustive ran above its limit";
+  } catch (const LimitExceeded& refusal) {
+    EXPECT_EQ(refusal.kind(), Limit::assignments);
+    EXPECT_EQ(refusal.needed(), count_assignments(6, 3, 2));
+    EXPECT_EQ(refusal.limit(), 10.0);
+  }
+}
+
+// Only refusals are skipped: an invalid option is an error of the whole call.
+TEST(Solve, SolveAllReportsInvalidOptionsInsteadOfSkipping) {
+  std::mt19937_64 rng(84);
+  const Instance instance = test::random_test_instance(rng, 6, 3, 2);
+  EXPECT_THROW(solve_all(instance, {.time_limit_seconds = 0.0}), InvalidInput);
+  EXPECT_THROW(solve_all(instance, {.threads = 0}), InvalidInput);
+}
+
+// One meaning everywhere: no time limit is "none"; a given one must be positive.
+TEST(Solve, TimeLimitMustBePositiveWhenGiven) {
+  std::mt19937_64 rng(85);
+  const Instance instance = test::random_test_instance(rng, 6, 3, 2);
+  for (const double seconds : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
+    for (const Algorithm algorithm : {Algorithm::optimal, Algorithm::greedy}) {
+      try {
+        solve(instance, {.algorithm = algorithm, .time_limit_seconds = seconds});
+        ADD_FAILURE() << to_string(algorithm) << " accepted a time limit of " << seconds;
+      } catch (const InvalidInput& error) {
+        EXPECT_EQ(error.where(), "time_limit_seconds");
+      }
+    }
+  const Assignment unlimited = solve(instance, {.algorithm = Algorithm::optimal});
+  EXPECT_TRUE(unlimited.proven_optimal.value_or(false));
+  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .time_limit_seconds = 60.0}).value, unlimited.value,
+              1e-9);
 }
 
 }  // namespace

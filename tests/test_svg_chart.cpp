@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <locale>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -184,9 +185,20 @@ TEST(SvgChart, EscapesText) {
   EXPECT_EQ(xml_problem(svg), "");
 }
 
-TEST(SvgChart, SameChartGivesIdenticalOutput) {
-  EXPECT_EQ(render_svg(sample_chart()), render_svg(sample_chart()));
-  EXPECT_NE(render_svg(sample_chart()), render_svg(LineChart{}));
+/// A locale that writes 1234.5 as "1.234,5", as German users' processes do.
+struct CommaDecimals : std::numpunct<char> {
+  char do_decimal_point() const override { return ','; }
+  char do_thousands_sep() const override { return '.'; }
+  std::string do_grouping() const override { return "\3"; }
+};
+
+// Streams take the global locale: a number written through one would change with the user's.
+TEST(SvgChart, OutputDoesNotDependOnTheGlobalLocale) {
+  const std::string classic = render_svg(sample_chart());
+  const std::locale saved = std::locale::global(std::locale(std::locale::classic(), new CommaDecimals));
+  const std::string commas = render_svg(sample_chart());
+  std::locale::global(saved);
+  EXPECT_EQ(commas, classic);
 }
 
 TEST(SvgChart, MarkersInsidePlotAreaAndMonotoneInX) {

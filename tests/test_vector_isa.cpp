@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+
 #include "mrtt/assign/bounds.hpp"
 #include "mrtt/error.hpp"
 #include "test_support.hpp"
@@ -15,12 +22,26 @@ struct IsaGuard {
   ~IsaGuard() { set_vector_isa(saved); }
 };
 
-TEST(VectorIsa, StartsWithTheWidestSupportedAndRefusesWhatTheProcessorLacks) {
+/// The processor's feature flags as the kernel reports them (the first "flags" line of
+/// /proc/cpuinfo): a second opinion on what the CPUID checks in supported() find.
+std::optional<std::set<std::string>> cpu_flags() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.starts_with("flags")) {
+      std::istringstream words(line.substr(line.find(':') + 1));
+      return std::set<std::string>{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    }
+  return std::nullopt;
+}
+
+TEST(VectorIsa, StartsWithTheWidestTheProcessorReportsAndRefusesWhatItLacks) {
   EXPECT_TRUE(supported(VectorIsa::portable));
-  const VectorIsa widest = supported(VectorIsa::avx512) ? VectorIsa::avx512
-                           : supported(VectorIsa::avx2)   ? VectorIsa::avx2
-                                                          : VectorIsa::portable;
-  EXPECT_EQ(vector_isa(), widest);
+  const std::optional<std::set<std::string>> flags = cpu_flags();
+  if (!flags) GTEST_SKIP() << "no /proc/cpuinfo flags to compare with";
+  const bool avx2 = flags->contains("avx2"), avx512 = flags->contains("avx512f");
+  EXPECT_EQ(supported(VectorIsa::avx2), avx2);
+  EXPECT_EQ(supported(VectorIsa::avx512), avx512);
+  EXPECT_EQ(vector_isa(), avx512 ? VectorIsa::avx512 : avx2 ? VectorIsa::avx2 : VectorIsa::portable);
   EXPECT_EQ(to_string(VectorIsa::portable), "portable");
   EXPECT_EQ(to_string(VectorIsa::avx2), "avx2");
   EXPECT_EQ(to_string(VectorIsa::avx512), "avx512");
@@ -29,7 +50,7 @@ TEST(VectorIsa, StartsWithTheWidestSupportedAndRefusesWhatTheProcessorLacks) {
   EXPECT_EQ(vector_isa(), VectorIsa::portable);
   for (VectorIsa isa : {VectorIsa::avx2, VectorIsa::avx512})
     if (!supported(isa)) {
-      EXPECT_THROW(set_vector_isa(isa), InvalidInput);
+      EXPECT_THROW(set_vector_isa(isa), Unsupported);
     }
 }
 

@@ -3,11 +3,11 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
-#include <vector>
 
+#include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
-#include "mrtt/model/sensor.hpp"
 
 namespace mrtt::cli {
 
@@ -23,9 +23,6 @@ Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
 Subcommand add_simulate_command(CLI::App& app);
 
-/// --sensor: "default" (empty: by team size), "mixed", or one sensor kind.
-std::vector<SensorKind> sensor_choice(const std::string& name);
-
 /// --max-memory SIZE (e.g. 4G): registered with the text kept, parsed when the command runs so
 /// that a bad value is reported like any other bad input.
 inline void add_max_memory_option(CLI::App* command, std::string& text) {
@@ -38,9 +35,24 @@ inline std::size_t max_memory_bytes(const std::string& text) {
   return text.empty() ? 0 : parse_bytes(text, "--max-memory");
 }
 
-/// Exit codes shared by every subcommand.
+/// --time-limit SECONDS: absent means no limit, as in the library; 0 or less is refused here
+/// so that the message names the flag.
+inline void add_time_limit_option(CLI::App* command, std::optional<double>& seconds, const std::string& what) {
+  command->add_option("--time-limit", seconds, "Seconds " + what + " (n >= 2), > 0; default: until proven optimal");
+}
+
+inline std::optional<double> time_limit_seconds(std::optional<double> seconds) {
+  if (seconds && !(*seconds > 0.0))
+    throw InvalidInput("--time-limit", "must be positive seconds; leave it out for no limit");
+  return seconds;
+}
+
+/// Exit codes shared by every subcommand (docs/robustness.md lists them): one per error class.
 inline constexpr int exit_ok = 0;
-inline constexpr int exit_failure = 1;
-inline constexpr int exit_bad_input = 2;
+inline constexpr int exit_failure = 1;         ///< SolverError or any other failure
+inline constexpr int exit_bad_input = 2;       ///< InvalidInput, and options CLI11 rejects
+inline constexpr int exit_limit_exceeded = 3;  ///< LimitExceeded: refused above a limit
+inline constexpr int exit_io_error = 4;        ///< IoError: a file cannot be read or written, or exists
+inline constexpr int exit_unsupported = 5;     ///< Unsupported: this machine cannot do it
 
 }  // namespace mrtt::cli

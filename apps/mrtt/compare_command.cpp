@@ -20,7 +20,7 @@ struct CompareArguments {
   std::string sensor = "default";
   std::string shard = "0/1";
   std::string out;
-  double time_limit = 0.0;
+  std::optional<double> time_limit;
   std::string max_memory;
   bool force = false;
   CompareOptions options;
@@ -82,9 +82,9 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
   if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
-  options.sensors = sensor_choice(args.sensor);
+  options.sensors = parse_sensor_choice(args.sensor, "--sensor");
   options.shard = parse_shard(args.shard);
-  if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
+  options.time_limit_seconds = time_limit_seconds(args.time_limit);
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
 
   const auto start = std::chrono::steady_clock::now();
@@ -132,8 +132,7 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--max-combinations", o.max_combinations, "exhaustive is skipped above this many assignments")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--time-limit", args->time_limit, "Seconds per optimal MILP (n >= 2); 0: until proven")
-      ->check(CLI::NonNegativeNumber);
+  add_time_limit_option(command, args->time_limit, "per optimal MILP");
   command->add_option("--out", args->out, "Output directory")->required();
   add_max_memory_option(command, args->max_memory);
   command->add_flag("--force", args->force, "Overwrite existing output files");

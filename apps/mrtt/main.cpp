@@ -4,6 +4,31 @@
 #include "mrtt/error.hpp"
 #include "mrtt/quality/vector_isa.hpp"
 
+namespace {
+
+/// The library words no remedy; this is the CLI's, in its flags.
+std::string remedy(const mrtt::LimitExceeded& refusal) {
+  switch (refusal.kind()) {
+    case mrtt::Limit::memory_bytes: return "raise the limit with --max-memory";
+    case mrtt::Limit::assignments: return "raise the limit with --max-combinations, or use --algorithm optimal";
+  }
+  return "";
+}
+
+int report(const std::string& message, int exit_code) {
+  std::cerr << "mrtt: error: " << message << '\n';
+  return exit_code;
+}
+
+/// A command's exit code, unless its output did not all reach stdout: a closed pipe whose SIGPIPE
+/// is ignored (by default SIGPIPE ends the process, as it does every tool), or a full disk.
+int flushed(int exit_code) {
+  if (std::cout.flush()) return exit_code;
+  return report("standard output: could not write all of the output", mrtt::cli::exit_io_error);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace mrtt::cli;
   CLI::App app{"mrtt: assign robots with actions to track targets"};
@@ -22,13 +47,18 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Subcommand& subcommand : subcommands)
-      if (subcommand.app->parsed()) return subcommand.run();
+      if (subcommand.app->parsed()) return flushed(subcommand.run());
   } catch (const mrtt::InvalidInput& e) {
-    std::cerr << "mrtt: error: " << e.what() << '\n';
-    return exit_bad_input;
-  } catch (const std::exception& e) {
-    std::cerr << "mrtt: error: " << e.what() << '\n';
-    return exit_failure;
+    return report(e.what(), exit_bad_input);
+  } catch (const mrtt::LimitExceeded& e) {
+    return report(std::string(e.what()) + "; " + remedy(e), exit_limit_exceeded);
+  } catch (const mrtt::IoError& e) {
+    const bool exists = e.code() == std::errc::file_exists;
+    return report(std::string(e.what()) + (exists ? " (use --force to overwrite)" : ""), exit_io_error);
+  } catch (const mrtt::Unsupported& e) {
+    return report(e.what(), exit_unsupported);
+  } catch (const std::exception& e) {  // SolverError, and anything unforeseen
+    return report(e.what(), exit_failure);
   }
   return exit_failure;
 }

@@ -2,7 +2,6 @@
 
 #include "commands.hpp"
 #include "mrtt/problem/random_instance.hpp"
-#include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/output_file.hpp"
 
@@ -18,7 +17,7 @@ struct RandomInstanceArguments {
 };
 
 int run_random_instance(RandomInstanceArguments& args) {
-  args.options.sensors = sensor_choice(args.sensor);
+  args.options.sensors = parse_sensor_choice(args.sensor, "--sensor");
   const std::string json = instance_to_json(random_instance(args.options));
   if (args.output.empty() || args.output == "-")
     std::cout << json;
@@ -28,13 +27,6 @@ int run_random_instance(RandomInstanceArguments& args) {
 }
 
 }  // namespace
-
-std::vector<SensorKind> sensor_choice(const std::string& name) {
-  if (name == "default") return {};
-  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
-  if (const auto kind = parse_sensor_kind(name)) return {*kind};
-  throw InvalidInput("--sensor", "unknown sensor \"" + name + "\"");
-}
 
 Subcommand add_random_instance_command(CLI::App& app) {
   auto args = std::make_shared<RandomInstanceArguments>();

@@ -1,8 +1,10 @@
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "commands.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/report/simulation_files.hpp"
 #include "mrtt/sim/simulator.hpp"
@@ -34,11 +36,40 @@ std::string shipped_scenarios() {
   return names;
 }
 
-/// A file path, or the name of a shipped scenario when no such file exists.
-Scenario read_scenario(const SimulateArguments& args, const ScenarioOverrides& overrides) {
-  if (std::filesystem::exists(args.scenario)) return load_scenario(args.scenario, overrides);
-  if (const auto yaml = builtin_scenario(args.scenario)) return parse_scenario(*yaml, args.scenario, overrides);
-  throw InvalidInput(args.scenario, "no such file, and not a shipped scenario (" + shipped_scenarios() + ")");
+/// True when `path` holds a valid instance: given to simulate by mistake, it is named as one.
+bool is_instance_file(const std::string& path) {
+  try {
+    read_instance_json(path);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+/// Refuses, before a long run, an output directory that cannot be made because a file stands
+/// where one of its parents should be. Creating it now would leave it behind after a refusal.
+void require_creatable(const std::filesystem::path& dir) {
+  for (std::filesystem::path parent = dir; !parent.empty(); parent = parent.parent_path()) {
+    if (std::filesystem::exists(parent)) {
+      if (!std::filesystem::is_directory(parent))
+        throw IoError(dir.string(), "cannot create directory: " + parent.string() + " is not a directory",
+                      std::make_error_code(std::errc::not_a_directory));
+      return;
+    }
+    if (parent == parent.parent_path()) return;
+  }
+}
+
+/// resolve_scenario, naming an instance file given by mistake as one.
+Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides) {
+  try {
+    return resolve_scenario(name_or_path, overrides);
+  } catch (const InvalidInput&) {
+    if (is_instance_file(name_or_path))
+      throw InvalidInput(name_or_path, "an instance (one planning step), not a scenario; assign it with `mrtt solve " +
+                                           name_or_path + "`");
+    throw;
+  }
 }
 
 int run_simulate(const SimulateArguments& args) {
@@ -48,12 +79,13 @@ int run_simulate(const SimulateArguments& args) {
     overrides.algorithm = parse_algorithm(args.algorithm);
     if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
   }
-  const Scenario scenario = read_scenario(args, overrides);
+  const Scenario scenario = read_scenario(args.scenario, overrides);
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
   // Refuse before simulating, so a long run is not lost to an occupied directory.
   if (!args.force && std::filesystem::exists(out) &&
       (!std::filesystem::is_directory(out) || !std::filesystem::is_empty(out)))
-    throw InvalidInput(out.string(), "exists and is not an empty directory (use --force to replace the outputs in it)");
+    throw IoError(out.string(), "exists and is not an empty directory", std::make_error_code(std::errc::file_exists));
+  require_creatable(out);
 
   const InterruptWatcher interrupt;
   SimulationResult result;
@@ -87,12 +119,14 @@ int run_simulate(const SimulateArguments& args) {
 Subcommand add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArguments>();
   CLI::App* command = app.add_subcommand("simulate", "Closed-loop tracking simulation of a scenario (the paper's Figs. 4-7)");
-  command->add_option("scenario", args->scenario, "Scenario file (YAML, see docs/simulation.md) or a shipped one: " + shipped_scenarios())
+  command->add_option("scenario", args->scenario, "Scenario file (YAML, see docs/simulation.md), or when no such file exists a shipped one: " +
+                                                    shipped_scenarios())
       ->capture_default_str();
   command->add_option("--out", args->out, "Output directory (default out/simulate/<scenario name>)");
   command->add_option("--algorithm", args->algorithm, "Overrides tracker.algorithm: greedy, optimal, exhaustive or random");
   command->add_option("--seed", args->seed, "Overrides the scenario's seed");
-  command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")->check(CLI::NonNegativeNumber);
+  command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   command->add_option("--threads", args->threads, "Threads for the quality table (results do not depend on it)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();

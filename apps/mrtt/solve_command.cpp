@@ -18,7 +18,7 @@ struct SolveArguments {
   std::string algorithm = "greedy";
   std::string format = "text";
   SolveOptions options;
-  double time_limit = 0.0;  ///< 0: none
+  std::optional<double> time_limit;
   std::string max_memory;
 };
 
@@ -30,7 +30,7 @@ Instance load_instance(const std::string& path) {
 
 int run_solve(SolveArguments& args) {
   SolveOptions& options = args.options;
-  if (args.time_limit > 0.0) options.time_limit_seconds = args.time_limit;
+  options.time_limit_seconds = time_limit_seconds(args.time_limit);
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
   const Instance instance = load_instance(args.instance_path);
   if (args.algorithm == "all") {
@@ -70,9 +70,7 @@ Subcommand add_solve_command(CLI::App& app) {
   command->add_option("--threads", args->options.threads, "Worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  command->add_option("--time-limit", args->time_limit, "Seconds for the optimal MILP (n >= 2); 0: until proven")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_time_limit_option(command, args->time_limit, "for the optimal MILP");
   command->add_option("--max-combinations", args->options.max_combinations,
                       "exhaustive refuses instances with more feasible assignments")
       ->check(CLI::PositiveNumber)

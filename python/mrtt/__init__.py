@@ -3,7 +3,9 @@
 One planning step is an :class:`Instance`; :func:`solve` assigns teams of robots with actions
 to its targets, :func:`quality_table` gives the underlying w(S, j) as numpy arrays,
 :func:`simulate` runs the closed tracking loop and :func:`compare` the paper's Monte-Carlo
-comparison. Bad input raises ValueError with the message the ``mrtt`` CLI prints.
+comparison. Bad input raises ValueError with the message the ``mrtt`` CLI prints; a request
+above a limit raises :class:`LimitExceeded` (a ValueError), a file that cannot be read or
+written OSError (FileNotFoundError, FileExistsError, ...), a solver failure :class:`SolverError`.
 """
 
 from __future__ import annotations
@@ -24,9 +26,11 @@ except ImportError as missing:
 
 from ._mrtt import (
     Instance,
+    LimitExceeded,
     QualityTable,
     Result,
     Simulation,
+    SolverError,
     TeamAssignment,
     __version__,
     compare,
@@ -41,10 +45,12 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Instance",
+    "LimitExceeded",
     "QualityTable",
     "Result",
     "RobotStatus",
     "Simulation",
+    "SolverError",
     "TeamAssignment",
     "__version__",
     "compare",

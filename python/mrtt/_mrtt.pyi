@@ -13,6 +13,17 @@ __version__: str
 InstanceSource = Union["Instance", dict[str, Any], str, os.PathLike[str]]
 ScenarioSource = Union[dict[str, Any], str, os.PathLike[str]]
 SensorChoice = Union[str, Sequence[str]]
+MemorySize = Union[int, str, None]  # bytes, or a size such as "4G"; None: half the physical memory
+
+class LimitExceeded(ValueError):
+    """A request refused because it is larger than a limit allows; raise the limit or ask for less."""
+
+    keyword: str  # the keyword argument that raises the limit: "max_memory" or "max_combinations"
+    needed: float  # what the request needs, in bytes or assignments
+    limit: float  # the limit it was refused at
+
+class SolverError(RuntimeError):
+    """The MILP solver failed on valid input."""
 
 class Instance:
     """One planning step: robots with their sensors and actions, and the targets' estimates."""
@@ -87,6 +98,7 @@ def solve(
     time_limit: float | None = None,
     max_combinations: float = 1e9,
     seed: int = 1,
+    max_memory: MemorySize = None,
 ) -> Result: ...
 
 class QualityTable:
@@ -110,7 +122,7 @@ class QualityTable:
     def w(self) -> npt.NDArray[np.float64]:
         """(T, M), read-only."""
 
-def quality_table(instance: InstanceSource, *, threads: int = 1) -> QualityTable: ...
+def quality_table(instance: InstanceSource, *, threads: int = 1, max_memory: MemorySize = None) -> QualityTable: ...
 
 class Simulation:
     """A finished closed-loop run: T + 1 records, N robots, M targets."""
@@ -160,6 +172,7 @@ def simulate(
     steps: int | None = None,
     algorithm: str | None = None,
     threads: int = 1,
+    max_memory: MemorySize = None,
 ) -> Simulation: ...
 
 def compare(
@@ -175,6 +188,7 @@ def compare(
     shard: tuple[int, int] = (0, 1),
     max_combinations: float = 1e9,
     time_limit: float | None = None,
+    max_memory: MemorySize = None,
     out: str | os.PathLike[str] | None = None,
     force: bool = False,
 ) -> list[dict[str, Any]]: ...

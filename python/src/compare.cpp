@@ -69,7 +69,8 @@ void bind_compare(py::module_& m) {
       [](std::optional<std::string> preset, std::optional<int> team_size, std::optional<std::vector<int>> targets,
          std::optional<int> trials, std::optional<std::vector<std::string>> algorithms, py::handle sensor,
          std::uint64_t seed, int threads, std::pair<int, int> shard, double max_combinations,
-         std::optional<double> time_limit, std::optional<std::filesystem::path> out, bool force) {
+         std::optional<double> time_limit, py::handle max_memory, std::optional<std::filesystem::path> out,
+         bool force) {
         CompareOptions options = to_options({preset, team_size, std::move(targets), trials, std::move(algorithms)});
         options.sensors = to_sensors(sensor);
         options.seed = seed;
@@ -79,6 +80,7 @@ void bind_compare(py::module_& m) {
         options.time_limit_seconds = checked_time_limit(time_limit);
         std::vector<ComparisonRow> rows;
         {
+        options.max_memory_bytes = to_max_memory(max_memory);
           const py::gil_scoped_release release;
           rows = run_comparison(options);
           if (out) write_comparison(*out, {options, rows}, force);
@@ -87,8 +89,8 @@ void bind_compare(py::module_& m) {
       },
       py::kw_only(), "preset"_a = py::none(), "team_size"_a = py::none(), "targets"_a = py::none(),
       "trials"_a = py::none(), "algorithms"_a = py::none(), "sensor"_a = "default", "seed"_a = 1, "threads"_a = 1,
-      "shard"_a = std::pair{0, 1}, "max_combinations"_a = 1e9, "time_limit"_a = py::none(), "out"_a = py::none(),
-      "force"_a = false, R"doc(
+      "shard"_a = std::pair{0, 1}, "max_combinations"_a = 1e9, "time_limit"_a = py::none(),
+      "max_memory"_a = py::none(), "out"_a = py::none(), "force"_a = false, R"doc(
 The Monte-Carlo comparison of ``mrtt compare`` (the paper's Sec. V-C): for each target count M,
 ``trials`` random planning steps with N = team_size·M robots, every algorithm on each.
 
@@ -96,7 +98,9 @@ The Monte-Carlo comparison of ``mrtt compare`` (the paper's Sec. V-C): for each 
 ``targets`` (target counts, default 1..8), ``trials`` (default 10) and ``algorithms`` (names,
 default all) refine it. ``sensor`` as in random_instance; ``shard`` = (i, k) runs the trials
 with running index ≡ i (mod k); ``threads`` runs trials in parallel (results do not depend on
-it); ``time_limit`` bounds each optimal MILP. With ``out`` the CLI's files (results.csv,
+it); ``time_limit`` (seconds, > 0; None: until proven) bounds each optimal MILP; ``max_memory``
+(bytes or a size such as "4G"; None: half the physical memory) limits the quality tables the
+threads hold at once. With ``out`` the CLI's files (results.csv,
 summary.md, comparison.svg, comparison.json) are written there too (``force`` overwrites).
 
 Returns one dict per (M, trial, algorithm), in that order, with the columns of results.csv:

@@ -4,6 +4,8 @@
 
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
+#include "mrtt/memory_limit.hpp"
+#include "mrtt/problem/random_instance.hpp"
 
 namespace mrtt::python {
 
@@ -68,24 +70,30 @@ Algorithm to_algorithm(const std::string& name, const std::string& where) {
 }
 
 std::vector<SensorKind> to_sensors(py::handle choice) {
-  const auto kind = [](const std::string& name) {
-    if (const auto parsed = parse_sensor_kind(name)) return *parsed;
-    throw InvalidInput("sensor", std::string("unknown sensor \"") + name + "\" (range, bearing, range_bearing, mixed or default)");
-  };
-  if (!py::isinstance<py::str>(choice)) {
-    std::vector<SensorKind> kinds;
-    for (const py::handle name : choice) kinds.push_back(kind(name.cast<std::string>()));
-    return kinds;
+  if (py::isinstance<py::str>(choice)) return parse_sensor_choice(choice.cast<std::string>(), "sensor");
+  std::vector<SensorKind> kinds;
+  for (const py::handle item : choice) {
+    const std::string name = item.cast<std::string>();
+    const std::optional<SensorKind> kind = parse_sensor_kind(name);
+    if (!kind) throw InvalidInput("sensor", "unknown sensor \"" + name + "\" in the list (range, bearing or range_bearing)");
+    kinds.push_back(*kind);
   }
-  const std::string name = choice.cast<std::string>();
-  if (name == "default") return {};
-  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
-  return {kind(name)};
+  return kinds;
 }
 
 int checked_threads(int threads) {
   if (threads < 1) throw InvalidInput("threads", std::string("must be at least 1, got ") + std::to_string(threads));
   return threads;
+}
+
+std::size_t to_max_memory(py::handle limit) {
+  if (limit.is_none()) return 0;
+  if (py::isinstance<py::str>(limit)) return parse_bytes(limit.cast<std::string>(), "max_memory");
+  if (!py::isinstance<py::int_>(limit) || py::isinstance<py::bool_>(limit))
+    throw py::type_error("max_memory: expected a number of bytes, a size such as \"4G\", or None");
+  const long long bytes = limit.cast<long long>();
+  if (bytes < 1) throw InvalidInput("max_memory", "must be at least 1 byte, got " + std::to_string(bytes));
+  return static_cast<std::size_t>(bytes);
 }
 
 std::optional<double> checked_time_limit(std::optional<double> seconds) {

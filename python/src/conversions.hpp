@@ -32,8 +32,11 @@ Instance to_instance(py::handle source);
 /// "greedy", "optimal", ... (the CLI's spellings); InvalidInput naming `where` otherwise.
 Algorithm to_algorithm(const std::string& name, const std::string& where);
 
-/// "default" (empty: by team size), "mixed", one sensor kind, or a list of kinds.
+/// What parse_sensor_choice reads ("default", "mixed", one sensor kind), or a list of kinds.
 std::vector<SensorKind> to_sensors(py::handle choice);
+
+/// max_memory=: None (0, the default limit), a byte count ≥ 1, or a size such as "4G".
+std::size_t to_max_memory(py::handle limit);
 
 /// "a, b, c": the valid choices, for error messages.
 template <typename Names>

@@ -1,5 +1,7 @@
 // The extension module mrtt._mrtt; the package mrtt (mrtt/__init__.py) re-exports it.
+#include <cerrno>
 #include <new>
+#include <string>
 
 #include "bindings.hpp"
 #include "mrtt/error.hpp"
@@ -8,13 +10,58 @@ namespace {
 
 namespace py = pybind11;
 
-/// Errors arrive as the CLI reports them: bad input (exit code 2 there) as ValueError, any other
-/// failure as RuntimeError, each with the CLI's message. Python's own exceptions pass through.
+/// mrtt.LimitExceeded and mrtt.SolverError, made once with the module and never freed: the
+/// translator may run until the interpreter exits.
+PyObject* limit_exceeded = nullptr;
+PyObject* solver_error = nullptr;
+
+/// The keyword argument that raises each limit.
+const char* keyword(mrtt::Limit limit) {
+  switch (limit) {
+    case mrtt::Limit::memory_bytes: return "max_memory";
+    case mrtt::Limit::assignments: return "max_combinations";
+  }
+  return "";
+}
+
+/// mrtt.LimitExceeded, a ValueError carrying the numbers, with the remedy in keyword arguments.
+void raise_limit_exceeded(const mrtt::LimitExceeded& refusal) {
+  std::string message = std::string(refusal.what()) + "; raise the limit with " + keyword(refusal.kind()) + "=";
+  if (refusal.kind() == mrtt::Limit::assignments) message += ", or use algorithm=\"optimal\"";
+  py::object error = py::reinterpret_borrow<py::object>(limit_exceeded)(message);
+  error.attr("keyword") = keyword(refusal.kind());
+  error.attr("needed") = refusal.needed();
+  error.attr("limit") = refusal.limit();
+  PyErr_SetObject(limit_exceeded, error.ptr());
+}
+
+/// OSError(errno, problem, path), which Python turns into the subclass of that errno:
+/// FileNotFoundError, FileExistsError, PermissionError, NotADirectoryError, ...
+void raise_os_error(const mrtt::IoError& failure) {
+  const bool exists = failure.code() == std::errc::file_exists;
+  const py::object error = py::reinterpret_borrow<py::object>(PyExc_OSError)(
+      failure.code() ? failure.code().value() : EIO, failure.problem() + (exists ? " (pass force=True to overwrite)" : ""),
+      failure.path());
+  PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
+}
+
+/// The library's error family as Python exceptions (docs/python.md): InvalidInput as
+/// ValueError with the library's message, LimitExceeded as mrtt.LimitExceeded (a ValueError),
+/// IoError as OSError, SolverError as mrtt.SolverError (a RuntimeError), Unsupported as
+/// NotImplementedError; any other failure as RuntimeError. Python's own exceptions pass through.
 void translate_errors(std::exception_ptr error) {
   try {
     if (error) std::rethrow_exception(error);
   } catch (const mrtt::InvalidInput& e) {
     PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const mrtt::LimitExceeded& e) {
+    raise_limit_exceeded(e);
+  } catch (const mrtt::IoError& e) {
+    raise_os_error(e);
+  } catch (const mrtt::SolverError& e) {
+    PyErr_SetString(solver_error, e.what());
+  } catch (const mrtt::Unsupported& e) {
+    PyErr_SetString(PyExc_NotImplementedError, e.what());
   } catch (const py::builtin_exception&) {
     throw;
   } catch (const py::error_already_set&) {
@@ -31,6 +78,18 @@ void translate_errors(std::exception_ptr error) {
 PYBIND11_MODULE(_mrtt, m) {
   m.doc() = "Assigning robots with actions to track targets: the C++ library mrtt.";
   m.attr("__version__") = MRTT_VERSION;
+  limit_exceeded = PyErr_NewExceptionWithDoc(
+      "mrtt.LimitExceeded",
+      "A request refused because it is larger than a limit allows (a ValueError). Attributes: keyword, the "
+      "keyword argument that raises the limit (\"max_memory\" or \"max_combinations\"); needed and limit, in "
+      "bytes or assignments.",
+      PyExc_ValueError, nullptr);
+  solver_error = PyErr_NewExceptionWithDoc(
+      "mrtt.SolverError", "The MILP solver failed on valid input (a RuntimeError): not the caller's doing.",
+      PyExc_RuntimeError, nullptr);
+  if (!limit_exceeded || !solver_error) throw py::error_already_set();
+  m.attr("LimitExceeded") = py::reinterpret_borrow<py::object>(limit_exceeded);
+  m.attr("SolverError") = py::reinterpret_borrow<py::object>(solver_error);
   py::register_exception_translator(&translate_errors);
   mrtt::python::bind_instance(m);
   mrtt::python::bind_solve(m);

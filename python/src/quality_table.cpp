@@ -57,17 +57,18 @@ of the table (no copies): ``teams`` int32 (T, n), increasing robot indices per r
 
   m.def(
       "quality_table",
-      [](py::handle instance, int threads) {
+      [](py::handle instance, int threads, py::handle max_memory) {
         const Instance step = to_instance(instance);
-        const QualityTableOptions options{.threads = checked_threads(threads)};
+        const QualityTableOptions options{.threads = checked_threads(threads), .max_bytes = to_max_memory(max_memory)};
         const py::gil_scoped_release release;
         return build_quality_table(step, options);
       },
-      "instance"_a, py::kw_only(), "threads"_a = 1, R"doc(
+      "instance"_a, py::kw_only(), "threads"_a = 1, "max_memory"_a = py::none(), R"doc(
 The quality table of a planning step (an mrtt.Instance or anything mrtt.Instance() accepts).
 
-``threads`` parallelises it; the table is identical for every count. The GIL is released while
-it is built. See mrtt.QualityTable for the arrays' shapes and dtypes.
+``threads`` parallelises it; the table is identical for every count. ``max_memory`` (bytes or a
+size such as "4G"; None: half the physical memory) refuses larger tables with
+mrtt.LimitExceeded before allocating. The GIL is released while it is built. See mrtt.QualityTable for the arrays' shapes and dtypes.
 )doc");
 }
 

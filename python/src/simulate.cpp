@@ -83,7 +83,8 @@ Simulation to_simulation(SimulationResult result) {
   return s;
 }
 
-/// A scenario file, a shipped scenario's name, YAML text, or a dict (JSON is YAML).
+/// A dict (JSON is YAML), YAML text, or what resolve_scenario reads: a file, else a shipped
+/// scenario's name.
 Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
   if (py::isinstance<py::dict>(source)) return parse_scenario(dump_json(source), "<dict>", overrides);
   const auto path = as_path(source);
@@ -91,10 +92,7 @@ Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
   // YAML text spans lines; file names do not.
   if (py::isinstance<py::str>(source) && path->find('\n') != std::string::npos)
     return parse_scenario(*path, "<string>", overrides);
-  if (std::error_code unreadable; std::filesystem::exists(*path, unreadable)) return load_scenario(*path, overrides);
-  if (const auto yaml = builtin_scenario(*path)) return parse_scenario(*yaml, *path, overrides);
-  throw InvalidInput(*path, std::string("no such file, and not a shipped scenario (") +
-                                joined(builtin_scenario_names()) + ") or YAML text");
+  return resolve_scenario(*path, overrides);
 }
 
 py::dict summary_dict(const SimulationResult& result) {
@@ -151,13 +149,13 @@ target whose team the robot is in (-1: none); ``planned_value`` and ``planning_s
   m.def(
       "simulate",
       [](py::handle scenario, std::optional<std::uint64_t> seed, std::optional<int> steps,
-         std::optional<std::string> algorithm, int threads) {
+         std::optional<std::string> algorithm, int threads, py::handle max_memory) {
         const ScenarioOverrides overrides{
             .seed = seed,
             .steps = steps,
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
         const Scenario resolved = to_scenario(scenario, overrides);
-        const SimulationOptions options{.threads = checked_threads(threads)};
+        const SimulationOptions options{.threads = checked_threads(threads), .max_memory_bytes = to_max_memory(max_memory)};
         SimulationResult result;
         {
           const py::gil_scoped_release release;
@@ -166,13 +164,15 @@ target whose team the robot is in (-1: none); ``planned_value`` and ``planning_s
         return to_simulation(std::move(result));
       },
       "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
-      "algorithm"_a = py::none(), "threads"_a = 1, R"doc(
+      "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), R"doc(
 Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md).
 
 ``scenario`` is a YAML file's path, the name of a shipped scenario ("paper-sufficient",
 "paper-limited", ...), YAML text, or a dict of the same fields. ``seed``, ``steps`` and
 ``algorithm`` override the scenario's. ``threads`` parallelises the quality table (results do
-not depend on it). The GIL is released while it runs. Returns an mrtt.Simulation.
+not depend on it). ``max_memory`` (bytes or a size such as "4G"; None: half the physical
+memory) limits the run's records and each step's quality table (mrtt.LimitExceeded above it).
+The GIL is released while it runs. Returns an mrtt.Simulation.
 )doc");
 }
 

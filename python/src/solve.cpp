@@ -42,24 +42,27 @@ void bind_solve(py::module_& m) {
   m.def(
       "solve",
       [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
-         double max_combinations, std::uint64_t seed) {
+         double max_combinations, std::uint64_t seed, py::handle max_memory) {
         const Instance step = to_instance(instance);
         const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
                                    .threads = checked_threads(threads),
                                    .time_limit_seconds = checked_time_limit(time_limit),
                                    .max_combinations = max_combinations,
-                                   .seed = seed};
+                                   .seed = seed,
+                                   .max_memory_bytes = to_max_memory(max_memory)};
         const py::gil_scoped_release release;
         return solve(step, options);
       },
       "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
-      "max_combinations"_a = 1e9, "seed"_a = 1, R"doc(
+      "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(), R"doc(
 Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
 
 ``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
 "greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random". ``threads``
-parallelises the quality table (results do not depend on it); ``time_limit`` (seconds) bounds
-the optimal MILP for team_size ≥ 2; ``max_combinations`` caps exhaustive; ``seed`` is random's.
+parallelises the quality table (results do not depend on it); ``time_limit`` (seconds, > 0;
+None: until proven) bounds the optimal MILP for team_size ≥ 2; ``max_combinations`` caps
+exhaustive; ``seed`` is random's; ``max_memory`` (bytes or a size such as "4G"; None: half the
+physical memory) caps the quality table. Above a limit it raises mrtt.LimitExceeded.
 The GIL is released while solving.
 )doc");
 }

@@ -1,14 +1,15 @@
 #include "markers.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <numbers>
 
+#include "mrtt/estimation/confidence_ellipse.hpp"
+
 namespace mrtt::ros_io {
 namespace {
 
-constexpr double chi2_95_2dof = 5.991;  // P(χ²₂ ≤ 5.991) = 0.95
 constexpr int ellipse_points = 48;
 
 std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0F) {
@@ -49,9 +50,9 @@ visualization_msgs::Marker marker(const std::string& ns, int id, int type, const
 
 // The 95 % confidence ellipse of a 2-D Gaussian, as a closed line strip.
 std::vector<geometry_msgs::Point> ellipse(const Estimate& estimate) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(estimate.covariance);
+  const ConfidenceEllipse e = confidence_ellipse(estimate.covariance);
   const Eigen::Matrix2d axes =
-      eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * std::sqrt(chi2_95_2dof);
+      Eigen::Rotation2Dd(e.angle).toRotationMatrix() * Eigen::Vector2d(e.major, e.minor).asDiagonal();
   std::vector<geometry_msgs::Point> points;
   for (int k = 0; k <= ellipse_points; ++k) {
     const double a = 2.0 * std::numbers::pi * k / ellipse_points;

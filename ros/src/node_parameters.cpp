@@ -10,9 +10,7 @@ Scenario load_scenario_parameter(const ros::NodeHandle& private_nh) {
   std::string scenario;
   if (!private_nh.getParam("scenario", scenario))
     throw InvalidInput(private_nh.resolveName("scenario"), "not set (a scenario file or a shipped name)");
-  if (const std::optional<std::string_view> builtin = builtin_scenario(scenario))
-    return parse_scenario(*builtin, scenario);
-  return load_scenario(scenario);
+  return resolve_scenario(scenario);
 }
 
 std::vector<std::string> robot_names_parameter(const ros::NodeHandle& private_nh, std::size_t count) {

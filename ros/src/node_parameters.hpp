@@ -11,8 +11,9 @@
 
 namespace mrtt::ros_io {
 
-/// ~scenario: a scenario file, or the name of a shipped one ("paper-limited"). Throws
-/// InvalidInput when it is missing or invalid.
+/// ~scenario, as resolve_scenario reads it: a scenario file, or when there is no such file the
+/// name of a shipped one ("paper-limited"). Throws InvalidInput when it is missing or invalid,
+/// IoError when the file cannot be read.
 Scenario load_scenario_parameter(const ros::NodeHandle& private_nh);
 
 /// ~robots: one name per scenario robot (the topic namespace /<name>/...); default robot0, robot1, ...

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "binomial.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -25,7 +26,7 @@ class Enumerator {
         team_of_target_(static_cast<std::size_t>(table.num_targets), -1),
         best_team_of_target_(team_of_target_) {
     for (int m = 0; m <= table.num_robots; ++m)
-      for (int k = 0; k <= n_; ++k) binomial_[index(m, k)] = exact_binomial(m, k);
+      for (int k = 0; k <= n_; ++k) binomial_[index(m, k)] = detail::binomial<long long>(m, k);
   }
 
   std::vector<int> run() {
@@ -35,12 +36,6 @@ class Enumerator {
 
  private:
   std::size_t index(int m, int k) const { return static_cast<std::size_t>(m) * static_cast<std::size_t>(n_ + 1) + static_cast<std::size_t>(k); }
-  static long long exact_binomial(int m, int k) {
-    if (k > m) return 0;
-    long long c = 1;
-    for (int i = 1; i <= k; ++i) c = c * (m - k + i) / i;
-    return c;
-  }
 
   /// Robots chosen so far for target j (each depth of the recursion has its own).
   int& member(int j, int k) { return members_[static_cast<std::size_t>(j) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(k)]; }
@@ -96,14 +91,9 @@ class Enumerator {
 }  // namespace
 
 double count_assignments(int robots, int targets, int team_size) {
-  const auto binomial = [](int m, int k) {
-    double c = 1;
-    for (int i = 1; i <= k; ++i) c = c * (m - k + i) / i;
-    return k > m ? 0.0 : c;
-  };
   const int K = covered_target_count(robots, targets, team_size);
-  double count = binomial(targets, K);
-  for (int k = 0; k < K; ++k) count *= binomial(robots - k * team_size, team_size);
+  double count = detail::binomial<double>(targets, K);
+  for (int k = 0; k < K; ++k) count *= detail::binomial<double>(robots - k * team_size, team_size);
   return count;
 }
 
@@ -111,10 +101,9 @@ Assignment exhaustive(const QualityTable& table, double max_combinations) {
   const double count = count_assignments(table.num_robots, table.num_targets, table.team_size);
   if (count > max_combinations) {
     char message[200];
-    std::snprintf(message, sizeof message,
-                  "%.3g feasible assignments exceed --max-combinations %.3g; use --algorithm optimal", count,
+    std::snprintf(message, sizeof message, "exhaustive: %.3g feasible assignments, above the limit of %.3g", count,
                   max_combinations);
-    throw InvalidInput("exhaustive", message);
+    throw LimitExceeded(Limit::assignments, count, max_combinations, message);
   }
   Assignment result = assignment_from_teams(table, Enumerator(table).run());
   result.algorithm = "exhaustive";

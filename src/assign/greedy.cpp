@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "assign/greedy_teams.hpp"
+
 namespace mrtt {
 
 namespace {
@@ -21,11 +23,21 @@ bool precedes(const Candidate& a, int target_a, const Candidate& b, int target_b
 
 }  // namespace
 
-Assignment greedy(const QualityTable& table) {
-  const int M = table.num_targets, K = table.num_teams();
-  std::vector<bool> robot_used(static_cast<std::size_t>(table.num_robots), false);
+namespace detail {
+
+std::vector<int> greedy_teams(int num_robots, int num_targets, int team_size, std::span<const int> members,
+                              std::span<const double> weight_table, int rounds) {
+  const int M = num_targets, K = static_cast<int>(members.size()) / team_size;
+  const auto team_of = [&](int t) {
+    return members.subspan(static_cast<std::size_t>(t) * static_cast<std::size_t>(team_size),
+                           static_cast<std::size_t>(team_size));
+  };
+  const auto weight = [&](int t, int j) {
+    return weight_table[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(j)];
+  };
+  std::vector<bool> robot_used(static_cast<std::size_t>(num_robots), false);
   const auto available = [&](int t) {
-    const auto team = table.team(t);
+    const auto team = team_of(t);
     return std::none_of(team.begin(), team.end(), [&](int r) { return robot_used[static_cast<std::size_t>(r)]; });
   };
 
@@ -35,17 +47,17 @@ Assignment greedy(const QualityTable& table) {
   for (int t = 0; t < K; ++t)
     for (int j = 0; j < M; ++j) {
       Candidate& b = best[static_cast<std::size_t>(j)];
-      if (b.team < 0 || table.weight(t, j) > b.quality) b = {t, table.weight(t, j)};
+      if (b.team < 0 || weight(t, j) > b.quality) b = {t, weight(t, j)};
     }
   const auto rescan = [&](int j) {
     Candidate b;
     for (int t = 0; t < K; ++t)
-      if ((b.team < 0 || table.weight(t, j) > b.quality) && available(t)) b = {t, table.weight(t, j)};
+      if ((b.team < 0 || weight(t, j) > b.quality) && available(t)) b = {t, weight(t, j)};
     best[static_cast<std::size_t>(j)] = b;
   };
 
   std::vector<int> team_of_target(static_cast<std::size_t>(M), -1);
-  for (int round = covered_target_count(table.num_robots, M, table.team_size); round > 0; --round) {
+  for (int round = rounds; round > 0; --round) {
     int chosen = -1;
     for (int j = 0; j < M; ++j)
       if (team_of_target[static_cast<std::size_t>(j)] < 0 && best[static_cast<std::size_t>(j)].team >= 0 &&
@@ -54,12 +66,21 @@ Assignment greedy(const QualityTable& table) {
     if (chosen < 0) break;
     const int team = best[static_cast<std::size_t>(chosen)].team;
     team_of_target[static_cast<std::size_t>(chosen)] = team;
-    for (int r : table.team(team)) robot_used[static_cast<std::size_t>(r)] = true;
+    for (int r : team_of(team)) robot_used[static_cast<std::size_t>(r)] = true;
     for (int j = 0; j < M; ++j)
       if (team_of_target[static_cast<std::size_t>(j)] < 0 && best[static_cast<std::size_t>(j)].team >= 0 &&
           !available(best[static_cast<std::size_t>(j)].team))
         rescan(j);
   }
+  return team_of_target;
+}
+
+}  // namespace detail
+
+Assignment greedy(const QualityTable& table) {
+  const std::vector<int> team_of_target =
+      detail::greedy_teams(table.num_robots, table.num_targets, table.team_size, table.members, table.quality,
+                           covered_target_count(table.num_robots, table.num_targets, table.team_size));
   Assignment result = assignment_from_teams(table, team_of_target);
   result.algorithm = "greedy";
   return result;

@@ -24,7 +24,10 @@ SetPackingProblem set_packing_problem(const QualityTable& table) {
 
 }  // namespace
 
+void validate(const OptimalOptions& options) { validate(SetPackingOptions{options.time_limit_seconds, options.threads}); }
+
 Assignment optimal(const QualityTable& table, const OptimalOptions& options) {
+  validate(options);
   Assignment result;
   if (table.team_size == 1) {
     result = assignment_from_teams(table, linear_assignment_teams(table));

@@ -8,7 +8,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <stdexcept>
 #include <string>
 
 #include <CbcHeuristic.hpp>
@@ -19,6 +18,9 @@
 #include <CoinPackedMatrix.hpp>
 #include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
+
+#include "assign/greedy_teams.hpp"
+#include "mrtt/error.hpp"
 
 // Model: one binary per (team, target) pair, a row per robot and per target (≤ 1) and one
 // cardinality row (= K). Pairs are named by their row-major index team · num_targets + target.
@@ -48,34 +50,31 @@ int required_pairs(const SetPackingProblem& p) {
 }
 
 void validate(const SetPackingProblem& p) {
-  if (p.num_robots < 0 || p.num_targets < 0 || p.team_size < 1) {
-    throw std::invalid_argument("set packing: negative size or team_size < 1");
-  }
+  if (p.num_robots < 0 || p.num_targets < 0) throw InvalidInput("set packing", "negative number of robots or targets");
+  if (p.team_size < 1) throw InvalidInput("set packing: team_size", "must be >= 1");
   const auto n = static_cast<std::size_t>(p.team_size);
   if (p.team_members.size() % n != 0) {
-    throw std::invalid_argument("set packing: team_members is not a multiple of team_size");
+    throw InvalidInput("set packing: team_members", "size is not a multiple of team_size");
   }
   const std::size_t teams = p.team_members.size() / n;
   if (p.weight.size() != teams * static_cast<std::size_t>(p.num_targets)) {
-    throw std::invalid_argument("set packing: weight size is not teams × num_targets");
+    throw InvalidInput("set packing: weight", "size is not teams × num_targets");
   }
   if (p.weight.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw std::invalid_argument("set packing: more than INT_MAX (team, target) pairs");
+    throw InvalidInput("set packing: weight", "more than INT_MAX (team, target) pairs");
   }
   for (std::size_t t = 0; t < teams; ++t) {
     const auto team = p.team_members.subspan(t * n, n);
+    const std::string where = "set packing: team " + std::to_string(t);
     for (std::size_t a = 0; a < n; ++a) {
-      if (team[a] < 0 || team[a] >= p.num_robots) {
-        throw std::invalid_argument("set packing: robot index out of range in team " +
-                                    std::to_string(t));
-      }
+      if (team[a] < 0 || team[a] >= p.num_robots) throw InvalidInput(where, "robot index out of range");
       if (std::find(team.begin(), team.begin() + a, team[a]) != team.begin() + a) {
-        throw std::invalid_argument("set packing: repeated robot in team " + std::to_string(t));
+        throw InvalidInput(where, "repeated robot");
       }
     }
   }
   if (!std::all_of(p.weight.begin(), p.weight.end(), [](double w) { return std::isfinite(w); })) {
-    throw std::invalid_argument("set packing: non-finite weight");
+    throw InvalidInput("set packing: weight", "not finite");
   }
 }
 
@@ -102,23 +101,13 @@ std::vector<int> pairs_by_weight(const SetPackingProblem& p) {
   return order;
 }
 
-// Takes pairs in `order` whose robots and target are still free, until k are taken; returns
-// them, or nothing when the greedy gets stuck before k.
-std::vector<int> greedy_packing(const SetPackingProblem& p, int k, std::span<const int> order) {
-  std::vector<char> robot_used(p.num_robots, 0);
-  std::vector<char> target_used(p.num_targets, 0);
+// The greedy assignment's k pairs, or nothing when it gets stuck before k.
+std::vector<int> greedy_packing(const SetPackingProblem& p, int k) {
+  const std::vector<int> team_of_target =
+      detail::greedy_teams(p.num_robots, p.num_targets, p.team_size, p.team_members, p.weight, k);
   std::vector<int> taken;
-  for (const int pair : order) {
-    if (static_cast<int>(taken.size()) == k) break;
-    const auto team = members(p, pair / p.num_targets);
-    const int target = pair % p.num_targets;
-    if (target_used[target] ||
-        std::any_of(team.begin(), team.end(), [&](int r) { return robot_used[r]; })) {
-      continue;
-    }
-    target_used[target] = 1;
-    for (const int r : team) robot_used[r] = 1;
-    taken.push_back(pair);
+  for (int j = 0; j < p.num_targets; ++j) {
+    if (team_of_target[j] >= 0) taken.push_back(team_of_target[j] * p.num_targets + j);
   }
   if (static_cast<int>(taken.size()) < k) taken.clear();
   return taken;
@@ -234,9 +223,9 @@ void improve_packing(const SetPackingProblem& p, std::span<const char> allowed,
 // using a dropped (t, j). Its other k-1 teams cover a set S of (k-1)·n robots, and each robot
 // of S meets at most one member of F, so some t' ∈ F avoids S; t' comes before t, so
 // w(t', j) ≥ w(t, j), and (t', j) replaces (t, j) feasibly without losing weight. Repeating
-// over targets yields an optimum of kept pairs only. The greedy packing also survives: when
-// it takes (t, j) at most (k-1)·n robots are used, so some member of F was still free and
-// would have been taken instead, earlier in the same order.
+// over targets yields an optimum of kept pairs only. The greedy packing also survives (greedy
+// visits pairs in this same order): when it takes (t, j) at most (k-1)·n robots are used, so
+// some member of F was still free and would have been taken instead, earlier in the order.
 std::vector<int> prune_dominated(const SetPackingProblem& p, int k, std::vector<int> order) {
   const long long family_size = static_cast<long long>(k - 1) * p.team_size + 1;
   if (family_size * p.team_size <= p.num_robots) {  // else no family can fill up
@@ -422,7 +411,7 @@ Search branch_and_bound(const SetPackingProblem& p, const Columns& columns,
     model.setBestSolution(x.data(), cols, -packing_weight(p, start), true);
   }
   model.branchAndBound();
-  if (model.isAbandoned()) throw std::runtime_error("set packing: CBC abandoned the search");
+  if (model.isAbandoned()) throw SolverError("set packing: CBC abandoned the search");
 
   Search s;
   s.proven = model.isProvenOptimal() || model.isProvenInfeasible();
@@ -484,6 +473,11 @@ Search core_then_rest(const SetPackingProblem& p, Columns& all, std::vector<int>
   return rest;
 }
 
+/// No K robot-disjoint teams among those offered: the problem as given has no packing.
+InvalidInput infeasible(int k) {
+  return InvalidInput("set packing: team_members", "fewer than " + std::to_string(k) + " robot-disjoint teams");
+}
+
 SetPackingSolution empty_solution(const SetPackingProblem& p) {
   SetPackingSolution s;
   s.team_of_target.assign(p.num_targets, -1);
@@ -498,13 +492,18 @@ double SetPackingSolution::gap() const {
   return std::max(0.0, bound - value) / std::max(std::abs(value), 1e-12);
 }
 
+void validate(const SetPackingOptions& options) {
+  if (options.threads < 1) throw InvalidInput("threads", "must be >= 1, got " + std::to_string(options.threads));
+  if (options.time_limit_seconds && !(*options.time_limit_seconds > 0.0)) {
+    throw InvalidInput("time_limit_seconds", "must be positive seconds (none: no limit), got " +
+                                                 std::to_string(*options.time_limit_seconds));
+  }
+}
+
 SetPackingSolution solve_set_packing(const SetPackingProblem& problem,
                                      const SetPackingOptions& options) {
   validate(problem);
-  if (options.threads < 1) throw std::invalid_argument("set packing: threads < 1");
-  if (options.time_limit_seconds && !(*options.time_limit_seconds >= 0.0)) {
-    throw std::invalid_argument("set packing: negative or NaN time limit");
-  }
+  validate(options);
   const int k = required_pairs(problem);
   if (k == 0) return empty_solution(problem);
   const auto started = std::chrono::steady_clock::now();
@@ -517,18 +516,15 @@ SetPackingSolution solve_set_packing(const SetPackingProblem& problem,
     return s;
   };
 
-  const std::vector<int> order = pairs_by_weight(problem);
   Columns all;
-  all.pairs = prune_dominated(problem, k, order);
+  all.pairs = prune_dominated(problem, k, pairs_by_weight(problem));
   all.solver = build_model(problem, k, all.pairs);
   all.solver.initialSolve();
-  if (all.solver.isProvenPrimalInfeasible()) {
-    throw std::runtime_error("set packing: infeasible, fewer than K robot-disjoint teams");
-  }
-  if (!all.solver.isProvenOptimal()) throw std::runtime_error("set packing: Clp failed on the LP");
+  if (all.solver.isProvenPrimalInfeasible()) throw infeasible(k);
+  if (!all.solver.isProvenOptimal()) throw SolverError("set packing: Clp failed on the LP");
   all.bound = column_bounds(problem, k, all.pairs, all.solver);
 
-  std::vector<int> incumbent = greedy_packing(problem, k, order);
+  std::vector<int> incumbent = greedy_packing(problem, k);
   if (!incumbent.empty()) {
     std::vector<char> allowed(problem.weight.size(), 0);
     for (const int pair : all.pairs) allowed[pair] = 1;
@@ -540,9 +536,8 @@ SetPackingSolution solve_set_packing(const SetPackingProblem& problem,
 
   const Search result = core_then_rest(problem, all, std::move(incumbent), tolerance, settings);
   if (result.packing.empty()) {
-    throw std::runtime_error(result.proven
-                                 ? "set packing: infeasible, fewer than K robot-disjoint teams"
-                                 : "set packing: no feasible packing found within the time limit");
+    if (result.proven) throw infeasible(k);
+    throw SolverError("set packing: no feasible packing found within the time limit");
   }
   SetPackingSolution s = empty_solution(problem);
   for (const int pair : result.packing) {
@@ -567,9 +562,8 @@ double set_packing_lp_bound(const SetPackingProblem& problem) {
   // cardinality row): weaker than with the row, which only the integer model needs.
   if (k < problem.num_targets) solver.setRowBounds(solver.getNumRows() - 1, -COIN_DBL_MAX, COIN_DBL_MAX);
   solver.initialSolve();
-  if (!solver.isProvenOptimal()) {
-    throw std::runtime_error("set packing: LP relaxation is infeasible or failed");
-  }
+  if (solver.isProvenPrimalInfeasible()) throw infeasible(k);
+  if (!solver.isProvenOptimal()) throw SolverError("set packing: Clp failed on the LP relaxation");
   return -solver.getObjValue();
 }
 

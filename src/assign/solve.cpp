@@ -21,6 +21,10 @@ bool needs_table(Algorithm algorithm) {
   return algorithm != Algorithm::relaxed_hungarian && algorithm != Algorithm::random;
 }
 
+/// Threads and the time limit, checked for every algorithm so that a bad option never depends
+/// on which one runs.
+void validate(const SolveOptions& options) { validate(OptimalOptions{options.time_limit_seconds, options.threads}); }
+
 /// Runs one algorithm; `table` is null exactly when the algorithm does not need it.
 Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
   switch (algorithm) {
@@ -31,7 +35,7 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
     case Algorithm::lp_bound: return lp_bound(*table);
     case Algorithm::random: return random_assignment(instance, options.seed);
   }
-  throw std::logic_error("unknown algorithm");
+  throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
 }
 
 }  // namespace
@@ -39,6 +43,7 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
 Assignment solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(instance);
+  validate(options);
   std::optional<QualityTable> table;
   if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
   Assignment result = run(options.algorithm, instance, table ? &*table : nullptr, options);
@@ -48,6 +53,7 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
 
 Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options) {
   const auto start = Clock::now();
+  validate(options);
   Assignment result = run(options.algorithm, instance, needs_table(options.algorithm) ? &table : nullptr, options);
   result.seconds = seconds_since(start);
   return result;
@@ -57,6 +63,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
                                     std::span<const Algorithm> algorithms) {
   auto start = Clock::now();
   validate(instance);
+  validate(options);
   std::optional<QualityTable> table;
   if (std::any_of(algorithms.begin(), algorithms.end(), needs_table))
     table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
@@ -68,7 +75,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
       Assignment result = run(algorithm, instance, needs_table(algorithm) ? &*table : nullptr, options);
       result.seconds = seconds_since(start) + (needs_table(algorithm) ? table_seconds : 0.0);
       runs.push_back({algorithm, std::move(result), {}});
-    } catch (const InvalidInput& refusal) {
+    } catch (const LimitExceeded& refusal) {
       runs.push_back({algorithm, std::nullopt, refusal.what()});
     }
   }

@@ -5,8 +5,9 @@
 #include <mutex>
 #include <numeric>
 
-#include "mrtt/problem/random_instance.hpp"
+#include "mrtt/assign/optimal.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "parallel.hpp"
 
@@ -46,6 +47,7 @@ void validate(const CompareOptions& o) {
   if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
     throw InvalidInput("shard", "expected i/k with 0 <= i < k, got " + std::to_string(o.shard.index) + "/" +
                                     std::to_string(o.shard.count));
+  validate(OptimalOptions{.time_limit_seconds = o.time_limit_seconds});
 }
 
 std::vector<std::string> compare_preset_names() {

@@ -129,8 +129,9 @@ Instance parse_instance_json(std::string_view text, const std::string& source) {
   try {
     JsonTree tree;
     return read_instance(Reader(tree, &root, ""));
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(source, e.what());
+  } catch (const InvalidInput& e) {  // the file goes in front of the JSON path, as error.hpp says
+    const std::string where = source.empty() || e.where().empty() ? source + e.where() : source + ": " + e.where();
+    throw InvalidInput(where, e.problem());
   }
 }
 

@@ -7,9 +7,8 @@
 
 namespace mrtt {
 
-std::span<const Action> robot_actions(const Instance& instance, int robot) {
-  const auto& own = instance.robots[static_cast<std::size_t>(robot)].actions;
-  return own.empty() ? std::span<const Action>(instance.actions) : std::span<const Action>(own);
+std::span<const Action> robot_actions(const RobotSpec& robot, std::span<const Action> shared) {
+  return robot.actions.empty() ? shared : std::span<const Action>(robot.actions);
 }
 
 namespace {

@@ -40,4 +40,12 @@ Instance random_instance(const RandomInstanceOptions& options) {
   return instance;
 }
 
+std::vector<SensorKind> parse_sensor_choice(std::string_view name, const std::string& where) {
+  if (name == "default") return {};
+  if (name == "mixed") return {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing};
+  if (const std::optional<SensorKind> kind = parse_sensor_kind(name)) return {*kind};
+  throw InvalidInput(where, "unknown sensor \"" + std::string(name) +
+                                "\" (range, bearing, range_bearing, mixed or default)");
+}
+
 }  // namespace mrtt

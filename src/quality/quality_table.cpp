@@ -8,6 +8,7 @@
 
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
+#include "binomial.hpp"
 #include "quality/joint_action_sweep.hpp"
 
 namespace mrtt {
@@ -68,14 +69,6 @@ void fill_table(const detail::SweepInput& input, QualityTable& table, int thread
       });
 }
 
-/// C(n, k) in floating point, so that huge counts can be reported instead of overflowing.
-long double binomial(int n, int k) {
-  if (k < 0 || n < 0 || k > n) return 0;
-  long double count = 1;
-  for (int i = 1; i <= k; ++i) count = count * (n - k + i) / i;  // each partial product is C(n-k+i, i)
-  return count;
-}
-
 }  // namespace
 
 std::vector<int> enumerate_teams(int robots, int team_size) {
@@ -94,7 +87,7 @@ std::vector<int> enumerate_teams(int robots, int team_size) {
 }
 
 int count_teams(int robots, int team_size) {
-  const long double count = binomial(robots, team_size);
+  const auto count = detail::binomial<long double>(robots, team_size);
   if (count > std::numeric_limits<int>::max())
     throw InvalidInput("team_size", "C(" + std::to_string(robots) + ", " + std::to_string(team_size) +
                                         ") teams are too many to enumerate");
@@ -102,7 +95,7 @@ int count_teams(int robots, int team_size) {
 }
 
 std::size_t quality_table_bytes(int robots, int targets, int team_size) {
-  const long double teams = binomial(robots, team_size);
+  const auto teams = detail::binomial<long double>(robots, team_size);
   const long double bytes =
       teams * team_size * sizeof(int) + teams * targets * (sizeof(double) + team_size * sizeof(int));
   constexpr auto most = std::numeric_limits<std::size_t>::max();
@@ -123,9 +116,10 @@ void build_quality_table(const Instance& instance, QualityTable& table, const Qu
   const std::size_t bytes = quality_table_bytes(N, M, n);
   const std::size_t limit = memory_limit_or_default(options.max_bytes);
   if (bytes > limit)
-    throw InvalidInput("", "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
-                               " and " + std::to_string(M) + " targets needs " + format_bytes(bytes) +
-                               ", above the limit of " + format_bytes(limit) + " (--max-memory)");
+    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
+                        "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
+                            " and " + std::to_string(M) + " targets needs " + format_bytes(bytes) +
+                            ", above the limit of " + format_bytes(limit));
 
   if (table.num_robots != N || table.team_size != n ||
       table.members.size() != static_cast<std::size_t>(count_teams(N, n)) * static_cast<std::size_t>(n))

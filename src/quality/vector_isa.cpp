@@ -46,7 +46,7 @@ VectorIsa vector_isa() { return current().load(std::memory_order_relaxed); }
 
 void set_vector_isa(VectorIsa isa) {
   if (!supported(isa))
-    throw InvalidInput("vector_isa", std::string("this processor cannot run ").append(to_string(isa)));
+    throw Unsupported(std::string("vector_isa: this processor cannot run ").append(to_string(isa)));
   current().store(isa, std::memory_order_relaxed);
 }
 

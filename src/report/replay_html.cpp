@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "mrtt/assign/solve.hpp"
+#include "mrtt/estimation/confidence_ellipse.hpp"
 #include "report/replay_assets.hpp"
 #include "report/svg_writer.hpp"
 
@@ -105,6 +106,7 @@ ordered_json replay_data(const SimulationResult& result) {
           {"dt", scenario.dt},
           {"world", {scenario.world_width, scenario.world_height}},
           {"trail_seconds", scenario.outputs.trail_seconds},
+          {"ellipse_chi_square", chi_square_95_2dof},
           {"statuses", {"assigned", "idle", "failed"}},
           {"robot_fields", {"x", "y", "theta", "status", "target"}},
           {"target_fields", {"x", "y", "estimate_x", "estimate_y", "p_xx", "p_xy", "p_yy"}},

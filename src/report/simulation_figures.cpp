@@ -1,6 +1,5 @@
 #include "mrtt/report/simulation_figures.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,15 +9,15 @@
 #include <string_view>
 #include <vector>
 
-#include "report/svg_writer.hpp"
 #include "mrtt/assign/solve.hpp"
+#include "mrtt/estimation/confidence_ellipse.hpp"
+#include "report/svg_writer.hpp"
 
 namespace mrtt {
 namespace {
 
 using svg::escape, svg::general, svg::px;
 
-constexpr double kChiSquare95 = 5.991;    // chi-square quantile, 2 dof: the ellipse holds 95 % of the mass
 constexpr double kMapPixels = 300.0;      // the longer side of a snapshot panel
 constexpr std::size_t kMaxColumns = 4;    // snapshot panels per row
 constexpr const char* kFailedFill = "#c8c8c8";
@@ -83,19 +82,6 @@ std::string points(const std::vector<Eigen::Vector2d>& pixels) {
 }
 
 // --- snapshots ------------------------------------------------------------------------------
-
-struct Ellipse {
-  double major = 0.0, minor = 0.0;  ///< semi-axes (m)
-  double angle = 0.0;               ///< of the major axis, from +x counter-clockwise (rad)
-};
-
-/// The 95 % confidence ellipse: semi-axes sqrt(χ² λ) along the covariance's eigenvectors.
-Ellipse confidence_ellipse(const Eigen::Matrix2d& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
-  const Eigen::Vector2d values = eigen.eigenvalues().cwiseMax(0.0);  // increasing; rounding may dip below 0
-  const Eigen::Vector2d axis = eigen.eigenvectors().col(1);
-  return {std::sqrt(kChiSquare95 * values(1)), std::sqrt(kChiSquare95 * values(0)), std::atan2(axis.y(), axis.x())};
-}
 
 /// The step nearest each snapshot time (the first on ties), each step once, in the given order.
 std::vector<std::size_t> snapshot_steps(const SimulationResult& result) {
@@ -193,8 +179,9 @@ Extent drawn_extent(const SimulationResult& result, const std::vector<std::size_
     for (const TargetRecord& target : result.steps[last].targets) {
       // The ellipse's bounding box: its half-widths are sqrt(χ² P_xx), sqrt(χ² P_yy).
       const Eigen::Matrix2d& p = target.estimate.covariance;
-      extent.add(target.estimate.mean.x(), target.estimate.mean.y(), std::sqrt(kChiSquare95 * std::max(p(0, 0), 0.0)),
-                 std::sqrt(kChiSquare95 * std::max(p(1, 1), 0.0)));
+      extent.add(target.estimate.mean.x(), target.estimate.mean.y(),
+                 std::sqrt(chi_square_95_2dof * std::max(p(0, 0), 0.0)),
+                 std::sqrt(chi_square_95_2dof * std::max(p(1, 1), 0.0)));
     }
   }
   // A margin keeps markers, which have a size in pixels, inside the frame.
@@ -268,7 +255,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   }
   for (std::size_t j = 0; j < now.targets.size(); ++j) {
     const TargetRecord& target = now.targets[j];
-    const Ellipse ellipse = confidence_ellipse(target.estimate.covariance);
+    const ConfidenceEllipse ellipse = confidence_ellipse(target.estimate.covariance);
     const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
     // The page's y axis points down, so a counter-clockwise angle in the world is clockwise-negative.
     out << ellipse_shape(e.x(), e.y(), ellipse.major * scale, ellipse.minor * scale,
@@ -409,18 +396,14 @@ std::string render_tracking_svg(const SimulationResult& result) {
   const std::size_t series_count = targets > 0 ? targets + 1 : 0;
   std::vector<std::vector<std::vector<double>>> values(2, std::vector<std::vector<double>>(series_count));
   for (const StepRecord& step : result.steps) {
-    double trace_sum = 0.0, error_sum = 0.0;
     for (std::size_t j = 0; j < targets; ++j) {
       const TargetRecord& target = step.targets[j];
-      const double trace = target.estimate.covariance.trace(), error = (target.estimate.mean - target.truth).norm();
-      values[0][j].push_back(trace);
-      values[1][j].push_back(error);
-      trace_sum += trace;
-      error_sum += error;
+      values[0][j].push_back(target.estimate.covariance.trace());
+      values[1][j].push_back((target.estimate.mean - target.truth).norm());
     }
     if (targets > 0) {
-      values[0][targets].push_back(trace_sum / static_cast<double>(targets));
-      values[1][targets].push_back(error_sum / static_cast<double>(targets));
+      values[0][targets].push_back(mean_covariance_trace(step));
+      values[1][targets].push_back(mean_estimation_error(step));
     }
   }
 

@@ -40,10 +40,10 @@ std::string_view status_name(RobotStatus status) {
   return "unknown";
 }
 
+/// The action a robot executed; none (zero) when it failed.
 Action executed_action(const Scenario& scenario, int robot, int action) {
   if (action < 0) return {};
-  const auto& own = scenario.robots[static_cast<std::size_t>(robot)].actions;
-  return (own.empty() ? scenario.actions : own)[static_cast<std::size_t>(action)];
+  return robot_actions(scenario.robots[static_cast<std::size_t>(robot)], scenario.actions)[static_cast<std::size_t>(action)];
 }
 
 }  // namespace
@@ -98,11 +98,12 @@ std::vector<std::filesystem::path> write_simulation_files(const SimulationResult
                                                           const std::filesystem::path& directory, bool overwrite) {
   namespace fs = std::filesystem;
   std::error_code error;
-  if (fs::exists(directory) && !fs::is_directory(directory)) throw InvalidInput(directory.string(), "not a directory");
+  if (fs::exists(directory) && !fs::is_directory(directory))
+    throw IoError(directory.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
   if (!overwrite && fs::exists(directory) && !fs::is_empty(directory))
-    throw InvalidInput(directory.string(), "directory is not empty (use --force to replace the outputs in it)");
+    throw IoError(directory.string(), "directory is not empty", std::make_error_code(std::errc::file_exists));
   fs::create_directories(directory, error);
-  if (error) throw InvalidInput(directory.string(), "cannot create directory: " + error.message());
+  if (error) throw IoError(directory.string(), "cannot create directory: " + error.message(), error);
 
   // Render everything before writing anything, so a failure leaves no partial set of outputs.
   const std::array<std::pair<const char*, std::string>, 6> files{{

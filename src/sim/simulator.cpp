@@ -104,10 +104,11 @@ std::size_t simulation_bytes(const Scenario& scenario) {
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
   const std::size_t bytes = simulation_bytes(scenario), limit = memory_limit_or_default(options.max_memory_bytes);
   if (bytes > limit)
-    throw InvalidInput("steps", std::to_string(scenario.steps) + " steps of " + std::to_string(scenario.robots.size()) +
-                                    " robots and " + std::to_string(scenario.targets.size()) + " targets need about " +
-                                    format_bytes(bytes) + " for the records and outputs, above the limit of " +
-                                    format_bytes(limit) + " (--max-memory)");
+    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
+                        std::to_string(scenario.steps) + " steps of " + std::to_string(scenario.robots.size()) +
+                            " robots and " + std::to_string(scenario.targets.size()) + " targets need about " +
+                            format_bytes(bytes) + " for the records and outputs, above the limit of " +
+                            format_bytes(limit));
   Simulator simulator(scenario, options);
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);

@@ -28,7 +28,7 @@ def test_out_writes_the_cli_files(tmp_path):
     mrtt.compare(targets=[1, 2], trials=2, algorithms=["greedy"], out=tmp_path)
     assert {path.name for path in tmp_path.iterdir()} == {"results.csv", "summary.md", "comparison.svg",
                                                           "comparison.json"}
-    with pytest.raises(ValueError):
+    with pytest.raises(FileExistsError, match="force=True"):
         mrtt.compare(targets=[1, 2], trials=2, algorithms=["greedy"], out=tmp_path)
     mrtt.compare(targets=[1, 2], trials=2, algorithms=["greedy"], out=tmp_path, force=True)
 

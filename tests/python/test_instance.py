@@ -74,9 +74,10 @@ def test_errors_carry_the_cli_message(cli_path, tmp_path):
     assert str(path) in str(error.value) and "dt" in str(error.value)
 
 
-def test_missing_file_and_malformed_json_are_value_errors(tmp_path):
-    with pytest.raises(ValueError, match="no-such.json"):
+def test_a_missing_file_is_file_not_found_and_malformed_json_a_value_error(tmp_path):
+    with pytest.raises(FileNotFoundError, match="no such file") as error:
         mrtt.Instance(tmp_path / "no-such.json")
+    assert error.value.filename == str(tmp_path / "no-such.json")
     with pytest.raises(ValueError):
         mrtt.Instance('{"team_size": ')
 
@@ -100,9 +101,11 @@ def test_option_errors_name_the_argument():
         mrtt.random_instance(4, 2, 1, sensor="sonar")
 
 
-def test_exhaustive_refusal_is_a_value_error():
-    with pytest.raises(ValueError, match="optimal"):
+def test_exhaustive_refusal_names_the_keyword_arguments():
+    with pytest.raises(mrtt.LimitExceeded, match='max_combinations=, or use algorithm="optimal"$') as refusal:
         mrtt.solve(mrtt.random_instance(20, 10, 2, seed=1), "exhaustive", max_combinations=10)
+    assert isinstance(refusal.value, ValueError)
+    assert (refusal.value.keyword, refusal.value.limit) == ("max_combinations", 10.0)
 
 
 def test_random_instance_draws_the_requested_step():

@@ -1,6 +1,7 @@
 """mrtt.quality_table: documented shapes and dtypes, and the exact optimum it implies for n = 1."""
 
 import itertools
+import subprocess
 
 import numpy as np
 import pytest
@@ -64,3 +65,32 @@ def test_threads_build_the_same_table():
     step = mrtt.random_instance(9, 4, 2, seed=8)
     one, three = mrtt.quality_table(step), mrtt.quality_table(step, threads=3)
     assert np.array_equal(one.w, three.w) and np.array_equal(one.actions, three.actions)
+
+
+def test_an_over_limit_table_names_the_keyword_where_the_cli_names_the_flag(tmp_path, cli_path):
+    """One refusal, worded by each front end: max_memory= in Python, --max-memory in the CLI."""
+    step = mrtt.random_instance(40, 10, 3, seed=1)
+    with pytest.raises(mrtt.LimitExceeded) as refusal:
+        mrtt.quality_table(step, max_memory="1M")
+    message = str(refusal.value)
+    assert "needs 2 MiB, above the limit of 1 MiB" in message
+    assert "max_memory=" in message and "--" not in message
+    assert isinstance(refusal.value, ValueError)
+    assert (refusal.value.keyword, refusal.value.limit) == ("max_memory", 1024.0 ** 2)
+    assert refusal.value.needed > refusal.value.limit
+    with pytest.raises(mrtt.LimitExceeded, match="max_memory="):
+        mrtt.solve(step, max_memory=1024 ** 2)
+    assert mrtt.quality_table(step, max_memory="8M").num_teams == 9880
+
+    path = tmp_path / "step.json"
+    path.write_text(step.to_json())
+    completed = subprocess.run([cli_path, "solve", "--max-memory", "1M", str(path)], capture_output=True, text=True)
+    assert completed.returncode == 3
+    assert "needs 2 MiB, above the limit of 1 MiB" in completed.stderr
+    assert "--max-memory" in completed.stderr and "max_memory=" not in completed.stderr
+
+
+@pytest.mark.parametrize("bad", [0, -5, "lots"])
+def test_max_memory_must_be_a_size(bad):
+    with pytest.raises(ValueError, match="^max_memory: "):
+        mrtt.quality_table(mrtt.random_instance(3, 2, 1), max_memory=bad)

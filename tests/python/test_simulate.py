@@ -112,6 +112,13 @@ def test_a_non_finite_number_in_a_scenario_dict_names_its_field():
         mrtt.simulate(scenario)
 
 
+def test_a_file_named_like_a_shipped_scenario_wins(tmp_path, monkeypatch):
+    (tmp_path / "failures").write_text("name: mine\nrobots: {count: 2}\ntargets: [{motion: random_walk, position: [5, 5]}]\n")
+    monkeypatch.chdir(tmp_path)
+    assert mrtt.simulate("failures", steps=1).scenario["name"] == "mine"
+    assert mrtt.simulate("paper-limited", steps=1).scenario["name"] == "paper-limited"
+
+
 def test_save_writes_the_cli_files(tmp_path, limited):
     files = limited.save(tmp_path / "run")
     assert sorted(f.name for f in files) == sorted(
@@ -119,6 +126,6 @@ def test_save_writes_the_cli_files(tmp_path, limited):
     written = json.loads((tmp_path / "run" / "summary.json").read_text())
     for name in ("mean_covariance_trace", "final_covariance_trace", "mean_estimation_error", "final_estimation_error"):
         assert written[name] == pytest.approx(limited.summary[name], rel=1e-12)
-    with pytest.raises(ValueError, match="not empty|exists"):
+    with pytest.raises(FileExistsError, match=r"force=True"):
         limited.save(tmp_path / "run")
     limited.save(tmp_path / "run", force=True)

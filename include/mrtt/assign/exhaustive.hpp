@@ -12,8 +12,9 @@ namespace mrtt {
 double count_assignments(int robots, int targets, int team_size);
 
 /// Enumerates every feasible assignment on the table and keeps the first best one (depth-first,
-/// targets in order, teams in lexicographic order). Refuses with InvalidInput, giving the count
-/// and suggesting `optimal`, when there are more than `max_combinations` assignments.
+/// targets in order, teams in lexicographic order). Refuses with LimitExceeded
+/// (Limit::assignments), giving the count, when there are more than `max_combinations`
+/// assignments; `optimal` finds the same value without enumerating.
 Assignment exhaustive(const QualityTable& table, double max_combinations = 1e9);
 
 }  // namespace mrtt

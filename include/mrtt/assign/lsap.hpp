@@ -22,7 +22,7 @@ struct LinearAssignment {
 /// memory besides the matrix, which is never copied. A 0-row or 0-column matrix gives no pairs
 /// (every row -1) and total 0.
 ///
-/// Throws std::invalid_argument (mrtt::InvalidInput) on a size mismatch or on an entry, named by
+/// Throws mrtt::InvalidInput on a size mismatch or on an entry, named by
 /// row and column, that is not finite or exceeds DBL_MAX / 16 in magnitude (where the potentials
 /// could overflow).
 LinearAssignment solve_linear_assignment(std::span<const double> cost, int rows, int cols,

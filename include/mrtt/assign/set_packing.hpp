@@ -20,7 +20,7 @@ struct SetPackingProblem {
 };
 
 struct SetPackingOptions {
-  /// Wall-clock limit on the branch and bound; none: run to proven optimality. The LP
+  /// Wall-clock limit on the branch and bound, > 0 seconds; none: run to proven optimality. The LP
   /// relaxation and the greedy/local-search start always run first (≈0.5 s for 250k pairs),
   /// and CBC checks the clock only between nodes, so short limits overshoot by that much.
   std::optional<double> time_limit_seconds{};
@@ -36,17 +36,21 @@ struct SetPackingSolution {
   double gap() const;               ///< (bound - value) / max(|value|, tiny), 0 when proven
 };
 
+/// Throws InvalidInput naming the option: threads < 1, or a time limit that is not > 0.
+void validate(const SetPackingOptions& options);
+
 /// Best packing found; proven optimal unless the time limit stopped the search. Deterministic:
 /// the same input gives the same packing.
-/// Throws std::invalid_argument on inconsistent input, std::runtime_error when the problem is
-/// infeasible (no K robot-disjoint teams) or no feasible packing was found in time.
+/// Throws InvalidInput on inconsistent input or options, and when the problem is infeasible (no
+/// K robot-disjoint teams); SolverError when CBC or Clp fail, or no feasible packing was found
+/// in time.
 SetPackingSolution solve_set_packing(const SetPackingProblem& problem,
                                      const SetPackingOptions& options = {});
 
 /// Optimal value of the LP relaxation (0 ≤ x ≤ 1), an upper bound on solve_set_packing's value:
 /// each robot and target at most once, and all K pairs only when every target can be covered
 /// (with fewer than n·M robots the cardinality row is dropped, as in DESIGN.md §2).
-/// Throws like solve_set_packing; an infeasible relaxation is a std::runtime_error.
+/// Throws like solve_set_packing.
 double set_packing_lp_bound(const SetPackingProblem& problem);
 
 }  // namespace mrtt

@@ -17,30 +17,34 @@ namespace mrtt {
 struct SolveOptions {
   Algorithm algorithm = Algorithm::greedy;
   int threads = 1;                           ///< quality table and MILP; results do not depend on it
-  std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2; none: until proven
+  /// Optimal with n ≥ 2: a wall-clock limit, > 0 seconds (InvalidInput otherwise, whichever
+  /// algorithm runs); none: until proven optimal.
+  std::optional<double> time_limit_seconds{};
   double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments
   std::uint64_t seed = 1;                    ///< random
   std::size_t max_memory_bytes = 0;          ///< the quality table's limit; 0: half the physical memory
 };
 
-/// Validates the instance (throws InvalidInput), then assigns. `seconds` covers the quality
-/// table and the algorithm.
+/// Validates the instance and the options (throws InvalidInput), then assigns. Throws
+/// LimitExceeded when the quality table is above max_memory_bytes or exhaustive above
+/// max_combinations. `seconds` covers the quality table and the algorithm.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});
 
 /// The algorithm on a quality table already built for `instance`, e.g. one reused across the
-/// steps of a simulation. The instance is not validated again; `seconds` covers the algorithm.
+/// steps of a simulation. The instance is not validated again (the options are); `seconds`
+/// covers the algorithm.
 Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options = {});
 
 /// One algorithm's outcome in a comparison: its result, or why it did not run.
 struct AlgorithmRun {
   Algorithm algorithm;
   std::optional<Assignment> result;
-  std::string skipped;  ///< the refusal message when result is empty
+  std::string skipped;  ///< the refusal's message (LimitExceeded::what) when result is empty
 };
 
 /// The given algorithms (default: every one) on one instance, in that order, sharing one quality
-/// table (whose time each result's `seconds` includes). Algorithms that refuse (exhaustive
-/// above max_combinations) are skipped.
+/// table (whose time each result's `seconds` includes). An algorithm that refuses with
+/// LimitExceeded (exhaustive above max_combinations) is skipped; every other error propagates.
 std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {},
                                     std::span<const Algorithm> algorithms = all_algorithms());
 

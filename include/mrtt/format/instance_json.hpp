@@ -15,7 +15,7 @@ namespace mrtt {
 /// trace, the paper's 9 actions, noise base 1e-4 and per_meter 0.1, sensor range_bearing.
 Instance parse_instance_json(std::string_view text, const std::string& source = "");
 
-/// Reads and parses a file; a missing or unreadable file is an InvalidInput too.
+/// Reads and parses a file; a missing or unreadable file is an IoError.
 Instance read_instance_json(const std::filesystem::path& path);
 
 /// Every field written explicitly, numbers round-trip exactly.

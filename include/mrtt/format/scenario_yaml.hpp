@@ -25,13 +25,19 @@ struct ScenarioOverrides {
 /// uniformly at random in the world with the (possibly overridden) seed.
 Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {});
 
-/// Reads and parses a scenario file.
+/// Reads and parses a scenario file; a missing or unreadable file is an IoError.
 Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides = {});
 
 /// The YAML of the scenarios shipped in scenarios/, compiled into the library, by file stem
 /// ("paper-sufficient", ...); empty when there is none of that name.
 std::optional<std::string_view> builtin_scenario(std::string_view name);
 std::vector<std::string_view> builtin_scenario_names();
+
+/// The scenario a user names, the same way in every front end (CLI argument, Python argument,
+/// ROS parameter): the file `name_or_path` when one exists, else the shipped scenario of that
+/// name, so a user's own file is never shadowed by a shipped one. InvalidInput, listing the
+/// shipped names, when it is neither.
+Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides = {});
 
 /// The scenario with every default filled in and every robot placed, as JSON (a subset of
 /// YAML, so parse_scenario reads it back to the same scenario).

@@ -27,8 +27,11 @@ struct Instance {
   std::vector<Estimate> targets{};  ///< a priori (already predicted) estimates ŷ⁻, P⁻
 };
 
-/// The actions robot `robot` chooses from: its own list, or the shared one.
-std::span<const Action> robot_actions(const Instance& instance, int robot);
+/// The actions a robot chooses from: its own list, or the shared one when it has none.
+std::span<const Action> robot_actions(const RobotSpec& robot, std::span<const Action> shared);
+inline std::span<const Action> robot_actions(const Instance& instance, int robot) {
+  return robot_actions(instance.robots[static_cast<std::size_t>(robot)], instance.actions);
+}
 
 /// Throws InvalidInput naming the first offending field (e.g. `targets[3].covariance: not
 /// positive definite`): non-finite numbers, team_size < 1, fewer robots than team_size, an empty

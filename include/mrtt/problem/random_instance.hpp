@@ -2,6 +2,8 @@
 /// Random planning steps drawn like the paper's quantitative comparison (Sec. V-C).
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "mrtt/problem/instance.hpp"
@@ -22,5 +24,10 @@ struct RandomInstanceOptions {
 /// 2.1·I; the 9 actions {0, ±1.5} × {0, ±0.7}, dt 0.5, noise base 1e-4 and per_meter 0.1.
 /// The same options give the same instance on every platform.
 Instance random_instance(const RandomInstanceOptions& options);
+
+/// RandomInstanceOptions::sensors from its spelling: "default" (empty: by team size), "mixed"
+/// (all three kinds) or one sensor kind ("range", "bearing", "range_bearing"). Throws
+/// InvalidInput naming `where` for anything else.
+std::vector<SensorKind> parse_sensor_choice(std::string_view name, const std::string& where);
 
 }  // namespace mrtt

@@ -47,7 +47,7 @@ std::size_t quality_table_bytes(int robots, int targets, int team_size);
 /// Builds the table. Each (robot, action, target) information term is computed once; the joint
 /// action search per (team, target) then costs Π|A_i| 2×2 evaluations without allocation.
 /// Ties go to the lexicographically first joint action. Throws InvalidInput for an invalid
-/// instance or a table above `max_bytes`.
+/// instance, LimitExceeded (Limit::memory_bytes) for a table above `max_bytes`.
 QualityTable build_quality_table(const Instance& instance, const QualityTableOptions& options = {});
 
 /// The same, rebuilt in place: reuses `table`'s buffers (and its team list when N and n are

@@ -23,7 +23,7 @@ bool supported(VectorIsa isa);
 VectorIsa vector_isa();
 
 /// Makes the kernels use `isa` from now on, process-wide (for benchmarks and tests that compare
-/// the two). Throws InvalidInput if this processor cannot run it.
+/// the two). Throws Unsupported if this processor cannot run it.
 void set_vector_isa(VectorIsa isa);
 
 }  // namespace mrtt

@@ -20,8 +20,9 @@ std::string robots_csv(const SimulationResult& result);
 std::string summary_json(const SimulationResult& result);
 
 /// Writes steps.csv, robots.csv, summary.json, snapshots.svg, tracking.svg and replay.html into
-/// `directory` (created if missing) and returns their paths. Refuses (InvalidInput) a directory
-/// that is not empty unless `overwrite`; then only these six files are replaced.
+/// `directory` (created if missing) and returns their paths. Refuses (IoError, code
+/// std::errc::file_exists) a directory that is not empty unless `overwrite`; then only these six
+/// files are replaced. A file that cannot be written is an IoError too.
 std::vector<std::filesystem::path> write_simulation_files(const SimulationResult& result,
                                                           const std::filesystem::path& directory, bool overwrite);
 

@@ -44,8 +44,9 @@ struct SimulationOptions {
   /// simulate() ends after the current step once a stop is requested; the result then holds the
   /// steps done so far.
   std::stop_token stop{};
-  /// simulate() refuses (InvalidInput) a run whose records and output files would need more;
-  /// also the limit of each step's quality table. 0: half the physical memory.
+  /// simulate() refuses (LimitExceeded, Limit::memory_bytes) a run whose records and output
+  /// files would need more; also the limit of each step's quality table. 0: half the physical
+  /// memory.
   std::size_t max_memory_bytes = 0;
 };
 

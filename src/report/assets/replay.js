@@ -11,7 +11,7 @@ const trailSteps = Math.max(0, Math.round(data.trail_seconds / dt));
 const COLOUR = {assigned: '#0072B2', idle: '#E69F00', failed: '#999999', truth: '#000000',
                 estimate: '#D55E00', team: '#009E73', grid: '#e6e6e6', axis: '#333333', background: '#ffffff'};
 const STATUS_COLOUR = [COLOUR.assigned, COLOUR.idle, COLOUR.failed];
-const CHI2_95 = 5.991;  // chi-square quantile, 2 degrees of freedom, 95%
+const CHI2_95 = data.ellipse_chi_square;  // the library's chi_square_95_2dof: the ellipses hold 95%
 const FONT = '12px "DejaVu Sans", Arial, Helvetica, sans-serif';
 
 // ---- drawing helpers ----------------------------------------------------------------------
