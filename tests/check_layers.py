@@ -48,10 +48,8 @@ def main() -> int:
             r = rank(header)
             if r is not None and r > own:
                 violations.append(f"{relative}: {parts[0]}/ includes {header} ({LAYERS[r]}/, a layer above)")
-    for v in violations:
-        print(v)
-    print(f"{len(files)} files, {len(violations)} layer violations")
-    return 1 if violations else 0
+    print("\n".join(violations + [f"{len(files)} files, {len(violations)} layer violations"]))
+    return int(bool(violations))
 
 
 if __name__ == "__main__":

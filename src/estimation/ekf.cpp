@@ -31,7 +31,7 @@ Estimate update(const Estimate& prior, std::span<const Observation> observations
     if (Hi.isZero()) continue;  // zero range: no information, and R may be singular there
     const Measurement predicted = measure(o.sensor, o.pose, prior.mean);
     Measurement nu = o.value - predicted;
-    if (o.sensor != SensorKind::range) nu(m - 1) = wrap_angle(nu(m - 1));
+    if (measures_bearing(o.sensor)) nu(m - 1) = wrap_angle(nu(m - 1));
     const double distance = (prior.mean - Eigen::Vector2d(o.pose.x, o.pose.y)).norm();
     innovation.segment(row, m) = nu;
     H.middleRows(row, m) = Hi;
