@@ -31,6 +31,7 @@ endfunction()
 
 mrtt_library(core
   memory_limit.cpp
+  nearest_name.cpp
   model/robot.cpp
   model/sensor.cpp
   model/target_motion.cpp
@@ -74,6 +75,7 @@ mrtt_library(format
   format/scenario_yaml.cpp
   format/scenario_json.cpp
   format/comparison_store.cpp
+  format/input_file.cpp
   format/scenario_source.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
 )

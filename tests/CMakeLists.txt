@@ -43,7 +43,8 @@ if(MRTT_BUILD_APPS)
   add_executable(test_cli test_cli.cpp)
   target_link_libraries(test_cli PRIVATE mrtt::mrtt GTest::gtest_main nlohmann_json::nlohmann_json mrtt_warnings)
   target_compile_definitions(test_cli PRIVATE MRTT_CLI="$<TARGET_FILE:mrtt_cli>"
-                                              MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}")
+                                              MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}"
+                                              MRTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_cli mrtt_cli)
   gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 endif()

@@ -3,6 +3,7 @@
 
 #include "test_support.hpp"
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/format/instance_json.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/quality/vector_isa.hpp"
 
 namespace mrtt {
@@ -119,6 +121,7 @@ TEST_F(Cli, AFileThatCannotBeReadExitsWithCode4) {
   EXPECT_NE(missing.err.find("missing.json: no such file"), std::string::npos) << missing.err;
 }
 
+TEST_F(Cli, BadInputExitsWithCode2AndNamesTheField) {
   const fs::path bad = write("bad.json", R"({"robots": [{"pose": [0, 0, 0]}],
     "targets": [{"mean": [1, 1], "covariance": [[1, 2], [2, 1]]}]})");
   const CommandResult rejected = mrtt("solve " + bad.string());
@@ -220,9 +223,6 @@ TEST_F(Cli, MaxMemoryRefusesBeforeAllocatingAndGivesTheEstimate) {
   EXPECT_FALSE(fs::exists(dir_ / "cmp" / "results.csv"));
 }
 
-TEST_F(Cli, NeverOverwritesWithoutForce) {
-  const fs::path existing = write("mine.json", "precious");
-  const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());
 TEST_F(Cli, TimeLimitIsPositiveSecondsOrLeftOut) {
   const fs::path instance = dir_ / "pairs.json";
   ASSERT_EQ(mrtt("random-instance --robots 6 --targets 3 --team-size 2 -o " + instance.string()).exit_code, 0);
@@ -242,6 +242,9 @@ TEST_F(Cli, TimeLimitIsPositiveSecondsOrLeftOut) {
   EXPECT_EQ(json::parse(limited.out)["value"], json::parse(unlimited.out)["value"]);
 }
 
+TEST_F(Cli, NeverOverwritesWithoutForce) {
+  const fs::path existing = write("mine.json", "precious");
+  const CommandResult refused = mrtt("random-instance --robots 2 --targets 1 --team-size 1 -o " + existing.string());
   EXPECT_EQ(refused.exit_code, 4);
   EXPECT_NE(refused.err.find("mine.json: file exists (use --force to overwrite)"), std::string::npos) << refused.err;
   EXPECT_EQ(test::slurp(existing), "precious");
@@ -308,9 +311,6 @@ TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
   EXPECT_EQ(mrtt("simulate --algorithm magic").exit_code, 2);
 }
 
-TEST_F(Cli, SimulateStopsCleanlyOnSigintAndKeepsTheStepsDone) {
-  // A run far too long to finish; SIGINT after a second. The shell waits for it and reports its status.
-  const fs::path out = dir_ / "run";
 TEST_F(Cli, SimulateTakesAFileOfAShippedScenariosNameOverTheShippedOne) {
   write("failures", "name: mine\nrobots: {count: 2}\ntargets: [{motion: random_walk, position: [5, 5]}]\n");
   const CommandResult run = mrtt("simulate failures --steps 2 --out " + (dir_ / "run").string(), dir_);
@@ -318,6 +318,9 @@ TEST_F(Cli, SimulateTakesAFileOfAShippedScenariosNameOverTheShippedOne) {
   EXPECT_EQ(json::parse(test::slurp(dir_ / "run" / "summary.json"))["scenario_name"], "mine");
 }
 
+TEST_F(Cli, SimulateStopsCleanlyOnSigintAndKeepsTheStepsDone) {
+  // A run far too long to finish; SIGINT after a second. The shell waits for it and reports its status.
+  const fs::path out = dir_ / "run";
   const std::string command = "sh -c '" + std::string(MRTT_CLI) + " simulate large --steps 1000000 --max-memory 1T --out " +
                               out.string() + " 2>" + (dir_ / "stderr").string() + " & pid=$!; sleep 1; kill -INT $pid; wait $pid'";
   const int status = std::system(command.c_str());
@@ -347,6 +350,75 @@ TEST_F(Cli, CompareWritesNothingWhenInterrupted) {
   EXPECT_NE(test::slurp(dir_ / "stderr").find("SIGTERM: stopped after"), std::string::npos) << test::slurp(dir_ / "stderr");
   EXPECT_FALSE(fs::exists(out / "results.csv"));
 }
+
+/// A row of the table "What a careless user tries" in docs/robustness.md.
+struct TableRow {
+  std::string command, message;
+  int exit_code;
+};
+
+/// The table's rows, read from the document so that it and the test cannot drift apart.
+std::vector<TableRow> robustness_table() {
+  std::ifstream doc(MRTT_SOURCE_DIR "/docs/robustness.md");
+  const auto unquote = [](std::string cell) {
+    cell.erase(0, cell.find_first_not_of(' '));
+    cell.erase(cell.find_last_not_of(' ') + 1);
+    return cell.size() >= 2 && cell.front() == '`' && cell.back() == '`' ? cell.substr(1, cell.size() - 2) : cell;
+  };
+  std::vector<TableRow> rows;
+  bool in_table = false;
+  for (std::string line; std::getline(doc, line);) {
+    if (line.starts_with("## ")) in_table = line == "## What a careless user tries";
+    if (!in_table || !line.starts_with("| ")) continue;
+    std::vector<std::string> cells{""};
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      if (line.compare(k, 2, "\\|") == 0) {
+        cells.back() += '|';  // a pipe inside a command
+        ++k;
+      } else if (line[k] == '|') {
+        cells.emplace_back();
+      } else {
+        cells.back() += line[k];
+      }
+    }
+    if (cells.size() != 5 || cells[1].find_first_not_of(' ') == std::string::npos || cells[1][cells[1].find_first_not_of(' ')] != '`')
+      continue;  // the header and its rule
+    rows.push_back({unquote(cells[1]), unquote(cells[2]), std::stoi(cells[3])});
+  }
+  return rows;
+}
+
+class RobustnessTable : public ::testing::TestWithParam<TableRow> {};
+
+TEST_P(RobustnessTable, SaysWhatIsWrongWithTheRightExitCode) {
+  const TableRow& row = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("mrtt-robustness-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "adir");
+  std::ofstream(dir / "afile") << "a file, not a directory\n";
+  std::ofstream(dir / "empty.json");
+  std::ofstream(dir / "empty.yaml");
+  RandomInstanceOptions step;
+  step.targets = 2;
+  std::ofstream(dir / "step.json") << instance_to_json(random_instance(step));
+  std::ofstream(dir / "scenario.yaml") << "robots: {count: 2}\ntargets: [{motion: random_walk, position: [5, 5]}]\n";
+  std::ofstream(dir / "run.sh") << "set -o pipefail\nPATH=" << fs::path(MRTT_CLI).parent_path().string()
+                                << ":$PATH\ncd " << dir.string() << "\n" << row.command << "\n";
+  const int status = std::system(("bash " + (dir / "run.sh").string() + " 2>" + (dir / "stderr").string()).c_str());
+  const std::string err = test::slurp(dir / "stderr");
+  fs::remove_all(dir);
+  ASSERT_TRUE(WIFEXITED(status)) << row.command;
+  EXPECT_EQ(WEXITSTATUS(status), row.exit_code) << row.command << "\n" << err;
+  if (row.message.empty())
+    EXPECT_EQ(err, "") << row.command;
+  else
+    EXPECT_NE(err.find(row.message), std::string::npos) << row.command << "\nsays: " << err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, RobustnessTable, ::testing::ValuesIn(robustness_table()),
+                         [](const ::testing::TestParamInfo<TableRow>& info) { return "row" + std::to_string(info.index + 1); });
+
+TEST(RobustnessTableDocument, HasItsRows) { EXPECT_GE(robustness_table().size(), 20u); }
 
 }  // namespace
 }  // namespace mrtt

@@ -76,11 +76,12 @@ TEST_F(ComparisonStore, ShardsMergedEqualASingleRun) {
   EXPECT_THROW(merge_comparisons({shards[0], shards[1], other}), InvalidInput);  // another comparison
 }
 
-/// The message of the InvalidInput that reading `dir` throws; "" when it reads.
+/// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws; ""
+/// when it reads.
 std::string read_error(const fs::path& dir) {
   try {
     read_comparison(dir);
-  } catch (const InvalidInput& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -136,10 +137,11 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
   const std::size_t value = infinite.find("greedy,") + 7;
   infinite.replace(value, infinite.find(',', value) - value, "inf");
   EXPECT_NE(with_rows(infinite).find("value and seconds must be finite numbers"), std::string::npos) << with_rows(infinite);
-  EXPECT_EQ(with_rows(""), results + ":1: not a results.csv header");
+  EXPECT_EQ(with_rows("garbage\n"), results + ":1: not a results.csv header");
   std::ofstream(shard / "results.csv") << csv;
   EXPECT_EQ(read_error(shard), "");
 
+  EXPECT_EQ(with_rows(""), results + ": empty file");
   EXPECT_EQ(read_error(dir_ / "nowhere"), (dir_ / "nowhere").string() + ": no such directory");
   EXPECT_EQ(read_error(shard / "results.csv"), results + ": not a directory");
 }

@@ -7,6 +7,9 @@
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/format/output_file.hpp"
+#include "mrtt/nearest_name.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/report/comparison_report.hpp"
 
 namespace mrtt::cli {
@@ -70,7 +73,9 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   CompareOptions options = args.options;
   if (!args.preset.empty()) {
     const auto preset = compare_preset(args.preset);
-    if (!preset) throw InvalidInput("--preset", "unknown preset \"" + args.preset + "\"");
+    if (!preset)
+      throw InvalidInput("--preset", "unknown preset \"" + args.preset + "\"" +
+                                         did_you_mean(args.preset, compare_preset_names()));
     const CompareOptions given = options;
     options = *preset;
     // Explicit options refine the preset.
@@ -88,6 +93,8 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
 
   const auto start = std::chrono::steady_clock::now();
+  // Refuse an occupied or unwritable output directory before the run, not after it.
+  prepare_output_directory(args.out, {"results.csv", "summary.md", "comparison.svg", "comparison.json"}, args.force);
   const InterruptWatcher interrupt;
   std::vector<ComparisonRow> rows;
   {

@@ -7,6 +7,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/result_json.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
 #include "text_report.hpp"
 
 namespace mrtt::cli {
@@ -22,8 +23,26 @@ struct SolveArguments {
   std::string max_memory;
 };
 
+/// True when `path` holds a valid scenario: given to solve by mistake, it is named as one.
+bool is_scenario_file(const std::string& path) {
+  try {
+    load_scenario(path);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 Instance load_instance(const std::string& path) {
-  if (path != "-") return read_instance_json(path);
+  if (path != "-") {
+    try {
+      return read_instance_json(path);
+    } catch (const InvalidInput&) {
+      if (is_scenario_file(path))
+        throw InvalidInput(path, "a scenario, not an instance (one planning step); run it with `mrtt simulate " + path + "`");
+      throw;
+    }
+  }
   const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
   return parse_instance_json(text, "<stdin>");
 }

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/nearest_name.hpp"
 #include "mrtt/report/comparison_report.hpp"
 
 namespace mrtt::python {
@@ -29,7 +30,8 @@ CompareOptions to_options(const CompareArguments& args) {
     const auto preset = compare_preset(*args.preset);
     if (!preset)
       throw InvalidInput("preset", std::string("unknown preset \"") + *args.preset + "\" (one of " +
-                                       joined(compare_preset_names()) + ")");
+                                       joined(compare_preset_names()) + ")" +
+                                       did_you_mean(*args.preset, compare_preset_names()));
     options = *preset;
   }
   if (args.team_size) options.team_size = *args.team_size;

@@ -6,12 +6,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <sstream>
 
+#include "format/input_file.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/output_file.hpp"
 
@@ -227,14 +226,6 @@ void require_complete_rows(const StoredComparison& c, const std::string& file) {
   }
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InvalidInput(path.string(), "cannot open file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 std::string comparison_options_json(const CompareOptions& options) { return options_json(options).dump(1) + "\n"; }
@@ -261,10 +252,13 @@ StoredComparison parse_comparison(std::string_view options_json_text, const std:
 }
 
 StoredComparison read_comparison(const std::filesystem::path& dir) {
-  if (!std::filesystem::exists(dir)) throw InvalidInput(dir.string(), "no such directory");
-  if (!std::filesystem::is_directory(dir)) throw InvalidInput(dir.string(), "not a directory");
+  if (!std::filesystem::exists(dir))
+    throw IoError(dir.string(), "no such directory", std::make_error_code(std::errc::no_such_file_or_directory));
+  if (!std::filesystem::is_directory(dir))
+    throw IoError(dir.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
   const std::filesystem::path options = dir / "comparison.json", results = dir / "results.csv";
-  return parse_comparison(read_text(options), options.string(), read_text(results), results.string());
+  const std::string options_text = detail::read_input_file(options);  // first: it says what the directory is
+  return parse_comparison(options_text, options.string(), detail::read_input_file(results), results.string());
 }
 
 StoredComparison merge_comparisons(const std::vector<StoredComparison>& shards) {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "format/input_file.hpp"
 #include "format/model_json.hpp"
 #include "format/model_reader.hpp"
 #include "format/path_reader.hpp"
@@ -136,12 +137,7 @@ Instance parse_instance_json(std::string_view text, const std::string& source) {
 }
 
 Instance read_instance_json(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InvalidInput(path.string(), "cannot open file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw InvalidInput(path.string(), "cannot read file");
-  return parse_instance_json(text.str(), path.string());
+  return parse_instance_json(detail::read_input_file(path), path.string());
 }
 
 std::string instance_to_json(const Instance& instance) {

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "format/input_file.hpp"
 #include "format/model_reader.hpp"
 #include "format/path_reader.hpp"
 #include "mrtt/error.hpp"
@@ -291,11 +292,7 @@ Scenario parse_scenario(std::string_view yaml, const std::string& source, const 
 }
 
 Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InvalidInput(path.string(), "cannot open file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse_scenario(text.str(), path.string(), overrides);
+  return parse_scenario(detail::read_input_file(path), path.string(), overrides);
 }
 
 std::optional<std::string_view> builtin_scenario(std::string_view name) {
