@@ -35,8 +35,8 @@ mrtt_library(core
   model/robot.cpp
   model/sensor.cpp
   model/target_motion.cpp
-  estimation/ekf.cpp
   estimation/confidence_ellipse.cpp
+  estimation/ekf.cpp
   estimation/metric.cpp
   problem/instance.cpp
   problem/random_instance.cpp
@@ -74,9 +74,9 @@ mrtt_library(format
   format/result_json.cpp
   format/scenario_yaml.cpp
   format/scenario_json.cpp
+  format/scenario_source.cpp
   format/comparison_store.cpp
   format/input_file.cpp
-  format/scenario_source.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
 )
 target_link_libraries(mrtt_format PUBLIC mrtt_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -80,9 +80,9 @@ void bind_compare(py::module_& m) {
         options.shard = {shard.first, shard.second};
         options.max_combinations = max_combinations;
         options.time_limit_seconds = checked_time_limit(time_limit);
+        options.max_memory_bytes = to_max_memory(max_memory);
         std::vector<ComparisonRow> rows;
         {
-        options.max_memory_bytes = to_max_memory(max_memory);
           const py::gil_scoped_release release;
           rows = run_comparison(options);
           if (out) write_comparison(*out, {options, rows}, force);

@@ -50,7 +50,8 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
                              .seed = settings_.seed + static_cast<std::uint64_t>(step),
                              .max_memory_bytes = settings_.max_memory_bytes});
   } else {
-    plan.assignment = {.algorithm = std::string(to_string(settings_.algorithm)), .team_size = fleet_.team_size};
+    plan.assignment.algorithm = to_string(settings_.algorithm);
+    plan.assignment.team_size = fleet_.team_size;
     for (std::size_t r = 0; r < up.size(); ++r) plan.assignment.idle_robots.push_back(static_cast<int>(r));
     for (std::size_t j = 0; j < targets.size(); ++j) plan.assignment.uncovered_targets.push_back(static_cast<int>(j));
   }

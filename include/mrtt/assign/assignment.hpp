@@ -12,8 +12,8 @@ namespace mrtt {
 
 struct TeamAssignment {
   int target = 0;
-  std::vector<int> robots;   ///< increasing robot indices
-  std::vector<int> actions;  ///< action index of each robot, into its action set
+  std::vector<int> robots{};   ///< increasing robot indices
+  std::vector<int> actions{};  ///< action index of each robot, into its action set
   double quality = 0.0;      ///< w(robots, target)
 };
 

@@ -19,8 +19,8 @@ struct Estimate {
 /// One robot's measurement of the target, taken from `pose`.
 struct Observation {
   SensorKind sensor = SensorKind::range_bearing;
-  Pose pose;
-  Measurement value;
+  Pose pose{};
+  Measurement value{};
 };
 
 /// Prediction: mean ← g(mean), P ← G P Gᵀ + Q.
