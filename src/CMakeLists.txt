@@ -31,6 +31,7 @@ endfunction()
 
 mrtt_library(core
   memory_limit.cpp
+  vector_isa.cpp
   nearest_name.cpp
   model/robot.cpp
   model/sensor.cpp
@@ -43,7 +44,6 @@ mrtt_library(core
   quality/team_quality.cpp
   quality/joint_action_sweep.cpp
   quality/quality_table.cpp
-  quality/vector_isa.cpp
   assign/algorithm.cpp
   assign/lsap.cpp
   assign/assignment.cpp

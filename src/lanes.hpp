@@ -7,7 +7,7 @@
 #include <cstring>
 #include <type_traits>
 
-#include "mrtt/quality/vector_isa.hpp"
+#include "mrtt/vector_isa.hpp"
 
 namespace mrtt::detail {
 

@@ -14,7 +14,7 @@
 #include "mrtt/assign/solve.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/problem/random_instance.hpp"
-#include "mrtt/quality/vector_isa.hpp"
+#include "mrtt/vector_isa.hpp"
 
 namespace mrtt {
 namespace {

@@ -1,4 +1,4 @@
-#include "mrtt/quality/vector_isa.hpp"
+#include "mrtt/vector_isa.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 #include "mrtt/error.hpp"
-#include "mrtt/quality/vector_isa.hpp"
+#include "mrtt/vector_isa.hpp"
 
 namespace {
 

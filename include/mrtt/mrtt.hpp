@@ -25,6 +25,6 @@
 #include "mrtt/estimation/metric.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
-#include "mrtt/quality/vector_isa.hpp"
+#include "mrtt/vector_isa.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/simulator.hpp"

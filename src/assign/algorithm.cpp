@@ -1,13 +1,14 @@
 #include "mrtt/assign/algorithm.hpp"
 
 #include <array>
-#include <utility>
+
+#include "enum_names.hpp"
 
 namespace mrtt {
 
 namespace {
 
-constexpr std::array<std::pair<Algorithm, std::string_view>, 6> algorithm_names{{
+constexpr detail::EnumNames<Algorithm, 6> algorithm_names{{
     {Algorithm::greedy, "greedy"},
     {Algorithm::optimal, "optimal"},
     {Algorithm::exhaustive, "exhaustive"},
@@ -25,16 +26,8 @@ constexpr std::array<Algorithm, algorithm_names.size()> algorithms = [] {
 
 std::span<const Algorithm> all_algorithms() { return algorithms; }
 
-std::string_view to_string(Algorithm algorithm) {
-  for (const auto& [a, name] : algorithm_names)
-    if (a == algorithm) return name;
-  return "unknown";
-}
+std::string_view to_string(Algorithm algorithm) { return detail::name_of(algorithm_names, algorithm); }
 
-std::optional<Algorithm> parse_algorithm(std::string_view name) {
-  for (const auto& [a, n] : algorithm_names)
-    if (n == name) return a;
-  return std::nullopt;
-}
+std::optional<Algorithm> parse_algorithm(std::string_view name) { return detail::value_named(algorithm_names, name); }
 
 }  // namespace mrtt

@@ -1,28 +1,21 @@
 #include "mrtt/estimation/metric.hpp"
 
-#include <array>
 #include <cmath>
+
+#include "enum_names.hpp"
 
 namespace mrtt {
 
 namespace {
 
-constexpr std::array<std::pair<Metric, std::string_view>, 3> metric_names{{
+constexpr detail::EnumNames<Metric, 3> metric_names{{
     {Metric::trace, "trace"}, {Metric::logdet, "logdet"}, {Metric::max_eigenvalue, "max_eigenvalue"}}};
 
 }  // namespace
 
-std::string_view to_string(Metric metric) {
-  for (const auto& [m, name] : metric_names)
-    if (m == metric) return name;
-  return "unknown";
-}
+std::string_view to_string(Metric metric) { return detail::name_of(metric_names, metric); }
 
-std::optional<Metric> parse_metric(std::string_view name) {
-  for (const auto& [m, n] : metric_names)
-    if (n == name) return m;
-  return std::nullopt;
-}
+std::optional<Metric> parse_metric(std::string_view name) { return detail::value_named(metric_names, name); }
 
 double metric_value(Metric metric, const Eigen::Matrix2d& covariance) {
   const double a = covariance(0, 0), b = 0.5 * (covariance(0, 1) + covariance(1, 0)), c = covariance(1, 1);

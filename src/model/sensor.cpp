@@ -3,24 +3,21 @@
 #include <cmath>
 #include <numbers>
 
+#include "enum_names.hpp"
 #include "model/information_form.hpp"
 
 namespace mrtt {
 
-std::string_view to_string(SensorKind kind) {
-  switch (kind) {
-    case SensorKind::range: return "range";
-    case SensorKind::bearing: return "bearing";
-    case SensorKind::range_bearing: return "range_bearing";
-  }
-  return "unknown";
-}
+namespace {
 
-std::optional<SensorKind> parse_sensor_kind(std::string_view name) {
-  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing})
-    if (name == to_string(kind)) return kind;
-  return std::nullopt;
-}
+constexpr detail::EnumNames<SensorKind, 3> sensor_names{
+    {{SensorKind::range, "range"}, {SensorKind::bearing, "bearing"}, {SensorKind::range_bearing, "range_bearing"}}};
+
+}  // namespace
+
+std::string_view to_string(SensorKind kind) { return detail::name_of(sensor_names, kind); }
+
+std::optional<SensorKind> parse_sensor_kind(std::string_view name) { return detail::value_named(sensor_names, name); }
 
 int measurement_size(SensorKind kind) { return kind == SensorKind::range_bearing ? 2 : 1; }
 

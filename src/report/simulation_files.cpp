@@ -1,12 +1,13 @@
-#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/report/simulation_files.hpp"
 
 #include <array>
 #include <charconv>
 #include <nlohmann/json.hpp>
 
+#include "enum_names.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/output_file.hpp"
+#include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/report/replay_html.hpp"
 #include "mrtt/report/simulation_figures.hpp"
 
@@ -32,12 +33,9 @@ std::string joined(const Values& values, Format format) {
 }
 
 std::string_view status_name(RobotStatus status) {
-  switch (status) {
-    case RobotStatus::assigned: return "assigned";
-    case RobotStatus::idle: return "idle";
-    case RobotStatus::failed: return "failed";
-  }
-  return "unknown";
+  constexpr detail::EnumNames<RobotStatus, 3> names{
+      {{RobotStatus::assigned, "assigned"}, {RobotStatus::idle, "idle"}, {RobotStatus::failed, "failed"}}};
+  return detail::name_of(names, status);
 }
 
 /// The action a robot executed; none (zero) when it failed.

@@ -1,8 +1,9 @@
-#include "mrtt/quality/vector_isa.hpp"
+#include "mrtt/vector_isa.hpp"
 
 #include <atomic>
 #include <string>
 
+#include "enum_names.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -23,12 +24,9 @@ std::atomic<VectorIsa>& current() {
 }  // namespace
 
 std::string_view to_string(VectorIsa isa) {
-  switch (isa) {
-    case VectorIsa::portable: return "portable";
-    case VectorIsa::avx2: return "avx2";
-    case VectorIsa::avx512: return "avx512";
-  }
-  return "unknown";
+  constexpr detail::EnumNames<VectorIsa, 3> names{
+      {{VectorIsa::portable, "portable"}, {VectorIsa::avx2, "avx2"}, {VectorIsa::avx512, "avx512"}}};
+  return detail::name_of(names, isa);
 }
 
 bool supported(VectorIsa isa) {
