@@ -132,9 +132,15 @@ int main(int argc, char** argv) {
   try {
     mrtt::ros_io::PlannerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
-  } catch (const mrtt::InvalidInput& error) {
+  } catch (const mrtt::InvalidInput& error) {  // a parameter or the scenario: exit codes as the CLI's
     ROS_FATAL("mrtt_planner: %s", error.what());
     return 2;
+  } catch (const mrtt::IoError& error) {
+    ROS_FATAL("mrtt_planner: %s", error.what());
+    return 4;
+  } catch (const mrtt::Error& error) {
+    ROS_FATAL("mrtt_planner: %s", error.what());
+    return 1;
   }
   return 0;
 }

@@ -104,9 +104,15 @@ int main(int argc, char** argv) {
   try {
     mrtt::ros_io::WorldNode node(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
-  } catch (const mrtt::InvalidInput& error) {
+  } catch (const mrtt::InvalidInput& error) {  // a parameter or the scenario: exit codes as the CLI's
     ROS_FATAL("mrtt_world: %s", error.what());
     return 2;
+  } catch (const mrtt::IoError& error) {
+    ROS_FATAL("mrtt_world: %s", error.what());
+    return 4;
+  } catch (const mrtt::Error& error) {
+    ROS_FATAL("mrtt_world: %s", error.what());
+    return 1;
   }
   return 0;
 }
