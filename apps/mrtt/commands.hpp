@@ -47,6 +47,17 @@ inline std::optional<double> time_limit_seconds(std::optional<double> seconds) {
   return seconds;
 }
 
+/// True when `read(path)` succeeds: a file given to the wrong command is then named for what it is.
+template <class Read>
+bool reads_as(const std::string& path, Read read) {
+  try {
+    read(path);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 /// Exit codes shared by every subcommand (docs/robustness.md lists them): one per error class.
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;         ///< SolverError or any other failure

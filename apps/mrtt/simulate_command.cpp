@@ -36,16 +36,6 @@ std::string shipped_scenarios() {
   return names;
 }
 
-/// True when `path` holds a valid instance: given to simulate by mistake, it is named as one.
-bool is_instance_file(const std::string& path) {
-  try {
-    read_instance_json(path);
-    return true;
-  } catch (const Error&) {
-    return false;
-  }
-}
-
 /// Refuses, before a long run, an output directory that cannot be made because a file stands
 /// where one of its parents should be. Creating it now would leave it behind after a refusal.
 void require_creatable(const std::filesystem::path& dir) {
@@ -65,7 +55,7 @@ Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides&
   try {
     return resolve_scenario(name_or_path, overrides);
   } catch (const InvalidInput&) {
-    if (is_instance_file(name_or_path))
+    if (reads_as(name_or_path, [](const std::string& p) { return read_instance_json(p); }))
       throw InvalidInput(name_or_path, "an instance (one planning step), not a scenario; assign it with `mrtt solve " +
                                            name_or_path + "`");
     throw;

@@ -23,22 +23,12 @@ struct SolveArguments {
   std::string max_memory;
 };
 
-/// True when `path` holds a valid scenario: given to solve by mistake, it is named as one.
-bool is_scenario_file(const std::string& path) {
-  try {
-    load_scenario(path);
-    return true;
-  } catch (const Error&) {
-    return false;
-  }
-}
-
 Instance load_instance(const std::string& path) {
   if (path != "-") {
     try {
       return read_instance_json(path);
     } catch (const InvalidInput&) {
-      if (is_scenario_file(path))
+      if (reads_as(path, [](const std::string& p) { return load_scenario(p); }))
         throw InvalidInput(path, "a scenario, not an instance (one planning step); run it with `mrtt simulate " + path + "`");
       throw;
     }

@@ -15,6 +15,7 @@
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
+#include "run_node.hpp"
 #include "online/planner.hpp"
 
 namespace mrtt::ros_io {
@@ -129,18 +130,5 @@ class PlannerNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "mrtt_planner");
-  try {
-    mrtt::ros_io::PlannerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const mrtt::InvalidInput& error) {  // a parameter or the scenario: exit codes as the CLI's
-    ROS_FATAL("mrtt_planner: %s", error.what());
-    return 2;
-  } catch (const mrtt::IoError& error) {
-    ROS_FATAL("mrtt_planner: %s", error.what());
-    return 4;
-  } catch (const mrtt::Error& error) {
-    ROS_FATAL("mrtt_planner: %s", error.what());
-    return 1;
-  }
-  return 0;
+  return mrtt::ros_io::run_node<mrtt::ros_io::PlannerNode>("mrtt_planner");
 }

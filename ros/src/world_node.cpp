@@ -10,6 +10,7 @@
 #include "messages.hpp"
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
+#include "run_node.hpp"
 #include "mrtt/sim/world.hpp"
 
 namespace mrtt::ros_io {
@@ -101,18 +102,5 @@ class WorldNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "mrtt_world");
-  try {
-    mrtt::ros_io::WorldNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const mrtt::InvalidInput& error) {  // a parameter or the scenario: exit codes as the CLI's
-    ROS_FATAL("mrtt_world: %s", error.what());
-    return 2;
-  } catch (const mrtt::IoError& error) {
-    ROS_FATAL("mrtt_world: %s", error.what());
-    return 4;
-  } catch (const mrtt::Error& error) {
-    ROS_FATAL("mrtt_world: %s", error.what());
-    return 1;
-  }
-  return 0;
+  return mrtt::ros_io::run_node<mrtt::ros_io::WorldNode>("mrtt_world");
 }

@@ -101,6 +101,24 @@ document.getElementById('figure').style.maxWidth = worldW + 'px';
 const X = x => M.left + (x - xmin) * scale, Y = y => M.top + plotH - (y - ymin) * scale;
 const xTicks = niceTicks(xmin, xmax, Math.floor(plotW / 60)), yTicks = niceTicks(ymin, ymax, Math.floor(plotH / 50));
 
+// Ticks of length `tick` and their labels along the bottom and the left of a plot box.
+function labelAxes(ctx, box, xt, yt, X, Y, tick) {
+  const bottom = box.top + box.h;
+  ctx.fillStyle = '#222222'; ctx.font = FONT; ctx.beginPath();
+  ctx.textAlign = 'center'; ctx.textBaseline = 'top';
+  for (const v of xt.values) { ctx.moveTo(X(v), bottom); ctx.lineTo(X(v), bottom + tick); ctx.fillText(xt.label(v), X(v), bottom + tick + 3); }
+  ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
+  for (const v of yt.values) { ctx.moveTo(box.left, Y(v)); ctx.lineTo(box.left - tick, Y(v)); ctx.fillText(yt.label(v), box.left - tick - 3, Y(v)); }
+  ctx.stroke();
+}
+
+// The axis titles: centred on the baseline `xTitleY`, and rotated at `yTitleX` beside the box.
+function titleAxes(ctx, box, xTitle, yTitle, xTitleY, yTitleX) {
+  ctx.textAlign = 'center'; ctx.textBaseline = 'alphabetic';
+  ctx.fillText(xTitle, box.left + box.w / 2, xTitleY);
+  ctx.save(); ctx.translate(yTitleX, box.top + box.h / 2); ctx.rotate(-Math.PI / 2); ctx.fillText(yTitle, 0, 0); ctx.restore();
+}
+
 function drawAxes(ctx) {
   ctx.fillStyle = COLOUR.background; ctx.fillRect(0, 0, worldW, worldH);
   ctx.lineWidth = 1; ctx.setLineDash([]);
@@ -113,15 +131,8 @@ function drawAxes(ctx) {
   ctx.strokeRect(X(0), Y(data.world[1]), data.world[0] * scale, data.world[1] * scale);
   ctx.setLineDash([]); ctx.strokeStyle = COLOUR.axis;
   ctx.strokeRect(M.left, M.top, plotW, plotH);
-  ctx.fillStyle = '#222222'; ctx.font = FONT; ctx.beginPath();
-  ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-  for (const v of xTicks.values) { ctx.moveTo(X(v), M.top + plotH); ctx.lineTo(X(v), M.top + plotH + 5); ctx.fillText(xTicks.label(v), X(v), M.top + plotH + 8); }
-  ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-  for (const v of yTicks.values) { ctx.moveTo(M.left, Y(v)); ctx.lineTo(M.left - 5, Y(v)); ctx.fillText(yTicks.label(v), M.left - 8, Y(v)); }
-  ctx.stroke();
-  ctx.textAlign = 'center'; ctx.textBaseline = 'alphabetic';
-  ctx.fillText('x (m)', M.left + plotW / 2, worldH - 8);
-  ctx.save(); ctx.translate(16, M.top + plotH / 2); ctx.rotate(-Math.PI / 2); ctx.fillText('y (m)', 0, 0); ctx.restore();
+  labelAxes(ctx, {left: M.left, top: M.top, w: plotW, h: plotH}, xTicks, yTicks, X, Y, 5);
+  titleAxes(ctx, {left: M.left, top: M.top, w: plotW, h: plotH}, 'x (m)', 'y (m)', worldH - 8, 16);
 }
 
 function drawLegend(ctx) {
@@ -217,15 +228,8 @@ function makeChart(id, values, title, yLabel) {
     for (const v of yt.values) { ctx.moveTo(m.left, cy(v)); ctx.lineTo(m.left + w, cy(v)); }
     ctx.stroke();
     ctx.strokeStyle = COLOUR.axis; ctx.strokeRect(m.left, m.top, w, h);
-    ctx.fillStyle = '#222222'; ctx.font = FONT; ctx.beginPath();
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    for (const v of xt.values) { ctx.moveTo(cx(v), m.top + h); ctx.lineTo(cx(v), m.top + h + 4); ctx.fillText(xt.label(v), cx(v), m.top + h + 7); }
-    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (const v of yt.values) { ctx.moveTo(m.left, cy(v)); ctx.lineTo(m.left - 4, cy(v)); ctx.fillText(yt.label(v), m.left - 7, cy(v)); }
-    ctx.stroke();
-    ctx.textAlign = 'center'; ctx.textBaseline = 'alphabetic';
-    ctx.fillText('time (s)', m.left + w / 2, chartH - 6);
-    ctx.save(); ctx.translate(14, m.top + h / 2); ctx.rotate(-Math.PI / 2); ctx.fillText(yLabel, 0, 0); ctx.restore();
+    labelAxes(ctx, {left: m.left, top: m.top, w, h}, xt, yt, cx, cy, 4);
+    titleAxes(ctx, {left: m.left, top: m.top, w, h}, 'time (s)', yLabel, chartH - 6, 14);
     ctx.font = 'bold ' + FONT; ctx.textAlign = 'left'; ctx.fillText(title, m.left, 17);
     // The whole run, then the cursor at the shown step.
     ctx.strokeStyle = COLOUR.assigned; ctx.lineWidth = 1.8; ctx.beginPath();
