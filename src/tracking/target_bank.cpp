@@ -31,7 +31,8 @@ Estimate TargetBank::predicted(int target, double time) const {
   // a step of "almost dt" is one whole step and never a whole step plus a sliver.
   const double tolerance = 1e-9 * dt_, elapsed = time - times_[j];
   if (!(elapsed > tolerance)) return estimate;
-  double steps = std::floor((elapsed + tolerance) / dt_);
+  const double whole_steps = std::floor((elapsed + tolerance) / dt_);
+  double steps = whole_steps;
   // Beyond a million steps (about a week at the usual dt) the excess is one long step: a stamp
   // far in the future must not keep the caller busy for ever.
   constexpr double max_steps = 1 << 20;
@@ -41,7 +42,7 @@ Estimate TargetBank::predicted(int target, double time) const {
     steps = max_steps;
   }
   for (double k = 0; k < steps; ++k) estimate = predict(estimate, model.motion, dt_, model.process_noise);
-  const double rest = elapsed - std::floor((elapsed + tolerance) / dt_) * dt_;
+  const double rest = elapsed - whole_steps * dt_;
   if (rest > tolerance) estimate = predict(estimate, model.motion, rest, model.process_noise * (rest / dt_));
   return estimate;
 }

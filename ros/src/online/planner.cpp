@@ -17,9 +17,10 @@ PlannerSettings settings(const Scenario& scenario, std::optional<double> time_li
 }  // namespace
 
 Planner::Planner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds)
-    : scenario_((validate(scenario), std::move(scenario))),
+    : scenario_(std::move(scenario)),
       roster_(static_cast<int>(scenario_.robots.size()), pose_timeout),
-      planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)) {}
+      planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)),
+      initial_(initial_estimates(scenario_)) {}  // validates
 
 FuseResult Planner::receive(const TargetObservation& measurement) {
   if (!targets_) return FuseResult::out_of_order;  // before the clock started
@@ -30,7 +31,7 @@ FuseResult Planner::receive(const TargetObservation& measurement) {
 
 Plan Planner::plan(double now) {
   if (!targets_)
-    targets_.emplace(tracker_models(scenario_), initial_estimates(scenario_), scenario_.sensor_noise, scenario_.dt, now);
+    targets_.emplace(tracker_models(scenario_), initial_, scenario_.sensor_noise, scenario_.dt, now);
   targets_->fuse(pending_);
   pending_.clear();
 

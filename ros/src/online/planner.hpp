@@ -44,6 +44,7 @@ class Planner {
   Scenario scenario_;
   RobotRoster roster_;
   mrtt::Planner planner_;
+  std::vector<Estimate> initial_;           ///< the targets' priors, for the bank the first plan starts
   std::optional<TargetBank> targets_{};
   std::vector<TargetObservation> pending_{};
   int step_ = 0;
