@@ -53,7 +53,7 @@ mrtt_library(core
   assign/optimal.cpp
   assign/random_assignment.cpp
   assign/set_packing.cpp
-  assign/solve.cpp
+  solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp
   sim/scenario.cpp

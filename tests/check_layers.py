@@ -9,8 +9,8 @@ import pathlib
 import re
 import sys
 
-LAYERS = ["model", "estimation", "problem", "quality", "assign", "tracking", "sim", "experiment",
-          "format", "report"]
+LAYERS = ["model", "estimation", "problem", "quality", "assign", "resilient", "decentralized",
+          "solve", "tracking", "sim", "experiment", "format", "report"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/vector_isa.hpp"

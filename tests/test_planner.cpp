@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/quality/team_quality.hpp"
 

@@ -9,7 +9,7 @@
 #include <numeric>
 #include <set>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/report/simulation_files.hpp"
 #include "mrtt/quality/team_quality.hpp"

@@ -1,4 +1,4 @@
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include <iterator>
 
 #include "commands.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/result_json.hpp"

@@ -6,7 +6,7 @@
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/problem/instance.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 
 namespace mrtt::cli {
 

@@ -11,7 +11,7 @@
 #include "mrtt/assign/random_assignment.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/assign/set_packing.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/format/instance_json.hpp"

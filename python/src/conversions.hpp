@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mrtt/problem/instance.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/model/sensor.hpp"
 
 namespace mrtt::python {

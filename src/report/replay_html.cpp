@@ -11,7 +11,7 @@
 #include <string_view>
 #include <utility>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/estimation/confidence_ellipse.hpp"
 #include "report/replay_assets.hpp"
 #include "report/svg_writer.hpp"

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/estimation/confidence_ellipse.hpp"
 #include "report/svg_writer.hpp"
 

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <utility>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
 namespace mrtt {

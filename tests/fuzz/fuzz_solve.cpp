@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fuzz_target.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "mrtt/model/sensor.hpp"
 
 namespace mrtt {

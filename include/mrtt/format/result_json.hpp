@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "mrtt/assign/assignment.hpp"
-#include "mrtt/assign/solve.hpp"
+#include "mrtt/solve/solve.hpp"
 
 namespace mrtt {
 
