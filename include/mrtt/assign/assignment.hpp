@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtt/assign/network_report.hpp"
 #include "mrtt/quality/quality_table.hpp"
 
 namespace mrtt {
@@ -28,6 +29,7 @@ struct Assignment {
   std::vector<TeamAssignment> teams;   ///< ordered by target
   std::vector<int> idle_robots;        ///< robots in no team
   std::vector<int> uncovered_targets;  ///< targets without a team
+  std::optional<NetworkReport> network;  ///< set by the decentralized algorithms
 };
 
 /// Number of targets every feasible assignment covers: min(M, ⌊N / n⌋).

@@ -10,6 +10,7 @@
 
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
@@ -23,6 +24,7 @@ struct SolveOptions {
   double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments
   std::uint64_t seed = 1;                    ///< random
   std::size_t max_memory_bytes = 0;          ///< the quality table's limit; 0: half the physical memory
+  Communication communication{};             ///< the radio of the decentralized algorithms
 };
 
 /// Validates the instance and the options (throws InvalidInput), then assigns. Throws

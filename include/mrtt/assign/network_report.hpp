@@ -1,0 +1,22 @@
+#pragma once
+/// What a decentralized assignment cost the radio (DESIGN.md §6 "Accounting"), reported beside
+/// the assignment it produced.
+
+#include <cstdint>
+#include <vector>
+
+namespace mrtt {
+
+struct NetworkReport {
+  int rounds = 0;                       ///< until the last robot decided
+  int diameter = -1;                    ///< of the communication graph; -1 when it is disconnected
+  std::int64_t broadcasts = 0;
+  std::int64_t deliveries = 0;          ///< (sender, receiver) pairs that arrived
+  std::int64_t bytes = 0;               ///< sent, in the documented binary encoding
+  std::int64_t evaluations_max = 0;     ///< quality evaluations of the busiest robot
+  std::int64_t evaluations_total = 0;
+  std::vector<int> duplicated_robots{};  ///< in a team whose target a better team also claimed
+  std::vector<int> undecided_robots{};   ///< still undecided at max_rounds: idle policy
+};
+
+}  // namespace mrtt

@@ -1,0 +1,24 @@
+#pragma once
+/// The radio between the robots of one planning step (DESIGN.md §6): who hears whom, how often a
+/// delivery is lost, how far a message is relayed, and how many rounds the planners may take.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace mrtt {
+
+struct Communication {
+  /// Robots at most this far apart (poses before the step's actions) are neighbours; inf: all.
+  double comm_range = std::numeric_limits<double>::infinity();
+  double drop_probability = 0.0;  ///< each (sender, receiver) delivery is lost with this probability
+  std::optional<int> hops{};      ///< how far a message is relayed (≥ 1); none: unlimited
+  std::optional<int> max_rounds{};  ///< rounds before undecided robots go idle; none: the algorithm's own bound
+  /// When given, exactly these symmetric pairs are neighbours and comm_range is not used.
+  std::optional<std::vector<std::array<int, 2>>> links{};
+  std::uint64_t seed = 1;  ///< the drop stream: one draw per (seed, step, round, sender, receiver)
+};
+
+}  // namespace mrtt
