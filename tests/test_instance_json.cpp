@@ -197,5 +197,92 @@ TEST(InstanceJson, AssignmentJsonHasTheDesignedFields) {
   EXPECT_EQ(json::parse(assignment_to_json(a))["relaxed"], true);
 }
 
+TEST(InstanceJson, CommunicationIsOptionalAndEveryFieldDefaults) {
+  EXPECT_FALSE(parse_instance_file(valid_instance().dump()).communication);
+  json doc = valid_instance();
+  doc["communication"] = json::object();
+  const InstanceFile empty = parse_instance_file(doc.dump());
+  ASSERT_TRUE(empty.communication);
+  const Communication defaults;
+  EXPECT_EQ(empty.communication->comm_range, defaults.comm_range);
+  EXPECT_EQ(empty.communication->drop_probability, defaults.drop_probability);
+  EXPECT_EQ(empty.communication->hops, defaults.hops);
+  EXPECT_EQ(empty.communication->max_rounds, defaults.max_rounds);
+  EXPECT_EQ(empty.communication->links, defaults.links);
+  EXPECT_EQ(empty.communication->seed, defaults.seed);
+  EXPECT_EQ(instance_to_json(empty.instance), instance_to_json(parse_instance_json(doc.dump())));
+}
+
+TEST(InstanceJson, CommunicationReadsEveryFieldAndRoundTrips) {
+  json doc = valid_instance();
+  doc["communication"] = json::parse(
+      R"({"comm_range": 8.5, "drop_probability": 0.1, "hops": 3, "max_rounds": 100, "links": [[0, 1], [2, 1]], "seed": 7})");
+  const InstanceFile file = parse_instance_file(doc.dump());
+  ASSERT_TRUE(file.communication);
+  const Communication& c = *file.communication;
+  EXPECT_EQ(c.comm_range, 8.5);
+  EXPECT_EQ(c.drop_probability, 0.1);
+  EXPECT_EQ(c.hops, 3);
+  EXPECT_EQ(c.max_rounds, 100);
+  ASSERT_TRUE(c.links);
+  EXPECT_EQ(*c.links, (std::vector<std::array<int, 2>>{{0, 1}, {2, 1}}));
+  EXPECT_EQ(c.seed, 7u);
+  const std::string text = instance_to_json(file.instance, file.communication);
+  const InstanceFile back = parse_instance_file(text);
+  EXPECT_EQ(instance_to_json(back.instance, back.communication), text);
+
+  // Unlimited range, hops and rounds are written as null and read back as unlimited.
+  doc["communication"] = json::parse(R"({"comm_range": null, "hops": null, "max_rounds": null})");
+  const InstanceFile unlimited = parse_instance_file(doc.dump());
+  EXPECT_EQ(unlimited.communication->comm_range, std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(unlimited.communication->hops);
+  const json written = json::parse(instance_to_json(unlimited.instance, unlimited.communication));
+  EXPECT_TRUE(written["communication"]["comm_range"].is_null());
+  EXPECT_TRUE(written["communication"]["hops"].is_null());
+  EXPECT_FALSE(written["communication"].contains("links"));
+  EXPECT_EQ(parse_instance_file(written.dump()).communication->comm_range, std::numeric_limits<double>::infinity());
+}
+
+TEST(InstanceJson, BadCommunicationValuesNameTheirField) {
+  const std::vector<BadCase> cases = {
+      {"/communication", json::array(), "in.json: communication: expected an object"},
+      {"/communication/range", 3, "communication.range: unknown key"},
+      {"/communication/comm_range", -1, "communication.comm_range: must be >= 0"},
+      {"/communication/comm_range", "far", "communication.comm_range: expected a number"},
+      {"/communication/comm_range", "inf", "communication.comm_range: expected a number"},
+      {"/communication/drop_probability", 1.5, "communication.drop_probability: must be in [0, 1]"},
+      {"/communication/drop_probability", -0.1, "communication.drop_probability: must be in [0, 1]"},
+      {"/communication/hops", 0, "communication.hops: must be >= 1"},
+      {"/communication/hops", 1.5, "communication.hops: expected an integer"},
+      {"/communication/max_rounds", 0, "communication.max_rounds: must be >= 1"},
+      {"/communication/links", json::object(), "communication.links: expected an array"},
+      {"/communication/links", json::parse("[[0, 1, 2]]"), "communication.links[0]: expected an array of 2 elements, got 3"},
+      {"/communication/links", json::parse("[[0, 1], [1, 3]]"), "communication.links[1][1]: no robot 3 (there are 3)"},
+      {"/communication/links", json::parse("[[-1, 1]]"), "communication.links[0][0]: no robot -1"},
+      {"/communication/links", json::parse("[[2, 2]]"), "communication.links[0]: a robot linked to itself"},
+      {"/communication/seed", -1, "communication.seed: integer out of range"},
+  };
+  for (const BadCase& c : cases) {
+    json doc = valid_instance();
+    doc[json::json_pointer(c.pointer)] = c.value;
+    const std::string error = error_of(doc.dump());
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.pointer << " → " << error;
+  }
+}
+
+TEST(InstanceJson, NetworkReportIsWrittenOnlyForDecentralizedResults) {
+  Assignment a;
+  a.algorithm = "distributed-greedy";
+  EXPECT_FALSE(json::parse(assignment_to_json(a)).contains("network"));
+  a.network = NetworkReport{.rounds = 7, .diameter = 3, .broadcasts = 40, .deliveries = 90, .bytes = 1234,
+                            .evaluations_max = 50, .evaluations_total = 300, .duplicated_robots = {4, 5},
+                            .undecided_robots = {6}};
+  const json network = json::parse(assignment_to_json(a))["network"];
+  EXPECT_EQ(network, json::parse(R"({"rounds": 7, "diameter": 3, "broadcasts": 40, "deliveries": 90, "bytes": 1234,
+      "evaluations_max": 50, "evaluations_total": 300, "duplicated_robots": [4, 5], "undecided_robots": [6]})"));
+  a.network->diameter = -1;  // disconnected
+  EXPECT_TRUE(json::parse(assignment_to_json(a))["network"]["diameter"].is_null());
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -1,7 +1,9 @@
 #include "mrtt/format/instance_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
@@ -76,8 +78,52 @@ Estimate read_target(const Reader& field) {
   return target;
 }
 
-Instance read_instance(const Reader& root) {
-  root.mapping({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets"});
+/// A number, or null for infinity (as DESIGN.md §7 spells an unlimited range).
+double number_or_infinity(const Reader& field) {
+  return field.node()->is_null() ? std::numeric_limits<double>::infinity() : field.number();
+}
+
+/// DESIGN.md §6's communication object; links name robots of an instance of `robots` robots.
+Communication read_communication(const Reader& field, std::size_t robots) {
+  field.mapping({"comm_range", "drop_probability", "hops", "max_rounds", "links", "seed"});
+  Communication c;
+  if (field.has("comm_range")) {
+    c.comm_range = number_or_infinity(field["comm_range"]);
+    if (c.comm_range < 0.0) field["comm_range"].fail("must be >= 0 (null: all robots hear each other)");
+  }
+  if (field.has("drop_probability")) {
+    c.drop_probability = field["drop_probability"].number();
+    if (!(c.drop_probability >= 0.0 && c.drop_probability <= 1.0)) field["drop_probability"].fail("must be in [0, 1]");
+  }
+  if (field.has("hops") && !field["hops"].node()->is_null()) {
+    c.hops = field["hops"].integer<int>();
+    if (*c.hops < 1) field["hops"].fail("must be >= 1 (null: unlimited)");
+  }
+  if (field.has("max_rounds") && !field["max_rounds"].node()->is_null()) {
+    c.max_rounds = field["max_rounds"].integer<int>();
+    if (*c.max_rounds < 1) field["max_rounds"].fail("must be >= 1");
+  }
+  if (field.has("links")) {
+    const Reader links = field["links"];
+    c.links.emplace();
+    for (std::size_t k = 0, n = links.list(); k < n; ++k) {
+      links[k].list(2);
+      std::array<int, 2> link{};
+      for (std::size_t end = 0; end < 2; ++end) {
+        link[end] = links[k][end].integer<int>();
+        if (link[end] < 0 || static_cast<std::size_t>(link[end]) >= robots)
+          links[k][end].fail("no robot " + std::to_string(link[end]) + " (there are " + std::to_string(robots) + ")");
+      }
+      if (link[0] == link[1]) links[k].fail("a robot linked to itself");
+      c.links->push_back(link);
+    }
+  }
+  if (field.has("seed")) c.seed = field["seed"].integer<std::uint64_t>();
+  return c;
+}
+
+InstanceFile read_instance(const Reader& root) {
+  root.mapping({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets", "communication"});
   Instance instance;
   instance.actions = paper_actions();
   if (root.has("team_size")) instance.team_size = root["team_size"].integer<int>();
@@ -91,7 +137,23 @@ Instance read_instance(const Reader& root) {
   const Reader targets = root.required("targets");
   for (std::size_t j = 0, n = targets.list(); j < n; ++j) instance.targets.push_back(read_target(targets[j]));
   validate(instance);
-  return instance;
+  std::optional<Communication> communication;
+  if (root.has("communication")) communication = read_communication(root["communication"], instance.robots.size());
+  return {std::move(instance), std::move(communication)};
+}
+
+/// null for infinity or none, as number_or_infinity reads it.
+ordered_json finite_or_null(double value) { return std::isfinite(value) ? ordered_json(value) : ordered_json(); }
+ordered_json value_or_null(const std::optional<int>& value) { return value ? ordered_json(*value) : ordered_json(); }
+
+ordered_json communication_json(const Communication& c) {
+  ordered_json j = {{"comm_range", finite_or_null(c.comm_range)},
+                    {"drop_probability", c.drop_probability},
+                    {"hops", value_or_null(c.hops)},
+                    {"max_rounds", value_or_null(c.max_rounds)}};
+  if (c.links) j["links"] = *c.links;
+  j["seed"] = c.seed;
+  return j;
 }
 
 /// Line and column (1-based) of a byte offset, for parse errors.
@@ -118,7 +180,7 @@ std::string without_prefix(const std::string& what) {
 
 }  // namespace
 
-Instance parse_instance_json(std::string_view text, const std::string& source) {
+InstanceFile parse_instance_file(std::string_view text, const std::string& source) {
   json root;
   try {
     root = json::parse(text);
@@ -136,23 +198,30 @@ Instance parse_instance_json(std::string_view text, const std::string& source) {
   }
 }
 
-Instance read_instance_json(const std::filesystem::path& path) {
-  return parse_instance_json(detail::read_input_file(path), path.string());
+InstanceFile read_instance_file(const std::filesystem::path& path) {
+  return parse_instance_file(detail::read_input_file(path), path.string());
 }
 
-std::string instance_to_json(const Instance& instance) {
+Instance parse_instance_json(std::string_view text, const std::string& source) {
+  return parse_instance_file(text, source).instance;
+}
+
+Instance read_instance_json(const std::filesystem::path& path) { return read_instance_file(path).instance; }
+
+std::string instance_to_json(const Instance& instance, const std::optional<Communication>& communication) {
   ordered_json robots = ordered_json::array();
   for (const RobotSpec& robot : instance.robots) robots.push_back(detail::robot_json(robot));
   ordered_json targets = ordered_json::array();
   for (const Estimate& t : instance.targets)
     targets.push_back({{"mean", detail::vector2_json(t.mean)}, {"covariance", detail::matrix2_json(t.covariance)}});
-  const ordered_json root = {{"team_size", instance.team_size},
-                             {"dt", instance.dt},
-                             {"metric", to_string(instance.metric)},
-                             {"actions", detail::actions_json(instance.actions)},
-                             {"sensor_noise", detail::sensor_noise_json(instance.sensor_noise)},
-                             {"robots", std::move(robots)},
-                             {"targets", std::move(targets)}};
+  ordered_json root = {{"team_size", instance.team_size},
+                       {"dt", instance.dt},
+                       {"metric", to_string(instance.metric)},
+                       {"actions", detail::actions_json(instance.actions)},
+                       {"sensor_noise", detail::sensor_noise_json(instance.sensor_noise)},
+                       {"robots", std::move(robots)},
+                       {"targets", std::move(targets)}};
+  if (communication) root["communication"] = communication_json(*communication);
   return root.dump(1) + "\n";
 }
 

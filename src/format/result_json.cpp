@@ -8,6 +8,19 @@ using nlohmann::ordered_json;
 
 namespace {
 
+/// DESIGN.md §6's accounting; the diameter is null for a disconnected graph.
+ordered_json network_json(const NetworkReport& n) {
+  return {{"rounds", n.rounds},
+          {"diameter", n.diameter >= 0 ? ordered_json(n.diameter) : ordered_json()},
+          {"broadcasts", n.broadcasts},
+          {"deliveries", n.deliveries},
+          {"bytes", n.bytes},
+          {"evaluations_max", n.evaluations_max},
+          {"evaluations_total", n.evaluations_total},
+          {"duplicated_robots", n.duplicated_robots},
+          {"undecided_robots", n.undecided_robots}};
+}
+
 ordered_json result_json(const Assignment& assignment) {
   ordered_json teams = ordered_json::array();
   for (const TeamAssignment& t : assignment.teams)
@@ -22,6 +35,7 @@ ordered_json result_json(const Assignment& assignment) {
   root["assignments"] = std::move(teams);
   root["idle_robots"] = assignment.idle_robots;
   root["uncovered_targets"] = assignment.uncovered_targets;
+  if (assignment.network) root["network"] = network_json(*assignment.network);
   return root;
 }
 

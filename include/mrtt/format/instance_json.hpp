@@ -5,20 +5,37 @@
 #include <string>
 #include <string_view>
 
+#include <optional>
+
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
+
+/// What an instance file holds: the planning step and, when the file has a `"communication"`
+/// object, the radio of the decentralized algorithms (DESIGN.md §6).
+struct InstanceFile {
+  Instance instance;
+  std::optional<Communication> communication;
+};
 
 /// Parses and validates an instance. Throws InvalidInput whose message starts with `source`
 /// (when given) and names the JSON path of the problem, e.g. `a.json: targets[3].covariance:
 /// not positive definite`. Unknown keys are errors. Defaults: team_size 1, dt 0.5, metric
 /// trace, the paper's 9 actions, noise base 1e-4 and per_meter 0.1, sensor range_bearing.
-Instance parse_instance_json(std::string_view text, const std::string& source = "");
+/// The communication object's fields are all optional; `null` is an unlimited `comm_range`,
+/// `hops` or `max_rounds`. A negative range, a drop probability outside [0, 1], hops or
+/// max_rounds < 1, and links naming no robot (or one robot twice) are InvalidInput.
+InstanceFile parse_instance_file(std::string_view text, const std::string& source = "");
 
 /// Reads and parses a file; a missing or unreadable file is an IoError.
+InstanceFile read_instance_file(const std::filesystem::path& path);
+
+/// parse_instance_file / read_instance_file without the communication object (it is still checked).
+Instance parse_instance_json(std::string_view text, const std::string& source = "");
 Instance read_instance_json(const std::filesystem::path& path);
 
-/// Every field written explicitly, numbers round-trip exactly.
-std::string instance_to_json(const Instance& instance);
+/// Every field written explicitly (the communication object when given), numbers round-trip exactly.
+std::string instance_to_json(const Instance& instance, const std::optional<Communication>& communication = {});
 
 }  // namespace mrtt
