@@ -53,6 +53,8 @@ mrtt_library(core
   assign/optimal.cpp
   assign/random_assignment.cpp
   assign/set_packing.cpp
+  resilient/plan_members.cpp
+  resilient/robust_value.cpp
   solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp

@@ -15,19 +15,33 @@ Eigen::Matrix2d action_information(const Instance& instance, int robot, int acti
                                  instance.targets[static_cast<std::size_t>(target)].mean);
 }
 
-Eigen::Matrix2d team_posterior(const Instance& instance, int target, std::span<const int> robots,
-                               std::span<const int> actions) {
+namespace {
+
+Eigen::Matrix2d team_information(const Instance& instance, int target, std::span<const int> robots,
+                                 std::span<const int> actions) {
   assert(robots.size() == actions.size());
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
   for (std::size_t k = 0; k < robots.size(); ++k)
     information += action_information(instance, robots[k], actions[k], target);
-  return planning_update(instance.targets[static_cast<std::size_t>(target)].covariance, information);
+  return information;
+}
+
+}  // namespace
+
+Eigen::Matrix2d team_posterior(const Instance& instance, int target, std::span<const int> robots,
+                               std::span<const int> actions) {
+  return planning_update(instance.targets[static_cast<std::size_t>(target)].covariance,
+                         team_information(instance, target, robots, actions));
+}
+
+double information_quality(const Instance& instance, int target, const Eigen::Matrix2d& information) {
+  const Eigen::Matrix2d& prior = instance.targets[static_cast<std::size_t>(target)].covariance;
+  return quality(instance.metric, prior, planning_update(prior, information));
 }
 
 double team_quality(const Instance& instance, int target, std::span<const int> robots,
                     std::span<const int> actions) {
-  const Eigen::Matrix2d& prior = instance.targets[static_cast<std::size_t>(target)].covariance;
-  return quality(instance.metric, prior, team_posterior(instance, target, robots, actions));
+  return information_quality(instance, target, team_information(instance, target, robots, actions));
 }
 
 }  // namespace mrtt

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mrtt/assign/network_report.hpp"
+#include "mrtt/assign/robustness.hpp"
 #include "mrtt/quality/quality_table.hpp"
 
 namespace mrtt {
@@ -30,6 +31,8 @@ struct Assignment {
   std::vector<int> idle_robots;        ///< robots in no team
   std::vector<int> uncovered_targets;  ///< targets without a team
   std::optional<NetworkReport> network;  ///< set by the decentralized algorithms
+  std::vector<Backup> backups{};         ///< robots beyond the primary teams (resilient algorithms), by target
+  std::optional<Robustness> robustness{};  ///< set when attacks are given
 };
 
 /// Number of targets every feasible assignment covers: min(M, ⌊N / n⌋).

@@ -19,6 +19,10 @@ Eigen::Matrix2d action_information(const Instance& instance, int robot, int acti
 Eigen::Matrix2d team_posterior(const Instance& instance, int target, std::span<const int> robots,
                                std::span<const int> actions);
 
+/// q = f(P⁻) − f(P⁺) of `target` given the summed measurement information of any number of
+/// robot-actions (§2's formula for a team of any size).
+double information_quality(const Instance& instance, int target, const Eigen::Matrix2d& information);
+
 /// q(S, j) = f(P⁻) − f(P⁺) for that choice, computed directly from the definition.
 double team_quality(const Instance& instance, int target, std::span<const int> robots,
                     std::span<const int> actions);

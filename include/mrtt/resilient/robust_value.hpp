@@ -1,0 +1,37 @@
+#pragma once
+/// The robust value of a plan (DESIGN.md §8): its summed quality after the α robot failures that
+/// cost it most, exactly by trying every removal set, or bounded from above by a greedy attacker.
+
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/assign/robustness.hpp"
+#include "mrtt/problem/instance.hpp"
+
+namespace mrtt {
+
+/// Robots removed and the plan's summed quality without them.
+struct Attack {
+  std::vector<int> robots{};  ///< increasing
+  double value = 0.0;
+};
+
+/// Σ_j q(S_j, j) with S_j the primary team of target j and its backups (`plan.backups`).
+double plan_value(const Instance& instance, const Assignment& plan);
+
+/// The exact worst case: the removal set A of min(α, robots in the plan) robots of the plan
+/// (removing a robot outside it changes nothing; removing more never raises the value) that
+/// minimises the summed quality; ties go to the lexicographically first set. Throws
+/// LimitExceeded (Limit::assignments) when there are more than `max_combinations` such sets,
+/// InvalidInput for α < 0.
+Attack robust_value(const Instance& instance, const Assignment& plan, int attacks, double max_combinations = 1e9);
+
+/// α times, removes the plan's robot whose loss lowers the summed quality most (ties: the lower
+/// robot index). Its value is an upper bound on the robust value, in O(α · robots in the plan)
+/// target evaluations.
+Attack greedy_attack(const Instance& instance, const Assignment& plan, int attacks);
+
+/// The robust value when at most `max_combinations` removal sets exist, else the greedy attack's
+/// bound (attack_exact = false).
+Robustness evaluate_robustness(const Instance& instance, const Assignment& plan, int attacks,
+                               double max_combinations = 1e9);
+
+}  // namespace mrtt

@@ -1,0 +1,106 @@
+#include "resilient/plan_members.hpp"
+
+#include <algorithm>
+
+#include "mrtt/quality/team_quality.hpp"
+
+namespace mrtt::detail {
+
+PlanMembers::PlanMembers(const Instance& instance, std::span<const Member> members)
+    : instance_(&instance),
+      members_(members.begin(), members.end()),
+      members_of_target_(instance.targets.size()),
+      quality_(instance.targets.size(), 0.0),
+      scratch_(members.size(), 0) {
+  std::sort(members_.begin(), members_.end(), [](const Member& a, const Member& b) { return a.robot < b.robot; });
+  information_.reserve(members_.size());
+  for (int m = 0; m < size(); ++m) {
+    const Member& member = members_[static_cast<std::size_t>(m)];
+    information_.push_back(action_information(instance, member.robot, member.action, member.target));
+    members_of_target_[static_cast<std::size_t>(member.target)].push_back(m);
+  }
+  for (int j = 0; j < static_cast<int>(quality_.size()); ++j) {
+    quality_[static_cast<std::size_t>(j)] = target_quality(j, scratch_);
+    value_ += quality_[static_cast<std::size_t>(j)];
+  }
+}
+
+PlanMembers::PlanMembers(const Instance& instance, const Assignment& plan)
+    : PlanMembers(instance, plan_members(plan)) {}
+
+double PlanMembers::target_quality(int target, const std::vector<char>& removed) const {
+  const std::vector<int>& own = members_of_target_[static_cast<std::size_t>(target)];
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  bool survivor = false;
+  for (int m : own)
+    if (!removed[static_cast<std::size_t>(m)]) {
+      information += information_[static_cast<std::size_t>(m)];
+      survivor = true;
+    }
+  return survivor ? information_quality(*instance_, target, information) : 0.0;  // nobody left: exactly 0
+}
+
+double PlanMembers::value_without(const std::vector<char>& removed) const {
+  // Summed in target order, as value(): removing nobody gives value() exactly, everybody 0.
+  double value = 0.0;
+  for (int j = 0; j < static_cast<int>(quality_.size()); ++j) {
+    const std::vector<int>& own = members_of_target_[static_cast<std::size_t>(j)];
+    const bool affected = std::any_of(own.begin(), own.end(), [&](int m) { return removed[static_cast<std::size_t>(m)] != 0; });
+    value += affected ? target_quality(j, removed) : quality_[static_cast<std::size_t>(j)];
+  }
+  return value;
+}
+
+double PlanMembers::value_without(std::span<const int> removed) const {
+  for (int m : removed) scratch_[static_cast<std::size_t>(m)] = 1;
+  const double value = value_without(scratch_);
+  for (int m : removed) scratch_[static_cast<std::size_t>(m)] = 0;
+  return value;
+}
+
+std::vector<Member> plan_members(const Assignment& plan) {
+  std::vector<Member> members;
+  for (const TeamAssignment& team : plan.teams)
+    for (std::size_t k = 0; k < team.robots.size(); ++k) members.push_back({team.target, team.robots[k], team.actions[k]});
+  for (const Backup& backup : plan.backups) members.push_back({backup.target, backup.robot, backup.action});
+  return members;
+}
+
+Assignment plan_from_members(const Instance& instance, const std::vector<std::vector<Member>>& team_of_target,
+                             const std::string& algorithm) {
+  Assignment plan;
+  plan.algorithm = algorithm;
+  plan.team_size = instance.team_size;
+  std::vector<bool> busy(instance.robots.size(), false);
+  std::vector<Member> all;
+  for (int j = 0; j < static_cast<int>(team_of_target.size()); ++j) {
+    const std::vector<Member>& members = team_of_target[static_cast<std::size_t>(j)];
+    if (members.empty()) {
+      plan.uncovered_targets.push_back(j);
+      continue;
+    }
+    std::vector<Member> primary(members.begin(), members.begin() + instance.team_size);
+    std::sort(primary.begin(), primary.end(), [](const Member& a, const Member& b) { return a.robot < b.robot; });
+    TeamAssignment team{.target = j};
+    for (const Member& m : primary) {
+      team.robots.push_back(m.robot);
+      team.actions.push_back(m.action);
+    }
+    team.quality = team_quality(instance, j, team.robots, team.actions);
+    plan.teams.push_back(std::move(team));
+    for (std::size_t k = static_cast<std::size_t>(instance.team_size); k < members.size(); ++k)
+      plan.backups.push_back({j, members[k].robot, members[k].action});
+    for (const Member& m : members) {
+      busy[static_cast<std::size_t>(m.robot)] = true;
+      all.push_back(m);
+    }
+  }
+  std::sort(plan.backups.begin(), plan.backups.end(),
+            [](const Backup& a, const Backup& b) { return a.target != b.target ? a.target < b.target : a.robot < b.robot; });
+  for (int i = 0; i < static_cast<int>(busy.size()); ++i)
+    if (!busy[static_cast<std::size_t>(i)]) plan.idle_robots.push_back(i);
+  plan.value = PlanMembers(instance, all).value();
+  return plan;
+}
+
+}  // namespace mrtt::detail

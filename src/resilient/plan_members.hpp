@@ -1,0 +1,58 @@
+#pragma once
+/// A plan as the resilient code sees it: every robot-action of every covered target, primary or
+/// backup alike, with its information term computed once, so that removing robots costs only the
+/// affected targets' updates.
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/problem/instance.hpp"
+
+namespace mrtt::detail {
+
+struct Member {
+  int target = 0;
+  int robot = 0;
+  int action = 0;
+};
+
+class PlanMembers {
+ public:
+  /// `members` in any order; each robot at most once.
+  PlanMembers(const Instance& instance, std::span<const Member> members);
+  PlanMembers(const Instance& instance, const Assignment& plan);
+
+  int size() const { return static_cast<int>(members_.size()); }
+  /// Members ordered by robot index.
+  const Member& member(int m) const { return members_[static_cast<std::size_t>(m)]; }
+  double value() const { return value_; }
+
+  /// Σ_j q(S_j \ removed, j), `removed[m]` flagging member m.
+  double value_without(const std::vector<char>& removed) const;
+  /// The same when exactly the members in `removed` (indices, any order) are gone.
+  double value_without(std::span<const int> removed) const;
+
+ private:
+  double target_quality(int target, const std::vector<char>& removed) const;
+
+  const Instance* instance_;
+  std::vector<Member> members_;
+  std::vector<Eigen::Matrix2d> information_;          ///< of each member about its target
+  std::vector<std::vector<int>> members_of_target_;   ///< member indices per target
+  std::vector<double> quality_;                       ///< per target, nobody removed
+  double value_ = 0.0;
+  mutable std::vector<char> scratch_;
+};
+
+/// Every primary and backup robot-action of the plan.
+std::vector<Member> plan_members(const Assignment& plan);
+
+/// The plan of `algorithm` whose covered target j has members `team_of_target[j]` (empty:
+/// uncovered), its first `team_size` being the primary team and the rest backups; `value` is the
+/// no-failure value, backups included.
+Assignment plan_from_members(const Instance& instance, const std::vector<std::vector<Member>>& team_of_target,
+                             const std::string& algorithm);
+
+}  // namespace mrtt::detail
