@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -140,6 +143,34 @@ TEST(QualityTable, RejectsInvalidInstances) {
   Instance instance = test::random_test_instance(rng, 3, 2, 1);
   instance.targets[1].covariance(0, 0) = -1;
   EXPECT_THROW(build_quality_table(instance), InvalidInput);
+}
+
+TEST(QualityTable, RejectsBadSensingLimitsNamingTheField) {
+  std::mt19937_64 rng(5);
+  const Instance valid = test::random_test_instance(rng, 3, 2, 1);
+  const auto message = [&](auto&& change) {
+    Instance instance = valid;
+    change(instance);
+    try {
+      validate(instance);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const auto names = [&](const std::string& field, auto&& change) {
+    return message(change).find(field + ":") != std::string::npos;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(names("sensing.max_range", [&](Instance& i) { i.sensing.max_range = 0.0; }));
+  EXPECT_TRUE(names("sensing.max_range", [&](Instance& i) { i.sensing.max_range = -inf; }));
+  EXPECT_TRUE(names("sensing.fov", [&](Instance& i) { i.sensing.fov = 7.0; }));
+  EXPECT_TRUE(names("robots[1].max_range", [&](Instance& i) { i.robots[1].max_range = -1.0; }));
+  EXPECT_TRUE(names("robots[2].max_range", [&](Instance& i) { i.robots[2].max_range = std::nan(""); }));
+  EXPECT_TRUE(names("robots[0].fov", [&](Instance& i) { i.robots[0].fov = 0.0; }));
+  EXPECT_TRUE(names("robots[0].fov", [&](Instance& i) { i.robots[0].fov = inf; }));
+  EXPECT_TRUE(names("sensor_noise.bearing.per_radian", [&](Instance& i) { i.sensor_noise.bearing.per_radian = -0.1; }));
+  EXPECT_EQ(message([&](Instance& i) { i.robots[0].max_range = inf, i.robots[1].fov = 2 * std::numbers::pi; }), "accepted");
 }
 
 }  // namespace

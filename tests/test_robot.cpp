@@ -29,6 +29,16 @@ TEST(Robot, UnicycleMovesAlongHeadingThenTurns) {
   EXPECT_DOUBLE_EQ(next.theta, 0.5 - 0.1);
 }
 
+TEST(Robot, TurnThenMoveTranslatesAlongTheNewHeading) {
+  const Pose next = step_unicycle({1.0, 2.0, 0.5}, {2.0, -0.4}, 0.25, UnicycleOrder::turn_then_move);
+  EXPECT_DOUBLE_EQ(next.x, 1.0 + 0.5 * std::cos(0.4));
+  EXPECT_DOUBLE_EQ(next.y, 2.0 + 0.5 * std::sin(0.4));
+  EXPECT_DOUBLE_EQ(next.theta, 0.5 - 0.1);
+  EXPECT_EQ(parse_unicycle_order(to_string(UnicycleOrder::turn_then_move)), UnicycleOrder::turn_then_move);
+  EXPECT_EQ(parse_unicycle_order("move_then_turn"), UnicycleOrder::move_then_turn);
+  EXPECT_FALSE(parse_unicycle_order("turn"));
+}
+
 TEST(Robot, ActionGridIsSpeedMajor) {
   const auto grid = action_grid(std::vector{0.0, 1.5, -1.5}, std::vector{0.0, 0.7, -0.7});
   EXPECT_EQ(paper_actions().size(), grid.size());

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -108,6 +109,88 @@ TEST(Sensor, ZeroRangeCarriesNoInformation) {
     EXPECT_TRUE(measurement_jacobian(kind, pose, {1, 2}).isZero());
     EXPECT_TRUE(measurement_information(kind, SensorNoise{}, pose, {1, 2}).isZero());
   }
+}
+
+/// Point at distance r and relative bearing beta from `pose`.
+Eigen::Vector2d seen_at(const Pose& pose, double r, double beta) {
+  return {pose.x + r * std::cos(pose.theta + beta), pose.y + r * std::sin(pose.theta + beta)};
+}
+
+TEST(Sensor, UnlimitedRegionContainsEverything) {
+  const SensingRegion region;
+  EXPECT_TRUE(region.unlimited());
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> coord(-1e6, 1e6), angle(-10, 10);
+  for (int k = 0; k < 1000; ++k)
+    EXPECT_TRUE(region.contains({coord(rng), coord(rng), angle(rng)}, {coord(rng), coord(rng)}));
+  EXPECT_TRUE(region.contains({1, 2, 0.3}, {1, 2}));
+}
+
+TEST(Sensor, RegionEndsAtMaxRangeAndAtTheFieldOfViewEdges) {
+  const SensingRegion disc{5.0};
+  EXPECT_FALSE(disc.unlimited());
+  // Headings around the circle, including ±π and beyond, and fields of view that wrap through ±π.
+  for (double heading : {0.3, pi, -pi, pi - 0.2, -pi + 0.2, 3 * pi, -2.5}) {
+    const Pose pose{1, -2, heading};
+    for (double beta : {0.0, 1.0, -2.0, pi}) {
+      EXPECT_TRUE(disc.contains(pose, seen_at(pose, 5.0 * (1 - 1e-9), beta)));
+      EXPECT_FALSE(disc.contains(pose, seen_at(pose, 5.0 * (1 + 1e-9), beta)));
+    }
+    for (double fov : {1.0, 0.01, 2 * pi - 0.1}) {
+      const SensingRegion wedge{std::numeric_limits<double>::infinity(), fov};
+      for (double side : {1.0, -1.0}) {
+        EXPECT_TRUE(wedge.contains(pose, seen_at(pose, 3.0, side * (fov / 2 - 1e-6)))) << heading << " " << fov;
+        EXPECT_FALSE(wedge.contains(pose, seen_at(pose, 3.0, side * (fov / 2 + 1e-6)))) << heading << " " << fov;
+      }
+      EXPECT_TRUE(wedge.contains(pose, seen_at(pose, 1e5, 0.0)));
+    }
+  }
+}
+
+TEST(Sensor, InformationIsZeroJustOutsideTheRegionAndNotJustInside) {
+  const SensorNoise noise{{0.003, 0.07}, {0.001, 0.02}};
+  const SensingRegion region{4.0, 1.2};
+  for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing}) {
+    for (double heading : {0.3, pi, -pi + 0.1, 2.9}) {  // the last three wedges wrap through ±π
+      const Pose pose{0.5, 1.5, heading};
+      const auto information = [&](double r, double beta) {
+        return measurement_information(kind, noise, pose, seen_at(pose, r, beta), region);
+      };
+      const auto unlimited = [&](double r, double beta) {
+        return measurement_information(kind, noise, pose, seen_at(pose, r, beta));
+      };
+      EXPECT_TRUE(information(4.0 * (1 + 1e-9), 0.1).isZero());
+      EXPECT_TRUE(information(4.0 * (1 - 1e-9), 0.1).isApprox(unlimited(4.0 * (1 - 1e-9), 0.1), 1e-15));
+      for (double side : {1.0, -1.0}) {
+        EXPECT_TRUE(information(2.0, side * (0.6 + 1e-7)).isZero());
+        const Eigen::Matrix2d inside = information(2.0, side * (0.6 - 1e-7));
+        EXPECT_GT(inside.trace(), 0.0);
+        EXPECT_TRUE(inside.isApprox(unlimited(2.0, side * (0.6 - 1e-7)), 1e-15));
+      }
+    }
+  }
+}
+
+TEST(Sensor, BearingNoiseGrowsWithTheAbsoluteRelativeBearing) {
+  const SensorNoise noise{{0.01, 0.1, 0.03}, {0.002, 0.05, 0.2}};
+  const Pose pose{1, 1, pi - 0.1};
+  for (double beta : {0.0, 0.4, -0.4, 3.0, -3.0}) {
+    const Eigen::Vector2d y = seen_at(pose, 4.0, beta);
+    const Measurement v = noise_variances(SensorKind::range_bearing, noise, pose, y);
+    EXPECT_NEAR(v(0), 0.01 + 0.1 * 4.0 + 0.03 * std::abs(beta), 1e-12);
+    EXPECT_NEAR(v(1), 0.002 + 0.05 * 4.0 + 0.2 * std::abs(beta), 1e-12);
+    for (SensorKind kind : {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing}) {
+      const MeasurementJacobian H = measurement_jacobian(kind, pose, y);
+      const Eigen::Matrix2d expected =
+          H.transpose() * noise_variances(kind, noise, pose, y).cwiseInverse().asDiagonal() * H;
+      EXPECT_TRUE(measurement_information(kind, noise, pose, y).isApprox(expected, 1e-12));
+    }
+  }
+  // Without per_radian both overloads are the distance-only model, bit for bit.
+  const SensorNoise plain{{0.01, 0.1}, {0.002, 0.05}};
+  const Eigen::Vector2d y = seen_at(pose, 4.0, 0.4);
+  EXPECT_EQ(noise_variances(SensorKind::range_bearing, plain, pose, y),
+            noise_variances(SensorKind::range_bearing, plain, (y - Eigen::Vector2d(pose.x, pose.y)).norm()));
 }
 
 }  // namespace

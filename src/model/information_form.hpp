@@ -3,6 +3,10 @@
 /// the quality table's loops over targets: T is double or a vector of lanes, and the code is
 /// branch-free so both do the same arithmetic.
 
+#include <cmath>
+#include <numbers>
+#include <type_traits>
+
 #include "lanes.hpp"
 #include "mrtt/model/sensor.hpp"
 
@@ -14,20 +18,71 @@ struct Information {
   T a{}, b{}, c{};
 };
 
-/// Information about a target at offset (dx, dy) from the sensor. With the radial unit vector
-/// u = d / r and the tangential t = (-u_y, u_x), a range row adds u uᵀ / σr²(r) and a bearing row
-/// t tᵀ / (r² σb²(r)). At zero range the measurement carries nothing: the divisions then run on
-/// r = 1 (never 0, since a valid noise model has σ²(1) > 0) and are multiplied away.
+/// Information about a target at offset (dx, dy) from the sensor, |β| its absolute relative
+/// bearing (used only by bearing-dependent noise). With the radial unit vector u = d / r and the
+/// tangential t = (-u_y, u_x), a range row adds u uᵀ / σr²(r, β) and a bearing row
+/// t tᵀ / (r² σb²(r, β)). At zero range the measurement carries nothing: the divisions then run on
+/// r = 1 (never 0, since a valid noise model has σ²(1, β) > 0) and are multiplied away.
 template <class T>
-Information<T> information_form(SensorKind kind, const SensorNoise& noise, T dx, T dy) {
+Information<T> information_form(SensorKind kind, const SensorNoise& noise, T dx, T dy, T absolute_bearing = T{}) {
   const T zero{}, r2 = dx * dx + dy * dy;
   const auto seen = r2 > zero;
   const T safe_r2 = seen ? r2 : zero + 1.0;
   const T inverse_r2 = 1.0 / safe_r2, r = square_root(safe_r2);
   const T xx = dx * dx * inverse_r2, xy = dx * dy * inverse_r2, yy = dy * dy * inverse_r2;  // u uᵀ
-  const T radial = (seen ? zero + (measures_range(kind) ? 1.0 : 0.0) : zero) / noise.range.variance(r);
-  const T tangential = (seen ? zero + (measures_bearing(kind) ? inverse_r2 : zero) : zero) / noise.bearing.variance(r);
+  const T radial =
+      (seen ? zero + (measures_range(kind) ? 1.0 : 0.0) : zero) / noise.range.variance(r, absolute_bearing);
+  const T tangential = (seen ? zero + (measures_bearing(kind) ? inverse_r2 : zero) : zero) /
+                       noise.bearing.variance(r, absolute_bearing);
   return {radial * xx + tangential * yy, (radial - tangential) * xy, radial * yy + tangential * xx};
+}
+
+/// A sensor's heading and sensing region in the form the branch-free tests below use.
+struct SensorFrame {
+  explicit SensorFrame(double heading, const SensingRegion& region)
+      : cos_heading(std::cos(heading)), sin_heading(std::sin(heading)),
+        max_range_squared(region.max_range * region.max_range),
+        cos_half_fov(region.fov >= 2.0 * std::numbers::pi ? -2.0 : std::cos(0.5 * region.fov)) {}
+  double cos_heading, sin_heading;
+  double max_range_squared;
+  double cos_half_fov;  ///< below -1 when the field of view is the full circle
+};
+
+/// Whether offset (dx, dy) is inside the region: r² ≤ max_range² and the angle between the offset
+/// and the heading at most fov / 2, i.e. (d · heading) ≥ r cos(fov / 2), which needs no angle
+/// wrapping. A bool for double, a lane mask for Lanes.
+template <class T>
+auto inside_region(const SensorFrame& frame, T dx, T dy) {
+  const T r2 = dx * dx + dy * dy, along = dx * frame.cos_heading + dy * frame.sin_heading;
+  return (r2 <= frame.max_range_squared) & (along >= frame.cos_half_fov * square_root(r2));
+}
+
+/// |β| = atan2(|d × heading|, d · heading), elementwise.
+inline double absolute_bearing(const SensorFrame& frame, double dx, double dy) {
+  return std::atan2(std::abs(frame.cos_heading * dy - frame.sin_heading * dx),
+                    dx * frame.cos_heading + dy * frame.sin_heading);
+}
+template <class L, class = std::enable_if_t<!std::is_arithmetic_v<L>>>
+L absolute_bearing(const SensorFrame& frame, L dx, L dy) {
+  for (std::size_t i = 0; i < lane_count<L>; ++i) dx[i] = absolute_bearing(frame, double{dx[i]}, double{dy[i]});
+  return dx;
+}
+
+/// Whether a sensor's information depends on its heading: a sensing region, or bearing-dependent noise.
+inline bool needs_frame(const SensingRegion& region, const SensorNoise& noise) {
+  return !region.unlimited() || noise.range.per_radian != 0.0 || noise.bearing.per_radian != 0.0;
+}
+
+/// `information_form` of a sensor with a sensing region and possibly bearing-dependent noise:
+/// zero outside the region.
+template <class T>
+Information<T> information_form(SensorKind kind, const SensorNoise& noise, const SensorFrame& frame, T dx, T dy) {
+  const bool by_bearing = noise.range.per_radian != 0.0 || noise.bearing.per_radian != 0.0;
+  const Information<T> y =
+      information_form(kind, noise, dx, dy, by_bearing ? absolute_bearing(frame, dx, dy) : T{});
+  const auto inside = inside_region(frame, dx, dy);
+  const T zero{};
+  return {inside ? y.a : zero, inside ? y.b : zero, inside ? y.c : zero};
 }
 
 }  // namespace mrtt::detail

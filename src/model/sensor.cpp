@@ -48,18 +48,37 @@ MeasurementJacobian measurement_jacobian(SensorKind kind, const Pose& pose, cons
   return H;
 }
 
-Measurement noise_variances(SensorKind kind, const SensorNoise& noise, double distance) {
+namespace {
+
+Measurement variances_at(SensorKind kind, const SensorNoise& noise, double distance, double absolute_bearing) {
   Measurement variances(measurement_size(kind));
   int row = 0;
-  if (measures_range(kind)) variances(row++) = noise.range.variance(distance);
-  if (measures_bearing(kind)) variances(row++) = noise.bearing.variance(distance);
+  if (measures_range(kind)) variances(row++) = noise.range.variance(distance, absolute_bearing);
+  if (measures_bearing(kind)) variances(row++) = noise.bearing.variance(distance, absolute_bearing);
   return variances;
 }
 
+}  // namespace
+
+Measurement noise_variances(SensorKind kind, const SensorNoise& noise, double distance) {
+  return variances_at(kind, noise, distance, 0.0);
+}
+
+Measurement noise_variances(SensorKind kind, const SensorNoise& noise, const Pose& pose, const Eigen::Vector2d& target) {
+  const Eigen::Vector2d d = target - Eigen::Vector2d(pose.x, pose.y);
+  return variances_at(kind, noise, d.norm(), std::abs(wrap_angle(std::atan2(d.y(), d.x()) - pose.theta)));
+}
+
+bool SensingRegion::contains(const Pose& pose, const Eigen::Vector2d& point) const {
+  return detail::inside_region(detail::SensorFrame(pose.theta, *this), point.x() - pose.x, point.y() - pose.y);
+}
+
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
-                                        const Eigen::Vector2d& target) {
-  const detail::Information<> y =
-      detail::information_form(kind, noise, target.x() - pose.x, target.y() - pose.y);
+                                        const Eigen::Vector2d& target, const SensingRegion& region) {
+  const double dx = target.x() - pose.x, dy = target.y() - pose.y;
+  const detail::Information<> y = detail::needs_frame(region, noise)
+                                      ? detail::information_form(kind, noise, detail::SensorFrame(pose.theta, region), dx, dy)
+                                      : detail::information_form(kind, noise, dx, dy);
   return Eigen::Matrix2d{{y.a, y.b}, {y.b, y.c}};
 }
 

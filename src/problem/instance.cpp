@@ -1,6 +1,8 @@
 #include "mrtt/problem/instance.hpp"
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -29,14 +31,39 @@ void validate_actions(const std::vector<Action>& actions, const std::string& whe
 void validate_noise(const DistanceNoise& noise, const std::string& where) {
   require_finite(noise.base, where + ".base");
   require_finite(noise.per_meter, where + ".per_meter");
+  require_finite(noise.per_radian, where + ".per_radian");
   if (noise.base < 0.0) throw InvalidInput(where + ".base", "must be >= 0, got " + std::to_string(noise.base));
   if (noise.per_meter < 0.0)
     throw InvalidInput(where + ".per_meter", "must be >= 0, got " + std::to_string(noise.per_meter));
+  if (noise.per_radian < 0.0)
+    throw InvalidInput(where + ".per_radian", "must be >= 0, got " + std::to_string(noise.per_radian));
   if (noise.base == 0.0 && noise.per_meter == 0.0)
     throw InvalidInput(where, "base and per_meter are both 0 (noise-free sensors give infinite information)");
 }
 
+void validate_max_range(double max_range, const std::string& where) {
+  if (std::isnan(max_range) || max_range == -std::numeric_limits<double>::infinity())
+    throw InvalidInput(where, "not a number, nor inf (unlimited)");
+  if (max_range <= 0.0) throw InvalidInput(where, "must be > 0, got " + std::to_string(max_range));
+}
+
+void validate_fov(double fov, const std::string& where) {
+  require_finite(fov, where);
+  if (fov <= 0.0) throw InvalidInput(where, "must be > 0, got " + std::to_string(fov));
+  if (fov > 2.0 * std::numbers::pi)
+    throw InvalidInput(where, "must be at most 2π = 6.283185307179586 (the full circle), got " + std::to_string(fov));
+}
+
 }  // namespace
+
+SensingRegion sensing_region(const RobotSpec& robot, const SensingRegion& shared) {
+  return {robot.max_range.value_or(shared.max_range), robot.fov.value_or(shared.fov)};
+}
+
+void validate_sensing(const SensingRegion& region, const std::string& where) {
+  validate_max_range(region.max_range, where + ".max_range");
+  validate_fov(region.fov, where + ".fov");
+}
 
 void validate_covariance(const Eigen::Matrix2d& covariance, const std::string& where) {
   for (int r = 0; r < 2; ++r)
@@ -56,6 +83,7 @@ void validate(const Instance& instance) {
   validate_actions(instance.actions, "actions");
   validate_noise(instance.sensor_noise.range, "sensor_noise.range");
   validate_noise(instance.sensor_noise.bearing, "sensor_noise.bearing");
+  validate_sensing(instance.sensing, "sensing");
 
   if (instance.robots.size() < static_cast<std::size_t>(instance.team_size))
     throw InvalidInput("team_size", std::to_string(instance.team_size) + " is larger than the " +
@@ -68,6 +96,8 @@ void validate(const Instance& instance) {
     require_finite(robot.pose.y, where + ".pose[1]");
     require_finite(robot.pose.theta, where + ".pose[2]");
     validate_actions(robot.actions, where + ".actions");
+    if (robot.max_range) validate_max_range(*robot.max_range, where + ".max_range");
+    if (robot.fov) validate_fov(*robot.fov, where + ".fov");
     if (robot.actions.empty() && instance.actions.empty())
       throw InvalidInput(where, "empty action set (no own \"actions\" and the shared list is empty)");
   }

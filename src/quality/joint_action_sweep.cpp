@@ -55,13 +55,17 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
       using L = Lanes<decltype(lanes)::value>;
       for (std::size_t i = begin; i < end; ++i) {
         const SensorKind sensor = instance.robots[i].sensor;
+        const SensingRegion region = sensing_region(instance, static_cast<int>(i));
+        const bool framed = needs_frame(region, instance.sensor_noise);
         for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
           const Pose& pose = input.poses[i][k];
+          const SensorFrame frame(pose.theta, region);
           const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
           double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row;
           for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
-            const Information<L> term = information_form(sensor, instance.sensor_noise,
-                                                          load_lanes<L>(x + j) - pose.x, load_lanes<L>(y + j) - pose.y);
+            const L dx = load_lanes<L>(x + j) - pose.x, dy = load_lanes<L>(y + j) - pose.y;
+            const Information<L> term = framed ? information_form(sensor, instance.sensor_noise, frame, dx, dy)
+                                               : information_form(sensor, instance.sensor_noise, dx, dy);
             store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c);
           }
           for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) a[j] = b[j] = c[j] = 0.0;

@@ -6,13 +6,13 @@ namespace mrtt {
 
 Pose pose_after_action(const Instance& instance, int robot, int action) {
   return step_unicycle(instance.robots[static_cast<std::size_t>(robot)].pose,
-                       robot_actions(instance, robot)[static_cast<std::size_t>(action)], instance.dt);
+                       robot_actions(instance, robot)[static_cast<std::size_t>(action)], instance.dt, instance.unicycle);
 }
 
 Eigen::Matrix2d action_information(const Instance& instance, int robot, int action, int target) {
   return measurement_information(instance.robots[static_cast<std::size_t>(robot)].sensor, instance.sensor_noise,
                                  pose_after_action(instance, robot, action),
-                                 instance.targets[static_cast<std::size_t>(target)].mean);
+                                 instance.targets[static_cast<std::size_t>(target)].mean, sensing_region(instance, robot));
 }
 
 namespace {

@@ -1,7 +1,9 @@
 #pragma once
 /// Unicycle robots and their discrete action sets.
 
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace mrtt {
@@ -19,9 +21,19 @@ struct Action {
   double omega = 0.0;
 };
 
-/// Pose after applying `action` for `dt` seconds (the paper's first-order unicycle:
+/// Order of a unicycle step's two motions. `move_then_turn` is the paper's model (DESIGN.md §2);
+/// `turn_then_move` is the paper authors' released code: turn first, then translate along the
+/// new heading.
+enum class UnicycleOrder { move_then_turn, turn_then_move };
+
+/// "move_then_turn" or "turn_then_move".
+std::string_view to_string(UnicycleOrder order);
+std::optional<UnicycleOrder> parse_unicycle_order(std::string_view name);
+
+/// Pose after applying `action` for `dt` seconds (the paper's first-order unicycle by default:
 /// translate along the current heading, then turn).
-Pose step_unicycle(const Pose& pose, const Action& action, double dt);
+Pose step_unicycle(const Pose& pose, const Action& action, double dt,
+                   UnicycleOrder order = UnicycleOrder::move_then_turn);
 
 /// Every combination {v} × {omega}, v-major: the grid the paper uses for its action sets.
 std::vector<Action> action_grid(std::span<const double> speeds, std::span<const double> turn_rates);

@@ -2,6 +2,8 @@
 /// Range, bearing and range-and-bearing sensors: measurement, Jacobian, noise, information.
 
 #include <Eigen/Core>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <string_view>
 
@@ -22,13 +24,20 @@ int measurement_size(SensorKind kind);
 inline bool measures_range(SensorKind kind) { return kind != SensorKind::bearing; }
 inline bool measures_bearing(SensorKind kind) { return kind != SensorKind::range; }
 
-/// Noise variance that grows linearly with distance: sigma²(r) = base + per_meter · r.
+/// Noise variance that grows linearly with distance, sigma²(r) = base + per_meter · r (DESIGN.md
+/// §2), and optionally with the absolute relative bearing |β| of the target (the paper authors'
+/// released code): sigma²(r, β) = base + per_meter · r + per_radian · |β|.
 struct DistanceNoise {
   double base = 1e-4;
   double per_meter = 0.1;
+  double per_radian = 0.0;
   template <class Distance>  // double, or a vector of them
   Distance variance(Distance distance) const {
     return base + per_meter * distance;
+  }
+  template <class T>
+  T variance(T distance, T absolute_bearing) const {
+    return base + per_meter * distance + per_radian * absolute_bearing;
   }
 };
 
@@ -41,6 +50,19 @@ struct SensorNoise {
 /// Angle wrapped to (-pi, pi].
 double wrap_angle(double angle);
 
+/// Where a sensor sees (DESIGN.md §7): points within `max_range` of its position and inside its
+/// field of view, the wedge of full angle `fov` centred on the heading (boundaries included).
+/// The defaults see everywhere.
+struct SensingRegion {
+  double max_range = std::numeric_limits<double>::infinity();  ///< m
+  double fov = 2.0 * std::numbers::pi;                         ///< rad, in (0, 2π]
+  /// Whether the region is the whole plane (both limits at their defaults).
+  bool unlimited() const { return max_range == std::numeric_limits<double>::infinity() && fov >= 2.0 * std::numbers::pi; }
+  /// Whether `point` is inside the region of a sensor at `pose`; a field of view may wrap
+  /// through ±π. The sensor's own position is inside.
+  bool contains(const Pose& pose, const Eigen::Vector2d& point) const;
+};
+
 using Measurement = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2, 1>;
 using MeasurementJacobian = Eigen::Matrix<double, Eigen::Dynamic, 2, 0, 2, 2>;
 
@@ -52,12 +74,16 @@ Measurement measure(SensorKind kind, const Pose& pose, const Eigen::Vector2d& ta
 /// Zero at zero range, where it is undefined: such a measurement carries no information.
 MeasurementJacobian measurement_jacobian(SensorKind kind, const Pose& pose, const Eigen::Vector2d& target);
 
-/// Diagonal of the measurement noise covariance R at the given range.
+/// Diagonal of the measurement noise covariance R at the given range (ignores per_radian).
 Measurement noise_variances(SensorKind kind, const SensorNoise& noise, double distance);
 
+/// Diagonal of R for a target at `target` seen from `pose`: at its range and relative bearing.
+Measurement noise_variances(SensorKind kind, const SensorNoise& noise, const Pose& pose, const Eigen::Vector2d& target);
+
 /// Fisher information Hᵀ R⁻¹ H that one measurement adds about the target position,
-/// with H and R evaluated at `target` (the EKF's linearisation point).
+/// with H and R evaluated at `target` (the EKF's linearisation point); zero when `target` is
+/// outside the sensing `region`.
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
-                                        const Eigen::Vector2d& target);
+                                        const Eigen::Vector2d& target, const SensingRegion& region = {});
 
 }  // namespace mrtt

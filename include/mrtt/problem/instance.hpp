@@ -1,6 +1,7 @@
 #pragma once
 /// One planning step: robots with their sensors and actions, and the targets' a priori estimates.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,6 +16,8 @@ struct RobotSpec {
   Pose pose{};
   SensorKind sensor = SensorKind::range_bearing;
   std::vector<Action> actions{};  ///< the robot's own action set; empty: the instance's shared list
+  std::optional<double> max_range{};  ///< m; none: the instance's `sensing.max_range` (inf: unlimited)
+  std::optional<double> fov{};        ///< rad; none: the instance's `sensing.fov` (2π: unlimited)
 };
 
 struct Instance {
@@ -25,6 +28,8 @@ struct Instance {
   SensorNoise sensor_noise{};
   std::vector<RobotSpec> robots{};
   std::vector<Estimate> targets{};  ///< a priori (already predicted) estimates ŷ⁻, P⁻
+  SensingRegion sensing{};          ///< the robots' shared sensing limits (DESIGN.md §7)
+  UnicycleOrder unicycle = UnicycleOrder::move_then_turn;
 };
 
 /// The actions a robot chooses from: its own list, or the shared one when it has none.
@@ -33,10 +38,20 @@ inline std::span<const Action> robot_actions(const Instance& instance, int robot
   return robot_actions(instance.robots[static_cast<std::size_t>(robot)], instance.actions);
 }
 
+/// A robot's sensing region: its own limits where it has them, the instance's shared ones otherwise.
+SensingRegion sensing_region(const RobotSpec& robot, const SensingRegion& shared);
+inline SensingRegion sensing_region(const Instance& instance, int robot) {
+  return sensing_region(instance.robots[static_cast<std::size_t>(robot)], instance.sensing);
+}
+
 /// Throws InvalidInput naming the first offending field (e.g. `targets[3].covariance: not
 /// positive definite`): non-finite numbers, team_size < 1, fewer robots than team_size, an empty
-/// action set, negative noise, non-positive dt, or a covariance that is not symmetric positive definite.
+/// action set, negative noise, non-positive dt, a covariance that is not symmetric positive definite,
+/// or a sensing limit that is not positive (max_range may be inf; fov at most 2π).
 void validate(const Instance& instance);
+
+/// Throws InvalidInput naming `where.max_range` or `where.fov` unless the region is valid.
+void validate_sensing(const SensingRegion& region, const std::string& where);
 
 /// Throws InvalidInput unless `covariance` is finite, symmetric (to rounding) and positive definite.
 void validate_covariance(const Eigen::Matrix2d& covariance, const std::string& where);
