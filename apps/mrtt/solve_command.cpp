@@ -21,12 +21,31 @@ struct SolveArguments {
   SolveOptions options;
   std::optional<double> time_limit;
   std::string max_memory;
+  // The radio of the decentralized algorithms: each flag given replaces the instance file's field.
+  std::optional<double> comm_range, drop_probability;
+  std::optional<int> hops, max_rounds;
 };
 
-Instance load_instance(const std::string& path) {
+/// The instance's radio with the flags on top; a flag out of range is named as the flag.
+Communication radio(const SolveArguments& args, std::optional<Communication> from_file) {
+  if (args.comm_range && !(*args.comm_range >= 0.0))
+    throw InvalidInput("--comm-range", "must be >= 0 metres (inf: all robots hear each other)");
+  if (args.drop_probability && !(*args.drop_probability >= 0.0 && *args.drop_probability <= 1.0))
+    throw InvalidInput("--drop", "must be a probability in [0, 1]");
+  if (args.hops && *args.hops < 1) throw InvalidInput("--hops", "must be >= 1; leave it out for unlimited");
+  if (args.max_rounds && *args.max_rounds < 1) throw InvalidInput("--max-rounds", "must be >= 1");
+  Communication c = from_file.value_or(Communication{});
+  if (args.comm_range) c.comm_range = *args.comm_range;
+  if (args.drop_probability) c.drop_probability = *args.drop_probability;
+  if (args.hops) c.hops = *args.hops;
+  if (args.max_rounds) c.max_rounds = *args.max_rounds;
+  return c;
+}
+
+InstanceFile load_instance(const std::string& path) {
   if (path != "-") {
     try {
-      return read_instance_json(path);
+      return read_instance_file(path);
     } catch (const InvalidInput&) {
       if (reads_as(path, [](const std::string& p) { return load_scenario(p); }))
         throw InvalidInput(path, "a scenario, not an instance (one planning step); run it with `mrtt simulate " + path + "`");
@@ -34,14 +53,15 @@ Instance load_instance(const std::string& path) {
     }
   }
   const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-  return parse_instance_json(text, "<stdin>");
+  return parse_instance_file(text, "<stdin>");
 }
 
 int run_solve(SolveArguments& args) {
   SolveOptions& options = args.options;
   options.time_limit_seconds = time_limit_seconds(args.time_limit);
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
-  const Instance instance = load_instance(args.instance_path);
+  const auto [instance, communication] = load_instance(args.instance_path);
+  options.communication = radio(args, communication);
   if (args.algorithm == "all") {
     const std::vector<AlgorithmRun> runs = solve_all(instance, options);
     if (args.format == "json")
@@ -86,6 +106,11 @@ Subcommand add_solve_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--seed", args->options.seed, "Seed of the random assignment")->capture_default_str();
   add_max_memory_option(command, args->max_memory);
+  // The decentralized algorithms' radio (DESIGN.md §6); each flag overrides the instance's "communication".
+  command->add_option("--comm-range", args->comm_range, "Robots this close hear each other (m; inf: all, the default)");
+  command->add_option("--drop", args->drop_probability, "Probability in [0, 1] that a delivery is lost (default 0)");
+  command->add_option("--hops", args->hops, "Deliveries a message is relayed over, >= 1 (default unlimited)");
+  command->add_option("--max-rounds", args->max_rounds, "Rounds before undecided robots go idle (default: enough)");
   return {command, [args] { return run_solve(*args); }};
 }
 

@@ -23,6 +23,19 @@ std::string action_list(const Instance& instance, const TeamAssignment& team) {
   return out.str();
 }
 
+/// The radio's accounting of a decentralized assignment (DESIGN.md §6), per robot too.
+void print_network_report(std::ostream& out, const NetworkReport& network, int robots) {
+  const double per_robot = robots > 0 ? 1.0 / robots : 0.0;
+  out << "network: " << network.rounds << " rounds (graph diameter "
+      << (network.diameter >= 0 ? std::to_string(network.diameter) : std::string("none: disconnected")) << "), "
+      << network.broadcasts << " broadcasts, " << network.deliveries << " deliveries, " << network.bytes << " bytes ("
+      << std::fixed << std::setprecision(1) << network.bytes * per_robot << " per robot)\n"
+      << "evaluations: " << network.evaluations_max << " by the busiest robot, " << network.evaluations_total
+      << " in all (" << network.evaluations_total * per_robot << " per robot)" << std::defaultfloat << '\n';
+  out << "duplicated robots: " << joined(network.duplicated_robots) << '\n';
+  out << "undecided robots: " << joined(network.undecided_robots) << '\n';
+}
+
 }  // namespace
 
 void print_text_report(std::ostream& out, const Instance& instance, const Assignment& assignment) {
@@ -38,6 +51,8 @@ void print_text_report(std::ostream& out, const Instance& instance, const Assign
       << std::defaultfloat << "  (" << assignment.seconds << " s)\n";
   out << "idle robots: " << joined(assignment.idle_robots) << '\n';
   out << "uncovered targets: " << joined(assignment.uncovered_targets) << '\n';
+  for (const auto& [target, reason] : assignment.uncovered_reasons) out << "  target " << target << ": " << reason << '\n';
+  if (assignment.network) print_network_report(out, *assignment.network, static_cast<int>(instance.robots.size()));
 }
 
 void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) {

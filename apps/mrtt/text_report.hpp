@@ -11,7 +11,7 @@
 namespace mrtt::cli {
 
 /// A table (target, robots, actions as [v, ω], quality) followed by the total, idle robots
-/// and uncovered targets.
+/// and uncovered targets; then the network accounting of a decentralized assignment.
 void print_text_report(std::ostream& out, const Instance& instance, const Assignment& assignment);
 
 /// One line per algorithm: value, ratio to the optimum, proven / bound / skipped, seconds.
