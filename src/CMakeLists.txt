@@ -55,6 +55,13 @@ mrtt_library(core
   assign/set_packing.cpp
   resilient/plan_members.cpp
   resilient/robust_value.cpp
+  decentralized/communication.cpp
+  decentralized/message.cpp
+  decentralized/state_flood.cpp
+  decentralized/local_step.cpp
+  decentralized/robot_planner.cpp
+  decentralized/gather.cpp
+  decentralized/network.cpp
   solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp

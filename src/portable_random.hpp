@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <numbers>
 #include <limits>
 #include <random>
@@ -36,5 +37,22 @@ class PortableRandom {
  private:
   std::mt19937_64 engine_;
 };
+
+}  // namespace mrtt::detail
+
+namespace mrtt::detail {
+
+/// Uniform in [0, 1) from a key alone (splitmix64 over its parts): a draw that depends on the
+/// key and nothing else, so draws can be made in any order and on any thread.
+inline double keyed_unit(std::initializer_list<std::uint64_t> key) {
+  std::uint64_t state = 0;
+  for (std::uint64_t part : key) {
+    state += 0x9e3779b97f4a7c15ull ^ part;
+    state = (state ^ (state >> 30)) * 0xbf58476d1ce4e5b9ull;
+    state = (state ^ (state >> 27)) * 0x94d049bb133111ebull;
+    state ^= state >> 31;
+  }
+  return static_cast<double>(state >> 11) * 0x1.0p-53;
+}
 
 }  // namespace mrtt::detail

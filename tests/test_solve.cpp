@@ -21,7 +21,7 @@ TEST(Solve, SolveAllRunsEveryAlgorithmAndOrdersThem) {
   std::mt19937_64 rng(81);
   const Instance instance = test::random_test_instance(rng, 7, 3, 2);
   const std::vector<AlgorithmRun> runs = solve_all(instance, {.threads = 2});
-  ASSERT_EQ(runs.size(), all_algorithms().size());
+  ASSERT_EQ(runs.size(), centralized_algorithms().size());
   std::map<Algorithm, double> value;
   for (const AlgorithmRun& run : runs) {
     ASSERT_TRUE(run.result) << to_string(run.algorithm) << ": " << run.skipped;

@@ -8,23 +8,34 @@ namespace mrtt {
 
 namespace {
 
-constexpr detail::EnumNames<Algorithm, 6> algorithm_names{{
+constexpr detail::EnumNames<Algorithm, 9> algorithm_names{{
     {Algorithm::greedy, "greedy"},
     {Algorithm::optimal, "optimal"},
     {Algorithm::exhaustive, "exhaustive"},
     {Algorithm::relaxed_hungarian, "relaxed-hungarian"},
     {Algorithm::lp_bound, "lp-bound"},
     {Algorithm::random, "random"},
+    {Algorithm::gather, "gather"},
+    {Algorithm::distributed_greedy, "distributed-greedy"},
+    {Algorithm::auction, "auction"},
 }};
 constexpr std::array<Algorithm, algorithm_names.size()> algorithms = [] {
   std::array<Algorithm, algorithm_names.size()> list{};
   for (std::size_t k = 0; k < list.size(); ++k) list[k] = algorithm_names[k].first;
   return list;
 }();
+constexpr std::array centralized{Algorithm::greedy,           Algorithm::optimal,  Algorithm::exhaustive,
+                                 Algorithm::relaxed_hungarian, Algorithm::lp_bound, Algorithm::random};
 
 }  // namespace
 
 std::span<const Algorithm> all_algorithms() { return algorithms; }
+
+std::span<const Algorithm> centralized_algorithms() { return centralized; }
+
+bool is_decentralized(Algorithm algorithm) {
+  return algorithm == Algorithm::gather || algorithm == Algorithm::distributed_greedy || algorithm == Algorithm::auction;
+}
 
 std::string_view to_string(Algorithm algorithm) { return detail::name_of(algorithm_names, algorithm); }
 

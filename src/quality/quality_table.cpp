@@ -69,6 +69,16 @@ void fill_table(const detail::SweepInput& input, QualityTable& table, int thread
       });
 }
 
+/// Sizes the table's cells for its members and the instance's targets, then computes them.
+void fill_rows(const Instance& instance, QualityTable& table, int threads) {
+  table.num_targets = static_cast<int>(instance.targets.size());
+  const std::size_t cells = static_cast<std::size_t>(table.num_teams()) * static_cast<std::size_t>(table.num_targets);
+  table.quality.resize(cells);
+  table.best_actions.resize(cells * static_cast<std::size_t>(table.team_size));
+  const detail::SweepInput input(instance);
+  detail::with_score(instance.metric, [&](auto score) { fill_table<decltype(score)>(input, table, threads); });
+}
+
 }  // namespace
 
 std::vector<int> enumerate_teams(int robots, int team_size) {
@@ -126,13 +136,26 @@ void build_quality_table(const Instance& instance, QualityTable& table, const Qu
     table.members = enumerate_teams(N, n);
   table.team_size = n;
   table.num_robots = N;
-  table.num_targets = M;
-  const std::size_t cells = static_cast<std::size_t>(table.num_teams()) * static_cast<std::size_t>(M);
-  table.quality.resize(cells);
-  table.best_actions.resize(cells * static_cast<std::size_t>(n));
+  fill_rows(instance, table, options.threads);
+}
 
-  const detail::SweepInput input(instance);
-  detail::with_score(instance.metric, [&](auto score) { fill_table<decltype(score)>(input, table, options.threads); });
+QualityTable build_quality_rows(const Instance& instance, std::vector<int> members, const QualityTableOptions& options) {
+  validate(instance);
+  const int N = static_cast<int>(instance.robots.size()), n = instance.team_size;
+  QualityTable table;
+  table.team_size = n;
+  table.num_robots = N;
+  table.members = std::move(members);
+  const std::size_t teams = table.members.size() / static_cast<std::size_t>(n);
+  const std::size_t bytes = teams * (static_cast<std::size_t>(n) * sizeof(int) +
+                                     instance.targets.size() * (sizeof(double) + static_cast<std::size_t>(n) * sizeof(int)));
+  const std::size_t limit = memory_limit_or_default(options.max_bytes);
+  if (bytes > limit)
+    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
+                        "the quality rows of " + std::to_string(teams) + " teams need " + format_bytes(bytes) +
+                            ", above the limit of " + format_bytes(limit));
+  fill_rows(instance, table, options.threads);
+  return table;
 }
 
 }  // namespace mrtt

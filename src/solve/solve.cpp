@@ -8,6 +8,7 @@
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
 #include "mrtt/assign/random_assignment.hpp"
+#include "mrtt/decentralized/network.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -17,13 +18,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+/// The decentralized algorithms compute their own rows, each robot those of its teams.
 bool needs_table(Algorithm algorithm) {
-  return algorithm != Algorithm::relaxed_hungarian && algorithm != Algorithm::random;
+  return algorithm != Algorithm::relaxed_hungarian && algorithm != Algorithm::random && !is_decentralized(algorithm);
 }
 
-/// Threads and the time limit, checked for every algorithm so that a bad option never depends
-/// on which one runs.
-void validate(const SolveOptions& options) { validate(OptimalOptions{options.time_limit_seconds, options.threads}); }
+/// Threads, the time limit and the radio, checked for every algorithm so that a bad option
+/// never depends on which one runs.
+void validate(const SolveOptions& options, const Instance& instance) {
+  validate(OptimalOptions{options.time_limit_seconds, options.threads});
+  validate(options.communication, static_cast<int>(instance.robots.size()));
+}
 
 /// Runs one algorithm; `table` is null exactly when the algorithm does not need it.
 Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
@@ -34,6 +39,9 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
     case Algorithm::relaxed_hungarian: return relaxed_hungarian(instance, options.threads);
     case Algorithm::lp_bound: return lp_bound(*table);
     case Algorithm::random: return random_assignment(instance, options.seed);
+    case Algorithm::gather:
+    case Algorithm::distributed_greedy:
+    case Algorithm::auction: return run_network(instance, algorithm, options.communication, {.threads = options.threads});
   }
   throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
 }
@@ -43,18 +51,20 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
 Assignment solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(instance);
-  validate(options);
+  validate(options, instance);
   std::optional<QualityTable> table;
   if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
   Assignment result = run(options.algorithm, instance, table ? &*table : nullptr, options);
+  explain_uncovered_targets(result, instance);
   result.seconds = seconds_since(start);
   return result;
 }
 
 Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options) {
   const auto start = Clock::now();
-  validate(options);
+  validate(options, instance);
   Assignment result = run(options.algorithm, instance, needs_table(options.algorithm) ? &table : nullptr, options);
+  explain_uncovered_targets(result, instance);
   result.seconds = seconds_since(start);
   return result;
 }
@@ -63,7 +73,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
                                     std::span<const Algorithm> algorithms) {
   auto start = Clock::now();
   validate(instance);
-  validate(options);
+  validate(options, instance);
   std::optional<QualityTable> table;
   if (std::any_of(algorithms.begin(), algorithms.end(), needs_table))
     table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
@@ -73,6 +83,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
     start = Clock::now();
     try {
       Assignment result = run(algorithm, instance, needs_table(algorithm) ? &*table : nullptr, options);
+      explain_uncovered_targets(result, instance);
       result.seconds = seconds_since(start) + (needs_table(algorithm) ? table_seconds : 0.0);
       runs.push_back({algorithm, std::move(result), {}});
     } catch (const LimitExceeded& refusal) {

@@ -7,12 +7,25 @@
 
 namespace mrtt {
 
-enum class Algorithm { greedy, optimal, exhaustive, relaxed_hungarian, lp_bound, random };
+enum class Algorithm {
+  greedy, optimal, exhaustive, relaxed_hungarian, lp_bound, random,
+  gather, distributed_greedy, auction,  ///< decentralized (DESIGN.md §6): the robots plan over a radio
+};
 
-/// Every algorithm, in the order `solve_all` runs them.
+/// Every algorithm, in declaration order.
 std::span<const Algorithm> all_algorithms();
 
-/// The CLI spelling: "greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random".
+/// The algorithms that plan with one view of the whole step, in the order `solve_all` and
+/// `mrtt compare` run them by default: every algorithm but the decentralized ones, which run
+/// when named (they answer a different question: what a radio costs).
+std::span<const Algorithm> centralized_algorithms();
+
+/// Whether the robots plan for themselves over the communication graph (gather,
+/// distributed-greedy, auction); the result then carries Assignment::network.
+bool is_decentralized(Algorithm algorithm);
+
+/// The CLI spelling: "greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random",
+/// "gather", "distributed-greedy", "auction".
 std::string_view to_string(Algorithm algorithm);
 std::optional<Algorithm> parse_algorithm(std::string_view name);
 

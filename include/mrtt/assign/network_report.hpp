@@ -17,6 +17,7 @@ struct NetworkReport {
   std::int64_t evaluations_total = 0;
   std::vector<int> duplicated_robots{};  ///< in a team whose target a better team also claimed
   std::vector<int> undecided_robots{};   ///< still undecided at max_rounds: idle policy
+  std::vector<int> unmatched_robots{};   ///< committed to a team another member did not commit to: idle
 };
 
 }  // namespace mrtt

@@ -21,4 +21,9 @@ struct Communication {
   std::uint64_t seed = 1;  ///< the drop stream: one draw per (seed, step, round, sender, receiver)
 };
 
+/// Throws InvalidInput naming the field (`communication.comm_range`, `communication.links[2]`,
+/// ...): comm_range not ≥ 0 (inf is), drop_probability outside [0, 1], hops or max_rounds < 1,
+/// a link naming a robot outside [0, robots) or a robot and itself.
+void validate(const Communication& communication, int robots);
+
 }  // namespace mrtt

@@ -54,4 +54,9 @@ QualityTable build_quality_table(const Instance& instance, const QualityTableOpt
 /// unchanged), so a replanning loop allocates nothing after its first step.
 void build_quality_table(const Instance& instance, QualityTable& table, const QualityTableOptions& options = {});
 
+/// The rows of the given teams only (`members` laid out as QualityTable::members, each team
+/// increasing, in any order), with the same doubles as the whole table's rows: a decentralized
+/// planner computes just the teams it owns.
+QualityTable build_quality_rows(const Instance& instance, std::vector<int> members, const QualityTableOptions& options = {});
+
 }  // namespace mrtt

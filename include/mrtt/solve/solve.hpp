@@ -44,10 +44,10 @@ struct AlgorithmRun {
   std::string skipped;  ///< the refusal's message (LimitExceeded::what) when result is empty
 };
 
-/// The given algorithms (default: every one) on one instance, in that order, sharing one quality
-/// table (whose time each result's `seconds` includes). An algorithm that refuses with
-/// LimitExceeded (exhaustive above max_combinations) is skipped; every other error propagates.
+/// The given algorithms (default: the centralized ones) on one instance, in that order, sharing
+/// one quality table (whose time each result's `seconds` includes). An algorithm that refuses
+/// with LimitExceeded (exhaustive above max_combinations) is skipped; every other error propagates.
 std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {},
-                                    std::span<const Algorithm> algorithms = all_algorithms());
+                                    std::span<const Algorithm> algorithms = centralized_algorithms());
 
 }  // namespace mrtt

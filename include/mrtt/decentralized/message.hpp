@@ -1,0 +1,76 @@
+#pragma once
+/// What the robots' planners say to each other (DESIGN.md §6), as plain values, and the one
+/// binary encoding every transport carries, so a byte count means the same to every reader.
+///
+/// Encoding, little-endian, int32 for every index and count, float64 for every number:
+///
+///     int32 version (= 1), int32 sender, int32 phase, int32 team_size,
+///     int32 heard_count, ⌈heard_count / 8⌉ bytes of bits (bit k of byte k / 8 is heard[k]; the
+///       bits past heard_count are zero),
+///     int32 state_count, per state: int32 robot, int32 hops, float64 x, y, theta,
+///       int32 sensor (0 range, 1 bearing, 2 range_bearing), float64 max_range (may be +inf),
+///       float64 fov, int32 action_count,
+///       per action: float64 v, omega,
+///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim),
+///       int32 key, int32 target, int32 hops, int32 stamp, team_size × int32 robots,
+///       team_size × int32 actions, float64 quality.
+///
+/// `decode` accepts exactly this and nothing else: it throws InvalidInput naming the first
+/// field that is wrong (truncated, a negative count, an unknown kind, a number that is not
+/// finite — but max_range, which may be +inf —, bytes left over).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mrtt/model/robot.hpp"
+#include "mrtt/model/sensor.hpp"
+
+namespace mrtt {
+
+/// One robot's part of the instance (pose before the step's actions, sensor and its sensing
+/// region, action set), as flooded by the planners that need other robots' states. `hops`:
+/// deliveries it has travelled.
+struct RobotState {
+  int robot = 0;
+  int hops = 0;
+  Pose pose{};
+  SensorKind sensor = SensorKind::range_bearing;
+  SensingRegion region{};
+  std::vector<Action> actions{};
+};
+
+enum class BidKind : std::int32_t {
+  target_best,  ///< the best (team, target) known for target `key`
+  robot_best,   ///< the best (team, target) known with robot `key` in the team
+  accept,       ///< robot `key` accepts this team and target
+  claim,        ///< the auction: the winning bid known for target `key`, stamped by its round
+};
+
+/// A (team, target) with the team's best joint action and its quality w, and what it says.
+struct Bid {
+  BidKind kind = BidKind::target_best;
+  int key = 0;     ///< a target or a robot, by kind
+  int target = 0;
+  int hops = 0;    ///< deliveries since the robot that computed it
+  int stamp = 0;   ///< the auction's timestamp (round of the claim); 0 otherwise
+  std::vector<int> team{};     ///< increasing robot indices, team_size of them
+  std::vector<int> actions{};  ///< each member's action index
+  double quality = 0.0;
+};
+
+struct Message {
+  int sender = 0;
+  int phase = 0;   ///< the protocol's phase this message belongs to
+  int team_size = 1;
+  std::vector<bool> heard{};  ///< per robot: whose contribution to this phase the sender holds
+  std::vector<RobotState> states{};
+  std::vector<Bid> bids{};
+};
+
+std::vector<std::uint8_t> encode(const Message& message);
+
+/// Throws InvalidInput (where: `message`, `message.bids[3].kind`, ...) for anything but an encoding.
+Message decode(std::span<const std::uint8_t> bytes);
+
+}  // namespace mrtt

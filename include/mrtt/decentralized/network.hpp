@@ -1,0 +1,35 @@
+#pragma once
+/// The simulated radio (DESIGN.md §6): runs the N robots' planners of one instance in
+/// synchronous rounds over the communication graph, drops deliveries from a keyed stream, and
+/// assembles what the robots committed to into an Assignment with its network accounting.
+
+#include <cstdint>
+#include <vector>
+
+#include "mrtt/assign/algorithm.hpp"
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/decentralized/communication.hpp"
+#include "mrtt/problem/instance.hpp"
+
+namespace mrtt {
+
+/// Each robot's neighbours, increasing: the explicit links when given, otherwise the robots
+/// within comm_range at the poses before the step's actions.
+std::vector<std::vector<int>> communication_graph(const Instance& instance, const Communication& communication);
+
+/// Largest hop distance between two robots; -1 when the graph is disconnected.
+int graph_diameter(const std::vector<std::vector<int>>& neighbours);
+
+struct NetworkOptions {
+  int threads = 1;          ///< robots planned in parallel; the result does not depend on it
+  std::uint64_t step = 0;   ///< the planning step, part of the drop stream's key
+};
+
+/// Validates the instance and the communication (InvalidInput), then runs `algorithm` (gather,
+/// distributed_greedy or auction) until every robot decided or max_rounds. A team enters the
+/// assignment only when all its members committed to it; of the teams claiming one target the
+/// best (greedy order) is kept and the others' robots are reported as duplicated.
+Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
+                       const NetworkOptions& options = {});
+
+}  // namespace mrtt

@@ -1,0 +1,89 @@
+#pragma once
+/// One robot's planner of a decentralized assignment (DESIGN.md §6). It knows only its own view
+/// of the step and what arrives in messages, and it does not know how they travel: each round,
+/// `outbox()` gives what to broadcast to the neighbours, `receive()` takes what one of them
+/// broadcast, and `decided()` / `decision()` say whether the robot has settled on a team, a
+/// target and an action, or on staying idle. network.hpp runs N of them over a simulated radio.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "mrtt/assign/algorithm.hpp"
+#include "mrtt/decentralized/message.hpp"
+#include "mrtt/problem/instance.hpp"
+
+namespace mrtt {
+
+/// What one robot knows before any message: its index among `num_robots`, and the step with
+/// only itself among the robots (`step.robots[0]`, its action set spelled out) but every
+/// target's a priori estimate and the fleet's settings (team size, dt, metric, noise).
+struct RobotView {
+  int robot = 0;
+  int num_robots = 1;
+  Instance step{};
+};
+
+/// Robot `robot`'s view of the instance.
+RobotView robot_view(const Instance& instance, int robot);
+
+struct PlannerSettings {
+  std::optional<int> hops{};  ///< deliveries a message is relayed over (≥ 1); none: unlimited
+  /// The last round: a robot undecided after it stays idle. None: default_max_rounds.
+  std::optional<int> max_rounds{};
+  /// Rounds without news after which a robot stops waiting for robots it has not heard of
+  /// (disconnected graphs, hop limits, losses). On a connected lossless graph news arrives every
+  /// round until everyone is heard, so this never cuts a phase short there.
+  int patience = 3;
+};
+
+/// (min(M, ⌊N/n⌋) + 2) · (2N + 4): enough for every phase of distributed-greedy (and for gather
+/// and auction) on any connected graph without losses.
+int default_max_rounds(int robots, int targets, int team_size);
+
+/// A robot's choice: its team (increasing robot indices, itself among them), their actions
+/// (aligned with the team), the target and w; target -1 means idle.
+struct Decision {
+  int target = -1;
+  std::vector<int> team{};
+  std::vector<int> actions{};
+  double quality = 0.0;
+  bool idle() const { return target < 0; }
+};
+
+namespace detail {
+class Protocol;
+}
+
+class RobotPlanner {
+ public:
+  /// `algorithm` is gather, distributed_greedy or auction (InvalidInput otherwise, or for a
+  /// view or settings out of range).
+  RobotPlanner(Algorithm algorithm, RobotView view, PlannerSettings settings = {});
+  RobotPlanner(RobotPlanner&&) noexcept;
+  RobotPlanner& operator=(RobotPlanner&&) noexcept;
+  ~RobotPlanner();
+
+  /// Starts the next round: takes in what was received in the previous one, then returns what
+  /// to broadcast to every neighbour (none: stay silent this round).
+  std::optional<Message> outbox();
+  /// A neighbour's broadcast of the current round. Throws InvalidInput for a message that cannot
+  /// be from this step (a robot or target index out of range, a team of the wrong size).
+  void receive(const Message& message);
+
+  bool decided() const;
+  /// The robot's choice once decided(); idle before.
+  const Decision& decision() const;
+  /// Rounds started (outbox calls) when the robot decided; 0 while undecided.
+  int decided_round() const;
+  /// Quality evaluations (joint actions × targets) this robot has computed.
+  std::int64_t evaluations() const;
+  int robot() const;
+
+ private:
+  std::unique_ptr<detail::Protocol> protocol_;
+};
+
+}  // namespace mrtt

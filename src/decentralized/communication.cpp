@@ -1,0 +1,30 @@
+#include "mrtt/decentralized/communication.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+
+void validate(const Communication& communication, int robots) {
+  if (!(communication.comm_range >= 0.0))
+    throw InvalidInput("communication.comm_range", std::to_string(communication.comm_range) + " is not ≥ 0 (or inf)");
+  if (!(communication.drop_probability >= 0.0 && communication.drop_probability <= 1.0))
+    throw InvalidInput("communication.drop_probability", std::to_string(communication.drop_probability) + " is not in [0, 1]");
+  if (communication.hops && *communication.hops < 1)
+    throw InvalidInput("communication.hops", std::to_string(*communication.hops) + " is not ≥ 1");
+  if (communication.max_rounds && *communication.max_rounds < 1)
+    throw InvalidInput("communication.max_rounds", std::to_string(*communication.max_rounds) + " is not ≥ 1");
+  if (!communication.links) return;
+  for (std::size_t k = 0; k < communication.links->size(); ++k) {
+    const std::string where = "communication.links[" + std::to_string(k) + "]";
+    const auto [a, b] = (*communication.links)[k];
+    for (int robot : {a, b})
+      if (robot < 0 || robot >= robots)
+        throw InvalidInput(where, "robot " + std::to_string(robot) + " is not in [0, " + std::to_string(robots) + ")");
+    if (a == b) throw InvalidInput(where, "links robot " + std::to_string(a) + " to itself");
+  }
+}
+
+}  // namespace mrtt

@@ -1,0 +1,34 @@
+#pragma once
+/// The step as one robot knows it: its view's settings and targets with the robots whose states
+/// it holds, renumbered in increasing fleet order, so a team's local rows are the fleet table's
+/// rows (the same doubles) and the local team order is the fleet's.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/decentralized/robot_planner.hpp"
+#include "mrtt/quality/quality_table.hpp"
+
+namespace mrtt::detail {
+
+struct LocalStep {
+  Instance instance;
+  std::vector<int> fleet_index;  ///< of each local robot
+  std::vector<int> local_index;  ///< of each fleet robot; -1 when its state is unknown
+};
+
+LocalStep local_step(const RobotView& view, std::span<const std::optional<RobotState>> states);
+
+/// The view's own robot as a state (hops 0).
+RobotState own_state(const RobotView& view);
+
+/// Quality evaluations the rows of `table` cost: Σ over teams of Π |A_i|, times the targets.
+std::int64_t count_evaluations(const Instance& instance, const QualityTable& table);
+
+/// A team of the local step's assignment as a decision, in fleet indices.
+Decision fleet_decision(const LocalStep& step, const TeamAssignment& team);
+
+}  // namespace mrtt::detail

@@ -1,0 +1,182 @@
+#include "mrtt/decentralized/network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <queue>
+
+#include "decentralized/greedy_order.hpp"
+#include "mrtt/decentralized/robot_planner.hpp"
+#include "parallel.hpp"
+#include "portable_random.hpp"
+
+namespace mrtt {
+
+namespace {
+
+/// A robot's team as the network formed it: every member committed to the same decision.
+struct FormedTeam {
+  Decision decision;
+  bool kept = true;
+};
+
+std::vector<FormedTeam> formed_teams(std::span<const RobotPlanner> planners, NetworkReport& report) {
+  std::vector<FormedTeam> teams;
+  for (const RobotPlanner& planner : planners) {
+    if (!planner.decided()) {
+      report.undecided_robots.push_back(planner.robot());
+      continue;
+    }
+    const Decision& d = planner.decision();
+    if (d.idle()) continue;
+    const bool agreed = std::ranges::all_of(d.team, [&](int member) {
+      const RobotPlanner& other = planners[static_cast<std::size_t>(member)];
+      return other.decided() && other.decision().target == d.target && other.decision().team == d.team &&
+             other.decision().actions == d.actions;
+    });
+    if (!agreed) report.unmatched_robots.push_back(planner.robot());
+    else if (d.team.front() == planner.robot()) teams.push_back({d});  // once, by its first member
+  }
+  // Of the teams claiming one target, the first in greedy order counts.
+  for (FormedTeam& team : teams)
+    for (const FormedTeam& other : teams) {
+      const Decision &a = team.decision, &b = other.decision;
+      if (&team != &other && a.target == b.target &&
+          detail::greedy_precedes(b.quality, b.team, b.target, a.quality, a.team, a.target))
+        team.kept = false;
+    }
+  return teams;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> communication_graph(const Instance& instance, const Communication& communication) {
+  const int N = static_cast<int>(instance.robots.size());
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(N));
+  const auto link = [&](int a, int b) {
+    neighbours[static_cast<std::size_t>(a)].push_back(b), neighbours[static_cast<std::size_t>(b)].push_back(a);
+  };
+  if (communication.links) {
+    for (const auto& [a, b] : *communication.links) link(a, b);
+  } else {
+    for (int a = 0; a < N; ++a)
+      for (int b = a + 1; b < N; ++b) {
+        const Pose &p = instance.robots[static_cast<std::size_t>(a)].pose, &q = instance.robots[static_cast<std::size_t>(b)].pose;
+        if (std::hypot(p.x - q.x, p.y - q.y) <= communication.comm_range) link(a, b);
+      }
+  }
+  for (std::vector<int>& list : neighbours) {
+    std::ranges::sort(list);
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return neighbours;
+}
+
+int graph_diameter(const std::vector<std::vector<int>>& neighbours) {
+  const std::size_t N = neighbours.size();
+  int diameter = 0;
+  for (std::size_t source = 0; source < N; ++source) {
+    std::vector<int> distance(N, -1);
+    std::queue<int> frontier;
+    distance[source] = 0, frontier.push(static_cast<int>(source));
+    std::size_t reached = 1;
+    while (!frontier.empty()) {
+      const int at = frontier.front();
+      frontier.pop();
+      for (int next : neighbours[static_cast<std::size_t>(at)])
+        if (distance[static_cast<std::size_t>(next)] < 0) {
+          distance[static_cast<std::size_t>(next)] = distance[static_cast<std::size_t>(at)] + 1, ++reached;
+          diameter = std::max(diameter, distance[static_cast<std::size_t>(next)]);
+          frontier.push(next);
+        }
+    }
+    if (reached < N) return -1;
+  }
+  return diameter;
+}
+
+Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
+                       const NetworkOptions& options) {
+  validate(instance);
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  validate(communication, N);
+  const std::vector<std::vector<int>> neighbours = communication_graph(instance, communication);
+  const PlannerSettings settings{communication.hops, communication.max_rounds};
+  const int max_rounds = communication.max_rounds.value_or(default_max_rounds(N, M, instance.team_size));
+
+  std::vector<RobotPlanner> planners;
+  for (int i = 0; i < N; ++i) planners.emplace_back(algorithm, robot_view(instance, i), settings);
+
+  NetworkReport report;
+  report.diameter = graph_diameter(neighbours);
+  const auto all_decided = [&] { return std::ranges::all_of(planners, [](const RobotPlanner& p) { return p.decided(); }); };
+  std::vector<std::optional<Message>> sent(static_cast<std::size_t>(N));
+  std::vector<std::int64_t> bytes(static_cast<std::size_t>(N)), delivered(static_cast<std::size_t>(N));
+  for (int round = 1; round <= max_rounds; ++round) {
+    // Each broadcast goes through its encoding, as over any real transport.
+    detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        sent[i].reset(), bytes[i] = 0;
+        if (std::optional<Message> message = planners[i].outbox()) {
+          const std::vector<std::uint8_t> encoded = encode(*message);
+          bytes[i] = static_cast<std::int64_t>(encoded.size());
+          sent[i] = decode(encoded);
+        }
+      }
+    });
+    if (all_decided()) break;
+    detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t receiver = begin; receiver < end; ++receiver) {
+        delivered[receiver] = 0;
+        for (int sender : neighbours[receiver]) {
+          const std::optional<Message>& message = sent[static_cast<std::size_t>(sender)];
+          if (!message || detail::keyed_unit({communication.seed, options.step, static_cast<std::uint64_t>(round),
+                                              static_cast<std::uint64_t>(sender), receiver}) <
+                              communication.drop_probability)
+            continue;
+          planners[receiver].receive(*message);
+          ++delivered[receiver];
+        }
+      }
+    });
+    for (int i = 0; i < N; ++i) {
+      report.broadcasts += sent[static_cast<std::size_t>(i)].has_value();
+      report.bytes += bytes[static_cast<std::size_t>(i)];
+      report.deliveries += delivered[static_cast<std::size_t>(i)];
+    }
+  }
+
+  for (const RobotPlanner& planner : planners) {
+    report.rounds = std::max(report.rounds, planner.decided() ? planner.decided_round() : max_rounds);
+    report.evaluations_total += planner.evaluations();
+    report.evaluations_max = std::max(report.evaluations_max, planner.evaluations());
+  }
+  std::vector<FormedTeam> teams = formed_teams(planners, report);
+  Assignment result;
+  result.algorithm = std::string(to_string(algorithm));
+  result.team_size = instance.team_size;
+  std::vector<bool> busy(static_cast<std::size_t>(N), false);
+  std::vector<bool> covered(static_cast<std::size_t>(M), false);
+  std::ranges::sort(teams, {}, [](const FormedTeam& team) { return team.decision.target; });
+  for (const FormedTeam& team : teams) {
+    const Decision& d = team.decision;
+    if (!team.kept) {
+      report.duplicated_robots.insert(report.duplicated_robots.end(), d.team.begin(), d.team.end());
+      continue;
+    }
+    result.teams.push_back({d.target, d.team, d.actions, d.quality});
+    result.value += d.quality;
+    covered[static_cast<std::size_t>(d.target)] = true;
+    for (int r : d.team) busy[static_cast<std::size_t>(r)] = true;
+  }
+  std::ranges::sort(report.duplicated_robots);
+  for (int i = 0; i < N; ++i)
+    if (!busy[static_cast<std::size_t>(i)]) result.idle_robots.push_back(i);
+  for (int j = 0; j < M; ++j)
+    if (!covered[static_cast<std::size_t>(j)]) result.uncovered_targets.push_back(j);
+  result.network = std::move(report);
+  return result;
+}
+
+}  // namespace mrtt

@@ -1,0 +1,56 @@
+#pragma once
+/// What every decentralized algorithm's planner shares: the robot's view, the round count, the
+/// decision and the evaluation count. RobotPlanner holds one Protocol; each algorithm is one
+/// subclass, called once per round and message (no virtual call in an inner loop).
+
+#include <memory>
+#include <optional>
+
+#include "mrtt/decentralized/robot_planner.hpp"
+
+namespace mrtt::detail {
+
+class Protocol {
+ public:
+  Protocol(RobotView view, const PlannerSettings& settings);
+  virtual ~Protocol() = default;
+
+  /// None after max_rounds: an undecided robot stays so (and idle).
+  std::optional<Message> outbox() {
+    if (++round_ > max_rounds_) return std::nullopt;
+    return next_message();
+  }
+  void receive(const Message& message);
+
+  bool decided() const { return decided_round_ > 0; }
+  const Decision& decision() const { return decision_; }
+  int decided_round() const { return decided_round_; }
+  std::int64_t evaluations() const { return evaluations_; }
+  int robot() const { return view_.robot; }
+
+ protected:
+  /// The message of round `round_` (rounds count from 1), after what arrived before it.
+  virtual std::optional<Message> next_message() = 0;
+  /// A message already checked against the step's sizes.
+  virtual void take(const Message& message) = 0;
+
+  void decide(Decision decision);
+  /// Whether something that has travelled `hops` deliveries to this robot may be relayed.
+  bool relays(int hops) const { return !settings_.hops || hops < *settings_.hops; }
+  Message blank_message() const;
+
+  RobotView view_;
+  PlannerSettings settings_;
+  int robots_, targets_, team_size_;
+  int max_rounds_;
+  int round_ = 0;
+  std::int64_t evaluations_ = 0;
+
+ private:
+  Decision decision_{};
+  int decided_round_ = 0;
+};
+
+std::unique_ptr<Protocol> make_gather(RobotView view, const PlannerSettings& settings);
+
+}  // namespace mrtt::detail

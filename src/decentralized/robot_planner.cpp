@@ -1,0 +1,124 @@
+#include "mrtt/decentralized/robot_planner.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "decentralized/protocol.hpp"
+#include "mrtt/assign/assignment.hpp"
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+
+namespace detail {
+
+namespace {
+
+void check_index(int index, int count, const std::string& where) {
+  if (index < 0 || index >= count)
+    throw InvalidInput(where, std::to_string(index) + " is not in [0, " + std::to_string(count) + ")");
+}
+
+}  // namespace
+
+Protocol::Protocol(RobotView view, const PlannerSettings& settings)
+    : view_(std::move(view)),
+      settings_(settings),
+      robots_(view_.num_robots),
+      targets_(static_cast<int>(view_.step.targets.size())),
+      team_size_(view_.step.team_size),
+      max_rounds_(settings.max_rounds.value_or(default_max_rounds(robots_, targets_, team_size_))) {
+  if (robots_ < 1) throw InvalidInput("num_robots", std::to_string(robots_) + " is not ≥ 1");
+  check_index(view_.robot, robots_, "robot");
+  if (view_.step.robots.size() != 1)
+    throw InvalidInput("step.robots", "a view holds exactly its own robot, not " + std::to_string(view_.step.robots.size()));
+  if (view_.step.robots.front().actions.empty())
+    throw InvalidInput("step.robots[0].actions", "a view spells out its robot's action set");
+  if (team_size_ < 1 || team_size_ > robots_)
+    throw InvalidInput("step.team_size", std::to_string(team_size_) + " is not in [1, " + std::to_string(robots_) + "]");
+  if (settings_.hops && *settings_.hops < 1) throw InvalidInput("hops", std::to_string(*settings_.hops) + " is not ≥ 1");
+  if (settings_.max_rounds && *settings_.max_rounds < 1)
+    throw InvalidInput("max_rounds", std::to_string(*settings_.max_rounds) + " is not ≥ 1");
+  if (settings_.patience < 1) throw InvalidInput("patience", std::to_string(settings_.patience) + " is not ≥ 1");
+}
+
+void Protocol::receive(const Message& message) {
+  check_index(message.sender, robots_, "message.sender");
+  if (message.team_size != team_size_)
+    throw InvalidInput("message.team_size", std::to_string(message.team_size) + " is not this step's " + std::to_string(team_size_));
+  if (!message.heard.empty() && message.heard.size() != static_cast<std::size_t>(robots_))
+    throw InvalidInput("message.heard", std::to_string(message.heard.size()) + " bits for " + std::to_string(robots_) + " robots");
+  for (std::size_t k = 0; k < message.states.size(); ++k) {
+    const RobotState& state = message.states[k];
+    const std::string where = "message.states[" + std::to_string(k) + "]";
+    check_index(state.robot, robots_, where + ".robot");
+    if (state.hops < 0) throw InvalidInput(where + ".hops", std::to_string(state.hops) + " is negative");
+    if (state.actions.empty()) throw InvalidInput(where + ".actions", "empty action set");
+    validate_sensing(state.region, where);
+  }
+  for (std::size_t k = 0; k < message.bids.size(); ++k) {
+    const Bid& bid = message.bids[k];
+    const std::string where = "message.bids[" + std::to_string(k) + "]";
+    check_index(bid.target, targets_, where + ".target");
+    check_index(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::claim ? targets_ : robots_, where + ".key");
+    if (bid.hops < 0) throw InvalidInput(where + ".hops", std::to_string(bid.hops) + " is negative");
+    if (bid.team.size() != static_cast<std::size_t>(team_size_) || bid.actions.size() != bid.team.size())
+      throw InvalidInput(where + ".team", "not " + std::to_string(team_size_) + " robots with one action each");
+    for (std::size_t m = 0; m < bid.team.size(); ++m) {
+      check_index(bid.team[m], robots_, where + ".team");
+      if (m > 0 && bid.team[m] <= bid.team[m - 1]) throw InvalidInput(where + ".team", "robots not increasing");
+      if (bid.actions[m] < 0) throw InvalidInput(where + ".actions", std::to_string(bid.actions[m]) + " is negative");
+    }
+  }
+  take(message);
+}
+
+void Protocol::decide(Decision decision) {
+  if (decided()) return;
+  decision_ = std::move(decision);
+  decided_round_ = round_;
+}
+
+Message Protocol::blank_message() const {
+  Message message;
+  message.sender = view_.robot;
+  message.team_size = team_size_;
+  return message;
+}
+
+}  // namespace detail
+
+RobotView robot_view(const Instance& instance, int robot) {
+  const int N = static_cast<int>(instance.robots.size());
+  if (robot < 0 || robot >= N) throw InvalidInput("robot", std::to_string(robot) + " is not in [0, " + std::to_string(N) + ")");
+  RobotView view{robot, N, instance};
+  RobotSpec self = instance.robots[static_cast<std::size_t>(robot)];
+  const auto actions = robot_actions(instance, robot);
+  self.actions.assign(actions.begin(), actions.end());
+  view.step.robots = {std::move(self)};
+  return view;
+}
+
+int default_max_rounds(int robots, int targets, int team_size) {
+  return (covered_target_count(robots, targets, team_size) + 2) * (2 * robots + 4);
+}
+
+RobotPlanner::RobotPlanner(Algorithm algorithm, RobotView view, PlannerSettings settings) {
+  if (algorithm == Algorithm::gather) protocol_ = detail::make_gather(std::move(view), settings);
+  else if (algorithm == Algorithm::distributed_greedy || algorithm == Algorithm::auction)
+    throw Unsupported(std::string(to_string(algorithm)) + " is being built (issue 16)");
+  else throw InvalidInput("algorithm", std::string(to_string(algorithm)) + " is not a decentralized algorithm");
+}
+
+RobotPlanner::RobotPlanner(RobotPlanner&&) noexcept = default;
+RobotPlanner& RobotPlanner::operator=(RobotPlanner&&) noexcept = default;
+RobotPlanner::~RobotPlanner() = default;
+
+std::optional<Message> RobotPlanner::outbox() { return protocol_->outbox(); }
+void RobotPlanner::receive(const Message& message) { protocol_->receive(message); }
+bool RobotPlanner::decided() const { return protocol_->decided(); }
+const Decision& RobotPlanner::decision() const { return protocol_->decision(); }
+int RobotPlanner::decided_round() const { return protocol_->decided_round(); }
+std::int64_t RobotPlanner::evaluations() const { return protocol_->evaluations(); }
+int RobotPlanner::robot() const { return protocol_->robot(); }
+
+}  // namespace mrtt

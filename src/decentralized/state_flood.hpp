@@ -1,0 +1,42 @@
+#pragma once
+/// Flooding the robots' states (pose, sensor, actions) through the network, within the hop
+/// limit: gather's whole protocol, and distributed-greedy's first phase for teams of n ≥ 2.
+/// Every message carries the sender's `heard` bits (whose states it holds), so a robot resends
+/// a state only to repair a neighbour that said, after the last resend, that it still lacks it.
+
+#include <optional>
+#include <vector>
+
+#include "mrtt/decentralized/message.hpp"
+
+namespace mrtt::detail {
+
+class StateFlood {
+ public:
+  StateFlood(RobotState own, int robots, std::optional<int> hops);
+
+  /// Takes the message's states; `with_heard`: its heard bits are the sender's states.
+  void take(const Message& message, bool with_heard);
+  /// Adds to `message` the states to send in round `round`: those new since the last call, and
+  /// those a neighbour still lacks; sets its heard bits when `with_heard`.
+  void put(Message& message, int round, bool with_heard);
+
+  bool complete() const { return known_ == static_cast<int>(states_.size()); }
+  /// Round in which the last new state arrived (0: only its own so far).
+  int last_news() const { return last_news_; }
+  const std::vector<std::optional<RobotState>>& states() const { return states_; }
+
+ private:
+  bool relays(const RobotState& state) const { return !hops_ || state.hops < *hops_; }
+
+  std::vector<std::optional<RobotState>> states_;
+  int known_ = 1;
+  std::optional<int> hops_;
+  std::vector<bool> unsent_;    ///< learned (or reached by a shorter path) since the last put
+  std::vector<bool> lacked_;    ///< a neighbour said it lacks it, after its last send
+  std::vector<int> last_sent_;  ///< round of each state's last send; 0: never
+  int round_ = 0;               ///< the last put's round
+  int last_news_ = 0;
+};
+
+}  // namespace mrtt::detail
