@@ -55,6 +55,9 @@ mrtt_library(core
   assign/set_packing.cpp
   resilient/plan_members.cpp
   resilient/robust_value.cpp
+  resilient/resilient_greedy.cpp
+  resilient/robust_local_search.cpp
+  resilient/robust_optimal.cpp
   decentralized/communication.cpp
   decentralized/message.cpp
   decentralized/state_flood.cpp

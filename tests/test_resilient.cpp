@@ -2,6 +2,8 @@
 
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/problem/random_instance.hpp"
+#include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
 #include "test_support.hpp"
 
@@ -124,6 +126,161 @@ TEST(RobustValue, RefusesMoreRemovalSetsThanTheLimitAndNegativeAttacks) {
   EXPECT_NEAR(exact.value_no_failure, plan.value, 1e-12);
   EXPECT_THROW(robust_value(instance, plan, -1), InvalidInput);
   EXPECT_THROW(greedy_attack(instance, plan, -1), InvalidInput);
+}
+
+using Planner = std::function<Assignment(const Instance&, const QualityTable&, int)>;
+
+/// The four resilient algorithms by name.
+std::vector<std::pair<std::string, Planner>> resilient_planners() {
+  return {{"resilient-greedy", resilient_greedy},
+          {"backup-greedy", backup_greedy},
+          {"robust-local-search", robust_local_search},
+          {"robust-optimal", [](const Instance& instance, const QualityTable&, int attacks) { return robust_optimal(instance, attacks); }}};
+}
+
+/// Each robot in at most one team (primary or backup), primary teams of n distinct increasing
+/// robots, min(M, ⌊N/n⌋) targets covered, backups only on covered targets, the rest idle.
+void expect_feasible(const Instance& instance, const Assignment& plan, const std::string& name) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
+  std::vector<int> uses(static_cast<std::size_t>(N), 0);
+  std::vector<bool> covered(static_cast<std::size_t>(M), false);
+  for (const TeamAssignment& team : plan.teams) {
+    EXPECT_EQ(static_cast<int>(team.robots.size()), n) << name;
+    EXPECT_TRUE(std::is_sorted(team.robots.begin(), team.robots.end())) << name;
+    EXPECT_FALSE(covered[static_cast<std::size_t>(team.target)]) << name;
+    covered[static_cast<std::size_t>(team.target)] = true;
+    for (std::size_t k = 0; k < team.robots.size(); ++k) {
+      ++uses[static_cast<std::size_t>(team.robots[k])];
+      EXPECT_LT(team.actions[k], static_cast<int>(robot_actions(instance, team.robots[k]).size())) << name;
+    }
+  }
+  EXPECT_EQ(static_cast<int>(plan.teams.size()), covered_target_count(N, M, n)) << name;
+  for (const Backup& b : plan.backups) {
+    EXPECT_TRUE(covered[static_cast<std::size_t>(b.target)]) << name;
+    EXPECT_LT(b.action, static_cast<int>(robot_actions(instance, b.robot).size())) << name;
+    ++uses[static_cast<std::size_t>(b.robot)];
+  }
+  for (int r : plan.idle_robots) ++uses[static_cast<std::size_t>(r)];
+  for (int r = 0; r < N; ++r) EXPECT_EQ(uses[static_cast<std::size_t>(r)], 1) << name << " robot " << r;
+  EXPECT_NEAR(plan.value, plan_value(instance, plan), 1e-9) << name;
+}
+
+TEST(ResilientAlgorithms, EveryPlanIsFeasibleAndRobustOptimalIsBestOnSmallInstances) {
+  std::mt19937_64 rng(2105);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 1 + trial % 2, M = 1 + (trial / 2) % 2, N = std::min(6, n * M + 1 + trial % 3);
+    const Instance instance = trial % 3 == 0 ? random_instance({.robots = N, .targets = M, .team_size = n, .seed = static_cast<std::uint64_t>(trial)})
+                                             : test::random_test_instance(rng, N, M, n);
+    const QualityTable table = build_quality_table(instance);
+    for (int attacks = 0; attacks <= 3; ++attacks) {
+      const double optimum = robust_value(instance, robust_optimal(instance, attacks), attacks).value;
+      const double baseline = robust_value(instance, greedy(table), attacks).value;
+      EXPECT_GE(optimum, baseline - 1e-9) << trial << " " << attacks;
+      for (const auto& [name, plan_for] : resilient_planners()) {
+        const Assignment plan = plan_for(instance, table, attacks);
+        EXPECT_EQ(plan.algorithm, name);
+        expect_feasible(instance, plan, name);
+        EXPECT_GE(optimum, robust_value(instance, plan, attacks).value - 1e-9) << name << " " << trial << " " << attacks;
+      }
+      const double searched = robust_value(instance, robust_local_search(instance, table, attacks), attacks).value;
+      EXPECT_GE(searched, robust_value(instance, resilient_greedy(instance, table, attacks), attacks).value - 1e-9);
+      EXPECT_GE(searched, robust_value(instance, backup_greedy(instance, table, attacks), attacks).value - 1e-9);
+    }
+  }
+}
+
+/// Every plan of a tiny n = 1 instance (each robot idle or on a target, with any action) whose
+/// covered targets number min(M, N).
+double brute_force_robust_optimum(const Instance& instance, int attacks) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  std::vector<int> choice(static_cast<std::size_t>(N), 0);  // 0: idle, else 1 + target·|A| + action
+  const auto options = [&](int r) { return 1 + M * static_cast<int>(robot_actions(instance, r).size()); };
+  double best = -1.0;
+  while (true) {
+    std::vector<std::vector<std::pair<int, int>>> members(static_cast<std::size_t>(M));
+    for (int r = 0; r < N; ++r)
+      if (choice[static_cast<std::size_t>(r)] > 0) {
+        const int c = choice[static_cast<std::size_t>(r)] - 1, A = static_cast<int>(robot_actions(instance, r).size());
+        members[static_cast<std::size_t>(c / A)].push_back({r, c % A});
+      }
+    const int covered = static_cast<int>(std::count_if(members.begin(), members.end(), [](const auto& m) { return !m.empty(); }));
+    if (covered == std::min(M, N)) {
+      Assignment plan;
+      for (int j = 0; j < M; ++j) {
+        if (members[static_cast<std::size_t>(j)].empty()) continue;
+        const auto [r, a] = members[static_cast<std::size_t>(j)].front();
+        plan.teams.push_back({j, {r}, {a}, 0.0});
+        for (std::size_t k = 1; k < members[static_cast<std::size_t>(j)].size(); ++k)
+          plan.backups.push_back({j, members[static_cast<std::size_t>(j)][k].first, members[static_cast<std::size_t>(j)][k].second});
+      }
+      best = std::max(best, robust_value(instance, plan, attacks).value);
+    }
+    int r = 0;
+    while (r < N && ++choice[static_cast<std::size_t>(r)] == options(r)) choice[static_cast<std::size_t>(r++)] = 0;
+    if (r == N) return best;
+  }
+}
+
+TEST(ResilientAlgorithms, RobustOptimalMatchesABruteForceOverEveryPlan) {
+  std::mt19937_64 rng(2106);
+  for (int trial = 0; trial < 6; ++trial) {
+    Instance instance = test::random_test_instance(rng, 4, 1 + trial % 2, 1);
+    instance.actions = action_grid(std::vector{0.0, 1.5}, std::vector{0.0, 0.7});
+    for (RobotSpec& robot : instance.robots) robot.actions.clear();
+    for (int attacks = 0; attacks <= 2; ++attacks)
+      EXPECT_NEAR(robust_value(instance, robust_optimal(instance, attacks), attacks).value,
+                  brute_force_robust_optimum(instance, attacks), 1e-9) << trial << " " << attacks;
+  }
+}
+
+TEST(ResilientAlgorithms, WithoutAttacksTheGreedyVariantsKeepGreedysTeamsAndAddBackups) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const int n = 1 + static_cast<int>(seed % 2), M = 2 + static_cast<int>(seed % 3);
+    const Instance instance = random_instance({.robots = n * M + 2, .targets = M, .team_size = n, .seed = seed});
+    const QualityTable table = build_quality_table(instance);
+    const Assignment baseline = greedy(table);
+    for (const Assignment& plan : {resilient_greedy(instance, table, 0), backup_greedy(instance, table, 0)}) {
+      ASSERT_EQ(plan.teams.size(), baseline.teams.size());
+      for (std::size_t k = 0; k < plan.teams.size(); ++k) {
+        EXPECT_EQ(plan.teams[k].target, baseline.teams[k].target);
+        EXPECT_EQ(plan.teams[k].robots, baseline.teams[k].robots);
+        EXPECT_EQ(plan.teams[k].actions, baseline.teams[k].actions);
+      }
+      EXPECT_EQ(plan.backups.size(), 2u);
+      EXPECT_TRUE(plan.idle_robots.empty());
+      EXPECT_GT(plan.value, baseline.value);  // backups only add information
+    }
+  }
+}
+
+TEST(ResilientAlgorithms, TheBaitsAreTheRobotsOfBestSingleQuality) {
+  const Instance instance = random_instance({.robots = 8, .targets = 3, .team_size = 2, .seed = 4});
+  const Assignment plan = resilient_greedy(instance, build_quality_table(instance), 2);
+  std::vector<std::pair<double, int>> alone;
+  for (int r = 0; r < 8; ++r) {
+    double best = 0.0;
+    for (int j = 0; j < 3; ++j)
+      for (int a = 0; a < 9; ++a) best = std::max(best, team_quality(instance, j, std::vector{r}, std::vector{a}));
+    alone.push_back({-best, r});
+  }
+  std::sort(alone.begin(), alone.end());
+  for (const TeamAssignment& team : plan.teams)
+    for (int r : team.robots) EXPECT_TRUE(r != alone[0].second && r != alone[1].second) << "bait " << r << " in a primary team";
+}
+
+TEST(ResilientAlgorithms, RobustOptimalRefusesLargeInstances) {
+  const Instance instance = random_instance({.robots = 12, .targets = 5, .team_size = 2, .seed = 1});
+  // n = 1, one target, 3 robots of 9 actions: Σ_s C(3, s) (2·9)^s over member sets of 1 to 3.
+  EXPECT_EQ(count_robust_evaluations(random_instance({.robots = 3, .targets = 1, .team_size = 1})), 3 * 18 + 3 * 324 + 5832);
+  EXPECT_NEAR(count_robust_evaluations(instance), 2.66e8, 0.01e8);
+  try {
+    robust_optimal(instance, 1, 1e8);
+    FAIL() << "expected a refusal";
+  } catch (const LimitExceeded& e) {
+    EXPECT_EQ(e.kind(), Limit::evaluations);
+    EXPECT_EQ(std::string(e.what()), "robust-optimal: 2.66e+08 evaluations, above the limit of 1e+08");
+  }
+  EXPECT_THROW(robust_optimal(instance, -1), InvalidInput);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/resilient/resilient_assignment.hpp"
+#include "mrtt/resilient/robust_value.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -92,6 +94,39 @@ TEST(Solve, TimeLimitMustBePositiveWhenGiven) {
   EXPECT_TRUE(unlimited.proven_optimal.value_or(false));
   EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .time_limit_seconds = 60.0}).value, unlimited.value,
               1e-9);
+}
+
+// With attacks, every feasible plan reports its worst case; the resilient algorithms are
+// dispatched by name, plan for the attacks, and do not run by default.
+TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes) {
+  std::mt19937_64 rng(86);
+  const Instance instance = test::random_test_instance(rng, 7, 2, 2);
+  const QualityTable table = build_quality_table(instance);
+  const Assignment greedy_plan = solve(instance, {.attacks = 2});
+  ASSERT_TRUE(greedy_plan.robustness);
+  EXPECT_EQ(greedy_plan.robustness->attacks, 2);
+  EXPECT_TRUE(greedy_plan.robustness->attack_exact);
+  const Attack worst = robust_value(instance, greedy_plan, 2);
+  EXPECT_EQ(greedy_plan.robustness->robust_value, worst.value);
+  EXPECT_EQ(greedy_plan.robustness->attack, worst.robots);
+  EXPECT_FALSE(solve(instance).robustness);
+  EXPECT_FALSE(solve(instance, {.algorithm = Algorithm::lp_bound, .attacks = 2}).robustness);  // a bound, no plan
+
+  const Assignment resilient = solve(instance, {.algorithm = Algorithm::resilient_greedy, .attacks = 2});
+  EXPECT_EQ(resilient.backups.size(), resilient_greedy(instance, table, 2).backups.size());
+  EXPECT_EQ(resilient.value, resilient_greedy(instance, table, 2).value);
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).value, robust_optimal(instance, 1).value);
+  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1, .max_evaluations = 10}), LimitExceeded);
+  const Assignment bounded = solve(instance, {.max_combinations = 5, .attacks = 2});
+  EXPECT_FALSE(bounded.robustness->attack_exact);
+  EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, bounded, 2).value);
+  try {
+    solve(instance, {.attacks = -1});
+    ADD_FAILURE() << "negative attacks accepted";
+  } catch (const InvalidInput& error) {
+    EXPECT_EQ(error.where(), "attacks");
+  }
+  for (const AlgorithmRun& run : solve_all(instance)) EXPECT_FALSE(is_resilient(run.algorithm));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ std::string remedy(const mrtt::LimitExceeded& refusal) {
   switch (refusal.kind()) {
     case mrtt::Limit::memory_bytes: return "raise the limit with --max-memory";
     case mrtt::Limit::assignments: return "raise the limit with --max-combinations, or use --algorithm optimal";
+    case mrtt::Limit::evaluations: return "raise the limit with --max-evaluations, or use --algorithm robust-local-search";
   }
   return "";
 }

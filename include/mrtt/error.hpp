@@ -47,6 +47,7 @@ class InvalidInput : public Error {
 enum class Limit {
   memory_bytes,  ///< memory a request would need (SolveOptions::max_memory_bytes and alike)
   assignments,   ///< feasible assignments exhaustive would enumerate (SolveOptions::max_combinations)
+  evaluations,   ///< robust-optimal's (member set, joint action, survivors) evaluations (SolveOptions::max_evaluations)
 };
 
 /// A refusal: the request would need `needed()`, above `limit()`, of what `kind()` counts.

@@ -20,6 +20,7 @@ const char* keyword(mrtt::Limit limit) {
   switch (limit) {
     case mrtt::Limit::memory_bytes: return "max_memory";
     case mrtt::Limit::assignments: return "max_combinations";
+    case mrtt::Limit::evaluations: return "max_evaluations";
   }
   return "";
 }

@@ -8,7 +8,7 @@ namespace mrtt {
 
 namespace {
 
-constexpr detail::EnumNames<Algorithm, 9> algorithm_names{{
+constexpr detail::EnumNames<Algorithm, 13> algorithm_names{{
     {Algorithm::greedy, "greedy"},
     {Algorithm::optimal, "optimal"},
     {Algorithm::exhaustive, "exhaustive"},
@@ -18,6 +18,10 @@ constexpr detail::EnumNames<Algorithm, 9> algorithm_names{{
     {Algorithm::gather, "gather"},
     {Algorithm::distributed_greedy, "distributed-greedy"},
     {Algorithm::auction, "auction"},
+    {Algorithm::resilient_greedy, "resilient-greedy"},
+    {Algorithm::backup_greedy, "backup-greedy"},
+    {Algorithm::robust_local_search, "robust-local-search"},
+    {Algorithm::robust_optimal, "robust-optimal"},
 }};
 constexpr std::array<Algorithm, algorithm_names.size()> algorithms = [] {
   std::array<Algorithm, algorithm_names.size()> list{};
@@ -35,6 +39,11 @@ std::span<const Algorithm> centralized_algorithms() { return centralized; }
 
 bool is_decentralized(Algorithm algorithm) {
   return algorithm == Algorithm::gather || algorithm == Algorithm::distributed_greedy || algorithm == Algorithm::auction;
+}
+
+bool is_resilient(Algorithm algorithm) {
+  return algorithm == Algorithm::resilient_greedy || algorithm == Algorithm::backup_greedy ||
+         algorithm == Algorithm::robust_local_search || algorithm == Algorithm::robust_optimal;
 }
 
 std::string_view to_string(Algorithm algorithm) { return detail::name_of(algorithm_names, algorithm); }

@@ -9,6 +9,7 @@
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/problem/instance.hpp"
+#include "mrtt/resilient/robust_value.hpp"
 
 namespace mrtt::detail {
 
@@ -45,6 +46,11 @@ class PlanMembers {
   double value_ = 0.0;
   mutable std::vector<char> scratch_;
 };
+
+/// The exact worst case over sets of min(α, members) members (LimitExceeded above
+/// `max_combinations` sets), and the greedy attacker's; see robust_value.hpp.
+Attack worst_removal(const PlanMembers& plan, int attacks, double max_combinations);
+Attack greedy_removal(const PlanMembers& plan, int attacks);
 
 /// Every primary and backup robot-action of the plan.
 std::vector<Member> plan_members(const Assignment& plan);

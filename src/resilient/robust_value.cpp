@@ -25,11 +25,9 @@ Attack attack_of(const detail::PlanMembers& plan, std::span<const int> removed, 
 
 }  // namespace
 
-double plan_value(const Instance& instance, const Assignment& plan) { return detail::PlanMembers(instance, plan).value(); }
+namespace detail {
 
-Attack robust_value(const Instance& instance, const Assignment& plan, int attacks, double max_combinations) {
-  check_attacks(attacks);
-  const detail::PlanMembers members(instance, plan);
+Attack worst_removal(const PlanMembers& members, int attacks, double max_combinations) {
   const int K = members.size(), k = std::min(attacks, K);
   const double count = detail::binomial<double>(K, k);
   if (count > max_combinations) {
@@ -58,9 +56,7 @@ Attack robust_value(const Instance& instance, const Assignment& plan, int attack
   return attack_of(members, worst, worst_value);
 }
 
-Attack greedy_attack(const Instance& instance, const Assignment& plan, int attacks) {
-  check_attacks(attacks);
-  const detail::PlanMembers members(instance, plan);
+Attack greedy_removal(const PlanMembers& members, int attacks) {
   std::vector<char> removed(static_cast<std::size_t>(members.size()), 0);
   std::vector<int> chosen;
   double value = members.value();
@@ -83,6 +79,20 @@ Attack greedy_attack(const Instance& instance, const Assignment& plan, int attac
   }
   std::sort(chosen.begin(), chosen.end());
   return attack_of(members, chosen, value);
+}
+
+}  // namespace detail
+
+double plan_value(const Instance& instance, const Assignment& plan) { return detail::PlanMembers(instance, plan).value(); }
+
+Attack robust_value(const Instance& instance, const Assignment& plan, int attacks, double max_combinations) {
+  check_attacks(attacks);
+  return detail::worst_removal(detail::PlanMembers(instance, plan), attacks, max_combinations);
+}
+
+Attack greedy_attack(const Instance& instance, const Assignment& plan, int attacks) {
+  check_attacks(attacks);
+  return detail::greedy_removal(detail::PlanMembers(instance, plan), attacks);
 }
 
 Robustness evaluate_robustness(const Instance& instance, const Assignment& plan, int attacks, double max_combinations) {

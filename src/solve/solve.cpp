@@ -10,6 +10,8 @@
 #include "mrtt/assign/random_assignment.hpp"
 #include "mrtt/decentralized/network.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/resilient/resilient_assignment.hpp"
+#include "mrtt/resilient/robust_value.hpp"
 
 namespace mrtt {
 
@@ -20,7 +22,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 /// The decentralized algorithms compute their own rows, each robot those of its teams.
 bool needs_table(Algorithm algorithm) {
-  return algorithm != Algorithm::relaxed_hungarian && algorithm != Algorithm::random && !is_decentralized(algorithm);
+  return algorithm != Algorithm::relaxed_hungarian && algorithm != Algorithm::random && !is_decentralized(algorithm) &&
+         algorithm != Algorithm::robust_optimal;
 }
 
 /// Threads, the time limit and the radio, checked for every algorithm so that a bad option
@@ -28,10 +31,15 @@ bool needs_table(Algorithm algorithm) {
 void validate(const SolveOptions& options, const Instance& instance) {
   validate(OptimalOptions{options.time_limit_seconds, options.threads});
   validate(options.communication, static_cast<int>(instance.robots.size()));
+  if (options.attacks && *options.attacks < 0)
+    throw InvalidInput("attacks", "must be at least 0, got " + std::to_string(*options.attacks));
+  if (!(options.max_evaluations > 0))
+    throw InvalidInput("max_evaluations", "must be positive, got " + std::to_string(options.max_evaluations));
 }
 
-/// Runs one algorithm; `table` is null exactly when the algorithm does not need it.
-Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
+/// One algorithm's plan; `table` is null exactly when the algorithm does not need it.
+Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
+  const int attacks = options.attacks.value_or(0);
   switch (algorithm) {
     case Algorithm::greedy: return greedy(*table);
     case Algorithm::optimal: return optimal(*table, {options.time_limit_seconds, options.threads});
@@ -42,8 +50,20 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
     case Algorithm::gather:
     case Algorithm::distributed_greedy:
     case Algorithm::auction: return run_network(instance, algorithm, options.communication, {.threads = options.threads});
+    case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks);
+    case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks);
+    case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks);
+    case Algorithm::robust_optimal: return robust_optimal(instance, attacks, options.max_evaluations);
   }
   throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
+}
+
+/// The plan, with its robustness when attacks are given and it is a feasible plan.
+Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
+  Assignment result = plan_by(algorithm, instance, table, options);
+  if (options.attacks && !result.relaxed)
+    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_combinations);
+  return result;
 }
 
 }  // namespace

@@ -25,11 +25,15 @@ struct SolveOptions {
   std::uint64_t seed = 1;                    ///< random
   std::size_t max_memory_bytes = 0;          ///< the quality table's limit; 0: half the physical memory
   Communication communication{};             ///< the radio of the decentralized algorithms
+  /// α robot failures (≥ 0): the resilient algorithms plan for them (none: 0), and every
+  /// feasible result reports its robustness (exact up to max_combinations removal sets).
+  std::optional<int> attacks{};
+  double max_evaluations = 1e7;              ///< robust-optimal refuses above this many evaluations
 };
 
 /// Validates the instance and the options (throws InvalidInput), then assigns. Throws
-/// LimitExceeded when the quality table is above max_memory_bytes or exhaustive above
-/// max_combinations. `seconds` covers the quality table and the algorithm.
+/// LimitExceeded when the quality table is above max_memory_bytes, exhaustive above
+/// max_combinations or robust-optimal above max_evaluations. `seconds` covers the quality table and the algorithm.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});
 
 /// The algorithm on a quality table already built for `instance`, e.g. one reused across the

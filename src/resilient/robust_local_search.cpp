@@ -1,0 +1,161 @@
+#include <algorithm>
+
+#include "binomial.hpp"
+#include "mrtt/quality/team_quality.hpp"
+#include "mrtt/resilient/resilient_assignment.hpp"
+#include "resilient/plan_members.hpp"
+
+namespace mrtt {
+
+namespace {
+
+using detail::Member;
+using Members = std::vector<std::vector<Member>>;  ///< per target: primary team first, then backups
+
+/// Up to this many removal sets the search compares exact worst cases, beyond it greedy attacks.
+constexpr double exact_removal_sets = 1e4;
+
+/// What the search maximises: the worst case, then the value with no failure.
+struct Score {
+  double worst = -1.0, intact = -1.0;
+  bool improves_on(const Score& other) const {
+    constexpr double epsilon = 1e-12;
+    const double scale = std::max(1.0, std::abs(other.worst));
+    if (worst > other.worst + epsilon * scale) return true;
+    return worst >= other.worst - epsilon * scale && intact > other.intact + epsilon * std::max(1.0, std::abs(other.intact));
+  }
+};
+
+Score score(const Instance& instance, const Members& members, int attacks) {
+  std::vector<Member> all;
+  for (const std::vector<Member>& own : members) all.insert(all.end(), own.begin(), own.end());
+  const detail::PlanMembers plan(instance, all);
+  const bool exact = detail::binomial<double>(plan.size(), std::min(attacks, plan.size())) <= exact_removal_sets;
+  return {exact ? detail::worst_removal(plan, attacks, exact_removal_sets).value : detail::greedy_removal(plan, attacks).value,
+          plan.value()};
+}
+
+Members members_of(const Instance& instance, const Assignment& plan) {
+  Members members(instance.targets.size());
+  for (const TeamAssignment& team : plan.teams)
+    for (std::size_t k = 0; k < team.robots.size(); ++k)
+      members[static_cast<std::size_t>(team.target)].push_back({team.target, team.robots[k], team.actions[k]});
+  for (const Backup& b : plan.backups) members[static_cast<std::size_t>(b.target)].push_back({b.target, b.robot, b.action});
+  return members;
+}
+
+/// The action of `robot` that adds most to target j's other members (no failure).
+int best_action_joining(const Instance& instance, const std::vector<Member>& others, int j, int robot) {
+  std::vector<int> robots, actions;
+  for (const Member& m : others) {
+    robots.push_back(m.robot);
+    actions.push_back(m.action);
+  }
+  robots.push_back(robot);
+  actions.push_back(0);
+  int best = 0;
+  double best_quality = -1.0;
+  for (int a = 0; a < static_cast<int>(robot_actions(instance, robot).size()); ++a) {
+    actions.back() = a;
+    const double q = team_quality(instance, j, robots, actions);
+    if (q > best_quality) {
+      best = a;
+      best_quality = q;
+    }
+  }
+  return best;
+}
+
+class LocalSearch {
+ public:
+  LocalSearch(const Instance& instance, Members members, int attacks)
+      : instance_(instance), members_(std::move(members)), attacks_(attacks), score_(score(instance_, members_, attacks_)) {}
+
+  Members run() {
+    constexpr int max_passes = 50;  // each pass improves; the bound only caps pathological plateaus
+    for (int pass = 0; pass < max_passes && (change_actions() || move_backups() || exchange_members()); ++pass) {}
+    return members_;
+  }
+
+ private:
+  int targets() const { return static_cast<int>(members_.size()); }
+  std::vector<Member>& at(int j) { return members_[static_cast<std::size_t>(j)]; }
+
+  /// Keeps `candidate` when it scores better.
+  bool try_plan(Members candidate) {
+    const Score s = score(instance_, candidate, attacks_);
+    if (!s.improves_on(score_)) return false;
+    members_ = std::move(candidate);
+    score_ = s;
+    return true;
+  }
+
+  bool change_actions() {
+    bool improved = false;
+    for (int j = 0; j < targets(); ++j)
+      for (std::size_t k = 0; k < at(j).size(); ++k)
+        for (int a = 0; a < static_cast<int>(robot_actions(instance_, at(j)[k].robot).size()); ++a) {
+          if (a == at(j)[k].action) continue;
+          Members candidate = members_;
+          candidate[static_cast<std::size_t>(j)][k].action = a;
+          improved |= try_plan(std::move(candidate));
+        }
+    return improved;
+  }
+
+  bool move_backups() {
+    bool improved = false;
+    for (int j = 0; j < targets(); ++j)
+      for (std::size_t k = static_cast<std::size_t>(instance_.team_size); k < at(j).size(); ++k)
+        for (int to = 0; to < targets(); ++to) {
+          if (to == j || at(to).empty() || k >= at(j).size()) continue;
+          Members candidate = members_;
+          Member moved = candidate[static_cast<std::size_t>(j)][k];
+          candidate[static_cast<std::size_t>(j)].erase(candidate[static_cast<std::size_t>(j)].begin() + static_cast<std::ptrdiff_t>(k));
+          moved.target = to;
+          moved.action = best_action_joining(instance_, candidate[static_cast<std::size_t>(to)], to, moved.robot);
+          candidate[static_cast<std::size_t>(to)].push_back(moved);
+          improved |= try_plan(std::move(candidate));
+        }
+    return improved;
+  }
+
+  /// Two members of different targets trade places (primary for primary, backup for backup, or
+  /// across), each taking the action that adds most to its new target.
+  bool exchange_members() {
+    bool improved = false;
+    for (int j = 0; j < targets(); ++j)
+      for (int l = j + 1; l < targets(); ++l)
+        for (std::size_t a = 0; a < at(j).size(); ++a)
+          for (std::size_t b = 0; b < at(l).size(); ++b) {
+            Members candidate = members_;
+            std::vector<Member>& first = candidate[static_cast<std::size_t>(j)];
+            std::vector<Member>& second = candidate[static_cast<std::size_t>(l)];
+            std::swap(first[a].robot, second[b].robot);
+            std::vector<Member> first_others = first, second_others = second;
+            first_others.erase(first_others.begin() + static_cast<std::ptrdiff_t>(a));
+            second_others.erase(second_others.begin() + static_cast<std::ptrdiff_t>(b));
+            first[a].action = best_action_joining(instance_, first_others, j, first[a].robot);
+            second[b].action = best_action_joining(instance_, second_others, l, second[b].robot);
+            improved |= try_plan(std::move(candidate));
+          }
+    return improved;
+  }
+
+  const Instance& instance_;
+  Members members_;
+  const int attacks_;
+  Score score_;
+};
+
+}  // namespace
+
+Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks) {
+  const Members baited = members_of(instance, resilient_greedy(instance, table, attacks));
+  const Members backed = members_of(instance, backup_greedy(instance, table, attacks));
+  const bool start_baited = !score(instance, backed, attacks).improves_on(score(instance, baited, attacks));
+  return detail::plan_from_members(instance, LocalSearch(instance, start_baited ? baited : backed, attacks).run(),
+                                   "robust-local-search");
+}
+
+}  // namespace mrtt
