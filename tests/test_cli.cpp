@@ -164,6 +164,58 @@ TEST_F(Cli, AllAlgorithmsForTeamSizes1To3) {
   }
 }
 
+TEST_F(Cli, DecentralizedSolveReportsTheNetworkAndFlagsOverrideTheFile) {
+  const fs::path instance = dir_ / "step.json";
+  ASSERT_EQ(mrtt("random-instance --robots 6 --targets 3 --team-size 2 -o " + instance.string()).exit_code, 0);
+  const CommandResult greedy = mrtt("solve --format json " + instance.string());
+  ASSERT_EQ(greedy.exit_code, 0) << greedy.err;
+  EXPECT_FALSE(json::parse(greedy.out).contains("network"));
+
+  // The file's radio loses every delivery; --drop 0 overrides it, and gather is then exact.
+  json with_radio = json::parse(test::slurp(instance));
+  with_radio["communication"] = {{"drop_probability", 1.0}, {"seed", 3}};
+  const fs::path lossy = write("lossy.json", with_radio.dump());
+  const CommandResult silent = mrtt("solve --algorithm gather --format json " + lossy.string());
+  ASSERT_EQ(silent.exit_code, 0) << silent.err;
+  EXPECT_EQ(json::parse(silent.out)["network"]["deliveries"], 0);
+  const CommandResult heard = mrtt("solve --algorithm gather --format json --drop 0 " + lossy.string());
+  ASSERT_EQ(heard.exit_code, 0) << heard.err;
+  const json network = json::parse(heard.out)["network"];
+  EXPECT_EQ(network["deliveries"], network["broadcasts"].get<int>() * 5);  // all-to-all: 5 neighbours each
+  EXPECT_EQ(network["diameter"], 1);
+  EXPECT_EQ(json::parse(heard.out)["assignments"], json::parse(greedy.out)["assignments"]);
+  for (const char* field : {"rounds", "bytes", "evaluations_max", "evaluations_total", "duplicated_robots", "undecided_robots", "unmatched_robots"})
+    EXPECT_TRUE(network.contains(field)) << field;
+
+  const CommandResult text = mrtt("solve --algorithm gather --comm-range 3.5 --hops 2 --max-rounds 40 " + instance.string());
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("network: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" rounds (graph diameter "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" bytes ("), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("evaluations: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("undecided robots: "), std::string::npos) << text.out;
+  EXPECT_EQ(mrtt("solve " + instance.string()).out.find("network: "), std::string::npos);
+}
+
+TEST_F(Cli, BadRadioValuesAreExit2NamingTheFlagOrField) {
+  const fs::path instance = dir_ / "step.json";
+  ASSERT_EQ(mrtt("random-instance --robots 4 --targets 2 --team-size 1 -o " + instance.string()).exit_code, 0);
+  for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--comm-range -1", "--comm-range: must be >= 0"},
+           {"--drop 1.5", "--drop: must be a probability in [0, 1]"},
+           {"--hops 0", "--hops: must be >= 1"},
+           {"--max-rounds 0", "--max-rounds: must be >= 1"}}) {
+    const CommandResult refused = mrtt("solve --algorithm gather " + flags + " " + instance.string());
+    EXPECT_EQ(refused.exit_code, 2) << flags;
+    EXPECT_NE(refused.err.find(message), std::string::npos) << refused.err;
+  }
+  json bad = json::parse(test::slurp(instance));
+  bad["communication"] = {{"links", {{0, 9}}}};
+  const CommandResult refused = mrtt("solve --algorithm gather " + write("bad.json", bad.dump()).string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("bad.json: communication.links[0][1]: no robot 9"), std::string::npos) << refused.err;
+}
+
 TEST_F(Cli, ExhaustiveRefusesOversizedInstances) {
   const fs::path instance = dir_ / "big.json";
   ASSERT_EQ(mrtt("random-instance --robots 13 --targets 13 --team-size 1 -o " + instance.string()).exit_code, 0);

@@ -276,10 +276,11 @@ TEST(InstanceJson, NetworkReportIsWrittenOnlyForDecentralizedResults) {
   EXPECT_FALSE(json::parse(assignment_to_json(a)).contains("network"));
   a.network = NetworkReport{.rounds = 7, .diameter = 3, .broadcasts = 40, .deliveries = 90, .bytes = 1234,
                             .evaluations_max = 50, .evaluations_total = 300, .duplicated_robots = {4, 5},
-                            .undecided_robots = {6}};
+                            .undecided_robots = {6}, .unmatched_robots = {7}};
   const json network = json::parse(assignment_to_json(a))["network"];
   EXPECT_EQ(network, json::parse(R"({"rounds": 7, "diameter": 3, "broadcasts": 40, "deliveries": 90, "bytes": 1234,
-      "evaluations_max": 50, "evaluations_total": 300, "duplicated_robots": [4, 5], "undecided_robots": [6]})"));
+      "evaluations_max": 50, "evaluations_total": 300, "duplicated_robots": [4, 5], "undecided_robots": [6],
+      "unmatched_robots": [7]})"));
   a.network->diameter = -1;  // disconnected
   EXPECT_TRUE(json::parse(assignment_to_json(a))["network"]["diameter"].is_null());
 }

@@ -34,6 +34,7 @@ void print_network_report(std::ostream& out, const NetworkReport& network, int r
       << " in all (" << network.evaluations_total * per_robot << " per robot)" << std::defaultfloat << '\n';
   out << "duplicated robots: " << joined(network.duplicated_robots) << '\n';
   out << "undecided robots: " << joined(network.undecided_robots) << '\n';
+  out << "unmatched robots: " << joined(network.unmatched_robots) << '\n';
 }
 
 }  // namespace

@@ -178,9 +178,9 @@ std::string without_prefix(const std::string& what) {
   return message.rfind("parse error", 0) == 0 && detail != std::string::npos ? message.substr(detail + 2) : message;
 }
 
-}  // namespace
-
-InstanceFile parse_instance_file(std::string_view text, const std::string& source) {
+/// `read` of the parsed `text` at `path`; every error names `source` first, then the JSON path.
+template <typename Read>
+auto read_json(std::string_view text, const std::string& source, const std::string& path, Read read) {
   json root;
   try {
     root = json::parse(text);
@@ -191,11 +191,22 @@ InstanceFile parse_instance_file(std::string_view text, const std::string& sourc
   }
   try {
     JsonTree tree;
-    return read_instance(Reader(tree, &root, ""));
+    return read(Reader(tree, &root, path));
   } catch (const InvalidInput& e) {  // the file goes in front of the JSON path, as error.hpp says
     const std::string where = source.empty() || e.where().empty() ? source + e.where() : source + ": " + e.where();
     throw InvalidInput(where, e.problem());
   }
+}
+
+}  // namespace
+
+InstanceFile parse_instance_file(std::string_view text, const std::string& source) {
+  return read_json(text, source, "", read_instance);
+}
+
+Communication parse_communication_json(std::string_view text, int robots, const std::string& source) {
+  return read_json(text, source, "communication",
+                   [robots](const Reader& field) { return read_communication(field, static_cast<std::size_t>(robots)); });
 }
 
 InstanceFile read_instance_file(const std::filesystem::path& path) {

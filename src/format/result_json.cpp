@@ -18,7 +18,8 @@ ordered_json network_json(const NetworkReport& n) {
           {"evaluations_max", n.evaluations_max},
           {"evaluations_total", n.evaluations_total},
           {"duplicated_robots", n.duplicated_robots},
-          {"undecided_robots", n.undecided_robots}};
+          {"undecided_robots", n.undecided_robots},
+          {"unmatched_robots", n.unmatched_robots}};
 }
 
 ordered_json result_json(const Assignment& assignment) {

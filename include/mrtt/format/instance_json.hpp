@@ -31,6 +31,10 @@ InstanceFile parse_instance_file(std::string_view text, const std::string& sourc
 /// Reads and parses a file; a missing or unreadable file is an IoError.
 InstanceFile read_instance_file(const std::filesystem::path& path);
 
+/// An instance file's communication object on its own, for an instance of `robots` robots;
+/// errors name `communication.<field>`.
+Communication parse_communication_json(std::string_view text, int robots, const std::string& source = "");
+
 /// parse_instance_file / read_instance_file without the communication object (it is still checked).
 Instance parse_instance_json(std::string_view text, const std::string& source = "");
 Instance read_instance_json(const std::filesystem::path& path);
