@@ -136,6 +136,35 @@ TEST_F(Cli, BadInputExitsWithCode2AndNamesTheField) {
   EXPECT_EQ(mrtt("random-instance --robots 1 --targets 1 --team-size 2").exit_code, 2);
 }
 
+TEST_F(Cli, ATargetOutOfEveryRobotsReachIsUncoveredWithTheReason) {
+  // Robot 0 sees 6 m; robot 1 (its own limits) 2 m ahead within a 0.5 rad field of view; target 1
+  // is 50 m away from both, target 0 near robot 0.
+  const fs::path step = write("limited.json", R"({"team_size": 1, "sensing": {"max_range": 6},
+    "robots": [{"pose": [0, 0, 0], "sensor": "range"},
+               {"pose": [10, 0, 0], "sensor": "bearing", "max_range": 2, "fov": 0.5}],
+    "targets": [{"mean": [1, 1], "covariance": [[1, 0], [0, 1]]},
+                {"mean": [60, 0], "covariance": [[1, 0], [0, 1]]}]})");
+  for (const char* algorithm : {"greedy", "optimal", "exhaustive", "random"}) {
+    const CommandResult text = mrtt(std::string("solve --algorithm ") + algorithm + " " + step.string());
+    ASSERT_EQ(text.exit_code, 0) << text.err;
+    EXPECT_NE(text.out.find("  target 1: nothing in reach\n"), std::string::npos) << text.out;
+    const CommandResult result = mrtt(std::string("solve --format json --algorithm ") + algorithm + " " + step.string());
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const json j = json::parse(result.out);
+    EXPECT_EQ(j["uncovered_reasons"], json::parse(R"({"1": "nothing in reach"})")) << algorithm;
+    if (std::string(algorithm) == "random") continue;  // its teams are random: target 0 may go uncovered too
+    EXPECT_NE(text.out.find("uncovered targets: 1\n"), std::string::npos) << text.out;
+    EXPECT_EQ(j["uncovered_targets"], json::parse("[1]")) << algorithm;
+    EXPECT_EQ(j["idle_robots"], json::parse("[1]")) << algorithm;  // robot 1 sees neither target
+  }
+  // Unlimited sensors: every target is covered and no reason is written.
+  const CommandResult plain = mrtt("solve --format json " + write("plain.json", R"({"team_size": 1,
+    "robots": [{"pose": [0, 0, 0]}, {"pose": [10, 0, 0]}],
+    "targets": [{"mean": [1, 1], "covariance": [[1, 0], [0, 1]]}, {"mean": [60, 0], "covariance": [[1, 0], [0, 1]]}]})").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_FALSE(json::parse(plain.out).contains("uncovered_reasons"));
+}
+
 TEST_F(Cli, AllAlgorithmsForTeamSizes1To3) {
   for (int n = 1; n <= 3; ++n) {
     const fs::path instance = dir_ / "all.json";

@@ -285,5 +285,63 @@ TEST(InstanceJson, NetworkReportIsWrittenOnlyForDecentralizedResults) {
   EXPECT_TRUE(json::parse(assignment_to_json(a))["network"]["diameter"].is_null());
 }
 
+TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {
+  json j = valid_instance();
+  j["sensing"] = {{"max_range", 6.0}, {"fov", nullptr}};
+  j["unicycle"] = "turn_then_move";
+  j["sensor_noise"]["bearing"]["per_radian"] = 0.02;
+  j["robots"][0]["fov"] = 1.2;
+  j["robots"][1]["max_range"] = nullptr;
+  const Instance instance = parse_instance_json(j.dump());
+  EXPECT_EQ(instance.sensing.max_range, 6.0);
+  EXPECT_EQ(instance.sensing.fov, SensingRegion{}.fov);
+  EXPECT_EQ(instance.unicycle, UnicycleOrder::turn_then_move);
+  EXPECT_EQ(instance.sensor_noise.bearing.per_radian, 0.02);
+  EXPECT_EQ(instance.sensor_noise.range.per_radian, 0.0);
+  EXPECT_EQ(sensing_region(instance, 0).max_range, 6.0);  // the shared range, its own fov
+  EXPECT_EQ(sensing_region(instance, 0).fov, 1.2);
+  EXPECT_TRUE(sensing_region(instance, 1).unlimited());  // null: explicitly unlimited
+  const std::string written = instance_to_json(instance);
+  EXPECT_EQ(instance_to_json(parse_instance_json(written)), written);
+  const json back = json::parse(written);
+  EXPECT_EQ(back["sensing"]["max_range"], 6.0);
+  EXPECT_TRUE(back["robots"][1]["max_range"].is_null());
+  EXPECT_EQ(back["unicycle"], "turn_then_move");
+  // Without limits nothing new is written: files write as before.
+  const json plain = json::parse(instance_to_json(parse_instance_json(valid_instance().dump())));
+  for (const char* key : {"sensing", "unicycle"}) EXPECT_FALSE(plain.contains(key)) << key;
+  EXPECT_FALSE(plain["sensor_noise"]["bearing"].contains("per_radian"));
+  EXPECT_FALSE(plain["robots"][0].contains("max_range"));
+}
+
+TEST(InstanceJson, BadSensingLimitsNameTheirField) {
+  const auto message = [](const json& j) {
+    try {
+      parse_instance_json(j.dump(), "step.json");
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  json j = valid_instance();
+  j["sensing"] = {{"fov", 7.0}};
+  EXPECT_NE(message(j).find("step.json: sensing.fov: must be at most 2π"), std::string::npos) << message(j);
+  j = valid_instance();
+  j["sensing"] = {{"range", 7.0}};
+  EXPECT_NE(message(j).find("step.json: sensing.range: unknown key"), std::string::npos) << message(j);
+  j = valid_instance();
+  j["robots"][1]["max_range"] = 0;
+  EXPECT_NE(message(j).find("step.json: robots[1].max_range: must be > 0"), std::string::npos) << message(j);
+  j = valid_instance();
+  j["robots"][0]["fov"] = "wide";
+  EXPECT_NE(message(j).find("step.json: robots[0].fov: expected a number"), std::string::npos) << message(j);
+  j = valid_instance();
+  j["unicycle"] = "turn_first";
+  EXPECT_NE(message(j).find("step.json: unicycle: unknown unicycle \"turn_first\""), std::string::npos) << message(j);
+  j = valid_instance();
+  j["sensor_noise"]["range"]["per_radian"] = -1;
+  EXPECT_NE(message(j).find("step.json: sensor_noise.range.per_radian: must be >= 0"), std::string::npos) << message(j);
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -35,6 +35,37 @@ TEST(Optimal, EqualsExhaustiveOnRandomSmallInstances) {
   EXPECT_EQ(compared, 360);
 }
 
+TEST(Optimal, EqualsExhaustiveWithSensingLimitsAndFormsNoZeroQualityTeam) {
+  std::mt19937_64 rng(119);
+  int uncovered = 0;
+  for (int trial = 0; trial < 240; ++trial) {
+    const int n = 1 + trial % 3;
+    const int M = 1 + static_cast<int>(rng() % (n == 3 ? 2 : 4));
+    const int N = std::max(n, n * M + static_cast<int>(rng() % 3) - (trial % 5 == 0 ? 1 : 0));
+    Instance instance = test::random_test_instance(rng, N, M, n, static_cast<Metric>(trial / 3 % 3));
+    test::add_random_sensing_limits(rng, instance);
+    const QualityTable table = build_quality_table(instance);
+    const Assignment best = optimal(table);
+    const Assignment enumerated = exhaustive(table);
+    const std::string label = "trial " + std::to_string(trial);
+    ASSERT_NEAR(best.value, enumerated.value, 1e-9 * std::max(1.0, enumerated.value)) << label;
+    EXPECT_NEAR(best.value, test::brute_force_optimum(table), 1e-9 * std::max(1.0, best.value)) << label;
+    const Assignment g = greedy(table);
+    EXPECT_LE(g.value, best.value + 1e-9);
+    EXPECT_GE(g.value, best.value / (n + 1) - 1e-12);
+    for (const Assignment* a : {&best, &enumerated, &g}) {
+      for (const TeamAssignment& team : a->teams) EXPECT_GT(team.quality, 0.0) << label << " " << a->algorithm;
+      // Every robot is in a team or idle, every target covered or uncovered.
+      std::size_t members = a->idle_robots.size();
+      for (const TeamAssignment& team : a->teams) members += team.robots.size();
+      EXPECT_EQ(members, static_cast<std::size_t>(N)) << label;
+      EXPECT_EQ(a->teams.size() + a->uncovered_targets.size(), static_cast<std::size_t>(M)) << label;
+    }
+    uncovered += static_cast<int>(best.uncovered_targets.size());
+  }
+  EXPECT_GT(uncovered, 20);  // the limits leave targets without a team
+}
+
 TEST(Optimal, AssignmentIsFeasibleAndItsQualitiesAreTheTables) {
   std::mt19937_64 rng(42);
   const Instance instance = test::random_test_instance(rng, 12, 5, 2);

@@ -52,6 +52,7 @@ void expect_matches_brute_force(const Instance& instance, const std::string& lab
       EXPECT_NEAR(team_quality(instance, j, table.team(t), table.actions(t, j)), table.weight(t, j),
                   1e-9 * std::max(1.0, best));
       EXPECT_GE(table.weight(t, j), 0.0);
+      if (best == 0.0) EXPECT_EQ(table.weight(t, j), 0.0) << label << " team " << t << " target " << j;
     }
   }
 }
@@ -75,6 +76,35 @@ TEST(QualityTable, MatchesBruteForceForEveryTargetOfEveryLaneGroup) {
       expect_matches_brute_force(test::random_test_instance(rng, n + 3, targets, n, metric),
                                  std::to_string(targets) + " targets, n = " + std::to_string(n));
     }
+}
+
+TEST(QualityTable, MatchesBruteForceWithSensingLimits) {
+  std::mt19937_64 rng(19);
+  int cells = 0, zeros = 0;
+  for (int trial = 0; trial < 90; ++trial) {
+    const int n = 1 + trial % 3;
+    const Metric metric = static_cast<Metric>(trial / 3 % 3);
+    Instance instance = test::random_test_instance(rng, n + 2 + trial % 2, 3 + trial % 6, n, metric);
+    test::add_random_sensing_limits(rng, instance);
+    const std::string label = "trial " + std::to_string(trial);
+    expect_matches_brute_force(instance, label);
+    // A team none of whose members senses the target, with any action, has quality exactly 0;
+    // for trace and logdet any information at all makes it positive.
+    const QualityTable table = build_quality_table(instance);
+    for (int t = 0; t < table.num_teams(); ++t)
+      for (int j = 0; j < table.num_targets; ++j) {
+        bool sensed = false;
+        for (int r : table.team(t))
+          for (int k = 0; k < static_cast<int>(robot_actions(instance, r).size()); ++k)
+            sensed = sensed || !action_information(instance, r, k, j).isZero();
+        ++cells;
+        zeros += table.weight(t, j) == 0.0;
+        if (!sensed) EXPECT_EQ(table.weight(t, j), 0.0) << label;
+        if (sensed && metric != Metric::max_eigenvalue) EXPECT_GT(table.weight(t, j), 0.0) << label;
+      }
+  }
+  EXPECT_GT(zeros, cells / 4);  // the limits matter
+  EXPECT_LT(zeros, cells);
 }
 
 TEST(QualityTable, MatchesBruteForceAcrossTargetBlocks) {

@@ -60,6 +60,22 @@ inline Instance random_test_instance(std::mt19937_64& rng, int robots, int targe
   return instance;
 }
 
+/// Gives the robots of a random_test_instance (a 10 m × 10 m world) random sensing limits — a
+/// shared default, and per robot its own range, field of view, both or none — so that many
+/// qualities are 0; now and then also bearing-dependent noise and the turn-then-move unicycle.
+inline void add_random_sensing_limits(std::mt19937_64& rng, Instance& instance) {
+  constexpr double pi = std::numbers::pi;
+  instance.sensing = {uniform(rng, 1.5, 4.0), uniform(rng, 0.5, 2 * pi)};
+  for (RobotSpec& robot : instance.robots) {
+    const int kind = std::uniform_int_distribution<int>(0, 4)(rng);
+    if (kind == 1 || kind == 3) robot.max_range = uniform(rng, 0.5, 4.0);
+    if (kind == 2 || kind == 3) robot.fov = uniform(rng, 0.2, 2.5);
+    if (kind == 4) robot.max_range = std::numeric_limits<double>::infinity(), robot.fov = uniform(rng, 0.2, 1.0);
+  }
+  if (rng() % 3 == 0) instance.sensor_noise.bearing.per_radian = uniform(rng, 0.0, 0.05);
+  if (rng() % 3 == 0) instance.unicycle = UnicycleOrder::turn_then_move;
+}
+
 /// Calls visit(team_of_target) for every assignment of disjoint teams to targets that covers
 /// exactly covered_target_count targets (team index -1: uncovered).
 inline void for_each_feasible_assignment(const QualityTable& table, const std::function<void(const std::vector<int>&)>& visit) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mrtt/quality/team_quality.hpp"
+
 namespace mrtt {
 
 int covered_target_count(int robots, int targets, int team_size) { return std::min(targets, robots / team_size); }
@@ -12,7 +14,7 @@ Assignment assignment_from_teams(const QualityTable& table, std::span<const int>
   std::vector<bool> busy(static_cast<std::size_t>(table.num_robots), false);
   for (int j = 0; j < table.num_targets; ++j) {
     const int t = team_of_target[static_cast<std::size_t>(j)];
-    if (t < 0) {
+    if (t < 0 || table.weight(t, j) == 0.0) {
       result.uncovered_targets.push_back(j);
       continue;
     }
@@ -24,6 +26,22 @@ Assignment assignment_from_teams(const QualityTable& table, std::span<const int>
   for (int i = 0; i < table.num_robots; ++i)
     if (!busy[static_cast<std::size_t>(i)]) result.idle_robots.push_back(i);
   return result;
+}
+
+void explain_uncovered_targets(Assignment& assignment, const Instance& instance) {
+  if (assignment.relaxed || assignment.uncovered_targets.empty()) return;
+  const int N = static_cast<int>(instance.robots.size());
+  std::vector<SensingRegion> regions;
+  for (int i = 0; i < N; ++i) regions.push_back(sensing_region(instance, i));
+  if (std::all_of(regions.begin(), regions.end(), [](const SensingRegion& r) { return r.unlimited(); })) return;
+  for (const int j : assignment.uncovered_targets) {
+    const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
+    bool seen = false;
+    for (int i = 0; i < N && !seen; ++i)
+      for (int k = 0, A = static_cast<int>(robot_actions(instance, i).size()); k < A && !seen; ++k)
+        seen = regions[static_cast<std::size_t>(i)].contains(pose_after_action(instance, i, k), mean);
+    if (!seen) assignment.uncovered_reasons[j] = std::string(nothing_in_reach);
+  }
 }
 
 }  // namespace mrtt

@@ -36,18 +36,17 @@ Assignment random_assignment(const Instance& instance, std::uint64_t seed) {
   for (std::size_t k = 0; k < targets.size(); ++k) {
     TeamAssignment team{targets[k], {robots.begin() + static_cast<std::ptrdiff_t>(k * n), robots.begin() + static_cast<std::ptrdiff_t>((k + 1) * n)}, {}, 0.0};
     std::sort(team.robots.begin(), team.robots.end());
-    for (int r : team.robots) {
-      busy[static_cast<std::size_t>(r)] = true;
-      team.actions.push_back(static_cast<int>(random.below(robot_actions(instance, r).size())));
-    }
+    for (int r : team.robots) team.actions.push_back(static_cast<int>(random.below(robot_actions(instance, r).size())));
     team.quality = team_quality(instance, team.target, team.robots, team.actions);
+    if (team.quality == 0.0) continue;  // a team that senses nothing is not formed (DESIGN.md §7)
+    for (int r : team.robots) busy[static_cast<std::size_t>(r)] = true;
     result.value += team.quality;
     result.teams.push_back(std::move(team));
   }
   for (std::size_t i = 0; i < busy.size(); ++i)
     if (!busy[i]) result.idle_robots.push_back(static_cast<int>(i));
   std::vector<bool> covered(instance.targets.size(), false);
-  for (int j : targets) covered[static_cast<std::size_t>(j)] = true;
+  for (const TeamAssignment& team : result.teams) covered[static_cast<std::size_t>(team.target)] = true;
   for (std::size_t j = 0; j < covered.size(); ++j)
     if (!covered[j]) result.uncovered_targets.push_back(static_cast<int>(j));
   return result;

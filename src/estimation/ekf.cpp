@@ -32,10 +32,9 @@ Estimate update(const Estimate& prior, std::span<const Observation> observations
     const Measurement predicted = measure(o.sensor, o.pose, prior.mean);
     Measurement nu = o.value - predicted;
     if (measures_bearing(o.sensor)) nu(m - 1) = wrap_angle(nu(m - 1));
-    const double distance = (prior.mean - Eigen::Vector2d(o.pose.x, o.pose.y)).norm();
     innovation.segment(row, m) = nu;
     H.middleRows(row, m) = Hi;
-    variances.segment(row, m) = noise_variances(o.sensor, noise, distance);
+    variances.segment(row, m) = noise_variances(o.sensor, noise, o.pose, prior.mean);
     row += m;
   }
   if (row == 0) return prior;

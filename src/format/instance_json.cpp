@@ -122,8 +122,12 @@ Communication read_communication(const Reader& field, std::size_t robots) {
   return c;
 }
 
+/// JSON spells an unlimited sensing range or field of view null (DESIGN.md §7).
+bool is_null(const Reader& field) { return field.node()->is_null(); }
+
 InstanceFile read_instance(const Reader& root) {
-  root.mapping({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets", "communication"});
+  root.mapping({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets", "communication", "sensing",
+                "unicycle"});
   Instance instance;
   instance.actions = paper_actions();
   if (root.has("team_size")) instance.team_size = root["team_size"].integer<int>();
@@ -131,9 +135,12 @@ InstanceFile read_instance(const Reader& root) {
   if (root.has("metric")) instance.metric = root["metric"].choice(parse_metric, "metric", detail::metric_names);
   if (root.has("actions")) instance.actions = detail::read_action_list(root["actions"]);
   if (root.has("sensor_noise")) instance.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], instance.sensor_noise);
+  if (root.has("sensing")) instance.sensing = detail::read_sensing_region(root["sensing"], instance.sensing, is_null);
+  if (root.has("unicycle"))
+    instance.unicycle = root["unicycle"].choice(parse_unicycle_order, "unicycle", "move_then_turn or turn_then_move");
   const Reader robots = root.required("robots");
   for (std::size_t i = 0, n = robots.list(); i < n; ++i)
-    instance.robots.push_back(detail::read_robot(robots[i], detail::read_action_list<JsonTree>));
+    instance.robots.push_back(detail::read_robot(robots[i], detail::read_action_list<JsonTree>, is_null));
   const Reader targets = root.required("targets");
   for (std::size_t j = 0, n = targets.list(); j < n; ++j) instance.targets.push_back(read_target(targets[j]));
   validate(instance);
@@ -232,6 +239,9 @@ std::string instance_to_json(const Instance& instance, const std::optional<Commu
                        {"sensor_noise", detail::sensor_noise_json(instance.sensor_noise)},
                        {"robots", std::move(robots)},
                        {"targets", std::move(targets)}};
+  // Written only where they differ from the defaults, so files without them read and write as before.
+  if (!instance.sensing.unlimited()) root["sensing"] = detail::sensing_region_json(instance.sensing);
+  if (instance.unicycle != UnicycleOrder::move_then_turn) root["unicycle"] = to_string(instance.unicycle);
   if (communication) root["communication"] = communication_json(*communication);
   return root.dump(1) + "\n";
 }

@@ -1,5 +1,7 @@
 #include "format/model_json.hpp"
 
+#include <cmath>
+
 namespace mrtt::detail {
 
 using nlohmann::ordered_json;
@@ -17,10 +19,20 @@ ordered_json actions_json(std::span<const Action> actions) {
 namespace {
 
 ordered_json distance_noise_json(const DistanceNoise& noise) {
-  return {{"base", noise.base}, {"per_meter", noise.per_meter}};
+  ordered_json out = {{"base", noise.base}, {"per_meter", noise.per_meter}};
+  if (noise.per_radian != 0.0) out["per_radian"] = noise.per_radian;  // files without it read as before
+  return out;
 }
 
 }  // namespace
+
+ordered_json max_range_json(double max_range) {
+  return std::isfinite(max_range) ? ordered_json(max_range) : ordered_json();
+}
+
+ordered_json sensing_region_json(const SensingRegion& region) {
+  return {{"max_range", max_range_json(region.max_range)}, {"fov", region.fov}};
+}
 
 ordered_json sensor_noise_json(const SensorNoise& noise) {
   return {{"range", distance_noise_json(noise.range)}, {"bearing", distance_noise_json(noise.bearing)}};
@@ -29,6 +41,8 @@ ordered_json sensor_noise_json(const SensorNoise& noise) {
 ordered_json robot_json(const RobotSpec& robot) {
   ordered_json out = {{"pose", {robot.pose.x, robot.pose.y, robot.pose.theta}}, {"sensor", to_string(robot.sensor)}};
   if (!robot.actions.empty()) out["actions"] = actions_json(robot.actions);
+  if (robot.max_range) out["max_range"] = max_range_json(*robot.max_range);
+  if (robot.fov) out["fov"] = *robot.fov;
   return out;
 }
 

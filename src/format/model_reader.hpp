@@ -23,12 +23,13 @@ std::vector<Action> read_action_list(const PathReader<Tree>& field) {
   return actions;
 }
 
-/// {base, per_meter}, each defaulting to `noise`'s.
+/// {base, per_meter, per_radian}, each defaulting to `noise`'s.
 template <typename Tree>
 DistanceNoise read_distance_noise(const PathReader<Tree>& field, DistanceNoise noise) {
-  field.mapping({"base", "per_meter"});
+  field.mapping({"base", "per_meter", "per_radian"});
   if (field.has("base")) noise.base = field["base"].number();
   if (field.has("per_meter")) noise.per_meter = field["per_meter"].number();
+  if (field.has("per_radian")) noise.per_radian = field["per_radian"].number();
   return noise;
 }
 
@@ -41,10 +42,32 @@ SensorNoise read_sensor_noise(const PathReader<Tree>& field, SensorNoise noise) 
   return noise;
 }
 
-/// {pose: [x, y, theta], sensor, actions}; `read_actions` reads the format's action sets.
-template <typename Tree, typename ReadActions>
-RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions) {
-  field.mapping({"pose", "sensor", "actions"});
+/// A sensing range: a number, or unlimited (inf) where `is_unlimited(field)` says so (the
+/// format's spelling of "no limit", e.g. JSON's null).
+template <typename Tree, typename IsUnlimited>
+double read_max_range(const PathReader<Tree>& field, IsUnlimited is_unlimited) {
+  return is_unlimited(field) ? SensingRegion{}.max_range : field.number();
+}
+/// A field of view: a number, or unlimited (2π) where `is_unlimited(field)` says so.
+template <typename Tree, typename IsUnlimited>
+double read_fov(const PathReader<Tree>& field, IsUnlimited is_unlimited) {
+  return is_unlimited(field) ? SensingRegion{}.fov : field.number();
+}
+
+/// {max_range, fov} (DESIGN.md §7), each defaulting to `region`'s.
+template <typename Tree, typename IsUnlimited>
+SensingRegion read_sensing_region(const PathReader<Tree>& field, SensingRegion region, IsUnlimited is_unlimited) {
+  field.mapping({"max_range", "fov"});
+  if (field.has("max_range")) region.max_range = read_max_range(field["max_range"], is_unlimited);
+  if (field.has("fov")) region.fov = read_fov(field["fov"], is_unlimited);
+  return region;
+}
+
+/// {pose: [x, y, theta], sensor, actions, max_range, fov}; `read_actions` reads the format's
+/// action sets, `is_unlimited` tells a sensing limit that is the format's "no limit".
+template <typename Tree, typename ReadActions, typename IsUnlimited>
+RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions, IsUnlimited is_unlimited) {
+  field.mapping({"pose", "sensor", "actions", "max_range", "fov"});
   RobotSpec robot;
   const Eigen::Vector3d pose = field.required("pose").template vector<3>();
   robot.pose = {pose.x(), pose.y(), pose.z()};
@@ -53,7 +76,15 @@ RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions) {
     robot.actions = read_actions(field["actions"]);
     if (robot.actions.empty()) field["actions"].fail("empty action set");
   }
+  if (field.has("max_range")) robot.max_range = read_max_range(field["max_range"], is_unlimited);
+  if (field.has("fov")) robot.fov = read_fov(field["fov"], is_unlimited);
   return robot;
+}
+
+/// read_robot for a format that spells limits as plain numbers only.
+template <typename Tree, typename ReadActions>
+RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions) {
+  return read_robot(field, read_actions, [](const PathReader<Tree>&) { return false; });
 }
 
 }  // namespace mrtt::detail

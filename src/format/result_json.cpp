@@ -1,6 +1,7 @@
 #include "mrtt/format/result_json.hpp"
 
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace mrtt {
 
@@ -36,6 +37,11 @@ ordered_json result_json(const Assignment& assignment) {
   root["assignments"] = std::move(teams);
   root["idle_robots"] = assignment.idle_robots;
   root["uncovered_targets"] = assignment.uncovered_targets;
+  if (!assignment.uncovered_reasons.empty()) {  // DESIGN.md §7: {"3": "nothing in reach"}
+    ordered_json reasons = ordered_json::object();
+    for (const auto& [target, reason] : assignment.uncovered_reasons) reasons[std::to_string(target)] = reason;
+    root["uncovered_reasons"] = std::move(reasons);
+  }
   if (assignment.network) root["network"] = network_json(*assignment.network);
   return root;
 }

@@ -1,9 +1,11 @@
 #pragma once
 /// The result of an assignment algorithm: which team, with which actions, tracks which target.
 
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mrtt/assign/network_report.hpp"
@@ -33,12 +35,22 @@ struct Assignment {
   std::optional<NetworkReport> network;  ///< set by the decentralized algorithms
   std::vector<Backup> backups{};         ///< robots beyond the primary teams (resilient algorithms), by target
   std::optional<Robustness> robustness{};  ///< set when attacks are given
+  std::map<int, std::string> uncovered_reasons{};  ///< why an uncovered target has no team, e.g. "nothing in reach"
 };
 
 /// Number of targets every feasible assignment covers: min(M, ⌊N / n⌋).
 int covered_target_count(int robots, int targets, int team_size);
 
-/// Assignment giving team `team_of_target[j]` (-1: none) its best joint action for each target j.
+/// Assignment giving team `team_of_target[j]` (-1: none) its best joint action for each target j;
+/// a team of quality 0 is not formed (DESIGN.md §7): its target stays uncovered, its robots idle.
 Assignment assignment_from_teams(const QualityTable& table, std::span<const int> team_of_target);
+
+/// The reason given for a target that no robot senses with any of its actions (DESIGN.md §7).
+inline constexpr std::string_view nothing_in_reach = "nothing in reach";
+
+/// Records `nothing_in_reach` in `uncovered_reasons` for every uncovered target of `assignment`
+/// whose a priori mean is outside the sensing region of every robot after each of its actions.
+/// A bound (`relaxed`) is left alone.
+void explain_uncovered_targets(Assignment& assignment, const Instance& instance);
 
 }  // namespace mrtt
