@@ -260,6 +260,33 @@ TEST_F(Cli, ExhaustiveRefusesOversizedInstances) {
   EXPECT_NE(all.out.find("skipped"), std::string::npos);
 }
 
+TEST_F(Cli, AttacksReportTheWorstCaseAndTheResilientAlgorithmsListBackups) {
+  const fs::path instance = dir_ / "step.json";
+  ASSERT_EQ(mrtt("random-instance --robots 8 --targets 3 --team-size 2 --seed 1 -o " + instance.string()).exit_code, 0);
+  const CommandResult resilient = mrtt("solve --algorithm resilient-greedy --attacks 2 --format json " + instance.string());
+  ASSERT_EQ(resilient.exit_code, 0) << resilient.err;
+  const json result = json::parse(resilient.out);
+  EXPECT_EQ(result["backups"].size(), 2u);  // N − n·M spares
+  EXPECT_EQ(result["attack"].size(), 2u);
+  EXPECT_EQ(result["attack_exact"], true);
+  EXPECT_LE(result["robust_value"].get<double>(), result["value_no_failure"].get<double>());
+  EXPECT_EQ(result["value_no_failure"], result["value"]);
+  const json greedy = json::parse(mrtt("solve --attacks 1 --format json " + instance.string()).out);
+  EXPECT_FALSE(greedy.contains("backups"));  // greedy leaves the spares idle
+  EXPECT_EQ(greedy["attack"].size(), 1u);
+  EXPECT_FALSE(json::parse(mrtt("solve --format json " + instance.string()).out).contains("robust_value"));
+  const CommandResult text = mrtt("solve --algorithm backup-greedy --attacks 2 " + instance.string());
+  EXPECT_NE(text.out.find("backup: robot "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("attacks 2: robust value "), std::string::npos) << text.out;
+
+  for (const std::string flags : {"--attacks -1", "--attacks two", "--max-evaluations 0"})
+    EXPECT_EQ(mrtt("solve " + flags + " " + instance.string()).exit_code, 2) << flags;
+  const CommandResult refused = mrtt("solve --algorithm robust-optimal --attacks 1 --max-evaluations 100 " + instance.string());
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.err.find("evaluations, above the limit of 100; raise the limit with --max-evaluations"), std::string::npos)
+      << refused.err;
+}
+
 TEST_F(Cli, CompareShardsAndMerge) {
   const std::string base = "compare --preset paper-sufficient-small --trials 2 --targets 1:3 --algorithms greedy,optimal ";
   ASSERT_EQ(mrtt(base + "--out " + (dir_ / "single").string()).exit_code, 0);

@@ -105,6 +105,12 @@ Subcommand add_solve_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_option("--seed", args->options.seed, "Seed of the random assignment")->capture_default_str();
+  command->add_option("--attacks", args->options.attacks,
+                      "Robot failures: the resilient algorithms plan for them; every plan reports its worst case")
+      ->check(CLI::Range(0, 100000));
+  command->add_option("--max-evaluations", args->options.max_evaluations, "robust-optimal refuses larger instances")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   add_max_memory_option(command, args->max_memory);
   // The decentralized algorithms' radio (DESIGN.md §6); each flag overrides the instance's "communication".
   command->add_option("--comm-range", args->comm_range, "Robots this close hear each other (m; inf: all, the default)");

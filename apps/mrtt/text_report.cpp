@@ -37,6 +37,17 @@ void print_network_report(std::ostream& out, const NetworkReport& network, int r
   out << "unmatched robots: " << joined(network.unmatched_robots) << '\n';
 }
 
+/// DESIGN.md §8: the backups, and the worst case under the attacks.
+void print_resilience(std::ostream& out, const Instance& instance, const Assignment& assignment) {
+  for (const Backup& b : assignment.backups)
+    out << "backup: robot " << b.robot << " on target " << b.target << ' '
+        << action_list(instance, {.target = b.target, .robots = {b.robot}, .actions = {b.action}}) << '\n';
+  if (const std::optional<Robustness>& r = assignment.robustness)
+    out << "attacks " << r->attacks << ": robust value " << std::fixed << std::setprecision(6) << r->robust_value
+        << (r->attack_exact ? " (exact)" : " (greedy attack, an upper bound)") << ", removing robots " << joined(r->attack)
+        << "; value with no failure " << r->value_no_failure << std::defaultfloat << '\n';
+}
+
 }  // namespace
 
 void print_text_report(std::ostream& out, const Instance& instance, const Assignment& assignment) {
@@ -54,6 +65,7 @@ void print_text_report(std::ostream& out, const Instance& instance, const Assign
   out << "uncovered targets: " << joined(assignment.uncovered_targets) << '\n';
   for (const auto& [target, reason] : assignment.uncovered_reasons) out << "  target " << target << ": " << reason << '\n';
   if (assignment.network) print_network_report(out, *assignment.network, static_cast<int>(instance.robots.size()));
+  print_resilience(out, instance, assignment);
 }
 
 void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) {

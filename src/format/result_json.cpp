@@ -43,6 +43,19 @@ ordered_json result_json(const Assignment& assignment) {
     root["uncovered_reasons"] = std::move(reasons);
   }
   if (assignment.network) root["network"] = network_json(*assignment.network);
+  const std::optional<Algorithm> algorithm = parse_algorithm(assignment.algorithm);
+  if (!assignment.backups.empty() || (algorithm && is_resilient(*algorithm))) {  // DESIGN.md §8
+    ordered_json backups = ordered_json::array();
+    for (const Backup& b : assignment.backups) backups.push_back({{"target", b.target}, {"robot", b.robot}, {"action", b.action}});
+    root["backups"] = std::move(backups);
+  }
+  if (const std::optional<Robustness>& r = assignment.robustness) {
+    root["attacks"] = r->attacks;
+    root["robust_value"] = r->robust_value;
+    root["attack"] = r->attack;
+    root["attack_exact"] = r->attack_exact;
+    root["value_no_failure"] = r->value_no_failure;
+  }
   return root;
 }
 
