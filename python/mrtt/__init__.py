@@ -25,17 +25,22 @@ except ImportError as missing:
     ) from missing
 
 from ._mrtt import (
+    Attack,
+    Backup,
     Instance,
     LimitExceeded,
     QualityTable,
     Result,
+    Robustness,
     Simulation,
     SolverError,
     TeamAssignment,
     __version__,
     compare,
+    greedy_attack,
     quality_table,
     random_instance,
+    robust_value,
     simulate,
     solve,
 )
@@ -44,19 +49,24 @@ if TYPE_CHECKING:
     import pandas
 
 __all__ = [
+    "Attack",
+    "Backup",
     "Instance",
     "LimitExceeded",
     "QualityTable",
     "Result",
     "RobotStatus",
+    "Robustness",
     "Simulation",
     "SolverError",
     "TeamAssignment",
     "__version__",
     "compare",
     "compare_frame",
+    "greedy_attack",
     "quality_table",
     "random_instance",
+    "robust_value",
     "simulate",
     "solve",
 ]

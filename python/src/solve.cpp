@@ -32,6 +32,8 @@ void bind_solve(py::module_& m) {
       .def_readonly("assignments", &Assignment::teams, "The teams, ordered by target.")
       .def_readonly("idle_robots", &Assignment::idle_robots)
       .def_readonly("uncovered_targets", &Assignment::uncovered_targets)
+      .def_readonly("backups", &Assignment::backups, "The resilient algorithms' mrtt.Backup list, by target.")
+      .def_readonly("robustness", &Assignment::robustness, "mrtt.Robustness when attacks were given, else None.")
       .def("to_json", &assignment_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")
       .def("to_dict", [](const Assignment& a) { return load_json(assignment_to_json(a)); },
            "The result object of `mrtt solve --format json`, as a dict.")
@@ -42,19 +44,23 @@ void bind_solve(py::module_& m) {
   m.def(
       "solve",
       [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
-         double max_combinations, std::uint64_t seed, py::handle max_memory) {
+         double max_combinations, std::uint64_t seed, py::handle max_memory,
+         std::optional<int> attacks, double max_evaluations) {
         const Instance step = to_instance(instance);
         const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
                                    .threads = checked_threads(threads),
                                    .time_limit_seconds = checked_time_limit(time_limit),
                                    .max_combinations = max_combinations,
                                    .seed = seed,
-                                   .max_memory_bytes = to_max_memory(max_memory)};
+                                   .max_memory_bytes = to_max_memory(max_memory),
+                                   .attacks = attacks,
+                                   .max_evaluations = max_evaluations};
         const py::gil_scoped_release release;
         return solve(step, options);
       },
       "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
-      "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(), R"doc(
+      "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(),
+      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, R"doc(
 Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
 
 ``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
@@ -63,6 +69,9 @@ parallelises the quality table (results do not depend on it); ``time_limit`` (se
 None: until proven) bounds the optimal MILP for team_size ≥ 2; ``max_combinations`` caps
 exhaustive; ``seed`` is random's; ``max_memory`` (bytes or a size such as "4G"; None: half the
 physical memory) caps the quality table. Above a limit it raises mrtt.LimitExceeded.
+``attacks`` (α ≥ 0) is what "resilient-greedy", "backup-greedy", "robust-local-search" and
+"robust-optimal" plan for; with it every feasible result carries ``robustness``, an
+mrtt.Robustness. ``max_evaluations`` caps robust-optimal.
 The GIL is released while solving.
 )doc");
 }
