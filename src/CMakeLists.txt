@@ -64,6 +64,8 @@ mrtt_library(core
   decentralized/local_step.cpp
   decentralized/robot_planner.cpp
   decentralized/gather.cpp
+  decentralized/distributed_greedy.cpp
+  decentralized/auction.cpp
   decentralized/network.cpp
   solve/solve.cpp
   tracking/target_bank.cpp

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <map>
+#include <iostream>
+#include <limits>
+#include <numeric>
 #include <set>
 
 #include "mrtt/assign/greedy.hpp"
@@ -59,19 +62,26 @@ void expect_feasible(const Instance& instance, const Assignment& plan) {
   EXPECT_LE(report.deliveries, report.broadcasts * static_cast<std::int64_t>(instance.robots.size()));
 }
 
-TEST(Network, GatherIsTheCentralizedGreedyOnConnectedLosslessGraphs) {
-  std::mt19937_64 rng(16);
-  for (int trial = 0; trial < 60; ++trial) {
-    const int n = 1 + trial % 3, M = 1 + trial % 4;
-    const int N = std::max(n, n * M + (trial / 3) % 3 - 1);
-    const Metric metric = static_cast<Metric>(trial % 3);
-    const Instance instance = test::random_test_instance(rng, N, M, n, metric);
+/// On a connected lossless graph without hop limit, `algorithm` returns exactly the centralized
+/// greedy (teams, actions, values: the same doubles) on random instances of every team size,
+/// metric, fleet size below, at and above n·M, and graph shape.
+void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 1 + trial % 3, M = 1 + (trial / 3) % 5;
+    const int N = std::max(n, n * M + (trial / 15) % 3 - 1);
+    const Metric metric = static_cast<Metric>((trial / 45) % 3);
+    Instance instance = test::random_test_instance(rng, N, M, n, metric);
+    if (trial % 5 == 4)  // sensing limits (DESIGN.md §7): zero rows, teams of quality 0
+      for (std::size_t i = 0; i < instance.robots.size(); i += 2) instance.robots[i].max_range = 3.0, instance.robots[i].fov = 2.0;
     Communication radio;
     radio.links = connected_links(rng, N, static_cast<Shape>(trial % 4));
     const Assignment centralized = greedy(build_quality_table(instance));
-    const Assignment plan = run_network(instance, Algorithm::gather, radio);
+    const Assignment plan = run_network(instance, algorithm, radio);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ": N " + std::to_string(N) + ", M " + std::to_string(M) + ", n " +
+                 std::to_string(n));
     expect_feasible(instance, plan);
-    ASSERT_EQ(plan.teams.size(), centralized.teams.size()) << "trial " << trial;
+    ASSERT_EQ(plan.teams.size(), centralized.teams.size());
     for (std::size_t k = 0; k < plan.teams.size(); ++k) {
       EXPECT_EQ(plan.teams[k].target, centralized.teams[k].target);
       EXPECT_EQ(plan.teams[k].robots, centralized.teams[k].robots);
@@ -79,8 +89,186 @@ TEST(Network, GatherIsTheCentralizedGreedyOnConnectedLosslessGraphs) {
       EXPECT_EQ(plan.teams[k].quality, centralized.teams[k].quality);
     }
     EXPECT_EQ(plan.value, centralized.value);
-    EXPECT_LE(plan.network->rounds, plan.network->diameter + 1);
+    EXPECT_EQ(plan.idle_robots, centralized.idle_robots);
+    EXPECT_TRUE(plan.network->duplicated_robots.empty() && plan.network->undecided_robots.empty() &&
+                plan.network->unmatched_robots.empty());
+    if (algorithm == Algorithm::gather) {
+      EXPECT_LE(plan.network->rounds, plan.network->diameter + 1);
+    }
   }
+}
+
+TEST(Network, GatherIsTheCentralizedGreedyOnConnectedLosslessGraphs) {
+  expect_centralized_greedy(Algorithm::gather, 540, 16);
+}
+
+TEST(Network, DistributedGreedyIsTheCentralizedGreedyOnConnectedLosslessGraphs) {
+  expect_centralized_greedy(Algorithm::distributed_greedy, 540, 17);
+}
+
+/// Recounts the accounting from what the robots decided, and checks that every team of the
+/// assignment is one all its members committed to.
+void expect_recount(const NetworkRun& run) {
+  const Assignment& plan = run.assignment;
+  const NetworkReport& report = *plan.network;
+  const std::size_t N = run.decisions.size();
+  std::vector<int> undecided, unmatched, duplicated;
+  std::map<int, std::vector<const Decision*>> claims;  // formed teams by target
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!run.decided[i]) {
+      undecided.push_back(static_cast<int>(i));
+      continue;
+    }
+    const Decision& d = run.decisions[i];
+    if (d.idle() || d.quality <= 0.0) continue;
+    bool agreed = true;
+    for (int m : d.team) {
+      const Decision& other = run.decisions[static_cast<std::size_t>(m)];
+      agreed = agreed && run.decided[static_cast<std::size_t>(m)] && other.target == d.target && other.team == d.team &&
+               other.actions == d.actions;
+    }
+    if (!agreed) unmatched.push_back(static_cast<int>(i));
+    else if (d.team.front() == static_cast<int>(i)) claims[d.target].push_back(&d);
+  }
+  std::vector<TeamAssignment> kept;
+  for (auto& [target, teams] : claims) {
+    std::sort(teams.begin(), teams.end(), [](const Decision* a, const Decision* b) {
+      return a->quality != b->quality ? a->quality > b->quality : a->team < b->team;
+    });
+    kept.push_back({target, teams.front()->team, teams.front()->actions, teams.front()->quality});
+    for (std::size_t k = 1; k < teams.size(); ++k) duplicated.insert(duplicated.end(), teams[k]->team.begin(), teams[k]->team.end());
+  }
+  std::sort(duplicated.begin(), duplicated.end());
+  EXPECT_EQ(report.undecided_robots, undecided);
+  EXPECT_EQ(report.unmatched_robots, unmatched);
+  EXPECT_EQ(report.duplicated_robots, duplicated);
+  ASSERT_EQ(plan.teams.size(), kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    EXPECT_EQ(plan.teams[k].target, kept[k].target);
+    EXPECT_EQ(plan.teams[k].robots, kept[k].robots);
+    EXPECT_EQ(plan.teams[k].actions, kept[k].actions);
+    for (int m : plan.teams[k].robots) {  // every member committed to exactly this team
+      EXPECT_TRUE(run.decided[static_cast<std::size_t>(m)]);
+      EXPECT_EQ(run.decisions[static_cast<std::size_t>(m)].team, plan.teams[k].robots);
+      EXPECT_EQ(run.decisions[static_cast<std::size_t>(m)].target, plan.teams[k].target);
+    }
+  }
+}
+
+TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {
+  std::mt19937_64 rng(18);
+  double ratio_sum = 0.0, worst = 1.0;
+  const int trials = 540;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 1 + trial % 3, M = 1 + (trial / 3) % 5;
+    const int N = std::max(n, n * M + (trial / 15) % 3 - 1);
+    const Instance instance = test::random_test_instance(rng, N, M, n, static_cast<Metric>((trial / 45) % 3));
+    Communication radio;
+    radio.links = connected_links(rng, N, static_cast<Shape>(trial % 4));
+    const NetworkRun run = simulate_network(instance, Algorithm::auction, radio);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    expect_feasible(instance, run.assignment);
+    expect_recount(run);
+    const double reference = greedy(build_quality_table(instance)).value;
+    const double ratio = reference > 0 ? run.assignment.value / reference : 1.0;
+    ratio_sum += ratio, worst = std::min(worst, ratio);
+  }
+  RecordProperty("auction_value_over_greedy_mean", std::to_string(ratio_sum / trials));
+  RecordProperty("auction_value_over_greedy_worst", std::to_string(worst));
+  std::cout << "auction / greedy value: mean " << ratio_sum / trials << ", worst " << worst << "\n";
+  EXPECT_GT(ratio_sum / trials, 0.8);  // a real auction, not an idle fleet
+}
+
+TEST(Network, EveryAlgorithmIsFeasibleUnderLossesPartitionsAndHopLimits) {
+  std::mt19937_64 rng(19);
+  int trial = 0;
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
+    for (const double drop : {0.0, 0.3, 0.6, 0.9})
+      for (const std::optional<int> hops : {std::optional<int>{}, std::optional<int>{1}, std::optional<int>{2}, std::optional<int>{3}})
+        for (int repeat = 0; repeat < 2; ++repeat, ++trial) {
+          const int n = 1 + trial % 3, M = 2 + trial % 4, N = n * M + trial % 3;
+          const Instance instance = test::random_test_instance(rng, N, M, n);
+          Communication radio{.comm_range = trial % 2 ? 3.0 : 6.0,  // often disconnected in the 10 m square
+                              .drop_probability = drop, .hops = hops, .seed = static_cast<std::uint64_t>(trial)};
+          if (trial % 5 == 0) radio.max_rounds = 7;
+          const NetworkRun run = simulate_network(instance, algorithm, radio, {.threads = 1 + trial % 2});
+          SCOPED_TRACE(std::string(to_string(algorithm)) + " trial " + std::to_string(trial) + " drop " + std::to_string(drop));
+          expect_feasible(instance, run.assignment);
+          expect_recount(run);
+          const int max_rounds = radio.max_rounds.value_or(default_max_rounds(N, M, n));
+          EXPECT_LE(run.assignment.network->rounds, max_rounds);
+          EXPECT_EQ(run.assignment.network->diameter,
+                    graph_diameter(communication_graph(instance, radio)));
+        }
+}
+
+TEST(Network, ResultsDoNotDependOnTheThreadCount) {
+  std::mt19937_64 rng(20);
+  const Instance instance = test::random_test_instance(rng, 12, 5, 2);
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+    const Communication radio{.comm_range = 4.0, .drop_probability = 0.3, .seed = 5};
+    const Assignment one = run_network(instance, algorithm, radio, {.threads = 1, .step = 3});
+    const Assignment four = run_network(instance, algorithm, radio, {.threads = 4, .step = 3});
+    EXPECT_EQ(one.value, four.value);
+    EXPECT_EQ(one.idle_robots, four.idle_robots);
+    EXPECT_EQ(one.network->bytes, four.network->bytes);
+    EXPECT_EQ(one.network->deliveries, four.network->deliveries);
+    EXPECT_EQ(one.network->rounds, four.network->rounds);
+  }
+}
+
+TEST(Network, DistributedGreedySplitsTheTableWhereGatherComputesItEverywhere) {
+  std::mt19937_64 rng(21);
+  const Instance instance = test::random_test_instance(rng, 30, 10, 2);
+  const Communication radio{.comm_range = 4.0};
+  const NetworkReport split = *run_network(instance, Algorithm::distributed_greedy, radio).network;
+  const NetworkReport whole = *run_network(instance, Algorithm::gather, radio).network;
+  std::int64_t table = 0;  // Σ over teams of Π |A_i|, times M: the centralized table's evaluations
+  const QualityTable full = build_quality_table(instance);
+  for (int t = 0; t < full.num_teams(); ++t) {
+    std::int64_t joint = 1;
+    for (int r : full.team(t)) joint *= static_cast<std::int64_t>(robot_actions(instance, r).size());
+    table += joint * full.num_targets;
+  }
+  EXPECT_EQ(split.evaluations_total, table);  // each row computed once
+  EXPECT_LE(split.evaluations_max * 30, 4 * split.evaluations_total);  // busiest ≤ 4 × the mean share
+  EXPECT_EQ(whole.evaluations_max, table);
+  EXPECT_EQ(whole.evaluations_total, 30 * table);
+}
+
+TEST(Network, CommunicationIsValidatedByField) {
+  std::mt19937_64 rng(22);
+  const Instance instance = test::random_test_instance(rng, 4, 2, 1);
+  const auto where = [&](Communication radio) {
+    try {
+      (void)solve(instance, {.algorithm = Algorithm::greedy, .communication = radio});
+    } catch (const InvalidInput& error) {
+      return error.where();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(where({.comm_range = -1.0}), "communication.comm_range");
+  EXPECT_EQ(where({.comm_range = std::nan("")}), "communication.comm_range");
+  EXPECT_EQ(where({.drop_probability = 1.5}), "communication.drop_probability");
+  EXPECT_EQ(where({.hops = 0}), "communication.hops");
+  EXPECT_EQ(where({.max_rounds = 0}), "communication.max_rounds");
+  EXPECT_EQ(where({.links = std::vector<std::array<int, 2>>{{0, 1}, {2, 4}}}), "communication.links[1]");
+  EXPECT_EQ(where({.links = std::vector<std::array<int, 2>>{{3, 3}}}), "communication.links[0]");
+  EXPECT_EQ(where({.comm_range = std::numeric_limits<double>::infinity(), .drop_probability = 1.0}), "accepted");
+  const Assignment plan = solve(instance, {.algorithm = Algorithm::distributed_greedy});
+  EXPECT_EQ(plan.algorithm, "distributed-greedy");
+  ASSERT_TRUE(plan.network);
+}
+
+TEST(Network, GraphFromRangeOrLinks) {
+  Instance instance;
+  for (double x : {0.0, 1.0, 2.5, 10.0}) instance.robots.push_back({.pose = {x, 0.0, 0.0}});
+  const auto by_range = communication_graph(instance, {.comm_range = 1.5});
+  EXPECT_EQ(by_range, (std::vector<std::vector<int>>{{1}, {0, 2}, {1}, {}}));
+  EXPECT_EQ(graph_diameter(by_range), -1);
+  const auto linked = communication_graph(instance, {.comm_range = 0.0, .links = std::vector<std::array<int, 2>>{{0, 3}, {3, 1}, {1, 2}, {2, 1}}});
+  EXPECT_EQ(linked, (std::vector<std::vector<int>>{{3}, {2, 3}, {1}, {0, 1}}));
+  EXPECT_EQ(graph_diameter(linked), 3);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <span>
 
+#include "mrtt/decentralized/message.hpp"
+
 namespace mrtt::detail {
 
 inline bool greedy_precedes(double quality_a, std::span<const int> team_a, int target_a, double quality_b,
@@ -14,5 +16,12 @@ inline bool greedy_precedes(double quality_a, std::span<const int> team_a, int t
   if (!std::ranges::equal(team_a, team_b)) return std::ranges::lexicographical_compare(team_a, team_b);
   return target_a < target_b;
 }
+
+inline bool precedes(const Bid& a, const Bid& b) {
+  return greedy_precedes(a.quality, a.team, a.target, b.quality, b.team, b.target);
+}
+
+/// Whether two bids name the same (team, target).
+inline bool same_pair(const Bid& a, const Bid& b) { return a.target == b.target && a.team == b.team; }
 
 }  // namespace mrtt::detail

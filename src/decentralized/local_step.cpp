@@ -1,6 +1,41 @@
 #include "decentralized/local_step.hpp"
 
+#include <algorithm>
+
 namespace mrtt::detail {
+
+namespace {
+
+/// Every increasing team of `size` among `robots` local robots that contains `self`.
+std::vector<int> teams_with(int self, int robots, int size) {
+  std::vector<int> members, others(static_cast<std::size_t>(size - 1));
+  const auto emit = [&] {
+    std::vector<int> team(others);
+    team.insert(std::ranges::upper_bound(team, self), self);
+    members.insert(members.end(), team.begin(), team.end());
+  };
+  if (size == 1) return {self};
+  // Odometer over increasing choices of size − 1 robots other than self.
+  const int count = robots - 1, k = size - 1;
+  if (count < k) return members;
+  std::vector<int> pick(static_cast<std::size_t>(k));
+  for (int m = 0; m < k; ++m) pick[static_cast<std::size_t>(m)] = m;
+  while (true) {
+    for (int m = 0; m < k; ++m) {
+      const int other = pick[static_cast<std::size_t>(m)];
+      others[static_cast<std::size_t>(m)] = other < self ? other : other + 1;
+    }
+    emit();
+    int m = k - 1;
+    while (m >= 0 && pick[static_cast<std::size_t>(m)] == count - k + m) --m;
+    if (m < 0) return members;
+    ++pick[static_cast<std::size_t>(m)];
+    for (int l = m + 1; l < k; ++l) pick[static_cast<std::size_t>(l)] = pick[static_cast<std::size_t>(l - 1)] + 1;
+  }
+}
+
+}  // namespace
+
 
 LocalStep local_step(const RobotView& view, std::span<const std::optional<RobotState>> states) {
   LocalStep step{view.step, {}, std::vector<int>(states.size(), -1)};
@@ -29,6 +64,33 @@ std::int64_t count_evaluations(const Instance& instance, const QualityTable& tab
     total += joint;
   }
   return total * table.num_targets;
+}
+
+OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotState>> states, int team_size) {
+  OwnedRows owned{local_step(view, states), {}};
+  const std::vector<int>& fleet = owned.step.fleet_index;
+  if (static_cast<int>(fleet.size()) < team_size) return owned;  // it can form no team
+  const int self = owned.step.local_index[static_cast<std::size_t>(view.robot)];
+  const std::size_t n = static_cast<std::size_t>(team_size);
+  const std::vector<int> candidates = teams_with(self, static_cast<int>(fleet.size()), team_size);
+  std::vector<int> members;
+  for (std::size_t first = 0; first < candidates.size(); first += n) {
+    long long sum = 0;
+    for (std::size_t k = 0; k < n; ++k) sum += fleet[static_cast<std::size_t>(candidates[first + k])];
+    if (candidates[first + static_cast<std::size_t>(sum % team_size)] == self)
+      members.insert(members.end(), candidates.begin() + static_cast<std::ptrdiff_t>(first),
+                     candidates.begin() + static_cast<std::ptrdiff_t>(first + n));
+  }
+  owned.rows = build_quality_rows(owned.step.instance, std::move(members));
+  return owned;
+}
+
+Bid pair_bid(const OwnedRows& owned, int t, int target) {
+  Bid bid{.target = target, .quality = owned.rows.weight(t, target)};
+  for (int r : owned.rows.team(t)) bid.team.push_back(owned.step.fleet_index[static_cast<std::size_t>(r)]);
+  const auto actions = owned.rows.actions(t, target);
+  bid.actions.assign(actions.begin(), actions.end());
+  return bid;
 }
 
 Decision fleet_decision(const LocalStep& step, const TeamAssignment& team) {

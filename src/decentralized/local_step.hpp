@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mrtt/assign/assignment.hpp"
+#include "mrtt/decentralized/message.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/quality/quality_table.hpp"
 
@@ -27,6 +28,18 @@ RobotState own_state(const RobotView& view);
 
 /// Quality evaluations the rows of `table` cost: Σ over teams of Π |A_i|, times the targets.
 std::int64_t count_evaluations(const Instance& instance, const QualityTable& table);
+
+/// The rows of the teams a robot owns among the robots whose states it holds: team t belongs
+/// to its member t[(Σ t) mod n] (fleet indices), which splits every fleet's table evenly.
+struct OwnedRows {
+  LocalStep step;
+  QualityTable rows;  ///< in local indices; no teams when fewer than n states are held
+};
+
+OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotState>> states, int team_size);
+
+/// Row t's pair with `target` as a bid (fleet indices, the row's best joint action and w).
+Bid pair_bid(const OwnedRows& owned, int t, int target);
 
 /// A team of the local step's assignment as a decision, in fleet indices.
 Decision fleet_decision(const LocalStep& step, const TeamAssignment& team);

@@ -154,7 +154,7 @@ Message decode(std::span<const std::uint8_t> bytes) {
     const std::string where = indexed("bids", k);
     Bid& bid = message.bids[k];
     const std::int32_t kind = in.int32(where + ".kind");
-    if (kind < 0 || kind > static_cast<std::int32_t>(BidKind::claim))
+    if (kind < 0 || kind > static_cast<std::int32_t>(BidKind::release))
       throw InvalidInput(where + ".kind", "unknown bid kind " + std::to_string(kind));
     bid.kind = static_cast<BidKind>(kind);
     bid.key = in.int32(where + ".key");

@@ -7,7 +7,6 @@
 #include <queue>
 
 #include "decentralized/greedy_order.hpp"
-#include "mrtt/decentralized/robot_planner.hpp"
 #include "parallel.hpp"
 #include "portable_random.hpp"
 
@@ -29,7 +28,7 @@ std::vector<FormedTeam> formed_teams(std::span<const RobotPlanner> planners, Net
       continue;
     }
     const Decision& d = planner.decision();
-    if (d.idle()) continue;
+    if (d.idle() || d.quality <= 0.0) continue;  // no team of quality 0 is formed, as in assignment_from_teams
     const bool agreed = std::ranges::all_of(d.team, [&](int member) {
       const RobotPlanner& other = planners[static_cast<std::size_t>(member)];
       return other.decided() && other.decision().target == d.target && other.decision().team == d.team &&
@@ -96,8 +95,8 @@ int graph_diameter(const std::vector<std::vector<int>>& neighbours) {
   return diameter;
 }
 
-Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
-                       const NetworkOptions& options) {
+NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
+                            const NetworkOptions& options) {
   validate(instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   validate(communication, N);
@@ -176,7 +175,17 @@ Assignment run_network(const Instance& instance, Algorithm algorithm, const Comm
   for (int j = 0; j < M; ++j)
     if (!covered[static_cast<std::size_t>(j)]) result.uncovered_targets.push_back(j);
   result.network = std::move(report);
-  return result;
+  NetworkRun run{std::move(result), {}, {}};
+  for (const RobotPlanner& planner : planners) {
+    run.decisions.push_back(planner.decision());
+    run.decided.push_back(planner.decided());
+  }
+  return run;
+}
+
+Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
+                       const NetworkOptions& options) {
+  return simulate_network(instance, algorithm, communication, options).assignment;
 }
 
 }  // namespace mrtt

@@ -52,5 +52,7 @@ class Protocol {
 };
 
 std::unique_ptr<Protocol> make_gather(RobotView view, const PlannerSettings& settings);
+std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const PlannerSettings& settings);
+std::unique_ptr<Protocol> make_auction(RobotView view, const PlannerSettings& settings);
 
 }  // namespace mrtt::detail

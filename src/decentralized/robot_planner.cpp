@@ -59,7 +59,7 @@ void Protocol::receive(const Message& message) {
     const Bid& bid = message.bids[k];
     const std::string where = "message.bids[" + std::to_string(k) + "]";
     check_index(bid.target, targets_, where + ".target");
-    check_index(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::claim ? targets_ : robots_, where + ".key");
+    check_index(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::claim || bid.kind == BidKind::release ? targets_ : robots_, where + ".key");
     if (bid.hops < 0) throw InvalidInput(where + ".hops", std::to_string(bid.hops) + " is negative");
     if (bid.team.size() != static_cast<std::size_t>(team_size_) || bid.actions.size() != bid.team.size())
       throw InvalidInput(where + ".team", "not " + std::to_string(team_size_) + " robots with one action each");
@@ -104,8 +104,8 @@ int default_max_rounds(int robots, int targets, int team_size) {
 
 RobotPlanner::RobotPlanner(Algorithm algorithm, RobotView view, PlannerSettings settings) {
   if (algorithm == Algorithm::gather) protocol_ = detail::make_gather(std::move(view), settings);
-  else if (algorithm == Algorithm::distributed_greedy || algorithm == Algorithm::auction)
-    throw Unsupported(std::string(to_string(algorithm)) + " is being built (issue 16)");
+  else if (algorithm == Algorithm::distributed_greedy) protocol_ = detail::make_distributed_greedy(std::move(view), settings);
+  else if (algorithm == Algorithm::auction) protocol_ = detail::make_auction(std::move(view), settings);
   else throw InvalidInput("algorithm", std::string(to_string(algorithm)) + " is not a decentralized algorithm");
 }
 

@@ -11,7 +11,8 @@
 ///       int32 sensor (0 range, 1 bearing, 2 range_bearing), float64 max_range (may be +inf),
 ///       float64 fov, int32 action_count,
 ///       per action: float64 v, omega,
-///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim),
+///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim,
+///       4 release),
 ///       int32 key, int32 target, int32 hops, int32 stamp, team_size × int32 robots,
 ///       team_size × int32 actions, float64 quality.
 ///
@@ -45,6 +46,7 @@ enum class BidKind : std::int32_t {
   robot_best,   ///< the best (team, target) known with robot `key` in the team
   accept,       ///< robot `key` accepts this team and target
   claim,        ///< the auction: the winning bid known for target `key`, stamped by its round
+  release,      ///< the auction: the team gave up its claim on target `key` (a newer stamp)
 };
 
 /// A (team, target) with the team's best joint action and its quality w, and what it says.

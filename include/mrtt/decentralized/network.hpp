@@ -9,6 +9,7 @@
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
+#include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
@@ -25,10 +26,21 @@ struct NetworkOptions {
   std::uint64_t step = 0;   ///< the planning step, part of the drop stream's key
 };
 
+/// What every robot ended with, beside the assignment assembled from it.
+struct NetworkRun {
+  Assignment assignment;
+  std::vector<Decision> decisions;  ///< per robot; idle when undecided
+  std::vector<bool> decided;        ///< per robot: decided within max_rounds
+};
+
 /// Validates the instance and the communication (InvalidInput), then runs `algorithm` (gather,
 /// distributed_greedy or auction) until every robot decided or max_rounds. A team enters the
 /// assignment only when all its members committed to it; of the teams claiming one target the
 /// best (greedy order) is kept and the others' robots are reported as duplicated.
+NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
+                            const NetworkOptions& options = {});
+
+/// simulate_network's assignment.
 Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
                        const NetworkOptions& options = {});
 

@@ -1,0 +1,239 @@
+// distributed-greedy: the centralized greedy, computed by the robots together. Each robot owns
+// the rows of some of its teams (team t belongs to its member t[(Σ t) mod n], which splits the
+// table evenly). In phases, every robot folds its best available (team, target) per target and
+// per robot into two max-consensus vectors flooded through the network, with `heard` bits
+// saying whose contributions are in; a phase ends when every robot is heard (or after
+// `patience` rounds without news). Then every robot takes the same set of locally dominant
+// pairs — best on their target and best for each of their robots —, which the greedy takes
+// too (greedy_order.hpp's strict order), and the next phase starts without them. Teams of
+// n ≥ 2 first flood the robots' states, and their members accept a pair before they commit.
+
+#include <algorithm>
+#include <map>
+
+#include "decentralized/greedy_order.hpp"
+#include "decentralized/local_step.hpp"
+#include "decentralized/protocol.hpp"
+#include "decentralized/state_flood.hpp"
+
+namespace mrtt::detail {
+
+namespace {
+
+/// Bids of one kind keyed by target or robot, with what changed since the last broadcast.
+struct BidSlots {
+  std::vector<std::optional<Bid>> slot;
+  std::vector<bool> changed;
+  explicit BidSlots(int keys) : slot(static_cast<std::size_t>(keys)), changed(static_cast<std::size_t>(keys), false) {}
+};
+
+class DistributedGreedy final : public Protocol {
+ public:
+  DistributedGreedy(RobotView view, const PlannerSettings& settings)
+      : Protocol(std::move(view), settings),
+        flood_(own_state(view_), robots_, settings_.hops),
+        used_(static_cast<std::size_t>(robots_), false),
+        covered_(static_cast<std::size_t>(targets_), false),
+        target_best_(targets_),
+        robot_best_(robots_),
+        accepts_(robots_) {}
+
+ private:
+  std::optional<Message> next_message() override {
+    if (phase_ == 0 && (team_size_ == 1 || flood_.complete() || round_ - 1 - flood_.last_news() >= settings_.patience)) {
+      owned_ = owned_rows(view_, flood_.states(), team_size_);
+      evaluations_ += count_evaluations(owned_.step.instance, owned_.rows);
+      start_phase(1);
+    } else if (phase_ > 0 && phase_sent_ && (round_ - 1 - last_growth_ >= settings_.patience ||
+                                             (heard_count_ == robots_ && !unsent_phase_news()))) {
+      end_phase();
+      start_phase(phase_ + 1);
+    }
+    if (accepted_ && !decided()) settle_acceptance();
+
+    Message message = blank_message();
+    message.phase = phase_;
+    if (team_size_ > 1) flood_.put(message, round_, phase_ == 0);
+    if (phase_ > 0) {
+      message.heard = heard_;
+      for (BidSlots* slots : {&target_best_, &robot_best_, &accepts_})
+        for (std::size_t k = 0; k < slots->slot.size(); ++k) {
+          if (!slots->changed[k]) continue;
+          slots->changed[k] = false;
+          if (relays(slots->slot[k]->hops)) message.bids.push_back(*slots->slot[k]);
+        }
+    }
+    const bool news = !message.states.empty() || !message.bids.empty() || heard_changed_ || !phase_sent_;
+    heard_changed_ = false;
+    if (phase_ > 0) phase_sent_ = true;
+    if (!news && round_ > 1) return std::nullopt;
+    return message;
+  }
+
+  void take(const Message& message) override {
+    if (team_size_ > 1) flood_.take(message, message.phase == 0);
+    for (const Bid& bid : message.bids)
+      if (bid.kind == BidKind::accept) fold_accept(arrived(bid));
+    if (message.phase == 0) return;
+    if (message.phase > phase_) future_[message.phase].push_back(message);
+    else if (message.phase == phase_) fold_phase(message);
+  }
+
+  /// Whether something of this phase is still to be relayed: a robot leaves a phase only after
+  /// passing on all it learned in it, or the neighbours behind it would wait for it in vain.
+  bool unsent_phase_news() const {
+    return heard_changed_ || std::ranges::find(target_best_.changed, true) != target_best_.changed.end() ||
+           std::ranges::find(robot_best_.changed, true) != robot_best_.changed.end();
+  }
+
+  static Bid arrived(Bid bid) {
+    ++bid.hops;
+    return bid;
+  }
+
+  bool available(const Bid& bid) const {
+    return !covered_[static_cast<std::size_t>(bid.target)] &&
+           std::ranges::none_of(bid.team, [&](int r) { return used_[static_cast<std::size_t>(r)]; });
+  }
+
+  /// Clears the slots whose best pair was taken away (a robot or its target went to a dominant
+  /// pair) and says which: a pair still available is still the best of its slot, since pairs
+  /// only ever leave, so only the cleared slots need the robots' contributions again.
+  std::vector<bool> clear_stale(BidSlots& slots) const {
+    std::vector<bool> stale(slots.slot.size());
+    for (std::size_t k = 0; k < slots.slot.size(); ++k) {
+      if (slots.slot[k] && (stalled_phases_ > 0 || !available(*slots.slot[k]))) slots.slot[k].reset();
+      stale[k] = !slots.slot[k];
+    }
+    slots.changed.assign(slots.changed.size(), false);
+    return stale;
+  }
+
+  void start_phase(int phase) {
+    phase_ = phase;
+    phase_sent_ = false;
+    const std::vector<bool> stale_target = clear_stale(target_best_), stale_robot = clear_stale(robot_best_);
+    heard_.assign(static_cast<std::size_t>(robots_), false);
+    heard_[static_cast<std::size_t>(view_.robot)] = true;
+    heard_count_ = 1, last_growth_ = round_;
+    for (int t = 0; t < owned_.rows.num_teams(); ++t) {
+      std::optional<Bid> best;
+      if (std::ranges::any_of(owned_.rows.team(t), [&](int r) { return used_[static_cast<std::size_t>(owned_.step.fleet_index[static_cast<std::size_t>(r)])]; }))
+        continue;
+      for (int j = 0; j < targets_; ++j) {
+        if (covered_[static_cast<std::size_t>(j)]) continue;
+        Bid bid = pair_bid(owned_, t, j);
+        if (!best || precedes(bid, *best)) best = bid;
+        if (stale_target[static_cast<std::size_t>(j)]) fold(target_best_, j, std::move(bid), BidKind::target_best);
+      }
+      if (best)
+        for (int r : best->team)
+          if (stale_robot[static_cast<std::size_t>(r)]) fold(robot_best_, r, *best, BidKind::robot_best);
+    }
+    if (const std::optional<Bid>& own = accepts_.slot[static_cast<std::size_t>(view_.robot)]; own)
+      accepts_.changed[static_cast<std::size_t>(view_.robot)] = true;  // again, for whoever missed it
+    if (const auto early = future_.find(phase); early != future_.end())
+      for (const Message& message : early->second) fold_phase(message);
+    future_.erase(future_.begin(), future_.upper_bound(phase));
+  }
+
+  void fold(BidSlots& slots, int key, Bid bid, BidKind kind) {
+    bid.kind = kind, bid.key = key;
+    std::optional<Bid>& slot = slots.slot[static_cast<std::size_t>(key)];
+    if (slot && !precedes(bid, *slot)) return;
+    slot = std::move(bid);
+    slots.changed[static_cast<std::size_t>(key)] = true;
+  }
+
+  void fold_accept(Bid bid) {
+    std::optional<Bid>& slot = accepts_.slot[static_cast<std::size_t>(bid.key)];
+    if (slot && slot->stamp >= bid.stamp) return;
+    slot = std::move(bid);
+    accepts_.changed[static_cast<std::size_t>(slot->key)] = true;
+  }
+
+  void fold_phase(const Message& message) {
+    if (message.heard.size() == heard_.size())
+      for (std::size_t r = 0; r < heard_.size(); ++r)
+        if (message.heard[r] && !heard_[r]) heard_[r] = true, ++heard_count_, last_growth_ = round_, heard_changed_ = true;
+    for (const Bid& bid : message.bids) {
+      if (bid.kind == BidKind::target_best) fold(target_best_, bid.key, arrived(bid), BidKind::target_best);
+      if (bid.kind == BidKind::robot_best) fold(robot_best_, bid.key, arrived(bid), BidKind::robot_best);
+    }
+  }
+
+  /// Takes every locally dominant pair of this robot's view of the phase.
+  void end_phase() {
+    bool any = false, took = false;
+    for (int j = 0; j < targets_; ++j) {
+      const std::optional<Bid>& best = target_best_.slot[static_cast<std::size_t>(j)];
+      if (!best || covered_[static_cast<std::size_t>(j)]) continue;
+      any = true;
+      const bool dominant = std::ranges::all_of(best->team, [&](int r) {
+        const std::optional<Bid>& of_robot = robot_best_.slot[static_cast<std::size_t>(r)];
+        return of_robot && same_pair(*of_robot, *best);
+      });
+      if (!dominant) continue;
+      took = true;
+      covered_[static_cast<std::size_t>(j)] = true;
+      for (int r : best->team) used_[static_cast<std::size_t>(r)] = true;
+      if (std::ranges::find(best->team, view_.robot) == best->team.end()) continue;
+      if (team_size_ == 1) {
+        decide({best->target, best->team, best->actions, best->quality});
+      } else {
+        accepted_ = *best;
+        Bid accept = *best;
+        accept.kind = BidKind::accept, accept.key = view_.robot, accept.hops = 0, accept.stamp = phase_;
+        fold_accept(std::move(accept));
+      }
+    }
+    const int free_robots = static_cast<int>(std::ranges::count(used_, false));
+    over_ = !any || free_robots < team_size_ || std::ranges::all_of(covered_, [](bool c) { return c; });
+    // With every robot heard, the best pair is dominant; a phase without one means this robot's
+    // view is stale (losses, partitions): its next phase starts from scratch, and after
+    // `patience` such phases it stops waiting.
+    stalled_phases_ = took ? 0 : stalled_phases_ + 1;
+    if (stalled_phases_ > settings_.patience) over_ = true;
+    if (over_ && !accepted_) decide({});
+  }
+
+  /// Commits once every member accepted the same pair; gives it up when one accepted another.
+  /// Commits once every member accepted the same pair. Gives it up when a member accepted
+  /// another pair, or said nothing for `patience` phases (it saw the greedy otherwise).
+  void settle_acceptance() {
+    bool all = true, lost = false;
+    for (int member : accepted_->team) {
+      const std::optional<Bid>& accept = accepts_.slot[static_cast<std::size_t>(member)];
+      if (!accept) all = false;
+      else if (!same_pair(*accept, *accepted_)) lost = true;
+    }
+    if (all && !lost) return decide({accepted_->target, accepted_->team, accepted_->actions, accepted_->quality});
+    const int accepted_in = accepts_.slot[static_cast<std::size_t>(view_.robot)]->stamp;
+    if (!lost && phase_ - accepted_in <= settings_.patience) return;
+    used_[static_cast<std::size_t>(view_.robot)] = false;
+    covered_[static_cast<std::size_t>(accepted_->target)] = false;
+    accepted_.reset();
+    if (over_) decide({});
+  }
+
+  StateFlood flood_;
+  OwnedRows owned_{};
+  std::vector<bool> used_, covered_;  ///< this robot's view of the greedy so far
+  int phase_ = 0;
+  bool phase_sent_ = false, over_ = false;
+  int stalled_phases_ = 0;  ///< phases in a row that took no pair
+  BidSlots target_best_, robot_best_, accepts_;
+  std::vector<bool> heard_{};
+  int heard_count_ = 0, last_growth_ = 0;
+  bool heard_changed_ = false;
+  std::map<int, std::vector<Message>> future_;  ///< messages of phases this robot has not reached
+  std::optional<Bid> accepted_;
+};
+
+}  // namespace
+
+std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const PlannerSettings& settings) {
+  return std::make_unique<DistributedGreedy>(std::move(view), settings);
+}
+
+}  // namespace mrtt::detail

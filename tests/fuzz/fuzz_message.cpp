@@ -1,0 +1,51 @@
+// Decode arbitrary bytes as a planner message: either InvalidInput, or a message whose encoding
+// is exactly the input (the encoding is canonical), which a robot's planner then either refuses
+// with InvalidInput or takes and keeps planning with.
+#include <vector>
+
+#include "fuzz_target.hpp"
+#include "mrtt/decentralized/message.hpp"
+#include "mrtt/decentralized/robot_planner.hpp"
+#include "mrtt/error.hpp"
+
+namespace {
+
+/// Three robots, teams of two, two targets: every index a fuzzed message can name is small.
+mrtt::Instance small_step() {
+  mrtt::Instance step;
+  step.team_size = 2;
+  step.actions = mrtt::paper_actions();
+  for (int i = 0; i < 3; ++i) step.robots.push_back({.pose = {1.0 * i, 2.0, 0.5 * i}});
+  for (int j = 0; j < 2; ++j) step.targets.push_back({{3.0 * j, 1.0}, Eigen::Matrix2d::Identity()});
+  return step;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using mrtt::fuzz::require;
+  const std::vector<std::uint8_t> bytes(data, data + size);
+  mrtt::Message message;
+  try {
+    message = mrtt::decode(bytes);
+  } catch (const mrtt::InvalidInput&) {
+    return 0;
+  }
+  require(mrtt::encode(message) == bytes, "decode then encode does not give the bytes back");
+  static const mrtt::Instance step = small_step();
+  for (const mrtt::Algorithm algorithm :
+       {mrtt::Algorithm::gather, mrtt::Algorithm::distributed_greedy, mrtt::Algorithm::auction}) {
+    mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1), {.max_rounds = 12});
+    for (int round = 0; round < 12; ++round) {
+      (void)planner.outbox();
+      try {
+        planner.receive(message);
+      } catch (const mrtt::InvalidInput&) {
+        break;
+      }
+    }
+    require(!planner.decided() || planner.decision().idle() || planner.decision().team.size() == 2,
+            "a decision with a team of the wrong size");
+  }
+  return 0;
+}
