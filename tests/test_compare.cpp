@@ -122,5 +122,113 @@ TEST(Compare, InstancesDependOnlyOnSeedTargetsAndTrial) {
   EXPECT_EQ(a.robots[0].sensor, SensorKind::range);
 }
 
+/// gather and greedy over a radio sweep whose second comm range reaches every robot.
+CompareOptions radio_options() {
+  CompareOptions o;
+  o.team_size = 2;
+  o.target_counts = {2, 3};
+  o.trials = 2;
+  o.algorithms = {Algorithm::greedy, Algorithm::gather};
+  o.comm_ranges = {2.0, std::numeric_limits<double>::infinity()};
+  o.drop_probabilities = {0.0, 0.4};
+  return o;
+}
+
+/// A row's radio as comparable values.
+std::vector<std::tuple<int, int, Algorithm, double, std::int64_t, std::int64_t, int>> radio_of(const std::vector<ComparisonRow>& rows) {
+  std::vector<std::tuple<int, int, Algorithm, double, std::int64_t, std::int64_t, int>> out;
+  for (const ComparisonRow& r : rows)
+    if (r.radio) out.emplace_back(r.targets, r.trial, r.algorithm, r.radio->setting.comm_range, r.radio->bytes,
+                                  r.radio->evaluations_total, r.radio->rounds);
+  return out;
+}
+
+TEST(Compare, DecentralizedAlgorithmsRunOncePerRadioSetting) {
+  const CompareOptions o = radio_options();
+  ASSERT_EQ(radio_settings(o).size(), 4u);
+  EXPECT_EQ(comparison_rows_per_trial(o), 1u + 4u);
+  const std::vector<ComparisonRow> rows = run_comparison(o);
+  ASSERT_EQ(rows.size(), o.target_counts.size() * o.trials * 5u);
+  for (std::size_t k = 0; k < rows.size(); k += 5) {
+    const ComparisonRow& greedy = rows[k];
+    ASSERT_EQ(greedy.algorithm, Algorithm::greedy);
+    EXPECT_FALSE(greedy.radio);
+    for (std::size_t s = 0; s < 4; ++s) {
+      const ComparisonRow& row = rows[k + 1 + s];
+      ASSERT_EQ(row.algorithm, Algorithm::gather);
+      ASSERT_TRUE(row.radio);
+      EXPECT_EQ(row.radio->setting, radio_settings(o)[s]) << "settings in sweep order, comm range slowest";
+      EXPECT_EQ(row.targets, greedy.targets);
+      EXPECT_LE(row.radio->deliveries, row.radio->broadcasts * (o.team_size * row.targets - 1));
+      if (row.radio->setting.comm_range == std::numeric_limits<double>::infinity()) EXPECT_EQ(row.radio->diameter, 1);
+    }
+    // All-to-all and lossless: gather is exactly the centralized greedy (DESIGN.md §6 "Exactness").
+    EXPECT_EQ(rows[k + 3].value, greedy.value);
+    EXPECT_EQ(rows[k + 3].radio->deliveries, rows[k + 3].radio->broadcasts * (o.team_size * greedy.targets - 1));
+  }
+  CompareOptions threaded = o;
+  threaded.threads = 2;
+  const std::vector<ComparisonRow> again = run_comparison(threaded);
+  EXPECT_EQ(results_of(again), results_of(rows));
+  EXPECT_EQ(radio_of(again), radio_of(rows));
+  // The centralized algorithms' summary is not mixed with the radio rows.
+  EXPECT_FALSE(summarize(rows).statistics.at(2).contains(Algorithm::gather));
+}
+
+TEST(Compare, MaxRobotsSkipsAnAlgorithmOnLargerTrials) {
+  CompareOptions o = radio_options();
+  o.max_robots = {{Algorithm::gather, 4}};
+  for (const ComparisonRow& row : run_comparison(o)) {
+    if (row.algorithm != Algorithm::gather) continue;
+    EXPECT_EQ(row.status == "skipped", row.targets * o.team_size > 4) << row.targets;
+    EXPECT_TRUE(row.radio) << "a skipped decentralized row still names its radio setting";
+  }
+}
+
+TEST(Compare, BadRadioOptionsNameTheirField) {
+  const auto where = [](CompareOptions o) {
+    try {
+      validate(o);
+    } catch (const InvalidInput& e) {
+      return e.where();
+    }
+    return std::string("(accepted)");
+  };
+  CompareOptions o = radio_options();
+  o.comm_ranges = {-1.0};
+  EXPECT_EQ(where(o), "comm_ranges");
+  o = radio_options();
+  o.drop_probabilities = {1.5};
+  EXPECT_EQ(where(o), "drop_probabilities");
+  o = radio_options();
+  o.hop_limits = {0};
+  EXPECT_EQ(where(o), "hop_limits");
+  o = radio_options();
+  o.comm_ranges.clear();
+  EXPECT_NE(where(o).find("comm_ranges"), std::string::npos);
+  o = radio_options();
+  o.max_robots = {{Algorithm::optimal, 0}};
+  EXPECT_EQ(where(o), "max_robots");
+}
+
+TEST(Compare, DecentralizedPresetsSweepTheRadio) {
+  const CompareOptions range = *compare_preset("decentralized-range");
+  EXPECT_EQ(range.team_size * range.target_counts.back(), 200);
+  EXPECT_GT(range.comm_ranges.size(), 1u);
+  const CompareOptions loss = *compare_preset("decentralized-loss");
+  EXPECT_EQ(loss.drop_probabilities, (std::vector<double>{0.0, 0.1, 0.3, 0.5}));
+  for (const CompareOptions* o : {&range, &loss}) {
+    EXPECT_NO_THROW(validate(*o));
+    for (Algorithm a : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction, Algorithm::greedy})
+      EXPECT_NE(std::find(o->algorithms.begin(), o->algorithms.end(), a), o->algorithms.end());
+  }
+  // The paper's presets are as before: no decentralized algorithm, one radio setting.
+  for (const char* name : {"paper-sufficient-small", "paper-limited-large"}) {
+    const CompareOptions paper = *compare_preset(name);
+    EXPECT_EQ(std::count_if(paper.algorithms.begin(), paper.algorithms.end(), is_decentralized), 0) << name;
+    EXPECT_EQ(radio_settings(paper).size(), 1u);
+  }
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -76,6 +76,52 @@ TEST_F(ComparisonStore, ShardsMergedEqualASingleRun) {
   EXPECT_THROW(merge_comparisons({shards[0], shards[1], other}), InvalidInput);  // another comparison
 }
 
+TEST_F(ComparisonStore, RadioColumnsAndOptionsRoundTripAndShardsMerge) {
+  CompareOptions o = options_;
+  o.target_counts = {1, 2};
+  o.algorithms = {Algorithm::greedy, Algorithm::gather};
+  o.comm_ranges = {1.5, std::numeric_limits<double>::infinity()};
+  o.drop_probabilities = {0.0, 0.25};
+  o.hop_limits = {std::nullopt, 2};
+  o.max_robots = {{Algorithm::gather, 2}};
+  const std::vector<ComparisonRow> rows = run_comparison(o);
+  write_comparison_store(dir_ / "single", {o, rows}, false);
+  const std::string csv = test::slurp(dir_ / "single" / "results.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "targets,trial,algorithm,value,seconds,status,comm_range,drop_probability,hops,rounds,diameter,broadcasts,"
+            "deliveries,bytes,evaluations_max,evaluations_total,duplicated,undecided,note");
+  const StoredComparison read = read_comparison(dir_ / "single");
+  EXPECT_EQ(comparison_results_csv(read.rows), csv) << "every radio column round-trips";
+  EXPECT_EQ(comparison_options_json(read.options), comparison_options_json(o));
+  EXPECT_EQ(read.options.hop_limits, o.hop_limits);
+  EXPECT_EQ(read.options.max_robots, o.max_robots);
+
+  std::vector<StoredComparison> shards;
+  for (int k = 0; k < 2; ++k) {
+    CompareOptions part = o;
+    part.shard = {k, 2};
+    write_comparison_store(dir_ / std::to_string(k), {part, run_comparison(part)}, false);
+    shards.push_back(read_comparison(dir_ / std::to_string(k)));
+  }
+  EXPECT_EQ(comparison_results_csv(merge_comparisons(shards).rows).size(), csv.size());
+
+  // A row whose radio setting is not the one expected there is refused.
+  std::string edited = csv;
+  const std::size_t first_gather = edited.find(",gather,");
+  ASSERT_NE(first_gather, std::string::npos);
+  const std::size_t range = edited.find(",1.5,", first_gather);
+  edited.replace(range, 5, ",1.6,");
+  EXPECT_THROW(parse_comparison(comparison_options_json(o), "comparison.json", edited, "results.csv"), InvalidInput);
+}
+
+TEST_F(ComparisonStore, WithoutDecentralizedAlgorithmsTheFilesAreAsBefore) {
+  const std::vector<ComparisonRow> rows = run_comparison(options_);
+  EXPECT_EQ(comparison_results_csv(rows).substr(0, 49), "targets,trial,algorithm,value,seconds,status,note");
+  const std::string json = comparison_options_json(options_);
+  for (const char* key : {"comm_ranges", "drop_probabilities", "hop_limits", "max_robots"})
+    EXPECT_EQ(json.find(key), std::string::npos) << key;
+}
+
 /// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws; ""
 /// when it reads.
 std::string read_error(const fs::path& dir) {

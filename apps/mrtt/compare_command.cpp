@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "commands.hpp"
@@ -26,8 +27,29 @@ struct CompareArguments {
   std::optional<double> time_limit;
   std::string max_memory;
   bool force = false;
+  std::string comm_ranges, drop_probabilities, hop_limits;  ///< comma-separated; "inf": unlimited
   CompareOptions options;
 };
+
+/// "1.5,3,inf": each item parsed by `parse` (throws std::logic_error on a bad one), "inf" as
+/// `unlimited`; InvalidInput naming `flag` for anything else.
+template <typename Value, typename Parse>
+std::vector<Value> parse_list(const std::string& text, const std::string& flag, Value unlimited, Parse parse) {
+  std::vector<Value> values;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    std::size_t used = 0;
+    try {
+      values.push_back(item == "inf" ? unlimited : parse(item, &used));
+    } catch (const std::logic_error&) {
+      used = 0;
+    }
+    if (item != "inf" && (used == 0 || used != item.size()))
+      throw InvalidInput(flag, "expected a comma-separated list of numbers or inf, got \"" + item + "\"");
+  }
+  if (values.empty()) throw InvalidInput(flag, "expected at least one value");
+  return values;
+}
 
 /// "1:8" (inclusive range) or "1,2,5".
 std::vector<int> parse_targets(const std::string& text) {
@@ -87,6 +109,20 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
   if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto real = [](const std::string& item, std::size_t* used) { return std::stod(item, used); };
+  if (!args.comm_ranges.empty()) options.comm_ranges = parse_list(args.comm_ranges, "--comm-range", inf, real);
+  if (!args.drop_probabilities.empty()) options.drop_probabilities = parse_list(args.drop_probabilities, "--drop", inf, real);
+  if (!args.hop_limits.empty())
+    options.hop_limits = parse_list(args.hop_limits, "--hops", std::optional<int>{},
+                                    [](const std::string& item, std::size_t* used) { return std::optional(std::stoi(item, used)); });
+  // The message names the flag: validate() would name the option's field.
+  for (double r : options.comm_ranges)
+    if (!(r >= 0.0)) throw InvalidInput("--comm-range", "must be >= 0 metres (inf: all-to-all)");
+  for (double p : options.drop_probabilities)
+    if (!(p >= 0.0 && p <= 1.0)) throw InvalidInput("--drop", "must be probabilities in [0, 1]");
+  for (const std::optional<int>& h : options.hop_limits)
+    if (h && *h < 1) throw InvalidInput("--hops", "must be >= 1 (inf: unlimited)");
   options.sensors = parse_sensor_choice(args.sensor, "--sensor");
   options.shard = parse_shard(args.shard);
   options.time_limit_seconds = time_limit_seconds(args.time_limit);
@@ -94,7 +130,10 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
 
   const auto start = std::chrono::steady_clock::now();
   // Refuse an occupied or unwritable output directory before the run, not after it.
-  prepare_output_directory(args.out, {"results.csv", "summary.md", "comparison.svg", "comparison.json"}, args.force);
+  const std::vector<std::string> files = comparison_report_files(options);
+  std::string file_list;
+  for (const std::string& name : files) file_list += (file_list.empty() ? "" : ", ") + name;
+  prepare_output_directory(args.out, files, args.force);
   const InterruptWatcher interrupt;
   std::vector<ComparisonRow> rows;
   {
@@ -104,13 +143,13 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   if (interrupt.interrupted()) {
     // A partial grid would summarise, and merge with other shards, as if it were complete.
     std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << rows.size() / options.algorithms.size()
-              << " trials; nothing written, so " << args.out
-              << "/{results.csv, summary.md, comparison.svg, comparison.json} are missing (split long runs with --shard)\n";
+              << " trials; nothing written, so " << args.out << "/{" << file_list
+              << "} are missing (split long runs with --shard)\n";
     return interrupt.exit_code();
   }
   write_comparison(args.out, {options, rows}, args.force);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "wrote " << args.out << "/{results.csv, summary.md, comparison.svg, comparison.json}: " << rows.size()
+  std::cout << "wrote " << args.out << "/{" << file_list << "}: " << rows.size()
             << " rows in " << seconds << " s\n";
   return exit_ok;
 }
@@ -128,7 +167,8 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--targets", args->targets, "Target counts: FIRST:LAST or a list, e.g. 1:8 or 2,4,8 (default 1:8)");
   command->add_option("--trials", o.trials, "Trials per target count")->check(CLI::Range(1, 1000000))->capture_default_str();
   command->add_option("--algorithms", args->algorithms,
-                      "Comma-separated: greedy,optimal,exhaustive,relaxed-hungarian,lp-bound,random (default all)");
+                      "Comma-separated: greedy,optimal,exhaustive,relaxed-hungarian,lp-bound,random (the default: all "
+                      "of these), gather,distributed-greedy,auction");
   command->add_option("--sensor", args->sensor, "range, bearing, range_bearing, mixed or default")->capture_default_str();
   command->add_option("--seed", o.seed, "Seed of the whole comparison")->capture_default_str();
   command->add_option("--threads", o.threads, "Trials run in parallel (results do not depend on it)")
@@ -143,6 +183,10 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--out", args->out, "Output directory")->required();
   add_max_memory_option(command, args->max_memory);
   command->add_flag("--force", args->force, "Overwrite existing output files");
+  // Swept for gather, distributed-greedy and auction: each runs once per combination.
+  command->add_option("--comm-range", args->comm_ranges, "Comm ranges (m), e.g. 1.5,3,inf (default inf: all-to-all)");
+  command->add_option("--drop", args->drop_probabilities, "Drop probabilities, e.g. 0,0.1,0.3 (default 0)");
+  command->add_option("--hops", args->hop_limits, "Hop limits, e.g. 1,2,inf (default inf: unlimited)");
   return {command, [args, command] { return run_compare(*args, *command); }};
 }
 

@@ -29,6 +29,19 @@ std::vector<int> range(int first, int last) {
   return values;
 }
 
+/// The accounting as counts (the robots' lists are not stored).
+void copy_network(ComparisonRow::Radio& radio, const NetworkReport& n) {
+  radio.rounds = n.rounds;
+  radio.diameter = n.diameter;
+  radio.broadcasts = n.broadcasts;
+  radio.deliveries = n.deliveries;
+  radio.bytes = n.bytes;
+  radio.evaluations_max = n.evaluations_max;
+  radio.evaluations_total = n.evaluations_total;
+  radio.duplicated = static_cast<int>(n.duplicated_robots.size());
+  radio.undecided = static_cast<int>(n.undecided_robots.size());
+}
+
 std::string status_of(const Assignment& a) {
   if (a.relaxed) return "bound";
   if (a.proven_optimal) return *a.proven_optimal ? "optimal" : "time-limit";
@@ -48,14 +61,59 @@ void validate(const CompareOptions& o) {
     throw InvalidInput("shard", "expected i/k with 0 <= i < k, got " + std::to_string(o.shard.index) + "/" +
                                     std::to_string(o.shard.count));
   validate(OptimalOptions{.time_limit_seconds = o.time_limit_seconds});
+  if (o.comm_ranges.empty() || o.drop_probabilities.empty() || o.hop_limits.empty())
+    throw InvalidInput("comm_ranges, drop_probabilities, hop_limits", "each needs at least one value");
+  for (double r : o.comm_ranges)
+    if (!(r >= 0.0)) throw InvalidInput("comm_ranges", "must be >= 0 (inf: all-to-all), got " + std::to_string(r));
+  for (double p : o.drop_probabilities)
+    if (!(p >= 0.0 && p <= 1.0)) throw InvalidInput("drop_probabilities", "must be in [0, 1], got " + std::to_string(p));
+  for (const std::optional<int>& h : o.hop_limits)
+    if (h && *h < 1) throw InvalidInput("hop_limits", "must be >= 1 (none: unlimited), got " + std::to_string(*h));
+  for (const auto& [algorithm, limit] : o.max_robots)
+    if (limit < 1) throw InvalidInput("max_robots", std::string(to_string(algorithm)) + ": must be >= 1");
+}
+
+std::size_t comparison_rows_per_trial(const CompareOptions& o) {
+  const auto decentralized = static_cast<std::size_t>(std::count_if(o.algorithms.begin(), o.algorithms.end(), is_decentralized));
+  return o.algorithms.size() - decentralized + decentralized * radio_settings(o).size();
+}
+
+std::vector<RadioSetting> radio_settings(const CompareOptions& o) {
+  std::vector<RadioSetting> settings;
+  for (double range : o.comm_ranges)
+    for (double drop : o.drop_probabilities)
+      for (const std::optional<int>& hops : o.hop_limits) settings.push_back({range, drop, hops});
+  return settings;
 }
 
 std::vector<std::string> compare_preset_names() {
-  return {"paper-sufficient-small", "paper-sufficient-large", "paper-limited-small", "paper-limited-large"};
+  return {"paper-sufficient-small", "paper-sufficient-large", "paper-limited-small", "paper-limited-large",
+          "decentralized-range", "decentralized-loss"};
 }
 
 std::optional<CompareOptions> compare_preset(const std::string& name) {
   CompareOptions o;
+  // Decentralized: the paper's limited-sensing set-up in its 10 m world, the radio swept.
+  if (name == "decentralized-range") {
+    o.team_size = 2;
+    o.target_counts = {2, 5, 10, 25, 50, 100};  // N = 4 .. 200
+    o.trials = 3;
+    o.algorithms = {Algorithm::greedy, Algorithm::optimal, Algorithm::gather, Algorithm::distributed_greedy,
+                    Algorithm::auction};
+    o.comm_ranges = {1.5, 3.0, 5.0, std::numeric_limits<double>::infinity()};
+    // Optimal's MILP grows as C(N, 2)·M, and every gather robot computes the whole table.
+    o.max_robots = {{Algorithm::optimal, 50}, {Algorithm::gather, 50}};
+    return o;
+  }
+  if (name == "decentralized-loss") {
+    o.team_size = 2;
+    o.target_counts = {5, 10, 25};
+    o.trials = 5;
+    o.algorithms = {Algorithm::greedy, Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction};
+    o.comm_ranges = {3.0};  // 30 % of the world
+    o.drop_probabilities = {0.0, 0.1, 0.3, 0.5};
+    return o;
+  }
   const bool small = name.ends_with("-small");
   if (name == "paper-sufficient-small" || name == "paper-sufficient-large") {
     o.team_size = 1;
@@ -98,7 +156,8 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
     for (int t = 0; t < options.trials; ++t, ++index)
       if (index % options.shard.count == options.shard.index) trials.push_back({m, t});
 
-  const std::size_t per_trial = options.algorithms.size();
+  const std::vector<RadioSetting> radios = radio_settings(options);
+  const std::size_t per_trial = comparison_rows_per_trial(options);
   std::vector<ComparisonRow> rows(trials.size() * per_trial);
   const std::size_t per_thread_memory =
       memory_limit_or_default(options.max_memory_bytes) / static_cast<std::size_t>(std::max(1, options.threads));
@@ -107,24 +166,58 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
   detail::parallel_for(trials.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end && !stop.stop_requested(); ++k) {
       const Instance instance = comparison_instance(options, trials[k].targets, trials[k].trial);
+      const std::uint64_t seed = mix(trial_seed(options, trials[k].targets, trials[k].trial));
       SolveOptions solve_options{.threads = 1,
                                  .time_limit_seconds = options.time_limit_seconds,
                                  .max_combinations = options.max_combinations,
-                                 .seed = mix(trial_seed(options, trials[k].targets, trials[k].trial)),
+                                 .seed = seed,
                                  .max_memory_bytes = per_thread_memory};
-      const std::vector<AlgorithmRun> runs = solve_all(instance, solve_options, options.algorithms);
-      for (std::size_t a = 0; a < per_trial; ++a) {
-        ComparisonRow& row = rows[k * per_trial + a];
-        row.targets = trials[k].targets;
-        row.trial = trials[k].trial;
-        row.algorithm = runs[a].algorithm;
-        if (runs[a].result) {
-          row.value = runs[a].result->value;
-          row.seconds = runs[a].result->seconds;
-          row.status = status_of(*runs[a].result);
+      const int robots = static_cast<int>(instance.robots.size());
+      const auto too_large = [&](Algorithm a) {
+        const auto limit = options.max_robots.find(a);
+        return limit != options.max_robots.end() && robots > limit->second;
+      };
+      const std::string too_large_note = "more than the comparison's max_robots for it";
+      std::vector<Algorithm> centralized = options.algorithms;
+      std::erase_if(centralized, [&](Algorithm a) { return is_decentralized(a) || too_large(a); });
+      const std::vector<AlgorithmRun> runs = solve_all(instance, solve_options, centralized);
+      ComparisonRow* row = &rows[k * per_trial];
+      const auto record = [&](const AlgorithmRun& run, std::optional<ComparisonRow::Radio> radio) {
+        *row = {.targets = trials[k].targets, .trial = trials[k].trial, .algorithm = run.algorithm, .radio = radio};
+        if (run.result) {
+          row->value = run.result->value;
+          row->seconds = run.result->seconds;
+          row->status = status_of(*run.result);
+          if (row->radio && run.result->network) copy_network(*row->radio, *run.result->network);
         } else {
-          row.status = "skipped";
-          row.note = runs[a].skipped;
+          row->status = "skipped";
+          row->note = run.skipped;
+        }
+        ++row;
+      };
+      for (const Algorithm algorithm : options.algorithms) {
+        if (!is_decentralized(algorithm)) {
+          const auto ran = std::find_if(runs.begin(), runs.end(), [&](const AlgorithmRun& r) { return r.algorithm == algorithm; });
+          record(ran != runs.end() ? *ran : AlgorithmRun{algorithm, std::nullopt, too_large_note}, std::nullopt);
+          continue;
+        }
+        for (const RadioSetting& radio : radios) {
+          if (too_large(algorithm)) {
+            record({algorithm, std::nullopt, too_large_note}, ComparisonRow::Radio{.setting = radio});
+            continue;
+          }
+          solve_options.algorithm = algorithm;
+          solve_options.communication = {.comm_range = radio.comm_range,
+                                         .drop_probability = radio.drop_probability,
+                                         .hops = radio.hops,
+                                         .seed = mix(seed)};
+          AlgorithmRun run{algorithm, std::nullopt, {}};
+          try {
+            run.result = solve(instance, solve_options);
+          } catch (const LimitExceeded& refusal) {
+            run.skipped = refusal.what();
+          }
+          record(run, ComparisonRow::Radio{.setting = radio});
         }
       }
       if (progress) {
@@ -151,7 +244,7 @@ void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Al
 ComparisonSummary summarize(const std::vector<ComparisonRow>& rows) {
   std::map<int, std::map<Algorithm, std::vector<double>>> values;
   for (const ComparisonRow& row : rows)
-    if (row.status != "skipped") values[row.targets][row.algorithm].push_back(row.value);
+    if (row.status != "skipped" && !row.radio) values[row.targets][row.algorithm].push_back(row.value);
   ComparisonSummary summary;
   for (const auto& [m, by_algorithm] : values)
     for (const auto& [algorithm, v] : by_algorithm) {

@@ -21,6 +21,12 @@ namespace {
 using nlohmann::ordered_json;
 
 constexpr std::string_view kResultsHeader = "targets,trial,algorithm,value,seconds,status,note";
+/// The header when decentralized algorithms ran: their radio and its accounting before the note
+/// (empty for the other algorithms' rows; comm_range inf: all-to-all, hops empty: unlimited).
+constexpr std::string_view kRadioResultsHeader =
+    "targets,trial,algorithm,value,seconds,status,comm_range,drop_probability,hops,rounds,diameter,broadcasts,"
+    "deliveries,bytes,evaluations_max,evaluations_total,duplicated,undecided,note";
+constexpr int kRadioFields = 12;
 /// ComparisonRow::status
 constexpr std::array<std::string_view, 5> kStatuses = {"ok", "optimal", "time-limit", "bound", "skipped"};
 
@@ -37,6 +43,8 @@ std::vector<std::string> algorithm_names(const std::vector<Algorithm>& algorithm
   return names;
 }
 
+bool has_radio(const CompareOptions& o) { return std::any_of(o.algorithms.begin(), o.algorithms.end(), is_decentralized); }
+
 ordered_json options_json(const CompareOptions& o) {
   std::vector<std::string> sensors;
   for (SensorKind s : o.sensors) sensors.emplace_back(to_string(s));
@@ -49,6 +57,20 @@ ordered_json options_json(const CompareOptions& o) {
                     {"max_combinations", o.max_combinations},
                     {"time_limit_seconds", o.time_limit_seconds ? ordered_json(*o.time_limit_seconds) : ordered_json()},
                     {"shard", {o.shard.index, o.shard.count}}};
+  // Only comparisons with a radio have these, so the others' files stay as they were.
+  if (has_radio(o)) {
+    ordered_json ranges = ordered_json::array(), hops = ordered_json::array();
+    for (double r : o.comm_ranges) ranges.push_back(std::isfinite(r) ? ordered_json(r) : ordered_json());
+    for (const std::optional<int>& h : o.hop_limits) hops.push_back(h ? ordered_json(*h) : ordered_json());
+    j["comm_ranges"] = std::move(ranges);
+    j["drop_probabilities"] = o.drop_probabilities;
+    j["hop_limits"] = std::move(hops);
+  }
+  if (!o.max_robots.empty()) {
+    ordered_json limits = ordered_json::object();
+    for (const auto& [algorithm, limit] : o.max_robots) limits[std::string(to_string(algorithm))] = limit;
+    j["max_robots"] = std::move(limits);
+  }
   return j;
 }
 
@@ -113,7 +135,9 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
   if (!root.is_object()) throw InvalidInput(file, "expected a JSON object");
   const OptionsReader read(root, file);
   for (const auto& [key, value] : root.items())
-    if (!options_json(CompareOptions{}).contains(key)) read.fail(key, "unknown field");
+    if (!options_json(CompareOptions{}).contains(key) && key != "comm_ranges" && key != "drop_probabilities" &&
+        key != "hop_limits" && key != "max_robots")
+      read.fail(key, "unknown field");
   CompareOptions o;
   o.team_size = read.integer(read.at("team_size"), "team_size");
   o.target_counts.clear();
@@ -131,6 +155,36 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
     o.time_limit_seconds = read.number(limit, "time_limit_seconds");
   const ordered_json& shard = read.list("shard", 2);
   o.shard = {read.integer(shard[0], "shard[0]"), read.integer(shard[1], "shard[1]")};
+  // null: an unlimited comm range or hop limit.
+  if (root.contains("comm_ranges")) {
+    o.comm_ranges.clear();
+    const ordered_json& ranges = read.list("comm_ranges");
+    for (std::size_t k = 0; k < ranges.size(); ++k)
+      o.comm_ranges.push_back(ranges[k].is_null() ? std::numeric_limits<double>::infinity()
+                                                  : read.number(ranges[k], "comm_ranges[" + std::to_string(k) + "]"));
+  }
+  if (root.contains("drop_probabilities")) {
+    o.drop_probabilities.clear();
+    const ordered_json& drops = read.list("drop_probabilities");
+    for (std::size_t k = 0; k < drops.size(); ++k)
+      o.drop_probabilities.push_back(read.number(drops[k], "drop_probabilities[" + std::to_string(k) + "]"));
+  }
+  if (root.contains("hop_limits")) {
+    o.hop_limits.clear();
+    const ordered_json& hops = read.list("hop_limits");
+    for (std::size_t k = 0; k < hops.size(); ++k)
+      o.hop_limits.push_back(hops[k].is_null() ? std::nullopt
+                                               : std::optional(read.integer(hops[k], "hop_limits[" + std::to_string(k) + "]")));
+  }
+  if (root.contains("max_robots")) {
+    const ordered_json& limits = read.at("max_robots");
+    if (!limits.is_object()) read.fail("max_robots", "expected an object of algorithm: robots, got " + limits.dump());
+    for (const auto& [name, limit] : limits.items()) {
+      const auto algorithm = parse_algorithm(name);
+      if (!algorithm) read.fail("max_robots." + name, "unknown algorithm");
+      o.max_robots[*algorithm] = read.integer(limit, "max_robots." + name);
+    }
+  }
   try {
     validate(o);
   } catch (const InvalidInput& e) {
@@ -141,15 +195,30 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
 
 /// Values round-trip exactly, so merged shards reproduce a single run's files.
 std::string results_csv(const std::vector<ComparisonRow>& rows) {
-  std::string csv = std::string(kResultsHeader) + "\n";
+  const bool with_radio = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.radio.has_value(); });
+  std::string csv = std::string(with_radio ? kRadioResultsHeader : kResultsHeader) + "\n";
   for (const ComparisonRow& r : rows) {
     std::string note = r.note;
     std::replace(note.begin(), note.end(), '"', '\'');
     csv += std::to_string(r.targets) + "," + std::to_string(r.trial) + "," + std::string(to_string(r.algorithm)) + "," +
-           printed("%.17g", r.value) + "," + printed("%.6f", r.seconds) + "," + r.status + ",\"" + note + "\"\n";
+           printed("%.17g", r.value) + "," + printed("%.6f", r.seconds) + "," + r.status + ",";
+    if (r.radio) {
+      const ComparisonRow::Radio& n = *r.radio;
+      const RadioSetting& s = n.setting;
+      csv += (std::isfinite(s.comm_range) ? printed("%.17g", s.comm_range) : "inf") + "," +
+             printed("%.17g", s.drop_probability) + "," + (s.hops ? std::to_string(*s.hops) : "") + ",";
+      for (const std::int64_t count : {std::int64_t{n.rounds}, std::int64_t{n.diameter}, n.broadcasts, n.deliveries, n.bytes,
+                                       n.evaluations_max, n.evaluations_total, std::int64_t{n.duplicated},
+                                       std::int64_t{n.undecided}})
+        csv += std::to_string(count) + ",";
+    } else if (with_radio) {
+      csv += std::string(kRadioFields, ',');
+    }
+    csv += "\"" + note + "\"\n";
   }
   return csv;
 }
+
 
 /// The whole of `text` as a number, nothing before or after it.
 template <typename Number>
@@ -160,23 +229,61 @@ std::optional<Number> parse_number(std::string_view text) {
   return value;
 }
 
+/// A row's radio columns (kRadioFields of them), all empty for a centralized algorithm.
+std::optional<ComparisonRow::Radio> radio_from_csv(const std::vector<std::string_view>& fields, const std::string& where) {
+  if (std::all_of(fields.begin(), fields.end(), [](std::string_view f) { return f.empty(); })) return std::nullopt;
+  ComparisonRow::Radio radio;
+  RadioSetting& s = radio.setting;
+  const auto number = [&](std::string_view text, const char* name) {
+    const auto value = parse_number<double>(text);
+    if (!value) throw InvalidInput(where, std::string(name) + " must be a number, got \"" + std::string(text) + "\"");
+    return *value;
+  };
+  s.comm_range = fields[0] == "inf" ? std::numeric_limits<double>::infinity() : number(fields[0], "comm_range");
+  s.drop_probability = number(fields[1], "drop_probability");
+  if (!fields[2].empty()) {
+    s.hops = parse_number<int>(fields[2]);
+    if (!s.hops) throw InvalidInput(where, "hops must be an integer or empty (unlimited)");
+  }
+  std::array<std::int64_t, 9> counts{};
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    const auto value = parse_number<std::int64_t>(fields[3 + k]);
+    if (!value) throw InvalidInput(where, "the radio's counts (rounds .. undecided) must be integers");
+    counts[k] = *value;
+  }
+  radio.rounds = static_cast<int>(counts[0]);
+  radio.diameter = static_cast<int>(counts[1]);
+  radio.broadcasts = counts[2];
+  radio.deliveries = counts[3];
+  radio.bytes = counts[4];
+  radio.evaluations_max = counts[5];
+  radio.evaluations_total = counts[6];
+  radio.duplicated = static_cast<int>(counts[7]);
+  radio.undecided = static_cast<int>(counts[8]);
+  return radio;
+}
+
 std::vector<ComparisonRow> rows_from_csv(std::string_view text, const std::string& file) {
   std::vector<ComparisonRow> rows;
   std::size_t line_start = 0;
+  const std::string_view header = text.substr(0, text.find('\n'));
+  const bool with_radio = header == kRadioResultsHeader;
+  const int fields_before_note = 6 + (with_radio ? kRadioFields : 0);
   for (int number = 1; line_start < text.size(); ++number) {
     const std::size_t line_end = std::min(text.find('\n', line_start), text.size());
     const std::string_view line = text.substr(line_start, line_end - line_start);
     line_start = line_end + 1;
     const std::string where = file + ":" + std::to_string(number);
     if (number == 1) {
-      if (line != kResultsHeader) throw InvalidInput(where, "not a results.csv header");
+      if (line != kResultsHeader && line != kRadioResultsHeader) throw InvalidInput(where, "not a results.csv header");
       continue;
     }
     std::vector<std::string_view> fields;
     std::size_t start = 0;
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < fields_before_note; ++k) {
       const std::size_t comma = line.find(',', start);
-      if (comma == std::string_view::npos) throw InvalidInput(where, "expected 7 comma-separated fields");
+      if (comma == std::string_view::npos)
+        throw InvalidInput(where, "expected " + std::to_string(fields_before_note + 1) + " comma-separated fields");
       fields.push_back(line.substr(start, comma - start));
       start = comma + 1;
     }
@@ -192,10 +299,13 @@ std::vector<ComparisonRow> rows_from_csv(std::string_view text, const std::strin
     if (!algorithm) throw InvalidInput(where, "unknown algorithm \"" + std::string(fields[2]) + "\"");
     if (std::find(kStatuses.begin(), kStatuses.end(), fields[5]) == kStatuses.end())
       throw InvalidInput(where, "unknown status \"" + std::string(fields[5]) + "\"");
+    std::optional<ComparisonRow::Radio> radio;
+    if (with_radio) radio = radio_from_csv({fields.begin() + 6, fields.end()}, where);
     rows.push_back({*targets, *trial, *algorithm, *value, *seconds, std::string(fields[5]),
-                    std::string(note.substr(1, note.size() - 2))});
+                    std::string(note.substr(1, note.size() - 2)), radio});
   }
-  if (rows.empty() && text.substr(0, text.find('\n')) != kResultsHeader) throw InvalidInput(file + ":1", "not a results.csv header");
+  if (rows.empty() && header != kResultsHeader && header != kRadioResultsHeader)
+    throw InvalidInput(file + ":1", "not a results.csv header");
   return rows;
 }
 
@@ -206,23 +316,35 @@ void require_complete_rows(const StoredComparison& c, const std::string& file) {
   const auto total = static_cast<std::uint64_t>(o.target_counts.size()) * static_cast<std::uint64_t>(o.trials);
   const auto index = static_cast<std::uint64_t>(o.shard.index), count = static_cast<std::uint64_t>(o.shard.count);
   const std::uint64_t trials = total > index ? (total - 1 - index) / count + 1 : 0;
-  if (c.rows.size() != trials * o.algorithms.size())
+  const std::size_t per_trial = comparison_rows_per_trial(o);
+  if (c.rows.size() != trials * per_trial)
     throw InvalidInput(file, std::to_string(c.rows.size()) + " rows, but shard " + std::to_string(o.shard.index) + "/" +
                                  std::to_string(o.shard.count) + " of this comparison has " + std::to_string(trials) +
-                                 " trials of " + std::to_string(o.algorithms.size()) + " algorithms");
+                                 " trials of " + std::to_string(per_trial) +
+                                 (has_radio(o) ? " rows (the decentralized algorithms' once per radio setting)" : " algorithms"));
   // The shard's trials are the running indices (over M, then trial) that are ≡ index (mod count).
   std::vector<ComparisonRow> expected;
   const auto per_m = static_cast<std::uint64_t>(o.trials);
+  const std::vector<RadioSetting> radios = radio_settings(o);
   for (std::uint64_t running = index; running < total; running += count)
-    for (const Algorithm a : o.algorithms)
-      expected.push_back({o.target_counts[running / per_m], static_cast<int>(running % per_m), a, 0.0, 0.0, {}, {}});
+    for (const Algorithm a : o.algorithms) {
+      const ComparisonRow row{o.target_counts[running / per_m], static_cast<int>(running % per_m), a, 0.0, 0.0, {}, {}};
+      if (!is_decentralized(a)) expected.push_back(row);
+      for (std::size_t k = 0; is_decentralized(a) && k < radios.size(); ++k) {
+        expected.push_back(row);
+        expected.back().radio = ComparisonRow::Radio{.setting = radios[k]};
+      }
+    }
   sort_comparison_rows(expected, o.algorithms);
   for (std::size_t r = 0; r < expected.size(); ++r) {
     const ComparisonRow &want = expected[r], &got = c.rows[r];
-    if (want.targets != got.targets || want.trial != got.trial || want.algorithm != got.algorithm)
+    const bool same_radio = want.radio.has_value() == got.radio.has_value() &&
+                            (!want.radio || want.radio->setting == got.radio->setting);
+    if (want.targets != got.targets || want.trial != got.trial || want.algorithm != got.algorithm || !same_radio)
       throw InvalidInput(file + ":" + std::to_string(r + 2),
                          "expected the row of M = " + std::to_string(want.targets) + ", trial " + std::to_string(want.trial) +
-                             ", " + std::string(to_string(want.algorithm)) + " here");
+                             ", " + std::string(to_string(want.algorithm)) + (want.radio ? " (its radio setting)" : "") +
+                             " here");
   }
 }
 

@@ -46,10 +46,10 @@ void write_output_file(const std::filesystem::path& path, std::string_view conte
   }
 }
 
-void prepare_output_directory(const std::filesystem::path& dir, std::initializer_list<std::string_view> names,
+void prepare_output_directory(const std::filesystem::path& dir, const std::vector<std::string>& names,
                               bool overwrite) {
   if (!overwrite)
-    for (const std::string_view name : names)
+    for (const std::string& name : names)
       if (std::filesystem::exists(dir / name))
         throw IoError((dir / name).string(), "file exists", std::make_error_code(std::errc::file_exists));
   std::error_code error;

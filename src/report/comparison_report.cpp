@@ -1,10 +1,14 @@
 #include "mrtt/report/comparison_report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "mrtt/format/output_file.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/report/svg_chart.hpp"
 
 namespace mrtt {
@@ -27,19 +31,199 @@ std::string table_header(const std::string& first, const std::vector<Algorithm>&
   return header + "\n" + rule + "\n";
 }
 
+/// The decentralized rows of one (algorithm, radio setting, M), averaged over the trials that ran;
+/// values relative to greedy's (and optimal's, where it ran) on the same trial.
+struct RadioCell {
+  Algorithm algorithm = Algorithm::gather;
+  RadioSetting setting{};
+  int targets = 0;
+  int count = 0, optimal_count = 0, connected_count = 0;
+  double to_greedy = 0.0, to_optimal = 0.0, rounds = 0.0, diameter = 0.0, bytes_per_robot = 0.0;
+  double evaluations_max = 0.0, evaluations_share = 0.0, duplicated = 0.0, undecided = 0.0;
+};
+
+/// The cells in the comparison's order: algorithm, radio setting, M.
+std::vector<RadioCell> radio_cells(const StoredComparison& c) {
+  std::map<std::pair<int, int>, double> greedy, optimal;  // (M, trial) → value
+  for (const ComparisonRow& r : c.rows) {
+    if (r.algorithm == Algorithm::greedy && r.status == "ok") greedy[{r.targets, r.trial}] = r.value;
+    if (r.algorithm == Algorithm::optimal && r.status == "optimal") optimal[{r.targets, r.trial}] = r.value;
+  }
+  const std::vector<RadioSetting> settings = radio_settings(c.options);
+  std::vector<RadioCell> cells;
+  for (Algorithm a : c.options.algorithms)
+    for (std::size_t s = 0; is_decentralized(a) && s < settings.size(); ++s)
+      for (int m : c.options.target_counts) {
+        RadioCell cell{.algorithm = a, .setting = settings[s], .targets = m};
+        const double robots = double(c.options.team_size) * m;
+        for (const ComparisonRow& r : c.rows) {
+          if (r.algorithm != a || r.targets != m || !r.radio || !(r.radio->setting == settings[s]) || r.status == "skipped")
+            continue;
+          const ComparisonRow::Radio& n = *r.radio;
+          ++cell.count;
+          if (const auto g = greedy.find({m, r.trial}); g != greedy.end() && g->second > 0.0) cell.to_greedy += r.value / g->second;
+          if (const auto o = optimal.find({m, r.trial}); o != optimal.end() && o->second > 0.0) {
+            cell.to_optimal += r.value / o->second;
+            ++cell.optimal_count;
+          }
+          if (n.diameter >= 0) {
+            cell.diameter += n.diameter;
+            ++cell.connected_count;
+          }
+          cell.rounds += n.rounds;
+          cell.bytes_per_robot += double(n.bytes) / robots;
+          cell.evaluations_max += double(n.evaluations_max);
+          cell.evaluations_share += double(n.evaluations_total) / robots;
+          cell.duplicated += n.duplicated;
+          cell.undecided += n.undecided;
+        }
+        if (cell.count == 0) continue;
+        for (double* mean : {&cell.to_greedy, &cell.rounds, &cell.bytes_per_robot, &cell.evaluations_max,
+                             &cell.evaluations_share, &cell.duplicated, &cell.undecided})
+          *mean /= cell.count;
+        if (cell.optimal_count) cell.to_optimal /= cell.optimal_count;
+        if (cell.connected_count) cell.diameter /= cell.connected_count;
+        cells.push_back(cell);
+      }
+  return cells;
+}
+
+std::string range_text(double range) { return std::isfinite(range) ? fixed(range, 2) : "inf"; }
+std::string hops_text(const std::optional<int>& hops) { return hops ? std::to_string(*hops) : "unlimited"; }
+
+std::string radio_summary_markdown(const StoredComparison& c) {
+  std::ostringstream md;
+  md << "\n## Decentralized algorithms\n\n"
+     << "Means over the trials; value relative to greedy's (and to the proven optimum's, where optimal ran) on the "
+        "same trial; diameter over the trials whose graph was connected; evaluations of the busiest robot against "
+        "the mean share (total / N).\n\n"
+     << "| algorithm | comm range | drop | hops | M | N | value / greedy | value / optimal | rounds | diameter | "
+        "bytes per robot | evaluations max | mean share | duplicated | undecided |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const RadioCell& cell : radio_cells(c))
+    md << "| " << to_string(cell.algorithm) << " | " << range_text(cell.setting.comm_range) << " | "
+       << fixed(cell.setting.drop_probability, 2) << " | " << hops_text(cell.setting.hops) << " | " << cell.targets
+       << " | " << c.options.team_size * cell.targets << " | " << fixed(cell.to_greedy, 4) << " | "
+       << (cell.optimal_count ? fixed(cell.to_optimal, 4) : std::string("–")) << " | " << fixed(cell.rounds, 1) << " | "
+       << (cell.connected_count ? fixed(cell.diameter, 1) : std::string("disconnected")) << " | "
+       << fixed(cell.bytes_per_robot, 0) << " | " << fixed(cell.evaluations_max, 0) << " | "
+       << fixed(cell.evaluations_share, 0) << " | " << fixed(cell.duplicated, 2) << " | " << fixed(cell.undecided, 2)
+       << " |\n";
+  return md.str();
+}
+
+/// The radio parameter a comparison sweeps (the first with several values), as a chart axis.
+/// All-to-all is drawn at the world's diagonal, the range beyond which every robot hears every other.
+struct RadioAxis {
+  std::string label;
+  double (*value)(const RadioSetting&);
+};
+
+RadioAxis radio_axis(const CompareOptions& o) {
+  if (o.comm_ranges.size() > 1)
+    return {"comm range (m; inf drawn at the world's diagonal, 14.1 m)", [](const RadioSetting& s) {
+              return std::isfinite(s.comm_range) ? s.comm_range : RandomInstanceOptions{}.world * std::numbers::sqrt2;
+            }};
+  if (o.hop_limits.size() > 1 && o.drop_probabilities.size() == 1)
+    return {"hop limit (unlimited drawn at 0)", [](const RadioSetting& s) { return double(s.hops.value_or(0)); }};
+  return {"drop probability", [](const RadioSetting& s) { return s.drop_probability; }};
+}
+
+/// `measure` of each decentralized algorithm against the swept radio parameter, averaged over M
+/// (weighted by trials); `suffix` names the series.
+std::vector<ChartSeries> against_radio(const std::vector<RadioCell>& cells, const CompareOptions& o,
+                                       double (*measure)(const RadioCell&), bool (*has)(const RadioCell&),
+                                       const std::string& suffix, bool dashed) {
+  const RadioAxis axis = radio_axis(o);
+  std::vector<ChartSeries> series;
+  for (Algorithm a : o.algorithms) {
+    if (!is_decentralized(a)) continue;
+    std::map<double, std::pair<double, int>> sums;  // x → (sum, count)
+    for (const RadioCell& cell : cells)
+      if (cell.algorithm == a && has(cell)) {
+        auto& [sum, count] = sums[axis.value(cell.setting)];
+        sum += measure(cell) * cell.count;
+        count += cell.count;
+      }
+    ChartSeries line{std::string(to_string(a)) + suffix, {}, dashed};
+    for (const auto& [x, sc] : sums) line.points.push_back({x, sc.first / sc.second, 0.0});
+    if (!line.points.empty()) series.push_back(std::move(line));
+  }
+  return series;
+}
+
+/// `measure` against N, one series per decentralized algorithm and radio setting.
+std::vector<ChartSeries> against_robots(const std::vector<RadioCell>& cells, const CompareOptions& o,
+                                        double (*measure)(const RadioCell&)) {
+  const std::vector<RadioSetting> settings = radio_settings(o);
+  std::vector<ChartSeries> series;
+  for (Algorithm a : o.algorithms)
+    for (const RadioSetting& s : settings) {
+      if (!is_decentralized(a)) continue;
+      std::string name(to_string(a));
+      if (o.comm_ranges.size() > 1) name += ", range " + range_text(s.comm_range);
+      if (o.drop_probabilities.size() > 1) name += ", drop " + fixed(s.drop_probability, 2);
+      if (o.hop_limits.size() > 1) name += ", hops " + hops_text(s.hops);
+      ChartSeries line{name, {}, false};
+      for (const RadioCell& cell : cells)
+        if (cell.algorithm == a && cell.setting == s)
+          line.points.push_back({double(o.team_size * cell.targets), measure(cell), 0.0});
+      if (!line.points.empty()) series.push_back(std::move(line));
+    }
+  return series;
+}
+
+/// The decentralized figures: file name → SVG.
+std::vector<std::pair<std::string, std::string>> radio_charts(const StoredComparison& c) {
+  const std::vector<RadioCell> cells = radio_cells(c);
+  const CompareOptions& o = c.options;
+  const std::string about = "team size " + std::to_string(o.team_size) + ", " + std::to_string(o.trials) + " trials per point";
+  const auto always = [](const RadioCell&) { return true; };
+  LineChart value{.title = "Decentralized value relative to centralized greedy, " + about,
+                  .x_label = radio_axis(o).label,
+                  .y_label = "value / greedy (dashed: / optimum, where proven)"};
+  value.series = against_radio(cells, o, [](const RadioCell& x) { return x.to_greedy; }, always, "", false);
+  for (ChartSeries& s : against_radio(
+           cells, o, [](const RadioCell& x) { return x.to_optimal; }, [](const RadioCell& x) { return x.optimal_count > 0; },
+           " / optimum", true))
+    value.series.push_back(std::move(s));
+  LineChart duplicates{.title = "Robots in duplicated teams, " + about,
+                       .x_label = radio_axis(o).label,
+                       .y_label = "duplicated robots per trial"};
+  duplicates.series = against_radio(cells, o, [](const RadioCell& x) { return x.duplicated; }, always, "", false);
+  LineChart rounds{.title = "Rounds until every robot decided, " + about, .x_label = "robots N", .y_label = "rounds"};
+  rounds.series = against_robots(cells, o, [](const RadioCell& x) { return x.rounds; });
+  LineChart bytes{.title = "Bytes sent per robot, " + about, .x_label = "robots N", .y_label = "bytes per robot"};
+  bytes.series = against_robots(cells, o, [](const RadioCell& x) { return x.bytes_per_robot; });
+  return {{"comparison.svg", render_svg(value)},
+          {"rounds.svg", render_svg(rounds)},
+          {"bytes.svg", render_svg(bytes)},
+          {"duplicates.svg", render_svg(duplicates)}};
+}
+
+bool has_radio(const CompareOptions& o) { return std::any_of(o.algorithms.begin(), o.algorithms.end(), is_decentralized); }
+
 }  // namespace
+
+std::vector<std::string> comparison_report_files(const CompareOptions& options) {
+  std::vector<std::string> files{"results.csv", "summary.md", "comparison.svg", "comparison.json"};
+  if (has_radio(options)) files.insert(files.end(), {"rounds.svg", "bytes.svg", "duplicates.svg"});
+  return files;
+}
 
 std::string comparison_summary_markdown(const StoredComparison& c) {
   const ComparisonSummary summary = summarize(c.rows);
   const CompareOptions& o = c.options;
+  std::vector<Algorithm> centralized = o.algorithms;  // the tables' columns; the others have their own section
+  std::erase_if(centralized, is_decentralized);
   std::ostringstream md;
   md << "# Comparison, team size " << o.team_size << "\n\n"
      << o.trials << " trials per M, N = " << o.team_size << "·M robots, seed " << o.seed << ".\n\n"
      << "## Mean ± std of the total quality\n\n"
-     << table_header("M", o.algorithms);
+     << table_header("M", centralized);
   for (const auto& [m, stats] : summary.statistics) {
     md << "| " << m << " |";
-    for (Algorithm a : o.algorithms) {
+    for (Algorithm a : centralized) {
       const auto it = stats.find(a);
       md << ' ' << (it == stats.end() ? std::string("skipped") : fixed(it->second.mean, 4) + " ± " + fixed(it->second.std, 4))
          << " |";
@@ -47,17 +231,17 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
     md << '\n';
   }
   md << "\n## Ratios\n\nThe paper's measure: the mean over M of mean(row) / mean(column), over the M where both ran.\n\n"
-     << table_header("", o.algorithms);
-  for (Algorithm a : o.algorithms) {
+     << table_header("", centralized);
+  for (Algorithm a : centralized) {
     md << "| " << to_string(a) << " |";
-    for (Algorithm b : o.algorithms) {
+    for (Algorithm b : centralized) {
       const auto row = summary.ratio.find(a);
       const bool has = a != b && row != summary.ratio.end() && row->second.count(b);
       md << ' ' << (has ? fixed(row->second.at(b), 4) : std::string("–")) << " |";
     }
     md << '\n';
   }
-  md << "\n## Mean seconds per trial (quality table included)\n\n" << table_header("M", o.algorithms);
+  md << "\n## Mean seconds per trial (quality table included)\n\n" << table_header("M", centralized);
   std::map<int, std::map<Algorithm, std::pair<double, int>>> seconds;
   for (const ComparisonRow& r : c.rows)
     if (r.status != "skipped") {
@@ -67,7 +251,7 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
     }
   for (const auto& [m, by_algorithm] : seconds) {
     md << "| " << m << " |";
-    for (Algorithm a : o.algorithms) {
+    for (Algorithm a : centralized) {
       const auto it = by_algorithm.find(a);
       md << ' ' << (it == by_algorithm.end() ? std::string("–") : fixed(it->second.first / it->second.second, 6)) << " |";
     }
@@ -81,6 +265,7 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
     md << "\n## Skipped\n\n";
     for (const std::string& s : skipped) md << "- " << s << '\n';
   }
+  if (has_radio(o)) md << radio_summary_markdown(c);
   return md.str();
 }
 
@@ -112,9 +297,12 @@ std::string comparison_chart_svg(const StoredComparison& c) {
 
 void write_comparison(const std::filesystem::path& dir, const StoredComparison& c, bool overwrite) {
   // Refuse before writing anything, so a refused run leaves no partial set of files.
-  prepare_output_directory(dir, {"results.csv", "summary.md", "comparison.svg", "comparison.json"}, overwrite);
+  prepare_output_directory(dir, comparison_report_files(c.options), overwrite);
   write_output_file(dir / "summary.md", comparison_summary_markdown(c), overwrite);
-  write_output_file(dir / "comparison.svg", comparison_chart_svg(c), overwrite);
+  if (has_radio(c.options))
+    for (const auto& [name, svg] : radio_charts(c)) write_output_file(dir / name, svg, overwrite);
+  else
+    write_output_file(dir / "comparison.svg", comparison_chart_svg(c), overwrite);
   write_comparison_store(dir, c, overwrite);
 }
 

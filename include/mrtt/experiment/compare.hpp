@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <stop_token>
 #include <map>
 #include <optional>
@@ -33,7 +34,30 @@ struct CompareOptions {
   std::optional<double> time_limit_seconds{};  ///< per optimal MILP, > 0 s; none: until proven
   Shard shard{};
   std::size_t max_memory_bytes = 0;  ///< shared by the threads' quality tables; 0: half the physical memory
+  /// The radio of the decentralized algorithms (DESIGN.md §6), swept: each of them runs on every
+  /// trial once per (comm range, drop probability, hop limit), in this order; the other
+  /// algorithms once. Comm range inf: all-to-all; hop limit none: unlimited.
+  std::vector<double> comm_ranges{std::numeric_limits<double>::infinity()};
+  std::vector<double> drop_probabilities{0.0};
+  std::vector<std::optional<int>> hop_limits{std::nullopt};
+  /// An algorithm listed here is skipped (status "skipped") on trials with more robots, e.g.
+  /// optimal, whose MILP grows as C(N, n)·M.
+  std::map<Algorithm, int> max_robots{};
 };
+
+/// One point of CompareOptions' radio sweep.
+struct RadioSetting {
+  double comm_range = std::numeric_limits<double>::infinity();
+  double drop_probability = 0.0;
+  std::optional<int> hops{};
+  bool operator==(const RadioSetting&) const = default;
+};
+
+/// Every (comm range, drop probability, hop limit) of the sweep, comm range slowest.
+std::vector<RadioSetting> radio_settings(const CompareOptions& options);
+
+/// Rows per trial: one per centralized algorithm, one per radio setting per decentralized one.
+std::size_t comparison_rows_per_trial(const CompareOptions& options);
 
 /// Throws InvalidInput naming the field (`trials`, `shard`, ...) unless run_comparison can run
 /// these options.
@@ -42,6 +66,8 @@ void validate(const CompareOptions& options);
 /// The paper's four experiments: "paper-sufficient-small" (n = 1, M = 1..8),
 /// "paper-sufficient-large" (n = 1, M = 1..50), "paper-limited-small" (n = 2, M = 1..4),
 /// "paper-limited-large" (n = 2, M = 1..25); 10 trials; the small ones include exhaustive.
+/// The decentralized ones (docs/decentralized.md), n = 2: "decentralized-range" (comm range
+/// swept, N up to 200) and "decentralized-loss" (drop probability 0, 0.1, 0.3, 0.5).
 std::optional<CompareOptions> compare_preset(const std::string& name);
 std::vector<std::string> compare_preset_names();
 
@@ -55,6 +81,15 @@ struct ComparisonRow {
   double seconds = 0.0;
   std::string status;
   std::string note;
+  /// Decentralized algorithms' rows: the radio they ran over and what it cost (DESIGN.md §6).
+  struct Radio {
+    RadioSetting setting{};
+    int rounds = 0;
+    int diameter = -1;  ///< -1: disconnected
+    std::int64_t broadcasts = 0, deliveries = 0, bytes = 0, evaluations_max = 0, evaluations_total = 0;
+    int duplicated = 0, undecided = 0;  ///< robots
+  };
+  std::optional<Radio> radio{};
 };
 
 /// The instance of trial `trial` for `targets` targets: a function of (seed, targets, trial)
@@ -62,7 +97,7 @@ struct ComparisonRow {
 Instance comparison_instance(const CompareOptions& options, int targets, int trial);
 
 /// Runs this shard's trials (all of them for the default shard), each on one thread, up to
-/// options.threads at a time; rows ordered by (targets, trial, algorithm order).
+/// options.threads at a time; rows ordered by (targets, trial, algorithm order, radio setting).
 /// `progress(done, total)` is called after each trial, from one thread at a time. Once `stop`
 /// is requested no new trial starts, and the rows of the trials that did not run are left out.
 std::vector<ComparisonRow> run_comparison(const CompareOptions& options,
@@ -87,6 +122,8 @@ struct ComparisonSummary {
   std::map<Algorithm, std::map<Algorithm, double>> ratio;
 };
 
+/// Over the centralized algorithms' rows; the decentralized ones, one per radio setting, are
+/// summarised by the comparison report.
 ComparisonSummary summarize(const std::vector<ComparisonRow>& rows);
 
 }  // namespace mrtt

@@ -2,8 +2,9 @@
 /// Writing result files without ever leaving a half-written file or clobbering a user's file.
 
 #include <filesystem>
-#include <initializer_list>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace mrtt {
 
@@ -15,7 +16,7 @@ void write_output_file(const std::filesystem::path& path, std::string_view conte
 /// Readies `dir` for a command's files `names`: refuses (IoError, file_exists) when one exists
 /// and not `overwrite`, then creates the directory when missing. Called before any of them is
 /// written, so a refused command leaves nothing behind.
-void prepare_output_directory(const std::filesystem::path& dir, std::initializer_list<std::string_view> names,
+void prepare_output_directory(const std::filesystem::path& dir, const std::vector<std::string>& names,
                               bool overwrite);
 
 }  // namespace mrtt

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "mrtt/format/comparison_store.hpp"
 
@@ -15,9 +16,14 @@ std::string comparison_summary_markdown(const StoredComparison& comparison);
 /// Mean ± std of every algorithm against M, and the greedy guarantee OPT / (n + 1).
 std::string comparison_chart_svg(const StoredComparison& comparison);
 
-/// Writes the four files of `mrtt compare` into `dir` (created if missing): the store's
-/// results.csv and comparison.json, and summary.md and comparison.svg. Refuses (InvalidInput)
-/// before writing anything when one exists, unless `overwrite`.
+/// The files `mrtt compare` writes: results.csv, summary.md, comparison.svg, comparison.json; with
+/// decentralized algorithms also rounds.svg, bytes.svg and duplicates.svg, and comparison.svg is
+/// their value relative to greedy (and the optimum) against the swept radio parameter.
+std::vector<std::string> comparison_report_files(const CompareOptions& options);
+
+/// Writes comparison_report_files into `dir` (created if missing): the store's results.csv and
+/// comparison.json, the summary and the figures. Refuses (InvalidInput) before writing anything
+/// when one exists, unless `overwrite`.
 void write_comparison(const std::filesystem::path& dir, const StoredComparison& comparison, bool overwrite);
 
 }  // namespace mrtt
