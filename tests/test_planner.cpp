@@ -51,7 +51,7 @@ TEST(Planner, PlansTheRobotsUpAsSolveDoesAndMapsThemBack) {
       EXPECT_NE(std::find(plan.assignment.idle_robots.begin(), plan.assignment.idle_robots.end(), robot),
                 plan.assignment.idle_robots.end());
       EXPECT_EQ(plan.robots[static_cast<std::size_t>(robot)].status, RobotStatus::idle);
-      EXPECT_EQ(plan.robots[static_cast<std::size_t>(robot)].action, idle_action(up, r));
+      EXPECT_EQ(plan.robots[static_cast<std::size_t>(robot)].action, idle_action(up, r, expected.uncovered_targets));
     }
   }
 }
@@ -59,7 +59,7 @@ TEST(Planner, PlansTheRobotsUpAsSolveDoesAndMapsThemBack) {
 TEST(IdleAction, IsTheBestSingleRobotActionForAnyTarget) {
   const Instance step = random_instance({.robots = 4, .targets = 3, .team_size = 1, .seed = 2});
   for (int robot = 0; robot < 4; ++robot) {
-    const int chosen = idle_action(step, robot);
+    const int chosen = idle_action(step, robot, {});
     double best = -1.0, of_chosen = -1.0;
     for (int a = 0; a < static_cast<int>(robot_actions(step, robot).size()); ++a)
       for (int j = 0; j < 3; ++j) {
@@ -81,6 +81,111 @@ TEST(Planner, WithTooFewRobotsUpEveryoneIsIdleAndNoTargetCovered) {
   EXPECT_EQ(plan.assignment.uncovered_targets, (std::vector<int>{0, 1}));
   EXPECT_EQ(plan.robots[0].status, RobotStatus::idle);
   EXPECT_EQ(plan.robots[1].status, RobotStatus::failed);
+}
+
+/// One robot at the origin facing +x, sensing 2 m, with the paper's actions, and targets at `means`
+/// with covariance `traces[j] / 2 · I`.
+Instance out_of_reach(const std::vector<Eigen::Vector2d>& means, const std::vector<double>& traces) {
+  Instance step;
+  step.actions = paper_actions();
+  step.sensing.max_range = 2.0;
+  step.robots = {RobotSpec{.pose = {0.0, 0.0, 0.0}}};
+  for (std::size_t j = 0; j < means.size(); ++j) step.targets.push_back({means[j], traces[j] / 2 * Eigen::Matrix2d::Identity()});
+  return step;
+}
+
+/// The closest the robot's actions end to `goal`, computed directly.
+double closest_approach(const Instance& step, const Eigen::Vector2d& goal) {
+  double closest = std::numeric_limits<double>::infinity();
+  for (const Action& action : step.actions) {
+    const Pose next = step_unicycle(step.robots[0].pose, action, step.dt);
+    closest = std::min(closest, (goal - Eigen::Vector2d(next.x, next.y)).norm());
+  }
+  return closest;
+}
+
+double end_distance(const Instance& step, int action, const Eigen::Vector2d& goal) {
+  const Pose next = step_unicycle(step.robots[0].pose, step.actions[static_cast<std::size_t>(action)], step.dt);
+  return (goal - Eigen::Vector2d(next.x, next.y)).norm();
+}
+
+TEST(IdleAction, WithNothingInReachHeadsForTheNearestUncoveredTarget) {
+  // Target 1 is nearest but covered; of the uncovered ones, target 0 is nearer than target 2.
+  const Instance step = out_of_reach({{10.0, 0.0}, {0.0, -8.0}, {-12.0, 1.0}}, {2.0, 2.0, 9.0});
+  const std::vector<int> uncovered{0, 2};
+  const int chosen = idle_action(step, 0, uncovered);
+  EXPECT_EQ(end_distance(step, chosen, step.targets[0].mean), closest_approach(step, step.targets[0].mean));
+  EXPECT_EQ(step.actions[static_cast<std::size_t>(chosen)].v, 1.5) << "ahead, towards (10, 0)";
+  EXPECT_GT(end_distance(step, chosen, step.targets[1].mean), closest_approach(step, step.targets[1].mean));
+  // Every target covered: the nearest of all.
+  const int any = idle_action(step, 0, {});
+  EXPECT_EQ(end_distance(step, any, step.targets[1].mean), closest_approach(step, step.targets[1].mean));
+}
+
+TEST(IdleAction, ACoveredTargetInReachDoesNotHoldARobotThatAnUncoveredOneNeeds) {
+  const Instance step = out_of_reach({{1.0, 0.0}, {0.0, -10.0}}, {2.0, 2.0});
+  const int chosen = idle_action(step, 0, std::vector<int>{1});
+  EXPECT_EQ(end_distance(step, chosen, step.targets[1].mean), closest_approach(step, step.targets[1].mean));
+  // With target 1 covered too, target 0 (in reach) keeps it: the best single-robot quality.
+  const int stays = idle_action(step, 0, {});
+  for (int a = 0; a < static_cast<int>(step.actions.size()); ++a)
+    EXPECT_LE(team_quality(step, 0, std::vector<int>{0}, std::vector<int>{a}),
+              team_quality(step, 0, std::vector<int>{0}, std::vector<int>{stays}));
+}
+
+TEST(IdleAction, NearestTiesGoToTheLargestCovarianceTrace) {
+  for (const double trace_behind : {1.0, 6.0}) {
+    const Instance step = out_of_reach({{10.0, 0.0}, {-10.0, 0.0}}, {2.0, trace_behind});
+    const std::vector<int> uncovered{0, 1};
+    const int goal = trace_behind > 2.0 ? 1 : 0;
+    const int chosen = idle_action(step, 0, uncovered);
+    EXPECT_EQ(end_distance(step, chosen, step.targets[static_cast<std::size_t>(goal)].mean),
+              closest_approach(step, step.targets[static_cast<std::size_t>(goal)].mean))
+        << "trace of the target behind " << trace_behind;
+  }
+}
+
+TEST(IdleAction, AmongEquallyCloseActionsTheOneThatFacesTheTarget) {
+  // 1 m to the robot's left, outside a 0.5 rad field of view whatever it does this step: turning
+  // in place ends exactly as close as standing still, and turning left faces it better.
+  Instance step = out_of_reach({{0.0, 1.0}}, {2.0});
+  step.sensing.fov = 0.5;
+  step.actions = {{0.0, 0.0}, {0.0, -0.7}, {0.0, 0.7}};
+  EXPECT_EQ(idle_action(step, 0, std::vector<int>{0}), 2);
+}
+
+TEST(IdleAction, WithATargetInReachKeepsTheBestSingleRobotQuality) {
+  Instance step = out_of_reach({{1.5, 0.0}, {30.0, 0.0}}, {2.0, 2.0});
+  const int chosen = idle_action(step, 0, std::vector<int>{1});
+  double best = 0.0;
+  for (int a = 0; a < static_cast<int>(step.actions.size()); ++a)
+    best = std::max(best, team_quality(step, 0, std::vector<int>{0}, std::vector<int>{a}));
+  EXPECT_GT(best, 0.0);
+  EXPECT_EQ(team_quality(step, 0, std::vector<int>{0}, std::vector<int>{chosen}), best);
+}
+
+TEST(Planner, ARobotWithNothingInReachLooksForAnUncoveredTarget) {
+  // Two robots, one target in reach of robot 0 only, one target out of everybody's reach.
+  Instance fleet;
+  fleet.actions = paper_actions();
+  fleet.sensing.max_range = 3.0;
+  fleet.robots = {RobotSpec{.pose = {0.0, 0.0, 0.0}}, RobotSpec{.pose = {20.0, 0.0, 0.0}}};
+  const std::vector<Estimate> targets{{Eigen::Vector2d(1.0, 1.0), Eigen::Matrix2d::Identity()},
+                                      {Eigen::Vector2d(20.0, 15.0), Eigen::Matrix2d::Identity()}};
+  Planner planner(fleet);
+  std::vector<std::optional<Pose>> poses{fleet.robots[0].pose, fleet.robots[1].pose};
+  Instance step = fleet;
+  step.targets = targets;
+  for (int k = 1; k <= 12; ++k) {  // robot 1 turns towards the target, then drives to it
+    const Plan plan = planner.plan(k, poses, targets);
+    EXPECT_EQ(plan.robots[0].status, RobotStatus::assigned);
+    ASSERT_EQ(plan.robots[1].status, RobotStatus::idle) << "step " << k;
+    step.robots[1].pose = *poses[1];
+    EXPECT_EQ(plan.robots[1].action, idle_action(step, 1, plan.assignment.uncovered_targets));
+    for (int i = 0; i < 2; ++i) poses[i] = step_unicycle(*poses[i], planner.action(i, plan.robots[i].action), fleet.dt);
+  }
+  EXPECT_LT((targets[1].mean - Eigen::Vector2d(poses[1]->x, poses[1]->y)).norm(), 15.0 - 5 * 0.75)
+      << "at least five steps' drive closer to the target it looks for";
 }
 
 }  // namespace

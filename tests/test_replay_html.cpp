@@ -146,6 +146,32 @@ TEST(ReplayHtml, DataHasOneFramePerStepWithEveryRobotAndTarget) {
   EXPECT_EQ(data["steps"].back()["robots"].back()[4], -1);
 }
 
+/// synthetic_result() with a 4 m range for every robot, robot 0 a 1.2 rad field of view and
+/// robot 1 a 1.5 rad one with an explicitly unlimited range.
+SimulationResult limited_result() {
+  SimulationResult result = synthetic_result();
+  result.scenario.sensing.max_range = 4.0;
+  result.scenario.robots[0].fov = 1.2;
+  result.scenario.robots[1].fov = 1.5;
+  result.scenario.robots[1].max_range = std::numeric_limits<double>::infinity();
+  return result;
+}
+
+TEST(ReplayHtml, SensingRegionsOnlyWhereLimitsExist) {
+  const std::string unlimited = render_replay_html(synthetic_result()), limited = render_replay_html(limited_result());
+  EXPECT_FALSE(page_data(unlimited).contains("sensing"));
+  EXPECT_EQ(count(unlimited, "drawRegions"), 0U) << "the layer is not in the page";
+  const json sensing = page_data(limited).at("sensing");
+  ASSERT_EQ(sensing.size(), 6U);
+  EXPECT_EQ(sensing[0], json::parse("[4.0, 1.2]"));
+  EXPECT_TRUE(sensing[1][0].is_null()) << "unlimited range";
+  EXPECT_EQ(sensing[1][1], 1.5);
+  EXPECT_EQ(sensing[2], json::array({4.0, 2 * std::numbers::pi}));
+  EXPECT_EQ(count(limited, "drawRegions(ctx, s);"), 1U) << "drawn once per frame";
+  EXPECT_EQ(count(limited, "'sensing region'"), 1U) << "legend entry";
+  for (const std::string& page : {unlimited, limited}) EXPECT_EQ(count(page, "{{"), 0U) << "every hole filled";
+}
+
 TEST(ReplayHtml, IsSelfContained) {
   const std::string page = render_replay_html(synthetic_result());
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0U);
@@ -251,6 +277,12 @@ TEST(ReplayHtmlBrowser, SelfCheckPassesInHeadlessChromium) {
   SimulationResult result = synthetic_result();
   result.scenario.name = "quotes ' \" and </script> in the name";
   const std::string marker = self_check(render_replay_html(result), "run");
+  EXPECT_EQ(marker.rfind("ok at step ", 0), 0U) << marker;
+  EXPECT_NE(marker, "ok at step 0");
+}
+
+TEST(ReplayHtmlBrowser, SelfCheckPassesWithSensingRegions) {
+  const std::string marker = self_check(render_replay_html(limited_result()), "regions");
   EXPECT_EQ(marker.rfind("ok at step ", 0), 0U) << marker;
   EXPECT_NE(marker, "ok at step 0");
 }

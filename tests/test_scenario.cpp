@@ -84,7 +84,8 @@ TEST(Scenario, OverridesReplaceFileValues) {
 
 TEST(Scenario, ShippedScenariosParseAndRoundTripThroughJson) {
   const std::vector<std::string_view> names = builtin_scenario_names();
-  for (const char* expected : {"paper-sufficient", "paper-limited", "bearing-pairs", "mixed-sensors", "large", "failures"})
+  for (const char* expected : {"paper-sufficient", "paper-limited", "bearing-pairs", "mixed-sensors", "large", "failures",
+                              "limited-range", "cameras"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   for (const std::string_view name : names) {
     const Scenario s = parse_scenario(*builtin_scenario(name), std::string(name));

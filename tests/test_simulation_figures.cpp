@@ -295,6 +295,46 @@ TEST(SnapshotsSvg, RobotsPointAlongTheirHeadingAndSitAtTheirPosition) {
   }
 }
 
+TEST(SnapshotsSvg, SensingRegionsAreDiscsOrWedgesAboutTheHeadingOnlyWhereLimitsExist) {
+  SimulationResult result = circling(4, 1, 50);  // robot 5 fails at step 40
+  result.scenario.outputs.snapshot_times = {100.0};
+  EXPECT_EQ(count(render_snapshots_svg(result), "sensing-region"), 0U) << "no limits, no regions";
+
+  const std::vector<double> headings = {0.0, 1.0, -2.5, 3.0};
+  for (std::size_t i = 0; i < headings.size(); ++i) result.steps.back().robots[i].pose.theta = headings[i];
+  result.scenario.sensing.max_range = 3.0;
+  result.scenario.robots[0].fov = 1.2;
+  result.scenario.robots[1].fov = 4.0;  // more than a half turn: the arc's large-arc flag
+  result.scenario.robots[2].fov = 0.5;
+  result.scenario.robots[3].max_range = std::numeric_limits<double>::infinity();  // with the shared fov: unlimited
+  const std::string svg = render_snapshots_svg(result);
+  const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
+  const std::string panel = panels(svg).at(0);
+  const auto wedges = tags(panel, "<path class=\"sensing-region\"");
+  const auto discs = tags(panel, "<circle class=\"sensing-region\"");
+  ASSERT_EQ(wedges.size(), 3U);
+  // Robots 4 and 5 have the shared 3 m disc, but 5 has failed: it senses nothing.
+  ASSERT_EQ(result.steps.back().robots[5].status, RobotStatus::failed);
+  ASSERT_EQ(discs.size(), 1U);
+  EXPECT_NEAR(std::stod(discs[0].at("r")), 3.0 * x.scale, 0.02);
+  const std::vector<double> fovs = {1.2, 4.0, 0.5};
+  for (std::size_t i = 0; i < wedges.size(); ++i) {
+    const std::vector<double> v = path_numbers(wedges[i].at("d"));  // apex, first edge, rx ry 0 large 1, second edge
+    ASSERT_EQ(v.size(), 11U);
+    const Pose& pose = result.steps.back().robots[i].pose;
+    EXPECT_NEAR(x.value(v[0]), pose.x, 0.01) << i;
+    EXPECT_NEAR(y.value(v[1]), pose.y, 0.01) << i;
+    const auto world_angle = [&](double px, double py) { return std::atan2(-(py - v[1]), px - v[0]); };
+    const double first = world_angle(v[2], v[3]), second = world_angle(v[9], v[10]);
+    EXPECT_NEAR(std::remainder(first - (headings[i] + fovs[i] / 2), 2 * std::numbers::pi), 0.0, 0.01) << i;
+    EXPECT_NEAR(std::remainder(second - (headings[i] - fovs[i] / 2), 2 * std::numbers::pi), 0.0, 0.01) << i;
+    EXPECT_NEAR(std::hypot(v[2] - v[0], v[3] - v[1]), 3.0 * x.scale, 0.02) << i;
+    EXPECT_EQ(v[7], fovs[i] > std::numbers::pi ? 1.0 : 0.0) << "large-arc flag, robot " << i;
+    EXPECT_EQ(v[8], 1.0) << "clockwise on the page";
+  }
+  EXPECT_NE(svg.find(">sensing region</text>"), std::string::npos) << "legend entry";
+}
+
 TEST(SnapshotsSvg, TrailsCoverTheLastTrailSeconds) {
   SimulationResult result = circling(2, 1, 100);
   result.scenario.outputs.snapshot_times = {0.0, 30.0};
@@ -479,8 +519,11 @@ TEST(Figures, EscapeTheScenarioName) {
 TEST(Figures, DocumentsAreWellFormedSvg) {
   SimulationResult result = circling(4, 2, 150);
   result.scenario.name = "x < y & 'z'";
-  const std::vector<std::pair<std::string, std::string>> documents = {
-      {"snapshots", render_snapshots_svg(result)}, {"tracking", render_tracking_svg(result)}};
+  SimulationResult limited = result;  // with sensing regions and their clip paths
+  limited.scenario.sensing = {.max_range = 4.0, .fov = 1.5};
+  const std::vector<std::pair<std::string, std::string>> documents = {{"snapshots", render_snapshots_svg(result)},
+                                                                      {"tracking", render_tracking_svg(result)},
+                                                                      {"limited", render_snapshots_svg(limited)}};
   for (const auto& [name, svg] : documents) {
     EXPECT_TRUE(svg.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\""));
     const Attributes root = tags(svg, "<svg ").at(0);

@@ -54,9 +54,10 @@ TEST(StepsCsv, OneRowPerStepAndTargetThatReadsBackToTheRecord) {
   const std::size_t targets = result.scenario.targets.size();
   ASSERT_EQ(rows.size(), 1 + result.steps.size() * targets);
   const std::vector<std::string>& header = rows[0];
-  ASSERT_EQ(header.size(), 14U);
+  ASSERT_EQ(header.size(), 15U);
   EXPECT_EQ(header[0], "step");
   EXPECT_EQ(header[12], "robots");
+  EXPECT_EQ(header[14], "measured");
   for (std::size_t r = 1; r < rows.size(); ++r) {
     ASSERT_EQ(rows[r].size(), header.size()) << "row " << r;
     const StepRecord& step = result.steps[(r - 1) / targets];
@@ -76,6 +77,7 @@ TEST(StepsCsv, OneRowPerStepAndTargetThatReadsBackToTheRecord) {
     const std::size_t members = team.empty() ? 0 : static_cast<std::size_t>(std::count(team.begin(), team.end(), ';') + 1);
     const std::string& actions = rows[r][13];
     EXPECT_EQ(actions.empty() ? 0 : static_cast<std::size_t>(std::count(actions.begin(), actions.end(), ';') + 1), members);
+    EXPECT_EQ(rows[r][14], target.measured ? "1" : "0");
   }
 }
 

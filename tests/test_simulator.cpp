@@ -181,6 +181,47 @@ TEST(Simulator, PaperScenariosTrackWellAndGreedyBeatsRandom) {
   }
 }
 
+/// Per target, the fraction of steps 1..T in which some robot measured it.
+std::vector<double> measured_fractions(const SimulationResult& result) {
+  std::vector<double> fractions(result.scenario.targets.size(), 0.0);
+  for (std::size_t k = 1; k < result.steps.size(); ++k)
+    for (std::size_t j = 0; j < fractions.size(); ++j)
+      fractions[j] += result.steps[k].targets[j].measured ? 1.0 / static_cast<double>(result.steps.size() - 1) : 0.0;
+  return fractions;
+}
+
+TEST(Simulator, ATargetIsMeasuredWhenItsTruePositionIsInATeamMembersRegion) {
+  for (const std::string_view name : {"limited-range", "cameras", "paper-limited"}) {
+    const Scenario s = shipped(name, {.steps = 80});
+    const SimulationResult run = simulate(s);
+    int measured = 0, missed = 0;
+    for (std::size_t k = 1; k < run.steps.size(); ++k)
+      for (const TargetRecord& target : run.steps[k].targets) {
+        const bool seen = std::any_of(target.robots.begin(), target.robots.end(), [&](int i) {
+          return sensing_region(s, i).contains(run.steps[k].robots[static_cast<std::size_t>(i)].pose, target.truth);
+        });
+        EXPECT_EQ(target.measured, seen) << name << ", step " << k;
+        measured += seen ? 1 : 0;
+        missed += !seen && !target.robots.empty() ? 1 : 0;
+      }
+    if (name == "paper-limited") EXPECT_EQ(missed, 0) << "without limits every team measures";
+    EXPECT_GT(measured, 0) << name;
+  }
+}
+
+TEST(Simulator, WithSensingLimitsGreedyFindsAndKeepsEveryTargetBetterThanRandom) {
+  for (const std::string_view name : {"limited-range", "cameras"}) {
+    const SimulationResult greedy = simulate(shipped(name));
+    const SimulationResult random = simulate(shipped(name, {.algorithm = Algorithm::random}));
+    const std::vector<double> by_greedy = measured_fractions(greedy), by_random = measured_fractions(random);
+    for (std::size_t j = 0; j < by_greedy.size(); ++j) {
+      EXPECT_GT(by_greedy[j], by_random[j]) << name << ", target " << j;
+      EXPECT_GT(by_greedy[j], 0.75) << name << ", target " << j << ": found and kept";
+    }
+    EXPECT_LT(summarize(greedy).mean_error, summarize(random).mean_error) << name;
+  }
+}
+
 TEST(Simulator, AMismatchedRandomWalkTrackerCostsAccuracy) {
   const Scenario own = shipped("paper-sufficient");
   Scenario mismatched = own;

@@ -76,6 +76,9 @@ std::string to_json(const Scenario& scenario) {
   }
   out["outputs"] = {{"snapshot_times", scenario.outputs.snapshot_times},
                     {"trail_seconds", scenario.outputs.trail_seconds}};
+  // Written only where they differ from the defaults, so runs without them document as before.
+  if (!scenario.sensing.unlimited()) out["sensing"] = detail::sensing_region_json(scenario.sensing);
+  if (scenario.unicycle != UnicycleOrder::move_then_turn) out["unicycle"] = to_string(scenario.unicycle);
   return out.dump(2);
 }
 

@@ -122,6 +122,9 @@ std::vector<Action> read_actions(const Field& field) {
   return detail::read_action_list(field);
 }
 
+/// A sensing limit given as null (`~`) is unlimited, as in the instance JSON.
+bool unlimited(const Field& field) { return field.node().IsNull(); }
+
 /// One sensor kind, or a list cycled over the robots placed at random.
 std::vector<SensorKind> read_sensors(const Field& field) {
   if (!field.is_list()) return {field.choice(parse_sensor_kind, "sensor", detail::sensor_names)};
@@ -135,11 +138,16 @@ std::vector<SensorKind> read_sensors(const Field& field) {
 std::vector<RobotSpec> read_robots(const Field& field, const Scenario& scenario) {
   std::vector<RobotSpec> robots;
   if (field.is_mapping()) {  // a count, placed uniformly at random
-    field.mapping({"count", "sensor"});
+    field.mapping({"count", "sensor", "max_range", "fov"});
     const int count = field.required("count").integer<int>();
     if (count < 1 || count > 100000) field["count"].fail("must be in [1, 100000], got " + std::to_string(count));
     const std::vector<SensorKind> sensors =
         field.has("sensor") ? read_sensors(field["sensor"]) : std::vector{SensorKind::range_bearing};
+    std::optional<double> max_range, fov;  // the whole team's; none: the scenario's shared limits
+    if (field.has("max_range")) max_range = detail::read_max_range(field["max_range"], unlimited);
+    if (field.has("fov")) fov = detail::read_fov(field["fov"], unlimited);
+    // Checked here, where they are written once for the whole team, rather than per robot.
+    validate_sensing({max_range.value_or(SensingRegion{}.max_range), fov.value_or(SensingRegion{}.fov)}, "robots");
     detail::PortableRandom random(scenario.seed ^ 0x9e3779b97f4a7c15ULL);  // its own stream, apart from the noise
     for (int i = 0; i < count; ++i) {
       RobotSpec robot;
@@ -147,11 +155,13 @@ std::vector<RobotSpec> read_robots(const Field& field, const Scenario& scenario)
       robot.pose.y = random.uniform(0.0, scenario.world_height);
       robot.pose.theta = wrap_angle(random.uniform(-std::numbers::pi, std::numbers::pi));
       robot.sensor = sensors[static_cast<std::size_t>(i) % sensors.size()];
+      robot.max_range = max_range;
+      robot.fov = fov;
       robots.push_back(robot);
     }
     return robots;
   }
-  for (std::size_t i = 0; i < field.list(); ++i) robots.push_back(detail::read_robot(field[i], read_actions));
+  for (std::size_t i = 0; i < field.list(); ++i) robots.push_back(detail::read_robot(field[i], read_actions, unlimited));
   return robots;
 }
 
@@ -240,7 +250,7 @@ ScenarioOutputs read_outputs(const Field& field, ScenarioOutputs outputs) {
 
 Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   root.mapping({"name", "world", "dt", "steps", "seed", "actions", "sensor_noise", "robots", "targets", "tracker",
-            "failures", "outputs"});
+            "failures", "outputs", "sensing", "unicycle"});
   Scenario scenario;
   if (root.has("name")) scenario.name = root["name"].string();
   if (root.has("world")) {
@@ -256,6 +266,9 @@ Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   if (overrides.steps) scenario.steps = *overrides.steps;
   if (root.has("actions")) scenario.actions = read_actions(root["actions"]);
   if (root.has("sensor_noise")) scenario.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], scenario.sensor_noise);
+  if (root.has("sensing")) scenario.sensing = detail::read_sensing_region(root["sensing"], scenario.sensing, unlimited);
+  if (root.has("unicycle"))
+    scenario.unicycle = root["unicycle"].choice(parse_unicycle_order, "unicycle order", "move_then_turn or turn_then_move");
   scenario.robots = read_robots(root.required("robots"), scenario);
   const Field targets = root.required("targets");
   for (std::size_t j = 0; j < targets.list(); ++j) scenario.targets.push_back(read_target(targets[j]));

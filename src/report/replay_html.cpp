@@ -100,19 +100,37 @@ ordered_json replay_data(const SimulationResult& result) {
     traces.push_back(significant(charted(step, mean_covariance_trace)));
     errors.push_back(significant(charted(step, mean_estimation_error)));
   }
-  return {{"name", scenario.name},
-          {"algorithm", std::string(to_string(scenario.tracker.algorithm))},
-          {"team_size", scenario.tracker.team_size},
-          {"dt", scenario.dt},
-          {"world", {scenario.world_width, scenario.world_height}},
-          {"trail_seconds", scenario.outputs.trail_seconds},
-          {"ellipse_chi_square", chi_square_95_2dof},
-          {"statuses", {"assigned", "idle", "failed"}},
-          {"robot_fields", {"x", "y", "theta", "status", "target"}},
-          {"target_fields", {"x", "y", "estimate_x", "estimate_y", "p_xx", "p_xy", "p_yy"}},
-          {"steps", std::move(steps)},
-          {"trace", std::move(traces)},
-          {"error", std::move(errors)}};
+  ordered_json data = {{"name", scenario.name},
+                       {"algorithm", std::string(to_string(scenario.tracker.algorithm))},
+                       {"team_size", scenario.tracker.team_size},
+                       {"dt", scenario.dt},
+                       {"world", {scenario.world_width, scenario.world_height}},
+                       {"trail_seconds", scenario.outputs.trail_seconds},
+                       {"ellipse_chi_square", chi_square_95_2dof},
+                       {"statuses", {"assigned", "idle", "failed"}},
+                       {"robot_fields", {"x", "y", "theta", "status", "target"}},
+                       {"target_fields", {"x", "y", "estimate_x", "estimate_y", "p_xx", "p_xy", "p_yy"}},
+                       {"steps", std::move(steps)},
+                       {"trace", std::move(traces)},
+                       {"error", std::move(errors)}};
+  if (any_sensing_limit(scenario)) {  // per robot [max_range (null: unlimited), fov]
+    ordered_json& sensing = data["sensing"] = ordered_json::array();
+    for (int i = 0; i < static_cast<int>(scenario.robots.size()); ++i) {
+      const SensingRegion region = sensing_region(scenario, i);
+      sensing.push_back({std::isfinite(region.max_range) ? ordered_json(region.max_range) : ordered_json(), region.fov});
+    }
+  }
+  return data;
+}
+
+/// The page's script. Its sensing-region layer (replay_regions.js: the regions, their legend
+/// entry) goes in only when some robot has a limit, so pages of unlimited runs stay as they were.
+std::string replay_script(const Scenario& scenario) {
+  const bool regions = any_sensing_limit(scenario);
+  return fill(asset("replay.js"),
+              {{"regions", regions ? asset("replay_regions.js") : ""},
+               {"regions_draw", regions ? "  drawRegions(ctx, s);\n" : ""},
+               {"regions_legend", regions ? "  entry((cx, cy) => region(ctx, cx - 10, cy + 6, Math.PI / 4, 20, 1.2), 'sensing region');\n" : ""}});
 }
 
 }  // namespace
@@ -150,7 +168,7 @@ std::string render_replay_html(const SimulationResult& result) {
                                      {"height", height},
                                      {"style", asset("replay.css")},
                                      {"data", data},
-                                     {"script", asset("replay.js")}});
+                                     {"script", replay_script(scenario)}});
 }
 
 }  // namespace mrtt

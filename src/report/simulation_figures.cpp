@@ -135,6 +135,24 @@ std::string robot_shape(double x, double y, double heading, const RobotStyle& st
   return shape;
 }
 
+/// A sensing region, faint: a disc of radius `reach` (pixels), or the wedge of full angle `fov`
+/// about `heading` (page angle, y down); `extra` attributes, e.g. a clip path.
+std::string region_shape(double x, double y, double heading, double reach, double fov, const std::string& colour,
+                         const std::string& extra = "") {
+  std::string shape;
+  if (fov >= 2.0 * std::numbers::pi) {
+    shape = "<circle class=\"sensing-region\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"" + px(reach) + "\"";
+  } else {
+    const auto edge = [&](double angle) { return px(x + reach * std::cos(angle)) + " " + px(y + reach * std::sin(angle)); };
+    // The arc runs from heading − fov/2 to heading + fov/2: clockwise on the page, SVG's sweep 1.
+    shape = "<path class=\"sensing-region\" d=\"M" + px(x) + " " + px(y) + "L" + edge(heading - fov / 2) + "A" +
+            px(reach) + " " + px(reach) + " 0 " + (fov > std::numbers::pi ? "1" : "0") + " 1 " + edge(heading + fov / 2) +
+            "Z\"";
+  }
+  return shape + " fill=\"" + colour + "\" fill-opacity=\"0.07\" stroke=\"" + colour +
+         "\" stroke-opacity=\"0.3\" stroke-width=\"0.8\"" + extra + "/>\n";
+}
+
 std::string target_dot(double x, double y, const std::string& fill, const std::string& tooltip) {
   std::string dot = "<circle class=\"target\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"4\" fill=\"" + fill +
                     "\" stroke=\"white\" stroke-width=\"1\">";
@@ -206,6 +224,25 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
         << "\" width=\"" << px(scenario.world_width * scale) << "\" height=\"" << px(scenario.world_height * scale)
         << "\" fill=\"#f6f6f6\" stroke=\"#bdbdbd\"/>\n";
   out << svg::axes(plot, "x (m)", "y (m)");
+
+  // Sensing regions under everything else, clipped to the plot: an unlimited range reaches past
+  // its edges. A failed robot senses nothing; one without limits would only tint the panel.
+  if (any_sensing_limit(scenario)) {
+    const std::string clip = "regions-" + std::to_string(last);
+    const double unlimited_reach = std::hypot(plot.width, plot.height);
+    out << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(plot.left) << "\" y=\"" << px(plot.top)
+        << "\" width=\"" << px(plot.width) << "\" height=\"" << px(plot.height) << "\"/></clipPath>\n";
+    for (std::size_t i = 0; i < now.robots.size() && i < scenario.robots.size(); ++i) {
+      const RobotRecord& robot = now.robots[i];
+      const SensingRegion region = sensing_region(scenario, static_cast<int>(i));
+      if (robot.status == RobotStatus::failed || region.unlimited()) continue;
+      const RobotStyle style = robot_style(robot);
+      const double reach = std::isfinite(region.max_range) ? region.max_range * scale : unlimited_reach;
+      out << region_shape(plot.map_x(robot.pose.x), plot.map_y(robot.pose.y), -robot.pose.theta, reach, region.fov,
+                          std::string_view(style.status) == "assigned" ? style.fill : kIdleStroke,
+                          " clip-path=\"url(#" + clip + ")\"");
+    }
+  }
 
   // Trails: targets solid; robots thinner, each piece in the colour the robot had then, so a
   // change of team shows.
@@ -342,6 +379,10 @@ std::string render_snapshots_svg(const SimulationResult& result) {
                        return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
                               "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
                      }});
+  if (any_sensing_limit(result.scenario))
+    entries.push_back({"sensing region", [](double x, double y, const std::string& c) {
+                         return region_shape(x - 12, y + 6, -std::numbers::pi / 4, 22.0, 1.2, c);
+                       }});
   std::size_t targets = 0;
   for (const std::size_t k : shown) targets = std::max(targets, result.steps[k].targets.size());
   std::string legend;

@@ -47,7 +47,7 @@ Action executed_action(const Scenario& scenario, int robot, int action) {
 }  // namespace
 
 std::string steps_csv(const SimulationResult& result) {
-  std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions\n";
+  std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured\n";
   for (const StepRecord& step : result.steps)
     for (std::size_t j = 0; j < step.targets.size(); ++j) {
       const TargetRecord& t = step.targets[j];
@@ -57,7 +57,8 @@ std::string steps_csv(const SimulationResult& result) {
              ',' + number(t.truth.y()) + ',' + number(t.estimate.mean.x()) + ',' + number(t.estimate.mean.y()) + ',' +
              number(P(0, 0)) + ',' + number(P(0, 1)) + ',' + number(P(1, 1)) + ',' + number(P.trace()) + ',' +
              number((t.estimate.mean - t.truth).norm()) + ',' +
-             joined(t.robots, [](int r) { return std::to_string(r); }) + ',' + joined(t.robots, action_of) + '\n';
+             joined(t.robots, [](int r) { return std::to_string(r); }) + ',' + joined(t.robots, action_of) + ',' +
+             (t.measured ? '1' : '0') + '\n';
     }
   return csv;
 }

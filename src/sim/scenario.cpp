@@ -56,6 +56,8 @@ Instance planning_instance(const Scenario& scenario) {
   instance.actions = scenario.actions;
   instance.sensor_noise = scenario.sensor_noise;
   instance.robots = scenario.robots;
+  instance.sensing = scenario.sensing;
+  instance.unicycle = scenario.unicycle;
   return instance;
 }
 
@@ -71,6 +73,16 @@ std::vector<TargetModel> tracker_models(const Scenario& scenario) {
                       scenario.tracker.process_noise.value_or(target.process_noise)});
   }
   return models;
+}
+
+SensingRegion sensing_region(const Scenario& scenario, int robot) {
+  return sensing_region(scenario.robots[static_cast<std::size_t>(robot)], scenario.sensing);
+}
+
+bool any_sensing_limit(const Scenario& scenario) {
+  for (int i = 0; i < static_cast<int>(scenario.robots.size()); ++i)
+    if (!sensing_region(scenario, i).unlimited()) return true;
+  return false;
 }
 
 bool is_down(const Scenario& scenario, int robot, int step) {

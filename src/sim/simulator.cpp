@@ -74,7 +74,8 @@ const StepRecord& Simulator::step() {
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (plan.robots[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), plan.robots[i].action);
   loop.world.advance(actions);
-  loop.targets.fuse(loop.world.observe(plan.assignment.teams));
+  const std::vector<TargetObservation> observations = loop.world.observe(plan.assignment.teams);
+  loop.targets.fuse(observations);
 
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const RobotCommand& command = plan.robots[i];
@@ -82,6 +83,8 @@ const StepRecord& Simulator::step() {
   }
   for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
     next.targets.push_back({loop.world.targets()[j], loop.targets.estimate(static_cast<int>(j)), {}});
+  for (const TargetObservation& observation : observations)
+    next.targets[static_cast<std::size_t>(observation.target)].measured = true;
   for (const TeamAssignment& team : plan.assignment.teams) {
     next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
     check_estimate(loop.targets.estimate(team.target), next.step, static_cast<std::size_t>(team.target), "updated");

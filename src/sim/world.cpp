@@ -61,7 +61,7 @@ World& World::operator=(World&&) noexcept = default;
 void World::advance(std::span<const Action> actions) {
   ++step_;  // a robot down at the new step neither moves into it nor measures in it
   for (std::size_t i = 0; i < robots_.size() && i < actions.size(); ++i)
-    if (up(static_cast<int>(i))) robots_[i] = step_unicycle(robots_[i], actions[i], scenario_.dt);
+    if (up(static_cast<int>(i))) robots_[i] = step_unicycle(robots_[i], actions[i], scenario_.dt, scenario_.unicycle);
   for (std::size_t j = 0; j < targets_.size(); ++j)
     targets_[j] = propagate(scenario_.targets[j].motion, targets_[j], scenario_.dt) +
                   gaussian(noise_->random, noise_->process_factors[j]);
@@ -74,12 +74,13 @@ std::vector<TargetObservation> World::observe(std::span<const TeamAssignment> te
     for (const int robot : team.robots) {
       if (!up(robot)) continue;
       const Pose& pose = robots_[static_cast<std::size_t>(robot)];
+      // The plan counted on where the estimate is; what is measured depends on where the target is.
+      if (!sensing_region(scenario_, robot).contains(pose, truth)) continue;
+      // Additive Gaussian noise of the sensor's variance at the true distance (and bearing), as
+      // DESIGN.md §2 models it; a range is not clamped at zero, which would bias the filter.
       const SensorKind sensor = scenario_.robots[static_cast<std::size_t>(robot)].sensor;
-      // Additive Gaussian noise of the sensor's variance at the true distance, as DESIGN.md §2
-      // models it; a range is not clamped at zero, which would bias the filter.
       Measurement z = measure(sensor, pose, truth);
-      const Measurement variances =
-          noise_variances(sensor, scenario_.sensor_noise, (truth - Eigen::Vector2d(pose.x, pose.y)).norm());
+      const Measurement variances = noise_variances(sensor, scenario_.sensor_noise, pose, truth);
       for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * noise_->random.normal();
       if (measures_bearing(sensor)) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
       observations.push_back({time(), team.target, robot, {sensor, pose, z}});

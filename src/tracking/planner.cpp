@@ -1,6 +1,9 @@
 #include "mrtt/tracking/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <numeric>
 #include <utility>
 
 #include "mrtt/solve/solve.hpp"
@@ -8,7 +11,65 @@
 
 namespace mrtt {
 
-int idle_action(const Instance& instance, int robot) {
+namespace {
+
+/// Whether some action of the robot ends with one of `targets`' means inside its sensing region.
+bool any_in_reach(const Instance& instance, int robot, std::span<const int> targets) {
+  const SensingRegion region = sensing_region(instance, robot);
+  if (region.unlimited()) return !targets.empty();
+  const Pose& pose = instance.robots[static_cast<std::size_t>(robot)].pose;
+  for (const Action& action : robot_actions(instance, robot)) {
+    const Pose next = step_unicycle(pose, action, instance.dt, instance.unicycle);
+    for (const int j : targets)
+      if (region.contains(next, instance.targets[static_cast<std::size_t>(j)].mean)) return true;
+  }
+  return false;
+}
+
+/// The nearest of `targets` (not empty) to `pose`, ties to the largest covariance trace, then the first.
+int nearest_target(const Instance& instance, const Pose& pose, std::span<const int> targets) {
+  const auto distance = [&](int j) {
+    return (instance.targets[static_cast<std::size_t>(j)].mean - Eigen::Vector2d(pose.x, pose.y)).norm();
+  };
+  const auto trace = [&](int j) { return instance.targets[static_cast<std::size_t>(j)].covariance.trace(); };
+  return *std::min_element(targets.begin(), targets.end(), [&](int a, int b) {
+    const double da = distance(a), db = distance(b);
+    return da < db || (da == db && trace(a) > trace(b));
+  });
+}
+
+/// The action that ends closest to `goal`; among those ending equally close (turning in place,
+/// or the same translation with different turns), the one that leaves the goal most nearly
+/// ahead, so that a field of view comes round to it.
+int action_towards(const Instance& instance, int robot, const Eigen::Vector2d& goal) {
+  const std::span<const Action> actions = robot_actions(instance, robot);
+  const Pose& pose = instance.robots[static_cast<std::size_t>(robot)].pose;
+  int best = 0;
+  double best_distance = 0.0, best_bearing = 0.0;
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    const Pose next = step_unicycle(pose, actions[a], instance.dt, instance.unicycle);
+    const Eigen::Vector2d d = goal - Eigen::Vector2d(next.x, next.y);
+    const double distance = d.norm(), bearing = std::abs(wrap_angle(std::atan2(d.y(), d.x()) - next.theta));
+    if (a == 0 || distance < best_distance || (distance == best_distance && bearing < best_bearing))
+      best = static_cast<int>(a), best_distance = distance, best_bearing = bearing;
+  }
+  return best;
+}
+
+}  // namespace
+
+int idle_action(const Instance& instance, int robot, std::span<const int> uncovered_targets) {
+  // The targets that need a robot: those without a team, or all of them when every one has one.
+  std::vector<int> all;
+  if (uncovered_targets.empty()) {
+    all.resize(instance.targets.size());
+    std::iota(all.begin(), all.end(), 0);
+  }
+  const std::span<const int> wanted = uncovered_targets.empty() ? std::span<const int>(all) : uncovered_targets;
+  if (!wanted.empty() && !any_in_reach(instance, robot, wanted)) {
+    const int goal = nearest_target(instance, instance.robots[static_cast<std::size_t>(robot)].pose, wanted);
+    return action_towards(instance, robot, instance.targets[static_cast<std::size_t>(goal)].mean);
+  }
   int best_action = 0;
   double best = -1.0;
   const int actions = static_cast<int>(robot_actions(instance, robot).size());
@@ -63,7 +124,8 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
           RobotStatus::assigned, team.actions[k], team.target};
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
-    if (command.status != RobotStatus::assigned) command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r)), -1};
+    if (command.status != RobotStatus::assigned)
+      command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
   }
   for (TeamAssignment& team : plan.assignment.teams)
     for (int& robot : team.robots) robot = up[static_cast<std::size_t>(robot)];

@@ -66,6 +66,8 @@ struct Scenario {
   TrackerSettings tracker{};
   std::vector<RobotFailure> failures{};
   ScenarioOutputs outputs{};
+  SensingRegion sensing{};  ///< the robots' shared sensing limits; a robot's own max_range / fov override them
+  UnicycleOrder unicycle = UnicycleOrder::move_then_turn;  ///< how robots execute an action
 };
 
 /// Throws InvalidInput naming the first offending field: non-finite numbers, non-positive dt or
@@ -74,7 +76,7 @@ struct Scenario {
 void validate(const Scenario& scenario);
 
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
-/// actions and sensor noise.
+/// actions, sensor noise, sensing limits and unicycle order.
 Instance planning_instance(const Scenario& scenario);
 
 /// The tracker's algorithm, with the scenario's seed.
@@ -83,6 +85,11 @@ PlannerSettings planner_settings(const Scenario& scenario);
 /// How the tracker predicts each target: its own model and process noise, or the tracker's
 /// random walk and Q where the scenario says so.
 std::vector<TargetModel> tracker_models(const Scenario& scenario);
+
+/// Robot `robot`'s sensing region: its own limits, else the scenario's shared ones.
+SensingRegion sensing_region(const Scenario& scenario, int robot);
+/// Whether any robot's sensing region is limited (the figures draw regions only then).
+bool any_sensing_limit(const Scenario& scenario);
 
 /// The failure schedule: whether robot `robot` is down at step `step`.
 bool is_down(const Scenario& scenario, int robot, int step);

@@ -25,6 +25,7 @@ struct TargetRecord {
   Eigen::Vector2d truth = Eigen::Vector2d::Zero();
   Estimate estimate{};        ///< after this step's update (only predicted when no team measured it)
   std::vector<int> robots{};  ///< its team this step, increasing; empty: uncovered
+  bool measured = false;      ///< whether any robot measured it this step (it was in a member's sensing region)
 };
 
 /// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.

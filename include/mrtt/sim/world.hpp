@@ -1,8 +1,8 @@
 #pragma once
 /// The simulated world of a scenario: where the robots and targets really are. Robots execute
 /// the actions they are given (unless down, by the scenario's failure schedule), targets move by
-/// their own models and process noise, and robots measure with the sensors' distance-dependent
-/// noise. One seeded stream (PortableRandom) draws everything, so a seed gives the same world
+/// their own models and process noise, and robots measure what their sensing regions hold with
+/// the sensors' distance-dependent noise. One seeded stream (PortableRandom) draws everything, so a seed gives the same world
 /// with every compiler and standard library. The simulator and the ROS world node both run it.
 
 #include <Eigen/Core>
@@ -46,7 +46,7 @@ class World {
   void advance(std::span<const Action> actions);
 
   /// Each team's robots that are up measure the team's target from where they are now, in team
-  /// order; stamped time().
+  /// order, when its true position is inside the robot's sensing region; stamped time().
   std::vector<TargetObservation> observe(std::span<const TeamAssignment> teams);
 
  private:

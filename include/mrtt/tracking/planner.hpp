@@ -43,9 +43,13 @@ struct Plan {
 };
 
 /// The action of a robot in no team: the one with the best single-robot quality for any target,
-/// so that it heads where it will be useful (the first such action on ties, e.g. when nothing
-/// is in reach).
-int idle_action(const Instance& instance, int robot);
+/// so that it heads where it will be useful (the first such action on ties). With sensing limits
+/// (DESIGN.md §7) a robot may have nothing in reach that needs it: no action ends with the mean
+/// of a target of `uncovered_targets` (of any target, when that is empty) inside its sensing
+/// region. It goes looking instead: it heads for the nearest of those targets (ties: the largest
+/// covariance trace), taking the action that ends closest to its mean, ties to the one that
+/// faces it best. Without limits every target is in reach, and only the first rule applies.
+int idle_action(const Instance& instance, int robot, std::span<const int> uncovered_targets);
 
 class Planner {
  public:
