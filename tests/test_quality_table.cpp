@@ -107,6 +107,44 @@ TEST(QualityTable, MatchesBruteForceWithSensingLimits) {
   EXPECT_LT(zeros, cells);
 }
 
+TEST(QualityTable, CloseRangeQualityIsAccurateToMachinePrecision) {
+  // A bearing robot r from the target's mean: its information ~1 / (r² σ²) dwarfs the prior's.
+  // Reference: the covariance form of the rank-one update in long double, which has no
+  // cancellation: with h = (−d_y, d_x) / r², P⁺ = P − (P h)(P h)ᵀ / (hᵀ P h + σ²).
+  using Real = long double;
+  const Eigen::Matrix2d prior{{2.1, 0.3}, {0.3, 1.4}};
+  for (const Metric metric : {Metric::trace, Metric::logdet, Metric::max_eigenvalue})
+    for (const double r : {1.0, 1e-2, 1e-3, 1e-4})
+      for (const double angle : {0.0, 0.4, 2.0, -2.9}) {
+        Instance instance;
+        instance.metric = metric;
+        instance.actions = {{0.0, 0.0}};
+        instance.robots = {{{1.0, -2.0, 0.7}, SensorKind::bearing}};
+        const Eigen::Vector2d mean(1.0 + r * std::cos(angle), -2.0 + r * std::sin(angle));
+        instance.targets = {{mean, prior}};
+        const double quality = build_quality_table(instance).weight(0, 0);
+
+        const Real dx = Real(mean.x()) - 1.0L, dy = Real(mean.y()) + 2.0L, r2 = dx * dx + dy * dy;
+        const Real variance = Real(instance.sensor_noise.bearing.base) +
+                              Real(instance.sensor_noise.bearing.per_meter) * std::sqrt(r2);
+        const Real h[2] = {-dy / r2, dx / r2};
+        const Real p[2][2] = {{prior(0, 0), prior(0, 1)}, {prior(1, 0), prior(1, 1)}};
+        const Real ph[2] = {p[0][0] * h[0] + p[0][1] * h[1], p[1][0] * h[0] + p[1][1] * h[1]};
+        const Real s = h[0] * ph[0] + h[1] * ph[1] + variance;
+        const Real post_a = p[0][0] - ph[0] * ph[0] / s, post_b = p[0][1] - ph[0] * ph[1] / s,
+                   post_c = p[1][1] - ph[1] * ph[1] / s;
+        const auto largest = [](Real a, Real b, Real c) { return (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b); };
+        Real expected = 0;
+        switch (metric) {
+          case Metric::trace: expected = (ph[0] * ph[0] + ph[1] * ph[1]) / s; break;
+          case Metric::logdet: expected = std::log1p((s - variance) / variance); break;
+          case Metric::max_eigenvalue: expected = largest(p[0][0], p[0][1], p[1][1]) - largest(post_a, post_b, post_c); break;
+        }
+        EXPECT_NEAR(quality, static_cast<double>(expected), 1e-12 * static_cast<double>(expected))
+            << to_string(metric) << " at " << r << " m, angle " << angle;
+      }
+}
+
 TEST(QualityTable, MatchesBruteForceAcrossTargetBlocks) {
   // About 5000 robot actions: the information terms of 40 targets exceed one block (4 MiB).
   std::mt19937_64 rng(8);

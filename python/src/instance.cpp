@@ -24,7 +24,20 @@ ValueError names the offending field, e.g. ``targets[0].covariance: not positive
                              "The metric f in q = f(P⁻) − f(P⁺): trace, logdet or max_eigenvalue.")
       .def_property_readonly("num_robots", [](const Instance& i) { return i.robots.size(); })
       .def_property_readonly("num_targets", [](const Instance& i) { return i.targets.size(); })
-      .def("to_json", &instance_to_json, "The instance as JSON text, every field explicit.")
+      .def_property_readonly(
+          "sensing_regions",
+          [](const Instance& i) {
+            std::vector<std::pair<double, double>> regions;
+            for (int r = 0; r < static_cast<int>(i.robots.size()); ++r) {
+              const SensingRegion region = sensing_region(i, r);
+              regions.emplace_back(region.max_range, region.fov);
+            }
+            return regions;
+          },
+          "Each robot's (max_range, fov): its own limits or the shared \"sensing\" ones; inf and 2π: unlimited.")
+      .def_property_readonly("unicycle", [](const Instance& i) { return std::string(to_string(i.unicycle)); },
+                             "The unicycle's order of motions: move_then_turn (the paper) or turn_then_move.")
+      .def("to_json", [](const Instance& i) { return instance_to_json(i); }, "The instance as JSON text, every field explicit.")
       .def("to_dict", [](const Instance& i) { return load_json(instance_to_json(i)); },
            "The instance as a dict, every field explicit; Instance(d) reads it back.")
       .def("__repr__", [](const Instance& i) {

@@ -32,6 +32,8 @@ void bind_solve(py::module_& m) {
       .def_readonly("assignments", &Assignment::teams, "The teams, ordered by target.")
       .def_readonly("idle_robots", &Assignment::idle_robots)
       .def_readonly("uncovered_targets", &Assignment::uncovered_targets)
+      .def_readonly("uncovered_reasons", &Assignment::uncovered_reasons,
+                    "Why an uncovered target has no team, by target, e.g. {3: 'nothing in reach'}.")
       .def_readonly("backups", &Assignment::backups, "The resilient algorithms' mrtt.Backup list, by target.")
       .def_readonly("robustness", &Assignment::robustness, "mrtt.Robustness when attacks were given, else None.")
       .def("to_json", &assignment_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")

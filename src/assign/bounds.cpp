@@ -82,8 +82,8 @@ std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const
                   terms, priors, teams.team(static_cast<int>(t)), offset, ws, [&](long long index, const Group& y) {
                     for (std::size_t i = 0; i < Group::size && offset + i < B; ++i) {
                       const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
-                      const double a = y.a[v][lane], b = y.b[v][lane], c = y.c[v][lane];
-                      const double numerator = Score::numerator(a, b, c), denominator = Score::denominator(a, b, c);
+                      const double a = y.a[v][lane], b = y.b[v][lane], c = y.c[v][lane], d = y.d[v][lane];
+                      const double numerator = Score::numerator(a, b, c, d), denominator = Score::denominator(a, b, c, d);
                       TopRows& top = local[offset + i];
                       if (top.would_keep(numerator, denominator))
                         top.offer({numerator / denominator, {static_cast<int>(t), index}});

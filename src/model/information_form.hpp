@@ -12,11 +12,20 @@
 
 namespace mrtt::detail {
 
-/// Symmetric 2×2 information matrix [[a, b], [b, c]].
+/// Symmetric 2×2 information matrix [[a, b], [b, c]] and its determinant d, carried along rather
+/// than computed as a·c − b², which cancels catastrophically when a close sensor's term dominates
+/// (a bearing sensor 0.1 mm from the target adds ~10¹² along one direction only).
 template <class T = double>
 struct Information {
-  T a{}, b{}, c{};
+  T a{}, b{}, c{}, d{};
 };
+
+/// Y + M with det(Y + M) = det Y + tr(adj(Y) M) + det M for 2×2 matrices: the terms are each
+/// accurate (adj(Y) and M are positive semi-definite), so no λ² terms cancel.
+template <class T>
+Information<T> add_information(const Information<T>& y, const Information<T>& m) {
+  return {y.a + m.a, y.b + m.b, y.c + m.c, y.d + (y.c * m.a + y.a * m.c - (y.b + y.b) * m.b) + m.d};
+}
 
 /// Information about a target at offset (dx, dy) from the sensor, |β| its absolute relative
 /// bearing (used only by bearing-dependent noise). With the radial unit vector u = d / r and the
@@ -34,7 +43,8 @@ Information<T> information_form(SensorKind kind, const SensorNoise& noise, T dx,
       (seen ? zero + (measures_range(kind) ? 1.0 : 0.0) : zero) / noise.range.variance(r, absolute_bearing);
   const T tangential = (seen ? zero + (measures_bearing(kind) ? inverse_r2 : zero) : zero) /
                        noise.bearing.variance(r, absolute_bearing);
-  return {radial * xx + tangential * yy, (radial - tangential) * xy, radial * yy + tangential * xx};
+  // u uᵀ and t tᵀ are orthogonal projections: the determinant of their weighted sum is the product.
+  return {radial * xx + tangential * yy, (radial - tangential) * xy, radial * yy + tangential * xx, radial * tangential};
 }
 
 /// A sensor's heading and sensing region in the form the branch-free tests below use.
@@ -82,7 +92,7 @@ Information<T> information_form(SensorKind kind, const SensorNoise& noise, const
       information_form(kind, noise, dx, dy, by_bearing ? absolute_bearing(frame, dx, dy) : T{});
   const auto inside = inside_region(frame, dx, dy);
   const T zero{};
-  return {inside ? y.a : zero, inside ? y.b : zero, inside ? y.c : zero};
+  return {inside ? y.a : zero, inside ? y.b : zero, inside ? y.c : zero, inside ? y.d : zero};
 }
 
 }  // namespace mrtt::detail

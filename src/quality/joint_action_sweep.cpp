@@ -18,7 +18,8 @@ SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(ins
     target_x.push_back(target.mean.x());
     target_y.push_back(target.mean.y());
     const Eigen::Matrix2d L = target.covariance.inverse();
-    priors.push_back({L(0, 0), 0.5 * (L(0, 1) + L(1, 0)), L(1, 1)});
+    const double b = 0.5 * (L(0, 1) + L(1, 0));
+    priors.push_back({L(0, 0), b, L(1, 1), L(0, 0) * L(1, 1) - b * b});
   }
   target_x.resize(target_x.size() + max_lane_count), target_y.resize(target_y.size() + max_lane_count);
   // Whole groups of targets per block, so that only the last block's rows carry padding.
@@ -44,6 +45,7 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
   terms.a.resize(total);
   terms.b.resize(total);
   terms.c.resize(total);
+  terms.d.resize(total);
   const Instance& instance = input.instance;
   const double* x = input.target_x.data() + first_target;
   const double* y = input.target_y.data() + first_target;
@@ -61,14 +63,14 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
           const Pose& pose = input.poses[i][k];
           const SensorFrame frame(pose.theta, region);
           const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
-          double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row;
+          double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row, *d = terms.d.data() + row;
           for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
             const L dx = load_lanes<L>(x + j) - pose.x, dy = load_lanes<L>(y + j) - pose.y;
             const Information<L> term = framed ? information_form(sensor, instance.sensor_noise, frame, dx, dy)
                                                : information_form(sensor, instance.sensor_noise, dx, dy);
-            store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c);
+            store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c), store_lanes(d + j, term.d);
           }
-          for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) a[j] = b[j] = c[j] = 0.0;
+          for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) a[j] = b[j] = c[j] = d[j] = 0.0;
         }
       }
     });

@@ -15,31 +15,31 @@
 namespace mrtt::detail {
 
 // Each metric of P⁺ = Y⁻¹ written as a score numerator / denominator of the information Y
-// (denominator > 0) that is smaller for a better team. Candidates are compared by cross
+// = [[a, b], [b, c]] with determinant d (denominator > 0) that is smaller for a better team. Candidates are compared by cross
 // multiplication, so the inner loop needs no division, logarithm or square root (but for the
 // largest eigenvalue); `posterior_metric` maps a score back to f(P⁺). T is double or Lanes.
 struct TraceScore {
-  template <class T> static T numerator(T a, T, T c) { return a + c; }
-  template <class T> static T denominator(T a, T b, T c) { return a * c - b * b; }
+  template <class T> static T numerator(T a, T, T c, T) { return a + c; }
+  template <class T> static T denominator(T, T, T, T d) { return d; }
   static double posterior_metric(double score) { return score; }
 };
 struct LogdetScore {
-  template <class T> static T numerator(T a, T b, T c) { return -(a * c - b * b); }
-  template <class T> static T denominator(T, T, T) { return T{} + 1.0; }
+  template <class T> static T numerator(T, T, T, T d) { return -d; }
+  template <class T> static T denominator(T, T, T, T) { return T{} + 1.0; }
   static double posterior_metric(double score) { return -std::log(-score); }
 };
 struct MaxEigenvalueScore {  // λmax(Y⁻¹) = 1 / λmin(Y) = λmax(Y) / det(Y)
-  template <class T> static T numerator(T a, T b, T c) {
+  template <class T> static T numerator(T a, T b, T c, T) {
     return 0.5 * (a + c) + square_root(0.25 * (a - c) * (a - c) + b * b);
   }
-  template <class T> static T denominator(T a, T b, T c) { return a * c - b * b; }
+  template <class T> static T denominator(T, T, T, T d) { return d; }
   static double posterior_metric(double score) { return score; }
 };
 
 /// numerator / denominator, for the few places that need the score itself.
 template <class Score>
 double score_of(const Information<>& y) {
-  return Score::numerator(y.a, y.b, y.c) / Score::denominator(y.a, y.b, y.c);
+  return Score::numerator(y.a, y.b, y.c, y.d) / Score::denominator(y.a, y.b, y.c, y.d);
 }
 
 /// Calls f(Score{}) with the score type of `metric`, so inner loops are compiled per metric.
@@ -57,7 +57,7 @@ void with_score(Metric metric, F&& f) {
 /// are contiguous, padded with zero terms to whole lane groups, so the kernels load a lane
 /// group of targets at once. Blocks keep memory bounded.
 struct InformationTerms {
-  std::vector<double> a, b, c;
+  std::vector<double> a, b, c, d;
   std::vector<std::size_t> first_row;  ///< row of (robot, action 0); rows of one robot are consecutive
   std::vector<int> action_count;
   int first_target = 0;
@@ -89,6 +89,7 @@ struct BlockInformation {
   const double* a;
   const double* b;
   const double* c;
+  const double* d;
 };
 
 /// Information of a group of `vectors` × lane-count consecutive targets, one vector per lane
@@ -97,18 +98,22 @@ template <class L, std::size_t vector_count>
 struct GroupInformation {
   using Vector = L;
   static constexpr std::size_t vectors = vector_count, size = vectors * lane_count<L>;  ///< size: targets
-  L a[vectors], b[vectors], c[vectors];
-  GroupInformation operator+(const GroupInformation& o) const {
+  L a[vectors], b[vectors], c[vectors], d[vectors];
+  /// This information plus a measurement's `term`, as `add_information`.
+  GroupInformation operator+(const GroupInformation& term) const {
     GroupInformation sum;
-    for (std::size_t v = 0; v < vectors; ++v)
-      sum.a[v] = a[v] + o.a[v], sum.b[v] = b[v] + o.b[v], sum.c[v] = c[v] + o.c[v];
+    for (std::size_t v = 0; v < vectors; ++v) {
+      const Information<L> y = add_information<L>({a[v], b[v], c[v], d[v]}, {term.a[v], term.b[v], term.c[v], term.d[v]});
+      sum.a[v] = y.a, sum.b[v] = y.b, sum.c[v] = y.c, sum.d[v] = y.d;
+    }
     return sum;
   }
-  static GroupInformation load(const double* a, const double* b, const double* c) {
+  static GroupInformation load(const double* a, const double* b, const double* c, const double* d) {
     GroupInformation group;
     for (std::size_t v = 0; v < vectors; ++v) {
       const std::size_t at = v * lane_count<L>;
       group.a[v] = load_lanes<L>(a + at), group.b[v] = load_lanes<L>(b + at), group.c[v] = load_lanes<L>(c + at);
+      group.d[v] = load_lanes<L>(d + at);
     }
     return group;
   }
@@ -120,10 +125,10 @@ inline constexpr std::size_t max_group_size = 2 * max_lane_count;
 /// Per-thread scratch space of the enumeration.
 struct SearchWorkspace {
   explicit SearchWorkspace(std::size_t team_size)
-      : choice(team_size), count(team_size), stride(team_size), partial(3 * max_group_size * team_size) {}
+      : choice(team_size), count(team_size), stride(team_size), partial(4 * max_group_size * team_size) {}
   std::vector<int> choice, count;
   std::vector<long long> stride;  ///< mixed-radix weight of each member's action in the joint index
-  std::vector<double> partial;    ///< level k: priors plus the terms of members 0..k-1, as a, b, c rows
+  std::vector<double> partial;    ///< level k: priors plus the terms of members 0..k-1, as a, b, c, d rows
 };
 
 /// Calls visit(joint_index, information) for every joint action of `team`, in lexicographic
@@ -138,23 +143,23 @@ void for_each_joint_action(const InformationTerms& terms, const BlockInformation
   const std::size_t n = team.size(), last = n - 1;
   const auto term = [&](std::size_t k, int action) {
     const std::size_t at = terms.row(team[k], action) + offset;
-    return Group::load(terms.a.data() + at, terms.b.data() + at, terms.c.data() + at);
+    return Group::load(terms.a.data() + at, terms.b.data() + at, terms.c.data() + at, terms.d.data() + at);
   };
   const auto level = [&](std::size_t k) {
-    const double* p = ws.partial.data() + 3 * size * k;
-    return Group::load(p, p + size, p + 2 * size);
+    const double* p = ws.partial.data() + 4 * size * k;
+    return Group::load(p, p + size, p + 2 * size, p + 3 * size);
   };
   const auto set_level = [&](std::size_t k, const Group& sum) {
-    double* p = ws.partial.data() + 3 * size * k;
+    double* p = ws.partial.data() + 4 * size * k;
     std::memcpy(p, sum.a, sizeof sum.a), std::memcpy(p + size, sum.b, sizeof sum.b);
-    std::memcpy(p + 2 * size, sum.c, sizeof sum.c);
+    std::memcpy(p + 2 * size, sum.c, sizeof sum.c), std::memcpy(p + 3 * size, sum.d, sizeof sum.d);
   };
   for (std::size_t k = n; k-- > 0;) {
     ws.count[k] = terms.action_count[static_cast<std::size_t>(team[k])];
     ws.stride[k] = k == last ? 1 : ws.stride[k + 1] * ws.count[k + 1];
     ws.choice[k] = 0;
   }
-  set_level(0, Group::load(priors.a + offset, priors.b + offset, priors.c + offset));
+  set_level(0, Group::load(priors.a + offset, priors.b + offset, priors.c + offset, priors.d + offset));
   const auto add_member = [&](std::size_t k) { set_level(k + 1, level(k) + term(k, ws.choice[k])); };
   for (std::size_t k = 0; k < last; ++k) add_member(k);
   while (true) {
@@ -193,17 +198,18 @@ void sweep_teams_and_targets(const SweepInput& input, std::span<const int> membe
   const int M = static_cast<int>(input.priors.size());
   const std::size_t teams = members.size() / static_cast<std::size_t>(team_size);
   InformationTerms terms;
-  std::vector<double> prior_a, prior_b, prior_c;
+  std::vector<double> prior_a, prior_b, prior_c, prior_d;
   for (int first = 0; first < M; first += input.targets_per_block) {
     const int last = std::min(M, first + input.targets_per_block);
     compute_information_terms(input, first, last - first, threads, terms);
-    prior_a.clear(), prior_b.clear(), prior_c.clear();
+    prior_a.clear(), prior_b.clear(), prior_c.clear(), prior_d.clear();
     for (int j = first; j < last; ++j) {
       const Information<>& p = input.priors[static_cast<std::size_t>(j)];
-      prior_a.push_back(p.a), prior_b.push_back(p.b), prior_c.push_back(p.c);
+      prior_a.push_back(p.a), prior_b.push_back(p.b), prior_c.push_back(p.c), prior_d.push_back(p.d);
     }
     prior_a.resize(terms.stride, 1.0), prior_b.resize(terms.stride, 0.0), prior_c.resize(terms.stride, 1.0);
-    const BlockInformation priors{prior_a.data(), prior_b.data(), prior_c.data()};
+    prior_d.resize(terms.stride, 1.0);
+    const BlockInformation priors{prior_a.data(), prior_b.data(), prior_c.data(), prior_d.data()};
     parallel_for(teams, threads, 64, [&](std::size_t begin, std::size_t end) {
       SearchWorkspace ws(static_cast<std::size_t>(team_size));
       body(begin, end, first, last, terms, priors, ws);

@@ -45,8 +45,8 @@ void fill_table(const detail::SweepInput& input, QualityTable& table, int thread
               L candidate{};
               detail::for_each_joint_action<Group>(terms, priors, team, offset, ws, [&](long long, const Group& y) {
                 for (std::size_t v = 0; v < vectors; ++v) {
-                  const L numerator = Score::numerator(y.a[v], y.b[v], y.c[v]);
-                  const L denominator = Score::denominator(y.a[v], y.b[v], y.c[v]);
+                  const L numerator = Score::numerator(y.a[v], y.b[v], y.c[v], y.d[v]);
+                  const L denominator = Score::denominator(y.a[v], y.b[v], y.c[v], y.d[v]);
                   const auto better = numerator * best_denominator[v] < best_numerator[v] * denominator;
                   best_numerator[v] = better ? numerator : best_numerator[v];
                   best_denominator[v] = better ? denominator : best_denominator[v];

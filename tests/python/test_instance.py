@@ -116,3 +116,25 @@ def test_random_instance_draws_the_requested_step():
     assert max(robot["pose"][0] for robot in d["robots"]) > 10.0
     assert d == mrtt.random_instance(8, 3, 2, sensor=["bearing"], seed=4, world=50.0).to_dict()
     assert d != mrtt.random_instance(8, 3, 2, sensor=["bearing"], seed=5, world=50.0).to_dict()
+
+
+def test_sensing_limits_per_robot_and_shared_round_trip_and_name_bad_fields():
+    step = dict(STEP, sensing={"max_range": 6.0, "fov": None}, unicycle="turn_then_move")
+    step["robots"] = [dict(STEP["robots"][0], fov=1.5), dict(STEP["robots"][1], max_range=None)]
+    instance = mrtt.Instance(step)
+    assert instance.sensing_regions == [(6.0, 1.5), (float("inf"), 2 * np.pi)]
+    assert instance.unicycle == "turn_then_move"
+    assert mrtt.Instance(instance.to_dict()).to_dict() == instance.to_dict()
+    with pytest.raises(ValueError, match=r"robots\[1\]\.fov: must be > 0"):
+        mrtt.Instance(dict(STEP, robots=[STEP["robots"][0], dict(STEP["robots"][1], fov=-1)]))
+    with pytest.raises(ValueError, match=r"sensing\.max_range: must be > 0"):
+        mrtt.Instance(dict(STEP, sensing={"max_range": 0}))
+
+
+def test_a_target_out_of_reach_is_uncovered_with_the_reason():
+    step = dict(STEP, sensing={"max_range": 3.0})
+    step["targets"] = STEP["targets"] + [{"mean": [40.0, 40.0], "covariance": [[1.0, 0.0], [0.0, 1.0]]}]
+    result = mrtt.solve(step)
+    assert result.uncovered_targets == [1]
+    assert result.uncovered_reasons == {1: "nothing in reach"}
+    assert result.to_dict()["uncovered_reasons"] == {"1": "nothing in reach"}
