@@ -25,6 +25,7 @@ pybind11_add_module(mrtt_python MODULE
   src/quality_table.cpp
   src/simulate.cpp
   src/compare.cpp
+  src/decentralized.cpp
   src/resilient.cpp)
 # The extension is linked into a shared object, so a static libmrtt must be position independent.
 get_target_property(mrtt_type mrtt_core TYPE)

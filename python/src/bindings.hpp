@@ -12,6 +12,7 @@ void bind_solve(py::module_& m);
 void bind_quality_table(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_compare(py::module_& m);
+void bind_decentralized(py::module_& m);
 void bind_resilient(py::module_& m);
 
 }  // namespace mrtt::python

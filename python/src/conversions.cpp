@@ -1,6 +1,7 @@
 #include "conversions.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
@@ -48,18 +49,32 @@ std::optional<std::string> as_path(py::handle object) {
   return std::nullopt;
 }
 
-Instance to_instance(py::handle source) {
-  if (py::isinstance<Instance>(source)) return source.cast<Instance>();
-  if (py::isinstance<py::dict>(source)) return parse_instance_json(dump_json(source));
+Instance to_instance(py::handle source) { return to_instance_file(source).instance; }
+
+InstanceFile to_instance_file(py::handle source) {
+  if (py::isinstance<Instance>(source)) return {source.cast<Instance>(), std::nullopt};
+  if (py::isinstance<py::dict>(source)) return parse_instance_file(dump_json(source));
   if (py::isinstance<py::str>(source)) {
     const std::string text = source.cast<std::string>();
     // JSON text is an object; anything else names a file.
     if (const auto first = text.find_first_not_of(" \t\r\n"); first != std::string::npos && text[first] == '{')
-      return parse_instance_json(text);
+      return parse_instance_file(text);
   }
-  if (const auto path = as_path(source)) return read_instance_json(*path);
+  if (const auto path = as_path(source)) return read_instance_file(*path);
   throw py::type_error(std::string("expected an mrtt.Instance, a dict, JSON text or a path, got ") +
                        py::str(py::type::handle_of(source)).cast<std::string>());
+}
+
+Communication to_communication(py::handle communication, const InstanceFile& step) {
+  if (communication.is_none()) return step.communication.value_or(Communication{});
+  if (!py::isinstance<py::dict>(communication))
+    throw py::type_error("communication: expected a dict of the instance JSON's \"communication\" fields, or None");
+  py::dict fields = py::reinterpret_borrow<py::dict>(communication).attr("copy")();
+  // JSON spells the unlimited range null; Python users write math.inf too.
+  if (fields.contains("comm_range") && PyFloat_Check(fields["comm_range"].ptr()) &&
+      PyFloat_AsDouble(fields["comm_range"].ptr()) == std::numeric_limits<double>::infinity())
+    fields["comm_range"] = py::none();
+  return parse_communication_json(dump_json(fields), static_cast<int>(step.instance.robots.size()));
 }
 
 Algorithm to_algorithm(const std::string& name, const std::string& where) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtt/format/instance_json.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/model/sensor.hpp"
@@ -28,6 +29,13 @@ std::optional<std::string> as_path(py::handle object);
 
 /// An mrtt.Instance itself, or what mrtt.Instance(source) builds from a dict, JSON text or a path.
 Instance to_instance(py::handle source);
+
+/// to_instance, with the "communication" object of a dict, JSON text or file that has one.
+InstanceFile to_instance_file(py::handle source);
+
+/// communication=: None (the instance's own, or the defaults) or a dict of the instance JSON's
+/// "communication" fields, checked as that object is; errors name `communication.<field>`.
+Communication to_communication(py::handle communication, const InstanceFile& step);
 
 /// "greedy", "optimal", ... (the CLI's spellings); InvalidInput naming `where` otherwise.
 Algorithm to_algorithm(const std::string& name, const std::string& where);

@@ -37,7 +37,8 @@ ValueError names the offending field, e.g. ``targets[0].covariance: not positive
           "Each robot's (max_range, fov): its own limits or the shared \"sensing\" ones; inf and 2π: unlimited.")
       .def_property_readonly("unicycle", [](const Instance& i) { return std::string(to_string(i.unicycle)); },
                              "The unicycle's order of motions: move_then_turn (the paper) or turn_then_move.")
-      .def("to_json", [](const Instance& i) { return instance_to_json(i); }, "The instance as JSON text, every field explicit.")
+      .def("to_json", [](const Instance& i) { return instance_to_json(i); },
+           "The instance as JSON text, every field explicit.")
       .def("to_dict", [](const Instance& i) { return load_json(instance_to_json(i)); },
            "The instance as a dict, every field explicit; Instance(d) reads it back.")
       .def("__repr__", [](const Instance& i) {

@@ -97,5 +97,6 @@ PYBIND11_MODULE(_mrtt, m) {
   mrtt::python::bind_quality_table(m);
   mrtt::python::bind_simulate(m);
   mrtt::python::bind_compare(m);
+  mrtt::python::bind_decentralized(m);
   mrtt::python::bind_resilient(m);
 }

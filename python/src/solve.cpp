@@ -34,6 +34,7 @@ void bind_solve(py::module_& m) {
       .def_readonly("uncovered_targets", &Assignment::uncovered_targets)
       .def_readonly("uncovered_reasons", &Assignment::uncovered_reasons,
                     "Why an uncovered target has no team, by target, e.g. {3: 'nothing in reach'}.")
+      .def_readonly("network", &Assignment::network, "The decentralized algorithms' mrtt.NetworkReport, else None.")
       .def_readonly("backups", &Assignment::backups, "The resilient algorithms' mrtt.Backup list, by target.")
       .def_readonly("robustness", &Assignment::robustness, "mrtt.Robustness when attacks were given, else None.")
       .def("to_json", &assignment_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")
@@ -46,31 +47,37 @@ void bind_solve(py::module_& m) {
   m.def(
       "solve",
       [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
-         double max_combinations, std::uint64_t seed, py::handle max_memory,
+         double max_combinations, std::uint64_t seed, py::handle max_memory, py::handle communication,
          std::optional<int> attacks, double max_evaluations) {
-        const Instance step = to_instance(instance);
+        const InstanceFile step = to_instance_file(instance);
         const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
                                    .threads = checked_threads(threads),
                                    .time_limit_seconds = checked_time_limit(time_limit),
                                    .max_combinations = max_combinations,
                                    .seed = seed,
                                    .max_memory_bytes = to_max_memory(max_memory),
+                                   .communication = to_communication(communication, step),
                                    .attacks = attacks,
                                    .max_evaluations = max_evaluations};
         const py::gil_scoped_release release;
-        return solve(step, options);
+        return solve(step.instance, options);
       },
       "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
-      "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(),
+      "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(), "communication"_a = py::none(),
       "attacks"_a = py::none(), "max_evaluations"_a = 1e7, R"doc(
 Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
 
 ``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
-"greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random". ``threads``
-parallelises the quality table (results do not depend on it); ``time_limit`` (seconds, > 0;
-None: until proven) bounds the optimal MILP for team_size ≥ 2; ``max_combinations`` caps
+"greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random", "gather",
+"distributed-greedy", "auction". ``threads`` parallelises the quality table (results do not
+depend on it); ``time_limit`` (seconds, > 0; None: until proven) bounds the optimal MILP for
+team_size ≥ 2; ``max_combinations`` caps
 exhaustive; ``seed`` is random's; ``max_memory`` (bytes or a size such as "4G"; None: half the
 physical memory) caps the quality table. Above a limit it raises mrtt.LimitExceeded.
+``communication`` is the radio of "gather", "distributed-greedy" and "auction": a dict of the
+instance JSON's "communication" fields (comm_range, drop_probability, hops, max_rounds, links,
+seed; comm_range None or math.inf: all robots hear each other); None takes the instance's own
+object, or the defaults. Their results carry ``network``, an mrtt.NetworkReport.
 ``attacks`` (α ≥ 0) is what "resilient-greedy", "backup-greedy", "robust-local-search" and
 "robust-optimal" plan for; with it every feasible result carries ``robustness``, an
 mrtt.Robustness. ``max_evaluations`` caps robust-optimal.
