@@ -23,7 +23,7 @@ SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(ins
   }
   target_x.resize(target_x.size() + max_lane_count), target_y.resize(target_y.size() + max_lane_count);
   // Whole groups of targets per block, so that only the last block's rows carry padding.
-  const std::size_t per_target = std::max<std::size_t>(1, actions * 3 * sizeof(double));
+  const std::size_t per_target = std::max<std::size_t>(1, actions * 4 * sizeof(double));  // a, b, c, d
   const std::size_t fit = (std::size_t{4} << 20) / per_target / max_group_size * max_group_size;
   targets_per_block = static_cast<int>(std::max<std::size_t>(1, std::min(priors.size(), std::max(fit, max_group_size))));
 }
@@ -64,12 +64,18 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
           const SensorFrame frame(pose.theta, region);
           const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
           double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row, *d = terms.d.data() + row;
-          for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
-            const L dx = load_lanes<L>(x + j) - pose.x, dy = load_lanes<L>(y + j) - pose.y;
-            const Information<L> term = framed ? information_form(sensor, instance.sensor_noise, frame, dx, dy)
-                                               : information_form(sensor, instance.sensor_noise, dx, dy);
-            store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c), store_lanes(d + j, term.d);
-          }
+          // The branch stays out of the loop: a select there would pay for the region test and
+          // the bearings of every unlimited sensor too.
+          const auto fill = [&](auto information) {
+            for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
+              const Information<L> term = information(load_lanes<L>(x + j) - pose.x, load_lanes<L>(y + j) - pose.y);
+              store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c), store_lanes(d + j, term.d);
+            }
+          };
+          if (framed)
+            fill([&](L dx, L dy) { return information_form(sensor, instance.sensor_noise, frame, dx, dy); });
+          else
+            fill([&](L dx, L dy) { return information_form(sensor, instance.sensor_noise, dx, dy); });
           for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) a[j] = b[j] = c[j] = d[j] = 0.0;
         }
       }
