@@ -1,6 +1,7 @@
 #include "markers.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -62,11 +63,25 @@ std::vector<geometry_msgs::Point> ellipse(const Estimate& estimate) {
   return points;
 }
 
+/// A sensing region as a fan of triangles about the robot: a disc, or the wedge of its field of
+/// view; an unlimited range reaches `unlimited_reach`.
+std::vector<geometry_msgs::Point> region_fan(const Pose& pose, const SensingRegion& region, double unlimited_reach) {
+  const double reach = std::isfinite(region.max_range) ? region.max_range : unlimited_reach;
+  const int pieces = std::max(2, static_cast<int>(std::ceil(ellipse_points * region.fov / (2.0 * std::numbers::pi))));
+  const auto rim = [&](int k) {
+    const double a = pose.theta - region.fov / 2 + region.fov * k / pieces;
+    return point(pose.x + reach * std::cos(a), pose.y + reach * std::sin(a));
+  };
+  std::vector<geometry_msgs::Point> triangles;
+  for (int k = 0; k < pieces; ++k) triangles.insert(triangles.end(), {point(pose.x, pose.y), rim(k), rim(k + 1)});
+  return triangles;
+}
+
 }  // namespace
 
-visualization_msgs::MarkerArray plan_markers(const online::Plan& plan, const online::RobotRoster& roster,
-                                             const std::vector<Estimate>& estimates, const ros::Time& stamp,
-                                             const std::string& frame_id) {
+visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::Plan& plan,
+                                             const online::RobotRoster& roster, const std::vector<Estimate>& estimates,
+                                             const ros::Time& stamp, const std::string& frame_id) {
   using visualization_msgs::Marker;
   visualization_msgs::MarkerArray array;
 
@@ -87,6 +102,15 @@ visualization_msgs::MarkerArray plan_markers(const online::Plan& plan, const onl
     m.color = roster.up(i, plan.time) ? (target >= 0 ? target_color(target) : color(0.5F, 0.5F, 0.5F))
                                       : color(0.2F, 0.2F, 0.2F, 0.3F);
     array.markers.push_back(m);
+
+    const SensingRegion region = sensing_region(scenario, i);
+    if (region.unlimited() || !roster.up(i, plan.time)) continue;  // a robot down senses nothing
+    Marker fan = marker("sensing", i, Marker::TRIANGLE_LIST, stamp, frame_id);
+    fan.points = region_fan(*pose, region, std::hypot(scenario.world_width, scenario.world_height));
+    fan.scale.x = fan.scale.y = fan.scale.z = 1.0;
+    fan.color = m.color;
+    fan.color.a = 0.12F;
+    array.markers.push_back(fan);
   }
 
   for (std::size_t j = 0; j < estimates.size(); ++j) {

@@ -10,7 +10,19 @@ Scenario load_scenario_parameter(const ros::NodeHandle& private_nh) {
   std::string scenario;
   if (!private_nh.getParam("scenario", scenario))
     throw InvalidInput(private_nh.resolveName("scenario"), "not set (a scenario file or a shipped name)");
-  return resolve_scenario(scenario);
+  Scenario resolved = resolve_scenario(scenario);
+  SensingRegion& shared = resolved.sensing;
+  const auto limit = [&](const char* name, double& field) {
+    if (!private_nh.getParam(name, field)) return;
+    try {
+      validate_sensing(shared, "sensing");
+    } catch (const InvalidInput& error) {
+      throw InvalidInput(private_nh.resolveName(name), error.problem());
+    }
+  };
+  limit("max_range", shared.max_range);
+  limit("fov", shared.fov);
+  return resolved;
 }
 
 std::vector<std::string> robot_names_parameter(const ros::NodeHandle& private_nh, std::size_t count) {

@@ -12,8 +12,10 @@
 namespace mrtt::ros_io {
 
 /// ~scenario, as resolve_scenario reads it: a scenario file, or when there is no such file the
-/// name of a shipped one ("paper-limited"). Throws InvalidInput when it is missing or invalid,
-/// IoError when the file cannot be read.
+/// name of a shipped one ("paper-limited"); ~max_range and ~fov, when set, replace its shared
+/// sensing limits (DESIGN.md §7; robots with their own keep them), so that the world and the
+/// planner see alike. Throws InvalidInput when the scenario is missing or invalid or a limit is
+/// out of range (naming the parameter), IoError when the file cannot be read.
 Scenario load_scenario_parameter(const ros::NodeHandle& private_nh);
 
 /// ~robots: one name per scenario robot (the topic namespace /<name>/...); default robot0, robot1, ...

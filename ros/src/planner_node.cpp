@@ -109,7 +109,7 @@ class PlannerNode {
       const std::vector<Estimate> estimates = planner_.targets()->predicted(now.toSec());
       estimates_.publish(to_message(estimates, now, frame_id_));
       assignment_.publish(to_message(plan, names_, now));
-      markers_.publish(plan_markers(plan, planner_.roster(), estimates, now, frame_id_));
+      markers_.publish(plan_markers(scenario(), plan, planner_.roster(), estimates, now, frame_id_));
     } catch (const std::exception& error) {
       ROS_ERROR_THROTTLE(5.0, "mrtt_planner: planning failed, robots not commanded this step: %s", error.what());
     }

@@ -162,6 +162,7 @@ TEST(PlannerAndWorld, PlanAndTrackAsTheSimulatorDoes) {
   expect_same_as_simulator("paper-limited");
   expect_same_as_simulator("failures");
   expect_same_as_simulator("mixed-sensors");
+  expect_same_as_simulator("cameras");  // sensing limits: measured only inside the regions
 }
 
 }  // namespace
