@@ -123,14 +123,17 @@ ordered_json replay_data(const SimulationResult& result) {
   return data;
 }
 
-/// The page's script. Its sensing-region layer (replay_regions.js: the regions, their legend
-/// entry) goes in only when some robot has a limit, so pages of unlimited runs stay as they were.
+/// The page's script. Its sensing-region layer (replay_regions.js, the call that draws it in
+/// every frame and its legend entry) fills the holes of replay.js only when some robot has a
+/// limit; otherwise they close up, and pages of unlimited runs stay as they were, byte for byte.
 std::string replay_script(const Scenario& scenario) {
   const bool regions = any_sensing_limit(scenario);
   return fill(asset("replay.js"),
               {{"regions", regions ? asset("replay_regions.js") : ""},
                {"regions_draw", regions ? "  drawRegions(ctx, s);\n" : ""},
-               {"regions_legend", regions ? "  entry((cx, cy) => region(ctx, cx - 10, cy + 6, Math.PI / 4, 20, 1.2), 'sensing region');\n" : ""}});
+               {"regions_legend", regions ? "  entry((cx, cy) => region(ctx, cx - 10, cy + 6, Math.PI / 4, 20, 1.2), "
+                                            "'sensing region');\n"
+                                          : ""}});
 }
 
 }  // namespace
