@@ -75,6 +75,35 @@ targets: [{motion: random_walk, position: [1, 1]}]
   EXPECT_EQ(c.seed, 8u);
 }
 
+TEST(Scenario, SensingLimitsAreSharedPerTeamOrPerRobotAndReadBack) {
+  const Scenario listed = parse_scenario(R"(
+sensing: {max_range: 6, fov: 1.5}
+unicycle: turn_then_move
+robots:
+  - {pose: [0, 0, 0]}
+  - {pose: [1, 0, 0], max_range: ~, fov: 0.5}
+targets: [{motion: random_walk, position: [5, 5]}]
+)", "limits.yaml");
+  EXPECT_EQ(listed.sensing.max_range, 6.0);
+  EXPECT_EQ(listed.unicycle, UnicycleOrder::turn_then_move);
+  EXPECT_EQ(sensing_region(listed, 0).fov, 1.5) << "the shared limits";
+  EXPECT_TRUE(std::isinf(sensing_region(listed, 1).max_range)) << "null: unlimited, whatever is shared";
+  EXPECT_EQ(sensing_region(listed, 1).fov, 0.5);
+  EXPECT_EQ(to_json(parse_scenario(to_json(listed), "resolved.json")), to_json(listed));
+
+  const Scenario team =
+      parse_scenario("robots: {count: 3, max_range: 4}\ntargets: [{motion: random_walk, position: [5, 5]}]\n", "t.yaml");
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(sensing_region(team, i).max_range, 4.0) << i;
+  EXPECT_TRUE(any_sensing_limit(team));
+
+  const Scenario unlimited = parse_scenario("robots: {count: 2}\ntargets: [{motion: random_walk, position: [5, 5]}]\n", "u.yaml");
+  EXPECT_FALSE(any_sensing_limit(unlimited));
+  const std::string json = to_json(unlimited);
+  EXPECT_EQ(json.find("sensing"), std::string::npos) << "defaults are not written: runs document as before";
+  EXPECT_EQ(json.find("unicycle"), std::string::npos);
+  EXPECT_EQ(json.find("max_range"), std::string::npos);
+}
+
 TEST(Scenario, OverridesReplaceFileValues) {
   const Scenario s = parse_scenario(kMinimal, "t.yaml", {.seed = 3, .steps = 12, .algorithm = Algorithm::random});
   EXPECT_EQ(s.seed, 3u);
