@@ -309,6 +309,23 @@ TEST_F(Cli, CompareShardsAndMerge) {
   EXPECT_EQ(mrtt("compare-merge " + (dir_ / "s0").string() + " --out " + (dir_ / "m2").string()).exit_code, 2);
 }
 
+TEST_F(Cli, CompareSweepsTheFailures) {
+  const std::string base = "compare --preset resilient-small --trials 1 --targets 1 --algorithms greedy,backup-greedy ";
+  const CommandResult run = mrtt(base + "--attacks 0,2 --out " + (dir_ / "attacks").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string csv = test::slurp(dir_ / "attacks" / "results.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "targets,trial,algorithm,value,seconds,status,attacks,robust_value,attack_exact,attack,note");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "each algorithm once per α:\n" << csv;
+  const std::string summary = test::slurp(dir_ / "attacks" / "summary.md");
+  EXPECT_NE(summary.find("N = 2·M + 2 robots"), std::string::npos) << "the preset's spare robots:\n" << summary;
+  EXPECT_NE(summary.find("| 2 | backup-greedy |"), std::string::npos) << summary;
+  for (const std::string bad : {"--attacks -1", "--attacks 1,x", "--attacks ,", "--spare-robots -1"}) {
+    const CommandResult r = mrtt(base + bad + " --out " + (dir_ / "bad").string());
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_FALSE(r.err.empty()) << bad;
+  }
+}
+
 TEST_F(Cli, MaxMemoryRefusesBeforeAllocatingAndGivesTheEstimate) {
   const fs::path instance = dir_ / "big.json";
   ASSERT_EQ(mrtt("random-instance --robots 40 --targets 10 --team-size 3 -o " + instance.string()).exit_code, 0);

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "mrtt/error.hpp"
+#include "mrtt/resilient/robust_value.hpp"
 
 namespace mrtt {
 namespace {
@@ -228,6 +229,83 @@ TEST(Compare, DecentralizedPresetsSweepTheRadio) {
     EXPECT_EQ(std::count_if(paper.algorithms.begin(), paper.algorithms.end(), is_decentralized), 0) << name;
     EXPECT_EQ(radio_settings(paper).size(), 1u);
   }
+}
+
+/// resilient-small with two trials per M.
+CompareOptions attack_options() {
+  CompareOptions o = *compare_preset("resilient-small");
+  o.trials = 2;
+  return o;
+}
+
+TEST(Compare, ResilientPresetsSweepTheFailures) {
+  const CompareOptions small = *compare_preset("resilient-small"), large = *compare_preset("resilient-large");
+  for (const CompareOptions* o : {&small, &large}) {
+    EXPECT_NO_THROW(validate(*o));
+    EXPECT_EQ(o->attacks, (std::vector<int>{1, 2, 3}));
+    EXPECT_EQ(o->team_size, 2);
+    EXPECT_EQ(o->spare_robots, 2) << "N = 2M + 2";
+    EXPECT_EQ(o->algorithms.front(), Algorithm::greedy);
+  }
+  EXPECT_EQ(small.target_counts, (std::vector<int>{1, 2}));
+  EXPECT_NE(std::find(small.algorithms.begin(), small.algorithms.end(), Algorithm::robust_optimal), small.algorithms.end());
+  EXPECT_EQ(large.team_size * large.target_counts.back() + large.spare_robots, 100);
+  EXPECT_EQ(static_cast<int>(comparison_instance(small, 2, 0).robots.size()), 6);
+  for (const std::string& name : compare_preset_names())
+    if (!name.starts_with("resilient-")) {
+      EXPECT_TRUE(compare_preset(name)->attacks.empty()) << name;
+      EXPECT_EQ(compare_preset(name)->spare_robots, 0) << name;
+    }
+}
+
+TEST(Compare, EveryAlgorithmRunsOncePerAlphaAndReportsItsWorstCase) {
+  const CompareOptions o = attack_options();
+  ASSERT_EQ(comparison_rows_per_trial(o), o.algorithms.size() * o.attacks.size());
+  const std::vector<ComparisonRow> rows = run_comparison(o);
+  ASSERT_EQ(rows.size(), o.target_counts.size() * o.trials * comparison_rows_per_trial(o));
+  std::map<std::tuple<int, int, int>, double> optimum;  // (M, trial, α) → robust optimum
+  for (const ComparisonRow& r : rows)
+    if (r.algorithm == Algorithm::robust_optimal) optimum[{r.targets, r.trial, *r.attacks}] = r.robustness->robust_value;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const ComparisonRow& r = rows[k];
+    ASSERT_EQ(r.status, "ok") << r.note;
+    ASSERT_TRUE(r.attacks && r.robustness);
+    EXPECT_EQ(*r.attacks, o.attacks[k % o.attacks.size()]) << "each algorithm's rows in the order of α";
+    EXPECT_EQ(r.robustness->attacks, *r.attacks);
+    EXPECT_TRUE(r.robustness->attack_exact) << "N <= 6: every removal set is tried";
+    EXPECT_NEAR(r.robustness->value_no_failure, r.value, 1e-12 * std::max(1.0, r.value)) << "backups included in both";
+    EXPECT_LE(r.robustness->robust_value, r.value + 1e-12);
+    EXPECT_GE(optimum.at({r.targets, r.trial, *r.attacks}), r.robustness->robust_value - 1e-9)
+        << to_string(r.algorithm) << " above the robust optimum";
+  }
+  // Greedy's plan does not depend on α; its worst case is robust_value's on that plan.
+  for (const ComparisonRow& r : rows)
+    if (r.algorithm == Algorithm::greedy) {
+      const Instance instance = comparison_instance(o, r.targets, r.trial);
+      const Assignment plan = solve(instance);
+      EXPECT_EQ(r.value, plan.value);
+      EXPECT_EQ(r.robustness->robust_value, robust_value(instance, plan, *r.attacks).value);
+    }
+  EXPECT_TRUE(summarize(rows).statistics.empty()) << "the rows of each α are the report's, not the summary's";
+  CompareOptions threads = o;
+  threads.threads = 2;
+  threads.target_counts = {1};
+  const std::vector<ComparisonRow> first(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(o.trials * comparison_rows_per_trial(o)));
+  EXPECT_EQ(results_of(run_comparison(threads)), results_of(first));
+}
+
+TEST(Compare, BadFailureOptionsNameTheirField) {
+  CompareOptions o = attack_options();
+  o.attacks = {1, -1};
+  EXPECT_THROW(
+      try { validate(o); } catch (const InvalidInput& e) {
+        EXPECT_EQ(e.where(), "attacks");
+        throw;
+      },
+      InvalidInput);
+  o = attack_options();
+  o.spare_robots = -1;
+  EXPECT_THROW(validate(o), InvalidInput);
 }
 
 }  // namespace

@@ -65,6 +65,48 @@ TEST(ComparisonReport, MergedShardsReportLikeASingleRun) {
   EXPECT_EQ(value_tables, comparison_summary_markdown(single).substr(0, value_tables.size()));
 }
 
+/// greedy and robust-optimal at M = 1, two trials, α = 1 and 2 (robust values by hand).
+StoredComparison attack_comparison() {
+  StoredComparison c;
+  c.options.team_size = 2;
+  c.options.target_counts = {1};
+  c.options.trials = 2;
+  c.options.spare_robots = 2;
+  c.options.attacks = {1, 2};
+  c.options.algorithms = {Algorithm::greedy, Algorithm::robust_optimal};
+  const auto row = [](int trial, Algorithm a, int alpha, double value, double robust) {
+    ComparisonRow r{1, trial, a, value, 0.5, "ok", ""};
+    r.attacks = alpha;
+    r.robustness = Robustness{.attacks = alpha, .robust_value = robust, .attack_exact = true, .value_no_failure = value};
+    return r;
+  };
+  c.rows = {row(0, Algorithm::greedy, 1, 4.0, 1.0), row(0, Algorithm::greedy, 2, 4.0, 0.0),
+            row(0, Algorithm::robust_optimal, 1, 3.0, 2.0), row(0, Algorithm::robust_optimal, 2, 3.0, 1.0),
+            row(1, Algorithm::greedy, 1, 2.0, 1.0), row(1, Algorithm::greedy, 2, 2.0, 0.0),
+            row(1, Algorithm::robust_optimal, 1, 2.0, 2.0), row(1, Algorithm::robust_optimal, 2, 2.0, 1.0)};
+  return c;
+}
+
+TEST(ComparisonReport, FailureSweepsReportTheWorstCasePerAlpha) {
+  const StoredComparison c = attack_comparison();
+  const std::string md = comparison_summary_markdown(c);
+  EXPECT_NE(md.find("N = 2·M + 2 robots"), std::string::npos) << md;
+  // mean ± std of the robust value, mean value with no failure, exact share, Σ / Σ greedy's, Σ / Σ robust-optimal's
+  EXPECT_NE(md.find("| 1 | greedy | 1.0000 ± 0.0000 | 3.0000 | 100 % | 1.0000 | 0.5000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | robust-optimal | 2.0000 ± 0.0000 | 2.5000 | 100 % | 2.0000 | 1.0000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2 | greedy | 0.0000 ± 0.0000 | 3.0000 | 100 % | – | 0.0000 |"), std::string::npos)
+      << "no ratio to a reference that is 0:\n" << md;
+  EXPECT_EQ(md.find("## Ratios"), std::string::npos) << "the values of different α are not mixed:\n" << md;
+  EXPECT_EQ(comparison_report_files(c.options), (std::vector<std::string>{"results.csv", "summary.md", "comparison.svg", "comparison.json"}));
+  const fs::path dir = fs::temp_directory_path() / "mrtt-comparison-report-attacks";
+  fs::remove_all(dir);
+  write_comparison(dir, c, false);
+  const std::string svg = test::slurp(dir / "comparison.svg");
+  EXPECT_NE(svg.find("failures α"), std::string::npos) << "the worst case against α";
+  EXPECT_NE(svg.find("robust-optimal, no failure"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(ComparisonReport, WritesTheFourFilesOrNone) {
   const fs::path dir = fs::temp_directory_path() / "mrtt-comparison-report";
   fs::remove_all(dir);

@@ -42,6 +42,18 @@ class ComparisonStore : public ::testing::Test {
     return path;
   }
 
+  /// results.csv of `o` run as two shards, each stored and read back, then merged.
+  std::string merged_halves_csv(const CompareOptions& o) const {
+    std::vector<StoredComparison> shards;
+    for (int k = 0; k < 2; ++k) {
+      CompareOptions part = o;
+      part.shard = {k, 2};
+      write_comparison_store(dir_ / std::to_string(k), {part, run_comparison(part)}, false);
+      shards.push_back(read_comparison(dir_ / std::to_string(k)));
+    }
+    return comparison_results_csv(merge_comparisons(shards).rows);
+  }
+
   fs::path dir_;
   CompareOptions options_;
 };
@@ -96,14 +108,7 @@ TEST_F(ComparisonStore, RadioColumnsAndOptionsRoundTripAndShardsMerge) {
   EXPECT_EQ(read.options.hop_limits, o.hop_limits);
   EXPECT_EQ(read.options.max_robots, o.max_robots);
 
-  std::vector<StoredComparison> shards;
-  for (int k = 0; k < 2; ++k) {
-    CompareOptions part = o;
-    part.shard = {k, 2};
-    write_comparison_store(dir_ / std::to_string(k), {part, run_comparison(part)}, false);
-    shards.push_back(read_comparison(dir_ / std::to_string(k)));
-  }
-  EXPECT_EQ(comparison_results_csv(merge_comparisons(shards).rows).size(), csv.size());
+  EXPECT_EQ(merged_halves_csv(o).size(), csv.size());
 
   // A row whose radio setting is not the one expected there is refused.
   std::string edited = csv;
@@ -118,8 +123,43 @@ TEST_F(ComparisonStore, WithoutDecentralizedAlgorithmsTheFilesAreAsBefore) {
   const std::vector<ComparisonRow> rows = run_comparison(options_);
   EXPECT_EQ(comparison_results_csv(rows).substr(0, 49), "targets,trial,algorithm,value,seconds,status,note");
   const std::string json = comparison_options_json(options_);
-  for (const char* key : {"comm_ranges", "drop_probabilities", "hop_limits", "max_robots"})
+  for (const char* key : {"comm_ranges", "drop_probabilities", "hop_limits", "max_robots", "spare_robots", "attacks"})
     EXPECT_EQ(json.find(key), std::string::npos) << key;
+}
+
+TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
+  CompareOptions o = *compare_preset("resilient-small");
+  o.trials = 2;
+  o.algorithms = {Algorithm::greedy, Algorithm::resilient_greedy};
+  o.attacks = {0, 2};
+  const std::vector<ComparisonRow> rows = run_comparison(o);
+  write_comparison_store(dir_ / "single", {o, rows}, false);
+  const std::string csv = test::slurp(dir_ / "single" / "results.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "targets,trial,algorithm,value,seconds,status,attacks,robust_value,attack_exact,attack,note");
+  const StoredComparison read = read_comparison(dir_ / "single");
+  EXPECT_EQ(comparison_results_csv(read.rows), csv) << "every attack column round-trips";
+  EXPECT_EQ(comparison_options_json(read.options), comparison_options_json(o));
+  EXPECT_EQ(read.options.attacks, o.attacks);
+  EXPECT_EQ(read.options.spare_robots, 2);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_TRUE(read.rows[k].robustness);
+    EXPECT_EQ(read.rows[k].robustness->attack, rows[k].robustness->attack);
+    EXPECT_EQ(read.rows[k].robustness->robust_value, rows[k].robustness->robust_value);
+  }
+
+  EXPECT_EQ(merged_halves_csv(o).size(), csv.size());
+
+  // A row whose α is not the one expected there, or whose attack is not a list of robots, is refused.
+  const auto refused = [&](const std::string& from, const std::string& to) {
+    std::string edited = csv;
+    const std::size_t at = edited.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    edited.replace(at, from.size(), to);
+    EXPECT_THROW(parse_comparison(comparison_options_json(o), "comparison.json", edited, "results.csv"), InvalidInput) << to;
+  };
+  refused(",ok,2,", ",ok,1,");
+  refused(",true,", ",yes,");
 }
 
 /// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws; ""

@@ -28,6 +28,7 @@ struct CompareArguments {
   std::string max_memory;
   bool force = false;
   std::string comm_ranges, drop_probabilities, hop_limits;  ///< comma-separated; "inf": unlimited
+  std::string attacks;                                      ///< comma-separated α
   CompareOptions options;
 };
 
@@ -105,7 +106,8 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     if (command.count("--trials")) options.trials = given.trials;
     options.seed = given.seed;
     options.threads = given.threads;
-    options.max_combinations = given.max_combinations;
+    if (command.count("--max-combinations")) options.max_combinations = given.max_combinations;
+    if (command.count("--spare-robots")) options.spare_robots = given.spare_robots;
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
   if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
@@ -116,7 +118,11 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   if (!args.hop_limits.empty())
     options.hop_limits = parse_list(args.hop_limits, "--hops", std::optional<int>{},
                                     [](const std::string& item, std::size_t* used) { return std::optional(std::stoi(item, used)); });
+  if (!args.attacks.empty())
+    options.attacks = parse_list(args.attacks, "--attacks", -1, [](const std::string& item, std::size_t* used) { return std::stoi(item, used); });
   // The message names the flag: validate() would name the option's field.
+  for (int a : options.attacks)
+    if (a < 0) throw InvalidInput("--attacks", "must be robot failures >= 0, e.g. 1,2,3");
   for (double r : options.comm_ranges)
     if (!(r >= 0.0)) throw InvalidInput("--comm-range", "must be >= 0 metres (inf: all-to-all)");
   for (double p : options.drop_probabilities)
@@ -142,7 +148,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   }
   if (interrupt.interrupted()) {
     // A partial grid would summarise, and merge with other shards, as if it were complete.
-    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << rows.size() / options.algorithms.size()
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << rows.size() / comparison_rows_per_trial(options)
               << " trials; nothing written, so " << args.out << "/{" << file_list
               << "} are missing (split long runs with --shard)\n";
     return interrupt.exit_code();
@@ -168,7 +174,7 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--trials", o.trials, "Trials per target count")->check(CLI::Range(1, 1000000))->capture_default_str();
   command->add_option("--algorithms", args->algorithms,
                       "Comma-separated: greedy,optimal,exhaustive,relaxed-hungarian,lp-bound,random (the default: all "
-                      "of these), gather,distributed-greedy,auction");
+                      "of these), gather,distributed-greedy,auction, resilient-greedy,backup-greedy,robust-local-search,robust-optimal");
   command->add_option("--sensor", args->sensor, "range, bearing, range_bearing, mixed or default")->capture_default_str();
   command->add_option("--seed", o.seed, "Seed of the whole comparison")->capture_default_str();
   command->add_option("--threads", o.threads, "Trials run in parallel (results do not depend on it)")
@@ -187,6 +193,11 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--comm-range", args->comm_ranges, "Comm ranges (m), e.g. 1.5,3,inf (default inf: all-to-all)");
   command->add_option("--drop", args->drop_probabilities, "Drop probabilities, e.g. 0,0.1,0.3 (default 0)");
   command->add_option("--hops", args->hop_limits, "Hop limits, e.g. 1,2,inf (default inf: unlimited)");
+  // Every algorithm runs once per α and reports its plan's worst case (DESIGN.md §8).
+  command->add_option("--attacks", args->attacks, "Robot failures α, e.g. 1,2,3 (default: none)");
+  command->add_option("--spare-robots", o.spare_robots, "Robots beyond n·M, the resilient plans' backups")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
   return {command, [args, command] { return run_compare(*args, *command); }};
 }
 

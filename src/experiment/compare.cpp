@@ -71,11 +71,37 @@ void validate(const CompareOptions& o) {
     if (h && *h < 1) throw InvalidInput("hop_limits", "must be >= 1 (none: unlimited), got " + std::to_string(*h));
   for (const auto& [algorithm, limit] : o.max_robots)
     if (limit < 1) throw InvalidInput("max_robots", std::string(to_string(algorithm)) + ": must be >= 1");
+  if (o.spare_robots < 0) throw InvalidInput("spare_robots", "must be >= 0, got " + std::to_string(o.spare_robots));
+  for (int a : o.attacks)
+    if (a < 0) throw InvalidInput("attacks", "must be >= 0, got " + std::to_string(a));
+}
+
+namespace {
+
+/// Each α of the sweep; none when there is no sweep.
+std::vector<std::optional<int>> attack_settings(const CompareOptions& o) {
+  if (o.attacks.empty()) return {std::nullopt};
+  return {o.attacks.begin(), o.attacks.end()};
+}
+
+}  // namespace
+
+std::vector<RowSetting> row_settings(const CompareOptions& o, Algorithm algorithm) {
+  std::vector<std::optional<RadioSetting>> radios{std::nullopt};
+  if (is_decentralized(algorithm)) {
+    const std::vector<RadioSetting> swept = radio_settings(o);
+    radios.assign(swept.begin(), swept.end());
+  }
+  std::vector<RowSetting> settings;
+  for (const std::optional<RadioSetting>& radio : radios)
+    for (const std::optional<int>& alpha : attack_settings(o)) settings.push_back({radio, alpha});
+  return settings;
 }
 
 std::size_t comparison_rows_per_trial(const CompareOptions& o) {
-  const auto decentralized = static_cast<std::size_t>(std::count_if(o.algorithms.begin(), o.algorithms.end(), is_decentralized));
-  return o.algorithms.size() - decentralized + decentralized * radio_settings(o).size();
+  std::size_t rows = 0;
+  for (Algorithm a : o.algorithms) rows += row_settings(o, a).size();
+  return rows;
 }
 
 std::vector<RadioSetting> radio_settings(const CompareOptions& o) {
@@ -88,7 +114,7 @@ std::vector<RadioSetting> radio_settings(const CompareOptions& o) {
 
 std::vector<std::string> compare_preset_names() {
   return {"paper-sufficient-small", "paper-sufficient-large", "paper-limited-small", "paper-limited-large",
-          "decentralized-range", "decentralized-loss"};
+          "decentralized-range", "decentralized-loss", "resilient-small", "resilient-large"};
 }
 
 std::optional<CompareOptions> compare_preset(const std::string& name) {
@@ -114,6 +140,23 @@ std::optional<CompareOptions> compare_preset(const std::string& name) {
     o.drop_probabilities = {0.0, 0.1, 0.3, 0.5};
     return o;
   }
+  // Resilient: the paper's limited-sensing set-up (range-only pairs) with two spare robots.
+  if (name == "resilient-small" || name == "resilient-large") {
+    o.team_size = 2;
+    o.spare_robots = 2;
+    o.attacks = {1, 2, 3};
+    o.algorithms = {Algorithm::greedy, Algorithm::resilient_greedy, Algorithm::backup_greedy,
+                    Algorithm::robust_local_search};
+    if (name == "resilient-small") {
+      o.target_counts = {1, 2};  // N = 4, 6: robust-optimal's brute force finishes in seconds
+      o.algorithms.push_back(Algorithm::robust_optimal);
+    } else {
+      o.target_counts = {5, 10, 25, 49};  // N = 12 .. 100
+      o.trials = 5;
+      o.max_combinations = 1.0;  // every worst case by the greedy attack (an upper bound)
+    }
+    return o;
+  }
   const bool small = name.ends_with("-small");
   if (name == "paper-sufficient-small" || name == "paper-sufficient-large") {
     o.team_size = 1;
@@ -137,7 +180,7 @@ std::uint64_t trial_seed(const CompareOptions& options, int targets, int trial) 
 }  // namespace
 
 Instance comparison_instance(const CompareOptions& options, int targets, int trial) {
-  return random_instance({.robots = options.team_size * targets,
+  return random_instance({.robots = options.team_size * targets + options.spare_robots,
                           .targets = targets,
                           .team_size = options.team_size,
                           .sensors = options.sensors,
@@ -156,7 +199,6 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
     for (int t = 0; t < options.trials; ++t, ++index)
       if (index % options.shard.count == options.shard.index) trials.push_back({m, t});
 
-  const std::vector<RadioSetting> radios = radio_settings(options);
   const std::size_t per_trial = comparison_rows_per_trial(options);
   std::vector<ComparisonRow> rows(trials.size() * per_trial);
   const std::size_t per_thread_memory =
@@ -180,36 +222,48 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
       const std::string too_large_note = "more than the comparison's max_robots for it";
       std::vector<Algorithm> centralized = options.algorithms;
       std::erase_if(centralized, [&](Algorithm a) { return is_decentralized(a) || too_large(a); });
-      const std::vector<AlgorithmRun> runs = solve_all(instance, solve_options, centralized);
+      // The centralized algorithms once per α, sharing a quality table.
+      std::map<std::optional<int>, std::vector<AlgorithmRun>> runs;
+      for (const std::optional<int>& alpha : attack_settings(options)) {
+        solve_options.attacks = alpha;
+        runs[alpha] = solve_all(instance, solve_options, centralized);
+      }
       ComparisonRow* row = &rows[k * per_trial];
-      const auto record = [&](const AlgorithmRun& run, std::optional<ComparisonRow::Radio> radio) {
-        *row = {.targets = trials[k].targets, .trial = trials[k].trial, .algorithm = run.algorithm, .radio = radio};
+      const auto record = [&](const AlgorithmRun& run, const RowSetting& setting) {
+        *row = {.targets = trials[k].targets,
+                .trial = trials[k].trial,
+                .algorithm = run.algorithm,
+                .radio = setting.radio ? std::optional(ComparisonRow::Radio{.setting = *setting.radio}) : std::nullopt,
+                .attacks = setting.attacks};
         if (run.result) {
           row->value = run.result->value;
           row->seconds = run.result->seconds;
           row->status = status_of(*run.result);
           if (row->radio && run.result->network) copy_network(*row->radio, *run.result->network);
+          row->robustness = run.result->robustness;
         } else {
           row->status = "skipped";
           row->note = run.skipped;
         }
         ++row;
       };
-      for (const Algorithm algorithm : options.algorithms) {
-        if (!is_decentralized(algorithm)) {
-          const auto ran = std::find_if(runs.begin(), runs.end(), [&](const AlgorithmRun& r) { return r.algorithm == algorithm; });
-          record(ran != runs.end() ? *ran : AlgorithmRun{algorithm, std::nullopt, too_large_note}, std::nullopt);
-          continue;
-        }
-        for (const RadioSetting& radio : radios) {
+      for (const Algorithm algorithm : options.algorithms)
+        for (const RowSetting& setting : row_settings(options, algorithm)) {
           if (too_large(algorithm)) {
-            record({algorithm, std::nullopt, too_large_note}, ComparisonRow::Radio{.setting = radio});
+            record({algorithm, std::nullopt, too_large_note}, setting);
+            continue;
+          }
+          if (!setting.radio) {
+            const std::vector<AlgorithmRun>& ran = runs.at(setting.attacks);
+            record(*std::find_if(ran.begin(), ran.end(), [&](const AlgorithmRun& r) { return r.algorithm == algorithm; }),
+                   setting);
             continue;
           }
           solve_options.algorithm = algorithm;
-          solve_options.communication = {.comm_range = radio.comm_range,
-                                         .drop_probability = radio.drop_probability,
-                                         .hops = radio.hops,
+          solve_options.attacks = setting.attacks;
+          solve_options.communication = {.comm_range = setting.radio->comm_range,
+                                         .drop_probability = setting.radio->drop_probability,
+                                         .hops = setting.radio->hops,
                                          .seed = mix(seed)};
           AlgorithmRun run{algorithm, std::nullopt, {}};
           try {
@@ -217,9 +271,8 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
           } catch (const LimitExceeded& refusal) {
             run.skipped = refusal.what();
           }
-          record(run, ComparisonRow::Radio{.setting = radio});
+          record(run, setting);
         }
-      }
       if (progress) {
         std::lock_guard lock(progress_mutex);
         progress(++done, static_cast<int>(trials.size()));
@@ -244,7 +297,7 @@ void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Al
 ComparisonSummary summarize(const std::vector<ComparisonRow>& rows) {
   std::map<int, std::map<Algorithm, std::vector<double>>> values;
   for (const ComparisonRow& row : rows)
-    if (row.status != "skipped" && !row.radio) values[row.targets][row.algorithm].push_back(row.value);
+    if (row.status != "skipped" && !row.radio && !row.attacks) values[row.targets][row.algorithm].push_back(row.value);
   ComparisonSummary summary;
   for (const auto& [m, by_algorithm] : values)
     for (const auto& [algorithm, v] : by_algorithm) {

@@ -20,13 +20,22 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::string_view kResultsHeader = "targets,trial,algorithm,value,seconds,status,note";
-/// The header when decentralized algorithms ran: their radio and its accounting before the note
-/// (empty for the other algorithms' rows; comm_range inf: all-to-all, hops empty: unlimited).
-constexpr std::string_view kRadioResultsHeader =
-    "targets,trial,algorithm,value,seconds,status,comm_range,drop_probability,hops,rounds,diameter,broadcasts,"
-    "deliveries,bytes,evaluations_max,evaluations_total,duplicated,undecided,note";
+constexpr std::string_view kRowColumns = "targets,trial,algorithm,value,seconds,status,";
+/// When decentralized algorithms ran: their radio and its accounting before the note (empty for
+/// the other algorithms' rows; comm_range inf: all-to-all, hops empty: unlimited).
+constexpr std::string_view kRadioColumns =
+    "comm_range,drop_probability,hops,rounds,diameter,broadcasts,deliveries,bytes,evaluations_max,evaluations_total,"
+    "duplicated,undecided,";
 constexpr int kRadioFields = 12;
+/// When α was swept: the row's α and its plan's worst case (the robots removed, space-separated;
+/// the last three empty when the algorithm gave no plan). value is then the value with no failure.
+constexpr std::string_view kAttackColumns = "attacks,robust_value,attack_exact,attack,";
+constexpr int kAttackFields = 4;
+
+std::string results_header(bool with_radio, bool with_attacks) {
+  return std::string(kRowColumns) + (with_radio ? std::string(kRadioColumns) : "") +
+         (with_attacks ? std::string(kAttackColumns) : "") + "note";
+}
 /// ComparisonRow::status
 constexpr std::array<std::string_view, 5> kStatuses = {"ok", "optimal", "time-limit", "bound", "skipped"};
 
@@ -57,7 +66,7 @@ ordered_json options_json(const CompareOptions& o) {
                     {"max_combinations", o.max_combinations},
                     {"time_limit_seconds", o.time_limit_seconds ? ordered_json(*o.time_limit_seconds) : ordered_json()},
                     {"shard", {o.shard.index, o.shard.count}}};
-  // Only comparisons with a radio have these, so the others' files stay as they were.
+  // Only comparisons with a radio, spare robots or failures have these, so the others' files stay as they were.
   if (has_radio(o)) {
     ordered_json ranges = ordered_json::array(), hops = ordered_json::array();
     for (double r : o.comm_ranges) ranges.push_back(std::isfinite(r) ? ordered_json(r) : ordered_json());
@@ -66,6 +75,8 @@ ordered_json options_json(const CompareOptions& o) {
     j["drop_probabilities"] = o.drop_probabilities;
     j["hop_limits"] = std::move(hops);
   }
+  if (o.spare_robots != 0) j["spare_robots"] = o.spare_robots;
+  if (!o.attacks.empty()) j["attacks"] = o.attacks;
   if (!o.max_robots.empty()) {
     ordered_json limits = ordered_json::object();
     for (const auto& [algorithm, limit] : o.max_robots) limits[std::string(to_string(algorithm))] = limit;
@@ -136,7 +147,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
   const OptionsReader read(root, file);
   for (const auto& [key, value] : root.items())
     if (!options_json(CompareOptions{}).contains(key) && key != "comm_ranges" && key != "drop_probabilities" &&
-        key != "hop_limits" && key != "max_robots")
+        key != "hop_limits" && key != "max_robots" && key != "spare_robots" && key != "attacks")
       read.fail(key, "unknown field");
   CompareOptions o;
   o.team_size = read.integer(read.at("team_size"), "team_size");
@@ -176,6 +187,12 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
       o.hop_limits.push_back(hops[k].is_null() ? std::nullopt
                                                : std::optional(read.integer(hops[k], "hop_limits[" + std::to_string(k) + "]")));
   }
+  if (root.contains("spare_robots")) o.spare_robots = read.integer(read.at("spare_robots"), "spare_robots");
+  if (root.contains("attacks")) {
+    const ordered_json& attacks = read.list("attacks");
+    for (std::size_t k = 0; k < attacks.size(); ++k)
+      o.attacks.push_back(read.integer(attacks[k], "attacks[" + std::to_string(k) + "]"));
+  }
   if (root.contains("max_robots")) {
     const ordered_json& limits = read.at("max_robots");
     if (!limits.is_object()) read.fail("max_robots", "expected an object of algorithm: robots, got " + limits.dump());
@@ -196,7 +213,8 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
 /// Values round-trip exactly, so merged shards reproduce a single run's files.
 std::string results_csv(const std::vector<ComparisonRow>& rows) {
   const bool with_radio = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.radio.has_value(); });
-  std::string csv = std::string(with_radio ? kRadioResultsHeader : kResultsHeader) + "\n";
+  const bool with_attacks = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.attacks.has_value(); });
+  std::string csv = results_header(with_radio, with_attacks) + "\n";
   for (const ComparisonRow& r : rows) {
     std::string note = r.note;
     std::replace(note.begin(), note.end(), '"', '\'');
@@ -213,6 +231,17 @@ std::string results_csv(const std::vector<ComparisonRow>& rows) {
         csv += std::to_string(count) + ",";
     } else if (with_radio) {
       csv += std::string(kRadioFields, ',');
+    }
+    if (with_attacks) {
+      csv += (r.attacks ? std::to_string(*r.attacks) : "") + ",";
+      if (r.robustness) {
+        std::string removed;
+        for (int robot : r.robustness->attack) removed.append(removed.empty() ? "" : " ").append(std::to_string(robot));
+        csv += printed("%.17g", r.robustness->robust_value) + "," + (r.robustness->attack_exact ? "true" : "false") + "," +
+               removed + ",";
+      } else {
+        csv += ",,,";
+      }
     }
     csv += "\"" + note + "\"\n";
   }
@@ -263,19 +292,47 @@ std::optional<ComparisonRow::Radio> radio_from_csv(const std::vector<std::string
   return radio;
 }
 
+/// A row's α and worst case (kAttackFields columns) into `row`, whose value is the one with no failure.
+void attack_from_csv(const std::vector<std::string_view>& fields, const std::string& where, ComparisonRow& row) {
+  if (!fields[0].empty()) {
+    row.attacks = parse_number<int>(fields[0]);
+    if (!row.attacks || *row.attacks < 0) throw InvalidInput(where, "attacks must be an integer >= 0 or empty");
+  }
+  if (fields[1].empty() && fields[2].empty() && fields[3].empty()) return;
+  const auto robust = parse_number<double>(fields[1]);
+  if (!row.attacks || !robust || !std::isfinite(*robust) || (fields[2] != "true" && fields[2] != "false"))
+    throw InvalidInput(where, "a worst case needs attacks, a finite robust_value and attack_exact true or false");
+  Robustness r{.attacks = *row.attacks, .robust_value = *robust, .attack_exact = fields[2] == "true", .value_no_failure = row.value};
+  for (std::size_t start = 0; start < fields[3].size();) {
+    const std::size_t space = std::min(fields[3].find(' ', start), fields[3].size());
+    const auto robot = parse_number<int>(fields[3].substr(start, space - start));
+    if (!robot || *robot < 0) throw InvalidInput(where, "attack must list robot indices separated by spaces");
+    r.attack.push_back(*robot);
+    start = space + 1;
+  }
+  row.robustness = std::move(r);
+}
+
 std::vector<ComparisonRow> rows_from_csv(std::string_view text, const std::string& file) {
   std::vector<ComparisonRow> rows;
   std::size_t line_start = 0;
   const std::string_view header = text.substr(0, text.find('\n'));
-  const bool with_radio = header == kRadioResultsHeader;
-  const int fields_before_note = 6 + (with_radio ? kRadioFields : 0);
+  bool known_header = false, with_radio = false, with_attacks = false;
+  for (const bool radio : {false, true})
+    for (const bool attacks : {false, true})
+      if (header == results_header(radio, attacks)) {
+        known_header = true;
+        with_radio = radio;
+        with_attacks = attacks;
+      }
+  const int fields_before_note = 6 + (with_radio ? kRadioFields : 0) + (with_attacks ? kAttackFields : 0);
   for (int number = 1; line_start < text.size(); ++number) {
     const std::size_t line_end = std::min(text.find('\n', line_start), text.size());
     const std::string_view line = text.substr(line_start, line_end - line_start);
     line_start = line_end + 1;
     const std::string where = file + ":" + std::to_string(number);
     if (number == 1) {
-      if (line != kResultsHeader && line != kRadioResultsHeader) throw InvalidInput(where, "not a results.csv header");
+      if (!known_header) throw InvalidInput(where, "not a results.csv header");
       continue;
     }
     std::vector<std::string_view> fields;
@@ -300,11 +357,12 @@ std::vector<ComparisonRow> rows_from_csv(std::string_view text, const std::strin
     if (std::find(kStatuses.begin(), kStatuses.end(), fields[5]) == kStatuses.end())
       throw InvalidInput(where, "unknown status \"" + std::string(fields[5]) + "\"");
     std::optional<ComparisonRow::Radio> radio;
-    if (with_radio) radio = radio_from_csv({fields.begin() + 6, fields.end()}, where);
+    if (with_radio) radio = radio_from_csv({fields.begin() + 6, fields.begin() + 6 + kRadioFields}, where);
     rows.push_back({*targets, *trial, *algorithm, *value, *seconds, std::string(fields[5]),
                     std::string(note.substr(1, note.size() - 2)), radio});
+    if (with_attacks) attack_from_csv({fields.end() - kAttackFields, fields.end()}, where, rows.back());
   }
-  if (rows.empty() && header != kResultsHeader && header != kRadioResultsHeader)
+  if (rows.empty() && !known_header)
     throw InvalidInput(file + ":1", "not a results.csv header");
   return rows;
 }
@@ -321,30 +379,28 @@ void require_complete_rows(const StoredComparison& c, const std::string& file) {
     throw InvalidInput(file, std::to_string(c.rows.size()) + " rows, but shard " + std::to_string(o.shard.index) + "/" +
                                  std::to_string(o.shard.count) + " of this comparison has " + std::to_string(trials) +
                                  " trials of " + std::to_string(per_trial) +
-                                 (has_radio(o) ? " rows (the decentralized algorithms' once per radio setting)" : " algorithms"));
+                                 (has_radio(o) || !o.attacks.empty()
+                                      ? " rows (the decentralized algorithms' once per radio setting, each once per α)"
+                                      : " algorithms"));
   // The shard's trials are the running indices (over M, then trial) that are ≡ index (mod count).
   std::vector<ComparisonRow> expected;
   const auto per_m = static_cast<std::uint64_t>(o.trials);
-  const std::vector<RadioSetting> radios = radio_settings(o);
   for (std::uint64_t running = index; running < total; running += count)
-    for (const Algorithm a : o.algorithms) {
-      const ComparisonRow row{o.target_counts[running / per_m], static_cast<int>(running % per_m), a, 0.0, 0.0, {}, {}};
-      if (!is_decentralized(a)) expected.push_back(row);
-      for (std::size_t k = 0; is_decentralized(a) && k < radios.size(); ++k) {
-        expected.push_back(row);
-        expected.back().radio = ComparisonRow::Radio{.setting = radios[k]};
+    for (const Algorithm a : o.algorithms)
+      for (const RowSetting& setting : row_settings(o, a)) {
+        expected.push_back({o.target_counts[running / per_m], static_cast<int>(running % per_m), a, 0.0, 0.0, {}, {}});
+        if (setting.radio) expected.back().radio = ComparisonRow::Radio{.setting = *setting.radio};
+        expected.back().attacks = setting.attacks;
       }
-    }
   sort_comparison_rows(expected, o.algorithms);
   for (std::size_t r = 0; r < expected.size(); ++r) {
     const ComparisonRow &want = expected[r], &got = c.rows[r];
-    const bool same_radio = want.radio.has_value() == got.radio.has_value() &&
-                            (!want.radio || want.radio->setting == got.radio->setting);
-    if (want.targets != got.targets || want.trial != got.trial || want.algorithm != got.algorithm || !same_radio)
+    if (want.targets != got.targets || want.trial != got.trial || want.algorithm != got.algorithm ||
+        !(want.setting() == got.setting()))
       throw InvalidInput(file + ":" + std::to_string(r + 2),
                          "expected the row of M = " + std::to_string(want.targets) + ", trial " + std::to_string(want.trial) +
                              ", " + std::string(to_string(want.algorithm)) + (want.radio ? " (its radio setting)" : "") +
-                             " here");
+                             (want.attacks ? ", α = " + std::to_string(*want.attacks) : std::string()) + " here");
   }
 }
 

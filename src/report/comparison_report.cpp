@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <tuple>
 #include <sstream>
 
 #include "mrtt/format/output_file.hpp"
@@ -203,24 +205,10 @@ std::vector<std::pair<std::string, std::string>> radio_charts(const StoredCompar
 
 bool has_radio(const CompareOptions& o) { return std::any_of(o.algorithms.begin(), o.algorithms.end(), is_decentralized); }
 
-}  // namespace
-
-std::vector<std::string> comparison_report_files(const CompareOptions& options) {
-  std::vector<std::string> files{"results.csv", "summary.md", "comparison.svg", "comparison.json"};
-  if (has_radio(options)) files.insert(files.end(), {"rounds.svg", "bytes.svg", "duplicates.svg"});
-  return files;
-}
-
-std::string comparison_summary_markdown(const StoredComparison& c) {
-  const ComparisonSummary summary = summarize(c.rows);
-  const CompareOptions& o = c.options;
-  std::vector<Algorithm> centralized = o.algorithms;  // the tables' columns; the others have their own section
-  std::erase_if(centralized, is_decentralized);
+/// The tables of the values: mean ± std per M and algorithm, the paper's ratios.
+std::string value_tables_markdown(const ComparisonSummary& summary, const std::vector<Algorithm>& centralized) {
   std::ostringstream md;
-  md << "# Comparison, team size " << o.team_size << "\n\n"
-     << o.trials << " trials per M, N = " << o.team_size << "·M robots, seed " << o.seed << ".\n\n"
-     << "## Mean ± std of the total quality\n\n"
-     << table_header("M", centralized);
+  md << "## Mean ± std of the total quality\n\n" << table_header("M", centralized);
   for (const auto& [m, stats] : summary.statistics) {
     md << "| " << m << " |";
     for (Algorithm a : centralized) {
@@ -241,7 +229,121 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
     }
     md << '\n';
   }
-  md << "\n## Mean seconds per trial (quality table included)\n\n" << table_header("M", centralized);
+  return md.str();
+}
+
+/// The rows of one (algorithm, α) over every trial that gave a plan: mean worst case and value
+/// with no failure, and the worst case relative to greedy's and robust-optimal's on the same trials.
+struct AttackCell {
+  Algorithm algorithm = Algorithm::greedy;
+  int attacks = 0;
+  Statistic robust{};
+  double no_failure = 0.0, exact_share = 0.0;
+  std::optional<double> to_greedy{}, to_optimum{};  ///< ratio of the means over the trials both have
+};
+
+std::vector<AttackCell> attack_cells(const StoredComparison& c) {
+  using Key = std::tuple<int, int, int>;  // (α, M, trial)
+  std::map<Algorithm, std::map<Key, const ComparisonRow*>> worst;
+  for (const ComparisonRow& r : c.rows)
+    if (r.robustness && !r.radio) worst[r.algorithm][{*r.attacks, r.targets, r.trial}] = &r;
+  // Σ this / Σ reference over the (M, trial) of α where both have a worst case.
+  const auto ratio = [&](Algorithm a, Algorithm reference, int alpha) -> std::optional<double> {
+    if (!worst.contains(reference)) return std::nullopt;
+    double sum = 0.0, reference_sum = 0.0;
+    for (const auto& [key, r] : worst[a])
+      if (const auto it = worst[reference].find(key); std::get<0>(key) == alpha && it != worst[reference].end()) {
+        sum += r->robustness->robust_value;
+        reference_sum += it->second->robustness->robust_value;
+      }
+    if (!(reference_sum > 0.0)) return std::nullopt;
+    return sum / reference_sum;
+  };
+  std::vector<AttackCell> cells;
+  for (int alpha : c.options.attacks)
+    for (Algorithm a : c.options.algorithms) {
+      AttackCell cell{.algorithm = a, .attacks = alpha};
+      std::vector<double> values;
+      for (const auto& [key, r] : worst[a])
+        if (std::get<0>(key) == alpha) {
+          values.push_back(r->robustness->robust_value);
+          cell.no_failure += r->value;
+          cell.exact_share += r->robustness->attack_exact ? 1.0 : 0.0;
+        }
+      if (values.empty()) continue;
+      Statistic& s = cell.robust;
+      s.count = static_cast<int>(values.size());
+      for (double v : values) s.mean += v / s.count;
+      for (double v : values) s.std += (v - s.mean) * (v - s.mean);
+      s.std = s.count > 1 ? std::sqrt(s.std / (s.count - 1)) : 0.0;
+      cell.no_failure /= s.count;
+      cell.exact_share /= s.count;
+      cell.to_greedy = ratio(a, Algorithm::greedy, alpha);
+      cell.to_optimum = ratio(a, Algorithm::robust_optimal, alpha);
+      cells.push_back(cell);
+    }
+  return cells;
+}
+
+std::string attack_summary_markdown(const StoredComparison& c) {
+  std::ostringstream md;
+  md << "\n## Worst case under α failures\n\n"
+     << "Over every trial (all M): the robust value (the summed quality after the α failures that cost the plan most; "
+        "exact where every removal set was tried, else the greedy attack's upper bound), the value with no failure "
+        "(backups included), and the robust value relative to greedy's and robust-optimal's: Σ robust value / Σ "
+        "theirs over the same trials.\n\n"
+     << "| α | algorithm | robust value | value with no failure | exact | / greedy | / robust-optimal |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  const auto maybe = [](const std::optional<double>& x) { return x ? fixed(*x, 4) : std::string("–"); };
+  for (const AttackCell& cell : attack_cells(c))
+    md << "| " << cell.attacks << " | " << to_string(cell.algorithm) << " | " << fixed(cell.robust.mean, 4) << " ± "
+       << fixed(cell.robust.std, 4) << " | " << fixed(cell.no_failure, 4) << " | " << fixed(cell.exact_share * 100.0, 0)
+       << " % | " << maybe(cell.to_greedy) << " | " << maybe(cell.to_optimum) << " |\n";
+  return md.str();
+}
+
+/// The mean worst case of every algorithm against α (solid), and its value with no failure
+/// (dashed); no error bars, as the spread is mostly that of M.
+std::string attack_chart_svg(const StoredComparison& c) {
+  const CompareOptions& o = c.options;
+  LineChart chart{.title = "Worst case under α failures, n = " + std::to_string(o.team_size) + ", " +
+                           std::to_string(o.spare_robots) + " spare robots",
+                  .x_label = "failures α",
+                  .y_label = "mean total quality (dashed: with no failure)"};
+  const std::vector<AttackCell> cells = attack_cells(c);
+  for (const bool no_failure : {false, true})
+    for (Algorithm a : o.algorithms) {
+      ChartSeries line{std::string(to_string(a)) + (no_failure ? ", no failure" : ""), {}, no_failure};
+      for (const AttackCell& cell : cells)
+        if (cell.algorithm == a)
+          line.points.push_back(no_failure ? ChartPoint{double(cell.attacks), cell.no_failure, 0.0}
+                                           : ChartPoint{double(cell.attacks), cell.robust.mean, 0.0});
+      if (!line.points.empty()) chart.series.push_back(std::move(line));
+    }
+  return render_svg(chart);
+}
+
+}  // namespace
+
+std::vector<std::string> comparison_report_files(const CompareOptions& options) {
+  std::vector<std::string> files{"results.csv", "summary.md", "comparison.svg", "comparison.json"};
+  if (has_radio(options)) files.insert(files.end(), {"rounds.svg", "bytes.svg", "duplicates.svg"});
+  if (has_radio(options) && !options.attacks.empty()) files.push_back("robust.svg");
+  return files;
+}
+
+std::string comparison_summary_markdown(const StoredComparison& c) {
+  const CompareOptions& o = c.options;
+  std::vector<Algorithm> centralized = o.algorithms;  // the tables' columns; the others have their own section
+  std::erase_if(centralized, is_decentralized);
+  std::ostringstream md;
+  md << "# Comparison, team size " << o.team_size << "\n\n"
+     << o.trials << " trials per M, N = " << o.team_size << "·M"
+     << (o.spare_robots ? " + " + std::to_string(o.spare_robots) : std::string()) << " robots, seed " << o.seed << ".\n\n";
+  // With failures swept, the values are those of each α: their own section.
+  md << (o.attacks.empty() ? value_tables_markdown(summarize(c.rows), centralized) : attack_summary_markdown(c).substr(1))
+     << "\n## Mean seconds per trial (quality table included" << (o.attacks.empty() ? "" : "; each α a trial") << ")\n\n"
+     << table_header("M", centralized);
   std::map<int, std::map<Algorithm, std::pair<double, int>>> seconds;
   for (const ComparisonRow& r : c.rows)
     if (r.status != "skipped") {
@@ -299,10 +401,12 @@ void write_comparison(const std::filesystem::path& dir, const StoredComparison& 
   // Refuse before writing anything, so a refused run leaves no partial set of files.
   prepare_output_directory(dir, comparison_report_files(c.options), overwrite);
   write_output_file(dir / "summary.md", comparison_summary_markdown(c), overwrite);
+  const bool with_attacks = !c.options.attacks.empty();
   if (has_radio(c.options))
     for (const auto& [name, svg] : radio_charts(c)) write_output_file(dir / name, svg, overwrite);
   else
-    write_output_file(dir / "comparison.svg", comparison_chart_svg(c), overwrite);
+    write_output_file(dir / "comparison.svg", with_attacks ? attack_chart_svg(c) : comparison_chart_svg(c), overwrite);
+  if (has_radio(c.options) && with_attacks) write_output_file(dir / "robust.svg", attack_chart_svg(c), overwrite);
   write_comparison_store(dir, c, overwrite);
 }
 

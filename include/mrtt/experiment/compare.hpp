@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtt/assign/robustness.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/model/sensor.hpp"
 
@@ -43,6 +44,10 @@ struct CompareOptions {
   /// An algorithm listed here is skipped (status "skipped") on trials with more robots, e.g.
   /// optimal, whose MILP grows as C(N, n)·M.
   std::map<Algorithm, int> max_robots{};
+  int spare_robots = 0;  ///< N = n·M + spare_robots robots: the backups of resilient plans (DESIGN.md §8)
+  /// α robot failures (DESIGN.md §8), swept: every algorithm runs on every trial once per α
+  /// (SolveOptions::attacks) and each row reports its plan's robustness; empty: no failures.
+  std::vector<int> attacks{};
 };
 
 /// One point of CompareOptions' radio sweep.
@@ -56,7 +61,18 @@ struct RadioSetting {
 /// Every (comm range, drop probability, hop limit) of the sweep, comm range slowest.
 std::vector<RadioSetting> radio_settings(const CompareOptions& options);
 
-/// Rows per trial: one per centralized algorithm, one per radio setting per decentralized one.
+/// One of the settings an algorithm runs in on every trial: a radio setting for a decentralized
+/// algorithm (none for the others), and an α of CompareOptions::attacks (none when it is empty).
+struct RowSetting {
+  std::optional<RadioSetting> radio{};
+  std::optional<int> attacks{};
+  bool operator==(const RowSetting&) const = default;
+};
+
+/// The settings `algorithm` runs in, in the rows' order: radio setting slowest, then α.
+std::vector<RowSetting> row_settings(const CompareOptions& options, Algorithm algorithm);
+
+/// Rows per trial: Σ over the algorithms of their row_settings.
 std::size_t comparison_rows_per_trial(const CompareOptions& options);
 
 /// Throws InvalidInput naming the field (`trials`, `shard`, ...) unless run_comparison can run
@@ -68,6 +84,9 @@ void validate(const CompareOptions& options);
 /// "paper-limited-large" (n = 2, M = 1..25); 10 trials; the small ones include exhaustive.
 /// The decentralized ones (docs/decentralized.md), n = 2: "decentralized-range" (comm range
 /// swept, N up to 200) and "decentralized-loss" (drop probability 0, 0.1, 0.3, 0.5).
+/// The resilient ones (docs/resilience.md), range-only pairs with 2 spare robots, α = 1, 2, 3:
+/// "resilient-small" (M = 1, 2 with robust-optimal) and "resilient-large" (N up to 100, the
+/// worst case by the greedy attack).
 std::optional<CompareOptions> compare_preset(const std::string& name);
 std::vector<std::string> compare_preset_names();
 
@@ -79,8 +98,8 @@ struct ComparisonRow {
   Algorithm algorithm = Algorithm::greedy;
   double value = 0.0;
   double seconds = 0.0;
-  std::string status;
-  std::string note;
+  std::string status{};
+  std::string note{};
   /// Decentralized algorithms' rows: the radio they ran over and what it cost (DESIGN.md §6).
   struct Radio {
     RadioSetting setting{};
@@ -90,6 +109,10 @@ struct ComparisonRow {
     int duplicated = 0, undecided = 0;  ///< robots
   };
   std::optional<Radio> radio{};
+  std::optional<int> attacks{};             ///< α of the row's setting, when CompareOptions::attacks is swept
+  std::optional<Robustness> robustness{};   ///< the plan's worst case under those α failures (none: no plan)
+
+  RowSetting setting() const { return {radio ? std::optional(radio->setting) : std::nullopt, attacks}; }
 };
 
 /// The instance of trial `trial` for `targets` targets: a function of (seed, targets, trial)
@@ -122,8 +145,8 @@ struct ComparisonSummary {
   std::map<Algorithm, std::map<Algorithm, double>> ratio;
 };
 
-/// Over the centralized algorithms' rows; the decentralized ones, one per radio setting, are
-/// summarised by the comparison report.
+/// Over the centralized algorithms' rows without failures; the decentralized ones, one per radio
+/// setting, and the rows of each α are summarised by the comparison report.
 ComparisonSummary summarize(const std::vector<ComparisonRow>& rows);
 
 }  // namespace mrtt
