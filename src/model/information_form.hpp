@@ -21,10 +21,13 @@ struct Information {
 };
 
 /// Y + M with det(Y + M) = det Y + tr(adj(Y) M) + det M for 2×2 matrices: the terms are each
-/// accurate (adj(Y) and M are positive semi-definite), so no λ² terms cancel.
-template <class T>
+/// accurate (adj(Y) and M are positive semi-definite), so no λ² terms cancel. A rank-one M (a
+/// range or a bearing row alone) has det M = 0: `full_rank = false` skips adding it, and m.d is
+/// not read.
+template <bool full_rank = true, class T>
 Information<T> add_information(const Information<T>& y, const Information<T>& m) {
-  return {y.a + m.a, y.b + m.b, y.c + m.c, y.d + (y.c * m.a + y.a * m.c - (y.b + y.b) * m.b) + m.d};
+  const T d = y.d + (y.c * m.a + y.a * m.c - (y.b + y.b) * m.b);
+  return {y.a + m.a, y.b + m.b, y.c + m.c, full_rank ? d + m.d : d};
 }
 
 /// Information about a target at offset (dx, dy) from the sensor, |β| its absolute relative

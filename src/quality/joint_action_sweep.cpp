@@ -6,7 +6,10 @@
 
 namespace mrtt::detail {
 
-SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(instance.robots.size()) {
+SweepInput::SweepInput(const Instance& instance)
+    : instance(instance), poses(instance.robots.size()),
+      full_rank(std::any_of(instance.robots.begin(), instance.robots.end(),
+                            [](const RobotSpec& robot) { return robot.sensor == SensorKind::range_bearing; })) {
   std::size_t actions = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::size_t count = robot_actions(instance, static_cast<int>(i)).size();
@@ -22,10 +25,14 @@ SweepInput::SweepInput(const Instance& instance) : instance(instance), poses(ins
     priors.push_back({L(0, 0), b, L(1, 1), L(0, 0) * L(1, 1) - b * b});
   }
   target_x.resize(target_x.size() + max_lane_count), target_y.resize(target_y.size() + max_lane_count);
-  // Whole groups of targets per block, so that only the last block's rows carry padding.
-  const std::size_t per_target = std::max<std::size_t>(1, actions * 4 * sizeof(double));  // a, b, c, d
-  const std::size_t fit = (std::size_t{4} << 20) / per_target / max_group_size * max_group_size;
-  targets_per_block = static_cast<int>(std::max<std::size_t>(1, std::min(priors.size(), std::max(fit, max_group_size))));
+  // Whole groups of targets per block, so that only the last block's rows carry padding; when
+  // not even a group of the widest kind fits, whole lane vectors. Staying near the budget matters:
+  // a few MiB more per table made glibc return the heap to the system after every table, and
+  // fault it back in page by page on the next.
+  const std::size_t per_target = std::max<std::size_t>(1, actions * (full_rank ? 4 : 3) * sizeof(double));  // a, b, c (, d)
+  const std::size_t fitting = (std::size_t{4} << 20) / per_target;
+  const std::size_t whole = fitting >= max_group_size ? max_group_size : max_lane_count;
+  targets_per_block = static_cast<int>(std::max<std::size_t>(1, std::min(priors.size(), std::max(fitting / whole, std::size_t{1}) * whole)));
 }
 
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
@@ -41,12 +48,13 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
     rows += robot_poses.size();
   }
   terms.stride = padded_to_lanes(static_cast<std::size_t>(target_count));
+  const Instance& instance = input.instance;
+  terms.full_rank = input.full_rank;
   const std::size_t total = rows * terms.stride;
   terms.a.resize(total);
   terms.b.resize(total);
   terms.c.resize(total);
-  terms.d.resize(total);
-  const Instance& instance = input.instance;
+  terms.d.resize(terms.full_rank ? total : 0);
   const double* x = input.target_x.data() + first_target;
   const double* y = input.target_y.data() + first_target;
   // Starting and joining a thread costs about 60 µs here, the time of some 10⁵ terms: smaller
@@ -63,20 +71,25 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
           const Pose& pose = input.poses[i][k];
           const SensorFrame frame(pose.theta, region);
           const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
-          double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row, *d = terms.d.data() + row;
+          double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row;
+          double* d = terms.full_rank ? terms.d.data() + row : nullptr;
           // The branch stays out of the loop: a select there would pay for the region test and
           // the bearings of every unlimited sensor too.
           const auto fill = [&](auto information) {
             for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
               const Information<L> term = information(load_lanes<L>(x + j) - pose.x, load_lanes<L>(y + j) - pose.y);
-              store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c), store_lanes(d + j, term.d);
+              store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c);
+              if (d) store_lanes(d + j, term.d);
             }
           };
           if (framed)
             fill([&](L dx, L dy) { return information_form(sensor, instance.sensor_noise, frame, dx, dy); });
           else
             fill([&](L dx, L dy) { return information_form(sensor, instance.sensor_noise, dx, dy); });
-          for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) a[j] = b[j] = c[j] = d[j] = 0.0;
+          for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) {
+            a[j] = b[j] = c[j] = 0.0;
+            if (d) d[j] = 0.0;
+          }
         }
       }
     });

@@ -63,6 +63,9 @@ struct InformationTerms {
   int first_target = 0;
   int block_size = 0;      ///< targets in this block
   std::size_t stride = 0;  ///< length of every row: block_size padded to whole lane groups
+  /// Whether some term has det M ≠ 0 (a range_bearing sensor). Otherwise every term is rank one
+  /// and `d` is left empty: the sweep neither stores nor adds the zeros.
+  bool full_rank = true;
 
   std::size_t row(int robot, int action) const {
     return (first_row[static_cast<std::size_t>(robot)] + static_cast<std::size_t>(action)) * stride;
@@ -76,6 +79,7 @@ struct SweepInput {
   std::vector<std::vector<Pose>> poses;  ///< each robot's pose after each of its actions
   std::vector<double> target_x, target_y;  ///< target means, padded with zeros by a lane group
   std::vector<Information<>> priors;     ///< (P⁻)⁻¹ of each target
+  bool full_rank;                        ///< some sensor measures both range and bearing (terms carry d)
   int targets_per_block;                 ///< about 4 MiB of information terms per block
 };
 
@@ -99,21 +103,25 @@ struct GroupInformation {
   using Vector = L;
   static constexpr std::size_t vectors = vector_count, size = vectors * lane_count<L>;  ///< size: targets
   L a[vectors], b[vectors], c[vectors], d[vectors];
-  /// This information plus a measurement's `term`, as `add_information`.
-  GroupInformation operator+(const GroupInformation& term) const {
+  /// This information plus a measurement's `term`, as `add_information<full_rank>`.
+  template <bool full_rank>
+  GroupInformation plus(const GroupInformation& term) const {
     GroupInformation sum;
     for (std::size_t v = 0; v < vectors; ++v) {
-      const Information<L> y = add_information<L>({a[v], b[v], c[v], d[v]}, {term.a[v], term.b[v], term.c[v], term.d[v]});
+      const Information<L> y =
+          add_information<full_rank, L>({a[v], b[v], c[v], d[v]}, {term.a[v], term.b[v], term.c[v], term.d[v]});
       sum.a[v] = y.a, sum.b[v] = y.b, sum.c[v] = y.c, sum.d[v] = y.d;
     }
     return sum;
   }
+  /// The group at these rows; d is read only when `with_d` (else zero).
+  template <bool with_d = true>
   static GroupInformation load(const double* a, const double* b, const double* c, const double* d) {
     GroupInformation group;
     for (std::size_t v = 0; v < vectors; ++v) {
       const std::size_t at = v * lane_count<L>;
       group.a[v] = load_lanes<L>(a + at), group.b[v] = load_lanes<L>(b + at), group.c[v] = load_lanes<L>(c + at);
-      group.d[v] = load_lanes<L>(d + at);
+      group.d[v] = with_d ? load_lanes<L>(d + at) : L{};
     }
     return group;
   }
@@ -135,15 +143,17 @@ struct SearchWorkspace {
 /// order (joint_index is its mixed-radix rank, so 0, 1, 2, ...), with the information under it
 /// (prior plus every member's term) of the group of targets at `offset` in the block. Members
 /// 0..n-2 advance as an odometer with running partial sums, so each joint action costs one
-/// group's sum, and the visitor can keep its per-target state in registers.
-template <class Group, class Visit>
-void for_each_joint_action(const InformationTerms& terms, const BlockInformation& priors, std::span<const int> team,
-                           std::size_t offset, SearchWorkspace& ws, Visit&& visit) {
+/// group's sum, and the visitor can keep its per-target state in registers. `full_rank` is
+/// `terms.full_rank`, a template argument so that rank-one terms cost no load or addition of d.
+template <class Group, bool full_rank, class Visit>
+void enumerate_joint_actions(const InformationTerms& terms, const BlockInformation& priors, std::span<const int> team,
+                             std::size_t offset, SearchWorkspace& ws, Visit& visit) {
   constexpr std::size_t size = Group::size;
   const std::size_t n = team.size(), last = n - 1;
   const auto term = [&](std::size_t k, int action) {
     const std::size_t at = terms.row(team[k], action) + offset;
-    return Group::load(terms.a.data() + at, terms.b.data() + at, terms.c.data() + at, terms.d.data() + at);
+    return Group::template load<full_rank>(terms.a.data() + at, terms.b.data() + at, terms.c.data() + at,
+                                           full_rank ? terms.d.data() + at : nullptr);
   };
   const auto level = [&](std::size_t k) {
     const double* p = ws.partial.data() + 4 * size * k;
@@ -160,19 +170,29 @@ void for_each_joint_action(const InformationTerms& terms, const BlockInformation
     ws.choice[k] = 0;
   }
   set_level(0, Group::load(priors.a + offset, priors.b + offset, priors.c + offset, priors.d + offset));
-  const auto add_member = [&](std::size_t k) { set_level(k + 1, level(k) + term(k, ws.choice[k])); };
+  const auto add_member = [&](std::size_t k) { set_level(k + 1, level(k).template plus<full_rank>(term(k, ws.choice[k]))); };
   for (std::size_t k = 0; k < last; ++k) add_member(k);
   while (true) {
     long long index = 0;
     for (std::size_t k = 0; k < last; ++k) index += ws.choice[k] * ws.stride[k];
     const Group base = level(last);
-    for (int action = 0; action < ws.count[last]; ++action) visit(index + action, base + term(last, action));
+    for (int action = 0; action < ws.count[last]; ++action)
+      visit(index + action, base.template plus<full_rank>(term(last, action)));
     std::ptrdiff_t k = static_cast<std::ptrdiff_t>(last) - 1;  // advance the odometer
     while (k >= 0 && ++ws.choice[static_cast<std::size_t>(k)] == ws.count[static_cast<std::size_t>(k)])
       ws.choice[static_cast<std::size_t>(k--)] = 0;
     if (k < 0) return;
     for (std::size_t l = static_cast<std::size_t>(k); l < last; ++l) add_member(l);
   }
+}
+/// `enumerate_joint_actions` with `full_rank` = `terms.full_rank`.
+template <class Group, class Visit>
+void for_each_joint_action(const InformationTerms& terms, const BlockInformation& priors, std::span<const int> team,
+                           std::size_t offset, SearchWorkspace& ws, Visit&& visit) {
+  if (terms.full_rank)
+    enumerate_joint_actions<Group, true>(terms, priors, team, offset, ws, visit);
+  else
+    enumerate_joint_actions<Group, false>(terms, priors, team, offset, ws, visit);
 }
 
 /// Calls search(GroupInformation value, offset) over the targets [0, count) of a block (rows
