@@ -25,7 +25,7 @@ bool is_release(const Bid& bid) { return bid.kind == BidKind::release; }
 
 class Auction final : public Protocol {
  public:
-  Auction(RobotView view, const PlannerSettings& settings)
+  Auction(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings),
         flood_(own_state(view_), robots_, settings_.hops),
         winners_(static_cast<std::size_t>(targets_)),
@@ -144,7 +144,7 @@ class Auction final : public Protocol {
 
 }  // namespace
 
-std::unique_ptr<Protocol> make_auction(RobotView view, const PlannerSettings& settings) {
+std::unique_ptr<Protocol> make_auction(RobotView view, const RobotPlannerSettings& settings) {
   return std::make_unique<Auction>(std::move(view), settings);
 }
 

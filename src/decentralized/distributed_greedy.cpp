@@ -29,7 +29,7 @@ struct BidSlots {
 
 class DistributedGreedy final : public Protocol {
  public:
-  DistributedGreedy(RobotView view, const PlannerSettings& settings)
+  DistributedGreedy(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings),
         flood_(own_state(view_), robots_, settings_.hops),
         used_(static_cast<std::size_t>(robots_), false),
@@ -232,7 +232,7 @@ class DistributedGreedy final : public Protocol {
 
 }  // namespace
 
-std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const PlannerSettings& settings) {
+std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const RobotPlannerSettings& settings) {
   return std::make_unique<DistributedGreedy>(std::move(view), settings);
 }
 

@@ -16,7 +16,7 @@ namespace {
 
 class Gather final : public Protocol {
  public:
-  Gather(RobotView view, const PlannerSettings& settings)
+  Gather(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings), flood_(own_state(view_), robots_, settings_.hops) {}
 
  private:
@@ -46,7 +46,7 @@ class Gather final : public Protocol {
 
 }  // namespace
 
-std::unique_ptr<Protocol> make_gather(RobotView view, const PlannerSettings& settings) {
+std::unique_ptr<Protocol> make_gather(RobotView view, const RobotPlannerSettings& settings) {
   return std::make_unique<Gather>(std::move(view), settings);
 }
 

@@ -101,7 +101,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   validate(communication, N);
   const std::vector<std::vector<int>> neighbours = communication_graph(instance, communication);
-  const PlannerSettings settings{communication.hops, communication.max_rounds};
+  const RobotPlannerSettings settings{communication.hops, communication.max_rounds};
   const int max_rounds = communication.max_rounds.value_or(default_max_rounds(N, M, instance.team_size));
 
   std::vector<RobotPlanner> planners;

@@ -12,7 +12,7 @@ namespace mrtt::detail {
 
 class Protocol {
  public:
-  Protocol(RobotView view, const PlannerSettings& settings);
+  Protocol(RobotView view, const RobotPlannerSettings& settings);
   virtual ~Protocol() = default;
 
   /// None after max_rounds: an undecided robot stays so (and idle).
@@ -40,7 +40,7 @@ class Protocol {
   Message blank_message() const;
 
   RobotView view_;
-  PlannerSettings settings_;
+  RobotPlannerSettings settings_;
   int robots_, targets_, team_size_;
   int max_rounds_;
   int round_ = 0;
@@ -51,8 +51,8 @@ class Protocol {
   int decided_round_ = 0;
 };
 
-std::unique_ptr<Protocol> make_gather(RobotView view, const PlannerSettings& settings);
-std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const PlannerSettings& settings);
-std::unique_ptr<Protocol> make_auction(RobotView view, const PlannerSettings& settings);
+std::unique_ptr<Protocol> make_gather(RobotView view, const RobotPlannerSettings& settings);
+std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const RobotPlannerSettings& settings);
+std::unique_ptr<Protocol> make_auction(RobotView view, const RobotPlannerSettings& settings);
 
 }  // namespace mrtt::detail

@@ -20,7 +20,7 @@ void check_index(int index, int count, const std::string& where) {
 
 }  // namespace
 
-Protocol::Protocol(RobotView view, const PlannerSettings& settings)
+Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
     : view_(std::move(view)),
       settings_(settings),
       robots_(view_.num_robots),
@@ -102,7 +102,7 @@ int default_max_rounds(int robots, int targets, int team_size) {
   return (covered_target_count(robots, targets, team_size) + 2) * (2 * robots + 4);
 }
 
-RobotPlanner::RobotPlanner(Algorithm algorithm, RobotView view, PlannerSettings settings) {
+RobotPlanner::RobotPlanner(Algorithm algorithm, RobotView view, RobotPlannerSettings settings) {
   if (algorithm == Algorithm::gather) protocol_ = detail::make_gather(std::move(view), settings);
   else if (algorithm == Algorithm::distributed_greedy) protocol_ = detail::make_distributed_greedy(std::move(view), settings);
   else if (algorithm == Algorithm::auction) protocol_ = detail::make_auction(std::move(view), settings);

@@ -29,7 +29,7 @@ struct RobotView {
 /// Robot `robot`'s view of the instance.
 RobotView robot_view(const Instance& instance, int robot);
 
-struct PlannerSettings {
+struct RobotPlannerSettings {
   std::optional<int> hops{};  ///< deliveries a message is relayed over (≥ 1); none: unlimited
   /// The last round: a robot undecided after it stays idle. None: default_max_rounds.
   std::optional<int> max_rounds{};
@@ -61,7 +61,7 @@ class RobotPlanner {
  public:
   /// `algorithm` is gather, distributed_greedy or auction (InvalidInput otherwise, or for a
   /// view or settings out of range).
-  RobotPlanner(Algorithm algorithm, RobotView view, PlannerSettings settings = {});
+  RobotPlanner(Algorithm algorithm, RobotView view, RobotPlannerSettings settings = {});
   RobotPlanner(RobotPlanner&&) noexcept;
   RobotPlanner& operator=(RobotPlanner&&) noexcept;
   ~RobotPlanner();
