@@ -114,7 +114,7 @@ TEST(Scenario, OverridesReplaceFileValues) {
 TEST(Scenario, ShippedScenariosParseAndRoundTripThroughJson) {
   const std::vector<std::string_view> names = builtin_scenario_names();
   for (const char* expected : {"paper-sufficient", "paper-limited", "bearing-pairs", "mixed-sensors", "large", "failures",
-                              "limited-range", "cameras"})
+                              "limited-range", "cameras", "attack"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   for (const std::string_view name : names) {
     const Scenario s = parse_scenario(*builtin_scenario(name), std::string(name));
@@ -141,7 +141,7 @@ targets:
   - {motion: constant_velocity, position: [1, 1], velocity: [0.2, 0], process_noise: [[0.02, 0.001], [0.001, 0.03]]}
   - {motion: circular, position: [3, 0], center: [0, 0], turn_rate: 0.1, initial_covariance: 2.5}
 tracker: {metric: logdet, team_size: 2, algorithm: optimal, motion: random_walk, process_noise: 0.05}
-failures: [{robot: 1, step: 3, recover: 9}, {robot: 0, step: 5}]
+failures: [{robot: 1, step: 3, recover: 9}, {adversarial: 2, step: 4}, {robot: 0, step: 5}]
 outputs: {snapshot_times: [0, 2.5], trail_seconds: 3}
 )";
   const Scenario s = parse_scenario(yaml, "everything.yaml");
@@ -154,6 +154,10 @@ outputs: {snapshot_times: [0, 2.5], trail_seconds: 3}
   ASSERT_EQ(s.failures.size(), 2u);
   EXPECT_EQ(s.failures[0].recover_step, 9);
   EXPECT_FALSE(s.failures[1].recover_step);
+  ASSERT_EQ(s.adversarial_failures.size(), 1u);
+  EXPECT_EQ(s.adversarial_failures[0].attacks, 2);
+  EXPECT_EQ(s.adversarial_failures[0].step, 4);
+  EXPECT_EQ(planner_settings(s).attacks, 2) << "a resilient tracker plans for the attack";
   const std::string json = to_json(s);
   EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json);
 }
@@ -183,6 +187,9 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
       {robots + targets + "tracker: {algorithm: lp-bound}\n", "test.yaml:3: tracker.algorithm: lp-bound is an upper bound"},
       {robots + targets + "failures: [{robot: 4, step: 3}]\n", "test.yaml:3: failures[0].robot: no robot 4 (there are 1)"},
       {robots + targets + "failures: [{robot: 0, step: 3, recover: 2}]\n", "failures[0].recover: must be after the failure step 3"},
+      {robots + targets + "failures: [{adversarial: 0, step: 3}]\n", "test.yaml:3: failures[0].adversarial: must be >= 1 robots"},
+      {robots + targets + "failures: [{adversarial: 1, step: 0}]\n", "test.yaml:3: failures[0].step: must be >= 1"},
+      {robots + targets + "failures: [{adversarial: 1, step: 2, recover: 4}]\n", "failures[0].recover: unknown field"},
       {robots + targets + "sensor_noise: {range: {base: -1}}\n", "test.yaml:3: sensor_noise.range.base: must be >= 0"},
       {robots + targets + "tracker: {team_size: 99999999999}\n", "tracker.team_size: integer out of range"},
       {robots + "targets: [{motion: random_walk, position: [1, 1]\n", "test.yaml:3:1: YAML syntax error"},  // unclosed flow mapping

@@ -222,6 +222,49 @@ TEST(Simulator, WithSensingLimitsGreedyFindsAndKeepsEveryTargetBetterThanRandom)
   }
 }
 
+/// The mean over targets of tr(P) over steps [first, first + count).
+double mean_trace(const SimulationResult& run, int first, int count) {
+  double sum = 0.0;
+  for (int k = first; k < first + count; ++k) sum += mean_covariance_trace(run.steps[static_cast<std::size_t>(k)]);
+  return sum / count;
+}
+
+TEST(Simulator, AnAttackRemovesTheRobotsWhoseLossCostsThePlanMost) {
+  const Scenario s = shipped("attack");
+  ASSERT_EQ(s.adversarial_failures.size(), 1u);
+  const int k = s.adversarial_failures[0].step, alpha = s.adversarial_failures[0].attacks;
+  const SimulationResult run = simulate(s, {});
+  const StepRecord& attacked = run.steps[static_cast<std::size_t>(k)];
+  std::vector<int> failed;
+  for (std::size_t i = 0; i < attacked.robots.size(); ++i)
+    if (attacked.robots[i].status == RobotStatus::failed) failed.push_back(static_cast<int>(i));
+  ASSERT_EQ(static_cast<int>(failed.size()), alpha);
+  for (const RobotRecord& robot : run.steps[static_cast<std::size_t>(k - 1)].robots) EXPECT_NE(robot.status, RobotStatus::failed);
+  // They were members of the step's plan (removing another robot would cost it nothing).
+  std::vector<int> members;
+  for (const TargetRecord& target : attacked.targets) members.insert(members.end(), target.robots.begin(), target.robots.end());
+  for (int r : failed) EXPECT_NE(std::find(members.begin(), members.end(), r), members.end()) << "robot " << r;
+  // Afterwards they stay down, and the others are replanned: every target covered by a pair again.
+  for (std::size_t step = static_cast<std::size_t>(k); step < run.steps.size(); ++step) {
+    for (int r : failed) EXPECT_EQ(run.steps[step].robots[static_cast<std::size_t>(r)].status, RobotStatus::failed);
+    if (step == static_cast<std::size_t>(k)) continue;
+    for (const TargetRecord& target : run.steps[step].targets) EXPECT_EQ(target.robots.size(), 2u);
+  }
+}
+
+TEST(Simulator, ThroughTheAttackResilientGreedyTracksBetterThanGreedy) {
+  const Scenario s = shipped("attack");
+  const int k = s.adversarial_failures[0].step, ten_seconds = static_cast<int>(10.0 / s.dt);
+  const SimulationResult greedy = simulate(s);
+  const SimulationResult resilient = simulate(shipped("attack", {.algorithm = Algorithm::resilient_greedy}));
+  EXPECT_LT(mean_trace(resilient, k, ten_seconds), mean_trace(greedy, k, ten_seconds));
+  // Its backups measure: some target has more than a pair of robots, each of them measuring.
+  bool backed_up = false;
+  for (const TargetRecord& target : resilient.steps[static_cast<std::size_t>(k - 1)].targets)
+    backed_up = backed_up || (target.robots.size() > 2 && target.measured);
+  EXPECT_TRUE(backed_up);
+}
+
 TEST(Simulator, AMismatchedRandomWalkTrackerCostsAccuracy) {
   const Scenario own = shipped("paper-sufficient");
   Scenario mismatched = own;

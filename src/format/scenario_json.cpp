@@ -74,6 +74,8 @@ std::string to_json(const Scenario& scenario) {
     if (f.recover_step) failure["recover"] = *f.recover_step;
     out["failures"].push_back(failure);
   }
+  for (const AdversarialFailure& f : scenario.adversarial_failures)
+    out["failures"].push_back({{"adversarial", f.attacks}, {"step", f.step}});
   out["outputs"] = {{"snapshot_times", scenario.outputs.snapshot_times},
                     {"trail_seconds", scenario.outputs.trail_seconds}};
   // Written only where they differ from the defaults, so runs without them document as before.

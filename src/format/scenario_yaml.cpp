@@ -225,16 +225,24 @@ TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
   return tracker;
 }
 
-std::vector<RobotFailure> read_failures(const Field& field) {
-  std::vector<RobotFailure> failures;
+/// Each entry {robot, step, recover} into scenario.failures, {adversarial, step} into
+/// scenario.adversarial_failures.
+void read_failures(const Field& field, Scenario& scenario) {
   for (std::size_t k = 0; k < field.list(); ++k) {
     const Field item = field[k];
+    if (item.has("adversarial")) {
+      item.mapping({"adversarial", "step"});
+      const AdversarialFailure failure{item["adversarial"].integer<int>(), item.required("step").integer<int>()};
+      if (failure.attacks < 1) item["adversarial"].fail("must be >= 1 robots, got " + std::to_string(failure.attacks));
+      if (failure.step < 1) item["step"].fail("must be >= 1, got " + std::to_string(failure.step));
+      scenario.adversarial_failures.push_back(failure);
+      continue;
+    }
     item.mapping({"robot", "step", "recover"});
     RobotFailure failure{item.required("robot").integer<int>(), item.required("step").integer<int>()};
     if (item.has("recover")) failure.recover_step = item["recover"].integer<int>();
-    failures.push_back(failure);
+    scenario.failures.push_back(failure);
   }
-  return failures;
 }
 
 ScenarioOutputs read_outputs(const Field& field, ScenarioOutputs outputs) {
@@ -274,7 +282,7 @@ Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   for (std::size_t j = 0; j < targets.list(); ++j) scenario.targets.push_back(read_target(targets[j]));
   if (root.has("tracker")) scenario.tracker = read_tracker(root["tracker"], scenario.tracker);
   if (overrides.algorithm) scenario.tracker.algorithm = *overrides.algorithm;
-  if (root.has("failures")) scenario.failures = read_failures(root["failures"]);
+  if (root.has("failures")) read_failures(root["failures"], scenario);
   if (root.has("outputs")) scenario.outputs = read_outputs(root["outputs"], scenario.outputs);
   return scenario;
 }

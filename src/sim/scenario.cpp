@@ -62,7 +62,9 @@ Instance planning_instance(const Scenario& scenario) {
 }
 
 PlannerSettings planner_settings(const Scenario& scenario) {
-  return {.algorithm = scenario.tracker.algorithm, .seed = scenario.seed};
+  PlannerSettings settings{.algorithm = scenario.tracker.algorithm, .seed = scenario.seed};
+  for (const AdversarialFailure& f : scenario.adversarial_failures) settings.attacks = std::max(settings.attacks.value_or(0), f.attacks);
+  return settings;
 }
 
 std::vector<TargetModel> tracker_models(const Scenario& scenario) {
@@ -134,6 +136,12 @@ void validate(const Scenario& scenario) {
     if (failure.recover_step && *failure.recover_step <= failure.step)
       throw InvalidInput(where + ".recover", "must be after the failure step " + std::to_string(failure.step) +
                                                  ", got " + std::to_string(*failure.recover_step));
+  }
+  for (std::size_t k = 0; k < scenario.adversarial_failures.size(); ++k) {
+    const AdversarialFailure& failure = scenario.adversarial_failures[k];
+    const std::string where = indexed("adversarial failures", k);
+    if (failure.attacks < 1) throw InvalidInput(where + ".adversarial", "must be >= 1 robots, got " + std::to_string(failure.attacks));
+    if (failure.step < 1) throw InvalidInput(where + ".step", "must be >= 1, got " + std::to_string(failure.step));
   }
   for (std::size_t k = 0; k < scenario.outputs.snapshot_times.size(); ++k) {
     const double t = scenario.outputs.snapshot_times[k];

@@ -7,6 +7,7 @@
 
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
+#include "mrtt/resilient/robust_value.hpp"
 #include "mrtt/sim/world.hpp"
 
 namespace mrtt {
@@ -21,6 +22,29 @@ void check_estimate(const Estimate& estimate, int step, std::size_t target, cons
   throw std::runtime_error("step " + std::to_string(step) + ", target " + std::to_string(target) + ": the " +
                            stage + " estimate is no longer finite and positive definite (covariance trace " +
                            std::to_string(P.trace()) + ")");
+}
+
+/// Who measures each covered target: its team with its backups, robots increasing.
+std::vector<TeamAssignment> measuring_teams(const Assignment& plan) {
+  std::vector<TeamAssignment> teams = plan.teams;
+  for (const Backup& backup : plan.backups)
+    for (TeamAssignment& team : teams)
+      if (team.target == backup.target) {
+        const auto at = std::upper_bound(team.robots.begin(), team.robots.end(), backup.robot) - team.robots.begin();
+        team.robots.insert(team.robots.begin() + at, backup.robot);
+        team.actions.insert(team.actions.begin() + at, backup.action);
+      }
+  return teams;
+}
+
+/// The robots of `plan` (fleet indices) whose loss costs it most, `attacks` of them, on the
+/// step's instance: every robot at `poses`, the targets' predicted estimates.
+std::vector<int> worst_attack(const Scenario& scenario, std::span<const Pose> poses, std::span<const Estimate> targets,
+                              const Assignment& plan, int attacks) {
+  Instance instance = planning_instance(scenario);
+  for (std::size_t i = 0; i < poses.size(); ++i) instance.robots[i].pose = poses[i];
+  instance.targets.assign(targets.begin(), targets.end());
+  return evaluate_robustness(instance, plan, attacks, 1e6).attack;
 }
 
 }  // namespace
@@ -68,24 +92,36 @@ const StepRecord& Simulator::step() {
   const Plan plan = loop.planner.plan(next.step, poses, loop.targets.estimates());
   next.planning_seconds = plan.seconds;
   next.planned_value = plan.assignment.value;
+  std::vector<RobotCommand> commands = plan.robots;
+  for (const AdversarialFailure& attack : scenario_.adversarial_failures) {
+    if (attack.step != next.step) continue;
+    std::vector<Pose> now;
+    for (const RobotRecord& robot : current_.robots) now.push_back(robot.pose);
+    for (const int robot : worst_attack(scenario_, now, loop.targets.estimates(), plan.assignment, attack.attacks)) {
+      scenario_.failures.push_back({robot, next.step});
+      loop.world.add_failure({robot, next.step});
+      commands[static_cast<std::size_t>(robot)] = {};
+    }
+  }
 
   // Act and move; each team measures its target; each target's filter takes the stacked measurements.
   std::vector<Action> actions(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
-    if (plan.robots[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), plan.robots[i].action);
+    if (commands[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), commands[i].action);
   loop.world.advance(actions);
-  const std::vector<TargetObservation> observations = loop.world.observe(plan.assignment.teams);
+  const std::vector<TeamAssignment> teams = measuring_teams(plan.assignment);
+  const std::vector<TargetObservation> observations = loop.world.observe(teams);
   loop.targets.fuse(observations);
 
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const RobotCommand& command = plan.robots[i];
+    const RobotCommand& command = commands[i];
     next.robots.push_back({loop.world.robots()[i], command.status, command.action, command.target});
   }
   for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
     next.targets.push_back({loop.world.targets()[j], loop.targets.estimate(static_cast<int>(j)), {}});
   for (const TargetObservation& observation : observations)
     next.targets[static_cast<std::size_t>(observation.target)].measured = true;
-  for (const TeamAssignment& team : plan.assignment.teams) {
+  for (const TeamAssignment& team : teams) {
     next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
     check_estimate(loop.targets.estimate(team.target), next.step, static_cast<std::size_t>(team.target), "updated");
   }

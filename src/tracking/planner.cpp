@@ -104,12 +104,13 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
   Plan plan;
   if (static_cast<int>(up.size()) >= fleet_.team_size) {
     build_quality_table(instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
-    plan.assignment = solve(instance, table_,
-                            {.algorithm = settings_.algorithm,
-                             .threads = settings_.threads,
-                             .time_limit_seconds = settings_.time_limit_seconds,
-                             .seed = settings_.seed + static_cast<std::uint64_t>(step),
-                             .max_memory_bytes = settings_.max_memory_bytes});
+    SolveOptions options{.algorithm = settings_.algorithm,
+                         .threads = settings_.threads,
+                         .time_limit_seconds = settings_.time_limit_seconds,
+                         .seed = settings_.seed + static_cast<std::uint64_t>(step),
+                         .max_memory_bytes = settings_.max_memory_bytes};
+    if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
+    plan.assignment = solve(instance, table_, options);
   } else {
     plan.assignment.algorithm = to_string(settings_.algorithm);
     plan.assignment.team_size = fleet_.team_size;
@@ -122,6 +123,9 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
     for (std::size_t k = 0; k < team.robots.size(); ++k)
       plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {
           RobotStatus::assigned, team.actions[k], team.target};
+  for (const Backup& backup : plan.assignment.backups)
+    plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned, backup.action,
+                                                                                        backup.target};
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
     if (command.status != RobotStatus::assigned)
@@ -130,6 +134,9 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
   for (TeamAssignment& team : plan.assignment.teams)
     for (int& robot : team.robots) robot = up[static_cast<std::size_t>(robot)];
   for (int& robot : plan.assignment.idle_robots) robot = up[static_cast<std::size_t>(robot)];
+  for (Backup& backup : plan.assignment.backups) backup.robot = up[static_cast<std::size_t>(backup.robot)];
+  if (plan.assignment.robustness)
+    for (int& robot : plan.assignment.robustness->attack) robot = up[static_cast<std::size_t>(robot)];
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
 }

@@ -48,6 +48,15 @@ struct RobotFailure {
   std::optional<int> recover_step{};
 };
 
+/// At step `step`, once that step's plan is made, the `attacks` robots whose loss costs the plan
+/// most fail for good (an adversary who knows the plan, DESIGN.md §8): they neither act nor
+/// measure from that step on, and the next steps replan without them. The worst case is exact
+/// up to 10⁶ removal sets, the greedy attack's beyond.
+struct AdversarialFailure {
+  int attacks = 1;
+  int step = 1;
+};
+
 struct ScenarioOutputs {
   std::vector<double> snapshot_times{0.0, 30.0, 60.0};  ///< seconds; the top views of snapshots.svg
   double trail_seconds = 10.0;                          ///< length of the trails drawn behind robots and targets
@@ -68,6 +77,9 @@ struct Scenario {
   ScenarioOutputs outputs{};
   SensingRegion sensing{};  ///< the robots' shared sensing limits; a robot's own max_range / fov override them
   UnicycleOrder unicycle = UnicycleOrder::move_then_turn;  ///< how robots execute an action
+  /// `failures` entries {adversarial: α, step: k}; the simulator appends the robots they remove to
+  /// `failures` as it runs.
+  std::vector<AdversarialFailure> adversarial_failures{};
 };
 
 /// Throws InvalidInput naming the first offending field: non-finite numbers, non-positive dt or
@@ -79,7 +91,8 @@ void validate(const Scenario& scenario);
 /// actions, sensor noise, sensing limits and unicycle order.
 Instance planning_instance(const Scenario& scenario);
 
-/// The tracker's algorithm, with the scenario's seed.
+/// The tracker's algorithm, with the scenario's seed; a resilient one plans for the largest α of
+/// the adversarial failures.
 PlannerSettings planner_settings(const Scenario& scenario);
 
 /// How the tracker predicts each target: its own model and process noise, or the tracker's

@@ -41,6 +41,9 @@ class World {
   /// The tracker's estimates at t = 0 (initial_estimates(scenario)); drawn first from the world's stream.
   const std::vector<Estimate>& initial_estimates() const { return initial_estimates_; }
 
+  /// Adds `failure` to the schedule, e.g. the robots an adversarial failure removes.
+  void add_failure(const RobotFailure& failure) { scenario_.failures.push_back(failure); }
+
   /// One step of dt: every robot up at the new step executes `actions[i]` (robots beyond the
   /// span stay), and the targets move.
   void advance(std::span<const Action> actions);

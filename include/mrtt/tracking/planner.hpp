@@ -22,6 +22,7 @@ struct PlannerSettings {
   std::uint64_t seed = 1;                   ///< step k plans with seed + k (the random algorithm)
   std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
   std::size_t max_memory_bytes = 0;            ///< the quality table's limit; 0: half the physical memory
+  std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
 };
 
 enum class RobotStatus {
@@ -37,7 +38,9 @@ struct RobotCommand {
 };
 
 struct Plan {
-  Assignment assignment{};             ///< robot indices are the fleet's, not those of the robots up
+  /// Robot indices are the fleet's, not those of the robots up. A resilient algorithm's backups
+  /// are assigned robots too: they execute their action and measure their target.
+  Assignment assignment{};
   std::vector<RobotCommand> robots{};  ///< per fleet robot
   double seconds = 0.0;                ///< quality table, assignment and idle policy
 };
