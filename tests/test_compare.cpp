@@ -161,7 +161,9 @@ TEST(Compare, DecentralizedAlgorithmsRunOncePerRadioSetting) {
       EXPECT_EQ(row.radio->setting, radio_settings(o)[s]) << "settings in sweep order, comm range slowest";
       EXPECT_EQ(row.targets, greedy.targets);
       EXPECT_LE(row.radio->deliveries, row.radio->broadcasts * (o.team_size * row.targets - 1));
-      if (row.radio->setting.comm_range == std::numeric_limits<double>::infinity()) EXPECT_EQ(row.radio->diameter, 1);
+      if (row.radio->setting.comm_range == std::numeric_limits<double>::infinity()) {
+        EXPECT_EQ(row.radio->diameter, 1);
+      }
     }
     // All-to-all and lossless: gather is exactly the centralized greedy (DESIGN.md §6 "Exactness").
     EXPECT_EQ(rows[k + 3].value, greedy.value);

@@ -52,7 +52,9 @@ void expect_matches_brute_force(const Instance& instance, const std::string& lab
       EXPECT_NEAR(team_quality(instance, j, table.team(t), table.actions(t, j)), table.weight(t, j),
                   1e-9 * std::max(1.0, best));
       EXPECT_GE(table.weight(t, j), 0.0);
-      if (best == 0.0) EXPECT_EQ(table.weight(t, j), 0.0) << label << " team " << t << " target " << j;
+      if (best == 0.0) {
+        EXPECT_EQ(table.weight(t, j), 0.0) << label << " team " << t << " target " << j;
+      }
     }
   }
 }
@@ -99,8 +101,11 @@ TEST(QualityTable, MatchesBruteForceWithSensingLimits) {
             sensed = sensed || !action_information(instance, r, k, j).isZero();
         ++cells;
         zeros += table.weight(t, j) == 0.0;
-        if (!sensed) EXPECT_EQ(table.weight(t, j), 0.0) << label;
-        if (sensed && metric != Metric::max_eigenvalue) EXPECT_GT(table.weight(t, j), 0.0) << label;
+        if (!sensed) {
+          EXPECT_EQ(table.weight(t, j), 0.0) << label;
+        } else if (metric != Metric::max_eigenvalue) {
+          EXPECT_GT(table.weight(t, j), 0.0) << label;
+        }
       }
   }
   EXPECT_GT(zeros, cells / 4);  // the limits matter

@@ -204,7 +204,9 @@ TEST(Simulator, ATargetIsMeasuredWhenItsTruePositionIsInATeamMembersRegion) {
         measured += seen ? 1 : 0;
         missed += !seen && !target.robots.empty() ? 1 : 0;
       }
-    if (name == "paper-limited") EXPECT_EQ(missed, 0) << "without limits every team measures";
+    if (name == "paper-limited") {
+      EXPECT_EQ(missed, 0) << "without limits every team measures";
+    }
     EXPECT_GT(measured, 0) << name;
   }
 }
