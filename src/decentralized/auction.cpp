@@ -110,16 +110,15 @@ class Auction final : public Protocol {
     std::optional<Bid> best;
     for (int t = 0; t < owned_.rows.num_teams(); ++t)
       for (int j = 0; j < targets_; ++j) {
-        Bid bid = pair_bid(owned_, t, j);
-        if (best && !precedes(bid, *best)) continue;
+        if (best && !owned_.precedes(t, j, *best)) continue;
         const std::optional<Bid>& winner = winners_[static_cast<std::size_t>(j)];
-        if (winner && !is_release(*winner) && !precedes(bid, *winner)) continue;
-        if (std::ranges::any_of(bid.team, [&](int r) {
+        if (winner && !is_release(*winner) && !owned_.precedes(t, j, *winner)) continue;
+        if (std::ranges::any_of(owned_.fleet_team(t), [&](int r) {
               const Bid* holding = claim_holding(r);
-              return holding && !precedes(bid, *holding);
+              return holding && !owned_.precedes(t, j, *holding);
             }))
           continue;
-        best = std::move(bid);
+        best = pair_bid(owned_, t, j);
       }
     if (!best) return;
     best->kind = BidKind::claim, best->key = best->target, best->stamp = round_, best->hops = 0;

@@ -122,9 +122,13 @@ class DistributedGreedy final : public Protocol {
         continue;
       for (int j = 0; j < targets_; ++j) {
         if (covered_[static_cast<std::size_t>(j)]) continue;
+        const bool better = !best || owned_.precedes(t, j, *best);
+        const std::optional<Bid>& slot = target_best_.slot[static_cast<std::size_t>(j)];
+        const bool folds = stale_target[static_cast<std::size_t>(j)] && (!slot || owned_.precedes(t, j, *slot));
+        if (!better && !folds) continue;
         Bid bid = pair_bid(owned_, t, j);
-        if (!best || precedes(bid, *best)) best = bid;
-        if (stale_target[static_cast<std::size_t>(j)]) fold(target_best_, j, std::move(bid), BidKind::target_best);
+        if (better) best = bid;
+        if (folds) fold(target_best_, j, std::move(bid), BidKind::target_best);
       }
       if (best)
         for (int r : best->team)
@@ -156,9 +160,12 @@ class DistributedGreedy final : public Protocol {
     if (message.heard.size() == heard_.size())
       for (std::size_t r = 0; r < heard_.size(); ++r)
         if (message.heard[r] && !heard_[r]) heard_[r] = true, ++heard_count_, last_growth_ = round_, heard_changed_ = true;
+    // Most bids lose to what their slot holds: only a winner is copied.
     for (const Bid& bid : message.bids) {
-      if (bid.kind == BidKind::target_best) fold(target_best_, bid.key, arrived(bid), BidKind::target_best);
-      if (bid.kind == BidKind::robot_best) fold(robot_best_, bid.key, arrived(bid), BidKind::robot_best);
+      BidSlots* slots = bid.kind == BidKind::target_best ? &target_best_ : bid.kind == BidKind::robot_best ? &robot_best_ : nullptr;
+      if (!slots) continue;
+      const std::optional<Bid>& slot = slots->slot[static_cast<std::size_t>(bid.key)];
+      if (!slot || precedes(bid, *slot)) fold(*slots, bid.key, arrived(bid), bid.kind);
     }
   }
 

@@ -67,7 +67,7 @@ std::int64_t count_evaluations(const Instance& instance, const QualityTable& tab
 }
 
 OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotState>> states, int team_size) {
-  OwnedRows owned{local_step(view, states), {}};
+  OwnedRows owned{local_step(view, states), {}, {}};
   const std::vector<int>& fleet = owned.step.fleet_index;
   if (static_cast<int>(fleet.size()) < team_size) return owned;  // it can form no team
   const int self = owned.step.local_index[static_cast<std::size_t>(view.robot)];
@@ -81,13 +81,15 @@ OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotS
       members.insert(members.end(), candidates.begin() + static_cast<std::ptrdiff_t>(first),
                      candidates.begin() + static_cast<std::ptrdiff_t>(first + n));
   }
+  owned.fleet_members.reserve(members.size());
+  for (int r : members) owned.fleet_members.push_back(fleet[static_cast<std::size_t>(r)]);
   owned.rows = build_quality_rows(owned.step.instance, std::move(members));
   return owned;
 }
 
 Bid pair_bid(const OwnedRows& owned, int t, int target) {
-  Bid bid{.target = target, .quality = owned.rows.weight(t, target)};
-  for (int r : owned.rows.team(t)) bid.team.push_back(owned.step.fleet_index[static_cast<std::size_t>(r)]);
+  const std::span<const int> team = owned.fleet_team(t);
+  Bid bid{.target = target, .team = {team.begin(), team.end()}, .quality = owned.rows.weight(t, target)};
   const auto actions = owned.rows.actions(t, target);
   bid.actions.assign(actions.begin(), actions.end());
   return bid;

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "decentralized/greedy_order.hpp"
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/message.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
@@ -34,6 +35,17 @@ std::int64_t count_evaluations(const Instance& instance, const QualityTable& tab
 struct OwnedRows {
   LocalStep step;
   QualityTable rows;  ///< in local indices; no teams when fewer than n states are held
+  std::vector<int> fleet_members;  ///< the rows' teams in fleet indices, n per row
+
+  std::span<const int> fleet_team(int t) const {
+    const std::size_t n = static_cast<std::size_t>(rows.team_size);
+    return {fleet_members.data() + static_cast<std::size_t>(t) * n, n};
+  }
+  /// Whether row t's pair with `target` comes before `bid` in greedy's order (no Bid is built:
+  /// the protocols ask this for every owned pair, many rounds over).
+  bool precedes(int t, int target, const Bid& bid) const {
+    return greedy_precedes(rows.weight(t, target), fleet_team(t), target, bid.quality, bid.team, bid.target);
+  }
 };
 
 OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotState>> states, int team_size);

@@ -18,6 +18,9 @@ void check_index(int index, int count, const std::string& where) {
     throw InvalidInput(where, std::to_string(index) + " is not in [0, " + std::to_string(count) + ")");
 }
 
+/// "message.<list>[k]": spelled out only for an error (receive checks every state and bid).
+std::string element(const char* list, std::size_t k) { return std::string("message.") + list + "[" + std::to_string(k) + "]"; }
+
 }  // namespace
 
 Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
@@ -49,24 +52,27 @@ void Protocol::receive(const Message& message) {
     throw InvalidInput("message.heard", std::to_string(message.heard.size()) + " bits for " + std::to_string(robots_) + " robots");
   for (std::size_t k = 0; k < message.states.size(); ++k) {
     const RobotState& state = message.states[k];
-    const std::string where = "message.states[" + std::to_string(k) + "]";
-    check_index(state.robot, robots_, where + ".robot");
-    if (state.hops < 0) throw InvalidInput(where + ".hops", std::to_string(state.hops) + " is negative");
-    if (state.actions.empty()) throw InvalidInput(where + ".actions", "empty action set");
-    validate_sensing(state.region, where);
+    const auto where = [&](const char* field) { return element("states", k) + field; };
+    if (state.robot < 0 || state.robot >= robots_) check_index(state.robot, robots_, where(".robot"));
+    if (state.hops < 0) throw InvalidInput(where(".hops"), std::to_string(state.hops) + " is negative");
+    if (state.actions.empty()) throw InvalidInput(where(".actions"), "empty action set");
+    validate_sensing(state.region, element("states", k));
   }
   for (std::size_t k = 0; k < message.bids.size(); ++k) {
     const Bid& bid = message.bids[k];
-    const std::string where = "message.bids[" + std::to_string(k) + "]";
-    check_index(bid.target, targets_, where + ".target");
-    check_index(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::claim || bid.kind == BidKind::release ? targets_ : robots_, where + ".key");
-    if (bid.hops < 0) throw InvalidInput(where + ".hops", std::to_string(bid.hops) + " is negative");
+    const auto where = [&](const char* field) { return element("bids", k) + field; };
+    const auto check = [&](int index, int count, const char* field) {
+      if (index < 0 || index >= count) check_index(index, count, where(field));
+    };
+    check(bid.target, targets_, ".target");
+    check(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::claim || bid.kind == BidKind::release ? targets_ : robots_, ".key");
+    if (bid.hops < 0) throw InvalidInput(where(".hops"), std::to_string(bid.hops) + " is negative");
     if (bid.team.size() != static_cast<std::size_t>(team_size_) || bid.actions.size() != bid.team.size())
-      throw InvalidInput(where + ".team", "not " + std::to_string(team_size_) + " robots with one action each");
+      throw InvalidInput(where(".team"), "not " + std::to_string(team_size_) + " robots with one action each");
     for (std::size_t m = 0; m < bid.team.size(); ++m) {
-      check_index(bid.team[m], robots_, where + ".team");
-      if (m > 0 && bid.team[m] <= bid.team[m - 1]) throw InvalidInput(where + ".team", "robots not increasing");
-      if (bid.actions[m] < 0) throw InvalidInput(where + ".actions", std::to_string(bid.actions[m]) + " is negative");
+      check(bid.team[m], robots_, ".team");
+      if (m > 0 && bid.team[m] <= bid.team[m - 1]) throw InvalidInput(where(".team"), "robots not increasing");
+      if (bid.actions[m] < 0) throw InvalidInput(where(".actions"), std::to_string(bid.actions[m]) + " is negative");
     }
   }
   take(message);
