@@ -72,7 +72,7 @@ class Auction final : public Protocol {
     if (!replaces) return;
     known = std::move(bid);
     changed_[static_cast<std::size_t>(known->target)] = true;
-    last_change_ = round_;
+    last_change_ = round_, rescan_ = true;
   }
 
   /// The best live claim holding `robot` in this robot's winner list.
@@ -107,6 +107,10 @@ class Auction final : public Protocol {
         return;
       }
     }
+    // The best claim depends only on the winner list: without a change since the last search
+    // came up empty, it would come up empty again.
+    if (!rescan_) return;
+    rescan_ = false;
     std::optional<Bid> best;
     for (int t = 0; t < owned_.rows.num_teams(); ++t)
       for (int j = 0; j < targets_; ++j) {
@@ -139,6 +143,7 @@ class Auction final : public Protocol {
   std::vector<bool> changed_;                ///< since the last broadcast
   std::optional<Bid> claim_;                 ///< this robot's claim as an owner
   int last_change_ = 0, farthest_ = 1;
+  bool rescan_ = true;  ///< the winner list changed since update_claim last searched
 };
 
 }  // namespace
