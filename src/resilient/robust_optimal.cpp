@@ -80,6 +80,11 @@ class RobustSearch {
   void collect_options(int j) {
     const auto [fewest, most] = member_counts(N_, M_, instance_.team_size);
     std::vector<Option>& kept = options_[static_cast<std::size_t>(j)];
+    // Each robot-action's term, once: member sets share them.
+    std::vector<std::vector<Eigen::Matrix2d>> term(static_cast<std::size_t>(N_));
+    for (int r = 0; r < N_; ++r)
+      for (int a = 0; a < static_cast<int>(robot_actions(instance_, r).size()); ++a)
+        term[static_cast<std::size_t>(r)].push_back(action_information(instance_, r, a, j));
     for (std::uint32_t set = 1; set < (std::uint32_t{1} << N_); ++set) {
       const int s = std::popcount(set);
       if (s < fewest || s > most) continue;
@@ -88,8 +93,10 @@ class RobustSearch {
         if (set >> r & 1) robots.push_back(r);
       std::vector<int> actions(robots.size(), 0);
       std::vector<Eigen::Matrix2d> information(robots.size());
+      const std::size_t first_of_set = kept.size();  // this set's options go from here on
       while (true) {
-        for (std::size_t k = 0; k < robots.size(); ++k) information[k] = action_information(instance_, robots[k], actions[k], j);
+        for (std::size_t k = 0; k < robots.size(); ++k)
+          information[k] = term[static_cast<std::size_t>(robots[k])][static_cast<std::size_t>(actions[k])];
         Losses worst(static_cast<std::size_t>(alpha_ + 1), std::numeric_limits<double>::infinity());
         for (std::uint32_t alive = 0; alive < (std::uint32_t{1} << s); ++alive) {
           const int failed = s - std::popcount(alive);
@@ -101,7 +108,7 @@ class RobustSearch {
           worst[static_cast<std::size_t>(failed)] = std::min(worst[static_cast<std::size_t>(failed)], q);
         }
         for (std::size_t k = 1; k < worst.size(); ++k) worst[k] = std::min(worst[k], worst[k - 1]);  // more members than failures left
-        keep(kept, {set, actions, std::move(worst)});
+        keep(kept, first_of_set, {set, actions, std::move(worst)});
         std::size_t k = 0;  // next joint action, the last member's action fastest
         for (k = robots.size(); k-- > 0;) {
           if (++actions[k] < static_cast<int>(robot_actions(instance_, robots[k]).size())) break;
@@ -114,10 +121,12 @@ class RobustSearch {
     std::stable_sort(kept.begin(), kept.end(), [](const Option& a, const Option& b) { return a.worst.back() > b.worst.back(); });
   }
 
-  static void keep(std::vector<Option>& kept, Option option) {
-    for (const Option& o : kept)
-      if (o.robots == option.robots && dominates(o.worst, option.worst)) return;
-    std::erase_if(kept, [&](const Option& o) { return o.robots == option.robots && dominates(option.worst, o.worst); });
+  /// Adds `option` unless one of its set's options (kept[first..]) dominates it, and drops those it dominates.
+  static void keep(std::vector<Option>& kept, std::size_t first, Option option) {
+    const auto same_set = kept.begin() + static_cast<std::ptrdiff_t>(first);
+    if (std::any_of(same_set, kept.end(), [&](const Option& o) { return dominates(o.worst, option.worst); })) return;
+    kept.erase(std::remove_if(same_set, kept.end(), [&](const Option& o) { return dominates(option.worst, o.worst); }),
+               kept.end());
     kept.push_back(std::move(option));
   }
 

@@ -97,14 +97,16 @@ Attack greedy_attack(const Instance& instance, const Assignment& plan, int attac
 
 Robustness evaluate_robustness(const Instance& instance, const Assignment& plan, int attacks, double max_combinations) {
   check_attacks(attacks);
-  const int robots = static_cast<int>(detail::plan_members(plan).size());
+  const detail::PlanMembers members(instance, plan);  // the members' terms, computed once for both
+  const int robots = members.size();
   const bool exact = detail::binomial<double>(robots, std::min(attacks, robots)) <= max_combinations;
-  const Attack worst = exact ? robust_value(instance, plan, attacks, max_combinations) : greedy_attack(instance, plan, attacks);
+  const Attack worst = exact ? detail::worst_removal(members, attacks, max_combinations)
+                             : detail::greedy_removal(members, attacks);
   return {.attacks = attacks,
           .robust_value = worst.value,
           .attack = worst.robots,
           .attack_exact = exact,
-          .value_no_failure = plan_value(instance, plan)};
+          .value_no_failure = members.value()};
 }
 
 }  // namespace mrtt
