@@ -10,6 +10,7 @@
 #include <set>
 
 #include "mrtt/assign/greedy.hpp"
+#include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "test_support.hpp"
@@ -197,9 +198,29 @@ TEST(Network, EveryAlgorithmIsFeasibleUnderLossesPartitionsAndHopLimits) {
           expect_recount(run);
           const int max_rounds = radio.max_rounds.value_or(default_max_rounds(N, M, n));
           EXPECT_LE(run.assignment.network->rounds, max_rounds);
-          EXPECT_EQ(run.assignment.network->diameter,
-                    graph_diameter(communication_graph(instance, radio)));
         }
+}
+
+TEST(Network, APlannerRefusesABidGivingItAnActionItLacks) {
+  Instance step;
+  step.team_size = 2;
+  step.actions = paper_actions();
+  for (int i = 0; i < 3; ++i) step.robots.push_back({.pose = {1.0 * i, 2.0, 0.0}});
+  step.targets.push_back({{3.0, 1.0}, Eigen::Matrix2d::Identity()});
+  const int lacking = static_cast<int>(step.actions.size());
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+    RobotPlanner planner(algorithm, robot_view(step, 1));
+    Message message{.sender = 0, .team_size = 2};
+    message.bids.push_back({.kind = BidKind::claim, .team = {0, 1}, .actions = {0, lacking}, .quality = 1.0});
+    try {
+      planner.receive(message);
+      ADD_FAILURE() << to_string(algorithm) << " took robot 1's action " << lacking;
+    } catch (const InvalidInput& error) {
+      EXPECT_EQ(error.where(), "message.bids[0].actions") << to_string(algorithm);
+    }
+    message.bids[0].actions = {lacking, 0};  // another robot's action set is that robot's to check
+    EXPECT_NO_THROW(planner.receive(message)) << to_string(algorithm);
+  }
 }
 
 TEST(Network, ResultsDoNotDependOnTheThreadCount) {

@@ -58,6 +58,7 @@ void Protocol::receive(const Message& message) {
     if (state.actions.empty()) throw InvalidInput(where(".actions"), "empty action set");
     validate_sensing(state.region, element("states", k));
   }
+  const int own_actions = static_cast<int>(view_.step.robots[0].actions.size());
   for (std::size_t k = 0; k < message.bids.size(); ++k) {
     const Bid& bid = message.bids[k];
     const auto where = [&](const char* field) { return element("bids", k) + field; };
@@ -73,6 +74,7 @@ void Protocol::receive(const Message& message) {
       check(bid.team[m], robots_, ".team");
       if (m > 0 && bid.team[m] <= bid.team[m - 1]) throw InvalidInput(where(".team"), "robots not increasing");
       if (bid.actions[m] < 0) throw InvalidInput(where(".actions"), std::to_string(bid.actions[m]) + " is negative");
+      if (bid.team[m] == view_.robot) check(bid.actions[m], own_actions, ".actions");  // it may become our decision
     }
   }
   take(message);

@@ -1,6 +1,7 @@
 // Decode arbitrary bytes as a planner message: either InvalidInput, or a message whose encoding
 // is exactly the input (the encoding is canonical), which a robot's planner then either refuses
 // with InvalidInput or takes and keeps planning with.
+#include <algorithm>
 #include <vector>
 
 #include "fuzz_target.hpp"
@@ -44,8 +45,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
     }
-    require(!planner.decided() || planner.decision().idle() || planner.decision().team.size() == 2,
-            "a decision with a team of the wrong size");
+    if (!planner.decided() || planner.decision().idle()) continue;
+    const mrtt::Decision& decision = planner.decision();
+    const auto self = std::find(decision.team.begin(), decision.team.end(), 1);
+    require(self != decision.team.end(), "a decision on a team without the robot");
+    require(std::is_sorted(decision.team.begin(), decision.team.end()), "a team not in increasing order");
+    require(decision.target >= 0 && decision.target < static_cast<int>(step.targets.size()), "a target out of range");
+    const int own_action = decision.actions[static_cast<std::size_t>(self - decision.team.begin())];
+    require(own_action >= 0 && own_action < static_cast<int>(mrtt::robot_actions(step, 1).size()),
+            "an action the robot does not have");
   }
   return 0;
 }
