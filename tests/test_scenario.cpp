@@ -190,6 +190,8 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
       {robots + targets + "failures: [{adversarial: 0, step: 3}]\n", "test.yaml:3: failures[0].adversarial: must be >= 1 robots"},
       {robots + targets + "failures: [{adversarial: 1, step: 0}]\n", "test.yaml:3: failures[0].step: must be >= 1"},
       {robots + targets + "failures: [{adversarial: 1, step: 2, recover: 4}]\n", "failures[0].recover: unknown field"},
+      {robots + targets + "failures:\n  - {adversarial: 1, step: 2}\n  - {robot: 9, step: 3}\n",  // the file's entry and line
+       "test.yaml:5: failures[1].robot: no robot 9 (there are 1)"},
       {robots + targets + "sensor_noise: {range: {base: -1}}\n", "test.yaml:3: sensor_noise.range.base: must be >= 0"},
       {robots + targets + "tracker: {team_size: 99999999999}\n", "tracker.team_size: integer out of range"},
       {robots + "targets: [{motion: random_walk, position: [1, 1]\n", "test.yaml:3:1: YAML syntax error"},  // unclosed flow mapping

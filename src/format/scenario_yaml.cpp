@@ -226,21 +226,23 @@ TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
 }
 
 /// Each entry {robot, step, recover} into scenario.failures, {adversarial, step} into
-/// scenario.adversarial_failures.
+/// scenario.adversarial_failures; each checked here, under its index in this one list (after the
+/// robots are read), since the two lists' own indices are not the file's.
 void read_failures(const Field& field, Scenario& scenario) {
   for (std::size_t k = 0; k < field.list(); ++k) {
     const Field item = field[k];
+    const std::string where = "failures[" + std::to_string(k) + "]";
     if (item.has("adversarial")) {
       item.mapping({"adversarial", "step"});
       const AdversarialFailure failure{item["adversarial"].integer<int>(), item.required("step").integer<int>()};
-      if (failure.attacks < 1) item["adversarial"].fail("must be >= 1 robots, got " + std::to_string(failure.attacks));
-      if (failure.step < 1) item["step"].fail("must be >= 1, got " + std::to_string(failure.step));
+      validate(failure, where);
       scenario.adversarial_failures.push_back(failure);
       continue;
     }
     item.mapping({"robot", "step", "recover"});
     RobotFailure failure{item.required("robot").integer<int>(), item.required("step").integer<int>()};
     if (item.has("recover")) failure.recover_step = item["recover"].integer<int>();
+    validate(failure, scenario.robots.size(), where);
     scenario.failures.push_back(failure);
   }
 }

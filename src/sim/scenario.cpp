@@ -93,6 +93,21 @@ bool is_down(const Scenario& scenario, int robot, int step) {
   });
 }
 
+void validate(const RobotFailure& failure, std::size_t robots, const std::string& where) {
+  if (failure.robot < 0 || static_cast<std::size_t>(failure.robot) >= robots)
+    throw InvalidInput(where + ".robot", "no robot " + std::to_string(failure.robot) + " (there are " +
+                                             std::to_string(robots) + ")");
+  if (failure.step < 1) throw InvalidInput(where + ".step", "must be >= 1, got " + std::to_string(failure.step));
+  if (failure.recover_step && *failure.recover_step <= failure.step)
+    throw InvalidInput(where + ".recover", "must be after the failure step " + std::to_string(failure.step) +
+                                               ", got " + std::to_string(*failure.recover_step));
+}
+
+void validate(const AdversarialFailure& failure, const std::string& where) {
+  if (failure.attacks < 1) throw InvalidInput(where + ".adversarial", "must be >= 1 robots, got " + std::to_string(failure.attacks));
+  if (failure.step < 1) throw InvalidInput(where + ".step", "must be >= 1, got " + std::to_string(failure.step));
+}
+
 void validate(const Scenario& scenario) {
   require_positive(scenario.world_width, "world.width");
   require_positive(scenario.world_height, "world.height");
@@ -126,23 +141,10 @@ void validate(const Scenario& scenario) {
   }
   if (scenario.tracker.process_noise) validate_covariance(*scenario.tracker.process_noise, "tracker.process_noise");
 
-  for (std::size_t k = 0; k < scenario.failures.size(); ++k) {
-    const RobotFailure& failure = scenario.failures[k];
-    const std::string where = indexed("failures", k);
-    if (failure.robot < 0 || static_cast<std::size_t>(failure.robot) >= scenario.robots.size())
-      throw InvalidInput(where + ".robot", "no robot " + std::to_string(failure.robot) + " (there are " +
-                                               std::to_string(scenario.robots.size()) + ")");
-    if (failure.step < 1) throw InvalidInput(where + ".step", "must be >= 1, got " + std::to_string(failure.step));
-    if (failure.recover_step && *failure.recover_step <= failure.step)
-      throw InvalidInput(where + ".recover", "must be after the failure step " + std::to_string(failure.step) +
-                                                 ", got " + std::to_string(*failure.recover_step));
-  }
-  for (std::size_t k = 0; k < scenario.adversarial_failures.size(); ++k) {
-    const AdversarialFailure& failure = scenario.adversarial_failures[k];
-    const std::string where = indexed("adversarial failures", k);
-    if (failure.attacks < 1) throw InvalidInput(where + ".adversarial", "must be >= 1 robots, got " + std::to_string(failure.attacks));
-    if (failure.step < 1) throw InvalidInput(where + ".step", "must be >= 1, got " + std::to_string(failure.step));
-  }
+  for (std::size_t k = 0; k < scenario.failures.size(); ++k)
+    validate(scenario.failures[k], scenario.robots.size(), indexed("failures", k));
+  for (std::size_t k = 0; k < scenario.adversarial_failures.size(); ++k)
+    validate(scenario.adversarial_failures[k], indexed("adversarial failures", k));
   for (std::size_t k = 0; k < scenario.outputs.snapshot_times.size(); ++k) {
     const double t = scenario.outputs.snapshot_times[k];
     const std::string where = indexed("outputs.snapshot_times", k);

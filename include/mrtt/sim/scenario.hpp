@@ -87,6 +87,12 @@ struct Scenario {
 /// algorithm, covariances that are not symmetric positive definite, failures of unknown robots.
 void validate(const Scenario& scenario);
 
+/// One failure entry of a fleet of `robots` (InvalidInput naming `where`.robot, .step, .recover
+/// or .adversarial); validate(scenario) checks every entry with these, the YAML reader each
+/// entry of its `failures` list under its own index there.
+void validate(const RobotFailure& failure, std::size_t robots, const std::string& where);
+void validate(const AdversarialFailure& failure, const std::string& where);
+
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
 /// actions, sensor noise, sensing limits and unicycle order.
 Instance planning_instance(const Scenario& scenario);
