@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <tuple>
 
 #include "mrtt/error.hpp"
@@ -40,6 +41,18 @@ class ComparisonStore : public ::testing::Test {
     const fs::path path = dir_ / ("shard" + std::to_string(k));
     write_comparison_store(path, {part, run_comparison(part)}, false);
     return path;
+  }
+
+  /// results.csv without its seconds column (the fifth), which no two runs share.
+  static std::string without_seconds(const std::string& csv) {
+    std::istringstream lines(csv);
+    std::string out, line;
+    while (std::getline(lines, line)) {
+      std::size_t start = 0;
+      for (int field = 0; field < 4; ++field) start = line.find(',', start) + 1;
+      out += line.erase(start, line.find(',', start) + 1 - start) + '\n';
+    }
+    return out;
   }
 
   /// results.csv of `o` run as two shards, each stored and read back, then merged.
@@ -108,7 +121,7 @@ TEST_F(ComparisonStore, RadioColumnsAndOptionsRoundTripAndShardsMerge) {
   EXPECT_EQ(read.options.hop_limits, o.hop_limits);
   EXPECT_EQ(read.options.max_robots, o.max_robots);
 
-  EXPECT_EQ(merged_halves_csv(o).size(), csv.size());
+  EXPECT_EQ(without_seconds(merged_halves_csv(o)), without_seconds(csv));
 
   // A row whose radio setting is not the one expected there is refused.
   std::string edited = csv;
@@ -148,7 +161,7 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
     EXPECT_EQ(read.rows[k].robustness->robust_value, rows[k].robustness->robust_value);
   }
 
-  EXPECT_EQ(merged_halves_csv(o).size(), csv.size());
+  EXPECT_EQ(without_seconds(merged_halves_csv(o)), without_seconds(csv));
 
   // A row whose α is not the one expected there, or whose attack is not a list of robots, is refused.
   const auto refused = [&](const std::string& from, const std::string& to) {

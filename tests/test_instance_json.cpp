@@ -210,7 +210,8 @@ TEST(InstanceJson, CommunicationIsOptionalAndEveryFieldDefaults) {
   EXPECT_EQ(empty.communication->max_rounds, defaults.max_rounds);
   EXPECT_EQ(empty.communication->links, defaults.links);
   EXPECT_EQ(empty.communication->seed, defaults.seed);
-  EXPECT_EQ(instance_to_json(empty.instance), instance_to_json(parse_instance_json(doc.dump())));
+  // An empty object changes nothing else: the instance is the file's without it.
+  EXPECT_EQ(instance_to_json(empty.instance), instance_to_json(parse_instance_json(valid_instance().dump())));
 }
 
 TEST(InstanceJson, CommunicationReadsEveryFieldAndRoundTrips) {

@@ -155,8 +155,10 @@ TEST(IdleAction, AmongEquallyCloseActionsTheOneThatFacesTheTarget) {
 }
 
 TEST(IdleAction, WithATargetInReachKeepsTheBestSingleRobotQuality) {
-  Instance step = out_of_reach({{1.5, 0.0}, {30.0, 0.0}}, {2.0, 2.0});
-  const int chosen = idle_action(step, 0, std::vector<int>{1});
+  // Target 0 is uncovered and in reach, target 1 uncovered far behind: heading for target 1
+  // (the policy without anything in reach) would give target 0 nothing.
+  Instance step = out_of_reach({{1.5, 0.0}, {-30.0, 0.0}}, {2.0, 2.0});
+  const int chosen = idle_action(step, 0, std::vector<int>{0, 1});
   double best = 0.0;
   for (int a = 0; a < static_cast<int>(step.actions.size()); ++a)
     best = std::max(best, team_quality(step, 0, std::vector<int>{0}, std::vector<int>{a}));

@@ -119,10 +119,10 @@ TEST(RobustValue, RefusesMoreRemovalSetsThanTheLimitAndNegativeAttacks) {
   }
   const Robustness bound = evaluate_robustness(instance, plan, 3, 100);
   EXPECT_FALSE(bound.attack_exact);
-  EXPECT_EQ(bound.robust_value, greedy_attack(instance, plan, 3).value);
   const Robustness exact = evaluate_robustness(instance, plan, 3);
   EXPECT_TRUE(exact.attack_exact);
-  EXPECT_EQ(exact.robust_value, robust_value(instance, plan, 3).value);
+  EXPECT_NEAR(exact.robust_value, naive_robust_value(instance, plan, 3), 1e-9);
+  EXPECT_GE(bound.robust_value, exact.robust_value);  // the greedy attack is an upper bound
   EXPECT_NEAR(exact.value_no_failure, plan.value, 1e-12);
   EXPECT_THROW(robust_value(instance, plan, -1), InvalidInput);
   EXPECT_THROW(greedy_attack(instance, plan, -1), InvalidInput);
