@@ -81,10 +81,4 @@ RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions, Is
   return robot;
 }
 
-/// read_robot for a format that spells limits as plain numbers only.
-template <typename Tree, typename ReadActions>
-RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions) {
-  return read_robot(field, read_actions, [](const PathReader<Tree>&) { return false; });
-}
-
 }  // namespace mrtt::detail

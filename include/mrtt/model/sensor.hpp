@@ -31,11 +31,7 @@ struct DistanceNoise {
   double base = 1e-4;
   double per_meter = 0.1;
   double per_radian = 0.0;
-  template <class Distance>  // double, or a vector of them
-  Distance variance(Distance distance) const {
-    return base + per_meter * distance;
-  }
-  template <class T>
+  template <class T>  // double, or a vector of them
   T variance(T distance, T absolute_bearing) const {
     return base + per_meter * distance + per_radian * absolute_bearing;
   }
