@@ -31,15 +31,9 @@ Assignment assignment_from_teams(const QualityTable& table, std::span<const int>
 void explain_uncovered_targets(Assignment& assignment, const Instance& instance) {
   if (assignment.relaxed || assignment.uncovered_targets.empty()) return;
   const int N = static_cast<int>(instance.robots.size());
-  std::vector<SensingRegion> regions;
-  for (int i = 0; i < N; ++i) regions.push_back(sensing_region(instance, i));
-  if (std::all_of(regions.begin(), regions.end(), [](const SensingRegion& r) { return r.unlimited(); })) return;
   for (const int j : assignment.uncovered_targets) {
-    const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
     bool seen = false;
-    for (int i = 0; i < N && !seen; ++i)
-      for (int k = 0, A = static_cast<int>(robot_actions(instance, i).size()); k < A && !seen; ++k)
-        seen = regions[static_cast<std::size_t>(i)].contains(pose_after_action(instance, i, k), mean);
+    for (int i = 0; i < N && !seen; ++i) seen = in_reach(instance, i, j);
     if (!seen) assignment.uncovered_reasons[j] = std::string(nothing_in_reach);
   }
 }

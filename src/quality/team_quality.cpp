@@ -9,6 +9,15 @@ Pose pose_after_action(const Instance& instance, int robot, int action) {
                        robot_actions(instance, robot)[static_cast<std::size_t>(action)], instance.dt, instance.unicycle);
 }
 
+bool in_reach(const Instance& instance, int robot, int target) {
+  const SensingRegion region = sensing_region(instance, robot);
+  if (region.unlimited()) return true;
+  const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(target)].mean;
+  for (int k = 0, A = static_cast<int>(robot_actions(instance, robot).size()); k < A; ++k)
+    if (region.contains(pose_after_action(instance, robot, k), mean)) return true;
+  return false;
+}
+
 Eigen::Matrix2d action_information(const Instance& instance, int robot, int action, int target) {
   return measurement_information(instance.robots[static_cast<std::size_t>(robot)].sensor, instance.sensor_noise,
                                  pose_after_action(instance, robot, action),

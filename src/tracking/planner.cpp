@@ -13,19 +13,6 @@ namespace mrtt {
 
 namespace {
 
-/// Whether some action of the robot ends with one of `targets`' means inside its sensing region.
-bool any_in_reach(const Instance& instance, int robot, std::span<const int> targets) {
-  const SensingRegion region = sensing_region(instance, robot);
-  if (region.unlimited()) return !targets.empty();
-  const Pose& pose = instance.robots[static_cast<std::size_t>(robot)].pose;
-  for (const Action& action : robot_actions(instance, robot)) {
-    const Pose next = step_unicycle(pose, action, instance.dt, instance.unicycle);
-    for (const int j : targets)
-      if (region.contains(next, instance.targets[static_cast<std::size_t>(j)].mean)) return true;
-  }
-  return false;
-}
-
 /// The nearest of `targets` (not empty) to `pose`, ties to the largest covariance trace, then the first.
 int nearest_target(const Instance& instance, const Pose& pose, std::span<const int> targets) {
   const auto distance = [&](int j) {
@@ -42,16 +29,14 @@ int nearest_target(const Instance& instance, const Pose& pose, std::span<const i
 /// or the same translation with different turns), the one that leaves the goal most nearly
 /// ahead, so that a field of view comes round to it.
 int action_towards(const Instance& instance, int robot, const Eigen::Vector2d& goal) {
-  const std::span<const Action> actions = robot_actions(instance, robot);
-  const Pose& pose = instance.robots[static_cast<std::size_t>(robot)].pose;
   int best = 0;
   double best_distance = 0.0, best_bearing = 0.0;
-  for (std::size_t a = 0; a < actions.size(); ++a) {
-    const Pose next = step_unicycle(pose, actions[a], instance.dt, instance.unicycle);
+  for (int a = 0, A = static_cast<int>(robot_actions(instance, robot).size()); a < A; ++a) {
+    const Pose next = pose_after_action(instance, robot, a);
     const Eigen::Vector2d d = goal - Eigen::Vector2d(next.x, next.y);
     const double distance = d.norm(), bearing = std::abs(wrap_angle(std::atan2(d.y(), d.x()) - next.theta));
     if (a == 0 || distance < best_distance || (distance == best_distance && bearing < best_bearing))
-      best = static_cast<int>(a), best_distance = distance, best_bearing = bearing;
+      best = a, best_distance = distance, best_bearing = bearing;
   }
   return best;
 }
@@ -66,7 +51,7 @@ int idle_action(const Instance& instance, int robot, std::span<const int> uncove
     std::iota(all.begin(), all.end(), 0);
   }
   const std::span<const int> wanted = uncovered_targets.empty() ? std::span<const int>(all) : uncovered_targets;
-  if (!wanted.empty() && !any_in_reach(instance, robot, wanted)) {
+  if (!wanted.empty() && std::none_of(wanted.begin(), wanted.end(), [&](int j) { return in_reach(instance, robot, j); })) {
     const int goal = nearest_target(instance, instance.robots[static_cast<std::size_t>(robot)].pose, wanted);
     return action_towards(instance, robot, instance.targets[static_cast<std::size_t>(goal)].mean);
   }

@@ -11,6 +11,10 @@ namespace mrtt {
 /// Pose of `robot` after executing its action number `action`.
 Pose pose_after_action(const Instance& instance, int robot, int action);
 
+/// Whether some action of `robot` ends with `target`'s a priori mean inside its sensing region
+/// (always, without limits): whether the robot can help that target at all this step.
+bool in_reach(const Instance& instance, int robot, int target);
+
 /// Information the measurement of `robot` after action `action` adds about `target`
 /// (evaluated at the target's a priori mean).
 Eigen::Matrix2d action_information(const Instance& instance, int robot, int action, int target);
