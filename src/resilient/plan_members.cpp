@@ -26,7 +26,7 @@ PlanMembers::PlanMembers(const Instance& instance, std::span<const Member> membe
 }
 
 PlanMembers::PlanMembers(const Instance& instance, const Assignment& plan)
-    : PlanMembers(instance, plan_members(plan)) {}
+    : PlanMembers(instance, flattened(members_of(instance, plan))) {}
 
 double PlanMembers::target_quality(int target, const std::vector<char>& removed) const {
   const std::vector<int>& own = members_of_target_[static_cast<std::size_t>(target)];
@@ -58,15 +58,22 @@ double PlanMembers::value_without(std::span<const int> removed) const {
   return value;
 }
 
-std::vector<Member> plan_members(const Assignment& plan) {
-  std::vector<Member> members;
+Members members_of(const Instance& instance, const Assignment& plan) {
+  Members members(instance.targets.size());
   for (const TeamAssignment& team : plan.teams)
-    for (std::size_t k = 0; k < team.robots.size(); ++k) members.push_back({team.target, team.robots[k], team.actions[k]});
-  for (const Backup& backup : plan.backups) members.push_back({backup.target, backup.robot, backup.action});
+    for (std::size_t k = 0; k < team.robots.size(); ++k)
+      members[static_cast<std::size_t>(team.target)].push_back({team.target, team.robots[k], team.actions[k]});
+  for (const Backup& b : plan.backups) members[static_cast<std::size_t>(b.target)].push_back({b.target, b.robot, b.action});
   return members;
 }
 
-Assignment plan_from_members(const Instance& instance, const std::vector<std::vector<Member>>& team_of_target,
+std::vector<Member> flattened(const Members& members) {
+  std::vector<Member> all;
+  for (const std::vector<Member>& own : members) all.insert(all.end(), own.begin(), own.end());
+  return all;
+}
+
+Assignment plan_from_members(const Instance& instance, const Members& team_of_target,
                              const std::string& algorithm) {
   Assignment plan;
   plan.algorithm = algorithm;

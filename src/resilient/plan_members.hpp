@@ -19,6 +19,14 @@ struct Member {
   int action = 0;
 };
 
+/// A plan's members per target: its primary team first, then its backups.
+using Members = std::vector<std::vector<Member>>;
+
+/// The members of `plan`, per target of `instance`.
+Members members_of(const Instance& instance, const Assignment& plan);
+/// Every target's members in one list, target by target.
+std::vector<Member> flattened(const Members& members);
+
 class PlanMembers {
  public:
   /// `members` in any order; each robot at most once.
@@ -52,13 +60,10 @@ class PlanMembers {
 Attack worst_removal(const PlanMembers& plan, int attacks, double max_combinations);
 Attack greedy_removal(const PlanMembers& plan, int attacks);
 
-/// Every primary and backup robot-action of the plan.
-std::vector<Member> plan_members(const Assignment& plan);
-
 /// The plan of `algorithm` whose covered target j has members `team_of_target[j]` (empty:
 /// uncovered), its first `team_size` being the primary team and the rest backups; `value` is the
 /// no-failure value, backups included.
-Assignment plan_from_members(const Instance& instance, const std::vector<std::vector<Member>>& team_of_target,
+Assignment plan_from_members(const Instance& instance, const Members& team_of_target,
                              const std::string& algorithm);
 
 }  // namespace mrtt::detail

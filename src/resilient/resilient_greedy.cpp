@@ -11,14 +11,9 @@ namespace mrtt {
 
 namespace {
 
+using detail::flattened;
 using detail::Member;
-using Members = std::vector<std::vector<Member>>;  ///< per target: primary team first, then backups
-
-std::vector<Member> flattened(const Members& members) {
-  std::vector<Member> all;
-  for (const std::vector<Member>& own : members) all.insert(all.end(), own.begin(), own.end());
-  return all;
-}
+using detail::Members;
 
 /// The primary teams of a greedy on the teams of `table` without an excluded robot.
 Members greedy_primary_teams(const QualityTable& table, const std::vector<bool>& excluded) {

@@ -10,7 +10,7 @@ namespace mrtt {
 namespace {
 
 using detail::Member;
-using Members = std::vector<std::vector<Member>>;  ///< per target: primary team first, then backups
+using detail::Members;
 
 /// Up to this many removal sets the search compares exact worst cases, beyond it greedy attacks.
 constexpr double exact_removal_sets = 1e4;
@@ -27,21 +27,10 @@ struct Score {
 };
 
 Score score(const Instance& instance, const Members& members, int attacks) {
-  std::vector<Member> all;
-  for (const std::vector<Member>& own : members) all.insert(all.end(), own.begin(), own.end());
-  const detail::PlanMembers plan(instance, all);
+  const detail::PlanMembers plan(instance, detail::flattened(members));
   const bool exact = detail::binomial<double>(plan.size(), std::min(attacks, plan.size())) <= exact_removal_sets;
   return {exact ? detail::worst_removal(plan, attacks, exact_removal_sets).value : detail::greedy_removal(plan, attacks).value,
           plan.value()};
-}
-
-Members members_of(const Instance& instance, const Assignment& plan) {
-  Members members(instance.targets.size());
-  for (const TeamAssignment& team : plan.teams)
-    for (std::size_t k = 0; k < team.robots.size(); ++k)
-      members[static_cast<std::size_t>(team.target)].push_back({team.target, team.robots[k], team.actions[k]});
-  for (const Backup& b : plan.backups) members[static_cast<std::size_t>(b.target)].push_back({b.target, b.robot, b.action});
-  return members;
 }
 
 /// The action of `robot` that adds most to target j's other members (no failure).
@@ -151,8 +140,8 @@ class LocalSearch {
 }  // namespace
 
 Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks) {
-  const Members baited = members_of(instance, resilient_greedy(instance, table, attacks));
-  const Members backed = members_of(instance, backup_greedy(instance, table, attacks));
+  const Members baited = detail::members_of(instance, resilient_greedy(instance, table, attacks));
+  const Members backed = detail::members_of(instance, backup_greedy(instance, table, attacks));
   const bool start_baited = !score(instance, backed, attacks).improves_on(score(instance, baited, attacks));
   return detail::plan_from_members(instance, LocalSearch(instance, start_baited ? baited : backed, attacks).run(),
                                    "robust-local-search");
