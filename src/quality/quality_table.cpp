@@ -104,12 +104,28 @@ int count_teams(int robots, int team_size) {
   return static_cast<int>(std::llround(count));
 }
 
-std::size_t quality_table_bytes(int robots, int targets, int team_size) {
-  const auto teams = detail::binomial<long double>(robots, team_size);
+namespace {
+
+/// Bytes of `teams` rows over `targets` (members, weights, joint actions), saturating.
+std::size_t rows_bytes(long double teams, std::size_t targets, int team_size) {
   const long double bytes =
       teams * team_size * sizeof(int) + teams * targets * (sizeof(double) + team_size * sizeof(int));
   constexpr auto most = std::numeric_limits<std::size_t>::max();
   return bytes >= static_cast<long double>(most) ? most : static_cast<std::size_t>(bytes);
+}
+
+/// Throws LimitExceeded(memory_bytes) when `bytes` is above the options' limit.
+void check_memory(std::size_t bytes, const QualityTableOptions& options, const std::string& what) {
+  const std::size_t limit = memory_limit_or_default(options.max_bytes);
+  if (bytes > limit)
+    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
+                        what + " needs " + format_bytes(bytes) + ", above the limit of " + format_bytes(limit));
+}
+
+}  // namespace
+
+std::size_t quality_table_bytes(int robots, int targets, int team_size) {
+  return rows_bytes(detail::binomial<long double>(robots, team_size), static_cast<std::size_t>(targets), team_size);
 }
 
 QualityTable build_quality_table(const Instance& instance, const QualityTableOptions& options) {
@@ -123,13 +139,9 @@ void build_quality_table(const Instance& instance, QualityTable& table, const Qu
   const int N = static_cast<int>(instance.robots.size());
   const int M = static_cast<int>(instance.targets.size());
   const int n = instance.team_size;
-  const std::size_t bytes = quality_table_bytes(N, M, n);
-  const std::size_t limit = memory_limit_or_default(options.max_bytes);
-  if (bytes > limit)
-    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
-                        "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
-                            " and " + std::to_string(M) + " targets needs " + format_bytes(bytes) +
-                            ", above the limit of " + format_bytes(limit));
+  check_memory(quality_table_bytes(N, M, n), options,
+               "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) + " and " +
+                   std::to_string(M) + " targets");
 
   if (table.num_robots != N || table.team_size != n ||
       table.members.size() != static_cast<std::size_t>(count_teams(N, n)) * static_cast<std::size_t>(n))
@@ -147,13 +159,8 @@ QualityTable build_quality_rows(const Instance& instance, std::vector<int> membe
   table.num_robots = N;
   table.members = std::move(members);
   const std::size_t teams = table.members.size() / static_cast<std::size_t>(n);
-  const std::size_t bytes = teams * (static_cast<std::size_t>(n) * sizeof(int) +
-                                     instance.targets.size() * (sizeof(double) + static_cast<std::size_t>(n) * sizeof(int)));
-  const std::size_t limit = memory_limit_or_default(options.max_bytes);
-  if (bytes > limit)
-    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
-                        "the quality rows of " + std::to_string(teams) + " teams need " + format_bytes(bytes) +
-                            ", above the limit of " + format_bytes(limit));
+  check_memory(rows_bytes(static_cast<long double>(teams), instance.targets.size(), n), options,
+               "the quality table of a planner's " + std::to_string(teams) + " teams");
   fill_rows(instance, table, options.threads);
   return table;
 }
