@@ -74,6 +74,7 @@ mrtt_library(core
   sim/world.cpp
   sim/simulator.cpp
   experiment/compare.cpp
+  quality/sparse_quality_table.cpp
 )
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
 # No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).

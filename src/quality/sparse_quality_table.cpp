@@ -1,0 +1,236 @@
+#include "mrtt/quality/sparse_quality_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "binomial.hpp"
+#include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
+#include "parallel.hpp"
+#include "quality/joint_action_sweep.hpp"
+
+namespace mrtt {
+
+namespace {
+
+using detail::Information;
+
+/// The targets bucketed on a uniform grid of square cells.
+class TargetGrid {
+ public:
+  TargetGrid(const Instance& instance, double cell) {
+    const std::size_t M = instance.targets.size();
+    if (M == 0) return;
+    min_x_ = max_x_ = instance.targets[0].mean.x(), min_y_ = max_y_ = instance.targets[0].mean.y();
+    for (const Estimate& t : instance.targets) {
+      min_x_ = std::min(min_x_, t.mean.x()), max_x_ = std::max(max_x_, t.mean.x());
+      min_y_ = std::min(min_y_, t.mean.y()), max_y_ = std::max(max_y_, t.mean.y());
+    }
+    // Cells no smaller than the reach (a query visits at most 3×3 of them) and at most ~2 per target.
+    const double area = std::max(max_x_ - min_x_, 1e-9) * std::max(max_y_ - min_y_, 1e-9);
+    cell_ = std::max({cell, std::sqrt(area / (2.0 * static_cast<double>(M))), 1e-9});
+    columns_ = static_cast<int>((max_x_ - min_x_) / cell_) + 1, rows_ = static_cast<int>((max_y_ - min_y_) / cell_) + 1;
+    first_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
+    std::vector<int> cell_of(M);
+    for (std::size_t j = 0; j < M; ++j) {
+      cell_of[j] = column(instance.targets[j].mean.x()) + columns_ * row(instance.targets[j].mean.y());
+      ++first_[static_cast<std::size_t>(cell_of[j]) + 1];
+    }
+    for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
+    targets_.resize(M);
+    std::vector<int> next(first_.begin(), first_.end() - 1);
+    for (std::size_t j = 0; j < M; ++j) targets_[static_cast<std::size_t>(next[static_cast<std::size_t>(cell_of[j])]++)] = static_cast<int>(j);
+  }
+
+  /// Calls visit(target) for every target whose mean may lie in [x0, x1] × [y0, y1].
+  template <class Visit>
+  void for_each_in_box(double x0, double x1, double y0, double y1, Visit&& visit) const {
+    if (targets_.empty() || x1 < min_x_ || x0 > max_x_ || y1 < min_y_ || y0 > max_y_) return;
+    for (int r = row(y0); r <= row(y1); ++r)
+      for (int c = column(x0); c <= column(x1); ++c) {
+        const std::size_t cell = static_cast<std::size_t>(c + columns_ * r);
+        for (int k = first_[cell]; k < first_[cell + 1]; ++k) visit(targets_[static_cast<std::size_t>(k)]);
+      }
+  }
+
+ private:
+  int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - min_x_) / cell_)), 0, columns_ - 1); }
+  int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - min_y_) / cell_)), 0, rows_ - 1); }
+  double min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0, cell_ = 1;
+  int columns_ = 0, rows_ = 0;
+  std::vector<int> first_, targets_;  // targets of cell c at targets_[first_[c], first_[c + 1])
+};
+
+/// R_j as in `reach_lists`, from the robots' post-action poses. A robot is in reach when the same
+/// test the information terms use (`inside_region`) holds for one of its actions.
+ReachLists reach_from_poses(const Instance& instance, const std::vector<std::vector<Pose>>& poses) {
+  const std::size_t N = instance.robots.size(), M = instance.targets.size();
+  double cell = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double range = sensing_region(instance, static_cast<int>(i)).max_range;
+    if (std::isfinite(range)) cell = std::max(cell, range);
+  }
+  const TargetGrid grid(instance, cell);
+  std::vector<std::pair<int, int>> pairs;  // (target, robot), robots increasing
+  for (std::size_t i = 0; i < N; ++i) {
+    const SensingRegion region = sensing_region(instance, static_cast<int>(i));
+    std::vector<detail::SensorFrame> frames;
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    for (const Pose& pose : poses[i]) {
+      frames.emplace_back(pose.theta, region);
+      x0 = std::min(x0, pose.x - region.max_range), x1 = std::max(x1, pose.x + region.max_range);
+      y0 = std::min(y0, pose.y - region.max_range), y1 = std::max(y1, pose.y + region.max_range);
+    }
+    const auto test = [&](int j) {
+      const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
+      for (std::size_t k = 0; k < poses[i].size(); ++k)
+        if (detail::inside_region(frames[k], mean.x() - poses[i][k].x, mean.y() - poses[i][k].y)) {
+          pairs.emplace_back(j, static_cast<int>(i));
+          return;
+        }
+    };
+    if (std::isfinite(region.max_range))
+      grid.for_each_in_box(x0, x1, y0, y1, test);
+    else
+      for (std::size_t j = 0; j < M; ++j) test(static_cast<int>(j));
+  }
+  ReachLists reach;
+  reach.first.assign(M + 1, 0);
+  for (const auto& [j, i] : pairs) ++reach.first[static_cast<std::size_t>(j) + 1];
+  for (std::size_t j = 1; j <= M; ++j) reach.first[j] += reach.first[j - 1];
+  reach.robots.resize(pairs.size());
+  std::vector<int> next(reach.first.begin(), reach.first.end() - 1);
+  for (const auto& [j, i] : pairs) reach.robots[static_cast<std::size_t>(next[static_cast<std::size_t>(j)]++)] = i;
+  return reach;
+}
+
+/// One target's entries, built by one worker.
+struct TargetEntries {
+  std::vector<int> members, actions;
+  std::vector<double> quality;
+};
+
+/// Every non-empty T ⊆ R_j with |T| ≤ n, its first best joint action and w(T, j), with the dense
+/// kernel's arithmetic: partial sums prior + terms in robot order, candidates compared by cross
+/// multiplication, strictly, in lexicographic joint-action order.
+template <class Score, bool full_rank>
+void score_target(const detail::SweepInput& input, std::span<const int> reach, int j, int n, TargetEntries& out) {
+  const Instance& instance = input.instance;
+  const Estimate& target = instance.targets[static_cast<std::size_t>(j)];
+  const std::size_t R = reach.size();
+  std::vector<std::vector<Information<>>> terms(R);  // terms[m][action] of robot reach[m]
+  for (std::size_t m = 0; m < R; ++m) {
+    const int robot = reach[m];
+    const SensorKind sensor = instance.robots[static_cast<std::size_t>(robot)].sensor;
+    const SensingRegion region = sensing_region(instance, robot);
+    const bool framed = detail::needs_frame(region, instance.sensor_noise);
+    for (const Pose& pose : input.poses[static_cast<std::size_t>(robot)]) {
+      const double dx = target.mean.x() - pose.x, dy = target.mean.y() - pose.y;
+      terms[m].push_back(framed ? detail::information_form(sensor, instance.sensor_noise, detail::SensorFrame(pose.theta, region), dx, dy)
+                                : detail::information_form(sensor, instance.sensor_noise, dx, dy));
+    }
+  }
+  const Information<>& prior = input.priors[static_cast<std::size_t>(j)];
+  const double prior_metric = Score::posterior_metric(detail::score_of<Score>(prior));
+  std::vector<std::size_t> subset;
+  std::vector<int> choice, best;
+  std::vector<Information<>> level;
+  for (std::size_t k = 1; k <= std::min<std::size_t>(static_cast<std::size_t>(n), R); ++k) {
+    subset.resize(k);
+    for (std::size_t l = 0; l < k; ++l) subset[l] = l;
+    while (true) {
+      choice.assign(k, 0), best.assign(k, 0), level.assign(k + 1, prior);
+      for (std::size_t l = 0; l < k; ++l) level[l + 1] = detail::add_information<full_rank>(level[l], terms[subset[l]][0]);
+      double best_numerator = std::numeric_limits<double>::infinity(), best_denominator = 1.0;
+      while (true) {
+        const Information<>& y = level[k];
+        const double numerator = Score::numerator(y.a, y.b, y.c, y.d), denominator = Score::denominator(y.a, y.b, y.c, y.d);
+        if (numerator * best_denominator < best_numerator * denominator)
+          best_numerator = numerator, best_denominator = denominator, best = choice;
+        std::size_t l = k;  // advance the odometer, last member fastest
+        while (l > 0 && ++choice[l - 1] == static_cast<int>(terms[subset[l - 1]].size())) choice[--l] = 0;
+        if (l == 0) break;
+        for (std::size_t m = l - 1; m < k; ++m)
+          level[m + 1] = detail::add_information<full_rank>(level[m], terms[subset[m]][static_cast<std::size_t>(choice[m])]);
+      }
+      const double quality = std::max(0.0, prior_metric - Score::posterior_metric(best_numerator / best_denominator));
+      if (quality > 0.0) {
+        for (std::size_t l = 0; l < static_cast<std::size_t>(n); ++l) {
+          out.members.push_back(l < k ? reach[subset[l]] : -1);
+          out.actions.push_back(l < k ? best[l] : -1);
+        }
+        out.quality.push_back(quality);
+      }
+      std::size_t l = k;  // next subset in lexicographic order
+      while (l > 0 && subset[l - 1] == R - k + (l - 1)) --l;
+      if (l == 0) break;
+      ++subset[l - 1];
+      for (std::size_t m = l; m < k; ++m) subset[m] = subset[m - 1] + 1;
+    }
+  }
+}
+
+}  // namespace
+
+ReachLists reach_lists(const Instance& instance) { return reach_from_poses(instance, detail::SweepInput(instance).poses); }
+
+double sparse_entry_count(const ReachLists& reach, int team_size) {
+  double count = 0.0;
+  for (std::size_t j = 0; j + 1 < reach.first.size(); ++j)
+    for (int k = 1; k <= team_size; ++k) count += detail::binomial<double>(reach.first[j + 1] - reach.first[j], k);
+  return count;
+}
+
+SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options) {
+  validate(instance);
+  const detail::SweepInput input(instance);
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
+  const ReachLists reach = reach_from_poses(instance, input.poses);
+  const double bytes = sparse_entry_count(reach, n) * (static_cast<double>(n) * 2 * sizeof(int) + sizeof(double) + sizeof(int));
+  const std::size_t limit = memory_limit_or_default(options.max_bytes);
+  if (bytes > static_cast<double>(limit))
+    throw LimitExceeded(Limit::memory_bytes, bytes, static_cast<double>(limit),
+                        "the sparse quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
+                            " and " + std::to_string(M) + " targets needs " +
+                            format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
+
+  std::vector<TargetEntries> per_target(static_cast<std::size_t>(M));
+  detail::parallel_for(per_target.size(), options.threads, 256, [&](std::size_t begin, std::size_t end) {
+    detail::with_score(instance.metric, [&](auto score) {
+      for (std::size_t j = begin; j < end; ++j) {
+        const std::span<const int> robots(reach.robots.data() + reach.first[j], static_cast<std::size_t>(reach.first[j + 1] - reach.first[j]));
+        if (input.full_rank)
+          score_target<decltype(score), true>(input, robots, static_cast<int>(j), n, per_target[j]);
+        else
+          score_target<decltype(score), false>(input, robots, static_cast<int>(j), n, per_target[j]);
+      }
+    });
+  });
+
+  SparseQualityTable table;
+  table.team_size = n, table.num_robots = N, table.num_targets = M;
+  table.reach_begin = reach.first, table.reach = reach.robots;
+  table.entry_begin.push_back(0);
+  for (int j = 0; j < M; ++j) {
+    TargetEntries& e = per_target[static_cast<std::size_t>(j)];
+    table.members.insert(table.members.end(), e.members.begin(), e.members.end());
+    table.best_actions.insert(table.best_actions.end(), e.actions.begin(), e.actions.end());
+    table.quality.insert(table.quality.end(), e.quality.begin(), e.quality.end());
+    table.entry_target.insert(table.entry_target.end(), e.quality.size(), j);
+    table.entry_begin.push_back(static_cast<int>(table.quality.size()));
+    e = {};
+  }
+  return table;
+}
+
+bool prefers_sparse_table(const Instance& instance, const ReachLists& reach) {
+  for (int i = 0; i < static_cast<int>(instance.robots.size()); ++i)
+    if (!std::isfinite(sensing_region(instance, i).max_range)) return false;
+  const double dense_cells = detail::binomial<double>(static_cast<int>(instance.robots.size()), instance.team_size) *
+                             static_cast<double>(instance.targets.size());
+  return 4.0 * sparse_entry_count(reach, instance.team_size) < dense_cells;
+}
+
+}  // namespace mrtt

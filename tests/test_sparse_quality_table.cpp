@@ -1,0 +1,96 @@
+#include "mrtt/quality/sparse_quality_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "mrtt/quality/team_quality.hpp"
+#include "test_support.hpp"
+
+namespace mrtt {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// A random test instance (10 m × 10 m) whose robots see as far as `range` (inf: unlimited), some
+/// with their own range or field of view, on one of the three metrics.
+Instance limited_instance(std::mt19937_64& rng, int robots, int targets, int team_size, double range) {
+  const Metric metrics[] = {Metric::trace, Metric::logdet, Metric::max_eigenvalue};
+  Instance instance = test::random_test_instance(rng, robots, targets, team_size, metrics[rng() % 3]);
+  if (std::isfinite(range)) {
+    test::add_random_sensing_limits(rng, instance);
+    instance.sensing.max_range = range;
+    for (RobotSpec& robot : instance.robots)
+      if (robot.max_range) robot.max_range = std::min(*robot.max_range, range);
+  }
+  return instance;
+}
+
+/// The ranges the property tests sweep: from nothing in reach to everything.
+constexpr double ranges[] = {0.3, 1.0, 2.0, 4.0, 8.0, inf};
+
+TEST(SparseQualityTable, ReachListsAreTheRobotsInReach) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 60; ++trial) {
+    const Instance instance = limited_instance(rng, 2 + trial % 7, 1 + trial % 5, 1, ranges[trial % 6]);
+    const ReachLists reach = reach_lists(instance);
+    for (int j = 0; j < static_cast<int>(instance.targets.size()); ++j) {
+      std::vector<int> expected;
+      for (int i = 0; i < static_cast<int>(instance.robots.size()); ++i)
+        if (in_reach(instance, i, j)) expected.push_back(i);
+      EXPECT_EQ(std::vector<int>(reach.robots.begin() + reach.first[j], reach.robots.begin() + reach.first[j + 1]), expected)
+          << "trial " << trial << " target " << j;
+    }
+  }
+}
+
+TEST(SparseQualityTable, EveryDenseCellIsItsSensingMembersEntry) {
+  // w(S, j) of the dense table equals the entry of S ∩ R_j bitwise, with the same actions for the
+  // sensing members and action 0 for the others; every positive entry is such a cell.
+  std::mt19937_64 rng(5);
+  int entries = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int n = 1 + trial % 3;
+    const Instance instance = limited_instance(rng, n + 1 + trial % 5, 1 + trial % 4, n, ranges[trial % 6]);
+    const QualityTable dense = build_quality_table(instance);
+    const SparseQualityTable sparse = build_sparse_quality_table(instance, {.threads = 1 + trial % 2});
+    ASSERT_EQ(sparse.num_targets, dense.num_targets);
+    entries += sparse.num_entries();
+    for (int j = 0; j < dense.num_targets; ++j) {
+      const auto reach = sparse.in_reach(j);
+      for (int t = 0; t < dense.num_teams(); ++t) {
+        std::vector<int> sensing;
+        for (int r : dense.team(t))
+          if (std::binary_search(reach.begin(), reach.end(), r)) sensing.push_back(r);
+        int found = -1;
+        for (int e = sparse.entry_begin[j]; e < sparse.entry_begin[j + 1]; ++e)
+          if (std::ranges::equal(sparse.sensing(e), sensing)) found = e;
+        if (found < 0) {
+          EXPECT_EQ(dense.weight(t, j), 0.0) << "trial " << trial << " team " << t << " target " << j;
+          continue;
+        }
+        EXPECT_EQ(sparse.quality[static_cast<std::size_t>(found)], dense.weight(t, j)) << "trial " << trial;
+        for (std::size_t k = 0; k < dense.team(t).size(); ++k) {
+          const auto at = std::ranges::find(sensing, dense.team(t)[k]);
+          const int expected = at == sensing.end() ? 0 : sparse.actions(found)[static_cast<std::size_t>(at - sensing.begin())];
+          EXPECT_EQ(dense.actions(t, j)[k], expected) << "trial " << trial;
+        }
+      }
+    }
+  }
+  EXPECT_GT(entries, 500);
+}
+
+TEST(SparseQualityTable, UnlimitedRangeListsEveryTeamUpToTheTeamSize) {
+  std::mt19937_64 rng(7);
+  const Instance instance = limited_instance(rng, 6, 3, 2, inf);
+  const SparseQualityTable sparse = build_sparse_quality_table(instance);
+  EXPECT_EQ(sparse.num_entries(), 3 * (6 + 15));
+  EXPECT_FALSE(prefers_sparse_table(instance, reach_lists(instance)));
+}
+
+}  // namespace
+}  // namespace mrtt
