@@ -70,11 +70,14 @@ mrtt_library(core
   solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp
+  tracking/robot_tracker.cpp
   sim/scenario.cpp
   sim/world.cpp
   sim/simulator.cpp
   experiment/compare.cpp
   quality/sparse_quality_table.cpp
+  assign/sparse_assignment.cpp
+  assign/sparse_greedy.cpp
 )
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
 # No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).

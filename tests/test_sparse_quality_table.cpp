@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "mrtt/assign/greedy.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "test_support.hpp"
 
@@ -90,6 +91,50 @@ TEST(SparseQualityTable, UnlimitedRangeListsEveryTeamUpToTheTeamSize) {
   const SparseQualityTable sparse = build_sparse_quality_table(instance);
   EXPECT_EQ(sparse.num_entries(), 3 * (6 + 15));
   EXPECT_FALSE(prefers_sparse_table(instance, reach_lists(instance)));
+}
+
+/// Teams, actions and qualities of an assignment, for comparing two of them whole.
+std::vector<std::tuple<int, std::vector<int>, std::vector<int>, double>> teams_of(const Assignment& a) {
+  std::vector<std::tuple<int, std::vector<int>, std::vector<int>, double>> teams;
+  for (const TeamAssignment& t : a.teams) teams.emplace_back(t.target, t.robots, t.actions, t.quality);
+  return teams;
+}
+
+/// Whether the assignment is feasible: teams of n distinct robots, each robot and target at most
+/// once, idle robots the rest, qualities those of the dense table.
+void expect_feasible(const Assignment& a, const Instance& instance, const QualityTable& dense) {
+  std::vector<int> uses(instance.robots.size(), 0);
+  double value = 0.0;
+  for (const TeamAssignment& t : a.teams) {
+    ASSERT_EQ(static_cast<int>(t.robots.size()), instance.team_size);
+    EXPECT_TRUE(std::ranges::is_sorted(t.robots) && std::ranges::adjacent_find(t.robots) == t.robots.end());
+    for (int r : t.robots) ++uses[static_cast<std::size_t>(r)];
+    const std::vector<int> all = enumerate_teams(dense.num_robots, dense.team_size);
+    int index = 0;
+    while (!std::equal(t.robots.begin(), t.robots.end(), all.begin() + index * instance.team_size)) ++index;
+    EXPECT_EQ(t.quality, dense.weight(index, t.target));
+    EXPECT_NEAR(team_quality(instance, t.target, t.robots, t.actions), t.quality, 1e-9 * (1 + t.quality));
+    value += t.quality;
+  }
+  for (int r : a.idle_robots) ++uses[static_cast<std::size_t>(r)];
+  EXPECT_TRUE(std::ranges::all_of(uses, [](int u) { return u == 1; }));
+  EXPECT_DOUBLE_EQ(a.value, value);
+}
+
+TEST(SparseGreedy, EqualsTheDenseGreedy) {
+  std::mt19937_64 rng(11);
+  int differing_teams = 0;
+  for (int trial = 0; trial < 360; ++trial) {
+    const int n = 1 + trial % 3;
+    const Instance instance = limited_instance(rng, n + trial % 8, 1 + trial % 5, n, ranges[trial % 6]);
+    const QualityTable dense = build_quality_table(instance);
+    const Assignment expected = greedy(dense), sparse = greedy(build_sparse_quality_table(instance));
+    EXPECT_EQ(sparse.value, expected.value) << "trial " << trial;
+    EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+    expect_feasible(sparse, instance, dense);
+    differing_teams += teams_of(sparse) != teams_of(expected);
+  }
+  EXPECT_EQ(differing_teams, 0);
 }
 
 }  // namespace

@@ -14,6 +14,10 @@
 
 namespace mrtt {
 
+/// Which quality table an assignment was computed on (DESIGN.md §2's dense w(S, j), or the sparse
+/// table of robots in reach, `sparse_quality_table.hpp`).
+enum class TableKind { dense, sparse };
+
 struct TeamAssignment {
   int target = 0;
   std::vector<int> robots{};   ///< increasing robot indices
@@ -36,6 +40,7 @@ struct Assignment {
   std::vector<Backup> backups{};         ///< robots beyond the primary teams (resilient algorithms), by target
   std::optional<Robustness> robustness{};  ///< set when attacks are given
   std::map<int, std::string> uncovered_reasons{};  ///< why an uncovered target has no team, e.g. "nothing in reach"
+  TableKind quality_table = TableKind::dense;      ///< the table the algorithm ran on
 };
 
 /// Number of targets every feasible assignment covers: min(M, ⌊N / n⌋).

@@ -3,6 +3,7 @@
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/quality/quality_table.hpp"
+#include "mrtt/quality/sparse_quality_table.hpp"
 
 namespace mrtt {
 
@@ -16,5 +17,9 @@ namespace mrtt {
 /// O(M) per round — O(C·M) in the worst case, as the paper's algorithm, and close to O(C) in
 /// practice since a round invalidates few targets' caches.
 Assignment greedy(const QualityTable& table);
+
+/// The same rounds on the sparse table, with the same value as on the dense table (ties:
+/// src/assign/sparse_greedy.cpp); O(E log E + N) for E entries.
+Assignment greedy(const SparseQualityTable& table);
 
 }  // namespace mrtt

@@ -1,0 +1,59 @@
+#include "mrtt/assign/sparse_assignment.hpp"
+
+#include <algorithm>
+
+#include "assign/free_robots.hpp"
+
+namespace mrtt {
+
+Fillers lowest_fillers(const SparseQualityTable& table, std::span<const int> entry_of_target) {
+  const std::size_t n = static_cast<std::size_t>(table.team_size);
+  detail::FreeRobots free(table.num_robots);
+  for (const int e : entry_of_target)
+    if (e >= 0)
+      for (const int r : table.sensing(e)) free.take(r);
+  Fillers fillers(static_cast<std::size_t>(table.num_targets) * n, -1);
+  std::vector<int> chosen;
+  for (int j = 0; j < table.num_targets; ++j) {
+    const int e = entry_of_target[static_cast<std::size_t>(j)];
+    if (e < 0) continue;
+    chosen.clear();
+    free.take_lowest(table.team_size - static_cast<int>(table.sensing(e).size()), table.in_reach(j), chosen);
+    std::copy(chosen.begin(), chosen.end(), fillers.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(j) * n));
+  }
+  return fillers;
+}
+
+Assignment assignment_from_entries(const SparseQualityTable& table, std::span<const int> entry_of_target,
+                                   const Fillers& fillers) {
+  Assignment result;
+  result.team_size = table.team_size;
+  result.quality_table = TableKind::sparse;
+  const std::size_t n = static_cast<std::size_t>(table.team_size);
+  std::vector<bool> busy(static_cast<std::size_t>(table.num_robots), false);
+  std::vector<std::pair<int, int>> team;  // (robot, action)
+  for (int j = 0; j < table.num_targets; ++j) {
+    const int e = entry_of_target[static_cast<std::size_t>(j)];
+    if (e < 0) {
+      result.uncovered_targets.push_back(j);
+      continue;
+    }
+    team.clear();
+    const auto sensing = table.sensing(e), actions = table.actions(e);
+    for (std::size_t k = 0; k < sensing.size(); ++k) team.emplace_back(sensing[k], actions[k]);
+    for (std::size_t k = 0; k < n - sensing.size(); ++k) team.emplace_back(fillers[static_cast<std::size_t>(j) * n + k], 0);
+    std::sort(team.begin(), team.end());
+    TeamAssignment chosen{j, {}, {}, table.quality[static_cast<std::size_t>(e)]};
+    for (const auto& [robot, action] : team) {
+      chosen.robots.push_back(robot), chosen.actions.push_back(action);
+      busy[static_cast<std::size_t>(robot)] = true;
+    }
+    result.value += chosen.quality;
+    result.teams.push_back(std::move(chosen));
+  }
+  for (int i = 0; i < table.num_robots; ++i)
+    if (!busy[static_cast<std::size_t>(i)]) result.idle_robots.push_back(i);
+  return result;
+}
+
+}  // namespace mrtt

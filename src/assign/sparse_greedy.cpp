@@ -1,0 +1,77 @@
+#include <algorithm>
+#include <numeric>
+#include <queue>
+
+#include "assign/free_robots.hpp"
+#include "mrtt/assign/greedy.hpp"
+#include "mrtt/assign/sparse_assignment.hpp"
+
+namespace mrtt {
+
+// The dense greedy's rounds on the entries. A target's candidates are its entries by quality,
+// each still available while its sensing members are free and enough free robots outside its
+// reach remain to fill it; that only ever stops holding, so each target's cursor only moves on.
+// A heap holds one candidate per uncovered target, checked when it comes out (a stale one goes
+// back with the target's next available entry): O(E log E + E + N) for E entries, against the
+// dense greedy's O(C(N, n)·M) first pass.
+//
+// The filled team is the dense path's: of all teams T ∪ X equal to entry T, the lowest in team
+// order, X the lowest free robots outside the reach. Ties of bitwise-equal quality go to the
+// lexicographically lower sensing members, then the lower target, where the dense greedy
+// compares whole teams: the two differ only between distinct candidates of equal quality.
+Assignment greedy(const SparseQualityTable& table) {
+  const int n = table.team_size;
+  const auto before = [&](int e, int f) {  // greedy order of two entries
+    const double qe = table.quality[static_cast<std::size_t>(e)], qf = table.quality[static_cast<std::size_t>(f)];
+    if (qe != qf) return qe > qf;
+    const auto se = table.sensing(e), sf = table.sensing(f);
+    if (!std::ranges::equal(se, sf)) return std::ranges::lexicographical_compare(se, sf);
+    return table.entry_target[static_cast<std::size_t>(e)] < table.entry_target[static_cast<std::size_t>(f)];
+  };
+  std::vector<int> order(static_cast<std::size_t>(table.num_entries()));
+  std::iota(order.begin(), order.end(), 0);
+  for (int j = 0; j < table.num_targets; ++j)
+    std::sort(order.begin() + table.entry_begin[static_cast<std::size_t>(j)],
+              order.begin() + table.entry_begin[static_cast<std::size_t>(j) + 1], before);
+  std::vector<int> cursor(table.entry_begin.begin(), table.entry_begin.end() - 1);
+
+  detail::FreeRobots free(table.num_robots);
+  const auto available = [&](int e) {
+    const auto sensing = table.sensing(e);
+    if (!std::all_of(sensing.begin(), sensing.end(), [&](int r) { return free.is_free(r); })) return false;
+    const int j = table.entry_target[static_cast<std::size_t>(e)];
+    return n - static_cast<int>(sensing.size()) <= free.count() - free.count_free(table.in_reach(j));
+  };
+  const auto next_candidate = [&](int j) {  // the target's best available entry, -1 when none
+    int& at = cursor[static_cast<std::size_t>(j)];
+    while (at < table.entry_begin[static_cast<std::size_t>(j) + 1] && !available(order[static_cast<std::size_t>(at)])) ++at;
+    return at < table.entry_begin[static_cast<std::size_t>(j) + 1] ? order[static_cast<std::size_t>(at)] : -1;
+  };
+  const auto after = [&](int e, int f) { return before(f, e); };
+  std::priority_queue<int, std::vector<int>, decltype(after)> heap(after);
+  for (int j = 0; j < table.num_targets; ++j)
+    if (const int e = next_candidate(j); e >= 0) heap.push(e);
+
+  std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
+  Fillers fillers(static_cast<std::size_t>(table.num_targets) * static_cast<std::size_t>(n), -1);
+  std::vector<int> chosen;
+  while (!heap.empty()) {
+    const int e = heap.top();
+    heap.pop();
+    const int j = table.entry_target[static_cast<std::size_t>(e)];
+    if (!available(e)) {
+      if (const int next = next_candidate(j); next >= 0) heap.push(next);
+      continue;
+    }
+    entry_of_target[static_cast<std::size_t>(j)] = e;
+    for (const int r : table.sensing(e)) free.take(r);
+    chosen.clear();
+    free.take_lowest(n - static_cast<int>(table.sensing(e).size()), table.in_reach(j), chosen);
+    std::copy(chosen.begin(), chosen.end(), fillers.begin() + static_cast<std::ptrdiff_t>(j) * n);
+  }
+  Assignment result = assignment_from_entries(table, entry_of_target, fillers);
+  result.algorithm = "greedy";
+  return result;
+}
+
+}  // namespace mrtt
