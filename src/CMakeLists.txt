@@ -77,6 +77,8 @@ mrtt_library(core
   quality/sparse_quality_table.cpp
   assign/sparse_assignment.cpp
   assign/sparse_greedy.cpp
+  assign/sparse_lsap.cpp
+  assign/decomposition.cpp
 )
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
 # No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).

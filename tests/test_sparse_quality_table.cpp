@@ -7,7 +7,11 @@
 #include <limits>
 #include <numbers>
 
+#include "mrtt/assign/decomposition.hpp"
 #include "mrtt/assign/greedy.hpp"
+#include "mrtt/assign/optimal.hpp"
+#include "mrtt/assign/sparse_lsap.hpp"
+#include "mrtt/assign/lsap.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "test_support.hpp"
 
@@ -135,6 +139,75 @@ TEST(SparseGreedy, EqualsTheDenseGreedy) {
     differing_teams += teams_of(sparse) != teams_of(expected);
   }
   EXPECT_EQ(differing_teams, 0);
+}
+
+TEST(SparseOptimal, EqualsTheDenseOptimum) {
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 330; ++trial) {
+    const int n = 1 + trial % 3;
+    const Instance instance = limited_instance(rng, n + trial % 8, 1 + trial % 5, n, ranges[trial % 6]);
+    const QualityTable dense = build_quality_table(instance);
+    const Assignment expected = optimal(dense), sparse = optimal(build_sparse_quality_table(instance));
+    EXPECT_NEAR(sparse.value, expected.value, 1e-9 * (1 + expected.value)) << "trial " << trial;
+    EXPECT_TRUE(sparse.proven_optimal.value());
+    expect_feasible(sparse, instance, dense);
+  }
+}
+
+TEST(SparseOptimal, MatchingEqualsTheDenseLinearAssignment) {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int rows = 1 + trial % 9, columns = 1 + (trial / 9) % 9;
+    std::vector<double> dense(static_cast<std::size_t>(rows * columns), 0.0);
+    SparseBipartite graph{rows, columns, {0}, {}, {}};
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < columns; ++c)
+        if (rng() % 3 == 0) {  // a third of the pairs, some weights equal
+          const double w = static_cast<double>(1 + rng() % 5) + (rng() % 2 ? 0.0 : test::uniform(rng, 0, 1));
+          dense[static_cast<std::size_t>(r * columns + c)] = w;
+          graph.column.push_back(c), graph.weight.push_back(w);
+        }
+      graph.row_begin.push_back(static_cast<int>(graph.column.size()));
+    }
+    const std::vector<int> matching = max_weight_matching(graph);
+    std::vector<int> used(static_cast<std::size_t>(columns), 0);
+    double total = 0.0;
+    for (int r = 0; r < rows; ++r) {
+      const int c = matching[static_cast<std::size_t>(r)];
+      if (c < 0) continue;
+      ASSERT_GT(dense[static_cast<std::size_t>(r * columns + c)], 0.0) << "trial " << trial << ": not an edge";
+      EXPECT_EQ(++used[static_cast<std::size_t>(c)], 1);
+      total += dense[static_cast<std::size_t>(r * columns + c)];
+    }
+    EXPECT_NEAR(total, solve_linear_assignment(dense, rows, columns, Sense::maximize).total, 1e-9) << "trial " << trial;
+  }
+}
+
+/// Robots and targets in `clusters` groups 100 m apart (range 3 m): one component per group.
+Instance clustered_instance(std::mt19937_64& rng, int clusters, int team_size) {
+  Instance instance = test::random_test_instance(rng, clusters * (team_size + 2), clusters * 2, team_size);
+  instance.sensing.max_range = 3.0;
+  for (std::size_t i = 0; i < instance.robots.size(); ++i) instance.robots[i].pose.x += 100.0 * static_cast<double>(i % clusters);
+  for (std::size_t j = 0; j < instance.targets.size(); ++j) instance.targets[j].mean.x() += 100.0 * static_cast<double>(j % clusters);
+  return instance;
+}
+
+TEST(Decomposition, ComponentsSolvedApartEqualTheWholeOptimum) {
+  std::mt19937_64 rng(19);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 1 + trial % 2;
+    const Instance instance = clustered_instance(rng, 6, n);
+    const SparseQualityTable table = build_sparse_quality_table(instance);
+    const auto components = conflict_components(table);
+    EXPECT_GE(components.size(), 4u) << "trial " << trial;
+    for (const auto& c : components)  // no robot is a sensing member for two components
+      for (int j : c)
+        for (int r : table.in_reach(j)) EXPECT_EQ(r % 6, j % 6);
+    const Assignment whole = optimal(build_quality_table(instance));
+    const Assignment one = optimal(table), parallel = optimal(table, {.threads = 3});
+    EXPECT_NEAR(one.value, whole.value, 1e-9 * (1 + whole.value)) << "trial " << trial;
+    EXPECT_EQ(teams_of(parallel), teams_of(one));
+  }
 }
 
 }  // namespace

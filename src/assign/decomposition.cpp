@@ -1,0 +1,215 @@
+#include "mrtt/assign/decomposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <CbcModel.hpp>
+#include <CglClique.hpp>
+#include <CglProbing.hpp>
+#include <CoinPackedMatrix.hpp>
+#include <OsiClpSolverInterface.hpp>
+
+#include "mrtt/assign/sparse_assignment.hpp"
+#include "mrtt/assign/sparse_lsap.hpp"
+#include "mrtt/error.hpp"
+#include "parallel.hpp"
+
+namespace mrtt {
+
+namespace {
+
+/// Union-find over robots [0, N) and targets [N, N + M).
+class Components {
+ public:
+  explicit Components(std::size_t nodes) : parent_(nodes) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int x) {
+    while (parent_[static_cast<std::size_t>(x)] != x)
+      x = parent_[static_cast<std::size_t>(x)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(x)])];
+    return x;
+  }
+  void join(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent_[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
+/// One component's optimum: its entry per target (targets of the component, in its order).
+struct Part {
+  std::vector<int> entries;
+  double value = 0.0;
+  double bound = 0.0;
+  bool proven = true;
+};
+
+/// n = 1: rows are the component's targets, columns its robots.
+Part matching_part(const SparseQualityTable& table, const std::vector<int>& targets) {
+  SparseBipartite graph;
+  graph.rows = static_cast<int>(targets.size());
+  std::vector<int> local(static_cast<std::size_t>(table.num_robots), -1), robot_of;
+  graph.row_begin.push_back(0);
+  for (const int j : targets) {
+    for (int e = table.entry_begin[static_cast<std::size_t>(j)]; e < table.entry_begin[static_cast<std::size_t>(j) + 1]; ++e) {
+      const int r = table.sensing(e)[0];
+      if (local[static_cast<std::size_t>(r)] < 0) local[static_cast<std::size_t>(r)] = static_cast<int>(robot_of.size()), robot_of.push_back(r);
+      graph.column.push_back(local[static_cast<std::size_t>(r)]);
+      graph.weight.push_back(table.quality[static_cast<std::size_t>(e)]);
+    }
+    graph.row_begin.push_back(static_cast<int>(graph.column.size()));
+  }
+  graph.columns = static_cast<int>(robot_of.size());
+  const std::vector<int> column_of_row = max_weight_matching(graph);
+  Part part;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    int chosen = -1;
+    for (int e = graph.row_begin[k]; e < graph.row_begin[k + 1]; ++e)
+      if (graph.column[static_cast<std::size_t>(e)] == column_of_row[k]) chosen = table.entry_begin[static_cast<std::size_t>(targets[k])] + (e - graph.row_begin[k]);
+    part.entries.push_back(chosen);
+    if (chosen >= 0) part.value += table.quality[static_cast<std::size_t>(chosen)];
+  }
+  part.bound = part.value;
+  return part;
+}
+
+/// n ≥ 2: one binary per entry; a row per sensing robot and per target (≤ 1), and, when
+/// `most_entries` is set, one for the number of entries (robots to fill them).
+Part packing_part(const SparseQualityTable& table, const std::vector<int>& targets, std::optional<int> most_entries,
+                  const OptimalOptions& options) {
+  std::vector<int> columns;  // entries
+  for (const int j : targets)
+    for (int e = table.entry_begin[static_cast<std::size_t>(j)]; e < table.entry_begin[static_cast<std::size_t>(j) + 1]; ++e)
+      columns.push_back(e);
+  Part part;
+  part.entries.assign(targets.size(), -1);
+  if (targets.size() == 1 && !most_entries) {  // one target: its best entry
+    const auto best = std::max_element(columns.begin(), columns.end(), [&](int a, int b) {
+      return table.quality[static_cast<std::size_t>(a)] < table.quality[static_cast<std::size_t>(b)];
+    });
+    part.entries[0] = *best;
+    part.value = part.bound = table.quality[static_cast<std::size_t>(*best)];
+    return part;
+  }
+  std::vector<int> robot_row(static_cast<std::size_t>(table.num_robots), -1), target_row(static_cast<std::size_t>(table.num_targets), -1);
+  int rows = 0;
+  for (const int e : columns)
+    for (const int r : table.sensing(e))
+      if (robot_row[static_cast<std::size_t>(r)] < 0) robot_row[static_cast<std::size_t>(r)] = rows++;
+  for (const int j : targets) target_row[static_cast<std::size_t>(j)] = rows++;
+  const int count_row = most_entries ? rows++ : -1;
+  std::vector<int> index;
+  std::vector<CoinBigIndex> start;
+  std::vector<double> objective;
+  for (const int e : columns) {
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    for (const int r : table.sensing(e)) index.push_back(robot_row[static_cast<std::size_t>(r)]);
+    index.push_back(target_row[static_cast<std::size_t>(table.entry_target[static_cast<std::size_t>(e)])]);
+    if (count_row >= 0) index.push_back(count_row);
+    objective.push_back(-table.quality[static_cast<std::size_t>(e)]);
+  }
+  start.push_back(static_cast<CoinBigIndex>(index.size()));
+  const int cols = static_cast<int>(columns.size());
+  const std::vector<double> element(index.size(), 1.0);
+  std::vector<int> length(static_cast<std::size_t>(cols));
+  for (int c = 0; c < cols; ++c) length[static_cast<std::size_t>(c)] = static_cast<int>(start[static_cast<std::size_t>(c) + 1] - start[static_cast<std::size_t>(c)]);
+  const CoinPackedMatrix matrix(true, rows, cols, start.back(), element.data(), index.data(), start.data(), length.data());
+  const std::vector<double> col_lower(static_cast<std::size_t>(cols), 0.0), col_upper(static_cast<std::size_t>(cols), 1.0);
+  const std::vector<double> row_lower(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
+  std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
+  if (count_row >= 0) row_upper[static_cast<std::size_t>(count_row)] = *most_entries;
+
+  OsiClpSolverInterface solver;
+  solver.messageHandler()->setLogLevel(0);
+  solver.loadProblem(matrix, col_lower.data(), col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
+  for (int c = 0; c < cols; ++c) solver.setInteger(c);
+  CbcModel model(solver);
+  model.setLogLevel(0);
+  model.solver()->messageHandler()->setLogLevel(0);
+  model.setCutoffIncrement(1e-9);  // as the dense MILP: optimal up to LP tolerances
+  model.setAllowableGap(1e-9);
+  model.setAllowableFractionGap(0.0);
+  if (options.time_limit_seconds) {
+    model.setUseElapsedTime(true);
+    model.setMaximumSeconds(*options.time_limit_seconds);
+  }
+  CglProbing probing;
+  probing.setUsingObjective(1);
+  CglClique clique;
+  clique.setStarCliqueReport(false);
+  clique.setRowCliqueReport(false);
+  model.addCutGenerator(&probing, -99, "Probing");
+  model.addCutGenerator(&clique, -99, "Clique");
+  model.branchAndBound();
+  if (model.isAbandoned()) throw SolverError("sparse set packing: CBC abandoned the search");
+  part.proven = model.isProvenOptimal();
+  if (const double* x = model.bestSolution())
+    for (int c = 0; c < cols; ++c)
+      if (x[c] > 0.5) {
+        const int e = columns[static_cast<std::size_t>(c)];
+        const auto at = std::lower_bound(targets.begin(), targets.end(), table.entry_target[static_cast<std::size_t>(e)]);
+        part.entries[static_cast<std::size_t>(at - targets.begin())] = e;
+        part.value += table.quality[static_cast<std::size_t>(e)];
+      }
+  part.bound = part.proven ? part.value : std::max(part.value, -model.getBestPossibleObjValue());
+  return part;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> conflict_components(const SparseQualityTable& table) {
+  const int N = table.num_robots;
+  Components graph(static_cast<std::size_t>(N) + static_cast<std::size_t>(table.num_targets));
+  for (int e = 0; e < table.num_entries(); ++e)
+    for (const int r : table.sensing(e)) graph.join(r, N + table.entry_target[static_cast<std::size_t>(e)]);
+  std::vector<int> component_of_root(static_cast<std::size_t>(N) + static_cast<std::size_t>(table.num_targets), -1);
+  std::vector<std::vector<int>> components;
+  for (int j = 0; j < table.num_targets; ++j) {
+    if (table.entry_begin[static_cast<std::size_t>(j)] == table.entry_begin[static_cast<std::size_t>(j) + 1]) continue;
+    int& c = component_of_root[static_cast<std::size_t>(graph.find(N + j))];
+    if (c < 0) c = static_cast<int>(components.size()), components.emplace_back();
+    components[static_cast<std::size_t>(c)].push_back(j);
+  }
+  return components;
+}
+
+Assignment optimal(const SparseQualityTable& table, const OptimalOptions& options) {
+  validate(options);
+  std::vector<std::vector<int>> components = conflict_components(table);
+  const int n = table.team_size;
+  std::optional<int> most_entries;
+  if (n > 1) {
+    std::size_t covered = 0;
+    for (const auto& c : components) covered += c.size();
+    if (covered * static_cast<std::size_t>(n) > static_cast<std::size_t>(table.num_robots)) {
+      // Too few robots to fill every entry: the components share the robot count, one problem.
+      most_entries = table.num_robots / n;
+      std::vector<int> all;
+      for (const auto& c : components) all.insert(all.end(), c.begin(), c.end());
+      std::sort(all.begin(), all.end());
+      components.assign(1, all);
+    }
+  }
+  std::vector<Part> parts(components.size());
+  detail::parallel_for(parts.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+      parts[c] = n == 1 ? matching_part(table, components[c]) : packing_part(table, components[c], most_entries, options);
+  });
+  std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
+  double value = 0.0, bound = 0.0;
+  bool proven = true;
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    for (std::size_t k = 0; k < components[c].size(); ++k)
+      entry_of_target[static_cast<std::size_t>(components[c][k])] = parts[c].entries[k];
+    value += parts[c].value, bound += parts[c].bound, proven = proven && parts[c].proven;
+  }
+  Assignment result = assignment_from_entries(table, entry_of_target, lowest_fillers(table, entry_of_target));
+  result.algorithm = "optimal";
+  result.proven_optimal = proven;
+  result.gap = proven ? 0.0 : std::max(0.0, bound - value) / std::max(std::abs(value), 1e-12);
+  return result;
+}
+
+}  // namespace mrtt
