@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "mrtt/assign/bounds.hpp"
 #include "mrtt/assign/decomposition.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
@@ -151,6 +152,18 @@ TEST(SparseOptimal, EqualsTheDenseOptimum) {
     EXPECT_NEAR(sparse.value, expected.value, 1e-9 * (1 + expected.value)) << "trial " << trial;
     EXPECT_TRUE(sparse.proven_optimal.value());
     expect_feasible(sparse, instance, dense);
+  }
+}
+
+TEST(SparseBounds, LpBoundEqualsTheDenseLpBound) {
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 330; ++trial) {
+    const int n = 1 + trial % 3;
+    const Instance instance = limited_instance(rng, n + trial % 8, 1 + trial % 5, n, ranges[trial % 6]);
+    const double expected = lp_bound(build_quality_table(instance)).value;
+    const Assignment sparse = lp_bound(build_sparse_quality_table(instance));
+    EXPECT_TRUE(sparse.relaxed);
+    EXPECT_NEAR(sparse.value, expected, 1e-7 * (1 + expected)) << "trial " << trial << " n " << n;
   }
 }
 

@@ -75,24 +75,14 @@ Part matching_part(const SparseQualityTable& table, const std::vector<int>& targ
   return part;
 }
 
-/// n ≥ 2: one binary per entry; a row per sensing robot and per target (≤ 1), and, when
-/// `most_entries` is set, one for the number of entries (robots to fill them).
-Part packing_part(const SparseQualityTable& table, const std::vector<int>& targets, std::optional<int> most_entries,
-                  const OptimalOptions& options) {
-  std::vector<int> columns;  // entries
+/// The set-packing model on the entries of `targets`: one binary per entry (their indices in
+/// `columns`); a row per sensing robot and per target (≤ 1), and, when `most_entries` is set,
+/// one for the number of entries (the robots to fill them).
+OsiClpSolverInterface entry_model(const SparseQualityTable& table, const std::vector<int>& targets,
+                                  std::optional<double> most_entries, std::vector<int>& columns) {
   for (const int j : targets)
     for (int e = table.entry_begin[static_cast<std::size_t>(j)]; e < table.entry_begin[static_cast<std::size_t>(j) + 1]; ++e)
       columns.push_back(e);
-  Part part;
-  part.entries.assign(targets.size(), -1);
-  if (targets.size() == 1 && !most_entries) {  // one target: its best entry
-    const auto best = std::max_element(columns.begin(), columns.end(), [&](int a, int b) {
-      return table.quality[static_cast<std::size_t>(a)] < table.quality[static_cast<std::size_t>(b)];
-    });
-    part.entries[0] = *best;
-    part.value = part.bound = table.quality[static_cast<std::size_t>(*best)];
-    return part;
-  }
   std::vector<int> robot_row(static_cast<std::size_t>(table.num_robots), -1), target_row(static_cast<std::size_t>(table.num_targets), -1);
   int rows = 0;
   for (const int e : columns)
@@ -120,10 +110,28 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
   const std::vector<double> row_lower(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
   std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
   if (count_row >= 0) row_upper[static_cast<std::size_t>(count_row)] = *most_entries;
-
   OsiClpSolverInterface solver;
   solver.messageHandler()->setLogLevel(0);
   solver.loadProblem(matrix, col_lower.data(), col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
+  return solver;
+}
+
+/// n ≥ 2: the entry model of one component with CBC.
+Part packing_part(const SparseQualityTable& table, const std::vector<int>& targets, std::optional<int> most_entries,
+                  const OptimalOptions& options) {
+  Part part;
+  part.entries.assign(targets.size(), -1);
+  if (targets.size() == 1 && !most_entries) {  // one target: its best entry
+    const int first = table.entry_begin[static_cast<std::size_t>(targets[0])];
+    const auto begin = table.quality.begin() + first, end = table.quality.begin() + table.entry_begin[static_cast<std::size_t>(targets[0]) + 1];
+    const auto best = std::max_element(begin, end);
+    part.entries[0] = first + static_cast<int>(best - begin);
+    part.value = part.bound = *best;
+    return part;
+  }
+  std::vector<int> columns;
+  OsiClpSolverInterface solver = entry_model(table, targets, most_entries, columns);
+  const int cols = static_cast<int>(columns.size());
   for (int c = 0; c < cols; ++c) solver.setInteger(c);
   CbcModel model(solver);
   model.setLogLevel(0);
@@ -158,6 +166,107 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
 }
 
 }  // namespace
+
+namespace {
+
+/// Filler variables the exact LP would need: one per (entry short of n, robot out of its reach).
+double filler_variables(const SparseQualityTable& table) {
+  double count = 0.0;
+  for (int e = 0; e < table.num_entries(); ++e)
+    if (static_cast<int>(table.sensing(e).size()) < table.team_size)
+      count += table.num_robots - static_cast<double>(table.in_reach(table.entry_target[static_cast<std::size_t>(e)]).size());
+  return count;
+}
+
+/// The LP of the dense packing written on entries: y_e per entry, and z_{e,r} for the share of
+/// robot r (out of e's reach) filling e, with Σ_r z_{e,r} = (n − |T_e|) y_e, z_{e,r} ≤ y_e and each
+/// robot's sensing and filling ≤ 1. A dense LP solution projects onto it (T = S ∩ R_j,
+/// X = S \ R_j) and every solution splits back into teams T ∪ X of the same weight, so the
+/// optima are equal.
+double filler_lp_value(const SparseQualityTable& table) {
+  const int N = table.num_robots, M = table.num_targets, n = table.team_size;
+  int rows = N + M;
+  std::vector<int> index;
+  std::vector<double> element, objective;
+  std::vector<CoinBigIndex> start;
+  std::vector<int> fill_row(static_cast<std::size_t>(table.num_entries()), -1);
+  for (int e = 0; e < table.num_entries(); ++e)
+    if (static_cast<int>(table.sensing(e).size()) < n) fill_row[static_cast<std::size_t>(e)] = rows++;
+  std::vector<double> row_lower, row_upper(static_cast<std::size_t>(rows), 1.0);
+  row_lower.assign(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
+  for (int e = 0; e < table.num_entries(); ++e)
+    if (fill_row[static_cast<std::size_t>(e)] >= 0) row_lower[static_cast<std::size_t>(fill_row[static_cast<std::size_t>(e)])] = row_upper[static_cast<std::size_t>(fill_row[static_cast<std::size_t>(e)])] = 0.0;
+  std::vector<std::vector<std::pair<int, double>>> extra_rows_of_y(static_cast<std::size_t>(table.num_entries()));
+  struct Filler { int entry, robot, bound_row; };
+  std::vector<Filler> fillers;
+  for (int e = 0; e < table.num_entries(); ++e) {
+    const int missing = n - static_cast<int>(table.sensing(e).size());
+    if (missing == 0) continue;
+    const auto reach = table.in_reach(table.entry_target[static_cast<std::size_t>(e)]);
+    for (int r = 0; r < N; ++r) {
+      if (std::binary_search(reach.begin(), reach.end(), r)) continue;
+      int bound_row = -1;
+      if (missing > 1) {  // z ≤ y; implied when one robot fills the entry
+        bound_row = rows++;
+        row_lower.push_back(-COIN_DBL_MAX), row_upper.push_back(0.0);
+        extra_rows_of_y[static_cast<std::size_t>(e)].emplace_back(bound_row, -1.0);
+      }
+      fillers.push_back({e, r, bound_row});
+    }
+  }
+  for (int e = 0; e < table.num_entries(); ++e) {
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    for (const int r : table.sensing(e)) index.push_back(r), element.push_back(1.0);
+    index.push_back(N + table.entry_target[static_cast<std::size_t>(e)]), element.push_back(1.0);
+    if (const int f = fill_row[static_cast<std::size_t>(e)]; f >= 0)
+      index.push_back(f), element.push_back(-(n - static_cast<double>(table.sensing(e).size())));
+    for (const auto& [row, value] : extra_rows_of_y[static_cast<std::size_t>(e)]) index.push_back(row), element.push_back(value);
+    objective.push_back(-table.quality[static_cast<std::size_t>(e)]);
+  }
+  for (const Filler& f : fillers) {
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    index.push_back(f.robot), element.push_back(1.0);
+    index.push_back(fill_row[static_cast<std::size_t>(f.entry)]), element.push_back(1.0);
+    if (f.bound_row >= 0) index.push_back(f.bound_row), element.push_back(1.0);
+    objective.push_back(0.0);
+  }
+  start.push_back(static_cast<CoinBigIndex>(index.size()));
+  const int cols = static_cast<int>(objective.size());
+  std::vector<int> length(static_cast<std::size_t>(cols));
+  for (int c = 0; c < cols; ++c) length[static_cast<std::size_t>(c)] = static_cast<int>(start[static_cast<std::size_t>(c) + 1] - start[static_cast<std::size_t>(c)]);
+  const CoinPackedMatrix matrix(true, rows, cols, start.back(), element.data(), index.data(), start.data(), length.data());
+  const std::vector<double> col_lower(static_cast<std::size_t>(cols), 0.0), col_upper(static_cast<std::size_t>(cols), 1.0);
+  OsiClpSolverInterface solver;
+  solver.messageHandler()->setLogLevel(0);
+  solver.loadProblem(matrix, col_lower.data(), col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
+  solver.initialSolve();
+  if (!solver.isProvenOptimal()) throw SolverError("sparse LP bound: Clp did not reach an optimum");
+  return -solver.getObjValue();
+}
+
+}  // namespace
+
+Assignment lp_bound(const SparseQualityTable& table) {
+  Assignment result;
+  result.algorithm = "lp-bound";
+  result.team_size = table.team_size;
+  result.relaxed = true;
+  result.quality_table = TableKind::sparse;
+  if (table.num_entries() == 0) return result;
+  if (filler_variables(table) <= max_filler_variables) {
+    result.value = filler_lp_value(table);
+    return result;
+  }
+  // Fillers pooled: n robots per entry in all, fractionally (what the robot rows imply).
+  std::vector<int> targets, columns;
+  for (int j = 0; j < table.num_targets; ++j)
+    if (table.entry_begin[static_cast<std::size_t>(j)] < table.entry_begin[static_cast<std::size_t>(j) + 1]) targets.push_back(j);
+  OsiClpSolverInterface solver = entry_model(table, targets, static_cast<double>(table.num_robots) / table.team_size, columns);
+  solver.initialSolve();
+  if (!solver.isProvenOptimal()) throw SolverError("sparse LP bound: Clp did not reach an optimum");
+  result.value = -solver.getObjValue();
+  return result;
+}
 
 std::vector<std::vector<int>> conflict_components(const SparseQualityTable& table) {
   const int N = table.num_robots;

@@ -28,4 +28,14 @@ std::vector<std::vector<int>> conflict_components(const SparseQualityTable& tabl
 /// Equal in value to optimal() on the dense table.
 Assignment optimal(const SparseQualityTable& table, const OptimalOptions& options = {});
 
+/// The LP relaxation of the dense packing, written on the entries: relaxed = true. Up to
+/// `max_filler_variables` filler variables (one per entry short of n and robot out of its reach)
+/// it is the dense lp_bound exactly; above, the fillers are pooled (n · (entries) ≤ N, as the
+/// robot rows imply), which is never below the dense bound and equal to it unless filling is
+/// short of robots that are not the entry's own.
+Assignment lp_bound(const SparseQualityTable& table);
+
+/// Above this many filler variables lp_bound pools the fillers.
+inline constexpr double max_filler_variables = 2e5;
+
 }  // namespace mrtt
