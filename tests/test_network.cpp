@@ -12,6 +12,7 @@
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "test_support.hpp"
 
@@ -170,6 +171,7 @@ TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     expect_feasible(instance, run.assignment);
     expect_recount(run);
+    EXPECT_TRUE(run.assignment.network->undecided_robots.empty());  // it settles long before max_rounds
     const double reference = greedy(build_quality_table(instance)).value;
     const double ratio = reference > 0 ? run.assignment.value / reference : 1.0;
     ratio_sum += ratio, worst = std::min(worst, ratio);
@@ -177,7 +179,25 @@ TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {
   RecordProperty("auction_value_over_greedy_mean", std::to_string(ratio_sum / trials));
   RecordProperty("auction_value_over_greedy_worst", std::to_string(worst));
   std::cout << "auction / greedy value: mean " << ratio_sum / trials << ", worst " << worst << "\n";
-  EXPECT_GT(ratio_sum / trials, 0.8);  // a real auction, not an idle fleet
+  // Near greedy's value: an auction whose claims block each other (a stale claim coming back
+  // from a slow path) fell to 0.74 of it.
+  EXPECT_GT(ratio_sum / trials, 0.99);
+  EXPECT_GT(worst, 0.9);
+}
+
+TEST(Network, AuctionSettlesOnDisconnectedGraphs) {
+  // Components plan apart and their words never meet: every robot must still decide, where a
+  // winner list that let a released claim come back kept 99 of 100 robots bidding to max_rounds.
+  for (const int n : {1, 2}) {
+    const Instance instance = random_instance({.robots = 100, .targets = 100 / n, .team_size = n});
+    const Communication radio{.comm_range = 1.5};
+    const NetworkRun run = simulate_network(instance, Algorithm::auction, radio);
+    SCOPED_TRACE("n = " + std::to_string(n));
+    ASSERT_EQ(run.assignment.network->diameter, -1);  // disconnected indeed
+    expect_feasible(instance, run.assignment);
+    EXPECT_TRUE(run.assignment.network->undecided_robots.empty());
+    EXPECT_GT(run.assignment.value, 0.0);
+  }
 }
 
 TEST(Network, EveryAlgorithmIsFeasibleUnderLossesPartitionsAndHopLimits) {

@@ -1,14 +1,15 @@
-// auction: a consensus-based auction in the spirit of CBAA (Choi, Brunet & How, 2009). Every
-// robot keeps a winner list, one entry per target: the best claim it knows (team, actions, w,
-// the round it was made in) or the release of one. The owner of a team (as distributed-greedy
-// splits them) claims, at most one at a time, its best pair that beats the target's winner and
-// every claim holding one of its robots; a claim that later loses one of its robots to a better
-// claim is released by its owner, with a newer stamp. Winner lists merge entry by entry (the
-// better claim wins; a newer stamp of the same team replaces an older one). A robot decides on
-// the winning claim that holds it, or idle, once its list has been quiet for the longest path
-// a claim has travelled to it plus `patience` rounds. Teams of n ≥ 2 first flood the robots'
-// states. Feasible whatever the losses (a team forms only when its members decided alike),
-// but not exact: a robot may decide before a far claim reaches it.
+// auction: a consensus-based auction in the spirit of CBAA (Choi, Brunet & How, 2009). The owner
+// of a team (as distributed-greedy splits them) holds at most one claim at a time: its best pair
+// that beats, in greedy's order, the best claim on the pair's target and every claim holding one
+// of its robots. Each owner's newest word — its claim, or the release of its last one — carries
+// the owner's own sequence number, and every robot keeps the newest word of every owner: a
+// register per owner that merges by sequence, so a claim its owner has moved on from can never
+// come back from a slow path. A claim wins when it is the best on its target and the best holding
+// each of its robots; an owner whose claim stops winning claims its next best pair, or releases.
+// A robot decides on the winning claim that holds it, or idle, once nothing has changed for the
+// longest path a word has travelled to it plus `patience` rounds. Teams of n ≥ 2 first flood the
+// robots' states. Feasible whatever the losses (a team forms only when its members decided alike),
+// not exact: a robot may decide before a far word reaches it.
 
 #include <algorithm>
 
@@ -21,15 +22,15 @@ namespace mrtt::detail {
 
 namespace {
 
-bool is_release(const Bid& bid) { return bid.kind == BidKind::release; }
-
 class Auction final : public Protocol {
  public:
   Auction(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings),
         flood_(own_state(view_), robots_, settings_.hops),
-        winners_(static_cast<std::size_t>(targets_)),
-        changed_(static_cast<std::size_t>(targets_), false) {}
+        words_(static_cast<std::size_t>(robots_)),
+        changed_(static_cast<std::size_t>(robots_), false),
+        best_on_target_(static_cast<std::size_t>(targets_)),
+        best_holding_(static_cast<std::size_t>(robots_)) {}
 
  private:
   std::optional<Message> next_message() override {
@@ -45,10 +46,10 @@ class Auction final : public Protocol {
     Message message = blank_message();
     message.phase = bidding_ ? 1 : 0;
     if (team_size_ > 1) flood_.put(message, round_, !bidding_);
-    for (std::size_t j = 0; j < winners_.size(); ++j) {
-      if (!changed_[j]) continue;
-      changed_[j] = false;
-      if (relays(winners_[j]->hops)) message.bids.push_back(*winners_[j]);
+    for (std::size_t owner = 0; owner < words_.size(); ++owner) {
+      if (!changed_[owner]) continue;
+      changed_[owner] = false;
+      if (relays(words_[owner]->hops)) message.bids.push_back(*words_[owner]);
     }
     if (message.states.empty() && message.bids.empty() && round_ > 1) return std::nullopt;
     return message;
@@ -57,81 +58,94 @@ class Auction final : public Protocol {
   void take(const Message& message) override {
     if (team_size_ > 1) flood_.take(message, message.phase == 0);
     for (Bid bid : message.bids) {
-      if (bid.kind != BidKind::claim && bid.kind != BidKind::release) continue;
+      if ((bid.kind != BidKind::claim && bid.kind != BidKind::release) || bid.key == view_.robot) continue;
       ++bid.hops;
-      farthest_ = std::max(farthest_, bid.hops);
-      merge(std::move(bid));
-    }
-  }
-
-  void merge(Bid bid) {
-    std::optional<Bid>& known = winners_[static_cast<std::size_t>(bid.target)];
-    const bool same_team = known && known->team == bid.team;
-    const bool replaces = !known || (same_team ? bid.stamp > known->stamp
-                                               : is_release(*known) || (!is_release(bid) && precedes(bid, *known)));
-    if (!replaces) return;
-    known = std::move(bid);
-    changed_[static_cast<std::size_t>(known->target)] = true;
-    last_change_ = round_, rescan_ = true;
-  }
-
-  /// The best live claim holding `robot` in this robot's winner list.
-  const Bid* claim_holding(int robot) const {
-    const Bid* best = nullptr;
-    for (const std::optional<Bid>& winner : winners_)
-      if (winner && !is_release(*winner) && std::ranges::find(winner->team, robot) != winner->team.end() &&
-          (!best || precedes(*winner, *best)))
-        best = &*winner;
-    return best;
-  }
-
-  /// Whether `claim` wins its target and every one of its robots in this robot's list.
-  bool winning(const Bid& claim) const {
-    const std::optional<Bid>& winner = winners_[static_cast<std::size_t>(claim.target)];
-    return winner && !is_release(*winner) && same_pair(*winner, claim) &&
-           std::ranges::all_of(claim.team, [&](int r) { return same_pair(*claim_holding(r), claim); });
-  }
-
-  /// Keeps, releases or makes this robot's one claim as an owner.
-  void update_claim() {
-    if (claim_) {
-      const std::optional<Bid>& winner = winners_[static_cast<std::size_t>(claim_->target)];
-      if (!winner || winner->team != claim_->team || is_release(*winner)) {
-        claim_.reset();  // outbid on its target
-      } else if (!winning(*claim_)) {
-        Bid release = *claim_;
-        release.kind = BidKind::release, release.stamp = round_, release.hops = 0;
-        merge(std::move(release));
-        claim_.reset();
-      } else {
-        return;
+      std::optional<Bid>& known = words_[static_cast<std::size_t>(bid.key)];
+      if (known && bid.stamp <= known->stamp) {
+        // A neighbour still holding an older word of this owner is told the newer one again
+        // (what heals a lost delivery); the same word again is news to nobody.
+        if (bid.stamp < known->stamp) changed_[static_cast<std::size_t>(bid.key)] = true;
+        continue;
       }
+      farthest_ = std::max(farthest_, bid.hops);
+      known = std::move(bid);
+      changed_[static_cast<std::size_t>(known->key)] = true;
+      changed_since_search_ = true, last_change_ = round_;
     }
-    // The best claim depends only on the winner list: without a change since the last search
-    // came up empty, it would come up empty again.
-    if (!rescan_) return;
-    rescan_ = false;
-    std::optional<Bid> best;
+  }
+
+  /// A live claim of another owner's newest word, or null.
+  const Bid* claim_of(std::size_t owner) const {
+    const std::optional<Bid>& word = words_[owner];
+    return word && word->kind == BidKind::claim ? &*word : nullptr;
+  }
+
+  /// The best claim of the other owners on each target and holding each robot.
+  void rank_claims() {
+    std::ranges::fill(best_on_target_, nullptr), std::ranges::fill(best_holding_, nullptr);
+    const auto keep = [](const Bid*& best, const Bid& claim) {
+      if (!best || precedes(claim, *best)) best = &claim;
+    };
+    for (std::size_t owner = 0; owner < words_.size(); ++owner) {
+      if (owner == static_cast<std::size_t>(view_.robot)) continue;
+      const Bid* claim = claim_of(owner);
+      if (!claim) continue;
+      keep(best_on_target_[static_cast<std::size_t>(claim->target)], *claim);
+      for (int r : claim->team) keep(best_holding_[static_cast<std::size_t>(r)], *claim);
+    }
+  }
+
+  /// Whether nothing the other owners claim beats this robot's claiming row t for `target`.
+  bool claimable(int t, int target) const {
+    const Bid* on_target = best_on_target_[static_cast<std::size_t>(target)];
+    if (on_target && !owned_.precedes(t, target, *on_target)) return false;
+    return std::ranges::none_of(owned_.fleet_team(t), [&](int r) {
+      const Bid* holding = best_holding_[static_cast<std::size_t>(r)];
+      return holding && !owned_.precedes(t, target, *holding);
+    });
+  }
+
+  /// Whether `claim` beats every other claim on its target or holding one of its robots.
+  bool winning(const Bid& claim) const {
+    const auto beats = [&](const Bid* other) { return !other || other == &claim || precedes(claim, *other); };
+    if (!beats(best_on_target_[static_cast<std::size_t>(claim.target)])) return false;
+    if (!std::ranges::all_of(claim.team, [&](int r) { return beats(best_holding_[static_cast<std::size_t>(r)]); })) return false;
+    const Bid* own = claim_of(static_cast<std::size_t>(view_.robot));
+    const bool conflicts = own && own != &claim && (own->target == claim.target ||
+                                                   std::ranges::find_first_of(own->team, claim.team) != own->team.end());
+    return !conflicts || precedes(claim, *own);
+  }
+
+  /// Keeps this robot's claim as an owner while it wins; otherwise claims the best pair nothing
+  /// beats, or releases.
+  void update_claim() {
+    if (!changed_since_search_) return;  // the same words give the same answer
+    changed_since_search_ = false;
+    rank_claims();
+    const std::size_t self = static_cast<std::size_t>(view_.robot);
+    if (const Bid* own = claim_of(self); own && winning(*own)) return;
+    std::optional<int> best_team, best_target;
     for (int t = 0; t < owned_.rows.num_teams(); ++t)
       for (int j = 0; j < targets_; ++j) {
-        if (best && !owned_.precedes(t, j, *best)) continue;
-        const std::optional<Bid>& winner = winners_[static_cast<std::size_t>(j)];
-        if (winner && !is_release(*winner) && !owned_.precedes(t, j, *winner)) continue;
-        if (std::ranges::any_of(owned_.fleet_team(t), [&](int r) {
-              const Bid* holding = claim_holding(r);
-              return holding && !owned_.precedes(t, j, *holding);
-            }))
+        if (best_team && !greedy_precedes(owned_.rows.weight(t, j), owned_.fleet_team(t), j,
+                                          owned_.rows.weight(*best_team, *best_target), owned_.fleet_team(*best_team), *best_target))
           continue;
-        best = pair_bid(owned_, t, j);
+        if (claimable(t, j)) best_team = t, best_target = j;
       }
-    if (!best) return;
-    best->kind = BidKind::claim, best->key = best->target, best->stamp = round_, best->hops = 0;
-    claim_ = best;
-    merge(std::move(*best));
+    std::optional<Bid>& word = words_[self];
+    if (!best_team && (!word || word->kind == BidKind::release)) return;  // nothing held, nothing to claim
+    Bid next = best_team ? pair_bid(owned_, *best_team, *best_target) : *word;
+    next.kind = best_team ? BidKind::claim : BidKind::release;
+    next.key = view_.robot, next.hops = 0, next.stamp = ++sequence_;
+    word = std::move(next);
+    changed_[self] = true, last_change_ = round_;
   }
 
   void decide_on_winners() {
-    const Bid* holding = claim_holding(view_.robot);
+    rank_claims();
+    const Bid* holding = claim_of(static_cast<std::size_t>(view_.robot));
+    if (const Bid* other = best_holding_[static_cast<std::size_t>(view_.robot)]; other && (!holding || precedes(*other, *holding)))
+      holding = other;
     if (holding && winning(*holding)) return decide({holding->target, holding->team, holding->actions, holding->quality});
     decide({});
   }
@@ -139,11 +153,12 @@ class Auction final : public Protocol {
   StateFlood flood_;
   OwnedRows owned_{};
   bool bidding_ = false;
-  std::vector<std::optional<Bid>> winners_;  ///< per target: the best claim known, or a release
-  std::vector<bool> changed_;                ///< since the last broadcast
-  std::optional<Bid> claim_;                 ///< this robot's claim as an owner
+  std::vector<std::optional<Bid>> words_;  ///< per owner robot: its newest claim or release
+  std::vector<bool> changed_;              ///< per owner: since the last broadcast
+  std::vector<const Bid*> best_on_target_, best_holding_;  ///< over the other owners' claims
+  int sequence_ = 0;  ///< this robot's words so far, the stamp of its newest
   int last_change_ = 0, farthest_ = 1;
-  bool rescan_ = true;  ///< the winner list changed since update_claim last searched
+  bool changed_since_search_ = true;
 };
 
 }  // namespace

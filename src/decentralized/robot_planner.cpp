@@ -66,7 +66,7 @@ void Protocol::receive(const Message& message) {
       if (index < 0 || index >= count) check_index(index, count, where(field));
     };
     check(bid.target, targets_, ".target");
-    check(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::claim || bid.kind == BidKind::release ? targets_ : robots_, ".key");
+    check(bid.key, bid.kind == BidKind::target_best ? targets_ : robots_, ".key");
     if (bid.hops < 0) throw InvalidInput(where(".hops"), std::to_string(bid.hops) + " is negative");
     if (bid.team.size() != static_cast<std::size_t>(team_size_) || bid.actions.size() != bid.team.size())
       throw InvalidInput(where(".team"), "not " + std::to_string(team_size_) + " robots with one action each");

@@ -45,8 +45,8 @@ enum class BidKind : std::int32_t {
   target_best,  ///< the best (team, target) known for target `key`
   robot_best,   ///< the best (team, target) known with robot `key` in the team
   accept,       ///< robot `key` accepts this team and target
-  claim,        ///< the auction: the winning bid known for target `key`, stamped by its round
-  release,      ///< the auction: the team gave up its claim on target `key` (a newer stamp)
+  claim,        ///< the auction: robot `key`'s newest word, a claim of this team and target
+  release,      ///< the auction: robot `key`'s newest word, the release of its last claim
 };
 
 /// A (team, target) with the team's best joint action and its quality w, and what it says.
@@ -55,7 +55,7 @@ struct Bid {
   int key = 0;     ///< a target or a robot, by kind
   int target = 0;
   int hops = 0;    ///< deliveries since the robot that computed it
-  int stamp = 0;   ///< the auction's timestamp (round of the claim); 0 otherwise
+  int stamp = 0;   ///< the auction: the owner's sequence number of this word; distributed-greedy's accept: its phase
   std::vector<int> team{};     ///< increasing robot indices, team_size of them
   std::vector<int> actions{};  ///< each member's action index
   double quality = 0.0;
