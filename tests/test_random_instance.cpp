@@ -65,5 +65,22 @@ TEST(RandomInstance, SensorChoiceSpellings) {
   }
 }
 
+TEST(RandomInstance, DensityGivesTheWorldSideAndTheRangeIsShared) {
+  const RandomInstanceOptions by_density{.robots = 250, .targets = 100, .seed = 4, .robot_density = 1000.0 / 160000.0, .max_range = 15.0};
+  EXPECT_DOUBLE_EQ(world_side(by_density), 200.0);  // 250 robots at 1,000 per 400 m × 400 m
+  RandomInstanceOptions by_side = by_density;
+  by_side.robot_density.reset();
+  by_side.world = 200.0;
+  const Instance a = random_instance(by_density), b = random_instance(by_side);
+  EXPECT_EQ(instance_to_json(a), instance_to_json(b));
+  EXPECT_EQ(a.sensing.max_range, 15.0);
+  double largest = 0.0;
+  for (const RobotSpec& robot : a.robots) largest = std::max({largest, robot.pose.x, robot.pose.y});
+  EXPECT_GT(largest, 190.0);
+  EXPECT_LE(largest, 200.0);
+  EXPECT_THROW(random_instance({.robot_density = 0.0}), InvalidInput);
+  EXPECT_THROW(random_instance({.max_range = -1.0}), InvalidInput);
+}
+
 }  // namespace
 }  // namespace mrtt

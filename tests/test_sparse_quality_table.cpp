@@ -8,12 +8,15 @@
 #include <numbers>
 
 #include "mrtt/assign/bounds.hpp"
+#include "mrtt/error.hpp"
 #include "mrtt/assign/decomposition.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
 #include "mrtt/assign/sparse_lsap.hpp"
 #include "mrtt/assign/lsap.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -221,6 +224,24 @@ TEST(Decomposition, ComponentsSolvedApartEqualTheWholeOptimum) {
     EXPECT_NEAR(one.value, whole.value, 1e-9 * (1 + whole.value)) << "trial " << trial;
     EXPECT_EQ(teams_of(parallel), teams_of(one));
   }
+}
+
+TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller) {
+  RandomInstanceOptions options{.robots = 60, .targets = 30, .team_size = 2, .seed = 3, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0};
+  Instance instance = random_instance(options);
+  for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::optimal, Algorithm::lp_bound}) {
+    const Assignment automatic = solve(instance, {.algorithm = algorithm});
+    const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense});
+    EXPECT_EQ(automatic.quality_table, TableKind::sparse);
+    EXPECT_EQ(dense.quality_table, TableKind::dense);
+    EXPECT_NEAR(automatic.value, dense.value, 1e-9 * (1 + dense.value)) << to_string(algorithm);
+    EXPECT_EQ(automatic.uncovered_reasons, dense.uncovered_reasons);
+  }
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).quality_table, TableKind::dense);
+  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::random, .quality_table = TableKind::sparse}), InvalidInput);
+  instance.robots[7].max_range = std::numeric_limits<double>::infinity();  // one robot sees everything
+  EXPECT_EQ(solve(instance).quality_table, TableKind::dense);
+  EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).value, solve(instance).value);
 }
 
 }  // namespace

@@ -44,6 +44,13 @@ Subcommand add_random_instance_command(CLI::App& app) {
   command->add_option("--world", o.world, "Side of the square world in metres")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command->add_option("--density", o.robot_density,
+                      "Robots per square metre; sets the world's side to sqrt(robots / density) (replaces --world)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(command->get_option("--world"));
+  command->add_option("--max-range", o.max_range, "The robots' sensing range in metres (inf: unlimited)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->add_option("-o,--output", args->output, "Write to this file instead of stdout");
   command->add_flag("--force", args->force, "Overwrite an existing output file");
   return {command, [args] { return run_random_instance(*args); }};

@@ -24,6 +24,7 @@ struct SolveArguments {
   // The radio of the decentralized algorithms: each flag given replaces the instance file's field.
   std::optional<double> comm_range, drop_probability;
   std::optional<int> hops, max_rounds;
+  std::string quality_table = "auto";
 };
 
 /// The instance's radio with the flags on top; a flag out of range is named as the flag.
@@ -71,6 +72,7 @@ int run_solve(SolveArguments& args) {
     return exit_ok;
   }
   options.algorithm = *parse_algorithm(args.algorithm);  // checked by CLI11
+  if (args.quality_table != "auto") options.quality_table = args.quality_table == "sparse" ? TableKind::sparse : TableKind::dense;
   const Assignment assignment = solve(instance, options);
   if (args.format == "json")
     std::cout << assignment_to_json(assignment);
@@ -117,6 +119,10 @@ Subcommand add_solve_command(CLI::App& app) {
   command->add_option("--drop", args->drop_probability, "Probability in [0, 1] that a delivery is lost (default 0)");
   command->add_option("--hops", args->hops, "Deliveries a message is relayed over, >= 1 (default unlimited)");
   command->add_option("--max-rounds", args->max_rounds, "Rounds before undecided robots go idle (default: enough)");
+  command->add_option("--quality-table", args->quality_table,
+                      "Table of greedy, optimal and lp-bound: sparse (robots in reach only), dense, or auto")
+      ->check(CLI::IsMember({"auto", "dense", "sparse"}))
+      ->capture_default_str();
   return {command, [args] { return run_solve(*args); }};
 }
 

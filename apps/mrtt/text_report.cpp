@@ -66,6 +66,7 @@ void print_text_report(std::ostream& out, const Instance& instance, const Assign
   for (const auto& [target, reason] : assignment.uncovered_reasons) out << "  target " << target << ": " << reason << '\n';
   if (assignment.network) print_network_report(out, *assignment.network, static_cast<int>(instance.robots.size()));
   print_resilience(out, instance, assignment);
+  if (assignment.quality_table == TableKind::sparse) out << "quality table: sparse (robots in reach only)\n";
 }
 
 void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) {

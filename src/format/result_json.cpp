@@ -56,6 +56,7 @@ ordered_json result_json(const Assignment& assignment) {
     root["attack_exact"] = r->attack_exact;
     root["value_no_failure"] = r->value_no_failure;
   }
+  if (assignment.quality_table == TableKind::sparse) root["quality_table"] = "sparse";  // absent: dense
   return root;
 }
 

@@ -185,9 +185,13 @@ double sparse_entry_count(const ReachLists& reach, int team_size) {
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options) {
   validate(instance);
+  return build_sparse_quality_table(instance, reach_lists(instance), options);
+}
+
+SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
+                                              const QualityTableOptions& options) {
   const detail::SweepInput input(instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
-  const ReachLists reach = reach_from_poses(instance, input.poses);
   const double bytes = sparse_entry_count(reach, n) * (static_cast<double>(n) * 2 * sizeof(int) + sizeof(double) + sizeof(int));
   const std::size_t limit = memory_limit_or_default(options.max_bytes);
   if (bytes > static_cast<double>(limit))
@@ -225,9 +229,14 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Qu
   return table;
 }
 
-bool prefers_sparse_table(const Instance& instance, const ReachLists& reach) {
+bool has_finite_reach(const Instance& instance) {
   for (int i = 0; i < static_cast<int>(instance.robots.size()); ++i)
     if (!std::isfinite(sensing_region(instance, i).max_range)) return false;
+  return true;
+}
+
+bool prefers_sparse_table(const Instance& instance, const ReachLists& reach) {
+  if (!has_finite_reach(instance)) return false;
   const double dense_cells = detail::binomial<double>(static_cast<int>(instance.robots.size()), instance.team_size) *
                              static_cast<double>(instance.targets.size());
   return 4.0 * sparse_entry_count(reach, instance.team_size) < dense_cells;

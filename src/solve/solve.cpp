@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "mrtt/assign/bounds.hpp"
+#include "mrtt/assign/decomposition.hpp"
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
@@ -66,12 +67,44 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
   return result;
 }
 
+/// The sparse table's reach lists when greedy, optimal or lp-bound should run on it (see
+/// SolveOptions::quality_table), else none.
+std::optional<ReachLists> sparse_reach(const Instance& instance, const SolveOptions& options) {
+  const bool sparse_runs = options.algorithm == Algorithm::greedy || options.algorithm == Algorithm::optimal ||
+                           options.algorithm == Algorithm::lp_bound;
+  if (options.quality_table == TableKind::sparse && !sparse_runs)
+    throw InvalidInput("quality_table", "sparse runs greedy, optimal and lp-bound only, not " +
+                                            std::string(to_string(options.algorithm)));
+  if (!sparse_runs || options.quality_table == TableKind::dense || (!options.quality_table && !has_finite_reach(instance)))
+    return std::nullopt;
+  ReachLists reach = reach_lists(instance);
+  if (!options.quality_table && !prefers_sparse_table(instance, reach)) return std::nullopt;
+  return reach;
+}
+
+Assignment run_sparse(const Instance& instance, const ReachLists& reach, const SolveOptions& options) {
+  const SparseQualityTable table =
+      build_sparse_quality_table(instance, reach, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+  Assignment result = options.algorithm == Algorithm::greedy    ? greedy(table)
+                      : options.algorithm == Algorithm::optimal ? optimal(table, {options.time_limit_seconds, options.threads})
+                                                                : lp_bound(table);
+  if (options.attacks && !result.relaxed)
+    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_combinations);
+  return result;
+}
+
 }  // namespace
 
 Assignment solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(instance);
   validate(options, instance);
+  if (const std::optional<ReachLists> reach = sparse_reach(instance, options)) {
+    Assignment result = run_sparse(instance, *reach, options);
+    explain_uncovered_targets(result, instance);
+    result.seconds = seconds_since(start);
+    return result;
+  }
   std::optional<QualityTable> table;
   if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
   Assignment result = run(options.algorithm, instance, table ? &*table : nullptr, options);

@@ -76,8 +76,16 @@ double sparse_entry_count(const ReachLists& reach, int team_size);
 /// `options.threads` splits the targets; the table is identical for every count.
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options = {});
 
-/// Whether solve() builds the sparse table for this instance: every robot has a finite
-/// max_range and the sparse entries are fewer than a quarter of the dense table's cells.
+/// The same from reach lists already computed for `instance` (by reach_lists); the instance is
+/// not validated again.
+SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
+                                              const QualityTableOptions& options = {});
+
+/// Whether every robot has a finite max_range: only then can the sparse table be smaller.
+bool has_finite_reach(const Instance& instance);
+
+/// Whether solve() builds the sparse table for this instance: has_finite_reach, and the sparse
+/// entries are fewer than a quarter of the dense table's cells.
 bool prefers_sparse_table(const Instance& instance, const ReachLists& reach);
 
 }  // namespace mrtt

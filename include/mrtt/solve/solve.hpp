@@ -29,6 +29,10 @@ struct SolveOptions {
   /// feasible result reports its robustness (exact up to max_combinations removal sets).
   std::optional<int> attacks{};
   double max_evaluations = 1e7;              ///< robust-optimal refuses above this many evaluations
+  /// The table greedy, optimal and lp-bound run on; none: sparse when every robot has a range and
+  /// the sparse table is under a quarter of the dense one (prefers_sparse_table), else dense.
+  /// The other algorithms always use the dense table (InvalidInput if sparse is asked of them).
+  std::optional<TableKind> quality_table{};
 };
 
 /// Validates the instance and the options (throws InvalidInput), then assigns. Throws
