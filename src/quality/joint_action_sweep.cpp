@@ -63,44 +63,27 @@ void compute_information_terms(const SweepInput& input, int first_target, int ta
   parallel_for(input.poses.size(), workers, 8, [&](std::size_t begin, std::size_t end) {
     with_vector_lanes([&](auto lanes) {
       using L = Lanes<decltype(lanes)::value>;
-      for (std::size_t i = begin; i < end; ++i) {
-        const SensorKind sensor = instance.robots[i].sensor;
-        const SensingRegion region = sensing_region(instance, static_cast<int>(i));
-        const bool framed = needs_frame(region, instance.sensor_noise);
-        for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
-          const Pose& pose = input.poses[i][k];
-          const SensorFrame frame(pose.theta, region);
-          const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
-          double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row;
-          double* d = terms.full_rank ? terms.d.data() + row : nullptr;
-          // The branch stays out of the loop: a select there would pay for the region test and
-          // the bearings of every unlimited sensor too.
-          const auto fill = [&](auto information) {
+      for (std::size_t i = begin; i < end; ++i)
+        with_term_form(instance, static_cast<int>(i), [&](auto information, const SensingRegion& region) {
+          for (std::size_t k = 0; k < input.poses[i].size(); ++k) {
+            const Pose& pose = input.poses[i][k];
+            const SensorFrame frame(pose.theta, region);
+            const std::size_t row = terms.row(static_cast<int>(i), static_cast<int>(k));
+            double *a = terms.a.data() + row, *b = terms.b.data() + row, *c = terms.c.data() + row;
+            double* d = terms.full_rank ? terms.d.data() + row : nullptr;
             for (std::size_t j = 0; j < terms.stride; j += lane_count<L>) {
-              const Information<L> term = information(load_lanes<L>(x + j) - pose.x, load_lanes<L>(y + j) - pose.y);
+              const Information<L> term = information(frame, load_lanes<L>(x + j) - pose.x, load_lanes<L>(y + j) - pose.y);
               store_lanes(a + j, term.a), store_lanes(b + j, term.b), store_lanes(c + j, term.c);
               if (d) store_lanes(d + j, term.d);
             }
-          };
-          if (framed)
-            fill([&](L dx, L dy) { return information_form(sensor, instance.sensor_noise, frame, dx, dy); });
-          else
-            fill([&](L dx, L dy) { return information_form(sensor, instance.sensor_noise, dx, dy); });
-          for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) {
-            a[j] = b[j] = c[j] = 0.0;
-            if (d) d[j] = 0.0;
+            for (std::size_t j = static_cast<std::size_t>(target_count); j < terms.stride; ++j) {
+              a[j] = b[j] = c[j] = 0.0;
+              if (d) d[j] = 0.0;
+            }
           }
-        }
-      }
+        });
     });
   });
-}
-
-void decode_joint_action(long long index, std::span<const int> counts, std::span<int> actions) {
-  for (std::size_t k = counts.size(); k-- > 0;) {
-    actions[k] = static_cast<int>(index % counts[k]);
-    index /= counts[k];
-  }
 }
 
 }  // namespace mrtt::detail

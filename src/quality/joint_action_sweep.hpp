@@ -83,6 +83,22 @@ struct SweepInput {
   int targets_per_block;                 ///< about 4 MiB of information terms per block
 };
 
+/// Calls f(information, region) with robot `robot`'s sensing region and its terms' closed form
+/// information(frame, dx, dy) of a target offset (T double or Lanes); the frame is used only
+/// when the robot has a sensing region or bearing-dependent noise. The choice is made once per
+/// robot, outside the loops over targets: a select there would pay for the region test and the
+/// bearings of every unlimited sensor too.
+template <class F>
+void with_term_form(const Instance& instance, int robot, F&& f) {
+  const SensorKind sensor = instance.robots[static_cast<std::size_t>(robot)].sensor;
+  const SensingRegion region = sensing_region(instance, robot);
+  const SensorNoise& noise = instance.sensor_noise;
+  if (needs_frame(region, noise))
+    f([&](const SensorFrame& frame, auto dx, auto dy) { return information_form(sensor, noise, frame, dx, dy); }, region);
+  else
+    f([&](const SensorFrame&, auto dx, auto dy) { return information_form(sensor, noise, dx, dy); }, region);
+}
+
 /// Fills `terms` for targets [first_target, first_target + target_count), reusing its buffers
 /// across blocks (a fresh allocation per block would cost a page fault and a memset per page).
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
@@ -94,6 +110,20 @@ struct BlockInformation {
   const double* b;
   const double* c;
   const double* d;
+};
+
+/// Priors of targets [first, last) as rows of a, b, c, d padded to `stride` with the identity.
+struct PriorRows {
+  void assign(const SweepInput& input, int first, int last, std::size_t stride) {
+    a.clear(), b.clear(), c.clear(), d.clear();
+    for (int j = first; j < last; ++j) {
+      const Information<>& p = input.priors[static_cast<std::size_t>(j)];
+      a.push_back(p.a), b.push_back(p.b), c.push_back(p.c), d.push_back(p.d);
+    }
+    a.resize(stride, 1.0), b.resize(stride, 0.0), c.resize(stride, 1.0), d.resize(stride, 1.0);
+  }
+  BlockInformation block() const { return {a.data(), b.data(), c.data(), d.data()}; }
+  std::vector<double> a, b, c, d;
 };
 
 /// Information of a group of `vectors` × lane-count consecutive targets, one vector per lane
@@ -127,8 +157,14 @@ struct GroupInformation {
   }
 };
 
+/// Lane vectors per group of targets: each carries its own best-so-far chain (multiply, compare,
+/// select), and the more chains overlap the less the enumeration waits on them; as many as the
+/// registers hold without spilling (AVX-512 has 32 vector registers, AVX2 and SSE2 16).
+template <std::size_t width>
+inline constexpr std::size_t group_vectors = width == 8 ? 3 : 2;
+
 /// The most targets a group holds (partial sums are kept for that many).
-inline constexpr std::size_t max_group_size = 2 * max_lane_count;
+inline constexpr std::size_t max_group_size = group_vectors<max_lane_count> * max_lane_count;
 
 /// Per-thread scratch space of the enumeration.
 struct SearchWorkspace {
@@ -196,18 +232,48 @@ void for_each_joint_action(const InformationTerms& terms, const BlockInformation
 }
 
 /// Calls search(GroupInformation value, offset) over the targets [0, count) of a block (rows
-/// padded to whole lane groups): groups of two vectors while the second holds a real target,
-/// then a single vector.
-template <std::size_t width, class Search>
-void for_each_target_group(std::size_t count, Search&& search) {
-  using L = Lanes<width>;
-  std::size_t offset = 0;
-  for (; offset + width < count; offset += 2 * width) search(GroupInformation<L, 2>{}, offset);
-  if (offset < count) search(GroupInformation<L, 1>{}, offset);
+/// padded to whole lane groups): groups of `group_vectors` while the last vector holds a real
+/// target, then halving groups for the rest.
+template <std::size_t width, std::size_t vectors = group_vectors<width>, class Search>
+void for_each_target_group(std::size_t count, Search&& search, std::size_t offset = 0) {
+  for (; offset + (vectors - 1) * width < count; offset += vectors * width)
+    search(GroupInformation<Lanes<width>, vectors>{}, offset);
+  if constexpr (vectors > 1) for_each_target_group<width, vectors - 1>(count, search, offset);
 }
 
+/// Member actions of joint-action ranks for one team, its members' action counts given. The
+/// kernels track a rank as a double (an exact integer, far below 2⁵²); multiplying it by a
+/// precomputed reciprocal leaves a quotient at most one off, which is corrected, so decoding a
+/// cell costs no division.
+class JointActionDecoder {
+ public:
+  void set_counts(std::span<const int> counts) {
+    count_.assign(counts.begin(), counts.end());
+    reciprocal_.clear();
+    for (double count : count_) reciprocal_.push_back(1.0 / count);
+  }
+  void decode(double index, int* actions) const {
+    for (std::size_t k = count_.size(); k-- > 1;) {
+      double quotient = static_cast<double>(static_cast<long long>(index * reciprocal_[k]));
+      double digit = index - quotient * count_[k];
+      if (digit < 0.0) quotient -= 1.0, digit += count_[k];
+      if (digit >= count_[k]) quotient += 1.0, digit -= count_[k];
+      actions[k] = static_cast<int>(digit);
+      index = quotient;
+    }
+    actions[0] = static_cast<int>(index);
+  }
+
+ private:
+  std::vector<double> count_, reciprocal_;
+};
+
 /// Actions of each member for the joint action of mixed-radix rank `index`.
-void decode_joint_action(long long index, std::span<const int> counts, std::span<int> actions);
+inline void decode_joint_action(long long index, std::span<const int> counts, std::span<int> actions) {
+  JointActionDecoder decoder;
+  decoder.set_counts(counts);
+  decoder.decode(static_cast<double>(index), actions.data());
+}
 
 /// Sweeps every (team, target): block by block of targets, the information terms are computed
 /// in parallel, then body(team_begin, team_end, first_target, last_target, terms, priors, ws)
@@ -218,18 +284,12 @@ void sweep_teams_and_targets(const SweepInput& input, std::span<const int> membe
   const int M = static_cast<int>(input.priors.size());
   const std::size_t teams = members.size() / static_cast<std::size_t>(team_size);
   InformationTerms terms;
-  std::vector<double> prior_a, prior_b, prior_c, prior_d;
+  PriorRows prior_rows;
   for (int first = 0; first < M; first += input.targets_per_block) {
     const int last = std::min(M, first + input.targets_per_block);
     compute_information_terms(input, first, last - first, threads, terms);
-    prior_a.clear(), prior_b.clear(), prior_c.clear(), prior_d.clear();
-    for (int j = first; j < last; ++j) {
-      const Information<>& p = input.priors[static_cast<std::size_t>(j)];
-      prior_a.push_back(p.a), prior_b.push_back(p.b), prior_c.push_back(p.c), prior_d.push_back(p.d);
-    }
-    prior_a.resize(terms.stride, 1.0), prior_b.resize(terms.stride, 0.0), prior_c.resize(terms.stride, 1.0);
-    prior_d.resize(terms.stride, 1.0);
-    const BlockInformation priors{prior_a.data(), prior_b.data(), prior_c.data(), prior_d.data()};
+    prior_rows.assign(input, first, last, terms.stride);
+    const BlockInformation priors = prior_rows.block();
     parallel_for(teams, threads, 64, [&](std::size_t begin, std::size_t end) {
       SearchWorkspace ws(static_cast<std::size_t>(team_size));
       body(begin, end, first, last, terms, priors, ws);

@@ -15,58 +15,132 @@ namespace mrtt {
 
 namespace {
 
+/// Each target's best candidate of a group, kept in registers through the enumeration: strict
+/// comparison keeps the lexicographically first optimum, and cross multiplication avoids the
+/// division. Candidates come in index order, so a counter tracks the index.
+template <class Score, class Group>
+struct BestCandidates {
+  using L = typename Group::Vector;
+  static constexpr std::size_t vectors = Group::vectors;
+  BestCandidates() {
+    for (std::size_t v = 0; v < vectors; ++v) {
+      numerator[v] = detail::broadcast<L>(std::numeric_limits<double>::infinity());
+      denominator[v] = detail::broadcast<L>(1.0), index[v] = L{};
+    }
+  }
+  void offer(const Group& y) {
+    for (std::size_t v = 0; v < vectors; ++v) {
+      const L candidate_numerator = Score::numerator(y.a[v], y.b[v], y.c[v], y.d[v]);
+      const L candidate_denominator = Score::denominator(y.a[v], y.b[v], y.c[v], y.d[v]);
+      const auto better = candidate_numerator * denominator[v] < numerator[v] * candidate_denominator;
+      numerator[v] = better ? candidate_numerator : numerator[v];
+      denominator[v] = better ? candidate_denominator : denominator[v];
+      index[v] = better ? candidate : index[v];
+    }
+    candidate += 1.0;
+  }
+  /// Writes the cells of team `t` and the group's targets first_target + [0, count).
+  void store(QualityTable& table, std::size_t t, std::size_t first_target, std::size_t count,
+             const std::vector<double>& prior_metric, const detail::JointActionDecoder& decoder) const {
+    const std::size_t M = static_cast<std::size_t>(table.num_targets), n = static_cast<std::size_t>(table.team_size);
+    for (std::size_t i = 0; i < Group::size && i < count; ++i) {
+      const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
+      const std::size_t target = first_target + i, cell = t * M + target;
+      // Information only shrinks the covariance: a negative value can only be rounding.
+      table.quality[cell] =
+          std::max(0.0, prior_metric[target] - Score::posterior_metric(numerator[v][lane] / denominator[v][lane]));
+      decoder.decode(index[v][lane], table.best_actions.data() + cell * n);
+    }
+  }
+  L numerator[vectors], denominator[vectors], index[vectors];
+  L candidate{};
+};
+
 template <class Score>
-void fill_table(const detail::SweepInput& input, QualityTable& table, int threads) {
-  const std::size_t M = static_cast<std::size_t>(table.num_targets), n = static_cast<std::size_t>(table.team_size);
-  std::vector<double> prior_metric;
-  for (const detail::Information<>& p : input.priors) prior_metric.push_back(Score::posterior_metric(detail::score_of<Score>(p)));
+void fill_table(const detail::SweepInput& input, QualityTable& table, const std::vector<double>& prior_metric,
+                int threads) {
+  const std::size_t n = static_cast<std::size_t>(table.team_size);
   detail::sweep_teams_and_targets(
       input, table.members, table.team_size, threads,
       [&](std::size_t begin, std::size_t end, int first, int last, const detail::InformationTerms& terms,
           const detail::BlockInformation& priors, detail::SearchWorkspace& ws) {
         const std::size_t B = static_cast<std::size_t>(last - first);
         std::vector<int> counts(n);
+        detail::JointActionDecoder decoder;
         detail::with_vector_lanes([&](auto lanes) {
-          using L = detail::Lanes<decltype(lanes)::value>;
           for (std::size_t t = begin; t < end; ++t) {
             const std::span<const int> team = table.team(static_cast<int>(t));
             for (std::size_t k = 0; k < n; ++k) counts[k] = terms.action_count[static_cast<std::size_t>(team[k])];
+            decoder.set_counts(counts);
             detail::for_each_target_group<decltype(lanes)::value>(B, [&](auto group, std::size_t offset) {
-              using Group = decltype(group);
-              constexpr std::size_t vectors = Group::vectors;
-              // Each target's best candidate stays in registers through the enumeration; strict
-              // comparison keeps the lexicographically first optimum, and cross multiplication
-              // avoids the division. Visits come in index order, so a counter tracks the index.
-              L best_numerator[vectors], best_denominator[vectors], best_index[vectors];
-              for (std::size_t v = 0; v < vectors; ++v) {
-                best_numerator[v] = detail::broadcast<L>(std::numeric_limits<double>::infinity());
-                best_denominator[v] = detail::broadcast<L>(1.0), best_index[v] = L{};
-              }
-              L candidate{};
-              detail::for_each_joint_action<Group>(terms, priors, team, offset, ws, [&](long long, const Group& y) {
-                for (std::size_t v = 0; v < vectors; ++v) {
-                  const L numerator = Score::numerator(y.a[v], y.b[v], y.c[v], y.d[v]);
-                  const L denominator = Score::denominator(y.a[v], y.b[v], y.c[v], y.d[v]);
-                  const auto better = numerator * best_denominator[v] < best_numerator[v] * denominator;
-                  best_numerator[v] = better ? numerator : best_numerator[v];
-                  best_denominator[v] = better ? denominator : best_denominator[v];
-                  best_index[v] = better ? candidate : best_index[v];
-                }
-                candidate += 1.0;
-              });
-              for (std::size_t i = 0; i < Group::size && offset + i < B; ++i) {
-                const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
-                const std::size_t target = static_cast<std::size_t>(first) + offset + i, cell = t * M + target;
-                // Information only shrinks the covariance: a negative value can only be rounding.
-                table.quality[cell] = std::max(0.0, prior_metric[target] - Score::posterior_metric(
-                                                                              best_numerator[v][lane] / best_denominator[v][lane]));
-                detail::decode_joint_action(static_cast<long long>(best_index[v][lane]), counts,
-                                            std::span<int>(table.best_actions.data() + cell * n, n));
-              }
+              BestCandidates<Score, decltype(group)> best;
+              detail::for_each_joint_action<decltype(group)>(terms, priors, team, offset, ws,
+                                                             [&](long long, const auto& y) { best.offer(y); });
+              best.store(table, t, static_cast<std::size_t>(first) + offset, B - offset, prior_metric, decoder);
             });
           }
         });
       });
+}
+
+/// Teams of one robot: each (robot, action) term is added to the prior and scored as soon as it
+/// is computed, so no block of terms is stored and read back (a team of n ≥ 2 reuses a term
+/// across its partners' actions; here each is used once). The same arithmetic as the sweep, so
+/// the same bits.
+template <class Score, bool full_rank>
+void fill_single_robot_table(const detail::SweepInput& input, QualityTable& table,
+                             const std::vector<double>& prior_metric, int threads) {
+  const Instance& instance = input.instance;
+  const std::size_t M = static_cast<std::size_t>(table.num_targets);
+  detail::PriorRows prior_rows;
+  prior_rows.assign(input, 0, static_cast<int>(M), detail::padded_to_lanes(M));
+  const detail::BlockInformation priors = prior_rows.block();
+  detail::parallel_for(static_cast<std::size_t>(table.num_teams()), threads, 16, [&](std::size_t begin, std::size_t end) {
+    std::vector<detail::SensorFrame> frames;
+    detail::JointActionDecoder decoder;
+    detail::with_vector_lanes([&](auto lanes) {
+      using L = detail::Lanes<decltype(lanes)::value>;
+      for (std::size_t t = begin; t < end; ++t) {
+        const int robot = table.members[t];
+        const std::vector<Pose>& poses = input.poses[static_cast<std::size_t>(robot)];
+        const int actions = static_cast<int>(poses.size());
+        decoder.set_counts(std::span<const int>(&actions, 1));
+        detail::with_term_form(instance, robot, [&](auto information, const SensingRegion& region) {
+          frames.clear();
+          for (const Pose& pose : poses) frames.emplace_back(pose.theta, region);
+          detail::for_each_target_group<decltype(lanes)::value>(M, [&](auto group, std::size_t offset) {
+            using Group = decltype(group);
+            const Group prior = Group::load(priors.a + offset, priors.b + offset, priors.c + offset, priors.d + offset);
+            BestCandidates<Score, Group> best;
+            for (std::size_t k = 0; k < poses.size(); ++k) {
+              Group term;
+              for (std::size_t v = 0; v < Group::vectors; ++v) {
+                const std::size_t at = offset + v * detail::lane_count<L>;
+                const detail::Information<L> y =
+                    information(frames[k], detail::load_lanes<L>(input.target_x.data() + at) - poses[k].x,
+                                detail::load_lanes<L>(input.target_y.data() + at) - poses[k].y);
+                term.a[v] = y.a, term.b[v] = y.b, term.c[v] = y.c, term.d[v] = y.d;
+              }
+              best.offer(prior.template plus<full_rank>(term));
+            }
+            best.store(table, t, offset, M - offset, prior_metric, decoder);
+          });
+        });
+      }
+    });
+  });
+}
+
+template <class Score>
+void fill_cells(const detail::SweepInput& input, QualityTable& table, int threads) {
+  std::vector<double> prior_metric;
+  for (const detail::Information<>& p : input.priors) prior_metric.push_back(Score::posterior_metric(detail::score_of<Score>(p)));
+  if (table.team_size > 1)
+    fill_table<Score>(input, table, prior_metric, threads);
+  else if (input.full_rank)
+    fill_single_robot_table<Score, true>(input, table, prior_metric, threads);
+  else
+    fill_single_robot_table<Score, false>(input, table, prior_metric, threads);
 }
 
 /// Sizes the table's cells for its members and the instance's targets, then computes them.
@@ -76,7 +150,7 @@ void fill_rows(const Instance& instance, QualityTable& table, int threads) {
   table.quality.resize(cells);
   table.best_actions.resize(cells * static_cast<std::size_t>(table.team_size));
   const detail::SweepInput input(instance);
-  detail::with_score(instance.metric, [&](auto score) { fill_table<decltype(score)>(input, table, threads); });
+  detail::with_score(instance.metric, [&](auto score) { fill_cells<decltype(score)>(input, table, threads); });
 }
 
 }  // namespace
