@@ -70,6 +70,7 @@ mrtt_library(core
   solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp
+  tracking/robot_tracker.cpp
   sim/scenario.cpp
   sim/world.cpp
   sim/simulator.cpp

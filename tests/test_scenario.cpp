@@ -196,11 +196,53 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
       {robots + targets + "tracker: {team_size: 99999999999}\n", "tracker.team_size: integer out of range"},
       {robots + "targets: [{motion: random_walk, position: [1, 1]\n", "test.yaml:3:1: YAML syntax error"},  // unclosed flow mapping
       {"- just\n- a list\n", "test.yaml:1: expected a mapping"},
+      {robots + targets + "communication: {comm_range: 5}\n",
+       "tracker.algorithm: greedy plans for the whole team; with a communication section each robot plans"},
+      {robots + targets + "tracker: {algorithm: auction}\ncommunication: {drop_probability: 2}\n",
+       "test.yaml:4: communication.drop_probability: must be in [0, 1]"},
+      {robots + targets + "tracker: {algorithm: auction}\ncommunication: {range: 5}\n", "test.yaml:4: communication.range: unknown field"},
+      {robots + targets + "tracker: {algorithm: auction}\ncommunication:\n  partitions: [{from_step: 5, to_step: 5, groups: []}]\n",
+       "test.yaml:5: communication.partitions[0].to_step: must be after from_step 5, got 5"},
+      {robots + targets + "tracker: {algorithm: auction}\ncommunication:\n  partitions: [{from_step: 1, to_step: 5, groups: [[0], [3]]}]\n",
+       "communication.partitions[0].groups[1][0]: no robot 3 (there are 1)"},
+      {robots + targets + "tracker: {algorithm: auction}\ncommunication:\n  partitions: [{from_step: 1, to_step: 5, groups: [[0], [0]]}]\n",
+       "communication.partitions[0].groups[1][0]: robot 0 is in two groups"},
   };
   for (const auto& [yaml, expected] : cases) {
     const std::string message = error_of(yaml);
     EXPECT_NE(message.find(expected), std::string::npos) << "got: " << message << "\nexpected: " << expected << "\nfor:\n" << yaml;
   }
+}
+
+TEST(Scenario, CommunicationSectionMakesTheLoopDecentralizedWithPartitions) {
+  const Scenario s = parse_scenario(R"(robots: {count: 4}
+targets: [{motion: random_walk, position: [5, 5]}]
+tracker: {algorithm: distributed-greedy}
+communication:
+  comm_range: inf
+  drop_probability: 0.1
+  hops: 3
+  max_rounds: 50
+  partitions: [{from_step: 10, to_step: 20, groups: [[0, 1], [2]]}]
+)",
+                                    "test.yaml");
+  ASSERT_TRUE(s.communication);
+  EXPECT_TRUE(std::isinf(s.communication->radio.comm_range));
+  EXPECT_EQ(s.communication->radio.drop_probability, 0.1);
+  EXPECT_EQ(s.communication->radio.hops, 3);
+  EXPECT_EQ(s.communication->radio.max_rounds, 50);
+  ASSERT_EQ(s.communication->partitions.size(), 1u);
+  const ScenarioCommunication& c = *s.communication;
+  EXPECT_TRUE(partitioned(c, 0, 2, 10)) << "across the groups while in force";
+  EXPECT_TRUE(partitioned(c, 2, 1, 19));
+  EXPECT_FALSE(partitioned(c, 0, 2, 9)) << "before";
+  EXPECT_FALSE(partitioned(c, 0, 2, 20)) << "to_step is the first step healed";
+  EXPECT_FALSE(partitioned(c, 0, 1, 15)) << "within a group";
+  EXPECT_FALSE(partitioned(c, 0, 3, 15)) << "robot 3 is in no group and keeps its links";
+  const std::string json = to_json(s);
+  EXPECT_NE(json.find("\"partitions\""), std::string::npos);
+  EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json);
+  EXPECT_FALSE(parse_scenario(kMinimal, "t.yaml").communication) << "no section: one tracker for the team";
 }
 
 TEST(Scenario, ValidateRejectsProgrammaticMistakes) {

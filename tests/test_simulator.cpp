@@ -377,5 +377,49 @@ TEST(Simulator, RejectsAnInvalidScenario) {
   EXPECT_THROW(Simulator{s}, InvalidInput);
 }
 
+/// `s` in the decentralized closed loop: every robot with its own bank and planner.
+Scenario decentralized(Scenario s, Algorithm algorithm, Communication radio) {
+  s.tracker.algorithm = algorithm;
+  s.communication = ScenarioCommunication{radio, {}};
+  return s;
+}
+
+TEST(DecentralizedLoop, FullDeliveryIsTheCentralizedRunStepForStep) {
+  // Every robot hears every measurement and fuses it in the same order, so every robot's belief
+  // is the centralized filter's, bit for bit; on beliefs that agree, distributed-greedy is
+  // centralized greedy (DESIGN.md §6 "Exactness"), so the teams, actions and poses are too.
+  const Scenario s = shipped("paper-limited");
+  const SimulationResult centralized = simulate(s);
+  const SimulationResult loop = simulate(decentralized(s, Algorithm::distributed_greedy, {}));
+  ASSERT_EQ(loop.steps.size(), centralized.steps.size());
+  for (std::size_t k = 0; k < loop.steps.size(); ++k) {
+    const StepRecord &a = loop.steps[k], &b = centralized.steps[k];
+    ASSERT_EQ(a.beliefs.size(), s.robots.size());
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      EXPECT_EQ(a.robots[i].pose.x, b.robots[i].pose.x) << "step " << k << ", robot " << i;
+      EXPECT_EQ(a.robots[i].pose.y, b.robots[i].pose.y);
+      EXPECT_EQ(a.robots[i].pose.theta, b.robots[i].pose.theta);
+      EXPECT_EQ(a.robots[i].status, b.robots[i].status);
+      EXPECT_EQ(a.robots[i].action, b.robots[i].action);
+      EXPECT_EQ(a.robots[i].target, b.robots[i].target);
+      for (std::size_t j = 0; j < s.targets.size(); ++j) {
+        EXPECT_EQ(a.beliefs[i][j].mean, b.targets[j].estimate.mean) << "step " << k << ", robot " << i << ", target " << j;
+        EXPECT_EQ(a.beliefs[i][j].covariance, b.targets[j].estimate.covariance);
+      }
+    }
+    for (std::size_t j = 0; j < s.targets.size(); ++j) {
+      EXPECT_EQ(a.targets[j].robots, b.targets[j].robots) << "step " << k << ", target " << j;
+      EXPECT_EQ(a.targets[j].spread, 0.0);
+    }
+    EXPECT_NEAR(a.planned_value, b.planned_value, 1e-9 * std::max(1.0, b.planned_value));
+    if (k > 0) {
+      ASSERT_TRUE(a.radio);
+      EXPECT_GT(a.radio->rounds, 0);
+      EXPECT_GT(a.radio->bytes, 0);
+      EXPECT_EQ(a.radio->links.size(), s.robots.size() * (s.robots.size() - 1) / 2) << "comm range inf: complete";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -33,6 +33,7 @@
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/tracking/planner.hpp"
+#include "mrtt/tracking/robot_tracker.hpp"
 #include "mrtt/tracking/target_bank.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/simulator.hpp"

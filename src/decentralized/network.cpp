@@ -5,8 +5,10 @@
 #include <map>
 #include <optional>
 #include <queue>
+#include <string>
 
 #include "decentralized/greedy_order.hpp"
+#include "mrtt/error.hpp"
 #include "parallel.hpp"
 #include "portable_random.hpp"
 
@@ -104,14 +106,27 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   const RobotPlannerSettings settings{communication.hops, communication.max_rounds};
   const int max_rounds = communication.max_rounds.value_or(default_max_rounds(N, M, instance.team_size));
 
+  if (!options.beliefs.empty() && options.beliefs.size() != static_cast<std::size_t>(N))
+    throw InvalidInput("beliefs", std::to_string(options.beliefs.size()) + " robots' beliefs for " + std::to_string(N) + " robots");
   std::vector<RobotPlanner> planners;
-  for (int i = 0; i < N; ++i) planners.emplace_back(algorithm, robot_view(instance, i), settings);
+  for (int i = 0; i < N; ++i) {
+    RobotView view = robot_view(instance, i);
+    if (!options.beliefs.empty()) {
+      const std::vector<Estimate>& own = options.beliefs[static_cast<std::size_t>(i)];
+      if (own.size() != instance.targets.size())
+        throw InvalidInput("beliefs[" + std::to_string(i) + "]", std::to_string(own.size()) + " estimates for " +
+                                                                     std::to_string(M) + " targets");
+      view.step.targets = own;
+    }
+    planners.emplace_back(algorithm, std::move(view), settings);
+  }
 
   NetworkReport report;
   report.diameter = graph_diameter(neighbours);
   const auto all_decided = [&] { return std::ranges::all_of(planners, [](const RobotPlanner& p) { return p.decided(); }); };
   std::vector<std::optional<Message>> sent(static_cast<std::size_t>(N));
   std::vector<std::int64_t> bytes(static_cast<std::size_t>(N)), delivered(static_cast<std::size_t>(N));
+  std::vector<std::vector<int>> dropped_from(static_cast<std::size_t>(N));  // per receiver, its senders lost
   for (int round = 1; round <= max_rounds; ++round) {
     // Each broadcast goes through its encoding, as over any real transport.
     detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
@@ -130,10 +145,12 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
         delivered[receiver] = 0;
         for (int sender : neighbours[receiver]) {
           const std::optional<Message>& message = sent[static_cast<std::size_t>(sender)];
-          if (!message || detail::keyed_unit({communication.seed, options.step, static_cast<std::uint64_t>(round),
-                                              static_cast<std::uint64_t>(sender), receiver}) <
-                              communication.drop_probability)
+          if (!message) continue;
+          if (detail::keyed_unit({communication.seed, options.step, static_cast<std::uint64_t>(round),
+                                  static_cast<std::uint64_t>(sender), receiver}) < communication.drop_probability) {
+            dropped_from[receiver].push_back(sender);
             continue;
+          }
           planners[receiver].receive(*message);
           ++delivered[receiver];
         }
@@ -175,11 +192,16 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   for (int j = 0; j < M; ++j)
     if (!covered[static_cast<std::size_t>(j)]) result.uncovered_targets.push_back(j);
   result.network = std::move(report);
-  NetworkRun run{std::move(result), {}, {}};
+  NetworkRun run{std::move(result), {}, {}, {}};
   for (const RobotPlanner& planner : planners) {
     run.decisions.push_back(planner.decision());
     run.decided.push_back(planner.decided());
   }
+  for (int receiver = 0; receiver < N; ++receiver)
+    for (int sender : dropped_from[static_cast<std::size_t>(receiver)])
+      run.dropped_links.push_back({std::min(sender, receiver), std::max(sender, receiver)});
+  std::ranges::sort(run.dropped_links);
+  run.dropped_links.erase(std::unique(run.dropped_links.begin(), run.dropped_links.end()), run.dropped_links.end());
   return run;
 }
 

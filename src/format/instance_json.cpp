@@ -78,52 +78,14 @@ Estimate read_target(const Reader& field) {
   return target;
 }
 
-/// A number, or null for infinity (as DESIGN.md §7 spells an unlimited range).
-double number_or_infinity(const Reader& field) {
-  return field.node()->is_null() ? std::numeric_limits<double>::infinity() : field.number();
-}
-
-/// DESIGN.md §6's communication object; links name robots of an instance of `robots` robots.
-Communication read_communication(const Reader& field, std::size_t robots) {
-  field.mapping({"comm_range", "drop_probability", "hops", "max_rounds", "links", "seed"});
-  Communication c;
-  if (field.has("comm_range")) {
-    c.comm_range = number_or_infinity(field["comm_range"]);
-    if (c.comm_range < 0.0) field["comm_range"].fail("must be >= 0 (null: all robots hear each other)");
-  }
-  if (field.has("drop_probability")) {
-    c.drop_probability = field["drop_probability"].number();
-    if (!(c.drop_probability >= 0.0 && c.drop_probability <= 1.0)) field["drop_probability"].fail("must be in [0, 1]");
-  }
-  if (field.has("hops") && !field["hops"].node()->is_null()) {
-    c.hops = field["hops"].integer<int>();
-    if (*c.hops < 1) field["hops"].fail("must be >= 1 (null: unlimited)");
-  }
-  if (field.has("max_rounds") && !field["max_rounds"].node()->is_null()) {
-    c.max_rounds = field["max_rounds"].integer<int>();
-    if (*c.max_rounds < 1) field["max_rounds"].fail("must be >= 1");
-  }
-  if (field.has("links")) {
-    const Reader links = field["links"];
-    c.links.emplace();
-    for (std::size_t k = 0, n = links.list(); k < n; ++k) {
-      links[k].list(2);
-      std::array<int, 2> link{};
-      for (std::size_t end = 0; end < 2; ++end) {
-        link[end] = links[k][end].integer<int>();
-        if (link[end] < 0 || static_cast<std::size_t>(link[end]) >= robots)
-          links[k][end].fail("no robot " + std::to_string(link[end]) + " (there are " + std::to_string(robots) + ")");
-      }
-      if (link[0] == link[1]) links[k].fail("a robot linked to itself");
-      c.links->push_back(link);
-    }
-  }
-  if (field.has("seed")) c.seed = field["seed"].integer<std::uint64_t>();
-  return c;
-}
-
 /// JSON spells an unlimited sensing range or field of view null (DESIGN.md §7).
 bool is_null(const Reader& field) { return field.node()->is_null(); }
+
+/// DESIGN.md §6's communication object.
+Communication read_communication(const Reader& field, std::size_t robots) {
+  field.mapping({"comm_range", "drop_probability", "hops", "max_rounds", "links", "seed"});
+  return detail::read_communication(field, robots, is_null);
+}
 
 InstanceFile read_instance(const Reader& root) {
   root.mapping({"team_size", "dt", "metric", "actions", "sensor_noise", "robots", "targets", "communication", "sensing",
@@ -147,20 +109,6 @@ InstanceFile read_instance(const Reader& root) {
   std::optional<Communication> communication;
   if (root.has("communication")) communication = read_communication(root["communication"], instance.robots.size());
   return {std::move(instance), std::move(communication)};
-}
-
-/// null for infinity or none, as number_or_infinity reads it.
-ordered_json finite_or_null(double value) { return std::isfinite(value) ? ordered_json(value) : ordered_json(); }
-ordered_json value_or_null(const std::optional<int>& value) { return value ? ordered_json(*value) : ordered_json(); }
-
-ordered_json communication_json(const Communication& c) {
-  ordered_json j = {{"comm_range", finite_or_null(c.comm_range)},
-                    {"drop_probability", c.drop_probability},
-                    {"hops", value_or_null(c.hops)},
-                    {"max_rounds", value_or_null(c.max_rounds)}};
-  if (c.links) j["links"] = *c.links;
-  j["seed"] = c.seed;
-  return j;
 }
 
 /// Line and column (1-based) of a byte offset, for parse errors.
@@ -242,7 +190,7 @@ std::string instance_to_json(const Instance& instance, const std::optional<Commu
   // Written only where they differ from the defaults, so files without them read and write as before.
   if (!instance.sensing.unlimited()) root["sensing"] = detail::sensing_region_json(instance.sensing);
   if (instance.unicycle != UnicycleOrder::move_then_turn) root["unicycle"] = to_string(instance.unicycle);
-  if (communication) root["communication"] = communication_json(*communication);
+  if (communication) root["communication"] = detail::communication_json(*communication);
   return root.dump(1) + "\n";
 }
 

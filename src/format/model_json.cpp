@@ -46,4 +46,15 @@ ordered_json robot_json(const RobotSpec& robot) {
   return out;
 }
 
+ordered_json communication_json(const Communication& c) {
+  const auto value_or_null = [](const std::optional<int>& value) { return value ? ordered_json(*value) : ordered_json(); };
+  ordered_json j = {{"comm_range", max_range_json(c.comm_range)},
+                    {"drop_probability", c.drop_probability},
+                    {"hops", value_or_null(c.hops)},
+                    {"max_rounds", value_or_null(c.max_rounds)}};
+  if (c.links) j["links"] = *c.links;
+  j["seed"] = c.seed;
+  return j;
+}
+
 }  // namespace mrtt::detail

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <span>
 
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt::detail {
@@ -23,5 +24,7 @@ nlohmann::ordered_json sensing_region_json(const SensingRegion& region);
 /// {pose, sensor, actions, max_range, fov}, the actions only when the robot has its own, the
 /// limits only where it has its own.
 nlohmann::ordered_json robot_json(const RobotSpec& robot);
+/// DESIGN.md §6's communication object: an unlimited comm_range or hops, and max_rounds none, as null.
+nlohmann::ordered_json communication_json(const Communication& communication);
 
 }  // namespace mrtt::detail

@@ -1,10 +1,15 @@
 #pragma once
 // The fields that the instance JSON and the scenario YAML formats share, read through a PathReader.
 
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "format/path_reader.hpp"
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt::detail {
@@ -79,6 +84,47 @@ RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions, Is
   if (field.has("max_range")) robot.max_range = read_max_range(field["max_range"], is_unlimited);
   if (field.has("fov")) robot.fov = read_fov(field["fov"], is_unlimited);
   return robot;
+}
+
+/// The fields of DESIGN.md §6's communication object (the caller checks which keys its format
+/// allows); links name robots of a team of `robots`. Where `is_unlimited(field)` says so (JSON's
+/// null), comm_range is inf and hops or max_rounds none.
+template <typename Tree, typename IsUnlimited>
+Communication read_communication(const PathReader<Tree>& field, std::size_t robots, IsUnlimited is_unlimited) {
+  Communication c;
+  if (field.has("comm_range")) {
+    c.comm_range = is_unlimited(field["comm_range"]) ? std::numeric_limits<double>::infinity() : field["comm_range"].number();
+    if (c.comm_range < 0.0) field["comm_range"].fail("must be >= 0 (null: all robots hear each other)");
+  }
+  if (field.has("drop_probability")) {
+    c.drop_probability = field["drop_probability"].number();
+    if (!(c.drop_probability >= 0.0 && c.drop_probability <= 1.0)) field["drop_probability"].fail("must be in [0, 1]");
+  }
+  if (field.has("hops") && !is_unlimited(field["hops"])) {
+    c.hops = field["hops"].template integer<int>();
+    if (*c.hops < 1) field["hops"].fail("must be >= 1 (null: unlimited)");
+  }
+  if (field.has("max_rounds") && !is_unlimited(field["max_rounds"])) {
+    c.max_rounds = field["max_rounds"].template integer<int>();
+    if (*c.max_rounds < 1) field["max_rounds"].fail("must be >= 1");
+  }
+  if (field.has("links")) {
+    const PathReader<Tree> links = field["links"];
+    c.links.emplace();
+    for (std::size_t k = 0, n = links.list(); k < n; ++k) {
+      links[k].list(2);
+      std::array<int, 2> link{};
+      for (std::size_t end = 0; end < 2; ++end) {
+        link[end] = links[k][end].template integer<int>();
+        if (link[end] < 0 || static_cast<std::size_t>(link[end]) >= robots)
+          links[k][end].fail("no robot " + std::to_string(link[end]) + " (there are " + std::to_string(robots) + ")");
+      }
+      if (link[0] == link[1]) links[k].fail("a robot linked to itself");
+      c.links->push_back(link);
+    }
+  }
+  if (field.has("seed")) c.seed = field["seed"].template integer<std::uint64_t>();
+  return c;
 }
 
 }  // namespace mrtt::detail

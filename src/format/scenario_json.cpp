@@ -81,6 +81,13 @@ std::string to_json(const Scenario& scenario) {
   // Written only where they differ from the defaults, so runs without them document as before.
   if (!scenario.sensing.unlimited()) out["sensing"] = detail::sensing_region_json(scenario.sensing);
   if (scenario.unicycle != UnicycleOrder::move_then_turn) out["unicycle"] = to_string(scenario.unicycle);
+  if (scenario.communication) {
+    ordered_json communication = detail::communication_json(scenario.communication->radio);
+    communication["partitions"] = ordered_json::array();
+    for (const CommunicationPartition& p : scenario.communication->partitions)
+      communication["partitions"].push_back({{"from_step", p.from_step}, {"to_step", p.to_step}, {"groups", p.groups}});
+    out["communication"] = communication;
+  }
   return out.dump(2);
 }
 

@@ -258,9 +258,36 @@ ScenarioOutputs read_outputs(const Field& field, ScenarioOutputs outputs) {
   return outputs;
 }
 
+/// The radio's fields (as in the instance JSON) and
+/// `partitions: [{from_step, to_step, groups: [[robot, ...], ...]}]`.
+ScenarioCommunication read_communication(const Field& field, std::size_t robots) {
+  field.mapping({"comm_range", "drop_probability", "hops", "max_rounds", "links", "seed", "partitions"});
+  ScenarioCommunication communication;
+  if (field.has("partitions")) {
+    const Field partitions = field["partitions"];
+    for (std::size_t k = 0; k < partitions.list(); ++k) {
+      const Field item = partitions[k];
+      item.mapping({"from_step", "to_step", "groups"});
+      CommunicationPartition partition{item.required("from_step").integer<int>(), item.required("to_step").integer<int>(), {}};
+      const Field groups = item.required("groups");
+      for (std::size_t g = 0; g < groups.list(); ++g) {
+        partition.groups.emplace_back();
+        for (std::size_t m = 0; m < groups[g].list(); ++m) partition.groups.back().push_back(groups[g][m].integer<int>());
+      }
+      communication.partitions.push_back(std::move(partition));
+    }
+  }
+  // A range spelled inf (or null, as in the instance JSON) is unlimited.
+  const auto infinite = [](const Field& value) {
+    return unlimited(value) || (value.node().IsScalar() && (value.node().Scalar() == "inf" || value.node().Scalar() == ".inf"));
+  };
+  communication.radio = detail::read_communication(field, robots, infinite);
+  return communication;
+}
+
 Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   root.mapping({"name", "world", "dt", "steps", "seed", "actions", "sensor_noise", "robots", "targets", "tracker",
-            "failures", "outputs", "sensing", "unicycle"});
+            "failures", "outputs", "sensing", "unicycle", "communication"});
   Scenario scenario;
   if (root.has("name")) scenario.name = root["name"].string();
   if (root.has("world")) {
@@ -286,6 +313,7 @@ Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   if (overrides.algorithm) scenario.tracker.algorithm = *overrides.algorithm;
   if (root.has("failures")) read_failures(root["failures"], scenario);
   if (root.has("outputs")) scenario.outputs = read_outputs(root["outputs"], scenario.outputs);
+  if (root.has("communication")) scenario.communication = read_communication(root["communication"], scenario.robots.size());
   return scenario;
 }
 

@@ -93,6 +93,56 @@ bool is_down(const Scenario& scenario, int robot, int step) {
   });
 }
 
+bool partitioned(const ScenarioCommunication& communication, int a, int b, int step) {
+  const auto group_of = [](const CommunicationPartition& partition, int robot) {
+    for (std::size_t g = 0; g < partition.groups.size(); ++g)
+      if (std::ranges::find(partition.groups[g], robot) != partition.groups[g].end()) return static_cast<int>(g);
+    return -1;
+  };
+  return std::ranges::any_of(communication.partitions, [&](const CommunicationPartition& partition) {
+    if (step < partition.from_step || step >= partition.to_step) return false;
+    const int ga = group_of(partition, a), gb = group_of(partition, b);
+    return ga >= 0 && gb >= 0 && ga != gb;
+  });
+}
+
+namespace {
+
+/// The decentralized closed loop's settings: the radio's, an algorithm whose robots plan for
+/// themselves, and partitions of distinct robots over steps that exist.
+void validate(const ScenarioCommunication& communication, const Scenario& scenario) {
+  const int robots = static_cast<int>(scenario.robots.size());
+  validate(communication.radio, robots);
+  if (!is_decentralized(scenario.tracker.algorithm))
+    throw InvalidInput("tracker.algorithm", std::string(to_string(scenario.tracker.algorithm)) +
+                                                " plans for the whole team; with a communication section each robot "
+                                                "plans for itself: gather, distributed-greedy or auction");
+  if (!scenario.adversarial_failures.empty())
+    throw InvalidInput("failures", "adversarial failures need a centralized tracker (no communication section)");
+  for (std::size_t k = 0; k < communication.partitions.size(); ++k) {
+    const CommunicationPartition& partition = communication.partitions[k];
+    const std::string where = indexed("communication.partitions", k);
+    if (partition.from_step < 1)
+      throw InvalidInput(where + ".from_step", "must be >= 1, got " + std::to_string(partition.from_step));
+    if (partition.to_step <= partition.from_step)
+      throw InvalidInput(where + ".to_step", "must be after from_step " + std::to_string(partition.from_step) +
+                                                 ", got " + std::to_string(partition.to_step));
+    std::vector<bool> seen(static_cast<std::size_t>(robots), false);
+    for (std::size_t g = 0; g < partition.groups.size(); ++g)
+      for (std::size_t m = 0; m < partition.groups[g].size(); ++m) {
+        const int robot = partition.groups[g][m];
+        const std::string at = where + ".groups[" + std::to_string(g) + "][" + std::to_string(m) + "]";
+        if (robot < 0 || robot >= robots)
+          throw InvalidInput(at, "no robot " + std::to_string(robot) + " (there are " + std::to_string(robots) + ")");
+        if (seen[static_cast<std::size_t>(robot)])
+          throw InvalidInput(at, "robot " + std::to_string(robot) + " is in two groups");
+        seen[static_cast<std::size_t>(robot)] = true;
+      }
+  }
+}
+
+}  // namespace
+
 void validate(const RobotFailure& failure, std::size_t robots, const std::string& where) {
   if (failure.robot < 0 || static_cast<std::size_t>(failure.robot) >= robots)
     throw InvalidInput(where + ".robot", "no robot " + std::to_string(failure.robot) + " (there are " +
@@ -151,6 +201,7 @@ void validate(const Scenario& scenario) {
     require_finite(t, where);
     if (t < 0.0) throw InvalidInput(where, "must be >= 0, got " + std::to_string(t));
   }
+  if (scenario.communication) validate(*scenario.communication, scenario);
   require_finite(scenario.outputs.trail_seconds, "outputs.trail_seconds");
   if (scenario.outputs.trail_seconds < 0.0)
     throw InvalidInput("outputs.trail_seconds", "must be >= 0, got " + std::to_string(scenario.outputs.trail_seconds));

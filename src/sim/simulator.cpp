@@ -1,6 +1,7 @@
 #include "mrtt/sim/simulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -8,7 +9,10 @@
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "mrtt/decentralized/network.hpp"
 #include "mrtt/sim/world.hpp"
+#include "mrtt/tracking/robot_tracker.hpp"
+#include "portable_random.hpp"
 
 namespace mrtt {
 
@@ -47,13 +51,91 @@ std::vector<int> worst_attack(const Scenario& scenario, std::span<const Pose> po
   return evaluate_robustness(instance, plan, attacks, 1e6).attack;
 }
 
+/// The decentralized step's graph (fleet indices, each list increasing): the scenario's links or
+/// comm range at the poses before the actions, among the robots up, minus the partitions.
+std::vector<std::vector<int>> step_graph(const Scenario& scenario, const Instance& fleet, std::span<const std::optional<Pose>> poses,
+                                         int step) {
+  Instance at = fleet;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (poses[i]) at.robots[i].pose = *poses[i];
+  std::vector<std::vector<int>> graph = communication_graph(at, scenario.communication->radio);
+  for (std::size_t a = 0; a < graph.size(); ++a)
+    std::erase_if(graph[a], [&](int b) {
+      return !poses[a] || !poses[static_cast<std::size_t>(b)] ||
+             partitioned(*scenario.communication, static_cast<int>(a), b, step);
+    });
+  return graph;
+}
+
+/// What the measurement exchange cost and lost.
+struct Exchange {
+  int rounds = 0;
+  std::int64_t bytes = 0;
+  std::vector<std::array<int, 2>> dropped{};  ///< links (lower robot first) that lost a broadcast
+};
+
+/// The step's measurements shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up starts
+/// with its own and broadcasts what is new to it each round, until no robot has news or the
+/// radio's max_rounds (default: one per robot). Each delivery is dropped from a keyed stream of
+/// its own (the planners' key with a sixth part), so results never depend on iteration order.
+Exchange exchange_measurements(std::vector<RobotTracker>& trackers, const std::vector<std::vector<int>>& graph,
+                               std::span<const std::optional<Pose>> poses, const Communication& radio, int step,
+                               std::span<const TargetObservation> observations) {
+  constexpr std::uint64_t measurement_stream = 0x6d656173;
+  const std::size_t N = trackers.size();
+  for (std::size_t i = 0; i < N; ++i)
+    if (poses[i]) trackers[i].begin_exchange(observations);
+  Exchange exchange;
+  std::vector<std::vector<SharedObservation>> sent(N);
+  for (int round = 1, last = radio.max_rounds.value_or(static_cast<int>(N)); round <= last; ++round) {
+    bool any = false;
+    for (std::size_t i = 0; i < N; ++i) {
+      sent[i] = poses[i] ? trackers[i].outbox() : std::vector<SharedObservation>{};
+      if (!sent[i].empty()) any = true, exchange.bytes += broadcast_bytes(sent[i]);
+    }
+    if (!any) break;
+    exchange.rounds = round;
+    for (std::size_t receiver = 0; receiver < N; ++receiver)
+      for (const int sender : graph[receiver]) {
+        if (sent[static_cast<std::size_t>(sender)].empty()) continue;
+        if (detail::keyed_unit({radio.seed, static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(round),
+                                static_cast<std::uint64_t>(sender), receiver, measurement_stream}) < radio.drop_probability) {
+          exchange.dropped.push_back({std::min(sender, static_cast<int>(receiver)), std::max(sender, static_cast<int>(receiver))});
+          continue;
+        }
+        trackers[receiver].receive(sent[static_cast<std::size_t>(sender)]);
+      }
+  }
+  return exchange;
+}
+
+/// The largest distance between two robots' estimates of `target`, among the robots up.
+double belief_spread(const std::vector<std::vector<Estimate>>& beliefs, std::span<const std::optional<Pose>> poses,
+                     std::size_t target) {
+  double spread = 0.0;
+  for (std::size_t a = 0; a < beliefs.size(); ++a)
+    for (std::size_t b = a + 1; b < beliefs.size(); ++b)
+      if (poses[a] && poses[b]) spread = std::max(spread, (beliefs[a][target].mean - beliefs[b][target].mean).norm());
+  return spread;
+}
+
 }  // namespace
 
-/// The tracking core and the world it runs in.
+/// The tracking core and the world it runs in: one target bank for the team, or (decentralized)
+/// one tracker per robot.
 struct Simulator::Loop {
   World world;
   TargetBank targets;
   Planner planner;
+  std::vector<RobotTracker> trackers{};
+
+  /// The banks the step predicts and checks: the team's, or every robot's.
+  std::vector<TargetBank*> banks() {
+    std::vector<TargetBank*> banks;
+    if (trackers.empty()) banks.push_back(&targets);
+    for (RobotTracker& tracker : trackers) banks.push_back(&tracker.bank());
+    return banks;
+  }
 };
 
 Simulator::Simulator(Scenario scenario, SimulationOptions options)
@@ -63,11 +145,17 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options)
   PlannerSettings settings = planner_settings(scenario_);
   settings.threads = options_.threads;
   settings.max_memory_bytes = options_.max_memory_bytes;
-  loop_ = std::make_unique<Loop>(Loop{std::move(world), std::move(targets), Planner(planning_instance(scenario_), settings)});
+  std::vector<RobotTracker> trackers;
+  if (scenario_.communication)
+    for (std::size_t i = 0; i < scenario_.robots.size(); ++i)
+      trackers.emplace_back(static_cast<int>(i), targets, scenario_.communication->radio.hops);
+  loop_ = std::make_unique<Loop>(
+      Loop{std::move(world), std::move(targets), Planner(planning_instance(scenario_), settings), std::move(trackers)});
   const World& w = loop_->world;
   for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
   for (std::size_t j = 0; j < w.targets().size(); ++j)
     current_.targets.push_back({w.targets()[j], w.initial_estimates()[j], {}});
+  if (scenario_.communication) current_.beliefs.assign(scenario_.robots.size(), w.initial_estimates());
 }
 
 Simulator::~Simulator() = default;
@@ -83,13 +171,28 @@ const StepRecord& Simulator::step() {
 
   // Predict every target to the step's end, when the measurements are taken; plan with the
   // robots that are up.
-  loop.targets.predict_to(next.time);
-  for (int j = 0; j < loop.targets.size(); ++j)
-    check_estimate(loop.targets.estimate(j), next.step, static_cast<std::size_t>(j), "predicted");
+  const bool decentralized = scenario_.communication.has_value();
+  std::vector<std::vector<Estimate>> beliefs;  // decentralized: each robot's own
+  for (TargetBank* bank : loop.banks()) {
+    bank->predict_to(next.time);
+    for (int j = 0; j < bank->size(); ++j) check_estimate(bank->estimate(j), next.step, static_cast<std::size_t>(j), "predicted");
+    if (decentralized) beliefs.push_back(bank->estimates());
+  }
   std::vector<std::optional<Pose>> poses(scenario_.robots.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (!is_down(scenario_, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
-  const Plan plan = loop.planner.plan(next.step, poses, loop.targets.estimates());
+  std::vector<std::vector<int>> graph;
+  Communication radio;
+  if (decentralized) {
+    graph = step_graph(scenario_, loop.planner.fleet(), poses, next.step);
+    radio = scenario_.communication->radio;
+    radio.links.emplace();
+    for (std::size_t a = 0; a < graph.size(); ++a)
+      for (const int b : graph[a])
+        if (static_cast<int>(a) < b) radio.links->push_back({static_cast<int>(a), b});
+  }
+  const Plan plan = decentralized ? loop.planner.plan(next.step, poses, beliefs, radio)
+                                  : loop.planner.plan(next.step, poses, loop.targets.estimates());
   next.planning_seconds = plan.seconds;
   next.planned_value = plan.assignment.value;
   std::vector<RobotCommand> commands = plan.robots;
@@ -111,19 +214,54 @@ const StepRecord& Simulator::step() {
   loop.world.advance(actions);
   const std::vector<TeamAssignment> teams = measuring_teams(plan.assignment);
   const std::vector<TargetObservation> observations = loop.world.observe(teams);
-  loop.targets.fuse(observations);
+  Exchange exchange;
+  if (decentralized) {
+    exchange = exchange_measurements(loop.trackers, graph, poses, radio, next.step, observations);
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      if (poses[i]) loop.trackers[i].fuse();
+    beliefs.clear();
+    for (const RobotTracker& tracker : loop.trackers) beliefs.push_back(tracker.bank().estimates());
+  } else {
+    loop.targets.fuse(observations);
+  }
+  // The estimate a record shows: the team's, or (decentralized) the first robot up's.
+  const auto shown = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
+  const TargetBank& bank =
+      decentralized ? loop.trackers[shown == poses.end() ? 0 : static_cast<std::size_t>(shown - poses.begin())].bank() : loop.targets;
 
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const RobotCommand& command = commands[i];
     next.robots.push_back({loop.world.robots()[i], command.status, command.action, command.target});
   }
   for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
-    next.targets.push_back({loop.world.targets()[j], loop.targets.estimate(static_cast<int>(j)), {}});
+    next.targets.push_back({loop.world.targets()[j], bank.estimate(static_cast<int>(j)), {}});
   for (const TargetObservation& observation : observations)
     next.targets[static_cast<std::size_t>(observation.target)].measured = true;
   for (const TeamAssignment& team : teams) {
     next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
-    check_estimate(loop.targets.estimate(team.target), next.step, static_cast<std::size_t>(team.target), "updated");
+    for (const TargetBank* member : loop.banks())
+      check_estimate(member->estimate(team.target), next.step, static_cast<std::size_t>(team.target), "updated");
+  }
+  if (decentralized) {
+    for (std::size_t j = 0; j < next.targets.size(); ++j) next.targets[j].spread = belief_spread(beliefs, poses, j);
+    RadioRecord record;
+    if (plan.assignment.network) {
+      record.rounds = plan.assignment.network->rounds;
+      record.bytes = plan.assignment.network->bytes;
+      record.duplicated_robots = plan.assignment.network->duplicated_robots;
+    }
+    record.exchange_rounds = exchange.rounds;
+    record.bytes += exchange.bytes;
+    std::vector<std::array<int, 2>> dropped = plan.dropped_links;
+    dropped.insert(dropped.end(), exchange.dropped.begin(), exchange.dropped.end());
+    for (std::size_t a = 0; a < graph.size(); ++a)
+      for (const int b : graph[a])
+        if (static_cast<int>(a) < b) {
+          const std::array<int, 2> link{static_cast<int>(a), b};
+          record.links.push_back({link[0], link[1], std::ranges::find(dropped, link) != dropped.end()});
+        }
+    next.radio = std::move(record);
+    next.beliefs = std::move(beliefs);
   }
   current_ = std::move(next);
   return current_;

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <utility>
 
+#include "mrtt/decentralized/network.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
@@ -73,6 +74,20 @@ const Action& Planner::action(int robot, int action) const {
 }
 
 Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets) {
+  return plan_step(step, poses, targets, {}, nullptr);
+}
+
+Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const std::vector<Estimate>> beliefs,
+                   const Communication& radio) {
+  const auto first_up = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
+  // The instance's targets only size the step: every robot plans on its own beliefs.
+  const std::span<const Estimate> targets =
+      first_up == poses.end() || beliefs.empty() ? std::span<const Estimate>() : beliefs[static_cast<std::size_t>(first_up - poses.begin())];
+  return plan_step(step, poses, targets, beliefs, &radio);
+}
+
+Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
+                        std::span<const std::vector<Estimate>> beliefs, const Communication* radio) {
   const auto start = std::chrono::steady_clock::now();
   // The step's instance holds the robots up; up[r] is instance robot r's index in the fleet.
   Instance instance = fleet_;
@@ -87,7 +102,25 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
   }
 
   Plan plan;
-  if (static_cast<int>(up.size()) >= fleet_.team_size) {
+  if (radio && static_cast<int>(up.size()) >= fleet_.team_size) {
+    // The radio among the robots up, in their indices; each plans on its own beliefs.
+    std::vector<int> index(fleet_.robots.size(), -1);
+    for (std::size_t r = 0; r < up.size(); ++r) index[static_cast<std::size_t>(up[r])] = static_cast<int>(r);
+    Communication among_up = *radio;
+    if (radio->links) {
+      among_up.links.emplace();
+      for (const auto& [a, b] : *radio->links)
+        if (index[static_cast<std::size_t>(a)] >= 0 && index[static_cast<std::size_t>(b)] >= 0)
+          among_up.links->push_back({index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]});
+    }
+    std::vector<std::vector<Estimate>> own;
+    for (const int robot : up) own.push_back(beliefs[static_cast<std::size_t>(robot)]);
+    NetworkRun run = simulate_network(instance, settings_.algorithm, among_up,
+                                      {.threads = settings_.threads, .step = static_cast<std::uint64_t>(step), .beliefs = own});
+    plan.assignment = std::move(run.assignment);
+    for (const auto& [a, b] : run.dropped_links)
+      plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
+  } else if (static_cast<int>(up.size()) >= fleet_.team_size) {
     build_quality_table(instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
     SolveOptions options{.algorithm = settings_.algorithm,
                          .threads = settings_.threads,
@@ -113,8 +146,9 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
                                                                                         backup.target};
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
-    if (command.status != RobotStatus::assigned)
-      command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
+    if (command.status == RobotStatus::assigned) continue;
+    if (radio) instance.targets = beliefs[static_cast<std::size_t>(up[r])];  // what this robot knows
+    command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
   }
   for (TeamAssignment& team : plan.assignment.teams)
     for (int& robot : team.robots) robot = up[static_cast<std::size_t>(robot)];
@@ -122,6 +156,9 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
   for (Backup& backup : plan.assignment.backups) backup.robot = up[static_cast<std::size_t>(backup.robot)];
   if (plan.assignment.robustness)
     for (int& robot : plan.assignment.robustness->attack) robot = up[static_cast<std::size_t>(robot)];
+  if (NetworkReport* network = plan.assignment.network ? &*plan.assignment.network : nullptr)
+    for (std::vector<int>* robots : {&network->duplicated_robots, &network->undecided_robots, &network->unmatched_robots})
+      for (int& robot : *robots) robot = up[static_cast<std::size_t>(robot)];
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
 }

@@ -3,7 +3,9 @@
 /// synchronous rounds over the communication graph, drops deliveries from a keyed stream, and
 /// assembles what the robots committed to into an Assignment with its network accounting.
 
+#include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
@@ -24,6 +26,9 @@ int graph_diameter(const std::vector<std::vector<int>>& neighbours);
 struct NetworkOptions {
   int threads = 1;          ///< robots planned in parallel; the result does not depend on it
   std::uint64_t step = 0;   ///< the planning step, part of the drop stream's key
+  /// Robot i's own a priori estimates of the targets (the closed loop, DESIGN.md §6), one list
+  /// per robot, each as long as instance.targets; empty: every robot plans on instance.targets.
+  std::span<const std::vector<Estimate>> beliefs{};
 };
 
 /// What every robot ended with, beside the assignment assembled from it.
@@ -31,6 +36,8 @@ struct NetworkRun {
   Assignment assignment;
   std::vector<Decision> decisions;  ///< per robot; idle when undecided
   std::vector<bool> decided;        ///< per robot: decided within max_rounds
+  /// The links (lower robot first, increasing) over which a broadcast was dropped.
+  std::vector<std::array<int, 2>> dropped_links{};
 };
 
 /// Validates the instance and the communication (InvalidInput), then runs `algorithm` (gather,

@@ -3,8 +3,10 @@
 /// It wires the tracking core (a target bank and a planner) to a simulated world.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stop_token>
 #include <vector>
 
@@ -26,6 +28,23 @@ struct TargetRecord {
   Estimate estimate{};        ///< after this step's update (only predicted when no team measured it)
   std::vector<int> robots{};  ///< its team this step, increasing; empty: uncovered
   bool measured = false;      ///< whether any robot measured it this step (it was in a member's sensing region)
+  /// Decentralized: the largest distance between two robots' estimates of it (robots up); 0 otherwise.
+  double spread = 0.0;
+};
+
+/// A link of a step's communication graph (fleet robots, a < b).
+struct LinkRecord {
+  int a = 0, b = 0;
+  bool dropped = false;  ///< a planner's broadcast or a measurement over it was lost this step
+};
+
+/// What the decentralized closed loop's radio did in one step.
+struct RadioRecord {
+  int rounds = 0;                 ///< the planners' (NetworkReport::rounds)
+  int exchange_rounds = 0;        ///< of the measurement exchange, until no robot had news
+  std::int64_t bytes = 0;         ///< the planners' messages and the measurements, all robots
+  std::vector<int> duplicated_robots{};  ///< NetworkReport::duplicated_robots, fleet indices
+  std::vector<LinkRecord> links{};       ///< the step's graph, increasing
 };
 
 /// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.
@@ -36,6 +55,10 @@ struct StepRecord {
   std::vector<TargetRecord> targets{};
   double planned_value = 0.0;     ///< the assignment's summed quality
   double planning_seconds = 0.0;  ///< quality table and assignment
+  /// Decentralized: each fleet robot's own estimates after the step (`targets[j].estimate` is
+  /// the first robot up's); empty otherwise.
+  std::vector<std::vector<Estimate>> beliefs{};
+  std::optional<RadioRecord> radio{};  ///< decentralized only
 };
 
 struct SimulationOptions {

@@ -3,6 +3,7 @@
 /// that are up and the targets' predicted estimates. Shared by the simulator and the ROS
 /// planner, so both plan alike: the same algorithm, seeds, idle policy and time limit.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -10,6 +11,7 @@
 
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
@@ -43,6 +45,8 @@ struct Plan {
   Assignment assignment{};
   std::vector<RobotCommand> robots{};  ///< per fleet robot
   double seconds = 0.0;                ///< quality table, assignment and idle policy
+  /// Decentralized: the links (fleet robots, lower first) over which a planner's broadcast was lost.
+  std::vector<std::array<int, 2>> dropped_links{};
 };
 
 /// The action of a robot in no team: the one with the best single-robot quality for any target,
@@ -70,7 +74,18 @@ class Planner {
   /// table's buffers are reused from call to call.
   Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets);
 
+  /// The decentralized closed loop's step (DESIGN.md §6): every robot up plans with its own
+  /// planner (the settings' algorithm: gather, distributed-greedy or auction) on its own a priori
+  /// estimates, `beliefs[i]` for fleet robot i, talking over `radio`, whose `links` (fleet
+  /// indices) are the step's graph; robots down are not in it. A robot in no team takes the idle
+  /// policy on its own estimates. The result's network report names fleet robots.
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const std::vector<Estimate>> beliefs,
+            const Communication& radio);
+
  private:
+  Plan plan_step(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
+                 std::span<const std::vector<Estimate>> beliefs, const Communication* radio);
+
   Instance fleet_;
   PlannerSettings settings_;
   QualityTable table_{};
