@@ -6,10 +6,15 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
-#include <thread>
-#include <vector>
 
 namespace mrtt::detail {
+
+/// Runs work(context) on the calling thread and on up to `helpers` threads of a process-wide
+/// pool (started on first use and kept, so a call pays no thread start), and returns when every
+/// run has returned. A helper that is not free by the time the caller's own run returns (all
+/// busy, e.g. in a loop inside another one) is not waited for: `work` must take its items from
+/// a shared counter, so that the runs that do take part cover them all.
+void run_with_helpers(int helpers, void (*work)(void*), void* context);
 
 /// Calls body(begin, end) on disjoint chunks covering [0, count), on up to `threads` threads.
 template <class Body>
@@ -31,10 +36,7 @@ void parallel_for(std::size_t count, int threads, std::size_t chunk, Body body) 
       next = count;
     }
   };
-  std::vector<std::jthread> pool;
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  pool.clear();
+  run_with_helpers(static_cast<int>(workers - 1), [](void* w) { (*static_cast<decltype(work)*>(w))(); }, &work);
   if (error) std::rethrow_exception(error);
 }
 

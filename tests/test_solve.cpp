@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <thread>
+#include <tuple>
 
 #include "mrtt/assign/exhaustive.hpp"
+#include "mrtt/assign/greedy.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
@@ -127,6 +130,42 @@ TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes)
     EXPECT_EQ(error.where(), "attacks");
   }
   for (const AlgorithmRun& run : solve_all(instance)) EXPECT_FALSE(is_resilient(run.algorithm));
+}
+
+/// The teams and value of two results, field by field.
+void expect_same_plan(const Assignment& a, const Assignment& b) {
+  EXPECT_EQ(a.value, b.value);
+  ASSERT_EQ(a.teams.size(), b.teams.size());
+  for (std::size_t k = 0; k < a.teams.size(); ++k) {
+    EXPECT_EQ(a.teams[k].target, b.teams[k].target);
+    EXPECT_EQ(a.teams[k].robots, b.teams[k].robots);
+    EXPECT_EQ(a.teams[k].actions, b.teams[k].actions);
+    EXPECT_EQ(a.teams[k].quality, b.teams[k].quality);
+  }
+}
+
+TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
+  // solve() rebuilds the previous call's table in place: larger, smaller and other team sizes in turn.
+  std::mt19937_64 rng(5);
+  for (const auto& [robots, targets, team_size] :
+       {std::tuple{9, 5, 2}, std::tuple{4, 2, 1}, std::tuple{12, 6, 3}, std::tuple{6, 3, 2}, std::tuple{10, 10, 1}}) {
+    const Instance instance = test::random_test_instance(rng, robots, targets, team_size);
+    for (int threads : {1, 2}) expect_same_plan(solve(instance, {.threads = threads}), greedy(build_quality_table(instance)));
+  }
+}
+
+TEST(Solve, ConcurrentCallersShareTheThreadPoolAndGetTheOneThreadResult) {
+  std::mt19937_64 rng(6);
+  const Instance instance = test::random_test_instance(rng, 14, 7, 2);
+  const Assignment expected = solve(instance);
+  std::vector<Assignment> results(4);
+  std::vector<std::thread> callers;
+  for (Assignment& result : results)
+    callers.emplace_back([&] {
+      for (int call = 0; call < 5; ++call) result = solve(instance, {.threads = 3});
+    });
+  for (std::thread& caller : callers) caller.join();
+  for (const Assignment& result : results) expect_same_plan(result, expected);
 }
 
 }  // namespace

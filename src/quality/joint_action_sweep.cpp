@@ -35,6 +35,11 @@ SweepInput::SweepInput(const Instance& instance)
   targets_per_block = static_cast<int>(std::max<std::size_t>(1, std::min(priors.size(), std::max(fitting / whole, std::size_t{1}) * whole)));
 }
 
+InformationTerms& thread_information_terms() {
+  thread_local InformationTerms terms;
+  return terms;
+}
+
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
                                InformationTerms& terms) {
   terms.first_target = first_target;

@@ -101,6 +101,8 @@ void with_term_form(const Instance& instance, int robot, F&& f) {
 
 /// Fills `terms` for targets [first_target, first_target + target_count), reusing its buffers
 /// across blocks (a fresh allocation per block would cost a page fault and a memset per page).
+/// `thread_information_terms()` keeps one set per thread across sweeps, for the same reason.
+InformationTerms& thread_information_terms();
 void compute_information_terms(const SweepInput& input, int first_target, int target_count, int threads,
                                InformationTerms& terms);
 
@@ -283,7 +285,7 @@ void sweep_teams_and_targets(const SweepInput& input, std::span<const int> membe
                              Body&& body) {
   const int M = static_cast<int>(input.priors.size());
   const std::size_t teams = members.size() / static_cast<std::size_t>(team_size);
-  InformationTerms terms;
+  InformationTerms& terms = thread_information_terms();
   PriorRows prior_rows;
   for (int first = 0; first < M; first += input.targets_per_block) {
     const int last = std::min(M, first + input.targets_per_block);

@@ -67,6 +67,29 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
   return result;
 }
 
+/// The quality table of `instance`, rebuilt in this thread's table of the previous call: a
+/// fresh table would pay a page fault and a memset per page again (glibc returns freed large
+/// blocks to the system), a third of a small step's time. The kept table stays allocated until
+/// the thread exits unless it is above `kept_table_bytes`.
+class ReusedTable {
+ public:
+  ReusedTable(const Instance& instance, const SolveOptions& options) {
+    build_quality_table(instance, table(), {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+  }
+  ~ReusedTable() {
+    if (table().quality.capacity() * sizeof(double) > kept_table_bytes) table() = QualityTable{};
+  }
+  ReusedTable(const ReusedTable&) = delete;
+  ReusedTable& operator=(const ReusedTable&) = delete;
+  static QualityTable& table() {
+    thread_local QualityTable kept;
+    return kept;
+  }
+
+ private:
+  static constexpr std::size_t kept_table_bytes = std::size_t{64} << 20;
+};
+
 /// The sparse table's reach lists when greedy, optimal or lp-bound should run on it (see
 /// SolveOptions::quality_table), else none.
 std::optional<ReachLists> sparse_reach(const Instance& instance, const SolveOptions& options) {
@@ -105,9 +128,9 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
     result.seconds = seconds_since(start);
     return result;
   }
-  std::optional<QualityTable> table;
-  if (needs_table(options.algorithm)) table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
-  Assignment result = run(options.algorithm, instance, table ? &*table : nullptr, options);
+  std::optional<ReusedTable> table;
+  if (needs_table(options.algorithm)) table.emplace(instance, options);
+  Assignment result = run(options.algorithm, instance, table ? &ReusedTable::table() : nullptr, options);
   explain_uncovered_targets(result, instance);
   result.seconds = seconds_since(start);
   return result;
@@ -127,15 +150,14 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
   auto start = Clock::now();
   validate(instance);
   validate(options, instance);
-  std::optional<QualityTable> table;
-  if (std::any_of(algorithms.begin(), algorithms.end(), needs_table))
-    table = build_quality_table(instance, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+  std::optional<ReusedTable> table;
+  if (std::any_of(algorithms.begin(), algorithms.end(), needs_table)) table.emplace(instance, options);
   const double table_seconds = seconds_since(start);
   std::vector<AlgorithmRun> runs;
   for (Algorithm algorithm : algorithms) {
     start = Clock::now();
     try {
-      Assignment result = run(algorithm, instance, needs_table(algorithm) ? &*table : nullptr, options);
+      Assignment result = run(algorithm, instance, needs_table(algorithm) ? &ReusedTable::table() : nullptr, options);
       explain_uncovered_targets(result, instance);
       result.seconds = seconds_since(start) + (needs_table(algorithm) ? table_seconds : 0.0);
       runs.push_back({algorithm, std::move(result), {}});
