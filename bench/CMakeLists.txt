@@ -1,3 +1,8 @@
 find_package(benchmark REQUIRED)
 add_executable(mrtt_benchmarks bench_assign.cpp bench_simulation.cpp)
 target_link_libraries(mrtt_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)
+
+# The sparse table at scale (docs/performance.md, "Sparse quality table"), a program of its own so
+# its large instances never share a process with the dense benchmarks.
+add_executable(mrtt_sparse_benchmarks bench_sparse.cpp)
+target_link_libraries(mrtt_sparse_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)

@@ -63,36 +63,61 @@ class TargetGrid {
   std::vector<int> first_, targets_;  // targets of cell c at targets_[first_[c], first_[c + 1])
 };
 
-/// R_j as in `reach_lists`, from the robots' post-action poses. A robot is in reach when the same
-/// test the information terms use (`inside_region`) holds for one of its actions.
-ReachLists reach_from_poses(const Instance& instance, const std::vector<std::vector<Pose>>& poses) {
+/// Each robot's sensing region in the form the information terms test it, per action, and a disc
+/// about its start that holds every region (max_range plus the farthest action's displacement).
+struct RobotRegions {
+  RobotRegions(const Instance& instance, const std::vector<std::vector<Pose>>& poses) {
+    std::size_t actions = 0;
+    for (const auto& p : poses) actions += p.size();
+    frames.reserve(actions), first_frame.reserve(poses.size()), framed.reserve(poses.size()), reach_radius.reserve(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const SensingRegion region = sensing_region(instance, static_cast<int>(i));
+      const Pose& start = instance.robots[i].pose;
+      framed.push_back(detail::needs_frame(region, instance.sensor_noise));
+      first_frame.push_back(frames.size());
+      double farthest = 0.0;  // squared
+      for (const Pose& pose : poses[i]) {
+        frames.emplace_back(pose.theta, region);
+        farthest = std::max(farthest, (pose.x - start.x) * (pose.x - start.x) + (pose.y - start.y) * (pose.y - start.y));
+      }
+      reach_radius.push_back(region.max_range + std::sqrt(farthest) * (1.0 + 1e-12));
+    }
+  }
+  const detail::SensorFrame& frame(int robot, int action) const {
+    return frames[first_frame[static_cast<std::size_t>(robot)] + static_cast<std::size_t>(action)];
+  }
+  std::vector<detail::SensorFrame> frames;
+  std::vector<std::size_t> first_frame;
+  std::vector<bool> framed;
+  std::vector<double> reach_radius;  ///< inf without a range limit
+};
+
+/// R_j as in `reach_lists`. A robot is in reach when the test the information terms use
+/// (`inside_region`) holds for one of its actions; the grid and the disc only skip the rest.
+ReachLists reach_from_regions(const Instance& instance, const std::vector<std::vector<Pose>>& poses,
+                              const RobotRegions& regions) {
   const std::size_t N = instance.robots.size(), M = instance.targets.size();
   double cell = 0.0;
-  for (std::size_t i = 0; i < N; ++i) {
-    const double range = sensing_region(instance, static_cast<int>(i)).max_range;
-    if (std::isfinite(range)) cell = std::max(cell, range);
-  }
+  for (const double radius : regions.reach_radius)
+    if (std::isfinite(radius)) cell = std::max(cell, radius);
   const TargetGrid grid(instance, cell);
   std::vector<std::pair<int, int>> pairs;  // (target, robot), robots increasing
+  pairs.reserve(8 * std::max(N, M));
   for (std::size_t i = 0; i < N; ++i) {
-    const SensingRegion region = sensing_region(instance, static_cast<int>(i));
-    std::vector<detail::SensorFrame> frames;
-    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-    for (const Pose& pose : poses[i]) {
-      frames.emplace_back(pose.theta, region);
-      x0 = std::min(x0, pose.x - region.max_range), x1 = std::max(x1, pose.x + region.max_range);
-      y0 = std::min(y0, pose.y - region.max_range), y1 = std::max(y1, pose.y + region.max_range);
-    }
+    const Pose& start = instance.robots[i].pose;
+    const double radius = regions.reach_radius[i];
     const auto test = [&](int j) {
       const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
+      if (!((mean.x() - start.x) * (mean.x() - start.x) + (mean.y() - start.y) * (mean.y() - start.y) <= radius * radius)) return;
       for (std::size_t k = 0; k < poses[i].size(); ++k)
-        if (detail::inside_region(frames[k], mean.x() - poses[i][k].x, mean.y() - poses[i][k].y)) {
+        if (detail::inside_region(regions.frame(static_cast<int>(i), static_cast<int>(k)), mean.x() - poses[i][k].x,
+                                  mean.y() - poses[i][k].y)) {
           pairs.emplace_back(j, static_cast<int>(i));
           return;
         }
     };
-    if (std::isfinite(region.max_range))
-      grid.for_each_in_box(x0, x1, y0, y1, test);
+    if (std::isfinite(radius))
+      grid.for_each_in_box(start.x - radius, start.x + radius, start.y - radius, start.y + radius, test);
     else
       for (std::size_t j = 0; j < M; ++j) test(static_cast<int>(j));
   }
@@ -106,75 +131,84 @@ ReachLists reach_from_poses(const Instance& instance, const std::vector<std::vec
   return reach;
 }
 
-/// One target's entries, built by one worker.
-struct TargetEntries {
-  std::vector<int> members, actions;
+/// The entries of a block of consecutive targets, built by one worker, and its scratch space.
+struct BlockEntries {
+  std::vector<int> members, actions, count;  ///< count: entries per target of the block
   std::vector<double> quality;
+  std::vector<Information<>> terms, level;  ///< terms of reach member m, action a at m·A_max + a
+  std::vector<std::size_t> subset;
+  std::vector<int> choice, best;
 };
 
 /// Every non-empty T ⊆ R_j with |T| ≤ n, its first best joint action and w(T, j), with the dense
 /// kernel's arithmetic: partial sums prior + terms in robot order, candidates compared by cross
 /// multiplication, strictly, in lexicographic joint-action order.
 template <class Score, bool full_rank>
-void score_target(const detail::SweepInput& input, std::span<const int> reach, int j, int n, TargetEntries& out) {
+void score_target(const detail::SweepInput& input, const RobotRegions& regions, std::span<const int> reach, int j, int n,
+                  BlockEntries& out) {
   const Instance& instance = input.instance;
   const Estimate& target = instance.targets[static_cast<std::size_t>(j)];
-  const std::size_t R = reach.size();
-  std::vector<std::vector<Information<>>> terms(R);  // terms[m][action] of robot reach[m]
+  const std::size_t R = reach.size(), before = out.quality.size();
+  std::size_t stride = 0;
+  for (const int robot : reach) stride = std::max(stride, input.poses[static_cast<std::size_t>(robot)].size());
+  out.terms.resize(R * stride);
+  const auto actions_of = [&](std::size_t m) { return static_cast<int>(input.poses[static_cast<std::size_t>(reach[m])].size()); };
   for (std::size_t m = 0; m < R; ++m) {
     const int robot = reach[m];
     const SensorKind sensor = instance.robots[static_cast<std::size_t>(robot)].sensor;
-    const SensingRegion region = sensing_region(instance, robot);
-    const bool framed = detail::needs_frame(region, instance.sensor_noise);
-    for (const Pose& pose : input.poses[static_cast<std::size_t>(robot)]) {
-      const double dx = target.mean.x() - pose.x, dy = target.mean.y() - pose.y;
-      terms[m].push_back(framed ? detail::information_form(sensor, instance.sensor_noise, detail::SensorFrame(pose.theta, region), dx, dy)
-                                : detail::information_form(sensor, instance.sensor_noise, dx, dy));
+    const auto& poses = input.poses[static_cast<std::size_t>(robot)];
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      const double dx = target.mean.x() - poses[k].x, dy = target.mean.y() - poses[k].y;
+      out.terms[m * stride + k] =
+          regions.framed[static_cast<std::size_t>(robot)]
+              ? detail::information_form(sensor, instance.sensor_noise, regions.frame(robot, static_cast<int>(k)), dx, dy)
+              : detail::information_form(sensor, instance.sensor_noise, dx, dy);
     }
   }
+  const auto term = [&](std::size_t l, int action) -> const Information<>& { return out.terms[out.subset[l] * stride + static_cast<std::size_t>(action)]; };
   const Information<>& prior = input.priors[static_cast<std::size_t>(j)];
   const double prior_metric = Score::posterior_metric(detail::score_of<Score>(prior));
-  std::vector<std::size_t> subset;
-  std::vector<int> choice, best;
-  std::vector<Information<>> level;
   for (std::size_t k = 1; k <= std::min<std::size_t>(static_cast<std::size_t>(n), R); ++k) {
-    subset.resize(k);
-    for (std::size_t l = 0; l < k; ++l) subset[l] = l;
+    out.subset.resize(k);
+    for (std::size_t l = 0; l < k; ++l) out.subset[l] = l;
     while (true) {
-      choice.assign(k, 0), best.assign(k, 0), level.assign(k + 1, prior);
-      for (std::size_t l = 0; l < k; ++l) level[l + 1] = detail::add_information<full_rank>(level[l], terms[subset[l]][0]);
+      out.choice.assign(k, 0), out.best.assign(k, 0), out.level.assign(k + 1, prior);
+      for (std::size_t l = 0; l < k; ++l) out.level[l + 1] = detail::add_information<full_rank>(out.level[l], term(l, 0));
       double best_numerator = std::numeric_limits<double>::infinity(), best_denominator = 1.0;
       while (true) {
-        const Information<>& y = level[k];
+        const Information<>& y = out.level[k];
         const double numerator = Score::numerator(y.a, y.b, y.c, y.d), denominator = Score::denominator(y.a, y.b, y.c, y.d);
         if (numerator * best_denominator < best_numerator * denominator)
-          best_numerator = numerator, best_denominator = denominator, best = choice;
+          best_numerator = numerator, best_denominator = denominator, out.best = out.choice;
         std::size_t l = k;  // advance the odometer, last member fastest
-        while (l > 0 && ++choice[l - 1] == static_cast<int>(terms[subset[l - 1]].size())) choice[--l] = 0;
+        while (l > 0 && ++out.choice[l - 1] == actions_of(out.subset[l - 1])) out.choice[--l] = 0;
         if (l == 0) break;
-        for (std::size_t m = l - 1; m < k; ++m)
-          level[m + 1] = detail::add_information<full_rank>(level[m], terms[subset[m]][static_cast<std::size_t>(choice[m])]);
+        for (std::size_t m = l - 1; m < k; ++m) out.level[m + 1] = detail::add_information<full_rank>(out.level[m], term(m, out.choice[m]));
       }
       const double quality = std::max(0.0, prior_metric - Score::posterior_metric(best_numerator / best_denominator));
       if (quality > 0.0) {
         for (std::size_t l = 0; l < static_cast<std::size_t>(n); ++l) {
-          out.members.push_back(l < k ? reach[subset[l]] : -1);
-          out.actions.push_back(l < k ? best[l] : -1);
+          out.members.push_back(l < k ? reach[out.subset[l]] : -1);
+          out.actions.push_back(l < k ? out.best[l] : -1);
         }
         out.quality.push_back(quality);
       }
       std::size_t l = k;  // next subset in lexicographic order
-      while (l > 0 && subset[l - 1] == R - k + (l - 1)) --l;
+      while (l > 0 && out.subset[l - 1] == R - k + (l - 1)) --l;
       if (l == 0) break;
-      ++subset[l - 1];
-      for (std::size_t m = l; m < k; ++m) subset[m] = subset[m - 1] + 1;
+      ++out.subset[l - 1];
+      for (std::size_t m = l; m < k; ++m) out.subset[m] = out.subset[m - 1] + 1;
     }
   }
+  out.count.push_back(static_cast<int>(out.quality.size() - before));
 }
 
 }  // namespace
 
-ReachLists reach_lists(const Instance& instance) { return reach_from_poses(instance, detail::SweepInput(instance).poses); }
+ReachLists reach_lists(const Instance& instance) {
+  const detail::SweepInput input(instance);
+  return reach_from_regions(instance, input.poses, RobotRegions(instance, input.poses));
+}
 
 double sparse_entry_count(const ReachLists& reach, int team_size) {
   double count = 0.0;
@@ -183,14 +217,30 @@ double sparse_entry_count(const ReachLists& reach, int team_size) {
   return count;
 }
 
+namespace {
+
+SparseQualityTable build_from(const Instance& instance, const detail::SweepInput& input, const RobotRegions& regions,
+                              const ReachLists& reach, const QualityTableOptions& options);
+
+}  // namespace
+
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options) {
   validate(instance);
-  return build_sparse_quality_table(instance, reach_lists(instance), options);
+  const detail::SweepInput input(instance);
+  const RobotRegions regions(instance, input.poses);
+  return build_from(instance, input, regions, reach_from_regions(instance, input.poses, regions), options);
 }
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
                                               const QualityTableOptions& options) {
   const detail::SweepInput input(instance);
+  return build_from(instance, input, RobotRegions(instance, input.poses), reach, options);
+}
+
+namespace {
+
+SparseQualityTable build_from(const Instance& instance, const detail::SweepInput& input, const RobotRegions& regions,
+                              const ReachLists& reach, const QualityTableOptions& options) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
   const double bytes = sparse_entry_count(reach, n) * (static_cast<double>(n) * 2 * sizeof(int) + sizeof(double) + sizeof(int));
   const std::size_t limit = memory_limit_or_default(options.max_bytes);
@@ -199,17 +249,19 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Re
                         "the sparse quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
                             " and " + std::to_string(M) + " targets needs " +
                             format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
-
-  std::vector<TargetEntries> per_target(static_cast<std::size_t>(M));
-  detail::parallel_for(per_target.size(), options.threads, 256, [&](std::size_t begin, std::size_t end) {
+  constexpr int block = 512;  // targets per worker's block: its entries are appended in block order
+  std::vector<BlockEntries> blocks(static_cast<std::size_t>((M + block - 1) / block));
+  detail::parallel_for(blocks.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     detail::with_score(instance.metric, [&](auto score) {
-      for (std::size_t j = begin; j < end; ++j) {
-        const std::span<const int> robots(reach.robots.data() + reach.first[j], static_cast<std::size_t>(reach.first[j + 1] - reach.first[j]));
-        if (input.full_rank)
-          score_target<decltype(score), true>(input, robots, static_cast<int>(j), n, per_target[j]);
-        else
-          score_target<decltype(score), false>(input, robots, static_cast<int>(j), n, per_target[j]);
-      }
+      for (std::size_t b = begin; b < end; ++b)
+        for (int j = static_cast<int>(b) * block; j < std::min(M, static_cast<int>(b + 1) * block); ++j) {
+          const std::span<const int> robots(reach.robots.data() + reach.first[static_cast<std::size_t>(j)],
+                                            static_cast<std::size_t>(reach.first[static_cast<std::size_t>(j) + 1] - reach.first[static_cast<std::size_t>(j)]));
+          if (input.full_rank)
+            score_target<decltype(score), true>(input, regions, robots, j, n, blocks[b]);
+          else
+            score_target<decltype(score), false>(input, regions, robots, j, n, blocks[b]);
+        }
     });
   });
 
@@ -217,17 +269,21 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Re
   table.team_size = n, table.num_robots = N, table.num_targets = M;
   table.reach_begin = reach.first, table.reach = reach.robots;
   table.entry_begin.push_back(0);
-  for (int j = 0; j < M; ++j) {
-    TargetEntries& e = per_target[static_cast<std::size_t>(j)];
+  int j = 0;
+  for (BlockEntries& e : blocks) {
     table.members.insert(table.members.end(), e.members.begin(), e.members.end());
     table.best_actions.insert(table.best_actions.end(), e.actions.begin(), e.actions.end());
     table.quality.insert(table.quality.end(), e.quality.begin(), e.quality.end());
-    table.entry_target.insert(table.entry_target.end(), e.quality.size(), j);
-    table.entry_begin.push_back(static_cast<int>(table.quality.size()));
+    for (const int count : e.count) {
+      table.entry_target.insert(table.entry_target.end(), static_cast<std::size_t>(count), j++);
+      table.entry_begin.push_back(static_cast<int>(table.entry_target.size()));
+    }
     e = {};
   }
   return table;
 }
+
+}  // namespace
 
 bool has_finite_reach(const Instance& instance) {
   for (int i = 0; i < static_cast<int>(instance.robots.size()); ++i)
