@@ -32,6 +32,7 @@ endfunction()
 mrtt_library(core
   memory_limit.cpp
   vector_isa.cpp
+  parallel.cpp
   nearest_name.cpp
   model/robot.cpp
   model/sensor.cpp
