@@ -421,5 +421,75 @@ TEST(DecentralizedLoop, FullDeliveryIsTheCentralizedRunStepForStep) {
   }
 }
 
+TEST(DecentralizedLoop, WithLossesAndPartitionsEveryStepsAssignmentIsFeasible) {
+  for (const std::string_view name : {"decentralized", "partition"}) {
+    const Scenario s = shipped(name);
+    const SimulationResult result = simulate(s);
+    int duplicated = 0;
+    for (const StepRecord& step : result.steps) {
+      std::vector<int> teams_of(s.robots.size(), 0);
+      for (std::size_t j = 0; j < step.targets.size(); ++j) {
+        const std::vector<int>& team = step.targets[j].robots;
+        if (team.empty()) continue;
+        EXPECT_EQ(team.size(), static_cast<std::size_t>(s.tracker.team_size)) << name << " step " << step.step;
+        for (const int robot : team) {
+          ++teams_of[static_cast<std::size_t>(robot)];
+          const RobotRecord& r = step.robots[static_cast<std::size_t>(robot)];
+          EXPECT_EQ(r.status, RobotStatus::assigned) << name << " step " << step.step << ", robot " << robot;
+          EXPECT_EQ(r.target, static_cast<int>(j));
+        }
+      }
+      for (std::size_t i = 0; i < s.robots.size(); ++i)
+        EXPECT_LE(teams_of[i], 1) << name << " step " << step.step << ": robot " << i << " in two teams";
+      if (step.radio) {
+        duplicated += static_cast<int>(step.radio->duplicated_robots.size());
+        for (const int robot : step.radio->duplicated_robots)
+          EXPECT_EQ(teams_of[static_cast<std::size_t>(robot)], 0) << "a duplicated team is not the target's team";
+      }
+    }
+    if (name == "partition") EXPECT_GT(duplicated, 0) << "the two groups claim one target, not knowing of each other";
+  }
+}
+
+TEST(DecentralizedLoop, BeliefsSpreadDuringThePartitionAndReconvergeAfterIt) {
+  const Scenario s = shipped("partition");
+  const CommunicationPartition& cut = s.communication->partitions.at(0);
+  const SimulationResult result = simulate(s);
+  const auto spread = [&](int step) {
+    double worst = 0.0;
+    for (const TargetRecord& t : result.steps[static_cast<std::size_t>(step)].targets) worst = std::max(worst, t.spread);
+    return worst;
+  };
+  double before = 0.0, during = 0.0, late = 0.0;
+  for (int k = 1; k < cut.from_step; ++k) before = std::max(before, spread(k));
+  for (int k = cut.from_step; k < cut.to_step; ++k) during = std::max(during, spread(k));
+  const int settled = cut.to_step + static_cast<int>(std::lround(10.0 / s.dt));
+  for (int k = settled; k <= s.steps; ++k) late = std::max(late, spread(k));
+  EXPECT_EQ(before, 0.0) << "one radio, no losses: every robot holds every measurement";
+  EXPECT_GT(during, 0.2) << "each group fuses only its own measurements";
+  EXPECT_LT(late, 0.05) << "from 10 s after the rejoin on";
+}
+
+TEST(DecentralizedLoop, SameSeedGivesIdenticalRunsWhateverTheThreadCount) {
+  const Scenario s = shipped("decentralized", {.steps = 60});
+  const SimulationResult one = simulate(s, {.threads = 1}), two = simulate(s, {.threads = 2});
+  ASSERT_EQ(one.steps.size(), two.steps.size());
+  for (std::size_t k = 0; k < one.steps.size(); ++k) {
+    const StepRecord &a = one.steps[k], &b = two.steps[k];
+    for (std::size_t i = 0; i < a.beliefs.size(); ++i)
+      for (std::size_t j = 0; j < s.targets.size(); ++j) EXPECT_EQ(a.beliefs[i][j].mean, b.beliefs[i][j].mean) << k;
+    for (std::size_t i = 0; i < s.robots.size(); ++i) EXPECT_EQ(a.robots[i].action, b.robots[i].action) << k;
+    ASSERT_EQ(a.radio.has_value(), b.radio.has_value());
+    if (!a.radio) continue;
+    EXPECT_EQ(a.radio->rounds, b.radio->rounds);
+    EXPECT_EQ(a.radio->bytes, b.radio->bytes);
+    EXPECT_EQ(a.radio->duplicated_robots, b.radio->duplicated_robots);
+    ASSERT_EQ(a.radio->links.size(), b.radio->links.size());
+    for (std::size_t l = 0; l < a.radio->links.size(); ++l) EXPECT_EQ(a.radio->links[l].dropped, b.radio->links[l].dropped);
+  }
+  const std::string again = steps_csv(simulate(s, {.threads = 2}));
+  EXPECT_EQ(steps_csv(one), again);
+}
+
 }  // namespace
 }  // namespace mrtt
