@@ -55,7 +55,7 @@ void dense_table_and_greedy(benchmark::State& state) {
 }
 BENCHMARK(dense_table_and_greedy)
     ->ArgNames({"n", "N", "M"})
-    ->Args({2, 250, 125})->Args({2, 500, 250})
+    ->Args({2, 125, 62})->Args({2, 250, 125})
     ->Args({1, 1000, 1000})->Args({1, 4000, 4000})
     ->Unit(benchmark::kMillisecond);
 

@@ -193,6 +193,31 @@ TEST_F(Cli, AllAlgorithmsForTeamSizes1To3) {
   }
 }
 
+TEST_F(Cli, DensityAndRangeInstancesSolveOnTheSparseTable) {
+  const std::string generate = "random-instance --robots 40 --targets 20 --team-size 2 --density 0.00625 --max-range 15 --seed 2";
+  const CommandResult generated = mrtt(generate + " -o " + (dir_ / "step.json").string());
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const json instance = json::parse(test::slurp(dir_ / "step.json"));
+  EXPECT_EQ(instance["sensing"]["max_range"], 15.0);
+  double largest = 0.0;  // the side is √(40 / 0.00625) = 80 m
+  for (const auto& robot : instance["robots"]) largest = std::max({largest, robot["pose"][0].get<double>(), robot["pose"][1].get<double>()});
+  EXPECT_GT(largest, 60.0);
+  EXPECT_LE(largest, 80.0);
+  const CommandResult sparse = mrtt("solve --format json " + (dir_ / "step.json").string());
+  const CommandResult dense = mrtt("solve --format json --quality-table dense " + (dir_ / "step.json").string());
+  ASSERT_EQ(sparse.exit_code, 0) << sparse.err;
+  ASSERT_EQ(dense.exit_code, 0) << dense.err;
+  EXPECT_EQ(json::parse(sparse.out)["quality_table"], "sparse");
+  EXPECT_FALSE(json::parse(dense.out).contains("quality_table"));
+  EXPECT_EQ(json::parse(sparse.out)["value"], json::parse(dense.out)["value"]);
+  EXPECT_NE(mrtt("solve " + (dir_ / "step.json").string()).out.find("quality table: sparse"), std::string::npos);
+  const CommandResult refused = mrtt("solve --algorithm random --quality-table sparse " + (dir_ / "step.json").string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("quality_table"), std::string::npos) << refused.err;
+  EXPECT_EQ(mrtt("random-instance --robots 4 --targets 2 --team-size 1 --density 0").exit_code, 2);
+  EXPECT_EQ(mrtt("random-instance --robots 4 --targets 2 --team-size 1 --density 1 --world 5").exit_code, 2);
+}
+
 TEST_F(Cli, DecentralizedSolveReportsTheNetworkAndFlagsOverrideTheFile) {
   const fs::path instance = dir_ / "step.json";
   ASSERT_EQ(mrtt("random-instance --robots 6 --targets 3 --team-size 2 -o " + instance.string()).exit_code, 0);
