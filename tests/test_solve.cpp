@@ -132,16 +132,11 @@ TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes)
   for (const AlgorithmRun& run : solve_all(instance)) EXPECT_FALSE(is_resilient(run.algorithm));
 }
 
-/// The teams and value of two results, field by field.
-void expect_same_plan(const Assignment& a, const Assignment& b) {
-  EXPECT_EQ(a.value, b.value);
-  ASSERT_EQ(a.teams.size(), b.teams.size());
-  for (std::size_t k = 0; k < a.teams.size(); ++k) {
-    EXPECT_EQ(a.teams[k].target, b.teams[k].target);
-    EXPECT_EQ(a.teams[k].robots, b.teams[k].robots);
-    EXPECT_EQ(a.teams[k].actions, b.teams[k].actions);
-    EXPECT_EQ(a.teams[k].quality, b.teams[k].quality);
-  }
+/// What a plan decides: its value, and each team's target, robots, actions and quality.
+auto decisions(const Assignment& plan) {
+  std::vector<std::tuple<int, std::vector<int>, std::vector<int>, double>> teams;
+  for (const TeamAssignment& t : plan.teams) teams.emplace_back(t.target, t.robots, t.actions, t.quality);
+  return std::pair{plan.value, teams};
 }
 
 TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
@@ -150,7 +145,8 @@ TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
   for (const auto& [robots, targets, team_size] :
        {std::tuple{9, 5, 2}, std::tuple{4, 2, 1}, std::tuple{12, 6, 3}, std::tuple{6, 3, 2}, std::tuple{10, 10, 1}}) {
     const Instance instance = test::random_test_instance(rng, robots, targets, team_size);
-    for (int threads : {1, 2}) expect_same_plan(solve(instance, {.threads = threads}), greedy(build_quality_table(instance)));
+    for (int threads : {1, 2})
+      EXPECT_EQ(decisions(solve(instance, {.threads = threads})), decisions(greedy(build_quality_table(instance))));
   }
 }
 
@@ -165,7 +161,7 @@ TEST(Solve, ConcurrentCallersShareTheThreadPoolAndGetTheOneThreadResult) {
       for (int call = 0; call < 5; ++call) result = solve(instance, {.threads = 3});
     });
   for (std::thread& caller : callers) caller.join();
-  for (const Assignment& result : results) expect_same_plan(result, expected);
+  for (const Assignment& result : results) EXPECT_EQ(decisions(result), decisions(expected));
 }
 
 }  // namespace
