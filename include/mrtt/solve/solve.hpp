@@ -38,6 +38,8 @@ struct SolveOptions {
 /// Validates the instance and the options (throws InvalidInput), then assigns. Throws
 /// LimitExceeded when the quality table is above max_memory_bytes, exhaustive above
 /// max_combinations or robust-optimal above max_evaluations. `seconds` covers the quality table and the algorithm.
+/// The table is rebuilt in the calling thread's table of its previous call (kept up to 64 MiB), so
+/// repeated calls cost what a loop rebuilding one table in place costs.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});
 
 /// The algorithm on a quality table already built for `instance`, e.g. one reused across the
