@@ -57,9 +57,8 @@ class Auction final : public Protocol {
 
   void take(const Message& message) override {
     if (team_size_ > 1) flood_.take(message, message.phase == 0);
-    for (Bid bid : message.bids) {
+    for (const Bid& bid : message.bids) {  // most are known already: only news is copied
       if ((bid.kind != BidKind::claim && bid.kind != BidKind::release) || bid.key == view_.robot) continue;
-      ++bid.hops;
       std::optional<Bid>& known = words_[static_cast<std::size_t>(bid.key)];
       if (known && bid.stamp <= known->stamp) {
         // A neighbour still holding an older word of this owner is told the newer one again
@@ -67,8 +66,8 @@ class Auction final : public Protocol {
         if (bid.stamp < known->stamp) changed_[static_cast<std::size_t>(bid.key)] = true;
         continue;
       }
-      farthest_ = std::max(farthest_, bid.hops);
-      known = std::move(bid);
+      known = bid;
+      farthest_ = std::max(farthest_, ++known->hops);
       changed_[static_cast<std::size_t>(known->key)] = true;
       changed_since_search_ = true, last_change_ = round_;
     }

@@ -56,7 +56,7 @@ void Protocol::receive(const Message& message) {
     if (state.robot < 0 || state.robot >= robots_) check_index(state.robot, robots_, where(".robot"));
     if (state.hops < 0) throw InvalidInput(where(".hops"), std::to_string(state.hops) + " is negative");
     if (state.actions.empty()) throw InvalidInput(where(".actions"), "empty action set");
-    validate_sensing(state.region, element("states", k));
+    if (!valid_sensing(state.region)) validate_sensing(state.region, element("states", k));
   }
   const int own_actions = static_cast<int>(view_.step.robots[0].actions.size());
   for (std::size_t k = 0; k < message.bids.size(); ++k) {

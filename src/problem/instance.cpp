@@ -60,7 +60,12 @@ SensingRegion sensing_region(const RobotSpec& robot, const SensingRegion& shared
   return {robot.max_range.value_or(shared.max_range), robot.fov.value_or(shared.fov)};
 }
 
+bool valid_sensing(const SensingRegion& region) {
+  return region.max_range > 0.0 && region.fov > 0.0 && region.fov <= 2.0 * std::numbers::pi;  // false for NaN
+}
+
 void validate_sensing(const SensingRegion& region, const std::string& where) {
+  if (valid_sensing(region)) return;  // no field names spelled out for a valid region
   validate_max_range(region.max_range, where + ".max_range");
   validate_fov(region.fov, where + ".fov");
 }

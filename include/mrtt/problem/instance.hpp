@@ -50,6 +50,9 @@ inline SensingRegion sensing_region(const Instance& instance, int robot) {
 /// or a sensing limit that is not positive (max_range may be inf; fov at most 2π).
 void validate(const Instance& instance);
 
+/// Whether the region is valid: max_range > 0 (inf: unlimited) and fov in (0, 2π].
+bool valid_sensing(const SensingRegion& region);
+
 /// Throws InvalidInput naming `where.max_range` or `where.fov` unless the region is valid.
 void validate_sensing(const SensingRegion& region, const std::string& where);
 
