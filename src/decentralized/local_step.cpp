@@ -6,32 +6,26 @@ namespace mrtt::detail {
 
 namespace {
 
-/// Every increasing team of `size` among `robots` local robots that contains `self`.
+/// Every increasing team of `size` among `robots` local robots that contains `self`, in
+/// lexicographic order: the teams of size − 1 among the others (renumbered without `self`, an
+/// order-keeping map), with `self` put in its place.
 std::vector<int> teams_with(int self, int robots, int size) {
-  std::vector<int> members, others(static_cast<std::size_t>(size - 1));
-  const auto emit = [&] {
-    std::vector<int> team(others);
-    team.insert(std::ranges::upper_bound(team, self), self);
-    members.insert(members.end(), team.begin(), team.end());
-  };
   if (size == 1) return {self};
-  // Odometer over increasing choices of size − 1 robots other than self.
-  const int count = robots - 1, k = size - 1;
-  if (count < k) return members;
-  std::vector<int> pick(static_cast<std::size_t>(k));
-  for (int m = 0; m < k; ++m) pick[static_cast<std::size_t>(m)] = m;
-  while (true) {
-    for (int m = 0; m < k; ++m) {
-      const int other = pick[static_cast<std::size_t>(m)];
-      others[static_cast<std::size_t>(m)] = other < self ? other : other + 1;
+  if (robots < size) return {};
+  const std::size_t others = static_cast<std::size_t>(size - 1);
+  const std::vector<int> without_self = enumerate_teams(robots - 1, size - 1);
+  std::vector<int> members;
+  members.reserve(without_self.size() / others * static_cast<std::size_t>(size));
+  for (std::size_t first = 0; first < without_self.size(); first += others) {
+    bool placed = false;
+    for (std::size_t m = first; m < first + others; ++m) {
+      const int other = without_self[m] < self ? without_self[m] : without_self[m] + 1;
+      if (!placed && other > self) members.push_back(self), placed = true;
+      members.push_back(other);
     }
-    emit();
-    int m = k - 1;
-    while (m >= 0 && pick[static_cast<std::size_t>(m)] == count - k + m) --m;
-    if (m < 0) return members;
-    ++pick[static_cast<std::size_t>(m)];
-    for (int l = m + 1; l < k; ++l) pick[static_cast<std::size_t>(l)] = pick[static_cast<std::size_t>(l - 1)] + 1;
+    if (!placed) members.push_back(self);
   }
+  return members;
 }
 
 }  // namespace
