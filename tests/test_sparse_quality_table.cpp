@@ -237,6 +237,13 @@ TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller
     EXPECT_NEAR(automatic.value, dense.value, 1e-9 * (1 + dense.value)) << to_string(algorithm);
     EXPECT_EQ(automatic.uncovered_reasons, dense.uncovered_reasons);
   }
+  // A short range leaves about half the targets out of every robot's reach.
+  const Instance short_range = random_instance({.robots = 100, .targets = 60, .seed = 5, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 6.0});
+  const Assignment sparse = solve(short_range), dense = solve(short_range, {.quality_table = TableKind::dense});
+  EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+  EXPECT_GT(sparse.uncovered_reasons.size(), 10u);
+  EXPECT_EQ(sparse.uncovered_reasons, dense.uncovered_reasons);
+  EXPECT_EQ(teams_of(sparse), teams_of(dense));
   EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).quality_table, TableKind::dense);
   EXPECT_THROW(solve(instance, {.algorithm = Algorithm::random, .quality_table = TableKind::sparse}), InvalidInput);
   instance.robots[7].max_range = std::numeric_limits<double>::infinity();  // one robot sees everything

@@ -56,4 +56,11 @@ Assignment assignment_from_entries(const SparseQualityTable& table, std::span<co
   return result;
 }
 
+void explain_uncovered_targets(Assignment& assignment, const ReachLists& reach) {
+  if (assignment.relaxed) return;
+  for (const int j : assignment.uncovered_targets)
+    if (reach.first[static_cast<std::size_t>(j)] == reach.first[static_cast<std::size_t>(j) + 1])
+      assignment.uncovered_reasons[j] = std::string(nothing_in_reach);
+}
+
 }  // namespace mrtt

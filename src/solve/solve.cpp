@@ -5,6 +5,7 @@
 
 #include "mrtt/assign/bounds.hpp"
 #include "mrtt/assign/decomposition.hpp"
+#include "mrtt/assign/sparse_assignment.hpp"
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
@@ -124,7 +125,7 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   validate(options, instance);
   if (const std::optional<ReachLists> reach = sparse_reach(instance, options)) {
     Assignment result = run_sparse(instance, *reach, options);
-    explain_uncovered_targets(result, instance);
+    explain_uncovered_targets(result, *reach);
     result.seconds = seconds_since(start);
     return result;
   }
