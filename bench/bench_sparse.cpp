@@ -63,9 +63,10 @@ void dense_table_and_optimal(benchmark::State& state) {
   const mrtt::Instance instance = scale_instance(state);
   for (auto _ : state) benchmark::DoNotOptimize(mrtt::optimal(mrtt::build_quality_table(instance)).value);
 }
+// n = 2 is left out: CBC on the dense MILP of n = 2, N = 125, M = 62 (480k mostly-zero columns)
+// had no result after 9 minutes.
 BENCHMARK(dense_table_and_optimal)
     ->ArgNames({"n", "N", "M"})
-    ->Args({2, 250, 125})
     ->Args({1, 1000, 1000})->Args({1, 4000, 4000})
     ->Unit(benchmark::kMillisecond);
 
