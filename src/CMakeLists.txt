@@ -119,7 +119,8 @@ target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nloh
 # The replay page's HTML, CSS and JS, kept as files of their own and compiled in.
 mrtt_embed(report/replay_assets.cpp report/replay_assets.hpp replay_assets NAME
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.html ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.css
-           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_regions.js)
+           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_regions.js
+           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_links.js)
 
 add_library(mrtt INTERFACE)
 add_library(mrtt::mrtt ALIAS mrtt)

@@ -304,5 +304,20 @@ TEST(ReplayHtmlBrowser, ScriptErrorsReachTheMarker) {
 
 #endif  // MRTT_CHROMIUM
 
+TEST(ReplayHtml, RadioLinksOnlyInDecentralizedRuns) {
+  SimulationResult result = synthetic_result();
+  const std::string centralized = render_replay_html(result);
+  EXPECT_EQ(count(centralized, "drawLinks"), 0U) << "the layer is not in the page";
+  result.scenario.communication = ScenarioCommunication{};
+  result.steps[1].radio = RadioRecord{.links = {{0, 1, false}, {2, 4, true}}};
+  const std::string page = render_replay_html(result);
+  const json data = page_data(page);
+  EXPECT_FALSE(data.at("steps")[0].contains("links")) << "a step without a radio record";
+  EXPECT_EQ(data.at("steps")[1].at("links"), json::parse("[[0, 1, 0], [2, 4, 1]]"));
+  EXPECT_EQ(count(page, "drawLinks(ctx, s);"), 1U) << "drawn once per frame";
+  EXPECT_EQ(count(page, "'link that lost a message'"), 1U) << "legend entry";
+  EXPECT_EQ(count(page, "{{"), 0U) << "every hole filled";
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -545,5 +545,54 @@ TEST(Figures, DocumentsAreWellFormedSvg) {
 #endif
 }
 
+TEST(SnapshotsSvg, RadioLinksJoinTheirRobotsAndLostOnesAreDashed) {
+  SimulationResult result = circling(3, 2, 80);
+  result.scenario.outputs.snapshot_times = {100.0};
+  EXPECT_EQ(count(render_snapshots_svg(result), "radio-link"), 0U) << "centralized: no radio";
+  result.scenario.communication = ScenarioCommunication{};
+  result.steps.back().radio = RadioRecord{.links = {{0, 1, false}, {1, 2, true}}};
+  const std::string svg = render_snapshots_svg(result);
+  const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
+  const std::string panel = panels(svg).at(0);
+  const auto links = tags(panel, "<path class=\"radio-link");
+  ASSERT_EQ(links.size(), 2U);
+  EXPECT_EQ(links[0].count("stroke-dasharray"), 0U);
+  EXPECT_EQ(links[1].at("class"), "radio-link dropped");
+  EXPECT_EQ(links[1].count("stroke-dasharray"), 1U) << "a lost message shows";
+  const std::vector<std::pair<int, int>> ends = {{0, 1}, {1, 2}};
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const std::vector<double> v = path_numbers(links[l].at("d"));
+    ASSERT_EQ(v.size(), 4U);
+    const Pose &a = result.steps.back().robots[static_cast<std::size_t>(ends[l].first)].pose,
+               &b = result.steps.back().robots[static_cast<std::size_t>(ends[l].second)].pose;
+    EXPECT_NEAR(x.value(v[0]), a.x, 0.01);
+    EXPECT_NEAR(y.value(v[1]), a.y, 0.01);
+    EXPECT_NEAR(x.value(v[2]), b.x, 0.01);
+    EXPECT_NEAR(y.value(v[3]), b.y, 0.01);
+  }
+  EXPECT_NE(svg.find(">link that lost a message</text>"), std::string::npos) << "legend entry";
+}
+
+TEST(TrackingSvg, TheDecentralizedLoopAddsABeliefSpreadPanel) {
+  SimulationResult result = circling(3, 2, 80);
+  result.scenario.communication = ScenarioCommunication{};
+  for (StepRecord& step : result.steps) step.targets[1].spread = 0.01 * step.step;
+  const std::string svg = render_tracking_svg(result);
+  const std::vector<std::string> shown = panels(svg);
+  ASSERT_EQ(shown.size(), 3U);
+  std::vector<std::string> labels;
+  for (const auto& [attributes, text] : texts(svg, "y-label")) labels.push_back(text);
+  EXPECT_EQ(labels, (std::vector<std::string>{"tr(P) (m\u00B2)", "error (m)", "belief spread (m)"}));
+  const auto lines = tags(shown[2], "<polyline ");
+  ASSERT_EQ(lines.size(), 4U) << "each target and the worst";
+  const AxisMap time = axis_map(svg, "tick-x", "x");
+  const auto worst = polyline_points(lines[3].at("points"));
+  ASSERT_EQ(worst.size(), result.steps.size());
+  // The worst target's line rises with target 1's spread: its last point is the highest.
+  EXPECT_LT(worst.back().second, worst.front().second);
+  EXPECT_NEAR(time.value(worst.back().first), result.steps.back().time, 0.01);
+  ASSERT_EQ(texts(svg, "x-label").size(), 1U) << "the time axis under the last panel only";
+}
+
 }  // namespace
 }  // namespace mrtt

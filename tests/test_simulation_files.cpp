@@ -164,5 +164,24 @@ TEST(SimulationFiles, RefusesAFileWhereTheDirectoryShouldBe) {
   EXPECT_EQ(read(dir.path / "out"), "a file");
 }
 
+TEST(StepsCsv, TheDecentralizedLoopAddsItsRadioAndTheBeliefSpread) {
+  SimulationResult result = short_run(3);
+  const std::string plain = steps_csv(result);
+  EXPECT_EQ(plain.substr(0, plain.find('\n')).substr(plain.find("measured")), "measured") << "other runs: as before";
+  result.scenario.communication = ScenarioCommunication{};
+  result.steps[2].radio = RadioRecord{.rounds = 7, .exchange_rounds = 2, .bytes = 1234, .duplicated_robots = {2, 5}};
+  result.steps[2].targets[1].spread = 0.25;
+  const std::vector<std::vector<std::string>> rows = parse_csv(steps_csv(result));
+  ASSERT_EQ(rows[0].size(), 19U);
+  EXPECT_EQ((std::vector<std::string>(rows[0].end() - 4, rows[0].end())),
+            (std::vector<std::string>{"rounds", "bytes", "duplicated", "spread"}));
+  const std::size_t targets = result.steps[0].targets.size();
+  const std::vector<std::string>& row = rows[1 + 2 * targets + 1];  // step 2, target 1
+  EXPECT_EQ(row[0], "2");
+  EXPECT_EQ(row[2], "1");
+  EXPECT_EQ((std::vector<std::string>(row.end() - 4, row.end())), (std::vector<std::string>{"7", "1234", "2;5", "0.25"}));
+  EXPECT_EQ(rows[1][15], "0") << "a step without a radio record: none of it";
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -491,5 +491,24 @@ TEST(DecentralizedLoop, SameSeedGivesIdenticalRunsWhateverTheThreadCount) {
   EXPECT_EQ(steps_csv(one), again);
 }
 
+TEST(DecentralizedLoop, SummaryAveragesTheRadioOverStepsOneToT) {
+  const SimulationResult result = simulate(shipped("partition", {.steps = 80}));
+  double rounds = 0.0, bytes = 0.0, spread = 0.0;
+  int max_rounds = 0;
+  for (std::size_t k = 1; k < result.steps.size(); ++k) {
+    const StepRecord& step = result.steps[k];
+    rounds += step.radio->rounds, max_rounds = std::max(max_rounds, step.radio->rounds);
+    bytes += static_cast<double>(step.radio->bytes) / static_cast<double>(step.robots.size());  // every robot up
+    for (const TargetRecord& t : step.targets) spread = std::max(spread, t.spread);
+  }
+  const SimulationSummary summary = summarize(result);
+  EXPECT_NEAR(summary.mean_rounds, rounds / 80.0, 1e-12);
+  EXPECT_EQ(summary.max_rounds, max_rounds);
+  EXPECT_NEAR(summary.mean_bytes_per_robot, bytes / 80.0, 1e-9);
+  EXPECT_EQ(summary.max_spread, spread);
+  EXPECT_GT(summary.max_spread, 0.0) << "the partition starts at step 60";
+  EXPECT_EQ(summarize(simulate(shipped("paper-limited", {.steps = 10}))).mean_rounds, 0.0) << "centralized: no radio";
+}
+
 }  // namespace
 }  // namespace mrtt

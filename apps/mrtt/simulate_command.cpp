@@ -92,8 +92,12 @@ int run_simulate(const SimulateArguments& args) {
             << "mean covariance trace " << summary.mean_trace << " (final " << summary.final_trace
             << "), mean estimation error " << summary.mean_error << " m (final " << summary.final_error << " m)\n"
             << "planning per step: median " << summary.median_planning_seconds * 1e3 << " ms, max "
-            << summary.max_planning_seconds * 1e3 << " ms\n"
-            << "outputs in " << out.string() << ":";
+            << summary.max_planning_seconds * 1e3 << " ms\n";
+  if (scenario.communication)
+    std::cout << "radio: mean " << summary.mean_rounds << " rounds (max " << summary.max_rounds << "), "
+              << summary.mean_bytes_per_robot << " bytes per robot per step, worst belief spread "
+              << summary.max_spread << " m\n";
+  std::cout << "outputs in " << out.string() << ":";
   for (const auto& file : files) std::cout << ' ' << file.filename().string();
   std::cout << '\n';
   if (result.steps_completed() < scenario.steps) {

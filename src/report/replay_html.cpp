@@ -97,6 +97,10 @@ ordered_json replay_data(const SimulationResult& result) {
                      {"seconds", significant(step.planning_seconds)},
                      {"robots", std::move(robots)},
                      {"targets", std::move(targets)}});
+    if (step.radio) {  // the decentralized loop's links as [a, b, dropped]
+      ordered_json& links = steps.back()["links"] = ordered_json::array();
+      for (const LinkRecord& link : step.radio->links) links.push_back({link.a, link.b, link.dropped ? 1 : 0});
+    }
     traces.push_back(significant(charted(step, mean_covariance_trace)));
     errors.push_back(significant(charted(step, mean_estimation_error)));
   }
@@ -125,15 +129,21 @@ ordered_json replay_data(const SimulationResult& result) {
 
 /// The page's script. Its sensing-region layer (replay_regions.js, the call that draws it in
 /// every frame and its legend entry) fills the holes of replay.js only when some robot has a
-/// limit; otherwise they close up, and pages of unlimited runs stay as they were, byte for byte.
+/// limit, and its radio layer (replay_links.js) only for a decentralized run; otherwise they close
+/// up, and pages of other runs stay as they were, byte for byte.
 std::string replay_script(const Scenario& scenario) {
-  const bool regions = any_sensing_limit(scenario);
+  const bool regions = any_sensing_limit(scenario), links = scenario.communication.has_value();
   return fill(asset("replay.js"),
               {{"regions", regions ? asset("replay_regions.js") : ""},
                {"regions_draw", regions ? "  drawRegions(ctx, s);\n" : ""},
                {"regions_legend", regions ? "  entry((cx, cy) => region(ctx, cx - 10, cy + 6, Math.PI / 4, 20, 1.2), "
                                             "'sensing region');\n"
-                                          : ""}});
+                                          : ""},
+               {"links", links ? asset("replay_links.js") : ""},
+               {"links_draw", links ? "  drawLinks(ctx, s);\n" : ""},
+               {"links_legend", links ? "  entry((cx, cy) => link(ctx, cx - 12, cy, cx + 12, cy, false), 'radio link');\n"
+                                        "  entry((cx, cy) => link(ctx, cx - 12, cy, cx + 12, cy, true), 'link that lost a message');\n"
+                                      : ""}});
 }
 
 }  // namespace

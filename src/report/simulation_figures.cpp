@@ -153,6 +153,14 @@ std::string region_shape(double x, double y, double heading, double reach, doubl
          "\" stroke-opacity=\"0.3\" stroke-width=\"0.8\"" + extra + "/>\n";
 }
 
+/// A radio link between two robots (page coordinates): thin grey, or dashed red when a message
+/// over it was lost.
+std::string radio_link(double x0, double y0, double x1, double y1, bool dropped) {
+  return "<path class=\"radio-link" + std::string(dropped ? " dropped" : "") + "\" d=\"M" + px(x0) + " " + px(y0) + "L" +
+         px(x1) + " " + px(y1) + (dropped ? "\" stroke=\"#d62728\" stroke-width=\"0.9\" stroke-dasharray=\"2 2\"/>\n"
+                                         : "\" stroke=\"#8c8c8c\" stroke-width=\"0.8\"/>\n");
+}
+
 std::string target_dot(double x, double y, const std::string& fill, const std::string& tooltip) {
   std::string dot = "<circle class=\"target\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"4\" fill=\"" + fill +
                     "\" stroke=\"white\" stroke-width=\"1\">";
@@ -243,6 +251,14 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
                           " clip-path=\"url(#" + clip + ")\"");
     }
   }
+
+  // The decentralized loop's radio links at this step, under the trails: grey, or dashed red
+  // where a message over the link was lost.
+  if (now.radio)
+    for (const LinkRecord& link : now.radio->links) {
+      const Pose &a = now.robots[static_cast<std::size_t>(link.a)].pose, &b = now.robots[static_cast<std::size_t>(link.b)].pose;
+      out << radio_link(plot.map_x(a.x), plot.map_y(a.y), plot.map_x(b.x), plot.map_y(b.y), link.dropped);
+    }
 
   // Trails: targets solid; robots thinner, each piece in the colour the robot had then, so a
   // change of team shows.
@@ -379,6 +395,11 @@ std::string render_snapshots_svg(const SimulationResult& result) {
                        return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
                               "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
                      }});
+  if (result.scenario.communication) {
+    entries.push_back({"radio link", [](double x, double y, const std::string&) { return radio_link(x - 14, y, x + 14, y, false); }});
+    entries.push_back({"link that lost a message",
+                       [](double x, double y, const std::string&) { return radio_link(x - 14, y, x + 14, y, true); }});
+  }
   if (any_sensing_limit(result.scenario))
     entries.push_back({"sensing region", [](double x, double y, const std::string& c) {
                          return region_shape(x - 12, y + 6, -std::numbers::pi / 4, 22.0, 1.2, c);
@@ -433,31 +454,37 @@ std::string render_tracking_svg(const SimulationResult& result) {
                                   std::to_string(result.steps[k].targets.size()) + " targets, step 0 has " +
                                   std::to_string(targets));
 
-  // values[panel][series][k]: series 0..M-1 the targets, M their mean (none without targets).
+  // values[panel][series][k]: series 0..M-1 the targets, M their mean (none without targets); the
+  // decentralized loop adds a third panel, the belief spread, whose last series is the worst target's.
+  const std::size_t panels = result.scenario.communication ? 3 : 2;
   const std::size_t series_count = targets > 0 ? targets + 1 : 0;
-  std::vector<std::vector<std::vector<double>>> values(2, std::vector<std::vector<double>>(series_count));
+  std::vector<std::vector<std::vector<double>>> values(panels, std::vector<std::vector<double>>(series_count));
   for (const StepRecord& step : result.steps) {
     for (std::size_t j = 0; j < targets; ++j) {
       const TargetRecord& target = step.targets[j];
       values[0][j].push_back(target.estimate.covariance.trace());
       values[1][j].push_back((target.estimate.mean - target.truth).norm());
+      if (panels == 3) values[2][j].push_back(target.spread);
     }
     if (targets > 0) {
       values[0][targets].push_back(mean_covariance_trace(step));
       values[1][targets].push_back(mean_estimation_error(step));
+      if (panels == 3)
+        values[2][targets].push_back(std::ranges::max(step.targets, {}, &TargetRecord::spread).spread);
     }
   }
 
-  // Layout: title, two panels of equal height sharing the time axis, legends right of each.
+  // Layout: title, panels of equal height sharing the time axis, legends right of each.
   const double width = 760.0, title_h = 40.0, panel_h = 190.0, gap = 22.0, bottom = 54.0;
-  const double height = title_h + 2.0 * panel_h + gap + bottom;
-  const std::vector<std::string> means = {"mean over targets", "err_T (mean)"};
-  std::size_t name_chars = std::max(svg::text_length(means[0]), svg::text_length(means[1]));
+  const double height = title_h + static_cast<double>(panels) * panel_h + static_cast<double>(panels - 1) * gap + bottom;
+  const std::vector<std::string> means = {"mean over targets", "err_T (mean)", "worst target"};
+  std::size_t name_chars = 0;
+  for (std::size_t panel = 0; panel < panels; ++panel) name_chars = std::max(name_chars, svg::text_length(means[panel]));
   if (!name_targets(targets)) name_chars = std::max(name_chars, svg::text_length("each target"));
   const double legend_w = 56.0 + svg::kCharWidth * static_cast<double>(name_chars);
 
-  std::vector<svg::Plot> plots(2);
-  for (std::size_t panel = 0; panel < 2; ++panel) {
+  std::vector<svg::Plot> plots(panels);
+  for (std::size_t panel = 0; panel < panels; ++panel) {
     double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
     for (const auto& series : values[panel])
       for (const double v : series) lo = std::min(lo, v), hi = std::max(hi, v);
@@ -472,8 +499,9 @@ std::string render_tracking_svg(const SimulationResult& result) {
       plot.y = svg::nice_scale(0.0, hi > 0.0 ? hi : 1.0, static_cast<int>(panel_h / 40.0), false, true,
                                "render_tracking_svg");
   }
-  const double left =
-      34.0 + svg::kCharWidth * static_cast<double>(std::max(plots[0].y.label_chars(), plots[1].y.label_chars()));
+  std::size_t label_chars = 0;
+  for (const svg::Plot& plot : plots) label_chars = std::max(label_chars, plot.y.label_chars());
+  const double left = 34.0 + svg::kCharWidth * static_cast<double>(label_chars);
   const double plot_w = width - left - legend_w;
   const svg::Scale time = svg::nice_scale(result.steps.front().time, result.steps.back().time,
                                           static_cast<int>(plot_w / 60.0), false, true, "render_tracking_svg");
@@ -482,14 +510,14 @@ std::string render_tracking_svg(const SimulationResult& result) {
   out << svg::open_document(width, height) << svg::kBackground << "<text class=\"title\" x=\"" << px(left + plot_w / 2)
       << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">" << escape(title(result))
       << "</text>\n";
-  const std::vector<std::string> y_labels = {"tr(P) (m\u00B2)", "error (m)"};
-  for (std::size_t panel = 0; panel < 2; ++panel) {
+  const std::vector<std::string> y_labels = {"tr(P) (m\u00B2)", "error (m)", "belief spread (m)"};
+  for (std::size_t panel = 0; panel < panels; ++panel) {
     svg::Plot& plot = plots[panel];
     plot.left = left;
     plot.width = plot_w;
     plot.x = time;
     out << "<g class=\"panel\">\n"
-        << svg::axes(plot, panel == 1 ? "time (s)" : "", y_labels[panel], panel == 1);
+        << svg::axes(plot, panel + 1 == panels ? "time (s)" : "", y_labels[panel], panel + 1 == panels);
     for (std::size_t s = 0; s < values[panel].size(); ++s) {
       std::vector<Eigen::Vector2d> line;
       for (std::size_t k = 0; k < result.steps.size(); ++k)

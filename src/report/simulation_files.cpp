@@ -47,7 +47,11 @@ Action executed_action(const Scenario& scenario, int robot, int action) {
 }  // namespace
 
 std::string steps_csv(const SimulationResult& result) {
-  std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured\n";
+  // The decentralized loop adds its radio's step (the same on each of the step's rows) and the
+  // target's belief spread.
+  const bool decentralized = result.scenario.communication.has_value();
+  std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured";
+  csv += decentralized ? ",rounds,bytes,duplicated,spread\n" : "\n";
   for (const StepRecord& step : result.steps)
     for (std::size_t j = 0; j < step.targets.size(); ++j) {
       const TargetRecord& t = step.targets[j];
@@ -58,7 +62,13 @@ std::string steps_csv(const SimulationResult& result) {
              number(P(0, 0)) + ',' + number(P(0, 1)) + ',' + number(P(1, 1)) + ',' + number(P.trace()) + ',' +
              number((t.estimate.mean - t.truth).norm()) + ',' +
              joined(t.robots, [](int r) { return std::to_string(r); }) + ',' + joined(t.robots, action_of) + ',' +
-             (t.measured ? '1' : '0') + '\n';
+             (t.measured ? '1' : '0');
+      if (decentralized) {
+        const RadioRecord radio = step.radio.value_or(RadioRecord{});
+        csv += ',' + std::to_string(radio.rounds) + ',' + std::to_string(radio.bytes) + ',' +
+               joined(radio.duplicated_robots, [](int r) { return std::to_string(r); }) + ',' + number(t.spread);
+      }
+      csv += '\n';
     }
   return csv;
 }
@@ -89,6 +99,11 @@ std::string summary_json(const SimulationResult& result) {
   out["mean_estimation_error"] = s.mean_error;
   out["final_estimation_error"] = s.final_error;
   out["planning_seconds"] = {{"median", s.median_planning_seconds}, {"max", s.max_planning_seconds}};
+  if (result.scenario.communication)
+    out["network"] = {{"mean_rounds", s.mean_rounds},
+                      {"max_rounds", s.max_rounds},
+                      {"mean_bytes_per_robot", s.mean_bytes_per_robot},
+                      {"max_spread", s.max_spread}};
   out["scenario"] = nlohmann::ordered_json::parse(to_json(result.scenario));
   return out.dump(2) + "\n";
 }

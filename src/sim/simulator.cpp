@@ -319,6 +319,12 @@ SimulationSummary summarize(const SimulationResult& result) {
     summary.mean_trace += mean_covariance_trace(*it) / count;
     summary.mean_error += mean_estimation_error(*it) / count;
     planning.push_back(it->planning_seconds);
+    if (!it->radio) continue;
+    const auto up = std::ranges::count_if(it->robots, [](const RobotRecord& r) { return r.status != RobotStatus::failed; });
+    summary.mean_rounds += it->radio->rounds / count;
+    summary.max_rounds = std::max(summary.max_rounds, it->radio->rounds);
+    if (up > 0) summary.mean_bytes_per_robot += static_cast<double>(it->radio->bytes) / static_cast<double>(up) / count;
+    for (const TargetRecord& t : it->targets) summary.max_spread = std::max(summary.max_spread, t.spread);
   }
   summary.final_trace = mean_covariance_trace(result.steps.back());
   summary.final_error = mean_estimation_error(result.steps.back());

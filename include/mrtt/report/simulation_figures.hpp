@@ -14,12 +14,14 @@ namespace mrtt {
 /// with its 95 % confidence ellipse, the trails of the last `outputs.trail_seconds`, and a thin
 /// line from each team member to the estimate. Robots are triangles pointing along their heading:
 /// filled in their target's colour when assigned, hollow when idle, grey with a cross when failed.
+/// A decentralized run draws the step's radio links, dashed red where a message over one was lost.
 /// Throws std::invalid_argument, naming the step and robot or target, on an empty result, a
 /// non-finite number or an out-of-range index.
 std::string render_snapshots_svg(const SimulationResult& result);
 
 /// Two panels over time sharing the x axis: tr(P) per target (thin) and its mean (thick; a log
-/// axis when it spans more than two decades), and ‖ŷ − y‖ per target and their mean err_T.
+/// axis when it spans more than two decades), and ‖ŷ − y‖ per target and their mean err_T; a
+/// decentralized run adds a third, each target's belief spread and the worst target's.
 /// Throws like render_snapshots_svg, and when steps have different numbers of targets.
 std::string render_tracking_svg(const SimulationResult& result);
 

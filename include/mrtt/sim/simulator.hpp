@@ -120,6 +120,13 @@ struct SimulationSummary {
   double mean_trace = 0.0, final_trace = 0.0;
   double mean_error = 0.0, final_error = 0.0;  ///< the paper's err_T = (1/M) Σ‖ŷ − y‖
   double median_planning_seconds = 0.0, max_planning_seconds = 0.0;
+  /// The decentralized closed loop's radio (zeros otherwise): the planners' rounds per step, the
+  /// bytes each robot up sent per step (planners' messages and measurements), the widest belief
+  /// spread of any target at any step.
+  double mean_rounds = 0.0;
+  int max_rounds = 0;
+  double mean_bytes_per_robot = 0.0;
+  double max_spread = 0.0;
 };
 
 SimulationSummary summarize(const SimulationResult& result);
