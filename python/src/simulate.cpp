@@ -26,6 +26,8 @@ struct Simulation {
   py::array_t<double> time, truth, estimate, covariance, poses, planned_value, planning_seconds;
   py::array_t<std::int8_t> status;
   py::array_t<int> action, target;
+  py::array_t<double> beliefs, belief_covariances, spread;  // the decentralized loop's per-robot beliefs
+  py::array_t<std::int64_t> rounds, bytes;
 };
 
 Simulation to_simulation(SimulationResult result) {
@@ -46,6 +48,11 @@ Simulation to_simulation(SimulationResult result) {
   s.status = py::array_t<std::int8_t>({steps, robots});
   s.action = py::array_t<int>({steps, robots});
   s.target = py::array_t<int>({steps, robots});
+  s.beliefs = py::array_t<double>({steps, robots, targets, py::ssize_t{2}});
+  s.belief_covariances = py::array_t<double>({steps, robots, targets, py::ssize_t{2}, py::ssize_t{2}});
+  s.spread = py::array_t<double>({steps, targets});
+  s.rounds = py::array_t<std::int64_t>(steps);
+  s.bytes = py::array_t<std::int64_t>(steps);
   auto time = s.time.mutable_unchecked<1>();
   auto truth = s.truth.mutable_unchecked<3>();
   auto estimate = s.estimate.mutable_unchecked<3>();
@@ -56,6 +63,11 @@ Simulation to_simulation(SimulationResult result) {
   auto status = s.status.mutable_unchecked<2>();
   auto action = s.action.mutable_unchecked<2>();
   auto target = s.target.mutable_unchecked<2>();
+  auto beliefs = s.beliefs.mutable_unchecked<4>();
+  auto belief_covariances = s.belief_covariances.mutable_unchecked<5>();
+  auto spread = s.spread.mutable_unchecked<2>();
+  auto rounds = s.rounds.mutable_unchecked<1>();
+  auto bytes = s.bytes.mutable_unchecked<1>();
   for (py::ssize_t k = 0; k < steps; ++k) {
     const StepRecord& step = result.steps[static_cast<std::size_t>(k)];
     time(k) = step.time;
@@ -77,7 +89,19 @@ Simulation to_simulation(SimulationResult result) {
       status(k, i) = static_cast<std::int8_t>(r.status);
       action(k, i) = r.action;
       target(k, i) = r.target;
+      // Without a radio, every robot holds the team's one estimate.
+      for (py::ssize_t j = 0; j < targets; ++j) {
+        const Estimate& belief = step.beliefs.empty() ? step.targets[static_cast<std::size_t>(j)].estimate
+                                                      : step.beliefs[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+        for (py::ssize_t a = 0; a < 2; ++a) {
+          beliefs(k, i, j, a) = belief.mean(a);
+          for (py::ssize_t b = 0; b < 2; ++b) belief_covariances(k, i, j, a, b) = belief.covariance(a, b);
+        }
+      }
     }
+    for (py::ssize_t j = 0; j < targets; ++j) spread(k, j) = step.targets[static_cast<std::size_t>(j)].spread;
+    rounds(k) = step.radio ? step.radio->rounds : 0;
+    bytes(k) = step.radio ? step.radio->bytes : 0;
   }
   s.result = std::move(result);
   return s;
@@ -101,7 +125,9 @@ py::dict summary_dict(const SimulationResult& result) {
   return py::dict("mean_covariance_trace"_a = s.mean_trace, "final_covariance_trace"_a = s.final_trace,
                   "mean_estimation_error"_a = s.mean_error, "final_estimation_error"_a = s.final_error,
                   "median_planning_seconds"_a = s.median_planning_seconds,
-                  "max_planning_seconds"_a = s.max_planning_seconds);
+                  "max_planning_seconds"_a = s.max_planning_seconds, "mean_rounds"_a = s.mean_rounds,
+                  "max_rounds"_a = s.max_rounds, "mean_bytes_per_robot"_a = s.mean_bytes_per_robot,
+                  "max_spread"_a = s.max_spread);
 }
 
 }  // namespace
@@ -116,7 +142,11 @@ float64 (T+1, M, 2); ``covariance`` float64 (T+1, M, 2, 2); ``poses`` float64 (T
 (x, y, theta) after each step's action; ``status`` int8 (T+1, N), mrtt.RobotStatus codes;
 ``action`` int32 (T+1, N), the executed action index (-1: none); ``target`` int32 (T+1, N), the
 target whose team the robot is in (-1: none); ``planned_value`` and ``planning_seconds`` float64
-(T+1,), 0 at step 0.
+(T+1,), 0 at step 0. Each robot's own beliefs (a scenario with a ``communication`` section;
+otherwise every robot holds the team's estimate): ``beliefs`` float64 (T+1, N, M, 2) and
+``belief_covariances`` float64 (T+1, N, M, 2, 2); ``spread`` float64 (T+1, M), the largest
+distance between two robots' estimates of a target (robots up; 0 without a radio); ``rounds``
+and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 without a radio).
 )doc")
       .def_readonly("time", &Simulation::time)
       .def_readonly("truth", &Simulation::truth)
@@ -128,13 +158,19 @@ target whose team the robot is in (-1: none); ``planned_value`` and ``planning_s
       .def_readonly("target", &Simulation::target)
       .def_readonly("planned_value", &Simulation::planned_value)
       .def_readonly("planning_seconds", &Simulation::planning_seconds)
+      .def_readonly("beliefs", &Simulation::beliefs)
+      .def_readonly("belief_covariances", &Simulation::belief_covariances)
+      .def_readonly("spread", &Simulation::spread)
+      .def_readonly("rounds", &Simulation::rounds)
+      .def_readonly("bytes", &Simulation::bytes)
       .def_property_readonly("steps", [](const Simulation& s) { return s.result.scenario.steps; },
                              "T, the number of planning steps.")
       .def_property_readonly("scenario", [](const Simulation& s) { return load_json(mrtt::to_json(s.result.scenario)); },
                              "The scenario as resolved (defaults filled in, robots placed), as a dict.")
       .def_property_readonly("summary", [](const Simulation& s) { return summary_dict(s.result); },
                              "The figures of summary.json, named as there: mean and final covariance trace and "
-                             "estimation error (means over targets), median and max planning seconds.")
+                             "estimation error (means over targets), median and max planning seconds; the radio's "
+                             "mean and max rounds, mean bytes per robot per step and max spread (0 without one).")
       .def(
           "save",
           [](const Simulation& s, const std::filesystem::path& directory, bool force) {

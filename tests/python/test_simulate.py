@@ -129,3 +129,26 @@ def test_save_writes_the_cli_files(tmp_path, limited):
     with pytest.raises(FileExistsError, match=r"force=True"):
         limited.save(tmp_path / "run")
     limited.save(tmp_path / "run", force=True)
+
+
+def test_the_decentralized_loop_gives_every_robots_own_beliefs():
+    run = mrtt.simulate("partition", steps=140)
+    s, n, m = run.steps + 1, 6, 3
+    expected = {"beliefs": ((s, n, m, 2), np.float64), "belief_covariances": ((s, n, m, 2, 2), np.float64),
+                "spread": ((s, m), np.float64), "rounds": ((s,), np.int64), "bytes": ((s,), np.int64)}
+    for name, (shape, dtype) in expected.items():
+        array = getattr(run, name)
+        assert (array.shape, array.dtype) == (shape, dtype), name
+    # The spread is the widest pair of robots' estimates, and the records show robot 0's.
+    pairs = np.linalg.norm(run.beliefs[:, :, None] - run.beliefs[:, None, :], axis=4).max(axis=(1, 2))
+    assert np.allclose(run.spread, pairs)
+    assert np.array_equal(run.estimate, run.beliefs[:, 0])
+    assert np.all(run.spread[1:60] == 0) and run.spread[60:120].max() > 0.2  # partitioned at steps 60..119
+    assert run.summary["max_spread"] == pytest.approx(run.spread[1:].max())
+    assert np.all(run.rounds[1:] > 0) and np.all(run.bytes[1:] > 0) and run.rounds[0] == 0
+    assert run.summary["mean_rounds"] == pytest.approx(run.rounds[1:].mean())
+
+
+def test_without_a_radio_every_robot_holds_the_teams_estimate(limited):
+    assert np.array_equal(limited.beliefs, np.repeat(limited.estimate[:, None], 6, axis=1))
+    assert np.all(limited.spread == 0) and np.all(limited.rounds == 0)
