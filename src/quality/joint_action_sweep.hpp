@@ -234,13 +234,21 @@ void for_each_joint_action(const InformationTerms& terms, const BlockInformation
 }
 
 /// Calls search(GroupInformation value, offset) over the targets [0, count) of a block (rows
-/// padded to whole lane groups): groups of `group_vectors` while the last vector holds a real
-/// target, then halving groups for the rest.
-template <std::size_t width, std::size_t vectors = group_vectors<width>, class Search>
-void for_each_target_group(std::size_t count, Search&& search, std::size_t offset = 0) {
-  for (; offset + (vectors - 1) * width < count; offset += vectors * width)
-    search(GroupInformation<Lanes<width>, vectors>{}, offset);
-  if constexpr (vectors > 1) for_each_target_group<width, vectors - 1>(count, search, offset);
+/// padded to whole lane groups), in groups of `group_vectors` lane vectors, but four vectors left
+/// go as two groups of two: a group of one has a single chain and waits on it.
+template <std::size_t width, class Search>
+void for_each_target_group(std::size_t count, Search&& search) {
+  constexpr std::size_t most = group_vectors<width>;
+  for (std::size_t offset = 0; offset < count;) {
+    const std::size_t left = (count - offset + width - 1) / width;  // lane vectors holding a real target
+    if (left >= most && left != most + 1) {
+      search(GroupInformation<Lanes<width>, most>{}, offset), offset += most * width;
+    } else if (left >= 2) {
+      search(GroupInformation<Lanes<width>, 2>{}, offset), offset += 2 * width;
+    } else {
+      search(GroupInformation<Lanes<width>, 1>{}, offset), offset += width;
+    }
+  }
 }
 
 /// Member actions of joint-action ranks for one team, its members' action counts given. The
