@@ -172,18 +172,26 @@ void score_target(const detail::SweepInput& input, const RobotRegions& regions, 
     out.subset.resize(k);
     for (std::size_t l = 0; l < k; ++l) out.subset[l] = l;
     while (true) {
-      out.choice.assign(k, 0), out.best.assign(k, 0), out.level.assign(k + 1, prior);
-      for (std::size_t l = 0; l < k; ++l) out.level[l + 1] = detail::add_information<full_rank>(out.level[l], term(l, 0));
+      out.choice.assign(k, 0), out.best.assign(k, 0), out.level.assign(k, prior);
+      for (std::size_t l = 0; l + 1 < k; ++l) out.level[l + 1] = detail::add_information<full_rank>(out.level[l], term(l, 0));
       double best_numerator = std::numeric_limits<double>::infinity(), best_denominator = 1.0;
-      while (true) {
-        const Information<>& y = out.level[k];
-        const double numerator = Score::numerator(y.a, y.b, y.c, y.d), denominator = Score::denominator(y.a, y.b, y.c, y.d);
-        if (numerator * best_denominator < best_numerator * denominator)
-          best_numerator = numerator, best_denominator = denominator, out.best = out.choice;
-        std::size_t l = k;  // advance the odometer, last member fastest
+      const Information<>* last_terms = out.terms.data() + out.subset[k - 1] * stride;
+      const int last_count = actions_of(out.subset[k - 1]);
+      while (true) {  // the last member's actions innermost, on its partial sum: lexicographic order
+        const Information<>& base = out.level[k - 1];
+        for (int action = 0; action < last_count; ++action) {
+          const Information<> y = detail::add_information<full_rank>(base, last_terms[action]);
+          const double numerator = Score::numerator(y.a, y.b, y.c, y.d), denominator = Score::denominator(y.a, y.b, y.c, y.d);
+          if (numerator * best_denominator < best_numerator * denominator) {
+            best_numerator = numerator, best_denominator = denominator;
+            std::copy(out.choice.begin(), out.choice.end() - 1, out.best.begin());
+            out.best[k - 1] = action;
+          }
+        }
+        std::size_t l = k - 1;  // advance the odometer over the other members
         while (l > 0 && ++out.choice[l - 1] == actions_of(out.subset[l - 1])) out.choice[--l] = 0;
         if (l == 0) break;
-        for (std::size_t m = l - 1; m < k; ++m) out.level[m + 1] = detail::add_information<full_rank>(out.level[m], term(m, out.choice[m]));
+        for (std::size_t m = l - 1; m + 1 < k; ++m) out.level[m + 1] = detail::add_information<full_rank>(out.level[m], term(m, out.choice[m]));
       }
       const double quality = std::max(0.0, prior_metric - Score::posterior_metric(best_numerator / best_denominator));
       if (quality > 0.0) {
