@@ -173,6 +173,21 @@ class Simulation:
     def planning_seconds(self) -> npt.NDArray[np.float64]:
         """(T+1,)"""
     @property
+    def beliefs(self) -> npt.NDArray[np.float64]:
+        """(T+1, N, M, 2): each robot's own estimates (the team's without a radio)."""
+    @property
+    def belief_covariances(self) -> npt.NDArray[np.float64]:
+        """(T+1, N, M, 2, 2)"""
+    @property
+    def spread(self) -> npt.NDArray[np.float64]:
+        """(T+1, M): the largest distance between two robots' estimates."""
+    @property
+    def rounds(self) -> npt.NDArray[np.int64]:
+        """(T+1,): the planners' rounds, 0 without a radio."""
+    @property
+    def bytes(self) -> npt.NDArray[np.int64]:
+        """(T+1,): all bytes sent, 0 without a radio."""
+    @property
     def steps(self) -> int: ...
     @property
     def scenario(self) -> dict[str, Any]: ...
