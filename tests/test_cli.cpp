@@ -31,7 +31,9 @@ struct CommandResult {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mrtt-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // The process id keeps two builds' runs of one test (two checkouts, two configurations) apart.
+    dir_ = fs::temp_directory_path() / ("mrtt-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
