@@ -447,7 +447,9 @@ TEST(DecentralizedLoop, WithLossesAndPartitionsEveryStepsAssignmentIsFeasible) {
           EXPECT_EQ(teams_of[static_cast<std::size_t>(robot)], 0) << "a duplicated team is not the target's team";
       }
     }
-    if (name == "partition") EXPECT_GT(duplicated, 0) << "the two groups claim one target, not knowing of each other";
+    if (name == "partition") {
+      EXPECT_GT(duplicated, 0) << "the two groups claim one target, not knowing of each other";
+    }
   }
 }
 
