@@ -15,7 +15,6 @@ Message random_message(std::mt19937_64& rng) {
   const auto integer = [&](int low, int high) { return std::uniform_int_distribution<int>(low, high)(rng); };
   const auto number = [&] { return std::uniform_real_distribution<double>(-1e3, 1e3)(rng); };
   Message message{.sender = integer(0, 300), .phase = integer(0, 50), .team_size = integer(1, 4)};
-  if (integer(0, 9) == 0) message.sender = integer(0, std::numeric_limits<int>::max());  // five-byte varints too
   message.heard.resize(static_cast<std::size_t>(integer(0, 70)));
   for (std::size_t k = 0; k < message.heard.size(); ++k) message.heard[k] = integer(0, 1) == 1;
   for (int k = integer(0, 5); k-- > 0;) {
@@ -64,27 +63,11 @@ void expect_equal(const Message& a, const Message& b) {
   }
 }
 
-/// The bytes of an index as message.hpp documents them: 7 bits a byte.
-std::size_t varint_bytes(int value) {
-  std::size_t bytes = 1;
-  for (; value >= 0x80; value >>= 7) ++bytes;
-  return bytes;
-}
-
 /// The byte count the header of message.hpp documents.
 std::size_t documented_size(const Message& m) {
-  std::size_t bytes = varint_bytes(2) + varint_bytes(m.sender) + varint_bytes(m.phase) + varint_bytes(m.team_size) +
-                      varint_bytes(static_cast<int>(m.heard.size())) + (m.heard.size() + 7) / 8 +
-                      varint_bytes(static_cast<int>(m.states.size())) + varint_bytes(static_cast<int>(m.bids.size()));
-  for (const RobotState& s : m.states)
-    bytes += varint_bytes(s.robot) + varint_bytes(s.hops) + 3 * 8 + varint_bytes(static_cast<int>(s.sensor)) + 2 * 8 +
-             varint_bytes(static_cast<int>(s.actions.size())) + 16 * s.actions.size();
-  for (const Bid& b : m.bids) {
-    bytes += varint_bytes(static_cast<int>(b.kind)) + varint_bytes(b.key) + varint_bytes(b.target) +
-             varint_bytes(b.hops) + varint_bytes(b.stamp) + 8;
-    for (std::size_t k = 0; k < b.team.size(); ++k) bytes += varint_bytes(b.team[k]) + varint_bytes(b.actions[k]);
-  }
-  return bytes;
+  std::size_t bytes = 5 * 4 + (m.heard.size() + 7) / 8 + 4 + 4;
+  for (const RobotState& s : m.states) bytes += 4 + 4 + 3 * 8 + 4 + 2 * 8 + 4 + 16 * s.actions.size();
+  return bytes + m.bids.size() * (5 * 4 + 2 * 4 * static_cast<std::size_t>(m.team_size) + 8);
 }
 
 TEST(Message, RandomMessagesRoundTripInTheDocumentedSize) {
@@ -97,11 +80,12 @@ TEST(Message, RandomMessagesRoundTripInTheDocumentedSize) {
   }
 }
 
-TEST(Message, VarintIndicesAndLittleEndianFloat64) {
-  Message message{.sender = 300, .team_size = 1};  // 300 = 0b10'0101100: 0xac, 0x02
+TEST(Message, LittleEndianInt32AndFloat64) {
+  Message message{.sender = 0x01020304, .team_size = 1};
   message.bids.push_back({.kind = BidKind::claim, .team = {7}, .actions = {2}, .quality = 1.0});
   const std::vector<std::uint8_t> bytes = encode(message);
-  EXPECT_EQ((std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 3)), (std::vector<std::uint8_t>{2, 0xac, 0x02}));
+  EXPECT_EQ((std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 8)),
+            (std::vector<std::uint8_t>{1, 0, 0, 0, 4, 3, 2, 1}));  // version 1, then the sender
   EXPECT_EQ((std::vector<std::uint8_t>(bytes.end() - 8, bytes.end())),
             (std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0xf0, 0x3f}));  // quality 1.0
 }
@@ -151,7 +135,7 @@ TEST(Message, NamesWhatIsWrong) {
     return std::string("decoded");
   };
   std::vector<std::uint8_t> kind = bytes;
-  kind[7] = 9;  // the first bid's kind, after seven one-byte varints
+  kind[5 * 4 + 4 + 4] = 9;  // the first bid's kind
   EXPECT_EQ(refusal(kind), "message.bids[0].kind: unknown bid kind 9");
   std::vector<std::uint8_t> nan = bytes;
   nan[nan.size() - 1] = 0x7f, nan[nan.size() - 2] = 0xf8;
@@ -160,22 +144,8 @@ TEST(Message, NamesWhatIsWrong) {
   longer.push_back(0);
   EXPECT_EQ(refusal(longer), "message: 1 bytes past the end");
   std::vector<std::uint8_t> version = bytes;
-  version[0] = 1;
-  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 1");
-  std::vector<std::uint8_t> overlong = bytes;  // the sender 0 spelled in two bytes
-  overlong[1] = 0x80, overlong.insert(overlong.begin() + 2, 0);
-  EXPECT_EQ(refusal(overlong), "message.sender: not the shortest varint");
-  std::vector<std::uint8_t> huge = bytes;  // the sender 2³²−1
-  huge.erase(huge.begin() + 1), huge.insert(huge.begin() + 1, {0xff, 0xff, 0xff, 0xff, 0x0f});
-  EXPECT_EQ(refusal(huge), "message.sender: more than 2³¹ − 1");
-  Message negative = message;
-  negative.bids[0].target = -1;
-  try {
-    (void)encode(negative);
-    ADD_FAILURE() << "a negative target was encoded";
-  } catch (const InvalidInput& error) {
-    EXPECT_EQ(std::string(error.what()), "message.bids[0].target: -1 is negative");
-  }
+  version[0] = 2;
+  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 2");
   Message wrong_team{.team_size = 2};
   wrong_team.bids.push_back({.team = {1}, .actions = {0}});
   EXPECT_THROW((void)encode(wrong_team), InvalidInput);

@@ -58,7 +58,11 @@ class Auction final : public Protocol {
   void take(const Message& message) override {
     if (team_size_ > 1) flood_.take(message, message.phase == 0);
     for (const Bid& bid : message.bids) {  // most are known already: only news is copied
-      if ((bid.kind != BidKind::claim && bid.kind != BidKind::release) || bid.key == view_.robot) continue;
+      if (bid.kind != BidKind::claim && bid.kind != BidKind::release) continue;
+      if (bid.key == view_.robot) {  // a neighbour still holds an older word of ours: say the newest again
+        if (bid.stamp < sequence_) changed_[static_cast<std::size_t>(view_.robot)] = true;
+        continue;
+      }
       std::optional<Bid>& known = words_[static_cast<std::size_t>(bid.key)];
       if (known && bid.stamp <= known->stamp) {
         // A neighbour still holding an older word of this owner is told the newer one again

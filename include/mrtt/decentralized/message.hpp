@@ -2,26 +2,23 @@
 /// What the robots' planners say to each other (DESIGN.md §6), as plain values, and the one
 /// binary encoding every transport carries, so a byte count means the same to every reader.
 ///
-/// Encoding: every index and count an unsigned LEB128 varint (7 bits a byte, low bits first, the
-/// high bit set on every byte but the last; the shortest form, at most 2³¹ − 1), every number a
-/// little-endian float64:
+/// Encoding, little-endian, int32 for every index and count, float64 for every number:
 ///
-///     version (= 2), sender, phase, team_size,
-///     heard_count, ⌈heard_count / 8⌉ bytes of bits (bit k of byte k / 8 is heard[k]; the
+///     int32 version (= 1), int32 sender, int32 phase, int32 team_size,
+///     int32 heard_count, ⌈heard_count / 8⌉ bytes of bits (bit k of byte k / 8 is heard[k]; the
 ///       bits past heard_count are zero),
-///     state_count, per state: robot, hops, float64 x, y, theta,
-///       sensor (0 range, 1 bearing, 2 range_bearing), float64 max_range (may be +inf),
-///       float64 fov, action_count,
+///     int32 state_count, per state: int32 robot, int32 hops, float64 x, y, theta,
+///       int32 sensor (0 range, 1 bearing, 2 range_bearing), float64 max_range (may be +inf),
+///       float64 fov, int32 action_count,
 ///       per action: float64 v, omega,
-///     bid_count, per bid: kind (0 target_best, 1 robot_best, 2 accept, 3 claim, 4 release),
-///       key, target, hops, stamp, team_size robots, team_size actions, float64 quality.
-///
-/// Indices below 128 take one byte, below 16 384 two: a bid of a pair is about 20 bytes.
+///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim,
+///       4 release),
+///       int32 key, int32 target, int32 hops, int32 stamp, team_size × int32 robots,
+///       team_size × int32 actions, float64 quality.
 ///
 /// `decode` accepts exactly this and nothing else: it throws InvalidInput naming the first
-/// field that is wrong (truncated, a varint too long or not in its shortest form, an unknown
-/// kind, a number that is not finite — but max_range, which may be +inf —, bytes left over).
-/// `encode` throws InvalidInput naming a negative index or a bid whose team is not team_size.
+/// field that is wrong (truncated, a negative count, an unknown kind, a number that is not
+/// finite — but max_range, which may be +inf —, bytes left over).
 
 #include <cstdint>
 #include <span>

@@ -21,10 +21,10 @@ struct SharedObservation {
   int hops = 0;
 };
 
-/// Bytes of one broadcast of `observations`, counted in this layout (little-endian): int32
-/// sender, int32 count, per measurement int32 robot, target, hops, sensor (0 range, 1 bearing,
-/// 2 range_bearing), float64 stamp, x, y, theta, then its 1 or 2 float64 values. The planners'
-/// messages have their own encoding (message.hpp, varint indices).
+/// Bytes of one broadcast of `observations`, in the conventions of the planners' messages
+/// (message.hpp: little-endian, int32 indices and counts, float64 numbers): int32 sender,
+/// int32 count, per measurement int32 robot, target, hops, sensor (0 range, 1 bearing,
+/// 2 range_bearing), float64 stamp, x, y, theta, then its 1 or 2 float64 values.
 std::int64_t broadcast_bytes(std::span<const SharedObservation> observations);
 
 class RobotTracker {
