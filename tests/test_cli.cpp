@@ -213,6 +213,10 @@ TEST_F(Cli, DensityAndRangeInstancesSolveOnTheSparseTable) {
   EXPECT_FALSE(json::parse(dense.out).contains("quality_table"));
   EXPECT_EQ(json::parse(sparse.out)["value"], json::parse(dense.out)["value"]);
   EXPECT_NE(mrtt("solve " + (dir_ / "step.json").string()).out.find("quality table: sparse"), std::string::npos);
+  const CommandResult all = mrtt("solve --algorithm all --format json --quality-table sparse " + (dir_ / "step.json").string());
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  for (const auto& run : json::parse(all.out))
+    EXPECT_EQ(run.value("quality_table", "dense"), run["algorithm"] == "greedy" || run["algorithm"] == "optimal" || run["algorithm"] == "lp-bound" ? "sparse" : "dense") << run["algorithm"];
   const CommandResult refused = mrtt("solve --algorithm random --quality-table sparse " + (dir_ / "step.json").string());
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("quality_table"), std::string::npos) << refused.err;

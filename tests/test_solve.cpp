@@ -9,6 +9,7 @@
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/problem/random_instance.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
 #include "test_support.hpp"
@@ -57,6 +58,28 @@ TEST(Solve, SolveAllSkipsWhatDoesNotFit) {
     if (run.algorithm != Algorithm::exhaustive) {
       EXPECT_TRUE(run.result);
     }
+}
+
+TEST(Solve, SolveAllRunsGreedyOptimalAndLpBoundOnTheSparseTableWhenItIsChosen) {
+  const Instance instance = random_instance(
+      {.robots = 40, .targets = 20, .team_size = 2, .seed = 2, .robot_density = 0.00625, .max_range = 15.0});
+  const auto sparse_runs = [](Algorithm a) { return a == Algorithm::greedy || a == Algorithm::optimal || a == Algorithm::lp_bound; };
+  const std::vector<AlgorithmRun> dense = solve_all(instance, {.quality_table = TableKind::dense});
+  for (const std::optional<TableKind> kind : {std::optional<TableKind>{}, std::optional{TableKind::sparse}}) {
+    const std::vector<AlgorithmRun> runs = solve_all(instance, {.quality_table = kind});
+    ASSERT_EQ(runs.size(), dense.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      ASSERT_EQ(runs[i].result.has_value(), dense[i].result.has_value()) << to_string(runs[i].algorithm);
+      if (!runs[i].result) continue;
+      EXPECT_EQ(runs[i].result->quality_table, sparse_runs(runs[i].algorithm) ? TableKind::sparse : TableKind::dense)
+          << to_string(runs[i].algorithm);
+      EXPECT_NEAR(runs[i].result->value, dense[i].result->value, 1e-9 * (1 + dense[i].result->value))
+          << to_string(runs[i].algorithm);
+      if (sparse_runs(runs[i].algorithm)) {  // what solve() gives for the same choice
+        EXPECT_EQ(runs[i].result->value, solve(instance, {.algorithm = runs[i].algorithm, .quality_table = kind}).value);
+      }
+    }
+  }
 }
 
 TEST(Solve, ExhaustiveRefusesWithTheNumbersOfTheLimit) {

@@ -63,6 +63,7 @@ int run_solve(SolveArguments& args) {
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
   const auto [instance, communication] = load_instance(args.instance_path);
   options.communication = radio(args, communication);
+  if (args.quality_table != "auto") options.quality_table = args.quality_table == "sparse" ? TableKind::sparse : TableKind::dense;
   if (args.algorithm == "all") {
     const std::vector<AlgorithmRun> runs = solve_all(instance, options);
     if (args.format == "json")
@@ -72,7 +73,6 @@ int run_solve(SolveArguments& args) {
     return exit_ok;
   }
   options.algorithm = *parse_algorithm(args.algorithm);  // checked by CLI11
-  if (args.quality_table != "auto") options.quality_table = args.quality_table == "sparse" ? TableKind::sparse : TableKind::dense;
   const Assignment assignment = solve(instance, options);
   if (args.format == "json")
     std::cout << assignment_to_json(assignment);

@@ -91,27 +91,39 @@ class ReusedTable {
   static constexpr std::size_t kept_table_bytes = std::size_t{64} << 20;
 };
 
-/// The sparse table's reach lists when greedy, optimal or lp-bound should run on it (see
-/// SolveOptions::quality_table), else none.
-std::optional<ReachLists> sparse_reach(const Instance& instance, const SolveOptions& options) {
-  const bool sparse_runs = options.algorithm == Algorithm::greedy || options.algorithm == Algorithm::optimal ||
-                           options.algorithm == Algorithm::lp_bound;
-  if (options.quality_table == TableKind::sparse && !sparse_runs)
-    throw InvalidInput("quality_table", "sparse runs greedy, optimal and lp-bound only, not " +
-                                            std::string(to_string(options.algorithm)));
-  if (!sparse_runs || options.quality_table == TableKind::dense || (!options.quality_table && !has_finite_reach(instance)))
-    return std::nullopt;
+bool runs_on_sparse_table(Algorithm algorithm) {
+  return algorithm == Algorithm::greedy || algorithm == Algorithm::optimal || algorithm == Algorithm::lp_bound;
+}
+
+/// The sparse table's reach lists when the table choice (SolveOptions::quality_table) picks it,
+/// else none.
+std::optional<ReachLists> chosen_sparse_reach(const Instance& instance, std::optional<TableKind> kind) {
+  if (kind == TableKind::dense || (!kind && !has_finite_reach(instance))) return std::nullopt;
   ReachLists reach = reach_lists(instance);
-  if (!options.quality_table && !prefers_sparse_table(instance, reach)) return std::nullopt;
+  if (!kind && !prefers_sparse_table(instance, reach)) return std::nullopt;
   return reach;
 }
 
-Assignment run_sparse(const Instance& instance, const ReachLists& reach, const SolveOptions& options) {
-  const SparseQualityTable table =
-      build_sparse_quality_table(instance, reach, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
-  Assignment result = options.algorithm == Algorithm::greedy    ? greedy(table)
-                      : options.algorithm == Algorithm::optimal ? optimal(table, {options.time_limit_seconds, options.threads})
-                                                                : lp_bound(table);
+/// The sparse table's reach lists when options.algorithm should run on it, else none.
+std::optional<ReachLists> sparse_reach(const Instance& instance, const SolveOptions& options) {
+  const bool sparse_runs = runs_on_sparse_table(options.algorithm);
+  if (options.quality_table == TableKind::sparse && !sparse_runs)
+    throw InvalidInput("quality_table", "sparse runs greedy, optimal and lp-bound only, not " +
+                                            std::string(to_string(options.algorithm)));
+  if (!sparse_runs) return std::nullopt;
+  return chosen_sparse_reach(instance, options.quality_table);
+}
+
+SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reach, const SolveOptions& options) {
+  return build_sparse_quality_table(instance, reach, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+}
+
+/// Greedy, optimal or lp-bound on the sparse table, with its robustness when attacks are given.
+Assignment run_sparse(Algorithm algorithm, const Instance& instance, const SparseQualityTable& table,
+                      const SolveOptions& options) {
+  Assignment result = algorithm == Algorithm::greedy    ? greedy(table)
+                      : algorithm == Algorithm::optimal ? optimal(table, {options.time_limit_seconds, options.threads})
+                                                        : lp_bound(table);
   if (options.attacks && !result.relaxed)
     result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_combinations);
   return result;
@@ -124,7 +136,7 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   validate(instance);
   validate(options, instance);
   if (const std::optional<ReachLists> reach = sparse_reach(instance, options)) {
-    Assignment result = run_sparse(instance, *reach, options);
+    Assignment result = run_sparse(options.algorithm, instance, sparse_table(instance, *reach, options), options);
     explain_uncovered_targets(result, *reach);
     result.seconds = seconds_since(start);
     return result;
@@ -151,16 +163,31 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
   auto start = Clock::now();
   validate(instance);
   validate(options, instance);
+  std::optional<ReachLists> reach;
+  if (std::any_of(algorithms.begin(), algorithms.end(), runs_on_sparse_table))
+    reach = chosen_sparse_reach(instance, options.quality_table);
+  std::optional<SparseQualityTable> sparse;
+  if (reach) sparse = sparse_table(instance, *reach, options);
+  const double sparse_seconds = seconds_since(start);
+  const auto on_sparse = [&](Algorithm algorithm) { return sparse && runs_on_sparse_table(algorithm); };
+  const auto on_dense = [&](Algorithm algorithm) { return needs_table(algorithm) && !on_sparse(algorithm); };
+  start = Clock::now();
   std::optional<ReusedTable> table;
-  if (std::any_of(algorithms.begin(), algorithms.end(), needs_table)) table.emplace(instance, options);
-  const double table_seconds = seconds_since(start);
+  if (std::any_of(algorithms.begin(), algorithms.end(), on_dense)) table.emplace(instance, options);
+  const double dense_seconds = seconds_since(start);
   std::vector<AlgorithmRun> runs;
   for (Algorithm algorithm : algorithms) {
     start = Clock::now();
     try {
-      Assignment result = run(algorithm, instance, needs_table(algorithm) ? &ReusedTable::table() : nullptr, options);
-      explain_uncovered_targets(result, instance);
-      result.seconds = seconds_since(start) + (needs_table(algorithm) ? table_seconds : 0.0);
+      Assignment result;
+      if (on_sparse(algorithm)) {
+        result = run_sparse(algorithm, instance, *sparse, options);
+        explain_uncovered_targets(result, *reach);
+      } else {
+        result = run(algorithm, instance, on_dense(algorithm) ? &ReusedTable::table() : nullptr, options);
+        explain_uncovered_targets(result, instance);
+      }
+      result.seconds = seconds_since(start) + (on_sparse(algorithm) ? sparse_seconds : on_dense(algorithm) ? dense_seconds : 0.0);
       runs.push_back({algorithm, std::move(result), {}});
     } catch (const LimitExceeded& refusal) {
       runs.push_back({algorithm, std::nullopt, refusal.what()});

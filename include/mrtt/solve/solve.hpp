@@ -55,7 +55,9 @@ struct AlgorithmRun {
 };
 
 /// The given algorithms (default: the centralized ones) on one instance, in that order, sharing
-/// one quality table (whose time each result's `seconds` includes). An algorithm that refuses
+/// one quality table (whose time each result's `seconds` includes). When options.quality_table
+/// picks the sparse table (the rule of solve()), greedy, optimal and lp-bound share one sparse
+/// table and the other algorithms the dense one; sparse asked of them is no error here. An algorithm that refuses
 /// with LimitExceeded (exhaustive above max_combinations) is skipped; every other error propagates.
 std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {},
                                     std::span<const Algorithm> algorithms = centralized_algorithms());
