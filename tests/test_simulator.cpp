@@ -421,34 +421,46 @@ TEST(DecentralizedLoop, FullDeliveryIsTheCentralizedRunStepForStep) {
   }
 }
 
-TEST(DecentralizedLoop, WithLossesAndPartitionsEveryStepsAssignmentIsFeasible) {
+TEST(DecentralizedLoop, WithLossesAndPartitionsEveryRobotActsAndMeasuresOnItsOwnDecision) {
   for (const std::string_view name : {"decentralized", "partition"}) {
     const Scenario s = shipped(name);
     const SimulationResult result = simulate(s);
-    int duplicated = 0;
+    const int M = static_cast<int>(s.targets.size()), n = s.tracker.team_size;
+    int duplicated = 0, duplicated_in_reach = 0;
     for (const StepRecord& step : result.steps) {
-      std::vector<int> teams_of(s.robots.size(), 0);
-      for (std::size_t j = 0; j < step.targets.size(); ++j) {
-        const std::vector<int>& team = step.targets[j].robots;
-        if (team.empty()) continue;
-        EXPECT_EQ(team.size(), static_cast<std::size_t>(s.tracker.team_size)) << name << " step " << step.step;
-        for (const int robot : team) {
-          ++teams_of[static_cast<std::size_t>(robot)];
-          const RobotRecord& r = step.robots[static_cast<std::size_t>(robot)];
-          EXPECT_EQ(r.status, RobotStatus::assigned) << name << " step " << step.step << ", robot " << robot;
-          EXPECT_EQ(r.target, static_cast<int>(j));
+      // Who claims each target, from the robots' own records (a robot has one target at most).
+      std::vector<std::vector<int>> claimants(s.targets.size());
+      for (std::size_t i = 0; i < s.robots.size(); ++i) {
+        const RobotRecord& r = step.robots[i];
+        if (r.status != RobotStatus::assigned) {
+          EXPECT_EQ(r.target, -1) << name << " step " << step.step << ", robot " << i;
+          continue;
         }
+        ASSERT_GE(r.target, 0) << name << " step " << step.step << ", robot " << i;
+        ASSERT_LT(r.target, M);
+        EXPECT_GE(r.action, 0);
+        claimants[static_cast<std::size_t>(r.target)].push_back(static_cast<int>(i));
       }
-      for (std::size_t i = 0; i < s.robots.size(); ++i)
-        EXPECT_LE(teams_of[i], 1) << name << " step " << step.step << ": robot " << i << " in two teams";
-      if (step.radio) {
-        duplicated += static_cast<int>(step.radio->duplicated_robots.size());
-        for (const int robot : step.radio->duplicated_robots)
-          EXPECT_EQ(teams_of[static_cast<std::size_t>(robot)], 0) << "a duplicated team is not the target's team";
+      for (std::size_t j = 0; j < s.targets.size(); ++j)
+        EXPECT_EQ(step.targets[j].robots, claimants[j]) << name << " step " << step.step << ": target " << j
+                                                        << " is measured by every robot that claims it";
+      if (!step.radio) continue;
+      for (const int robot : step.radio->duplicated_robots) {
+        ++duplicated;
+        const RobotRecord& r = step.robots[static_cast<std::size_t>(robot)];
+        ASSERT_EQ(r.status, RobotStatus::assigned) << name << " step " << step.step << ": duplicated robot " << robot
+                                                   << " goes for the target its team claimed";
+        const std::vector<int>& rivals = claimants[static_cast<std::size_t>(r.target)];
+        EXPECT_GE(rivals.size(), static_cast<std::size_t>(2 * n)) << "its team and the one kept both claim the target";
+        if (sensing_region(s, robot).contains(r.pose, step.targets[static_cast<std::size_t>(r.target)].truth)) {
+          ++duplicated_in_reach;
+          EXPECT_TRUE(step.targets[static_cast<std::size_t>(r.target)].measured) << name << " step " << step.step;
+        }
       }
     }
     if (name == "partition") {
       EXPECT_GT(duplicated, 0) << "the two groups claim one target, not knowing of each other";
+      EXPECT_GT(duplicated_in_reach, 0) << "and the team the tie-break left out measures it";
     }
   }
 }

@@ -41,6 +41,30 @@ std::vector<TeamAssignment> measuring_teams(const Assignment& plan) {
   return teams;
 }
 
+/// Decentralized: each target is measured by the robots whose own decision claims it, robots
+/// increasing, so two groups that claimed one target unaware of each other both measure it.
+/// The assignment's targets first, in its order (with every decision agreeing, its teams), then
+/// the others increasing.
+std::vector<TeamAssignment> claiming_teams(const Assignment& plan, std::span<const RobotCommand> commands) {
+  std::vector<int> targets;
+  for (const TeamAssignment& team : plan.teams) targets.push_back(team.target);
+  std::vector<int> others;
+  for (const RobotCommand& command : commands)
+    if (command.status == RobotStatus::assigned && std::ranges::find(targets, command.target) == targets.end())
+      others.push_back(command.target);
+  std::ranges::sort(others);
+  targets.insert(targets.end(), others.begin(), std::unique(others.begin(), others.end()));
+  std::vector<TeamAssignment> teams;
+  for (const int target : targets) {
+    TeamAssignment& team = teams.emplace_back();
+    team.target = target;
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      if (commands[i].status == RobotStatus::assigned && commands[i].target == target)
+        team.robots.push_back(static_cast<int>(i)), team.actions.push_back(commands[i].action);
+  }
+  return teams;
+}
+
 /// The robots of `plan` (fleet indices) whose loss costs it most, `attacks` of them, on the
 /// step's instance: every robot at `poses`, the targets' predicted estimates.
 std::vector<int> worst_attack(const Scenario& scenario, std::span<const Pose> poses, std::span<const Estimate> targets,
@@ -212,7 +236,8 @@ const StepRecord& Simulator::step() {
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (commands[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), commands[i].action);
   loop.world.advance(actions);
-  const std::vector<TeamAssignment> teams = measuring_teams(plan.assignment);
+  const std::vector<TeamAssignment> teams =
+      decentralized ? claiming_teams(plan.assignment, commands) : measuring_teams(plan.assignment);
   const std::vector<TargetObservation> observations = loop.world.observe(teams);
   Exchange exchange;
   if (decentralized) {

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <utility>
 
 #include "mrtt/decentralized/network.hpp"
+#include "mrtt/error.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
@@ -79,10 +81,18 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
 
 Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const std::vector<Estimate>> beliefs,
                    const Communication& radio) {
+  const std::size_t robots = fleet_.robots.size();
+  if (beliefs.size() != robots)
+    throw InvalidInput("beliefs", std::to_string(beliefs.size()) + " lists for " + std::to_string(robots) + " robots");
+  for (std::size_t i = 0; i < beliefs.size(); ++i)
+    if (beliefs[i].size() != beliefs[0].size())
+      throw InvalidInput("beliefs[" + std::to_string(i) + "]", std::to_string(beliefs[i].size()) + " targets, robot 0 has " +
+                                                                  std::to_string(beliefs[0].size()));
+  validate(radio, static_cast<int>(robots));
   const auto first_up = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
   // The instance's targets only size the step: every robot plans on its own beliefs.
   const std::span<const Estimate> targets =
-      first_up == poses.end() || beliefs.empty() ? std::span<const Estimate>() : beliefs[static_cast<std::size_t>(first_up - poses.begin())];
+      first_up == poses.end() ? std::span<const Estimate>() : beliefs[static_cast<std::size_t>(first_up - poses.begin())];
   return plan_step(step, poses, targets, beliefs, &radio);
 }
 
@@ -120,6 +130,16 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
     plan.assignment = std::move(run.assignment);
     for (const auto& [a, b] : run.dropped_links)
       plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
+    // Each robot carries out its own decision: a team that lost a duplicate claim still goes
+    // for its target, since none of its members can know of the tie-break.
+    plan.robots.assign(fleet_.robots.size(), RobotCommand{});
+    for (std::size_t r = 0; r < up.size(); ++r) {
+      const Decision& decision = run.decisions[r];
+      if (decision.idle()) continue;
+      const auto self = std::ranges::find(decision.team, static_cast<int>(r)) - decision.team.begin();
+      plan.robots[static_cast<std::size_t>(up[r])] = {RobotStatus::assigned, decision.actions[static_cast<std::size_t>(self)],
+                                                      decision.target};
+    }
   } else if (static_cast<int>(up.size()) >= fleet_.team_size) {
     build_quality_table(instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
     SolveOptions options{.algorithm = settings_.algorithm,
@@ -136,14 +156,16 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
     for (std::size_t j = 0; j < targets.size(); ++j) plan.assignment.uncovered_targets.push_back(static_cast<int>(j));
   }
 
-  plan.robots.assign(fleet_.robots.size(), RobotCommand{});
-  for (const TeamAssignment& team : plan.assignment.teams)
-    for (std::size_t k = 0; k < team.robots.size(); ++k)
-      plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {
-          RobotStatus::assigned, team.actions[k], team.target};
-  for (const Backup& backup : plan.assignment.backups)
-    plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned, backup.action,
-                                                                                        backup.target};
+  if (plan.robots.empty()) {  // central: the assignment's teams and backups
+    plan.robots.assign(fleet_.robots.size(), RobotCommand{});
+    for (const TeamAssignment& team : plan.assignment.teams)
+      for (std::size_t k = 0; k < team.robots.size(); ++k)
+        plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {
+            RobotStatus::assigned, team.actions[k], team.target};
+    for (const Backup& backup : plan.assignment.backups)
+      plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned,
+                                                                                          backup.action, backup.target};
+  }
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
     if (command.status == RobotStatus::assigned) continue;

@@ -26,7 +26,9 @@ struct RobotRecord {
 struct TargetRecord {
   Eigen::Vector2d truth = Eigen::Vector2d::Zero();
   Estimate estimate{};        ///< after this step's update (only predicted when no team measured it)
-  std::vector<int> robots{};  ///< its team this step, increasing; empty: uncovered
+  /// Its team this step, increasing; empty: uncovered. Decentralized: every robot whose own
+  /// decision claims it (both teams of a duplicate claim).
+  std::vector<int> robots{};
   bool measured = false;      ///< whether any robot measured it this step (it was in a member's sensing region)
   /// Decentralized: the largest distance between two robots' estimates of it (robots up); 0 otherwise.
   double spread = 0.0;

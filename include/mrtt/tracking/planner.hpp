@@ -43,7 +43,9 @@ struct Plan {
   /// Robot indices are the fleet's, not those of the robots up. A resilient algorithm's backups
   /// are assigned robots too: they execute their action and measure their target.
   Assignment assignment{};
-  std::vector<RobotCommand> robots{};  ///< per fleet robot
+  /// Per fleet robot. Decentralized: each robot's own decision, which may claim a target whose
+  /// team the assignment left out (a duplicate claim); idle only when it has none.
+  std::vector<RobotCommand> robots{};
   double seconds = 0.0;                ///< quality table, assignment and idle policy
   /// Decentralized: the links (fleet robots, lower first) over which a planner's broadcast was lost.
   std::vector<std::array<int, 2>> dropped_links{};
@@ -77,8 +79,10 @@ class Planner {
   /// The decentralized closed loop's step (DESIGN.md §6): every robot up plans with its own
   /// planner (the settings' algorithm: gather, distributed-greedy or auction) on its own a priori
   /// estimates, `beliefs[i]` for fleet robot i, talking over `radio`, whose `links` (fleet
-  /// indices) are the step's graph; robots down are not in it. A robot in no team takes the idle
-  /// policy on its own estimates. The result's network report names fleet robots.
+  /// indices) are the step's graph; robots down are not in it. Each robot's command is its own
+  /// decision; an undecided or idle robot takes the idle policy on its own estimates. The result's
+  /// network report names fleet robots. InvalidInput unless there is one belief list per fleet
+  /// robot, each as long as the first, and every link names two fleet robots.
   Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const std::vector<Estimate>> beliefs,
             const Communication& radio);
 
