@@ -208,6 +208,22 @@ Instance clustered_instance(std::mt19937_64& rng, int clusters, int team_size) {
   return instance;
 }
 
+TEST(Decomposition, TheTimeLimitBoundsTheWholeCallNotEachComponent) {
+  std::mt19937_64 rng(23);
+  Instance instance = test::random_test_instance(rng, 8, 4, 2);
+  instance.sensing.max_range = 1e3;  // finite, yet one component of every target
+  const SparseQualityTable table = build_sparse_quality_table(instance);
+  const Assignment proven = optimal(table);
+  ASSERT_EQ(proven.proven_optimal, true);
+  // The limit is spent before the first component starts: none is searched, none proven.
+  const Assignment out_of_time = optimal(table, {.time_limit_seconds = 1e-12});
+  EXPECT_EQ(out_of_time.proven_optimal, false);
+  EXPECT_LE(out_of_time.value, proven.value + 1e-9);
+  ASSERT_TRUE(out_of_time.gap);
+  EXPECT_GT(*out_of_time.gap, 0.0);
+  EXPECT_EQ(optimal(table, {.time_limit_seconds = 1e6}).value, proven.value);
+}
+
 TEST(Decomposition, ComponentsSolvedApartEqualTheWholeOptimum) {
   std::mt19937_64 rng(19);
   for (int trial = 0; trial < 24; ++trial) {

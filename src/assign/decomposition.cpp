@@ -1,6 +1,7 @@
 #include "mrtt/assign/decomposition.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -116,9 +117,13 @@ OsiClpSolverInterface entry_model(const SparseQualityTable& table, const std::ve
   return solver;
 }
 
-/// n ≥ 2: the entry model of one component with CBC.
+using Clock = std::chrono::steady_clock;
+
+/// n ≥ 2: the entry model of one component with CBC, searched until `deadline` (none: until proven). A
+/// component reached after the deadline is left empty and unproven, bounded by its targets' best
+/// entries, so that the time limit bounds the whole call rather than each component.
 Part packing_part(const SparseQualityTable& table, const std::vector<int>& targets, std::optional<int> most_entries,
-                  const OptimalOptions& options) {
+                  std::optional<Clock::time_point> deadline) {
   Part part;
   part.entries.assign(targets.size(), -1);
   if (targets.size() == 1 && !most_entries) {  // one target: its best entry
@@ -127,6 +132,17 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
     const auto best = std::max_element(begin, end);
     part.entries[0] = first + static_cast<int>(best - begin);
     part.value = part.bound = *best;
+    return part;
+  }
+  const double seconds_left = deadline ? std::max(0.0, std::chrono::duration<double>(*deadline - Clock::now()).count()) : 0.0;
+  if (deadline && seconds_left == 0.0) {
+    part.proven = false;
+    for (int j : targets) {
+      double best = 0.0;
+      for (int e = table.entry_begin[static_cast<std::size_t>(j)]; e < table.entry_begin[static_cast<std::size_t>(j) + 1]; ++e)
+        best = std::max(best, table.quality[static_cast<std::size_t>(e)]);
+      part.bound += best;
+    }
     return part;
   }
   std::vector<int> columns;
@@ -139,9 +155,9 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
   model.setCutoffIncrement(1e-9);  // as the dense MILP: optimal up to LP tolerances
   model.setAllowableGap(1e-9);
   model.setAllowableFractionGap(0.0);
-  if (options.time_limit_seconds) {
+  if (deadline) {
     model.setUseElapsedTime(true);
-    model.setMaximumSeconds(*options.time_limit_seconds);
+    model.setMaximumSeconds(seconds_left);
   }
   CglProbing probing;
   probing.setUsingObjective(1);
@@ -286,6 +302,10 @@ std::vector<std::vector<int>> conflict_components(const SparseQualityTable& tabl
 
 Assignment optimal(const SparseQualityTable& table, const OptimalOptions& options) {
   validate(options);
+  std::optional<Clock::time_point> deadline;
+  if (options.time_limit_seconds)  // capped at ~30 years so that the clock's tick count cannot overflow
+    deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(std::min(*options.time_limit_seconds, 1e9)));
   std::vector<std::vector<int>> components = conflict_components(table);
   const int n = table.team_size;
   std::optional<int> most_entries;
@@ -304,7 +324,7 @@ Assignment optimal(const SparseQualityTable& table, const OptimalOptions& option
   std::vector<Part> parts(components.size());
   detail::parallel_for(parts.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
-      parts[c] = n == 1 ? matching_part(table, components[c]) : packing_part(table, components[c], most_entries, options);
+      parts[c] = n == 1 ? matching_part(table, components[c]) : packing_part(table, components[c], most_entries, deadline);
   });
   std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
   double value = 0.0, bound = 0.0;
