@@ -1,7 +1,10 @@
 #include "parallel.hpp"
 
+#include <pthread.h>
+
 #include <condition_variable>
 #include <deque>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -18,8 +21,10 @@ struct Job {
 
 class ThreadPool {
  public:
+  /// Never destroyed: threads still running during static destruction (and a forked child,
+  /// whose copies of the threads do not exist) must not meet a dead pool or a join that hangs.
   static ThreadPool& instance() {
-    static ThreadPool pool;
+    static ThreadPool& pool = *new ThreadPool;
     return pool;
   }
 
@@ -37,23 +42,26 @@ class ThreadPool {
     finished_.wait(lock, [&] { return job.running == 0; });
   }
 
-  ~ThreadPool() {
-    {
-      std::lock_guard lock(mutex_);
-      stopping_ = true;
-    }
-    offered_.notify_all();
-    for (std::thread& thread : threads_) thread.join();
+ private:
+  ThreadPool() {
+    pthread_atfork(nullptr, nullptr, [] { instance().forget_threads_after_fork(); });
   }
 
- private:
-  ThreadPool() = default;
+  /// In a forked child only the forking thread exists: the helpers, their offers and whoever
+  /// held the mutex are gone. Their objects are abandoned (a joinable std::thread must not be
+  /// destroyed), and the next run starts fresh helpers.
+  void forget_threads_after_fork() {
+    new (&mutex_) std::mutex;
+    new (&offered_) std::condition_variable;
+    new (&finished_) std::condition_variable;
+    new (&job_offers_) std::deque<Job*>;
+    new (&threads_) std::vector<std::thread>;
+  }
 
   void serve() {
     std::unique_lock lock(mutex_);
     while (true) {
-      offered_.wait(lock, [&] { return stopping_ || !job_offers_.empty(); });
-      if (stopping_) return;
+      offered_.wait(lock, [&] { return !job_offers_.empty(); });
       Job& job = *job_offers_.front();
       job_offers_.pop_front();
       ++job.running;
@@ -68,7 +76,6 @@ class ThreadPool {
   std::condition_variable offered_, finished_;
   std::deque<Job*> job_offers_;
   std::vector<std::thread> threads_;
-  bool stopping_ = false;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "mrtt/solve/solve.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <limits>
 #include <thread>
@@ -160,6 +162,22 @@ auto decisions(const Assignment& plan) {
   std::vector<std::tuple<int, std::vector<int>, std::vector<int>, double>> teams;
   for (const TeamAssignment& t : plan.teams) teams.emplace_back(t.target, t.robots, t.actions, t.quality);
   return std::pair{plan.value, teams};
+}
+
+TEST(Solve, AForkedChildSolvesOnFreshThreadsAndExits) {
+  std::mt19937_64 rng(6);
+  const Instance instance = test::random_test_instance(rng, 30, 10, 2);
+  const auto expected = decisions(solve(instance, {.threads = 4}));  // the pool's helpers run in the parent
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    alarm(20);  // a hang (helpers inherited as if they ran, or a join at exit) ends the child by SIGALRM
+    std::exit(decisions(solve(instance, {.threads = 4})) == expected ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "child ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
