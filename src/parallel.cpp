@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <deque>
 #include <new>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -32,7 +33,11 @@ class ThreadPool {
     Job job{work, context};
     {
       std::lock_guard lock(mutex_);
-      while (static_cast<int>(threads_.size()) < helpers) threads_.emplace_back([this] { serve(); });
+      try {
+        while (static_cast<int>(threads_.size()) < helpers) threads_.emplace_back([this] { serve(); });
+      } catch (const std::system_error&) {  // no more threads: the ones there are (maybe none) and the caller cover the work
+        helpers = static_cast<int>(threads_.size());
+      }
       job_offers_.insert(job_offers_.end(), static_cast<std::size_t>(helpers), &job);
     }
     offered_.notify_all();

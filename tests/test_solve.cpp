@@ -10,6 +10,7 @@
 
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
+#include "mrtt/assign/set_packing.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
@@ -103,6 +104,8 @@ TEST(Solve, SolveAllReportsInvalidOptionsInsteadOfSkipping) {
   const Instance instance = test::random_test_instance(rng, 6, 3, 2);
   EXPECT_THROW(solve_all(instance, {.time_limit_seconds = 0.0}), InvalidInput);
   EXPECT_THROW(solve_all(instance, {.threads = 0}), InvalidInput);
+  EXPECT_THROW(solve(instance, {.threads = max_threads + 1}), InvalidInput);
+  EXPECT_NO_THROW(solve(instance, {.threads = max_threads}));
 }
 
 // One meaning everywhere: no time limit is "none"; a given one must be positive.

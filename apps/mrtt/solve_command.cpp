@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "mrtt/solve/solve.hpp"
+#include "mrtt/assign/set_packing.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/result_json.hpp"
@@ -99,7 +100,7 @@ Subcommand add_solve_command(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   command->add_option("--threads", args->options.threads, "Worker threads (results do not depend on it)")
-      ->check(CLI::Range(1, 1024))
+      ->check(CLI::Range(1, max_threads))
       ->capture_default_str();
   add_time_limit_option(command, args->time_limit, "for the optimal MILP");
   command->add_option("--max-combinations", args->options.max_combinations,

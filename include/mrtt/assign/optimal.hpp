@@ -13,7 +13,7 @@ struct OptimalOptions {
   int threads = 1;                           ///< MILP search threads (n ≥ 2)
 };
 
-/// Throws InvalidInput naming the option: threads < 1, or a time limit that is not > 0.
+/// Throws InvalidInput naming the option: threads outside [1, max_threads], or a time limit that is not > 0.
 void validate(const OptimalOptions& options);
 
 /// n = 1: a rectangular linear sum assignment on w(i, j), polynomial and always proven.

@@ -36,7 +36,10 @@ struct SetPackingSolution {
   double gap() const;               ///< (bound - value) / max(|value|, tiny), 0 when proven
 };
 
-/// Throws InvalidInput naming the option: threads < 1, or a time limit that is not > 0.
+/// The most threads an option may ask for: far above any core count, below what a process can start.
+inline constexpr int max_threads = 256;
+
+/// Throws InvalidInput naming the option: threads outside [1, max_threads], or a time limit that is not > 0.
 void validate(const SetPackingOptions& options);
 
 /// Best packing found; proven optimal unless the time limit stopped the search. Deterministic:
