@@ -208,6 +208,18 @@ Instance clustered_instance(std::mt19937_64& rng, int clusters, int team_size) {
   return instance;
 }
 
+TEST(SparseQualityTable, FarApartCollinearTargetsKeepTheGridSmall) {
+  // Two targets 10¹² m apart on one line: a grid of reach-sized cells would need 10¹¹ columns.
+  std::mt19937_64 rng(29);
+  Instance instance = test::random_test_instance(rng, 4, 2, 1);
+  instance.sensing.max_range = 15.0;
+  instance.targets[1].mean.x() = instance.targets[0].mean.x() + 1e12;
+  instance.targets[1].mean.y() = instance.targets[0].mean.y();
+  const SparseQualityTable table = build_sparse_quality_table(instance);
+  EXPECT_TRUE(table.in_reach(1).empty());
+  EXPECT_EQ(greedy(table).value, greedy(build_quality_table(instance)).value);
+}
+
 TEST(Decomposition, TheTimeLimitBoundsTheWholeCallNotEachComponent) {
   std::mt19937_64 rng(23);
   Instance instance = test::random_test_instance(rng, 8, 4, 2);

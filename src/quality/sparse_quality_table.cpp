@@ -28,9 +28,11 @@ class TargetGrid {
       min_x_ = std::min(min_x_, t.mean.x()), max_x_ = std::max(max_x_, t.mean.x());
       min_y_ = std::min(min_y_, t.mean.y()), max_y_ = std::max(max_y_, t.mean.y());
     }
-    // Cells no smaller than the reach (a query visits at most 3×3 of them) and at most ~2 per target.
-    const double area = std::max(max_x_ - min_x_, 1e-9) * std::max(max_y_ - min_y_, 1e-9);
-    cell_ = std::max({cell, std::sqrt(area / (2.0 * static_cast<double>(M))), 1e-9});
+    // Cells no smaller than the reach (a query visits at most 3×3 of them) and at most ~2 per
+    // target, nor more than 2M + 1 along a side (far-apart collinear targets: a thin area).
+    const double extent_x = max_x_ - min_x_, extent_y = max_y_ - min_y_, twice_m = 2.0 * static_cast<double>(M);
+    const double area = std::max(extent_x, 1e-9) * std::max(extent_y, 1e-9);
+    cell_ = std::max({cell, std::sqrt(area / twice_m), extent_x / twice_m, extent_y / twice_m, 1e-9});
     columns_ = static_cast<int>((max_x_ - min_x_) / cell_) + 1, rows_ = static_cast<int>((max_y_ - min_y_) / cell_) + 1;
     first_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
     std::vector<int> cell_of(M);
@@ -80,7 +82,7 @@ struct RobotRegions {
         frames.emplace_back(pose.theta, region);
         farthest = std::max(farthest, (pose.x - start.x) * (pose.x - start.x) + (pose.y - start.y) * (pose.y - start.y));
       }
-      reach_radius.push_back(region.max_range + std::sqrt(farthest) * (1.0 + 1e-12));
+      reach_radius.push_back((region.max_range + std::sqrt(farthest)) * (1.0 + 1e-12));
     }
   }
   const detail::SensorFrame& frame(int robot, int action) const {
@@ -250,7 +252,11 @@ namespace {
 SparseQualityTable build_from(const Instance& instance, const detail::SweepInput& input, const RobotRegions& regions,
                               const ReachLists& reach, const QualityTableOptions& options) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
-  const double bytes = sparse_entry_count(reach, n) * (static_cast<double>(n) * 2 * sizeof(int) + sizeof(double) + sizeof(int));
+  const double entries = sparse_entry_count(reach, n);
+  if (entries > std::numeric_limits<int>::max())  // entries are indexed by int, as teams are (count_teams)
+    throw InvalidInput("team_size", "the sparse quality table for " + std::to_string(N) + " robots in teams of " +
+                                        std::to_string(n) + " has too many entries to index");
+  const double bytes = entries * (static_cast<double>(n) * 2 * sizeof(int) + sizeof(double) + sizeof(int));
   const std::size_t limit = memory_limit_or_default(options.max_bytes);
   if (bytes > static_cast<double>(limit))
     throw LimitExceeded(Limit::memory_bytes, bytes, static_cast<double>(limit),
