@@ -221,6 +221,7 @@ TEST_F(Cli, DensityAndRangeInstancesSolveOnTheSparseTable) {
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("quality_table"), std::string::npos) << refused.err;
   EXPECT_EQ(mrtt("random-instance --robots 4 --targets 2 --team-size 1 --density 0").exit_code, 2);
+  EXPECT_EQ(mrtt("random-instance --robots 0 --targets 2 --team-size 1 --density 0.01").exit_code, 2);
   EXPECT_EQ(mrtt("random-instance --robots 4 --targets 2 --team-size 1 --density 1 --world 5").exit_code, 2);
 }
 

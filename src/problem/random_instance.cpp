@@ -20,6 +20,8 @@ Instance random_instance(const RandomInstanceOptions& options) {
   if (!(options.world > 0.0)) throw InvalidInput("world", "must be > 0");
   if (options.robot_density && !(*options.robot_density > 0.0 && std::isfinite(*options.robot_density)))
     throw InvalidInput("robot_density", "must be a finite number > 0, got " + std::to_string(*options.robot_density));
+  if (options.robot_density && options.robots == 0)  // the side √(robots / density) would be 0
+    throw InvalidInput("robots", "must be >= 1 when a robot density sets the world's side");
   if (!(options.max_range > 0.0)) throw InvalidInput("max_range", "must be > 0 (inf: unlimited)");
   const double world = world_side(options);
   std::vector<SensorKind> sensors = options.sensors;
