@@ -37,6 +37,9 @@ void bind_solve(py::module_& m) {
       .def_readonly("network", &Assignment::network, "The decentralized algorithms' mrtt.NetworkReport, else None.")
       .def_readonly("backups", &Assignment::backups, "The resilient algorithms' mrtt.Backup list, by target.")
       .def_readonly("robustness", &Assignment::robustness, "mrtt.Robustness when attacks were given, else None.")
+      .def_property_readonly(
+          "quality_table", [](const Assignment& a) { return a.quality_table == TableKind::sparse ? "sparse" : "dense"; },
+          "The table the algorithm ran on: 'dense' or 'sparse' (robots in reach only).")
       .def("to_json", &assignment_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")
       .def("to_dict", [](const Assignment& a) { return load_json(assignment_to_json(a)); },
            "The result object of `mrtt solve --format json`, as a dict.")

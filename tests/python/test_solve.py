@@ -54,6 +54,7 @@ def test_greedy_is_within_its_guarantee_of_the_optimum():
 def test_greedy_has_no_proof_and_bounds_are_relaxed():
     step = mrtt.random_instance(6, 3, 2, seed=2)
     assert mrtt.solve(step).proven_optimal is None
+    assert mrtt.solve(step).quality_table == "dense"  # no range limit: the dense table
     assert mrtt.solve(step, "lp-bound").relaxed is True
 
 
