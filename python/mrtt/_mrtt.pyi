@@ -116,6 +116,7 @@ def solve(
     communication: dict[str, Any] | None = None,
     attacks: int | None = None,
     max_evaluations: float = 1e7,
+    quality_table: str = "auto",
 ) -> Result: ...
 
 class QualityTable:

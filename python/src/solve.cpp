@@ -3,6 +3,7 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
+#include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/result_json.hpp"
 
@@ -51,7 +52,9 @@ void bind_solve(py::module_& m) {
       "solve",
       [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
          double max_combinations, std::uint64_t seed, py::handle max_memory, py::handle communication,
-         std::optional<int> attacks, double max_evaluations) {
+         std::optional<int> attacks, double max_evaluations, const std::string& quality_table) {
+        if (quality_table != "auto" && quality_table != "dense" && quality_table != "sparse")
+          throw InvalidInput("quality_table", "must be auto, dense or sparse, got " + quality_table);
         const InstanceFile step = to_instance_file(instance);
         const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
                                    .threads = checked_threads(threads),
@@ -61,13 +64,16 @@ void bind_solve(py::module_& m) {
                                    .max_memory_bytes = to_max_memory(max_memory),
                                    .communication = to_communication(communication, step),
                                    .attacks = attacks,
-                                   .max_evaluations = max_evaluations};
+                                   .max_evaluations = max_evaluations,
+                                   .quality_table = quality_table == "auto"    ? std::nullopt
+                                                    : quality_table == "dense" ? std::optional{TableKind::dense}
+                                                                               : std::optional{TableKind::sparse}};
         const py::gil_scoped_release release;
         return solve(step.instance, options);
       },
       "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
       "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(), "communication"_a = py::none(),
-      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, R"doc(
+      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, "quality_table"_a = "auto", R"doc(
 Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
 
 ``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
@@ -83,7 +89,8 @@ seed; comm_range None or math.inf: all robots hear each other); None takes the i
 object, or the defaults. Their results carry ``network``, an mrtt.NetworkReport.
 ``attacks`` (α ≥ 0) is what "resilient-greedy", "backup-greedy", "robust-local-search" and
 "robust-optimal" plan for; with it every feasible result carries ``robustness``, an
-mrtt.Robustness. ``max_evaluations`` caps robust-optimal.
+mrtt.Robustness. ``max_evaluations`` caps robust-optimal. ``quality_table`` ("auto", "dense" or
+"sparse") is the table greedy, optimal and lp-bound run on, as ``mrtt solve --quality-table``.
 The GIL is released while solving.
 )doc");
 }

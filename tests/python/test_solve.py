@@ -55,6 +55,10 @@ def test_greedy_has_no_proof_and_bounds_are_relaxed():
     step = mrtt.random_instance(6, 3, 2, seed=2)
     assert mrtt.solve(step).proven_optimal is None
     assert mrtt.solve(step).quality_table == "dense"  # no range limit: the dense table
+    assert mrtt.solve(step, quality_table="sparse").quality_table == "sparse"
+    assert mrtt.solve(step, quality_table="sparse").value == pytest.approx(mrtt.solve(step).value)
+    with pytest.raises(ValueError, match="^quality_table: must be auto, dense or sparse"):
+        mrtt.solve(step, quality_table="tight")
     assert mrtt.solve(step, "lp-bound").relaxed is True
 
 
