@@ -53,14 +53,15 @@ class ThreadPool {
   }
 
   /// In a forked child only the forking thread exists: the helpers, their offers and whoever
-  /// held the mutex are gone. Their objects are abandoned (a joinable std::thread must not be
-  /// destroyed), and the next run starts fresh helpers.
+  /// held the mutex are gone. The helpers' objects are moved aside and never destroyed (a
+  /// joinable std::thread must not be; the offers may be mid-update), kept where a leak checker
+  /// still reaches them, and the next run starts fresh helpers.
   void forget_threads_after_fork() {
     new (&mutex_) std::mutex;
     new (&offered_) std::condition_variable;
     new (&finished_) std::condition_variable;
-    new (&job_offers_) std::deque<Job*>;
-    new (&threads_) std::vector<std::thread>;
+    abandoned_.push_back(new Abandoned{std::move(job_offers_), std::move(threads_)});
+    job_offers_.clear(), threads_.clear();  // moved from: valid and empty
   }
 
   void serve() {
@@ -81,6 +82,11 @@ class ThreadPool {
   std::condition_variable offered_, finished_;
   std::deque<Job*> job_offers_;
   std::vector<std::thread> threads_;
+  struct Abandoned {
+    std::deque<Job*> offers;
+    std::vector<std::thread> threads;
+  };
+  std::vector<Abandoned*> abandoned_;  ///< a forked child's inherited helpers, one entry per fork
 };
 
 }  // namespace
