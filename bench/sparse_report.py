@@ -47,8 +47,8 @@ lines = ["", "## Sparse quality table at scale (issue 20)", "",
          "Robots and targets uniform in a square whose side grows with √N (1,000 robots per 400 m × 400 m), "
          "sensing range 15 m, the paper's 9 actions, seed 1; n = 2 has M = N / 2 range sensors, n = 1 has M = N "
          "range-bearing sensors. Each case is table + algorithm from the instance, 1 thread, wall time: the median "
-         f"of {len(next(iter(runs.values())))} repetitions with their min–max, all in one process "
-         "(`build/bench/bench/mrtt_sparse_benchmarks`, in the order listed; the same instances come from "
+         f"of {len(next(iter(runs.values())))} repetitions with their min–max, each case in a process of its own "
+         "(`build/bench/bench/mrtt_sparse_benchmarks --benchmark_filter=^CASE$`; the same instances come from "
          "`mrtt random-instance --density 0.00625 --max-range 15 --seed 1`).", "",
          "| case | sparse median (ms) | min–max | dense median (ms) |", "|---|---|---|---|"]
 for kind, label in [("sparse_table_and_greedy", "table + greedy"), ("sparse_table_and_optimal", "table + optimal (proven)")]:
