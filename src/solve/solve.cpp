@@ -60,12 +60,15 @@ Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityT
   throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
 }
 
-/// The plan, with its robustness when attacks are given and it is a feasible plan.
-Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
-  Assignment result = plan_by(algorithm, instance, table, options);
+/// The plan with its robustness when attacks are given and it is a feasible plan.
+Assignment with_robustness(Assignment result, const Instance& instance, const SolveOptions& options) {
   if (options.attacks && !result.relaxed)
     result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_combinations);
   return result;
+}
+
+Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
+  return with_robustness(plan_by(algorithm, instance, table, options), instance, options);
 }
 
 /// The quality table of `instance`, rebuilt in this thread's table of the previous call: a
@@ -121,12 +124,10 @@ SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reac
 /// Greedy, optimal or lp-bound on the sparse table, with its robustness when attacks are given.
 Assignment run_sparse(Algorithm algorithm, const Instance& instance, const SparseQualityTable& table,
                       const SolveOptions& options) {
-  Assignment result = algorithm == Algorithm::greedy    ? greedy(table)
-                      : algorithm == Algorithm::optimal ? optimal(table, {options.time_limit_seconds, options.threads})
-                                                        : lp_bound(table);
-  if (options.attacks && !result.relaxed)
-    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_combinations);
-  return result;
+  return with_robustness(algorithm == Algorithm::greedy    ? greedy(table)
+                         : algorithm == Algorithm::optimal ? optimal(table, {options.time_limit_seconds, options.threads})
+                                                           : lp_bound(table),
+                         instance, options);
 }
 
 }  // namespace
