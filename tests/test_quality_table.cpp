@@ -246,5 +246,28 @@ TEST(QualityTable, RejectsBadSensingLimitsNamingTheField) {
   EXPECT_EQ(message([&](Instance& i) { i.robots[0].max_range = inf, i.robots[1].fov = 2 * std::numbers::pi; }), "accepted");
 }
 
+TEST(QualityTable, RejectsNonFiniteFieldsNamingThemWhole) {  // names are spelled out only on error
+  std::mt19937_64 rng(5);
+  const Instance valid = test::random_test_instance(rng, 3, 2, 1);
+  const auto message = [&](auto&& change) {
+    Instance instance = valid;
+    change(instance);
+    try {
+      validate(instance);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what()).substr(0, std::string(e.what()).find(':'));
+    }
+    return std::string("accepted");
+  };
+  const double nan = std::nan("");
+  EXPECT_EQ(message([&](Instance& i) { i.robots[1].pose.theta = nan; }), "robots[1].pose[2]");
+  EXPECT_EQ(message([&](Instance& i) { i.robots[2].actions = {{1.0, 0.0}, {nan, 0.0}}; }), "robots[2].actions[1][0]");
+  EXPECT_EQ(message([&](Instance& i) { i.targets[0].mean.y() = nan; }), "targets[0].mean[1]");
+  EXPECT_EQ(message([&](Instance& i) { i.targets[1].covariance(0, 1) = nan; }), "targets[1].covariance[0][1]");
+  EXPECT_EQ(message([&](Instance& i) { i.targets[1].covariance(1, 1) = -1.0; }), "targets[1].covariance");
+  EXPECT_EQ(message([&](Instance& i) { i.actions[0].omega = nan; }), "actions[0][1]");
+  EXPECT_EQ(message([](Instance&) {}), "accepted");
+}
+
 }  // namespace
 }  // namespace mrtt

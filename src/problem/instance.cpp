@@ -1,6 +1,7 @@
 #include "mrtt/problem/instance.hpp"
 
 #include <cmath>
+#include <concepts>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -15,16 +16,32 @@ std::span<const Action> robot_actions(const RobotSpec& robot, std::span<const Ac
 
 namespace {
 
-std::string indexed(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
-
-void require_finite(double value, const std::string& where) {
-  if (!std::isfinite(value)) throw InvalidInput(where, "not a finite number");
+// A field's name reaches the checks as a string or as a callable that spells it out, so that
+// checking a valid instance builds no strings (naming every field of 10⁵ targets took longer than
+// building their sparse quality table's reach lists).
+std::string spelled(const std::string& name) { return name; }
+template <std::invocable Name>
+std::string spelled(const Name& name) {
+  return name();
+}
+/// The name parent + suffix, spelled out when called.
+template <class Name>
+auto field(const Name& parent, const char* suffix) {
+  return [&parent, suffix] { return spelled(parent) + suffix; };
 }
 
-void validate_actions(const std::vector<Action>& actions, const std::string& where) {
+std::string indexed(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
+
+template <class Name>
+void require_finite(double value, const Name& where) {
+  if (!std::isfinite(value)) throw InvalidInput(spelled(where), "not a finite number");
+}
+
+template <class Name>
+void validate_actions(const std::vector<Action>& actions, const Name& where) {
   for (std::size_t k = 0; k < actions.size(); ++k) {
-    require_finite(actions[k].v, indexed(where, k) + "[0]");
-    require_finite(actions[k].omega, indexed(where, k) + "[1]");
+    require_finite(actions[k].v, [&] { return indexed(spelled(where), k) + "[0]"; });
+    require_finite(actions[k].omega, [&] { return indexed(spelled(where), k) + "[1]"; });
   }
 }
 
@@ -41,17 +58,30 @@ void validate_noise(const DistanceNoise& noise, const std::string& where) {
     throw InvalidInput(where, "base and per_meter are both 0 (noise-free sensors give infinite information)");
 }
 
-void validate_max_range(double max_range, const std::string& where) {
+template <class Name>
+void validate_max_range(double max_range, const Name& where) {
   if (std::isnan(max_range) || max_range == -std::numeric_limits<double>::infinity())
-    throw InvalidInput(where, "not a number, nor inf (unlimited)");
-  if (max_range <= 0.0) throw InvalidInput(where, "must be > 0, got " + std::to_string(max_range));
+    throw InvalidInput(spelled(where), "not a number, nor inf (unlimited)");
+  if (max_range <= 0.0) throw InvalidInput(spelled(where), "must be > 0, got " + std::to_string(max_range));
 }
 
-void validate_fov(double fov, const std::string& where) {
+template <class Name>
+void validate_fov(double fov, const Name& where) {
   require_finite(fov, where);
-  if (fov <= 0.0) throw InvalidInput(where, "must be > 0, got " + std::to_string(fov));
+  if (fov <= 0.0) throw InvalidInput(spelled(where), "must be > 0, got " + std::to_string(fov));
   if (fov > 2.0 * std::numbers::pi)
-    throw InvalidInput(where, "must be at most 2π = 6.283185307179586 (the full circle), got " + std::to_string(fov));
+    throw InvalidInput(spelled(where), "must be at most 2π = 6.283185307179586 (the full circle), got " + std::to_string(fov));
+}
+
+template <class Name>
+void check_covariance(const Eigen::Matrix2d& covariance, const Name& where) {
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c)
+      require_finite(covariance(r, c), [&] { return spelled(where) + "[" + std::to_string(r) + "][" + std::to_string(c) + "]"; });
+  const double a = covariance(0, 0), b = covariance(0, 1), c = covariance(1, 1);
+  const double scale = std::abs(a) + std::abs(c) + std::abs(b);
+  if (std::abs(b - covariance(1, 0)) > 1e-9 * scale) throw InvalidInput(spelled(where), "not symmetric");
+  if (!(a > 0.0 && a * c - b * b > 0.0)) throw InvalidInput(spelled(where), "not positive definite");
 }
 
 }  // namespace
@@ -71,13 +101,7 @@ void validate_sensing(const SensingRegion& region, const std::string& where) {
 }
 
 void validate_covariance(const Eigen::Matrix2d& covariance, const std::string& where) {
-  for (int r = 0; r < 2; ++r)
-    for (int c = 0; c < 2; ++c)
-      require_finite(covariance(r, c), where + "[" + std::to_string(r) + "][" + std::to_string(c) + "]");
-  const double a = covariance(0, 0), b = covariance(0, 1), c = covariance(1, 1);
-  const double scale = std::abs(a) + std::abs(c) + std::abs(b);
-  if (std::abs(b - covariance(1, 0)) > 1e-9 * scale) throw InvalidInput(where, "not symmetric");
-  if (!(a > 0.0 && a * c - b * b > 0.0)) throw InvalidInput(where, "not positive definite");
+  check_covariance(covariance, where);
 }
 
 void validate(const Instance& instance) {
@@ -96,21 +120,21 @@ void validate(const Instance& instance) {
                                         (instance.robots.size() == 1 ? " robot" : " robots"));
   for (std::size_t i = 0; i < instance.robots.size(); ++i) {
     const RobotSpec& robot = instance.robots[i];
-    const std::string where = indexed("robots", i);
-    require_finite(robot.pose.x, where + ".pose[0]");
-    require_finite(robot.pose.y, where + ".pose[1]");
-    require_finite(robot.pose.theta, where + ".pose[2]");
-    validate_actions(robot.actions, where + ".actions");
-    if (robot.max_range) validate_max_range(*robot.max_range, where + ".max_range");
-    if (robot.fov) validate_fov(*robot.fov, where + ".fov");
+    const auto where = [i] { return indexed("robots", i); };
+    require_finite(robot.pose.x, field(where, ".pose[0]"));
+    require_finite(robot.pose.y, field(where, ".pose[1]"));
+    require_finite(robot.pose.theta, field(where, ".pose[2]"));
+    validate_actions(robot.actions, field(where, ".actions"));
+    if (robot.max_range) validate_max_range(*robot.max_range, field(where, ".max_range"));
+    if (robot.fov) validate_fov(*robot.fov, field(where, ".fov"));
     if (robot.actions.empty() && instance.actions.empty())
-      throw InvalidInput(where, "empty action set (no own \"actions\" and the shared list is empty)");
+      throw InvalidInput(where(), "empty action set (no own \"actions\" and the shared list is empty)");
   }
   for (std::size_t j = 0; j < instance.targets.size(); ++j) {
-    const std::string where = indexed("targets", j);
-    require_finite(instance.targets[j].mean.x(), where + ".mean[0]");
-    require_finite(instance.targets[j].mean.y(), where + ".mean[1]");
-    validate_covariance(instance.targets[j].covariance, where + ".covariance");
+    const auto where = [j] { return indexed("targets", j); };
+    require_finite(instance.targets[j].mean.x(), field(where, ".mean[0]"));
+    require_finite(instance.targets[j].mean.y(), field(where, ".mean[1]"));
+    check_covariance(instance.targets[j].covariance, field(where, ".covariance"));
   }
 }
 
