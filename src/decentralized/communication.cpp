@@ -4,8 +4,20 @@
 #include <string>
 
 #include "mrtt/error.hpp"
+#include "portable_random.hpp"
 
 namespace mrtt {
+
+bool delivery_lost(const Communication& communication, RadioTraffic traffic, std::uint64_t step, int round, int sender,
+                   int receiver) {
+  if (!(communication.drop_probability > 0.0)) return false;
+  const std::uint64_t seed = communication.seed, r = static_cast<std::uint64_t>(round),
+                      from = static_cast<std::uint64_t>(sender), to = static_cast<std::uint64_t>(receiver);
+  constexpr std::uint64_t measurement_stream = 0x6d656173;  // "meas": a sixth key part
+  const double draw = traffic == RadioTraffic::planning ? detail::keyed_unit({seed, step, r, from, to})
+                                                        : detail::keyed_unit({seed, step, r, from, to, measurement_stream});
+  return draw < communication.drop_probability;
+}
 
 void validate(const Communication& communication, int robots) {
   if (!(communication.comm_range >= 0.0))

@@ -10,7 +10,6 @@
 #include "decentralized/greedy_order.hpp"
 #include "mrtt/error.hpp"
 #include "parallel.hpp"
-#include "portable_random.hpp"
 
 namespace mrtt {
 
@@ -146,8 +145,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
         for (int sender : neighbours[receiver]) {
           const std::optional<Message>& message = sent[static_cast<std::size_t>(sender)];
           if (!message) continue;
-          if (detail::keyed_unit({communication.seed, options.step, static_cast<std::uint64_t>(round),
-                                  static_cast<std::uint64_t>(sender), receiver}) < communication.drop_probability) {
+          if (delivery_lost(communication, RadioTraffic::planning, options.step, round, sender, static_cast<int>(receiver))) {
             dropped_from[receiver].push_back(sender);
             continue;
           }

@@ -12,7 +12,6 @@
 #include "mrtt/decentralized/network.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
-#include "portable_random.hpp"
 
 namespace mrtt {
 
@@ -100,12 +99,11 @@ struct Exchange {
 
 /// The step's measurements shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up starts
 /// with its own and broadcasts what is new to it each round, until no robot has news or the
-/// radio's max_rounds (default: one per robot). Each delivery is dropped from a keyed stream of
-/// its own (the planners' key with a sixth part), so results never depend on iteration order.
+/// radio's max_rounds (default: one per robot). Deliveries are dropped by delivery_lost, so
+/// results never depend on iteration order.
 Exchange exchange_measurements(std::vector<RobotTracker>& trackers, const std::vector<std::vector<int>>& graph,
                                std::span<const std::optional<Pose>> poses, const Communication& radio, int step,
                                std::span<const TargetObservation> observations) {
-  constexpr std::uint64_t measurement_stream = 0x6d656173;
   const std::size_t N = trackers.size();
   for (std::size_t i = 0; i < N; ++i)
     if (poses[i]) trackers[i].begin_exchange(observations);
@@ -122,8 +120,8 @@ Exchange exchange_measurements(std::vector<RobotTracker>& trackers, const std::v
     for (std::size_t receiver = 0; receiver < N; ++receiver)
       for (const int sender : graph[receiver]) {
         if (sent[static_cast<std::size_t>(sender)].empty()) continue;
-        if (detail::keyed_unit({radio.seed, static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(round),
-                                static_cast<std::uint64_t>(sender), receiver, measurement_stream}) < radio.drop_probability) {
+        if (delivery_lost(radio, RadioTraffic::measurements, static_cast<std::uint64_t>(step), round, sender,
+                          static_cast<int>(receiver))) {
           exchange.dropped.push_back({std::min(sender, static_cast<int>(receiver)), std::max(sender, static_cast<int>(receiver))});
           continue;
         }

@@ -21,6 +21,16 @@ struct Communication {
   std::uint64_t seed = 1;  ///< the drop stream: one draw per (seed, step, round, sender, receiver)
 };
 
+/// What a broadcast carries: a planner's message, or measurements of the closed loop's exchange.
+/// Each has a drop stream of its own.
+enum class RadioTraffic { planning, measurements };
+
+/// Whether the delivery of `sender`'s broadcast in round `round` of step `step` to `receiver` is
+/// lost: a draw keyed by (seed, step, round, sender, receiver, traffic) below drop_probability,
+/// so that it depends on nothing else (not the order of deliveries, nor the thread).
+bool delivery_lost(const Communication& communication, RadioTraffic traffic, std::uint64_t step, int round, int sender,
+                   int receiver);
+
 /// Throws InvalidInput naming the field (`communication.comm_range`, `communication.links[2]`,
 /// ...): comm_range not ≥ 0 (inf is), drop_probability outside [0, 1], hops or max_rounds < 1,
 /// a link naming a robot outside [0, robots) or a robot and itself.
