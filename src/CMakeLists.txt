@@ -72,6 +72,8 @@ mrtt_library(core
   tracking/target_bank.cpp
   tracking/planner.cpp
   tracking/robot_tracker.cpp
+  tracking/measurement_broadcast.cpp
+  tracking/robot_agent.cpp
   sim/scenario.cpp
   sim/world.cpp
   sim/simulator.cpp

@@ -5,13 +5,6 @@
 
 namespace mrtt {
 
-std::int64_t broadcast_bytes(std::span<const SharedObservation> observations) {
-  std::int64_t bytes = 2 * 4;  // sender, count
-  for (const SharedObservation& shared : observations)
-    bytes += 4 * 4 + 4 * 8 + 8 * static_cast<std::int64_t>(shared.observation.observation.value.size());
-  return bytes;
-}
-
 RobotTracker::RobotTracker(int robot, TargetBank bank, std::optional<int> hops)
     : robot_(robot), bank_(std::move(bank)), hops_(hops) {}
 
@@ -20,6 +13,10 @@ void RobotTracker::begin_exchange(std::span<const TargetObservation> own) {
   sent_ = 0;
   for (const TargetObservation& observation : own)
     if (observation.robot == robot_) held_.push_back({observation, 0});
+}
+
+void RobotTracker::measured(const TargetObservation& own) {
+  if (own.robot == robot_ && !holds(own)) held_.push_back({own, 0});
 }
 
 std::vector<SharedObservation> RobotTracker::outbox() {
@@ -31,12 +28,14 @@ std::vector<SharedObservation> RobotTracker::outbox() {
 
 void RobotTracker::receive(std::span<const SharedObservation> broadcast) {
   for (const SharedObservation& shared : broadcast) {
-    const TargetObservation& o = shared.observation;
-    const bool known = std::ranges::any_of(held_, [&](const SharedObservation& h) {
-      return h.observation.robot == o.robot && h.observation.target == o.target && h.observation.stamp == o.stamp;
-    });
-    if (!known) held_.push_back({o, shared.hops + 1});
+    if (!holds(shared.observation)) held_.push_back({shared.observation, shared.hops + 1});
   }
+}
+
+bool RobotTracker::holds(const TargetObservation& o) const {
+  return std::ranges::any_of(held_, [&](const SharedObservation& h) {
+    return h.observation.robot == o.robot && h.observation.target == o.target && h.observation.stamp == o.stamp;
+  });
 }
 
 std::vector<FuseResult> RobotTracker::fuse() {

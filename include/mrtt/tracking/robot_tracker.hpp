@@ -5,27 +5,14 @@
 /// know how broadcasts travel: the simulator runs one per robot over its simulated radio, and a
 /// robot's own node can run one over a real one.
 
-#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "mrtt/tracking/measurement_broadcast.hpp"
 #include "mrtt/tracking/target_bank.hpp"
 
 namespace mrtt {
-
-/// A measurement as the robots pass it on: the observation (the robot that took it, its pose and
-/// sensor, the value) and the deliveries it has travelled since.
-struct SharedObservation {
-  TargetObservation observation{};
-  int hops = 0;
-};
-
-/// Bytes of one broadcast of `observations`, in the conventions of the planners' messages
-/// (message.hpp: little-endian, int32 indices and counts, float64 numbers): int32 sender,
-/// int32 count, per measurement int32 robot, target, hops, sensor (0 range, 1 bearing,
-/// 2 range_bearing), float64 stamp, x, y, theta, then its 1 or 2 float64 values.
-std::int64_t broadcast_bytes(std::span<const SharedObservation> observations);
 
 class RobotTracker {
  public:
@@ -39,6 +26,9 @@ class RobotTracker {
   /// Starts a step's exchange with the measurements this robot took (those of other robots are
   /// ignored); what the last exchange held is forgotten.
   void begin_exchange(std::span<const TargetObservation> own);
+  /// A measurement this robot took that arrived after the exchange began (ignored when another
+  /// robot took it, or when it is held already); it goes out with the next outbox.
+  void measured(const TargetObservation& own);
   /// What to broadcast this round: the measurements taken or received since the last broadcast
   /// that may travel further (fewer hops than the limit). Empty: nothing to say.
   std::vector<SharedObservation> outbox();
@@ -53,6 +43,8 @@ class RobotTracker {
   std::vector<FuseResult> fuse();
 
  private:
+  bool holds(const TargetObservation& observation) const;  ///< one of the same robot, target and stamp
+
   int robot_;
   TargetBank bank_;
   std::optional<int> hops_;
