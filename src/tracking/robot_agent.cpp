@@ -1,0 +1,90 @@
+#include "mrtt/tracking/robot_agent.hpp"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+#include "mrtt/decentralized/message.hpp"
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+
+namespace {
+
+int checked_robot(const Instance& fleet, int robot) {
+  if (robot < 0 || robot >= static_cast<int>(fleet.robots.size()))
+    throw InvalidInput("robot", std::to_string(robot) + " is not in [0, " + std::to_string(fleet.robots.size()) + ")");
+  return robot;
+}
+
+}  // namespace
+
+RobotAgent::RobotAgent(Instance fleet, int robot, TargetBank bank, RobotAgentSettings settings)
+    : fleet_(std::move(fleet)), settings_(settings), tracker_(checked_robot(fleet_, robot), std::move(bank), settings.hops) {
+  if (!is_decentralized(settings_.algorithm))
+    throw InvalidInput("algorithm", std::string(to_string(settings_.algorithm)) + " is not a decentralized algorithm");
+  if (settings_.hops && *settings_.hops < 1) throw InvalidInput("hops", std::to_string(*settings_.hops) + " is not ≥ 1");
+  if (settings_.max_rounds && *settings_.max_rounds < 1)
+    throw InvalidInput("max_rounds", std::to_string(*settings_.max_rounds) + " is not ≥ 1");
+}
+
+void RobotAgent::begin_exchange(double time, std::span<const TargetObservation> own) {
+  time_ = time;
+  planner_.reset();
+  planning_rounds_ = 0;
+  tracker_.begin_exchange(own);
+}
+
+std::optional<std::vector<std::uint8_t>> RobotAgent::exchange_outbox() {
+  MeasurementBroadcast broadcast{robot(), tracker_.outbox()};
+  if (broadcast.observations.empty()) return std::nullopt;
+  return encode(broadcast);
+}
+
+void RobotAgent::receive_exchange(std::span<const std::uint8_t> bytes) {
+  const MeasurementBroadcast broadcast = decode_broadcast(bytes);
+  if (broadcast.sender != robot()) tracker_.receive(broadcast.observations);
+}
+
+std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {
+  std::vector<FuseResult> fused = tracker_.fuse();
+  tracker_.bank().predict_to(time_ + fleet_.dt);
+  Instance step = fleet_;
+  step.robots[static_cast<std::size_t>(robot())].pose = pose;
+  step.targets = tracker_.bank().estimates();
+  RobotView view = robot_view(step, robot());
+  own_ = view.step;
+  planner_.emplace(settings_.algorithm, std::move(view), RobotPlannerSettings{settings_.hops, settings_.max_rounds});
+  return fused;
+}
+
+std::optional<std::vector<std::uint8_t>> RobotAgent::planning_outbox() {
+  if (!planner_) return std::nullopt;
+  ++planning_rounds_;
+  const std::optional<Message> message = planner_->outbox();
+  if (!message) return std::nullopt;
+  return encode(*message);
+}
+
+void RobotAgent::receive_planning(std::span<const std::uint8_t> bytes) {
+  if (!planner_) throw InvalidInput("message", "received before the step's planning began");
+  const Message message = decode(bytes);
+  if (message.sender != robot()) planner_->receive(message);
+}
+
+const Decision& RobotAgent::decision() const {
+  static const Decision idle{};
+  return planner_ ? planner_->decision() : idle;
+}
+
+RobotCommand RobotAgent::command() const {
+  const Decision& chosen = decision();
+  if (!chosen.idle()) {
+    const auto self = std::ranges::find(chosen.team, robot()) - chosen.team.begin();
+    return {RobotStatus::assigned, chosen.actions[static_cast<std::size_t>(self)], chosen.target};
+  }
+  if (own_.robots.empty()) return {};  // before the first plan: no command
+  return {RobotStatus::idle, idle_action(own_, 0, {}), -1};
+}
+
+}  // namespace mrtt
