@@ -74,15 +74,13 @@ std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const
         const std::size_t B = static_cast<std::size_t>(last - first);
         std::vector<TopRows> local(B, TopRows(M));
         detail::with_vector_lanes([&](auto lanes) {
-          using L = detail::Lanes<decltype(lanes)::value>;
           for (std::size_t t = begin; t < end; ++t)
             detail::for_each_target_group<decltype(lanes)::value>(B, [&](auto group, std::size_t offset) {
               using Group = decltype(group);
               detail::for_each_joint_action<Group>(
                   terms, priors, teams.team(static_cast<int>(t)), offset, ws, [&](long long index, const Group& y) {
                     for (std::size_t i = 0; i < Group::size && offset + i < B; ++i) {
-                      const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
-                      const double a = y.a[v][lane], b = y.b[v][lane], c = y.c[v][lane], d = y.d[v][lane];
+                      const auto [a, b, c, d] = y.target(i);
                       const double numerator = Score::numerator(a, b, c, d), denominator = Score::denominator(a, b, c, d);
                       TopRows& top = local[offset + i];
                       if (top.would_keep(numerator, denominator))

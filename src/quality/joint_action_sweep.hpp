@@ -3,8 +3,8 @@
 /// target) information terms, and the enumeration of a team's joint actions on them.
 
 #include <algorithm>
-#include <cstring>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "model/information_form.hpp"
@@ -128,6 +128,17 @@ struct PriorRows {
   std::vector<double> a, b, c, d;
 };
 
+/// A reader for `generate` that loads a group's vectors from rows a, b, c, d; d only when
+/// `with_d` (else zero).
+template <bool with_d>
+auto row_reader(const double* a, const double* b, const double* c, const double* d) {
+  return [=](auto lanes, std::size_t at) {
+    using V = decltype(lanes);
+    return Information<V>{load_lanes<V>(a + at), load_lanes<V>(b + at), load_lanes<V>(c + at),
+                          with_d ? load_lanes<V>(d + at) : V{}};
+  };
+}
+
 /// Information of a group of `vectors` × lane-count consecutive targets, one vector per lane
 /// group, so a kernel over the group runs as many independent dependency chains.
 template <class L, std::size_t vector_count>
@@ -146,17 +157,59 @@ struct GroupInformation {
     }
     return sum;
   }
-  /// The group at these rows; d is read only when `with_d` (else zero).
-  template <bool with_d = true>
-  static GroupInformation load(const double* a, const double* b, const double* c, const double* d) {
+  /// The group whose vector of targets from `at` on is f(L{}, at), an Information<L>.
+  template <class F>
+  static GroupInformation generate(F&& f) {
     GroupInformation group;
     for (std::size_t v = 0; v < vectors; ++v) {
-      const std::size_t at = v * lane_count<L>;
-      group.a[v] = load_lanes<L>(a + at), group.b[v] = load_lanes<L>(b + at), group.c[v] = load_lanes<L>(c + at);
-      group.d[v] = with_d ? load_lanes<L>(d + at) : L{};
+      const Information<L> y = f(L{}, v * lane_count<L>);
+      group.a[v] = y.a, group.b[v] = y.b, group.c[v] = y.c, group.d[v] = y.d;
     }
     return group;
   }
+  /// The group at these rows; d is read only when `with_d` (else zero).
+  template <bool with_d = true>
+  static GroupInformation load(const double* a, const double* b, const double* c, const double* d) {
+    return generate(row_reader<with_d>(a, b, c, d));
+  }
+  void store(double* a_row, double* b_row, double* c_row, double* d_row) const {
+    for (std::size_t v = 0; v < vectors; ++v) {
+      const std::size_t at = v * lane_count<L>;
+      store_lanes(a_row + at, a[v]), store_lanes(b_row + at, b[v]), store_lanes(c_row + at, c[v]);
+      store_lanes(d_row + at, d[v]);
+    }
+  }
+  /// The information of the group's target i.
+  Information<> target(std::size_t i) const {
+    const std::size_t v = i / lane_count<L>, lane = i % lane_count<L>;
+    return {a[v][lane], b[v][lane], c[v][lane], d[v][lane]};
+  }
+};
+
+/// A group of full vectors (Head) followed by one narrower vector (Tail), for a block whose last
+/// targets fill at most half a vector: in a full vector its padding lanes would cost as much as
+/// targets. Same interface as GroupInformation, and the same arithmetic in every lane.
+template <class Head, class Tail>
+struct SplitGroup {
+  static constexpr std::size_t size = Head::size + Tail::size;
+  Head head;
+  Tail tail;
+  template <bool full_rank>
+  SplitGroup plus(const SplitGroup& term) const {
+    return {head.template plus<full_rank>(term.head), tail.template plus<full_rank>(term.tail)};
+  }
+  template <class F>
+  static SplitGroup generate(F&& f) {
+    return {Head::generate(f), Tail::generate([&](auto lanes, std::size_t at) { return f(lanes, Head::size + at); })};
+  }
+  template <bool with_d = true>
+  static SplitGroup load(const double* a, const double* b, const double* c, const double* d) {
+    return generate(row_reader<with_d>(a, b, c, d));
+  }
+  void store(double* a, double* b, double* c, double* d) const {
+    head.store(a, b, c, d), tail.store(a + Head::size, b + Head::size, c + Head::size, d + Head::size);
+  }
+  Information<> target(std::size_t i) const { return i < Head::size ? head.target(i) : tail.target(i - Head::size); }
 };
 
 /// Lane vectors per group of targets: each carries its own best-so-far chain (multiply, compare,
@@ -179,10 +232,12 @@ struct SearchWorkspace {
 
 /// Calls visit(joint_index, information) for every joint action of `team`, in lexicographic
 /// order (joint_index is its mixed-radix rank, so 0, 1, 2, ...), with the information under it
-/// (prior plus every member's term) of the group of targets at `offset` in the block. Members
-/// 0..n-2 advance as an odometer with running partial sums, so each joint action costs one
-/// group's sum, and the visitor can keep its per-target state in registers. `full_rank` is
-/// `terms.full_rank`, a template argument so that rank-one terms cost no load or addition of d.
+/// (prior plus every member's term) of the group of targets at `offset` in the block. The last
+/// two members' actions run as two nested loops on sums held in registers, so the innermost loop
+/// costs one group's sum per joint action and the visitor keeps its per-target state in
+/// registers throughout; members 0..n-3 advance around them as an odometer with running partial
+/// sums. `full_rank` is `terms.full_rank`, a template argument so that rank-one terms cost no
+/// load or addition of d.
 template <class Group, bool full_rank, class Visit>
 void enumerate_joint_actions(const InformationTerms& terms, const BlockInformation& priors, std::span<const int> team,
                              std::size_t offset, SearchWorkspace& ws, Visit& visit) {
@@ -199,28 +254,37 @@ void enumerate_joint_actions(const InformationTerms& terms, const BlockInformati
   };
   const auto set_level = [&](std::size_t k, const Group& sum) {
     double* p = ws.partial.data() + 4 * size * k;
-    std::memcpy(p, sum.a, sizeof sum.a), std::memcpy(p + size, sum.b, sizeof sum.b);
-    std::memcpy(p + 2 * size, sum.c, sizeof sum.c), std::memcpy(p + 3 * size, sum.d, sizeof sum.d);
+    sum.store(p, p + size, p + 2 * size, p + 3 * size);
   };
   for (std::size_t k = n; k-- > 0;) {
     ws.count[k] = terms.action_count[static_cast<std::size_t>(team[k])];
     ws.stride[k] = k == last ? 1 : ws.stride[k + 1] * ws.count[k + 1];
     ws.choice[k] = 0;
   }
-  set_level(0, Group::load(priors.a + offset, priors.b + offset, priors.c + offset, priors.d + offset));
+  const Group prior = Group::load(priors.a + offset, priors.b + offset, priors.c + offset, priors.d + offset);
+  const int last_count = ws.count[last];
+  if (n == 1) {
+    for (int action = 0; action < last_count; ++action) visit(action, prior.template plus<full_rank>(term(last, action)));
+    return;
+  }
+  const std::size_t second = n - 2;  // members 0..second-1 form the odometer
+  set_level(0, prior);
   const auto add_member = [&](std::size_t k) { set_level(k + 1, level(k).template plus<full_rank>(term(k, ws.choice[k]))); };
-  for (std::size_t k = 0; k < last; ++k) add_member(k);
+  for (std::size_t k = 0; k < second; ++k) add_member(k);
   while (true) {
     long long index = 0;
-    for (std::size_t k = 0; k < last; ++k) index += ws.choice[k] * ws.stride[k];
-    const Group base = level(last);
-    for (int action = 0; action < ws.count[last]; ++action)
-      visit(index + action, base.template plus<full_rank>(term(last, action)));
-    std::ptrdiff_t k = static_cast<std::ptrdiff_t>(last) - 1;  // advance the odometer
+    for (std::size_t k = 0; k < second; ++k) index += ws.choice[k] * ws.stride[k];
+    const Group base = level(second);
+    for (int second_action = 0; second_action < ws.count[second]; ++second_action, index += last_count) {
+      const Group partial = base.template plus<full_rank>(term(second, second_action));
+      for (int action = 0; action < last_count; ++action)
+        visit(index + action, partial.template plus<full_rank>(term(last, action)));
+    }
+    std::ptrdiff_t k = static_cast<std::ptrdiff_t>(second) - 1;  // advance the odometer
     while (k >= 0 && ++ws.choice[static_cast<std::size_t>(k)] == ws.count[static_cast<std::size_t>(k)])
       ws.choice[static_cast<std::size_t>(k--)] = 0;
     if (k < 0) return;
-    for (std::size_t l = static_cast<std::size_t>(k); l < last; ++l) add_member(l);
+    for (std::size_t l = static_cast<std::size_t>(k); l < second; ++l) add_member(l);
   }
 }
 /// `enumerate_joint_actions` with `full_rank` = `terms.full_rank`.
@@ -233,20 +297,37 @@ void for_each_joint_action(const InformationTerms& terms, const BlockInformation
     enumerate_joint_actions<Group, false>(terms, priors, team, offset, ws, visit);
 }
 
-/// Calls search(GroupInformation value, offset) over the targets [0, count) of a block (rows
-/// padded to whole lane groups), in groups of `group_vectors` lane vectors, but four vectors left
-/// go as two groups of two: a group of one has a single chain and waits on it.
+/// Calls search(group value, offset) over the targets [0, count) of a block (rows padded to whole
+/// lane groups), in groups of `group_vectors` lane vectors, but four vectors left go as two groups
+/// of two: a group of one has a single chain and waits on it. When the last targets fill at most
+/// half a vector, the last group ends in a vector of half the width (a SplitGroup).
 template <std::size_t width, class Search>
 void for_each_target_group(std::size_t count, Search&& search) {
-  constexpr std::size_t most = group_vectors<width>;
+  constexpr std::size_t most = group_vectors<width>, half = width / 2;
+  using Full = Lanes<width>;
+  const bool narrow_tail = width > 2 && count % width != 0 && count % width <= half;
+  const auto run = [&](auto vector_count, std::size_t offset, bool last) {
+    constexpr std::size_t vectors = decltype(vector_count)::value;
+    if constexpr (width > 2) {
+      using Tail = GroupInformation<Lanes<half>, 1>;
+      if (last && narrow_tail) {
+        if constexpr (vectors == 1)
+          search(Tail{}, offset);
+        else
+          search(SplitGroup<GroupInformation<Full, vectors - 1>, Tail>{}, offset);
+        return;
+      }
+    }
+    search(GroupInformation<Full, vectors>{}, offset);
+  };
   for (std::size_t offset = 0; offset < count;) {
     const std::size_t left = (count - offset + width - 1) / width;  // lane vectors holding a real target
     if (left >= most && left != most + 1) {
-      search(GroupInformation<Lanes<width>, most>{}, offset), offset += most * width;
+      run(std::integral_constant<std::size_t, most>{}, offset, left == most), offset += most * width;
     } else if (left >= 2) {
-      search(GroupInformation<Lanes<width>, 2>{}, offset), offset += 2 * width;
+      run(std::integral_constant<std::size_t, 2>{}, offset, left == 2), offset += 2 * width;
     } else {
-      search(GroupInformation<Lanes<width>, 1>{}, offset), offset += width;
+      run(std::integral_constant<std::size_t, 1>{}, offset, true), offset += width;
     }
   }
 }

@@ -56,6 +56,20 @@ struct BestCandidates {
   L candidate{};
 };
 
+/// A split group's best candidates: its head's and its tail's.
+template <class Score, class Head, class Tail>
+struct BestCandidates<Score, detail::SplitGroup<Head, Tail>> {
+  void offer(const detail::SplitGroup<Head, Tail>& y) { head.offer(y.head), tail.offer(y.tail); }
+  void store(QualityTable& table, std::size_t t, std::size_t first_target, std::size_t count,
+             const std::vector<double>& prior_metric, const detail::JointActionDecoder& decoder) const {
+    head.store(table, t, first_target, count, prior_metric, decoder);
+    if (count > Head::size)
+      tail.store(table, t, first_target + Head::size, count - Head::size, prior_metric, decoder);
+  }
+  BestCandidates<Score, Head> head;
+  BestCandidates<Score, Tail> tail;
+};
+
 template <class Score>
 void fill_table(const detail::SweepInput& input, QualityTable& table, const std::vector<double>& prior_metric,
                 int threads) {
@@ -99,7 +113,6 @@ void fill_single_robot_table(const detail::SweepInput& input, QualityTable& tabl
     std::vector<detail::SensorFrame> frames;
     detail::JointActionDecoder decoder;
     detail::with_vector_lanes([&](auto lanes) {
-      using L = detail::Lanes<decltype(lanes)::value>;
       for (std::size_t t = begin; t < end; ++t) {
         const int robot = table.members[t];
         const std::vector<Pose>& poses = input.poses[static_cast<std::size_t>(robot)];
@@ -113,14 +126,11 @@ void fill_single_robot_table(const detail::SweepInput& input, QualityTable& tabl
             const Group prior = Group::load(priors.a + offset, priors.b + offset, priors.c + offset, priors.d + offset);
             BestCandidates<Score, Group> best;
             for (std::size_t k = 0; k < poses.size(); ++k) {
-              Group term;
-              for (std::size_t v = 0; v < Group::vectors; ++v) {
-                const std::size_t at = offset + v * detail::lane_count<L>;
-                const detail::Information<L> y =
-                    information(frames[k], detail::load_lanes<L>(input.target_x.data() + at) - poses[k].x,
-                                detail::load_lanes<L>(input.target_y.data() + at) - poses[k].y);
-                term.a[v] = y.a, term.b[v] = y.b, term.c[v] = y.c, term.d[v] = y.d;
-              }
+              const Group term = Group::generate([&](auto lanes, std::size_t at) {
+                using V = decltype(lanes);
+                return information(frames[k], detail::load_lanes<V>(input.target_x.data() + offset + at) - poses[k].x,
+                                   detail::load_lanes<V>(input.target_y.data() + offset + at) - poses[k].y);
+              });
               best.offer(prior.template plus<full_rank>(term));
             }
             best.store(table, t, offset, M - offset, prior_metric, decoder);
