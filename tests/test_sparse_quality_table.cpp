@@ -220,6 +220,48 @@ TEST(SparseQualityTable, FarApartCollinearTargetsKeepTheGridSmall) {
   EXPECT_EQ(greedy(table).value, greedy(build_quality_table(instance)).value);
 }
 
+TEST(SparseQualityTable, AtScaleEveryDenseCellIsItsEntryWhateverTheThreads) {
+  // Many grid cells and blocks of targets (M > 512, built in place order): robots with their own
+  // shorter ranges or fields of view, two that see everywhere, every sensor kind.
+  Instance instance = random_instance({.robots = 1100, .targets = 1300, .sensors = {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing},
+                                       .seed = 41, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  for (std::size_t i = 0; i < instance.robots.size(); i += 7) instance.robots[i].max_range = 4.0 + static_cast<double>(i % 5);
+  for (std::size_t i = 3; i < instance.robots.size(); i += 11) instance.robots[i].fov = 1.0;
+  instance.robots[5].max_range = inf, instance.robots[900].max_range = inf;
+  const QualityTable dense = build_quality_table(instance);
+  const SparseQualityTable sparse = build_sparse_quality_table(instance), parallel = build_sparse_quality_table(instance, {.threads = 3});
+  int entries = 0;
+  for (int j = 0; j < dense.num_targets; ++j) {
+    int e = sparse.entry_begin[static_cast<std::size_t>(j)];
+    for (int i = 0; i < dense.num_teams(); ++i) {
+      if (dense.weight(i, j) == 0.0) continue;
+      ASSERT_TRUE(std::ranges::binary_search(sparse.in_reach(j), i)) << "robot " << i << " target " << j;
+      ASSERT_LT(e, sparse.entry_begin[static_cast<std::size_t>(j) + 1]);
+      ASSERT_EQ(sparse.sensing(e)[0], i) << "target " << j;  // entries of robots in increasing order
+      EXPECT_EQ(sparse.quality[static_cast<std::size_t>(e)], dense.weight(i, j));
+      EXPECT_EQ(sparse.actions(e)[0], dense.actions(i, j)[0]);
+      EXPECT_EQ(sparse.entry_target[static_cast<std::size_t>(e)], j);
+      ++e, ++entries;
+    }
+    EXPECT_EQ(e, sparse.entry_begin[static_cast<std::size_t>(j) + 1]) << "an entry of quality 0 at target " << j;
+  }
+  EXPECT_GT(entries, 4000);
+  EXPECT_EQ(parallel.reach, sparse.reach);
+  EXPECT_EQ(parallel.reach_begin, sparse.reach_begin);
+  EXPECT_EQ(parallel.entry_begin, sparse.entry_begin);
+  EXPECT_EQ(parallel.members, sparse.members);
+  EXPECT_EQ(parallel.best_actions, sparse.best_actions);
+  EXPECT_EQ(parallel.quality, sparse.quality);
+  EXPECT_EQ(teams_of(greedy(sparse)), teams_of(greedy(dense)));
+
+  // Pairs: the same greedy as dense over several blocks of targets.
+  const Instance pairs = random_instance({.robots = 110, .targets = 700, .team_size = 2, .seed = 43,
+                                          .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const SparseQualityTable pair_table = build_sparse_quality_table(pairs);
+  EXPECT_EQ(teams_of(greedy(pair_table)), teams_of(greedy(build_quality_table(pairs))));
+  EXPECT_EQ(build_sparse_quality_table(pairs, {.threads = 2}).quality, pair_table.quality);
+}
+
 TEST(Decomposition, TheTimeLimitBoundsTheWholeCallNotEachComponent) {
   std::mt19937_64 rng(23);
   Instance instance = test::random_test_instance(rng, 8, 4, 2);

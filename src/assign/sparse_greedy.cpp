@@ -47,20 +47,28 @@ Assignment greedy(const SparseQualityTable& table) {
     while (at < table.entry_begin[static_cast<std::size_t>(j) + 1] && !available(order[static_cast<std::size_t>(at)])) ++at;
     return at < table.entry_begin[static_cast<std::size_t>(j) + 1] ? order[static_cast<std::size_t>(at)] : -1;
   };
-  const auto after = [&](int e, int f) { return before(f, e); };
-  std::priority_queue<int, std::vector<int>, decltype(after)> heap(after);
+  // Candidates carry their quality, so that sifting the heap reads no entry of the table.
+  struct Candidate {
+    double quality;
+    int entry;
+  };
+  const auto after = [&](const Candidate& e, const Candidate& f) {
+    return e.quality != f.quality ? e.quality < f.quality : before(f.entry, e.entry);
+  };
+  std::priority_queue<Candidate, std::vector<Candidate>, decltype(after)> heap(after);
+  const auto push = [&](int e) { heap.push({table.quality[static_cast<std::size_t>(e)], e}); };
   for (int j = 0; j < table.num_targets; ++j)
-    if (const int e = next_candidate(j); e >= 0) heap.push(e);
+    if (const int e = next_candidate(j); e >= 0) push(e);
 
   std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
   Fillers fillers(static_cast<std::size_t>(table.num_targets) * static_cast<std::size_t>(n), -1);
   std::vector<int> chosen;
   while (!heap.empty()) {
-    const int e = heap.top();
+    const int e = heap.top().entry;
     heap.pop();
     const int j = table.entry_target[static_cast<std::size_t>(e)];
     if (!available(e)) {
-      if (const int next = next_candidate(j); next >= 0) heap.push(next);
+      if (const int next = next_candidate(j); next >= 0) push(next);
       continue;
     }
     entry_of_target[static_cast<std::size_t>(j)] = e;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
 
 #include "binomial.hpp"
@@ -17,44 +18,62 @@ namespace {
 
 using detail::Information;
 
-/// The targets bucketed on a uniform grid of square cells.
-class TargetGrid {
+/// Points bucketed on a uniform grid of square cells. Their positions are copied in cell order,
+/// so that a query, and a walk over the points in that order, reads memory close together.
+class PointGrid {
  public:
-  TargetGrid(const Instance& instance, double cell) {
-    const std::size_t M = instance.targets.size();
-    if (M == 0) return;
-    min_x_ = max_x_ = instance.targets[0].mean.x(), min_y_ = max_y_ = instance.targets[0].mean.y();
-    for (const Estimate& t : instance.targets) {
-      min_x_ = std::min(min_x_, t.mean.x()), max_x_ = std::max(max_x_, t.mean.x());
-      min_y_ = std::min(min_y_, t.mean.y()), max_y_ = std::max(max_y_, t.mean.y());
+  struct Point {
+    double x, y;
+    int index;
+  };
+
+  /// The points `indices`, point i at position(i) (an Eigen::Vector2d), in cells no smaller than `cell`.
+  template <class Position>
+  PointGrid(std::span<const int> indices, Position&& position, double cell) {
+    const std::size_t count = indices.size();
+    if (count == 0) return;
+    std::vector<Point> points;
+    points.reserve(count);
+    for (const int i : indices) {
+      const Eigen::Vector2d p = position(i);
+      points.push_back({p.x(), p.y(), i});
+    }
+    min_x_ = max_x_ = points[0].x, min_y_ = max_y_ = points[0].y;
+    for (const Point& p : points) {
+      min_x_ = std::min(min_x_, p.x), max_x_ = std::max(max_x_, p.x);
+      min_y_ = std::min(min_y_, p.y), max_y_ = std::max(max_y_, p.y);
     }
     // Cells no smaller than the reach (a query visits at most 3×3 of them) and at most ~2 per
-    // target, nor more than 2M + 1 along a side (far-apart collinear targets: a thin area).
-    const double extent_x = max_x_ - min_x_, extent_y = max_y_ - min_y_, twice_m = 2.0 * static_cast<double>(M);
+    // point, nor more than 2·count + 1 along a side (far-apart collinear points: a thin area).
+    const double extent_x = max_x_ - min_x_, extent_y = max_y_ - min_y_, twice = 2.0 * static_cast<double>(count);
     const double area = std::max(extent_x, 1e-9) * std::max(extent_y, 1e-9);
-    cell_ = std::max({cell, std::sqrt(area / twice_m), extent_x / twice_m, extent_y / twice_m, 1e-9});
+    cell_ = std::max({cell, std::sqrt(area / twice), extent_x / twice, extent_y / twice, 1e-9});
     columns_ = static_cast<int>((max_x_ - min_x_) / cell_) + 1, rows_ = static_cast<int>((max_y_ - min_y_) / cell_) + 1;
     first_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
-    std::vector<int> cell_of(M);
-    for (std::size_t j = 0; j < M; ++j) {
-      cell_of[j] = column(instance.targets[j].mean.x()) + columns_ * row(instance.targets[j].mean.y());
-      ++first_[static_cast<std::size_t>(cell_of[j]) + 1];
+    std::vector<int> cell_of(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      cell_of[k] = column(points[k].x) + columns_ * row(points[k].y);
+      ++first_[static_cast<std::size_t>(cell_of[k]) + 1];
     }
     for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
-    targets_.resize(M);
+    points_.resize(count);
     std::vector<int> next(first_.begin(), first_.end() - 1);
-    for (std::size_t j = 0; j < M; ++j) targets_[static_cast<std::size_t>(next[static_cast<std::size_t>(cell_of[j])]++)] = static_cast<int>(j);
+    for (std::size_t k = 0; k < count; ++k) points_[static_cast<std::size_t>(next[static_cast<std::size_t>(cell_of[k])]++)] = points[k];
   }
 
-  /// Calls visit(target) for every target whose mean may lie in [x0, x1] × [y0, y1].
+  /// Every point, cell after cell (rows of cells, each from left to right).
+  std::span<const Point> points() const { return points_; }
+
+  /// Calls visit(point) for every point that may lie in [x0, x1] × [y0, y1].
   template <class Visit>
   void for_each_in_box(double x0, double x1, double y0, double y1, Visit&& visit) const {
-    if (targets_.empty() || x1 < min_x_ || x0 > max_x_ || y1 < min_y_ || y0 > max_y_) return;
-    for (int r = row(y0); r <= row(y1); ++r)
-      for (int c = column(x0); c <= column(x1); ++c) {
-        const std::size_t cell = static_cast<std::size_t>(c + columns_ * r);
-        for (int k = first_[cell]; k < first_[cell + 1]; ++k) visit(targets_[static_cast<std::size_t>(k)]);
-      }
+    if (points_.empty() || x1 < min_x_ || x0 > max_x_ || y1 < min_y_ || y0 > max_y_) return;
+    const int c0 = column(x0), c1 = column(x1);
+    for (int r = row(y0); r <= row(y1); ++r) {  // a row's cells hold their points contiguously
+      const std::size_t row_first = static_cast<std::size_t>(columns_ * r);
+      for (int k = first_[row_first + static_cast<std::size_t>(c0)]; k < first_[row_first + static_cast<std::size_t>(c1) + 1]; ++k)
+        visit(points_[static_cast<std::size_t>(k)]);
+    }
   }
 
  private:
@@ -62,21 +81,32 @@ class TargetGrid {
   int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - min_y_) / cell_)), 0, rows_ - 1); }
   double min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0, cell_ = 1;
   int columns_ = 0, rows_ = 0;
-  std::vector<int> first_, targets_;  // targets of cell c at targets_[first_[c], first_[c + 1])
+  std::vector<int> first_;     ///< points of cell c at points_[first_[c], first_[c + 1])
+  std::vector<Point> points_;
 };
 
-/// Each robot's sensing region in the form the information terms test it, per action, and a disc
-/// about its start that holds every region (max_range plus the farthest action's displacement).
+/// Each robot's actions as sensors: the poses after them, and their sensing frames, robot after
+/// robot in one array; and a disc about its start that holds every region (max_range plus the
+/// farthest action's displacement). Kept to the frames and a line per robot: a larger array
+/// (above glibc's largest mmap threshold, 32 MiB) would be mapped and page-faulted afresh per table.
 struct RobotRegions {
+  struct Robot {
+    const Pose* poses;         ///< its poses after its actions (the SweepInput's)
+    std::size_t first_action;  ///< its frames at frames[first_action, first_action + action_count)
+    int action_count;
+    SensorKind sensor;
+    bool framed;  ///< whether its terms depend on the frame (detail::needs_frame)
+  };
+
   RobotRegions(const Instance& instance, const std::vector<std::vector<Pose>>& poses) {
-    std::size_t actions = 0;
-    for (const auto& p : poses) actions += p.size();
-    frames.reserve(actions), first_frame.reserve(poses.size()), framed.reserve(poses.size()), reach_radius.reserve(poses.size());
+    std::size_t count = 0;
+    for (const auto& p : poses) count += p.size();
+    frames.reserve(count), robots.reserve(poses.size()), reach_radius.reserve(poses.size());
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const SensingRegion region = sensing_region(instance, static_cast<int>(i));
       const Pose& start = instance.robots[i].pose;
-      framed.push_back(detail::needs_frame(region, instance.sensor_noise));
-      first_frame.push_back(frames.size());
+      robots.push_back({poses[i].data(), frames.size(), static_cast<int>(poses[i].size()), instance.robots[i].sensor,
+                        detail::needs_frame(region, instance.sensor_noise)});
       double farthest = 0.0;  // squared
       for (const Pose& pose : poses[i]) {
         frames.emplace_back(pose.theta, region);
@@ -85,52 +115,83 @@ struct RobotRegions {
       reach_radius.push_back((region.max_range + std::sqrt(farthest)) * (1.0 + 1e-12));
     }
   }
-  const detail::SensorFrame& frame(int robot, int action) const {
-    return frames[first_frame[static_cast<std::size_t>(robot)] + static_cast<std::size_t>(action)];
+  const detail::SensorFrame* frames_of(const Robot& robot) const { return frames.data() + robot.first_action; }
+  /// The largest finite reach radius, 0 when none is finite.
+  double largest_finite_reach() const {
+    double largest = 0.0;
+    for (const double radius : reach_radius)
+      if (std::isfinite(radius)) largest = std::max(largest, radius);
+    return largest;
   }
+
   std::vector<detail::SensorFrame> frames;
-  std::vector<std::size_t> first_frame;
-  std::vector<bool> framed;
+  std::vector<Robot> robots;
   std::vector<double> reach_radius;  ///< inf without a range limit
 };
 
+/// The targets in the cell order of a grid of reach-sized cells: targets close together come
+/// one after the other, and so do the robots that reach them, which then stay in cache.
+std::vector<int> targets_by_place(const Instance& instance, const RobotRegions& regions) {
+  std::vector<int> all(instance.targets.size());
+  std::iota(all.begin(), all.end(), 0);
+  const PointGrid grid(all, [&](int j) { return instance.targets[static_cast<std::size_t>(j)].mean; },
+                       regions.largest_finite_reach());
+  std::vector<int> order;
+  order.reserve(all.size());
+  for (const PointGrid::Point& p : grid.points()) order.push_back(p.index);
+  return order;
+}
+
+/// Reach lists gathered in another order (list t, of target order[t], at robots[first[t],
+/// first[t + 1])), put into target order.
+ReachLists in_target_order(std::size_t targets, std::span<const int> order, std::span<const int> first,
+                           std::span<const int> robots) {
+  ReachLists reach;
+  reach.first.assign(targets + 1, 0);
+  for (std::size_t t = 0; t < order.size(); ++t) reach.first[static_cast<std::size_t>(order[t]) + 1] = first[t + 1] - first[t];
+  for (std::size_t j = 1; j <= targets; ++j) reach.first[j] += reach.first[j - 1];
+  reach.robots.resize(robots.size());
+  for (std::size_t t = 0; t < order.size(); ++t)
+    std::copy(robots.begin() + first[t], robots.begin() + first[t + 1],
+              reach.robots.begin() + reach.first[static_cast<std::size_t>(order[t])]);
+  return reach;
+}
+
 /// R_j as in `reach_lists`. A robot is in reach when the test the information terms use
 /// (`inside_region`) holds for one of its actions; the grid and the disc only skip the rest.
-ReachLists reach_from_regions(const Instance& instance, const std::vector<std::vector<Pose>>& poses,
-                              const RobotRegions& regions) {
-  const std::size_t N = instance.robots.size(), M = instance.targets.size();
-  double cell = 0.0;
-  for (const double radius : regions.reach_radius)
-    if (std::isfinite(radius)) cell = std::max(cell, radius);
-  const TargetGrid grid(instance, cell);
-  std::vector<std::pair<int, int>> pairs;  // (target, robot), robots increasing
-  pairs.reserve(8 * std::max(N, M));
-  for (std::size_t i = 0; i < N; ++i) {
-    const Pose& start = instance.robots[i].pose;
-    const double radius = regions.reach_radius[i];
-    const auto test = [&](int j) {
-      const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
-      if (!((mean.x() - start.x) * (mean.x() - start.x) + (mean.y() - start.y) * (mean.y() - start.y) <= radius * radius)) return;
-      for (std::size_t k = 0; k < poses[i].size(); ++k)
-        if (detail::inside_region(regions.frame(static_cast<int>(i), static_cast<int>(k)), mean.x() - poses[i][k].x,
-                                  mean.y() - poses[i][k].y)) {
-          pairs.emplace_back(j, static_cast<int>(i));
+/// Targets go in place order (targets_by_place), each querying a grid of the robots' starts.
+ReachLists reach_from_regions(const Instance& instance, const RobotRegions& regions) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  const double radius = regions.largest_finite_reach();  // holds every finite reach disc
+  std::vector<int> bounded, unbounded;
+  for (int i = 0; i < N; ++i) (std::isfinite(regions.reach_radius[static_cast<std::size_t>(i)]) ? bounded : unbounded).push_back(i);
+  const PointGrid grid(bounded, [&](int i) {
+    const Pose& start = instance.robots[static_cast<std::size_t>(i)].pose;
+    return Eigen::Vector2d(start.x, start.y);
+  }, radius);
+  const std::vector<int> order = targets_by_place(instance, regions);
+  std::vector<int> robots, first{0};  // the lists in place order
+  robots.reserve(8 * static_cast<std::size_t>(std::max(N, M)));
+  for (const int j : order) {
+    const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
+    const auto test = [&](int i) {
+      const RobotRegions::Robot& robot = regions.robots[static_cast<std::size_t>(i)];
+      const detail::SensorFrame* frames = regions.frames_of(robot);
+      for (int k = 0; k < robot.action_count; ++k)
+        if (detail::inside_region(frames[k], mean.x() - robot.poses[k].x, mean.y() - robot.poses[k].y)) {
+          robots.push_back(i);
           return;
         }
     };
-    if (std::isfinite(radius))
-      grid.for_each_in_box(start.x - radius, start.x + radius, start.y - radius, start.y + radius, test);
-    else
-      for (std::size_t j = 0; j < M; ++j) test(static_cast<int>(j));
+    const std::size_t from = robots.size();
+    grid.for_each_in_box(mean.x() - radius, mean.x() + radius, mean.y() - radius, mean.y() + radius, [&](const PointGrid::Point& start) {
+      if ((mean.x() - start.x) * (mean.x() - start.x) + (mean.y() - start.y) * (mean.y() - start.y) <= radius * radius) test(start.index);
+    });
+    for (const int i : unbounded) test(i);
+    std::sort(robots.begin() + static_cast<std::ptrdiff_t>(from), robots.end());
+    first.push_back(static_cast<int>(robots.size()));
   }
-  ReachLists reach;
-  reach.first.assign(M + 1, 0);
-  for (const auto& [j, i] : pairs) ++reach.first[static_cast<std::size_t>(j) + 1];
-  for (std::size_t j = 1; j <= M; ++j) reach.first[j] += reach.first[j - 1];
-  reach.robots.resize(pairs.size());
-  std::vector<int> next(reach.first.begin(), reach.first.end() - 1);
-  for (const auto& [j, i] : pairs) reach.robots[static_cast<std::size_t>(next[static_cast<std::size_t>(j)]++)] = i;
-  return reach;
+  return in_target_order(static_cast<std::size_t>(M), order, first, robots);
 }
 
 /// The entries of a block of consecutive targets, built by one worker, and its scratch space.
@@ -152,19 +213,18 @@ void score_target(const detail::SweepInput& input, const RobotRegions& regions, 
   const Estimate& target = instance.targets[static_cast<std::size_t>(j)];
   const std::size_t R = reach.size(), before = out.quality.size();
   std::size_t stride = 0;
-  for (const int robot : reach) stride = std::max(stride, input.poses[static_cast<std::size_t>(robot)].size());
+  const auto robot_of = [&](std::size_t m) -> const RobotRegions::Robot& { return regions.robots[static_cast<std::size_t>(reach[m])]; };
+  for (std::size_t m = 0; m < R; ++m) stride = std::max(stride, static_cast<std::size_t>(robot_of(m).action_count));
   out.terms.resize(R * stride);
-  const auto actions_of = [&](std::size_t m) { return static_cast<int>(input.poses[static_cast<std::size_t>(reach[m])].size()); };
+  const auto actions_of = [&](std::size_t m) { return robot_of(m).action_count; };
   for (std::size_t m = 0; m < R; ++m) {
-    const int robot = reach[m];
-    const SensorKind sensor = instance.robots[static_cast<std::size_t>(robot)].sensor;
-    const auto& poses = input.poses[static_cast<std::size_t>(robot)];
-    for (std::size_t k = 0; k < poses.size(); ++k) {
-      const double dx = target.mean.x() - poses[k].x, dy = target.mean.y() - poses[k].y;
-      out.terms[m * stride + k] =
-          regions.framed[static_cast<std::size_t>(robot)]
-              ? detail::information_form(sensor, instance.sensor_noise, regions.frame(robot, static_cast<int>(k)), dx, dy)
-              : detail::information_form(sensor, instance.sensor_noise, dx, dy);
+    const RobotRegions::Robot& robot = robot_of(m);
+    const detail::SensorFrame* frames = regions.frames_of(robot);
+    for (int k = 0; k < robot.action_count; ++k) {
+      const double dx = target.mean.x() - robot.poses[k].x, dy = target.mean.y() - robot.poses[k].y;
+      out.terms[m * stride + static_cast<std::size_t>(k)] =
+          robot.framed ? detail::information_form(robot.sensor, instance.sensor_noise, frames[k], dx, dy)
+                       : detail::information_form(robot.sensor, instance.sensor_noise, dx, dy);
     }
   }
   const auto term = [&](std::size_t l, int action) -> const Information<>& { return out.terms[out.subset[l] * stride + static_cast<std::size_t>(action)]; };
@@ -217,7 +277,7 @@ void score_target(const detail::SweepInput& input, const RobotRegions& regions, 
 
 ReachLists reach_lists(const Instance& instance) {
   const detail::SweepInput input(instance);
-  return reach_from_regions(instance, input.poses, RobotRegions(instance, input.poses));
+  return reach_from_regions(instance, RobotRegions(instance, input.poses));
 }
 
 double sparse_entry_count(const ReachLists& reach, int team_size) {
@@ -238,7 +298,7 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Qu
   validate(instance);
   const detail::SweepInput input(instance);
   const RobotRegions regions(instance, input.poses);
-  return build_from(instance, input, regions, reach_from_regions(instance, input.poses, regions), options);
+  return build_from(instance, input, regions, reach_from_regions(instance, regions), options);
 }
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
@@ -263,12 +323,18 @@ SparseQualityTable build_from(const Instance& instance, const detail::SweepInput
                         "the sparse quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
                             " and " + std::to_string(M) + " targets needs " +
                             format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
-  constexpr int block = 512;  // targets per worker's block: its entries are appended in block order
-  std::vector<BlockEntries> blocks(static_cast<std::size_t>((M + block - 1) / block));
+  // Targets go in place order, so that the robots a block reads stay in cache; each worker's
+  // block of them gets its entries, which are then copied to their targets' places.
+  const std::vector<int> order = targets_by_place(instance, regions);
+  constexpr std::size_t block = 512;  // targets per worker's block
+  std::vector<BlockEntries> blocks((order.size() + block - 1) / block);
+  const auto block_targets = [&](std::size_t b) {
+    return std::span<const int>(order).subspan(b * block, std::min(block, order.size() - b * block));
+  };
   detail::parallel_for(blocks.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     detail::with_score(instance.metric, [&](auto score) {
       for (std::size_t b = begin; b < end; ++b)
-        for (int j = static_cast<int>(b) * block; j < std::min(M, static_cast<int>(b + 1) * block); ++j) {
+        for (const int j : block_targets(b)) {
           const std::span<const int> robots(reach.robots.data() + reach.first[static_cast<std::size_t>(j)],
                                             static_cast<std::size_t>(reach.first[static_cast<std::size_t>(j) + 1] - reach.first[static_cast<std::size_t>(j)]));
           if (input.full_rank)
@@ -282,15 +348,27 @@ SparseQualityTable build_from(const Instance& instance, const detail::SweepInput
   SparseQualityTable table;
   table.team_size = n, table.num_robots = N, table.num_targets = M;
   table.reach_begin = reach.first, table.reach = reach.robots;
-  table.entry_begin.push_back(0);
-  int j = 0;
-  for (BlockEntries& e : blocks) {
-    table.members.insert(table.members.end(), e.members.begin(), e.members.end());
-    table.best_actions.insert(table.best_actions.end(), e.actions.begin(), e.actions.end());
-    table.quality.insert(table.quality.end(), e.quality.begin(), e.quality.end());
-    for (const int count : e.count) {
-      table.entry_target.insert(table.entry_target.end(), static_cast<std::size_t>(count), j++);
-      table.entry_begin.push_back(static_cast<int>(table.entry_target.size()));
+  table.entry_begin.assign(static_cast<std::size_t>(M) + 1, 0);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (std::size_t t = 0; t < block_targets(b).size(); ++t)
+      table.entry_begin[static_cast<std::size_t>(block_targets(b)[t]) + 1] = blocks[b].count[t];
+  for (std::size_t j = 1; j < table.entry_begin.size(); ++j) table.entry_begin[j] += table.entry_begin[j - 1];
+  const std::size_t entry_count = static_cast<std::size_t>(table.entry_begin.back()), width = static_cast<std::size_t>(n);
+  table.entry_target.resize(entry_count), table.quality.resize(entry_count);
+  table.members.resize(entry_count * width), table.best_actions.resize(entry_count * width);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    BlockEntries& e = blocks[b];
+    std::size_t from = 0;  // the block's first entry of target t
+    for (std::size_t t = 0; t < block_targets(b).size(); ++t) {
+      const int j = block_targets(b)[t];
+      const std::size_t to = static_cast<std::size_t>(table.entry_begin[static_cast<std::size_t>(j)]), count = static_cast<std::size_t>(e.count[t]);
+      std::fill_n(table.entry_target.begin() + static_cast<std::ptrdiff_t>(to), count, j);
+      std::copy_n(e.quality.begin() + static_cast<std::ptrdiff_t>(from), count, table.quality.begin() + static_cast<std::ptrdiff_t>(to));
+      std::copy_n(e.members.begin() + static_cast<std::ptrdiff_t>(from * width), count * width,
+                  table.members.begin() + static_cast<std::ptrdiff_t>(to * width));
+      std::copy_n(e.actions.begin() + static_cast<std::ptrdiff_t>(from * width), count * width,
+                  table.best_actions.begin() + static_cast<std::ptrdiff_t>(to * width));
+      from += count;
     }
     e = {};
   }
