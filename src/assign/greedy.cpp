@@ -1,6 +1,5 @@
 #include "mrtt/assign/greedy.hpp"
 
-#include <algorithm>
 
 #include "assign/greedy_teams.hpp"
 
@@ -35,11 +34,16 @@ std::vector<int> greedy_teams(int num_robots, int num_targets, int team_size, st
   const auto weight = [&](int t, int j) {
     return weight_table[static_cast<std::size_t>(t) * static_cast<std::size_t>(M) + static_cast<std::size_t>(j)];
   };
-  std::vector<bool> robot_used(static_cast<std::size_t>(num_robots), false);
-  const auto available = [&](int t) {
-    const auto team = team_of(t);
-    return std::none_of(team.begin(), team.end(), [&](int r) { return robot_used[static_cast<std::size_t>(r)]; });
-  };
+  // Whether each team's robots are all free, cleared through each robot's list of teams when the
+  // robot is taken: a rescan then reads one byte per team instead of testing every member.
+  std::vector<int> first_team(static_cast<std::size_t>(num_robots) + 1, 0), teams_of_robot(members.size());
+  for (int r : members) ++first_team[static_cast<std::size_t>(r) + 1];
+  for (std::size_t r = 0; r < static_cast<std::size_t>(num_robots); ++r) first_team[r + 1] += first_team[r];
+  std::vector<int> filled(first_team.begin(), first_team.end() - 1);
+  for (int t = 0; t < K; ++t)
+    for (int r : team_of(t)) teams_of_robot[static_cast<std::size_t>(filled[static_cast<std::size_t>(r)]++)] = t;
+  std::vector<char> team_free(static_cast<std::size_t>(K), 1);
+  const auto available = [&](int t) { return team_free[static_cast<std::size_t>(t)] != 0; };
 
   // Each target caches its best available team; only targets whose cached team loses a robot
   // are rescanned. One pass over the table, then O(K) per rescan.
@@ -66,7 +70,9 @@ std::vector<int> greedy_teams(int num_robots, int num_targets, int team_size, st
     if (chosen < 0) break;
     const int team = best[static_cast<std::size_t>(chosen)].team;
     team_of_target[static_cast<std::size_t>(chosen)] = team;
-    for (int r : team_of(team)) robot_used[static_cast<std::size_t>(r)] = true;
+    for (int r : team_of(team))
+      for (int k = first_team[static_cast<std::size_t>(r)]; k < first_team[static_cast<std::size_t>(r) + 1]; ++k)
+        team_free[static_cast<std::size_t>(teams_of_robot[static_cast<std::size_t>(k)])] = 0;
     for (int j = 0; j < M; ++j)
       if (team_of_target[static_cast<std::size_t>(j)] < 0 && best[static_cast<std::size_t>(j)].team >= 0 &&
           !available(best[static_cast<std::size_t>(j)].team))
