@@ -19,7 +19,9 @@ namespace {
 using detail::Information;
 
 /// Points bucketed on a uniform grid of square cells. Their positions are copied in cell order,
-/// so that a query, and a walk over the points in that order, reads memory close together.
+/// so that a query, and a walk over the points in that order, reads memory close together. Cells
+/// go in strips a few columns wide, each strip row by row: what the points near one cell reach
+/// is then near the next one too, however wide the grid.
 class PointGrid {
  public:
   struct Point {
@@ -27,6 +29,7 @@ class PointGrid {
     int index;
   };
 
+  PointGrid() = default;
   /// The points `indices`, point i at position(i) (an Eigen::Vector2d), in cells no smaller than `cell`.
   template <class Position>
   PointGrid(std::span<const int> indices, Position&& position, double cell) {
@@ -49,10 +52,11 @@ class PointGrid {
     const double area = std::max(extent_x, 1e-9) * std::max(extent_y, 1e-9);
     cell_ = std::max({cell, std::sqrt(area / twice), extent_x / twice, extent_y / twice, 1e-9});
     columns_ = static_cast<int>((max_x_ - min_x_) / cell_) + 1, rows_ = static_cast<int>((max_y_ - min_y_) / cell_) + 1;
-    first_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
+    const int strips = (columns_ + strip_width - 1) / strip_width;
+    first_.assign(static_cast<std::size_t>(strips) * strip_width * static_cast<std::size_t>(rows_) + 1, 0);
     std::vector<int> cell_of(count);
     for (std::size_t k = 0; k < count; ++k) {
-      cell_of[k] = column(points[k].x) + columns_ * row(points[k].y);
+      cell_of[k] = cell_index(column(points[k].x), row(points[k].y));
       ++first_[static_cast<std::size_t>(cell_of[k]) + 1];
     }
     for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
@@ -61,22 +65,23 @@ class PointGrid {
     for (std::size_t k = 0; k < count; ++k) points_[static_cast<std::size_t>(next[static_cast<std::size_t>(cell_of[k])]++)] = points[k];
   }
 
-  /// Every point, cell after cell (rows of cells, each from left to right).
+  /// Every point, cell after cell.
   std::span<const Point> points() const { return points_; }
 
   /// Calls visit(point) for every point that may lie in [x0, x1] × [y0, y1].
   template <class Visit>
   void for_each_in_box(double x0, double x1, double y0, double y1, Visit&& visit) const {
     if (points_.empty() || x1 < min_x_ || x0 > max_x_ || y1 < min_y_ || y0 > max_y_) return;
-    const int c0 = column(x0), c1 = column(x1);
-    for (int r = row(y0); r <= row(y1); ++r) {  // a row's cells hold their points contiguously
-      const std::size_t row_first = static_cast<std::size_t>(columns_ * r);
-      for (int k = first_[row_first + static_cast<std::size_t>(c0)]; k < first_[row_first + static_cast<std::size_t>(c1) + 1]; ++k)
-        visit(points_[static_cast<std::size_t>(k)]);
-    }
+    for (int r = row(y0); r <= row(y1); ++r)
+      for (int c = column(x0); c <= column(x1); ++c) {
+        const std::size_t cell = static_cast<std::size_t>(cell_index(c, r));
+        for (int k = first_[cell]; k < first_[cell + 1]; ++k) visit(points_[static_cast<std::size_t>(k)]);
+      }
   }
 
  private:
+  static constexpr int strip_width = 8;  ///< columns per strip
+  int cell_index(int c, int r) const { return (c / strip_width * rows_ + r) * strip_width + c % strip_width; }
   int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - min_x_) / cell_)), 0, columns_ - 1); }
   int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - min_y_) / cell_)), 0, rows_ - 1); }
   double min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0, cell_ = 1;
@@ -85,75 +90,105 @@ class PointGrid {
   std::vector<Point> points_;
 };
 
-/// Each robot's actions as sensors: the poses after them, and their sensing frames, robot after
-/// robot in one array; and a disc about its start that holds every region (max_range plus the
-/// farthest action's displacement). Kept to the frames and a line per robot: a larger array
-/// (above glibc's largest mmap threshold, 32 MiB) would be mapped and page-faulted afresh per table.
+/// Each robot's actions as sensors, and a disc about its start that holds every region (max_range
+/// plus the farthest action's displacement). The sensors are stored in the place order of the
+/// robots' starts (cell after cell of `starts`), 32 bytes each: the robots near one target are
+/// then close together in memory, and the array stays below glibc's largest mmap threshold
+/// (32 MiB) up to 10⁵ robots of 9 actions, where a larger one is mapped and faulted in afresh.
 struct RobotRegions {
   struct Robot {
-    const Pose* poses;         ///< its poses after its actions (the SweepInput's)
-    std::size_t first_action;  ///< its frames at frames[first_action, first_action + action_count)
+    std::size_t first_action;  ///< its sensors at actions[first_action, first_action + action_count)
     int action_count;
     SensorKind sensor;
-    bool framed;  ///< whether its terms depend on the frame (detail::needs_frame)
+    bool framed;                ///< whether its terms depend on the frame (detail::needs_frame)
+    detail::SensorFrame frame;  ///< its sensing region's; the heading is each action's
+  };
+  struct ActionSensor {
+    double x, y;  ///< the pose after the action
+    double cos_heading, sin_heading;
   };
 
   RobotRegions(const Instance& instance, const std::vector<std::vector<Pose>>& poses) {
-    std::size_t count = 0;
-    for (const auto& p : poses) count += p.size();
-    frames.reserve(count), robots.reserve(poses.size()), reach_radius.reserve(poses.size());
-    for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::size_t N = poses.size();
+    reach_radius.reserve(N);
+    std::vector<int> bounded;
+    for (std::size_t i = 0; i < N; ++i) {
       const SensingRegion region = sensing_region(instance, static_cast<int>(i));
       const Pose& start = instance.robots[i].pose;
-      robots.push_back({poses[i].data(), frames.size(), static_cast<int>(poses[i].size()), instance.robots[i].sensor,
-                        detail::needs_frame(region, instance.sensor_noise)});
       double farthest = 0.0;  // squared
-      for (const Pose& pose : poses[i]) {
-        frames.emplace_back(pose.theta, region);
+      for (const Pose& pose : poses[i])
         farthest = std::max(farthest, (pose.x - start.x) * (pose.x - start.x) + (pose.y - start.y) * (pose.y - start.y));
-      }
       reach_radius.push_back((region.max_range + std::sqrt(farthest)) * (1.0 + 1e-12));
+      if (std::isfinite(reach_radius.back()))
+        largest_reach = std::max(largest_reach, reach_radius.back()), bounded.push_back(static_cast<int>(i));
+      else
+        unbounded.push_back(static_cast<int>(i));
+    }
+    starts = PointGrid(bounded, [&](int i) {
+      const Pose& start = instance.robots[static_cast<std::size_t>(i)].pose;
+      return Eigen::Vector2d(start.x, start.y);
+    }, largest_reach);
+    // Each robot's sensors go to its place; the robots are read in index order, as `poses` lies.
+    std::vector<std::size_t> first(N + 1, 0);  // by place
+    std::vector<int> place(N);
+    int rank = 0;
+    for (const PointGrid::Point& start : starts.points()) place[static_cast<std::size_t>(start.index)] = rank++;
+    for (const int i : unbounded) place[static_cast<std::size_t>(i)] = rank++;
+    for (std::size_t i = 0; i < N; ++i) first[static_cast<std::size_t>(place[i]) + 1] = poses[i].size();
+    for (std::size_t k = 1; k <= N; ++k) first[k] += first[k - 1];
+    actions.resize(first[N]);
+    robots.reserve(N);
+    for (std::size_t i = 0; i < N; ++i) {
+      const SensingRegion region = sensing_region(instance, static_cast<int>(i));
+      const std::size_t at = first[static_cast<std::size_t>(place[i])];
+      robots.push_back({at, static_cast<int>(poses[i].size()), instance.robots[i].sensor,
+                        detail::needs_frame(region, instance.sensor_noise), detail::SensorFrame(0.0, region)});
+      for (std::size_t k = 0; k < poses[i].size(); ++k) {
+        const detail::SensorFrame frame(poses[i][k].theta, region);
+        actions[at + k] = {poses[i][k].x, poses[i][k].y, frame.cos_heading, frame.sin_heading};
+      }
     }
   }
-  const detail::SensorFrame* frames_of(const Robot& robot) const { return frames.data() + robot.first_action; }
-  /// The largest finite reach radius, 0 when none is finite.
-  double largest_finite_reach() const {
-    double largest = 0.0;
-    for (const double radius : reach_radius)
-      if (std::isfinite(radius)) largest = std::max(largest, radius);
-    return largest;
+
+  std::span<const ActionSensor> sensors(const Robot& robot) const {
+    return {actions.data() + robot.first_action, static_cast<std::size_t>(robot.action_count)};
+  }
+  /// The sensing frame of `robot` after the action of `sensor`.
+  static detail::SensorFrame frame(const Robot& robot, const ActionSensor& sensor) {
+    detail::SensorFrame frame = robot.frame;
+    frame.cos_heading = sensor.cos_heading, frame.sin_heading = sensor.sin_heading;
+    return frame;
   }
 
-  std::vector<detail::SensorFrame> frames;
-  std::vector<Robot> robots;
-  std::vector<double> reach_radius;  ///< inf without a range limit
+  std::vector<Robot> robots;           ///< by robot index
+  std::vector<ActionSensor> actions;   ///< robot after robot, in place order
+  std::vector<double> reach_radius;    ///< inf without a range limit
+  double largest_reach = 0.0;          ///< of the finite radii, 0 when none is
+  PointGrid starts;                    ///< robots with a finite radius
+  std::vector<int> unbounded;          ///< the others, increasing
 };
 
-/// The targets in the cell order of a grid of reach-sized cells: targets close together come
-/// one after the other, and so do the robots that reach them, which then stay in cache.
-std::vector<int> targets_by_place(const Instance& instance, const RobotRegions& regions) {
+/// The targets' means in the cell order of a grid of reach-sized cells: targets close together
+/// come one after the other, and so do the robots that reach them, which then stay in cache.
+std::vector<PointGrid::Point> targets_by_place(const Instance& instance, const RobotRegions& regions) {
   std::vector<int> all(instance.targets.size());
   std::iota(all.begin(), all.end(), 0);
-  const PointGrid grid(all, [&](int j) { return instance.targets[static_cast<std::size_t>(j)].mean; },
-                       regions.largest_finite_reach());
-  std::vector<int> order;
-  order.reserve(all.size());
-  for (const PointGrid::Point& p : grid.points()) order.push_back(p.index);
-  return order;
+  const PointGrid grid(all, [&](int j) { return instance.targets[static_cast<std::size_t>(j)].mean; }, regions.largest_reach);
+  return {grid.points().begin(), grid.points().end()};
 }
 
-/// Reach lists gathered in another order (list t, of target order[t], at robots[first[t],
+/// Reach lists gathered in place order (list t, of target order[t], at robots[first[t],
 /// first[t + 1])), put into target order.
-ReachLists in_target_order(std::size_t targets, std::span<const int> order, std::span<const int> first,
+ReachLists in_target_order(std::size_t targets, std::span<const PointGrid::Point> order, std::span<const int> first,
                            std::span<const int> robots) {
   ReachLists reach;
   reach.first.assign(targets + 1, 0);
-  for (std::size_t t = 0; t < order.size(); ++t) reach.first[static_cast<std::size_t>(order[t]) + 1] = first[t + 1] - first[t];
+  for (std::size_t t = 0; t < order.size(); ++t) reach.first[static_cast<std::size_t>(order[t].index) + 1] = first[t + 1] - first[t];
   for (std::size_t j = 1; j <= targets; ++j) reach.first[j] += reach.first[j - 1];
   reach.robots.resize(robots.size());
   for (std::size_t t = 0; t < order.size(); ++t)
     std::copy(robots.begin() + first[t], robots.begin() + first[t + 1],
-              reach.robots.begin() + reach.first[static_cast<std::size_t>(order[t])]);
+              reach.robots.begin() + reach.first[static_cast<std::size_t>(order[t].index)]);
   return reach;
 }
 
@@ -161,37 +196,29 @@ ReachLists in_target_order(std::size_t targets, std::span<const int> order, std:
 /// (`inside_region`) holds for one of its actions; the grid and the disc only skip the rest.
 /// Targets go in place order (targets_by_place), each querying a grid of the robots' starts.
 ReachLists reach_from_regions(const Instance& instance, const RobotRegions& regions) {
-  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
-  const double radius = regions.largest_finite_reach();  // holds every finite reach disc
-  std::vector<int> bounded, unbounded;
-  for (int i = 0; i < N; ++i) (std::isfinite(regions.reach_radius[static_cast<std::size_t>(i)]) ? bounded : unbounded).push_back(i);
-  const PointGrid grid(bounded, [&](int i) {
-    const Pose& start = instance.robots[static_cast<std::size_t>(i)].pose;
-    return Eigen::Vector2d(start.x, start.y);
-  }, radius);
-  const std::vector<int> order = targets_by_place(instance, regions);
+  const std::size_t N = instance.robots.size(), M = instance.targets.size();
+  const double radius = regions.largest_reach;  // holds every finite reach disc
+  const std::vector<PointGrid::Point> order = targets_by_place(instance, regions);
   std::vector<int> robots, first{0};  // the lists in place order
-  robots.reserve(8 * static_cast<std::size_t>(std::max(N, M)));
-  for (const int j : order) {
-    const Eigen::Vector2d& mean = instance.targets[static_cast<std::size_t>(j)].mean;
+  robots.reserve(8 * std::max(N, M));
+  for (const PointGrid::Point& target : order) {
     const auto test = [&](int i) {
       const RobotRegions::Robot& robot = regions.robots[static_cast<std::size_t>(i)];
-      const detail::SensorFrame* frames = regions.frames_of(robot);
-      for (int k = 0; k < robot.action_count; ++k)
-        if (detail::inside_region(frames[k], mean.x() - robot.poses[k].x, mean.y() - robot.poses[k].y)) {
+      for (const RobotRegions::ActionSensor& sensor : regions.sensors(robot))
+        if (detail::inside_region(RobotRegions::frame(robot, sensor), target.x - sensor.x, target.y - sensor.y)) {
           robots.push_back(i);
           return;
         }
     };
     const std::size_t from = robots.size();
-    grid.for_each_in_box(mean.x() - radius, mean.x() + radius, mean.y() - radius, mean.y() + radius, [&](const PointGrid::Point& start) {
-      if ((mean.x() - start.x) * (mean.x() - start.x) + (mean.y() - start.y) * (mean.y() - start.y) <= radius * radius) test(start.index);
+    regions.starts.for_each_in_box(target.x - radius, target.x + radius, target.y - radius, target.y + radius, [&](const PointGrid::Point& start) {
+      if ((target.x - start.x) * (target.x - start.x) + (target.y - start.y) * (target.y - start.y) <= radius * radius) test(start.index);
     });
-    for (const int i : unbounded) test(i);
+    for (const int i : regions.unbounded) test(i);
     std::sort(robots.begin() + static_cast<std::ptrdiff_t>(from), robots.end());
     first.push_back(static_cast<int>(robots.size()));
   }
-  return in_target_order(static_cast<std::size_t>(M), order, first, robots);
+  return in_target_order(M, order, first, robots);
 }
 
 /// The entries of a block of consecutive targets, built by one worker, and its scratch space.
@@ -207,10 +234,9 @@ struct BlockEntries {
 /// kernel's arithmetic: partial sums prior + terms in robot order, candidates compared by cross
 /// multiplication, strictly, in lexicographic joint-action order.
 template <class Score, bool full_rank>
-void score_target(const detail::SweepInput& input, const RobotRegions& regions, std::span<const int> reach, int j, int n,
-                  BlockEntries& out) {
+void score_target(const detail::SweepInput& input, const RobotRegions& regions, std::span<const int> reach,
+                  const PointGrid::Point& target, int n, BlockEntries& out) {
   const Instance& instance = input.instance;
-  const Estimate& target = instance.targets[static_cast<std::size_t>(j)];
   const std::size_t R = reach.size(), before = out.quality.size();
   std::size_t stride = 0;
   const auto robot_of = [&](std::size_t m) -> const RobotRegions::Robot& { return regions.robots[static_cast<std::size_t>(reach[m])]; };
@@ -219,16 +245,16 @@ void score_target(const detail::SweepInput& input, const RobotRegions& regions, 
   const auto actions_of = [&](std::size_t m) { return robot_of(m).action_count; };
   for (std::size_t m = 0; m < R; ++m) {
     const RobotRegions::Robot& robot = robot_of(m);
-    const detail::SensorFrame* frames = regions.frames_of(robot);
-    for (int k = 0; k < robot.action_count; ++k) {
-      const double dx = target.mean.x() - robot.poses[k].x, dy = target.mean.y() - robot.poses[k].y;
-      out.terms[m * stride + static_cast<std::size_t>(k)] =
-          robot.framed ? detail::information_form(robot.sensor, instance.sensor_noise, frames[k], dx, dy)
+    const std::span<const RobotRegions::ActionSensor> sensors = regions.sensors(robot);
+    for (std::size_t k = 0; k < sensors.size(); ++k) {
+      const double dx = target.x - sensors[k].x, dy = target.y - sensors[k].y;
+      out.terms[m * stride + k] =
+          robot.framed ? detail::information_form(robot.sensor, instance.sensor_noise, RobotRegions::frame(robot, sensors[k]), dx, dy)
                        : detail::information_form(robot.sensor, instance.sensor_noise, dx, dy);
     }
   }
   const auto term = [&](std::size_t l, int action) -> const Information<>& { return out.terms[out.subset[l] * stride + static_cast<std::size_t>(action)]; };
-  const Information<>& prior = input.priors[static_cast<std::size_t>(j)];
+  const Information<>& prior = input.priors[static_cast<std::size_t>(target.index)];
   const double prior_metric = Score::posterior_metric(detail::score_of<Score>(prior));
   for (std::size_t k = 1; k <= std::min<std::size_t>(static_cast<std::size_t>(n), R); ++k) {
     out.subset.resize(k);
@@ -325,22 +351,22 @@ SparseQualityTable build_from(const Instance& instance, const detail::SweepInput
                             format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
   // Targets go in place order, so that the robots a block reads stay in cache; each worker's
   // block of them gets its entries, which are then copied to their targets' places.
-  const std::vector<int> order = targets_by_place(instance, regions);
+  const std::vector<PointGrid::Point> order = targets_by_place(instance, regions);
   constexpr std::size_t block = 512;  // targets per worker's block
   std::vector<BlockEntries> blocks((order.size() + block - 1) / block);
   const auto block_targets = [&](std::size_t b) {
-    return std::span<const int>(order).subspan(b * block, std::min(block, order.size() - b * block));
+    return std::span<const PointGrid::Point>(order).subspan(b * block, std::min(block, order.size() - b * block));
   };
   detail::parallel_for(blocks.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     detail::with_score(instance.metric, [&](auto score) {
       for (std::size_t b = begin; b < end; ++b)
-        for (const int j : block_targets(b)) {
-          const std::span<const int> robots(reach.robots.data() + reach.first[static_cast<std::size_t>(j)],
-                                            static_cast<std::size_t>(reach.first[static_cast<std::size_t>(j) + 1] - reach.first[static_cast<std::size_t>(j)]));
+        for (const PointGrid::Point& target : block_targets(b)) {
+          const std::size_t j = static_cast<std::size_t>(target.index);
+          const std::span<const int> robots(reach.robots.data() + reach.first[j], static_cast<std::size_t>(reach.first[j + 1] - reach.first[j]));
           if (input.full_rank)
-            score_target<decltype(score), true>(input, regions, robots, j, n, blocks[b]);
+            score_target<decltype(score), true>(input, regions, robots, target, n, blocks[b]);
           else
-            score_target<decltype(score), false>(input, regions, robots, j, n, blocks[b]);
+            score_target<decltype(score), false>(input, regions, robots, target, n, blocks[b]);
         }
     });
   });
@@ -351,7 +377,7 @@ SparseQualityTable build_from(const Instance& instance, const detail::SweepInput
   table.entry_begin.assign(static_cast<std::size_t>(M) + 1, 0);
   for (std::size_t b = 0; b < blocks.size(); ++b)
     for (std::size_t t = 0; t < block_targets(b).size(); ++t)
-      table.entry_begin[static_cast<std::size_t>(block_targets(b)[t]) + 1] = blocks[b].count[t];
+      table.entry_begin[static_cast<std::size_t>(block_targets(b)[t].index) + 1] = blocks[b].count[t];
   for (std::size_t j = 1; j < table.entry_begin.size(); ++j) table.entry_begin[j] += table.entry_begin[j - 1];
   const std::size_t entry_count = static_cast<std::size_t>(table.entry_begin.back()), width = static_cast<std::size_t>(n);
   table.entry_target.resize(entry_count), table.quality.resize(entry_count);
@@ -360,7 +386,7 @@ SparseQualityTable build_from(const Instance& instance, const detail::SweepInput
     BlockEntries& e = blocks[b];
     std::size_t from = 0;  // the block's first entry of target t
     for (std::size_t t = 0; t < block_targets(b).size(); ++t) {
-      const int j = block_targets(b)[t];
+      const int j = block_targets(b)[t].index;
       const std::size_t to = static_cast<std::size_t>(table.entry_begin[static_cast<std::size_t>(j)]), count = static_cast<std::size_t>(e.count[t]);
       std::fill_n(table.entry_target.begin() + static_cast<std::ptrdiff_t>(to), count, j);
       std::copy_n(e.quality.begin() + static_cast<std::ptrdiff_t>(from), count, table.quality.begin() + static_cast<std::ptrdiff_t>(to));
