@@ -11,9 +11,9 @@ namespace mrtt {
 // The dense greedy's rounds on the entries. A target's candidates are its entries by quality,
 // each still available while its sensing members are free and enough free robots outside its
 // reach remain to fill it; that only ever stops holding, so each target's cursor only moves on.
-// A heap holds one candidate per uncovered target, checked when it comes out (a stale one goes
-// back with the target's next available entry): O(E log E + E + N) for E entries, against the
-// dense greedy's O(C(N, n)·M) first pass.
+// One candidate per uncovered target waits, in greedy order, and is checked when it comes out (a
+// stale one goes back with the target's next available entry): O(E log E + E + N) for E entries,
+// against the dense greedy's O(C(N, n)·M) first pass.
 //
 // The filled team is the dense path's: of all teams T ∪ X equal to entry T, the lowest in team
 // order, X the lowest free robots outside the reach. Ties of bitwise-equal quality go to the
@@ -47,28 +47,37 @@ Assignment greedy(const SparseQualityTable& table) {
     while (at < table.entry_begin[static_cast<std::size_t>(j) + 1] && !available(order[static_cast<std::size_t>(at)])) ++at;
     return at < table.entry_begin[static_cast<std::size_t>(j) + 1] ? order[static_cast<std::size_t>(at)] : -1;
   };
-  // Candidates carry their quality, so that sifting the heap reads no entry of the table.
+  // Candidates carry their quality and target, so that ordering them reads no entry of the table.
+  // Every target's first candidate is sorted once; only those that replace a stale one go
+  // through a heap, and the two are merged: the same sequence as one heap of them all.
   struct Candidate {
     double quality;
-    int entry;
+    int entry, target;
   };
   const auto after = [&](const Candidate& e, const Candidate& f) {
     return e.quality != f.quality ? e.quality < f.quality : before(f.entry, e.entry);
   };
-  std::priority_queue<Candidate, std::vector<Candidate>, decltype(after)> heap(after);
-  const auto push = [&](int e) { heap.push({table.quality[static_cast<std::size_t>(e)], e}); };
+  const auto candidate = [&](int j, int e) { return Candidate{table.quality[static_cast<std::size_t>(e)], e, j}; };
+  std::vector<Candidate> firsts;
   for (int j = 0; j < table.num_targets; ++j)
-    if (const int e = next_candidate(j); e >= 0) push(e);
+    if (const int e = next_candidate(j); e >= 0) firsts.push_back(candidate(j, e));
+  std::sort(firsts.begin(), firsts.end(), [&](const Candidate& e, const Candidate& f) { return after(f, e); });
+  std::priority_queue<Candidate, std::vector<Candidate>, decltype(after)> heap(after);
 
   std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
   Fillers fillers(static_cast<std::size_t>(table.num_targets) * static_cast<std::size_t>(n), -1);
   std::vector<int> chosen;
-  while (!heap.empty()) {
-    const int e = heap.top().entry;
-    heap.pop();
-    const int j = table.entry_target[static_cast<std::size_t>(e)];
+  for (std::size_t next_first = 0; next_first < firsts.size() || !heap.empty();) {
+    Candidate best;
+    if (heap.empty() || (next_first < firsts.size() && after(heap.top(), firsts[next_first]))) {
+      best = firsts[next_first++];
+    } else {
+      best = heap.top();
+      heap.pop();
+    }
+    const int e = best.entry, j = best.target;
     if (!available(e)) {
-      if (const int next = next_candidate(j); next >= 0) push(next);
+      if (const int next = next_candidate(j); next >= 0) heap.push(candidate(j, next));
       continue;
     }
     entry_of_target[static_cast<std::size_t>(j)] = e;
