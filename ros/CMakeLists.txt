@@ -43,7 +43,7 @@ foreach(package std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs
     mrtt_ros_generate(${package} "${msg_file}")
   endforeach()
 endforeach()
-foreach(name Measurement Team Assignment TargetEstimates)
+foreach(name Measurement Team Assignment TargetEstimates RadioMessage RobotTeam RobotDiagnostics)
   mrtt_ros_generate(mrtt_ros "${CMAKE_CURRENT_SOURCE_DIR}/msg/${name}.msg")
 endforeach()
 add_custom_target(mrtt_ros_messages DEPENDS ${mrtt_ros_headers})
@@ -63,7 +63,7 @@ file(CONFIGURE OUTPUT "${mrtt_ros_generated}/ros/serialization.h" CONTENT "${ser
 
 # The planner node's state, without ROS (unit-tested in test/test_online.cpp); the tracking itself
 # is the library's.
-add_library(mrtt_online STATIC src/online/robot_roster.cpp src/online/planner.cpp)
+add_library(mrtt_online STATIC src/online/robot_roster.cpp src/online/planner.cpp src/online/radio_inbox.cpp)
 target_include_directories(mrtt_online PUBLIC src)
 target_link_libraries(mrtt_online PUBLIC mrtt::core mrtt::format PRIVATE mrtt_warnings)
 set_target_properties(mrtt_online PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -74,7 +74,7 @@ add_dependencies(mrtt_ros_io mrtt_ros_messages)
 target_include_directories(mrtt_ros_io SYSTEM PUBLIC "${mrtt_ros_generated}")
 target_link_libraries(mrtt_ros_io PUBLIC mrtt_online PkgConfig::MRTT_ROS PRIVATE mrtt_warnings)
 
-foreach(node planner world)
+foreach(node planner world robot radio)
   add_executable(mrtt_${node} src/${node}_node.cpp)
   target_link_libraries(mrtt_${node} PRIVATE mrtt_ros_io mrtt_warnings)
 endforeach()

@@ -144,4 +144,56 @@ visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const onl
   return array;
 }
 
+visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pose& pose, int target,
+                                              const std::vector<Estimate>& beliefs, const ros::Time& stamp,
+                                              const std::string& frame_id) {
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray array;
+  Marker arrow = marker(name, 0, Marker::ARROW, stamp, frame_id);
+  arrow.pose.position = point(pose.x, pose.y);
+  arrow.pose.orientation.z = std::sin(pose.theta / 2.0);
+  arrow.pose.orientation.w = std::cos(pose.theta / 2.0);
+  arrow.scale.x = 0.8;
+  arrow.scale.y = arrow.scale.z = 0.25;
+  arrow.color = target >= 0 ? target_color(target) : color(0.5F, 0.5F, 0.5F);
+  array.markers.push_back(arrow);
+  for (std::size_t j = 0; j < beliefs.size(); ++j) {
+    Marker outline = marker(name, 1 + static_cast<int>(j), Marker::LINE_STRIP, stamp, frame_id);
+    outline.points = ellipse(beliefs[j]);
+    outline.scale.x = 0.03;
+    outline.color = target_color(static_cast<int>(j));
+    outline.color.a = 0.7F;
+    array.markers.push_back(outline);
+  }
+  Marker line = marker(name, 1 + static_cast<int>(beliefs.size()), Marker::LINE_LIST, stamp, frame_id);
+  line.scale.x = 0.06;
+  line.color = arrow.color;
+  if (target >= 0 && target < static_cast<int>(beliefs.size())) {
+    const Eigen::Vector2d& mean = beliefs[static_cast<std::size_t>(target)].mean;
+    line.points = {point(pose.x, pose.y), point(mean.x(), mean.y())};
+  } else {
+    line.action = Marker::DELETE;
+  }
+  array.markers.push_back(line);
+  return array;
+}
+
+visualization_msgs::MarkerArray link_markers(const std::vector<Pose>& poses, const std::vector<std::array<int, 2>>& delivered,
+                                             const std::vector<std::array<int, 2>>& lost, const ros::Time& stamp,
+                                             const std::string& frame_id) {
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray array;
+  int id = 0;
+  for (const auto* links : {&delivered, &lost}) {
+    Marker lines = marker("links", id++, Marker::LINE_LIST, stamp, frame_id);
+    lines.scale.x = 0.04;
+    lines.color = links == &delivered ? color(1.0F, 1.0F, 1.0F, 0.6F) : color(0.9F, 0.1F, 0.1F, 0.8F);
+    for (const auto& [a, b] : *links)
+      for (const int robot : {a, b}) lines.points.push_back(point(poses[static_cast<std::size_t>(robot)].x, poses[static_cast<std::size_t>(robot)].y));
+    if (lines.points.empty()) lines.action = Marker::DELETE;
+    array.markers.push_back(lines);
+  }
+  return array;
+}
+
 }  // namespace mrtt::ros_io

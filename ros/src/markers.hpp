@@ -6,6 +6,7 @@
 
 #include <visualization_msgs/MarkerArray.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,17 @@ namespace mrtt::ros_io {
 visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::Plan& plan,
                                              const online::RobotRoster& roster, const std::vector<Estimate>& estimates,
                                              const ros::Time& stamp, const std::string& frame_id);
+
+/// One robot's own picture (namespace = its name): its arrow coloured by its target (grey when
+/// idle), a thin 95 % ellipse of its belief of every target in that target's colour, and a line to
+/// the estimate of the target it tracks. Beliefs that diverge show as ellipses drawn apart.
+visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pose& pose, int target,
+                                              const std::vector<Estimate>& beliefs, const ros::Time& stamp,
+                                              const std::string& frame_id);
+
+/// The radio's links of one step between the robots' poses: delivered (white) and lost (red).
+visualization_msgs::MarkerArray link_markers(const std::vector<Pose>& poses, const std::vector<std::array<int, 2>>& delivered,
+                                             const std::vector<std::array<int, 2>>& lost, const ros::Time& stamp,
+                                             const std::string& frame_id);
 
 }  // namespace mrtt::ros_io

@@ -1,7 +1,12 @@
-/// mrtt_world: the simulator's world as a node. Robots follow /<robot>/cmd_vel, targets move,
-/// and every robot the planner assigns measures its target (docs/ros.md).
+/// mrtt_world: the simulator's world as a node. Robots follow /<robot>/cmd_vel (a base stops when
+/// its command is older than ~command_timeout), targets move, and every robot the planner assigns
+/// measures its target (docs/ros.md). With a scenario `communication` section the team is
+/// decentralized: each robot measures the target its own /<robot>/team claims, on
+/// /<robot>/measurements.
 
 #include <geometry_msgs/PoseArray.h>
+#include <mrtt_ros/RobotTeam.h>
+#include <std_msgs/Time.h>
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -22,19 +27,29 @@ class WorldNode {
       : world_(load_scenario_parameter(private_nh)),
         names_(robot_names_parameter(private_nh, world_.robots().size())),
         frame_id_(private_nh.param<std::string>("frame_id", "world")),
-        commands_(names_.size()) {
+        command_timeout_(private_nh.param("command_timeout", 2.0 * world_.scenario().dt)),
+        decentralized_(world_.scenario().communication.has_value()),
+        commands_(names_.size()),
+        claims_(names_.size(), -1) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
-      command_subscribers_.push_back(nh.subscribe<geometry_msgs::Twist>(
-          names_[i] + "/cmd_vel", 1, [this, i](const geometry_msgs::Twist::ConstPtr& m) { commands_[i] = to_action(*m); }));
+      command_subscribers_.push_back(nh.subscribe<geometry_msgs::Twist>(names_[i] + "/cmd_vel", 1, [this, i](const geometry_msgs::Twist::ConstPtr& m) {
+        commands_[i] = {to_action(*m), ros::Time::now()};
+      }));
+      if (!decentralized_) continue;
+      team_subscribers_.push_back(nh.subscribe<mrtt_ros::RobotTeam>(
+          names_[i] + "/team", 10, [this, i](const mrtt_ros::RobotTeam::ConstPtr& m) { on_team(i, *m); }));
+      robot_measurements_.push_back(nh.advertise<mrtt_ros::Measurement>(names_[i] + "/measurements", 10));
     }
-    assignment_ = mrtt_nh.subscribe("assignment", 10, &WorldNode::on_assignment, this);
+    if (decentralized_) world_start_ = mrtt_nh.advertise<std_msgs::Time>("world_start", 1, /*latch=*/true);
+    else assignment_ = mrtt_nh.subscribe("assignment", 10, &WorldNode::on_assignment, this);
     measurements_ = mrtt_nh.advertise<mrtt_ros::Measurement>("measurements", 100);
     truth_ = mrtt_nh.advertise<geometry_msgs::PoseArray>("ground_truth", 10);
     timer_ = nh.createTimer(ros::Duration(world_.scenario().dt), &WorldNode::on_timer, this);
-    ROS_INFO("mrtt_world: scenario %s, %zu robots, %zu targets, dt %.3g s; waiting for the planner's first assignment",
-             world_.scenario().name.c_str(), names_.size(), world_.targets().size(), world_.scenario().dt);
+    ROS_INFO("mrtt_world: scenario %s, %zu robots, %zu targets, dt %.3g s; waiting for the %s", world_.scenario().name.c_str(),
+             names_.size(), world_.targets().size(), world_.scenario().dt,
+             decentralized_ ? "robots' first team (decentralized)" : "planner's first assignment");
   }
 
  private:
@@ -49,10 +64,34 @@ class WorldNode {
       }
       if (measuring.target >= static_cast<int>(world_.targets().size())) teams_.pop_back();
     }
-    if (!start_) {
-      start_ = ros::Time::now();
-      ROS_INFO("mrtt_world: first assignment received, the world starts moving");
+    start();
+  }
+
+  // Decentralized: robot i measures the target its own decision claims.
+  void on_team(std::size_t robot, const mrtt_ros::RobotTeam& message) {
+    claims_[robot] = message.target >= 0 && message.target < static_cast<int>(world_.targets().size()) ? message.target : -1;
+    start();
+  }
+
+  void start() {
+    if (start_) return;
+    start_ = ros::Time::now();
+    std_msgs::Time started;
+    started.data = *start_;
+    if (decentralized_) world_start_.publish(started);
+    ROS_INFO("mrtt_world: first %s received, the world starts moving", decentralized_ ? "team" : "assignment");
+  }
+
+  // The claims as teams, targets increasing, robots increasing in each.
+  std::vector<TeamAssignment> claiming_teams() const {
+    std::vector<TeamAssignment> teams;
+    for (int target = 0; target < static_cast<int>(world_.targets().size()); ++target) {
+      TeamAssignment team{.target = target};
+      for (std::size_t i = 0; i < claims_.size(); ++i)
+        if (claims_[i] == target) team.robots.push_back(static_cast<int>(i));
+      if (!team.robots.empty()) teams.push_back(std::move(team));
     }
+    return teams;
   }
 
   // The world's clock: t = step · dt after the first assignment, so that every stamp is
@@ -61,10 +100,16 @@ class WorldNode {
 
   void on_timer(const ros::TimerEvent&) {
     if (start_) {
-      world_.advance(commands_);
-      for (TargetObservation m : world_.observe(teams_)) {
+      const ros::Time now = ros::Time::now();
+      std::vector<Action> actions;
+      for (const auto& [action, received] : commands_)
+        actions.push_back((now - received).toSec() <= command_timeout_ ? action : Action{});
+      world_.advance(actions);
+      for (TargetObservation m : world_.observe(decentralized_ ? claiming_teams() : teams_)) {
         m.stamp = (*start_ + ros::Duration(m.stamp)).toSec();
-        measurements_.publish(to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_));
+        const mrtt_ros::Measurement message = to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_);
+        measurements_.publish(message);
+        if (decentralized_) robot_measurements_[static_cast<std::size_t>(m.robot)].publish(message);
       }
     }
     const ros::Time now = stamp();
@@ -87,13 +132,17 @@ class WorldNode {
   World world_;
   std::vector<std::string> names_;
   std::string frame_id_;
-  std::vector<Action> commands_;
+  double command_timeout_;
+  bool decentralized_;
+  std::vector<std::pair<Action, ros::Time>> commands_;  ///< each robot's last command and when it came
+  std::vector<int> claims_;                             ///< decentralized: each robot's claimed target, -1 none
   std::vector<TeamAssignment> teams_{};
   std::optional<ros::Time> start_{};
   std::vector<ros::Publisher> odometry_{};
-  std::vector<ros::Subscriber> command_subscribers_{};
+  std::vector<ros::Subscriber> command_subscribers_{}, team_subscribers_{};
+  std::vector<ros::Publisher> robot_measurements_{};
   ros::Subscriber assignment_{};
-  ros::Publisher measurements_{}, truth_{};
+  ros::Publisher measurements_{}, truth_{}, world_start_{};
   ros::Timer timer_{};
 };
 

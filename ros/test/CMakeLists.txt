@@ -14,3 +14,15 @@ add_test(NAME ros_integration
                  --planner $<TARGET_FILE:mrtt_planner> --world $<TARGET_FILE:mrtt_world>
                  --check $<TARGET_FILE:mrtt_ros_check> --scenario "${PROJECT_SOURCE_DIR}/scenarios/paper-limited.yaml")
 set_tests_properties(ros_integration PROPERTIES TIMEOUT 600 LABELS ros)
+
+add_executable(mrtt_ros_check_decentralized check_decentralized.cpp)
+target_link_libraries(mrtt_ros_check_decentralized PRIVATE mrtt_ros_io mrtt_warnings)
+
+# Real time: 12 robot nodes for 60 s of simulated time, a node killed and restarted, a partition.
+# Alone on the machine (RUN_SERIAL): its rounds are paced by the clock, so another test's load
+# would show as late radio messages.
+add_test(NAME ros_decentralized
+         COMMAND "${MRTT_ROS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/run_decentralized.py"
+                 --robot $<TARGET_FILE:mrtt_robot> --world $<TARGET_FILE:mrtt_world> --radio $<TARGET_FILE:mrtt_radio>
+                 --check $<TARGET_FILE:mrtt_ros_check_decentralized> --scenario "${PROJECT_SOURCE_DIR}/scenarios/decentralized.yaml")
+set_tests_properties(ros_decentralized PROPERTIES TIMEOUT 400 LABELS "ros;ros_decentralized" RUN_SERIAL TRUE)

@@ -44,6 +44,29 @@ def stop(process):
             pass
 
 
+def start_master(start, env):
+    """A roscore on a free loopback port, its URI set in env; False when none came up."""
+    for _ in range(5):  # another test may take the port between choosing and binding it
+        port = free_port()
+        env["ROS_MASTER_URI"] = f"http://localhost:{port}"
+        core = start("roscore", ["/usr/bin/python3", "/usr/bin/roscore", "-p", str(port)])
+        deadline = time.monotonic() + 60
+        while core.poll() is None and time.monotonic() < deadline and not master_up(env["ROS_MASTER_URI"]):
+            time.sleep(0.2)
+        if core.poll() is None and master_up(env["ROS_MASTER_URI"]):
+            return True
+        stop(core)
+    return False
+
+
+def ros_environment(tmp):
+    """Loopback only, logs and ROS_HOME in tmp, no user site packages."""
+    env = dict(os.environ, ROS_HOSTNAME="localhost", ROS_IP="127.0.0.1", ROS_HOME=tmp,
+               ROS_LOG_DIR=os.path.join(tmp, "log"), PYTHONNOUSERSITE="1")
+    env.pop("ROS_NAMESPACE", None)
+    return env
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--planner", required=True)
@@ -64,9 +87,7 @@ def main():
             dst.write(f"\nfailures:\n  - {{robot: {args.failed_robot}, step: {args.fail_step}, "
                       f"recover: {args.recover_step}}}\n")
 
-        env = dict(os.environ, ROS_HOSTNAME="localhost", ROS_IP="127.0.0.1", ROS_HOME=tmp,
-                   ROS_LOG_DIR=os.path.join(tmp, "log"), PYTHONNOUSERSITE="1")
-        env.pop("ROS_NAMESPACE", None)
+        env = ros_environment(tmp)
         processes = []
         logs = {}
 
@@ -78,17 +99,7 @@ def main():
             return process
 
         try:
-            for _ in range(5):  # another test may take the port between choosing and binding it
-                port = free_port()
-                env["ROS_MASTER_URI"] = f"http://localhost:{port}"
-                core = start("roscore", ["/usr/bin/python3", "/usr/bin/roscore", "-p", str(port)])
-                deadline = time.monotonic() + 60
-                while core.poll() is None and time.monotonic() < deadline and not master_up(env["ROS_MASTER_URI"]):
-                    time.sleep(0.2)
-                if core.poll() is None and master_up(env["ROS_MASTER_URI"]):
-                    break
-                stop(core)
-            else:
+            if not start_master(start, env):
                 print("ros_integration: roscore did not start", file=sys.stderr)
                 return 1
             print(f"ros_integration: roscore on {env['ROS_MASTER_URI']}")

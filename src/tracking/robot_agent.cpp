@@ -48,6 +48,8 @@ void RobotAgent::receive_exchange(std::span<const std::uint8_t> bytes) {
 
 std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {
   std::vector<FuseResult> fused = tracker_.fuse();
+  tracker_.bank().predict_to(time_);
+  fused_ = tracker_.bank().estimates();
   tracker_.bank().predict_to(time_ + fleet_.dt);
   Instance step = fleet_;
   step.robots[static_cast<std::size_t>(robot())].pose = pose;

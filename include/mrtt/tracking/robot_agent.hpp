@@ -65,14 +65,20 @@ class RobotAgent {
   /// What the robot does this step: its decision's action and target, or (idle, or undecided so
   /// far) idle_action on its own estimates; before the first begin_planning, none (failed, action -1).
   RobotCommand command() const;
+  /// Every target's estimate after the step's fusion, at the step's start (the bank holds them
+  /// predicted to time + dt).
+  const std::vector<Estimate>& fused() const { return fused_; }
   /// Planning rounds started this step (planning_outbox calls).
   int planning_rounds() const { return planning_rounds_; }
+  /// The planning round in which the robot decided; 0 while undecided.
+  int decided_round() const { return planner_ ? planner_->decided_round() : 0; }
 
  private:
   Instance fleet_;
   RobotAgentSettings settings_;
   RobotTracker tracker_;
   double time_ = 0.0;
+  std::vector<Estimate> fused_{};
   Instance own_{};  ///< the step as this robot knows it: itself and its estimates
   std::optional<RobotPlanner> planner_{};
   int planning_rounds_ = 0;
