@@ -68,14 +68,14 @@ class PointGrid {
   /// Every point, cell after cell.
   std::span<const Point> points() const { return points_; }
 
-  /// Calls visit(point) for every point that may lie in [x0, x1] × [y0, y1].
+  /// Calls visit(k) for the position k in points() of every point that may lie in [x0, x1] × [y0, y1].
   template <class Visit>
   void for_each_in_box(double x0, double x1, double y0, double y1, Visit&& visit) const {
     if (points_.empty() || x1 < min_x_ || x0 > max_x_ || y1 < min_y_ || y0 > max_y_) return;
     for (int r = row(y0); r <= row(y1); ++r)
       for (int c = column(x0); c <= column(x1); ++c) {
         const std::size_t cell = static_cast<std::size_t>(cell_index(c, r));
-        for (int k = first_[cell]; k < first_[cell + 1]; ++k) visit(points_[static_cast<std::size_t>(k)]);
+        for (int k = first_[cell]; k < first_[cell + 1]; ++k) visit(static_cast<std::size_t>(k));
       }
   }
 
@@ -91,17 +91,18 @@ class PointGrid {
 };
 
 /// Each robot's actions as sensors, and a disc about its start that holds every region (max_range
-/// plus the farthest action's displacement). The sensors are stored in the place order of the
-/// robots' starts (cell after cell of `starts`), 32 bytes each: the robots near one target are
-/// then close together in memory, and the array stays below glibc's largest mmap threshold
+/// plus the farthest action's displacement). Robots and their sensors (32 bytes each) are stored
+/// in the place order of the robots' starts (cell after cell of `starts`, then the unbounded
+/// ones): the robots near one target are then close together in memory, and the array stays below glibc's largest mmap threshold
 /// (32 MiB) up to 10⁵ robots of 9 actions, where a larger one is mapped and faulted in afresh.
 struct RobotRegions {
   struct Robot {
+    int index;                 ///< the robot's index in the instance
     std::size_t first_action;  ///< its sensors at actions[first_action, first_action + action_count)
     int action_count;
     SensorKind sensor;
     bool framed;                ///< whether its terms depend on the frame (detail::needs_frame)
-    detail::SensorFrame frame;  ///< its sensing region's; the heading is each action's
+    detail::SensorFrame frame{0.0, SensingRegion{}};  ///< its sensing region's; the heading is each action's
   };
   struct ActionSensor {
     double x, y;  ///< the pose after the action
@@ -130,19 +131,19 @@ struct RobotRegions {
     }, largest_reach);
     // Each robot's sensors go to its place; the robots are read in index order, as `poses` lies.
     std::vector<std::size_t> first(N + 1, 0);  // by place
-    std::vector<int> place(N);
+    place.resize(N);
     int rank = 0;
     for (const PointGrid::Point& start : starts.points()) place[static_cast<std::size_t>(start.index)] = rank++;
     for (const int i : unbounded) place[static_cast<std::size_t>(i)] = rank++;
     for (std::size_t i = 0; i < N; ++i) first[static_cast<std::size_t>(place[i]) + 1] = poses[i].size();
     for (std::size_t k = 1; k <= N; ++k) first[k] += first[k - 1];
     actions.resize(first[N]);
-    robots.reserve(N);
+    robots.resize(N);
     for (std::size_t i = 0; i < N; ++i) {
       const SensingRegion region = sensing_region(instance, static_cast<int>(i));
       const std::size_t at = first[static_cast<std::size_t>(place[i])];
-      robots.push_back({at, static_cast<int>(poses[i].size()), instance.robots[i].sensor,
-                        detail::needs_frame(region, instance.sensor_noise), detail::SensorFrame(0.0, region)});
+      robots[static_cast<std::size_t>(place[i])] = {static_cast<int>(i), at, static_cast<int>(poses[i].size()), instance.robots[i].sensor,
+                                                    detail::needs_frame(region, instance.sensor_noise), detail::SensorFrame(0.0, region)};
       for (std::size_t k = 0; k < poses[i].size(); ++k) {
         const detail::SensorFrame frame(poses[i][k].theta, region);
         actions[at + k] = {poses[i][k].x, poses[i][k].y, frame.cos_heading, frame.sin_heading};
@@ -160,7 +161,11 @@ struct RobotRegions {
     return frame;
   }
 
-  std::vector<Robot> robots;           ///< by robot index
+  /// Robot i, by its index in the instance.
+  const Robot& robot(int i) const { return robots[static_cast<std::size_t>(place[static_cast<std::size_t>(i)])]; }
+
+  std::vector<Robot> robots;           ///< in place order
+  std::vector<int> place;              ///< of each robot: robot i is robots[place[i]]
   std::vector<ActionSensor> actions;   ///< robot after robot, in place order
   std::vector<double> reach_radius;    ///< inf without a range limit
   double largest_reach = 0.0;          ///< of the finite radii, 0 when none is
@@ -202,19 +207,19 @@ ReachLists reach_from_regions(const Instance& instance, const RobotRegions& regi
   std::vector<int> robots, first{0};  // the lists in place order
   robots.reserve(8 * std::max(N, M));
   for (const PointGrid::Point& target : order) {
-    const auto test = [&](int i) {
-      const RobotRegions::Robot& robot = regions.robots[static_cast<std::size_t>(i)];
+    const auto test = [&](const RobotRegions::Robot& robot) {
       for (const RobotRegions::ActionSensor& sensor : regions.sensors(robot))
         if (detail::inside_region(RobotRegions::frame(robot, sensor), target.x - sensor.x, target.y - sensor.y)) {
-          robots.push_back(i);
+          robots.push_back(robot.index);
           return;
         }
     };
     const std::size_t from = robots.size();
-    regions.starts.for_each_in_box(target.x - radius, target.x + radius, target.y - radius, target.y + radius, [&](const PointGrid::Point& start) {
-      if ((target.x - start.x) * (target.x - start.x) + (target.y - start.y) * (target.y - start.y) <= radius * radius) test(start.index);
+    regions.starts.for_each_in_box(target.x - radius, target.x + radius, target.y - radius, target.y + radius, [&](std::size_t k) {
+      const PointGrid::Point& start = regions.starts.points()[k];  // robots[k] in place order
+      if ((target.x - start.x) * (target.x - start.x) + (target.y - start.y) * (target.y - start.y) <= radius * radius) test(regions.robots[k]);
     });
-    for (const int i : regions.unbounded) test(i);
+    for (const int i : regions.unbounded) test(regions.robot(i));
     std::sort(robots.begin() + static_cast<std::ptrdiff_t>(from), robots.end());
     first.push_back(static_cast<int>(robots.size()));
   }
@@ -239,7 +244,7 @@ void score_target(const detail::SweepInput& input, const RobotRegions& regions, 
   const Instance& instance = input.instance;
   const std::size_t R = reach.size(), before = out.quality.size();
   std::size_t stride = 0;
-  const auto robot_of = [&](std::size_t m) -> const RobotRegions::Robot& { return regions.robots[static_cast<std::size_t>(reach[m])]; };
+  const auto robot_of = [&](std::size_t m) -> const RobotRegions::Robot& { return regions.robot(reach[m]); };
   for (std::size_t m = 0; m < R; ++m) stride = std::max(stride, static_cast<std::size_t>(robot_of(m).action_count));
   out.terms.resize(R * stride);
   const auto actions_of = [&](std::size_t m) { return robot_of(m).action_count; };
