@@ -39,6 +39,7 @@ Assignment greedy(const SparseQualityTable& table) {
   const auto available = [&](int e) {
     const auto sensing = table.sensing(e);
     if (!std::all_of(sensing.begin(), sensing.end(), [&](int r) { return free.is_free(r); })) return false;
+    if (static_cast<int>(sensing.size()) == n) return true;  // no fillers needed: no reach list read
     const int j = table.entry_target[static_cast<std::size_t>(e)];
     return n - static_cast<int>(sensing.size()) <= free.count() - free.count_free(table.in_reach(j));
   };
