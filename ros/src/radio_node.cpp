@@ -12,7 +12,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
-#include <set>
+#include <map>
 
 #include "markers.hpp"
 #include "messages.hpp"
@@ -79,23 +79,23 @@ class RadioNode {
       const std::array<int, 2> link{std::min(sender, receiver), std::max(sender, receiver)};
       if (delivery_lost(communication_.radio, traffic, static_cast<std::uint64_t>(step), static_cast<int>(message->round), sender,
                         receiver)) {
-        lost_.insert(link);
+        ++deliveries_[link][1];
         continue;
       }
-      delivered_.insert(link);
+      ++deliveries_[link][0];
       outgoing_[static_cast<std::size_t>(receiver)].publish(message);
     }
   }
 
-  // The links of the step that just ended (a link that lost a delivery is drawn lost), at the poses now.
+  // The links of the step that just ended, at the poses now; one that lost most of its
+  // deliveries is drawn lost.
   void show_links(int step) {
-    std::vector<std::array<int, 2>> delivered, lost(lost_.begin(), lost_.end());
-    for (const std::array<int, 2>& link : delivered_)
-      if (!lost_.contains(link)) delivered.push_back(link);
+    std::vector<std::array<int, 2>> delivered, lost;
+    for (const auto& [link, counts] : deliveries_) (counts[1] > counts[0] ? lost : delivered).push_back(link);
     std::vector<Pose> poses;
     for (const std::optional<Pose>& pose : poses_) poses.push_back(pose.value_or(Pose{}));
     links_.publish(link_markers(poses, delivered, lost, ros::Time::now(), frame_id_));
-    delivered_.clear(), lost_.clear();
+    deliveries_.clear();
     shown_step_ = step;
   }
 
@@ -106,7 +106,7 @@ class RadioNode {
   std::vector<std::optional<Pose>> poses_;
   std::optional<ros::Time> start_{};
   int shown_step_ = -1;
-  std::set<std::array<int, 2>> delivered_{}, lost_{};
+  std::map<std::array<int, 2>, std::array<int, 2>> deliveries_{};  ///< per link this step: delivered, lost
   std::vector<ros::Subscriber> odometry_{};
   std::vector<ros::Publisher> outgoing_{};
   ros::Subscriber incoming_{}, world_start_{};

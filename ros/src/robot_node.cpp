@@ -133,7 +133,7 @@ class RobotNode {
     started_ = ros::WallTime::now();
     delays_.push_back(ros::Time::now() - stamp_);
     if (delays_.size() > 20) delays_.pop_front();
-    origin_ = stamp_ + *std::ranges::min_element(delays_);
+    origin_ = stamp_ + *std::min_element(delays_.begin(), delays_.end());
     pose_ = to_pose(message);
     acted_ = false;
     bytes_ = 0;

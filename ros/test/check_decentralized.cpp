@@ -104,7 +104,8 @@ class Check {
   // The robots whose team every member committed to, per step.
   std::vector<std::vector<std::string>> complete_teams(const StepLog& log) const {
     std::set<std::vector<std::string>> teams;
-    for (const auto& [robot, team] : log.teams) {
+    for (const auto& entry : log.teams) {
+      const mrtt_ros::RobotTeam& team = entry.second;  // not a structured binding: a lambda reads it
       if (team.target < 0) continue;
       const bool all = std::ranges::all_of(team.team, [&](const std::string& member) {
         const int m = static_cast<int>(std::ranges::find(names_, member) - names_.begin());
