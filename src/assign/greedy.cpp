@@ -1,6 +1,5 @@
 #include "mrtt/assign/greedy.hpp"
 
-
 #include "assign/greedy_teams.hpp"
 
 namespace mrtt {

@@ -334,8 +334,8 @@ void for_each_target_group(std::size_t count, Search&& search) {
 
 /// Member actions of joint-action ranks for one team, its members' action counts given. The
 /// kernels track a rank as a double (an exact integer, far below 2⁵²); multiplying it by a
-/// precomputed reciprocal leaves a quotient at most one off, which is corrected, so decoding a
-/// cell costs no division.
+/// precomputed reciprocal and rounding leaves a quotient at most one off, which is corrected, so
+/// decoding a cell costs no division and no branch.
 class JointActionDecoder {
  public:
   void set_counts(std::span<const int> counts) {
@@ -344,15 +344,24 @@ class JointActionDecoder {
     for (double count : count_) reciprocal_.push_back(1.0 / count);
   }
   void decode(double index, int* actions) const {
+    decode(index, [&](std::size_t k, double action) { actions[k] = static_cast<int>(action); });
+  }
+  /// Calls write(k, action) for each member k with the member's action (a T of exact integers):
+  /// T is double, or Lanes of as many ranks.
+  template <class T, class Write>
+  void decode(T index, Write&& write) const {
+    constexpr double round = 0x1p52;  // x + 2⁵² − 2⁵² is x rounded to an integer, for 0 ≤ x < 2⁵²
     for (std::size_t k = count_.size(); k-- > 1;) {
-      double quotient = static_cast<double>(static_cast<long long>(index * reciprocal_[k]));
-      double digit = index - quotient * count_[k];
-      if (digit < 0.0) quotient -= 1.0, digit += count_[k];
-      if (digit >= count_[k]) quotient += 1.0, digit -= count_[k];
-      actions[k] = static_cast<int>(digit);
+      T quotient = (index * reciprocal_[k] + round) - round;
+      T digit = index - quotient * count_[k];
+      const auto low = digit < 0.0;
+      quotient = low ? quotient - 1.0 : quotient, digit = low ? digit + count_[k] : digit;
+      const auto high = digit >= count_[k];
+      quotient = high ? quotient + 1.0 : quotient, digit = high ? digit - count_[k] : digit;
+      write(k, digit);
       index = quotient;
     }
-    actions[0] = static_cast<int>(index);
+    write(0, index);
   }
 
  private:

@@ -43,13 +43,17 @@ struct BestCandidates {
   void store(QualityTable& table, std::size_t t, std::size_t first_target, std::size_t count,
              const std::vector<double>& prior_metric, const detail::JointActionDecoder& decoder) const {
     const std::size_t M = static_cast<std::size_t>(table.num_targets), n = static_cast<std::size_t>(table.team_size);
-    for (std::size_t i = 0; i < Group::size && i < count; ++i) {
-      const std::size_t v = i / detail::lane_count<L>, lane = i % detail::lane_count<L>;
-      const std::size_t target = first_target + i, cell = t * M + target;
-      // Information only shrinks the covariance: a negative value can only be rounding.
-      table.quality[cell] =
-          std::max(0.0, prior_metric[target] - Score::posterior_metric(numerator[v][lane] / denominator[v][lane]));
-      decoder.decode(index[v][lane], table.best_actions.data() + cell * n);
+    constexpr std::size_t lanes = detail::lane_count<L>;
+    for (std::size_t v = 0; v < vectors && v * lanes < count; ++v) {
+      const std::size_t first = first_target + v * lanes, used = std::min(lanes, count - v * lanes);
+      const L score = numerator[v] / denominator[v];
+      for (std::size_t lane = 0; lane < used; ++lane)  // a negative quality can only be rounding
+        table.quality[t * M + first + lane] =
+            std::max(0.0, prior_metric[first + lane] - Score::posterior_metric(score[lane]));
+      int* actions = table.best_actions.data() + (t * M + first) * n;
+      decoder.decode(index[v], [&](std::size_t k, const L& action) {
+        for (std::size_t lane = 0; lane < used; ++lane) actions[lane * n + k] = static_cast<int>(action[lane]);
+      });
     }
   }
   L numerator[vectors], denominator[vectors], index[vectors];
