@@ -160,7 +160,8 @@ class RobotNode {
     online::RadioPacket packet{{message->step, traffic_of(message->traffic), static_cast<int>(message->round)},
                                static_cast<int>(message->sender), message->data};
     if (packet.sender == robot_ || phase_ == Phase::waiting) return;
-    if (inbox_.arrive(packet) == online::RadioInbox::Arrival::now) deliver(packet);
+    const online::RadioInbox::Arrival arrival = inbox_.arrive(packet);
+    if (arrival == online::RadioInbox::Arrival::now || arrival == online::RadioInbox::Arrival::late) deliver(packet);
   }
 
   // Begins every round due by now (more than one when this process was kept waiting).

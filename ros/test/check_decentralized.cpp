@@ -9,9 +9,9 @@
 ///    library's robot keeps its bank through a failure;
 ///  - ~killed_robot, once silent, is in no neighbour's team within two steps, and is in a team
 ///    again after it comes back;
-///  - the scenario's partition makes the beliefs diverge (their largest spread during it is over
-///    1.5 times the median before it), and they re-converge after it heals (median after it below
-///    that largest spread over 1.5);
+///  - the scenario's partition makes the beliefs diverge across its groups (the spread between
+///    robots of different groups over that within a group, median over the partition's steps,
+///    is above 1.5), and they re-converge after it heals (that median below the partition's / 1.5);
 /// and prints what the radio cost: rounds per step, bytes per robot per second, step latency.
 
 #include <geometry_msgs/PoseArray.h>
@@ -180,36 +180,46 @@ class Check {
   // Whether robot `robot`'s beliefs at step k enter the error and the spread.
   bool counted(int robot, int k) const { return !(down_ && robot == killed_ && k >= down_->first); }
 
-  std::vector<double> spreads(int last) const {
-    std::vector<double> spread(static_cast<std::size_t>(last + 1), NAN);
+  // Per step, the largest distance between two robots' beliefs of one target, for pairs across
+  // the partition's groups and for pairs within one (NaN when a kind has no pair).
+  std::pair<std::vector<double>, std::vector<double>> spreads(int last, const mrtt::CommunicationPartition& cut) const {
+    std::vector<int> group(names_.size(), -1);
+    for (std::size_t g = 0; g < cut.groups.size(); ++g)
+      for (const int robot : cut.groups[g]) group[static_cast<std::size_t>(robot)] = static_cast<int>(g);
+    std::vector<double> across(static_cast<std::size_t>(last + 1), NAN), within = across;
     for (const auto& [k, log] : steps_) {
       if (k < 0 || k > last) continue;
-      double s = 0.0;
       for (const auto& [a, ma] : log.means)
-        for (const auto& [b, mb] : log.means)
-          for (std::size_t j = 0; a < b && counted(a, k) && counted(b, k) && j < std::min(ma.size(), mb.size()); ++j)
-            s = std::max(s, (ma[j] - mb[j]).norm());
-      spread[static_cast<std::size_t>(k)] = s;
+        for (const auto& [b, mb] : log.means) {
+          if (a >= b || !counted(a, k) || !counted(b, k)) continue;
+          double s = 0.0;
+          for (std::size_t j = 0; j < std::min(ma.size(), mb.size()); ++j) s = std::max(s, (ma[j] - mb[j]).norm());
+          double& spread = (group[static_cast<std::size_t>(a)] == group[static_cast<std::size_t>(b)] ? within : across)[static_cast<std::size_t>(k)];
+          spread = std::isnan(spread) ? s : std::max(spread, s);
+        }
     }
-    return spread;
+    return {across, within};
   }
 
+  // The beliefs diverge across the partition while it lasts: the median over its steps of the
+  // spread across the groups over the spread within them is above 1.5; and re-converge: from 10
+  // steps after it heals, that median ratio is below the partition's over 1.5.
   bool partition(int last) const {
     if (!scenario_.communication || scenario_.communication->partitions.empty()) return true;
     const mrtt::CommunicationPartition& cut = scenario_.communication->partitions[0];
-    const std::vector<double> spread = spreads(last);
+    const auto [across, within] = spreads(last, cut);
     std::vector<double> before, during, after;
     for (int k = 10; k <= last; ++k) {
-      const double s = spread[static_cast<std::size_t>(k)];
-      if (std::isnan(s)) continue;
-      if (k < cut.from_step) before.push_back(s);
-      else if (k < cut.to_step) during.push_back(s);
-      else if (k >= cut.to_step + 10) after.push_back(s);
+      const double ratio = across[static_cast<std::size_t>(k)] / within[static_cast<std::size_t>(k)];
+      if (!std::isfinite(ratio)) continue;
+      if (k < cut.from_step) before.push_back(ratio);
+      else if (k < cut.to_step) during.push_back(ratio);
+      else if (k >= cut.to_step + 10) after.push_back(ratio);
     }
-    const double b = median(before), d = during.empty() ? NAN : *std::ranges::max_element(during), a = median(after);
-    const bool ok = d > 1.5 * b && a < d / 1.5;
-    ROS_INFO("partition (steps %d-%d): belief spread median %.3f m before, max %.3f m during, median %.3f m after: %s", cut.from_step,
-             cut.to_step, b, d, a, ok ? "diverged and re-converged" : "NOT as expected");
+    const double b = median(before), d = median(during), a = median(after);
+    const bool ok = d > 1.5 && a < d / 1.5;
+    ROS_INFO("partition (steps %d-%d): belief spread across the groups / within them, median %.2f before, %.2f during, "
+             "%.2f after: %s", cut.from_step, cut.to_step, b, d, a, ok ? "diverged and re-converged" : "NOT as expected");
     return ok;
   }
 

@@ -26,7 +26,7 @@ def main():
     parser.add_argument("--killed-robot", type=int, default=5)
     parser.add_argument("--kill-after", type=float, default=18.0, help="s after the robots start")
     parser.add_argument("--restart-after", type=float, default=26.0)
-    parser.add_argument("--partition", default="70,110", help="scenario steps from,to")
+    parser.add_argument("--partition", default="60,90", help="scenario steps from,to")
     parser.add_argument("--duration", type=float, default=60.0, help="simulated seconds")
     parser.add_argument("--round-period", type=float, help="s; default: the robot node's")
     parser.add_argument("--timeout", type=float, default=240.0)

@@ -166,31 +166,33 @@ TEST(PlannerAndWorld, PlanAndTrackAsTheSimulatorDoes) {
   expect_same_as_simulator("cameras");  // sensing limits: measured only inside the regions
 }
 
-TEST(RadioInbox, DeliversEachPacketInItsOwnRound) {
+TEST(RadioInbox, DeliversEachPacketInItsRoundOrLaterAndDropsStaleOnes) {
   RadioInbox inbox;
   const auto packet = [](std::int64_t step, RadioTraffic traffic, int round, int sender) {
     return RadioPacket{{step, traffic, round}, sender, {static_cast<std::uint8_t>(sender)}};
   };
-  const RadioRound exchange1{7, RadioTraffic::measurements, 1}, planning1{7, RadioTraffic::planning, 1},
-      planning2{7, RadioTraffic::planning, 2};
-  EXPECT_TRUE(inbox.enter(exchange1).empty());
-  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::measurements, 1, 0)), RadioInbox::Arrival::now);
-  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::planning, 1, 1)), RadioInbox::Arrival::held) << "planning comes after the exchange";
-  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::planning, 2, 2)), RadioInbox::Arrival::held);
-  EXPECT_EQ(inbox.arrive(packet(8, RadioTraffic::measurements, 1, 3)), RadioInbox::Arrival::held) << "the next step";
-  EXPECT_EQ(inbox.arrive(packet(6, RadioTraffic::planning, 9, 4)), RadioInbox::Arrival::late) << "the last step";
-  const std::vector<RadioPacket> first = inbox.enter(planning1);
-  ASSERT_EQ(first.size(), 1u);
+  using Arrival = RadioInbox::Arrival;
+  EXPECT_TRUE(inbox.enter({7, RadioTraffic::measurements, 1}).empty());
+  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::measurements, 1, 0)), Arrival::now);
+  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::planning, 1, 1)), Arrival::held) << "planning comes after the exchange";
+  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::planning, 2, 2)), Arrival::held);
+  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::planning, 3, 3)), Arrival::held);
+  EXPECT_EQ(inbox.arrive(packet(8, RadioTraffic::measurements, 1, 4)), Arrival::held) << "the next step";
+  EXPECT_EQ(inbox.arrive(packet(6, RadioTraffic::planning, 9, 5)), Arrival::stale) << "the last step";
+  // Entering planning round 2 at once (this robot's clock jumped a round) hands over rounds 1 and 2.
+  const std::vector<RadioPacket> first = inbox.enter({7, RadioTraffic::planning, 2});
+  ASSERT_EQ(first.size(), 2u);
   EXPECT_EQ(first[0].sender, 1);
-  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::measurements, 1, 5)), RadioInbox::Arrival::late) << "the exchange is over";
-  EXPECT_EQ(inbox.take_late(), 2);
+  EXPECT_EQ(first[1].sender, 2);
+  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::planning, 1, 6)), Arrival::late) << "still this phase: delivered";
+  EXPECT_EQ(inbox.arrive(packet(7, RadioTraffic::measurements, 1, 7)), Arrival::stale) << "the exchange is over";
+  EXPECT_EQ(inbox.take_late(), 3);
   EXPECT_EQ(inbox.take_late(), 0);
-  // Skipping to the next step drops what was held for the rounds skipped, and counts it as late.
+  // The next step: what was held for this one's later rounds is stale.
   const std::vector<RadioPacket> next = inbox.enter({8, RadioTraffic::measurements, 1});
   ASSERT_EQ(next.size(), 1u);
-  EXPECT_EQ(next[0].sender, 3);
-  EXPECT_EQ(inbox.take_late(), 1) << "planning round 2 of step 7 was never entered";
-  EXPECT_LT(planning2, next[0].round);
+  EXPECT_EQ(next[0].sender, 4);
+  EXPECT_EQ(inbox.take_late(), 1) << "planning round 3 of step 7 was never entered";
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #pragma once
 /// A robot node's radio inbox, without ROS. Robots pace their rounds by their own clocks, so a
-/// neighbour's broadcast may arrive before this robot has entered that round (it waits) or after
-/// the round has ended (it is late, and dropped like a lost delivery: the planners tolerate losses,
-/// but not a message of a round they have left).
+/// neighbour's broadcast may arrive before this robot has entered that round (it waits for it) or
+/// after the round has ended (it is late, and delivered at once: the planners take a message by
+/// its phase, so a late one counts like one that came the long way round). What belongs to a
+/// step or a phase (exchange, planning) that is over is stale, and dropped.
 
 #include <compare>
 #include <cstdint>
@@ -34,18 +35,22 @@ struct RadioPacket {
 
 class RadioInbox {
  public:
-  enum class Arrival { now, held, late };
+  enum class Arrival {
+    now,    ///< for the current round: the caller delivers it
+    late,   ///< for an earlier round of the current phase: the caller delivers it too
+    held,   ///< for a later round: kept for enter()
+    stale,  ///< for a step or phase that is over: dropped
+  };
 
-  /// A packet arrives: `now` when it is for the current round (the caller delivers it at once),
-  /// `held` for a later round (kept for enter()), `late` for a round already left (dropped).
   Arrival arrive(RadioPacket packet);
 
-  /// Leaves the current round for `round` (which must not be earlier): drops what was held for
-  /// the rounds in between and returns what was held for `round`, in arrival order.
+  /// Leaves the current round for `round` (which must not be earlier): returns what was held for
+  /// it or for a round of the same phase before it, in arrival order; drops what was held for a
+  /// phase now over.
   std::vector<RadioPacket> enter(const RadioRound& round);
 
   const RadioRound& current() const { return current_; }
-  /// Packets dropped as late, or skipped over by enter(), since the last call.
+  /// Packets late or stale since the last call.
   int take_late();
 
  private:
