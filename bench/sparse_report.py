@@ -14,12 +14,23 @@ out = sys.argv[1]
 bench = json.load(open(f"{out}/sparse.json"))
 peak_mib = int(open(f"{out}/sparse-peak-kib.txt").read().split()[-1]) / 1024
 command = open(f"{out}/sparse-command.txt").read().strip()
-runs = {}  # name -> [ms per repetition]
+runs, cpu = {}, {}  # name -> [ms per repetition], wall and CPU time
 for b in bench["benchmarks"]:
     if b.get("run_type") != "iteration" or b.get("error_occurred"):
         continue
     scale = {"ms": 1.0, "us": 1e-3, "ns": 1e-6, "s": 1e3}[b["time_unit"]]
     runs.setdefault(b["run_name"], []).append(b["real_time"] * scale)
+    cpu.setdefault(b["run_name"], []).append(b["cpu_time"] * scale)
+
+
+def case_order(name):
+    """The benchmark's own order whatever the files' order: per kind, n = 2 then n = 1, N increasing."""
+    kind, *parts = name.split("/")
+    fields = dict(part.split(":") for part in parts)
+    return kind, -int(fields["n"]), int(fields["N"])
+
+
+runs = dict(sorted(runs.items(), key=lambda item: case_order(item[0])))
 
 
 def median(name):
@@ -49,8 +60,9 @@ lines = ["", "## Sparse quality table at scale (issue 20)", "",
          "range-bearing sensors. Each case is table + algorithm from the instance, 1 thread, wall time: the median "
          f"of {len(next(iter(runs.values())))} repetitions with their min–max, each case in a process of its own "
          "(`build/bench/bench/mrtt_sparse_benchmarks --benchmark_filter=^CASE$`; the same instances come from "
-         "`mrtt random-instance --density 0.00625 --max-range 15 --seed 1`).", "",
-         "| case | sparse median (ms) | min–max | dense median (ms) |", "|---|---|---|---|"]
+         "`mrtt random-instance --density 0.00625 --max-range 15 --seed 1`). The CPU column is the same "
+         "repetitions' CPU time, which leaves out the time the process waited for a core on a loaded machine.", "",
+         "| case | sparse median (ms) | min–max | CPU median (ms) | dense median (ms) |", "|---|---|---|---|---|"]
 for kind, label in [("sparse_table_and_greedy", "table + greedy"), ("sparse_table_and_optimal", "table + optimal (proven)")]:
     for name in runs:
         if not name.startswith(kind + "/"):
@@ -59,7 +71,7 @@ for kind, label in [("sparse_table_and_greedy", "table + greedy"), ("sparse_tabl
         dense = name.replace("sparse_", "dense_", 1)
         dense_cell = f"{median(dense):.1f}" if dense in runs else "—"
         lines.append(f"| {label}, n = {fields['n']}, N = {fields['N']}, M = {fields['M']} | {median(name):.2f} | "
-                     f"{spread(name)} | {dense_cell} |")
+                     f"{spread(name)} | {statistics.median(cpu[name]):.2f} | {dense_cell} |")
 
 
 def growth(points):
@@ -81,11 +93,12 @@ targets = [
     ("n = 2, N = 1,000, M = 500: proven optimum", case("sparse_table_and_optimal", 2, 1000, 500), 1000.0),
     ("n = 1, N = M = 10,000: proven optimum", case("sparse_table_and_optimal", 1, 10000, 10000), 200.0),
 ]
-lines += ["", "| target | median | target | |", "|---|---|---|---|"]
+lines += ["", "| target | median | CPU median | target | |", "|---|---|---|---|---|"]
 for label, name, limit in targets:
-    value = median(name)
-    lines.append(f"| {label} | {value:.1f} ms ({spread(name)}) | ≤ {limit:g} ms | {met(value <= limit)} |")
-lines.append(f"| peak memory, n = 2, N = 10,000, M = 5,000 (`{command}`) | {peak_mib:.0f} MiB | ≤ 500 MB | "
+    value, cpu_value = median(name), statistics.median(cpu[name])
+    verdict = met(value <= limit) + (" (met in CPU time)" if cpu_value <= limit < value else "")
+    lines.append(f"| {label} | {value:.1f} ms ({spread(name)}) | {cpu_value:.1f} ms | ≤ {limit:g} ms | {verdict} |")
+lines.append(f"| peak memory, n = 2, N = 10,000, M = 5,000 (`{command}`) | {peak_mib:.0f} MiB | | ≤ 500 MB | "
              f"{met(peak_mib * 1.048576 <= 500)} |")
 slopes = {f"{k} n = {n}": growth(series(k, n)) for k in ("sparse_table_and_greedy",) for n in (1, 2)}
 lines += ["", "Growth at constant density, the least-squares exponent of time in N over the table + greedy cases "
