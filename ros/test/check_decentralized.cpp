@@ -9,9 +9,9 @@
 ///    library's robot keeps its bank through a failure;
 ///  - ~killed_robot, once silent, is in no neighbour's team within two steps, and is in a team
 ///    again after it comes back;
-///  - the scenario's partition makes the beliefs diverge across its groups (the spread between
-///    robots of different groups over that within a group, median over the partition's steps,
-///    is above 1.5), and they re-converge after it heals (that median below the partition's / 1.5);
+///  - the scenario's partition makes the two groups' beliefs drift apart (the gap between their
+///    mean beliefs, median over the partition's steps, over twice the median before it), and they
+///    come together after it heals (median from 10 steps on below half the partition's);
 /// and prints what the radio cost: rounds per step, bytes per robot per second, step latency.
 
 #include <geometry_msgs/PoseArray.h>
@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -180,46 +181,49 @@ class Check {
   // Whether robot `robot`'s beliefs at step k enter the error and the spread.
   bool counted(int robot, int k) const { return !(down_ && robot == killed_ && k >= down_->first); }
 
-  // Per step, the largest distance between two robots' beliefs of one target, for pairs across
-  // the partition's groups and for pairs within one (NaN when a kind has no pair).
-  std::pair<std::vector<double>, std::vector<double>> spreads(int last, const mrtt::CommunicationPartition& cut) const {
-    std::vector<int> group(names_.size(), -1);
-    for (std::size_t g = 0; g < cut.groups.size(); ++g)
-      for (const int robot : cut.groups[g]) group[static_cast<std::size_t>(robot)] = static_cast<int>(g);
-    std::vector<double> across(static_cast<std::size_t>(last + 1), NAN), within = across;
+  // Per step, the largest distance over targets between the mean beliefs of the partition's two
+  // groups (the mean over a group's robots averages out what each robot's own losses add).
+  std::vector<double> group_gap(int last, const mrtt::CommunicationPartition& cut) const {
+    std::vector<double> gap(static_cast<std::size_t>(last + 1), NAN);
     for (const auto& [k, log] : steps_) {
       if (k < 0 || k > last) continue;
-      for (const auto& [a, ma] : log.means)
-        for (const auto& [b, mb] : log.means) {
-          if (a >= b || !counted(a, k) || !counted(b, k)) continue;
-          double s = 0.0;
-          for (std::size_t j = 0; j < std::min(ma.size(), mb.size()); ++j) s = std::max(s, (ma[j] - mb[j]).norm());
-          double& spread = (group[static_cast<std::size_t>(a)] == group[static_cast<std::size_t>(b)] ? within : across)[static_cast<std::size_t>(k)];
-          spread = std::isnan(spread) ? s : std::max(spread, s);
+      std::vector<std::vector<Eigen::Vector2d>> centre(2, std::vector<Eigen::Vector2d>(scenario_.targets.size(), Eigen::Vector2d::Zero()));
+      std::array<int, 2> members{0, 0};
+      for (std::size_t g = 0; g < 2 && g < cut.groups.size(); ++g)
+        for (const int robot : cut.groups[g]) {
+          const auto belief = log.means.find(robot);
+          if (belief == log.means.end() || !counted(robot, k) || belief->second.size() != scenario_.targets.size()) continue;
+          for (std::size_t j = 0; j < belief->second.size(); ++j) centre[g][j] += belief->second[j];
+          ++members[g];
         }
+      if (members[0] == 0 || members[1] == 0) continue;
+      double largest = 0.0;
+      for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
+        largest = std::max(largest, (centre[0][j] / members[0] - centre[1][j] / members[1]).norm());
+      gap[static_cast<std::size_t>(k)] = largest;
     }
-    return {across, within};
+    return gap;
   }
 
-  // The beliefs diverge across the partition while it lasts: the median over its steps of the
-  // spread across the groups over the spread within them is above 1.5; and re-converge: from 10
-  // steps after it heals, that median ratio is below the partition's over 1.5.
+  // The groups' beliefs drift apart while the partition lasts (the gap's median over its steps
+  // is over twice its median before) and come together once it heals (median from 10 steps
+  // after it below half the partition's).
   bool partition(int last) const {
     if (!scenario_.communication || scenario_.communication->partitions.empty()) return true;
     const mrtt::CommunicationPartition& cut = scenario_.communication->partitions[0];
-    const auto [across, within] = spreads(last, cut);
+    const std::vector<double> gap = group_gap(last, cut);
     std::vector<double> before, during, after;
     for (int k = 10; k <= last; ++k) {
-      const double ratio = across[static_cast<std::size_t>(k)] / within[static_cast<std::size_t>(k)];
-      if (!std::isfinite(ratio)) continue;
-      if (k < cut.from_step) before.push_back(ratio);
-      else if (k < cut.to_step) during.push_back(ratio);
-      else if (k >= cut.to_step + 10) after.push_back(ratio);
+      const double g = gap[static_cast<std::size_t>(k)];
+      if (std::isnan(g)) continue;
+      if (k < cut.from_step) before.push_back(g);
+      else if (k < cut.to_step) during.push_back(g);
+      else if (k >= cut.to_step + 10) after.push_back(g);
     }
     const double b = median(before), d = median(during), a = median(after);
-    const bool ok = d > 1.5 && a < d / 1.5;
-    ROS_INFO("partition (steps %d-%d): belief spread across the groups / within them, median %.2f before, %.2f during, "
-             "%.2f after: %s", cut.from_step, cut.to_step, b, d, a, ok ? "diverged and re-converged" : "NOT as expected");
+    const bool ok = d > 2.0 * b && a < d / 2.0;
+    ROS_INFO("partition (steps %d-%d): largest gap between the groups' mean beliefs of a target, median %.3f m before, "
+             "%.3f m during, %.3f m after: %s", cut.from_step, cut.to_step, b, d, a, ok ? "diverged and re-converged" : "NOT as expected");
     return ok;
   }
 
