@@ -187,7 +187,7 @@ visualization_msgs::MarkerArray link_markers(const std::vector<Pose>& poses, con
   for (const auto* links : {&delivered, &lost}) {
     Marker lines = marker("links", id++, Marker::LINE_LIST, stamp, frame_id);
     lines.scale.x = 0.04;
-    lines.color = links == &delivered ? color(1.0F, 1.0F, 1.0F, 0.6F) : color(0.9F, 0.1F, 0.1F, 0.8F);
+    lines.color = links == &delivered ? color(0.35F, 0.35F, 0.35F, 0.5F) : color(0.9F, 0.1F, 0.1F, 0.8F);
     for (const auto& [a, b] : *links)
       for (const int robot : {a, b}) lines.points.push_back(point(poses[static_cast<std::size_t>(robot)].x, poses[static_cast<std::size_t>(robot)].y));
     if (lines.points.empty()) lines.action = Marker::DELETE;

@@ -25,7 +25,7 @@ visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pos
                                               const std::vector<Estimate>& beliefs, const ros::Time& stamp,
                                               const std::string& frame_id);
 
-/// The radio's links of one step between the robots' poses: delivered (white) and mostly lost (red).
+/// The radio's links of one step between the robots' poses: delivered (faint grey) and mostly lost (red).
 visualization_msgs::MarkerArray link_markers(const std::vector<Pose>& poses, const std::vector<std::array<int, 2>>& delivered,
                                              const std::vector<std::array<int, 2>>& lost, const ros::Time& stamp,
                                              const std::string& frame_id);
