@@ -110,8 +110,12 @@ TEST(RobotAgent, BanksStayTheCentralOneWithFullDelivery) {
     for (RobotAgent& agent : agents) agent.begin_exchange(time, observations);
     exchange_in_rounds(agents, all);
     central.fuse(observations);
-    central.predict_to(time + s.dt);
+    central.predict_to(time);
     for (std::size_t i = 0; i < agents.size(); ++i) agents[i].begin_planning(world.robots()[i]);
+    for (const RobotAgent& agent : agents)
+      for (int j = 0; j < central.size(); ++j)
+        ASSERT_EQ(agent.fused()[static_cast<std::size_t>(j)].mean, central.estimate(j).mean) << "after the fusion, at the step's start";
+    central.predict_to(time + s.dt);
     for (const RobotAgent& agent : agents)
       for (int j = 0; j < central.size(); ++j) {
         ASSERT_EQ(agent.bank().estimate(j).mean, central.estimate(j).mean) << "step " << step << ", robot " << agent.robot();

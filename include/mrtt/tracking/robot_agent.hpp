@@ -63,7 +63,9 @@ class RobotAgent {
   /// The planner's decision; idle before it decided.
   const Decision& decision() const;
   /// What the robot does this step: its decision's action and target, or (idle, or undecided so
-  /// far) idle_action on its own estimates; before the first begin_planning, none (failed, action -1).
+  /// far) idle_action on its own estimates. It knows no team's uncovered targets, so with
+  /// sensing limits an idle robot with nothing in reach looks for the nearest target of any.
+  /// Before the first begin_planning, none (failed, action -1).
   RobotCommand command() const;
   /// Every target's estimate after the step's fusion, at the step's start (the bank holds them
   /// predicted to time + dt).
