@@ -48,6 +48,8 @@ TEST(MeasurementBroadcast, RoundTripsAndCountsItsBytes) {
     EXPECT_EQ(b.target, a.target);
     EXPECT_EQ(b.robot, a.robot);
     EXPECT_EQ(b.observation.sensor, a.observation.sensor);
+    EXPECT_EQ(b.observation.pose.x, a.observation.pose.x);
+    EXPECT_EQ(b.observation.pose.y, a.observation.pose.y);
     EXPECT_EQ(b.observation.pose.theta, a.observation.pose.theta);
     EXPECT_EQ(b.observation.value, a.observation.value);
   }
@@ -78,6 +80,9 @@ TEST(MeasurementBroadcast, DecodeNamesTheFirstBadField) {
   std::vector<std::uint8_t> negative = good;
   negative[8 + 4 + 3] = 0x80;  // the first target's sign bit
   EXPECT_EQ(where_decode_fails(negative), "broadcast.observations[0].target");
+  std::vector<std::uint8_t> far = good;
+  far[8 + 8 + 3] = 0x40;  // the first measurement's hops: 2^30
+  EXPECT_EQ(where_decode_fails(far), "broadcast.observations[0].hops");
   std::vector<std::uint8_t> not_finite = good;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::memcpy(&not_finite[8 + 16 + 8], &nan, 8);  // its pose.x

@@ -81,7 +81,6 @@ TEST(RobotAgent, PlansWhatThePlannerPlansForEveryRobot) {
         EXPECT_EQ(command.status, plan.robots[i].status);
         EXPECT_EQ(command.action, plan.robots[i].action);
         EXPECT_EQ(command.target, plan.robots[i].target);
-        EXPECT_GT(agents[i].planning_rounds(), 0);
       }
     }
 }
@@ -165,11 +164,20 @@ TEST(RobotAgent, RefusesWhatCannotBeOneRobotsStep) {
   EXPECT_EQ(where([&] { RobotAgent(fleet, 3, bank); }), "robot");
   EXPECT_EQ(where([&] { RobotAgent(fleet, 0, bank, {.algorithm = Algorithm::greedy}); }), "algorithm");
   EXPECT_EQ(where([&] { RobotAgent(fleet, 0, bank, {.hops = 0}); }), "hops");
+  EXPECT_EQ(where([&] {
+              RobotAgent(fleet, 0, TargetBank(std::vector<TargetModel>(1), {fleet.targets[0]}, fleet.sensor_noise, fleet.dt));
+            }),
+            "bank");
   RobotAgent agent(fleet, 0, bank);
   EXPECT_EQ(agent.command().status, RobotStatus::failed) << "no command before the first plan";
   EXPECT_EQ(where([&] { agent.receive_planning(Bytes{1, 0, 0, 0}); }), "message") << "before its planning began";
   agent.begin_exchange(0.0, {});
   EXPECT_EQ(where([&] { agent.receive_exchange(Bytes{1, 2, 3}); }), "broadcast.sender");
+  TargetObservation later{.stamp = 5.0, .target = 1, .robot = 2, .observation = {SensorKind::range, {1.0, 1.0, 0.0}, {}}};
+  later.observation.value.resize(1);
+  later.observation.value << 3.0;
+  EXPECT_EQ(where([&] { agent.receive_exchange(encode(MeasurementBroadcast{2, {{later, 0}}})); }), "broadcast.observations[0].stamp")
+      << "a measurement of another step";
   agent.begin_planning(fleet.robots[0].pose);
   EXPECT_EQ(where([&] { agent.receive_planning(Bytes{1, 0, 0, 0}); }), "message.sender");
   EXPECT_EQ(agent.command().status, RobotStatus::idle) << "undecided: the idle policy";

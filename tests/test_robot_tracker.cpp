@@ -59,7 +59,8 @@ TEST(RobotTracker, RelaysOnlyWithinTheHopLimit) {
 
 TEST(RobotTracker, FusesLikeOneCentralBankWhateverTheArrivalOrder) {
   // A star around robot 1 (0, 2 and 3 hear only it), unlimited hops: everyone ends with all
-  // four measurements, in different orders, and every bank equals the central one bit for bit.
+  // four measurements, each robot with its own first, and every bank equals the central one bit
+  // for bit.
   const std::vector<std::vector<int>> star{{1}, {0, 2, 3}, {1}, {1}};
   const std::vector<TargetObservation> taken{range_of(0, 0, 4.0), range_of(1, 0, 3.5), range_of(2, 1, 2.0),
                                              range_of(3, 0, 5.0)};
@@ -70,17 +71,15 @@ TEST(RobotTracker, FusesLikeOneCentralBankWhateverTheArrivalOrder) {
   exchange(trackers, star);
   TargetBank central = bank_of_two();
   central.fuse(taken);
-  bool orders_differ = false;
   for (RobotTracker& tracker : trackers) {
     ASSERT_EQ(tracker.held().size(), 4u);
-    orders_differ = orders_differ || tracker.held()[0].observation.robot != trackers[0].held()[0].observation.robot;
+    EXPECT_EQ(tracker.held()[0].observation.robot, tracker.robot()) << "its own arrives first";
     for (const FuseResult result : tracker.fuse()) EXPECT_EQ(result, FuseResult::fused);
     for (int j = 0; j < 2; ++j) {
       EXPECT_EQ(tracker.bank().estimate(j).mean, central.estimate(j).mean) << "robot " << tracker.robot();
       EXPECT_EQ(tracker.bank().estimate(j).covariance, central.estimate(j).covariance);
     }
   }
-  EXPECT_TRUE(orders_differ) << "the test must exercise different arrival orders";
 }
 
 TEST(RobotTracker, TakesALateOwnMeasurementOnceAndNoOneElses) {

@@ -57,23 +57,21 @@ class RadioNode {
     return static_cast<int>(std::llround((stamp - *start_).toSec() / scenario_.dt)) + 1;
   }
 
-  bool linked(int a, int b) const {
-    if (communication_.radio.links)
-      return std::ranges::any_of(*communication_.radio.links,
-                                 [&](const std::array<int, 2>& l) { return (l[0] == a && l[1] == b) || (l[0] == b && l[1] == a); });
-    const Pose &p = *poses_[static_cast<std::size_t>(a)], &q = *poses_[static_cast<std::size_t>(b)];
-    return std::hypot(p.x - q.x, p.y - q.y) <= communication_.radio.comm_range;
-  }
-
   void on_broadcast(const mrtt_ros::RadioMessage::ConstPtr& message) {
+    if (message->sender >= names_.size() || !poses_[message->sender] || message->traffic > mrtt_ros::RadioMessage::PLANNING) {
+      ROS_WARN_THROTTLE(5.0, "mrtt_radio: dropped a broadcast of unknown sender %u or traffic %u", message->sender, message->traffic);
+      return;
+    }
     const int sender = static_cast<int>(message->sender), robots = static_cast<int>(names_.size());
-    if (sender >= robots || !poses_[static_cast<std::size_t>(sender)]) return;
-    const int step = scenario_step(message->header.stamp);
-    if (step != shown_step_) show_links(step);
     const RadioTraffic traffic =
         message->traffic == mrtt_ros::RadioMessage::PLANNING ? RadioTraffic::planning : RadioTraffic::measurements;
+    // A step's exchange carries the measurements of the step before, as the simulator's exchange
+    // ends that step: it goes by that step's radio (partitions, drop keys).
+    const int step = scenario_step(message->header.stamp) - (traffic == RadioTraffic::measurements ? 1 : 0);
+    if (traffic == RadioTraffic::planning && step != shown_step_) show_links(step);
     for (int receiver = 0; receiver < robots; ++receiver) {
-      if (receiver == sender || !poses_[static_cast<std::size_t>(receiver)] || !linked(sender, receiver) ||
+      const std::optional<Pose>& at = poses_[static_cast<std::size_t>(receiver)];
+      if (receiver == sender || !at || !in_radio_range(communication_.radio, sender, *poses_[message->sender], receiver, *at) ||
           partitioned(communication_, sender, receiver, step))
         continue;
       const std::array<int, 2> link{std::min(sender, receiver), std::max(sender, receiver)};

@@ -159,7 +159,11 @@ class RobotNode {
   void on_radio(const mrtt_ros::RadioMessage::ConstPtr& message) {
     online::RadioPacket packet{{message->step, traffic_of(message->traffic), static_cast<int>(message->round)},
                                static_cast<int>(message->sender), message->data};
-    if (packet.sender == robot_ || phase_ == Phase::waiting) return;
+    if (packet.sender == robot_ || !agent_) return;  // between two steps, the next one's early broadcasts wait
+    if (message->traffic > mrtt_ros::RadioMessage::PLANNING) {
+      ROS_WARN_THROTTLE(5.0, "mrtt_robot %s: dropped a broadcast of unknown traffic %u", name_.c_str(), message->traffic);
+      return;
+    }
     const online::RadioInbox::Arrival arrival = inbox_.arrive(packet);
     if (arrival == online::RadioInbox::Arrival::now || arrival == online::RadioInbox::Arrival::late) deliver(packet);
   }
@@ -170,15 +174,18 @@ class RobotNode {
     const double since_origin = (ros::Time::now() - origin_).toSec();
     if (since_origin >= step_deadline_) return finish_step();
     for (const int due = 1 + static_cast<int>(std::floor(since_origin / round_period_)); rounds_begun_ < due; ++rounds_begun_) {
-      if (phase_ == Phase::exchanging && round_ == exchange_rounds_) {
-        for (const FuseResult result : agent_->begin_planning(pose_))
-          if (result != FuseResult::fused) ++unfused_;
-        phase_ = Phase::planning;
-        round_ = 0;
-      }
+      if (phase_ == Phase::exchanging && round_ == exchange_rounds_) start_planning();
       next_round();
       if (phase_ == Phase::planning && agent_->decided() && !acted_) act();
     }
+  }
+
+  void start_planning() {
+    for (const FuseResult result : agent_->begin_planning(pose_))
+      if (result != FuseResult::fused) ++unfused_;
+    exchanged_ = round_;
+    phase_ = Phase::planning;
+    round_ = 0;
   }
 
   // Starts the next round of the current phase: what arrived early for it, then this robot's broadcast.
@@ -217,10 +224,7 @@ class RobotNode {
   // Commands the base with the robot's own decision, or the idle policy's action.
   void act() {
     acted_ = true;
-    if (phase_ == Phase::exchanging) {  // out of time before planning: plan on what it has, alone
-      agent_->begin_planning(pose_);
-      phase_ = Phase::planning;
-    }
+    if (phase_ == Phase::exchanging) start_planning();  // out of time before planning: on what it has, alone
     const RobotCommand command = agent_->command();
     const Action action = command.action >= 0 ? robot_actions(fleet_, robot_)[static_cast<std::size_t>(command.action)] : Action{};
     command_.publish(to_twist(action));
@@ -245,7 +249,7 @@ class RobotNode {
     mrtt_ros::RobotDiagnostics diagnostics;
     diagnostics.header.stamp = stamp_;
     diagnostics.robot = name_;
-    diagnostics.exchange_rounds = static_cast<std::uint32_t>(std::min(round_, exchange_rounds_));
+    diagnostics.exchange_rounds = static_cast<std::uint32_t>(exchanged_);
     diagnostics.planning_rounds = static_cast<std::uint32_t>(agent_->decided() ? agent_->decided_round() : agent_->planning_rounds());
     diagnostics.decided = agent_->decided();
     diagnostics.bytes_sent = bytes_;
@@ -278,6 +282,7 @@ class RobotNode {
   int rounds_begun_ = 0;
   Pose pose_{};
   int round_ = 0;
+  int exchanged_ = 0;  ///< exchange rounds this step
   bool acted_ = false;
   std::uint64_t bytes_ = 0;
   double latency_ = 0.0;

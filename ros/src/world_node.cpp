@@ -21,16 +21,24 @@
 namespace mrtt::ros_io {
 namespace {
 
+// ~command_timeout (s, default 2 dt): a base stops when its last cmd_vel is older.
+double command_timeout_parameter(const ros::NodeHandle& private_nh, double dt) {
+  const double timeout = private_nh.param("command_timeout", 2.0 * dt);
+  if (!(timeout > 0.0))
+    throw InvalidInput(private_nh.resolveName("command_timeout"), "must be > 0 seconds, got " + std::to_string(timeout));
+  return timeout;
+}
+
 class WorldNode {
  public:
   WorldNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       : world_(load_scenario_parameter(private_nh)),
         names_(robot_names_parameter(private_nh, world_.robots().size())),
         frame_id_(private_nh.param<std::string>("frame_id", "world")),
-        command_timeout_(private_nh.param("command_timeout", 2.0 * world_.scenario().dt)),
+        command_timeout_(command_timeout_parameter(private_nh, world_.scenario().dt)),
         decentralized_(world_.scenario().communication.has_value()),
         commands_(names_.size()),
-        claims_(names_.size(), -1) {
+        claims_(names_.size(), {-1, ros::Time()}) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
@@ -69,7 +77,8 @@ class WorldNode {
 
   // Decentralized: robot i measures the target its own decision claims.
   void on_team(std::size_t robot, const mrtt_ros::RobotTeam& message) {
-    claims_[robot] = message.target >= 0 && message.target < static_cast<int>(world_.targets().size()) ? message.target : -1;
+    const int target = message.target >= 0 && message.target < static_cast<int>(world_.targets().size()) ? message.target : -1;
+    claims_[robot] = {target, ros::Time::now()};
     start();
   }
 
@@ -82,13 +91,14 @@ class WorldNode {
     ROS_INFO("mrtt_world: first %s received, the world starts moving", decentralized_ ? "team" : "assignment");
   }
 
-  // The claims as teams, targets increasing, robots increasing in each.
-  std::vector<TeamAssignment> claiming_teams() const {
+  // The claims as teams, targets increasing, robots increasing in each; a claim older than
+  // ~command_timeout (its robot's node stopped) no longer counts.
+  std::vector<TeamAssignment> claiming_teams(const ros::Time& now) const {
     std::vector<TeamAssignment> teams;
     for (int target = 0; target < static_cast<int>(world_.targets().size()); ++target) {
       TeamAssignment team{.target = target};
       for (std::size_t i = 0; i < claims_.size(); ++i)
-        if (claims_[i] == target) team.robots.push_back(static_cast<int>(i));
+        if (claims_[i].first == target && (now - claims_[i].second).toSec() <= command_timeout_) team.robots.push_back(static_cast<int>(i));
       if (!team.robots.empty()) teams.push_back(std::move(team));
     }
     return teams;
@@ -105,7 +115,7 @@ class WorldNode {
       for (const auto& [action, received] : commands_)
         actions.push_back((now - received).toSec() <= command_timeout_ ? action : Action{});
       world_.advance(actions);
-      for (TargetObservation m : world_.observe(decentralized_ ? claiming_teams() : teams_)) {
+      for (TargetObservation m : world_.observe(decentralized_ ? claiming_teams(now) : teams_)) {
         m.stamp = (*start_ + ros::Duration(m.stamp)).toSec();
         const mrtt_ros::Measurement message = to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_);
         measurements_.publish(message);
@@ -135,7 +145,7 @@ class WorldNode {
   double command_timeout_;
   bool decentralized_;
   std::vector<std::pair<Action, ros::Time>> commands_;  ///< each robot's last command and when it came
-  std::vector<int> claims_;                             ///< decentralized: each robot's claimed target, -1 none
+  std::vector<std::pair<int, ros::Time>> claims_;       ///< decentralized: each robot's claimed target (-1 none) and when
   std::vector<TeamAssignment> teams_{};
   std::optional<ros::Time> start_{};
   std::vector<ros::Publisher> odometry_{};

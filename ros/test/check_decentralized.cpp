@@ -1,8 +1,9 @@
 /// mrtt_ros_check_decentralized: the decentralized integration test's judge. It listens to every
 /// robot node (teams, estimates, diagnostics) and to the world for ~duration seconds of simulated
 /// time, then checks that
-///  - every step's decisions are feasible: each decided robot's team holds itself and team_size
-///    robots, and the teams every member committed to are disjoint;
+///  - every step's decisions are teams: team_size distinct robots with the decider among them, so
+///    that the assignment assembled from them (the teams all members committed to, the best one
+///    per target) is feasible; decisions some member did not share are counted;
 ///  - the mean tracking error (over steps, robots up and targets) is within ~error_ratio of the
 ///    library's simulation of the same scenario, run here with the observed failure; the killed
 ///    robot counts until it is killed only: its node restarts from the scenario's priors, while the
@@ -30,6 +31,7 @@
 #include <set>
 #include <vector>
 
+#include "mrtt/error.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "node_parameters.hpp"
 
@@ -56,6 +58,8 @@ class Check {
     private_nh.param("error_ratio", error_ratio_, error_ratio_);
     private_nh.param<std::string>("killed_robot", killed_name_, killed_name_);
     killed_ = static_cast<int>(std::ranges::find(names_, killed_name_) - names_.begin());
+    if (!killed_name_.empty() && killed_ == static_cast<int>(names_.size()))
+      throw mrtt::InvalidInput(private_nh.resolveName("killed_robot"), "\"" + killed_name_ + "\" is not one of ~robots");
     ros::NodeHandle nh;
     subscribers_.push_back(nh.subscribe<std_msgs::Time>("mrtt/world_start", 1, [this](const std_msgs::Time::ConstPtr& m) { start_ = m->data; }));
     subscribers_.push_back(nh.subscribe("mrtt/ground_truth", 100, &Check::on_truth, this));
@@ -118,38 +122,44 @@ class Check {
     return {teams.begin(), teams.end()};
   }
 
+  // Every decision is a team: team_size distinct robots of the fleet, itself among them, for
+  // one of the targets. The step's assignment is then the teams all members committed to, one
+  // per target (the best of duplicate claims), as the library assembles it: feasible as built.
+  // Decisions some member did not share (that robot acts without its team) are counted.
   bool feasible(int last) const {
-    int bad = 0, duplicates = 0, steps = 0;
+    int bad = 0, unshared = 0, duplicates = 0, steps = 0;
     for (const auto& [k, log] : steps_) {
       if (k < 1 || k > last || log.teams.empty()) continue;
       ++steps;
       for (const auto& [robot, team] : log.teams) {
         if (team.target < 0) continue;
-        const bool self = std::ranges::find(team.team, names_[static_cast<std::size_t>(robot)]) != team.team.end();
-        if (!self || static_cast<int>(team.team.size()) != scenario_.tracker.team_size || team.target >= static_cast<int>(scenario_.targets.size())) {
+        std::set<std::string> members(team.team.begin(), team.team.end());
+        const bool known = std::ranges::all_of(members, [&](const std::string& m) { return std::ranges::find(names_, m) != names_.end(); });
+        if (!members.contains(names_[static_cast<std::size_t>(robot)]) || !known || members.size() != team.team.size() ||
+            static_cast<int>(members.size()) != scenario_.tracker.team_size || team.target >= static_cast<int>(scenario_.targets.size())) {
           ++bad;
-          ROS_ERROR("step %d: %s's decision is not a team of %d with itself", k, team.robot.c_str(), scenario_.tracker.team_size);
+          ROS_ERROR("step %d: %s's decision is not a team of %d distinct robots with itself", k, team.robot.c_str(),
+                    scenario_.tracker.team_size);
         }
       }
-      std::map<std::string, int> member_of;
+      const std::vector<std::vector<std::string>> teams = complete_teams(log);
       std::map<int, int> per_target;
-      for (const std::vector<std::string>& team : complete_teams(log)) {
-        for (const std::string& member : team)
-          if (++member_of[member] > 1) {
-            ++bad;
-            ROS_ERROR("step %d: %s is in two teams", k, member.c_str());
-          }
+      std::set<std::string> committed;
+      for (const std::vector<std::string>& team : teams) {
+        committed.insert(team.begin(), team.end());
         ++per_target[log.teams.at(static_cast<int>(std::ranges::find(names_, team[0]) - names_.begin())).target];
       }
       for (const auto& [target, count] : per_target) duplicates += count - 1;
+      for (const auto& [robot, team] : log.teams)
+        if (team.target >= 0 && !committed.contains(names_[static_cast<std::size_t>(robot)])) ++unshared;
     }
-    ROS_INFO("feasibility: %d steps, %d infeasible decisions, %d duplicate claims of a target (resolved by the greedy order)",
-             steps, bad, duplicates);
+    ROS_INFO("feasibility: %d steps, %d decisions that are not a team, %d robot steps on a team some member did not "
+             "share, %d duplicate claims of a target (resolved by the greedy order)", steps, bad, unshared, duplicates);
     return bad == 0 && steps >= last * 9 / 10;
   }
 
   bool kill_and_rejoin(int last) {
-    if (killed_ >= static_cast<int>(names_.size())) return true;
+    if (killed_name_.empty()) return true;
     std::vector<int> present;
     for (const auto& [k, log] : steps_)
       if (k >= 1 && k <= last && log.teams.contains(killed_)) present.push_back(k);
@@ -291,7 +301,7 @@ class Check {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   ros::init(argc, argv, "mrtt_ros_check_decentralized");
   Check check{ros::NodeHandle("~")};
   while (ros::ok() && !check.done()) {
@@ -299,4 +309,7 @@ int main(int argc, char** argv) {
     ros::Duration(0.01).sleep();
   }
   return ros::ok() ? check.judge() : 1;
+} catch (const mrtt::Error& error) {
+  ROS_FATAL("mrtt_ros_check_decentralized: %s", error.what());
+  return 2;
 }

@@ -1,5 +1,7 @@
 #include "mrtt/decentralized/communication.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -7,6 +9,14 @@
 #include "portable_random.hpp"
 
 namespace mrtt {
+
+bool in_radio_range(const Communication& communication, int a, const Pose& pa, int b, const Pose& pb) {
+  if (communication.links)
+    return std::ranges::any_of(*communication.links, [&](const std::array<int, 2>& link) {
+      return (link[0] == a && link[1] == b) || (link[0] == b && link[1] == a);
+    });
+  return std::hypot(pa.x - pb.x, pa.y - pb.y) <= communication.comm_range;
+}
 
 bool delivery_lost(const Communication& communication, RadioTraffic traffic, std::uint64_t step, int round, int sender,
                    int receiver) {

@@ -61,10 +61,10 @@ std::vector<std::vector<int>> communication_graph(const Instance& instance, cons
     for (const auto& [a, b] : *communication.links) link(a, b);
   } else {
     for (int a = 0; a < N; ++a)
-      for (int b = a + 1; b < N; ++b) {
-        const Pose &p = instance.robots[static_cast<std::size_t>(a)].pose, &q = instance.robots[static_cast<std::size_t>(b)].pose;
-        if (std::hypot(p.x - q.x, p.y - q.y) <= communication.comm_range) link(a, b);
-      }
+      for (int b = a + 1; b < N; ++b)
+        if (in_radio_range(communication, a, instance.robots[static_cast<std::size_t>(a)].pose, b,
+                           instance.robots[static_cast<std::size_t>(b)].pose))
+          link(a, b);
   }
   for (std::vector<int>& list : neighbours) {
     std::ranges::sort(list);

@@ -10,6 +10,7 @@ namespace mrtt {
 namespace {
 
 constexpr std::size_t fixed_bytes = 4 * 4 + 4 * 8;  // a measurement without its values
+constexpr int largest_hops = 1 << 30;                // keeps a relay's hops + 1 from overflowing
 
 auto field_of(std::size_t k, const char* field) {
   return [=] { return "broadcast.observations[" + std::to_string(k) + "]" + field; };
@@ -56,6 +57,8 @@ MeasurementBroadcast decode_broadcast(std::span<const std::uint8_t> bytes) {
       *value = in.int32(field_of(k, name));
       if (*value < 0) throw InvalidInput(field_of(k, name)(), "negative " + std::to_string(*value));
     }
+    if (shared.hops >= largest_hops)
+      throw InvalidInput(field_of(k, ".hops")(), std::to_string(shared.hops) + " deliveries is not below " + std::to_string(largest_hops));
     const std::int32_t sensor = in.int32(field_of(k, ".sensor"));
     if (sensor < 0 || sensor > static_cast<std::int32_t>(SensorKind::range_bearing))
       throw InvalidInput(field_of(k, ".sensor")(), "unknown sensor " + std::to_string(sensor));

@@ -21,6 +21,9 @@ int checked_robot(const Instance& fleet, int robot) {
 
 RobotAgent::RobotAgent(Instance fleet, int robot, TargetBank bank, RobotAgentSettings settings)
     : fleet_(std::move(fleet)), settings_(settings), tracker_(checked_robot(fleet_, robot), std::move(bank), settings.hops) {
+  if (tracker_.bank().size() != static_cast<int>(fleet_.targets.size()) && !fleet_.targets.empty())
+    throw InvalidInput("bank", std::to_string(tracker_.bank().size()) + " targets, the fleet has " +
+                                   std::to_string(fleet_.targets.size()));
   if (!is_decentralized(settings_.algorithm))
     throw InvalidInput("algorithm", std::string(to_string(settings_.algorithm)) + " is not a decentralized algorithm");
   if (settings_.hops && *settings_.hops < 1) throw InvalidInput("hops", std::to_string(*settings_.hops) + " is not ≥ 1");
@@ -43,7 +46,12 @@ std::optional<std::vector<std::uint8_t>> RobotAgent::exchange_outbox() {
 
 void RobotAgent::receive_exchange(std::span<const std::uint8_t> bytes) {
   const MeasurementBroadcast broadcast = decode_broadcast(bytes);
-  if (broadcast.sender != robot()) tracker_.receive(broadcast.observations);
+  if (broadcast.sender == robot()) return;
+  for (std::size_t k = 0; k < broadcast.observations.size(); ++k)
+    if (broadcast.observations[k].observation.stamp != time_)
+      throw InvalidInput("broadcast.observations[" + std::to_string(k) + "].stamp",
+                         std::to_string(broadcast.observations[k].observation.stamp) + " is not this step's " + std::to_string(time_));
+  tracker_.receive(broadcast.observations);
 }
 
 std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "mrtt/model/robot.hpp"
+
 namespace mrtt {
 
 struct Communication {
@@ -20,6 +22,10 @@ struct Communication {
   std::optional<std::vector<std::array<int, 2>>> links{};
   std::uint64_t seed = 1;  ///< the drop stream: one draw per (seed, step, round, sender, receiver)
 };
+
+/// Whether robots `a` at `pa` and `b` at `pb` hear each other: linked, when explicit links are
+/// given, otherwise at most comm_range apart.
+bool in_radio_range(const Communication& communication, int a, const Pose& pa, int b, const Pose& pb);
 
 /// What a broadcast carries: a planner's message, or measurements of the closed loop's exchange.
 /// Each has a drop stream of its own.

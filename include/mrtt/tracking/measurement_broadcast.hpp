@@ -8,8 +8,8 @@
 ///       then its values: range, bearing or both (float64).
 ///
 /// `decode_broadcast` accepts exactly this and nothing else: it throws InvalidInput naming the
-/// first field that is wrong (truncated, a negative count or index, an unknown sensor, a number
-/// that is not finite, bytes left over).
+/// first field that is wrong (truncated, a negative count or index, hops of 2³⁰ or more, an
+/// unknown sensor, a number that is not finite, bytes left over).
 
 #include <cstdint>
 #include <span>

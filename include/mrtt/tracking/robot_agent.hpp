@@ -34,8 +34,8 @@ class RobotAgent {
  public:
   /// Robot `robot` of `fleet` (the step's constants, as Planner takes them: team size, dt, metric,
   /// noise and every robot's sensor and actions; poses and targets are not used), tracking with
-  /// `bank`. Throws InvalidInput for a robot outside the fleet, a bank of another target count, or
-  /// an algorithm that is not decentralized.
+  /// `bank`. Throws InvalidInput for a robot outside the fleet, a bank of another target count
+  /// than the fleet's (when the fleet lists its targets), or an algorithm that is not decentralized.
   RobotAgent(Instance fleet, int robot, TargetBank bank, RobotAgentSettings settings = {});
 
   int robot() const { return tracker_.robot(); }
@@ -47,7 +47,9 @@ class RobotAgent {
   void measured(const TargetObservation& own) { tracker_.measured(own); }
   /// The encoded MeasurementBroadcast of this round; none: nothing to pass on.
   std::optional<std::vector<std::uint8_t>> exchange_outbox();
-  /// A neighbour's broadcast (its own is ignored). InvalidInput for bytes that are not one.
+  /// A neighbour's broadcast (its own is ignored). InvalidInput for bytes that are not one, or
+  /// for a measurement of another step (stamped other than `time`), which would block its
+  /// target's filter with a stamp from the future.
   void receive_exchange(std::span<const std::uint8_t> bytes);
 
   /// Fuses what the exchange holds, predicts every target to time + dt and starts this step's
@@ -56,7 +58,7 @@ class RobotAgent {
   /// The encoded planner Message of the next round (message.hpp); none: stay silent.
   std::optional<std::vector<std::uint8_t>> planning_outbox();
   /// A neighbour's message of the current round (its own is ignored). InvalidInput for bytes
-  /// that are not a message of this step.
+  /// that are not a message, or name robots or targets this fleet does not have.
   void receive_planning(std::span<const std::uint8_t> bytes);
 
   bool decided() const { return planner_ && planner_->decided(); }

@@ -13,7 +13,7 @@ bool same_phase(const RadioRound& a, const RadioRound& b) { return a.step == b.s
 RadioInbox::Arrival RadioInbox::arrive(RadioPacket packet) {
   if (packet.round == current_) return Arrival::now;
   if (same_phase(packet.round, current_) && packet.round < current_) return ++late_, Arrival::late;
-  if (packet.round < current_) return ++late_, Arrival::stale;
+  if (packet.round < current_ || packet.round.step > current_.step + 1) return ++late_, Arrival::stale;
   held_.push_back(std::move(packet));
   return Arrival::held;
 }

@@ -38,8 +38,8 @@ class RadioInbox {
   enum class Arrival {
     now,    ///< for the current round: the caller delivers it
     late,   ///< for an earlier round of the current phase: the caller delivers it too
-    held,   ///< for a later round: kept for enter()
-    stale,  ///< for a step or phase that is over: dropped
+    held,   ///< for a later round of this step or the next: kept for enter()
+    stale,  ///< for a step or phase that is over, or beyond the next step: dropped
   };
 
   Arrival arrive(RadioPacket packet);
@@ -49,7 +49,6 @@ class RadioInbox {
   /// phase now over.
   std::vector<RadioPacket> enter(const RadioRound& round);
 
-  const RadioRound& current() const { return current_; }
   /// Packets late or stale since the last call.
   int take_late();
 
