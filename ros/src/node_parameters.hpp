@@ -1,5 +1,5 @@
 #pragma once
-/// The parameters both nodes share: the scenario and the robots' names.
+/// The parameters the nodes share: the scenario, the robots' names, and a typed lookup.
 
 #include <ros/node_handle.h>
 
@@ -17,6 +17,13 @@ namespace mrtt::ros_io {
 /// planner see alike. Throws InvalidInput when the scenario is missing or invalid or a limit is
 /// out of range (naming the parameter), IoError when the file cannot be read.
 Scenario load_scenario_parameter(const ros::NodeHandle& private_nh);
+
+/// A parameter of the node, or `fallback` when it is not set.
+template <class T>
+T parameter(const ros::NodeHandle& nh, const std::string& name, T fallback) {
+  nh.param(name, fallback, fallback);
+  return fallback;
+}
 
 /// ~robots: one name per scenario robot (the topic namespace /<name>/...); default robot0, robot1, ...
 /// Throws InvalidInput when the count does not match or a name is not a valid ROS name.

@@ -21,12 +21,6 @@
 namespace mrtt::ros_io {
 namespace {
 
-template <class T>
-T parameter(const ros::NodeHandle& nh, const std::string& name, T fallback) {
-  nh.param(name, fallback, fallback);
-  return fallback;
-}
-
 // ~algorithm, ~team_size and ~metric override the scenario's tracker.
 Scenario tracker_scenario(const ros::NodeHandle& private_nh) {
   Scenario scenario = load_scenario_parameter(private_nh);

@@ -34,12 +34,6 @@
 namespace mrtt::ros_io {
 namespace {
 
-template <class T>
-T parameter(const ros::NodeHandle& nh, const std::string& name, T fallback) {
-  nh.param(name, fallback, fallback);
-  return fallback;
-}
-
 // ~robot: this robot's index in the scenario, or its name among ~robots.
 int robot_parameter(const ros::NodeHandle& private_nh, const std::vector<std::string>& names) {
   int index = -1;

@@ -12,7 +12,7 @@ import sys
 import tempfile
 import time
 
-from run_integration import ros_environment, start_master, stop
+from run_integration import Processes, ros_environment, start_master, stop
 
 
 def main():
@@ -50,15 +50,8 @@ def main():
             dst.write(text)
 
         env = ros_environment(tmp)
-        processes = []
-        logs = {}
-
-        def start(name, command):
-            log = open(os.path.join(tmp, name + ".log"), "a")
-            logs[name] = log.name
-            process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-            processes.append(process)
-            return process
+        processes = Processes(tmp, env)
+        start = processes.start
 
         def start_robot(i):
             pacing = [f"_round_period:={args.round_period}"] if args.round_period else []
@@ -90,16 +83,13 @@ def main():
             except subprocess.TimeoutExpired:
                 print(f"ros_decentralized: no verdict within {args.timeout} s", file=sys.stderr)
                 code = 1
-            for process in processes:
+            for process in processes.started:
                 if process not in (check, killed_node) and process.poll() is not None:
                     print(f"ros_decentralized: {' '.join(process.args[:2])} exited early ({process.returncode})", file=sys.stderr)
                     code = 1
         finally:
-            for process in reversed(processes):
-                stop(process)
-        for name in ("check",) if code == 0 else logs:
-            with open(logs[name]) as log:
-                print(f"----- {name} -----\n{log.read()}")
+            processes.stop_all()
+        processes.print_logs(("check",) if code == 0 else processes.logs)
         return code
 
 

@@ -44,6 +44,30 @@ def stop(process):
             pass
 
 
+class Processes:
+    """The test's processes, each with its log in `tmp` (appended to, so a node started again
+    keeps its first run's lines); stop_all() stops them, the last started first."""
+
+    def __init__(self, tmp, env):
+        self.tmp, self.env, self.started, self.logs = tmp, env, [], {}
+
+    def start(self, name, command):
+        log = open(os.path.join(self.tmp, name + ".log"), "a")
+        self.logs[name] = log.name
+        process = subprocess.Popen(command, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        self.started.append(process)
+        return process
+
+    def stop_all(self):
+        for process in reversed(self.started):
+            stop(process)
+
+    def print_logs(self, names):
+        for name in names:
+            with open(self.logs[name]) as log:
+                print(f"----- {name} -----\n{log.read()}")
+
+
 def start_master(start, env):
     """A roscore on a free loopback port, its URI set in env; False when none came up."""
     for _ in range(5):  # another test may take the port between choosing and binding it
@@ -88,15 +112,8 @@ def main():
                       f"recover: {args.recover_step}}}\n")
 
         env = ros_environment(tmp)
-        processes = []
-        logs = {}
-
-        def start(name, command):
-            log = open(os.path.join(tmp, name + ".log"), "w")
-            logs[name] = log.name
-            process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-            processes.append(process)
-            return process
+        processes = Processes(tmp, env)
+        start = processes.start
 
         try:
             if not start_master(start, env):
@@ -113,16 +130,13 @@ def main():
             except subprocess.TimeoutExpired:
                 print(f"ros_integration: no verdict within {args.timeout} s", file=sys.stderr)
                 code = 1
-            for process in processes[1:]:
+            for process in processes.started[1:]:
                 if process is not check and process.poll() is not None:
                     print(f"ros_integration: {process.args[0]} exited early ({process.returncode})", file=sys.stderr)
                     code = 1
         finally:
-            for process in reversed(processes):
-                stop(process)
-        for name in ("check",) if code == 0 else logs:
-            with open(logs[name]) as log:
-                print(f"----- {name} -----\n{log.read()}")
+            processes.stop_all()
+        processes.print_logs(("check",) if code == 0 else processes.logs)
         return code
 
 
