@@ -82,6 +82,7 @@ mrtt_library(core
   assign/sparse_assignment.cpp
   assign/sparse_greedy.cpp
   assign/sparse_lsap.cpp
+  assign/sparse_relaxed_hungarian.cpp
   assign/decomposition.cpp
 )
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.

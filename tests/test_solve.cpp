@@ -63,10 +63,12 @@ TEST(Solve, SolveAllSkipsWhatDoesNotFit) {
     }
 }
 
-TEST(Solve, SolveAllRunsGreedyOptimalAndLpBoundOnTheSparseTableWhenItIsChosen) {
+TEST(Solve, SolveAllRunsGreedyOptimalAndBothBoundsOnTheSparseTableWhenItIsChosen) {
   const Instance instance = random_instance(
       {.robots = 40, .targets = 20, .team_size = 2, .seed = 2, .robot_density = 0.00625, .max_range = 15.0});
-  const auto sparse_runs = [](Algorithm a) { return a == Algorithm::greedy || a == Algorithm::optimal || a == Algorithm::lp_bound; };
+  const auto sparse_runs = [](Algorithm a) {
+    return a == Algorithm::greedy || a == Algorithm::optimal || a == Algorithm::lp_bound || a == Algorithm::relaxed_hungarian;
+  };
   const std::vector<AlgorithmRun> dense = solve_all(instance, {.quality_table = TableKind::dense});
   for (const std::optional<TableKind> kind : {std::optional<TableKind>{}, std::optional{TableKind::sparse}}) {
     const std::vector<AlgorithmRun> runs = solve_all(instance, {.quality_table = kind});

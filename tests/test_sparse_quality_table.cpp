@@ -170,6 +170,126 @@ TEST(SparseBounds, LpBoundEqualsTheDenseLpBound) {
   }
 }
 
+/// Whether some target has a class (T, a_T) with |T| < n of at least one but fewer than M rows,
+/// whose rows the sparse relaxed bound lists one by one: the rows T ∪ X, X out of reach.
+bool has_small_class_out_of_reach(const Instance& instance, const ReachLists& reach) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
+  for (int j = 0; j < M; ++j) {
+    const std::span<const int> in(reach.robots.data() + reach.first[j], static_cast<std::size_t>(reach.first[j + 1] - reach.first[j]));
+    std::vector<double> subsets(static_cast<std::size_t>(n) + 1, 0.0);  // Σ over d-subsets X out of reach of Π |A_i|
+    subsets[0] = 1.0;
+    for (int r = 0; r < N; ++r)
+      if (!std::ranges::binary_search(in, r))
+        for (int d = n; d >= 1; --d) subsets[static_cast<std::size_t>(d)] += subsets[static_cast<std::size_t>(d - 1)] * static_cast<double>(robot_actions(instance, r).size());
+    for (int k = 1; k < n && k <= static_cast<int>(in.size()); ++k)
+      if (const double rows = subsets[static_cast<std::size_t>(n - k)]; rows >= 1 && rows < M) return true;
+  }
+  return false;
+}
+
+/// The bound's teams: n distinct robots each, qualities team_quality's doubles, summed in target order.
+void expect_relaxed_teams(const Assignment& bound, const Instance& instance) {
+  EXPECT_TRUE(bound.relaxed);
+  EXPECT_EQ(bound.quality_table, TableKind::sparse);
+  double value = 0.0;
+  for (const TeamAssignment& t : bound.teams) {
+    ASSERT_EQ(static_cast<int>(t.robots.size()), instance.team_size);
+    EXPECT_TRUE(std::ranges::is_sorted(t.robots) && std::ranges::adjacent_find(t.robots) == t.robots.end());
+    EXPECT_EQ(t.quality, team_quality(instance, t.target, t.robots, t.actions)) << "target " << t.target;
+    EXPECT_GT(t.quality, 0.0);
+    value += t.quality;
+  }
+  EXPECT_EQ(bound.value, value);
+  EXPECT_EQ(bound.teams.size() + bound.uncovered_targets.size(), instance.targets.size());
+}
+
+TEST(SparseBounds, RelaxedHungarianEqualsTheDenseRelaxedHungarian) {
+  std::mt19937_64 rng(31);
+  int small_classes = 0, teams_out_of_reach = 0;
+  for (int trial = 0; trial < 360; ++trial) {
+    const int n = 1 + trial % 3;
+    // Every fourth: n to n + 2 robots of one or two actions, some in reach: classes out of reach get small.
+    const bool tiny = trial % 4 == 3;
+    const int targets = tiny ? 4 + static_cast<int>(rng() % 2) : 1 + trial % 5;
+    const double range = ranges[tiny ? 2 + rng() % 3 : trial % 6];
+    Instance instance = limited_instance(rng, n + (tiny ? trial / 4 % 3 : trial % 8), targets, n, range);
+    if (tiny)
+      for (RobotSpec& robot : instance.robots) robot.actions.assign(instance.actions.begin(), instance.actions.begin() + 1 + static_cast<int>(rng() % 2));
+    const ReachLists reach = reach_lists(instance);
+    small_classes += has_small_class_out_of_reach(instance, reach);
+    const double expected = relaxed_hungarian(instance).value;
+    const Assignment sparse = relaxed_hungarian(instance, reach, 1 + trial % 2);
+    EXPECT_NEAR(sparse.value, expected, 1e-9 * (1 + expected)) << "trial " << trial << " n " << n;
+    expect_relaxed_teams(sparse, instance);
+    for (const TeamAssignment& t : sparse.teams)
+      teams_out_of_reach += std::ranges::any_of(t.robots, [&](int r) { return !in_reach(instance, r, t.target); });
+  }
+  EXPECT_GE(small_classes, 20);
+  EXPECT_GE(teams_out_of_reach, 100);  // free options and small classes' rows
+}
+
+TEST(SparseBounds, RelaxedHungarianEqualsTheDenseOneWhereFewRowsPerTargetAreKept) {
+  // Many targets, each sharing rows with a few: a target keeps far fewer than M explicit rows.
+  for (const int n : {1, 2}) {
+    const Instance instance = random_instance({.robots = n == 1 ? 100 : 120, .targets = n == 1 ? 100 : 60, .team_size = n,
+                                               .seed = 9, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+    const double expected = relaxed_hungarian(instance).value;
+    const Assignment sparse = relaxed_hungarian(instance, reach_lists(instance));
+    EXPECT_NEAR(sparse.value, expected, 1e-9 * (1 + expected)) << "n " << n;
+    expect_relaxed_teams(sparse, instance);
+  }
+}
+
+TEST(SparseBounds, RelaxedHungarianAtScale) {
+  // n = 1: the matching of targets to every (robot, action) in reach, built directly.
+  const Instance singles = random_instance({.robots = 3000, .targets = 3000, .seed = 5,
+                                            .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const ReachLists reach = reach_lists(singles);
+  SparseBipartite graph{3000, 0, {0}, {}, {}};
+  for (int j = 0; j < 3000; ++j) {
+    for (int k = reach.first[j]; k < reach.first[j + 1]; ++k)
+      for (int a = 0; a < 9; ++a) {
+        const int robot = reach.robots[static_cast<std::size_t>(k)];
+        const double w = team_quality(singles, j, std::vector{robot}, std::vector{a});
+        if (w > 0.0) graph.column.push_back(robot * 9 + a), graph.weight.push_back(w);
+      }
+    graph.row_begin.push_back(static_cast<int>(graph.column.size()));
+  }
+  graph.columns = 3000 * 9;
+  double expected = 0.0;
+  const std::vector<int> matching = max_weight_matching(graph);
+  for (int j = 0; j < 3000; ++j)
+    for (int e = graph.row_begin[j]; e < graph.row_begin[j + 1]; ++e)
+      if (graph.column[static_cast<std::size_t>(e)] == matching[static_cast<std::size_t>(j)]) expected += graph.weight[static_cast<std::size_t>(e)];
+  const Assignment bound = relaxed_hungarian(singles, reach);
+  EXPECT_NEAR(bound.value, expected, 1e-9 * expected);
+  expect_relaxed_teams(bound, singles);
+  const SparseQualityTable table = build_sparse_quality_table(singles, reach);
+  EXPECT_GE(bound.value, optimal(table).value);
+  EXPECT_EQ(teams_of(relaxed_hungarian(singles, reach, 3)), teams_of(bound));
+
+  // n = 2: at least the proven optimum and greedy, at most every target's best row.
+  const Instance pairs = random_instance({.robots = 1000, .targets = 500, .team_size = 2, .seed = 5,
+                                          .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const ReachLists pair_reach = reach_lists(pairs);
+  const SparseQualityTable pair_table = build_sparse_quality_table(pairs, pair_reach);
+  const Assignment pair_bound = relaxed_hungarian(pairs, pair_reach);
+  expect_relaxed_teams(pair_bound, pairs);
+  const Assignment optimum = optimal(pair_table);
+  ASSERT_TRUE(optimum.proven_optimal.value());
+  EXPECT_GE(pair_bound.value, optimum.value - 1e-9 * optimum.value);
+  EXPECT_GE(optimum.value, greedy(pair_table).value);
+  double best_rows = 0.0;
+  for (int j = 0; j < pair_table.num_targets; ++j) {
+    double best = 0.0;
+    for (int e = pair_table.entry_begin[j]; e < pair_table.entry_begin[j + 1]; ++e) best = std::max(best, pair_table.quality[static_cast<std::size_t>(e)]);
+    best_rows += best;
+  }
+  EXPECT_LE(pair_bound.value, best_rows + 1e-9 * best_rows);
+  EXPECT_GT(pair_bound.value, optimum.value);  // robots shared by several targets
+  EXPECT_EQ(teams_of(relaxed_hungarian(pairs, pair_reach, 2)), teams_of(pair_bound));
+}
+
 TEST(SparseOptimal, MatchingEqualsTheDenseLinearAssignment) {
   std::mt19937_64 rng(17);
   for (int trial = 0; trial < 200; ++trial) {
@@ -299,7 +419,7 @@ TEST(Decomposition, ComponentsSolvedApartEqualTheWholeOptimum) {
 TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller) {
   RandomInstanceOptions options{.robots = 60, .targets = 30, .team_size = 2, .seed = 3, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0};
   Instance instance = random_instance(options);
-  for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::optimal, Algorithm::lp_bound}) {
+  for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::optimal, Algorithm::lp_bound, Algorithm::relaxed_hungarian}) {
     const Assignment automatic = solve(instance, {.algorithm = algorithm});
     const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense});
     EXPECT_EQ(automatic.quality_table, TableKind::sparse);

@@ -6,6 +6,7 @@
 #include "mrtt/assign/lsap.hpp"
 #include "mrtt/assign/set_packing.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "assign/top_rows.hpp"
 #include "quality/joint_action_sweep.hpp"
 
 namespace mrtt {
@@ -20,39 +21,6 @@ struct Row {
   auto operator<=>(const Row&) const = default;
 };
 
-struct ScoredRow {
-  double score;  ///< smaller is better
-  Row row;
-};
-
-/// Greedy order within one target: better score first, then the lower row. A strict total
-/// order, so the kept top-M set does not depend on how teams were split over threads.
-bool better(const ScoredRow& a, const ScoredRow& b) { return a.score != b.score ? a.score < b.score : a.row < b.row; }
-
-/// The `capacity` best rows of one target, as a heap whose front is the worst kept row.
-class TopRows {
- public:
-  explicit TopRows(std::size_t capacity) : capacity_(capacity) {}
-  bool would_keep(double numerator, double denominator) const {
-    return rows_.size() < capacity_ || numerator <= rows_.front().score * denominator;
-  }
-  void offer(const ScoredRow& row) {
-    if (rows_.size() < capacity_) {
-      rows_.push_back(row);
-      std::push_heap(rows_.begin(), rows_.end(), better);
-    } else if (better(row, rows_.front())) {
-      std::pop_heap(rows_.begin(), rows_.end(), better);
-      rows_.back() = row;
-      std::push_heap(rows_.begin(), rows_.end(), better);
-    }
-  }
-  const std::vector<ScoredRow>& rows() const { return rows_; }
-
- private:
-  std::size_t capacity_;
-  std::vector<ScoredRow> rows_;
-};
-
 /// Robot lists of the teams, as in QualityTable::members.
 struct Teams {
   std::vector<int> members;
@@ -61,6 +29,8 @@ struct Teams {
     return {members.data() + static_cast<std::size_t>(t) * static_cast<std::size_t>(size), static_cast<std::size_t>(size)};
   }
 };
+
+using TopRows = detail::TopRows<Row>;
 
 template <class Score>
 std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const Teams& teams, int threads) {
@@ -91,7 +61,7 @@ std::vector<TopRows> best_rows_per_target(const detail::SweepInput& input, const
         });
         std::lock_guard lock(merge);
         for (std::size_t j = 0; j < B; ++j)
-          for (const ScoredRow& row : local[j].rows()) best[static_cast<std::size_t>(first) + j].offer(row);
+          for (const detail::ScoredRow<Row>& row : local[j].rows()) best[static_cast<std::size_t>(first) + j].offer(row);
       });
   return best;
 }
@@ -109,7 +79,7 @@ Assignment relaxed_hungarian(const Instance& instance, int threads) {
 
   std::vector<Row> rows;
   for (const TopRows& top : best)
-    for (const ScoredRow& r : top.rows()) rows.push_back(r.row);
+    for (const detail::ScoredRow<Row>& r : top.rows()) rows.push_back(r.row);
   std::sort(rows.begin(), rows.end());
   rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
 

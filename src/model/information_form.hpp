@@ -98,4 +98,14 @@ Information<T> information_form(SensorKind kind, const SensorNoise& noise, const
   return {inside ? y.a : zero, inside ? y.b : zero, inside ? y.c : zero, inside ? y.d : zero};
 }
 
+/// The information a measurement from `pose` adds about a target at (x, y), zero outside
+/// `region`: what `measurement_information` returns, with its determinant, so that code which
+/// needs both does the same arithmetic.
+inline Information<> pose_information(SensorKind kind, const SensorNoise& noise, const Pose& pose, double x, double y,
+                                      const SensingRegion& region) {
+  const double dx = x - pose.x, dy = y - pose.y;
+  return needs_frame(region, noise) ? information_form(kind, noise, SensorFrame(pose.theta, region), dx, dy)
+                                    : information_form(kind, noise, dx, dy);
+}
+
 }  // namespace mrtt::detail

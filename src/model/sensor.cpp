@@ -75,10 +75,7 @@ bool SensingRegion::contains(const Pose& pose, const Eigen::Vector2d& point) con
 
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
                                         const Eigen::Vector2d& target, const SensingRegion& region) {
-  const double dx = target.x() - pose.x, dy = target.y() - pose.y;
-  const detail::Information<> y = detail::needs_frame(region, noise)
-                                      ? detail::information_form(kind, noise, detail::SensorFrame(pose.theta, region), dx, dy)
-                                      : detail::information_form(kind, noise, dx, dy);
+  const detail::Information<> y = detail::pose_information(kind, noise, pose, target.x(), target.y(), region);
   return Eigen::Matrix2d{{y.a, y.b}, {y.b, y.c}};
 }
 

@@ -95,8 +95,12 @@ class ReusedTable {
 };
 
 bool runs_on_sparse_table(Algorithm algorithm) {
-  return algorithm == Algorithm::greedy || algorithm == Algorithm::optimal || algorithm == Algorithm::lp_bound;
+  return algorithm == Algorithm::greedy || algorithm == Algorithm::optimal || algorithm == Algorithm::lp_bound ||
+         algorithm == Algorithm::relaxed_hungarian;
 }
+
+/// The algorithms that read the sparse table itself; the relaxed bound needs only the reach lists.
+bool needs_sparse_table(Algorithm algorithm) { return runs_on_sparse_table(algorithm) && algorithm != Algorithm::relaxed_hungarian; }
 
 /// The sparse table's reach lists when the table choice (SolveOptions::quality_table) picks it,
 /// else none.
@@ -111,7 +115,7 @@ std::optional<ReachLists> chosen_sparse_reach(const Instance& instance, std::opt
 std::optional<ReachLists> sparse_reach(const Instance& instance, const SolveOptions& options) {
   const bool sparse_runs = runs_on_sparse_table(options.algorithm);
   if (options.quality_table == TableKind::sparse && !sparse_runs)
-    throw InvalidInput("quality_table", "sparse runs greedy, optimal and lp-bound only, not " +
+    throw InvalidInput("quality_table", "sparse runs greedy, optimal, lp-bound and relaxed-hungarian only, not " +
                                             std::string(to_string(options.algorithm)));
   if (!sparse_runs) return std::nullopt;
   return chosen_sparse_reach(instance, options.quality_table);
@@ -121,12 +125,14 @@ SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reac
   return build_sparse_quality_table(instance, reach, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
 }
 
-/// Greedy, optimal or lp-bound on the sparse table, with its robustness when attacks are given.
-Assignment run_sparse(Algorithm algorithm, const Instance& instance, const SparseQualityTable& table,
+/// Greedy, optimal or lp-bound on the sparse table (null for the relaxed bound, which runs on
+/// the reach lists), with its robustness when attacks are given.
+Assignment run_sparse(Algorithm algorithm, const Instance& instance, const ReachLists& reach, const SparseQualityTable* table,
                       const SolveOptions& options) {
-  return with_robustness(algorithm == Algorithm::greedy    ? greedy(table)
-                         : algorithm == Algorithm::optimal ? optimal(table, {options.time_limit_seconds, options.threads})
-                                                           : lp_bound(table),
+  if (algorithm == Algorithm::relaxed_hungarian) return relaxed_hungarian(instance, reach, options.threads);
+  return with_robustness(algorithm == Algorithm::greedy    ? greedy(*table)
+                         : algorithm == Algorithm::optimal ? optimal(*table, {options.time_limit_seconds, options.threads})
+                                                           : lp_bound(*table),
                          instance, options);
 }
 
@@ -137,7 +143,9 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   validate(instance);
   validate(options, instance);
   if (const std::optional<ReachLists> reach = sparse_reach(instance, options)) {
-    Assignment result = run_sparse(options.algorithm, instance, sparse_table(instance, *reach, options), options);
+    std::optional<SparseQualityTable> table;
+    if (needs_sparse_table(options.algorithm)) table = sparse_table(instance, *reach, options);
+    Assignment result = run_sparse(options.algorithm, instance, *reach, table ? &*table : nullptr, options);
     explain_uncovered_targets(result, *reach);
     result.seconds = seconds_since(start);
     return result;
@@ -167,10 +175,11 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
   std::optional<ReachLists> reach;
   if (std::any_of(algorithms.begin(), algorithms.end(), runs_on_sparse_table))
     reach = chosen_sparse_reach(instance, options.quality_table);
+  const double reach_seconds = seconds_since(start);
   std::optional<SparseQualityTable> sparse;
-  if (reach) sparse = sparse_table(instance, *reach, options);
+  if (reach && std::any_of(algorithms.begin(), algorithms.end(), needs_sparse_table)) sparse = sparse_table(instance, *reach, options);
   const double sparse_seconds = seconds_since(start);
-  const auto on_sparse = [&](Algorithm algorithm) { return sparse && runs_on_sparse_table(algorithm); };
+  const auto on_sparse = [&](Algorithm algorithm) { return reach && runs_on_sparse_table(algorithm); };
   const auto on_dense = [&](Algorithm algorithm) { return needs_table(algorithm) && !on_sparse(algorithm); };
   start = Clock::now();
   std::optional<ReusedTable> table;
@@ -182,13 +191,16 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
     try {
       Assignment result;
       if (on_sparse(algorithm)) {
-        result = run_sparse(algorithm, instance, *sparse, options);
+        result = run_sparse(algorithm, instance, *reach, sparse ? &*sparse : nullptr, options);
         explain_uncovered_targets(result, *reach);
       } else {
         result = run(algorithm, instance, on_dense(algorithm) ? &ReusedTable::table() : nullptr, options);
         explain_uncovered_targets(result, instance);
       }
-      result.seconds = seconds_since(start) + (on_sparse(algorithm) ? sparse_seconds : on_dense(algorithm) ? dense_seconds : 0.0);
+      const double table_seconds = !on_sparse(algorithm)            ? (on_dense(algorithm) ? dense_seconds : 0.0)
+                                   : needs_sparse_table(algorithm) ? sparse_seconds  // with the reach lists
+                                                                   : reach_seconds;
+      result.seconds = seconds_since(start) + table_seconds;
       runs.push_back({algorithm, std::move(result), {}});
     } catch (const LimitExceeded& refusal) {
       runs.push_back({algorithm, std::nullopt, refusal.what()});

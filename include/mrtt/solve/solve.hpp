@@ -29,9 +29,10 @@ struct SolveOptions {
   /// feasible result reports its robustness (exact up to max_combinations removal sets).
   std::optional<int> attacks{};
   double max_evaluations = 1e7;              ///< robust-optimal refuses above this many evaluations
-  /// The table greedy, optimal and lp-bound run on; none: sparse when every robot has a range and
-  /// the sparse table is under a quarter of the dense one (prefers_sparse_table), else dense.
-  /// The other algorithms always use the dense table (InvalidInput if sparse is asked of them).
+  /// The table greedy, optimal, lp-bound and relaxed-hungarian run on (the relaxed bound reads
+  /// only its reach lists); none: sparse when every robot has a range and the sparse table is
+  /// under a quarter of the dense one (prefers_sparse_table), else dense. The other algorithms
+  /// always use the dense table (InvalidInput if sparse is asked of them).
   std::optional<TableKind> quality_table{};
 };
 
@@ -57,7 +58,8 @@ struct AlgorithmRun {
 /// The given algorithms (default: the centralized ones) on one instance, in that order, sharing
 /// one quality table (whose time each result's `seconds` includes). When options.quality_table
 /// picks the sparse table (the rule of solve()), greedy, optimal and lp-bound share one sparse
-/// table and the other algorithms the dense one; sparse asked of them is no error here. An algorithm that refuses
+/// table, relaxed-hungarian its reach lists (their time is in its `seconds`), and the other
+/// algorithms the dense one; sparse asked of them is no error here. An algorithm that refuses
 /// with LimitExceeded (exhaustive above max_combinations) is skipped; every other error propagates.
 std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {},
                                     std::span<const Algorithm> algorithms = centralized_algorithms());
