@@ -48,6 +48,17 @@ BENCHMARK(sparse_table_and_optimal)
     ->Args({1, 1000, 1000})->Args({1, 4000, 4000})->Args({1, 10000, 10000})
     ->Unit(benchmark::kMillisecond);
 
+// Reach lists + the bound (it needs no sparse table).
+void sparse_relaxed_hungarian(benchmark::State& state) {
+  const mrtt::Instance instance = scale_instance(state);
+  for (auto _ : state) benchmark::DoNotOptimize(mrtt::relaxed_hungarian(instance, mrtt::reach_lists(instance)).value);
+}
+BENCHMARK(sparse_relaxed_hungarian)
+    ->ArgNames({"n", "N", "M"})
+    ->Args({2, 250, 125})->Args({2, 1000, 500})->Args({2, 4000, 2000})->Args({2, 10000, 5000})
+    ->Args({1, 1000, 1000})->Args({1, 10000, 10000})->Args({1, 100000, 100000})
+    ->Unit(benchmark::kMillisecond);
+
 // The dense path on the same instances, where its table fits.
 void dense_table_and_greedy(benchmark::State& state) {
   const mrtt::Instance instance = scale_instance(state);

@@ -216,7 +216,11 @@ TEST_F(Cli, DensityAndRangeInstancesSolveOnTheSparseTable) {
   const CommandResult all = mrtt("solve --algorithm all --format json --quality-table sparse " + (dir_ / "step.json").string());
   ASSERT_EQ(all.exit_code, 0) << all.err;
   for (const auto& run : json::parse(all.out))
-    EXPECT_EQ(run.value("quality_table", "dense"), run["algorithm"] == "greedy" || run["algorithm"] == "optimal" || run["algorithm"] == "lp-bound" ? "sparse" : "dense") << run["algorithm"];
+    EXPECT_EQ(run.value("quality_table", "dense"), run["algorithm"] == "greedy" || run["algorithm"] == "optimal" || run["algorithm"] == "lp-bound" ||
+                                                           run["algorithm"] == "relaxed-hungarian"
+                                                       ? "sparse"
+                                                       : "dense")
+        << run["algorithm"];
   const CommandResult refused = mrtt("solve --algorithm random --quality-table sparse " + (dir_ / "step.json").string());
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("quality_table"), std::string::npos) << refused.err;

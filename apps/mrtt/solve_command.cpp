@@ -121,7 +121,7 @@ Subcommand add_solve_command(CLI::App& app) {
   command->add_option("--hops", args->hops, "Deliveries a message is relayed over, >= 1 (default unlimited)");
   command->add_option("--max-rounds", args->max_rounds, "Rounds before undecided robots go idle (default: enough)");
   command->add_option("--quality-table", args->quality_table,
-                      "Table of greedy, optimal and lp-bound: sparse (robots in reach only), dense, or auto")
+                      "Table of greedy, optimal, lp-bound and relaxed-hungarian: sparse (robots in reach only), dense, or auto")
       ->check(CLI::IsMember({"auto", "dense", "sparse"}))
       ->capture_default_str();
   return {command, [args] { return run_solve(*args); }};

@@ -90,7 +90,8 @@ object, or the defaults. Their results carry ``network``, an mrtt.NetworkReport.
 ``attacks`` (α ≥ 0) is what "resilient-greedy", "backup-greedy", "robust-local-search" and
 "robust-optimal" plan for; with it every feasible result carries ``robustness``, an
 mrtt.Robustness. ``max_evaluations`` caps robust-optimal. ``quality_table`` ("auto", "dense" or
-"sparse") is the table greedy, optimal and lp-bound run on, as ``mrtt solve --quality-table``.
+"sparse") is the table greedy, optimal, lp-bound and relaxed-hungarian run on, as
+``mrtt solve --quality-table``.
 The GIL is released while solving.
 )doc");
 }

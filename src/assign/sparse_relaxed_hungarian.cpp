@@ -68,8 +68,8 @@ std::vector<double> class_sizes(const BoundInput& in, std::span<const int> reach
   const int out_of_reach = in.N - static_cast<int>(reach.size());
   std::vector<double> sizes(static_cast<std::size_t>(in.n) + 1, 0.0), sums;  // sums[d]: e_d of the outside counts
   for (int k = 1; k <= in.n; ++k) {
-    const double at_least = detail::binomial<double>(out_of_reach, in.n - k);  // every |A_i| ≥ 1
-    if (at_least >= in.M) {
+    const double at_least = detail::binomial<double>(out_of_reach, in.n - k);  // every |A_i| ≥ 1; exact for k = n
+    if (at_least >= in.M || k == in.n) {
       sizes[static_cast<std::size_t>(k)] = at_least;
       continue;
     }
