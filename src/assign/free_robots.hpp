@@ -11,8 +11,13 @@ namespace mrtt::detail {
 
 class FreeRobots {
  public:
-  explicit FreeRobots(int robots) : next_(static_cast<std::size_t>(robots) + 1), free_(robots) {
+  FreeRobots() = default;
+  explicit FreeRobots(int robots) { reset(robots); }
+  /// All of `robots` free again, in the buffer of the previous robots.
+  void reset(int robots) {
+    next_.resize(static_cast<std::size_t>(robots) + 1);
     std::iota(next_.begin(), next_.end(), 0);
+    free_ = robots;
   }
   bool is_free(int robot) const { return next_[static_cast<std::size_t>(robot)] == robot; }
   int count() const { return free_; }
@@ -47,7 +52,7 @@ class FreeRobots {
 
  private:
   std::vector<int> next_;  ///< next_[r] == r: r is free; else a lower bound on the next free robot above r
-  int free_;
+  int free_ = 0;
 };
 
 }  // namespace mrtt::detail

@@ -30,6 +30,8 @@ Assignment assignment_from_entries(const SparseQualityTable& table, std::span<co
   result.team_size = table.team_size;
   result.quality_table = TableKind::sparse;
   const std::size_t n = static_cast<std::size_t>(table.team_size);
+  const std::size_t covered = static_cast<std::size_t>(std::count_if(entry_of_target.begin(), entry_of_target.end(), [](int e) { return e >= 0; }));
+  result.teams.reserve(covered);  // allocated once: a grown array faults in its pages again
   std::vector<bool> busy(static_cast<std::size_t>(table.num_robots), false);
   std::vector<std::pair<int, int>> team;  // (robot, action)
   for (int j = 0; j < table.num_targets; ++j) {

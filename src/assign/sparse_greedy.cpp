@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <numeric>
-#include <queue>
 
 #include "assign/free_robots.hpp"
 #include "mrtt/assign/greedy.hpp"
@@ -19,8 +18,27 @@ namespace mrtt {
 // order, X the lowest free robots outside the reach. Ties of bitwise-equal quality go to the
 // lexicographically lower sensing members, then the lower target, where the dense greedy
 // compares whole teams: the two differ only between distinct candidates of equal quality.
+namespace {
+
+/// Candidates carry their quality and target, so that ordering them reads no entry of the table.
+struct Candidate {
+  double quality;
+  int entry, target;
+};
+
+/// Greedy's buffers, kept per thread so that a repeated call allocates nothing new.
+struct GreedyScratch {
+  std::vector<int> order, cursor, entry_of_target, chosen;
+  detail::FreeRobots free;
+  std::vector<Candidate> firsts, heap;
+  Fillers fillers;
+};
+
+}  // namespace
+
 Assignment greedy(const SparseQualityTable& table) {
   const int n = table.team_size;
+  thread_local GreedyScratch scratch;
   const auto before = [&](int e, int f) {  // greedy order of two entries
     const double qe = table.quality[static_cast<std::size_t>(e)], qf = table.quality[static_cast<std::size_t>(f)];
     if (qe != qf) return qe > qf;
@@ -28,14 +46,17 @@ Assignment greedy(const SparseQualityTable& table) {
     if (!std::ranges::equal(se, sf)) return std::ranges::lexicographical_compare(se, sf);
     return table.entry_target[static_cast<std::size_t>(e)] < table.entry_target[static_cast<std::size_t>(f)];
   };
-  std::vector<int> order(static_cast<std::size_t>(table.num_entries()));
+  std::vector<int>& order = scratch.order;
+  order.resize(static_cast<std::size_t>(table.num_entries()));
   std::iota(order.begin(), order.end(), 0);
   for (int j = 0; j < table.num_targets; ++j)
     std::sort(order.begin() + table.entry_begin[static_cast<std::size_t>(j)],
               order.begin() + table.entry_begin[static_cast<std::size_t>(j) + 1], before);
-  std::vector<int> cursor(table.entry_begin.begin(), table.entry_begin.end() - 1);
+  std::vector<int>& cursor = scratch.cursor;
+  cursor.assign(table.entry_begin.begin(), table.entry_begin.end() - 1);
 
-  detail::FreeRobots free(table.num_robots);
+  detail::FreeRobots& free = scratch.free;
+  free.reset(table.num_robots);
   const auto available = [&](int e) {
     const auto sensing = table.sensing(e);
     if (!std::all_of(sensing.begin(), sensing.end(), [&](int r) { return free.is_free(r); })) return false;
@@ -48,37 +69,40 @@ Assignment greedy(const SparseQualityTable& table) {
     while (at < table.entry_begin[static_cast<std::size_t>(j) + 1] && !available(order[static_cast<std::size_t>(at)])) ++at;
     return at < table.entry_begin[static_cast<std::size_t>(j) + 1] ? order[static_cast<std::size_t>(at)] : -1;
   };
-  // Candidates carry their quality and target, so that ordering them reads no entry of the table.
   // Every target's first candidate is sorted once; only those that replace a stale one go
   // through a heap, and the two are merged: the same sequence as one heap of them all.
-  struct Candidate {
-    double quality;
-    int entry, target;
-  };
   const auto after = [&](const Candidate& e, const Candidate& f) {
     return e.quality != f.quality ? e.quality < f.quality : before(f.entry, e.entry);
   };
   const auto candidate = [&](int j, int e) { return Candidate{table.quality[static_cast<std::size_t>(e)], e, j}; };
-  std::vector<Candidate> firsts;
+  std::vector<Candidate>& firsts = scratch.firsts;
+  firsts.clear();
   for (int j = 0; j < table.num_targets; ++j)
     if (const int e = next_candidate(j); e >= 0) firsts.push_back(candidate(j, e));
   std::sort(firsts.begin(), firsts.end(), [&](const Candidate& e, const Candidate& f) { return after(f, e); });
-  std::priority_queue<Candidate, std::vector<Candidate>, decltype(after)> heap(after);
+  std::vector<Candidate>& heap = scratch.heap;  // a max-heap by `after`, as std::priority_queue keeps it
+  heap.clear();
 
-  std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
-  Fillers fillers(static_cast<std::size_t>(table.num_targets) * static_cast<std::size_t>(n), -1);
-  std::vector<int> chosen;
+  std::vector<int>& entry_of_target = scratch.entry_of_target;
+  entry_of_target.assign(static_cast<std::size_t>(table.num_targets), -1);
+  Fillers& fillers = scratch.fillers;
+  fillers.assign(static_cast<std::size_t>(table.num_targets) * static_cast<std::size_t>(n), -1);
+  std::vector<int>& chosen = scratch.chosen;
   for (std::size_t next_first = 0; next_first < firsts.size() || !heap.empty();) {
     Candidate best;
-    if (heap.empty() || (next_first < firsts.size() && after(heap.top(), firsts[next_first]))) {
+    if (heap.empty() || (next_first < firsts.size() && after(heap.front(), firsts[next_first]))) {
       best = firsts[next_first++];
     } else {
-      best = heap.top();
-      heap.pop();
+      best = heap.front();
+      std::pop_heap(heap.begin(), heap.end(), after);
+      heap.pop_back();
     }
     const int e = best.entry, j = best.target;
     if (!available(e)) {
-      if (const int next = next_candidate(j); next >= 0) heap.push(candidate(j, next));
+      if (const int next = next_candidate(j); next >= 0) {
+        heap.push_back(candidate(j, next));
+        std::push_heap(heap.begin(), heap.end(), after);
+      }
       continue;
     }
     entry_of_target[static_cast<std::size_t>(j)] = e;

@@ -17,10 +17,17 @@ std::string_view to_string(UnicycleOrder order) { return detail::name_of(order_n
 
 std::optional<UnicycleOrder> parse_unicycle_order(std::string_view name) { return detail::value_named(order_names, name); }
 
+double step_heading(const Pose& pose, const Action& action, double dt, UnicycleOrder order) {
+  return order == UnicycleOrder::turn_then_move ? pose.theta + action.omega * dt : pose.theta;
+}
+
+Pose step_unicycle(const Pose& pose, const Action& action, double dt, double cos_heading, double sin_heading) {
+  return {pose.x + action.v * dt * cos_heading, pose.y + action.v * dt * sin_heading, pose.theta + action.omega * dt};
+}
+
 Pose step_unicycle(const Pose& pose, const Action& action, double dt, UnicycleOrder order) {
-  const double theta = pose.theta + action.omega * dt;
-  const double heading = order == UnicycleOrder::turn_then_move ? theta : pose.theta;
-  return {pose.x + action.v * dt * std::cos(heading), pose.y + action.v * dt * std::sin(heading), theta};
+  const double heading = step_heading(pose, action, dt, order);
+  return step_unicycle(pose, action, dt, std::cos(heading), std::sin(heading));
 }
 
 std::vector<Action> action_grid(std::span<const double> speeds, std::span<const double> turn_rates) {

@@ -20,9 +20,7 @@ SweepInput::SweepInput(const Instance& instance)
   for (const Estimate& target : instance.targets) {
     target_x.push_back(target.mean.x());
     target_y.push_back(target.mean.y());
-    const Eigen::Matrix2d L = target.covariance.inverse();
-    const double b = 0.5 * (L(0, 1) + L(1, 0));
-    priors.push_back({L(0, 0), b, L(1, 1), L(0, 0) * L(1, 1) - b * b});
+    priors.push_back(prior_information(target));
   }
   target_x.resize(target_x.size() + max_lane_count), target_y.resize(target_y.size() + max_lane_count);
   // Whole groups of targets per block, so that only the last block's rows carry padding; when
@@ -33,6 +31,12 @@ SweepInput::SweepInput(const Instance& instance)
   const std::size_t fitting = (std::size_t{4} << 20) / per_target;
   const std::size_t whole = fitting >= max_group_size ? max_group_size : max_lane_count;
   targets_per_block = static_cast<int>(std::max<std::size_t>(1, std::min(priors.size(), std::max(fitting / whole, std::size_t{1}) * whole)));
+}
+
+Information<> prior_information(const Estimate& target) {
+  const Eigen::Matrix2d L = target.covariance.inverse();
+  const double b = 0.5 * (L(0, 1) + L(1, 0));
+  return {L(0, 0), b, L(1, 1), L(0, 0) * L(1, 1) - b * b};
 }
 
 InformationTerms& thread_information_terms() {

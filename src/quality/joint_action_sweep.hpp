@@ -83,6 +83,9 @@ struct SweepInput {
   int targets_per_block;                 ///< about 4 MiB of information terms per block
 };
 
+/// (P⁻)⁻¹ of a target's estimate (its off-diagonal symmetrised), with its determinant.
+Information<> prior_information(const Estimate& target);
+
 /// Calls f(information, region) with robot `robot`'s sensing region and its terms' closed form
 /// information(frame, dx, dy) of a target offset (T double or Lanes); the frame is used only
 /// when the robot has a sensing region or bearing-dependent noise. The choice is made once per

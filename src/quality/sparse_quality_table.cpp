@@ -1,7 +1,9 @@
 #include "mrtt/quality/sparse_quality_table.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -29,22 +31,19 @@ class PointGrid {
     int index;
   };
 
-  PointGrid() = default;
-  /// The points `indices`, point i at position(i) (an Eigen::Vector2d), in cells no smaller than `cell`.
+  /// The points `indices`, point i at position(i) (an Eigen::Vector2d), in cells no smaller than
+  /// `cell`, in this grid's buffers of the previous assign.
   template <class Position>
-  PointGrid(std::span<const int> indices, Position&& position, double cell) {
+  void assign(std::span<const int> indices, Position&& position, double cell) {
     const std::size_t count = indices.size();
+    points_.clear(), first_.clear();
     if (count == 0) return;
-    std::vector<Point> points;
-    points.reserve(count);
+    const Eigen::Vector2d p0 = position(indices[0]);
+    min_x_ = max_x_ = p0.x(), min_y_ = max_y_ = p0.y();
     for (const int i : indices) {
       const Eigen::Vector2d p = position(i);
-      points.push_back({p.x(), p.y(), i});
-    }
-    min_x_ = max_x_ = points[0].x, min_y_ = max_y_ = points[0].y;
-    for (const Point& p : points) {
-      min_x_ = std::min(min_x_, p.x), max_x_ = std::max(max_x_, p.x);
-      min_y_ = std::min(min_y_, p.y), max_y_ = std::max(max_y_, p.y);
+      min_x_ = std::min(min_x_, p.x()), max_x_ = std::max(max_x_, p.x());
+      min_y_ = std::min(min_y_, p.y()), max_y_ = std::max(max_y_, p.y());
     }
     // Cells no smaller than the reach (a query visits at most 3×3 of them) and at most ~2 per
     // point, nor more than 2·count + 1 along a side (far-apart collinear points: a thin area).
@@ -54,15 +53,21 @@ class PointGrid {
     columns_ = static_cast<int>((max_x_ - min_x_) / cell_) + 1, rows_ = static_cast<int>((max_y_ - min_y_) / cell_) + 1;
     const int strips = (columns_ + strip_width - 1) / strip_width;
     first_.assign(static_cast<std::size_t>(strips) * strip_width * static_cast<std::size_t>(rows_) + 1, 0);
-    std::vector<int> cell_of(count);
+    cell_of_.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
-      cell_of[k] = cell_index(column(points[k].x), row(points[k].y));
-      ++first_[static_cast<std::size_t>(cell_of[k]) + 1];
+      const Eigen::Vector2d p = position(indices[k]);
+      cell_of_[k] = cell_index(column(p.x()), row(p.y()));
+      ++first_[static_cast<std::size_t>(cell_of_[k]) + 1];
     }
     for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
     points_.resize(count);
-    std::vector<int> next(first_.begin(), first_.end() - 1);
-    for (std::size_t k = 0; k < count; ++k) points_[static_cast<std::size_t>(next[static_cast<std::size_t>(cell_of[k])]++)] = points[k];
+    // first_[c] advances over cell c as its points are placed, ending at cell c + 1's first.
+    for (std::size_t k = 0; k < count; ++k) {
+      const Eigen::Vector2d p = position(indices[k]);
+      points_[static_cast<std::size_t>(first_[static_cast<std::size_t>(cell_of_[k])]++)] = {p.x(), p.y(), indices[k]};
+    }
+    std::copy_backward(first_.begin(), first_.end() - 2, first_.end() - 1);
+    first_[0] = 0;
   }
 
   /// Every point, cell after cell.
@@ -79,6 +84,10 @@ class PointGrid {
       }
   }
 
+  std::size_t capacity_bytes() const {
+    return first_.capacity() * sizeof(int) + cell_of_.capacity() * sizeof(int) + points_.capacity() * sizeof(Point);
+  }
+
  private:
   static constexpr int strip_width = 8;  ///< columns per strip
   int cell_index(int c, int r) const { return (c / strip_width * rows_ + r) * strip_width + c % strip_width; }
@@ -87,7 +96,31 @@ class PointGrid {
   double min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0, cell_ = 1;
   int columns_ = 0, rows_ = 0;
   std::vector<int> first_;     ///< points of cell c at points_[first_[c], first_[c + 1])
+  std::vector<int> cell_of_;   ///< scratch: the cell of each point
   std::vector<Point> points_;
+};
+
+/// cos and sin of the last few distinct angles one robot's actions turned to: a robot's actions
+/// share their headings (the paper's 9 actions move along 1 and end in 3), so most come from
+/// here. Angles match by their bits (sin(-0.0) is -0.0), so values are those of std::cos, std::sin.
+class CosSinMemo {
+ public:
+  void clear() { size_ = 0; }
+  std::pair<double, double> operator()(double angle) {
+    const auto bits = std::bit_cast<std::uint64_t>(angle);
+    for (int k = 0; k < size_; ++k)
+      if (bits_[k] == bits) return {cos_[k], sin_[k]};
+    const int k = size_ < capacity ? size_++ : static_cast<int>(next_++ % capacity);
+    bits_[k] = bits, cos_[k] = std::cos(angle), sin_[k] = std::sin(angle);
+    return {cos_[k], sin_[k]};
+  }
+
+ private:
+  static constexpr int capacity = 8;
+  std::uint64_t bits_[capacity]{};
+  double cos_[capacity]{}, sin_[capacity]{};
+  int size_ = 0;
+  unsigned next_ = 0;
 };
 
 /// Each robot's actions as sensors, and a disc about its start that holds every region (max_range
@@ -109,45 +142,59 @@ struct RobotRegions {
     double cos_heading, sin_heading;
   };
 
-  RobotRegions(const Instance& instance, const std::vector<std::vector<Pose>>& poses) {
-    const std::size_t N = poses.size();
-    reach_radius.reserve(N);
-    std::vector<int> bounded;
+  /// The regions of `instance`'s robots, in the buffers of the previous assign.
+  void assign(const Instance& instance) {
+    const std::size_t N = instance.robots.size();
+    region_.resize(N), reach_radius.resize(N);
+    bounded_.clear(), unbounded.clear();
+    // The grid's cells only need to be about the reach: a bound from the speeds will do before
+    // the poses are known (the queries use the radii from the poses).
+    double cell = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
-      const SensingRegion region = sensing_region(instance, static_cast<int>(i));
-      const Pose& start = instance.robots[i].pose;
-      double farthest = 0.0;  // squared
-      for (const Pose& pose : poses[i])
-        farthest = std::max(farthest, (pose.x - start.x) * (pose.x - start.x) + (pose.y - start.y) * (pose.y - start.y));
-      reach_radius.push_back((region.max_range + std::sqrt(farthest)) * (1.0 + 1e-12));
-      if (std::isfinite(reach_radius.back()))
-        largest_reach = std::max(largest_reach, reach_radius.back()), bounded.push_back(static_cast<int>(i));
-      else
+      region_[i] = sensing_region(instance, static_cast<int>(i));
+      if (!std::isfinite(region_[i].max_range)) {
         unbounded.push_back(static_cast<int>(i));
+        continue;
+      }
+      bounded_.push_back(static_cast<int>(i));
+      double fastest = 0.0;
+      for (const Action& action : robot_actions(instance, static_cast<int>(i))) fastest = std::max(fastest, std::abs(action.v * instance.dt));
+      cell = std::max(cell, region_[i].max_range + fastest);
     }
-    starts = PointGrid(bounded, [&](int i) {
+    starts.assign(bounded_, [&](int i) {
       const Pose& start = instance.robots[static_cast<std::size_t>(i)].pose;
       return Eigen::Vector2d(start.x, start.y);
-    }, largest_reach);
-    // Each robot's sensors go to its place; the robots are read in index order, as `poses` lies.
-    std::vector<std::size_t> first(N + 1, 0);  // by place
+    }, cell);
+    // Each robot's sensors go to its place; the robots are read in index order, as the instance lies.
+    first_.assign(N + 1, 0);  // by place
     place.resize(N);
     int rank = 0;
     for (const PointGrid::Point& start : starts.points()) place[static_cast<std::size_t>(start.index)] = rank++;
     for (const int i : unbounded) place[static_cast<std::size_t>(i)] = rank++;
-    for (std::size_t i = 0; i < N; ++i) first[static_cast<std::size_t>(place[i]) + 1] = poses[i].size();
-    for (std::size_t k = 1; k <= N; ++k) first[k] += first[k - 1];
-    actions.resize(first[N]);
+    for (std::size_t i = 0; i < N; ++i) first_[static_cast<std::size_t>(place[i]) + 1] = robot_actions(instance, static_cast<int>(i)).size();
+    for (std::size_t k = 1; k <= N; ++k) first_[k] += first_[k - 1];
+    actions.resize(first_[N]);
     robots.resize(N);
+    largest_reach = 0.0;
+    CosSinMemo cos_sin;
     for (std::size_t i = 0; i < N; ++i) {
-      const SensingRegion region = sensing_region(instance, static_cast<int>(i));
-      const std::size_t at = first[static_cast<std::size_t>(place[i])];
-      robots[static_cast<std::size_t>(place[i])] = {static_cast<int>(i), at, static_cast<int>(poses[i].size()), instance.robots[i].sensor,
+      const SensingRegion& region = region_[i];
+      const RobotSpec& spec = instance.robots[i];
+      const std::size_t at = first_[static_cast<std::size_t>(place[i])];
+      const std::span<const Action> moves = robot_actions(instance, static_cast<int>(i));
+      robots[static_cast<std::size_t>(place[i])] = {static_cast<int>(i), at, static_cast<int>(moves.size()), spec.sensor,
                                                     detail::needs_frame(region, instance.sensor_noise), detail::SensorFrame(0.0, region)};
-      for (std::size_t k = 0; k < poses[i].size(); ++k) {
-        const detail::SensorFrame frame(poses[i][k].theta, region);
-        actions[at + k] = {poses[i][k].x, poses[i][k].y, frame.cos_heading, frame.sin_heading};
+      cos_sin.clear();
+      double farthest = 0.0;  // squared
+      for (std::size_t k = 0; k < moves.size(); ++k) {
+        const auto [cos_step, sin_step] = cos_sin(step_heading(spec.pose, moves[k], instance.dt, instance.unicycle));
+        const Pose pose = step_unicycle(spec.pose, moves[k], instance.dt, cos_step, sin_step);
+        const auto [cos_heading, sin_heading] = cos_sin(pose.theta);  // as detail::SensorFrame(pose.theta, region)
+        actions[at + k] = {pose.x, pose.y, cos_heading, sin_heading};
+        farthest = std::max(farthest, (pose.x - spec.pose.x) * (pose.x - spec.pose.x) + (pose.y - spec.pose.y) * (pose.y - spec.pose.y));
       }
+      reach_radius[i] = (region.max_range + std::sqrt(farthest)) * (1.0 + 1e-12);
+      if (std::isfinite(reach_radius[i])) largest_reach = std::max(largest_reach, reach_radius[i]);
     }
   }
 
@@ -164,6 +211,12 @@ struct RobotRegions {
   /// Robot i, by its index in the instance.
   const Robot& robot(int i) const { return robots[static_cast<std::size_t>(place[static_cast<std::size_t>(i)])]; }
 
+  std::size_t capacity_bytes() const {
+    return robots.capacity() * sizeof(Robot) + actions.capacity() * sizeof(ActionSensor) + starts.capacity_bytes() +
+           (place.capacity() + unbounded.capacity() + bounded_.capacity()) * sizeof(int) +
+           (reach_radius.capacity() + first_.capacity()) * sizeof(double) + region_.capacity() * sizeof(SensingRegion);
+  }
+
   std::vector<Robot> robots;           ///< in place order
   std::vector<int> place;              ///< of each robot: robot i is robots[place[i]]
   std::vector<ActionSensor> actions;   ///< robot after robot, in place order
@@ -171,41 +224,58 @@ struct RobotRegions {
   double largest_reach = 0.0;          ///< of the finite radii, 0 when none is
   PointGrid starts;                    ///< robots with a finite radius
   std::vector<int> unbounded;          ///< the others, increasing
+
+ private:
+  std::vector<SensingRegion> region_;  ///< scratch, by index
+  std::vector<int> bounded_;
+  std::vector<std::size_t> first_;
 };
+
+/// What a build needs besides the table, kept per thread (`thread_scratch`) so that a repeated
+/// build allocates, and faults in, nothing new.
+struct BuildScratch {
+  RobotRegions regions;
+  std::vector<int> targets;           ///< 0, 1, ..., M − 1
+  PointGrid target_places;            ///< the targets in place order (targets_by_place)
+  std::vector<int> lists, list_first;  ///< reach lists in place order
+  std::vector<std::size_t> first_slot;  ///< of each target: its entries are written from there (an upper bound)
+
+  /// Keeps its buffers below `kept_bytes` between builds: what is above is given back.
+  void trim() {
+    const std::size_t bytes = regions.capacity_bytes() + target_places.capacity_bytes() +
+                              (targets.capacity() + lists.capacity() + list_first.capacity()) * sizeof(int) +
+                              first_slot.capacity() * sizeof(std::size_t);
+    if (bytes > kept_bytes) *this = BuildScratch{};
+  }
+  static constexpr std::size_t kept_bytes = std::size_t{64} << 20;
+};
+
+BuildScratch& thread_scratch() {
+  thread_local BuildScratch scratch;
+  return scratch;
+}
 
 /// The targets' means in the cell order of a grid of reach-sized cells: targets close together
 /// come one after the other, and so do the robots that reach them, which then stay in cache.
-std::vector<PointGrid::Point> targets_by_place(const Instance& instance, const RobotRegions& regions) {
-  std::vector<int> all(instance.targets.size());
-  std::iota(all.begin(), all.end(), 0);
-  const PointGrid grid(all, [&](int j) { return instance.targets[static_cast<std::size_t>(j)].mean; }, regions.largest_reach);
-  return {grid.points().begin(), grid.points().end()};
+std::span<const PointGrid::Point> targets_by_place(const Instance& instance, BuildScratch& scratch) {
+  scratch.targets.resize(instance.targets.size());
+  std::iota(scratch.targets.begin(), scratch.targets.end(), 0);
+  scratch.target_places.assign(scratch.targets, [&](int j) { return instance.targets[static_cast<std::size_t>(j)].mean; },
+                               scratch.regions.largest_reach);
+  return scratch.target_places.points();
 }
 
-/// Reach lists gathered in place order (list t, of target order[t], at robots[first[t],
-/// first[t + 1])), put into target order.
-ReachLists in_target_order(std::size_t targets, std::span<const PointGrid::Point> order, std::span<const int> first,
-                           std::span<const int> robots) {
-  ReachLists reach;
-  reach.first.assign(targets + 1, 0);
-  for (std::size_t t = 0; t < order.size(); ++t) reach.first[static_cast<std::size_t>(order[t].index) + 1] = first[t + 1] - first[t];
-  for (std::size_t j = 1; j <= targets; ++j) reach.first[j] += reach.first[j - 1];
-  reach.robots.resize(robots.size());
-  for (std::size_t t = 0; t < order.size(); ++t)
-    std::copy(robots.begin() + first[t], robots.begin() + first[t + 1],
-              reach.robots.begin() + reach.first[static_cast<std::size_t>(order[t].index)]);
-  return reach;
-}
-
-/// R_j as in `reach_lists`. A robot is in reach when the test the information terms use
-/// (`inside_region`) holds for one of its actions; the grid and the disc only skip the rest.
-/// Targets go in place order (targets_by_place), each querying a grid of the robots' starts.
-ReachLists reach_from_regions(const Instance& instance, const RobotRegions& regions) {
-  const std::size_t N = instance.robots.size(), M = instance.targets.size();
+/// R_j as in `reach_lists`, into `reach`. A robot is in reach when the test the information terms
+/// use (`inside_region`) holds for one of its actions; the grid and the disc only skip the rest.
+/// Targets go in place order (targets_by_place), each querying a grid of the robots' starts; the
+/// lists, gathered in that order, are then put into target order.
+void reach_from_regions(const Instance& instance, BuildScratch& scratch, ReachLists& reach) {
+  const RobotRegions& regions = scratch.regions;
+  const std::size_t M = instance.targets.size();
   const double radius = regions.largest_reach;  // holds every finite reach disc
-  const std::vector<PointGrid::Point> order = targets_by_place(instance, regions);
-  std::vector<int> robots, first{0};  // the lists in place order
-  robots.reserve(8 * std::max(N, M));
+  const std::span<const PointGrid::Point> order = targets_by_place(instance, scratch);
+  std::vector<int>& robots = scratch.lists;
+  robots.clear(), scratch.list_first.assign(1, 0);
   for (const PointGrid::Point& target : order) {
     const auto test = [&](const RobotRegions::Robot& robot) {
       for (const RobotRegions::ActionSensor& sensor : regions.sensors(robot))
@@ -221,94 +291,124 @@ ReachLists reach_from_regions(const Instance& instance, const RobotRegions& regi
     });
     for (const int i : regions.unbounded) test(regions.robot(i));
     std::sort(robots.begin() + static_cast<std::ptrdiff_t>(from), robots.end());
-    first.push_back(static_cast<int>(robots.size()));
+    scratch.list_first.push_back(static_cast<int>(robots.size()));
   }
-  return in_target_order(M, order, first, robots);
+  const std::vector<int>& first = scratch.list_first;
+  reach.first.assign(M + 1, 0);
+  for (std::size_t t = 0; t < order.size(); ++t) reach.first[static_cast<std::size_t>(order[t].index) + 1] = first[t + 1] - first[t];
+  for (std::size_t j = 1; j <= M; ++j) reach.first[j] += reach.first[j - 1];
+  reach.robots.resize(robots.size());
+  for (std::size_t t = 0; t < order.size(); ++t)
+    std::copy(robots.begin() + first[t], robots.begin() + first[t + 1],
+              reach.robots.begin() + reach.first[static_cast<std::size_t>(order[t].index)]);
 }
 
-/// The entries of a block of consecutive targets, built by one worker, and its scratch space.
-struct BlockEntries {
-  std::vector<int> members, actions, count;  ///< count: entries per target of the block
-  std::vector<double> quality;
+/// One worker's scratch space for scoring a target, kept per thread.
+struct TargetScratch {
   std::vector<Information<>> terms, level;  ///< terms of reach member m, action a at m·A_max + a
   std::vector<std::size_t> subset;
   std::vector<int> choice, best;
 };
 
+/// Where a target's entries go: from slot `first` of the table's quality, members and best_actions.
+struct EntryWriter {
+  SparseQualityTable& table;
+  std::size_t first;
+};
+
 /// Every non-empty T ⊆ R_j with |T| ≤ n, its first best joint action and w(T, j), with the dense
 /// kernel's arithmetic: partial sums prior + terms in robot order, candidates compared by cross
-/// multiplication, strictly, in lexicographic joint-action order.
+/// multiplication, strictly, in lexicographic joint-action order. The entries with w > 0 are
+/// written from `out.first` on; returns their count.
 template <class Score, bool full_rank>
-void score_target(const detail::SweepInput& input, const RobotRegions& regions, std::span<const int> reach,
-                  const PointGrid::Point& target, int n, BlockEntries& out) {
-  const Instance& instance = input.instance;
-  const std::size_t R = reach.size(), before = out.quality.size();
-  std::size_t stride = 0;
+int score_target(const Instance& instance, const RobotRegions& regions, std::span<const int> reach, const PointGrid::Point& target,
+                 int n, TargetScratch& ws, EntryWriter out) {
+  const std::size_t R = reach.size(), width = static_cast<std::size_t>(n);
+  std::size_t stride = 0, written = 0;
   const auto robot_of = [&](std::size_t m) -> const RobotRegions::Robot& { return regions.robot(reach[m]); };
   for (std::size_t m = 0; m < R; ++m) stride = std::max(stride, static_cast<std::size_t>(robot_of(m).action_count));
-  out.terms.resize(R * stride);
+  ws.terms.resize(R * stride);
   const auto actions_of = [&](std::size_t m) { return robot_of(m).action_count; };
   for (std::size_t m = 0; m < R; ++m) {
     const RobotRegions::Robot& robot = robot_of(m);
     const std::span<const RobotRegions::ActionSensor> sensors = regions.sensors(robot);
     for (std::size_t k = 0; k < sensors.size(); ++k) {
       const double dx = target.x - sensors[k].x, dy = target.y - sensors[k].y;
-      out.terms[m * stride + k] =
+      ws.terms[m * stride + k] =
           robot.framed ? detail::information_form(robot.sensor, instance.sensor_noise, RobotRegions::frame(robot, sensors[k]), dx, dy)
                        : detail::information_form(robot.sensor, instance.sensor_noise, dx, dy);
     }
   }
-  const auto term = [&](std::size_t l, int action) -> const Information<>& { return out.terms[out.subset[l] * stride + static_cast<std::size_t>(action)]; };
-  const Information<>& prior = input.priors[static_cast<std::size_t>(target.index)];
+  const auto term = [&](std::size_t l, int action) -> const Information<>& { return ws.terms[ws.subset[l] * stride + static_cast<std::size_t>(action)]; };
+  const Information<> prior = detail::prior_information(instance.targets[static_cast<std::size_t>(target.index)]);
   const double prior_metric = Score::posterior_metric(detail::score_of<Score>(prior));
-  for (std::size_t k = 1; k <= std::min<std::size_t>(static_cast<std::size_t>(n), R); ++k) {
-    out.subset.resize(k);
-    for (std::size_t l = 0; l < k; ++l) out.subset[l] = l;
+  for (std::size_t k = 1; k <= std::min(width, R); ++k) {
+    ws.subset.resize(k);
+    for (std::size_t l = 0; l < k; ++l) ws.subset[l] = l;
     while (true) {
-      out.choice.assign(k, 0), out.best.assign(k, 0), out.level.assign(k, prior);
-      for (std::size_t l = 0; l + 1 < k; ++l) out.level[l + 1] = detail::add_information<full_rank>(out.level[l], term(l, 0));
+      ws.choice.assign(k, 0), ws.best.assign(k, 0), ws.level.assign(k, prior);
+      for (std::size_t l = 0; l + 1 < k; ++l) ws.level[l + 1] = detail::add_information<full_rank>(ws.level[l], term(l, 0));
       double best_numerator = std::numeric_limits<double>::infinity(), best_denominator = 1.0;
-      const Information<>* last_terms = out.terms.data() + out.subset[k - 1] * stride;
-      const int last_count = actions_of(out.subset[k - 1]);
+      const Information<>* last_terms = ws.terms.data() + ws.subset[k - 1] * stride;
+      const int last_count = actions_of(ws.subset[k - 1]);
       while (true) {  // the last member's actions innermost, on its partial sum: lexicographic order
-        const Information<>& base = out.level[k - 1];
+        const Information<>& base = ws.level[k - 1];
         for (int action = 0; action < last_count; ++action) {
           const Information<> y = detail::add_information<full_rank>(base, last_terms[action]);
           const double numerator = Score::numerator(y.a, y.b, y.c, y.d), denominator = Score::denominator(y.a, y.b, y.c, y.d);
           if (numerator * best_denominator < best_numerator * denominator) {
             best_numerator = numerator, best_denominator = denominator;
-            std::copy(out.choice.begin(), out.choice.end() - 1, out.best.begin());
-            out.best[k - 1] = action;
+            std::copy(ws.choice.begin(), ws.choice.end() - 1, ws.best.begin());
+            ws.best[k - 1] = action;
           }
         }
         std::size_t l = k - 1;  // advance the odometer over the other members
-        while (l > 0 && ++out.choice[l - 1] == actions_of(out.subset[l - 1])) out.choice[--l] = 0;
+        while (l > 0 && ++ws.choice[l - 1] == actions_of(ws.subset[l - 1])) ws.choice[--l] = 0;
         if (l == 0) break;
-        for (std::size_t m = l - 1; m + 1 < k; ++m) out.level[m + 1] = detail::add_information<full_rank>(out.level[m], term(m, out.choice[m]));
+        for (std::size_t m = l - 1; m + 1 < k; ++m) ws.level[m + 1] = detail::add_information<full_rank>(ws.level[m], term(m, ws.choice[m]));
       }
       const double quality = std::max(0.0, prior_metric - Score::posterior_metric(best_numerator / best_denominator));
       if (quality > 0.0) {
-        for (std::size_t l = 0; l < static_cast<std::size_t>(n); ++l) {
-          out.members.push_back(l < k ? reach[out.subset[l]] : -1);
-          out.actions.push_back(l < k ? out.best[l] : -1);
+        const std::size_t slot = out.first + written++;
+        for (std::size_t l = 0; l < width; ++l) {
+          out.table.members[slot * width + l] = l < k ? reach[ws.subset[l]] : -1;
+          out.table.best_actions[slot * width + l] = l < k ? ws.best[l] : -1;
         }
-        out.quality.push_back(quality);
+        out.table.quality[slot] = quality;
       }
       std::size_t l = k;  // next subset in lexicographic order
-      while (l > 0 && out.subset[l - 1] == R - k + (l - 1)) --l;
+      while (l > 0 && ws.subset[l - 1] == R - k + (l - 1)) --l;
       if (l == 0) break;
-      ++out.subset[l - 1];
-      for (std::size_t m = l; m < k; ++m) out.subset[m] = out.subset[m - 1] + 1;
+      ++ws.subset[l - 1];
+      for (std::size_t m = l; m < k; ++m) ws.subset[m] = ws.subset[m - 1] + 1;
     }
   }
-  out.count.push_back(static_cast<int>(out.quality.size() - before));
+  return static_cast<int>(written);
 }
+
+/// Σ_{k ≤ n} C(size, k): the entries a target of `size` robots in reach can have.
+std::size_t subsets_up_to(int size, int n) {
+  std::size_t count = 0;
+  for (int k = 1; k <= n; ++k) count += detail::binomial<std::size_t>(size, k);
+  return count;
+}
+
+void build_from(const Instance& instance, BuildScratch& scratch, const ReachLists& reach, SparseQualityTable& table,
+                const QualityTableOptions& options);
 
 }  // namespace
 
+void reach_lists(const Instance& instance, ReachLists& reach) {
+  BuildScratch& scratch = thread_scratch();
+  scratch.regions.assign(instance);
+  reach_from_regions(instance, scratch, reach);
+  scratch.trim();
+}
+
 ReachLists reach_lists(const Instance& instance) {
-  const detail::SweepInput input(instance);
-  return reach_from_regions(instance, RobotRegions(instance, input.poses));
+  ReachLists reach;
+  reach_lists(instance, reach);
+  return reach;
 }
 
 double sparse_entry_count(const ReachLists& reach, int team_size) {
@@ -318,30 +418,37 @@ double sparse_entry_count(const ReachLists& reach, int team_size) {
   return count;
 }
 
-namespace {
-
-SparseQualityTable build_from(const Instance& instance, const detail::SweepInput& input, const RobotRegions& regions,
-                              const ReachLists& reach, const QualityTableOptions& options);
-
-}  // namespace
-
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options) {
   validate(instance);
-  const detail::SweepInput input(instance);
-  const RobotRegions regions(instance, input.poses);
-  return build_from(instance, input, regions, reach_from_regions(instance, regions), options);
+  BuildScratch& scratch = thread_scratch();
+  scratch.regions.assign(instance);
+  ReachLists reach;
+  reach_from_regions(instance, scratch, reach);
+  SparseQualityTable table;
+  build_from(instance, scratch, reach, table, options);
+  scratch.trim();
+  return table;
 }
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
                                               const QualityTableOptions& options) {
-  const detail::SweepInput input(instance);
-  return build_from(instance, input, RobotRegions(instance, input.poses), reach, options);
+  SparseQualityTable table;
+  build_sparse_quality_table(instance, reach, table, options);
+  return table;
+}
+
+void build_sparse_quality_table(const Instance& instance, const ReachLists& reach, SparseQualityTable& table,
+                                const QualityTableOptions& options) {
+  BuildScratch& scratch = thread_scratch();
+  scratch.regions.assign(instance);
+  build_from(instance, scratch, reach, table, options);
+  scratch.trim();
 }
 
 namespace {
 
-SparseQualityTable build_from(const Instance& instance, const detail::SweepInput& input, const RobotRegions& regions,
-                              const ReachLists& reach, const QualityTableOptions& options) {
+void build_from(const Instance& instance, BuildScratch& scratch, const ReachLists& reach, SparseQualityTable& table,
+                const QualityTableOptions& options) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
   const double entries = sparse_entry_count(reach, n);
   if (entries > std::numeric_limits<int>::max())  // entries are indexed by int, as teams are (count_teams)
@@ -354,56 +461,55 @@ SparseQualityTable build_from(const Instance& instance, const detail::SweepInput
                         "the sparse quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
                             " and " + std::to_string(M) + " targets needs " +
                             format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
-  // Targets go in place order, so that the robots a block reads stay in cache; each worker's
-  // block of them gets its entries, which are then copied to their targets' places.
-  const std::vector<PointGrid::Point> order = targets_by_place(instance, regions);
-  constexpr std::size_t block = 512;  // targets per worker's block
-  std::vector<BlockEntries> blocks((order.size() + block - 1) / block);
-  const auto block_targets = [&](std::size_t b) {
-    return std::span<const PointGrid::Point>(order).subspan(b * block, std::min(block, order.size() - b * block));
-  };
-  detail::parallel_for(blocks.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+  // Each target's entries are written at its first slot, the count of the entries its
+  // predecessors can have, and then moved down over the slots of entries with w = 0.
+  const std::size_t width = static_cast<std::size_t>(n);
+  std::vector<std::size_t>& first_slot = scratch.first_slot;
+  first_slot.assign(static_cast<std::size_t>(M) + 1, 0);
+  for (std::size_t j = 0; j < static_cast<std::size_t>(M); ++j)
+    first_slot[j + 1] = first_slot[j] + subsets_up_to(reach.first[j + 1] - reach.first[j], n);
+  const std::size_t slots = first_slot.back();
+  table.team_size = n, table.num_robots = N, table.num_targets = M;
+  table.reach_begin.assign(reach.first.begin(), reach.first.end()), table.reach.assign(reach.robots.begin(), reach.robots.end());
+  table.entry_begin.assign(static_cast<std::size_t>(M) + 1, 0);
+  table.quality.resize(slots), table.members.resize(slots * width), table.best_actions.resize(slots * width);
+  // Targets go in place order, so that the robots a block of them reads stay in cache; each
+  // target's count goes to entry_begin[j + 1] until the entries are moved.
+  const std::span<const PointGrid::Point> order = targets_by_place(instance, scratch);
+  const bool full_rank = std::any_of(instance.robots.begin(), instance.robots.end(),
+                                     [](const RobotSpec& robot) { return robot.sensor == SensorKind::range_bearing; });
+  constexpr std::size_t block = 512;  // targets per worker's chunk
+  detail::parallel_for(order.size(), options.threads, block, [&](std::size_t begin, std::size_t end) {
+    thread_local TargetScratch ws;
     detail::with_score(instance.metric, [&](auto score) {
-      for (std::size_t b = begin; b < end; ++b)
-        for (const PointGrid::Point& target : block_targets(b)) {
-          const std::size_t j = static_cast<std::size_t>(target.index);
-          const std::span<const int> robots(reach.robots.data() + reach.first[j], static_cast<std::size_t>(reach.first[j + 1] - reach.first[j]));
-          if (input.full_rank)
-            score_target<decltype(score), true>(input, regions, robots, target, n, blocks[b]);
-          else
-            score_target<decltype(score), false>(input, regions, robots, target, n, blocks[b]);
-        }
+      for (const PointGrid::Point& target : order.subspan(begin, end - begin)) {
+        const std::size_t j = static_cast<std::size_t>(target.index);
+        const std::span<const int> robots(reach.robots.data() + reach.first[j], static_cast<std::size_t>(reach.first[j + 1] - reach.first[j]));
+        const EntryWriter out{table, first_slot[j]};
+        table.entry_begin[j + 1] = full_rank ? score_target<decltype(score), true>(instance, scratch.regions, robots, target, n, ws, out)
+                                             : score_target<decltype(score), false>(instance, scratch.regions, robots, target, n, ws, out);
+      }
     });
   });
-
-  SparseQualityTable table;
-  table.team_size = n, table.num_robots = N, table.num_targets = M;
-  table.reach_begin = reach.first, table.reach = reach.robots;
-  table.entry_begin.assign(static_cast<std::size_t>(M) + 1, 0);
-  for (std::size_t b = 0; b < blocks.size(); ++b)
-    for (std::size_t t = 0; t < block_targets(b).size(); ++t)
-      table.entry_begin[static_cast<std::size_t>(block_targets(b)[t].index) + 1] = blocks[b].count[t];
-  for (std::size_t j = 1; j < table.entry_begin.size(); ++j) table.entry_begin[j] += table.entry_begin[j - 1];
-  const std::size_t entry_count = static_cast<std::size_t>(table.entry_begin.back()), width = static_cast<std::size_t>(n);
-  table.entry_target.resize(entry_count), table.quality.resize(entry_count);
-  table.members.resize(entry_count * width), table.best_actions.resize(entry_count * width);
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    BlockEntries& e = blocks[b];
-    std::size_t from = 0;  // the block's first entry of target t
-    for (std::size_t t = 0; t < block_targets(b).size(); ++t) {
-      const int j = block_targets(b)[t].index;
-      const std::size_t to = static_cast<std::size_t>(table.entry_begin[static_cast<std::size_t>(j)]), count = static_cast<std::size_t>(e.count[t]);
-      std::fill_n(table.entry_target.begin() + static_cast<std::ptrdiff_t>(to), count, j);
-      std::copy_n(e.quality.begin() + static_cast<std::ptrdiff_t>(from), count, table.quality.begin() + static_cast<std::ptrdiff_t>(to));
-      std::copy_n(e.members.begin() + static_cast<std::ptrdiff_t>(from * width), count * width,
+  std::size_t to = 0;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(M); ++j) {
+    const std::size_t from = first_slot[j], count = static_cast<std::size_t>(table.entry_begin[j + 1]);
+    table.entry_begin[j] = static_cast<int>(to);
+    if (from != to) {
+      std::copy_n(table.quality.begin() + static_cast<std::ptrdiff_t>(from), count, table.quality.begin() + static_cast<std::ptrdiff_t>(to));
+      std::copy_n(table.members.begin() + static_cast<std::ptrdiff_t>(from * width), count * width,
                   table.members.begin() + static_cast<std::ptrdiff_t>(to * width));
-      std::copy_n(e.actions.begin() + static_cast<std::ptrdiff_t>(from * width), count * width,
+      std::copy_n(table.best_actions.begin() + static_cast<std::ptrdiff_t>(from * width), count * width,
                   table.best_actions.begin() + static_cast<std::ptrdiff_t>(to * width));
-      from += count;
     }
-    e = {};
+    to += count;
   }
-  return table;
+  table.entry_begin[static_cast<std::size_t>(M)] = static_cast<int>(to);
+  table.quality.resize(to), table.members.resize(to * width), table.best_actions.resize(to * width);
+  table.entry_target.resize(to);
+  for (int j = 0; j < M; ++j)
+    std::fill(table.entry_target.begin() + table.entry_begin[static_cast<std::size_t>(j)],
+              table.entry_target.begin() + table.entry_begin[static_cast<std::size_t>(j) + 1], j);
 }
 
 }  // namespace

@@ -35,6 +35,13 @@ std::optional<UnicycleOrder> parse_unicycle_order(std::string_view name);
 Pose step_unicycle(const Pose& pose, const Action& action, double dt,
                    UnicycleOrder order = UnicycleOrder::move_then_turn);
 
+/// The heading step_unicycle translates along: the pose's, or the turned one for turn_then_move.
+double step_heading(const Pose& pose, const Action& action, double dt, UnicycleOrder order);
+
+/// step_unicycle with the cosine and sine of its step_heading given, for callers that compute
+/// them once for the actions sharing a heading (bitwise the same pose).
+Pose step_unicycle(const Pose& pose, const Action& action, double dt, double cos_heading, double sin_heading);
+
 /// Every combination {v} × {omega}, v-major: the grid the paper uses for its action sets.
 std::vector<Action> action_grid(std::span<const double> speeds, std::span<const double> turn_rates);
 

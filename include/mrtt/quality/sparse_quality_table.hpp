@@ -68,6 +68,9 @@ struct ReachLists {
 /// are tested against every target. O(N + M + Σ_j |R_j| · A) for a constant density.
 ReachLists reach_lists(const Instance& instance);
 
+/// The same into `reach`, reusing its buffers.
+void reach_lists(const Instance& instance, ReachLists& reach);
+
 /// Entries the sparse table would hold before dropping zero qualities: Σ_j Σ_{k ≤ n} C(|R_j|, k).
 double sparse_entry_count(const ReachLists& reach, int team_size);
 
@@ -80,6 +83,11 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Qu
 /// not validated again.
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
                                               const QualityTableOptions& options = {});
+
+/// The same into `table`, reusing its buffers. Every build keeps its scratch space per thread (up
+/// to 64 MiB), so a build in place whose sizes have been seen allocates nothing new.
+void build_sparse_quality_table(const Instance& instance, const ReachLists& reach, SparseQualityTable& table,
+                                const QualityTableOptions& options = {});
 
 /// Whether every robot has a finite max_range: only then can the sparse table be smaller.
 bool has_finite_reach(const Instance& instance);
