@@ -237,6 +237,12 @@ TEST(SparseBounds, RelaxedHungarianEqualsTheDenseOneWhereFewRowsPerTargetAreKept
     const Assignment sparse = relaxed_hungarian(instance, reach_lists(instance));
     EXPECT_NEAR(sparse.value, expected, 1e-9 * (1 + expected)) << "n " << n;
     expect_relaxed_teams(sparse, instance);
+    ReachLists wrong = reach_lists(instance);
+    wrong.first.pop_back();
+    EXPECT_THROW(relaxed_hungarian(instance, wrong), InvalidInput);
+    wrong = reach_lists(instance);
+    wrong.robots.at(0) = static_cast<int>(instance.robots.size());
+    EXPECT_THROW(relaxed_hungarian(instance, wrong), InvalidInput);
   }
 }
 
