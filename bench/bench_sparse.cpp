@@ -17,10 +17,14 @@ mrtt::Instance scale_instance(const benchmark::State& state) {
                                 .robot_density = team_density, .max_range = 15.0});
 }
 
-// Arguments: team size, robots, targets.
+// Arguments: team size, robots, targets. What a user calls: mrtt::solve with the sparse table,
+// which validates the instance, computes the reach lists and rebuilds the table in the calling
+// thread's buffers of its previous call. The first repetition's first iteration is the process's
+// first call, which faults in those buffers.
 void sparse_table_and_greedy(benchmark::State& state) {
   const mrtt::Instance instance = scale_instance(state);
-  for (auto _ : state) benchmark::DoNotOptimize(mrtt::greedy(mrtt::build_sparse_quality_table(instance)).value);
+  const mrtt::SolveOptions options{.algorithm = mrtt::Algorithm::greedy, .quality_table = mrtt::TableKind::sparse};
+  for (auto _ : state) benchmark::DoNotOptimize(mrtt::solve(instance, options).value);
   state.counters["entries"] = mrtt::build_sparse_quality_table(instance).num_entries();
 }
 BENCHMARK(sparse_table_and_greedy)

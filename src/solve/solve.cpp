@@ -104,22 +104,56 @@ bool needs_sparse_table(Algorithm algorithm) { return runs_on_sparse_table(algor
 
 /// The sparse table's reach lists when the table choice (SolveOptions::quality_table) picks it,
 /// else none.
+bool picks_sparse_table(const Instance& instance, std::optional<TableKind> kind, ReachLists& reach) {
+  if (kind == TableKind::dense || (!kind && !has_finite_reach(instance))) return false;
+  reach_lists(instance, reach);
+  return kind || prefers_sparse_table(instance, reach);
+}
 std::optional<ReachLists> chosen_sparse_reach(const Instance& instance, std::optional<TableKind> kind) {
-  if (kind == TableKind::dense || (!kind && !has_finite_reach(instance))) return std::nullopt;
-  ReachLists reach = reach_lists(instance);
-  if (!kind && !prefers_sparse_table(instance, reach)) return std::nullopt;
+  ReachLists reach;
+  if (!picks_sparse_table(instance, kind, reach)) return std::nullopt;
   return reach;
 }
 
-/// The sparse table's reach lists when options.algorithm should run on it, else none.
-std::optional<ReachLists> sparse_reach(const Instance& instance, const SolveOptions& options) {
+/// Whether options.algorithm should run on the sparse table; its reach lists then in `reach`.
+bool runs_sparse(const Instance& instance, const SolveOptions& options, ReachLists& reach) {
   const bool sparse_runs = runs_on_sparse_table(options.algorithm);
   if (options.quality_table == TableKind::sparse && !sparse_runs)
     throw InvalidInput("quality_table", "sparse runs greedy, optimal, lp-bound and relaxed-hungarian only, not " +
                                             std::string(to_string(options.algorithm)));
-  if (!sparse_runs) return std::nullopt;
-  return chosen_sparse_reach(instance, options.quality_table);
+  return sparse_runs && picks_sparse_table(instance, options.quality_table, reach);
 }
+
+/// The sparse table and its reach lists, rebuilt in this thread's of the previous call as
+/// ReusedTable does for the dense one (and the build and greedy keep their scratch space per
+/// thread): a repeated call allocates nothing new but its result.
+class ReusedSparseTable {
+ public:
+  ReusedSparseTable() = default;
+  ~ReusedSparseTable() {
+    Kept& kept = this_thread();
+    const std::size_t bytes = (kept.reach.first.capacity() + kept.reach.robots.capacity() + kept.table.reach_begin.capacity() +
+                               kept.table.reach.capacity() + kept.table.entry_begin.capacity() + kept.table.entry_target.capacity() +
+                               kept.table.members.capacity() + kept.table.best_actions.capacity()) * sizeof(int) +
+                              kept.table.quality.capacity() * sizeof(double);
+    if (bytes > kept_bytes) kept = Kept{};
+  }
+  ReusedSparseTable(const ReusedSparseTable&) = delete;
+  ReusedSparseTable& operator=(const ReusedSparseTable&) = delete;
+  ReachLists& reach() { return this_thread().reach; }
+  SparseQualityTable& table() { return this_thread().table; }
+
+ private:
+  struct Kept {
+    ReachLists reach;
+    SparseQualityTable table;
+  };
+  static Kept& this_thread() {
+    thread_local Kept kept;
+    return kept;
+  }
+  static constexpr std::size_t kept_bytes = std::size_t{64} << 20;
+};
 
 SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reach, const SolveOptions& options) {
   return build_sparse_quality_table(instance, reach, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
@@ -142,11 +176,14 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(instance);
   validate(options, instance);
-  if (const std::optional<ReachLists> reach = sparse_reach(instance, options)) {
-    std::optional<SparseQualityTable> table;
-    if (needs_sparse_table(options.algorithm)) table = sparse_table(instance, *reach, options);
-    Assignment result = run_sparse(options.algorithm, instance, *reach, table ? &*table : nullptr, options);
-    explain_uncovered_targets(result, *reach);
+  ReusedSparseTable sparse;
+  if (runs_sparse(instance, options, sparse.reach())) {
+    const bool with_table = needs_sparse_table(options.algorithm);
+    if (with_table)
+      build_sparse_quality_table(instance, sparse.reach(), sparse.table(),
+                                 {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+    Assignment result = run_sparse(options.algorithm, instance, sparse.reach(), with_table ? &sparse.table() : nullptr, options);
+    explain_uncovered_targets(result, sparse.reach());
     result.seconds = seconds_since(start);
     return result;
   }
