@@ -239,18 +239,20 @@ struct BuildScratch {
   PointGrid target_places;            ///< the targets in place order (targets_by_place)
   std::vector<int> lists, list_first;  ///< reach lists in place order
   std::vector<std::size_t> first_slot;  ///< of each target: its entries are written from there (an upper bound)
+  ReachLists reach;                     ///< of a build from the instance alone
 
   /// Keeps its buffers below `kept_bytes` between builds: what is above is given back.
   void trim() {
     const std::size_t bytes = regions.capacity_bytes() + target_places.capacity_bytes() +
                               (targets.capacity() + lists.capacity() + list_first.capacity()) * sizeof(int) +
-                              first_slot.capacity() * sizeof(std::size_t);
+                              first_slot.capacity() * sizeof(std::size_t) +
+                              (reach.first.capacity() + reach.robots.capacity()) * sizeof(int);
     if (bytes > kept_bytes) *this = BuildScratch{};
   }
   static constexpr std::size_t kept_bytes = std::size_t{64} << 20;
 };
 
-BuildScratch& thread_scratch() {
+[[gnu::noinline]] BuildScratch& thread_scratch() {  // inlined, its callers would look the thread's address up per use
   thread_local BuildScratch scratch;
   return scratch;
 }
@@ -419,15 +421,18 @@ double sparse_entry_count(const ReachLists& reach, int team_size) {
 }
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options) {
+  SparseQualityTable table;
+  build_sparse_quality_table(instance, table, options);
+  return table;
+}
+
+void build_sparse_quality_table(const Instance& instance, SparseQualityTable& table, const QualityTableOptions& options) {
   validate(instance);
   BuildScratch& scratch = thread_scratch();
   scratch.regions.assign(instance);
-  ReachLists reach;
-  reach_from_regions(instance, scratch, reach);
-  SparseQualityTable table;
-  build_from(instance, scratch, reach, table, options);
+  reach_from_regions(instance, scratch, scratch.reach);
+  build_from(instance, scratch, scratch.reach, table, options);
   scratch.trim();
-  return table;
 }
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,

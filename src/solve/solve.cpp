@@ -115,13 +115,8 @@ std::optional<ReachLists> chosen_sparse_reach(const Instance& instance, std::opt
   return reach;
 }
 
-/// Whether options.algorithm should run on the sparse table; its reach lists then in `reach`.
-bool runs_sparse(const Instance& instance, const SolveOptions& options, ReachLists& reach) {
-  const bool sparse_runs = runs_on_sparse_table(options.algorithm);
-  if (options.quality_table == TableKind::sparse && !sparse_runs)
-    throw InvalidInput("quality_table", "sparse runs greedy, optimal, lp-bound and relaxed-hungarian only, not " +
-                                            std::string(to_string(options.algorithm)));
-  return sparse_runs && picks_sparse_table(instance, options.quality_table, reach);
+QualityTableOptions table_options(const SolveOptions& options) {
+  return {.threads = options.threads, .max_bytes = options.max_memory_bytes};
 }
 
 /// The sparse table and its reach lists, rebuilt in this thread's of the previous call as
@@ -155,8 +150,28 @@ class ReusedSparseTable {
   static constexpr std::size_t kept_bytes = std::size_t{64} << 20;
 };
 
+/// Whether options.algorithm should run on the sparse table; its reach lists are then in
+/// sparse.reach(), and the table in sparse.table() when the algorithm reads it.
+bool build_sparse(const Instance& instance, const SolveOptions& options, ReusedSparseTable& sparse) {
+  const bool sparse_runs = runs_on_sparse_table(options.algorithm);
+  if (options.quality_table == TableKind::sparse && !sparse_runs)
+    throw InvalidInput("quality_table", "sparse runs greedy, optimal, lp-bound and relaxed-hungarian only, not " +
+                                            std::string(to_string(options.algorithm)));
+  if (!sparse_runs) return false;
+  const bool with_table = needs_sparse_table(options.algorithm);
+  if (with_table && options.quality_table == TableKind::sparse) {  // no choice to make: one pass over the robots
+    build_sparse_quality_table(instance, sparse.table(), table_options(options));
+    sparse.reach().first.assign(sparse.table().reach_begin.begin(), sparse.table().reach_begin.end());
+    sparse.reach().robots.assign(sparse.table().reach.begin(), sparse.table().reach.end());
+    return true;
+  }
+  if (!picks_sparse_table(instance, options.quality_table, sparse.reach())) return false;
+  if (with_table) build_sparse_quality_table(instance, sparse.reach(), sparse.table(), table_options(options));
+  return true;
+}
+
 SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reach, const SolveOptions& options) {
-  return build_sparse_quality_table(instance, reach, {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+  return build_sparse_quality_table(instance, reach, table_options(options));
 }
 
 /// Greedy, optimal or lp-bound on the sparse table (null for the relaxed bound, which runs on
@@ -177,12 +192,9 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   validate(instance);
   validate(options, instance);
   ReusedSparseTable sparse;
-  if (runs_sparse(instance, options, sparse.reach())) {
-    const bool with_table = needs_sparse_table(options.algorithm);
-    if (with_table)
-      build_sparse_quality_table(instance, sparse.reach(), sparse.table(),
-                                 {.threads = options.threads, .max_bytes = options.max_memory_bytes});
-    Assignment result = run_sparse(options.algorithm, instance, sparse.reach(), with_table ? &sparse.table() : nullptr, options);
+  if (build_sparse(instance, options, sparse)) {
+    const SparseQualityTable* table = needs_sparse_table(options.algorithm) ? &sparse.table() : nullptr;
+    Assignment result = run_sparse(options.algorithm, instance, sparse.reach(), table, options);
     explain_uncovered_targets(result, sparse.reach());
     result.seconds = seconds_since(start);
     return result;

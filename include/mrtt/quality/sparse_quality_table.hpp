@@ -79,6 +79,9 @@ double sparse_entry_count(const ReachLists& reach, int team_size);
 /// `options.threads` splits the targets; the table is identical for every count.
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options = {});
 
+/// The same into `table`, reusing its buffers (its reach lists are table.reach_begin and table.reach).
+void build_sparse_quality_table(const Instance& instance, SparseQualityTable& table, const QualityTableOptions& options = {});
+
 /// The same from reach lists already computed for `instance` (by reach_lists); the instance is
 /// not validated again.
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
