@@ -9,6 +9,7 @@
 #include <string>
 
 #include "binomial.hpp"
+#include "huge_pages.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "parallel.hpp"
@@ -173,8 +174,8 @@ struct RobotRegions {
     for (const int i : unbounded) place[static_cast<std::size_t>(i)] = rank++;
     for (std::size_t i = 0; i < N; ++i) first_[static_cast<std::size_t>(place[i]) + 1] = robot_actions(instance, static_cast<int>(i)).size();
     for (std::size_t k = 1; k <= N; ++k) first_[k] += first_[k - 1];
-    actions.resize(first_[N]);
-    robots.resize(N);
+    detail::resize_for_overwrite(actions, first_[N]);
+    detail::resize_for_overwrite(robots, N);
     largest_reach = 0.0;
     CosSinMemo cos_sin;
     for (std::size_t i = 0; i < N; ++i) {
@@ -477,7 +478,8 @@ void build_from(const Instance& instance, BuildScratch& scratch, const ReachList
   table.team_size = n, table.num_robots = N, table.num_targets = M;
   table.reach_begin.assign(reach.first.begin(), reach.first.end()), table.reach.assign(reach.robots.begin(), reach.robots.end());
   table.entry_begin.assign(static_cast<std::size_t>(M) + 1, 0);
-  table.quality.resize(slots), table.members.resize(slots * width), table.best_actions.resize(slots * width);
+  detail::resize_for_overwrite(table.quality, slots), detail::resize_for_overwrite(table.members, slots * width);
+  detail::resize_for_overwrite(table.best_actions, slots * width);
   // Targets go in place order, so that the robots a block of them reads stay in cache; each
   // target's count goes to entry_begin[j + 1] until the entries are moved.
   const std::span<const PointGrid::Point> order = targets_by_place(instance, scratch);
@@ -511,7 +513,7 @@ void build_from(const Instance& instance, BuildScratch& scratch, const ReachList
   }
   table.entry_begin[static_cast<std::size_t>(M)] = static_cast<int>(to);
   table.quality.resize(to), table.members.resize(to * width), table.best_actions.resize(to * width);
-  table.entry_target.resize(to);
+  detail::resize_for_overwrite(table.entry_target, to);
   for (int j = 0; j < M; ++j)
     std::fill(table.entry_target.begin() + table.entry_begin[static_cast<std::size_t>(j)],
               table.entry_target.begin() + table.entry_begin[static_cast<std::size_t>(j) + 1], j);
