@@ -19,8 +19,10 @@ mrtt::Instance scale_instance(const benchmark::State& state) {
 
 // Arguments: team size, robots, targets. What a user calls: mrtt::solve with the sparse table,
 // which validates the instance, computes the reach lists and rebuilds the table in the calling
-// thread's buffers of its previous call. The first repetition's first iteration is the process's
-// first call, which faults in those buffers.
+// thread's buffers of its previous call. The process's first call faults those buffers in. With
+// the default --benchmark_min_time (0.5 s) a first call shorter than that is run again and not
+// reported (n = 1, N = 10⁵: the first repetition is then a later call); with
+// --benchmark_min_time=0.01 the first repetition is the first call.
 void sparse_table_and_greedy(benchmark::State& state) {
   const mrtt::Instance instance = scale_instance(state);
   const mrtt::SolveOptions options{.algorithm = mrtt::Algorithm::greedy, .quality_table = mrtt::TableKind::sparse};
