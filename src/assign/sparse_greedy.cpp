@@ -26,12 +26,18 @@ struct Candidate {
   int entry, target;
 };
 
-/// Greedy's buffers, kept per thread so that a repeated call allocates nothing new.
+/// Greedy's buffers, kept per thread (up to 64 MiB) so that a repeated call allocates nothing new.
 struct GreedyScratch {
   std::vector<int> order, cursor, entry_of_target, chosen;
   detail::FreeRobots free;
   std::vector<Candidate> firsts, heap;
   Fillers fillers;
+
+  void trim() {
+    const std::size_t bytes = (order.capacity() + cursor.capacity() + entry_of_target.capacity() + fillers.capacity()) * sizeof(int) +
+                              (firsts.capacity() + heap.capacity()) * sizeof(Candidate);
+    if (bytes > std::size_t{64} << 20) *this = GreedyScratch{};
+  }
 };
 
 }  // namespace
@@ -113,6 +119,7 @@ Assignment greedy(const SparseQualityTable& table) {
   }
   Assignment result = assignment_from_entries(table, entry_of_target, fillers);
   result.algorithm = "greedy";
+  scratch.trim();
   return result;
 }
 
