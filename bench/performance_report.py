@@ -3,7 +3,7 @@
 
 Usage: performance_report.py OUT_DIR. OUT_DIR holds run-1, run-2, ... (one per run of the report),
 each with dense/ and sparse/ (cases.txt, the program's cases in its order, and one Google Benchmark
-JSON per case and process, every repetition kept), numpy.json, python-solve.json, cli-startup.json, peak-kib.txt,
+JSON per case and process, every repetition kept), first-call/ (one JSON per case), numpy.json, python-solve.json, cli-startup.json, peak-kib.txt,
 sparse-peak-kib.txt and loadavg.txt, and OUT_DIR/context.json (commit, commands). A run's figure for
 a case is the median of its repetitions; the report gives the median over the runs with the runs'
 min–max. A ratio is taken within each run, then summarised the same way.
@@ -37,11 +37,18 @@ def load_run(run_dir):
             scale = SCALE[b["time_unit"]]
             wall.setdefault(b["run_name"], []).append(b["real_time"] * scale)
             cpu.setdefault(b["run_name"], []).append(b["cpu_time"] * scale)
+    first_call = {}  # a case's first call: only one of at least the minimum time (10 ms) is reported as run
+    for path in glob.glob(f"{run_dir}/first-call/*.json"):
+        for b in json.load(open(path))["benchmarks"]:
+            if b.get("run_type") == "iteration" and not b.get("error_occurred") and b["iterations"] == 1:
+                time_ms = b["real_time"] * SCALE[b["time_unit"]]
+                if time_ms >= 10.0:
+                    first_call[b["run_name"]] = time_ms
     probes = {name: json.load(open(f"{run_dir}/{name}.json")) for name in ("numpy", "python-solve", "cli-startup")}
     kib = {name: int(open(f"{run_dir}/{name}.txt").read().split()[-1]) for name in ("peak-kib", "sparse-peak-kib")}
     return {"wall": {k: statistics.median(v) for k, v in wall.items()},
             "cpu": {k: statistics.median(v) for k, v in cpu.items()},
-            "context": bench_context, "probes": probes, "kib": kib,
+            "first_call": first_call, "context": bench_context, "probes": probes, "kib": kib,
             "load": open(f"{run_dir}/loadavg.txt").read().split()}
 
 
@@ -262,15 +269,19 @@ def series(kind, n):
 
 
 sparse_kinds = [("sparse_table_and_greedy", "table + greedy"), ("sparse_table_and_optimal", "table + optimal (proven)"),
-                ("sparse_relaxed_hungarian", "relaxed-Hungarian bound")]
+                ("sparse_relaxed_hungarian", "relaxed-Hungarian bound (on the reach lists)")]
 lines += ["## Sparse quality table at scale (issue 20)", "",
           "Robots and targets uniform in a square whose side grows with √N (1,000 robots per 400 m × 400 m), "
           "sensing range 15 m, the paper's 9 actions, seed 1; n = 2 has M = N / 2 range sensors, n = 1 has M = N "
           "range-bearing sensors. Each case is table + algorithm from the instance, 1 thread "
           "(`build/bench/bench/mrtt_sparse_benchmarks --benchmark_filter='^CASE$' --benchmark_repetitions=5`; "
           "`mrtt random-instance --density 0.00625 --max-range 15 --seed 1` writes the same instances). The CPU "
-          "column leaves out the time the process waited for a core on a loaded machine.", "",
-          "| case | median (min–max) | CPU median | dense median |", "|---|---|---|---|"]
+          "column leaves out the time the process waited for a core on a loaded machine. Table + greedy is "
+          "`solve()`, which keeps the calling thread's table and scratch from call to call as a replanning loop "
+          "would; its *first call* column is the call that allocates them (`--benchmark_min_time=0.01 "
+          "--benchmark_repetitions=1` in a process of its own; shown where it takes 10 ms or more, as shorter "
+          "first calls are run again by the benchmark library).", "",
+          "| case | median (min–max) | CPU median | first call | dense median |", "|---|---|---|---|---|"]
 for kind, label in sparse_kinds:
     for name in sparse_names:
         if not name.startswith(kind + "/"):
@@ -278,8 +289,10 @@ for kind, label in sparse_kinds:
         fields = fields_of(name)
         dense = name.replace("sparse_", "dense_", 1)
         dense_cell = f"{median_ms(dense):.1f}" if has(dense) else "—"
+        first = ms(name, "first_call")
+        first_cell = summary(first, 1) if len(first) == K else "—"
         lines.append(f"| {label}, n = {fields['n']}, N = {fields['N']}, M = {fields['M']} | {summary(ms(name), 2)} | "
-                     f"{median_ms(name, 'cpu'):.2f} | {dense_cell} |")
+                     f"{median_ms(name, 'cpu'):.2f} | {first_cell} | {dense_cell} |")
 
 
 def growth(points):
@@ -308,7 +321,9 @@ for label, name, limit in sparse_targets:
         continue
     value, cpu_value = median_ms(name), median_ms(name, "cpu")
     verdict = met(value <= limit) + (" (met in CPU time)" if cpu_value <= limit < value else "")
-    lines.append(f"| {label} | {summary(ms(name), 1)} ms | {cpu_value:.1f} ms | ≤ {limit:g} ms | {verdict} |")
+    first = ms(name, "first_call")
+    first_note = f"; first call {summary(first, 0)} ms" if len(first) == K else ""
+    lines.append(f"| {label} | {summary(ms(name), 1)} ms{first_note} | {cpu_value:.1f} ms | ≤ {limit:g} ms | {verdict} |")
 sparse_peak = statistics.median(per_run(lambda run: run["kib"]["sparse-peak-kib"] / 1024))
 lines.append(f"| peak memory, n = 2, N = 10,000, M = 5,000 (`{context['sparse_peak_command']}`) | {sparse_peak:.0f} MiB | | "
              f"≤ 500 MB | {met(sparse_peak * 1.048576 <= 500)} |")
