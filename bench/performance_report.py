@@ -116,11 +116,12 @@ for name in dense_names:
     lines.append(f"| `{name}` | {summary(ms(name))} |")
 
 # Ratios within each run.
-REAL = "quality_table_only/n:2/N:50/M:25"
 FRESH, REUSED = "quality_table_and_greedy/n:2/N:50/M:25/threads:1", "quality_table_reused/n:2/N:50/M:25/threads:1"
-naive_ratio = per_run(lambda run: run["wall"]["naive_quality_table/n:2/N:50/M:25"] / run["wall"][REAL])
+# The baselines build the table alone; ours is timed as a replanning call runs it (table rebuilt in
+# place plus greedy, as solve() does), so the ratios are if anything low.
+naive_ratio = per_run(lambda run: run["wall"]["naive_quality_table/n:2/N:50/M:25"] / run["wall"][REUSED])
 numpy_ms = per_run(lambda run: 1e3 * run["probes"]["numpy"]["median_seconds"])
-numpy_ratio = per_run(lambda run: 1e3 * run["probes"]["numpy"]["median_seconds"] / run["wall"][REAL])
+numpy_ratio = per_run(lambda run: 1e3 * run["probes"]["numpy"]["median_seconds"] / run["wall"][REUSED])
 python_ms = per_run(lambda run: 1e3 * run["probes"]["python-solve"]["median_seconds"])
 python_first_ms = per_run(lambda run: 1e3 * run["probes"]["python-solve"]["first_call_seconds"])
 python_over_loop = per_run(lambda run: 1e3 * run["probes"]["python-solve"]["median_seconds"] / run["wall"][REUSED])
@@ -130,6 +131,8 @@ empty_ms = per_run(lambda run: 1e3 * run["probes"]["cli-startup"]["empty_median_
 max_numpy_difference = max(run["probes"]["numpy"]["max_relative_difference"] for run in runs)
 
 lines += ["", "## Speed-ups, same case (quality table, n = 2, N = 50, M = 25, 9 actions, 1 thread)", "",
+          f"Ours: the table rebuilt in place plus greedy (`{REUSED}`, what `solve()` costs per call), "
+          "against each baseline's table alone.", "",
           f"- naive covariance-form EKF per (team, joint action, target), C++: {summary(ms('naive_quality_table/n:2/N:50/M:25'), 1)} ms "
           f"→ **{summary(naive_ratio, 0)}×**",
           "- vectorised numpy (`bench/numpy_baseline.py`: closed-form 2×2 inverse over pairs × joint actions × targets "
@@ -144,7 +147,11 @@ lines += ["", "## Speed-ups, same case (quality table, n = 2, N = 50, M = 25, 9 
           f"- ÷ the C++ in-place loop (`{REUSED}`) of the same run: **{summary(python_over_loop, 2)}×**",
           f"- numpy's table alone ÷ the Python call: **{summary(numpy_over_python, 0)}×**",
           f"- start-up: `mrtt --version` {summary(cli_ms, 1)} ms, an empty C++ `main` {summary(empty_ms, 1)} ms "
-          "(median of 30 runs each; nearly all of the difference is loading CBC and the lapack/blas it pulls in)", "",
+          "(median of 30 runs each). Most of the difference is the dynamic loader mapping and relocating libraries: "
+          "an empty `main` linked with CBC's (Cbc, Cgl, Clp, Osi, CoinUtils, and the lapack, blas and gfortran they pull "
+          "in) took about 10 ms more than one linked with libstdc++ alone, and with yaml-cpp about 4 ms more "
+          "(`perf stat -r 40`, 2026-12-16, load ≈ 2). Loading CBC only when a MILP first runs would need its glue "
+          "(set_packing.cpp, decomposition.cpp) behind a module loaded with `dlopen`.", "",
           "## Instruction sets", "",
           "The kernels come in three widths, picked at run time from the processor (`mrtt::vector_isa()`); "
           "all give bitwise-identical tables (`tests/test_vector_isa.cpp`). Quality table + greedy, "
@@ -323,6 +330,8 @@ for label, name, limit in sparse_targets:
     verdict = met(value <= limit) + (" (met in CPU time)" if cpu_value <= limit < value else "")
     first = ms(name, "first_call")
     first_note = f"; first call {summary(first, 0)} ms" if len(first) == K else ""
+    if len(first) == K and statistics.median(first) > limit:
+        verdict += " (repeated calls; the first call is not)"
     lines.append(f"| {label} | {summary(ms(name), 1)} ms{first_note} | {cpu_value:.1f} ms | ≤ {limit:g} ms | {verdict} |")
 sparse_peak = statistics.median(per_run(lambda run: run["kib"]["sparse-peak-kib"] / 1024))
 lines.append(f"| peak memory, n = 2, N = 10,000, M = 5,000 (`{context['sparse_peak_command']}`) | {sparse_peak:.0f} MiB | | "
@@ -364,10 +373,13 @@ for e in range(int(y0), int(y1) + 1):
     y = sy(10 ** e)
     svg.append(f'<line x1="{left}" y1="{y:.1f}" x2="{width - right}" y2="{y:.1f}" stroke="#ddd"/>')
     svg.append(f'<text x="{left - 6}" y="{y + 4:.1f}" text-anchor="end">{10 ** e:g} ms</text>')
+last_label = -math.inf
 for N in sorted({N for N, _ in all_points}):
     x = sx(N)
     svg.append(f'<line x1="{x:.1f}" y1="{top}" x2="{x:.1f}" y2="{height - bottom}" stroke="#eee"/>')
-    svg.append(f'<text x="{x:.1f}" y="{height - bottom + 16}" text-anchor="middle">{N:g}</text>')
+    if x - last_label >= 30:  # labels closer than that would overlap
+        svg.append(f'<text x="{x:.1f}" y="{height - bottom + 16}" text-anchor="middle">{N:g}</text>')
+        last_label = x
 svg.append(f'<text x="{(left + width - right) / 2}" y="{height - 12}" text-anchor="middle">robots N (constant density)</text>')
 for k, (kind, n, colour, label) in enumerate(plot):
     points = series(kind, n)
