@@ -401,6 +401,33 @@ void build_from(const Instance& instance, BuildScratch& scratch, const ReachList
 
 }  // namespace
 
+void validate(const ReachLists& reach, const Instance& instance) {
+  const std::size_t M = instance.targets.size(), N = instance.robots.size();
+  const std::vector<int>& first = reach.first;
+  if (first.size() != M + 1)
+    throw InvalidInput("reach.first", std::to_string(first.size()) + " list bounds; the instance's " + std::to_string(M) +
+                                          " targets need " + std::to_string(M + 1));
+  if (first[0] != 0) throw InvalidInput("reach.first[0]", std::to_string(first[0]) + " instead of 0");
+  for (std::size_t j = 1; j <= M; ++j)
+    if (first[j] < first[j - 1])
+      throw InvalidInput("reach.first[" + std::to_string(j) + "]",
+                         std::to_string(first[j]) + " is below the bound before it, " + std::to_string(first[j - 1]));
+  if (static_cast<std::size_t>(first[M]) != reach.robots.size())
+    throw InvalidInput("reach.first[" + std::to_string(M) + "]", std::to_string(first[M]) + " but reach.robots holds " +
+                                                                     std::to_string(reach.robots.size()) + " robots");
+  for (std::size_t j = 0; j < M; ++j)
+    for (std::size_t k = static_cast<std::size_t>(first[j]); k < static_cast<std::size_t>(first[j + 1]); ++k) {
+      const int robot = reach.robots[k];
+      const std::string where = "reach.robots[" + std::to_string(k) + "]";
+      if (robot < 0 || static_cast<std::size_t>(robot) >= N)
+        throw InvalidInput(where, "robot " + std::to_string(robot) + " of target " + std::to_string(j) + " is not one of the instance's " +
+                                      std::to_string(N) + " robots");
+      if (k > static_cast<std::size_t>(first[j]) && robot <= reach.robots[k - 1])
+        throw InvalidInput(where, "robot " + std::to_string(robot) + " of target " + std::to_string(j) + " follows robot " +
+                                      std::to_string(reach.robots[k - 1]) + ": each target's robots must be increasing");
+    }
+}
+
 void reach_lists(const Instance& instance, ReachLists& reach) {
   BuildScratch& scratch = thread_scratch();
   scratch.regions.assign(instance);
@@ -445,6 +472,7 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Re
 
 void build_sparse_quality_table(const Instance& instance, const ReachLists& reach, SparseQualityTable& table,
                                 const QualityTableOptions& options) {
+  validate(reach, instance);
   BuildScratch& scratch = thread_scratch();
   scratch.regions.assign(instance);
   build_from(instance, scratch, reach, table, options);
@@ -528,6 +556,7 @@ bool has_finite_reach(const Instance& instance) {
 }
 
 bool prefers_sparse_table(const Instance& instance, const ReachLists& reach) {
+  validate(reach, instance);
   if (!has_finite_reach(instance)) return false;
   const double dense_cells = detail::binomial<double>(static_cast<int>(instance.robots.size()), instance.team_size) *
                              static_cast<double>(instance.targets.size());

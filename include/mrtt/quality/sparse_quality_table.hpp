@@ -63,6 +63,11 @@ struct ReachLists {
   std::vector<int> robots;
 };
 
+/// Checks caller-given reach lists against `instance`: first.size() == M + 1, first[0] == 0,
+/// first non-decreasing up to first.back() == robots.size(), and each target's robots increasing
+/// robots of the instance. Throws InvalidInput naming the first bad index and value.
+void validate(const ReachLists& reach, const Instance& instance);
+
 /// R_j for every target via a uniform grid over the target means with cells of the largest
 /// finite reach (max_range plus the farthest action displacement); robots without a range limit
 /// are tested against every target. O(N + M + Σ_j |R_j| · A) for a constant density.
@@ -83,7 +88,7 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Qu
 void build_sparse_quality_table(const Instance& instance, SparseQualityTable& table, const QualityTableOptions& options = {});
 
 /// The same from reach lists already computed for `instance` (by reach_lists); the instance is
-/// not validated again.
+/// not validated again, the lists are (validate).
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
                                               const QualityTableOptions& options = {});
 
@@ -96,7 +101,7 @@ void build_sparse_quality_table(const Instance& instance, const ReachLists& reac
 bool has_finite_reach(const Instance& instance);
 
 /// Whether solve() builds the sparse table for this instance: has_finite_reach, and the sparse
-/// entries are fewer than a quarter of the dense table's cells.
+/// entries are fewer than a quarter of the dense table's cells. `reach` is validated.
 bool prefers_sparse_table(const Instance& instance, const ReachLists& reach);
 
 }  // namespace mrtt
