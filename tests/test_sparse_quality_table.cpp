@@ -447,6 +447,34 @@ TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller
   EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).value, solve(instance).value);
 }
 
+TEST(SparseQualityTable, ReachListsOfTheCallerAreChecked) {
+  std::mt19937_64 rng(47);
+  const Instance instance = limited_instance(rng, 3, 2, 1, 8.0);  // 3 robots, 2 targets
+  const auto rejected = [&](std::vector<int> first, std::vector<int> robots, const std::string& where) {
+    const ReachLists reach{std::move(first), std::move(robots)};
+    SparseQualityTable table;
+    try {
+      build_sparse_quality_table(instance, reach, table);
+      ADD_FAILURE() << "accepted, expected " << where;
+    } catch (const InvalidInput& error) {
+      EXPECT_EQ(error.where(), where);
+    }
+    EXPECT_THROW(build_sparse_quality_table(instance, reach), InvalidInput);
+    EXPECT_THROW(prefers_sparse_table(instance, reach), InvalidInput);
+  };
+  rejected({0, 5, 1}, {0}, "reach.first[2]");  // first[1] past the one robot: not non-decreasing
+  rejected({0, 1}, {0}, "reach.first");         // one target's bounds for two
+  rejected({1, 1, 2}, {0, 1}, "reach.first[0]");
+  rejected({0, 1, 1}, {0, 1}, "reach.first[2]");  // a robot beyond the last bound
+  rejected({0, 1, 2}, {-1, 0}, "reach.robots[0]");
+  rejected({0, 1, 2}, {0, 3}, "reach.robots[1]");
+  rejected({0, 2, 2}, {1, 1}, "reach.robots[1]");  // not increasing within target 0
+  EXPECT_NO_THROW(validate(ReachLists{{0, 2, 3}, {0, 2, 1}}, instance));  // increasing per target only
+  const ReachLists reach = reach_lists(instance);
+  EXPECT_NO_THROW(validate(reach, instance));
+  EXPECT_EQ(build_sparse_quality_table(instance, reach).quality, build_sparse_quality_table(instance).quality);
+}
+
 TEST(SparseBounds, RelaxedHungarianRefusesReachListsWhoseBoundsLeaveTheRobots) {
   // Bounds that start at 0 and end at the list's size but step backwards or past its end.
   const Instance instance = random_instance({.robots = 4, .targets = 2, .seed = 3, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
