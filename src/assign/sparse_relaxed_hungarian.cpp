@@ -278,32 +278,12 @@ std::vector<int> row_columns(const std::vector<TargetRows>& parts, int N, int n,
   return column;
 }
 
-/// Throws InvalidInput naming `reach` unless it holds M increasing lists of the instance's robots.
-void validate_reach(const ReachLists& reach, int N, int M) {
-  if (reach.first.size() != static_cast<std::size_t>(M) + 1 || reach.first[0] != 0 ||
-      reach.robots.size() != static_cast<std::size_t>(reach.first.back()))
-    throw InvalidInput("reach", std::to_string(reach.first.size()) + " list bounds for " + std::to_string(reach.robots.size()) +
-                                    " robots; the instance's " + std::to_string(M) + " targets need " + std::to_string(M + 1));
-  for (int j = 0; j < M; ++j) {
-    const int begin = reach.first[static_cast<std::size_t>(j)], end = reach.first[static_cast<std::size_t>(j) + 1];
-    if (end < begin || end > static_cast<int>(reach.robots.size()))
-      throw InvalidInput("reach", "target " + std::to_string(j) + "'s list bounds [" + std::to_string(begin) + ", " +
-                                      std::to_string(end) + ") are not within the " + std::to_string(reach.robots.size()) + " robots");
-    for (int k = begin; k < end; ++k) {
-      const int robot = reach.robots[static_cast<std::size_t>(k)];
-      if (robot < 0 || robot >= N || (k > begin && robot <= reach.robots[static_cast<std::size_t>(k) - 1]))
-        throw InvalidInput("reach", "target " + std::to_string(j) + "'s list is not increasing robots of the instance (robot " +
-                                        std::to_string(robot) + ")");
-    }
-  }
-}
-
 }  // namespace
 
 Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads) {
   validate(instance);
+  validate(reach, instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
-  validate_reach(reach, N, M);
   const BoundInput in{instance, reach, detail::SweepInput(instance), N, M, n};
   const std::vector<std::size_t> keep = rows_to_keep(in);
   std::vector<TargetRows> parts(static_cast<std::size_t>(M));

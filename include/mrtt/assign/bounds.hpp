@@ -34,8 +34,8 @@ Assignment relaxed_hungarian(const Instance& instance, int threads = 1);
 /// lowest robots out of reach (action 0), which another target's row may repeat (it is
 /// relaxed); among rows of equal weight the choice may differ from the dense bound's. A target
 /// with no row of positive weight gets no team and is listed uncovered (the dense LSAP gives it
-/// an arbitrary row of weight 0). Throws InvalidInput for an invalid instance or reach lists of
-/// another target count. `threads` splits the targets; the result is the same for every count.
+/// an arbitrary row of weight 0). Throws InvalidInput for an invalid instance or reach lists
+/// that validate(reach, instance) refuses. `threads` splits the targets; the result is the same for every count.
 /// Cost: the sparse table's enumeration with every joint action kept (O(Σ_j Σ_{k≤n} C(|R_j|, k)
 /// · A^k)), then the matching on O(Σ_j K_j) edges.
 Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads = 1);
