@@ -19,6 +19,7 @@ class FreeRobots {
     std::iota(next_.begin(), next_.end(), 0);
     free_ = robots;
   }
+  std::size_t capacity_bytes() const { return next_.capacity() * sizeof(int); }
   bool is_free(int robot) const { return next_[static_cast<std::size_t>(robot)] == robot; }
   int count() const { return free_; }
   void take(int robot) {

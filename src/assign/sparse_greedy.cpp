@@ -2,6 +2,7 @@
 #include <numeric>
 
 #include "assign/free_robots.hpp"
+#include "kept_scratch.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/sparse_assignment.hpp"
 
@@ -26,7 +27,8 @@ struct Candidate {
   int entry, target;
 };
 
-/// Greedy's buffers, kept per thread (up to 64 MiB) so that a repeated call allocates nothing new.
+/// Greedy's buffers, kept per thread (up to detail::kept_scratch_bytes) so that a repeated call
+/// allocates nothing new.
 struct GreedyScratch {
   std::vector<int> order, cursor, entry_of_target, chosen;
   detail::FreeRobots free;
@@ -34,9 +36,10 @@ struct GreedyScratch {
   Fillers fillers;
 
   void trim() {
-    const std::size_t bytes = (order.capacity() + cursor.capacity() + entry_of_target.capacity() + fillers.capacity()) * sizeof(int) +
-                              (firsts.capacity() + heap.capacity()) * sizeof(Candidate);
-    if (bytes > std::size_t{64} << 20) *this = GreedyScratch{};
+    const std::size_t bytes =
+        (order.capacity() + cursor.capacity() + entry_of_target.capacity() + chosen.capacity() + fillers.capacity()) * sizeof(int) +
+        free.capacity_bytes() + (firsts.capacity() + heap.capacity()) * sizeof(Candidate);
+    if (bytes > detail::kept_scratch_bytes) *this = GreedyScratch{};
   }
 };
 
@@ -45,6 +48,7 @@ struct GreedyScratch {
 Assignment greedy(const SparseQualityTable& table) {
   const int n = table.team_size;
   thread_local GreedyScratch scratch;
+  const detail::TrimOnExit trim(scratch);
   const auto before = [&](int e, int f) {  // greedy order of two entries
     const double qe = table.quality[static_cast<std::size_t>(e)], qf = table.quality[static_cast<std::size_t>(f)];
     if (qe != qf) return qe > qf;
@@ -119,7 +123,6 @@ Assignment greedy(const SparseQualityTable& table) {
   }
   Assignment result = assignment_from_entries(table, entry_of_target, fillers);
   result.algorithm = "greedy";
-  scratch.trim();
   return result;
 }
 

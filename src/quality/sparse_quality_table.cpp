@@ -10,6 +10,7 @@
 
 #include "binomial.hpp"
 #include "huge_pages.hpp"
+#include "kept_scratch.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "parallel.hpp"
@@ -242,15 +243,14 @@ struct BuildScratch {
   std::vector<std::size_t> first_slot;  ///< of each target: its entries are written from there (an upper bound)
   ReachLists reach;                     ///< of a build from the instance alone
 
-  /// Keeps its buffers below `kept_bytes` between builds: what is above is given back.
+  /// Keeps its buffers below detail::kept_scratch_bytes between builds: what is above is given back.
   void trim() {
     const std::size_t bytes = regions.capacity_bytes() + target_places.capacity_bytes() +
                               (targets.capacity() + lists.capacity() + list_first.capacity()) * sizeof(int) +
                               first_slot.capacity() * sizeof(std::size_t) +
                               (reach.first.capacity() + reach.robots.capacity()) * sizeof(int);
-    if (bytes > kept_bytes) *this = BuildScratch{};
+    if (bytes > detail::kept_scratch_bytes) *this = BuildScratch{};
   }
-  static constexpr std::size_t kept_bytes = std::size_t{64} << 20;
 };
 
 [[gnu::noinline]] BuildScratch& thread_scratch() {  // inlined, its callers would look the thread's address up per use
@@ -311,6 +311,13 @@ struct TargetScratch {
   std::vector<Information<>> terms, level;  ///< terms of reach member m, action a at m·A_max + a
   std::vector<std::size_t> subset;
   std::vector<int> choice, best;
+
+  /// As BuildScratch::trim: terms grow with |R_j| · A_max (32 B each) of the largest target seen.
+  void trim() {
+    const std::size_t bytes = (terms.capacity() + level.capacity()) * sizeof(Information<>) + subset.capacity() * sizeof(std::size_t) +
+                              (choice.capacity() + best.capacity()) * sizeof(int);
+    if (bytes > detail::kept_scratch_bytes) *this = TargetScratch{};
+  }
 };
 
 /// Where a target's entries go: from slot `first` of the table's quality, members and best_actions.
@@ -430,9 +437,9 @@ void validate(const ReachLists& reach, const Instance& instance) {
 
 void reach_lists(const Instance& instance, ReachLists& reach) {
   BuildScratch& scratch = thread_scratch();
+  const detail::TrimOnExit trim(scratch);
   scratch.regions.assign(instance);
   reach_from_regions(instance, scratch, reach);
-  scratch.trim();
 }
 
 ReachLists reach_lists(const Instance& instance) {
@@ -457,10 +464,10 @@ SparseQualityTable build_sparse_quality_table(const Instance& instance, const Qu
 void build_sparse_quality_table(const Instance& instance, SparseQualityTable& table, const QualityTableOptions& options) {
   validate(instance);
   BuildScratch& scratch = thread_scratch();
+  const detail::TrimOnExit trim(scratch);
   scratch.regions.assign(instance);
   reach_from_regions(instance, scratch, scratch.reach);
   build_from(instance, scratch, scratch.reach, table, options);
-  scratch.trim();
 }
 
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
@@ -474,9 +481,9 @@ void build_sparse_quality_table(const Instance& instance, const ReachLists& reac
                                 const QualityTableOptions& options) {
   validate(reach, instance);
   BuildScratch& scratch = thread_scratch();
+  const detail::TrimOnExit trim(scratch);
   scratch.regions.assign(instance);
   build_from(instance, scratch, reach, table, options);
-  scratch.trim();
 }
 
 namespace {
@@ -516,6 +523,7 @@ void build_from(const Instance& instance, BuildScratch& scratch, const ReachList
   constexpr std::size_t block = 512;  // targets per worker's chunk
   detail::parallel_for(order.size(), options.threads, block, [&](std::size_t begin, std::size_t end) {
     thread_local TargetScratch ws;
+    const detail::TrimOnExit trim(ws);  // after each chunk: a worker's threads outlive the build
     detail::with_score(instance.metric, [&](auto score) {
       for (const PointGrid::Point& target : order.subspan(begin, end - begin)) {
         const std::size_t j = static_cast<std::size_t>(target.index);
