@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <thread>
 
 #include "mrtt/assign/bounds.hpp"
 #include "mrtt/error.hpp"
@@ -14,6 +15,7 @@
 #include "mrtt/assign/optimal.hpp"
 #include "mrtt/assign/sparse_lsap.hpp"
 #include "mrtt/assign/lsap.hpp"
+#include "mrtt/format/result_json.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/solve/solve.hpp"
@@ -485,6 +487,72 @@ TEST(SparseBounds, RelaxedHungarianRefusesReachListsWhoseBoundsLeaveTheRobots) {
     } catch (const InvalidInput& error) {
       EXPECT_TRUE(error.where().starts_with("reach")) << error.what();
     }
+  }
+}
+
+/// `make()` on a thread of its own: none of this thread's kept tables or scratch space.
+template <class Make>
+auto on_a_fresh_thread(Make make) {
+  decltype(make()) made;
+  std::thread([&] { made = make(); }).join();
+  return made;
+}
+
+void expect_same_table(const SparseQualityTable& table, const SparseQualityTable& expected, const std::string& what) {
+  EXPECT_EQ(table.team_size, expected.team_size) << what;
+  EXPECT_EQ(table.num_robots, expected.num_robots) << what;
+  EXPECT_EQ(table.num_targets, expected.num_targets) << what;
+  EXPECT_EQ(table.reach_begin, expected.reach_begin) << what;
+  EXPECT_EQ(table.reach, expected.reach) << what;
+  EXPECT_EQ(table.entry_begin, expected.entry_begin) << what;
+  EXPECT_EQ(table.entry_target, expected.entry_target) << what;
+  EXPECT_EQ(table.members, expected.members) << what;
+  EXPECT_EQ(table.best_actions, expected.best_actions) << what;
+  EXPECT_EQ(table.quality, expected.quality) << what;
+}
+
+/// The whole result as the CLI writes it, but its wall time.
+std::string result_json(Assignment result) {
+  result.seconds = 0.0;
+  return assignment_to_json(result);
+}
+
+TEST(SparseQualityTable, ABuildInPlaceOverwritesWhateverTheTableAndScratchLastHeld) {
+  // One table, and this thread's scratch and solve()'s kept table, through team sizes 3, 1, 2:
+  // each a larger instance, then a smaller one, then builds that throw LimitExceeded.
+  SparseQualityTable table;
+  for (const int n : {3, 1, 2}) {
+    const auto instance = [&](int robots, int targets) {
+      return random_instance({.robots = robots, .targets = targets, .team_size = n, .seed = static_cast<std::uint64_t>(robots + n),
+                              .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+    };
+    const Instance large = instance(90, 70), small = instance(20, 9);
+    for (const Instance* built : {&large, &small}) {
+      const std::string what = "n " + std::to_string(n) + ", " + std::to_string(built->robots.size()) + " robots";
+      const SparseQualityTable fresh = on_a_fresh_thread([&] { return build_sparse_quality_table(*built); });
+      build_sparse_quality_table(*built, table);
+      expect_same_table(table, fresh, what);
+      table.quality.assign(3, -1.0), table.reach.assign(1, 7);  // what no build leaves: overwritten all the same
+      build_sparse_quality_table(*built, reach_lists(*built), table, {.threads = 2});
+      expect_same_table(table, fresh, what + " from reach lists");
+      for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::relaxed_hungarian, Algorithm::optimal}) {
+        const SolveOptions options{.algorithm = algorithm, .quality_table = TableKind::sparse};
+        const std::string expected = on_a_fresh_thread([&] { return result_json(solve(*built, options)); });
+        EXPECT_EQ(result_json(solve(*built, options)), expected) << what << " " << to_string(algorithm);
+      }
+    }
+    // Refused after the reach lists and scratch are filled: the table is left as it was, and the
+    // next calls, on solve()'s kept table of the refused build, are those of a fresh thread.
+    const SparseQualityTable before = table;
+    EXPECT_THROW(build_sparse_quality_table(large, table, {.max_bytes = 64}), LimitExceeded);
+    expect_same_table(table, before, "refused");
+    EXPECT_THROW(build_sparse_quality_table(large, reach_lists(large), table, {.max_bytes = 64}), LimitExceeded);
+    expect_same_table(table, before, "refused from reach lists");
+    EXPECT_THROW(solve(large, {.max_memory_bytes = 64, .quality_table = TableKind::sparse}), LimitExceeded);
+    build_sparse_quality_table(small, table);
+    expect_same_table(table, on_a_fresh_thread([&] { return build_sparse_quality_table(small); }), "after a refusal");
+    const std::string expected = on_a_fresh_thread([&] { return result_json(solve(small, {.quality_table = TableKind::sparse})); });
+    EXPECT_EQ(result_json(solve(small, {.quality_table = TableKind::sparse})), expected) << "n " << n << " after a refusal";
   }
 }
 

@@ -85,6 +85,7 @@ double sparse_entry_count(const ReachLists& reach, int team_size);
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const QualityTableOptions& options = {});
 
 /// The same into `table`, reusing its buffers (its reach lists are table.reach_begin and table.reach).
+/// InvalidInput and LimitExceeded are thrown before `table` is written: it is then left as it was.
 void build_sparse_quality_table(const Instance& instance, SparseQualityTable& table, const QualityTableOptions& options = {});
 
 /// The same from reach lists already computed for `instance` (by reach_lists); the instance is
@@ -92,8 +93,9 @@ void build_sparse_quality_table(const Instance& instance, SparseQualityTable& ta
 SparseQualityTable build_sparse_quality_table(const Instance& instance, const ReachLists& reach,
                                               const QualityTableOptions& options = {});
 
-/// The same into `table`, reusing its buffers. Every build keeps its scratch space per thread (up
-/// to 64 MiB), so a build in place whose sizes have been seen allocates nothing new.
+/// The same into `table`, reusing its buffers, and left as it was on InvalidInput or LimitExceeded.
+/// Every build keeps its scratch space per thread (up to 64 MiB, also when it throws), so a build in
+/// place whose sizes have been seen allocates nothing new.
 void build_sparse_quality_table(const Instance& instance, const ReachLists& reach, SparseQualityTable& table,
                                 const QualityTableOptions& options = {});
 
