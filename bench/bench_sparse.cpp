@@ -21,8 +21,9 @@ mrtt::Instance scale_instance(const benchmark::State& state) {
 // which validates the instance, computes the reach lists and rebuilds the table in the calling
 // thread's buffers of its previous call. The process's first call faults those buffers in. With
 // the default --benchmark_min_time (0.5 s) a first call shorter than that is run again and not
-// reported (n = 1, N = 10⁵: the first repetition is then a later call); with
-// --benchmark_min_time=0.01 the first repetition is the first call.
+// reported (n = 1, N = 10⁵: the first repetition is then a later call). With
+// --benchmark_min_time=0.01 the first repetition is the first call only when that call takes at
+// least 10 ms: benchmark 1.7.1 runs a shorter one again, more times, and reports those later calls.
 void sparse_table_and_greedy(benchmark::State& state) {
   const mrtt::Instance instance = scale_instance(state);
   const mrtt::SolveOptions options{.algorithm = mrtt::Algorithm::greedy, .quality_table = mrtt::TableKind::sparse};
