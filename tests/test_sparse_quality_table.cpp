@@ -556,5 +556,24 @@ TEST(SparseQualityTable, ABuildInPlaceOverwritesWhateverTheTableAndScratchLastHe
   }
 }
 
+TEST(SparseBounds, RelaxedHungarianWithFewerRobotsOutOfReachThanTargets) {
+  // n = 2, N = M: every class |T| = 1 has fewer robots out of reach than targets, its size counted
+  // from all robots' actions; between greedy and every target's best row.
+  const Instance pairs = random_instance({.robots = 3000, .targets = 3000, .team_size = 2, .seed = 7,
+                                          .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const ReachLists reach = reach_lists(pairs);
+  const SparseQualityTable table = build_sparse_quality_table(pairs, reach);
+  const Assignment bound = relaxed_hungarian(pairs, reach, 2);
+  expect_relaxed_teams(bound, pairs);
+  EXPECT_GE(bound.value, greedy(table).value);
+  double best_rows = 0.0;
+  for (int j = 0; j < table.num_targets; ++j) {
+    double best = 0.0;
+    for (int e = table.entry_begin[j]; e < table.entry_begin[j + 1]; ++e) best = std::max(best, table.quality[static_cast<std::size_t>(e)]);
+    best_rows += best;
+  }
+  EXPECT_LE(bound.value, best_rows + 1e-9 * best_rows);
+}
+
 }  // namespace
 }  // namespace mrtt

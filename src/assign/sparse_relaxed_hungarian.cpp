@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "mrtt/assign/bounds.hpp"
@@ -41,12 +42,20 @@ void for_each_choice(std::size_t count, std::size_t size, const Actions& actions
     }
 }
 
+/// Σ_i |A_i|.
+std::int64_t total_actions(const Instance& instance) {
+  std::int64_t actions = 0;
+  for (int i = 0; i < static_cast<int>(instance.robots.size()); ++i) actions += static_cast<std::int64_t>(robot_actions(instance, i).size());
+  return actions;
+}
+
 /// What every target's part reads.
 struct BoundInput {
   const Instance& instance;
   const ReachLists& reach;
   detail::SweepInput sweep;
   int N, M, n;
+  std::int64_t actions;  ///< Σ_i |A_i| over every robot
   std::span<const int> in_reach(int j) const {
     return {reach.robots.data() + reach.first[static_cast<std::size_t>(j)],
             static_cast<std::size_t>(reach.first[static_cast<std::size_t>(j) + 1] - reach.first[static_cast<std::size_t>(j)])};
@@ -61,15 +70,24 @@ void robots_outside(int N, std::span<const int> reach, std::size_t most, std::ve
     if (!std::binary_search(reach.begin(), reach.end(), r)) out.push_back(r);
 }
 
-/// Rows of each class (T, a_T) of target j with |T| = k at [k], k = 1..n: the sum over the
-/// (n − k)-subsets X of the robots out of reach of Π_{i∈X} |A_i|. Exact when below M (then
-/// counted on `outside`, filled with every robot out of reach); else some value ≥ M.
+/// Rows of each class (T, a_T) of target j with |T| = k at [k], k = 1..n: e_{n−k}, the sum over
+/// the (n − k)-subsets X of the robots out of reach of Π_{i∈X} |A_i|. Exact when below M, else
+/// some value ≥ M. e_1 is every robot's action count less those in reach, O(|R_j|); a higher e_d
+/// is first bounded below by C(N − |R_j|, d) (every |A_i| ≥ 1) and counted on the robots out of
+/// reach (into `outside`) only when that is below M: an O(N) scan only when few robots are out of reach.
 std::vector<double> class_sizes(const BoundInput& in, std::span<const int> reach, std::vector<int>& outside) {
   const int out_of_reach = in.N - static_cast<int>(reach.size());
   std::vector<double> sizes(static_cast<std::size_t>(in.n) + 1, 0.0), sums;  // sums[d]: e_d of the outside counts
   for (int k = 1; k <= in.n; ++k) {
-    const double at_least = detail::binomial<double>(out_of_reach, in.n - k);  // every |A_i| ≥ 1; exact for k = n
-    if (at_least >= in.M || k == in.n) {
+    const int d = in.n - k;
+    if (d == 1) {
+      std::int64_t outside_actions = in.actions;
+      for (const int r : reach) outside_actions -= in.action_count(r);
+      sizes[static_cast<std::size_t>(k)] = static_cast<double>(outside_actions);
+      continue;
+    }
+    const double at_least = detail::binomial<double>(out_of_reach, d);  // exact for d = 0
+    if (at_least >= in.M || d == 0) {
       sizes[static_cast<std::size_t>(k)] = at_least;
       continue;
     }
@@ -77,9 +95,9 @@ std::vector<double> class_sizes(const BoundInput& in, std::span<const int> reach
       robots_outside(in.N, reach, static_cast<std::size_t>(in.N), outside);
       sums.assign(static_cast<std::size_t>(in.n), 0.0), sums[0] = 1.0;
       for (const int r : outside)
-        for (std::size_t d = sums.size(); d-- > 1;) sums[d] += sums[d - 1] * in.action_count(r);
+        for (std::size_t e = sums.size(); e-- > 1;) sums[e] += sums[e - 1] * in.action_count(r);
     }
-    sizes[static_cast<std::size_t>(k)] = sums[static_cast<std::size_t>(in.n - k)];
+    sizes[static_cast<std::size_t>(k)] = sums[static_cast<std::size_t>(d)];
   }
   return sizes;
 }
@@ -156,6 +174,11 @@ void target_rows(const BoundInput& in, int j, std::size_t keep, Scratch& s, Targ
       s.terms[m * s.stride + a] = detail::pose_information(sensor, in.instance.sensor_noise, poses[a], mean.x(), mean.y(), region);
   }
   const std::vector<double> sizes = class_sizes(in, reach, s.outside);
+  for (std::size_t k = 1; k < std::min(n, R + 1); ++k)
+    if (small_class(sizes[k], in.M)) {  // its rows are listed, each at least one robot out of reach
+      robots_outside(in.N, reach, static_cast<std::size_t>(in.N), s.outside);
+      break;
+    }
   const auto actions = [&](std::size_t m) { return in.action_count(reach[m]); };
   const auto add = [&](const Information<>& y, std::size_t m, int a) { return detail::add_information(y, s.terms[m * s.stride + static_cast<std::size_t>(a)]); };
   const Information<>& prior = in.sweep.priors[static_cast<std::size_t>(j)];
@@ -284,7 +307,7 @@ Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, 
   validate(instance);
   validate(reach, instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
-  const BoundInput in{instance, reach, detail::SweepInput(instance), N, M, n};
+  const BoundInput in{instance, reach, detail::SweepInput(instance), N, M, n, total_actions(instance)};
   const std::vector<std::size_t> keep = rows_to_keep(in);
   std::vector<TargetRows> parts(static_cast<std::size_t>(M));
   detail::parallel_for(parts.size(), threads, 64, [&](std::size_t begin, std::size_t end) {
