@@ -575,5 +575,28 @@ TEST(SparseBounds, RelaxedHungarianWithFewerRobotsOutOfReachThanTargets) {
   EXPECT_LE(bound.value, best_rows + 1e-9 * best_rows);
 }
 
+TEST(SparseBounds, RelaxedHungarianRefusesKeptRowsAboveTheMemoryLimit) {
+  // 100 robots for 10^4 targets: every class |T| = 1 is small, so each target keeps up to M rows.
+  const Instance crowded = random_instance({.robots = 100, .targets = 10000, .team_size = 2, .seed = 3,
+                                            .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const std::size_t limit = std::size_t{1} << 30;
+  try {
+    relaxed_hungarian(crowded, reach_lists(crowded), 1, limit);
+    ADD_FAILURE() << "no refusal";
+  } catch (const LimitExceeded& refusal) {
+    EXPECT_EQ(refusal.kind(), Limit::memory_bytes);
+    EXPECT_EQ(refusal.limit(), static_cast<double>(limit));
+    EXPECT_GT(refusal.needed(), refusal.limit());
+  }
+  // A small instance under a tiny limit, and the same bound under a limit it fits.
+  std::mt19937_64 rng(5);
+  const Instance instance = limited_instance(rng, 6, 4, 2, inf);  // every pair in reach: its rows are explicit
+  const ReachLists reach = reach_lists(instance);
+  EXPECT_THROW(relaxed_hungarian(instance, reach, 1, 1), LimitExceeded);
+  EXPECT_EQ(relaxed_hungarian(instance, reach, 1, std::size_t{1} << 20).value, relaxed_hungarian(instance, reach).value);
+  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::relaxed_hungarian, .max_memory_bytes = 1, .quality_table = TableKind::sparse}),
+               LimitExceeded);
+}
+
 }  // namespace
 }  // namespace mrtt

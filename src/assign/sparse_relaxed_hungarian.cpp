@@ -1,10 +1,12 @@
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "mrtt/assign/bounds.hpp"
 #include "mrtt/assign/sparse_lsap.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "assign/top_rows.hpp"
 #include "binomial.hpp"
@@ -273,6 +275,41 @@ std::vector<std::size_t> rows_to_keep(const BoundInput& in) {
   return keep;
 }
 
+/// At most how many explicit rows target j has: over its small classes, the class's rows times
+/// the subsets T of R_j of its size with their joint actions.
+double explicit_rows(const BoundInput& in, int j, std::vector<int>& outside) {
+  const std::span<const int> reach = in.in_reach(j);
+  const std::vector<double> sizes = class_sizes(in, reach, outside);
+  std::vector<double> subsets(static_cast<std::size_t>(in.n) + 1, 0.0);  // [k]: e_k of the action counts in reach
+  subsets[0] = 1.0;
+  for (const int r : reach)
+    for (std::size_t k = subsets.size(); k-- > 1;) subsets[k] += subsets[k - 1] * in.action_count(r);
+  double rows = 0.0;
+  for (std::size_t k = 1; k < sizes.size(); ++k)
+    if (small_class(sizes[k], in.M)) rows += subsets[k] * sizes[k];
+  return rows;
+}
+
+/// Refuses (LimitExceeded, Limit::memory_bytes) a bound whose kept rows, each 2n ints and its
+/// weight in its target's part and a column, weight, pointer and two indices in the matching's
+/// graph, need more than `max_bytes` (0: the default limit); InvalidInput when they are too many
+/// for the matching's int indices.
+void check_kept_rows(const BoundInput& in, const std::vector<std::size_t>& keep, std::size_t max_bytes) {
+  double rows = 0.0;
+  std::vector<int> outside;
+  for (int j = 0; j < in.M; ++j) rows += std::min(static_cast<double>(keep[static_cast<std::size_t>(j)]), explicit_rows(in, j, outside));
+  const std::string request = "the relaxed-Hungarian bound for " + std::to_string(in.N) + " robots in teams of " + std::to_string(in.n) +
+                              " and " + std::to_string(in.M) + " targets";
+  const double bytes = rows * (2.0 * in.n * sizeof(int) + 2 * sizeof(double) + sizeof(const int*) + 3 * sizeof(int));
+  const std::size_t limit = memory_limit_or_default(max_bytes);
+  if (bytes > static_cast<double>(limit))
+    throw LimitExceeded(Limit::memory_bytes, bytes, static_cast<double>(limit),
+                        request + " keeps up to " + std::to_string(static_cast<std::uint64_t>(rows)) + " rows, which need " +
+                            format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
+  if (rows > std::numeric_limits<int>::max())
+    throw InvalidInput("team_size", request + " keeps too many rows to index");
+}
+
 /// Column of each explicit row of every target (targets in order, their rows in order): equal
 /// rows share a column. Rows are grouped by their first robot, then sorted within a group.
 std::vector<int> row_columns(const std::vector<TargetRows>& parts, int N, int n, int& columns) {
@@ -303,12 +340,13 @@ std::vector<int> row_columns(const std::vector<TargetRows>& parts, int N, int n,
 
 }  // namespace
 
-Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads) {
+Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads, std::size_t max_bytes) {
   validate(instance);
   validate(reach, instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
   const BoundInput in{instance, reach, detail::SweepInput(instance), N, M, n, total_actions(instance)};
   const std::vector<std::size_t> keep = rows_to_keep(in);
+  check_kept_rows(in, keep, max_bytes);
   std::vector<TargetRows> parts(static_cast<std::size_t>(M));
   detail::parallel_for(parts.size(), threads, 64, [&](std::size_t begin, std::size_t end) {
     Scratch scratch;

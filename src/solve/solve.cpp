@@ -178,7 +178,7 @@ SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reac
 /// the reach lists), with its robustness when attacks are given.
 Assignment run_sparse(Algorithm algorithm, const Instance& instance, const ReachLists& reach, const SparseQualityTable* table,
                       const SolveOptions& options) {
-  if (algorithm == Algorithm::relaxed_hungarian) return relaxed_hungarian(instance, reach, options.threads);
+  if (algorithm == Algorithm::relaxed_hungarian) return relaxed_hungarian(instance, reach, options.threads, options.max_memory_bytes);
   return with_robustness(algorithm == Algorithm::greedy    ? greedy(*table)
                          : algorithm == Algorithm::optimal ? optimal(*table, {options.time_limit_seconds, options.threads})
                                                            : lp_bound(*table),

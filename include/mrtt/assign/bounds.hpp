@@ -1,6 +1,8 @@
 #pragma once
 /// Upper bounds on the optimum, for judging how close an assignment is.
 
+#include <cstddef>
+
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
@@ -35,10 +37,12 @@ Assignment relaxed_hungarian(const Instance& instance, int threads = 1);
 /// relaxed); among rows of equal weight the choice may differ from the dense bound's. A target
 /// with no row of positive weight gets no team and is listed uncovered (the dense LSAP gives it
 /// an arbitrary row of weight 0). Throws InvalidInput for an invalid instance or reach lists
-/// that validate(reach, instance) refuses. `threads` splits the targets; the result is the same for every count.
+/// that validate(reach, instance) refuses, and LimitExceeded (Limit::memory_bytes) when the rows
+/// it would keep need more than `max_bytes` (0: half the physical memory, as QualityTableOptions).
+/// `threads` splits the targets; the result is the same for every count.
 /// Cost: the sparse table's enumeration with every joint action kept (O(Σ_j Σ_{k≤n} C(|R_j|, k)
 /// · A^k)), then the matching on O(Σ_j K_j) edges.
-Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads = 1);
+Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads = 1, std::size_t max_bytes = 0);
 
 /// The LP relaxation of the set-packing MILP on w(S, j), solved with CLP: relaxed = true.
 /// Equal to the optimum for n = 1 (the assignment polytope is integral).
