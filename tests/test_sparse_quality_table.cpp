@@ -598,5 +598,33 @@ TEST(SparseBounds, RelaxedHungarianRefusesKeptRowsAboveTheMemoryLimit) {
                LimitExceeded);
 }
 
+TEST(SparseSolve, SolveAllSkipsOnlyTheAlgorithmsOfARefusedSparseTable) {
+  const Instance instance = random_instance({.robots = 60, .targets = 30, .team_size = 2, .seed = 3,
+                                             .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const ReachLists reach = reach_lists(instance);
+  const auto needed = [](const auto& request) {
+    try {
+      request();
+    } catch (const LimitExceeded& refusal) {
+      return refusal.needed();
+    }
+    return 0.0;
+  };
+  const double table_bytes = needed([&] { build_sparse_quality_table(instance, reach, {.max_bytes = 1}); });
+  const double bound_bytes = needed([&] { relaxed_hungarian(instance, reach, 1, 1); });
+  ASSERT_GT(bound_bytes, 0.0);
+  ASSERT_LT(bound_bytes, table_bytes);
+  const Algorithm algorithms[] = {Algorithm::greedy, Algorithm::relaxed_hungarian, Algorithm::optimal};
+  const std::vector<AlgorithmRun> runs =
+      solve_all(instance, {.max_memory_bytes = static_cast<std::size_t>(std::ceil(bound_bytes)), .quality_table = TableKind::sparse}, algorithms);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_FALSE(runs[0].result);
+  EXPECT_NE(runs[0].skipped.find("sparse quality table"), std::string::npos) << runs[0].skipped;
+  ASSERT_TRUE(runs[1].result);
+  EXPECT_EQ(runs[1].result->value, relaxed_hungarian(instance, reach).value);
+  EXPECT_FALSE(runs[2].result);
+  EXPECT_EQ(runs[2].skipped, runs[0].skipped);
+}
+
 }  // namespace
 }  // namespace mrtt

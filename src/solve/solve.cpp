@@ -225,9 +225,8 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
   if (std::any_of(algorithms.begin(), algorithms.end(), runs_on_sparse_table))
     reach = chosen_sparse_reach(instance, options.quality_table);
   const double reach_seconds = seconds_since(start);
-  std::optional<SparseQualityTable> sparse;
-  if (reach && std::any_of(algorithms.begin(), algorithms.end(), needs_sparse_table)) sparse = sparse_table(instance, *reach, options);
-  const double sparse_seconds = seconds_since(start);
+  std::optional<SparseQualityTable> sparse;  // built by the first algorithm that reads it: a refusal skips only those
+  double sparse_seconds = 0.0;               // with the reach lists
   const auto on_sparse = [&](Algorithm algorithm) { return reach && runs_on_sparse_table(algorithm); };
   const auto on_dense = [&](Algorithm algorithm) { return needs_table(algorithm) && !on_sparse(algorithm); };
   start = Clock::now();
@@ -240,6 +239,11 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
     try {
       Assignment result;
       if (on_sparse(algorithm)) {
+        if (needs_sparse_table(algorithm) && !sparse) {
+          sparse = sparse_table(instance, *reach, options);
+          sparse_seconds = reach_seconds + seconds_since(start);
+          start = Clock::now();
+        }
         result = run_sparse(algorithm, instance, *reach, sparse ? &*sparse : nullptr, options);
         explain_uncovered_targets(result, *reach);
       } else {

@@ -60,7 +60,8 @@ struct AlgorithmRun {
 /// picks the sparse table (the rule of solve()), greedy, optimal and lp-bound share one sparse
 /// table, relaxed-hungarian its reach lists (their time is in its `seconds`), and the other
 /// algorithms the dense one; sparse asked of them is no error here. An algorithm that refuses
-/// with LimitExceeded (exhaustive above max_combinations) is skipped; every other error propagates.
+/// with LimitExceeded (exhaustive above max_combinations; greedy, optimal and lp-bound when the
+/// sparse table is above max_memory_bytes) is skipped; every other error propagates.
 std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions& options = {},
                                     std::span<const Algorithm> algorithms = centralized_algorithms());
 
