@@ -190,6 +190,17 @@ bool has_small_class_out_of_reach(const Instance& instance, const ReachLists& re
 }
 
 /// The bound's teams: n distinct robots each, qualities team_quality's doubles, summed in target order.
+/// Σ_j of target j's best entry: at least any relaxed bound's value.
+double best_rows_sum(const SparseQualityTable& table) {
+  double sum = 0.0;
+  for (int j = 0; j < table.num_targets; ++j) {
+    double best = 0.0;
+    for (int e = table.entry_begin[j]; e < table.entry_begin[j + 1]; ++e) best = std::max(best, table.quality[static_cast<std::size_t>(e)]);
+    sum += best;
+  }
+  return sum;
+}
+
 void expect_relaxed_teams(const Assignment& bound, const Instance& instance) {
   EXPECT_TRUE(bound.relaxed);
   EXPECT_EQ(bound.quality_table, TableKind::sparse);
@@ -287,12 +298,7 @@ TEST(SparseBounds, RelaxedHungarianAtScale) {
   ASSERT_TRUE(optimum.proven_optimal.value());
   EXPECT_GE(pair_bound.value, optimum.value - 1e-9 * optimum.value);
   EXPECT_GE(optimum.value, greedy(pair_table).value);
-  double best_rows = 0.0;
-  for (int j = 0; j < pair_table.num_targets; ++j) {
-    double best = 0.0;
-    for (int e = pair_table.entry_begin[j]; e < pair_table.entry_begin[j + 1]; ++e) best = std::max(best, pair_table.quality[static_cast<std::size_t>(e)]);
-    best_rows += best;
-  }
+  const double best_rows = best_rows_sum(pair_table);
   EXPECT_LE(pair_bound.value, best_rows + 1e-9 * best_rows);
   EXPECT_GT(pair_bound.value, optimum.value);  // robots shared by several targets
   EXPECT_EQ(teams_of(relaxed_hungarian(pairs, pair_reach, 2)), teams_of(pair_bound));
@@ -566,12 +572,7 @@ TEST(SparseBounds, RelaxedHungarianWithFewerRobotsOutOfReachThanTargets) {
   const Assignment bound = relaxed_hungarian(pairs, reach, 2);
   expect_relaxed_teams(bound, pairs);
   EXPECT_GE(bound.value, greedy(table).value);
-  double best_rows = 0.0;
-  for (int j = 0; j < table.num_targets; ++j) {
-    double best = 0.0;
-    for (int e = table.entry_begin[j]; e < table.entry_begin[j + 1]; ++e) best = std::max(best, table.quality[static_cast<std::size_t>(e)]);
-    best_rows += best;
-  }
+  const double best_rows = best_rows_sum(table);
   EXPECT_LE(bound.value, best_rows + 1e-9 * best_rows);
 }
 
