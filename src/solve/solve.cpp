@@ -14,6 +14,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "kept_scratch.hpp"
 
 namespace mrtt {
 
@@ -74,14 +75,14 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
 /// The quality table of `instance`, rebuilt in this thread's table of the previous call: a
 /// fresh table would pay a page fault and a memset per page again (glibc returns freed large
 /// blocks to the system), a third of a small step's time. The kept table stays allocated until
-/// the thread exits unless it is above `kept_table_bytes`.
+/// the thread exits unless it is above `detail::kept_scratch_bytes`.
 class ReusedTable {
  public:
   ReusedTable(const Instance& instance, const SolveOptions& options) {
     build_quality_table(instance, table(), {.threads = options.threads, .max_bytes = options.max_memory_bytes});
   }
   ~ReusedTable() {
-    if (table().quality.capacity() * sizeof(double) > kept_table_bytes) table() = QualityTable{};
+    if (table().quality.capacity() * sizeof(double) > detail::kept_scratch_bytes) table() = QualityTable{};
   }
   ReusedTable(const ReusedTable&) = delete;
   ReusedTable& operator=(const ReusedTable&) = delete;
@@ -89,9 +90,6 @@ class ReusedTable {
     thread_local QualityTable kept;
     return kept;
   }
-
- private:
-  static constexpr std::size_t kept_table_bytes = std::size_t{64} << 20;
 };
 
 bool runs_on_sparse_table(Algorithm algorithm) {
@@ -131,7 +129,7 @@ class ReusedSparseTable {
                                kept.table.reach.capacity() + kept.table.entry_begin.capacity() + kept.table.entry_target.capacity() +
                                kept.table.members.capacity() + kept.table.best_actions.capacity()) * sizeof(int) +
                               kept.table.quality.capacity() * sizeof(double);
-    if (bytes > kept_bytes) kept = Kept{};
+    if (bytes > detail::kept_scratch_bytes) kept = Kept{};
   }
   ReusedSparseTable(const ReusedSparseTable&) = delete;
   ReusedSparseTable& operator=(const ReusedSparseTable&) = delete;
@@ -147,7 +145,6 @@ class ReusedSparseTable {
     thread_local Kept kept;
     return kept;
   }
-  static constexpr std::size_t kept_bytes = std::size_t{64} << 20;
 };
 
 /// Whether options.algorithm should run on the sparse table; its reach lists are then in
