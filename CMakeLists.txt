@@ -9,6 +9,7 @@ option(MRTT_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF
 option(MRTT_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz/ (clang; see the fuzz preset)" OFF)
 option(MRTT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build mrtt as a shared library" ON)
+option(MRTT_INSTALL_DEVELOPMENT "Install the libraries, headers and CMake package (off: the CLI and Python only, as pip does)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +19,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+# Run paths relative to the binary ($ORIGIN), so a build tree can be moved. A binary that CMake
+# rewrites at install carries a trailing empty run-path entry (room for the rewrite), and the
+# loader reads an empty entry as the working directory; so every installed binary is linked with
+# its install run path instead (libraries) or linked a second time for the install (the CLI and
+# the Python module).
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -61,4 +68,6 @@ if(MRTT_BUILD_ROS)
   add_subdirectory(ros)
 endif()
 
-include(cmake/install.cmake)
+if(MRTT_INSTALL_DEVELOPMENT)
+  include(cmake/install.cmake)
+endif()

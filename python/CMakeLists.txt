@@ -17,7 +17,10 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(mrtt_python MODULE
+# The bindings are compiled once and linked twice: the build tree's extension (tests import it
+# from there) with the build run path, the installed one with its install run path (see the
+# top-level CMakeLists.txt).
+add_library(mrtt_python_objects OBJECT
   src/module.cpp
   src/conversions.cpp
   src/instance.cpp
@@ -27,13 +30,18 @@ pybind11_add_module(mrtt_python MODULE
   src/compare.cpp
   src/decentralized.cpp
   src/resilient.cpp)
+target_link_libraries(mrtt_python_objects PRIVATE mrtt::mrtt pybind11::module pybind11::lto mrtt_warnings)
+target_compile_definitions(mrtt_python_objects PRIVATE MRTT_VERSION="${PROJECT_VERSION}")
+set_target_properties(mrtt_python_objects PROPERTIES CXX_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+foreach(module IN ITEMS mrtt_python mrtt_python_installed)
+  pybind11_add_module(${module} MODULE $<TARGET_OBJECTS:mrtt_python_objects>)
+  target_link_libraries(${module} PRIVATE mrtt::mrtt)
+endforeach()
 # The extension is linked into a shared object, so a static libmrtt must be position independent.
 get_target_property(mrtt_type mrtt_core TYPE)
 if(mrtt_type STREQUAL "STATIC_LIBRARY")
   set_target_properties(mrtt_core mrtt_format mrtt_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
-target_link_libraries(mrtt_python PRIVATE mrtt::mrtt mrtt_warnings)
-target_compile_definitions(mrtt_python PRIVATE MRTT_VERSION="${PROJECT_VERSION}")
 
 set(package_dir "${CMAKE_CURRENT_BINARY_DIR}/mrtt")
 set(package_files mrtt/__init__.py mrtt/_mrtt.pyi mrtt/py.typed)
@@ -58,11 +66,16 @@ set(MRTT_PYTHON_INSTALL_DIR "${python_dir}" CACHE STRING
 # path from a copy installed elsewhere (below).
 cmake_path(RELATIVE_PATH CMAKE_INSTALL_LIBDIR BASE_DIRECTORY "${MRTT_PYTHON_INSTALL_DIR}/mrtt"
            OUTPUT_VARIABLE libdir_from_package)
-set_target_properties(mrtt_python PROPERTIES
-  OUTPUT_NAME _mrtt
-  LIBRARY_OUTPUT_DIRECTORY "${package_dir}"
-  INSTALL_RPATH "$ORIGIN/${libdir_from_package};${CMAKE_INSTALL_FULL_LIBDIR}")
-install(TARGETS mrtt_python LIBRARY DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
+# MRTT_INTERPRETER: the Python the extension is built for (tests elsewhere import it with it).
+set_target_properties(mrtt_python PROPERTIES OUTPUT_NAME _mrtt LIBRARY_OUTPUT_DIRECTORY "${package_dir}"
+                      MRTT_INTERPRETER "${Python3_EXECUTABLE}")
+set_target_properties(mrtt_python_installed PROPERTIES
+  OUTPUT_NAME _mrtt LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/installed" BUILD_WITH_INSTALL_RPATH ON)
+if(BUILD_SHARED_LIBS)
+  set_target_properties(mrtt_python_installed PROPERTIES
+                        INSTALL_RPATH "$ORIGIN/${libdir_from_package};${CMAKE_INSTALL_FULL_LIBDIR}")
+endif()
+install(TARGETS mrtt_python_installed LIBRARY DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
 install(FILES ${package_files} DESTINATION "${MRTT_PYTHON_INSTALL_DIR}/mrtt")
 
 # `python3` as the user types it may be another interpreter than the one built against (pyenv,

@@ -13,8 +13,10 @@ function(mrtt_library name)
   target_include_directories(mrtt_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_features(mrtt_${name} PUBLIC cxx_std_20)
   target_link_libraries(mrtt_${name} PRIVATE $<BUILD_INTERFACE:mrtt_warnings>)
+  # The libraries lie side by side in the build tree (src/) as where installed: the same run path
+  # serves both, so none is rewritten at install (see the top-level CMakeLists.txt).
   set_target_properties(mrtt_${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-                                                EXPORT_NAME ${name})
+                                                EXPORT_NAME ${name} INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
 endfunction()
 
 # Generates OUTPUT (in the build tree), which compiles FILES into the library as string literals:

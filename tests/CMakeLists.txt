@@ -23,14 +23,10 @@ foreach(name IN LISTS mrtt_tests)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# The SVG figures are also checked by a real XML parser, when one is installed.
-find_program(MRTT_XMLLINT xmllint)
-if(MRTT_XMLLINT)
-  target_compile_definitions(test_svg_chart PRIVATE MRTT_XMLLINT="${MRTT_XMLLINT}")
-  target_compile_definitions(test_simulation_figures PRIVATE MRTT_XMLLINT="${MRTT_XMLLINT}")
-else()
-  message(WARNING "xmllint not found (Debian: libxml2-utils): the SVG well-formedness checks are skipped")
-endif()
+# The SVG figures are also checked by a real XML parser (Debian: libxml2-utils, which scripts/setup installs).
+find_program(MRTT_XMLLINT xmllint REQUIRED)
+target_compile_definitions(test_svg_chart PRIVATE MRTT_XMLLINT="${MRTT_XMLLINT}")
+target_compile_definitions(test_simulation_figures PRIVATE MRTT_XMLLINT="${MRTT_XMLLINT}")
 
 # The replay page's self-check runs in headless Chromium (Debian package chromium).
 find_program(MRTT_CHROMIUM NAMES chromium chromium-browser)
@@ -59,6 +55,21 @@ if(MRTT_BUILD_APPS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_simulation_outputs.py
                    $<TARGET_FILE:mrtt_cli> ${PROJECT_SOURCE_DIR}/scenarios
                    ${CMAKE_CURRENT_SOURCE_DIR}/golden/simulation_outputs.sha256)
+endif()
+
+# No built binary looks for libraries in the working directory (an empty run-path entry): the
+# CLI, the libraries and the Python extension, as built and as installed.
+if(MRTT_BUILD_APPS)
+  set(python_module "$<TARGET_EXISTS:mrtt_python>")
+  set(shared_libraries "$<BOOL:${BUILD_SHARED_LIBS}>")
+  add_test(NAME run_paths_stay_out_of_the_working_directory
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_run_paths.py
+                   $<TARGET_FILE:mrtt_cli> $<TARGET_FILE:mrtt_cli_installed>
+                   "$<${shared_libraries}:$<TARGET_FILE:mrtt_core>;$<TARGET_FILE:mrtt_format>;$<TARGET_FILE:mrtt_report>>"
+                   "$<${python_module}:$<TARGET_FILE:mrtt_python>;$<TARGET_FILE:mrtt_python_installed>>"
+                   --run $<TARGET_FILE:mrtt_cli> --version
+                   "$<${python_module}:--run;${CMAKE_COMMAND};-E;env;PYTHONPATH=$<TARGET_FILE_DIR:mrtt_python>/..;$<TARGET_PROPERTY:mrtt_python,MRTT_INTERPRETER>;-c;import mrtt>"
+           COMMAND_EXPAND_LISTS)
 endif()
 
 # The library's layers (docs/architecture.md): no folder includes a folder above it.

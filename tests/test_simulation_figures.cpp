@@ -532,7 +532,6 @@ TEST(Figures, DocumentsAreWellFormedSvg) {
   }
   EXPECT_EQ(render_snapshots_svg(result), documents[0].second) << "deterministic";
   EXPECT_EQ(render_tracking_svg(result), documents[1].second);
-#ifdef MRTT_XMLLINT
   for (const auto& [name, svg] : documents) {
     const auto path = std::filesystem::temp_directory_path() /
                       ("mrtt-figures-" + std::to_string(::getpid()) + "-" + name + ".svg");
@@ -540,9 +539,6 @@ TEST(Figures, DocumentsAreWellFormedSvg) {
     EXPECT_EQ(std::system((std::string(MRTT_XMLLINT) + " --noout " + path.string()).c_str()), 0) << name;
     std::filesystem::remove(path);
   }
-#else
-  GTEST_SKIP() << "xmllint was not found when configuring (Debian: libxml2-utils)";
-#endif
 }
 
 TEST(SnapshotsSvg, RadioLinksJoinTheirRobotsAndLostOnesAreDashed) {

@@ -149,12 +149,11 @@ TEST(SvgChart, OutputIsWellFormedXml) {
   const std::string svg = render_svg(chart);
   EXPECT_TRUE(svg.starts_with("<?xml"));
   EXPECT_EQ(xml_problem(svg), "");
-#ifdef MRTT_XMLLINT  // a real parser, when CMake found one
+  // and a real parser
   const auto path = std::filesystem::temp_directory_path() / ("mrtt-chart-" + std::to_string(::getpid()) + ".svg");
   std::ofstream(path) << svg;
   EXPECT_EQ(std::system((std::string(MRTT_XMLLINT) + " --noout " + path.string()).c_str()), 0);
   std::filesystem::remove(path);
-#endif
 }
 
 TEST(SvgChart, OneLinePerSeriesAndLegendNames) {
