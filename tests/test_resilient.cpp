@@ -1,10 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "mrtt/quality/team_quality.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -139,8 +144,9 @@ std::vector<std::pair<std::string, Planner>> resilient_planners() {
 }
 
 /// Each robot in at most one team (primary or backup), primary teams of n distinct increasing
-/// robots, min(M, ⌊N/n⌋) targets covered, backups only on covered targets, the rest idle.
-void expect_feasible(const Instance& instance, const Assignment& plan, const std::string& name) {
+/// robots, min(M, ⌊N/n⌋) targets covered (at most that many with sensing limits), backups only
+/// on covered targets, the rest idle.
+void expect_feasible(const Instance& instance, const Assignment& plan, const std::string& name, bool all_in_reach = true) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
   std::vector<int> uses(static_cast<std::size_t>(N), 0);
   std::vector<bool> covered(static_cast<std::size_t>(M), false);
@@ -154,7 +160,10 @@ void expect_feasible(const Instance& instance, const Assignment& plan, const std
       EXPECT_LT(team.actions[k], static_cast<int>(robot_actions(instance, team.robots[k]).size())) << name;
     }
   }
-  EXPECT_EQ(static_cast<int>(plan.teams.size()), covered_target_count(N, M, n)) << name;
+  if (all_in_reach)
+    EXPECT_EQ(static_cast<int>(plan.teams.size()), covered_target_count(N, M, n)) << name;
+  else
+    EXPECT_LE(static_cast<int>(plan.teams.size()), covered_target_count(N, M, n)) << name;
   for (const Backup& b : plan.backups) {
     EXPECT_TRUE(covered[static_cast<std::size_t>(b.target)]) << name;
     EXPECT_LT(b.action, static_cast<int>(robot_actions(instance, b.robot).size())) << name;
@@ -186,6 +195,74 @@ TEST(ResilientAlgorithms, EveryPlanIsFeasibleAndRobustOptimalIsBestOnSmallInstan
       EXPECT_GE(searched, robust_value(instance, resilient_greedy(instance, table, attacks), attacks).value - 1e-9);
       EXPECT_GE(searched, robust_value(instance, backup_greedy(instance, table, attacks), attacks).value - 1e-9);
     }
+  }
+}
+
+// DESIGN.md §7 for the resilient algorithms (issue 30, item 8): they formed teams of quality 0
+// on targets nobody reaches and kept robots that sense nothing as backups, so none went looking.
+TEST(ResilientAlgorithms, WithSensingLimitsNoTeamHasQualityZeroAndEveryBackupSensesItsTarget) {
+  std::mt19937_64 rng(2107);
+  int uncovered = 0, idle = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 1 + trial % 2, M = 1 + (trial / 2) % 3, N = std::min(5, n * M + 1 + trial % 3);
+    Instance instance = test::random_test_instance(rng, N, M, n);
+    test::add_random_sensing_limits(rng, instance);
+    instance.actions = action_grid(std::vector{0.0, 1.5}, std::vector{0.0, 0.7, -0.7});
+    for (RobotSpec& robot : instance.robots) robot.actions.clear();
+    const QualityTable table = build_quality_table(instance);
+    for (int attacks = 0; attacks <= 2; ++attacks)
+      for (const auto& [name, plan_for] : resilient_planners()) {
+        const Assignment plan = plan_for(instance, table, attacks);
+        const std::string where = name + " trial " + std::to_string(trial) + " attacks " + std::to_string(attacks);
+        expect_feasible(instance, plan, where, false);
+        // Quality > 0 means information > 0 here: the update's round-off leaves ~1e-16 without any.
+        const auto informed = [&](int j, const std::vector<int>& robots, const std::vector<int>& actions) {
+          Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+          for (std::size_t k = 0; k < robots.size(); ++k) information += action_information(instance, robots[k], actions[k], j);
+          return !information.isZero(0.0);
+        };
+        for (const TeamAssignment& team : plan.teams) {
+          std::vector<int> robots = team.robots, actions = team.actions;
+          for (const Backup& b : plan.backups)
+            if (b.target == team.target) robots.push_back(b.robot), actions.push_back(b.action);
+          EXPECT_TRUE(informed(team.target, robots, actions)) << where << " target " << team.target;
+        }
+        for (const Backup& b : plan.backups)
+          EXPECT_TRUE(informed(b.target, {b.robot}, {b.action})) << where << " backup robot " << b.robot;
+        // With n = 1 a robot left idle that reaches an uncovered target would cover one more.
+        if (name == "robust-optimal" && n == 1)
+          for (int j : plan.uncovered_targets)
+            for (int r : plan.idle_robots) EXPECT_FALSE(in_reach(instance, r, j)) << where << " robot " << r << " target " << j;
+        uncovered += static_cast<int>(plan.uncovered_targets.size());
+        idle += static_cast<int>(plan.idle_robots.size());
+      }
+  }
+  EXPECT_GT(uncovered, 0);  // the limits left targets out of reach: the test saw the rule apply
+  EXPECT_GT(idle, 0);
+}
+
+TEST(ResilientAlgorithms, ATargetNobodyReachesIsUncoveredWithItsReasonAndItsRobotsBackUpTheOther) {
+  // Five range sensors 1 m around target 0; target 1 is 50 m away, beyond their 3 m.
+  Instance instance = random_instance({.robots = 5, .targets = 2, .team_size = 2, .sensors = {SensorKind::range}, .seed = 3});
+  instance.targets[0].mean = {5.0, 5.0};
+  instance.targets[1].mean = {55.0, 5.0};
+  for (int r = 0; r < 5; ++r) {
+    const double angle = 2 * std::numbers::pi * r / 5;
+    instance.robots[static_cast<std::size_t>(r)].pose = {5.0 + std::cos(angle), 5.0 + std::sin(angle), 0.0};
+  }
+  instance.sensing.max_range = 3.0;
+  for (const Algorithm algorithm : {Algorithm::resilient_greedy, Algorithm::backup_greedy, Algorithm::robust_local_search,
+                                    Algorithm::robust_optimal}) {
+    const Assignment plan = solve(instance, {.algorithm = algorithm, .attacks = 2});
+    const std::string name(to_string(algorithm));
+    ASSERT_EQ(plan.teams.size(), 1u) << name;
+    EXPECT_EQ(plan.teams[0].target, 0) << name;
+    EXPECT_EQ(plan.uncovered_targets, std::vector{1}) << name;
+    EXPECT_EQ(plan.uncovered_reasons, (std::map<int, std::string>{{1, std::string(nothing_in_reach)}})) << name;
+    EXPECT_EQ(plan.backups.size(), 3u) << name;  // the other three back up target 0, none is wasted on target 1
+    EXPECT_TRUE(plan.idle_robots.empty()) << name;
+    ASSERT_TRUE(plan.robustness) << name;
+    EXPECT_GT(plan.robustness->robust_value, 0.0) << name;  // two failures leave three robots on target 0
   }
 }
 

@@ -1,6 +1,7 @@
 #include "resilient/plan_members.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 #include "mrtt/quality/team_quality.hpp"
 
@@ -31,13 +32,9 @@ PlanMembers::PlanMembers(const Instance& instance, const Assignment& plan)
 double PlanMembers::target_quality(int target, const std::vector<char>& removed) const {
   const std::vector<int>& own = members_of_target_[static_cast<std::size_t>(target)];
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
-  bool survivor = false;
   for (int m : own)
-    if (!removed[static_cast<std::size_t>(m)]) {
-      information += information_[static_cast<std::size_t>(m)];
-      survivor = true;
-    }
-  return survivor ? information_quality(*instance_, target, information) : 0.0;  // nobody left: exactly 0
+    if (!removed[static_cast<std::size_t>(m)]) information += information_[static_cast<std::size_t>(m)];
+  return members_quality(*instance_, target, information);  // nobody left: exactly 0
 }
 
 double PlanMembers::value_without(const std::vector<char>& removed) const {
@@ -73,6 +70,14 @@ std::vector<Member> flattened(const Members& members) {
   return all;
 }
 
+double members_quality(const Instance& instance, int target, const Eigen::Matrix2d& information) {
+  return information.isZero(0.0) ? 0.0 : information_quality(instance, target, information);
+}
+
+bool informs(const Instance& instance, const Member& member) {
+  return !action_information(instance, member.robot, member.action, member.target).isZero(0.0);
+}
+
 Assignment plan_from_members(const Instance& instance, const Members& team_of_target,
                              const std::string& algorithm) {
   Assignment plan;
@@ -80,13 +85,21 @@ Assignment plan_from_members(const Instance& instance, const Members& team_of_ta
   plan.team_size = instance.team_size;
   std::vector<bool> busy(instance.robots.size(), false);
   std::vector<Member> all;
+  const auto primary_size = static_cast<std::ptrdiff_t>(instance.team_size);
   for (int j = 0; j < static_cast<int>(team_of_target.size()); ++j) {
-    const std::vector<Member>& members = team_of_target[static_cast<std::size_t>(j)];
+    const std::vector<Member>& given = team_of_target[static_cast<std::size_t>(j)];
+    std::vector<Member> members;
+    if (!given.empty()) {
+      members.assign(given.begin(), given.begin() + primary_size);
+      std::copy_if(given.begin() + primary_size, given.end(), std::back_inserter(members),
+                   [&](const Member& m) { return informs(instance, m); });
+      if (PlanMembers(instance, members).value() == 0.0) members.clear();
+    }
     if (members.empty()) {
       plan.uncovered_targets.push_back(j);
       continue;
     }
-    std::vector<Member> primary(members.begin(), members.begin() + instance.team_size);
+    std::vector<Member> primary(members.begin(), members.begin() + primary_size);
     std::sort(primary.begin(), primary.end(), [](const Member& a, const Member& b) { return a.robot < b.robot; });
     TeamAssignment team{.target = j};
     for (const Member& m : primary) {

@@ -60,9 +60,19 @@ class PlanMembers {
 Attack worst_removal(const PlanMembers& plan, int attacks, double max_combinations);
 Attack greedy_removal(const PlanMembers& plan, int attacks);
 
+/// q of `target` from its surviving members' summed information: exactly 0 when they inform
+/// nothing, where the update's round-off would leave ~1e-16 and make a team of quality 0 look useful.
+double members_quality(const Instance& instance, int target, const Eigen::Matrix2d& information);
+
+/// Whether `member`'s measurement tells its target anything (its target's mean inside the
+/// sensing region of the post-action pose, and not at zero range).
+bool informs(const Instance& instance, const Member& member);
+
 /// The plan of `algorithm` whose covered target j has members `team_of_target[j]` (empty:
 /// uncovered), its first `team_size` being the primary team and the rest backups; `value` is the
-/// no-failure value, backups included.
+/// no-failure value, backups included. DESIGN.md §7's rule, for every resilient algorithm: a
+/// backup that `informs` nothing is idle, and a target whose members together have quality 0 is
+/// uncovered, its robots idle.
 Assignment plan_from_members(const Instance& instance, const Members& team_of_target,
                              const std::string& algorithm);
 

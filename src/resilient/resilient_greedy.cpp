@@ -15,7 +15,8 @@ using detail::flattened;
 using detail::Member;
 using detail::Members;
 
-/// The primary teams of a greedy on the teams of `table` without an excluded robot.
+/// The primary teams of a greedy on the teams of `table` without an excluded robot; as in
+/// greedy, a team of quality 0 is not formed (DESIGN.md §7).
 Members greedy_primary_teams(const QualityTable& table, const std::vector<bool>& excluded) {
   std::vector<int> kept, members;
   std::vector<double> weights;
@@ -35,6 +36,7 @@ Members greedy_primary_teams(const QualityTable& table, const std::vector<bool>&
     const int k = team_of_target[static_cast<std::size_t>(j)];
     if (k < 0) continue;
     const int t = kept[static_cast<std::size_t>(k)];
+    if (table.weight(t, j) == 0.0) continue;
     for (int m = 0; m < table.team_size; ++m)
       primary[static_cast<std::size_t>(j)].push_back({j, table.team(t)[static_cast<std::size_t>(m)], table.actions(t, j)[static_cast<std::size_t>(m)]});
   }
@@ -51,19 +53,21 @@ std::vector<int> unplaced_robots(const Instance& instance, const Members& member
   return robots;
 }
 
-/// Adds every robot of `spares` as a backup, one at a time: the (robot, covered target, action)
-/// of largest greedy-attack value, then of largest value with no failure.
+/// Adds the robots of `spares` as backups, one at a time: the (robot, covered target, action)
+/// of largest greedy-attack value, then of largest value with no failure, among those whose
+/// measurement informs the target. Spares that inform no covered target stay idle.
 void add_backups(const Instance& instance, Members& members, std::vector<int> spares, int attacks) {
   std::vector<Member> all = flattened(members);
   if (all.empty()) return;
   while (!spares.empty()) {
-    Member best{};
+    Member best{0, -1, 0};
     std::size_t best_spare = 0;
     double best_attacked = -1.0, best_value = -1.0;
     for (std::size_t s = 0; s < spares.size(); ++s)
       for (int j = 0; j < static_cast<int>(members.size()); ++j) {
         if (members[static_cast<std::size_t>(j)].empty()) continue;
         for (int a = 0; a < static_cast<int>(robot_actions(instance, spares[s]).size()); ++a) {
+          if (!detail::informs(instance, {j, spares[s], a})) continue;
           all.push_back({j, spares[s], a});
           const detail::PlanMembers plan(instance, all);
           all.pop_back();
@@ -76,6 +80,7 @@ void add_backups(const Instance& instance, Members& members, std::vector<int> sp
           }
         }
       }
+    if (best.robot < 0) return;
     members[static_cast<std::size_t>(best.target)].push_back(best);
     all.push_back(best);
     spares.erase(spares.begin() + static_cast<std::ptrdiff_t>(best_spare));
@@ -83,13 +88,14 @@ void add_backups(const Instance& instance, Members& members, std::vector<int> sp
 }
 
 /// The robot's best single robot-action and its quality, over the covered targets of `members`
-/// (every target when none is covered); robot -1 when there is no target.
+/// (every target when none is covered); robot -1 and quality 0 when it senses none of them.
 std::pair<Member, double> best_alone(const Instance& instance, int robot, const Members& members) {
   const bool any_covered = std::any_of(members.begin(), members.end(), [](const auto& own) { return !own.empty(); });
-  std::pair<Member, double> best{{0, -1, 0}, -1.0};
+  std::pair<Member, double> best{{0, -1, 0}, 0.0};
   for (int j = 0; j < static_cast<int>(instance.targets.size()); ++j) {
     if (any_covered && members[static_cast<std::size_t>(j)].empty()) continue;
     for (int a = 0; a < static_cast<int>(robot_actions(instance, robot).size()); ++a) {
+      if (!detail::informs(instance, {j, robot, a})) continue;
       const double q = team_quality(instance, j, std::vector{robot}, std::vector{a});
       if (q > best.second) best = {{j, robot, a}, q};
     }

@@ -30,9 +30,22 @@ bool dominates(const Losses& a, const Losses& b) {
   return true;
 }
 
+/// The targets a plan covers: min(M, ⌊N/n⌋), but a target no robot reaches has no team of
+/// quality > 0 (DESIGN.md §7), so only those some robot reaches count.
+int covered_targets(const Instance& instance) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  int reached = 0;
+  for (int j = 0; j < M; ++j) {
+    bool seen = false;
+    for (int r = 0; r < N && !seen; ++r) seen = in_reach(instance, r, j);
+    reached += seen ? 1 : 0;
+  }
+  return std::min(reached, covered_target_count(N, M, instance.team_size));
+}
+
 /// The fewest and most members a covered target can have.
-std::pair<int, int> member_counts(int N, int M, int n) {
-  const int K = covered_target_count(N, M, n);
+std::pair<int, int> member_counts(const Instance& instance) {
+  const int N = static_cast<int>(instance.robots.size()), n = instance.team_size, K = covered_targets(instance);
   return {n, K == 0 ? 0 : N - n * (K - 1)};
 }
 
@@ -53,7 +66,7 @@ class RobustSearch {
         N_(static_cast<int>(instance.robots.size())),
         M_(static_cast<int>(instance.targets.size())),
         alpha_(attacks),
-        covered_(covered_target_count(N_, M_, instance.team_size)),
+        covered_(covered_targets(instance)),
         options_(static_cast<std::size_t>(M_)) {}
 
   std::vector<std::vector<Member>> run() {
@@ -68,7 +81,9 @@ class RobustSearch {
       suffix_bound_[static_cast<std::size_t>(j)] = combined(suffix_bound_[static_cast<std::size_t>(j + 1)], best);
     }
     chosen_.assign(static_cast<std::size_t>(M_), -1);
-    visit(0, 0, 0, Losses(static_cast<std::size_t>(alpha_ + 1), 0.0));
+    // covered_ targets when the robots in reach allow it, else as many as they do: a team of
+    // quality 0 is no option.
+    for (goal_ = covered_; best_.empty(); --goal_) visit(0, 0, 0, Losses(static_cast<std::size_t>(alpha_ + 1), 0.0));
     std::vector<std::vector<Member>> members(static_cast<std::size_t>(M_));
     for (int j = 0; j < M_; ++j)
       if (best_[static_cast<std::size_t>(j)] >= 0) members[static_cast<std::size_t>(j)] = primary_first(j, options_[static_cast<std::size_t>(j)][static_cast<std::size_t>(best_[static_cast<std::size_t>(j)])]);
@@ -78,7 +93,7 @@ class RobustSearch {
  private:
   /// Every member set of target j with every joint action; only the undominated are kept.
   void collect_options(int j) {
-    const auto [fewest, most] = member_counts(N_, M_, instance_.team_size);
+    const auto [fewest, most] = member_counts(instance_);
     std::vector<Option>& kept = options_[static_cast<std::size_t>(j)];
     // Each robot-action's term, once: member sets share them.
     std::vector<std::vector<Eigen::Matrix2d>> term(static_cast<std::size_t>(N_));
@@ -104,11 +119,11 @@ class RobustSearch {
           Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
           for (int k = 0; k < s; ++k)
             if (alive >> k & 1) sum += information[static_cast<std::size_t>(k)];
-          const double q = alive == 0 ? 0.0 : information_quality(instance_, j, sum);
+          const double q = detail::members_quality(instance_, j, sum);
           worst[static_cast<std::size_t>(failed)] = std::min(worst[static_cast<std::size_t>(failed)], q);
         }
         for (std::size_t k = 1; k < worst.size(); ++k) worst[k] = std::min(worst[k], worst[k - 1]);  // more members than failures left
-        keep(kept, first_of_set, {set, actions, std::move(worst)});
+        if (worst.front() > 0.0) keep(kept, first_of_set, {set, actions, std::move(worst)});  // quality 0: no team (DESIGN.md §7)
         std::size_t k = 0;  // next joint action, the last member's action fastest
         for (k = robots.size(); k-- > 0;) {
           if (++actions[k] < static_cast<int>(robot_actions(instance_, robots[k]).size())) break;
@@ -130,9 +145,10 @@ class RobustSearch {
     kept.push_back(std::move(option));
   }
 
+  /// The best plan covering exactly goal_ targets from j on; best_ stays empty when there is none.
   void visit(int j, std::uint32_t used, int covered, const Losses& partial) {
-    if (covered == covered_ || j == M_) {
-      if (covered == covered_ && partial.back() > best_value_) {
+    if (covered == goal_ || j == M_) {
+      if (covered == goal_ && partial.back() > best_value_) {
         best_value_ = partial.back();
         best_ = chosen_;
       }
@@ -144,12 +160,12 @@ class RobustSearch {
     for (int o = 0; o < static_cast<int>(options_[static_cast<std::size_t>(j)].size()); ++o) {
       const Option& option = options_[static_cast<std::size_t>(j)][static_cast<std::size_t>(o)];
       if (option.robots & used) continue;
-      if (robots_left - std::popcount(option.robots) < n * (covered_ - covered - 1)) continue;
+      if (robots_left - std::popcount(option.robots) < n * (goal_ - covered - 1)) continue;
       chosen_[static_cast<std::size_t>(j)] = o;
       visit(j + 1, used | option.robots, covered + 1, combined(partial, option.worst));
     }
     chosen_[static_cast<std::size_t>(j)] = -1;
-    if (M_ - j - 1 >= covered_ - covered) visit(j + 1, used, covered, partial);  // j uncovered
+    if (M_ - j - 1 >= goal_ - covered) visit(j + 1, used, covered, partial);  // j uncovered
   }
 
   /// The option's members, the n with the best quality together first (the primary team).
@@ -183,6 +199,7 @@ class RobustSearch {
   std::vector<std::vector<Option>> options_;
   std::vector<Losses> suffix_bound_;
   std::vector<int> chosen_, best_;
+  int goal_ = 0;  ///< targets the search covers
   double best_value_ = -std::numeric_limits<double>::infinity();
 };
 
@@ -190,7 +207,7 @@ class RobustSearch {
 
 double count_robust_evaluations(const Instance& instance) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
-  const auto [fewest, most] = member_counts(N, M, instance.team_size);
+  const auto [fewest, most] = member_counts(instance);
   // e[s]: Σ over member sets of size s of Π_i 2·|A_i| (joint actions × alive subsets).
   std::vector<double> e(static_cast<std::size_t>(N + 1), 0.0);
   e[0] = 1.0;
