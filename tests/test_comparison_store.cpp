@@ -257,6 +257,24 @@ TEST_F(ComparisonStore, MergeChecksTheShardsItIsGiven) {
   EXPECT_THROW(merge_comparisons({forged}), InvalidInput);
   EXPECT_THROW(merge_comparisons({}), InvalidInput);
   EXPECT_EQ(merge_comparisons(shards).rows.size(), 12u * 3u);
+  // Issue 30, item 14: shards of different options name the option and both values.
+  StoredComparison other = shards[1];
+  other.options.seed = 99;
+  try {
+    merge_comparisons({shards[0], other});
+    ADD_FAILURE() << "merged different comparisons";
+  } catch (const InvalidInput& error) {
+    EXPECT_EQ(std::string(error.what()), "shards: shard 0/2 and shard 1/2 are of different comparisons: seed: " +
+                                             std::to_string(shards[0].options.seed) + " against 99");
+  }
+  other = shards[1];
+  other.options.attacks = {2};
+  try {
+    merge_comparisons({shards[0], other});
+    ADD_FAILURE() << "merged different comparisons";
+  } catch (const InvalidInput& error) {
+    EXPECT_EQ(std::string(error.what()), "shards: shard 0/2 and shard 1/2 are of different comparisons: attacks: none against [2]");
+  }
 }
 
 }  // namespace

@@ -170,6 +170,7 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
       {"dt: fast\n" + robots + targets, "test.yaml:1: dt: expected a number, got \"fast\""},
       {"steps: 2.5\n" + robots + targets, "test.yaml:1: steps: expected an integer, got \"2.5\""},
       {"steps: -1\n" + robots + targets, "test.yaml:1: steps: must be >= 0"},
+      {"seed: -1\n" + robots + targets, "test.yaml:1: seed: must be >= 0, got -1"},  // issue 30: "expected an integer"
       {"dt: .nan\n" + robots + targets, "test.yaml:1: dt: expected a number"},
       {"dt: 0\n" + robots + targets, "test.yaml:1: dt: must be > 0"},
       {robots, "test.yaml:1: missing required field \"targets\""},

@@ -346,6 +346,21 @@ TEST(Simulator, AStopRequestEndsTheRunAfterTheCurrentStep) {
   EXPECT_EQ(steps_csv(partial), steps_csv({full.scenario, {full.steps.begin(), full.steps.begin() + 8}}));
 }
 
+// Issue 30, item 15: robust-optimal's refusal at a step lost every step before it.
+TEST(Simulator, AStepThatFailsEndsTheRunAndTheStepsBeforeItAreKeptWhenAsked) {
+  Scenario s = shipped("attack", {.steps = 5});
+  s.tracker.algorithm = Algorithm::robust_optimal;
+  const SimulationOptions limited{.max_evaluations = 1.0};  // every step of robust-optimal needs more
+  EXPECT_THROW(simulate(s, limited), LimitExceeded);
+  std::exception_ptr error;
+  const SimulationResult partial = simulate(s, limited, &error);
+  ASSERT_TRUE(error);
+  EXPECT_THROW(std::rethrow_exception(error), LimitExceeded);
+  EXPECT_EQ(partial.steps_completed(), 0);  // step 1 was refused: only the initial state
+  // With the limit raised, the same run goes through.
+  EXPECT_EQ(simulate(s, {.max_evaluations = 1e9}, &error).steps_completed(), 5);
+}
+
 TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
   const Scenario s = shipped("large", {.steps = 40});
   const std::size_t estimate = simulation_bytes(s);

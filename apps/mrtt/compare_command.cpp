@@ -1,11 +1,15 @@
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "commands.hpp"
 #include "interrupt.hpp"
+#include "number_flags.hpp"
 #include "progress_bar.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/output_file.hpp"
@@ -32,40 +36,45 @@ struct CompareArguments {
   CompareOptions options;
 };
 
-/// "1.5,3,inf": each item parsed by `parse` (throws std::logic_error on a bad one), "inf" as
-/// `unlimited`; InvalidInput naming `flag` for anything else.
-template <typename Value, typename Parse>
-std::vector<Value> parse_list(const std::string& text, const std::string& flag, Value unlimited, Parse parse) {
-  std::vector<Value> values;
+/// The items of a comma-separated list ("1.5,3,inf"), each read by `parse` into a value or a
+/// refusal naming it; a value given twice counts once (as --targets and --algorithms do), so
+/// that no setting runs twice.
+template <typename Parse>
+auto parse_list(const std::string& text, const std::string& flag, const std::string& what, Parse parse) {
+  std::vector<typename decltype(parse(std::string_view()))::value_type> values;
+  const auto refuse = [&](std::string_view item) {
+    return InvalidInput(flag, "expected a comma-separated list of " + what + ", got \"" + std::string(item) + "\"");
+  };
+  if (text.empty() || text.back() == ',') throw refuse(text);
   std::stringstream list(text);
   for (std::string item; std::getline(list, item, ',');) {
-    std::size_t used = 0;
-    try {
-      values.push_back(item == "inf" ? unlimited : parse(item, &used));
-    } catch (const std::logic_error&) {
-      used = 0;
-    }
-    if (item != "inf" && (used == 0 || used != item.size()))
-      throw InvalidInput(flag, "expected a comma-separated list of numbers or inf, got \"" + item + "\"");
+    const auto value = parse(std::string_view(item));
+    if (!value) throw refuse(item);
+    if (std::find(values.begin(), values.end(), *value) == values.end()) values.push_back(*value);
   }
-  if (values.empty()) throw InvalidInput(flag, "expected at least one value");
   return values;
 }
 
-/// "1:8" (inclusive range) or "1,2,5".
+/// An int list item; one beyond int is refused here, naming its range.
+std::optional<int> int_item(std::string_view item, const std::string& flag) {
+  const IntegerText parsed = decimal_integer(item);
+  if (parsed.error == IntegerText::Error::out_of_range)
+    throw InvalidInput(flag, "\"" + std::string(item) + "\" is out of range (at most " + std::to_string(std::numeric_limits<int>::max()) + ")");
+  if (parsed.error != IntegerText::Error::none) return std::nullopt;
+  return parsed.value;
+}
+
+/// "1:8" (inclusive range) or "1,2,5", merged and sorted.
 std::vector<int> parse_targets(const std::string& text) {
   std::vector<int> values;
-  try {
-    if (const auto colon = text.find(':'); colon != std::string::npos) {
-      const int first = std::stoi(text.substr(0, colon)), last = std::stoi(text.substr(colon + 1));
-      if (first > last) throw InvalidInput("--targets", "empty range \"" + text + "\"");
-      for (int m = first; m <= last; ++m) values.push_back(m);
-    } else {
-      std::stringstream list(text);
-      for (std::string item; std::getline(list, item, ',');) values.push_back(std::stoi(item));
-    }
-  } catch (const std::logic_error&) {
-    throw InvalidInput("--targets", "expected FIRST:LAST or a comma-separated list, got \"" + text + "\"");
+  if (const auto colon = text.find(':'); colon != std::string::npos) {
+    const std::optional<int> first = int_item(std::string_view(text).substr(0, colon), "--targets"),
+                             last = int_item(std::string_view(text).substr(colon + 1), "--targets");
+    if (!first || !last) throw InvalidInput("--targets", "expected FIRST:LAST or a comma-separated list, got \"" + text + "\"");
+    if (*first > *last) throw InvalidInput("--targets", "empty range \"" + text + "\"");
+    for (int m = *first; m <= *last; ++m) values.push_back(m);
+  } else {
+    values = parse_list(text, "--targets", "integers (or FIRST:LAST)", [](std::string_view item) { return int_item(item, "--targets"); });
   }
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
@@ -108,18 +117,33 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     options.threads = given.threads;
     if (command.count("--max-combinations")) options.max_combinations = given.max_combinations;
     if (command.count("--spare-robots")) options.spare_robots = given.spare_robots;
+    if (command.count("--max-evaluations")) options.max_evaluations = given.max_evaluations;
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
   if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
-  const double inf = std::numeric_limits<double>::infinity();
-  const auto real = [](const std::string& item, std::size_t* used) { return std::stod(item, used); };
-  if (!args.comm_ranges.empty()) options.comm_ranges = parse_list(args.comm_ranges, "--comm-range", inf, real);
-  if (!args.drop_probabilities.empty()) options.drop_probabilities = parse_list(args.drop_probabilities, "--drop", inf, real);
-  if (!args.hop_limits.empty())
-    options.hop_limits = parse_list(args.hop_limits, "--hops", std::optional<int>{},
-                                    [](const std::string& item, std::size_t* used) { return std::optional(std::stoi(item, used)); });
-  if (!args.attacks.empty())
-    options.attacks = parse_list(args.attacks, "--attacks", -1, [](const std::string& item, std::size_t* used) { return std::stoi(item, used); });
+  // A list given empty is refused, not taken for the default.
+  const auto finite = [](std::string_view item) {
+    const std::optional<double> value = decimal_number(item);
+    return value && std::isfinite(*value) ? value : std::nullopt;
+  };
+  if (command.count("--comm-range"))
+    options.comm_ranges = parse_list(args.comm_ranges, "--comm-range", "numbers or inf", decimal_number);
+  if (command.count("--drop")) options.drop_probabilities = parse_list(args.drop_probabilities, "--drop", "numbers", finite);
+  if (command.count("--hops"))
+    options.hop_limits =
+        parse_list(args.hop_limits, "--hops", "integers or inf", [](std::string_view item) -> std::optional<std::optional<int>> {
+          if (item == "inf") return std::optional<std::optional<int>>(std::in_place);  // unlimited: no hop limit
+          const std::optional<int> hops = int_item(item, "--hops");
+          return hops ? std::optional<std::optional<int>>(std::in_place, *hops) : std::nullopt;
+        });
+  if (command.count("--attacks"))
+    options.attacks = parse_list(args.attacks, "--attacks", "integers", [](std::string_view item) { return int_item(item, "--attacks"); });
+  // A swept radio means nothing without an algorithm that uses it.
+  std::string radio_flags;
+  for (const char* flag : {"--comm-range", "--drop", "--hops"})
+    if (command.count(flag)) radio_flags.append(radio_flags.empty() ? "" : ", ").append(flag);
+  if (!radio_flags.empty() && std::none_of(options.algorithms.begin(), options.algorithms.end(), is_decentralized))
+    throw InvalidInput(radio_flags, "only the decentralized algorithms (gather, distributed-greedy, auction) use the radio; none is in --algorithms");
   // The message names the flag: validate() would name the option's field.
   for (int a : options.attacks)
     if (a < 0) throw InvalidInput("--attacks", "must be robot failures >= 0, e.g. 1,2,3");
@@ -169,21 +193,24 @@ Subcommand add_compare_command(CLI::App& app) {
   std::string presets;
   for (const std::string& name : compare_preset_names()) presets += (presets.empty() ? "" : ", ") + name;
   command->add_option("--preset", args->preset, "One of: " + presets);
-  command->add_option("--team-size", o.team_size, "Robots per target n (N = n·M robots)")->check(CLI::Range(1, 10))->capture_default_str();
+  command->add_option("--team-size", o.team_size, "Robots per target n (N = n·M robots)")->check(integer_check(1, 10))->capture_default_str();
   command->add_option("--targets", args->targets, "Target counts: FIRST:LAST or a list, e.g. 1:8 or 2,4,8 (default 1:8)");
-  command->add_option("--trials", o.trials, "Trials per target count")->check(CLI::Range(1, 1000000))->capture_default_str();
+  command->add_option("--trials", o.trials, "Trials per target count")->check(integer_check(1, 1000000))->capture_default_str();
   command->add_option("--algorithms", args->algorithms,
                       "Comma-separated: greedy,optimal,exhaustive,relaxed-hungarian,lp-bound,random (the default: all "
                       "of these), gather,distributed-greedy,auction, resilient-greedy,backup-greedy,robust-local-search,robust-optimal");
   command->add_option("--sensor", args->sensor, "range, bearing, range_bearing, mixed or default")->capture_default_str();
   command->add_option("--seed", o.seed, "Seed of the whole comparison")->capture_default_str();
   command->add_option("--threads", o.threads, "Trials run in parallel (results do not depend on it)")
-      ->check(CLI::Range(1, 1024))
+      ->check(integer_check(1, 1024))
       ->capture_default_str();
   command->add_option("--shard", args->shard, "Run the deterministic slice i of k (i/k); merge with compare-merge")
       ->capture_default_str();
   command->add_option("--max-combinations", o.max_combinations, "exhaustive is skipped above this many assignments")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
+      ->capture_default_str();
+  command->add_option("--max-evaluations", o.max_evaluations, "robust-optimal is skipped on trials needing more evaluations")
+      ->check(positive_number)
       ->capture_default_str();
   add_time_limit_option(command, args->time_limit, "per optimal MILP");
   command->add_option("--out", args->out, "Output directory")->required();
@@ -196,7 +223,7 @@ Subcommand add_compare_command(CLI::App& app) {
   // Every algorithm runs once per α and reports its plan's worst case (DESIGN.md §8).
   command->add_option("--attacks", args->attacks, "Robot failures α, e.g. 1,2,3 (default: none)");
   command->add_option("--spare-robots", o.spare_robots, "Robots beyond n·M, the resilient plans' backups")
-      ->check(CLI::Range(0, 10000))
+      ->check(integer_check(0, 10000))
       ->capture_default_str();
   return {command, [args, command] { return run_compare(*args, *command); }};
 }

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "commands.hpp"
+#include "number_flags.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
@@ -23,6 +24,7 @@ struct SimulateArguments {
   std::optional<int> steps;
   int threads = 1;
   std::string max_memory;
+  double max_evaluations = SimulationOptions{}.max_evaluations;
   bool force = false;
 };
 
@@ -72,17 +74,18 @@ int run_simulate(const SimulateArguments& args) {
   const Scenario scenario = read_scenario(args.scenario, overrides);
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
   // Refuse before simulating, so a long run is not lost to an occupied directory.
-  if (!args.force && std::filesystem::exists(out) &&
-      (!std::filesystem::is_directory(out) || !std::filesystem::is_empty(out)))
-    throw IoError(out.string(), "exists and is not an empty directory", std::make_error_code(std::errc::file_exists));
+  check_simulation_directory(out, args.force);
   require_creatable(out);
 
   const InterruptWatcher interrupt;
   SimulationResult result;
+  std::exception_ptr error;  // a step that failed: the steps before it are written, then it is reported
   {
     ProgressBar progress("steps");
-    result = simulate(scenario, {.threads = args.threads, .progress = std::ref(progress), .stop = interrupt.token(),
-                                    .max_memory_bytes = max_memory});
+    result = simulate(scenario,
+                      {.threads = args.threads, .progress = std::ref(progress), .stop = interrupt.token(),
+                       .max_memory_bytes = max_memory, .max_evaluations = args.max_evaluations},
+                      &error);
   }
   const SimulationSummary summary = summarize(result);
   const auto files = write_simulation_files(result, out, args.force);
@@ -100,6 +103,11 @@ int run_simulate(const SimulateArguments& args) {
   std::cout << "outputs in " << out.string() << ":";
   for (const auto& file : files) std::cout << ' ' << file.filename().string();
   std::cout << '\n';
+  if (error) {
+    std::cerr << "mrtt: step " << result.steps_completed() + 1 << " failed; the outputs cover steps 0.."
+              << result.steps_completed() << '\n';
+    std::rethrow_exception(error);
+  }
   if (result.steps_completed() < scenario.steps) {
     std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after step " << result.steps_completed() << " of "
               << scenario.steps << "; the outputs cover steps 0.." << result.steps_completed() << '\n';
@@ -117,14 +125,21 @@ Subcommand add_simulate_command(CLI::App& app) {
                                                     shipped_scenarios())
       ->capture_default_str();
   command->add_option("--out", args->out, "Output directory (default out/simulate/<scenario name>)");
-  command->add_option("--algorithm", args->algorithm, "Overrides tracker.algorithm: greedy, optimal, exhaustive or random");
+  std::string planners;
+  for (Algorithm a : all_algorithms())
+    if (!is_bound(a)) planners.append(planners.empty() ? "" : ", ").append(to_string(a));
+  command->add_option("--algorithm", args->algorithm,
+                      "Overrides tracker.algorithm: " + planners + " (gather, distributed-greedy and auction need the scenario's communication section)");
   command->add_option("--seed", args->seed, "Overrides the scenario's seed");
   command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+      ->check(integer_check(0, std::numeric_limits<int>::max()));
   command->add_option("--threads", args->threads, "Threads for the quality table (results do not depend on it)")
-      ->check(CLI::Range(1, 1024))
+      ->check(integer_check(1, 1024))
       ->capture_default_str();
   add_max_memory_option(command, args->max_memory);
+  command->add_option("--max-evaluations", args->max_evaluations, "robust-optimal refuses a step needing more")
+      ->check(positive_number)
+      ->capture_default_str();
   command->add_flag("--force", args->force, "Replace the outputs in a non-empty output directory");
   return {command, [args] { return run_simulate(*args); }};
 }

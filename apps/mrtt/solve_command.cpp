@@ -3,6 +3,7 @@
 #include <iterator>
 
 #include "commands.hpp"
+#include "number_flags.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/assign/set_packing.hpp"
 #include "mrtt/error.hpp"
@@ -58,11 +59,40 @@ InstanceFile load_instance(const std::string& path) {
   return parse_instance_file(text, "<stdin>");
 }
 
+/// The radio's flags that were given, e.g. "--comm-range, --drop"; empty when none was.
+std::string radio_flags_given(const SolveArguments& args) {
+  std::string given;
+  const auto add = [&](bool present, const char* flag) {
+    if (present) given.append(given.empty() ? "" : ", ").append(flag);
+  };
+  add(args.comm_range.has_value(), "--comm-range");
+  add(args.drop_probability.has_value(), "--drop");
+  add(args.hops.has_value(), "--hops");
+  add(args.max_rounds.has_value(), "--max-rounds");
+  return given;
+}
+
+/// A radio flag means nothing to an algorithm without a radio: refused, naming the ones that have
+/// one. --comm-range beside the instance's explicit links changes nothing: said, not refused.
+void check_radio_flags(const SolveArguments& args, const std::optional<Communication>& from_file) {
+  const std::string given = radio_flags_given(args);
+  const auto algorithm = parse_algorithm(args.algorithm);
+  if (!given.empty() && !(algorithm && is_decentralized(*algorithm))) {
+    std::string names;
+    for (Algorithm a : all_algorithms())
+      if (is_decentralized(a)) names.append(names.empty() ? "" : ", ").append(to_string(a));
+    throw InvalidInput(given, "only the decentralized algorithms (" + names + ") use the radio, not --algorithm " + args.algorithm);
+  }
+  if (args.comm_range && from_file && from_file->links)
+    std::cerr << "mrtt: warning: --comm-range: not used, the instance's communication.links say who hears whom\n";
+}
+
 int run_solve(SolveArguments& args) {
   SolveOptions& options = args.options;
   options.time_limit_seconds = time_limit_seconds(args.time_limit);
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
   const auto [instance, communication] = load_instance(args.instance_path);
+  check_radio_flags(args, communication);
   options.communication = radio(args, communication);
   if (args.quality_table != "auto") options.quality_table = args.quality_table == "sparse" ? TableKind::sparse : TableKind::dense;
   if (args.algorithm == "all") {
@@ -100,26 +130,30 @@ Subcommand add_solve_command(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   command->add_option("--threads", args->options.threads, "Worker threads (results do not depend on it)")
-      ->check(CLI::Range(1, max_threads))
+      ->check(integer_check(1, max_threads))
       ->capture_default_str();
   add_time_limit_option(command, args->time_limit, "for the optimal MILP");
   command->add_option("--max-combinations", args->options.max_combinations,
                       "exhaustive refuses instances with more feasible assignments")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   command->add_option("--seed", args->options.seed, "Seed of the random assignment")->capture_default_str();
   command->add_option("--attacks", args->options.attacks,
                       "Robot failures: the resilient algorithms plan for them; every plan reports its worst case")
-      ->check(CLI::Range(0, 100000));
+      ->check(integer_check(0, 100000));
   command->add_option("--max-evaluations", args->options.max_evaluations, "robust-optimal refuses larger instances")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   add_max_memory_option(command, args->max_memory);
   // The decentralized algorithms' radio (DESIGN.md §6); each flag overrides the instance's "communication".
-  command->add_option("--comm-range", args->comm_range, "Robots this close hear each other (m; inf: all, the default)");
-  command->add_option("--drop", args->drop_probability, "Probability in [0, 1] that a delivery is lost (default 0)");
-  command->add_option("--hops", args->hops, "Deliveries a message is relayed over, >= 1 (default unlimited)");
-  command->add_option("--max-rounds", args->max_rounds, "Rounds before undecided robots go idle (default: enough)");
+  command->add_option("--comm-range", args->comm_range, "Robots this close hear each other (m; inf: all, the default)")
+      ->check(real_number);
+  command->add_option("--drop", args->drop_probability, "Probability in [0, 1] that a delivery is lost (default 0)")
+      ->check(real_number);
+  command->add_option("--hops", args->hops, "Deliveries a message is relayed over, >= 1 (default unlimited)")
+      ->check(integer_check());
+  command->add_option("--max-rounds", args->max_rounds, "Rounds before undecided robots go idle (default: enough)")
+      ->check(integer_check());
   command->add_option("--quality-table", args->quality_table,
                       "Table of greedy, optimal, lp-bound and relaxed-hungarian: sparse (robots in reach only), dense, or auto")
       ->check(CLI::IsMember({"auto", "dense", "sparse"}))

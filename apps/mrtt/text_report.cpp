@@ -1,5 +1,6 @@
 #include "text_report.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -77,8 +78,13 @@ void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) 
       optimum = run.result->value;
       have_optimum = true;
     }
+  // With --attacks, each plan's worst case (DESIGN.md §8): its robust value, * when by the greedy attack.
+  const auto attacked_run = std::find_if(runs.begin(), runs.end(), [](const AlgorithmRun& r) { return r.result && r.result->robustness; });
+  const bool attacked = attacked_run != runs.end();
   out << std::left << std::setw(20) << "algorithm" << std::right << std::setw(14) << "value" << std::setw(12)
-      << "/ optimal" << "  " << std::left << std::setw(18) << "kind" << std::right << std::setw(12) << "seconds" << '\n';
+      << "/ optimal" << "  " << std::left << std::setw(18) << "kind" << std::right << std::setw(12) << "seconds";
+  if (attacked) out << std::setw(16) << "robust value";
+  out << '\n';
   for (const AlgorithmRun& run : runs) {
     out << std::left << std::setw(20) << to_string(run.algorithm);
     if (!run.result) {
@@ -93,9 +99,16 @@ void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) 
       out << std::setprecision(4) << a.value / optimum;
     else
       out << "-";
-    out << "  " << std::left << std::setw(18) << kind << std::right << std::setprecision(6) << std::setw(12)
-        << a.seconds << std::defaultfloat << '\n';
+    out << "  " << std::left << std::setw(18) << kind << std::right << std::setprecision(6) << std::setw(12) << a.seconds;
+    if (a.robustness)
+      out << std::setw(15) << a.robustness->robust_value << (a.robustness->attack_exact ? " " : "*");
+    else if (attacked)
+      out << std::setw(16) << "-";  // a bound: no plan to attack
+    out << std::defaultfloat << '\n';
   }
+  if (attacked)
+    out << "robust value: the summed quality after the worst " << attacked_run->result->robustness->attacks
+        << " robot failures (* an upper bound, by the greedy attack)\n";
 }
 
 }  // namespace mrtt::cli

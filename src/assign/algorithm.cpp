@@ -46,6 +46,8 @@ bool is_resilient(Algorithm algorithm) {
          algorithm == Algorithm::robust_local_search || algorithm == Algorithm::robust_optimal;
 }
 
+bool is_bound(Algorithm algorithm) { return algorithm == Algorithm::relaxed_hungarian || algorithm == Algorithm::lp_bound; }
+
 std::string_view to_string(Algorithm algorithm) { return detail::name_of(algorithm_names, algorithm); }
 
 std::optional<Algorithm> parse_algorithm(std::string_view name) { return detail::value_named(algorithm_names, name); }

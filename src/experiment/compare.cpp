@@ -53,6 +53,7 @@ std::string status_of(const Assignment& a) {
 void validate(const CompareOptions& o) {
   if (o.team_size < 1) throw InvalidInput("team_size", "must be >= 1");
   if (o.trials < 1) throw InvalidInput("trials", "must be >= 1");
+  if (!(o.max_evaluations > 0.0)) throw InvalidInput("max_evaluations", "must be > 0");
   if (o.target_counts.empty()) throw InvalidInput("target_counts", "no target counts");
   for (int m : o.target_counts)
     if (m < 1) throw InvalidInput("target_counts", "target counts must be >= 1, got " + std::to_string(m));
@@ -213,7 +214,8 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
                                  .time_limit_seconds = options.time_limit_seconds,
                                  .max_combinations = options.max_combinations,
                                  .seed = seed,
-                                 .max_memory_bytes = per_thread_memory};
+                                 .max_memory_bytes = per_thread_memory,
+                                 .max_evaluations = options.max_evaluations};
       const int robots = static_cast<int>(instance.robots.size());
       const auto too_large = [&](Algorithm a) {
         const auto limit = options.max_robots.find(a);

@@ -76,6 +76,7 @@ ordered_json options_json(const CompareOptions& o) {
     j["hop_limits"] = std::move(hops);
   }
   if (o.spare_robots != 0) j["spare_robots"] = o.spare_robots;
+  if (o.max_evaluations != CompareOptions{}.max_evaluations) j["max_evaluations"] = o.max_evaluations;
   if (!o.attacks.empty()) j["attacks"] = o.attacks;
   if (!o.max_robots.empty()) {
     ordered_json limits = ordered_json::object();
@@ -83,6 +84,17 @@ ordered_json options_json(const CompareOptions& o) {
     j["max_robots"] = std::move(limits);
   }
   return j;
+}
+
+/// The first field of comparison.json whose value differs, with both ("attacks: [1] against
+/// [2]", "attacks: [1] against none" for a field only `a` has); empty when they are the same.
+std::string first_difference(const ordered_json& a, const ordered_json& b) {
+  for (const auto& [key, value] : a.items())
+    if (const auto other = b.find(key); other == b.end() || *other != value)
+      return key + ": " + value.dump() + " against " + (other == b.end() ? "none" : other->dump());
+  for (const auto& [key, value] : b.items())
+    if (!a.contains(key)) return key + ": none against " + value.dump();
+  return {};
 }
 
 /// The fields of comparison.json, each checked for its type; errors read "<file>: <field>: <problem>".
@@ -147,7 +159,8 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
   const OptionsReader read(root, file);
   for (const auto& [key, value] : root.items())
     if (!options_json(CompareOptions{}).contains(key) && key != "comm_ranges" && key != "drop_probabilities" &&
-        key != "hop_limits" && key != "max_robots" && key != "spare_robots" && key != "attacks")
+        key != "hop_limits" && key != "max_robots" && key != "spare_robots" && key != "attacks" &&
+        key != "max_evaluations")
       read.fail(key, "unknown field");
   CompareOptions o;
   o.team_size = read.integer(read.at("team_size"), "team_size");
@@ -188,6 +201,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
                                                : std::optional(read.integer(hops[k], "hop_limits[" + std::to_string(k) + "]")));
   }
   if (root.contains("spare_robots")) o.spare_robots = read.integer(read.at("spare_robots"), "spare_robots");
+  if (root.contains("max_evaluations")) o.max_evaluations = read.number(read.at("max_evaluations"), "max_evaluations");
   if (root.contains("attacks")) {
     const ordered_json& attacks = read.list("attacks");
     for (std::size_t k = 0; k < attacks.size(); ++k)
@@ -454,7 +468,9 @@ StoredComparison merge_comparisons(const std::vector<StoredComparison>& shards) 
                                        std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count));
     if (!seen.insert(o.shard.index).second) throw InvalidInput("shards", name(o.shard.index) + " given twice");
     o.shard = {};
-    if (options_json(o) != options_json(merged)) throw InvalidInput("shards", "of different comparisons (options differ)");
+    if (const std::string difference = first_difference(options_json(merged), options_json(o)); !difference.empty())
+      throw InvalidInput("shards", name(shards.front().options.shard.index) + " and " + name(s.options.shard.index) +
+                                       " are of different comparisons: " + difference);
   }
   // The shards are distinct and in [0, count): the first index not seen is at most shards.size().
   for (int k = 0; k < count; ++k)

@@ -11,6 +11,7 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <type_traits>
 
 #include "format/input_file.hpp"
 #include "format/model_reader.hpp"
@@ -61,6 +62,11 @@ class YamlTree {
     const std::string text = scalar(value, "an integer");
     Integer integer = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), integer);
+    // An unsigned field (a seed) given a negative integer: say what it must be, not that it is no integer.
+    if constexpr (std::is_unsigned_v<Integer>)
+      if (error != std::errc() && !text.empty() && text[0] == '-' &&
+          std::all_of(text.begin() + 1, text.end(), [](char c) { return c >= '0' && c <= '9'; }) && text.size() > 1)
+        value.fail("must be >= 0, got " + text);
     if (error == std::errc::result_out_of_range) value.fail("integer out of range: " + text);
     if (error != std::errc() || end != text.data() + text.size()) value.fail("expected an integer, got \"" + text + "\"");
     return integer;

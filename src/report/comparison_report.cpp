@@ -398,16 +398,21 @@ std::string comparison_chart_svg(const StoredComparison& c) {
 }
 
 void write_comparison(const std::filesystem::path& dir, const StoredComparison& c, bool overwrite) {
-  // Refuse before writing anything, so a refused run leaves no partial set of files.
+  // Refuse before writing anything, and rename the files into place only once all are written,
+  // so that a refused run or a full disk leaves no partial set of files.
   prepare_output_directory(dir, comparison_report_files(c.options), overwrite);
-  write_output_file(dir / "summary.md", comparison_summary_markdown(c), overwrite);
+  std::vector<std::pair<std::string, std::string>> files{{"summary.md", comparison_summary_markdown(c)}};
   const bool with_attacks = !c.options.attacks.empty();
   if (has_radio(c.options))
-    for (const auto& [name, svg] : radio_charts(c)) write_output_file(dir / name, svg, overwrite);
+    for (auto& [name, svg] : radio_charts(c)) files.emplace_back(name, std::move(svg));
   else
-    write_output_file(dir / "comparison.svg", with_attacks ? attack_chart_svg(c) : comparison_chart_svg(c), overwrite);
-  if (has_radio(c.options) && with_attacks) write_output_file(dir / "robust.svg", attack_chart_svg(c), overwrite);
-  write_comparison_store(dir, c, overwrite);
+    files.emplace_back("comparison.svg", with_attacks ? attack_chart_svg(c) : comparison_chart_svg(c));
+  if (has_radio(c.options) && with_attacks) files.emplace_back("robust.svg", attack_chart_svg(c));
+  files.emplace_back("results.csv", comparison_results_csv(c.rows));
+  files.emplace_back("comparison.json", comparison_options_json(c.options));
+  std::vector<OutputFile> outputs;
+  for (const auto& [name, text] : files) outputs.push_back({dir / name, text});
+  write_output_files(outputs, overwrite);
 }
 
 }  // namespace mrtt

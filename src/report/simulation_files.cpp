@@ -108,31 +108,43 @@ std::string summary_json(const SimulationResult& result) {
   return out.dump(2) + "\n";
 }
 
+namespace {
+
+constexpr std::array<const char*, 6> kSimulationFiles = {"steps.csv", "robots.csv", "summary.json",
+                                                         "snapshots.svg", "tracking.svg", "replay.html"};
+
+}  // namespace
+
+void check_simulation_directory(const std::filesystem::path& directory, bool overwrite) {
+  namespace fs = std::filesystem;
+  if (fs::exists(directory) && !fs::is_directory(directory))
+    throw IoError(directory.string(), "is a file, not a directory", std::make_error_code(std::errc::not_a_directory));
+  if (!overwrite && fs::exists(directory) && !fs::is_empty(directory))
+    throw IoError(directory.string(), "directory is not empty", std::make_error_code(std::errc::file_exists));
+  for (const char* name : kSimulationFiles)
+    if (fs::is_directory(fs::symlink_status(directory / name)))
+      throw IoError((directory / name).string(), "is a directory, not a file", std::make_error_code(std::errc::is_a_directory));
+}
+
 std::vector<std::filesystem::path> write_simulation_files(const SimulationResult& result,
                                                           const std::filesystem::path& directory, bool overwrite) {
   namespace fs = std::filesystem;
+  check_simulation_directory(directory, overwrite);
   std::error_code error;
-  if (fs::exists(directory) && !fs::is_directory(directory))
-    throw IoError(directory.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
-  if (!overwrite && fs::exists(directory) && !fs::is_empty(directory))
-    throw IoError(directory.string(), "directory is not empty", std::make_error_code(std::errc::file_exists));
   fs::create_directories(directory, error);
   if (error) throw IoError(directory.string(), "cannot create directory: " + error.message(), error);
 
   // Render everything before writing anything, so a failure leaves no partial set of outputs.
-  const std::array<std::pair<const char*, std::string>, 6> files{{
-      {"steps.csv", steps_csv(result)},
-      {"robots.csv", robots_csv(result)},
-      {"summary.json", summary_json(result)},
-      {"snapshots.svg", render_snapshots_svg(result)},
-      {"tracking.svg", render_tracking_svg(result)},
-      {"replay.html", render_replay_html(result)},
-  }};
+  const std::array<std::string, kSimulationFiles.size()> contents = {steps_csv(result),           robots_csv(result),
+                                                                    summary_json(result),         render_snapshots_svg(result),
+                                                                    render_tracking_svg(result), render_replay_html(result)};
   std::vector<fs::path> written;
-  for (const auto& [name, contents] : files) {
-    written.push_back(directory / name);
-    write_output_file(written.back(), contents, /*overwrite=*/true);
+  std::vector<OutputFile> outputs;
+  for (std::size_t k = 0; k < contents.size(); ++k) {
+    written.push_back(directory / kSimulationFiles[k]);
+    outputs.push_back({written.back(), contents[k]});
   }
+  write_output_files(outputs, /*overwrite=*/true);
   return written;
 }
 

@@ -164,13 +164,9 @@ void validate(const Scenario& scenario) {
   if (scenario.steps < 0) throw InvalidInput("steps", "must be >= 0, got " + std::to_string(scenario.steps));
   if (scenario.tracker.team_size < 1)
     throw InvalidInput("tracker.team_size", "must be >= 1, got " + std::to_string(scenario.tracker.team_size));
-  switch (scenario.tracker.algorithm) {
-    case Algorithm::relaxed_hungarian:
-    case Algorithm::lp_bound:
-      throw InvalidInput("tracker.algorithm", std::string(to_string(scenario.tracker.algorithm)) +
-                                                  " is an upper bound, not an assignment robots can execute");
-    default: break;
-  }
+  if (is_bound(scenario.tracker.algorithm))
+    throw InvalidInput("tracker.algorithm", std::string(to_string(scenario.tracker.algorithm)) +
+                                                " is an upper bound, not an assignment robots can execute");
   if (scenario.robots.empty()) throw InvalidInput("robots", "no robots");
   try {
     validate(planning_instance(scenario));  // dt, actions, sensor noise, robot poses, team size

@@ -167,6 +167,7 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options)
   PlannerSettings settings = planner_settings(scenario_);
   settings.threads = options_.threads;
   settings.max_memory_bytes = options_.max_memory_bytes;
+  settings.max_evaluations = options_.max_evaluations;
   std::vector<RobotTracker> trackers;
   if (scenario_.communication)
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i)
@@ -301,7 +302,7 @@ std::size_t simulation_bytes(const Scenario& scenario) {
   return bytes >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
 }
 
-SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options, std::exception_ptr* error) {
   const std::size_t bytes = simulation_bytes(scenario), limit = memory_limit_or_default(options.max_memory_bytes);
   if (bytes > limit)
     throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
@@ -313,7 +314,13 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);
   while (!simulator.done() && !options.stop.stop_requested()) {
-    result.steps.push_back(simulator.step());
+    try {
+      result.steps.push_back(simulator.step());
+    } catch (...) {
+      if (!error) throw;
+      *error = std::current_exception();
+      break;
+    }
     if (options.progress) options.progress(simulator.current().step, scenario.steps);
   }
   return result;

@@ -146,7 +146,8 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                          .threads = settings_.threads,
                          .time_limit_seconds = settings_.time_limit_seconds,
                          .seed = settings_.seed + static_cast<std::uint64_t>(step),
-                         .max_memory_bytes = settings_.max_memory_bytes};
+                         .max_memory_bytes = settings_.max_memory_bytes,
+                         .max_evaluations = settings_.max_evaluations};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
     plan.assignment = solve(instance, table_, options);
   } else {

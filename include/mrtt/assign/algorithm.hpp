@@ -29,6 +29,9 @@ bool is_decentralized(Algorithm algorithm);
 /// backup-greedy, robust-local-search, robust-optimal).
 bool is_resilient(Algorithm algorithm);
 
+/// Whether it computes an upper bound (relaxed-hungarian, lp-bound), not a plan robots can execute.
+bool is_bound(Algorithm algorithm);
+
 /// The CLI spelling: "greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random",
 /// "gather", "distributed-greedy", "auction", "resilient-greedy", "backup-greedy",
 /// "robust-local-search", "robust-optimal".

@@ -19,9 +19,15 @@ std::string robots_csv(const SimulationResult& result);
 /// summarize()'s figures, the planning time per step, and the scenario as resolved.
 std::string summary_json(const SimulationResult& result);
 
+/// Throws the IoError write_simulation_files would throw before writing anything: `directory`
+/// is not a directory (std::errc::not_a_directory, whatever `overwrite` says), is not empty and
+/// not `overwrite` (file_exists), or one of the six outputs is a directory (is_a_directory).
+/// Called before a long run, so that it is not lost to its output directory.
+void check_simulation_directory(const std::filesystem::path& directory, bool overwrite);
+
 /// Writes steps.csv, robots.csv, summary.json, snapshots.svg, tracking.svg and replay.html into
-/// `directory` (created if missing) and returns their paths. Refuses (IoError, code
-/// std::errc::file_exists) a directory that is not empty unless `overwrite`; then only these six
+/// `directory` (created if missing) and returns their paths: all six, or on a write error none
+/// changed. Refuses what check_simulation_directory refuses; with `overwrite` only these six
 /// files are replaced. A file that cannot be written is an IoError too.
 std::vector<std::filesystem::path> write_simulation_files(const SimulationResult& result,
                                                           const std::filesystem::path& directory, bool overwrite);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -74,6 +75,8 @@ struct SimulationOptions {
   /// files would need more; also the limit of each step's quality table. 0: half the physical
   /// memory.
   std::size_t max_memory_bytes = 0;
+  /// robust-optimal refuses (LimitExceeded, Limit::evaluations) a step needing more evaluations.
+  double max_evaluations = 1e7;
 };
 
 /// A running simulation; `step()` advances it by one planning step.
@@ -113,8 +116,11 @@ struct SimulationResult {
 /// estimate from the number of steps, robots and targets.
 std::size_t simulation_bytes(const Scenario& scenario);
 
-/// Runs the whole scenario.
-SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {});
+/// Runs the whole scenario. A step that throws ends the run: the error propagates, unless
+/// `error` is given; then it is stored there and the result holds the steps before it, so that
+/// what finished can still be written.
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {},
+                          std::exception_ptr* error = nullptr);
 
 /// The figures summary.json reports. Traces and errors are means over targets; "mean" values
 /// average over steps 1..T, "final" values are step T's.

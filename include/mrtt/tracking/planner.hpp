@@ -25,6 +25,7 @@ struct PlannerSettings {
   std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
   std::size_t max_memory_bytes = 0;            ///< the quality table's limit; 0: half the physical memory
   std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
+  double max_evaluations = 1e7;                ///< robust-optimal refuses a step above this (SolveOptions::max_evaluations)
 };
 
 enum class RobotStatus {
