@@ -224,6 +224,12 @@ def compare(
     max_memory: MemorySize = None,
     out: str | os.PathLike[str] | None = None,
     force: bool = False,
+    attacks: Sequence[int] | None = None,
+    spare_robots: int | None = None,
+    comm_range: Sequence[float] | None = None,
+    drop: Sequence[float] | None = None,
+    hops: Sequence[int | None] | None = None,
+    max_evaluations: float | None = None,
 ) -> list[dict[str, Any]]: ...
 
 class Backup:
@@ -267,7 +273,7 @@ class NetworkReport:
     @property
     def rounds(self) -> int: ...
     @property
-    def diameter(self) -> int: ...
+    def diameter(self) -> int | None: ...
     @property
     def broadcasts(self) -> int: ...
     @property

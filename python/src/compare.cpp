@@ -15,14 +15,30 @@ namespace mrtt::python {
 
 namespace {
 
-/// The CLI's rules: a preset is the base, options given explicitly refine it.
+/// The CLI's rules: a preset is the base, options given explicitly refine it; a value listed
+/// twice counts once.
 struct CompareArguments {
   std::optional<std::string> preset{};
   std::optional<int> team_size{};
   std::optional<std::vector<int>> targets{};
   std::optional<int> trials{};
   std::optional<std::vector<std::string>> algorithms{};
+  std::optional<std::vector<int>> attacks{};
+  std::optional<int> spare_robots{};
+  std::optional<std::vector<double>> comm_range{};
+  std::optional<std::vector<double>> drop{};
+  std::optional<std::vector<std::optional<int>>> hops{};
+  std::optional<double> max_evaluations{};
 };
+
+/// `values` without repeats, first occurrences in order.
+template <typename T>
+std::vector<T> unique_in_order(const std::vector<T>& values) {
+  std::vector<T> kept;
+  for (const T& v : values)
+    if (std::find(kept.begin(), kept.end(), v) == kept.end()) kept.push_back(v);
+  return kept;
+}
 
 CompareOptions to_options(const CompareArguments& args) {
   CompareOptions options;
@@ -44,21 +60,85 @@ CompareOptions to_options(const CompareArguments& args) {
   if (args.trials) options.trials = *args.trials;
   if (args.algorithms) {
     options.algorithms.clear();
-    for (const std::string& name : *args.algorithms) {
-      const Algorithm a = to_algorithm(name, "algorithms");
-      if (std::find(options.algorithms.begin(), options.algorithms.end(), a) == options.algorithms.end())
-        options.algorithms.push_back(a);
-    }
+    for (const std::string& name : *args.algorithms) options.algorithms.push_back(to_algorithm(name, "algorithms"));
+    options.algorithms = unique_in_order(options.algorithms);
+  }
+  // The keywords' names in the messages (validate() would name CompareOptions' fields).
+  if (args.attacks) {
+    for (int a : *args.attacks)
+      if (a < 0) throw InvalidInput("attacks", "must be robot failures >= 0, got " + std::to_string(a));
+    options.attacks = unique_in_order(*args.attacks);
+  }
+  if (args.spare_robots) {
+    if (*args.spare_robots < 0) throw InvalidInput("spare_robots", "must be >= 0, got " + std::to_string(*args.spare_robots));
+    options.spare_robots = *args.spare_robots;
+  }
+  if (args.comm_range) {
+    for (double r : *args.comm_range)
+      if (!(r >= 0.0)) throw InvalidInput("comm_range", "must be >= 0 metres (inf: all-to-all), got " + std::to_string(r));
+    options.comm_ranges = unique_in_order(*args.comm_range);
+  }
+  if (args.drop) {
+    for (double p : *args.drop)
+      if (!(p >= 0.0 && p <= 1.0)) throw InvalidInput("drop", "must be probabilities in [0, 1], got " + std::to_string(p));
+    options.drop_probabilities = unique_in_order(*args.drop);
+  }
+  if (args.hops) {
+    for (const std::optional<int>& h : *args.hops)
+      if (h && *h < 1) throw InvalidInput("hops", "must be >= 1 (None: unlimited), got " + std::to_string(*h));
+    options.hop_limits = unique_in_order(*args.hops);
+  }
+  if ((args.comm_range || args.drop || args.hops) &&
+      std::none_of(options.algorithms.begin(), options.algorithms.end(), is_decentralized))
+    throw InvalidInput("comm_range, drop, hops",
+                       "only the decentralized algorithms (gather, distributed-greedy, auction) use the radio; none is in algorithms");
+  if (args.max_evaluations) {
+    if (!(*args.max_evaluations > 0.0)) throw InvalidInput("max_evaluations", "must be > 0");
+    options.max_evaluations = *args.max_evaluations;
   }
   return options;
 }
 
+/// None for an empty CSV field: a row of another kind, or no plan to attack.
+template <typename T>
+py::object or_none(const std::optional<T>& value) {
+  return value ? py::cast(*value) : py::none();
+}
+
+/// The columns of results.csv: the radio's when a decentralized algorithm ran, the attack's when
+/// α was swept (None in the other rows), as the CLI writes them.
 py::list to_rows(const std::vector<ComparisonRow>& rows) {
   using namespace pybind11::literals;
+  const bool with_radio = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.radio.has_value(); });
+  const bool with_attacks = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.attacks.has_value(); });
   py::list list;
-  for (const ComparisonRow& r : rows)
-    list.append(py::dict("targets"_a = r.targets, "trial"_a = r.trial, "algorithm"_a = to_string(r.algorithm),
-                         "value"_a = r.value, "seconds"_a = r.seconds, "status"_a = r.status, "note"_a = r.note));
+  for (const ComparisonRow& r : rows) {
+    py::dict row("targets"_a = r.targets, "trial"_a = r.trial, "algorithm"_a = to_string(r.algorithm),
+                 "value"_a = r.value, "seconds"_a = r.seconds, "status"_a = r.status);
+    if (with_radio) {
+      const auto radio = [&](auto field) { return r.radio ? py::cast(field(*r.radio)) : py::none(); };
+      row["comm_range"] = radio([](const ComparisonRow::Radio& n) { return n.setting.comm_range; });
+      row["drop_probability"] = radio([](const ComparisonRow::Radio& n) { return n.setting.drop_probability; });
+      row["hops"] = r.radio ? or_none(r.radio->setting.hops) : py::none();
+      row["rounds"] = radio([](const ComparisonRow::Radio& n) { return n.rounds; });
+      row["diameter"] = r.radio && r.radio->diameter >= 0 ? py::cast(r.radio->diameter) : py::none();  // None: disconnected
+      row["broadcasts"] = radio([](const ComparisonRow::Radio& n) { return n.broadcasts; });
+      row["deliveries"] = radio([](const ComparisonRow::Radio& n) { return n.deliveries; });
+      row["bytes"] = radio([](const ComparisonRow::Radio& n) { return n.bytes; });
+      row["evaluations_max"] = radio([](const ComparisonRow::Radio& n) { return n.evaluations_max; });
+      row["evaluations_total"] = radio([](const ComparisonRow::Radio& n) { return n.evaluations_total; });
+      row["duplicated"] = radio([](const ComparisonRow::Radio& n) { return n.duplicated; });
+      row["undecided"] = radio([](const ComparisonRow::Radio& n) { return n.undecided; });
+    }
+    if (with_attacks) {
+      row["attacks"] = or_none(r.attacks);
+      row["robust_value"] = r.robustness ? py::cast(r.robustness->robust_value) : py::none();
+      row["attack_exact"] = r.robustness ? py::cast(r.robustness->attack_exact) : py::none();
+      row["attack"] = r.robustness ? py::cast(r.robustness->attack) : py::none();
+    }
+    row["note"] = r.note;
+    list.append(std::move(row));
+  }
   return list;
 }
 
@@ -72,8 +152,12 @@ void bind_compare(py::module_& m) {
          std::optional<int> trials, std::optional<std::vector<std::string>> algorithms, py::handle sensor,
          std::uint64_t seed, int threads, std::pair<int, int> shard, double max_combinations,
          std::optional<double> time_limit, py::handle max_memory, std::optional<std::filesystem::path> out,
-         bool force) {
-        CompareOptions options = to_options({preset, team_size, std::move(targets), trials, std::move(algorithms)});
+         bool force, std::optional<std::vector<int>> attacks, std::optional<int> spare_robots,
+         std::optional<std::vector<double>> comm_range, std::optional<std::vector<double>> drop,
+         std::optional<std::vector<std::optional<int>>> hops, std::optional<double> max_evaluations) {
+        CompareOptions options = to_options({preset, team_size, std::move(targets), trials, std::move(algorithms),
+                                             std::move(attacks), spare_robots, std::move(comm_range), std::move(drop),
+                                             std::move(hops), max_evaluations});
         options.sensors = to_sensors(sensor);
         options.seed = seed;
         options.threads = checked_threads(threads);
@@ -92,7 +176,9 @@ void bind_compare(py::module_& m) {
       py::kw_only(), "preset"_a = py::none(), "team_size"_a = py::none(), "targets"_a = py::none(),
       "trials"_a = py::none(), "algorithms"_a = py::none(), "sensor"_a = "default", "seed"_a = 1, "threads"_a = 1,
       "shard"_a = std::pair{0, 1}, "max_combinations"_a = 1e9, "time_limit"_a = py::none(),
-      "max_memory"_a = py::none(), "out"_a = py::none(), "force"_a = false, R"doc(
+      "max_memory"_a = py::none(), "out"_a = py::none(), "force"_a = false, "attacks"_a = py::none(),
+      "spare_robots"_a = py::none(), "comm_range"_a = py::none(), "drop"_a = py::none(), "hops"_a = py::none(),
+      "max_evaluations"_a = py::none(), R"doc(
 The Monte-Carlo comparison of ``mrtt compare`` (the paper's Sec. V-C): for each target count M,
 ``trials`` random planning steps with N = team_size·M robots, every algorithm on each.
 
@@ -105,9 +191,20 @@ it); ``time_limit`` (seconds, > 0; None: until proven) bounds each optimal MILP;
 threads hold at once. With ``out`` the CLI's files (results.csv,
 summary.md, comparison.svg, comparison.json) are written there too (``force`` overwrites).
 
-Returns one dict per (M, trial, algorithm), in that order, with the columns of results.csv:
-targets, trial, algorithm, value, seconds, status ("ok", "optimal", "time-limit", "bound" or
-"skipped"), note. The GIL is released while it runs.
+The CLI's sweeps, each refining a preset too: ``attacks`` (α values: every algorithm runs once
+per α and reports its plan's worst case), ``spare_robots`` (robots beyond n·M, the resilient
+plans' backups), ``comm_range`` (metres, ``float("inf")``: all-to-all), ``drop`` (delivery loss
+probabilities) and ``hops`` (hop limits, None: unlimited) for gather, distributed-greedy and
+auction, which run once per combination; ``max_evaluations`` (robust-optimal is skipped on
+trials above it). A value listed twice counts once.
+
+Returns one dict per (M, trial, algorithm, setting), in that order, with the columns of
+results.csv: targets, trial, algorithm, value, seconds, status ("ok", "optimal", "time-limit",
+"bound" or "skipped"), then, when a decentralized algorithm ran, comm_range, drop_probability,
+hops, rounds, diameter (None: disconnected), broadcasts, deliveries, bytes, evaluations_max,
+evaluations_total, duplicated, undecided, and when α was swept, attacks, robust_value,
+attack_exact, attack (None where the row has no such setting or no plan), then note. The GIL is
+released while it runs.
 )doc");
 }
 

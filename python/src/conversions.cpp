@@ -32,9 +32,33 @@ void require_finite_numbers(py::handle value, const std::string& path) {
   }
 }
 
+/// The fields whose unlimited value JSON spells null (docs/formats.md) and Python users math.inf.
+bool unlimited_as_null(const std::string& key) { return key == "max_range" || key == "comm_range"; }
+
+/// `value` with every math.inf of an unlimited_as_null field replaced by None (copies of the
+/// dicts and lists on the way; the caller's are left alone).
+py::object with_unlimited_as_null(py::handle value) {
+  if (py::isinstance<py::dict>(value)) {
+    py::dict copy;
+    for (const auto [key, member] : value.cast<py::dict>()) {
+      const bool unlimited = py::isinstance<py::str>(key) && unlimited_as_null(key.cast<std::string>()) &&
+                             PyFloat_Check(member.ptr()) && PyFloat_AsDouble(member.ptr()) == std::numeric_limits<double>::infinity();
+      copy[key] = unlimited ? py::none() : with_unlimited_as_null(member);
+    }
+    return std::move(copy);
+  }
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    py::list copy;
+    for (const py::handle item : value) copy.append(with_unlimited_as_null(item));
+    return std::move(copy);
+  }
+  return py::reinterpret_borrow<py::object>(value);
+}
+
 }  // namespace
 
-std::string dump_json(py::handle object) {
+std::string dump_json(py::handle source) {
+  const py::object object = with_unlimited_as_null(source);
   require_finite_numbers(object, "");
   const py::cpp_function as_list([](py::handle value) -> py::object {
     if (py::hasattr(value, "tolist")) return value.attr("tolist")();
@@ -69,12 +93,7 @@ Communication to_communication(py::handle communication, const InstanceFile& ste
   if (communication.is_none()) return step.communication.value_or(Communication{});
   if (!py::isinstance<py::dict>(communication))
     throw py::type_error("communication: expected a dict of the instance JSON's \"communication\" fields, or None");
-  py::dict fields = py::reinterpret_borrow<py::dict>(communication).attr("copy")();
-  // JSON spells the unlimited range null; Python users write math.inf too.
-  if (fields.contains("comm_range") && PyFloat_Check(fields["comm_range"].ptr()) &&
-      PyFloat_AsDouble(fields["comm_range"].ptr()) == std::numeric_limits<double>::infinity())
-    fields["comm_range"] = py::none();
-  return parse_communication_json(dump_json(fields), static_cast<int>(step.instance.robots.size()));
+  return parse_communication_json(dump_json(communication), static_cast<int>(step.instance.robots.size()));
 }
 
 Algorithm to_algorithm(const std::string& name, const std::string& where) {

@@ -45,7 +45,10 @@ void bind_decentralized(py::module_& m) {
   using namespace pybind11::literals;
   py::class_<NetworkReport>(m, "NetworkReport", "What a decentralized assignment cost the radio (DESIGN.md §6).")
       .def_readonly("rounds", &NetworkReport::rounds, "Rounds until the last robot decided.")
-      .def_readonly("diameter", &NetworkReport::diameter, "Of the communication graph; -1 when it is disconnected.")
+      .def_property_readonly(
+          "diameter",
+          [](const NetworkReport& n) { return n.diameter >= 0 ? std::optional(n.diameter) : std::nullopt; },
+          "Of the communication graph; None when it is disconnected (null in the result JSON).")
       .def_readonly("broadcasts", &NetworkReport::broadcasts)
       .def_readonly("deliveries", &NetworkReport::deliveries, "(sender, receiver) pairs that arrived.")
       .def_readonly("bytes", &NetworkReport::bytes, "Sent, in the documented binary encoding.")

@@ -110,7 +110,17 @@ Simulation to_simulation(SimulationResult result) {
 /// A dict (JSON is YAML), YAML text, or what resolve_scenario reads: a file, else a shipped
 /// scenario's name.
 Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
-  if (py::isinstance<py::dict>(source)) return parse_scenario(dump_json(source), "<dict>", overrides);
+  if (py::isinstance<py::dict>(source)) {
+    const std::string json = dump_json(source);  // a non-finite number: named by its path already
+    try {
+      return parse_scenario(json, "<dict>", overrides);
+    } catch (const InvalidInput& error) {
+      // The dict went through one line of JSON: "<dict>:1: robots[0].max_range" names the field alone.
+      const std::string& where = error.where();
+      const auto field = where.find(": ");
+      throw InvalidInput(field == std::string::npos ? "scenario" : where.substr(field + 2), error.problem());
+    }
+  }
   const auto path = as_path(source);
   if (!path) throw py::type_error("expected a scenario path, a shipped scenario's name, YAML text or a dict");
   // YAML text spans lines; file names do not.

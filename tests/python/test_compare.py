@@ -81,3 +81,55 @@ def test_compare_frame_is_a_dataframe_of_the_rows():
 def test_compare_frame_without_pandas_says_what_to_install():
     with pytest.raises(ImportError, match="needs pandas"):
         mrtt.compare_frame(targets=[1], trials=1)
+
+
+# Issue 30, item 11: the sweeps' settings were missing from the rows, and Python had no keywords for them.
+def test_the_sweeps_settings_are_in_the_rows_as_in_the_cli_results(cli, tmp_path):
+    cli("compare", "--team-size", "2", "--targets", "1", "--trials", "2", "--algorithms", "greedy,gather",
+        "--comm-range", "3,inf", "--drop", "0,0.2", "--attacks", "1,2", "--spare-robots", "1", "--out", str(tmp_path))
+    with open(tmp_path / "results.csv", newline="") as file:
+        expected = list(csv.DictReader(file))
+    rows = mrtt.compare(team_size=2, targets=[1], trials=2, algorithms=["greedy", "gather"], comm_range=[3, float("inf")],
+                        drop=[0, 0.2], attacks=[1, 2], spare_robots=1)
+    assert len(rows) == len(expected) == 2 * (2 + 2 * 2 * 2)
+    assert list(rows[0]) == list(expected[0])  # the CLI's columns, in its order
+    for row, line in zip(rows, expected):
+        assert row["attacks"] == int(line["attacks"])
+        assert row["robust_value"] == pytest.approx(float(line["robust_value"]), rel=1e-12)
+        assert row["attack_exact"] == (line["attack_exact"] == "true")
+        assert row["attack"] == [int(r) for r in line["attack"].split()]
+        if row["algorithm"] == "gather":
+            assert row["comm_range"] == float(line["comm_range"])
+            assert row["drop_probability"] == float(line["drop_probability"])
+            assert row["bytes"] == int(line["bytes"])
+            assert row["diameter"] == (None if line["diameter"] == "-1" else int(line["diameter"]))
+        else:
+            assert row["comm_range"] is None and line["comm_range"] == ""
+
+
+def test_the_resilient_and_loss_presets_rows_can_be_told_apart():
+    rows = mrtt.compare(preset="resilient-small", targets=[1], trials=1, algorithms=["greedy", "backup-greedy"])
+    assert sorted((r["algorithm"], r["attacks"]) for r in rows) == sorted(
+        (a, alpha) for a in ("greedy", "backup-greedy") for alpha in (1, 2, 3))
+    assert all(r["robust_value"] <= r["value"] + 1e-12 for r in rows)
+    rows = mrtt.compare(preset="decentralized-loss", targets=[2], trials=1, algorithms=["gather"])
+    assert [r["drop_probability"] for r in rows] == [0, 0.1, 0.3, 0.5]
+
+
+def test_repeated_settings_count_once_and_bad_ones_name_the_keyword():
+    rows = mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], attacks=[1, 1])
+    assert len(rows) == 1
+    with pytest.raises(ValueError, match="^attacks: must be robot failures >= 0"):
+        mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], attacks=[-1])
+    with pytest.raises(ValueError, match="^comm_range: must be >= 0"):
+        mrtt.compare(targets=[1], trials=1, algorithms=["gather"], comm_range=[-1])
+    with pytest.raises(ValueError, match="only the decentralized algorithms"):
+        mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], drop=[0.1])
+    with pytest.raises(ValueError, match="^max_evaluations: must be > 0"):
+        mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], max_evaluations=0)
+
+
+def test_max_evaluations_skips_robust_optimal_above_it():
+    rows = mrtt.compare(targets=[1], trials=1, algorithms=["robust-optimal"], attacks=[1], spare_robots=1,
+                        max_evaluations=1)
+    assert rows[0]["status"] == "skipped" and "above the limit of 1" in rows[0]["note"]

@@ -27,6 +27,13 @@ def test_gather_all_to_all_is_the_centralized_greedy_and_reports_the_network():
     assert result.to_dict()["network"]["bytes"] == n.bytes
 
 
+# Issue 30, item 17: diameter was -1 for a disconnected graph where the result JSON says null.
+def test_a_disconnected_graphs_diameter_is_none_as_in_the_json():
+    result = mrtt.solve(step(), "gather", communication={"comm_range": 0.0})
+    assert result.network.diameter is None
+    assert result.to_dict()["network"]["diameter"] is None
+
+
 def test_communication_none_takes_the_instances_own_object():
     source = step().to_dict()
     source["communication"] = {"drop_probability": 1.0}

@@ -152,3 +152,16 @@ def test_the_decentralized_loop_gives_every_robots_own_beliefs():
 def test_without_a_radio_every_robot_holds_the_teams_estimate(limited):
     assert np.array_equal(limited.beliefs, np.repeat(limited.estimate[:, None], 6, axis=1))
     assert np.all(limited.spread == 0) and np.all(limited.rounds == 0)
+
+
+# Issue 30, item 17: a dict scenario refused math.inf, which YAML's inf and JSON's null mean, and
+# prefixed its errors with "<dict>:1:", the line of the JSON it went through.
+def test_a_scenario_dict_takes_inf_for_an_unlimited_range_and_its_errors_name_the_field():
+    scenario = mrtt.simulate(SMALL, steps=0).scenario
+    scenario["sensing"] = {"max_range": float("inf")}
+    scenario["robots"][0]["max_range"] = float("inf")
+    unlimited = mrtt.simulate(scenario, steps=3)
+    assert np.array_equal(unlimited.estimate, mrtt.simulate(SMALL, steps=3).estimate)
+    scenario["robots"][0]["max_range"] = -1
+    with pytest.raises(ValueError, match=r"^robots\[0\]\.max_range: must be > 0, got -1"):
+        mrtt.simulate(scenario)
