@@ -48,15 +48,16 @@ inline CLI::Validator number_check(bool positive, bool infinite) {
         if (positive && !(*value > 0.0)) return "must be > 0, got " + text;
         return {};
       },
-      infinite ? "NUMBER|inf" : "NUMBER");
+      std::string(positive ? "POSITIVE" : "") + (infinite ? (positive ? " or inf" : "or inf") : ""));
 }
 
 /// A number > 0, finite: --max-evaluations, --max-combinations, --world, --density.
 inline const CLI::Validator positive_number = number_check(true, false);
 /// A number > 0 or inf: --max-range.
 inline const CLI::Validator positive_number_or_inf = number_check(true, true);
-/// Any number or inf: --comm-range, --drop (their ranges are checked with the flag's own words).
-inline const CLI::Validator real_number = number_check(false, true);
+/// Any number, or inf too: --drop, --comm-range (their ranges are checked with the flag's own words).
+inline const CLI::Validator real_number = number_check(false, false);
+inline const CLI::Validator real_number_or_inf = number_check(false, true);
 
 /// The check of an int flag: decimal, within [min, max] ("must be between 1 and 1024, got 0").
 inline CLI::Validator integer_check(int min = std::numeric_limits<int>::min(), int max = std::numeric_limits<int>::max()) {
@@ -68,7 +69,9 @@ inline CLI::Validator integer_check(int min = std::numeric_limits<int>::min(), i
           return "must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + text;
         return {};
       },
-      "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      min == std::numeric_limits<int>::min() && max == std::numeric_limits<int>::max()
+          ? std::string()
+          : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
 }
 
 }  // namespace mrtt::cli

@@ -147,7 +147,7 @@ Subcommand add_solve_command(CLI::App& app) {
   add_max_memory_option(command, args->max_memory);
   // The decentralized algorithms' radio (DESIGN.md §6); each flag overrides the instance's "communication".
   command->add_option("--comm-range", args->comm_range, "Robots this close hear each other (m; inf: all, the default)")
-      ->check(real_number);
+      ->check(real_number_or_inf);
   command->add_option("--drop", args->drop_probability, "Probability in [0, 1] that a delivery is lost (default 0)")
       ->check(real_number);
   command->add_option("--hops", args->hops, "Deliveries a message is relayed over, >= 1 (default unlimited)")
