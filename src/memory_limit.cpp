@@ -29,6 +29,16 @@ std::string format_bytes(std::size_t bytes) {
   return text;
 }
 
+void check_memory_limit(double bytes, std::size_t limit, const std::string& request, const std::string& needs) {
+  const std::size_t allowed = memory_limit_or_default(limit);
+  if (bytes <= static_cast<double>(allowed)) return;
+  const bool representable = bytes < 1.8e19;  // NaN and inf are not
+  throw LimitExceeded(Limit::memory_bytes, bytes, static_cast<double>(allowed),
+                      request + " " + needs + " " +
+                          (representable ? format_bytes(static_cast<std::size_t>(bytes)) : std::string("more than 16 EiB")) +
+                          ", above the limit of " + format_bytes(allowed));
+}
+
 std::size_t parse_bytes(const std::string& text, const std::string& where) {
   const auto bad = [&] { return InvalidInput(where, "expected a size such as 4G, 512M or 1048576, got \"" + text + "\""); };
   double value = 0.0;

@@ -301,11 +301,8 @@ void check_kept_rows(const BoundInput& in, const std::vector<std::size_t>& keep,
   const std::string request = "the relaxed-Hungarian bound for " + std::to_string(in.N) + " robots in teams of " + std::to_string(in.n) +
                               " and " + std::to_string(in.M) + " targets";
   const double bytes = rows * (2.0 * in.n * sizeof(int) + 2 * sizeof(double) + sizeof(const int*) + 3 * sizeof(int));
-  const std::size_t limit = memory_limit_or_default(max_bytes);
-  if (bytes > static_cast<double>(limit))
-    throw LimitExceeded(Limit::memory_bytes, bytes, static_cast<double>(limit),
-                        request + " keeps up to " + std::to_string(static_cast<std::uint64_t>(rows)) + " rows, which need " +
-                            format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
+  check_memory_limit(bytes, max_bytes, request + " keeps up to " + std::to_string(static_cast<std::uint64_t>(rows)) + " rows, which",
+                     "need");
   if (rows > std::numeric_limits<int>::max())
     throw InvalidInput("team_size", request + " keeps too many rows to index");
 }

@@ -202,14 +202,6 @@ std::size_t rows_bytes(long double teams, std::size_t targets, int team_size) {
   return bytes >= static_cast<long double>(most) ? most : static_cast<std::size_t>(bytes);
 }
 
-/// Throws LimitExceeded(memory_bytes) when `bytes` is above the options' limit.
-void check_memory(std::size_t bytes, const QualityTableOptions& options, const std::string& what) {
-  const std::size_t limit = memory_limit_or_default(options.max_bytes);
-  if (bytes > limit)
-    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
-                        what + " needs " + format_bytes(bytes) + ", above the limit of " + format_bytes(limit));
-}
-
 }  // namespace
 
 std::size_t quality_table_bytes(int robots, int targets, int team_size) {
@@ -227,9 +219,9 @@ void build_quality_table(const Instance& instance, QualityTable& table, const Qu
   const int N = static_cast<int>(instance.robots.size());
   const int M = static_cast<int>(instance.targets.size());
   const int n = instance.team_size;
-  check_memory(quality_table_bytes(N, M, n), options,
-               "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) + " and " +
-                   std::to_string(M) + " targets");
+  check_memory_limit(static_cast<double>(quality_table_bytes(N, M, n)), options.max_bytes,
+                     "the quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) + " and " +
+                         std::to_string(M) + " targets");
 
   if (table.num_robots != N || table.team_size != n ||
       table.members.size() != static_cast<std::size_t>(count_teams(N, n)) * static_cast<std::size_t>(n))
@@ -247,8 +239,8 @@ QualityTable build_quality_rows(const Instance& instance, std::vector<int> membe
   table.num_robots = N;
   table.members = std::move(members);
   const std::size_t teams = table.members.size() / static_cast<std::size_t>(n);
-  check_memory(rows_bytes(static_cast<long double>(teams), instance.targets.size(), n), options,
-               "the quality table of a planner's " + std::to_string(teams) + " teams");
+  check_memory_limit(static_cast<double>(rows_bytes(static_cast<long double>(teams), instance.targets.size(), n)),
+                     options.max_bytes, "the quality table of a planner's " + std::to_string(teams) + " teams");
   fill_rows(instance, table, options.threads);
   return table;
 }

@@ -496,12 +496,9 @@ void build_from(const Instance& instance, BuildScratch& scratch, const ReachList
     throw InvalidInput("team_size", "the sparse quality table for " + std::to_string(N) + " robots in teams of " +
                                         std::to_string(n) + " has too many entries to index");
   const double bytes = entries * (static_cast<double>(n) * 2 * sizeof(int) + sizeof(double) + sizeof(int));
-  const std::size_t limit = memory_limit_or_default(options.max_bytes);
-  if (bytes > static_cast<double>(limit))
-    throw LimitExceeded(Limit::memory_bytes, bytes, static_cast<double>(limit),
-                        "the sparse quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
-                            " and " + std::to_string(M) + " targets needs " +
-                            format_bytes(static_cast<std::size_t>(bytes)) + ", above the limit of " + format_bytes(limit));
+  check_memory_limit(bytes, options.max_bytes,
+                     "the sparse quality table for " + std::to_string(N) + " robots in teams of " + std::to_string(n) +
+                         " and " + std::to_string(M) + " targets");
   // Each target's entries are written at its first slot, the count of the entries its
   // predecessors can have, and then moved down over the slots of entries with w = 0.
   const std::size_t width = static_cast<std::size_t>(n);
