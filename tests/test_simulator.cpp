@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <set>
 
@@ -363,6 +364,25 @@ TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
     EXPECT_EQ(error.limit(), static_cast<double>(estimate - 1));
   }
   EXPECT_GT(simulation_bytes(shipped("large", {.steps = 80})), estimate) << "grows with the steps";
+}
+
+// Issue 30: the decentralized loop records every robot's own estimates at every step, which the
+// estimate left out: 2500 steps of 200 robots and 100 targets (dec_wide.yaml) were accepted under
+// --max-memory 400M and peaked at 2.84 GB. The step's links are recorded too.
+TEST(Simulator, TheMemoryEstimateCountsEveryRobotsBeliefsAndTheLinks) {
+  Scenario apart = shipped("decentralized", {.steps = 2500});
+  apart.communication->radio.comm_range = 0.0;
+  apart.robots.resize(200, apart.robots.front());
+  apart.targets.resize(100, apart.targets.front());
+  Scenario centralized = apart;
+  centralized.communication.reset();
+  const double beliefs = 2501.0 * 200 * 100 * sizeof(Estimate);
+  EXPECT_GE(static_cast<double>(simulation_bytes(apart)) - static_cast<double>(simulation_bytes(centralized)), beliefs);
+  EXPECT_THROW(simulate(apart, {.max_memory_bytes = std::size_t{400} << 20}), LimitExceeded);
+  Scenario all_linked = apart;
+  all_linked.communication->radio.comm_range = std::numeric_limits<double>::infinity();
+  EXPECT_GE(static_cast<double>(simulation_bytes(all_linked)) - static_cast<double>(simulation_bytes(apart)),
+            2501.0 * (200 * 199 / 2) * sizeof(LinkRecord));
 }
 
 TEST(Simulator, ZeroStepsRecordOnlyTheInitialState) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -139,6 +140,16 @@ double belief_spread(const std::vector<std::vector<Estimate>>& beliefs, std::spa
     for (std::size_t b = a + 1; b < beliefs.size(); ++b)
       if (poses[a] && poses[b]) spread = std::max(spread, (beliefs[a][target].mean - beliefs[b][target].mean).norm());
   return spread;
+}
+
+/// Links of the decentralized loop's graph per step, as recorded: the explicit links, else the
+/// pairs within comm_range of robots spread uniformly over the world (all pairs at inf).
+double expected_links(const Scenario& scenario) {
+  const Communication& radio = scenario.communication->radio;
+  if (radio.links) return static_cast<double>(radio.links->size());
+  const double robots = static_cast<double>(scenario.robots.size()), pairs = robots * (robots - 1.0) / 2.0;
+  const double disc = std::numbers::pi * radio.comm_range * radio.comm_range;  // inf at inf
+  return pairs * std::min(1.0, disc / (scenario.world_width * scenario.world_height));
 }
 
 }  // namespace
@@ -293,22 +304,24 @@ const StepRecord& Simulator::step() {
 std::size_t simulation_bytes(const Scenario& scenario) {
   // Per step: the records, plus the text of the CSV tables and the replay page, all held at
   // once while the files are written: about 400 bytes per robot and per target (calibrated on
-  // large.yaml: 8000 steps peak at 281 MB).
+  // large.yaml: 8000 steps peak at 281 MB). The decentralized loop also records every robot's
+  // own estimates and the step's links (a record, and a list of three in the replay page).
   const double robots = static_cast<double>(scenario.robots.size()), targets = static_cast<double>(scenario.targets.size());
-  const double per_step = static_cast<double>(sizeof(StepRecord)) + robots * (sizeof(RobotRecord) + 400.0) +
-                          targets * (sizeof(TargetRecord) + sizeof(int) * scenario.tracker.team_size + 400.0);
+  double per_step = static_cast<double>(sizeof(StepRecord)) + robots * (sizeof(RobotRecord) + 400.0) +
+                    targets * (sizeof(TargetRecord) + sizeof(int) * scenario.tracker.team_size + 400.0);
+  if (scenario.communication)
+    per_step += robots * (sizeof(std::vector<Estimate>) + targets * sizeof(Estimate)) +
+                expected_links(scenario) * (sizeof(LinkRecord) + 120.0);
   const double bytes = (static_cast<double>(std::max(scenario.steps, 0)) + 1.0) * per_step;
   return bytes >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
 }
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
-  const std::size_t bytes = simulation_bytes(scenario), limit = memory_limit_or_default(options.max_memory_bytes);
-  if (bytes > limit)
-    throw LimitExceeded(Limit::memory_bytes, static_cast<double>(bytes), static_cast<double>(limit),
-                        std::to_string(scenario.steps) + " steps of " + std::to_string(scenario.robots.size()) +
-                            " robots and " + std::to_string(scenario.targets.size()) + " targets need about " +
-                            format_bytes(bytes) + " for the records and outputs, above the limit of " +
-                            format_bytes(limit));
+  check_memory_limit(static_cast<double>(simulation_bytes(scenario)), options.max_memory_bytes,
+                     "the records and outputs of " + std::to_string(scenario.steps) + " steps of " +
+                         std::to_string(scenario.robots.size()) + " robots and " + std::to_string(scenario.targets.size()) +
+                         " targets",
+                     "need about");
   Simulator simulator(scenario, options);
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);

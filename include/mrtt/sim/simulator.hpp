@@ -110,7 +110,8 @@ struct SimulationResult {
 };
 
 /// What simulate() keeps in memory for the whole run, and the text of its output files: an
-/// estimate from the number of steps, robots and targets.
+/// estimate from the number of steps, robots and targets, and in the decentralized loop every
+/// robot's own estimates and the links of each step.
 std::size_t simulation_bytes(const Scenario& scenario);
 
 /// Runs the whole scenario.
