@@ -258,6 +258,48 @@ TEST(Network, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
+// Issue 30: every planner keeps slots for every fleet robot, so N robots that hear nobody held
+// N² of them: 2000 robots, n = 1, 50 targets peaked at 1.47 GB under --max-memory 256M, and 10⁴
+// ended in bad_alloc. The network is now refused up front by its estimate.
+TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
+  const auto isolated = [](int robots) {
+    return random_instance({.robots = robots, .targets = 5, .team_size = 1, .seed = 3});
+  };
+  const Communication radio{.comm_range = 0.001};
+  const std::size_t limit = std::size_t{8} << 20;
+  // The slot per fleet robot of the state flood alone: 400 robots need more than 8 MiB.
+  ASSERT_GT(400.0 * 400.0 * sizeof(std::optional<RobotState>), static_cast<double>(limit) * 1.5);
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+    SCOPED_TRACE(to_string(algorithm));
+    EXPECT_NO_THROW(run_network(isolated(100), algorithm, radio, {.max_memory_bytes = limit}));
+    try {
+      run_network(isolated(400), algorithm, radio, {.max_memory_bytes = limit});
+      ADD_FAILURE() << "ran above the limit";
+    } catch (const LimitExceeded& refusal) {
+      EXPECT_EQ(refusal.kind(), Limit::memory_bytes);
+      EXPECT_EQ(refusal.limit(), static_cast<double>(limit));
+      EXPECT_GT(refusal.needed(), 400.0 * 400.0 * sizeof(std::optional<RobotState>));
+      EXPECT_NE(std::string(refusal.what()).find("the " + std::string(to_string(algorithm)) +
+                                                 " network of 400 robots and 5 targets needs"),
+                std::string::npos)
+          << refusal.what();
+    }
+    // solve() holds it to max_memory_bytes as it does the quality table.
+    EXPECT_THROW(solve(isolated(400), {.algorithm = algorithm, .max_memory_bytes = limit, .communication = radio}),
+                 LimitExceeded);
+  }
+}
+
+// What a robot can hear is its part of the graph: gather's tables grow with it, so a connected
+// fleet needs more than the same robots apart.
+TEST(Network, TheEstimateGrowsWithWhatTheRobotsHear) {
+  const Instance instance = random_instance({.robots = 60, .targets = 40, .team_size = 3, .seed = 4});
+  const std::size_t limit = std::size_t{32} << 20;
+  EXPECT_NO_THROW(run_network(instance, Algorithm::gather, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+  // Every robot hears all 60: each of the two threads builds a table of C(60, 3) = 34 220 teams × 40 targets.
+  EXPECT_THROW(run_network(instance, Algorithm::gather, {}, {.threads = 2, .max_memory_bytes = limit}), LimitExceeded);
+}
+
 TEST(Network, DistributedGreedySplitsTheTableWhereGatherComputesItEverywhere) {
   std::mt19937_64 rng(21);
   const Instance instance = test::random_test_instance(rng, 30, 10, 2);

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <queue>
 #include <string>
 
+#include "binomial.hpp"
 #include "decentralized/greedy_order.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
 #include "parallel.hpp"
 
 namespace mrtt {
@@ -47,6 +50,80 @@ std::vector<FormedTeam> formed_teams(std::span<const RobotPlanner> planners, Net
         team.kept = false;
     }
   return teams;
+}
+
+/// Per robot, the robots of its component of the graph (itself included): all it can ever hear
+/// of. The links are counted on the way, so neither needs the graph built.
+struct Components {
+  std::vector<int> size_of;
+  double links = 0.0;
+};
+
+Components components(const Instance& instance, const Communication& communication) {
+  const std::size_t N = instance.robots.size();
+  std::vector<std::size_t> parent(N);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto root = [&](std::size_t r) {
+    while (parent[r] != r) r = parent[r] = parent[parent[r]];
+    return r;
+  };
+  Components result;
+  const auto join = [&](std::size_t a, std::size_t b) { parent[root(a)] = root(b), ++result.links; };
+  if (communication.links) {
+    for (const auto& [a, b] : *communication.links) join(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+  } else {
+    for (std::size_t a = 0; a < N; ++a)
+      for (std::size_t b = a + 1; b < N; ++b)
+        if (in_radio_range(communication, static_cast<int>(a), instance.robots[a].pose, static_cast<int>(b),
+                           instance.robots[b].pose))
+          join(a, b);
+  }
+  std::vector<int> members(N, 0);
+  for (std::size_t r = 0; r < N; ++r) ++members[root(r)];
+  result.size_of.resize(N);
+  for (std::size_t r = 0; r < N; ++r) result.size_of[r] = members[root(r)];
+  return result;
+}
+
+/// About what the simulated network holds at once, as the protocols keep it: in every robot's
+/// planner a few slots per fleet robot and per target, the states and bids of the robots it can
+/// hear of (its component) and the quality rows it computes; the round's messages, each with a
+/// bit per robot and what it relays; the graph. Gather's planners build their tables one at a
+/// time per thread. Calibrated on 2000 robots that hear nobody (n = 1, M = 50: within 3 % of
+/// the peak for each algorithm) and 150 that all hear each other (n = 2, M = 30).
+double network_bytes(const Instance& instance, Algorithm algorithm, const Components& reach, int threads) {
+  const double N = static_cast<double>(instance.robots.size()), M = static_cast<double>(instance.targets.size());
+  const int n = instance.team_size;
+  const bool gather = algorithm == Algorithm::gather, auction = algorithm == Algorithm::auction;
+  const double slot = sizeof(std::optional<Bid>), bid_heap = 2.0 * (16.0 + 4.0 * n);  // a bid's team and actions
+  double actions = 0.0;  // a robot's action set, on average, with its allocation
+  for (std::size_t r = 0; r < instance.robots.size(); ++r) actions += static_cast<double>(robot_actions(instance, static_cast<int>(r)).size());
+  actions = actions / N * sizeof(Action) + 16.0;
+  // Per fleet robot: the flood's state slot, its two bits and last round sent, and the index of
+  // the robot's rows; distributed-greedy's best pair and acceptance, or the auction's word and
+  // best claim holding it (filled for the robots heard of). Per target: the robot's estimate;
+  // distributed-greedy's best pair, or the auction's best claim on it.
+  double per_robot = sizeof(std::optional<RobotState>) + 2.0 * sizeof(int) + 1.0, per_target = sizeof(Estimate);
+  // Per robot heard of: its local step's robots, the states held and relayed in a round's
+  // message, and the bids held and relayed (distributed-greedy also relays one per target).
+  const double state = sizeof(RobotState) + actions, bid = sizeof(Bid) + bid_heap;
+  double per_heard = sizeof(RobotSpec) + actions;
+  if (gather || n > 1) per_heard += actions + state;
+  if (algorithm == Algorithm::distributed_greedy)
+    per_robot += 2.0 * slot, per_target += slot + bid_heap + bid, per_heard += 2.0 * bid_heap + bid;
+  if (auction) per_robot += slot + sizeof(const Bid*), per_target += sizeof(const Bid*), per_heard += bid_heap + bid;
+  const double row = 4.0 * n + M * (sizeof(double) + 4.0 * n);  // a team's members and its weights and actions per target
+  double total = 0.0, largest_table = 0.0;
+  for (const int heard : reach.size_of) {
+    total += N * per_robot + M * per_target + heard * per_heard;
+    if (gather)
+      largest_table = std::max(largest_table, detail::binomial<double>(heard, n) * row);
+    else  // the teams with it among those it hears of, of which it owns about 1/n
+      total += detail::binomial<double>(heard - 1, n - 1) * (4.0 * n + row / n);
+  }
+  total += std::min(static_cast<double>(std::max(threads, 1)), N) * largest_table;
+  total += N * (sizeof(std::optional<Message>) + N / 8.0);
+  return total + 2.0 * reach.links * sizeof(int) + N * sizeof(std::vector<int>);
 }
 
 }  // namespace
@@ -101,6 +178,10 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   validate(instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   validate(communication, N);
+  check_memory_limit(network_bytes(instance, algorithm, components(instance, communication), options.threads),
+                     options.max_memory_bytes,
+                     "the " + std::string(to_string(algorithm)) + " network of " + std::to_string(N) + " robots and " +
+                         std::to_string(M) + " targets");
   const std::vector<std::vector<int>> neighbours = communication_graph(instance, communication);
   const RobotPlannerSettings settings{communication.hops, communication.max_rounds};
   const int max_rounds = communication.max_rounds.value_or(default_max_rounds(N, M, instance.team_size));

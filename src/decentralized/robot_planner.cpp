@@ -102,7 +102,7 @@ RobotView robot_view(const Instance& instance, int robot) {
   RobotSpec self = instance.robots[static_cast<std::size_t>(robot)];
   const auto actions = robot_actions(instance, robot);
   self.actions.assign(actions.begin(), actions.end());
-  view.step.robots = {std::move(self)};
+  view.step.robots = std::vector<RobotSpec>{std::move(self)};  // a new buffer: the fleet's capacity, N per robot, is released
   return view;
 }
 

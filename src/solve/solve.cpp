@@ -52,7 +52,9 @@ Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityT
     case Algorithm::random: return random_assignment(instance, options.seed);
     case Algorithm::gather:
     case Algorithm::distributed_greedy:
-    case Algorithm::auction: return run_network(instance, algorithm, options.communication, {.threads = options.threads});
+    case Algorithm::auction:
+      return run_network(instance, algorithm, options.communication,
+                         {.threads = options.threads, .max_memory_bytes = options.max_memory_bytes});
     case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks);
     case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks);
     case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks);

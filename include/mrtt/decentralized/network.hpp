@@ -29,6 +29,9 @@ struct NetworkOptions {
   /// Robot i's own a priori estimates of the targets (the closed loop, DESIGN.md §6), one list
   /// per robot, each as long as instance.targets; empty: every robot plans on instance.targets.
   std::span<const std::vector<Estimate>> beliefs{};
+  /// simulate_network refuses (LimitExceeded, Limit::memory_bytes) a network whose planners,
+  /// messages and graph would need more, before allocating them; 0: half the physical memory.
+  std::size_t max_memory_bytes = 0;
 };
 
 /// What every robot ended with, beside the assignment assembled from it.
@@ -40,7 +43,9 @@ struct NetworkRun {
   std::vector<std::array<int, 2>> dropped_links{};
 };
 
-/// Validates the instance and the communication (InvalidInput), then runs `algorithm` (gather,
+/// Validates the instance and the communication (InvalidInput), refuses a network above
+/// options.max_memory_bytes (LimitExceeded: every robot's planner keeps a few slots per fleet
+/// robot, what it hears of its part of the graph and the rows it computes), then runs `algorithm` (gather,
 /// distributed_greedy or auction) until every robot decided or max_rounds. A team enters the
 /// assignment only when all its members committed to it; of the teams claiming one target the
 /// best (greedy order) is kept and the others' robots are reported as duplicated.

@@ -23,7 +23,7 @@ struct SolveOptions {
   std::optional<double> time_limit_seconds{};
   double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments
   std::uint64_t seed = 1;                    ///< random
-  std::size_t max_memory_bytes = 0;          ///< the quality table's (and the sparse relaxed bound's rows') limit; 0: half the physical memory
+  std::size_t max_memory_bytes = 0;          ///< the quality table's (the sparse relaxed bound's rows', the decentralized network's) limit; 0: half the physical memory
   Communication communication{};             ///< the radio of the decentralized algorithms
   /// α robot failures (≥ 0): the resilient algorithms plan for them (none: 0), and every
   /// feasible result reports its robustness (exact up to max_combinations removal sets).
@@ -37,7 +37,7 @@ struct SolveOptions {
 };
 
 /// Validates the instance and the options (throws InvalidInput), then assigns. Throws
-/// LimitExceeded when the quality table (or the sparse relaxed bound's kept rows) is above max_memory_bytes, exhaustive above
+/// LimitExceeded when the quality table (the sparse relaxed bound's kept rows, the decentralized network) is above max_memory_bytes, exhaustive above
 /// max_combinations or robust-optimal above max_evaluations. `seconds` covers the quality table and the algorithm.
 /// The table is rebuilt in the calling thread's table of its previous call (kept up to 64 MiB), so
 /// repeated calls cost what a loop rebuilding one table in place costs.

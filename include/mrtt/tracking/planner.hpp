@@ -23,7 +23,7 @@ struct PlannerSettings {
   int threads = 1;                          ///< quality table and MILP; plans do not depend on it
   std::uint64_t seed = 1;                   ///< step k plans with seed + k (the random algorithm)
   std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
-  std::size_t max_memory_bytes = 0;            ///< the quality table's limit; 0: half the physical memory
+  std::size_t max_memory_bytes = 0;            ///< the quality table's and the decentralized network's limit; 0: half the physical memory
   std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
 };
 
