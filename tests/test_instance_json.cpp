@@ -148,6 +148,32 @@ TEST(InstanceJson, SyntaxErrorsGiveLineAndColumn) {
   EXPECT_NE(error_of("[1, 2]").find("expected an object"), std::string::npos);
 }
 
+// Issue 30: 20 MB of nested arrays grew to 2.8 GB in the parser before the reader said
+// anything. Nesting no field has is refused first; brackets inside strings are not nesting.
+TEST(InstanceJson, NestingDeeperThanAnyFieldIsRefusedBeforeParsing) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(error_of(deep), "in.json: nested more than 16 levels deep, deeper than any field of the format");
+  EXPECT_EQ(error_of("{\"robots\": " + std::string(17, '[') + std::string(17, ']') + "}"), error_of(deep));
+  json with_brackets = valid_instance();
+  with_brackets["robots"][0]["sensor"] = std::string(40, '[') + "\\\"" + std::string(40, '{');
+  EXPECT_NE(error_of(with_brackets.dump()).find("in.json: robots[0].sensor: "), std::string::npos) << error_of(with_brackets.dump());
+  EXPECT_EQ(error_of(valid_instance().dump()), "(accepted)");
+}
+
+TEST(InstanceJson, TextsAboveTheSizeLimitAreRefusedNamingTheSource) {
+  const std::string text = valid_instance().dump();
+  try {
+    parse_instance_file(text, "<stdin>", {.max_file_bytes = 100});
+    ADD_FAILURE() << "read above the limit";
+  } catch (const LimitExceeded& refusal) {
+    EXPECT_EQ(refusal.kind(), Limit::input_bytes);
+    EXPECT_EQ(refusal.needed(), static_cast<double>(text.size()));
+    EXPECT_NE(std::string(refusal.what()).find("<stdin>: "), std::string::npos);
+    EXPECT_NE(std::string(refusal.what()).find(", above the limit of 100 B for an input file"), std::string::npos);
+  }
+  EXPECT_NO_THROW(parse_instance_file(text, "<stdin>", {.max_file_bytes = text.size()}));
+}
+
 TEST(InstanceJson, MissingFileIsReported) {
   try {
     read_instance_json("/nonexistent/instance.json");

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "mrtt/error.hpp"
 
@@ -252,6 +256,102 @@ TEST(Scenario, ValidateRejectsProgrammaticMistakes) {
   s = parse_scenario(kMinimal, "t.yaml");
   s.targets.clear();
   EXPECT_THROW(validate(s), InvalidInput);
+}
+
+/// `robots` robots, each with a list of `actions` actions: shared through one YAML alias, or
+/// written out in full.
+std::string robots_with_actions(int robots, int actions, bool aliased) {
+  std::string list = "[";
+  for (int a = 0; a < actions; ++a) list += std::string(a ? ", " : "") + "[0." + std::to_string(a % 10) + ", 0]";
+  list += "]";
+  std::string yaml = "targets: [{motion: random_walk, position: [5, 5]}]\nrobots:\n";
+  for (int r = 0; r < robots; ++r)
+    yaml += "  - {pose: [1, 1, 0], actions: " + (!aliased ? list : r == 0 ? "&A " + list : std::string("*A")) + "}\n";
+  return yaml;
+}
+
+/// The refusal of parse_scenario(yaml) under `limits`; fails the test when it is accepted.
+LimitExceeded refusal_of(const std::string& yaml, const InputLimits& limits) {
+  try {
+    parse_scenario(yaml, "a.yaml", {}, limits);
+  } catch (const LimitExceeded& refusal) {
+    return refusal;
+  }
+  ADD_FAILURE() << "accepted";
+  return LimitExceeded(Limit::memory_bytes, 0, 0, "");
+}
+
+// Issue 30: 10⁴ robots sharing one 10⁴-action list through an alias (630 KB) exhausted memory
+// while it was expanded. The expanded size is measured from the parser's events first: aliased
+// or written out, the scenario costs the same, and a small file is refused like a large one.
+TEST(Scenario, YamlAliasesAreMeasuredExpandedAndRefusedAboveTheMemoryLimit) {
+  const std::string aliased = robots_with_actions(300, 300, true), expanded = robots_with_actions(300, 300, false);
+  ASSERT_LT(aliased.size() * 50, expanded.size());
+  const InputLimits tight{.max_memory_bytes = std::size_t{16} << 20};
+  const LimitExceeded from_alias = refusal_of(aliased, tight), written_out = refusal_of(expanded, tight);
+  EXPECT_EQ(from_alias.kind(), Limit::memory_bytes);
+  EXPECT_EQ(from_alias.limit(), static_cast<double>(tight.max_memory_bytes));
+  EXPECT_EQ(from_alias.needed(), written_out.needed());
+  // 300 robots of 908 nodes each (a mapping, two keys, the pose's 4, the list's 1 + 300 × 3), and 9 more.
+  EXPECT_NE(std::string(from_alias.what()).find("a.yaml: the scenario, its YAML aliases expanded, has 2.72e+05 nodes"),
+            std::string::npos)
+      << from_alias.what();
+  // Under a limit it fits, every robot gets the whole list.
+  const Scenario s = parse_scenario(aliased, "a.yaml", {}, {.max_memory_bytes = std::size_t{1} << 30});
+  ASSERT_EQ(s.robots.size(), 300U);
+  EXPECT_EQ(s.robots[299].actions.size(), 300U);
+  EXPECT_EQ(s.robots[299].actions.back().v, 0.9);
+}
+
+// Aliases of aliases multiply: eight levels of ten from a few hundred bytes, refused at once.
+TEST(Scenario, NestedAliasesAreRefusedWithoutBeingExpanded) {
+  std::string yaml = "targets: [{motion: random_walk, position: [5, 5]}]\nlists:\n  - &l0 [[0, 0], [1, 0]]\n";
+  for (int level = 1; level <= 8; ++level) {
+    const std::string below = "*l" + std::to_string(level - 1);
+    yaml += "  - &l" + std::to_string(level) + " [" + below;
+    for (int k = 1; k < 10; ++k) yaml += ", " + below;
+    yaml += "]\n";
+  }
+  yaml += "robots: [{pose: [1, 1, 0], actions: *l8}]\n";
+  ASSERT_LT(yaml.size(), 1000U);
+  const LimitExceeded refusal = refusal_of(yaml, {});  // the default limit: half the physical memory
+  EXPECT_GT(refusal.needed(), 7e8 * 2);  // 7.1·10⁸ nodes, at well over 2 bytes each
+}
+
+TEST(Scenario, NestingDeeperThanAnyFieldIsRefusedWithItsLine) {
+  const std::string deep = std::string(kMinimal) + "outputs: " + std::string(40, '[') + std::string(40, ']') + "\n";
+  EXPECT_EQ(error_of(deep), "test.yaml:5: nested more than 16 levels deep, deeper than any field of the format");
+  std::string block = std::string(kMinimal) + "outputs:\n";
+  for (int level = 1; level <= 20; ++level) block += std::string(2 * level, ' ') + "k" + std::to_string(level) + ":\n";
+  EXPECT_NE(error_of(block).find("nested more than 16 levels deep"), std::string::npos) << error_of(block);
+  // yaml-cpp scans a flow collection whole before its first node: the text is checked first.
+  EXPECT_EQ(error_of("{\"robots\":" + std::string(1000000, '[')),
+            "test.yaml:1: nested more than 16 levels deep, deeper than any field of the format");
+  EXPECT_EQ(error_of("name: &n !!str\n  " + std::string(20, '[')).substr(0, 12), "test.yaml:2:");
+  // Brackets in scalars and comments are not nesting.
+  const std::string brackets(20, '[');
+  for (const std::string& name : {"\"" + brackets + "\"", "'it''s " + brackets + "'", "a" + brackets, "|\n  " + brackets + "\n  x"})
+    EXPECT_EQ(error_of("name: " + name + "  # " + brackets + "\n" + kMinimal), "(no error)") << name;
+}
+
+TEST(Scenario, InputAboveTheSizeLimitIsRefusedNamingTheFile) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("mrtt-size-" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream file(path);
+    file << kMinimal << std::string(4096, '#') << "\n";
+  }
+  try {
+    load_scenario(path, {}, {.max_file_bytes = 4096});
+    ADD_FAILURE() << "read above the limit";
+  } catch (const LimitExceeded& refusal) {
+    EXPECT_EQ(refusal.kind(), Limit::input_bytes);
+    EXPECT_EQ(refusal.limit(), 4096.0);
+    const std::string message = refusal.what();
+    EXPECT_EQ(message.rfind(path.string() + ": 4.08 KiB, above the limit of 4 KiB for an input file", 0), 0U) << message;
+  }
+  EXPECT_NO_THROW(load_scenario(path, {}, {.max_file_bytes = 8192}));
+  std::filesystem::remove(path);
+  EXPECT_THROW(parse_scenario(kMinimal, "t.yaml", {}, {.max_file_bytes = 10}), LimitExceeded);
 }
 
 TEST(Scenario, LoadScenarioReportsAMissingFile) {

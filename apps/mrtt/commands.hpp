@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mrtt/error.hpp"
+#include "mrtt/format/input_limits.hpp"
 #include "mrtt/memory_limit.hpp"
 
 namespace mrtt::cli {
@@ -33,6 +34,17 @@ inline void add_max_memory_option(CLI::App* command, std::string& text) {
 /// The bytes --max-memory gave; 0 (the default limit) when it was not given.
 inline std::size_t max_memory_bytes(const std::string& text) {
   return text.empty() ? 0 : parse_bytes(text, "--max-memory");
+}
+
+/// --max-input-size SIZE: input files (and stdin) above it are refused before they are read.
+inline void add_max_input_size_option(CLI::App* command, std::string& text) {
+  command->add_option("--max-input-size", text, "Refuse larger input files, e.g. 256M (default: 64M)");
+}
+
+/// The limits of reading the command's input files: --max-input-size (kept as text, as
+/// --max-memory), and the memory limit a scenario's expansion is held to.
+inline InputLimits input_limits(const std::string& max_input_size, std::size_t max_memory = 0) {
+  return {max_input_size.empty() ? default_max_input_bytes : parse_bytes(max_input_size, "--max-input-size"), max_memory};
 }
 
 /// --time-limit SECONDS: absent means no limit, as in the library; 0 or less is refused here

@@ -12,6 +12,7 @@ std::string remedy(const mrtt::LimitExceeded& refusal) {
     case mrtt::Limit::memory_bytes: return "raise the limit with --max-memory";
     case mrtt::Limit::assignments: return "raise the limit with --max-combinations, or use --algorithm optimal";
     case mrtt::Limit::evaluations: return "raise the limit with --max-evaluations, or use --algorithm robust-local-search";
+    case mrtt::Limit::input_bytes: return "raise the limit with --max-input-size";
   }
   return "";
 }

@@ -22,7 +22,7 @@ struct SimulateArguments {
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
   int threads = 1;
-  std::string max_memory;
+  std::string max_memory, max_input_size;
   bool force = false;
 };
 
@@ -51,11 +51,11 @@ void require_creatable(const std::filesystem::path& dir) {
 }
 
 /// resolve_scenario, naming an instance file given by mistake as one.
-Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides) {
+Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
   try {
-    return resolve_scenario(name_or_path, overrides);
+    return resolve_scenario(name_or_path, overrides, limits);
   } catch (const InvalidInput&) {
-    if (reads_as(name_or_path, [](const std::string& p) { return read_instance_json(p); }))
+    if (reads_as(name_or_path, [&](const std::string& p) { return read_instance_file(p, limits); }))
       throw InvalidInput(name_or_path, "an instance (one planning step), not a scenario; assign it with `mrtt solve " +
                                            name_or_path + "`");
     throw;
@@ -69,7 +69,7 @@ int run_simulate(const SimulateArguments& args) {
     overrides.algorithm = parse_algorithm(args.algorithm);
     if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
   }
-  const Scenario scenario = read_scenario(args.scenario, overrides);
+  const Scenario scenario = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, max_memory));
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
   // Refuse before simulating, so a long run is not lost to an occupied directory.
   if (!args.force && std::filesystem::exists(out) &&
@@ -125,6 +125,7 @@ Subcommand add_simulate_command(CLI::App& app) {
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   add_max_memory_option(command, args->max_memory);
+  add_max_input_size_option(command, args->max_input_size);
   command->add_flag("--force", args->force, "Replace the outputs in a non-empty output directory");
   return {command, [args] { return run_simulate(*args); }};
 }

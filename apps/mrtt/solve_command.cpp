@@ -1,6 +1,5 @@
 #include <iomanip>
 #include <iostream>
-#include <iterator>
 
 #include "commands.hpp"
 #include "mrtt/solve/solve.hpp"
@@ -21,7 +20,7 @@ struct SolveArguments {
   std::string format = "text";
   SolveOptions options;
   std::optional<double> time_limit;
-  std::string max_memory;
+  std::string max_memory, max_input_size;
   // The radio of the decentralized algorithms: each flag given replaces the instance file's field.
   std::optional<double> comm_range, drop_probability;
   std::optional<int> hops, max_rounds;
@@ -44,25 +43,29 @@ Communication radio(const SolveArguments& args, std::optional<Communication> fro
   return c;
 }
 
-InstanceFile load_instance(const std::string& path) {
+InstanceFile load_instance(const std::string& path, const InputLimits& limits) {
   if (path != "-") {
     try {
-      return read_instance_file(path);
+      return read_instance_file(path, limits);
     } catch (const InvalidInput&) {
-      if (reads_as(path, [](const std::string& p) { return load_scenario(p); }))
+      if (reads_as(path, [&](const std::string& p) { return load_scenario(p, {}, limits); }))
         throw InvalidInput(path, "a scenario, not an instance (one planning step); run it with `mrtt simulate " + path + "`");
       throw;
     }
   }
-  const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-  return parse_instance_file(text, "<stdin>");
+  // At most one byte past the limit, which the reader then refuses: an endless stream is not held.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= limits.max_file_bytes && std::cin.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(std::cin.gcount()));
+  return parse_instance_file(text, "<stdin>", limits);
 }
 
 int run_solve(SolveArguments& args) {
   SolveOptions& options = args.options;
   options.time_limit_seconds = time_limit_seconds(args.time_limit);
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
-  const auto [instance, communication] = load_instance(args.instance_path);
+  const auto [instance, communication] = load_instance(args.instance_path, input_limits(args.max_input_size));
   options.communication = radio(args, communication);
   if (args.quality_table != "auto") options.quality_table = args.quality_table == "sparse" ? TableKind::sparse : TableKind::dense;
   if (args.algorithm == "all") {
@@ -115,6 +118,7 @@ Subcommand add_solve_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_max_memory_option(command, args->max_memory);
+  add_max_input_size_option(command, args->max_input_size);
   // The decentralized algorithms' radio (DESIGN.md §6); each flag overrides the instance's "communication".
   command->add_option("--comm-range", args->comm_range, "Robots this close hear each other (m; inf: all, the default)");
   command->add_option("--drop", args->drop_probability, "Probability in [0, 1] that a delivery is lost (default 0)");

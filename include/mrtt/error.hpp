@@ -48,6 +48,7 @@ enum class Limit {
   memory_bytes,  ///< memory a request would need (SolveOptions::max_memory_bytes and alike)
   assignments,   ///< feasible assignments exhaustive would enumerate (SolveOptions::max_combinations)
   evaluations,   ///< robust-optimal's (member set, joint action, survivors) evaluations (SolveOptions::max_evaluations)
+  input_bytes,   ///< the size of an input file or text (InputLimits::max_file_bytes)
 };
 
 /// A refusal: the request would need `needed()`, above `limit()`, of what `kind()` counts.

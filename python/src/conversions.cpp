@@ -51,16 +51,16 @@ std::optional<std::string> as_path(py::handle object) {
 
 Instance to_instance(py::handle source) { return to_instance_file(source).instance; }
 
-InstanceFile to_instance_file(py::handle source) {
+InstanceFile to_instance_file(py::handle source, const InputLimits& limits) {
   if (py::isinstance<Instance>(source)) return {source.cast<Instance>(), std::nullopt};
-  if (py::isinstance<py::dict>(source)) return parse_instance_file(dump_json(source));
+  if (py::isinstance<py::dict>(source)) return parse_instance_file(dump_json(source), "", limits);
   if (py::isinstance<py::str>(source)) {
     const std::string text = source.cast<std::string>();
     // JSON text is an object; anything else names a file.
     if (const auto first = text.find_first_not_of(" \t\r\n"); first != std::string::npos && text[first] == '{')
-      return parse_instance_file(text);
+      return parse_instance_file(text, "", limits);
   }
-  if (const auto path = as_path(source)) return read_instance_file(*path);
+  if (const auto path = as_path(source)) return read_instance_file(*path, limits);
   throw py::type_error(std::string("expected an mrtt.Instance, a dict, JSON text or a path, got ") +
                        py::str(py::type::handle_of(source)).cast<std::string>());
 }
@@ -101,14 +101,26 @@ int checked_threads(int threads) {
   return threads;
 }
 
-std::size_t to_max_memory(py::handle limit) {
+namespace {
+
+/// Bytes or a size such as "4G" given as `keyword`=; 0 for None.
+std::size_t to_size(py::handle limit, const std::string& keyword) {
   if (limit.is_none()) return 0;
-  if (py::isinstance<py::str>(limit)) return parse_bytes(limit.cast<std::string>(), "max_memory");
+  if (py::isinstance<py::str>(limit)) return parse_bytes(limit.cast<std::string>(), keyword);
   if (!py::isinstance<py::int_>(limit) || py::isinstance<py::bool_>(limit))
-    throw py::type_error("max_memory: expected a number of bytes, a size such as \"4G\", or None");
+    throw py::type_error(keyword + ": expected a number of bytes, a size such as \"4G\", or None");
   const long long bytes = limit.cast<long long>();
-  if (bytes < 1) throw InvalidInput("max_memory", "must be at least 1 byte, got " + std::to_string(bytes));
+  if (bytes < 1) throw InvalidInput(keyword, "must be at least 1 byte, got " + std::to_string(bytes));
   return static_cast<std::size_t>(bytes);
+}
+
+}  // namespace
+
+std::size_t to_max_memory(py::handle limit) { return to_size(limit, "max_memory"); }
+
+InputLimits to_input_limits(py::handle max_input_size, std::size_t max_memory) {
+  const std::size_t bytes = to_size(max_input_size, "max_input_size");
+  return {bytes ? bytes : default_max_input_bytes, max_memory};
 }
 
 std::optional<double> checked_time_limit(std::optional<double> seconds) {

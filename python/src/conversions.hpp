@@ -31,7 +31,7 @@ std::optional<std::string> as_path(py::handle object);
 Instance to_instance(py::handle source);
 
 /// to_instance, with the "communication" object of a dict, JSON text or file that has one.
-InstanceFile to_instance_file(py::handle source);
+InstanceFile to_instance_file(py::handle source, const InputLimits& limits = {});
 
 /// communication=: None (the instance's own, or the defaults) or a dict of the instance JSON's
 /// "communication" fields, checked as that object is; errors name `communication.<field>`.
@@ -45,6 +45,10 @@ std::vector<SensorKind> to_sensors(py::handle choice);
 
 /// max_memory=: None (0, the default limit), a byte count ≥ 1, or a size such as "4G".
 std::size_t to_max_memory(py::handle limit);
+
+/// The limits of reading an input: max_input_size= (None: default_max_input_bytes, else as
+/// max_memory=) and the memory limit a scenario's expansion is held to.
+InputLimits to_input_limits(py::handle max_input_size, std::size_t max_memory = 0);
 
 /// "a, b, c": the valid choices, for error messages.
 template <typename Names>

@@ -21,6 +21,7 @@ const char* keyword(mrtt::Limit limit) {
     case mrtt::Limit::memory_bytes: return "max_memory";
     case mrtt::Limit::assignments: return "max_combinations";
     case mrtt::Limit::evaluations: return "max_evaluations";
+    case mrtt::Limit::input_bytes: return "max_input_size";
   }
   return "";
 }
@@ -82,8 +83,8 @@ PYBIND11_MODULE(_mrtt, m) {
   limit_exceeded = PyErr_NewExceptionWithDoc(
       "mrtt.LimitExceeded",
       "A request refused because it is larger than a limit allows (a ValueError). Attributes: keyword, the "
-      "keyword argument that raises the limit (\"max_memory\" or \"max_combinations\"); needed and limit, in "
-      "bytes or assignments.",
+      "keyword argument that raises the limit (\"max_memory\", \"max_combinations\", \"max_evaluations\" or "
+      "\"max_input_size\"); needed and limit, in bytes, assignments or evaluations.",
       PyExc_ValueError, nullptr);
   solver_error = PyErr_NewExceptionWithDoc(
       "mrtt.SolverError", "The MILP solver failed on valid input (a RuntimeError): not the caller's doing.",

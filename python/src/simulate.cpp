@@ -109,14 +109,14 @@ Simulation to_simulation(SimulationResult result) {
 
 /// A dict (JSON is YAML), YAML text, or what resolve_scenario reads: a file, else a shipped
 /// scenario's name.
-Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides) {
-  if (py::isinstance<py::dict>(source)) return parse_scenario(dump_json(source), "<dict>", overrides);
+Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides, const InputLimits& limits) {
+  if (py::isinstance<py::dict>(source)) return parse_scenario(dump_json(source), "<dict>", overrides, limits);
   const auto path = as_path(source);
   if (!path) throw py::type_error("expected a scenario path, a shipped scenario's name, YAML text or a dict");
   // YAML text spans lines; file names do not.
   if (py::isinstance<py::str>(source) && path->find('\n') != std::string::npos)
-    return parse_scenario(*path, "<string>", overrides);
-  return resolve_scenario(*path, overrides);
+    return parse_scenario(*path, "<string>", overrides, limits);
+  return resolve_scenario(*path, overrides, limits);
 }
 
 py::dict summary_dict(const SimulationResult& result) {
@@ -185,13 +185,14 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
   m.def(
       "simulate",
       [](py::handle scenario, std::optional<std::uint64_t> seed, std::optional<int> steps,
-         std::optional<std::string> algorithm, int threads, py::handle max_memory) {
+         std::optional<std::string> algorithm, int threads, py::handle max_memory, py::handle max_input_size) {
         const ScenarioOverrides overrides{
             .seed = seed,
             .steps = steps,
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
-        const Scenario resolved = to_scenario(scenario, overrides);
-        const SimulationOptions options{.threads = checked_threads(threads), .max_memory_bytes = to_max_memory(max_memory)};
+        const std::size_t max_memory_bytes = to_max_memory(max_memory);
+        const Scenario resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
+        const SimulationOptions options{.threads = checked_threads(threads), .max_memory_bytes = max_memory_bytes};
         SimulationResult result;
         {
           const py::gil_scoped_release release;
@@ -200,14 +201,16 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
         return to_simulation(std::move(result));
       },
       "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
-      "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), R"doc(
+      "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(), R"doc(
 Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md).
 
 ``scenario`` is a YAML file's path, the name of a shipped scenario ("paper-sufficient",
 "paper-limited", ...), YAML text, or a dict of the same fields. ``seed``, ``steps`` and
 ``algorithm`` override the scenario's. ``threads`` parallelises the quality table (results do
 not depend on it). ``max_memory`` (bytes or a size such as "4G"; None: half the physical
-memory) limits the run's records and each step's quality table (mrtt.LimitExceeded above it).
+memory) limits the scenario once its YAML aliases are expanded, the run's records and each
+step's quality table or network (mrtt.LimitExceeded above it); ``max_input_size`` (as
+``max_memory``; None: 64 MiB) caps the scenario file or text.
 The GIL is released while it runs. Returns an mrtt.Simulation.
 )doc");
 }

@@ -52,10 +52,10 @@ void bind_solve(py::module_& m) {
       "solve",
       [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
          double max_combinations, std::uint64_t seed, py::handle max_memory, py::handle communication,
-         std::optional<int> attacks, double max_evaluations, const std::string& quality_table) {
+         std::optional<int> attacks, double max_evaluations, const std::string& quality_table, py::handle max_input_size) {
         if (quality_table != "auto" && quality_table != "dense" && quality_table != "sparse")
           throw InvalidInput("quality_table", "must be auto, dense or sparse, got " + quality_table);
-        const InstanceFile step = to_instance_file(instance);
+        const InstanceFile step = to_instance_file(instance, to_input_limits(max_input_size));
         const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
                                    .threads = checked_threads(threads),
                                    .time_limit_seconds = checked_time_limit(time_limit),
@@ -73,7 +73,7 @@ void bind_solve(py::module_& m) {
       },
       "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
       "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(), "communication"_a = py::none(),
-      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, "quality_table"_a = "auto", R"doc(
+      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, "quality_table"_a = "auto", "max_input_size"_a = py::none(), R"doc(
 Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
 
 ``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
@@ -82,7 +82,9 @@ Assigns robots with actions to the targets of one planning step, like ``mrtt sol
 depend on it); ``time_limit`` (seconds, > 0; None: until proven) bounds the optimal MILP for
 team_size ≥ 2; ``max_combinations`` caps
 exhaustive; ``seed`` is random's; ``max_memory`` (bytes or a size such as "4G"; None: half the
-physical memory) caps the quality table. Above a limit it raises mrtt.LimitExceeded.
+physical memory) caps the quality table and the decentralized network; ``max_input_size`` (as
+``max_memory``; None: 64 MiB) caps an instance file or text. Above a limit it raises
+mrtt.LimitExceeded.
 ``communication`` is the radio of "gather", "distributed-greedy" and "auction": a dict of the
 instance JSON's "communication" fields (comm_range, drop_probability, hops, max_rounds, links,
 seed; comm_range None or math.inf: all robots hear each other); None takes the instance's own

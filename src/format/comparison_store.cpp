@@ -418,6 +418,7 @@ void write_comparison_store(const std::filesystem::path& dir, const StoredCompar
 
 StoredComparison parse_comparison(std::string_view options_json_text, const std::string& json_source,
                                   std::string_view results_csv_text, const std::string& csv_source) {
+  detail::check_json_nesting(options_json_text, json_source);
   ordered_json root;
   try {
     root = ordered_json::parse(options_json_text);
@@ -429,14 +430,14 @@ StoredComparison parse_comparison(std::string_view options_json_text, const std:
   return c;
 }
 
-StoredComparison read_comparison(const std::filesystem::path& dir) {
+StoredComparison read_comparison(const std::filesystem::path& dir, const InputLimits& limits) {
   if (!std::filesystem::exists(dir))
     throw IoError(dir.string(), "no such directory", std::make_error_code(std::errc::no_such_file_or_directory));
   if (!std::filesystem::is_directory(dir))
     throw IoError(dir.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
   const std::filesystem::path options = dir / "comparison.json", results = dir / "results.csv";
-  const std::string options_text = detail::read_input_file(options);  // first: it says what the directory is
-  return parse_comparison(options_text, options.string(), detail::read_input_file(results), results.string());
+  const std::string options_text = detail::read_input_file(options, limits);  // first: it says what the directory is
+  return parse_comparison(options_text, options.string(), detail::read_input_file(results, limits), results.string());
 }
 
 StoredComparison merge_comparisons(const std::vector<StoredComparison>& shards) {

@@ -135,7 +135,10 @@ std::string without_prefix(const std::string& what) {
 
 /// `read` of the parsed `text` at `path`; every error names `source` first, then the JSON path.
 template <typename Read>
-auto read_json(std::string_view text, const std::string& source, const std::string& path, Read read) {
+auto read_json(std::string_view text, const std::string& source, const std::string& path, Read read,
+               const InputLimits& limits = {}) {
+  detail::check_input_size(static_cast<double>(text.size()), source, limits);
+  detail::check_json_nesting(text, source);
   json root;
   try {
     root = json::parse(text);
@@ -155,8 +158,8 @@ auto read_json(std::string_view text, const std::string& source, const std::stri
 
 }  // namespace
 
-InstanceFile parse_instance_file(std::string_view text, const std::string& source) {
-  return read_json(text, source, "", read_instance);
+InstanceFile parse_instance_file(std::string_view text, const std::string& source, const InputLimits& limits) {
+  return read_json(text, source, "", read_instance, limits);
 }
 
 Communication parse_communication_json(std::string_view text, int robots, const std::string& source) {
@@ -164,8 +167,8 @@ Communication parse_communication_json(std::string_view text, int robots, const 
                    [robots](const Reader& field) { return read_communication(field, static_cast<std::size_t>(robots)); });
 }
 
-InstanceFile read_instance_file(const std::filesystem::path& path) {
-  return parse_instance_file(detail::read_input_file(path), path.string());
+InstanceFile read_instance_file(const std::filesystem::path& path, const InputLimits& limits) {
+  return parse_instance_file(detail::read_input_file(path, limits), path.string(), limits);
 }
 
 Instance parse_instance_json(std::string_view text, const std::string& source) {

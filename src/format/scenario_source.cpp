@@ -9,11 +9,11 @@
 
 namespace mrtt {
 
-Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides) {
+Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
   if (std::error_code unreadable; std::filesystem::exists(name_or_path, unreadable))
-    return load_scenario(name_or_path, overrides);
+    return load_scenario(name_or_path, overrides, limits);
   if (const std::optional<std::string_view> yaml = builtin_scenario(name_or_path))
-    return parse_scenario(*yaml, name_or_path, overrides);
+    return parse_scenario(*yaml, name_or_path, overrides, limits);
   std::string names;
   std::vector<std::string> shipped;
   for (const std::string_view name : builtin_scenario_names()) {

@@ -2,11 +2,13 @@
 // of every field; the meaning (ranges, positive definiteness, cross-field rules) is checked by
 // validate(Scenario), whose error paths are mapped back to the lines they came from.
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -16,6 +18,7 @@
 #include "format/model_reader.hpp"
 #include "format/path_reader.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/memory_limit.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "format/builtin_scenarios.hpp"
 #include "portable_random.hpp"
@@ -95,6 +98,76 @@ class YamlTree {
 };
 
 using Field = YamlTree::Reader;
+
+/// The nodes of a YAML document with every alias expanded, from the parser's events, without
+/// expanding anything: an anchored node's count is kept, so an alias costs a lookup and a list
+/// shared 10⁴ times is measured in one pass. Refuses nesting deeper than max_input_nesting (block
+/// nesting; flow nesting is refused before, from the text).
+class ExpandedSize final : public YAML::EventHandler {
+ public:
+  explicit ExpandedSize(const std::string& source) : source_(source) {}
+  double nodes() const { return nodes_; }
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t anchor) override { leaf(anchor); }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t anchor) override { add(anchor < expanded_.size() ? expanded_[anchor] : 1.0); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t anchor, const std::string&) override { leaf(anchor); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Collection {
+    YAML::anchor_t anchor;
+    double nodes;
+  };
+
+  void add(double nodes) { (open_.empty() ? nodes_ : open_.back().nodes) += nodes; }
+  void record(YAML::anchor_t anchor, double nodes) {
+    if (anchor == YAML::NullAnchor) return;
+    if (expanded_.size() <= anchor) expanded_.resize(anchor + 1, 1.0);  // an alias inside its own anchor counts 1
+    expanded_[anchor] = nodes;
+  }
+  void leaf(YAML::anchor_t anchor) { record(anchor, 1.0), add(1.0); }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (static_cast<int>(open_.size()) >= max_input_nesting)
+      throw InvalidInput(source_ + ":" + std::to_string(mark.line + 1), detail::too_deep());
+    open_.push_back({anchor, 1.0});
+  }
+  void close() {
+    const Collection done = open_.back();
+    open_.pop_back();
+    record(done.anchor, done.nodes), add(done.nodes);
+  }
+
+  const std::string& source_;
+  std::vector<double> expanded_;  ///< per anchor
+  std::vector<Collection> open_;
+  double nodes_ = 0.0;
+};
+
+/// About what reading one node of the expanded document costs: the reader's path of it and its
+/// line, the value, and yaml-cpp's iteration (calibrated on scenarios of 10⁶ actions).
+constexpr double bytes_per_node = 160.0;
+
+/// Refuses (LimitExceeded, Limit::memory_bytes) a document whose expanded nodes would need more
+/// than limits.max_memory_bytes to read, before YAML::Load and the reader expand its aliases.
+void check_expanded_size(std::string_view yaml, const std::string& source, const InputLimits& limits) {
+  std::istringstream stream{std::string(yaml)};
+  YAML::Parser parser(stream);
+  ExpandedSize size(source);
+  parser.HandleNextDocument(size);
+  char nodes[32];
+  std::snprintf(nodes, sizeof nodes, "%.3g", size.nodes());
+  check_memory_limit(size.nodes() * bytes_per_node, limits.max_memory_bytes,
+                     source + ": the scenario, its YAML aliases expanded, has " + nodes + " nodes, which", "need about");
+}
 
 /// A 2×2 matrix as [[a, b], [c, d]], or a scalar s for s·I.
 Eigen::Matrix2d read_matrix2(const Field& field) {
@@ -319,9 +392,13 @@ Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides) {
+Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides,
+                        const InputLimits& limits) {
+  detail::check_input_size(static_cast<double>(yaml.size()), source, limits);
+  detail::check_yaml_flow_nesting(yaml, source);
   YAML::Node root;
   try {
+    check_expanded_size(yaml, source, limits);
     root = YAML::Load(std::string(yaml));
   } catch (const YAML::Exception& error) {
     throw InvalidInput(source + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1),
@@ -342,8 +419,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& source, const 
   }
 }
 
-Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides) {
-  return parse_scenario(detail::read_input_file(path), path.string(), overrides);
+Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides, const InputLimits& limits) {
+  return parse_scenario(detail::read_input_file(path, limits), path.string(), overrides, limits);
 }
 
 std::optional<std::string_view> builtin_scenario(std::string_view name) {

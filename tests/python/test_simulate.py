@@ -152,3 +152,17 @@ def test_the_decentralized_loop_gives_every_robots_own_beliefs():
 def test_without_a_radio_every_robot_holds_the_teams_estimate(limited):
     assert np.array_equal(limited.beliefs, np.repeat(limited.estimate[:, None], 6, axis=1))
     assert np.all(limited.spread == 0) and np.all(limited.rounds == 0)
+
+
+def test_yaml_aliases_are_refused_by_max_memory_before_they_are_expanded():
+    # Issue 30: one action list shared by 300 robots through an alias is measured expanded.
+    actions = ", ".join(["[0.5, 0]"] * 300)
+    robots = [f"  - {{pose: [1, 1, 0], actions: &A [{actions}]}}"] + ["  - {pose: [1, 1, 0], actions: *A}"] * 299
+    text = "targets: [{motion: random_walk, position: [5, 5]}]\nrobots:\n" + "\n".join(robots) + "\n"
+    with pytest.raises(mrtt.LimitExceeded, match="YAML aliases expanded.*raise the limit with max_memory=$") as refusal:
+        mrtt.simulate(text, steps=0, max_memory="16M")
+    assert refusal.value.keyword == "max_memory"
+    assert mrtt.simulate(text, steps=0, max_memory="1G").steps == 0
+    with pytest.raises(mrtt.LimitExceeded, match="above the limit of 100 B for an input file") as refusal:
+        mrtt.simulate(SMALL, max_input_size=100)
+    assert refusal.value.keyword == "max_input_size"

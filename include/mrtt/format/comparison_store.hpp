@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mrtt/experiment/compare.hpp"
+#include "mrtt/format/input_limits.hpp"
 
 namespace mrtt {
 
@@ -24,8 +25,9 @@ void write_comparison_store(const std::filesystem::path& dir, const StoredCompar
 
 /// Reads what write_comparison_store wrote. A shard directory is user input: InvalidInput names
 /// the file and the field or line, for a field of the wrong type, options that run_comparison
-/// would refuse, or rows other than exactly those of the shard's trials.
-StoredComparison read_comparison(const std::filesystem::path& dir);
+/// would refuse, or rows other than exactly those of the shard's trials, or nested deeper than
+/// max_input_nesting; LimitExceeded (Limit::input_bytes) for a file above limits.max_file_bytes.
+StoredComparison read_comparison(const std::filesystem::path& dir, const InputLimits& limits = {});
 
 /// read_comparison on the files' text; `json_source` and `csv_source` name them in errors.
 StoredComparison parse_comparison(std::string_view options_json, const std::string& json_source,

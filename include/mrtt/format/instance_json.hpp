@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "mrtt/decentralized/communication.hpp"
+#include "mrtt/format/input_limits.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
@@ -25,11 +26,14 @@ struct InstanceFile {
 /// trace, the paper's 9 actions, noise base 1e-4 and per_meter 0.1, sensor range_bearing.
 /// The communication object's fields are all optional; `null` is an unlimited `comm_range`,
 /// `hops` or `max_rounds`. A negative range, a drop probability outside [0, 1], hops or
-/// max_rounds < 1, and links naming no robot (or one robot twice) are InvalidInput.
-InstanceFile parse_instance_file(std::string_view text, const std::string& source = "");
+/// max_rounds < 1, and links naming no robot (or one robot twice) are InvalidInput. A text above
+/// limits.max_file_bytes is refused (LimitExceeded, Limit::input_bytes), and one nested deeper
+/// than max_input_nesting (InvalidInput), before it is parsed.
+InstanceFile parse_instance_file(std::string_view text, const std::string& source = "", const InputLimits& limits = {});
 
-/// Reads and parses a file; a missing or unreadable file is an IoError.
-InstanceFile read_instance_file(const std::filesystem::path& path);
+/// Reads and parses a file; a missing or unreadable file is an IoError, one above
+/// limits.max_file_bytes is refused before it is read.
+InstanceFile read_instance_file(const std::filesystem::path& path, const InputLimits& limits = {});
 
 /// An instance file's communication object on its own, for an instance of `robots` robots;
 /// errors name `communication.<field>`.

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mrtt/format/input_limits.hpp"
 #include "mrtt/sim/scenario.hpp"
 
 namespace mrtt {
@@ -22,11 +23,17 @@ struct ScenarioOverrides {
 
 /// Parses and validates a YAML scenario. `source` names it in errors, which read
 /// "<source>:<line>: <field>: <problem>" (InvalidInput). Robots given as a count are placed
-/// uniformly at random in the world with the (possibly overridden) seed.
-Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {});
+/// uniformly at random in the world with the (possibly overridden) seed. Refused before it is
+/// loaded: a text above limits.max_file_bytes (LimitExceeded, Limit::input_bytes), one whose
+/// nodes, YAML aliases expanded, would need more than limits.max_memory_bytes to read
+/// (LimitExceeded, Limit::memory_bytes), and nesting deeper than max_input_nesting (InvalidInput).
+Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {},
+                        const InputLimits& limits = {});
 
-/// Reads and parses a scenario file; a missing or unreadable file is an IoError.
-Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides = {});
+/// Reads and parses a scenario file; a missing or unreadable file is an IoError, one above
+/// limits.max_file_bytes is refused before it is read.
+Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides = {},
+                       const InputLimits& limits = {});
 
 /// The YAML of the scenarios shipped in scenarios/, compiled into the library, by file stem
 /// ("paper-sufficient", ...); empty when there is none of that name.
@@ -37,7 +44,8 @@ std::vector<std::string_view> builtin_scenario_names();
 /// ROS parameter): the file `name_or_path` when one exists, else the shipped scenario of that
 /// name, so a user's own file is never shadowed by a shipped one. InvalidInput, listing the
 /// shipped names, when it is neither.
-Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides = {});
+Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides = {},
+                          const InputLimits& limits = {});
 
 /// The scenario with every default filled in and every robot placed, as JSON (a subset of
 /// YAML, so parse_scenario reads it back to the same scenario).
