@@ -258,36 +258,36 @@ TEST(Network, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
-// Issue 30: every planner keeps slots for every fleet robot, so N robots that hear nobody held
-// N² of them: 2000 robots, n = 1, 50 targets peaked at 1.47 GB under --max-memory 256M, and 10⁴
-// ended in bad_alloc. The network is now refused up front by its estimate.
+// Issue 30: every planner kept a slot per fleet robot (its states, best pairs, words), so robots
+// that hear nobody held N² of them: 2000 robots, n = 1, 50 targets peaked at 1.47 GB under
+// --max-memory 256M, and 10⁴ ended in bad_alloc. A planner now keeps what it hears of, and the
+// network is refused up front by its estimate: robots apart fit where the same fleet all
+// hearing each other does not.
 TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
-  const auto isolated = [](int robots) {
-    return random_instance({.robots = robots, .targets = 5, .team_size = 1, .seed = 3});
-  };
-  const Communication radio{.comm_range = 0.001};
-  const std::size_t limit = std::size_t{8} << 20;
-  // The slot per fleet robot of the state flood alone: 400 robots need more than 8 MiB.
-  ASSERT_GT(400.0 * 400.0 * sizeof(std::optional<RobotState>), static_cast<double>(limit) * 1.5);
+  const Instance fleet = random_instance({.robots = 400, .targets = 5, .team_size = 1, .seed = 3});
+  const std::size_t limit = std::size_t{32} << 20;
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     SCOPED_TRACE(to_string(algorithm));
-    EXPECT_NO_THROW(run_network(isolated(100), algorithm, radio, {.max_memory_bytes = limit}));
+    EXPECT_NO_THROW(run_network(fleet, algorithm, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+    // All 400 hear each other: each planner holds 400 states or bids.
     try {
-      run_network(isolated(400), algorithm, radio, {.max_memory_bytes = limit});
+      run_network(fleet, algorithm, {}, {.max_memory_bytes = limit});
       ADD_FAILURE() << "ran above the limit";
     } catch (const LimitExceeded& refusal) {
       EXPECT_EQ(refusal.kind(), Limit::memory_bytes);
       EXPECT_EQ(refusal.limit(), static_cast<double>(limit));
-      EXPECT_GT(refusal.needed(), 400.0 * 400.0 * sizeof(std::optional<RobotState>));
+      EXPECT_GT(refusal.needed(), 400.0 * 400.0 * sizeof(Bid));
       EXPECT_NE(std::string(refusal.what()).find("the " + std::string(to_string(algorithm)) +
                                                  " network of 400 robots and 5 targets needs"),
                 std::string::npos)
           << refusal.what();
     }
     // solve() holds it to max_memory_bytes as it does the quality table.
-    EXPECT_THROW(solve(isolated(400), {.algorithm = algorithm, .max_memory_bytes = limit, .communication = radio}),
-                 LimitExceeded);
+    EXPECT_THROW(solve(fleet, {.algorithm = algorithm, .max_memory_bytes = limit}), LimitExceeded);
   }
+  // 2000 robots apart, 7 MiB apiece before: a few kilobytes each now.
+  const Instance apart = random_instance({.robots = 2000, .targets = 5, .team_size = 1, .seed = 3});
+  EXPECT_NO_THROW(run_network(apart, Algorithm::distributed_greedy, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
 }
 
 // What a robot can hear is its part of the graph: gather's tables grow with it, so a connected

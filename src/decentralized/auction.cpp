@@ -12,6 +12,8 @@
 // not exact: a robot may decide before a far word reaches it.
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "decentralized/greedy_order.hpp"
 #include "decentralized/local_step.hpp"
@@ -27,10 +29,7 @@ class Auction final : public Protocol {
   Auction(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings),
         flood_(own_state(view_), robots_, settings_.hops),
-        words_(static_cast<std::size_t>(robots_)),
-        changed_(static_cast<std::size_t>(robots_), false),
-        best_on_target_(static_cast<std::size_t>(targets_)),
-        best_holding_(static_cast<std::size_t>(robots_)) {}
+        best_on_target_(static_cast<std::size_t>(targets_)) {}
 
  private:
   std::optional<Message> next_message() override {
@@ -46,11 +45,9 @@ class Auction final : public Protocol {
     Message message = blank_message();
     message.phase = bidding_ ? 1 : 0;
     if (team_size_ > 1) flood_.put(message, round_, !bidding_);
-    for (std::size_t owner = 0; owner < words_.size(); ++owner) {
-      if (!changed_[owner]) continue;
-      changed_[owner] = false;
-      if (relays(words_[owner]->hops)) message.bids.push_back(*words_[owner]);
-    }
+    for (const int owner : changed_)
+      if (const Bid& word = words_.at(owner); relays(word.hops)) message.bids.push_back(word);
+    changed_.clear();
     if (message.states.empty() && message.bids.empty() && round_ > 1) return std::nullopt;
     return message;
   }
@@ -60,41 +57,44 @@ class Auction final : public Protocol {
     for (const Bid& bid : message.bids) {  // most are known already: only news is copied
       if (bid.kind != BidKind::claim && bid.kind != BidKind::release) continue;
       if (bid.key == view_.robot) {  // a neighbour still holds an older word of ours: say the newest again
-        if (bid.stamp < sequence_) changed_[static_cast<std::size_t>(view_.robot)] = true;
+        if (bid.stamp < sequence_) changed_.insert(view_.robot);
         continue;
       }
-      std::optional<Bid>& known = words_[static_cast<std::size_t>(bid.key)];
-      if (known && bid.stamp <= known->stamp) {
+      if (const auto known = words_.find(bid.key); known != words_.end() && bid.stamp <= known->second.stamp) {
         // A neighbour still holding an older word of this owner is told the newer one again
         // (what heals a lost delivery); the same word again is news to nobody.
-        if (bid.stamp < known->stamp) changed_[static_cast<std::size_t>(bid.key)] = true;
+        if (bid.stamp < known->second.stamp) changed_.insert(bid.key);
         continue;
       }
-      known = bid;
-      farthest_ = std::max(farthest_, ++known->hops);
-      changed_[static_cast<std::size_t>(known->key)] = true;
+      Bid& word = words_[bid.key] = bid;  // in place: the claims ranked point into words_
+      farthest_ = std::max(farthest_, ++word.hops);
+      changed_.insert(bid.key);
       changed_since_search_ = true, last_change_ = round_;
     }
   }
 
   /// A live claim of another owner's newest word, or null.
-  const Bid* claim_of(std::size_t owner) const {
-    const std::optional<Bid>& word = words_[owner];
-    return word && word->kind == BidKind::claim ? &*word : nullptr;
+  const Bid* claim_of(int owner) const {
+    const auto word = words_.find(owner);
+    return word != words_.end() && word->second.kind == BidKind::claim ? &word->second : nullptr;
+  }
+
+  /// The best claim of the other owners holding robot `r`, or null.
+  const Bid* best_holding(int r) const {
+    const auto best = best_holding_.find(r);
+    return best == best_holding_.end() ? nullptr : best->second;
   }
 
   /// The best claim of the other owners on each target and holding each robot.
   void rank_claims() {
-    std::ranges::fill(best_on_target_, nullptr), std::ranges::fill(best_holding_, nullptr);
+    std::ranges::fill(best_on_target_, nullptr), best_holding_.clear();
     const auto keep = [](const Bid*& best, const Bid& claim) {
       if (!best || precedes(claim, *best)) best = &claim;
     };
-    for (std::size_t owner = 0; owner < words_.size(); ++owner) {
-      if (owner == static_cast<std::size_t>(view_.robot)) continue;
-      const Bid* claim = claim_of(owner);
-      if (!claim) continue;
-      keep(best_on_target_[static_cast<std::size_t>(claim->target)], *claim);
-      for (int r : claim->team) keep(best_holding_[static_cast<std::size_t>(r)], *claim);
+    for (const auto& [owner, word] : words_) {
+      if (owner == view_.robot || word.kind != BidKind::claim) continue;
+      keep(best_on_target_[static_cast<std::size_t>(word.target)], word);
+      for (int r : word.team) keep(best_holding_[r], word);
     }
   }
 
@@ -103,7 +103,7 @@ class Auction final : public Protocol {
     const Bid* on_target = best_on_target_[static_cast<std::size_t>(target)];
     if (on_target && !owned_.precedes(t, target, *on_target)) return false;
     return std::ranges::none_of(owned_.fleet_team(t), [&](int r) {
-      const Bid* holding = best_holding_[static_cast<std::size_t>(r)];
+      const Bid* holding = best_holding(r);
       return holding && !owned_.precedes(t, target, *holding);
     });
   }
@@ -112,8 +112,8 @@ class Auction final : public Protocol {
   bool winning(const Bid& claim) const {
     const auto beats = [&](const Bid* other) { return !other || other == &claim || precedes(claim, *other); };
     if (!beats(best_on_target_[static_cast<std::size_t>(claim.target)])) return false;
-    if (!std::ranges::all_of(claim.team, [&](int r) { return beats(best_holding_[static_cast<std::size_t>(r)]); })) return false;
-    const Bid* own = claim_of(static_cast<std::size_t>(view_.robot));
+    if (!std::ranges::all_of(claim.team, [&](int r) { return beats(best_holding(r)); })) return false;
+    const Bid* own = claim_of(view_.robot);
     const bool conflicts = own && own != &claim && (own->target == claim.target ||
                                                    std::ranges::find_first_of(own->team, claim.team) != own->team.end());
     return !conflicts || precedes(claim, *own);
@@ -125,7 +125,7 @@ class Auction final : public Protocol {
     if (!changed_since_search_) return;  // the same words give the same answer
     changed_since_search_ = false;
     rank_claims();
-    const std::size_t self = static_cast<std::size_t>(view_.robot);
+    const int self = view_.robot;
     if (const Bid* own = claim_of(self); own && winning(*own)) return;
     std::optional<int> best_team, best_target;
     for (int t = 0; t < owned_.rows.num_teams(); ++t)
@@ -135,19 +135,19 @@ class Auction final : public Protocol {
           continue;
         if (claimable(t, j)) best_team = t, best_target = j;
       }
-    std::optional<Bid>& word = words_[self];
-    if (!best_team && (!word || word->kind == BidKind::release)) return;  // nothing held, nothing to claim
-    Bid next = best_team ? pair_bid(owned_, *best_team, *best_target) : *word;
+    const auto word = words_.find(self);
+    if (!best_team && (word == words_.end() || word->second.kind == BidKind::release)) return;  // nothing held, nothing to claim
+    Bid next = best_team ? pair_bid(owned_, *best_team, *best_target) : word->second;
     next.kind = best_team ? BidKind::claim : BidKind::release;
     next.key = view_.robot, next.hops = 0, next.stamp = ++sequence_;
-    word = std::move(next);
-    changed_[self] = true, last_change_ = round_;
+    words_[self] = std::move(next);
+    changed_.insert(self), last_change_ = round_;
   }
 
   void decide_on_winners() {
     rank_claims();
-    const Bid* holding = claim_of(static_cast<std::size_t>(view_.robot));
-    if (const Bid* other = best_holding_[static_cast<std::size_t>(view_.robot)]; other && (!holding || precedes(*other, *holding)))
+    const Bid* holding = claim_of(view_.robot);
+    if (const Bid* other = best_holding(view_.robot); other && (!holding || precedes(*other, *holding)))
       holding = other;
     if (holding && winning(*holding)) return decide({holding->target, holding->team, holding->actions, holding->quality});
     decide({});
@@ -156,9 +156,11 @@ class Auction final : public Protocol {
   StateFlood flood_;
   OwnedRows owned_{};
   bool bidding_ = false;
-  std::vector<std::optional<Bid>> words_;  ///< per owner robot: its newest claim or release
-  std::vector<bool> changed_;              ///< per owner: since the last broadcast
-  std::vector<const Bid*> best_on_target_, best_holding_;  ///< over the other owners' claims
+  // Only the owners heard of take room, not a slot per robot.
+  std::map<int, Bid> words_;  ///< per owner robot: its newest claim or release
+  std::set<int> changed_;     ///< owners whose word changed since the last broadcast
+  std::vector<const Bid*> best_on_target_;  ///< over the other owners' claims, per target
+  std::map<int, const Bid*> best_holding_;  ///< and per robot they hold
   int sequence_ = 0;  ///< this robot's words so far, the stamp of its newest
   int last_change_ = 0, farthest_ = 1;
   bool changed_since_search_ = true;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "decentralized/greedy_order.hpp"
 #include "decentralized/local_step.hpp"
@@ -20,11 +21,15 @@ namespace mrtt::detail {
 
 namespace {
 
-/// Bids of one kind keyed by target or robot, with what changed since the last broadcast.
+/// Bids of one kind keyed by target or robot, with what changed since the last broadcast. Only
+/// the keys that hold a bid take room: a robot keeps what it heard of, not a slot per robot.
 struct BidSlots {
-  std::vector<std::optional<Bid>> slot;
-  std::vector<bool> changed;
-  explicit BidSlots(int keys) : slot(static_cast<std::size_t>(keys)), changed(static_cast<std::size_t>(keys), false) {}
+  std::map<int, Bid> slot;
+  std::set<int> changed;
+  const Bid* find(int key) const {
+    const auto it = slot.find(key);
+    return it == slot.end() ? nullptr : &it->second;
+  }
 };
 
 class DistributedGreedy final : public Protocol {
@@ -33,10 +38,7 @@ class DistributedGreedy final : public Protocol {
       : Protocol(std::move(view), settings),
         flood_(own_state(view_), robots_, settings_.hops),
         used_(static_cast<std::size_t>(robots_), false),
-        covered_(static_cast<std::size_t>(targets_), false),
-        target_best_(targets_),
-        robot_best_(robots_),
-        accepts_(robots_) {}
+        covered_(static_cast<std::size_t>(targets_), false) {}
 
  private:
   std::optional<Message> next_message() override {
@@ -56,12 +58,11 @@ class DistributedGreedy final : public Protocol {
     if (team_size_ > 1) flood_.put(message, round_, phase_ == 0);
     if (phase_ > 0) {
       message.heard = heard_;
-      for (BidSlots* slots : {&target_best_, &robot_best_, &accepts_})
-        for (std::size_t k = 0; k < slots->slot.size(); ++k) {
-          if (!slots->changed[k]) continue;
-          slots->changed[k] = false;
-          if (relays(slots->slot[k]->hops)) message.bids.push_back(*slots->slot[k]);
-        }
+      for (BidSlots* slots : {&target_best_, &robot_best_, &accepts_}) {
+        for (const int key : slots->changed)
+          if (const Bid& bid = slots->slot.at(key); relays(bid.hops)) message.bids.push_back(bid);
+        slots->changed.clear();
+      }
     }
     const bool news = !message.states.empty() || !message.bids.empty() || heard_changed_ || !phase_sent_;
     heard_changed_ = false;
@@ -82,8 +83,7 @@ class DistributedGreedy final : public Protocol {
   /// Whether something of this phase is still to be relayed: a robot leaves a phase only after
   /// passing on all it learned in it, or the neighbours behind it would wait for it in vain.
   bool unsent_phase_news() const {
-    return heard_changed_ || std::ranges::find(target_best_.changed, true) != target_best_.changed.end() ||
-           std::ranges::find(robot_best_.changed, true) != robot_best_.changed.end();
+    return heard_changed_ || !target_best_.changed.empty() || !robot_best_.changed.empty();
   }
 
   static Bid arrived(Bid bid) {
@@ -97,22 +97,22 @@ class DistributedGreedy final : public Protocol {
   }
 
   /// Clears the slots whose best pair was taken away (a robot or its target went to a dominant
-  /// pair) and says which: a pair still available is still the best of its slot, since pairs
-  /// only ever leave, so only the cleared slots need the robots' contributions again.
-  std::vector<bool> clear_stale(BidSlots& slots) const {
-    std::vector<bool> stale(slots.slot.size());
-    for (std::size_t k = 0; k < slots.slot.size(); ++k) {
-      if (slots.slot[k] && (stalled_phases_ > 0 || !available(*slots.slot[k]))) slots.slot[k].reset();
-      stale[k] = !slots.slot[k];
-    }
-    slots.changed.assign(slots.changed.size(), false);
-    return stale;
+  /// pair) and returns the keys still held, increasing: a pair still available is still the best
+  /// of its slot, since pairs only ever leave, so only the other (stale) slots need the robots'
+  /// contributions again.
+  std::vector<int> clear_stale(BidSlots& slots) const {
+    std::erase_if(slots.slot, [&](const auto& held) { return stalled_phases_ > 0 || !available(held.second); });
+    slots.changed.clear();
+    std::vector<int> kept;
+    for (const auto& held : slots.slot) kept.push_back(held.first);
+    return kept;
   }
 
   void start_phase(int phase) {
     phase_ = phase;
     phase_sent_ = false;
-    const std::vector<bool> stale_target = clear_stale(target_best_), stale_robot = clear_stale(robot_best_);
+    const std::vector<int> kept_target = clear_stale(target_best_), kept_robot = clear_stale(robot_best_);
+    const auto stale = [](const std::vector<int>& kept, int key) { return !std::ranges::binary_search(kept, key); };
     heard_.assign(static_cast<std::size_t>(robots_), false);
     heard_[static_cast<std::size_t>(view_.robot)] = true;
     heard_count_ = 1, last_growth_ = round_;
@@ -123,8 +123,8 @@ class DistributedGreedy final : public Protocol {
       for (int j = 0; j < targets_; ++j) {
         if (covered_[static_cast<std::size_t>(j)]) continue;
         const bool better = !best || owned_.precedes(t, j, *best);
-        const std::optional<Bid>& slot = target_best_.slot[static_cast<std::size_t>(j)];
-        const bool folds = stale_target[static_cast<std::size_t>(j)] && (!slot || owned_.precedes(t, j, *slot));
+        const Bid* slot = target_best_.find(j);
+        const bool folds = stale(kept_target, j) && (!slot || owned_.precedes(t, j, *slot));
         if (!better && !folds) continue;
         Bid bid = pair_bid(owned_, t, j);
         if (better) best = bid;
@@ -132,10 +132,9 @@ class DistributedGreedy final : public Protocol {
       }
       if (best)
         for (int r : best->team)
-          if (stale_robot[static_cast<std::size_t>(r)]) fold(robot_best_, r, *best, BidKind::robot_best);
+          if (stale(kept_robot, r)) fold(robot_best_, r, *best, BidKind::robot_best);
     }
-    if (const std::optional<Bid>& own = accepts_.slot[static_cast<std::size_t>(view_.robot)]; own)
-      accepts_.changed[static_cast<std::size_t>(view_.robot)] = true;  // again, for whoever missed it
+    if (accepts_.slot.contains(view_.robot)) accepts_.changed.insert(view_.robot);  // again, for whoever missed it
     if (const auto early = future_.find(phase); early != future_.end())
       for (const Message& message : early->second) fold_phase(message);
     future_.erase(future_.begin(), future_.upper_bound(phase));
@@ -143,17 +142,18 @@ class DistributedGreedy final : public Protocol {
 
   void fold(BidSlots& slots, int key, Bid bid, BidKind kind) {
     bid.kind = kind, bid.key = key;
-    std::optional<Bid>& slot = slots.slot[static_cast<std::size_t>(key)];
-    if (slot && !precedes(bid, *slot)) return;
-    slot = std::move(bid);
-    slots.changed[static_cast<std::size_t>(key)] = true;
+    const auto [slot, empty] = slots.slot.try_emplace(key);
+    if (!empty && !precedes(bid, slot->second)) return;
+    slot->second = std::move(bid);
+    slots.changed.insert(key);
   }
 
   void fold_accept(Bid bid) {
-    std::optional<Bid>& slot = accepts_.slot[static_cast<std::size_t>(bid.key)];
-    if (slot && slot->stamp >= bid.stamp) return;
-    slot = std::move(bid);
-    accepts_.changed[static_cast<std::size_t>(slot->key)] = true;
+    const int key = bid.key;
+    const auto [slot, empty] = accepts_.slot.try_emplace(key);
+    if (!empty && slot->second.stamp >= bid.stamp) return;
+    slot->second = std::move(bid);
+    accepts_.changed.insert(key);
   }
 
   void fold_phase(const Message& message) {
@@ -164,7 +164,7 @@ class DistributedGreedy final : public Protocol {
     for (const Bid& bid : message.bids) {
       BidSlots* slots = bid.kind == BidKind::target_best ? &target_best_ : bid.kind == BidKind::robot_best ? &robot_best_ : nullptr;
       if (!slots) continue;
-      const std::optional<Bid>& slot = slots->slot[static_cast<std::size_t>(bid.key)];
+      const Bid* slot = slots->find(bid.key);
       if (!slot || precedes(bid, *slot)) fold(*slots, bid.key, arrived(bid), bid.kind);
     }
   }
@@ -172,12 +172,12 @@ class DistributedGreedy final : public Protocol {
   /// Takes every locally dominant pair of this robot's view of the phase.
   void end_phase() {
     bool any = false, took = false;
-    for (int j = 0; j < targets_; ++j) {
-      const std::optional<Bid>& best = target_best_.slot[static_cast<std::size_t>(j)];
-      if (!best || covered_[static_cast<std::size_t>(j)]) continue;
+    for (const auto& [j, target_best] : target_best_.slot) {
+      const Bid* best = &target_best;
+      if (covered_[static_cast<std::size_t>(j)]) continue;
       any = true;
       const bool dominant = std::ranges::all_of(best->team, [&](int r) {
-        const std::optional<Bid>& of_robot = robot_best_.slot[static_cast<std::size_t>(r)];
+        const Bid* of_robot = robot_best_.find(r);
         return of_robot && same_pair(*of_robot, *best);
       });
       if (!dominant) continue;
@@ -210,12 +210,12 @@ class DistributedGreedy final : public Protocol {
   void settle_acceptance() {
     bool all = true, lost = false;
     for (int member : accepted_->team) {
-      const std::optional<Bid>& accept = accepts_.slot[static_cast<std::size_t>(member)];
+      const Bid* accept = accepts_.find(member);
       if (!accept) all = false;
       else if (!same_pair(*accept, *accepted_)) lost = true;
     }
     if (all && !lost) return decide({accepted_->target, accepted_->team, accepted_->actions, accepted_->quality});
-    const int accepted_in = accepts_.slot[static_cast<std::size_t>(view_.robot)]->stamp;
+    const int accepted_in = accepts_.slot.at(view_.robot).stamp;
     if (!lost && phase_ - accepted_in <= settings_.patience) return;
     used_[static_cast<std::size_t>(view_.robot)] = false;
     covered_[static_cast<std::size_t>(accepted_->target)] = false;

@@ -35,7 +35,7 @@ class Gather final : public Protocol {
     if (static_cast<int>(step.fleet_index.size()) < team_size_) return decide({});
     const QualityTable table = build_quality_table(step.instance);
     evaluations_ += count_evaluations(step.instance, table);
-    const int self = step.local_index[static_cast<std::size_t>(view_.robot)];
+    const int self = step.local_index(view_.robot);
     for (const TeamAssignment& team : greedy(table).teams)
       if (std::ranges::find(team.robots, self) != team.robots.end()) return decide(fleet_decision(step, team));
     decide({});

@@ -31,14 +31,11 @@ std::vector<int> teams_with(int self, int robots, int size) {
 }  // namespace
 
 
-LocalStep local_step(const RobotView& view, std::span<const std::optional<RobotState>> states) {
-  LocalStep step{view.step, {}, std::vector<int>(states.size(), -1)};
+LocalStep local_step(const RobotView& view, const std::map<int, RobotState>& states) {
+  LocalStep step{view.step, {}};
   step.instance.robots.clear();
-  for (std::size_t r = 0; r < states.size(); ++r) {
-    if (!states[r]) continue;
-    step.local_index[r] = static_cast<int>(step.fleet_index.size());
-    step.fleet_index.push_back(static_cast<int>(r));
-    const RobotState& state = *states[r];
+  for (const auto& [robot, state] : states) {
+    step.fleet_index.push_back(robot);
     step.instance.robots.push_back({.pose = state.pose, .sensor = state.sensor, .actions = state.actions,
                                     .max_range = state.region.max_range, .fov = state.region.fov});
   }
@@ -60,11 +57,11 @@ std::int64_t count_evaluations(const Instance& instance, const QualityTable& tab
   return total * table.num_targets;
 }
 
-OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotState>> states, int team_size) {
+OwnedRows owned_rows(const RobotView& view, const std::map<int, RobotState>& states, int team_size) {
   OwnedRows owned{local_step(view, states), {}, {}};
   const std::vector<int>& fleet = owned.step.fleet_index;
   if (static_cast<int>(fleet.size()) < team_size) return owned;  // it can form no team
-  const int self = owned.step.local_index[static_cast<std::size_t>(view.robot)];
+  const int self = owned.step.local_index(view.robot);
   const std::size_t n = static_cast<std::size_t>(team_size);
   const std::vector<int> candidates = teams_with(self, static_cast<int>(fleet.size()), team_size);
   std::vector<int> members;

@@ -3,8 +3,9 @@
 /// it holds, renumbered in increasing fleet order, so a team's local rows are the fleet table's
 /// rows (the same doubles) and the local team order is the fleet's.
 
+#include <algorithm>
 #include <cstdint>
-#include <optional>
+#include <map>
 #include <span>
 #include <vector>
 
@@ -18,11 +19,15 @@ namespace mrtt::detail {
 
 struct LocalStep {
   Instance instance;
-  std::vector<int> fleet_index;  ///< of each local robot
-  std::vector<int> local_index;  ///< of each fleet robot; -1 when its state is unknown
+  std::vector<int> fleet_index;  ///< of each local robot, increasing
+
+  /// The local index of fleet robot `robot`, whose state is held.
+  int local_index(int robot) const {
+    return static_cast<int>(std::ranges::lower_bound(fleet_index, robot) - fleet_index.begin());
+  }
 };
 
-LocalStep local_step(const RobotView& view, std::span<const std::optional<RobotState>> states);
+LocalStep local_step(const RobotView& view, const std::map<int, RobotState>& states);
 
 /// The view's own robot as a state (hops 0).
 RobotState own_state(const RobotView& view);
@@ -48,7 +53,7 @@ struct OwnedRows {
   }
 };
 
-OwnedRows owned_rows(const RobotView& view, std::span<const std::optional<RobotState>> states, int team_size);
+OwnedRows owned_rows(const RobotView& view, const std::map<int, RobotState>& states, int team_size);
 
 /// Row t's pair with `target` as a bid (fleet indices, the row's best joint action and w).
 Bid pair_bid(const OwnedRows& owned, int t, int target);

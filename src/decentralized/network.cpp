@@ -86,36 +86,35 @@ Components components(const Instance& instance, const Communication& communicati
 }
 
 /// About what the simulated network holds at once, as the protocols keep it: in every robot's
-/// planner a few slots per fleet robot and per target, the states and bids of the robots it can
-/// hear of (its component) and the quality rows it computes; the round's messages, each with a
-/// bit per robot and what it relays; the graph. Gather's planners build their tables one at a
-/// time per thread. Calibrated on 2000 robots that hear nobody (n = 1, M = 50: within 3 % of
-/// the peak for each algorithm) and 150 that all hear each other (n = 2, M = 30).
+/// planner its estimates of the targets and a bid per target, the states and bids of the robots
+/// it hears of (at most its component) and the quality rows it computes, a bit or two per fleet
+/// robot; the round's messages, each with a bit per robot and what it relays; the graph.
+/// Gather's planners build their tables one at a time per thread. Calibrated on 2000 robots
+/// that hear nobody (n = 1, M = 50) and 150 that all hear each other (n = 2, M = 30).
 double network_bytes(const Instance& instance, Algorithm algorithm, const Components& reach, int threads) {
   const double N = static_cast<double>(instance.robots.size()), M = static_cast<double>(instance.targets.size());
   const int n = instance.team_size;
   const bool gather = algorithm == Algorithm::gather, auction = algorithm == Algorithm::auction;
-  const double slot = sizeof(std::optional<Bid>), bid_heap = 2.0 * (16.0 + 4.0 * n);  // a bid's team and actions
-  double actions = 0.0;  // a robot's action set, on average, with its allocation
+  constexpr double node = 56.0;  // a std::map or std::set node's links, key and allocation
+  double actions = 0.0;          // a robot's action set, on average, with its allocation
   for (std::size_t r = 0; r < instance.robots.size(); ++r) actions += static_cast<double>(robot_actions(instance, static_cast<int>(r)).size());
   actions = actions / N * sizeof(Action) + 16.0;
-  // Per fleet robot: the flood's state slot, its two bits and last round sent, and the index of
-  // the robot's rows; distributed-greedy's best pair and acceptance, or the auction's word and
-  // best claim holding it (filled for the robots heard of). Per target: the robot's estimate;
-  // distributed-greedy's best pair, or the auction's best claim on it.
-  double per_robot = sizeof(std::optional<RobotState>) + 2.0 * sizeof(int) + 1.0, per_target = sizeof(Estimate);
-  // Per robot heard of: its local step's robots, the states held and relayed in a round's
-  // message, and the bids held and relayed (distributed-greedy also relays one per target).
-  const double state = sizeof(RobotState) + actions, bid = sizeof(Bid) + bid_heap;
-  double per_heard = sizeof(RobotSpec) + actions;
-  if (gather || n > 1) per_heard += actions + state;
+  const double state = sizeof(RobotState) + actions, bid = sizeof(Bid) + 2.0 * (16.0 + 4.0 * n);  // with what they point to
+  // Per fleet robot: distributed-greedy's bits of whom it heard and which robots are taken.
+  // Per target: the robot's estimate; distributed-greedy's best pair, held and relayed, or the
+  // auction's best claim on it. Per robot heard of: its local step's robot; the state held and
+  // relayed; distributed-greedy's best pair and acceptance, or the auction's word and best claim
+  // holding it, each with its mark of change, and one relayed.
+  constexpr double planner = 4096.0;  // the planner itself, its view and buffers (measured)
+  double per_robot = 0.0, per_target = sizeof(Estimate), per_heard = sizeof(RobotSpec) + actions + sizeof(int);
+  if (gather || n > 1) per_heard += node + state + node + 3.0 * sizeof(int) + state;
   if (algorithm == Algorithm::distributed_greedy)
-    per_robot += 2.0 * slot, per_target += slot + bid_heap + bid, per_heard += 2.0 * bid_heap + bid;
-  if (auction) per_robot += slot + sizeof(const Bid*), per_target += sizeof(const Bid*), per_heard += bid_heap + bid;
+    per_robot += 2.0 / 8.0, per_target += node + 2.0 * bid, per_heard += 2.0 * (node + bid + node) + bid;
+  if (auction) per_target += sizeof(const Bid*), per_heard += node + bid + node + node + sizeof(const Bid*) + bid;
   const double row = 4.0 * n + M * (sizeof(double) + 4.0 * n);  // a team's members and its weights and actions per target
   double total = 0.0, largest_table = 0.0;
   for (const int heard : reach.size_of) {
-    total += N * per_robot + M * per_target + heard * per_heard;
+    total += planner + N * per_robot + M * per_target + heard * per_heard;
     if (gather)
       largest_table = std::max(largest_table, detail::binomial<double>(heard, n) * row);
     else  // the teams with it among those it hears of, of which it owns about 1/n

@@ -3,9 +3,10 @@
 /// limit: gather's whole protocol, and distributed-greedy's first phase for teams of n ≥ 2.
 /// Every message carries the sender's `heard` bits (whose states it holds), so a robot resends
 /// a state only to repair a neighbour that said, after the last resend, that it still lacks it.
+/// Only the states it holds take room: a robot that hears few robots keeps few.
 
+#include <map>
 #include <optional>
-#include <vector>
 
 #include "mrtt/decentralized/message.hpp"
 
@@ -21,21 +22,27 @@ class StateFlood {
   /// those a neighbour still lacks; sets its heard bits when `with_heard`.
   void put(Message& message, int round, bool with_heard);
 
-  bool complete() const { return known_ == static_cast<int>(states_.size()); }
+  bool complete() const { return static_cast<int>(held_.size()) == robots_; }
   /// Round in which the last new state arrived (0: only its own so far).
   int last_news() const { return last_news_; }
-  const std::vector<std::optional<RobotState>>& states() const { return states_; }
+  /// The states held, by robot.
+  const std::map<int, RobotState>& states() const { return states_; }
 
  private:
   bool relays(const RobotState& state) const { return !hops_ || state.hops < *hops_; }
 
-  std::vector<std::optional<RobotState>> states_;
-  int known_ = 1;
+  /// What the flood knows of a state it holds.
+  struct Sending {
+    bool unsent = true;   ///< learned (or reached by a shorter path) since the last put
+    bool lacked = false;  ///< a neighbour said it lacks it, after its last send
+    int last_sent = 0;    ///< round of its last send; 0: never
+  };
+
+  int robots_;
+  std::map<int, RobotState> states_;
+  std::map<int, Sending> held_;  ///< the same keys as states_
   std::optional<int> hops_;
-  std::vector<bool> unsent_;    ///< learned (or reached by a shorter path) since the last put
-  std::vector<bool> lacked_;    ///< a neighbour said it lacks it, after its last send
-  std::vector<int> last_sent_;  ///< round of each state's last send; 0: never
-  int round_ = 0;               ///< the last put's round
+  int round_ = 0;  ///< the last put's round
   int last_news_ = 0;
 };
 
