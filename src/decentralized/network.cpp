@@ -89,8 +89,10 @@ Components components(const Instance& instance, const Communication& communicati
 /// planner its estimates of the targets and a bid per target, the states and bids of the robots
 /// it hears of (at most its component) and the quality rows it computes, a bit or two per fleet
 /// robot; the round's messages, each with a bit per robot and what it relays; the graph.
-/// Gather's planners build their tables one at a time per thread. Calibrated on 2000 robots
-/// that hear nobody (n = 1, M = 50) and 150 that all hear each other (n = 2, M = 30).
+/// Gather's planners build their tables one at a time per thread. Against the peaks measured
+/// (above the process's own 11 MB): 2000 robots that hear nobody (n = 1, M = 50) 0.9 to 1.9 of
+/// them, 150 that all hear each other (n = 2, M = 30) 1.2 to 1.4, 500 (n = 1, M = 50) 1.5 to 2.2:
+/// it errs above where the messages are many.
 double network_bytes(const Instance& instance, Algorithm algorithm, const Components& reach, int threads) {
   const double N = static_cast<double>(instance.robots.size()), M = static_cast<double>(instance.targets.size());
   const int n = instance.team_size;
