@@ -29,9 +29,10 @@ std::string read_input_file(const std::filesystem::path& path, const InputLimits
     const std::error_code reason(errno, std::generic_category());
     throw IoError(path.string(), "cannot read file: " + reason.message(), reason);
   }
-  check_input_size(static_cast<double>(text.str().size()), path.string(), limits);
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) throw InvalidInput(path.string(), "empty file");
-  return text.str();
+  std::string contents = std::move(text).str();  // not a copy: a file may be large
+  check_input_size(static_cast<double>(contents.size()), path.string(), limits);
+  if (contents.find_first_not_of(" \t\r\n") == std::string::npos) throw InvalidInput(path.string(), "empty file");
+  return contents;
 }
 
 void check_input_size(double bytes, const std::string& source, const InputLimits& limits) {
