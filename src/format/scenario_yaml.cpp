@@ -153,7 +153,8 @@ class ExpandedSize final : public YAML::EventHandler {
 };
 
 /// About what reading one node of the expanded document costs: the reader's path of it and its
-/// line, the value, and yaml-cpp's iteration (calibrated on scenarios of 10⁶ actions).
+/// line, the value, and yaml-cpp's iteration (1000 robots sharing a 1000-action list, 3·10⁶
+/// nodes: estimated 459 MiB, peak 471 MiB above the process's own).
 constexpr double bytes_per_node = 160.0;
 
 /// Refuses (LimitExceeded, Limit::memory_bytes) a document whose expanded nodes would need more
