@@ -23,7 +23,7 @@ struct SimulateArguments {
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
   int threads = 1;
-  std::string max_memory;
+  std::string max_memory, max_input_size;
   double max_evaluations = SimulationOptions{}.max_evaluations;
   bool force = false;
 };
@@ -53,11 +53,11 @@ void require_creatable(const std::filesystem::path& dir) {
 }
 
 /// resolve_scenario, naming an instance file given by mistake as one.
-Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides) {
+Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
   try {
-    return resolve_scenario(name_or_path, overrides);
+    return resolve_scenario(name_or_path, overrides, limits);
   } catch (const InvalidInput&) {
-    if (reads_as(name_or_path, [](const std::string& p) { return read_instance_json(p); }))
+    if (reads_as(name_or_path, [&](const std::string& p) { return read_instance_file(p, limits); }))
       throw InvalidInput(name_or_path, "an instance (one planning step), not a scenario; assign it with `mrtt solve " +
                                            name_or_path + "`");
     throw;
@@ -71,7 +71,7 @@ int run_simulate(const SimulateArguments& args) {
     overrides.algorithm = parse_algorithm(args.algorithm);
     if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
   }
-  const Scenario scenario = read_scenario(args.scenario, overrides);
+  const Scenario scenario = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, max_memory));
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
   // Refuse before simulating, so a long run is not lost to an occupied directory.
   check_simulation_directory(out, args.force);
@@ -140,6 +140,7 @@ Subcommand add_simulate_command(CLI::App& app) {
   command->add_option("--max-evaluations", args->max_evaluations, "robust-optimal refuses a step needing more")
       ->check(positive_number)
       ->capture_default_str();
+  add_max_input_size_option(command, args->max_input_size);
   command->add_flag("--force", args->force, "Replace the outputs in a non-empty output directory");
   return {command, [args] { return run_simulate(*args); }};
 }

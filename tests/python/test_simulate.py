@@ -165,3 +165,17 @@ def test_a_scenario_dict_takes_inf_for_an_unlimited_range_and_its_errors_name_th
     scenario["robots"][0]["max_range"] = -1
     with pytest.raises(ValueError, match=r"^robots\[0\]\.max_range: must be > 0, got -1"):
         mrtt.simulate(scenario)
+
+
+def test_yaml_aliases_are_refused_by_max_memory_before_they_are_expanded():
+    # Issue 30: one action list shared by 300 robots through an alias is measured expanded.
+    actions = ", ".join(["[0.5, 0]"] * 300)
+    robots = [f"  - {{pose: [1, 1, 0], actions: &A [{actions}]}}"] + ["  - {pose: [1, 1, 0], actions: *A}"] * 299
+    text = "targets: [{motion: random_walk, position: [5, 5]}]\nrobots:\n" + "\n".join(robots) + "\n"
+    with pytest.raises(mrtt.LimitExceeded, match="YAML aliases expanded.*raise the limit with max_memory=$") as refusal:
+        mrtt.simulate(text, steps=0, max_memory="16M")
+    assert refusal.value.keyword == "max_memory"
+    assert mrtt.simulate(text, steps=0, max_memory="1G").steps == 0
+    with pytest.raises(mrtt.LimitExceeded, match="above the limit of 100 B for an input file") as refusal:
+        mrtt.simulate(SMALL, max_input_size=100)
+    assert refusal.value.keyword == "max_input_size"
