@@ -230,9 +230,10 @@ TEST(ResilientAlgorithms, WithSensingLimitsNoTeamHasQualityZeroAndEveryBackupSen
         for (const Backup& b : plan.backups)
           EXPECT_TRUE(informed(b.target, {b.robot}, {b.action})) << where << " backup robot " << b.robot;
         // With n = 1 a robot left idle that reaches an uncovered target would cover one more.
-        if (name == "robust-optimal" && n == 1)
+        if (name == "robust-optimal" && n == 1) {
           for (int j : plan.uncovered_targets)
             for (int r : plan.idle_robots) EXPECT_FALSE(in_reach(instance, r, j)) << where << " robot " << r << " target " << j;
+        }
         uncovered += static_cast<int>(plan.uncovered_targets.size());
         idle += static_cast<int>(plan.idle_robots.size());
       }
