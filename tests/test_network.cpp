@@ -243,6 +243,68 @@ TEST(Network, APlannerRefusesABidGivingItAnActionItLacks) {
   }
 }
 
+TEST(Network, APlannerPastMaxRoundsDecidesIdleAndSaysSo) {
+  // Issue 30: past max_rounds a planner stayed undecided for ever, so a caller's documented
+  // "until every robot decided" loop never ended. Five robots all-to-all, and a lone robot of
+  // five that hears nobody: by max_rounds + 1 outbox calls every one has decided.
+  const Instance step = random_instance({.robots = 5, .targets = 3, .team_size = 2, .seed = 5});
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
+    for (const int max_rounds : {1, 2, 3, 5}) {
+      SCOPED_TRACE(std::string(to_string(algorithm)) + ", max_rounds " + std::to_string(max_rounds));
+      std::vector<RobotPlanner> planners;
+      for (int i = 0; i < 5; ++i) planners.emplace_back(algorithm, robot_view(step, i), RobotPlannerSettings{.max_rounds = max_rounds});
+      RobotPlanner lone(algorithm, robot_view(step, 0), {.max_rounds = max_rounds});
+      for (int round = 1; round <= max_rounds + 1; ++round) {
+        (void)lone.outbox();
+        std::vector<std::optional<Message>> air;
+        for (RobotPlanner& p : planners) air.push_back(p.outbox());
+        for (std::size_t sender = 0; sender < air.size(); ++sender)
+          for (std::size_t receiver = 0; receiver < planners.size(); ++receiver)
+            if (air[sender] && receiver != sender) planners[receiver].receive(*air[sender]);
+      }
+      planners.push_back(std::move(lone));
+      for (RobotPlanner& p : planners) {
+        EXPECT_TRUE(p.decided());
+        EXPECT_FALSE(p.outbox());  // silent from round max_rounds + 1 on, and still decided
+        EXPECT_TRUE(p.decided());
+        if (!p.timed_out()) {
+          EXPECT_LE(p.decided_round(), max_rounds);
+          continue;
+        }
+        EXPECT_TRUE(p.decision().idle());
+        EXPECT_EQ(p.decided_round(), max_rounds);
+      }
+      // Alone, it forms no team of two; before its patience (3 rounds of silence) it waits.
+      if (max_rounds <= 2) {
+        EXPECT_TRUE(planners.back().timed_out());
+      }
+    }
+  // The simulated radio reports the timed-out robots as undecided, and rounds as max_rounds.
+  const NetworkRun run = simulate_network(step, Algorithm::distributed_greedy, {.max_rounds = 1});
+  expect_recount(run);
+  EXPECT_FALSE(run.assignment.network->undecided_robots.empty());
+  EXPECT_EQ(run.assignment.network->rounds, 1);
+}
+
+TEST(Network, DefaultMaxRoundsDoesNotOverflow) {
+  EXPECT_EQ(default_max_rounds(10, 5, 2), (5 + 2) * (2 * 10 + 4));
+  EXPECT_EQ(default_max_rounds(6, 5, 2), (3 + 2) * (2 * 6 + 4));  // ⌊N/n⌋ targets covered
+  // Issue 30: (25 000 + 2)(100 004) wrapped to a negative int, and the planners sent nothing.
+  constexpr int most = std::numeric_limits<int>::max();
+  EXPECT_EQ(default_max_rounds(50'000, 25'000, 1), most);
+  EXPECT_EQ(default_max_rounds(most, most, 1), most);
+  EXPECT_LT(default_max_rounds(30'000, 30'000, 1), most);
+  EXPECT_EQ(default_max_rounds(30'000, 30'000, 1), 30'002 * 60'004);
+  RobotView view = robot_view(random_instance({.robots = 1, .targets = 1, .team_size = 1, .seed = 1}), 0);
+  view.num_robots = 50'000;
+  view.step.targets.assign(25'000, view.step.targets.front());
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+    RobotPlanner planner(algorithm, view);
+    EXPECT_TRUE(planner.outbox()) << to_string(algorithm) << " sent nothing in round 1";
+    EXPECT_FALSE(planner.timed_out());
+  }
+}
+
 TEST(Network, ResultsDoNotDependOnTheThreadCount) {
   std::mt19937_64 rng(20);
   const Instance instance = test::random_test_instance(rng, 12, 5, 2);

@@ -66,7 +66,9 @@ One robot's planner of a decentralized assignment; the transport is the caller's
 Each round, call ``outbox()`` on every robot and hand each bytes object it returns (None: the
 robot is silent) to ``receive()`` of the robots that hear it, then start the next round. The
 messages are the documented binary encoding (docs/decentralized.md), so any transport can carry
-them. ``decided`` and ``decision`` say what the robot settled on.
+them. ``decided`` and ``decision`` say what the robot settled on. Past ``max_rounds`` every robot
+has decided: one still undecided then stays idle and says so (``timed_out``), so a loop "until
+every robot decided" ends.
 )doc")
       .def(py::init([](const std::string& algorithm, py::handle step, int robot, std::optional<int> num_robots,
                        std::optional<int> hops, std::optional<int> max_rounds) {
@@ -106,7 +108,11 @@ unlimited) and ``max_rounds`` (None: the algorithm's own bound) as in mrtt.solve
           },
           "Once decided: {target, team, actions, quality} (team: increasing robot indices, actions aligned "
           "with it), or None for idle (and while undecided).")
-      .def_property_readonly("decided_round", &RobotPlanner::decided_round, "Rounds started when it decided; 0 before.")
+      .def_property_readonly("decided_round", &RobotPlanner::decided_round,
+                             "Rounds started when it decided (max_rounds when it timed out); 0 before.")
+      .def_property_readonly("timed_out", &RobotPlanner::timed_out,
+                             "True when the robot was still undecided after max_rounds: the outbox() call after the last "
+                             "round makes it decided, on staying idle (decision None).")
       .def_property_readonly("evaluations", &RobotPlanner::evaluations, "Quality evaluations this robot computed.")
       .def("__repr__", [](const RobotPlanner& p) {
         return py::str("mrtt.RobotPlanner(robot={}, decided={})").format(p.robot(), p.decided());

@@ -24,7 +24,7 @@ struct FormedTeam {
 std::vector<FormedTeam> formed_teams(std::span<const RobotPlanner> planners, NetworkReport& report) {
   std::vector<FormedTeam> teams;
   for (const RobotPlanner& planner : planners) {
-    if (!planner.decided()) {
+    if (planner.timed_out()) {
       report.undecided_robots.push_back(planner.robot());
       continue;
     }
@@ -103,7 +103,6 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   validate(communication, N);
   const std::vector<std::vector<int>> neighbours = communication_graph(instance, communication);
   const RobotPlannerSettings settings{communication.hops, communication.max_rounds};
-  const int max_rounds = communication.max_rounds.value_or(default_max_rounds(N, M, instance.team_size));
 
   if (!options.beliefs.empty() && options.beliefs.size() != static_cast<std::size_t>(N))
     throw InvalidInput("beliefs", std::to_string(options.beliefs.size()) + " robots' beliefs for " + std::to_string(N) + " robots");
@@ -126,7 +125,9 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   std::vector<std::optional<Message>> sent(static_cast<std::size_t>(N));
   std::vector<std::int64_t> bytes(static_cast<std::size_t>(N)), delivered(static_cast<std::size_t>(N));
   std::vector<std::vector<int>> dropped_from(static_cast<std::size_t>(N));  // per receiver, its senders lost
-  for (int round = 1; round <= max_rounds; ++round) {
+  // Round max_rounds + 1 has no broadcast and gives every robot still undecided the idle
+  // decision (RobotPlanner::timed_out), so the loop ends there at the latest.
+  for (std::int64_t round = 1;; ++round) {
     // Each broadcast goes through its encoding, as over any real transport.
     detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
@@ -145,7 +146,8 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
         for (int sender : neighbours[receiver]) {
           const std::optional<Message>& message = sent[static_cast<std::size_t>(sender)];
           if (!message) continue;
-          if (delivery_lost(communication, RadioTraffic::planning, options.step, round, sender, static_cast<int>(receiver))) {
+          if (delivery_lost(communication, RadioTraffic::planning, options.step, static_cast<int>(round), sender,
+                            static_cast<int>(receiver))) {
             dropped_from[receiver].push_back(sender);
             continue;
           }
@@ -162,7 +164,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   }
 
   for (const RobotPlanner& planner : planners) {
-    report.rounds = std::max(report.rounds, planner.decided() ? planner.decided_round() : max_rounds);
+    report.rounds = std::max(report.rounds, planner.decided_round());
     report.evaluations_total += planner.evaluations();
     report.evaluations_max = std::max(report.evaluations_max, planner.evaluations());
   }
@@ -193,7 +195,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   NetworkRun run{std::move(result), {}, {}, {}};
   for (const RobotPlanner& planner : planners) {
     run.decisions.push_back(planner.decision());
-    run.decided.push_back(planner.decided());
+    run.decided.push_back(!planner.timed_out());
   }
   for (int receiver = 0; receiver < N; ++receiver)
     for (int sender : dropped_from[static_cast<std::size_t>(receiver)])

@@ -15,9 +15,17 @@ class Protocol {
   Protocol(RobotView view, const RobotPlannerSettings& settings);
   virtual ~Protocol() = default;
 
-  /// None after max_rounds: an undecided robot stays so (and idle).
+  /// None after max_rounds; the first call after it makes a robot still undecided take the idle
+  /// decision (timed_out), so that a caller's "until every robot decided" loop ends.
   std::optional<Message> outbox() {
-    if (++round_ > max_rounds_) return std::nullopt;
+    if (round_ >= max_rounds_) {
+      if (!decided()) {
+        timed_out_ = true;
+        decide(Decision{});
+      }
+      return std::nullopt;
+    }
+    ++round_;
     return next_message();
   }
   void receive(const Message& message);
@@ -25,6 +33,7 @@ class Protocol {
   bool decided() const { return decided_round_ > 0; }
   const Decision& decision() const { return decision_; }
   int decided_round() const { return decided_round_; }
+  bool timed_out() const { return timed_out_; }
   std::int64_t evaluations() const { return evaluations_; }
   int robot() const { return view_.robot; }
 
@@ -42,13 +51,14 @@ class Protocol {
   RobotView view_;
   RobotPlannerSettings settings_;
   int robots_, targets_, team_size_;
-  int max_rounds_;
+  int max_rounds_ = 1;  ///< set once the view and settings are checked
   int round_ = 0;
   std::int64_t evaluations_ = 0;
 
  private:
   Decision decision_{};
   int decided_round_ = 0;
+  bool timed_out_ = false;
 };
 
 std::unique_ptr<Protocol> make_gather(RobotView view, const RobotPlannerSettings& settings);

@@ -1,6 +1,8 @@
 #include "mrtt/decentralized/robot_planner.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "decentralized/protocol.hpp"
@@ -28,8 +30,7 @@ Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
       settings_(settings),
       robots_(view_.num_robots),
       targets_(static_cast<int>(view_.step.targets.size())),
-      team_size_(view_.step.team_size),
-      max_rounds_(settings.max_rounds.value_or(default_max_rounds(robots_, targets_, team_size_))) {
+      team_size_(view_.step.team_size) {
   if (robots_ < 1) throw InvalidInput("num_robots", std::to_string(robots_) + " is not ≥ 1");
   check_index(view_.robot, robots_, "robot");
   if (view_.step.robots.size() != 1)
@@ -42,6 +43,7 @@ Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
   if (settings_.max_rounds && *settings_.max_rounds < 1)
     throw InvalidInput("max_rounds", std::to_string(*settings_.max_rounds) + " is not ≥ 1");
   if (settings_.patience < 1) throw InvalidInput("patience", std::to_string(settings_.patience) + " is not ≥ 1");
+  max_rounds_ = settings_.max_rounds.value_or(default_max_rounds(robots_, targets_, team_size_));
 }
 
 void Protocol::receive(const Message& message) {
@@ -107,7 +109,10 @@ RobotView robot_view(const Instance& instance, int robot) {
 }
 
 int default_max_rounds(int robots, int targets, int team_size) {
-  return (covered_target_count(robots, targets, team_size) + 2) * (2 * robots + 4);
+  constexpr std::int64_t most = std::numeric_limits<int>::max();
+  const std::int64_t phases = std::int64_t{covered_target_count(robots, targets, team_size)} + 2;
+  const std::int64_t rounds_per_phase = 2 * std::max<std::int64_t>(robots, 0) + 4;  // ≥ 4; no product before the test
+  return phases > most / rounds_per_phase ? static_cast<int>(most) : static_cast<int>(phases * rounds_per_phase);
 }
 
 RobotPlanner::RobotPlanner(Algorithm algorithm, RobotView view, RobotPlannerSettings settings) {
@@ -126,6 +131,7 @@ void RobotPlanner::receive(const Message& message) { protocol_->receive(message)
 bool RobotPlanner::decided() const { return protocol_->decided(); }
 const Decision& RobotPlanner::decision() const { return protocol_->decision(); }
 int RobotPlanner::decided_round() const { return protocol_->decided_round(); }
+bool RobotPlanner::timed_out() const { return protocol_->timed_out(); }
 std::int64_t RobotPlanner::evaluations() const { return protocol_->evaluations(); }
 int RobotPlanner::robot() const { return protocol_->robot(); }
 

@@ -1,6 +1,7 @@
 // Decode arbitrary bytes as a planner message: either InvalidInput, or a message whose encoding
 // is exactly the input (the encoding is canonical), which a robot's planner then either refuses
-// with InvalidInput or takes and keeps planning with.
+// with InvalidInput or takes and keeps planning with; past max_rounds it has decided, idle when
+// the rounds ran out first.
 #include <algorithm>
 #include <vector>
 
@@ -36,16 +37,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const mrtt::Instance step = small_step();
   for (const mrtt::Algorithm algorithm :
        {mrtt::Algorithm::gather, mrtt::Algorithm::distributed_greedy, mrtt::Algorithm::auction}) {
-    mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1), {.max_rounds = 12});
-    for (int round = 0; round < 12; ++round) {
+    // 1 to 12 rounds, so that the rounds often run out before the robot decides (issue 30).
+    const int max_rounds = 1 + static_cast<int>(size % 12);
+    mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1), {.max_rounds = max_rounds});
+    bool refused = false;
+    for (int round = 0; round < max_rounds; ++round) {
       (void)planner.outbox();
+      if (refused) continue;
       try {
         planner.receive(message);
       } catch (const mrtt::InvalidInput&) {
-        break;
+        refused = true;
       }
     }
-    if (!planner.decided() || planner.decision().idle()) continue;
+    require(!planner.outbox(), "a broadcast after max_rounds");
+    require(planner.decided(), "undecided after max_rounds");
+    if (planner.timed_out())
+      require(planner.decision().idle() && planner.decided_round() == max_rounds, "a timed-out robot not idle at max_rounds");
+    if (planner.decision().idle()) continue;
     const mrtt::Decision& decision = planner.decision();
     const auto self = std::find(decision.team.begin(), decision.team.end(), 1);
     require(self != decision.team.end(), "a decision on a team without the robot");

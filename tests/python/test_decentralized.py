@@ -98,3 +98,20 @@ def test_robot_planner_refuses_bad_input():
     with pytest.raises(ValueError, match="message"):
         planner.receive(b"\x01\x00")
     assert not planner.decided and planner.decision is None
+
+
+@pytest.mark.parametrize("algorithm", ["gather", "distributed-greedy", "auction"])
+def test_a_planner_past_max_rounds_decides_idle_and_says_so(algorithm):
+    # Issue 30: past max_rounds a planner stayed undecided for ever, so this loop never ended.
+    instance = mrtt.random_instance(5, 3, 2, seed=5)
+    everyone = {i: [k for k in range(5) if k != i] for i in range(5)}
+    planners = [mrtt.RobotPlanner(algorithm, instance, i, max_rounds=1) for i in range(5)]
+    lone = mrtt.RobotPlanner(algorithm, instance, 0, max_rounds=1)  # hears nobody
+    assert run_over_lists(planners, everyone) <= 2
+    assert lone.outbox() is not None and not lone.decided and not lone.timed_out
+    assert lone.outbox() is None
+    assert lone.decided and lone.timed_out and lone.decision is None and lone.decided_round == 1
+    for p in planners:
+        assert p.decided and p.outbox() is None
+        if p.timed_out:
+            assert p.decision is None and p.decided_round == 1

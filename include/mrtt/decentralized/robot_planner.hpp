@@ -31,7 +31,8 @@ RobotView robot_view(const Instance& instance, int robot);
 
 struct RobotPlannerSettings {
   std::optional<int> hops{};  ///< deliveries a message is relayed over (≥ 1); none: unlimited
-  /// The last round: a robot undecided after it stays idle. None: default_max_rounds.
+  /// The last round: a robot undecided after it takes the idle decision (RobotPlanner::timed_out).
+  /// None: default_max_rounds.
   std::optional<int> max_rounds{};
   /// Rounds without news after which a robot stops waiting for robots it has not heard of
   /// (disconnected graphs, hop limits, losses). On a connected lossless graph news arrives every
@@ -40,7 +41,8 @@ struct RobotPlannerSettings {
 };
 
 /// (min(M, ⌊N/n⌋) + 2) · (2N + 4): enough for every phase of distributed-greedy (and for gather
-/// and auction) on any connected graph without losses.
+/// and auction) on any connected graph without losses; INT_MAX when the product is larger (from
+/// about 33 000 robots and targets; no run gets that far).
 int default_max_rounds(int robots, int targets, int team_size);
 
 /// A robot's choice: its team (increasing robot indices, itself among them), their actions
@@ -73,11 +75,17 @@ class RobotPlanner {
   /// be from this step (a robot or target index out of range, a team of the wrong size).
   void receive(const Message& message);
 
+  /// Whether the robot settled, on a team or on staying idle. Past max_rounds it always has: the
+  /// first outbox() call after the last round gives an undecided robot the idle decision.
   bool decided() const;
   /// The robot's choice once decided(); idle before.
   const Decision& decision() const;
-  /// Rounds started (outbox calls) when the robot decided; 0 while undecided.
+  /// Rounds started (outbox calls) when the robot decided, max_rounds when it timed out; 0 while
+  /// undecided.
   int decided_round() const;
+  /// The robot was still undecided after max_rounds and took the idle decision (DESIGN.md §6:
+  /// reported as undecided, NetworkReport::undecided_robots).
+  bool timed_out() const;
   /// Quality evaluations (joint actions × targets) this robot has computed.
   std::int64_t evaluations() const;
   int robot() const;
