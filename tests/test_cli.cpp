@@ -512,6 +512,41 @@ TEST_F(Cli, CompareWritesNothingWhenInterrupted) {
   EXPECT_FALSE(fs::exists(out / "results.csv"));
 }
 
+// Issue 30: SIGTERM waited for the trial under way (here an exhaustive search of 8·10¹⁰
+// assignments, hours). The protocol: the trial gives up at its next check and the command exits
+// 143 having written nothing, as no trial finished; a watchdog turns a hang into exit 137.
+TEST_F(Cli, CompareStopsTheTrialUnderWayOnSigterm) {
+  const fs::path out = dir_ / "cmp";
+  const std::string command = "sh -c '" + std::string(MRTT_CLI) + " compare --algorithms exhaustive --team-size 2 --targets 8 " +
+                              "--trials 1 --max-combinations 1e300 --out " + out.string() + " 2>" + (dir_ / "stderr").string() +
+                              " & pid=$!; (sleep 300; kill -KILL $pid) >/dev/null 2>&1 </dev/null & watchdog=$!; sleep 1; kill -TERM $pid; wait $pid; " +
+                              "code=$?; kill $watchdog; exit $code'";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string err = test::slurp(dir_ / "stderr");
+  EXPECT_EQ(WEXITSTATUS(status), 143) << err;
+  EXPECT_NE(err.find("SIGTERM: stopped after 0 of 1 trials; nothing written"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+}
+
+// Issue 30: the exact attack's default limit let C(40, 10) removal sets run for 110 s. The
+// default (10⁶ sets) falls back to the greedy attack and says so; --max-removal-sets raises it.
+TEST_F(Cli, TheAttackSaysWhenItFellBackToTheGreedyAttack) {
+  const fs::path instance = dir_ / "step.json";
+  ASSERT_EQ(mrtt("random-instance --robots 50 --targets 50 --team-size 1 --seed 4 -o " + instance.string()).exit_code, 0);
+  const CommandResult text = mrtt("solve --attacks 5 " + instance.string());  // C(50, 5) = 2.1·10⁶ sets
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("(greedy attack, an upper bound)"), std::string::npos) << text.out;
+  EXPECT_EQ(json::parse(mrtt("solve --attacks 5 --format json " + instance.string()).out)["attack_exact"], false);
+  EXPECT_EQ(json::parse(mrtt("solve --attacks 5 --max-removal-sets 1e7 --format json " + instance.string()).out)["attack_exact"],
+            true);
+  for (const std::string flag : {"--max-removal-sets", "--max-combinations", "--max-evaluations"}) {
+    const CommandResult nan = mrtt("solve --attacks 1 " + flag + " nan " + instance.string());
+    EXPECT_EQ(nan.exit_code, 2) << flag;
+    EXPECT_NE(nan.err.find("mrtt: error: " + flag + ": must be a number > 0, got nan"), std::string::npos) << nan.err;
+  }
+}
+
 /// A row of the table "What a careless user tries" in docs/robustness.md.
 struct TableRow {
   std::string command, message;

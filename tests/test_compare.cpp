@@ -99,6 +99,49 @@ TEST(Compare, AStopRequestEndsTheRunWithTheTrialsDoneSoFar) {
   EXPECT_TRUE(run_comparison(o, {}, stop.get_token()).empty());
 }
 
+// Issue 30: a stop waited for the trial under way (an exhaustive search of 8·10¹⁰ assignments:
+// more than 10 minutes). Two threads: once the quick trial (M = 1) is done the stop is
+// requested, and the long one (M = 8, 16 robots in pairs) gives up, leaving no rows.
+TEST(Compare, AStopRequestEndsTheTrialsUnderWay) {
+  CompareOptions o;
+  o.team_size = 2;
+  o.target_counts = {1, 8};
+  o.trials = 1;
+  o.algorithms = {Algorithm::exhaustive};
+  o.max_combinations = std::numeric_limits<double>::infinity();
+  o.threads = 2;
+  std::stop_source stop;
+  const auto rows = run_comparison(o, [&](int, int) { stop.request_stop(); }, stop.get_token());
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].targets, 1);
+  EXPECT_EQ(rows[0].status, "optimal");
+  EXPECT_EQ(shard_trial_count(o), 2u);  // so the run is known to be incomplete
+}
+
+TEST(Compare, EveryCountLimitMustBeANumberAboveZero) {
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), -5.0, 0.0}) {
+    CompareOptions o = small_options();
+    o.max_combinations = bad;
+    EXPECT_THROW(validate(o), InvalidInput);
+    o = small_options();
+    o.max_removal_sets = bad;
+    EXPECT_THROW(validate(o), InvalidInput);
+  }
+}
+
+TEST(Compare, ShardTrialCountIsTheTrialsOfTheShard) {
+  CompareOptions o = small_options();
+  o.target_counts = {1, 2, 3};
+  o.trials = 4;  // 12 trials
+  for (const auto& [shard, count] : std::vector<std::pair<Shard, std::size_t>>{{{0, 1}, 12}, {{0, 5}, 3}, {{1, 5}, 3}, {{2, 5}, 2}, {{4, 5}, 2}}) {
+    o.shard = shard;
+    std::size_t brute = 0;
+    for (int index = 0; index < 12; ++index) brute += index % shard.count == shard.index;
+    EXPECT_EQ(shard_trial_count(o), brute);
+    EXPECT_EQ(shard_trial_count(o), count);
+  }
+}
+
 TEST(Compare, BadOptionsAreRejected) {
   CompareOptions o = small_options();
   o.shard = {3, 3};

@@ -5,6 +5,7 @@
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "mrtt/solve/solve.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -132,9 +133,10 @@ using Planner = std::function<Assignment(const Instance&, const QualityTable&, i
 
 /// The four resilient algorithms by name.
 std::vector<std::pair<std::string, Planner>> resilient_planners() {
-  return {{"resilient-greedy", resilient_greedy},
-          {"backup-greedy", backup_greedy},
-          {"robust-local-search", robust_local_search},
+  return {{"resilient-greedy", [](const Instance& instance, const QualityTable& table, int attacks) { return resilient_greedy(instance, table, attacks); }},
+          {"backup-greedy", [](const Instance& instance, const QualityTable& table, int attacks) { return backup_greedy(instance, table, attacks); }},
+          {"robust-local-search",
+           [](const Instance& instance, const QualityTable& table, int attacks) { return robust_local_search(instance, table, attacks); }},
           {"robust-optimal", [](const Instance& instance, const QualityTable&, int attacks) { return robust_optimal(instance, attacks); }}};
 }
 
@@ -268,13 +270,72 @@ TEST(ResilientAlgorithms, TheBaitsAreTheRobotsOfBestSingleQuality) {
     for (int r : team.robots) EXPECT_TRUE(r != alone[0].second && r != alone[1].second) << "bait " << r << " in a primary team";
 }
 
+// Issue 30: the exact attack's default limit was the exhaustive search's 10⁹ sets, and C(40, 10)
+// = 8.5·10⁸ of them took 110 s. By default it is exact up to 10⁶ sets and says when it is not.
+TEST(RobustValue, TheDefaultAttackIsExactUpToAMillionSetsAndSaysWhenItIsNot) {
+  const Instance instance = random_instance({.robots = 50, .targets = 50, .team_size = 1, .seed = 4});
+  const Robustness bound = *solve(instance, {.attacks = 5}).robustness;  // C(50, 5) = 2.1·10⁶ sets
+  EXPECT_FALSE(bound.attack_exact);
+  const Robustness exact = *solve(instance, {.attacks = 5, .max_removal_sets = 1e7}).robustness;
+  EXPECT_TRUE(exact.attack_exact);
+  EXPECT_GE(bound.robust_value, exact.robust_value);  // the greedy attack bounds it from above
+  EXPECT_TRUE(solve(instance, {.attacks = 3}).robustness->attack_exact);  // C(50, 3) = 19 600
+}
+
+/// backup_greedy's count by its definition: each of the `spares` backups added tries every
+/// (spare left, covered target, action) on a plan one member larger, built (its members and
+/// the covered targets) and attacked greedily (α · members trials).
+double backup_greedy_count(int members, int spares, int covered, int actions, int attacks) {
+  double count = 0.0;
+  for (int left = spares; left >= 1; --left) {
+    const double size = members + (spares - left) + 1;
+    count += left * covered * actions * (size + covered + std::min<double>(attacks, size) * size);
+  }
+  return count;
+}
+
+// Issue 30: with 10⁵ robots, 50 targets and α = 1 every resilient algorithm ran past 120 s
+// (100 robots took 44 s); they count their evaluations first and refuse above the limit.
+TEST(ResilientAlgorithms, TheGreedyVariantsRefuseAboveTheirEvaluations) {
+  const Instance large = random_instance({.robots = 100, .targets = 50, .team_size = 1, .seed = 4});
+  for (const Algorithm algorithm : {Algorithm::backup_greedy, Algorithm::resilient_greedy, Algorithm::robust_local_search}) {
+    try {
+      solve(large, {.algorithm = algorithm, .attacks = 1});
+      ADD_FAILURE() << to_string(algorithm) << " ran";
+    } catch (const LimitExceeded& e) {
+      EXPECT_EQ(e.kind(), Limit::evaluations);
+      EXPECT_EQ(e.limit(), 1e7);
+      EXPECT_GT(e.needed(), 1e8) << to_string(algorithm);
+      if (algorithm == Algorithm::backup_greedy) {
+        EXPECT_DOUBLE_EQ(e.needed(), backup_greedy_count(50, 50, 50, 9, 1));
+      }
+    }
+  }
+  const Instance small = random_instance({.robots = 10, .targets = 3, .team_size = 2, .seed = 4});
+  const QualityTable table = build_quality_table(small);
+  const double count = backup_greedy_count(6, 4, 3, 9, 2);
+  try {
+    backup_greedy(small, table, 2, {.max_evaluations = count * (1 - 1e-9)});
+    ADD_FAILURE() << "backup-greedy ran above its count";
+  } catch (const LimitExceeded& e) {
+    EXPECT_DOUBLE_EQ(e.needed(), count);
+    EXPECT_EQ(std::string(e.what()).rfind("backup-greedy: about ", 0), 0u) << e.what();
+  }
+  const auto robots = [](const Assignment& plan) {
+    std::vector<int> backups;
+    for (const Backup& b : plan.backups) backups.push_back(b.robot);
+    return backups;
+  };
+  EXPECT_EQ(robots(backup_greedy(small, table, 2, {.max_evaluations = count})), robots(backup_greedy(small, table, 2)));
+}
+
 TEST(ResilientAlgorithms, RobustOptimalRefusesLargeInstances) {
   const Instance instance = random_instance({.robots = 12, .targets = 5, .team_size = 2, .seed = 1});
   // n = 1, one target, 3 robots of 9 actions: Σ_s C(3, s) (2·9)^s over member sets of 1 to 3.
   EXPECT_EQ(count_robust_evaluations(random_instance({.robots = 3, .targets = 1, .team_size = 1})), 3 * 18 + 3 * 324 + 5832);
   EXPECT_NEAR(count_robust_evaluations(instance), 2.66e8, 0.01e8);
   try {
-    robust_optimal(instance, 1, 1e8);
+    robust_optimal(instance, 1, {.max_evaluations = 1e8});
     FAIL() << "expected a refusal";
   } catch (const LimitExceeded& e) {
     EXPECT_EQ(e.kind(), Limit::evaluations);

@@ -8,6 +8,8 @@
 #include <thread>
 #include <tuple>
 
+#include <stop_token>
+
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/set_packing.hpp"
@@ -100,6 +102,60 @@ TEST(Solve, ExhaustiveRefusesWithTheNumbersOfTheLimit) {
   }
 }
 
+// Issue 30: a NaN limit switched the guard `count > limit` off (exhaustive ran 8·10¹⁰
+// assignments), and 0 or a negative were taken too. Every limit, whichever algorithm runs.
+TEST(Solve, EveryCountLimitMustBeANumberAboveZero) {
+  std::mt19937_64 rng(87);
+  const Instance instance = test::random_test_instance(rng, 6, 3, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double bad : {nan, -5.0, 0.0})
+    for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::exhaustive, Algorithm::backup_greedy}) {
+      SCOPED_TRACE(std::string(to_string(algorithm)) + " with a limit of " + std::to_string(bad));
+      const auto where = [&](SolveOptions options) {
+        options.algorithm = algorithm;
+        options.attacks = 1;
+        try {
+          solve(instance, options);
+        } catch (const InvalidInput& error) {
+          return error.where();
+        }
+        return std::string("accepted");
+      };
+      EXPECT_EQ(where({.max_combinations = bad}), "max_combinations");
+      EXPECT_EQ(where({.max_evaluations = bad}), "max_evaluations");
+      EXPECT_EQ(where({.max_removal_sets = bad}), "max_removal_sets");
+    }
+  const QualityTable table = build_quality_table(instance);
+  EXPECT_THROW(exhaustive(table, nan), InvalidInput);
+  EXPECT_THROW(robust_value(instance, greedy(table), 1, nan), InvalidInput);
+  EXPECT_THROW(evaluate_robustness(instance, greedy(table), 1, nan), InvalidInput);
+  EXPECT_THROW(robust_optimal(instance, 1, {.max_evaluations = nan}), InvalidInput);
+  const double inf = std::numeric_limits<double>::infinity();  // no limit
+  EXPECT_NO_THROW(solve(instance, {.algorithm = Algorithm::exhaustive, .max_combinations = inf}));
+}
+
+// Issue 30: SIGTERM waited for a trial's exhaustive search (more than 10 minutes). Every long
+// part checks the stop request and throws Stopped.
+TEST(Solve, ARequestedStopEndsEveryLongCall) {
+  std::stop_source source;
+  source.request_stop();
+  const std::stop_token stop = source.get_token();
+  // 16 robots in pairs on 8 targets: 8·10¹⁰ assignments, a brute force over C(40, 10) removal
+  // sets, resilient searches over 25 spares: each hours or minutes without the check.
+  const Instance pairs = random_instance({.robots = 16, .targets = 8, .team_size = 2, .seed = 3});
+  EXPECT_THROW(solve(pairs, {.algorithm = Algorithm::exhaustive, .max_combinations = 1e300, .stop = stop}), Stopped);
+  const Instance spares = random_instance({.robots = 40, .targets = 5, .team_size = 3, .seed = 3});
+  for (const Algorithm algorithm : {Algorithm::resilient_greedy, Algorithm::backup_greedy, Algorithm::robust_local_search})
+    EXPECT_THROW(solve(spares, {.algorithm = algorithm, .attacks = 10, .max_evaluations = 1e300, .stop = stop}), Stopped)
+        << to_string(algorithm);
+  EXPECT_THROW(solve(spares, {.attacks = 10, .max_removal_sets = 1e300, .stop = stop}), Stopped);
+  const Instance few = random_instance({.robots = 6, .targets = 2, .team_size = 2, .seed = 3});
+  EXPECT_THROW(solve(few, {.algorithm = Algorithm::robust_optimal, .attacks = 2, .stop = stop}), Stopped);
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
+    EXPECT_THROW(solve(few, {.algorithm = algorithm, .stop = stop}), Stopped) << to_string(algorithm);
+  EXPECT_NO_THROW(solve(few, {.stop = stop}));  // greedy is not a long call
+}
+
 // Only refusals are skipped: an invalid option is an error of the whole call.
 TEST(Solve, SolveAllReportsInvalidOptionsInsteadOfSkipping) {
   std::mt19937_64 rng(84);
@@ -150,7 +206,7 @@ TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes)
   EXPECT_EQ(resilient.value, resilient_greedy(instance, table, 2).value);
   EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).value, robust_optimal(instance, 1).value);
   EXPECT_THROW(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1, .max_evaluations = 10}), LimitExceeded);
-  const Assignment bounded = solve(instance, {.max_combinations = 5, .attacks = 2});
+  const Assignment bounded = solve(instance, {.attacks = 2, .max_removal_sets = 5});
   EXPECT_FALSE(bounded.robustness->attack_exact);
   EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, bounded, 2).value);
   try {

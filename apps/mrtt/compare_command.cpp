@@ -107,6 +107,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     options.seed = given.seed;
     options.threads = given.threads;
     if (command.count("--max-combinations")) options.max_combinations = given.max_combinations;
+    if (command.count("--max-removal-sets")) options.max_removal_sets = given.max_removal_sets;
     if (command.count("--spare-robots")) options.spare_robots = given.spare_robots;
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
@@ -134,6 +135,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   options.time_limit_seconds = time_limit_seconds(args.time_limit);
   options.max_memory_bytes = max_memory_bytes(args.max_memory);
 
+  validate(options);  // before the output directory is made
   const auto start = std::chrono::steady_clock::now();
   // Refuse an occupied or unwritable output directory before the run, not after it.
   const std::vector<std::string> files = comparison_report_files(options);
@@ -146,14 +148,20 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     ProgressBar progress("trials");
     rows = run_comparison(options, std::ref(progress), interrupt.token());
   }
-  if (interrupt.interrupted()) {
+  const std::size_t trials_done = rows.size() / comparison_rows_per_trial(options), trials = shard_trial_count(options);
+  if (interrupt.interrupted() && trials_done < trials) {
     // A partial grid would summarise, and merge with other shards, as if it were complete.
-    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << rows.size() / comparison_rows_per_trial(options)
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << trials_done << " of " << trials
               << " trials; nothing written, so " << args.out << "/{" << file_list
               << "} are missing (split long runs with --shard)\n";
     return interrupt.exit_code();
   }
   write_comparison(args.out, {options, rows}, args.force);
+  if (interrupt.interrupted()) {  // too late to stop anything: every trial had finished
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": every trial had finished; wrote " << args.out << "/{"
+              << file_list << "}\n";
+    return interrupt.exit_code();
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "wrote " << args.out << "/{" << file_list << "}: " << rows.size()
             << " rows in " << seconds << " s\n";
@@ -183,6 +191,10 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--shard", args->shard, "Run the deterministic slice i of k (i/k); merge with compare-merge")
       ->capture_default_str();
   command->add_option("--max-combinations", o.max_combinations, "exhaustive is skipped above this many assignments")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--max-removal-sets", o.max_removal_sets,
+                      "with --attacks: the worst case is exact up to this many removal sets, the greedy attack's bound beyond")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_time_limit_option(command, args->time_limit, "per optimal MILP");

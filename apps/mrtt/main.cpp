@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 
 #include "commands.hpp"
@@ -11,9 +12,21 @@ std::string remedy(const mrtt::LimitExceeded& refusal) {
   switch (refusal.kind()) {
     case mrtt::Limit::memory_bytes: return "raise the limit with --max-memory";
     case mrtt::Limit::assignments: return "raise the limit with --max-combinations, or use --algorithm optimal";
-    case mrtt::Limit::evaluations: return "raise the limit with --max-evaluations, or use --algorithm robust-local-search";
+    case mrtt::Limit::evaluations: return "raise the limit with --max-evaluations, or use a cheaper algorithm (robust-local-search, backup-greedy, greedy)";
   }
   return "";
+}
+
+/// The flag of a library option the CLI sets from one (SolveOptions, CompareOptions), so that a
+/// refused value is named as the user typed it; any other location as it is.
+std::string as_flag(const std::string& where) {
+  for (const char* option : {"max_combinations", "max_evaluations", "max_removal_sets"})
+    if (where == option) {
+      std::string flag = "--" + where;
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      return flag;
+    }
+  return where;
 }
 
 int report(const std::string& message, int exit_code) {
@@ -50,7 +63,7 @@ int main(int argc, char** argv) {
     for (const Subcommand& subcommand : subcommands)
       if (subcommand.app->parsed()) return flushed(subcommand.run());
   } catch (const mrtt::InvalidInput& e) {
-    return report(e.what(), exit_bad_input);
+    return report(e.where().empty() ? e.problem() : as_flag(e.where()) + ": " + e.problem(), exit_bad_input);
   } catch (const mrtt::LimitExceeded& e) {
     return report(std::string(e.what()) + "; " + remedy(e), exit_limit_exceeded);
   } catch (const mrtt::IoError& e) {

@@ -111,7 +111,11 @@ Subcommand add_solve_command(CLI::App& app) {
   command->add_option("--attacks", args->options.attacks,
                       "Robot failures: the resilient algorithms plan for them; every plan reports its worst case")
       ->check(CLI::Range(0, 100000));
-  command->add_option("--max-evaluations", args->options.max_evaluations, "robust-optimal refuses larger instances")
+  command->add_option("--max-evaluations", args->options.max_evaluations, "the resilient algorithms refuse larger instances")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--max-removal-sets", args->options.max_removal_sets,
+                      "with --attacks: the worst case is exact up to this many removal sets, the greedy attack's bound beyond")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_max_memory_option(command, args->max_memory);

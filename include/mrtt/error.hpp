@@ -11,6 +11,8 @@
 /// - Unsupported: this processor or build lacks what was asked for (a vector instruction set).
 /// - SolverError: a solver failed on valid input (CBC or Clp gave up, an internal contradiction);
 ///   not the user's doing.
+/// - Stopped: the caller's stop request (a std::stop_token, e.g. set by SIGINT) ended a long call
+///   before it finished; not a failure.
 ///
 /// Error derives from std::runtime_error: every one of these is found only at run time, in data
 /// or in the environment, and none is a broken precondition of the calling code (std::logic_error).
@@ -95,6 +97,13 @@ class Unsupported : public Error {
 class SolverError : public Error {
  public:
   using Error::Error;
+};
+
+/// A long call (a search, an exact attack, a network's rounds) saw its stop token requested and
+/// gave up, returning nothing it computed; its caller keeps what finished before the call.
+class Stopped : public Error {
+ public:
+  Stopped() : Error("stopped on request") {}
 };
 
 }  // namespace mrtt

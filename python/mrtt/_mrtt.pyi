@@ -117,6 +117,7 @@ def solve(
     attacks: int | None = None,
     max_evaluations: float = 1e7,
     quality_table: str = "auto",
+    max_removal_sets: float = 1e6,
 ) -> Result: ...
 
 class QualityTable:

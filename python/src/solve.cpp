@@ -52,7 +52,7 @@ void bind_solve(py::module_& m) {
       "solve",
       [](py::handle instance, const std::string& algorithm, int threads, std::optional<double> time_limit,
          double max_combinations, std::uint64_t seed, py::handle max_memory, py::handle communication,
-         std::optional<int> attacks, double max_evaluations, const std::string& quality_table) {
+         std::optional<int> attacks, double max_evaluations, const std::string& quality_table, double max_removal_sets) {
         if (quality_table != "auto" && quality_table != "dense" && quality_table != "sparse")
           throw InvalidInput("quality_table", "must be auto, dense or sparse, got " + quality_table);
         const InstanceFile step = to_instance_file(instance);
@@ -65,6 +65,7 @@ void bind_solve(py::module_& m) {
                                    .communication = to_communication(communication, step),
                                    .attacks = attacks,
                                    .max_evaluations = max_evaluations,
+                                   .max_removal_sets = max_removal_sets,
                                    .quality_table = quality_table == "auto"    ? std::nullopt
                                                     : quality_table == "dense" ? std::optional{TableKind::dense}
                                                                                : std::optional{TableKind::sparse}};
@@ -73,7 +74,7 @@ void bind_solve(py::module_& m) {
       },
       "instance"_a, "algorithm"_a = "greedy", py::kw_only(), "threads"_a = 1, "time_limit"_a = py::none(),
       "max_combinations"_a = 1e9, "seed"_a = 1, "max_memory"_a = py::none(), "communication"_a = py::none(),
-      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, "quality_table"_a = "auto", R"doc(
+      "attacks"_a = py::none(), "max_evaluations"_a = 1e7, "quality_table"_a = "auto", "max_removal_sets"_a = 1e6, R"doc(
 Assigns robots with actions to the targets of one planning step, like ``mrtt solve``.
 
 ``instance`` is an mrtt.Instance or anything mrtt.Instance() accepts. ``algorithm`` is one of
@@ -89,7 +90,9 @@ seed; comm_range None or math.inf: all robots hear each other); None takes the i
 object, or the defaults. Their results carry ``network``, an mrtt.NetworkReport.
 ``attacks`` (α ≥ 0) is what "resilient-greedy", "backup-greedy", "robust-local-search" and
 "robust-optimal" plan for; with it every feasible result carries ``robustness``, an
-mrtt.Robustness. ``max_evaluations`` caps robust-optimal. ``quality_table`` ("auto", "dense" or
+mrtt.Robustness, exact up to ``max_removal_sets`` removal sets and the greedy attack's bound
+beyond (``attack_exact`` False). ``max_evaluations`` caps the resilient algorithms. Every limit
+must be a number > 0 (ValueError naming it otherwise: NaN, 0 or a negative). ``quality_table`` ("auto", "dense" or
 "sparse") is the table greedy, optimal, lp-bound and relaxed-hungarian run on, as
 ``mrtt solve --quality-table``.
 The GIL is released while solving.

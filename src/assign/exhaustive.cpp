@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "binomial.hpp"
+#include "count_limit.hpp"
+#include "stop_request.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -16,8 +18,9 @@ namespace {
 /// leaf costs O(n) instead of a scan over all teams.
 class Enumerator {
  public:
-  explicit Enumerator(const QualityTable& table)
+  Enumerator(const QualityTable& table, std::stop_token stop)
       : table_(table),
+        check_stop_(std::move(stop)),
         n_(table.team_size),
         covered_(covered_target_count(table.num_robots, table.num_targets, table.team_size)),
         binomial_(static_cast<std::size_t>(table.num_robots + 1) * static_cast<std::size_t>(n_ + 1), 0),
@@ -49,6 +52,7 @@ class Enumerator {
   }
 
   void visit_target(int j, int covered, double value) {
+    check_stop_();
     if (covered == covered_) {  // the remaining targets stay uncovered
       if (value > best_value_) {
         best_value_ = value;
@@ -79,6 +83,7 @@ class Enumerator {
   }
 
   const QualityTable& table_;
+  detail::StopCheck check_stop_;
   const int n_;
   const int covered_;
   std::vector<long long> binomial_;
@@ -97,7 +102,8 @@ double count_assignments(int robots, int targets, int team_size) {
   return count;
 }
 
-Assignment exhaustive(const QualityTable& table, double max_combinations) {
+Assignment exhaustive(const QualityTable& table, double max_combinations, std::stop_token stop) {
+  detail::check_count_limit(max_combinations, "max_combinations");
   const double count = count_assignments(table.num_robots, table.num_targets, table.team_size);
   if (count > max_combinations) {
     char message[200];
@@ -105,7 +111,7 @@ Assignment exhaustive(const QualityTable& table, double max_combinations) {
                   max_combinations);
     throw LimitExceeded(Limit::assignments, count, max_combinations, message);
   }
-  Assignment result = assignment_from_teams(table, Enumerator(table).run());
+  Assignment result = assignment_from_teams(table, Enumerator(table, std::move(stop)).run());
   result.algorithm = "exhaustive";
   result.proven_optimal = true;
   result.gap = 0.0;

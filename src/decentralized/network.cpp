@@ -10,6 +10,7 @@
 #include "decentralized/greedy_order.hpp"
 #include "mrtt/error.hpp"
 #include "parallel.hpp"
+#include "stop_request.hpp"
 
 namespace mrtt {
 
@@ -128,6 +129,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   // Round max_rounds + 1 has no broadcast and gives every robot still undecided the idle
   // decision (RobotPlanner::timed_out), so the loop ends there at the latest.
   for (std::int64_t round = 1;; ++round) {
+    detail::throw_if_stopped(options.stop);
     // Each broadcast goes through its encoding, as over any real transport.
     detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {

@@ -9,6 +9,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/memory_limit.hpp"
+#include "count_limit.hpp"
 #include "parallel.hpp"
 
 namespace mrtt {
@@ -74,6 +75,14 @@ void validate(const CompareOptions& o) {
   if (o.spare_robots < 0) throw InvalidInput("spare_robots", "must be >= 0, got " + std::to_string(o.spare_robots));
   for (int a : o.attacks)
     if (a < 0) throw InvalidInput("attacks", "must be >= 0, got " + std::to_string(a));
+  detail::check_count_limit(o.max_combinations, "max_combinations");
+  detail::check_count_limit(o.max_removal_sets, "max_removal_sets");
+}
+
+std::size_t shard_trial_count(const CompareOptions& o) {
+  const std::size_t all = o.target_counts.size() * static_cast<std::size_t>(std::max(o.trials, 0));
+  const auto index = static_cast<std::size_t>(o.shard.index), count = static_cast<std::size_t>(std::max(o.shard.count, 1));
+  return all > index ? (all - index + count - 1) / count : 0;
 }
 
 namespace {
@@ -153,7 +162,7 @@ std::optional<CompareOptions> compare_preset(const std::string& name) {
     } else {
       o.target_counts = {5, 10, 25, 49};  // N = 12 .. 100
       o.trials = 5;
-      o.max_combinations = 1.0;  // every worst case by the greedy attack (an upper bound)
+      o.max_removal_sets = 1.0;  // every worst case by the greedy attack (an upper bound)
     }
     return o;
   }
@@ -207,75 +216,82 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
   int done = 0;
   detail::parallel_for(trials.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end && !stop.stop_requested(); ++k) {
-      const Instance instance = comparison_instance(options, trials[k].targets, trials[k].trial);
-      const std::uint64_t seed = mix(trial_seed(options, trials[k].targets, trials[k].trial));
-      SolveOptions solve_options{.threads = 1,
-                                 .time_limit_seconds = options.time_limit_seconds,
-                                 .max_combinations = options.max_combinations,
-                                 .seed = seed,
-                                 .max_memory_bytes = per_thread_memory};
-      const int robots = static_cast<int>(instance.robots.size());
-      const auto too_large = [&](Algorithm a) {
-        const auto limit = options.max_robots.find(a);
-        return limit != options.max_robots.end() && robots > limit->second;
-      };
-      const std::string too_large_note = "more than the comparison's max_robots for it";
-      std::vector<Algorithm> centralized = options.algorithms;
-      std::erase_if(centralized, [&](Algorithm a) { return is_decentralized(a) || too_large(a); });
-      // The centralized algorithms once per α, sharing a quality table.
-      std::map<std::optional<int>, std::vector<AlgorithmRun>> runs;
-      for (const std::optional<int>& alpha : attack_settings(options)) {
-        solve_options.attacks = alpha;
-        runs[alpha] = solve_all(instance, solve_options, centralized);
-      }
-      ComparisonRow* row = &rows[k * per_trial];
-      const auto record = [&](const AlgorithmRun& run, const RowSetting& setting) {
-        *row = {.targets = trials[k].targets,
-                .trial = trials[k].trial,
-                .algorithm = run.algorithm,
-                .radio = setting.radio ? std::optional(ComparisonRow::Radio{.setting = *setting.radio}) : std::nullopt,
-                .attacks = setting.attacks};
-        if (run.result) {
-          row->value = run.result->value;
-          row->seconds = run.result->seconds;
-          row->status = status_of(*run.result);
-          if (row->radio && run.result->network) copy_network(*row->radio, *run.result->network);
-          row->robustness = run.result->robustness;
-        } else {
-          row->status = "skipped";
-          row->note = run.skipped;
+      try {
+        const Instance instance = comparison_instance(options, trials[k].targets, trials[k].trial);
+        const std::uint64_t seed = mix(trial_seed(options, trials[k].targets, trials[k].trial));
+        SolveOptions solve_options{.threads = 1,
+                                   .time_limit_seconds = options.time_limit_seconds,
+                                   .max_combinations = options.max_combinations,
+                                   .seed = seed,
+                                   .max_memory_bytes = per_thread_memory,
+                                   .max_removal_sets = options.max_removal_sets,
+                                   .stop = stop};
+        const int robots = static_cast<int>(instance.robots.size());
+        const auto too_large = [&](Algorithm a) {
+          const auto limit = options.max_robots.find(a);
+          return limit != options.max_robots.end() && robots > limit->second;
+        };
+        const std::string too_large_note = "more than the comparison's max_robots for it";
+        std::vector<Algorithm> centralized = options.algorithms;
+        std::erase_if(centralized, [&](Algorithm a) { return is_decentralized(a) || too_large(a); });
+        // The centralized algorithms once per α, sharing a quality table.
+        std::map<std::optional<int>, std::vector<AlgorithmRun>> runs;
+        for (const std::optional<int>& alpha : attack_settings(options)) {
+          solve_options.attacks = alpha;
+          runs[alpha] = solve_all(instance, solve_options, centralized);
         }
-        ++row;
-      };
-      for (const Algorithm algorithm : options.algorithms)
-        for (const RowSetting& setting : row_settings(options, algorithm)) {
-          if (too_large(algorithm)) {
-            record({algorithm, std::nullopt, too_large_note}, setting);
-            continue;
+        ComparisonRow* row = &rows[k * per_trial];
+        const auto record = [&](const AlgorithmRun& run, const RowSetting& setting) {
+          *row = {.targets = trials[k].targets,
+                  .trial = trials[k].trial,
+                  .algorithm = run.algorithm,
+                  .radio = setting.radio ? std::optional(ComparisonRow::Radio{.setting = *setting.radio}) : std::nullopt,
+                  .attacks = setting.attacks};
+          if (run.result) {
+            row->value = run.result->value;
+            row->seconds = run.result->seconds;
+            row->status = status_of(*run.result);
+            if (row->radio && run.result->network) copy_network(*row->radio, *run.result->network);
+            row->robustness = run.result->robustness;
+          } else {
+            row->status = "skipped";
+            row->note = run.skipped;
           }
-          if (!setting.radio) {
-            const std::vector<AlgorithmRun>& ran = runs.at(setting.attacks);
-            record(*std::find_if(ran.begin(), ran.end(), [&](const AlgorithmRun& r) { return r.algorithm == algorithm; }),
-                   setting);
-            continue;
+          ++row;
+        };
+        for (const Algorithm algorithm : options.algorithms)
+          for (const RowSetting& setting : row_settings(options, algorithm)) {
+            if (too_large(algorithm)) {
+              record({algorithm, std::nullopt, too_large_note}, setting);
+              continue;
+            }
+            if (!setting.radio) {
+              const std::vector<AlgorithmRun>& ran = runs.at(setting.attacks);
+              record(*std::find_if(ran.begin(), ran.end(), [&](const AlgorithmRun& r) { return r.algorithm == algorithm; }),
+                     setting);
+              continue;
+            }
+            solve_options.algorithm = algorithm;
+            solve_options.attacks = setting.attacks;
+            solve_options.communication = {.comm_range = setting.radio->comm_range,
+                                           .drop_probability = setting.radio->drop_probability,
+                                           .hops = setting.radio->hops,
+                                           .seed = mix(seed)};
+            AlgorithmRun run{algorithm, std::nullopt, {}};
+            try {
+              run.result = solve(instance, solve_options);
+            } catch (const LimitExceeded& refusal) {
+              run.skipped = refusal.what();
+            }
+            record(run, setting);
           }
-          solve_options.algorithm = algorithm;
-          solve_options.attacks = setting.attacks;
-          solve_options.communication = {.comm_range = setting.radio->comm_range,
-                                         .drop_probability = setting.radio->drop_probability,
-                                         .hops = setting.radio->hops,
-                                         .seed = mix(seed)};
-          AlgorithmRun run{algorithm, std::nullopt, {}};
-          try {
-            run.result = solve(instance, solve_options);
-          } catch (const LimitExceeded& refusal) {
-            run.skipped = refusal.what();
-          }
-          record(run, setting);
+        if (progress) {
+          std::lock_guard lock(progress_mutex);
+          progress(++done, static_cast<int>(trials.size()));
         }
-      if (progress) {
-        std::lock_guard lock(progress_mutex);
-        progress(++done, static_cast<int>(trials.size()));
+      } catch (const Stopped&) {  // the trial under way gave up: it leaves no rows
+        std::fill_n(rows.begin() + static_cast<std::ptrdiff_t>(k * per_trial), per_trial, ComparisonRow{});
+        break;
       }
     }
   });

@@ -76,7 +76,10 @@ ordered_json options_json(const CompareOptions& o) {
     j["hop_limits"] = std::move(hops);
   }
   if (o.spare_robots != 0) j["spare_robots"] = o.spare_robots;
-  if (!o.attacks.empty()) j["attacks"] = o.attacks;
+  if (!o.attacks.empty()) {
+    j["attacks"] = o.attacks;
+    j["max_removal_sets"] = o.max_removal_sets;
+  }
   if (!o.max_robots.empty()) {
     ordered_json limits = ordered_json::object();
     for (const auto& [algorithm, limit] : o.max_robots) limits[std::string(to_string(algorithm))] = limit;
@@ -147,7 +150,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
   const OptionsReader read(root, file);
   for (const auto& [key, value] : root.items())
     if (!options_json(CompareOptions{}).contains(key) && key != "comm_ranges" && key != "drop_probabilities" &&
-        key != "hop_limits" && key != "max_robots" && key != "spare_robots" && key != "attacks")
+        key != "hop_limits" && key != "max_robots" && key != "spare_robots" && key != "attacks" && key != "max_removal_sets")
       read.fail(key, "unknown field");
   CompareOptions o;
   o.team_size = read.integer(read.at("team_size"), "team_size");
@@ -160,8 +163,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
   o.sensors = read.names("sensors", parse_sensor_kind, "sensor");
   if (!read.at("seed").is_number_unsigned()) read.fail("seed", "expected an integer >= 0, got " + read.at("seed").dump());
   o.seed = read.at("seed").get<std::uint64_t>();
-  o.max_combinations = read.number(read.at("max_combinations"), "max_combinations");
-  if (!(o.max_combinations > 0.0)) read.fail("max_combinations", "must be > 0");
+  o.max_combinations = read.number(read.at("max_combinations"), "max_combinations");  // checked by validate() below
   if (const ordered_json& limit = read.at("time_limit_seconds"); !limit.is_null())
     o.time_limit_seconds = read.number(limit, "time_limit_seconds");
   const ordered_json& shard = read.list("shard", 2);
@@ -193,6 +195,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
     for (std::size_t k = 0; k < attacks.size(); ++k)
       o.attacks.push_back(read.integer(attacks[k], "attacks[" + std::to_string(k) + "]"));
   }
+  if (root.contains("max_removal_sets")) o.max_removal_sets = read.number(read.at("max_removal_sets"), "max_removal_sets");
   if (root.contains("max_robots")) {
     const ordered_json& limits = read.at("max_robots");
     if (!limits.is_object()) read.fail("max_robots", "expected an object of algorithm: robots, got " + limits.dump());

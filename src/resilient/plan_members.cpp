@@ -1,6 +1,10 @@
 #include "resilient/plan_members.hpp"
 
 #include <algorithm>
+#include <cstdio>
+
+#include "count_limit.hpp"
+#include "mrtt/error.hpp"
 
 #include "mrtt/quality/team_quality.hpp"
 
@@ -11,7 +15,8 @@ PlanMembers::PlanMembers(const Instance& instance, std::span<const Member> membe
       members_(members.begin(), members.end()),
       members_of_target_(instance.targets.size()),
       quality_(instance.targets.size(), 0.0),
-      scratch_(members.size(), 0) {
+      scratch_(members.size(), 0),
+      affected_(instance.targets.size(), 0) {
   std::sort(members_.begin(), members_.end(), [](const Member& a, const Member& b) { return a.robot < b.robot; });
   information_.reserve(members_.size());
   for (int m = 0; m < size(); ++m) {
@@ -20,7 +25,7 @@ PlanMembers::PlanMembers(const Instance& instance, std::span<const Member> membe
     members_of_target_[static_cast<std::size_t>(member.target)].push_back(m);
   }
   for (int j = 0; j < static_cast<int>(quality_.size()); ++j) {
-    quality_[static_cast<std::size_t>(j)] = target_quality(j, scratch_);
+    quality_[static_cast<std::size_t>(j)] = target_quality(j);
     value_ += quality_[static_cast<std::size_t>(j)];
   }
 }
@@ -28,34 +33,56 @@ PlanMembers::PlanMembers(const Instance& instance, std::span<const Member> membe
 PlanMembers::PlanMembers(const Instance& instance, const Assignment& plan)
     : PlanMembers(instance, flattened(members_of(instance, plan))) {}
 
-double PlanMembers::target_quality(int target, const std::vector<char>& removed) const {
+double PlanMembers::target_quality(int target) const {
   const std::vector<int>& own = members_of_target_[static_cast<std::size_t>(target)];
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
   bool survivor = false;
   for (int m : own)
-    if (!removed[static_cast<std::size_t>(m)]) {
+    if (!scratch_[static_cast<std::size_t>(m)]) {
       information += information_[static_cast<std::size_t>(m)];
       survivor = true;
     }
   return survivor ? information_quality(*instance_, target, information) : 0.0;  // nobody left: exactly 0
 }
 
-double PlanMembers::value_without(const std::vector<char>& removed) const {
+double PlanMembers::value_without(std::span<const int> removed) const {
+  for (int m : removed) {
+    scratch_[static_cast<std::size_t>(m)] = 1;
+    affected_[static_cast<std::size_t>(members_[static_cast<std::size_t>(m)].target)] = 1;
+  }
   // Summed in target order, as value(): removing nobody gives value() exactly, everybody 0.
   double value = 0.0;
-  for (int j = 0; j < static_cast<int>(quality_.size()); ++j) {
-    const std::vector<int>& own = members_of_target_[static_cast<std::size_t>(j)];
-    const bool affected = std::any_of(own.begin(), own.end(), [&](int m) { return removed[static_cast<std::size_t>(m)] != 0; });
-    value += affected ? target_quality(j, removed) : quality_[static_cast<std::size_t>(j)];
+  for (int j = 0; j < static_cast<int>(quality_.size()); ++j)
+    value += affected_[static_cast<std::size_t>(j)] ? target_quality(j) : quality_[static_cast<std::size_t>(j)];
+  for (int m : removed) {
+    scratch_[static_cast<std::size_t>(m)] = 0;
+    affected_[static_cast<std::size_t>(members_[static_cast<std::size_t>(m)].target)] = 0;
   }
   return value;
 }
 
-double PlanMembers::value_without(std::span<const int> removed) const {
-  for (int m : removed) scratch_[static_cast<std::size_t>(m)] = 1;
-  const double value = value_without(scratch_);
-  for (int m : removed) scratch_[static_cast<std::size_t>(m)] = 0;
-  return value;
+double backup_evaluations(int members, int spares, int covered, int actions, int attacks) {
+  double count = 0.0;
+  for (int added = 0; added < spares; ++added) {
+    const double size = members + added + 1;  // of the plan with the candidate
+    count += static_cast<double>(spares - added) * covered * actions * (size + covered + std::min<double>(attacks, size) * size);
+  }
+  return count;
+}
+
+int most_actions(const Instance& instance) {
+  std::size_t most = 0;
+  for (int r = 0; r < static_cast<int>(instance.robots.size()); ++r) most = std::max(most, robot_actions(instance, r).size());
+  return static_cast<int>(most);
+}
+
+void check_evaluations(const char* algorithm, double count, const Instance& instance, int attacks, double max_evaluations) {
+  check_count_limit(max_evaluations, "max_evaluations");
+  if (count <= max_evaluations) return;
+  char message[240];
+  std::snprintf(message, sizeof message, "%s: about %.3g evaluations for %zu robots, %zu targets and α = %d, above the limit of %.3g",
+                algorithm, count, instance.robots.size(), instance.targets.size(), attacks, max_evaluations);
+  throw LimitExceeded(Limit::evaluations, count, max_evaluations, message);
 }
 
 Members members_of(const Instance& instance, const Assignment& plan) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <stop_token>
 #include <vector>
 
 #include "mrtt/assign/assignment.hpp"
@@ -38,13 +39,13 @@ class PlanMembers {
   const Member& member(int m) const { return members_[static_cast<std::size_t>(m)]; }
   double value() const { return value_; }
 
-  /// Σ_j q(S_j \ removed, j), `removed[m]` flagging member m.
-  double value_without(const std::vector<char>& removed) const;
-  /// The same when exactly the members in `removed` (indices, any order) are gone.
+  /// Σ_j q(S_j \ removed, j) when exactly the members in `removed` (indices, any order, each
+  /// once) are gone; only the targets that lost a member are evaluated again.
   double value_without(std::span<const int> removed) const;
 
  private:
-  double target_quality(int target, const std::vector<char>& removed) const;
+  /// Target j's quality without the members scratch_ flags.
+  double target_quality(int target) const;
 
   const Instance* instance_;
   std::vector<Member> members_;
@@ -52,13 +53,35 @@ class PlanMembers {
   std::vector<std::vector<int>> members_of_target_;   ///< member indices per target
   std::vector<double> quality_;                       ///< per target, nobody removed
   double value_ = 0.0;
-  mutable std::vector<char> scratch_;
+  mutable std::vector<char> scratch_;           ///< per member: removed
+  mutable std::vector<char> affected_;          ///< per target: lost a member
 };
 
 /// The exact worst case over sets of min(α, members) members (LimitExceeded above
-/// `max_combinations` sets), and the greedy attacker's; see robust_value.hpp.
-Attack worst_removal(const PlanMembers& plan, int attacks, double max_combinations);
-Attack greedy_removal(const PlanMembers& plan, int attacks);
+/// `max_combinations` sets), and the greedy attacker's; see robust_value.hpp. Both throw
+/// Stopped once `stop` is requested.
+Attack worst_removal(const PlanMembers& plan, int attacks, double max_combinations, std::stop_token stop = {});
+Attack greedy_removal(const PlanMembers& plan, int attacks, std::stop_token stop = {});
+
+/// The evaluations (ResilientLimits) of adding `spares` backups one at a time, as backup_greedy
+/// does, to a plan of `members` members on `covered` targets, robots having at most `actions`
+/// actions: each candidate (spare left, covered target, action) builds the plan with it (its
+/// members' terms and the covered targets' qualities) and attacks it greedily (α · members trial
+/// removals).
+double backup_evaluations(int members, int spares, int covered, int actions, int attacks);
+
+/// backup_greedy's and resilient_greedy's evaluations, as they check them (robust_local_search
+/// runs both).
+double backup_greedy_evaluations(const Instance& instance, int attacks);
+double resilient_greedy_evaluations(const Instance& instance, int attacks);
+
+/// The most actions any robot of `instance` has.
+int most_actions(const Instance& instance);
+
+/// Throws LimitExceeded (Limit::evaluations) when `count` is above `max_evaluations` (InvalidInput
+/// when that is not > 0): "<algorithm>: about <count> evaluations for N robots, M targets and
+/// α = <α>, above the limit of <max_evaluations>".
+void check_evaluations(const char* algorithm, double count, const Instance& instance, int attacks, double max_evaluations);
 
 /// The plan of `algorithm` whose covered target j has members `team_of_target[j]` (empty:
 /// uncovered), its first `team_size` being the primary team and the rest backups; `value` is the

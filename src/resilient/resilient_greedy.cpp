@@ -6,6 +6,7 @@
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "resilient/plan_members.hpp"
+#include "stop_request.hpp"
 
 namespace mrtt {
 
@@ -53,7 +54,7 @@ std::vector<int> unplaced_robots(const Instance& instance, const Members& member
 
 /// Adds every robot of `spares` as a backup, one at a time: the (robot, covered target, action)
 /// of largest greedy-attack value, then of largest value with no failure.
-void add_backups(const Instance& instance, Members& members, std::vector<int> spares, int attacks) {
+void add_backups(const Instance& instance, Members& members, std::vector<int> spares, int attacks, const std::stop_token& stop) {
   std::vector<Member> all = flattened(members);
   if (all.empty()) return;
   while (!spares.empty()) {
@@ -63,6 +64,7 @@ void add_backups(const Instance& instance, Members& members, std::vector<int> sp
     for (std::size_t s = 0; s < spares.size(); ++s)
       for (int j = 0; j < static_cast<int>(members.size()); ++j) {
         if (members[static_cast<std::size_t>(j)].empty()) continue;
+        detail::throw_if_stopped(stop);
         for (int a = 0; a < static_cast<int>(robot_actions(instance, spares[s]).size()); ++a) {
           all.push_back({j, spares[s], a});
           const detail::PlanMembers plan(instance, all);
@@ -99,19 +101,44 @@ std::pair<Member, double> best_alone(const Instance& instance, int robot, const 
 
 }  // namespace
 
-Assignment backup_greedy(const Instance& instance, const QualityTable& table, int attacks) {
+namespace detail {
+
+double backup_greedy_evaluations(const Instance& instance, int attacks) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  const int covered = covered_target_count(N, M, instance.team_size), primary = instance.team_size * covered;
+  return backup_evaluations(primary, N - primary, covered, most_actions(instance), attacks);
+}
+
+double resilient_greedy_evaluations(const Instance& instance, int attacks) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  const int covered = covered_target_count(N, M, instance.team_size), primary = instance.team_size * covered;
+  const int baits = std::min(std::max(attacks, 0), N - primary), actions = most_actions(instance);
+  return static_cast<double>(N) * M * actions + static_cast<double>(baits) * covered * actions +  // choosing and placing the baits
+         backup_evaluations(primary + baits, N - primary - baits, covered, actions, attacks);
+}
+
+}  // namespace detail
+
+Assignment backup_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+  detail::check_evaluations("backup-greedy", detail::backup_greedy_evaluations(instance, attacks), instance, attacks,
+                            limits.max_evaluations);
   Members members = greedy_primary_teams(table, std::vector<bool>(instance.robots.size(), false));
-  add_backups(instance, members, unplaced_robots(instance, members), attacks);
+  add_backups(instance, members, unplaced_robots(instance, members), attacks, limits.stop);
   return detail::plan_from_members(instance, members, "backup-greedy");
 }
 
-Assignment resilient_greedy(const Instance& instance, const QualityTable& table, int attacks) {
+Assignment resilient_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+  detail::check_evaluations("resilient-greedy", detail::resilient_greedy_evaluations(instance, attacks), instance, attacks,
+                            limits.max_evaluations);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   const int spares = N - instance.team_size * covered_target_count(N, M, instance.team_size);
   // Phase 1, the baits: the robots whose best single robot-action is the best, the ones an
   // attacker removes first.
   std::vector<double> alone(static_cast<std::size_t>(N));
-  for (int r = 0; r < N; ++r) alone[static_cast<std::size_t>(r)] = best_alone(instance, r, Members(static_cast<std::size_t>(M))).second;
+  for (int r = 0; r < N; ++r) {
+    detail::throw_if_stopped(limits.stop);
+    alone[static_cast<std::size_t>(r)] = best_alone(instance, r, Members(static_cast<std::size_t>(M))).second;
+  }
   std::vector<int> order(static_cast<std::size_t>(N));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -128,7 +155,7 @@ Assignment resilient_greedy(const Instance& instance, const QualityTable& table,
       const Member placed = best_alone(instance, r, covered).first;
       if (placed.robot == r && !covered[static_cast<std::size_t>(placed.target)].empty()) members[static_cast<std::size_t>(placed.target)].push_back(placed);
     }
-  add_backups(instance, members, unplaced_robots(instance, members), attacks);
+  add_backups(instance, members, unplaced_robots(instance, members), attacks, limits.stop);
   return detail::plan_from_members(instance, members, "resilient-greedy");
 }
 

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "binomial.hpp"
 #include "mrtt/quality/team_quality.hpp"
@@ -26,11 +28,28 @@ struct Score {
   }
 };
 
-Score score(const Instance& instance, const Members& members, int attacks) {
+Score score(const Instance& instance, const Members& members, int attacks, const std::stop_token& stop) {
   const detail::PlanMembers plan(instance, detail::flattened(members));
   const bool exact = detail::binomial<double>(plan.size(), std::min(attacks, plan.size())) <= exact_removal_sets;
-  return {exact ? detail::worst_removal(plan, attacks, exact_removal_sets).value : detail::greedy_removal(plan, attacks).value,
+  return {exact ? detail::worst_removal(plan, attacks, exact_removal_sets, stop).value
+                : detail::greedy_removal(plan, attacks, stop).value,
           plan.value()};
+}
+
+/// The evaluations of one score of a plan of `members` members on `covered` targets.
+double score_evaluations(int members, int covered, int attacks) {
+  const int removed = std::min(attacks, members);
+  const double sets = detail::binomial<double>(members, removed);
+  return members + covered + (sets <= exact_removal_sets ? sets : static_cast<double>(removed) * members);
+}
+
+/// An upper bound on the evaluations of one pass of moves over a plan of `members` members
+/// (`backups` of them backups) on `covered` targets: every action change, backup move and
+/// exchange, each scored after choosing the best actions.
+double pass_evaluations(int members, int backups, int covered, int actions, int attacks) {
+  const double moves = static_cast<double>(members) * (actions - 1) + static_cast<double>(backups) * (covered - 1) +
+                       static_cast<double>(members) * members / 2.0;
+  return moves * (members + score_evaluations(members, covered, attacks) + 2.0 * actions);
 }
 
 /// The action of `robot` that adds most to target j's other members (no failure).
@@ -57,11 +76,15 @@ int best_action_joining(const Instance& instance, const std::vector<Member>& oth
 
 class LocalSearch {
  public:
-  LocalSearch(const Instance& instance, Members members, int attacks)
-      : instance_(instance), members_(std::move(members)), attacks_(attacks), score_(score(instance_, members_, attacks_)) {}
+  LocalSearch(const Instance& instance, Members members, int attacks, std::stop_token stop)
+      : instance_(instance),
+        members_(std::move(members)),
+        attacks_(attacks),
+        stop_(std::move(stop)),
+        score_(score(instance_, members_, attacks_, stop_)) {}
 
-  Members run() {
-    constexpr int max_passes = 50;  // each pass improves; the bound only caps pathological plateaus
+  /// At most `max_passes`, each of which improves.
+  Members run(int max_passes) {
     for (int pass = 0; pass < max_passes && (change_actions() || move_backups() || exchange_members()); ++pass) {}
     return members_;
   }
@@ -72,7 +95,7 @@ class LocalSearch {
 
   /// Keeps `candidate` when it scores better.
   bool try_plan(Members candidate) {
-    const Score s = score(instance_, candidate, attacks_);
+    const Score s = score(instance_, candidate, attacks_, stop_);
     if (!s.improves_on(score_)) return false;
     members_ = std::move(candidate);
     score_ = s;
@@ -134,16 +157,28 @@ class LocalSearch {
   const Instance& instance_;
   Members members_;
   const int attacks_;
+  const std::stop_token stop_;
   Score score_;
 };
 
 }  // namespace
 
-Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks) {
-  const Members baited = detail::members_of(instance, resilient_greedy(instance, table, attacks));
-  const Members backed = detail::members_of(instance, backup_greedy(instance, table, attacks));
-  const bool start_baited = !score(instance, backed, attacks).improves_on(score(instance, baited, attacks));
-  return detail::plan_from_members(instance, LocalSearch(instance, start_baited ? baited : backed, attacks).run(),
+Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+  const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+  const int covered = covered_target_count(N, M, instance.team_size), members = covered > 0 ? N : 0;
+  const double starts = detail::resilient_greedy_evaluations(instance, attacks) + detail::backup_greedy_evaluations(instance, attacks) +
+                        4 * score_evaluations(members, covered, attacks);
+  const double pass = pass_evaluations(members, members - instance.team_size * covered, covered, detail::most_actions(instance), attacks);
+  detail::check_evaluations("robust-local-search", starts + pass, instance, attacks, limits.max_evaluations);
+  constexpr double most_passes = 50;  // each pass improves; the bound only caps pathological plateaus
+  const int passes = static_cast<int>(std::min(most_passes, std::floor((limits.max_evaluations - starts) / std::max(pass, 1.0))));
+
+  const ResilientLimits unlimited{.max_evaluations = std::numeric_limits<double>::infinity(), .stop = limits.stop};  // counted above
+  const Members baited = detail::members_of(instance, resilient_greedy(instance, table, attacks, unlimited));
+  const Members backed = detail::members_of(instance, backup_greedy(instance, table, attacks, unlimited));
+  const bool start_baited =
+      !score(instance, backed, attacks, limits.stop).improves_on(score(instance, baited, attacks, limits.stop));
+  return detail::plan_from_members(instance, LocalSearch(instance, start_baited ? baited : backed, attacks, limits.stop).run(passes),
                                    "robust-local-search");
 }
 

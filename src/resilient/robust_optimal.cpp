@@ -5,10 +5,12 @@
 #include <limits>
 
 #include "binomial.hpp"
+#include "count_limit.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "resilient/plan_members.hpp"
+#include "stop_request.hpp"
 
 namespace mrtt {
 
@@ -48,8 +50,9 @@ Losses combined(const Losses& a, const Losses& b) {
 
 class RobustSearch {
  public:
-  RobustSearch(const Instance& instance, int attacks)
+  RobustSearch(const Instance& instance, int attacks, std::stop_token stop)
       : instance_(instance),
+        check_stop_(std::move(stop)),
         N_(static_cast<int>(instance.robots.size())),
         M_(static_cast<int>(instance.targets.size())),
         alpha_(attacks),
@@ -88,6 +91,7 @@ class RobustSearch {
     for (std::uint32_t set = 1; set < (std::uint32_t{1} << N_); ++set) {
       const int s = std::popcount(set);
       if (s < fewest || s > most) continue;
+      check_stop_();
       std::vector<int> robots;
       for (int r = 0; r < N_; ++r)
         if (set >> r & 1) robots.push_back(r);
@@ -131,6 +135,7 @@ class RobustSearch {
   }
 
   void visit(int j, std::uint32_t used, int covered, const Losses& partial) {
+    check_stop_();
     if (covered == covered_ || j == M_) {
       if (covered == covered_ && partial.back() > best_value_) {
         best_value_ = partial.back();
@@ -179,6 +184,7 @@ class RobustSearch {
   }
 
   const Instance& instance_;
+  detail::StopCheck check_stop_;
   const int N_, M_, alpha_, covered_;
   std::vector<std::vector<Option>> options_;
   std::vector<Losses> suffix_bound_;
@@ -202,15 +208,17 @@ double count_robust_evaluations(const Instance& instance) {
   return count * M;
 }
 
-Assignment robust_optimal(const Instance& instance, int attacks, double max_evaluations) {
+Assignment robust_optimal(const Instance& instance, int attacks, const ResilientLimits& limits) {
   if (attacks < 0) throw InvalidInput("attacks", "must be at least 0, got " + std::to_string(attacks));
+  const double max_evaluations = limits.max_evaluations;
+  detail::check_count_limit(max_evaluations, "max_evaluations");
   const double count = count_robust_evaluations(instance);
   if (count > max_evaluations || instance.robots.size() > 31) {  // member sets are 32-bit masks
     char message[200];
     std::snprintf(message, sizeof message, "robust-optimal: %.3g evaluations, above the limit of %.3g", count, max_evaluations);
     throw LimitExceeded(Limit::evaluations, count, max_evaluations, message);
   }
-  return detail::plan_from_members(instance, RobustSearch(instance, attacks).run(), "robust-optimal");
+  return detail::plan_from_members(instance, RobustSearch(instance, attacks, limits.stop).run(), "robust-optimal");
 }
 
 }  // namespace mrtt

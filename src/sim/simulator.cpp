@@ -167,6 +167,7 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options)
   PlannerSettings settings = planner_settings(scenario_);
   settings.threads = options_.threads;
   settings.max_memory_bytes = options_.max_memory_bytes;
+  settings.stop = options_.stop;
   std::vector<RobotTracker> trackers;
   if (scenario_.communication)
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i)
@@ -313,7 +314,11 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);
   while (!simulator.done() && !options.stop.stop_requested()) {
-    result.steps.push_back(simulator.step());
+    try {
+      result.steps.push_back(simulator.step());
+    } catch (const Stopped&) {  // the step under way gave up: the result ends with the last one done
+      break;
+    }
     if (options.progress) options.progress(simulator.current().step, scenario.steps);
   }
   return result;

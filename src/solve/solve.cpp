@@ -14,6 +14,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "count_limit.hpp"
 #include "kept_scratch.hpp"
 
 namespace mrtt {
@@ -36,27 +37,30 @@ void validate(const SolveOptions& options, const Instance& instance) {
   validate(options.communication, static_cast<int>(instance.robots.size()));
   if (options.attacks && *options.attacks < 0)
     throw InvalidInput("attacks", "must be at least 0, got " + std::to_string(*options.attacks));
-  if (!(options.max_evaluations > 0))
-    throw InvalidInput("max_evaluations", "must be positive, got " + std::to_string(options.max_evaluations));
+  detail::check_count_limit(options.max_combinations, "max_combinations");
+  detail::check_count_limit(options.max_evaluations, "max_evaluations");
+  detail::check_count_limit(options.max_removal_sets, "max_removal_sets");
 }
 
 /// One algorithm's plan; `table` is null exactly when the algorithm does not need it.
 Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
   const int attacks = options.attacks.value_or(0);
+  const ResilientLimits limits{.max_evaluations = options.max_evaluations, .stop = options.stop};
   switch (algorithm) {
     case Algorithm::greedy: return greedy(*table);
     case Algorithm::optimal: return optimal(*table, {options.time_limit_seconds, options.threads});
-    case Algorithm::exhaustive: return exhaustive(*table, options.max_combinations);
+    case Algorithm::exhaustive: return exhaustive(*table, options.max_combinations, options.stop);
     case Algorithm::relaxed_hungarian: return relaxed_hungarian(instance, options.threads);
     case Algorithm::lp_bound: return lp_bound(*table);
     case Algorithm::random: return random_assignment(instance, options.seed);
     case Algorithm::gather:
     case Algorithm::distributed_greedy:
-    case Algorithm::auction: return run_network(instance, algorithm, options.communication, {.threads = options.threads});
-    case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks);
-    case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks);
-    case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks);
-    case Algorithm::robust_optimal: return robust_optimal(instance, attacks, options.max_evaluations);
+    case Algorithm::auction:
+      return run_network(instance, algorithm, options.communication, {.threads = options.threads, .stop = options.stop});
+    case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks, limits);
+    case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks, limits);
+    case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks, limits);
+    case Algorithm::robust_optimal: return robust_optimal(instance, attacks, limits);
   }
   throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
 }
@@ -64,7 +68,7 @@ Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityT
 /// The plan with its robustness when attacks are given and it is a feasible plan.
 Assignment with_robustness(Assignment result, const Instance& instance, const SolveOptions& options) {
   if (options.attacks && !result.relaxed)
-    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_combinations);
+    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_removal_sets, options.stop);
   return result;
 }
 

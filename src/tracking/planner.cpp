@@ -126,7 +126,10 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
     std::vector<std::vector<Estimate>> own;
     for (const int robot : up) own.push_back(beliefs[static_cast<std::size_t>(robot)]);
     NetworkRun run = simulate_network(instance, settings_.algorithm, among_up,
-                                      {.threads = settings_.threads, .step = static_cast<std::uint64_t>(step), .beliefs = own});
+                                      {.threads = settings_.threads,
+                                       .step = static_cast<std::uint64_t>(step),
+                                       .beliefs = own,
+                                       .stop = settings_.stop});
     plan.assignment = std::move(run.assignment);
     for (const auto& [a, b] : run.dropped_links)
       plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
@@ -146,7 +149,8 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                          .threads = settings_.threads,
                          .time_limit_seconds = settings_.time_limit_seconds,
                          .seed = settings_.seed + static_cast<std::uint64_t>(step),
-                         .max_memory_bytes = settings_.max_memory_bytes};
+                         .max_memory_bytes = settings_.max_memory_bytes,
+                         .stop = settings_.stop};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
     plan.assignment = solve(instance, table_, options);
   } else {

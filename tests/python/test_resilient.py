@@ -40,3 +40,28 @@ def test_robust_optimal_beats_greedy_and_refuses_large_instances():
     assert refusal.value.keyword == "max_evaluations"
     with pytest.raises(ValueError, match="attacks"):
         mrtt.solve(step, attacks=-1)
+
+
+@pytest.mark.parametrize("bad", [float("nan"), -5, 0])
+def test_every_count_limit_must_be_a_number_above_zero(bad):
+    # Issue 30: max_combinations=nan switched the exhaustive guard off; -5 and 0 were accepted.
+    step = mrtt.random_instance(6, 2, 2, seed=7)
+    for keyword in ("max_combinations", "max_evaluations", "max_removal_sets"):
+        with pytest.raises(ValueError, match=f"^{keyword}: must be a number > 0"):
+            mrtt.solve(step, "exhaustive", attacks=1, **{keyword: bad})
+    plan = mrtt.solve(step)
+    with pytest.raises(ValueError, match="^max_combinations: must be a number > 0"):
+        mrtt.robust_value(step, plan, 1, max_combinations=bad)
+    with pytest.raises(ValueError, match="^max_combinations: must be a number > 0"):
+        mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], max_combinations=bad)
+
+
+def test_the_resilient_algorithms_refuse_above_their_evaluations_and_the_attack_falls_back():
+    # Issue 30: backup-greedy took 44 s on this step, and the exact attack of C(50, 5) sets was the default.
+    step = mrtt.random_instance(100, 50, 1, seed=4)
+    with pytest.raises(mrtt.LimitExceeded, match="^backup-greedy: about 1.06e[+]08 evaluations") as refusal:
+        mrtt.solve(step, "backup-greedy", attacks=1)
+    assert refusal.value.keyword == "max_evaluations"
+    fifty = mrtt.random_instance(50, 50, 1, seed=4)
+    assert not mrtt.solve(fifty, attacks=5).robustness.attack_exact
+    assert mrtt.solve(fifty, attacks=5, max_removal_sets=1e7).robustness.attack_exact

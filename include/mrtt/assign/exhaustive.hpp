@@ -1,6 +1,8 @@
 #pragma once
 /// The paper's exhaustive-search baseline: every feasible assignment, each team with its best joint action.
 
+#include <stop_token>
+
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/quality/quality_table.hpp"
 
@@ -14,7 +16,8 @@ double count_assignments(int robots, int targets, int team_size);
 /// Enumerates every feasible assignment on the table and keeps the first best one (depth-first,
 /// targets in order, teams in lexicographic order). Refuses with LimitExceeded
 /// (Limit::assignments), giving the count, when there are more than `max_combinations`
-/// assignments; `optimal` finds the same value without enumerating.
-Assignment exhaustive(const QualityTable& table, double max_combinations = 1e9);
+/// assignments (InvalidInput when that is not > 0); `optimal` finds the same value without
+/// enumerating. Throws Stopped once `stop` is requested.
+Assignment exhaustive(const QualityTable& table, double max_combinations = 1e9, std::stop_token stop = {});
 
 }  // namespace mrtt

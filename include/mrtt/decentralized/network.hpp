@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <stop_token>
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
@@ -29,6 +30,7 @@ struct NetworkOptions {
   /// Robot i's own a priori estimates of the targets (the closed loop, DESIGN.md §6), one list
   /// per robot, each as long as instance.targets; empty: every robot plans on instance.targets.
   std::span<const std::vector<Estimate>> beliefs{};
+  std::stop_token stop{};  ///< once requested, the next round throws Stopped
 };
 
 /// What every robot ended with, beside the assignment assembled from it.

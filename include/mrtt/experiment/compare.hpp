@@ -31,7 +31,7 @@ struct CompareOptions {
   std::vector<SensorKind> sensors{};  ///< as RandomInstanceOptions: empty = by team size
   std::uint64_t seed = 1;
   int threads = 1;  ///< trials run in parallel; results do not depend on it
-  double max_combinations = 1e9;
+  double max_combinations = 1e9;  ///< exhaustive is skipped above this many assignments (SolveOptions)
   std::optional<double> time_limit_seconds{};  ///< per optimal MILP, > 0 s; none: until proven
   Shard shard{};
   std::size_t max_memory_bytes = 0;  ///< shared by the threads' quality tables; 0: half the physical memory
@@ -48,6 +48,7 @@ struct CompareOptions {
   /// α robot failures (DESIGN.md §8), swept: every algorithm runs on every trial once per α
   /// (SolveOptions::attacks) and each row reports its plan's robustness; empty: no failures.
   std::vector<int> attacks{};
+  double max_removal_sets = 1e6;  ///< the robustness is exact up to this many removal sets (SolveOptions)
 };
 
 /// One point of CompareOptions' radio sweep.
@@ -75,9 +76,13 @@ std::vector<RowSetting> row_settings(const CompareOptions& options, Algorithm al
 /// Rows per trial: Σ over the algorithms of their row_settings.
 std::size_t comparison_rows_per_trial(const CompareOptions& options);
 
-/// Throws InvalidInput naming the field (`trials`, `shard`, ...) unless run_comparison can run
-/// these options.
+/// Throws InvalidInput naming the field (`trials`, `shard`, `max_combinations`, ...) unless
+/// run_comparison can run these options.
 void validate(const CompareOptions& options);
+
+/// The trials of this shard (all of them for the default shard): what a run that was not
+/// stopped has rows of.
+std::size_t shard_trial_count(const CompareOptions& options);
 
 /// The paper's four experiments: "paper-sufficient-small" (n = 1, M = 1..8),
 /// "paper-sufficient-large" (n = 1, M = 1..50), "paper-limited-small" (n = 2, M = 1..4),
@@ -122,7 +127,8 @@ Instance comparison_instance(const CompareOptions& options, int targets, int tri
 /// Runs this shard's trials (all of them for the default shard), each on one thread, up to
 /// options.threads at a time; rows ordered by (targets, trial, algorithm order, radio setting).
 /// `progress(done, total)` is called after each trial, from one thread at a time. Once `stop`
-/// is requested no new trial starts, and the rows of the trials that did not run are left out.
+/// is requested no new trial starts and the trials under way give up at their algorithms' next
+/// check (SolveOptions::stop); the rows of the trials that did not finish are left out.
 std::vector<ComparisonRow> run_comparison(const CompareOptions& options,
                                           const std::function<void(int, int)>& progress = {},
                                           std::stop_token stop = {});

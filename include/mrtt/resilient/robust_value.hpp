@@ -2,6 +2,8 @@
 /// The robust value of a plan (DESIGN.md §8): its summed quality after the α robot failures that
 /// cost it most, exactly by trying every removal set, or bounded from above by a greedy attacker.
 
+#include <stop_token>
+
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/assign/robustness.hpp"
 #include "mrtt/problem/instance.hpp"
@@ -21,7 +23,7 @@ double plan_value(const Instance& instance, const Assignment& plan);
 /// (removing a robot outside it changes nothing; removing more never raises the value) that
 /// minimises the summed quality; ties go to the lexicographically first set. Throws
 /// LimitExceeded (Limit::assignments) when there are more than `max_combinations` such sets,
-/// InvalidInput for α < 0.
+/// InvalidInput for α < 0 or a limit not > 0.
 Attack robust_value(const Instance& instance, const Assignment& plan, int attacks, double max_combinations = 1e9);
 
 /// α times, removes the plan's robot whose loss lowers the summed quality most (ties: the lower
@@ -29,9 +31,11 @@ Attack robust_value(const Instance& instance, const Assignment& plan, int attack
 /// target evaluations.
 Attack greedy_attack(const Instance& instance, const Assignment& plan, int attacks);
 
-/// The robust value when at most `max_combinations` removal sets exist, else the greedy attack's
-/// bound (attack_exact = false).
+/// The robust value when at most `max_removal_sets` removal sets exist, else the greedy attack's
+/// bound (attack_exact = false). The default keeps the exact attack within about a second: each
+/// set costs a sum over the targets (C(40, 10) = 8.5·10⁸ sets took 110 s). Throws InvalidInput
+/// for a limit not > 0, Stopped once `stop` is requested.
 Robustness evaluate_robustness(const Instance& instance, const Assignment& plan, int attacks,
-                               double max_combinations = 1e9);
+                               double max_removal_sets = 1e6, std::stop_token stop = {});
 
 }  // namespace mrtt

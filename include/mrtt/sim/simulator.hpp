@@ -67,8 +67,8 @@ struct SimulationOptions {
   int threads = 1;  ///< quality table; results do not depend on it
   /// Called after every step with (steps done, steps in total), e.g. for a progress bar.
   std::function<void(int, int)> progress{};
-  /// simulate() ends after the current step once a stop is requested; the result then holds the
-  /// steps done so far.
+  /// simulate() ends once a stop is requested: after the current step, or within it when its
+  /// plan is a long one (PlannerSettings::stop); the result then holds the steps done so far.
   std::stop_token stop{};
   /// simulate() refuses (LimitExceeded, Limit::memory_bytes) a run whose records and output
   /// files would need more; also the limit of each step's quality table. 0: half the physical

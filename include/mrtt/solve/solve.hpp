@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,24 +22,32 @@ struct SolveOptions {
   /// Optimal with n ≥ 2: a wall-clock limit, > 0 seconds (InvalidInput otherwise, whichever
   /// algorithm runs); none: until proven optimal.
   std::optional<double> time_limit_seconds{};
-  double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments
+  double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments (> 0; inf: no limit)
   std::uint64_t seed = 1;                    ///< random
   std::size_t max_memory_bytes = 0;          ///< the quality table's (and the sparse relaxed bound's rows') limit; 0: half the physical memory
   Communication communication{};             ///< the radio of the decentralized algorithms
   /// α robot failures (≥ 0): the resilient algorithms plan for them (none: 0), and every
-  /// feasible result reports its robustness (exact up to max_combinations removal sets).
+  /// feasible result reports its robustness (exact up to max_removal_sets removal sets).
   std::optional<int> attacks{};
-  double max_evaluations = 1e7;              ///< robust-optimal refuses above this many evaluations
+  /// The resilient algorithms refuse above this many evaluations (ResilientLimits; > 0).
+  double max_evaluations = 1e7;
+  /// The robustness is exact up to this many removal sets (> 0), the greedy attack's bound
+  /// beyond (Robustness::attack_exact false); 10⁶ is about a second.
+  double max_removal_sets = 1e6;
   /// The table greedy, optimal, lp-bound and relaxed-hungarian run on (the relaxed bound reads
   /// only its reach lists); none: sparse when every robot has a range and the sparse table is
   /// under a quarter of the dense one (prefers_sparse_table), else dense. The other algorithms
   /// always use the dense table (InvalidInput if sparse is asked of them).
   std::optional<TableKind> quality_table{};
+  /// Once requested, the long parts (exhaustive, the resilient algorithms, the exact attack, the
+  /// network's rounds) throw Stopped at their next check.
+  std::stop_token stop{};
 };
 
-/// Validates the instance and the options (throws InvalidInput), then assigns. Throws
-/// LimitExceeded when the quality table (or the sparse relaxed bound's kept rows) is above max_memory_bytes, exhaustive above
-/// max_combinations or robust-optimal above max_evaluations. `seconds` covers the quality table and the algorithm.
+/// Validates the instance and the options (throws InvalidInput, for every limit not > 0 too), then
+/// assigns. Throws LimitExceeded when the quality table (or the sparse relaxed bound's kept rows)
+/// is above max_memory_bytes, exhaustive above max_combinations or a resilient algorithm above
+/// max_evaluations; Stopped once options.stop is requested. `seconds` covers the quality table and the algorithm.
 /// The table is rebuilt in the calling thread's table of its previous call (kept up to 64 MiB), so
 /// repeated calls cost what a loop rebuilding one table in place costs.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stop_token>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct PlannerSettings {
   std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
   std::size_t max_memory_bytes = 0;            ///< the quality table's limit; 0: half the physical memory
   std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
+  std::stop_token stop{};                      ///< once requested, a plan under way throws Stopped (SolveOptions::stop)
 };
 
 enum class RobotStatus {
