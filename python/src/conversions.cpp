@@ -45,12 +45,12 @@ py::object with_unlimited_as_null(py::handle value) {
                              PyFloat_Check(member.ptr()) && PyFloat_AsDouble(member.ptr()) == std::numeric_limits<double>::infinity();
       copy[key] = unlimited ? py::none() : with_unlimited_as_null(member);
     }
-    return std::move(copy);
+    return copy;
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     py::list copy;
     for (const py::handle item : value) copy.append(with_unlimited_as_null(item));
-    return std::move(copy);
+    return copy;
   }
   return py::reinterpret_borrow<py::object>(value);
 }

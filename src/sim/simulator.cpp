@@ -179,6 +179,7 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options)
   settings.threads = options_.threads;
   settings.max_memory_bytes = options_.max_memory_bytes;
   settings.max_evaluations = options_.max_evaluations;
+  settings.stop = options_.stop;
   std::vector<RobotTracker> trackers;
   if (scenario_.communication)
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i)
@@ -329,6 +330,8 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   while (!simulator.done() && !options.stop.stop_requested()) {
     try {
       result.steps.push_back(simulator.step());
+    } catch (const Stopped&) {  // the step under way gave up: the result ends with the last one done
+      break;
     } catch (...) {
       if (!error) throw;
       *error = std::current_exception();

@@ -129,7 +129,8 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                                       {.threads = settings_.threads,
                                        .step = static_cast<std::uint64_t>(step),
                                        .beliefs = own,
-                                       .max_memory_bytes = settings_.max_memory_bytes});
+                                       .max_memory_bytes = settings_.max_memory_bytes,
+                                       .stop = settings_.stop});
     plan.assignment = std::move(run.assignment);
     for (const auto& [a, b] : run.dropped_links)
       plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
@@ -150,7 +151,8 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                          .time_limit_seconds = settings_.time_limit_seconds,
                          .seed = settings_.seed + static_cast<std::uint64_t>(step),
                          .max_memory_bytes = settings_.max_memory_bytes,
-                         .max_evaluations = settings_.max_evaluations};
+                         .max_evaluations = settings_.max_evaluations,
+                         .stop = settings_.stop};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
     plan.assignment = solve(instance, table_, options);
   } else {

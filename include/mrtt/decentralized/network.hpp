@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <stop_token>
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
@@ -32,6 +33,7 @@ struct NetworkOptions {
   /// simulate_network refuses (LimitExceeded, Limit::memory_bytes) a network whose planners,
   /// messages and graph would need more, before allocating them; 0: half the physical memory.
   std::size_t max_memory_bytes = 0;
+  std::stop_token stop{};  ///< once requested, the next round throws Stopped
 };
 
 /// What every robot ended with, beside the assignment assembled from it.

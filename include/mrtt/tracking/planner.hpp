@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stop_token>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct PlannerSettings {
   std::size_t max_memory_bytes = 0;            ///< the quality table's and the decentralized network's limit; 0: half the physical memory
   std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
   double max_evaluations = 1e7;                ///< robust-optimal refuses a step above this (SolveOptions::max_evaluations)
+  std::stop_token stop{};                      ///< once requested, a plan under way throws Stopped (SolveOptions::stop)
 };
 
 enum class RobotStatus {
