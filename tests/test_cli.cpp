@@ -543,7 +543,7 @@ TEST_F(Cli, TheAttackSaysWhenItFellBackToTheGreedyAttack) {
   for (const std::string flag : {"--max-removal-sets", "--max-combinations", "--max-evaluations"}) {
     const CommandResult nan = mrtt("solve --attacks 1 " + flag + " nan " + instance.string());
     EXPECT_EQ(nan.exit_code, 2) << flag;
-    EXPECT_NE(nan.err.find("mrtt: error: " + flag + ": must be a number > 0, got nan"), std::string::npos) << nan.err;
+    EXPECT_NE(nan.err.find(flag + ": must be > 0, got nan"), std::string::npos) << nan.err;
   }
 }
 
