@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <random>
 
 #include "mrtt/decentralized/network.hpp"
@@ -110,7 +111,15 @@ TEST(RobotAgent, BanksStayTheCentralOneWithFullDelivery) {
     exchange_in_rounds(agents, all);
     central.fuse(observations);
     central.predict_to(time);
-    for (std::size_t i = 0; i < agents.size(); ++i) agents[i].begin_planning(world.robots()[i]);
+    std::set<std::pair<int, int>> taken;  // (robot, target) of the step's measurements
+    for (const TargetObservation& o : observations) taken.emplace(o.robot, o.target);
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const std::vector<FuseResult> results = agents[i].begin_planning(world.robots()[i]);
+      std::set<std::pair<int, int>> held;
+      for (const SharedObservation& h : agents[i].held()) held.emplace(h.observation.robot, h.observation.target);
+      ASSERT_EQ(held, taken) << "robot " << i << " holds every measurement of the step, its own and relayed";
+      ASSERT_EQ(results.size(), agents[i].held().size()) << "one result per measurement held";
+    }
     for (const RobotAgent& agent : agents)
       for (int j = 0; j < central.size(); ++j)
         ASSERT_EQ(agent.fused()[static_cast<std::size_t>(j)].mean, central.estimate(j).mean) << "after the fusion, at the step's start";

@@ -131,6 +131,9 @@ class RobotNode {
     pose_ = to_pose(message);
     acted_ = false;
     bytes_ = 0;
+    diagnostics_message_ = {};
+    diagnostics_message_.heard_exchange.assign(names_.size(), 0);
+    diagnostics_message_.heard_planning.assign(names_.size(), 0);
     std::vector<TargetObservation> own;
     std::erase_if(pending_, [&](const TargetObservation& o) {
       if (o.stamp == stamp_.toSec()) own.push_back(o);
@@ -175,8 +178,16 @@ class RobotNode {
   }
 
   void start_planning() {
-    for (const FuseResult result : agent_->begin_planning(pose_))
-      if (result != FuseResult::fused) ++unfused_;
+    const std::vector<FuseResult> results = agent_->begin_planning(pose_);
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      if (results[k] != FuseResult::fused) {
+        ++unfused_;
+        continue;
+      }
+      const TargetObservation& fused = agent_->held()[k].observation;
+      diagnostics_message_.fused_taken_by.push_back(static_cast<std::uint32_t>(fused.robot));
+      diagnostics_message_.fused_target.push_back(static_cast<std::uint32_t>(fused.target));
+    }
     exchanged_ = round_;
     phase_ = Phase::planning;
     round_ = 0;
@@ -202,6 +213,9 @@ class RobotNode {
   }
 
   void deliver(const online::RadioPacket& packet) {
+    if (packet.sender >= 0 && packet.sender < static_cast<int>(names_.size()))
+      ++(packet.round.traffic == RadioTraffic::measurements ? diagnostics_message_.heard_exchange
+                                                             : diagnostics_message_.heard_planning)[static_cast<std::size_t>(packet.sender)];
     try {
       if (packet.round.traffic == RadioTraffic::measurements) agent_->receive_exchange(packet.data);
       else agent_->receive_planning(packet.data);
@@ -240,7 +254,7 @@ class RobotNode {
 
   void finish_step() {
     if (!acted_) act();
-    mrtt_ros::RobotDiagnostics diagnostics;
+    mrtt_ros::RobotDiagnostics& diagnostics = diagnostics_message_;
     diagnostics.header.stamp = stamp_;
     diagnostics.robot = name_;
     diagnostics.exchange_rounds = static_cast<std::uint32_t>(exchanged_);
@@ -281,6 +295,7 @@ class RobotNode {
   std::uint64_t bytes_ = 0;
   double latency_ = 0.0;
   int unfused_ = 0;
+  mrtt_ros::RobotDiagnostics diagnostics_message_{};  ///< this step's, filled as it goes
   ros::Subscriber odometry_{}, measurements_{}, radio_in_{};
   ros::Publisher radio_out_{}, command_{}, team_{}, estimates_{}, diagnostics_{}, markers_{};
   ros::Timer round_timer_{};

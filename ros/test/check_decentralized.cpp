@@ -1,18 +1,21 @@
 /// mrtt_ros_check_decentralized: the decentralized integration test's judge. It listens to every
 /// robot node (teams, estimates, diagnostics) and to the world for ~duration seconds of simulated
-/// time, then checks that
+/// time, then checks what the protocol guarantees whatever the scheduling (the rounds are paced
+/// by the clock, so what each robot receives in time depends on it):
 ///  - every step's decisions are teams: team_size distinct robots with the decider among them, so
 ///    that the assignment assembled from them (the teams all members committed to, the best one
 ///    per target) is feasible; decisions some member did not share are counted;
 ///  - the mean tracking error (over steps, robots up and targets) is within ~error_ratio of the
-///    library's simulation of the same scenario, run here with the observed failure; the killed
-///    robot counts until it is killed only: its node restarts from the scenario's priors, while the
-///    library's robot keeps its bank through a failure;
+///    library's simulation of the same scenario given the same failures: the kill, and the robot
+///    steps undecided at the deadline (the robot diagnostics report them); the killed robot counts
+///    until it is killed only: its node restarts from the scenario's priors, while the library's
+///    robot keeps its bank through a failure;
 ///  - ~killed_robot, once silent, is in no neighbour's team within two steps, and is in a team
 ///    again after it comes back;
-///  - the scenario's partition makes the two groups' beliefs drift apart (the gap between their
-///    mean beliefs, median over the partition's steps, over twice the median before it), and they
-///    come together after it heals (median from 10 steps on below half the partition's);
+///  - the scenario's partition, from the robots' reports: no broadcast crossed the cut while it
+///    lasted and none of its measurements was fused across it, both did before and after; and
+///    where both groups fused measurements of a target of one stamp, their beliefs of it were far
+///    apart during the partition and close before and after (see partition());
 /// and prints what the radio cost: rounds per step, bytes per robot per second, step latency.
 
 #include <geometry_msgs/PoseArray.h>
@@ -46,6 +49,7 @@ double median(std::vector<double> values) {
 struct StepLog {
   std::map<int, mrtt_ros::RobotTeam> teams{};            ///< by robot
   std::map<int, std::vector<Eigen::Vector2d>> means{};   ///< by robot: its fused estimates
+  std::map<int, mrtt_ros::RobotDiagnostics> diagnostics{};  ///< by robot
   std::vector<Eigen::Vector2d> truth{};
 };
 
@@ -56,6 +60,8 @@ class Check {
         names_(mrtt::ros_io::robot_names_parameter(private_nh, scenario_.robots.size())) {
     private_nh.param("duration", duration_, duration_);
     private_nh.param("error_ratio", error_ratio_, error_ratio_);
+    private_nh.param("library_runs", library_runs_, library_runs_);
+    if (library_runs_ < 1) throw mrtt::InvalidInput(private_nh.resolveName("library_runs"), "must be ≥ 1, got " + std::to_string(library_runs_));
     private_nh.param<std::string>("killed_robot", killed_name_, killed_name_);
     killed_ = static_cast<int>(std::ranges::find(names_, killed_name_) - names_.begin());
     if (!killed_name_.empty() && killed_ == static_cast<int>(names_.size()))
@@ -74,8 +80,11 @@ class Check {
           for (const auto& target : m->targets) means.emplace_back(target.pose.position.x, target.pose.position.y);
         }
       }));
-      subscribers_.push_back(nh.subscribe<mrtt_ros::RobotDiagnostics>(names_[i] + "/diagnostics", 20, [this](const mrtt_ros::RobotDiagnostics::ConstPtr& m) {
-        if (step_of(m->header.stamp)) diagnostics_.push_back(*m);
+      subscribers_.push_back(nh.subscribe<mrtt_ros::RobotDiagnostics>(names_[i] + "/diagnostics", 20, [this, robot](const mrtt_ros::RobotDiagnostics::ConstPtr& m) {
+        if (const auto k = step_of(m->header.stamp)) {
+          diagnostics_.push_back(*m);
+          steps_[*k].diagnostics[robot] = *m;
+        }
       }));
     }
   }
@@ -191,80 +200,141 @@ class Check {
   // Whether robot `robot`'s beliefs at step k enter the error and the spread.
   bool counted(int robot, int k) const { return !(down_ && robot == killed_ && k >= down_->first); }
 
-  // Per step, the largest distance over targets between the mean beliefs of the partition's two
-  // groups (the mean over a group's robots averages out what each robot's own losses add).
-  std::vector<double> group_gap(int last, const mrtt::CommunicationPartition& cut) const {
-    std::vector<double> gap(static_cast<std::size_t>(last + 1), NAN);
-    for (const auto& [k, log] : steps_) {
-      if (k < 0 || k > last) continue;
-      std::vector<std::vector<Eigen::Vector2d>> centre(2, std::vector<Eigen::Vector2d>(scenario_.targets.size(), Eigen::Vector2d::Zero()));
-      std::array<int, 2> members{0, 0};
-      for (std::size_t g = 0; g < 2 && g < cut.groups.size(); ++g)
-        for (const int robot : cut.groups[g]) {
-          const auto belief = log.means.find(robot);
-          if (belief == log.means.end() || !counted(robot, k) || belief->second.size() != scenario_.targets.size()) continue;
-          for (std::size_t j = 0; j < belief->second.size(); ++j) centre[g][j] += belief->second[j];
-          ++members[g];
-        }
-      if (members[0] == 0 || members[1] == 0) continue;
-      double largest = 0.0;
-      for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
-        largest = std::max(largest, (centre[0][j] / members[0] - centre[1][j] / members[1]).norm());
-      gap[static_cast<std::size_t>(k)] = largest;
-    }
-    return gap;
+  // The partition's group of a robot; -1: in none.
+  static int group_of(const mrtt::CommunicationPartition& cut, int robot) {
+    for (std::size_t g = 0; g < cut.groups.size(); ++g)
+      if (std::ranges::find(cut.groups[g], robot) != cut.groups[g].end()) return static_cast<int>(g);
+    return -1;
   }
 
-  // The groups' beliefs drift apart while the partition lasts (the gap's median over its steps
-  // is over twice its median before) and come together once it heals (median from 10 steps
-  // after it below half the partition's).
+  // The partition judged by what the radio guarantees, from the robots' own reports (their
+  // diagnostics list what was delivered to them and what they fused):
+  //  - during it, no broadcast reached a robot from across the cut and no robot fused a
+  //    measurement taken across it; before and after it, broadcasts and measurements crossed;
+  //  - where a target's measurements of one stamp were fused on both sides, the two groups'
+  //    beliefs of it (the mean over the robots that fused them) are far apart during the
+  //    partition, when each side fused only its own measurements (the two teams that claim the
+  //    target unaware of each other), and close before and after it, when those robots fused
+  //    measurements of the same stamp that crossed the cut. The median gap over those (step,
+  //    target) pairs during the partition must be over twice the median before it and the
+  //    median from 10 steps after it must be below half of it.
+  // The largest gap over all targets and robots, which the test judged before, is only printed:
+  // a target that no robot measures after the heal is predicted apart by the two groups for as
+  // long as nobody measures it, so its gap depends on the teams the run happened to form (the
+  // library's own simulation of this scenario fails that criterion on 4 of 30 radio seeds).
   bool partition(int last) const {
     if (!scenario_.communication || scenario_.communication->partitions.empty()) return true;
     const mrtt::CommunicationPartition& cut = scenario_.communication->partitions[0];
-    const std::vector<double> gap = group_gap(last, cut);
-    std::vector<double> before, during, after;
-    for (int k = 10; k <= last; ++k) {
-      const double g = gap[static_cast<std::size_t>(k)];
-      if (std::isnan(g)) continue;
-      if (k < cut.from_step) before.push_back(g);
-      else if (k < cut.to_step) during.push_back(g);
-      else if (k >= cut.to_step + 10) after.push_back(g);
+    // Windows of the radio's steps: a step's exchange carries measurements of the radio's step
+    // k (the world's step k), its planning messages are for step k + 1.
+    const auto window = [&](int radio_step) { return radio_step < cut.from_step ? 0 : radio_step < cut.to_step ? 1 : 2; };
+    std::array<int, 3> crossed{0, 0, 0}, fused_across{0, 0, 0};
+    std::array<std::vector<double>, 3> gaps{};
+    std::array<std::vector<double>, 3> largest{};
+    const std::size_t targets = scenario_.targets.size();
+    for (const auto& [k, log] : steps_) {
+      if (k < 1 || k > last) continue;
+      for (const auto& [robot, d] : log.diagnostics) {
+        const int group = group_of(cut, robot);
+        for (std::size_t sender = 0; sender < d.heard_exchange.size() && sender < d.heard_planning.size(); ++sender) {
+          const int other = group_of(cut, static_cast<int>(sender));
+          if (group < 0 || other < 0 || other == group) continue;
+          crossed[static_cast<std::size_t>(window(k))] += static_cast<int>(d.heard_exchange[sender]);
+          crossed[static_cast<std::size_t>(window(k + 1))] += static_cast<int>(d.heard_planning[sender]);
+        }
+        for (std::size_t m = 0; m < d.fused_taken_by.size(); ++m) {
+          const int other = group_of(cut, static_cast<int>(d.fused_taken_by[m]));
+          if (group >= 0 && other >= 0 && other != group) ++fused_across[static_cast<std::size_t>(window(k))];
+        }
+      }
+      if (k < 10 || (k >= cut.to_step && k < cut.to_step + 10)) continue;
+      const std::size_t w = static_cast<std::size_t>(window(k));
+      double step_largest = -1.0;
+      for (std::size_t j = 0; j < targets; ++j) {
+        std::array<Eigen::Vector2d, 2> sum{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}, all = sum;
+        std::array<int, 2> informed{0, 0}, members{0, 0};
+        for (const auto& [robot, means] : log.means) {
+          const int group = group_of(cut, robot);
+          if (group < 0 || group > 1 || !counted(robot, k) || means.size() != targets) continue;
+          all[static_cast<std::size_t>(group)] += means[j], ++members[static_cast<std::size_t>(group)];
+          const auto d = log.diagnostics.find(robot);
+          if (d != log.diagnostics.end() && std::ranges::find(d->second.fused_target, static_cast<std::uint32_t>(j)) != d->second.fused_target.end())
+            sum[static_cast<std::size_t>(group)] += means[j], ++informed[static_cast<std::size_t>(group)];
+        }
+        if (informed[0] > 0 && informed[1] > 0) gaps[w].push_back((sum[0] / informed[0] - sum[1] / informed[1]).norm());
+        if (members[0] > 0 && members[1] > 0) step_largest = std::max(step_largest, (all[0] / members[0] - all[1] / members[1]).norm());
+      }
+      if (step_largest >= 0.0) largest[w].push_back(step_largest);
     }
-    const double b = median(before), d = median(during), a = median(after);
-    const bool ok = d > 2.0 * b && a < d / 2.0;
-    ROS_INFO("partition (steps %d-%d): largest gap between the groups' mean beliefs of a target, median %.3f m before, "
-             "%.3f m during, %.3f m after: %s", cut.from_step, cut.to_step, b, d, a, ok ? "diverged and re-converged" : "NOT as expected");
-    return ok;
+    const double b = median(gaps[0]), d = median(gaps[1]), a = median(gaps[2]);
+    const bool radio_ok = crossed[1] == 0 && fused_across[1] == 0 && crossed[0] > 0 && crossed[2] > 0 && fused_across[0] > 0 && fused_across[2] > 0;
+    const bool enough = gaps[0].size() >= 10 && gaps[1].size() >= 10 && gaps[2].size() >= 10;
+    const bool beliefs_ok = enough && d > 2.0 * b && a < d / 2.0;
+    ROS_INFO("partition (steps %d-%d), radio: broadcasts delivered across the cut %d before, %d during, %d after; measurements "
+             "fused across it %d, %d, %d: %s", cut.from_step, cut.to_step, crossed[0], crossed[1], crossed[2], fused_across[0],
+             fused_across[1], fused_across[2], radio_ok ? "cut while it lasted, crossed before and after" : "NOT as expected");
+    ROS_INFO("partition, beliefs: gap between the groups' beliefs of a target where both fused measurements of one stamp, "
+             "median %.3f m before (%zu steps x targets), %.3f m during (%zu), %.3f m after (%zu): %s", b, gaps[0].size(), d,
+             gaps[1].size(), a, gaps[2].size(), beliefs_ok ? "apart during, together before and after" : "NOT as expected");
+    ROS_INFO("partition, for information: largest gap between the groups' mean beliefs over all targets, median %.3f m "
+             "before, %.3f m during, %.3f m after", median(largest[0]), median(largest[1]), median(largest[2]));
+    return radio_ok && beliefs_ok;
   }
 
+  // The mean tracking error (steps, robots counted, targets) against the library's simulation
+  // of the same scenario given the same failures: the kill, and every robot step that ended
+  // undecided at the deadline (that robot took the idle policy and measured nothing, as a robot
+  // down for that step does in the library). How many robots decide in time depends on the
+  // scheduling, so the reference takes what the scheduler gave; the radio's losses the library
+  // draws by its seed, so the reference is the mean over ~library_runs radio seeds (the
+  // scenario's and the next ones). Robots undecided at the deadline in half the robot steps or
+  // more fail the check: then there is no tracking left to compare.
   bool error(int last) const {
-    double sum = 0.0;
-    int count = 0;
+    std::vector<double> errors;
+    int robot_steps = 0, undecided = 0;
+    std::vector<mrtt::RobotFailure> failures;
+    if (down_) failures.push_back({killed_, down_->first, down_->second});
     for (const auto& [k, log] : steps_) {
-      if (k < 1 || k > last || log.truth.empty()) continue;
+      if (k < 1 || k > last) continue;
+      for (const auto& [robot, d] : log.diagnostics) {
+        if (!counted(robot, k)) continue;
+        ++robot_steps;
+        if (d.decided) continue;
+        ++undecided;
+        if (k + 1 <= last) failures.push_back({robot, k + 1, k + 2});  // its idle step is the world's next
+      }
+      if (log.truth.empty()) continue;
       for (const auto& [robot, means] : log.means)
         for (std::size_t j = 0; counted(robot, k) && j < means.size() && j < log.truth.size(); ++j)
-          sum += (means[j] - log.truth[j]).norm(), ++count;
+          errors.push_back((means[j] - log.truth[j]).norm());
     }
-    // The library's simulation of the same scenario, with the failure the kill caused.
-    mrtt::Scenario same = scenario_;
-    same.steps = last;
-    if (down_) same.failures.push_back({killed_, down_->first, down_->second});
-    mrtt::Simulator simulator(same);
-    double library_sum = 0.0;
-    int library_count = 0;
-    while (!simulator.done()) {
-      const mrtt::StepRecord& record = simulator.step();
-      for (std::size_t i = 0; i < record.beliefs.size(); ++i) {
-        if (record.robots[i].status == mrtt::RobotStatus::failed || !counted(static_cast<int>(i), record.step)) continue;
-        for (std::size_t j = 0; j < record.targets.size(); ++j)
-          library_sum += (record.beliefs[i][j].mean - record.targets[j].truth).norm(), ++library_count;
+    std::vector<double> library;
+    for (int run = 0; run < library_runs_; ++run) {
+      mrtt::Scenario same = scenario_;
+      same.steps = last;
+      if (same.communication) same.communication->radio.seed += static_cast<std::uint64_t>(run);
+      same.failures.insert(same.failures.end(), failures.begin(), failures.end());
+      mrtt::Simulator simulator(same);
+      double sum = 0.0;
+      int count = 0;
+      while (!simulator.done()) {
+        const mrtt::StepRecord& record = simulator.step();
+        for (std::size_t i = 0; i < record.beliefs.size(); ++i)
+          for (std::size_t j = 0; counted(static_cast<int>(i), record.step) && j < record.targets.size(); ++j)
+            sum += (record.beliefs[i][j].mean - record.targets[j].truth).norm(), ++count;
       }
+      library.push_back(count ? sum / count : NAN);
     }
-    const double ros_error = count ? sum / count : INFINITY, library_error = library_count ? library_sum / library_count : NAN;
-    const bool ok = ros_error <= error_ratio_ * library_error;
-    ROS_INFO("tracking error: mean %.3f m over %d (step, robot, target) in ROS, %.3f m in the library's simulation: ratio %.2f (at most %.2f)",
-             ros_error, count, library_error, ros_error / library_error, error_ratio_);
+    double ros_sum = 0.0, library_sum = 0.0;
+    for (const double e : errors) ros_sum += e;
+    for (const double e : library) library_sum += e;
+    const double ros_error = errors.empty() ? INFINITY : ros_sum / static_cast<double>(errors.size());
+    const double library_error = library_sum / static_cast<double>(library.size());
+    const bool ok = ros_error <= error_ratio_ * library_error && 2 * undecided < robot_steps;
+    ROS_INFO("tracking error: mean %.3f m over %zu (step, robot, target) in ROS, %.3f m in the library's simulation given the "
+             "kill and the %d of %d robot steps undecided at the deadline (mean of %zu radio seeds, %.3f-%.3f): ratio %.2f "
+             "(at most %.2f)", ros_error, errors.size(), library_error, undecided, robot_steps, library.size(),
+             *std::ranges::min_element(library), *std::ranges::max_element(library), ros_error / library_error, error_ratio_);
     return ok;
   }
 
@@ -289,6 +359,7 @@ class Check {
   mrtt::Scenario scenario_;
   std::vector<std::string> names_;
   double duration_ = 60.0, error_ratio_ = 1.5;
+  int library_runs_ = 4;
   std::string killed_name_{};
   int killed_ = -1;
   std::optional<ros::Time> start_{};

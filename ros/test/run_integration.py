@@ -99,7 +99,7 @@ def main():
     parser.add_argument("--scenario", required=True)
     parser.add_argument("--failed-robot", type=int, default=2)
     parser.add_argument("--fail-step", type=int, default=130)
-    parser.add_argument("--recover-step", type=int, default=170)
+    parser.add_argument("--recover-step", type=int, default=150)
     parser.add_argument("--timeout", type=float, default=400.0)
     args = parser.parse_args()
 

@@ -52,6 +52,10 @@ class RobotAgent {
   /// target's filter with a stamp from the future.
   void receive_exchange(std::span<const std::uint8_t> bytes);
 
+  /// The measurements of the step this robot holds: its own and those relayed to it, in the
+  /// order of begin_planning's results once planning began.
+  std::span<const SharedObservation> held() const { return tracker_.held(); }
+
   /// Fuses what the exchange holds, predicts every target to time + dt and starts this step's
   /// planner with the robot at `pose`. Returns one result per measurement fused.
   std::vector<FuseResult> begin_planning(const Pose& pose);
