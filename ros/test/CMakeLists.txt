@@ -8,7 +8,7 @@ gtest_discover_tests(test_online DISCOVERY_TIMEOUT 60)
 add_executable(mrtt_ros_check check_node.cpp)
 target_link_libraries(mrtt_ros_check PRIVATE mrtt_ros_io mrtt_warnings)
 
-# Real time: 65 s of tracking, a failure and a recovery, about 90 s in all.
+# Real time: 65 s of tracking, a failure and a recovery, about 80 s in all.
 add_test(NAME ros_integration
          COMMAND "${MRTT_ROS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/run_integration.py"
                  --planner $<TARGET_FILE:mrtt_planner> --world $<TARGET_FILE:mrtt_world>
@@ -18,7 +18,7 @@ set_tests_properties(ros_integration PROPERTIES TIMEOUT 600 LABELS ros)
 add_executable(mrtt_ros_check_decentralized check_decentralized.cpp)
 target_link_libraries(mrtt_ros_check_decentralized PRIVATE mrtt_ros_io mrtt_warnings)
 
-# Real time: 12 robot nodes for 60 s of simulated time, a node killed and restarted, a partition.
+# Real time: 12 robot nodes for 50 s of simulated time, a node killed and restarted, a partition.
 # Alone on the machine (RUN_SERIAL): its rounds are paced by the clock, so another test's load
 # would show as late radio messages.
 add_test(NAME ros_decentralized

@@ -221,7 +221,8 @@ class Check {
   // The largest gap over all targets and robots, which the test judged before, is only printed:
   // a target that no robot measures after the heal is predicted apart by the two groups for as
   // long as nobody measures it, so its gap depends on the teams the run happened to form (the
-  // library's own simulation of this scenario fails that criterion on 4 of 30 radio seeds).
+  // library's own simulation of this scenario, no scheduling involved, fails that criterion on 4
+  // of 30 seeds of its noise and radio).
   bool partition(int last) const {
     if (!scenario_.communication || scenario_.communication->partitions.empty()) return true;
     const mrtt::CommunicationPartition& cut = scenario_.communication->partitions[0];
@@ -229,8 +230,7 @@ class Check {
     // k (the world's step k), its planning messages are for step k + 1.
     const auto window = [&](int radio_step) { return radio_step < cut.from_step ? 0 : radio_step < cut.to_step ? 1 : 2; };
     std::array<int, 3> crossed{0, 0, 0}, fused_across{0, 0, 0};
-    std::array<std::vector<double>, 3> gaps{};
-    std::array<std::vector<double>, 3> largest{};
+    std::array<std::vector<double>, 3> gaps{}, largest{};
     const std::size_t targets = scenario_.targets.size();
     for (const auto& [k, log] : steps_) {
       if (k < 1 || k > last) continue;

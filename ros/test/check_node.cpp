@@ -1,7 +1,9 @@
 /// mrtt_ros_check: the integration test's subscriber. After ~track_seconds of tracking it
 /// checks that every target's covariance trace is far below its initial value and that the
-/// estimates are close to the ground truth; then that ~failed_robot, once its odometry stops,
-/// leaves the assignment, and that it rejoins when it publishes again. Exits 0 on success.
+/// estimates of the last 10 s are close to the ground truth at their stamps (each scored once the
+/// world's truth has reached its stamp, whichever process the scheduler ran first); then that
+/// ~failed_robot, once its odometry stops, leaves the assignment, and that it rejoins when it
+/// publishes again. Exits 0 on success.
 
 #include <geometry_msgs/PoseArray.h>
 #include <mrtt_ros/Assignment.h>
@@ -22,6 +24,11 @@ struct Truth {
   std::vector<Eigen::Vector2d> targets{};
 };
 
+struct Estimates {
+  double stamp = 0.0;
+  std::vector<Eigen::Vector2d> means{};
+};
+
 class Check {
  public:
   explicit Check(ros::NodeHandle private_nh) {
@@ -38,7 +45,7 @@ class Check {
   std::optional<int> result() const { return result_; }
 
  private:
-  enum class Phase { wait_for_teams, tracking, wait_for_failure, wait_for_rejoin };
+  enum class Phase { wait_for_teams, tracking, scoring, wait_for_failure, wait_for_rejoin };
 
   void finish(int code) {
     if (!result_) result_ = code;
@@ -49,6 +56,7 @@ class Check {
     for (const geometry_msgs::Pose& pose : message->poses) truth.targets.emplace_back(pose.position.x, pose.position.y);
     truths_.push_back(truth);
     while (truths_.size() > 200) truths_.pop_front();
+    score();
   }
 
   // The true position of target j at `stamp`, interpolated between the world's steps.
@@ -71,29 +79,48 @@ class Check {
     const double elapsed = (message->header.stamp - tracking_start_).toSec();
     if (elapsed < track_seconds_ - 10.0) return;
 
-    // The last 10 s: the mean error over targets and estimates.
-    for (std::size_t j = 0; j < message->targets.size(); ++j) {
-      const auto& p = message->targets[j].pose.position;
-      if (const std::optional<Eigen::Vector2d> truth = truth_at(j, message->header.stamp.toSec())) {
-        error_sum_ += (Eigen::Vector2d(p.x, p.y) - *truth).norm();
-        ++error_count_;
-      }
-    }
+    // The last 10 s, scored against the truth at each estimate's stamp.
+    Estimates& estimates = unscored_.emplace_back(Estimates{message->header.stamp.toSec(), {}});
+    for (const auto& target : message->targets) estimates.means.emplace_back(target.pose.position.x, target.pose.position.y);
     if (elapsed < track_seconds_) return;
+    final_traces_ = traces;
+    tracked_seconds_ = elapsed;
+    phase_ = Phase::scoring;
+    score();
+  }
 
+  // Scores the estimates whose stamp the world's truth has reached: the planner stamps its
+  // estimates by its own clock and the world its truth by its steps, so the truth after an
+  // estimate's stamp may arrive after the estimate (by up to a step, more when the world's
+  // process waits for a core). Once all are scored, judges the tracking.
+  void score() {
+    while (!unscored_.empty() && !truths_.empty() && unscored_.front().stamp <= truths_.back().stamp) {
+      const Estimates& estimates = unscored_.front();
+      for (std::size_t j = 0; j < estimates.means.size(); ++j)
+        if (const std::optional<Eigen::Vector2d> truth = truth_at(j, estimates.stamp)) {
+          error_sum_ += (estimates.means[j] - *truth).norm();
+          ++error_count_;
+        }
+      unscored_.pop_front();
+    }
+    if (phase_ == Phase::scoring && unscored_.empty()) judge_tracking();
+  }
+
+  void judge_tracking() {
     bool ok = error_count_ > 0;
-    for (std::size_t j = 0; j < traces.size() && j < initial_traces_.size(); ++j) {
-      ROS_INFO("mrtt_ros_check: target %zu covariance trace %.4f m^2 (initial %.4f)", j, traces[j], initial_traces_[j]);
-      ok = ok && traces[j] < trace_fraction_ * initial_traces_[j];
+    for (std::size_t j = 0; j < final_traces_.size() && j < initial_traces_.size(); ++j) {
+      ROS_INFO("mrtt_ros_check: target %zu covariance trace %.4f m^2 (initial %.4f)", j, final_traces_[j], initial_traces_[j]);
+      ok = ok && final_traces_[j] < trace_fraction_ * initial_traces_[j];
     }
     const double mean_error = error_count_ > 0 ? error_sum_ / error_count_ : INFINITY;
-    ROS_INFO("mrtt_ros_check: mean estimation error over the last 10 s: %.3f m (at most %.3f)", mean_error, max_error_);
+    ROS_INFO("mrtt_ros_check: mean estimation error over the last 10 s: %.3f m over %d (estimate, target) (at most %.3f)",
+             mean_error, error_count_, max_error_);
     if (!ok || mean_error > max_error_) {
       ROS_ERROR("mrtt_ros_check: FAILED: tracking did not converge");
       finish(1);
       return;
     }
-    ROS_INFO("mrtt_ros_check: tracking ok after %.1f s", elapsed);
+    ROS_INFO("mrtt_ros_check: tracking ok after %.1f s", tracked_seconds_);
     if (failed_robot_.empty())
       finish(0);
     else
@@ -131,7 +158,9 @@ class Check {
   std::string failed_robot_{};
   Phase phase_ = Phase::wait_for_teams;
   ros::Time tracking_start_{};
-  std::vector<double> initial_traces_{};
+  std::vector<double> initial_traces_{}, final_traces_{};
+  double tracked_seconds_ = 0.0;
+  std::deque<Estimates> unscored_{};
   std::deque<Truth> truths_{};
   double error_sum_ = 0.0;
   int error_count_ = 0;
