@@ -44,7 +44,7 @@ if(mrtt_type STREQUAL "STATIC_LIBRARY")
 endif()
 
 set(package_dir "${CMAKE_CURRENT_BINARY_DIR}/mrtt")
-set(package_files mrtt/__init__.py mrtt/_mrtt.pyi mrtt/py.typed)
+set(package_files mrtt/__init__.py mrtt/_cli.py mrtt/_mrtt.pyi mrtt/py.typed)
 foreach(file IN LISTS package_files)
   configure_file(${file} "${CMAKE_CURRENT_BINARY_DIR}/${file}" COPYONLY)
 endforeach()

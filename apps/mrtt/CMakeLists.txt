@@ -16,4 +16,6 @@ set_target_properties(mrtt_cli_installed PROPERTIES OUTPUT_NAME mrtt RUNTIME_OUT
 if(BUILD_SHARED_LIBS)
   set_target_properties(mrtt_cli_installed PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()
-install(TARGETS mrtt_cli_installed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(MRTT_CLI_INSTALL_DIR "${CMAKE_INSTALL_BINDIR}" CACHE STRING
+    "Where the CLI is installed, relative to CMAKE_INSTALL_PREFIX (pip: into the Python package)")
+install(TARGETS mrtt_cli_installed RUNTIME DESTINATION ${MRTT_CLI_INSTALL_DIR})

@@ -17,3 +17,9 @@ foreach(file IN LISTS test_files)
   add_test(NAME python.${name} COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${file}")
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${environment}")
 endforeach()
+
+# pip install . into a venv, the wheel into another, and their refusals without numpy: each builds
+# the package from a copy of the source, so this test takes minutes.
+add_test(NAME python_packaging
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_packaging.py" "${PROJECT_SOURCE_DIR}" "${Python3_EXECUTABLE}")
+set_tests_properties(python_packaging PROPERTIES LABELS python_packaging TIMEOUT 1800)
