@@ -268,6 +268,20 @@ TEST(ResilientAlgorithms, ATargetNobodyReachesIsUncoveredWithItsReasonAndItsRobo
   }
 }
 
+TEST(ResilientAlgorithms, NoTargetsGiveAnEmptyPlan) {
+  // robust-optimal lowered its goal until it found a non-empty plan: with M = 0, for ever.
+  const Instance instance = random_instance({.robots = 4, .targets = 0, .team_size = 2, .seed = 5});
+  for (const Algorithm algorithm : {Algorithm::resilient_greedy, Algorithm::backup_greedy, Algorithm::robust_local_search,
+                                    Algorithm::robust_optimal}) {
+    const Assignment plan = solve(instance, {.algorithm = algorithm, .attacks = 1});
+    const std::string name(to_string(algorithm));
+    EXPECT_TRUE(plan.teams.empty()) << name;
+    EXPECT_TRUE(plan.backups.empty()) << name;
+    EXPECT_EQ(plan.value, 0.0) << name;
+    EXPECT_EQ(plan.idle_robots.size(), 4u) << name;
+  }
+}
+
 /// Every plan of a tiny n = 1 instance (each robot idle or on a target, with any action) whose
 /// covered targets number min(M, N).
 double brute_force_robust_optimum(const Instance& instance, int attacks) {

@@ -85,8 +85,9 @@ class RobustSearch {
     }
     chosen_.assign(static_cast<std::size_t>(M_), -1);
     // covered_ targets when the robots in reach allow it, else as many as they do: a team of
-    // quality 0 is no option.
-    for (goal_ = covered_; best_.empty(); --goal_) visit(0, 0, 0, Losses(static_cast<std::size_t>(alpha_ + 1), 0.0));
+    // quality 0 is no option. Covering none is always possible, so the loop ends (also when M = 0,
+    // where the plan found is empty).
+    for (goal_ = covered_; !found_; --goal_) visit(0, 0, 0, Losses(static_cast<std::size_t>(alpha_ + 1), 0.0));
     std::vector<std::vector<Member>> members(static_cast<std::size_t>(M_));
     for (int j = 0; j < M_; ++j)
       if (best_[static_cast<std::size_t>(j)] >= 0) members[static_cast<std::size_t>(j)] = primary_first(j, options_[static_cast<std::size_t>(j)][static_cast<std::size_t>(best_[static_cast<std::size_t>(j)])]);
@@ -156,6 +157,7 @@ class RobustSearch {
       if (covered == goal_ && partial.back() > best_value_) {
         best_value_ = partial.back();
         best_ = chosen_;
+        found_ = true;
       }
       return;
     }
@@ -207,6 +209,7 @@ class RobustSearch {
   std::vector<int> chosen_, best_;
   int goal_ = 0;  ///< targets the search covers
   double best_value_ = -std::numeric_limits<double>::infinity();
+  bool found_ = false;  ///< a plan covering goal_ targets was recorded
 };
 
 }  // namespace
