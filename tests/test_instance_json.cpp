@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "mrtt/error.hpp"
@@ -172,6 +174,23 @@ TEST(InstanceJson, TextsAboveTheSizeLimitAreRefusedNamingTheSource) {
     EXPECT_NE(std::string(refusal.what()).find(", above the limit of 100 B for an input file"), std::string::npos);
   }
   EXPECT_NO_THROW(parse_instance_file(text, "<stdin>", {.max_file_bytes = text.size()}));
+}
+
+TEST(InstanceJson, AStreamWithoutEndIsRefusedOnceItPassesTheLimit) {
+  // A device (or a pipe, or a growing file) has no size to check first: it was read whole.
+  try {
+    read_instance_file("/dev/zero", {.max_file_bytes = std::size_t{1} << 20});
+    ADD_FAILURE() << "read /dev/zero";
+  } catch (const LimitExceeded& refusal) {
+    EXPECT_EQ(refusal.kind(), Limit::input_bytes);
+    EXPECT_GT(refusal.needed(), static_cast<double>(std::size_t{1} << 20));
+    EXPECT_LE(refusal.needed(), static_cast<double>((std::size_t{1} << 20) + (std::size_t{1} << 16)));
+    EXPECT_NE(std::string(refusal.what()).find("/dev/zero: "), std::string::npos) << refusal.what();
+  }
+  std::istringstream endless_enough(std::string(5000, ' '));
+  EXPECT_THROW(read_bounded(endless_enough, "<stdin>", {.max_file_bytes = 4096}), LimitExceeded);
+  std::istringstream small(valid_instance().dump());
+  EXPECT_EQ(read_bounded(small, "<stdin>"), valid_instance().dump());
 }
 
 TEST(InstanceJson, MissingFileIsReported) {

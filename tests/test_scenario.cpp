@@ -335,6 +335,15 @@ TEST(Scenario, NestingDeeperThanAnyFieldIsRefusedWithItsLine) {
     EXPECT_EQ(error_of("name: " + name + "  # " + brackets + "\n" + kMinimal), "(no error)") << name;
 }
 
+TEST(Scenario, TextThatIsNotUtf8IsRefusedWithItsLine) {
+  // The fuzzer's find: a name with byte 0xAA was read, and writing it to JSON threw nlohmann's
+  // type_error, which no caller catches.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "name: caf\xAA\n"), "test.yaml:5: not UTF-8 text (byte 0xAA)");
+  for (const char* bad : {"\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xE2\x82"})
+    EXPECT_NE(error_of("name: \"" + std::string(bad) + "\"\n" + kMinimal).find("test.yaml:1: not UTF-8 text"), std::string::npos) << bad;
+  EXPECT_EQ(error_of("name: \"caf\xC3\xA9 \xC2\xB1 \xE2\x82\xAC \xF0\x9F\xA4\x96\"\n" + std::string(kMinimal)), "(no error)");
+}
+
 TEST(Scenario, InputAboveTheSizeLimitIsRefusedNamingTheFile) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / ("mrtt-size-" + std::to_string(::getpid()) + ".yaml");
   {

@@ -54,12 +54,7 @@ InstanceFile load_instance(const std::string& path, const InputLimits& limits) {
       throw;
     }
   }
-  // At most one byte past the limit, which the reader then refuses: an endless stream is not held.
-  std::string text;
-  char chunk[1 << 16];
-  while (text.size() <= limits.max_file_bytes && std::cin.read(chunk, sizeof chunk).gcount() > 0)
-    text.append(chunk, static_cast<std::size_t>(std::cin.gcount()));
-  return parse_instance_file(text, "<stdin>", limits);
+  return parse_instance_file(read_bounded(std::cin, "<stdin>", limits), "<stdin>", limits);
 }
 
 /// The radio's flags that were given, e.g. "--comm-range, --drop"; empty when none was.

@@ -1,8 +1,8 @@
 #include "format/input_file.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "mrtt/error.hpp"
@@ -16,21 +16,18 @@ std::string read_input_file(const std::filesystem::path& path, const InputLimits
     throw IoError(path.string(), "no such file", std::make_error_code(std::errc::no_such_file_or_directory));
   if (std::filesystem::is_directory(path, status))
     throw IoError(path.string(), "is a directory, not a file", std::make_error_code(std::errc::is_a_directory));
-  if (const std::uintmax_t size = std::filesystem::file_size(path, status); !status)  // a pipe has none: read, then checked
+  if (const std::uintmax_t size = std::filesystem::file_size(path, status); !status)  // a pipe has none: read_bounded checks it
     check_input_size(static_cast<double>(size), path.string(), limits);
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     const std::error_code reason(errno, std::generic_category());
     throw IoError(path.string(), "cannot open file: " + reason.message(), reason);
   }
-  std::ostringstream text;
-  text << file.rdbuf();
+  std::string contents = read_bounded(file, path.string(), limits);  // a file may grow, or be a device
   if (file.bad()) {
     const std::error_code reason(errno, std::generic_category());
     throw IoError(path.string(), "cannot read file: " + reason.message(), reason);
   }
-  std::string contents = std::move(text).str();  // not a copy: a file may be large
-  check_input_size(static_cast<double>(contents.size()), path.string(), limits);
   if (contents.find_first_not_of(" \t\r\n") == std::string::npos) throw InvalidInput(path.string(), "empty file");
   return contents;
 }
@@ -40,6 +37,32 @@ void check_input_size(double bytes, const std::string& source, const InputLimits
   throw LimitExceeded(Limit::input_bytes, bytes, static_cast<double>(limits.max_file_bytes),
                       source + ": " + format_bytes(static_cast<std::size_t>(bytes)) +
                           ", above the limit of " + format_bytes(limits.max_file_bytes) + " for an input file");
+}
+
+void check_utf8(std::string_view text, const std::string& source) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(i);
+    // Continuation bytes and, per lead byte, the smallest second byte allowed (no overlong forms,
+    // no surrogates, nothing above U+10FFFF).
+    const int length = lead < 0x80 ? 1 : lead >= 0xC2 && lead <= 0xDF ? 2 : lead >= 0xE0 && lead <= 0xEF ? 3
+                                                           : lead >= 0xF0 && lead <= 0xF4 ? 4 : 0;
+    const unsigned char low = lead == 0xE0 ? 0xA0 : lead == 0xF0 ? 0x90 : 0x80;
+    const unsigned char high = lead == 0xED ? 0x9F : lead == 0xF4 ? 0x8F : 0xBF;
+    bool valid = length > 0 && i + static_cast<std::size_t>(length) <= text.size();
+    for (int k = 1; valid && k < length; ++k) {
+      const unsigned char c = byte(i + static_cast<std::size_t>(k));
+      valid = k == 1 ? c >= low && c <= high : c >= 0x80 && c <= 0xBF;
+    }
+    if (!valid) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", lead);
+      throw InvalidInput(source + ":" + std::to_string(line), std::string("not UTF-8 text (byte ") + hex + ")");
+    }
+    if (lead == '\n') ++line;
+    i += static_cast<std::size_t>(length);
+  }
 }
 
 std::string too_deep() {
@@ -65,6 +88,20 @@ void check_json_nesting(std::string_view json, const std::string& source) {
 }
 
 }  // namespace mrtt::detail
+
+namespace mrtt {
+
+std::string read_bounded(std::istream& in, const std::string& source, const InputLimits& limits) {
+  // At most one chunk past the limit, then refused: what has no end is never held whole.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= limits.max_file_bytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  detail::check_input_size(static_cast<double>(text.size()), source, limits);
+  return text;
+}
+
+}  // namespace mrtt
 
 namespace mrtt::detail {
 

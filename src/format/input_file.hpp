@@ -28,6 +28,10 @@ void check_json_nesting(std::string_view json, const std::string& source);
 /// inside quoted, plain and block scalars and comments are not nesting.
 void check_yaml_flow_nesting(std::string_view yaml, const std::string& source);
 
+/// Throws InvalidInput naming `source` and the line when the text is not UTF-8 (YAML's encoding,
+/// and the only one the JSON outputs can carry: a scenario's name is written to them).
+void check_utf8(std::string_view text, const std::string& source);
+
 /// What an input nested deeper than max_input_nesting is told.
 std::string too_deep();
 

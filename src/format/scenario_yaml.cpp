@@ -402,6 +402,7 @@ Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
 Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides,
                         const InputLimits& limits) {
   detail::check_input_size(static_cast<double>(yaml.size()), source, limits);
+  detail::check_utf8(yaml, source);
   detail::check_yaml_flow_nesting(yaml, source);
   YAML::Node root;
   try {

@@ -2,6 +2,8 @@
 /// What reading a user's file may cost, checked before the file is read whole, parsed or expanded.
 
 #include <cstddef>
+#include <istream>
+#include <string>
 
 namespace mrtt {
 
@@ -20,5 +22,9 @@ struct InputLimits {
   /// Limit::memory_bytes, before expanding them); 0: half the physical memory.
   std::size_t max_memory_bytes = 0;
 };
+
+/// Reads `in` to its end, refusing (LimitExceeded, Limit::input_bytes, naming `source`) once more
+/// than max_file_bytes have arrived: a stream without end (a pipe, /dev/zero) is never held whole.
+std::string read_bounded(std::istream& in, const std::string& source, const InputLimits& limits = {});
 
 }  // namespace mrtt
