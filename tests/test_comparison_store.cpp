@@ -7,6 +7,8 @@
 #include <sstream>
 #include <tuple>
 
+#include <nlohmann/json.hpp>
+
 #include "mrtt/error.hpp"
 #include "test_support.hpp"
 
@@ -162,6 +164,13 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
   }
 
   EXPECT_EQ(without_seconds(merged_halves_csv(o)), without_seconds(csv));
+
+  // A shard written before max_removal_sets existed: its attack was bounded by max_combinations.
+  auto old_json = nlohmann::ordered_json::parse(comparison_options_json(o));
+  ASSERT_TRUE(old_json.contains("max_removal_sets"));
+  old_json.erase("max_removal_sets");
+  const StoredComparison old_shard = parse_comparison(old_json.dump(), "comparison.json", csv, "results.csv");
+  EXPECT_EQ(old_shard.options.max_removal_sets, o.max_combinations);
 
   // A row whose α is not the one expected there, or whose attack is not a list of robots, is refused.
   const auto refused = [&](const std::string& from, const std::string& to) {

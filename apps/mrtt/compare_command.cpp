@@ -217,12 +217,12 @@ Subcommand add_compare_command(CLI::App& app) {
   command->add_option("--max-combinations", o.max_combinations, "exhaustive is skipped above this many assignments")
       ->check(positive_number)
       ->capture_default_str();
-  command->add_option("--max-evaluations", o.max_evaluations, "robust-optimal is skipped on trials needing more evaluations")
+  command->add_option("--max-evaluations", o.max_evaluations, "a resilient algorithm is skipped on trials needing more evaluations")
       ->check(positive_number)
       ->capture_default_str();
   command->add_option("--max-removal-sets", o.max_removal_sets,
                       "with --attacks: the worst case is exact up to this many removal sets, the greedy attack's bound beyond")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   add_time_limit_option(command, args->time_limit, "per optimal MILP");
   command->add_option("--out", args->out, "Output directory")->required();

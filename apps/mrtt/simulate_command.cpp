@@ -137,7 +137,7 @@ Subcommand add_simulate_command(CLI::App& app) {
       ->check(integer_check(1, 1024))
       ->capture_default_str();
   add_max_memory_option(command, args->max_memory);
-  command->add_option("--max-evaluations", args->max_evaluations, "robust-optimal refuses a step needing more")
+  command->add_option("--max-evaluations", args->max_evaluations, "a resilient algorithm refuses a step needing more")
       ->check(positive_number)
       ->capture_default_str();
   add_max_input_size_option(command, args->max_input_size);

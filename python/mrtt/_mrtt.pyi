@@ -117,6 +117,7 @@ def solve(
     attacks: int | None = None,
     max_evaluations: float = 1e7,
     quality_table: str = "auto",
+    max_input_size: MemorySize = None,
     max_removal_sets: float = 1e6,
 ) -> Result: ...
 
@@ -207,6 +208,8 @@ def simulate(
     algorithm: str | None = None,
     threads: int = 1,
     max_memory: MemorySize = None,
+    max_input_size: MemorySize = None,
+    max_evaluations: float = 1e7,
 ) -> Simulation: ...
 
 def compare(
@@ -231,6 +234,7 @@ def compare(
     drop: Sequence[float] | None = None,
     hops: Sequence[int | None] | None = None,
     max_evaluations: float | None = None,
+    max_removal_sets: float | None = None,
 ) -> list[dict[str, Any]]: ...
 
 class Backup:

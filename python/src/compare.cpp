@@ -29,6 +29,7 @@ struct CompareArguments {
   std::optional<std::vector<double>> drop{};
   std::optional<std::vector<std::optional<int>>> hops{};
   std::optional<double> max_evaluations{};
+  std::optional<double> max_removal_sets{};
 };
 
 /// `values` without repeats, first occurrences in order.
@@ -92,10 +93,9 @@ CompareOptions to_options(const CompareArguments& args) {
       std::none_of(options.algorithms.begin(), options.algorithms.end(), is_decentralized))
     throw InvalidInput("comm_range, drop, hops",
                        "only the decentralized algorithms (gather, distributed-greedy, auction) use the radio; none is in algorithms");
-  if (args.max_evaluations) {
-    if (!(*args.max_evaluations > 0.0)) throw InvalidInput("max_evaluations", "must be > 0");
-    options.max_evaluations = *args.max_evaluations;
-  }
+  // Checked with the other count limits by run_comparison's validate().
+  if (args.max_evaluations) options.max_evaluations = *args.max_evaluations;
+  if (args.max_removal_sets) options.max_removal_sets = *args.max_removal_sets;
   return options;
 }
 
@@ -154,10 +154,11 @@ void bind_compare(py::module_& m) {
          std::optional<double> time_limit, py::handle max_memory, std::optional<std::filesystem::path> out,
          bool force, std::optional<std::vector<int>> attacks, std::optional<int> spare_robots,
          std::optional<std::vector<double>> comm_range, std::optional<std::vector<double>> drop,
-         std::optional<std::vector<std::optional<int>>> hops, std::optional<double> max_evaluations) {
+         std::optional<std::vector<std::optional<int>>> hops, std::optional<double> max_evaluations,
+         std::optional<double> max_removal_sets) {
         CompareOptions options = to_options({preset, team_size, std::move(targets), trials, std::move(algorithms),
                                              std::move(attacks), spare_robots, std::move(comm_range), std::move(drop),
-                                             std::move(hops), max_evaluations});
+                                             std::move(hops), max_evaluations, max_removal_sets});
         options.sensors = to_sensors(sensor);
         options.seed = seed;
         options.threads = checked_threads(threads);
@@ -178,7 +179,7 @@ void bind_compare(py::module_& m) {
       "shard"_a = std::pair{0, 1}, "max_combinations"_a = 1e9, "time_limit"_a = py::none(),
       "max_memory"_a = py::none(), "out"_a = py::none(), "force"_a = false, "attacks"_a = py::none(),
       "spare_robots"_a = py::none(), "comm_range"_a = py::none(), "drop"_a = py::none(), "hops"_a = py::none(),
-      "max_evaluations"_a = py::none(), R"doc(
+      "max_evaluations"_a = py::none(), "max_removal_sets"_a = py::none(), R"doc(
 The Monte-Carlo comparison of ``mrtt compare`` (the paper's Sec. V-C): for each target count M,
 ``trials`` random planning steps with N = team_size·M robots, every algorithm on each.
 
@@ -195,8 +196,9 @@ The CLI's sweeps, each refining a preset too: ``attacks`` (α values: every algo
 per α and reports its plan's worst case), ``spare_robots`` (robots beyond n·M, the resilient
 plans' backups), ``comm_range`` (metres, ``float("inf")``: all-to-all), ``drop`` (delivery loss
 probabilities) and ``hops`` (hop limits, None: unlimited) for gather, distributed-greedy and
-auction, which run once per combination; ``max_evaluations`` (robust-optimal is skipped on
-trials above it). A value listed twice counts once.
+auction, which run once per combination; ``max_evaluations`` (a resilient algorithm is skipped on
+trials above it) and ``max_removal_sets`` (the worst cases are exact up to that many removal
+sets, the greedy attack's bound beyond). A value listed twice counts once.
 
 Returns one dict per (M, trial, algorithm, setting), in that order, with the columns of
 results.csv: targets, trial, algorithm, value, seconds, status ("ok", "optimal", "time-limit",

@@ -195,14 +195,16 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
   m.def(
       "simulate",
       [](py::handle scenario, std::optional<std::uint64_t> seed, std::optional<int> steps,
-         std::optional<std::string> algorithm, int threads, py::handle max_memory, py::handle max_input_size) {
+         std::optional<std::string> algorithm, int threads, py::handle max_memory, py::handle max_input_size,
+         double max_evaluations) {
         const ScenarioOverrides overrides{
             .seed = seed,
             .steps = steps,
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
         const std::size_t max_memory_bytes = to_max_memory(max_memory);
         const Scenario resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
-        const SimulationOptions options{.threads = checked_threads(threads), .max_memory_bytes = max_memory_bytes};
+        const SimulationOptions options{
+            .threads = checked_threads(threads), .max_memory_bytes = max_memory_bytes, .max_evaluations = max_evaluations};
         SimulationResult result;
         {
           const py::gil_scoped_release release;
@@ -211,7 +213,8 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
         return to_simulation(std::move(result));
       },
       "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
-      "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(), R"doc(
+      "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(),
+      "max_evaluations"_a = SimulationOptions{}.max_evaluations, R"doc(
 Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md).
 
 ``scenario`` is a YAML file's path, the name of a shipped scenario ("paper-sufficient",
@@ -220,7 +223,8 @@ Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md
 not depend on it). ``max_memory`` (bytes or a size such as "4G"; None: half the physical
 memory) limits the scenario once its YAML aliases are expanded, the run's records and each
 step's quality table or network (mrtt.LimitExceeded above it); ``max_input_size`` (as
-``max_memory``; None: 64 MiB) caps the scenario file or text.
+``max_memory``; None: 64 MiB) caps the scenario file or text; ``max_evaluations`` is the
+resilient algorithms' limit per step (mrtt.LimitExceeded above it), as in ``solve``.
 The GIL is released while it runs. Returns an mrtt.Simulation.
 )doc");
 }

@@ -210,7 +210,9 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
     for (std::size_t k = 0; k < attacks.size(); ++k)
       o.attacks.push_back(read.integer(attacks[k], "attacks[" + std::to_string(k) + "]"));
   }
+  // Shards written before max_removal_sets existed bounded the exact attack by max_combinations.
   if (root.contains("max_removal_sets")) o.max_removal_sets = read.number(read.at("max_removal_sets"), "max_removal_sets");
+  else if (!o.attacks.empty()) o.max_removal_sets = o.max_combinations;
   if (root.contains("max_robots")) {
     const ordered_json& limits = read.at("max_robots");
     if (!limits.is_object()) read.fail("max_robots", "expected an object of algorithm: robots, got " + limits.dump());

@@ -125,7 +125,7 @@ def test_repeated_settings_count_once_and_bad_ones_name_the_keyword():
         mrtt.compare(targets=[1], trials=1, algorithms=["gather"], comm_range=[-1])
     with pytest.raises(ValueError, match="only the decentralized algorithms"):
         mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], drop=[0.1])
-    with pytest.raises(ValueError, match="^max_evaluations: must be > 0"):
+    with pytest.raises(ValueError, match="^max_evaluations: must be a number > 0"):
         mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], max_evaluations=0)
 
 
@@ -133,3 +133,12 @@ def test_max_evaluations_skips_robust_optimal_above_it():
     rows = mrtt.compare(targets=[1], trials=1, algorithms=["robust-optimal"], attacks=[1], spare_robots=1,
                         max_evaluations=1)
     assert rows[0]["status"] == "skipped" and "above the limit of 1" in rows[0]["note"]
+
+
+def test_max_removal_sets_bounds_the_exact_attack_as_the_cli_flag_does():
+    exact = mrtt.compare(targets=[3], trials=1, algorithms=["greedy"], attacks=[2])
+    bounded = mrtt.compare(targets=[3], trials=1, algorithms=["greedy"], attacks=[2], max_removal_sets=1)
+    assert exact[0]["attack_exact"] is True and bounded[0]["attack_exact"] is False
+    assert bounded[0]["robust_value"] >= exact[0]["robust_value"]  # the greedy attack bounds the worst case from above
+    with pytest.raises(ValueError, match="^max_removal_sets: must be a number > 0, got nan"):
+        mrtt.compare(targets=[1], trials=1, algorithms=["greedy"], attacks=[1], max_removal_sets=float("nan"))

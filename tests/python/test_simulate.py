@@ -179,3 +179,10 @@ def test_yaml_aliases_are_refused_by_max_memory_before_they_are_expanded():
     with pytest.raises(mrtt.LimitExceeded, match="above the limit of 100 B for an input file") as refusal:
         mrtt.simulate(SMALL, max_input_size=100)
     assert refusal.value.keyword == "max_input_size"
+
+
+def test_max_evaluations_is_the_resilient_algorithms_limit_per_step():
+    with pytest.raises(mrtt.LimitExceeded, match="above the limit of 1") as refusal:
+        mrtt.simulate(SMALL, steps=2, algorithm="robust-optimal", max_evaluations=1)
+    assert refusal.value.keyword == "max_evaluations"
+    assert mrtt.simulate(SMALL, steps=2, algorithm="robust-optimal").steps == 2

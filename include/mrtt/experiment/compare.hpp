@@ -32,7 +32,7 @@ struct CompareOptions {
   std::uint64_t seed = 1;
   int threads = 1;  ///< trials run in parallel; results do not depend on it
   double max_combinations = 1e9;  ///< exhaustive is skipped above this many assignments (SolveOptions)
-  double max_evaluations = 1e7;  ///< robust-optimal is skipped on trials needing more (SolveOptions::max_evaluations)
+  double max_evaluations = 1e7;  ///< a resilient algorithm is skipped on trials needing more (SolveOptions::max_evaluations)
   std::optional<double> time_limit_seconds{};  ///< per optimal MILP, > 0 s; none: until proven
   Shard shard{};
   std::size_t max_memory_bytes = 0;  ///< shared by the threads' quality tables; 0: half the physical memory

@@ -75,7 +75,7 @@ struct SimulationOptions {
   /// files would need more; also the limit of each step's quality table. 0: half the physical
   /// memory.
   std::size_t max_memory_bytes = 0;
-  /// robust-optimal refuses (LimitExceeded, Limit::evaluations) a step needing more evaluations.
+  /// a resilient algorithm refuses (LimitExceeded, Limit::evaluations) a step needing more evaluations.
   double max_evaluations = 1e7;
 };
 

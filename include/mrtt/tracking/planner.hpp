@@ -26,7 +26,7 @@ struct PlannerSettings {
   std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
   std::size_t max_memory_bytes = 0;            ///< the quality table's and the decentralized network's limit; 0: half the physical memory
   std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
-  double max_evaluations = 1e7;                ///< robust-optimal refuses a step above this (SolveOptions::max_evaluations)
+  double max_evaluations = 1e7;                ///< a resilient algorithm refuses a step above this (SolveOptions::max_evaluations)
   std::stop_token stop{};                      ///< once requested, a plan under way throws Stopped (SolveOptions::stop)
 };
 
