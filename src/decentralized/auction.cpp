@@ -45,8 +45,11 @@ class Auction final : public Protocol {
     Message message = blank_message();
     message.phase = bidding_ ? 1 : 0;
     if (team_size_ > 1) flood_.put(message, round_, !bidding_);
+    // changed_ may name this robot before its first claim (a garbled word "older than ours" does):
+    // it has no word to send yet.
     for (const int owner : changed_)
-      if (const Bid& word = words_.at(owner); relays(word.hops)) message.bids.push_back(word);
+      if (const auto word = words_.find(owner); word != words_.end() && relays(word->second.hops))
+        message.bids.push_back(word->second);
     changed_.clear();
     if (message.states.empty() && message.bids.empty() && round_ > 1) return std::nullopt;
     return message;
