@@ -479,12 +479,14 @@ TEST_F(Cli, SimulateTakesAFileOfAShippedScenariosNameOverTheShippedOne) {
   EXPECT_EQ(json::parse(test::slurp(dir_ / "run" / "summary.json"))["scenario_name"], "mine");
 }
 
-/// Shell lines that wait until process $pid blocks SIGINT and SIGTERM (0x4002 in its SigBlk mask:
-/// the CLI's InterruptWatcher is on) or has ended. A signal sent earlier kills it unannounced, so a
-/// test that signals after a fixed sleep passes or fails by how fast the process started.
+/// Shell lines that wait until process $pid is mrtt (not the shell's child before its exec, which
+/// may hold signals blocked for a moment) and blocks SIGINT and SIGTERM (0x4002 in its SigBlk
+/// mask: the CLI's InterruptWatcher is on), or has ended. A signal sent earlier kills it
+/// unannounced, so a test that signals after a fixed sleep passes or fails by how fast it started.
 const std::string wait_until_watching =
-    "until m=$(sed -n \"s/^SigBlk:[[:space:]]*//p\" /proc/$pid/status 2>/dev/null); [ -n \"$m\" ] && "
-    "[ $((0x$m & 16386)) -eq 16386 ] || ! kill -0 $pid 2>/dev/null; do sleep 0.05; done; ";
+    "until m=$(sed -n \"s/^SigBlk:[[:space:]]*//p\" /proc/$pid/status 2>/dev/null); "
+    "[ \"$(cat /proc/$pid/comm 2>/dev/null)\" = mrtt ] && [ -n \"$m\" ] && [ $((0x$m & 16386)) -eq 16386 ] || "
+    "! kill -0 $pid 2>/dev/null; do sleep 0.05; done; ";
 
 TEST_F(Cli, SimulateStopsCleanlyOnSigintAndKeepsTheStepsDone) {
   // A run far too long to finish; SIGINT once it watches for it, then after a second. The shell
