@@ -55,6 +55,13 @@ if(MRTT_BUILD_APPS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_simulation_outputs.py
                    $<TARGET_FILE:mrtt_cli> ${PROJECT_SOURCE_DIR}/scenarios
                    ${CMAKE_CURRENT_SOURCE_DIR}/golden/simulation_outputs.sha256)
+  # Likewise `mrtt solve --format json` of every algorithm on every golden instance.
+  if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
+    add_test(NAME solve_outputs_as_stored
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_solve_outputs.py
+                     $<TARGET_FILE:mrtt_cli> ${MRTT_REFERENCE_DIR}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/golden/solve_outputs.sha256)
+  endif()
 endif()
 
 # No built binary looks for libraries in the working directory (an empty run-path entry): the
