@@ -33,6 +33,7 @@ endfunction()
 
 mrtt_library(core
   memory_limit.cpp
+  execution_settings.cpp
   vector_isa.cpp
   parallel.cpp
   nearest_name.cpp

@@ -84,19 +84,20 @@ TEST(Compare, SummaryStatisticsAndRatiosFollowTheirDefinitions) {
 TEST(Compare, ThreadCountDoesNotChangeResults) {
   CompareOptions o = small_options();
   const auto one = results_of(run_comparison(o));
-  o.threads = 2;
+  o.execution.threads = 2;
   EXPECT_EQ(results_of(run_comparison(o)), one);
 }
 
 TEST(Compare, AStopRequestEndsTheRunWithTheTrialsDoneSoFar) {
-  const CompareOptions o = small_options();
+  CompareOptions o = small_options();
   const std::vector<ComparisonRow> all = run_comparison(o);
   std::stop_source stop;
-  const auto partial = run_comparison(o, [&](int done, int) { if (done == 2) stop.request_stop(); }, stop.get_token());
+  o.execution.stop = stop.get_token();
+  const auto partial = run_comparison(o, [&](int done, int) { if (done == 2) stop.request_stop(); });
   ASSERT_EQ(partial.size(), 2 * o.algorithms.size()) << "one thread: exactly the two trials before the stop";
   EXPECT_EQ(results_of(partial), results_of({all.begin(), all.begin() + static_cast<std::ptrdiff_t>(partial.size())}));
   stop.request_stop();
-  EXPECT_TRUE(run_comparison(o, {}, stop.get_token()).empty());
+  EXPECT_TRUE(run_comparison(o).empty());
 }
 
 // Issue 30: a stop waited for the trial under way (an exhaustive search of 8·10¹⁰ assignments:
@@ -109,9 +110,10 @@ TEST(Compare, AStopRequestEndsTheTrialsUnderWay) {
   o.trials = 1;
   o.algorithms = {Algorithm::exhaustive};
   o.max_combinations = std::numeric_limits<double>::infinity();
-  o.threads = 2;
+  o.execution.threads = 2;
   std::stop_source stop;
-  const auto rows = run_comparison(o, [&](int, int) { stop.request_stop(); }, stop.get_token());
+  o.execution.stop = stop.get_token();
+  const auto rows = run_comparison(o, [&](int, int) { stop.request_stop(); });
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].targets, 1);
   EXPECT_EQ(rows[0].status, "optimal");
@@ -213,7 +215,7 @@ TEST(Compare, DecentralizedAlgorithmsRunOncePerRadioSetting) {
     EXPECT_EQ(rows[k + 3].radio->deliveries, rows[k + 3].radio->broadcasts * (o.team_size * greedy.targets - 1));
   }
   CompareOptions threaded = o;
-  threaded.threads = 2;
+  threaded.execution.threads = 2;
   const std::vector<ComparisonRow> again = run_comparison(threaded);
   EXPECT_EQ(results_of(again), results_of(rows));
   EXPECT_EQ(radio_of(again), radio_of(rows));
@@ -333,7 +335,7 @@ TEST(Compare, EveryAlgorithmRunsOncePerAlphaAndReportsItsWorstCase) {
     }
   EXPECT_TRUE(summarize(rows).statistics.empty()) << "the rows of each α are the report's, not the summary's";
   CompareOptions threads = o;
-  threads.threads = 2;
+  threads.execution.threads = 2;
   threads.target_counts = {1};
   const std::vector<ComparisonRow> first(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(o.trials * comparison_rows_per_trial(o)));
   EXPECT_EQ(results_of(run_comparison(threads)), results_of(first));

@@ -212,7 +212,7 @@ TEST(Network, EveryAlgorithmIsFeasibleUnderLossesPartitionsAndHopLimits) {
           Communication radio{.comm_range = trial % 2 ? 3.0 : 6.0,  // often disconnected in the 10 m square
                               .drop_probability = drop, .hops = hops, .seed = static_cast<std::uint64_t>(trial)};
           if (trial % 5 == 0) radio.max_rounds = 7;
-          const NetworkRun run = simulate_network(instance, algorithm, radio, {.threads = 1 + trial % 2});
+          const NetworkRun run = simulate_network(instance, algorithm, radio, {.execution = {.threads = 1 + trial % 2}});
           SCOPED_TRACE(std::string(to_string(algorithm)) + " trial " + std::to_string(trial) + " drop " + std::to_string(drop));
           expect_feasible(instance, run.assignment);
           expect_recount(run);
@@ -310,8 +310,8 @@ TEST(Network, ResultsDoNotDependOnTheThreadCount) {
   const Instance instance = test::random_test_instance(rng, 12, 5, 2);
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     const Communication radio{.comm_range = 4.0, .drop_probability = 0.3, .seed = 5};
-    const Assignment one = run_network(instance, algorithm, radio, {.threads = 1, .step = 3});
-    const Assignment four = run_network(instance, algorithm, radio, {.threads = 4, .step = 3});
+    const Assignment one = run_network(instance, algorithm, radio, {.execution = {.threads = 1}, .step = 3});
+    const Assignment four = run_network(instance, algorithm, radio, {.execution = {.threads = 4}, .step = 3});
     EXPECT_EQ(one.value, four.value);
     EXPECT_EQ(one.idle_robots, four.idle_robots);
     EXPECT_EQ(one.network->bytes, four.network->bytes);
@@ -330,10 +330,10 @@ TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
   const std::size_t limit = std::size_t{32} << 20;
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     SCOPED_TRACE(to_string(algorithm));
-    EXPECT_NO_THROW(run_network(fleet, algorithm, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+    EXPECT_NO_THROW(run_network(fleet, algorithm, {.comm_range = 0.001}, {.execution = {.max_memory_bytes = limit}}));
     // All 400 hear each other: each planner holds 400 states or bids.
     try {
-      run_network(fleet, algorithm, {}, {.max_memory_bytes = limit});
+      run_network(fleet, algorithm, {}, {.execution = {.max_memory_bytes = limit}});
       ADD_FAILURE() << "ran above the limit";
     } catch (const LimitExceeded& refusal) {
       EXPECT_EQ(refusal.kind(), Limit::memory_bytes);
@@ -345,11 +345,11 @@ TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
           << refusal.what();
     }
     // solve() holds it to max_memory_bytes as it does the quality table.
-    EXPECT_THROW(solve(fleet, {.algorithm = algorithm, .max_memory_bytes = limit}), LimitExceeded);
+    EXPECT_THROW(solve(fleet, {.algorithm = algorithm, .execution = {.max_memory_bytes = limit}}), LimitExceeded);
   }
   // 2000 robots apart, 7 MiB apiece before: a few kilobytes each now.
   const Instance apart = random_instance({.robots = 2000, .targets = 5, .team_size = 1, .seed = 3});
-  EXPECT_NO_THROW(run_network(apart, Algorithm::distributed_greedy, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+  EXPECT_NO_THROW(run_network(apart, Algorithm::distributed_greedy, {.comm_range = 0.001}, {.execution = {.max_memory_bytes = limit}}));
 }
 
 // What a robot can hear is its part of the graph: gather's tables grow with it, so a connected
@@ -357,9 +357,9 @@ TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
 TEST(Network, TheEstimateGrowsWithWhatTheRobotsHear) {
   const Instance instance = random_instance({.robots = 60, .targets = 40, .team_size = 3, .seed = 4});
   const std::size_t limit = std::size_t{32} << 20;
-  EXPECT_NO_THROW(run_network(instance, Algorithm::gather, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+  EXPECT_NO_THROW(run_network(instance, Algorithm::gather, {.comm_range = 0.001}, {.execution = {.max_memory_bytes = limit}}));
   // Every robot hears all 60: each of the two threads builds a table of C(60, 3) = 34 220 teams × 40 targets.
-  EXPECT_THROW(run_network(instance, Algorithm::gather, {}, {.threads = 2, .max_memory_bytes = limit}), LimitExceeded);
+  EXPECT_THROW(run_network(instance, Algorithm::gather, {}, {.execution = {.threads = 2, .max_memory_bytes = limit}}), LimitExceeded);
 }
 
 TEST(Network, DistributedGreedySplitsTheTableWhereGatherComputesItEverywhere) {
@@ -385,8 +385,9 @@ TEST(Network, CommunicationIsValidatedByField) {
   std::mt19937_64 rng(22);
   const Instance instance = test::random_test_instance(rng, 4, 2, 1);
   const auto where = [&](Communication radio) {
+    const SolveOptions options{.algorithm = Algorithm::greedy, .communication = std::move(radio)};
     try {
-      (void)solve(instance, {.algorithm = Algorithm::greedy, .communication = radio});
+      (void)solve(instance, options);
     } catch (const InvalidInput& error) {
       return error.where();
     }

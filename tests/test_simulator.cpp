@@ -148,9 +148,9 @@ TEST(Simulator, TargetsWithoutATeamAreOnlyPredicted) {
 TEST(Simulator, SameSeedGivesIdenticalStepsWhateverTheThreadCount) {
   for (const std::string_view name : {"paper-limited", "mixed-sensors"}) {
     const Scenario s = shipped(name, {.steps = 60});
-    const std::string one = steps_csv(simulate(s, {.threads = 1}));
-    EXPECT_EQ(one, steps_csv(simulate(s, {.threads = 2}))) << name;
-    EXPECT_EQ(one, steps_csv(simulate(s, {.threads = 1}))) << name;
+    const std::string one = steps_csv(simulate(s, {.execution = {.threads = 1}}));
+    EXPECT_EQ(one, steps_csv(simulate(s, {.execution = {.threads = 2}}))) << name;
+    EXPECT_EQ(one, steps_csv(simulate(s, {.execution = {.threads = 1}}))) << name;
     EXPECT_NE(one, steps_csv(simulate(shipped(name, {.seed = s.seed + 1, .steps = 60})))) << name << ": the seed matters";
   }
 }
@@ -340,7 +340,7 @@ TEST(Simulator, AStopRequestEndsTheRunAfterTheCurrentStep) {
   const SimulationResult full = simulate(s);
   std::stop_source stop;
   const SimulationResult partial =
-      simulate(s, {.progress = [&](int done, int) { if (done == 7) stop.request_stop(); }, .stop = stop.get_token()});
+      simulate(s, {.execution = {.stop = stop.get_token()}, .progress = [&](int done, int) { if (done == 7) stop.request_stop(); }});
   ASSERT_EQ(partial.steps.size(), 8U);
   EXPECT_EQ(partial.steps_completed(), 7);
   EXPECT_EQ(full.steps_completed(), 50);
@@ -351,7 +351,7 @@ TEST(Simulator, AStopRequestEndsTheRunAfterTheCurrentStep) {
 TEST(Simulator, AStepThatFailsEndsTheRunAndTheStepsBeforeItAreKeptWhenAsked) {
   Scenario s = shipped("attack", {.steps = 5});
   s.tracker.algorithm = Algorithm::robust_optimal;
-  const SimulationOptions limited{.max_evaluations = 1.0};  // every step of robust-optimal needs more
+  const SimulationOptions limited{.execution = {.max_evaluations = 1.0}};  // every step of robust-optimal needs more
   EXPECT_THROW(simulate(s, limited), LimitExceeded);
   std::exception_ptr error;
   const SimulationResult partial = simulate(s, limited, &error);
@@ -359,17 +359,17 @@ TEST(Simulator, AStepThatFailsEndsTheRunAndTheStepsBeforeItAreKeptWhenAsked) {
   EXPECT_THROW(std::rethrow_exception(error), LimitExceeded);
   EXPECT_EQ(partial.steps_completed(), 0);  // step 1 was refused: only the initial state
   // With the limit raised, the same run goes through.
-  EXPECT_EQ(simulate(s, {.max_evaluations = 1e9}, &error).steps_completed(), 5);
+  EXPECT_EQ(simulate(s, {.execution = {.max_evaluations = 1e9}}, &error).steps_completed(), 5);
 }
 
 TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
   const Scenario s = shipped("large", {.steps = 40});
   const std::size_t estimate = simulation_bytes(s);
-  const SimulationResult result = simulate(s, {.max_memory_bytes = estimate});
+  const SimulationResult result = simulate(s, {.execution = {.max_memory_bytes = estimate}});
   // The estimate covers the records' output text (and the records themselves).
   EXPECT_GT(estimate, steps_csv(result).size() + robots_csv(result).size());
   try {
-    simulate(s, {.max_memory_bytes = estimate - 1});
+    simulate(s, {.execution = {.max_memory_bytes = estimate - 1}});
     ADD_FAILURE() << "ran above the limit";
   } catch (const LimitExceeded& error) {
     EXPECT_NE(std::string(error.what()).find("40 steps of 50 robots and 25 targets need about"), std::string::npos)
@@ -393,7 +393,7 @@ TEST(Simulator, TheMemoryEstimateCountsEveryRobotsBeliefsAndTheLinks) {
   centralized.communication.reset();
   const double beliefs = 2501.0 * 200 * 100 * sizeof(Estimate);
   EXPECT_GE(static_cast<double>(simulation_bytes(apart)) - static_cast<double>(simulation_bytes(centralized)), beliefs);
-  EXPECT_THROW(simulate(apart, {.max_memory_bytes = std::size_t{400} << 20}), LimitExceeded);
+  EXPECT_THROW(simulate(apart, {.execution = {.max_memory_bytes = std::size_t{400} << 20}}), LimitExceeded);
   Scenario all_linked = apart;
   all_linked.communication->radio.comm_range = std::numeric_limits<double>::infinity();
   EXPECT_GE(static_cast<double>(simulation_bytes(all_linked)) - static_cast<double>(simulation_bytes(apart)),
@@ -521,7 +521,7 @@ TEST(DecentralizedLoop, BeliefsSpreadDuringThePartitionAndReconvergeAfterIt) {
 
 TEST(DecentralizedLoop, SameSeedGivesIdenticalRunsWhateverTheThreadCount) {
   const Scenario s = shipped("decentralized", {.steps = 60});
-  const SimulationResult one = simulate(s, {.threads = 1}), two = simulate(s, {.threads = 2});
+  const SimulationResult one = simulate(s, {.execution = {.threads = 1}}), two = simulate(s, {.execution = {.threads = 2}});
   ASSERT_EQ(one.steps.size(), two.steps.size());
   for (std::size_t k = 0; k < one.steps.size(); ++k) {
     const StepRecord &a = one.steps[k], &b = two.steps[k];
@@ -536,7 +536,7 @@ TEST(DecentralizedLoop, SameSeedGivesIdenticalRunsWhateverTheThreadCount) {
     ASSERT_EQ(a.radio->links.size(), b.radio->links.size());
     for (std::size_t l = 0; l < a.radio->links.size(); ++l) EXPECT_EQ(a.radio->links[l].dropped, b.radio->links[l].dropped);
   }
-  const std::string again = steps_csv(simulate(s, {.threads = 2}));
+  const std::string again = steps_csv(simulate(s, {.execution = {.threads = 2}}));
   EXPECT_EQ(steps_csv(one), again);
 }
 

@@ -31,7 +31,7 @@ TEST(Solve, AlgorithmNamesRoundTrip) {
 TEST(Solve, SolveAllRunsEveryAlgorithmAndOrdersThem) {
   std::mt19937_64 rng(81);
   const Instance instance = test::random_test_instance(rng, 7, 3, 2);
-  const std::vector<AlgorithmRun> runs = solve_all(instance, {.threads = 2});
+  const std::vector<AlgorithmRun> runs = solve_all(instance, {.execution = {.threads = 2}});
   ASSERT_EQ(runs.size(), centralized_algorithms().size());
   std::map<Algorithm, double> value;
   for (const AlgorithmRun& run : runs) {
@@ -122,7 +122,7 @@ TEST(Solve, EveryCountLimitMustBeANumberAboveZero) {
         return std::string("accepted");
       };
       EXPECT_EQ(where({.max_combinations = bad}), "max_combinations");
-      EXPECT_EQ(where({.max_evaluations = bad}), "max_evaluations");
+      EXPECT_EQ(where({.execution = {.max_evaluations = bad}}), "max_evaluations");
       EXPECT_EQ(where({.max_removal_sets = bad}), "max_removal_sets");
     }
   const QualityTable table = build_quality_table(instance);
@@ -143,27 +143,27 @@ TEST(Solve, ARequestedStopEndsEveryLongCall) {
   // 16 robots in pairs on 8 targets: 8·10¹⁰ assignments, a brute force over C(40, 10) removal
   // sets, resilient searches over 25 spares: each hours or minutes without the check.
   const Instance pairs = random_instance({.robots = 16, .targets = 8, .team_size = 2, .seed = 3});
-  EXPECT_THROW(solve(pairs, {.algorithm = Algorithm::exhaustive, .max_combinations = 1e300, .stop = stop}), Stopped);
+  EXPECT_THROW(solve(pairs, {.algorithm = Algorithm::exhaustive, .execution = {.stop = stop}, .max_combinations = 1e300}), Stopped);
   const Instance spares = random_instance({.robots = 40, .targets = 5, .team_size = 3, .seed = 3});
   for (const Algorithm algorithm : {Algorithm::resilient_greedy, Algorithm::backup_greedy, Algorithm::robust_local_search})
-    EXPECT_THROW(solve(spares, {.algorithm = algorithm, .attacks = 10, .max_evaluations = 1e300, .stop = stop}), Stopped)
+    EXPECT_THROW(solve(spares, {.algorithm = algorithm, .execution = {.max_evaluations = 1e300, .stop = stop}, .attacks = 10}), Stopped)
         << to_string(algorithm);
-  EXPECT_THROW(solve(spares, {.attacks = 10, .max_removal_sets = 1e300, .stop = stop}), Stopped);
+  EXPECT_THROW(solve(spares, {.execution = {.stop = stop}, .attacks = 10, .max_removal_sets = 1e300}), Stopped);
   const Instance few = random_instance({.robots = 6, .targets = 2, .team_size = 2, .seed = 3});
-  EXPECT_THROW(solve(few, {.algorithm = Algorithm::robust_optimal, .attacks = 2, .stop = stop}), Stopped);
+  EXPECT_THROW(solve(few, {.algorithm = Algorithm::robust_optimal, .execution = {.stop = stop}, .attacks = 2}), Stopped);
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
-    EXPECT_THROW(solve(few, {.algorithm = algorithm, .stop = stop}), Stopped) << to_string(algorithm);
-  EXPECT_NO_THROW(solve(few, {.stop = stop}));  // greedy is not a long call
+    EXPECT_THROW(solve(few, {.algorithm = algorithm, .execution = {.stop = stop}}), Stopped) << to_string(algorithm);
+  EXPECT_NO_THROW(solve(few, {.execution = {.stop = stop}}));  // greedy is not a long call
 }
 
 // Only refusals are skipped: an invalid option is an error of the whole call.
 TEST(Solve, SolveAllReportsInvalidOptionsInsteadOfSkipping) {
   std::mt19937_64 rng(84);
   const Instance instance = test::random_test_instance(rng, 6, 3, 2);
-  EXPECT_THROW(solve_all(instance, {.time_limit_seconds = 0.0}), InvalidInput);
-  EXPECT_THROW(solve_all(instance, {.threads = 0}), InvalidInput);
-  EXPECT_THROW(solve(instance, {.threads = max_threads + 1}), InvalidInput);
-  EXPECT_NO_THROW(solve(instance, {.threads = max_threads}));
+  EXPECT_THROW(solve_all(instance, {.execution = {.time_limit_seconds = 0.0}}), InvalidInput);
+  EXPECT_THROW(solve_all(instance, {.execution = {.threads = 0}}), InvalidInput);
+  EXPECT_THROW(solve(instance, {.execution = {.threads = max_threads + 1}}), InvalidInput);
+  EXPECT_NO_THROW(solve(instance, {.execution = {.threads = max_threads}}));
 }
 
 // One meaning everywhere: no time limit is "none"; a given one must be positive.
@@ -173,7 +173,7 @@ TEST(Solve, TimeLimitMustBePositiveWhenGiven) {
   for (const double seconds : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
     for (const Algorithm algorithm : {Algorithm::optimal, Algorithm::greedy}) {
       try {
-        solve(instance, {.algorithm = algorithm, .time_limit_seconds = seconds});
+        solve(instance, {.algorithm = algorithm, .execution = {.time_limit_seconds = seconds}});
         ADD_FAILURE() << to_string(algorithm) << " accepted a time limit of " << seconds;
       } catch (const InvalidInput& error) {
         EXPECT_EQ(error.where(), "time_limit_seconds");
@@ -181,7 +181,7 @@ TEST(Solve, TimeLimitMustBePositiveWhenGiven) {
     }
   const Assignment unlimited = solve(instance, {.algorithm = Algorithm::optimal});
   EXPECT_TRUE(unlimited.proven_optimal.value_or(false));
-  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .time_limit_seconds = 60.0}).value, unlimited.value,
+  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .execution = {.time_limit_seconds = 60.0}}).value, unlimited.value,
               1e-9);
 }
 
@@ -205,7 +205,7 @@ TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes)
   EXPECT_EQ(resilient.backups.size(), resilient_greedy(instance, table, 2).backups.size());
   EXPECT_EQ(resilient.value, resilient_greedy(instance, table, 2).value);
   EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).value, robust_optimal(instance, 1).value);
-  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1, .max_evaluations = 10}), LimitExceeded);
+  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::robust_optimal, .execution = {.max_evaluations = 10}, .attacks = 1}), LimitExceeded);
   const Assignment bounded = solve(instance, {.attacks = 2, .max_removal_sets = 5});
   EXPECT_FALSE(bounded.robustness->attack_exact);
   EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, bounded, 2).value);
@@ -228,12 +228,12 @@ auto decisions(const Assignment& plan) {
 TEST(Solve, AForkedChildSolvesOnFreshThreadsAndExits) {
   std::mt19937_64 rng(6);
   const Instance instance = test::random_test_instance(rng, 30, 10, 2);
-  const auto expected = decisions(solve(instance, {.threads = 4}));  // the pool's helpers run in the parent
+  const auto expected = decisions(solve(instance, {.execution = {.threads = 4}}));  // the pool's helpers run in the parent
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     alarm(20);  // a hang (helpers inherited as if they ran, or a join at exit) ends the child by SIGALRM
-    std::exit(decisions(solve(instance, {.threads = 4})) == expected ? 0 : 1);
+    std::exit(decisions(solve(instance, {.execution = {.threads = 4}})) == expected ? 0 : 1);
   }
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
@@ -248,7 +248,7 @@ TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
        {std::tuple{9, 5, 2}, std::tuple{4, 2, 1}, std::tuple{12, 6, 3}, std::tuple{6, 3, 2}, std::tuple{10, 10, 1}}) {
     const Instance instance = test::random_test_instance(rng, robots, targets, team_size);
     for (int threads : {1, 2})
-      EXPECT_EQ(decisions(solve(instance, {.threads = threads})), decisions(greedy(build_quality_table(instance))));
+      EXPECT_EQ(decisions(solve(instance, {.execution = {.threads = threads}})), decisions(greedy(build_quality_table(instance))));
   }
 }
 
@@ -260,7 +260,7 @@ TEST(Solve, ConcurrentCallersShareTheThreadPoolAndGetTheOneThreadResult) {
   std::vector<std::thread> callers;
   for (Assignment& result : results)
     callers.emplace_back([&] {
-      for (int call = 0; call < 5; ++call) result = solve(instance, {.threads = 3});
+      for (int call = 0; call < 5; ++call) result = solve(instance, {.execution = {.threads = 3}});
     });
   for (std::thread& caller : callers) caller.join();
   for (const Assignment& result : results) EXPECT_EQ(decisions(result), decisions(expected));

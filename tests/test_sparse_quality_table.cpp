@@ -554,7 +554,7 @@ TEST(SparseQualityTable, ABuildInPlaceOverwritesWhateverTheTableAndScratchLastHe
     expect_same_table(table, before, "refused");
     EXPECT_THROW(build_sparse_quality_table(large, reach_lists(large), table, {.max_bytes = 64}), LimitExceeded);
     expect_same_table(table, before, "refused from reach lists");
-    EXPECT_THROW(solve(large, {.max_memory_bytes = 64, .quality_table = TableKind::sparse}), LimitExceeded);
+    EXPECT_THROW(solve(large, {.execution = {.max_memory_bytes = 64}, .quality_table = TableKind::sparse}), LimitExceeded);
     build_sparse_quality_table(small, table);
     expect_same_table(table, on_a_fresh_thread([&] { return build_sparse_quality_table(small); }), "after a refusal");
     const std::string expected = on_a_fresh_thread([&] { return result_json(solve(small, {.quality_table = TableKind::sparse})); });
@@ -595,7 +595,7 @@ TEST(SparseBounds, RelaxedHungarianRefusesKeptRowsAboveTheMemoryLimit) {
   const ReachLists reach = reach_lists(instance);
   EXPECT_THROW(relaxed_hungarian(instance, reach, 1, 1), LimitExceeded);
   EXPECT_EQ(relaxed_hungarian(instance, reach, 1, std::size_t{1} << 20).value, relaxed_hungarian(instance, reach).value);
-  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::relaxed_hungarian, .max_memory_bytes = 1, .quality_table = TableKind::sparse}),
+  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::relaxed_hungarian, .execution = {.max_memory_bytes = 1}, .quality_table = TableKind::sparse}),
                LimitExceeded);
 }
 
@@ -617,7 +617,7 @@ TEST(SparseSolve, SolveAllSkipsOnlyTheAlgorithmsOfARefusedSparseTable) {
   ASSERT_LT(bound_bytes, table_bytes);
   const Algorithm algorithms[] = {Algorithm::greedy, Algorithm::relaxed_hungarian, Algorithm::optimal};
   const std::vector<AlgorithmRun> runs =
-      solve_all(instance, {.max_memory_bytes = static_cast<std::size_t>(std::ceil(bound_bytes)), .quality_table = TableKind::sparse}, algorithms);
+      solve_all(instance, {.execution = {.max_memory_bytes = static_cast<std::size_t>(std::ceil(bound_bytes))}, .quality_table = TableKind::sparse}, algorithms);
   ASSERT_EQ(runs.size(), 3u);
   EXPECT_FALSE(runs[0].result);
   EXPECT_NE(runs[0].skipped.find("sparse quality table"), std::string::npos) << runs[0].skipped;

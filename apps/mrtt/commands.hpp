@@ -7,8 +7,10 @@
 #include <string>
 
 #include "mrtt/error.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/format/input_limits.hpp"
 #include "mrtt/memory_limit.hpp"
+#include "number_flags.hpp"
 
 namespace mrtt::cli {
 
@@ -23,6 +25,12 @@ Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
 Subcommand add_simulate_command(CLI::App& app);
+
+/// --threads INT, the same range in every command, so that a count the library would refuse is
+/// refused here naming the flag.
+inline void add_threads_option(CLI::App* command, int& threads, const std::string& description) {
+  command->add_option("--threads", threads, description)->check(integer_check(1, max_threads))->capture_default_str();
+}
 
 /// --max-memory SIZE (e.g. 4G): registered with the text kept, parsed when the command runs so
 /// that a bad value is reported like any other bad input.

@@ -114,11 +114,11 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     if (command.count("--team-size")) options.team_size = given.team_size;
     if (command.count("--trials")) options.trials = given.trials;
     options.seed = given.seed;
-    options.threads = given.threads;
+    options.execution.threads = given.execution.threads;
     if (command.count("--max-combinations")) options.max_combinations = given.max_combinations;
     if (command.count("--max-removal-sets")) options.max_removal_sets = given.max_removal_sets;
     if (command.count("--spare-robots")) options.spare_robots = given.spare_robots;
-    if (command.count("--max-evaluations")) options.max_evaluations = given.max_evaluations;
+    if (command.count("--max-evaluations")) options.execution.max_evaluations = given.execution.max_evaluations;
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
   if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
@@ -156,8 +156,8 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     if (h && *h < 1) throw InvalidInput("--hops", "must be >= 1 (inf: unlimited)");
   options.sensors = parse_sensor_choice(args.sensor, "--sensor");
   options.shard = parse_shard(args.shard);
-  options.time_limit_seconds = time_limit_seconds(args.time_limit);
-  options.max_memory_bytes = max_memory_bytes(args.max_memory);
+  options.execution.time_limit_seconds = time_limit_seconds(args.time_limit);
+  options.execution.max_memory_bytes = max_memory_bytes(args.max_memory);
 
   validate(options);  // before the output directory is made
   const auto start = std::chrono::steady_clock::now();
@@ -167,10 +167,11 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   for (const std::string& name : files) file_list += (file_list.empty() ? "" : ", ") + name;
   prepare_output_directory(args.out, files, args.force);
   const InterruptWatcher interrupt;
+  options.execution.stop = interrupt.token();
   std::vector<ComparisonRow> rows;
   {
     ProgressBar progress("trials");
-    rows = run_comparison(options, std::ref(progress), interrupt.token());
+    rows = run_comparison(options, std::ref(progress));
   }
   const std::size_t trials_done = rows.size() / comparison_rows_per_trial(options), trials = shard_trial_count(options);
   if (interrupt.interrupted() && trials_done < trials) {
@@ -209,15 +210,13 @@ Subcommand add_compare_command(CLI::App& app) {
                       "of these), gather,distributed-greedy,auction, resilient-greedy,backup-greedy,robust-local-search,robust-optimal");
   command->add_option("--sensor", args->sensor, "range, bearing, range_bearing, mixed or default")->capture_default_str();
   command->add_option("--seed", o.seed, "Seed of the whole comparison")->capture_default_str();
-  command->add_option("--threads", o.threads, "Trials run in parallel (results do not depend on it)")
-      ->check(integer_check(1, 1024))
-      ->capture_default_str();
+  add_threads_option(command, o.execution.threads, "Trials run in parallel (results do not depend on it)");
   command->add_option("--shard", args->shard, "Run the deterministic slice i of k (i/k); merge with compare-merge")
       ->capture_default_str();
   command->add_option("--max-combinations", o.max_combinations, "exhaustive is skipped above this many assignments")
       ->check(positive_number)
       ->capture_default_str();
-  command->add_option("--max-evaluations", o.max_evaluations, "a resilient algorithm is skipped on trials needing more evaluations")
+  command->add_option("--max-evaluations", o.execution.max_evaluations, "a resilient algorithm is skipped on trials needing more evaluations")
       ->check(positive_number)
       ->capture_default_str();
   command->add_option("--max-removal-sets", o.max_removal_sets,

@@ -22,9 +22,8 @@ struct SimulateArguments {
   std::string algorithm;
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
-  int threads = 1;
+  ExecutionSettings execution{};  ///< --threads and --max-evaluations; --max-memory is kept as text
   std::string max_memory, max_input_size;
-  double max_evaluations = SimulationOptions{}.max_evaluations;
   bool force = false;
 };
 
@@ -65,27 +64,26 @@ Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides&
 }
 
 int run_simulate(const SimulateArguments& args) {
-  const std::size_t max_memory = max_memory_bytes(args.max_memory);
+  ExecutionSettings execution = args.execution;
+  execution.max_memory_bytes = max_memory_bytes(args.max_memory);
   ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
   if (!args.algorithm.empty()) {
     overrides.algorithm = parse_algorithm(args.algorithm);
     if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
   }
-  const Scenario scenario = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, max_memory));
+  const Scenario scenario = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
   // Refuse before simulating, so a long run is not lost to an occupied directory.
   check_simulation_directory(out, args.force);
   require_creatable(out);
 
   const InterruptWatcher interrupt;
+  execution.stop = interrupt.token();
   SimulationResult result;
   std::exception_ptr error;  // a step that failed: the steps before it are written, then it is reported
   {
     ProgressBar progress("steps");
-    result = simulate(scenario,
-                      {.threads = args.threads, .progress = std::ref(progress), .stop = interrupt.token(),
-                       .max_memory_bytes = max_memory, .max_evaluations = args.max_evaluations},
-                      &error);
+    result = simulate(scenario, {.execution = execution, .progress = std::ref(progress)}, &error);
   }
   const SimulationSummary summary = summarize(result);
   const auto files = write_simulation_files(result, out, args.force);
@@ -133,11 +131,9 @@ Subcommand add_simulate_command(CLI::App& app) {
   command->add_option("--seed", args->seed, "Overrides the scenario's seed");
   command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
       ->check(integer_check(0, std::numeric_limits<int>::max()));
-  command->add_option("--threads", args->threads, "Threads for the quality table (results do not depend on it)")
-      ->check(integer_check(1, 1024))
-      ->capture_default_str();
+  add_threads_option(command, args->execution.threads, "Threads for the quality table (results do not depend on it)");
   add_max_memory_option(command, args->max_memory);
-  command->add_option("--max-evaluations", args->max_evaluations, "a resilient algorithm refuses a step needing more")
+  command->add_option("--max-evaluations", args->execution.max_evaluations, "a resilient algorithm refuses a step needing more")
       ->check(positive_number)
       ->capture_default_str();
   add_max_input_size_option(command, args->max_input_size);

@@ -4,7 +4,6 @@
 #include "commands.hpp"
 #include "number_flags.hpp"
 #include "mrtt/solve/solve.hpp"
-#include "mrtt/assign/set_packing.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/result_json.hpp"
@@ -87,8 +86,8 @@ void check_radio_flags(const SolveArguments& args, const std::optional<Communica
 
 int run_solve(SolveArguments& args) {
   SolveOptions& options = args.options;
-  options.time_limit_seconds = time_limit_seconds(args.time_limit);
-  options.max_memory_bytes = max_memory_bytes(args.max_memory);
+  options.execution.time_limit_seconds = time_limit_seconds(args.time_limit);
+  options.execution.max_memory_bytes = max_memory_bytes(args.max_memory);
   const auto [instance, communication] = load_instance(args.instance_path, input_limits(args.max_input_size));
   check_radio_flags(args, communication);
   options.communication = radio(args, communication);
@@ -127,9 +126,7 @@ Subcommand add_solve_command(CLI::App& app) {
   command->add_option("--format", args->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  command->add_option("--threads", args->options.threads, "Worker threads (results do not depend on it)")
-      ->check(integer_check(1, max_threads))
-      ->capture_default_str();
+  add_threads_option(command, args->options.execution.threads, "Worker threads (results do not depend on it)");
   add_time_limit_option(command, args->time_limit, "for the optimal MILP");
   command->add_option("--max-combinations", args->options.max_combinations,
                       "exhaustive refuses instances with more feasible assignments")
@@ -139,7 +136,7 @@ Subcommand add_solve_command(CLI::App& app) {
   command->add_option("--attacks", args->options.attacks,
                       "Robot failures: the resilient algorithms plan for them; every plan reports its worst case")
       ->check(integer_check(0, 100000));
-  command->add_option("--max-evaluations", args->options.max_evaluations, "the resilient algorithms refuse larger instances")
+  command->add_option("--max-evaluations", args->options.execution.max_evaluations, "the resilient algorithms refuse larger instances")
       ->check(positive_number)
       ->capture_default_str();
   command->add_option("--max-removal-sets", args->options.max_removal_sets,

@@ -47,9 +47,9 @@ class InvalidInput : public Error {
 
 /// What a limit counts; each front end names its own option for it.
 enum class Limit {
-  memory_bytes,  ///< memory a request would need (SolveOptions::max_memory_bytes and alike)
+  memory_bytes,  ///< memory a request would need (ExecutionSettings::max_memory_bytes)
   assignments,   ///< feasible assignments exhaustive would enumerate (SolveOptions::max_combinations)
-  evaluations,   ///< robust-optimal's (member set, joint action, survivors) evaluations (SolveOptions::max_evaluations)
+  evaluations,   ///< robust-optimal's (member set, joint action, survivors) evaluations (ExecutionSettings::max_evaluations)
   input_bytes,   ///< the size of an input file or text (InputLimits::max_file_bytes)
 };
 

@@ -2,6 +2,7 @@
 /// Umbrella header: the whole library, layer by layer (docs/architecture.md).
 
 #include "mrtt/error.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "mrtt/vector_isa.hpp"
 #include "mrtt/model/robot.hpp"

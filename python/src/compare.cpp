@@ -94,7 +94,7 @@ CompareOptions to_options(const CompareArguments& args) {
     throw InvalidInput("comm_range, drop, hops",
                        "only the decentralized algorithms (gather, distributed-greedy, auction) use the radio; none is in algorithms");
   // Checked with the other count limits by run_comparison's validate().
-  if (args.max_evaluations) options.max_evaluations = *args.max_evaluations;
+  if (args.max_evaluations) options.execution.max_evaluations = *args.max_evaluations;
   if (args.max_removal_sets) options.max_removal_sets = *args.max_removal_sets;
   return options;
 }
@@ -161,11 +161,11 @@ void bind_compare(py::module_& m) {
                                              std::move(hops), max_evaluations, max_removal_sets});
         options.sensors = to_sensors(sensor);
         options.seed = seed;
-        options.threads = checked_threads(threads);
+        options.execution.threads = checked_threads(threads);
         options.shard = {shard.first, shard.second};
         options.max_combinations = max_combinations;
-        options.time_limit_seconds = checked_time_limit(time_limit);
-        options.max_memory_bytes = to_max_memory(max_memory);
+        options.execution.time_limit_seconds = checked_time_limit(time_limit);
+        options.execution.max_memory_bytes = to_max_memory(max_memory);
         std::vector<ComparisonRow> rows;
         {
           const py::gil_scoped_release release;

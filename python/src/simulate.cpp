@@ -203,8 +203,8 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
         const std::size_t max_memory_bytes = to_max_memory(max_memory);
         const Scenario resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
-        const SimulationOptions options{
-            .threads = checked_threads(threads), .max_memory_bytes = max_memory_bytes, .max_evaluations = max_evaluations};
+        const SimulationOptions options{.execution = {
+            .threads = checked_threads(threads), .max_memory_bytes = max_memory_bytes, .max_evaluations = max_evaluations}};
         SimulationResult result;
         {
           const py::gil_scoped_release release;
@@ -214,7 +214,7 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
       },
       "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
       "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(),
-      "max_evaluations"_a = SimulationOptions{}.max_evaluations, R"doc(
+      "max_evaluations"_a = ExecutionSettings{}.max_evaluations, R"doc(
 Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md).
 
 ``scenario`` is a YAML file's path, the name of a shipped scenario ("paper-sufficient",

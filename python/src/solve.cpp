@@ -58,14 +58,14 @@ void bind_solve(py::module_& m) {
           throw InvalidInput("quality_table", "must be auto, dense or sparse, got " + quality_table);
         const InstanceFile step = to_instance_file(instance, to_input_limits(max_input_size));
         const SolveOptions options{.algorithm = to_algorithm(algorithm, "algorithm"),
-                                   .threads = checked_threads(threads),
-                                   .time_limit_seconds = checked_time_limit(time_limit),
+                                   .execution = {.threads = checked_threads(threads),
+                                                 .time_limit_seconds = checked_time_limit(time_limit),
+                                                 .max_memory_bytes = to_max_memory(max_memory),
+                                                 .max_evaluations = max_evaluations},
                                    .max_combinations = max_combinations,
                                    .seed = seed,
-                                   .max_memory_bytes = to_max_memory(max_memory),
                                    .communication = to_communication(communication, step),
                                    .attacks = attacks,
-                                   .max_evaluations = max_evaluations,
                                    .max_removal_sets = max_removal_sets,
                                    .quality_table = quality_table == "auto"    ? std::nullopt
                                                     : quality_table == "dense" ? std::optional{TableKind::dense}

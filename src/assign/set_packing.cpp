@@ -493,12 +493,7 @@ double SetPackingSolution::gap() const {
 }
 
 void validate(const SetPackingOptions& options) {
-  if (options.threads < 1 || options.threads > max_threads)
-    throw InvalidInput("threads", "must be from 1 to " + std::to_string(max_threads) + ", got " + std::to_string(options.threads));
-  if (options.time_limit_seconds && !(*options.time_limit_seconds > 0.0)) {
-    throw InvalidInput("time_limit_seconds", "must be positive seconds (none: no limit), got " +
-                                                 std::to_string(*options.time_limit_seconds));
-  }
+  validate(ExecutionSettings{.threads = options.threads, .time_limit_seconds = options.time_limit_seconds});
 }
 
 SetPackingSolution solve_set_packing(const SetPackingProblem& problem,

@@ -180,8 +180,9 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   validate(instance);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   validate(communication, N);
-  check_memory_limit(network_bytes(instance, algorithm, components(instance, communication), options.threads),
-                     options.max_memory_bytes,
+  validate(options.execution);
+  check_memory_limit(network_bytes(instance, algorithm, components(instance, communication), options.execution.threads),
+                     options.execution.max_memory_bytes,
                      "the " + std::string(to_string(algorithm)) + " network of " + std::to_string(N) + " robots and " +
                          std::to_string(M) + " targets");
   const std::vector<std::vector<int>> neighbours = communication_graph(instance, communication);
@@ -211,9 +212,9 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   // Round max_rounds + 1 has no broadcast and gives every robot still undecided the idle
   // decision (RobotPlanner::timed_out), so the loop ends there at the latest.
   for (std::int64_t round = 1;; ++round) {
-    detail::throw_if_stopped(options.stop);
+    detail::throw_if_stopped(options.execution.stop);
     // Each broadcast goes through its encoding, as over any real transport.
-    detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+    detail::parallel_for(static_cast<std::size_t>(N), options.execution.threads, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         sent[i].reset(), bytes[i] = 0;
         if (std::optional<Message> message = planners[i].outbox()) {
@@ -224,7 +225,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
       }
     });
     if (all_decided()) break;
-    detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+    detail::parallel_for(static_cast<std::size_t>(N), options.execution.threads, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t receiver = begin; receiver < end; ++receiver) {
         delivered[receiver] = 0;
         for (int sender : neighbours[receiver]) {

@@ -5,7 +5,6 @@
 #include <mutex>
 #include <numeric>
 
-#include "mrtt/assign/optimal.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/memory_limit.hpp"
@@ -61,7 +60,7 @@ void validate(const CompareOptions& o) {
   if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
     throw InvalidInput("shard", "expected i/k with 0 <= i < k, got " + std::to_string(o.shard.index) + "/" +
                                     std::to_string(o.shard.count));
-  validate(OptimalOptions{.time_limit_seconds = o.time_limit_seconds});
+  validate(o.execution);
   if (o.comm_ranges.empty() || o.drop_probabilities.empty() || o.hop_limits.empty())
     throw InvalidInput("comm_ranges, drop_probabilities, hop_limits", "each needs at least one value");
   for (double r : o.comm_ranges)
@@ -76,7 +75,6 @@ void validate(const CompareOptions& o) {
   for (int a : o.attacks)
     if (a < 0) throw InvalidInput("attacks", "must be >= 0, got " + std::to_string(a));
   detail::check_count_limit(o.max_combinations, "max_combinations");
-  detail::check_count_limit(o.max_evaluations, "max_evaluations");
   detail::check_count_limit(o.max_removal_sets, "max_removal_sets");
 }
 
@@ -197,8 +195,7 @@ Instance comparison_instance(const CompareOptions& options, int targets, int tri
                           .seed = trial_seed(options, targets, trial)});
 }
 
-std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const std::function<void(int, int)>& progress,
-                                          std::stop_token stop) {
+std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const std::function<void(int, int)>& progress) {
   validate(options);
   struct Trial {
     int targets, trial;
@@ -211,23 +208,23 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
 
   const std::size_t per_trial = comparison_rows_per_trial(options);
   std::vector<ComparisonRow> rows(trials.size() * per_trial);
-  const std::size_t per_thread_memory =
-      memory_limit_or_default(options.max_memory_bytes) / static_cast<std::size_t>(std::max(1, options.threads));
+  // Each trial runs on one thread, with its share of the memory.
+  ExecutionSettings per_trial_execution = options.execution;
+  per_trial_execution.threads = 1;
+  per_trial_execution.max_memory_bytes =
+      memory_limit_or_default(options.execution.max_memory_bytes) / static_cast<std::size_t>(options.execution.threads);
+  const std::stop_token& stop = options.execution.stop;
   std::mutex progress_mutex;
   int done = 0;
-  detail::parallel_for(trials.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
+  detail::parallel_for(trials.size(), options.execution.threads, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end && !stop.stop_requested(); ++k) {
       try {
         const Instance instance = comparison_instance(options, trials[k].targets, trials[k].trial);
         const std::uint64_t seed = mix(trial_seed(options, trials[k].targets, trials[k].trial));
-        SolveOptions solve_options{.threads = 1,
-                                   .time_limit_seconds = options.time_limit_seconds,
+        SolveOptions solve_options{.execution = per_trial_execution,
                                    .max_combinations = options.max_combinations,
                                    .seed = seed,
-                                   .max_memory_bytes = per_thread_memory,
-                                   .max_evaluations = options.max_evaluations,
-                                   .max_removal_sets = options.max_removal_sets,
-                                   .stop = stop};
+                                   .max_removal_sets = options.max_removal_sets};
         const int robots = static_cast<int>(instance.robots.size());
         const auto too_large = [&](Algorithm a) {
           const auto limit = options.max_robots.find(a);

@@ -64,7 +64,7 @@ ordered_json options_json(const CompareOptions& o) {
                     {"sensors", sensors},
                     {"seed", o.seed},
                     {"max_combinations", o.max_combinations},
-                    {"time_limit_seconds", o.time_limit_seconds ? ordered_json(*o.time_limit_seconds) : ordered_json()},
+                    {"time_limit_seconds", o.execution.time_limit_seconds ? ordered_json(*o.execution.time_limit_seconds) : ordered_json()},
                     {"shard", {o.shard.index, o.shard.count}}};
   // Only comparisons with a radio, spare robots or failures have these, so the others' files stay as they were.
   if (has_radio(o)) {
@@ -76,7 +76,7 @@ ordered_json options_json(const CompareOptions& o) {
     j["hop_limits"] = std::move(hops);
   }
   if (o.spare_robots != 0) j["spare_robots"] = o.spare_robots;
-  if (o.max_evaluations != CompareOptions{}.max_evaluations) j["max_evaluations"] = o.max_evaluations;
+  if (o.execution.max_evaluations != ExecutionSettings{}.max_evaluations) j["max_evaluations"] = o.execution.max_evaluations;
   if (!o.attacks.empty()) {
     j["attacks"] = o.attacks;
     j["max_removal_sets"] = o.max_removal_sets;
@@ -179,7 +179,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
   o.seed = read.at("seed").get<std::uint64_t>();
   o.max_combinations = read.number(read.at("max_combinations"), "max_combinations");  // checked by validate() below
   if (const ordered_json& limit = read.at("time_limit_seconds"); !limit.is_null())
-    o.time_limit_seconds = read.number(limit, "time_limit_seconds");
+    o.execution.time_limit_seconds = read.number(limit, "time_limit_seconds");
   const ordered_json& shard = read.list("shard", 2);
   o.shard = {read.integer(shard[0], "shard[0]"), read.integer(shard[1], "shard[1]")};
   // null: an unlimited comm range or hop limit.
@@ -204,7 +204,7 @@ CompareOptions options_from_json(const ordered_json& root, const std::string& fi
                                                : std::optional(read.integer(hops[k], "hop_limits[" + std::to_string(k) + "]")));
   }
   if (root.contains("spare_robots")) o.spare_robots = read.integer(read.at("spare_robots"), "spare_robots");
-  if (root.contains("max_evaluations")) o.max_evaluations = read.number(read.at("max_evaluations"), "max_evaluations");
+  if (root.contains("max_evaluations")) o.execution.max_evaluations = read.number(read.at("max_evaluations"), "max_evaluations");
   if (root.contains("attacks")) {
     const ordered_json& attacks = read.list("attacks");
     for (std::size_t k = 0; k < attacks.size(); ++k)

@@ -63,7 +63,7 @@ class PlanMembers {
 Attack worst_removal(const PlanMembers& plan, int attacks, double max_combinations, std::stop_token stop = {});
 Attack greedy_removal(const PlanMembers& plan, int attacks, std::stop_token stop = {});
 
-/// The evaluations (ResilientLimits) of adding `spares` backups one at a time, as backup_greedy
+/// The evaluations (ExecutionSettings::max_evaluations) of adding `spares` backups one at a time, as backup_greedy
 /// does, to a plan of `members` members on `covered` targets, robots having at most `actions`
 /// actions: each candidate (spare left, covered target, action) builds the plan with it (its
 /// members' terms and the covered targets' qualities) and attacks it greedily (α · members trial

@@ -126,7 +126,7 @@ double resilient_greedy_evaluations(const Instance& instance, int attacks) {
 
 }  // namespace detail
 
-Assignment backup_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+Assignment backup_greedy(const Instance& instance, const QualityTable& table, int attacks, const ExecutionSettings& limits) {
   detail::check_evaluations("backup-greedy", detail::backup_greedy_evaluations(instance, attacks), instance, attacks,
                             limits.max_evaluations);
   Members members = greedy_primary_teams(table, std::vector<bool>(instance.robots.size(), false));
@@ -134,7 +134,7 @@ Assignment backup_greedy(const Instance& instance, const QualityTable& table, in
   return detail::plan_from_members(instance, members, "backup-greedy");
 }
 
-Assignment resilient_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+Assignment resilient_greedy(const Instance& instance, const QualityTable& table, int attacks, const ExecutionSettings& limits) {
   detail::check_evaluations("resilient-greedy", detail::resilient_greedy_evaluations(instance, attacks), instance, attacks,
                             limits.max_evaluations);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());

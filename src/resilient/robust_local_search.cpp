@@ -163,7 +163,7 @@ class LocalSearch {
 
 }  // namespace
 
-Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks, const ExecutionSettings& limits) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   const int covered = covered_target_count(N, M, instance.team_size), members = covered > 0 ? N : 0;
   const double starts = detail::resilient_greedy_evaluations(instance, attacks) + detail::backup_greedy_evaluations(instance, attacks) +
@@ -173,7 +173,8 @@ Assignment robust_local_search(const Instance& instance, const QualityTable& tab
   constexpr double most_passes = 50;  // each pass improves; the bound only caps pathological plateaus
   const int passes = static_cast<int>(std::min(most_passes, std::floor((limits.max_evaluations - starts) / std::max(pass, 1.0))));
 
-  const ResilientLimits unlimited{.max_evaluations = std::numeric_limits<double>::infinity(), .stop = limits.stop};  // counted above
+  ExecutionSettings unlimited = limits;  // counted above
+  unlimited.max_evaluations = std::numeric_limits<double>::infinity();
   const Members baited = detail::members_of(instance, resilient_greedy(instance, table, attacks, unlimited));
   const Members backed = detail::members_of(instance, backup_greedy(instance, table, attacks, unlimited));
   const bool start_baited =

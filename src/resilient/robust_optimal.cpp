@@ -228,7 +228,7 @@ double count_robust_evaluations(const Instance& instance) {
   return count * M;
 }
 
-Assignment robust_optimal(const Instance& instance, int attacks, const ResilientLimits& limits) {
+Assignment robust_optimal(const Instance& instance, int attacks, const ExecutionSettings& limits) {
   if (attacks < 0) throw InvalidInput("attacks", "must be at least 0, got " + std::to_string(attacks));
   const double max_evaluations = limits.max_evaluations;
   detail::check_count_limit(max_evaluations, "max_evaluations");

@@ -176,10 +176,7 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options)
   World world(scenario_);  // validates
   TargetBank targets(tracker_models(scenario_), world.initial_estimates(), scenario_.sensor_noise, scenario_.dt);
   PlannerSettings settings = planner_settings(scenario_);
-  settings.threads = options_.threads;
-  settings.max_memory_bytes = options_.max_memory_bytes;
-  settings.max_evaluations = options_.max_evaluations;
-  settings.stop = options_.stop;
+  settings.execution = options_.execution;
   std::vector<RobotTracker> trackers;
   if (scenario_.communication)
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i)
@@ -319,7 +316,7 @@ std::size_t simulation_bytes(const Scenario& scenario) {
 }
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options, std::exception_ptr* error) {
-  check_memory_limit(static_cast<double>(simulation_bytes(scenario)), options.max_memory_bytes,
+  check_memory_limit(static_cast<double>(simulation_bytes(scenario)), options.execution.max_memory_bytes,
                      "the records and outputs of " + std::to_string(scenario.steps) + " steps of " +
                          std::to_string(scenario.robots.size()) + " robots and " + std::to_string(scenario.targets.size()) +
                          " targets",
@@ -327,7 +324,7 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   Simulator simulator(scenario, options);
   SimulationResult result{simulator.scenario(), {simulator.current()}};
   result.steps.reserve(static_cast<std::size_t>(scenario.steps) + 1);
-  while (!simulator.done() && !options.stop.stop_requested()) {
+  while (!simulator.done() && !options.execution.stop.stop_requested()) {
     try {
       result.steps.push_back(simulator.step());
     } catch (const Stopped&) {  // the step under way gave up: the result ends with the last one done

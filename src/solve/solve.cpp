@@ -33,35 +33,32 @@ bool needs_table(Algorithm algorithm) {
 /// Threads, the time limit and the radio, checked for every algorithm so that a bad option
 /// never depends on which one runs.
 void validate(const SolveOptions& options, const Instance& instance) {
-  validate(OptimalOptions{options.time_limit_seconds, options.threads});
+  validate(options.execution);
   validate(options.communication, static_cast<int>(instance.robots.size()));
   if (options.attacks && *options.attacks < 0)
     throw InvalidInput("attacks", "must be at least 0, got " + std::to_string(*options.attacks));
   detail::check_count_limit(options.max_combinations, "max_combinations");
-  detail::check_count_limit(options.max_evaluations, "max_evaluations");
   detail::check_count_limit(options.max_removal_sets, "max_removal_sets");
 }
 
 /// One algorithm's plan; `table` is null exactly when the algorithm does not need it.
 Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
   const int attacks = options.attacks.value_or(0);
-  const ResilientLimits limits{.max_evaluations = options.max_evaluations, .stop = options.stop};
   switch (algorithm) {
     case Algorithm::greedy: return greedy(*table);
-    case Algorithm::optimal: return optimal(*table, {options.time_limit_seconds, options.threads});
-    case Algorithm::exhaustive: return exhaustive(*table, options.max_combinations, options.stop);
-    case Algorithm::relaxed_hungarian: return relaxed_hungarian(instance, options.threads);
+    case Algorithm::optimal: return optimal(*table, {options.execution.time_limit_seconds, options.execution.threads});
+    case Algorithm::exhaustive: return exhaustive(*table, options.max_combinations, options.execution.stop);
+    case Algorithm::relaxed_hungarian: return relaxed_hungarian(instance, options.execution.threads);
     case Algorithm::lp_bound: return lp_bound(*table);
     case Algorithm::random: return random_assignment(instance, options.seed);
     case Algorithm::gather:
     case Algorithm::distributed_greedy:
     case Algorithm::auction:
-      return run_network(instance, algorithm, options.communication,
-                         {.threads = options.threads, .max_memory_bytes = options.max_memory_bytes, .stop = options.stop});
-    case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks, limits);
-    case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks, limits);
-    case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks, limits);
-    case Algorithm::robust_optimal: return robust_optimal(instance, attacks, limits);
+      return run_network(instance, algorithm, options.communication, {.execution = options.execution});
+    case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks, options.execution);
+    case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks, options.execution);
+    case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks, options.execution);
+    case Algorithm::robust_optimal: return robust_optimal(instance, attacks, options.execution);
   }
   throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
 }
@@ -69,7 +66,7 @@ Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityT
 /// The plan with its robustness when attacks are given and it is a feasible plan.
 Assignment with_robustness(Assignment result, const Instance& instance, const SolveOptions& options) {
   if (options.attacks && !result.relaxed)
-    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_removal_sets, options.stop);
+    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_removal_sets, options.execution.stop);
   return result;
 }
 
@@ -84,7 +81,7 @@ Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable
 class ReusedTable {
  public:
   ReusedTable(const Instance& instance, const SolveOptions& options) {
-    build_quality_table(instance, table(), {.threads = options.threads, .max_bytes = options.max_memory_bytes});
+    build_quality_table(instance, table(), {.threads = options.execution.threads, .max_bytes = options.execution.max_memory_bytes});
   }
   ~ReusedTable() {
     if (table().quality.capacity() * sizeof(double) > detail::kept_scratch_bytes) table() = QualityTable{};
@@ -119,7 +116,7 @@ std::optional<ReachLists> chosen_sparse_reach(const Instance& instance, std::opt
 }
 
 QualityTableOptions table_options(const SolveOptions& options) {
-  return {.threads = options.threads, .max_bytes = options.max_memory_bytes};
+  return {.threads = options.execution.threads, .max_bytes = options.execution.max_memory_bytes};
 }
 
 /// The sparse table and its reach lists, rebuilt in this thread's of the previous call as
@@ -180,9 +177,9 @@ SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reac
 /// the reach lists), with its robustness when attacks are given.
 Assignment run_sparse(Algorithm algorithm, const Instance& instance, const ReachLists& reach, const SparseQualityTable* table,
                       const SolveOptions& options) {
-  if (algorithm == Algorithm::relaxed_hungarian) return relaxed_hungarian(instance, reach, options.threads, options.max_memory_bytes);
+  if (algorithm == Algorithm::relaxed_hungarian) return relaxed_hungarian(instance, reach, options.execution.threads, options.execution.max_memory_bytes);
   return with_robustness(algorithm == Algorithm::greedy    ? greedy(*table)
-                         : algorithm == Algorithm::optimal ? optimal(*table, {options.time_limit_seconds, options.threads})
+                         : algorithm == Algorithm::optimal ? optimal(*table, {options.execution.time_limit_seconds, options.execution.threads})
                                                            : lp_bound(*table),
                          instance, options);
 }

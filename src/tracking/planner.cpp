@@ -69,7 +69,9 @@ int idle_action(const Instance& instance, int robot, std::span<const int> uncove
   return best_action;
 }
 
-Planner::Planner(Instance fleet, PlannerSettings settings) : fleet_(std::move(fleet)), settings_(settings) {}
+Planner::Planner(Instance fleet, PlannerSettings settings) : fleet_(std::move(fleet)), settings_(std::move(settings)) {
+  validate(settings_.execution);
+}
 
 const Action& Planner::action(int robot, int action) const {
   return robot_actions(fleet_, robot)[static_cast<std::size_t>(action)];
@@ -126,11 +128,7 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
     std::vector<std::vector<Estimate>> own;
     for (const int robot : up) own.push_back(beliefs[static_cast<std::size_t>(robot)]);
     NetworkRun run = simulate_network(instance, settings_.algorithm, among_up,
-                                      {.threads = settings_.threads,
-                                       .step = static_cast<std::uint64_t>(step),
-                                       .beliefs = own,
-                                       .max_memory_bytes = settings_.max_memory_bytes,
-                                       .stop = settings_.stop});
+                                      {.execution = settings_.execution, .step = static_cast<std::uint64_t>(step), .beliefs = own});
     plan.assignment = std::move(run.assignment);
     for (const auto& [a, b] : run.dropped_links)
       plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
@@ -145,14 +143,10 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                                                       decision.target};
     }
   } else if (static_cast<int>(up.size()) >= fleet_.team_size) {
-    build_quality_table(instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
+    build_quality_table(instance, table_, {.threads = settings_.execution.threads, .max_bytes = settings_.execution.max_memory_bytes});
     SolveOptions options{.algorithm = settings_.algorithm,
-                         .threads = settings_.threads,
-                         .time_limit_seconds = settings_.time_limit_seconds,
-                         .seed = settings_.seed + static_cast<std::uint64_t>(step),
-                         .max_memory_bytes = settings_.max_memory_bytes,
-                         .max_evaluations = settings_.max_evaluations,
-                         .stop = settings_.stop};
+                         .execution = settings_.execution,
+                         .seed = settings_.seed + static_cast<std::uint64_t>(step)};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
     plan.assignment = solve(instance, table_, options);
   } else {

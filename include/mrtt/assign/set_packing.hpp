@@ -5,6 +5,8 @@
 #include <span>
 #include <vector>
 
+#include "mrtt/execution_settings.hpp"
+
 namespace mrtt {
 
 /// Weighted set packing of robot teams onto targets (DESIGN: exact optimum for team_size ≥ 2).
@@ -36,10 +38,8 @@ struct SetPackingSolution {
   double gap() const;               ///< (bound - value) / max(|value|, tiny), 0 when proven
 };
 
-/// The most threads an option may ask for: far above any core count, below what a process can start.
-inline constexpr int max_threads = 256;
-
-/// Throws InvalidInput naming the option: threads outside [1, max_threads], or a time limit that is not > 0.
+/// Throws InvalidInput naming the option, as validate(ExecutionSettings): threads outside
+/// [1, max_threads], or a time limit that is not > 0.
 void validate(const SetPackingOptions& options);
 
 /// Best packing found; proven optimal unless the time limit stopped the search. Deterministic:

@@ -6,13 +6,13 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <stop_token>
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
@@ -25,15 +25,15 @@ std::vector<std::vector<int>> communication_graph(const Instance& instance, cons
 int graph_diameter(const std::vector<std::vector<int>>& neighbours);
 
 struct NetworkOptions {
-  int threads = 1;          ///< robots planned in parallel; the result does not depend on it
+  /// Its threads plan robots in parallel (the result does not depend on them); simulate_network
+  /// refuses (LimitExceeded, Limit::memory_bytes) a network whose planners, messages and graph
+  /// would need more than its max_memory_bytes, before allocating them; once its stop is
+  /// requested, the next round throws Stopped. The time limit and max_evaluations are not used.
+  ExecutionSettings execution{};
   std::uint64_t step = 0;   ///< the planning step, part of the drop stream's key
   /// Robot i's own a priori estimates of the targets (the closed loop, DESIGN.md §6), one list
   /// per robot, each as long as instance.targets; empty: every robot plans on instance.targets.
   std::span<const std::vector<Estimate>> beliefs{};
-  /// simulate_network refuses (LimitExceeded, Limit::memory_bytes) a network whose planners,
-  /// messages and graph would need more, before allocating them; 0: half the physical memory.
-  std::size_t max_memory_bytes = 0;
-  std::stop_token stop{};  ///< once requested, the next round throws Stopped
 };
 
 /// What every robot ended with, beside the assignment assembled from it.
@@ -46,7 +46,7 @@ struct NetworkRun {
 };
 
 /// Validates the instance and the communication (InvalidInput), refuses a network above
-/// options.max_memory_bytes (LimitExceeded: every robot's planner keeps a few slots per fleet
+/// options.execution.max_memory_bytes (LimitExceeded: every robot's planner keeps a few slots per fleet
 /// robot, what it hears of its part of the graph and the rows it computes), then runs `algorithm` (gather,
 /// distributed_greedy or auction) until every robot decided or max_rounds. A team enters the
 /// assignment only when all its members committed to it; of the teams claiming one target the

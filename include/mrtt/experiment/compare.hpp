@@ -5,13 +5,13 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <stop_token>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "mrtt/assign/robustness.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/model/sensor.hpp"
 
@@ -30,12 +30,13 @@ struct CompareOptions {
   std::vector<Algorithm> algorithms{centralized_algorithms().begin(), centralized_algorithms().end()};
   std::vector<SensorKind> sensors{};  ///< as RandomInstanceOptions: empty = by team size
   std::uint64_t seed = 1;
-  int threads = 1;  ///< trials run in parallel; results do not depend on it
+  /// Its threads run trials in parallel, each on one thread (results do not depend on them), and
+  /// share max_memory_bytes; the time limit is per optimal MILP; a resilient algorithm is skipped
+  /// on trials needing more than max_evaluations; once the stop is requested no new trial starts
+  /// and the trials under way give up at their algorithms' next check (SolveOptions::execution).
+  ExecutionSettings execution{};
   double max_combinations = 1e9;  ///< exhaustive is skipped above this many assignments (SolveOptions)
-  double max_evaluations = 1e7;  ///< a resilient algorithm is skipped on trials needing more (SolveOptions::max_evaluations)
-  std::optional<double> time_limit_seconds{};  ///< per optimal MILP, > 0 s; none: until proven
   Shard shard{};
-  std::size_t max_memory_bytes = 0;  ///< shared by the threads' quality tables; 0: half the physical memory
   /// The radio of the decentralized algorithms (DESIGN.md §6), swept: each of them runs on every
   /// trial once per (comm range, drop probability, hop limit), in this order; the other
   /// algorithms once. Comm range inf: all-to-all; hop limit none: unlimited.
@@ -126,13 +127,11 @@ struct ComparisonRow {
 Instance comparison_instance(const CompareOptions& options, int targets, int trial);
 
 /// Runs this shard's trials (all of them for the default shard), each on one thread, up to
-/// options.threads at a time; rows ordered by (targets, trial, algorithm order, radio setting).
-/// `progress(done, total)` is called after each trial, from one thread at a time. Once `stop`
-/// is requested no new trial starts and the trials under way give up at their algorithms' next
-/// check (SolveOptions::stop); the rows of the trials that did not finish are left out.
+/// options.execution.threads at a time; rows ordered by (targets, trial, algorithm order, radio setting).
+/// `progress(done, total)` is called after each trial, from one thread at a time. Once
+/// options.execution.stop is requested, the rows of the trials that did not finish are left out.
 std::vector<ComparisonRow> run_comparison(const CompareOptions& options,
-                                          const std::function<void(int, int)>& progress = {},
-                                          std::stop_token stop = {});
+                                          const std::function<void(int, int)>& progress = {});
 
 /// Orders rows by (targets, trial, position of the algorithm in `algorithms`).
 void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Algorithm>& algorithms);

@@ -8,10 +8,10 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <stop_token>
 #include <vector>
 
 #include "mrtt/estimation/ekf.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/sim/scenario.hpp"
 
@@ -65,18 +65,14 @@ struct StepRecord {
 };
 
 struct SimulationOptions {
-  int threads = 1;  ///< quality table; results do not depend on it
+  /// Every step's planner runs with these (PlannerSettings::execution): results do not depend on
+  /// the threads. simulate() also refuses (LimitExceeded, Limit::memory_bytes) a run whose records
+  /// and output files would need more than max_memory_bytes, and ends once the stop is
+  /// requested: after the current step, or within it when its plan is a long one; the result
+  /// then holds the steps done so far.
+  ExecutionSettings execution{};
   /// Called after every step with (steps done, steps in total), e.g. for a progress bar.
   std::function<void(int, int)> progress{};
-  /// simulate() ends once a stop is requested: after the current step, or within it when its
-  /// plan is a long one (PlannerSettings::stop); the result then holds the steps done so far.
-  std::stop_token stop{};
-  /// simulate() refuses (LimitExceeded, Limit::memory_bytes) a run whose records and output
-  /// files would need more; also the limit of each step's quality table. 0: half the physical
-  /// memory.
-  std::size_t max_memory_bytes = 0;
-  /// a resilient algorithm refuses (LimitExceeded, Limit::evaluations) a step needing more evaluations.
-  double max_evaluations = 1e7;
 };
 
 /// A running simulation; `step()` advances it by one planning step.

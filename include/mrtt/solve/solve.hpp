@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,25 +11,25 @@
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/problem/instance.hpp"
 
 namespace mrtt {
 
 struct SolveOptions {
   Algorithm algorithm = Algorithm::greedy;
-  int threads = 1;                           ///< quality table and MILP; results do not depend on it
-  /// Optimal with n ≥ 2: a wall-clock limit, > 0 seconds (InvalidInput otherwise, whichever
-  /// algorithm runs); none: until proven optimal.
-  std::optional<double> time_limit_seconds{};
+  /// The quality table's and the MILP's threads; the optimal MILP's time limit (checked whichever
+  /// algorithm runs); the memory limit of the quality table (the sparse relaxed bound's rows, the
+  /// decentralized network); the resilient algorithms' evaluations; the stop request, after which
+  /// the long parts (exhaustive, the resilient algorithms, the exact attack, the network's
+  /// rounds) throw Stopped at their next check.
+  ExecutionSettings execution{};
   double max_combinations = 1e9;             ///< exhaustive refuses above this many assignments (> 0; inf: no limit)
   std::uint64_t seed = 1;                    ///< random
-  std::size_t max_memory_bytes = 0;          ///< the quality table's (the sparse relaxed bound's rows', the decentralized network's) limit; 0: half the physical memory
   Communication communication{};             ///< the radio of the decentralized algorithms
   /// α robot failures (≥ 0): the resilient algorithms plan for them (none: 0), and every
   /// feasible result reports its robustness (exact up to max_removal_sets removal sets).
   std::optional<int> attacks{};
-  /// The resilient algorithms refuse above this many evaluations (ResilientLimits; > 0).
-  double max_evaluations = 1e7;
   /// The robustness is exact up to this many removal sets (> 0), the greedy attack's bound
   /// beyond (Robustness::attack_exact false); 10⁶ is about a second.
   double max_removal_sets = 1e6;
@@ -39,16 +38,13 @@ struct SolveOptions {
   /// under a quarter of the dense one (prefers_sparse_table), else dense. The other algorithms
   /// always use the dense table (InvalidInput if sparse is asked of them).
   std::optional<TableKind> quality_table{};
-  /// Once requested, the long parts (exhaustive, the resilient algorithms, the exact attack, the
-  /// network's rounds) throw Stopped at their next check.
-  std::stop_token stop{};
 };
 
 /// Validates the instance and the options (throws InvalidInput, for every limit not > 0 too), then
 /// assigns. Throws LimitExceeded when the quality table (the sparse relaxed bound's kept rows, the
 /// decentralized network)
 /// is above max_memory_bytes, exhaustive above max_combinations or a resilient algorithm above
-/// max_evaluations; Stopped once options.stop is requested. `seconds` covers the quality table and the algorithm.
+/// max_evaluations; Stopped once options.execution.stop is requested. `seconds` covers the quality table and the algorithm.
 /// The table is rebuilt in the calling thread's table of its previous call (kept up to 64 MiB), so
 /// repeated calls cost what a loop rebuilding one table in place costs.
 Assignment solve(const Instance& instance, const SolveOptions& options = {});

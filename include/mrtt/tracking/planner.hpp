@@ -6,13 +6,13 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <stop_token>
 #include <span>
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
+#include "mrtt/execution_settings.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
@@ -21,13 +21,11 @@ namespace mrtt {
 
 struct PlannerSettings {
   Algorithm algorithm = Algorithm::greedy;  ///< one that yields an assignment (not a bound)
-  int threads = 1;                          ///< quality table and MILP; plans do not depend on it
+  /// Each step's solve() or network runs with these (SolveOptions::execution): plans do not
+  /// depend on the threads; once the stop is requested, a plan under way throws Stopped.
+  ExecutionSettings execution{};
   std::uint64_t seed = 1;                   ///< step k plans with seed + k (the random algorithm)
-  std::optional<double> time_limit_seconds{};  ///< optimal with n ≥ 2: best found by then; none: until proven
-  std::size_t max_memory_bytes = 0;            ///< the quality table's and the decentralized network's limit; 0: half the physical memory
-  std::optional<int> attacks{};                ///< the failures a resilient algorithm plans for (none: 0)
-  double max_evaluations = 1e7;                ///< a resilient algorithm refuses a step above this (SolveOptions::max_evaluations)
-  std::stop_token stop{};                      ///< once requested, a plan under way throws Stopped (SolveOptions::stop)
+  std::optional<int> attacks{};             ///< the failures a resilient algorithm plans for (none: 0)
 };
 
 enum class RobotStatus {
@@ -66,7 +64,8 @@ int idle_action(const Instance& instance, int robot, std::span<const int> uncove
 class Planner {
  public:
   /// `fleet` holds the step's constants: team size, dt, metric, shared actions, sensor noise,
-  /// and every robot's sensor and own actions (its poses and targets are not used).
+  /// and every robot's sensor and own actions (its poses and targets are not used). Throws
+  /// InvalidInput for settings.execution out of range (validate(ExecutionSettings)).
   Planner(Instance fleet, PlannerSettings settings = {});
 
   const Instance& fleet() const { return fleet_; }

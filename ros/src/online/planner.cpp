@@ -10,7 +10,7 @@ namespace {
 
 PlannerSettings settings(const Scenario& scenario, std::optional<double> time_limit_seconds) {
   PlannerSettings settings = planner_settings(scenario);
-  settings.time_limit_seconds = time_limit_seconds;
+  settings.execution.time_limit_seconds = time_limit_seconds;
   return settings;
 }
 
