@@ -76,6 +76,16 @@ mrtt_library(core
   tracking/robot_tracker.cpp
   tracking/measurement_broadcast.cpp
   tracking/robot_agent.cpp
+  tracking/scan.cpp
+  tracking/track.cpp
+  tracking/association_settings.cpp
+  tracking/gating.cpp
+  tracking/cluster.cpp
+  tracking/gnn.cpp
+  tracking/jpda.cpp
+  tracking/initiation.cpp
+  tracking/gospa.cpp
+  tracking/tracker.cpp
   sim/scenario.cpp
   sim/world.cpp
   sim/simulator.cpp

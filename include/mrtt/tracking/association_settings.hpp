@@ -1,0 +1,53 @@
+#pragma once
+/// The settings of tracking from detections (DESIGN.md §9) as a plain aggregate, validated once.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "mrtt/model/sensor.hpp"
+#include "mrtt/tracking/target_bank.hpp"
+
+namespace mrtt {
+
+enum class Association { gnn, jpda };
+
+/// Probability that a target inside a robot's sensing region is detected:
+/// p_D(r) = probability + (edge_probability − probability)·r/max_range; the edge value applies
+/// only to a finite max_range (NaN: the same as `probability`). Outside the region p_D = 0.
+struct DetectionModel {
+  double probability = 1.0;
+  double edge_probability = std::numeric_limits<double>::quiet_NaN();
+
+  /// p_D of a point at `point` for a sensor at `pose` seeing `region`.
+  double at(const Pose& pose, const SensingRegion& region, const Eigen::Vector2d& point) const;
+};
+
+struct AssociationSettings {
+  Association association = Association::gnn;
+  DetectionModel detection{};
+  double clutter_rate = 0.0;       ///< λ: false detections per robot and step
+  double clutter_range = 100.0;    ///< m: range extent of the clutter space when max_range is infinite
+  double gate_probability = 0.99;  ///< of the chi-square gate
+  SensorNoise noise{};             ///< the measurement noise model (h, H and R of sensor.hpp)
+  double dt = 1.0;                 ///< s: the step the models' Q is given for
+  TargetModel birth_model{};       ///< how tracks started from detections move
+  Eigen::Matrix2d birth_covariance = Eigen::Matrix2d::Identity();  ///< m², added to a new track's
+  double min_crossing_angle = 10.0 * std::numbers::pi / 180.0;     ///< rad, between two robots' rays
+  int confirm_hits = 2;   ///< M of `confirm: [M, N]`
+  int confirm_steps = 3;  ///< N
+  int miss_limit = 5;
+  double max_trace = std::numeric_limits<double>::infinity();  ///< m²
+  long long max_joint_events = 100000;                         ///< per JPDA cluster; above it, GNN
+};
+
+/// Throws InvalidInput naming the field (`detection_probability`, `clutter_rate`, `confirm`, ...)
+/// of the first setting out of its range; NaN is out of every range.
+void validate(const AssociationSettings& settings);
+
+/// Clutter intensity κ = λ / V of a scan's measurement space (range extent × bearing extent, or
+/// the one of them the sensor measures; DESIGN.md §9).
+double clutter_intensity(const AssociationSettings& settings, SensorKind sensor, const SensingRegion& region);
+
+}  // namespace mrtt

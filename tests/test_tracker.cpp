@@ -1,0 +1,304 @@
+// The tracker's steps: against the labelled target bank, the M-of-N and miss rules written out,
+// and its input checks.
+
+#include "mrtt/tracking/tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+#include "mrtt/error.hpp"
+
+namespace mrtt {
+namespace {
+
+const SensorNoise noise{{1e-4, 1e-3}, {1e-5, 1e-5}};
+
+Scan scan_of(int robot, SensorKind kind, const Pose& pose, const std::vector<Eigen::Vector2d>& seen,
+             SensingRegion region = {}) {
+  Scan s{robot, pose, kind, region, {}};
+  for (const Eigen::Vector2d& t : seen) s.detections.push_back(measure(kind, pose, t));
+  return s;
+}
+
+AssociationSettings quiet_settings() {
+  AssociationSettings s;
+  s.noise = noise;
+  s.birth_model = {RandomWalk{}, 0.01 * Eigen::Matrix2d::Identity()};
+  s.birth_covariance = 0.1 * Eigen::Matrix2d::Identity();
+  return s;
+}
+
+std::string where_of(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const InvalidInput& e) {
+    return e.where();
+  }
+  return "(no error)";
+}
+
+TEST(Tracker, GnnWithCertainDetectionAndNoClutterIsTheLabelledUpdateBitForBit) {
+  const std::vector<Eigen::Vector2d> start{{0.0, 0.0}, {20.0, 5.0}, {5.0, 25.0}};
+  const TargetModel model{RandomWalk{}, 0.01 * Eigen::Matrix2d::Identity()};
+  std::vector<KnownTarget> known;
+  std::vector<Estimate> initial;
+  for (const Eigen::Vector2d& p : start) {
+    initial.push_back({p + Eigen::Vector2d(0.3, -0.2), 0.5 * Eigen::Matrix2d::Identity()});
+    known.push_back({initial.back(), model});
+  }
+  AssociationSettings settings = quiet_settings();
+  settings.gate_probability = 1 - 1e-9;  // every true detection in its gate
+  Tracker tracker(settings, known);
+  TargetBank labelled(std::vector<TargetModel>(3, model), initial, noise, settings.dt);
+
+  const std::vector<std::pair<Pose, SensorKind>> robots{{{-30.0, -30.0, 0.3}, SensorKind::range_bearing},
+                                                        {{60.0, 60.0, -2.0}, SensorKind::bearing},
+                                                        {{-30.0, 60.0, 1.0}, SensorKind::range}};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<Eigen::Vector2d> truth = start;
+  for (int step = 1; step <= 12; ++step) {
+    const double stamp = step * settings.dt;
+    for (Eigen::Vector2d& t : truth) t += 0.1 * Eigen::Vector2d(gauss(rng), gauss(rng));
+    std::vector<Scan> scans;
+    std::vector<TargetObservation> observations;
+    for (int i = 0; i < 3; ++i) {
+      Scan scan{i, robots[static_cast<std::size_t>(i)].first, robots[static_cast<std::size_t>(i)].second, {}, {}};
+      for (int j = 0; j < 3; ++j) {
+        Measurement z = measure(scan.sensor, scan.pose, truth[static_cast<std::size_t>(j)]);
+        const Measurement v = noise_variances(scan.sensor, noise, scan.pose, truth[static_cast<std::size_t>(j)]);
+        for (int r = 0; r < z.size(); ++r) z(r) += std::sqrt(v(r)) * gauss(rng);
+        scan.detections.push_back(z);
+        observations.push_back({stamp, j, i, {scan.sensor, scan.pose, z}});
+      }
+      std::shuffle(scan.detections.begin(), scan.detections.end(), rng);  // no labels, no order
+      scans.push_back(scan);
+    }
+    std::shuffle(scans.begin(), scans.end(), rng);
+    labelled.fuse(observations);
+    const TrackerStepReport report = tracker.step(stamp, scans);
+    EXPECT_TRUE(report.born.empty());
+    EXPECT_TRUE(report.deleted.empty());
+    ASSERT_EQ(tracker.tracks().size(), 3u);
+    for (int j = 0; j < 3; ++j) {
+      const Track& track = tracker.tracks()[static_cast<std::size_t>(j)];
+      EXPECT_EQ(track.id, j);
+      EXPECT_EQ(track.status, TrackStatus::confirmed);
+      EXPECT_EQ(track.estimate.mean, labelled.estimate(j).mean) << "step " << step << ", target " << j;
+      EXPECT_EQ(track.estimate.covariance, labelled.estimate(j).covariance);
+    }
+  }
+}
+
+TEST(Tracker, ConfirmsAfterHitsInExactlyMOfTheFirstNSteps) {
+  const Eigen::Vector2d target(5.0, 5.0);
+  const Pose pose{};
+  for (const auto& [m, n] : {std::pair{2, 3}, std::pair{3, 5}, std::pair{1, 2}, std::pair{4, 4}}) {
+    for (int pattern = 0; pattern < 1 << (n - 1); ++pattern) {  // hits after the birth step
+      AssociationSettings settings = quiet_settings();
+      settings.detection.probability = 0.9;
+      settings.confirm_hits = m;
+      settings.confirm_steps = n;
+      settings.miss_limit = 100;
+      Tracker tracker(settings);
+      tracker.step(0.0, {scan_of(0, SensorKind::range_bearing, pose, {target})});
+      ASSERT_EQ(tracker.tracks().size(), 1u);
+      int hits = 1;
+      for (int age = 1; age <= n; ++age) {
+        if (age > 1) {
+          const bool hit = (pattern >> (age - 2)) & 1;
+          hits += hit;
+          const TrackerStepReport report = tracker.step(age - 1.0, {scan_of(0, SensorKind::range_bearing, pose,
+                                                                            hit ? std::vector{target} : std::vector<Eigen::Vector2d>{})});
+          EXPECT_TRUE(report.born.empty());
+          if (hits < m && age == n) {  // the last chance is gone
+            EXPECT_TRUE(tracker.tracks().empty()) << m << " of " << n << ", pattern " << pattern;
+            ASSERT_EQ(report.deleted.size(), 1u);
+            EXPECT_EQ(report.deleted[0].status, TrackStatus::deleted);
+            break;
+          }
+        }
+        ASSERT_EQ(tracker.tracks().size(), 1u) << m << " of " << n << ", pattern " << pattern << ", age " << age;
+        EXPECT_EQ(tracker.tracks()[0].status, hits >= m ? TrackStatus::confirmed : TrackStatus::tentative)
+            << m << " of " << n << ", pattern " << pattern << ", age " << age;
+        EXPECT_EQ(tracker.tracks()[0].hits, hits);
+      }
+    }
+  }
+}
+
+TEST(Tracker, DeletesAfterMissLimitExpectedMisses) {
+  const Eigen::Vector2d target(5.0, 5.0);
+  AssociationSettings settings = quiet_settings();
+  settings.detection.probability = 0.4;
+  settings.miss_limit = 4;
+  const Pose a{}, b{10.0, 0.0, 0.0};
+  const SensingRegion blind{2.0, 2 * std::numbers::pi};  // does not reach the target
+  {
+    // One robot with p_D 0.4 does not expect the target: no miss counts.
+    Tracker tracker(settings, {{{target, Eigen::Matrix2d::Identity()}, settings.birth_model}});
+    for (int k = 1; k <= 10; ++k) tracker.step(k, {scan_of(0, SensorKind::range_bearing, a, {})});
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_EQ(tracker.tracks()[0].misses, 0);
+  }
+  {
+    // Two robots (0.8) do; a blind third adds nothing.
+    Tracker tracker(settings, {{{target, Eigen::Matrix2d::Identity()}, settings.birth_model}});
+    for (int k = 1; k <= settings.miss_limit; ++k) {
+      const TrackerStepReport report = tracker.step(k, {scan_of(0, SensorKind::range_bearing, a, {}),
+                                                        scan_of(1, SensorKind::range_bearing, b, {}),
+                                                        scan_of(2, SensorKind::range_bearing, a, {}, blind)});
+      if (k < settings.miss_limit) {
+        ASSERT_EQ(tracker.tracks().size(), 1u);
+        EXPECT_EQ(tracker.tracks()[0].misses, k);
+        EXPECT_EQ(tracker.tracks()[0].status, TrackStatus::confirmed);
+      } else {
+        EXPECT_TRUE(tracker.tracks().empty());
+        ASSERT_EQ(report.deleted.size(), 1u);
+        EXPECT_EQ(report.deleted[0].id, 0);
+        EXPECT_EQ(report.deleted[0].misses, settings.miss_limit);
+      }
+    }
+  }
+  {
+    // A hit resets the count.
+    Tracker tracker(settings, {{{target, Eigen::Matrix2d::Identity()}, settings.birth_model}});
+    const std::vector<Scan> empty{scan_of(0, SensorKind::range_bearing, a, {}), scan_of(1, SensorKind::range_bearing, b, {})};
+    for (int k = 1; k <= 3; ++k) tracker.step(k, empty);
+    tracker.step(4, {scan_of(0, SensorKind::range_bearing, a, {target})});
+    EXPECT_EQ(tracker.tracks()[0].misses, 0);
+  }
+}
+
+TEST(Tracker, DeletesWhenTheCovarianceTraceExceedsItsLimit) {
+  AssociationSettings settings = quiet_settings();
+  settings.max_trace = 10.0;
+  const TargetModel model{RandomWalk{}, 0.5 * Eigen::Matrix2d::Identity()};
+  Tracker tracker(settings, {{{{0.0, 0.0}, Eigen::Matrix2d::Identity()}, model}});
+  // trace after k steps: 2 + k·1, above 10 from k = 9.
+  for (int k = 1; k <= 9; ++k) {
+    const TrackerStepReport report = tracker.step(k, {});
+    EXPECT_EQ(tracker.tracks().size(), k < 9 ? 1u : 0u) << k;
+    EXPECT_EQ(report.deleted.size(), k < 9 ? 0u : 1u) << k;
+  }
+}
+
+TEST(Tracker, NeverReusesAnId) {
+  AssociationSettings settings = quiet_settings();
+  settings.confirm_steps = 2;
+  settings.confirm_hits = 2;
+  settings.detection.probability = 0.4;  // one robot does not expect a track: the known one lives on
+  Tracker tracker(settings, {{{{0.0, 0.0}, Eigen::Matrix2d::Identity()}, settings.birth_model}});
+  std::set<int> ids{0};
+  int last = 0;
+  for (int k = 1; k <= 12; ++k) {
+    // A new point far from every track each step: it starts a track that dies unconfirmed.
+    const Eigen::Vector2d point(100.0 * k, 0.0);
+    const TrackerStepReport report = tracker.step(k, {scan_of(0, SensorKind::range_bearing, {}, {point})});
+    ASSERT_EQ(report.born.size(), 1u);
+    EXPECT_GT(report.born[0], last);
+    last = report.born[0];
+    EXPECT_TRUE(ids.insert(report.born[0]).second);
+    for (const Track& t : tracker.tracks()) EXPECT_TRUE(ids.count(t.id));
+  }
+  EXPECT_EQ(tracker.tracks().size(), 2u);  // the known target and the newest
+}
+
+TEST(Tracker, JpdaOfOneCertainDetectionIsTheEkfUpdate) {
+  AssociationSettings settings = quiet_settings();
+  const KnownTarget known{{{3.0, 4.0}, Eigen::Matrix2d::Identity()}, settings.birth_model};
+  const std::vector<Scan> scans{scan_of(0, SensorKind::range_bearing, {}, {{3.5, 3.8}}),
+                                scan_of(1, SensorKind::bearing, {10.0, 0.0, 1.0}, {{3.5, 3.8}})};
+  Tracker gnn(settings, {known});
+  settings.association = Association::jpda;
+  Tracker jpda(settings, {known});
+  gnn.step(1.0, {scans[0]});
+  jpda.step(1.0, {scans[0]});
+  EXPECT_TRUE(jpda.tracks()[0].estimate.mean.isApprox(gnn.tracks()[0].estimate.mean, 1e-12));
+  EXPECT_TRUE(jpda.tracks()[0].estimate.covariance.isApprox(gnn.tracks()[0].estimate.covariance, 1e-12));
+  EXPECT_EQ(jpda.tracks()[0].hits, 2);
+}
+
+TEST(Tracker, JpdaAboveMaxJointEventsAssociatesByGnnAndSaysSo) {
+  AssociationSettings settings = quiet_settings();
+  settings.detection.probability = 0.9;
+  settings.clutter_rate = 1.0;
+  const std::vector<KnownTarget> known{{{{0.0, 5.0}, Eigen::Matrix2d::Identity()}, settings.birth_model},
+                                       {{{1.0, 5.0}, Eigen::Matrix2d::Identity()}, settings.birth_model},
+                                       {{{30.0, 5.0}, Eigen::Matrix2d::Identity()}, settings.birth_model}};
+  const Scan scan = scan_of(0, SensorKind::range_bearing, {}, {{0.2, 5.1}, {0.9, 4.8}, {30.1, 5.0}});
+  Tracker gnn(settings, known);
+  settings.association = Association::jpda;
+  settings.max_joint_events = 2;  // the close pair's cluster has 7 events, the far track's 2
+  Tracker jpda(settings, known);
+  gnn.step(1.0, {scan});
+  const TrackerStepReport report = jpda.step(1.0, {scan});
+  EXPECT_EQ(report.gnn_clusters, 1);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_EQ(jpda.tracks()[static_cast<std::size_t>(j)].estimate.mean, gnn.tracks()[static_cast<std::size_t>(j)].estimate.mean);
+    EXPECT_EQ(jpda.tracks()[static_cast<std::size_t>(j)].estimate.covariance,
+              gnn.tracks()[static_cast<std::size_t>(j)].estimate.covariance);
+  }
+}
+
+TEST(Tracker, SeesOnlyTheTracksInsideEachRegion) {
+  // A limited-range robot next to a far track: the far track takes nothing, so the detection
+  // beside it (outside the region's reach for that track) starts a track instead.
+  AssociationSettings settings = quiet_settings();
+  settings.detection.probability = 0.9;
+  const SensingRegion region{10.0, 2 * std::numbers::pi};
+  const std::vector<KnownTarget> known{{{{3.0, 0.0}, Eigen::Matrix2d::Identity()}, settings.birth_model},
+                                       {{{10.5, 0.0}, 4.0 * Eigen::Matrix2d::Identity()}, settings.birth_model}};
+  Tracker tracker(settings, known);
+  const TrackerStepReport report =
+      tracker.step(1.0, {scan_of(0, SensorKind::range_bearing, {}, {{3.1, 0.0}, {9.8, 0.0}}, region)});
+  EXPECT_EQ(tracker.tracks()[0].hits, 2);
+  EXPECT_EQ(tracker.tracks()[1].hits, 1);
+  EXPECT_EQ(report.born.size(), 1u);
+}
+
+TEST(TrackerInput, NamesTheBadSetting) {
+  const auto named = [](const std::function<void(AssociationSettings&)>& change) {
+    AssociationSettings s = quiet_settings();
+    change(s);
+    return where_of([&] { Tracker tracker(s); });
+  };
+  EXPECT_EQ(named([](AssociationSettings&) {}), "(no error)");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.detection.probability = 0.0; }), "detection_probability");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.detection.probability = 1.5; }), "detection_probability");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.detection.probability = std::nan(""); }), "detection_probability");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.detection.edge_probability = 0.0; }), "p_edge");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.clutter_rate = -1.0; }), "clutter_rate");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.clutter_rate = std::nan(""); }), "clutter_rate");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.confirm_hits = 3, s.confirm_steps = 2; }), "confirm");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.gate_probability = 1.0; }), "gate_probability");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.miss_limit = 0; }), "miss_limit");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.max_trace = std::nan(""); }), "max_trace");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.max_joint_events = 0; }), "max_joint_events");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.birth_covariance(0, 1) = 5.0; }), "birth_covariance");
+}
+
+TEST(TrackerInput, NamesTheBadScanOrStamp) {
+  Tracker tracker(quiet_settings());
+  Scan scan = scan_of(0, SensorKind::range_bearing, {}, {{1.0, 1.0}, {2.0, 2.0}});
+  scan.detections[1](0) = std::nan("");
+  EXPECT_EQ(where_of([&] { tracker.step(1.0, {scan}); }), "scans[0].detections[1]");
+  Scan wrong = scan_of(0, SensorKind::bearing, {}, {{1.0, 1.0}});
+  wrong.detections[0] = Measurement::Zero(2);
+  EXPECT_EQ(where_of([&] { tracker.step(1.0, {scan_of(1, SensorKind::range, {}, {}), wrong}); }), "scans[1].detections[0]");
+  Scan lost = scan_of(0, SensorKind::range, {}, {});
+  lost.pose.theta = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(where_of([&] { tracker.step(1.0, {lost}); }), "scans[0].pose");
+  tracker.step(2.0, {});
+  EXPECT_EQ(where_of([&] { tracker.step(1.5, {}); }), "stamp");
+  EXPECT_EQ(where_of([&] { tracker.step(std::nan(""), {}); }), "stamp");
+  EXPECT_EQ(tracker.time(), 2.0);
+}
+
+}  // namespace
+}  // namespace mrtt
