@@ -6,3 +6,7 @@ target_link_libraries(mrtt_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mr
 # its large instances never share a process with the dense benchmarks.
 add_executable(mrtt_sparse_benchmarks bench_sparse.cpp)
 target_link_libraries(mrtt_sparse_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)
+
+# One step of the tracker of unlabelled detections at issue 31's scale (docs/tracking.md).
+add_executable(mrtt_tracking_benchmarks bench_tracking.cpp)
+target_link_libraries(mrtt_tracking_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)
