@@ -246,20 +246,34 @@ TEST(Tracker, JpdaAboveMaxJointEventsAssociatesByGnnAndSaysSo) {
   }
 }
 
-TEST(Tracker, SeesOnlyTheTracksInsideEachRegion) {
-  // A limited-range robot next to a far track: the far track takes nothing, so the detection
-  // beside it (outside the region's reach for that track) starts a track instead.
+TEST(Tracker, SeesExactlyTheTracksInsideEachRegion) {
+  // Tracks on a 3 m lattice around limited-range robots, each detected where it is: a track takes
+  // its detection exactly when its mean is inside the scan's region; the others' start tracks.
   AssociationSettings settings = quiet_settings();
   settings.detection.probability = 0.9;
-  const SensingRegion region{10.0, 2 * std::numbers::pi};
-  const std::vector<KnownTarget> known{{{{3.0, 0.0}, Eigen::Matrix2d::Identity()}, settings.birth_model},
-                                       {{{10.5, 0.0}, 4.0 * Eigen::Matrix2d::Identity()}, settings.birth_model}};
-  Tracker tracker(settings, known);
-  const TrackerStepReport report =
-      tracker.step(1.0, {scan_of(0, SensorKind::range_bearing, {}, {{3.1, 0.0}, {9.8, 0.0}}, region)});
-  EXPECT_EQ(tracker.tracks()[0].hits, 2);
-  EXPECT_EQ(tracker.tracks()[1].hits, 1);
-  EXPECT_EQ(report.born.size(), 1u);
+  std::vector<KnownTarget> known;
+  for (int x = -12; x <= 12; ++x)
+    for (int y = -12; y <= 12; ++y)
+      known.push_back({{{3.0 * x + 0.1 * y, 3.0 * y}, 0.01 * Eigen::Matrix2d::Identity()}, settings.birth_model});
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Pose pose{60 * unit(rng) - 30, 60 * unit(rng) - 30, 7 * unit(rng) - 3.5};
+    const SensingRegion region{2.0 + 20.0 * unit(rng), trial % 2 ? 2 * std::numbers::pi : 0.3 + 3.0 * unit(rng)};
+    Tracker tracker(settings, known);
+    std::vector<Eigen::Vector2d> points;
+    for (const KnownTarget& k : known)
+      if (k.estimate.mean != Eigen::Vector2d(pose.x, pose.y)) points.push_back(k.estimate.mean);
+    const TrackerStepReport report =
+        tracker.step(1.0, {scan_of(0, SensorKind::range_bearing, pose, points, region)});
+    std::size_t outside = 0;
+    for (std::size_t j = 0; j < known.size(); ++j) {
+      const bool inside = region.contains(pose, known[j].estimate.mean);
+      outside += !inside;
+      EXPECT_EQ(tracker.tracks()[j].hits, inside ? 2 : 1) << j;
+    }
+    EXPECT_EQ(report.born.size(), outside);
+      }
 }
 
 TEST(TrackerInput, NamesTheBadSetting) {
