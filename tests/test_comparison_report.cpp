@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -39,12 +43,31 @@ TEST(ComparisonReport, SummaryTablesFollowTheRows) {
   EXPECT_NE(md.find("## Skipped\n\n- M = 2, random: too slow\n"), std::string::npos) << "listed once:\n" << md;
 }
 
+/// The chart's series as drawn: each `<g class="series">` group's points, read from its markers'
+/// titles ("greedy: 1, 2 ± 1.41421"), in drawing order.
+std::vector<std::pair<std::string, std::vector<std::string>>> drawn_series(const std::string& svg) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> series;
+  static const std::regex marker(R"(<use class="marker"[^>]*><title>([^<:]+): ([^<]+)</title></use>)");
+  for (std::size_t at = svg.find("<g class=\"series\""); at != std::string::npos;
+       at = svg.find("<g class=\"series\"", at + 1)) {
+    const std::string group = svg.substr(at, svg.find("</g>", at) - at);
+    const std::size_t title = group.find("<title>") + 7;
+    series.push_back({group.substr(title, group.find("</title>", title) - title), {}});
+    for (std::sregex_iterator m(group.begin(), group.end(), marker), end; m != end; ++m) {
+      EXPECT_EQ((*m)[1], series.back().first) << "a marker of another series";
+      series.back().second.push_back((*m)[2]);
+    }
+  }
+  return series;
+}
+
 TEST(ComparisonReport, ChartHasASeriesPerAlgorithmThatRan) {
   const std::string svg = comparison_chart_svg(small_comparison());
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
-  EXPECT_NE(svg.find("greedy"), std::string::npos);
-  EXPECT_NE(svg.find("random"), std::string::npos);
-  EXPECT_EQ(svg.find("of the optimum"), std::string::npos) << "no optimum or bound ran, so no guarantee line";
+  // mean ± sample std per M over the trials that ran: random's skipped M = 2 has no point.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
+      {"greedy", {"1, 2 \u00B1 1.41421", "2, 4"}}, {"random", {"1, 1"}}};
+  EXPECT_EQ(drawn_series(svg), expected) << "no optimum or bound ran, so no guarantee line";
 }
 
 TEST(ComparisonReport, MergedShardsReportLikeASingleRun) {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <regex>
 
+#include "mrtt/error.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/report/simulation_files.hpp"
 #include "mrtt/quality/quality_table.hpp"
@@ -196,7 +197,7 @@ TEST(EdgeCases, AFilterThatOverflowsStopsTheRunNamingStepAndTarget) {
   try {
     while (!simulator.done()) simulator.step();
     FAIL() << "the covariance should have overflowed";
-  } catch (const std::runtime_error& error) {
+  } catch (const SolverError& error) {  // an mrtt::Error: the CLI reports it as such (exit 1)
     const std::string message = error.what();
     EXPECT_NE(message.find("target 1"), std::string::npos) << message;
     EXPECT_NE(message.find("step " + std::to_string(simulator.current().step + 1)), std::string::npos) << message;

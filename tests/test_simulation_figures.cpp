@@ -1,5 +1,7 @@
 #include "mrtt/report/simulation_figures.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,7 +16,6 @@
 #include <numbers>
 #include <regex>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -152,15 +153,6 @@ std::vector<double> path_numbers(const std::string& d) {
   static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
   for (std::sregex_iterator m(d.begin(), d.end(), number), end; m != end; ++m) values.push_back(std::stod(m->str()));
   return values;
-}
-
-std::string message(const std::function<void()>& render) {
-  try {
-    render();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "no exception";
 }
 
 /// Eigenvalues of a symmetric 2x2 matrix, larger first, by the closed form.
@@ -465,33 +457,33 @@ TEST(TrackingSvg, TraceUsesALogAxisWhenItFallsByDecades) {
   EXPECT_EQ(texts(linear, "tick-y").front().second, "0");
 }
 
-TEST(Figures, NonFiniteOrInconsistentInputThrowsNamingTheStep) {
+TEST(Figures, NonFiniteOrInconsistentInputIsRefusedNamingTheStep) {
+  using test::refusal_message;
   SimulationResult result = circling(3, 1, 20);
   result.steps[7].targets[1].estimate.covariance(0, 1) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
-            "render_snapshots_svg: step 7, target 1: covariance is not finite");
-  EXPECT_EQ(message([&] { render_tracking_svg(result); }),
-            "render_tracking_svg: step 7, target 1: covariance is not finite");
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[7].targets[1].estimate.covariance: not finite");
+  EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[7].targets[1].estimate.covariance: not finite");
   result = circling(3, 1, 20);
   result.steps[3].robots[2].pose.x = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(message([&] { render_tracking_svg(result); }), "render_tracking_svg: step 3, robot 2: pose.x is not finite (inf)");
+  EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[3].robots[2].pose.x: not finite (inf)");
   result = circling(3, 1, 20);
   result.steps[12].targets[0].truth.y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
-            "render_snapshots_svg: step 12, target 0: truth.y is not finite (nan)");
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[12].targets[0].truth.y: not finite (nan)");
   result = circling(3, 1, 20);
   result.steps[5].targets[2].robots.push_back(99);
-  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
-            "render_snapshots_svg: step 5, target 2: team robot 99 out of range");
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }),
+            "steps[5].targets[2].robots: robot 99 is not a robot of the step");
   result = circling(3, 1, 20);
   result.steps[9].targets.pop_back();
   result.steps[9].robots[2].target = -1;
-  EXPECT_EQ(message([&] { render_tracking_svg(result); }), "render_tracking_svg: step 9 has 2 targets, step 0 has 3");
+  EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[9].targets: 2 targets, step 0 has 3");
   result = circling(3, 1, 20);
   result.scenario.outputs.snapshot_times = {0.0, std::numeric_limits<double>::quiet_NaN()};
-  EXPECT_EQ(message([&] { render_snapshots_svg(result); }),
-            "render_snapshots_svg: outputs.snapshot_times[1] is not finite (nan)");
-  EXPECT_EQ(message([&] { render_tracking_svg(SimulationResult{}); }), "render_tracking_svg: the result has no steps");
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "scenario.outputs.snapshot_times[1]: not finite (nan)");
+  result = circling(3, 1, 20);
+  result.scenario.outputs.trail_seconds = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "scenario.outputs.trail_seconds: not finite (inf)");
+  EXPECT_EQ(refusal_message([&] { render_tracking_svg(SimulationResult{}); }), "steps: none; a figure needs at least step 0");
 }
 
 TEST(Figures, RecordsWithoutTargetsOrRobotsGiveEmptyFigures) {

@@ -1,5 +1,6 @@
 #pragma once
-/// Shared helpers for the tests: random instances with every feature, and brute-force oracles.
+/// Shared helpers for the tests: refusals, files, random instances with every feature, and
+/// brute-force oracles.
 
 #include <algorithm>
 #include <filesystem>
@@ -8,14 +9,43 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "mrtt/error.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
 
 namespace mrtt::test {
+
+/// The InvalidInput that `call()` throws; none when it returns. Any other exception propagates,
+/// so a refusal of the wrong kind fails the test.
+template <typename Call>
+std::optional<InvalidInput> invalid_input(Call&& call) {
+  try {
+    call();
+  } catch (const InvalidInput& refusal) {
+    return refusal;
+  }
+  return std::nullopt;
+}
+
+/// Where `call()` is refused (InvalidInput::where), or "accepted": one string to compare.
+template <typename Call>
+std::string where_refused(Call&& call) {
+  const std::optional<InvalidInput> refusal = invalid_input(call);
+  return refusal ? refusal->where() : "accepted";
+}
+
+/// The whole message of `call()`'s refusal (InvalidInput::what), or "accepted".
+template <typename Call>
+std::string refusal_message(Call&& call) {
+  const std::optional<InvalidInput> refusal = invalid_input(call);
+  return refusal ? std::string(refusal->what()) : "accepted";
+}
 
 /// A file's whole contents ("" when it cannot be read).
 inline std::string slurp(const std::filesystem::path& path) {

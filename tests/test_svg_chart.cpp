@@ -1,5 +1,7 @@
 #include "mrtt/report/svg_chart.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 #include <limits>
 #include <locale>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -300,27 +301,24 @@ TEST(SvgChart, YAxisCoversErrorBars) {
   }
 }
 
-TEST(SvgChart, NonFiniteInputThrowsNamingSeriesAndPoint) {
-  const auto message = [](LineChart chart) -> std::string {
-    try {
-      render_svg(chart);
-    } catch (const std::invalid_argument& error) {
-      return error.what();
-    }
-    return "no exception";
-  };
+TEST(SvgChart, NonFiniteInputIsRefusedNamingSeriesAndPoint) {
+  const auto message = [](const LineChart& chart) { return test::refusal_message([&] { render_svg(chart); }); };
   LineChart chart = sample_chart();
   chart.series[1].points[4].y = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(message(chart), "render_svg: series 1 (\"optimal\"), point 4: y is not finite (nan)");
+  EXPECT_EQ(message(chart), "series[1].points[4].y: not finite (nan)");
   chart = sample_chart();
   chart.series[0].points[2].x = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(message(chart), "render_svg: series 0 (\"greedy\"), point 2: x is not finite (inf)");
+  EXPECT_EQ(message(chart), "series[0].points[2].x: not finite (inf)");
   chart = sample_chart();
   chart.series[3].points[7].error = -0.5;
-  EXPECT_EQ(message(chart), "render_svg: series 3 (\"optimal / 3\"), point 7: error is negative (-0.5)");
+  EXPECT_EQ(message(chart), "series[3].points[7].error: negative (-0.5)");
   chart = sample_chart();
   chart.series[2].points[0].error = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(message(chart), "render_svg: series 2 (\"random\"), point 0: error is not finite (inf)");
+  EXPECT_EQ(message(chart), "series[2].points[0].error: not finite (inf)");
+  // Finite values whose span overflows a double cannot be scaled onto an axis.
+  chart = sample_chart();
+  chart.series[0].points[0].y = -1e308, chart.series[0].points[1].y = 1e308;
+  EXPECT_EQ(message(chart), "series[].points[].y: data range too large to draw");
 }
 
 TEST(SvgChart, EmptyChartAndSeriesDrawAxesOnly) {

@@ -152,8 +152,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     if (!(r >= 0.0)) throw InvalidInput("--comm-range", "must be >= 0 metres (inf: all-to-all)");
   for (double p : options.drop_probabilities)
     if (!(p >= 0.0 && p <= 1.0)) throw InvalidInput("--drop", "must be probabilities in [0, 1]");
-  for (const std::optional<int>& h : options.hop_limits)
-    if (h && *h < 1) throw InvalidInput("--hops", "must be >= 1 (inf: unlimited)");
+  for (const std::optional<int>& h : options.hop_limits) check_hop_or_round_limit(h, "--hops");
   options.sensors = parse_sensor_choice(args.sensor, "--sensor");
   options.shard = parse_shard(args.shard);
   options.execution.time_limit_seconds = time_limit_seconds(args.time_limit);

@@ -72,7 +72,9 @@ int main(int argc, char** argv) {
     return report(std::string(e.what()) + (exists ? " (use --force to overwrite)" : ""), exit_io_error);
   } catch (const mrtt::Unsupported& e) {
     return report(e.what(), exit_unsupported);
-  } catch (const std::exception& e) {  // SolverError, and anything unforeseen
+  } catch (const mrtt::SolverError& e) {
+    return report(e.what(), exit_failure);
+  } catch (const std::exception& e) {  // anything unforeseen
     return report(e.what(), exit_failure);
   }
   return exit_failure;

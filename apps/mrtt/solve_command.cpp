@@ -33,8 +33,8 @@ Communication radio(const SolveArguments& args, std::optional<Communication> fro
     throw InvalidInput("--comm-range", "must be >= 0 metres (inf: all robots hear each other)");
   if (args.drop_probability && !(*args.drop_probability >= 0.0 && *args.drop_probability <= 1.0))
     throw InvalidInput("--drop", "must be a probability in [0, 1]");
-  if (args.hops && *args.hops < 1) throw InvalidInput("--hops", "must be >= 1; leave it out for unlimited");
-  if (args.max_rounds && *args.max_rounds < 1) throw InvalidInput("--max-rounds", "must be >= 1");
+  check_hop_or_round_limit(args.hops, "--hops");
+  check_hop_or_round_limit(args.max_rounds, "--max-rounds");
   Communication c = from_file.value_or(Communication{});
   if (args.comm_range) c.comm_range = *args.comm_range;
   if (args.drop_probability) c.drop_probability = *args.drop_probability;

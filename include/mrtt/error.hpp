@@ -9,8 +9,8 @@
 /// - IoError: a file or directory cannot be read or written, or an output exists and may not be
 ///   replaced. Carries the path and, when known, the system's error code.
 /// - Unsupported: this processor or build lacks what was asked for (a vector instruction set).
-/// - SolverError: a solver failed on valid input (CBC or Clp gave up, an internal contradiction);
-///   not the user's doing.
+/// - SolverError: a solver failed on valid input (CBC or Clp gave up, a tracking filter's estimate
+///   left the representable range, an internal contradiction); not the user's doing.
 /// - Stopped: the caller's stop request (a std::stop_token, e.g. set by SIGINT) ended a long call
 ///   before it finished; not a failure.
 ///
@@ -93,8 +93,9 @@ class Unsupported : public Error {
   using Error::Error;
 };
 
-/// A solver failed on valid input: CBC abandoned the search, Clp could not solve the LP, or no
-/// feasible solution was found within the time limit.
+/// A solver failed on valid input: CBC abandoned the search, Clp could not solve the LP, no
+/// feasible solution was found within the time limit, or a simulated filter's estimate is no
+/// longer finite and positive definite (the message names the step and the target).
 class SolverError : public Error {
  public:
   using Error::Error;

@@ -85,8 +85,7 @@ CompareOptions to_options(const CompareArguments& args) {
     options.drop_probabilities = unique_in_order(*args.drop);
   }
   if (args.hops) {
-    for (const std::optional<int>& h : *args.hops)
-      if (h && *h < 1) throw InvalidInput("hops", "must be >= 1 (None: unlimited), got " + std::to_string(*h));
+    for (const std::optional<int>& h : *args.hops) check_hop_or_round_limit(h, "hops");
     options.hop_limits = unique_in_order(*args.hops);
   }
   if ((args.comm_range || args.drop || args.hops) &&

@@ -29,15 +29,17 @@ bool delivery_lost(const Communication& communication, RadioTraffic traffic, std
   return draw < communication.drop_probability;
 }
 
+void check_hop_or_round_limit(std::optional<int> limit, const std::string& where) {
+  if (limit && *limit < 1) throw InvalidInput(where, "must be >= 1, got " + std::to_string(*limit));
+}
+
 void validate(const Communication& communication, int robots) {
   if (!(communication.comm_range >= 0.0))
     throw InvalidInput("communication.comm_range", std::to_string(communication.comm_range) + " is not ≥ 0 (or inf)");
   if (!(communication.drop_probability >= 0.0 && communication.drop_probability <= 1.0))
     throw InvalidInput("communication.drop_probability", std::to_string(communication.drop_probability) + " is not in [0, 1]");
-  if (communication.hops && *communication.hops < 1)
-    throw InvalidInput("communication.hops", std::to_string(*communication.hops) + " is not ≥ 1");
-  if (communication.max_rounds && *communication.max_rounds < 1)
-    throw InvalidInput("communication.max_rounds", std::to_string(*communication.max_rounds) + " is not ≥ 1");
+  check_hop_or_round_limit(communication.hops, "communication.hops");
+  check_hop_or_round_limit(communication.max_rounds, "communication.max_rounds");
   if (!communication.links) return;
   for (std::size_t k = 0; k < communication.links->size(); ++k) {
     const std::string where = "communication.links[" + std::to_string(k) + "]";

@@ -7,6 +7,7 @@
 
 #include "decentralized/protocol.hpp"
 #include "mrtt/assign/assignment.hpp"
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -39,9 +40,8 @@ Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
     throw InvalidInput("step.robots[0].actions", "a view spells out its robot's action set");
   if (team_size_ < 1 || team_size_ > robots_)
     throw InvalidInput("step.team_size", std::to_string(team_size_) + " is not in [1, " + std::to_string(robots_) + "]");
-  if (settings_.hops && *settings_.hops < 1) throw InvalidInput("hops", std::to_string(*settings_.hops) + " is not ≥ 1");
-  if (settings_.max_rounds && *settings_.max_rounds < 1)
-    throw InvalidInput("max_rounds", std::to_string(*settings_.max_rounds) + " is not ≥ 1");
+  check_hop_or_round_limit(settings_.hops, "hops");
+  check_hop_or_round_limit(settings_.max_rounds, "max_rounds");
   if (settings_.patience < 1) throw InvalidInput("patience", std::to_string(settings_.patience) + " is not ≥ 1");
   max_rounds_ = settings_.max_rounds.value_or(default_max_rounds(robots_, targets_, team_size_));
 }

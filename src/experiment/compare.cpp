@@ -67,8 +67,7 @@ void validate(const CompareOptions& o) {
     if (!(r >= 0.0)) throw InvalidInput("comm_ranges", "must be >= 0 (inf: all-to-all), got " + std::to_string(r));
   for (double p : o.drop_probabilities)
     if (!(p >= 0.0 && p <= 1.0)) throw InvalidInput("drop_probabilities", "must be in [0, 1], got " + std::to_string(p));
-  for (const std::optional<int>& h : o.hop_limits)
-    if (h && *h < 1) throw InvalidInput("hop_limits", "must be >= 1 (none: unlimited), got " + std::to_string(*h));
+  for (const std::optional<int>& h : o.hop_limits) check_hop_or_round_limit(h, "hop_limits");
   for (const auto& [algorithm, limit] : o.max_robots)
     if (limit < 1) throw InvalidInput("max_robots", std::string(to_string(algorithm)) + ": must be >= 1");
   if (o.spare_robots < 0) throw InvalidInput("spare_robots", "must be >= 0, got " + std::to_string(o.spare_robots));

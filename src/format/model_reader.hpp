@@ -102,11 +102,11 @@ Communication read_communication(const PathReader<Tree>& field, std::size_t robo
   }
   if (field.has("hops") && !is_unlimited(field["hops"])) {
     c.hops = field["hops"].template integer<int>();
-    if (*c.hops < 1) field["hops"].fail("must be >= 1 (null: unlimited)");
+    check_hop_or_round_limit(c.hops, field["hops"].where());
   }
   if (field.has("max_rounds") && !is_unlimited(field["max_rounds"])) {
     c.max_rounds = field["max_rounds"].template integer<int>();
-    if (*c.max_rounds < 1) field["max_rounds"].fail("must be >= 1");
+    check_hop_or_round_limit(c.max_rounds, field["max_rounds"].where());
   }
   if (field.has("links")) {
     const PathReader<Tree> links = field["links"];

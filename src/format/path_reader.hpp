@@ -46,7 +46,9 @@ class PathReader {
   }
 
   const Node& node() const { return node_; }
-  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(tree_->where(node_, path_), problem); }
+  /// The InvalidInput location of this value (file, line, path), for a check made elsewhere.
+  std::string where() const { return tree_->where(node_, path_); }
+  [[noreturn]] void fail(const std::string& problem) const { throw InvalidInput(where(), problem); }
 
   bool is_mapping() const { return tree_->is_mapping(node_); }
   bool is_list() const { return tree_->is_list(node_); }

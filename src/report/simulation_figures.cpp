@@ -5,12 +5,12 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
-#include <stdexcept>
 #include <string_view>
 #include <vector>
 
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/estimation/confidence_ellipse.hpp"
+#include "mrtt/error.hpp"
 #include "report/svg_writer.hpp"
 
 namespace mrtt {
@@ -36,38 +36,38 @@ std::string title(const SimulationResult& result) {
          ", team size " + std::to_string(tracker.team_size);
 }
 
-/// The first problem, named by step and robot or target, so a broken simulator is easy to find.
-void validate(const SimulationResult& result, const std::string& caller) {
-  if (result.steps.empty()) throw std::invalid_argument(caller + ": the result has no steps");
+/// The first problem, as InvalidInput naming its step and robot or target (`steps[7].targets[1].
+/// estimate.covariance`), so a broken simulator or a hand-made result is easy to find.
+void validate(const SimulationResult& result) {
+  if (result.steps.empty()) throw InvalidInput("steps", "none; a figure needs at least step 0");
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
     const StepRecord& step = result.steps[k];
     const int robots = static_cast<int>(step.robots.size()), targets = static_cast<int>(step.targets.size());
-    const auto fail = [&](const std::string& where, const std::string& what) {
-      throw std::invalid_argument(caller + ": step " + std::to_string(k) + where + ": " + what);
+    const std::string at = "steps[" + std::to_string(k) + "]";
+    const auto finite = [&](double value, const std::string& where) {
+      if (!std::isfinite(value)) throw InvalidInput(where, "not finite (" + general(value) + ")");
     };
-    const auto finite = [&](double value, const std::string& where, const char* what) {
-      if (!std::isfinite(value)) fail(where, std::string(what) + " is not finite (" + general(value) + ")");
-    };
-    finite(step.time, "", "time");
+    finite(step.time, at + ".time");
     for (int i = 0; i < robots; ++i) {
       const RobotRecord& robot = step.robots[static_cast<std::size_t>(i)];
-      const std::string where = ", robot " + std::to_string(i);
-      finite(robot.pose.x, where, "pose.x");
-      finite(robot.pose.y, where, "pose.y");
-      finite(robot.pose.theta, where, "pose.theta");
+      const std::string where = at + ".robots[" + std::to_string(i) + "]";
+      finite(robot.pose.x, where + ".pose.x");
+      finite(robot.pose.y, where + ".pose.y");
+      finite(robot.pose.theta, where + ".pose.theta");
       if (robot.target < -1 || robot.target >= targets)
-        fail(where, "target " + std::to_string(robot.target) + " out of range");
+        throw InvalidInput(where + ".target", std::to_string(robot.target) + " is not a target of the step");
     }
     for (int j = 0; j < targets; ++j) {
       const TargetRecord& target = step.targets[static_cast<std::size_t>(j)];
-      const std::string where = ", target " + std::to_string(j);
-      finite(target.truth.x(), where, "truth.x");
-      finite(target.truth.y(), where, "truth.y");
-      finite(target.estimate.mean.x(), where, "estimate.x");
-      finite(target.estimate.mean.y(), where, "estimate.y");
-      if (!target.estimate.covariance.allFinite()) fail(where, "covariance is not finite");
+      const std::string where = at + ".targets[" + std::to_string(j) + "]";
+      finite(target.truth.x(), where + ".truth.x");
+      finite(target.truth.y(), where + ".truth.y");
+      finite(target.estimate.mean.x(), where + ".estimate.mean.x");
+      finite(target.estimate.mean.y(), where + ".estimate.mean.y");
+      if (!target.estimate.covariance.allFinite()) throw InvalidInput(where + ".estimate.covariance", "not finite");
       for (const int member : target.robots)
-        if (member < 0 || member >= robots) fail(where, "team robot " + std::to_string(member) + " out of range");
+        if (member < 0 || member >= robots)
+          throw InvalidInput(where + ".robots", "robot " + std::to_string(member) + " is not a robot of the step");
     }
   }
 }
@@ -89,8 +89,7 @@ std::vector<std::size_t> snapshot_steps(const SimulationResult& result) {
   const std::vector<double>& times = result.scenario.outputs.snapshot_times;
   for (std::size_t n = 0; n < times.size(); ++n) {
     if (!std::isfinite(times[n]))
-      throw std::invalid_argument("render_snapshots_svg: outputs.snapshot_times[" + std::to_string(n) +
-                                  "] is not finite (" + general(times[n]) + ")");
+      throw InvalidInput("scenario.outputs.snapshot_times[" + std::to_string(n) + "]", "not finite (" + general(times[n]) + ")");
     std::size_t best = 0;
     for (std::size_t k = 1; k < result.steps.size(); ++k)
       if (std::abs(result.steps[k].time - times[n]) < std::abs(result.steps[best].time - times[n])) best = k;
@@ -337,10 +336,10 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
 }  // namespace
 
 std::string render_snapshots_svg(const SimulationResult& result) {
-  validate(result, "render_snapshots_svg");
+  validate(result);
   const double trail = result.scenario.outputs.trail_seconds;
   if (!std::isfinite(trail))
-    throw std::invalid_argument("render_snapshots_svg: outputs.trail_seconds is not finite (" + general(trail) + ")");
+    throw InvalidInput("scenario.outputs.trail_seconds", "not finite (" + general(trail) + ")");
   const std::vector<std::size_t> shown = snapshot_steps(result);
   const Extent extent = drawn_extent(result, shown);
 
@@ -446,13 +445,12 @@ std::string render_snapshots_svg(const SimulationResult& result) {
 // --- tracking -----------------------------------------------------------------------------------
 
 std::string render_tracking_svg(const SimulationResult& result) {
-  validate(result, "render_tracking_svg");
+  validate(result);
   const std::size_t targets = result.steps.front().targets.size();
   for (std::size_t k = 0; k < result.steps.size(); ++k)
     if (result.steps[k].targets.size() != targets)
-      throw std::invalid_argument("render_tracking_svg: step " + std::to_string(k) + " has " +
-                                  std::to_string(result.steps[k].targets.size()) + " targets, step 0 has " +
-                                  std::to_string(targets));
+      throw InvalidInput("steps[" + std::to_string(k) + "].targets", std::to_string(result.steps[k].targets.size()) +
+                                                                    " targets, step 0 has " + std::to_string(targets));
 
   // values[panel][series][k]: series 0..M-1 the targets, M their mean (none without targets); the
   // decentralized loop adds a third panel, the belief spread, whose last series is the worst target's.
@@ -497,14 +495,14 @@ std::string render_tracking_svg(const SimulationResult& result) {
       plot.y = svg::log_scale(lo, hi, static_cast<int>(panel_h / 28.0));
     else
       plot.y = svg::nice_scale(0.0, hi > 0.0 ? hi : 1.0, static_cast<int>(panel_h / 40.0), false, true,
-                               "render_tracking_svg");
+                               "steps[].targets[]");
   }
   std::size_t label_chars = 0;
   for (const svg::Plot& plot : plots) label_chars = std::max(label_chars, plot.y.label_chars());
   const double left = 34.0 + svg::kCharWidth * static_cast<double>(label_chars);
   const double plot_w = width - left - legend_w;
   const svg::Scale time = svg::nice_scale(result.steps.front().time, result.steps.back().time,
-                                          static_cast<int>(plot_w / 60.0), false, true, "render_tracking_svg");
+                                          static_cast<int>(plot_w / 60.0), false, true, "steps[].time");
 
   std::ostringstream out;
   out << svg::open_document(width, height) << svg::kBackground << "<text class=\"title\" x=\"" << px(left + plot_w / 2)

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
+#include "mrtt/error.hpp"
 #include "report/svg_writer.hpp"
 
 namespace mrtt {
@@ -28,14 +28,11 @@ void validate(const LineChart& chart) {
     const ChartSeries& series = chart.series[s];
     for (std::size_t i = 0; i < series.points.size(); ++i) {
       const ChartPoint& p = series.points[i];
-      const auto fail = [&](const std::string& what) {
-        throw std::invalid_argument("render_svg: series " + std::to_string(s) + " (\"" + series.name +
-                                    "\"), point " + std::to_string(i) + ": " + what);
-      };
-      if (!std::isfinite(p.x)) fail("x is not finite (" + general(p.x) + ")");
-      if (!std::isfinite(p.y)) fail("y is not finite (" + general(p.y) + ")");
-      if (!std::isfinite(p.error)) fail("error is not finite (" + general(p.error) + ")");
-      if (p.error < 0.0) fail("error is negative (" + general(p.error) + ")");
+      const std::string where = "series[" + std::to_string(s) + "].points[" + std::to_string(i) + "].";
+      if (!std::isfinite(p.x)) throw InvalidInput(where + "x", "not finite (" + general(p.x) + ")");
+      if (!std::isfinite(p.y)) throw InvalidInput(where + "y", "not finite (" + general(p.y) + ")");
+      if (!std::isfinite(p.error)) throw InvalidInput(where + "error", "not finite (" + general(p.error) + ")");
+      if (p.error < 0.0) throw InvalidInput(where + "error", "negative (" + general(p.error) + ")");
     }
   }
 }
@@ -65,14 +62,14 @@ std::string render_svg(const LineChart& chart) {
   const double top = chart.title.empty() ? 16.0 : 40.0;
   const double bottom = chart.x_label.empty() ? 32.0 : 54.0;
   svg::Plot plot{.top = top, .height = height - top - bottom, .inset = kInset};
-  plot.y = svg::nice_scale(y_lo, y_hi, static_cast<int>(plot.height / 45.0), false, true, "render_svg");
+  plot.y = svg::nice_scale(y_lo, y_hi, static_cast<int>(plot.height / 45.0), false, true, "series[].points[].y");
   std::size_t name_chars = 0;
   for (const ChartSeries& series : chart.series) name_chars = std::max(name_chars, svg::text_length(series.name));
   plot.left = (chart.y_label.empty() ? 12.0 : 34.0) + svg::kCharWidth * static_cast<double>(plot.y.label_chars());
   const double legend_w =
       chart.series.empty() ? 16.0 : std::min(width / 2.0, 56.0 + svg::kCharWidth * static_cast<double>(name_chars));
   plot.width = std::max(40.0, width - plot.left - legend_w);
-  plot.x = svg::nice_scale(x_lo, x_hi, static_cast<int>(plot.width / 55.0), integer_x, true, "render_svg");
+  plot.x = svg::nice_scale(x_lo, x_hi, static_cast<int>(plot.width / 55.0), integer_x, true, "series[].points[].x");
   using svg::escape, svg::general, svg::px;
 
   std::ostringstream out;

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
+
+#include "mrtt/error.hpp"
 
 namespace mrtt::svg {
 
@@ -106,7 +107,7 @@ Scale nice_scale(double lo, double hi, int max_intervals, bool integer, bool cov
     lo -= pad;
     hi += pad;
   }
-  if (!std::isfinite(hi - lo)) throw std::invalid_argument(std::string(context) + ": data range too large to draw");
+  if (!std::isfinite(hi - lo)) throw InvalidInput(std::string(context), "data range too large to draw");
   return linear_scale(lo, hi, nice_step(lo, hi, max_intervals, integer), cover);
 }
 

@@ -56,8 +56,9 @@ double nice_step(double lo, double hi, int max_intervals, bool integer);
 /// and hi and the ticks those inside (maps, whose extent is fixed by the aspect ratio).
 Scale linear_scale(double lo, double hi, double step, bool cover);
 
-/// linear_scale with nice_step, after widening an empty range around its value. `context`
-/// prefixes the std::invalid_argument thrown when the range overflows.
+/// linear_scale with nice_step, after widening an empty range around its value. `context` names
+/// the values drawn (`series[].points[].y`): the InvalidInput thrown when the range overflows
+/// is located there.
 Scale nice_scale(double lo, double hi, int max_intervals, bool integer, bool cover, std::string_view context);
 
 /// Logarithmic axis from the power of ten at or below lo to the one at or above hi (0 < lo ≤ hi),

@@ -4,7 +4,6 @@
 #include <array>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -23,9 +22,8 @@ namespace {
 void check_estimate(const Estimate& estimate, int step, std::size_t target, const char* stage) {
   const Eigen::Matrix2d& P = estimate.covariance;
   if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) return;
-  throw std::runtime_error("step " + std::to_string(step) + ", target " + std::to_string(target) + ": the " +
-                           stage + " estimate is no longer finite and positive definite (covariance trace " +
-                           std::to_string(P.trace()) + ")");
+  throw SolverError("step " + std::to_string(step) + ", target " + std::to_string(target) + ": the " + stage +
+                    " estimate is no longer finite and positive definite (covariance trace " + std::to_string(P.trace()) + ")");
 }
 
 /// Who measures each covered target: its team with its backups, robots increasing.

@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "mrtt/decentralized/communication.hpp"
 #include "mrtt/decentralized/message.hpp"
 #include "mrtt/error.hpp"
 
@@ -26,9 +27,8 @@ RobotAgent::RobotAgent(Instance fleet, int robot, TargetBank bank, RobotAgentSet
                                    std::to_string(fleet_.targets.size()));
   if (!is_decentralized(settings_.algorithm))
     throw InvalidInput("algorithm", std::string(to_string(settings_.algorithm)) + " is not a decentralized algorithm");
-  if (settings_.hops && *settings_.hops < 1) throw InvalidInput("hops", std::to_string(*settings_.hops) + " is not ≥ 1");
-  if (settings_.max_rounds && *settings_.max_rounds < 1)
-    throw InvalidInput("max_rounds", std::to_string(*settings_.max_rounds) + " is not ≥ 1");
+  check_hop_or_round_limit(settings_.hops, "hops");
+  check_hop_or_round_limit(settings_.max_rounds, "max_rounds");
 }
 
 void RobotAgent::begin_exchange(double time, std::span<const TargetObservation> own) {

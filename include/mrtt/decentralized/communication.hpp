@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mrtt/model/robot.hpp"
@@ -36,6 +37,11 @@ enum class RadioTraffic { planning, measurements };
 /// so that it depends on nothing else (not the order of deliveries, nor the thread).
 bool delivery_lost(const Communication& communication, RadioTraffic traffic, std::uint64_t step, int round, int sender,
                    int receiver);
+
+/// The one check of a hop limit or a round limit, wherever one is given (Communication, a robot
+/// planner's or agent's settings, a comparison's hop limits, a file, a flag): none (unlimited) or
+/// at least 1. Throws InvalidInput(where, "must be >= 1, got 0") otherwise.
+void check_hop_or_round_limit(std::optional<int> limit, const std::string& where);
 
 /// Throws InvalidInput naming the field (`communication.comm_range`, `communication.links[2]`,
 /// ...): comm_range not ≥ 0 (inf is), drop_probability outside [0, 1], hops or max_rounds < 1,

@@ -15,8 +15,9 @@ namespace mrtt {
 /// line from each team member to the estimate. Robots are triangles pointing along their heading:
 /// filled in their target's colour when assigned, hollow when idle, grey with a cross when failed.
 /// A decentralized run draws the step's radio links, dashed red where a message over one was lost.
-/// Throws std::invalid_argument, naming the step and robot or target, on an empty result, a
-/// non-finite number or an out-of-range index.
+/// Throws InvalidInput, located by step and robot or target (`steps[7].targets[1].truth.x`), on
+/// an empty result, a non-finite number or an out-of-range index, and on a non-finite
+/// `scenario.outputs` time.
 std::string render_snapshots_svg(const SimulationResult& result);
 
 /// Two panels over time sharing the x axis: tr(P) per target (thin) and its mean (thick; a log

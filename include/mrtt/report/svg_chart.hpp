@@ -27,8 +27,8 @@ struct LineChart {
 /// The chart as a complete SVG document. Axes with "nice" ticks (1-2-5 steps) covering every
 /// point including error bars, integer x ticks when all x are integers, a legend, distinct colours
 /// (colour-blind-safe palette) and marker shapes per series. Text is XML-escaped. Throws
-/// std::invalid_argument (message naming series and point) on a non-finite coordinate or
-/// negative error. An empty chart or series is drawn as axes only.
+/// InvalidInput located by series and point (`series[1].points[4].y`) on a non-finite coordinate
+/// or negative error, or a range too wide to draw. An empty chart or series is drawn as axes only.
 std::string render_svg(const LineChart& chart);
 
 }  // namespace mrtt

@@ -88,7 +88,8 @@ class Simulator {
   const StepRecord& current() const { return current_; }
   bool done() const { return current_.step >= scenario_.steps; }
 
-  /// One loop iteration; returns the new current record.
+  /// One loop iteration; returns the new current record. Throws SolverError, naming the step and
+  /// the target, when a filter's estimate is no longer finite and positive definite.
   const StepRecord& step();
 
  private:
