@@ -7,7 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -60,14 +62,42 @@ TEST_F(Cli, VersionAndHelp) {
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.out.find("mrtt 0."), std::string::npos);
   EXPECT_NE(version.out.find("(quality kernels: " + std::string(to_string(vector_isa())) + ")"), std::string::npos);
-  for (const std::string sub : {"solve", "random-instance"}) {
-    const CommandResult help = mrtt(sub + " --help");
-    EXPECT_EQ(help.exit_code, 0) << sub;
-    EXPECT_NE(help.out.find("--"), std::string::npos) << sub;
-  }
   EXPECT_EQ(mrtt("").exit_code, 2);
   EXPECT_EQ(mrtt("solve --no-such-option x.json").exit_code, 2);
   EXPECT_EQ(mrtt("solve --algorithm magic x.json").exit_code, 2);
+}
+
+/// The options a command's --help lists, in order: "--threads", "--out", ...
+std::vector<std::string> listed_options(const std::string& help) {
+  std::vector<std::string> options;
+  static const std::regex option(R"(^\s+(?:-\w,)?(--[a-z0-9-]+))", std::regex::multiline);
+  for (std::sregex_iterator m(help.begin(), help.end(), option), end; m != end; ++m) options.push_back((*m)[1]);
+  return options;
+}
+
+// Every command's help lists each of its options once; an option dropped, renamed or added
+// without its help changes the list. --threads has one range everywhere (max_threads).
+TEST_F(Cli, HelpListsEveryOptionOfEveryCommand) {
+  const std::map<std::string, std::vector<std::string>> expected{
+      {"solve", {"--help", "--algorithm", "--format", "--threads", "--time-limit", "--max-combinations", "--seed", "--attacks",
+                 "--max-evaluations", "--max-removal-sets", "--max-memory", "--max-input-size", "--comm-range", "--drop",
+                 "--hops", "--max-rounds", "--quality-table"}},
+      {"random-instance", {"--help", "--robots", "--targets", "--team-size", "--sensor", "--seed", "--world", "--density",
+                           "--max-range", "--output", "--force"}},
+      {"compare", {"--help", "--preset", "--team-size", "--targets", "--trials", "--algorithms", "--sensor", "--seed",
+                   "--threads", "--shard", "--max-combinations", "--max-evaluations", "--max-removal-sets", "--time-limit",
+                   "--out", "--max-memory", "--force", "--comm-range", "--drop", "--hops", "--attacks", "--spare-robots"}},
+      {"compare-merge", {"--help", "--out", "--force", "--max-input-size"}},
+      {"simulate", {"--help", "--out", "--algorithm", "--seed", "--steps", "--threads", "--max-memory", "--max-evaluations",
+                    "--max-input-size", "--force"}}};
+  for (const auto& [command, options] : expected) {
+    const CommandResult help = mrtt(command + " --help");
+    EXPECT_EQ(help.exit_code, 0) << command;
+    EXPECT_EQ(listed_options(help.out), options) << command << " --help:\n" << help.out;
+    if (std::ranges::find(options, "--threads") != options.end()) {
+      EXPECT_NE(help.out.find("--threads INT:in [1, " + std::to_string(max_threads) + "]"), std::string::npos) << command;
+    }
+  }
 }
 
 TEST_F(Cli, RandomInstanceThenSolveForTeamSizes1To3) {
@@ -588,9 +618,12 @@ std::vector<TableRow> robustness_table() {
         cells.back() += line[k];
       }
     }
-    if (cells.size() != 5 || cells[1].find_first_not_of(' ') == std::string::npos || cells[1][cells[1].find_first_not_of(' ')] != '`')
-      continue;  // the header and its rule
-    rows.push_back({unquote(cells[1]), unquote(cells[2]), std::stoi(cells[3])});
+    if (line.starts_with("| what was tried |") || line.starts_with("|---")) continue;  // the header and its rule
+    // Any other line is a row: one that does not parse is kept, with an exit code no command has,
+    // so that its test fails instead of the row going untested.
+    const bool parses = cells.size() == 5 && unquote(cells[1]).size() < cells[1].size() &&
+                        cells[3].find_first_not_of(" 0123456789") == std::string::npos && cells[3].find_first_of("0123456789") != std::string::npos;
+    rows.push_back(parses ? TableRow{unquote(cells[1]), unquote(cells[2]), std::stoi(cells[3])} : TableRow{line, "a malformed row", -1});
   }
   return rows;
 }
@@ -625,7 +658,24 @@ TEST_P(RobustnessTable, SaysWhatIsWrongWithTheRightExitCode) {
 INSTANTIATE_TEST_SUITE_P(Cli, RobustnessTable, ::testing::ValuesIn(robustness_table()),
                          [](const ::testing::TestParamInfo<TableRow>& info) { return "row" + std::to_string(info.index + 1); });
 
-TEST(RobustnessTableDocument, HasItsRows) { EXPECT_GE(robustness_table().size(), 20u); }
+// Every line of the table is a row that runs: as many rows as the section has table lines after
+// its header and rule, each with a command and an exit code.
+TEST(RobustnessTableDocument, HasItsRows) {
+  std::ifstream doc(MRTT_SOURCE_DIR "/docs/robustness.md");
+  std::size_t table_lines = 0;
+  bool in_table = false;
+  for (std::string line; std::getline(doc, line);) {
+    if (line.starts_with("## ")) in_table = line == "## What a careless user tries";
+    if (in_table && line.starts_with("|")) ++table_lines;
+  }
+  const std::vector<TableRow> rows = robustness_table();
+  ASSERT_GE(table_lines, 2u);
+  EXPECT_EQ(rows.size(), table_lines - 2);
+  for (const TableRow& row : rows) {
+    EXPECT_FALSE(row.command.empty());
+    EXPECT_TRUE(row.exit_code >= 0 && row.exit_code <= 255) << row.command;
+  }
+}
 
 }  // namespace
 }  // namespace mrtt
