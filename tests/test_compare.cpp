@@ -8,6 +8,7 @@
 
 #include "mrtt/error.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -235,12 +236,7 @@ TEST(Compare, MaxRobotsSkipsAnAlgorithmOnLargerTrials) {
 
 TEST(Compare, BadRadioOptionsNameTheirField) {
   const auto where = [](CompareOptions o) {
-    try {
-      validate(o);
-    } catch (const InvalidInput& e) {
-      return e.where();
-    }
-    return std::string("(accepted)");
+    return test::where_refused([&] { validate(o); });
   };
   CompareOptions o = radio_options();
   o.comm_ranges = {-1.0};

@@ -28,12 +28,7 @@ json valid_instance() {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_instance_json(text, "in.json");
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return test::refusal_message([&] { parse_instance_json(text, "in.json"); });
 }
 
 TEST(InstanceJson, ReadsEveryField) {
@@ -159,7 +154,7 @@ TEST(InstanceJson, NestingDeeperThanAnyFieldIsRefusedBeforeParsing) {
   json with_brackets = valid_instance();
   with_brackets["robots"][0]["sensor"] = std::string(40, '[') + "\\\"" + std::string(40, '{');
   EXPECT_NE(error_of(with_brackets.dump()).find("in.json: robots[0].sensor: "), std::string::npos) << error_of(with_brackets.dump());
-  EXPECT_EQ(error_of(valid_instance().dump()), "(accepted)");
+  EXPECT_EQ(error_of(valid_instance().dump()), "accepted");
 }
 
 TEST(InstanceJson, TextsAboveTheSizeLimitAreRefusedNamingTheSource) {
@@ -362,12 +357,7 @@ TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {
 
 TEST(InstanceJson, BadSensingLimitsNameTheirField) {
   const auto message = [](const json& j) {
-    try {
-      parse_instance_json(j.dump(), "step.json");
-    } catch (const InvalidInput& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::refusal_message([&] { parse_instance_json(j.dump(), "step.json"); });
   };
   json j = valid_instance();
   j["sensing"] = {{"fov", 7.0}};

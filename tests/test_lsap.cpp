@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mrtt/error.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -116,12 +117,7 @@ void expect_matches_brute_force(std::uint64_t seed, int cases, Draw&& draw, doub
 }
 
 std::string error_message(const Matrix& m) {
-  try {
-    solve(m, Sense::minimize);
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "no exception";
+  return test::refusal_message([&] { solve(m, Sense::minimize); });
 }
 
 TEST(Lsap, MatchesBruteForceWithManyTies) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "mrtt/error.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -24,12 +25,7 @@ MeasurementBroadcast example() {
 }
 
 std::string where_decode_fails(const std::vector<std::uint8_t>& bytes) {
-  try {
-    decode_broadcast(bytes);
-  } catch (const InvalidInput& error) {
-    return error.where();
-  }
-  return "accepted";
+  return test::where_refused([&] { decode_broadcast(bytes); });
 }
 
 TEST(MeasurementBroadcast, RoundTripsAndCountsItsBytes) {

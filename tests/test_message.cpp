@@ -7,6 +7,7 @@
 #include <random>
 
 #include "mrtt/error.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -127,12 +128,7 @@ TEST(Message, NamesWhatIsWrong) {
   message.bids.push_back({.kind = BidKind::accept, .team = {3}, .actions = {0}, .quality = 2.0});
   std::vector<std::uint8_t> bytes = encode(message);
   const auto refusal = [](const std::vector<std::uint8_t>& b) {
-    try {
-      (void)decode(b);
-    } catch (const InvalidInput& error) {
-      return std::string(error.what());
-    }
-    return std::string("decoded");
+    return test::refusal_message([&] { (void)decode(b); });
   };
   std::vector<std::uint8_t> kind = bytes;
   kind[5 * 4 + 4 + 4] = 9;  // the first bid's kind

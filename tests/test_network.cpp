@@ -386,12 +386,7 @@ TEST(Network, CommunicationIsValidatedByField) {
   const Instance instance = test::random_test_instance(rng, 4, 2, 1);
   const auto where = [&](Communication radio) {
     const SolveOptions options{.algorithm = Algorithm::greedy, .communication = std::move(radio)};
-    try {
-      (void)solve(instance, options);
-    } catch (const InvalidInput& error) {
-      return error.where();
-    }
-    return std::string("accepted");
+    return test::where_refused([&] { (void)solve(instance, options); });
   };
   EXPECT_EQ(where({.comm_range = -1.0}), "communication.comm_range");
   EXPECT_EQ(where({.comm_range = std::nan("")}), "communication.comm_range");

@@ -10,6 +10,7 @@
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -228,12 +229,7 @@ TEST(Planner, DecentralizedRejectsBeliefsAndLinksThatDoNotFitTheFleet) {
   for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
   const std::vector<std::vector<Estimate>> beliefs(3, fleet.targets);
   const auto where = [&](std::span<const std::vector<Estimate>> b, const Communication& radio) -> std::string {
-    try {
-      planner.plan(1, poses, b, radio);
-    } catch (const InvalidInput& e) {
-      return e.where();
-    }
-    return "accepted";
+    return test::where_refused([&] { planner.plan(1, poses, b, radio); });
   };
   EXPECT_EQ(where(std::span(beliefs).first(2), {}), "beliefs") << "one list per fleet robot";
   std::vector<std::vector<Estimate>> short_one = beliefs;

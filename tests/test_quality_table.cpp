@@ -224,12 +224,7 @@ TEST(QualityTable, RejectsBadSensingLimitsNamingTheField) {
   const auto message = [&](auto&& change) {
     Instance instance = valid;
     change(instance);
-    try {
-      validate(instance);
-    } catch (const InvalidInput& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::refusal_message([&] { validate(instance); });
   };
   const auto names = [&](const std::string& field, auto&& change) {
     return message(change).find(field + ":") != std::string::npos;

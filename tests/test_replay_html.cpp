@@ -86,11 +86,7 @@ json page_data(const std::string& page) {
   return json::parse(page.substr(begin + open.size(), end - begin - open.size()));
 }
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using test::count;
 
 TEST(ReplayHtml, DataHasOneFramePerStepWithEveryRobotAndTarget) {
   const SimulationResult result = synthetic_result();

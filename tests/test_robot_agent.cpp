@@ -17,6 +17,7 @@
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/planner.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -163,12 +164,7 @@ TEST(RobotAgent, RefusesWhatCannotBeOneRobotsStep) {
   const Instance fleet = random_instance({.robots = 3, .targets = 2, .team_size = 1});
   const TargetBank bank(std::vector<TargetModel>(2), fleet.targets, fleet.sensor_noise, fleet.dt);
   const auto where = [&](auto make) -> std::string {
-    try {
-      make();
-    } catch (const InvalidInput& error) {
-      return error.where();
-    }
-    return "accepted";
+    return test::where_refused([&] { make(); });
   };
   EXPECT_EQ(where([&] { RobotAgent(fleet, 3, bank); }), "robot");
   EXPECT_EQ(where([&] { RobotAgent(fleet, 0, bank, {.algorithm = Algorithm::greedy}); }), "algorithm");

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "mrtt/error.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -22,12 +23,7 @@ targets:
 )";
 
 std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "test.yaml");
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "(no error)";
+  return test::refusal_message([&] { parse_scenario(yaml, "test.yaml"); });
 }
 
 TEST(Scenario, MinimalFileGetsTheDocumentedDefaults) {
@@ -332,7 +328,7 @@ TEST(Scenario, NestingDeeperThanAnyFieldIsRefusedWithItsLine) {
   // Brackets in scalars and comments are not nesting.
   const std::string brackets(20, '[');
   for (const std::string& name : {"\"" + brackets + "\"", "'it''s " + brackets + "'", "a" + brackets, "|\n  " + brackets + "\n  x"})
-    EXPECT_EQ(error_of("name: " + name + "  # " + brackets + "\n" + kMinimal), "(no error)") << name;
+    EXPECT_EQ(error_of("name: " + name + "  # " + brackets + "\n" + kMinimal), "accepted") << name;
 }
 
 TEST(Scenario, TextThatIsNotUtf8IsRefusedWithItsLine) {
@@ -341,7 +337,7 @@ TEST(Scenario, TextThatIsNotUtf8IsRefusedWithItsLine) {
   EXPECT_EQ(error_of(std::string(kMinimal) + "name: caf\xAA\n"), "test.yaml:5: not UTF-8 text (byte 0xAA)");
   for (const char* bad : {"\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xE2\x82"})
     EXPECT_NE(error_of("name: \"" + std::string(bad) + "\"\n" + kMinimal).find("test.yaml:1: not UTF-8 text"), std::string::npos) << bad;
-  EXPECT_EQ(error_of("name: \"caf\xC3\xA9 \xC2\xB1 \xE2\x82\xAC \xF0\x9F\xA4\x96\"\n" + std::string(kMinimal)), "(no error)");
+  EXPECT_EQ(error_of("name: \"caf\xC3\xA9 \xC2\xB1 \xE2\x82\xAC \xF0\x9F\xA4\x96\"\n" + std::string(kMinimal)), "accepted");
 }
 
 TEST(Scenario, InputAboveTheSizeLimitIsRefusedNamingTheFile) {

@@ -93,11 +93,7 @@ std::vector<Attributes> tags(const std::string& xml, const std::string& start) {
   return found;
 }
 
-std::size_t count(const std::string& text, const std::string& needle) {
-  std::size_t n = 0;
-  for (std::size_t i = text.find(needle); i != std::string::npos; i = text.find(needle, i + 1)) ++n;
-  return n;
-}
+using test::count;
 
 /// The contents of every `<g class="panel"...>...</g>` (panels hold no nested groups).
 std::vector<std::string> panels(const std::string& svg) {

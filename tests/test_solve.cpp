@@ -114,12 +114,7 @@ TEST(Solve, EveryCountLimitMustBeANumberAboveZero) {
       const auto where = [&](SolveOptions options) {
         options.algorithm = algorithm;
         options.attacks = 1;
-        try {
-          solve(instance, options);
-        } catch (const InvalidInput& error) {
-          return error.where();
-        }
-        return std::string("accepted");
+        return test::where_refused([&] { solve(instance, options); });
       };
       EXPECT_EQ(where({.max_combinations = bad}), "max_combinations");
       EXPECT_EQ(where({.execution = {.max_evaluations = bad}}), "max_evaluations");

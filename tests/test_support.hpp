@@ -47,6 +47,13 @@ std::string refusal_message(Call&& call) {
   return refusal ? std::string(refusal->what()) : "accepted";
 }
 
+/// How many times `needle` occurs in `text`, overlapping ones included.
+inline std::size_t count(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
 /// A file's whole contents ("" when it cannot be read).
 inline std::string slurp(const std::filesystem::path& path) {
   std::ifstream file(path);

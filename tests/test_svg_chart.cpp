@@ -110,11 +110,7 @@ std::vector<std::string> texts(const std::string& xml, const std::string& cls) {
   return found;
 }
 
-std::size_t count(const std::string& text, const std::string& needle) {
-  std::size_t n = 0;
-  for (std::size_t i = text.find(needle); i != std::string::npos; i = text.find(needle, i + 1)) ++n;
-  return n;
-}
+using test::count;
 
 std::vector<double> numbers(const std::vector<std::string>& labels) {
   std::vector<double> values;

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "mrtt/error.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -34,12 +35,7 @@ AssociationSettings quiet_settings() {
 }
 
 std::string where_of(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const InvalidInput& e) {
-    return e.where();
-  }
-  return "(no error)";
+  return test::where_refused([&] { call(); });
 }
 
 TEST(Tracker, GnnWithCertainDetectionAndNoClutterIsTheLabelledUpdateBitForBit) {
@@ -282,7 +278,7 @@ TEST(TrackerInput, NamesTheBadSetting) {
     change(s);
     return where_of([&] { Tracker tracker(s); });
   };
-  EXPECT_EQ(named([](AssociationSettings&) {}), "(no error)");
+  EXPECT_EQ(named([](AssociationSettings&) {}), "accepted");
   EXPECT_EQ(named([](AssociationSettings& s) { s.detection.probability = 0.0; }), "detection_probability");
   EXPECT_EQ(named([](AssociationSettings& s) { s.detection.probability = 1.5; }), "detection_probability");
   EXPECT_EQ(named([](AssociationSettings& s) { s.detection.probability = std::nan(""); }), "detection_probability");
