@@ -13,6 +13,7 @@
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/sim/simulator.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -69,7 +70,7 @@ TEST(EdgeCases, CollinearRangePairLearnsNothingAcrossTheLine) {
   Instance instance = two_robot_instance(SensorKind::range, 2);
   instance.robots[1].pose = {2.0, 0.0, 0.0};  // both on the x axis with target 0
   const std::vector<int> team{0, 1}, still{0, 0};
-  const Eigen::Matrix2d P = team_posterior(instance, 0, team, still);
+  const Eigen::Matrix2d P = test::planned_posterior(instance, 0, team, still);
   EXPECT_TRUE(positive_definite(0.5 * (P + P.transpose())));
   EXPECT_NEAR(P(1, 1), 1.0, 1e-12) << "range along x says nothing about y";
   EXPECT_LT(P(0, 0), 0.5);
@@ -115,7 +116,7 @@ TEST(EdgeCases, CovariancesFromNanoToMegaGiveSaneQualities) {
         expect_sane_table(instance, build_quality_table(instance));
         const std::vector<int> team = n == 1 ? std::vector<int>{0} : std::vector<int>{0, 1};
         const std::vector<int> actions(team.size(), 4);
-        const Eigen::Matrix2d P = team_posterior(instance, 0, team, actions);
+        const Eigen::Matrix2d P = test::planned_posterior(instance, 0, team, actions);
         EXPECT_TRUE(positive_definite(0.5 * (P + P.transpose()))) << "scale " << scale;
         EXPECT_LE(P.trace(), instance.targets[0].covariance.trace() * (1 + 1e-12));
       }

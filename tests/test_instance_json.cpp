@@ -29,7 +29,7 @@ json valid_instance() {
 
 std::string error_of(const std::string& text) {
   try {
-    parse_instance_json(text, "in.json");
+    parse_instance_file(text, "in.json");
   } catch (const InvalidInput& e) {
     return e.what();
   }
@@ -37,7 +37,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(InstanceJson, ReadsEveryField) {
-  const Instance instance = parse_instance_json(valid_instance().dump());
+  const Instance instance = parse_instance_file(valid_instance().dump()).instance;
   EXPECT_EQ(instance.team_size, 2);
   EXPECT_EQ(instance.actions.size(), 2u);
   ASSERT_EQ(instance.robots.size(), 3u);
@@ -49,7 +49,7 @@ TEST(InstanceJson, ReadsEveryField) {
 }
 
 TEST(InstanceJson, DefaultsForOptionalFields) {
-  const Instance instance = parse_instance_json(R"({"robots": [{"pose": [0, 0, 0]}], "targets": []})");
+  const Instance instance = parse_instance_file(R"({"robots": [{"pose": [0, 0, 0]}], "targets": []})").instance;
   EXPECT_EQ(instance.team_size, 1);
   EXPECT_EQ(instance.dt, 0.5);
   EXPECT_EQ(instance.metric, Metric::trace);
@@ -62,7 +62,7 @@ TEST(InstanceJson, RoundTripIsExact) {
   for (int k = 0; k < 20; ++k) {
     const Instance original = test::random_test_instance(rng, 6, 3, 1 + k % 3, static_cast<Metric>(k % 3));
     const std::string text = instance_to_json(original);
-    const Instance back = parse_instance_json(text);
+    const Instance back = parse_instance_file(text).instance;
     EXPECT_EQ(instance_to_json(back), text);
     EXPECT_EQ(back.targets[2].covariance, original.targets[2].covariance);
     EXPECT_EQ(back.robots[5].pose.theta, original.robots[5].pose.theta);
@@ -208,7 +208,7 @@ TEST(InstanceJson, ErrorsKeepTheFileAndPathInWhereAndOnlyTheProblemInProblem) {
   json instance = valid_instance();
   instance["targets"][0]["covariance"] = {{1.0, 0.0}, {0.0, -1.0}};
   try {
-    parse_instance_json(instance.dump(), "in.json");
+    parse_instance_file(instance.dump(), "in.json");
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_EQ(e.where(), "in.json: targets[0].covariance");
@@ -216,7 +216,7 @@ TEST(InstanceJson, ErrorsKeepTheFileAndPathInWhereAndOnlyTheProblemInProblem) {
     EXPECT_EQ(std::string(e.what()), "in.json: targets[0].covariance: not positive definite");
   }
   try {
-    parse_instance_json(instance.dump());
+    parse_instance_file(instance.dump());
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_EQ(e.where(), "targets[0].covariance");
@@ -256,7 +256,7 @@ TEST(InstanceJson, CommunicationIsOptionalAndEveryFieldDefaults) {
   EXPECT_EQ(empty.communication->links, defaults.links);
   EXPECT_EQ(empty.communication->seed, defaults.seed);
   // An empty object changes nothing else: the instance is the file's without it.
-  EXPECT_EQ(instance_to_json(empty.instance), instance_to_json(parse_instance_json(valid_instance().dump())));
+  EXPECT_EQ(instance_to_json(empty.instance), instance_to_json(parse_instance_file(valid_instance().dump()).instance));
 }
 
 TEST(InstanceJson, CommunicationReadsEveryFieldAndRoundTrips) {
@@ -338,7 +338,7 @@ TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {
   j["sensor_noise"]["bearing"]["per_radian"] = 0.02;
   j["robots"][0]["fov"] = 1.2;
   j["robots"][1]["max_range"] = nullptr;
-  const Instance instance = parse_instance_json(j.dump());
+  const Instance instance = parse_instance_file(j.dump()).instance;
   EXPECT_EQ(instance.sensing.max_range, 6.0);
   EXPECT_EQ(instance.sensing.fov, SensingRegion{}.fov);
   EXPECT_EQ(instance.unicycle, UnicycleOrder::turn_then_move);
@@ -348,13 +348,13 @@ TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {
   EXPECT_EQ(sensing_region(instance, 0).fov, 1.2);
   EXPECT_TRUE(sensing_region(instance, 1).unlimited());  // null: explicitly unlimited
   const std::string written = instance_to_json(instance);
-  EXPECT_EQ(instance_to_json(parse_instance_json(written)), written);
+  EXPECT_EQ(instance_to_json(parse_instance_file(written).instance), written);
   const json back = json::parse(written);
   EXPECT_EQ(back["sensing"]["max_range"], 6.0);
   EXPECT_TRUE(back["robots"][1]["max_range"].is_null());
   EXPECT_EQ(back["unicycle"], "turn_then_move");
   // Without limits nothing new is written: files write as before.
-  const json plain = json::parse(instance_to_json(parse_instance_json(valid_instance().dump())));
+  const json plain = json::parse(instance_to_json(parse_instance_file(valid_instance().dump()).instance));
   for (const char* key : {"sensing", "unicycle"}) EXPECT_FALSE(plain.contains(key)) << key;
   EXPECT_FALSE(plain["sensor_noise"]["bearing"].contains("per_radian"));
   EXPECT_FALSE(plain["robots"][0].contains("max_range"));
@@ -363,7 +363,7 @@ TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {
 TEST(InstanceJson, BadSensingLimitsNameTheirField) {
   const auto message = [](const json& j) {
     try {
-      parse_instance_json(j.dump(), "step.json");
+      parse_instance_file(j.dump(), "step.json");
     } catch (const InvalidInput& e) {
       return std::string(e.what());
     }

@@ -69,7 +69,6 @@ TEST(RobustValue, MatchesANaiveRecountOverEveryRemovalSet) {
     const Instance instance = test::random_test_instance(rng, std::max(N, n), M, n,
                                                          trial % 2 ? Metric::logdet : Metric::trace);
     const Assignment plan = random_plan(rng, instance);
-    EXPECT_NEAR(plan_value(instance, plan), recount(instance, plan, {}), 1e-9);
     for (int attacks = 0; attacks <= 3; ++attacks) {
       const Attack worst = robust_value(instance, plan, attacks);
       EXPECT_NEAR(worst.value, naive_robust_value(instance, plan, attacks), 1e-9) << trial << " " << attacks;
@@ -90,7 +89,7 @@ TEST(RobustValue, TheGreedyAttackIsAnUpperBoundItsRemovalSetAttains) {
       const Attack greedy_worst = greedy_attack(instance, plan, attacks);
       const Attack worst = robust_value(instance, plan, attacks);
       EXPECT_GE(greedy_worst.value, worst.value - 1e-12) << trial << " " << attacks;
-      EXPECT_LE(greedy_worst.value, plan_value(instance, plan) + 1e-12);
+      EXPECT_LE(greedy_worst.value, robust_value(instance, plan, 0).value + 1e-12);
       EXPECT_NEAR(greedy_worst.value, recount(instance, plan, greedy_worst.robots), 1e-9);
       if (attacks == 1) {
         EXPECT_EQ(greedy_worst.value, worst.value);  // one removal: greedy tries them all
@@ -172,7 +171,7 @@ void expect_feasible(const Instance& instance, const Assignment& plan, const std
   }
   for (int r : plan.idle_robots) ++uses[static_cast<std::size_t>(r)];
   for (int r = 0; r < N; ++r) EXPECT_EQ(uses[static_cast<std::size_t>(r)], 1) << name << " robot " << r;
-  EXPECT_NEAR(plan.value, plan_value(instance, plan), 1e-9) << name;
+  EXPECT_NEAR(plan.value, robust_value(instance, plan, 0).value, 1e-9) << name;
 }
 
 TEST(ResilientAlgorithms, EveryPlanIsFeasibleAndRobustOptimalIsBestOnSmallInstances) {

@@ -14,6 +14,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/report/simulation_files.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
@@ -95,7 +96,7 @@ TEST(Simulator, OneStepExecutesThePlanAndUpdatesLikeThePlanningModel) {
     }
     // The EKF evaluates its Jacobians and noise at the prior mean, so its covariance is the
     // planning model's posterior whatever the measurement was.
-    const Eigen::Matrix2d planned = team_posterior(instance, team.target, team.robots, team.actions);
+    const Eigen::Matrix2d planned = test::planned_posterior(instance, team.target, team.robots, team.actions);
     EXPECT_TRUE(target.estimate.covariance.isApprox(planned, 1e-9)) << "target " << team.target;
     EXPECT_NE(target.estimate.mean, instance.targets[static_cast<std::size_t>(team.target)].mean) << "measured";
   }

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "mrtt/estimation/ekf.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
@@ -113,6 +114,15 @@ inline double brute_force_optimum(const QualityTable& table) {
     best = std::max(best, value);
   });
   return best;
+}
+
+/// P⁺ of `target` by the planning model if `robots[k]` executes `actions[k]` and measures it:
+/// the prior updated with the summed action_information.
+inline Eigen::Matrix2d planned_posterior(const Instance& instance, int target, std::span<const int> robots,
+                                         std::span<const int> actions) {
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  for (std::size_t k = 0; k < robots.size(); ++k) information += action_information(instance, robots[k], actions[k], target);
+  return planning_update(instance.targets[static_cast<std::size_t>(target)].covariance, information);
 }
 
 }  // namespace mrtt::test

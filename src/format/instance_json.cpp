@@ -171,10 +171,6 @@ InstanceFile read_instance_file(const std::filesystem::path& path, const InputLi
   return parse_instance_file(detail::read_input_file(path, limits), path.string(), limits);
 }
 
-Instance parse_instance_json(std::string_view text, const std::string& source) {
-  return parse_instance_file(text, source).instance;
-}
-
 Instance read_instance_json(const std::filesystem::path& path) { return read_instance_file(path).instance; }
 
 std::string instance_to_json(const Instance& instance, const std::optional<Communication>& communication) {

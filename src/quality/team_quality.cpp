@@ -37,12 +37,6 @@ Eigen::Matrix2d team_information(const Instance& instance, int target, std::span
 
 }  // namespace
 
-Eigen::Matrix2d team_posterior(const Instance& instance, int target, std::span<const int> robots,
-                               std::span<const int> actions) {
-  return planning_update(instance.targets[static_cast<std::size_t>(target)].covariance,
-                         team_information(instance, target, robots, actions));
-}
-
 double information_quality(const Instance& instance, int target, const Eigen::Matrix2d& information) {
   const Eigen::Matrix2d& prior = instance.targets[static_cast<std::size_t>(target)].covariance;
   return quality(instance.metric, prior, planning_update(prior, information));

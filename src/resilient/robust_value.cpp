@@ -88,8 +88,6 @@ Attack greedy_removal(const PlanMembers& members, int attacks, std::stop_token s
 
 }  // namespace detail
 
-double plan_value(const Instance& instance, const Assignment& plan) { return detail::PlanMembers(instance, plan).value(); }
-
 Attack robust_value(const Instance& instance, const Assignment& plan, int attacks, double max_combinations) {
   check_attacks(attacks);
   detail::check_count_limit(max_combinations, "max_combinations");

@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   mrtt::Instance instance;
   try {
-    instance = mrtt::parse_instance_json(text, "fuzz.json");
+    instance = mrtt::parse_instance_file(text, "fuzz.json").instance;
   } catch (const mrtt::InvalidInput&) {
     return 0;
   }

@@ -39,8 +39,7 @@ InstanceFile read_instance_file(const std::filesystem::path& path, const InputLi
 /// errors name `communication.<field>`.
 Communication parse_communication_json(std::string_view text, int robots, const std::string& source = "");
 
-/// parse_instance_file / read_instance_file without the communication object (it is still checked).
-Instance parse_instance_json(std::string_view text, const std::string& source = "");
+/// read_instance_file without the communication object (it is still checked).
 Instance read_instance_json(const std::filesystem::path& path);
 
 /// Every field written explicitly (the communication object when given), numbers round-trip exactly.

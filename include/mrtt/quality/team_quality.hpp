@@ -19,10 +19,6 @@ bool in_reach(const Instance& instance, int robot, int target);
 /// (evaluated at the target's a priori mean).
 Eigen::Matrix2d action_information(const Instance& instance, int robot, int action, int target);
 
-/// P⁺ of `target` if `robots[k]` executes `actions[k]` and measures it (information form).
-Eigen::Matrix2d team_posterior(const Instance& instance, int target, std::span<const int> robots,
-                               std::span<const int> actions);
-
 /// q = f(P⁻) − f(P⁺) of `target` given the summed measurement information of any number of
 /// robot-actions (§2's formula for a team of any size).
 double information_quality(const Instance& instance, int target, const Eigen::Matrix2d& information);

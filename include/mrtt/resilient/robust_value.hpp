@@ -16,9 +16,6 @@ struct Attack {
   double value = 0.0;
 };
 
-/// Σ_j q(S_j, j) with S_j the primary team of target j and its backups (`plan.backups`).
-double plan_value(const Instance& instance, const Assignment& plan);
-
 /// The exact worst case: the removal set A of min(α, robots in the plan) robots of the plan
 /// (removing a robot outside it changes nothing; removing more never raises the value) that
 /// minimises the summed quality; ties go to the lexicographically first set. Throws
