@@ -55,6 +55,7 @@ mrtt_library(core
   assign/greedy.cpp
   assign/optimal.cpp
   assign/random_assignment.cpp
+  assign/milp.cpp
   assign/set_packing.cpp
   resilient/plan_members.cpp
   resilient/robust_value.cpp
@@ -85,7 +86,7 @@ mrtt_library(core
   assign/sparse_greedy.cpp
   assign/sparse_lsap.cpp
   assign/sparse_relaxed_hungarian.cpp
-  assign/decomposition.cpp
+  assign/sparse_packing.cpp
 )
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
 # No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).

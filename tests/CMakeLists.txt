@@ -9,7 +9,7 @@ set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instan
                output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare comparison_store
                comparison_report replay_html simulation_figures
                scenario target_bank planner world simulator simulation_files edge_cases memory_limit vector_isa
-               resilient network message sparse_quality_table measurement_broadcast robot_tracker robot_agent)
+               resilient network message sparse_quality_table sparse_lsap measurement_broadcast robot_tracker robot_agent)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()
@@ -22,6 +22,9 @@ foreach(name IN LISTS mrtt_tests)
   target_compile_definitions(test_${name} PRIVATE MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Tests of internals include the library's private headers (src/): the sparse optimum's conflict components.
+target_include_directories(test_optimal PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The SVG figures are also checked by a real XML parser (Debian: libxml2-utils, which scripts/setup installs).
 find_program(MRTT_XMLLINT xmllint REQUIRED)
@@ -82,3 +85,5 @@ endif()
 # The library's layers (docs/architecture.md): no folder includes a folder above it.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME library_layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+# The umbrella header mrtt.hpp includes every public header.
+add_test(NAME umbrella_header COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella_header.py ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "mrtt/assign/greedy.hpp"
 
 #include <gtest/gtest.h>
+#include "mrtt/quality/sparse_quality_table.hpp"
 
 #include "test_support.hpp"
 
@@ -126,6 +127,22 @@ TEST(Greedy, FewerRobotsThanTeamsLeavesTargetsUncovered) {
   EXPECT_EQ(a.teams.size(), 2u);
   EXPECT_EQ(a.uncovered_targets.size(), 2u);
   EXPECT_EQ(a.idle_robots.size(), 1u);
+}
+
+TEST(SparseGreedy, EqualsTheDenseGreedy) {
+  std::mt19937_64 rng(11);
+  int differing_teams = 0;
+  for (int trial = 0; trial < 360; ++trial) {
+    const int n = 1 + trial % 3;
+    const Instance instance = test::limited_instance(rng, n + trial % 8, 1 + trial % 5, n, test::reach_ranges[trial % 6]);
+    const QualityTable dense = build_quality_table(instance);
+    const Assignment expected = greedy(dense), sparse = greedy(build_sparse_quality_table(instance));
+    EXPECT_EQ(sparse.value, expected.value) << "trial " << trial;
+    EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+    test::expect_feasible_on_dense(sparse, instance, dense);
+    differing_teams += test::teams_of(sparse) != test::teams_of(expected);
+  }
+  EXPECT_EQ(differing_teams, 0);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
+#include "mrtt/quality/sparse_quality_table.hpp"
+#include "assign/conflict_components.hpp"  // private (src/)
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -93,6 +95,62 @@ TEST(Optimal, TimeLimitedRunReturnsAFeasibleAssignment) {
   EXPECT_GE(a.value, greedy(table).value - 1e-9);  // CBC starts from the greedy solution
   if (!*a.proven_optimal) {
     EXPECT_GT(*a.gap, 0.0);
+  }
+}
+
+TEST(SparseOptimal, EqualsTheDenseOptimum) {
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 330; ++trial) {
+    const int n = 1 + trial % 3;
+    const Instance instance = test::limited_instance(rng, n + trial % 8, 1 + trial % 5, n, test::reach_ranges[trial % 6]);
+    const QualityTable dense = build_quality_table(instance);
+    const Assignment expected = optimal(dense), sparse = optimal(build_sparse_quality_table(instance));
+    EXPECT_NEAR(sparse.value, expected.value, 1e-9 * (1 + expected.value)) << "trial " << trial;
+    EXPECT_TRUE(sparse.proven_optimal.value());
+    test::expect_feasible_on_dense(sparse, instance, dense);
+  }
+}
+
+TEST(Decomposition, TheTimeLimitBoundsTheWholeCallNotEachComponent) {
+  std::mt19937_64 rng(23);
+  Instance instance = test::random_test_instance(rng, 8, 4, 2);
+  instance.sensing.max_range = 1e3;  // finite, yet one component of every target
+  const SparseQualityTable table = build_sparse_quality_table(instance);
+  const Assignment proven = optimal(table);
+  ASSERT_EQ(proven.proven_optimal, true);
+  // The limit is spent before the first component starts: none is searched, none proven.
+  const Assignment out_of_time = optimal(table, {.time_limit_seconds = 1e-12});
+  EXPECT_EQ(out_of_time.proven_optimal, false);
+  EXPECT_LE(out_of_time.value, proven.value + 1e-9);
+  ASSERT_TRUE(out_of_time.gap);
+  EXPECT_GT(*out_of_time.gap, 0.0);
+  EXPECT_EQ(optimal(table, {.time_limit_seconds = 1e6}).value, proven.value);
+}
+
+/// Robots and targets in `clusters` groups 100 m apart (range 3 m): one component per group.
+Instance clustered_instance(std::mt19937_64& rng, int clusters, int team_size) {
+  Instance instance = test::random_test_instance(rng, clusters * (team_size + 2), clusters * 2, team_size);
+  instance.sensing.max_range = 3.0;
+  for (std::size_t i = 0; i < instance.robots.size(); ++i) instance.robots[i].pose.x += 100.0 * static_cast<double>(i % clusters);
+  for (std::size_t j = 0; j < instance.targets.size(); ++j) instance.targets[j].mean.x() += 100.0 * static_cast<double>(j % clusters);
+  return instance;
+}
+
+TEST(Decomposition, ComponentsSolvedApartEqualTheWholeOptimum) {
+  std::mt19937_64 rng(19);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 1 + trial % 2;
+    const Instance instance = clustered_instance(rng, 6, n);
+    const SparseQualityTable table = build_sparse_quality_table(instance);
+    const auto components = detail::conflict_components(table);
+    EXPECT_GE(components.size(), 4u) << "trial " << trial;
+    for (const auto& c : components)  // no robot is a sensing member for two components
+      for (int j : c)
+        for (int r : table.in_reach(j)) EXPECT_EQ(r % 6, j % 6);
+    const Assignment whole = optimal(build_quality_table(instance));
+    const Assignment one = optimal(table), parallel = optimal(table, {.threads = 3});
+    EXPECT_NEAR(one.value, whole.value, 1e-9 * (1 + whole.value)) << "trial " << trial;
+    EXPECT_EQ(test::teams_of(parallel), test::teams_of(one));
   }
 }
 

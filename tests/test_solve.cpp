@@ -17,6 +17,8 @@
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "mrtt/assign/bounds.hpp"
+#include "mrtt/quality/sparse_quality_table.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -264,6 +266,59 @@ TEST(Solve, ConcurrentCallersShareTheThreadPoolAndGetTheOneThreadResult) {
     });
   for (std::thread& caller : callers) caller.join();
   for (const Assignment& result : results) EXPECT_EQ(decisions(result), decisions(expected));
+}
+
+TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller) {
+  RandomInstanceOptions options{.robots = 60, .targets = 30, .team_size = 2, .seed = 3, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0};
+  Instance instance = random_instance(options);
+  for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::optimal, Algorithm::lp_bound, Algorithm::relaxed_hungarian}) {
+    const Assignment automatic = solve(instance, {.algorithm = algorithm});
+    const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense});
+    EXPECT_EQ(automatic.quality_table, TableKind::sparse);
+    EXPECT_EQ(dense.quality_table, TableKind::dense);
+    EXPECT_NEAR(automatic.value, dense.value, 1e-9 * (1 + dense.value)) << to_string(algorithm);
+    EXPECT_EQ(automatic.uncovered_reasons, dense.uncovered_reasons);
+  }
+  // A short range leaves about half the targets out of every robot's reach.
+  const Instance short_range = random_instance({.robots = 100, .targets = 60, .seed = 5, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 6.0});
+  const Assignment sparse = solve(short_range), dense = solve(short_range, {.quality_table = TableKind::dense});
+  EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+  EXPECT_GT(sparse.uncovered_reasons.size(), 10u);
+  EXPECT_EQ(sparse.uncovered_reasons, dense.uncovered_reasons);
+  EXPECT_EQ(test::teams_of(sparse), test::teams_of(dense));
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).quality_table, TableKind::dense);
+  EXPECT_THROW(solve(instance, {.algorithm = Algorithm::random, .quality_table = TableKind::sparse}), InvalidInput);
+  instance.robots[7].max_range = std::numeric_limits<double>::infinity();  // one robot sees everything
+  EXPECT_EQ(solve(instance).quality_table, TableKind::dense);
+  EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).value, solve(instance).value);
+}
+
+TEST(SparseSolve, SolveAllSkipsOnlyTheAlgorithmsOfARefusedSparseTable) {
+  const Instance instance = random_instance({.robots = 60, .targets = 30, .team_size = 2, .seed = 3,
+                                             .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0});
+  const ReachLists reach = reach_lists(instance);
+  const auto needed = [](const auto& request) {
+    try {
+      request();
+    } catch (const LimitExceeded& refusal) {
+      return refusal.needed();
+    }
+    return 0.0;
+  };
+  const double table_bytes = needed([&] { build_sparse_quality_table(instance, reach, {.max_bytes = 1}); });
+  const double bound_bytes = needed([&] { relaxed_hungarian(instance, reach, 1, 1); });
+  ASSERT_GT(bound_bytes, 0.0);
+  ASSERT_LT(bound_bytes, table_bytes);
+  const Algorithm algorithms[] = {Algorithm::greedy, Algorithm::relaxed_hungarian, Algorithm::optimal};
+  const std::vector<AlgorithmRun> runs =
+      solve_all(instance, {.max_memory_bytes = static_cast<std::size_t>(std::ceil(bound_bytes)), .quality_table = TableKind::sparse}, algorithms);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_FALSE(runs[0].result);
+  EXPECT_NE(runs[0].skipped.find("sparse quality table"), std::string::npos) << runs[0].skipped;
+  ASSERT_TRUE(runs[1].result);
+  EXPECT_EQ(runs[1].result->value, relaxed_hungarian(instance, reach).value);
+  EXPECT_FALSE(runs[2].result);
+  EXPECT_EQ(runs[2].skipped, runs[0].skipped);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
 /// Shared helpers for the tests: random instances with every feature, and brute-force oracles.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +11,10 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <tuple>
 #include <vector>
 
+#include "mrtt/assign/assignment.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
@@ -123,6 +127,53 @@ inline Eigen::Matrix2d planned_posterior(const Instance& instance, int target, s
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
   for (std::size_t k = 0; k < robots.size(); ++k) information += action_information(instance, robots[k], actions[k], target);
   return planning_update(instance.targets[static_cast<std::size_t>(target)].covariance, information);
+}
+
+/// The sparse quality table's property tests: instances of limited reach and whole assignments.
+
+/// A random test instance (10 m × 10 m) whose robots see as far as `range` (inf: unlimited), some
+/// with their own range or field of view, on one of the three metrics.
+inline Instance limited_instance(std::mt19937_64& rng, int robots, int targets, int team_size, double range) {
+  const Metric metrics[] = {Metric::trace, Metric::logdet, Metric::max_eigenvalue};
+  Instance instance = random_test_instance(rng, robots, targets, team_size, metrics[rng() % 3]);
+  if (std::isfinite(range)) {
+    add_random_sensing_limits(rng, instance);
+    instance.sensing.max_range = range;
+    for (RobotSpec& robot : instance.robots)
+      if (robot.max_range) robot.max_range = std::min(*robot.max_range, range);
+  }
+  return instance;
+}
+
+/// The ranges the property tests sweep: from nothing in reach to everything.
+inline constexpr double reach_ranges[] = {0.3, 1.0, 2.0, 4.0, 8.0, std::numeric_limits<double>::infinity()};
+
+/// Teams, actions and qualities of an assignment, for comparing two of them whole.
+inline std::vector<std::tuple<int, std::vector<int>, std::vector<int>, double>> teams_of(const Assignment& a) {
+  std::vector<std::tuple<int, std::vector<int>, std::vector<int>, double>> teams;
+  for (const TeamAssignment& t : a.teams) teams.emplace_back(t.target, t.robots, t.actions, t.quality);
+  return teams;
+}
+
+/// Whether the assignment is feasible: teams of n distinct robots, each robot and target at most
+/// once, idle robots the rest, qualities those of the dense table.
+inline void expect_feasible_on_dense(const Assignment& a, const Instance& instance, const QualityTable& dense) {
+  std::vector<int> uses(instance.robots.size(), 0);
+  double value = 0.0;
+  for (const TeamAssignment& t : a.teams) {
+    ASSERT_EQ(static_cast<int>(t.robots.size()), instance.team_size);
+    EXPECT_TRUE(std::ranges::is_sorted(t.robots) && std::ranges::adjacent_find(t.robots) == t.robots.end());
+    for (int r : t.robots) ++uses[static_cast<std::size_t>(r)];
+    const std::vector<int> all = enumerate_teams(dense.num_robots, dense.team_size);
+    int index = 0;
+    while (!std::equal(t.robots.begin(), t.robots.end(), all.begin() + index * instance.team_size)) ++index;
+    EXPECT_EQ(t.quality, dense.weight(index, t.target));
+    EXPECT_NEAR(team_quality(instance, t.target, t.robots, t.actions), t.quality, 1e-9 * (1 + t.quality));
+    value += t.quality;
+  }
+  for (int r : a.idle_robots) ++uses[static_cast<std::size_t>(r)];
+  EXPECT_TRUE(std::ranges::all_of(uses, [](int u) { return u == 1; }));
+  EXPECT_DOUBLE_EQ(a.value, value);
 }
 
 }  // namespace mrtt::test

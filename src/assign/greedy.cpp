@@ -1,5 +1,6 @@
 #include "mrtt/assign/greedy.hpp"
 
+#include "assign/greedy_order.hpp"
 #include "assign/greedy_teams.hpp"
 
 namespace mrtt {
@@ -12,11 +13,8 @@ struct Candidate {
   double quality = 0.0;
 };
 
-/// True when `a` comes before `b` in greedy order: larger quality, then lower team, then lower target.
 bool precedes(const Candidate& a, int target_a, const Candidate& b, int target_b) {
-  if (a.quality != b.quality) return a.quality > b.quality;
-  if (a.team != b.team) return a.team < b.team;
-  return target_a < target_b;
+  return detail::greedy_precedes(a.quality, a.team, target_a, b.quality, b.team, target_b);
 }
 
 }  // namespace

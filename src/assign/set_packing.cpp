@@ -1,26 +1,21 @@
 #include "mrtt/assign/set_packing.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <string>
 
 #include <CbcHeuristic.hpp>
-#include <CbcModel.hpp>
-#include <CglClique.hpp>
-#include <CglProbing.hpp>
-#include <CglZeroHalf.hpp>
-#include <CoinPackedMatrix.hpp>
 #include <CoinPackedVector.hpp>
-#include <OsiClpSolverInterface.hpp>
 
+#include "assign/greedy_order.hpp"
 #include "assign/greedy_teams.hpp"
+#include "assign/milp.hpp"
 #include "mrtt/error.hpp"
+#include "stop_request.hpp"
 
 // Model: one binary per (team, target) pair, a row per robot and per target (≤ 1) and one
 // cardinality row (= K). Pairs are named by their row-major index team · num_targets + target.
@@ -92,12 +87,14 @@ double packing_weight(const SetPackingProblem& p, std::span<const int> packing) 
   return sum;
 }
 
-// All pairs by weight descending, ties by lower team then lower target (= lower index).
+// All pairs in greedy order.
 std::vector<int> pairs_by_weight(const SetPackingProblem& p) {
   std::vector<int> order(p.weight.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return p.weight[a] > p.weight[b]; });
+  const int m = p.num_targets;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return detail::greedy_precedes(p.weight[a], a / m, a % m, p.weight[b], b / m, b % m);
+  });
   return order;
 }
 
@@ -250,41 +247,22 @@ std::vector<int> prune_dominated(const SetPackingProblem& p, int k, std::vector<
 // Rows: robots [0, N), targets [N, N + M), then the cardinality row; column c is pairs[c].
 // CBC minimises, so the objective is the negated weight.
 OsiClpSolverInterface build_model(const SetPackingProblem& p, int k, std::span<const int> pairs) {
-  const int n = p.team_size;
-  const int cols = static_cast<int>(pairs.size());
+  detail::ColumnModel model;
   const int rows = p.num_robots + p.num_targets + 1;
-  const int per_col = n + 2;
-  std::vector<int> index(static_cast<std::size_t>(cols) * per_col);
-  std::vector<double> element(index.size(), 1.0);
-  std::vector<CoinBigIndex> start(cols + 1);
-  std::vector<int> length(cols, per_col);
-  std::vector<double> objective(cols);
-  for (int c = 0; c < cols; ++c) {
-    start[c] = static_cast<CoinBigIndex>(c) * per_col;
-    int* row = &index[start[c]];
-    const auto team = members(p, pairs[c] / p.num_targets);
-    std::copy(team.begin(), team.end(), row);
-    row[n] = p.num_robots + pairs[c] % p.num_targets;
-    row[n + 1] = rows - 1;
-    objective[c] = -p.weight[pairs[c]];
+  for (const int pair : pairs) {
+    for (const int r : members(p, pair / p.num_targets)) model.add_entry(r, 1.0);
+    model.add_entry(p.num_robots + pair % p.num_targets, 1.0);
+    model.add_entry(rows - 1, 1.0);
+    model.end_column(-p.weight[pair]);
   }
-  start[cols] = static_cast<CoinBigIndex>(index.size());
-  const CoinPackedMatrix matrix(true, rows, cols, start[cols], element.data(), index.data(),
-                                start.data(), length.data());
-  const std::vector<double> col_lower(cols, 0.0);
-  const std::vector<double> col_upper(cols, 1.0);
   // No lower bound on the packing rows, so their duals have one sign (used by column_bounds).
-  std::vector<double> row_lower(rows, -COIN_DBL_MAX);
-  std::vector<double> row_upper(rows, 1.0);
-  row_lower.back() = row_upper.back() = k;
-
-  OsiClpSolverInterface solver;
-  solver.messageHandler()->setLogLevel(0);
+  model.row_lower.assign(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
+  model.row_upper.assign(static_cast<std::size_t>(rows), 1.0);
+  model.row_lower.back() = model.row_upper.back() = k;
+  OsiClpSolverInterface solver = detail::load_unit_box(model);
   // Clp's presolve finds little here and costs a third of the LP time.
   solver.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
-  solver.loadProblem(matrix, col_lower.data(), col_upper.data(), objective.data(),
-                     row_lower.data(), row_upper.data());
-  for (int c = 0; c < cols; ++c) solver.setInteger(c);
+  for (int c = 0; c < static_cast<int>(pairs.size()); ++c) solver.setInteger(c);
   return solver;
 }
 
@@ -356,8 +334,9 @@ struct Search {
   bool proven = false;       // packing is optimal, or the model has no packing when empty
 };
 
+/// What every search of one call shares: its time limit (the seconds left) and threads.
 struct SearchSettings {
-  std::optional<double> seconds;
+  detail::StopCondition stop;
   int threads = 1;
 };
 
@@ -366,37 +345,14 @@ struct SearchSettings {
 Search branch_and_bound(const SetPackingProblem& p, const Columns& columns,
                         std::span<const int> start, double cutoff,
                         const SearchSettings& settings) {
-  if (settings.seconds == 0.0) {  // CBC would still spend its root node
+  const std::optional<double> seconds = settings.stop.seconds_left();
+  if (seconds == 0.0) {  // CBC would still spend its root node
     const double bound = std::accumulate(columns.bound.begin(), columns.bound.end(), -kInf,
                                          [](double a, double b) { return std::max(a, b); });
     return {{start.begin(), start.end()}, bound, false};
   }
   CbcModel model(columns.solver);
-  model.setLogLevel(0);
-  model.solver()->messageHandler()->setLogLevel(0);
-  // CBC's default cutoff increment (1e-5) would discard strictly better packings whose
-  // weight differs by less than that; ask for optimality up to LP tolerances instead.
-  model.setCutoffIncrement(1e-9);
-  model.setAllowableGap(1e-9);
-  model.setAllowableFractionGap(0.0);
-  if (settings.seconds) {
-    model.setUseElapsedTime(true);  // CBC's default clock is CPU time, summed over threads
-    model.setMaximumSeconds(*settings.seconds);
-  }
-  if (settings.threads > 1 && CbcModel::haveMultiThreadSupport()) {
-    model.setNumberThreads(settings.threads);
-    model.setThreadMode(1);  // deterministic parallel tree search
-  }
-  // Root only: re-separating at every node costs more than the nodes it saves here.
-  CglProbing probing;
-  probing.setUsingObjective(1);
-  CglClique clique;
-  clique.setStarCliqueReport(false);
-  clique.setRowCliqueReport(false);
-  CglZeroHalf zero_half;
-  model.addCutGenerator(&probing, -99, "Probing");
-  model.addCutGenerator(&clique, -99, "Clique");
-  model.addCutGenerator(&zero_half, -99, "ZeroHalf");
+  detail::configure_cbc(model, {.seconds = seconds, .threads = settings.threads, .zero_half_cuts = true});
   CbcRounding rounding(model);
   model.addHeuristic(&rounding);
   if (cutoff > -kInf) model.setCutoff(-cutoff);
@@ -410,8 +366,7 @@ Search branch_and_bound(const SetPackingProblem& p, const Columns& columns,
     for (int c = 0; c < cols; ++c) x[c] = chosen[columns.pairs[c]];
     model.setBestSolution(x.data(), cols, -packing_weight(p, start), true);
   }
-  model.branchAndBound();
-  if (model.isAbandoned()) throw SolverError("set packing: CBC abandoned the search");
+  detail::branch_and_bound(model, "set packing");
 
   Search s;
   s.proven = model.isProvenOptimal() || model.isProvenInfeasible();
@@ -432,10 +387,10 @@ Search branch_and_bound(const SetPackingProblem& p, const Columns& columns,
 // best-bounded columns, then, if other columns could still beat the core optimum, on all
 // columns constrained to use one outside the core. Returns the best packing's search.
 Search core_then_rest(const SetPackingProblem& p, Columns& all, std::vector<int> incumbent,
-                      double tolerance, const std::function<SearchSettings()>& settings) {
+                      double tolerance, const SearchSettings& settings) {
   const std::size_t core_size =
       static_cast<std::size_t>(kCoreColumnsPerRow) * all.solver.getNumRows();
-  if (all.pairs.size() <= core_size) return branch_and_bound(p, all, incumbent, -kInf, settings());
+  if (all.pairs.size() <= core_size) return branch_and_bound(p, all, incumbent, -kInf, settings);
 
   std::vector<int> by_bound(all.pairs.size());
   std::iota(by_bound.begin(), by_bound.end(), 0);
@@ -448,7 +403,7 @@ Search core_then_rest(const SetPackingProblem& p, Columns& all, std::vector<int>
   std::vector<char> kept(core.pairs.size());
   for (std::size_t c = 0; c < kept.size(); ++c) kept[c] = in_core[core.pairs[c]];
   core.keep(kept);
-  Search result = branch_and_bound(p, core, incumbent, -kInf, settings());
+  Search result = branch_and_bound(p, core, incumbent, -kInf, settings);
   if (result.packing.empty()) result.packing = std::move(incumbent);
   const double value = result.packing.empty() ? -kInf : packing_weight(p, result.packing);
 
@@ -467,7 +422,7 @@ Search core_then_rest(const SetPackingProblem& p, Columns& all, std::vector<int>
   }
   if (outside.getNumElements() == 0) return result;
   all.solver.addRow(outside, 1.0, COIN_DBL_MAX);
-  Search rest = branch_and_bound(p, all, {}, value, settings());
+  Search rest = branch_and_bound(p, all, {}, value, settings);
   if (rest.packing.empty()) rest.packing = std::move(result.packing);
   rest.bound = std::max(rest.bound, result.bound);
   return rest;
@@ -487,10 +442,7 @@ SetPackingSolution empty_solution(const SetPackingProblem& p) {
 
 }  // namespace
 
-double SetPackingSolution::gap() const {
-  if (proven_optimal) return 0.0;
-  return std::max(0.0, bound - value) / std::max(std::abs(value), 1e-12);
-}
+double SetPackingSolution::gap() const { return proven_optimal ? 0.0 : detail::relative_gap(value, bound); }
 
 void validate(const SetPackingOptions& options) {
   if (options.threads < 1 || options.threads > max_threads)
@@ -507,15 +459,7 @@ SetPackingSolution solve_set_packing(const SetPackingProblem& problem,
   validate(options);
   const int k = required_pairs(problem);
   if (k == 0) return empty_solution(problem);
-  const auto started = std::chrono::steady_clock::now();
-  const auto settings = [&] {
-    SearchSettings s{std::nullopt, options.threads};
-    if (options.time_limit_seconds) {
-      const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - started;
-      s.seconds = std::max(0.0, *options.time_limit_seconds - spent.count());
-    }
-    return s;
-  };
+  const SearchSettings settings{detail::StopCondition::time_limit(options.time_limit_seconds), options.threads};
 
   Columns all;
   all.pairs = prune_dominated(problem, k, pairs_by_weight(problem));

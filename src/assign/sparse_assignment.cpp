@@ -1,14 +1,14 @@
-#include "mrtt/assign/sparse_assignment.hpp"
+#include "assign/sparse_assignment.hpp"
 
 #include <algorithm>
 
 #include "assign/free_robots.hpp"
 
-namespace mrtt {
+namespace mrtt::detail {
 
 Fillers lowest_fillers(const SparseQualityTable& table, std::span<const int> entry_of_target) {
   const std::size_t n = static_cast<std::size_t>(table.team_size);
-  detail::FreeRobots free(table.num_robots);
+  FreeRobots free(table.num_robots);
   for (const int e : entry_of_target)
     if (e >= 0)
       for (const int r : table.sensing(e)) free.take(r);
@@ -65,4 +65,4 @@ void explain_uncovered_targets(Assignment& assignment, const ReachLists& reach) 
       assignment.uncovered_reasons[j] = std::string(nothing_in_reach);
 }
 
-}  // namespace mrtt
+}  // namespace mrtt::detail

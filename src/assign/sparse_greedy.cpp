@@ -2,9 +2,10 @@
 #include <numeric>
 
 #include "assign/free_robots.hpp"
+#include "assign/greedy_order.hpp"
+#include "assign/sparse_assignment.hpp"
 #include "kept_scratch.hpp"
 #include "mrtt/assign/greedy.hpp"
-#include "mrtt/assign/sparse_assignment.hpp"
 
 namespace mrtt {
 
@@ -33,7 +34,7 @@ struct GreedyScratch {
   std::vector<int> order, cursor, entry_of_target, chosen;
   detail::FreeRobots free;
   std::vector<Candidate> firsts, heap;
-  Fillers fillers;
+  detail::Fillers fillers;
 
   void trim() {
     const std::size_t bytes =
@@ -49,12 +50,10 @@ Assignment greedy(const SparseQualityTable& table) {
   const int n = table.team_size;
   thread_local GreedyScratch scratch;
   const detail::TrimOnExit trim(scratch);
-  const auto before = [&](int e, int f) {  // greedy order of two entries
-    const double qe = table.quality[static_cast<std::size_t>(e)], qf = table.quality[static_cast<std::size_t>(f)];
-    if (qe != qf) return qe > qf;
-    const auto se = table.sensing(e), sf = table.sensing(f);
-    if (!std::ranges::equal(se, sf)) return std::ranges::lexicographical_compare(se, sf);
-    return table.entry_target[static_cast<std::size_t>(e)] < table.entry_target[static_cast<std::size_t>(f)];
+  const auto before = [&](int e, int f) {  // greedy order of two entries, by their sensing members
+    return detail::greedy_precedes(table.quality[static_cast<std::size_t>(e)], table.sensing(e),
+                                   table.entry_target[static_cast<std::size_t>(e)], table.quality[static_cast<std::size_t>(f)],
+                                   table.sensing(f), table.entry_target[static_cast<std::size_t>(f)]);
   };
   std::vector<int>& order = scratch.order;
   order.resize(static_cast<std::size_t>(table.num_entries()));
@@ -95,7 +94,7 @@ Assignment greedy(const SparseQualityTable& table) {
 
   std::vector<int>& entry_of_target = scratch.entry_of_target;
   entry_of_target.assign(static_cast<std::size_t>(table.num_targets), -1);
-  Fillers& fillers = scratch.fillers;
+  detail::Fillers& fillers = scratch.fillers;
   fillers.assign(static_cast<std::size_t>(table.num_targets) * static_cast<std::size_t>(n), -1);
   std::vector<int>& chosen = scratch.chosen;
   for (std::size_t next_first = 0; next_first < firsts.size() || !heap.empty();) {
@@ -121,7 +120,7 @@ Assignment greedy(const SparseQualityTable& table) {
     free.take_lowest(n - static_cast<int>(table.sensing(e).size()), table.in_reach(j), chosen);
     std::copy(chosen.begin(), chosen.end(), fillers.begin() + static_cast<std::ptrdiff_t>(j) * n);
   }
-  Assignment result = assignment_from_entries(table, entry_of_target, fillers);
+  Assignment result = detail::assignment_from_entries(table, entry_of_target, fillers);
   result.algorithm = "greedy";
   return result;
 }

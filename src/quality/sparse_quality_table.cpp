@@ -560,12 +560,4 @@ bool has_finite_reach(const Instance& instance) {
   return true;
 }
 
-bool prefers_sparse_table(const Instance& instance, const ReachLists& reach) {
-  validate(reach, instance);
-  if (!has_finite_reach(instance)) return false;
-  const double dense_cells = detail::binomial<double>(static_cast<int>(instance.robots.size()), instance.team_size) *
-                             static_cast<double>(instance.targets.size());
-  return 4.0 * sparse_entry_count(reach, instance.team_size) < dense_cells;
-}
-
 }  // namespace mrtt

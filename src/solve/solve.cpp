@@ -4,8 +4,6 @@
 #include <chrono>
 
 #include "mrtt/assign/bounds.hpp"
-#include "mrtt/assign/decomposition.hpp"
-#include "mrtt/assign/sparse_assignment.hpp"
 #include "mrtt/assign/exhaustive.hpp"
 #include "mrtt/assign/greedy.hpp"
 #include "mrtt/assign/optimal.hpp"
@@ -14,6 +12,8 @@
 #include "mrtt/error.hpp"
 #include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "assign/sparse_assignment.hpp"
+#include "binomial.hpp"
 #include "count_limit.hpp"
 #include "kept_scratch.hpp"
 
@@ -106,11 +106,15 @@ bool runs_on_sparse_table(Algorithm algorithm) {
 bool needs_sparse_table(Algorithm algorithm) { return runs_on_sparse_table(algorithm) && algorithm != Algorithm::relaxed_hungarian; }
 
 /// The sparse table's reach lists when the table choice (SolveOptions::quality_table) picks it,
-/// else none.
+/// else none. Unasked, the sparse table is taken when every robot has a range and its entries are
+/// fewer than a quarter of the dense table's cells.
 bool picks_sparse_table(const Instance& instance, std::optional<TableKind> kind, ReachLists& reach) {
   if (kind == TableKind::dense || (!kind && !has_finite_reach(instance))) return false;
   reach_lists(instance, reach);
-  return kind || prefers_sparse_table(instance, reach);
+  if (kind) return true;
+  const double dense_cells = detail::binomial<double>(static_cast<int>(instance.robots.size()), instance.team_size) *
+                             static_cast<double>(instance.targets.size());
+  return 4.0 * sparse_entry_count(reach, instance.team_size) < dense_cells;
 }
 std::optional<ReachLists> chosen_sparse_reach(const Instance& instance, std::optional<TableKind> kind) {
   ReachLists reach;
@@ -197,7 +201,7 @@ Assignment solve(const Instance& instance, const SolveOptions& options) {
   if (build_sparse(instance, options, sparse)) {
     const SparseQualityTable* table = needs_sparse_table(options.algorithm) ? &sparse.table() : nullptr;
     Assignment result = run_sparse(options.algorithm, instance, sparse.reach(), table, options);
-    explain_uncovered_targets(result, sparse.reach());
+    detail::explain_uncovered_targets(result, sparse.reach());
     result.seconds = seconds_since(start);
     return result;
   }
@@ -247,7 +251,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
           start = Clock::now();
         }
         result = run_sparse(algorithm, instance, *reach, sparse ? &*sparse : nullptr, options);
-        explain_uncovered_targets(result, *reach);
+        detail::explain_uncovered_targets(result, *reach);
       } else {
         result = run(algorithm, instance, on_dense(algorithm) ? &ReusedTable::table() : nullptr, options);
         explain_uncovered_targets(result, instance);

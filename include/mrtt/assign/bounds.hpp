@@ -48,4 +48,11 @@ Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, 
 /// Equal to the optimum for n = 1 (the assignment polytope is integral).
 Assignment lp_bound(const QualityTable& table);
 
+/// The same LP relaxation written on the sparse table's entries: relaxed = true. Up to 2·10⁵
+/// filler variables (one per entry short of n and robot out of its reach) it is the dense
+/// lp_bound exactly; above, the fillers are pooled (n · (entries) ≤ N, as the robot rows imply),
+/// which is never below the dense bound and equal to it unless filling is short of robots that
+/// are not the entry's own.
+Assignment lp_bound(const SparseQualityTable& table);
+
 }  // namespace mrtt

@@ -102,8 +102,4 @@ void build_sparse_quality_table(const Instance& instance, const ReachLists& reac
 /// Whether every robot has a finite max_range: only then can the sparse table be smaller.
 bool has_finite_reach(const Instance& instance);
 
-/// Whether solve() builds the sparse table for this instance: has_finite_reach, and the sparse
-/// entries are fewer than a quarter of the dense table's cells. `reach` is validated.
-bool prefers_sparse_table(const Instance& instance, const ReachLists& reach);
-
 }  // namespace mrtt

@@ -36,8 +36,8 @@ struct SolveOptions {
   double max_removal_sets = 1e6;
   /// The table greedy, optimal, lp-bound and relaxed-hungarian run on (the relaxed bound reads
   /// only its reach lists); none: sparse when every robot has a range and the sparse table is
-  /// under a quarter of the dense one (prefers_sparse_table), else dense. The other algorithms
-  /// always use the dense table (InvalidInput if sparse is asked of them).
+  /// under a quarter of the dense one, else dense. The other algorithms always use the dense
+  /// table (InvalidInput if sparse is asked of them).
   std::optional<TableKind> quality_table{};
   /// Once requested, the long parts (exhaustive, the resilient algorithms, the exact attack, the
   /// network's rounds) throw Stopped at their next check.

@@ -1,21 +1,19 @@
-#include "mrtt/assign/decomposition.hpp"
+// The set packing written on the sparse table's entries: its optimum, one conflict component at
+// a time (optimal.hpp says why that is exact), and its LP relaxation (bounds.hpp).
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <limits>
 #include <numeric>
+#include <optional>
 
-#include <CbcModel.hpp>
-#include <CglClique.hpp>
-#include <CglProbing.hpp>
-#include <CoinPackedMatrix.hpp>
-#include <OsiClpSolverInterface.hpp>
-
-#include "mrtt/assign/sparse_assignment.hpp"
+#include "assign/conflict_components.hpp"
+#include "assign/milp.hpp"
+#include "assign/sparse_assignment.hpp"
+#include "mrtt/assign/bounds.hpp"
+#include "mrtt/assign/optimal.hpp"
 #include "mrtt/assign/sparse_lsap.hpp"
 #include "mrtt/error.hpp"
 #include "parallel.hpp"
+#include "stop_request.hpp"
 
 namespace mrtt {
 
@@ -91,39 +89,25 @@ OsiClpSolverInterface entry_model(const SparseQualityTable& table, const std::ve
       if (robot_row[static_cast<std::size_t>(r)] < 0) robot_row[static_cast<std::size_t>(r)] = rows++;
   for (const int j : targets) target_row[static_cast<std::size_t>(j)] = rows++;
   const int count_row = most_entries ? rows++ : -1;
-  std::vector<int> index;
-  std::vector<CoinBigIndex> start;
-  std::vector<double> objective;
+  detail::ColumnModel model;
   for (const int e : columns) {
-    start.push_back(static_cast<CoinBigIndex>(index.size()));
-    for (const int r : table.sensing(e)) index.push_back(robot_row[static_cast<std::size_t>(r)]);
-    index.push_back(target_row[static_cast<std::size_t>(table.entry_target[static_cast<std::size_t>(e)])]);
-    if (count_row >= 0) index.push_back(count_row);
-    objective.push_back(-table.quality[static_cast<std::size_t>(e)]);
+    for (const int r : table.sensing(e)) model.add_entry(robot_row[static_cast<std::size_t>(r)], 1.0);
+    model.add_entry(target_row[static_cast<std::size_t>(table.entry_target[static_cast<std::size_t>(e)])], 1.0);
+    if (count_row >= 0) model.add_entry(count_row, 1.0);
+    model.end_column(-table.quality[static_cast<std::size_t>(e)]);
   }
-  start.push_back(static_cast<CoinBigIndex>(index.size()));
-  const int cols = static_cast<int>(columns.size());
-  const std::vector<double> element(index.size(), 1.0);
-  std::vector<int> length(static_cast<std::size_t>(cols));
-  for (int c = 0; c < cols; ++c) length[static_cast<std::size_t>(c)] = static_cast<int>(start[static_cast<std::size_t>(c) + 1] - start[static_cast<std::size_t>(c)]);
-  const CoinPackedMatrix matrix(true, rows, cols, start.back(), element.data(), index.data(), start.data(), length.data());
-  const std::vector<double> col_lower(static_cast<std::size_t>(cols), 0.0), col_upper(static_cast<std::size_t>(cols), 1.0);
-  const std::vector<double> row_lower(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
-  std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
-  if (count_row >= 0) row_upper[static_cast<std::size_t>(count_row)] = *most_entries;
-  OsiClpSolverInterface solver;
-  solver.messageHandler()->setLogLevel(0);
-  solver.loadProblem(matrix, col_lower.data(), col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
-  return solver;
+  model.row_lower.assign(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
+  model.row_upper.assign(static_cast<std::size_t>(rows), 1.0);
+  if (count_row >= 0) model.row_upper[static_cast<std::size_t>(count_row)] = *most_entries;
+  return detail::load_unit_box(model);
 }
 
-using Clock = std::chrono::steady_clock;
-
-/// n ≥ 2: the entry model of one component with CBC, searched until `deadline` (none: until proven). A
-/// component reached after the deadline is left empty and unproven, bounded by its targets' best
-/// entries, so that the time limit bounds the whole call rather than each component.
+/// n ≥ 2: the entry model of one component with CBC, searched for the seconds left of the
+/// call's time limit (none: until proven). A component reached after the limit is left empty and
+/// unproven, bounded by its targets' best entries, so that the time limit bounds the whole call
+/// rather than each component.
 Part packing_part(const SparseQualityTable& table, const std::vector<int>& targets, std::optional<int> most_entries,
-                  std::optional<Clock::time_point> deadline) {
+                  const detail::StopCondition& stop) {
   Part part;
   part.entries.assign(targets.size(), -1);
   if (targets.size() == 1 && !most_entries) {  // one target: its best entry
@@ -134,8 +118,8 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
     part.value = part.bound = *best;
     return part;
   }
-  const double seconds_left = deadline ? std::max(0.0, std::chrono::duration<double>(*deadline - Clock::now()).count()) : 0.0;
-  if (deadline && seconds_left == 0.0) {
+  const std::optional<double> seconds = stop.seconds_left();
+  if (seconds == 0.0) {
     part.proven = false;
     for (int j : targets) {
       double best = 0.0;
@@ -150,24 +134,8 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
   const int cols = static_cast<int>(columns.size());
   for (int c = 0; c < cols; ++c) solver.setInteger(c);
   CbcModel model(solver);
-  model.setLogLevel(0);
-  model.solver()->messageHandler()->setLogLevel(0);
-  model.setCutoffIncrement(1e-9);  // as the dense MILP: optimal up to LP tolerances
-  model.setAllowableGap(1e-9);
-  model.setAllowableFractionGap(0.0);
-  if (deadline) {
-    model.setUseElapsedTime(true);
-    model.setMaximumSeconds(seconds_left);
-  }
-  CglProbing probing;
-  probing.setUsingObjective(1);
-  CglClique clique;
-  clique.setStarCliqueReport(false);
-  clique.setRowCliqueReport(false);
-  model.addCutGenerator(&probing, -99, "Probing");
-  model.addCutGenerator(&clique, -99, "Clique");
-  model.branchAndBound();
-  if (model.isAbandoned()) throw SolverError("sparse set packing: CBC abandoned the search");
+  detail::configure_cbc(model, {.seconds = seconds});
+  detail::branch_and_bound(model, "sparse set packing");
   part.proven = model.isProvenOptimal();
   if (const double* x = model.bestSolution())
     for (int c = 0; c < cols; ++c)
@@ -181,9 +149,8 @@ Part packing_part(const SparseQualityTable& table, const std::vector<int>& targe
   return part;
 }
 
-}  // namespace
-
-namespace {
+/// Above this many filler variables lp_bound pools the fillers.
+constexpr double max_filler_variables = 2e5;
 
 /// Filler variables the exact LP would need: one per (entry short of n, robot out of its reach).
 double filler_variables(const SparseQualityTable& table) {
@@ -201,18 +168,17 @@ double filler_variables(const SparseQualityTable& table) {
 /// optima are equal.
 double filler_lp_value(const SparseQualityTable& table) {
   const int N = table.num_robots, M = table.num_targets, n = table.team_size;
-  int rows = N + M;
-  std::vector<int> index;
-  std::vector<double> element, objective;
-  std::vector<CoinBigIndex> start;
+  detail::ColumnModel model;
+  model.row_lower.assign(static_cast<std::size_t>(N + M), -COIN_DBL_MAX);
+  model.row_upper.assign(static_cast<std::size_t>(N + M), 1.0);
+  const auto add_row = [&](double lower, double upper) {
+    model.row_lower.push_back(lower), model.row_upper.push_back(upper);
+    return model.rows() - 1;
+  };
   std::vector<int> fill_row(static_cast<std::size_t>(table.num_entries()), -1);
   for (int e = 0; e < table.num_entries(); ++e)
-    if (static_cast<int>(table.sensing(e).size()) < n) fill_row[static_cast<std::size_t>(e)] = rows++;
-  std::vector<double> row_lower, row_upper(static_cast<std::size_t>(rows), 1.0);
-  row_lower.assign(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
-  for (int e = 0; e < table.num_entries(); ++e)
-    if (fill_row[static_cast<std::size_t>(e)] >= 0) row_lower[static_cast<std::size_t>(fill_row[static_cast<std::size_t>(e)])] = row_upper[static_cast<std::size_t>(fill_row[static_cast<std::size_t>(e)])] = 0.0;
-  std::vector<std::vector<std::pair<int, double>>> extra_rows_of_y(static_cast<std::size_t>(table.num_entries()));
+    if (static_cast<int>(table.sensing(e).size()) < n) fill_row[static_cast<std::size_t>(e)] = add_row(0.0, 0.0);
+  std::vector<std::vector<int>> bound_rows_of_y(static_cast<std::size_t>(table.num_entries()));
   struct Filler { int entry, robot, bound_row; };
   std::vector<Filler> fillers;
   for (int e = 0; e < table.num_entries(); ++e) {
@@ -223,38 +189,27 @@ double filler_lp_value(const SparseQualityTable& table) {
       if (std::binary_search(reach.begin(), reach.end(), r)) continue;
       int bound_row = -1;
       if (missing > 1) {  // z ≤ y; implied when one robot fills the entry
-        bound_row = rows++;
-        row_lower.push_back(-COIN_DBL_MAX), row_upper.push_back(0.0);
-        extra_rows_of_y[static_cast<std::size_t>(e)].emplace_back(bound_row, -1.0);
+        bound_row = add_row(-COIN_DBL_MAX, 0.0);
+        bound_rows_of_y[static_cast<std::size_t>(e)].push_back(bound_row);
       }
       fillers.push_back({e, r, bound_row});
     }
   }
   for (int e = 0; e < table.num_entries(); ++e) {
-    start.push_back(static_cast<CoinBigIndex>(index.size()));
-    for (const int r : table.sensing(e)) index.push_back(r), element.push_back(1.0);
-    index.push_back(N + table.entry_target[static_cast<std::size_t>(e)]), element.push_back(1.0);
+    for (const int r : table.sensing(e)) model.add_entry(r, 1.0);
+    model.add_entry(N + table.entry_target[static_cast<std::size_t>(e)], 1.0);
     if (const int f = fill_row[static_cast<std::size_t>(e)]; f >= 0)
-      index.push_back(f), element.push_back(-(n - static_cast<double>(table.sensing(e).size())));
-    for (const auto& [row, value] : extra_rows_of_y[static_cast<std::size_t>(e)]) index.push_back(row), element.push_back(value);
-    objective.push_back(-table.quality[static_cast<std::size_t>(e)]);
+      model.add_entry(f, -(n - static_cast<double>(table.sensing(e).size())));
+    for (const int row : bound_rows_of_y[static_cast<std::size_t>(e)]) model.add_entry(row, -1.0);
+    model.end_column(-table.quality[static_cast<std::size_t>(e)]);
   }
   for (const Filler& f : fillers) {
-    start.push_back(static_cast<CoinBigIndex>(index.size()));
-    index.push_back(f.robot), element.push_back(1.0);
-    index.push_back(fill_row[static_cast<std::size_t>(f.entry)]), element.push_back(1.0);
-    if (f.bound_row >= 0) index.push_back(f.bound_row), element.push_back(1.0);
-    objective.push_back(0.0);
+    model.add_entry(f.robot, 1.0);
+    model.add_entry(fill_row[static_cast<std::size_t>(f.entry)], 1.0);
+    if (f.bound_row >= 0) model.add_entry(f.bound_row, 1.0);
+    model.end_column(0.0);
   }
-  start.push_back(static_cast<CoinBigIndex>(index.size()));
-  const int cols = static_cast<int>(objective.size());
-  std::vector<int> length(static_cast<std::size_t>(cols));
-  for (int c = 0; c < cols; ++c) length[static_cast<std::size_t>(c)] = static_cast<int>(start[static_cast<std::size_t>(c) + 1] - start[static_cast<std::size_t>(c)]);
-  const CoinPackedMatrix matrix(true, rows, cols, start.back(), element.data(), index.data(), start.data(), length.data());
-  const std::vector<double> col_lower(static_cast<std::size_t>(cols), 0.0), col_upper(static_cast<std::size_t>(cols), 1.0);
-  OsiClpSolverInterface solver;
-  solver.messageHandler()->setLogLevel(0);
-  solver.loadProblem(matrix, col_lower.data(), col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
+  OsiClpSolverInterface solver = detail::load_unit_box(model);
   solver.initialSolve();
   if (!solver.isProvenOptimal()) throw SolverError("sparse LP bound: Clp did not reach an optimum");
   return -solver.getObjValue();
@@ -284,7 +239,7 @@ Assignment lp_bound(const SparseQualityTable& table) {
   return result;
 }
 
-std::vector<std::vector<int>> conflict_components(const SparseQualityTable& table) {
+std::vector<std::vector<int>> detail::conflict_components(const SparseQualityTable& table) {
   const int N = table.num_robots;
   Components graph(static_cast<std::size_t>(N) + static_cast<std::size_t>(table.num_targets));
   for (int e = 0; e < table.num_entries(); ++e)
@@ -302,11 +257,8 @@ std::vector<std::vector<int>> conflict_components(const SparseQualityTable& tabl
 
 Assignment optimal(const SparseQualityTable& table, const OptimalOptions& options) {
   validate(options);
-  std::optional<Clock::time_point> deadline;
-  if (options.time_limit_seconds)  // capped at ~30 years so that the clock's tick count cannot overflow
-    deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>(std::min(*options.time_limit_seconds, 1e9)));
-  std::vector<std::vector<int>> components = conflict_components(table);
+  const auto stop = detail::StopCondition::time_limit(options.time_limit_seconds);
+  std::vector<std::vector<int>> components = detail::conflict_components(table);
   const int n = table.team_size;
   std::optional<int> most_entries;
   if (n > 1) {
@@ -324,7 +276,7 @@ Assignment optimal(const SparseQualityTable& table, const OptimalOptions& option
   std::vector<Part> parts(components.size());
   detail::parallel_for(parts.size(), options.threads, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
-      parts[c] = n == 1 ? matching_part(table, components[c]) : packing_part(table, components[c], most_entries, deadline);
+      parts[c] = n == 1 ? matching_part(table, components[c]) : packing_part(table, components[c], most_entries, stop);
   });
   std::vector<int> entry_of_target(static_cast<std::size_t>(table.num_targets), -1);
   double value = 0.0, bound = 0.0;
@@ -334,10 +286,10 @@ Assignment optimal(const SparseQualityTable& table, const OptimalOptions& option
       entry_of_target[static_cast<std::size_t>(components[c][k])] = parts[c].entries[k];
     value += parts[c].value, bound += parts[c].bound, proven = proven && parts[c].proven;
   }
-  Assignment result = assignment_from_entries(table, entry_of_target, lowest_fillers(table, entry_of_target));
+  Assignment result = detail::assignment_from_entries(table, entry_of_target, detail::lowest_fillers(table, entry_of_target));
   result.algorithm = "optimal";
   result.proven_optimal = proven;
-  result.gap = proven ? 0.0 : std::max(0.0, bound - value) / std::max(std::abs(value), 1e-12);
+  result.gap = proven ? 0.0 : detail::relative_gap(value, bound);
   return result;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-/// Assignments on the sparse quality table: an entry per covered target, completed to a team.
+/// Assignments on the sparse quality table: an entry per covered target, completed to a team
+/// (the sparse greedy and optimum).
 
 #include <span>
 #include <vector>
@@ -7,7 +8,7 @@
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/quality/sparse_quality_table.hpp"
 
-namespace mrtt {
+namespace mrtt::detail {
 
 /// The robots that complete target j's entry to a team of n: n − |T| robots per target, at
 /// [j·n, j·n + n − |T|) of a target-major list of n slots (-1 where unused).
@@ -24,8 +25,9 @@ Fillers lowest_fillers(const SparseQualityTable& table, std::span<const int> ent
 Assignment assignment_from_entries(const SparseQualityTable& table, std::span<const int> entry_of_target,
                                    const Fillers& fillers);
 
-/// explain_uncovered_targets from the reach lists: `nothing_in_reach` for each uncovered target
-/// whose list is empty, without testing every robot against it again (O(uncovered)).
+/// explain_uncovered_targets(assignment, instance) from the reach lists: `nothing_in_reach` for
+/// each uncovered target whose list is empty, without testing every robot against it again
+/// (O(uncovered)).
 void explain_uncovered_targets(Assignment& assignment, const ReachLists& reach);
 
-}  // namespace mrtt
+}  // namespace mrtt::detail
