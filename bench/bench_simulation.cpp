@@ -11,7 +11,7 @@ namespace {
 // Argument: threads. The run restarts (outside the timing) when the scenario's steps are used up.
 void simulation_step(benchmark::State& state, const char* name) {
   const mrtt::Scenario scenario = mrtt::parse_scenario(*mrtt::builtin_scenario(name), name);
-  const mrtt::SimulationOptions options{.threads = static_cast<int>(state.range(0))};
+  const mrtt::SimulationOptions options{.execution = {.threads = static_cast<int>(state.range(0))}};
   mrtt::Simulator simulator(scenario, options);
   for (auto _ : state) {
     if (simulator.done()) {
