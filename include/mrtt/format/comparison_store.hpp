@@ -18,9 +18,9 @@ struct StoredComparison {
   std::vector<ComparisonRow> rows;
 };
 
-/// Writes results.csv and comparison.json into `dir` (created if missing). Refuses
-/// (InvalidInput) to replace an existing file unless `overwrite`; each file appears complete or
-/// not at all, comparison.json last.
+/// Writes results.csv and comparison.json into `dir` (created if missing). Refuses (IoError,
+/// code std::errc::file_exists) to replace an existing file unless `overwrite`, and throws IoError
+/// for a file that cannot be written; each file appears complete or not at all, comparison.json last.
 void write_comparison_store(const std::filesystem::path& dir, const StoredComparison& comparison, bool overwrite);
 
 /// Reads what write_comparison_store wrote. A shard directory is user input: InvalidInput names
