@@ -103,6 +103,7 @@ mrtt_library(format
   format/scenario_source.cpp
   format/comparison_store.cpp
   format/input_file.cpp
+  format/json_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
 )
 target_link_libraries(mrtt_format PUBLIC mrtt_core PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -40,7 +40,7 @@ TEST(Bounds, RelaxedHungarianEqualsTheFullRowMatrix) {
     const double expected = relaxed_hungarian_by_full_matrix(instance);
     for (int threads : {1, 2}) {
       const Assignment bound = relaxed_hungarian(instance, threads);
-      EXPECT_TRUE(bound.relaxed);
+      EXPECT_EQ(bound.status, AssignmentStatus::upper_bound);
       EXPECT_NEAR(bound.value, expected, 1e-9 * std::max(1.0, expected)) << "trial " << trial;
       EXPECT_EQ(static_cast<int>(bound.teams.size()), M);
     }
@@ -59,7 +59,7 @@ TEST(Bounds, BothBoundsAreAtLeastTheOptimum) {
     const double tolerance = 1e-9 * std::max(1.0, best);
     EXPECT_GE(relaxed_hungarian(instance).value, best - tolerance) << "trial " << trial;
     const Assignment lp = lp_bound(table);
-    EXPECT_TRUE(lp.relaxed);
+    EXPECT_EQ(lp.status, AssignmentStatus::upper_bound);
     EXPECT_GE(lp.value, best - tolerance) << "trial " << trial;
     if (n == 1) {  // the assignment polytope is integral
       EXPECT_NEAR(lp.value, best, 1e-7 * std::max(1.0, best));

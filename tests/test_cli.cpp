@@ -90,7 +90,7 @@ TEST_F(Cli, RandomInstanceThenSolveForTeamSizes1To3) {
     EXPECT_NEAR(result["value"].get<double>(), sum, 1e-12);
     EXPECT_EQ(result["idle_robots"].size(), 1u);
     // The same instance through the library gives the same value.
-    const Assignment direct = solve(read_instance_json(instance_path));
+    const Assignment direct = solve(read_instance_json(instance_path)).assignment;
     EXPECT_DOUBLE_EQ(result["value"].get<double>(), direct.value);
 
     const CommandResult text = mrtt("solve " + instance_path.string());

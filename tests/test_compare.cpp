@@ -19,8 +19,9 @@ CompareOptions small_options() {
 }
 
 /// Everything but the timings.
-std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> results_of(const std::vector<ComparisonRow>& rows) {
-  std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> out;
+std::vector<std::tuple<int, int, Algorithm, double, std::optional<AssignmentStatus>, std::string>> results_of(
+    const std::vector<ComparisonRow>& rows) {
+  std::vector<std::tuple<int, int, Algorithm, double, std::optional<AssignmentStatus>, std::string>> out;
   for (const ComparisonRow& r : rows) out.emplace_back(r.targets, r.trial, r.algorithm, r.value, r.status, r.note);
   return out;
 }
@@ -43,7 +44,7 @@ TEST(Compare, ValuesAreConsistentAcrossAlgorithms) {
     ASSERT_EQ(rows.size(), o.target_counts.size() * 2 * o.algorithms.size());
     std::map<std::pair<int, int>, std::map<Algorithm, double>> value;
     for (const ComparisonRow& r : rows) {
-      ASSERT_NE(r.status, "skipped") << r.note;
+      ASSERT_FALSE(r.skipped()) << r.note;
       value[{r.targets, r.trial}][r.algorithm] = r.value;
     }
     const double n = o.team_size;
@@ -81,6 +82,20 @@ TEST(Compare, SummaryStatisticsAndRatiosFollowTheirDefinitions) {
   EXPECT_NEAR(summary.ratio.at(Algorithm::greedy).at(Algorithm::optimal), ratio_sum / static_cast<double>(greedy.size()), 1e-12);
 }
 
+TEST(Compare, StatisticIsTheMeanAndSampleStandardDeviation) {
+  const std::vector<double> values{1.0, 2.0, 4.0, 9.0};  // mean 4, squares 9 + 4 + 0 + 25
+  const Statistic s = statistic_of(values);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_DOUBLE_EQ(s.mean, 4.0);
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(38.0 / 3.0));
+  const Statistic one = statistic_of(std::vector{2.5});
+  EXPECT_EQ(one.count, 1);
+  EXPECT_EQ(one.mean, 2.5);
+  EXPECT_EQ(one.std, 0.0) << "no spread from a single value";
+  EXPECT_EQ(statistic_of({}).count, 0);
+  EXPECT_EQ(statistic_of({}).mean, 0.0);
+}
+
 TEST(Compare, ThreadCountDoesNotChangeResults) {
   CompareOptions o = small_options();
   const auto one = results_of(run_comparison(o));
@@ -114,7 +129,7 @@ TEST(Compare, AStopRequestEndsTheTrialsUnderWay) {
   const auto rows = run_comparison(o, [&](int, int) { stop.request_stop(); }, stop.get_token());
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].targets, 1);
-  EXPECT_EQ(rows[0].status, "optimal");
+  EXPECT_EQ(rows[0].status, AssignmentStatus::proven_optimal);
   EXPECT_EQ(shard_trial_count(o), 2u);  // so the run is known to be incomplete
 }
 
@@ -182,8 +197,8 @@ CompareOptions radio_options() {
 std::vector<std::tuple<int, int, Algorithm, double, std::int64_t, std::int64_t, int>> radio_of(const std::vector<ComparisonRow>& rows) {
   std::vector<std::tuple<int, int, Algorithm, double, std::int64_t, std::int64_t, int>> out;
   for (const ComparisonRow& r : rows)
-    if (r.radio) out.emplace_back(r.targets, r.trial, r.algorithm, r.radio->setting.comm_range, r.radio->bytes,
-                                  r.radio->evaluations_total, r.radio->rounds);
+    if (r.radio) out.emplace_back(r.targets, r.trial, r.algorithm, r.radio->comm_range, r.network.value().bytes,
+                                  r.network.value().evaluations_total, r.network.value().rounds);
   return out;
 }
 
@@ -201,16 +216,17 @@ TEST(Compare, DecentralizedAlgorithmsRunOncePerRadioSetting) {
       const ComparisonRow& row = rows[k + 1 + s];
       ASSERT_EQ(row.algorithm, Algorithm::gather);
       ASSERT_TRUE(row.radio);
-      EXPECT_EQ(row.radio->setting, radio_settings(o)[s]) << "settings in sweep order, comm range slowest";
+      EXPECT_EQ(row.radio, radio_settings(o)[s]) << "settings in sweep order, comm range slowest";
       EXPECT_EQ(row.targets, greedy.targets);
-      EXPECT_LE(row.radio->deliveries, row.radio->broadcasts * (o.team_size * row.targets - 1));
-      if (row.radio->setting.comm_range == std::numeric_limits<double>::infinity()) {
-        EXPECT_EQ(row.radio->diameter, 1);
+      ASSERT_TRUE(row.network);
+      EXPECT_LE(row.network->deliveries, row.network->broadcasts * (o.team_size * row.targets - 1));
+      if (row.radio->comm_range == std::numeric_limits<double>::infinity()) {
+        EXPECT_EQ(row.network->diameter, 1);
       }
     }
     // All-to-all and lossless: gather is exactly the centralized greedy (DESIGN.md §6 "Exactness").
     EXPECT_EQ(rows[k + 3].value, greedy.value);
-    EXPECT_EQ(rows[k + 3].radio->deliveries, rows[k + 3].radio->broadcasts * (o.team_size * greedy.targets - 1));
+    EXPECT_EQ(rows[k + 3].network->deliveries, rows[k + 3].network->broadcasts * (o.team_size * greedy.targets - 1));
   }
   CompareOptions threaded = o;
   threaded.threads = 2;
@@ -226,8 +242,9 @@ TEST(Compare, MaxRobotsSkipsAnAlgorithmOnLargerTrials) {
   o.max_robots = {{Algorithm::gather, 4}};
   for (const ComparisonRow& row : run_comparison(o)) {
     if (row.algorithm != Algorithm::gather) continue;
-    EXPECT_EQ(row.status == "skipped", row.targets * o.team_size > 4) << row.targets;
+    EXPECT_EQ(row.skipped(), row.targets * o.team_size > 4) << row.targets;
     EXPECT_TRUE(row.radio) << "a skipped decentralized row still names its radio setting";
+    EXPECT_EQ(row.network.has_value(), !row.skipped()) << "its accounting, when it ran";
   }
 }
 
@@ -313,7 +330,7 @@ TEST(Compare, EveryAlgorithmRunsOncePerAlphaAndReportsItsWorstCase) {
     if (r.algorithm == Algorithm::robust_optimal) optimum[{r.targets, r.trial, *r.attacks}] = r.robustness->robust_value;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const ComparisonRow& r = rows[k];
-    ASSERT_EQ(r.status, "ok") << r.note;
+    ASSERT_EQ(r.status, AssignmentStatus::feasible) << r.note;
     ASSERT_TRUE(r.attacks && r.robustness);
     EXPECT_EQ(*r.attacks, o.attacks[k % o.attacks.size()]) << "each algorithm's rows in the order of α";
     EXPECT_EQ(r.robustness->attacks, *r.attacks);
@@ -327,9 +344,9 @@ TEST(Compare, EveryAlgorithmRunsOncePerAlphaAndReportsItsWorstCase) {
   for (const ComparisonRow& r : rows)
     if (r.algorithm == Algorithm::greedy) {
       const Instance instance = comparison_instance(o, r.targets, r.trial);
-      const Assignment plan = solve(instance);
+      const Assignment plan = solve(instance).assignment;
       EXPECT_EQ(r.value, plan.value);
-      EXPECT_EQ(r.robustness->robust_value, robust_value(instance, plan, *r.attacks).value);
+      EXPECT_EQ(r.robustness->robust_value, robust_value(instance, {plan}, *r.attacks).value);
     }
   EXPECT_TRUE(summarize(rows).statistics.empty()) << "the rows of each α are the report's, not the summary's";
   CompareOptions threads = o;

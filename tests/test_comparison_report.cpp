@@ -18,13 +18,13 @@ StoredComparison small_comparison() {
   c.options.target_counts = {1, 2};
   c.options.trials = 2;
   c.options.algorithms = {Algorithm::greedy, Algorithm::random};
-  const auto row = [](int m, int trial, Algorithm a, double value, const std::string& status, const std::string& note = "") {
-    return ComparisonRow{m, trial, a, value, 0.5, status, note};
-  };
-  c.rows = {row(1, 0, Algorithm::greedy, 1.0, "ok"), row(1, 0, Algorithm::random, 1.0, "ok"),
-            row(1, 1, Algorithm::greedy, 3.0, "ok"), row(1, 1, Algorithm::random, 1.0, "ok"),
-            row(2, 0, Algorithm::greedy, 4.0, "ok"), row(2, 0, Algorithm::random, 0.0, "skipped", "too slow"),
-            row(2, 1, Algorithm::greedy, 4.0, "ok"), row(2, 1, Algorithm::random, 0.0, "skipped", "too slow")};
+  constexpr std::optional<AssignmentStatus> ok = AssignmentStatus::feasible, skipped = std::nullopt;
+  const auto row = [](int m, int trial, Algorithm a, double value, std::optional<AssignmentStatus> status,
+                      const std::string& note = "") { return ComparisonRow{m, trial, a, value, 0.5, status, note}; };
+  c.rows = {row(1, 0, Algorithm::greedy, 1.0, ok), row(1, 0, Algorithm::random, 1.0, ok),
+            row(1, 1, Algorithm::greedy, 3.0, ok), row(1, 1, Algorithm::random, 1.0, ok),
+            row(2, 0, Algorithm::greedy, 4.0, ok), row(2, 0, Algorithm::random, 0.0, skipped, "too slow"),
+            row(2, 1, Algorithm::greedy, 4.0, ok), row(2, 1, Algorithm::random, 0.0, skipped, "too slow")};
   return c;
 }
 
@@ -75,7 +75,7 @@ StoredComparison attack_comparison() {
   c.options.attacks = {1, 2};
   c.options.algorithms = {Algorithm::greedy, Algorithm::robust_optimal};
   const auto row = [](int trial, Algorithm a, int alpha, double value, double robust) {
-    ComparisonRow r{1, trial, a, value, 0.5, "ok", ""};
+    ComparisonRow r{1, trial, a, value, 0.5, AssignmentStatus::feasible, ""};
     r.attacks = alpha;
     r.robustness = Robustness{.attacks = alpha, .robust_value = robust, .attack_exact = true, .value_no_failure = value};
     return r;

@@ -18,8 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Everything but the timings.
-std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> results_of(const std::vector<ComparisonRow>& rows) {
-  std::vector<std::tuple<int, int, Algorithm, double, std::string, std::string>> out;
+std::vector<std::tuple<int, int, Algorithm, double, std::optional<AssignmentStatus>, std::string>> results_of(
+    const std::vector<ComparisonRow>& rows) {
+  std::vector<std::tuple<int, int, Algorithm, double, std::optional<AssignmentStatus>, std::string>> out;
   for (const ComparisonRow& r : rows) out.emplace_back(r.targets, r.trial, r.algorithm, r.value, r.status, r.note);
   return out;
 }
@@ -66,7 +67,7 @@ class ComparisonStore : public ::testing::Test {
       write_comparison_store(dir_ / std::to_string(k), {part, run_comparison(part)}, false);
       shards.push_back(read_comparison(dir_ / std::to_string(k)));
     }
-    return comparison_results_csv(merge_comparisons(shards).rows);
+    return comparison_files(merge_comparisons(shards)).results_csv;
   }
 
   fs::path dir_;
@@ -118,8 +119,16 @@ TEST_F(ComparisonStore, RadioColumnsAndOptionsRoundTripAndShardsMerge) {
             "targets,trial,algorithm,value,seconds,status,comm_range,drop_probability,hops,rounds,diameter,broadcasts,"
             "deliveries,bytes,evaluations_max,evaluations_total,duplicated,undecided,note");
   const StoredComparison read = read_comparison(dir_ / "single");
-  EXPECT_EQ(comparison_results_csv(read.rows), csv) << "every radio column round-trips";
-  EXPECT_EQ(comparison_options_json(read.options), comparison_options_json(o));
+  EXPECT_EQ(comparison_files(read).results_csv, csv) << "every radio column round-trips";
+  EXPECT_EQ(comparison_files(read).options_json, comparison_files({o, {}}).options_json);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(read.rows[k].radio, rows[k].radio);
+    EXPECT_EQ(read.rows[k].network.has_value(), rows[k].network.has_value()) << "accounting only of the rows that ran";
+    if (rows[k].network) {
+      EXPECT_EQ(read.rows[k].network->bytes, rows[k].network->bytes);
+    }
+    EXPECT_EQ(read.rows[k].duplicated_robots, rows[k].duplicated_robots);
+  }
   EXPECT_EQ(read.options.hop_limits, o.hop_limits);
   EXPECT_EQ(read.options.max_robots, o.max_robots);
 
@@ -131,13 +140,14 @@ TEST_F(ComparisonStore, RadioColumnsAndOptionsRoundTripAndShardsMerge) {
   ASSERT_NE(first_gather, std::string::npos);
   const std::size_t range = edited.find(",1.5,", first_gather);
   edited.replace(range, 5, ",1.6,");
-  EXPECT_THROW(parse_comparison(comparison_options_json(o), "comparison.json", edited, "results.csv"), InvalidInput);
+  EXPECT_THROW(parse_comparison(comparison_files({o, {}}).options_json, "comparison.json", edited, "results.csv"), InvalidInput);
 }
 
 TEST_F(ComparisonStore, WithoutDecentralizedAlgorithmsTheFilesAreAsBefore) {
   const std::vector<ComparisonRow> rows = run_comparison(options_);
-  EXPECT_EQ(comparison_results_csv(rows).substr(0, 49), "targets,trial,algorithm,value,seconds,status,note");
-  const std::string json = comparison_options_json(options_);
+  const ComparisonFiles files = comparison_files({options_, rows});
+  EXPECT_EQ(files.results_csv.substr(0, 49), "targets,trial,algorithm,value,seconds,status,note");
+  const std::string& json = files.options_json;
   for (const char* key : {"comm_ranges", "drop_probabilities", "hop_limits", "max_robots", "spare_robots", "attacks"})
     EXPECT_EQ(json.find(key), std::string::npos) << key;
 }
@@ -153,8 +163,9 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "targets,trial,algorithm,value,seconds,status,attacks,robust_value,attack_exact,attack,note");
   const StoredComparison read = read_comparison(dir_ / "single");
-  EXPECT_EQ(comparison_results_csv(read.rows), csv) << "every attack column round-trips";
-  EXPECT_EQ(comparison_options_json(read.options), comparison_options_json(o));
+  EXPECT_EQ(comparison_files(read).results_csv, csv) << "every attack column round-trips";
+  const std::string json = comparison_files({o, {}}).options_json;
+  EXPECT_EQ(comparison_files(read).options_json, json);
   EXPECT_EQ(read.options.attacks, o.attacks);
   EXPECT_EQ(read.options.spare_robots, 2);
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -166,7 +177,7 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
   EXPECT_EQ(without_seconds(merged_halves_csv(o)), without_seconds(csv));
 
   // A shard written before max_removal_sets existed: its attack was bounded by max_combinations.
-  auto old_json = nlohmann::ordered_json::parse(comparison_options_json(o));
+  auto old_json = nlohmann::ordered_json::parse(json);
   ASSERT_TRUE(old_json.contains("max_removal_sets"));
   old_json.erase("max_removal_sets");
   const StoredComparison old_shard = parse_comparison(old_json.dump(), "comparison.json", csv, "results.csv");
@@ -178,7 +189,7 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
     const std::size_t at = edited.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     edited.replace(at, from.size(), to);
-    EXPECT_THROW(parse_comparison(comparison_options_json(o), "comparison.json", edited, "results.csv"), InvalidInput) << to;
+    EXPECT_THROW(parse_comparison(json, "comparison.json", edited, "results.csv"), InvalidInput) << to;
   };
   refused(",ok,2,", ",ok,1,");
   refused(",true,", ",yes,");
@@ -212,16 +223,19 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
             file + ": shard: expected i/k with 0 <= i < k, got 100000000/2");
   EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 0]"), file + ": shard: expected i/k with 0 <= i < k, got 0/0");
   EXPECT_EQ(with_options(shard_field, "\"shard\": [0, -5]"), file + ": shard: expected i/k with 0 <= i < k, got 0/-5");
-  EXPECT_EQ(with_options(shard_field, "\"shard\": [0]"), file + ": shard: expected 2 entries, got 1");
-  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 1e12]"), file + ": shard[1]: expected an integer, got 1000000000000.0");
-  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 10000000000]"), file + ": shard[1]: integer out of range: 10000000000");
-  EXPECT_EQ(with_options("\"trials\": 3", "\"trials\": \"3\""), file + ": trials: expected an integer, got \"3\"");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0]"), file + ": shard: expected an array of 2 elements, got 1");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 1e12]"), file + ": shard[1]: expected an integer");
+  EXPECT_EQ(with_options(shard_field, "\"shard\": [0, 10000000000]"), file + ": shard[1]: integer out of range");
+  EXPECT_EQ(with_options("\"trials\": 3", "\"trials\": \"3\""), file + ": trials: expected an integer");
   EXPECT_EQ(with_options("\"trials\": 3", "\"trials\": -3"), file + ": trials: must be >= 1");
-  EXPECT_EQ(with_options("\"trials\": 3", "\"trails\": 3"), file + ": trails: unknown field");
-  EXPECT_EQ(with_options("\"greedy\"", "\"fastest\""), file + ": algorithms[0]: unknown algorithm \"fastest\"");
+  EXPECT_EQ(with_options("\"trials\": 3", "\"trails\": 3"), file + ": trails: unknown key");
+  EXPECT_EQ(with_options("\"trials\": 3,", ""), file + ": missing required key \"trials\"");
+  EXPECT_EQ(with_options("\"greedy\"", "\"fastest\"").rfind(file + ": algorithms[0]: unknown algorithm \"fastest\" (expected greedy, ", 0),
+            0u);
   EXPECT_EQ(with_options("\"optimal\"", "\"greedy\""), file + ": algorithms[1]: \"greedy\" given twice");
-  EXPECT_EQ(with_options("\"seed\": 1", "\"seed\": -1"), file + ": seed: expected an integer >= 0, got -1");
-  EXPECT_EQ(with_options(json, "[1, 2]"), file + ": expected a JSON object");
+  EXPECT_EQ(with_options("\"seed\": 1", "\"seed\": -1"), file + ": seed: integer out of range");
+  EXPECT_EQ(with_options("\"team_size\": 2", "\"team_size\": 2,"), file + ": invalid JSON at line 2, column 17: syntax error while parsing object key - unexpected ','; expected string literal");
+  EXPECT_EQ(with_options(json, "[1, 2]"), file + ": expected an object");
   std::ofstream(shard / "comparison.json") << json;
   EXPECT_EQ(read_error(shard), "");
 
@@ -237,14 +251,14 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
   EXPECT_EQ(with_rows(first_row + csv.substr(csv.find('\n') + 1)).rfind(results + ":", 0), 0u) << "a row twice";
   std::string swapped = csv;
   std::swap(swapped[swapped.find("greedy")], swapped[swapped.find("optimal")]);  // "o" for "g": unknown algorithm
-  EXPECT_NE(with_rows(swapped).find(results + ":2: unknown algorithm"), std::string::npos) << with_rows(swapped);
+  EXPECT_EQ(with_rows(swapped), results + ":2: algorithm: unknown algorithm \"oreedy\"");
   std::string renumbered = csv;
   renumbered.replace(renumbered.find("\n1,0,") + 1, 3, "7,0");
   EXPECT_EQ(with_rows(renumbered), results + ":2: expected the row of M = 1, trial 0, greedy here");
   std::string infinite = csv;
   const std::size_t value = infinite.find("greedy,") + 7;
   infinite.replace(value, infinite.find(',', value) - value, "inf");
-  EXPECT_NE(with_rows(infinite).find("value and seconds must be finite numbers"), std::string::npos) << with_rows(infinite);
+  EXPECT_EQ(with_rows(infinite), results + ":2: value: expected a finite number, got \"inf\"");
   EXPECT_EQ(with_rows("garbage\n"), results + ":1: not a results.csv header");
   std::ofstream(shard / "results.csv") << csv;
   EXPECT_EQ(read_error(shard), "");

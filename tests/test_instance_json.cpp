@@ -224,22 +224,35 @@ TEST(InstanceJson, ErrorsKeepTheFileAndPathInWhereAndOnlyTheProblemInProblem) {
 }
 
 TEST(InstanceJson, AssignmentJsonHasTheDesignedFields) {
-  Assignment a;
-  a.algorithm = "greedy";
+  SolveResult r;
+  Assignment& a = r.assignment;
+  a.algorithm = Algorithm::greedy;
   a.team_size = 2;
   a.value = 1.5;
   a.teams = {{0, {1, 4}, {3, 0}, 1.5}};
   a.idle_robots = {2};
   a.uncovered_targets = {1};
-  const json out = json::parse(assignment_to_json(a));
+  const json out = json::parse(result_to_json(r));
   EXPECT_EQ(out["algorithm"], "greedy");
   EXPECT_EQ(out["assignments"][0]["robots"], json::array({1, 4}));
   EXPECT_EQ(out["assignments"][0]["actions"], json::array({3, 0}));
   EXPECT_EQ(out["idle_robots"], json::array({2}));
   EXPECT_EQ(out["uncovered_targets"], json::array({1}));
   EXPECT_FALSE(out.contains("relaxed"));
-  a.relaxed = true;
-  EXPECT_EQ(json::parse(assignment_to_json(a))["relaxed"], true);
+  EXPECT_FALSE(out.contains("proven_optimal"));
+  a.status = AssignmentStatus::upper_bound;
+  EXPECT_EQ(json::parse(result_to_json(r))["relaxed"], true);
+  a.status = AssignmentStatus::time_limited;
+  a.gap = 0.25;
+  const json limited = json::parse(result_to_json(r));
+  EXPECT_FALSE(limited.contains("relaxed"));
+  EXPECT_EQ(limited["proven_optimal"], false);
+  EXPECT_EQ(limited["gap"], 0.25);
+  a.status = AssignmentStatus::proven_optimal;
+  a.gap = 0.0;
+  EXPECT_EQ(json::parse(result_to_json(r))["proven_optimal"], true);
+  a.uncovered_reasons[1] = UncoveredReason::nothing_in_reach;
+  EXPECT_EQ(json::parse(result_to_json(r))["uncovered_reasons"], json::parse(R"({"1": "nothing in reach"})"));
 }
 
 TEST(InstanceJson, CommunicationIsOptionalAndEveryFieldDefaults) {
@@ -317,18 +330,20 @@ TEST(InstanceJson, BadCommunicationValuesNameTheirField) {
 }
 
 TEST(InstanceJson, NetworkReportIsWrittenOnlyForDecentralizedResults) {
-  Assignment a;
-  a.algorithm = "distributed-greedy";
-  EXPECT_FALSE(json::parse(assignment_to_json(a)).contains("network"));
-  a.network = NetworkReport{.rounds = 7, .diameter = 3, .broadcasts = 40, .deliveries = 90, .bytes = 1234,
-                            .evaluations_max = 50, .evaluations_total = 300, .duplicated_robots = {4, 5},
-                            .undecided_robots = {6}, .unmatched_robots = {7}};
-  const json network = json::parse(assignment_to_json(a))["network"];
+  SolveResult a;
+  a.assignment.algorithm = Algorithm::distributed_greedy;
+  EXPECT_FALSE(json::parse(result_to_json(a)).contains("network"));
+  a.network = NetworkReport{{.rounds = 7, .diameter = 3, .broadcasts = 40, .deliveries = 90, .bytes = 1234,
+                             .evaluations_max = 50, .evaluations_total = 300},
+                            {4, 5},
+                            {6},
+                            {7}};
+  const json network = json::parse(result_to_json(a))["network"];
   EXPECT_EQ(network, json::parse(R"({"rounds": 7, "diameter": 3, "broadcasts": 40, "deliveries": 90, "bytes": 1234,
       "evaluations_max": 50, "evaluations_total": 300, "duplicated_robots": [4, 5], "undecided_robots": [6],
       "unmatched_robots": [7]})"));
   a.network->diameter = -1;  // disconnected
-  EXPECT_TRUE(json::parse(assignment_to_json(a))["network"]["diameter"].is_null());
+  EXPECT_TRUE(json::parse(result_to_json(a))["network"]["diameter"].is_null());
 }
 
 TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {

@@ -41,9 +41,9 @@ std::vector<std::array<int, 2>> connected_links(std::mt19937_64& rng, int robots
   return links;
 }
 
-/// Checks that `plan` is feasible and that its network report matches an independent recount.
-void expect_feasible(const Instance& instance, const Assignment& plan) {
-  ASSERT_TRUE(plan.network);
+/// Checks that the run's plan is feasible and that its network report matches an independent recount.
+void expect_feasible(const Instance& instance, const NetworkRun& run) {
+  const Assignment& plan = run.assignment;
   std::set<int> busy;
   std::set<int> covered;
   double value = 0.0;
@@ -57,7 +57,7 @@ void expect_feasible(const Instance& instance, const Assignment& plan) {
   EXPECT_DOUBLE_EQ(plan.value, value);
   for (int r : plan.idle_robots) EXPECT_FALSE(busy.count(r));
   EXPECT_EQ(busy.size() + plan.idle_robots.size(), instance.robots.size());
-  const NetworkReport& report = *plan.network;
+  const NetworkReport& report = run.network;
   for (const auto* list : {&report.duplicated_robots, &report.undecided_robots, &report.unmatched_robots})
     for (int r : *list) EXPECT_FALSE(busy.count(r)) << "robot " << r << " reported and in a team";
   EXPECT_LE(report.evaluations_max, report.evaluations_total);
@@ -79,10 +79,11 @@ void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t se
     Communication radio;
     radio.links = connected_links(rng, N, static_cast<Shape>(trial % 4));
     const Assignment centralized = greedy(build_quality_table(instance));
-    const Assignment plan = run_network(instance, algorithm, radio);
+    const NetworkRun run = simulate_network(instance, algorithm, radio);
+    const Assignment& plan = run.assignment;
     SCOPED_TRACE("trial " + std::to_string(trial) + ": N " + std::to_string(N) + ", M " + std::to_string(M) + ", n " +
                  std::to_string(n));
-    expect_feasible(instance, plan);
+    expect_feasible(instance, run);
     ASSERT_EQ(plan.teams.size(), centralized.teams.size());
     for (std::size_t k = 0; k < plan.teams.size(); ++k) {
       EXPECT_EQ(plan.teams[k].target, centralized.teams[k].target);
@@ -92,10 +93,10 @@ void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t se
     }
     EXPECT_EQ(plan.value, centralized.value);
     EXPECT_EQ(plan.idle_robots, centralized.idle_robots);
-    EXPECT_TRUE(plan.network->duplicated_robots.empty() && plan.network->undecided_robots.empty() &&
-                plan.network->unmatched_robots.empty());
+    EXPECT_TRUE(run.network.duplicated_robots.empty() && run.network.undecided_robots.empty() &&
+                run.network.unmatched_robots.empty());
     if (algorithm == Algorithm::gather) {
-      EXPECT_LE(plan.network->rounds, plan.network->diameter + 1);
+      EXPECT_LE(run.network.rounds, run.network.diameter + 1);
     }
   }
 }
@@ -112,7 +113,7 @@ TEST(Network, DistributedGreedyIsTheCentralizedGreedyOnConnectedLosslessGraphs) 
 /// assignment is one all its members committed to.
 void expect_recount(const NetworkRun& run) {
   const Assignment& plan = run.assignment;
-  const NetworkReport& report = *plan.network;
+  const NetworkReport& report = run.network;
   const std::size_t N = run.decisions.size();
   std::vector<int> undecided, unmatched, duplicated;
   std::map<int, std::vector<const Decision*>> claims;  // formed teams by target
@@ -169,9 +170,9 @@ TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {
     radio.links = connected_links(rng, N, static_cast<Shape>(trial % 4));
     const NetworkRun run = simulate_network(instance, Algorithm::auction, radio);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    expect_feasible(instance, run.assignment);
+    expect_feasible(instance, run);
     expect_recount(run);
-    EXPECT_TRUE(run.assignment.network->undecided_robots.empty());  // it settles long before max_rounds
+    EXPECT_TRUE(run.network.undecided_robots.empty());  // it settles long before max_rounds
     const double reference = greedy(build_quality_table(instance)).value;
     const double ratio = reference > 0 ? run.assignment.value / reference : 1.0;
     ratio_sum += ratio, worst = std::min(worst, ratio);
@@ -193,9 +194,9 @@ TEST(Network, AuctionSettlesOnDisconnectedGraphs) {
     const Communication radio{.comm_range = 1.5};
     const NetworkRun run = simulate_network(instance, Algorithm::auction, radio);
     SCOPED_TRACE("n = " + std::to_string(n));
-    ASSERT_EQ(run.assignment.network->diameter, -1);  // disconnected indeed
-    expect_feasible(instance, run.assignment);
-    EXPECT_TRUE(run.assignment.network->undecided_robots.empty());
+    ASSERT_EQ(run.network.diameter, -1);  // disconnected indeed
+    expect_feasible(instance, run);
+    EXPECT_TRUE(run.network.undecided_robots.empty());
     EXPECT_GT(run.assignment.value, 0.0);
   }
 }
@@ -214,10 +215,10 @@ TEST(Network, EveryAlgorithmIsFeasibleUnderLossesPartitionsAndHopLimits) {
           if (trial % 5 == 0) radio.max_rounds = 7;
           const NetworkRun run = simulate_network(instance, algorithm, radio, {.threads = 1 + trial % 2});
           SCOPED_TRACE(std::string(to_string(algorithm)) + " trial " + std::to_string(trial) + " drop " + std::to_string(drop));
-          expect_feasible(instance, run.assignment);
+          expect_feasible(instance, run);
           expect_recount(run);
           const int max_rounds = radio.max_rounds.value_or(default_max_rounds(N, M, n));
-          EXPECT_LE(run.assignment.network->rounds, max_rounds);
+          EXPECT_LE(run.network.rounds, max_rounds);
         }
 }
 
@@ -282,8 +283,8 @@ TEST(Network, APlannerPastMaxRoundsDecidesIdleAndSaysSo) {
   // The simulated radio reports the timed-out robots as undecided, and rounds as max_rounds.
   const NetworkRun run = simulate_network(step, Algorithm::distributed_greedy, {.max_rounds = 1});
   expect_recount(run);
-  EXPECT_FALSE(run.assignment.network->undecided_robots.empty());
-  EXPECT_EQ(run.assignment.network->rounds, 1);
+  EXPECT_FALSE(run.network.undecided_robots.empty());
+  EXPECT_EQ(run.network.rounds, 1);
 }
 
 TEST(Network, DefaultMaxRoundsDoesNotOverflow) {
@@ -310,13 +311,13 @@ TEST(Network, ResultsDoNotDependOnTheThreadCount) {
   const Instance instance = test::random_test_instance(rng, 12, 5, 2);
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     const Communication radio{.comm_range = 4.0, .drop_probability = 0.3, .seed = 5};
-    const Assignment one = run_network(instance, algorithm, radio, {.threads = 1, .step = 3});
-    const Assignment four = run_network(instance, algorithm, radio, {.threads = 4, .step = 3});
-    EXPECT_EQ(one.value, four.value);
-    EXPECT_EQ(one.idle_robots, four.idle_robots);
-    EXPECT_EQ(one.network->bytes, four.network->bytes);
-    EXPECT_EQ(one.network->deliveries, four.network->deliveries);
-    EXPECT_EQ(one.network->rounds, four.network->rounds);
+    const NetworkRun one = simulate_network(instance, algorithm, radio, {.threads = 1, .step = 3});
+    const NetworkRun four = simulate_network(instance, algorithm, radio, {.threads = 4, .step = 3});
+    EXPECT_EQ(one.assignment.value, four.assignment.value);
+    EXPECT_EQ(one.assignment.idle_robots, four.assignment.idle_robots);
+    EXPECT_EQ(one.network.bytes, four.network.bytes);
+    EXPECT_EQ(one.network.deliveries, four.network.deliveries);
+    EXPECT_EQ(one.network.rounds, four.network.rounds);
   }
 }
 
@@ -330,10 +331,10 @@ TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
   const std::size_t limit = std::size_t{32} << 20;
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     SCOPED_TRACE(to_string(algorithm));
-    EXPECT_NO_THROW(run_network(fleet, algorithm, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+    EXPECT_NO_THROW(simulate_network(fleet, algorithm, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
     // All 400 hear each other: each planner holds 400 states or bids.
     try {
-      run_network(fleet, algorithm, {}, {.max_memory_bytes = limit});
+      simulate_network(fleet, algorithm, {}, {.max_memory_bytes = limit});
       ADD_FAILURE() << "ran above the limit";
     } catch (const LimitExceeded& refusal) {
       EXPECT_EQ(refusal.kind(), Limit::memory_bytes);
@@ -349,7 +350,7 @@ TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
   }
   // 2000 robots apart, 7 MiB apiece before: a few kilobytes each now.
   const Instance apart = random_instance({.robots = 2000, .targets = 5, .team_size = 1, .seed = 3});
-  EXPECT_NO_THROW(run_network(apart, Algorithm::distributed_greedy, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+  EXPECT_NO_THROW(simulate_network(apart, Algorithm::distributed_greedy, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
 }
 
 // What a robot can hear is its part of the graph: gather's tables grow with it, so a connected
@@ -357,17 +358,17 @@ TEST(Network, ANetworkAboveTheMemoryLimitIsRefusedBeforeItRuns) {
 TEST(Network, TheEstimateGrowsWithWhatTheRobotsHear) {
   const Instance instance = random_instance({.robots = 60, .targets = 40, .team_size = 3, .seed = 4});
   const std::size_t limit = std::size_t{32} << 20;
-  EXPECT_NO_THROW(run_network(instance, Algorithm::gather, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
+  EXPECT_NO_THROW(simulate_network(instance, Algorithm::gather, {.comm_range = 0.001}, {.max_memory_bytes = limit}));
   // Every robot hears all 60: each of the two threads builds a table of C(60, 3) = 34 220 teams × 40 targets.
-  EXPECT_THROW(run_network(instance, Algorithm::gather, {}, {.threads = 2, .max_memory_bytes = limit}), LimitExceeded);
+  EXPECT_THROW(simulate_network(instance, Algorithm::gather, {}, {.threads = 2, .max_memory_bytes = limit}), LimitExceeded);
 }
 
 TEST(Network, DistributedGreedySplitsTheTableWhereGatherComputesItEverywhere) {
   std::mt19937_64 rng(21);
   const Instance instance = test::random_test_instance(rng, 30, 10, 2);
   const Communication radio{.comm_range = 4.0};
-  const NetworkReport split = *run_network(instance, Algorithm::distributed_greedy, radio).network;
-  const NetworkReport whole = *run_network(instance, Algorithm::gather, radio).network;
+  const NetworkReport split = simulate_network(instance, Algorithm::distributed_greedy, radio).network;
+  const NetworkReport whole = simulate_network(instance, Algorithm::gather, radio).network;
   std::int64_t table = 0;  // Σ over teams of Π |A_i|, times M: the centralized table's evaluations
   const QualityTable full = build_quality_table(instance);
   for (int t = 0; t < full.num_teams(); ++t) {
@@ -400,8 +401,8 @@ TEST(Network, CommunicationIsValidatedByField) {
   EXPECT_EQ(where({.links = std::vector<std::array<int, 2>>{{0, 1}, {2, 4}}}), "communication.links[1]");
   EXPECT_EQ(where({.links = std::vector<std::array<int, 2>>{{3, 3}}}), "communication.links[0]");
   EXPECT_EQ(where({.comm_range = std::numeric_limits<double>::infinity(), .drop_probability = 1.0}), "accepted");
-  const Assignment plan = solve(instance, {.algorithm = Algorithm::distributed_greedy});
-  EXPECT_EQ(plan.algorithm, "distributed-greedy");
+  const SolveResult plan = solve(instance, {.algorithm = Algorithm::distributed_greedy});
+  EXPECT_EQ(plan.assignment.algorithm, Algorithm::distributed_greedy);
   ASSERT_TRUE(plan.network);
 }
 

@@ -23,8 +23,7 @@ TEST(Optimal, EqualsExhaustiveOnRandomSmallInstances) {
     const Assignment enumerated = exhaustive(table);
     ASSERT_NEAR(best.value, enumerated.value, 1e-9 * std::max(1.0, enumerated.value)) << "trial " << trial;
     EXPECT_NEAR(best.value, test::brute_force_optimum(table), 1e-9 * std::max(1.0, best.value));
-    ASSERT_TRUE(best.proven_optimal.has_value());
-    EXPECT_TRUE(*best.proven_optimal);
+    EXPECT_EQ(best.status, AssignmentStatus::proven_optimal);
     EXPECT_EQ(static_cast<int>(best.teams.size()), covered_target_count(N, M, n));
     // optimal ≥ greedy ≥ optimal / (n + 1)
     const double g = greedy(table).value;
@@ -54,7 +53,7 @@ TEST(Optimal, EqualsExhaustiveWithSensingLimitsAndFormsNoZeroQualityTeam) {
     EXPECT_LE(g.value, best.value + 1e-9);
     EXPECT_GE(g.value, best.value / (n + 1) - 1e-12);
     for (const Assignment* a : {&best, &enumerated, &g}) {
-      for (const TeamAssignment& team : a->teams) EXPECT_GT(team.quality, 0.0) << label << " " << a->algorithm;
+      for (const TeamAssignment& team : a->teams) EXPECT_GT(team.quality, 0.0) << label << " " << to_string(a->algorithm);
       // Every robot is in a team or idle, every target covered or uncovered.
       std::size_t members = a->idle_robots.size();
       for (const TeamAssignment& team : a->teams) members += team.robots.size();
@@ -88,11 +87,11 @@ TEST(Optimal, TimeLimitedRunReturnsAFeasibleAssignment) {
   const Instance instance = test::random_test_instance(rng, 40, 20, 2);
   const QualityTable table = build_quality_table(instance);
   const Assignment a = optimal(table, {.time_limit_seconds = 1e-3});
-  ASSERT_TRUE(a.proven_optimal.has_value());
+  ASSERT_TRUE(a.from_exact_solver());
   EXPECT_EQ(a.teams.size(), 20u);
   EXPECT_GE(a.value, greedy(table).value - 1e-9);  // CBC starts from the greedy solution
-  if (!*a.proven_optimal) {
-    EXPECT_GT(*a.gap, 0.0);
+  if (a.status == AssignmentStatus::time_limited) {
+    EXPECT_GT(a.gap, 0.0);
   }
 }
 

@@ -32,12 +32,12 @@ TEST(Planner, PlansTheRobotsUpAsSolveDoesAndMapsThemBack) {
       fleet_index.push_back(i);
     }
     const Plan plan = planner.plan(3, poses, step.targets);
-    const Assignment expected = solve(up, {.algorithm = algorithm, .seed = 43});  // seed + step
+    const Assignment expected = solve(up, {.algorithm = algorithm, .seed = 43}).assignment;  // seed + step
 
-    ASSERT_EQ(plan.assignment.teams.size(), expected.teams.size());
-    EXPECT_DOUBLE_EQ(plan.assignment.value, expected.value);
+    ASSERT_EQ(plan.result.assignment.teams.size(), expected.teams.size());
+    EXPECT_DOUBLE_EQ(plan.result.assignment.value, expected.value);
     for (std::size_t t = 0; t < expected.teams.size(); ++t) {
-      const TeamAssignment& got = plan.assignment.teams[t];
+      const TeamAssignment& got = plan.result.assignment.teams[t];
       EXPECT_EQ(got.target, expected.teams[t].target);
       for (std::size_t k = 0; k < got.robots.size(); ++k) {
         const int robot = fleet_index[static_cast<std::size_t>(expected.teams[t].robots[k])];
@@ -51,8 +51,8 @@ TEST(Planner, PlansTheRobotsUpAsSolveDoesAndMapsThemBack) {
     EXPECT_EQ(plan.robots[5].action, -1);
     for (const int r : expected.idle_robots) {
       const int robot = fleet_index[static_cast<std::size_t>(r)];
-      EXPECT_NE(std::find(plan.assignment.idle_robots.begin(), plan.assignment.idle_robots.end(), robot),
-                plan.assignment.idle_robots.end());
+      EXPECT_NE(std::find(plan.result.assignment.idle_robots.begin(), plan.result.assignment.idle_robots.end(), robot),
+                plan.result.assignment.idle_robots.end());
       EXPECT_EQ(plan.robots[static_cast<std::size_t>(robot)].status, RobotStatus::idle);
       EXPECT_EQ(plan.robots[static_cast<std::size_t>(robot)].action, idle_action(up, r, expected.uncovered_targets));
     }
@@ -79,9 +79,9 @@ TEST(Planner, WithTooFewRobotsUpEveryoneIsIdleAndNoTargetCovered) {
   Planner planner(step);
   const std::vector<std::optional<Pose>> poses{step.robots[0].pose, std::nullopt, step.robots[2].pose, std::nullopt};
   const Plan plan = planner.plan(1, poses, step.targets);
-  EXPECT_TRUE(plan.assignment.teams.empty());
-  EXPECT_EQ(plan.assignment.idle_robots, (std::vector<int>{0, 2}));
-  EXPECT_EQ(plan.assignment.uncovered_targets, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(plan.result.assignment.teams.empty());
+  EXPECT_EQ(plan.result.assignment.idle_robots, (std::vector<int>{0, 2}));
+  EXPECT_EQ(plan.result.assignment.uncovered_targets, (std::vector<int>{0, 1}));
   EXPECT_EQ(plan.robots[0].status, RobotStatus::idle);
   EXPECT_EQ(plan.robots[1].status, RobotStatus::failed);
 }
@@ -186,7 +186,7 @@ TEST(Planner, ARobotWithNothingInReachLooksForAnUncoveredTarget) {
     EXPECT_EQ(plan.robots[0].status, RobotStatus::assigned);
     ASSERT_EQ(plan.robots[1].status, RobotStatus::idle) << "step " << k;
     step.robots[1].pose = *poses[1];
-    EXPECT_EQ(plan.robots[1].action, idle_action(step, 1, plan.assignment.uncovered_targets));
+    EXPECT_EQ(plan.robots[1].action, idle_action(step, 1, plan.result.assignment.uncovered_targets));
     for (int i = 0; i < 2; ++i) poses[i] = step_unicycle(*poses[i], planner.action(i, plan.robots[i].action), fleet.dt);
   }
   EXPECT_LT((targets[1].mean - Eigen::Vector2d(poses[1]->x, poses[1]->y)).norm(), 15.0 - 5 * 0.75)
@@ -203,14 +203,14 @@ TEST(Planner, DecentralizedEveryRobotCarriesOutItsOwnDecision) {
   for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
   const std::vector<std::vector<Estimate>> beliefs(4, targets);
   const Plan plan = planner.plan(1, poses, beliefs, Communication{.links = {{{0, 1}, {2, 3}}}});
-  ASSERT_EQ(plan.assignment.teams.size(), 1u);
-  ASSERT_TRUE(plan.assignment.network);
-  EXPECT_EQ(plan.assignment.network->duplicated_robots.size(), 2u);
+  ASSERT_EQ(plan.result.assignment.teams.size(), 1u);
+  ASSERT_TRUE(plan.result.network);
+  EXPECT_EQ(plan.result.network->duplicated_robots.size(), 2u);
   for (const std::array<int, 2> pair : {std::array{0, 1}, std::array{2, 3}}) {
     // What the pair would do alone: its own best team, the one a lone pair's planner finds.
     Instance alone = fleet;
     alone.robots = {fleet.robots[static_cast<std::size_t>(pair[0])], fleet.robots[static_cast<std::size_t>(pair[1])]};
-    const Assignment own = solve(alone, {.algorithm = Algorithm::greedy});
+    const Assignment own = solve(alone, {.algorithm = Algorithm::greedy}).assignment;
     ASSERT_EQ(own.teams.size(), 1u);
     for (std::size_t k = 0; k < 2; ++k) {
       const RobotCommand& command = plan.robots[static_cast<std::size_t>(pair[k])];

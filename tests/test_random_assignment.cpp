@@ -16,7 +16,7 @@ TEST(RandomAssignment, FeasibleSeededAndBelowTheOptimum) {
     const int n = 1 + trial % 3;
     const Instance instance = test::random_test_instance(rng, 3 * n + trial % 4 - 1, 3, n);
     const Assignment a = random_assignment(instance, 100 + static_cast<std::uint64_t>(trial));
-    EXPECT_EQ(assignment_to_json(a), assignment_to_json(random_assignment(instance, 100 + static_cast<std::uint64_t>(trial))));
+    EXPECT_EQ(result_to_json({a}), result_to_json({random_assignment(instance, 100 + static_cast<std::uint64_t>(trial))}));
     std::vector<int> seen(instance.robots.size(), 0);
     double sum = 0.0;
     for (const TeamAssignment& t : a.teams) {
@@ -38,7 +38,7 @@ TEST(RandomAssignment, FeasibleSeededAndBelowTheOptimum) {
 TEST(RandomAssignment, DifferentSeedsDiffer) {
   std::mt19937_64 rng(72);
   const Instance instance = test::random_test_instance(rng, 10, 4, 2);
-  EXPECT_NE(assignment_to_json(random_assignment(instance, 1)), assignment_to_json(random_assignment(instance, 2)));
+  EXPECT_NE(result_to_json({random_assignment(instance, 1)}), result_to_json({random_assignment(instance, 2)}));
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ TEST(Reference, OptimalAndBounds) {
     const double best = expected["optimal"];
     const Assignment exact = optimal(table);
     EXPECT_NEAR(exact.value, best, relative_tolerance(best)) << entry["instance"];
-    EXPECT_TRUE(exact.proven_optimal.value_or(false));
+    EXPECT_EQ(exact.status, AssignmentStatus::proven_optimal);
     const double lp = expected["lp-bound"];
     EXPECT_NEAR(lp_bound(table).value, lp, 1e-7 * std::max(1.0, lp)) << entry["instance"];  // simplex tolerance
     if (expected.contains("relaxed-hungarian")) {

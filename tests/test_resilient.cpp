@@ -17,21 +17,21 @@ namespace {
 
 /// Greedy's primary teams, and every idle robot a backup of a random covered target with a
 /// random action.
-Assignment random_plan(std::mt19937_64& rng, const Instance& instance) {
-  Assignment plan = greedy(build_quality_table(instance));
-  if (plan.teams.empty()) return plan;
-  for (int robot : plan.idle_robots) {
-    const int team = std::uniform_int_distribution<int>(0, static_cast<int>(plan.teams.size()) - 1)(rng);
+ResilientPlan random_plan(std::mt19937_64& rng, const Instance& instance) {
+  ResilientPlan plan{greedy(build_quality_table(instance))};
+  if (plan.assignment.teams.empty()) return plan;
+  for (int robot : plan.assignment.idle_robots) {
+    const int team = std::uniform_int_distribution<int>(0, static_cast<int>(plan.assignment.teams.size()) - 1)(rng);
     const int actions = static_cast<int>(robot_actions(instance, robot).size());
-    plan.backups.push_back({plan.teams[static_cast<std::size_t>(team)].target, robot,
+    plan.backups.push_back({plan.assignment.teams[static_cast<std::size_t>(team)].target, robot,
                             std::uniform_int_distribution<int>(0, actions - 1)(rng)});
   }
-  plan.idle_robots.clear();
+  plan.assignment.idle_robots.clear();
   return plan;
 }
 
 /// Σ_j q(S_j \ removed, j) by team_quality on each target's surviving robots.
-double recount(const Instance& instance, const Assignment& plan, const std::vector<int>& removed) {
+double recount(const Instance& instance, const ResilientPlan& plan, const std::vector<int>& removed) {
   const auto gone = [&](int r) { return std::find(removed.begin(), removed.end(), r) != removed.end(); };
   std::vector<std::vector<int>> robots(instance.targets.size()), actions(instance.targets.size());
   const auto add = [&](int j, int r, int a) {
@@ -39,7 +39,7 @@ double recount(const Instance& instance, const Assignment& plan, const std::vect
     robots[static_cast<std::size_t>(j)].push_back(r);
     actions[static_cast<std::size_t>(j)].push_back(a);
   };
-  for (const TeamAssignment& team : plan.teams)
+  for (const TeamAssignment& team : plan.assignment.teams)
     for (std::size_t k = 0; k < team.robots.size(); ++k) add(team.target, team.robots[k], team.actions[k]);
   for (const Backup& b : plan.backups) add(b.target, b.robot, b.action);
   double value = 0.0;
@@ -49,7 +49,7 @@ double recount(const Instance& instance, const Assignment& plan, const std::vect
 }
 
 /// The naive worst case: every set of at most α robots of the whole fleet.
-double naive_robust_value(const Instance& instance, const Assignment& plan, int attacks) {
+double naive_robust_value(const Instance& instance, const ResilientPlan& plan, int attacks) {
   const int N = static_cast<int>(instance.robots.size());
   double worst = recount(instance, plan, {});
   for (int mask = 0; mask < (1 << N); ++mask) {
@@ -68,7 +68,7 @@ TEST(RobustValue, MatchesANaiveRecountOverEveryRemovalSet) {
     const int n = 1 + trial % 3, M = 1 + trial % 4, N = std::min(10, n * M + trial % 4);
     const Instance instance = test::random_test_instance(rng, std::max(N, n), M, n,
                                                          trial % 2 ? Metric::logdet : Metric::trace);
-    const Assignment plan = random_plan(rng, instance);
+    const ResilientPlan plan = random_plan(rng, instance);
     EXPECT_NEAR(plan_value(instance, plan), recount(instance, plan, {}), 1e-9);
     for (int attacks = 0; attacks <= 3; ++attacks) {
       const Attack worst = robust_value(instance, plan, attacks);
@@ -85,7 +85,7 @@ TEST(RobustValue, TheGreedyAttackIsAnUpperBoundItsRemovalSetAttains) {
   for (int trial = 0; trial < 60; ++trial) {
     const int n = 1 + trial % 2, M = 1 + trial % 5, N = n * M + trial % 5;
     const Instance instance = test::random_test_instance(rng, N, M, n);
-    const Assignment plan = random_plan(rng, instance);
+    const ResilientPlan plan = random_plan(rng, instance);
     for (int attacks = 0; attacks <= 4; ++attacks) {
       const Attack greedy_worst = greedy_attack(instance, plan, attacks);
       const Attack worst = robust_value(instance, plan, attacks);
@@ -102,18 +102,18 @@ TEST(RobustValue, TheGreedyAttackIsAnUpperBoundItsRemovalSetAttains) {
 TEST(RobustValue, RemovingEveryPlannedRobotLeavesNothing) {
   std::mt19937_64 rng(2103);
   const Instance instance = test::random_test_instance(rng, 4, 2, 2);
-  const Assignment plan = greedy(build_quality_table(instance));
+  const ResilientPlan plan{greedy(build_quality_table(instance))};
   const Attack worst = robust_value(instance, plan, 9);
   EXPECT_EQ(worst.value, 0.0);
   EXPECT_EQ(worst.robots, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_EQ(greedy_attack(instance, plan, 9).value, 0.0);
-  EXPECT_NEAR(robust_value(instance, plan, 0).value, plan.value, 1e-12);
+  EXPECT_NEAR(robust_value(instance, plan, 0).value, plan.assignment.value, 1e-12);
 }
 
 TEST(RobustValue, RefusesMoreRemovalSetsThanTheLimitAndNegativeAttacks) {
   std::mt19937_64 rng(2104);
   const Instance instance = test::random_test_instance(rng, 12, 6, 2);
-  const Assignment plan = greedy(build_quality_table(instance));
+  const ResilientPlan plan{greedy(build_quality_table(instance))};
   try {
     robust_value(instance, plan, 3, 100);
     FAIL() << "expected a refusal";
@@ -128,12 +128,12 @@ TEST(RobustValue, RefusesMoreRemovalSetsThanTheLimitAndNegativeAttacks) {
   EXPECT_TRUE(exact.attack_exact);
   EXPECT_NEAR(exact.robust_value, naive_robust_value(instance, plan, 3), 1e-9);
   EXPECT_GE(bound.robust_value, exact.robust_value);  // the greedy attack is an upper bound
-  EXPECT_NEAR(exact.value_no_failure, plan.value, 1e-12);
+  EXPECT_NEAR(exact.value_no_failure, plan.assignment.value, 1e-12);
   EXPECT_THROW(robust_value(instance, plan, -1), InvalidInput);
   EXPECT_THROW(greedy_attack(instance, plan, -1), InvalidInput);
 }
 
-using Planner = std::function<Assignment(const Instance&, const QualityTable&, int)>;
+using Planner = std::function<ResilientPlan(const Instance&, const QualityTable&, int)>;
 
 /// The four resilient algorithms by name.
 std::vector<std::pair<std::string, Planner>> resilient_planners() {
@@ -147,11 +147,11 @@ std::vector<std::pair<std::string, Planner>> resilient_planners() {
 /// Each robot in at most one team (primary or backup), primary teams of n distinct increasing
 /// robots, min(M, ⌊N/n⌋) targets covered (at most that many with sensing limits), backups only
 /// on covered targets, the rest idle.
-void expect_feasible(const Instance& instance, const Assignment& plan, const std::string& name, bool all_in_reach = true) {
+void expect_feasible(const Instance& instance, const ResilientPlan& plan, const std::string& name, bool all_in_reach = true) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size()), n = instance.team_size;
   std::vector<int> uses(static_cast<std::size_t>(N), 0);
   std::vector<bool> covered(static_cast<std::size_t>(M), false);
-  for (const TeamAssignment& team : plan.teams) {
+  for (const TeamAssignment& team : plan.assignment.teams) {
     EXPECT_EQ(static_cast<int>(team.robots.size()), n) << name;
     EXPECT_TRUE(std::is_sorted(team.robots.begin(), team.robots.end())) << name;
     EXPECT_FALSE(covered[static_cast<std::size_t>(team.target)]) << name;
@@ -162,17 +162,17 @@ void expect_feasible(const Instance& instance, const Assignment& plan, const std
     }
   }
   if (all_in_reach)
-    EXPECT_EQ(static_cast<int>(plan.teams.size()), covered_target_count(N, M, n)) << name;
+    EXPECT_EQ(static_cast<int>(plan.assignment.teams.size()), covered_target_count(N, M, n)) << name;
   else
-    EXPECT_LE(static_cast<int>(plan.teams.size()), covered_target_count(N, M, n)) << name;
+    EXPECT_LE(static_cast<int>(plan.assignment.teams.size()), covered_target_count(N, M, n)) << name;
   for (const Backup& b : plan.backups) {
     EXPECT_TRUE(covered[static_cast<std::size_t>(b.target)]) << name;
     EXPECT_LT(b.action, static_cast<int>(robot_actions(instance, b.robot).size())) << name;
     ++uses[static_cast<std::size_t>(b.robot)];
   }
-  for (int r : plan.idle_robots) ++uses[static_cast<std::size_t>(r)];
+  for (int r : plan.assignment.idle_robots) ++uses[static_cast<std::size_t>(r)];
   for (int r = 0; r < N; ++r) EXPECT_EQ(uses[static_cast<std::size_t>(r)], 1) << name << " robot " << r;
-  EXPECT_NEAR(plan.value, plan_value(instance, plan), 1e-9) << name;
+  EXPECT_NEAR(plan.assignment.value, plan_value(instance, plan), 1e-9) << name;
 }
 
 TEST(ResilientAlgorithms, EveryPlanIsFeasibleAndRobustOptimalIsBestOnSmallInstances) {
@@ -184,11 +184,11 @@ TEST(ResilientAlgorithms, EveryPlanIsFeasibleAndRobustOptimalIsBestOnSmallInstan
     const QualityTable table = build_quality_table(instance);
     for (int attacks = 0; attacks <= 3; ++attacks) {
       const double optimum = robust_value(instance, robust_optimal(instance, attacks), attacks).value;
-      const double baseline = robust_value(instance, greedy(table), attacks).value;
+      const double baseline = robust_value(instance, {greedy(table)}, attacks).value;
       EXPECT_GE(optimum, baseline - 1e-9) << trial << " " << attacks;
       for (const auto& [name, plan_for] : resilient_planners()) {
-        const Assignment plan = plan_for(instance, table, attacks);
-        EXPECT_EQ(plan.algorithm, name);
+        const ResilientPlan plan = plan_for(instance, table, attacks);
+        EXPECT_EQ(to_string(plan.assignment.algorithm), name);
         expect_feasible(instance, plan, name);
         EXPECT_GE(optimum, robust_value(instance, plan, attacks).value - 1e-9) << name << " " << trial << " " << attacks;
       }
@@ -213,7 +213,7 @@ TEST(ResilientAlgorithms, WithSensingLimitsNoTeamHasQualityZeroAndEveryBackupSen
     const QualityTable table = build_quality_table(instance);
     for (int attacks = 0; attacks <= 2; ++attacks)
       for (const auto& [name, plan_for] : resilient_planners()) {
-        const Assignment plan = plan_for(instance, table, attacks);
+        const ResilientPlan plan = plan_for(instance, table, attacks);
         const std::string where = name + " trial " + std::to_string(trial) + " attacks " + std::to_string(attacks);
         expect_feasible(instance, plan, where, false);
         // Quality > 0 means information > 0 here: the update's round-off leaves ~1e-16 without any.
@@ -222,7 +222,7 @@ TEST(ResilientAlgorithms, WithSensingLimitsNoTeamHasQualityZeroAndEveryBackupSen
           for (std::size_t k = 0; k < robots.size(); ++k) information += action_information(instance, robots[k], actions[k], j);
           return !information.isZero(0.0);
         };
-        for (const TeamAssignment& team : plan.teams) {
+        for (const TeamAssignment& team : plan.assignment.teams) {
           std::vector<int> robots = team.robots, actions = team.actions;
           for (const Backup& b : plan.backups)
             if (b.target == team.target) robots.push_back(b.robot), actions.push_back(b.action);
@@ -232,11 +232,11 @@ TEST(ResilientAlgorithms, WithSensingLimitsNoTeamHasQualityZeroAndEveryBackupSen
           EXPECT_TRUE(informed(b.target, {b.robot}, {b.action})) << where << " backup robot " << b.robot;
         // With n = 1 a robot left idle that reaches an uncovered target would cover one more.
         if (name == "robust-optimal" && n == 1) {
-          for (int j : plan.uncovered_targets)
-            for (int r : plan.idle_robots) EXPECT_FALSE(in_reach(instance, r, j)) << where << " robot " << r << " target " << j;
+          for (int j : plan.assignment.uncovered_targets)
+            for (int r : plan.assignment.idle_robots) EXPECT_FALSE(in_reach(instance, r, j)) << where << " robot " << r << " target " << j;
         }
-        uncovered += static_cast<int>(plan.uncovered_targets.size());
-        idle += static_cast<int>(plan.idle_robots.size());
+        uncovered += static_cast<int>(plan.assignment.uncovered_targets.size());
+        idle += static_cast<int>(plan.assignment.idle_robots.size());
       }
   }
   EXPECT_GT(uncovered, 0);  // the limits left targets out of reach: the test saw the rule apply
@@ -255,14 +255,14 @@ TEST(ResilientAlgorithms, ATargetNobodyReachesIsUncoveredWithItsReasonAndItsRobo
   instance.sensing.max_range = 3.0;
   for (const Algorithm algorithm : {Algorithm::resilient_greedy, Algorithm::backup_greedy, Algorithm::robust_local_search,
                                     Algorithm::robust_optimal}) {
-    const Assignment plan = solve(instance, {.algorithm = algorithm, .attacks = 2});
+    const SolveResult plan = solve(instance, {.algorithm = algorithm, .attacks = 2});
     const std::string name(to_string(algorithm));
-    ASSERT_EQ(plan.teams.size(), 1u) << name;
-    EXPECT_EQ(plan.teams[0].target, 0) << name;
-    EXPECT_EQ(plan.uncovered_targets, std::vector{1}) << name;
-    EXPECT_EQ(plan.uncovered_reasons, (std::map<int, std::string>{{1, std::string(nothing_in_reach)}})) << name;
+    ASSERT_EQ(plan.assignment.teams.size(), 1u) << name;
+    EXPECT_EQ(plan.assignment.teams[0].target, 0) << name;
+    EXPECT_EQ(plan.assignment.uncovered_targets, std::vector{1}) << name;
+    EXPECT_EQ(plan.assignment.uncovered_reasons, (std::map<int, UncoveredReason>{{1, UncoveredReason::nothing_in_reach}})) << name;
     EXPECT_EQ(plan.backups.size(), 3u) << name;  // the other three back up target 0, none is wasted on target 1
-    EXPECT_TRUE(plan.idle_robots.empty()) << name;
+    EXPECT_TRUE(plan.assignment.idle_robots.empty()) << name;
     ASSERT_TRUE(plan.robustness) << name;
     EXPECT_GT(plan.robustness->robust_value, 0.0) << name;  // two failures leave three robots on target 0
   }
@@ -273,12 +273,12 @@ TEST(ResilientAlgorithms, NoTargetsGiveAnEmptyPlan) {
   const Instance instance = random_instance({.robots = 4, .targets = 0, .team_size = 2, .seed = 5});
   for (const Algorithm algorithm : {Algorithm::resilient_greedy, Algorithm::backup_greedy, Algorithm::robust_local_search,
                                     Algorithm::robust_optimal}) {
-    const Assignment plan = solve(instance, {.algorithm = algorithm, .attacks = 1});
+    const SolveResult plan = solve(instance, {.algorithm = algorithm, .attacks = 1});
     const std::string name(to_string(algorithm));
-    EXPECT_TRUE(plan.teams.empty()) << name;
+    EXPECT_TRUE(plan.assignment.teams.empty()) << name;
     EXPECT_TRUE(plan.backups.empty()) << name;
-    EXPECT_EQ(plan.value, 0.0) << name;
-    EXPECT_EQ(plan.idle_robots.size(), 4u) << name;
+    EXPECT_EQ(plan.assignment.value, 0.0) << name;
+    EXPECT_EQ(plan.assignment.idle_robots.size(), 4u) << name;
   }
 }
 
@@ -298,11 +298,11 @@ double brute_force_robust_optimum(const Instance& instance, int attacks) {
       }
     const int covered = static_cast<int>(std::count_if(members.begin(), members.end(), [](const auto& m) { return !m.empty(); }));
     if (covered == std::min(M, N)) {
-      Assignment plan;
+      ResilientPlan plan;
       for (int j = 0; j < M; ++j) {
         if (members[static_cast<std::size_t>(j)].empty()) continue;
         const auto [r, a] = members[static_cast<std::size_t>(j)].front();
-        plan.teams.push_back({j, {r}, {a}, 0.0});
+        plan.assignment.teams.push_back({j, {r}, {a}, 0.0});
         for (std::size_t k = 1; k < members[static_cast<std::size_t>(j)].size(); ++k)
           plan.backups.push_back({j, members[static_cast<std::size_t>(j)][k].first, members[static_cast<std::size_t>(j)][k].second});
       }
@@ -332,23 +332,23 @@ TEST(ResilientAlgorithms, WithoutAttacksTheGreedyVariantsKeepGreedysTeamsAndAddB
     const Instance instance = random_instance({.robots = n * M + 2, .targets = M, .team_size = n, .seed = seed});
     const QualityTable table = build_quality_table(instance);
     const Assignment baseline = greedy(table);
-    for (const Assignment& plan : {resilient_greedy(instance, table, 0), backup_greedy(instance, table, 0)}) {
-      ASSERT_EQ(plan.teams.size(), baseline.teams.size());
-      for (std::size_t k = 0; k < plan.teams.size(); ++k) {
-        EXPECT_EQ(plan.teams[k].target, baseline.teams[k].target);
-        EXPECT_EQ(plan.teams[k].robots, baseline.teams[k].robots);
-        EXPECT_EQ(plan.teams[k].actions, baseline.teams[k].actions);
+    for (const ResilientPlan& plan : {resilient_greedy(instance, table, 0), backup_greedy(instance, table, 0)}) {
+      ASSERT_EQ(plan.assignment.teams.size(), baseline.teams.size());
+      for (std::size_t k = 0; k < plan.assignment.teams.size(); ++k) {
+        EXPECT_EQ(plan.assignment.teams[k].target, baseline.teams[k].target);
+        EXPECT_EQ(plan.assignment.teams[k].robots, baseline.teams[k].robots);
+        EXPECT_EQ(plan.assignment.teams[k].actions, baseline.teams[k].actions);
       }
       EXPECT_EQ(plan.backups.size(), 2u);
-      EXPECT_TRUE(plan.idle_robots.empty());
-      EXPECT_GT(plan.value, baseline.value);  // backups only add information
+      EXPECT_TRUE(plan.assignment.idle_robots.empty());
+      EXPECT_GT(plan.assignment.value, baseline.value);  // backups only add information
     }
   }
 }
 
 TEST(ResilientAlgorithms, TheBaitsAreTheRobotsOfBestSingleQuality) {
   const Instance instance = random_instance({.robots = 8, .targets = 3, .team_size = 2, .seed = 4});
-  const Assignment plan = resilient_greedy(instance, build_quality_table(instance), 2);
+  const ResilientPlan plan = resilient_greedy(instance, build_quality_table(instance), 2);
   std::vector<std::pair<double, int>> alone;
   for (int r = 0; r < 8; ++r) {
     double best = 0.0;
@@ -357,7 +357,7 @@ TEST(ResilientAlgorithms, TheBaitsAreTheRobotsOfBestSingleQuality) {
     alone.push_back({-best, r});
   }
   std::sort(alone.begin(), alone.end());
-  for (const TeamAssignment& team : plan.teams)
+  for (const TeamAssignment& team : plan.assignment.teams)
     for (int r : team.robots) EXPECT_TRUE(r != alone[0].second && r != alone[1].second) << "bait " << r << " in a primary team";
 }
 
@@ -412,7 +412,7 @@ TEST(ResilientAlgorithms, TheGreedyVariantsRefuseAboveTheirEvaluations) {
     EXPECT_DOUBLE_EQ(e.needed(), count);
     EXPECT_EQ(std::string(e.what()).rfind("backup-greedy: about ", 0), 0u) << e.what();
   }
-  const auto robots = [](const Assignment& plan) {
+  const auto robots = [](const ResilientPlan& plan) {
     std::vector<int> backups;
     for (const Backup& b : plan.backups) backups.push_back(b.robot);
     return backups;

@@ -73,7 +73,7 @@ TEST(Simulator, OneStepExecutesThePlanAndUpdatesLikeThePlanningModel) {
   for (int warm = 0; warm < 5; ++warm) simulator.step();
   const StepRecord before = simulator.current();
   const Instance instance = expected_instance(s, before, all_robots(s));
-  const Assignment plan = solve(instance, {.algorithm = Algorithm::greedy});
+  const Assignment plan = solve(instance, {.algorithm = Algorithm::greedy}).assignment;
   const StepRecord& after = simulator.step();
 
   EXPECT_EQ(after.step, 6);

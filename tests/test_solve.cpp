@@ -36,11 +36,11 @@ TEST(Solve, SolveAllRunsEveryAlgorithmAndOrdersThem) {
   std::map<Algorithm, double> value;
   for (const AlgorithmRun& run : runs) {
     ASSERT_TRUE(run.result) << to_string(run.algorithm) << ": " << run.skipped;
-    EXPECT_EQ(run.result->algorithm, to_string(run.algorithm));
-    EXPECT_GE(run.result->seconds, 0.0);
-    value[run.algorithm] = run.result->value;
+    EXPECT_EQ(run.result->assignment.algorithm, run.algorithm);
+    EXPECT_GE(run.result->assignment.seconds, 0.0);
+    value[run.algorithm] = run.result->assignment.value;
     // solve() on its own gives the same value.
-    EXPECT_DOUBLE_EQ(solve(instance, {.algorithm = run.algorithm}).value, run.result->value);
+    EXPECT_DOUBLE_EQ(solve(instance, {.algorithm = run.algorithm}).assignment.value, run.result->assignment.value);
   }
   const double tolerance = 1e-9;
   EXPECT_NEAR(value[Algorithm::optimal], value[Algorithm::exhaustive], tolerance);
@@ -78,12 +78,12 @@ TEST(Solve, SolveAllRunsGreedyOptimalAndBothBoundsOnTheSparseTableWhenItIsChosen
     for (std::size_t i = 0; i < runs.size(); ++i) {
       ASSERT_EQ(runs[i].result.has_value(), dense[i].result.has_value()) << to_string(runs[i].algorithm);
       if (!runs[i].result) continue;
-      EXPECT_EQ(runs[i].result->quality_table, sparse_runs(runs[i].algorithm) ? TableKind::sparse : TableKind::dense)
+      EXPECT_EQ(runs[i].result->assignment.table_kind, sparse_runs(runs[i].algorithm) ? TableKind::sparse : TableKind::dense)
           << to_string(runs[i].algorithm);
-      EXPECT_NEAR(runs[i].result->value, dense[i].result->value, 1e-9 * (1 + dense[i].result->value))
+      EXPECT_NEAR(runs[i].result->assignment.value, dense[i].result->assignment.value, 1e-9 * (1 + dense[i].result->assignment.value))
           << to_string(runs[i].algorithm);
       if (sparse_runs(runs[i].algorithm)) {  // what solve() gives for the same choice
-        EXPECT_EQ(runs[i].result->value, solve(instance, {.algorithm = runs[i].algorithm, .quality_table = kind}).value);
+        EXPECT_EQ(runs[i].result->assignment.value, solve(instance, {.algorithm = runs[i].algorithm, .quality_table = kind}).assignment.value);
       }
     }
   }
@@ -127,8 +127,8 @@ TEST(Solve, EveryCountLimitMustBeANumberAboveZero) {
     }
   const QualityTable table = build_quality_table(instance);
   EXPECT_THROW(exhaustive(table, nan), InvalidInput);
-  EXPECT_THROW(robust_value(instance, greedy(table), 1, nan), InvalidInput);
-  EXPECT_THROW(evaluate_robustness(instance, greedy(table), 1, nan), InvalidInput);
+  EXPECT_THROW(robust_value(instance, {greedy(table)}, 1, nan), InvalidInput);
+  EXPECT_THROW(evaluate_robustness(instance, {greedy(table)}, 1, nan), InvalidInput);
   EXPECT_THROW(robust_optimal(instance, 1, {.max_evaluations = nan}), InvalidInput);
   const double inf = std::numeric_limits<double>::infinity();  // no limit
   EXPECT_NO_THROW(solve(instance, {.algorithm = Algorithm::exhaustive, .max_combinations = inf}));
@@ -179,9 +179,9 @@ TEST(Solve, TimeLimitMustBePositiveWhenGiven) {
         EXPECT_EQ(error.where(), "time_limit_seconds");
       }
     }
-  const Assignment unlimited = solve(instance, {.algorithm = Algorithm::optimal});
-  EXPECT_TRUE(unlimited.proven_optimal.value_or(false));
-  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .time_limit_seconds = 60.0}).value, unlimited.value,
+  const Assignment unlimited = solve(instance, {.algorithm = Algorithm::optimal}).assignment;
+  EXPECT_EQ(unlimited.status, AssignmentStatus::proven_optimal);
+  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .time_limit_seconds = 60.0}).assignment.value, unlimited.value,
               1e-9);
 }
 
@@ -191,24 +191,25 @@ TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes)
   std::mt19937_64 rng(86);
   const Instance instance = test::random_test_instance(rng, 7, 2, 2);
   const QualityTable table = build_quality_table(instance);
-  const Assignment greedy_plan = solve(instance, {.attacks = 2});
+  const SolveResult greedy_plan = solve(instance, {.attacks = 2});
   ASSERT_TRUE(greedy_plan.robustness);
   EXPECT_EQ(greedy_plan.robustness->attacks, 2);
   EXPECT_TRUE(greedy_plan.robustness->attack_exact);
-  const Attack worst = robust_value(instance, greedy_plan, 2);
+  const Attack worst = robust_value(instance, {greedy_plan.assignment}, 2);
   EXPECT_EQ(greedy_plan.robustness->robust_value, worst.value);
   EXPECT_EQ(greedy_plan.robustness->attack, worst.robots);
   EXPECT_FALSE(solve(instance).robustness);
   EXPECT_FALSE(solve(instance, {.algorithm = Algorithm::lp_bound, .attacks = 2}).robustness);  // a bound, no plan
 
-  const Assignment resilient = solve(instance, {.algorithm = Algorithm::resilient_greedy, .attacks = 2});
+  const SolveResult resilient = solve(instance, {.algorithm = Algorithm::resilient_greedy, .attacks = 2});
   EXPECT_EQ(resilient.backups.size(), resilient_greedy(instance, table, 2).backups.size());
-  EXPECT_EQ(resilient.value, resilient_greedy(instance, table, 2).value);
-  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).value, robust_optimal(instance, 1).value);
+  EXPECT_EQ(resilient.assignment.value, resilient_greedy(instance, table, 2).assignment.value);
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).assignment.value,
+            robust_optimal(instance, 1).assignment.value);
   EXPECT_THROW(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1, .max_evaluations = 10}), LimitExceeded);
-  const Assignment bounded = solve(instance, {.attacks = 2, .max_removal_sets = 5});
+  const SolveResult bounded = solve(instance, {.attacks = 2, .max_removal_sets = 5});
   EXPECT_FALSE(bounded.robustness->attack_exact);
-  EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, bounded, 2).value);
+  EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, {bounded.assignment}, 2).value);
   try {
     solve(instance, {.attacks = -1});
     ADD_FAILURE() << "negative attacks accepted";
@@ -228,12 +229,12 @@ auto decisions(const Assignment& plan) {
 TEST(Solve, AForkedChildSolvesOnFreshThreadsAndExits) {
   std::mt19937_64 rng(6);
   const Instance instance = test::random_test_instance(rng, 30, 10, 2);
-  const auto expected = decisions(solve(instance, {.threads = 4}));  // the pool's helpers run in the parent
+  const auto expected = decisions(solve(instance, {.threads = 4}).assignment);  // the pool's helpers run in the parent
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     alarm(20);  // a hang (helpers inherited as if they ran, or a join at exit) ends the child by SIGALRM
-    std::exit(decisions(solve(instance, {.threads = 4})) == expected ? 0 : 1);
+    std::exit(decisions(solve(instance, {.threads = 4}).assignment) == expected ? 0 : 1);
   }
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
@@ -248,19 +249,19 @@ TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
        {std::tuple{9, 5, 2}, std::tuple{4, 2, 1}, std::tuple{12, 6, 3}, std::tuple{6, 3, 2}, std::tuple{10, 10, 1}}) {
     const Instance instance = test::random_test_instance(rng, robots, targets, team_size);
     for (int threads : {1, 2})
-      EXPECT_EQ(decisions(solve(instance, {.threads = threads})), decisions(greedy(build_quality_table(instance))));
+      EXPECT_EQ(decisions(solve(instance, {.threads = threads}).assignment), decisions(greedy(build_quality_table(instance))));
   }
 }
 
 TEST(Solve, ConcurrentCallersShareTheThreadPoolAndGetTheOneThreadResult) {
   std::mt19937_64 rng(6);
   const Instance instance = test::random_test_instance(rng, 14, 7, 2);
-  const Assignment expected = solve(instance);
+  const Assignment expected = solve(instance).assignment;
   std::vector<Assignment> results(4);
   std::vector<std::thread> callers;
   for (Assignment& result : results)
     callers.emplace_back([&] {
-      for (int call = 0; call < 5; ++call) result = solve(instance, {.threads = 3});
+      for (int call = 0; call < 5; ++call) result = solve(instance, {.threads = 3}).assignment;
     });
   for (std::thread& caller : callers) caller.join();
   for (const Assignment& result : results) EXPECT_EQ(decisions(result), decisions(expected));

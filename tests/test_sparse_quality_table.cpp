@@ -140,7 +140,7 @@ TEST(SparseGreedy, EqualsTheDenseGreedy) {
     const QualityTable dense = build_quality_table(instance);
     const Assignment expected = greedy(dense), sparse = greedy(build_sparse_quality_table(instance));
     EXPECT_EQ(sparse.value, expected.value) << "trial " << trial;
-    EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+    EXPECT_EQ(sparse.table_kind, TableKind::sparse);
     expect_feasible(sparse, instance, dense);
     differing_teams += teams_of(sparse) != teams_of(expected);
   }
@@ -155,7 +155,7 @@ TEST(SparseOptimal, EqualsTheDenseOptimum) {
     const QualityTable dense = build_quality_table(instance);
     const Assignment expected = optimal(dense), sparse = optimal(build_sparse_quality_table(instance));
     EXPECT_NEAR(sparse.value, expected.value, 1e-9 * (1 + expected.value)) << "trial " << trial;
-    EXPECT_TRUE(sparse.proven_optimal.value());
+    EXPECT_EQ(sparse.status, AssignmentStatus::proven_optimal);
     expect_feasible(sparse, instance, dense);
   }
 }
@@ -167,7 +167,7 @@ TEST(SparseBounds, LpBoundEqualsTheDenseLpBound) {
     const Instance instance = limited_instance(rng, n + trial % 8, 1 + trial % 5, n, ranges[trial % 6]);
     const double expected = lp_bound(build_quality_table(instance)).value;
     const Assignment sparse = lp_bound(build_sparse_quality_table(instance));
-    EXPECT_TRUE(sparse.relaxed);
+    EXPECT_EQ(sparse.status, AssignmentStatus::upper_bound);
     EXPECT_NEAR(sparse.value, expected, 1e-7 * (1 + expected)) << "trial " << trial << " n " << n;
   }
 }
@@ -202,8 +202,8 @@ double best_rows_sum(const SparseQualityTable& table) {
 }
 
 void expect_relaxed_teams(const Assignment& bound, const Instance& instance) {
-  EXPECT_TRUE(bound.relaxed);
-  EXPECT_EQ(bound.quality_table, TableKind::sparse);
+  EXPECT_EQ(bound.status, AssignmentStatus::upper_bound);
+  EXPECT_EQ(bound.table_kind, TableKind::sparse);
   double value = 0.0;
   for (const TeamAssignment& t : bound.teams) {
     ASSERT_EQ(static_cast<int>(t.robots.size()), instance.team_size);
@@ -295,7 +295,7 @@ TEST(SparseBounds, RelaxedHungarianAtScale) {
   const Assignment pair_bound = relaxed_hungarian(pairs, pair_reach);
   expect_relaxed_teams(pair_bound, pairs);
   const Assignment optimum = optimal(pair_table);
-  ASSERT_TRUE(optimum.proven_optimal.value());
+  ASSERT_EQ(optimum.status, AssignmentStatus::proven_optimal);
   EXPECT_GE(pair_bound.value, optimum.value - 1e-9 * optimum.value);
   EXPECT_GE(optimum.value, greedy(pair_table).value);
   const double best_rows = best_rows_sum(pair_table);
@@ -402,13 +402,12 @@ TEST(Decomposition, TheTimeLimitBoundsTheWholeCallNotEachComponent) {
   instance.sensing.max_range = 1e3;  // finite, yet one component of every target
   const SparseQualityTable table = build_sparse_quality_table(instance);
   const Assignment proven = optimal(table);
-  ASSERT_EQ(proven.proven_optimal, true);
+  ASSERT_EQ(proven.status, AssignmentStatus::proven_optimal);
   // The limit is spent before the first component starts: none is searched, none proven.
   const Assignment out_of_time = optimal(table, {.time_limit_seconds = 1e-12});
-  EXPECT_EQ(out_of_time.proven_optimal, false);
+  EXPECT_EQ(out_of_time.status, AssignmentStatus::time_limited);
   EXPECT_LE(out_of_time.value, proven.value + 1e-9);
-  ASSERT_TRUE(out_of_time.gap);
-  EXPECT_GT(*out_of_time.gap, 0.0);
+  EXPECT_GT(out_of_time.gap, 0.0);
   EXPECT_EQ(optimal(table, {.time_limit_seconds = 1e6}).value, proven.value);
 }
 
@@ -434,25 +433,26 @@ TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller
   RandomInstanceOptions options{.robots = 60, .targets = 30, .team_size = 2, .seed = 3, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0};
   Instance instance = random_instance(options);
   for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::optimal, Algorithm::lp_bound, Algorithm::relaxed_hungarian}) {
-    const Assignment automatic = solve(instance, {.algorithm = algorithm});
-    const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense});
-    EXPECT_EQ(automatic.quality_table, TableKind::sparse);
-    EXPECT_EQ(dense.quality_table, TableKind::dense);
+    const Assignment automatic = solve(instance, {.algorithm = algorithm}).assignment;
+    const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense}).assignment;
+    EXPECT_EQ(automatic.table_kind, TableKind::sparse);
+    EXPECT_EQ(dense.table_kind, TableKind::dense);
     EXPECT_NEAR(automatic.value, dense.value, 1e-9 * (1 + dense.value)) << to_string(algorithm);
     EXPECT_EQ(automatic.uncovered_reasons, dense.uncovered_reasons);
   }
   // A short range leaves about half the targets out of every robot's reach.
   const Instance short_range = random_instance({.robots = 100, .targets = 60, .seed = 5, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 6.0});
-  const Assignment sparse = solve(short_range), dense = solve(short_range, {.quality_table = TableKind::dense});
-  EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+  const Assignment sparse = solve(short_range).assignment,
+                   dense = solve(short_range, {.quality_table = TableKind::dense}).assignment;
+  EXPECT_EQ(sparse.table_kind, TableKind::sparse);
   EXPECT_GT(sparse.uncovered_reasons.size(), 10u);
   EXPECT_EQ(sparse.uncovered_reasons, dense.uncovered_reasons);
   EXPECT_EQ(teams_of(sparse), teams_of(dense));
-  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).quality_table, TableKind::dense);
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).assignment.table_kind, TableKind::dense);
   EXPECT_THROW(solve(instance, {.algorithm = Algorithm::random, .quality_table = TableKind::sparse}), InvalidInput);
   instance.robots[7].max_range = std::numeric_limits<double>::infinity();  // one robot sees everything
-  EXPECT_EQ(solve(instance).quality_table, TableKind::dense);
-  EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).value, solve(instance).value);
+  EXPECT_EQ(solve(instance).assignment.table_kind, TableKind::dense);
+  EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).assignment.value, solve(instance).assignment.value);
 }
 
 TEST(SparseQualityTable, ReachListsOfTheCallerAreChecked) {
@@ -518,9 +518,9 @@ void expect_same_table(const SparseQualityTable& table, const SparseQualityTable
 }
 
 /// The whole result as the CLI writes it, but its wall time.
-std::string result_json(Assignment result) {
-  result.seconds = 0.0;
-  return assignment_to_json(result);
+std::string result_json(SolveResult result) {
+  result.assignment.seconds = 0.0;
+  return result_to_json(result);
 }
 
 TEST(SparseQualityTable, ABuildInPlaceOverwritesWhateverTheTableAndScratchLastHeld) {
@@ -622,7 +622,7 @@ TEST(SparseSolve, SolveAllSkipsOnlyTheAlgorithmsOfARefusedSparseTable) {
   EXPECT_FALSE(runs[0].result);
   EXPECT_NE(runs[0].skipped.find("sparse quality table"), std::string::npos) << runs[0].skipped;
   ASSERT_TRUE(runs[1].result);
-  EXPECT_EQ(runs[1].result->value, relaxed_hungarian(instance, reach).value);
+  EXPECT_EQ(runs[1].result->assignment.value, relaxed_hungarian(instance, reach).value);
   EXPECT_FALSE(runs[2].result);
   EXPECT_EQ(runs[2].skipped, runs[0].skipped);
 }

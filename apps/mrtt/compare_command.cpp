@@ -143,7 +143,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
   std::string radio_flags;
   for (const char* flag : {"--comm-range", "--drop", "--hops"})
     if (command.count(flag)) radio_flags.append(radio_flags.empty() ? "" : ", ").append(flag);
-  if (!radio_flags.empty() && std::none_of(options.algorithms.begin(), options.algorithms.end(), is_decentralized))
+  if (!radio_flags.empty() && !sweeps_radio(options))
     throw InvalidInput(radio_flags, "only the decentralized algorithms (gather, distributed-greedy, auction) use the radio; none is in --algorithms");
   // The message names the flag: validate() would name the option's field.
   for (int a : options.attacks)

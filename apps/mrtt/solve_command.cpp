@@ -96,17 +96,17 @@ int run_solve(SolveArguments& args) {
   if (args.algorithm == "all") {
     const std::vector<AlgorithmRun> runs = solve_all(instance, options);
     if (args.format == "json")
-      std::cout << comparison_to_json(runs);
+      std::cout << results_to_json(runs);
     else
       print_comparison(std::cout, runs);
     return exit_ok;
   }
   options.algorithm = *parse_algorithm(args.algorithm);  // checked by CLI11
-  const Assignment assignment = solve(instance, options);
+  const SolveResult result = solve(instance, options);
   if (args.format == "json")
-    std::cout << assignment_to_json(assignment);
+    std::cout << result_to_json(result);
   else
-    print_text_report(std::cout, instance, assignment);
+    print_text_report(std::cout, instance, result);
   return exit_ok;
 }
 

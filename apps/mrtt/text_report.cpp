@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "mrtt/format/result_json.hpp"
+
 namespace mrtt::cli {
 
 namespace {
@@ -39,11 +41,11 @@ void print_network_report(std::ostream& out, const NetworkReport& network, int r
 }
 
 /// DESIGN.md §8: the backups, and the worst case under the attacks.
-void print_resilience(std::ostream& out, const Instance& instance, const Assignment& assignment) {
-  for (const Backup& b : assignment.backups)
+void print_resilience(std::ostream& out, const Instance& instance, const SolveResult& result) {
+  for (const Backup& b : result.backups)
     out << "backup: robot " << b.robot << " on target " << b.target << ' '
         << action_list(instance, {.target = b.target, .robots = {b.robot}, .actions = {b.action}}) << '\n';
-  if (const std::optional<Robustness>& r = assignment.robustness)
+  if (const std::optional<Robustness>& r = result.robustness)
     out << "attacks " << r->attacks << ": robust value " << std::fixed << std::setprecision(6) << r->robust_value
         << (r->attack_exact ? " (exact)" : " (greedy attack, an upper bound)") << ", removing robots " << joined(r->attack)
         << "; value with no failure " << r->value_no_failure << std::defaultfloat << '\n';
@@ -51,8 +53,9 @@ void print_resilience(std::ostream& out, const Instance& instance, const Assignm
 
 }  // namespace
 
-void print_text_report(std::ostream& out, const Instance& instance, const Assignment& assignment) {
-  out << assignment.algorithm << " assignment, team size " << assignment.team_size << ", metric "
+void print_text_report(std::ostream& out, const Instance& instance, const SolveResult& result) {
+  const Assignment& assignment = result.assignment;
+  out << to_string(assignment.algorithm) << " assignment, team size " << assignment.team_size << ", metric "
       << to_string(instance.metric) << '\n';
   out << std::left << std::setw(8) << "target" << std::setw(16) << "robots" << std::setw(36) << "actions [v, w]"
       << "quality\n";
@@ -60,14 +63,14 @@ void print_text_report(std::ostream& out, const Instance& instance, const Assign
     out << std::setw(8) << team.target << std::setw(16) << joined(team.robots) << std::setw(36)
         << action_list(instance, team) << std::fixed << std::setprecision(6) << team.quality
         << std::defaultfloat << '\n';
-  out << (assignment.relaxed ? "bound " : "total ") << std::fixed << std::setprecision(6) << assignment.value
+  out << (assignment.is_plan() ? "total " : "bound ") << std::fixed << std::setprecision(6) << assignment.value
       << std::defaultfloat << "  (" << assignment.seconds << " s)\n";
   out << "idle robots: " << joined(assignment.idle_robots) << '\n';
   out << "uncovered targets: " << joined(assignment.uncovered_targets) << '\n';
-  for (const auto& [target, reason] : assignment.uncovered_reasons) out << "  target " << target << ": " << reason << '\n';
-  if (assignment.network) print_network_report(out, *assignment.network, static_cast<int>(instance.robots.size()));
-  print_resilience(out, instance, assignment);
-  if (assignment.quality_table == TableKind::sparse) out << "quality table: sparse (robots in reach only)\n";
+  for (const auto& [target, reason] : assignment.uncovered_reasons) out << "  target " << target << ": " << to_string(reason) << '\n';
+  if (result.network) print_network_report(out, *result.network, static_cast<int>(instance.robots.size()));
+  print_resilience(out, instance, result);
+  if (assignment.table_kind == TableKind::sparse) out << "quality table: sparse (robots in reach only)\n";
 }
 
 void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) {
@@ -75,7 +78,7 @@ void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) 
   bool have_optimum = false;
   for (const AlgorithmRun& run : runs)
     if (run.algorithm == Algorithm::optimal && run.result) {
-      optimum = run.result->value;
+      optimum = run.result->assignment.value;
       have_optimum = true;
     }
   // With --attacks, each plan's worst case (DESIGN.md §8): its robust value, * when by the greedy attack.
@@ -91,17 +94,20 @@ void print_comparison(std::ostream& out, const std::vector<AlgorithmRun>& runs) 
       out << "skipped: " << run.skipped << '\n';
       continue;
     }
-    const Assignment& a = *run.result;
-    std::string kind = a.relaxed ? "upper bound" : "assignment";
-    if (a.proven_optimal) kind = *a.proven_optimal ? "proven optimal" : "gap " + std::to_string(*a.gap);
+    const Assignment& a = run.result->assignment;
+    const std::optional<Robustness>& robustness = run.result->robustness;
+    const std::string kind = a.status == AssignmentStatus::upper_bound      ? "upper bound"
+                             : a.status == AssignmentStatus::proven_optimal ? "proven optimal"
+                             : a.status == AssignmentStatus::time_limited   ? "gap " + std::to_string(a.gap)
+                                                                            : "assignment";
     out << std::right << std::fixed << std::setprecision(6) << std::setw(14) << a.value << std::setw(12);
     if (have_optimum && optimum > 0.0)
       out << std::setprecision(4) << a.value / optimum;
     else
       out << "-";
     out << "  " << std::left << std::setw(18) << kind << std::right << std::setprecision(6) << std::setw(12) << a.seconds;
-    if (a.robustness)
-      out << std::setw(15) << a.robustness->robust_value << (a.robustness->attack_exact ? " " : "*");
+    if (robustness)
+      out << std::setw(15) << robustness->robust_value << (robustness->attack_exact ? " " : "*");
     else if (attacked)
       out << std::setw(16) << "-";  // a bound: no plan to attack
     out << std::defaultfloat << '\n';

@@ -4,7 +4,7 @@
 
 int main() {
   const mrtt::Instance step = mrtt::random_instance({.robots = 6, .targets = 3, .team_size = 2});
-  const mrtt::Assignment plan = mrtt::solve(step);
+  const mrtt::Assignment plan = mrtt::solve(step).assignment;
   std::cout << "consumer: " << plan.teams.size() << " teams, value " << plan.value << '\n';
   return plan.teams.size() == 3 ? 0 : 1;
 }

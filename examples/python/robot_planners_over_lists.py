@@ -40,6 +40,6 @@ print(f"{rounds} rounds, {sent} bytes broadcast")
 
 central = mrtt.solve(step)
 decided = sorted((p.decision["target"], p.robot, p.decision["actions"][0]) for p in planners if p.decision)
-expected = sorted((t.target, t.robots[0], t.actions[0]) for t in central.assignments)
+expected = sorted((t.target, t.robots[0], t.actions[0]) for t in central.teams)
 assert decided == expected, (decided, expected)
 print("the same teams and actions as the centralized greedy")

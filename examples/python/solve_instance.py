@@ -7,7 +7,7 @@ plan = mrtt.solve(step)  # the paper's greedy Algorithm 2
 best = mrtt.solve(step, "optimal", threads=2)  # the exact MILP optimum
 
 actions = step.to_dict()["actions"]
-for team in plan.assignments:
+for team in plan.teams:
     moves = ", ".join(f"robot {r} [v {actions[a][0]}, w {actions[a][1]}]" for r, a in zip(team.robots, team.actions))
     print(f"target {team.target}: {moves}  quality {team.quality:.4f}")
 print(f"greedy {plan.value:.4f}, optimal {best.value:.4f} (proven: {best.proven_optimal}), "

@@ -89,8 +89,7 @@ CompareOptions to_options(const CompareArguments& args) {
       if (h && *h < 1) throw InvalidInput("hops", "must be >= 1 (None: unlimited), got " + std::to_string(*h));
     options.hop_limits = unique_in_order(*args.hops);
   }
-  if ((args.comm_range || args.drop || args.hops) &&
-      std::none_of(options.algorithms.begin(), options.algorithms.end(), is_decentralized))
+  if ((args.comm_range || args.drop || args.hops) && !sweeps_radio(options))
     throw InvalidInput("comm_range, drop, hops",
                        "only the decentralized algorithms (gather, distributed-greedy, auction) use the radio; none is in algorithms");
   // Checked with the other count limits by run_comparison's validate().
@@ -114,21 +113,23 @@ py::list to_rows(const std::vector<ComparisonRow>& rows) {
   py::list list;
   for (const ComparisonRow& r : rows) {
     py::dict row("targets"_a = r.targets, "trial"_a = r.trial, "algorithm"_a = to_string(r.algorithm),
-                 "value"_a = r.value, "seconds"_a = r.seconds, "status"_a = r.status);
+                 "value"_a = r.value, "seconds"_a = r.seconds, "status"_a = comparison_status_name(r.status));
     if (with_radio) {
-      const auto radio = [&](auto field) { return r.radio ? py::cast(field(*r.radio)) : py::none(); };
-      row["comm_range"] = radio([](const ComparisonRow::Radio& n) { return n.setting.comm_range; });
-      row["drop_probability"] = radio([](const ComparisonRow::Radio& n) { return n.setting.drop_probability; });
-      row["hops"] = r.radio ? or_none(r.radio->setting.hops) : py::none();
-      row["rounds"] = radio([](const ComparisonRow::Radio& n) { return n.rounds; });
-      row["diameter"] = r.radio && r.radio->diameter >= 0 ? py::cast(r.radio->diameter) : py::none();  // None: disconnected
-      row["broadcasts"] = radio([](const ComparisonRow::Radio& n) { return n.broadcasts; });
-      row["deliveries"] = radio([](const ComparisonRow::Radio& n) { return n.deliveries; });
-      row["bytes"] = radio([](const ComparisonRow::Radio& n) { return n.bytes; });
-      row["evaluations_max"] = radio([](const ComparisonRow::Radio& n) { return n.evaluations_max; });
-      row["evaluations_total"] = radio([](const ComparisonRow::Radio& n) { return n.evaluations_total; });
-      row["duplicated"] = radio([](const ComparisonRow::Radio& n) { return n.duplicated; });
-      row["undecided"] = radio([](const ComparisonRow::Radio& n) { return n.undecided; });
+      // A skipped decentralized row has the counts of no run (0; diameter None), as in results.csv.
+      const NetworkCost n = r.network.value_or(NetworkCost{});
+      const auto radio = [&](auto value) { return r.radio ? py::cast(value) : py::none(); };
+      row["comm_range"] = r.radio ? py::cast(r.radio->comm_range) : py::none();
+      row["drop_probability"] = r.radio ? py::cast(r.radio->drop_probability) : py::none();
+      row["hops"] = r.radio ? or_none(r.radio->hops) : py::none();
+      row["rounds"] = radio(n.rounds);
+      row["diameter"] = r.radio && n.diameter >= 0 ? py::cast(n.diameter) : py::none();  // None: disconnected
+      row["broadcasts"] = radio(n.broadcasts);
+      row["deliveries"] = radio(n.deliveries);
+      row["bytes"] = radio(n.bytes);
+      row["evaluations_max"] = radio(n.evaluations_max);
+      row["evaluations_total"] = radio(n.evaluations_total);
+      row["duplicated"] = radio(r.duplicated_robots);
+      row["undecided"] = radio(r.undecided_robots);
     }
     if (with_attacks) {
       row["attacks"] = or_none(r.attacks);

@@ -5,6 +5,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "mrtt/solve/solve_result.hpp"
 
 namespace mrtt::python {
 
@@ -30,8 +31,8 @@ void bind_resilient(py::module_& m) {
 
   m.def(
       "robust_value",
-      [](py::handle instance, const Assignment& plan, int attacks, double max_combinations) {
-        return robust_value(to_instance(instance), plan, attacks, max_combinations);
+      [](py::handle instance, const SolveResult& plan, int attacks, double max_combinations) {
+        return robust_value(to_instance(instance), {plan.assignment, plan.backups}, attacks, max_combinations);
       },
       "instance"_a, "plan"_a, "attacks"_a, py::kw_only(), "max_combinations"_a = 1e9, R"doc(
 The exact worst case of ``plan`` (an mrtt.Result of ``instance``) when ``attacks`` of its robots
@@ -39,7 +40,9 @@ fail: every removal set is tried. Raises mrtt.LimitExceeded above ``max_combinat
 )doc");
   m.def(
       "greedy_attack",
-      [](py::handle instance, const Assignment& plan, int attacks) { return greedy_attack(to_instance(instance), plan, attacks); },
+      [](py::handle instance, const SolveResult& plan, int attacks) {
+        return greedy_attack(to_instance(instance), {plan.assignment, plan.backups}, attacks);
+      },
       "instance"_a, "plan"_a, "attacks"_a, R"doc(
 ``attacks`` times, removes the robot of ``plan`` whose loss costs most: an upper bound on
 robust_value, at any size.

@@ -1,6 +1,9 @@
 // mrtt.solve and its result types, mrtt.Result and mrtt.TeamAssignment.
 #include <pybind11/stl.h>
 
+#include <map>
+#include <string>
+
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/error.hpp"
@@ -21,31 +24,50 @@ void bind_solve(py::module_& m) {
             .format(t.target, t.robots, t.actions, t.quality);
       });
 
-  py::class_<Assignment>(m, "Result", "What an algorithm assigned; to_dict() is `mrtt solve --format json`.")
-      .def_readonly("algorithm", &Assignment::algorithm)
-      .def_readonly("team_size", &Assignment::team_size)
-      .def_readonly("value", &Assignment::value, "Summed quality; for an upper bound, the bound.")
-      .def_readonly("seconds", &Assignment::seconds, "Wall time, quality table included.")
-      .def_readonly("relaxed", &Assignment::relaxed, "True for upper bounds that are not feasible assignments.")
-      .def_readonly("proven_optimal", &Assignment::proven_optimal,
-                    "Set by exact solvers (False when a time limit stopped the search), else None.")
-      .def_readonly("gap", &Assignment::gap, "Relative gap to the best proven bound when proven_optimal is set.")
-      .def_readonly("assignments", &Assignment::teams, "The teams, ordered by target.")
-      .def_readonly("idle_robots", &Assignment::idle_robots)
-      .def_readonly("uncovered_targets", &Assignment::uncovered_targets)
-      .def_readonly("uncovered_reasons", &Assignment::uncovered_reasons,
-                    "Why an uncovered target has no team, by target, e.g. {3: 'nothing in reach'}.")
-      .def_readonly("network", &Assignment::network, "The decentralized algorithms' mrtt.NetworkReport, else None.")
-      .def_readonly("backups", &Assignment::backups, "The resilient algorithms' mrtt.Backup list, by target.")
-      .def_readonly("robustness", &Assignment::robustness, "mrtt.Robustness when attacks were given, else None.")
+  // The assignment's fields and the reports beside it, in one Python object.
+  const auto of = [](auto field) { return [field](const SolveResult& r) { return r.assignment.*field; }; };
+  py::class_<SolveResult>(m, "Result", "What an algorithm assigned; to_dict() is `mrtt solve --format json`.")
+      .def_property_readonly("algorithm", [](const SolveResult& r) { return std::string(to_string(r.assignment.algorithm)); })
+      .def_property_readonly("team_size", of(&Assignment::team_size))
+      .def_property_readonly("value", of(&Assignment::value), "Summed quality; for an upper bound, the bound.")
+      .def_property_readonly("seconds", of(&Assignment::seconds), "Wall time, quality table included.")
       .def_property_readonly(
-          "quality_table", [](const Assignment& a) { return a.quality_table == TableKind::sparse ? "sparse" : "dense"; },
+          "relaxed", [](const SolveResult& r) { return r.assignment.status == AssignmentStatus::upper_bound; },
+          "True for upper bounds that are not feasible assignments.")
+      .def_property_readonly(
+          "proven_optimal",
+          [](const SolveResult& r) {
+            return r.assignment.from_exact_solver() ? std::optional(r.assignment.status == AssignmentStatus::proven_optimal)
+                                                    : std::nullopt;
+          },
+          "Set by exact solvers (False when a time limit stopped the search), else None.")
+      .def_property_readonly(
+          "gap", [](const SolveResult& r) { return r.assignment.from_exact_solver() ? std::optional(r.assignment.gap) : std::nullopt; },
+          "Relative gap to the best proven bound when proven_optimal is set, else None.")
+      .def_property_readonly("teams", of(&Assignment::teams), "The teams, ordered by target.")
+      .def_property_readonly("idle_robots", of(&Assignment::idle_robots))
+      .def_property_readonly("uncovered_targets", of(&Assignment::uncovered_targets))
+      .def_property_readonly(
+          "uncovered_reasons",
+          [](const SolveResult& r) {
+            std::map<int, std::string> reasons;
+            for (const auto& [target, reason] : r.assignment.uncovered_reasons) reasons[target] = std::string(to_string(reason));
+            return reasons;
+          },
+          "Why an uncovered target has no team, by target, e.g. {3: 'nothing in reach'}.")
+      .def_readonly("network", &SolveResult::network, "The decentralized algorithms' mrtt.NetworkReport, else None.")
+      .def_readonly("backups", &SolveResult::backups, "The resilient algorithms' mrtt.Backup list, by target.")
+      .def_readonly("robustness", &SolveResult::robustness, "mrtt.Robustness when attacks were given, else None.")
+      .def_property_readonly(
+          "quality_table",
+          [](const SolveResult& r) { return r.assignment.table_kind == TableKind::sparse ? "sparse" : "dense"; },
           "The table the algorithm ran on: 'dense' or 'sparse' (robots in reach only).")
-      .def("to_json", &assignment_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")
-      .def("to_dict", [](const Assignment& a) { return load_json(assignment_to_json(a)); },
+      .def("to_json", &result_to_json, "DESIGN.md §3's result object, as `mrtt solve --format json` prints it.")
+      .def("to_dict", [](const SolveResult& r) { return load_json(result_to_json(r)); },
            "The result object of `mrtt solve --format json`, as a dict.")
-      .def("__repr__", [](const Assignment& a) {
-        return py::str("mrtt.Result(algorithm={!r}, value={}, teams={})").format(a.algorithm, a.value, a.teams.size());
+      .def("__repr__", [](const SolveResult& r) {
+        return py::str("mrtt.Result(algorithm={!r}, value={}, teams={})")
+            .format(to_string(r.assignment.algorithm), r.assignment.value, r.assignment.teams.size());
       });
 
   m.def(

@@ -90,7 +90,7 @@ mrtt_ros::Assignment to_message(const online::Plan& plan, const std::vector<std:
                                 const ros::Time& stamp) {
   mrtt_ros::Assignment message;
   message.header.stamp = stamp;
-  message.algorithm = plan.assignment.algorithm;
+  message.algorithm = std::string(to_string(plan.assignment.algorithm));
   message.team_size = static_cast<std::uint32_t>(plan.assignment.team_size);
   message.value = plan.assignment.value;
   for (const TeamAssignment& team : plan.assignment.teams) {

@@ -109,8 +109,7 @@ TEST(Planner, OptimalStopsAtTheTimeLimit) {
   const World world(scenario);
   for (int i = 0; i < 50; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
   const Plan plan = planner.plan(0.0);
-  ASSERT_TRUE(plan.assignment.proven_optimal.has_value());
-  EXPECT_FALSE(*plan.assignment.proven_optimal);
+  EXPECT_EQ(plan.assignment.status, AssignmentStatus::time_limited);
   EXPECT_EQ(plan.assignment.teams.size(), 25U);  // still a whole assignment: the best found
 }
 

@@ -29,12 +29,12 @@ Assignment assignment_from_teams(const QualityTable& table, std::span<const int>
 }
 
 void explain_uncovered_targets(Assignment& assignment, const Instance& instance) {
-  if (assignment.relaxed || assignment.uncovered_targets.empty()) return;
+  if (!assignment.is_plan() || assignment.uncovered_targets.empty()) return;
   const int N = static_cast<int>(instance.robots.size());
   for (const int j : assignment.uncovered_targets) {
     bool seen = false;
     for (int i = 0; i < N && !seen; ++i) seen = in_reach(instance, i, j);
-    if (!seen) assignment.uncovered_reasons[j] = std::string(nothing_in_reach);
+    if (!seen) assignment.uncovered_reasons[j] = UncoveredReason::nothing_in_reach;
   }
 }
 

@@ -98,9 +98,9 @@ Assignment relaxed_hungarian(const Instance& instance, int threads) {
   const LinearAssignment lsap = solve_linear_assignment(weight, static_cast<int>(rows.size()), M, Sense::maximize);
 
   Assignment result;
-  result.algorithm = "relaxed-hungarian";
+  result.algorithm = Algorithm::relaxed_hungarian;
   result.team_size = instance.team_size;
-  result.relaxed = true;
+  result.status = AssignmentStatus::upper_bound;
   std::vector<bool> busy(instance.robots.size(), false);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const int j = lsap.column_of_row[r];
@@ -118,9 +118,9 @@ Assignment relaxed_hungarian(const Instance& instance, int threads) {
 
 Assignment lp_bound(const QualityTable& table) {
   Assignment result;
-  result.algorithm = "lp-bound";
+  result.algorithm = Algorithm::lp_bound;
   result.team_size = table.team_size;
-  result.relaxed = true;
+  result.status = AssignmentStatus::upper_bound;
   result.value = set_packing_lp_bound({table.num_robots, table.num_targets, table.team_size, table.members, table.quality});
   return result;
 }

@@ -264,10 +264,10 @@ double filler_lp_value(const SparseQualityTable& table) {
 
 Assignment lp_bound(const SparseQualityTable& table) {
   Assignment result;
-  result.algorithm = "lp-bound";
+  result.algorithm = Algorithm::lp_bound;
   result.team_size = table.team_size;
-  result.relaxed = true;
-  result.quality_table = TableKind::sparse;
+  result.status = AssignmentStatus::upper_bound;
+  result.table_kind = TableKind::sparse;
   if (table.num_entries() == 0) return result;
   if (filler_variables(table) <= max_filler_variables) {
     result.value = filler_lp_value(table);
@@ -335,8 +335,8 @@ Assignment optimal(const SparseQualityTable& table, const OptimalOptions& option
     value += parts[c].value, bound += parts[c].bound, proven = proven && parts[c].proven;
   }
   Assignment result = assignment_from_entries(table, entry_of_target, lowest_fillers(table, entry_of_target));
-  result.algorithm = "optimal";
-  result.proven_optimal = proven;
+  result.algorithm = Algorithm::optimal;
+  result.status = proven ? AssignmentStatus::proven_optimal : AssignmentStatus::time_limited;
   result.gap = proven ? 0.0 : std::max(0.0, bound - value) / std::max(std::abs(value), 1e-12);
   return result;
 }

@@ -112,9 +112,8 @@ Assignment exhaustive(const QualityTable& table, double max_combinations, std::s
     throw LimitExceeded(Limit::assignments, count, max_combinations, message);
   }
   Assignment result = assignment_from_teams(table, Enumerator(table, std::move(stop)).run());
-  result.algorithm = "exhaustive";
-  result.proven_optimal = true;
-  result.gap = 0.0;
+  result.algorithm = Algorithm::exhaustive;
+  result.status = AssignmentStatus::proven_optimal;
   return result;
 }
 

@@ -87,7 +87,7 @@ Assignment greedy(const QualityTable& table) {
       detail::greedy_teams(table.num_robots, table.num_targets, table.team_size, table.members, table.quality,
                            covered_target_count(table.num_robots, table.num_targets, table.team_size));
   Assignment result = assignment_from_teams(table, team_of_target);
-  result.algorithm = "greedy";
+  result.algorithm = Algorithm::greedy;
   return result;
 }
 

@@ -31,16 +31,15 @@ Assignment optimal(const QualityTable& table, const OptimalOptions& options) {
   Assignment result;
   if (table.team_size == 1) {
     result = assignment_from_teams(table, linear_assignment_teams(table));
-    result.proven_optimal = true;
-    result.gap = 0.0;
+    result.status = AssignmentStatus::proven_optimal;
   } else {
     const SetPackingSolution packing =
         solve_set_packing(set_packing_problem(table), {options.time_limit_seconds, options.threads});
     result = assignment_from_teams(table, packing.team_of_target);
-    result.proven_optimal = packing.proven_optimal;
+    result.status = packing.proven_optimal ? AssignmentStatus::proven_optimal : AssignmentStatus::time_limited;
     result.gap = packing.gap();
   }
-  result.algorithm = "optimal";
+  result.algorithm = Algorithm::optimal;
   return result;
 }
 

@@ -30,7 +30,7 @@ Assignment random_assignment(const Instance& instance, std::uint64_t seed) {
   std::sort(targets.begin(), targets.end());
 
   Assignment result;
-  result.algorithm = "random";
+  result.algorithm = Algorithm::random;
   result.team_size = instance.team_size;
   std::vector<bool> busy(instance.robots.size(), false);
   for (std::size_t k = 0; k < targets.size(); ++k) {

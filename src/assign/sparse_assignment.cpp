@@ -28,7 +28,7 @@ Assignment assignment_from_entries(const SparseQualityTable& table, std::span<co
                                    const Fillers& fillers) {
   Assignment result;
   result.team_size = table.team_size;
-  result.quality_table = TableKind::sparse;
+  result.table_kind = TableKind::sparse;
   const std::size_t n = static_cast<std::size_t>(table.team_size);
   const std::size_t covered = static_cast<std::size_t>(std::count_if(entry_of_target.begin(), entry_of_target.end(), [](int e) { return e >= 0; }));
   result.teams.reserve(covered);  // allocated once: a grown array faults in its pages again
@@ -59,10 +59,10 @@ Assignment assignment_from_entries(const SparseQualityTable& table, std::span<co
 }
 
 void explain_uncovered_targets(Assignment& assignment, const ReachLists& reach) {
-  if (assignment.relaxed) return;
+  if (!assignment.is_plan()) return;
   for (const int j : assignment.uncovered_targets)
     if (reach.first[static_cast<std::size_t>(j)] == reach.first[static_cast<std::size_t>(j) + 1])
-      assignment.uncovered_reasons[j] = std::string(nothing_in_reach);
+      assignment.uncovered_reasons[j] = UncoveredReason::nothing_in_reach;
 }
 
 }  // namespace mrtt

@@ -122,7 +122,7 @@ Assignment greedy(const SparseQualityTable& table) {
     std::copy(chosen.begin(), chosen.end(), fillers.begin() + static_cast<std::ptrdiff_t>(j) * n);
   }
   Assignment result = assignment_from_entries(table, entry_of_target, fillers);
-  result.algorithm = "greedy";
+  result.algorithm = Algorithm::greedy;
   return result;
 }
 

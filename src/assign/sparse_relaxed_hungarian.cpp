@@ -365,10 +365,10 @@ Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, 
   const std::vector<int> column_of_target = max_weight_matching(graph);
 
   Assignment result;
-  result.algorithm = "relaxed-hungarian";
+  result.algorithm = Algorithm::relaxed_hungarian;
   result.team_size = n;
-  result.relaxed = true;
-  result.quality_table = TableKind::sparse;
+  result.status = AssignmentStatus::upper_bound;
+  result.table_kind = TableKind::sparse;
   std::vector<bool> busy(static_cast<std::size_t>(N), false);
   for (int j = 0; j < M; ++j) {
     const TargetRows& part = parts[static_cast<std::size_t>(j)];

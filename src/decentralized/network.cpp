@@ -254,7 +254,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   }
   std::vector<FormedTeam> teams = formed_teams(planners, report);
   Assignment result;
-  result.algorithm = std::string(to_string(algorithm));
+  result.algorithm = algorithm;
   result.team_size = instance.team_size;
   std::vector<bool> busy(static_cast<std::size_t>(N), false);
   std::vector<bool> covered(static_cast<std::size_t>(M), false);
@@ -275,8 +275,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
     if (!busy[static_cast<std::size_t>(i)]) result.idle_robots.push_back(i);
   for (int j = 0; j < M; ++j)
     if (!covered[static_cast<std::size_t>(j)]) result.uncovered_targets.push_back(j);
-  result.network = std::move(report);
-  NetworkRun run{std::move(result), {}, {}, {}};
+  NetworkRun run{std::move(result), std::move(report), {}, {}, {}};
   for (const RobotPlanner& planner : planners) {
     run.decisions.push_back(planner.decision());
     run.decided.push_back(!planner.timed_out());
@@ -287,11 +286,6 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   std::ranges::sort(run.dropped_links);
   run.dropped_links.erase(std::unique(run.dropped_links.begin(), run.dropped_links.end()), run.dropped_links.end());
   return run;
-}
-
-Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
-                       const NetworkOptions& options) {
-  return simulate_network(instance, algorithm, communication, options).assignment;
 }
 
 }  // namespace mrtt

@@ -30,25 +30,6 @@ std::vector<int> range(int first, int last) {
   return values;
 }
 
-/// The accounting as counts (the robots' lists are not stored).
-void copy_network(ComparisonRow::Radio& radio, const NetworkReport& n) {
-  radio.rounds = n.rounds;
-  radio.diameter = n.diameter;
-  radio.broadcasts = n.broadcasts;
-  radio.deliveries = n.deliveries;
-  radio.bytes = n.bytes;
-  radio.evaluations_max = n.evaluations_max;
-  radio.evaluations_total = n.evaluations_total;
-  radio.duplicated = static_cast<int>(n.duplicated_robots.size());
-  radio.undecided = static_cast<int>(n.undecided_robots.size());
-}
-
-std::string status_of(const Assignment& a) {
-  if (a.relaxed) return "bound";
-  if (a.proven_optimal) return *a.proven_optimal ? "optimal" : "time-limit";
-  return "ok";
-}
-
 }  // namespace
 
 void validate(const CompareOptions& o) {
@@ -113,6 +94,8 @@ std::size_t comparison_rows_per_trial(const CompareOptions& o) {
   for (Algorithm a : o.algorithms) rows += row_settings(o, a).size();
   return rows;
 }
+
+bool sweeps_radio(const CompareOptions& o) { return std::any_of(o.algorithms.begin(), o.algorithms.end(), is_decentralized); }
 
 std::vector<RadioSetting> radio_settings(const CompareOptions& o) {
   std::vector<RadioSetting> settings;
@@ -211,6 +194,7 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
 
   const std::size_t per_trial = comparison_rows_per_trial(options);
   std::vector<ComparisonRow> rows(trials.size() * per_trial);
+  std::vector<char> finished(trials.size(), 0);  // per trial: its rows are filled in
   const std::size_t per_thread_memory =
       memory_limit_or_default(options.max_memory_bytes) / static_cast<std::size_t>(std::max(1, options.threads));
   std::mutex progress_mutex;
@@ -247,16 +231,20 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
           *row = {.targets = trials[k].targets,
                   .trial = trials[k].trial,
                   .algorithm = run.algorithm,
-                  .radio = setting.radio ? std::optional(ComparisonRow::Radio{.setting = *setting.radio}) : std::nullopt,
+                  .radio = setting.radio,
                   .attacks = setting.attacks};
           if (run.result) {
-            row->value = run.result->value;
-            row->seconds = run.result->seconds;
-            row->status = status_of(*run.result);
-            if (row->radio && run.result->network) copy_network(*row->radio, *run.result->network);
+            const Assignment& assignment = run.result->assignment;
+            row->value = assignment.value;
+            row->seconds = assignment.seconds;
+            row->status = assignment.status;
+            if (const std::optional<NetworkReport>& network = run.result->network) {
+              row->network = *network;
+              row->duplicated_robots = static_cast<int>(network->duplicated_robots.size());
+              row->undecided_robots = static_cast<int>(network->undecided_robots.size());
+            }
             row->robustness = run.result->robustness;
           } else {
-            row->status = "skipped";
             row->note = run.skipped;
           }
           ++row;
@@ -287,17 +275,22 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
             }
             record(run, setting);
           }
+        finished[k] = 1;
         if (progress) {
           std::lock_guard lock(progress_mutex);
           progress(++done, static_cast<int>(trials.size()));
         }
       } catch (const Stopped&) {  // the trial under way gave up: it leaves no rows
-        std::fill_n(rows.begin() + static_cast<std::ptrdiff_t>(k * per_trial), per_trial, ComparisonRow{});
         break;
       }
     }
   });
-  std::erase_if(rows, [](const ComparisonRow& row) { return row.status.empty(); });  // trials not run
+  std::vector<ComparisonRow> kept;
+  for (std::size_t k = 0; k < trials.size(); ++k)
+    if (finished[k])
+      kept.insert(kept.end(), std::make_move_iterator(rows.begin() + static_cast<std::ptrdiff_t>(k * per_trial)),
+                  std::make_move_iterator(rows.begin() + static_cast<std::ptrdiff_t>((k + 1) * per_trial)));
+  rows = std::move(kept);
   sort_comparison_rows(rows, options.algorithms);
   return rows;
 }
@@ -312,21 +305,24 @@ void sort_comparison_rows(std::vector<ComparisonRow>& rows, const std::vector<Al
   });
 }
 
+Statistic statistic_of(std::span<const double> values) {
+  Statistic s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  s.mean = std::accumulate(values.begin(), values.end(), 0.0) / s.count;
+  double squares = 0.0;
+  for (double x : values) squares += (x - s.mean) * (x - s.mean);
+  s.std = s.count > 1 ? std::sqrt(squares / (s.count - 1)) : 0.0;
+  return s;
+}
+
 ComparisonSummary summarize(const std::vector<ComparisonRow>& rows) {
   std::map<int, std::map<Algorithm, std::vector<double>>> values;
   for (const ComparisonRow& row : rows)
-    if (row.status != "skipped" && !row.radio && !row.attacks) values[row.targets][row.algorithm].push_back(row.value);
+    if (!row.skipped() && !row.radio && !row.attacks) values[row.targets][row.algorithm].push_back(row.value);
   ComparisonSummary summary;
   for (const auto& [m, by_algorithm] : values)
-    for (const auto& [algorithm, v] : by_algorithm) {
-      Statistic s;
-      s.count = static_cast<int>(v.size());
-      s.mean = std::accumulate(v.begin(), v.end(), 0.0) / s.count;
-      double squares = 0.0;
-      for (double x : v) squares += (x - s.mean) * (x - s.mean);
-      s.std = s.count > 1 ? std::sqrt(squares / (s.count - 1)) : 0.0;
-      summary.statistics[m][algorithm] = s;
-    }
+    for (const auto& [algorithm, v] : by_algorithm) summary.statistics[m][algorithm] = statistic_of(v);
   std::map<Algorithm, std::map<Algorithm, std::pair<double, int>>> sums;
   for (const auto& [m, by_algorithm] : summary.statistics)
     for (const auto& [a, sa] : by_algorithm)

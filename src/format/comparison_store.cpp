@@ -3,14 +3,16 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 
+#include "enum_names.hpp"
 #include "format/input_file.hpp"
+#include "format/json_reader.hpp"
+#include "format/model_reader.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/output_file.hpp"
 
@@ -19,25 +21,8 @@ namespace mrtt {
 namespace {
 
 using nlohmann::ordered_json;
-
-constexpr std::string_view kRowColumns = "targets,trial,algorithm,value,seconds,status,";
-/// When decentralized algorithms ran: their radio and its accounting before the note (empty for
-/// the other algorithms' rows; comm_range inf: all-to-all, hops empty: unlimited).
-constexpr std::string_view kRadioColumns =
-    "comm_range,drop_probability,hops,rounds,diameter,broadcasts,deliveries,bytes,evaluations_max,evaluations_total,"
-    "duplicated,undecided,";
-constexpr int kRadioFields = 12;
-/// When α was swept: the row's α and its plan's worst case (the robots removed, space-separated;
-/// the last three empty when the algorithm gave no plan). value is then the value with no failure.
-constexpr std::string_view kAttackColumns = "attacks,robust_value,attack_exact,attack,";
-constexpr int kAttackFields = 4;
-
-std::string results_header(bool with_radio, bool with_attacks) {
-  return std::string(kRowColumns) + (with_radio ? std::string(kRadioColumns) : "") +
-         (with_attacks ? std::string(kAttackColumns) : "") + "note";
-}
-/// ComparisonRow::status
-constexpr std::array<std::string_view, 5> kStatuses = {"ok", "optimal", "time-limit", "bound", "skipped"};
+using detail::JsonTree;
+using Reader = JsonTree::Reader;
 
 /// One number through printf, independent of any stream's locale.
 std::string printed(const char* format, double value) {
@@ -52,8 +37,6 @@ std::vector<std::string> algorithm_names(const std::vector<Algorithm>& algorithm
   return names;
 }
 
-bool has_radio(const CompareOptions& o) { return std::any_of(o.algorithms.begin(), o.algorithms.end(), is_decentralized); }
-
 ordered_json options_json(const CompareOptions& o) {
   std::vector<std::string> sensors;
   for (SensorKind s : o.sensors) sensors.emplace_back(to_string(s));
@@ -67,7 +50,7 @@ ordered_json options_json(const CompareOptions& o) {
                     {"time_limit_seconds", o.time_limit_seconds ? ordered_json(*o.time_limit_seconds) : ordered_json()},
                     {"shard", {o.shard.index, o.shard.count}}};
   // Only comparisons with a radio, spare robots or failures have these, so the others' files stay as they were.
-  if (has_radio(o)) {
+  if (sweeps_radio(o)) {
     ordered_json ranges = ordered_json::array(), hops = ordered_json::array();
     for (double r : o.comm_ranges) ranges.push_back(std::isfinite(r) ? ordered_json(r) : ordered_json());
     for (const std::optional<int>& h : o.hop_limits) hops.push_back(h ? ordered_json(*h) : ordered_json());
@@ -100,290 +83,316 @@ std::string first_difference(const ordered_json& a, const ordered_json& b) {
   return {};
 }
 
-/// The fields of comparison.json, each checked for its type; errors read "<file>: <field>: <problem>".
-class OptionsReader {
- public:
-  OptionsReader(const ordered_json& root, const std::string& file) : root_(root), file_(file) {}
+/// Every element of the list `field`, read by `read`.
+template <typename Read>
+auto list_of(const Reader& field, Read read) {
+  std::vector<decltype(read(field))> values;
+  for (std::size_t k = 0, n = field.list(); k < n; ++k) values.push_back(read(field[k]));
+  return values;
+}
 
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw InvalidInput(file_ + ": " + field, problem);
+int integer(const Reader& field) { return field.integer<int>(); }
+double number(const Reader& field) { return field.number(); }
+
+std::string joined_names(std::span<const Algorithm> algorithms) {
+  std::string names;
+  for (Algorithm a : algorithms) names.append(names.empty() ? "" : ", ").append(to_string(a));
+  return names;
+}
+
+/// A list of names read by `read_one`, each at most once.
+template <typename ReadOne>
+auto distinct_names(const Reader& field, ReadOne read_one) {
+  const auto values = list_of(field, read_one);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const auto before = values.begin() + static_cast<std::ptrdiff_t>(k);
+    if (std::find(values.begin(), before, values[k]) != before) field[k].fail("\"" + field[k].string() + "\" given twice");
   }
+  return values;
+}
 
-  const ordered_json& at(const char* key) const {
-    const auto it = root_.find(key);
-    if (it == root_.end()) fail(key, "missing");
-    return *it;
-  }
+Algorithm read_algorithm(const Reader& field) {
+  static const std::string names = joined_names(all_algorithms());
+  return field.choice(parse_algorithm, "algorithm", names);
+}
 
-  int integer(const ordered_json& value, const std::string& field) const {
-    if (!value.is_number_integer()) fail(field, "expected an integer, got " + value.dump());
-    if (value.is_number_unsigned() ? value.get<std::uint64_t>() > std::uint64_t{INT_MAX}
-                                   : value.get<std::int64_t>() < INT_MIN || value.get<std::int64_t>() > INT_MAX)
-      fail(field, "integer out of range: " + value.dump());
-    return static_cast<int>(value.get<std::int64_t>());
-  }
-
-  double number(const ordered_json& value, const std::string& field) const {
-    if (!value.is_number()) fail(field, "expected a number, got " + value.dump());
-    return value.get<double>();
-  }
-
-  const ordered_json& list(const char* key, std::optional<std::size_t> size = {}) const {
-    const ordered_json& value = at(key);
-    if (!value.is_array()) fail(key, "expected a list, got " + value.dump());
-    if (size && value.size() != *size)
-      fail(key, "expected " + std::to_string(*size) + " entries, got " + std::to_string(value.size()));
-    return value;
-  }
-
-  /// Names parsed by `parse` (parse_algorithm, parse_sensor_kind), each at most once.
-  template <typename Parse>
-  auto names(const char* key, Parse parse, const char* what) const {
-    std::vector<std::decay_t<decltype(*parse(std::string_view{}))>> parsed;
-    const ordered_json& entries = list(key);
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-      const std::string field = std::string(key) + "[" + std::to_string(k) + "]";
-      if (!entries[k].is_string()) fail(field, "expected a string, got " + entries[k].dump());
-      const auto value = parse(entries[k].get<std::string>());
-      if (!value) fail(field, std::string("unknown ") + what + " " + entries[k].dump());
-      if (std::find(parsed.begin(), parsed.end(), *value) != parsed.end()) fail(field, entries[k].dump() + " given twice");
-      parsed.push_back(*value);
-    }
-    return parsed;
-  }
-
- private:
-  const ordered_json& root_;
-  const std::string& file_;
-};
-
-CompareOptions options_from_json(const ordered_json& root, const std::string& file) {
-  if (!root.is_object()) throw InvalidInput(file, "expected a JSON object");
-  const OptionsReader read(root, file);
-  for (const auto& [key, value] : root.items())
-    if (!options_json(CompareOptions{}).contains(key) && key != "comm_ranges" && key != "drop_probabilities" &&
-        key != "hop_limits" && key != "max_robots" && key != "spare_robots" && key != "attacks" &&
-        key != "max_evaluations" &&
-        key != "max_removal_sets")
-      read.fail(key, "unknown field");
+CompareOptions read_options(const Reader& root) {
+  root.mapping({"team_size", "target_counts", "trials", "algorithms", "sensors", "seed", "max_combinations",
+                "time_limit_seconds", "shard", "comm_ranges", "drop_probabilities", "hop_limits", "spare_robots",
+                "max_evaluations", "attacks", "max_removal_sets", "max_robots"});
   CompareOptions o;
-  o.team_size = read.integer(read.at("team_size"), "team_size");
-  o.target_counts.clear();
-  const ordered_json& counts = read.list("target_counts");
-  for (std::size_t k = 0; k < counts.size(); ++k)
-    o.target_counts.push_back(read.integer(counts[k], "target_counts[" + std::to_string(k) + "]"));
-  o.trials = read.integer(read.at("trials"), "trials");
-  o.algorithms = read.names("algorithms", parse_algorithm, "algorithm");
-  o.sensors = read.names("sensors", parse_sensor_kind, "sensor");
-  if (!read.at("seed").is_number_unsigned()) read.fail("seed", "expected an integer >= 0, got " + read.at("seed").dump());
-  o.seed = read.at("seed").get<std::uint64_t>();
-  o.max_combinations = read.number(read.at("max_combinations"), "max_combinations");  // checked by validate() below
-  if (const ordered_json& limit = read.at("time_limit_seconds"); !limit.is_null())
-    o.time_limit_seconds = read.number(limit, "time_limit_seconds");
-  const ordered_json& shard = read.list("shard", 2);
-  o.shard = {read.integer(shard[0], "shard[0]"), read.integer(shard[1], "shard[1]")};
+  o.team_size = root.required("team_size").integer<int>();
+  o.target_counts = list_of(root.required("target_counts"), integer);
+  o.trials = root.required("trials").integer<int>();
+  o.algorithms = distinct_names(root.required("algorithms"), read_algorithm);
+  o.sensors = distinct_names(root.required("sensors"), [](const Reader& field) {
+    return field.choice(parse_sensor_kind, "sensor", detail::sensor_names);
+  });
+  o.seed = root.required("seed").integer<std::uint64_t>();
+  o.max_combinations = root.required("max_combinations").number();  // checked by validate() below
+  if (const Reader limit = root.required("time_limit_seconds"); !limit.node()->is_null()) o.time_limit_seconds = limit.number();
+  const Reader shard = root.required("shard");
+  shard.list(2);
+  o.shard = {shard[0].integer<int>(), shard[1].integer<int>()};
   // null: an unlimited comm range or hop limit.
-  if (root.contains("comm_ranges")) {
-    o.comm_ranges.clear();
-    const ordered_json& ranges = read.list("comm_ranges");
-    for (std::size_t k = 0; k < ranges.size(); ++k)
-      o.comm_ranges.push_back(ranges[k].is_null() ? std::numeric_limits<double>::infinity()
-                                                  : read.number(ranges[k], "comm_ranges[" + std::to_string(k) + "]"));
-  }
-  if (root.contains("drop_probabilities")) {
-    o.drop_probabilities.clear();
-    const ordered_json& drops = read.list("drop_probabilities");
-    for (std::size_t k = 0; k < drops.size(); ++k)
-      o.drop_probabilities.push_back(read.number(drops[k], "drop_probabilities[" + std::to_string(k) + "]"));
-  }
-  if (root.contains("hop_limits")) {
-    o.hop_limits.clear();
-    const ordered_json& hops = read.list("hop_limits");
-    for (std::size_t k = 0; k < hops.size(); ++k)
-      o.hop_limits.push_back(hops[k].is_null() ? std::nullopt
-                                               : std::optional(read.integer(hops[k], "hop_limits[" + std::to_string(k) + "]")));
-  }
-  if (root.contains("spare_robots")) o.spare_robots = read.integer(read.at("spare_robots"), "spare_robots");
-  if (root.contains("max_evaluations")) o.max_evaluations = read.number(read.at("max_evaluations"), "max_evaluations");
-  if (root.contains("attacks")) {
-    const ordered_json& attacks = read.list("attacks");
-    for (std::size_t k = 0; k < attacks.size(); ++k)
-      o.attacks.push_back(read.integer(attacks[k], "attacks[" + std::to_string(k) + "]"));
-  }
+  if (root.has("comm_ranges"))
+    o.comm_ranges = list_of(root["comm_ranges"], [](const Reader& field) {
+      return field.node()->is_null() ? std::numeric_limits<double>::infinity() : field.number();
+    });
+  if (root.has("drop_probabilities")) o.drop_probabilities = list_of(root["drop_probabilities"], number);
+  if (root.has("hop_limits"))
+    o.hop_limits = list_of(root["hop_limits"], [](const Reader& field) {
+      return field.node()->is_null() ? std::nullopt : std::optional(field.integer<int>());
+    });
+  if (root.has("spare_robots")) o.spare_robots = root["spare_robots"].integer<int>();
+  if (root.has("max_evaluations")) o.max_evaluations = root["max_evaluations"].number();
+  if (root.has("attacks")) o.attacks = list_of(root["attacks"], integer);
   // Shards written before max_removal_sets existed bounded the exact attack by max_combinations.
-  if (root.contains("max_removal_sets")) o.max_removal_sets = read.number(read.at("max_removal_sets"), "max_removal_sets");
+  if (root.has("max_removal_sets")) o.max_removal_sets = root["max_removal_sets"].number();
   else if (!o.attacks.empty()) o.max_removal_sets = o.max_combinations;
-  if (root.contains("max_robots")) {
-    const ordered_json& limits = read.at("max_robots");
-    if (!limits.is_object()) read.fail("max_robots", "expected an object of algorithm: robots, got " + limits.dump());
-    for (const auto& [name, limit] : limits.items()) {
+  if (root.has("max_robots")) {
+    const Reader limits = root["max_robots"];
+    if (!limits.is_mapping()) limits.fail("expected an object of algorithm: robots");
+    for (const auto& [name, limit] : limits.node()->items()) {
       const auto algorithm = parse_algorithm(name);
-      if (!algorithm) read.fail("max_robots." + name, "unknown algorithm");
-      o.max_robots[*algorithm] = read.integer(limit, "max_robots." + name);
+      if (!algorithm) limits[name].fail("unknown algorithm");
+      o.max_robots[*algorithm] = limits[name].integer<int>();
     }
   }
-  try {
-    validate(o);
-  } catch (const InvalidInput& e) {
-    read.fail(e.where(), e.problem());
-  }
+  validate(o);
   return o;
 }
 
-/// Values round-trip exactly, so merged shards reproduce a single run's files.
+// results.csv: one line per row, its columns those of kColumns whose part is in the file; the
+// note last, quoted, since it may hold commas. Values round-trip exactly, so merged shards
+// reproduce a single run's files.
+
+/// Which part of a row a column holds; a row without the part leaves its columns empty. The
+/// radio's columns are in a file when some row has a radio, the α's and the worst case's when
+/// some row has an α.
+enum class Part { row, radio, attacks, worst_case };
+
+struct Column {
+  std::string_view name;
+  Part part;
+  std::string (*write)(const ComparisonRow& row);  ///< called when the row has the part
+  /// Parses `text` into `row` when the row has the part (some of its columns are not empty);
+  /// throws InvalidInput with the problem, which the caller locates.
+  void (*read)(std::string_view text, ComparisonRow& row);
+};
+
+[[noreturn]] void refuse(const std::string& problem) { throw InvalidInput({}, problem); }
+
+/// The whole of `text` as a number, nothing before or after it.
+template <typename Number>
+Number parsed(std::string_view text) {
+  Number value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size() || (std::is_floating_point_v<Number> && !std::isfinite(value)))
+    refuse(std::string(std::is_integral_v<Number> ? "expected an integer" : "expected a finite number") + ", got \"" +
+           std::string(text) + "\"");
+  return value;
+}
+
+std::string number_text(double value) { return printed("%.17g", value); }
+
+/// ComparisonRow::status as the status column spells it.
+constexpr detail::EnumNames<std::optional<AssignmentStatus>, 5> status_names{{
+    {AssignmentStatus::feasible, "ok"},
+    {AssignmentStatus::proven_optimal, "optimal"},
+    {AssignmentStatus::time_limited, "time-limit"},
+    {AssignmentStatus::upper_bound, "bound"},
+    {std::nullopt, "skipped"},
+}};
+
+/// A column of one of the radio's counts, written as 0 (diameter -1) when the algorithm did not run.
+template <auto count>
+constexpr Column network_column(std::string_view name) {
+  return {name, Part::radio, [](const ComparisonRow& r) { return std::to_string(r.network.value_or(NetworkCost{}).*count); },
+          [](std::string_view text, ComparisonRow& r) {
+            NetworkCost& network = r.network ? *r.network : r.network.emplace();
+            network.*count = parsed<std::remove_reference_t<decltype(network.*count)>>(text);
+          }};
+}
+template <auto count>
+constexpr Column robots_column(std::string_view name) {
+  return {name, Part::radio, [](const ComparisonRow& r) { return std::to_string(r.*count); },
+          [](std::string_view text, ComparisonRow& r) { r.*count = parsed<int>(text); }};
+}
+
+/// The row's worst case, begun once its α and value (the value with no failure) are read.
+Robustness& worst_case(ComparisonRow& r) {
+  if (!r.attacks) refuse("a worst case needs the row's attacks");
+  return r.robustness ? *r.robustness : r.robustness.emplace(Robustness{.attacks = *r.attacks, .value_no_failure = r.value});
+}
+
+constexpr std::array kColumns{
+    Column{"targets", Part::row, [](const ComparisonRow& r) { return std::to_string(r.targets); },
+           [](std::string_view text, ComparisonRow& r) { r.targets = parsed<int>(text); }},
+    Column{"trial", Part::row, [](const ComparisonRow& r) { return std::to_string(r.trial); },
+           [](std::string_view text, ComparisonRow& r) { r.trial = parsed<int>(text); }},
+    Column{"algorithm", Part::row, [](const ComparisonRow& r) { return std::string(to_string(r.algorithm)); },
+           [](std::string_view text, ComparisonRow& r) {
+             const std::optional<Algorithm> algorithm = parse_algorithm(text);
+             if (!algorithm) refuse("unknown algorithm \"" + std::string(text) + "\"");
+             r.algorithm = *algorithm;
+           }},
+    Column{"value", Part::row, [](const ComparisonRow& r) { return number_text(r.value); },
+           [](std::string_view text, ComparisonRow& r) { r.value = parsed<double>(text); }},
+    Column{"seconds", Part::row, [](const ComparisonRow& r) { return printed("%.6f", r.seconds); },
+           [](std::string_view text, ComparisonRow& r) {
+             r.seconds = parsed<double>(text);
+             if (r.seconds < 0.0) refuse("must be >= 0, got " + std::string(text));
+           }},
+    Column{"status", Part::row, [](const ComparisonRow& r) { return std::string(comparison_status_name(r.status)); },
+           [](std::string_view text, ComparisonRow& r) {
+             const auto status = detail::value_named(status_names, text);
+             if (!status) refuse("unknown status \"" + std::string(text) + "\"");
+             r.status = *status;
+           }},
+    // The radio setting (comm_range inf: all-to-all, hops empty: unlimited) and its accounting.
+    Column{"comm_range", Part::radio,
+           [](const ComparisonRow& r) { return std::isfinite(r.radio->comm_range) ? number_text(r.radio->comm_range) : "inf"; },
+           [](std::string_view text, ComparisonRow& r) {
+             r.radio.emplace().comm_range = text == "inf" ? std::numeric_limits<double>::infinity() : parsed<double>(text);
+           }},
+    Column{"drop_probability", Part::radio, [](const ComparisonRow& r) { return number_text(r.radio->drop_probability); },
+           [](std::string_view text, ComparisonRow& r) { r.radio->drop_probability = parsed<double>(text); }},
+    Column{"hops", Part::radio, [](const ComparisonRow& r) { return r.radio->hops ? std::to_string(*r.radio->hops) : ""; },
+           [](std::string_view text, ComparisonRow& r) {
+             if (!text.empty()) r.radio->hops = parsed<int>(text);
+           }},
+    network_column<&NetworkCost::rounds>("rounds"),
+    network_column<&NetworkCost::diameter>("diameter"),
+    network_column<&NetworkCost::broadcasts>("broadcasts"),
+    network_column<&NetworkCost::deliveries>("deliveries"),
+    network_column<&NetworkCost::bytes>("bytes"),
+    network_column<&NetworkCost::evaluations_max>("evaluations_max"),
+    network_column<&NetworkCost::evaluations_total>("evaluations_total"),
+    robots_column<&ComparisonRow::duplicated_robots>("duplicated"),
+    robots_column<&ComparisonRow::undecided_robots>("undecided"),
+    // α, and the plan's worst case (the robots removed, space-separated). value is then the value
+    // with no failure.
+    Column{"attacks", Part::attacks, [](const ComparisonRow& r) { return std::to_string(*r.attacks); },
+           [](std::string_view text, ComparisonRow& r) {
+             r.attacks = parsed<int>(text);
+             if (*r.attacks < 0) refuse("must be >= 0, got " + std::string(text));
+           }},
+    Column{"robust_value", Part::worst_case, [](const ComparisonRow& r) { return number_text(r.robustness->robust_value); },
+           [](std::string_view text, ComparisonRow& r) { worst_case(r).robust_value = parsed<double>(text); }},
+    Column{"attack_exact", Part::worst_case,
+           [](const ComparisonRow& r) { return std::string(r.robustness->attack_exact ? "true" : "false"); },
+           [](std::string_view text, ComparisonRow& r) {
+             if (text != "true" && text != "false") refuse("expected true or false, got \"" + std::string(text) + "\"");
+             worst_case(r).attack_exact = text == "true";
+           }},
+    Column{"attack", Part::worst_case,
+           [](const ComparisonRow& r) {
+             std::string removed;
+             for (int robot : r.robustness->attack) removed.append(removed.empty() ? "" : " ").append(std::to_string(robot));
+             return removed;
+           },
+           [](std::string_view text, ComparisonRow& r) {
+             std::vector<int>& removed = worst_case(r).attack;
+             for (std::size_t start = 0; start < text.size();) {
+               const std::size_t space = std::min(text.find(' ', start), text.size());
+               removed.push_back(parsed<int>(text.substr(start, space - start)));
+               if (removed.back() < 0) refuse("expected robot indices separated by spaces");
+               start = space + 1;
+             }
+           }},
+    Column{"note", Part::row,
+           [](const ComparisonRow& r) {
+             std::string note = r.note;
+             std::replace(note.begin(), note.end(), '"', '\'');
+             return "\"" + note + "\"";
+           },
+           [](std::string_view text, ComparisonRow& r) {
+             if (text.size() < 2 || text.front() != '"' || text.back() != '"') refuse("not quoted");
+             r.note = text.substr(1, text.size() - 2);
+           }},
+};
+
+bool has_part(const ComparisonRow& r, Part part) {
+  switch (part) {
+    case Part::row: return true;
+    case Part::radio: return r.radio.has_value();
+    case Part::attacks: return r.attacks.has_value();
+    case Part::worst_case: return r.robustness.has_value();
+  }
+  return false;
+}
+
+/// The columns of a file with or without the radio's and the attacks' columns, in order.
+std::vector<Column> file_columns(bool with_radio, bool with_attacks) {
+  std::vector<Column> columns;
+  for (const Column& column : kColumns)
+    if (column.part == Part::row || (column.part == Part::radio ? with_radio : with_attacks)) columns.push_back(column);
+  return columns;
+}
+
+std::string header(const std::vector<Column>& columns) {
+  std::string line;
+  for (const Column& column : columns) line.append(line.empty() ? "" : ",").append(column.name);
+  return line;
+}
+
 std::string results_csv(const std::vector<ComparisonRow>& rows) {
-  const bool with_radio = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.radio.has_value(); });
-  const bool with_attacks = std::any_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.attacks.has_value(); });
-  std::string csv = results_header(with_radio, with_attacks) + "\n";
+  const auto any = [&](Part part) { return std::any_of(rows.begin(), rows.end(), [&](const ComparisonRow& r) { return has_part(r, part); }); };
+  const std::vector<Column> columns = file_columns(any(Part::radio), any(Part::attacks));
+  std::string csv = header(columns) + "\n";
   for (const ComparisonRow& r : rows) {
-    std::string note = r.note;
-    std::replace(note.begin(), note.end(), '"', '\'');
-    csv += std::to_string(r.targets) + "," + std::to_string(r.trial) + "," + std::string(to_string(r.algorithm)) + "," +
-           printed("%.17g", r.value) + "," + printed("%.6f", r.seconds) + "," + r.status + ",";
-    if (r.radio) {
-      const ComparisonRow::Radio& n = *r.radio;
-      const RadioSetting& s = n.setting;
-      csv += (std::isfinite(s.comm_range) ? printed("%.17g", s.comm_range) : "inf") + "," +
-             printed("%.17g", s.drop_probability) + "," + (s.hops ? std::to_string(*s.hops) : "") + ",";
-      for (const std::int64_t count : {std::int64_t{n.rounds}, std::int64_t{n.diameter}, n.broadcasts, n.deliveries, n.bytes,
-                                       n.evaluations_max, n.evaluations_total, std::int64_t{n.duplicated},
-                                       std::int64_t{n.undecided}})
-        csv += std::to_string(count) + ",";
-    } else if (with_radio) {
-      csv += std::string(kRadioFields, ',');
-    }
-    if (with_attacks) {
-      csv += (r.attacks ? std::to_string(*r.attacks) : "") + ",";
-      if (r.robustness) {
-        std::string removed;
-        for (int robot : r.robustness->attack) removed.append(removed.empty() ? "" : " ").append(std::to_string(robot));
-        csv += printed("%.17g", r.robustness->robust_value) + "," + (r.robustness->attack_exact ? "true" : "false") + "," +
-               removed + ",";
-      } else {
-        csv += ",,,";
-      }
-    }
-    csv += "\"" + note + "\"\n";
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      csv.append(k ? "," : "").append(has_part(r, columns[k].part) ? columns[k].write(r) : "");
+    csv += '\n';
   }
   return csv;
 }
 
-
-/// The whole of `text` as a number, nothing before or after it.
-template <typename Number>
-std::optional<Number> parse_number(std::string_view text) {
-  Number value{};
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-/// A row's radio columns (kRadioFields of them), all empty for a centralized algorithm.
-std::optional<ComparisonRow::Radio> radio_from_csv(const std::vector<std::string_view>& fields, const std::string& where) {
-  if (std::all_of(fields.begin(), fields.end(), [](std::string_view f) { return f.empty(); })) return std::nullopt;
-  ComparisonRow::Radio radio;
-  RadioSetting& s = radio.setting;
-  const auto number = [&](std::string_view text, const char* name) {
-    const auto value = parse_number<double>(text);
-    if (!value) throw InvalidInput(where, std::string(name) + " must be a number, got \"" + std::string(text) + "\"");
-    return *value;
+/// One line's row. Its fields are split at the first columns.size() - 1 commas: the note, last,
+/// keeps any comma it has.
+ComparisonRow row_from_csv(std::string_view line, const std::vector<Column>& columns, const std::string& where) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k + 1 < columns.size(); ++k) {
+    const std::size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos)
+      throw InvalidInput(where, "expected " + std::to_string(columns.size()) + " comma-separated fields");
+    fields.push_back(line.substr(start, comma - start));
+    start = comma + 1;
+  }
+  fields.push_back(line.substr(start));
+  const auto has = [&](Part part) {
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      if (columns[k].part == part && !fields[k].empty()) return true;
+    return part == Part::row;
   };
-  s.comm_range = fields[0] == "inf" ? std::numeric_limits<double>::infinity() : number(fields[0], "comm_range");
-  s.drop_probability = number(fields[1], "drop_probability");
-  if (!fields[2].empty()) {
-    s.hops = parse_number<int>(fields[2]);
-    if (!s.hops) throw InvalidInput(where, "hops must be an integer or empty (unlimited)");
+  ComparisonRow row;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (!has(columns[k].part)) continue;
+    try {
+      columns[k].read(fields[k], row);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(where + ": " + std::string(columns[k].name), e.problem());
+    }
   }
-  std::array<std::int64_t, 9> counts{};
-  for (std::size_t k = 0; k < counts.size(); ++k) {
-    const auto value = parse_number<std::int64_t>(fields[3 + k]);
-    if (!value) throw InvalidInput(where, "the radio's counts (rounds .. undecided) must be integers");
-    counts[k] = *value;
-  }
-  radio.rounds = static_cast<int>(counts[0]);
-  radio.diameter = static_cast<int>(counts[1]);
-  radio.broadcasts = counts[2];
-  radio.deliveries = counts[3];
-  radio.bytes = counts[4];
-  radio.evaluations_max = counts[5];
-  radio.evaluations_total = counts[6];
-  radio.duplicated = static_cast<int>(counts[7]);
-  radio.undecided = static_cast<int>(counts[8]);
-  return radio;
-}
-
-/// A row's α and worst case (kAttackFields columns) into `row`, whose value is the one with no failure.
-void attack_from_csv(const std::vector<std::string_view>& fields, const std::string& where, ComparisonRow& row) {
-  if (!fields[0].empty()) {
-    row.attacks = parse_number<int>(fields[0]);
-    if (!row.attacks || *row.attacks < 0) throw InvalidInput(where, "attacks must be an integer >= 0 or empty");
-  }
-  if (fields[1].empty() && fields[2].empty() && fields[3].empty()) return;
-  const auto robust = parse_number<double>(fields[1]);
-  if (!row.attacks || !robust || !std::isfinite(*robust) || (fields[2] != "true" && fields[2] != "false"))
-    throw InvalidInput(where, "a worst case needs attacks, a finite robust_value and attack_exact true or false");
-  Robustness r{.attacks = *row.attacks, .robust_value = *robust, .attack_exact = fields[2] == "true", .value_no_failure = row.value};
-  for (std::size_t start = 0; start < fields[3].size();) {
-    const std::size_t space = std::min(fields[3].find(' ', start), fields[3].size());
-    const auto robot = parse_number<int>(fields[3].substr(start, space - start));
-    if (!robot || *robot < 0) throw InvalidInput(where, "attack must list robot indices separated by spaces");
-    r.attack.push_back(*robot);
-    start = space + 1;
-  }
-  row.robustness = std::move(r);
+  if (row.skipped()) row.network.reset();  // its columns hold no accounting, only the defaults
+  return row;
 }
 
 std::vector<ComparisonRow> rows_from_csv(std::string_view text, const std::string& file) {
-  std::vector<ComparisonRow> rows;
-  std::size_t line_start = 0;
-  const std::string_view header = text.substr(0, text.find('\n'));
-  bool known_header = false, with_radio = false, with_attacks = false;
+  const std::string_view first_line = text.substr(0, text.find('\n'));
+  std::optional<std::vector<Column>> columns;
   for (const bool radio : {false, true})
     for (const bool attacks : {false, true})
-      if (header == results_header(radio, attacks)) {
-        known_header = true;
-        with_radio = radio;
-        with_attacks = attacks;
-      }
-  const int fields_before_note = 6 + (with_radio ? kRadioFields : 0) + (with_attacks ? kAttackFields : 0);
-  for (int number = 1; line_start < text.size(); ++number) {
+      if (first_line == header(file_columns(radio, attacks))) columns = file_columns(radio, attacks);
+  if (!columns) throw InvalidInput(file + ":1", "not a results.csv header");
+  std::vector<ComparisonRow> rows;
+  for (std::size_t line_start = first_line.size() + 1, number = 2; line_start < text.size(); ++number) {
     const std::size_t line_end = std::min(text.find('\n', line_start), text.size());
-    const std::string_view line = text.substr(line_start, line_end - line_start);
+    rows.push_back(row_from_csv(text.substr(line_start, line_end - line_start), *columns, file + ":" + std::to_string(number)));
     line_start = line_end + 1;
-    const std::string where = file + ":" + std::to_string(number);
-    if (number == 1) {
-      if (!known_header) throw InvalidInput(where, "not a results.csv header");
-      continue;
-    }
-    std::vector<std::string_view> fields;
-    std::size_t start = 0;
-    for (int k = 0; k < fields_before_note; ++k) {
-      const std::size_t comma = line.find(',', start);
-      if (comma == std::string_view::npos)
-        throw InvalidInput(where, "expected " + std::to_string(fields_before_note + 1) + " comma-separated fields");
-      fields.push_back(line.substr(start, comma - start));
-      start = comma + 1;
-    }
-    const std::string_view note = line.substr(start);
-    if (note.size() < 2 || note.front() != '"' || note.back() != '"') throw InvalidInput(where, "note is not quoted");
-    const auto targets = parse_number<int>(fields[0]), trial = parse_number<int>(fields[1]);
-    const auto value = parse_number<double>(fields[3]), seconds = parse_number<double>(fields[4]);
-    if (!targets || !trial) throw InvalidInput(where, "targets and trial must be integers");
-    if (!value || !std::isfinite(*value) || !seconds || !std::isfinite(*seconds))
-      throw InvalidInput(where, "value and seconds must be finite numbers");
-    if (*seconds < 0.0) throw InvalidInput(where, "seconds must be >= 0");
-    const auto algorithm = parse_algorithm(fields[2]);
-    if (!algorithm) throw InvalidInput(where, "unknown algorithm \"" + std::string(fields[2]) + "\"");
-    if (std::find(kStatuses.begin(), kStatuses.end(), fields[5]) == kStatuses.end())
-      throw InvalidInput(where, "unknown status \"" + std::string(fields[5]) + "\"");
-    std::optional<ComparisonRow::Radio> radio;
-    if (with_radio) radio = radio_from_csv({fields.begin() + 6, fields.begin() + 6 + kRadioFields}, where);
-    rows.push_back({*targets, *trial, *algorithm, *value, *seconds, std::string(fields[5]),
-                    std::string(note.substr(1, note.size() - 2)), radio});
-    if (with_attacks) attack_from_csv({fields.end() - kAttackFields, fields.end()}, where, rows.back());
   }
-  if (rows.empty() && !known_header)
-    throw InvalidInput(file + ":1", "not a results.csv header");
   return rows;
 }
 
@@ -399,7 +408,7 @@ void require_complete_rows(const StoredComparison& c, const std::string& file) {
     throw InvalidInput(file, std::to_string(c.rows.size()) + " rows, but shard " + std::to_string(o.shard.index) + "/" +
                                  std::to_string(o.shard.count) + " of this comparison has " + std::to_string(trials) +
                                  " trials of " + std::to_string(per_trial) +
-                                 (has_radio(o) || !o.attacks.empty()
+                                 (sweeps_radio(o) || !o.attacks.empty()
                                       ? " rows (the decentralized algorithms' once per radio setting, each once per α)"
                                       : " algorithms"));
   // The shard's trials are the running indices (over M, then trial) that are ≡ index (mod count).
@@ -408,9 +417,11 @@ void require_complete_rows(const StoredComparison& c, const std::string& file) {
   for (std::uint64_t running = index; running < total; running += count)
     for (const Algorithm a : o.algorithms)
       for (const RowSetting& setting : row_settings(o, a)) {
-        expected.push_back({o.target_counts[running / per_m], static_cast<int>(running % per_m), a, 0.0, 0.0, {}, {}});
-        if (setting.radio) expected.back().radio = ComparisonRow::Radio{.setting = *setting.radio};
-        expected.back().attacks = setting.attacks;
+        expected.push_back({.targets = o.target_counts[running / per_m],
+                            .trial = static_cast<int>(running % per_m),
+                            .algorithm = a,
+                            .radio = setting.radio,
+                            .attacks = setting.attacks});
       }
   sort_comparison_rows(expected, o.algorithms);
   for (std::size_t r = 0; r < expected.size(); ++r) {
@@ -426,26 +437,23 @@ void require_complete_rows(const StoredComparison& c, const std::string& file) {
 
 }  // namespace
 
-std::string comparison_options_json(const CompareOptions& options) { return options_json(options).dump(1) + "\n"; }
+std::string_view comparison_status_name(std::optional<AssignmentStatus> status) { return detail::name_of(status_names, status); }
 
-std::string comparison_results_csv(const std::vector<ComparisonRow>& rows) { return results_csv(rows); }
+ComparisonFiles comparison_files(const StoredComparison& comparison) {
+  return {.options_json = options_json(comparison.options).dump(1) + "\n", .results_csv = results_csv(comparison.rows)};
+}
 
 void write_comparison_store(const std::filesystem::path& dir, const StoredComparison& c, bool overwrite) {
   prepare_output_directory(dir, {"results.csv", "comparison.json"}, overwrite);
-  write_output_file(dir / "results.csv", results_csv(c.rows), overwrite);
-  write_output_file(dir / "comparison.json", comparison_options_json(c.options), overwrite);
+  const ComparisonFiles files = comparison_files(c);
+  write_output_file(dir / "results.csv", files.results_csv, overwrite);
+  write_output_file(dir / "comparison.json", files.options_json, overwrite);
 }
 
 StoredComparison parse_comparison(std::string_view options_json_text, const std::string& json_source,
                                   std::string_view results_csv_text, const std::string& csv_source) {
-  detail::check_json_nesting(options_json_text, json_source);
-  ordered_json root;
-  try {
-    root = ordered_json::parse(options_json_text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput(json_source, std::string("invalid JSON: ") + e.what());
-  }
-  StoredComparison c{options_from_json(root, json_source), rows_from_csv(results_csv_text, csv_source)};
+  StoredComparison c{detail::read_json(options_json_text, json_source, "", read_options),
+                     rows_from_csv(results_csv_text, csv_source)};
   require_complete_rows(c, csv_source);
   return c;
 }

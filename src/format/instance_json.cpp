@@ -10,8 +10,8 @@
 
 #include "format/input_file.hpp"
 #include "format/model_json.hpp"
+#include "format/json_reader.hpp"
 #include "format/model_reader.hpp"
-#include "format/path_reader.hpp"
 #include "mrtt/error.hpp"
 
 namespace mrtt {
@@ -21,53 +21,7 @@ using nlohmann::ordered_json;
 
 namespace {
 
-/// nlohmann::json seen through a PathReader.
-class JsonTree {
- public:
-  using Node = const json*;
-  using Reader = detail::PathReader<JsonTree>;
-  static constexpr detail::FormatWords words{.mapping = "an object", .key = "key", .list = "an array",
-                                             .items = "elements", .names_the_kind = true};
-
-  void visit(Node, const std::string&) {}
-  std::string where(Node, const std::string& path) const { return path; }
-
-  bool is_mapping(Node node) const { return node->is_object(); }
-  bool is_list(Node node) const { return node->is_array(); }
-  std::size_t size(Node node) const { return node->size(); }
-  bool has(Node node, const std::string& key) const { return node->contains(key); }
-  Node child(Node node, const std::string& key) const { return &node->at(key); }
-  Node element(Node node, std::size_t i) const { return &(*node)[i]; }
-  template <typename Visit>
-  void for_each_key(Node node, Visit visit) const {
-    for (const auto& [key, value] : node->items()) visit(key, &value);
-  }
-
-  double number(const Reader& value) const {
-    if (!value.node()->is_number()) value.fail("expected a number");
-    return value.node()->get<double>();
-  }
-  template <typename Integer>
-  Integer integer(const Reader& value) const {
-    const json& node = *value.node();
-    if (!node.is_number_integer()) value.fail("expected an integer");
-    // Non-negative integers are stored unsigned: read each kind as itself, so none wraps around.
-    if (node.is_number_unsigned()) return in_range<Integer>(value, node.get<std::uint64_t>());
-    return in_range<Integer>(value, node.get<std::int64_t>());
-  }
-  std::string string(const Reader& value) const {
-    if (!value.node()->is_string()) value.fail("expected a string");
-    return value.node()->get<std::string>();
-  }
-
- private:
-  template <typename Integer, typename Stored>
-  static Integer in_range(const Reader& value, Stored stored) {
-    if (!std::in_range<Integer>(stored)) value.fail("integer out of range");
-    return static_cast<Integer>(stored);
-  }
-};
-
+using detail::JsonTree;
 using Reader = JsonTree::Reader;
 
 Estimate read_target(const Reader& field) {
@@ -111,49 +65,12 @@ InstanceFile read_instance(const Reader& root) {
   return {std::move(instance), std::move(communication)};
 }
 
-/// Line and column (1-based) of a byte offset, for parse errors.
-std::string position(std::string_view text, std::size_t byte) {
-  byte = std::min(byte, text.size());
-  std::size_t line = 1, column = 1;
-  for (std::size_t k = 0; k + 1 < byte; ++k) {
-    if (text[k] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-/// nlohmann's message without its "[json.exception.kind.id] " tag and repeated position.
-std::string without_prefix(const std::string& what) {
-  std::string message = what.substr(what.find(']') == std::string::npos ? 0 : what.find(']') + 2);
-  const auto detail = message.find(": ");
-  return message.rfind("parse error", 0) == 0 && detail != std::string::npos ? message.substr(detail + 2) : message;
-}
-
-/// `read` of the parsed `text` at `path`; every error names `source` first, then the JSON path.
+/// `read` of the JSON `text` at `path`, after checking its size; errors name `source` first.
 template <typename Read>
 auto read_json(std::string_view text, const std::string& source, const std::string& path, Read read,
                const InputLimits& limits = {}) {
   detail::check_input_size(static_cast<double>(text.size()), source, limits);
-  detail::check_json_nesting(text, source);
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InvalidInput(source, "invalid JSON at " + position(text, e.byte) + ": " + without_prefix(e.what()));
-  } catch (const json::exception& e) {  // e.g. a number too large for a double
-    throw InvalidInput(source, std::string("invalid JSON: ") + without_prefix(e.what()));
-  }
-  try {
-    JsonTree tree;
-    return read(Reader(tree, &root, path));
-  } catch (const InvalidInput& e) {  // the file goes in front of the JSON path, as error.hpp says
-    const std::string where = source.empty() || e.where().empty() ? source + e.where() : source + ": " + e.where();
-    throw InvalidInput(where, e.problem());
-  }
+  return detail::read_json(text, source, path, read);
 }
 
 }  // namespace

@@ -48,8 +48,8 @@ struct RadioCell {
 std::vector<RadioCell> radio_cells(const StoredComparison& c) {
   std::map<std::pair<int, int>, double> greedy, optimal;  // (M, trial) → value
   for (const ComparisonRow& r : c.rows) {
-    if (r.algorithm == Algorithm::greedy && r.status == "ok") greedy[{r.targets, r.trial}] = r.value;
-    if (r.algorithm == Algorithm::optimal && r.status == "optimal") optimal[{r.targets, r.trial}] = r.value;
+    if (r.algorithm == Algorithm::greedy && r.status == AssignmentStatus::feasible) greedy[{r.targets, r.trial}] = r.value;
+    if (r.algorithm == Algorithm::optimal && r.status == AssignmentStatus::proven_optimal) optimal[{r.targets, r.trial}] = r.value;
   }
   const std::vector<RadioSetting> settings = radio_settings(c.options);
   std::vector<RadioCell> cells;
@@ -59,9 +59,8 @@ std::vector<RadioCell> radio_cells(const StoredComparison& c) {
         RadioCell cell{.algorithm = a, .setting = settings[s], .targets = m};
         const double robots = double(c.options.team_size) * m;
         for (const ComparisonRow& r : c.rows) {
-          if (r.algorithm != a || r.targets != m || !r.radio || !(r.radio->setting == settings[s]) || r.status == "skipped")
-            continue;
-          const ComparisonRow::Radio& n = *r.radio;
+          if (r.algorithm != a || r.targets != m || r.radio != settings[s] || !r.network) continue;
+          const NetworkCost& n = *r.network;
           ++cell.count;
           if (const auto g = greedy.find({m, r.trial}); g != greedy.end() && g->second > 0.0) cell.to_greedy += r.value / g->second;
           if (const auto o = optimal.find({m, r.trial}); o != optimal.end() && o->second > 0.0) {
@@ -76,8 +75,8 @@ std::vector<RadioCell> radio_cells(const StoredComparison& c) {
           cell.bytes_per_robot += double(n.bytes) / robots;
           cell.evaluations_max += double(n.evaluations_max);
           cell.evaluations_share += double(n.evaluations_total) / robots;
-          cell.duplicated += n.duplicated;
-          cell.undecided += n.undecided;
+          cell.duplicated += r.duplicated_robots;
+          cell.undecided += r.undecided_robots;
         }
         if (cell.count == 0) continue;
         for (double* mean : {&cell.to_greedy, &cell.rounds, &cell.bytes_per_robot, &cell.evaluations_max,
@@ -203,8 +202,6 @@ std::vector<std::pair<std::string, std::string>> radio_charts(const StoredCompar
           {"duplicates.svg", render_svg(duplicates)}};
 }
 
-bool has_radio(const CompareOptions& o) { return std::any_of(o.algorithms.begin(), o.algorithms.end(), is_decentralized); }
-
 /// The tables of the values: mean ± std per M and algorithm, the paper's ratios.
 std::string value_tables_markdown(const ComparisonSummary& summary, const std::vector<Algorithm>& centralized) {
   std::ostringstream md;
@@ -271,15 +268,11 @@ std::vector<AttackCell> attack_cells(const StoredComparison& c) {
           cell.exact_share += r->robustness->attack_exact ? 1.0 : 0.0;
         }
       if (values.empty()) continue;
-      Statistic& s = cell.robust;
-      s.count = static_cast<int>(values.size());
-      for (double v : values) s.mean += v / s.count;
-      for (double v : values) s.std += (v - s.mean) * (v - s.mean);
-      s.std = s.count > 1 ? std::sqrt(s.std / (s.count - 1)) : 0.0;
-      cell.no_failure /= s.count;
-      cell.exact_share /= s.count;
+      cell.no_failure /= static_cast<double>(values.size());
+      cell.exact_share /= static_cast<double>(values.size());
       cell.to_greedy = ratio(a, Algorithm::greedy, alpha);
       cell.to_optimum = ratio(a, Algorithm::robust_optimal, alpha);
+      cell.robust = statistic_of(values);
       cells.push_back(cell);
     }
   return cells;
@@ -327,8 +320,8 @@ std::string attack_chart_svg(const StoredComparison& c) {
 
 std::vector<std::string> comparison_report_files(const CompareOptions& options) {
   std::vector<std::string> files{"results.csv", "summary.md", "comparison.svg", "comparison.json"};
-  if (has_radio(options)) files.insert(files.end(), {"rounds.svg", "bytes.svg", "duplicates.svg"});
-  if (has_radio(options) && !options.attacks.empty()) files.push_back("robust.svg");
+  if (sweeps_radio(options)) files.insert(files.end(), {"rounds.svg", "bytes.svg", "duplicates.svg"});
+  if (sweeps_radio(options) && !options.attacks.empty()) files.push_back("robust.svg");
   return files;
 }
 
@@ -346,7 +339,7 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
      << table_header("M", centralized);
   std::map<int, std::map<Algorithm, std::pair<double, int>>> seconds;
   for (const ComparisonRow& r : c.rows)
-    if (r.status != "skipped") {
+    if (!r.skipped()) {
       auto& [sum, count] = seconds[r.targets][r.algorithm];
       sum += r.seconds;
       ++count;
@@ -361,13 +354,13 @@ std::string comparison_summary_markdown(const StoredComparison& c) {
   }
   std::vector<std::string> skipped;
   for (const ComparisonRow& r : c.rows)
-    if (r.status == "skipped" && (skipped.empty() || skipped.back().find("M = " + std::to_string(r.targets) + ", " + std::string(to_string(r.algorithm))) == std::string::npos))
+    if (r.skipped() && (skipped.empty() || skipped.back().find("M = " + std::to_string(r.targets) + ", " + std::string(to_string(r.algorithm))) == std::string::npos))
       skipped.push_back("M = " + std::to_string(r.targets) + ", " + std::string(to_string(r.algorithm)) + ": " + r.note);
   if (!skipped.empty()) {
     md << "\n## Skipped\n\n";
     for (const std::string& s : skipped) md << "- " << s << '\n';
   }
-  if (has_radio(o)) md << radio_summary_markdown(c);
+  if (sweeps_radio(o)) md << radio_summary_markdown(c);
   return md.str();
 }
 
@@ -403,13 +396,14 @@ void write_comparison(const std::filesystem::path& dir, const StoredComparison& 
   prepare_output_directory(dir, comparison_report_files(c.options), overwrite);
   std::vector<std::pair<std::string, std::string>> files{{"summary.md", comparison_summary_markdown(c)}};
   const bool with_attacks = !c.options.attacks.empty();
-  if (has_radio(c.options))
+  if (sweeps_radio(c.options))
     for (auto& [name, svg] : radio_charts(c)) files.emplace_back(name, std::move(svg));
   else
     files.emplace_back("comparison.svg", with_attacks ? attack_chart_svg(c) : comparison_chart_svg(c));
-  if (has_radio(c.options) && with_attacks) files.emplace_back("robust.svg", attack_chart_svg(c));
-  files.emplace_back("results.csv", comparison_results_csv(c.rows));
-  files.emplace_back("comparison.json", comparison_options_json(c.options));
+  if (sweeps_radio(c.options) && with_attacks) files.emplace_back("robust.svg", attack_chart_svg(c));
+  ComparisonFiles store = comparison_files(c);
+  files.emplace_back("results.csv", std::move(store.results_csv));
+  files.emplace_back("comparison.json", std::move(store.options_json));
   std::vector<OutputFile> outputs;
   for (const auto& [name, text] : files) outputs.push_back({dir / name, text});
   write_output_files(outputs, overwrite);

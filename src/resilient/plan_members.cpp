@@ -30,7 +30,7 @@ PlanMembers::PlanMembers(const Instance& instance, std::span<const Member> membe
   }
 }
 
-PlanMembers::PlanMembers(const Instance& instance, const Assignment& plan)
+PlanMembers::PlanMembers(const Instance& instance, const ResilientPlan& plan)
     : PlanMembers(instance, flattened(members_of(instance, plan))) {}
 
 double PlanMembers::target_quality(int target) const {
@@ -81,9 +81,9 @@ void check_evaluations(const char* algorithm, double count, const Instance& inst
   throw LimitExceeded(Limit::evaluations, count, max_evaluations, message);
 }
 
-Members members_of(const Instance& instance, const Assignment& plan) {
+Members members_of(const Instance& instance, const ResilientPlan& plan) {
   Members members(instance.targets.size());
-  for (const TeamAssignment& team : plan.teams)
+  for (const TeamAssignment& team : plan.assignment.teams)
     for (std::size_t k = 0; k < team.robots.size(); ++k)
       members[static_cast<std::size_t>(team.target)].push_back({team.target, team.robots[k], team.actions[k]});
   for (const Backup& b : plan.backups) members[static_cast<std::size_t>(b.target)].push_back({b.target, b.robot, b.action});
@@ -104,9 +104,9 @@ bool informs(const Instance& instance, const Member& member) {
   return !action_information(instance, member.robot, member.action, member.target).isZero(0.0);
 }
 
-Assignment plan_from_members(const Instance& instance, const Members& team_of_target,
-                             const std::string& algorithm) {
-  Assignment plan;
+ResilientPlan plan_from_members(const Instance& instance, const Members& team_of_target, Algorithm algorithm) {
+  ResilientPlan result;
+  Assignment& plan = result.assignment;
   plan.algorithm = algorithm;
   plan.team_size = instance.team_size;
   std::vector<bool> busy(instance.robots.size(), false);
@@ -135,18 +135,18 @@ Assignment plan_from_members(const Instance& instance, const Members& team_of_ta
     team.quality = team_quality(instance, j, team.robots, team.actions);
     plan.teams.push_back(std::move(team));
     for (std::size_t k = static_cast<std::size_t>(instance.team_size); k < members.size(); ++k)
-      plan.backups.push_back({j, members[k].robot, members[k].action});
+      result.backups.push_back({j, members[k].robot, members[k].action});
     for (const Member& m : members) {
       busy[static_cast<std::size_t>(m.robot)] = true;
       all.push_back(m);
     }
   }
-  std::sort(plan.backups.begin(), plan.backups.end(),
+  std::sort(result.backups.begin(), result.backups.end(),
             [](const Backup& a, const Backup& b) { return a.target != b.target ? a.target < b.target : a.robot < b.robot; });
   for (int i = 0; i < static_cast<int>(busy.size()); ++i)
     if (!busy[static_cast<std::size_t>(i)]) plan.idle_robots.push_back(i);
   plan.value = PlanMembers(instance, all).value();
-  return plan;
+  return result;
 }
 
 }  // namespace mrtt::detail

@@ -10,6 +10,7 @@
 
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/problem/instance.hpp"
+#include "mrtt/resilient/resilient_assignment.hpp"
 #include "mrtt/resilient/robust_value.hpp"
 
 namespace mrtt::detail {
@@ -23,8 +24,8 @@ struct Member {
 /// A plan's members per target: its primary team first, then its backups.
 using Members = std::vector<std::vector<Member>>;
 
-/// The members of `plan`, per target of `instance`.
-Members members_of(const Instance& instance, const Assignment& plan);
+/// The members of a plan and its backups, per target of `instance`.
+Members members_of(const Instance& instance, const ResilientPlan& plan);
 /// Every target's members in one list, target by target.
 std::vector<Member> flattened(const Members& members);
 
@@ -32,7 +33,7 @@ class PlanMembers {
  public:
   /// `members` in any order; each robot at most once.
   PlanMembers(const Instance& instance, std::span<const Member> members);
-  PlanMembers(const Instance& instance, const Assignment& plan);
+  PlanMembers(const Instance& instance, const ResilientPlan& plan);
 
   int size() const { return static_cast<int>(members_.size()); }
   /// Members ordered by robot index.
@@ -96,7 +97,6 @@ bool informs(const Instance& instance, const Member& member);
 /// no-failure value, backups included. DESIGN.md §7's rule, for every resilient algorithm: a
 /// backup that `informs` nothing is idle, and a target whose members together have quality 0 is
 /// uncovered, its robots idle.
-Assignment plan_from_members(const Instance& instance, const Members& team_of_target,
-                             const std::string& algorithm);
+ResilientPlan plan_from_members(const Instance& instance, const Members& team_of_target, Algorithm algorithm);
 
 }  // namespace mrtt::detail

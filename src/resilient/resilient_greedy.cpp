@@ -126,15 +126,15 @@ double resilient_greedy_evaluations(const Instance& instance, int attacks) {
 
 }  // namespace detail
 
-Assignment backup_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+ResilientPlan backup_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
   detail::check_evaluations("backup-greedy", detail::backup_greedy_evaluations(instance, attacks), instance, attacks,
                             limits.max_evaluations);
   Members members = greedy_primary_teams(table, std::vector<bool>(instance.robots.size(), false));
   add_backups(instance, members, unplaced_robots(instance, members), attacks, limits.stop);
-  return detail::plan_from_members(instance, members, "backup-greedy");
+  return detail::plan_from_members(instance, members, Algorithm::backup_greedy);
 }
 
-Assignment resilient_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+ResilientPlan resilient_greedy(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
   detail::check_evaluations("resilient-greedy", detail::resilient_greedy_evaluations(instance, attacks), instance, attacks,
                             limits.max_evaluations);
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
@@ -163,7 +163,7 @@ Assignment resilient_greedy(const Instance& instance, const QualityTable& table,
       if (placed.robot == r && !covered[static_cast<std::size_t>(placed.target)].empty()) members[static_cast<std::size_t>(placed.target)].push_back(placed);
     }
   add_backups(instance, members, unplaced_robots(instance, members), attacks, limits.stop);
-  return detail::plan_from_members(instance, members, "resilient-greedy");
+  return detail::plan_from_members(instance, members, Algorithm::resilient_greedy);
 }
 
 }  // namespace mrtt

@@ -163,7 +163,7 @@ class LocalSearch {
 
 }  // namespace
 
-Assignment robust_local_search(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
+ResilientPlan robust_local_search(const Instance& instance, const QualityTable& table, int attacks, const ResilientLimits& limits) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   const int covered = covered_target_count(N, M, instance.team_size), members = covered > 0 ? N : 0;
   const double starts = detail::resilient_greedy_evaluations(instance, attacks) + detail::backup_greedy_evaluations(instance, attacks) +
@@ -179,7 +179,7 @@ Assignment robust_local_search(const Instance& instance, const QualityTable& tab
   const bool start_baited =
       !score(instance, backed, attacks, limits.stop).improves_on(score(instance, baited, attacks, limits.stop));
   return detail::plan_from_members(instance, LocalSearch(instance, start_baited ? baited : backed, attacks, limits.stop).run(passes),
-                                   "robust-local-search");
+                                   Algorithm::robust_local_search);
 }
 
 }  // namespace mrtt

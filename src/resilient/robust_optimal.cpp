@@ -228,7 +228,7 @@ double count_robust_evaluations(const Instance& instance) {
   return count * M;
 }
 
-Assignment robust_optimal(const Instance& instance, int attacks, const ResilientLimits& limits) {
+ResilientPlan robust_optimal(const Instance& instance, int attacks, const ResilientLimits& limits) {
   if (attacks < 0) throw InvalidInput("attacks", "must be at least 0, got " + std::to_string(attacks));
   const double max_evaluations = limits.max_evaluations;
   detail::check_count_limit(max_evaluations, "max_evaluations");
@@ -238,7 +238,7 @@ Assignment robust_optimal(const Instance& instance, int attacks, const Resilient
     std::snprintf(message, sizeof message, "robust-optimal: %.3g evaluations, above the limit of %.3g", count, max_evaluations);
     throw LimitExceeded(Limit::evaluations, count, max_evaluations, message);
   }
-  return detail::plan_from_members(instance, RobustSearch(instance, attacks, limits.stop).run(), "robust-optimal");
+  return detail::plan_from_members(instance, RobustSearch(instance, attacks, limits.stop).run(), Algorithm::robust_optimal);
 }
 
 }  // namespace mrtt

@@ -88,20 +88,20 @@ Attack greedy_removal(const PlanMembers& members, int attacks, std::stop_token s
 
 }  // namespace detail
 
-double plan_value(const Instance& instance, const Assignment& plan) { return detail::PlanMembers(instance, plan).value(); }
+double plan_value(const Instance& instance, const ResilientPlan& plan) { return detail::PlanMembers(instance, plan).value(); }
 
-Attack robust_value(const Instance& instance, const Assignment& plan, int attacks, double max_combinations) {
+Attack robust_value(const Instance& instance, const ResilientPlan& plan, int attacks, double max_combinations) {
   check_attacks(attacks);
   detail::check_count_limit(max_combinations, "max_combinations");
   return detail::worst_removal(detail::PlanMembers(instance, plan), attacks, max_combinations);
 }
 
-Attack greedy_attack(const Instance& instance, const Assignment& plan, int attacks) {
+Attack greedy_attack(const Instance& instance, const ResilientPlan& plan, int attacks) {
   check_attacks(attacks);
   return detail::greedy_removal(detail::PlanMembers(instance, plan), attacks);
 }
 
-Robustness evaluate_robustness(const Instance& instance, const Assignment& plan, int attacks, double max_removal_sets,
+Robustness evaluate_robustness(const Instance& instance, const ResilientPlan& plan, int attacks, double max_removal_sets,
                                std::stop_token stop) {
   check_attacks(attacks);
   detail::check_count_limit(max_removal_sets, "max_removal_sets");

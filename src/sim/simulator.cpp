@@ -29,8 +29,8 @@ void check_estimate(const Estimate& estimate, int step, std::size_t target, cons
 }
 
 /// Who measures each covered target: its team with its backups, robots increasing.
-std::vector<TeamAssignment> measuring_teams(const Assignment& plan) {
-  std::vector<TeamAssignment> teams = plan.teams;
+std::vector<TeamAssignment> measuring_teams(const SolveResult& plan) {
+  std::vector<TeamAssignment> teams = plan.assignment.teams;
   for (const Backup& backup : plan.backups)
     for (TeamAssignment& team : teams)
       if (team.target == backup.target) {
@@ -68,11 +68,11 @@ std::vector<TeamAssignment> claiming_teams(const Assignment& plan, std::span<con
 /// The robots of `plan` (fleet indices) whose loss costs it most, `attacks` of them, on the
 /// step's instance: every robot at `poses`, the targets' predicted estimates.
 std::vector<int> worst_attack(const Scenario& scenario, std::span<const Pose> poses, std::span<const Estimate> targets,
-                              const Assignment& plan, int attacks) {
+                              const SolveResult& plan, int attacks) {
   Instance instance = planning_instance(scenario);
   for (std::size_t i = 0; i < poses.size(); ++i) instance.robots[i].pose = poses[i];
   instance.targets.assign(targets.begin(), targets.end());
-  return evaluate_robustness(instance, plan, attacks, 1e6).attack;
+  return evaluate_robustness(instance, {plan.assignment, plan.backups}, attacks, 1e6).attack;
 }
 
 /// The decentralized step's graph (fleet indices, each list increasing): the scenario's links or
@@ -229,13 +229,13 @@ const StepRecord& Simulator::step() {
   const Plan plan = decentralized ? loop.planner.plan(next.step, poses, beliefs, radio)
                                   : loop.planner.plan(next.step, poses, loop.targets.estimates());
   next.planning_seconds = plan.seconds;
-  next.planned_value = plan.assignment.value;
+  next.planned_value = plan.result.assignment.value;
   std::vector<RobotCommand> commands = plan.robots;
   for (const AdversarialFailure& attack : scenario_.adversarial_failures) {
     if (attack.step != next.step) continue;
     std::vector<Pose> now;
     for (const RobotRecord& robot : current_.robots) now.push_back(robot.pose);
-    for (const int robot : worst_attack(scenario_, now, loop.targets.estimates(), plan.assignment, attack.attacks)) {
+    for (const int robot : worst_attack(scenario_, now, loop.targets.estimates(), plan.result, attack.attacks)) {
       scenario_.failures.push_back({robot, next.step});
       loop.world.add_failure({robot, next.step});
       commands[static_cast<std::size_t>(robot)] = {};
@@ -248,7 +248,7 @@ const StepRecord& Simulator::step() {
     if (commands[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), commands[i].action);
   loop.world.advance(actions);
   const std::vector<TeamAssignment> teams =
-      decentralized ? claiming_teams(plan.assignment, commands) : measuring_teams(plan.assignment);
+      decentralized ? claiming_teams(plan.result.assignment, commands) : measuring_teams(plan.result);
   const std::vector<TargetObservation> observations = loop.world.observe(teams);
   Exchange exchange;
   if (decentralized) {
@@ -281,10 +281,10 @@ const StepRecord& Simulator::step() {
   if (decentralized) {
     for (std::size_t j = 0; j < next.targets.size(); ++j) next.targets[j].spread = belief_spread(beliefs, poses, j);
     RadioRecord record;
-    if (plan.assignment.network) {
-      record.rounds = plan.assignment.network->rounds;
-      record.bytes = plan.assignment.network->bytes;
-      record.duplicated_robots = plan.assignment.network->duplicated_robots;
+    if (plan.result.network) {
+      record.rounds = plan.result.network->rounds;
+      record.bytes = plan.result.network->bytes;
+      record.duplicated_robots = plan.result.network->duplicated_robots;
     }
     record.exchange_rounds = exchange.rounds;
     record.bytes += exchange.bytes;

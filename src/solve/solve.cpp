@@ -42,38 +42,42 @@ void validate(const SolveOptions& options, const Instance& instance) {
   detail::check_count_limit(options.max_removal_sets, "max_removal_sets");
 }
 
-/// One algorithm's plan; `table` is null exactly when the algorithm does not need it.
-Assignment plan_by(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
+SolveResult with_network(NetworkRun run) { return {.assignment = std::move(run.assignment), .network = std::move(run.network)}; }
+SolveResult with_backups(ResilientPlan plan) { return {.assignment = std::move(plan.assignment), .backups = std::move(plan.backups)}; }
+
+/// One algorithm's result; `table` is null exactly when the algorithm does not need it.
+SolveResult plan_by(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
   const int attacks = options.attacks.value_or(0);
   const ResilientLimits limits{.max_evaluations = options.max_evaluations, .stop = options.stop};
   switch (algorithm) {
-    case Algorithm::greedy: return greedy(*table);
-    case Algorithm::optimal: return optimal(*table, {options.time_limit_seconds, options.threads});
-    case Algorithm::exhaustive: return exhaustive(*table, options.max_combinations, options.stop);
-    case Algorithm::relaxed_hungarian: return relaxed_hungarian(instance, options.threads);
-    case Algorithm::lp_bound: return lp_bound(*table);
-    case Algorithm::random: return random_assignment(instance, options.seed);
+    case Algorithm::greedy: return {greedy(*table)};
+    case Algorithm::optimal: return {optimal(*table, {options.time_limit_seconds, options.threads})};
+    case Algorithm::exhaustive: return {exhaustive(*table, options.max_combinations, options.stop)};
+    case Algorithm::relaxed_hungarian: return {relaxed_hungarian(instance, options.threads)};
+    case Algorithm::lp_bound: return {lp_bound(*table)};
+    case Algorithm::random: return {random_assignment(instance, options.seed)};
     case Algorithm::gather:
     case Algorithm::distributed_greedy:
     case Algorithm::auction:
-      return run_network(instance, algorithm, options.communication,
-                         {.threads = options.threads, .max_memory_bytes = options.max_memory_bytes, .stop = options.stop});
-    case Algorithm::resilient_greedy: return resilient_greedy(instance, *table, attacks, limits);
-    case Algorithm::backup_greedy: return backup_greedy(instance, *table, attacks, limits);
-    case Algorithm::robust_local_search: return robust_local_search(instance, *table, attacks, limits);
-    case Algorithm::robust_optimal: return robust_optimal(instance, attacks, limits);
+      return with_network(simulate_network(instance, algorithm, options.communication,
+                                           {.threads = options.threads, .max_memory_bytes = options.max_memory_bytes, .stop = options.stop}));
+    case Algorithm::resilient_greedy: return with_backups(resilient_greedy(instance, *table, attacks, limits));
+    case Algorithm::backup_greedy: return with_backups(backup_greedy(instance, *table, attacks, limits));
+    case Algorithm::robust_local_search: return with_backups(robust_local_search(instance, *table, attacks, limits));
+    case Algorithm::robust_optimal: return with_backups(robust_optimal(instance, attacks, limits));
   }
   throw InvalidInput("algorithm", "unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
 }
 
-/// The plan with its robustness when attacks are given and it is a feasible plan.
-Assignment with_robustness(Assignment result, const Instance& instance, const SolveOptions& options) {
-  if (options.attacks && !result.relaxed)
-    result.robustness = evaluate_robustness(instance, result, *options.attacks, options.max_removal_sets, options.stop);
+/// The result with its robustness when attacks are given and it is a plan.
+SolveResult with_robustness(SolveResult result, const Instance& instance, const SolveOptions& options) {
+  if (options.attacks && result.assignment.is_plan())
+    result.robustness =
+        evaluate_robustness(instance, {result.assignment, result.backups}, *options.attacks, options.max_removal_sets, options.stop);
   return result;
 }
 
-Assignment run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
+SolveResult run(Algorithm algorithm, const Instance& instance, const QualityTable* table, const SolveOptions& options) {
   return with_robustness(plan_by(algorithm, instance, table, options), instance, options);
 }
 
@@ -178,43 +182,43 @@ SparseQualityTable sparse_table(const Instance& instance, const ReachLists& reac
 
 /// Greedy, optimal or lp-bound on the sparse table (null for the relaxed bound, which runs on
 /// the reach lists), with its robustness when attacks are given.
-Assignment run_sparse(Algorithm algorithm, const Instance& instance, const ReachLists& reach, const SparseQualityTable* table,
-                      const SolveOptions& options) {
-  if (algorithm == Algorithm::relaxed_hungarian) return relaxed_hungarian(instance, reach, options.threads, options.max_memory_bytes);
-  return with_robustness(algorithm == Algorithm::greedy    ? greedy(*table)
-                         : algorithm == Algorithm::optimal ? optimal(*table, {options.time_limit_seconds, options.threads})
-                                                           : lp_bound(*table),
+SolveResult run_sparse(Algorithm algorithm, const Instance& instance, const ReachLists& reach, const SparseQualityTable* table,
+                       const SolveOptions& options) {
+  if (algorithm == Algorithm::relaxed_hungarian) return {relaxed_hungarian(instance, reach, options.threads, options.max_memory_bytes)};
+  return with_robustness({algorithm == Algorithm::greedy    ? greedy(*table)
+                          : algorithm == Algorithm::optimal ? optimal(*table, {options.time_limit_seconds, options.threads})
+                                                            : lp_bound(*table)},
                          instance, options);
 }
 
 }  // namespace
 
-Assignment solve(const Instance& instance, const SolveOptions& options) {
+SolveResult solve(const Instance& instance, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(instance);
   validate(options, instance);
   ReusedSparseTable sparse;
   if (build_sparse(instance, options, sparse)) {
     const SparseQualityTable* table = needs_sparse_table(options.algorithm) ? &sparse.table() : nullptr;
-    Assignment result = run_sparse(options.algorithm, instance, sparse.reach(), table, options);
-    explain_uncovered_targets(result, sparse.reach());
-    result.seconds = seconds_since(start);
+    SolveResult result = run_sparse(options.algorithm, instance, sparse.reach(), table, options);
+    explain_uncovered_targets(result.assignment, sparse.reach());
+    result.assignment.seconds = seconds_since(start);
     return result;
   }
   std::optional<ReusedTable> table;
   if (needs_table(options.algorithm)) table.emplace(instance, options);
-  Assignment result = run(options.algorithm, instance, table ? &ReusedTable::table() : nullptr, options);
-  explain_uncovered_targets(result, instance);
-  result.seconds = seconds_since(start);
+  SolveResult result = run(options.algorithm, instance, table ? &ReusedTable::table() : nullptr, options);
+  explain_uncovered_targets(result.assignment, instance);
+  result.assignment.seconds = seconds_since(start);
   return result;
 }
 
-Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options) {
+SolveResult solve(const Instance& instance, const QualityTable& table, const SolveOptions& options) {
   const auto start = Clock::now();
   validate(options, instance);
-  Assignment result = run(options.algorithm, instance, needs_table(options.algorithm) ? &table : nullptr, options);
-  explain_uncovered_targets(result, instance);
-  result.seconds = seconds_since(start);
+  SolveResult result = run(options.algorithm, instance, needs_table(options.algorithm) ? &table : nullptr, options);
+  explain_uncovered_targets(result.assignment, instance);
+  result.assignment.seconds = seconds_since(start);
   return result;
 }
 
@@ -239,7 +243,7 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
   for (Algorithm algorithm : algorithms) {
     start = Clock::now();
     try {
-      Assignment result;
+      SolveResult result;
       if (on_sparse(algorithm)) {
         if (needs_sparse_table(algorithm) && !sparse) {
           sparse = sparse_table(instance, *reach, options);
@@ -247,15 +251,15 @@ std::vector<AlgorithmRun> solve_all(const Instance& instance, const SolveOptions
           start = Clock::now();
         }
         result = run_sparse(algorithm, instance, *reach, sparse ? &*sparse : nullptr, options);
-        explain_uncovered_targets(result, *reach);
+        explain_uncovered_targets(result.assignment, *reach);
       } else {
         result = run(algorithm, instance, on_dense(algorithm) ? &ReusedTable::table() : nullptr, options);
-        explain_uncovered_targets(result, instance);
+        explain_uncovered_targets(result.assignment, instance);
       }
       const double table_seconds = !on_sparse(algorithm)            ? (on_dense(algorithm) ? dense_seconds : 0.0)
                                    : needs_sparse_table(algorithm) ? sparse_seconds  // with the reach lists
                                                                    : reach_seconds;
-      result.seconds = seconds_since(start) + table_seconds;
+      result.assignment.seconds = seconds_since(start) + table_seconds;
       runs.push_back({algorithm, std::move(result), {}});
     } catch (const LimitExceeded& refusal) {
       runs.push_back({algorithm, std::nullopt, refusal.what()});

@@ -131,7 +131,7 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                                        .beliefs = own,
                                        .max_memory_bytes = settings_.max_memory_bytes,
                                        .stop = settings_.stop});
-    plan.assignment = std::move(run.assignment);
+    plan.result = {.assignment = std::move(run.assignment), .network = std::move(run.network)};
     for (const auto& [a, b] : run.dropped_links)
       plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
     // Each robot carries out its own decision: a team that lost a duplicate claim still goes
@@ -154,21 +154,21 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                          .max_evaluations = settings_.max_evaluations,
                          .stop = settings_.stop};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
-    plan.assignment = solve(instance, table_, options);
+    plan.result = solve(instance, table_, options);
   } else {
-    plan.assignment.algorithm = to_string(settings_.algorithm);
-    plan.assignment.team_size = fleet_.team_size;
-    for (std::size_t r = 0; r < up.size(); ++r) plan.assignment.idle_robots.push_back(static_cast<int>(r));
-    for (std::size_t j = 0; j < targets.size(); ++j) plan.assignment.uncovered_targets.push_back(static_cast<int>(j));
+    plan.result.assignment.algorithm = settings_.algorithm;
+    plan.result.assignment.team_size = fleet_.team_size;
+    for (std::size_t r = 0; r < up.size(); ++r) plan.result.assignment.idle_robots.push_back(static_cast<int>(r));
+    for (std::size_t j = 0; j < targets.size(); ++j) plan.result.assignment.uncovered_targets.push_back(static_cast<int>(j));
   }
 
   if (plan.robots.empty()) {  // central: the assignment's teams and backups
     plan.robots.assign(fleet_.robots.size(), RobotCommand{});
-    for (const TeamAssignment& team : plan.assignment.teams)
+    for (const TeamAssignment& team : plan.result.assignment.teams)
       for (std::size_t k = 0; k < team.robots.size(); ++k)
         plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {
             RobotStatus::assigned, team.actions[k], team.target};
-    for (const Backup& backup : plan.assignment.backups)
+    for (const Backup& backup : plan.result.backups)
       plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned,
                                                                                           backup.action, backup.target};
   }
@@ -176,15 +176,15 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
     if (command.status == RobotStatus::assigned) continue;
     if (radio) instance.targets = beliefs[static_cast<std::size_t>(up[r])];  // what this robot knows
-    command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
+    command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r), plan.result.assignment.uncovered_targets), -1};
   }
-  for (TeamAssignment& team : plan.assignment.teams)
+  for (TeamAssignment& team : plan.result.assignment.teams)
     for (int& robot : team.robots) robot = up[static_cast<std::size_t>(robot)];
-  for (int& robot : plan.assignment.idle_robots) robot = up[static_cast<std::size_t>(robot)];
-  for (Backup& backup : plan.assignment.backups) backup.robot = up[static_cast<std::size_t>(backup.robot)];
-  if (plan.assignment.robustness)
-    for (int& robot : plan.assignment.robustness->attack) robot = up[static_cast<std::size_t>(robot)];
-  if (NetworkReport* network = plan.assignment.network ? &*plan.assignment.network : nullptr)
+  for (int& robot : plan.result.assignment.idle_robots) robot = up[static_cast<std::size_t>(robot)];
+  for (Backup& backup : plan.result.backups) backup.robot = up[static_cast<std::size_t>(backup.robot)];
+  if (plan.result.robustness)
+    for (int& robot : plan.result.robustness->attack) robot = up[static_cast<std::size_t>(robot)];
+  if (NetworkReport* network = plan.result.network ? &*plan.result.network : nullptr)
     for (std::vector<int>* robots : {&network->duplicated_robots, &network->undecided_robots, &network->unmatched_robots})
       for (int& robot : *robots) robot = up[static_cast<std::size_t>(robot)];
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,9 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         mrtt::parse_comparison(input.substr(0, separator), "comparison.json", input.substr(separator + 5), "results.csv");
     mrtt::validate(shard.options);  // what the reader accepts, the library accepts
     // Writing it out and reading it back gives the same files.
-    const std::string json = mrtt::comparison_options_json(shard.options), csv = mrtt::comparison_results_csv(shard.rows);
-    const mrtt::StoredComparison again = mrtt::parse_comparison(json, "again.json", csv, "again.csv");
-    mrtt::fuzz::require(mrtt::comparison_options_json(again.options) == json && mrtt::comparison_results_csv(again.rows) == csv,
+    const mrtt::ComparisonFiles files = mrtt::comparison_files(shard);
+    const mrtt::StoredComparison again = mrtt::parse_comparison(files.options_json, "again.json", files.results_csv, "again.csv");
+    const mrtt::ComparisonFiles written_again = mrtt::comparison_files(again);
+    mrtt::fuzz::require(written_again.options_json == files.options_json && written_again.results_csv == files.results_csv,
                         "the comparison store does not round-trip");
     // Alone, a shard merges when it is the whole comparison, and is reported missing others otherwise.
     try {

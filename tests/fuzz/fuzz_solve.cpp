@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const std::size_t robots = instance.robots.size(), targets = instance.targets.size();
   if (robots > 10 || targets > 6 || instance.team_size > 3 || instance.actions.size() > 16) return 0;
-  const mrtt::Assignment plan = mrtt::solve(instance);
+  const mrtt::Assignment plan = mrtt::solve(instance).assignment;
   require(std::isfinite(plan.value), "greedy value is not finite");
   if (instance.metric == mrtt::Metric::trace) require(plan.value >= 0.0, "trace quality is negative");
   std::vector<bool> robot_used(robots, false), target_used(targets, false);

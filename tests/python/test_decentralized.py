@@ -15,8 +15,8 @@ def test_gather_all_to_all_is_the_centralized_greedy_and_reports_the_network():
     greedy = mrtt.solve(step())
     assert greedy.network is None
     result = mrtt.solve(step(), "gather", communication={"comm_range": math.inf, "seed": 3})
-    assert [(t.target, t.robots, t.actions) for t in result.assignments] == [
-        (t.target, t.robots, t.actions) for t in greedy.assignments]
+    assert [(t.target, t.robots, t.actions) for t in result.teams] == [
+        (t.target, t.robots, t.actions) for t in greedy.teams]
     assert result.value == greedy.value
     n = result.network
     assert n.diameter == 1
@@ -83,7 +83,7 @@ def test_robot_planners_over_python_lists_equal_the_simulated_radio():
     assert run_over_lists(views, everyone) == rounds
     simulated = mrtt.solve(instance, "gather")
     assert rounds == simulated.network.rounds
-    teams = {(t.target, tuple(t.robots), tuple(t.actions)) for t in simulated.assignments}
+    teams = {(t.target, tuple(t.robots), tuple(t.actions)) for t in simulated.teams}
     for planners in (whole, views):
         decided = {(p.decision["target"], tuple(p.decision["team"]), tuple(p.decision["actions"]))
                    for p in planners if p.decision is not None}

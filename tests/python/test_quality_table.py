@@ -48,14 +48,14 @@ def test_optimal_for_single_robots_is_scipys_linear_sum_assignment(seed, robots,
     result = mrtt.solve(step, "optimal")
     assert result.value == pytest.approx(w[rows, cols].sum(), rel=1e-12)
     # The assignment itself attains that value on the same table.
-    assert sum(w[t.robots[0], t.target] for t in result.assignments) == pytest.approx(result.value, rel=1e-12)
+    assert sum(w[t.robots[0], t.target] for t in result.teams) == pytest.approx(result.value, rel=1e-12)
 
 
 def test_best_actions_are_what_solve_reports():
     step = mrtt.random_instance(7, 3, 2, seed=6)
     table = mrtt.quality_table(step)
     index = {tuple(team): t for t, team in enumerate(table.teams.tolist())}
-    for team in mrtt.solve(step).assignments:
+    for team in mrtt.solve(step).teams:
         t = index[tuple(team.robots)]
         assert table.actions[t, team.target].tolist() == team.actions
         assert table.w[t, team.target] == team.quality

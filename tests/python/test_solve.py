@@ -33,11 +33,11 @@ def test_result_attributes_match_to_dict():
     result = mrtt.solve(mrtt.random_instance(8, 4, 2, seed=1), "optimal")
     d = result.to_dict()
     assert result.algorithm == d["algorithm"] == "optimal"
-    assert result.value == pytest.approx(sum(team.quality for team in result.assignments))
+    assert result.value == pytest.approx(sum(team.quality for team in result.teams))
     assert result.proven_optimal is True and result.relaxed is False
-    assert [(t.target, t.robots, t.actions, t.quality) for t in result.assignments] == [
+    assert [(t.target, t.robots, t.actions, t.quality) for t in result.teams] == [
         (a["target"], a["robots"], a["actions"], a["quality"]) for a in d["assignments"]]
-    used = [robot for team in result.assignments for robot in team.robots]
+    used = [robot for team in result.teams for robot in team.robots]
     assert len(used) == len(set(used)) == 8
     assert result.idle_robots == [] and result.uncovered_targets == []
 

@@ -2,14 +2,10 @@
 /// The result of an assignment algorithm: which team, with which actions, tracks which target.
 
 #include <map>
-#include <optional>
 #include <span>
-#include <string>
-#include <string_view>
 #include <vector>
 
-#include "mrtt/assign/network_report.hpp"
-#include "mrtt/assign/robustness.hpp"
+#include "mrtt/assign/algorithm.hpp"
 #include "mrtt/quality/quality_table.hpp"
 
 namespace mrtt {
@@ -18,6 +14,20 @@ namespace mrtt {
 /// table of robots in reach, `sparse_quality_table.hpp`).
 enum class TableKind { dense, sparse };
 
+/// What an algorithm's result is: a plan the robots can execute, how good it is known to be, or
+/// a bound on every plan.
+enum class AssignmentStatus {
+  feasible,        ///< a plan, of no proven quality (greedy, random, the decentralized and resilient algorithms)
+  proven_optimal,  ///< a plan proven optimal (optimal, exhaustive)
+  time_limited,    ///< optimal's best plan when its time limit stopped the search; `gap` says how far it may be
+  upper_bound,     ///< no plan: `value` bounds every plan's from above (relaxed-hungarian, lp-bound)
+};
+
+/// Why a target of `uncovered_targets` has no team.
+enum class UncoveredReason {
+  nothing_in_reach,  ///< no robot senses it with any of its actions (DESIGN.md §7)
+};
+
 struct TeamAssignment {
   int target = 0;
   std::vector<int> robots{};   ///< increasing robot indices
@@ -25,22 +35,25 @@ struct TeamAssignment {
   double quality = 0.0;      ///< w(robots, target)
 };
 
+/// The teams an algorithm chose. What a layer adds (the decentralized network's accounting, the
+/// resilient backups, a plan's robustness) is attached beside it by solve() (SolveResult).
 struct Assignment {
-  std::string algorithm;
+  Algorithm algorithm = Algorithm::greedy;
+  AssignmentStatus status = AssignmentStatus::feasible;
   int team_size = 1;
-  double value = 0.0;    ///< summed quality (for relaxed bounds: the bound)
+  double value = 0.0;    ///< summed quality (for an upper bound: the bound)
   double seconds = 0.0;  ///< wall time, quality table included
-  bool relaxed = false;  ///< true for upper bounds that are not feasible assignments
-  std::optional<bool> proven_optimal;  ///< set by exact solvers: false when a time limit stopped the search
-  std::optional<double> gap;           ///< relative gap to the best proven bound, when proven_optimal is set
+  double gap = 0.0;      ///< proven_optimal or time_limited: relative gap to the best proven bound
   std::vector<TeamAssignment> teams;   ///< ordered by target
   std::vector<int> idle_robots;        ///< robots in no team
   std::vector<int> uncovered_targets;  ///< targets without a team
-  std::optional<NetworkReport> network;  ///< set by the decentralized algorithms
-  std::vector<Backup> backups{};         ///< robots beyond the primary teams (resilient algorithms), by target
-  std::optional<Robustness> robustness{};  ///< set when attacks are given
-  std::map<int, std::string> uncovered_reasons{};  ///< why an uncovered target has no team, e.g. "nothing in reach"
-  TableKind quality_table = TableKind::dense;      ///< the table the algorithm ran on
+  std::map<int, UncoveredReason> uncovered_reasons{};  ///< for the uncovered targets a reason is known for
+  TableKind table_kind = TableKind::dense;             ///< the table the algorithm ran on
+
+  /// Whether the robots can execute it (every status but upper_bound).
+  bool is_plan() const { return status != AssignmentStatus::upper_bound; }
+  /// Whether an exact solver ran: `gap` is then set.
+  bool from_exact_solver() const { return status == AssignmentStatus::proven_optimal || status == AssignmentStatus::time_limited; }
 };
 
 /// Number of targets every feasible assignment covers: min(M, ⌊N / n⌋).
@@ -50,12 +63,9 @@ int covered_target_count(int robots, int targets, int team_size);
 /// a team of quality 0 is not formed (DESIGN.md §7): its target stays uncovered, its robots idle.
 Assignment assignment_from_teams(const QualityTable& table, std::span<const int> team_of_target);
 
-/// The reason given for a target that no robot senses with any of its actions (DESIGN.md §7).
-inline constexpr std::string_view nothing_in_reach = "nothing in reach";
-
-/// Records `nothing_in_reach` in `uncovered_reasons` for every uncovered target of `assignment`
-/// whose a priori mean is outside the sensing region of every robot after each of its actions.
-/// A bound (`relaxed`) is left alone.
+/// Records UncoveredReason::nothing_in_reach in `uncovered_reasons` for every uncovered target of
+/// `assignment` whose a priori mean is outside the sensing region of every robot after each of
+/// its actions. A bound (upper_bound) is left alone.
 void explain_uncovered_targets(Assignment& assignment, const Instance& instance);
 
 }  // namespace mrtt

@@ -24,7 +24,7 @@ Fillers lowest_fillers(const SparseQualityTable& table, std::span<const int> ent
 Assignment assignment_from_entries(const SparseQualityTable& table, std::span<const int> entry_of_target,
                                    const Fillers& fillers);
 
-/// explain_uncovered_targets from the reach lists: `nothing_in_reach` for each uncovered target
+/// explain_uncovered_targets from the reach lists: UncoveredReason::nothing_in_reach for each uncovered target
 /// whose list is empty, without testing every robot against it again (O(uncovered)).
 void explain_uncovered_targets(Assignment& assignment, const ReachLists& reach);
 

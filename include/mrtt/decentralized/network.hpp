@@ -1,7 +1,7 @@
 #pragma once
 /// The simulated radio (DESIGN.md §6): runs the N robots' planners of one instance in
 /// synchronous rounds over the communication graph, drops deliveries from a keyed stream, and
-/// assembles what the robots committed to into an Assignment with its network accounting.
+/// assembles what the robots committed to into an Assignment beside its network accounting.
 
 #include <array>
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
+#include "mrtt/decentralized/network_report.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/problem/instance.hpp"
 
@@ -39,6 +40,7 @@ struct NetworkOptions {
 /// What every robot ended with, beside the assignment assembled from it.
 struct NetworkRun {
   Assignment assignment;
+  NetworkReport network;
   std::vector<Decision> decisions;  ///< per robot; idle when undecided
   std::vector<bool> decided;        ///< per robot: decided within max_rounds
   /// The links (lower robot first, increasing) over which a broadcast was dropped.
@@ -53,9 +55,5 @@ struct NetworkRun {
 /// best (greedy order) is kept and the others' robots are reported as duplicated.
 NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
                             const NetworkOptions& options = {});
-
-/// simulate_network's assignment.
-Assignment run_network(const Instance& instance, Algorithm algorithm, const Communication& communication,
-                       const NetworkOptions& options = {});
 
 }  // namespace mrtt

@@ -8,12 +8,14 @@
 #include <stop_token>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
-#include "mrtt/assign/robustness.hpp"
-#include "mrtt/solve/solve.hpp"
+#include "mrtt/decentralized/network_report.hpp"
 #include "mrtt/model/sensor.hpp"
+#include "mrtt/resilient/robustness.hpp"
+#include "mrtt/solve/solve.hpp"
 
 namespace mrtt {
 
@@ -42,7 +44,7 @@ struct CompareOptions {
   std::vector<double> comm_ranges{std::numeric_limits<double>::infinity()};
   std::vector<double> drop_probabilities{0.0};
   std::vector<std::optional<int>> hop_limits{std::nullopt};
-  /// An algorithm listed here is skipped (status "skipped") on trials with more robots, e.g.
+  /// An algorithm listed here is skipped on trials with more robots, e.g.
   /// optimal, whose MILP grows as C(N, n)·M.
   std::map<Algorithm, int> max_robots{};
   int spare_robots = 0;  ///< N = n·M + spare_robots robots: the backups of resilient plans (DESIGN.md §8)
@@ -62,6 +64,9 @@ struct RadioSetting {
 
 /// Every (comm range, drop probability, hop limit) of the sweep, comm range slowest.
 std::vector<RadioSetting> radio_settings(const CompareOptions& options);
+
+/// Whether a decentralized algorithm runs, so that the radio is swept.
+bool sweeps_radio(const CompareOptions& options);
 
 /// One of the settings an algorithm runs in on every trial: a radio setting for a decentralized
 /// algorithm (none for the others), and an α of CompareOptions::attacks (none when it is empty).
@@ -96,29 +101,25 @@ std::size_t shard_trial_count(const CompareOptions& options);
 std::optional<CompareOptions> compare_preset(const std::string& name);
 std::vector<std::string> compare_preset_names();
 
-/// One algorithm on one trial. status: "ok" (assignment), "optimal" (proven), "time-limit"
-/// (optimal stopped early), "bound" (relaxed), or "skipped" with the reason in `note`.
+/// One algorithm on one trial.
 struct ComparisonRow {
   int targets = 0;
   int trial = 0;
   Algorithm algorithm = Algorithm::greedy;
   double value = 0.0;
   double seconds = 0.0;
-  std::string status{};
+  std::optional<AssignmentStatus> status{};  ///< its assignment's; none: skipped, the reason in `note`
   std::string note{};
-  /// Decentralized algorithms' rows: the radio they ran over and what it cost (DESIGN.md §6).
-  struct Radio {
-    RadioSetting setting{};
-    int rounds = 0;
-    int diameter = -1;  ///< -1: disconnected
-    std::int64_t broadcasts = 0, deliveries = 0, bytes = 0, evaluations_max = 0, evaluations_total = 0;
-    int duplicated = 0, undecided = 0;  ///< robots
-  };
-  std::optional<Radio> radio{};
+  std::optional<RadioSetting> radio{};  ///< decentralized algorithms' rows: the radio they ran over
+  /// What the radio cost (DESIGN.md §6) when a decentralized algorithm ran, and how many robots
+  /// its NetworkReport lists as duplicated and undecided.
+  std::optional<NetworkCost> network{};
+  int duplicated_robots = 0, undecided_robots = 0;
   std::optional<int> attacks{};             ///< α of the row's setting, when CompareOptions::attacks is swept
   std::optional<Robustness> robustness{};   ///< the plan's worst case under those α failures (none: no plan)
 
-  RowSetting setting() const { return {radio ? std::optional(radio->setting) : std::nullopt, attacks}; }
+  bool skipped() const { return !status; }
+  RowSetting setting() const { return {radio, attacks}; }
 };
 
 /// The instance of trial `trial` for `targets` targets: a function of (seed, targets, trial)
@@ -143,6 +144,9 @@ struct Statistic {
   double std = 0.0;
   int count = 0;
 };
+
+/// The mean and sample standard deviation (0 for fewer than two values) of `values`.
+Statistic statistic_of(std::span<const double> values);
 
 struct ComparisonSummary {
   /// statistics[M][algorithm] over the trials that ran (not skipped)

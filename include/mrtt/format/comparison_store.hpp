@@ -18,24 +18,34 @@ struct StoredComparison {
   std::vector<ComparisonRow> rows;
 };
 
+/// The text of the store's two files. One table of columns writes and reads results.csv, so
+/// that every value round-trips exactly (the robots of a NetworkReport's lists are kept as their
+/// counts, ComparisonRow::duplicated_robots and undecided_robots).
+struct ComparisonFiles {
+  std::string options_json;  ///< comparison.json: the options
+  std::string results_csv;   ///< results.csv: one row per trial, algorithm and setting
+};
+ComparisonFiles comparison_files(const StoredComparison& comparison);
+
+/// ComparisonRow::status as results.csv spells it: "ok" (a plan), "optimal" (proven),
+/// "time-limit" (optimal stopped by its time limit), "bound" (an upper bound) or "skipped".
+std::string_view comparison_status_name(std::optional<AssignmentStatus> status);
+
 /// Writes results.csv and comparison.json into `dir` (created if missing). Refuses
-/// (InvalidInput) to replace an existing file unless `overwrite`; each file appears complete or
-/// not at all, comparison.json last.
+/// (IoError, std::errc::file_exists) to replace an existing file unless `overwrite`; each file
+/// appears complete or not at all, comparison.json last.
 void write_comparison_store(const std::filesystem::path& dir, const StoredComparison& comparison, bool overwrite);
 
 /// Reads what write_comparison_store wrote. A shard directory is user input: InvalidInput names
 /// the file and the field or line, for a field of the wrong type, options that run_comparison
 /// would refuse, or rows other than exactly those of the shard's trials, or nested deeper than
-/// max_input_nesting; LimitExceeded (Limit::input_bytes) for a file above limits.max_file_bytes.
+/// max_input_nesting; LimitExceeded (Limit::input_bytes) for a file above limits.max_file_bytes;
+/// IoError for a directory or file that is missing or cannot be read.
 StoredComparison read_comparison(const std::filesystem::path& dir, const InputLimits& limits = {});
 
 /// read_comparison on the files' text; `json_source` and `csv_source` name them in errors.
 StoredComparison parse_comparison(std::string_view options_json, const std::string& json_source,
                                   std::string_view results_csv, const std::string& csv_source);
-
-/// The text of comparison.json and of results.csv; numbers round-trip exactly.
-std::string comparison_options_json(const CompareOptions& options);
-std::string comparison_results_csv(const std::vector<ComparisonRow>& rows);
 
 /// Combines the shards of one comparison into what a single run writes. Throws InvalidInput
 /// when their options are invalid or belong to different comparisons, or a shard is missing or

@@ -22,8 +22,8 @@ std::string comparison_chart_svg(const StoredComparison& comparison);
 std::vector<std::string> comparison_report_files(const CompareOptions& options);
 
 /// Writes comparison_report_files into `dir` (created if missing): the store's results.csv and
-/// comparison.json, the summary and the figures. Refuses (InvalidInput) before writing anything
-/// when one exists, unless `overwrite`.
+/// comparison.json, the summary and the figures. Refuses (IoError, std::errc::file_exists) before
+/// writing anything when one exists, unless `overwrite`.
 void write_comparison(const std::filesystem::path& dir, const StoredComparison& comparison, bool overwrite);
 
 }  // namespace mrtt

@@ -13,6 +13,7 @@
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
 #include "mrtt/problem/instance.hpp"
+#include "mrtt/solve/solve_result.hpp"
 
 namespace mrtt {
 
@@ -48,25 +49,25 @@ struct SolveOptions {
 /// assigns. Throws LimitExceeded when the quality table (the sparse relaxed bound's kept rows, the
 /// decentralized network)
 /// is above max_memory_bytes, exhaustive above max_combinations or a resilient algorithm above
-/// max_evaluations; Stopped once options.stop is requested. `seconds` covers the quality table and the algorithm.
+/// max_evaluations; Stopped once options.stop is requested. The assignment's `seconds` covers the quality table and the algorithm.
 /// The table is rebuilt in the calling thread's table of its previous call (kept up to 64 MiB), so
 /// repeated calls cost what a loop rebuilding one table in place costs.
-Assignment solve(const Instance& instance, const SolveOptions& options = {});
+SolveResult solve(const Instance& instance, const SolveOptions& options = {});
 
 /// The algorithm on a quality table already built for `instance`, e.g. one reused across the
-/// steps of a simulation. The instance is not validated again (the options are); `seconds`
-/// covers the algorithm.
-Assignment solve(const Instance& instance, const QualityTable& table, const SolveOptions& options = {});
+/// steps of a simulation. The instance is not validated again (the options are); the
+/// assignment's `seconds` covers the algorithm.
+SolveResult solve(const Instance& instance, const QualityTable& table, const SolveOptions& options = {});
 
 /// One algorithm's outcome in a comparison: its result, or why it did not run.
 struct AlgorithmRun {
   Algorithm algorithm;
-  std::optional<Assignment> result;
+  std::optional<SolveResult> result;
   std::string skipped;  ///< the refusal's message (LimitExceeded::what) when result is empty
 };
 
 /// The given algorithms (default: the centralized ones) on one instance, in that order, sharing
-/// one quality table (whose time each result's `seconds` includes). When options.quality_table
+/// one quality table (whose time each assignment's `seconds` includes). When options.quality_table
 /// picks the sparse table (the rule of solve()), greedy, optimal and lp-bound share one sparse
 /// table, relaxed-hungarian its reach lists (their time is in its `seconds`), and the other
 /// algorithms the dense one; sparse asked of them is no error here. An algorithm that refuses

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
-#include "mrtt/assign/assignment.hpp"
 #include "mrtt/decentralized/communication.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
+#include "mrtt/solve/solve_result.hpp"
 
 namespace mrtt {
 
@@ -45,7 +45,7 @@ struct RobotCommand {
 struct Plan {
   /// Robot indices are the fleet's, not those of the robots up. A resilient algorithm's backups
   /// are assigned robots too: they execute their action and measure their target.
-  Assignment assignment{};
+  SolveResult result{};
   /// Per fleet robot. Decentralized: each robot's own decision, which may claim a target whose
   /// team the assignment left out (a duplicate claim); idle only when it has none.
   std::vector<RobotCommand> robots{};

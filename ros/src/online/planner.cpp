@@ -40,7 +40,7 @@ Plan Planner::plan(double now) {
   for (int i = 0; i < roster_.size(); ++i)
     if (roster_.up(i, now)) poses[static_cast<std::size_t>(i)] = roster_.pose(i);
   mrtt::Plan core = planner_.plan(++step_, poses, plan.predicted);
-  plan.assignment = std::move(core.assignment);
+  plan.assignment = std::move(core.result.assignment);
   plan.commands.resize(scenario_.robots.size());
   for (int i = 0; i < roster_.size(); ++i) {
     const RobotCommand& command = core.robots[static_cast<std::size_t>(i)];

@@ -7,7 +7,8 @@
 
 namespace mrtt {
 
-struct NetworkReport {
+/// The radio's accounting: the numbers a comparison keeps of every decentralized run.
+struct NetworkCost {
   int rounds = 0;                       ///< until the last robot decided
   int diameter = -1;                    ///< of the communication graph; -1 when it is disconnected
   std::int64_t broadcasts = 0;
@@ -15,6 +16,10 @@ struct NetworkReport {
   std::int64_t bytes = 0;               ///< sent, in the documented binary encoding
   std::int64_t evaluations_max = 0;     ///< quality evaluations of the busiest robot
   std::int64_t evaluations_total = 0;
+};
+
+/// The accounting, and the robots whose decisions formed no team of the assignment.
+struct NetworkReport : NetworkCost {
   std::vector<int> duplicated_robots{};  ///< in a team whose target a better team also claimed
   std::vector<int> undecided_robots{};   ///< still undecided at max_rounds: idle policy
   std::vector<int> unmatched_robots{};   ///< committed to a team another member did not commit to: idle

@@ -1,6 +1,6 @@
 #pragma once
 /// What a plan is worth when up to α of its robots fail (DESIGN.md §8), and the backups that make
-/// it hold up: the resilient part of an assignment's result.
+/// it hold up: what the resilient layer adds to an assignment (SolveResult).
 
 #include <vector>
 
