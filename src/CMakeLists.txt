@@ -55,6 +55,7 @@ mrtt_library(core
   assign/greedy.cpp
   assign/optimal.cpp
   assign/random_assignment.cpp
+  assign/milp.cpp
   assign/set_packing.cpp
   resilient/plan_members.cpp
   resilient/robust_value.cpp
@@ -76,6 +77,16 @@ mrtt_library(core
   tracking/robot_tracker.cpp
   tracking/measurement_broadcast.cpp
   tracking/robot_agent.cpp
+  tracking/scan.cpp
+  tracking/track.cpp
+  tracking/association_settings.cpp
+  tracking/gating.cpp
+  tracking/cluster.cpp
+  tracking/gnn.cpp
+  tracking/jpda.cpp
+  tracking/initiation.cpp
+  tracking/gospa.cpp
+  tracking/tracker.cpp
   sim/scenario.cpp
   sim/world.cpp
   sim/simulator.cpp
@@ -85,7 +96,7 @@ mrtt_library(core
   assign/sparse_greedy.cpp
   assign/sparse_lsap.cpp
   assign/sparse_relaxed_hungarian.cpp
-  assign/decomposition.cpp
+  assign/sparse_packing.cpp
 )
 # errno is never read; without it sqrt is a plain instruction and the loops over targets vectorise.
 # No fused multiply-adds, so the kernels of every instruction set round alike (bitwise-equal results).

@@ -18,9 +18,6 @@ struct Attack {
   double value = 0.0;
 };
 
-/// Σ_j q(S_j, j) with S_j the primary team of target j and its backups.
-double plan_value(const Instance& instance, const ResilientPlan& plan);
-
 /// Each function takes a plan with its backups: `{assignment}` for a plan without any.
 
 /// The exact worst case: the removal set A of min(α, robots in the plan) robots of the plan
