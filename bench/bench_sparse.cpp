@@ -28,7 +28,7 @@ mrtt::Instance scale_instance(const benchmark::State& state) {
 void sparse_table_and_greedy(benchmark::State& state) {
   const mrtt::Instance instance = scale_instance(state);
   const mrtt::SolveOptions options{.algorithm = mrtt::Algorithm::greedy, .quality_table = mrtt::TableKind::sparse};
-  for (auto _ : state) benchmark::DoNotOptimize(mrtt::solve(instance, options).value);
+  for (auto _ : state) benchmark::DoNotOptimize(mrtt::solve(instance, options).assignment.value);
   state.counters["entries"] = mrtt::build_sparse_quality_table(instance).num_entries();
 }
 BENCHMARK(sparse_table_and_greedy)
@@ -44,7 +44,7 @@ void sparse_table_and_optimal(benchmark::State& state) {
   bool proven = true;
   for (auto _ : state) {
     const mrtt::Assignment optimum = mrtt::optimal(mrtt::build_sparse_quality_table(instance));
-    proven = proven && optimum.proven_optimal.value_or(false);
+    proven = proven && optimum.status == mrtt::AssignmentStatus::proven_optimal;
     benchmark::DoNotOptimize(optimum.value);
   }
   if (!proven) state.SkipWithError("not proven optimal");
