@@ -112,6 +112,7 @@ mrtt_library(format
   format/scenario_json.cpp
   format/scenario_source.cpp
   format/comparison_store.cpp
+  format/scan_json.cpp
   format/input_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/format/builtin_scenarios.cpp
 )
@@ -127,6 +128,7 @@ mrtt_library(report
   report/simulation_figures.cpp
   report/simulation_files.cpp
   report/replay_html.cpp
+  report/tracks_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report/replay_assets.cpp
   report/comparison_report.cpp
 )

@@ -13,6 +13,7 @@
 
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/scan_json.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/vector_isa.hpp"
 
@@ -470,6 +471,124 @@ TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("paper-limited"), std::string::npos) << "lists the shipped scenarios:\n" << unknown.err;
   EXPECT_EQ(mrtt("simulate --algorithm magic").exit_code, 2);
+}
+
+/// tracks.csv's rows, each split at its commas.
+std::vector<std::vector<std::string>> csv_rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);  // the header
+  while (std::getline(lines, line)) {
+    std::vector<std::string> fields;
+    std::istringstream cells(line + ",");
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST_F(Cli, TrackGivesTheTracksOfTheLibraryCalledDirectly) {
+  // The oracle: Tracker::step on the recorded scans in memory, with the settings set in code.
+  AssociationSettings settings;
+  settings.detection.probability = 0.9;
+  settings.clutter_rate = 1.0;
+  settings.noise = {{0.0025, 0.0}, {0.0025, 0.0}};
+  settings.dt = 0.5;
+  settings.birth_model.process_noise = 0.1 * Eigen::Matrix2d::Identity();
+  settings.confirm_hits = 2;
+  settings.confirm_steps = 3;
+  settings.miss_limit = 3;
+  const KnownTarget known{{{10.0, 10.0}, Eigen::Matrix2d::Identity()}, {RandomWalk{}, 0.1 * Eigen::Matrix2d::Identity()}};
+  const fs::path tracker_file = write("tracker.json", R"({"detection_probability": 0.9, "clutter_rate": 1,
+      "sensor_noise": {"range": {"base": 0.0025, "per_meter": 0}, "bearing": {"base": 0.0025, "per_meter": 0}}, "dt": 0.5,
+      "birth_model": {"process_noise": [[0.1, 0], [0, 0.1]]}, "confirm": [2, 3], "miss_limit": 3,
+      "targets": [{"mean": [10, 10], "covariance": [[1, 0], [0, 1]], "process_noise": [[0.1, 0], [0, 0.1]]}]})");
+  std::mt19937_64 rng(23);
+  const std::vector<ScanStep> steps = test::random_recorded_scans(rng, 12, 4, 5, 0.5);
+  const fs::path scans_file = write("scans.jsonl", scans_to_jsonl(steps));
+  for (const Association association : {Association::gnn, Association::jpda}) {
+    const std::string name(to_string(association));
+    const CommandResult run = mrtt("track " + scans_file.string() + " --tracker " + tracker_file.string() +
+                                   " --association " + name + " --out " + (dir_ / name).string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("48 scans in 12 steps"), std::string::npos) << run.out;
+    const auto rows = csv_rows(test::slurp(dir_ / name / "tracks.csv"));
+
+    settings.association = association;
+    Tracker tracker(settings, {known});
+    std::size_t row = 0;
+    int confirmed = 0;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const TrackerStepReport report = tracker.step(steps[k].stamp, steps[k].scans);
+      std::vector<Track> expected = tracker.tracks();
+      expected.insert(expected.end(), report.deleted.begin(), report.deleted.end());
+      std::sort(expected.begin(), expected.end(), [](const Track& a, const Track& b) { return a.id < b.id; });
+      for (const Track& track : expected) {
+        ASSERT_LT(row, rows.size()) << name;
+        const std::vector<std::string>& r = rows[row++];
+        ASSERT_EQ(r.size(), 10u);
+        EXPECT_EQ(r[0], std::to_string(k));
+        EXPECT_EQ(std::strtod(r[1].c_str(), nullptr), steps[k].stamp);
+        EXPECT_EQ(r[2], std::to_string(track.id));
+        EXPECT_EQ(r[3], to_string(track.status));
+        EXPECT_EQ(std::strtod(r[4].c_str(), nullptr), track.estimate.mean.x()) << name << " step " << k;
+        EXPECT_EQ(std::strtod(r[5].c_str(), nullptr), track.estimate.mean.y());
+        EXPECT_EQ(std::strtod(r[6].c_str(), nullptr), track.estimate.covariance(0, 0));
+        EXPECT_EQ(std::strtod(r[7].c_str(), nullptr), track.estimate.covariance(0, 1));
+        EXPECT_EQ(std::strtod(r[8].c_str(), nullptr), track.estimate.covariance(1, 1));
+        EXPECT_EQ(r[9], "") << "no truth, no paired target";
+        confirmed += track.status == TrackStatus::confirmed && track.id > 0;
+      }
+    }
+    EXPECT_EQ(row, rows.size()) << name;
+    EXPECT_GT(confirmed, 0) << name << ": tracks were found, not only the known target";
+  }
+}
+
+TEST_F(Cli, TrackRefusesBadInputWithCode2AndSaysWhere) {
+  const std::string good = R"({"stamp": 1, "pose": [0, 0, 0], "sensor": {"kind": "bearing"}, "detections": [[0.5]]})";
+  write("tracker.json", R"({"confirm": [3, 2]})");
+  const struct {
+    std::string scans, flags, error;
+  } cases[] = {
+      {good + "\n" + R"({"stamp": 1, "pose": [0, 0, 0], "sensor": {"kind": "bearing"}, "detections": [[0.5, 1]]})",
+       "", "scans.jsonl:2: detections[0]: a bearing sensor measures 1 values, got 2"},
+      {good + "\n" + R"({"stamp": 0, "pose": [0, 0, 0], "sensor": {"kind": "bearing"}, "detections": []})", "",
+       "scans.jsonl:2: stamp: before the previous line's 1, got 0"},
+      {good + "\n" + R"({"stamp": 2, "pose": [0, 0, 0], "sensor": {"kind": "bearing"}, "detections": [], "seen": 1})", "",
+       "scans.jsonl:2: seen: unknown key"},
+      {good, "--tracker " + (dir_ / "tracker.json").string(), "tracker.json: confirm: must be [M, N] with 1 <= M <= N, got [3, 2]"},
+      {good, "--clutter-rate -1", "--clutter-rate: must be finite and >= 0"},
+      {good, "--clutter-rate nan", "--clutter-rate: must be finite and >= 0"},
+      {good, "--detection-probability 1.5", "--detection-probability: must be in (0, 1], got 1.5"},
+      {good, "--detection-probability 0", "--detection-probability: must be > 0, got 0"},
+      {good, "--association known", "--association: unknown association \"known\" (expected gnn or jpda)"},
+  };
+  for (const auto& c : cases) {
+    const fs::path scans = write("scans.jsonl", c.scans + "\n");
+    const CommandResult run = mrtt("track " + scans.string() + " " + c.flags + " --out " + (dir_ / "never").string());
+    EXPECT_EQ(run.exit_code, 2) << c.error;
+    EXPECT_NE(run.err.find(c.error), std::string::npos) << c.error << "\n" << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "never")) << "nothing written for bad input";
+  }
+  EXPECT_EQ(mrtt("track " + (dir_ / "missing.jsonl").string() + " --out " + (dir_ / "never").string()).exit_code, 4);
+}
+
+TEST_F(Cli, TrackNeverOverwritesTracksWithoutForce) {
+  const fs::path scans =
+      write("scans.jsonl", R"({"stamp": 0, "pose": [0, 0, 0], "sensor": {"kind": "range_bearing"}, "detections": [[3, 0.5]]})");
+  fs::create_directories(dir_ / "out");
+  write("out/tracks.csv", "precious");
+  const CommandResult refused = mrtt("track " + scans.string() + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(refused.exit_code, 4);
+  EXPECT_NE(refused.err.find("tracks.csv: file exists (use --force to overwrite)"), std::string::npos) << refused.err;
+  EXPECT_EQ(test::slurp(dir_ / "out/tracks.csv"), "precious");
+  ASSERT_EQ(mrtt("track " + scans.string() + " --force --out " + (dir_ / "out").string()).exit_code, 0);
+  EXPECT_EQ(csv_rows(test::slurp(dir_ / "out/tracks.csv")).size(), 1u);
+  // Without --out: out/track/<the scans file's name> in the working directory.
+  ASSERT_EQ(mrtt("track " + scans.string(), dir_).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir_ / "out/track/scans/tracks.csv"));
 }
 
 TEST_F(Cli, SimulateTakesAFileOfAShippedScenariosNameOverTheShippedOne) {

@@ -14,6 +14,7 @@
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "mrtt/format/scan_json.hpp"
 
 namespace mrtt::test {
 
@@ -27,6 +28,51 @@ inline std::string slurp(const std::filesystem::path& path) {
 
 inline double uniform(std::mt19937_64& rng, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(rng);
+}
+
+/// Recorded scans of `robots` robots with mixed sensors and regions (some unlimited) watching
+/// `targets` targets that walk from random starts, at stamps 0, dt, 2 dt, ...: noisy detections
+/// of the targets in reach, each with probability 0.9, and up to 2 false detections per scan,
+/// in shuffled order.
+inline std::vector<ScanStep> random_recorded_scans(std::mt19937_64& rng, int steps, int robots, int targets,
+                                                      double dt = 0.5) {
+  const SensorKind kinds[] = {SensorKind::range_bearing, SensorKind::bearing, SensorKind::range};
+  std::vector<Eigen::Vector2d> positions, velocities;
+  for (int j = 0; j < targets; ++j) {
+    positions.emplace_back(uniform(rng, 0, 20), uniform(rng, 0, 20));
+    velocities.emplace_back(uniform(rng, -1, 1), uniform(rng, -1, 1));
+  }
+  std::vector<Scan> robot_scans;
+  for (int i = 0; i < robots; ++i) {
+    Scan scan;
+    scan.robot = i;
+    scan.pose = {uniform(rng, 0, 20), uniform(rng, 0, 20), uniform(rng, -std::numbers::pi, std::numbers::pi)};
+    scan.sensor = kinds[i % 3];
+    if (i % 2) scan.region = {uniform(rng, 10, 30), uniform(rng, 2, 2 * std::numbers::pi)};
+    robot_scans.push_back(scan);
+  }
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<ScanStep> recorded;
+  for (int k = 0; k < steps; ++k) {
+    ScanStep step{k * dt, {}};
+    for (Scan scan : robot_scans) {
+      for (int j = 0; j < targets; ++j) {
+        if (!scan.region.contains(scan.pose, positions[static_cast<std::size_t>(j)]) || uniform(rng, 0, 1) > 0.9) continue;
+        Measurement z = measure(scan.sensor, scan.pose, positions[static_cast<std::size_t>(j)]);
+        for (int d = 0; d < z.size(); ++d) z[d] += noise(rng);
+        scan.detections.push_back(z);
+      }
+      for (int c = std::uniform_int_distribution<int>(0, 2)(rng); c > 0; --c) {
+        Measurement z = measure(scan.sensor, scan.pose, {uniform(rng, 0, 20), uniform(rng, 0, 20)});
+        scan.detections.push_back(z);
+      }
+      std::shuffle(scan.detections.begin(), scan.detections.end(), rng);
+      step.scans.push_back(scan);
+    }
+    recorded.push_back(step);
+    for (int j = 0; j < targets; ++j) positions[static_cast<std::size_t>(j)] += dt * velocities[static_cast<std::size_t>(j)];
+  }
+  return recorded;
 }
 
 /// A small random instance with mixed sensors, random covariances and some robots with their own

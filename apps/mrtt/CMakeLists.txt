@@ -1,6 +1,6 @@
 find_package(CLI11 2.1 REQUIRED)
 add_library(mrtt_cli_objects OBJECT main.cpp solve_command.cpp random_instance_command.cpp compare_command.cpp
-            simulate_command.cpp text_report.cpp)
+            simulate_command.cpp track_command.cpp text_report.cpp)
 target_compile_definitions(mrtt_cli_objects PRIVATE MRTT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mrtt_cli_objects PUBLIC mrtt::mrtt CLI11::CLI11 PRIVATE mrtt_warnings)
 

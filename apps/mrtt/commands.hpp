@@ -23,6 +23,7 @@ Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
 Subcommand add_simulate_command(CLI::App& app);
+Subcommand add_track_command(CLI::App& app);
 
 /// --max-memory SIZE (e.g. 4G): registered with the text kept, parsed when the command runs so
 /// that a bad value is reported like any other bad input.

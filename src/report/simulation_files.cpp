@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "enum_names.hpp"
+#include "shortest_number.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/format/output_file.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
@@ -15,12 +16,7 @@ namespace mrtt {
 
 namespace {
 
-/// Shortest text that reads back to the same double, independent of the locale.
-std::string number(double value) {
-  std::array<char, 32> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
-  return std::string(buffer.data(), end);
-}
+std::string number(double value) { return detail::shortest_number(value); }
 
 template <typename Values, typename Format>
 std::string joined(const Values& values, Format format) {

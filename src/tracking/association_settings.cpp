@@ -17,6 +17,14 @@ void require_probability(double p, const char* field) {  // in (0, 1]; NaN fails
 
 }  // namespace
 
+std::string_view to_string(Association association) { return association == Association::gnn ? "gnn" : "jpda"; }
+
+std::optional<Association> parse_association(std::string_view name) {
+  if (name == "gnn") return Association::gnn;
+  if (name == "jpda") return Association::jpda;
+  return std::nullopt;
+}
+
 double DetectionModel::at(const Pose& pose, const SensingRegion& region, const Eigen::Vector2d& point) const {
   if (!region.contains(pose, point)) return 0.0;
   if (std::isnan(edge_probability) || !std::isfinite(region.max_range)) return probability;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <string_view>
 
 #include "mrtt/model/sensor.hpp"
 #include "mrtt/tracking/target_bank.hpp"
@@ -12,6 +14,11 @@
 namespace mrtt {
 
 enum class Association { gnn, jpda };
+
+/// "gnn" or "jpda".
+std::string_view to_string(Association association);
+/// The association of that name, or none.
+std::optional<Association> parse_association(std::string_view name);
 
 /// Probability that a target inside a robot's sensing region is detected:
 /// p_D(r) = probability + (edge_probability − probability)·r/max_range; the edge value applies
