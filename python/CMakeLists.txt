@@ -29,7 +29,8 @@ add_library(mrtt_python_objects OBJECT
   src/simulate.cpp
   src/compare.cpp
   src/decentralized.cpp
-  src/resilient.cpp)
+  src/resilient.cpp
+  src/tracker.cpp)
 target_link_libraries(mrtt_python_objects PRIVATE mrtt::mrtt pybind11::module pybind11::lto mrtt_warnings)
 target_compile_definitions(mrtt_python_objects PRIVATE MRTT_VERSION="${PROJECT_VERSION}")
 set_target_properties(mrtt_python_objects PROPERTIES CXX_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)

@@ -323,3 +323,58 @@ class RobotPlanner:
     def timed_out(self) -> bool: ...
     @property
     def evaluations(self) -> int: ...
+
+class Tracks:
+    """The live tracks (tentative and confirmed) in order of id: n tracks."""
+
+    @property
+    def ids(self) -> npt.NDArray[np.int64]:
+        """(n,)"""
+    @property
+    def status(self) -> npt.NDArray[np.str_]:
+        """(n,): "tentative" or "confirmed"."""
+    @property
+    def means(self) -> npt.NDArray[np.float64]:
+        """(n, 2)"""
+    @property
+    def covariances(self) -> npt.NDArray[np.float64]:
+        """(n, 2, 2)"""
+    @property
+    def hits(self) -> npt.NDArray[np.int64]:
+        """(n,)"""
+    @property
+    def misses(self) -> npt.NDArray[np.int64]:
+        """(n,)"""
+    @property
+    def birth_times(self) -> npt.NDArray[np.float64]:
+        """(n,)"""
+    def __len__(self) -> int: ...
+
+class Tracker:
+    """The tracker of unlabelled detections (docs/tracking.md), as ``mrtt track`` runs it."""
+
+    def __init__(
+        self,
+        settings: dict[str, Any] | str | os.PathLike[str] | None = None,
+        *,
+        association: str | None = None,
+        **fields: Any,
+    ) -> None: ...
+    def update(
+        self,
+        stamp: float,
+        pose: Sequence[float] | npt.ArrayLike,
+        sensor: str,
+        detections: Sequence[Sequence[float]] | npt.ArrayLike,
+        *,
+        robot: int = 0,
+        max_range: float = ...,
+        fov: float = ...,
+    ) -> dict[str, Any]: ...
+    def step(self, stamp: float, scans: list[dict[str, Any]]) -> dict[str, Any]: ...
+    @property
+    def tracks(self) -> Tracks: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def association(self) -> str: ...

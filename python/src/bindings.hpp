@@ -14,5 +14,6 @@ void bind_simulate(py::module_& m);
 void bind_compare(py::module_& m);
 void bind_decentralized(py::module_& m);
 void bind_resilient(py::module_& m);
+void bind_tracker(py::module_& m);
 
 }  // namespace mrtt::python

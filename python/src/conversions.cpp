@@ -33,7 +33,9 @@ void require_finite_numbers(py::handle value, const std::string& path) {
 }
 
 /// The fields whose unlimited value JSON spells null (docs/formats.md) and Python users math.inf.
-bool unlimited_as_null(const std::string& key) { return key == "max_range" || key == "comm_range"; }
+bool unlimited_as_null(const std::string& key) {
+  return key == "max_range" || key == "comm_range" || key == "max_trace";
+}
 
 /// `value` with every math.inf of an unlimited_as_null field replaced by None (copies of the
 /// dicts and lists on the way; the caller's are left alone).

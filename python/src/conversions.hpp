@@ -22,7 +22,7 @@ py::object load_json(const std::string& text);
 /// json.dumps, with numpy arrays and scalars written as lists and numbers, so that dicts reach the
 /// library's JSON and YAML readers and fail with their messages. A NaN or infinity, which JSON
 /// cannot hold, is InvalidInput naming its field: `robots[0].pose[0]: not a finite number`; but
-/// `max_range` and `comm_range` may be math.inf, written as null (the formats' "unlimited").
+/// `max_range`, `comm_range` and `max_trace` may be math.inf, written as null (the formats' "unlimited").
 std::string dump_json(py::handle object);
 
 /// The path of a str or os.PathLike; none for anything else.

@@ -100,4 +100,5 @@ PYBIND11_MODULE(_mrtt, m) {
   mrtt::python::bind_compare(m);
   mrtt::python::bind_decentralized(m);
   mrtt::python::bind_resilient(m);
+  mrtt::python::bind_tracker(m);
 }
