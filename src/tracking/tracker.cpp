@@ -31,6 +31,15 @@ class TrackGrid {
   void near(const Eigen::Vector2d& centre, double radius, std::vector<int>& found) const {
     found.clear();
     const Key low = key(centre - Eigen::Vector2d::Constant(radius)), high = key(centre + Eigen::Vector2d::Constant(radius));
+    // A radius of many cells (a tiny max_range sets the cell, a large move widens the radius):
+    // one pass over the entries, not one search per column of cells.
+    if (static_cast<double>(high.first) - static_cast<double>(low.first) >= static_cast<double>(entries_.size())) {
+      for (const auto& [cell, j] : entries_)
+        if (cell.first >= low.first && cell.first <= high.first && cell.second >= low.second && cell.second <= high.second)
+          found.push_back(j);
+      std::sort(found.begin(), found.end());
+      return;
+    }
     for (long long x = low.first; x <= high.first; ++x) {
       const auto begin = std::lower_bound(entries_.begin(), entries_.end(), Entry{{x, low.second}, -1});
       const auto end = std::lower_bound(begin, entries_.end(), Entry{{x, high.second + 1}, -1});

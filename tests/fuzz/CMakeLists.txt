@@ -1,11 +1,12 @@
 # Fuzz targets (libFuzzer, clang: the `fuzz` preset) and, in every test build, a replay of their
 # seed corpus and of every input that once crashed them (regressions/<target>/).
-set(mrtt_fuzz_targets instance_json scenario_yaml solve comparison_store message)
+set(mrtt_fuzz_targets instance_json scenario_yaml solve comparison_store message scans_jsonl)
 set(mrtt_fuzz_corpus_instance_json corpus/instance_json)
 set(mrtt_fuzz_corpus_scenario_yaml corpus/scenario_yaml)
 set(mrtt_fuzz_corpus_solve corpus/instance_json)
 set(mrtt_fuzz_corpus_comparison_store corpus/comparison_store)
 set(mrtt_fuzz_corpus_message corpus/message)
+set(mrtt_fuzz_corpus_scans_jsonl corpus/scans_jsonl)
 
 foreach(name IN LISTS mrtt_fuzz_targets)
   if(MRTT_BUILD_TESTS)
@@ -16,6 +17,8 @@ foreach(name IN LISTS mrtt_fuzz_targets)
       list(APPEND inputs "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
     endif()
     add_test(NAME FuzzCorpus.${name} COMMAND replay_fuzz_${name} ${inputs})
+    # An input that once hung a target (regressions/scans_jsonl) fails in minutes, not at ctest's default.
+    set_tests_properties(FuzzCorpus.${name} PROPERTIES TIMEOUT 300)
   endif()
   if(MRTT_BUILD_FUZZERS)
     add_executable(fuzz_${name} fuzz_${name}.cpp)
