@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "number_flags.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/output_file.hpp"
 #include "mrtt/format/scan_json.hpp"
 #include "mrtt/report/tracks_csv.hpp"
@@ -46,10 +47,21 @@ TrackerSetup tracker_setup(const TrackArguments& args, const InputLimits& limits
   return setup;
 }
 
+/// read_scans_file, naming an instance file given by mistake as one.
+std::vector<ScanStep> read_scans(const std::string& path, const InputLimits& limits) {
+  try {
+    return read_scans_file(path, limits);
+  } catch (const InvalidInput&) {
+    if (reads_as(path, [&](const std::string& p) { return read_instance_file(p, limits); }))
+      throw InvalidInput(path, "an instance (one planning step), not scans; assign it with `mrtt solve " + path + "`");
+    throw;
+  }
+}
+
 int run_track(const TrackArguments& args) {
   const InputLimits limits = input_limits(args.max_input_size);
   const TrackerSetup setup = tracker_setup(args, limits);
-  const std::vector<ScanStep> steps = read_scans_file(args.scans, limits);
+  const std::vector<ScanStep> steps = read_scans(args.scans, limits);
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("out/track") / std::filesystem::path(args.scans).stem() : std::filesystem::path(args.out);
 
