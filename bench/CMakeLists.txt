@@ -6,6 +6,7 @@ target_link_libraries(mrtt_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mr
 # its large instances never share a process with the dense benchmarks.
 add_executable(mrtt_sparse_benchmarks bench_sparse.cpp)
 target_link_libraries(mrtt_sparse_benchmarks PRIVATE mrtt::mrtt benchmark::benchmark mrtt_warnings)
+target_include_directories(mrtt_sparse_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/src)  # conflict_components, private
 
 # One step of the tracker of unlabelled detections at issue 31's scale (docs/tracking.md).
 add_executable(mrtt_tracking_benchmarks bench_tracking.cpp)
