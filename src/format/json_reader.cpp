@@ -8,9 +8,11 @@ namespace mrtt::detail {
 
 namespace {
 
-/// Line and column (1-based) of a byte offset, for parse errors.
-std::string position(std::string_view text, std::size_t byte) {
+/// Line and column (1-based) of a byte offset, for parse errors; only the column in a line of
+/// JSON Lines, whose source names the line already.
+std::string position(std::string_view text, std::size_t byte, JsonText kind) {
   byte = std::min(byte, text.size());
+  if (kind == JsonText::line) return "column " + std::to_string(std::max<std::size_t>(byte, 1));
   std::size_t line = 1, column = 1;
   for (std::size_t k = 0; k + 1 < byte; ++k) {
     if (text[k] == '\n') {
@@ -32,12 +34,12 @@ std::string without_prefix(const std::string& what) {
 
 }  // namespace
 
-nlohmann::json parse_json(std::string_view text, const std::string& source) {
+nlohmann::json parse_json(std::string_view text, const std::string& source, JsonText kind) {
   check_json_nesting(text, source);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InvalidInput(source, "invalid JSON at " + position(text, e.byte) + ": " + without_prefix(e.what()));
+    throw InvalidInput(source, "invalid JSON at " + position(text, e.byte, kind) + ": " + without_prefix(e.what()));
   } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
     throw InvalidInput(source, std::string("invalid JSON: ") + without_prefix(e.what()));
   }
