@@ -46,7 +46,7 @@ TEST(Bounds, RelaxedHungarianEqualsTheFullRowMatrix) {
     const double expected = relaxed_hungarian_by_full_matrix(instance);
     for (int threads : {1, 2}) {
       const Assignment bound = relaxed_hungarian(instance, threads);
-      EXPECT_TRUE(bound.relaxed);
+      EXPECT_EQ(bound.status, AssignmentStatus::upper_bound);
       EXPECT_NEAR(bound.value, expected, 1e-9 * std::max(1.0, expected)) << "trial " << trial;
       EXPECT_EQ(static_cast<int>(bound.teams.size()), M);
     }
@@ -65,7 +65,7 @@ TEST(Bounds, BothBoundsAreAtLeastTheOptimum) {
     const double tolerance = 1e-9 * std::max(1.0, best);
     EXPECT_GE(relaxed_hungarian(instance).value, best - tolerance) << "trial " << trial;
     const Assignment lp = lp_bound(table);
-    EXPECT_TRUE(lp.relaxed);
+    EXPECT_EQ(lp.status, AssignmentStatus::upper_bound);
     EXPECT_GE(lp.value, best - tolerance) << "trial " << trial;
     if (n == 1) {  // the assignment polytope is integral
       EXPECT_NEAR(lp.value, best, 1e-7 * std::max(1.0, best));
@@ -82,7 +82,7 @@ TEST(SparseBounds, LpBoundEqualsTheDenseLpBound) {
     const Instance instance = test::limited_instance(rng, n + trial % 8, 1 + trial % 5, n, test::reach_ranges[trial % 6]);
     const double expected = lp_bound(build_quality_table(instance)).value;
     const Assignment sparse = lp_bound(build_sparse_quality_table(instance));
-    EXPECT_TRUE(sparse.relaxed);
+    EXPECT_EQ(sparse.status, AssignmentStatus::upper_bound);
     EXPECT_NEAR(sparse.value, expected, 1e-7 * (1 + expected)) << "trial " << trial << " n " << n;
   }
 }
@@ -117,8 +117,8 @@ double best_rows_sum(const SparseQualityTable& table) {
 }
 
 void expect_relaxed_teams(const Assignment& bound, const Instance& instance) {
-  EXPECT_TRUE(bound.relaxed);
-  EXPECT_EQ(bound.quality_table, TableKind::sparse);
+  EXPECT_EQ(bound.status, AssignmentStatus::upper_bound);
+  EXPECT_EQ(bound.table_kind, TableKind::sparse);
   double value = 0.0;
   for (const TeamAssignment& t : bound.teams) {
     ASSERT_EQ(static_cast<int>(t.robots.size()), instance.team_size);
@@ -210,7 +210,7 @@ TEST(SparseBounds, RelaxedHungarianAtScale) {
   const Assignment pair_bound = relaxed_hungarian(pairs, pair_reach);
   expect_relaxed_teams(pair_bound, pairs);
   const Assignment optimum = optimal(pair_table);
-  ASSERT_TRUE(optimum.proven_optimal.value());
+  ASSERT_EQ(optimum.status, AssignmentStatus::proven_optimal);
   EXPECT_GE(pair_bound.value, optimum.value - 1e-9 * optimum.value);
   EXPECT_GE(optimum.value, greedy(pair_table).value);
   const double best_rows = best_rows_sum(pair_table);

@@ -25,8 +25,7 @@ TEST(Optimal, EqualsExhaustiveOnRandomSmallInstances) {
     const Assignment enumerated = exhaustive(table);
     ASSERT_NEAR(best.value, enumerated.value, 1e-9 * std::max(1.0, enumerated.value)) << "trial " << trial;
     EXPECT_NEAR(best.value, test::brute_force_optimum(table), 1e-9 * std::max(1.0, best.value));
-    ASSERT_TRUE(best.proven_optimal.has_value());
-    EXPECT_TRUE(*best.proven_optimal);
+    EXPECT_EQ(best.status, AssignmentStatus::proven_optimal);
     EXPECT_EQ(static_cast<int>(best.teams.size()), covered_target_count(N, M, n));
     // optimal ≥ greedy ≥ optimal / (n + 1)
     const double g = greedy(table).value;
@@ -56,7 +55,7 @@ TEST(Optimal, EqualsExhaustiveWithSensingLimitsAndFormsNoZeroQualityTeam) {
     EXPECT_LE(g.value, best.value + 1e-9);
     EXPECT_GE(g.value, best.value / (n + 1) - 1e-12);
     for (const Assignment* a : {&best, &enumerated, &g}) {
-      for (const TeamAssignment& team : a->teams) EXPECT_GT(team.quality, 0.0) << label << " " << a->algorithm;
+      for (const TeamAssignment& team : a->teams) EXPECT_GT(team.quality, 0.0) << label << " " << to_string(a->algorithm);
       // Every robot is in a team or idle, every target covered or uncovered.
       std::size_t members = a->idle_robots.size();
       for (const TeamAssignment& team : a->teams) members += team.robots.size();
@@ -90,11 +89,11 @@ TEST(Optimal, TimeLimitedRunReturnsAFeasibleAssignment) {
   const Instance instance = test::random_test_instance(rng, 40, 20, 2);
   const QualityTable table = build_quality_table(instance);
   const Assignment a = optimal(table, {.time_limit_seconds = 1e-3});
-  ASSERT_TRUE(a.proven_optimal.has_value());
+  ASSERT_TRUE(a.from_exact_solver());
   EXPECT_EQ(a.teams.size(), 20u);
   EXPECT_GE(a.value, greedy(table).value - 1e-9);  // CBC starts from the greedy solution
-  if (!*a.proven_optimal) {
-    EXPECT_GT(*a.gap, 0.0);
+  if (a.status == AssignmentStatus::time_limited) {
+    EXPECT_GT(a.gap, 0.0);
   }
 }
 
@@ -106,7 +105,7 @@ TEST(SparseOptimal, EqualsTheDenseOptimum) {
     const QualityTable dense = build_quality_table(instance);
     const Assignment expected = optimal(dense), sparse = optimal(build_sparse_quality_table(instance));
     EXPECT_NEAR(sparse.value, expected.value, 1e-9 * (1 + expected.value)) << "trial " << trial;
-    EXPECT_TRUE(sparse.proven_optimal.value());
+    EXPECT_EQ(sparse.status, AssignmentStatus::proven_optimal);
     test::expect_feasible_on_dense(sparse, instance, dense);
   }
 }
@@ -117,13 +116,12 @@ TEST(Decomposition, TheTimeLimitBoundsTheWholeCallNotEachComponent) {
   instance.sensing.max_range = 1e3;  // finite, yet one component of every target
   const SparseQualityTable table = build_sparse_quality_table(instance);
   const Assignment proven = optimal(table);
-  ASSERT_EQ(proven.proven_optimal, true);
+  ASSERT_EQ(proven.status, AssignmentStatus::proven_optimal);
   // The limit is spent before the first component starts: none is searched, none proven.
   const Assignment out_of_time = optimal(table, {.time_limit_seconds = 1e-12});
-  EXPECT_EQ(out_of_time.proven_optimal, false);
+  EXPECT_EQ(out_of_time.status, AssignmentStatus::time_limited);
   EXPECT_LE(out_of_time.value, proven.value + 1e-9);
-  ASSERT_TRUE(out_of_time.gap);
-  EXPECT_GT(*out_of_time.gap, 0.0);
+  EXPECT_GT(out_of_time.gap, 0.0);
   EXPECT_EQ(optimal(table, {.time_limit_seconds = 1e6}).value, proven.value);
 }
 

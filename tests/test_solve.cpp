@@ -38,11 +38,11 @@ TEST(Solve, SolveAllRunsEveryAlgorithmAndOrdersThem) {
   std::map<Algorithm, double> value;
   for (const AlgorithmRun& run : runs) {
     ASSERT_TRUE(run.result) << to_string(run.algorithm) << ": " << run.skipped;
-    EXPECT_EQ(run.result->algorithm, to_string(run.algorithm));
-    EXPECT_GE(run.result->seconds, 0.0);
-    value[run.algorithm] = run.result->value;
+    EXPECT_EQ(run.result->assignment.algorithm, run.algorithm);
+    EXPECT_GE(run.result->assignment.seconds, 0.0);
+    value[run.algorithm] = run.result->assignment.value;
     // solve() on its own gives the same value.
-    EXPECT_DOUBLE_EQ(solve(instance, {.algorithm = run.algorithm}).value, run.result->value);
+    EXPECT_DOUBLE_EQ(solve(instance, {.algorithm = run.algorithm}).assignment.value, run.result->assignment.value);
   }
   const double tolerance = 1e-9;
   EXPECT_NEAR(value[Algorithm::optimal], value[Algorithm::exhaustive], tolerance);
@@ -80,12 +80,12 @@ TEST(Solve, SolveAllRunsGreedyOptimalAndBothBoundsOnTheSparseTableWhenItIsChosen
     for (std::size_t i = 0; i < runs.size(); ++i) {
       ASSERT_EQ(runs[i].result.has_value(), dense[i].result.has_value()) << to_string(runs[i].algorithm);
       if (!runs[i].result) continue;
-      EXPECT_EQ(runs[i].result->quality_table, sparse_runs(runs[i].algorithm) ? TableKind::sparse : TableKind::dense)
+      EXPECT_EQ(runs[i].result->assignment.table_kind, sparse_runs(runs[i].algorithm) ? TableKind::sparse : TableKind::dense)
           << to_string(runs[i].algorithm);
-      EXPECT_NEAR(runs[i].result->value, dense[i].result->value, 1e-9 * (1 + dense[i].result->value))
+      EXPECT_NEAR(runs[i].result->assignment.value, dense[i].result->assignment.value, 1e-9 * (1 + dense[i].result->assignment.value))
           << to_string(runs[i].algorithm);
       if (sparse_runs(runs[i].algorithm)) {  // what solve() gives for the same choice
-        EXPECT_EQ(runs[i].result->value, solve(instance, {.algorithm = runs[i].algorithm, .quality_table = kind}).value);
+        EXPECT_EQ(runs[i].result->assignment.value, solve(instance, {.algorithm = runs[i].algorithm, .quality_table = kind}).assignment.value);
       }
     }
   }
@@ -124,8 +124,8 @@ TEST(Solve, EveryCountLimitMustBeANumberAboveZero) {
     }
   const QualityTable table = build_quality_table(instance);
   EXPECT_THROW(exhaustive(table, nan), InvalidInput);
-  EXPECT_THROW(robust_value(instance, greedy(table), 1, nan), InvalidInput);
-  EXPECT_THROW(evaluate_robustness(instance, greedy(table), 1, nan), InvalidInput);
+  EXPECT_THROW(robust_value(instance, {greedy(table)}, 1, nan), InvalidInput);
+  EXPECT_THROW(evaluate_robustness(instance, {greedy(table)}, 1, nan), InvalidInput);
   EXPECT_THROW(robust_optimal(instance, 1, {.max_evaluations = nan}), InvalidInput);
   const double inf = std::numeric_limits<double>::infinity();  // no limit
   EXPECT_NO_THROW(solve(instance, {.algorithm = Algorithm::exhaustive, .max_combinations = inf}));
@@ -176,9 +176,9 @@ TEST(Solve, TimeLimitMustBePositiveWhenGiven) {
         EXPECT_EQ(error.where(), "time_limit_seconds");
       }
     }
-  const Assignment unlimited = solve(instance, {.algorithm = Algorithm::optimal});
-  EXPECT_TRUE(unlimited.proven_optimal.value_or(false));
-  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .execution = {.time_limit_seconds = 60.0}}).value, unlimited.value,
+  const Assignment unlimited = solve(instance, {.algorithm = Algorithm::optimal}).assignment;
+  EXPECT_EQ(unlimited.status, AssignmentStatus::proven_optimal);
+  EXPECT_NEAR(solve(instance, {.algorithm = Algorithm::optimal, .execution = {.time_limit_seconds = 60.0}}).assignment.value, unlimited.value,
               1e-9);
 }
 
@@ -188,24 +188,25 @@ TEST(Solve, AttacksAreEvaluatedForEveryAlgorithmAndPlannedForByTheResilientOnes)
   std::mt19937_64 rng(86);
   const Instance instance = test::random_test_instance(rng, 7, 2, 2);
   const QualityTable table = build_quality_table(instance);
-  const Assignment greedy_plan = solve(instance, {.attacks = 2});
+  const SolveResult greedy_plan = solve(instance, {.attacks = 2});
   ASSERT_TRUE(greedy_plan.robustness);
   EXPECT_EQ(greedy_plan.robustness->attacks, 2);
   EXPECT_TRUE(greedy_plan.robustness->attack_exact);
-  const Attack worst = robust_value(instance, greedy_plan, 2);
+  const Attack worst = robust_value(instance, {greedy_plan.assignment}, 2);
   EXPECT_EQ(greedy_plan.robustness->robust_value, worst.value);
   EXPECT_EQ(greedy_plan.robustness->attack, worst.robots);
   EXPECT_FALSE(solve(instance).robustness);
   EXPECT_FALSE(solve(instance, {.algorithm = Algorithm::lp_bound, .attacks = 2}).robustness);  // a bound, no plan
 
-  const Assignment resilient = solve(instance, {.algorithm = Algorithm::resilient_greedy, .attacks = 2});
+  const SolveResult resilient = solve(instance, {.algorithm = Algorithm::resilient_greedy, .attacks = 2});
   EXPECT_EQ(resilient.backups.size(), resilient_greedy(instance, table, 2).backups.size());
-  EXPECT_EQ(resilient.value, resilient_greedy(instance, table, 2).value);
-  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).value, robust_optimal(instance, 1).value);
+  EXPECT_EQ(resilient.assignment.value, resilient_greedy(instance, table, 2).assignment.value);
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::robust_optimal, .attacks = 1}).assignment.value,
+            robust_optimal(instance, 1).assignment.value);
   EXPECT_THROW(solve(instance, {.algorithm = Algorithm::robust_optimal, .execution = {.max_evaluations = 10}, .attacks = 1}), LimitExceeded);
-  const Assignment bounded = solve(instance, {.attacks = 2, .max_removal_sets = 5});
+  const SolveResult bounded = solve(instance, {.attacks = 2, .max_removal_sets = 5});
   EXPECT_FALSE(bounded.robustness->attack_exact);
-  EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, bounded, 2).value);
+  EXPECT_EQ(bounded.robustness->robust_value, greedy_attack(instance, {bounded.assignment}, 2).value);
   try {
     solve(instance, {.attacks = -1});
     ADD_FAILURE() << "negative attacks accepted";
@@ -225,12 +226,12 @@ auto decisions(const Assignment& plan) {
 TEST(Solve, AForkedChildSolvesOnFreshThreadsAndExits) {
   std::mt19937_64 rng(6);
   const Instance instance = test::random_test_instance(rng, 30, 10, 2);
-  const auto expected = decisions(solve(instance, {.execution = {.threads = 4}}));  // the pool's helpers run in the parent
+  const auto expected = decisions(solve(instance, {.execution = {.threads = 4}}).assignment);  // the pool's helpers run in the parent
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     alarm(20);  // a hang (helpers inherited as if they ran, or a join at exit) ends the child by SIGALRM
-    std::exit(decisions(solve(instance, {.execution = {.threads = 4}})) == expected ? 0 : 1);
+    std::exit(decisions(solve(instance, {.execution = {.threads = 4}}).assignment) == expected ? 0 : 1);
   }
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
@@ -245,19 +246,19 @@ TEST(Solve, ConsecutiveCallsOnOtherInstancesGiveWhatAFreshTableGives) {
        {std::tuple{9, 5, 2}, std::tuple{4, 2, 1}, std::tuple{12, 6, 3}, std::tuple{6, 3, 2}, std::tuple{10, 10, 1}}) {
     const Instance instance = test::random_test_instance(rng, robots, targets, team_size);
     for (int threads : {1, 2})
-      EXPECT_EQ(decisions(solve(instance, {.execution = {.threads = threads}})), decisions(greedy(build_quality_table(instance))));
+      EXPECT_EQ(decisions(solve(instance, {.execution = {.threads = threads}}).assignment), decisions(greedy(build_quality_table(instance))));
   }
 }
 
 TEST(Solve, ConcurrentCallersShareTheThreadPoolAndGetTheOneThreadResult) {
   std::mt19937_64 rng(6);
   const Instance instance = test::random_test_instance(rng, 14, 7, 2);
-  const Assignment expected = solve(instance);
+  const Assignment expected = solve(instance).assignment;
   std::vector<Assignment> results(4);
   std::vector<std::thread> callers;
   for (Assignment& result : results)
     callers.emplace_back([&] {
-      for (int call = 0; call < 5; ++call) result = solve(instance, {.execution = {.threads = 3}});
+      for (int call = 0; call < 5; ++call) result = solve(instance, {.execution = {.threads = 3}}).assignment;
     });
   for (std::thread& caller : callers) caller.join();
   for (const Assignment& result : results) EXPECT_EQ(decisions(result), decisions(expected));
@@ -267,25 +268,26 @@ TEST(SparseSolve, ChoosesTheSparseTableOnlyWhenEveryRobotHasARangeAndItIsSmaller
   RandomInstanceOptions options{.robots = 60, .targets = 30, .team_size = 2, .seed = 3, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 15.0};
   Instance instance = random_instance(options);
   for (const Algorithm algorithm : {Algorithm::greedy, Algorithm::optimal, Algorithm::lp_bound, Algorithm::relaxed_hungarian}) {
-    const Assignment automatic = solve(instance, {.algorithm = algorithm});
-    const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense});
-    EXPECT_EQ(automatic.quality_table, TableKind::sparse);
-    EXPECT_EQ(dense.quality_table, TableKind::dense);
+    const Assignment automatic = solve(instance, {.algorithm = algorithm}).assignment;
+    const Assignment dense = solve(instance, {.algorithm = algorithm, .quality_table = TableKind::dense}).assignment;
+    EXPECT_EQ(automatic.table_kind, TableKind::sparse);
+    EXPECT_EQ(dense.table_kind, TableKind::dense);
     EXPECT_NEAR(automatic.value, dense.value, 1e-9 * (1 + dense.value)) << to_string(algorithm);
     EXPECT_EQ(automatic.uncovered_reasons, dense.uncovered_reasons);
   }
   // A short range leaves about half the targets out of every robot's reach.
   const Instance short_range = random_instance({.robots = 100, .targets = 60, .seed = 5, .robot_density = 1000.0 / (400.0 * 400.0), .max_range = 6.0});
-  const Assignment sparse = solve(short_range), dense = solve(short_range, {.quality_table = TableKind::dense});
-  EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+  const Assignment sparse = solve(short_range).assignment,
+                   dense = solve(short_range, {.quality_table = TableKind::dense}).assignment;
+  EXPECT_EQ(sparse.table_kind, TableKind::sparse);
   EXPECT_GT(sparse.uncovered_reasons.size(), 10u);
   EXPECT_EQ(sparse.uncovered_reasons, dense.uncovered_reasons);
   EXPECT_EQ(test::teams_of(sparse), test::teams_of(dense));
-  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).quality_table, TableKind::dense);
+  EXPECT_EQ(solve(instance, {.algorithm = Algorithm::resilient_greedy}).assignment.table_kind, TableKind::dense);
   EXPECT_THROW(solve(instance, {.algorithm = Algorithm::random, .quality_table = TableKind::sparse}), InvalidInput);
   instance.robots[7].max_range = std::numeric_limits<double>::infinity();  // one robot sees everything
-  EXPECT_EQ(solve(instance).quality_table, TableKind::dense);
-  EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).value, solve(instance).value);
+  EXPECT_EQ(solve(instance).assignment.table_kind, TableKind::dense);
+  EXPECT_EQ(solve(instance, {.quality_table = TableKind::sparse}).assignment.value, solve(instance).assignment.value);
 }
 
 TEST(SparseSolve, SolveAllSkipsOnlyTheAlgorithmsOfARefusedSparseTable) {
@@ -311,7 +313,7 @@ TEST(SparseSolve, SolveAllSkipsOnlyTheAlgorithmsOfARefusedSparseTable) {
   EXPECT_FALSE(runs[0].result);
   EXPECT_NE(runs[0].skipped.find("sparse quality table"), std::string::npos) << runs[0].skipped;
   ASSERT_TRUE(runs[1].result);
-  EXPECT_EQ(runs[1].result->value, relaxed_hungarian(instance, reach).value);
+  EXPECT_EQ(runs[1].result->assignment.value, relaxed_hungarian(instance, reach).value);
   EXPECT_FALSE(runs[2].result);
   EXPECT_EQ(runs[2].skipped, runs[0].skipped);
 }

@@ -183,9 +183,9 @@ void expect_same_table(const SparseQualityTable& table, const SparseQualityTable
 }
 
 /// The whole result as the CLI writes it, but its wall time.
-std::string result_json(Assignment result) {
-  result.seconds = 0.0;
-  return assignment_to_json(result);
+std::string result_json(SolveResult result) {
+  result.assignment.seconds = 0.0;
+  return result_to_json(result);
 }
 
 TEST(SparseQualityTable, ABuildInPlaceOverwritesWhateverTheTableAndScratchLastHeld) {

@@ -25,6 +25,7 @@ Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
 Subcommand add_simulate_command(CLI::App& app);
+Subcommand add_track_command(CLI::App& app);
 
 /// --threads INT, the same range in every command, so that a count the library would refuse is
 /// refused here naming the flag.

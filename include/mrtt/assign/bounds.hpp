@@ -12,7 +12,7 @@ namespace mrtt {
 
 /// The paper's relaxed-Hungarian bound: a linear sum assignment whose rows are (team, joint
 /// action) and columns targets, so a robot may take several actions at once (different rows
-/// sharing robots). The result has relaxed = true; its teams may share robots.
+/// sharing robots). The result is an upper_bound; its teams may share robots.
 ///
 /// The rows are never stored: streaming over all of them, each target keeps its M best rows,
 /// which suffices (in an optimal relaxed assignment a target using a row outside its own top M
@@ -44,11 +44,11 @@ Assignment relaxed_hungarian(const Instance& instance, int threads = 1);
 /// · A^k)), then the matching on O(Σ_j K_j) edges.
 Assignment relaxed_hungarian(const Instance& instance, const ReachLists& reach, int threads = 1, std::size_t max_bytes = 0);
 
-/// The LP relaxation of the set-packing MILP on w(S, j), solved with CLP: relaxed = true.
+/// The LP relaxation of the set-packing MILP on w(S, j), solved with CLP: an upper_bound.
 /// Equal to the optimum for n = 1 (the assignment polytope is integral).
 Assignment lp_bound(const QualityTable& table);
 
-/// The same LP relaxation written on the sparse table's entries: relaxed = true. Up to 2·10⁵
+/// The same LP relaxation written on the sparse table's entries: an upper_bound. Up to 2·10⁵
 /// filler variables (one per entry short of n and robot out of its reach) it is the dense
 /// lp_bound exactly; above, the fillers are pooled (n · (entries) ≤ N, as the robot rows imply),
 /// which is never below the dense bound and equal to it unless filling is short of robots that
