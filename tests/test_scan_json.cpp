@@ -132,7 +132,7 @@ TEST(ScanJson, TheTrackerFileSetsEveryFieldAndDefaultsTheRest) {
     "gate_probability": 0.95, "sensor_noise": {"range": {"base": 0.02}}, "dt": 0.5,
     "birth_model": {"motion": "constant_velocity", "velocity": [1, -1], "process_noise": [[0.1, 0], [0, 0.2]]},
     "birth_covariance": [[2, 0.5], [0.5, 3]], "min_crossing_angle": 0.3, "confirm": [3, 4], "miss_limit": 7,
-    "max_trace": null, "max_joint_events": 500, "start_time": 2,
+    "max_trace": null, "max_joint_events": 500, "max_tracks": 70, "start_time": 2,
     "targets": [{"mean": [1, 2], "covariance": [[1, 0], [0, 1]]},
                 {"mean": [3, 4], "covariance": [[2, 0], [0, 2]], "motion": "constant_velocity", "velocity": [0.5, 0]}]})",
                                                 "t.json");
@@ -158,6 +158,7 @@ TEST(ScanJson, TheTrackerFileSetsEveryFieldAndDefaultsTheRest) {
   EXPECT_EQ(s.miss_limit, 7);
   EXPECT_TRUE(std::isinf(s.max_trace));
   EXPECT_EQ(s.max_joint_events, 500);
+  EXPECT_EQ(s.max_tracks, 70);
   EXPECT_EQ(setup.start_time, 2.0);
   ASSERT_EQ(setup.known.size(), 2u);
   EXPECT_EQ(setup.known[1].estimate.mean, Eigen::Vector2d(3, 4));

@@ -209,6 +209,41 @@ TEST(Tracker, NeverReusesAnId) {
   EXPECT_EQ(tracker.tracks().size(), 2u);  // the known target and the newest
 }
 
+// Two bearing-only robots' clutter starts a track where any two of their rays cross: the step is
+// refused up front when the candidates would exceed max_tracks (the count is the pairs', written
+// out), and the refused step leaves the tracker as it was.
+TEST(Tracker, RefusesAStepThatCouldStartMoreThanMaxTracks) {
+  AssociationSettings settings = quiet_settings();
+  const Pose a{0.0, 0.0, 0.0}, b{50.0, 0.0, 0.0};
+  Tracker tracker(settings, {{{{25.0, 25.0}, Eigen::Matrix2d::Identity()}, settings.birth_model}});
+  const auto rays = [](int robot, const Pose& pose, int count) {
+    Scan s{robot, pose, SensorKind::bearing, {}, {}};
+    for (int k = 0; k < count; ++k) s.detections.push_back(Detection::Constant(1, 0.1 + 0.02 * k));
+    return s;
+  };
+  // 30 × 40 pairs, the known track taking at most one of each robot's rays: at least 29 × 39.
+  settings.max_tracks = 29 * 39;
+  Tracker limited(settings, {{{{25.0, 25.0}, Eigen::Matrix2d::Identity()}, settings.birth_model}});
+  const std::vector<Track> before = limited.tracks();
+  try {
+    limited.step(1.0, {rays(0, a, 30), rays(1, b, 40)});
+    FAIL() << "the step was not refused";
+  } catch (const LimitExceeded& refusal) {
+    EXPECT_EQ(refusal.kind(), Limit::tracks);
+    EXPECT_GE(refusal.needed(), 1.0 + 29.0 * 39.0);
+    EXPECT_LE(refusal.needed(), 1.0 + 30.0 * 40.0);
+    EXPECT_EQ(refusal.limit(), 29.0 * 39.0);
+  }
+  EXPECT_EQ(limited.time(), 0.0);
+  ASSERT_EQ(limited.tracks().size(), before.size());
+  EXPECT_EQ(limited.tracks()[0].estimate.mean, before[0].estimate.mean);
+  EXPECT_EQ(limited.tracks()[0].age, before[0].age);
+  // Under the default limit the same step runs, and starts a track per crossing ahead of both.
+  const TrackerStepReport report = tracker.step(1.0, {rays(0, a, 30), rays(1, b, 40)});
+  EXPECT_GT(report.born.size(), 0u);
+  EXPECT_LE(tracker.tracks().size(), 1u + 30u * 40u);
+}
+
 TEST(Tracker, JpdaOfOneCertainDetectionIsTheEkfUpdate) {
   AssociationSettings settings = quiet_settings();
   const KnownTarget known{{{3.0, 4.0}, Eigen::Matrix2d::Identity()}, settings.birth_model};
@@ -294,6 +329,7 @@ TEST(TrackerInput, NamesTheBadSetting) {
   EXPECT_EQ(named([](AssociationSettings& s) { s.miss_limit = 0; }), "miss_limit");
   EXPECT_EQ(named([](AssociationSettings& s) { s.max_trace = std::nan(""); }), "max_trace");
   EXPECT_EQ(named([](AssociationSettings& s) { s.max_joint_events = 0; }), "max_joint_events");
+  EXPECT_EQ(named([](AssociationSettings& s) { s.max_tracks = 0; }), "max_tracks");
   EXPECT_EQ(named([](AssociationSettings& s) { s.birth_covariance(0, 1) = 5.0; }), "birth_covariance");
 }
 

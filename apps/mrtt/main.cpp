@@ -14,6 +14,7 @@ std::string remedy(const mrtt::LimitExceeded& refusal) {
     case mrtt::Limit::assignments: return "raise the limit with --max-combinations, or use --algorithm optimal";
     case mrtt::Limit::evaluations: return "raise the limit with --max-evaluations, or use a cheaper algorithm (robust-local-search, backup-greedy, greedy)";
     case mrtt::Limit::input_bytes: return "raise the limit with --max-input-size";
+    case mrtt::Limit::tracks: return "raise max_tracks in the tracker file (--tracker), or lower the clutter the scans hold";
   }
   return "";
 }

@@ -51,6 +51,7 @@ enum class Limit {
   assignments,   ///< feasible assignments exhaustive would enumerate (SolveOptions::max_combinations)
   evaluations,   ///< robust-optimal's (member set, joint action, survivors) evaluations (SolveOptions::max_evaluations)
   input_bytes,   ///< the size of an input file or text (InputLimits::max_file_bytes)
+  tracks,        ///< tracks a tracker would hold after a step (AssociationSettings::max_tracks)
 };
 
 /// A refusal: the request would need `needed()`, above `limit()`, of what `kind()` counts.

@@ -22,6 +22,7 @@ const char* keyword(mrtt::Limit limit) {
     case mrtt::Limit::assignments: return "max_combinations";
     case mrtt::Limit::evaluations: return "max_evaluations";
     case mrtt::Limit::input_bytes: return "max_input_size";
+    case mrtt::Limit::tracks: return "max_tracks";
   }
   return "";
 }

@@ -90,7 +90,7 @@ KnownTarget read_known_target(const Reader& field, const std::string& where) {
 TrackerSetup read_tracker(const Reader& root) {
   root.mapping({"association", "detection_probability", "p_edge", "clutter_rate", "clutter_range", "gate_probability",
                 "sensor_noise", "dt", "birth_model", "birth_covariance", "min_crossing_angle", "confirm", "miss_limit",
-                "max_trace", "max_joint_events", "start_time", "targets"});
+                "max_trace", "max_joint_events", "max_tracks", "start_time", "targets"});
   TrackerSetup setup;
   AssociationSettings& s = setup.settings;
   if (root.has("association")) s.association = root["association"].choice(parse_association, "association", "gnn or jpda");
@@ -116,6 +116,7 @@ TrackerSetup read_tracker(const Reader& root) {
   if (root.has("miss_limit")) s.miss_limit = root["miss_limit"].integer<int>();
   if (root.has("max_trace") && !is_null(root["max_trace"])) s.max_trace = root["max_trace"].number();
   if (root.has("max_joint_events")) s.max_joint_events = root["max_joint_events"].integer<long long>();
+  if (root.has("max_tracks")) s.max_tracks = root["max_tracks"].integer<long long>();
   validate(s);  // its fields are named as the keys are
   if (root.has("start_time")) setup.start_time = root["start_time"].number();
   if (root.has("targets")) {

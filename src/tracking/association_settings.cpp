@@ -54,6 +54,7 @@ void validate(const AssociationSettings& s) {
   if (!(s.max_trace > 0.0)) throw InvalidInput("max_trace", "must be > 0 (inf: no limit), got " + number(s.max_trace));
   if (s.max_joint_events < 1)
     throw InvalidInput("max_joint_events", "must be >= 1, got " + std::to_string(s.max_joint_events));
+  if (s.max_tracks < 1) throw InvalidInput("max_tracks", "must be >= 1, got " + std::to_string(s.max_tracks));
 }
 
 double clutter_intensity(const AssociationSettings& settings, SensorKind sensor, const SensingRegion& region) {

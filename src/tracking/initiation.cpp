@@ -74,6 +74,22 @@ std::vector<Estimate> initiate_range_pair(const Pose& a, const Detection& za, co
   return starts;
 }
 
+double initiation_candidates(const std::vector<Scan>& scans, const std::vector<std::vector<int>>& leftover) {
+  double candidates = 0.0;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const auto here = static_cast<double>(leftover[i].size());
+    if (scans[i].sensor == SensorKind::range_bearing) {
+      candidates += here;
+      continue;
+    }
+    const double per_pair = scans[i].sensor == SensorKind::range ? 2.0 : 1.0;
+    for (std::size_t j = i + 1; j < scans.size(); ++j)
+      if (scans[j].sensor == scans[i].sensor && scans[j].robot != scans[i].robot)
+        candidates += per_pair * here * static_cast<double>(leftover[j].size());
+  }
+  return candidates;
+}
+
 std::vector<Estimate> initiate_tracks(const std::vector<Scan>& scans, const std::vector<std::vector<int>>& leftover,
                                       const SensorNoise& noise, const Eigen::Matrix2d& birth_covariance,
                                       double min_angle) {

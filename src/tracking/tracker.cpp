@@ -13,6 +13,7 @@
 #include "mrtt/tracking/gnn.hpp"
 #include "mrtt/tracking/initiation.hpp"
 #include "mrtt/tracking/jpda.hpp"
+#include "shortest_number.hpp"
 
 namespace mrtt {
 
@@ -257,10 +258,18 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
                             ? associate_gnn_step(scans, estimates)
                             : associate_jpda_step(scans, estimates, report.gnn_clusters);
 
+  std::vector<Scan> ordered;
+  std::vector<std::vector<int>> leftover;
+  for (const std::size_t i : robot_order(scans)) {
+    ordered.push_back(scans[i]);
+    leftover.push_back(a.leftover[i]);
+  }
+
+  // The tracks' new state is built beside the old one, so that a refused step changes nothing.
   std::vector<Track> kept;
   std::vector<TargetModel> kept_models;
   for (std::size_t j = 0; j < tracks_.size(); ++j) {
-    Track& t = tracks_[j];
+    Track t = tracks_[j];
     t.estimate = estimates[j];
     ++t.age;
     if (a.hit[j]) {
@@ -279,15 +288,17 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
       kept_models.push_back(models_[j]);
     }
   }
+  const double tracks = static_cast<double>(kept.size()) + initiation_candidates(ordered, leftover);
+  if (tracks > static_cast<double>(settings_.max_tracks))
+    throw LimitExceeded(Limit::tracks, tracks, static_cast<double>(settings_.max_tracks),
+                        "the step at " + detail::shortest_number(stamp) + " s would keep " + std::to_string(kept.size()) +
+                            " tracks and could start " +
+                            detail::shortest_number(tracks - static_cast<double>(kept.size())) +
+                            " from the detections no track took, above the limit of " +
+                            std::to_string(settings_.max_tracks) + " tracks");
   tracks_ = std::move(kept);
   models_ = std::move(kept_models);
 
-  std::vector<Scan> ordered;
-  std::vector<std::vector<int>> leftover;
-  for (const std::size_t i : robot_order(scans)) {
-    ordered.push_back(scans[i]);
-    leftover.push_back(a.leftover[i]);
-  }
   for (const Estimate& start :
        initiate_tracks(ordered, leftover, settings_.noise, settings_.birth_covariance, settings_.min_crossing_angle)) {
     report.born.push_back(next_id_);

@@ -47,6 +47,11 @@ struct AssociationSettings {
   int miss_limit = 5;
   double max_trace = std::numeric_limits<double>::infinity();  ///< m²
   long long max_joint_events = 100000;                         ///< per JPDA cluster; above it, GNN
+  /// A step is refused (LimitExceeded, Limit::tracks) when the tracks it keeps plus those it could
+  /// start (every leftover range-and-bearing detection, every pair of two robots' leftover
+  /// bearings, two per pair of ranges) exceed this: clutter seen by bearing-only robots starts
+  /// tracks quadratically, and each one is gated against every detection of the next step.
+  long long max_tracks = 10000;
 };
 
 /// Throws InvalidInput naming the field (`detection_probability`, `clutter_rate`, `confirm`, ...)

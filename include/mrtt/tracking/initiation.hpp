@@ -29,6 +29,11 @@ std::vector<Estimate> initiate_range_pair(const Pose& a, const Detection& za, co
                                           const SensorNoise& noise, const Eigen::Matrix2d& birth_covariance,
                                           double min_angle);
 
+/// How many tracks initiate_tracks could start at most, before any geometry: one per leftover
+/// range-and-bearing detection, one per pair of two robots' leftover bearings, two per pair of
+/// ranges. A double: the pairs' count can exceed every integer type's range in a hostile input.
+double initiation_candidates(const std::vector<Scan>& scans, const std::vector<std::vector<int>>& leftover);
+
 /// The tracks a step's leftover detections start: `leftover[i]` lists the detections of
 /// `scans[i]` no track took. Each range-and-bearing detection starts one; each pair of
 /// range-only (bearing-only) detections of two different robots starts one where they cross

@@ -34,7 +34,8 @@ class Tracker {
   /// One step at `stamp` (not before the previous one): predicts every track to it, associates
   /// the scans (GNN: every scan against the same predicted tracks, then one stacked update per
   /// track; JPDA: scan after scan in robot order), starts tracks from the detections none took
-  /// and applies the life cycle. Throws InvalidInput naming `stamp` or `scans[i]...`.
+  /// and applies the life cycle. Throws InvalidInput naming `stamp` or `scans[i]...`, and
+  /// LimitExceeded (Limit::tracks) above settings.max_tracks; a refused step changes nothing.
   TrackerStepReport step(double stamp, const std::vector<Scan>& scans);
 
   /// The live tracks (tentative and confirmed), in order of id.
