@@ -416,5 +416,24 @@ TEST(Network, GraphFromRangeOrLinks) {
   EXPECT_EQ(graph_diameter(linked), 3);
 }
 
+TEST(Network, LinksAtAStepLeaveOutRobotsDownAndPartitionedPairs) {
+  // Robots 0..4 on a line 1 m apart, robot 2 down; a partition {0, 1} | {3} over steps 5..6.
+  std::vector<std::optional<Pose>> poses;
+  for (double x : {0.0, 1.0, 2.0, 3.0, 4.0}) poses.push_back(Pose{x, 0.0, 0.0});
+  poses[2].reset();
+  ScenarioCommunication radio;
+  radio.radio.comm_range = 2.0;
+  radio.partitions.push_back({.from_step = 5, .to_step = 7, .groups = {{0, 1}, {3}}});
+  using Links = std::vector<std::array<int, 2>>;
+  EXPECT_EQ(links_at(radio, poses, 4), (Links{{0, 1}, {1, 3}, {3, 4}})) << "in range, robot 2 down";
+  EXPECT_EQ(links_at(radio, poses, 5), (Links{{0, 1}, {3, 4}})) << "robot 4 is in no group: keeps its link";
+  EXPECT_EQ(links_at(radio, poses, 7), links_at(radio, poses, 4)) << "to_step is healed";
+  // Explicit links, either way round and twice, are each listed once, lower robot first.
+  ScenarioCommunication linked;
+  linked.radio.links = Links{{4, 0}, {0, 4}, {1, 2}, {3, 1}};
+  EXPECT_EQ(links_at(linked, poses, 1), (Links{{0, 4}, {1, 3}}));
+  EXPECT_EQ(neighbours_over(links_at(linked, poses, 1), 5), (std::vector<std::vector<int>>{{4}, {3}, {}, {1}, {0}}));
+}
+
 }  // namespace
 }  // namespace mrtt

@@ -238,12 +238,12 @@ communication:
   EXPECT_EQ(s.communication->radio.max_rounds, 50);
   ASSERT_EQ(s.communication->partitions.size(), 1u);
   const ScenarioCommunication& c = *s.communication;
-  EXPECT_TRUE(partitioned(c, 0, 2, 10)) << "across the groups while in force";
-  EXPECT_TRUE(partitioned(c, 2, 1, 19));
-  EXPECT_FALSE(partitioned(c, 0, 2, 9)) << "before";
-  EXPECT_FALSE(partitioned(c, 0, 2, 20)) << "to_step is the first step healed";
-  EXPECT_FALSE(partitioned(c, 0, 1, 15)) << "within a group";
-  EXPECT_FALSE(partitioned(c, 0, 3, 15)) << "robot 3 is in no group and keeps its links";
+  EXPECT_TRUE(partitioned(c.partitions, 0, 2, 10)) << "across the groups while in force";
+  EXPECT_TRUE(partitioned(c.partitions, 2, 1, 19));
+  EXPECT_FALSE(partitioned(c.partitions, 0, 2, 9)) << "before";
+  EXPECT_FALSE(partitioned(c.partitions, 0, 2, 20)) << "to_step is the first step healed";
+  EXPECT_FALSE(partitioned(c.partitions, 0, 1, 15)) << "within a group";
+  EXPECT_FALSE(partitioned(c.partitions, 0, 3, 15)) << "robot 3 is in no group and keeps its links";
   const std::string json = to_json(s);
   EXPECT_NE(json.find("\"partitions\""), std::string::npos);
   EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json);

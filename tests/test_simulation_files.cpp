@@ -169,7 +169,7 @@ TEST(StepsCsv, TheDecentralizedLoopAddsItsRadioAndTheBeliefSpread) {
   const std::string plain = steps_csv(result);
   EXPECT_EQ(plain.substr(0, plain.find('\n')).substr(plain.find("measured")), "measured") << "other runs: as before";
   result.scenario.communication = ScenarioCommunication{};
-  result.steps[2].radio = RadioRecord{.rounds = 7, .exchange_rounds = 2, .bytes = 1234, .duplicated_robots = {2, 5}};
+  result.steps[2].radio = RadioRecord{.planning = {.rounds = 7, .bytes = 1000, .duplicated_robots = {2, 5}}, .exchange_rounds = 2, .exchange_bytes = 234};
   result.steps[2].targets[1].spread = 0.25;
   const std::vector<std::vector<std::string>> rows = parse_csv(steps_csv(result));
   ASSERT_EQ(rows[0].size(), 19U);

@@ -449,8 +449,8 @@ TEST(DecentralizedLoop, FullDeliveryIsTheCentralizedRunStepForStep) {
     EXPECT_NEAR(a.planned_value, b.planned_value, 1e-9 * std::max(1.0, b.planned_value));
     if (k > 0) {
       ASSERT_TRUE(a.radio);
-      EXPECT_GT(a.radio->rounds, 0);
-      EXPECT_GT(a.radio->bytes, 0);
+      EXPECT_GT(a.radio->planning.rounds, 0);
+      EXPECT_GT(a.radio->bytes(), 0);
       EXPECT_EQ(a.radio->links.size(), s.robots.size() * (s.robots.size() - 1) / 2) << "comm range inf: complete";
     }
   }
@@ -480,7 +480,7 @@ TEST(DecentralizedLoop, WithLossesAndPartitionsEveryRobotActsAndMeasuresOnItsOwn
         EXPECT_EQ(step.targets[j].robots, claimants[j]) << name << " step " << step.step << ": target " << j
                                                         << " is measured by every robot that claims it";
       if (!step.radio) continue;
-      for (const int robot : step.radio->duplicated_robots) {
+      for (const int robot : step.radio->planning.duplicated_robots) {
         ++duplicated;
         const RobotRecord& r = step.robots[static_cast<std::size_t>(robot)];
         ASSERT_EQ(r.status, RobotStatus::assigned) << name << " step " << step.step << ": duplicated robot " << robot
@@ -530,9 +530,9 @@ TEST(DecentralizedLoop, SameSeedGivesIdenticalRunsWhateverTheThreadCount) {
     for (std::size_t i = 0; i < s.robots.size(); ++i) EXPECT_EQ(a.robots[i].action, b.robots[i].action) << k;
     ASSERT_EQ(a.radio.has_value(), b.radio.has_value());
     if (!a.radio) continue;
-    EXPECT_EQ(a.radio->rounds, b.radio->rounds);
-    EXPECT_EQ(a.radio->bytes, b.radio->bytes);
-    EXPECT_EQ(a.radio->duplicated_robots, b.radio->duplicated_robots);
+    EXPECT_EQ(a.radio->planning.rounds, b.radio->planning.rounds);
+    EXPECT_EQ(a.radio->bytes(), b.radio->bytes());
+    EXPECT_EQ(a.radio->planning.duplicated_robots, b.radio->planning.duplicated_robots);
     ASSERT_EQ(a.radio->links.size(), b.radio->links.size());
     for (std::size_t l = 0; l < a.radio->links.size(); ++l) EXPECT_EQ(a.radio->links[l].dropped, b.radio->links[l].dropped);
   }
@@ -546,8 +546,8 @@ TEST(DecentralizedLoop, SummaryAveragesTheRadioOverStepsOneToT) {
   int max_rounds = 0;
   for (std::size_t k = 1; k < result.steps.size(); ++k) {
     const StepRecord& step = result.steps[k];
-    rounds += step.radio->rounds, max_rounds = std::max(max_rounds, step.radio->rounds);
-    bytes += static_cast<double>(step.radio->bytes) / static_cast<double>(step.robots.size());  // every robot up
+    rounds += step.radio->planning.rounds, max_rounds = std::max(max_rounds, step.radio->planning.rounds);
+    bytes += static_cast<double>(step.radio->bytes()) / static_cast<double>(step.robots.size());  // every robot up
     for (const TargetRecord& t : step.targets) spread = std::max(spread, t.spread);
   }
   const SimulationSummary summary = summarize(result);

@@ -100,8 +100,8 @@ Simulation to_simulation(SimulationResult result) {
       }
     }
     for (py::ssize_t j = 0; j < targets; ++j) spread(k, j) = step.targets[static_cast<std::size_t>(j)].spread;
-    rounds(k) = step.radio ? step.radio->rounds : 0;
-    bytes(k) = step.radio ? step.radio->bytes : 0;
+    rounds(k) = step.radio ? step.radio->planning.rounds : 0;
+    bytes(k) = step.radio ? step.radio->bytes() : 0;
   }
   s.result = std::move(result);
   return s;

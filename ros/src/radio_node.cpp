@@ -62,19 +62,16 @@ class RadioNode {
       ROS_WARN_THROTTLE(5.0, "mrtt_radio: dropped a broadcast of unknown sender %u or traffic %u", message->sender, message->traffic);
       return;
     }
-    const int sender = static_cast<int>(message->sender), robots = static_cast<int>(names_.size());
+    const int sender = static_cast<int>(message->sender);
     const RadioTraffic traffic =
         message->traffic == mrtt_ros::RadioMessage::PLANNING ? RadioTraffic::planning : RadioTraffic::measurements;
     // A step's exchange carries the measurements of the step before, as the simulator's exchange
     // ends that step: it goes by that step's radio (partitions, drop keys).
     const int step = scenario_step(message->header.stamp) - (traffic == RadioTraffic::measurements ? 1 : 0);
     if (traffic == RadioTraffic::planning && step != shown_step_) show_links(step);
-    for (int receiver = 0; receiver < robots; ++receiver) {
-      const std::optional<Pose>& at = poses_[static_cast<std::size_t>(receiver)];
-      if (receiver == sender || !at || !in_radio_range(communication_.radio, sender, *poses_[message->sender], receiver, *at) ||
-          partitioned(communication_, sender, receiver, step))
-        continue;
-      const std::array<int, 2> link{std::min(sender, receiver), std::max(sender, receiver)};
+    for (const std::array<int, 2>& link : links_at(communication_, poses_, step)) {
+      if (link[0] != sender && link[1] != sender) continue;
+      const int receiver = link[0] == sender ? link[1] : link[0];
       if (delivery_lost(communication_.radio, traffic, static_cast<std::uint64_t>(step), static_cast<int>(message->round), sender,
                         receiver)) {
         ++deliveries_[link][1];

@@ -10,12 +10,56 @@
 
 namespace mrtt {
 
-bool in_radio_range(const Communication& communication, int a, const Pose& pa, int b, const Pose& pb) {
-  if (communication.links)
-    return std::ranges::any_of(*communication.links, [&](const std::array<int, 2>& link) {
-      return (link[0] == a && link[1] == b) || (link[0] == b && link[1] == a);
-    });
-  return std::hypot(pa.x - pb.x, pa.y - pb.y) <= communication.comm_range;
+bool partitioned(std::span<const CommunicationPartition> partitions, int a, int b, int step) {
+  const auto group_of = [](const CommunicationPartition& partition, int robot) {
+    for (std::size_t g = 0; g < partition.groups.size(); ++g)
+      if (std::ranges::find(partition.groups[g], robot) != partition.groups[g].end()) return static_cast<int>(g);
+    return -1;
+  };
+  return std::ranges::any_of(partitions, [&](const CommunicationPartition& partition) {
+    if (step < partition.from_step || step >= partition.to_step) return false;
+    const int ga = group_of(partition, a), gb = group_of(partition, b);
+    return ga >= 0 && gb >= 0 && ga != gb;
+  });
+}
+
+void for_each_link(const Communication& radio, std::span<const CommunicationPartition> partitions,
+                   std::span<const std::optional<Pose>> poses, int step, const std::function<void(int, int)>& visit) {
+  const auto heard = [&](int a, int b) {
+    return poses[static_cast<std::size_t>(a)] && poses[static_cast<std::size_t>(b)] && !partitioned(partitions, a, b, step);
+  };
+  if (radio.links) {
+    for (const auto& [a, b] : *radio.links)
+      if (heard(a, b)) visit(std::min(a, b), std::max(a, b));
+    return;
+  }
+  const int robots = static_cast<int>(poses.size());
+  for (int a = 0; a < robots; ++a)
+    for (int b = a + 1; b < robots; ++b) {
+      if (!heard(a, b)) continue;
+      const Pose &pa = *poses[static_cast<std::size_t>(a)], &pb = *poses[static_cast<std::size_t>(b)];
+      if (std::hypot(pa.x - pb.x, pa.y - pb.y) <= radio.comm_range) visit(a, b);
+    }
+}
+
+std::vector<std::array<int, 2>> links_at(const Communication& radio, std::span<const CommunicationPartition> partitions,
+                                         std::span<const std::optional<Pose>> poses, int step) {
+  std::vector<std::array<int, 2>> links;
+  for_each_link(radio, partitions, poses, step, [&](int a, int b) { links.push_back({a, b}); });
+  std::ranges::sort(links);
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  return links;
+}
+
+std::vector<std::vector<int>> neighbours_over(std::span<const std::array<int, 2>> links, int robots) {
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(robots));
+  for (const auto& [a, b] : links)
+    neighbours[static_cast<std::size_t>(a)].push_back(b), neighbours[static_cast<std::size_t>(b)].push_back(a);
+  for (std::vector<int>& list : neighbours) {
+    std::ranges::sort(list);
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return neighbours;
 }
 
 bool delivery_lost(const Communication& communication, RadioTraffic traffic, std::uint64_t step, int round, int sender,

@@ -9,11 +9,10 @@
 #include <string>
 
 #include "binomial.hpp"
+#include "decentralized/broadcast_rounds.hpp"
 #include "decentralized/greedy_order.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
-#include "parallel.hpp"
-#include "stop_request.hpp"
 
 namespace mrtt {
 
@@ -60,6 +59,13 @@ struct Components {
   double links = 0.0;
 };
 
+/// Every robot of the instance at its pose: all are up.
+std::vector<std::optional<Pose>> poses_of(const Instance& instance) {
+  std::vector<std::optional<Pose>> poses;
+  for (const RobotSpec& robot : instance.robots) poses.emplace_back(robot.pose);
+  return poses;
+}
+
 Components components(const Instance& instance, const Communication& communication) {
   const std::size_t N = instance.robots.size();
   std::vector<std::size_t> parent(N);
@@ -69,16 +75,9 @@ Components components(const Instance& instance, const Communication& communicati
     return r;
   };
   Components result;
-  const auto join = [&](std::size_t a, std::size_t b) { parent[root(a)] = root(b), ++result.links; };
-  if (communication.links) {
-    for (const auto& [a, b] : *communication.links) join(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
-  } else {
-    for (std::size_t a = 0; a < N; ++a)
-      for (std::size_t b = a + 1; b < N; ++b)
-        if (in_radio_range(communication, static_cast<int>(a), instance.robots[a].pose, static_cast<int>(b),
-                           instance.robots[b].pose))
-          join(a, b);
-  }
+  for_each_link(communication, {}, poses_of(instance), 0, [&](int a, int b) {
+    parent[root(static_cast<std::size_t>(a))] = root(static_cast<std::size_t>(b)), ++result.links;
+  });
   std::vector<int> members(N, 0);
   for (std::size_t r = 0; r < N; ++r) ++members[root(r)];
   result.size_of.resize(N);
@@ -131,25 +130,7 @@ double network_bytes(const Instance& instance, Algorithm algorithm, const Compon
 }  // namespace
 
 std::vector<std::vector<int>> communication_graph(const Instance& instance, const Communication& communication) {
-  const int N = static_cast<int>(instance.robots.size());
-  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(N));
-  const auto link = [&](int a, int b) {
-    neighbours[static_cast<std::size_t>(a)].push_back(b), neighbours[static_cast<std::size_t>(b)].push_back(a);
-  };
-  if (communication.links) {
-    for (const auto& [a, b] : *communication.links) link(a, b);
-  } else {
-    for (int a = 0; a < N; ++a)
-      for (int b = a + 1; b < N; ++b)
-        if (in_radio_range(communication, a, instance.robots[static_cast<std::size_t>(a)].pose, b,
-                           instance.robots[static_cast<std::size_t>(b)].pose))
-          link(a, b);
-  }
-  for (std::vector<int>& list : neighbours) {
-    std::ranges::sort(list);
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return neighbours;
+  return neighbours_over(links_at(communication, {}, poses_of(instance), 0), static_cast<int>(instance.robots.size()));
 }
 
 int graph_diameter(const std::vector<std::vector<int>>& neighbours) {
@@ -204,48 +185,21 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
 
   NetworkReport report;
   report.diameter = graph_diameter(neighbours);
-  const auto all_decided = [&] { return std::ranges::all_of(planners, [](const RobotPlanner& p) { return p.decided(); }); };
-  std::vector<std::optional<Message>> sent(static_cast<std::size_t>(N));
-  std::vector<std::int64_t> bytes(static_cast<std::size_t>(N)), delivered(static_cast<std::size_t>(N));
-  std::vector<std::vector<int>> dropped_from(static_cast<std::size_t>(N));  // per receiver, its senders lost
   // Round max_rounds + 1 has no broadcast and gives every robot still undecided the idle
-  // decision (RobotPlanner::timed_out), so the loop ends there at the latest.
-  for (std::int64_t round = 1;; ++round) {
-    detail::throw_if_stopped(options.stop);
-    // Each broadcast goes through its encoding, as over any real transport.
-    detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        sent[i].reset(), bytes[i] = 0;
-        if (std::optional<Message> message = planners[i].outbox()) {
-          const std::vector<std::uint8_t> encoded = encode(*message);
-          bytes[i] = static_cast<std::int64_t>(encoded.size());
-          sent[i] = decode(encoded);
-        }
-      }
-    });
-    if (all_decided()) break;
-    detail::parallel_for(static_cast<std::size_t>(N), options.threads, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t receiver = begin; receiver < end; ++receiver) {
-        delivered[receiver] = 0;
-        for (int sender : neighbours[receiver]) {
-          const std::optional<Message>& message = sent[static_cast<std::size_t>(sender)];
-          if (!message) continue;
-          if (delivery_lost(communication, RadioTraffic::planning, options.step, static_cast<int>(round), sender,
-                            static_cast<int>(receiver))) {
-            dropped_from[receiver].push_back(sender);
-            continue;
-          }
-          planners[receiver].receive(*message);
-          ++delivered[receiver];
-        }
-      }
-    });
-    for (int i = 0; i < N; ++i) {
-      report.broadcasts += sent[static_cast<std::size_t>(i)].has_value();
-      report.bytes += bytes[static_cast<std::size_t>(i)];
-      report.deliveries += delivered[static_cast<std::size_t>(i)];
-    }
-  }
+  // decision (RobotPlanner::timed_out), so the rounds end there at the latest. Each broadcast
+  // goes through its encoding, as over any real transport.
+  const detail::RoundAccount account = detail::run_rounds<Message>(
+      communication, neighbours,
+      {.traffic = RadioTraffic::planning, .step = options.step, .threads = options.threads, .stop = options.stop},
+      [&](std::size_t i) -> std::optional<detail::Broadcast<Message>> {
+        const std::optional<Message> message = planners[i].outbox();
+        if (!message) return std::nullopt;
+        const std::vector<std::uint8_t> encoded = encode(*message);
+        return detail::Broadcast<Message>{decode(encoded), static_cast<std::int64_t>(encoded.size())};
+      },
+      [&](std::size_t receiver, const Message& message) { planners[receiver].receive(message); },
+      [&](bool) { return std::ranges::all_of(planners, [](const RobotPlanner& p) { return p.decided(); }); });
+  report.broadcasts = account.broadcasts, report.bytes = account.bytes, report.deliveries = account.deliveries;
 
   for (const RobotPlanner& planner : planners) {
     report.rounds = std::max(report.rounds, planner.decided_round());
@@ -276,16 +230,11 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   for (int j = 0; j < M; ++j)
     if (!covered[static_cast<std::size_t>(j)]) result.uncovered_targets.push_back(j);
   result.network = std::move(report);
-  NetworkRun run{std::move(result), {}, {}, {}};
+  NetworkRun run{std::move(result), {}, {}, account.dropped_links};
   for (const RobotPlanner& planner : planners) {
     run.decisions.push_back(planner.decision());
     run.decided.push_back(!planner.timed_out());
   }
-  for (int receiver = 0; receiver < N; ++receiver)
-    for (int sender : dropped_from[static_cast<std::size_t>(receiver)])
-      run.dropped_links.push_back({std::min(sender, receiver), std::max(sender, receiver)});
-  std::ranges::sort(run.dropped_links);
-  run.dropped_links.erase(std::unique(run.dropped_links.begin(), run.dropped_links.end()), run.dropped_links.end());
   return run;
 }
 

@@ -65,8 +65,8 @@ std::string steps_csv(const SimulationResult& result) {
              (t.measured ? '1' : '0');
       if (decentralized) {
         const RadioRecord radio = step.radio.value_or(RadioRecord{});
-        csv += ',' + std::to_string(radio.rounds) + ',' + std::to_string(radio.bytes) + ',' +
-               joined(radio.duplicated_robots, [](int r) { return std::to_string(r); }) + ',' + number(t.spread);
+        csv += ',' + std::to_string(radio.planning.rounds) + ',' + std::to_string(radio.bytes()) + ',' +
+               joined(radio.planning.duplicated_robots, [](int r) { return std::to_string(r); }) + ',' + number(t.spread);
       }
       csv += '\n';
     }

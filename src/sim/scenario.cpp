@@ -93,19 +93,6 @@ bool is_down(const Scenario& scenario, int robot, int step) {
   });
 }
 
-bool partitioned(const ScenarioCommunication& communication, int a, int b, int step) {
-  const auto group_of = [](const CommunicationPartition& partition, int robot) {
-    for (std::size_t g = 0; g < partition.groups.size(); ++g)
-      if (std::ranges::find(partition.groups[g], robot) != partition.groups[g].end()) return static_cast<int>(g);
-    return -1;
-  };
-  return std::ranges::any_of(communication.partitions, [&](const CommunicationPartition& partition) {
-    if (step < partition.from_step || step >= partition.to_step) return false;
-    const int ga = group_of(partition, a), gb = group_of(partition, b);
-    return ga >= 0 && gb >= 0 && ga != gb;
-  });
-}
-
 namespace {
 
 /// The decentralized closed loop's settings: the radio's, an algorithm whose robots plan for

@@ -10,6 +10,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "mrtt/resilient/robust_value.hpp"
+#include "decentralized/broadcast_rounds.hpp"
 #include "mrtt/decentralized/network.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
@@ -75,61 +76,30 @@ std::vector<int> worst_attack(const Scenario& scenario, std::span<const Pose> po
   return evaluate_robustness(instance, plan, attacks, 1e6).attack;
 }
 
-/// The decentralized step's graph (fleet indices, each list increasing): the scenario's links or
-/// comm range at the poses before the actions, among the robots up, minus the partitions.
-std::vector<std::vector<int>> step_graph(const Scenario& scenario, const Instance& fleet, std::span<const std::optional<Pose>> poses,
-                                         int step) {
-  Instance at = fleet;
-  for (std::size_t i = 0; i < poses.size(); ++i)
-    if (poses[i]) at.robots[i].pose = *poses[i];
-  std::vector<std::vector<int>> graph = communication_graph(at, scenario.communication->radio);
-  for (std::size_t a = 0; a < graph.size(); ++a)
-    std::erase_if(graph[a], [&](int b) {
-      return !poses[a] || !poses[static_cast<std::size_t>(b)] ||
-             partitioned(*scenario.communication, static_cast<int>(a), b, step);
-    });
-  return graph;
-}
-
-/// What the measurement exchange cost and lost.
-struct Exchange {
-  int rounds = 0;
-  std::int64_t bytes = 0;
-  std::vector<std::array<int, 2>> dropped{};  ///< links (lower robot first) that lost a broadcast
-};
-
 /// The step's measurements shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up starts
 /// with its own and broadcasts what is new to it each round, until no robot has news or the
-/// radio's max_rounds (default: one per robot). Deliveries are dropped by delivery_lost, so
-/// results never depend on iteration order.
-Exchange exchange_measurements(std::vector<RobotTracker>& trackers, const std::vector<std::vector<int>>& graph,
-                               std::span<const std::optional<Pose>> poses, const Communication& radio, int step,
-                               std::span<const TargetObservation> observations) {
+/// radio's max_rounds (default: one per robot).
+detail::RoundAccount exchange_measurements(std::vector<RobotTracker>& trackers, const std::vector<std::vector<int>>& graph,
+                                           std::span<const std::optional<Pose>> poses, const Communication& radio, int step,
+                                           std::span<const TargetObservation> observations) {
   const std::size_t N = trackers.size();
   for (std::size_t i = 0; i < N; ++i)
     if (poses[i]) trackers[i].begin_exchange(observations);
-  Exchange exchange;
-  std::vector<std::vector<SharedObservation>> sent(N);
-  for (int round = 1, last = radio.max_rounds.value_or(static_cast<int>(N)); round <= last; ++round) {
-    bool any = false;
-    for (std::size_t i = 0; i < N; ++i) {
-      sent[i] = poses[i] ? trackers[i].outbox() : std::vector<SharedObservation>{};
-      if (!sent[i].empty()) any = true, exchange.bytes += broadcast_bytes(sent[i]);
-    }
-    if (!any) break;
-    exchange.rounds = round;
-    for (std::size_t receiver = 0; receiver < N; ++receiver)
-      for (const int sender : graph[receiver]) {
-        if (sent[static_cast<std::size_t>(sender)].empty()) continue;
-        if (delivery_lost(radio, RadioTraffic::measurements, static_cast<std::uint64_t>(step), round, sender,
-                          static_cast<int>(receiver))) {
-          exchange.dropped.push_back({std::min(sender, static_cast<int>(receiver)), std::max(sender, static_cast<int>(receiver))});
-          continue;
-        }
-        trackers[receiver].receive(sent[static_cast<std::size_t>(sender)]);
-      }
-  }
-  return exchange;
+  using Observations = std::vector<SharedObservation>;
+  return detail::run_rounds<Observations>(
+      radio, graph,
+      {.traffic = RadioTraffic::measurements,
+       .step = static_cast<std::uint64_t>(step),
+       .last_round = radio.max_rounds.value_or(static_cast<int>(N))},
+      [&](std::size_t i) -> std::optional<detail::Broadcast<Observations>> {
+        if (!poses[i]) return std::nullopt;
+        Observations news = trackers[i].outbox();
+        if (news.empty()) return std::nullopt;
+        const std::int64_t bytes = broadcast_bytes(news);
+        return detail::Broadcast<Observations>{std::move(news), bytes};
+      },
+      [&](std::size_t receiver, const Observations& news) { trackers[receiver].receive(news); },
+      [](bool any_sent) { return !any_sent; });
 }
 
 /// The largest distance between two robots' estimates of `target`, among the robots up.
@@ -216,15 +186,14 @@ const StepRecord& Simulator::step() {
   std::vector<std::optional<Pose>> poses(scenario_.robots.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (!is_down(scenario_, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
+  std::vector<std::array<int, 2>> links;
   std::vector<std::vector<int>> graph;
   Communication radio;
   if (decentralized) {
-    graph = step_graph(scenario_, loop.planner.fleet(), poses, next.step);
+    links = links_at(*scenario_.communication, poses, next.step);
+    graph = neighbours_over(links, static_cast<int>(poses.size()));
     radio = scenario_.communication->radio;
-    radio.links.emplace();
-    for (std::size_t a = 0; a < graph.size(); ++a)
-      for (const int b : graph[a])
-        if (static_cast<int>(a) < b) radio.links->push_back({static_cast<int>(a), b});
+    radio.links = links;
   }
   const Plan plan = decentralized ? loop.planner.plan(next.step, poses, beliefs, radio)
                                   : loop.planner.plan(next.step, poses, loop.targets.estimates());
@@ -250,7 +219,7 @@ const StepRecord& Simulator::step() {
   const std::vector<TeamAssignment> teams =
       decentralized ? claiming_teams(plan.assignment, commands) : measuring_teams(plan.assignment);
   const std::vector<TargetObservation> observations = loop.world.observe(teams);
-  Exchange exchange;
+  detail::RoundAccount exchange;
   if (decentralized) {
     exchange = exchange_measurements(loop.trackers, graph, poses, radio, next.step, observations);
     for (std::size_t i = 0; i < poses.size(); ++i)
@@ -280,22 +249,11 @@ const StepRecord& Simulator::step() {
   }
   if (decentralized) {
     for (std::size_t j = 0; j < next.targets.size(); ++j) next.targets[j].spread = belief_spread(beliefs, poses, j);
-    RadioRecord record;
-    if (plan.assignment.network) {
-      record.rounds = plan.assignment.network->rounds;
-      record.bytes = plan.assignment.network->bytes;
-      record.duplicated_robots = plan.assignment.network->duplicated_robots;
-    }
-    record.exchange_rounds = exchange.rounds;
-    record.bytes += exchange.bytes;
-    std::vector<std::array<int, 2>> dropped = plan.dropped_links;
-    dropped.insert(dropped.end(), exchange.dropped.begin(), exchange.dropped.end());
-    for (std::size_t a = 0; a < graph.size(); ++a)
-      for (const int b : graph[a])
-        if (static_cast<int>(a) < b) {
-          const std::array<int, 2> link{static_cast<int>(a), b};
-          record.links.push_back({link[0], link[1], std::ranges::find(dropped, link) != dropped.end()});
-        }
+    RadioRecord record{.exchange_rounds = exchange.rounds, .exchange_bytes = exchange.bytes};
+    if (plan.assignment.network) record.planning = *plan.assignment.network;
+    for (const std::array<int, 2>& link : links)
+      record.links.push_back({link[0], link[1], std::ranges::binary_search(plan.dropped_links, link) ||
+                                                    std::ranges::binary_search(exchange.dropped_links, link)});
     next.radio = std::move(record);
     next.beliefs = std::move(beliefs);
   }
@@ -367,9 +325,9 @@ SimulationSummary summarize(const SimulationResult& result) {
     planning.push_back(it->planning_seconds);
     if (!it->radio) continue;
     const auto up = std::ranges::count_if(it->robots, [](const RobotRecord& r) { return r.status != RobotStatus::failed; });
-    summary.mean_rounds += it->radio->rounds / count;
-    summary.max_rounds = std::max(summary.max_rounds, it->radio->rounds);
-    if (up > 0) summary.mean_bytes_per_robot += static_cast<double>(it->radio->bytes) / static_cast<double>(up) / count;
+    summary.mean_rounds += it->radio->planning.rounds / count;
+    summary.max_rounds = std::max(summary.max_rounds, it->radio->planning.rounds);
+    if (up > 0) summary.mean_bytes_per_robot += static_cast<double>(it->radio->bytes()) / static_cast<double>(up) / count;
     for (const TargetRecord& t : it->targets) summary.max_spread = std::max(summary.max_spread, t.spread);
   }
   summary.final_trace = mean_covariance_trace(result.steps.back());

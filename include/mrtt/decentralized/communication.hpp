@@ -4,8 +4,10 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "mrtt/model/robot.hpp"
@@ -23,9 +25,43 @@ struct Communication {
   std::uint64_t seed = 1;  ///< the drop stream: one draw per (seed, step, round, sender, receiver)
 };
 
-/// Whether robots `a` at `pa` and `b` at `pb` hear each other: linked, when explicit links are
-/// given, otherwise at most comm_range apart.
-bool in_radio_range(const Communication& communication, int a, const Pose& pa, int b, const Pose& pb);
+/// From step `from_step` until the step before `to_step`, no link joins two robots of different
+/// groups, whatever their distance; a robot in no group keeps its links.
+struct CommunicationPartition {
+  int from_step = 1;
+  int to_step = 2;
+  std::vector<std::vector<int>> groups{};
+};
+
+/// The radio of a decentralized tracker over a run (DESIGN.md §6 "Closed loop"): every robot
+/// keeps its own target bank and plans with its own planner; the planners' messages and the
+/// measurements travel over this graph (the range at the poses before each step's actions,
+/// minus the partitions in force).
+struct ScenarioCommunication {
+  Communication radio{};
+  std::vector<CommunicationPartition> partitions{};
+};
+
+/// Whether the partitions in force at step `step` cut the link between robots `a` and `b`.
+bool partitioned(std::span<const CommunicationPartition> partitions, int a, int b, int step);
+
+/// Who hears whom at step `step`, the one rule of the simulated network, the simulator and the
+/// ROS radio: every pair of robots that are up (a pose; none: down) and linked, when explicit
+/// links are given, otherwise at most comm_range apart, unless a partition cuts them. Calls
+/// visit(a, b) once per such pair, a < b, in the order of the explicit links, else increasing.
+void for_each_link(const Communication& radio, std::span<const CommunicationPartition> partitions,
+                   std::span<const std::optional<Pose>> poses, int step, const std::function<void(int, int)>& visit);
+
+/// for_each_link's pairs (lower robot first), increasing, each once.
+std::vector<std::array<int, 2>> links_at(const Communication& radio, std::span<const CommunicationPartition> partitions,
+                                         std::span<const std::optional<Pose>> poses, int step);
+inline std::vector<std::array<int, 2>> links_at(const ScenarioCommunication& communication,
+                                                std::span<const std::optional<Pose>> poses, int step) {
+  return links_at(communication.radio, communication.partitions, poses, step);
+}
+
+/// Each of `robots` robots' neighbours over `links`, increasing.
+std::vector<std::vector<int>> neighbours_over(std::span<const std::array<int, 2>> links, int robots);
 
 /// What a broadcast carries: a planner's message, or measurements of the closed loop's exchange.
 /// Each has a drop stream of its own.

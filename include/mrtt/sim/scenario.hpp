@@ -63,22 +63,6 @@ struct ScenarioOutputs {
   double trail_seconds = 10.0;                          ///< length of the trails drawn behind robots and targets
 };
 
-/// From step `from_step` until the step before `to_step`, no link joins two robots of different
-/// groups, whatever their distance; a robot in no group keeps its links.
-struct CommunicationPartition {
-  int from_step = 1;
-  int to_step = 2;
-  std::vector<std::vector<int>> groups{};
-};
-
-/// The radio of a decentralized tracker (DESIGN.md §6 "Closed loop"): every robot keeps its own
-/// target bank and plans with its own planner; the planners' messages and the measurements travel
-/// over this graph (the range at the poses before each step's actions, minus the partitions).
-struct ScenarioCommunication {
-  Communication radio{};
-  std::vector<CommunicationPartition> partitions{};
-};
-
 struct Scenario {
   std::string name = "scenario";
   double world_width = 20.0, world_height = 20.0;  ///< the world is [0, width] × [0, height] (m)
@@ -129,9 +113,6 @@ std::vector<TargetModel> tracker_models(const Scenario& scenario);
 SensingRegion sensing_region(const Scenario& scenario, int robot);
 /// Whether any robot's sensing region is limited (the figures draw regions only then).
 bool any_sensing_limit(const Scenario& scenario);
-
-/// Whether the partitions in force at step `step` cut the link between robots `a` and `b`.
-bool partitioned(const ScenarioCommunication& communication, int a, int b, int step);
 
 /// The failure schedule: whether robot `robot` is down at step `step`.
 bool is_down(const Scenario& scenario, int robot, int step);

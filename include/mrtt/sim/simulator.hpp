@@ -11,6 +11,7 @@
 #include <stop_token>
 #include <vector>
 
+#include "mrtt/assign/network_report.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/sim/scenario.hpp"
@@ -41,13 +42,15 @@ struct LinkRecord {
   bool dropped = false;  ///< a planner's broadcast or a measurement over it was lost this step
 };
 
-/// What the decentralized closed loop's radio did in one step.
+/// What the decentralized closed loop's radio did in one step: the planners' network report, and
+/// what only the closed loop adds to it, the measurement exchange and the step's graph.
 struct RadioRecord {
-  int rounds = 0;                 ///< the planners' (NetworkReport::rounds)
-  int exchange_rounds = 0;        ///< of the measurement exchange, until no robot had news
-  std::int64_t bytes = 0;         ///< the planners' messages and the measurements, all robots
-  std::vector<int> duplicated_robots{};  ///< NetworkReport::duplicated_robots, fleet indices
-  std::vector<LinkRecord> links{};       ///< the step's graph, increasing
+  NetworkReport planning{};            ///< the planners' (simulate_network's), fleet robots
+  int exchange_rounds = 0;             ///< of the measurement exchange, until no robot had news
+  std::int64_t exchange_bytes = 0;     ///< the measurements broadcast, all robots
+  std::vector<LinkRecord> links{};     ///< the step's graph, increasing
+  /// The planners' messages and the measurements, all robots.
+  std::int64_t bytes() const { return planning.bytes + exchange_bytes; }
 };
 
 /// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.
