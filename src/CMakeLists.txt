@@ -78,6 +78,7 @@ mrtt_library(core
   tracking/robot_agent.cpp
   sim/scenario.cpp
   sim/world.cpp
+  sim/radio_plan.cpp
   sim/simulator.cpp
   experiment/compare.cpp
   quality/sparse_quality_table.cpp

@@ -9,7 +9,7 @@ set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instan
                output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare comparison_store
                comparison_report replay_html simulation_figures
                scenario target_bank planner world simulator simulation_files edge_cases memory_limit vector_isa
-               resilient network message sparse_quality_table measurement_broadcast robot_tracker robot_agent)
+               resilient network message sparse_quality_table measurement_broadcast robot_tracker robot_agent radio_plan)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()

@@ -1,6 +1,6 @@
 // One robot's agent of the decentralized closed loop, against what the simulator does for all of
 // them at once: over a lossless synchronous radio, the agents plan exactly what
-// Planner::plan(beliefs, radio) plans, and with full delivery their banks stay the central one.
+// plan_over_radio plans, and with full delivery their banks stay the central one.
 
 #include "mrtt/tracking/robot_agent.hpp"
 
@@ -14,6 +14,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/problem/random_instance.hpp"
+#include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/planner.hpp"
@@ -69,7 +70,7 @@ TEST(RobotAgent, PlansWhatThePlannerPlansForEveryRobot) {
       std::vector<std::optional<Pose>> poses;
       for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
       Planner planner(fleet, {.algorithm = algorithm});
-      const Plan plan = planner.plan(1, poses, beliefs, radio);
+      const Plan plan = plan_over_radio(planner, 1, poses, beliefs, radio).plan;
 
       for (std::size_t i = 0; i < agents.size(); ++i) {
         agents[i].begin_exchange(time, {});

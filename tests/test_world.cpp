@@ -92,5 +92,22 @@ TEST(World, RefusesAnInvalidScenario) {
   EXPECT_THROW(initial_estimates(scenario), InvalidInput);
 }
 
+TEST(ClaimingTeams, FormedTargetsFirstThenTheOtherClaimsIncreasing) {
+  // Robots 0 and 3 formed a team on target 4; robot 1 claims target 1 alone (its partner did not
+  // commit), robot 2 claims target 4 too (a duplicate claim), robot 4 is idle, robot 5 down.
+  const RobotCommand idle{RobotStatus::idle, 2, -1}, down{};
+  const std::vector<RobotCommand> commands{{RobotStatus::assigned, 5, 4}, {RobotStatus::assigned, 1, 1},
+                                           {RobotStatus::assigned, 0, 4}, {RobotStatus::assigned, 3, 4}, idle, down};
+  const std::vector<int> formed{4};
+  const std::vector<TeamAssignment> teams = claiming_teams(commands, formed);
+  ASSERT_EQ(teams.size(), 2u);
+  EXPECT_EQ(teams[0].target, 4) << "the formed team's target first, though 1 < 4";
+  EXPECT_EQ(teams[0].robots, (std::vector<int>{0, 2, 3})) << "every robot claiming it, increasing";
+  EXPECT_EQ(teams[0].actions, (std::vector<int>{5, 0, 3}));
+  EXPECT_EQ(teams[1].target, 1);
+  EXPECT_EQ(teams[1].robots, (std::vector<int>{1}));
+  EXPECT_EQ(claiming_teams(commands, {}).front().target, 1) << "with nothing formed: targets increasing";
+}
+
 }  // namespace
 }  // namespace mrtt

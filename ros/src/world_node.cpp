@@ -29,6 +29,14 @@ double command_timeout_parameter(const ros::NodeHandle& private_nh, double dt) {
   return timeout;
 }
 
+// A robot's last RobotTeam.
+struct Claim {
+  int target = -1;        ///< -1: none
+  std::vector<int> team{};
+  bool committed = false;  ///< decided, on a team of positive quality
+  ros::Time received{};
+};
+
 class WorldNode {
  public:
   WorldNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -38,7 +46,7 @@ class WorldNode {
         command_timeout_(command_timeout_parameter(private_nh, world_.scenario().dt)),
         decentralized_(world_.scenario().communication.has_value()),
         commands_(names_.size()),
-        claims_(names_.size(), {-1, ros::Time()}) {
+        claims_(names_.size()) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
@@ -77,8 +85,15 @@ class WorldNode {
 
   // Decentralized: robot i measures the target its own decision claims.
   void on_team(std::size_t robot, const mrtt_ros::RobotTeam& message) {
-    const int target = message.target >= 0 && message.target < static_cast<int>(world_.targets().size()) ? message.target : -1;
-    claims_[robot] = {target, ros::Time::now()};
+    Claim& claim = claims_[robot];
+    claim = {.received = ros::Time::now()};
+    if (message.target < 0 || message.target >= static_cast<int>(world_.targets().size())) return start();
+    claim.target = message.target;
+    claim.committed = message.decided && message.quality > 0.0;
+    for (const std::string& member : message.team) {
+      const auto name = std::find(names_.begin(), names_.end(), member);
+      if (name != names_.end()) claim.team.push_back(static_cast<int>(name - names_.begin()));
+    }
     start();
   }
 
@@ -91,17 +106,29 @@ class WorldNode {
     ROS_INFO("mrtt_world: first %s received, the world starts moving", decentralized_ ? "team" : "assignment");
   }
 
-  // The claims as teams, targets increasing, robots increasing in each; a claim older than
-  // ~command_timeout (its robot's node stopped) no longer counts.
+  // A claim older than ~command_timeout (its robot's node stopped) no longer counts.
+  bool fresh(const Claim& claim, const ros::Time& now) const {
+    return claim.target >= 0 && (now - claim.received).toSec() <= command_timeout_;
+  }
+
+  // Who measures what, as in the simulator: the targets of the teams that formed (every member
+  // decided on the same team and target, as the network's assignment counts them) first.
   std::vector<TeamAssignment> claiming_teams(const ros::Time& now) const {
-    std::vector<TeamAssignment> teams;
-    for (int target = 0; target < static_cast<int>(world_.targets().size()); ++target) {
-      TeamAssignment team{.target = target};
-      for (std::size_t i = 0; i < claims_.size(); ++i)
-        if (claims_[i].first == target && (now - claims_[i].second).toSec() <= command_timeout_) team.robots.push_back(static_cast<int>(i));
-      if (!team.robots.empty()) teams.push_back(std::move(team));
+    std::vector<RobotCommand> commands(claims_.size());
+    std::vector<int> formed;
+    for (std::size_t i = 0; i < claims_.size(); ++i) {
+      const Claim& claim = claims_[i];
+      if (!fresh(claim, now)) continue;
+      commands[i] = {RobotStatus::assigned, -1, claim.target};
+      const bool agreed = claim.committed && !claim.team.empty() && std::ranges::all_of(claim.team, [&](int member) {
+        const Claim& other = claims_[static_cast<std::size_t>(member)];
+        return fresh(other, now) && other.committed && other.target == claim.target && other.team == claim.team;
+      });
+      if (agreed) formed.push_back(claim.target);
     }
-    return teams;
+    std::ranges::sort(formed);
+    formed.erase(std::unique(formed.begin(), formed.end()), formed.end());
+    return mrtt::claiming_teams(commands, formed);
   }
 
   // The world's clock: t = step · dt after the first assignment, so that every stamp is
@@ -145,7 +172,7 @@ class WorldNode {
   double command_timeout_;
   bool decentralized_;
   std::vector<std::pair<Action, ros::Time>> commands_;  ///< each robot's last command and when it came
-  std::vector<std::pair<int, ros::Time>> claims_;       ///< decentralized: each robot's claimed target (-1 none) and when
+  std::vector<Claim> claims_;       ///< decentralized: each robot's claimed target (-1 none) and when
   std::vector<TeamAssignment> teams_{};
   std::optional<ros::Time> start_{};
   std::vector<ros::Publisher> odometry_{};

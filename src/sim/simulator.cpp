@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "mrtt/resilient/robust_value.hpp"
 #include "decentralized/broadcast_rounds.hpp"
 #include "mrtt/decentralized/network.hpp"
+#include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
 
@@ -19,61 +21,11 @@ namespace mrtt {
 
 namespace {
 
-/// A filter that has left the representable range (e.g. a huge process noise on a target no
-/// robot sees) must stop the run with the step and target, never reach the outputs as NaN or inf.
-void check_estimate(const Estimate& estimate, int step, std::size_t target, const char* stage) {
-  const Eigen::Matrix2d& P = estimate.covariance;
-  if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) return;
-  throw std::runtime_error("step " + std::to_string(step) + ", target " + std::to_string(target) + ": the " +
-                           stage + " estimate is no longer finite and positive definite (covariance trace " +
-                           std::to_string(P.trace()) + ")");
-}
-
-/// Who measures each covered target: its team with its backups, robots increasing.
-std::vector<TeamAssignment> measuring_teams(const Assignment& plan) {
-  std::vector<TeamAssignment> teams = plan.teams;
-  for (const Backup& backup : plan.backups)
-    for (TeamAssignment& team : teams)
-      if (team.target == backup.target) {
-        const auto at = std::upper_bound(team.robots.begin(), team.robots.end(), backup.robot) - team.robots.begin();
-        team.robots.insert(team.robots.begin() + at, backup.robot);
-        team.actions.insert(team.actions.begin() + at, backup.action);
-      }
-  return teams;
-}
-
-/// Decentralized: each target is measured by the robots whose own decision claims it, robots
-/// increasing, so two groups that claimed one target unaware of each other both measure it.
-/// The assignment's targets first, in its order (with every decision agreeing, its teams), then
-/// the others increasing.
-std::vector<TeamAssignment> claiming_teams(const Assignment& plan, std::span<const RobotCommand> commands) {
-  std::vector<int> targets;
-  for (const TeamAssignment& team : plan.teams) targets.push_back(team.target);
-  std::vector<int> others;
-  for (const RobotCommand& command : commands)
-    if (command.status == RobotStatus::assigned && std::ranges::find(targets, command.target) == targets.end())
-      others.push_back(command.target);
-  std::ranges::sort(others);
-  targets.insert(targets.end(), others.begin(), std::unique(others.begin(), others.end()));
-  std::vector<TeamAssignment> teams;
-  for (const int target : targets) {
-    TeamAssignment& team = teams.emplace_back();
-    team.target = target;
-    for (std::size_t i = 0; i < commands.size(); ++i)
-      if (commands[i].status == RobotStatus::assigned && commands[i].target == target)
-        team.robots.push_back(static_cast<int>(i)), team.actions.push_back(commands[i].action);
-  }
-  return teams;
-}
-
 /// The robots of `plan` (fleet indices) whose loss costs it most, `attacks` of them, on the
 /// step's instance: every robot at `poses`, the targets' predicted estimates.
-std::vector<int> worst_attack(const Scenario& scenario, std::span<const Pose> poses, std::span<const Estimate> targets,
-                              const Assignment& plan, int attacks) {
-  Instance instance = planning_instance(scenario);
-  for (std::size_t i = 0; i < poses.size(); ++i) instance.robots[i].pose = poses[i];
-  instance.targets.assign(targets.begin(), targets.end());
-  return evaluate_robustness(instance, plan, attacks, 1e6).attack;
+std::vector<int> worst_attack(const Scenario& scenario, std::span<const std::optional<Pose>> poses,
+                              std::span<const Estimate> targets, const Assignment& plan, int attacks) {
+  return evaluate_robustness(step_instance(planning_instance(scenario), poses, targets).instance, plan, attacks, 1e6).attack;
 }
 
 /// The step's measurements shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up starts
@@ -124,44 +76,198 @@ double expected_links(const Scenario& scenario) {
 
 }  // namespace
 
-/// The tracking core and the world it runs in: one target bank for the team, or (decentralized)
-/// one tracker per robot.
-struct Simulator::Loop {
-  World world;
-  TargetBank targets;
-  Planner planner;
-  std::vector<RobotTracker> trackers{};
-
-  /// The banks the step predicts and checks: the team's, or every robot's.
-  std::vector<TargetBank*> banks() {
-    std::vector<TargetBank*> banks;
-    if (trackers.empty()) banks.push_back(&targets);
-    for (RobotTracker& tracker : trackers) banks.push_back(&tracker.bank());
-    return banks;
-  }
+/// The tracker side of a step, over the parts every loop has (the planner's fleet and settings):
+/// the estimates the robots hold, how they plan on them, who measures what, and how the
+/// measurements reach the estimates. Central: one target bank for the team; decentralized: one
+/// tracker per robot and the radio between them. Simulator::step runs the stages in order.
+class Simulator::Tracking {
+ public:
+  virtual ~Tracking() = default;
+  /// Predicts every estimate to `time`, the step's end, when the measurements are taken.
+  virtual void predict(int step, double time) = 0;
+  /// Plans the step for the robots with a pose (none: down): one command per fleet robot.
+  virtual Plan plan(int step, std::span<const std::optional<Pose>> poses) = 0;
+  /// Who measures each target, once the commands are carried out.
+  virtual std::vector<TeamAssignment> measuring_teams(const Plan& plan) const = 0;
+  /// Brings the step's measurements to the estimates.
+  virtual void update(int step, std::span<const std::optional<Pose>> poses,
+                      std::span<const TargetObservation> observations) = 0;
+  /// Every bank the step checks.
+  virtual std::vector<const TargetBank*> banks() const = 0;
+  /// The estimates a record shows.
+  virtual const TargetBank& shown(std::span<const std::optional<Pose>> poses) const = 0;
+  /// What this tracker adds to the record.
+  virtual void record(StepRecord& /*next*/, std::span<const std::optional<Pose>> /*poses*/) const {}
 };
 
-Simulator::Simulator(Scenario scenario, SimulationOptions options)
-    : scenario_(std::move(scenario)), options_(std::move(options)) {
-  World world(scenario_);  // validates
-  TargetBank targets(tracker_models(scenario_), world.initial_estimates(), scenario_.sensor_noise, scenario_.dt);
-  PlannerSettings settings = planner_settings(scenario_);
+namespace {
+
+/// A filter that has left the representable range (e.g. a huge process noise on a target no
+/// robot sees) must stop the run with the step and target, never reach the outputs as NaN or inf.
+void check_estimates(const TargetBank& bank, int step, std::span<const int> targets, const char* stage) {
+  for (const int target : targets) {
+    const Estimate& estimate = bank.estimate(target);
+    const Eigen::Matrix2d& P = estimate.covariance;
+    if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) continue;
+    throw std::runtime_error("step " + std::to_string(step) + ", target " + std::to_string(target) + ": the " + stage +
+                             " estimate is no longer finite and positive definite (covariance trace " +
+                             std::to_string(P.trace()) + ")");
+  }
+}
+
+std::vector<int> all_targets(const TargetBank& bank) {
+  std::vector<int> targets(static_cast<std::size_t>(bank.size()));
+  std::iota(targets.begin(), targets.end(), 0);
+  return targets;
+}
+
+/// One target bank for the team (centralized beliefs): the planner plans on it, the assignment's
+/// teams with their backups measure, and the bank fuses every measurement.
+class CentralTracking final : public Simulator::Tracking {
+ public:
+  CentralTracking(TargetBank bank, Planner& planner) : bank_(std::move(bank)), planner_(planner) {}
+
+  void predict(int step, double time) override {
+    bank_.predict_to(time);
+    check_estimates(bank_, step, all_targets(bank_), "predicted");
+  }
+  Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
+    return planner_.plan(step, poses, bank_.estimates());
+  }
+  /// Each covered target's team with its backups, robots increasing.
+  std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override {
+    std::vector<TeamAssignment> teams = plan.assignment.teams;
+    for (const Backup& backup : plan.assignment.backups)
+      for (TeamAssignment& team : teams)
+        if (team.target == backup.target) {
+          const auto at = std::upper_bound(team.robots.begin(), team.robots.end(), backup.robot) - team.robots.begin();
+          team.robots.insert(team.robots.begin() + at, backup.robot);
+          team.actions.insert(team.actions.begin() + at, backup.action);
+        }
+    return teams;
+  }
+  void update(int, std::span<const std::optional<Pose>>, std::span<const TargetObservation> observations) override {
+    bank_.fuse(observations);
+  }
+  std::vector<const TargetBank*> banks() const override { return {&bank_}; }
+  const TargetBank& shown(std::span<const std::optional<Pose>>) const override { return bank_; }
+
+ private:
+  TargetBank bank_;
+  Planner& planner_;
+};
+
+/// The decentralized closed loop (DESIGN.md §6): one tracker per robot; each robot plans on its
+/// own estimates over the step's radio, measures the target its own decision claims, and the
+/// measurements travel over the same radio before each robot fuses what reached it.
+class DecentralizedTracking final : public Simulator::Tracking {
+ public:
+  DecentralizedTracking(const TargetBank& bank, const Planner& planner, const ScenarioCommunication& communication)
+      : planner_(planner), communication_(communication) {
+    for (std::size_t i = 0; i < planner.fleet().robots.size(); ++i)
+      trackers_.emplace_back(static_cast<int>(i), bank, communication.radio.hops);
+  }
+
+  void predict(int step, double time) override {
+    for (RobotTracker& tracker : trackers_) {
+      tracker.bank().predict_to(time);
+      check_estimates(tracker.bank(), step, all_targets(tracker.bank()), "predicted");
+    }
+  }
+  Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
+    links_ = links_at(communication_, poses, step);
+    graph_ = neighbours_over(links_, static_cast<int>(poses.size()));
+    Communication radio = communication_.radio;
+    radio.links = links_;
+    RadioPlan planned = plan_over_radio(planner_, step, poses, beliefs(), radio);
+    planning_ = planned.plan.assignment.network.value_or(NetworkReport{});
+    planning_dropped_ = std::move(planned.dropped_links);
+    return std::move(planned.plan);
+  }
+  std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override {
+    std::vector<int> formed;
+    for (const TeamAssignment& team : plan.assignment.teams) formed.push_back(team.target);
+    return claiming_teams(plan.robots, formed);
+  }
+  void update(int step, std::span<const std::optional<Pose>> poses,
+              std::span<const TargetObservation> observations) override {
+    Communication radio = communication_.radio;
+    exchange_ = exchange_measurements(trackers_, graph_, poses, radio, step, observations);
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      if (poses[i]) trackers_[i].fuse();
+  }
+  std::vector<const TargetBank*> banks() const override {
+    std::vector<const TargetBank*> banks;
+    for (const RobotTracker& tracker : trackers_) banks.push_back(&tracker.bank());
+    return banks;
+  }
+  /// The first robot up's.
+  const TargetBank& shown(std::span<const std::optional<Pose>> poses) const override {
+    const auto first = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
+    return trackers_[first == poses.end() ? 0 : static_cast<std::size_t>(first - poses.begin())].bank();
+  }
+  void record(StepRecord& next, std::span<const std::optional<Pose>> poses) const override {
+    next.beliefs = beliefs();
+    for (std::size_t j = 0; j < next.targets.size(); ++j) next.targets[j].spread = belief_spread(next.beliefs, poses, j);
+    RadioRecord radio{.planning = planning_, .exchange_rounds = exchange_.rounds, .exchange_bytes = exchange_.bytes};
+    for (const std::array<int, 2>& link : links_)
+      radio.links.push_back({link[0], link[1], std::ranges::binary_search(planning_dropped_, link) ||
+                                                   std::ranges::binary_search(exchange_.dropped_links, link)});
+    next.radio = std::move(radio);
+  }
+
+ private:
+  std::vector<std::vector<Estimate>> beliefs() const {
+    std::vector<std::vector<Estimate>> beliefs;
+    for (const RobotTracker& tracker : trackers_) beliefs.push_back(tracker.bank().estimates());
+    return beliefs;
+  }
+
+  const Planner& planner_;
+  const ScenarioCommunication& communication_;
+  std::vector<RobotTracker> trackers_{};
+  // This step's radio, as planned over.
+  std::vector<std::array<int, 2>> links_{};
+  std::vector<std::vector<int>> graph_{};
+  NetworkReport planning_{};
+  std::vector<std::array<int, 2>> planning_dropped_{};
+  detail::RoundAccount exchange_{};
+};
+
+}  // namespace
+
+/// The parts of the loop: the world, the planner (the fleet, its actions and settings), and the
+/// tracking on them.
+struct Simulator::Loop {
+  World world;
+  Planner planner;
+  std::unique_ptr<Tracking> tracking{};
+};
+
+Simulator::Simulator(Scenario scenario, SimulationOptions options) : options_(std::move(options)) {
+  World world(std::move(scenario));  // validates
+  const Scenario& s = world.scenario();
+  TargetBank bank(tracker_models(s), world.initial_estimates(), s.sensor_noise, s.dt);
+  PlannerSettings settings = planner_settings(s);
   settings.threads = options_.threads;
   settings.max_memory_bytes = options_.max_memory_bytes;
   settings.max_evaluations = options_.max_evaluations;
   settings.stop = options_.stop;
-  std::vector<RobotTracker> trackers;
-  if (scenario_.communication)
-    for (std::size_t i = 0; i < scenario_.robots.size(); ++i)
-      trackers.emplace_back(static_cast<int>(i), targets, scenario_.communication->radio.hops);
-  loop_ = std::make_unique<Loop>(
-      Loop{std::move(world), std::move(targets), Planner(planning_instance(scenario_), settings), std::move(trackers)});
+  Planner planner(planning_instance(s), settings);
+  loop_ = std::make_unique<Loop>(Loop{std::move(world), std::move(planner)});
+  const Scenario& kept = loop_->world.scenario();
+  if (kept.communication)
+    loop_->tracking = std::make_unique<DecentralizedTracking>(bank, loop_->planner, *kept.communication);
+  else
+    loop_->tracking = std::make_unique<CentralTracking>(std::move(bank), loop_->planner);
   const World& w = loop_->world;
   for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
   for (std::size_t j = 0; j < w.targets().size(); ++j)
     current_.targets.push_back({w.targets()[j], w.initial_estimates()[j], {}});
-  if (scenario_.communication) current_.beliefs.assign(scenario_.robots.size(), w.initial_estimates());
+  if (kept.communication) current_.beliefs.assign(kept.robots.size(), w.initial_estimates());
 }
+
+const Scenario& Simulator::scenario() const { return loop_->world.scenario(); }
 
 Simulator::~Simulator() = default;
 Simulator::Simulator(Simulator&&) noexcept = default;
@@ -170,93 +276,56 @@ Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 const StepRecord& Simulator::step() {
   if (done()) return current_;
   Loop& loop = *loop_;
+  Tracking& tracking = *loop.tracking;
+  const Scenario& scenario = loop.world.scenario();  // the failure schedule, with the attacks so far
   StepRecord next;
   next.step = current_.step + 1;
-  next.time = next.step * scenario_.dt;
+  next.time = next.step * scenario.dt;
 
-  // Predict every target to the step's end, when the measurements are taken; plan with the
-  // robots that are up.
-  const bool decentralized = scenario_.communication.has_value();
-  std::vector<std::vector<Estimate>> beliefs;  // decentralized: each robot's own
-  for (TargetBank* bank : loop.banks()) {
-    bank->predict_to(next.time);
-    for (int j = 0; j < bank->size(); ++j) check_estimate(bank->estimate(j), next.step, static_cast<std::size_t>(j), "predicted");
-    if (decentralized) beliefs.push_back(bank->estimates());
-  }
-  std::vector<std::optional<Pose>> poses(scenario_.robots.size());
+  // Predict: every estimate to the step's end, when the measurements are taken.
+  tracking.predict(next.step, next.time);
+  // Plan, with the robots that are up, at their poses before the step's actions.
+  std::vector<std::optional<Pose>> poses(scenario.robots.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
-    if (!is_down(scenario_, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
-  std::vector<std::array<int, 2>> links;
-  std::vector<std::vector<int>> graph;
-  Communication radio;
-  if (decentralized) {
-    links = links_at(*scenario_.communication, poses, next.step);
-    graph = neighbours_over(links, static_cast<int>(poses.size()));
-    radio = scenario_.communication->radio;
-    radio.links = links;
-  }
-  const Plan plan = decentralized ? loop.planner.plan(next.step, poses, beliefs, radio)
-                                  : loop.planner.plan(next.step, poses, loop.targets.estimates());
+    if (!is_down(scenario, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
+  Plan plan = tracking.plan(next.step, poses);
   next.planning_seconds = plan.seconds;
   next.planned_value = plan.assignment.value;
-  std::vector<RobotCommand> commands = plan.robots;
-  for (const AdversarialFailure& attack : scenario_.adversarial_failures) {
+  for (const AdversarialFailure& attack : scenario.adversarial_failures) {
     if (attack.step != next.step) continue;
-    std::vector<Pose> now;
-    for (const RobotRecord& robot : current_.robots) now.push_back(robot.pose);
-    for (const int robot : worst_attack(scenario_, now, loop.targets.estimates(), plan.assignment, attack.attacks)) {
-      scenario_.failures.push_back({robot, next.step});
+    std::vector<std::optional<Pose>> now;
+    for (const RobotRecord& robot : current_.robots) now.emplace_back(robot.pose);
+    for (const int robot : worst_attack(scenario, now, tracking.shown(poses).estimates(), plan.assignment, attack.attacks)) {
       loop.world.add_failure({robot, next.step});
-      commands[static_cast<std::size_t>(robot)] = {};
+      plan.robots[static_cast<std::size_t>(robot)] = {};
     }
   }
-
-  // Act and move; each team measures its target; each target's filter takes the stacked measurements.
+  // Act and move.
   std::vector<Action> actions(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
-    if (commands[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), commands[i].action);
+    if (plan.robots[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), plan.robots[i].action);
   loop.world.advance(actions);
-  const std::vector<TeamAssignment> teams =
-      decentralized ? claiming_teams(plan.assignment, commands) : measuring_teams(plan.assignment);
+  // Measure: the teams' robots observe their targets. A detection stage (unlabelled detections
+  // associated to tracks, issue 31) takes the world's measurements here, before the update.
+  const std::vector<TeamAssignment> teams = tracking.measuring_teams(plan);
   const std::vector<TargetObservation> observations = loop.world.observe(teams);
-  detail::RoundAccount exchange;
-  if (decentralized) {
-    exchange = exchange_measurements(loop.trackers, graph, poses, radio, next.step, observations);
-    for (std::size_t i = 0; i < poses.size(); ++i)
-      if (poses[i]) loop.trackers[i].fuse();
-    beliefs.clear();
-    for (const RobotTracker& tracker : loop.trackers) beliefs.push_back(tracker.bank().estimates());
-  } else {
-    loop.targets.fuse(observations);
-  }
-  // The estimate a record shows: the team's, or (decentralized) the first robot up's.
-  const auto shown = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
-  const TargetBank& bank =
-      decentralized ? loop.trackers[shown == poses.end() ? 0 : static_cast<std::size_t>(shown - poses.begin())].bank() : loop.targets;
+  // Update: the measurements reach the estimates.
+  tracking.update(next.step, poses, observations);
 
+  const TargetBank& bank = tracking.shown(poses);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const RobotCommand& command = commands[i];
+    const RobotCommand& command = plan.robots[i];
     next.robots.push_back({loop.world.robots()[i], command.status, command.action, command.target});
   }
-  for (std::size_t j = 0; j < scenario_.targets.size(); ++j)
+  for (std::size_t j = 0; j < scenario.targets.size(); ++j)
     next.targets.push_back({loop.world.targets()[j], bank.estimate(static_cast<int>(j)), {}});
   for (const TargetObservation& observation : observations)
     next.targets[static_cast<std::size_t>(observation.target)].measured = true;
   for (const TeamAssignment& team : teams) {
     next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
-    for (const TargetBank* member : loop.banks())
-      check_estimate(member->estimate(team.target), next.step, static_cast<std::size_t>(team.target), "updated");
+    for (const TargetBank* member : tracking.banks()) check_estimates(*member, next.step, std::span(&team.target, 1), "updated");
   }
-  if (decentralized) {
-    for (std::size_t j = 0; j < next.targets.size(); ++j) next.targets[j].spread = belief_spread(beliefs, poses, j);
-    RadioRecord record{.exchange_rounds = exchange.rounds, .exchange_bytes = exchange.bytes};
-    if (plan.assignment.network) record.planning = *plan.assignment.network;
-    for (const std::array<int, 2>& link : links)
-      record.links.push_back({link[0], link[1], std::ranges::binary_search(plan.dropped_links, link) ||
-                                                    std::ranges::binary_search(exchange.dropped_links, link)});
-    next.radio = std::move(record);
-    next.beliefs = std::move(beliefs);
-  }
+  tracking.record(next, poses);
   current_ = std::move(next);
   return current_;
 }

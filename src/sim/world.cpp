@@ -1,6 +1,7 @@
 #include "mrtt/sim/world.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -36,6 +37,24 @@ std::vector<Estimate> initial_estimates(const Scenario& scenario) {
   validate(scenario);
   detail::PortableRandom random(scenario.seed);
   return draw_initial_estimates(scenario, random);
+}
+
+std::vector<TeamAssignment> claiming_teams(std::span<const RobotCommand> commands, std::span<const int> formed) {
+  std::vector<int> targets(formed.begin(), formed.end()), others;
+  for (const RobotCommand& command : commands)
+    if (command.status == RobotStatus::assigned && std::ranges::find(targets, command.target) == targets.end())
+      others.push_back(command.target);
+  std::ranges::sort(others);
+  targets.insert(targets.end(), others.begin(), std::unique(others.begin(), others.end()));
+  std::vector<TeamAssignment> teams;
+  for (const int target : targets) {
+    TeamAssignment& team = teams.emplace_back();
+    team.target = target;
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      if (commands[i].status == RobotStatus::assigned && commands[i].target == target)
+        team.robots.push_back(static_cast<int>(i)), team.actions.push_back(commands[i].action);
+  }
+  return teams;
 }
 
 struct World::Noise {

@@ -75,77 +75,44 @@ const Action& Planner::action(int robot, int action) const {
   return robot_actions(fleet_, robot)[static_cast<std::size_t>(action)];
 }
 
-Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets) {
-  return plan_step(step, poses, targets, {}, nullptr);
+RobotCommand command_of(const Decision& decision, int robot) {
+  if (decision.idle()) return {};
+  const auto self = std::ranges::find(decision.team, robot) - decision.team.begin();
+  return {RobotStatus::assigned, decision.actions[static_cast<std::size_t>(self)], decision.target};
 }
 
-Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const std::vector<Estimate>> beliefs,
-                   const Communication& radio) {
-  const std::size_t robots = fleet_.robots.size();
-  if (beliefs.size() != robots)
-    throw InvalidInput("beliefs", std::to_string(beliefs.size()) + " lists for " + std::to_string(robots) + " robots");
-  for (std::size_t i = 0; i < beliefs.size(); ++i)
-    if (beliefs[i].size() != beliefs[0].size())
-      throw InvalidInput("beliefs[" + std::to_string(i) + "]", std::to_string(beliefs[i].size()) + " targets, robot 0 has " +
-                                                                  std::to_string(beliefs[0].size()));
-  validate(radio, static_cast<int>(robots));
-  const auto first_up = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
-  // The instance's targets only size the step: every robot plans on its own beliefs.
-  const std::span<const Estimate> targets =
-      first_up == poses.end() ? std::span<const Estimate>() : beliefs[static_cast<std::size_t>(first_up - poses.begin())];
-  return plan_step(step, poses, targets, beliefs, &radio);
-}
-
-Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
-                        std::span<const std::vector<Estimate>> beliefs, const Communication* radio) {
-  const auto start = std::chrono::steady_clock::now();
-  // The step's instance holds the robots up; up[r] is instance robot r's index in the fleet.
-  Instance instance = fleet_;
-  instance.robots.clear();
-  instance.targets.assign(targets.begin(), targets.end());
-  std::vector<int> up;
-  for (std::size_t i = 0; i < poses.size() && i < fleet_.robots.size(); ++i) {
+StepInstance step_instance(const Instance& fleet, std::span<const std::optional<Pose>> poses,
+                           std::span<const Estimate> targets) {
+  StepInstance step{fleet, {}};
+  step.instance.robots.clear();
+  step.instance.targets.assign(targets.begin(), targets.end());
+  for (std::size_t i = 0; i < poses.size() && i < fleet.robots.size(); ++i) {
     if (!poses[i]) continue;
-    up.push_back(static_cast<int>(i));
-    instance.robots.push_back(fleet_.robots[i]);
-    instance.robots.back().pose = *poses[i];
+    step.fleet_index.push_back(static_cast<int>(i));
+    step.instance.robots.push_back(fleet.robots[i]);
+    step.instance.robots.back().pose = *poses[i];
   }
+  return step;
+}
 
+void remap_robots(Assignment& assignment, std::span<const int> fleet_index) {
+  const auto remap = [&](int& robot) { robot = fleet_index[static_cast<std::size_t>(robot)]; };
+  for (TeamAssignment& team : assignment.teams) std::ranges::for_each(team.robots, remap);
+  std::ranges::for_each(assignment.idle_robots, remap);
+  for (Backup& backup : assignment.backups) remap(backup.robot);
+  if (assignment.robustness) std::ranges::for_each(assignment.robustness->attack, remap);
+  if (NetworkReport* network = assignment.network ? &*assignment.network : nullptr)
+    for (std::vector<int>* robots : {&network->duplicated_robots, &network->undecided_robots, &network->unmatched_robots})
+      std::ranges::for_each(*robots, remap);
+}
+
+Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets) {
+  const auto start = std::chrono::steady_clock::now();
+  StepInstance at = step_instance(fleet_, poses, targets);
+  const std::vector<int>& up = at.fleet_index;
   Plan plan;
-  if (radio && static_cast<int>(up.size()) >= fleet_.team_size) {
-    // The radio among the robots up, in their indices; each plans on its own beliefs.
-    std::vector<int> index(fleet_.robots.size(), -1);
-    for (std::size_t r = 0; r < up.size(); ++r) index[static_cast<std::size_t>(up[r])] = static_cast<int>(r);
-    Communication among_up = *radio;
-    if (radio->links) {
-      among_up.links.emplace();
-      for (const auto& [a, b] : *radio->links)
-        if (index[static_cast<std::size_t>(a)] >= 0 && index[static_cast<std::size_t>(b)] >= 0)
-          among_up.links->push_back({index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]});
-    }
-    std::vector<std::vector<Estimate>> own;
-    for (const int robot : up) own.push_back(beliefs[static_cast<std::size_t>(robot)]);
-    NetworkRun run = simulate_network(instance, settings_.algorithm, among_up,
-                                      {.threads = settings_.threads,
-                                       .step = static_cast<std::uint64_t>(step),
-                                       .beliefs = own,
-                                       .max_memory_bytes = settings_.max_memory_bytes,
-                                       .stop = settings_.stop});
-    plan.assignment = std::move(run.assignment);
-    for (const auto& [a, b] : run.dropped_links)
-      plan.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
-    // Each robot carries out its own decision: a team that lost a duplicate claim still goes
-    // for its target, since none of its members can know of the tie-break.
-    plan.robots.assign(fleet_.robots.size(), RobotCommand{});
-    for (std::size_t r = 0; r < up.size(); ++r) {
-      const Decision& decision = run.decisions[r];
-      if (decision.idle()) continue;
-      const auto self = std::ranges::find(decision.team, static_cast<int>(r)) - decision.team.begin();
-      plan.robots[static_cast<std::size_t>(up[r])] = {RobotStatus::assigned, decision.actions[static_cast<std::size_t>(self)],
-                                                      decision.target};
-    }
-  } else if (static_cast<int>(up.size()) >= fleet_.team_size) {
-    build_quality_table(instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
+  if (static_cast<int>(up.size()) >= fleet_.team_size) {
+    build_quality_table(at.instance, table_, {.threads = settings_.threads, .max_bytes = settings_.max_memory_bytes});
     SolveOptions options{.algorithm = settings_.algorithm,
                          .threads = settings_.threads,
                          .time_limit_seconds = settings_.time_limit_seconds,
@@ -154,41 +121,36 @@ Plan Planner::plan_step(int step, std::span<const std::optional<Pose>> poses, st
                          .max_evaluations = settings_.max_evaluations,
                          .stop = settings_.stop};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
-    plan.assignment = solve(instance, table_, options);
+    plan.assignment = solve(at.instance, table_, options);
   } else {
-    plan.assignment.algorithm = to_string(settings_.algorithm);
-    plan.assignment.team_size = fleet_.team_size;
-    for (std::size_t r = 0; r < up.size(); ++r) plan.assignment.idle_robots.push_back(static_cast<int>(r));
-    for (std::size_t j = 0; j < targets.size(); ++j) plan.assignment.uncovered_targets.push_back(static_cast<int>(j));
+    plan.assignment = no_team(at, settings_.algorithm);
   }
-
-  if (plan.robots.empty()) {  // central: the assignment's teams and backups
-    plan.robots.assign(fleet_.robots.size(), RobotCommand{});
-    for (const TeamAssignment& team : plan.assignment.teams)
-      for (std::size_t k = 0; k < team.robots.size(); ++k)
-        plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {
-            RobotStatus::assigned, team.actions[k], team.target};
-    for (const Backup& backup : plan.assignment.backups)
-      plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned,
-                                                                                          backup.action, backup.target};
-  }
+  // The assignment's teams and backups carry out their actions; every other robot up is idle.
+  plan.robots.assign(fleet_.robots.size(), RobotCommand{});
+  for (const TeamAssignment& team : plan.assignment.teams)
+    for (std::size_t k = 0; k < team.robots.size(); ++k)
+      plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {RobotStatus::assigned,
+                                                                                          team.actions[k], team.target};
+  for (const Backup& backup : plan.assignment.backups)
+    plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned,
+                                                                                        backup.action, backup.target};
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
-    if (command.status == RobotStatus::assigned) continue;
-    if (radio) instance.targets = beliefs[static_cast<std::size_t>(up[r])];  // what this robot knows
-    command = {RobotStatus::idle, idle_action(instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
+    if (command.status != RobotStatus::assigned)
+      command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
   }
-  for (TeamAssignment& team : plan.assignment.teams)
-    for (int& robot : team.robots) robot = up[static_cast<std::size_t>(robot)];
-  for (int& robot : plan.assignment.idle_robots) robot = up[static_cast<std::size_t>(robot)];
-  for (Backup& backup : plan.assignment.backups) backup.robot = up[static_cast<std::size_t>(backup.robot)];
-  if (plan.assignment.robustness)
-    for (int& robot : plan.assignment.robustness->attack) robot = up[static_cast<std::size_t>(robot)];
-  if (NetworkReport* network = plan.assignment.network ? &*plan.assignment.network : nullptr)
-    for (std::vector<int>* robots : {&network->duplicated_robots, &network->undecided_robots, &network->unmatched_robots})
-      for (int& robot : *robots) robot = up[static_cast<std::size_t>(robot)];
+  remap_robots(plan.assignment, up);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
+}
+
+Assignment no_team(const StepInstance& step, Algorithm algorithm) {
+  Assignment assignment;
+  assignment.algorithm = to_string(algorithm);
+  assignment.team_size = step.instance.team_size;
+  for (std::size_t r = 0; r < step.fleet_index.size(); ++r) assignment.idle_robots.push_back(static_cast<int>(r));
+  for (std::size_t j = 0; j < step.instance.targets.size(); ++j) assignment.uncovered_targets.push_back(static_cast<int>(j));
+  return assignment;
 }
 
 }  // namespace mrtt

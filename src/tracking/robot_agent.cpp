@@ -89,10 +89,7 @@ const Decision& RobotAgent::decision() const {
 
 RobotCommand RobotAgent::command() const {
   const Decision& chosen = decision();
-  if (!chosen.idle()) {
-    const auto self = std::ranges::find(chosen.team, robot()) - chosen.team.begin();
-    return {RobotStatus::assigned, chosen.actions[static_cast<std::size_t>(self)], chosen.target};
-  }
+  if (!chosen.idle()) return command_of(chosen, robot());
   if (own_.robots.empty()) return {};  // before the first plan: no command
   return {RobotStatus::idle, idle_action(own_, 0, {}), -1};
 }

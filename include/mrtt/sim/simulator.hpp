@@ -91,18 +91,23 @@ class Simulator {
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
 
-  const Scenario& scenario() const { return scenario_; }
+  /// As resolved (defaults filled in, robots placed), its failures with those the adversarial
+  /// failures added so far: the world's, the one failure schedule.
+  const Scenario& scenario() const;
   const StepRecord& current() const { return current_; }
-  bool done() const { return current_.step >= scenario_.steps; }
+  bool done() const { return current_.step >= scenario().steps; }
 
-  /// One loop iteration; returns the new current record.
+  /// One loop iteration (predict, plan, act, measure, update, record); returns the new current record.
   const StepRecord& step();
 
+  /// The tracker side of a step: central (one target bank) or decentralized (a tracker per
+  /// robot and the radio between them), over the same world and planner.
+  class Tracking;
+
  private:
-  Scenario scenario_;
   SimulationOptions options_;
   StepRecord current_;
-  // The world, the tracker's target bank and its planner live in the implementation.
+  // The world, the planner and the tracking live in the implementation.
   struct Loop;
   std::unique_ptr<Loop> loop_;
 };

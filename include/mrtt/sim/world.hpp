@@ -22,6 +22,13 @@ namespace mrtt {
 /// Validates the scenario (InvalidInput).
 std::vector<Estimate> initial_estimates(const Scenario& scenario);
 
+/// Decentralized: who measures each target, the robots whose own command claims it (robots
+/// increasing), so that two groups that claimed one target unaware of each other both measure
+/// it. The targets of `formed` (those of the teams every member committed to: the network's
+/// assignment) come first, in that order, then the other claimed targets increasing. The
+/// simulator and the ROS world node both measure in this order, so their noise draws agree.
+std::vector<TeamAssignment> claiming_teams(std::span<const RobotCommand> commands, std::span<const int> formed);
+
 class World {
  public:
   /// The scenario's step 0; validates it (InvalidInput).

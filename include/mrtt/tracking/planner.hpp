@@ -3,7 +3,6 @@
 /// that are up and the targets' predicted estimates. Shared by the simulator and the ROS
 /// planner, so both plan alike: the same algorithm, seeds, idle policy and time limit.
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <stop_token>
@@ -12,7 +11,7 @@
 
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/assign/assignment.hpp"
-#include "mrtt/decentralized/communication.hpp"
+#include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
@@ -46,13 +45,33 @@ struct Plan {
   /// Robot indices are the fleet's, not those of the robots up. A resilient algorithm's backups
   /// are assigned robots too: they execute their action and measure their target.
   Assignment assignment{};
-  /// Per fleet robot. Decentralized: each robot's own decision, which may claim a target whose
-  /// team the assignment left out (a duplicate claim); idle only when it has none.
+  /// Per fleet robot. Decentralized (plan_over_radio): each robot's own decision, which may claim
+  /// a target whose team the assignment left out (a duplicate claim); idle only when it has none.
   std::vector<RobotCommand> robots{};
   double seconds = 0.0;                ///< quality table, assignment and idle policy
-  /// Decentralized: the links (fleet robots, lower first) over which a planner's broadcast was lost.
-  std::vector<std::array<int, 2>> dropped_links{};
 };
+
+/// The command of robot `robot` (as `decision.team` names it) carrying out `decision`: its action
+/// in the team; failed (no command) when the decision is idle.
+RobotCommand command_of(const Decision& decision, int robot);
+
+/// A planning step's instance: the fleet's constants, the robots up (a pose; none: down) at their
+/// poses, and the targets' a priori estimates.
+struct StepInstance {
+  Instance instance{};
+  std::vector<int> fleet_index{};  ///< instance robot r is fleet robot fleet_index[r]
+};
+
+StepInstance step_instance(const Instance& fleet, std::span<const std::optional<Pose>> poses,
+                           std::span<const Estimate> targets);
+
+/// The assignment of a step with fewer robots up than one team needs: every robot idle, every
+/// target uncovered (in the step instance's indices).
+Assignment no_team(const StepInstance& step, Algorithm algorithm);
+
+/// Renames every robot `assignment` names (teams, idle robots, backups, the attack, the network
+/// report's robots) from the step instance's indices to the fleet's.
+void remap_robots(Assignment& assignment, std::span<const int> fleet_index);
 
 /// The action of a robot in no team: the one with the best single-robot quality for any target,
 /// so that it heads where it will be useful (the first such action on ties). With sensing limits
@@ -79,20 +98,7 @@ class Planner {
   /// table's buffers are reused from call to call.
   Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets);
 
-  /// The decentralized closed loop's step (DESIGN.md §6): every robot up plans with its own
-  /// planner (the settings' algorithm: gather, distributed-greedy or auction) on its own a priori
-  /// estimates, `beliefs[i]` for fleet robot i, talking over `radio`, whose `links` (fleet
-  /// indices) are the step's graph; robots down are not in it. Each robot's command is its own
-  /// decision; an undecided or idle robot takes the idle policy on its own estimates. The result's
-  /// network report names fleet robots. InvalidInput unless there is one belief list per fleet
-  /// robot, each as long as the first, and every link names two fleet robots.
-  Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const std::vector<Estimate>> beliefs,
-            const Communication& radio);
-
  private:
-  Plan plan_step(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
-                 std::span<const std::vector<Estimate>> beliefs, const Communication* radio);
-
   Instance fleet_;
   PlannerSettings settings_;
   QualityTable table_{};
