@@ -79,7 +79,7 @@ std::vector<geometry_msgs::Point> region_fan(const Pose& pose, const SensingRegi
 
 }  // namespace
 
-visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::Plan& plan,
+visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::TeamPlan& plan,
                                              const online::RobotRoster& roster, const std::vector<Estimate>& estimates,
                                              const ros::Time& stamp, const std::string& frame_id) {
   using visualization_msgs::Marker;

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "online/planner.hpp"
+#include "online/team_planner.hpp"
 
 namespace mrtt::ros_io {
 
-visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::Plan& plan,
+visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::TeamPlan& plan,
                                              const online::RobotRoster& roster, const std::vector<Estimate>& estimates,
                                              const ros::Time& stamp, const std::string& frame_id);
 

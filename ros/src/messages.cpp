@@ -86,7 +86,7 @@ mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, con
   return message;
 }
 
-mrtt_ros::Assignment to_message(const online::Plan& plan, const std::vector<std::string>& robot_names,
+mrtt_ros::Assignment to_message(const online::TeamPlan& plan, const std::vector<std::string>& robot_names,
                                 const ros::Time& stamp) {
   mrtt_ros::Assignment message;
   message.header.stamp = stamp;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "online/planner.hpp"
+#include "online/team_planner.hpp"
 #include "mrtt/tracking/target_bank.hpp"
 
 namespace mrtt::ros_io {
@@ -32,7 +32,7 @@ mrtt_ros::Measurement to_message(const TargetObservation& measurement, const std
 mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, const ros::Time& stamp,
                                      const std::string& frame_id);
 /// The plan's assignment with robot names; team actions as twists.
-mrtt_ros::Assignment to_message(const online::Plan& plan, const std::vector<std::string>& robot_names,
+mrtt_ros::Assignment to_message(const online::TeamPlan& plan, const std::vector<std::string>& robot_names,
                                 const ros::Time& stamp);
 
 }  // namespace mrtt::ros_io

@@ -16,7 +16,7 @@
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
 #include "run_node.hpp"
-#include "online/planner.hpp"
+#include "online/team_planner.hpp"
 
 namespace mrtt::ros_io {
 namespace {
@@ -42,13 +42,13 @@ Scenario tracker_scenario(const ros::NodeHandle& private_nh) {
 
 // ~time_limit (s, default dt / 2): optimal returns the best assignment found by then, so that a
 // plan is ready within its step.
-online::Planner make_planner(const ros::NodeHandle& private_nh) {
+online::TeamPlanner make_planner(const ros::NodeHandle& private_nh) {
   Scenario scenario = tracker_scenario(private_nh);
   const double pose_timeout = parameter(private_nh, "pose_timeout", 3.0 * scenario.dt);
   const double time_limit = parameter(private_nh, "time_limit", 0.5 * scenario.dt);
   if (!(time_limit > 0.0))
     throw InvalidInput(private_nh.resolveName("time_limit"), "must be > 0 seconds, got " + std::to_string(time_limit));
-  return online::Planner(std::move(scenario), pose_timeout, time_limit);
+  return online::TeamPlanner(std::move(scenario), pose_timeout, time_limit);
 }
 
 class PlannerNode {
@@ -98,7 +98,7 @@ class PlannerNode {
   void on_timer(const ros::TimerEvent&) {
     const ros::Time now = ros::Time::now();
     try {
-      const online::Plan plan = planner_.plan(now.toSec());
+      const online::TeamPlan plan = planner_.plan(now.toSec());
       for (std::size_t i = 0; i < commands_.size(); ++i) commands_[i].publish(to_twist(plan.commands[i]));
       const std::vector<Estimate> estimates = planner_.targets()->predicted(now.toSec());
       estimates_.publish(to_message(estimates, now, frame_id_));
@@ -109,7 +109,7 @@ class PlannerNode {
     }
   }
 
-  online::Planner planner_;
+  online::TeamPlanner planner_;
   std::vector<std::string> names_;
   std::string frame_id_;
   std::vector<ros::Subscriber> odometry_{};

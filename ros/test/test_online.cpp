@@ -1,15 +1,19 @@
-// The planner node's state without ROS, and the ROS planner path against the simulator.
+// The planner node's state and the robot node's rounds without ROS, and the ROS planner path
+// against the simulator.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "mrtt/error.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "mrtt/sim/world.hpp"
-#include "online/planner.hpp"
+#include "online/team_planner.hpp"
 #include "online/radio_inbox.hpp"
+#include "online/robot_rounds.hpp"
+#include "mrtt/sim/radio_plan.hpp"
 
 namespace mrtt::online {
 namespace {
@@ -37,9 +41,9 @@ TEST(RobotRoster, RobotsAreUpWhileTheirPosesAreFresh) {
   EXPECT_DOUBLE_EQ(roster.pose(0)->x, 1.0);
 }
 
-TEST(Planner, DropsMalformedAndOutOfOrderMeasurements) {
+TEST(TeamPlanner, DropsMalformedAndOutOfOrderMeasurements) {
   const Scenario scenario = shipped("paper-limited");
-  Planner planner(scenario, 1.0, std::nullopt);
+  TeamPlanner planner(scenario, 1.0, std::nullopt);
   const World world(scenario);
   EXPECT_EQ(planner.receive(range_of(world, 0, 0, 0.0)), FuseResult::out_of_order);  // clock not started
   planner.plan(0.0);
@@ -65,20 +69,20 @@ TEST(Planner, DropsMalformedAndOutOfOrderMeasurements) {
   EXPECT_EQ(planner.receive(bad), FuseResult::malformed);
 }
 
-TEST(Planner, PlansOnlyForRobotsUpAndGivesTheRestTheIdlePolicy) {
+TEST(TeamPlanner, PlansOnlyForRobotsUpAndGivesTheRestTheIdlePolicy) {
   const Scenario scenario = shipped("paper-limited");
-  Planner planner(scenario, 1.0, std::nullopt);
+  TeamPlanner planner(scenario, 1.0, std::nullopt);
   const World world(scenario);
   for (int i = 0; i < 6; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
 
-  const Plan all = planner.plan(0.5);
+  const TeamPlan all = planner.plan(0.5);
   EXPECT_EQ(all.assignment.teams.size(), 3U);
   EXPECT_TRUE(all.failed_robots.empty());
   for (const TeamAssignment& team : all.assignment.teams) EXPECT_EQ(team.robots.size(), 2U);
 
   for (int i = 0; i < 6; ++i)
     if (i != 4) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 1.0);
-  const Plan five = planner.plan(1.5);
+  const TeamPlan five = planner.plan(1.5);
   EXPECT_EQ(five.failed_robots, std::vector<int>{4});
   EXPECT_EQ(five.assignment.teams.size(), 2U);
   EXPECT_EQ(five.assignment.uncovered_targets.size(), 1U);
@@ -93,22 +97,22 @@ TEST(Planner, PlansOnlyForRobotsUpAndGivesTheRestTheIdlePolicy) {
   EXPECT_TRUE(idle.v != 0.0 || idle.omega != 0.0);
 }
 
-TEST(Planner, NoTeamWhenTooFewRobotsAreUp) {
-  Planner planner(shipped("paper-limited"), 1.0, std::nullopt);
+TEST(TeamPlanner, NoTeamWhenTooFewRobotsAreUp) {
+  TeamPlanner planner(shipped("paper-limited"), 1.0, std::nullopt);
   planner.roster().report(0, {1, 1, 0}, 0.0);
-  const Plan plan = planner.plan(0.1);
+  const TeamPlan plan = planner.plan(0.1);
   EXPECT_TRUE(plan.assignment.teams.empty());
   EXPECT_EQ(plan.assignment.idle_robots, std::vector<int>{0});
   EXPECT_EQ(plan.assignment.uncovered_targets.size(), 3U);
 }
 
-TEST(Planner, OptimalStopsAtTheTimeLimit) {
+TEST(TeamPlanner, OptimalStopsAtTheTimeLimit) {
   Scenario scenario = shipped("large");  // 50 robots in pairs over 25 targets: CBC needs far longer than 1 µs
   scenario.tracker.algorithm = Algorithm::optimal;
-  Planner planner(scenario, 1.0, 1e-6);
+  TeamPlanner planner(scenario, 1.0, 1e-6);
   const World world(scenario);
   for (int i = 0; i < 50; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
-  const Plan plan = planner.plan(0.0);
+  const TeamPlan plan = planner.plan(0.0);
   ASSERT_TRUE(plan.assignment.proven_optimal.has_value());
   EXPECT_FALSE(*plan.assignment.proven_optimal);
   EXPECT_EQ(plan.assignment.teams.size(), 25U);  // still a whole assignment: the best found
@@ -121,7 +125,7 @@ void expect_same_as_simulator(const char* name) {
   SCOPED_TRACE(name);
   const Scenario scenario = shipped(name);
   Simulator simulator(scenario);
-  Planner planner(scenario, 0.25 * scenario.dt, std::nullopt);
+  TeamPlanner planner(scenario, 0.25 * scenario.dt, std::nullopt);
   World world(scenario);
   const Instance fleet = planning_instance(scenario);
   const auto robots = static_cast<int>(scenario.robots.size());
@@ -129,7 +133,7 @@ void expect_same_as_simulator(const char* name) {
     const double now = world.time();
     for (int i = 0; i < robots; ++i)  // a robot down for the step to come sends no odometry
       if (!is_down(scenario, i, k)) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], now);
-    const Plan plan = planner.plan(now);
+    const TeamPlan plan = planner.plan(now);
     if (k > 1)
       for (int j = 0; j < planner.targets()->size(); ++j) {
         const Estimate ros = planner.targets()->predicted(j, now);
@@ -193,6 +197,116 @@ TEST(RadioInbox, DeliversEachPacketInItsRoundOrLaterAndDropsStaleOnes) {
   ASSERT_EQ(next.size(), 1u);
   EXPECT_EQ(next[0].sender, 4);
   EXPECT_EQ(inbox.take_late(), 1) << "planning round 3 of step 7 was never entered";
+}
+
+/// What a robot's rounds asked of its node, in order.
+struct RecordingSink final : RobotRounds::Sink {
+  std::vector<std::string> events{};
+  std::vector<RadioPacket> sent{};  ///< since the test last took them
+  std::vector<RobotCommand> commands{};
+  std::vector<StepDiagnostics> finished{};
+  const RobotRounds* rounds = nullptr;
+  void began() override { events.push_back("began"); }
+  void broadcast(const RadioPacket& packet) override { sent.push_back(packet); }
+  void act() override { events.push_back("act"), commands.push_back(rounds->agent()->command()); }
+  void finish(const StepDiagnostics& diagnostics) override { events.push_back("finish"), finished.push_back(diagnostics); }
+  void refused(int, const std::string& why) override { events.push_back("refused: " + why); }
+};
+
+/// The shipped decentralized scenario cut to its first `robots` robots, all hearing each other.
+Scenario small_decentralized(int robots) {
+  Scenario scenario = shipped("decentralized");
+  scenario.robots.resize(static_cast<std::size_t>(robots));
+  scenario.failures.clear();
+  scenario.communication->partitions.clear();
+  scenario.communication->radio.comm_range = std::numeric_limits<double>::infinity();
+  scenario.communication->radio.drop_probability = 0.0;
+  return scenario;
+}
+
+TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans) {
+  const Scenario scenario = small_decentralized(4);
+  const RoundTiming timing{.round_period = 0.01, .step_deadline = 0.4, .exchange_rounds = 1};
+  const RobotAgentSettings settings{.algorithm = scenario.tracker.algorithm};
+  const int N = static_cast<int>(scenario.robots.size());
+  std::vector<RecordingSink> sinks(static_cast<std::size_t>(N));
+  std::vector<std::unique_ptr<RobotRounds>> robots;
+  for (int i = 0; i < N; ++i) {
+    robots.push_back(std::make_unique<RobotRounds>(scenario, i, settings, timing, sinks[static_cast<std::size_t>(i)]));
+    sinks[static_cast<std::size_t>(i)].rounds = robots.back().get();
+  }
+  // Step 2: odometry arrives 3 ms late; every tick the broadcasts reach every other robot.
+  std::vector<std::optional<double>> acted_at(static_cast<std::size_t>(N));
+  const double stamp = 2 * scenario.dt;
+  for (int i = 0; i < N; ++i) robots[static_cast<std::size_t>(i)]->odometry(stamp, scenario.robots[static_cast<std::size_t>(i)].pose, stamp + 0.003);
+  for (double now = stamp + 0.003; now < stamp + 0.003 + timing.step_deadline + 0.02; now += timing.round_period / 4) {
+    std::vector<RadioPacket> air;
+    for (RecordingSink& sink : sinks) air.insert(air.end(), sink.sent.begin(), sink.sent.end()), sink.sent.clear();
+    for (const RadioPacket& packet : air)
+      for (auto& robot : robots) robot->arrive(packet);
+    for (int i = 0; i < N; ++i) {
+      robots[static_cast<std::size_t>(i)]->tick(now);
+      if (sinks[static_cast<std::size_t>(i)].commands.size() == 1 && !acted_at[static_cast<std::size_t>(i)])
+        acted_at[static_cast<std::size_t>(i)] = now - stamp;
+    }
+  }
+  // What the simulator's decentralized step plans on the same beliefs (the priors, predicted a step).
+  const Planner planner(planning_instance(scenario), {.algorithm = scenario.tracker.algorithm});
+  std::vector<std::optional<Pose>> poses;
+  for (const RobotSpec& robot : scenario.robots) poses.emplace_back(robot.pose);
+  TargetBank bank(tracker_models(scenario), initial_estimates(scenario), scenario.sensor_noise, scenario.dt, stamp);
+  bank.predict_to(stamp + scenario.dt);
+  const std::vector<std::vector<Estimate>> beliefs(static_cast<std::size_t>(N), bank.estimates());
+  const Plan plan = plan_over_radio(planner, 1, poses, beliefs, scenario.communication->radio).plan;
+  for (int i = 0; i < N; ++i) {
+    const RecordingSink& sink = sinks[static_cast<std::size_t>(i)];
+    SCOPED_TRACE("robot " + std::to_string(i));
+    EXPECT_EQ(sink.events, (std::vector<std::string>{"began", "act", "finish"})) << "acts once, then finishes at the deadline";
+    ASSERT_EQ(sink.commands.size(), 1u);
+    ASSERT_TRUE(acted_at[static_cast<std::size_t>(i)]);
+    EXPECT_LT(*acted_at[static_cast<std::size_t>(i)], timing.step_deadline) << "acted once decided, before the deadline";
+    EXPECT_EQ(sink.commands[0].status, plan.robots[static_cast<std::size_t>(i)].status);
+    EXPECT_EQ(sink.commands[0].action, plan.robots[static_cast<std::size_t>(i)].action);
+    EXPECT_EQ(sink.commands[0].target, plan.robots[static_cast<std::size_t>(i)].target);
+    ASSERT_EQ(sink.finished.size(), 1u);
+    const StepDiagnostics& d = sink.finished[0];
+    EXPECT_TRUE(d.decided);
+    EXPECT_EQ(d.exchange_rounds, 1);
+    EXPECT_GT(d.planning_rounds, 0);
+    EXPECT_GT(d.bytes_sent, 0u);
+    EXPECT_EQ(d.late_messages, 0);
+    for (int j = 0; j < N; ++j) EXPECT_EQ(d.heard_planning[static_cast<std::size_t>(j)] > 0, j != i) << "heard robot " << j;
+  }
+}
+
+TEST(RobotRounds, ActsAtTheDeadlineUndecidedAndFinishesAStepALaterOneCutsShort) {
+  const Scenario scenario = small_decentralized(4);
+  const RoundTiming timing{.round_period = 0.01, .step_deadline = 0.035, .exchange_rounds = 1};
+  RecordingSink sink;
+  RobotRounds rounds(scenario, 0, {.algorithm = scenario.tracker.algorithm}, timing, sink);
+  sink.rounds = &rounds;
+  EXPECT_THROW(RobotRounds(scenario, 0, {}, {.exchange_rounds = 0}, sink), InvalidInput);
+  rounds.odometry(0.0, scenario.robots[0].pose, 0.0);
+  rounds.tick(0.02);
+  EXPECT_EQ(sink.events, (std::vector<std::string>{"began"})) << "alone, a team of 2 cannot be decided in 3 rounds";
+  rounds.tick(0.036);  // the deadline: the idle policy on its own estimates
+  EXPECT_EQ(sink.events, (std::vector<std::string>{"began", "act", "finish"}));
+  ASSERT_EQ(sink.finished.size(), 1u);
+  EXPECT_FALSE(sink.finished[0].decided);
+  EXPECT_EQ(sink.commands[0].status, RobotStatus::idle);
+  EXPECT_GE(sink.commands[0].action, 0);
+  rounds.tick(0.05);
+  EXPECT_EQ(sink.events.size(), 3u) << "nothing between two steps";
+  // The next step's odometry before its deadline, then the one after: the second cuts the first short.
+  rounds.odometry(scenario.dt, scenario.robots[0].pose, scenario.dt);
+  rounds.odometry(scenario.dt, scenario.robots[0].pose, scenario.dt + 0.001);  // the same step again: ignored
+  rounds.odometry(2 * scenario.dt, scenario.robots[0].pose, 2 * scenario.dt);
+  EXPECT_EQ(sink.events, (std::vector<std::string>{"began", "act", "finish", "began", "act", "finish", "began"}));
+  EXPECT_EQ(rounds.step(), 2);
+  // A neighbour's garbled broadcast of the current round is refused, named, and the rounds go on.
+  rounds.arrive({{2, RadioTraffic::measurements, 1}, 3, {1, 2, 3}});
+  ASSERT_EQ(sink.events.size(), 8u);
+  EXPECT_EQ(sink.events.back().rfind("refused: ", 0), 0u) << sink.events.back();
 }
 
 }  // namespace

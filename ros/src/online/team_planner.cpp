@@ -1,4 +1,4 @@
-#include "planner.hpp"
+#include "team_planner.hpp"
 
 #include <utility>
 
@@ -16,26 +16,26 @@ PlannerSettings settings(const Scenario& scenario, std::optional<double> time_li
 
 }  // namespace
 
-Planner::Planner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds)
+TeamPlanner::TeamPlanner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds)
     : scenario_(std::move(scenario)),
       roster_(static_cast<int>(scenario_.robots.size()), pose_timeout),
       planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)),
       initial_(initial_estimates(scenario_)) {}  // validates
 
-FuseResult Planner::receive(const TargetObservation& measurement) {
+FuseResult TeamPlanner::receive(const TargetObservation& measurement) {
   if (!targets_) return FuseResult::out_of_order;  // before the clock started
   const FuseResult result = targets_->admissible(measurement);
   if (result == FuseResult::fused) pending_.push_back(measurement);
   return result;
 }
 
-Plan Planner::plan(double now) {
+TeamPlan TeamPlanner::plan(double now) {
   if (!targets_)
     targets_.emplace(tracker_models(scenario_), initial_, scenario_.sensor_noise, scenario_.dt, now);
   targets_->fuse(pending_);
   pending_.clear();
 
-  Plan plan{.time = now, .predicted = targets_->predicted(now + scenario_.dt)};
+  TeamPlan plan{.time = now, .predicted = targets_->predicted(now + scenario_.dt)};
   std::vector<std::optional<Pose>> poses(scenario_.robots.size());
   for (int i = 0; i < roster_.size(); ++i)
     if (roster_.up(i, now)) poses[static_cast<std::size_t>(i)] = roster_.pose(i);

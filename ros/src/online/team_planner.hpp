@@ -12,7 +12,7 @@
 
 namespace mrtt::online {
 
-struct Plan {
+struct TeamPlan {
   double time = 0.0;
   Assignment assignment{};            ///< robot indices are the scenario's
   std::vector<Action> commands{};     ///< per robot: its team action, the idle policy's, or zero when down
@@ -20,11 +20,11 @@ struct Plan {
   std::vector<Estimate> predicted{};  ///< the estimates planned with, at time + dt
 };
 
-class Planner {
+class TeamPlanner {
  public:
   /// `scenario` gives the robots' sensors and actions, the noise, dt, the tracker settings and
   /// the targets' priors (validated: InvalidInput). Optimal stops at `time_limit_seconds`.
-  Planner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds);
+  TeamPlanner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds);
 
   const Scenario& scenario() const { return scenario_; }
   RobotRoster& roster() { return roster_; }
@@ -38,7 +38,7 @@ class Planner {
 
   /// Plans the step [now, now + dt] for the robots up at `now`, with the estimates predicted to
   /// now + dt, when the measurements will be taken.
-  Plan plan(double now);
+  TeamPlan plan(double now);
 
  private:
   Scenario scenario_;
