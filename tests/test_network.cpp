@@ -297,7 +297,7 @@ TEST(Network, DefaultMaxRoundsDoesNotOverflow) {
   EXPECT_EQ(default_max_rounds(30'000, 30'000, 1), 30'002 * 60'004);
   RobotView view = robot_view(random_instance({.robots = 1, .targets = 1, .team_size = 1, .seed = 1}), 0);
   view.num_robots = 50'000;
-  view.step.targets.assign(25'000, view.step.targets.front());
+  view.targets.assign(25'000, view.targets.front());
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     RobotPlanner planner(algorithm, view);
     EXPECT_TRUE(planner.outbox()) << to_string(algorithm) << " sent nothing in round 1";

@@ -26,17 +26,19 @@ RobotView to_view(py::handle step, int robot, std::optional<int> num_robots) {
     return robot_view(instance, robot);
   }
   if (!py::isinstance<py::dict>(step)) throw py::type_error("step: with num_robots, a dict of this robot's view");
-  // One robot is fewer than a team of n: read the view as a team of one, then give it the fleet's n.
+  // The dict is the step with this robot only, in the instance format. One robot is fewer than a
+  // team of n, which the instance reader refuses: it is read as a team of one, and the view takes
+  // the fleet's n.
   py::dict fields = py::reinterpret_borrow<py::dict>(step).attr("copy")();
   const int team_size = fields.contains("team_size") ? fields["team_size"].cast<int>() : 1;
   fields["team_size"] = 1;
-  Instance view = to_instance(fields);
-  if (view.robots.size() != 1)
+  const Instance own = to_instance(fields);
+  if (own.robots.size() != 1)
     throw InvalidInput("num_robots", "given, so the step must hold this robot only, but it has " +
-                                         std::to_string(view.robots.size()));
-  view.team_size = team_size;
-  if (view.robots[0].actions.empty()) view.robots[0].actions = view.actions;  // a view spells out its own set
-  return {.robot = robot, .num_robots = *num_robots, .step = std::move(view)};
+                                         std::to_string(own.robots.size()));
+  RobotView view = robot_view(own, 0);
+  view.robot = robot, view.num_robots = *num_robots, view.settings.team_size = team_size;
+  return view;
 }
 
 }  // namespace

@@ -32,19 +32,19 @@ std::vector<int> teams_with(int self, int robots, int size) {
 
 
 LocalStep local_step(const RobotView& view, const std::map<int, RobotState>& states) {
-  LocalStep step{view.step, {}};
-  step.instance.robots.clear();
+  std::vector<RobotSpec> robots;
+  std::vector<int> fleet_index;
   for (const auto& [robot, state] : states) {
-    step.fleet_index.push_back(robot);
-    step.instance.robots.push_back({.pose = state.pose, .sensor = state.sensor, .actions = state.actions,
-                                    .max_range = state.region.max_range, .fov = state.region.fov});
+    fleet_index.push_back(robot);
+    robots.push_back({.pose = state.pose, .sensor = state.sensor, .actions = state.actions,
+                      .max_range = state.region.max_range, .fov = state.region.fov});
   }
-  return step;
+  return {step_of(view.settings, std::move(robots), view.targets), std::move(fleet_index)};
 }
 
 RobotState own_state(const RobotView& view) {
-  const RobotSpec& self = view.step.robots.front();
-  return {view.robot, 0, self.pose, self.sensor, sensing_region(self, view.step.sensing), self.actions};
+  const RobotSpec& self = view.self;
+  return {view.robot, 0, self.pose, self.sensor, sensing_region(self, view.settings.sensing), self.actions};
 }
 
 std::int64_t count_evaluations(const Instance& instance, const QualityTable& table) {

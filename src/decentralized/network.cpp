@@ -178,7 +178,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
       if (own.size() != instance.targets.size())
         throw InvalidInput("beliefs[" + std::to_string(i) + "]", std::to_string(own.size()) + " estimates for " +
                                                                      std::to_string(M) + " targets");
-      view.step.targets = own;
+      view.targets = own;
     }
     planners.emplace_back(algorithm, std::move(view), settings);
   }

@@ -29,16 +29,13 @@ Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
     : view_(std::move(view)),
       settings_(settings),
       robots_(view_.num_robots),
-      targets_(static_cast<int>(view_.step.targets.size())),
-      team_size_(view_.step.team_size) {
+      targets_(static_cast<int>(view_.targets.size())),
+      team_size_(view_.settings.team_size) {
   if (robots_ < 1) throw InvalidInput("num_robots", std::to_string(robots_) + " is not ≥ 1");
   check_index(view_.robot, robots_, "robot");
-  if (view_.step.robots.size() != 1)
-    throw InvalidInput("step.robots", "a view holds exactly its own robot, not " + std::to_string(view_.step.robots.size()));
-  if (view_.step.robots.front().actions.empty())
-    throw InvalidInput("step.robots[0].actions", "a view spells out its robot's action set");
+  if (view_.self.actions.empty()) throw InvalidInput("self.actions", "a view spells out its robot's action set");
   if (team_size_ < 1 || team_size_ > robots_)
-    throw InvalidInput("step.team_size", std::to_string(team_size_) + " is not in [1, " + std::to_string(robots_) + "]");
+    throw InvalidInput("settings.team_size", std::to_string(team_size_) + " is not in [1, " + std::to_string(robots_) + "]");
   if (settings_.hops && *settings_.hops < 1) throw InvalidInput("hops", std::to_string(*settings_.hops) + " is not ≥ 1");
   if (settings_.max_rounds && *settings_.max_rounds < 1)
     throw InvalidInput("max_rounds", std::to_string(*settings_.max_rounds) + " is not ≥ 1");
@@ -60,7 +57,7 @@ void Protocol::receive(const Message& message) {
     if (state.actions.empty()) throw InvalidInput(where(".actions"), "empty action set");
     if (!valid_sensing(state.region)) validate_sensing(state.region, element("states", k));
   }
-  const int own_actions = static_cast<int>(view_.step.robots[0].actions.size());
+  const int own_actions = static_cast<int>(view_.self.actions.size());
   for (std::size_t k = 0; k < message.bids.size(); ++k) {
     const Bid& bid = message.bids[k];
     const auto where = [&](const char* field) { return element("bids", k) + field; };
@@ -100,12 +97,23 @@ Message Protocol::blank_message() const {
 RobotView robot_view(const Instance& instance, int robot) {
   const int N = static_cast<int>(instance.robots.size());
   if (robot < 0 || robot >= N) throw InvalidInput("robot", std::to_string(robot) + " is not in [0, " + std::to_string(N) + ")");
-  RobotView view{robot, N, instance};
-  RobotSpec self = instance.robots[static_cast<std::size_t>(robot)];
+  RobotView view{robot, N, instance.robots[static_cast<std::size_t>(robot)], instance.targets,
+                 {instance.team_size, instance.dt, instance.metric, instance.sensor_noise, instance.sensing, instance.unicycle}};
   const auto actions = robot_actions(instance, robot);
-  self.actions.assign(actions.begin(), actions.end());
-  view.step.robots = std::vector<RobotSpec>{std::move(self)};  // a new buffer: the fleet's capacity, N per robot, is released
+  view.self.actions.assign(actions.begin(), actions.end());
   return view;
+}
+
+Instance step_of(const StepSettings& settings, std::vector<RobotSpec> robots, std::vector<Estimate> targets) {
+  return {.team_size = settings.team_size,
+          .dt = settings.dt,
+          .metric = settings.metric,
+          .actions = {},
+          .sensor_noise = settings.sensor_noise,
+          .robots = std::move(robots),
+          .targets = std::move(targets),
+          .sensing = settings.sensing,
+          .unicycle = settings.unicycle};
 }
 
 int default_max_rounds(int robots, int targets, int team_size) {

@@ -63,7 +63,7 @@ std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {
   step.robots[static_cast<std::size_t>(robot())].pose = pose;
   step.targets = tracker_.bank().estimates();
   RobotView view = robot_view(step, robot());
-  own_ = view.step;
+  own_ = step_of(view.settings, {view.self}, view.targets);
   planner_.emplace(settings_.algorithm, std::move(view), RobotPlannerSettings{settings_.hops, settings_.max_rounds});
   return fused;
 }

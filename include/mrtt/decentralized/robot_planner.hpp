@@ -17,17 +17,34 @@
 
 namespace mrtt {
 
-/// What one robot knows before any message: its index among `num_robots`, and the step with
-/// only itself among the robots (`step.robots[0]`, its action set spelled out) but every
-/// target's a priori estimate and the fleet's settings (team size, dt, metric, noise).
+/// The fleet's settings of a step, which every robot knows: an instance's all but its robots,
+/// targets and shared action set.
+struct StepSettings {
+  int team_size = 1;
+  double dt = 0.5;
+  Metric metric = Metric::trace;
+  SensorNoise sensor_noise{};
+  SensingRegion sensing{};
+  UnicycleOrder unicycle = UnicycleOrder::move_then_turn;
+};
+
+/// What one robot knows before any message: its index among `num_robots`, itself (its action
+/// set spelled out), every target's a priori estimate and the fleet's settings. The other robots
+/// it learns of from their messages.
 struct RobotView {
   int robot = 0;
   int num_robots = 1;
-  Instance step{};
+  RobotSpec self{};
+  std::vector<Estimate> targets{};
+  StepSettings settings{};
 };
 
 /// Robot `robot`'s view of the instance.
 RobotView robot_view(const Instance& instance, int robot);
+
+/// The instance of `settings` with `robots` and `targets` (no shared action set: each robot
+/// spells out its own).
+Instance step_of(const StepSettings& settings, std::vector<RobotSpec> robots, std::vector<Estimate> targets);
 
 struct RobotPlannerSettings {
   std::optional<int> hops{};  ///< deliveries a message is relayed over (≥ 1); none: unlimited
