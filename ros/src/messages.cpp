@@ -86,6 +86,17 @@ mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, con
   return message;
 }
 
+std::vector<Estimate> to_estimates(const mrtt_ros::TargetEstimates& message) {
+  std::vector<Estimate> estimates;
+  for (const geometry_msgs::PoseWithCovariance& target : message.targets) {
+    Estimate& estimate = estimates.emplace_back();
+    estimate.mean = {target.pose.position.x, target.pose.position.y};
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) estimate.covariance(r, c) = target.covariance[static_cast<std::size_t>(6 * r + c)];
+  }
+  return estimates;
+}
+
 mrtt_ros::Assignment to_message(const online::TeamPlan& plan, const std::vector<std::string>& robot_names,
                                 const ros::Time& stamp) {
   mrtt_ros::Assignment message;

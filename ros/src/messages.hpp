@@ -31,6 +31,8 @@ mrtt_ros::Measurement to_message(const TargetObservation& measurement, const std
 
 mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, const ros::Time& stamp,
                                      const std::string& frame_id);
+/// The estimates of a TargetEstimates message (the x/y block of each covariance), unchecked.
+std::vector<Estimate> to_estimates(const mrtt_ros::TargetEstimates& message);
 /// The plan's assignment with robot names; team actions as twists.
 mrtt_ros::Assignment to_message(const online::TeamPlan& plan, const std::vector<std::string>& robot_names,
                                 const ros::Time& stamp);

@@ -64,6 +64,7 @@ class PlannerNode {
       commands_.push_back(nh.advertise<geometry_msgs::Twist>(names_[i] + "/cmd_vel", 1));
     }
     measurements_ = mrtt_nh.subscribe("measurements", 100, &PlannerNode::on_measurement, this);
+    priors_ = mrtt_nh.subscribe("priors", 1, &PlannerNode::on_priors, this);
     estimates_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("estimates", 10);
     assignment_ = mrtt_nh.advertise<mrtt_ros::Assignment>("assignment", 10, /*latch=*/true);
     markers_ = mrtt_nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
@@ -95,7 +96,20 @@ class PlannerNode {
                         message->target, message->robot.c_str(), message->header.stamp.toSec());
   }
 
+  // The targets' priors, which the bank starts from at the first plan.
+  void on_priors(const mrtt_ros::TargetEstimates& message) {
+    try {
+      planner_.set_priors(to_estimates(message));
+    } catch (const InvalidInput& error) {
+      ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped the priors: %s", error.what());
+    }
+  }
+
   void on_timer(const ros::TimerEvent&) {
+    if (!planner_.has_priors()) {
+      ROS_INFO_THROTTLE(5.0, "mrtt_planner: waiting for the targets' priors on mrtt/priors");
+      return;
+    }
     const ros::Time now = ros::Time::now();
     try {
       const online::TeamPlan plan = planner_.plan(now.toSec());
@@ -114,7 +128,7 @@ class PlannerNode {
   std::string frame_id_;
   std::vector<ros::Subscriber> odometry_{};
   std::vector<ros::Publisher> commands_{};
-  ros::Subscriber measurements_{};
+  ros::Subscriber measurements_{}, priors_{};
   ros::Publisher estimates_{}, assignment_{}, markers_{};
   ros::Timer timer_{};
 };

@@ -90,6 +90,7 @@ class RobotNode final : public online::RobotRounds::Sink {
     ros::NodeHandle own(nh, name_), mrtt_nh(nh, "mrtt");
     odometry_ = own.subscribe("odom", 10, &RobotNode::on_odometry, this);
     measurements_ = own.subscribe("measurements", 20, &RobotNode::on_measurement, this);
+    priors_ = mrtt_nh.subscribe("priors", 1, &RobotNode::on_priors, this);
     radio_in_ = nh.subscribe(parameter<std::string>(private_nh, "radio_in", name_ + "/radio"), 200, &RobotNode::on_radio, this);
     radio_out_ = nh.advertise<mrtt_ros::RadioMessage>(parameter<std::string>(private_nh, "radio_out", "mrtt/radio"), 200);
     command_ = own.advertise<geometry_msgs::Twist>("cmd_vel", 1);
@@ -114,6 +115,15 @@ class RobotNode final : public online::RobotRounds::Sink {
     if (timing.exchange_rounds < 1)
       throw InvalidInput(private_nh.resolveName("exchange_rounds"), "must be ≥ 1, got " + std::to_string(timing.exchange_rounds));
     return timing;
+  }
+
+  // The targets' priors, which its bank starts from at its first step.
+  void on_priors(const mrtt_ros::TargetEstimates& message) {
+    try {
+      rounds_.set_priors(to_estimates(message));
+    } catch (const InvalidInput& error) {
+      ROS_WARN_THROTTLE(5.0, "mrtt_robot %s: dropped the priors: %s", name_.c_str(), error.what());
+    }
   }
 
   // A new stamp starts a step: the measurement exchange, then the planning.
@@ -210,7 +220,7 @@ class RobotNode final : public online::RobotRounds::Sink {
   ros::Time received_{}, stamp_{};         ///< the last odometry's stamp, the current step's
   ros::WallTime received_at_{}, started_{};  ///< when they arrived
   double latency_ = 0.0;
-  ros::Subscriber odometry_{}, measurements_{}, radio_in_{};
+  ros::Subscriber odometry_{}, measurements_{}, radio_in_{}, priors_{};
   ros::Publisher radio_out_{}, command_{}, team_{}, estimates_{}, diagnostics_{}, markers_{};
   ros::Timer round_timer_{};
 };

@@ -61,6 +61,9 @@ class WorldNode {
     if (decentralized_) world_start_ = mrtt_nh.advertise<std_msgs::Time>("world_start", 1, /*latch=*/true);
     else assignment_ = mrtt_nh.subscribe("assignment", 10, &WorldNode::on_assignment, this);
     measurements_ = mrtt_nh.advertise<mrtt_ros::Measurement>("measurements", 100);
+    // The trackers' priors, as a deployment would supply them: this world's own draw of them.
+    priors_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("priors", 1, /*latch=*/true);
+    priors_.publish(to_message(world_.initial_estimates(), ros::Time::now(), frame_id_));
     truth_ = mrtt_nh.advertise<geometry_msgs::PoseArray>("ground_truth", 10);
     timer_ = nh.createTimer(ros::Duration(world_.scenario().dt), &WorldNode::on_timer, this);
     ROS_INFO("mrtt_world: scenario %s, %zu robots, %zu targets, dt %.3g s; waiting for the %s", world_.scenario().name.c_str(),
@@ -179,7 +182,7 @@ class WorldNode {
   std::vector<ros::Subscriber> command_subscribers_{}, team_subscribers_{};
   std::vector<ros::Publisher> robot_measurements_{};
   ros::Subscriber assignment_{};
-  ros::Publisher measurements_{}, truth_{}, world_start_{};
+  ros::Publisher priors_{}, measurements_{}, truth_{}, world_start_{};
   ros::Timer timer_{};
 };
 

@@ -45,6 +45,16 @@ TEST(TeamPlanner, DropsMalformedAndOutOfOrderMeasurements) {
   const Scenario scenario = shipped("paper-limited");
   TeamPlanner planner(scenario, 1.0, std::nullopt);
   const World world(scenario);
+  EXPECT_FALSE(planner.has_priors());
+  EXPECT_THROW(planner.plan(0.0), InvalidInput) << "no bank without the priors";
+  std::vector<Estimate> priors = world.initial_estimates();
+  priors.pop_back();
+  EXPECT_THROW(planner.set_priors(priors), InvalidInput) << "one per target";
+  priors = world.initial_estimates();
+  priors[1].covariance(0, 1) = 5.0;
+  EXPECT_THROW(planner.set_priors(priors), InvalidInput) << "not symmetric";
+  planner.set_priors(world.initial_estimates());
+  EXPECT_TRUE(planner.has_priors());
   EXPECT_EQ(planner.receive(range_of(world, 0, 0, 0.0)), FuseResult::out_of_order);  // clock not started
   planner.plan(0.0);
   EXPECT_EQ(planner.receive(range_of(world, 0, 0, 1.0)), FuseResult::fused);
@@ -72,6 +82,7 @@ TEST(TeamPlanner, DropsMalformedAndOutOfOrderMeasurements) {
 TEST(TeamPlanner, PlansOnlyForRobotsUpAndGivesTheRestTheIdlePolicy) {
   const Scenario scenario = shipped("paper-limited");
   TeamPlanner planner(scenario, 1.0, std::nullopt);
+  planner.set_priors(initial_estimates(scenario));
   const World world(scenario);
   for (int i = 0; i < 6; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
 
@@ -99,6 +110,7 @@ TEST(TeamPlanner, PlansOnlyForRobotsUpAndGivesTheRestTheIdlePolicy) {
 
 TEST(TeamPlanner, NoTeamWhenTooFewRobotsAreUp) {
   TeamPlanner planner(shipped("paper-limited"), 1.0, std::nullopt);
+  planner.set_priors(initial_estimates(shipped("paper-limited")));
   planner.roster().report(0, {1, 1, 0}, 0.0);
   const TeamPlan plan = planner.plan(0.1);
   EXPECT_TRUE(plan.assignment.teams.empty());
@@ -110,6 +122,7 @@ TEST(TeamPlanner, OptimalStopsAtTheTimeLimit) {
   Scenario scenario = shipped("large");  // 50 robots in pairs over 25 targets: CBC needs far longer than 1 µs
   scenario.tracker.algorithm = Algorithm::optimal;
   TeamPlanner planner(scenario, 1.0, 1e-6);
+  planner.set_priors(initial_estimates(scenario));
   const World world(scenario);
   for (int i = 0; i < 50; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
   const TeamPlan plan = planner.plan(0.0);
@@ -126,6 +139,7 @@ void expect_same_as_simulator(const char* name) {
   const Scenario scenario = shipped(name);
   Simulator simulator(scenario);
   TeamPlanner planner(scenario, 0.25 * scenario.dt, std::nullopt);
+  planner.set_priors(initial_estimates(scenario));
   World world(scenario);
   const Instance fleet = planning_instance(scenario);
   const auto robots = static_cast<int>(scenario.robots.size());
@@ -233,6 +247,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   std::vector<std::unique_ptr<RobotRounds>> robots;
   for (int i = 0; i < N; ++i) {
     robots.push_back(std::make_unique<RobotRounds>(scenario, i, settings, timing, sinks[static_cast<std::size_t>(i)]));
+    robots.back()->set_priors(initial_estimates(scenario));
     sinks[static_cast<std::size_t>(i)].rounds = robots.back().get();
   }
   // Step 2: odometry arrives 3 ms late; every tick the broadcasts reach every other robot.
@@ -286,6 +301,10 @@ TEST(RobotRounds, ActsAtTheDeadlineUndecidedAndFinishesAStepALaterOneCutsShort) 
   RobotRounds rounds(scenario, 0, {.algorithm = scenario.tracker.algorithm}, timing, sink);
   sink.rounds = &rounds;
   EXPECT_THROW(RobotRounds(scenario, 0, {}, {.exchange_rounds = 0}, sink), InvalidInput);
+  rounds.odometry(0.0, scenario.robots[0].pose, 0.0);
+  EXPECT_TRUE(sink.events.empty()) << "no step before the priors";
+  EXPECT_THROW(rounds.set_priors({}), InvalidInput);
+  rounds.set_priors(initial_estimates(scenario));
   rounds.odometry(0.0, scenario.robots[0].pose, 0.0);
   rounds.tick(0.02);
   EXPECT_EQ(sink.events, (std::vector<std::string>{"began"})) << "alone, a team of 2 cannot be decided in 3 rounds";

@@ -5,23 +5,29 @@
 #include <utility>
 
 #include "mrtt/error.hpp"
-#include "mrtt/sim/world.hpp"
+#include "priors.hpp"
 
 namespace mrtt::online {
 
 RobotRounds::RobotRounds(Scenario scenario, int robot, RobotAgentSettings settings, RoundTiming timing, Sink& sink)
     : scenario_(std::move(scenario)), fleet_(planning_instance(scenario_)), robot_(robot), settings_(settings),
       timing_(timing), sink_(sink) {
+  validate(scenario_);
   if (timing_.exchange_rounds < 1)
     throw InvalidInput("exchange_rounds", "must be ≥ 1, got " + std::to_string(timing_.exchange_rounds));
 }
 
+void RobotRounds::set_priors(std::vector<Estimate> priors) {
+  validate_priors(priors, scenario_.targets.size());
+  priors_ = std::move(priors);
+}
+
 void RobotRounds::odometry(double stamp, const Pose& pose, double now) {
   const std::int64_t step = std::llround(stamp / scenario_.dt);
-  if (step <= step_) return;
+  if (step <= step_ || !has_priors()) return;
   if (phase_ != Phase::waiting) finish_step();  // the last step ran out of time
   if (!agent_) {  // the targets' clock starts with the first step this robot sees
-    const TargetBank bank(tracker_models(scenario_), initial_estimates(scenario_), scenario_.sensor_noise, scenario_.dt, stamp);
+    const TargetBank bank(tracker_models(scenario_), std::move(priors_), scenario_.sensor_noise, scenario_.dt, stamp);
     agent_.emplace(fleet_, robot_, bank, settings_);
   }
   step_ = step;

@@ -58,9 +58,15 @@ class RobotRounds {
   /// Robot `robot` of `scenario` with its agent's settings; InvalidInput for exchange_rounds < 1.
   RobotRounds(Scenario scenario, int robot, RobotAgentSettings settings, RoundTiming timing, Sink& sink);
 
-  /// Its odometry stamped `stamp`, received at `now` (s, one clock). A later step than the
-  /// current one begins: the current one finishes first (out of time), the targets' clock starts
-  /// with the first step, and the exchange begins with the robot's own measurements of `stamp`.
+  /// The targets' estimates its bank starts from (validate_priors: InvalidInput); ignored once
+  /// the bank started.
+  void set_priors(std::vector<Estimate> priors);
+  bool has_priors() const { return !priors_.empty() || agent_.has_value(); }
+
+  /// Its odometry stamped `stamp`, received at `now` (s, one clock); ignored before the priors.
+  /// A later step than the current one begins: the current one finishes first (out of time),
+  /// the targets' clock starts with the first step, and the exchange begins with the robot's own
+  /// measurements of `stamp`.
   void odometry(double stamp, const Pose& pose, double now);
   /// One of its own measurements: for the exchange under way, or kept for a later step.
   void measured(const TargetObservation& own);
@@ -91,6 +97,7 @@ class RobotRounds {
   RobotAgentSettings settings_;
   RoundTiming timing_;
   Sink& sink_;
+  std::vector<Estimate> priors_{};  ///< for the bank the first step starts
   std::optional<RobotAgent> agent_{};
   RadioInbox inbox_{};
   std::vector<TargetObservation> pending_{};  ///< own measurements for a step not begun

@@ -2,7 +2,8 @@
 
 #include <utility>
 
-#include "mrtt/sim/world.hpp"
+#include "mrtt/error.hpp"
+#include "priors.hpp"
 
 namespace mrtt::online {
 
@@ -19,8 +20,14 @@ PlannerSettings settings(const Scenario& scenario, std::optional<double> time_li
 TeamPlanner::TeamPlanner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds)
     : scenario_(std::move(scenario)),
       roster_(static_cast<int>(scenario_.robots.size()), pose_timeout),
-      planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)),
-      initial_(initial_estimates(scenario_)) {}  // validates
+      planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)) {
+  validate(scenario_);
+}
+
+void TeamPlanner::set_priors(std::vector<Estimate> priors) {
+  validate_priors(priors, scenario_.targets.size());
+  priors_ = std::move(priors);
+}
 
 FuseResult TeamPlanner::receive(const TargetObservation& measurement) {
   if (!targets_) return FuseResult::out_of_order;  // before the clock started
@@ -30,8 +37,10 @@ FuseResult TeamPlanner::receive(const TargetObservation& measurement) {
 }
 
 TeamPlan TeamPlanner::plan(double now) {
-  if (!targets_)
-    targets_.emplace(tracker_models(scenario_), initial_, scenario_.sensor_noise, scenario_.dt, now);
+  if (!targets_) {
+    if (priors_.empty()) throw InvalidInput("priors", "none received yet: the bank starts from them");
+    targets_.emplace(tracker_models(scenario_), std::move(priors_), scenario_.sensor_noise, scenario_.dt, now);
+  }
   targets_->fuse(pending_);
   pending_.clear();
 

@@ -22,9 +22,15 @@ struct TeamPlan {
 
 class TeamPlanner {
  public:
-  /// `scenario` gives the robots' sensors and actions, the noise, dt, the tracker settings and
-  /// the targets' priors (validated: InvalidInput). Optimal stops at `time_limit_seconds`.
+  /// `scenario` gives the robots' sensors and actions, the noise, dt and the tracker settings
+  /// (validated: InvalidInput); the targets' priors come from set_priors. Optimal stops at
+  /// `time_limit_seconds`.
   TeamPlanner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds);
+
+  /// The targets' estimates the first plan starts the bank from (validate_priors: InvalidInput);
+  /// ignored once the bank started.
+  void set_priors(std::vector<Estimate> priors);
+  bool has_priors() const { return !priors_.empty() || targets_.has_value(); }
 
   const Scenario& scenario() const { return scenario_; }
   RobotRoster& roster() { return roster_; }
@@ -37,14 +43,14 @@ class TeamPlanner {
   FuseResult receive(const TargetObservation& measurement);
 
   /// Plans the step [now, now + dt] for the robots up at `now`, with the estimates predicted to
-  /// now + dt, when the measurements will be taken.
+  /// now + dt, when the measurements will be taken. InvalidInput before the priors.
   TeamPlan plan(double now);
 
  private:
   Scenario scenario_;
   RobotRoster roster_;
   mrtt::Planner planner_;
-  std::vector<Estimate> initial_;           ///< the targets' priors, for the bank the first plan starts
+  std::vector<Estimate> priors_{};          ///< for the bank the first plan starts
   std::optional<TargetBank> targets_{};
   std::vector<TargetObservation> pending_{};
   int step_ = 0;
