@@ -191,8 +191,7 @@ class DecentralizedTracking final : public Simulator::Tracking {
   }
   void update(int step, std::span<const std::optional<Pose>> poses,
               std::span<const TargetObservation> observations) override {
-    Communication radio = communication_.radio;
-    exchange_ = exchange_measurements(trackers_, graph_, poses, radio, step, observations);
+    exchange_ = exchange_measurements(trackers_, graph_, poses, communication_.radio, step, observations);
     for (std::size_t i = 0; i < poses.size(); ++i)
       if (poses[i]) trackers_[i].fuse();
   }
