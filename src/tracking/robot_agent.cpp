@@ -59,10 +59,9 @@ std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {
   tracker_.bank().predict_to(time_);
   fused_ = tracker_.bank().estimates();
   tracker_.bank().predict_to(time_ + fleet_.dt);
-  Instance step = fleet_;
-  step.robots[static_cast<std::size_t>(robot())].pose = pose;
-  step.targets = tracker_.bank().estimates();
-  RobotView view = robot_view(step, robot());
+  RobotView view = robot_view(fleet_, robot());
+  view.self.pose = pose;
+  view.targets = tracker_.bank().estimates();
   own_ = step_of(view.settings, {view.self}, view.targets);
   planner_.emplace(settings_.algorithm, std::move(view), RobotPlannerSettings{settings_.hops, settings_.max_rounds});
   return fused;
