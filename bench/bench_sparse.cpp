@@ -5,6 +5,7 @@
 // the same instances.
 #include <benchmark/benchmark.h>
 
+#include "assign/conflict_components.hpp"
 #include "mrtt/mrtt.hpp"
 
 namespace {
@@ -47,7 +48,7 @@ void sparse_table_and_optimal(benchmark::State& state) {
     benchmark::DoNotOptimize(optimum.value);
   }
   if (!proven) state.SkipWithError("not proven optimal");
-  state.counters["components"] = static_cast<double>(mrtt::conflict_components(mrtt::build_sparse_quality_table(instance)).size());
+  state.counters["components"] = static_cast<double>(mrtt::detail::conflict_components(mrtt::build_sparse_quality_table(instance)).size());
 }
 BENCHMARK(sparse_table_and_optimal)
     ->ArgNames({"n", "N", "M"})
