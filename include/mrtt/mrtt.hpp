@@ -50,6 +50,7 @@
 #include "mrtt/tracking/initiation.hpp"
 #include "mrtt/tracking/gospa.hpp"
 #include "mrtt/tracking/tracker.hpp"
+#include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "mrtt/sim/world.hpp"
