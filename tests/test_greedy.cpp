@@ -138,7 +138,7 @@ TEST(SparseGreedy, EqualsTheDenseGreedy) {
     const QualityTable dense = build_quality_table(instance);
     const Assignment expected = greedy(dense), sparse = greedy(build_sparse_quality_table(instance));
     EXPECT_EQ(sparse.value, expected.value) << "trial " << trial;
-    EXPECT_EQ(sparse.quality_table, TableKind::sparse);
+    EXPECT_EQ(sparse.table_kind, TableKind::sparse);
     test::expect_feasible_on_dense(sparse, instance, dense);
     differing_teams += test::teams_of(sparse) != test::teams_of(expected);
   }

@@ -24,14 +24,14 @@ TEST(RadioPlan, EveryRobotCarriesOutItsOwnDecision) {
   for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
   const std::vector<std::vector<Estimate>> beliefs(4, targets);
   const Plan plan = plan_over_radio(planner, 1, poses, beliefs, Communication{.links = {{{0, 1}, {2, 3}}}}).plan;
-  ASSERT_EQ(plan.assignment.teams.size(), 1u);
-  ASSERT_TRUE(plan.assignment.network);
-  EXPECT_EQ(plan.assignment.network->duplicated_robots.size(), 2u);
+  ASSERT_EQ(plan.result.assignment.teams.size(), 1u);
+  ASSERT_TRUE(plan.result.network);
+  EXPECT_EQ(plan.result.network->duplicated_robots.size(), 2u);
   for (const std::array<int, 2> pair : {std::array{0, 1}, std::array{2, 3}}) {
     // What the pair would do alone: its own best team, the one a lone pair's planner finds.
     Instance alone = fleet;
     alone.robots = {fleet.robots[static_cast<std::size_t>(pair[0])], fleet.robots[static_cast<std::size_t>(pair[1])]};
-    const Assignment own = solve(alone, {.algorithm = Algorithm::greedy});
+    const Assignment own = solve(alone, {.algorithm = Algorithm::greedy}).assignment;
     ASSERT_EQ(own.teams.size(), 1u);
     for (std::size_t k = 0; k < 2; ++k) {
       const RobotCommand& command = plan.robots[static_cast<std::size_t>(pair[k])];

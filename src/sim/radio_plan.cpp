@@ -51,7 +51,7 @@ RadioPlan plan_over_radio(const Planner& planner, int step, std::span<const std:
                                        .beliefs = own,
                                        .max_memory_bytes = settings.max_memory_bytes,
                                        .stop = settings.stop});
-    plan.assignment = std::move(run.assignment);
+    plan.result = {.assignment = std::move(run.assignment), .network = std::move(run.network)};
     for (const auto& [a, b] : run.dropped_links)
       result.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
     // Each robot carries out its own decision: a team that lost a duplicate claim still goes
@@ -59,15 +59,15 @@ RadioPlan plan_over_radio(const Planner& planner, int step, std::span<const std:
     for (std::size_t r = 0; r < up.size(); ++r)
       plan.robots[static_cast<std::size_t>(up[r])] = command_of(run.decisions[r], static_cast<int>(r));
   } else {
-    plan.assignment = no_team(at, settings.algorithm);
+    plan.result.assignment = no_team(at, settings.algorithm);
   }
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
     if (command.status == RobotStatus::assigned) continue;
     at.instance.targets = beliefs[static_cast<std::size_t>(up[r])];  // what this robot knows
-    command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
+    command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.result.assignment.uncovered_targets), -1};
   }
-  remap_robots(plan.assignment, up);
+  remap_robots(plan.result, up);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

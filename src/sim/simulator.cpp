@@ -24,8 +24,10 @@ namespace {
 /// The robots of `plan` (fleet indices) whose loss costs it most, `attacks` of them, on the
 /// step's instance: every robot at `poses`, the targets' predicted estimates.
 std::vector<int> worst_attack(const Scenario& scenario, std::span<const std::optional<Pose>> poses,
-                              std::span<const Estimate> targets, const Assignment& plan, int attacks) {
-  return evaluate_robustness(step_instance(planning_instance(scenario), poses, targets).instance, plan, attacks, 1e6).attack;
+                              std::span<const Estimate> targets, const SolveResult& plan, int attacks) {
+  return evaluate_robustness(step_instance(planning_instance(scenario), poses, targets).instance,
+                             {plan.assignment, plan.backups}, attacks, 1e6)
+      .attack;
 }
 
 /// The step's measurements shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up starts
@@ -136,8 +138,8 @@ class CentralTracking final : public Simulator::Tracking {
   }
   /// Each covered target's team with its backups, robots increasing.
   std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override {
-    std::vector<TeamAssignment> teams = plan.assignment.teams;
-    for (const Backup& backup : plan.assignment.backups)
+    std::vector<TeamAssignment> teams = plan.result.assignment.teams;
+    for (const Backup& backup : plan.result.backups)
       for (TeamAssignment& team : teams)
         if (team.target == backup.target) {
           const auto at = std::upper_bound(team.robots.begin(), team.robots.end(), backup.robot) - team.robots.begin();
@@ -180,13 +182,13 @@ class DecentralizedTracking final : public Simulator::Tracking {
     Communication radio = communication_.radio;
     radio.links = links_;
     RadioPlan planned = plan_over_radio(planner_, step, poses, beliefs(), radio);
-    planning_ = planned.plan.assignment.network.value_or(NetworkReport{});
+    planning_ = planned.plan.result.network.value_or(NetworkReport{});
     planning_dropped_ = std::move(planned.dropped_links);
     return std::move(planned.plan);
   }
   std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override {
     std::vector<int> formed;
-    for (const TeamAssignment& team : plan.assignment.teams) formed.push_back(team.target);
+    for (const TeamAssignment& team : plan.result.assignment.teams) formed.push_back(team.target);
     return claiming_teams(plan.robots, formed);
   }
   void update(int step, std::span<const std::optional<Pose>> poses,
@@ -289,12 +291,12 @@ const StepRecord& Simulator::step() {
     if (!is_down(scenario, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
   Plan plan = tracking.plan(next.step, poses);
   next.planning_seconds = plan.seconds;
-  next.planned_value = plan.assignment.value;
+  next.planned_value = plan.result.assignment.value;
   for (const AdversarialFailure& attack : scenario.adversarial_failures) {
     if (attack.step != next.step) continue;
     std::vector<std::optional<Pose>> now;
     for (const RobotRecord& robot : current_.robots) now.emplace_back(robot.pose);
-    for (const int robot : worst_attack(scenario, now, tracking.shown(poses).estimates(), plan.assignment, attack.attacks)) {
+    for (const int robot : worst_attack(scenario, now, tracking.shown(poses).estimates(), plan.result, attack.attacks)) {
       loop.world.add_failure({robot, next.step});
       plan.robots[static_cast<std::size_t>(robot)] = {};
     }

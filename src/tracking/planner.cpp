@@ -95,13 +95,13 @@ StepInstance step_instance(const Instance& fleet, std::span<const std::optional<
   return step;
 }
 
-void remap_robots(Assignment& assignment, std::span<const int> fleet_index) {
+void remap_robots(SolveResult& result, std::span<const int> fleet_index) {
   const auto remap = [&](int& robot) { robot = fleet_index[static_cast<std::size_t>(robot)]; };
-  for (TeamAssignment& team : assignment.teams) std::ranges::for_each(team.robots, remap);
-  std::ranges::for_each(assignment.idle_robots, remap);
-  for (Backup& backup : assignment.backups) remap(backup.robot);
-  if (assignment.robustness) std::ranges::for_each(assignment.robustness->attack, remap);
-  if (NetworkReport* network = assignment.network ? &*assignment.network : nullptr)
+  for (TeamAssignment& team : result.assignment.teams) std::ranges::for_each(team.robots, remap);
+  std::ranges::for_each(result.assignment.idle_robots, remap);
+  for (Backup& backup : result.backups) remap(backup.robot);
+  if (result.robustness) std::ranges::for_each(result.robustness->attack, remap);
+  if (NetworkReport* network = result.network ? &*result.network : nullptr)
     for (std::vector<int>* robots : {&network->duplicated_robots, &network->undecided_robots, &network->unmatched_robots})
       std::ranges::for_each(*robots, remap);
 }
@@ -121,32 +121,32 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
                          .max_evaluations = settings_.max_evaluations,
                          .stop = settings_.stop};
     if (is_resilient(settings_.algorithm)) options.attacks = settings_.attacks;
-    plan.assignment = solve(at.instance, table_, options);
+    plan.result = solve(at.instance, table_, options);
   } else {
-    plan.assignment = no_team(at, settings_.algorithm);
+    plan.result.assignment = no_team(at, settings_.algorithm);
   }
   // The assignment's teams and backups carry out their actions; every other robot up is idle.
   plan.robots.assign(fleet_.robots.size(), RobotCommand{});
-  for (const TeamAssignment& team : plan.assignment.teams)
+  for (const TeamAssignment& team : plan.result.assignment.teams)
     for (std::size_t k = 0; k < team.robots.size(); ++k)
       plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(team.robots[k])])] = {RobotStatus::assigned,
                                                                                           team.actions[k], team.target};
-  for (const Backup& backup : plan.assignment.backups)
+  for (const Backup& backup : plan.result.backups)
     plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned,
                                                                                         backup.action, backup.target};
   for (std::size_t r = 0; r < up.size(); ++r) {
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
     if (command.status != RobotStatus::assigned)
-      command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.assignment.uncovered_targets), -1};
+      command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.result.assignment.uncovered_targets), -1};
   }
-  remap_robots(plan.assignment, up);
+  remap_robots(plan.result, up);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
 }
 
 Assignment no_team(const StepInstance& step, Algorithm algorithm) {
   Assignment assignment;
-  assignment.algorithm = to_string(algorithm);
+  assignment.algorithm = algorithm;
   assignment.team_size = step.instance.team_size;
   for (std::size_t r = 0; r < step.fleet_index.size(); ++r) assignment.idle_robots.push_back(static_cast<int>(r));
   for (std::size_t j = 0; j < step.instance.targets.size(); ++j) assignment.uncovered_targets.push_back(static_cast<int>(j));

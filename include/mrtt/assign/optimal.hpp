@@ -19,7 +19,7 @@ void validate(const OptimalOptions& options);
 
 /// n = 1: a rectangular linear sum assignment on w(i, j), polynomial and always proven.
 /// n ≥ 2: the weighted set-packing MILP (one binary per (team, target)) solved with CBC; a
-/// time-limited run returns the best assignment found with proven_optimal false and its gap.
+/// time-limited run returns the best assignment found, time_limited, with its gap.
 /// Options are validated for every n.
 Assignment optimal(const QualityTable& table, const OptimalOptions& options = {});
 
@@ -32,7 +32,7 @@ Assignment optimal(const QualityTable& table, const OptimalOptions& options = {}
 /// per sensing robot and per target) with CBC. Components run in parallel on `options.threads`;
 /// the result does not depend on the count. The time limit bounds the whole call, as on the dense
 /// table: the components share it, and one reached after it is left uncovered and unproven.
-/// proven_optimal holds when every component was proven, and the gap is the summed bounds' over
+/// It is proven_optimal when every component was proven, and the gap is the summed bounds' over
 /// the summed values. Equal in value to optimal() on the dense table.
 Assignment optimal(const SparseQualityTable& table, const OptimalOptions& options = {});
 

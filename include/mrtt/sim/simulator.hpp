@@ -11,7 +11,7 @@
 #include <stop_token>
 #include <vector>
 
-#include "mrtt/assign/network_report.hpp"
+#include "mrtt/decentralized/network_report.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/sim/scenario.hpp"

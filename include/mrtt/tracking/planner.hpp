@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mrtt/assign/algorithm.hpp"
-#include "mrtt/assign/assignment.hpp"
+#include "mrtt/solve/solve_result.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/problem/instance.hpp"
@@ -44,7 +44,7 @@ struct RobotCommand {
 struct Plan {
   /// Robot indices are the fleet's, not those of the robots up. A resilient algorithm's backups
   /// are assigned robots too: they execute their action and measure their target.
-  Assignment assignment{};
+  SolveResult result{};
   /// Per fleet robot. Decentralized (plan_over_radio): each robot's own decision, which may claim
   /// a target whose team the assignment left out (a duplicate claim); idle only when it has none.
   std::vector<RobotCommand> robots{};
@@ -69,9 +69,9 @@ StepInstance step_instance(const Instance& fleet, std::span<const std::optional<
 /// target uncovered (in the step instance's indices).
 Assignment no_team(const StepInstance& step, Algorithm algorithm);
 
-/// Renames every robot `assignment` names (teams, idle robots, backups, the attack, the network
+/// Renames every robot `result` names (teams, idle robots, backups, the attack, the network
 /// report's robots) from the step instance's indices to the fleet's.
-void remap_robots(Assignment& assignment, std::span<const int> fleet_index);
+void remap_robots(SolveResult& result, std::span<const int> fleet_index);
 
 /// The action of a robot in no team: the one with the best single-robot quality for any target,
 /// so that it heads where it will be useful (the first such action on ties). With sensing limits
