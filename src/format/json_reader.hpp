@@ -1,7 +1,7 @@
 #pragma once
 // JSON text read through a PathReader, so that every error names the file, then the field:
-// `a.json: targets[3].covariance: expected a number`. Shared by the instance and the comparison
-// store readers. Private to src/format.
+// `a.json: targets[3].covariance: expected a number`. Shared by the instance, comparison store and
+// scan readers. Private to src/format.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -60,14 +60,19 @@ class JsonTree {
   }
 };
 
+/// A whole JSON document, or one line of JSON Lines (scans.jsonl), whose errors the caller
+/// locates by line.
+enum class JsonText { document, line };
+
 /// `text` parsed, refused (InvalidInput naming `source`, with the line and column of a syntax
 /// error) when it is not JSON or nests deeper than max_input_nesting. The caller checks its size.
-nlohmann::json parse_json(std::string_view text, const std::string& source);
+nlohmann::json parse_json(std::string_view text, const std::string& source, JsonText kind = JsonText::document);
 
 /// `read` of the parsed `text` at `path`; every error names `source` first, then the JSON path.
 template <typename Read>
-auto read_json(std::string_view text, const std::string& source, const std::string& path, Read read) {
-  const nlohmann::json root = parse_json(text, source);
+auto read_json(std::string_view text, const std::string& source, const std::string& path, Read read,
+               JsonText kind = JsonText::document) {
+  const nlohmann::json root = parse_json(text, source, kind);
   try {
     JsonTree tree;
     return read(JsonTree::Reader(tree, &root, path));
