@@ -89,6 +89,7 @@ mrtt_library(core
   tracking/tracker.cpp
   sim/scenario.cpp
   sim/world.cpp
+  sim/radio_plan.cpp
   sim/simulator.cpp
   experiment/compare.cpp
   quality/sparse_quality_table.cpp

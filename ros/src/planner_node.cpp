@@ -16,7 +16,7 @@
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
 #include "run_node.hpp"
-#include "online/planner.hpp"
+#include "online/team_planner.hpp"
 
 namespace mrtt::ros_io {
 namespace {
@@ -42,13 +42,13 @@ Scenario tracker_scenario(const ros::NodeHandle& private_nh) {
 
 // ~time_limit (s, default dt / 2): optimal returns the best assignment found by then, so that a
 // plan is ready within its step.
-online::Planner make_planner(const ros::NodeHandle& private_nh) {
+online::TeamPlanner make_planner(const ros::NodeHandle& private_nh) {
   Scenario scenario = tracker_scenario(private_nh);
   const double pose_timeout = parameter(private_nh, "pose_timeout", 3.0 * scenario.dt);
   const double time_limit = parameter(private_nh, "time_limit", 0.5 * scenario.dt);
   if (!(time_limit > 0.0))
     throw InvalidInput(private_nh.resolveName("time_limit"), "must be > 0 seconds, got " + std::to_string(time_limit));
-  return online::Planner(std::move(scenario), pose_timeout, time_limit);
+  return online::TeamPlanner(std::move(scenario), pose_timeout, time_limit);
 }
 
 class PlannerNode {
@@ -64,6 +64,7 @@ class PlannerNode {
       commands_.push_back(nh.advertise<geometry_msgs::Twist>(names_[i] + "/cmd_vel", 1));
     }
     measurements_ = mrtt_nh.subscribe("measurements", 100, &PlannerNode::on_measurement, this);
+    priors_ = mrtt_nh.subscribe("priors", 1, &PlannerNode::on_priors, this);
     estimates_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("estimates", 10);
     assignment_ = mrtt_nh.advertise<mrtt_ros::Assignment>("assignment", 10, /*latch=*/true);
     markers_ = mrtt_nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
@@ -95,10 +96,23 @@ class PlannerNode {
                         message->target, message->robot.c_str(), message->header.stamp.toSec());
   }
 
+  // The targets' priors, which the bank starts from at the first plan.
+  void on_priors(const mrtt_ros::TargetEstimates& message) {
+    try {
+      planner_.set_priors(to_estimates(message));
+    } catch (const InvalidInput& error) {
+      ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped the priors: %s", error.what());
+    }
+  }
+
   void on_timer(const ros::TimerEvent&) {
+    if (!planner_.has_priors()) {
+      ROS_INFO_THROTTLE(5.0, "mrtt_planner: waiting for the targets' priors on mrtt/priors");
+      return;
+    }
     const ros::Time now = ros::Time::now();
     try {
-      const online::Plan plan = planner_.plan(now.toSec());
+      const online::TeamPlan plan = planner_.plan(now.toSec());
       for (std::size_t i = 0; i < commands_.size(); ++i) commands_[i].publish(to_twist(plan.commands[i]));
       const std::vector<Estimate> estimates = planner_.targets()->predicted(now.toSec());
       estimates_.publish(to_message(estimates, now, frame_id_));
@@ -109,12 +123,12 @@ class PlannerNode {
     }
   }
 
-  online::Planner planner_;
+  online::TeamPlanner planner_;
   std::vector<std::string> names_;
   std::string frame_id_;
   std::vector<ros::Subscriber> odometry_{};
   std::vector<ros::Publisher> commands_{};
-  ros::Subscriber measurements_{};
+  ros::Subscriber measurements_{}, priors_{};
   ros::Publisher estimates_{}, assignment_{}, markers_{};
   ros::Timer timer_{};
 };

@@ -59,11 +59,10 @@ std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {
   tracker_.bank().predict_to(time_);
   fused_ = tracker_.bank().estimates();
   tracker_.bank().predict_to(time_ + fleet_.dt);
-  Instance step = fleet_;
-  step.robots[static_cast<std::size_t>(robot())].pose = pose;
-  step.targets = tracker_.bank().estimates();
-  RobotView view = robot_view(step, robot());
-  own_ = view.step;
+  RobotView view = robot_view(fleet_, robot());
+  view.self.pose = pose;
+  view.targets = tracker_.bank().estimates();
+  own_ = step_of(view.settings, {view.self}, view.targets);
   planner_.emplace(settings_.algorithm, std::move(view), RobotPlannerSettings{settings_.hops, settings_.max_rounds});
   return fused;
 }
@@ -89,10 +88,7 @@ const Decision& RobotAgent::decision() const {
 
 RobotCommand RobotAgent::command() const {
   const Decision& chosen = decision();
-  if (!chosen.idle()) {
-    const auto self = std::ranges::find(chosen.team, robot()) - chosen.team.begin();
-    return {RobotStatus::assigned, chosen.actions[static_cast<std::size_t>(self)], chosen.target};
-  }
+  if (!chosen.idle()) return command_of(chosen, robot());
   if (own_.robots.empty()) return {};  // before the first plan: no command
   return {RobotStatus::idle, idle_action(own_, 0, {}), -1};
 }
