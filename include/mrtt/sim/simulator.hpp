@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "mrtt/decentralized/network_report.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/execution_settings.hpp"
 #include "mrtt/model/robot.hpp"
@@ -41,13 +42,15 @@ struct LinkRecord {
   bool dropped = false;  ///< a planner's broadcast or a measurement over it was lost this step
 };
 
-/// What the decentralized closed loop's radio did in one step.
+/// What the decentralized closed loop's radio did in one step: the planners' network report, and
+/// what only the closed loop adds to it, the measurement exchange and the step's graph.
 struct RadioRecord {
-  int rounds = 0;                 ///< the planners' (NetworkReport::rounds)
-  int exchange_rounds = 0;        ///< of the measurement exchange, until no robot had news
-  std::int64_t bytes = 0;         ///< the planners' messages and the measurements, all robots
-  std::vector<int> duplicated_robots{};  ///< NetworkReport::duplicated_robots, fleet indices
-  std::vector<LinkRecord> links{};       ///< the step's graph, increasing
+  NetworkReport planning{};            ///< the planners' (simulate_network's), fleet robots
+  int exchange_rounds = 0;             ///< of the measurement exchange, until no robot had news
+  std::int64_t exchange_bytes = 0;     ///< the measurements broadcast, all robots
+  std::vector<LinkRecord> links{};     ///< the step's graph, increasing
+  /// The planners' messages and the measurements, all robots.
+  std::int64_t bytes() const { return planning.bytes + exchange_bytes; }
 };
 
 /// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.
@@ -84,19 +87,25 @@ class Simulator {
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
 
-  const Scenario& scenario() const { return scenario_; }
+  /// As resolved (defaults filled in, robots placed), its failures with those the adversarial
+  /// failures added so far: the world's, the one failure schedule.
+  const Scenario& scenario() const;
   const StepRecord& current() const { return current_; }
-  bool done() const { return current_.step >= scenario_.steps; }
+  bool done() const { return current_.step >= scenario().steps; }
 
-  /// One loop iteration; returns the new current record. Throws SolverError, naming the step and
-  /// the target, when a filter's estimate is no longer finite and positive definite.
+  /// One loop iteration (predict, plan, act, measure, update, record); returns the new current
+  /// record. Throws SolverError, naming the step and the target, when a filter's estimate is no
+  /// longer finite and positive definite.
   const StepRecord& step();
 
+  /// The tracker side of a step: central (one target bank) or decentralized (a tracker per
+  /// robot and the radio between them), over the same world and planner.
+  class Tracking;
+
  private:
-  Scenario scenario_;
   SimulationOptions options_;
   StepRecord current_;
-  // The world, the tracker's target bank and its planner live in the implementation.
+  // The world, the planner and the tracking live in the implementation.
   struct Loop;
   std::unique_ptr<Loop> loop_;
 };
