@@ -22,7 +22,7 @@
 namespace mrtt {
 namespace {
 
-using Attributes = std::map<std::string, std::string>;
+using test::SvgAttributes;
 
 /// A hand-made run: M targets on circles, each followed by a team of n robots driving behind it,
 /// estimates converging on the truth with shrinking, rotated covariances; one idle robot, and one
@@ -79,20 +79,6 @@ SimulationResult circling(int targets, int team_size, int steps, int fail_step =
   return result;
 }
 
-/// Attributes of every start tag that begins with `start` (e.g. `<path class="robot `).
-std::vector<Attributes> tags(const std::string& xml, const std::string& start) {
-  static const std::regex attribute(R"(([\w:-]+)="([^"]*)\")");
-  std::vector<Attributes> found;
-  for (std::size_t i = xml.find(start); i != std::string::npos; i = xml.find(start, i + 1)) {
-    const std::string tag = xml.substr(i, xml.find('>', i) - i);
-    Attributes attributes;
-    for (std::sregex_iterator m(tag.begin(), tag.end(), attribute), end; m != end; ++m)
-      attributes[(*m)[1]] = (*m)[2];
-    found.push_back(attributes);
-  }
-  return found;
-}
-
 using test::count;
 
 /// The contents of every `<g class="panel"...>...</g>` (panels hold no nested groups).
@@ -103,18 +89,8 @@ std::vector<std::string> panels(const std::string& svg) {
   return found;
 }
 
-/// The text of every `<text class="cls" ...>...</text>`, with the tag's attributes.
-std::vector<std::pair<Attributes, std::string>> texts(const std::string& xml, const std::string& cls) {
-  std::vector<std::pair<Attributes, std::string>> found;
-  const std::string start = "<text class=\"" + cls + "\"";
-  const std::vector<Attributes> attributes = tags(xml, start);
-  std::size_t n = 0;
-  for (std::size_t i = xml.find(start); i != std::string::npos; i = xml.find(start, i + 1)) {
-    const std::size_t open = xml.find('>', i) + 1;
-    found.emplace_back(attributes[n++], xml.substr(open, xml.find("</text>", open) - open));
-  }
-  return found;
-}
+using test::svg_tags;
+using test::svg_texts;
 
 /// Pixel position as a linear function of data value along one axis, from its tick labels.
 struct AxisMap {
@@ -124,7 +100,7 @@ struct AxisMap {
 };
 
 AxisMap axis_map(const std::string& svg, const std::string& cls, const std::string& coordinate) {
-  const auto ticks = texts(svg, cls);
+  const auto ticks = svg_texts(svg, cls);
   EXPECT_GE(ticks.size(), 2U) << cls;
   if (ticks.size() < 2) return {};
   const double v0 = std::stod(ticks.front().second), v1 = std::stod(ticks.back().second);
@@ -163,18 +139,18 @@ TEST(SnapshotsSvg, OnePanelPerDistinctSnapshotStep) {
   // 30.1 s is nearest to the 30 s step again, -5 s clamps to 0, 1000 s to the last step.
   result.scenario.outputs.snapshot_times = {0.0, 30.0, 30.1, 60.0, 1000.0, -5.0};
   const std::string svg = render_snapshots_svg(result);
-  const auto found = tags(svg, "<g class=\"panel\"");
+  const auto found = svg_tags(svg, "<g class=\"panel\"");
   ASSERT_EQ(found.size(), 4U);
   EXPECT_EQ(found[0].at("data-step"), "0");
   EXPECT_EQ(found[1].at("data-step"), "60");
   EXPECT_EQ(found[2].at("data-step"), "120");
   EXPECT_EQ(found[3].at("data-step"), "150");
   std::vector<std::string> titles;
-  for (const auto& [attributes, text] : texts(svg, "panel-title")) titles.push_back(text);
+  for (const auto& [attributes, text] : svg_texts(svg, "panel-title")) titles.push_back(text);
   EXPECT_EQ(titles, (std::vector<std::string>{"t = 0 s", "t = 30 s", "t = 60 s", "t = 75 s"}));
 
   result.scenario.outputs.snapshot_times.clear();  // no times: the final state
-  EXPECT_EQ(tags(render_snapshots_svg(result), "<g class=\"panel\"")[0].at("data-step"), "150");
+  EXPECT_EQ(svg_tags(render_snapshots_svg(result), "<g class=\"panel\"")[0].at("data-step"), "150");
 }
 
 TEST(SnapshotsSvg, PanelsDrawEveryRobotTargetEllipseAndTeamMember) {
@@ -213,8 +189,8 @@ TEST(SnapshotsSvg, TeamsShareTheirTargetsColourAndTargetsDiffer) {
   SimulationResult result = circling(5, 2, 60);
   result.scenario.outputs.snapshot_times = {20.0};
   const std::string panel = panels(render_snapshots_svg(result)).at(0);
-  const auto dots = tags(panel, "<circle class=\"target\"");
-  const auto robots = tags(panel, "<path class=\"robot ");
+  const auto dots = svg_tags(panel, "<circle class=\"target\"");
+  const auto robots = svg_tags(panel, "<path class=\"robot ");
   const StepRecord& step = result.steps.back();
   ASSERT_EQ(dots.size(), 5U);
   ASSERT_EQ(robots.size(), step.robots.size());
@@ -225,10 +201,10 @@ TEST(SnapshotsSvg, TeamsShareTheirTargetsColourAndTargetsDiffer) {
     if (robot.status == RobotStatus::assigned)
       EXPECT_EQ(robots[i].at("fill"), dots[static_cast<std::size_t>(robot.target)].at("fill")) << "robot " << i;
     else
-      EXPECT_TRUE(std::none_of(dots.begin(), dots.end(), [&](const Attributes& d) { return d.at("fill") == robots[i].at("fill"); }))
+      EXPECT_TRUE(std::none_of(dots.begin(), dots.end(), [&](const SvgAttributes& d) { return d.at("fill") == robots[i].at("fill"); }))
           << "robot " << i << " is in no team";
   }
-  const auto lines = tags(panel, "<path class=\"team-line\"");
+  const auto lines = svg_tags(panel, "<path class=\"team-line\"");
   ASSERT_EQ(lines.size(), 10U);
   for (std::size_t l = 0; l < lines.size(); ++l) EXPECT_EQ(lines[l].at("stroke"), dots[l / 2].at("fill"));
 }
@@ -245,7 +221,7 @@ TEST(SnapshotsSvg, EllipseSemiAxesAreSqrtChiSquareTimesEigenvalues) {
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
   ASSERT_GT(x.scale, 0.0);
   EXPECT_NEAR(y.scale, -x.scale, 1e-3 * x.scale) << "equal aspect ratio, y up";
-  const auto ellipses = tags(panels(svg).at(0), "<ellipse class=\"ellipse\"");
+  const auto ellipses = svg_tags(panels(svg).at(0), "<ellipse class=\"ellipse\"");
   ASSERT_EQ(ellipses.size(), 2U);
   const double tolerance = 0.02 / x.scale;  // pixel coordinates have two decimals
   for (std::size_t j = 0; j < 2; ++j) {
@@ -270,7 +246,7 @@ TEST(SnapshotsSvg, RobotsPointAlongTheirHeadingAndSitAtTheirPosition) {
   result.scenario.outputs.snapshot_times = {100.0};
   const std::string svg = render_snapshots_svg(result);
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
-  const auto robots = tags(panels(svg).at(0), "<path class=\"robot ");
+  const auto robots = svg_tags(panels(svg).at(0), "<path class=\"robot ");
   ASSERT_EQ(robots.size(), result.steps.back().robots.size());
   for (std::size_t i = 0; i < headings.size(); ++i) {
     const std::vector<double> v = path_numbers(robots[i].at("d"));  // tip, then the two back corners
@@ -298,8 +274,8 @@ TEST(SnapshotsSvg, SensingRegionsAreDiscsOrWedgesAboutTheHeadingOnlyWhereLimitsE
   const std::string svg = render_snapshots_svg(result);
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
   const std::string panel = panels(svg).at(0);
-  const auto wedges = tags(panel, "<path class=\"sensing-region\"");
-  const auto discs = tags(panel, "<circle class=\"sensing-region\"");
+  const auto wedges = svg_tags(panel, "<path class=\"sensing-region\"");
+  const auto discs = svg_tags(panel, "<circle class=\"sensing-region\"");
   ASSERT_EQ(wedges.size(), 3U);
   // Robots 4 and 5 have the shared 3 m disc, but 5 has failed: it senses nothing.
   ASSERT_EQ(result.steps.back().robots[5].status, RobotStatus::failed);
@@ -330,14 +306,14 @@ TEST(SnapshotsSvg, TrailsCoverTheLastTrailSeconds) {
   std::vector<std::string> shown = panels(render_snapshots_svg(result));
   ASSERT_EQ(shown.size(), 2U);
   EXPECT_EQ(count(shown[0], "-trail\""), 0U) << "nothing behind t = 0";
-  const auto trails = tags(shown[1], "<polyline class=\"target-trail\"");
+  const auto trails = svg_tags(shown[1], "<polyline class=\"target-trail\"");
   ASSERT_EQ(trails.size(), 2U);
   for (const auto& trail : trails) EXPECT_EQ(polyline_points(trail.at("points")).size(), 21U);
   EXPECT_EQ(count(shown[1], "<polyline class=\"robot-trail\""), result.steps[60].robots.size());
   // The last robot fails at step 40 (t = 20 s): its trail up to t = 22 s changes colour there,
   // in two pieces that meet.
   result.scenario.outputs.snapshot_times = {22.0};
-  const auto pieces = tags(panels(render_snapshots_svg(result)).at(0), "<polyline class=\"robot-trail\"");
+  const auto pieces = svg_tags(panels(render_snapshots_svg(result)).at(0), "<polyline class=\"robot-trail\"");
   ASSERT_EQ(pieces.size(), result.steps[44].robots.size() + 1);
   const auto before = polyline_points(pieces[pieces.size() - 2].at("points")), after = polyline_points(pieces.back().at("points"));
   EXPECT_EQ(before.size() + after.size(), 21U + 1U);
@@ -355,26 +331,26 @@ TEST(SnapshotsSvg, ViewCoversTheWorldAndEverythingDrawn) {
   result.steps.back().targets[1].estimate.covariance *= 40.0;      // a wide ellipse
   result.scenario.outputs.snapshot_times = {0.0, 2.0};
   const std::string svg = render_snapshots_svg(result);
-  const auto frames = tags(svg, "<rect class=\"plot-area\"");
+  const auto frames = svg_tags(svg, "<rect class=\"plot-area\"");
   ASSERT_EQ(frames.size(), 2U);
-  const auto worlds = tags(svg, "<rect class=\"world\"");
+  const auto worlds = svg_tags(svg, "<rect class=\"world\"");
   ASSERT_EQ(worlds.size(), 2U);
   EXPECT_EQ(frames[0].at("width"), frames[1].at("width"));
-  const auto inside = [](const Attributes& outer, double x, double y) {
+  const auto inside = [](const SvgAttributes& outer, double x, double y) {
     const double left = std::stod(outer.at("x")), top = std::stod(outer.at("y"));
     return x >= left && x <= left + std::stod(outer.at("width")) && y >= top && y <= top + std::stod(outer.at("height"));
   };
   const std::vector<std::string> shown = panels(svg);
   for (std::size_t p = 0; p < 2; ++p) {
-    const Attributes& world = worlds[p];
+    const SvgAttributes& world = worlds[p];
     EXPECT_TRUE(inside(frames[p], std::stod(world.at("x")), std::stod(world.at("y"))));
     EXPECT_TRUE(inside(frames[p], std::stod(world.at("x")) + std::stod(world.at("width")),
                        std::stod(world.at("y")) + std::stod(world.at("height"))));
-    for (const auto& robot : tags(shown[p], "<path class=\"robot ")) {
+    for (const auto& robot : svg_tags(shown[p], "<path class=\"robot ")) {
       const std::vector<double> v = path_numbers(robot.at("d"));
       for (std::size_t c = 0; c < v.size(); c += 2) EXPECT_TRUE(inside(frames[p], v[c], v[c + 1])) << robot.at("d");
     }
-    for (const auto& ellipse : tags(shown[p], "<ellipse class=\"ellipse\"")) {
+    for (const auto& ellipse : svg_tags(shown[p], "<ellipse class=\"ellipse\"")) {
       const double cx = std::stod(ellipse.at("cx")), cy = std::stod(ellipse.at("cy"));
       const double rx = std::stod(ellipse.at("rx")), ry = std::stod(ellipse.at("ry"));
       const std::string& transform = ellipse.at("transform");
@@ -399,22 +375,22 @@ TEST(TrackingSvg, OneLinePerTargetPlusTheMeanInEachPanel) {
   for (const std::string& panel : shown) {
     EXPECT_EQ(count(panel, "<polyline class=\"target-line\""), 3U);
     EXPECT_EQ(count(panel, "<polyline class=\"mean-line\""), 1U);
-    for (const auto& line : tags(panel, "<polyline "))
+    for (const auto& line : svg_tags(panel, "<polyline "))
       EXPECT_EQ(polyline_points(line.at("points")).size(), result.steps.size());
   }
   std::vector<std::string> labels;
-  for (const auto& [attributes, text] : texts(svg, "y-label")) labels.push_back(text);
+  for (const auto& [attributes, text] : svg_texts(svg, "y-label")) labels.push_back(text);
   EXPECT_EQ(labels, (std::vector<std::string>{"tr(P) (m\u00B2)", "error (m)"}));
-  ASSERT_EQ(texts(svg, "x-label").size(), 1U);
-  EXPECT_EQ(texts(svg, "x-label")[0].second, "time (s)");
-  EXPECT_EQ(texts(svg, "title")[0].second, "circles \u2014 greedy, team size 2");
+  ASSERT_EQ(svg_texts(svg, "x-label").size(), 1U);
+  EXPECT_EQ(svg_texts(svg, "x-label")[0].second, "time (s)");
+  EXPECT_EQ(svg_texts(svg, "title")[0].second, "circles \u2014 greedy, team size 2");
 }
 
 TEST(TrackingSvg, ErrorPanelPlotsTheEstimationErrorAndItsMean) {
   const SimulationResult result = circling(3, 1, 40);
   const std::string bottom = panels(render_tracking_svg(result)).at(1);
   const AxisMap t = axis_map(bottom, "tick-x", "x"), e = axis_map(bottom, "tick-y", "y");
-  const auto lines = tags(bottom, "<polyline ");
+  const auto lines = svg_tags(bottom, "<polyline ");
   ASSERT_EQ(lines.size(), 4U);
   const double tolerance = 0.02 / -e.scale;
   for (std::size_t s = 0; s < 4; ++s) {
@@ -435,7 +411,7 @@ TEST(TrackingSvg, ErrorPanelPlotsTheEstimationErrorAndItsMean) {
 TEST(TrackingSvg, TraceUsesALogAxisWhenItFallsByDecades) {
   // circling's traces fall from 2.8 to 0.005: a log axis with equally spaced powers of ten.
   const std::string top = panels(render_tracking_svg(circling(2, 1, 60))).at(0);
-  const auto ticks = texts(top, "tick-y");
+  const auto ticks = svg_texts(top, "tick-y");
   ASSERT_GE(ticks.size(), 3U);
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     const double value = std::stod(ticks[i].second);
@@ -450,7 +426,7 @@ TEST(TrackingSvg, TraceUsesALogAxisWhenItFallsByDecades) {
   // A trace that stays within a factor of 100 keeps the linear axis from 0.
   SimulationResult steady = circling(2, 1, 4);
   const std::string linear = panels(render_tracking_svg(steady)).at(0);
-  EXPECT_EQ(texts(linear, "tick-y").front().second, "0");
+  EXPECT_EQ(svg_texts(linear, "tick-y").front().second, "0");
 }
 
 TEST(Figures, NonFiniteOrInconsistentInputIsRefusedNamingTheStep) {
@@ -514,7 +490,7 @@ TEST(Figures, DocumentsAreWellFormedSvg) {
                                                                       {"limited", render_snapshots_svg(limited)}};
   for (const auto& [name, svg] : documents) {
     EXPECT_TRUE(svg.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\""));
-    const Attributes root = tags(svg, "<svg ").at(0);
+    const SvgAttributes root = svg_tags(svg, "<svg ").at(0);
     EXPECT_EQ(root.at("viewBox"), "0 0 " + root.at("width") + " " + root.at("height"));
     EXPECT_TRUE(svg.ends_with("</svg>\n"));
   }
@@ -538,7 +514,7 @@ TEST(SnapshotsSvg, RadioLinksJoinTheirRobotsAndLostOnesAreDashed) {
   const std::string svg = render_snapshots_svg(result);
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
   const std::string panel = panels(svg).at(0);
-  const auto links = tags(panel, "<path class=\"radio-link");
+  const auto links = svg_tags(panel, "<path class=\"radio-link");
   ASSERT_EQ(links.size(), 2U);
   EXPECT_EQ(links[0].count("stroke-dasharray"), 0U);
   EXPECT_EQ(links[1].at("class"), "radio-link dropped");
@@ -565,9 +541,9 @@ TEST(TrackingSvg, TheDecentralizedLoopAddsABeliefSpreadPanel) {
   const std::vector<std::string> shown = panels(svg);
   ASSERT_EQ(shown.size(), 3U);
   std::vector<std::string> labels;
-  for (const auto& [attributes, text] : texts(svg, "y-label")) labels.push_back(text);
+  for (const auto& [attributes, text] : svg_texts(svg, "y-label")) labels.push_back(text);
   EXPECT_EQ(labels, (std::vector<std::string>{"tr(P) (m\u00B2)", "error (m)", "belief spread (m)"}));
-  const auto lines = tags(shown[2], "<polyline ");
+  const auto lines = svg_tags(shown[2], "<polyline ");
   ASSERT_EQ(lines.size(), 4U) << "each target and the worst";
   const AxisMap time = axis_map(svg, "tick-x", "x");
   const auto worst = polyline_points(lines[3].at("points"));
@@ -575,7 +551,7 @@ TEST(TrackingSvg, TheDecentralizedLoopAddsABeliefSpreadPanel) {
   // The worst target's line rises with target 1's spread: its last point is the highest.
   EXPECT_LT(worst.back().second, worst.front().second);
   EXPECT_NEAR(time.value(worst.back().first), result.steps.back().time, 0.01);
-  ASSERT_EQ(texts(svg, "x-label").size(), 1U) << "the time axis under the last panel only";
+  ASSERT_EQ(svg_texts(svg, "x-label").size(), 1U) << "the time axis under the last panel only";
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
-/// Shared helpers for the tests: refusals, files, random instances with every feature, and
-/// brute-force oracles.
+/// Shared helpers for the tests: refusals, files, the SVG figures' elements, random instances
+/// with every feature, and brute-force oracles.
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,11 @@
 #include <sstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <random>
+#include <regex>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -61,6 +63,37 @@ inline std::size_t count(const std::string& text, const std::string& needle) {
 }
 
 /// A file's whole contents ("" when it cannot be read).
+/// An SVG element's attributes by name.
+using SvgAttributes = std::map<std::string, std::string>;
+
+/// Attributes of every start tag that begins with `start`: `<use ` for every use element,
+/// `<path class="robot ` for the robots' paths.
+inline std::vector<SvgAttributes> svg_tags(const std::string& xml, const std::string& start) {
+  static const std::regex attribute(R"(([\w:-]+)="([^"]*)\")");
+  std::vector<SvgAttributes> found;
+  for (std::size_t i = xml.find(start); i != std::string::npos; i = xml.find(start, i + 1)) {
+    const std::string tag = xml.substr(i, xml.find('>', i) - i);
+    SvgAttributes attributes;
+    for (std::sregex_iterator m(tag.begin(), tag.end(), attribute), end; m != end; ++m)
+      attributes[(*m)[1]] = (*m)[2];
+    found.push_back(attributes);
+  }
+  return found;
+}
+
+/// Every `<text class="cls" ...>...</text>`: the tag's attributes and the text.
+inline std::vector<std::pair<SvgAttributes, std::string>> svg_texts(const std::string& xml, const std::string& cls) {
+  const std::string start = "<text class=\"" + cls + "\"";
+  const std::vector<SvgAttributes> attributes = svg_tags(xml, start);
+  std::vector<std::pair<SvgAttributes, std::string>> found;
+  std::size_t n = 0;
+  for (std::size_t i = xml.find(start); i != std::string::npos; i = xml.find(start, i + 1)) {
+    const std::size_t open = xml.find('>', i) + 1;
+    found.emplace_back(attributes[n++], xml.substr(open, xml.find("</text>", open) - open));
+  }
+  return found;
+}
+
 inline std::string slurp(const std::filesystem::path& path) {
   std::ifstream file(path);
   std::ostringstream text;

@@ -84,29 +84,15 @@ std::string xml_problem(const std::string& xml) {
   return open.empty() && roots == 1 ? "" : "unclosed <" + (open.empty() ? std::string("?") : open.back()) + ">";
 }
 
-/// Attributes of every start tag `<name ...` (attribute order kept irrelevant).
-std::vector<std::map<std::string, std::string>> elements(const std::string& xml, const std::string& name) {
-  std::vector<std::map<std::string, std::string>> found;
-  for (std::size_t i = xml.find("<" + name + " "); i != std::string::npos; i = xml.find("<" + name + " ", i + 1)) {
-    std::map<std::string, std::string> attributes;
-    const std::size_t end = xml.find('>', i);
-    for (std::size_t eq = xml.find("=\"", i); eq < end; eq = xml.find("=\"", eq + 2)) {
-      const std::size_t start = xml.rfind(' ', eq) + 1, close = xml.find('"', eq + 2);
-      attributes[xml.substr(start, eq - start)] = xml.substr(eq + 2, close - eq - 2);
-    }
-    found.push_back(attributes);
-  }
-  return found;
+/// Attributes of every `<name ...>` element.
+std::vector<test::SvgAttributes> elements(const std::string& xml, const std::string& name) {
+  return test::svg_tags(xml, "<" + name + " ");
 }
 
 /// The text of every `<text class="cls" ...>...</text>`.
 std::vector<std::string> texts(const std::string& xml, const std::string& cls) {
   std::vector<std::string> found;
-  const std::string needle = "<text class=\"" + cls + "\"";
-  for (std::size_t i = xml.find(needle); i != std::string::npos; i = xml.find(needle, i + 1)) {
-    const std::size_t start = xml.find('>', i) + 1;
-    found.push_back(xml.substr(start, xml.find("</text>", start) - start));
-  }
+  for (const auto& [attributes, text] : test::svg_texts(xml, cls)) found.push_back(text);
   return found;
 }
 
