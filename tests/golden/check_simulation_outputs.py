@@ -13,6 +13,8 @@ import pathlib
 import re
 import subprocess
 import sys
+
+from digests import compare_or_update
 import tempfile
 
 FILES = ("steps.csv", "robots.csv", "summary.json", "snapshots.svg", "tracking.svg", "replay.html")
@@ -38,19 +40,7 @@ def main() -> int:
                            stdout=subprocess.DEVNULL)
             for name in FILES:
                 actual[f"{scenario.stem}/{name}"] = digest(out / name)
-    if update:
-        digests.write_text("".join(f"{value}  {key}\n" for key, value in sorted(actual.items())))
-        print(f"wrote {len(actual)} digests to {digests}")
-        return 0
-    stored = dict(reversed(line.split("  ", 1)) for line in digests.read_text().split("\n") if line)
-    failures = [f"{key}: missing from {digests.name}" for key in actual if key not in stored]
-    failures += [f"{key}: no longer written" for key in stored if key not in actual]
-    failures += [f"{key}: differs from the stored copy" for key in actual
-                 if key in stored and stored[key] != actual[key]]
-    for failure in failures:
-        print(failure)
-    print(f"{len(actual) - len(failures)} of {len(actual)} output files as stored")
-    return 1 if failures else 0
+    return compare_or_update(actual, digests, update, "output files")
 
 
 if __name__ == "__main__":

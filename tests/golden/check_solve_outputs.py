@@ -16,6 +16,8 @@ import re
 import subprocess
 import sys
 
+from digests import compare_or_update
+
 ALGORITHMS = ("greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound", "random", "gather",
               "distributed-greedy", "auction", "resilient-greedy", "backup-greedy", "robust-local-search",
               "robust-optimal")
@@ -35,8 +37,7 @@ def main() -> int:
     cli, instance_dir, digests = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
     update = "--update" in sys.argv[4:]
     actual = {}
-    instances = [path for path in sorted(instance_dir.glob("n*.json"))]
-    for instance in instances:
+    for instance in sorted(instance_dir.glob("n*.json")):
         for algorithm in ALGORITHMS:
             settings = dict(SETTINGS)
             if algorithm in DECENTRALIZED:
@@ -46,19 +47,7 @@ def main() -> int:
                                      capture_output=True, check=False)
                 key = f"{instance.stem}/{algorithm}/{name}"
                 actual[key] = digest(run.stdout + b"exit " + str(run.returncode).encode())
-    if update:
-        digests.write_text("".join(f"{value}  {key}\n" for key, value in sorted(actual.items())))
-        print(f"wrote {len(actual)} digests to {digests}")
-        return 0
-    stored = dict(reversed(line.split("  ", 1)) for line in digests.read_text().split("\n") if line)
-    failures = [f"{key}: missing from {digests.name}" for key in actual if key not in stored]
-    failures += [f"{key}: no longer computed" for key in stored if key not in actual]
-    failures += [f"{key}: differs from the stored copy" for key in actual
-                 if key in stored and stored[key] != actual[key]]
-    for failure in failures:
-        print(failure)
-    print(f"{len(actual) - len(failures)} of {len(actual)} results as stored")
-    return 1 if failures else 0
+    return compare_or_update(actual, digests, update, "results")
 
 
 if __name__ == "__main__":
