@@ -8,7 +8,7 @@
 #include <random>
 #include <set>
 
-#include "tracking_oracles.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {

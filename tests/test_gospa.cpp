@@ -9,7 +9,7 @@
 #include <random>
 
 #include "mrtt/error.hpp"
-#include "tracking_oracles.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {

@@ -10,7 +10,7 @@
 #include <map>
 #include <random>
 
-#include "tracking_oracles.hpp"
+#include "test_support.hpp"
 
 namespace mrtt {
 namespace {
