@@ -142,17 +142,17 @@ Scenario small_scenario() {
   Scenario s;
   s.name = "edge";
   s.steps = 100;
-  s.robots = {{.pose = {1.0, 1.0, 0.0}, .sensor = SensorKind::range},
+  s.fleet.robots = {{.pose = {1.0, 1.0, 0.0}, .sensor = SensorKind::range},
               {.pose = {19.0, 1.0, kPi}, .sensor = SensorKind::bearing},
               {.pose = {10.0, 19.0, -kPi / 2}, .sensor = SensorKind::range_bearing}};
-  s.targets = {{.position = {10.0, 10.0}, .motion = CircularMotion{{10.0, 14.0}, 0.3}, .process_noise = 0.01 * Eigen::Matrix2d::Identity()},
+  s.world.targets = {{.position = {10.0, 10.0}, .motion = CircularMotion{{10.0, 14.0}, 0.3}, .process_noise = 0.01 * Eigen::Matrix2d::Identity()},
                {.position = {5.0, 5.0}, .motion = RandomWalk{}, .process_noise = 0.02 * Eigen::Matrix2d::Identity()}};
   return s;
 }
 
 TEST(EdgeCases, TargetsMayLeaveTheWorld) {
   Scenario s = small_scenario();
-  s.targets[1].motion = ConstantVelocity{{4.0, 3.0}};  // 5 m/s: gone after a few seconds
+  s.world.targets[1].motion = ConstantVelocity{{4.0, 3.0}};  // 5 m/s: gone after a few seconds
   const SimulationResult result = simulate_checked(s);
   EXPECT_GT(result.steps.back().targets[1].truth.x(), 100.0);
   EXPECT_LT(result.steps.back().targets[1].estimate.covariance.trace(), 1e6);
@@ -160,11 +160,11 @@ TEST(EdgeCases, TargetsMayLeaveTheWorld) {
 
 TEST(EdgeCases, ZeroLengthActionsOnly) {
   Scenario s = small_scenario();
-  s.actions = {{0.0, 0.0}};
+  s.fleet.actions = {{0.0, 0.0}};
   const SimulationResult result = simulate_checked(s);
-  for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    EXPECT_EQ(result.steps.back().robots[i].pose.x, s.robots[i].pose.x);
-    EXPECT_EQ(result.steps.back().robots[i].pose.theta, s.robots[i].pose.theta);
+  for (std::size_t i = 0; i < s.fleet.robots.size(); ++i) {
+    EXPECT_EQ(result.steps.back().robots[i].pose.x, s.fleet.robots[i].pose.x);
+    EXPECT_EQ(result.steps.back().robots[i].pose.theta, s.fleet.robots[i].pose.theta);
   }
   EXPECT_LT(mean_covariance_trace(result.steps.back()), mean_covariance_trace(result.steps.front()));
 }
@@ -172,9 +172,9 @@ TEST(EdgeCases, ZeroLengthActionsOnly) {
 TEST(EdgeCases, CovariancesStayPositiveDefiniteOverAHundredThousandSteps) {
   Scenario s = small_scenario();
   s.steps = 100000;
-  s.actions = action_grid(std::vector{0.0, 1.5}, std::vector{0.0, 0.7});
+  s.fleet.actions = action_grid(std::vector{0.0, 1.5}, std::vector{0.0, 0.7});
   // Long outages: one target goes unobserved for a while, its covariance grows, then shrinks.
-  s.failures = {{.robot = 0, .step = 20000, .recover_step = 30000}, {.robot = 1, .step = 25000, .recover_step = 60000}};
+  s.world.failures = {{.robot = 0, .step = 20000, .recover_step = 30000}, {.robot = 1, .step = 25000, .recover_step = 60000}};
   Simulator simulator(s);
   double largest_trace = 0.0, smallest_trace = 1e300;
   while (!simulator.done()) {
@@ -192,8 +192,8 @@ TEST(EdgeCases, CovariancesStayPositiveDefiniteOverAHundredThousandSteps) {
 
 TEST(EdgeCases, AFilterThatOverflowsStopsTheRunNamingStepAndTarget) {
   Scenario s = small_scenario();
-  s.robots.resize(1);  // target 1 is never seen, and its prediction grows without bound
-  s.targets[1].process_noise = 1e306 * Eigen::Matrix2d::Identity();
+  s.fleet.robots.resize(1);  // target 1 is never seen, and its prediction grows without bound
+  s.world.targets[1].process_noise = 1e306 * Eigen::Matrix2d::Identity();
   Simulator simulator(s);
   try {
     while (!simulator.done()) simulator.step();
@@ -209,10 +209,9 @@ TEST(EdgeCases, AFilterThatOverflowsStopsTheRunNamingStepAndTarget) {
 TEST(EdgeCases, OutputFilesNeverHoldNanOrInf) {
   Scenario s = small_scenario();
   s.steps = 40;
-  s.targets[0].initial_covariance = 1e6 * Eigen::Matrix2d::Identity();
-  s.targets[1].initial_covariance = 1e-9 * Eigen::Matrix2d::Identity();
-  s.targets[1].initial_error = Eigen::Vector2d::Zero();
-  s.failures = {{.robot = 2, .step = 5}};
+  s.tracker.priors = {{.covariance = 1e6 * Eigen::Matrix2d::Identity()},
+                      {.covariance = 1e-9 * Eigen::Matrix2d::Identity(), .error = Eigen::Vector2d::Zero()}};
+  s.world.failures = {{.robot = 2, .step = 5}};
   const SimulationResult result = simulate_checked(s);
   const std::regex non_finite(R"((^|[^A-Za-z])(nan|-?inf)([^A-Za-z]|$))", std::regex::icase);
   for (const std::string& text : {steps_csv(result), robots_csv(result), summary_json(result)})

@@ -33,9 +33,8 @@ SimulationResult synthetic_result(int robots = 6, int targets = 3, int steps = 4
   scenario.steps = steps;
   scenario.tracker.team_size = 2;
   scenario.tracker.algorithm = Algorithm::greedy;
-  scenario.outputs.trail_seconds = 5.0;
-  scenario.robots.resize(static_cast<std::size_t>(robots));
-  scenario.targets.resize(static_cast<std::size_t>(targets));
+  scenario.fleet.robots.resize(static_cast<std::size_t>(robots));
+  scenario.world.targets.resize(static_cast<std::size_t>(targets));
   const int failing = robots - 1, fail_step = std::max(1, steps / 2);
   for (int k = 0; k <= steps; ++k) {
     StepRecord record;
@@ -90,7 +89,7 @@ using test::count;
 
 TEST(ReplayHtml, DataHasOneFramePerStepWithEveryRobotAndTarget) {
   const SimulationResult result = synthetic_result();
-  const json data = page_data(render_replay_html(result));
+  const json data = page_data(render_replay_html(result, {.trail_seconds = 5.0}));
   EXPECT_EQ(data["name"], "synthetic circles");
   EXPECT_EQ(data["algorithm"], "greedy");
   EXPECT_EQ(data["team_size"], 2);
@@ -146,10 +145,10 @@ TEST(ReplayHtml, DataHasOneFramePerStepWithEveryRobotAndTarget) {
 /// robot 1 a 1.5 rad one with an explicitly unlimited range.
 SimulationResult limited_result() {
   SimulationResult result = synthetic_result();
-  result.scenario.sensing.max_range = 4.0;
-  result.scenario.robots[0].fov = 1.2;
-  result.scenario.robots[1].fov = 1.5;
-  result.scenario.robots[1].max_range = std::numeric_limits<double>::infinity();
+  result.scenario.fleet.sensing.max_range = 4.0;
+  result.scenario.fleet.robots[0].fov = 1.2;
+  result.scenario.fleet.robots[1].fov = 1.5;
+  result.scenario.fleet.robots[1].max_range = std::numeric_limits<double>::infinity();
   return result;
 }
 
@@ -304,7 +303,7 @@ TEST(ReplayHtml, RadioLinksOnlyInDecentralizedRuns) {
   SimulationResult result = synthetic_result();
   const std::string centralized = render_replay_html(result);
   EXPECT_EQ(count(centralized, "drawLinks"), 0U) << "the layer is not in the page";
-  result.scenario.communication = ScenarioCommunication{};
+  result.scenario.fleet.communication = ScenarioCommunication{};
   result.steps[1].radio = RadioRecord{.links = {{0, 1, false}, {2, 4, true}}};
   const std::string page = render_replay_html(result);
   const json data = page_data(page);

@@ -95,9 +95,9 @@ TEST(RobotAgent, BanksStayTheCentralOneWithFullDelivery) {
   Scenario s = parse_scenario(*builtin_scenario("decentralized"), "decentralized");
   World world(s);
   const Instance fleet = planning_instance(s);
-  TargetBank central(tracker_models(s), world.initial_estimates(), s.sensor_noise, s.dt);
+  TargetBank central(tracker_models(s), world.initial_estimates(), s.fleet.sensor_noise, s.dt);
   std::vector<RobotAgent> agents;
-  for (int i = 0; i < static_cast<int>(s.robots.size()); ++i)
+  for (int i = 0; i < static_cast<int>(s.fleet.robots.size()); ++i)
     agents.emplace_back(fleet, i, central, RobotAgentSettings{.algorithm = Algorithm::distributed_greedy});
   const int N = static_cast<int>(agents.size());
   std::vector<std::vector<int>> all(static_cast<std::size_t>(N));

@@ -31,17 +31,17 @@ TEST(Scenario, MinimalFileGetsTheDocumentedDefaults) {
   const Scenario defaults;
   EXPECT_EQ(s.dt, defaults.dt);
   EXPECT_EQ(s.steps, 200);
-  EXPECT_EQ(s.world_width, 20.0);
-  EXPECT_EQ(s.actions.size(), 9u);
+  EXPECT_EQ(s.world.width, 20.0);
+  EXPECT_EQ(s.fleet.actions.size(), 9u);
   EXPECT_EQ(s.tracker.algorithm, Algorithm::greedy);
   EXPECT_EQ(s.tracker.team_size, 1);
-  ASSERT_EQ(s.robots.size(), 1u);
-  EXPECT_EQ(s.robots[0].sensor, SensorKind::range_bearing);
-  EXPECT_EQ(s.robots[0].pose.theta, 0.5);
-  ASSERT_EQ(s.targets.size(), 1u);
-  EXPECT_TRUE(s.targets[0].position.isApprox(Eigen::Vector2d(5, 5)));
-  EXPECT_FALSE(s.targets[0].initial_error.has_value());
-  EXPECT_EQ(s.outputs.snapshot_times, (std::vector<double>{0, 30, 60}));
+  ASSERT_EQ(s.fleet.robots.size(), 1u);
+  EXPECT_EQ(s.fleet.robots[0].sensor, SensorKind::range_bearing);
+  EXPECT_EQ(s.fleet.robots[0].pose.theta, 0.5);
+  ASSERT_EQ(s.world.targets.size(), 1u);
+  EXPECT_TRUE(s.world.targets[0].position.isApprox(Eigen::Vector2d(5, 5)));
+  EXPECT_FALSE(s.tracker.priors[0].error.has_value());
+  EXPECT_EQ(parse_scenario_file(kMinimal, "test.yaml").figures.snapshot_times, (std::vector<double>{0, 30, 60}));
 }
 
 TEST(Scenario, CircularTargetStartsOnItsCircleAtThePhase) {
@@ -50,10 +50,10 @@ targets:
   - {motion: circular, center: [10, 10], turn_rate: -0.3, speed: 1.2, phase: 1.0}
 )",
                                     "test.yaml");
-  const auto& circle = std::get<CircularMotion>(s.targets[0].motion);
+  const auto& circle = std::get<CircularMotion>(s.world.targets[0].motion);
   EXPECT_EQ(circle.turn_rate, -0.3);
   const Eigen::Vector2d expected = Eigen::Vector2d(10, 10) + 4.0 * Eigen::Vector2d(std::cos(1.0), std::sin(1.0));
-  EXPECT_TRUE(s.targets[0].position.isApprox(expected, 1e-12));
+  EXPECT_TRUE(s.world.targets[0].position.isApprox(expected, 1e-12));
 }
 
 TEST(Scenario, RobotCountIsPlacedInTheWorldDeterministicallyWithCycledSensors) {
@@ -64,13 +64,13 @@ targets: [{motion: random_walk, position: [1, 1]}]
 )";
   const Scenario a = parse_scenario(yaml, "a.yaml"), b = parse_scenario(yaml, "b.yaml");
   const Scenario c = parse_scenario(yaml, "c.yaml", {.seed = 8});
-  ASSERT_EQ(a.robots.size(), 5u);
-  for (std::size_t i = 0; i < a.robots.size(); ++i) {
-    const Pose& p = a.robots[i].pose;
+  ASSERT_EQ(a.fleet.robots.size(), 5u);
+  for (std::size_t i = 0; i < a.fleet.robots.size(); ++i) {
+    const Pose& p = a.fleet.robots[i].pose;
     EXPECT_TRUE(p.x >= 0 && p.x <= 30 && p.y >= 0 && p.y <= 10) << i;
-    EXPECT_EQ(a.robots[i].sensor, i % 2 ? SensorKind::bearing : SensorKind::range);
-    EXPECT_EQ(p.x, b.robots[i].pose.x);
-    EXPECT_NE(p.x, c.robots[i].pose.x);
+    EXPECT_EQ(a.fleet.robots[i].sensor, i % 2 ? SensorKind::bearing : SensorKind::range);
+    EXPECT_EQ(p.x, b.fleet.robots[i].pose.x);
+    EXPECT_NE(p.x, c.fleet.robots[i].pose.x);
   }
   EXPECT_EQ(c.seed, 8u);
 }
@@ -84,8 +84,8 @@ robots:
   - {pose: [1, 0, 0], max_range: ~, fov: 0.5}
 targets: [{motion: random_walk, position: [5, 5]}]
 )", "limits.yaml");
-  EXPECT_EQ(listed.sensing.max_range, 6.0);
-  EXPECT_EQ(listed.unicycle, UnicycleOrder::turn_then_move);
+  EXPECT_EQ(listed.fleet.sensing.max_range, 6.0);
+  EXPECT_EQ(listed.fleet.unicycle, UnicycleOrder::turn_then_move);
   EXPECT_EQ(sensing_region(listed, 0).fov, 1.5) << "the shared limits";
   EXPECT_TRUE(std::isinf(sensing_region(listed, 1).max_range)) << "null: unlimited, whatever is shared";
   EXPECT_EQ(sensing_region(listed, 1).fov, 0.5);
@@ -145,18 +145,18 @@ failures: [{robot: 1, step: 3, recover: 9}, {adversarial: 2, step: 4}, {robot: 0
 outputs: {snapshot_times: [0, 2.5], trail_seconds: 3}
 )";
   const Scenario s = parse_scenario(yaml, "everything.yaml");
-  EXPECT_EQ(s.robots[0].actions.size(), 2u);
-  EXPECT_EQ(s.sensor_noise.bearing.per_meter, SensorNoise{}.bearing.per_meter);  // default kept
-  EXPECT_TRUE(s.targets[0].position.isApprox(Eigen::Vector2d(0, 0)));           // the route's start
-  EXPECT_EQ(s.targets[1].process_noise(0, 1), 0.001);
-  EXPECT_EQ(s.targets[2].initial_covariance(1, 1), 2.5);
+  EXPECT_EQ(s.fleet.robots[0].actions.size(), 2u);
+  EXPECT_EQ(s.fleet.sensor_noise.bearing.per_meter, SensorNoise{}.bearing.per_meter);  // default kept
+  EXPECT_TRUE(s.world.targets[0].position.isApprox(Eigen::Vector2d(0, 0)));           // the route's start
+  EXPECT_EQ(s.world.targets[1].process_noise(0, 1), 0.001);
+  EXPECT_EQ(s.tracker.priors[2].covariance(1, 1), 2.5);
   EXPECT_EQ(s.tracker.motion, TrackerMotion::random_walk);
-  ASSERT_EQ(s.failures.size(), 2u);
-  EXPECT_EQ(s.failures[0].recover_step, 9);
-  EXPECT_FALSE(s.failures[1].recover_step);
-  ASSERT_EQ(s.adversarial_failures.size(), 1u);
-  EXPECT_EQ(s.adversarial_failures[0].attacks, 2);
-  EXPECT_EQ(s.adversarial_failures[0].step, 4);
+  ASSERT_EQ(s.world.failures.size(), 2u);
+  EXPECT_EQ(s.world.failures[0].recover_step, 9);
+  EXPECT_FALSE(s.world.failures[1].recover_step);
+  ASSERT_EQ(s.world.adversarial_failures.size(), 1u);
+  EXPECT_EQ(s.world.adversarial_failures[0].attacks, 2);
+  EXPECT_EQ(s.world.adversarial_failures[0].step, 4);
   EXPECT_EQ(planner_settings(s).attacks, 2) << "a resilient tracker plans for the attack";
   const std::string json = to_json(s);
   EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json);
@@ -227,13 +227,13 @@ communication:
   partitions: [{from_step: 10, to_step: 20, groups: [[0, 1], [2]]}]
 )",
                                     "test.yaml");
-  ASSERT_TRUE(s.communication);
-  EXPECT_TRUE(std::isinf(s.communication->radio.comm_range));
-  EXPECT_EQ(s.communication->radio.drop_probability, 0.1);
-  EXPECT_EQ(s.communication->radio.hops, 3);
-  EXPECT_EQ(s.communication->radio.max_rounds, 50);
-  ASSERT_EQ(s.communication->partitions.size(), 1u);
-  const ScenarioCommunication& c = *s.communication;
+  ASSERT_TRUE(s.fleet.communication);
+  EXPECT_TRUE(std::isinf(s.fleet.communication->radio.comm_range));
+  EXPECT_EQ(s.fleet.communication->radio.drop_probability, 0.1);
+  EXPECT_EQ(s.fleet.communication->radio.hops, 3);
+  EXPECT_EQ(s.fleet.communication->radio.max_rounds, 50);
+  ASSERT_EQ(s.fleet.communication->partitions.size(), 1u);
+  const ScenarioCommunication& c = *s.fleet.communication;
   EXPECT_TRUE(partitioned(c.partitions, 0, 2, 10)) << "across the groups while in force";
   EXPECT_TRUE(partitioned(c.partitions, 2, 1, 19));
   EXPECT_FALSE(partitioned(c.partitions, 0, 2, 9)) << "before";
@@ -243,16 +243,22 @@ communication:
   const std::string json = to_json(s);
   EXPECT_NE(json.find("\"partitions\""), std::string::npos);
   EXPECT_EQ(to_json(parse_scenario(json, "resolved.json")), json);
-  EXPECT_FALSE(parse_scenario(kMinimal, "t.yaml").communication) << "no section: one tracker for the team";
+  EXPECT_FALSE(parse_scenario(kMinimal, "t.yaml").fleet.communication) << "no section: one tracker for the team";
 }
 
 TEST(Scenario, ValidateRejectsProgrammaticMistakes) {
   Scenario s = parse_scenario(kMinimal, "t.yaml");
-  s.targets[0].initial_covariance(0, 1) = 5.0;
+  s.tracker.priors[0].covariance(0, 1) = 5.0;
   EXPECT_THROW(validate(s), InvalidInput);
   s = parse_scenario(kMinimal, "t.yaml");
-  s.targets.clear();
+  s.world.targets.clear();
   EXPECT_THROW(validate(s), InvalidInput);
+  s = parse_scenario(kMinimal, "t.yaml");
+  s.world.targets.push_back(s.world.targets[0]);  // two targets, one prior
+  EXPECT_EQ(test::where_refused([&] { validate(s); }), "tracker.priors");
+  s.tracker.priors.clear();  // none given: every target the default prior
+  validate(s);
+  EXPECT_EQ(prior(s, 1).covariance, TargetPrior{}.covariance);
 }
 
 /// `robots` robots, each with a list of `actions` actions: shared through one YAML alias, or
@@ -295,9 +301,9 @@ TEST(Scenario, YamlAliasesAreMeasuredExpandedAndRefusedAboveTheMemoryLimit) {
       << from_alias.what();
   // Under a limit it fits, every robot gets the whole list.
   const Scenario s = parse_scenario(aliased, "a.yaml", {}, {.max_memory_bytes = std::size_t{1} << 30});
-  ASSERT_EQ(s.robots.size(), 300U);
-  EXPECT_EQ(s.robots[299].actions.size(), 300U);
-  EXPECT_EQ(s.robots[299].actions.back().v, 0.9);
+  ASSERT_EQ(s.fleet.robots.size(), 300U);
+  EXPECT_EQ(s.fleet.robots[299].actions.size(), 300U);
+  EXPECT_EQ(s.fleet.robots[299].actions.back().v, 0.9);
 }
 
 // Aliases of aliases multiply: eight levels of ten from a few hundred bytes, refused at once.

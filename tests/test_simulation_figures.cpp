@@ -35,8 +35,8 @@ SimulationResult circling(int targets, int team_size, int steps, int fail_step =
   scenario.steps = steps;
   scenario.tracker.team_size = team_size;
   const int robots = targets * team_size + 2;
-  scenario.robots.resize(static_cast<std::size_t>(robots));
-  scenario.targets.resize(static_cast<std::size_t>(targets));
+  scenario.fleet.robots.resize(static_cast<std::size_t>(robots));
+  scenario.world.targets.resize(static_cast<std::size_t>(targets));
   for (int k = 0; k <= steps; ++k) {
     StepRecord step{.step = k, .time = scenario.dt * k};
     const double t = step.time;
@@ -135,10 +135,11 @@ std::pair<double, double> eigenvalues(const Eigen::Matrix2d& p) {
 }
 
 TEST(SnapshotsSvg, OnePanelPerDistinctSnapshotStep) {
+  FigureSettings figures;
   SimulationResult result = circling(3, 1, 150);  // t = 0 .. 75 s
   // 30.1 s is nearest to the 30 s step again, -5 s clamps to 0, 1000 s to the last step.
-  result.scenario.outputs.snapshot_times = {0.0, 30.0, 30.1, 60.0, 1000.0, -5.0};
-  const std::string svg = render_snapshots_svg(result);
+  figures.snapshot_times = {0.0, 30.0, 30.1, 60.0, 1000.0, -5.0};
+  const std::string svg = render_snapshots_svg(result, figures);
   const auto found = svg_tags(svg, "<g class=\"panel\"");
   ASSERT_EQ(found.size(), 4U);
   EXPECT_EQ(found[0].at("data-step"), "0");
@@ -149,15 +150,16 @@ TEST(SnapshotsSvg, OnePanelPerDistinctSnapshotStep) {
   for (const auto& [attributes, text] : svg_texts(svg, "panel-title")) titles.push_back(text);
   EXPECT_EQ(titles, (std::vector<std::string>{"t = 0 s", "t = 30 s", "t = 60 s", "t = 75 s"}));
 
-  result.scenario.outputs.snapshot_times.clear();  // no times: the final state
-  EXPECT_EQ(svg_tags(render_snapshots_svg(result), "<g class=\"panel\"")[0].at("data-step"), "150");
+  figures.snapshot_times.clear();  // no times: the final state
+  EXPECT_EQ(svg_tags(render_snapshots_svg(result, figures), "<g class=\"panel\"")[0].at("data-step"), "150");
 }
 
 TEST(SnapshotsSvg, PanelsDrawEveryRobotTargetEllipseAndTeamMember) {
+  FigureSettings figures;
   for (const int team_size : {1, 2}) {
     SimulationResult result = circling(4, team_size, 150);
-    result.scenario.outputs.snapshot_times = {0.0, 30.0, 60.0};
-    const std::string svg = render_snapshots_svg(result);
+    figures.snapshot_times = {0.0, 30.0, 60.0};
+    const std::string svg = render_snapshots_svg(result, figures);
     const std::vector<std::string> shown = panels(svg);
     ASSERT_EQ(shown.size(), 3U);
     const int steps[] = {0, 60, 120};
@@ -186,9 +188,10 @@ TEST(SnapshotsSvg, PanelsDrawEveryRobotTargetEllipseAndTeamMember) {
 }
 
 TEST(SnapshotsSvg, TeamsShareTheirTargetsColourAndTargetsDiffer) {
+  FigureSettings figures;
   SimulationResult result = circling(5, 2, 60);
-  result.scenario.outputs.snapshot_times = {20.0};
-  const std::string panel = panels(render_snapshots_svg(result)).at(0);
+  figures.snapshot_times = {20.0};
+  const std::string panel = panels(render_snapshots_svg(result, figures)).at(0);
   const auto dots = svg_tags(panel, "<circle class=\"target\"");
   const auto robots = svg_tags(panel, "<path class=\"robot ");
   const StepRecord& step = result.steps.back();
@@ -240,11 +243,12 @@ TEST(SnapshotsSvg, EllipseSemiAxesAreSqrtChiSquareTimesEigenvalues) {
 }
 
 TEST(SnapshotsSvg, RobotsPointAlongTheirHeadingAndSitAtTheirPosition) {
+  FigureSettings figures;
   SimulationResult result = circling(3, 1, 10);
   const std::vector<double> headings = {0.0, 1.0, -2.5, std::numbers::pi};
   for (std::size_t i = 0; i < headings.size(); ++i) result.steps.back().robots[i].pose.theta = headings[i];
-  result.scenario.outputs.snapshot_times = {100.0};
-  const std::string svg = render_snapshots_svg(result);
+  figures.snapshot_times = {100.0};
+  const std::string svg = render_snapshots_svg(result, figures);
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
   const auto robots = svg_tags(panels(svg).at(0), "<path class=\"robot ");
   ASSERT_EQ(robots.size(), result.steps.back().robots.size());
@@ -260,18 +264,19 @@ TEST(SnapshotsSvg, RobotsPointAlongTheirHeadingAndSitAtTheirPosition) {
 }
 
 TEST(SnapshotsSvg, SensingRegionsAreDiscsOrWedgesAboutTheHeadingOnlyWhereLimitsExist) {
+  FigureSettings figures;
   SimulationResult result = circling(4, 1, 50);  // robot 5 fails at step 40
-  result.scenario.outputs.snapshot_times = {100.0};
-  EXPECT_EQ(count(render_snapshots_svg(result), "sensing-region"), 0U) << "no limits, no regions";
+  figures.snapshot_times = {100.0};
+  EXPECT_EQ(count(render_snapshots_svg(result, figures), "sensing-region"), 0U) << "no limits, no regions";
 
   const std::vector<double> headings = {0.0, 1.0, -2.5, 3.0};
   for (std::size_t i = 0; i < headings.size(); ++i) result.steps.back().robots[i].pose.theta = headings[i];
-  result.scenario.sensing.max_range = 3.0;
-  result.scenario.robots[0].fov = 1.2;
-  result.scenario.robots[1].fov = 4.0;  // more than a half turn: the arc's large-arc flag
-  result.scenario.robots[2].fov = 0.5;
-  result.scenario.robots[3].max_range = std::numeric_limits<double>::infinity();  // with the shared fov: unlimited
-  const std::string svg = render_snapshots_svg(result);
+  result.scenario.fleet.sensing.max_range = 3.0;
+  result.scenario.fleet.robots[0].fov = 1.2;
+  result.scenario.fleet.robots[1].fov = 4.0;  // more than a half turn: the arc's large-arc flag
+  result.scenario.fleet.robots[2].fov = 0.5;
+  result.scenario.fleet.robots[3].max_range = std::numeric_limits<double>::infinity();  // with the shared fov: unlimited
+  const std::string svg = render_snapshots_svg(result, figures);
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
   const std::string panel = panels(svg).at(0);
   const auto wedges = svg_tags(panel, "<path class=\"sensing-region\"");
@@ -300,10 +305,11 @@ TEST(SnapshotsSvg, SensingRegionsAreDiscsOrWedgesAboutTheHeadingOnlyWhereLimitsE
 }
 
 TEST(SnapshotsSvg, TrailsCoverTheLastTrailSeconds) {
+  FigureSettings figures;
   SimulationResult result = circling(2, 1, 100);
-  result.scenario.outputs.snapshot_times = {0.0, 30.0};
-  result.scenario.outputs.trail_seconds = 10.0;  // 21 steps of 0.5 s
-  std::vector<std::string> shown = panels(render_snapshots_svg(result));
+  figures.snapshot_times = {0.0, 30.0};
+  figures.trail_seconds = 10.0;  // 21 steps of 0.5 s
+  std::vector<std::string> shown = panels(render_snapshots_svg(result, figures));
   ASSERT_EQ(shown.size(), 2U);
   EXPECT_EQ(count(shown[0], "-trail\""), 0U) << "nothing behind t = 0";
   const auto trails = svg_tags(shown[1], "<polyline class=\"target-trail\"");
@@ -312,25 +318,26 @@ TEST(SnapshotsSvg, TrailsCoverTheLastTrailSeconds) {
   EXPECT_EQ(count(shown[1], "<polyline class=\"robot-trail\""), result.steps[60].robots.size());
   // The last robot fails at step 40 (t = 20 s): its trail up to t = 22 s changes colour there,
   // in two pieces that meet.
-  result.scenario.outputs.snapshot_times = {22.0};
-  const auto pieces = svg_tags(panels(render_snapshots_svg(result)).at(0), "<polyline class=\"robot-trail\"");
+  figures.snapshot_times = {22.0};
+  const auto pieces = svg_tags(panels(render_snapshots_svg(result, figures)).at(0), "<polyline class=\"robot-trail\"");
   ASSERT_EQ(pieces.size(), result.steps[44].robots.size() + 1);
   const auto before = polyline_points(pieces[pieces.size() - 2].at("points")), after = polyline_points(pieces.back().at("points"));
   EXPECT_EQ(before.size() + after.size(), 21U + 1U);
   EXPECT_EQ(before.back(), after.front());
   EXPECT_NE(pieces[pieces.size() - 2].at("stroke"), pieces.back().at("stroke"));
-  result.scenario.outputs.trail_seconds = 0.0;
-  shown = panels(render_snapshots_svg(result));
+  figures.trail_seconds = 0.0;
+  shown = panels(render_snapshots_svg(result, figures));
   ASSERT_EQ(shown.size(), 1U);
   EXPECT_EQ(count(shown[0], "-trail\""), 0U) << "no trails when trail_seconds is 0";
 }
 
 TEST(SnapshotsSvg, ViewCoversTheWorldAndEverythingDrawn) {
+  FigureSettings figures;
   SimulationResult result = circling(2, 1, 4);
   result.steps.back().robots[0].pose.x = -7.0;                     // outside the 20 m world
   result.steps.back().targets[1].estimate.covariance *= 40.0;      // a wide ellipse
-  result.scenario.outputs.snapshot_times = {0.0, 2.0};
-  const std::string svg = render_snapshots_svg(result);
+  figures.snapshot_times = {0.0, 2.0};
+  const std::string svg = render_snapshots_svg(result, figures);
   const auto frames = svg_tags(svg, "<rect class=\"plot-area\"");
   ASSERT_EQ(frames.size(), 2U);
   const auto worlds = svg_tags(svg, "<rect class=\"world\"");
@@ -430,31 +437,32 @@ TEST(TrackingSvg, TraceUsesALogAxisWhenItFallsByDecades) {
 }
 
 TEST(Figures, NonFiniteOrInconsistentInputIsRefusedNamingTheStep) {
+  FigureSettings figures;
   using test::refusal_message;
   SimulationResult result = circling(3, 1, 20);
   result.steps[7].targets[1].estimate.covariance(0, 1) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[7].targets[1].estimate.covariance: not finite");
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }), "steps[7].targets[1].estimate.covariance: not finite");
   EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[7].targets[1].estimate.covariance: not finite");
   result = circling(3, 1, 20);
   result.steps[3].robots[2].pose.x = std::numeric_limits<double>::infinity();
   EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[3].robots[2].pose.x: not finite (inf)");
   result = circling(3, 1, 20);
   result.steps[12].targets[0].truth.y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[12].targets[0].truth.y: not finite (nan)");
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }), "steps[12].targets[0].truth.y: not finite (nan)");
   result = circling(3, 1, 20);
   result.steps[5].targets[2].robots.push_back(99);
-  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }),
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }),
             "steps[5].targets[2].robots: robot 99 is not a robot of the step");
   result = circling(3, 1, 20);
   result.steps[9].targets.pop_back();
   result.steps[9].robots[2].target = -1;
   EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[9].targets: 2 targets, step 0 has 3");
   result = circling(3, 1, 20);
-  result.scenario.outputs.snapshot_times = {0.0, std::numeric_limits<double>::quiet_NaN()};
-  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "scenario.outputs.snapshot_times[1]: not finite (nan)");
+  figures.snapshot_times = {0.0, std::numeric_limits<double>::quiet_NaN()};
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }), "figures.snapshot_times[1]: not finite (nan)");
   result = circling(3, 1, 20);
-  result.scenario.outputs.trail_seconds = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "scenario.outputs.trail_seconds: not finite (inf)");
+  figures.trail_seconds = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }), "figures.trail_seconds: not finite (inf)");
   EXPECT_EQ(refusal_message([&] { render_tracking_svg(SimulationResult{}); }), "steps: none; a figure needs at least step 0");
 }
 
@@ -466,7 +474,7 @@ TEST(Figures, RecordsWithoutTargetsOrRobotsGiveEmptyFigures) {
     EXPECT_EQ(svg.find("mean-line"), std::string::npos);
   }
   for (StepRecord& step : result.steps) step.robots.clear();
-  result.scenario.robots.clear();
+  result.scenario.fleet.robots.clear();
   EXPECT_TRUE(render_snapshots_svg(result).ends_with("</svg>\n"));
   EXPECT_TRUE(render_tracking_svg(result).ends_with("</svg>\n"));
 }
@@ -484,7 +492,7 @@ TEST(Figures, DocumentsAreWellFormedSvg) {
   SimulationResult result = circling(4, 2, 150);
   result.scenario.name = "x < y & 'z'";
   SimulationResult limited = result;  // with sensing regions and their clip paths
-  limited.scenario.sensing = {.max_range = 4.0, .fov = 1.5};
+  limited.scenario.fleet.sensing = {.max_range = 4.0, .fov = 1.5};
   const std::vector<std::pair<std::string, std::string>> documents = {{"snapshots", render_snapshots_svg(result)},
                                                                       {"tracking", render_tracking_svg(result)},
                                                                       {"limited", render_snapshots_svg(limited)}};
@@ -506,12 +514,13 @@ TEST(Figures, DocumentsAreWellFormedSvg) {
 }
 
 TEST(SnapshotsSvg, RadioLinksJoinTheirRobotsAndLostOnesAreDashed) {
+  FigureSettings figures;
   SimulationResult result = circling(3, 2, 80);
-  result.scenario.outputs.snapshot_times = {100.0};
-  EXPECT_EQ(count(render_snapshots_svg(result), "radio-link"), 0U) << "centralized: no radio";
-  result.scenario.communication = ScenarioCommunication{};
+  figures.snapshot_times = {100.0};
+  EXPECT_EQ(count(render_snapshots_svg(result, figures), "radio-link"), 0U) << "centralized: no radio";
+  result.scenario.fleet.communication = ScenarioCommunication{};
   result.steps.back().radio = RadioRecord{.links = {{0, 1, false}, {1, 2, true}}};
-  const std::string svg = render_snapshots_svg(result);
+  const std::string svg = render_snapshots_svg(result, figures);
   const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
   const std::string panel = panels(svg).at(0);
   const auto links = svg_tags(panel, "<path class=\"radio-link");
@@ -535,7 +544,7 @@ TEST(SnapshotsSvg, RadioLinksJoinTheirRobotsAndLostOnesAreDashed) {
 
 TEST(TrackingSvg, TheDecentralizedLoopAddsABeliefSpreadPanel) {
   SimulationResult result = circling(3, 2, 80);
-  result.scenario.communication = ScenarioCommunication{};
+  result.scenario.fleet.communication = ScenarioCommunication{};
   for (StepRecord& step : result.steps) step.targets[1].spread = 0.01 * step.step;
   const std::string svg = render_tracking_svg(result);
   const std::vector<std::string> shown = panels(svg);

@@ -51,7 +51,7 @@ struct TempDir {
 TEST(StepsCsv, OneRowPerStepAndTargetThatReadsBackToTheRecord) {
   const SimulationResult result = short_run();
   const auto rows = parse_csv(steps_csv(result));
-  const std::size_t targets = result.scenario.targets.size();
+  const std::size_t targets = result.scenario.world.targets.size();
   ASSERT_EQ(rows.size(), 1 + result.steps.size() * targets);
   const std::vector<std::string>& header = rows[0];
   ASSERT_EQ(header.size(), 15U);
@@ -86,7 +86,7 @@ TEST(RobotsCsv, OneRowPerStepAndRobotWithStatusAndExecutedAction) {
   result.steps.back().robots[1].status = RobotStatus::failed;  // as if it had failed
   result.steps.back().robots[1].action = -1;
   const auto rows = parse_csv(robots_csv(result));
-  const std::size_t robots = result.scenario.robots.size();
+  const std::size_t robots = result.scenario.fleet.robots.size();
   ASSERT_EQ(rows.size(), 1 + result.steps.size() * robots);
   ASSERT_EQ(rows[0].size(), 11U);
   for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -96,7 +96,7 @@ TEST(RobotsCsv, OneRowPerStepAndRobotWithStatusAndExecutedAction) {
     EXPECT_EQ(std::stoi(rows[r][7]), robot.action);
     EXPECT_EQ(std::stoi(rows[r][10]), robot.target);
     if (robot.action >= 0) {
-      const Action& a = result.scenario.actions[static_cast<std::size_t>(robot.action)];
+      const Action& a = result.scenario.fleet.actions[static_cast<std::size_t>(robot.action)];
       EXPECT_EQ(std::stod(rows[r][8]), a.v);
       EXPECT_EQ(std::stod(rows[r][9]), a.omega);
     }
@@ -168,7 +168,7 @@ TEST(StepsCsv, TheDecentralizedLoopAddsItsRadioAndTheBeliefSpread) {
   SimulationResult result = short_run(3);
   const std::string plain = steps_csv(result);
   EXPECT_EQ(plain.substr(0, plain.find('\n')).substr(plain.find("measured")), "measured") << "other runs: as before";
-  result.scenario.communication = ScenarioCommunication{};
+  result.scenario.fleet.communication = ScenarioCommunication{};
   result.steps[2].radio = RadioRecord{.planning = {{.rounds = 7, .bytes = 1000}, {2, 5}}, .exchange_rounds = 2, .exchange_bytes = 234};
   result.steps[2].targets[1].spread = 0.25;
   const std::vector<std::vector<std::string>> rows = parse_csv(steps_csv(result));

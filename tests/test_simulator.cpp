@@ -31,17 +31,17 @@ Instance expected_instance(const Scenario& s, const StepRecord& state, const std
   Instance instance = planning_instance(s);
   instance.robots.clear();
   for (const int i : up) {
-    RobotSpec robot = s.robots[static_cast<std::size_t>(i)];
+    RobotSpec robot = s.fleet.robots[static_cast<std::size_t>(i)];
     robot.pose = state.robots[static_cast<std::size_t>(i)].pose;
     instance.robots.push_back(robot);
   }
-  for (std::size_t j = 0; j < s.targets.size(); ++j)
-    instance.targets.push_back(predict(state.targets[j].estimate, s.targets[j].motion, s.dt, s.targets[j].process_noise));
+  for (std::size_t j = 0; j < s.world.targets.size(); ++j)
+    instance.targets.push_back(predict(state.targets[j].estimate, s.world.targets[j].motion, s.dt, s.world.targets[j].process_noise));
   return instance;
 }
 
 std::vector<int> all_robots(const Scenario& s) {
-  std::vector<int> robots(s.robots.size());
+  std::vector<int> robots(s.fleet.robots.size());
   std::iota(robots.begin(), robots.end(), 0);
   return robots;
 }
@@ -58,14 +58,14 @@ TEST(Simulator, StepZeroIsTheInitialState) {
   const Simulator simulator(s);
   const StepRecord& start = simulator.current();
   EXPECT_EQ(start.step, 0);
-  ASSERT_EQ(start.robots.size(), s.robots.size());
-  ASSERT_EQ(start.targets.size(), s.targets.size());
-  for (std::size_t j = 0; j < s.targets.size(); ++j) {
-    EXPECT_EQ(start.targets[j].truth, s.targets[j].position);
-    EXPECT_EQ(start.targets[j].estimate.covariance, s.targets[j].initial_covariance);
+  ASSERT_EQ(start.robots.size(), s.fleet.robots.size());
+  ASSERT_EQ(start.targets.size(), s.world.targets.size());
+  for (std::size_t j = 0; j < s.world.targets.size(); ++j) {
+    EXPECT_EQ(start.targets[j].truth, s.world.targets[j].position);
+    EXPECT_EQ(start.targets[j].estimate.covariance, s.tracker.priors[j].covariance);
     EXPECT_TRUE(start.targets[j].robots.empty());
   }
-  for (std::size_t i = 0; i < s.robots.size(); ++i) EXPECT_EQ(start.robots[i].pose.x, s.robots[i].pose.x);
+  for (std::size_t i = 0; i < s.fleet.robots.size(); ++i) EXPECT_EQ(start.robots[i].pose.x, s.fleet.robots[i].pose.x);
 }
 
 TEST(Simulator, OneStepExecutesThePlanAndUpdatesLikeThePlanningModel) {
@@ -80,7 +80,7 @@ TEST(Simulator, OneStepExecutesThePlanAndUpdatesLikeThePlanningModel) {
   EXPECT_EQ(after.step, 6);
   EXPECT_DOUBLE_EQ(after.time, 6 * s.dt);
   EXPECT_NEAR(after.planned_value, plan.value, 1e-12 * std::max(1.0, plan.value));
-  ASSERT_EQ(plan.teams.size(), s.targets.size()) << "six robots form three pairs";
+  ASSERT_EQ(plan.teams.size(), s.world.targets.size()) << "six robots form three pairs";
   for (const TeamAssignment& team : plan.teams) {
     const TargetRecord& target = after.targets[static_cast<std::size_t>(team.target)];
     EXPECT_EQ(target.robots, team.robots);
@@ -104,7 +104,7 @@ TEST(Simulator, OneStepExecutesThePlanAndUpdatesLikeThePlanningModel) {
 
 TEST(Simulator, RobotsWithoutATeamTakeTheirBestSingleRobotAction) {
   Scenario s = shipped("paper-sufficient", {.steps = 3});
-  s.robots.push_back({.pose = {10.0, 10.0, 0.3}, .sensor = SensorKind::range_bearing});  // a fifth robot: one idle
+  s.fleet.robots.push_back({.pose = {10.0, 10.0, 0.3}, .sensor = SensorKind::range_bearing});  // a fifth robot: one idle
   Simulator simulator(s);
   const StepRecord before = simulator.current();
   const Instance instance = expected_instance(s, before, all_robots(s));
@@ -117,8 +117,8 @@ TEST(Simulator, RobotsWithoutATeamTakeTheirBestSingleRobotAction) {
   EXPECT_EQ(idle->target, -1);
   double best = -1.0;
   int best_action = -1;
-  for (int a = 0; a < static_cast<int>(s.actions.size()); ++a)
-    for (int j = 0; j < static_cast<int>(s.targets.size()); ++j) {
+  for (int a = 0; a < static_cast<int>(s.fleet.actions.size()); ++a)
+    for (int j = 0; j < static_cast<int>(s.world.targets.size()); ++j) {
       const double q = team_quality(instance, j, std::span(&robot, 1), std::span(&a, 1));
       if (q > best) best = q, best_action = a;
     }
@@ -130,7 +130,7 @@ TEST(Simulator, RobotsWithoutATeamTakeTheirBestSingleRobotAction) {
 
 TEST(Simulator, TargetsWithoutATeamAreOnlyPredicted) {
   Scenario s = shipped("paper-sufficient", {.steps = 3});
-  s.robots.pop_back();  // three robots for four targets
+  s.fleet.robots.pop_back();  // three robots for four targets
   Simulator simulator(s);
   const StepRecord before = simulator.current();
   const Instance instance = expected_instance(s, before, all_robots(s));
@@ -159,13 +159,13 @@ TEST(Simulator, SameSeedGivesIdenticalStepsWhateverTheThreadCount) {
 TEST(Simulator, GivingOneTargetItsInitialErrorLeavesEveryOtherDrawAsItWas) {
   const Scenario drawn = shipped("paper-limited", {.steps = 20});
   Scenario given = drawn;
-  given.targets[0].initial_error = Eigen::Vector2d(0.5, -0.25);
+  given.tracker.priors[0].error = Eigen::Vector2d(0.5, -0.25);
   const SimulationResult a = simulate(drawn), b = simulate(given);
-  EXPECT_EQ(b.steps[0].targets[0].estimate.mean, given.targets[0].position + *given.targets[0].initial_error);
-  for (std::size_t j = 1; j < drawn.targets.size(); ++j)
+  EXPECT_EQ(b.steps[0].targets[0].estimate.mean, given.world.targets[0].position + *given.tracker.priors[0].error);
+  for (std::size_t j = 1; j < drawn.world.targets.size(); ++j)
     EXPECT_EQ(a.steps[0].targets[j].estimate.mean, b.steps[0].targets[j].estimate.mean) << "target " << j;
   for (std::size_t k = 0; k < a.steps.size(); ++k)
-    for (std::size_t j = 0; j < drawn.targets.size(); ++j)
+    for (std::size_t j = 0; j < drawn.world.targets.size(); ++j)
       EXPECT_EQ(a.steps[k].targets[j].truth, b.steps[k].targets[j].truth) << "the truth's noise, step " << k;
 }
 
@@ -185,7 +185,7 @@ TEST(Simulator, PaperScenariosTrackWellAndGreedyBeatsRandom) {
 
 /// Per target, the fraction of steps 1..T in which some robot measured it.
 std::vector<double> measured_fractions(const SimulationResult& result) {
-  std::vector<double> fractions(result.scenario.targets.size(), 0.0);
+  std::vector<double> fractions(result.scenario.world.targets.size(), 0.0);
   for (std::size_t k = 1; k < result.steps.size(); ++k)
     for (std::size_t j = 0; j < fractions.size(); ++j)
       fractions[j] += result.steps[k].targets[j].measured ? 1.0 / static_cast<double>(result.steps.size() - 1) : 0.0;
@@ -235,8 +235,8 @@ double mean_trace(const SimulationResult& run, int first, int count) {
 
 TEST(Simulator, AnAttackRemovesTheRobotsWhoseLossCostsThePlanMost) {
   const Scenario s = shipped("attack");
-  ASSERT_EQ(s.adversarial_failures.size(), 1u);
-  const int k = s.adversarial_failures[0].step, alpha = s.adversarial_failures[0].attacks;
+  ASSERT_EQ(s.world.adversarial_failures.size(), 1u);
+  const int k = s.world.adversarial_failures[0].step, alpha = s.world.adversarial_failures[0].attacks;
   const SimulationResult run = simulate(s, {});
   const StepRecord& attacked = run.steps[static_cast<std::size_t>(k)];
   std::vector<int> failed;
@@ -258,7 +258,7 @@ TEST(Simulator, AnAttackRemovesTheRobotsWhoseLossCostsThePlanMost) {
 
 TEST(Simulator, ThroughTheAttackResilientGreedyTracksBetterThanGreedy) {
   const Scenario s = shipped("attack");
-  const int k = s.adversarial_failures[0].step, ten_seconds = static_cast<int>(10.0 / s.dt);
+  const int k = s.world.adversarial_failures[0].step, ten_seconds = static_cast<int>(10.0 / s.dt);
   const SimulationResult greedy = simulate(s);
   const SimulationResult resilient = simulate(shipped("attack", {.algorithm = Algorithm::resilient_greedy}));
   EXPECT_LT(mean_trace(resilient, k, ten_seconds), mean_trace(greedy, k, ten_seconds));
@@ -278,10 +278,10 @@ TEST(Simulator, AMismatchedRandomWalkTrackerCostsAccuracy) {
 
 TEST(Simulator, FailedRobotsLeaveThePlanningAndTheOthersAreReassigned) {
   const Scenario s = shipped("failures");
-  ASSERT_FALSE(s.failures.empty());
+  ASSERT_FALSE(s.world.failures.empty());
   const SimulationResult result = simulate(s);
   const auto down = [&](int robot, int step) {
-    return std::any_of(s.failures.begin(), s.failures.end(), [&](const RobotFailure& f) {
+    return std::any_of(s.world.failures.begin(), s.world.failures.end(), [&](const RobotFailure& f) {
       return f.robot == robot && f.step <= step && (!f.recover_step || step < *f.recover_step);
     });
   };
@@ -310,9 +310,9 @@ TEST(Simulator, FailedRobotsLeaveThePlanningAndTheOthersAreReassigned) {
         EXPECT_TRUE(members.insert(r).second) << "robot " << r << " in two teams";
       }
     }
-    const int expected = std::min(static_cast<int>(s.targets.size()), up / s.tracker.team_size);
+    const int expected = std::min(static_cast<int>(s.world.targets.size()), up / s.tracker.team_size);
     EXPECT_EQ(covered, expected) << "step " << k;
-    saw_uncovered = saw_uncovered || covered < static_cast<int>(s.targets.size());
+    saw_uncovered = saw_uncovered || covered < static_cast<int>(s.world.targets.size());
     EXPECT_LT(mean_estimation_error(step), 1.5) << "step " << k << ": the error stays bounded";
   }
   EXPECT_TRUE(saw_uncovered) << "the scenario should have a step where robots do not suffice";
@@ -387,16 +387,17 @@ TEST(Simulator, RefusesARunAboveTheMemoryLimitBeforeStarting) {
 // --max-memory 400M and peaked at 2.84 GB. The step's links are recorded too.
 TEST(Simulator, TheMemoryEstimateCountsEveryRobotsBeliefsAndTheLinks) {
   Scenario apart = shipped("decentralized", {.steps = 2500});
-  apart.communication->radio.comm_range = 0.0;
-  apart.robots.resize(200, apart.robots.front());
-  apart.targets.resize(100, apart.targets.front());
+  apart.fleet.communication->radio.comm_range = 0.0;
+  apart.fleet.robots.resize(200, apart.fleet.robots.front());
+  apart.world.targets.resize(100, apart.world.targets.front());
+  apart.tracker.priors.resize(100, apart.tracker.priors.front());
   Scenario centralized = apart;
-  centralized.communication.reset();
+  centralized.fleet.communication.reset();
   const double beliefs = 2501.0 * 200 * 100 * sizeof(Estimate);
   EXPECT_GE(static_cast<double>(simulation_bytes(apart)) - static_cast<double>(simulation_bytes(centralized)), beliefs);
   EXPECT_THROW(simulate(apart, {.execution = {.max_memory_bytes = std::size_t{400} << 20}}), LimitExceeded);
   Scenario all_linked = apart;
-  all_linked.communication->radio.comm_range = std::numeric_limits<double>::infinity();
+  all_linked.fleet.communication->radio.comm_range = std::numeric_limits<double>::infinity();
   EXPECT_GE(static_cast<double>(simulation_bytes(all_linked)) - static_cast<double>(simulation_bytes(apart)),
             2501.0 * (200 * 199 / 2) * sizeof(LinkRecord));
 }
@@ -409,14 +410,14 @@ TEST(Simulator, ZeroStepsRecordOnlyTheInitialState) {
 
 TEST(Simulator, RejectsAnInvalidScenario) {
   Scenario s = shipped("paper-limited");
-  s.failures.push_back({.robot = 17, .step = 3});
+  s.world.failures.push_back({.robot = 17, .step = 3});
   EXPECT_THROW(Simulator{s}, InvalidInput);
 }
 
 /// `s` in the decentralized closed loop: every robot with its own bank and planner.
 Scenario decentralized(Scenario s, Algorithm algorithm, Communication radio) {
   s.tracker.algorithm = algorithm;
-  s.communication = ScenarioCommunication{radio, {}};
+  s.fleet.communication = ScenarioCommunication{radio, {}};
   return s;
 }
 
@@ -430,20 +431,20 @@ TEST(DecentralizedLoop, FullDeliveryIsTheCentralizedRunStepForStep) {
   ASSERT_EQ(loop.steps.size(), centralized.steps.size());
   for (std::size_t k = 0; k < loop.steps.size(); ++k) {
     const StepRecord &a = loop.steps[k], &b = centralized.steps[k];
-    ASSERT_EQ(a.beliefs.size(), s.robots.size());
-    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    ASSERT_EQ(a.beliefs.size(), s.fleet.robots.size());
+    for (std::size_t i = 0; i < s.fleet.robots.size(); ++i) {
       EXPECT_EQ(a.robots[i].pose.x, b.robots[i].pose.x) << "step " << k << ", robot " << i;
       EXPECT_EQ(a.robots[i].pose.y, b.robots[i].pose.y);
       EXPECT_EQ(a.robots[i].pose.theta, b.robots[i].pose.theta);
       EXPECT_EQ(a.robots[i].status, b.robots[i].status);
       EXPECT_EQ(a.robots[i].action, b.robots[i].action);
       EXPECT_EQ(a.robots[i].target, b.robots[i].target);
-      for (std::size_t j = 0; j < s.targets.size(); ++j) {
+      for (std::size_t j = 0; j < s.world.targets.size(); ++j) {
         EXPECT_EQ(a.beliefs[i][j].mean, b.targets[j].estimate.mean) << "step " << k << ", robot " << i << ", target " << j;
         EXPECT_EQ(a.beliefs[i][j].covariance, b.targets[j].estimate.covariance);
       }
     }
-    for (std::size_t j = 0; j < s.targets.size(); ++j) {
+    for (std::size_t j = 0; j < s.world.targets.size(); ++j) {
       EXPECT_EQ(a.targets[j].robots, b.targets[j].robots) << "step " << k << ", target " << j;
       EXPECT_EQ(a.targets[j].spread, 0.0);
     }
@@ -452,7 +453,7 @@ TEST(DecentralizedLoop, FullDeliveryIsTheCentralizedRunStepForStep) {
       ASSERT_TRUE(a.radio);
       EXPECT_GT(a.radio->planning.rounds, 0);
       EXPECT_GT(a.radio->bytes(), 0);
-      EXPECT_EQ(a.radio->links.size(), s.robots.size() * (s.robots.size() - 1) / 2) << "comm range inf: complete";
+      EXPECT_EQ(a.radio->links.size(), s.fleet.robots.size() * (s.fleet.robots.size() - 1) / 2) << "comm range inf: complete";
     }
   }
 }
@@ -461,12 +462,12 @@ TEST(DecentralizedLoop, WithLossesAndPartitionsEveryRobotActsAndMeasuresOnItsOwn
   for (const std::string_view name : {"decentralized", "partition"}) {
     const Scenario s = shipped(name);
     const SimulationResult result = simulate(s);
-    const int M = static_cast<int>(s.targets.size()), n = s.tracker.team_size;
+    const int M = static_cast<int>(s.world.targets.size()), n = s.tracker.team_size;
     int duplicated = 0, duplicated_in_reach = 0;
     for (const StepRecord& step : result.steps) {
       // Who claims each target, from the robots' own records (a robot has one target at most).
-      std::vector<std::vector<int>> claimants(s.targets.size());
-      for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      std::vector<std::vector<int>> claimants(s.world.targets.size());
+      for (std::size_t i = 0; i < s.fleet.robots.size(); ++i) {
         const RobotRecord& r = step.robots[i];
         if (r.status != RobotStatus::assigned) {
           EXPECT_EQ(r.target, -1) << name << " step " << step.step << ", robot " << i;
@@ -477,7 +478,7 @@ TEST(DecentralizedLoop, WithLossesAndPartitionsEveryRobotActsAndMeasuresOnItsOwn
         EXPECT_GE(r.action, 0);
         claimants[static_cast<std::size_t>(r.target)].push_back(static_cast<int>(i));
       }
-      for (std::size_t j = 0; j < s.targets.size(); ++j)
+      for (std::size_t j = 0; j < s.world.targets.size(); ++j)
         EXPECT_EQ(step.targets[j].robots, claimants[j]) << name << " step " << step.step << ": target " << j
                                                         << " is measured by every robot that claims it";
       if (!step.radio) continue;
@@ -503,7 +504,7 @@ TEST(DecentralizedLoop, WithLossesAndPartitionsEveryRobotActsAndMeasuresOnItsOwn
 
 TEST(DecentralizedLoop, BeliefsSpreadDuringThePartitionAndReconvergeAfterIt) {
   const Scenario s = shipped("partition");
-  const CommunicationPartition& cut = s.communication->partitions.at(0);
+  const CommunicationPartition& cut = s.fleet.communication->partitions.at(0);
   const SimulationResult result = simulate(s);
   const auto spread = [&](int step) {
     double worst = 0.0;
@@ -527,8 +528,8 @@ TEST(DecentralizedLoop, SameSeedGivesIdenticalRunsWhateverTheThreadCount) {
   for (std::size_t k = 0; k < one.steps.size(); ++k) {
     const StepRecord &a = one.steps[k], &b = two.steps[k];
     for (std::size_t i = 0; i < a.beliefs.size(); ++i)
-      for (std::size_t j = 0; j < s.targets.size(); ++j) EXPECT_EQ(a.beliefs[i][j].mean, b.beliefs[i][j].mean) << k;
-    for (std::size_t i = 0; i < s.robots.size(); ++i) EXPECT_EQ(a.robots[i].action, b.robots[i].action) << k;
+      for (std::size_t j = 0; j < s.world.targets.size(); ++j) EXPECT_EQ(a.beliefs[i][j].mean, b.beliefs[i][j].mean) << k;
+    for (std::size_t i = 0; i < s.fleet.robots.size(); ++i) EXPECT_EQ(a.robots[i].action, b.robots[i].action) << k;
     ASSERT_EQ(a.radio.has_value(), b.radio.has_value());
     if (!a.radio) continue;
     EXPECT_EQ(a.radio->planning.rounds, b.radio->planning.rounds);

@@ -17,7 +17,7 @@ const std::vector<TeamAssignment> pairs{{.target = 0, .robots = {0, 1}}, {.targe
 
 TEST(World, FailedRobotsNeitherMoveNorMeasure) {
   Scenario scenario = paper_limited();
-  scenario.failures.push_back({.robot = 1, .step = 1, .recover_step = 3});
+  scenario.world.failures.push_back({.robot = 1, .step = 1, .recover_step = 3});
   World world(scenario);
   const std::vector<Action> forward(6, Action{1.5, 0.0});
   const Pose before = world.robots()[1];
@@ -49,7 +49,7 @@ TEST(World, RobotsMoveAsTheUnicycleAndMeasureFromWhereTheyAre) {
   // Over many draws the range error has the sensor's variance at the true distance, and mean 0.
   const TeamAssignment team{.target = 0, .robots = {0}};
   const double distance = (world.targets()[0] - Eigen::Vector2d(moved.x, moved.y)).norm();
-  const double variance = noise_variances(SensorKind::range, scenario.sensor_noise, distance)(0);
+  const double variance = noise_variances(SensorKind::range, scenario.fleet.sensor_noise, distance)(0);
   double sum = 0.0, squares = 0.0;
   const int draws = 20000;
   for (int k = 0; k < draws; ++k) {
@@ -74,9 +74,9 @@ TEST(World, OneSeedOneWorldAndTheInitialEstimatesComeFirst) {
 
   // Giving one target its initial error leaves the other targets' draws as they were.
   Scenario given = scenario;
-  given.targets[0].initial_error = Eigen::Vector2d(0.5, -0.5);
+  given.tracker.priors[0].error = Eigen::Vector2d(0.5, -0.5);
   const std::vector<Estimate> with = initial_estimates(given), without = initial_estimates(scenario);
-  EXPECT_EQ(with[0].mean, scenario.targets[0].position + Eigen::Vector2d(0.5, -0.5));
+  EXPECT_EQ(with[0].mean, scenario.world.targets[0].position + Eigen::Vector2d(0.5, -0.5));
   EXPECT_EQ(with[1].mean, without[1].mean);
   EXPECT_EQ(with[2].mean, without[2].mean);
 

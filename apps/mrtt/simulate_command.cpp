@@ -51,10 +51,10 @@ void require_creatable(const std::filesystem::path& dir) {
   }
 }
 
-/// resolve_scenario, naming an instance file given by mistake as one.
-Scenario read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
+/// resolve_scenario_file, naming an instance file given by mistake as one.
+ScenarioFile read_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
   try {
-    return resolve_scenario(name_or_path, overrides, limits);
+    return resolve_scenario_file(name_or_path, overrides, limits);
   } catch (const InvalidInput&) {
     if (reads_as(name_or_path, [&](const std::string& p) { return read_instance_file(p, limits); }))
       throw InvalidInput(name_or_path, "an instance (one planning step), not a scenario; assign it with `mrtt solve " +
@@ -71,7 +71,8 @@ int run_simulate(const SimulateArguments& args) {
     overrides.algorithm = parse_algorithm(args.algorithm);
     if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
   }
-  const Scenario scenario = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
+  const ScenarioFile file = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
+  const Scenario& scenario = file.scenario;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
   // Refuse before simulating, so a long run is not lost to an occupied directory.
   check_simulation_directory(out, args.force);
@@ -86,15 +87,15 @@ int run_simulate(const SimulateArguments& args) {
     result = simulate(scenario, {.execution = execution, .progress = std::ref(progress)}, &error);
   }
   const SimulationSummary summary = summarize(result);
-  const auto files = write_simulation_files(result, out, args.force);
-  std::cout << scenario.name << ": " << scenario.robots.size() << " robots, " << scenario.targets.size()
+  const auto files = write_simulation_files(result, out, args.force, file.figures);
+  std::cout << scenario.name << ": " << scenario.fleet.robots.size() << " robots, " << scenario.world.targets.size()
             << " targets, team size " << scenario.tracker.team_size << ", " << to_string(scenario.tracker.algorithm)
             << ", " << scenario.steps << " steps of " << scenario.dt << " s\n"
             << "mean covariance trace " << summary.mean_trace << " (final " << summary.final_trace
             << "), mean estimation error " << summary.mean_error << " m (final " << summary.final_error << " m)\n"
             << "planning per step: median " << summary.median_planning_seconds * 1e3 << " ms, max "
             << summary.max_planning_seconds * 1e3 << " ms\n";
-  if (scenario.communication)
+  if (scenario.fleet.communication)
     std::cout << "radio: mean " << summary.mean_rounds << " rounds (max " << summary.max_rounds << "), "
               << summary.mean_bytes_per_robot << " bytes per robot per step, worst belief spread "
               << summary.max_spread << " m\n";

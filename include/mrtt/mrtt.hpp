@@ -58,6 +58,7 @@
 #include "mrtt/sim/world.hpp"
 #include "mrtt/experiment/compare.hpp"
 #include "mrtt/format/comparison_store.hpp"
+#include "mrtt/format/figure_settings.hpp"
 #include "mrtt/format/input_limits.hpp"
 #include "mrtt/format/instance_json.hpp"
 #include "mrtt/format/output_file.hpp"

@@ -23,6 +23,7 @@ static_assert(static_cast<int>(RobotStatus::assigned) == 0 && static_cast<int>(R
 /// A simulation's records, laid out as arrays once, when it finishes.
 struct Simulation {
   SimulationResult result;
+  FigureSettings figures;  // the scenario file's, for save()
   py::array_t<double> time, truth, estimate, covariance, poses, planned_value, planning_seconds;
   py::array_t<std::int8_t> status;
   py::array_t<int> action, target;
@@ -30,10 +31,10 @@ struct Simulation {
   py::array_t<std::int64_t> rounds, bytes;
 };
 
-Simulation to_simulation(SimulationResult result) {
+Simulation to_simulation(SimulationResult result, const FigureSettings& figures) {
   const auto steps = static_cast<py::ssize_t>(result.steps.size());
-  const auto robots = static_cast<py::ssize_t>(result.scenario.robots.size());
-  const auto targets = static_cast<py::ssize_t>(result.scenario.targets.size());
+  const auto robots = static_cast<py::ssize_t>(result.scenario.fleet.robots.size());
+  const auto targets = static_cast<py::ssize_t>(result.scenario.world.targets.size());
   // One array at a time into a complete object: when numpy cannot allocate one (or cannot be
   // imported), the exception unwinds an ordinary object. Brace-initialising the aggregate with
   // the arrays freed the already-built ones twice with g++ 12 (issue 15).
@@ -104,16 +105,17 @@ Simulation to_simulation(SimulationResult result) {
     bytes(k) = step.radio ? step.radio->bytes() : 0;
   }
   s.result = std::move(result);
+  s.figures = figures;
   return s;
 }
 
 /// A dict (JSON is YAML), YAML text, or what resolve_scenario reads: a file, else a shipped
 /// scenario's name.
-Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides, const InputLimits& limits) {
+ScenarioFile to_scenario(py::handle source, const ScenarioOverrides& overrides, const InputLimits& limits) {
   if (py::isinstance<py::dict>(source)) {
     const std::string json = dump_json(source);  // a non-finite number: named by its path already
     try {
-      return parse_scenario(json, "<dict>", overrides, limits);
+      return parse_scenario_file(json, "<dict>", overrides, limits);
     } catch (const InvalidInput& error) {
       // The dict went through one line of JSON: "<dict>:1: robots[0].max_range" names the field alone.
       const std::string& where = error.where();
@@ -125,8 +127,8 @@ Scenario to_scenario(py::handle source, const ScenarioOverrides& overrides, cons
   if (!path) throw py::type_error("expected a scenario path, a shipped scenario's name, YAML text or a dict");
   // YAML text spans lines; file names do not.
   if (py::isinstance<py::str>(source) && path->find('\n') != std::string::npos)
-    return parse_scenario(*path, "<string>", overrides, limits);
-  return resolve_scenario(*path, overrides, limits);
+    return parse_scenario_file(*path, "<string>", overrides, limits);
+  return resolve_scenario_file(*path, overrides, limits);
 }
 
 py::dict summary_dict(const SimulationResult& result) {
@@ -175,7 +177,7 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
       .def_readonly("bytes", &Simulation::bytes)
       .def_property_readonly("steps", [](const Simulation& s) { return s.result.scenario.steps; },
                              "T, the number of planning steps.")
-      .def_property_readonly("scenario", [](const Simulation& s) { return load_json(mrtt::to_json(s.result.scenario)); },
+      .def_property_readonly("scenario", [](const Simulation& s) { return load_json(mrtt::to_json(s.result.scenario, s.figures)); },
                              "The scenario as resolved (defaults filled in, robots placed), as a dict.")
       .def_property_readonly("summary", [](const Simulation& s) { return summary_dict(s.result); },
                              "The figures of summary.json, named as there: mean and final covariance trace and "
@@ -185,7 +187,7 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
           "save",
           [](const Simulation& s, const std::filesystem::path& directory, bool force) {
             const py::gil_scoped_release release;
-            return write_simulation_files(s.result, directory, force);
+            return write_simulation_files(s.result, directory, force, s.figures);
           },
           "directory"_a, py::kw_only(), "force"_a = false,
           "Writes the files of `mrtt simulate` (steps.csv, robots.csv, summary.json, snapshots.svg, "
@@ -202,15 +204,15 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
             .steps = steps,
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
         const std::size_t max_memory_bytes = to_max_memory(max_memory);
-        const Scenario resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
+        const ScenarioFile resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
         const SimulationOptions options{.execution = {
             .threads = checked_threads(threads), .max_memory_bytes = max_memory_bytes, .max_evaluations = max_evaluations}};
         SimulationResult result;
         {
           const py::gil_scoped_release release;
-          result = simulate(resolved, options);
+          result = simulate(resolved.scenario, options);
         }
-        return to_simulation(std::move(result));
+        return to_simulation(std::move(result), resolved.figures);
       },
       "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
       "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(),

@@ -106,7 +106,7 @@ visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const onl
     const SensingRegion region = sensing_region(scenario, i);
     if (region.unlimited() || !roster.up(i, plan.time)) continue;  // a robot down senses nothing
     Marker fan = marker("sensing", i, Marker::TRIANGLE_LIST, stamp, frame_id);
-    fan.points = region_fan(*pose, region, std::hypot(scenario.world_width, scenario.world_height));
+    fan.points = region_fan(*pose, region, std::hypot(scenario.world.width, scenario.world.height));
     fan.scale.x = fan.scale.y = fan.scale.z = 1.0;
     fan.color = m.color;
     fan.color.a = 0.12F;

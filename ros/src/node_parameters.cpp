@@ -11,7 +11,7 @@ Scenario load_scenario_parameter(const ros::NodeHandle& private_nh) {
   if (!private_nh.getParam("scenario", scenario))
     throw InvalidInput(private_nh.resolveName("scenario"), "not set (a scenario file or a shipped name)");
   Scenario resolved = resolve_scenario(scenario);
-  SensingRegion& shared = resolved.sensing;
+  SensingRegion& shared = resolved.fleet.sensing;
   const auto limit = [&](const char* name, double& field) {
     if (!private_nh.getParam(name, field)) return;
     try {

@@ -55,7 +55,7 @@ class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       : planner_(make_planner(private_nh)),
-        names_(robot_names_parameter(private_nh, scenario().robots.size())),
+        names_(robot_names_parameter(private_nh, scenario().fleet.robots.size())),
         frame_id_(parameter<std::string>(private_nh, "frame_id", "world")) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
@@ -71,7 +71,7 @@ class PlannerNode {
     const double rate = parameter(private_nh, "rate", 1.0 / scenario().dt);
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &PlannerNode::on_timer, this);
     ROS_INFO("mrtt_planner: %zu robots, %zu targets, %s with teams of %d, planning at %.3g Hz", names_.size(),
-             scenario().targets.size(), std::string(to_string(scenario().tracker.algorithm)).c_str(),
+             scenario().world.targets.size(), std::string(to_string(scenario().tracker.algorithm)).c_str(),
              scenario().tracker.team_size, rate);
   }
 

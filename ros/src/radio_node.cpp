@@ -24,16 +24,16 @@ namespace mrtt::ros_io {
 namespace {
 
 ScenarioCommunication communication_of(const Scenario& scenario, const ros::NodeHandle& private_nh) {
-  if (!scenario.communication)
+  if (!scenario.fleet.communication)
     throw InvalidInput(private_nh.resolveName("scenario"), "has no communication section (comm_range, drop_probability, ...)");
-  return *scenario.communication;
+  return *scenario.fleet.communication;
 }
 
 class RadioNode {
  public:
   RadioNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       : scenario_(load_scenario_parameter(private_nh)),
-        names_(robot_names_parameter(private_nh, scenario_.robots.size())),
+        names_(robot_names_parameter(private_nh, scenario_.fleet.robots.size())),
         communication_(communication_of(scenario_, private_nh)),
         frame_id_(private_nh.param<std::string>("frame_id", "world")),
         poses_(names_.size()) {

@@ -61,9 +61,9 @@ RobotAgentSettings agent_settings(const ros::NodeHandle& private_nh, const Scena
   if (!is_decentralized(settings.algorithm))
     throw InvalidInput(private_nh.resolveName("algorithm"), std::string(to_string(settings.algorithm)) +
                                                                " is not decentralized (gather, distributed-greedy, auction)");
-  if (scenario.communication) {
-    settings.hops = scenario.communication->radio.hops;
-    settings.max_rounds = scenario.communication->radio.max_rounds;
+  if (scenario.fleet.communication) {
+    settings.hops = scenario.fleet.communication->radio.hops;
+    settings.max_rounds = scenario.fleet.communication->radio.max_rounds;
   }
   return settings;
 }
@@ -80,7 +80,7 @@ class RobotNode final : public online::RobotRounds::Sink {
   RobotNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       : scenario_(load_scenario_parameter(private_nh)),
         fleet_(planning_instance(scenario_)),
-        names_(robot_names_parameter(private_nh, scenario_.robots.size())),
+        names_(robot_names_parameter(private_nh, scenario_.fleet.robots.size())),
         robot_(robot_parameter(private_nh, names_)),
         name_(names_[static_cast<std::size_t>(robot_)]),
         settings_(agent_settings(private_nh, scenario_)),
@@ -111,7 +111,7 @@ class RobotNode final : public online::RobotRounds::Sink {
         .round_period = positive_parameter(private_nh, "round_period", 0.008),
         .step_deadline = positive_parameter(private_nh, "step_deadline", 0.8 * scenario_.dt),
         .exchange_rounds = parameter(private_nh, "exchange_rounds",
-                                     settings_.hops.value_or(std::max(1, static_cast<int>(scenario_.robots.size()) - 1)))};
+                                     settings_.hops.value_or(std::max(1, static_cast<int>(scenario_.fleet.robots.size()) - 1)))};
     if (timing.exchange_rounds < 1)
       throw InvalidInput(private_nh.resolveName("exchange_rounds"), "must be ≥ 1, got " + std::to_string(timing.exchange_rounds));
     return timing;

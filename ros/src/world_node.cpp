@@ -44,7 +44,7 @@ class WorldNode {
         names_(robot_names_parameter(private_nh, world_.robots().size())),
         frame_id_(private_nh.param<std::string>("frame_id", "world")),
         command_timeout_(command_timeout_parameter(private_nh, world_.scenario().dt)),
-        decentralized_(world_.scenario().communication.has_value()),
+        decentralized_(world_.scenario().fleet.communication.has_value()),
         commands_(names_.size()),
         claims_(names_.size()) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");

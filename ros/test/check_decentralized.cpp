@@ -57,7 +57,7 @@ class Check {
  public:
   explicit Check(ros::NodeHandle private_nh)
       : scenario_(mrtt::ros_io::load_scenario_parameter(private_nh)),
-        names_(mrtt::ros_io::robot_names_parameter(private_nh, scenario_.robots.size())) {
+        names_(mrtt::ros_io::robot_names_parameter(private_nh, scenario_.fleet.robots.size())) {
     private_nh.param("duration", duration_, duration_);
     private_nh.param("error_ratio", error_ratio_, error_ratio_);
     private_nh.param("library_runs", library_runs_, library_runs_);
@@ -145,7 +145,7 @@ class Check {
         std::set<std::string> members(team.team.begin(), team.team.end());
         const bool known = std::ranges::all_of(members, [&](const std::string& m) { return std::ranges::find(names_, m) != names_.end(); });
         if (!members.contains(names_[static_cast<std::size_t>(robot)]) || !known || members.size() != team.team.size() ||
-            static_cast<int>(members.size()) != scenario_.tracker.team_size || team.target >= static_cast<int>(scenario_.targets.size())) {
+            static_cast<int>(members.size()) != scenario_.tracker.team_size || team.target >= static_cast<int>(scenario_.world.targets.size())) {
           ++bad;
           ROS_ERROR("step %d: %s's decision is not a team of %d distinct robots with itself", k, team.robot.c_str(),
                     scenario_.tracker.team_size);
@@ -224,14 +224,14 @@ class Check {
   // library's own simulation of this scenario, no scheduling involved, fails that criterion on 4
   // of 30 seeds of its noise and radio).
   bool partition(int last) const {
-    if (!scenario_.communication || scenario_.communication->partitions.empty()) return true;
-    const mrtt::CommunicationPartition& cut = scenario_.communication->partitions[0];
+    if (!scenario_.fleet.communication || scenario_.fleet.communication->partitions.empty()) return true;
+    const mrtt::CommunicationPartition& cut = scenario_.fleet.communication->partitions[0];
     // Windows of the radio's steps: a step's exchange carries measurements of the radio's step
     // k (the world's step k), its planning messages are for step k + 1.
     const auto window = [&](int radio_step) { return radio_step < cut.from_step ? 0 : radio_step < cut.to_step ? 1 : 2; };
     std::array<int, 3> crossed{0, 0, 0}, fused_across{0, 0, 0};
     std::array<std::vector<double>, 3> gaps{}, largest{};
-    const std::size_t targets = scenario_.targets.size();
+    const std::size_t targets = scenario_.world.targets.size();
     for (const auto& [k, log] : steps_) {
       if (k < 1 || k > last) continue;
       for (const auto& [robot, d] : log.diagnostics) {
@@ -312,8 +312,8 @@ class Check {
     for (int run = 0; run < library_runs_; ++run) {
       mrtt::Scenario same = scenario_;
       same.steps = last;
-      if (same.communication) same.communication->radio.seed += static_cast<std::uint64_t>(run);
-      same.failures.insert(same.failures.end(), failures.begin(), failures.end());
+      if (same.fleet.communication) same.fleet.communication->radio.seed += static_cast<std::uint64_t>(run);
+      same.world.failures.insert(same.world.failures.end(), failures.begin(), failures.end());
       mrtt::Simulator simulator(same);
       double sum = 0.0;
       int count = 0;

@@ -141,7 +141,7 @@ void expect_same_as_simulator(const char* name) {
   planner.set_priors(initial_estimates(scenario));
   World world(scenario);
   const Instance fleet = planning_instance(scenario);
-  const auto robots = static_cast<int>(scenario.robots.size());
+  const auto robots = static_cast<int>(scenario.fleet.robots.size());
   for (int k = 1; k <= 80; ++k) {
     const double now = world.time();
     for (int i = 0; i < robots; ++i)  // a robot down for the step to come sends no odometry
@@ -229,11 +229,11 @@ struct RecordingSink final : RobotRounds::Sink {
 /// The shipped decentralized scenario cut to its first `robots` robots, all hearing each other.
 Scenario small_decentralized(int robots) {
   Scenario scenario = shipped("decentralized");
-  scenario.robots.resize(static_cast<std::size_t>(robots));
-  scenario.failures.clear();
-  scenario.communication->partitions.clear();
-  scenario.communication->radio.comm_range = std::numeric_limits<double>::infinity();
-  scenario.communication->radio.drop_probability = 0.0;
+  scenario.fleet.robots.resize(static_cast<std::size_t>(robots));
+  scenario.world.failures.clear();
+  scenario.fleet.communication->partitions.clear();
+  scenario.fleet.communication->radio.comm_range = std::numeric_limits<double>::infinity();
+  scenario.fleet.communication->radio.drop_probability = 0.0;
   return scenario;
 }
 
@@ -241,7 +241,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   const Scenario scenario = small_decentralized(4);
   const RoundTiming timing{.round_period = 0.01, .step_deadline = 0.4, .exchange_rounds = 1};
   const RobotAgentSettings settings{.algorithm = scenario.tracker.algorithm};
-  const int N = static_cast<int>(scenario.robots.size());
+  const int N = static_cast<int>(scenario.fleet.robots.size());
   std::vector<RecordingSink> sinks(static_cast<std::size_t>(N));
   std::vector<std::unique_ptr<RobotRounds>> robots;
   for (int i = 0; i < N; ++i) {
@@ -252,7 +252,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   // Step 2: odometry arrives 3 ms late; every tick the broadcasts reach every other robot.
   std::vector<std::optional<double>> acted_at(static_cast<std::size_t>(N));
   const double stamp = 2 * scenario.dt;
-  for (int i = 0; i < N; ++i) robots[static_cast<std::size_t>(i)]->odometry(stamp, scenario.robots[static_cast<std::size_t>(i)].pose, stamp + 0.003);
+  for (int i = 0; i < N; ++i) robots[static_cast<std::size_t>(i)]->odometry(stamp, scenario.fleet.robots[static_cast<std::size_t>(i)].pose, stamp + 0.003);
   for (double now = stamp + 0.003; now < stamp + 0.003 + timing.step_deadline + 0.02; now += timing.round_period / 4) {
     std::vector<RadioPacket> air;
     for (RecordingSink& sink : sinks) air.insert(air.end(), sink.sent.begin(), sink.sent.end()), sink.sent.clear();
@@ -267,11 +267,11 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   // What the simulator's decentralized step plans on the same beliefs (the priors, predicted a step).
   const Planner planner(planning_instance(scenario), {.algorithm = scenario.tracker.algorithm});
   std::vector<std::optional<Pose>> poses;
-  for (const RobotSpec& robot : scenario.robots) poses.emplace_back(robot.pose);
-  TargetBank bank(tracker_models(scenario), initial_estimates(scenario), scenario.sensor_noise, scenario.dt, stamp);
+  for (const RobotSpec& robot : scenario.fleet.robots) poses.emplace_back(robot.pose);
+  TargetBank bank(tracker_models(scenario), initial_estimates(scenario), scenario.fleet.sensor_noise, scenario.dt, stamp);
   bank.predict_to(stamp + scenario.dt);
   const std::vector<std::vector<Estimate>> beliefs(static_cast<std::size_t>(N), bank.estimates());
-  const Plan plan = plan_over_radio(planner, 1, poses, beliefs, scenario.communication->radio).plan;
+  const Plan plan = plan_over_radio(planner, 1, poses, beliefs, scenario.fleet.communication->radio).plan;
   for (int i = 0; i < N; ++i) {
     const RecordingSink& sink = sinks[static_cast<std::size_t>(i)];
     SCOPED_TRACE("robot " + std::to_string(i));
@@ -300,11 +300,11 @@ TEST(RobotRounds, ActsAtTheDeadlineUndecidedAndFinishesAStepALaterOneCutsShort) 
   RobotRounds rounds(scenario, 0, {.algorithm = scenario.tracker.algorithm}, timing, sink);
   sink.rounds = &rounds;
   EXPECT_THROW(RobotRounds(scenario, 0, {}, {.exchange_rounds = 0}, sink), InvalidInput);
-  rounds.odometry(0.0, scenario.robots[0].pose, 0.0);
+  rounds.odometry(0.0, scenario.fleet.robots[0].pose, 0.0);
   EXPECT_TRUE(sink.events.empty()) << "no step before the priors";
   EXPECT_THROW(rounds.set_priors({}), InvalidInput);
   rounds.set_priors(initial_estimates(scenario));
-  rounds.odometry(0.0, scenario.robots[0].pose, 0.0);
+  rounds.odometry(0.0, scenario.fleet.robots[0].pose, 0.0);
   rounds.tick(0.02);
   EXPECT_EQ(sink.events, (std::vector<std::string>{"began"})) << "alone, a team of 2 cannot be decided in 3 rounds";
   rounds.tick(0.036);  // the deadline: the idle policy on its own estimates
@@ -316,9 +316,9 @@ TEST(RobotRounds, ActsAtTheDeadlineUndecidedAndFinishesAStepALaterOneCutsShort) 
   rounds.tick(0.05);
   EXPECT_EQ(sink.events.size(), 3u) << "nothing between two steps";
   // The next step's odometry before its deadline, then the one after: the second cuts the first short.
-  rounds.odometry(scenario.dt, scenario.robots[0].pose, scenario.dt);
-  rounds.odometry(scenario.dt, scenario.robots[0].pose, scenario.dt + 0.001);  // the same step again: ignored
-  rounds.odometry(2 * scenario.dt, scenario.robots[0].pose, 2 * scenario.dt);
+  rounds.odometry(scenario.dt, scenario.fleet.robots[0].pose, scenario.dt);
+  rounds.odometry(scenario.dt, scenario.fleet.robots[0].pose, scenario.dt + 0.001);  // the same step again: ignored
+  rounds.odometry(2 * scenario.dt, scenario.fleet.robots[0].pose, 2 * scenario.dt);
   EXPECT_EQ(sink.events, (std::vector<std::string>{"began", "act", "finish", "began", "act", "finish", "began"}));
   EXPECT_EQ(rounds.step(), 2);
   // A neighbour's garbled broadcast of the current round is refused, named, and the rounds go on.

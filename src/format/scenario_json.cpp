@@ -43,23 +43,26 @@ std::string_view tracker_motion_name(TrackerMotion motion) {
 
 }  // namespace
 
-std::string to_json(const Scenario& scenario) {
+std::string to_json(const Scenario& scenario, const FigureSettings& figures) {
+  validate(scenario);  // one prior per target, among others
   ordered_json out;
   out["name"] = scenario.name;
-  out["world"] = {{"width", scenario.world_width}, {"height", scenario.world_height}};
+  out["world"] = {{"width", scenario.world.width}, {"height", scenario.world.height}};
   out["dt"] = scenario.dt;
   out["steps"] = scenario.steps;
   out["seed"] = scenario.seed;
-  out["actions"] = detail::actions_json(scenario.actions);
-  out["sensor_noise"] = detail::sensor_noise_json(scenario.sensor_noise);
-  for (const RobotSpec& robot : scenario.robots) out["robots"].push_back(detail::robot_json(robot));
-  for (const ScenarioTarget& target : scenario.targets) {
+  out["actions"] = detail::actions_json(scenario.fleet.actions);
+  out["sensor_noise"] = detail::sensor_noise_json(scenario.fleet.sensor_noise);
+  for (const RobotSpec& robot : scenario.fleet.robots) out["robots"].push_back(detail::robot_json(robot));
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j) {
+    const ScenarioTarget& target = scenario.world.targets[j];
+    const TargetPrior& given = prior(scenario, j);
     ordered_json t;
     std::visit(MotionFields{t}, target.motion);
     t["position"] = vector2_json(target.position);
     t["process_noise"] = matrix2_json(target.process_noise);
-    t["initial_covariance"] = matrix2_json(target.initial_covariance);
-    if (target.initial_error) t["initial_error"] = vector2_json(*target.initial_error);
+    t["initial_covariance"] = matrix2_json(given.covariance);
+    if (given.error) t["initial_error"] = vector2_json(*given.error);
     out["targets"].push_back(t);
   }
   ordered_json& tracker = out["tracker"];
@@ -69,22 +72,22 @@ std::string to_json(const Scenario& scenario) {
   tracker["motion"] = tracker_motion_name(scenario.tracker.motion);
   if (scenario.tracker.process_noise) tracker["process_noise"] = matrix2_json(*scenario.tracker.process_noise);
   out["failures"] = ordered_json::array();
-  for (const RobotFailure& f : scenario.failures) {
+  for (const RobotFailure& f : scenario.world.failures) {
     ordered_json failure = {{"robot", f.robot}, {"step", f.step}};
     if (f.recover_step) failure["recover"] = *f.recover_step;
     out["failures"].push_back(failure);
   }
-  for (const AdversarialFailure& f : scenario.adversarial_failures)
+  for (const AdversarialFailure& f : scenario.world.adversarial_failures)
     out["failures"].push_back({{"adversarial", f.attacks}, {"step", f.step}});
-  out["outputs"] = {{"snapshot_times", scenario.outputs.snapshot_times},
-                    {"trail_seconds", scenario.outputs.trail_seconds}};
+  out["outputs"] = {{"snapshot_times", figures.snapshot_times},
+                    {"trail_seconds", figures.trail_seconds}};
   // Written only where they differ from the defaults, so runs without them document as before.
-  if (!scenario.sensing.unlimited()) out["sensing"] = detail::sensing_region_json(scenario.sensing);
-  if (scenario.unicycle != UnicycleOrder::move_then_turn) out["unicycle"] = to_string(scenario.unicycle);
-  if (scenario.communication) {
-    ordered_json communication = detail::communication_json(scenario.communication->radio);
+  if (!scenario.fleet.sensing.unlimited()) out["sensing"] = detail::sensing_region_json(scenario.fleet.sensing);
+  if (scenario.fleet.unicycle != UnicycleOrder::move_then_turn) out["unicycle"] = to_string(scenario.fleet.unicycle);
+  if (scenario.fleet.communication) {
+    ordered_json communication = detail::communication_json(scenario.fleet.communication->radio);
     communication["partitions"] = ordered_json::array();
-    for (const CommunicationPartition& p : scenario.communication->partitions)
+    for (const CommunicationPartition& p : scenario.fleet.communication->partitions)
       communication["partitions"].push_back({{"from_step", p.from_step}, {"to_step", p.to_step}, {"groups", p.groups}});
     out["communication"] = communication;
   }

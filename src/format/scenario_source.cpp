@@ -6,14 +6,16 @@
 #include "mrtt/error.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/nearest_name.hpp"
+#include "input_file.hpp"
 
 namespace mrtt {
 
-Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
+ScenarioFile resolve_scenario_file(const std::string& name_or_path, const ScenarioOverrides& overrides,
+                                   const InputLimits& limits) {
   if (std::error_code unreadable; std::filesystem::exists(name_or_path, unreadable))
-    return load_scenario(name_or_path, overrides, limits);
+    return parse_scenario_file(detail::read_input_file(name_or_path, limits), name_or_path, overrides, limits);
   if (const std::optional<std::string_view> yaml = builtin_scenario(name_or_path))
-    return parse_scenario(*yaml, name_or_path, overrides, limits);
+    return parse_scenario_file(*yaml, name_or_path, overrides, limits);
   std::string names;
   std::vector<std::string> shipped;
   for (const std::string_view name : builtin_scenario_names()) {
@@ -22,6 +24,10 @@ Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrid
   }
   throw InvalidInput(name_or_path, "no such file, and not a shipped scenario (" + names + ")" +
                                        did_you_mean(std::filesystem::path(name_or_path).filename().string(), shipped));
+}
+
+Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides, const InputLimits& limits) {
+  return resolve_scenario_file(name_or_path, overrides, limits).scenario;
 }
 
 }  // namespace mrtt

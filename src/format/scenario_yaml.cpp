@@ -231,8 +231,8 @@ std::vector<RobotSpec> read_robots(const Field& field, const Scenario& scenario)
     detail::PortableRandom random(scenario.seed ^ 0x9e3779b97f4a7c15ULL);  // its own stream, apart from the noise
     for (int i = 0; i < count; ++i) {
       RobotSpec robot;
-      robot.pose.x = random.uniform(0.0, scenario.world_width);
-      robot.pose.y = random.uniform(0.0, scenario.world_height);
+      robot.pose.x = random.uniform(0.0, scenario.world.width);
+      robot.pose.y = random.uniform(0.0, scenario.world.height);
       robot.pose.theta = wrap_angle(random.uniform(-std::numbers::pi, std::numbers::pi));
       robot.sensor = sensors[static_cast<std::size_t>(i) % sensors.size()];
       robot.max_range = max_range;
@@ -289,9 +289,15 @@ ScenarioTarget read_target(const Field& field) {
   }
   if (!position_given) field.fail("missing required field \"position\"");
   if (field.has("process_noise")) target.process_noise = read_matrix2(field["process_noise"]);
-  if (field.has("initial_covariance")) target.initial_covariance = read_matrix2(field["initial_covariance"]);
-  if (field.has("initial_error")) target.initial_error = field["initial_error"].vector<2>();
   return target;
+}
+
+/// The tracker's prior of a target, given in the target's own entry (read_target checks its keys).
+TargetPrior read_prior(const Field& field) {
+  TargetPrior prior;
+  if (field.has("initial_covariance")) prior.covariance = read_matrix2(field["initial_covariance"]);
+  if (field.has("initial_error")) prior.error = field["initial_error"].vector<2>();
+  return prior;
 }
 
 TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
@@ -305,8 +311,8 @@ TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
   return tracker;
 }
 
-/// Each entry {robot, step, recover} into scenario.failures, {adversarial, step} into
-/// scenario.adversarial_failures; each checked here, under its index in this one list (after the
+/// Each entry {robot, step, recover} into scenario.world.failures, {adversarial, step} into
+/// scenario.world.adversarial_failures; each checked here, under its index in this one list (after the
 /// robots are read), since the two lists' own indices are not the file's.
 void read_failures(const Field& field, Scenario& scenario) {
   for (std::size_t k = 0; k < field.list(); ++k) {
@@ -316,18 +322,19 @@ void read_failures(const Field& field, Scenario& scenario) {
       item.mapping({"adversarial", "step"});
       const AdversarialFailure failure{item["adversarial"].integer<int>(), item.required("step").integer<int>()};
       validate(failure, where);
-      scenario.adversarial_failures.push_back(failure);
+      scenario.world.adversarial_failures.push_back(failure);
       continue;
     }
     item.mapping({"robot", "step", "recover"});
     RobotFailure failure{item.required("robot").integer<int>(), item.required("step").integer<int>()};
     if (item.has("recover")) failure.recover_step = item["recover"].integer<int>();
-    validate(failure, scenario.robots.size(), where);
-    scenario.failures.push_back(failure);
+    validate(failure, scenario.fleet.robots.size(), where);
+    scenario.world.failures.push_back(failure);
   }
 }
 
-ScenarioOutputs read_outputs(const Field& field, ScenarioOutputs outputs) {
+FigureSettings read_outputs(const Field& field) {
+  FigureSettings outputs;
   field.mapping({"snapshot_times", "trail_seconds"});
   if (field.has("snapshot_times")) {
     const Field times = field["snapshot_times"];
@@ -365,7 +372,7 @@ ScenarioCommunication read_communication(const Field& field, std::size_t robots)
   return communication;
 }
 
-Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
+ScenarioFile read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   root.mapping({"name", "world", "dt", "steps", "seed", "actions", "sensor_noise", "robots", "targets", "tracker",
             "failures", "outputs", "sensing", "unicycle", "communication"});
   Scenario scenario;
@@ -373,34 +380,36 @@ Scenario read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   if (root.has("world")) {
     const Field world = root["world"];
     world.mapping({"width", "height"});
-    if (world.has("width")) scenario.world_width = world["width"].number();
-    if (world.has("height")) scenario.world_height = world["height"].number();
+    if (world.has("width")) scenario.world.width = world["width"].number();
+    if (world.has("height")) scenario.world.height = world["height"].number();
   }
   if (root.has("dt")) scenario.dt = root["dt"].number();
   if (root.has("steps")) scenario.steps = root["steps"].integer<int>();
   if (root.has("seed")) scenario.seed = root["seed"].integer<std::uint64_t>();
   if (overrides.seed) scenario.seed = *overrides.seed;
   if (overrides.steps) scenario.steps = *overrides.steps;
-  if (root.has("actions")) scenario.actions = read_actions(root["actions"]);
-  if (root.has("sensor_noise")) scenario.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], scenario.sensor_noise);
-  if (root.has("sensing")) scenario.sensing = detail::read_sensing_region(root["sensing"], scenario.sensing, unlimited);
+  if (root.has("actions")) scenario.fleet.actions = read_actions(root["actions"]);
+  if (root.has("sensor_noise")) scenario.fleet.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], scenario.fleet.sensor_noise);
+  if (root.has("sensing")) scenario.fleet.sensing = detail::read_sensing_region(root["sensing"], scenario.fleet.sensing, unlimited);
   if (root.has("unicycle"))
-    scenario.unicycle = root["unicycle"].choice(parse_unicycle_order, "unicycle order", "move_then_turn or turn_then_move");
-  scenario.robots = read_robots(root.required("robots"), scenario);
+    scenario.fleet.unicycle = root["unicycle"].choice(parse_unicycle_order, "unicycle order", "move_then_turn or turn_then_move");
+  scenario.fleet.robots = read_robots(root.required("robots"), scenario);
   const Field targets = root.required("targets");
-  for (std::size_t j = 0; j < targets.list(); ++j) scenario.targets.push_back(read_target(targets[j]));
   if (root.has("tracker")) scenario.tracker = read_tracker(root["tracker"], scenario.tracker);
+  for (std::size_t j = 0; j < targets.list(); ++j) {
+    scenario.world.targets.push_back(read_target(targets[j]));
+    scenario.tracker.priors.push_back(read_prior(targets[j]));
+  }
   if (overrides.algorithm) scenario.tracker.algorithm = *overrides.algorithm;
   if (root.has("failures")) read_failures(root["failures"], scenario);
-  if (root.has("outputs")) scenario.outputs = read_outputs(root["outputs"], scenario.outputs);
-  if (root.has("communication")) scenario.communication = read_communication(root["communication"], scenario.robots.size());
-  return scenario;
+  if (root.has("communication")) scenario.fleet.communication = read_communication(root["communication"], scenario.fleet.robots.size());
+  return {scenario, root.has("outputs") ? read_outputs(root["outputs"]) : FigureSettings{}};
 }
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides,
-                        const InputLimits& limits) {
+ScenarioFile parse_scenario_file(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides,
+                                 const InputLimits& limits) {
   detail::check_input_size(static_cast<double>(yaml.size()), source, limits);
   detail::check_utf8(yaml, source);
   detail::check_yaml_flow_nesting(yaml, source);
@@ -414,9 +423,10 @@ Scenario parse_scenario(std::string_view yaml, const std::string& source, const 
   }
   YamlTree tree;
   try {
-    Scenario scenario = read_scenario(Field(tree, root, ""), overrides);
-    validate(scenario);
-    return scenario;
+    ScenarioFile file = read_scenario(Field(tree, root, ""), overrides);
+    validate(file.scenario);
+    validate(file.figures, "outputs");
+    return file;
   } catch (const InvalidInput& error) {
     if (!error.where().empty() && std::isdigit(static_cast<unsigned char>(error.where()[0])))
       throw InvalidInput(source + ":" + error.where(), error.problem());  // already carries its line
@@ -425,6 +435,11 @@ Scenario parse_scenario(std::string_view yaml, const std::string& source, const 
   } catch (const YAML::Exception& error) {
     throw InvalidInput(source + ":" + std::to_string(error.mark.line + 1), error.msg);
   }
+}
+
+Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides,
+                        const InputLimits& limits) {
+  return parse_scenario_file(yaml, source, overrides, limits).scenario;
 }
 
 Scenario load_scenario(const std::filesystem::path& path, const ScenarioOverrides& overrides, const InputLimits& limits) {

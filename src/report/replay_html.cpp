@@ -75,7 +75,7 @@ double charted(const StepRecord& step, double (*mean_over_targets)(const StepRec
 
 /// The run as the page reads it: per step, robots as [x, y, theta, status, target] and targets
 /// as [x, y, estimate x, estimate y, P_xx, P_xy, P_yy] (positions of truth, then estimate).
-ordered_json replay_data(const SimulationResult& result) {
+ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
   const Scenario& scenario = result.scenario;
   ordered_json steps = ordered_json::array(), traces = ordered_json::array(), errors = ordered_json::array();
   for (const StepRecord& step : result.steps) {
@@ -108,8 +108,8 @@ ordered_json replay_data(const SimulationResult& result) {
                        {"algorithm", std::string(to_string(scenario.tracker.algorithm))},
                        {"team_size", scenario.tracker.team_size},
                        {"dt", scenario.dt},
-                       {"world", {scenario.world_width, scenario.world_height}},
-                       {"trail_seconds", scenario.outputs.trail_seconds},
+                       {"world", {scenario.world.width, scenario.world.height}},
+                       {"trail_seconds", trail_seconds},
                        {"ellipse_chi_square", chi_square_95_2dof},
                        {"statuses", {"assigned", "idle", "failed"}},
                        {"robot_fields", {"x", "y", "theta", "status", "target"}},
@@ -119,7 +119,7 @@ ordered_json replay_data(const SimulationResult& result) {
                        {"error", std::move(errors)}};
   if (any_sensing_limit(scenario)) {  // per robot [max_range (null: unlimited), fov]
     ordered_json& sensing = data["sensing"] = ordered_json::array();
-    for (int i = 0; i < static_cast<int>(scenario.robots.size()); ++i) {
+    for (int i = 0; i < static_cast<int>(scenario.fleet.robots.size()); ++i) {
       const SensingRegion region = sensing_region(scenario, i);
       sensing.push_back({std::isfinite(region.max_range) ? ordered_json(region.max_range) : ordered_json(), region.fov});
     }
@@ -132,7 +132,7 @@ ordered_json replay_data(const SimulationResult& result) {
 /// limit, and its radio layer (replay_links.js) only for a decentralized run; otherwise they close
 /// up, and pages of other runs stay as they were, byte for byte.
 std::string replay_script(const Scenario& scenario) {
-  const bool regions = any_sensing_limit(scenario), links = scenario.communication.has_value();
+  const bool regions = any_sensing_limit(scenario), links = scenario.fleet.communication.has_value();
   return fill(asset("replay.js"),
               {{"regions", regions ? asset("replay_regions.js") : ""},
                {"regions_draw", regions ? "  drawRegions(ctx, s);\n" : ""},
@@ -150,10 +150,10 @@ std::string replay_script(const Scenario& scenario) {
 
 // The page is static text around one JSON literal. The script reads the data only through
 // JSON.parse, so nothing in a scenario (its name) is ever evaluated as code.
-std::string render_replay_html(const SimulationResult& result) {
+std::string render_replay_html(const SimulationResult& result, const FigureSettings& figures) {
   const Scenario& scenario = result.scenario;
   // Invalid UTF-8 in a name becomes U+FFFD rather than an exception: a page is still wanted.
-  const std::string json = replay_data(result).dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+  const std::string json = replay_data(result, figures.trail_seconds).dump(-1, ' ', false, ordered_json::error_handler_t::replace);
   // '<' occurs in JSON only inside strings, where \u003c means the same: no "</script>" survives.
   std::string data;
   data.reserve(json.size());
@@ -163,13 +163,13 @@ std::string render_replay_html(const SimulationResult& result) {
     else
       data.push_back(c);
   }
-  const std::size_t robots = result.steps.empty() ? scenario.robots.size() : result.steps.front().robots.size();
-  const std::size_t targets = result.steps.empty() ? scenario.targets.size() : result.steps.front().targets.size();
+  const std::size_t robots = result.steps.empty() ? scenario.fleet.robots.size() : result.steps.front().robots.size();
+  const std::size_t targets = result.steps.empty() ? scenario.world.targets.size() : result.steps.front().targets.size();
   const std::size_t steps = result.steps.empty() ? 0 : result.steps.size() - 1;
   const std::string name = svg::escape(scenario.name), team_size = std::to_string(scenario.tracker.team_size),
                     robot_count = std::to_string(robots), target_count = std::to_string(targets),
                     step_count = std::to_string(steps), dt = svg::general(scenario.dt),
-                    width = svg::general(scenario.world_width), height = svg::general(scenario.world_height);
+                    width = svg::general(scenario.world.width), height = svg::general(scenario.world.height);
   return fill(asset("replay.html"), {{"name", name},
                                      {"algorithm", to_string(scenario.tracker.algorithm)},
                                      {"team_size", team_size},

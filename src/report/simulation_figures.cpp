@@ -84,12 +84,11 @@ std::string points(const std::vector<Eigen::Vector2d>& pixels) {
 // --- snapshots ------------------------------------------------------------------------------
 
 /// The step nearest each snapshot time (the first on ties), each step once, in the given order.
-std::vector<std::size_t> snapshot_steps(const SimulationResult& result) {
+std::vector<std::size_t> snapshot_steps(const SimulationResult& result, const std::vector<double>& times) {
   std::vector<std::size_t> chosen;
-  const std::vector<double>& times = result.scenario.outputs.snapshot_times;
   for (std::size_t n = 0; n < times.size(); ++n) {
     if (!std::isfinite(times[n]))
-      throw InvalidInput("scenario.outputs.snapshot_times[" + std::to_string(n) + "]", "not finite (" + general(times[n]) + ")");
+      throw InvalidInput("figures.snapshot_times[" + std::to_string(n) + "]", "not finite (" + general(times[n]) + ")");
     std::size_t best = 0;
     for (std::size_t k = 1; k < result.steps.size(); ++k)
       if (std::abs(result.steps[k].time - times[n]) < std::abs(result.steps[best].time - times[n])) best = k;
@@ -99,9 +98,8 @@ std::vector<std::size_t> snapshot_steps(const SimulationResult& result) {
   return chosen;
 }
 
-/// The first step of the trail that ends at step `last`.
-std::size_t trail_start(const SimulationResult& result, std::size_t last) {
-  const double trail = result.scenario.outputs.trail_seconds;
+/// The first step of the trail of `trail` seconds that ends at step `last`.
+std::size_t trail_start(const SimulationResult& result, double trail, std::size_t last) {
   std::size_t first = last;
   while (first > 0 && result.steps[first - 1].time >= result.steps[last].time - trail - 1e-9) --first;
   return first;
@@ -189,15 +187,15 @@ struct Extent {
   }
 };
 
-Extent drawn_extent(const SimulationResult& result, const std::vector<std::size_t>& shown) {
+Extent drawn_extent(const SimulationResult& result, const std::vector<std::size_t>& shown, double trail) {
   Extent extent;
   const Scenario& scenario = result.scenario;
-  if (std::isfinite(scenario.world_width) && std::isfinite(scenario.world_height)) {
+  if (std::isfinite(scenario.world.width) && std::isfinite(scenario.world.height)) {
     extent.add(0.0, 0.0);
-    extent.add(scenario.world_width, scenario.world_height);
+    extent.add(scenario.world.width, scenario.world.height);
   }
   for (const std::size_t last : shown) {
-    for (std::size_t k = trail_start(result, last); k <= last; ++k) {
+    for (std::size_t k = trail_start(result, trail, last); k <= last; ++k) {
       for (const RobotRecord& robot : result.steps[k].robots) extent.add(robot.pose.x, robot.pose.y);
       for (const TargetRecord& target : result.steps[k].targets) extent.add(target.truth.x(), target.truth.y());
     }
@@ -226,9 +224,9 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   out << "<g class=\"panel\" data-step=\"" << last << "\">\n"
       << "<text class=\"panel-title\" x=\"" << px(plot.left + plot.width / 2) << "\" y=\"" << px(plot.top - 8)
       << "\" text-anchor=\"middle\" font-size=\"13\">t = " << general(now.time) << " s</text>\n";
-  if (std::isfinite(scenario.world_width) && std::isfinite(scenario.world_height))
-    out << "<rect class=\"world\" x=\"" << px(plot.map_x(0.0)) << "\" y=\"" << px(plot.map_y(scenario.world_height))
-        << "\" width=\"" << px(scenario.world_width * scale) << "\" height=\"" << px(scenario.world_height * scale)
+  if (std::isfinite(scenario.world.width) && std::isfinite(scenario.world.height))
+    out << "<rect class=\"world\" x=\"" << px(plot.map_x(0.0)) << "\" y=\"" << px(plot.map_y(scenario.world.height))
+        << "\" width=\"" << px(scenario.world.width * scale) << "\" height=\"" << px(scenario.world.height * scale)
         << "\" fill=\"#f6f6f6\" stroke=\"#bdbdbd\"/>\n";
   out << svg::axes(plot, "x (m)", "y (m)");
 
@@ -239,7 +237,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
     const double unlimited_reach = std::hypot(plot.width, plot.height);
     out << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(plot.left) << "\" y=\"" << px(plot.top)
         << "\" width=\"" << px(plot.width) << "\" height=\"" << px(plot.height) << "\"/></clipPath>\n";
-    for (std::size_t i = 0; i < now.robots.size() && i < scenario.robots.size(); ++i) {
+    for (std::size_t i = 0; i < now.robots.size() && i < scenario.fleet.robots.size(); ++i) {
       const RobotRecord& robot = now.robots[i];
       const SensingRegion region = sensing_region(scenario, static_cast<int>(i));
       if (robot.status == RobotStatus::failed || region.unlimited()) continue;
@@ -335,13 +333,12 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
 
 }  // namespace
 
-std::string render_snapshots_svg(const SimulationResult& result) {
+std::string render_snapshots_svg(const SimulationResult& result, const FigureSettings& figures) {
   validate(result);
-  const double trail = result.scenario.outputs.trail_seconds;
-  if (!std::isfinite(trail))
-    throw InvalidInput("scenario.outputs.trail_seconds", "not finite (" + general(trail) + ")");
-  const std::vector<std::size_t> shown = snapshot_steps(result);
-  const Extent extent = drawn_extent(result, shown);
+  const double trail = figures.trail_seconds;
+  if (!std::isfinite(trail)) throw InvalidInput("figures.trail_seconds", "not finite (" + general(trail) + ")");
+  const std::vector<std::size_t> shown = snapshot_steps(result, figures.snapshot_times);
+  const Extent extent = drawn_extent(result, shown, trail);
 
   // One view for all panels: equal metres per pixel on both axes, the same ticks on both.
   const double span_x = extent.x_hi - extent.x_lo, span_y = extent.y_hi - extent.y_lo;
@@ -394,7 +391,7 @@ std::string render_snapshots_svg(const SimulationResult& result) {
                        return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
                               "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
                      }});
-  if (result.scenario.communication) {
+  if (result.scenario.fleet.communication) {
     entries.push_back({"radio link", [](double x, double y, const std::string&) { return radio_link(x - 14, y, x + 14, y, false); }});
     entries.push_back({"link that lost a message",
                        [](double x, double y, const std::string&) { return radio_link(x - 14, y, x + 14, y, true); }});
@@ -436,7 +433,7 @@ std::string render_snapshots_svg(const SimulationResult& result) {
     svg::Plot plot = view;
     plot.left = static_cast<double>(p % columns) * cell_w + left;
     plot.top = title_h + static_cast<double>(p / columns) * cell_h + panel_title_h;
-    out << snapshot_panel(result, plot, trail_start(result, shown[p]), shown[p]);
+    out << snapshot_panel(result, plot, trail_start(result, trail, shown[p]), shown[p]);
   }
   out << "<g class=\"legend\">\n" << legend << "</g>\n</svg>\n";
   return out.str();
@@ -454,7 +451,7 @@ std::string render_tracking_svg(const SimulationResult& result) {
 
   // values[panel][series][k]: series 0..M-1 the targets, M their mean (none without targets); the
   // decentralized loop adds a third panel, the belief spread, whose last series is the worst target's.
-  const std::size_t panels = result.scenario.communication ? 3 : 2;
+  const std::size_t panels = result.scenario.fleet.communication ? 3 : 2;
   const std::size_t series_count = targets > 0 ? targets + 1 : 0;
   std::vector<std::vector<std::vector<double>>> values(panels, std::vector<std::vector<double>>(series_count));
   for (const StepRecord& step : result.steps) {

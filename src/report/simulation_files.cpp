@@ -37,7 +37,7 @@ std::string_view status_name(RobotStatus status) {
 /// The action a robot executed; none (zero) when it failed.
 Action executed_action(const Scenario& scenario, int robot, int action) {
   if (action < 0) return {};
-  return robot_actions(scenario.robots[static_cast<std::size_t>(robot)], scenario.actions)[static_cast<std::size_t>(action)];
+  return robot_actions(scenario.fleet.robots[static_cast<std::size_t>(robot)], scenario.fleet.actions)[static_cast<std::size_t>(action)];
 }
 
 }  // namespace
@@ -45,7 +45,7 @@ Action executed_action(const Scenario& scenario, int robot, int action) {
 std::string steps_csv(const SimulationResult& result) {
   // The decentralized loop adds its radio's step (the same on each of the step's rows) and the
   // target's belief spread.
-  const bool decentralized = result.scenario.communication.has_value();
+  const bool decentralized = result.scenario.fleet.communication.has_value();
   std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured";
   csv += decentralized ? ",rounds,bytes,duplicated,spread\n" : "\n";
   for (const StepRecord& step : result.steps)
@@ -83,7 +83,7 @@ std::string robots_csv(const SimulationResult& result) {
   return csv;
 }
 
-std::string summary_json(const SimulationResult& result) {
+std::string summary_json(const SimulationResult& result, const FigureSettings& figures) {
   const SimulationSummary s = summarize(result);
   nlohmann::ordered_json out;
   out["scenario_name"] = result.scenario.name;
@@ -95,12 +95,12 @@ std::string summary_json(const SimulationResult& result) {
   out["mean_estimation_error"] = s.mean_error;
   out["final_estimation_error"] = s.final_error;
   out["planning_seconds"] = {{"median", s.median_planning_seconds}, {"max", s.max_planning_seconds}};
-  if (result.scenario.communication)
+  if (result.scenario.fleet.communication)
     out["network"] = {{"mean_rounds", s.mean_rounds},
                       {"max_rounds", s.max_rounds},
                       {"mean_bytes_per_robot", s.mean_bytes_per_robot},
                       {"max_spread", s.max_spread}};
-  out["scenario"] = nlohmann::ordered_json::parse(to_json(result.scenario));
+  out["scenario"] = nlohmann::ordered_json::parse(to_json(result.scenario, figures));
   return out.dump(2) + "\n";
 }
 
@@ -123,7 +123,8 @@ void check_simulation_directory(const std::filesystem::path& directory, bool ove
 }
 
 std::vector<std::filesystem::path> write_simulation_files(const SimulationResult& result,
-                                                          const std::filesystem::path& directory, bool overwrite) {
+                                                          const std::filesystem::path& directory, bool overwrite,
+                                                          const FigureSettings& figures) {
   namespace fs = std::filesystem;
   check_simulation_directory(directory, overwrite);
   std::error_code error;
@@ -131,9 +132,10 @@ std::vector<std::filesystem::path> write_simulation_files(const SimulationResult
   if (error) throw IoError(directory.string(), "cannot create directory: " + error.message(), error);
 
   // Render everything before writing anything, so a failure leaves no partial set of outputs.
-  const std::array<std::string, kSimulationFiles.size()> contents = {steps_csv(result),           robots_csv(result),
-                                                                    summary_json(result),         render_snapshots_svg(result),
-                                                                    render_tracking_svg(result), render_replay_html(result)};
+  const std::array<std::string, kSimulationFiles.size()> contents = {
+      steps_csv(result),           robots_csv(result),
+      summary_json(result, figures), render_snapshots_svg(result, figures),
+      render_tracking_svg(result), render_replay_html(result, figures)};
   std::vector<fs::path> written;
   std::vector<OutputFile> outputs;
   for (std::size_t k = 0; k < contents.size(); ++k) {

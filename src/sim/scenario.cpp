@@ -53,23 +53,28 @@ Instance planning_instance(const Scenario& scenario) {
   instance.team_size = scenario.tracker.team_size;
   instance.dt = scenario.dt;
   instance.metric = scenario.tracker.metric;
-  instance.actions = scenario.actions;
-  instance.sensor_noise = scenario.sensor_noise;
-  instance.robots = scenario.robots;
-  instance.sensing = scenario.sensing;
-  instance.unicycle = scenario.unicycle;
+  instance.actions = scenario.fleet.actions;
+  instance.sensor_noise = scenario.fleet.sensor_noise;
+  instance.robots = scenario.fleet.robots;
+  instance.sensing = scenario.fleet.sensing;
+  instance.unicycle = scenario.fleet.unicycle;
   return instance;
+}
+
+const TargetPrior& prior(const Scenario& scenario, std::size_t target) {
+  static const TargetPrior default_prior{};
+  return scenario.tracker.priors.empty() ? default_prior : scenario.tracker.priors[target];
 }
 
 PlannerSettings planner_settings(const Scenario& scenario) {
   PlannerSettings settings{.algorithm = scenario.tracker.algorithm, .seed = scenario.seed};
-  for (const AdversarialFailure& f : scenario.adversarial_failures) settings.attacks = std::max(settings.attacks.value_or(0), f.attacks);
+  for (const AdversarialFailure& f : scenario.world.adversarial_failures) settings.attacks = std::max(settings.attacks.value_or(0), f.attacks);
   return settings;
 }
 
 std::vector<TargetModel> tracker_models(const Scenario& scenario) {
   std::vector<TargetModel> models;
-  for (const ScenarioTarget& target : scenario.targets) {
+  for (const ScenarioTarget& target : scenario.world.targets) {
     const bool own_model = scenario.tracker.motion == TrackerMotion::target;
     models.push_back({own_model ? target.motion : TargetMotion{RandomWalk{}},
                       scenario.tracker.process_noise.value_or(target.process_noise)});
@@ -78,17 +83,17 @@ std::vector<TargetModel> tracker_models(const Scenario& scenario) {
 }
 
 SensingRegion sensing_region(const Scenario& scenario, int robot) {
-  return sensing_region(scenario.robots[static_cast<std::size_t>(robot)], scenario.sensing);
+  return sensing_region(scenario.fleet.robots[static_cast<std::size_t>(robot)], scenario.fleet.sensing);
 }
 
 bool any_sensing_limit(const Scenario& scenario) {
-  for (int i = 0; i < static_cast<int>(scenario.robots.size()); ++i)
+  for (int i = 0; i < static_cast<int>(scenario.fleet.robots.size()); ++i)
     if (!sensing_region(scenario, i).unlimited()) return true;
   return false;
 }
 
 bool is_down(const Scenario& scenario, int robot, int step) {
-  return std::any_of(scenario.failures.begin(), scenario.failures.end(), [&](const RobotFailure& f) {
+  return std::any_of(scenario.world.failures.begin(), scenario.world.failures.end(), [&](const RobotFailure& f) {
     return f.robot == robot && f.step <= step && (!f.recover_step || step < *f.recover_step);
   });
 }
@@ -98,13 +103,13 @@ namespace {
 /// The decentralized closed loop's settings: the radio's, an algorithm whose robots plan for
 /// themselves, and partitions of distinct robots over steps that exist.
 void validate(const ScenarioCommunication& communication, const Scenario& scenario) {
-  const int robots = static_cast<int>(scenario.robots.size());
+  const int robots = static_cast<int>(scenario.fleet.robots.size());
   validate(communication.radio, robots);
   if (!is_decentralized(scenario.tracker.algorithm))
     throw InvalidInput("tracker.algorithm", std::string(to_string(scenario.tracker.algorithm)) +
                                                 " plans for the whole team; with a communication section each robot "
                                                 "plans for itself: gather, distributed-greedy or auction");
-  if (!scenario.adversarial_failures.empty())
+  if (!scenario.world.adversarial_failures.empty())
     throw InvalidInput("failures", "adversarial failures need a centralized tracker (no communication section)");
   for (std::size_t k = 0; k < communication.partitions.size(); ++k) {
     const CommunicationPartition& partition = communication.partitions[k];
@@ -146,15 +151,15 @@ void validate(const AdversarialFailure& failure, const std::string& where) {
 }
 
 void validate(const Scenario& scenario) {
-  require_positive(scenario.world_width, "world.width");
-  require_positive(scenario.world_height, "world.height");
+  require_positive(scenario.world.width, "world.width");
+  require_positive(scenario.world.height, "world.height");
   if (scenario.steps < 0) throw InvalidInput("steps", "must be >= 0, got " + std::to_string(scenario.steps));
   if (scenario.tracker.team_size < 1)
     throw InvalidInput("tracker.team_size", "must be >= 1, got " + std::to_string(scenario.tracker.team_size));
   if (is_bound(scenario.tracker.algorithm))
     throw InvalidInput("tracker.algorithm", std::string(to_string(scenario.tracker.algorithm)) +
                                                 " is an upper bound, not an assignment robots can execute");
-  if (scenario.robots.empty()) throw InvalidInput("robots", "no robots");
+  if (scenario.fleet.robots.empty()) throw InvalidInput("robots", "no robots");
   try {
     validate(planning_instance(scenario));  // dt, actions, sensor noise, robot poses, team size
   } catch (const InvalidInput& e) {
@@ -162,32 +167,29 @@ void validate(const Scenario& scenario) {
     throw InvalidInput("tracker.team_size", e.problem());  // where a scenario sets it
   }
 
-  if (scenario.targets.empty()) throw InvalidInput("targets", "no targets");
-  for (std::size_t j = 0; j < scenario.targets.size(); ++j) {
-    const ScenarioTarget& target = scenario.targets[j];
+  if (scenario.world.targets.empty()) throw InvalidInput("targets", "no targets");
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j) {
+    const ScenarioTarget& target = scenario.world.targets[j];
     const std::string where = indexed("targets", j);
     require_finite(target.position, where + ".position");
     std::visit(ValidateMotion{where}, target.motion);
     validate_covariance(target.process_noise, where + ".process_noise");
-    validate_covariance(target.initial_covariance, where + ".initial_covariance");
-    if (target.initial_error) require_finite(*target.initial_error, where + ".initial_error");
   }
-  if (scenario.tracker.process_noise) validate_covariance(*scenario.tracker.process_noise, "tracker.process_noise");
-
-  for (std::size_t k = 0; k < scenario.failures.size(); ++k)
-    validate(scenario.failures[k], scenario.robots.size(), indexed("failures", k));
-  for (std::size_t k = 0; k < scenario.adversarial_failures.size(); ++k)
-    validate(scenario.adversarial_failures[k], indexed("adversarial failures", k));
-  for (std::size_t k = 0; k < scenario.outputs.snapshot_times.size(); ++k) {
-    const double t = scenario.outputs.snapshot_times[k];
-    const std::string where = indexed("outputs.snapshot_times", k);
-    require_finite(t, where);
-    if (t < 0.0) throw InvalidInput(where, "must be >= 0, got " + std::to_string(t));
+  if (!scenario.tracker.priors.empty() && scenario.tracker.priors.size() != scenario.world.targets.size())
+    throw InvalidInput("tracker.priors", "one per target: " + std::to_string(scenario.world.targets.size()) +
+                                             " targets, " + std::to_string(scenario.tracker.priors.size()) + " priors");
+  for (std::size_t j = 0; j < scenario.tracker.priors.size(); ++j) {
+    // The scenario file gives each target's prior in its own entry, and names it there.
+    const TargetPrior& prior = scenario.tracker.priors[j];
+    const std::string where = indexed("targets", j);
+    validate_covariance(prior.covariance, where + ".initial_covariance");
+    if (prior.error) require_finite(*prior.error, where + ".initial_error");
   }
-  if (scenario.communication) validate(*scenario.communication, scenario);
-  require_finite(scenario.outputs.trail_seconds, "outputs.trail_seconds");
-  if (scenario.outputs.trail_seconds < 0.0)
-    throw InvalidInput("outputs.trail_seconds", "must be >= 0, got " + std::to_string(scenario.outputs.trail_seconds));
+  for (std::size_t k = 0; k < scenario.world.failures.size(); ++k)
+    validate(scenario.world.failures[k], scenario.fleet.robots.size(), indexed("failures", k));
+  for (std::size_t k = 0; k < scenario.world.adversarial_failures.size(); ++k)
+    validate(scenario.world.adversarial_failures[k], indexed("adversarial failures", k));
+  if (scenario.fleet.communication) validate(*scenario.fleet.communication, scenario);
 }
 
 }  // namespace mrtt

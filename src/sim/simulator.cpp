@@ -68,11 +68,11 @@ double belief_spread(const std::vector<std::vector<Estimate>>& beliefs, std::spa
 /// Links of the decentralized loop's graph per step, as recorded: the explicit links, else the
 /// pairs within comm_range of robots spread uniformly over the world (all pairs at inf).
 double expected_links(const Scenario& scenario) {
-  const Communication& radio = scenario.communication->radio;
+  const Communication& radio = scenario.fleet.communication->radio;
   if (radio.links) return static_cast<double>(radio.links->size());
-  const double robots = static_cast<double>(scenario.robots.size()), pairs = robots * (robots - 1.0) / 2.0;
+  const double robots = static_cast<double>(scenario.fleet.robots.size()), pairs = robots * (robots - 1.0) / 2.0;
   const double disc = std::numbers::pi * radio.comm_range * radio.comm_range;  // inf at inf
-  return pairs * std::min(1.0, disc / (scenario.world_width * scenario.world_height));
+  return pairs * std::min(1.0, disc / (scenario.world.width * scenario.world.height));
 }
 
 }  // namespace
@@ -247,21 +247,21 @@ struct Simulator::Loop {
 Simulator::Simulator(Scenario scenario, SimulationOptions options) : options_(std::move(options)) {
   World world(std::move(scenario));  // validates
   const Scenario& s = world.scenario();
-  TargetBank bank(tracker_models(s), world.initial_estimates(), s.sensor_noise, s.dt);
+  TargetBank bank(tracker_models(s), world.initial_estimates(), s.fleet.sensor_noise, s.dt);
   PlannerSettings settings = planner_settings(s);
   settings.execution = options_.execution;
   Planner planner(planning_instance(s), settings);
   loop_ = std::make_unique<Loop>(Loop{std::move(world), std::move(planner)});
   const Scenario& kept = loop_->world.scenario();
-  if (kept.communication)
-    loop_->tracking = std::make_unique<DecentralizedTracking>(bank, loop_->planner, *kept.communication);
+  if (kept.fleet.communication)
+    loop_->tracking = std::make_unique<DecentralizedTracking>(bank, loop_->planner, *kept.fleet.communication);
   else
     loop_->tracking = std::make_unique<CentralTracking>(std::move(bank), loop_->planner);
   const World& w = loop_->world;
   for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
   for (std::size_t j = 0; j < w.targets().size(); ++j)
     current_.targets.push_back({w.targets()[j], w.initial_estimates()[j], {}});
-  if (kept.communication) current_.beliefs.assign(kept.robots.size(), w.initial_estimates());
+  if (kept.fleet.communication) current_.beliefs.assign(kept.fleet.robots.size(), w.initial_estimates());
 }
 
 const Scenario& Simulator::scenario() const { return loop_->world.scenario(); }
@@ -282,13 +282,13 @@ const StepRecord& Simulator::step() {
   // Predict: every estimate to the step's end, when the measurements are taken.
   tracking.predict(next.step, next.time);
   // Plan, with the robots that are up, at their poses before the step's actions.
-  std::vector<std::optional<Pose>> poses(scenario.robots.size());
+  std::vector<std::optional<Pose>> poses(scenario.fleet.robots.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (!is_down(scenario, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
   Plan plan = tracking.plan(next.step, poses);
   next.planning_seconds = plan.seconds;
   next.planned_value = plan.result.assignment.value;
-  for (const AdversarialFailure& attack : scenario.adversarial_failures) {
+  for (const AdversarialFailure& attack : scenario.world.adversarial_failures) {
     if (attack.step != next.step) continue;
     std::vector<std::optional<Pose>> now;
     for (const RobotRecord& robot : current_.robots) now.emplace_back(robot.pose);
@@ -314,7 +314,7 @@ const StepRecord& Simulator::step() {
     const RobotCommand& command = plan.robots[i];
     next.robots.push_back({loop.world.robots()[i], command.status, command.action, command.target});
   }
-  for (std::size_t j = 0; j < scenario.targets.size(); ++j)
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
     next.targets.push_back({loop.world.targets()[j], bank.estimate(static_cast<int>(j)), {}});
   for (const TargetObservation& observation : observations)
     next.targets[static_cast<std::size_t>(observation.target)].measured = true;
@@ -332,10 +332,10 @@ std::size_t simulation_bytes(const Scenario& scenario) {
   // once while the files are written: about 400 bytes per robot and per target (calibrated on
   // large.yaml: 8000 steps peak at 281 MB). The decentralized loop also records every robot's
   // own estimates and the step's links (a record, and a list of three in the replay page).
-  const double robots = static_cast<double>(scenario.robots.size()), targets = static_cast<double>(scenario.targets.size());
+  const double robots = static_cast<double>(scenario.fleet.robots.size()), targets = static_cast<double>(scenario.world.targets.size());
   double per_step = static_cast<double>(sizeof(StepRecord)) + robots * (sizeof(RobotRecord) + 400.0) +
                     targets * (sizeof(TargetRecord) + sizeof(int) * scenario.tracker.team_size + 400.0);
-  if (scenario.communication)
+  if (scenario.fleet.communication)
     per_step += robots * (sizeof(std::vector<Estimate>) + targets * sizeof(Estimate)) +
                 expected_links(scenario) * (sizeof(LinkRecord) + 120.0);
   const double bytes = (static_cast<double>(std::max(scenario.steps, 0)) + 1.0) * per_step;
@@ -345,7 +345,7 @@ std::size_t simulation_bytes(const Scenario& scenario) {
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options, std::exception_ptr* error) {
   check_memory_limit(static_cast<double>(simulation_bytes(scenario)), options.execution.max_memory_bytes,
                      "the records and outputs of " + std::to_string(scenario.steps) + " steps of " +
-                         std::to_string(scenario.robots.size()) + " robots and " + std::to_string(scenario.targets.size()) +
+                         std::to_string(scenario.fleet.robots.size()) + " robots and " + std::to_string(scenario.world.targets.size()) +
                          " targets",
                      "need about");
   Simulator simulator(scenario, options);

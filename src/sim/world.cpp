@@ -22,11 +22,12 @@ Eigen::Vector2d gaussian(detail::PortableRandom& random, const Eigen::Matrix2d& 
 /// The first draws of the world's stream.
 std::vector<Estimate> draw_initial_estimates(const Scenario& scenario, detail::PortableRandom& random) {
   std::vector<Estimate> estimates;
-  for (const ScenarioTarget& target : scenario.targets) {
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j) {
+    const TargetPrior& given = prior(scenario, j);
     // The error is drawn even when it is given, so that giving one target its error leaves
     // every other target's draw, and the rest of the run's noise, as it was.
-    const Eigen::Vector2d drawn = gaussian(random, cholesky_factor(target.initial_covariance));
-    estimates.push_back({target.position + target.initial_error.value_or(drawn), target.initial_covariance});
+    const Eigen::Vector2d drawn = gaussian(random, cholesky_factor(given.covariance));
+    estimates.push_back({scenario.world.targets[j].position + given.error.value_or(drawn), given.covariance});
   }
   return estimates;
 }
@@ -65,9 +66,9 @@ struct World::Noise {
 World::World(Scenario scenario) : scenario_(std::move(scenario)) {
   validate(scenario_);
   noise_ = std::make_unique<Noise>(Noise{detail::PortableRandom(scenario_.seed), {}});
-  for (const RobotSpec& robot : scenario_.robots) robots_.push_back(robot.pose);
+  for (const RobotSpec& robot : scenario_.fleet.robots) robots_.push_back(robot.pose);
   initial_estimates_ = draw_initial_estimates(scenario_, noise_->random);
-  for (const ScenarioTarget& target : scenario_.targets) {
+  for (const ScenarioTarget& target : scenario_.world.targets) {
     targets_.push_back(target.position);
     noise_->process_factors.push_back(cholesky_factor(target.process_noise));
   }
@@ -80,9 +81,9 @@ World& World::operator=(World&&) noexcept = default;
 void World::advance(std::span<const Action> actions) {
   ++step_;  // a robot down at the new step neither moves into it nor measures in it
   for (std::size_t i = 0; i < robots_.size() && i < actions.size(); ++i)
-    if (up(static_cast<int>(i))) robots_[i] = step_unicycle(robots_[i], actions[i], scenario_.dt, scenario_.unicycle);
+    if (up(static_cast<int>(i))) robots_[i] = step_unicycle(robots_[i], actions[i], scenario_.dt, scenario_.fleet.unicycle);
   for (std::size_t j = 0; j < targets_.size(); ++j)
-    targets_[j] = propagate(scenario_.targets[j].motion, targets_[j], scenario_.dt) +
+    targets_[j] = propagate(scenario_.world.targets[j].motion, targets_[j], scenario_.dt) +
                   gaussian(noise_->random, noise_->process_factors[j]);
 }
 
@@ -97,9 +98,9 @@ std::vector<TargetObservation> World::observe(std::span<const TeamAssignment> te
       if (!sensing_region(scenario_, robot).contains(pose, truth)) continue;
       // Additive Gaussian noise of the sensor's variance at the true distance (and bearing), as
       // DESIGN.md §2 models it; a range is not clamped at zero, which would bias the filter.
-      const SensorKind sensor = scenario_.robots[static_cast<std::size_t>(robot)].sensor;
+      const SensorKind sensor = scenario_.fleet.robots[static_cast<std::size_t>(robot)].sensor;
       Measurement z = measure(sensor, pose, truth);
-      const Measurement variances = noise_variances(sensor, scenario_.sensor_noise, pose, truth);
+      const Measurement variances = noise_variances(sensor, scenario_.fleet.sensor_noise, pose, truth);
       for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * noise_->random.normal();
       if (measures_bearing(sensor)) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
       observations.push_back({time(), team.target, robot, {sensor, pose, z}});

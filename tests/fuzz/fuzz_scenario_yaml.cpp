@@ -33,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string written = mrtt::to_json(scenario);
     mrtt::fuzz::require(mrtt::to_json(mrtt::parse_scenario(written, "again.json", {}, limits)) == written,
                         "a scenario read back from its JSON differs");
-    const bool small = scenario.robots.size() <= 8 && scenario.targets.size() <= 4 && scenario.tracker.team_size <= 2 &&
-                       scenario.actions.size() <= 16;
+    const bool small = scenario.fleet.robots.size() <= 8 && scenario.world.targets.size() <= 4 && scenario.tracker.team_size <= 2 &&
+                       scenario.fleet.actions.size() <= 16;
     if (!small) return 0;
     mrtt::Simulator simulator(scenario);
     for (int k = 0; k < 3 && !simulator.done(); ++k)

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mrtt/format/figure_settings.hpp"
 #include "mrtt/format/input_limits.hpp"
 #include "mrtt/sim/scenario.hpp"
 
@@ -21,12 +22,21 @@ struct ScenarioOverrides {
   std::optional<Algorithm> algorithm{};
 };
 
+/// A scenario file: the scenario, and how its figures look (its `outputs` section).
+struct ScenarioFile {
+  Scenario scenario{};
+  FigureSettings figures{};
+};
+
 /// Parses and validates a YAML scenario. `source` names it in errors, which read
 /// "<source>:<line>: <field>: <problem>" (InvalidInput). Robots given as a count are placed
 /// uniformly at random in the world with the (possibly overridden) seed. Refused before it is
 /// loaded: a text above limits.max_file_bytes (LimitExceeded, Limit::input_bytes), one whose
 /// nodes, YAML aliases expanded, would need more than limits.max_memory_bytes to read
 /// (LimitExceeded, Limit::memory_bytes), and nesting deeper than max_input_nesting (InvalidInput).
+ScenarioFile parse_scenario_file(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {},
+                                 const InputLimits& limits = {});
+/// parse_scenario_file's scenario, for a caller that draws no figures.
 Scenario parse_scenario(std::string_view yaml, const std::string& source, const ScenarioOverrides& overrides = {},
                         const InputLimits& limits = {});
 
@@ -44,11 +54,13 @@ std::vector<std::string_view> builtin_scenario_names();
 /// ROS parameter): the file `name_or_path` when one exists, else the shipped scenario of that
 /// name, so a user's own file is never shadowed by a shipped one. InvalidInput, listing the
 /// shipped names, when it is neither.
+ScenarioFile resolve_scenario_file(const std::string& name_or_path, const ScenarioOverrides& overrides = {},
+                                   const InputLimits& limits = {});
 Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides = {},
                           const InputLimits& limits = {});
 
-/// The scenario with every default filled in and every robot placed, as JSON (a subset of
-/// YAML, so parse_scenario reads it back to the same scenario).
-std::string to_json(const Scenario& scenario);
+/// The scenario with every default filled in and every robot placed, and its figure settings,
+/// as JSON (a subset of YAML, so parse_scenario_file reads it back to the same file).
+std::string to_json(const Scenario& scenario, const FigureSettings& figures = {});
 
 }  // namespace mrtt

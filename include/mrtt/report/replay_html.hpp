@@ -3,12 +3,13 @@
 
 #include <string>
 
+#include "mrtt/format/figure_settings.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 namespace mrtt {
 
 /// The page: a top view of the world on a <canvas> (robots coloured by status, true targets,
-/// estimates with 95% covariance ellipses, trails of `outputs.trail_seconds`, team links), a
+/// estimates with 95% covariance ellipses, trails of `figures.trail_seconds`, team links), a
 /// legend, play/pause, a step slider, a speed selector, and charts of the mean covariance trace
 /// and the mean estimation error err_T with a cursor at the shown step. Everything is inline
 /// (no network access); the run is embedded as JSON in <script id="replay-data">, with every
@@ -18,6 +19,6 @@ namespace mrtt {
 /// Opened with the URL hash "#selfcheck" the page plays a few steps by itself, checks that the
 /// step advanced and the canvas is drawn, and writes "ok", "fail: <why>" or "error: <message>"
 /// to the body's data-selfcheck attribute (for headless browser tests).
-std::string render_replay_html(const SimulationResult& result);
+std::string render_replay_html(const SimulationResult& result, const FigureSettings& figures = {});
 
 }  // namespace mrtt

@@ -3,22 +3,23 @@
 
 #include <string>
 
+#include "mrtt/format/figure_settings.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 namespace mrtt {
 
-/// Top views of the world at `scenario.outputs.snapshot_times` (the step nearest each time,
+/// Top views of the world at `figures.snapshot_times` (the step nearest each time,
 /// clamped to the run, repeated steps drawn once; the last step when no time is given), side by
 /// side on a shared, equal-aspect metre grid covering the world and everything drawn. Each target
 /// has its own colour, and so do the robots in its team: true position (dot), estimate (cross)
-/// with its 95 % confidence ellipse, the trails of the last `outputs.trail_seconds`, and a thin
+/// with its 95 % confidence ellipse, the trails of the last `figures.trail_seconds`, and a thin
 /// line from each team member to the estimate. Robots are triangles pointing along their heading:
 /// filled in their target's colour when assigned, hollow when idle, grey with a cross when failed.
 /// A decentralized run draws the step's radio links, dashed red where a message over one was lost.
 /// Throws InvalidInput, located by step and robot or target (`steps[7].targets[1].truth.x`), on
 /// an empty result, a non-finite number or an out-of-range index, and on a non-finite
-/// `scenario.outputs` time.
-std::string render_snapshots_svg(const SimulationResult& result);
+/// `figures` time.
+std::string render_snapshots_svg(const SimulationResult& result, const FigureSettings& figures = {});
 
 /// Two panels over time sharing the x axis: tr(P) per target (thin) and its mean (thick; a log
 /// axis when it spans more than two decades), and ‖ŷ − y‖ per target and their mean err_T; a

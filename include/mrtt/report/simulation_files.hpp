@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtt/format/figure_settings.hpp"
 #include "mrtt/sim/simulator.hpp"
 
 namespace mrtt {
@@ -16,8 +17,9 @@ std::string steps_csv(const SimulationResult& result);
 /// One row per step and robot: pose, status, executed action (index and [v, omega]), target.
 std::string robots_csv(const SimulationResult& result);
 
-/// summarize()'s figures, the planning time per step, and the scenario as resolved.
-std::string summary_json(const SimulationResult& result);
+/// summarize()'s figures, the planning time per step, and the scenario as resolved, with the
+/// figure settings the files were drawn with.
+std::string summary_json(const SimulationResult& result, const FigureSettings& figures = {});
 
 /// Throws the IoError write_simulation_files would throw before writing anything: `directory`
 /// is not a directory (std::errc::not_a_directory, whatever `overwrite` says), is not empty and
@@ -28,8 +30,10 @@ void check_simulation_directory(const std::filesystem::path& directory, bool ove
 /// Writes steps.csv, robots.csv, summary.json, snapshots.svg, tracking.svg and replay.html into
 /// `directory` (created if missing) and returns their paths: all six, or on a write error none
 /// changed. Refuses what check_simulation_directory refuses; with `overwrite` only these six
-/// files are replaced. A file that cannot be written is an IoError too.
+/// files are replaced. A file that cannot be written is an IoError too. The figures are drawn
+/// with `figures` (the scenario file's `outputs` section).
 std::vector<std::filesystem::path> write_simulation_files(const SimulationResult& result,
-                                                          const std::filesystem::path& directory, bool overwrite);
+                                                          const std::filesystem::path& directory, bool overwrite,
+                                                          const FigureSettings& figures = {});
 
 }  // namespace mrtt

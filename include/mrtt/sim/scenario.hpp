@@ -1,6 +1,7 @@
 #pragma once
-/// A closed-loop tracking scenario: the world, the robots, the true targets, the tracker and
-/// the failures (format/scenario_yaml.hpp reads and writes it; docs/simulation.md documents it).
+/// A closed-loop tracking scenario, one part per job: the world (true targets, failures), the
+/// fleet, and what the tracker and planner are given (with the priors). format/scenario_yaml.hpp
+/// reads and writes it, with the file's figure settings; docs/simulation.md documents it.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -17,28 +18,11 @@
 
 namespace mrtt {
 
-/// A target as it really moves, and the tracker's estimate of it at t = 0.
+/// A target as it really moves.
 struct ScenarioTarget {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< true position at t = 0
   TargetMotion motion = RandomWalk{};                  ///< true motion, before process noise
   Eigen::Matrix2d process_noise = 1e-3 * Eigen::Matrix2d::Identity();  ///< Q per step (m²)
-  Eigen::Matrix2d initial_covariance = Eigen::Matrix2d::Identity();    ///< P at t = 0
-  /// Estimate minus truth at t = 0; none: drawn from N(0, initial_covariance) with the seed.
-  std::optional<Eigen::Vector2d> initial_error{};
-};
-
-/// What the tracker predicts a target with.
-enum class TrackerMotion {
-  target,       ///< the target's own model (and process noise)
-  random_walk,  ///< a mismatched random walk, to show what a wrong model costs
-};
-
-struct TrackerSettings {
-  Metric metric = Metric::trace;
-  int team_size = 1;
-  Algorithm algorithm = Algorithm::greedy;  ///< one that yields an assignment
-  TrackerMotion motion = TrackerMotion::target;
-  std::optional<Eigen::Matrix2d> process_noise{};  ///< the tracker's Q; none: each target's
 };
 
 /// Robot `robot` is down from step `step` on (it stops, measures nothing, is not planned for)
@@ -58,37 +42,68 @@ struct AdversarialFailure {
   int step = 1;
 };
 
-struct ScenarioOutputs {
-  std::vector<double> snapshot_times{0.0, 30.0, 60.0};  ///< seconds; the top views of snapshots.svg
-  double trail_seconds = 10.0;                          ///< length of the trails drawn behind robots and targets
+/// What only the simulated world knows: its extent, the true targets and what happens to the
+/// robots.
+struct ScenarioWorld {
+  double width = 20.0, height = 20.0;  ///< the world is [0, width] × [0, height] (m)
+  std::vector<ScenarioTarget> targets{};
+  std::vector<RobotFailure> failures{};
+  /// `failures` entries {adversarial: α, step: k}; the world adds the robots they remove to
+  /// its own failure schedule as the run goes.
+  std::vector<AdversarialFailure> adversarial_failures{};
 };
 
-struct Scenario {
-  std::string name = "scenario";
-  double world_width = 20.0, world_height = 20.0;  ///< the world is [0, width] × [0, height] (m)
-  double dt = 0.5;                                 ///< seconds per step
-  int steps = 200;
-  std::uint64_t seed = 1;  ///< process and measurement noise, initial errors, random robot placement
-  std::vector<Action> actions = paper_actions();   ///< shared action set
-  SensorNoise sensor_noise{};
+/// The team: its robots with their sensors, what they can do and how they talk.
+struct ScenarioFleet {
   std::vector<RobotSpec> robots{};
-  std::vector<ScenarioTarget> targets{};
-  TrackerSettings tracker{};
-  std::vector<RobotFailure> failures{};
-  ScenarioOutputs outputs{};
+  std::vector<Action> actions = paper_actions();  ///< shared action set
+  SensorNoise sensor_noise{};
   SensingRegion sensing{};  ///< the robots' shared sensing limits; a robot's own max_range / fov override them
   UnicycleOrder unicycle = UnicycleOrder::move_then_turn;  ///< how robots execute an action
-  /// `failures` entries {adversarial: α, step: k}; the simulator appends the robots they remove to
-  /// `failures` as it runs.
-  std::vector<AdversarialFailure> adversarial_failures{};
   /// None: one tracker for the team (centralized beliefs); given: the decentralized closed loop,
   /// with tracker.algorithm gather, distributed-greedy or auction.
   std::optional<ScenarioCommunication> communication{};
 };
 
+/// What the tracker predicts a target with.
+enum class TrackerMotion {
+  target,       ///< the target's own model (and process noise)
+  random_walk,  ///< a mismatched random walk, to show what a wrong model costs
+};
+
+/// The tracker's belief about a target at t = 0, as a deployment would supply it.
+struct TargetPrior {
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  ///< P at t = 0
+  /// Estimate minus truth at t = 0; none: drawn from N(0, covariance) with the seed.
+  std::optional<Eigen::Vector2d> error{};
+};
+
+/// What the tracker and the planner are given.
+struct TrackerSettings {
+  Metric metric = Metric::trace;
+  int team_size = 1;
+  Algorithm algorithm = Algorithm::greedy;  ///< one that yields an assignment
+  TrackerMotion motion = TrackerMotion::target;
+  std::optional<Eigen::Matrix2d> process_noise{};  ///< the tracker's Q; none: each target's
+  /// One per target of world.targets, in order; empty: every target the default prior.
+  std::vector<TargetPrior> priors{};
+};
+
+/// A closed-loop run: its clock and seed, and one part per job.
+struct Scenario {
+  std::string name = "scenario";
+  double dt = 0.5;  ///< seconds per step
+  int steps = 200;
+  std::uint64_t seed = 1;  ///< process and measurement noise, initial errors, random robot placement
+  ScenarioWorld world{};
+  ScenarioFleet fleet{};
+  TrackerSettings tracker{};
+};
+
 /// Throws InvalidInput naming the first offending field: non-finite numbers, non-positive dt or
-/// world size, negative steps, no robots or targets, fewer robots than the team size, a bound
-/// algorithm, covariances that are not symmetric positive definite, failures of unknown robots.
+/// world size, negative steps, no robots or targets, priors given but not one per target, fewer robots
+/// than the team size, a bound algorithm, covariances that are not symmetric positive definite,
+/// failures of unknown robots.
 void validate(const Scenario& scenario);
 
 /// One failure entry of a fleet of `robots` (InvalidInput naming `where`.robot, .step, .recover
@@ -100,6 +115,9 @@ void validate(const AdversarialFailure& failure, const std::string& where);
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
 /// actions, sensor noise, sensing limits and unicycle order.
 Instance planning_instance(const Scenario& scenario);
+
+/// The tracker's prior of target `target` (the default one when the scenario gives none).
+const TargetPrior& prior(const Scenario& scenario, std::size_t target);
 
 /// The tracker's algorithm, with the scenario's seed; a resilient one plans for the largest α of
 /// the adversarial failures.

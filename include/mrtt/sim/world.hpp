@@ -17,8 +17,9 @@
 
 namespace mrtt {
 
-/// The tracker's estimates at t = 0, as World draws them: each target's truth plus its initial
-/// error (given, or drawn from N(0, initial_covariance)), with the initial covariance.
+/// The tracker's estimates at t = 0, as World draws them from the tracker's priors: each
+/// target's truth plus its prior's error (given, or drawn from N(0, covariance)), with the
+/// prior's covariance.
 /// Validates the scenario (InvalidInput).
 std::vector<Estimate> initial_estimates(const Scenario& scenario);
 
@@ -49,7 +50,7 @@ class World {
   const std::vector<Estimate>& initial_estimates() const { return initial_estimates_; }
 
   /// Adds `failure` to the schedule, e.g. the robots an adversarial failure removes.
-  void add_failure(const RobotFailure& failure) { scenario_.failures.push_back(failure); }
+  void add_failure(const RobotFailure& failure) { scenario_.world.failures.push_back(failure); }
 
   /// One step of dt: every robot up at the new step executes `actions[i]` (robots beyond the
   /// span stay), and the targets move.

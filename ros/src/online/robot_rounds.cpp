@@ -18,7 +18,7 @@ RobotRounds::RobotRounds(Scenario scenario, int robot, RobotAgentSettings settin
 }
 
 void RobotRounds::set_priors(std::vector<Estimate> priors) {
-  validate_priors(priors, scenario_.targets.size());
+  validate_priors(priors, scenario_.world.targets.size());
   priors_ = std::move(priors);
 }
 
@@ -27,7 +27,7 @@ void RobotRounds::odometry(double stamp, const Pose& pose, double now) {
   if (step <= step_ || !has_priors()) return;
   if (phase_ != Phase::waiting) finish_step();  // the last step ran out of time
   if (!agent_) {  // the targets' clock starts with the first step this robot sees
-    const TargetBank bank(tracker_models(scenario_), std::move(priors_), scenario_.sensor_noise, scenario_.dt, stamp);
+    const TargetBank bank(tracker_models(scenario_), std::move(priors_), scenario_.fleet.sensor_noise, scenario_.dt, stamp);
     agent_.emplace(fleet_, robot_, bank, settings_);
   }
   step_ = step;

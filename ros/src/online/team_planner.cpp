@@ -19,13 +19,13 @@ PlannerSettings settings(const Scenario& scenario, std::optional<double> time_li
 
 TeamPlanner::TeamPlanner(Scenario scenario, double pose_timeout, std::optional<double> time_limit_seconds)
     : scenario_(std::move(scenario)),
-      roster_(static_cast<int>(scenario_.robots.size()), pose_timeout),
+      roster_(static_cast<int>(scenario_.fleet.robots.size()), pose_timeout),
       planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)) {
   validate(scenario_);
 }
 
 void TeamPlanner::set_priors(std::vector<Estimate> priors) {
-  validate_priors(priors, scenario_.targets.size());
+  validate_priors(priors, scenario_.world.targets.size());
   priors_ = std::move(priors);
 }
 
@@ -39,18 +39,18 @@ FuseResult TeamPlanner::receive(const TargetObservation& measurement) {
 TeamPlan TeamPlanner::plan(double now) {
   if (!targets_) {
     if (priors_.empty()) throw InvalidInput("priors", "none received yet: the bank starts from them");
-    targets_.emplace(tracker_models(scenario_), std::move(priors_), scenario_.sensor_noise, scenario_.dt, now);
+    targets_.emplace(tracker_models(scenario_), std::move(priors_), scenario_.fleet.sensor_noise, scenario_.dt, now);
   }
   targets_->fuse(pending_);
   pending_.clear();
 
   TeamPlan plan{.time = now, .predicted = targets_->predicted(now + scenario_.dt)};
-  std::vector<std::optional<Pose>> poses(scenario_.robots.size());
+  std::vector<std::optional<Pose>> poses(scenario_.fleet.robots.size());
   for (int i = 0; i < roster_.size(); ++i)
     if (roster_.up(i, now)) poses[static_cast<std::size_t>(i)] = roster_.pose(i);
   mrtt::Plan core = planner_.plan(++step_, poses, plan.predicted);
   plan.assignment = std::move(core.result.assignment);
-  plan.commands.resize(scenario_.robots.size());
+  plan.commands.resize(scenario_.fleet.robots.size());
   for (int i = 0; i < roster_.size(); ++i) {
     const RobotCommand& command = core.robots[static_cast<std::size_t>(i)];
     if (command.status == RobotStatus::failed) {
