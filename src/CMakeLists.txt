@@ -93,6 +93,7 @@ mrtt_library(core
   sim/radio_plan.cpp
   sim/simulator.cpp
   experiment/compare.cpp
+  experiment/trials.cpp
   quality/sparse_quality_table.cpp
   assign/sparse_assignment.cpp
   assign/sparse_greedy.cpp
@@ -115,6 +116,7 @@ mrtt_library(format
   format/scenario_json.cpp
   format/scenario_source.cpp
   format/comparison_store.cpp
+  format/trials_store.cpp
   format/scan_json.cpp
   format/input_file.cpp
   format/json_reader.cpp
@@ -135,6 +137,7 @@ mrtt_library(report
   report/tracks_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report/replay_assets.cpp
   report/comparison_report.cpp
+  report/trials_report.cpp
 )
 target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nlohmann_json)
 # The replay page's HTML, CSS and JS, kept as files of their own and compiled in.

@@ -10,7 +10,8 @@ set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instan
                comparison_report replay_html simulation_figures
                scenario target_bank planner world simulator simulation_files edge_cases memory_limit vector_isa
                resilient network message sparse_quality_table sparse_lsap measurement_broadcast robot_tracker robot_agent
-               gating cluster gnn jpda initiation gospa tracker scan_json tracks_csv radio_plan)
+               gating cluster gnn jpda initiation gospa tracker scan_json tracks_csv radio_plan
+               trials trials_store trials_report)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()

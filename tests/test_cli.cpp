@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
@@ -89,8 +90,9 @@ TEST_F(Cli, HelpListsEveryOptionOfEveryCommand) {
                    "--threads", "--shard", "--max-combinations", "--max-evaluations", "--max-removal-sets", "--time-limit",
                    "--out", "--max-memory", "--force", "--comm-range", "--drop", "--hops", "--attacks", "--spare-robots"}},
       {"compare-merge", {"--help", "--out", "--force", "--max-input-size"}},
-      {"simulate", {"--help", "--out", "--algorithm", "--seed", "--steps", "--threads", "--max-memory", "--max-evaluations",
-                    "--max-input-size", "--force"}}};
+      {"simulate", {"--help", "--out", "--algorithm", "--seed", "--steps", "--trials", "--shard", "--threads", "--max-memory",
+                    "--max-evaluations", "--max-input-size", "--force"}},
+      {"simulate-merge", {"--help", "--out", "--force", "--max-input-size"}}};
   for (const auto& [command, options] : expected) {
     const CommandResult help = mrtt(command + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
@@ -480,6 +482,118 @@ tracker: {team_size: 2}
   EXPECT_EQ(summary["scenario_name"], "pair");
   EXPECT_EQ(summary["algorithm"], "random");
   EXPECT_EQ(summary["steps"], 7);
+}
+
+// `simulate --trials K`: trials.csv against K single runs (the oracle, bit for bit), thread counts,
+// shards merged by simulate-merge, and the refusals.
+class CliTrials : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    scenario_ = write("pair.yaml", R"(name: pair
+robots: {count: 4, sensor: range}
+targets:
+  - {motion: circular, center: [10, 10], turn_rate: 0.2, speed: 1.2, phase: 0}
+  - {motion: random_walk, position: [5, 5]}
+tracker: {team_size: 2}
+)");
+  }
+  /// `simulate pair.yaml --steps 12 --seed 3 extra --out dir/name`, which must succeed.
+  void run(const std::string& extra, const std::string& name) const {
+    const CommandResult r = mrtt("simulate " + scenario_.string() + " --steps 12 --seed 3 " + extra + " --out " + (dir_ / name).string());
+    ASSERT_EQ(r.exit_code, 0) << extra << "\n" << r.err;
+  }
+  fs::path scenario_;
+};
+
+TEST_F(CliTrials, EachRowIsASingleRunsSummaryWithItsSeed) {
+  run("--trials 3 --algorithm greedy,random", "trials");
+  const std::string csv = test::slurp(dir_ / "trials" / "trials.csv");
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error");
+  int rows = 0;
+  for (; std::getline(lines, line); ++rows) {
+    std::vector<std::string> field;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) field.push_back(cell);
+    ASSERT_EQ(field.size(), 7u) << line;
+    EXPECT_EQ(field[0], std::to_string(rows / 2));
+    EXPECT_EQ(field[1], std::to_string(3 + rows / 2)) << "trial t runs seed + t";
+    EXPECT_EQ(field[2], rows % 2 ? "random" : "greedy");
+    // The oracle: a single run of that seed and algorithm (its robots placed with that seed).
+    const std::string single = "single-" + std::to_string(rows);
+    const CommandResult r = mrtt("simulate " + scenario_.string() + " --steps 12 --seed " + field[1] + " --algorithm " + field[2] +
+                                 " --out " + (dir_ / single).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json summary = json::parse(test::slurp(dir_ / single / "summary.json"));
+    const char* keys[] = {"mean_covariance_trace", "final_covariance_trace", "mean_estimation_error", "final_estimation_error"};
+    for (int k = 0; k < 4; ++k) {
+      double value = 0.0;
+      const std::string& text = field[static_cast<std::size_t>(3 + k)];
+      ASSERT_EQ(std::from_chars(text.data(), text.data() + text.size(), value).ec, std::errc{}) << text;
+      EXPECT_EQ(value, summary[keys[k]].get<double>()) << keys[k] << ", bit for bit: " << line;
+    }
+  }
+  EXPECT_EQ(rows, 6);
+  const std::string md = test::slurp(dir_ / "trials" / "summary.md");
+  EXPECT_NE(md.find("| greedy | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| random | 3 |"), std::string::npos) << md;
+  EXPECT_EQ(test::svg_tags(test::slurp(dir_ / "trials" / "trials.svg"), "<use class=\"marker\"").size(), 6u);
+  // Without --algorithm, the scenario's own: the rows name it.
+  run("--trials 1", "own");
+  EXPECT_NE(test::slurp(dir_ / "own" / "trials.csv").find("\n0,3,greedy,"), std::string::npos);
+}
+
+TEST_F(CliTrials, ThreadCountAndShardsChangeNoByte) {
+  run("--trials 5 --algorithm greedy,random --threads 1", "one");
+  run("--trials 5 --algorithm greedy,random --threads 2", "two");
+  std::string shards;
+  for (int k = 0; k < 3; ++k) {
+    run("--trials 5 --algorithm greedy,random --threads 2 --shard " + std::to_string(k) + "/3", "s" + std::to_string(k));
+    shards += " " + (dir_ / ("s" + std::to_string(k))).string();
+  }
+  const CommandResult merged = mrtt("simulate-merge" + shards + " --out " + (dir_ / "merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  for (const std::string file : {"trials.csv", "summary.md", "trials.svg", "trials.json"}) {
+    EXPECT_EQ(test::slurp(dir_ / "two" / file), test::slurp(dir_ / "one" / file)) << file;
+    EXPECT_EQ(test::slurp(dir_ / "merged" / file), test::slurp(dir_ / "one" / file)) << file;
+  }
+  EXPECT_EQ(test::count(test::slurp(dir_ / "s1" / "trials.csv"), "\n"), 1u + 2 * 2) << "trials 1 and 4, each twice";
+  // A shard missing, given twice, or of another run.
+  EXPECT_EQ(mrtt("simulate-merge " + (dir_ / "s0").string() + " " + (dir_ / "s1").string() + " --out " + (dir_ / "m2").string()).exit_code, 2);
+  run("--trials 4 --algorithm greedy,random --shard 2/3", "other");
+  const CommandResult other = mrtt("simulate-merge " + (dir_ / "s0").string() + " " + (dir_ / "s1").string() + " " +
+                                   (dir_ / "other").string() + " --out " + (dir_ / "m3").string());
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("are of different runs"), std::string::npos) << other.err;
+  EXPECT_FALSE(fs::exists(dir_ / "m2"));
+  EXPECT_FALSE(fs::exists(dir_ / "m3"));
+}
+
+TEST_F(CliTrials, BadTrialsAndShardValuesExit2NamingTheOption) {
+  const std::map<std::string, std::string> cases = {
+      {"--trials 0", "--trials"},           {"--trials 100001", "--trials"},     {"--trials -1", "--trials"},
+      {"--trials nan", "--trials"},         {"--trials 1.5", "--trials"},        {"--trials x", "--trials"},
+      {"--trials 3 --shard nan/3", "--shard"}, {"--trials 3 --shard -1/3", "--shard"}, {"--trials 3 --shard 3/3", "--shard"},
+      {"--trials 3 --shard 1/0", "--shard"},   {"--trials 3 --shard x", "--shard"},    {"--trials 3 --shard 1/3x", "--shard"},
+      {"--trials 3 --shard 1/-3", "--shard"},  {"--trials 3 --shard /3", "--shard"},   {"--trials 3 --shard 1/99999999999", "--shard"},
+      {"--shard 0/2", "--shard"},              {"--algorithm greedy,random", "--algorithm"},
+      {"--trials 2 --algorithm greedy,magic", "--algorithm"}, {"--trials 2 --algorithm greedy,", "--algorithm"},
+  };
+  for (const auto& [flags, option] : cases) {
+    const CommandResult r = mrtt("simulate " + scenario_.string() + " --steps 2 " + flags + " --out " + (dir_ / "never").string());
+    EXPECT_EQ(r.exit_code, 2) << flags;
+    EXPECT_NE(r.err.find(option), std::string::npos) << flags << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "never")) << flags;
+  }
+  // An algorithm the scenario cannot run (a bound) is refused before any trial, naming the scenario file.
+  const CommandResult bound =
+      mrtt("simulate " + scenario_.string() + " --trials 2 --algorithm greedy,relaxed-hungarian --out " + (dir_ / "never").string());
+  EXPECT_EQ(bound.exit_code, 2);
+  EXPECT_NE(bound.err.find("pair.yaml"), std::string::npos) << bound.err;
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
 }
 
 TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {

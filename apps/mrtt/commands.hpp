@@ -2,11 +2,16 @@
 /// The subcommands of the `mrtt` tool: each registers its options and returns the action to run.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <sstream>
+#include <vector>
 #include <functional>
 #include <optional>
 #include <string>
 
+#include "mrtt/assign/algorithm.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/experiment/compare.hpp"
 #include "mrtt/execution_settings.hpp"
 #include "mrtt/format/input_limits.hpp"
 #include "mrtt/memory_limit.hpp"
@@ -25,6 +30,7 @@ Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
 Subcommand add_simulate_command(CLI::App& app);
+Subcommand add_simulate_merge_command(CLI::App& app);
 Subcommand add_track_command(CLI::App& app);
 
 /// --threads INT, the same range in every command, so that a count the library would refuse is
@@ -66,6 +72,36 @@ inline std::optional<double> time_limit_seconds(std::optional<double> seconds) {
   if (seconds && !(*seconds > 0.0))
     throw InvalidInput("--time-limit", "must be positive seconds; leave it out for no limit");
   return seconds;
+}
+
+/// --shard i/k (compare and simulate --trials): two decimal integers, 0 <= i < k; anything else
+/// ("x", "-1/3", "3/3", "1/0", "nan/2", "1/3 ") is refused naming --shard.
+inline Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const IntegerText index = decimal_integer(std::string_view(text).substr(0, slash)),
+                    count = slash == std::string::npos ? IntegerText{0, IntegerText::Error::malformed}
+                                                       : decimal_integer(std::string_view(text).substr(slash + 1));
+  if (index.error != IntegerText::Error::none || count.error != IntegerText::Error::none || count.value < 1 ||
+      index.value < 0 || index.value >= count.value)
+    throw InvalidInput("--shard", "expected i/k with integers 0 <= i < k, got \"" + text + "\"");
+  return {index.value, count.value};
+}
+
+/// A comma-separated list of algorithm names (--algorithms, simulate's --algorithm), each once in
+/// the order first given; an unknown or empty name is refused naming `flag`.
+inline std::vector<Algorithm> parse_algorithm_list(const std::string& text, const std::string& flag) {
+  std::vector<Algorithm> algorithms;
+  std::stringstream list(text);
+  std::string name;
+  const auto unknown = [&] { return InvalidInput(flag, "unknown algorithm \"" + name + "\""); };
+  while (std::getline(list, name, ',')) {
+    const auto a = parse_algorithm(name);
+    if (!a) throw unknown();
+    if (std::find(algorithms.begin(), algorithms.end(), *a) == algorithms.end()) algorithms.push_back(*a);
+  }
+  name.clear();
+  if (algorithms.empty() || text.back() == ',') throw unknown();
+  return algorithms;
 }
 
 /// True when `read(path)` succeeds: a file given to the wrong command is then named for what it is.

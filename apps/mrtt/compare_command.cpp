@@ -81,26 +81,6 @@ std::vector<int> parse_targets(const std::string& text) {
   return values;
 }
 
-std::vector<Algorithm> parse_algorithms(const std::string& text) {
-  std::vector<Algorithm> algorithms;
-  std::stringstream list(text);
-  for (std::string name; std::getline(list, name, ',');) {
-    const auto a = parse_algorithm(name);
-    if (!a) throw InvalidInput("--algorithms", "unknown algorithm \"" + name + "\"");
-    if (std::find(algorithms.begin(), algorithms.end(), *a) == algorithms.end()) algorithms.push_back(*a);
-  }
-  return algorithms;
-}
-
-Shard parse_shard(const std::string& text) {
-  int index = 0, count = 0;
-  char slash = 0;
-  std::stringstream in(text);
-  if (!(in >> index >> slash >> count) || slash != '/' || !in.eof())
-    throw InvalidInput("--shard", "expected i/k, got \"" + text + "\"");
-  return {index, count};
-}
-
 int run_compare(CompareArguments& args, const CLI::App& command) {
   CompareOptions options = args.options;
   if (!args.preset.empty()) {
@@ -121,7 +101,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     if (command.count("--max-evaluations")) options.execution.max_evaluations = given.execution.max_evaluations;
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
-  if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
+  if (!args.algorithms.empty()) options.algorithms = parse_algorithm_list(args.algorithms, "--algorithms");
   // A list given empty is refused, not taken for the default.
   const auto finite = [](std::string_view item) {
     const std::optional<double> value = decimal_number(item);

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                                         .append(")"));
   app.require_subcommand(1);
   const Subcommand subcommands[] = {add_solve_command(app), add_random_instance_command(app), add_compare_command(app),
-                                    add_compare_merge_command(app), add_simulate_command(app),
+                                    add_compare_merge_command(app), add_simulate_command(app), add_simulate_merge_command(app),
                                     add_track_command(app)};
   try {
     app.parse(argc, argv);

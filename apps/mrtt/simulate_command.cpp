@@ -1,3 +1,4 @@
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -5,9 +6,12 @@
 #include "commands.hpp"
 #include "number_flags.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/experiment/trials.hpp"
 #include "mrtt/format/instance_json.hpp"
+#include "mrtt/format/output_file.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/report/simulation_files.hpp"
+#include "mrtt/report/trials_report.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
@@ -22,6 +26,8 @@ struct SimulateArguments {
   std::string algorithm;
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
+  std::optional<int> trials;  ///< --trials K: the closed-loop statistics instead of one run
+  std::string shard;
   ExecutionSettings execution{};  ///< --threads and --max-evaluations; --max-memory is kept as text
   std::string max_memory, max_input_size;
   bool force = false;
@@ -63,14 +69,72 @@ ScenarioFile read_scenario(const std::string& name_or_path, const ScenarioOverri
   }
 }
 
+/// `mrtt simulate SCENARIO --trials K`: the seeds seed … seed + K − 1 (this shard's), once per
+/// --algorithm, into trials.csv, summary.md, trials.svg and trials.json.
+int run_trials(const SimulateArguments& args, const std::vector<Algorithm>& algorithms, ExecutionSettings execution) {
+  const InputLimits limits = input_limits(args.max_input_size, execution.max_memory_bytes);
+  const ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
+  const Scenario scenario = read_scenario(args.scenario, overrides, limits).scenario;
+  TrialsOptions options{
+      .seed = scenario.seed, .trials = *args.trials, .settings = algorithm_settings(scenario, algorithms), .execution = execution};
+  if (!args.shard.empty()) options.shard = parse_shard(args.shard);
+  validate(options);
+  const TrialScenario scenario_of = seeded_scenarios(args.scenario, {std::nullopt, args.steps, std::nullopt}, limits);
+  for (const TrialSetting& setting : options.settings) scenario_of(options.seed, setting);  // refused now, not in a trial
+  const std::filesystem::path out =
+      args.out.empty() ? std::filesystem::path("out/simulate") / (scenario.name + "-trials") : std::filesystem::path(args.out);
+  // Refuse an occupied or unwritable output directory before the run, not after it.
+  const std::vector<std::string> files = trials_report_files();
+  std::string file_list;
+  for (const std::string& name : files) file_list += (file_list.empty() ? "" : ", ") + name;
+  prepare_output_directory(out, files, args.force);
+
+  const InterruptWatcher interrupt;
+  options.execution.stop = interrupt.token();
+  const auto start = std::chrono::steady_clock::now();
+  StoredTrials trials{to_json(scenario), options, {}};
+  {
+    ProgressBar progress("trials");
+    trials.rows = run_trials(scenario_of, options, std::ref(progress));
+  }
+  const std::size_t done = trials.rows.size() / options.settings.size(), wanted = shard_trial_count(options);
+  if (done < wanted) {
+    // A partial set would summarise, and merge with other shards, as if it were complete.
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": stopped after " << done << " of " << wanted
+              << " trials; nothing written, so " << out.string() << "/{" << file_list << "} are missing (split long runs with --shard)\n";
+    return interrupt.exit_code();
+  }
+  write_trials(out, trials, args.force);
+  if (interrupt.interrupted()) {  // too late to stop anything: every trial had finished
+    std::cerr << "mrtt: " << interrupt.signal_name() << ": every trial had finished; wrote " << out.string() << "/{"
+              << file_list << "}\n";
+    return interrupt.exit_code();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << scenario.name << ": " << done << " trials of " << scenario.steps << " steps, seeds " << options.seed << " + t";
+  if (options.shard.count > 1) std::cout << " (shard " << options.shard.index << "/" << options.shard.count << ")";
+  std::cout << ", in " << seconds << " s\n";
+  for (const TrialSetting& setting : options.settings) {
+    std::vector<double> errors;
+    for (const TrialRow& row : trials.rows)
+      if (row.setting == setting) errors.push_back(row.mean_error);
+    const Statistic error = statistic_of(errors);
+    std::cout << setting_name(setting) << ": mean estimation error " << error.mean << " ± " << error.std << " m\n";
+  }
+  std::cout << "wrote " << out.string() << "/{" << file_list << "}\n";
+  return exit_ok;
+}
+
 int run_simulate(const SimulateArguments& args) {
   ExecutionSettings execution = args.execution;
   execution.max_memory_bytes = max_memory_bytes(args.max_memory);
+  const std::vector<Algorithm> algorithms =
+      args.algorithm.empty() ? std::vector<Algorithm>{} : parse_algorithm_list(args.algorithm, "--algorithm");
+  if (args.trials) return run_trials(args, algorithms, execution);
+  if (!args.shard.empty()) throw InvalidInput("--shard", "splits the trials of --trials K; a single run has none");
+  if (algorithms.size() > 1) throw InvalidInput("--algorithm", "a list of algorithms needs --trials K (one run has one algorithm)");
   ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
-  if (!args.algorithm.empty()) {
-    overrides.algorithm = parse_algorithm(args.algorithm);
-    if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
-  }
+  if (!algorithms.empty()) overrides.algorithm = algorithms.front();
   const ScenarioFile file = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
   const Scenario& scenario = file.scenario;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
@@ -128,11 +192,19 @@ Subcommand add_simulate_command(CLI::App& app) {
   for (Algorithm a : all_algorithms())
     if (!is_bound(a)) planners.append(planners.empty() ? "" : ", ").append(to_string(a));
   command->add_option("--algorithm", args->algorithm,
-                      "Overrides tracker.algorithm: " + planners + " (gather, distributed-greedy and auction need the scenario's communication section)");
-  command->add_option("--seed", args->seed, "Overrides the scenario's seed");
+                      "Overrides tracker.algorithm: " + planners +
+                          " (gather, distributed-greedy and auction need the scenario's communication section); with --trials a "
+                          "comma-separated list, each run on every trial");
+  command->add_option("--seed", args->seed, "Overrides the scenario's seed; with --trials the first trial's");
   command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
       ->check(integer_check(0, std::numeric_limits<int>::max()));
-  add_threads_option(command, args->execution.threads, "Threads for the quality table (results do not depend on it)");
+  command->add_option("--trials", args->trials,
+                      "Closed-loop statistics: run the seeds seed .. seed+K-1 into trials.csv, summary.md, trials.svg and "
+                      "trials.json (default --out out/simulate/<name>-trials)")
+      ->check(integer_check(1, max_trials));
+  command->add_option("--shard", args->shard, "With --trials: run the deterministic slice i of k (i/k); merge with simulate-merge");
+  add_threads_option(command, args->execution.threads,
+                     "Threads for the quality table, with --trials trials run in parallel (results do not depend on it)");
   add_max_memory_option(command, args->max_memory);
   command->add_option("--max-evaluations", args->execution.max_evaluations, "a resilient algorithm refuses a step needing more")
       ->check(positive_number)
@@ -140,6 +212,27 @@ Subcommand add_simulate_command(CLI::App& app) {
   add_max_input_size_option(command, args->max_input_size);
   command->add_flag("--force", args->force, "Replace the outputs in a non-empty output directory");
   return {command, [args] { return run_simulate(*args); }};
+}
+
+Subcommand add_simulate_merge_command(CLI::App& app) {
+  auto shards = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
+  auto max_input_size = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand("simulate-merge", "Combine the outputs of `simulate --trials K --shard i/k` runs");
+  command->add_option("shards", *shards, "The shard output directories")->required();
+  command->add_option("--out", *out, "Output directory")->required();
+  command->add_flag("--force", *force, "Overwrite existing output files");
+  add_max_input_size_option(command, *max_input_size);
+  return {command, [shards, out, force, max_input_size] {
+            const InputLimits limits = input_limits(*max_input_size);
+            std::vector<StoredTrials> parts;
+            for (const std::string& dir : *shards) parts.push_back(read_trials(dir, limits));
+            const StoredTrials merged = merge_trials(parts);
+            write_trials(*out, merged, *force);
+            std::cout << "merged " << parts.size() << " shards into " << *out << ": " << merged.rows.size() << " rows\n";
+            return exit_ok;
+          }};
 }
 
 }  // namespace mrtt::cli

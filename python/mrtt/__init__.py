@@ -2,7 +2,8 @@
 
 One planning step is an :class:`Instance`; :func:`solve` assigns teams of robots with actions
 to its targets, :func:`quality_table` gives the underlying w(S, j) as numpy arrays,
-:func:`simulate` runs the closed tracking loop and :func:`compare` the paper's Monte-Carlo
+:func:`simulate` runs the closed tracking loop (:func:`simulate_trials` over many seeds) and
+:func:`compare` the paper's Monte-Carlo
 comparison. Bad input raises ValueError with the message the ``mrtt`` CLI prints; a request
 above a limit raises :class:`LimitExceeded` (a ValueError), a file that cannot be read or
 written OSError (FileNotFoundError, FileExistsError, ...), a solver failure :class:`SolverError`.
@@ -46,6 +47,7 @@ from ._mrtt import (
     random_instance,
     robust_value,
     simulate,
+    simulate_trials,
     solve,
 )
 
@@ -76,6 +78,7 @@ __all__ = [
     "random_instance",
     "robust_value",
     "simulate",
+    "simulate_trials",
     "solve",
 ]
 

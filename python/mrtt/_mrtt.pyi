@@ -212,6 +212,20 @@ def simulate(
     max_evaluations: float = 1e7,
 ) -> Simulation: ...
 
+def simulate_trials(
+    scenario: ScenarioSource = "paper-sufficient",
+    *,
+    trials: int,
+    algorithms: Sequence[str] | None = None,
+    seed: int | None = None,
+    steps: int | None = None,
+    shard: tuple[int, int] = (0, 1),
+    threads: int = 1,
+    max_memory: MemorySize = None,
+    max_input_size: MemorySize = None,
+    max_evaluations: float = 1e7,
+) -> list[dict[str, Any]]: ...
+
 def compare(
     *,
     preset: str | None = None,

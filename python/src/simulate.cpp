@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/experiment/trials.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/report/simulation_files.hpp"
 #include "mrtt/sim/simulator.hpp"
@@ -131,6 +132,15 @@ ScenarioFile to_scenario(py::handle source, const ScenarioOverrides& overrides, 
   return resolve_scenario_file(*path, overrides, limits);
 }
 
+/// The trials' scenarios (seeded_scenarios) of a source to_scenario has read.
+TrialScenario to_seeded_scenarios(py::handle source, const ScenarioOverrides& overrides, const InputLimits& limits) {
+  if (py::isinstance<py::dict>(source)) return seeded_scenarios_of_text(dump_json(source), "<dict>", overrides, limits);
+  const std::string path = *as_path(source);
+  if (py::isinstance<py::str>(source) && path.find('\n') != std::string::npos)
+    return seeded_scenarios_of_text(path, "<string>", overrides, limits);
+  return seeded_scenarios(path, overrides, limits);
+}
+
 py::dict summary_dict(const SimulationResult& result) {
   using namespace pybind11::literals;
   const SimulationSummary s = summarize(result);
@@ -228,6 +238,58 @@ step's quality table or network (mrtt.LimitExceeded above it); ``max_input_size`
 ``max_memory``; None: 64 MiB) caps the scenario file or text; ``max_evaluations`` is the
 resilient algorithms' limit per step (mrtt.LimitExceeded above it), as in ``solve``.
 The GIL is released while it runs. Returns an mrtt.Simulation.
+)doc");
+
+  m.def(
+      "simulate_trials",
+      [](py::handle scenario, int trials, const std::optional<std::vector<std::string>>& algorithms,
+         std::optional<std::uint64_t> seed, std::optional<int> steps, std::pair<int, int> shard, int threads,
+         py::handle max_memory, py::handle max_input_size, double max_evaluations) {
+        std::vector<Algorithm> chosen;
+        for (const std::string& name : algorithms.value_or(std::vector<std::string>{})) chosen.push_back(to_algorithm(name, "algorithms"));
+        const std::size_t max_memory_bytes = to_max_memory(max_memory);
+        const InputLimits limits = to_input_limits(max_input_size, max_memory_bytes);
+        const ScenarioOverrides overrides{.seed = seed, .steps = steps};
+        const Scenario first = to_scenario(scenario, overrides, limits).scenario;
+        TrialsOptions options{.seed = first.seed,
+                              .trials = trials,
+                              .settings = algorithm_settings(first, chosen),
+                              .shard = {shard.first, shard.second},
+                              .execution = {.threads = checked_threads(threads),
+                                            .max_memory_bytes = max_memory_bytes,
+                                            .max_evaluations = max_evaluations}};
+        validate(options);
+        // Each algorithm the scenario cannot run is refused now, its field named as simulate() names it.
+        for (const TrialSetting& setting : options.settings)
+          to_scenario(scenario, {.seed = seed, .steps = steps, .algorithm = setting.algorithm}, limits);
+        const TrialScenario scenario_of = to_seeded_scenarios(scenario, {.steps = steps}, limits);
+        std::vector<TrialRow> rows;
+        {
+          const py::gil_scoped_release release;
+          rows = run_trials(scenario_of, options);
+        }
+        py::list out;
+        for (const TrialRow& r : rows)
+          out.append(py::dict("trial"_a = r.trial, "seed"_a = r.seed, "algorithm"_a = std::string(to_string(*r.setting.algorithm)),
+                              "mean_covariance_trace"_a = r.mean_trace, "final_covariance_trace"_a = r.final_trace,
+                              "mean_estimation_error"_a = r.mean_error, "final_estimation_error"_a = r.final_error));
+        return out;
+      },
+      "scenario"_a = "paper-sufficient", py::kw_only(), "trials"_a, "algorithms"_a = py::none(), "seed"_a = py::none(),
+      "steps"_a = py::none(), "shard"_a = std::pair<int, int>{0, 1}, "threads"_a = 1, "max_memory"_a = py::none(),
+      "max_input_size"_a = py::none(), "max_evaluations"_a = ExecutionSettings{}.max_evaluations, R"doc(
+Closed-loop statistics, like ``mrtt simulate --trials`` (docs/simulation.md): the scenario run on
+the seeds seed, seed + 1, ..., seed + trials - 1 (``seed`` None: the scenario's), once per algorithm
+of ``algorithms`` (None: the scenario's own), each run reduced to its summary as it goes.
+
+``scenario``, ``seed``, ``steps``, ``max_memory``, ``max_input_size`` and ``max_evaluations`` are
+as in :func:`simulate`; trial t is exactly ``simulate(scenario, seed=seed + t, algorithm=a)``'s
+summary (robots given as a count placed with that seed). ``trials`` is in [1, 100000];
+``shard=(i, k)`` runs only the trials t with t % k == i, as ``compare`` splits them. ``threads``
+runs trials in parallel (results do not depend on it). The GIL is released while it runs.
+Returns one dict per trial and algorithm, in (trial, algorithm) order: ``trial``, ``seed``,
+``algorithm`` and the summary's ``mean_covariance_trace``, ``final_covariance_trace``,
+``mean_estimation_error`` and ``final_estimation_error`` (``pandas.DataFrame(rows)`` tabulates them).
 )doc");
 }
 

@@ -12,16 +12,13 @@
 #include "mrtt/format/output_file.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/report/svg_chart.hpp"
+#include "report/fixed_number.hpp"
 
 namespace mrtt {
 
 namespace {
 
-std::string fixed(double value, int digits) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
+using detail::fixed;
 
 /// "| first | a | b |" and its rule, one column per algorithm.
 std::string table_header(const std::string& first, const std::vector<Algorithm>& algorithms) {

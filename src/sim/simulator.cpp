@@ -378,31 +378,43 @@ double mean_covariance_trace(const StepRecord& step) {
   return step.targets.empty() ? 0.0 : sum / static_cast<double>(step.targets.size());
 }
 
-SimulationSummary summarize(const SimulationResult& result) {
-  SimulationSummary summary;
-  if (result.steps.empty()) return summary;
-  // Steps 1..T; a run of zero steps summarises its initial state.
-  const auto first = result.steps.size() > 1 ? result.steps.begin() + 1 : result.steps.begin();
-  const double count = static_cast<double>(result.steps.end() - first);
-  std::vector<double> planning;
-  for (auto it = first; it != result.steps.end(); ++it) {
-    summary.mean_trace += mean_covariance_trace(*it) / count;
-    summary.mean_error += mean_estimation_error(*it) / count;
-    planning.push_back(it->planning_seconds);
-    if (!it->radio) continue;
-    const auto up = std::ranges::count_if(it->robots, [](const RobotRecord& r) { return r.status != RobotStatus::failed; });
-    summary.mean_rounds += it->radio->planning.rounds / count;
-    summary.max_rounds = std::max(summary.max_rounds, it->radio->planning.rounds);
-    if (up > 0) summary.mean_bytes_per_robot += static_cast<double>(it->radio->bytes()) / static_cast<double>(up) / count;
-    for (const TargetRecord& t : it->targets) summary.max_spread = std::max(summary.max_spread, t.spread);
-  }
-  summary.final_trace = mean_covariance_trace(result.steps.back());
-  summary.final_error = mean_estimation_error(result.steps.back());
+SimulationSummarizer::SimulationSummarizer(int steps) : steps_(std::max(steps, 0)) {
+  planning_seconds_.reserve(static_cast<std::size_t>(std::max(steps_, 1)));
+}
+
+void SimulationSummarizer::add(const StepRecord& step) {
+  // Steps 1..T are averaged; step 0 only when it is the whole run. "final" is the last step given.
+  sums_.final_trace = mean_covariance_trace(step);
+  sums_.final_error = mean_estimation_error(step);
+  if (step.step == 0 && steps_ > 0) return;
+  const double count = std::max(steps_, 1);
+  sums_.mean_trace += mean_covariance_trace(step) / count;
+  sums_.mean_error += mean_estimation_error(step) / count;
+  planning_seconds_.push_back(step.planning_seconds);
+  if (!step.radio) return;
+  const auto up = std::ranges::count_if(step.robots, [](const RobotRecord& r) { return r.status != RobotStatus::failed; });
+  sums_.mean_rounds += step.radio->planning.rounds / count;
+  sums_.max_rounds = std::max(sums_.max_rounds, step.radio->planning.rounds);
+  if (up > 0) sums_.mean_bytes_per_robot += static_cast<double>(step.radio->bytes()) / static_cast<double>(up) / count;
+  for (const TargetRecord& t : step.targets) sums_.max_spread = std::max(sums_.max_spread, t.spread);
+}
+
+SimulationSummary SimulationSummarizer::summary() const {
+  SimulationSummary summary = sums_;
+  if (planning_seconds_.empty()) return summary;
+  std::vector<double> planning = planning_seconds_;
   std::sort(planning.begin(), planning.end());
   const std::size_t n = planning.size();
   summary.median_planning_seconds = n % 2 ? planning[n / 2] : 0.5 * (planning[n / 2 - 1] + planning[n / 2]);
   summary.max_planning_seconds = planning.back();
   return summary;
+}
+
+SimulationSummary summarize(const SimulationResult& result) {
+  if (result.steps.empty()) return {};
+  SimulationSummarizer summarizer(static_cast<int>(result.steps.size()) - 1);
+  for (const StepRecord& step : result.steps) summarizer.add(step);
+  return summarizer.summary();
 }
 
 }  // namespace mrtt

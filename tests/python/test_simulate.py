@@ -186,3 +186,45 @@ def test_max_evaluations_is_the_resilient_algorithms_limit_per_step():
         mrtt.simulate(SMALL, steps=2, algorithm="robust-optimal", max_evaluations=1)
     assert refusal.value.keyword == "max_evaluations"
     assert mrtt.simulate(SMALL, steps=2, algorithm="robust-optimal").steps == 2
+
+
+PLACED = """
+name: placed
+steps: 10
+robots: {count: 3, sensor: [range_bearing, range]}
+targets:
+  - {motion: circular, center: [10, 10], turn_rate: 0.2, speed: 1.0}
+  - {motion: random_walk, position: [5, 5]}
+"""
+
+
+def test_simulate_trials_rows_are_single_runs_with_their_seeds():
+    rows = mrtt.simulate_trials(PLACED, trials=3, algorithms=["greedy", "random"], seed=4, threads=2)
+    assert [(r["trial"], r["seed"], r["algorithm"]) for r in rows] == [
+        (t, 4 + t, a) for t in range(3) for a in ("greedy", "random")
+    ]
+    for row in rows:  # the oracle: one simulate() per seed and algorithm, its robots placed with that seed
+        summary = mrtt.simulate(PLACED, seed=row["seed"], algorithm=row["algorithm"]).summary
+        for key in ("mean_covariance_trace", "final_covariance_trace", "mean_estimation_error", "final_estimation_error"):
+            assert row[key] == summary[key], key
+    # A dict of the scenario, one thread and a shard: the same rows.
+    as_dict = mrtt.simulate(PLACED, steps=0).scenario
+    del as_dict["robots"]
+    as_dict["robots"] = {"count": 3, "sensor": ["range_bearing", "range"]}
+    as_dict["steps"] = 10
+    assert mrtt.simulate_trials(as_dict, trials=3, algorithms=["greedy", "random"], seed=4, shard=(1, 2)) == rows[2:4]
+    assert mrtt.simulate_trials(PLACED, trials=1)[0]["algorithm"] == "greedy"  # the scenario's own
+
+
+def test_simulate_trials_refusals_name_the_keyword():
+    for trials in (0, 100001):
+        with pytest.raises(ValueError, match="^trials: must be between 1 and 100000"):
+            mrtt.simulate_trials(PLACED, trials=trials)
+    with pytest.raises(ValueError, match="^shard: "):
+        mrtt.simulate_trials(PLACED, trials=2, shard=(2, 2))
+    with pytest.raises(ValueError, match="^algorithms: unknown algorithm"):
+        mrtt.simulate_trials(PLACED, trials=2, algorithms=["greedy", "magic"])
+    with pytest.raises(ValueError, match="tracker.algorithm: lp-bound is an upper bound"):
+        mrtt.simulate_trials(PLACED, trials=2, algorithms=["lp-bound"])
+    with pytest.raises(ValueError, match="settings"):
+        mrtt.simulate_trials(PLACED, trials=2, algorithms=["greedy", "greedy"])

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mrtt/experiment/trials.hpp"
 #include "mrtt/format/figure_settings.hpp"
 #include "mrtt/format/input_limits.hpp"
 #include "mrtt/sim/scenario.hpp"
@@ -58,6 +59,16 @@ ScenarioFile resolve_scenario_file(const std::string& name_or_path, const Scenar
                                    const InputLimits& limits = {});
 Scenario resolve_scenario(const std::string& name_or_path, const ScenarioOverrides& overrides = {},
                           const InputLimits& limits = {});
+
+/// The trials' scenarios (experiment/trials.hpp) of the scenario a user names: the file or shipped
+/// scenario is read once (resolve_scenario_file's rule and refusals), and each call parses it
+/// again with the trial's seed and the setting over `overrides`, so that trial t is what
+/// resolve_scenario with that seed returns (robots given as a count placed with it).
+TrialScenario seeded_scenarios(const std::string& name_or_path, const ScenarioOverrides& overrides = {},
+                               const InputLimits& limits = {});
+/// seeded_scenarios of a scenario's YAML text; `source` names it in errors.
+TrialScenario seeded_scenarios_of_text(std::string yaml, std::string source, const ScenarioOverrides& overrides = {},
+                                       const InputLimits& limits = {});
 
 /// The scenario with every default filled in and every robot placed, and its figure settings,
 /// as JSON (a subset of YAML, so parse_scenario_file reads it back to the same file).

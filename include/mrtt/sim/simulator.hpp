@@ -146,6 +146,22 @@ struct SimulationSummary {
 
 SimulationSummary summarize(const SimulationResult& result);
 
+/// summarize() step by step, for a caller that keeps no records (`--trials`): give it the
+/// records of steps 0..T in order, and it holds only the step's planning time besides the sums.
+/// summary() after step T equals summarize() of the result of those steps, bit for bit.
+class SimulationSummarizer {
+ public:
+  /// For a run of `steps` steps (T, the records 0..T); a run of zero steps summarises its initial state.
+  explicit SimulationSummarizer(int steps);
+  void add(const StepRecord& step);
+  SimulationSummary summary() const;
+
+ private:
+  int steps_;
+  SimulationSummary sums_{};
+  std::vector<double> planning_seconds_{};
+};
+
 /// err_T of one step: the mean over targets of ‖estimate − truth‖.
 double mean_estimation_error(const StepRecord& step);
 /// The mean over targets of tr(P).

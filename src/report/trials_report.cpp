@@ -1,0 +1,96 @@
+#include "mrtt/report/trials_report.hpp"
+
+#include <algorithm>
+#include <array>
+#include <sstream>
+
+#include "mrtt/format/output_file.hpp"
+#include "mrtt/report/svg_chart.hpp"
+#include "report/fixed_number.hpp"
+
+namespace mrtt {
+
+namespace {
+
+using detail::fixed;
+
+/// A figure of trials.csv and how the summary names it.
+struct Figure {
+  double TrialRow::*value;
+  const char* title;
+};
+constexpr std::array kFigures{
+    Figure{&TrialRow::mean_trace, "mean tr(P) (m²)"},
+    Figure{&TrialRow::final_trace, "final tr(P) (m²)"},
+    Figure{&TrialRow::mean_error, "mean err_T (m)"},
+    Figure{&TrialRow::final_error, "final err_T (m)"},
+};
+
+/// One setting's values of `figure`, in trial order.
+std::vector<double> values_of(const StoredTrials& t, const TrialSetting& setting, double TrialRow::*figure) {
+  std::vector<double> values;
+  for (const TrialRow& row : t.rows)
+    if (row.setting == setting) values.push_back(row.*figure);
+  return values;
+}
+
+}  // namespace
+
+std::string trials_summary_markdown(const StoredTrials& t) {
+  const TrialsOptions& o = t.options;
+  std::ostringstream md;
+  md << "# Closed-loop trials\n\n"
+     << o.trials << " trials, seeds " << o.seed << " … " << o.seed + static_cast<std::uint64_t>(o.trials - 1)
+     << ", each run once per setting; mean ± sample standard deviation over the trials (trials.csv has every run).\n\n"
+     << "| setting | trials |";
+  for (const Figure& f : kFigures) md << ' ' << f.title << " |";
+  md << "\n|---|---|";
+  for (std::size_t k = 0; k < kFigures.size(); ++k) md << "---|";
+  md << '\n';
+  for (const TrialSetting& setting : o.settings) {
+    md << "| " << setting_name(setting) << " | " << values_of(t, setting, kFigures[0].value).size() << " |";
+    for (const Figure& f : kFigures) {
+      const Statistic s = statistic_of(values_of(t, setting, f.value));
+      md << ' ' << fixed(s.mean, 4) << " ± " << fixed(s.std, 4) << " |";
+    }
+    md << '\n';
+  }
+  md << "\n![per-trial err_T by setting](trials.svg)\n";
+  return md.str();
+}
+
+std::string trials_chart_svg(const StoredTrials& t) {
+  constexpr std::size_t max_points = 200;
+  LineChart chart{.title = "Per-trial err_T (mean over steps), sorted",
+                  .x_label = "quantile over trials",
+                  .y_label = "mean err_T (m)"};
+  for (const TrialSetting& setting : t.options.settings) {
+    std::vector<double> errors = values_of(t, setting, &TrialRow::mean_error);
+    std::sort(errors.begin(), errors.end());
+    ChartSeries series{.name = setting_name(setting)};
+    // Above max_points trials, evenly spaced order statistics, the first and the last included.
+    const std::size_t n = errors.size(), points = std::min(n, max_points);
+    for (std::size_t k = 0; k < points; ++k) {
+      const std::size_t rank = points > 1 ? k * (n - 1) / (points - 1) : 0;
+      series.points.push_back({.x = n > 1 ? static_cast<double>(rank) / static_cast<double>(n - 1) : 0.5, .y = errors[rank]});
+    }
+    chart.series.push_back(std::move(series));
+  }
+  return render_svg(chart);
+}
+
+std::vector<std::string> trials_report_files() { return {"trials.csv", "summary.md", "trials.svg", "trials.json"}; }
+
+void write_trials(const std::filesystem::path& dir, const StoredTrials& t, bool overwrite) {
+  // Refuse before writing anything; the files are renamed into place once all are written.
+  prepare_output_directory(dir, trials_report_files(), overwrite);
+  TrialsFiles store = trials_files(t);
+  const std::string summary = trials_summary_markdown(t), chart = trials_chart_svg(t);
+  write_output_files({{dir / "trials.csv", store.trials_csv},
+                      {dir / "summary.md", summary},
+                      {dir / "trials.svg", chart},
+                      {dir / "trials.json", store.options_json}},
+                     overwrite);
+}
+
+}  // namespace mrtt
