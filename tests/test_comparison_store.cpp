@@ -195,15 +195,10 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
   refused(",true,", ",yes,");
 }
 
-/// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws; ""
-/// when it reads.
+/// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws;
+/// "accepted" when it reads.
 std::string read_error(const fs::path& dir) {
-  try {
-    read_comparison(dir);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::refusal_message<Error>([&] { read_comparison(dir); });
 }
 
 TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
@@ -237,7 +232,7 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
   EXPECT_EQ(with_options("\"team_size\": 2", "\"team_size\": 2,"), file + ": invalid JSON at line 2, column 17: syntax error while parsing object key - unexpected ','; expected string literal");
   EXPECT_EQ(with_options(json, "[1, 2]"), file + ": expected an object");
   std::ofstream(shard / "comparison.json") << json;
-  EXPECT_EQ(read_error(shard), "");
+  EXPECT_EQ(read_error(shard), "accepted");
 
   const std::string results = (shard / "results.csv").string();
   const auto with_rows = [&](const std::string& edited) {
@@ -261,7 +256,7 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
   EXPECT_EQ(with_rows(infinite), results + ":2: value: expected a finite number, got \"inf\"");
   EXPECT_EQ(with_rows("garbage\n"), results + ":1: not a results.csv header");
   std::ofstream(shard / "results.csv") << csv;
-  EXPECT_EQ(read_error(shard), "");
+  EXPECT_EQ(read_error(shard), "accepted");
 
   EXPECT_EQ(with_rows(""), results + ": empty file");
   EXPECT_EQ(read_error(dir_ / "nowhere"), (dir_ / "nowhere").string() + ": no such directory");

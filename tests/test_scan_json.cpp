@@ -11,23 +11,14 @@
 namespace mrtt {
 namespace {
 
-/// The InvalidInput that parsing `text` as scans.jsonl throws ("" when it does not).
+/// The InvalidInput that parsing `text` as scans.jsonl, or as a tracker file, throws ("accepted"
+/// when it does not).
 std::string scans_error(const std::string& text) {
-  try {
-    parse_scans_jsonl(text, "s.jsonl");
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
+  return test::refusal_message([&] { parse_scans_jsonl(text, "s.jsonl"); });
 }
 
 std::string tracker_error(const std::string& text) {
-  try {
-    parse_tracker_json(text, "t.json");
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "";
+  return test::refusal_message([&] { parse_tracker_json(text, "t.json"); });
 }
 
 const std::string good = R"({"stamp": 1, "pose": [0, 0, 0], "sensor": {"kind": "range_bearing"}, "detections": [[3, 0.5]]})";

@@ -275,13 +275,9 @@ std::string robots_with_actions(int robots, int actions, bool aliased) {
 
 /// The refusal of parse_scenario(yaml) under `limits`; fails the test when it is accepted.
 LimitExceeded refusal_of(const std::string& yaml, const InputLimits& limits) {
-  try {
-    parse_scenario(yaml, "a.yaml", {}, limits);
-  } catch (const LimitExceeded& refusal) {
-    return refusal;
-  }
-  ADD_FAILURE() << "accepted";
-  return LimitExceeded(Limit::memory_bytes, 0, 0, "");
+  const std::optional<LimitExceeded> refusal = test::thrown<LimitExceeded>([&] { parse_scenario(yaml, "a.yaml", {}, limits); });
+  if (!refusal) ADD_FAILURE() << "accepted";
+  return refusal.value_or(LimitExceeded(Limit::memory_bytes, 0, 0, ""));
 }
 
 // Issue 30: 10⁴ robots sharing one 10⁴-action list through an alias (630 KB) exhausted memory

@@ -30,16 +30,22 @@
 
 namespace mrtt::test {
 
-/// The InvalidInput that `call()` throws; none when it returns. Any other exception propagates,
-/// so a refusal of the wrong kind fails the test.
-template <typename Call>
-std::optional<InvalidInput> invalid_input(Call&& call) {
+/// The `Refusal` (an mrtt::Error subclass, or Error itself) that `call()` throws; none when it
+/// returns. Any other exception propagates, so a refusal of the wrong kind fails the test.
+template <typename Refusal, typename Call>
+std::optional<Refusal> thrown(Call&& call) {
   try {
     call();
-  } catch (const InvalidInput& refusal) {
+  } catch (const Refusal& refusal) {
     return refusal;
   }
   return std::nullopt;
+}
+
+/// The InvalidInput that `call()` throws; none when it returns.
+template <typename Call>
+std::optional<InvalidInput> invalid_input(Call&& call) {
+  return thrown<InvalidInput>(call);
 }
 
 /// Where `call()` is refused (InvalidInput::where), or "accepted": one string to compare.
@@ -49,10 +55,10 @@ std::string where_refused(Call&& call) {
   return refusal ? refusal->where() : "accepted";
 }
 
-/// The whole message of `call()`'s refusal (InvalidInput::what), or "accepted".
-template <typename Call>
+/// The whole message of `call()`'s refusal (a `Refusal`, InvalidInput unless given), or "accepted".
+template <typename Refusal = InvalidInput, typename Call>
 std::string refusal_message(Call&& call) {
-  const std::optional<InvalidInput> refusal = invalid_input(call);
+  const std::optional<Refusal> refusal = thrown<Refusal>(call);
   return refusal ? std::string(refusal->what()) : "accepted";
 }
 
@@ -63,7 +69,6 @@ inline std::size_t count(const std::string& text, const std::string& needle) {
   return n;
 }
 
-/// A file's whole contents ("" when it cannot be read).
 /// An SVG element's attributes by name.
 using SvgAttributes = std::map<std::string, std::string>;
 
@@ -95,6 +100,7 @@ inline std::vector<std::pair<SvgAttributes, std::string>> svg_texts(const std::s
   return found;
 }
 
+/// A file's whole contents ("" when it cannot be read).
 inline std::string slurp(const std::filesystem::path& path) {
   std::ifstream file(path);
   std::ostringstream text;
