@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -85,6 +86,21 @@ TEST_F(ComparisonStore, WritesAndReadsBackTheSameComparison) {
   EXPECT_EQ(read.options.trials, options_.trials);
   EXPECT_THROW(write_comparison_store(dir_, {options_, rows}, false), std::exception) << "never overwrites";
   EXPECT_NO_THROW(write_comparison_store(dir_, {options_, rows}, true));
+}
+
+// max_combinations = inf (every exhaustive run, whatever its size) was written as null and then
+// refused on reading: "max_combinations: expected a number".
+TEST_F(ComparisonStore, UnlimitedCountLimitsRoundTrip) {
+  options_.max_combinations = std::numeric_limits<double>::infinity();
+  options_.execution.max_evaluations = std::numeric_limits<double>::infinity();
+  options_.attacks = {1};
+  options_.max_removal_sets = std::numeric_limits<double>::infinity();
+  options_.trials = 1;
+  write_comparison_store(dir_, {options_, run_comparison(options_)}, false);
+  const StoredComparison read = read_comparison(dir_);
+  EXPECT_EQ(read.options.max_combinations, options_.max_combinations);
+  EXPECT_EQ(read.options.execution.max_evaluations, options_.execution.max_evaluations);
+  EXPECT_EQ(read.options.max_removal_sets, options_.max_removal_sets);
 }
 
 TEST_F(ComparisonStore, ShardsMergedEqualASingleRun) {

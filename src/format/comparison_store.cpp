@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -37,6 +38,9 @@ std::vector<std::string> algorithm_names(const std::vector<Algorithm>& algorithm
   return names;
 }
 
+/// A count limit: unlimited (infinite) is written null, as JSON has no infinity.
+ordered_json limit_json(double limit) { return std::isfinite(limit) ? ordered_json(limit) : ordered_json(); }
+
 ordered_json options_json(const CompareOptions& o) {
   std::vector<std::string> sensors;
   for (SensorKind s : o.sensors) sensors.emplace_back(to_string(s));
@@ -46,7 +50,7 @@ ordered_json options_json(const CompareOptions& o) {
                     {"algorithms", algorithm_names(o.algorithms)},
                     {"sensors", sensors},
                     {"seed", o.seed},
-                    {"max_combinations", o.max_combinations},
+                    {"max_combinations", limit_json(o.max_combinations)},
                     {"time_limit_seconds", o.execution.time_limit_seconds ? ordered_json(*o.execution.time_limit_seconds) : ordered_json()},
                     {"shard", {o.shard.index, o.shard.count}}};
   // Only comparisons with a radio, spare robots or failures have these, so the others' files stay as they were.
@@ -59,10 +63,10 @@ ordered_json options_json(const CompareOptions& o) {
     j["hop_limits"] = std::move(hops);
   }
   if (o.spare_robots != 0) j["spare_robots"] = o.spare_robots;
-  if (o.execution.max_evaluations != ExecutionSettings{}.max_evaluations) j["max_evaluations"] = o.execution.max_evaluations;
+  if (o.execution.max_evaluations != ExecutionSettings{}.max_evaluations) j["max_evaluations"] = limit_json(o.execution.max_evaluations);
   if (!o.attacks.empty()) {
     j["attacks"] = o.attacks;
-    j["max_removal_sets"] = o.max_removal_sets;
+    j["max_removal_sets"] = limit_json(o.max_removal_sets);
   }
   if (!o.max_robots.empty()) {
     ordered_json limits = ordered_json::object();
@@ -116,6 +120,11 @@ Algorithm read_algorithm(const Reader& field) {
   return field.choice(parse_algorithm, "algorithm", names);
 }
 
+/// limit_json's value: null is unlimited.
+double read_limit(const Reader& field) {
+  return field.node()->is_null() ? std::numeric_limits<double>::infinity() : field.number();
+}
+
 CompareOptions read_options(const Reader& root) {
   root.mapping({"team_size", "target_counts", "trials", "algorithms", "sensors", "seed", "max_combinations",
                 "time_limit_seconds", "shard", "comm_ranges", "drop_probabilities", "hop_limits", "spare_robots",
@@ -129,7 +138,7 @@ CompareOptions read_options(const Reader& root) {
     return field.choice(parse_sensor_kind, "sensor", detail::sensor_names);
   });
   o.seed = root.required("seed").integer<std::uint64_t>();
-  o.max_combinations = root.required("max_combinations").number();  // checked by validate() below
+  o.max_combinations = read_limit(root.required("max_combinations"));  // checked by validate() below
   if (const Reader limit = root.required("time_limit_seconds"); !limit.node()->is_null()) o.execution.time_limit_seconds = limit.number();
   const Reader shard = root.required("shard");
   shard.list(2);
@@ -145,10 +154,10 @@ CompareOptions read_options(const Reader& root) {
       return field.node()->is_null() ? std::nullopt : std::optional(field.integer<int>());
     });
   if (root.has("spare_robots")) o.spare_robots = root["spare_robots"].integer<int>();
-  if (root.has("max_evaluations")) o.execution.max_evaluations = root["max_evaluations"].number();
+  if (root.has("max_evaluations")) o.execution.max_evaluations = read_limit(root["max_evaluations"]);
   if (root.has("attacks")) o.attacks = list_of(root["attacks"], integer);
   // Shards written before max_removal_sets existed bounded the exact attack by max_combinations.
-  if (root.has("max_removal_sets")) o.max_removal_sets = root["max_removal_sets"].number();
+  if (root.has("max_removal_sets")) o.max_removal_sets = read_limit(root["max_removal_sets"]);
   else if (!o.attacks.empty()) o.max_removal_sets = o.max_combinations;
   if (root.has("max_robots")) {
     const Reader limits = root["max_robots"];
