@@ -56,6 +56,10 @@ TEST(TrialsStore, WritesAndReadsBackTheSameTrials) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error");
   EXPECT_NE(csv.find("\n1,12,,"), std::string::npos) << "a setting of none: the algorithm column empty\n" << csv;
 
+  StoredTrials broken = t;
+  broken.scenario_json = "{\"name\":";
+  EXPECT_EQ(test::where_refused([&] { trials_files(broken); }), "scenario_json");
+
   const fs::path dir = fs::temp_directory_path() / ("mrtt-trials-store-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   write_trials_store(dir, t, false);

@@ -171,7 +171,13 @@ std::string setting_name(const TrialSetting& setting) {
 }
 
 TrialsFiles trials_files(const StoredTrials& t) {
-  ordered_json root = {{"scenario", ordered_json::parse(t.scenario_json)}};
+  ordered_json scenario;
+  try {
+    scenario = ordered_json::parse(t.scenario_json);
+  } catch (const nlohmann::json::exception&) {
+    throw InvalidInput("scenario_json", "not JSON (expected to_json of the trials' scenario)");
+  }
+  ordered_json root = {{"scenario", std::move(scenario)}};
   root.update(options_json(t.options));
   return {.options_json = root.dump(1) + "\n", .trials_csv = trials_csv(t.rows)};
 }

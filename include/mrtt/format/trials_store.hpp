@@ -29,6 +29,7 @@ struct TrialsFiles {
   std::string options_json;  ///< trials.json: scenario, seed, trials, settings, shard
   std::string trials_csv;    ///< trials.csv: trial, seed, algorithm, mean_trace, final_trace, mean_error, final_error
 };
+/// InvalidInput (`scenario_json`) when scenario_json is not JSON.
 TrialsFiles trials_files(const StoredTrials& trials);
 
 /// The setting's name in tables and legends: its algorithm, "as given" for none.
