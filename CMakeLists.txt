@@ -62,10 +62,18 @@ if(MRTT_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
-# ROS 1 nodes (ros/): skipped with a message when the Debian ROS packages are missing.
+# ROS 1 nodes (ros/) and DDS nodes for ROS 2 systems (dds/), shells over one ROS-free core
+# (ros/src/online/): each skipped with a message when its packages are missing.
 option(MRTT_BUILD_ROS "Build the ROS 1 nodes in ros/ when the ROS packages are found" ON)
+option(MRTT_BUILD_DDS "Build the DDS nodes in dds/ when Cyclone DDS is found" ON)
+if(MRTT_BUILD_ROS OR MRTT_BUILD_DDS)
+  add_subdirectory(ros/src/online)
+endif()
 if(MRTT_BUILD_ROS)
   add_subdirectory(ros)
+endif()
+if(MRTT_BUILD_DDS)
+  add_subdirectory(dds)
 endif()
 
 if(MRTT_INSTALL_DEVELOPMENT)

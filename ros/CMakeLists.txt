@@ -61,13 +61,6 @@ string(REPLACE "typename ContainerAllocator::template rebind<T>::other"
                "typename std::allocator_traits<ContainerAllocator>::template rebind_alloc<T>" serialization "${serialization}")
 file(CONFIGURE OUTPUT "${mrtt_ros_generated}/ros/serialization.h" CONTENT "${serialization}" @ONLY)
 
-# The planner node's state and the robot node's rounds, without ROS (unit-tested in
-# test/test_online.cpp); the tracking itself is the library's.
-add_library(mrtt_online STATIC src/online/robot_roster.cpp src/online/team_planner.cpp src/online/radio_inbox.cpp src/online/robot_rounds.cpp src/online/priors.cpp)
-target_include_directories(mrtt_online PUBLIC src)
-target_link_libraries(mrtt_online PUBLIC mrtt::core mrtt::format PRIVATE mrtt_warnings)
-set_target_properties(mrtt_online PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
 # ROS conversions shared by the nodes.
 add_library(mrtt_ros_io STATIC src/messages.cpp src/markers.cpp src/node_parameters.cpp)
 add_dependencies(mrtt_ros_io mrtt_ros_messages)

@@ -1,13 +1,13 @@
 #include "messages.hpp"
 
-#include <cmath>
+#include "online/message_fields.hpp"
 
 namespace mrtt::ros_io {
 
 Pose to_pose(const nav_msgs::Odometry& odometry) {
   const geometry_msgs::Point& p = odometry.pose.pose.position;
   const geometry_msgs::Quaternion& q = odometry.pose.pose.orientation;
-  return {p.x, p.y, std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
+  return {p.x, p.y, online::yaw_of(q.x, q.y, q.z, q.w)};
 }
 
 nav_msgs::Odometry to_odometry(const Pose& pose, const ros::Time& stamp, const std::string& frame_id,
@@ -18,8 +18,9 @@ nav_msgs::Odometry to_odometry(const Pose& pose, const ros::Time& stamp, const s
   odometry.child_frame_id = child_frame_id;
   odometry.pose.pose.position.x = pose.x;
   odometry.pose.pose.position.y = pose.y;
-  odometry.pose.pose.orientation.z = std::sin(pose.theta / 2.0);
-  odometry.pose.pose.orientation.w = std::cos(pose.theta / 2.0);
+  const online::PlanarQuaternion q = online::quaternion_of(pose.theta);
+  odometry.pose.pose.orientation.z = q.z;
+  odometry.pose.pose.orientation.w = q.w;
   return odometry;
 }
 
@@ -33,21 +34,9 @@ geometry_msgs::Twist to_twist(const Action& action) {
 Action to_action(const geometry_msgs::Twist& twist) { return {twist.linear.x, twist.angular.z}; }
 
 std::optional<TargetObservation> to_observation(const mrtt_ros::Measurement& message, int robot) {
-  TargetObservation m{.stamp = message.header.stamp.toSec(),
-                      .target = static_cast<int>(message.target),
-                      .robot = robot,
-                      .observation = {.pose = {message.sensor_pose.x, message.sensor_pose.y, message.sensor_pose.theta}}};
-  Observation& z = m.observation;
-  switch (message.kind) {
-    case mrtt_ros::Measurement::RANGE: z.sensor = SensorKind::range; break;
-    case mrtt_ros::Measurement::BEARING: z.sensor = SensorKind::bearing; break;
-    case mrtt_ros::Measurement::RANGE_BEARING: z.sensor = SensorKind::range_bearing; break;
-    default: return std::nullopt;
-  }
-  z.value.resize(measurement_size(z.sensor));
-  if (measures_range(z.sensor)) z.value(0) = message.range;
-  if (measures_bearing(z.sensor)) z.value(z.value.size() - 1) = message.bearing;
-  return m;
+  const geometry_msgs::Pose2D& pose = message.sensor_pose;
+  return online::labelled_observation(message.header.stamp.toSec(), message.target, robot, message.kind, message.range,
+                                      message.bearing, {pose.x, pose.y, pose.theta});
 }
 
 mrtt_ros::Measurement to_message(const TargetObservation& m, const std::string& robot_name, const std::string& frame_id) {
@@ -57,9 +46,7 @@ mrtt_ros::Measurement to_message(const TargetObservation& m, const std::string& 
   message.header.frame_id = frame_id;
   message.robot = robot_name;
   message.target = static_cast<std::uint32_t>(m.target);
-  message.kind = z.sensor == SensorKind::range     ? mrtt_ros::Measurement::RANGE
-                 : z.sensor == SensorKind::bearing ? mrtt_ros::Measurement::BEARING
-                                                   : mrtt_ros::Measurement::RANGE_BEARING;
+  message.kind = online::kind_of(z.sensor);
   if (measures_range(z.sensor)) message.range = z.value(0);
   if (measures_bearing(z.sensor)) message.bearing = z.value(z.value.size() - 1);
   message.sensor_pose.x = z.pose.x;

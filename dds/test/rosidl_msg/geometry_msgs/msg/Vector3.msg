@@ -1,0 +1,4 @@
+# The fields of geometry_msgs/msg/Vector3 as its rosidl definition (ROS 2 Humble and Jazzy) declares them.
+float64 x
+float64 y
+float64 z
