@@ -3,3 +3,28 @@ add_test(NAME dds_idl_matches_rosidl
          COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_rosidl_dds.py" "${PROJECT_SOURCE_DIR}"
                  "${mrtt_dds_idl_generated}")
 set_tests_properties(dds_idl_matches_rosidl PROPERTIES LABELS dds)
+
+# Cross-vendor: the test's peer is on Fast DDS, the nodes on Cyclone DDS.
+find_package(fastrtps CONFIG QUIET)
+find_package(fastcdr CONFIG QUIET)
+if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND)
+  message(STATUS "Fast DDS not found (Debian: libfastrtps-dev): the cross-vendor DDS tests are not built")
+  add_test(NAME dds_cross_vendor COMMAND ${CMAKE_COMMAND} -E echo "Fast DDS not installed: the cross-vendor dds tests skipped")
+  set_tests_properties(dds_cross_vendor PROPERTIES SKIP_REGULAR_EXPRESSION "skipped" LABELS dds)
+  return()
+endif()
+add_library(mrtt_fastdds_peer STATIC fastdds_peer.cpp)
+target_link_libraries(mrtt_fastdds_peer PUBLIC fastrtps fastcdr PRIVATE mrtt_warnings)
+add_executable(mrtt_dds_check_planner check_planner.cpp)
+target_link_libraries(mrtt_dds_check_planner PRIVATE mrtt_fastdds_peer mrtt::core mrtt::format mrtt_warnings)
+
+# Per step, not by the wall clock: the planner's step waits for every robot's odometry (a
+# robot down waits --step-wait); the pose timeout is the library test's (dt / 4).
+set(mrtt_dds_run Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/run_dds.py")
+foreach(scenario paper-limited mixed-sensors failures)
+  add_test(NAME dds_planner_against_simulator_${scenario}
+           COMMAND ${mrtt_dds_run}
+                   --node "$<TARGET_FILE:mrtt_dds_planner> --scenario ${scenario} --pose-timeout 0.125 --step-wait 1"
+                   --check "$<TARGET_FILE:mrtt_dds_check_planner> ${scenario} 80")
+  set_tests_properties(dds_planner_against_simulator_${scenario} PROPERTIES LABELS dds TIMEOUT 400)
+endforeach()
