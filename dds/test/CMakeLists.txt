@@ -4,6 +4,12 @@ add_test(NAME dds_idl_matches_rosidl
                  "${mrtt_dds_idl_generated}")
 set_tests_properties(dds_idl_matches_rosidl PROPERTIES LABELS dds)
 
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(test_step_trigger test_step_trigger.cpp)
+target_link_libraries(test_step_trigger PRIVATE mrtt_dds_io GTest::gtest_main mrtt_warnings)
+gtest_discover_tests(test_step_trigger DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
+
 # Cross-vendor: the test's peer is on Fast DDS, the nodes on Cyclone DDS.
 find_package(fastrtps CONFIG QUIET)
 find_package(fastcdr CONFIG QUIET)
