@@ -24,7 +24,8 @@ set(mrtt_dds_rosidl "${CMAKE_CURRENT_SOURCE_DIR}/rosidl_dds.py")
 set(mrtt_dds_idl_files "")
 foreach(type builtin_interfaces/Time std_msgs/Header geometry_msgs/Point geometry_msgs/Quaternion
              geometry_msgs/Pose geometry_msgs/Pose2D geometry_msgs/Vector3 geometry_msgs/Twist
-             geometry_msgs/PoseWithCovariance geometry_msgs/TwistWithCovariance nav_msgs/Odometry)
+             geometry_msgs/PoseWithCovariance geometry_msgs/TwistWithCovariance geometry_msgs/PoseArray
+             nav_msgs/Odometry)
   string(REPLACE "/" "/msg/" path "${type}")
   list(APPEND mrtt_dds_idl_files "${CMAKE_CURRENT_SOURCE_DIR}/idl/${path}.idl")
 endforeach()
@@ -63,7 +64,7 @@ add_library(mrtt_dds_io STATIC src/participant.cpp src/messages.cpp src/node_opt
 target_include_directories(mrtt_dds_io PUBLIC src)
 target_link_libraries(mrtt_dds_io PUBLIC mrtt_online mrtt_dds_types CLI11::CLI11 PRIVATE mrtt_warnings)
 
-foreach(node planner)
+foreach(node planner world)
   add_executable(mrtt_dds_${node} src/${node}_node.cpp)
   target_link_libraries(mrtt_dds_${node} PRIVATE mrtt_dds_io mrtt_warnings)
 endforeach()

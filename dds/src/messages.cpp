@@ -1,5 +1,6 @@
 #include "messages.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "online/message_fields.hpp"
@@ -140,6 +141,33 @@ Sample<AssignmentMessage> to_message(const online::TeamPlan& plan, const std::ve
   std::uint32_t* uncovered = allocate(message->uncovered_targets, plan.assignment.uncovered_targets.size());
   for (std::size_t k = 0; k < plan.assignment.uncovered_targets.size(); ++k)
     uncovered[k] = static_cast<std::uint32_t>(plan.assignment.uncovered_targets[k]);
+  return message;
+}
+
+std::vector<TeamAssignment> to_teams(const AssignmentMessage& message, const std::vector<std::string>& robot_names,
+                                     std::size_t targets) {
+  std::vector<TeamAssignment> teams;
+  for (std::uint32_t t = 0; t < message.teams._length; ++t) {
+    const mrtt_msgs_msg_dds__Team_& team = message.teams._buffer[t];
+    if (team.target >= targets) continue;
+    TeamAssignment& measuring = teams.emplace_back(TeamAssignment{.target = static_cast<int>(team.target)});
+    for (std::uint32_t k = 0; k < team.robots._length; ++k) {
+      const auto name = std::find(robot_names.begin(), robot_names.end(), team.robots._buffer[k]);
+      if (name != robot_names.end()) measuring.robots.push_back(static_cast<int>(name - robot_names.begin()));
+    }
+  }
+  return teams;
+}
+
+Sample<PoseArray> to_pose_array(const std::vector<Eigen::Vector2d>& positions, double stamp, const std::string& frame_id) {
+  Sample<PoseArray> message(geometry_msgs_msg_dds__PoseArray__desc);
+  message->header = header(stamp, frame_id);
+  geometry_msgs_msg_dds__Pose_* poses = allocate(message->poses, positions.size());
+  for (std::size_t j = 0; j < positions.size(); ++j) {
+    poses[j].position.x = positions[j].x();
+    poses[j].position.y = positions[j].y();
+    poses[j].orientation.w = 1.0;
+  }
   return message;
 }
 

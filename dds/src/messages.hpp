@@ -2,6 +2,7 @@
 /// Conversions between the DDS samples (the C structs idlc generates from the ROS 2 types) and
 /// the library's plain types. An outgoing sample with strings or sequences owns them (Sample).
 
+#include <geometry_msgs/msg/PoseArray.h>
 #include <geometry_msgs/msg/Twist.h>
 #include <mrtt_msgs/msg/Assignment.h>
 #include <mrtt_msgs/msg/Measurement.h>
@@ -23,6 +24,7 @@ using Twist = geometry_msgs_msg_dds__Twist_;
 using MeasurementMessage = mrtt_msgs_msg_dds__Measurement_;
 using TargetEstimates = mrtt_msgs_msg_dds__TargetEstimates_;
 using AssignmentMessage = mrtt_msgs_msg_dds__Assignment_;
+using PoseArray = geometry_msgs_msg_dds__PoseArray_;
 
 /// A sample whose strings and sequences were allocated with Cyclone's allocator, freed with it.
 template <class T>
@@ -64,5 +66,13 @@ std::vector<Estimate> to_estimates(const TargetEstimates& message);
 /// The plan's assignment with robot names; team actions as twists.
 Sample<AssignmentMessage> to_message(const online::TeamPlan& plan, const std::vector<std::string>& robot_names,
                                      double stamp);
+
+/// The teams of an Assignment message, in its order, with the robots named in `robot_names`
+/// (others left out) and the targets below `targets` (others left out): what the world measures.
+std::vector<TeamAssignment> to_teams(const AssignmentMessage& message, const std::vector<std::string>& robot_names,
+                                     std::size_t targets);
+
+/// The targets' true positions (identity orientations).
+Sample<PoseArray> to_pose_array(const std::vector<Eigen::Vector2d>& positions, double stamp, const std::string& frame_id);
 
 }  // namespace mrtt::dds_io

@@ -100,6 +100,13 @@ void write(dds_entity_t writer, const void* sample, const std::string& topic) {
   if (result < 0) throw IoError(topic, std::string("DDS write: ") + dds_strretcode(result));
 }
 
+bool acknowledged(dds_entity_t writer, double timeout, const std::string& topic) {
+  const dds_return_t result = dds_wait_for_acks(writer, static_cast<dds_duration_t>(timeout * 1e9));
+  if (result == DDS_RETCODE_TIMEOUT) return false;
+  if (result < 0) throw IoError(topic, std::string("DDS wait for acknowledgements: ") + dds_strretcode(result));
+  return true;
+}
+
 Loan::Loan(dds_entity_t reader, const std::string& topic) : reader_(reader) {
   const dds_return_t taken = dds_take(reader, samples_, infos_, capacity, capacity);
   if (taken < 0) throw IoError(topic, std::string("DDS take: ") + dds_strretcode(taken));

@@ -55,6 +55,33 @@ class Participant {
   Entity participant_;
 };
 
+namespace detail {
+dds_entity_t create_writer(const Participant& participant, const dds_topic_descriptor_t& type,
+                           const std::string& topic, Qos qos);
+dds_entity_t create_reader(const Participant& participant, const dds_topic_descriptor_t& type,
+                           const std::string& topic, Qos qos);
+void write(dds_entity_t writer, const void* sample, const std::string& topic);
+bool acknowledged(dds_entity_t writer, double timeout, const std::string& topic);
+/// A batch of samples on loan from a reader's cache, returned when it goes.
+class Loan {
+ public:
+  Loan(dds_entity_t reader, const std::string& topic);  ///< takes up to capacity samples; IoError
+  ~Loan();
+  Loan(const Loan&) = delete;
+  Loan& operator=(const Loan&) = delete;
+  int size() const { return size_; }
+  /// Sample `i`, or null when it only carries a change of the writer's state.
+  const void* valid(int i) const { return infos_[i].valid_data ? samples_[i] : nullptr; }
+
+ private:
+  static constexpr int capacity = 32;
+  dds_entity_t reader_;
+  void* samples_[capacity] = {};
+  dds_sample_info_t infos_[capacity] = {};
+  int size_ = 0;
+};
+}  // namespace detail
+
 /// One topic's writer of type T, whose descriptor idlc generated.
 template <class T>
 class Writer {
@@ -62,6 +89,8 @@ class Writer {
   Writer(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos);
   /// IoError naming the topic when the write fails.
   void write(const T& sample) const;
+  /// Whether every matched reliable reader acknowledged what was written, within `timeout` seconds.
+  bool acknowledged(double timeout) const { return detail::acknowledged(writer_.get(), timeout, topic_); }
   const std::string& topic() const { return topic_; }
 
  private:
@@ -85,31 +114,6 @@ class Reader {
   Entity reader_;
 };
 
-namespace detail {
-dds_entity_t create_writer(const Participant& participant, const dds_topic_descriptor_t& type,
-                           const std::string& topic, Qos qos);
-dds_entity_t create_reader(const Participant& participant, const dds_topic_descriptor_t& type,
-                           const std::string& topic, Qos qos);
-void write(dds_entity_t writer, const void* sample, const std::string& topic);
-/// A batch of samples on loan from a reader's cache, returned when it goes.
-class Loan {
- public:
-  Loan(dds_entity_t reader, const std::string& topic);  ///< takes up to capacity samples; IoError
-  ~Loan();
-  Loan(const Loan&) = delete;
-  Loan& operator=(const Loan&) = delete;
-  int size() const { return size_; }
-  /// Sample `i`, or null when it only carries a change of the writer's state.
-  const void* valid(int i) const { return infos_[i].valid_data ? samples_[i] : nullptr; }
-
- private:
-  static constexpr int capacity = 32;
-  dds_entity_t reader_;
-  void* samples_[capacity] = {};
-  dds_sample_info_t infos_[capacity] = {};
-  int size_ = 0;
-};
-}  // namespace detail
 
 template <class T>
 Writer<T>::Writer(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos)

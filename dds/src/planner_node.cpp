@@ -93,8 +93,13 @@ class PlannerNode {
       dds_waitset_wait(waitset_.get(), nullptr, 0, static_cast<dds_duration_t>(wait * 1e9));
       receive();
       if (const std::optional<double> time = trigger_.due(wall_seconds())) {
-        plan(*time);
-        trigger_.planned();
+        if (planner_.has_priors()) {
+          plan(*time);
+          trigger_.planned();
+        } else {
+          priors_warning_.log(node, "waiting for the targets' priors on mrtt/priors");
+          trigger_.skipped();
+        }
       }
     }
   }
@@ -154,10 +159,6 @@ class PlannerNode {
   }
 
   void plan(double time) {
-    if (!planner_.has_priors()) {
-      priors_warning_.log(node, "waiting for the targets' priors on mrtt/priors");
-      return;
-    }
     try {
       const online::TeamPlan plan = planner_.plan(time);
       for (std::size_t i = 0; i < commands_.size(); ++i) commands_[i].write(to_twist(plan.commands[i]));

@@ -25,6 +25,8 @@ class StepTrigger {
   std::optional<double> deadline() const;
   /// The open step was planned: the next one opens at a stamp ≥ its time + dt / 2.
   void planned();
+  /// The open step could not be planned (no priors yet): the next odometry opens one again.
+  void skipped() { open_.reset(); }
 
  private:
   double dt_, wait_;

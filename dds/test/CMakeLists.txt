@@ -23,6 +23,8 @@ add_library(mrtt_fastdds_peer STATIC fastdds_peer.cpp)
 target_link_libraries(mrtt_fastdds_peer PUBLIC fastrtps fastcdr PRIVATE mrtt_warnings)
 add_executable(mrtt_dds_check_planner check_planner.cpp)
 target_link_libraries(mrtt_dds_check_planner PRIVATE mrtt_fastdds_peer mrtt::core mrtt::format mrtt_warnings)
+add_executable(mrtt_dds_check_closed_loop check_closed_loop.cpp)
+target_link_libraries(mrtt_dds_check_closed_loop PRIVATE mrtt_fastdds_peer mrtt::core mrtt::format mrtt_warnings)
 
 # Per step, not by the wall clock: the planner's step waits for every robot's odometry (a
 # robot down waits --step-wait); the pose timeout is the library test's (dt / 4).
@@ -34,3 +36,12 @@ foreach(scenario paper-limited mixed-sensors failures)
                    --check "$<TARGET_FILE:mrtt_dds_check_planner> ${scenario} 80")
   set_tests_properties(dds_planner_against_simulator_${scenario} PROPERTIES LABELS dds TIMEOUT 400)
 endforeach()
+
+# Closed loop: world and planner on Cyclone DDS, judged from Fast DDS; the world moves on at the
+# planner's answer (--speed 0), its stamps from 0 as the library's.
+add_test(NAME dds_closed_loop_paper-limited
+         COMMAND ${mrtt_dds_run}
+                 --node "$<TARGET_FILE:mrtt_dds_planner> --scenario paper-limited"
+                 --node "$<TARGET_FILE:mrtt_dds_world> --scenario paper-limited --speed 0 --start-time 0"
+                 --check "$<TARGET_FILE:mrtt_dds_check_closed_loop> paper-limited 120")
+set_tests_properties(dds_closed_loop_paper-limited PROPERTIES LABELS dds TIMEOUT 400)

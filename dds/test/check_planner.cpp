@@ -10,6 +10,8 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,17 +86,20 @@ int check(const std::string& name, int steps) {
   peer.register_type<fd::Twist>("geometry_msgs::msg::dds_::Twist_");
   peer.register_type<fd::Measurement>("mrtt_msgs::msg::dds_::Measurement_");
   peer.register_type<fd::TargetEstimates>("mrtt_msgs::msg::dds_::TargetEstimates_");
+  // Readers first, and the priors' writer last: see the discovery below.
   std::vector<std::string> names;
-  std::vector<DataWriter*> odometry_out, detections_out;
   std::vector<DataReader*> commands_in;
   for (int i = 0; i < robots; ++i) {
     names.push_back("robot" + std::to_string(i));
-    odometry_out.push_back(peer.writer("/" + names.back() + "/odom", "nav_msgs::msg::dds_::Odometry_"));
-    detections_out.push_back(peer.writer("/" + names.back() + "/detections", "mrtt_msgs::msg::dds_::Measurement_"));
     commands_in.push_back(peer.reader("/" + names.back() + "/cmd_vel", "geometry_msgs::msg::dds_::Twist_"));
   }
-  DataWriter* priors_out = peer.writer("/mrtt/priors", "mrtt_msgs::msg::dds_::TargetEstimates_", /*latched=*/true);
   DataReader* tracks_in = peer.reader("/mrtt/tracks", "mrtt_msgs::msg::dds_::TargetEstimates_");
+  std::vector<DataWriter*> odometry_out, detections_out;
+  for (const std::string& robot : names) {
+    odometry_out.push_back(peer.writer("/" + robot + "/odom", "nav_msgs::msg::dds_::Odometry_"));
+    detections_out.push_back(peer.writer("/" + robot + "/detections", "mrtt_msgs::msg::dds_::Measurement_"));
+  }
+  DataWriter* priors_out = peer.writer("/mrtt/priors", "mrtt_msgs::msg::dds_::TargetEstimates_", /*latched=*/true);
 
   // Discovery: exactly one planner (a second one would be another test's on this domain).
   const auto all_matched = [&] {
@@ -109,14 +114,23 @@ int check(const std::string& name, int steps) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
 
+  // The planner acknowledging the priors has matched their writer, announced after the others
+  // on the same reliable discovery writer, so its readers of our odometry and detections exist.
+  // Its writers learn of our readers from a second discovery writer: a settling time covers them.
   fd::TargetEstimates prior = priors(initial_estimates(scenario));
   priors_out->write(&prior);
+  if (priors_out->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(step_timeout)) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    return fail("the priors were not acknowledged");
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   Simulator simulator(scenario);
   World world(scenario);
   const Instance fleet = planning_instance(scenario);
   int commands_checked = 0;
+  std::vector<double> latencies;  // s, per step: the first odometry written to the last cmd_vel taken, for information
   for (int k = 1; k <= steps; ++k) {
     const double now = world.time();
+    const auto sent = std::chrono::steady_clock::now();
     for (int i = 0; i < robots; ++i)  // a robot down for the step to come sends no odometry
       if (!is_down(scenario, i, k)) {
         fd::Odometry message = odometry(world.robots()[static_cast<std::size_t>(i)], now, names[static_cast<std::size_t>(i)]);
@@ -128,6 +142,7 @@ int check(const std::string& name, int steps) {
       if (!twist) return fail("no cmd_vel of " + names[static_cast<std::size_t>(i)] + " at step " + std::to_string(k));
       commands.push_back({twist->linear.x, twist->angular.z});
     }
+    latencies.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count());
     const std::optional<fd::TargetEstimates> tracks = fd::take<fd::TargetEstimates>(tracks_in, step_timeout);
     if (!tracks) return fail("no tracks at step " + std::to_string(k));
     if (tracks->targets.size() != scenario.targets.size())
@@ -169,6 +184,9 @@ int check(const std::string& name, int steps) {
   }
   std::printf("mrtt_dds_check_planner: %s, %d steps: %d commands over DDS equal the simulator's actions, the tracks its estimates\n",
               name.c_str(), steps, commands_checked);
+  std::ranges::sort(latencies);
+  std::printf("mrtt_dds_check_planner: step latency, odometry out to every cmd_vel in: median %.2f ms, max %.2f ms\n",
+              1e3 * latencies[latencies.size() / 2], 1e3 * latencies.back());
   return 0;
 }
 

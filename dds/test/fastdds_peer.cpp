@@ -92,5 +92,6 @@ template std::optional<Twist> take<Twist>(DataReader*, double);
 template std::optional<TargetEstimates> take<TargetEstimates>(DataReader*, double);
 template std::optional<Odometry> take<Odometry>(DataReader*, double);
 template std::optional<Measurement> take<Measurement>(DataReader*, double);
+template std::optional<PoseArray> take<PoseArray>(DataReader*, double);
 
 }  // namespace mrtt::fastdds_types

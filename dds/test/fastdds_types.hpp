@@ -34,6 +34,7 @@ struct Measurement {  // mrtt_msgs/Measurement
   Pose2D sensor_pose;
 };
 struct TargetEstimates { Header header; std::vector<PoseWithCovariance> targets; };  // mrtt_msgs/TargetEstimates
+struct PoseArray { Header header; std::vector<Pose> poses; };
 
 template <class A> void fields(A& a, Time& m) { a(m.sec); a(m.nanosec); }
 template <class A> void fields(A& a, Header& m) { a(m.stamp); a(m.frame_id); }
@@ -49,6 +50,7 @@ template <class A> void fields(A& a, Measurement& m) {
   a(m.header); a(m.robot); a(m.target); a(m.kind); a(m.range); a(m.bearing); a(m.sensor_pose);
 }
 template <class A> void fields(A& a, TargetEstimates& m) { a(m.header); a(m.targets); }
+template <class A> void fields(A& a, PoseArray& m) { a(m.header); a(m.poses); }
 
 /// Reads (`in`) or writes a sample field by field: primitives and strings as fastcdr encodes
 /// them, fixed arrays element by element, sequences as their length then their elements.

@@ -42,6 +42,19 @@ TEST(StepTrigger, ASilentRobotHoldsTheStepOnlyUntilTheWait) {
   EXPECT_EQ(trigger.deadline(), 6.3) << "the wait runs from the step's first odometry";
 }
 
+TEST(StepTrigger, ASkippedStepOpensAgainAtItsNextOdometry) {
+  StepTrigger trigger(1, 0.5, 0.3);
+  trigger.report(0, 0.0, 1.0);
+  EXPECT_EQ(trigger.due(1.0), 0.0);
+  trigger.skipped();  // no priors yet: the same stamp opens the step again
+  EXPECT_FALSE(trigger.due(1.0));
+  trigger.report(0, 0.0, 2.0);
+  EXPECT_EQ(trigger.due(2.0), 0.0);
+  trigger.planned();
+  trigger.report(0, 0.0, 3.0);  // planned: the same stamp no more
+  EXPECT_FALSE(trigger.due(9.0));
+}
+
 TEST(StepTrigger, IgnoresUnknownRobotsAndNonFiniteStampsAndRefusesBadSettings) {
   StepTrigger trigger(2, 0.5, 0.3);
   trigger.report(2, 1.0, 0.0);
