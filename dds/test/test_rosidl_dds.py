@@ -33,6 +33,17 @@ class RosidlLayout(unittest.TestCase):
         sources = {p.stem for p in (SOURCE / "ros2/mrtt_msgs/msg").glob("*.msg")}
         self.assertEqual({p.stem for p in (GENERATED / "mrtt_msgs/msg").glob("*.idl")}, sources)
 
+    def test_the_ros2_messages_have_the_ros1_fields(self):
+        # ROS 1's implicit Header is std_msgs/Header in ROS 2; otherwise the same fields, so the
+        # two node families' messages convert alike.
+        for ros2 in sorted((SOURCE / "ros2/mrtt_msgs/msg").glob("*.msg")):
+            ros1 = SOURCE / "ros/msg" / ros2.name
+            fields1, constants1 = rosidl_dds.parse_msg(ros1.read_text().replace("\nHeader ", "\nstd_msgs/Header "),
+                                                       "mrtt_msgs", str(ros1))
+            fields2, constants2 = rosidl_dds.parse_msg(ros2.read_text(), "mrtt_msgs", str(ros2))
+            self.assertEqual(fields1, fields2, ros2.name)
+            self.assertEqual(constants1, constants2, ros2.name)
+
     def test_the_generated_idl_is_rosidl_s(self):
         fields, constants = rosidl_dds.parse_msg("uint8 A=1\nstd_msgs/Header header\nTeam[] teams\n"
                                                  "float64[36] c\nstring[] names\n", "mrtt_msgs", "T.msg")

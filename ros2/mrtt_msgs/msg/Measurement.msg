@@ -1,7 +1,7 @@
-# One robot's measurement of one target.
+# One robot's measurement of one target, on <robot>/detections (labelled: association known).
 # header.stamp: when it was taken; header.frame_id: the frame of sensor_pose (the world frame).
 std_msgs/Header header
-string robot                  # the measuring robot's name (one of the planner's ~robots)
+string robot                  # the measuring robot's name (one of the nodes' --robots; empty: the topic's robot)
 uint32 target                 # target index, 0-based, as in the scenario file
 
 uint8 RANGE=0
