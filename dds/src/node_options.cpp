@@ -1,12 +1,12 @@
 #include "node_options.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <regex>
 
 #include "mrtt/error.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
-#include "mrtt/problem/instance.hpp"
 #include "participant.hpp"
 
 namespace mrtt::dds_io {
@@ -17,24 +17,20 @@ void add_node_options(CLI::App& app, NodeOptions& options) {
   app.add_option("--scenario", options.scenario, "scenario file, or the name of a shipped one")->required();
   app.add_option("--robots", options.robots, "one name per scenario robot (default robot0 robot1 ...)");
   app.add_option("--frame-id", options.frame_id, "frame of the poses published");
-  app.add_option("--max-range", options.max_range, "replaces the scenario's shared sensing range (m)");
-  app.add_option("--fov", options.fov, "replaces the scenario's shared field of view (rad)");
+  app.add_option("--max-range", options.sensing.max_range, "replaces the scenario's shared sensing range (m)");
+  app.add_option("--fov", options.sensing.fov, "replaces the scenario's shared field of view (rad)");
   app.add_option("--domain", options.domain, "DDS domain id (default $ROS_DOMAIN_ID, else 0)");
+}
+
+std::string option_name(const char* field) {
+  std::string option = std::string("--") + field;
+  std::ranges::replace(option, '_', '-');
+  return option;
 }
 
 Scenario load_scenario(const NodeOptions& options) {
   Scenario scenario = resolve_scenario(options.scenario);
-  const auto limit = [&](const char* name, const std::optional<double>& value, double& field) {
-    if (!value) return;
-    field = *value;
-    try {
-      validate_sensing(scenario.sensing, "sensing");
-    } catch (const InvalidInput& error) {
-      throw InvalidInput(name, error.problem());
-    }
-  };
-  limit("--max-range", options.max_range, scenario.sensing.max_range);
-  limit("--fov", options.fov, scenario.sensing.fov);
+  online::apply(options.sensing, scenario, option_name);
   return scenario;
 }
 

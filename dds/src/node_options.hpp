@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mrtt/sim/scenario.hpp"
+#include "online/node_overrides.hpp"
 
 namespace mrtt::dds_io {
 
@@ -19,7 +20,7 @@ struct NodeOptions {
   std::string scenario;              ///< a scenario file, or a shipped name (resolve_scenario)
   std::vector<std::string> robots;   ///< one ROS name per scenario robot; default robot0, robot1, ...
   std::string frame_id = "world";
-  std::optional<double> max_range{}, fov{};  ///< replace the scenario's shared sensing limits
+  online::SensingOverrides sensing{};  ///< --max-range, --fov
   std::optional<int> domain{};       ///< default: $ROS_DOMAIN_ID, else 0
 };
 
@@ -28,6 +29,8 @@ void add_node_options(CLI::App& app, NodeOptions& options);
 
 /// The scenario with the sensing limits given; InvalidInput naming the option when one is out of
 /// range, as resolve_scenario's for the scenario itself.
+/// The command-line option of a setting: "max_range" is --max-range.
+std::string option_name(const char* field);
 Scenario load_scenario(const NodeOptions& options);
 /// The robots' names, InvalidInput naming --robots unless there is one per robot, each a ROS 2
 /// name (segments of letters, digits and '_', not starting with a digit, separated by '/').

@@ -27,28 +27,9 @@ constexpr const char* node = "mrtt_dds_planner";
 
 struct PlannerOptions {
   NodeOptions node;
-  std::optional<std::string> algorithm{}, metric{};
-  std::optional<int> team_size{};
+  online::TrackerOverrides tracker{};
   std::optional<double> pose_timeout{}, time_limit{}, step_wait{};
 };
-
-// --algorithm, --team-size and --metric override the scenario's tracker.
-Scenario tracker_scenario(const PlannerOptions& options) {
-  Scenario scenario = load_scenario(options.node);
-  TrackerSettings& tracker = scenario.tracker;
-  if (options.algorithm) {
-    const std::optional<Algorithm> algorithm = parse_algorithm(*options.algorithm);
-    if (!algorithm) throw InvalidInput("--algorithm", "unknown algorithm " + *options.algorithm);
-    tracker.algorithm = *algorithm;
-  }
-  if (options.metric) {
-    const std::optional<Metric> metric = parse_metric(*options.metric);
-    if (!metric) throw InvalidInput("--metric", "unknown metric " + *options.metric);
-    tracker.metric = *metric;
-  }
-  if (options.team_size) tracker.team_size = *options.team_size;
-  return scenario;
-}
 
 double positive(const std::optional<double>& value, double fallback, const char* name) {
   const double seconds = value.value_or(fallback);
@@ -106,7 +87,8 @@ class PlannerNode {
 
  private:
   static online::TeamPlanner make_planner(const PlannerOptions& options) {
-    Scenario scenario = tracker_scenario(options);
+    Scenario scenario = load_scenario(options.node);
+    online::apply(options.tracker, scenario, option_name);
     const double pose_timeout = positive(options.pose_timeout, 3.0 * scenario.dt, "--pose-timeout");
     const double time_limit = positive(options.time_limit, 0.5 * scenario.dt, "--time-limit");
     return online::TeamPlanner(std::move(scenario), pose_timeout, time_limit);
@@ -192,9 +174,9 @@ int main(int argc, char** argv) {
   CLI::App app("The mrtt central planner on DDS, with ROS 2's topics and types (docs/ros2.md)", "mrtt_dds_planner");
   PlannerOptions options;
   add_node_options(app, options.node);
-  app.add_option("--algorithm", options.algorithm, "greedy, optimal, exhaustive or random (default: the scenario's)");
-  app.add_option("--team-size", options.team_size, "robots per target (default: the scenario's)");
-  app.add_option("--metric", options.metric, "trace, logdet or max_eigenvalue (default: the scenario's)");
+  app.add_option("--algorithm", options.tracker.algorithm, "greedy, optimal, exhaustive or random (default: the scenario's)");
+  app.add_option("--team-size", options.tracker.team_size, "robots per target (default: the scenario's)");
+  app.add_option("--metric", options.tracker.metric, "trace, logdet or max_eigenvalue (default: the scenario's)");
   app.add_option("--pose-timeout", options.pose_timeout, "seconds of odometry stamps after which a silent robot is down (default 3 dt)");
   app.add_option("--time-limit", options.time_limit, "seconds optimal may search (default dt / 2)");
   app.add_option("--step-wait", options.step_wait, "wall seconds a step waits for every robot's odometry (default dt / 2)");

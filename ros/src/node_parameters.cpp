@@ -3,6 +3,7 @@
 #include <ros/names.h>
 
 #include "mrtt/error.hpp"
+#include "online/node_overrides.hpp"
 
 namespace mrtt::ros_io {
 
@@ -11,17 +12,11 @@ Scenario load_scenario_parameter(const ros::NodeHandle& private_nh) {
   if (!private_nh.getParam("scenario", scenario))
     throw InvalidInput(private_nh.resolveName("scenario"), "not set (a scenario file or a shipped name)");
   Scenario resolved = resolve_scenario(scenario);
-  SensingRegion& shared = resolved.sensing;
-  const auto limit = [&](const char* name, double& field) {
-    if (!private_nh.getParam(name, field)) return;
-    try {
-      validate_sensing(shared, "sensing");
-    } catch (const InvalidInput& error) {
-      throw InvalidInput(private_nh.resolveName(name), error.problem());
-    }
-  };
-  limit("max_range", shared.max_range);
-  limit("fov", shared.fov);
+  online::SensingOverrides limits;
+  double value = 0.0;
+  if (private_nh.getParam("max_range", value)) limits.max_range = value;
+  if (private_nh.getParam("fov", value)) limits.fov = value;
+  online::apply(limits, resolved, [&](const char* field) { return private_nh.resolveName(field); });
   return resolved;
 }
 

@@ -13,6 +13,7 @@
 #include "markers.hpp"
 #include "messages.hpp"
 #include "mrtt/assign/algorithm.hpp"
+#include "online/node_overrides.hpp"
 #include "mrtt/error.hpp"
 #include "node_parameters.hpp"
 #include "run_node.hpp"
@@ -24,19 +25,13 @@ namespace {
 // ~algorithm, ~team_size and ~metric override the scenario's tracker.
 Scenario tracker_scenario(const ros::NodeHandle& private_nh) {
   Scenario scenario = load_scenario_parameter(private_nh);
-  TrackerSettings& tracker = scenario.tracker;
+  online::TrackerOverrides overrides;
   std::string name;
-  if (private_nh.getParam("algorithm", name)) {
-    const std::optional<Algorithm> algorithm = parse_algorithm(name);
-    if (!algorithm) throw InvalidInput(private_nh.resolveName("algorithm"), std::string("unknown algorithm ") + name);
-    tracker.algorithm = *algorithm;
-  }
-  if (private_nh.getParam("metric", name)) {
-    const std::optional<Metric> metric = parse_metric(name);
-    if (!metric) throw InvalidInput(private_nh.resolveName("metric"), std::string("unknown metric ") + name);
-    tracker.metric = *metric;
-  }
-  tracker.team_size = parameter(private_nh, "team_size", tracker.team_size);
+  if (private_nh.getParam("algorithm", name)) overrides.algorithm = name;
+  if (private_nh.getParam("metric", name)) overrides.metric = name;
+  int team_size = 0;
+  if (private_nh.getParam("team_size", team_size)) overrides.team_size = team_size;
+  online::apply(overrides, scenario, [&](const char* field) { return private_nh.resolveName(field); });
   return scenario;
 }
 
