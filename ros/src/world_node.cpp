@@ -17,6 +17,7 @@
 #include "node_parameters.hpp"
 #include "run_node.hpp"
 #include "mrtt/sim/world.hpp"
+#include "online/team_claims.hpp"
 
 namespace mrtt::ros_io {
 namespace {
@@ -29,14 +30,6 @@ double command_timeout_parameter(const ros::NodeHandle& private_nh, double dt) {
   return timeout;
 }
 
-// A robot's last RobotTeam.
-struct Claim {
-  int target = -1;        ///< -1: none
-  std::vector<int> team{};
-  bool committed = false;  ///< decided, on a team of positive quality
-  ros::Time received{};
-};
-
 class WorldNode {
  public:
   WorldNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -46,7 +39,7 @@ class WorldNode {
         command_timeout_(command_timeout_parameter(private_nh, world_.scenario().dt)),
         decentralized_(world_.scenario().communication.has_value()),
         commands_(names_.size()),
-        claims_(names_.size()) {
+        claims_(static_cast<int>(names_.size()), static_cast<int>(world_.targets().size()), command_timeout_) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
@@ -88,15 +81,13 @@ class WorldNode {
 
   // Decentralized: robot i measures the target its own decision claims.
   void on_team(std::size_t robot, const mrtt_ros::RobotTeam& message) {
-    Claim& claim = claims_[robot];
-    claim = {.received = ros::Time::now()};
-    if (message.target < 0 || message.target >= static_cast<int>(world_.targets().size())) return start();
-    claim.target = message.target;
-    claim.committed = message.decided && message.quality > 0.0;
+    std::vector<int> team;
     for (const std::string& member : message.team) {
       const auto name = std::find(names_.begin(), names_.end(), member);
-      if (name != names_.end()) claim.team.push_back(static_cast<int>(name - names_.begin()));
+      if (name != names_.end()) team.push_back(static_cast<int>(name - names_.begin()));
     }
+    claims_.claim(static_cast<int>(robot), message.target, std::move(team), message.decided && message.quality > 0.0,
+                  ros::Time::now().toSec());
     start();
   }
 
@@ -107,31 +98,6 @@ class WorldNode {
     started.data = *start_;
     if (decentralized_) world_start_.publish(started);
     ROS_INFO("mrtt_world: first %s received, the world starts moving", decentralized_ ? "team" : "assignment");
-  }
-
-  // A claim older than ~command_timeout (its robot's node stopped) no longer counts.
-  bool fresh(const Claim& claim, const ros::Time& now) const {
-    return claim.target >= 0 && (now - claim.received).toSec() <= command_timeout_;
-  }
-
-  // Who measures what, as in the simulator: the targets of the teams that formed (every member
-  // decided on the same team and target, as the network's assignment counts them) first.
-  std::vector<TeamAssignment> claiming_teams(const ros::Time& now) const {
-    std::vector<RobotCommand> commands(claims_.size());
-    std::vector<int> formed;
-    for (std::size_t i = 0; i < claims_.size(); ++i) {
-      const Claim& claim = claims_[i];
-      if (!fresh(claim, now)) continue;
-      commands[i] = {RobotStatus::assigned, -1, claim.target};
-      const bool agreed = claim.committed && !claim.team.empty() && std::ranges::all_of(claim.team, [&](int member) {
-        const Claim& other = claims_[static_cast<std::size_t>(member)];
-        return fresh(other, now) && other.committed && other.target == claim.target && other.team == claim.team;
-      });
-      if (agreed) formed.push_back(claim.target);
-    }
-    std::ranges::sort(formed);
-    formed.erase(std::unique(formed.begin(), formed.end()), formed.end());
-    return mrtt::claiming_teams(commands, formed);
   }
 
   // The world's clock: t = step · dt after the first assignment, so that every stamp is
@@ -145,7 +111,7 @@ class WorldNode {
       for (const auto& [action, received] : commands_)
         actions.push_back((now - received).toSec() <= command_timeout_ ? action : Action{});
       world_.advance(actions);
-      for (TargetObservation m : world_.observe(decentralized_ ? claiming_teams(now) : teams_)) {
+      for (TargetObservation m : world_.observe(decentralized_ ? claims_.measuring(now.toSec()) : teams_)) {
         m.stamp = (*start_ + ros::Duration(m.stamp)).toSec();
         const mrtt_ros::Measurement message = to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_);
         measurements_.publish(message);
@@ -175,7 +141,7 @@ class WorldNode {
   double command_timeout_;
   bool decentralized_;
   std::vector<std::pair<Action, ros::Time>> commands_;  ///< each robot's last command and when it came
-  std::vector<Claim> claims_;       ///< decentralized: each robot's claimed target (-1 none) and when
+  online::TeamClaims claims_;       ///< decentralized: each robot's claimed team, and when
   std::vector<TeamAssignment> teams_{};
   std::optional<ros::Time> start_{};
   std::vector<ros::Publisher> odometry_{};

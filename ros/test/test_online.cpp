@@ -10,6 +10,7 @@
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "mrtt/sim/world.hpp"
+#include "online/team_claims.hpp"
 #include "online/team_planner.hpp"
 #include "online/radio_inbox.hpp"
 #include "online/robot_rounds.hpp"
@@ -181,6 +182,23 @@ TEST(PlannerAndWorld, PlanAndTrackAsTheSimulatorDoes) {
   expect_same_as_simulator("failures");
   expect_same_as_simulator("mixed-sensors");
   expect_same_as_simulator("cameras");  // sensing limits: measured only inside the regions
+}
+
+TEST(TeamClaims, FormedTeamsMeasureFirstAndStaleClaimsNotAtAll) {
+  TeamClaims claims(4, 2, 1.0);
+  claims.claim(3, 1, {}, false, 0.0);           // undecided on target 1
+  claims.claim(0, 0, {0, 1}, true, 0.0);        // robots 0 and 1 agree on target 0
+  claims.claim(1, 0, {0, 1}, true, 0.5);
+  claims.claim(2, 5, {2}, true, 0.5);           // no target 5: no claim
+  std::vector<TeamAssignment> teams = claims.measuring(0.9);
+  ASSERT_EQ(teams.size(), 2U);
+  EXPECT_EQ(teams[0].target, 0) << "the formed team first";
+  EXPECT_EQ(teams[0].robots, (std::vector<int>{0, 1}));
+  EXPECT_EQ(teams[1].target, 1);
+  EXPECT_EQ(teams[1].robots, std::vector<int>{3});
+  teams = claims.measuring(1.2);  // robots 0 and 3 fell silent
+  ASSERT_EQ(teams.size(), 1U);
+  EXPECT_EQ(teams[0].robots, std::vector<int>{1});
 }
 
 TEST(RadioInbox, DeliversEachPacketInItsRoundOrLaterAndDropsStaleOnes) {
