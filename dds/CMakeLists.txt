@@ -64,7 +64,7 @@ add_library(mrtt_dds_io STATIC src/participant.cpp src/messages.cpp src/node_opt
 target_include_directories(mrtt_dds_io PUBLIC src)
 target_link_libraries(mrtt_dds_io PUBLIC mrtt_online mrtt_dds_types CLI11::CLI11 PRIVATE mrtt_warnings)
 
-foreach(node planner world)
+foreach(node planner world robot)
   add_executable(mrtt_dds_${node} src/${node}_node.cpp)
   target_link_libraries(mrtt_dds_${node} PRIVATE mrtt_dds_io mrtt_warnings)
 endforeach()

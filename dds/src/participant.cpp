@@ -50,7 +50,7 @@ namespace detail {
 namespace {
 
 struct QosHandle {
-  explicit QosHandle(Qos qos) : qos(dds_create_qos()) {
+  QosHandle(Qos qos, int depth) : qos(dds_create_qos()) {
     switch (qos) {
       case Qos::ros_default:
         dds_qset_reliability(this->qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
@@ -68,6 +68,7 @@ struct QosHandle {
         dds_qset_history(this->qos, DDS_HISTORY_KEEP_LAST, 1);
         break;
     }
+    if (depth > 0) dds_qset_history(this->qos, DDS_HISTORY_KEEP_LAST, depth);
   }
   ~QosHandle() { dds_delete_qos(qos); }
   QosHandle(const QosHandle&) = delete;
@@ -84,14 +85,14 @@ dds_entity_t topic(const Participant& participant, const dds_topic_descriptor_t&
 }  // namespace
 
 dds_entity_t create_writer(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& name,
-                           Qos qos) {
-  const QosHandle settings(qos);
+                           Qos qos, int depth) {
+  const QosHandle settings(qos, depth);
   return dds_create_writer(participant.get(), topic(participant, type, name), settings.qos, nullptr);
 }
 
 dds_entity_t create_reader(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& name,
-                           Qos qos) {
-  const QosHandle settings(qos);
+                           Qos qos, int depth) {
+  const QosHandle settings(qos, depth);
   return dds_create_reader(participant.get(), topic(participant, type, name), settings.qos, nullptr);
 }
 

@@ -11,7 +11,7 @@
 
 namespace mrtt::dds_io {
 
-/// rclcpp's QoS profiles, as the nodes use them.
+/// rclcpp's QoS profiles, as the nodes use them; a topic may set a deeper history.
 enum class Qos {
   ros_default,  ///< reliable, volatile, keep last 10 (rclcpp's default)
   sensor_data,  ///< best effort, volatile, keep last 5 (rclcpp::SensorDataQoS)
@@ -57,9 +57,9 @@ class Participant {
 
 namespace detail {
 dds_entity_t create_writer(const Participant& participant, const dds_topic_descriptor_t& type,
-                           const std::string& topic, Qos qos);
+                           const std::string& topic, Qos qos, int depth);
 dds_entity_t create_reader(const Participant& participant, const dds_topic_descriptor_t& type,
-                           const std::string& topic, Qos qos);
+                           const std::string& topic, Qos qos, int depth);
 void write(dds_entity_t writer, const void* sample, const std::string& topic);
 bool acknowledged(dds_entity_t writer, double timeout, const std::string& topic);
 /// A batch of samples on loan from a reader's cache, returned when it goes.
@@ -86,7 +86,9 @@ class Loan {
 template <class T>
 class Writer {
  public:
-  Writer(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos);
+  /// `depth`: keep last that many instead of the profile's (0).
+  Writer(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos,
+         int depth = 0);
   /// IoError naming the topic when the write fails.
   void write(const T& sample) const;
   /// Whether every matched reliable reader acknowledged what was written, within `timeout` seconds.
@@ -102,7 +104,8 @@ class Writer {
 template <class T>
 class Reader {
  public:
-  Reader(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos);
+  Reader(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos,
+         int depth = 0);
   /// Takes every sample received, calling `handle(sample)` for each valid one, in arrival order.
   template <class Handle>
   void take_each(Handle&& handle) const;
@@ -116,8 +119,9 @@ class Reader {
 
 
 template <class T>
-Writer<T>::Writer(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos)
-    : topic_(dds_topic_name(ros_name)), writer_(detail::create_writer(participant, type, topic_, qos), topic_) {}
+Writer<T>::Writer(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos,
+                  int depth)
+    : topic_(dds_topic_name(ros_name)), writer_(detail::create_writer(participant, type, topic_, qos, depth), topic_) {}
 
 template <class T>
 void Writer<T>::write(const T& sample) const {
@@ -125,8 +129,9 @@ void Writer<T>::write(const T& sample) const {
 }
 
 template <class T>
-Reader<T>::Reader(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos)
-    : topic_(dds_topic_name(ros_name)), reader_(detail::create_reader(participant, type, topic_, qos), topic_) {}
+Reader<T>::Reader(const Participant& participant, const dds_topic_descriptor_t& type, std::string_view ros_name, Qos qos,
+                  int depth)
+    : topic_(dds_topic_name(ros_name)), reader_(detail::create_reader(participant, type, topic_, qos, depth), topic_) {}
 
 template <class T>
 template <class Handle>

@@ -3,10 +3,14 @@
 /// detections of the step (the labelled measurements of the teams the planner assigned), then
 /// their odometry and the targets' truth; it moves on once the planner answered the step (every
 /// robot's cmd_vel and the assignment stamped with the step), or after --step-wait without it,
-/// and never faster than --speed times real time. Stamps are --start-time + k dt.
+/// and never faster than --speed times real time. Stamps are --start-time + k dt. With a
+/// scenario `communication` section the team is decentralized (mrtt_dds_robot): each robot
+/// measures the target its own <robot>/team claims, and the answer is every robot's cmd_vel and
+/// team of the step.
 
 #include <mrtt_msgs/msg/Assignment.h>
 #include <mrtt_msgs/msg/Measurement.h>
+#include <mrtt_msgs/msg/RobotTeam.h>
 #include <mrtt_msgs/msg/TargetEstimates.h>
 
 #include <chrono>
@@ -17,6 +21,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/sim/world.hpp"
 #include "node_options.hpp"
+#include "online/team_claims.hpp"
 #include "participant.hpp"
 
 namespace mrtt::dds_io {
@@ -46,7 +51,10 @@ class WorldNode {
         truth_(participant_, geometry_msgs_msg_dds__PoseArray__desc, "/mrtt/ground_truth", Qos::ros_default),
         assignment_(participant_, mrtt_msgs_msg_dds__Assignment__desc, "/mrtt/assignment", Qos::latched),
         waitset_(dds_create_waitset(participant_.get()), "waitset"),
-        commands_(names_.size()) {
+        decentralized_(world_.scenario().communication.has_value()),
+        commands_(names_.size()),
+        teamed_(names_.size()),
+        claims_(static_cast<int>(names_.size()), static_cast<int>(world_.targets().size()), 2.0 * world_.scenario().dt) {
     if (!(std::isfinite(speed_) && speed_ >= 0.0))
       throw InvalidInput("--speed", "must be finite and >= 0, got " + std::to_string(speed_));
     if (!(std::isfinite(step_wait_) && step_wait_ > 0.0))
@@ -57,6 +65,9 @@ class WorldNode {
       detections_.emplace_back(participant_, mrtt_msgs_msg_dds__Measurement__desc, name + "/detections", Qos::ros_default);
       command_readers_.emplace_back(participant_, geometry_msgs_msg_dds__Twist__desc, name + "/cmd_vel", Qos::ros_default);
       attach(command_readers_.back().get());
+      if (!decentralized_) continue;
+      team_readers_.emplace_back(participant_, mrtt_msgs_msg_dds__RobotTeam__desc, name + "/team", Qos::ros_default);
+      attach(team_readers_.back().get());
     }
     attach(assignment_.get());
     // The trackers' priors, as a deployment would supply them: this world's own draw of them.
@@ -71,8 +82,7 @@ class WorldNode {
     const double began = wall_seconds();
     while (!stop_requested) {
       publish_step(detections);
-      const bool answered = await_answer();
-      if (!started_ && !answered) continue;  // holds still, repeating step 0, until the planner answers
+      if (await_answer() == Answer::none && !started_) continue;  // holds still, repeating step 0, until a first answer
       started_ = true;
       if (speed_ > 0.0) {  // step k + 1 not before (k + 1) dt / speed of wall time
         const double due = began + (world_.step() + 1) * world_.scenario().dt / speed_;
@@ -81,7 +91,7 @@ class WorldNode {
       std::vector<Action> actions;
       for (const std::optional<Action>& command : commands_) actions.push_back(command.value_or(Action{}));
       world_.advance(actions);
-      detections = world_.observe(teams_);
+      detections = world_.observe(decentralized_ ? claims_.measuring(wall_seconds()) : teams_);
     }
   }
 
@@ -108,11 +118,14 @@ class WorldNode {
     truth_.write(*to_pose_array(world_.targets(), stamp(), frame_id_));
   }
 
-  // The planner's answer to this step: a cmd_vel for every robot and the assignment stamped with
-  // the step. False when --step-wait passed without it; the commands missing are then zero.
-  bool await_answer() {
+  // The answer to this step: a cmd_vel for every robot and the planner's assignment stamped with
+  // the step, or decentralized every robot's team of the step. Partial when --step-wait passed
+  // with only some of it (the commands missing are zero), none without a command.
+  enum class Answer { none, partial, complete };
+  Answer await_answer() {
     std::fill(commands_.begin(), commands_.end(), std::nullopt);
-    bool assigned = false;
+    std::fill(teamed_.begin(), teamed_.end(), false);
+    bool assigned = decentralized_;
     const double until = wall_seconds() + step_wait_;
     for (;;) {
       for (std::size_t i = 0; i < names_.size(); ++i)
@@ -122,12 +135,29 @@ class WorldNode {
         teams_ = to_teams(message, names_, world_.targets().size());
         assigned = true;
       });
-      if (assigned && std::all_of(commands_.begin(), commands_.end(), [](const auto& c) { return c.has_value(); }))
-        return true;
+      for (std::size_t i = 0; i < team_readers_.size(); ++i)
+        team_readers_[i].take_each([&](const mrtt_msgs_msg_dds__RobotTeam_& message) { on_team(i, message); });
+      if (assigned && std::all_of(commands_.begin(), commands_.end(), [](const auto& c) { return c.has_value(); }) &&
+          (!decentralized_ || std::all_of(teamed_.begin(), teamed_.end(), [](bool t) { return t; })))
+        return Answer::complete;
       const double left = until - wall_seconds();
-      if (left <= 0.0 || stop_requested) return false;
+      if (left <= 0.0 || stop_requested)
+        return std::any_of(commands_.begin(), commands_.end(), [](const auto& c) { return c.has_value(); }) ? Answer::partial
+                                                                                                        : Answer::none;
       dds_waitset_wait(waitset_.get(), nullptr, 0, static_cast<dds_duration_t>(std::min(left, 0.1) * 1e9));
     }
+  }
+
+  // Decentralized: robot i measures the target its own decision claims.
+  void on_team(std::size_t robot, const mrtt_msgs_msg_dds__RobotTeam_& message) {
+    std::vector<int> team;
+    for (std::uint32_t k = 0; k < message.team._length; ++k) {
+      const auto name = std::find(names_.begin(), names_.end(), message.team._buffer[k]);
+      if (name != names_.end()) team.push_back(static_cast<int>(name - names_.begin()));
+    }
+    claims_.claim(static_cast<int>(robot), message.target, std::move(team), message.decided && message.quality > 0.0,
+                  wall_seconds());
+    if (std::abs(to_seconds(message.header.stamp) - stamp()) <= 1e-6) teamed_[robot] = true;
   }
 
   World world_;
@@ -141,8 +171,12 @@ class WorldNode {
   std::vector<Writer<Odometry>> odometry_{};
   std::vector<Writer<MeasurementMessage>> detections_{};
   std::vector<Reader<Twist>> command_readers_{};
+  std::vector<Reader<mrtt_msgs_msg_dds__RobotTeam_>> team_readers_{};
   Entity waitset_;
+  bool decentralized_;
   std::vector<std::optional<Action>> commands_;
+  std::vector<bool> teamed_;  ///< decentralized: whose team of this step came
+  online::TeamClaims claims_;
   std::vector<TeamAssignment> teams_{};
   bool started_ = false;
   Throttle ack_warning_{};

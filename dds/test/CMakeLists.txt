@@ -45,3 +45,19 @@ add_test(NAME dds_closed_loop_paper-limited
                  --node "$<TARGET_FILE:mrtt_dds_world> --scenario paper-limited --speed 0 --start-time 0"
                  --check "$<TARGET_FILE:mrtt_dds_check_closed_loop> paper-limited 120")
 set_tests_properties(dds_closed_loop_paper-limited PROPERTIES LABELS dds TIMEOUT 400)
+
+# Decentralized closed loop: the world and 6 robot nodes, their radio the DDS topic rt/mrtt/radio
+# (every robot hears every other: partition.yaml's radio before its partition at step 60), for
+# 40 steps of real time (the rounds are paced by the clock), each robot's own estimates judged
+# against every robot's belief in the library's simulation. Alone (RUN_SERIAL), as the ROS 1
+# decentralized test: another test's load would show as late rounds.
+set(mrtt_dds_robot_nodes "")
+foreach(robot RANGE 5)
+  list(APPEND mrtt_dds_robot_nodes --node "$<TARGET_FILE:mrtt_dds_robot> --scenario partition --robot ${robot}")
+endforeach()
+add_test(NAME dds_closed_loop_decentralized
+         COMMAND ${mrtt_dds_run}
+                 --node "$<TARGET_FILE:mrtt_dds_world> --scenario partition --start-time 0"
+                 ${mrtt_dds_robot_nodes}
+                 --check "$<TARGET_FILE:mrtt_dds_check_closed_loop> partition 40 --robots 6")
+set_tests_properties(dds_closed_loop_decentralized PROPERTIES LABELS dds TIMEOUT 400 RUN_SERIAL TRUE)

@@ -26,6 +26,7 @@
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/robot_agent.hpp"
 #include "node_parameters.hpp"
+#include "online/node_overrides.hpp"
 #include "online/robot_rounds.hpp"
 #include "run_node.hpp"
 
@@ -51,28 +52,9 @@ int robot_parameter(const ros::NodeHandle& private_nh, const std::vector<std::st
 
 // The scenario's tracker and communication, ~algorithm overriding its algorithm.
 RobotAgentSettings agent_settings(const ros::NodeHandle& private_nh, const Scenario& scenario) {
-  RobotAgentSettings settings{.algorithm = scenario.tracker.algorithm};
-  std::string name;
-  if (private_nh.getParam("algorithm", name)) {
-    const std::optional<Algorithm> algorithm = parse_algorithm(name);
-    if (!algorithm) throw InvalidInput(private_nh.resolveName("algorithm"), "unknown algorithm " + name);
-    settings.algorithm = *algorithm;
-  }
-  if (!is_decentralized(settings.algorithm))
-    throw InvalidInput(private_nh.resolveName("algorithm"), std::string(to_string(settings.algorithm)) +
-                                                               " is not decentralized (gather, distributed-greedy, auction)");
-  if (scenario.communication) {
-    settings.hops = scenario.communication->radio.hops;
-    settings.max_rounds = scenario.communication->radio.max_rounds;
-  }
-  return settings;
-}
-
-double positive_parameter(const ros::NodeHandle& private_nh, const std::string& name, double fallback) {
-  const double value = parameter(private_nh, name, fallback);
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw InvalidInput(private_nh.resolveName(name), "must be a positive number of seconds, got " + std::to_string(value));
-  return value;
+  std::optional<std::string> algorithm;
+  if (std::string name; private_nh.getParam("algorithm", name)) algorithm = name;
+  return online::robot_agent_settings(scenario, algorithm, [&](const char* field) { return private_nh.resolveName(field); });
 }
 
 class RobotNode final : public online::RobotRounds::Sink {
@@ -107,14 +89,12 @@ class RobotNode final : public online::RobotRounds::Sink {
  private:
   // ~round_period, ~step_deadline, ~exchange_rounds (default: the hop limit, else one per other robot).
   online::RoundTiming timing_parameters(const ros::NodeHandle& private_nh) const {
-    const online::RoundTiming timing{
-        .round_period = positive_parameter(private_nh, "round_period", 0.008),
-        .step_deadline = positive_parameter(private_nh, "step_deadline", 0.8 * scenario_.dt),
-        .exchange_rounds = parameter(private_nh, "exchange_rounds",
-                                     settings_.hops.value_or(std::max(1, static_cast<int>(scenario_.robots.size()) - 1)))};
-    if (timing.exchange_rounds < 1)
-      throw InvalidInput(private_nh.resolveName("exchange_rounds"), "must be ≥ 1, got " + std::to_string(timing.exchange_rounds));
-    return timing;
+    online::RoundOverrides overrides;
+    double seconds = 0.0;
+    if (private_nh.getParam("round_period", seconds)) overrides.round_period = seconds;
+    if (private_nh.getParam("step_deadline", seconds)) overrides.step_deadline = seconds;
+    if (int rounds = 0; private_nh.getParam("exchange_rounds", rounds)) overrides.exchange_rounds = rounds;
+    return online::round_timing(scenario_, settings_, overrides, [&](const char* field) { return private_nh.resolveName(field); });
   }
 
   // The targets' priors, which its bank starts from at its first step.

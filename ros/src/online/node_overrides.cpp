@@ -1,5 +1,8 @@
 #include "node_overrides.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/problem/instance.hpp"
@@ -33,6 +36,42 @@ void apply(const TrackerOverrides& overrides, Scenario& scenario, const SettingN
     tracker.metric = *metric;
   }
   if (overrides.team_size) tracker.team_size = *overrides.team_size;
+}
+
+RobotAgentSettings robot_agent_settings(const Scenario& scenario, const std::optional<std::string>& algorithm,
+                                        const SettingName& name_of) {
+  RobotAgentSettings settings{.algorithm = scenario.tracker.algorithm};
+  if (algorithm) {
+    const std::optional<Algorithm> parsed = parse_algorithm(*algorithm);
+    if (!parsed) throw InvalidInput(name_of("algorithm"), "unknown algorithm " + *algorithm);
+    settings.algorithm = *parsed;
+  }
+  if (!is_decentralized(settings.algorithm))
+    throw InvalidInput(name_of("algorithm"), std::string(to_string(settings.algorithm)) +
+                                                 " is not decentralized (gather, distributed-greedy, auction)");
+  if (scenario.communication) {
+    settings.hops = scenario.communication->radio.hops;
+    settings.max_rounds = scenario.communication->radio.max_rounds;
+  }
+  return settings;
+}
+
+RoundTiming round_timing(const Scenario& scenario, const RobotAgentSettings& agent, const RoundOverrides& overrides,
+                         const SettingName& name_of) {
+  const auto seconds = [&](const char* field, const std::optional<double>& value, double fallback) {
+    const double chosen = value.value_or(fallback);
+    if (!(chosen > 0.0) || !std::isfinite(chosen))
+      throw InvalidInput(name_of(field), "must be a positive number of seconds, got " + std::to_string(chosen));
+    return chosen;
+  };
+  const RoundTiming timing{
+      .round_period = seconds("round_period", overrides.round_period, 0.008),
+      .step_deadline = seconds("step_deadline", overrides.step_deadline, 0.8 * scenario.dt),
+      .exchange_rounds = overrides.exchange_rounds.value_or(
+          agent.hops.value_or(std::max(1, static_cast<int>(scenario.robots.size()) - 1)))};
+  if (timing.exchange_rounds < 1)
+    throw InvalidInput(name_of("exchange_rounds"), "must be ≥ 1, got " + std::to_string(timing.exchange_rounds));
+  return timing;
 }
 
 }  // namespace mrtt::online

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "mrtt/sim/scenario.hpp"
+#include "mrtt/tracking/robot_agent.hpp"
+#include "robot_rounds.hpp"
 
 namespace mrtt::online {
 
@@ -27,5 +29,20 @@ struct TrackerOverrides {
   std::optional<int> team_size{};
 };
 void apply(const TrackerOverrides& overrides, Scenario& scenario, const SettingName& name_of);
+
+/// The robot node's agent: the scenario's algorithm, or `algorithm`, which must be decentralized
+/// (gather, distributed-greedy, auction), with the hop limit and max_rounds of its communication.
+RobotAgentSettings robot_agent_settings(const Scenario& scenario, const std::optional<std::string>& algorithm,
+                                        const SettingName& name_of);
+
+/// The robot node's rounds: round_period (default 0.008 s), step_deadline (0.8 dt) and
+/// exchange_rounds (the hop limit, else one per other robot); InvalidInput naming the setting
+/// unless the times are finite and > 0 and the rounds ≥ 1.
+struct RoundOverrides {
+  std::optional<double> round_period{}, step_deadline{};
+  std::optional<int> exchange_rounds{};
+};
+RoundTiming round_timing(const Scenario& scenario, const RobotAgentSettings& agent, const RoundOverrides& overrides,
+                         const SettingName& name_of);
 
 }  // namespace mrtt::online
