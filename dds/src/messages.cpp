@@ -20,18 +20,16 @@ auto* allocate(Sequence& sequence, std::size_t n) {
   return sequence._buffer;
 }
 
-char* copy(const std::string& text) { return dds_string_dup(text.c_str()); }
-
-std_msgs_msg_dds__Header_ header(double stamp, const std::string& frame_id) {
-  return {.stamp = to_stamp(stamp), .frame_id = copy(frame_id)};
-}
-
 void names(dds_sequence_string& out, const std::vector<int>& robots, const std::vector<std::string>& robot_names) {
   char** names = allocate(out, robots.size());
   for (std::size_t k = 0; k < robots.size(); ++k) names[k] = copy(robot_names[static_cast<std::size_t>(robots[k])]);
 }
 
 }  // namespace
+
+std_msgs_msg_dds__Header_ header(double stamp, const std::string& frame_id) {
+  return {.stamp = to_stamp(stamp), .frame_id = copy(frame_id)};
+}
 
 double to_seconds(const builtin_interfaces_msg_dds__Time_& stamp) { return stamp.sec + 1e-9 * stamp.nanosec; }
 
@@ -138,9 +136,7 @@ Sample<AssignmentMessage> to_message(const online::TeamPlan& plan, const std::ve
   }
   names(message->idle_robots, plan.assignment.idle_robots, robot_names);
   names(message->failed_robots, plan.failed_robots, robot_names);
-  std::uint32_t* uncovered = allocate(message->uncovered_targets, plan.assignment.uncovered_targets.size());
-  for (std::size_t k = 0; k < plan.assignment.uncovered_targets.size(); ++k)
-    uncovered[k] = static_cast<std::uint32_t>(plan.assignment.uncovered_targets[k]);
+  assign(message->uncovered_targets, plan.assignment.uncovered_targets);
   return message;
 }
 

@@ -9,6 +9,7 @@
 #include <mrtt_msgs/msg/TargetEstimates.h>
 #include <nav_msgs/msg/Odometry.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -43,6 +44,19 @@ class Sample {
   const dds_topic_descriptor_t* type_;
   T value_{};
 };
+
+/// Fills a sequence of a sample with `values`, in Cyclone's allocator (released with the sample).
+template <class Sequence, class Range>
+void assign(Sequence& sequence, const Range& values) {
+  using Element = std::remove_pointer_t<decltype(sequence._buffer)>;
+  sequence._maximum = sequence._length = static_cast<std::uint32_t>(values.size());
+  sequence._buffer = values.empty() ? nullptr : static_cast<Element*>(dds_alloc(values.size() * sizeof(Element)));
+  sequence._release = true;
+  std::copy(values.begin(), values.end(), sequence._buffer);
+}
+/// A string of a sample, in Cyclone's allocator.
+inline char* copy(const std::string& text) { return dds_string_dup(text.c_str()); }
+std_msgs_msg_dds__Header_ header(double stamp, const std::string& frame_id);
 
 /// builtin_interfaces/Time in seconds, and back (nanoseconds rounded, as ROS's fromSec does).
 double to_seconds(const builtin_interfaces_msg_dds__Time_& stamp);

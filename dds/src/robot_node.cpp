@@ -54,15 +54,6 @@ int robot_index(const std::string& robot, const std::vector<std::string>& names)
   return index;
 }
 
-template <class Sequence, class Range>
-void fill(Sequence& out, const Range& values) {
-  using Element = std::remove_pointer_t<decltype(out._buffer)>;
-  out._maximum = out._length = static_cast<std::uint32_t>(values.size());
-  out._buffer = values.empty() ? nullptr : static_cast<Element*>(dds_alloc(values.size() * sizeof(Element)));
-  out._release = true;
-  std::copy(values.begin(), values.end(), out._buffer);
-}
-
 class RobotNode final : public online::RobotRounds::Sink {
  public:
   explicit RobotNode(const RobotOptions& options)
@@ -137,13 +128,13 @@ class RobotNode final : public online::RobotRounds::Sink {
 
   void broadcast(const online::RadioPacket& packet) override {
     Sample<RadioMessage> message(mrtt_msgs_msg_dds__RadioMessage__desc);
-    message->header = {.stamp = to_stamp(stamp_), .frame_id = dds_string_dup("")};
+    message->header = header(stamp_, frame_id_);
     message->sender = static_cast<std::uint32_t>(packet.sender);
     message->step = packet.round.step;
     message->round = static_cast<std::uint32_t>(packet.round.round);
     message->traffic = packet.round.traffic == RadioTraffic::planning ? mrtt_msgs_msg_dds__RadioMessage_Constants_PLANNING
                                                                       : mrtt_msgs_msg_dds__RadioMessage_Constants_MEASUREMENTS;
-    fill(message->data, packet.data);
+    assign(message->data, packet.data);
     radio_out_.write(*message);
   }
 
@@ -155,35 +146,35 @@ class RobotNode final : public online::RobotRounds::Sink {
     command_.write(to_twist(action));
     latency_ = wall_seconds() - started_;
     Sample<RobotTeamMessage> team(mrtt_msgs_msg_dds__RobotTeam__desc);
-    team->header = {.stamp = to_stamp(stamp_), .frame_id = dds_string_dup("")};
-    team->robot = dds_string_dup(name_.c_str());
+    team->header = header(stamp_, frame_id_);
+    team->robot = copy(name_);
     team->decided = agent.decided();
     team->target = command.target;
     team->action = to_twist(action);
     std::vector<char*> members;
     if (command.status == RobotStatus::assigned) {
-      for (const int member : agent.decision().team) members.push_back(dds_string_dup(names_[static_cast<std::size_t>(member)].c_str()));
+      for (const int member : agent.decision().team) members.push_back(copy(names_[static_cast<std::size_t>(member)]));
       team->quality = agent.decision().quality;
     }
-    fill(team->team, members);
+    assign(team->team, members);
     team_.write(*team);
     estimates_.write(*to_message(agent.fused(), stamp_, frame_id_));
   }
 
   void finish(const online::StepDiagnostics& step) override {
     Sample<Diagnostics> diagnostics(mrtt_msgs_msg_dds__RobotDiagnostics__desc);
-    diagnostics->header = {.stamp = to_stamp(stamp_), .frame_id = dds_string_dup("")};
-    diagnostics->robot = dds_string_dup(name_.c_str());
+    diagnostics->header = header(stamp_, frame_id_);
+    diagnostics->robot = copy(name_);
     diagnostics->exchange_rounds = static_cast<std::uint32_t>(step.exchange_rounds);
     diagnostics->planning_rounds = static_cast<std::uint32_t>(step.planning_rounds);
     diagnostics->decided = step.decided;
     diagnostics->bytes_sent = step.bytes_sent;
     diagnostics->late_messages = static_cast<std::uint32_t>(step.late_messages);
     diagnostics->latency = latency_;
-    fill(diagnostics->heard_exchange, step.heard_exchange);
-    fill(diagnostics->heard_planning, step.heard_planning);
-    fill(diagnostics->fused_taken_by, step.fused_taken_by);
-    fill(diagnostics->fused_target, step.fused_target);
+    assign(diagnostics->heard_exchange, step.heard_exchange);
+    assign(diagnostics->heard_planning, step.heard_planning);
+    assign(diagnostics->fused_taken_by, step.fused_taken_by);
+    assign(diagnostics->fused_target, step.fused_target);
     diagnostics_.write(*diagnostics);
     if (step.unfused > 0) warning_.log(node, name_ + ": " + std::to_string(step.unfused) + " detections not fused (late or malformed)");
   }

@@ -41,8 +41,7 @@ double mean_error(const std::vector<Eigen::Vector2d>& estimates, const std::vect
 int check(const std::string& name, int steps, int robots) {
   const Scenario scenario = resolve_scenario(name);
   const std::size_t targets = scenario.targets.size();
-  const char* domain_text = std::getenv("ROS_DOMAIN_ID");
-  fd::Peer peer(domain_text ? std::atoi(domain_text) : 0);
+  fd::Peer peer;
   peer.register_type<fd::PoseArray>("geometry_msgs::msg::dds_::PoseArray_");
   peer.register_type<fd::TargetEstimates>("mrtt_msgs::msg::dds_::TargetEstimates_");
   eprosima::fastdds::dds::DataReader* truth_in = peer.reader("/mrtt/ground_truth", "geometry_msgs::msg::dds_::PoseArray_");

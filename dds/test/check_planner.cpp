@@ -80,8 +80,7 @@ int fail(const std::string& what) {
 int check(const std::string& name, int steps) {
   const Scenario scenario = resolve_scenario(name);
   const auto robots = static_cast<int>(scenario.robots.size());
-  const char* domain_text = std::getenv("ROS_DOMAIN_ID");
-  Peer peer(domain_text ? std::atoi(domain_text) : 0);
+  Peer peer;
   peer.register_type<fd::Odometry>("nav_msgs::msg::dds_::Odometry_");
   peer.register_type<fd::Twist>("geometry_msgs::msg::dds_::Twist_");
   peer.register_type<fd::Measurement>("mrtt_msgs::msg::dds_::Measurement_");

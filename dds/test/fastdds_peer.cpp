@@ -6,13 +6,16 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace mrtt::fastdds_types {
 
 using namespace eprosima::fastdds::dds;
 
-Peer::Peer(int domain) {
+Peer::Peer() {
+  const char* text = std::getenv("ROS_DOMAIN_ID");
+  const int domain = text ? std::atoi(text) : 0;
   DomainParticipantQos qos = PARTICIPANT_QOS_DEFAULT;
   qos.name("mrtt_dds_test_peer");
   participant_ = DomainParticipantFactory::get_instance()->create_participant(static_cast<DomainId_t>(domain), qos);

@@ -17,7 +17,8 @@ namespace mrtt::fastdds_types {
 
 class Peer {
  public:
-  explicit Peer(int domain);
+  /// On domain $ROS_DOMAIN_ID (0 when unset), as the nodes.
+  Peer();
   ~Peer();
   Peer(const Peer&) = delete;
   Peer& operator=(const Peer&) = delete;
