@@ -42,7 +42,7 @@ class PlannerNode {
  public:
   explicit PlannerNode(const PlannerOptions& options)
       : planner_(make_planner(options)),
-        names_(robot_names(options.node, scenario().robots.size())),
+        names_(robot_names(options.node, scenario().fleet.robots.size())),
         frame_id_(options.node.frame_id),
         participant_(domain(options.node)),
         trigger_(static_cast<int>(names_.size()), scenario().dt,
@@ -62,7 +62,7 @@ class PlannerNode {
       attach(detections_[i].get());
     }
     std::fprintf(stderr, "%s: %zu robots, %zu targets, %s with teams of %d, on DDS domain %d\n", node, names_.size(),
-                 scenario().targets.size(), std::string(to_string(scenario().tracker.algorithm)).c_str(),
+                 scenario().world.targets.size(), std::string(to_string(scenario().tracker.algorithm)).c_str(),
                  scenario().tracker.team_size, participant_.domain());
   }
 

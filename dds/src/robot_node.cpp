@@ -59,7 +59,7 @@ class RobotNode final : public online::RobotRounds::Sink {
   explicit RobotNode(const RobotOptions& options)
       : scenario_(load_scenario(options.node)),
         fleet_(planning_instance(scenario_)),
-        names_(robot_names(options.node, scenario_.robots.size())),
+        names_(robot_names(options.node, scenario_.fleet.robots.size())),
         robot_(robot_index(options.robot, names_)),
         name_(names_[static_cast<std::size_t>(robot_)]),
         settings_(online::robot_agent_settings(scenario_, options.algorithm, option_name)),

@@ -51,7 +51,7 @@ class WorldNode {
         truth_(participant_, geometry_msgs_msg_dds__PoseArray__desc, "/mrtt/ground_truth", Qos::ros_default),
         assignment_(participant_, mrtt_msgs_msg_dds__Assignment__desc, "/mrtt/assignment", Qos::latched),
         waitset_(dds_create_waitset(participant_.get()), "waitset"),
-        decentralized_(world_.scenario().communication.has_value()),
+        decentralized_(world_.scenario().fleet.communication.has_value()),
         commands_(names_.size()),
         teamed_(names_.size()),
         claims_(static_cast<int>(names_.size()), static_cast<int>(world_.targets().size()), 2.0 * world_.scenario().dt) {

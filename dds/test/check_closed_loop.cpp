@@ -40,7 +40,7 @@ double mean_error(const std::vector<Eigen::Vector2d>& estimates, const std::vect
 
 int check(const std::string& name, int steps, int robots) {
   const Scenario scenario = resolve_scenario(name);
-  const std::size_t targets = scenario.targets.size();
+  const std::size_t targets = scenario.world.targets.size();
   fd::Peer peer;
   peer.register_type<fd::PoseArray>("geometry_msgs::msg::dds_::PoseArray_");
   peer.register_type<fd::TargetEstimates>("mrtt_msgs::msg::dds_::TargetEstimates_");

@@ -79,7 +79,7 @@ int fail(const std::string& what) {
 
 int check(const std::string& name, int steps) {
   const Scenario scenario = resolve_scenario(name);
-  const auto robots = static_cast<int>(scenario.robots.size());
+  const auto robots = static_cast<int>(scenario.fleet.robots.size());
   Peer peer;
   peer.register_type<fd::Odometry>("nav_msgs::msg::dds_::Odometry_");
   peer.register_type<fd::Twist>("geometry_msgs::msg::dds_::Twist_");
@@ -144,7 +144,7 @@ int check(const std::string& name, int steps) {
     latencies.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count());
     const std::optional<fd::TargetEstimates> tracks = fd::take<fd::TargetEstimates>(tracks_in, step_timeout);
     if (!tracks) return fail("no tracks at step " + std::to_string(k));
-    if (tracks->targets.size() != scenario.targets.size())
+    if (tracks->targets.size() != scenario.world.targets.size())
       return fail(std::to_string(tracks->targets.size()) + " tracks at step " + std::to_string(k));
     if (k > 1)  // the planner's estimates, predicted to the step, are the simulator's after the last step
       for (std::size_t j = 0; j < tracks->targets.size(); ++j) {

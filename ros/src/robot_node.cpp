@@ -62,7 +62,7 @@ class RobotNode final : public online::RobotRounds::Sink {
   RobotNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       : scenario_(load_scenario_parameter(private_nh)),
         fleet_(planning_instance(scenario_)),
-        names_(robot_names_parameter(private_nh, scenario_.robots.size())),
+        names_(robot_names_parameter(private_nh, scenario_.fleet.robots.size())),
         robot_(robot_parameter(private_nh, names_)),
         name_(names_[static_cast<std::size_t>(robot_)]),
         settings_(agent_settings(private_nh, scenario_)),

@@ -14,13 +14,13 @@ void apply(const SensingOverrides& overrides, Scenario& scenario, const SettingN
     if (!value) return;
     target = *value;
     try {
-      validate_sensing(scenario.sensing, "sensing");
+      validate_sensing(scenario.fleet.sensing, "sensing");
     } catch (const InvalidInput& error) {
       throw InvalidInput(name_of(field), error.problem());
     }
   };
-  limit("max_range", overrides.max_range, scenario.sensing.max_range);
-  limit("fov", overrides.fov, scenario.sensing.fov);
+  limit("max_range", overrides.max_range, scenario.fleet.sensing.max_range);
+  limit("fov", overrides.fov, scenario.fleet.sensing.fov);
 }
 
 void apply(const TrackerOverrides& overrides, Scenario& scenario, const SettingName& name_of) {
@@ -49,9 +49,9 @@ RobotAgentSettings robot_agent_settings(const Scenario& scenario, const std::opt
   if (!is_decentralized(settings.algorithm))
     throw InvalidInput(name_of("algorithm"), std::string(to_string(settings.algorithm)) +
                                                  " is not decentralized (gather, distributed-greedy, auction)");
-  if (scenario.communication) {
-    settings.hops = scenario.communication->radio.hops;
-    settings.max_rounds = scenario.communication->radio.max_rounds;
+  if (scenario.fleet.communication) {
+    settings.hops = scenario.fleet.communication->radio.hops;
+    settings.max_rounds = scenario.fleet.communication->radio.max_rounds;
   }
   return settings;
 }
@@ -68,7 +68,7 @@ RoundTiming round_timing(const Scenario& scenario, const RobotAgentSettings& age
       .round_period = seconds("round_period", overrides.round_period, 0.008),
       .step_deadline = seconds("step_deadline", overrides.step_deadline, 0.8 * scenario.dt),
       .exchange_rounds = overrides.exchange_rounds.value_or(
-          agent.hops.value_or(std::max(1, static_cast<int>(scenario.robots.size()) - 1)))};
+          agent.hops.value_or(std::max(1, static_cast<int>(scenario.fleet.robots.size()) - 1)))};
   if (timing.exchange_rounds < 1)
     throw InvalidInput(name_of("exchange_rounds"), "must be ≥ 1, got " + std::to_string(timing.exchange_rounds));
   return timing;
