@@ -1,6 +1,13 @@
 # The DDS nodes (docs/ros2.md): ROS 2 topics and types on Eclipse Cyclone DDS's C API, without
 # ROS 2. The test peer is on eProsima Fast DDS, the other ROS 2 RMW's library.
 
+# Not under the sanitizers (the sanitize and fuzz presets): Cyclone DDS and Fast DDS are not built
+# with them, as ROS 1's libraries are not (those presets leave ros/ out).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "Sanitizer build: the DDS nodes are not built (the DDS libraries are not instrumented)")
+  return()
+endif()
+
 find_package(CycloneDDS 0.10 CONFIG QUIET)
 find_program(MRTT_IDLC idlc)
 find_package(Python3 COMPONENTS Interpreter)
