@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <memory>
 
 #include "messages.hpp"
 #include "mrtt/assign/algorithm.hpp"

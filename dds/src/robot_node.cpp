@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
-#include <cstring>
 
 #include "messages.hpp"
 #include "mrtt/assign/algorithm.hpp"

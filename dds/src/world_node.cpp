@@ -13,6 +13,7 @@
 #include <mrtt_msgs/msg/RobotTeam.h>
 #include <mrtt_msgs/msg/TargetEstimates.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
