@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 #include <functional>
+#include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -122,5 +124,32 @@ inline constexpr int exit_bad_input = 2;       ///< InvalidInput, and options CL
 inline constexpr int exit_limit_exceeded = 3;  ///< LimitExceeded: refused above a limit
 inline constexpr int exit_io_error = 4;        ///< IoError: a file cannot be read or written, or exists
 inline constexpr int exit_unsupported = 5;     ///< Unsupported: this machine cannot do it
+
+/// A command that combines the output directories of shards into what one run writes
+/// (compare-merge, simulate-merge): `read(dir, limits)` each, `merge` them, `write(out, merged, force)`.
+template <class Read, class Merge, class Write>
+Subcommand add_merge_command(CLI::App& app, const std::string& name, const std::string& description, Read read, Merge merge,
+                             Write write) {
+  struct Arguments {
+    std::vector<std::string> shards;
+    std::string out, max_input_size;
+    bool force = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(name, description);
+  command->add_option("shards", args->shards, "The shard output directories")->required();
+  command->add_option("--out", args->out, "Output directory")->required();
+  command->add_flag("--force", args->force, "Overwrite existing output files");
+  add_max_input_size_option(command, args->max_input_size);
+  return {command, [args, read, merge, write] {
+            const InputLimits limits = input_limits(args->max_input_size);
+            std::vector<decltype(read(std::string(), limits))> parts;
+            for (const std::string& dir : args->shards) parts.push_back(read(dir, limits));
+            const auto merged = merge(parts);
+            write(args->out, merged, args->force);
+            std::cout << "merged " << parts.size() << " shards into " << args->out << ": " << merged.rows.size() << " rows\n";
+            return exit_ok;
+          }};
+}
 
 }  // namespace mrtt::cli

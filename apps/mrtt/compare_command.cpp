@@ -219,24 +219,8 @@ Subcommand add_compare_command(CLI::App& app) {
 }
 
 Subcommand add_compare_merge_command(CLI::App& app) {
-  auto shards = std::make_shared<std::vector<std::string>>();
-  auto out = std::make_shared<std::string>();
-  auto force = std::make_shared<bool>(false);
-  auto max_input_size = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand("compare-merge", "Combine the outputs of `compare --shard i/k` runs");
-  command->add_option("shards", *shards, "The shard output directories")->required();
-  command->add_option("--out", *out, "Output directory")->required();
-  command->add_flag("--force", *force, "Overwrite existing output files");
-  add_max_input_size_option(command, *max_input_size);
-  return {command, [shards, out, force, max_input_size] {
-            const InputLimits limits = input_limits(*max_input_size);
-            std::vector<StoredComparison> parts;
-            for (const std::string& dir : *shards) parts.push_back(read_comparison(dir, limits));
-            const StoredComparison merged = merge_comparisons(parts);
-            write_comparison(*out, merged, *force);
-            std::cout << "merged " << parts.size() << " shards into " << *out << ": " << merged.rows.size() << " rows\n";
-            return exit_ok;
-          }};
+  return add_merge_command(app, "compare-merge", "Combine the outputs of `compare --shard i/k` runs", read_comparison,
+                           merge_comparisons, write_comparison);
 }
 
 }  // namespace mrtt::cli

@@ -215,24 +215,8 @@ Subcommand add_simulate_command(CLI::App& app) {
 }
 
 Subcommand add_simulate_merge_command(CLI::App& app) {
-  auto shards = std::make_shared<std::vector<std::string>>();
-  auto out = std::make_shared<std::string>();
-  auto force = std::make_shared<bool>(false);
-  auto max_input_size = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand("simulate-merge", "Combine the outputs of `simulate --trials K --shard i/k` runs");
-  command->add_option("shards", *shards, "The shard output directories")->required();
-  command->add_option("--out", *out, "Output directory")->required();
-  command->add_flag("--force", *force, "Overwrite existing output files");
-  add_max_input_size_option(command, *max_input_size);
-  return {command, [shards, out, force, max_input_size] {
-            const InputLimits limits = input_limits(*max_input_size);
-            std::vector<StoredTrials> parts;
-            for (const std::string& dir : *shards) parts.push_back(read_trials(dir, limits));
-            const StoredTrials merged = merge_trials(parts);
-            write_trials(*out, merged, *force);
-            std::cout << "merged " << parts.size() << " shards into " << *out << ": " << merged.rows.size() << " rows\n";
-            return exit_ok;
-          }};
+  return add_merge_command(app, "simulate-merge", "Combine the outputs of `simulate --trials K --shard i/k` runs", read_trials,
+                           merge_trials, write_trials);
 }
 
 }  // namespace mrtt::cli
