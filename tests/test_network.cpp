@@ -19,10 +19,25 @@
 namespace mrtt {
 namespace {
 
-enum class Shape { chain, star, random_tree, random_connected };
+enum class Shape { chain, star, random_tree, random_connected, random_geometric };
+
+/// Links of a random geometric graph: robots uniform in the unit square, linked within a radius
+/// that grows from 0.3 until the graph is connected.
+std::vector<std::array<int, 2>> geometric_links(std::mt19937_64& rng, int robots) {
+  std::vector<std::array<double, 2>> at(static_cast<std::size_t>(robots));
+  for (auto& [x, y] : at) x = test::uniform(rng, 0.0, 1.0), y = test::uniform(rng, 0.0, 1.0);
+  for (double radius = 0.3;; radius += 0.05) {
+    std::vector<std::array<int, 2>> links;
+    for (int a = 0; a < robots; ++a)
+      for (int b = a + 1; b < robots; ++b)
+        if (std::hypot(at[a][0] - at[b][0], at[a][1] - at[b][1]) <= radius) links.push_back({a, b});
+    if (graph_diameter(neighbours_over(links, robots)) >= 0) return links;
+  }
+}
 
 /// Links of a connected graph of `robots` robots, robots numbered at random along it.
 std::vector<std::array<int, 2>> connected_links(std::mt19937_64& rng, int robots, Shape shape) {
+  if (shape == Shape::random_geometric) return geometric_links(rng, robots);
   std::vector<int> order(static_cast<std::size_t>(robots));
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
@@ -217,7 +232,7 @@ TEST(Network, EveryAlgorithmIsFeasibleUnderLossesPartitionsAndHopLimits) {
           SCOPED_TRACE(std::string(to_string(algorithm)) + " trial " + std::to_string(trial) + " drop " + std::to_string(drop));
           expect_feasible(instance, run);
           expect_recount(run);
-          const int max_rounds = radio.max_rounds.value_or(default_max_rounds(N, M, n));
+          const int max_rounds = radio.max_rounds.value_or(default_max_rounds(N, M, n, drop));
           EXPECT_LE(run.network.rounds, max_rounds);
         }
 }
@@ -306,19 +321,134 @@ TEST(Network, DefaultMaxRoundsDoesNotOverflow) {
   }
 }
 
+/// The same teams, actions and values (the same doubles), the same idle robots.
+void expect_same_plan(const Assignment& plan, const Assignment& reference) {
+  ASSERT_EQ(plan.teams.size(), reference.teams.size());
+  for (std::size_t k = 0; k < plan.teams.size(); ++k) {
+    EXPECT_EQ(plan.teams[k].target, reference.teams[k].target);
+    EXPECT_EQ(plan.teams[k].robots, reference.teams[k].robots);
+    EXPECT_EQ(plan.teams[k].actions, reference.teams[k].actions);
+    EXPECT_EQ(plan.teams[k].quality, reference.teams[k].quality);
+  }
+  EXPECT_EQ(plan.value, reference.value);
+  EXPECT_EQ(plan.idle_robots, reference.idle_robots);
+}
+
+void expect_settled(const NetworkReport& report) {
+  EXPECT_EQ(report.duplicated_robots, std::vector<int>{});
+  EXPECT_EQ(report.unmatched_robots, std::vector<int>{});
+  EXPECT_EQ(report.undecided_robots, std::vector<int>{});
+}
+
+/// Random instances of every team size on random connected graphs of every shape, each with a
+/// drop probability of 0.1 … 0.9: calls check(instance, lossless radio, lossy radio, trial).
+template <class Check>
+void for_lossy_connected_graphs(std::uint64_t seed, int trials, Check&& check) {
+  std::mt19937_64 rng(seed);
+  const double drops[] = {0.1, 0.3, 0.5, 0.7, 0.9};
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 1 + trial % 3, M = 1 + (trial / 3) % 4;
+    const int N = std::max(n + 1, n * M + (trial / 12) % 3 - 1);
+    const Instance instance = test::random_test_instance(rng, N, M, n);
+    Communication lossless;
+    lossless.links = connected_links(rng, N, static_cast<Shape>(trial % 5));
+    Communication lossy = lossless;
+    lossy.drop_probability = drops[(trial / 5) % 5], lossy.seed = static_cast<std::uint64_t>(trial);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ": N " + std::to_string(N) + ", M " + std::to_string(M) + ", n " +
+                 std::to_string(n) + ", drop " + std::to_string(lossy.drop_probability));
+    check(instance, lossless, lossy, trial);
+  }
+}
+
+// Issue 32: distributed-greedy committed on what it had heard so far, so that at drop 0.5 it kept
+// 0.80 of the centralized greedy's value (24 robots, 12 targets, n = 2, 20 seeds) where it keeps
+// 0.997 without losses, and gather waited 3 rounds of silence for a state that might be lost.
+// With the default max_rounds, losses now cost rounds only.
+TEST(Network, UnderLossGatherAndDistributedGreedyAreTheirLosslessRunBitForBit) {
+  for_lossy_connected_graphs(32, 600, [](const Instance& instance, const Communication& lossless,
+                                         const Communication& lossy, int trial) {
+    for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy}) {
+      SCOPED_TRACE(to_string(algorithm));
+      const NetworkRun reference = simulate_network(instance, algorithm, lossless);
+      const NetworkRun run = simulate_network(instance, algorithm, lossy, {.execution = {.threads = 1 + trial % 2}});
+      expect_feasible(instance, run);
+      expect_recount(run);
+      expect_settled(run.network);
+      expect_same_plan(run.assignment, reference.assignment);
+      EXPECT_LE(run.network.rounds, default_max_rounds(static_cast<int>(instance.robots.size()),
+                                                       static_cast<int>(instance.targets.size()), instance.team_size,
+                                                       lossy.drop_probability));
+    }
+  });
+}
+
+// The auction is not exact, and which claims meet first decides what it settles on; under loss it
+// must still settle with every team whole: at drop 0.5 it left 42 robots unmatched on the 20
+// seeds above, and 9 duplicated at drop 0.7 on an all-to-all radio (n = 1, N = 12, M = 6).
+TEST(Network, UnderLossTheAuctionSettlesWithNoDuplicatedOrUnmatchedRobot) {
+  double ratio_sum = 0.0, worst = 1.0;
+  int trials = 0;
+  for_lossy_connected_graphs(33, 600, [&](const Instance& instance, const Communication& lossless,
+                                          const Communication& lossy, int trial) {
+    const NetworkRun reference = simulate_network(instance, Algorithm::auction, lossless);
+    const NetworkRun run = simulate_network(instance, Algorithm::auction, lossy, {.execution = {.threads = 1 + trial % 2}});
+    expect_feasible(instance, run);
+    expect_recount(run);
+    expect_settled(run.network);
+    const double ratio = reference.assignment.value > 0 ? run.assignment.value / reference.assignment.value : 1.0;
+    ratio_sum += ratio, worst = std::min(worst, ratio), ++trials;
+  });
+  RecordProperty("auction_lossy_over_lossless_mean", std::to_string(ratio_sum / trials));
+  RecordProperty("auction_lossy_over_lossless_worst", std::to_string(worst));
+  std::cout << "auction under loss / lossless value: mean " << ratio_sum / trials << ", worst " << worst << "\n";
+  EXPECT_GT(ratio_sum / trials, 0.99);
+}
+
+// A partition that heals (docs/decentralized.md "Partitions"): the rounds [1, h) cut every link
+// between two halves of the fleet. With patience ≥ h + 2 (the rounds a robot waits for news),
+// gather and distributed-greedy still return the plan of the same run without the partition, the
+// auction settles with every team whole, and each settles within R + W rounds after healing:
+// R the rounds of the run without the partition, W = patience + loss_wait(p) its wait.
+TEST(Network, APartitionThatHealsCostsRoundsWithinTheStatedBound) {
+  for_lossy_connected_graphs(34, 600, [](const Instance& instance, const Communication&, const Communication& lossy, int trial) {
+    const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
+    std::vector<int> left, right;
+    for (int i = 0; i < N; ++i) (i < N / 2 ? left : right).push_back(i);
+    const int heals = 2 + trial % 40, patience = heals + 2;
+    const std::vector<CommunicationPartition> cut{{.from_step = 1, .to_step = heals, .groups = {left, right}}};
+    Communication radio = lossy;  // generous: the partition and the longer wait on top of the default
+    radio.max_rounds = heals + 4 * default_max_rounds(N, M, instance.team_size, lossy.drop_probability);
+    for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+      SCOPED_TRACE(std::string(to_string(algorithm)) + ", healed at round " + std::to_string(heals));
+      const NetworkRun whole = simulate_network(instance, algorithm, radio, {.patience = patience});
+      const NetworkRun run = simulate_network(instance, algorithm, radio, {.partitions = cut, .patience = patience});
+      expect_feasible(instance, run);
+      expect_recount(run);
+      expect_settled(run.network);
+      if (algorithm != Algorithm::auction) expect_same_plan(run.assignment, whole.assignment);
+      EXPECT_LE(run.network.rounds - heals, whole.network.rounds + patience + loss_wait(lossy.drop_probability));
+    }
+  });
+}
+
 TEST(Network, ResultsDoNotDependOnTheThreadCount) {
   std::mt19937_64 rng(20);
   const Instance instance = test::random_test_instance(rng, 12, 5, 2);
-  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
-    const Communication radio{.comm_range = 4.0, .drop_probability = 0.3, .seed = 5};
-    const NetworkRun one = simulate_network(instance, algorithm, radio, {.execution = {.threads = 1}, .step = 3});
-    const NetworkRun four = simulate_network(instance, algorithm, radio, {.execution = {.threads = 4}, .step = 3});
-    EXPECT_EQ(one.assignment.value, four.assignment.value);
-    EXPECT_EQ(one.assignment.idle_robots, four.assignment.idle_robots);
-    EXPECT_EQ(one.network.bytes, four.network.bytes);
-    EXPECT_EQ(one.network.deliveries, four.network.deliveries);
-    EXPECT_EQ(one.network.rounds, four.network.rounds);
-  }
+  const std::vector<CommunicationPartition> cut{{.from_step = 2, .to_step = 9, .groups = {{0, 1, 2, 3, 4, 5}, {6, 7, 8, 9, 10, 11}}}};
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
+    for (const double drop : {0.3, 0.9}) {
+      const Communication radio{.comm_range = 4.0, .drop_probability = drop, .seed = 5};
+      const auto run = [&](int threads) {
+        return simulate_network(instance, algorithm, radio, {.execution = {.threads = threads}, .step = 3, .partitions = cut, .patience = 10});
+      };
+      const NetworkRun one = run(1), four = run(4);
+      SCOPED_TRACE(std::string(to_string(algorithm)) + " drop " + std::to_string(drop));
+      expect_same_plan(four.assignment, one.assignment);
+      EXPECT_EQ(one.network.bytes, four.network.bytes);
+      EXPECT_EQ(one.network.deliveries, four.network.deliveries);
+      EXPECT_EQ(one.network.rounds, four.network.rounds);
+      EXPECT_EQ(one.dropped_links, four.dropped_links);
+    }
 }
 
 // Issue 30: every planner kept a slot per fleet robot (its states, best pairs, words), so robots

@@ -9,7 +9,10 @@
 // A robot decides on the winning claim that holds it, or idle, once nothing has changed for the
 // longest path a word has travelled to it plus `patience` rounds. Teams of n ≥ 2 first flood the
 // robots' states. Feasible whatever the losses (a team forms only when its members decided alike),
-// not exact: a robot may decide before a far word reaches it.
+// not exact: a robot may decide before a far word reaches it. On a lossy radio a robot repeats
+// every word it learned in the last `patience` + loss_wait rounds, so that each crosses a link
+// with probability 1 − 10⁻⁶, and it decides after farthest · ⌈1 / (1 − p)⌉ + patience + loss_wait
+// quiet rounds: the expected time a word takes over the longest path, and the same margin.
 
 #include <algorithm>
 #include <map>
@@ -28,18 +31,18 @@ class Auction final : public Protocol {
  public:
   Auction(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings),
-        flood_(own_state(view_), robots_, settings_.hops),
+        flood_(own_state(view_), robots_, settings_.hops, lossy()),
         best_on_target_(static_cast<std::size_t>(targets_)) {}
 
  private:
   std::optional<Message> next_message() override {
-    if (!bidding_ && (team_size_ == 1 || flood_.complete() || round_ - 1 - flood_.last_news() >= settings_.patience)) {
+    if (!bidding_ && (team_size_ == 1 || flood_.complete() || round_ - 1 - flood_.last_news() >= wait_)) {
       owned_ = owned_rows(view_, flood_.states(), team_size_);
       evaluations_ += count_evaluations(owned_.step.instance, owned_.rows);
       bidding_ = true, last_change_ = round_;
     }
     if (bidding_ && !decided()) {
-      if (round_ - 1 - last_change_ >= farthest_ + settings_.patience) decide_on_winners();
+      if (round_ - 1 - last_change_ >= farthest_ * hop_rounds_ + repeat_wait_) decide_on_winners();
       else update_claim();
     }
     Message message = blank_message();
@@ -47,11 +50,17 @@ class Auction final : public Protocol {
     if (team_size_ > 1) flood_.put(message, round_, !bidding_);
     // changed_ may name this robot before its first claim (a garbled word "older than ours" does):
     // it has no word to send yet.
-    for (const int owner : changed_)
-      if (const auto word = words_.find(owner); word != words_.end() && relays(word->second.hops))
-        message.bids.push_back(word->second);
+    if (lossy()) {
+      for (const auto& [owner, word] : words_)
+        if ((changed_.contains(owner) || round_ - learned_.at(owner) < repeat_wait_) && relays(word.hops)) message.bids.push_back(word);
+    } else {
+      for (const int owner : changed_)
+        if (const auto word = words_.find(owner); word != words_.end() && relays(word->second.hops))
+          message.bids.push_back(word->second);
+    }
     changed_.clear();
-    if (message.states.empty() && message.bids.empty() && round_ > 1) return std::nullopt;
+    const bool asks = lossy() && !bidding_ && !flood_.complete();  // its heard bits make the neighbours resend
+    if (message.states.empty() && message.bids.empty() && !asks && round_ > 1) return std::nullopt;
     return message;
   }
 
@@ -70,6 +79,7 @@ class Auction final : public Protocol {
         continue;
       }
       Bid& word = words_[bid.key] = bid;  // in place: the claims ranked point into words_
+      if (lossy()) learned_[bid.key] = round_;
       farthest_ = std::max(farthest_, ++word.hops);
       changed_.insert(bid.key);
       changed_since_search_ = true, last_change_ = round_;
@@ -144,6 +154,7 @@ class Auction final : public Protocol {
     next.kind = best_team ? BidKind::claim : BidKind::release;
     next.key = view_.robot, next.hops = 0, next.stamp = ++sequence_;
     words_[self] = std::move(next);
+    if (lossy()) learned_[self] = round_;
     changed_.insert(self), last_change_ = round_;
   }
 
@@ -162,6 +173,7 @@ class Auction final : public Protocol {
   // Only the owners heard of take room, not a slot per robot.
   std::map<int, Bid> words_;  ///< per owner robot: its newest claim or release
   std::set<int> changed_;     ///< owners whose word changed since the last broadcast
+  std::map<int, int> learned_;  ///< a lossy radio's: per owner, the round its word here last changed
   std::vector<const Bid*> best_on_target_;  ///< over the other owners' claims, per target
   std::map<int, const Bid*> best_holding_;  ///< and per robot they hold
   int sequence_ = 0;  ///< this robot's words so far, the stamp of its newest

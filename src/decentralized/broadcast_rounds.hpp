@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stop_token>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct RoundSettings {
   RadioTraffic traffic = RadioTraffic::planning;  ///< the drop stream
   std::uint64_t step = 0;                         ///< part of the drop stream's key
   std::optional<int> last_round{};                ///< none: until finished() says so
+  /// Links cut by round (a partition's from_step and to_step count rounds here): what such a
+  /// link would carry is neither delivered nor counted as dropped.
+  std::span<const CommunicationPartition> partitions{};
   int threads = 1;
   std::stop_token stop{};  ///< once requested, the next round throws Stopped
 };
@@ -66,7 +70,7 @@ RoundAccount run_rounds(const Communication& radio, const std::vector<std::vecto
         delivered[receiver] = 0;
         for (const int sender : neighbours[receiver]) {
           const std::optional<Broadcast<Payload>>& broadcast = sent[static_cast<std::size_t>(sender)];
-          if (!broadcast) continue;
+          if (!broadcast || partitioned(settings.partitions, sender, static_cast<int>(receiver), round)) continue;
           if (delivery_lost(radio, settings.traffic, settings.step, round, sender, static_cast<int>(receiver))) {
             dropped_from[receiver].push_back(sender);
             continue;

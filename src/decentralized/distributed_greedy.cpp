@@ -7,6 +7,13 @@
 // pairs — best on their target and best for each of their robots —, which the greedy takes
 // too (greedy_order.hpp's strict order), and the next phase starts without them. Teams of
 // n ≥ 2 first flood the robots' states, and their members accept a pair before they commit.
+//
+// On a lossy radio a message that arrives must be enough on its own, so a robot sends all its
+// slots, not their changes: a receiver may then take its heard bits as facts (whoever it has
+// heard of, its slots hold at least that robot's contribution). It ends a phase only once it
+// has heard every robot (or after waiting loss_wait more rounds of silence), speaks every round
+// until then, and for as long as a neighbour last said it is behind; a neighbour still in the
+// phase it has left gets the pairs that phase took (`taken`), an established fact it settles on.
 
 #include <algorithm>
 #include <map>
@@ -36,18 +43,22 @@ class DistributedGreedy final : public Protocol {
  public:
   DistributedGreedy(RobotView view, const RobotPlannerSettings& settings)
       : Protocol(std::move(view), settings),
-        flood_(own_state(view_), robots_, settings_.hops),
+        flood_(own_state(view_), robots_, settings_.hops, lossy()),
         used_(static_cast<std::size_t>(robots_), false),
         covered_(static_cast<std::size_t>(targets_), false) {}
 
  private:
   std::optional<Message> next_message() override {
-    if (phase_ == 0 && (team_size_ == 1 || flood_.complete() || round_ - 1 - flood_.last_news() >= settings_.patience)) {
+    if (phase_ == 0 && (team_size_ == 1 || flood_.complete() || round_ - 1 - flood_.last_news() >= wait_)) {
       owned_ = owned_rows(view_, flood_.states(), team_size_);
       evaluations_ += count_evaluations(owned_.step.instance, owned_.rows);
       start_phase(1);
-    } else if (phase_ > 0 && phase_sent_ && (round_ - 1 - last_growth_ >= settings_.patience ||
-                                             (heard_count_ == robots_ && !unsent_phase_news()))) {
+    } else if (phase_ > 0 && settled_elsewhere_) {
+      const std::vector<Bid> taken = std::move(*settled_elsewhere_);
+      settle_phase(taken, !taken.empty());
+      start_phase(phase_ + 1);
+    } else if (phase_ > 0 && phase_sent_ && (round_ - 1 - last_growth_ >= wait_ ||
+                                             (heard_count_ == robots_ && (lossy() || !unsent_phase_news())))) {
       end_phase();
       start_phase(phase_ + 1);
     }
@@ -56,15 +67,25 @@ class DistributedGreedy final : public Protocol {
     Message message = blank_message();
     message.phase = phase_;
     if (team_size_ > 1) flood_.put(message, round_, phase_ == 0);
+    bool changed = false;
     if (phase_ > 0) {
       message.heard = heard_;
       for (BidSlots* slots : {&target_best_, &robot_best_, &accepts_}) {
-        for (const int key : slots->changed)
-          if (const Bid& bid = slots->slot.at(key); relays(bid.hops)) message.bids.push_back(bid);
+        changed = changed || !slots->changed.empty();
+        if (lossy()) {
+          for (const auto& held : slots->slot)
+            if (relays(held.second.hops)) message.bids.push_back(held.second);
+        } else {
+          for (const int key : slots->changed)
+            if (const Bid& bid = slots->slot.at(key); relays(bid.hops)) message.bids.push_back(bid);
+        }
         slots->changed.clear();
       }
+      if (lossy() && neighbour_in(phase_ - 1)) message.bids.insert(message.bids.end(), settled_.begin(), settled_.end());
     }
-    const bool news = !message.states.empty() || !message.bids.empty() || heard_changed_ || !phase_sent_;
+    const bool asks = lossy() && (phase_ == 0 ? !flood_.complete() : heard_count_ < robots_ || neighbour_behind());
+    const bool news = !message.states.empty() || (lossy() ? changed || asks : !message.bids.empty()) || heard_changed_ ||
+                      !phase_sent_;
     heard_changed_ = false;
     if (phase_ > 0) phase_sent_ = true;
     if (!news && round_ > 1) return std::nullopt;
@@ -75,6 +96,7 @@ class DistributedGreedy final : public Protocol {
     if (team_size_ > 1) flood_.take(message, message.phase == 0);
     for (const Bid& bid : message.bids)
       if (bid.kind == BidKind::accept) fold_accept(arrived(bid));
+    if (lossy()) hear_from(message);
     if (message.phase == 0) return;
     if (message.phase > phase_) future_[message.phase].push_back(message);
     else if (message.phase == phase_) fold_phase(message);
@@ -84,6 +106,36 @@ class DistributedGreedy final : public Protocol {
   /// passing on all it learned in it, or the neighbours behind it would wait for it in vain.
   bool unsent_phase_news() const {
     return heard_changed_ || !target_best_.changed.empty() || !robot_best_.changed.empty();
+  }
+
+  /// What a lossy radio's robot keeps of a neighbour: where its last message said it was.
+  struct NeighbourReport {
+    int phase = 0;
+    bool heard_all = false;
+  };
+
+  void hear_from(const Message& message) {
+    const bool heard_all = message.heard.size() == static_cast<std::size_t>(robots_) &&
+                           std::ranges::all_of(message.heard, [](bool heard) { return heard; });
+    neighbours_[message.sender] = {message.phase, heard_all};
+    if (phase_ == 0 || message.phase != phase_ + 1 || settled_elsewhere_) return;
+    std::vector<Bid> taken;
+    for (const Bid& bid : message.bids)
+      if (bid.kind == BidKind::taken && bid.stamp == phase_) taken.push_back(bid);
+    if (!taken.empty()) settled_elsewhere_ = std::move(taken);
+  }
+
+  /// Whether a neighbour last said it is in `phase` (≥ 1).
+  bool neighbour_in(int phase) const {
+    return phase > 0 && std::ranges::any_of(neighbours_, [&](const auto& heard) { return heard.second.phase == phase; });
+  }
+
+  /// Whether a neighbour last said it is in an earlier phase, or in this one without every robot heard.
+  bool neighbour_behind() const {
+    return std::ranges::any_of(neighbours_, [&](const auto& heard) {
+      const NeighbourReport& report = heard.second;
+      return report.phase > 0 && (report.phase < phase_ || (report.phase == phase_ && !report.heard_all));
+    });
   }
 
   static Bid arrived(Bid bid) {
@@ -111,6 +163,7 @@ class DistributedGreedy final : public Protocol {
   void start_phase(int phase) {
     phase_ = phase;
     phase_sent_ = false;
+    settled_elsewhere_.reset();
     const std::vector<int> kept_target = clear_stale(target_best_), kept_robot = clear_stale(robot_best_);
     const auto stale = [](const std::vector<int>& kept, int key) { return !std::ranges::binary_search(kept, key); };
     heard_.assign(static_cast<std::size_t>(robots_), false);
@@ -171,7 +224,8 @@ class DistributedGreedy final : public Protocol {
 
   /// Takes every locally dominant pair of this robot's view of the phase.
   void end_phase() {
-    bool any = false, took = false;
+    bool any = false;
+    std::vector<Bid> dominant_pairs;
     for (const auto& [j, target_best] : target_best_.slot) {
       const Bid* best = &target_best;
       if (covered_[static_cast<std::size_t>(j)]) continue;
@@ -180,20 +234,31 @@ class DistributedGreedy final : public Protocol {
         const Bid* of_robot = robot_best_.find(r);
         return of_robot && same_pair(*of_robot, *best);
       });
-      if (!dominant) continue;
-      took = true;
-      covered_[static_cast<std::size_t>(j)] = true;
-      for (int r : best->team) used_[static_cast<std::size_t>(r)] = true;
-      if (std::ranges::find(best->team, view_.robot) == best->team.end()) continue;
+      if (dominant) dominant_pairs.push_back(*best);
+    }
+    settle_phase(dominant_pairs, any);
+  }
+
+  /// Takes `pairs` as this phase's (`any`: the phase had a pair left to take).
+  void settle_phase(const std::vector<Bid>& pairs, bool any) {
+    for (const Bid& pair : pairs) {
+      covered_[static_cast<std::size_t>(pair.target)] = true;
+      for (int r : pair.team) used_[static_cast<std::size_t>(r)] = true;
+      if (std::ranges::find(pair.team, view_.robot) == pair.team.end()) continue;
       if (team_size_ == 1) {
-        decide({best->target, best->team, best->actions, best->quality});
+        decide({pair.target, pair.team, pair.actions, pair.quality});
       } else {
-        accepted_ = *best;
-        Bid accept = *best;
+        accepted_ = pair;
+        Bid accept = pair;
         accept.kind = BidKind::accept, accept.key = view_.robot, accept.hops = 0, accept.stamp = phase_;
         fold_accept(std::move(accept));
       }
     }
+    if (lossy()) {
+      settled_ = pairs;
+      for (Bid& pair : settled_) pair.kind = BidKind::taken, pair.key = pair.target, pair.hops = 0, pair.stamp = phase_;
+    }
+    const bool took = !pairs.empty();
     const int free_robots = static_cast<int>(std::ranges::count(used_, false));
     over_ = !any || free_robots < team_size_ || std::ranges::all_of(covered_, [](bool c) { return c; });
     // With every robot heard, the best pair is dominant; a phase without one means this robot's
@@ -204,7 +269,6 @@ class DistributedGreedy final : public Protocol {
     if (over_ && !accepted_) decide({});
   }
 
-  /// Commits once every member accepted the same pair; gives it up when one accepted another.
   /// Commits once every member accepted the same pair. Gives it up when a member accepted
   /// another pair, or said nothing for `patience` phases (it saw the greedy otherwise).
   void settle_acceptance() {
@@ -235,6 +299,10 @@ class DistributedGreedy final : public Protocol {
   bool heard_changed_ = false;
   std::map<int, std::vector<Message>> future_;  ///< messages of phases this robot has not reached
   std::optional<Bid> accepted_;
+  // A lossy radio's repairs.
+  std::map<int, NeighbourReport> neighbours_;       ///< by the robots heard
+  std::vector<Bid> settled_;                        ///< the pairs the last phase took, as `taken`
+  std::optional<std::vector<Bid>> settled_elsewhere_;  ///< this phase's, as a neighbour relayed them
 };
 
 }  // namespace

@@ -1,7 +1,8 @@
 // gather: flood every robot's state, then each robot runs the centralized greedy on the robots
 // it holds and keeps its own part. Exact once a robot holds all N states (diameter + 1 rounds
 // on a connected lossless graph); otherwise it decides on what it holds after `patience`
-// rounds without news.
+// rounds without news. On a lossy radio an undecided robot that lacks states says so every
+// round (its heard bits), which makes its neighbours resend them, and it waits loss_wait more.
 
 #include <algorithm>
 
@@ -17,14 +18,15 @@ namespace {
 class Gather final : public Protocol {
  public:
   Gather(RobotView view, const RobotPlannerSettings& settings)
-      : Protocol(std::move(view), settings), flood_(own_state(view_), robots_, settings_.hops) {}
+      : Protocol(std::move(view), settings), flood_(own_state(view_), robots_, settings_.hops, lossy()) {}
 
  private:
   std::optional<Message> next_message() override {
-    if (!decided() && (flood_.complete() || round_ - 1 - flood_.last_news() >= settings_.patience)) decide_on_holdings();
+    if (!decided() && (flood_.complete() || round_ - 1 - flood_.last_news() >= wait_)) decide_on_holdings();
     Message message = blank_message();
     flood_.put(message, round_, true);
-    if (message.states.empty() && round_ > 1) return std::nullopt;
+    const bool asks = lossy() && !decided() && !flood_.complete();
+    if (message.states.empty() && !asks && round_ > 1) return std::nullopt;
     return message;
   }
 

@@ -110,7 +110,7 @@ Message decode(std::span<const std::uint8_t> bytes) {
   for (std::size_t k = 0; k < message.bids.size(); ++k) {
     Bid& bid = message.bids[k];
     const std::int32_t kind = in.int32(in_list("bids", k, ".kind"));
-    if (kind < 0 || kind > static_cast<std::int32_t>(BidKind::release))
+    if (kind < 0 || kind > static_cast<std::int32_t>(BidKind::taken))
       throw InvalidInput(in_list("bids", k, ".kind")(), "unknown bid kind " + std::to_string(kind));
     bid.kind = static_cast<BidKind>(kind);
     bid.key = in.int32(in_list("bids", k, ".key"));

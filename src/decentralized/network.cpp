@@ -167,7 +167,11 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
                      "the " + std::string(to_string(algorithm)) + " network of " + std::to_string(N) + " robots and " +
                          std::to_string(M) + " targets");
   const std::vector<std::vector<int>> neighbours = communication_graph(instance, communication);
-  const RobotPlannerSettings settings{communication.hops, communication.max_rounds};
+  const RobotPlannerSettings settings{
+      .hops = communication.hops,
+      .max_rounds = communication.max_rounds,
+      .patience = options.patience,
+      .drop_probability = communication.drop_probability};
 
   if (!options.beliefs.empty() && options.beliefs.size() != static_cast<std::size_t>(N))
     throw InvalidInput("beliefs", std::to_string(options.beliefs.size()) + " robots' beliefs for " + std::to_string(N) + " robots");
@@ -191,7 +195,11 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   // goes through its encoding, as over any real transport.
   const detail::RoundAccount account = detail::run_rounds<Message>(
       communication, neighbours,
-      {.traffic = RadioTraffic::planning, .step = options.step, .threads = options.execution.threads, .stop = options.execution.stop},
+      {.traffic = RadioTraffic::planning,
+       .step = options.step,
+       .partitions = options.partitions,
+       .threads = options.execution.threads,
+       .stop = options.execution.stop},
       [&](std::size_t i) -> std::optional<detail::Broadcast<Message>> {
         const std::optional<Message> message = planners[i].outbox();
         if (!message) return std::nullopt;

@@ -44,6 +44,8 @@ class Protocol {
   virtual void take(const Message& message) = 0;
 
   void decide(Decision decision);
+  /// Whether the radio may lose deliveries: the planner repairs and waits for them.
+  bool lossy() const { return settings_.drop_probability > 0.0; }
   /// Whether something that has travelled `hops` deliveries to this robot may be relayed.
   bool relays(int hops) const { return !settings_.hops || hops < *settings_.hops; }
   Message blank_message() const;
@@ -53,6 +55,14 @@ class Protocol {
   int robots_, targets_, team_size_;
   int max_rounds_ = 1;  ///< set once the view and settings are checked
   int round_ = 0;
+  /// Rounds without news before a robot stops waiting for robots it has not heard of:
+  /// patience, plus on a lossy radio 2 · loss_wait (a request, repeated until its answer starts,
+  /// and the answer, repeated until the next request shows it arrived).
+  int wait_ = 1;
+  /// patience + loss_wait: the rounds a broadcast repeated every round takes to cross a link
+  /// but with probability 10⁻⁶ (patience on a lossless radio).
+  int repeat_wait_ = 1;
+  int hop_rounds_ = 1;  ///< rounds a delivery takes, in expectation: ⌈1 / (1 − p)⌉ (p capped)
   std::int64_t evaluations_ = 0;
 
  private:
@@ -60,6 +70,9 @@ class Protocol {
   int decided_round_ = 0;
   bool timed_out_ = false;
 };
+
+/// ⌈1 / (1 − p)⌉ for p capped at largest_planned_drop: the rounds a delivery takes, in expectation.
+int rounds_per_delivery(double drop_probability);
 
 std::unique_ptr<Protocol> make_gather(RobotView view, const RobotPlannerSettings& settings);
 std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const RobotPlannerSettings& settings);

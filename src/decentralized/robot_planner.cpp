@@ -1,6 +1,7 @@
 #include "mrtt/decentralized/robot_planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -13,6 +14,10 @@
 namespace mrtt {
 
 namespace detail {
+
+int rounds_per_delivery(double drop_probability) {
+  return static_cast<int>(std::ceil(1.0 / (1.0 - std::min(drop_probability, largest_planned_drop))));
+}
 
 namespace {
 
@@ -40,7 +45,13 @@ Protocol::Protocol(RobotView view, const RobotPlannerSettings& settings)
   check_hop_or_round_limit(settings_.hops, "hops");
   check_hop_or_round_limit(settings_.max_rounds, "max_rounds");
   if (settings_.patience < 1) throw InvalidInput("patience", std::to_string(settings_.patience) + " is not ≥ 1");
-  max_rounds_ = settings_.max_rounds.value_or(default_max_rounds(robots_, targets_, team_size_));
+  if (!(settings_.drop_probability >= 0.0 && settings_.drop_probability <= 1.0))
+    throw InvalidInput("drop_probability", std::to_string(settings_.drop_probability) + " is not in [0, 1]");
+  max_rounds_ = settings_.max_rounds.value_or(default_max_rounds(robots_, targets_, team_size_, settings_.drop_probability));
+  const std::int64_t patience = settings_.patience, most = std::numeric_limits<int>::max();
+  repeat_wait_ = static_cast<int>(std::min(patience + loss_wait(settings_.drop_probability), most));
+  wait_ = static_cast<int>(std::min(patience + 2 * std::int64_t{loss_wait(settings_.drop_probability)}, most));
+  hop_rounds_ = lossy() ? rounds_per_delivery(settings_.drop_probability) : 1;
 }
 
 void Protocol::receive(const Message& message) {
@@ -65,7 +76,7 @@ void Protocol::receive(const Message& message) {
       if (index < 0 || index >= count) check_index(index, count, where(field));
     };
     check(bid.target, targets_, ".target");
-    check(bid.key, bid.kind == BidKind::target_best ? targets_ : robots_, ".key");
+    check(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::taken ? targets_ : robots_, ".key");
     if (bid.hops < 0) throw InvalidInput(where(".hops"), std::to_string(bid.hops) + " is negative");
     if (bid.team.size() != static_cast<std::size_t>(team_size_) || bid.actions.size() != bid.team.size())
       throw InvalidInput(where(".team"), "not " + std::to_string(team_size_) + " robots with one action each");
@@ -116,10 +127,21 @@ Instance step_of(const StepSettings& settings, std::vector<RobotSpec> robots, st
           .unicycle = settings.unicycle};
 }
 
-int default_max_rounds(int robots, int targets, int team_size) {
+int loss_wait(double drop_probability) {
+  if (!(drop_probability > 0.0)) return 0;
+  const double p = std::min(drop_probability, largest_planned_drop);
+  return static_cast<int>(std::ceil(std::log(1e-6) / std::log(p)));
+}
+
+int default_max_rounds(int robots, int targets, int team_size, double drop_probability) {
   constexpr std::int64_t most = std::numeric_limits<int>::max();
   const std::int64_t phases = std::int64_t{covered_target_count(robots, targets, team_size)} + 2;
-  const std::int64_t rounds_per_phase = 2 * std::max<std::int64_t>(robots, 0) + 4;  // ≥ 4; no product before the test
+  const std::int64_t lossless_phase = 2 * std::max<std::int64_t>(robots, 0) + 4;  // ≥ 4
+  std::int64_t rounds_per_phase = lossless_phase;
+  if (drop_probability > 0.0) {
+    if (lossless_phase > most / 32) return static_cast<int>(most);  // ⌈1 / (1 − p)⌉ ≤ 20, loss_wait ≤ 270: no overflow below
+    rounds_per_phase = lossless_phase * detail::rounds_per_delivery(drop_probability) + loss_wait(drop_probability);
+  }
   return phases > most / rounds_per_phase ? static_cast<int>(most) : static_cast<int>(phases * rounds_per_phase);
 }
 

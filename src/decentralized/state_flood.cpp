@@ -1,8 +1,11 @@
 #include "decentralized/state_flood.hpp"
 
+#include <algorithm>
+
 namespace mrtt::detail {
 
-StateFlood::StateFlood(RobotState own, int robots, std::optional<int> hops) : robots_(robots), hops_(hops) {
+StateFlood::StateFlood(RobotState own, int robots, std::optional<int> hops, bool lossy)
+    : robots_(robots), hops_(hops), lossy_(lossy) {
   const int self = own.robot;
   own.hops = 0;
   states_.emplace(self, std::move(own));
@@ -19,17 +22,25 @@ void StateFlood::take(const Message& message, bool with_heard) {
     kept.hops = state.hops + 1;
     held_[state.robot].unsent = true;  // a shorter path reaches farther
   }
+  const bool heard = with_heard && message.heard.size() == static_cast<std::size_t>(robots_);
+  if (lossy_) {  // a neighbour past the flood asks nothing more
+    if (heard) reported_[message.sender] = message.heard;
+    else reported_.erase(message.sender);
+    return;
+  }
+  if (!heard) return;
   // The sender made its message before this round's deliveries: a state sent this round may
   // be on its way to it, so only a state not sent since is resent.
-  if (with_heard && message.heard.size() == static_cast<std::size_t>(robots_))
-    for (auto& [robot, sending] : held_)
-      if (!message.heard[static_cast<std::size_t>(robot)] && sending.last_sent < round_) sending.lacked = true;
+  for (auto& [robot, sending] : held_)
+    if (!message.heard[static_cast<std::size_t>(robot)] && sending.last_sent < round_) sending.lacked = true;
 }
 
 void StateFlood::put(Message& message, int round, bool with_heard) {
   round_ = round;
   for (auto& [robot, sending] : held_) {
-    const bool wanted = sending.unsent || sending.lacked;
+    const bool wanted = sending.unsent || sending.lacked || std::ranges::any_of(reported_, [&](const auto& report) {
+                          return !report.second[static_cast<std::size_t>(robot)];
+                        });
     sending.unsent = sending.lacked = false;
     const RobotState& state = states_.at(robot);
     if (!wanted || !relays(state)) continue;

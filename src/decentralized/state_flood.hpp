@@ -3,10 +3,13 @@
 /// limit: gather's whole protocol, and distributed-greedy's first phase for teams of n ≥ 2.
 /// Every message carries the sender's `heard` bits (whose states it holds), so a robot resends
 /// a state only to repair a neighbour that said, after the last resend, that it still lacks it.
-/// Only the states it holds take room: a robot that hears few robots keeps few.
+/// Only the states it holds take room: a robot that hears few robots keeps few. On a lossy radio
+/// one report is not enough (the resend may be lost too): a state is resent every round until
+/// the neighbour's newest heard bits have it.
 
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "mrtt/decentralized/message.hpp"
 
@@ -14,7 +17,7 @@ namespace mrtt::detail {
 
 class StateFlood {
  public:
-  StateFlood(RobotState own, int robots, std::optional<int> hops);
+  StateFlood(RobotState own, int robots, std::optional<int> hops, bool lossy);
 
   /// Takes the message's states; `with_heard`: its heard bits are the sender's states.
   void take(const Message& message, bool with_heard);
@@ -42,6 +45,8 @@ class StateFlood {
   std::map<int, RobotState> states_;
   std::map<int, Sending> held_;  ///< the same keys as states_
   std::optional<int> hops_;
+  bool lossy_;
+  std::map<int, std::vector<bool>> reported_;  ///< a lossy radio's: per neighbour, its newest heard bits
   int round_ = 0;  ///< the last put's round
   int last_news_ = 0;
 };

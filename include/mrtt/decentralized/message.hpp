@@ -12,7 +12,7 @@
 ///       float64 fov, int32 action_count,
 ///       per action: float64 v, omega,
 ///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim,
-///       4 release),
+///       4 release, 5 taken),
 ///       int32 key, int32 target, int32 hops, int32 stamp, team_size × int32 robots,
 ///       team_size × int32 actions, float64 quality.
 ///
@@ -47,6 +47,7 @@ enum class BidKind : std::int32_t {
   accept,       ///< robot `key` accepts this team and target
   claim,        ///< the auction: robot `key`'s newest word, a claim of this team and target
   release,      ///< the auction: robot `key`'s newest word, the release of its last claim
+  taken,        ///< distributed-greedy on a lossy radio: phase `stamp` took this pair, for target `key`
 };
 
 /// A (team, target) with the team's best joint action and its quality w, and what it says.

@@ -35,6 +35,12 @@ struct NetworkOptions {
   /// Robot i's own a priori estimates of the targets (the closed loop, DESIGN.md §6), one list
   /// per robot, each as long as instance.targets; empty: every robot plans on instance.targets.
   std::span<const std::vector<Estimate>> beliefs{};
+  /// Links cut during the step: a partition's from_step / to_step count this step's rounds
+  /// (from round from_step until the round before to_step). The planners are not told.
+  std::span<const CommunicationPartition> partitions{};
+  /// Every robot's RobotPlannerSettings::patience: a partition of up to patience − 3 rounds
+  /// costs rounds only (docs/decentralized.md "Partitions").
+  int patience = RobotPlannerSettings{}.patience;
 };
 
 /// What every robot ended with, beside the assignment assembled from it.

@@ -55,12 +55,28 @@ struct RobotPlannerSettings {
   /// (disconnected graphs, hop limits, losses). On a connected lossless graph news arrives every
   /// round until everyone is heard, so this never cuts a phase short there.
   int patience = 3;
+  /// The radio's probability of losing a delivery, as far as the caller knows it (in [0, 1]).
+  /// 0: the lossless protocol, message for message. Above 0 the planner repairs losses: it keeps
+  /// saying what a neighbour may lack, relays the pairs a phase settled to a neighbour behind,
+  /// and waits patience + 2 · loss_wait(drop_probability) rounds of silence before it gives up
+  /// on a robot it has not heard (docs/decentralized.md "Losses").
+  double drop_probability = 0.0;
 };
 
+/// Rounds in which a link losing each delivery with probability p (capped at
+/// largest_planned_drop) delivers none of a broadcast repeated every round with probability at
+/// most 10⁻⁶: ⌈ln 10⁻⁶ / ln p⌉; 0 for p = 0. 6 at p = 0.1, 12 at 0.3, 20 at 0.5, 39 at 0.7, 132 at 0.9.
+int loss_wait(double drop_probability);
+
+/// Above this drop probability the planners wait as for it: the rounds stay bounded (a default
+/// call finishes in seconds) at the price of exactness, which then is likely but not near-certain.
+inline constexpr double largest_planned_drop = 0.95;
+
 /// (min(M, ⌊N/n⌋) + 2) · (2N + 4): enough for every phase of distributed-greedy (and for gather
-/// and auction) on any connected graph without losses; INT_MAX when the product is larger (from
-/// about 33 000 robots and targets; no run gets that far).
-int default_max_rounds(int robots, int targets, int team_size);
+/// and auction) on any connected graph without losses. With losses each phase's 2N + 4 rounds
+/// become (2N + 4) · ⌈1 / (1 − p)⌉ + loss_wait(p) (p capped at largest_planned_drop). INT_MAX
+/// when the product is larger (from about 33 000 robots and targets; no run gets that far).
+int default_max_rounds(int robots, int targets, int team_size, double drop_probability = 0.0);
 
 /// A robot's choice: its team (increasing robot indices, itself among them), their actions
 /// (aligned with the team), the target and w; target -1 means idle.
