@@ -26,7 +26,7 @@ Message random_message(std::mt19937_64& rng) {
     message.states.push_back(state);
   }
   for (int k = integer(0, 8); k-- > 0;) {
-    Bid bid{.kind = static_cast<BidKind>(integer(0, 4)), .key = integer(0, 40), .target = integer(0, 40),
+    Bid bid{.kind = static_cast<BidKind>(integer(0, 5)), .key = integer(0, 40), .target = integer(0, 40),
             .hops = integer(0, 9), .stamp = integer(0, 500), .quality = number()};
     for (int m = 0; m < message.team_size; ++m) bid.team.push_back(integer(0, 300)), bid.actions.push_back(integer(0, 8));
     message.bids.push_back(bid);
@@ -133,6 +133,8 @@ TEST(Message, NamesWhatIsWrong) {
   std::vector<std::uint8_t> kind = bytes;
   kind[5 * 4 + 4 + 4] = 9;  // the first bid's kind
   EXPECT_EQ(refusal(kind), "message.bids[0].kind: unknown bid kind 9");
+  kind[5 * 4 + 4 + 4] = 6;  // the kind after taken, the last
+  EXPECT_EQ(refusal(kind), "message.bids[0].kind: unknown bid kind 6");
   std::vector<std::uint8_t> nan = bytes;
   nan[nan.size() - 1] = 0x7f, nan[nan.size() - 2] = 0xf8;
   EXPECT_EQ(refusal(nan), "message.bids[0].quality: not a finite number");

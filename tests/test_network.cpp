@@ -302,13 +302,39 @@ TEST(Network, APlannerPastMaxRoundsDecidesIdleAndSaysSo) {
   EXPECT_EQ(run.network.rounds, 1);
 }
 
+// On a lossy radio a robot still in a phase its neighbours have left cannot hear every robot's
+// part of it any more: it settles on the pairs that phase took, which a neighbour relays.
+TEST(Network, ALossyPlannerBehindSettlesOnThePairsANeighbourRelays) {
+  std::mt19937_64 rng(32);
+  const Instance step = test::random_test_instance(rng, 3, 2, 1);
+  for (const double drop : {0.0, 0.5}) {
+    RobotPlanner planner(Algorithm::distributed_greedy, robot_view(step, 1), {.drop_probability = drop});
+    (void)planner.outbox();  // phase 1
+    Message ahead{.sender = 0, .phase = 2, .team_size = 1, .heard = {true, true, true}};
+    ahead.bids.push_back({.kind = BidKind::taken, .key = 1, .target = 1, .stamp = 1, .team = {1}, .actions = {0}, .quality = 0.5});
+    planner.receive(ahead);
+    (void)planner.outbox();
+    SCOPED_TRACE("drop " + std::to_string(drop));
+    EXPECT_EQ(planner.decided(), drop > 0.0);  // a lossless planner waits for phase 1's parts
+    if (drop > 0.0) {
+      EXPECT_EQ(planner.decision().target, 1);
+      EXPECT_EQ(planner.decision().team, std::vector<int>{1});
+    }
+  }
+}
+
 TEST(Network, DefaultMaxRoundsDoesNotOverflow) {
   EXPECT_EQ(default_max_rounds(10, 5, 2), (5 + 2) * (2 * 10 + 4));
+  EXPECT_EQ(default_max_rounds(10, 5, 2, 0.5), (5 + 2) * ((2 * 10 + 4) * 2 + loss_wait(0.5)));
+  EXPECT_EQ(loss_wait(0.5), 20);  // 0.5^20 < 10⁻⁶ < 0.5^19
+  EXPECT_EQ(loss_wait(1.0), loss_wait(largest_planned_drop));  // a dead radio's rounds stay bounded
   EXPECT_EQ(default_max_rounds(6, 5, 2), (3 + 2) * (2 * 6 + 4));  // ⌊N/n⌋ targets covered
   // Issue 30: (25 000 + 2)(100 004) wrapped to a negative int, and the planners sent nothing.
   constexpr int most = std::numeric_limits<int>::max();
   EXPECT_EQ(default_max_rounds(50'000, 25'000, 1), most);
   EXPECT_EQ(default_max_rounds(most, most, 1), most);
+  EXPECT_EQ(default_max_rounds(most, most, 1, 0.9), most);
+  EXPECT_EQ(default_max_rounds(50'000, 25'000, 1, 0.9), most);
   EXPECT_LT(default_max_rounds(30'000, 30'000, 1), most);
   EXPECT_EQ(default_max_rounds(30'000, 30'000, 1), 30'002 * 60'004);
   RobotView view = robot_view(random_instance({.robots = 1, .targets = 1, .team_size = 1, .seed = 1}), 0);

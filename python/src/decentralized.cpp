@@ -76,17 +76,19 @@ has decided: one still undecided then stays idle and says so (``timed_out``), so
 every robot decided" ends.
 )doc")
       .def(py::init([](const std::string& algorithm, py::handle step, int robot, std::optional<int> num_robots,
-                       std::optional<int> hops, std::optional<int> max_rounds) {
+                       std::optional<int> hops, std::optional<int> max_rounds, double drop_probability) {
              return RobotPlanner(to_algorithm(algorithm, "algorithm"), to_view(step, robot, num_robots),
-                                 {.hops = hops, .max_rounds = max_rounds});
+                                 {.hops = hops, .max_rounds = max_rounds, .drop_probability = drop_probability});
            }),
            "algorithm"_a, "step"_a, "robot"_a, py::kw_only(), "num_robots"_a = py::none(), "hops"_a = py::none(),
-           "max_rounds"_a = py::none(), R"doc(
+           "max_rounds"_a = py::none(), "drop_probability"_a = 0.0, R"doc(
 ``algorithm``: "gather", "distributed-greedy" or "auction". ``step``: the planning step as
 mrtt.Instance() accepts it, either the whole instance (``robot`` is then an index into its
 robots) or, with ``num_robots``, a dict of only what this robot knows: its own pose, sensor and
 actions as the one robot, every target's estimate, the fleet's settings (team_size included). ``hops`` (≥ 1; None:
 unlimited) and ``max_rounds`` (None: the algorithm's own bound) as in mrtt.solve's communication.
+``drop_probability``: the transport's loss, as far as known (in [0, 1]); above 0 the planner repairs
+losses and waits for them, so that they cost rounds, not value (docs/decentralized.md "Losses").
 )doc")
       .def(
           "outbox",

@@ -36,33 +36,34 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(mrtt::encode(message) == bytes, "decode then encode does not give the bytes back");
   static const mrtt::Instance step = small_step();
   for (const mrtt::Algorithm algorithm :
-       {mrtt::Algorithm::gather, mrtt::Algorithm::distributed_greedy, mrtt::Algorithm::auction}) {
-    // 1 to 12 rounds, so that the rounds often run out before the robot decides (issue 30).
-    const int max_rounds = 1 + static_cast<int>(size % 12);
-    mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1), {.max_rounds = max_rounds});
-    bool refused = false;
-    for (int round = 0; round < max_rounds; ++round) {
-      (void)planner.outbox();
-      if (refused) continue;
-      try {
-        planner.receive(message);
-      } catch (const mrtt::InvalidInput&) {
-        refused = true;
+       {mrtt::Algorithm::gather, mrtt::Algorithm::distributed_greedy, mrtt::Algorithm::auction})
+    for (const double drop : {0.0, 0.5}) {  // a lossy radio's planner repairs and relays (issue 32)
+      // 1 to 12 rounds, so that the rounds often run out before the robot decides (issue 30).
+      const int max_rounds = 1 + static_cast<int>(size % 12);
+      mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1), {.max_rounds = max_rounds, .drop_probability = drop});
+      bool refused = false;
+      for (int round = 0; round < max_rounds; ++round) {
+        (void)planner.outbox();
+        if (refused) continue;
+        try {
+          planner.receive(message);
+        } catch (const mrtt::InvalidInput&) {
+          refused = true;
+        }
       }
+      require(!planner.outbox(), "a broadcast after max_rounds");
+      require(planner.decided(), "undecided after max_rounds");
+      if (planner.timed_out())
+        require(planner.decision().idle() && planner.decided_round() == max_rounds, "a timed-out robot not idle at max_rounds");
+      if (planner.decision().idle()) continue;
+      const mrtt::Decision& decision = planner.decision();
+      const auto self = std::find(decision.team.begin(), decision.team.end(), 1);
+      require(self != decision.team.end(), "a decision on a team without the robot");
+      require(std::is_sorted(decision.team.begin(), decision.team.end()), "a team not in increasing order");
+      require(decision.target >= 0 && decision.target < static_cast<int>(step.targets.size()), "a target out of range");
+      const int own_action = decision.actions[static_cast<std::size_t>(self - decision.team.begin())];
+      require(own_action >= 0 && own_action < static_cast<int>(mrtt::robot_actions(step, 1).size()),
+              "an action the robot does not have");
     }
-    require(!planner.outbox(), "a broadcast after max_rounds");
-    require(planner.decided(), "undecided after max_rounds");
-    if (planner.timed_out())
-      require(planner.decision().idle() && planner.decided_round() == max_rounds, "a timed-out robot not idle at max_rounds");
-    if (planner.decision().idle()) continue;
-    const mrtt::Decision& decision = planner.decision();
-    const auto self = std::find(decision.team.begin(), decision.team.end(), 1);
-    require(self != decision.team.end(), "a decision on a team without the robot");
-    require(std::is_sorted(decision.team.begin(), decision.team.end()), "a team not in increasing order");
-    require(decision.target >= 0 && decision.target < static_cast<int>(step.targets.size()), "a target out of range");
-    const int own_action = decision.actions[static_cast<std::size_t>(self - decision.team.begin())];
-    require(own_action >= 0 && own_action < static_cast<int>(mrtt::robot_actions(step, 1).size()),
-            "an action the robot does not have");
-  }
   return 0;
 }

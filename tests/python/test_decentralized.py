@@ -1,6 +1,7 @@
 """mrtt.solve over a radio (communication=, Result.network) and mrtt.RobotPlanner with the caller's transport."""
 
 import math
+import random
 
 import pytest
 
@@ -91,6 +92,25 @@ def test_robot_planners_over_python_lists_equal_the_simulated_radio():
         assert sum(p.evaluations for p in planners) == simulated.network.evaluations_total
 
 
+def test_robot_planners_told_of_a_lossy_transport_decide_what_the_lossless_ones_do():
+    instance = step()
+    everyone = {i: [k for k in range(6) if k != i] for i in range(6)}
+    lossless = [mrtt.RobotPlanner("distributed-greedy", instance, i) for i in range(6)]
+    run_over_lists(lossless, everyone)
+    lossy = [mrtt.RobotPlanner("distributed-greedy", instance, i, drop_probability=0.5) for i in range(6)]
+    draws = random.Random(32)
+    rounds = 0
+    while not all(p.decided for p in lossy) and rounds < 10_000:
+        rounds += 1
+        air = [p.outbox() for p in lossy]
+        for sender, message in enumerate(air):
+            for listener in everyone[sender]:
+                if message is not None and draws.random() >= 0.5:  # half the deliveries are lost
+                    lossy[listener].receive(message)
+    assert [p.decision for p in lossy] == [p.decision for p in lossless]
+    assert not any(p.timed_out for p in lossy)
+
+
 def test_robot_planner_refuses_bad_input():
     with pytest.raises(ValueError, match="robot"):
         mrtt.RobotPlanner("gather", step(), 6)
@@ -100,6 +120,9 @@ def test_robot_planner_refuses_bad_input():
         mrtt.RobotPlanner("gather", step(), 0, num_robots=6)
     with pytest.raises(ValueError, match="algorithm"):
         mrtt.RobotPlanner("teleport", step(), 0)
+    for drop in (1.5, math.nan):
+        with pytest.raises(ValueError, match="drop_probability"):
+            mrtt.RobotPlanner("gather", step(), 0, drop_probability=drop)
     planner = mrtt.RobotPlanner("gather", step(), 0)
     planner.outbox()
     with pytest.raises(ValueError, match="message"):
