@@ -5,7 +5,9 @@ For seeds S = 1..20: `mrtt random-instance --robots 24 --targets 12 --team-size 
 `mrtt solve --algorithm A --comm-range 4 --drop D --format json`; prints, per algorithm and drop,
 the mean and least value relative to the centralized greedy on the same instance, the robots
 reported duplicated / unmatched / undecided, and the mean rounds and bytes per robot. Then the
-duplicate count of n = 1, N = 12, M = 6 on an all-to-all radio at drop 0.7 over the same seeds.
+duplicate count of n = 1, N = 12, M = 6 on an all-to-all radio at drop 0.7 over the same seeds,
+and rounds and bytes per robot against the diameter: one instance of N = 50, M = 25, n = 2
+(seed 1) over comm ranges 2.75, 4 and 7 m (diameters 6, 4, 2) and all-to-all.
 
     bench/decentralized_loss_table.py build/default/apps/mrtt/mrtt
 """
@@ -67,6 +69,19 @@ def main(mrtt):
         for algorithm in ["auction", "distributed-greedy"]:
             duplicated = sum(len(solve(mrtt, path, algorithm, "--drop", "0.7")["network"]["duplicated_robots"]) for path in small)
             print(f"n = 1, N = 12, M = 6, all-to-all, drop 0.7: {algorithm} {duplicated} duplicated robots over 20 seeds")
+        print()
+        fleet = instance(mrtt, folder, 50, 25, 2, 1)
+        print("value / rounds / bytes per robot")
+        print("| algorithm | comm range (diameter) | " + " | ".join(f"drop {drop}" for drop in DROPS) + " |")
+        print("|---|---|" + "---|" * len(DROPS))
+        for algorithm in ALGORITHMS:
+            for comm_range in ["2.75", "4", "7", "inf"]:
+                cells, diameter = [], None
+                for drop in DROPS:
+                    result = solve(mrtt, fleet, algorithm, "--comm-range", comm_range, "--drop", str(drop))
+                    network, diameter = result["network"], result["network"]["diameter"]
+                    cells.append(f"{result['value']:.3f} / {network['rounds']} / {network['bytes'] // 50}")
+                print(f"| {algorithm} | {comm_range} ({diameter}) | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -277,7 +277,7 @@ TEST(Compare, DecentralizedPresetsSweepTheRadio) {
   EXPECT_EQ(range.team_size * range.target_counts.back(), 200);
   EXPECT_GT(range.comm_ranges.size(), 1u);
   const CompareOptions loss = *compare_preset("decentralized-loss");
-  EXPECT_EQ(loss.drop_probabilities, (std::vector<double>{0.0, 0.1, 0.3, 0.5}));
+  EXPECT_EQ(loss.drop_probabilities, (std::vector<double>{0.0, 0.1, 0.3, 0.5, 0.7, 0.9}));
   for (const CompareOptions* o : {&range, &loss}) {
     EXPECT_NO_THROW(validate(*o));
     for (Algorithm a : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction, Algorithm::greedy})

@@ -127,7 +127,7 @@ std::optional<CompareOptions> compare_preset(const std::string& name) {
     o.trials = 5;
     o.algorithms = {Algorithm::greedy, Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction};
     o.comm_ranges = {3.0};  // 30 % of the world
-    o.drop_probabilities = {0.0, 0.1, 0.3, 0.5};
+    o.drop_probabilities = {0.0, 0.1, 0.3, 0.5, 0.7, 0.9};
     return o;
   }
   // Resilient: the paper's limited-sensing set-up (range-only pairs) with two spare robots.
