@@ -11,7 +11,7 @@
 // On a lossy radio a message that arrives must be enough on its own, so a robot sends all its
 // slots, not their changes: a receiver may then take its heard bits as facts (whoever it has
 // heard of, its slots hold at least that robot's contribution). It ends a phase only once it
-// has heard every robot (or after waiting loss_wait more rounds of silence), speaks every round
+// has heard every robot (or after 2 · loss_wait more rounds of silence), speaks every round
 // until then, and for as long as a neighbour last said it is behind; a neighbour still in the
 // phase it has left gets the pairs that phase took (`taken`), an established fact it settles on.
 

@@ -93,7 +93,7 @@ Components components(const Instance& instance, const Communication& communicati
 /// (above the process's own 11 MB): 2000 robots that hear nobody (n = 1, M = 50) 0.9 to 1.9 of
 /// them, 150 that all hear each other (n = 2, M = 30) 1.2 to 1.4, 500 (n = 1, M = 50) 1.5 to 2.2:
 /// it errs above where the messages are many.
-double network_bytes(const Instance& instance, Algorithm algorithm, const Components& reach, int threads) {
+double network_bytes(const Instance& instance, Algorithm algorithm, const Components& reach, int threads, bool lossy) {
   const double N = static_cast<double>(instance.robots.size()), M = static_cast<double>(instance.targets.size());
   const int n = instance.team_size;
   const bool gather = algorithm == Algorithm::gather, auction = algorithm == Algorithm::auction;
@@ -117,12 +117,19 @@ double network_bytes(const Instance& instance, Algorithm algorithm, const Compon
   double total = 0.0, largest_table = 0.0;
   for (const int heard : reach.size_of) {
     total += planner + N * per_robot + M * per_target + heard * per_heard;
+    // On a lossy radio distributed-greedy's round message carries all its slots (encoded and
+    // decoded); the auction keeps when it learned each word.
+    if (lossy && algorithm == Algorithm::distributed_greedy) total += (M + 2.0 * heard) * (bid + 20.0 + 8.0 * n + 8.0);
+    if (lossy && auction) total += heard * node;
     if (gather)
       largest_table = std::max(largest_table, detail::binomial<double>(heard, n) * row);
     else  // the teams with it among those it hears of, of which it owns about 1/n
       total += detail::binomial<double>(heard - 1, n - 1) * (4.0 * n + row / n);
   }
   total += std::min(static_cast<double>(std::max(threads, 1)), N) * largest_table;
+  // And per link end, on a lossy radio: what a robot keeps of the neighbour's newest message (its
+  // heard bits, where the state flood runs).
+  if (lossy) total += 2.0 * reach.links * ((gather || n > 1 ? N / 8.0 + 2.0 * node : 0.0) + node);
   total += N * (sizeof(std::optional<Message>) + N / 8.0);
   return total + 2.0 * reach.links * sizeof(int) + N * sizeof(std::vector<int>);
 }
@@ -162,7 +169,8 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   validate(communication, N);
   validate(options.execution);
-  check_memory_limit(network_bytes(instance, algorithm, components(instance, communication), options.execution.threads),
+  check_memory_limit(network_bytes(instance, algorithm, components(instance, communication), options.execution.threads,
+                                   communication.drop_probability > 0.0),
                      options.execution.max_memory_bytes,
                      "the " + std::string(to_string(algorithm)) + " network of " + std::to_string(N) + " robots and " +
                          std::to_string(M) + " targets");

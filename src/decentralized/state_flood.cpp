@@ -38,9 +38,9 @@ void StateFlood::take(const Message& message, bool with_heard) {
 void StateFlood::put(Message& message, int round, bool with_heard) {
   round_ = round;
   for (auto& [robot, sending] : held_) {
-    const bool wanted = sending.unsent || sending.lacked || std::ranges::any_of(reported_, [&](const auto& report) {
-                          return !report.second[static_cast<std::size_t>(robot)];
-                        });
+    const std::size_t bit = static_cast<std::size_t>(robot);  // a structured binding, which a lambda may not capture
+    const bool wanted = sending.unsent || sending.lacked ||
+                        std::ranges::any_of(reported_, [bit](const auto& report) { return !report.second[bit]; });
     sending.unsent = sending.lacked = false;
     const RobotState& state = states_.at(robot);
     if (!wanted || !relays(state)) continue;
