@@ -259,6 +259,24 @@ TEST(Network, APlannerRefusesABidGivingItAnActionItLacks) {
   }
 }
 
+// Found by fuzz_message (regressions/message/auction-hop-overflow.bin): a word that said it had
+// travelled 1 593 835 521 deliveries overflowed the auction's wait, farthest · ⌈1 / (1 − p)⌉.
+// A hop count is now refused where the receiver could not add its own delivery to it.
+TEST(Network, APlannerRefusesAHopCountItCannotAddADeliveryTo) {
+  std::mt19937_64 rng(35);
+  const Instance step = test::random_test_instance(rng, 3, 2, 1);
+  constexpr int most = std::numeric_limits<int>::max();
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+    RobotPlanner planner(algorithm, robot_view(step, 1), {.drop_probability = 0.5});
+    Message message{.sender = 0, .team_size = 1};
+    message.bids.push_back({.kind = BidKind::claim, .key = 0, .hops = most, .team = {0}, .actions = {0}, .quality = 1.0});
+    EXPECT_EQ(test::where_refused([&] { planner.receive(message); }), "message.bids[0].hops") << to_string(algorithm);
+    message.bids[0].hops = most - 1;  // the most a delivery can add one to
+    EXPECT_NO_THROW(planner.receive(message)) << to_string(algorithm);
+    for (int round = 0; round < 50; ++round) (void)planner.outbox();  // and the waits stay in range
+  }
+}
+
 TEST(Network, APlannerPastMaxRoundsDecidesIdleAndSaysSo) {
   // Issue 30: past max_rounds a planner stayed undecided for ever, so a caller's documented
   // "until every robot decided" loop never ended. Five robots all-to-all, and a lone robot of

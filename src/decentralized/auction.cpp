@@ -15,6 +15,7 @@
 // quiet rounds: the expected time a word takes over the longest path, and the same margin.
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -42,7 +43,8 @@ class Auction final : public Protocol {
       bidding_ = true, last_change_ = round_;
     }
     if (bidding_ && !decided()) {
-      if (round_ - 1 - last_change_ >= farthest_ * hop_rounds_ + repeat_wait_) decide_on_winners();
+      // In 64 bits: a neighbour's word may say it travelled up to INT_MAX − 1 deliveries.
+      if (round_ - 1 - last_change_ >= std::int64_t{farthest_} * hop_rounds_ + repeat_wait_) decide_on_winners();
       else update_claim();
     }
     Message message = blank_message();

@@ -26,6 +26,9 @@ void check_index(int index, int count, const std::string& where) {
     throw InvalidInput(where, std::to_string(index) + " is not in [0, " + std::to_string(count) + ")");
 }
 
+/// A hop count the receiver could not add its own delivery to.
+constexpr int most_hops = std::numeric_limits<int>::max();
+
 /// "message.<list>[k]": spelled out only for an error (receive checks every state and bid).
 std::string element(const char* list, std::size_t k) { return std::string("message.") + list + "[" + std::to_string(k) + "]"; }
 
@@ -65,6 +68,7 @@ void Protocol::receive(const Message& message) {
     const auto where = [&](const char* field) { return element("states", k) + field; };
     if (state.robot < 0 || state.robot >= robots_) check_index(state.robot, robots_, where(".robot"));
     if (state.hops < 0) throw InvalidInput(where(".hops"), std::to_string(state.hops) + " is negative");
+    if (state.hops == most_hops) throw InvalidInput(where(".hops"), "cannot travel one more delivery");
     if (state.actions.empty()) throw InvalidInput(where(".actions"), "empty action set");
     if (!valid_sensing(state.region)) validate_sensing(state.region, element("states", k));
   }
@@ -78,6 +82,7 @@ void Protocol::receive(const Message& message) {
     check(bid.target, targets_, ".target");
     check(bid.key, bid.kind == BidKind::target_best || bid.kind == BidKind::taken ? targets_ : robots_, ".key");
     if (bid.hops < 0) throw InvalidInput(where(".hops"), std::to_string(bid.hops) + " is negative");
+    if (bid.hops == most_hops) throw InvalidInput(where(".hops"), "cannot travel one more delivery");
     if (bid.team.size() != static_cast<std::size_t>(team_size_) || bid.actions.size() != bid.team.size())
       throw InvalidInput(where(".team"), "not " + std::to_string(team_size_) + " robots with one action each");
     for (std::size_t m = 0; m < bid.team.size(); ++m) {
