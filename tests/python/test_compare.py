@@ -113,7 +113,7 @@ def test_the_resilient_and_loss_presets_rows_can_be_told_apart():
         (a, alpha) for a in ("greedy", "backup-greedy") for alpha in (1, 2, 3))
     assert all(r["robust_value"] <= r["value"] + 1e-12 for r in rows)
     rows = mrtt.compare(preset="decentralized-loss", targets=[2], trials=1, algorithms=["gather"])
-    assert [r["drop_probability"] for r in rows] == [0, 0.1, 0.3, 0.5]
+    assert [r["drop_probability"] for r in rows] == [0, 0.1, 0.3, 0.5, 0.7, 0.9]
 
 
 def test_repeated_settings_count_once_and_bad_ones_name_the_keyword():
