@@ -2,11 +2,18 @@
 /// The subcommands of the `mrtt` tool: each registers its options and returns the action to run.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <sstream>
+#include <vector>
 #include <functional>
+#include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "mrtt/assign/algorithm.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/experiment/compare.hpp"
 #include "mrtt/execution_settings.hpp"
 #include "mrtt/format/input_limits.hpp"
 #include "mrtt/memory_limit.hpp"
@@ -25,6 +32,7 @@ Subcommand add_random_instance_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_compare_merge_command(CLI::App& app);
 Subcommand add_simulate_command(CLI::App& app);
+Subcommand add_simulate_merge_command(CLI::App& app);
 Subcommand add_track_command(CLI::App& app);
 
 /// --threads INT, the same range in every command, so that a count the library would refuse is
@@ -68,6 +76,36 @@ inline std::optional<double> time_limit_seconds(std::optional<double> seconds) {
   return seconds;
 }
 
+/// --shard i/k (compare and simulate --trials): two decimal integers, 0 <= i < k; anything else
+/// ("x", "-1/3", "3/3", "1/0", "nan/2", "1/3 ") is refused naming --shard.
+inline Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const IntegerText index = decimal_integer(std::string_view(text).substr(0, slash)),
+                    count = slash == std::string::npos ? IntegerText{0, IntegerText::Error::malformed}
+                                                       : decimal_integer(std::string_view(text).substr(slash + 1));
+  if (index.error != IntegerText::Error::none || count.error != IntegerText::Error::none || count.value < 1 ||
+      index.value < 0 || index.value >= count.value)
+    throw InvalidInput("--shard", "expected i/k with integers 0 <= i < k, got \"" + text + "\"");
+  return {index.value, count.value};
+}
+
+/// A comma-separated list of algorithm names (--algorithms, simulate's --algorithm), each once in
+/// the order first given; an unknown or empty name is refused naming `flag`.
+inline std::vector<Algorithm> parse_algorithm_list(const std::string& text, const std::string& flag) {
+  std::vector<Algorithm> algorithms;
+  std::stringstream list(text);
+  std::string name;
+  const auto unknown = [&] { return InvalidInput(flag, "unknown algorithm \"" + name + "\""); };
+  while (std::getline(list, name, ',')) {
+    const auto a = parse_algorithm(name);
+    if (!a) throw unknown();
+    if (std::find(algorithms.begin(), algorithms.end(), *a) == algorithms.end()) algorithms.push_back(*a);
+  }
+  name.clear();
+  if (algorithms.empty() || text.back() == ',') throw unknown();
+  return algorithms;
+}
+
 /// True when `read(path)` succeeds: a file given to the wrong command is then named for what it is.
 template <class Read>
 bool reads_as(const std::string& path, Read read) {
@@ -86,5 +124,32 @@ inline constexpr int exit_bad_input = 2;       ///< InvalidInput, and options CL
 inline constexpr int exit_limit_exceeded = 3;  ///< LimitExceeded: refused above a limit
 inline constexpr int exit_io_error = 4;        ///< IoError: a file cannot be read or written, or exists
 inline constexpr int exit_unsupported = 5;     ///< Unsupported: this machine cannot do it
+
+/// A command that combines the output directories of shards into what one run writes
+/// (compare-merge, simulate-merge): `read(dir, limits)` each, `merge` them, `write(out, merged, force)`.
+template <class Read, class Merge, class Write>
+Subcommand add_merge_command(CLI::App& app, const std::string& name, const std::string& description, Read read, Merge merge,
+                             Write write) {
+  struct Arguments {
+    std::vector<std::string> shards;
+    std::string out, max_input_size;
+    bool force = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(name, description);
+  command->add_option("shards", args->shards, "The shard output directories")->required();
+  command->add_option("--out", args->out, "Output directory")->required();
+  command->add_flag("--force", args->force, "Overwrite existing output files");
+  add_max_input_size_option(command, args->max_input_size);
+  return {command, [args, read, merge, write] {
+            const InputLimits limits = input_limits(args->max_input_size);
+            std::vector<decltype(read(std::string(), limits))> parts;
+            for (const std::string& dir : args->shards) parts.push_back(read(dir, limits));
+            const auto merged = merge(parts);
+            write(args->out, merged, args->force);
+            std::cout << "merged " << parts.size() << " shards into " << args->out << ": " << merged.rows.size() << " rows\n";
+            return exit_ok;
+          }};
+}
 
 }  // namespace mrtt::cli

@@ -81,26 +81,6 @@ std::vector<int> parse_targets(const std::string& text) {
   return values;
 }
 
-std::vector<Algorithm> parse_algorithms(const std::string& text) {
-  std::vector<Algorithm> algorithms;
-  std::stringstream list(text);
-  for (std::string name; std::getline(list, name, ',');) {
-    const auto a = parse_algorithm(name);
-    if (!a) throw InvalidInput("--algorithms", "unknown algorithm \"" + name + "\"");
-    if (std::find(algorithms.begin(), algorithms.end(), *a) == algorithms.end()) algorithms.push_back(*a);
-  }
-  return algorithms;
-}
-
-Shard parse_shard(const std::string& text) {
-  int index = 0, count = 0;
-  char slash = 0;
-  std::stringstream in(text);
-  if (!(in >> index >> slash >> count) || slash != '/' || !in.eof())
-    throw InvalidInput("--shard", "expected i/k, got \"" + text + "\"");
-  return {index, count};
-}
-
 int run_compare(CompareArguments& args, const CLI::App& command) {
   CompareOptions options = args.options;
   if (!args.preset.empty()) {
@@ -121,7 +101,7 @@ int run_compare(CompareArguments& args, const CLI::App& command) {
     if (command.count("--max-evaluations")) options.execution.max_evaluations = given.execution.max_evaluations;
   }
   if (!args.targets.empty()) options.target_counts = parse_targets(args.targets);
-  if (!args.algorithms.empty()) options.algorithms = parse_algorithms(args.algorithms);
+  if (!args.algorithms.empty()) options.algorithms = parse_algorithm_list(args.algorithms, "--algorithms");
   // A list given empty is refused, not taken for the default.
   const auto finite = [](std::string_view item) {
     const std::optional<double> value = decimal_number(item);
@@ -239,24 +219,8 @@ Subcommand add_compare_command(CLI::App& app) {
 }
 
 Subcommand add_compare_merge_command(CLI::App& app) {
-  auto shards = std::make_shared<std::vector<std::string>>();
-  auto out = std::make_shared<std::string>();
-  auto force = std::make_shared<bool>(false);
-  auto max_input_size = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand("compare-merge", "Combine the outputs of `compare --shard i/k` runs");
-  command->add_option("shards", *shards, "The shard output directories")->required();
-  command->add_option("--out", *out, "Output directory")->required();
-  command->add_flag("--force", *force, "Overwrite existing output files");
-  add_max_input_size_option(command, *max_input_size);
-  return {command, [shards, out, force, max_input_size] {
-            const InputLimits limits = input_limits(*max_input_size);
-            std::vector<StoredComparison> parts;
-            for (const std::string& dir : *shards) parts.push_back(read_comparison(dir, limits));
-            const StoredComparison merged = merge_comparisons(parts);
-            write_comparison(*out, merged, *force);
-            std::cout << "merged " << parts.size() << " shards into " << *out << ": " << merged.rows.size() << " rows\n";
-            return exit_ok;
-          }};
+  return add_merge_command(app, "compare-merge", "Combine the outputs of `compare --shard i/k` runs", read_comparison,
+                           merge_comparisons, write_comparison);
 }
 
 }  // namespace mrtt::cli
