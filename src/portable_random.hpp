@@ -28,6 +28,18 @@ class PortableRandom {
     while (draw >= limit);
     return draw % count;
   }
+  /// Poisson with the given mean (>= 0): Knuth's product of uniforms, in parts of mean <= 16 so
+  /// that e^-mean stays far from underflow (a sum of Poissons is Poisson). Mean 0 draws nothing.
+  int poisson(double mean) {
+    int count = 0;
+    while (mean > 0.0) {
+      const double part = mean > 16.0 ? 16.0 : mean;
+      mean -= part;
+      const double threshold = std::exp(-part);
+      for (double product = unit(); product > threshold; product *= unit()) ++count;
+    }
+    return count;
+  }
   /// Standard normal (Box-Muller; one draw per call, so the stream has no hidden cache).
   double normal() {
     const double radius = std::sqrt(-2.0 * std::log(1.0 - unit()));  // 1 - unit() is in (0, 1]

@@ -378,3 +378,29 @@ TEST(Scenario, LoadScenarioReportsAMissingFile) {
 
 }  // namespace
 }  // namespace mrtt
+
+namespace mrtt {
+namespace {
+
+TEST(ScenarioDetections, BadDetectionSettingsNameTheirFileLineAndField) {
+  const auto with = [](const std::string& extra) {
+    return std::string("world: {width: 20, height: 20") + extra + "}\nrobots:\n  - {pose: [1, 2, 0.5]}\ntargets:\n"
+           "  - {motion: random_walk, position: [5, 5]}\ntracker: {association: gnn}\n";
+  };
+  EXPECT_NE(error_of(with(", detection_probability: 1.5")).find("test.yaml:1: world.detection_probability"), std::string::npos);
+  EXPECT_NE(error_of(with(", detection_probability: 0")).find("world.detection_probability"), std::string::npos);
+  EXPECT_NE(error_of(with(", clutter_rate: -1")).find("test.yaml:1: world.clutter_rate"), std::string::npos);
+  const std::string confirm = error_of(std::string(kMinimal) + "tracker: {association: gnn, confirm: [3, 2]}\n");
+  EXPECT_NE(confirm.find("test.yaml:5: tracker.confirm"), std::string::npos) << confirm;
+  const std::string death = error_of(
+      "robots:\n  - {pose: [1, 2, 0.5]}\ntargets:\n  - {motion: random_walk, position: [5, 5], birth: 3, death: 2}\n"
+      "tracker: {association: gnn}\n");
+  EXPECT_NE(death.find("test.yaml:4: targets[0].death"), std::string::npos) << death;
+  const std::string known = error_of(
+      "robots:\n  - {pose: [1, 2, 0.5]}\ntargets:\n  - {motion: random_walk, position: [5, 5], birth: 3}\n");
+  EXPECT_NE(known.find("tracker.association"), std::string::npos) << known;
+  EXPECT_NE(error_of(std::string(kMinimal) + "tracker: {association: labels}\n").find("association"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mrtt

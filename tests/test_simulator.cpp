@@ -13,6 +13,7 @@
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/error.hpp"
 #include "mrtt/report/simulation_files.hpp"
+#include "mrtt/tracking/gospa.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "test_support.hpp"
 
@@ -559,6 +560,89 @@ TEST(DecentralizedLoop, SummaryAveragesTheRadioOverStepsOneToT) {
   EXPECT_EQ(summary.max_spread, spread);
   EXPECT_GT(summary.max_spread, 0.0) << "the partition starts at step 60";
   EXPECT_EQ(summarize(simulate(shipped("paper-limited", {.steps = 10}))).mean_rounds, 0.0) << "centralized: no radio";
+}
+
+}  // namespace
+}  // namespace mrtt
+
+namespace mrtt {
+namespace {
+
+// --- tracking from detections (DESIGN.md §9) --------------------------------------------------
+
+/// With every target detected, no clutter and each sensor pointed at its team's track, GNN finds
+/// the true labels (a gate wide enough that no true detection falls outside it): every track's
+/// estimate equals the known mode's estimate of its target, bit for bit, at every step.
+TEST(SimulatorDetections, GnnWithoutClutterOrMissesEqualsKnownLabelsBitForBit) {
+  // paper-limited's targets 1 and 2 pass within 0.2 m of each other at step 91: not well separated,
+  // so the labels can no longer be told from the detections; the steps before are checked.
+  for (const auto& [name, steps] : {std::pair{"paper-limited", 90}, std::pair{"paper-sufficient", 120}}) {
+    Scenario known = shipped(name, {.steps = steps});
+    known.tracker.gate_probability = 1.0 - 1e-12;
+    Scenario gnn = known;
+    gnn.tracker.association = Association::gnn;
+    const SimulationResult a = simulate(known), b = simulate(gnn);
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    for (std::size_t k = 0; k < a.steps.size(); ++k) {
+      const DetectionRecord& d = *b.steps[k].detection;
+      ASSERT_EQ(d.tracks.size(), a.steps[k].targets.size()) << name << " step " << k;
+      for (std::size_t j = 0; j < d.tracks.size(); ++j) {
+        EXPECT_EQ(d.tracks[j].track.id, static_cast<int>(j));
+        EXPECT_EQ(d.tracks[j].track.status, TrackStatus::confirmed);
+        EXPECT_EQ(d.tracks[j].track.estimate.mean, a.steps[k].targets[j].estimate.mean) << name << " step " << k;
+        EXPECT_EQ(d.tracks[j].track.estimate.covariance, a.steps[k].targets[j].estimate.covariance);
+      }
+      EXPECT_EQ(d.clutter, 0);
+    }
+  }
+}
+
+/// A step's GOSPA is the tracking core's gospa() between the targets alive and the confirmed
+/// tracks' means, and its parts sum to its square.
+TEST(SimulatorDetections, GospaPerStepIsTheCoresOnTheSameSets) {
+  const SimulationResult result = simulate(shipped("clutter", {.steps = 40}));
+  for (const StepRecord& step : result.steps) {
+    std::vector<Eigen::Vector2d> truths, means;
+    for (const TargetRecord& t : step.targets)
+      if (t.alive) truths.push_back(t.truth);
+    for (const TrackRecord& t : step.detection->tracks)
+      if (t.track.status == TrackStatus::confirmed) means.push_back(t.track.estimate.mean);
+    const Gospa g = gospa(truths, means, result.scenario.tracker.gospa_cutoff);
+    const DetectionRecord& d = *step.detection;
+    EXPECT_EQ(d.gospa, g.distance);
+    EXPECT_EQ(d.gospa_missed, g.missed);
+    EXPECT_EQ(d.gospa_false, g.false_tracks);
+    EXPECT_NEAR(d.gospa_localisation + d.gospa_missed + d.gospa_false, d.gospa * d.gospa, 1e-9 * (1 + d.gospa * d.gospa));
+  }
+}
+
+/// The planner's targets are the tracks: a false track (no target anywhere near it) draws a team,
+/// whose robots then point at nothing (target -1), and a target the tracker has no track of draws
+/// none.
+TEST(SimulatorDetections, PlanningInstanceHoldsTracksSoAFalseTrackDrawsATeam) {
+  Scenario s = shipped("paper-sufficient", {.steps = 1});
+  s.tracker.association = Association::gnn;
+  s.tracker.team_size = 1;
+  s.tracker.priors.assign(s.world.targets.size(), TargetPrior{});
+  s.tracker.priors[0].error = Eigen::Vector2d(30.0, 30.0);  // track 0 believes target 0 far from it
+  s.tracker.priors[0].covariance = 0.01 * Eigen::Matrix2d::Identity();
+  const SimulationResult result = simulate(s);
+  const StepRecord& step = result.steps[1];
+  bool false_track_drew_a_team = false;
+  for (const RobotRecord& robot : step.robots)
+    if (robot.status == RobotStatus::assigned && robot.track == 0) {
+      false_track_drew_a_team = true;
+      EXPECT_EQ(robot.target, -1);  // its sensor points where no target is
+    }
+  EXPECT_TRUE(false_track_drew_a_team);
+  EXPECT_TRUE(step.targets[0].robots.empty());  // the target itself, with no track, draws no team
+}
+
+TEST(SimulatorDetections, ADecentralizedLoopOfDetectionsIsRefused) {
+  Scenario s = shipped("decentralized");
+  s.tracker.association = Association::jpda;
+  const std::string message = test::refusal_message([&] { Simulator simulator(s); });
+  EXPECT_NE(message.find("tracker.association"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -111,3 +111,105 @@ TEST(ClaimingTeams, FormedTargetsFirstThenTheOtherClaimsIncreasing) {
 
 }  // namespace
 }  // namespace mrtt
+
+namespace mrtt {
+namespace {
+
+// --- detections (DESIGN.md §9) -------------------------------------------------------------------
+
+/// A world of robots that stay, with `measure: region`, for the detection statistics.
+Scenario detection_world(double p_d, double clutter_rate) {
+  Scenario s = paper_limited();
+  for (RobotSpec& robot : s.fleet.robots) robot.sensor = SensorKind::range_bearing;
+  s.fleet.measure = Measure::region;
+  s.fleet.sensing.max_range = 8.0;
+  s.world.detection.probability = p_d;
+  s.world.clutter_rate = clutter_rate;
+  s.tracker.association = Association::gnn;
+  return s;
+}
+
+/// Bounds of 5 standard errors of a mean of `n` draws of variance `variance` around its
+/// expectation: a correct world fails one in 1.7 million seeds.
+double five_sigma(double variance, double n) { return 5.0 * std::sqrt(variance / n); }
+
+TEST(WorldDetections, DetectedFractionIsPdAndClutterIsPoissonUniformOverTheMeasurementSpace) {
+  const double p_d = 0.7, lambda = 3.0;
+  World world(detection_world(p_d, lambda));
+  const std::vector<Action> stay(6, Action{0.0, 0.0});
+  double in_region = 0, detected = 0, scans = 0, clutter = 0, clutter_sq = 0, ranges = 0;
+  for (int k = 0; k < 2000; ++k) {
+    world.advance(stay);
+    const WorldDetections d = world.detect({});
+    for (std::size_t i = 0; i < d.scans.size(); ++i) {
+      const Scan& scan = d.scans[i];
+      for (int j = 0; j < static_cast<int>(world.targets().size()); ++j)
+        in_region += scan.region.contains(scan.pose, world.targets()[static_cast<std::size_t>(j)]);
+      double false_here = 0;
+      for (std::size_t z = 0; z < scan.detections.size(); ++z) {
+        if (d.sources[i][z] >= 0) {
+          ++detected;
+          continue;
+        }
+        ++false_here;
+        ranges += scan.detections[z](0);
+        EXPECT_LE(std::abs(scan.detections[z](1)), 0.5 * scan.region.fov);
+      }
+      ++scans, clutter += false_here, clutter_sq += false_here * false_here;
+    }
+  }
+  ASSERT_GT(in_region, 1000);
+  EXPECT_NEAR(detected / in_region, p_d, five_sigma(p_d * (1 - p_d), in_region));
+  EXPECT_NEAR(clutter / scans, lambda, five_sigma(lambda, scans));                           // Poisson mean
+  EXPECT_NEAR(clutter_sq / scans - std::pow(clutter / scans, 2), lambda, 0.1 * lambda);     // and variance
+  EXPECT_NEAR(ranges / clutter, 4.0, five_sigma(64.0 / 12.0, clutter));  // uniform on [0, 8]
+}
+
+TEST(WorldDetections, DefaultsDrawNothingMoreThanLabelledMeasurements) {
+  Scenario s = paper_limited();
+  World labelled(s);
+  s.tracker.association = Association::gnn;  // p_D = 1, no clutter: the same stream
+  World detecting(s);
+  const std::vector<Action> forward(6, Action{1.5, 0.3});
+  for (int k = 0; k < 20; ++k) {
+    labelled.advance(forward), detecting.advance(forward);
+    const std::vector<TargetObservation> a = labelled.observe(pairs);
+    const WorldDetections b = detecting.detect(pairs);
+    std::size_t n = 0;
+    for (const Scan& scan : b.scans) n += scan.detections.size();
+    ASSERT_EQ(n, a.size());
+    for (const TargetObservation& o : a) {
+      const auto scan = std::ranges::find(b.scans, o.robot, &Scan::robot);
+      EXPECT_NE(std::ranges::find(scan->detections, o.observation.value), scan->detections.end());
+    }
+    EXPECT_EQ(labelled.targets(), detecting.targets());
+  }
+}
+
+TEST(WorldDetections, TargetsExistBetweenTheirBirthAndDeathAndBirthsArePoisson) {
+  Scenario s = detection_world(1.0, 0.0);
+  s.world.targets[0].birth = 1.0;
+  s.world.targets[0].death = 2.0;
+  s.world.births = BirthProcess{.rate = 2.0, .low = {1.0, 1.0}, .high = {3.0, 4.0}};
+  World world(s);
+  const std::vector<Action> stay(6, Action{0.0, 0.0});
+  const Eigen::Vector2d start = s.world.targets[0].position;
+  for (int k = 1; k <= 400; ++k) {
+    world.advance(stay);
+    EXPECT_EQ(world.alive(0), world.time() >= 1.0 && world.time() < 2.0) << world.time();
+    if (world.time() <= 1.0) {
+      EXPECT_EQ(world.targets()[0], start);  // appears where it is described
+    }
+    for (const TargetObservation& o : world.observe({}))
+      EXPECT_TRUE(world.alive(0) || o.target != 0);  // nothing measures a target not there
+  }
+  const double born = static_cast<double>(world.targets().size() - s.world.targets.size());
+  EXPECT_NEAR(born / 200.0, 2.0, five_sigma(2.0, 200.0));  // 200 s at 2 per second
+  for (std::size_t j = s.world.targets.size(); j < world.targets().size(); ++j) {
+    EXPECT_GT(*world.target(static_cast<int>(j)).birth, 0.0);
+    EXPECT_TRUE(world.alive(static_cast<int>(j)));  // no lifetime: to the end
+  }
+}
+
+}  // namespace
+}  // namespace mrtt

@@ -20,6 +20,7 @@ struct SimulateArguments {
   std::string scenario = "paper-sufficient";
   std::string out;
   std::string algorithm;
+  std::string association;
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
   ExecutionSettings execution{};  ///< --threads and --max-evaluations; --max-memory is kept as text
@@ -71,6 +72,11 @@ int run_simulate(const SimulateArguments& args) {
     overrides.algorithm = parse_algorithm(args.algorithm);
     if (!overrides.algorithm) throw InvalidInput("--algorithm", "unknown algorithm \"" + args.algorithm + "\"");
   }
+  if (!args.association.empty()) {
+    overrides.association = parse_scenario_association(args.association);
+    if (!overrides.association)
+      throw InvalidInput("--association", "unknown association \"" + args.association + "\" (expected known, gnn or jpda)");
+  }
   const ScenarioFile file = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
   const Scenario& scenario = file.scenario;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
@@ -95,6 +101,10 @@ int run_simulate(const SimulateArguments& args) {
             << "), mean estimation error " << summary.mean_error << " m (final " << summary.final_error << " m)\n"
             << "planning per step: median " << summary.median_planning_seconds * 1e3 << " ms, max "
             << summary.max_planning_seconds * 1e3 << " ms\n";
+  if (tracks_detections(scenario))
+    std::cout << association_name(scenario.tracker.association) << ": mean GOSPA " << summary.mean_gospa
+              << " m (localisation " << summary.mean_gospa_localisation << ", missed " << summary.mean_gospa_missed
+              << ", false " << summary.mean_gospa_false << " m²), " << summary.track_switches << " track switches\n";
   if (scenario.fleet.communication)
     std::cout << "radio: mean " << summary.mean_rounds << " rounds (max " << summary.max_rounds << "), "
               << summary.mean_bytes_per_robot << " bytes per robot per step, worst belief spread "
@@ -129,6 +139,8 @@ Subcommand add_simulate_command(CLI::App& app) {
     if (!is_bound(a)) planners.append(planners.empty() ? "" : ", ").append(to_string(a));
   command->add_option("--algorithm", args->algorithm,
                       "Overrides tracker.algorithm: " + planners + " (gather, distributed-greedy and auction need the scenario's communication section)");
+  command->add_option("--association", args->association,
+                      "Overrides tracker.association: known (labelled measurements), gnn or jpda (unlabelled detections)");
   command->add_option("--seed", args->seed, "Overrides the scenario's seed");
   command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
       ->check(integer_check(0, std::numeric_limits<int>::max()));

@@ -206,6 +206,7 @@ def simulate(
     seed: int | None = None,
     steps: int | None = None,
     algorithm: str | None = None,
+    association: str | None = None,
     threads: int = 1,
     max_memory: MemorySize = None,
     max_input_size: MemorySize = None,

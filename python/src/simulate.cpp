@@ -197,12 +197,17 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
   m.def(
       "simulate",
       [](py::handle scenario, std::optional<std::uint64_t> seed, std::optional<int> steps,
-         std::optional<std::string> algorithm, int threads, py::handle max_memory, py::handle max_input_size,
-         double max_evaluations) {
-        const ScenarioOverrides overrides{
+         std::optional<std::string> algorithm, std::optional<std::string> association, int threads, py::handle max_memory,
+         py::handle max_input_size, double max_evaluations) {
+        ScenarioOverrides overrides{
             .seed = seed,
             .steps = steps,
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
+        if (association) {
+          overrides.association = parse_scenario_association(*association);
+          if (!overrides.association)
+            throw InvalidInput("association", "unknown association \"" + *association + "\" (expected known, gnn or jpda)");
+        }
         const std::size_t max_memory_bytes = to_max_memory(max_memory);
         const ScenarioFile resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
         const SimulationOptions options{.execution = {
@@ -215,13 +220,13 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
         return to_simulation(std::move(result), resolved.figures);
       },
       "scenario"_a = "paper-sufficient", py::kw_only(), "seed"_a = py::none(), "steps"_a = py::none(),
-      "algorithm"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(),
+      "algorithm"_a = py::none(), "association"_a = py::none(), "threads"_a = 1, "max_memory"_a = py::none(), "max_input_size"_a = py::none(),
       "max_evaluations"_a = ExecutionSettings{}.max_evaluations, R"doc(
 Runs a closed-loop tracking scenario, like ``mrtt simulate`` (docs/simulation.md).
 
 ``scenario`` is a YAML file's path, the name of a shipped scenario ("paper-sufficient",
-"paper-limited", ...), YAML text, or a dict of the same fields. ``seed``, ``steps`` and
-``algorithm`` override the scenario's. ``threads`` parallelises the quality table (results do
+"paper-limited", ...), YAML text, or a dict of the same fields. ``seed``, ``steps``,
+``algorithm`` and ``association`` ("known", "gnn" or "jpda") override the scenario's. ``threads`` parallelises the quality table (results do
 not depend on it). ``max_memory`` (bytes or a size such as "4G"; None: half the physical
 memory) limits the scenario once its YAML aliases are expanded, the run's records and each
 step's quality table or network (mrtt.LimitExceeded above it); ``max_input_size`` (as

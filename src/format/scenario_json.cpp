@@ -1,6 +1,7 @@
 // The resolved scenario as JSON, in the YAML format's own field names, so that it documents a
 // run completely and parse_scenario reads it back (JSON is a subset of YAML).
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "format/model_json.hpp"
@@ -63,6 +64,8 @@ std::string to_json(const Scenario& scenario, const FigureSettings& figures) {
     t["process_noise"] = matrix2_json(target.process_noise);
     t["initial_covariance"] = matrix2_json(given.covariance);
     if (given.error) t["initial_error"] = vector2_json(*given.error);
+    if (target.birth) t["birth"] = *target.birth;
+    if (target.death) t["death"] = *target.death;
     out["targets"].push_back(t);
   }
   ordered_json& tracker = out["tracker"];
@@ -84,6 +87,30 @@ std::string to_json(const Scenario& scenario, const FigureSettings& figures) {
   // Written only where they differ from the defaults, so runs without them document as before.
   if (!scenario.fleet.sensing.unlimited()) out["sensing"] = detail::sensing_region_json(scenario.fleet.sensing);
   if (scenario.fleet.unicycle != UnicycleOrder::move_then_turn) out["unicycle"] = to_string(scenario.fleet.unicycle);
+  if (scenario.fleet.measure != Measure::team) out["measure"] = to_string(scenario.fleet.measure);
+  const DetectionModel& detection = scenario.world.detection;
+  if (detection.probability != 1.0) out["world"]["detection_probability"] = detection.probability;
+  if (!std::isnan(detection.edge_probability)) out["world"]["p_edge"] = detection.edge_probability;
+  if (scenario.world.clutter_rate != 0.0) out["world"]["clutter_rate"] = scenario.world.clutter_rate;
+  if (scenario.world.clutter_range != ScenarioWorld{}.clutter_range) out["world"]["clutter_range"] = scenario.world.clutter_range;
+  if (const std::optional<BirthProcess>& births = scenario.world.births) {
+    ordered_json b = {{"rate", births->rate}, {"region", {vector2_json(births->low), vector2_json(births->high)}}};
+    std::visit(MotionFields{b}, births->motion);
+    b["process_noise"] = matrix2_json(births->process_noise);
+    if (births->lifetime) b["lifetime"] = *births->lifetime;
+    out["world"]["births"] = b;
+  }
+  if (const TrackerSettings& t = scenario.tracker; t.association) {
+    tracker["association"] = association_name(t.association);
+    tracker["gate_probability"] = t.gate_probability;
+    tracker["confirm"] = {t.confirm_hits, t.confirm_steps};
+    tracker["miss_limit"] = t.miss_limit;
+    tracker["max_trace"] = std::isfinite(t.max_trace) ? ordered_json(t.max_trace) : ordered_json(nullptr);
+    tracker["max_joint_events"] = t.max_joint_events;
+    tracker["birth_covariance"] = matrix2_json(t.birth_covariance);
+    tracker["birth_process_noise"] = matrix2_json(t.birth_process_noise);
+    tracker["gospa_cutoff"] = t.gospa_cutoff;
+  }
   if (scenario.fleet.communication) {
     ordered_json communication = detail::communication_json(scenario.fleet.communication->radio);
     communication["partitions"] = ordered_json::array();

@@ -253,14 +253,14 @@ ScenarioTarget read_target(const Field& field) {
   if (position_given) target.position = field["position"].vector<2>();
 
   if (model == "random_walk") {
-    field.mapping({"motion", "position", "process_noise", "initial_covariance", "initial_error"});
+    field.mapping({"motion", "position", "process_noise", "initial_covariance", "initial_error", "birth", "death"});
     target.motion = RandomWalk{};
   } else if (model == "constant_velocity") {
-    field.mapping({"motion", "position", "velocity", "process_noise", "initial_covariance", "initial_error"});
+    field.mapping({"motion", "position", "velocity", "process_noise", "initial_covariance", "initial_error", "birth", "death"});
     target.motion = ConstantVelocity{field.required("velocity").vector<2>()};
   } else if (model == "circular") {
     field.mapping({"motion", "position", "center", "turn_rate", "speed", "phase", "process_noise", "initial_covariance",
-               "initial_error"});
+               "initial_error", "birth", "death"});
     CircularMotion circle{field.required("center").vector<2>(), field.required("turn_rate").number()};
     if (position_given == field.has("speed"))
       field.fail("a circular target needs either \"position\" or \"speed\" (with an optional \"phase\")");
@@ -276,7 +276,7 @@ ScenarioTarget read_target(const Field& field) {
     }
     target.motion = circle;
   } else if (model == "waypoints") {
-    field.mapping({"motion", "position", "points", "speed", "loop", "process_noise", "initial_covariance", "initial_error"});
+    field.mapping({"motion", "position", "points", "speed", "loop", "process_noise", "initial_covariance", "initial_error", "birth", "death"});
     WaypointMotion route;
     const Field points = field.required("points");
     for (std::size_t k = 0; k < points.list(); ++k) route.points.push_back(points[k].vector<2>());
@@ -289,7 +289,42 @@ ScenarioTarget read_target(const Field& field) {
   }
   if (!position_given) field.fail("missing required field \"position\"");
   if (field.has("process_noise")) target.process_noise = read_matrix2(field["process_noise"]);
+  if (field.has("birth")) target.birth = field["birth"].number();
+  if (field.has("death")) target.death = field["death"].number();
   return target;
+}
+
+/// `births: {rate, region: [[x_min, y_min], [x_max, y_max]], motion, velocity, process_noise, lifetime}`.
+BirthProcess read_births(const Field& field) {
+  field.mapping({"rate", "region", "motion", "velocity", "process_noise", "lifetime"});
+  BirthProcess births;
+  births.rate = field.required("rate").number();
+  const Field region = field.required("region");
+  region.list(2);
+  births.low = region[0].vector<2>();
+  births.high = region[1].vector<2>();
+  const std::string motion = field.has("motion") ? field["motion"].string() : "random_walk";
+  if (motion == "constant_velocity")
+    births.motion = ConstantVelocity{field.required("velocity").vector<2>()};
+  else if (motion != "random_walk")
+    field["motion"].fail("unknown motion model \"" + motion + "\" for births (expected random_walk or constant_velocity)");
+  else if (field.has("velocity"))
+    field["velocity"].fail("only a constant_velocity motion has a velocity");
+  if (field.has("process_noise")) births.process_noise = read_matrix2(field["process_noise"]);
+  if (field.has("lifetime")) births.lifetime = field["lifetime"].number();
+  return births;
+}
+
+/// `world: {width, height, detection_probability, p_edge, clutter_rate, clutter_range, births}`.
+void read_world(const Field& field, ScenarioWorld& world) {
+  field.mapping({"width", "height", "detection_probability", "p_edge", "clutter_rate", "clutter_range", "births"});
+  if (field.has("width")) world.width = field["width"].number();
+  if (field.has("height")) world.height = field["height"].number();
+  if (field.has("detection_probability")) world.detection.probability = field["detection_probability"].number();
+  if (field.has("p_edge")) world.detection.edge_probability = field["p_edge"].number();
+  if (field.has("clutter_rate")) world.clutter_rate = field["clutter_rate"].number();
+  if (field.has("clutter_range")) world.clutter_range = field["clutter_range"].number();
+  if (field.has("births")) world.births = read_births(field["births"]);
 }
 
 /// The tracker's prior of a target, given in the target's own entry (read_target checks its keys).
@@ -301,13 +336,29 @@ TargetPrior read_prior(const Field& field) {
 }
 
 TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
-  field.mapping({"metric", "team_size", "algorithm", "motion", "process_noise"});
+  field.mapping({"metric", "team_size", "algorithm", "motion", "process_noise", "association", "gate_probability", "confirm",
+                 "miss_limit", "max_trace", "max_joint_events", "birth_covariance", "birth_process_noise", "gospa_cutoff"});
   if (field.has("metric")) tracker.metric = field["metric"].choice(parse_metric, "metric", detail::metric_names);
   if (field.has("team_size")) tracker.team_size = field["team_size"].integer<int>();
   if (field.has("algorithm"))
     tracker.algorithm = field["algorithm"].choice(parse_algorithm, "algorithm", "greedy, optimal, exhaustive or random");
   if (field.has("motion")) tracker.motion = field["motion"].choice(parse_tracker_motion, "tracker motion", "target or random_walk");
   if (field.has("process_noise")) tracker.process_noise = read_matrix2(field["process_noise"]);
+  if (field.has("association"))
+    tracker.association = field["association"].choice(parse_scenario_association, "association", "known, gnn or jpda");
+  if (field.has("gate_probability")) tracker.gate_probability = field["gate_probability"].number();
+  if (field.has("confirm")) {
+    const Field confirm = field["confirm"];
+    confirm.list(2);
+    tracker.confirm_hits = confirm[0].integer<int>();
+    tracker.confirm_steps = confirm[1].integer<int>();
+  }
+  if (field.has("miss_limit")) tracker.miss_limit = field["miss_limit"].integer<int>();
+  if (field.has("max_trace") && !unlimited(field["max_trace"])) tracker.max_trace = field["max_trace"].number();
+  if (field.has("max_joint_events")) tracker.max_joint_events = field["max_joint_events"].integer<long long>();
+  if (field.has("birth_covariance")) tracker.birth_covariance = read_matrix2(field["birth_covariance"]);
+  if (field.has("birth_process_noise")) tracker.birth_process_noise = read_matrix2(field["birth_process_noise"]);
+  if (field.has("gospa_cutoff")) tracker.gospa_cutoff = field["gospa_cutoff"].number();
   return tracker;
 }
 
@@ -374,15 +425,10 @@ ScenarioCommunication read_communication(const Field& field, std::size_t robots)
 
 ScenarioFile read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   root.mapping({"name", "world", "dt", "steps", "seed", "actions", "sensor_noise", "robots", "targets", "tracker",
-            "failures", "outputs", "sensing", "unicycle", "communication"});
+            "failures", "outputs", "sensing", "unicycle", "communication", "measure"});
   Scenario scenario;
   if (root.has("name")) scenario.name = root["name"].string();
-  if (root.has("world")) {
-    const Field world = root["world"];
-    world.mapping({"width", "height"});
-    if (world.has("width")) scenario.world.width = world["width"].number();
-    if (world.has("height")) scenario.world.height = world["height"].number();
-  }
+  if (root.has("world")) read_world(root["world"], scenario.world);
   if (root.has("dt")) scenario.dt = root["dt"].number();
   if (root.has("steps")) scenario.steps = root["steps"].integer<int>();
   if (root.has("seed")) scenario.seed = root["seed"].integer<std::uint64_t>();
@@ -391,6 +437,7 @@ ScenarioFile read_scenario(const Field& root, const ScenarioOverrides& overrides
   if (root.has("actions")) scenario.fleet.actions = read_actions(root["actions"]);
   if (root.has("sensor_noise")) scenario.fleet.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], scenario.fleet.sensor_noise);
   if (root.has("sensing")) scenario.fleet.sensing = detail::read_sensing_region(root["sensing"], scenario.fleet.sensing, unlimited);
+  if (root.has("measure")) scenario.fleet.measure = root["measure"].choice(parse_measure, "measure", "team or region");
   if (root.has("unicycle"))
     scenario.fleet.unicycle = root["unicycle"].choice(parse_unicycle_order, "unicycle order", "move_then_turn or turn_then_move");
   scenario.fleet.robots = read_robots(root.required("robots"), scenario);
@@ -401,6 +448,7 @@ ScenarioFile read_scenario(const Field& root, const ScenarioOverrides& overrides
     scenario.tracker.priors.push_back(read_prior(targets[j]));
   }
   if (overrides.algorithm) scenario.tracker.algorithm = *overrides.algorithm;
+  if (overrides.association) scenario.tracker.association = *overrides.association;
   if (root.has("failures")) read_failures(root["failures"], scenario);
   if (root.has("communication")) scenario.fleet.communication = read_communication(root["communication"], scenario.fleet.robots.size());
   return {scenario, root.has("outputs") ? read_outputs(root["outputs"]) : FigureSettings{}};

@@ -86,10 +86,15 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
     ordered_json targets = ordered_json::array();
     for (const TargetRecord& target : step.targets) {
       const Eigen::Matrix2d& p = target.estimate.covariance;
-      targets.push_back(ordered_json::array(
+      ordered_json shown = ordered_json::array(
           {millimetres(target.truth.x()), millimetres(target.truth.y()), millimetres(target.estimate.mean.x()),
            millimetres(target.estimate.mean.y()), significant(p(0, 0)), significant(0.5 * (p(0, 1) + p(1, 0))),
-           significant(p(1, 1))}));
+           significant(p(1, 1))});
+      // A target not there, or without an estimate (tracking from detections), is null where
+      // the page skips what is not finite.
+      for (std::size_t k = 0; k < shown.size(); ++k)
+        if (!target.alive || (k >= 2 && !target.estimated)) shown[k] = nullptr;
+      targets.push_back(std::move(shown));
     }
     steps.push_back({{"step", step.step},
                      {"t", millimetres(step.time)},

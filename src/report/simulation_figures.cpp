@@ -262,7 +262,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   for (std::size_t j = 0; j < now.targets.size(); ++j) {
     std::vector<Eigen::Vector2d> trail;
     for (std::size_t k = first; k <= last; ++k)
-      if (j < result.steps[k].targets.size()) trail.push_back(at(result.steps[k].targets[j].truth.x(), result.steps[k].targets[j].truth.y()));
+      if (j < result.steps[k].targets.size() && result.steps[k].targets[j].alive) trail.push_back(at(result.steps[k].targets[j].truth.x(), result.steps[k].targets[j].truth.y()));
     if (trail.size() > 1)
       out << "<polyline class=\"target-trail\" points=\"" << points(trail) << "\" fill=\"none\" stroke=\""
           << colour(static_cast<int>(j)) << "\" stroke-width=\"1.6\" stroke-linejoin=\"round\"/>\n";
@@ -295,6 +295,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   // Team lines under the markers they join: member to the estimate it plans on.
   for (std::size_t j = 0; j < now.targets.size(); ++j) {
     const TargetRecord& target = now.targets[j];
+    if (!target.alive || !target.estimated) continue;  // targets come and go with a tracker of detections
     const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
     for (const int member : target.robots) {
       const Pose& pose = now.robots[static_cast<std::size_t>(member)].pose;
@@ -305,6 +306,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   }
   for (std::size_t j = 0; j < now.targets.size(); ++j) {
     const TargetRecord& target = now.targets[j];
+    if (!target.alive || !target.estimated) continue;
     const ConfidenceEllipse ellipse = confidence_ellipse(target.estimate.covariance);
     const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
     // The page's y axis points down, so a counter-clockwise angle in the world is clockwise-negative.
@@ -314,11 +316,14 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   }
   for (std::size_t j = 0; j < now.targets.size(); ++j) {
     const TargetRecord& target = now.targets[j];
+    if (!target.alive) continue;
     const Eigen::Vector2d p = at(target.truth.x(), target.truth.y());
     const double error = (target.estimate.mean - target.truth).norm();
     out << target_dot(p.x(), p.y(), colour(static_cast<int>(j)),
-                      "target " + std::to_string(j) + ": error " + general(error) + " m, tr(P) " +
-                          general(target.estimate.covariance.trace()) + " m\u00B2");
+                      "target " + std::to_string(j) +
+                          (target.estimated ? ": error " + general(error) + " m, tr(P) " +
+                                                  general(target.estimate.covariance.trace()) + " m\u00B2"
+                                            : ": no confirmed track"));
   }
   for (std::size_t i = 0; i < now.robots.size(); ++i) {
     const RobotRecord& robot = now.robots[i];
@@ -443,11 +448,11 @@ std::string render_snapshots_svg(const SimulationResult& result, const FigureSet
 
 std::string render_tracking_svg(const SimulationResult& result) {
   validate(result);
-  const std::size_t targets = result.steps.front().targets.size();
-  for (std::size_t k = 0; k < result.steps.size(); ++k)
-    if (result.steps[k].targets.size() != targets)
-      throw InvalidInput("steps[" + std::to_string(k) + "].targets", std::to_string(result.steps[k].targets.size()) +
-                                                                    " targets, step 0 has " + std::to_string(targets));
+  // Targets may come and go (tracking from detections): a target's lines have gaps at the steps
+  // where it is not there or has no estimate.
+  std::size_t targets = 0;
+  for (const StepRecord& step : result.steps) targets = std::max(targets, step.targets.size());
+  constexpr double absent = std::numeric_limits<double>::quiet_NaN();
 
   // values[panel][series][k]: series 0..M-1 the targets, M their mean (none without targets); the
   // decentralized loop adds a third panel, the belief spread, whose last series is the worst target's.
@@ -456,10 +461,11 @@ std::string render_tracking_svg(const SimulationResult& result) {
   std::vector<std::vector<std::vector<double>>> values(panels, std::vector<std::vector<double>>(series_count));
   for (const StepRecord& step : result.steps) {
     for (std::size_t j = 0; j < targets; ++j) {
-      const TargetRecord& target = step.targets[j];
-      values[0][j].push_back(target.estimate.covariance.trace());
-      values[1][j].push_back((target.estimate.mean - target.truth).norm());
-      if (panels == 3) values[2][j].push_back(target.spread);
+      const bool shown = j < step.targets.size() && step.targets[j].alive && step.targets[j].estimated;
+      const TargetRecord& target = shown ? step.targets[j] : TargetRecord{};
+      values[0][j].push_back(shown ? target.estimate.covariance.trace() : absent);
+      values[1][j].push_back(shown ? (target.estimate.mean - target.truth).norm() : absent);
+      if (panels == 3) values[2][j].push_back(shown ? target.spread : absent);
     }
     if (targets > 0) {
       values[0][targets].push_back(mean_covariance_trace(step));
@@ -482,7 +488,8 @@ std::string render_tracking_svg(const SimulationResult& result) {
   for (std::size_t panel = 0; panel < panels; ++panel) {
     double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
     for (const auto& series : values[panel])
-      for (const double v : series) lo = std::min(lo, v), hi = std::max(hi, v);
+      for (const double v : series)
+        if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     svg::Plot& plot = plots[panel];
     plot.top = title_h + static_cast<double>(panel) * (panel_h + gap);
     plot.height = panel_h;
@@ -514,14 +521,20 @@ std::string render_tracking_svg(const SimulationResult& result) {
     out << "<g class=\"panel\">\n"
         << svg::axes(plot, panel + 1 == panels ? "time (s)" : "", y_labels[panel], panel + 1 == panels);
     for (std::size_t s = 0; s < values[panel].size(); ++s) {
-      std::vector<Eigen::Vector2d> line;
-      for (std::size_t k = 0; k < result.steps.size(); ++k)
-        line.emplace_back(plot.map_x(result.steps[k].time), plot.map_y(values[panel][s][k]));
       const bool mean = s == targets;
-      out << "<polyline class=\"" << (mean ? "mean-line" : "target-line") << "\" points=\"" << points(line)
-          << "\" fill=\"none\" stroke=\"" << (mean ? kMeanColour : colour(static_cast<int>(s)))
-          << "\" stroke-width=\"" << (mean ? "2.6" : "1.1") << "\" stroke-linejoin=\"round\"><title>"
-          << escape(mean ? means[panel] : "target " + std::to_string(s)) << "</title></polyline>\n";
+      // One polyline per run of steps with a value.
+      for (std::size_t k = 0; k < result.steps.size();) {
+        std::vector<Eigen::Vector2d> line;
+        for (; k < result.steps.size() && !std::isnan(values[panel][s][k]); ++k)
+          line.emplace_back(plot.map_x(result.steps[k].time), plot.map_y(values[panel][s][k]));
+        for (; k < result.steps.size() && std::isnan(values[panel][s][k]); ++k) {
+        }
+        if (line.empty()) continue;
+        out << "<polyline class=\"" << (mean ? "mean-line" : "target-line") << "\" points=\"" << points(line)
+            << "\" fill=\"none\" stroke=\"" << (mean ? kMeanColour : colour(static_cast<int>(s)))
+            << "\" stroke-width=\"" << (mean ? "2.6" : "1.1") << "\" stroke-linejoin=\"round\"><title>"
+            << escape(mean ? means[panel] : "target " + std::to_string(s)) << "</title></polyline>\n";
+      }
     }
     // Legend: a line sample per target (one for all once colours repeat) and the mean.
     std::vector<std::pair<std::string, std::string>> entries;  // label, colour

@@ -11,6 +11,7 @@
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/report/replay_html.hpp"
 #include "mrtt/report/simulation_figures.hpp"
+#include "mrtt/report/tracks_csv.hpp"
 
 namespace mrtt {
 
@@ -44,28 +45,55 @@ Action executed_action(const Scenario& scenario, int robot, int action) {
 
 std::string steps_csv(const SimulationResult& result) {
   // The decentralized loop adds its radio's step (the same on each of the step's rows) and the
-  // target's belief spread.
+  // target's belief spread; tracking from detections its step's GOSPA, detections and tracks,
+  // and a row only for each target alive, its estimate (its paired track's) empty when it has none.
   const bool decentralized = result.scenario.fleet.communication.has_value();
+  const bool detections = tracks_detections(result.scenario);
   std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured";
-  csv += decentralized ? ",rounds,bytes,duplicated,spread\n" : "\n";
+  if (decentralized) csv += ",rounds,bytes,duplicated,spread";
+  if (detections)
+    csv += ",track,gospa,gospa_localisation,gospa_missed,gospa_false,detections,clutter,tracks_confirmed,tracks_tentative";
+  csv += '\n';
   for (const StepRecord& step : result.steps)
     for (std::size_t j = 0; j < step.targets.size(); ++j) {
       const TargetRecord& t = step.targets[j];
+      if (!t.alive) continue;
       const Eigen::Matrix2d& P = t.estimate.covariance;
       const auto action_of = [&](int robot) { return std::to_string(step.robots[static_cast<std::size_t>(robot)].action); };
       csv += std::to_string(step.step) + ',' + number(step.time) + ',' + std::to_string(j) + ',' + number(t.truth.x()) +
-             ',' + number(t.truth.y()) + ',' + number(t.estimate.mean.x()) + ',' + number(t.estimate.mean.y()) + ',' +
-             number(P(0, 0)) + ',' + number(P(0, 1)) + ',' + number(P(1, 1)) + ',' + number(P.trace()) + ',' +
-             number((t.estimate.mean - t.truth).norm()) + ',' +
-             joined(t.robots, [](int r) { return std::to_string(r); }) + ',' + joined(t.robots, action_of) + ',' +
+             ',' + number(t.truth.y()) + ',';
+      csv += t.estimated ? number(t.estimate.mean.x()) + ',' + number(t.estimate.mean.y()) + ',' + number(P(0, 0)) + ',' +
+                               number(P(0, 1)) + ',' + number(P(1, 1)) + ',' + number(P.trace()) + ',' +
+                               number((t.estimate.mean - t.truth).norm())
+                         : std::string(",,,,,,");
+      csv += ',' + joined(t.robots, [](int r) { return std::to_string(r); }) + ',' + joined(t.robots, action_of) + ',' +
              (t.measured ? '1' : '0');
       if (decentralized) {
         const RadioRecord radio = step.radio.value_or(RadioRecord{});
         csv += ',' + std::to_string(radio.planning.rounds) + ',' + std::to_string(radio.bytes()) + ',' +
                joined(radio.planning.duplicated_robots, [](int r) { return std::to_string(r); }) + ',' + number(t.spread);
       }
+      if (detections) {
+        const DetectionRecord d = step.detection.value_or(DetectionRecord{});
+        csv += ',' + (t.track >= 0 ? std::to_string(t.track) : std::string()) + ',' + number(d.gospa) + ',' +
+               number(d.gospa_localisation) + ',' + number(d.gospa_missed) + ',' + number(d.gospa_false) + ',' +
+               std::to_string(d.detections) + ',' + std::to_string(d.clutter) + ',' + std::to_string(d.confirmed) + ',' +
+               std::to_string(d.tentative);
+      }
       csv += '\n';
     }
+  return csv;
+}
+
+std::string tracks_csv(const SimulationResult& result) {
+  std::string csv = tracks_csv_header();
+  for (const StepRecord& step : result.steps) {
+    if (!step.detection) continue;
+    std::vector<Track> tracks;
+    std::vector<int> targets;
+    for (const TrackRecord& t : step.detection->tracks) tracks.push_back(t.track), targets.push_back(t.target);
+    append_tracks_csv(csv, step.step, step.time, tracks, targets);
+  }
   return csv;
 }
 
@@ -95,6 +123,26 @@ std::string summary_json(const SimulationResult& result, const FigureSettings& f
   out["mean_estimation_error"] = s.mean_error;
   out["final_estimation_error"] = s.final_error;
   out["planning_seconds"] = {{"median", s.median_planning_seconds}, {"max", s.max_planning_seconds}};
+  if (tracks_detections(result.scenario)) {
+    std::vector<double> delays = s.confirmation_delays;
+    std::ranges::sort(delays);
+    const auto median = [&]() -> nlohmann::ordered_json {
+      if (delays.empty()) return nullptr;
+      const std::size_t n = delays.size();
+      return n % 2 ? delays[n / 2] : 0.5 * (delays[n / 2 - 1] + delays[n / 2]);
+    };
+    out["detections"] = {{"association", association_name(result.scenario.tracker.association)},
+                         {"mean_gospa", s.mean_gospa},
+                         {"mean_gospa_localisation", s.mean_gospa_localisation},
+                         {"mean_gospa_missed", s.mean_gospa_missed},
+                         {"mean_gospa_false", s.mean_gospa_false},
+                         {"track_switches", s.track_switches},
+                         {"targets_found", delays.size()},
+                         {"targets_never_confirmed", s.never_confirmed},
+                         {"confirmation_delay", {{"median", median()},
+                                                 {"max", delays.empty() ? nlohmann::ordered_json(nullptr)
+                                                                        : nlohmann::ordered_json(delays.back())}}}};
+  }
   if (result.scenario.fleet.communication)
     out["network"] = {{"mean_rounds", s.mean_rounds},
                       {"max_rounds", s.max_rounds},
@@ -108,6 +156,7 @@ namespace {
 
 constexpr std::array<const char*, 6> kSimulationFiles = {"steps.csv", "robots.csv", "summary.json",
                                                          "snapshots.svg", "tracking.svg", "replay.html"};
+constexpr const char* kTracksFile = "tracks.csv";  ///< tracking from detections only
 
 }  // namespace
 
@@ -117,7 +166,9 @@ void check_simulation_directory(const std::filesystem::path& directory, bool ove
     throw IoError(directory.string(), "is a file, not a directory", std::make_error_code(std::errc::not_a_directory));
   if (!overwrite && fs::exists(directory) && !fs::is_empty(directory))
     throw IoError(directory.string(), "directory is not empty", std::make_error_code(std::errc::file_exists));
-  for (const char* name : kSimulationFiles)
+  std::vector<const char*> names(kSimulationFiles.begin(), kSimulationFiles.end());
+  names.push_back(kTracksFile);
+  for (const char* name : names)
     if (fs::is_directory(fs::symlink_status(directory / name)))
       throw IoError((directory / name).string(), "is a directory, not a file", std::make_error_code(std::errc::is_a_directory));
 }
@@ -141,6 +192,11 @@ std::vector<std::filesystem::path> write_simulation_files(const SimulationResult
   for (std::size_t k = 0; k < contents.size(); ++k) {
     written.push_back(directory / kSimulationFiles[k]);
     outputs.push_back({written.back(), contents[k]});
+  }
+  const std::string tracks = tracks_detections(result.scenario) ? tracks_csv(result) : std::string();
+  if (tracks_detections(result.scenario)) {
+    written.push_back(directory / kTracksFile);
+    outputs.push_back({written.back(), tracks});  // holds a view of it
   }
   write_output_files(outputs, /*overwrite=*/true);
   return written;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -59,6 +60,49 @@ Instance planning_instance(const Scenario& scenario) {
   instance.sensing = scenario.fleet.sensing;
   instance.unicycle = scenario.fleet.unicycle;
   return instance;
+}
+
+std::optional<std::optional<Association>> parse_scenario_association(std::string_view name) {
+  if (name == "known") return std::optional<Association>{};
+  if (const std::optional<Association> association = parse_association(name)) return association;
+  return std::nullopt;
+}
+
+std::string_view association_name(const std::optional<Association>& association) {
+  return association ? to_string(*association) : "known";
+}
+
+std::string_view to_string(Measure measure) { return measure == Measure::team ? "team" : "region"; }
+
+std::optional<Measure> parse_measure(std::string_view name) {
+  if (name == "team") return Measure::team;
+  if (name == "region") return Measure::region;
+  return std::nullopt;
+}
+
+AssociationSettings association_settings(const Scenario& scenario) {
+  const TrackerSettings& t = scenario.tracker;
+  AssociationSettings s;
+  s.association = t.association.value_or(Association::gnn);
+  s.detection = scenario.world.detection;
+  s.clutter_rate = scenario.world.clutter_rate;
+  s.clutter_range = scenario.world.clutter_range;
+  s.gate_probability = t.gate_probability;
+  s.noise = scenario.fleet.sensor_noise;
+  s.dt = scenario.dt;
+  s.birth_model = {RandomWalk{}, t.birth_process_noise};
+  s.birth_covariance = t.birth_covariance;
+  s.confirm_hits = t.confirm_hits;
+  s.confirm_steps = t.confirm_steps;
+  s.miss_limit = t.miss_limit;
+  s.max_trace = t.max_trace;
+  s.max_joint_events = t.max_joint_events;
+  return s;
+}
+
+bool alive(const ScenarioTarget& target, double time) {
+  return target.birth.value_or(-std::numeric_limits<double>::infinity()) <= time &&
+         time < target.death.value_or(std::numeric_limits<double>::infinity());
 }
 
 const TargetPrior& prior(const Scenario& scenario, std::size_t target) {
@@ -133,6 +177,54 @@ void validate(const ScenarioCommunication& communication, const Scenario& scenar
   }
 }
 
+/// validate(AssociationSettings) of the scenario's settings, its errors named by the scenario
+/// fields they come from: p_D and clutter in `world`, the rest in `tracker`.
+void validate_detection_settings(const Scenario& scenario) {
+  try {
+    validate(association_settings(scenario));
+  } catch (const InvalidInput& e) {
+    const std::string& field = e.where();
+    const bool truth = field == "detection_probability" || field == "p_edge" || field.starts_with("clutter_");
+    throw InvalidInput(field == "birth_model.process_noise" ? "tracker.birth_process_noise"
+                                                            : (truth ? "world." : "tracker.") + field,
+                       e.problem());
+  }
+  if (!(scenario.tracker.gospa_cutoff > 0.0 && std::isfinite(scenario.tracker.gospa_cutoff)))
+    throw InvalidInput("tracker.gospa_cutoff", "must be finite and > 0, got " + std::to_string(scenario.tracker.gospa_cutoff));
+}
+
+void validate(const BirthProcess& births) {
+  require_finite(births.rate, "world.births.rate");
+  if (births.rate < 0.0) throw InvalidInput("world.births.rate", "must be >= 0, got " + std::to_string(births.rate));
+  require_finite(births.low, "world.births.region[0]");
+  require_finite(births.high, "world.births.region[1]");
+  if (!(births.low.array() <= births.high.array()).all())
+    throw InvalidInput("world.births.region", "must be [[x_min, y_min], [x_max, y_max]] with min <= max");
+  if (!std::holds_alternative<RandomWalk>(births.motion) && !std::holds_alternative<ConstantVelocity>(births.motion))
+    throw InvalidInput("world.births.motion", "must be random_walk or constant_velocity");
+  std::visit(ValidateMotion{"world.births"}, births.motion);
+  validate_covariance(births.process_noise, "world.births.process_noise");
+  if (births.lifetime) require_positive(*births.lifetime, "world.births.lifetime");
+}
+
+/// Targets that come and go: a death after the birth, and a tracker that can find them.
+void validate_presence(const Scenario& scenario) {
+  bool comes_and_goes = scenario.world.births.has_value();
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j) {
+    const ScenarioTarget& target = scenario.world.targets[j];
+    const std::string where = indexed("targets", j);
+    if (target.birth) require_finite(*target.birth, where + ".birth");
+    if (target.death) require_finite(*target.death, where + ".death");
+    if (target.birth && target.death && !(*target.death > *target.birth))
+      throw InvalidInput(where + ".death", "must be after the birth at " + std::to_string(*target.birth) + " s, got " +
+                                               std::to_string(*target.death));
+    comes_and_goes |= target.birth.value_or(0.0) > 0.0 || target.death.has_value();
+  }
+  if (comes_and_goes && !tracks_detections(scenario))
+    throw InvalidInput("tracker.association", "targets that are born or die need a tracker of detections "
+                                              "(association: gnn or jpda), which finds them; known follows a fixed set");
+}
+
 }  // namespace
 
 void validate(const RobotFailure& failure, std::size_t robots, const std::string& where) {
@@ -167,7 +259,8 @@ void validate(const Scenario& scenario) {
     throw InvalidInput("tracker.team_size", e.problem());  // where a scenario sets it
   }
 
-  if (scenario.world.targets.empty()) throw InvalidInput("targets", "no targets");
+  if (scenario.world.targets.empty() && !scenario.world.births)
+    throw InvalidInput("targets", "no targets (and no births)");
   for (std::size_t j = 0; j < scenario.world.targets.size(); ++j) {
     const ScenarioTarget& target = scenario.world.targets[j];
     const std::string where = indexed("targets", j);
@@ -189,7 +282,15 @@ void validate(const Scenario& scenario) {
     validate(scenario.world.failures[k], scenario.fleet.robots.size(), indexed("failures", k));
   for (std::size_t k = 0; k < scenario.world.adversarial_failures.size(); ++k)
     validate(scenario.world.adversarial_failures[k], indexed("adversarial failures", k));
-  if (scenario.fleet.communication) validate(*scenario.fleet.communication, scenario);
+  validate_detection_settings(scenario);
+  if (scenario.world.births) validate(*scenario.world.births);
+  validate_presence(scenario);
+  if (scenario.fleet.communication) {
+    validate(*scenario.fleet.communication, scenario);
+    if (tracks_detections(scenario))
+      throw InvalidInput("tracker.association", "the decentralized loop (a communication section) tracks labelled "
+                                                "measurements only: association known (detections there: issue 34)");
+  }
 }
 
 }  // namespace mrtt

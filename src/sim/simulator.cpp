@@ -14,7 +14,9 @@
 #include "mrtt/decentralized/network.hpp"
 #include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/world.hpp"
+#include "mrtt/tracking/gospa.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
+#include "mrtt/tracking/tracker.hpp"
 
 namespace mrtt {
 
@@ -79,8 +81,9 @@ double expected_links(const Scenario& scenario) {
 
 /// The tracker side of a step, over the parts every loop has (the planner's fleet and settings):
 /// the estimates the robots hold, how they plan on them, who measures what, and how the
-/// measurements reach the estimates. Central: one target bank for the team; decentralized: one
-/// tracker per robot and the radio between them. Simulator::step runs the stages in order.
+/// measurements reach the estimates. Labelled: one target bank for the team (central), or one
+/// tracker per robot and the radio between them (decentralized); or a tracker of unlabelled
+/// detections. Simulator::step runs the stages in order.
 class Simulator::Tracking {
  public:
   virtual ~Tracking() = default;
@@ -88,17 +91,11 @@ class Simulator::Tracking {
   virtual void predict(int step, double time) = 0;
   /// Plans the step for the robots with a pose (none: down): one command per fleet robot.
   virtual Plan plan(int step, std::span<const std::optional<Pose>> poses) = 0;
-  /// Who measures each target, once the commands are carried out.
-  virtual std::vector<TeamAssignment> measuring_teams(const Plan& plan) const = 0;
-  /// Brings the step's measurements to the estimates.
-  virtual void update(int step, std::span<const std::optional<Pose>> poses,
-                      std::span<const TargetObservation> observations) = 0;
-  /// Every bank the step checks.
-  virtual std::vector<const TargetBank*> banks() const = 0;
-  /// The estimates a record shows.
-  virtual const TargetBank& shown(std::span<const std::optional<Pose>> poses) const = 0;
-  /// What this tracker adds to the record.
-  virtual void record(StepRecord& /*next*/, std::span<const std::optional<Pose>> /*poses*/) const {}
+  /// The targets' estimates the plan was made on.
+  virtual std::vector<Estimate> planned(std::span<const std::optional<Pose>> poses) const = 0;
+  /// Once the commands are carried out: the world's robots measure, the measurements reach the
+  /// estimates, and `next` gets its targets (and what this tracker adds to a record).
+  virtual void measure(const Plan& plan, std::span<const std::optional<Pose>> poses, World& world, StepRecord& next) = 0;
 };
 
 namespace {
@@ -122,9 +119,58 @@ std::vector<int> all_targets(const TargetBank& bank) {
   return targets;
 }
 
+/// Each covered target's team with its backups, robots increasing.
+std::vector<TeamAssignment> teams_with_backups(const Plan& plan) {
+  std::vector<TeamAssignment> teams = plan.result.assignment.teams;
+  for (const Backup& backup : plan.result.backups)
+    for (TeamAssignment& team : teams)
+      if (team.target == backup.target) {
+        const auto at = std::upper_bound(team.robots.begin(), team.robots.end(), backup.robot) - team.robots.begin();
+        team.robots.insert(team.robots.begin() + at, backup.robot);
+        team.actions.insert(team.actions.begin() + at, backup.action);
+      }
+  return teams;
+}
+
+/// Tracking of labelled measurements: each measurement reaches the filter of its target.
+class LabelledTracking : public Simulator::Tracking {
+ public:
+  std::vector<Estimate> planned(std::span<const std::optional<Pose>> poses) const override {
+    return shown(poses).estimates();
+  }
+  void measure(const Plan& plan, std::span<const std::optional<Pose>> poses, World& world, StepRecord& next) override {
+    const std::vector<TeamAssignment> teams = measuring_teams(plan);
+    const std::vector<TargetObservation> observations = world.observe(teams);
+    update(next.step, poses, observations);
+    const TargetBank& bank = shown(poses);
+    for (std::size_t j = 0; j < world.targets().size(); ++j)
+      next.targets.push_back({world.targets()[j], bank.estimate(static_cast<int>(j)), {}});
+    for (const TargetObservation& observation : observations)
+      next.targets[static_cast<std::size_t>(observation.target)].measured = true;
+    for (const TeamAssignment& team : teams) {
+      next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
+      for (const TargetBank* member : banks()) check_estimates(*member, next.step, std::span(&team.target, 1), "updated");
+    }
+    record(next, poses);
+  }
+
+ protected:
+  /// Who measures each target, once the commands are carried out.
+  virtual std::vector<TeamAssignment> measuring_teams(const Plan& plan) const = 0;
+  /// Brings the step's measurements to the estimates.
+  virtual void update(int step, std::span<const std::optional<Pose>> poses,
+                      std::span<const TargetObservation> observations) = 0;
+  /// Every bank the step checks.
+  virtual std::vector<const TargetBank*> banks() const = 0;
+  /// The estimates a record shows.
+  virtual const TargetBank& shown(std::span<const std::optional<Pose>> poses) const = 0;
+  /// What this tracker adds to the record.
+  virtual void record(StepRecord& /*next*/, std::span<const std::optional<Pose>> /*poses*/) const {}
+};
+
 /// One target bank for the team (centralized beliefs): the planner plans on it, the assignment's
 /// teams with their backups measure, and the bank fuses every measurement.
-class CentralTracking final : public Simulator::Tracking {
+class CentralTracking final : public LabelledTracking {
  public:
   CentralTracking(TargetBank bank, Planner& planner) : bank_(std::move(bank)), planner_(planner) {}
 
@@ -135,25 +181,15 @@ class CentralTracking final : public Simulator::Tracking {
   Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
     return planner_.plan(step, poses, bank_.estimates());
   }
-  /// Each covered target's team with its backups, robots increasing.
-  std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override {
-    std::vector<TeamAssignment> teams = plan.result.assignment.teams;
-    for (const Backup& backup : plan.result.backups)
-      for (TeamAssignment& team : teams)
-        if (team.target == backup.target) {
-          const auto at = std::upper_bound(team.robots.begin(), team.robots.end(), backup.robot) - team.robots.begin();
-          team.robots.insert(team.robots.begin() + at, backup.robot);
-          team.actions.insert(team.actions.begin() + at, backup.action);
-        }
-    return teams;
-  }
+
+ private:
+  std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override { return teams_with_backups(plan); }
   void update(int, std::span<const std::optional<Pose>>, std::span<const TargetObservation> observations) override {
     bank_.fuse(observations);
   }
   std::vector<const TargetBank*> banks() const override { return {&bank_}; }
   const TargetBank& shown(std::span<const std::optional<Pose>>) const override { return bank_; }
 
- private:
   TargetBank bank_;
   Planner& planner_;
 };
@@ -161,7 +197,7 @@ class CentralTracking final : public Simulator::Tracking {
 /// The decentralized closed loop (DESIGN.md §6): one tracker per robot; each robot plans on its
 /// own estimates over the step's radio, measures the target its own decision claims, and the
 /// measurements travel over the same radio before each robot fuses what reached it.
-class DecentralizedTracking final : public Simulator::Tracking {
+class DecentralizedTracking final : public LabelledTracking {
  public:
   DecentralizedTracking(const TargetBank& bank, const Planner& planner, const ScenarioCommunication& communication)
       : planner_(planner), communication_(communication) {
@@ -185,6 +221,8 @@ class DecentralizedTracking final : public Simulator::Tracking {
     planning_dropped_ = std::move(planned.dropped_links);
     return std::move(planned.plan);
   }
+
+ private:
   std::vector<TeamAssignment> measuring_teams(const Plan& plan) const override {
     std::vector<int> formed;
     for (const TeamAssignment& team : plan.result.assignment.teams) formed.push_back(team.target);
@@ -216,7 +254,6 @@ class DecentralizedTracking final : public Simulator::Tracking {
     next.radio = std::move(radio);
   }
 
- private:
   std::vector<std::vector<Estimate>> beliefs() const {
     std::vector<std::vector<Estimate>> beliefs;
     for (const RobotTracker& tracker : trackers_) beliefs.push_back(tracker.bank().estimates());
@@ -232,6 +269,134 @@ class DecentralizedTracking final : public Simulator::Tracking {
   NetworkReport planning_{};
   std::vector<std::array<int, 2>> planning_dropped_{};
   detail::RoundAccount exchange_{};
+};
+
+/// The targets present at t = 0 as the tracker of detections knows them: confirmed tracks with
+/// their priors' estimates (track j is the j-th of them).
+std::vector<KnownTarget> known_at_start(const Scenario& scenario, const std::vector<Estimate>& initial) {
+  std::vector<KnownTarget> known;
+  const std::vector<TargetModel> models = tracker_models(scenario);
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
+    if (alive(scenario.world.targets[j], 0.0)) known.push_back({initial[j], models[j]});
+  return known;
+}
+
+/// Tracking from unlabelled detections (DESIGN.md §9): one Tracker for the team. The planner
+/// plans on its confirmed and tentative tracks, a team aims its sensors where its track is (and
+/// finds the true target there, if any), every robot up reports a scan with its clutter, and
+/// the tracker associates them.
+class DetectionTracking final : public Simulator::Tracking {
+ public:
+  DetectionTracking(const Scenario& scenario, const World& world, Planner& planner)
+      : tracker_(association_settings(scenario), known_at_start(scenario, world.initial_estimates())),
+        planner_(planner),
+        aimed_(scenario.fleet.measure == Measure::team),
+        gate_probability_(scenario.tracker.gate_probability),
+        cutoff_(scenario.tracker.gospa_cutoff) {}
+
+  void predict(int step, double time) override {
+    predicted_ = tracker_.predicted(time);
+    for (std::size_t k = 0; k < predicted_.size(); ++k) check_estimate(predicted_[k], step, tracker_.tracks()[k].id, "predicted");
+  }
+  Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
+    return planner_.plan(step, poses, predicted_);
+  }
+  std::vector<Estimate> planned(std::span<const std::optional<Pose>>) const override { return predicted_; }
+
+  void measure(const Plan& plan, std::span<const std::optional<Pose>>, World& world, StepRecord& next) override {
+    // The planner's targets are the tracks; each team finds the true target where its track is.
+    std::vector<TeamAssignment> teams = teams_with_backups(plan);
+    std::vector<int> track_of_team;
+    for (TeamAssignment& team : teams) {
+      track_of_team.push_back(tracker_.tracks()[static_cast<std::size_t>(team.target)].id);
+      team.target = world.target_near(predicted_[static_cast<std::size_t>(team.target)], gate_probability_);
+    }
+    WorldDetections detections = world.detect(teams);
+    if (aimed_) {  // each sensor is pointed at its team's track, an idle robot's at none
+      for (Scan& scan : detections.scans) scan.aimed_track = -1;
+      for (std::size_t t = 0; t < teams.size(); ++t)
+        for (const int robot : teams[t].robots)
+          for (Scan& scan : detections.scans)
+            if (scan.robot == robot) scan.aimed_track = track_of_team[t];
+    }
+    const TrackerStepReport report = tracker_.step(next.time, detections.scans);
+    for (const Track& track : tracker_.tracks()) check_estimate(track.estimate, next.step, track.id, "updated");
+    record(world, next, report.deleted);
+    DetectionRecord& d = *next.detection;
+    d.detections = report.detections;
+    d.clutter = detections.clutter;
+    d.gnn_clusters = report.gnn_clusters;
+    for (const std::vector<int>& sources : detections.sources)
+      for (const int target : sources)
+        if (target >= 0) next.targets[static_cast<std::size_t>(target)].measured = true;
+    for (std::size_t t = 0; t < teams.size(); ++t) {
+      for (const int robot : teams[t].robots) {
+        next.robots[static_cast<std::size_t>(robot)].target = teams[t].target;
+        next.robots[static_cast<std::size_t>(robot)].track = track_of_team[t];
+      }
+      if (teams[t].target < 0) continue;
+      std::vector<int>& robots = next.targets[static_cast<std::size_t>(teams[t].target)].robots;
+      robots.insert(robots.end(), teams[t].robots.begin(), teams[t].robots.end());
+      std::ranges::sort(robots);
+    }
+  }
+
+  /// The record's targets and tracks, paired by GOSPA, from the world and the tracker as they are.
+  void record(const World& world, StepRecord& next, const std::vector<Track>& deleted = {}) const {
+    std::vector<int> alive_targets;
+    std::vector<Eigen::Vector2d> truths, means;
+    std::vector<const Track*> confirmed;
+    for (std::size_t j = 0; j < world.targets().size(); ++j) {
+      next.targets.push_back({world.targets()[j], Estimate{}, {}});
+      TargetRecord& target = next.targets.back();
+      target.alive = world.alive(static_cast<int>(j));
+      target.estimated = false;
+      if (target.alive) alive_targets.push_back(static_cast<int>(j)), truths.push_back(target.truth);
+    }
+    DetectionRecord d;
+    for (const Track& track : tracker_.tracks()) {
+      d.tracks.push_back({track, -1});
+      if (track.status != TrackStatus::confirmed) {
+        ++d.tentative;
+        continue;
+      }
+      ++d.confirmed;
+      confirmed.push_back(&track);
+      means.push_back(track.estimate.mean);
+    }
+    const Gospa g = gospa(truths, means, cutoff_);
+    for (std::size_t r = 0; r < truths.size(); ++r) {
+      const int k = g.track_of_truth[r];
+      if (k < 0) continue;
+      const Track& track = *confirmed[static_cast<std::size_t>(k)];
+      TargetRecord& target = next.targets[static_cast<std::size_t>(alive_targets[r])];
+      target.track = track.id;
+      target.estimate = track.estimate;
+      target.estimated = true;
+      std::ranges::find(d.tracks, track.id, [](const TrackRecord& t) { return t.track.id; })->target = alive_targets[r];
+    }
+    for (const Track& track : deleted) d.tracks.push_back({track, -1});
+    d.gospa = g.distance;
+    d.gospa_localisation = g.localisation;
+    d.gospa_missed = g.missed;
+    d.gospa_false = g.false_tracks;
+    next.detection = std::move(d);
+  }
+
+ private:
+  /// A track's filter that has left the representable range stops the run, as a target's does.
+  static void check_estimate(const Estimate& estimate, int step, int track, const char* stage) {
+    const Eigen::Matrix2d& P = estimate.covariance;
+    if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) return;
+    throw SolverError("step " + std::to_string(step) + ", track " + std::to_string(track) + ": the " + stage +
+                      " estimate is no longer finite and positive definite (covariance trace " + std::to_string(P.trace()) + ")");
+  }
+
+  Tracker tracker_;
+  Planner& planner_;
+  bool aimed_;  ///< `measure: team`
+  double gate_probability_, cutoff_;
+  std::vector<Estimate> predicted_{};  ///< the live tracks', at the step's end
 };
 
 }  // namespace
@@ -253,12 +418,18 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options) : options_(st
   Planner planner(planning_instance(s), settings);
   loop_ = std::make_unique<Loop>(Loop{std::move(world), std::move(planner)});
   const Scenario& kept = loop_->world.scenario();
+  const World& w = loop_->world;
+  for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
+  if (tracks_detections(kept)) {
+    auto tracking = std::make_unique<DetectionTracking>(kept, w, loop_->planner);
+    tracking->record(w, current_);
+    loop_->tracking = std::move(tracking);
+    return;
+  }
   if (kept.fleet.communication)
     loop_->tracking = std::make_unique<DecentralizedTracking>(bank, loop_->planner, *kept.fleet.communication);
   else
     loop_->tracking = std::make_unique<CentralTracking>(std::move(bank), loop_->planner);
-  const World& w = loop_->world;
-  for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
   for (std::size_t j = 0; j < w.targets().size(); ++j)
     current_.targets.push_back({w.targets()[j], w.initial_estimates()[j], {}});
   if (kept.fleet.communication) current_.beliefs.assign(kept.fleet.robots.size(), w.initial_estimates());
@@ -292,7 +463,7 @@ const StepRecord& Simulator::step() {
     if (attack.step != next.step) continue;
     std::vector<std::optional<Pose>> now;
     for (const RobotRecord& robot : current_.robots) now.emplace_back(robot.pose);
-    for (const int robot : worst_attack(scenario, now, tracking.shown(poses).estimates(), plan.result, attack.attacks)) {
+    for (const int robot : worst_attack(scenario, now, tracking.planned(poses), plan.result, attack.attacks)) {
       loop.world.add_failure({robot, next.step});
       plan.robots[static_cast<std::size_t>(robot)] = {};
     }
@@ -302,27 +473,12 @@ const StepRecord& Simulator::step() {
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (plan.robots[i].action >= 0) actions[i] = loop.planner.action(static_cast<int>(i), plan.robots[i].action);
   loop.world.advance(actions);
-  // Measure: the teams' robots observe their targets. A detection stage (unlabelled detections
-  // associated to tracks, issue 31) takes the world's measurements here, before the update.
-  const std::vector<TeamAssignment> teams = tracking.measuring_teams(plan);
-  const std::vector<TargetObservation> observations = loop.world.observe(teams);
-  // Update: the measurements reach the estimates.
-  tracking.update(next.step, poses, observations);
-
-  const TargetBank& bank = tracking.shown(poses);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const RobotCommand& command = plan.robots[i];
     next.robots.push_back({loop.world.robots()[i], command.status, command.action, command.target});
   }
-  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
-    next.targets.push_back({loop.world.targets()[j], bank.estimate(static_cast<int>(j)), {}});
-  for (const TargetObservation& observation : observations)
-    next.targets[static_cast<std::size_t>(observation.target)].measured = true;
-  for (const TeamAssignment& team : teams) {
-    next.targets[static_cast<std::size_t>(team.target)].robots = team.robots;
-    for (const TargetBank* member : tracking.banks()) check_estimates(*member, next.step, std::span(&team.target, 1), "updated");
-  }
-  tracking.record(next, poses);
+  // Measure and update: the robots measure (or detect), and the measurements reach the estimates.
+  tracking.measure(plan, poses, loop.world, next);
   current_ = std::move(next);
   return current_;
 }
@@ -335,6 +491,11 @@ std::size_t simulation_bytes(const Scenario& scenario) {
   const double robots = static_cast<double>(scenario.fleet.robots.size()), targets = static_cast<double>(scenario.world.targets.size());
   double per_step = static_cast<double>(sizeof(StepRecord)) + robots * (sizeof(RobotRecord) + 400.0) +
                     targets * (sizeof(TargetRecord) + sizeof(int) * scenario.tracker.team_size + 400.0);
+  if (tracks_detections(scenario)) {  // the tracks (about the targets and a step's clutter) and their rows
+    const double births = scenario.world.births ? scenario.world.births->rate * scenario.dt * std::max(scenario.steps, 0) : 0.0;
+    per_step += (targets + births) * (sizeof(TargetRecord) + 400.0) +
+                (targets + births + robots * scenario.world.clutter_rate) * (sizeof(TrackRecord) + 200.0);
+  }
   if (scenario.fleet.communication)
     per_step += robots * (sizeof(std::vector<Estimate>) + targets * sizeof(Estimate)) +
                 expected_links(scenario) * (sizeof(LinkRecord) + 120.0);
@@ -367,16 +528,56 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
 }
 
 double mean_estimation_error(const StepRecord& step) {
-  double sum = 0.0;
-  for (const TargetRecord& t : step.targets) sum += (t.estimate.mean - t.truth).norm();
-  return step.targets.empty() ? 0.0 : sum / static_cast<double>(step.targets.size());
+  double sum = 0.0, count = 0.0;
+  for (const TargetRecord& t : step.targets)
+    if (t.estimated) sum += (t.estimate.mean - t.truth).norm(), ++count;
+  return count > 0.0 ? sum / count : 0.0;
 }
 
 double mean_covariance_trace(const StepRecord& step) {
-  double sum = 0.0;
-  for (const TargetRecord& t : step.targets) sum += t.estimate.covariance.trace();
-  return step.targets.empty() ? 0.0 : sum / static_cast<double>(step.targets.size());
+  double sum = 0.0, count = 0.0;
+  for (const TargetRecord& t : step.targets)
+    if (t.estimated) sum += t.estimate.covariance.trace(), ++count;
+  return count > 0.0 ? sum / count : 0.0;
 }
+
+namespace {
+
+/// summarize()'s figures of tracking from detections.
+void summarize_detections(const SimulationResult& result, SimulationSummary& summary) {
+  const auto first = result.steps.size() > 1 ? result.steps.begin() + 1 : result.steps.begin();
+  const double count = static_cast<double>(result.steps.end() - first);
+  for (auto it = first; it != result.steps.end(); ++it) {
+    const DetectionRecord& d = *it->detection;
+    summary.mean_gospa += d.gospa / count;
+    summary.mean_gospa_localisation += d.gospa_localisation / count;
+    summary.mean_gospa_missed += d.gospa_missed / count;
+    summary.mean_gospa_false += d.gospa_false / count;
+  }
+  std::vector<std::vector<int>> partners;
+  std::vector<double> appeared, confirmed;  // per target: the time of the first step alive, of the first paired
+  for (const StepRecord& step : result.steps) {
+    partners.emplace_back();
+    appeared.resize(step.targets.size(), -1.0);
+    confirmed.resize(step.targets.size(), -1.0);
+    for (std::size_t j = 0; j < step.targets.size(); ++j) {
+      const TargetRecord& t = step.targets[j];
+      partners.back().push_back(t.track);
+      if (t.alive && appeared[j] < 0.0) appeared[j] = step.time;
+      if (t.track >= 0 && confirmed[j] < 0.0) confirmed[j] = step.time;
+    }
+  }
+  summary.track_switches = count_track_switches(partners);
+  for (std::size_t j = 0; j < appeared.size(); ++j) {
+    if (!(appeared[j] > 0.0)) continue;  // present at the start (its prior is a track), or never alive
+    if (confirmed[j] >= appeared[j])
+      summary.confirmation_delays.push_back(confirmed[j] - appeared[j]);
+    else
+      ++summary.never_confirmed;
+  }
+}
+
+}  // namespace
 
 SimulationSummary summarize(const SimulationResult& result) {
   SimulationSummary summary;
@@ -402,6 +603,7 @@ SimulationSummary summarize(const SimulationResult& result) {
   const std::size_t n = planning.size();
   summary.median_planning_seconds = n % 2 ? planning[n / 2] : 0.5 * (planning[n / 2 - 1] + planning[n / 2]);
   summary.max_planning_seconds = planning.back();
+  if (result.steps.front().detection) summarize_detections(result, summary);
   return summary;
 }
 

@@ -1,10 +1,12 @@
 #include "mrtt/sim/world.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "mrtt/tracking/gating.hpp"
 #include "portable_random.hpp"
 
 namespace mrtt {
@@ -61,6 +63,10 @@ std::vector<TeamAssignment> claiming_teams(std::span<const RobotCommand> command
 struct World::Noise {
   detail::PortableRandom random;
   std::vector<Eigen::Matrix2d> process_factors;  ///< Cholesky factors of the targets' Q
+
+  /// Whether a target with detection probability `p_d` is detected: a draw only when p_d < 1,
+  /// so that a world that detects everything draws as one without detection model.
+  bool detected(double p_d) { return p_d >= 1.0 || random.unit() < p_d; }
 };
 
 World::World(Scenario scenario) : scenario_(std::move(scenario)) {
@@ -68,7 +74,8 @@ World::World(Scenario scenario) : scenario_(std::move(scenario)) {
   noise_ = std::make_unique<Noise>(Noise{detail::PortableRandom(scenario_.seed), {}});
   for (const RobotSpec& robot : scenario_.fleet.robots) robots_.push_back(robot.pose);
   initial_estimates_ = draw_initial_estimates(scenario_, noise_->random);
-  for (const ScenarioTarget& target : scenario_.world.targets) {
+  truth_ = scenario_.world.targets;
+  for (const ScenarioTarget& target : truth_) {
     targets_.push_back(target.position);
     noise_->process_factors.push_back(cholesky_factor(target.process_noise));
   }
@@ -79,34 +86,103 @@ World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
 void World::advance(std::span<const Action> actions) {
+  const double before = time();
   ++step_;  // a robot down at the new step neither moves into it nor measures in it
   for (std::size_t i = 0; i < robots_.size() && i < actions.size(); ++i)
     if (up(static_cast<int>(i))) robots_[i] = step_unicycle(robots_[i], actions[i], scenario_.dt, scenario_.fleet.unicycle);
   for (std::size_t j = 0; j < targets_.size(); ++j)
-    targets_[j] = propagate(scenario_.world.targets[j].motion, targets_[j], scenario_.dt) +
-                  gaussian(noise_->random, noise_->process_factors[j]);
+    if (mrtt::alive(truth_[j], before) && alive(static_cast<int>(j)))
+      targets_[j] = propagate(truth_[j].motion, targets_[j], scenario_.dt) + gaussian(noise_->random, noise_->process_factors[j]);
+  if (!scenario_.world.births) return;
+  const BirthProcess& births = *scenario_.world.births;
+  for (int born = noise_->random.poisson(births.rate * scenario_.dt); born > 0; --born) {
+    ScenarioTarget target{.motion = births.motion, .process_noise = births.process_noise, .birth = time()};
+    for (int axis = 0; axis < 2; ++axis) target.position(axis) = noise_->random.uniform(births.low(axis), births.high(axis));
+    if (births.lifetime) target.death = time() + *births.lifetime;
+    truth_.push_back(target);
+    targets_.push_back(target.position);
+    noise_->process_factors.push_back(cholesky_factor(target.process_noise));
+  }
 }
 
 std::vector<TargetObservation> World::observe(std::span<const TeamAssignment> teams) {
   std::vector<TargetObservation> observations;
+  const DetectionModel& detection = scenario_.world.detection;
+  const auto measure_target = [&](int robot, int target) {
+    const Eigen::Vector2d& truth = targets_[static_cast<std::size_t>(target)];
+    const Pose& pose = robots_[static_cast<std::size_t>(robot)];
+    // The plan counted on where the estimate is; what is measured depends on where the target is.
+    const SensingRegion region = sensing_region(scenario_, robot);
+    if (!alive(target) || !region.contains(pose, truth) || !noise_->detected(detection.at(pose, region, truth))) return;
+    // Additive Gaussian noise of the sensor's variance at the true distance (and bearing), as
+    // DESIGN.md §2 models it; a range is not clamped at zero, which would bias the filter.
+    const SensorKind sensor = scenario_.fleet.robots[static_cast<std::size_t>(robot)].sensor;
+    Measurement z = measure(sensor, pose, truth);
+    const Measurement variances = noise_variances(sensor, scenario_.fleet.sensor_noise, pose, truth);
+    for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * noise_->random.normal();
+    if (measures_bearing(sensor)) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
+    observations.push_back({time(), target, robot, {sensor, pose, z}});
+  };
+  if (scenario_.fleet.measure == Measure::region) {
+    for (int robot = 0; robot < static_cast<int>(robots_.size()); ++robot)
+      if (up(robot))
+        for (int target = 0; target < static_cast<int>(targets_.size()); ++target) measure_target(robot, target);
+    return observations;
+  }
   for (const TeamAssignment& team : teams) {
-    const Eigen::Vector2d& truth = targets_[static_cast<std::size_t>(team.target)];
-    for (const int robot : team.robots) {
-      if (!up(robot)) continue;
-      const Pose& pose = robots_[static_cast<std::size_t>(robot)];
-      // The plan counted on where the estimate is; what is measured depends on where the target is.
-      if (!sensing_region(scenario_, robot).contains(pose, truth)) continue;
-      // Additive Gaussian noise of the sensor's variance at the true distance (and bearing), as
-      // DESIGN.md §2 models it; a range is not clamped at zero, which would bias the filter.
-      const SensorKind sensor = scenario_.fleet.robots[static_cast<std::size_t>(robot)].sensor;
-      Measurement z = measure(sensor, pose, truth);
-      const Measurement variances = noise_variances(sensor, scenario_.fleet.sensor_noise, pose, truth);
-      for (int k = 0; k < z.size(); ++k) z(k) += std::sqrt(variances(k)) * noise_->random.normal();
-      if (measures_bearing(sensor)) z(z.size() - 1) = wrap_angle(z(z.size() - 1));
-      observations.push_back({time(), team.target, robot, {sensor, pose, z}});
-    }
+    if (team.target < 0) continue;
+    for (const int robot : team.robots)
+      if (up(robot)) measure_target(robot, team.target);
   }
   return observations;
+}
+
+WorldDetections World::detect(std::span<const TeamAssignment> teams) {
+  const std::vector<TargetObservation> observations = observe(teams);
+  WorldDetections out;
+  std::vector<int> scan_of(robots_.size(), -1);
+  for (int robot = 0; robot < static_cast<int>(robots_.size()); ++robot) {
+    if (!up(robot)) continue;
+    scan_of[static_cast<std::size_t>(robot)] = static_cast<int>(out.scans.size());
+    out.scans.push_back({robot, robots_[static_cast<std::size_t>(robot)],
+                         scenario_.fleet.robots[static_cast<std::size_t>(robot)].sensor, sensing_region(scenario_, robot), {}});
+    out.sources.emplace_back();
+  }
+  for (const TargetObservation& observation : observations) {
+    const auto scan = static_cast<std::size_t>(scan_of[static_cast<std::size_t>(observation.robot)]);
+    out.scans[scan].detections.push_back(observation.observation.value);
+    out.sources[scan].push_back(observation.target);
+  }
+  // Clutter, uniform over each scan's measurement space: range on [0, r_max], relative bearing
+  // on the field of view.
+  const double rate = scenario_.world.clutter_rate;
+  for (std::size_t k = 0; k < out.scans.size() && rate > 0.0; ++k) {
+    Scan& scan = out.scans[k];
+    const double range = std::isfinite(scan.region.max_range) ? scan.region.max_range : scenario_.world.clutter_range;
+    for (int n = noise_->random.poisson(rate); n > 0; --n) {
+      Detection z(measurement_size(scan.sensor));
+      int row = 0;
+      if (measures_range(scan.sensor)) z(row++) = noise_->random.uniform(0.0, range);
+      if (measures_bearing(scan.sensor)) z(row++) = wrap_angle(noise_->random.uniform(-0.5 * scan.region.fov, 0.5 * scan.region.fov));
+      scan.detections.push_back(z);
+      out.sources[k].push_back(-1);
+      ++out.clutter;
+    }
+  }
+  return out;
+}
+
+int World::target_near(const Estimate& estimate, double gate_probability) const {
+  const double gate = chi_square_quantile(gate_probability, 2);
+  const Eigen::Matrix2d information = estimate.covariance.inverse();
+  int nearest = -1;
+  double best = gate;
+  for (int j = 0; j < static_cast<int>(targets_.size()); ++j) {
+    if (!alive(j)) continue;
+    const Eigen::Vector2d d = targets_[static_cast<std::size_t>(j)] - estimate.mean;
+    if (const double d2 = d.dot(information * d); d2 <= best) best = d2, nearest = j;
+  }
+  return nearest;
 }
 
 }  // namespace mrtt

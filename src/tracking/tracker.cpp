@@ -60,13 +60,19 @@ class TrackGrid {
   std::vector<Entry> entries_;
 };
 
-/// The tracks a scan may see: through the grid for a finite range (widened by how far this step's
-/// updates have moved any mean from where the grid has it), else all.
-void candidates(const Scan& scan, const TrackGrid& grid, double moved, int tracks, std::vector<int>& found) {
-  if (std::isfinite(scan.region.max_range)) {
+/// The tracks a scan may see: the one it is aimed at, if any; else through the grid for a finite
+/// range (widened by how far this step's updates have moved any mean from where the grid has it),
+/// else all.
+void candidates(const Scan& scan, const TrackGrid& grid, double moved, const std::vector<Track>& tracks,
+                std::vector<int>& found) {
+  if (scan.aimed_track) {
+    found.clear();
+    const auto it = std::ranges::lower_bound(tracks, *scan.aimed_track, {}, &Track::id);  // ids increase
+    if (it != tracks.end() && it->id == *scan.aimed_track) found.push_back(static_cast<int>(it - tracks.begin()));
+  } else if (std::isfinite(scan.region.max_range)) {
     grid.near({scan.pose.x, scan.pose.y}, scan.region.max_range + moved, found);
   } else {
-    found.resize(static_cast<std::size_t>(tracks));
+    found.resize(tracks.size());
     std::iota(found.begin(), found.end(), 0);
   }
 }
@@ -176,7 +182,7 @@ Tracker::StepOutcome Tracker::associate_gnn_step(const std::vector<Scan>& scans,
   std::vector<int> nearby;
   for (const std::size_t i : robot_order(scans)) {
     const Scan& scan = scans[i];
-    candidates(scan, grid, 0.0, static_cast<int>(n), nearby);
+    candidates(scan, grid, 0.0, tracks_, nearby);
     const GatedScan gated = gate_scan(scan, nearby, estimates, settings_, a.expected);
     const std::vector<int> track_of_detection =
         associate_gnn(gated.pairs, static_cast<int>(scan.detections.size()));
@@ -203,7 +209,7 @@ Tracker::StepOutcome Tracker::associate_jpda_step(const std::vector<Scan>& scans
   std::vector<int> nearby;
   for (const std::size_t i : robot_order(scans)) {
     const Scan& scan = scans[i];
-    candidates(scan, grid, moved, static_cast<int>(n), nearby);
+    candidates(scan, grid, moved, tracks_, nearby);
     const GatedScan gated = gate_scan(scan, nearby, estimates, settings_, a.expected);
     std::vector<int> track_of_detection(scan.detections.size(), -1);  // ≥ 0: taken (JPDA: by some track)
     for (const GatedCluster& cluster : gated_clusters(gated.pairs)) {
@@ -243,6 +249,12 @@ Tracker::StepOutcome Tracker::associate_jpda_step(const std::vector<Scan>& scans
   return a;
 }
 
+std::vector<Estimate> Tracker::predicted(double time) const {
+  std::vector<Estimate> estimates;
+  for (const Track& t : tracks_) estimates.push_back(t.estimate);
+  return TargetBank(models_, std::move(estimates), settings_.noise, settings_.dt, time_).predicted(time);
+}
+
 TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
   if (!(stamp >= time_) || !std::isfinite(stamp))
     throw InvalidInput("stamp", "must be finite and not before the tracker's time " + std::to_string(time_) + ", got " +
@@ -251,9 +263,7 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
   TrackerStepReport report;
   for (const Scan& s : scans) report.detections += static_cast<int>(s.detections.size());
 
-  std::vector<Estimate> estimates;
-  for (const Track& t : tracks_) estimates.push_back(t.estimate);
-  estimates = TargetBank(models_, std::move(estimates), settings_.noise, settings_.dt, time_).predicted(stamp);
+  std::vector<Estimate> estimates = predicted(stamp);
   const StepOutcome a = settings_.association == mrtt::Association::gnn
                             ? associate_gnn_step(scans, estimates)
                             : associate_jpda_step(scans, estimates, report.gnn_clusters);

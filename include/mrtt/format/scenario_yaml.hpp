@@ -20,6 +20,8 @@ struct ScenarioOverrides {
   std::optional<std::uint64_t> seed{};
   std::optional<int> steps{};
   std::optional<Algorithm> algorithm{};
+  /// tracker.association: an outer value replaces the file's (an inner none: known).
+  std::optional<std::optional<Association>> association{};
 };
 
 /// A scenario file: the scenario, and how its figures look (its `outputs` section).

@@ -5,14 +5,17 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/decentralized/communication.hpp"
 #include "mrtt/model/target_motion.hpp"
+#include "mrtt/tracking/association_settings.hpp"
 #include "mrtt/tracking/planner.hpp"
 #include "mrtt/tracking/target_bank.hpp"
 
@@ -23,6 +26,20 @@ struct ScenarioTarget {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< true position at t = 0
   TargetMotion motion = RandomWalk{};                  ///< true motion, before process noise
   Eigen::Matrix2d process_noise = 1e-3 * Eigen::Matrix2d::Identity();  ///< Q per step (m²)
+  /// It exists from `birth` (s; `position` is where it appears) until before `death` (s); none:
+  /// from the start, to the end. Only a tracker of detections can follow targets that come and go.
+  std::optional<double> birth{}, death{};
+};
+
+/// Targets born as a Poisson process (DESIGN.md §9): `rate` per second, each uniform in the
+/// rectangle [low, high], moving by `motion` (a random walk, or a constant velocity) with
+/// `process_noise`, for `lifetime` seconds (none: to the end).
+struct BirthProcess {
+  double rate = 0.0;
+  Eigen::Vector2d low = Eigen::Vector2d::Zero(), high = Eigen::Vector2d::Zero();
+  TargetMotion motion = RandomWalk{};
+  Eigen::Matrix2d process_noise = 1e-3 * Eigen::Matrix2d::Identity();
+  std::optional<double> lifetime{};
 };
 
 /// Robot `robot` is down from step `step` on (it stops, measures nothing, is not planned for)
@@ -51,6 +68,17 @@ struct ScenarioWorld {
   /// `failures` entries {adversarial: α, step: k}; the world adds the robots they remove to
   /// its own failure schedule as the run goes.
   std::vector<AdversarialFailure> adversarial_failures{};
+  /// p_D(r) of a target inside a robot's sensing region; the default detects every one.
+  DetectionModel detection{};
+  double clutter_rate = 0.0;     ///< λ: false detections per robot up and step (trackers of detections only)
+  double clutter_range = 100.0;  ///< m: the clutter's range extent for a robot of unlimited range
+  std::optional<BirthProcess> births{};
+};
+
+/// What a robot points its sensor at (DESIGN.md §9).
+enum class Measure {
+  team,    ///< its team's target only (the paper's model)
+  region,  ///< every target in its sensing region
 };
 
 /// The team: its robots with their sensors, what they can do and how they talk.
@@ -63,6 +91,7 @@ struct ScenarioFleet {
   /// None: one tracker for the team (centralized beliefs); given: the decentralized closed loop,
   /// with tracker.algorithm gather, distributed-greedy or auction.
   std::optional<ScenarioCommunication> communication{};
+  Measure measure = Measure::team;
 };
 
 /// What the tracker predicts a target with.
@@ -87,6 +116,20 @@ struct TrackerSettings {
   std::optional<Eigen::Matrix2d> process_noise{};  ///< the tracker's Q; none: each target's
   /// One per target of world.targets, in order; empty: every target the default prior.
   std::vector<TargetPrior> priors{};
+  /// None (`association: known`): each measurement reaches its target's filter. Given: the
+  /// robots report unlabelled detections with clutter, and a Tracker (DESIGN.md §9) follows them;
+  /// the targets of world.targets present at t = 0 are its confirmed tracks then, with their priors.
+  std::optional<Association> association{};
+  /// The tracker's track management (it is told the world's p_D, clutter rate and sensor noise).
+  double gate_probability = 0.99;
+  int confirm_hits = 2, confirm_steps = 3;  ///< `confirm: [M, N]`
+  int miss_limit = 5;
+  double max_trace = std::numeric_limits<double>::infinity();  ///< m²
+  long long max_joint_events = 100000;
+  Eigen::Matrix2d birth_covariance = Eigen::Matrix2d::Identity();  ///< m², added to a new track's
+  /// How tracks started from detections move: a random walk of this Q per step.
+  Eigen::Matrix2d birth_process_noise = 0.1 * Eigen::Matrix2d::Identity();
+  double gospa_cutoff = 2.0;  ///< m: c of the GOSPA metric
 };
 
 /// A closed-loop run: its clock and seed, and one part per job.
@@ -101,9 +144,12 @@ struct Scenario {
 };
 
 /// Throws InvalidInput naming the first offending field: non-finite numbers, non-positive dt or
-/// world size, negative steps, no robots or targets, priors given but not one per target, fewer robots
-/// than the team size, a bound algorithm, covariances that are not symmetric positive definite,
-/// failures of unknown robots.
+/// world size, negative steps, no robots, no targets (and no births), priors given but not one per
+/// target, fewer robots than the team size, a bound algorithm, covariances that are not symmetric
+/// positive definite, failures of unknown robots, detection and track settings out of range
+/// (validate(AssociationSettings), named as the scenario's fields: world.detection_probability,
+/// tracker.confirm, ...), a target's death not after its birth, targets that come and go without
+/// a tracker of detections, and a tracker of detections in the decentralized loop (issue 34).
 void validate(const Scenario& scenario);
 
 /// One failure entry of a fleet of `robots` (InvalidInput naming `where`.robot, .step, .recover
@@ -111,6 +157,24 @@ void validate(const Scenario& scenario);
 /// entry of its `failures` list under its own index there.
 void validate(const RobotFailure& failure, std::size_t robots, const std::string& where);
 void validate(const AdversarialFailure& failure, const std::string& where);
+
+/// A scenario's `tracker.association`: "known" (none), "gnn" or "jpda"; outer none: no such name.
+std::optional<std::optional<Association>> parse_scenario_association(std::string_view name);
+/// "known", "gnn" or "jpda".
+std::string_view association_name(const std::optional<Association>& association);
+/// "team" or "region", and back.
+std::string_view to_string(Measure measure);
+std::optional<Measure> parse_measure(std::string_view name);
+
+/// Whether the scenario tracks from detections (`tracker.association` gnn or jpda).
+inline bool tracks_detections(const Scenario& scenario) { return scenario.tracker.association.has_value(); }
+
+/// The tracker of detections the scenario describes: its association and track management, the
+/// world's p_D and clutter, the fleet's sensor noise and dt. Known association: gnn's settings.
+AssociationSettings association_settings(const Scenario& scenario);
+
+/// Whether target `target` of world.targets exists at time `time`.
+bool alive(const ScenarioTarget& target, double time);
 
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
 /// actions, sensor noise, sensing limits and unicycle order.

@@ -15,6 +15,7 @@
 #include "mrtt/execution_settings.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/sim/scenario.hpp"
+#include "mrtt/tracking/track.hpp"
 
 namespace mrtt {
 
@@ -22,7 +23,9 @@ struct RobotRecord {
   Pose pose{};                ///< after this step's action
   RobotStatus status = RobotStatus::idle;
   int action = -1;            ///< executed action, index into the robot's action set; -1 when failed
-  int target = -1;            ///< the target whose team it is in; -1: none
+  int target = -1;            ///< the target whose team it is in; -1: none (or its team's track is false)
+  /// Tracking from detections: the id of the track its team was planned for; -1: none.
+  int track = -1;
 };
 
 struct TargetRecord {
@@ -31,9 +34,15 @@ struct TargetRecord {
   /// Its team this step, increasing; empty: uncovered. Decentralized: every robot whose own
   /// decision claims it (both teams of a duplicate claim).
   std::vector<int> robots{};
-  bool measured = false;      ///< whether any robot measured it this step (it was in a member's sensing region)
+  bool measured = false;      ///< whether any robot measured (detected) it this step
   /// Decentralized: the largest distance between two robots' estimates of it (robots up); 0 otherwise.
   double spread = 0.0;
+  bool alive = true;          ///< whether it exists at this step (only with a tracker of detections may it not)
+  /// Tracking from detections: the id of the confirmed track GOSPA pairs it with (its `estimate`
+  /// is that track's), -1: none; -1 always with labelled measurements.
+  int track = -1;
+  /// Whether `estimate` is one: false for a target alive without a paired track, or not alive.
+  bool estimated = true;
 };
 
 /// A link of a step's communication graph (fleet robots, a < b).
@@ -53,6 +62,25 @@ struct RadioRecord {
   std::int64_t bytes() const { return planning.bytes + exchange_bytes; }
 };
 
+/// A track after a step of the tracker of detections, and the true target GOSPA paired it with.
+struct TrackRecord {
+  Track track{};
+  int target = -1;  ///< -1: none (a tentative, deleted or false track)
+};
+
+/// What the tracker of detections did in a step, and how good its confirmed tracks are.
+struct DetectionRecord {
+  /// GOSPA (DESIGN.md §9) between the targets alive and the confirmed tracks: the distance and
+  /// its parts (the parts sum to distance²).
+  double gospa = 0.0, gospa_localisation = 0.0, gospa_missed = 0.0, gospa_false = 0.0;
+  int detections = 0;  ///< in all scans, clutter included
+  int clutter = 0;     ///< of them
+  int confirmed = 0, tentative = 0;  ///< live tracks after the step
+  int gnn_clusters = 0;              ///< JPDA clusters associated by GNN (too many joint events)
+  /// The live tracks after the step (ids increasing), then those the step deleted.
+  std::vector<TrackRecord> tracks{};
+};
+
 /// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.
 struct StepRecord {
   int step = 0;
@@ -65,6 +93,7 @@ struct StepRecord {
   /// the first robot up's); empty otherwise.
   std::vector<std::vector<Estimate>> beliefs{};
   std::optional<RadioRecord> radio{};  ///< decentralized only
+  std::optional<DetectionRecord> detection{};  ///< tracking from detections only
 };
 
 struct SimulationOptions {
@@ -142,13 +171,21 @@ struct SimulationSummary {
   int max_rounds = 0;
   double mean_bytes_per_robot = 0.0;
   double max_spread = 0.0;
+  /// Tracking from detections (zeros otherwise): GOSPA and its parts, means over steps 1..T;
+  /// track switches (count_track_switches of the targets' GOSPA partners); and for each target
+  /// found (first alive after step 0), the time from the first step it exists to the first step
+  /// a confirmed track is paired with it, and how many targets never got one.
+  double mean_gospa = 0.0, mean_gospa_localisation = 0.0, mean_gospa_missed = 0.0, mean_gospa_false = 0.0;
+  int track_switches = 0;
+  std::vector<double> confirmation_delays{};  ///< s, in the order the targets appear
+  int never_confirmed = 0;
 };
 
 SimulationSummary summarize(const SimulationResult& result);
 
-/// err_T of one step: the mean over targets of ‖estimate − truth‖.
+/// err_T of one step: the mean over targets (those `estimated`) of ‖estimate − truth‖.
 double mean_estimation_error(const StepRecord& step);
-/// The mean over targets of tr(P).
+/// The mean over targets (those `estimated`) of tr(P).
 double mean_covariance_trace(const StepRecord& step);
 
 }  // namespace mrtt

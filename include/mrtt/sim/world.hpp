@@ -13,6 +13,7 @@
 #include "mrtt/assign/assignment.hpp"
 #include "mrtt/estimation/ekf.hpp"
 #include "mrtt/sim/scenario.hpp"
+#include "mrtt/tracking/scan.hpp"
 #include "mrtt/tracking/target_bank.hpp"
 
 namespace mrtt {
@@ -30,6 +31,14 @@ std::vector<Estimate> initial_estimates(const Scenario& scenario);
 /// simulator and the ROS world node both measure in this order, so their noise draws agree.
 std::vector<TeamAssignment> claiming_teams(std::span<const RobotCommand> commands, std::span<const int> formed);
 
+/// One step's unlabelled detections as the world makes them: a scan per robot up, in robot order,
+/// and what the world alone knows, each detection's source.
+struct WorldDetections {
+  std::vector<Scan> scans{};
+  std::vector<std::vector<int>> sources{};  ///< per scan and detection: the true target, -1: clutter
+  int clutter = 0;                          ///< false detections in all scans
+};
+
 class World {
  public:
   /// The scenario's step 0; validates it (InvalidInput).
@@ -42,7 +51,12 @@ class World {
   int step() const { return step_; }
   double time() const { return step_ * scenario_.dt; }
   const std::vector<Pose>& robots() const { return robots_; }
+  /// Every target so far, the scenario's and those born since, alive or not.
   const std::vector<Eigen::Vector2d>& targets() const { return targets_; }
+  /// Target `target`'s description (a born one's birth and death are its own).
+  const ScenarioTarget& target(int target) const { return truth_[static_cast<std::size_t>(target)]; }
+  /// Whether target `target` exists at the current step.
+  bool alive(int target) const { return mrtt::alive(this->target(target), time()); }
   /// Whether robot `robot` is up at the current step.
   bool up(int robot) const { return !is_down(scenario_, robot, step_); }
 
@@ -53,18 +67,31 @@ class World {
   void add_failure(const RobotFailure& failure) { scenario_.world.failures.push_back(failure); }
 
   /// One step of dt: every robot up at the new step executes `actions[i]` (robots beyond the
-  /// span stay), and the targets move.
+  /// span stay), the targets alive before and after move (one born in between appears where its
+  /// description puts it), and the births process, if any, adds its Poisson count of targets.
   void advance(std::span<const Action> actions);
 
-  /// Each team's robots that are up measure the team's target from where they are now, in team
-  /// order, when its true position is inside the robot's sensing region; stamped time().
+  /// The labelled measurements of the step, stamped time(). `measure: team`: each team's robots
+  /// that are up measure the team's target (a team of target -1 measures nothing), in team
+  /// order; `region`: every robot up, in order, each target in turn. Only a target alive and
+  /// inside the robot's sensing region is measured, and then with probability p_D (drawn only
+  /// where p_D < 1).
   std::vector<TargetObservation> observe(std::span<const TeamAssignment> teams);
+
+  /// observe()'s measurements without their labels, each in its robot's scan, and each robot's
+  /// Poisson clutter (DESIGN.md §9), drawn robot after robot once the measurements are.
+  WorldDetections detect(std::span<const TeamAssignment> teams);
+
+  /// The target alive whose position is the nearest (Mahalanobis) to `estimate`'s mean within
+  /// its `gate_probability` ellipse, or -1: what a robot aiming its sensor at a track finds.
+  int target_near(const Estimate& estimate, double gate_probability) const;
 
  private:
   Scenario scenario_;
   int step_ = 0;
   std::vector<Pose> robots_{};
   std::vector<Eigen::Vector2d> targets_{};
+  std::vector<ScenarioTarget> truth_{};  ///< the scenario's targets, then those born
   std::vector<Estimate> initial_estimates_{};
   struct Noise;  // the random stream and the Cholesky factors of the targets' Q
   std::unique_ptr<Noise> noise_;

@@ -1,6 +1,7 @@
 #pragma once
 /// Unlabelled detections (DESIGN.md §9): what a perception stack reports, before association.
 
+#include <optional>
 #include <vector>
 
 #include "mrtt/estimation/ekf.hpp"
@@ -20,6 +21,10 @@ struct Scan {
   SensorKind sensor = SensorKind::range_bearing;
   SensingRegion region{};
   std::vector<Detection> detections;
+  /// None: the sensor sees its whole region, and every track in it may take a detection and
+  /// expects one. A value (`measure: team`): the sensor is pointed at the track of this id, which
+  /// alone may take its detections and expects one (-1: at no track); the others only start tracks.
+  std::optional<int> aimed_track{};
 
   /// Detection `k` as an observation for the EKF.
   Observation observation(int k) const { return {sensor, pose, detections[static_cast<std::size_t>(k)]}; }

@@ -38,6 +38,10 @@ class Tracker {
   /// LimitExceeded (Limit::tracks) above settings.max_tracks; a refused step changes nothing.
   TrackerStepReport step(double stamp, const std::vector<Scan>& scans);
 
+  /// The live tracks' estimates predicted to `time` (not before time()), as step() predicts them
+  /// first: what a planner plans on before the step's scans arrive.
+  std::vector<Estimate> predicted(double time) const;
+
   /// The live tracks (tentative and confirmed), in order of id.
   const std::vector<Track>& tracks() const { return tracks_; }
   double time() const { return time_; }
