@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -85,6 +86,21 @@ TEST_F(ComparisonStore, WritesAndReadsBackTheSameComparison) {
   EXPECT_EQ(read.options.trials, options_.trials);
   EXPECT_THROW(write_comparison_store(dir_, {options_, rows}, false), std::exception) << "never overwrites";
   EXPECT_NO_THROW(write_comparison_store(dir_, {options_, rows}, true));
+}
+
+// max_combinations = inf (every exhaustive run, whatever its size) was written as null and then
+// refused on reading: "max_combinations: expected a number".
+TEST_F(ComparisonStore, UnlimitedCountLimitsRoundTrip) {
+  options_.max_combinations = std::numeric_limits<double>::infinity();
+  options_.execution.max_evaluations = std::numeric_limits<double>::infinity();
+  options_.attacks = {1};
+  options_.max_removal_sets = std::numeric_limits<double>::infinity();
+  options_.trials = 1;
+  write_comparison_store(dir_, {options_, run_comparison(options_)}, false);
+  const StoredComparison read = read_comparison(dir_);
+  EXPECT_EQ(read.options.max_combinations, options_.max_combinations);
+  EXPECT_EQ(read.options.execution.max_evaluations, options_.execution.max_evaluations);
+  EXPECT_EQ(read.options.max_removal_sets, options_.max_removal_sets);
 }
 
 TEST_F(ComparisonStore, ShardsMergedEqualASingleRun) {
@@ -195,15 +211,10 @@ TEST_F(ComparisonStore, AttackColumnsAndOptionsRoundTripAndShardsMerge) {
   refused(",true,", ",yes,");
 }
 
-/// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws; ""
-/// when it reads.
+/// The message of the error (InvalidInput, or IoError for files) that reading `dir` throws;
+/// "accepted" when it reads.
 std::string read_error(const fs::path& dir) {
-  try {
-    read_comparison(dir);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::refusal_message<Error>([&] { read_comparison(dir); });
 }
 
 TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
@@ -237,7 +248,7 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
   EXPECT_EQ(with_options("\"team_size\": 2", "\"team_size\": 2,"), file + ": invalid JSON at line 2, column 17: syntax error while parsing object key - unexpected ','; expected string literal");
   EXPECT_EQ(with_options(json, "[1, 2]"), file + ": expected an object");
   std::ofstream(shard / "comparison.json") << json;
-  EXPECT_EQ(read_error(shard), "");
+  EXPECT_EQ(read_error(shard), "accepted");
 
   const std::string results = (shard / "results.csv").string();
   const auto with_rows = [&](const std::string& edited) {
@@ -261,7 +272,7 @@ TEST_F(ComparisonStore, BadShardFilesAreRejectedNamingFileAndField) {
   EXPECT_EQ(with_rows(infinite), results + ":2: value: expected a finite number, got \"inf\"");
   EXPECT_EQ(with_rows("garbage\n"), results + ":1: not a results.csv header");
   std::ofstream(shard / "results.csv") << csv;
-  EXPECT_EQ(read_error(shard), "");
+  EXPECT_EQ(read_error(shard), "accepted");
 
   EXPECT_EQ(with_rows(""), results + ": empty file");
   EXPECT_EQ(read_error(dir_ / "nowhere"), (dir_ / "nowhere").string() + ": no such directory");
