@@ -90,8 +90,8 @@ TEST_F(Cli, HelpListsEveryOptionOfEveryCommand) {
                    "--threads", "--shard", "--max-combinations", "--max-evaluations", "--max-removal-sets", "--time-limit",
                    "--out", "--max-memory", "--force", "--comm-range", "--drop", "--hops", "--attacks", "--spare-robots"}},
       {"compare-merge", {"--help", "--out", "--force", "--max-input-size"}},
-      {"simulate", {"--help", "--out", "--algorithm", "--seed", "--steps", "--trials", "--shard", "--threads", "--max-memory",
-                    "--max-evaluations", "--max-input-size", "--force"}},
+      {"simulate", {"--help", "--out", "--algorithm", "--association", "--seed", "--steps", "--trials", "--shard",
+                    "--threads", "--max-memory", "--max-evaluations", "--max-input-size", "--force"}},
       {"simulate-merge", {"--help", "--out", "--force", "--max-input-size"}}};
   for (const auto& [command, options] : expected) {
     const CommandResult help = mrtt(command + " --help");

@@ -453,10 +453,14 @@ TEST(Figures, NonFiniteOrInconsistentInputIsRefusedNamingTheStep) {
   result.steps[5].targets[2].robots.push_back(99);
   EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }),
             "steps[5].targets[2].robots: robot 99 is not a robot of the step");
+  // Targets may come and go (tracking from detections): a step without target 2 is a gap in its
+  // lines, not a refusal.
   result = circling(3, 1, 20);
+  const std::string whole = render_tracking_svg(result);
   result.steps[9].targets.pop_back();
   result.steps[9].robots[2].target = -1;
-  EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "steps[9].targets: 2 targets, step 0 has 3");
+  EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }), "accepted");
+  EXPECT_NE(render_tracking_svg(result), whole);
   result = circling(3, 1, 20);
   figures.snapshot_times = {0.0, std::numeric_limits<double>::quiet_NaN()};
   EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result, figures); }), "figures.snapshot_times[1]: not finite (nan)");

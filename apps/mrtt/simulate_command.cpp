@@ -24,6 +24,7 @@ struct SimulateArguments {
   std::string scenario = "paper-sufficient";
   std::string out;
   std::string algorithm;
+  std::string association;
   std::optional<std::uint64_t> seed;
   std::optional<int> steps;
   std::optional<int> trials;  ///< --trials K: the closed-loop statistics instead of one run
@@ -71,15 +72,24 @@ ScenarioFile read_scenario(const std::string& name_or_path, const ScenarioOverri
 
 /// `mrtt simulate SCENARIO --trials K`: the seeds seed … seed + K − 1 (this shard's), once per
 /// --algorithm, into trials.csv, summary.md, trials.svg and trials.json.
+/// --association, when given: known (none) or a detection tracker.
+std::optional<std::optional<Association>> association_override(const SimulateArguments& args) {
+  if (args.association.empty()) return std::nullopt;
+  const std::optional<std::optional<Association>> association = parse_scenario_association(args.association);
+  if (!association)
+    throw InvalidInput("--association", "unknown association \"" + args.association + "\" (expected known, gnn or jpda)");
+  return association;
+}
+
 int run_trials(const SimulateArguments& args, const std::vector<Algorithm>& algorithms, ExecutionSettings execution) {
   const InputLimits limits = input_limits(args.max_input_size, execution.max_memory_bytes);
-  const ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
+  const ScenarioOverrides overrides{args.seed, args.steps, std::nullopt, association_override(args)};
   const Scenario scenario = read_scenario(args.scenario, overrides, limits).scenario;
   TrialsOptions options{
       .seed = scenario.seed, .trials = *args.trials, .settings = algorithm_settings(scenario, algorithms), .execution = execution};
   if (!args.shard.empty()) options.shard = parse_shard(args.shard);
   validate(options);
-  const TrialScenario scenario_of = seeded_scenarios(args.scenario, {std::nullopt, args.steps, std::nullopt}, limits);
+  const TrialScenario scenario_of = seeded_scenarios(args.scenario, {std::nullopt, args.steps, std::nullopt, overrides.association}, limits);
   for (const TrialSetting& setting : options.settings) scenario_of(options.seed, setting);  // refused now, not in a trial
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("out/simulate") / (scenario.name + "-trials") : std::filesystem::path(args.out);
@@ -135,6 +145,7 @@ int run_simulate(const SimulateArguments& args) {
   if (algorithms.size() > 1) throw InvalidInput("--algorithm", "a list of algorithms needs --trials K (one run has one algorithm)");
   ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
   if (!algorithms.empty()) overrides.algorithm = algorithms.front();
+  overrides.association = association_override(args);
   const ScenarioFile file = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
   const Scenario& scenario = file.scenario;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
@@ -159,6 +170,10 @@ int run_simulate(const SimulateArguments& args) {
             << "), mean estimation error " << summary.mean_error << " m (final " << summary.final_error << " m)\n"
             << "planning per step: median " << summary.median_planning_seconds * 1e3 << " ms, max "
             << summary.max_planning_seconds * 1e3 << " ms\n";
+  if (tracks_detections(scenario))
+    std::cout << association_name(scenario.tracker.association) << ": mean GOSPA " << summary.mean_gospa
+              << " m (localisation " << summary.mean_gospa_localisation << ", missed " << summary.mean_gospa_missed
+              << ", false " << summary.mean_gospa_false << " m²), " << summary.track_switches << " track switches\n";
   if (scenario.fleet.communication)
     std::cout << "radio: mean " << summary.mean_rounds << " rounds (max " << summary.max_rounds << "), "
               << summary.mean_bytes_per_robot << " bytes per robot per step, worst belief spread "
@@ -195,6 +210,8 @@ Subcommand add_simulate_command(CLI::App& app) {
                       "Overrides tracker.algorithm: " + planners +
                           " (gather, distributed-greedy and auction need the scenario's communication section); with --trials a "
                           "comma-separated list, each run on every trial");
+  command->add_option("--association", args->association,
+                      "Overrides tracker.association: known (labelled measurements), gnn or jpda (unlabelled detections)");
   command->add_option("--seed", args->seed, "Overrides the scenario's seed; with --trials the first trial's");
   command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
       ->check(integer_check(0, std::numeric_limits<int>::max()));
