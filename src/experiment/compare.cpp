@@ -9,6 +9,7 @@
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "count_limit.hpp"
+#include "experiment/trial_execution.hpp"
 #include "parallel.hpp"
 
 namespace mrtt {
@@ -191,11 +192,7 @@ std::vector<ComparisonRow> run_comparison(const CompareOptions& options, const s
   const std::size_t per_trial = comparison_rows_per_trial(options);
   std::vector<ComparisonRow> rows(trials.size() * per_trial);
   std::vector<char> finished(trials.size(), 0);  // per trial: its rows are filled in
-  // Each trial runs on one thread, with its share of the memory.
-  ExecutionSettings per_trial_execution = options.execution;
-  per_trial_execution.threads = 1;
-  per_trial_execution.max_memory_bytes =
-      memory_limit_or_default(options.execution.max_memory_bytes) / static_cast<std::size_t>(options.execution.threads);
+  const ExecutionSettings per_trial_execution = detail::per_trial_execution(options.execution);
   const std::stop_token& stop = options.execution.stop;
   std::mutex progress_mutex;
   int done = 0;

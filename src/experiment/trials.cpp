@@ -7,6 +7,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/memory_limit.hpp"
 #include "mrtt/sim/simulator.hpp"
+#include "experiment/trial_execution.hpp"
 #include "parallel.hpp"
 
 namespace mrtt {
@@ -80,11 +81,7 @@ std::vector<TrialRow> run_trials(const TrialScenario& scenario_of, const TrialsO
   const std::size_t per_trial = options.settings.size();
   std::vector<TrialRow> rows(trials.size() * per_trial);
   std::vector<char> finished(trials.size(), 0);  // per trial: its rows are filled in
-  // Each trial runs on one thread, with its share of the memory.
-  SimulationOptions simulation{.execution = options.execution};
-  simulation.execution.threads = 1;
-  simulation.execution.max_memory_bytes =
-      memory_limit_or_default(options.execution.max_memory_bytes) / static_cast<std::size_t>(options.execution.threads);
+  const SimulationOptions simulation{.execution = detail::per_trial_execution(options.execution)};
   const std::stop_token& stop = options.execution.stop;
   std::mutex progress_mutex;
   int done = 0;

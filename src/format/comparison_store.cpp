@@ -468,13 +468,8 @@ StoredComparison parse_comparison(std::string_view options_json_text, const std:
 }
 
 StoredComparison read_comparison(const std::filesystem::path& dir, const InputLimits& limits) {
-  if (!std::filesystem::exists(dir))
-    throw IoError(dir.string(), "no such directory", std::make_error_code(std::errc::no_such_file_or_directory));
-  if (!std::filesystem::is_directory(dir))
-    throw IoError(dir.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
-  const std::filesystem::path options = dir / "comparison.json", results = dir / "results.csv";
-  const std::string options_text = detail::read_input_file(options, limits);  // first: it says what the directory is
-  return parse_comparison(options_text, options.string(), detail::read_input_file(results, limits), results.string());
+  const detail::StoredFiles files = detail::read_stored_files(dir, "comparison.json", "results.csv", limits);
+  return parse_comparison(files.described_by_text, files.described_by.string(), files.rows_text, files.rows.string());
 }
 
 StoredComparison merge_comparisons(const std::vector<StoredComparison>& shards) {

@@ -153,4 +153,16 @@ void check_yaml_flow_nesting(std::string_view yaml, const std::string& source) {
   }
 }
 
+StoredFiles read_stored_files(const std::filesystem::path& dir, const std::string& described_by,
+                              const std::string& rows, const InputLimits& limits) {
+  if (!std::filesystem::exists(dir))
+    throw IoError(dir.string(), "no such directory", std::make_error_code(std::errc::no_such_file_or_directory));
+  if (!std::filesystem::is_directory(dir))
+    throw IoError(dir.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
+  StoredFiles files{dir / described_by, dir / rows, {}, {}};
+  files.described_by_text = read_input_file(files.described_by, limits);
+  files.rows_text = read_input_file(files.rows, limits);
+  return files;
+}
+
 }  // namespace mrtt::detail

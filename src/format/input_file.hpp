@@ -16,6 +16,16 @@ namespace mrtt::detail {
 /// for an empty file, which no format accepts and whose parse error would say nothing useful.
 std::string read_input_file(const std::filesystem::path& path, const InputLimits& limits = {});
 
+/// The two files of a stored result (a comparison's or the trials'): `dir`/`described_by`, read
+/// first because it says what the directory is, then `dir`/`rows`. IoError when `dir` is missing
+/// or not a directory; each file as read_input_file reads it.
+struct StoredFiles {
+  std::filesystem::path described_by, rows;
+  std::string described_by_text, rows_text;
+};
+StoredFiles read_stored_files(const std::filesystem::path& dir, const std::string& described_by,
+                              const std::string& rows, const InputLimits& limits);
+
 /// Throws LimitExceeded (Limit::input_bytes) naming `source` when `bytes` is above limits.max_file_bytes.
 void check_input_size(double bytes, const std::string& source, const InputLimits& limits);
 

@@ -201,13 +201,8 @@ StoredTrials parse_trials(std::string_view options_json_text, const std::string&
 }
 
 StoredTrials read_trials(const std::filesystem::path& dir, const InputLimits& limits) {
-  if (!std::filesystem::exists(dir))
-    throw IoError(dir.string(), "no such directory", std::make_error_code(std::errc::no_such_file_or_directory));
-  if (!std::filesystem::is_directory(dir))
-    throw IoError(dir.string(), "not a directory", std::make_error_code(std::errc::not_a_directory));
-  const std::filesystem::path options = dir / "trials.json", rows = dir / "trials.csv";
-  const std::string options_text = detail::read_input_file(options, limits);  // first: it says what the directory is
-  return parse_trials(options_text, options.string(), detail::read_input_file(rows, limits), rows.string());
+  const detail::StoredFiles files = detail::read_stored_files(dir, "trials.json", "trials.csv", limits);
+  return parse_trials(files.described_by_text, files.described_by.string(), files.rows_text, files.rows.string());
 }
 
 StoredTrials merge_trials(const std::vector<StoredTrials>& shards) {
