@@ -75,6 +75,8 @@ mrtt_library(core
   solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp
+  tracking/search_map.cpp
+  tracking/search_policy.cpp
   tracking/robot_tracker.cpp
   tracking/measurement_broadcast.cpp
   tracking/robot_agent.cpp
@@ -144,7 +146,7 @@ target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nloh
 mrtt_embed(report/replay_assets.cpp report/replay_assets.hpp replay_assets NAME
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.html ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.css
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_regions.js
-           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_links.js)
+           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_links.js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_search.js)
 
 add_library(mrtt INTERFACE)
 add_library(mrtt::mrtt ALIAS mrtt)

@@ -512,13 +512,13 @@ TEST_F(CliTrials, EachRowIsASingleRunsSummaryWithItsSeed) {
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error");
+  EXPECT_EQ(line, "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error,undiscovered,discovered,mean_time_to_first_detection");
   int rows = 0;
   for (; std::getline(lines, line); ++rows) {
     std::vector<std::string> field;
     std::stringstream cells(line);
     for (std::string cell; std::getline(cells, cell, ',');) field.push_back(cell);
-    ASSERT_EQ(field.size(), 7u) << line;
+    ASSERT_TRUE(field.size() == 9u || field.size() == 10u) << line;  // the time to first detection: empty, ending the line
     EXPECT_EQ(field[0], std::to_string(rows / 2));
     EXPECT_EQ(field[1], std::to_string(3 + rows / 2)) << "trial t runs seed + t";
     EXPECT_EQ(field[2], rows % 2 ? "random" : "greedy");

@@ -215,6 +215,26 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
   }
 }
 
+TEST(Scenario, SearchSectionIsReadAndBadValuesAreRefusedWithTheirLine) {
+  const std::string base = std::string(kMinimal) + "tracker: {association: gnn}\n";
+  const Scenario s = parse_scenario(base + "search: {cell: 0.5, expected_targets: 3}\n", "test.yaml");
+  ASSERT_TRUE(s.search);
+  EXPECT_EQ(s.search->cell, 0.5);
+  EXPECT_EQ(s.search->expected_targets, 3.0);
+  EXPECT_FALSE(parse_scenario(base, "test.yaml").search);
+  EXPECT_EQ(error_of(base + "search: {cell: 0}\n"), "test.yaml:6: search.cell: must be finite and > 0, got 0");
+  EXPECT_EQ(error_of(base + "search:\n  cell: 1\n  expected_targets: .nan\n"),
+            "test.yaml:8: search.expected_targets: expected a number, got \".nan\"");
+  EXPECT_EQ(error_of(base + "search:\n  cell: 1\n  expected_targets: -2\n"),
+            "test.yaml:8: search.expected_targets: must be finite and >= 0, got -2");
+  EXPECT_EQ(error_of(base + "search: {cells: 1}\n"), "test.yaml:6: search.cells: unknown field");
+  EXPECT_EQ(test::refusal_message<LimitExceeded>([&] { parse_scenario(base + "search: {cell: 0.001}\n", "test.yaml"); }),
+            "the search map of a 20 × 20 m world in cells of 0.001 m has 4e+08 cells, above the limit of 1000000 (search.max_cells)");
+  // A target given a birth, even at 0, is not known at the start; without a tracker of detections it is refused.
+  EXPECT_NE(error_of(std::string(kMinimal) + "  - {motion: random_walk, position: [1, 1], birth: 0}\n").find("tracker.association"),
+            std::string::npos);
+}
+
 TEST(Scenario, CommunicationSectionMakesTheLoopDecentralizedWithPartitions) {
   const Scenario s = parse_scenario(R"(robots: {count: 4}
 targets: [{motion: random_walk, position: [5, 5]}]

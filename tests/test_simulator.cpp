@@ -15,6 +15,7 @@
 #include "mrtt/report/simulation_files.hpp"
 #include "mrtt/tracking/gospa.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "mrtt/tracking/search_policy.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -127,6 +128,72 @@ TEST(Simulator, RobotsWithoutATeamTakeTheirBestSingleRobotAction) {
   EXPECT_DOUBLE_EQ(idle->pose.x, pose_after_action(instance, robot, best_action).x);
   for (const TargetRecord& target : after.targets)
     EXPECT_EQ(std::count(target.robots.begin(), target.robots.end(), robot), 0);
+}
+
+TEST(Simulator, IdleRobotsSearchTheMapAndTheMapFollowsEachStep) {
+  // Three known targets, seven to find, births: the idle robots take the search policy's actions
+  // on the map as it stood, and after the step the map is the previous one with the births'
+  // mass, every robot's look and the newly confirmed tracks' cells emptied, in that order.
+  Scenario s = shipped("search", {.steps = 40});
+  s.world.births = BirthProcess{.rate = 0.2, .low = {5.0, 5.0}, .high = {35.0, 30.0}};
+  Simulator simulator(s);
+  SearchMap map(s.world.width, s.world.height, *s.search, s.world.detection);
+  ASSERT_TRUE(simulator.current().search);
+  EXPECT_EQ(simulator.current().search->mass, map.total());
+  std::set<int> confirmed;
+  for (const TrackRecord& t : simulator.current().detection->tracks) confirmed.insert(t.track.id);
+  int searched = 0;
+  while (!simulator.done()) {
+    const StepRecord before = simulator.current();
+    const StepRecord& after = simulator.step();
+    std::vector<int> idle;
+    for (int i = 0; i < static_cast<int>(after.robots.size()); ++i)
+      if (after.robots[static_cast<std::size_t>(i)].status == RobotStatus::idle) idle.push_back(i);
+    if (!idle.empty()) {
+      Instance instance = planning_instance(s);
+      for (std::size_t i = 0; i < instance.robots.size(); ++i) instance.robots[i].pose = before.robots[i].pose;
+      const std::vector<int> actions = search_actions(instance, idle, map, {});
+      for (std::size_t k = 0; k < idle.size(); ++k)
+        EXPECT_EQ(after.robots[static_cast<std::size_t>(idle[k])].action, actions[k]) << "step " << after.step << ", robot " << idle[k];
+      searched += static_cast<int>(idle.size());
+    }
+    map.add(s.world.births->low, s.world.births->high, s.world.births->rate * s.dt);
+    for (std::size_t i = 0; i < after.robots.size(); ++i) map.observe(after.robots[i].pose, sensing_region(s, static_cast<int>(i)));
+    for (const TrackRecord& t : after.detection->tracks)
+      if (t.track.status == TrackStatus::confirmed && confirmed.insert(t.track.id).second) map.remove_found(t.track.estimate);
+    ASSERT_TRUE(after.search);
+    ASSERT_EQ(after.search->cells.size(), map.masses().size());
+    EXPECT_EQ(after.search->mass, map.total()) << "step " << after.step;
+    for (std::size_t c = 0; c < map.masses().size(); ++c) ASSERT_EQ(after.search->cells[c], static_cast<float>(map.masses()[c]));
+  }
+  EXPECT_GT(searched, 40);  // the idle robots were searching most of the time
+}
+
+TEST(Simulator, WithoutASearchMapTheIdlePolicyIsUnchanged) {
+  Scenario s = shipped("search", {.steps = 10});
+  s.search.reset();
+  const SimulationResult result = simulate(s);
+  for (const StepRecord& step : result.steps) EXPECT_FALSE(step.search);
+  EXPECT_EQ(steps_csv(result).find("search_mass"), std::string::npos);
+  EXPECT_EQ(summary_json(result, {}).find("undiscovered_targets"), std::string::npos);
+  s.search = SearchSettings{};
+  EXPECT_NE(steps_csv(simulate(s)).find(",search_mass\n"), std::string::npos);
+}
+
+TEST(Simulator, SearchFiguresCountTheTargetsNotKnownAtTheStart) {
+  const SimulationResult result = simulate(shipped("search"));
+  const SimulationSummary summary = summarize(result);
+  // Five hidden at t = 0 and two born later; the three known ones are not counted.
+  EXPECT_EQ(summary.undiscovered, 7);
+  EXPECT_LE(summary.discovered, summary.undiscovered);
+  EXPECT_LE(summary.detection_delays.size(), static_cast<std::size_t>(summary.undiscovered));
+  EXPECT_GE(summary.detection_delays.size(), 5u);
+  for (const double delay : summary.detection_delays) EXPECT_GE(delay, 0.0);
+  // The summarizer (what --trials keeps) gives the same figures.
+  SimulationSummarizer summarizer(result.scenario, result.scenario.steps);
+  for (const StepRecord& step : result.steps) summarizer.add(step);
+  EXPECT_EQ(summarizer.summary().detection_delays, summary.detection_delays);
+  EXPECT_EQ(summarizer.summary().discovered, summary.discovered);
 }
 
 TEST(Simulator, TargetsWithoutATeamAreOnlyPredicted) {

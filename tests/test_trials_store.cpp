@@ -29,7 +29,10 @@ StoredTrials stored(const TrialsOptions& options, std::uint64_t draw = 1) {
                         .mean_trace = figure(),
                         .final_trace = 0.1 + 0.2,
                         .mean_error = figure(),
-                        .final_error = std::numeric_limits<double>::denorm_min()});
+                        .final_error = std::numeric_limits<double>::denorm_min(),
+                        .undiscovered = static_cast<int>(trial % 4),
+                        .discovered = static_cast<int>(trial % 4) / 2,
+                        .mean_time_to_first_detection = trial % 2 ? std::optional(figure()) : std::nullopt});
   return t;
 }
 
@@ -53,7 +56,7 @@ TEST(TrialsStore, WritesAndReadsBackTheSameTrials) {
   EXPECT_EQ(trials_files(back).options_json, trials_files(t).options_json);
   EXPECT_EQ(trials_files(back).trials_csv, trials_files(t).trials_csv);
   const std::string csv = trials_files(t).trials_csv;
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error,undiscovered,discovered,mean_time_to_first_detection");
   EXPECT_NE(csv.find("\n1,12,,"), std::string::npos) << "a setting of none: the algorithm column empty\n" << csv;
 
   StoredTrials broken = t;
@@ -117,9 +120,10 @@ TEST(TrialsStore, BadShardFilesAreRefusedNamingFileAndField) {
   };
   EXPECT_EQ(csv_refused(good.trials_csv), "accepted");
   EXPECT_EQ(csv_refused("trial,seed\n"), "s/trials.csv:1: not a trials.csv header (expected "
-                                         "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error)");
+                                         "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error,undiscovered,discovered,mean_time_to_first_detection)");
   const std::string first_row = good.trials_csv.substr(0, good.trials_csv.find('\n', good.trials_csv.find('\n') + 1) + 1);
   EXPECT_EQ(csv_refused(first_row), "s/trials.csv: 1 rows, but shard 1/2 of these trials has 3 trials of 3 settings");
+  EXPECT_EQ(csv_refused(replaced(good.trials_csv, ",1,0,", ",-1,0,")), "s/trials.csv:2: undiscovered: must be >= 0, got -1");
   EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,greedy,", "\n1,13,greedy,")),
             "s/trials.csv:2: expected the row of trial 1 (seed 12), greedy here");
   EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,,", "\n1,12,random,")),

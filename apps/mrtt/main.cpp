@@ -15,6 +15,7 @@ std::string remedy(const mrtt::LimitExceeded& refusal) {
     case mrtt::Limit::evaluations: return "raise the limit with --max-evaluations, or use a cheaper algorithm (robust-local-search, backup-greedy, greedy)";
     case mrtt::Limit::input_bytes: return "raise the limit with --max-input-size";
     case mrtt::Limit::tracks: return "raise max_tracks in the tracker file (--tracker), or lower the clutter the scans hold";
+    case mrtt::Limit::search_cells: return "give the scenario's search map larger cells (search.cell), or raise search.max_cells";
   }
   return "";
 }

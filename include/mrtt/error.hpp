@@ -52,6 +52,7 @@ enum class Limit {
   evaluations,   ///< robust-optimal's (member set, joint action, survivors) evaluations (ExecutionSettings::max_evaluations)
   input_bytes,   ///< the size of an input file or text (InputLimits::max_file_bytes)
   tracks,        ///< tracks a tracker would hold after a step (AssociationSettings::max_tracks)
+  search_cells,  ///< cells of a search map (SearchSettings::max_cells)
 };
 
 /// A refusal: the request would need `needed()`, above `limit()`, of what `kind()` counts.

@@ -23,6 +23,7 @@ const char* keyword(mrtt::Limit limit) {
     case mrtt::Limit::evaluations: return "max_evaluations";
     case mrtt::Limit::input_bytes: return "max_input_size";
     case mrtt::Limit::tracks: return "max_tracks";
+    case mrtt::Limit::search_cells: return "search.max_cells";  // a field of the scenario
   }
   return "";
 }

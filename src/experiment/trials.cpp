@@ -56,7 +56,7 @@ namespace {
 /// One run of a trial's scenario, summarised step by step: its records are dropped as they come.
 TrialRow run_one(const Scenario& scenario, const SimulationOptions& options) {
   Simulator simulator(scenario, options);
-  SimulationSummarizer summarizer(scenario.steps);
+  SimulationSummarizer summarizer(scenario, scenario.steps);
   summarizer.add(simulator.current());
   while (!simulator.done()) {
     if (options.execution.stop.stop_requested()) throw Stopped();
@@ -66,7 +66,10 @@ TrialRow run_one(const Scenario& scenario, const SimulationOptions& options) {
   return {.mean_trace = summary.mean_trace,
           .final_trace = summary.final_trace,
           .mean_error = summary.mean_error,
-          .final_error = summary.final_error};
+          .final_error = summary.final_error,
+          .undiscovered = summary.undiscovered,
+          .discovered = summary.discovered,
+          .mean_time_to_first_detection = summary.mean_time_to_first_detection()};
 }
 
 }  // namespace

@@ -111,6 +111,8 @@ std::string to_json(const Scenario& scenario, const FigureSettings& figures) {
     tracker["birth_process_noise"] = matrix2_json(t.birth_process_noise);
     tracker["gospa_cutoff"] = t.gospa_cutoff;
   }
+  if (const std::optional<SearchSettings>& search = scenario.search)
+    out["search"] = {{"cell", search->cell}, {"expected_targets", search->expected_targets}, {"max_cells", search->max_cells}};
   if (scenario.fleet.communication) {
     ordered_json communication = detail::communication_json(scenario.fleet.communication->radio);
     communication["partitions"] = ordered_json::array();

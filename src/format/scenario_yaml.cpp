@@ -327,6 +327,16 @@ void read_world(const Field& field, ScenarioWorld& world) {
   if (field.has("births")) world.births = read_births(field["births"]);
 }
 
+/// `search: {cell, expected_targets, max_cells}`.
+SearchSettings read_search(const Field& field) {
+  field.mapping({"cell", "expected_targets", "max_cells"});
+  SearchSettings search;
+  if (field.has("cell")) search.cell = field["cell"].number();
+  if (field.has("expected_targets")) search.expected_targets = field["expected_targets"].number();
+  if (field.has("max_cells")) search.max_cells = field["max_cells"].integer<long long>();
+  return search;
+}
+
 /// The tracker's prior of a target, given in the target's own entry (read_target checks its keys).
 TargetPrior read_prior(const Field& field) {
   TargetPrior prior;
@@ -425,7 +435,7 @@ ScenarioCommunication read_communication(const Field& field, std::size_t robots)
 
 ScenarioFile read_scenario(const Field& root, const ScenarioOverrides& overrides) {
   root.mapping({"name", "world", "dt", "steps", "seed", "actions", "sensor_noise", "robots", "targets", "tracker",
-            "failures", "outputs", "sensing", "unicycle", "communication", "measure"});
+            "failures", "outputs", "sensing", "unicycle", "communication", "measure", "search"});
   Scenario scenario;
   if (root.has("name")) scenario.name = root["name"].string();
   if (root.has("world")) read_world(root["world"], scenario.world);
@@ -450,6 +460,7 @@ ScenarioFile read_scenario(const Field& root, const ScenarioOverrides& overrides
   if (overrides.algorithm) scenario.tracker.algorithm = *overrides.algorithm;
   if (overrides.association) scenario.tracker.association = *overrides.association;
   if (root.has("failures")) read_failures(root["failures"], scenario);
+  if (root.has("search")) scenario.search = read_search(root["search"]);
   if (root.has("communication")) scenario.fleet.communication = read_communication(root["communication"], scenario.fleet.robots.size());
   return {scenario, root.has("outputs") ? read_outputs(root["outputs"]) : FigureSettings{}};
 }

@@ -81,6 +81,15 @@ constexpr Column figure_column(std::string_view name) {
           [](std::string_view text, TrialRow& r) { r.*figure = parsed<double>(text); }};
 }
 
+template <int TrialRow::*count>
+constexpr Column count_column(std::string_view name) {
+  return {name, [](const TrialRow& r) { return std::to_string(r.*count); },
+          [](std::string_view text, TrialRow& r) {
+            r.*count = parsed<int>(text);
+            if (r.*count < 0) refuse("must be >= 0, got " + std::string(text));
+          }};
+}
+
 constexpr std::array kColumns{
     Column{"trial", [](const TrialRow& r) { return std::to_string(r.trial); },
            [](std::string_view text, TrialRow& r) { r.trial = parsed<int>(text); }},
@@ -97,6 +106,14 @@ constexpr std::array kColumns{
     figure_column<&TrialRow::final_trace>("final_trace"),
     figure_column<&TrialRow::mean_error>("mean_error"),
     figure_column<&TrialRow::final_error>("final_error"),
+    count_column<&TrialRow::undiscovered>("undiscovered"),
+    count_column<&TrialRow::discovered>("discovered"),
+    // Empty: no target to be found was detected.
+    Column{"mean_time_to_first_detection",
+           [](const TrialRow& r) { return r.mean_time_to_first_detection ? detail::shortest_number(*r.mean_time_to_first_detection) : ""; },
+           [](std::string_view text, TrialRow& r) {
+             if (!text.empty()) r.mean_time_to_first_detection = parsed<double>(text);
+           }},
 };
 
 std::string header() {

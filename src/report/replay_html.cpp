@@ -73,6 +73,15 @@ double charted(const StepRecord& step, double (*mean_over_targets)(const StepRec
   return step.targets.empty() ? std::numeric_limits<double>::quiet_NaN() : mean_over_targets(step);
 }
 
+/// A search map's cells as the page draws them: each in hundredths of the heaviest cell's mass
+/// (all 0 when the map is empty), short enough for a map of every step.
+ordered_json search_shares(const SearchRecord& search) {
+  const float heaviest = search.cells.empty() ? 0.0f : *std::max_element(search.cells.begin(), search.cells.end());
+  ordered_json shares = ordered_json::array();
+  for (const float mass : search.cells) shares.push_back(heaviest > 0.0f ? static_cast<int>(std::lround(100.0 * mass / heaviest)) : 0);
+  return shares;
+}
+
 /// The run as the page reads it: per step, robots as [x, y, theta, status, target] and targets
 /// as [x, y, estimate x, estimate y, P_xx, P_xy, P_yy] (positions of truth, then estimate).
 ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
@@ -102,6 +111,7 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
                      {"seconds", significant(step.planning_seconds)},
                      {"robots", std::move(robots)},
                      {"targets", std::move(targets)}});
+    if (step.search) steps.back()["search"] = search_shares(*step.search);
     if (step.radio) {  // the decentralized loop's links as [a, b, dropped]
       ordered_json& links = steps.back()["links"] = ordered_json::array();
       for (const LinkRecord& link : step.radio->links) links.push_back({link.a, link.b, link.dropped ? 1 : 0});
@@ -129,15 +139,21 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
       sensing.push_back({std::isfinite(region.max_range) ? ordered_json(region.max_range) : ordered_json(), region.fov});
     }
   }
+  if (const std::optional<SearchSettings>& search = scenario.search)
+    data["search"] = {{"cell", search->cell},
+                      {"columns", static_cast<int>(std::ceil(scenario.world.width / search->cell))},
+                      {"rows", static_cast<int>(std::ceil(scenario.world.height / search->cell))}};
   return data;
 }
 
 /// The page's script. Its sensing-region layer (replay_regions.js, the call that draws it in
 /// every frame and its legend entry) fills the holes of replay.js only when some robot has a
 /// limit, and its radio layer (replay_links.js) only for a decentralized run; otherwise they close
-/// up, and pages of other runs stay as they were, byte for byte.
+/// up, and pages of other runs stay as they were, byte for byte. Its search-map layer
+/// (replay_search.js) likewise, only for a run with a search map.
 std::string replay_script(const Scenario& scenario) {
   const bool regions = any_sensing_limit(scenario), links = scenario.fleet.communication.has_value();
+  const bool search = scenario.search.has_value();
   return fill(asset("replay.js"),
               {{"regions", regions ? asset("replay_regions.js") : ""},
                {"regions_draw", regions ? "  drawRegions(ctx, s);\n" : ""},
@@ -148,7 +164,12 @@ std::string replay_script(const Scenario& scenario) {
                {"links_draw", links ? "  drawLinks(ctx, s);\n" : ""},
                {"links_legend", links ? "  entry((cx, cy) => link(ctx, cx - 12, cy, cx + 12, cy, false), 'radio link');\n"
                                         "  entry((cx, cy) => link(ctx, cx - 12, cy, cx + 12, cy, true), 'link that lost a message');\n"
-                                      : ""}});
+                                      : ""},
+               {"search", search ? asset("replay_search.js") : ""},
+               {"search_draw", search ? "  drawSearch(ctx, s);\n" : ""},
+               {"search_legend", search ? "  entry((cx, cy) => { ctx.fillStyle = 'rgba(230, 85, 13, 0.3)'; ctx.fillRect(cx - 10, cy - 6, 20, 12); }, "
+                                          "'search map (mass not yet found)');\n"
+                                        : ""}});
 }
 
 }  // namespace

@@ -176,6 +176,35 @@ std::string ellipse_shape(double x, double y, double rx, double ry, double angle
          "\" fill-opacity=\"0.12\" stroke=\"" + stroke + "\" stroke-width=\"1.2\"/>\n";
 }
 
+/// The search map after a step as a faint heat layer (DESIGN.md §10): each cell's opacity up to
+/// 0.35 in proportion to its mass against the step's heaviest cell, cells below 2 % of it left out;
+/// a run of cells of one opacity along a row is one rectangle.
+std::string search_heat(const Scenario& scenario, const SearchRecord& search, const svg::Plot& plot, double scale) {
+  if (!scenario.search || search.cells.empty()) return {};
+  const float heaviest = *std::max_element(search.cells.begin(), search.cells.end());
+  if (!(heaviest > 0.0f)) return {};
+  const double cell = scenario.search->cell, width = scenario.world.width, height = scenario.world.height;
+  const int columns = static_cast<int>(std::ceil(width / cell)), rows = static_cast<int>(search.cells.size()) / columns;
+  const auto opacity = [&](int c) {
+    const double share = search.cells[static_cast<std::size_t>(c)] / heaviest;
+    return share < 0.02 ? std::string() : px(0.35 * share);
+  };
+  std::string out = "<g class=\"search-map\" fill=\"#e6550d\">\n";
+  for (int row = 0; row < rows; ++row)
+    for (int column = 0; column < columns;) {
+      const std::string shade = opacity(row * columns + column);
+      int end = column + 1;
+      while (end < columns && opacity(row * columns + end) == shade) ++end;
+      if (!shade.empty()) {
+        const double x0 = column * cell, x1 = std::min(end * cell, width), y0 = row * cell, y1 = std::min(y0 + cell, height);
+        out += "<rect x=\"" + px(plot.map_x(x0)) + "\" y=\"" + px(plot.map_y(y1)) + "\" width=\"" + px((x1 - x0) * scale) +
+               "\" height=\"" + px((y1 - y0) * scale) + "\" fill-opacity=\"" + shade + "\"/>\n";
+      }
+      column = end;
+    }
+  return out + "</g>\n";
+}
+
 /// Everything a panel draws, in metres, so every panel can share one view.
 struct Extent {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
@@ -228,6 +257,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
     out << "<rect class=\"world\" x=\"" << px(plot.map_x(0.0)) << "\" y=\"" << px(plot.map_y(scenario.world.height))
         << "\" width=\"" << px(scenario.world.width * scale) << "\" height=\"" << px(scenario.world.height * scale)
         << "\" fill=\"#f6f6f6\" stroke=\"#bdbdbd\"/>\n";
+  if (now.search) out << search_heat(scenario, *now.search, plot, scale);
   out << svg::axes(plot, "x (m)", "y (m)");
 
   // Sensing regions under everything else, clipped to the plot: an unlimited range reaches past

@@ -41,18 +41,29 @@ Action executed_action(const Scenario& scenario, int robot, int action) {
   return robot_actions(scenario.fleet.robots[static_cast<std::size_t>(robot)], scenario.fleet.actions)[static_cast<std::size_t>(action)];
 }
 
+/// The median of `values`; null when there are none.
+nlohmann::ordered_json median(std::vector<double> values) {
+  if (values.empty()) return nullptr;
+  std::ranges::sort(values);
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 }  // namespace
 
 std::string steps_csv(const SimulationResult& result) {
   // The decentralized loop adds its radio's step (the same on each of the step's rows) and the
   // target's belief spread; tracking from detections its step's GOSPA, detections and tracks,
-  // and a row only for each target alive, its estimate (its paired track's) empty when it has none.
+  // and a row only for each target alive, its estimate (its paired track's) empty when it has none;
+  // a search map its total mass after the step.
   const bool decentralized = result.scenario.fleet.communication.has_value();
   const bool detections = tracks_detections(result.scenario);
+  const bool search = result.scenario.search.has_value();
   std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured";
   if (decentralized) csv += ",rounds,bytes,duplicated,spread";
   if (detections)
     csv += ",track,gospa,gospa_localisation,gospa_missed,gospa_false,detections,clutter,tracks_confirmed,tracks_tentative";
+  if (search) csv += ",search_mass";
   csv += '\n';
   for (const StepRecord& step : result.steps)
     for (std::size_t j = 0; j < step.targets.size(); ++j) {
@@ -80,6 +91,7 @@ std::string steps_csv(const SimulationResult& result) {
                std::to_string(d.detections) + ',' + std::to_string(d.clutter) + ',' + std::to_string(d.confirmed) + ',' +
                std::to_string(d.tentative);
       }
+      if (search) csv += ',' + number(step.search.value_or(SearchRecord{}).mass);
       csv += '\n';
     }
   return csv;
@@ -126,11 +138,6 @@ std::string summary_json(const SimulationResult& result, const FigureSettings& f
   if (tracks_detections(result.scenario)) {
     std::vector<double> delays = s.confirmation_delays;
     std::ranges::sort(delays);
-    const auto median = [&]() -> nlohmann::ordered_json {
-      if (delays.empty()) return nullptr;
-      const std::size_t n = delays.size();
-      return n % 2 ? delays[n / 2] : 0.5 * (delays[n / 2 - 1] + delays[n / 2]);
-    };
     out["detections"] = {{"association", association_name(result.scenario.tracker.association)},
                          {"mean_gospa", s.mean_gospa},
                          {"mean_gospa_localisation", s.mean_gospa_localisation},
@@ -139,9 +146,21 @@ std::string summary_json(const SimulationResult& result, const FigureSettings& f
                          {"track_switches", s.track_switches},
                          {"targets_found", delays.size()},
                          {"targets_never_confirmed", s.never_confirmed},
-                         {"confirmation_delay", {{"median", median()},
+                         {"confirmation_delay", {{"median", median(delays)},
                                                  {"max", delays.empty() ? nlohmann::ordered_json(nullptr)
                                                                         : nlohmann::ordered_json(delays.back())}}}};
+  }
+  if (const std::optional<SearchSettings>& search = result.scenario.search) {
+    out["search"] = {{"cells", search_cell_count(result.scenario.world.width, result.scenario.world.height, *search)},
+                     {"final_mass", result.steps.empty() ? 0.0 : result.steps.back().search.value_or(SearchRecord{}).mass},
+                     {"undiscovered_targets", s.undiscovered},
+                     {"targets_discovered", s.discovered},
+                     {"discovered_fraction", s.undiscovered > 0 ? nlohmann::ordered_json(static_cast<double>(s.discovered) / s.undiscovered)
+                                                                : nlohmann::ordered_json(nullptr)},
+                     {"targets_detected", s.detection_delays.size()},
+                     {"mean_time_to_first_detection", s.mean_time_to_first_detection() ? nlohmann::ordered_json(*s.mean_time_to_first_detection())
+                                                                                      : nlohmann::ordered_json(nullptr)},
+                     {"median_time_to_first_detection", median(s.detection_delays)}};
   }
   if (result.scenario.fleet.communication)
     out["network"] = {{"mean_rounds", s.mean_rounds},

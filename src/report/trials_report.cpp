@@ -34,6 +34,35 @@ std::vector<double> values_of(const StoredTrials& t, const TrialSetting& setting
   return values;
 }
 
+/// The search figures (tracking from detections with targets to find) of each setting: the
+/// fraction of those targets found over all trials, the trials that found every one, and the
+/// per-trial mean time to first detection (mean ± std and median over the trials that detected any).
+std::string search_table(const StoredTrials& t) {
+  std::ostringstream md;
+  md << "\n| setting | targets to find | found | trials that found all | time to first detection (s) | its median over trials (s) |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const TrialSetting& setting : t.options.settings) {
+    int undiscovered = 0, discovered = 0, all_found = 0, trials = 0;
+    std::vector<double> delays;
+    for (const TrialRow& row : t.rows) {
+      if (!(row.setting == setting)) continue;
+      ++trials;
+      undiscovered += row.undiscovered;
+      discovered += row.discovered;
+      all_found += row.discovered == row.undiscovered;
+      if (row.mean_time_to_first_detection) delays.push_back(*row.mean_time_to_first_detection);
+    }
+    const Statistic s = statistic_of(delays);
+    std::sort(delays.begin(), delays.end());
+    const std::size_t n = delays.size();
+    md << "| " << setting_name(setting) << " | " << undiscovered << " | "
+       << (undiscovered > 0 ? fixed(static_cast<double>(discovered) / undiscovered, 3) : std::string("–")) << " | " << all_found
+       << " of " << trials << " | " << (n ? fixed(s.mean, 2) + " ± " + fixed(s.std, 2) : std::string("–")) << " | "
+       << (n ? fixed(n % 2 ? delays[n / 2] : 0.5 * (delays[n / 2 - 1] + delays[n / 2]), 2) : std::string("–")) << " |\n";
+  }
+  return md.str();
+}
+
 }  // namespace
 
 std::string trials_summary_markdown(const StoredTrials& t) {
@@ -55,6 +84,7 @@ std::string trials_summary_markdown(const StoredTrials& t) {
     }
     md << '\n';
   }
+  if (std::ranges::any_of(t.rows, [](const TrialRow& row) { return row.undiscovered > 0; })) md << search_table(t);
   md << "\n![per-trial err_T by setting](trials.svg)\n";
   return md.str();
 }

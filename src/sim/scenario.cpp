@@ -105,6 +105,8 @@ bool alive(const ScenarioTarget& target, double time) {
          time < target.death.value_or(std::numeric_limits<double>::infinity());
 }
 
+bool known_at_start(const ScenarioTarget& target) { return !target.birth && alive(target, 0.0); }
+
 const TargetPrior& prior(const Scenario& scenario, std::size_t target) {
   static const TargetPrior default_prior{};
   return scenario.tracker.priors.empty() ? default_prior : scenario.tracker.priors[target];
@@ -218,7 +220,7 @@ void validate_presence(const Scenario& scenario) {
     if (target.birth && target.death && !(*target.death > *target.birth))
       throw InvalidInput(where + ".death", "must be after the birth at " + std::to_string(*target.birth) + " s, got " +
                                                std::to_string(*target.death));
-    comes_and_goes |= target.birth.value_or(0.0) > 0.0 || target.death.has_value();
+    comes_and_goes |= target.birth.has_value() || target.death.has_value();
   }
   if (comes_and_goes && !tracks_detections(scenario))
     throw InvalidInput("tracker.association", "targets that are born or die need a tracker of detections "
@@ -290,7 +292,11 @@ void validate(const Scenario& scenario) {
     if (tracks_detections(scenario))
       throw InvalidInput("tracker.association", "the decentralized loop (a communication section) tracks labelled "
                                                 "measurements only: association known (detections there: issue 34)");
+    if (scenario.search)
+      throw InvalidInput("search", "the decentralized loop (a communication section) has no shared search map: "
+                                   "each robot would need its own");
   }
+  if (scenario.search) search_cell_count(scenario.world.width, scenario.world.height, *scenario.search);
 }
 
 }  // namespace mrtt

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -89,8 +90,9 @@ class Simulator::Tracking {
   virtual ~Tracking() = default;
   /// Predicts every estimate to `time`, the step's end, when the measurements are taken.
   virtual void predict(int step, double time) = 0;
-  /// Plans the step for the robots with a pose (none: down): one command per fleet robot.
-  virtual Plan plan(int step, std::span<const std::optional<Pose>> poses) = 0;
+  /// Plans the step for the robots with a pose (none: down): one command per fleet robot; the
+  /// idle robots search `search`, if given.
+  virtual Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap* search) = 0;
   /// The targets' estimates the plan was made on.
   virtual std::vector<Estimate> planned(std::span<const std::optional<Pose>> poses) const = 0;
   /// Once the commands are carried out: the world's robots measure, the measurements reach the
@@ -178,8 +180,8 @@ class CentralTracking final : public LabelledTracking {
     bank_.predict_to(time);
     check_estimates(bank_, step, all_targets(bank_), "predicted");
   }
-  Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
-    return planner_.plan(step, poses, bank_.estimates());
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap* search) override {
+    return planner_.plan(step, poses, bank_.estimates(), search);
   }
 
  private:
@@ -211,7 +213,7 @@ class DecentralizedTracking final : public LabelledTracking {
       check_estimates(tracker.bank(), step, all_targets(tracker.bank()), "predicted");
     }
   }
-  Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap*) override {  // validate() refuses a map here
     links_ = links_at(communication_, poses, step);
     graph_ = neighbours_over(links_, static_cast<int>(poses.size()));
     Communication radio = communication_.radio;
@@ -273,11 +275,11 @@ class DecentralizedTracking final : public LabelledTracking {
 
 /// The targets present at t = 0 as the tracker of detections knows them: confirmed tracks with
 /// their priors' estimates (track j is the j-th of them).
-std::vector<KnownTarget> known_at_start(const Scenario& scenario, const std::vector<Estimate>& initial) {
+std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vector<Estimate>& initial) {
   std::vector<KnownTarget> known;
   const std::vector<TargetModel> models = tracker_models(scenario);
   for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
-    if (alive(scenario.world.targets[j], 0.0)) known.push_back({initial[j], models[j]});
+    if (known_at_start(scenario.world.targets[j])) known.push_back({initial[j], models[j]});
   return known;
 }
 
@@ -288,7 +290,7 @@ std::vector<KnownTarget> known_at_start(const Scenario& scenario, const std::vec
 class DetectionTracking final : public Simulator::Tracking {
  public:
   DetectionTracking(const Scenario& scenario, const World& world, Planner& planner)
-      : tracker_(association_settings(scenario), known_at_start(scenario, world.initial_estimates())),
+      : tracker_(association_settings(scenario), known_tracks(scenario, world.initial_estimates())),
         planner_(planner),
         aimed_(scenario.fleet.measure == Measure::team),
         gate_probability_(scenario.tracker.gate_probability),
@@ -298,8 +300,8 @@ class DetectionTracking final : public Simulator::Tracking {
     predicted_ = tracker_.predicted(time);
     for (std::size_t k = 0; k < predicted_.size(); ++k) check_estimate(predicted_[k], step, tracker_.tracks()[k].id, "predicted");
   }
-  Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
-    return planner_.plan(step, poses, predicted_);
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap* search) override {
+    return planner_.plan(step, poses, predicted_, search);
   }
   std::vector<Estimate> planned(std::span<const std::optional<Pose>>) const override { return predicted_; }
 
@@ -401,12 +403,45 @@ class DetectionTracking final : public Simulator::Tracking {
 
 }  // namespace
 
-/// The parts of the loop: the world, the planner (the fleet, its actions and settings), and the
-/// tracking on them.
+namespace {
+
+/// The search map's state, updated after each step (DESIGN.md §10), and what a record shows of it.
+struct Search {
+  SearchMap map;
+  std::vector<int> confirmed{};  ///< ids of the tracks confirmed so far, increasing
+
+  SearchRecord record() const { return {map.total(), {map.masses().begin(), map.masses().end()}}; }
+
+  /// The step's births' expected mass; every robot up's look from its new pose; and the cells of
+  /// each track the step confirmed emptied.
+  void update(const World& world, const StepRecord& next) {
+    const Scenario& scenario = world.scenario();
+    if (const std::optional<BirthProcess>& births = scenario.world.births) map.add(births->low, births->high, births->rate * scenario.dt);
+    for (int i = 0; i < static_cast<int>(world.robots().size()); ++i)
+      if (world.up(i)) map.observe(world.robots()[static_cast<std::size_t>(i)], sensing_region(scenario, i));
+    if (next.detection) note_confirmed(*next.detection, true);
+  }
+  /// Records the confirmed tracks of `detection`; those new to it empty their cells when `remove`.
+  void note_confirmed(const DetectionRecord& detection, bool remove) {
+    for (const TrackRecord& t : detection.tracks) {
+      if (t.track.status != TrackStatus::confirmed) continue;
+      const auto at = std::ranges::lower_bound(confirmed, t.track.id);
+      if (at != confirmed.end() && *at == t.track.id) continue;
+      confirmed.insert(at, t.track.id);
+      if (remove) map.remove_found(t.track.estimate);
+    }
+  }
+};
+
+}  // namespace
+
+/// The parts of the loop: the world, the planner (the fleet, its actions and settings), the
+/// tracking on them, and the search map, if any.
 struct Simulator::Loop {
   World world;
   Planner planner;
   std::unique_ptr<Tracking> tracking{};
+  std::optional<Search> search{};
 };
 
 Simulator::Simulator(Scenario scenario, SimulationOptions options) : options_(std::move(options)) {
@@ -420,9 +455,14 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options) : options_(st
   const Scenario& kept = loop_->world.scenario();
   const World& w = loop_->world;
   for (const Pose& pose : w.robots()) current_.robots.push_back({pose, RobotStatus::idle, -1, -1});
+  if (kept.search) {
+    loop_->search = Search{SearchMap(kept.world.width, kept.world.height, *kept.search, kept.world.detection)};
+    current_.search = loop_->search->record();
+  }
   if (tracks_detections(kept)) {
     auto tracking = std::make_unique<DetectionTracking>(kept, w, loop_->planner);
     tracking->record(w, current_);
+    if (loop_->search) loop_->search->note_confirmed(*current_.detection, false);  // the known targets are not in the map
     loop_->tracking = std::move(tracking);
     return;
   }
@@ -456,7 +496,7 @@ const StepRecord& Simulator::step() {
   std::vector<std::optional<Pose>> poses(scenario.fleet.robots.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (!is_down(scenario, static_cast<int>(i), next.step)) poses[i] = current_.robots[i].pose;
-  Plan plan = tracking.plan(next.step, poses);
+  Plan plan = tracking.plan(next.step, poses, loop.search ? &loop.search->map : nullptr);
   next.planning_seconds = plan.seconds;
   next.planned_value = plan.result.assignment.value;
   for (const AdversarialFailure& attack : scenario.world.adversarial_failures) {
@@ -479,6 +519,10 @@ const StepRecord& Simulator::step() {
   }
   // Measure and update: the robots measure (or detect), and the measurements reach the estimates.
   tracking.measure(plan, poses, loop.world, next);
+  if (loop.search) {
+    loop.search->update(loop.world, next);
+    next.search = loop.search->record();
+  }
   current_ = std::move(next);
   return current_;
 }
@@ -495,6 +539,11 @@ std::size_t simulation_bytes(const Scenario& scenario) {
     const double births = scenario.world.births ? scenario.world.births->rate * scenario.dt * std::max(scenario.steps, 0) : 0.0;
     per_step += (targets + births) * (sizeof(TargetRecord) + 400.0) +
                 (targets + births + robots * scenario.world.clutter_rate) * (sizeof(TrackRecord) + 200.0);
+  }
+  if (const std::optional<SearchSettings>& search = scenario.search; search && search->cell > 0.0) {
+    // The map's cells: a record's, and a number in the replay page (validate() refuses a bad cell).
+    const double cells = std::ceil(scenario.world.width / search->cell) * std::ceil(scenario.world.height / search->cell);
+    per_step += cells * (sizeof(float) + 8.0);
   }
   if (scenario.fleet.communication)
     per_step += robots * (sizeof(std::vector<Estimate>) + targets * sizeof(Estimate)) +
@@ -569,7 +618,8 @@ void summarize_detections(const SimulationResult& result, SimulationSummary& sum
   }
   summary.track_switches = count_track_switches(partners);
   for (std::size_t j = 0; j < appeared.size(); ++j) {
-    if (!(appeared[j] > 0.0)) continue;  // present at the start (its prior is a track), or never alive
+    const bool known = j < result.scenario.world.targets.size() && known_at_start(result.scenario.world.targets[j]);
+    if (known || appeared[j] < 0.0) continue;  // its prior is a track from the start, or it never lived
     if (confirmed[j] >= appeared[j])
       summary.confirmation_delays.push_back(confirmed[j] - appeared[j]);
     else
@@ -579,11 +629,23 @@ void summarize_detections(const SimulationResult& result, SimulationSummary& sum
 
 }  // namespace
 
-SimulationSummarizer::SimulationSummarizer(int steps) : steps_(std::max(steps, 0)) {
+SimulationSummarizer::SimulationSummarizer(const Scenario& scenario, int steps) : steps_(std::max(steps, 0)) {
+  for (const ScenarioTarget& target : scenario.world.targets) known_at_start_.push_back(known_at_start(target));
   planning_seconds_.reserve(static_cast<std::size_t>(std::max(steps_, 1)));
 }
 
 void SimulationSummarizer::add(const StepRecord& step) {
+  if (step.detection) {  // the targets to be found: when each appears, is first detected, is paired with a track
+    discovery_.resize(step.targets.size());
+    for (std::size_t j = 0; j < step.targets.size(); ++j) {
+      if (j < known_at_start_.size() && known_at_start_[j]) continue;
+      const TargetRecord& t = step.targets[j];
+      Discovery& d = discovery_[j];
+      if (t.alive && d.appeared < 0.0) d.appeared = step.time;
+      if (t.measured && d.appeared >= 0.0 && d.detected < 0.0) d.detected = step.time;
+      d.found |= t.track >= 0;
+    }
+  }
   // Steps 1..T are averaged; step 0 only when it is the whole run. "final" is the last step given.
   sums_.final_trace = mean_covariance_trace(step);
   sums_.final_error = mean_estimation_error(step);
@@ -602,6 +664,12 @@ void SimulationSummarizer::add(const StepRecord& step) {
 
 SimulationSummary SimulationSummarizer::summary() const {
   SimulationSummary summary = sums_;
+  for (const Discovery& d : discovery_) {
+    if (d.appeared < 0.0) continue;  // known at the start, or never alive
+    ++summary.undiscovered;
+    summary.discovered += d.found ? 1 : 0;
+    if (d.detected >= 0.0) summary.detection_delays.push_back(d.detected - d.appeared);
+  }
   if (planning_seconds_.empty()) return summary;
   std::vector<double> planning = planning_seconds_;
   std::sort(planning.begin(), planning.end());
@@ -611,9 +679,16 @@ SimulationSummary SimulationSummarizer::summary() const {
   return summary;
 }
 
+std::optional<double> SimulationSummary::mean_time_to_first_detection() const {
+  if (detection_delays.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (const double delay : detection_delays) sum += delay;
+  return sum / static_cast<double>(detection_delays.size());
+}
+
 SimulationSummary summarize(const SimulationResult& result) {
   if (result.steps.empty()) return {};
-  SimulationSummarizer summarizer(static_cast<int>(result.steps.size()) - 1);
+  SimulationSummarizer summarizer(result.scenario, static_cast<int>(result.steps.size()) - 1);
   for (const StepRecord& step : result.steps) summarizer.add(step);
   SimulationSummary summary = summarizer.summary();
   if (result.steps.front().detection) summarize_detections(result, summary);

@@ -11,6 +11,7 @@
 #include "mrtt/error.hpp"
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "mrtt/tracking/search_policy.hpp"
 
 namespace mrtt {
 
@@ -28,9 +29,8 @@ int nearest_target(const Instance& instance, const Pose& pose, std::span<const i
   });
 }
 
-/// The action that ends closest to `goal`; among those ending equally close (turning in place,
-/// or the same translation with different turns), the one that leaves the goal most nearly
-/// ahead, so that a field of view comes round to it.
+}  // namespace
+
 int action_towards(const Instance& instance, int robot, const Eigen::Vector2d& goal) {
   int best = 0;
   double best_distance = 0.0, best_bearing = 0.0;
@@ -43,8 +43,6 @@ int action_towards(const Instance& instance, int robot, const Eigen::Vector2d& g
   }
   return best;
 }
-
-}  // namespace
 
 int idle_action(const Instance& instance, int robot, std::span<const int> uncovered_targets) {
   // The targets that need a robot: those without a team, or all of them when every one has one.
@@ -108,7 +106,8 @@ void remap_robots(SolveResult& result, std::span<const int> fleet_index) {
       std::ranges::for_each(*robots, remap);
 }
 
-Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets) {
+Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
+                   const SearchMap* search) {
   const auto start = std::chrono::steady_clock::now();
   StepInstance at = step_instance(fleet_, poses, targets);
   const std::vector<int>& up = at.fleet_index;
@@ -132,11 +131,18 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
   for (const Backup& backup : plan.result.backups)
     plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(backup.robot)])] = {RobotStatus::assigned,
                                                                                         backup.action, backup.target};
-  for (std::size_t r = 0; r < up.size(); ++r) {
-    RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
-    if (command.status != RobotStatus::assigned)
-      command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.result.assignment.uncovered_targets), -1};
+  std::vector<int> idle;
+  for (std::size_t r = 0; r < up.size(); ++r)
+    if (plan.robots[static_cast<std::size_t>(up[r])].status != RobotStatus::assigned) idle.push_back(static_cast<int>(r));
+  const std::vector<int>& uncovered = plan.result.assignment.uncovered_targets;
+  std::vector<int> idle_actions;
+  if (search) {
+    idle_actions = search_actions(at.instance, idle, *search, uncovered);
+  } else {
+    for (const int r : idle) idle_actions.push_back(idle_action(at.instance, r, uncovered));
   }
+  for (std::size_t k = 0; k < idle.size(); ++k)
+    plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(idle[k])])] = {RobotStatus::idle, idle_actions[k], -1};
   remap_robots(plan.result, up);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;

@@ -59,6 +59,11 @@ struct TrialRow {
   TrialSetting setting{};
   double mean_trace = 0.0, final_trace = 0.0;
   double mean_error = 0.0, final_error = 0.0;  ///< err_T, as summarize() reports it
+  /// Search (tracking from detections): the targets not known at the start, how many a confirmed
+  /// track was paired with, and the mean time from a target's appearance to its first detection
+  /// (none when no such target was detected); summary.json's `search` block.
+  int undiscovered = 0, discovered = 0;
+  std::optional<double> mean_time_to_first_detection{};
   bool operator==(const TrialRow&) const = default;
 };
 

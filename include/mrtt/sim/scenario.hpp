@@ -17,6 +17,7 @@
 #include "mrtt/model/target_motion.hpp"
 #include "mrtt/tracking/association_settings.hpp"
 #include "mrtt/tracking/planner.hpp"
+#include "mrtt/tracking/search_map.hpp"
 #include "mrtt/tracking/target_bank.hpp"
 
 namespace mrtt {
@@ -28,6 +29,8 @@ struct ScenarioTarget {
   Eigen::Matrix2d process_noise = 1e-3 * Eigen::Matrix2d::Identity();  ///< Q per step (m²)
   /// It exists from `birth` (s; `position` is where it appears) until before `death` (s); none:
   /// from the start, to the end. Only a tracker of detections can follow targets that come and go.
+  /// A target given a birth, even one at or before t = 0, is not known at the start: the tracker
+  /// must find it (known_at_start).
   std::optional<double> birth{}, death{};
 };
 
@@ -141,6 +144,8 @@ struct Scenario {
   ScenarioWorld world{};
   ScenarioFleet fleet{};
   TrackerSettings tracker{};
+  /// The search map the idle robots search (DESIGN.md §10); none: no map, the planner's idle policy.
+  std::optional<SearchSettings> search{};
 };
 
 /// Throws InvalidInput naming the first offending field: non-finite numbers, non-positive dt or
@@ -148,8 +153,10 @@ struct Scenario {
 /// target, fewer robots than the team size, a bound algorithm, covariances that are not symmetric
 /// positive definite, failures of unknown robots, detection and track settings out of range
 /// (validate(AssociationSettings), named as the scenario's fields: world.detection_probability,
-/// tracker.confirm, ...), a target's death not after its birth, targets that come and go without
-/// a tracker of detections, and a tracker of detections in the decentralized loop (issue 34).
+/// tracker.confirm, ...), a target's death not after its birth, targets that come and go (or are
+/// given a birth) without a tracker of detections, a tracker of detections in the decentralized
+/// loop (issue 34), and a search map out of range (validate(SearchSettings); LimitExceeded above
+/// its max_cells) or in the decentralized loop.
 void validate(const Scenario& scenario);
 
 /// One failure entry of a fleet of `robots` (InvalidInput naming `where`.robot, .step, .recover
@@ -175,6 +182,9 @@ AssociationSettings association_settings(const Scenario& scenario);
 
 /// Whether target `target` of world.targets exists at time `time`.
 bool alive(const ScenarioTarget& target, double time);
+/// Whether the tracker is given the target at t = 0 (a confirmed track with its prior, with a
+/// tracker of detections): it exists then and has no birth of its own.
+bool known_at_start(const ScenarioTarget& target);
 
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
 /// actions, sensor noise, sensing limits and unicycle order.

@@ -81,6 +81,12 @@ struct DetectionRecord {
   std::vector<TrackRecord> tracks{};
 };
 
+/// The search map after a step (DESIGN.md §10).
+struct SearchRecord {
+  double mass = 0.0;         ///< the map's total: the targets expected still undetected
+  std::vector<float> cells{};  ///< per cell, as SearchMap::masses() (single precision: the figures' heat)
+};
+
 /// The state after step `step` (t = step · dt). Step 0 is the initial state: no plan, no actions.
 struct StepRecord {
   int step = 0;
@@ -94,6 +100,7 @@ struct StepRecord {
   std::vector<std::vector<Estimate>> beliefs{};
   std::optional<RadioRecord> radio{};  ///< decentralized only
   std::optional<DetectionRecord> detection{};  ///< tracking from detections only
+  std::optional<SearchRecord> search{};        ///< with a search map only
 };
 
 struct SimulationOptions {
@@ -179,26 +186,44 @@ struct SimulationSummary {
   int track_switches = 0;
   std::vector<double> confirmation_delays{};  ///< s, in the order the targets appear
   int never_confirmed = 0;
+  /// Search (tracking from detections): the targets not known at the start (known_at_start) that
+  /// were alive at some step, how many of them a confirmed track was paired with at some step,
+  /// and for each one a robot detected, the time from its first step alive to the first step a
+  /// robot detected it (s, in the order of the targets).
+  int undiscovered = 0, discovered = 0;
+  std::vector<double> detection_delays{};
+  /// The mean of detection_delays (summed in order); none when it is empty.
+  std::optional<double> mean_time_to_first_detection() const;
 };
 
 SimulationSummary summarize(const SimulationResult& result);
 
 /// summarize() step by step, for a caller that keeps no records (`--trials`): give it the
-/// records of steps 0..T in order, and it holds only the step's planning time besides the sums.
-/// summary() after step T equals summarize() of the result of those steps, bit for bit, except
-/// for the figures of tracking from detections (GOSPA, switches, delays), which only summarize()
-/// computes.
+/// records of steps 0..T in order, and it holds only the step's planning time and each target's
+/// discovery besides the sums. summary() after step T equals summarize() of the result of those
+/// steps, bit for bit, except for the figures of tracking from detections (GOSPA, switches,
+/// confirmation delays), which only summarize() computes.
 class SimulationSummarizer {
  public:
-  /// For a run of `steps` steps (T, the records 0..T); a run of zero steps summarises its initial state.
-  explicit SimulationSummarizer(int steps);
+  /// For a run of `scenario` of `steps` steps (T, the records 0..T); a run of zero steps
+  /// summarises its initial state.
+  SimulationSummarizer(const Scenario& scenario, int steps);
   void add(const StepRecord& step);
   SimulationSummary summary() const;
 
  private:
+  /// A target not known at the start: when it first existed, and when it was first detected
+  /// (negative: not yet), whether a confirmed track was paired with it.
+  struct Discovery {
+    double appeared = -1.0, detected = -1.0;
+    bool found = false;
+  };
+
   int steps_;
+  std::vector<char> known_at_start_{};  ///< per target of the scenario's (those born later are not)
   SimulationSummary sums_{};
   std::vector<double> planning_seconds_{};
+  std::vector<Discovery> discovery_{};  ///< per target
 };
 
 /// err_T of one step: the mean over targets (those `estimated`) of ‖estimate − truth‖.

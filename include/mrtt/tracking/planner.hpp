@@ -15,6 +15,7 @@
 #include "mrtt/problem/instance.hpp"
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/solve/solve_result.hpp"
+#include "mrtt/tracking/search_map.hpp"
 
 namespace mrtt {
 
@@ -80,6 +81,11 @@ void remap_robots(SolveResult& result, std::span<const int> fleet_index);
 /// faces it best. Without limits every target is in reach, and only the first rule applies.
 int idle_action(const Instance& instance, int robot, std::span<const int> uncovered_targets);
 
+/// The action of robot `robot` that ends closest to `goal`; among those ending equally close
+/// (turning in place, or the same translation with different turns), the one that leaves the goal
+/// most nearly ahead, so that a field of view comes round to it.
+int action_towards(const Instance& instance, int robot, const Eigen::Vector2d& goal);
+
 class Planner {
  public:
   /// `fleet` holds the step's constants: team size, dt, metric, shared actions, sensor noise,
@@ -93,9 +99,11 @@ class Planner {
   const Action& action(int robot, int action) const;
 
   /// Plans step `step` for the robots with a pose (none: down) and the targets' a priori
-  /// estimates. With fewer robots up than one team needs, every robot up is idle. The quality
-  /// table's buffers are reused from call to call.
-  Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets);
+  /// estimates. With fewer robots up than one team needs, every robot up is idle. The idle robots
+  /// search `search` (search_actions) when it is given, else each takes its idle_action. The
+  /// quality table's buffers are reused from call to call.
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
+            const SearchMap* search = nullptr);
 
  private:
   Instance fleet_;

@@ -156,7 +156,7 @@ function drawLegend(ctx) {
   entry((cx, cy) => cross(ctx, cx, cy, 5, COLOUR.estimate, 2, false), 'target, estimate');
   entry((cx, cy) => { ctx.beginPath(); ctx.ellipse(cx, cy, 11, 6, 0.3, 0, 2 * Math.PI); ctx.fillStyle = 'rgba(213, 94, 0, 0.08)'; ctx.fill();
                       ctx.strokeStyle = COLOUR.estimate; ctx.lineWidth = 1.2; ctx.stroke(); }, '95% covariance');
-{{regions_legend}}{{links_legend}}  if (trailSteps > 0) {
+{{regions_legend}}{{links_legend}}{{search_legend}}  if (trailSteps > 0) {
     entry(line('rgba(0, 114, 178, 0.45)', [], 1.5), 'robot trail (' + num(data.trail_seconds) + ' s)');
     entry(line('rgba(0, 0, 0, 0.4)', [], 1.5), 'target trail');
   }
@@ -178,7 +178,7 @@ function trail(ctx, k, pick, colour) {
   }
 }
 
-{{regions}}{{links}}function drawWorld(k) {
+{{regions}}{{links}}{{search}}function drawWorld(k) {
   const ctx = wctx;
   drawAxes(ctx);
   drawLegend(ctx);
@@ -186,7 +186,7 @@ function trail(ctx, k, pick, colour) {
   if (!s) return;
   ctx.save();
   ctx.beginPath(); ctx.rect(M.left, M.top, plotW, plotH); ctx.clip();
-{{regions_draw}}{{links_draw}}  if (trailSteps > 0) {
+{{search_draw}}{{regions_draw}}{{links_draw}}  if (trailSteps > 0) {
     trail(ctx, k, 'targets', 'rgba(0, 0, 0, 0.4)');
     trail(ctx, k, 'robots', 'rgba(0, 114, 178, 0.45)');
   }
