@@ -16,22 +16,22 @@ sensor_noise:
 sensing: {max_range: 10}
 measure: region
 robots: {count: 8, sensor: range_bearing}  # placed uniformly at random with the seed
-targets:   # 0.4 m/s on circles of radius 2.7 m
-  - {motion: circular, center: [6, 6], turn_rate: 0.15, speed: 0.4, phase: 0.0, process_noise: 0.002}
-  - {motion: circular, center: [15, 5], turn_rate: -0.15, speed: 0.4, phase: 0.8, process_noise: 0.002}
-  - {motion: circular, center: [24, 6], turn_rate: 0.15, speed: 0.4, phase: 1.6, process_noise: 0.002}
-  - {motion: circular, center: [25, 15], turn_rate: -0.15, speed: 0.4, phase: 2.4, process_noise: 0.002}
-  - {motion: circular, center: [24, 24], turn_rate: 0.15, speed: 0.4, phase: 3.2, process_noise: 0.002}
-  - {motion: circular, center: [15, 25], turn_rate: -0.15, speed: 0.4, phase: 4.0, process_noise: 0.002}
-  - {motion: circular, center: [6, 24], turn_rate: 0.15, speed: 0.4, phase: 4.8, process_noise: 0.002}
-  - {motion: circular, center: [15, 15], turn_rate: 0.15, speed: 0.4, phase: 5.6, process_noise: 0.002}
+targets:   # 0.4 m/s on circles of radius 2.7 m, each known to about 0.3 m at the start (its prior)
+  - {motion: circular, center: [6, 6], turn_rate: 0.15, speed: 0.4, phase: 0.0, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [15, 5], turn_rate: -0.15, speed: 0.4, phase: 0.8, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [24, 6], turn_rate: 0.15, speed: 0.4, phase: 1.6, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [25, 15], turn_rate: -0.15, speed: 0.4, phase: 2.4, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [24, 24], turn_rate: 0.15, speed: 0.4, phase: 3.2, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [15, 25], turn_rate: -0.15, speed: 0.4, phase: 4.0, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [6, 24], turn_rate: 0.15, speed: 0.4, phase: 4.8, process_noise: 0.002, initial_covariance: 0.1}
+  - {motion: circular, center: [15, 15], turn_rate: 0.15, speed: 0.4, phase: 5.6, process_noise: 0.002, initial_covariance: 0.1}
 tracker:
   team_size: 1
   association: gnn
-  confirm: [4, 5]        # M of N steps with a hit: clutter rarely lines up four times in five
-  miss_limit: 3
+  confirm: [6, 8]          # M of N steps with a hit: a clutter track is rarely hit six times in eight
+  miss_limit: 5            # one robot with p_D 0.9 misses three steps running once in 1000
   birth_covariance: 0.02
-  birth_process_noise: 0.03
+  birth_process_noise: 0.06  # a found track moves as a random walk: 0.25 m per step for 0.2 m of motion
 outputs:
   snapshot_times: [0, 30, 60, 100]
   trail_seconds: 15

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <set>
 
@@ -636,6 +637,39 @@ TEST(SimulatorDetections, PlanningInstanceHoldsTracksSoAFalseTrackDrawsATeam) {
     }
   EXPECT_TRUE(false_track_drew_a_team);
   EXPECT_TRUE(step.targets[0].robots.empty());  // the target itself, with no track, draws no team
+}
+
+/// Confirmed tracks are planned for first: a robot goes to a tentative track (probably clutter)
+/// only at a step where every confirmed track has its team. Sixteen robots for eight targets, so
+/// that some steps have robots to spare.
+TEST(SimulatorDetections, ATentativeTrackDrawsARobotOnlyOnceEveryConfirmedTrackHasATeam) {
+  Scenario s = shipped("clutter", {.steps = 60});
+  const std::vector<RobotSpec> robots = s.fleet.robots;
+  for (RobotSpec robot : robots) {
+    robot.pose.x = s.world.width - robot.pose.x;
+    s.fleet.robots.push_back(robot);
+  }
+  const SimulationResult result = simulate(s);
+  int steps_with_a_robot_on_a_tentative_track = 0;
+  for (std::size_t k = 1; k < result.steps.size(); ++k) {
+    std::map<int, TrackStatus> planned;  // the tracks step k was planned on: those step k - 1 kept
+    for (const TrackRecord& t : result.steps[k - 1].detection->tracks)
+      if (t.track.status != TrackStatus::deleted) planned[t.track.id] = t.track.status;
+    std::set<int> with_a_team;
+    bool on_a_tentative_track = false;
+    for (const RobotRecord& robot : result.steps[k].robots) {
+      if (robot.status != RobotStatus::assigned) continue;
+      with_a_team.insert(robot.track);
+      on_a_tentative_track |= planned.at(robot.track) == TrackStatus::tentative;
+    }
+    if (!on_a_tentative_track) continue;
+    ++steps_with_a_robot_on_a_tentative_track;
+    for (const auto& [id, status] : planned)
+      if (status == TrackStatus::confirmed) {
+        EXPECT_TRUE(with_a_team.contains(id)) << "step " << k << ", track " << id;
+      }
+  }
+  EXPECT_GT(steps_with_a_robot_on_a_tentative_track, 0);
 }
 
 TEST(SimulatorDetections, ADecentralizedLoopOfDetectionsIsRefused) {

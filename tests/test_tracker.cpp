@@ -3,6 +3,7 @@
 
 #include "mrtt/tracking/tracker.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <set>
 
 #include "mrtt/error.hpp"
+#include "mrtt/tracking/gating.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -171,6 +173,99 @@ TEST(Tracker, DeletesAfterMissLimitExpectedMisses) {
   }
 }
 
+TEST(Tracker, AStepHitsATrackWhenAtLeastHalfTheDetectionsExpectedOfItFoundIt) {
+  // Three robots see the target with p_D 0.9 each (1.35 is half of what they expect): the step is
+  // a hit with two or three detections, a miss with one or none.
+  const Eigen::Vector2d target(5.0, 5.0);
+  const std::vector<Pose> poses{{0.0, 0.0, 0.0}, {10.0, 0.0, 2.0}, {5.0, 12.0, -1.5}};
+  AssociationSettings settings = quiet_settings();
+  settings.detection.probability = 0.9;
+  for (int found = 0; found <= 3; ++found) {
+    Tracker tracker(settings, {{{target, 0.01 * Eigen::Matrix2d::Identity()}, settings.birth_model}});
+    std::vector<Scan> scans;
+    for (int i = 0; i < 3; ++i)
+      scans.push_back(scan_of(i, SensorKind::range_bearing, poses[static_cast<std::size_t>(i)],
+                              i < found ? std::vector{target} : std::vector<Eigen::Vector2d>{}));
+    const TrackerStepReport report = tracker.step(1.0, scans);
+    EXPECT_TRUE(report.born.empty());
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    const bool hit = found >= 0.5 * 3 * 0.9;
+    EXPECT_EQ(tracker.tracks()[0].hits, hit ? 2 : 1) << found << " found";
+    EXPECT_EQ(tracker.tracks()[0].misses, hit ? 0 : 1) << found << " found";
+  }
+}
+
+TEST(Tracker, StartsNoTrackFromADetectionInsideATracksGate) {
+  // A confirmed track takes the nearer of two detections in its gate; the other is not a
+  // newcomer. A detection outside every gate is.
+  const Eigen::Vector2d target(5.0, 5.0);
+  const Pose pose{0.0, 0.0, 0.0};
+  AssociationSettings settings = quiet_settings();
+  for (const Association association : {Association::gnn, Association::jpda}) {
+    settings.association = association;
+    Tracker tracker(settings, {{{target, 0.25 * Eigen::Matrix2d::Identity()}, settings.birth_model}});
+    const TrackerStepReport report = tracker.step(
+        1.0, {scan_of(0, SensorKind::range_bearing, pose, {target, target + Eigen::Vector2d(0.4, 0.0), {-8.0, 3.0}})});
+    ASSERT_EQ(report.born.size(), 1u) << to_string(association);
+    EXPECT_NEAR((tracker.tracks().back().estimate.mean - Eigen::Vector2d(-8.0, 3.0)).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(Tracker, SeveralRobotsDetectingOneNewcomerStartOneTrack) {
+  // Three robots' detections of one new point start one track (the lowest robot's), two apart
+  // points two; the same with one robot's detection far off.
+  const std::vector<Pose> poses{{0.0, 0.0, 0.0}, {10.0, 0.0, 2.0}, {5.0, 12.0, -1.5}};
+  const Eigen::Vector2d a(5.0, 5.0), b(-6.0, 4.0);
+  AssociationSettings settings = quiet_settings();
+  for (const auto& [points, starts] : {std::pair{std::vector{a, a, a}, 1u}, std::pair{std::vector{a, b, a}, 2u},
+                                       std::pair{std::vector{b, a, b}, 2u}}) {
+    Tracker tracker(settings);
+    std::vector<Scan> scans;
+    for (int i = 0; i < 3; ++i)
+      scans.push_back(scan_of(i, SensorKind::range_bearing, poses[static_cast<std::size_t>(i)], {points[static_cast<std::size_t>(i)]}));
+    const TrackerStepReport report = tracker.step(0.0, scans);
+    ASSERT_EQ(report.born.size(), starts);
+    EXPECT_NEAR((tracker.tracks()[0].estimate.mean - points[0]).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(Tracker, DeletesATentativeTrackOnceAConfirmedTrackIsInItsGate) {
+  // A tentative track led towards a confirmed one by detections stays while the two are apart in
+  // their joint gate, and goes in the first step their means are inside it; a confirmed track
+  // there would stay.
+  const Eigen::Vector2d confirmed(0.0, 0.0);
+  const Pose pose{0.0, -5.0, 0.0};
+  for (const int confirm_hits : {6, 1}) {
+    AssociationSettings settings = quiet_settings();
+    settings.birth_model = {RandomWalk{}, Eigen::Matrix2d::Identity()};
+    settings.confirm_hits = confirm_hits;
+    settings.confirm_steps = 10;
+    settings.miss_limit = 100;
+    Tracker tracker(settings, {{{confirmed, 0.01 * Eigen::Matrix2d::Identity()}, {RandomWalk{}, 1e-6 * Eigen::Matrix2d::Identity()}}});
+    const double gate = chi_square_quantile(settings.gate_probability, 2);
+    int deleted_at = -1;
+    for (int step = 1; step <= 5 && deleted_at < 0; ++step) {
+      // Detections at x = 4, 3, 2, 1, then none: the newcomer follows them.
+      const std::vector<Eigen::Vector2d> seen = step < 5 ? std::vector{Eigen::Vector2d(5.0 - step, 0.0)} : std::vector<Eigen::Vector2d>{};
+      const TrackerStepReport report = tracker.step(step, {scan_of(0, SensorKind::range_bearing, pose, seen)});
+      EXPECT_EQ(report.born.size(), step == 1 ? 1u : 0u) << step;
+      const Track& first = tracker.tracks()[0];
+      if (tracker.tracks().size() == 2) {
+        const Track& newcomer = tracker.tracks()[1];
+        const Eigen::Vector2d gap = newcomer.estimate.mean - first.estimate.mean;
+        const double d2 = gap.dot((newcomer.estimate.covariance + first.estimate.covariance).inverse() * gap);
+        EXPECT_TRUE(newcomer.status == TrackStatus::confirmed || d2 > gate) << step << ": d² " << d2;
+      } else {
+        ASSERT_EQ(report.deleted.size(), 1u);
+        EXPECT_EQ(report.deleted[0].id, 1);
+        deleted_at = step;
+      }
+    }
+    // Tentative: deleted at the first step the gap is in the gate; confirmed: never.
+    EXPECT_EQ(deleted_at, confirm_hits == 6 ? 5 : -1);
+  }
+}
+
 TEST(Tracker, DeletesWhenTheCovarianceTraceExceedsItsLimit) {
   AssociationSettings settings = quiet_settings();
   settings.max_trace = 10.0;
@@ -279,7 +374,7 @@ TEST(Tracker, JpdaAboveMaxJointEventsAssociatesByGnnAndSaysSo) {
 
 TEST(Tracker, SeesExactlyTheTracksInsideEachRegion) {
   // Tracks on a 3 m lattice around limited-range robots, each detected where it is: a track takes
-  // its detection exactly when its mean is inside the scan's region; the others' start tracks.
+  // its detection exactly when its mean is inside the scan's region.
   AssociationSettings settings = quiet_settings();
   settings.detection.probability = 0.9;
   std::vector<KnownTarget> known;
@@ -303,7 +398,8 @@ TEST(Tracker, SeesExactlyTheTracksInsideEachRegion) {
       outside += !inside;
       EXPECT_EQ(tracker.tracks()[j].hits, inside ? 2 : 1) << j;
     }
-    EXPECT_EQ(report.born.size(), outside);
+    // Each detection no track took sits on a confirmed track: a duplicate, not a newcomer.
+    EXPECT_TRUE(report.born.empty()) << outside << " outside";
       }
 }
 

@@ -1,5 +1,7 @@
 #include "mrtt/tracking/tracker.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -133,20 +135,55 @@ std::vector<std::size_t> robot_order(const std::vector<Scan>& scans) {
   return order;
 }
 
-/// The detections of a scan that `track_of_detection` leaves without a track.
-std::vector<int> untaken(const std::vector<int>& track_of_detection) {
+/// The detections of a scan inside no track's gate: only these start tracks, so that a second,
+/// noisier detection of a tracked target (another target's in the same gate, or clutter beside
+/// it) does not start a duplicate the next scans keep alive.
+std::vector<int> outside_every_gate(const GatedScan& gated, std::size_t detections) {
+  std::vector<char> gated_detection(detections, 0);
+  for (const GatedPair& pair : gated.pairs) gated_detection[static_cast<std::size_t>(pair.detection)] = 1;
   std::vector<int> left;
-  for (std::size_t k = 0; k < track_of_detection.size(); ++k)
-    if (track_of_detection[k] < 0) left.push_back(static_cast<int>(k));
+  for (std::size_t k = 0; k < detections; ++k)
+    if (!gated_detection[k]) left.push_back(static_cast<int>(k));
   return left;
 }
+
+/// Estimates a new or tentative track may duplicate: one whose mean lies in the 2-D gate of
+/// another's, d² = Δᵀ(P₁ + P₂)⁻¹Δ ≤ γ, is taken for the same target seen twice (two robots'
+/// detections of one newcomer, or a tracked target's detection outside its track's gate).
+class DuplicateFinder {
+ public:
+  explicit DuplicateFinder(double gate) : gate_(gate) {}
+
+  void add(const Estimate& estimate) {
+    const auto at = std::ranges::upper_bound(entries_, estimate.mean.x(), {}, [](const Estimate& e) { return e.mean.x(); });
+    entries_.insert(at, estimate);
+    widest_ = std::max(widest_, estimate.covariance.trace());
+  }
+
+  bool duplicates(const Estimate& estimate) const {
+    // |Δx|² ≤ d²·λ_max(P₁ + P₂) ≤ γ·tr(P₁ + P₂): only that window of means can be in the gate.
+    const double reach = std::sqrt(gate_ * (estimate.covariance.trace() + widest_));
+    const auto mean_x = [](const Estimate& e) { return e.mean.x(); };
+    const auto begin = std::ranges::lower_bound(entries_, estimate.mean.x() - reach, {}, mean_x);
+    for (auto it = begin; it != entries_.end() && it->mean.x() <= estimate.mean.x() + reach; ++it) {
+      const Eigen::Vector2d gap = estimate.mean - it->mean;
+      if (gap.dot((estimate.covariance + it->covariance).inverse() * gap) <= gate_) return true;
+    }
+    return false;
+  }
+
+ private:
+  double gate_;
+  double widest_ = 0.0;  ///< the largest covariance trace added
+  std::vector<Estimate> entries_;  ///< ascending in the mean's x
+};
 
 }  // namespace
 
 struct Tracker::StepOutcome {
-  std::vector<bool> hit;                 ///< per track
+  std::vector<int> detected;             ///< per track: the scans that detected it
   std::vector<double> expected;          ///< per track: Σ p_D over the scans
-  std::vector<std::vector<int>> leftover;  ///< per scan (in the given order): detections no track took
+  std::vector<std::vector<int>> leftover;  ///< per scan (in the given order): detections outside every gate
 };
 
 Tracker::Tracker(AssociationSettings settings, const std::vector<KnownTarget>& known, double start_time)
@@ -176,7 +213,7 @@ void Tracker::start_track(const Estimate& estimate, const TargetModel& model, Tr
 
 Tracker::StepOutcome Tracker::associate_gnn_step(const std::vector<Scan>& scans, std::vector<Estimate>& estimates) const {
   const std::size_t n = estimates.size();
-  StepOutcome a{std::vector<bool>(n, false), std::vector<double>(n, 0.0), std::vector<std::vector<int>>(scans.size())};
+  StepOutcome a{std::vector<int>(n, 0), std::vector<double>(n, 0.0), std::vector<std::vector<int>>(scans.size())};
   const TrackGrid grid(estimates, largest_finite_range(scans));
   std::vector<std::vector<Observation>> assigned(n);  // per track, in robot order
   std::vector<int> nearby;
@@ -189,12 +226,12 @@ Tracker::StepOutcome Tracker::associate_gnn_step(const std::vector<Scan>& scans,
     for (std::size_t k = 0; k < track_of_detection.size(); ++k)
       if (const int j = track_of_detection[k]; j >= 0)
         assigned[static_cast<std::size_t>(j)].push_back(scan.observation(static_cast<int>(k)));
-    a.leftover[i] = untaken(track_of_detection);
+    a.leftover[i] = outside_every_gate(gated, scan.detections.size());
   }
   for (std::size_t j = 0; j < n; ++j) {
     if (assigned[j].empty()) continue;
     estimates[j] = update(estimates[j], assigned[j], settings_.noise);  // one stacked update, as TargetBank::fuse
-    a.hit[j] = true;
+    a.detected[j] = static_cast<int>(assigned[j].size());
   }
   return a;
 }
@@ -202,7 +239,7 @@ Tracker::StepOutcome Tracker::associate_gnn_step(const std::vector<Scan>& scans,
 Tracker::StepOutcome Tracker::associate_jpda_step(const std::vector<Scan>& scans, std::vector<Estimate>& estimates,
                                                   int& gnn_clusters) const {
   const std::size_t n = estimates.size();
-  StepOutcome a{std::vector<bool>(n, false), std::vector<double>(n, 0.0), std::vector<std::vector<int>>(scans.size())};
+  StepOutcome a{std::vector<int>(n, 0), std::vector<double>(n, 0.0), std::vector<std::vector<int>>(scans.size())};
   const std::vector<Estimate> predicted = estimates;
   const TrackGrid grid(predicted, largest_finite_range(scans));
   double moved = 0.0;  // the farthest any mean has moved from the grid's in this step
@@ -211,7 +248,7 @@ Tracker::StepOutcome Tracker::associate_jpda_step(const std::vector<Scan>& scans
     const Scan& scan = scans[i];
     candidates(scan, grid, moved, tracks_, nearby);
     const GatedScan gated = gate_scan(scan, nearby, estimates, settings_, a.expected);
-    std::vector<int> track_of_detection(scan.detections.size(), -1);  // ≥ 0: taken (JPDA: by some track)
+    std::vector<int> track_of_detection(scan.detections.size(), -1);  // of the clusters associated by GNN
     for (const GatedCluster& cluster : gated_clusters(gated.pairs)) {
       const std::optional<JointMarginals> beta = joint_marginals(cluster, settings_.max_joint_events);
       if (!beta) {
@@ -222,7 +259,7 @@ Tracker::StepOutcome Tracker::associate_jpda_step(const std::vector<Scan>& scans
           if (j < 0) continue;
           const Observation z = scan.observation(k);
           estimates[static_cast<std::size_t>(j)] = update(estimates[static_cast<std::size_t>(j)], {&z, 1}, settings_.noise);
-          a.hit[static_cast<std::size_t>(j)] = true;
+          ++a.detected[static_cast<std::size_t>(j)];
         }
       } else {
         for (std::size_t t = 0; t < cluster.tracks.size(); ++t) {
@@ -236,15 +273,13 @@ Tracker::StepOutcome Tracker::associate_jpda_step(const std::vector<Scan>& scans
           }
           Estimate& estimate = estimates[static_cast<std::size_t>(j)];
           estimate = pda_update(estimate, gated.measurement(j), innovations, probabilities, beta->missed[t]);
-          if (beta->missed[t] <= 0.5) a.hit[static_cast<std::size_t>(j)] = true;
+          if (beta->missed[t] <= 0.5) ++a.detected[static_cast<std::size_t>(j)];
         }
-        for (std::size_t d = 0; d < cluster.detections.size(); ++d)
-          if (beta->clutter[d] < 0.5) track_of_detection[static_cast<std::size_t>(cluster.detections[d])] = 0;
       }
       for (const int j : cluster.tracks)
         moved = std::max(moved, (estimates[static_cast<std::size_t>(j)].mean - predicted[static_cast<std::size_t>(j)].mean).norm());
     }
-    a.leftover[i] = untaken(track_of_detection);
+    a.leftover[i] = outside_every_gate(gated, scan.detections.size());
   }
   return a;
 }
@@ -276,13 +311,19 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
   }
 
   // The tracks' new state is built beside the old one, so that a refused step changes nothing.
+  // The confirmed tracks, updated, are what a tentative track or a start must not duplicate.
+  DuplicateFinder confirmed(chi_square_quantile(settings_.gate_probability, 2));
+  for (std::size_t j = 0; j < tracks_.size(); ++j)
+    if (tracks_[j].status == TrackStatus::confirmed) confirmed.add(estimates[j]);
   std::vector<Track> kept;
   std::vector<TargetModel> kept_models;
   for (std::size_t j = 0; j < tracks_.size(); ++j) {
     Track t = tracks_[j];
     t.estimate = estimates[j];
     ++t.age;
-    if (a.hit[j]) {
+    // A step hits a track that at least half of the detections expected of it found: with one
+    // robot in reach, any detection; with several, clutter near a false track rarely does.
+    if (a.detected[j] > 0 && a.detected[j] >= 0.5 * a.expected[j]) {
       ++t.hits;
       t.misses = 0;
     } else if (a.expected[j] >= 0.5) {
@@ -290,7 +331,8 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
     }
     if (t.status == TrackStatus::tentative && t.hits >= settings_.confirm_hits) t.status = TrackStatus::confirmed;
     const bool unconfirmable = t.status == TrackStatus::tentative && t.age >= settings_.confirm_steps;
-    if (unconfirmable || t.misses >= settings_.miss_limit || !(t.estimate.covariance.trace() <= settings_.max_trace)) {
+    if (unconfirmable || t.misses >= settings_.miss_limit || !(t.estimate.covariance.trace() <= settings_.max_trace) ||
+        (t.status == TrackStatus::tentative && confirmed.duplicates(t.estimate))) {
       t.status = TrackStatus::deleted;
       report.deleted.push_back(t);
     } else {
@@ -309,8 +351,11 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
   tracks_ = std::move(kept);
   models_ = std::move(kept_models);
 
+  DuplicateFinder started(chi_square_quantile(settings_.gate_probability, 2));
   for (const Estimate& start :
        initiate_tracks(ordered, leftover, settings_.noise, settings_.birth_covariance, settings_.min_crossing_angle)) {
+    if (confirmed.duplicates(start) || started.duplicates(start)) continue;
+    started.add(start);
     report.born.push_back(next_id_);
     start_track(start, settings_.birth_model, TrackStatus::tentative, stamp);
   }
