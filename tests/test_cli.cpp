@@ -512,16 +512,20 @@ TEST_F(CliTrials, EachRowIsASingleRunsSummaryWithItsSeed) {
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error");
+  EXPECT_EQ(line,
+            "trial,seed,algorithm,association,mean_trace,final_trace,mean_error,final_error,mean_gospa,track_switches,"
+            "mean_delay,never_confirmed");
   int rows = 0;
   for (; std::getline(lines, line); ++rows) {
     std::vector<std::string> field;
     std::stringstream cells(line);
     for (std::string cell; std::getline(cells, cell, ',');) field.push_back(cell);
-    ASSERT_EQ(field.size(), 7u) << line;
+    ASSERT_EQ(field.size(), 12u) << line;
+    EXPECT_EQ(field[10], "") << "no mean_delay: no target appears after the start";
     EXPECT_EQ(field[0], std::to_string(rows / 2));
     EXPECT_EQ(field[1], std::to_string(3 + rows / 2)) << "trial t runs seed + t";
     EXPECT_EQ(field[2], rows % 2 ? "random" : "greedy");
+    EXPECT_EQ(field[3], "known") << "the scenario's own association";
     // The oracle: a single run of that seed and algorithm (its robots placed with that seed).
     const std::string single = "single-" + std::to_string(rows);
     const CommandResult r = mrtt("simulate " + scenario_.string() + " --steps 12 --seed " + field[1] + " --algorithm " + field[2] +
@@ -531,19 +535,43 @@ TEST_F(CliTrials, EachRowIsASingleRunsSummaryWithItsSeed) {
     const char* keys[] = {"mean_covariance_trace", "final_covariance_trace", "mean_estimation_error", "final_estimation_error"};
     for (int k = 0; k < 4; ++k) {
       double value = 0.0;
-      const std::string& text = field[static_cast<std::size_t>(3 + k)];
+      const std::string& text = field[static_cast<std::size_t>(4 + k)];
       ASSERT_EQ(std::from_chars(text.data(), text.data() + text.size(), value).ec, std::errc{}) << text;
       EXPECT_EQ(value, summary[keys[k]].get<double>()) << keys[k] << ", bit for bit: " << line;
     }
   }
   EXPECT_EQ(rows, 6);
   const std::string md = test::slurp(dir_ / "trials" / "summary.md");
-  EXPECT_NE(md.find("| greedy | 3 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| random | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| greedy, known | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| random, known | 3 |"), std::string::npos) << md;
   EXPECT_EQ(test::svg_tags(test::slurp(dir_ / "trials" / "trials.svg"), "<use class=\"marker\"").size(), 6u);
   // Without --algorithm, the scenario's own: the rows name it.
   run("--trials 1", "own");
-  EXPECT_NE(test::slurp(dir_ / "own" / "trials.csv").find("\n0,3,greedy,"), std::string::npos);
+  EXPECT_NE(test::slurp(dir_ / "own" / "trials.csv").find("\n0,3,greedy,known,"), std::string::npos);
+}
+
+TEST_F(CliTrials, EachAssociationRunsOnEveryTrialWithItsGospa) {
+  run("--trials 2 --association gnn,known,jpda", "tracking");
+  const std::string csv = test::slurp(dir_ / "tracking" / "trials.csv");
+  for (const std::string association : {"gnn", "known", "jpda"})
+    for (const std::string trial : {"0,3,", "1,4,"})
+      EXPECT_NE(csv.find("\n" + trial + "greedy," + association + ","), std::string::npos) << association << "\n" << csv;
+  // The gnn row's mean GOSPA is a single run's (summary.json's detections block), bit for bit.
+  const CommandResult r = mrtt("simulate " + scenario_.string() + " --steps 12 --seed 4 --association gnn --out " +
+                               (dir_ / "single").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double gospa = json::parse(test::slurp(dir_ / "single" / "summary.json"))["detections"]["mean_gospa"].get<double>();
+  const std::size_t row = csv.find("\n1,4,greedy,gnn,");
+  std::vector<std::string> field;
+  std::stringstream cells(csv.substr(row + 1, csv.find('\n', row + 1) - row - 1));
+  for (std::string cell; std::getline(cells, cell, ',');) field.push_back(cell);
+  ASSERT_GE(field.size(), 9u);
+  double value = 0.0;
+  ASSERT_EQ(std::from_chars(field[8].data(), field[8].data() + field[8].size(), value).ec, std::errc{}) << field[8];
+  EXPECT_EQ(value, gospa) << "bit for bit";
+  const std::string md = test::slurp(dir_ / "tracking" / "summary.md");
+  EXPECT_NE(md.find("| greedy, jpda | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("track switches"), std::string::npos) << md;
 }
 
 TEST_F(CliTrials, ThreadCountAndShardsChangeNoByte) {
@@ -581,6 +609,8 @@ TEST_F(CliTrials, BadTrialsAndShardValuesExit2NamingTheOption) {
       {"--trials 3 --shard 1/-3", "--shard"},  {"--trials 3 --shard /3", "--shard"},   {"--trials 3 --shard 1/99999999999", "--shard"},
       {"--shard 0/2", "--shard"},              {"--algorithm greedy,random", "--algorithm"},
       {"--trials 2 --algorithm greedy,magic", "--algorithm"}, {"--trials 2 --algorithm greedy,", "--algorithm"},
+      {"--association gnn,jpda", "--association"},          {"--trials 2 --association gnn,magic", "--association"},
+      {"--trials 2 --association gnn,", "--association"},   {"--trials 2 --association ,", "--association"},
   };
   for (const auto& [flags, option] : cases) {
     const CommandResult r = mrtt("simulate " + scenario_.string() + " --steps 2 " + flags + " --out " + (dir_ / "never").string());

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -264,6 +266,69 @@ TEST(Tracker, DeletesATentativeTrackOnceAConfirmedTrackIsInItsGate) {
     // Tentative: deleted at the first step the gap is in the gate; confirmed: never.
     EXPECT_EQ(deleted_at, confirm_hits == 6 ? 5 : -1);
   }
+}
+
+TEST(Tracker, ClutterAloneRarelyLeavesAConfirmedTrackThatOutlivesMissLimit) {
+  // One robot sees only clutter: λ = 2 false detections per step, uniform in range [0, 10] m and
+  // bearing. A clutter track is confirmed when M − 1 of its next N − 1 steps hit it, and outlives
+  // miss_limit steps after that only if one of them hits it too. Each step hits it with
+  // probability q ≤ κ·V_gate, V_gate = π γ √det S of its 2-D gate, S at most 2R + H(B + N Q)Hᵀ
+  // (born at a detection: H J R Jᵀ Hᵀ = R) for a track at r ≥ r0. So per seed of T steps
+  //   E[such tracks] ≤ T λ (C(N−1, M−1) q^(M−1) · miss_limit · q + r0 / r_max),
+  // the last term for the tracks born nearer than r0, whose gates this bound does not hold.
+  AssociationSettings settings;
+  settings.association = Association::gnn;
+  settings.noise = {{0.01, 0.0}, {0.01, 0.0}};  // R = diag(0.01 m², 0.01 rad²) everywhere
+  settings.detection.probability = 0.9;
+  settings.clutter_rate = 2.0;
+  settings.birth_model = {RandomWalk{}, 1e-9 * Eigen::Matrix2d::Identity()};
+  settings.birth_covariance = 1e-9 * Eigen::Matrix2d::Identity();
+  settings.confirm_hits = 2;  // 2 of 3: false tracks are confirmed (a few per seed), so deletion is exercised
+  settings.confirm_steps = 3;
+  settings.miss_limit = 3;
+  const SensingRegion region{10.0, 2 * std::numbers::pi};
+  const Pose pose{};
+  const int steps = 40, seeds = 20;
+
+  const double gamma = chi_square_quantile(settings.gate_probability, 2), r0 = 1e-3, r_max = region.max_range;
+  const double kappa = clutter_intensity(settings, SensorKind::range_bearing, region);
+  const double spread = settings.birth_covariance(0, 0) + settings.confirm_steps * settings.birth_model.process_noise(0, 0);
+  const double det_s = (2 * 0.01 + spread) * (2 * 0.01 + spread / (r0 * r0));
+  const double q = kappa * std::numbers::pi * gamma * std::sqrt(det_s);
+  const double ways = 2.0;  // C(N − 1, M − 1) = C(2, 1)
+  const double expected = steps * settings.clutter_rate *
+                          (ways * std::pow(q, settings.confirm_hits - 1) * settings.miss_limit * q + r0 / r_max);
+  ASSERT_LT(expected, 0.25) << "q " << q;
+  // With E ≤ 0.25 per seed, P(such a track) ≤ 0.25 (Markov), and 10 or more of 20 seeds with one
+  // has probability below 1.4 %.
+
+  int seeds_with_one = 0, confirmations = 0;
+  for (int seed = 0; seed < seeds; ++seed) {
+    std::mt19937_64 rng(100 + seed);
+    std::poisson_distribution<int> count(settings.clutter_rate);
+    std::uniform_real_distribution<double> range(0.0, r_max), bearing(-std::numbers::pi, std::numbers::pi);
+    Tracker tracker(settings);
+    std::map<int, int> confirmed_at;  // track id: the step it was first seen confirmed (kept after deletion)
+    bool outlived = false;
+    for (int step = 0; step < steps; ++step) {
+      Scan scan{0, pose, SensorKind::range_bearing, region, {}};
+      for (int k = count(rng); k > 0; --k) {
+        Detection z(2);
+        z << range(rng), bearing(rng);
+        scan.detections.push_back(z);
+      }
+      tracker.step(step * settings.dt, {scan});
+      for (const Track& t : tracker.tracks()) {
+        if (t.status != TrackStatus::confirmed) continue;
+        const int since = step - confirmed_at.try_emplace(t.id, step).first->second;
+        outlived |= since >= settings.miss_limit;
+      }
+    }
+    seeds_with_one += outlived;
+    confirmations += static_cast<int>(confirmed_at.size());
+  }
+  EXPECT_LE(seeds_with_one, 9) << "expected at most " << expected << " per seed";
+  EXPECT_GT(confirmations, seeds) << "clutter does confirm tracks now and then: their deletion is what is tested";
 }
 
 TEST(Tracker, DeletesWhenTheCovarianceTraceExceedsItsLimit) {

@@ -2,6 +2,8 @@
 // thread counts, shards, the stop request and the refusals.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mrtt/experiment/trials.hpp"
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
@@ -54,6 +56,63 @@ TEST(Trials, EachRowIsTheSummaryOfASingleRunWithItsSeed) {
   // The seeds differ in their runs, and the two algorithms in theirs.
   EXPECT_NE(rows[0].mean_error, rows[2].mean_error);
   EXPECT_NE(rows[0].mean_error, rows[1].mean_error);
+}
+
+// Detections with a target born at 3 s: GOSPA, switches and its confirmation delay per trial.
+constexpr const char* kFound = R"(
+name: found
+world: {width: 20, height: 20, detection_probability: 0.9, clutter_rate: 1}
+steps: 30
+measure: region
+sensing: {max_range: 12}
+robots: {count: 4, sensor: range_bearing}
+targets:
+  - {motion: circular, center: [6, 6], turn_rate: 0.2, speed: 0.5}
+  - {motion: random_walk, position: [14, 12], process_noise: 0.001, birth: 3}
+tracker: {association: gnn, confirm: [2, 3]}
+)";
+
+TEST(Trials, EachAssociationsRowIsTheSummaryOfASingleRunGospaAndDelaysIncluded) {
+  const auto scenario_of = [](const char* yaml) -> TrialScenario {
+    return [yaml](std::uint64_t seed, const TrialSetting& setting) {
+      return parse_scenario(yaml, "s.yaml", {.seed = seed, .algorithm = setting.algorithm, .association = setting.association});
+    };
+  };
+  const auto tracking = [](std::optional<Association> a) { return std::optional<std::optional<Association>>(std::in_place, a); };
+  for (const auto& [yaml, associations] :
+       {std::pair{kFound, std::vector<std::optional<Association>>{Association::gnn, Association::jpda}},
+        std::pair{kPlacedAtRandom, std::vector<std::optional<Association>>{std::nullopt, Association::gnn}}}) {
+    const Scenario first = scenario_of(yaml)(3, {});
+    TrialsOptions o{.seed = 3, .trials = 3, .settings = trial_settings(first, {}, associations)};
+    ASSERT_EQ(o.settings.size(), associations.size());
+    for (std::size_t k = 0; k < associations.size(); ++k) {
+      EXPECT_EQ(o.settings[k].algorithm, first.tracker.algorithm);
+      EXPECT_EQ(o.settings[k].association, tracking(associations[k]));
+    }
+    const std::vector<TrialRow> rows = run_trials(scenario_of(yaml), o);
+    ASSERT_EQ(rows.size(), 3 * associations.size());
+    for (const TrialRow& row : rows) {
+      const SimulationSummary single = summarize(simulate(scenario_of(yaml)(row.seed, row.setting)));
+      EXPECT_EQ(row.mean_gospa, single.mean_gospa) << "bit for bit";
+      EXPECT_GT(row.mean_gospa, 0.0);
+      EXPECT_EQ(row.mean_error, single.mean_error);
+      EXPECT_EQ(row.track_switches, single.track_switches);
+      EXPECT_EQ(row.never_confirmed, single.never_confirmed);
+      if (yaml == kFound && single.never_confirmed == 0) {
+        ASSERT_EQ(single.confirmation_delays.size(), 1u) << "the target born at 3 s";
+        EXPECT_EQ(row.mean_delay, single.confirmation_delays[0]);
+      } else if (yaml == kPlacedAtRandom) {
+        EXPECT_TRUE(std::isnan(row.mean_delay)) << "no target appears after the start";
+      }
+    }
+  }
+  // Both lists: algorithms outer.
+  const std::vector<TrialSetting> both =
+      trial_settings(scenario_of(kFound)(1, {}), std::vector{Algorithm::greedy, Algorithm::random},
+                     std::vector<std::optional<Association>>{Association::jpda, std::nullopt});
+  const std::vector<TrialSetting> expected{{Algorithm::greedy, tracking(Association::jpda)}, {Algorithm::greedy, tracking(std::nullopt)},
+                                           {Algorithm::random, tracking(Association::jpda)}, {Algorithm::random, tracking(std::nullopt)}};
+  EXPECT_EQ(both, expected);
 }
 
 TEST(Trials, ASettingOfNoneRunsTheScenarioAsGiven) {

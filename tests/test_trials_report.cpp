@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -27,7 +28,8 @@ StoredTrials random_trials(int trials) {
                         .mean_trace = test::uniform(rng, 0.0, 1.0),
                         .final_trace = test::uniform(rng, 0.0, 1.0),
                         .mean_error = test::uniform(rng, 0.1, 2.0),
-                        .final_error = test::uniform(rng, 0.0, 3.0)});
+                        .final_error = test::uniform(rng, 0.0, 3.0),
+                        .mean_gospa = test::uniform(rng, 0.2, 4.0)});
   return t;
 }
 
@@ -47,16 +49,53 @@ TEST(TrialsReport, SummaryHasEachSettingsMeanAndSampleStd) {
   const StoredTrials t = random_trials(9);
   const std::string md = trials_summary_markdown(t);
   for (const TrialSetting& setting : t.options.settings) {
-    std::vector<double> figures[4];
+    std::vector<double> figures[5];
     for (const TrialRow& r : t.rows)
       if (r.setting == setting)
-        for (int f = 0; f < 4; ++f) figures[f].push_back(std::array{r.mean_trace, r.final_trace, r.mean_error, r.final_error}[f]);
+        for (int f = 0; f < 5; ++f)
+          figures[f].push_back(std::array{r.mean_trace, r.final_trace, r.mean_error, r.final_error, r.mean_gospa}[f]);
     std::ostringstream line;
     line << "| " << setting_name(setting) << " | 9 |";
     for (const auto& v : figures) line << ' ' << mean_and_std(v) << " |";
     EXPECT_NE(md.find(line.str() + "\n"), std::string::npos) << line.str() << "\n" << md;
   }
   EXPECT_NE(md.find("9 trials, seeds 4 … 12"), std::string::npos) << md;
+}
+
+TEST(TrialsReport, DetectionSettingsAddSwitchesAndDelaysLeavingMissingDelaysOut) {
+  // Two associations: known's GOSPA only; gnn's switches, delays (NaN in odd trials) and counts.
+  std::mt19937_64 rng(8);
+  const auto tracking = [](std::optional<Association> a) { return std::optional<std::optional<Association>>(std::in_place, a); };
+  TrialsOptions o{.seed = 1, .trials = 6, .settings = {{Algorithm::greedy, tracking(std::nullopt)}, {Algorithm::greedy, tracking(Association::gnn)}}};
+  StoredTrials t{to_json(resolve_scenario("clutter")), o, {}};
+  std::vector<double> gospa[2], switches, delays, never;
+  for (int trial = 0; trial < o.trials; ++trial)
+    for (std::size_t k = 0; k < 2; ++k) {
+      TrialRow r{.trial = trial, .seed = 1u + static_cast<unsigned>(trial), .setting = o.settings[k],
+                 .mean_gospa = test::uniform(rng, 0.2, 4.0)};
+      gospa[k].push_back(r.mean_gospa);
+      if (k == 1) {
+        r.track_switches = static_cast<int>(rng() % 7);
+        r.mean_delay = trial % 2 ? std::numeric_limits<double>::quiet_NaN() : test::uniform(rng, 0.5, 9.0);
+        r.never_confirmed = static_cast<int>(rng() % 3);
+        switches.push_back(r.track_switches);
+        if (!std::isnan(r.mean_delay)) delays.push_back(r.mean_delay);
+        never.push_back(r.never_confirmed);
+      }
+      t.rows.push_back(r);
+    }
+  const std::string md = trials_summary_markdown(t);
+  EXPECT_NE(md.find("| mean GOSPA (m) | track switches | confirmation delay (s) | never confirmed |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find(" | " + mean_and_std(gospa[0]) + " | " + mean_and_std({0, 0, 0, 0, 0, 0}) + " | – | " +
+                    mean_and_std({0, 0, 0, 0, 0, 0}) + " |\n"),
+            std::string::npos)
+      << "known: no delay at all\n" << md;
+  EXPECT_NE(md.find(" | " + mean_and_std(gospa[1]) + " | " + mean_and_std(switches) + " | " + mean_and_std(delays) + " | " +
+                    mean_and_std(never) + " |\n"),
+            std::string::npos)
+      << "gnn: the delays of the even trials only\n" << md;
+  EXPECT_NE(trials_chart_svg(t).find("GOSPA"), std::string::npos);
+  EXPECT_EQ(trials_summary_markdown(random_trials(3)).find("track switches"), std::string::npos) << "no detections: no such column";
 }
 
 TEST(TrialsReport, FigureDrawsEachSettingsErrorsSorted) {

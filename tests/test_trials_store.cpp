@@ -2,6 +2,7 @@
 // shards into a single run's files, and shard files that are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -29,12 +30,23 @@ StoredTrials stored(const TrialsOptions& options, std::uint64_t draw = 1) {
                         .mean_trace = figure(),
                         .final_trace = 0.1 + 0.2,
                         .mean_error = figure(),
-                        .final_error = std::numeric_limits<double>::denorm_min()});
+                        .final_error = std::numeric_limits<double>::denorm_min(),
+                        .mean_gospa = figure(),
+                        .track_switches = static_cast<int>(rng() % 1000),
+                        .mean_delay = trial % 2 ? figure() : std::numeric_limits<double>::quiet_NaN(),
+                        .never_confirmed = static_cast<int>(rng() % 10)});
   return t;
 }
 
+/// tracker.association set to `association` (none: known).
+std::optional<std::optional<Association>> tracking(std::optional<Association> association) {
+  return std::optional<std::optional<Association>>(std::in_place, association);
+}
+
 TrialsOptions options() {
-  return {.seed = 11, .trials = 7, .settings = {{Algorithm::greedy}, {}, {Algorithm::random}}};
+  return {.seed = 11,
+          .trials = 7,
+          .settings = {{Algorithm::greedy, tracking(Association::gnn)}, {}, {Algorithm::random, tracking(std::nullopt)}}};
 }
 
 StoredTrials parsed(const StoredTrials& t) {
@@ -53,8 +65,13 @@ TEST(TrialsStore, WritesAndReadsBackTheSameTrials) {
   EXPECT_EQ(trials_files(back).options_json, trials_files(t).options_json);
   EXPECT_EQ(trials_files(back).trials_csv, trials_files(t).trials_csv);
   const std::string csv = trials_files(t).trials_csv;
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error");
-  EXPECT_NE(csv.find("\n1,12,,"), std::string::npos) << "a setting of none: the algorithm column empty\n" << csv;
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "trial,seed,algorithm,association,mean_trace,final_trace,mean_error,final_error,mean_gospa,track_switches,"
+            "mean_delay,never_confirmed");
+  EXPECT_NE(csv.find("\n1,12,,,"), std::string::npos) << "a setting of none: the algorithm and association columns empty\n" << csv;
+  EXPECT_NE(csv.find("\n0,11,greedy,gnn,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,11,random,known,"), std::string::npos) << "known is a setting, not the scenario's own\n" << csv;
+  EXPECT_TRUE(std::isnan(back.rows[0].mean_delay)) << "no delay (NaN) is an empty field, read back as NaN";
 
   StoredTrials broken = t;
   broken.scenario_json = "{\"name\":";
@@ -117,19 +134,23 @@ TEST(TrialsStore, BadShardFilesAreRefusedNamingFileAndField) {
   };
   EXPECT_EQ(csv_refused(good.trials_csv), "accepted");
   EXPECT_EQ(csv_refused("trial,seed\n"), "s/trials.csv:1: not a trials.csv header (expected "
-                                         "trial,seed,algorithm,mean_trace,final_trace,mean_error,final_error)");
+                                         "trial,seed,algorithm,association,mean_trace,final_trace,mean_error,final_error,"
+                                         "mean_gospa,track_switches,mean_delay,never_confirmed)");
   const std::string first_row = good.trials_csv.substr(0, good.trials_csv.find('\n', good.trials_csv.find('\n') + 1) + 1);
   EXPECT_EQ(csv_refused(first_row), "s/trials.csv: 1 rows, but shard 1/2 of these trials has 3 trials of 3 settings");
   EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,greedy,", "\n1,13,greedy,")),
-            "s/trials.csv:2: expected the row of trial 1 (seed 12), greedy here");
+            "s/trials.csv:2: expected the row of trial 1 (seed 12), greedy, gnn here");
   EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,,", "\n1,12,random,")),
             "s/trials.csv:3: expected the row of trial 1 (seed 12), as given here");
   EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,greedy,", "\n1,12,magic,")),
             "s/trials.csv:2: algorithm: unknown algorithm \"magic\"");
+  EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,greedy,gnn,", "\n1,12,greedy,magic,")),
+            "s/trials.csv:2: association: unknown association \"magic\" (expected known, gnn or jpda)");
   EXPECT_EQ(csv_refused(replaced(good.trials_csv, ",0.30000000000000004,", ",nan,")),
             "s/trials.csv:2: final_trace: expected a finite number, got \"nan\"");
-  EXPECT_EQ(csv_refused(replaced(good.trials_csv, ",5e-324\n", ",5e-324,1\n")), "s/trials.csv:2: expected 7 comma-separated fields");
-  EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,greedy,", "\n1,12\n")), "s/trials.csv:2: expected 7 comma-separated fields");
+  EXPECT_EQ(csv_refused(replaced(good.trials_csv, first_row, first_row.substr(0, first_row.size() - 1) + ",1\n")),
+            "s/trials.csv:2: expected 12 comma-separated fields");
+  EXPECT_EQ(csv_refused(replaced(good.trials_csv, "\n1,12,greedy,", "\n1,12\n")), "s/trials.csv:2: expected 12 comma-separated fields");
 
   EXPECT_EQ(json_refused(replaced(good.options_json, "\"trials\": 7", "\"trials\": 0")),
             "s/trials.json: trials: must be between 1 and 100000, got 0");
@@ -139,8 +160,12 @@ TEST(TrialsStore, BadShardFilesAreRefusedNamingFileAndField) {
             "s/trials.json: settings[0].algorithm: unknown al");
   EXPECT_EQ(json_refused(replaced(good.options_json, "\"algorithm\": \"greedy\"", "\"speed\": 1", settings)),
             "s/trials.json: settings[0].speed: unknown key");
-  EXPECT_EQ(json_refused(replaced(good.options_json, "\"algorithm\": \"random\"", "\"algorithm\": \"greedy\"", settings)),
+  EXPECT_EQ(json_refused(replaced(replaced(good.options_json, "\"algorithm\": \"random\"", "\"algorithm\": \"greedy\"", settings),
+                                  "\"association\": \"known\"", "\"association\": \"gnn\"", settings)),
             "s/trials.json: settings[2]: given twice");
+  EXPECT_EQ(json_refused(replaced(good.options_json, "\"association\": \"gnn\"", "\"association\": \"psychic\"", settings))
+                .substr(0, 50),
+            "s/trials.json: settings[0].association: unknown as");
   EXPECT_EQ(json_refused(replaced(good.options_json, "\"seed\": 11,\n \"trials\"", "\"seed\": -1,\n \"trials\"")).substr(0, 21),
             "s/trials.json: seed: ");
   // 1/2 as 2/2 and as 1/0: refused, never a division by zero.

@@ -89,6 +89,25 @@ inline Shard parse_shard(const std::string& text) {
   return {index.value, count.value};
 }
 
+/// The items of a comma-separated list ("1.5,3,inf"), each read by `parse` into a value or a
+/// refusal naming it; a value given twice counts once (as --targets and --algorithms do), so
+/// that no setting runs twice.
+template <typename Parse>
+auto parse_list(const std::string& text, const std::string& flag, const std::string& what, Parse parse) {
+  std::vector<typename decltype(parse(std::string_view()))::value_type> values;
+  const auto refuse = [&](std::string_view item) {
+    return InvalidInput(flag, "expected a comma-separated list of " + what + ", got \"" + std::string(item) + "\"");
+  };
+  if (text.empty() || text.back() == ',') throw refuse(text);
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    const auto value = parse(std::string_view(item));
+    if (!value) throw refuse(item);
+    if (std::find(values.begin(), values.end(), *value) == values.end()) values.push_back(*value);
+  }
+  return values;
+}
+
 /// A comma-separated list of algorithm names (--algorithms, simulate's --algorithm), each once in
 /// the order first given; an unknown or empty name is refused naming `flag`.
 inline std::vector<Algorithm> parse_algorithm_list(const std::string& text, const std::string& flag) {

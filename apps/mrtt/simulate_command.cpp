@@ -70,26 +70,25 @@ ScenarioFile read_scenario(const std::string& name_or_path, const ScenarioOverri
   }
 }
 
-/// `mrtt simulate SCENARIO --trials K`: the seeds seed … seed + K − 1 (this shard's), once per
-/// --algorithm, into trials.csv, summary.md, trials.svg and trials.json.
-/// --association, when given: known (none) or a detection tracker.
-std::optional<std::optional<Association>> association_override(const SimulateArguments& args) {
-  if (args.association.empty()) return std::nullopt;
-  const std::optional<std::optional<Association>> association = parse_scenario_association(args.association);
-  if (!association)
-    throw InvalidInput("--association", "unknown association \"" + args.association + "\" (expected known, gnn or jpda)");
-  return association;
+/// --association: known (none) or a detection tracker, each given once; empty: not given.
+std::vector<std::optional<Association>> associations_of(const SimulateArguments& args) {
+  if (args.association.empty()) return {};
+  return parse_list(args.association, "--association", "known, gnn or jpda", parse_scenario_association);
 }
 
+/// `mrtt simulate SCENARIO --trials K`: the seeds seed … seed + K − 1 (this shard's), once per
+/// --algorithm and --association, into trials.csv, summary.md, trials.svg and trials.json.
 int run_trials(const SimulateArguments& args, const std::vector<Algorithm>& algorithms, ExecutionSettings execution) {
   const InputLimits limits = input_limits(args.max_input_size, execution.max_memory_bytes);
-  const ScenarioOverrides overrides{args.seed, args.steps, std::nullopt, association_override(args)};
-  const Scenario scenario = read_scenario(args.scenario, overrides, limits).scenario;
-  TrialsOptions options{
-      .seed = scenario.seed, .trials = *args.trials, .settings = algorithm_settings(scenario, algorithms), .execution = execution};
+  const std::vector<std::optional<Association>> associations = associations_of(args);
+  const Scenario scenario = read_scenario(args.scenario, {args.seed, args.steps}, limits).scenario;
+  TrialsOptions options{.seed = scenario.seed,
+                        .trials = *args.trials,
+                        .settings = trial_settings(scenario, algorithms, associations),
+                        .execution = execution};
   if (!args.shard.empty()) options.shard = parse_shard(args.shard);
   validate(options);
-  const TrialScenario scenario_of = seeded_scenarios(args.scenario, {std::nullopt, args.steps, std::nullopt, overrides.association}, limits);
+  const TrialScenario scenario_of = seeded_scenarios(args.scenario, {std::nullopt, args.steps}, limits);
   for (const TrialSetting& setting : options.settings) scenario_of(options.seed, setting);  // refused now, not in a trial
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("out/simulate") / (scenario.name + "-trials") : std::filesystem::path(args.out);
@@ -129,7 +128,15 @@ int run_trials(const SimulateArguments& args, const std::vector<Algorithm>& algo
     for (const TrialRow& row : trials.rows)
       if (row.setting == setting) errors.push_back(row.mean_error);
     const Statistic error = statistic_of(errors);
-    std::cout << setting_name(setting) << ": mean estimation error " << error.mean << " ± " << error.std << " m\n";
+    std::cout << setting_name(setting) << ": mean estimation error " << error.mean << " ± " << error.std << " m";
+    if (setting.association && setting.association->has_value()) {
+      std::vector<double> distances;
+      for (const TrialRow& row : trials.rows)
+        if (row.setting == setting) distances.push_back(row.mean_gospa);
+      const Statistic gospa = statistic_of(distances);
+      std::cout << ", mean GOSPA " << gospa.mean << " ± " << gospa.std << " m";
+    }
+    std::cout << '\n';
   }
   std::cout << "wrote " << out.string() << "/{" << file_list << "}\n";
   return exit_ok;
@@ -143,9 +150,12 @@ int run_simulate(const SimulateArguments& args) {
   if (args.trials) return run_trials(args, algorithms, execution);
   if (!args.shard.empty()) throw InvalidInput("--shard", "splits the trials of --trials K; a single run has none");
   if (algorithms.size() > 1) throw InvalidInput("--algorithm", "a list of algorithms needs --trials K (one run has one algorithm)");
+  const std::vector<std::optional<Association>> associations = associations_of(args);
+  if (associations.size() > 1)
+    throw InvalidInput("--association", "a list of associations needs --trials K (one run tracks one way)");
   ScenarioOverrides overrides{args.seed, args.steps, std::nullopt};
   if (!algorithms.empty()) overrides.algorithm = algorithms.front();
-  overrides.association = association_override(args);
+  if (!associations.empty()) overrides.association = associations.front();
   const ScenarioFile file = read_scenario(args.scenario, overrides, input_limits(args.max_input_size, execution.max_memory_bytes));
   const Scenario& scenario = file.scenario;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out/simulate") / scenario.name : std::filesystem::path(args.out);
@@ -211,7 +221,8 @@ Subcommand add_simulate_command(CLI::App& app) {
                           " (gather, distributed-greedy and auction need the scenario's communication section); with --trials a "
                           "comma-separated list, each run on every trial");
   command->add_option("--association", args->association,
-                      "Overrides tracker.association: known (labelled measurements), gnn or jpda (unlabelled detections)");
+                      "Overrides tracker.association: known (labelled measurements), gnn or jpda (unlabelled detections); "
+                      "with --trials a comma-separated list, each run on every trial");
   command->add_option("--seed", args->seed, "Overrides the scenario's seed; with --trials the first trial's");
   command->add_option("--steps", args->steps, "Overrides the scenario's number of steps")
       ->check(integer_check(0, std::numeric_limits<int>::max()));

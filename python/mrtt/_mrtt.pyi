@@ -218,6 +218,7 @@ def simulate_trials(
     *,
     trials: int,
     algorithms: Sequence[str] | None = None,
+    associations: Sequence[str] | None = None,
     seed: int | None = None,
     steps: int | None = None,
     shard: tuple[int, int] = (0, 1),

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "bindings.hpp"
@@ -141,6 +142,13 @@ TrialScenario to_seeded_scenarios(py::handle source, const ScenarioOverrides& ov
   return seeded_scenarios(path, overrides, limits);
 }
 
+/// An association's name ("known", "gnn" or "jpda"), or InvalidInput naming `field`.
+std::optional<Association> to_association(const std::string& name, const std::string& field) {
+  const std::optional<std::optional<Association>> association = parse_scenario_association(name);
+  if (!association) throw InvalidInput(field, "unknown association \"" + name + "\" (expected known, gnn or jpda)");
+  return *association;
+}
+
 py::dict summary_dict(const SimulationResult& result) {
   using namespace pybind11::literals;
   const SimulationSummary s = summarize(result);
@@ -149,7 +157,10 @@ py::dict summary_dict(const SimulationResult& result) {
                   "median_planning_seconds"_a = s.median_planning_seconds,
                   "max_planning_seconds"_a = s.max_planning_seconds, "mean_rounds"_a = s.mean_rounds,
                   "max_rounds"_a = s.max_rounds, "mean_bytes_per_robot"_a = s.mean_bytes_per_robot,
-                  "max_spread"_a = s.max_spread);
+                  "max_spread"_a = s.max_spread, "mean_gospa"_a = s.mean_gospa,
+                  "mean_gospa_localisation"_a = s.mean_gospa_localisation, "mean_gospa_missed"_a = s.mean_gospa_missed,
+                  "mean_gospa_false"_a = s.mean_gospa_false, "track_switches"_a = s.track_switches,
+                  "confirmation_delays"_a = s.confirmation_delays, "never_confirmed"_a = s.never_confirmed);
 }
 
 }  // namespace
@@ -192,7 +203,9 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
       .def_property_readonly("summary", [](const Simulation& s) { return summary_dict(s.result); },
                              "The figures of summary.json, named as there: mean and final covariance trace and "
                              "estimation error (means over targets), median and max planning seconds; the radio's "
-                             "mean and max rounds, mean bytes per robot per step and max spread (0 without one).")
+                             "mean and max rounds, mean bytes per robot per step and max spread (0 without one); mean GOSPA "
+                             "and its parts (known association: the targets against their estimates), and, tracking "
+                             "from detections, track switches, confirmation delays (s) and targets never confirmed.")
       .def(
           "save",
           [](const Simulation& s, const std::filesystem::path& directory, bool force) {
@@ -214,9 +227,7 @@ and ``bytes`` int64 (T+1,), the planners' rounds and all bytes sent per step (0 
             .steps = steps,
             .algorithm = algorithm ? std::optional(to_algorithm(*algorithm, "algorithm")) : std::nullopt};
         if (association) {
-          overrides.association = parse_scenario_association(*association);
-          if (!overrides.association)
-            throw InvalidInput("association", "unknown association \"" + *association + "\" (expected known, gnn or jpda)");
+          overrides.association = to_association(*association, "association");
         }
         const std::size_t max_memory_bytes = to_max_memory(max_memory);
         const ScenarioFile resolved = to_scenario(scenario, overrides, to_input_limits(max_input_size, max_memory_bytes));
@@ -248,17 +259,21 @@ The GIL is released while it runs. Returns an mrtt.Simulation.
   m.def(
       "simulate_trials",
       [](py::handle scenario, int trials, const std::optional<std::vector<std::string>>& algorithms,
-         std::optional<std::uint64_t> seed, std::optional<int> steps, std::pair<int, int> shard, int threads,
-         py::handle max_memory, py::handle max_input_size, double max_evaluations) {
+         const std::optional<std::vector<std::string>>& associations, std::optional<std::uint64_t> seed,
+         std::optional<int> steps, std::pair<int, int> shard, int threads, py::handle max_memory, py::handle max_input_size,
+         double max_evaluations) {
         std::vector<Algorithm> chosen;
         for (const std::string& name : algorithms.value_or(std::vector<std::string>{})) chosen.push_back(to_algorithm(name, "algorithms"));
+        std::vector<std::optional<Association>> tracking;
+        for (const std::string& name : associations.value_or(std::vector<std::string>{}))
+          tracking.push_back(to_association(name, "associations"));
         const std::size_t max_memory_bytes = to_max_memory(max_memory);
         const InputLimits limits = to_input_limits(max_input_size, max_memory_bytes);
         const ScenarioOverrides overrides{.seed = seed, .steps = steps};
         const Scenario first = to_scenario(scenario, overrides, limits).scenario;
         TrialsOptions options{.seed = first.seed,
                               .trials = trials,
-                              .settings = algorithm_settings(first, chosen),
+                              .settings = trial_settings(first, chosen, tracking),
                               .shard = {shard.first, shard.second},
                               .execution = {.threads = checked_threads(threads),
                                             .max_memory_bytes = max_memory_bytes,
@@ -266,7 +281,8 @@ The GIL is released while it runs. Returns an mrtt.Simulation.
         validate(options);
         // Each algorithm the scenario cannot run is refused now, its field named as simulate() names it.
         for (const TrialSetting& setting : options.settings)
-          to_scenario(scenario, {.seed = seed, .steps = steps, .algorithm = setting.algorithm}, limits);
+          to_scenario(scenario, {.seed = seed, .steps = steps, .algorithm = setting.algorithm, .association = setting.association},
+                      limits);
         const TrialScenario scenario_of = to_seeded_scenarios(scenario, {.steps = steps}, limits);
         std::vector<TrialRow> rows;
         {
@@ -276,25 +292,33 @@ The GIL is released while it runs. Returns an mrtt.Simulation.
         py::list out;
         for (const TrialRow& r : rows)
           out.append(py::dict("trial"_a = r.trial, "seed"_a = r.seed, "algorithm"_a = std::string(to_string(*r.setting.algorithm)),
+                              "association"_a = std::string(association_name(*r.setting.association)),
                               "mean_covariance_trace"_a = r.mean_trace, "final_covariance_trace"_a = r.final_trace,
-                              "mean_estimation_error"_a = r.mean_error, "final_estimation_error"_a = r.final_error));
+                              "mean_estimation_error"_a = r.mean_error, "final_estimation_error"_a = r.final_error,
+                              "mean_gospa"_a = r.mean_gospa, "track_switches"_a = r.track_switches,
+                              "mean_confirmation_delay"_a = std::isnan(r.mean_delay) ? py::none() : py::cast(r.mean_delay), "never_confirmed"_a = r.never_confirmed));
         return out;
       },
-      "scenario"_a = "paper-sufficient", py::kw_only(), "trials"_a, "algorithms"_a = py::none(), "seed"_a = py::none(),
+      "scenario"_a = "paper-sufficient", py::kw_only(), "trials"_a, "algorithms"_a = py::none(), "associations"_a = py::none(),
+      "seed"_a = py::none(),
       "steps"_a = py::none(), "shard"_a = std::pair<int, int>{0, 1}, "threads"_a = 1, "max_memory"_a = py::none(),
       "max_input_size"_a = py::none(), "max_evaluations"_a = ExecutionSettings{}.max_evaluations, R"doc(
 Closed-loop statistics, like ``mrtt simulate --trials`` (docs/simulation.md): the scenario run on
 the seeds seed, seed + 1, ..., seed + trials - 1 (``seed`` None: the scenario's), once per algorithm
-of ``algorithms`` (None: the scenario's own), each run reduced to its summary as it goes.
+of ``algorithms`` (None: the scenario's own) and of ``associations`` ("known", "gnn", "jpda";
+None: the scenario's own), each run reduced to its summary as it goes.
 
 ``scenario``, ``seed``, ``steps``, ``max_memory``, ``max_input_size`` and ``max_evaluations`` are
-as in :func:`simulate`; trial t is exactly ``simulate(scenario, seed=seed + t, algorithm=a)``'s
-summary (robots given as a count placed with that seed). ``trials`` is in [1, 100000];
-``shard=(i, k)`` runs only the trials t with t % k == i, as ``compare`` splits them. ``threads``
-runs trials in parallel (results do not depend on it). The GIL is released while it runs.
-Returns one dict per trial and algorithm, in (trial, algorithm) order: ``trial``, ``seed``,
-``algorithm`` and the summary's ``mean_covariance_trace``, ``final_covariance_trace``,
-``mean_estimation_error`` and ``final_estimation_error`` (``pandas.DataFrame(rows)`` tabulates them).
+as in :func:`simulate`; trial t is exactly ``simulate(scenario, seed=seed + t, algorithm=a,
+association=s)``'s summary (robots given as a count placed with that seed). ``trials`` is in
+[1, 100000]; ``shard=(i, k)`` runs only the trials t with t % k == i, as ``compare`` splits them.
+``threads`` runs trials in parallel (results do not depend on it). The GIL is released while it
+runs. Returns one dict per trial, algorithm and association, in (trial, algorithm, association)
+order: ``trial``, ``seed``, ``algorithm``, ``association`` and the summary's
+``mean_covariance_trace``, ``final_covariance_trace``, ``mean_estimation_error``,
+``final_estimation_error``, ``mean_gospa`` (known: the targets against their estimates),
+``track_switches``, ``mean_confirmation_delay`` (s; None when no target appeared after the start)
+and ``never_confirmed`` (``pandas.DataFrame(rows)`` tabulates them).
 )doc");
 }
 

@@ -1,7 +1,10 @@
 #include "mrtt/experiment/trials.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <mutex>
+#include <numeric>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -26,11 +29,24 @@ void validate(const TrialsOptions& o) {
   validate(o.execution);
 }
 
-std::vector<TrialSetting> algorithm_settings(const Scenario& scenario, std::span<const Algorithm> algorithms) {
-  if (algorithms.empty()) return {{scenario.tracker.algorithm}};
+std::vector<TrialSetting> trial_settings(const Scenario& scenario, std::span<const Algorithm> algorithms,
+                                         std::span<const std::optional<Association>> associations) {
+  const std::vector<Algorithm> own_algorithm{scenario.tracker.algorithm};
+  const std::vector<std::optional<Association>> own_association{scenario.tracker.association};
   std::vector<TrialSetting> settings;
-  for (Algorithm a : algorithms) settings.push_back({a});
+  for (const Algorithm a : algorithms.empty() ? std::span<const Algorithm>(own_algorithm) : algorithms)
+    for (const std::optional<Association>& tracking :
+         associations.empty() ? std::span<const std::optional<Association>>(own_association) : associations)
+      settings.push_back({a, std::optional<std::optional<Association>>(std::in_place, tracking)});
   return settings;
+}
+
+bool TrialRow::operator==(const TrialRow& o) const {
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  return trial == o.trial && seed == o.seed && setting == o.setting && mean_trace == o.mean_trace &&
+         final_trace == o.final_trace && mean_error == o.mean_error && final_error == o.final_error &&
+         mean_gospa == o.mean_gospa && track_switches == o.track_switches && same(mean_delay, o.mean_delay) &&
+         never_confirmed == o.never_confirmed;
 }
 
 std::size_t shard_trial_count(const TrialsOptions& o) {
@@ -56,17 +72,23 @@ namespace {
 /// One run of a trial's scenario, summarised step by step: its records are dropped as they come.
 TrialRow run_one(const Scenario& scenario, const SimulationOptions& options) {
   Simulator simulator(scenario, options);
-  SimulationSummarizer summarizer(scenario.steps);
+  SimulationSummarizer summarizer(scenario.steps, scenario.tracker.gospa_cutoff);
   summarizer.add(simulator.current());
   while (!simulator.done()) {
     if (options.execution.stop.stop_requested()) throw Stopped();
     summarizer.add(simulator.step());
   }
   const SimulationSummary summary = summarizer.summary();
+  const std::vector<double>& delays = summary.confirmation_delays;
   return {.mean_trace = summary.mean_trace,
           .final_trace = summary.final_trace,
           .mean_error = summary.mean_error,
-          .final_error = summary.final_error};
+          .final_error = summary.final_error,
+          .mean_gospa = summary.mean_gospa,
+          .track_switches = summary.track_switches,
+          .mean_delay = delays.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                       : std::accumulate(delays.begin(), delays.end(), 0.0) / static_cast<double>(delays.size()),
+          .never_confirmed = summary.never_confirmed};
 }
 
 }  // namespace

@@ -48,6 +48,7 @@ TrialScenario seeded_scenarios_of_text(std::string yaml, std::string source, con
     ScenarioOverrides trial = overrides;
     trial.seed = seed;
     if (setting.algorithm) trial.algorithm = setting.algorithm;
+    if (setting.association) trial.association = setting.association;
     return parse_scenario(yaml, source, trial, limits);
   };
 }

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -25,6 +26,7 @@ ordered_json options_json(const TrialsOptions& o) {
   for (const TrialSetting& s : o.settings) {
     ordered_json setting = ordered_json::object();
     if (s.algorithm) setting["algorithm"] = to_string(*s.algorithm);
+    if (s.association) setting["association"] = association_name(*s.association);
     settings.push_back(std::move(setting));
   }
   return {{"seed", o.seed}, {"trials", o.trials}, {"settings", std::move(settings)}, {"shard", {o.shard.index, o.shard.count}}};
@@ -40,10 +42,12 @@ TrialsOptions read_options(const Reader& root) {
   o.settings.clear();
   for (std::size_t k = 0, n = settings.list(); k < n; ++k) {
     const Reader setting = settings[k];
-    setting.mapping({"algorithm"});
+    setting.mapping({"algorithm", "association"});
     TrialSetting s;
     if (setting.has("algorithm"))
       s.algorithm = setting["algorithm"].choice(parse_algorithm, "algorithm", "an algorithm's name, e.g. greedy");
+    if (setting.has("association"))
+      s.association.emplace(setting["association"].choice(parse_scenario_association, "association", "known, gnn or jpda"));
     o.settings.push_back(s);
   }
   const Reader shard = root.required("shard");
@@ -81,6 +85,21 @@ constexpr Column figure_column(std::string_view name) {
           [](std::string_view text, TrialRow& r) { r.*figure = parsed<double>(text); }};
 }
 
+/// A figure that may be missing (NaN): an empty field.
+template <double TrialRow::*figure>
+constexpr Column optional_figure_column(std::string_view name) {
+  return {name, [](const TrialRow& r) { return std::isnan(r.*figure) ? std::string() : detail::shortest_number(r.*figure); },
+          [](std::string_view text, TrialRow& r) {
+            r.*figure = text.empty() ? std::numeric_limits<double>::quiet_NaN() : parsed<double>(text);
+          }};
+}
+
+template <int TrialRow::*count>
+constexpr Column count_column(std::string_view name) {
+  return {name, [](const TrialRow& r) { return std::to_string(r.*count); },
+          [](std::string_view text, TrialRow& r) { r.*count = parsed<int>(text); }};
+}
+
 constexpr std::array kColumns{
     Column{"trial", [](const TrialRow& r) { return std::to_string(r.trial); },
            [](std::string_view text, TrialRow& r) { r.trial = parsed<int>(text); }},
@@ -93,10 +112,22 @@ constexpr std::array kColumns{
              r.setting.algorithm = parse_algorithm(text);
              if (!r.setting.algorithm) refuse("unknown algorithm \"" + std::string(text) + "\"");
            }},
+    // Empty: the scenario's own association.
+    Column{"association",
+           [](const TrialRow& r) { return r.setting.association ? std::string(association_name(*r.setting.association)) : ""; },
+           [](std::string_view text, TrialRow& r) {
+             if (text.empty()) return;
+             r.setting.association = parse_scenario_association(text);
+             if (!r.setting.association) refuse("unknown association \"" + std::string(text) + "\" (expected known, gnn or jpda)");
+           }},
     figure_column<&TrialRow::mean_trace>("mean_trace"),
     figure_column<&TrialRow::final_trace>("final_trace"),
     figure_column<&TrialRow::mean_error>("mean_error"),
     figure_column<&TrialRow::final_error>("final_error"),
+    figure_column<&TrialRow::mean_gospa>("mean_gospa"),
+    count_column<&TrialRow::track_switches>("track_switches"),
+    optional_figure_column<&TrialRow::mean_delay>("mean_delay"),
+    count_column<&TrialRow::never_confirmed>("never_confirmed"),
 };
 
 std::string header() {
@@ -167,7 +198,9 @@ void require_complete_rows(const StoredTrials& t, const std::string& file) {
 }  // namespace
 
 std::string setting_name(const TrialSetting& setting) {
-  return setting.algorithm ? std::string(to_string(*setting.algorithm)) : "as given";
+  std::string name = setting.algorithm ? std::string(to_string(*setting.algorithm)) : "as given";
+  if (setting.association) name += ", " + std::string(association_name(*setting.association));
+  return name;
 }
 
 TrialsFiles trials_files(const StoredTrials& t) {

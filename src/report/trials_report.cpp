@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <sstream>
 
 #include "mrtt/format/output_file.hpp"
@@ -16,22 +17,36 @@ using detail::fixed;
 
 /// A figure of trials.csv and how the summary names it.
 struct Figure {
-  double TrialRow::*value;
+  double (*value)(const TrialRow& row);
   const char* title;
+  bool detections_only = false;  ///< shown only when some setting tracks from detections
 };
 constexpr std::array kFigures{
-    Figure{&TrialRow::mean_trace, "mean tr(P) (m²)"},
-    Figure{&TrialRow::final_trace, "final tr(P) (m²)"},
-    Figure{&TrialRow::mean_error, "mean err_T (m)"},
-    Figure{&TrialRow::final_error, "final err_T (m)"},
+    Figure{[](const TrialRow& r) { return r.mean_trace; }, "mean tr(P) (m²)"},
+    Figure{[](const TrialRow& r) { return r.final_trace; }, "final tr(P) (m²)"},
+    Figure{[](const TrialRow& r) { return r.mean_error; }, "mean err_T (m)"},  // kFigures[2]
+    Figure{[](const TrialRow& r) { return r.final_error; }, "final err_T (m)"},
+    Figure{[](const TrialRow& r) { return r.mean_gospa; }, "mean GOSPA (m)"},  // kFigures[4]
+    Figure{[](const TrialRow& r) { return static_cast<double>(r.track_switches); }, "track switches", true},
+    Figure{[](const TrialRow& r) { return r.mean_delay; }, "confirmation delay (s)", true},
+    Figure{[](const TrialRow& r) { return static_cast<double>(r.never_confirmed); }, "never confirmed", true},
 };
 
-/// One setting's values of `figure`, in trial order.
-std::vector<double> values_of(const StoredTrials& t, const TrialSetting& setting, double TrialRow::*figure) {
+/// One setting's values of `figure`, in trial order, those missing (NaN) left out.
+std::vector<double> values_of(const StoredTrials& t, const TrialSetting& setting, const Figure& figure) {
   std::vector<double> values;
   for (const TrialRow& row : t.rows)
-    if (row.setting == setting) values.push_back(row.*figure);
+    if (const double value = figure.value(row); row.setting == setting && !std::isnan(value)) values.push_back(value);
   return values;
+}
+
+std::size_t trials_of(const StoredTrials& t, const TrialSetting& setting) {
+  return static_cast<std::size_t>(std::ranges::count(t.rows, setting, &TrialRow::setting));
+}
+
+/// Whether some setting tracks from detections (its association is gnn or jpda).
+bool any_detections(const TrialsOptions& o) {
+  return std::ranges::any_of(o.settings, [](const TrialSetting& s) { return s.association && s.association->has_value(); });
 }
 
 }  // namespace
@@ -43,29 +58,43 @@ std::string trials_summary_markdown(const StoredTrials& t) {
      << o.trials << " trials, seeds " << o.seed << " … " << o.seed + static_cast<std::uint64_t>(o.trials - 1)
      << ", each run once per setting; mean ± sample standard deviation over the trials (trials.csv has every run).\n\n"
      << "| setting | trials |";
-  for (const Figure& f : kFigures) md << ' ' << f.title << " |";
+  std::vector<Figure> figures;
+  for (const Figure& f : kFigures)
+    if (!f.detections_only || any_detections(o)) figures.push_back(f);
+  for (const Figure& f : figures) md << ' ' << f.title << " |";
   md << "\n|---|---|";
-  for (std::size_t k = 0; k < kFigures.size(); ++k) md << "---|";
+  for (std::size_t k = 0; k < figures.size(); ++k) md << "---|";
   md << '\n';
   for (const TrialSetting& setting : o.settings) {
-    md << "| " << setting_name(setting) << " | " << values_of(t, setting, kFigures[0].value).size() << " |";
-    for (const Figure& f : kFigures) {
-      const Statistic s = statistic_of(values_of(t, setting, f.value));
+    md << "| " << setting_name(setting) << " | " << trials_of(t, setting) << " |";
+    for (const Figure& f : figures) {
+      const std::vector<double> values = values_of(t, setting, f);
+      if (values.empty()) {  // a delay where no target appeared after the start
+        md << " – |";
+        continue;
+      }
+      const Statistic s = statistic_of(values);
       md << ' ' << fixed(s.mean, 4) << " ± " << fixed(s.std, 4) << " |";
     }
     md << '\n';
   }
-  md << "\n![per-trial err_T by setting](trials.svg)\n";
+  if (any_detections(o))
+    md << "\nGOSPA with the labelled measurements (known) is between the targets and their estimates; the confirmation "
+          "delay is a trial's mean over the targets that appeared after the start (trials with none left out).\n";
+  md << "\n![per-trial " << (any_detections(o) ? "GOSPA" : "err_T") << " by setting](trials.svg)\n";
   return md.str();
 }
 
 std::string trials_chart_svg(const StoredTrials& t) {
   constexpr std::size_t max_points = 200;
-  LineChart chart{.title = "Per-trial err_T (mean over steps), sorted",
+  // Tracking from detections is judged by GOSPA (misses and false tracks count); otherwise err_T.
+  const bool gospa = any_detections(t.options);
+  const Figure& figure = kFigures[gospa ? 4 : 2];
+  LineChart chart{.title = gospa ? "Per-trial GOSPA (mean over steps), sorted" : "Per-trial err_T (mean over steps), sorted",
                   .x_label = "quantile over trials",
-                  .y_label = "mean err_T (m)"};
+                  .y_label = figure.title};
   for (const TrialSetting& setting : t.options.settings) {
-    std::vector<double> errors = values_of(t, setting, &TrialRow::mean_error);
+    std::vector<double> errors = values_of(t, setting, figure);
     std::sort(errors.begin(), errors.end());
     ChartSeries series{.name = setting_name(setting)};
     // Above max_points trials, evenly spaced order statistics, the first and the last included.

@@ -591,43 +591,29 @@ double mean_covariance_trace(const StepRecord& step) {
 
 namespace {
 
-/// summarize()'s figures of tracking from detections.
-void summarize_detections(const SimulationResult& result, SimulationSummary& summary) {
-  const auto first = result.steps.size() > 1 ? result.steps.begin() + 1 : result.steps.begin();
-  const double count = static_cast<double>(result.steps.end() - first);
-  for (auto it = first; it != result.steps.end(); ++it) {
-    const DetectionRecord& d = *it->detection;
-    summary.mean_gospa += d.gospa / count;
-    summary.mean_gospa_localisation += d.gospa_localisation / count;
-    summary.mean_gospa_missed += d.gospa_missed / count;
-    summary.mean_gospa_false += d.gospa_false / count;
+/// A step's GOSPA: as recorded when tracking from detections; else between the targets alive
+/// and their estimates.
+Gospa step_gospa(const StepRecord& step, double cutoff) {
+  if (const std::optional<DetectionRecord>& d = step.detection) {
+    Gospa g;
+    g.distance = d->gospa;
+    g.localisation = d->gospa_localisation;
+    g.missed = d->gospa_missed;
+    g.false_tracks = d->gospa_false;
+    return g;
   }
-  std::vector<std::vector<int>> partners;
-  std::vector<double> appeared, confirmed;  // per target: the time of the first step alive, of the first paired
-  for (const StepRecord& step : result.steps) {
-    partners.emplace_back();
-    appeared.resize(step.targets.size(), -1.0);
-    confirmed.resize(step.targets.size(), -1.0);
-    for (std::size_t j = 0; j < step.targets.size(); ++j) {
-      const TargetRecord& t = step.targets[j];
-      partners.back().push_back(t.track);
-      if (t.alive && appeared[j] < 0.0) appeared[j] = step.time;
-      if (t.track >= 0 && confirmed[j] < 0.0) confirmed[j] = step.time;
-    }
+  std::vector<Eigen::Vector2d> truths, estimates;
+  for (const TargetRecord& t : step.targets) {
+    if (t.alive) truths.push_back(t.truth);
+    if (t.alive && t.estimated) estimates.push_back(t.estimate.mean);
   }
-  summary.track_switches = count_track_switches(partners);
-  for (std::size_t j = 0; j < appeared.size(); ++j) {
-    if (!(appeared[j] > 0.0)) continue;  // present at the start (its prior is a track), or never alive
-    if (confirmed[j] >= appeared[j])
-      summary.confirmation_delays.push_back(confirmed[j] - appeared[j]);
-    else
-      ++summary.never_confirmed;
-  }
+  return gospa(truths, estimates, cutoff);
 }
 
 }  // namespace
 
-SimulationSummarizer::SimulationSummarizer(int steps) : steps_(std::max(steps, 0)) {
+SimulationSummarizer::SimulationSummarizer(int steps, double gospa_cutoff)
+    : steps_(std::max(steps, 0)), gospa_cutoff_(gospa_cutoff) {
   planning_seconds_.reserve(static_cast<std::size_t>(std::max(steps_, 1)));
 }
 
@@ -635,10 +621,28 @@ void SimulationSummarizer::add(const StepRecord& step) {
   // Steps 1..T are averaged; step 0 only when it is the whole run. "final" is the last step given.
   sums_.final_trace = mean_covariance_trace(step);
   sums_.final_error = mean_estimation_error(step);
+  if (step.detection) {  // GOSPA partners (switches) and when each target appears and is paired
+    last_partner_.resize(step.targets.size(), -1);
+    appeared_.resize(step.targets.size(), -1.0);
+    confirmed_.resize(step.targets.size(), -1.0);
+    for (std::size_t j = 0; j < step.targets.size(); ++j) {
+      const TargetRecord& t = step.targets[j];
+      if (t.alive && appeared_[j] < 0.0) appeared_[j] = step.time;
+      if (t.track < 0) continue;
+      if (confirmed_[j] < 0.0) confirmed_[j] = step.time;
+      if (last_partner_[j] >= 0 && last_partner_[j] != t.track) ++sums_.track_switches;
+      last_partner_[j] = t.track;
+    }
+  }
   if (step.step == 0 && steps_ > 0) return;
   const double count = std::max(steps_, 1);
   sums_.mean_trace += mean_covariance_trace(step) / count;
   sums_.mean_error += mean_estimation_error(step) / count;
+  const Gospa g = step_gospa(step, gospa_cutoff_);
+  sums_.mean_gospa += g.distance / count;
+  sums_.mean_gospa_localisation += g.localisation / count;
+  sums_.mean_gospa_missed += g.missed / count;
+  sums_.mean_gospa_false += g.false_tracks / count;
   planning_seconds_.push_back(step.planning_seconds);
   if (!step.radio) return;
   const auto up = std::ranges::count_if(step.robots, [](const RobotRecord& r) { return r.status != RobotStatus::failed; });
@@ -650,6 +654,13 @@ void SimulationSummarizer::add(const StepRecord& step) {
 
 SimulationSummary SimulationSummarizer::summary() const {
   SimulationSummary summary = sums_;
+  for (std::size_t j = 0; j < appeared_.size(); ++j) {
+    if (!(appeared_[j] > 0.0)) continue;  // present at the start (its prior is a track), or never alive
+    if (confirmed_[j] >= appeared_[j])
+      summary.confirmation_delays.push_back(confirmed_[j] - appeared_[j]);
+    else
+      ++summary.never_confirmed;
+  }
   if (planning_seconds_.empty()) return summary;
   std::vector<double> planning = planning_seconds_;
   std::sort(planning.begin(), planning.end());
@@ -661,11 +672,9 @@ SimulationSummary SimulationSummarizer::summary() const {
 
 SimulationSummary summarize(const SimulationResult& result) {
   if (result.steps.empty()) return {};
-  SimulationSummarizer summarizer(static_cast<int>(result.steps.size()) - 1);
+  SimulationSummarizer summarizer(static_cast<int>(result.steps.size()) - 1, result.scenario.tracker.gospa_cutoff);
   for (const StepRecord& step : result.steps) summarizer.add(step);
-  SimulationSummary summary = summarizer.summary();
-  if (result.steps.front().detection) summarize_detections(result, summary);
-  return summary;
+  return summarizer.summary();
 }
 
 }  // namespace mrtt

@@ -228,3 +228,34 @@ def test_simulate_trials_refusals_name_the_keyword():
         mrtt.simulate_trials(PLACED, trials=2, algorithms=["lp-bound"])
     with pytest.raises(ValueError, match="settings"):
         mrtt.simulate_trials(PLACED, trials=2, algorithms=["greedy", "greedy"])
+
+
+def test_association_tracks_detections_and_its_summary_has_gospa(tmp_path):
+    # clutter: the tracker of detections; its summary's GOSPA is summary.json's, and known mode
+    # scores each target's estimate, which a direct GOSPA of the arrays reproduces.
+    run = mrtt.simulate("clutter", steps=15, association="jpda")
+    assert run.scenario["tracker"]["association"] == "jpda"
+    run.save(tmp_path / "jpda")
+    saved = json.loads((tmp_path / "jpda" / "summary.json").read_text())["detections"]
+    for key in ("mean_gospa", "mean_gospa_localisation", "mean_gospa_missed", "mean_gospa_false", "track_switches"):
+        assert run.summary[key] == saved[key], key
+    known = mrtt.simulate("clutter", steps=15, association="known")
+    errors = np.linalg.norm(known.estimate[1:] - known.truth[1:], axis=2)  # targets far apart: each its own estimate's partner
+    c = run.scenario["tracker"]["gospa_cutoff"]  # known mode writes no tracker settings; the file's cut-off is the same
+    direct = np.sqrt(np.where(errors < c, errors**2, c * c).sum(axis=1)).mean()
+    assert known.summary["mean_gospa"] == pytest.approx(direct, rel=1e-12)
+    assert known.summary["track_switches"] == 0 and known.summary["confirmation_delays"] == []
+    with pytest.raises(ValueError, match="^association: unknown association"):
+        mrtt.simulate("clutter", association="psychic")
+
+
+def test_simulate_trials_runs_each_association_on_every_trial():
+    rows = mrtt.simulate_trials("clutter", trials=2, steps=10, associations=["known", "gnn"])
+    assert [(r["trial"], r["association"]) for r in rows] == [(0, "known"), (0, "gnn"), (1, "known"), (1, "gnn")]
+    for row in rows:
+        summary = mrtt.simulate("clutter", steps=10, seed=row["seed"], association=row["association"]).summary
+        for key in ("mean_gospa", "mean_estimation_error", "track_switches", "never_confirmed"):
+            assert row[key] == summary[key], key
+        assert row["mean_confirmation_delay"] is None  # clutter's targets are all there from the start
+    with pytest.raises(ValueError, match="^associations: unknown association"):
+        mrtt.simulate_trials("clutter", trials=1, associations=["gnn", "magic"])

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -18,12 +19,15 @@ namespace mrtt {
 /// What one setting of the trials changes in the scenario; none: as the scenario gives it.
 struct TrialSetting {
   std::optional<Algorithm> algorithm{};
+  /// tracker.association (an inner none: known, the labelled measurements).
+  std::optional<std::optional<Association>> association{};
   bool operator==(const TrialSetting&) const = default;
 };
 
-/// One setting per algorithm, in order; none given: one, the scenario's own algorithm (so that
-/// every row names the algorithm it ran).
-std::vector<TrialSetting> algorithm_settings(const Scenario& scenario, std::span<const Algorithm> algorithms);
+/// One setting per algorithm and association, algorithms outer, each list in its order; an empty
+/// list: the scenario's own (so that every row names the algorithm and association it ran).
+std::vector<TrialSetting> trial_settings(const Scenario& scenario, std::span<const Algorithm> algorithms,
+                                         std::span<const std::optional<Association>> associations = {});
 
 /// The scenario of one trial: the user's scenario with `seed` and the setting applied, as a
 /// single `mrtt simulate --seed SEED` of it would run (robots given as a count are placed with
@@ -59,7 +63,13 @@ struct TrialRow {
   TrialSetting setting{};
   double mean_trace = 0.0, final_trace = 0.0;
   double mean_error = 0.0, final_error = 0.0;  ///< err_T, as summarize() reports it
-  bool operator==(const TrialRow&) const = default;
+  /// GOSPA, track switches and confirmation delays, as summarize() reports them; mean_delay is
+  /// NaN when no target appeared after the start.
+  double mean_gospa = 0.0;
+  int track_switches = 0;
+  double mean_delay = std::numeric_limits<double>::quiet_NaN();
+  int never_confirmed = 0;
+  bool operator==(const TrialRow& other) const;
 };
 
 /// Runs this shard's trials (all of them for the default shard), each trial's settings one after

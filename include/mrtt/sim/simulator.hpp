@@ -171,10 +171,13 @@ struct SimulationSummary {
   int max_rounds = 0;
   double mean_bytes_per_robot = 0.0;
   double max_spread = 0.0;
-  /// Tracking from detections (zeros otherwise): GOSPA and its parts, means over steps 1..T;
-  /// track switches (count_track_switches of the targets' GOSPA partners); and for each target
-  /// found (first alive after step 0), the time from the first step it exists to the first step
-  /// a confirmed track is paired with it, and how many targets never got one.
+  /// GOSPA (DESIGN.md §9, the scenario's cut-off) and its parts, means over steps 1..T, between
+  /// the targets alive and the confirmed tracks' means (tracking from detections) or each
+  /// target's estimate (labelled measurements: what the tracker that is told the labels scores).
+  /// Tracking from detections only (zeros otherwise): track switches (count_track_switches of the
+  /// targets' GOSPA partners); and for each target found (first alive after step 0), the time
+  /// from the first step it exists to the first step a confirmed track is paired with it, and
+  /// how many targets never got one.
   double mean_gospa = 0.0, mean_gospa_localisation = 0.0, mean_gospa_missed = 0.0, mean_gospa_false = 0.0;
   int track_switches = 0;
   std::vector<double> confirmation_delays{};  ///< s, in the order the targets appear
@@ -184,21 +187,26 @@ struct SimulationSummary {
 SimulationSummary summarize(const SimulationResult& result);
 
 /// summarize() step by step, for a caller that keeps no records (`--trials`): give it the
-/// records of steps 0..T in order, and it holds only the step's planning time besides the sums.
-/// summary() after step T equals summarize() of the result of those steps, bit for bit, except
-/// for the figures of tracking from detections (GOSPA, switches, delays), which only summarize()
-/// computes.
+/// records of steps 0..T in order, and it holds only the step's planning time and a few numbers
+/// per target besides the sums. summary() after step T equals summarize() of the result of
+/// those steps, bit for bit.
 class SimulationSummarizer {
  public:
-  /// For a run of `steps` steps (T, the records 0..T); a run of zero steps summarises its initial state.
-  explicit SimulationSummarizer(int steps);
+  /// For a run of `steps` steps (T, the records 0..T), GOSPA with cut-off `gospa_cutoff` (m); a
+  /// run of zero steps summarises its initial state.
+  explicit SimulationSummarizer(int steps, double gospa_cutoff = 2.0);
   void add(const StepRecord& step);
   SimulationSummary summary() const;
 
  private:
   int steps_;
+  double gospa_cutoff_;
   SimulationSummary sums_{};
   std::vector<double> planning_seconds_{};
+  /// Per target: its latest GOSPA partner (-1 before the first), the time of the first step it
+  /// is alive and of the first it is paired (-1: not yet).
+  std::vector<int> last_partner_{};
+  std::vector<double> appeared_{}, confirmed_{};
 };
 
 /// err_T of one step: the mean over targets (those `estimated`) of ‖estimate − truth‖.
