@@ -616,6 +616,47 @@ TEST(SimulatorDetections, GospaPerStepIsTheCoresOnTheSameSets) {
   }
 }
 
+/// Each step records every detection the tracker was given, with its robot and its source: the
+/// counts are the tracker's and the world's, each detection of a target lies where the noise puts
+/// it about that target as seen from its robot's recorded pose (range and bearing within 5 σ),
+/// clutter lies in its robot's region, and a target is `measured` exactly when some detection
+/// came from it.
+TEST(SimulatorDetections, EachStepRecordsItsDetectionsWithTheirRobotAndSource) {
+  const SimulationResult result = simulate(shipped("clutter", {.steps = 30}));
+  const Scenario& s = result.scenario;
+  int from_targets = 0;
+  for (std::size_t k = 1; k < result.steps.size(); ++k) {
+    const StepRecord& step = result.steps[k];
+    const DetectionRecord& d = *step.detection;
+    ASSERT_EQ(static_cast<int>(d.reported.size()), d.detections) << "step " << k;
+    EXPECT_EQ(std::ranges::count(d.reported, -1, &ReportedDetection::target), d.clutter) << "step " << k;
+    std::vector<bool> measured(step.targets.size(), false);
+    for (const ReportedDetection& z : d.reported) {
+      ASSERT_GE(z.robot, 0);
+      ASSERT_LT(z.robot, static_cast<int>(step.robots.size()));
+      ASSERT_EQ(z.value.size(), 2);  // clutter.yaml's sensors measure range and bearing
+      const Pose& pose = step.robots[static_cast<std::size_t>(z.robot)].pose;
+      const SensingRegion region = sensing_region(s, z.robot);
+      if (z.target < 0) {
+        EXPECT_GE(z.value(0), 0.0);
+        EXPECT_LE(z.value(0), region.max_range);
+        continue;
+      }
+      ++from_targets;
+      const TargetRecord& target = step.targets[static_cast<std::size_t>(z.target)];
+      ASSERT_TRUE(target.alive);
+      measured[static_cast<std::size_t>(z.target)] = true;
+      const Measurement h = measure(SensorKind::range_bearing, pose, target.truth);
+      const Measurement sigma = noise_variances(SensorKind::range_bearing, s.fleet.sensor_noise, pose, target.truth).cwiseSqrt();
+      EXPECT_LE(std::abs(z.value(0) - h(0)), 5.0 * sigma(0)) << "step " << k << ", target " << z.target;
+      EXPECT_LE(std::abs(wrap_angle(z.value(1) - h(1))), 5.0 * sigma(1)) << "step " << k << ", target " << z.target;
+    }
+    for (std::size_t j = 0; j < step.targets.size(); ++j) EXPECT_EQ(step.targets[j].measured, measured[j]) << "step " << k;
+  }
+  EXPECT_GT(from_targets, 30 * 4) << "clutter.yaml's robots see several targets a step";
+  EXPECT_TRUE(result.steps[0].detection->reported.empty()) << "step 0 has no scans";
+}
+
 /// The planner's targets are the tracks: a false track (no target anywhere near it) draws a team,
 /// whose robots then point at nothing (target -1), and a target the tracker has no track of draws
 /// none.

@@ -326,6 +326,11 @@ class DetectionTracking final : public Simulator::Tracking {
     d.detections = report.detections;
     d.clutter = detections.clutter;
     d.gnn_clusters = report.gnn_clusters;
+    for (std::size_t k = 0; k < detections.scans.size(); ++k) {
+      const Scan& scan = detections.scans[k];
+      for (std::size_t n = 0; n < scan.detections.size(); ++n)
+        d.reported.push_back({scan.robot, scan.detections[n], detections.sources[k][n]});
+    }
     for (const std::vector<int>& sources : detections.sources)
       for (const int target : sources)
         if (target >= 0) next.targets[static_cast<std::size_t>(target)].measured = true;
@@ -493,8 +498,11 @@ std::size_t simulation_bytes(const Scenario& scenario) {
                     targets * (sizeof(TargetRecord) + sizeof(int) * scenario.tracker.team_size + 400.0);
   if (tracks_detections(scenario)) {  // the tracks (about the targets and a step's clutter) and their rows
     const double births = scenario.world.births ? scenario.world.births->rate * scenario.dt * std::max(scenario.steps, 0) : 0.0;
+    const double clutter = robots * scenario.world.clutter_rate;
     per_step += (targets + births) * (sizeof(TargetRecord) + 400.0) +
-                (targets + births + robots * scenario.world.clutter_rate) * (sizeof(TrackRecord) + 200.0);
+                (targets + births + clutter) * (sizeof(TrackRecord) + 200.0) +
+                // the detections, about one per target, and their marks in the replay page
+                (targets + births + clutter) * (sizeof(ReportedDetection) + 60.0);
   }
   if (scenario.fleet.communication)
     per_step += robots * (sizeof(std::vector<Estimate>) + targets * sizeof(Estimate)) +

@@ -15,6 +15,7 @@
 #include "mrtt/execution_settings.hpp"
 #include "mrtt/model/robot.hpp"
 #include "mrtt/sim/scenario.hpp"
+#include "mrtt/tracking/scan.hpp"
 #include "mrtt/tracking/track.hpp"
 
 namespace mrtt {
@@ -68,6 +69,14 @@ struct TrackRecord {
   int target = -1;  ///< -1: none (a tentative, deleted or false track)
 };
 
+/// A detection of the step as the world made it: the robot that reported it (from its pose in the
+/// step's record), what its sensor returned, and what only the world knows, its source.
+struct ReportedDetection {
+  int robot = 0;
+  Detection value{};  ///< [range], [bearing] or [range, bearing], as the robot's sensor returns them
+  int target = -1;    ///< the true target it came from; -1: clutter
+};
+
 /// What the tracker of detections did in a step, and how good its confirmed tracks are.
 struct DetectionRecord {
   /// GOSPA (DESIGN.md §9) between the targets alive and the confirmed tracks: the distance and
@@ -77,6 +86,8 @@ struct DetectionRecord {
   int clutter = 0;     ///< of them
   int confirmed = 0, tentative = 0;  ///< live tracks after the step
   int gnn_clusters = 0;              ///< JPDA clusters associated by GNN (too many joint events)
+  /// Every scan's detections, scans in robot order, each scan's clutter after its targets'.
+  std::vector<ReportedDetection> reported{};
   /// The live tracks after the step (ids increasing), then those the step deleted.
   std::vector<TrackRecord> tracks{};
 };
