@@ -131,6 +131,7 @@ mrtt_embed(format/builtin_scenarios.cpp format/builtin_scenarios.hpp builtin_sce
 mrtt_library(report
   report/svg_writer.cpp
   report/svg_chart.cpp
+  report/detection_shape.cpp
   report/simulation_figures.cpp
   report/simulation_files.cpp
   report/replay_html.cpp
@@ -144,7 +145,7 @@ target_link_libraries(mrtt_report PUBLIC mrtt_format PRIVATE nlohmann_json::nloh
 mrtt_embed(report/replay_assets.cpp report/replay_assets.hpp replay_assets NAME
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.html ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.css
            ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay.js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_regions.js
-           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_links.js)
+           ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_links.js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/replay_tracks.js)
 
 add_library(mrtt INTERFACE)
 add_library(mrtt::mrtt ALIAS mrtt)

@@ -245,7 +245,9 @@ TEST(ReplayHtml, DegenerateRunsStillRender) {
 
 #ifdef MRTT_CHROMIUM
 
-/// Loads `page` in headless Chromium with #selfcheck and returns the body's data-selfcheck.
+/// Loads `page` in headless Chromium with #selfcheck and returns the body's data-selfcheck, the
+/// step shown, and what the layer of detections and tracks drew there ("ok at step 7 detections
+/// 4 tracks 3").
 /// `--virtual-time-budget` lets the page's timers run (fast-forwarded) before the DOM is dumped.
 std::string self_check(const std::string& page, const std::string& label) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
@@ -264,6 +266,10 @@ std::string self_check(const std::string& page, const std::string& label) {
                            ? match[1].str()
                            : "no marker (exit status " + std::to_string(status) + "): " + test::slurp(log);
   if (std::regex_search(dumped, match, std::regex("data-step=\"([0-9]+)\""))) marker += " at step " + match[1].str();
+  // The layer of detections and tracks reports what the frame shown drew.
+  for (const char* layer : {"detections", "tracks"})
+    if (std::regex_search(dumped, match, std::regex(std::string("data-") + layer + "=\"([0-9]+)\"")))
+      marker += std::string(" ") + layer + " " + match[1].str();
   std::filesystem::remove_all(dir);
   return marker;
 }
@@ -282,6 +288,21 @@ TEST(ReplayHtmlBrowser, SelfCheckPassesWithSensingRegions) {
   EXPECT_NE(marker, "ok at step 0");
 }
 
+/// The frame the self-check stops at drew every detection and live track of that step's record.
+TEST(ReplayHtmlBrowser, SelfCheckCountsTheDetectionsAndTracksDrawn) {
+  SimulationResult result = synthetic_result();
+  test::add_detection_records(result);
+  for (StepRecord& step : result.steps)  // a count of its own at every step
+    for (int n = 0; n < step.step % 4; ++n) step.detection->reported.push_back({0, Detection(Eigen::Vector2d(1.0, 0.1 * n)), -1});
+  const std::string marker = self_check(render_replay_html(result), "tracks");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_match(marker, match, std::regex("ok at step ([0-9]+) detections ([0-9]+) tracks ([0-9]+)"))) << marker;
+  const StepRecord& shown = result.steps.at(std::stoul(match[1].str()));
+  EXPECT_NE(shown.step, 0) << "the step advanced";
+  EXPECT_EQ(std::stoul(match[2].str()), shown.detection->reported.size()) << marker;
+  EXPECT_EQ(std::stoul(match[3].str()), 3U) << "the live tracks, not the deleted one: " << marker;
+}
+
 TEST(ReplayHtmlBrowser, EmptyRunDrawsAxes) {
   const std::string marker = self_check(render_replay_html(SimulationResult{}), "empty");
   EXPECT_EQ(marker, "ok at step 0") << marker;
@@ -298,6 +319,54 @@ TEST(ReplayHtmlBrowser, ScriptErrorsReachTheMarker) {
 }
 
 #endif  // MRTT_CHROMIUM
+
+/// Tracking from detections: each step's detections as [target, points...] (a point, a ray's two,
+/// an arc's), its live tracks, each robot's track, and no estimate on a target (the tracks are the
+/// estimates); the layer and its legend and self-check in the page. Labelled measurements: none.
+TEST(ReplayHtml, DetectionsAndTracksOnlyWhenTracked) {
+  SimulationResult result = synthetic_result();
+  const std::string labelled = render_replay_html(result);
+  EXPECT_EQ(count(labelled, "drawDetections"), 0U) << "the layer is not in the page";
+  EXPECT_FALSE(page_data(labelled).at("steps")[3].contains("detections"));
+  EXPECT_EQ(page_data(labelled).at("steps")[3].at("robots")[0].size(), 5U);
+  test::add_detection_records(result);
+  const std::string page = render_replay_html(result);
+  const json data = page_data(page);
+  const json& step = data.at("steps")[3];
+  const StepRecord& record = result.steps[3];
+  ASSERT_EQ(step.at("detections").size(), record.detection->reported.size());
+  EXPECT_EQ(step.at("detections")[0].size(), 3U) << "range and bearing: a point";
+  EXPECT_EQ(step.at("detections")[1][0], -1) << "clutter";
+  EXPECT_EQ(step.at("detections")[2].size(), 5U) << "bearing: a ray";
+  EXPECT_EQ(step.at("detections")[2][0], 1) << "target 1's";
+  EXPECT_EQ(step.at("detections")[3].size() % 2, 1U) << "range: an arc";
+  EXPECT_NEAR(step.at("detections")[0][1].get<double>(), record.targets[0].truth.x(), 1e-3) << "no noise: on target 0";
+  EXPECT_NEAR(step.at("detections")[0][2].get<double>(), record.targets[0].truth.y(), 1e-3);
+  ASSERT_EQ(step.at("tracks").size(), 3U) << "the deleted track is not drawn";
+  EXPECT_EQ(step.at("tracks")[0][0], 0);
+  EXPECT_EQ(step.at("tracks")[0][2], 0) << "paired with target 0";
+  EXPECT_EQ(step.at("tracks")[1][0], 3);
+  EXPECT_EQ(step.at("tracks")[1][1], 1) << "confirmed";
+  EXPECT_EQ(step.at("tracks")[1][2], -1) << "no target: false";
+  EXPECT_EQ(step.at("tracks")[2][1], 0) << "tentative";
+  EXPECT_NEAR(step.at("tracks")[0][3].get<double>(), record.targets[0].estimate.mean.x(), 1e-3);
+  EXPECT_EQ(step.at("robots")[1][5], 3) << "robot 1's team was planned for track 3";
+  EXPECT_TRUE(step.at("targets")[0][2].is_null()) << "the estimates are the tracks";
+  EXPECT_FALSE(step.at("targets")[0][0].is_null()) << "the truth stays";
+  EXPECT_EQ(count(page, "drawDetections(ctx, s);"), 1U) << "drawn once per frame";
+  EXPECT_EQ(count(page, "trackLegend(ctx, entry);"), 1U) << "legend entries";
+  EXPECT_EQ(count(page, "checkTrackLayers(problems);"), 1U) << "in the self-check";
+  EXPECT_EQ(count(page, "{{"), 0U) << "every hole filled";
+}
+
+/// A detection the page cannot draw is refused naming it, as the SVG figures refuse it.
+TEST(ReplayHtml, BadDetectionRecordsAreRefusedNamingThem) {
+  SimulationResult result = synthetic_result();
+  test::add_detection_records(result);
+  result.steps[5].detection->reported[0].robot = -2;
+  EXPECT_EQ(test::refusal_message([&] { render_replay_html(result); }),
+            "steps[5].detection.reported[0].robot: -2 is not a robot of the step");
+}
 
 TEST(ReplayHtml, RadioLinksOnlyInDecentralizedRuns) {
   SimulationResult result = synthetic_result();

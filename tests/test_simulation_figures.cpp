@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -81,11 +82,18 @@ SimulationResult circling(int targets, int team_size, int steps, int fail_step =
 
 using test::count;
 
-/// The contents of every `<g class="panel"...>...</g>` (panels hold no nested groups).
+/// The contents of every `<g class="panel"...>...</g>`, the groups inside it included.
 std::vector<std::string> panels(const std::string& svg) {
   std::vector<std::string> found;
-  for (std::size_t i = svg.find("<g class=\"panel\""); i != std::string::npos; i = svg.find("<g class=\"panel\"", i + 1))
-    found.push_back(svg.substr(i, svg.find("</g>", i) - i));
+  for (std::size_t i = svg.find("<g class=\"panel\""); i != std::string::npos; i = svg.find("<g class=\"panel\"", i + 1)) {
+    std::size_t end = i, open = 1;
+    while (open > 0) {
+      const std::size_t inner = svg.find("<g ", end + 1), close = svg.find("</g>", end + 1);
+      if (inner < close) ++open, end = inner;
+      else --open, end = close;
+    }
+    found.push_back(svg.substr(i, end - i));
+  }
   return found;
 }
 
@@ -565,6 +573,147 @@ TEST(TrackingSvg, TheDecentralizedLoopAddsABeliefSpreadPanel) {
   EXPECT_LT(worst.back().second, worst.front().second);
   EXPECT_NEAR(time.value(worst.back().first), result.steps.back().time, 0.01);
   ASSERT_EQ(svg_texts(svg, "x-label").size(), 1U) << "the time axis under the last panel only";
+}
+
+// --- tracking from detections ------------------------------------------------------------------
+
+/// Where an SVG circle's centre (`cx`, `cy`) is in the world.
+Eigen::Vector2d circle_centre(const SvgAttributes& circle, const AxisMap& x, const AxisMap& y) {
+  return {x.value(std::stod(circle.at("cx"))), y.value(std::stod(circle.at("cy")))};
+}
+
+/// Each detection where its robot's pose and its value put it (range and bearing a point, a
+/// bearing a ray out to the range, a range an arc of that radius across the field of view), in
+/// its target's colour or, clutter, grey; each live track in its style with its id when confirmed,
+/// the false one ringed, the deleted one not drawn; a false track's team line ends at it.
+TEST(SnapshotsSvg, DetectionsAndTracksAreDrawnWhereTheyAreInTheirStyle) {
+  SimulationResult result = circling(3, 1, 20);
+  test::add_detection_records(result, 6.0);
+  FigureSettings figures;
+  figures.snapshot_times = {100.0};
+  const std::string svg = render_snapshots_svg(result, figures);
+  const AxisMap x = axis_map(svg, "tick-x", "x"), y = axis_map(svg, "tick-y", "y");
+  const double pixel = 1.0 / x.scale;  // metres
+  const std::string panel = panels(svg).at(0);
+  const StepRecord& now = result.steps.back();
+  const auto at = [&](const Pose& pose, double bearing, double range) {
+    return Eigen::Vector2d(pose.x + range * std::cos(pose.theta + bearing), pose.y + range * std::sin(pose.theta + bearing));
+  };
+
+  const auto dots = svg_tags(panel, "<circle class=\"detection\"");
+  ASSERT_EQ(dots.size(), 1U) << "the one range-and-bearing detection of a target";
+  const Detection& z0 = now.detection->reported[0].value;
+  EXPECT_LE((circle_centre(dots[0], x, y) - at(now.robots[0].pose, z0(1), z0(0))).norm(), pixel);
+  EXPECT_LE((circle_centre(dots[0], x, y) - now.targets[0].truth).norm(), pixel) << "no noise: on the target";
+  EXPECT_EQ(dots[0].at("fill"), svg_tags(panel, "<circle class=\"target\"").at(0).at("fill")) << "its target's colour";
+  const auto clutter = svg_tags(panel, "<path class=\"clutter\"");
+  ASSERT_EQ(clutter.size(), 1U);
+  const std::vector<double> plus = path_numbers(clutter[0].at("d"));  // M x-3 y h6 m-3 -3 v6
+  const Eigen::Vector2d clutter_at(x.value(plus[0] + 3.0), y.value(plus[1]));
+  EXPECT_LE((clutter_at - at(now.robots[0].pose, 0.4, 1.5)).norm(), pixel);
+  EXPECT_EQ(clutter[0].at("stroke"), "#8c8c8c");
+
+  const auto lines = svg_tags(panel, "<polyline class=\"detection\"");
+  ASSERT_EQ(lines.size(), 2U) << "the bearing's ray and the range's arc";
+  const auto world = [&](const std::pair<double, double>& p) { return Eigen::Vector2d(x.value(p.first), y.value(p.second)); };
+  const auto ray = polyline_points(lines[0].at("points"));
+  ASSERT_EQ(ray.size(), 2U);
+  const Pose& bearing_robot = now.robots[1].pose;
+  EXPECT_LE((world(ray[0]) - Eigen::Vector2d(bearing_robot.x, bearing_robot.y)).norm(), pixel);
+  EXPECT_LE((world(ray[1]) - at(bearing_robot, now.detection->reported[2].value(0), 6.0)).norm(), pixel) << "out to the range";
+  const auto arc = polyline_points(lines[1].at("points"));
+  const Pose& range_robot = now.robots[2].pose;
+  const double radius = now.detection->reported[3].value(0);
+  ASSERT_GE(arc.size(), 73U) << "a full circle (no field of view) in pieces of at most 5 degrees";
+  for (const auto& p : arc) EXPECT_NEAR((world(p) - Eigen::Vector2d(range_robot.x, range_robot.y)).norm(), radius, pixel);
+
+  const auto tentative = svg_tags(panel, "<g class=\"track tentative\"");
+  const auto confirmed = svg_tags(panel, "<g class=\"track confirmed\"");
+  const auto false_tracks = svg_tags(panel, "<g class=\"track false\"");
+  EXPECT_EQ(tentative.size() + confirmed.size() + false_tracks.size(), 3U) << "the deleted track is not drawn";
+  EXPECT_EQ(false_tracks.size(), 1U);
+  EXPECT_EQ(confirmed.size(), 1U);
+  const auto ellipses = svg_tags(panel, "<ellipse class=\"ellipse\"");
+  ASSERT_EQ(ellipses.size(), 3U) << "one per live track, none for the targets' own (they are the tracks)";
+  EXPECT_EQ(ellipses[0].at("stroke-dasharray"), "3 2") << "tentative first, dashed";
+  EXPECT_EQ(ellipses[1].count("stroke-dasharray") + ellipses[2].count("stroke-dasharray"), 0U) << "confirmed solid";
+  EXPECT_LE((circle_centre(ellipses[0], x, y) - now.detection->tracks[2].track.estimate.mean).norm(), pixel);
+  std::vector<std::string> ids;
+  for (const auto& [attributes, text] : svg_texts(panel, "track-id")) ids.push_back(text);
+  EXPECT_EQ(ids, (std::vector<std::string>{"0", "3"})) << "the confirmed tracks' ids, not the tentative one's";
+  const auto rings = svg_tags(panel, "<circle class=\"false-ring\"");
+  ASSERT_EQ(rings.size(), 1U);
+  EXPECT_LE((circle_centre(rings[0], x, y) - now.detection->tracks[1].track.estimate.mean).norm(), pixel) << "track 3";
+  EXPECT_EQ(svg_texts(panel, "track-id")[1].first.at("fill"), "#d62728") << "a false track's id is red";
+
+  const auto team_lines = svg_tags(panel, "<path class=\"team-line\"");
+  ASSERT_EQ(team_lines.size(), 2U) << "robots 0 and 1, planned for tracks 0 and 3";
+  const std::vector<double> to_false = path_numbers(team_lines[1].at("d"));
+  EXPECT_LE((Eigen::Vector2d(x.value(to_false[2]), y.value(to_false[3])) - now.detection->tracks[1].track.estimate.mean).norm(),
+            pixel);
+  for (const std::string label : {"confirmed track, its id, 95 % ellipse", "tentative track",
+                                  "false track (confirmed, no target near)", "detection of a target",
+                                  "clutter (false detection)", "bearing: ray, range: arc", "team member to its track"})
+    EXPECT_NE(svg.find(">" + label + "</text>"), std::string::npos) << label;
+  EXPECT_EQ(svg.find(">estimate, 95 % ellipse</text>"), std::string::npos) << "the tracks are the estimates";
+
+  const std::string labelled = render_snapshots_svg(circling(3, 1, 20), figures);
+  for (const std::string mark : {"class=\"detection\"", "class=\"clutter\"", "class=\"track ", "track-id", "false-ring"})
+    EXPECT_EQ(count(labelled, mark), 0U) << "labelled measurements draw no " << mark;
+}
+
+/// Tracking from detections adds a panel of GOSPA² and its three parts, each line through every
+/// step's recorded value.
+TEST(TrackingSvg, TrackingFromDetectionsAddsAGospaPanel) {
+  SimulationResult result = circling(3, 1, 40);
+  EXPECT_EQ(panels(render_tracking_svg(result)).size(), 2U) << "labelled measurements: no GOSPA";
+  test::add_detection_records(result);
+  const std::string svg = render_tracking_svg(result);
+  const std::vector<std::string> shown = panels(svg);
+  ASSERT_EQ(shown.size(), 3U);
+  std::vector<std::string> labels;
+  for (const auto& [attributes, text] : svg_texts(svg, "y-label")) labels.push_back(text);
+  EXPECT_EQ(labels.back(), "GOSPA\u00B2 (m\u00B2)");
+  const AxisMap t = axis_map(shown[2], "tick-x", "x"), v = axis_map(shown[2], "tick-y", "y");
+  const auto lines = svg_tags(shown[2], "<polyline ");
+  ASSERT_EQ(lines.size(), 4U) << "the total and its three parts";
+  for (std::size_t s = 0; s < lines.size(); ++s) {
+    const auto drawn = polyline_points(lines[s].at("points"));
+    ASSERT_EQ(drawn.size(), result.steps.size());
+    for (std::size_t k = 0; k < result.steps.size(); ++k) {
+      const DetectionRecord& d = *result.steps[k].detection;
+      const double expected = std::array{d.gospa * d.gospa, d.gospa_localisation, d.gospa_missed, d.gospa_false}[s];
+      EXPECT_NEAR(t.value(drawn[k].first), result.steps[k].time, 0.02 / t.scale);
+      EXPECT_NEAR(v.value(drawn[k].second), expected, 0.02 / -v.scale) << "line " << s << ", step " << k;
+    }
+  }
+  EXPECT_EQ(lines[0].at("class"), "gospa-line");
+  for (const std::string key : {"total d\u00B2", "localisation", "missed targets", "false tracks"})
+    EXPECT_NE(shown[2].find(">" + key + "</text>"), std::string::npos) << key;
+}
+
+/// A detection or track a figure cannot draw is refused naming it.
+TEST(Figures, BadDetectionRecordsAreRefusedNamingThem) {
+  using test::refusal_message;
+  SimulationResult result = circling(3, 1, 10);
+  test::add_detection_records(result);
+  result.steps[4].detection->reported[1].robot = 99;
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }),
+            "steps[4].detection.reported[1].robot: 99 is not a robot of the step");
+  result = circling(3, 1, 10);
+  test::add_detection_records(result);
+  result.steps[2].detection->reported[2].value = Detection(Eigen::Vector2d(1.0, 0.5));
+  EXPECT_EQ(refusal_message([&] { render_tracking_svg(result); }),
+            "steps[2].detection.reported[2].value: 2 values for a bearing sensor");
+  result.steps[2].detection->reported[2].value = Detection(Eigen::Matrix<double, 1, 1>(std::nan("")));
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[2].detection.reported[2].value: not finite");
+  result = circling(3, 1, 10);
+  test::add_detection_records(result);
+  result.steps[6].detection->tracks[1].track.estimate.mean.x() = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[6].detection.tracks[1].estimate.mean: not finite");
+  result.steps[6].detection->tracks[1].track.estimate.mean.x() = 0.0;
+  result.steps[6].detection->tracks[1].target = 3;
+  EXPECT_EQ(refusal_message([&] { render_snapshots_svg(result); }), "steps[6].detection.tracks[1].target: 3 is not a target of the step");
 }
 
 }  // namespace

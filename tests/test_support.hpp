@@ -26,6 +26,8 @@
 #include "mrtt/quality/quality_table.hpp"
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/format/scan_json.hpp"
+#include "mrtt/model/sensor.hpp"
+#include "mrtt/sim/simulator.hpp"
 #include "mrtt/tracking/gating.hpp"
 
 namespace mrtt::test {
@@ -98,6 +100,49 @@ inline std::vector<std::pair<SvgAttributes, std::string>> svg_texts(const std::s
     found.emplace_back(attributes[n++], xml.substr(open, xml.find("</text>", open) - open));
   }
   return found;
+}
+
+/// Records of tracking from detections for a hand-made run of at least three robots and three
+/// targets, with sensing reaching `range` m. At every step robot 0 (range and bearing)
+/// detects target 0 without noise and one clutter point at (1.5 m, 0.4 rad); robot 1 (bearing only)
+/// target 1; robot 2 (range only) target 2. The tracks: 0 confirmed and paired with target 0, at
+/// its estimate; 3 confirmed and false (no target), 2 m beside target 1, the track robot 1's team
+/// was planned for; 5 tentative, at the clutter; 6 deleted by the step. GOSPA's parts vary with
+/// the step and sum to its square.
+inline void add_detection_records(SimulationResult& result, double range = 6.0) {
+  result.scenario.tracker.association = Association::gnn;
+  result.scenario.fleet.sensing.max_range = range;
+  const std::vector<SensorKind> sensors = {SensorKind::range_bearing, SensorKind::bearing, SensorKind::range};
+  for (std::size_t i = 0; i < sensors.size(); ++i) result.scenario.fleet.robots[i].sensor = sensors[i];
+  for (StepRecord& step : result.steps) {
+    DetectionRecord d;
+    const auto seen = [&](int robot, int target) {
+      const Pose& pose = step.robots[static_cast<std::size_t>(robot)].pose;
+      return measure(sensors[static_cast<std::size_t>(robot)], pose, step.targets[static_cast<std::size_t>(target)].truth);
+    };
+    d.reported = {{0, seen(0, 0), 0}, {0, Detection(Eigen::Vector2d(1.5, 0.4)), -1}, {1, seen(1, 1), 1}, {2, seen(2, 2), 2}};
+    d.detections = 4;
+    d.clutter = 1;
+    const Pose& pose = step.robots[0].pose;
+    const Eigen::Vector2d clutter(pose.x + 1.5 * std::cos(pose.theta + 0.4), pose.y + 1.5 * std::sin(pose.theta + 0.4));
+    const Estimate near_clutter{clutter, 0.05 * Eigen::Matrix2d::Identity()};
+    const Estimate beside_1{step.targets[1].truth + Eigen::Vector2d(2.0, 0.0), 0.02 * Eigen::Matrix2d::Identity()};
+    d.tracks = {{{.id = 0, .status = TrackStatus::confirmed, .estimate = step.targets[0].estimate}, 0},
+                {{.id = 3, .status = TrackStatus::confirmed, .estimate = beside_1}, -1},
+                {{.id = 5, .status = TrackStatus::tentative, .estimate = near_clutter}, -1},
+                {{.id = 6, .status = TrackStatus::deleted, .estimate = near_clutter}, -1}};
+    d.confirmed = 2;
+    d.tentative = 1;
+    d.gospa_localisation = 0.01 * step.step;
+    d.gospa_missed = 2.0 * (step.step % 3);
+    d.gospa_false = 2.0;
+    d.gospa = std::sqrt(d.gospa_localisation + d.gospa_missed + d.gospa_false);
+    step.detection = d;
+    step.robots[0].track = 0;
+    step.robots[1].track = 3;
+    for (TargetRecord& target : step.targets) target.estimated = &target == &step.targets[0];
+    step.targets[0].track = 0;
+  }
 }
 
 /// A file's whole contents ("" when it cannot be read).

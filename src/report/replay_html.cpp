@@ -13,6 +13,7 @@
 
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/estimation/confidence_ellipse.hpp"
+#include "report/detection_shape.hpp"
 #include "report/replay_assets.hpp"
 #include "report/svg_writer.hpp"
 
@@ -73,16 +74,50 @@ double charted(const StepRecord& step, double (*mean_over_targets)(const StepRec
   return step.targets.empty() ? std::numeric_limits<double>::quiet_NaN() : mean_over_targets(step);
 }
 
+/// Whether the run tracked detections: its page draws the detections and the tracks.
+bool has_detection_records(const SimulationResult& result) {
+  return std::ranges::any_of(result.steps, [](const StepRecord& step) { return step.detection.has_value(); });
+}
+
+/// A step of tracking from detections, as the page's track layer (replay_tracks.js) reads it:
+/// each detection as [target (-1: clutter), x0, y0, x1, y1, ...], the points of detection_shape;
+/// each live track as [id, confirmed (0 or 1), target GOSPA paired it with (-1: none), x, y,
+/// P_xx, P_xy, P_yy].
+void add_detections(const SimulationResult& result, const StepRecord& step, ordered_json& frame) {
+  ordered_json& detections = frame["detections"] = ordered_json::array();
+  for (const ReportedDetection& z : step.detection->reported) {
+    ordered_json mark = ordered_json::array({z.target});
+    for (const Eigen::Vector2d& p : detection_shape(result.scenario, step.robots, z))
+      mark.push_back(millimetres(p.x())), mark.push_back(millimetres(p.y()));
+    detections.push_back(std::move(mark));
+  }
+  ordered_json& tracks = frame["tracks"] = ordered_json::array();
+  for (const TrackRecord& t : step.detection->tracks) {
+    if (t.track.status == TrackStatus::deleted) continue;
+    const Estimate& e = t.track.estimate;
+    tracks.push_back({t.track.id, t.track.status == TrackStatus::confirmed ? 1 : 0, t.target, millimetres(e.mean.x()),
+                      millimetres(e.mean.y()), significant(e.covariance(0, 0)),
+                      significant(0.5 * (e.covariance(0, 1) + e.covariance(1, 0))), significant(e.covariance(1, 1))});
+  }
+}
+
 /// The run as the page reads it: per step, robots as [x, y, theta, status, target] and targets
 /// as [x, y, estimate x, estimate y, P_xx, P_xy, P_yy] (positions of truth, then estimate).
+/// Tracking from detections, a robot adds the id of the track its team was planned for (-1:
+/// none), a target has no estimate (the tracks are the estimates), and a step has its detections
+/// and tracks (add_detections).
 ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
+  validate_detection_records(result);
   const Scenario& scenario = result.scenario;
+  const bool tracked = has_detection_records(result);
   ordered_json steps = ordered_json::array(), traces = ordered_json::array(), errors = ordered_json::array();
   for (const StepRecord& step : result.steps) {
     ordered_json robots = ordered_json::array();
-    for (const RobotRecord& robot : step.robots)
+    for (const RobotRecord& robot : step.robots) {
       robots.push_back(ordered_json::array({millimetres(robot.pose.x), millimetres(robot.pose.y),
                                             millimetres(robot.pose.theta), status_index(robot.status), robot.target}));
+      if (tracked) robots.back().push_back(robot.track);
+    }
     ordered_json targets = ordered_json::array();
     for (const TargetRecord& target : step.targets) {
       const Eigen::Matrix2d& p = target.estimate.covariance;
@@ -93,7 +128,7 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
       // A target not there, or without an estimate (tracking from detections), is null where
       // the page skips what is not finite.
       for (std::size_t k = 0; k < shown.size(); ++k)
-        if (!target.alive || (k >= 2 && !target.estimated)) shown[k] = nullptr;
+        if (!target.alive || (k >= 2 && (!target.estimated || tracked))) shown[k] = nullptr;
       targets.push_back(std::move(shown));
     }
     steps.push_back({{"step", step.step},
@@ -102,6 +137,7 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
                      {"seconds", significant(step.planning_seconds)},
                      {"robots", std::move(robots)},
                      {"targets", std::move(targets)}});
+    if (step.detection) add_detections(result, step, steps.back());
     if (step.radio) {  // the decentralized loop's links as [a, b, dropped]
       ordered_json& links = steps.back()["links"] = ordered_json::array();
       for (const LinkRecord& link : step.radio->links) links.push_back({link.a, link.b, link.dropped ? 1 : 0});
@@ -122,6 +158,11 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
                        {"steps", std::move(steps)},
                        {"trace", std::move(traces)},
                        {"error", std::move(errors)}};
+  if (tracked) {
+    data["robot_fields"].push_back("track");
+    data["detection_fields"] = {"target", "x", "y", "..."};
+    data["track_fields"] = {"id", "confirmed", "target", "x", "y", "p_xx", "p_xy", "p_yy"};
+  }
   if (any_sensing_limit(scenario)) {  // per robot [max_range (null: unlimited), fov]
     ordered_json& sensing = data["sensing"] = ordered_json::array();
     for (int i = 0; i < static_cast<int>(scenario.fleet.robots.size()); ++i) {
@@ -134,12 +175,18 @@ ordered_json replay_data(const SimulationResult& result, double trail_seconds) {
 
 /// The page's script. Its sensing-region layer (replay_regions.js, the call that draws it in
 /// every frame and its legend entry) fills the holes of replay.js only when some robot has a
-/// limit, and its radio layer (replay_links.js) only for a decentralized run; otherwise they close
-/// up, and pages of other runs stay as they were, byte for byte.
-std::string replay_script(const Scenario& scenario) {
+/// limit, its radio layer (replay_links.js) only for a decentralized run, and its layer of
+/// detections and tracks (replay_tracks.js, with its part of the self-check) only for a run that
+/// tracked detections; otherwise they close up, and pages of other runs stay as they were, byte
+/// for byte.
+std::string replay_script(const Scenario& scenario, bool tracked) {
   const bool regions = any_sensing_limit(scenario), links = scenario.fleet.communication.has_value();
   return fill(asset("replay.js"),
-              {{"regions", regions ? asset("replay_regions.js") : ""},
+              {{"tracks", tracked ? asset("replay_tracks.js") : ""},
+               {"tracks_draw", tracked ? "  drawDetections(ctx, s);\n  drawTracks(ctx, s);\n" : ""},
+               {"tracks_legend", tracked ? "  trackLegend(ctx, entry);\n" : ""},
+               {"tracks_check", tracked ? "    checkTrackLayers(problems);\n" : ""},
+               {"regions", regions ? asset("replay_regions.js") : ""},
                {"regions_draw", regions ? "  drawRegions(ctx, s);\n" : ""},
                {"regions_legend", regions ? "  entry((cx, cy) => region(ctx, cx - 10, cy + 6, Math.PI / 4, 20, 1.2), "
                                             "'sensing region');\n"
@@ -186,7 +233,7 @@ std::string render_replay_html(const SimulationResult& result, const FigureSetti
                                      {"height", height},
                                      {"style", asset("replay.css")},
                                      {"data", data},
-                                     {"script", replay_script(scenario)}});
+                                     {"script", replay_script(scenario, has_detection_records(result))}});
 }
 
 }  // namespace mrtt

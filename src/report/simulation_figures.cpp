@@ -1,9 +1,12 @@
 #include "mrtt/report/simulation_figures.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -11,6 +14,7 @@
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/estimation/confidence_ellipse.hpp"
 #include "mrtt/error.hpp"
+#include "report/detection_shape.hpp"
 #include "report/svg_writer.hpp"
 
 namespace mrtt {
@@ -24,6 +28,10 @@ constexpr const char* kFailedFill = "#c8c8c8";
 constexpr const char* kFailedStroke = "#6e6e6e";
 constexpr const char* kIdleStroke = "#333333";
 constexpr const char* kMeanColour = "#222222";
+constexpr const char* kClutterColour = "#8c8c8c";
+constexpr const char* kUnpairedTrack = "#555555";  // a track GOSPA pairs with no target
+constexpr const char* kFalseTrack = "#d62728";
+constexpr const char* kTrackTeamFill = "#9a9a9a";  // a robot whose team's track stands for no target
 
 std::string colour(int target) { return svg::kPalette[static_cast<std::size_t>(target) % svg::kPalette.size()]; }
 
@@ -70,6 +78,7 @@ void validate(const SimulationResult& result) {
           throw InvalidInput(where + ".robots", "robot " + std::to_string(member) + " is not a robot of the step");
     }
   }
+  validate_detection_records(result);
 }
 
 std::string points(const std::vector<Eigen::Vector2d>& pixels) {
@@ -114,6 +123,8 @@ struct RobotStyle {
 RobotStyle robot_style(const RobotRecord& robot) {
   if (robot.status == RobotStatus::failed) return {kFailedFill, kFailedStroke, "failed"};
   if (robot.status == RobotStatus::assigned && robot.target >= 0) return {colour(robot.target), "#1a1a1a", "assigned"};
+  // Tracking from detections: its team's track stands for no target (tentative, or false).
+  if (robot.status == RobotStatus::assigned && robot.track >= 0) return {kTrackTeamFill, "#1a1a1a", "assigned"};
   return {"white", kIdleStroke, "idle"};
 }
 
@@ -170,10 +181,56 @@ std::string estimate_cross(double x, double y, const std::string& stroke) {
 }
 
 /// rx, ry in pixels; `angle` in degrees, clockwise on the page.
-std::string ellipse_shape(double x, double y, double rx, double ry, double angle, const std::string& stroke) {
+/// `extra` attributes, e.g. a dash pattern.
+std::string ellipse_shape(double x, double y, double rx, double ry, double angle, const std::string& stroke,
+                          const std::string& extra = "") {
   return "<ellipse class=\"ellipse\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" rx=\"" + px(rx) + "\" ry=\"" + px(ry) +
          "\" transform=\"rotate(" + px(angle) + " " + px(x) + " " + px(y) + ")\" fill=\"" + stroke +
-         "\" fill-opacity=\"0.12\" stroke=\"" + stroke + "\" stroke-width=\"1.2\"/>\n";
+         "\" fill-opacity=\"0.12\" stroke=\"" + stroke + "\" stroke-width=\"1.2\"" + extra + "/>\n";
+}
+
+/// A detection (page coordinates, detection_shape's points): one point is a small dot in its
+/// target's colour, or a grey plus for clutter; a bearing's ray or a range's arc is a thin line,
+/// dashed for clutter.
+std::string detection_mark(const std::vector<Eigen::Vector2d>& pixels, const std::string& colour, bool clutter) {
+  const std::string kind = clutter ? "clutter" : "detection";
+  if (pixels.size() == 1) {
+    const Eigen::Vector2d& p = pixels.front();
+    if (clutter)
+      return "<path class=\"clutter\" d=\"M" + px(p.x() - 3) + " " + px(p.y()) + "h6m-3 -3v6\" stroke=\"" + colour +
+             "\" stroke-width=\"1.1\"/>\n";
+    return "<circle class=\"detection\" cx=\"" + px(p.x()) + "\" cy=\"" + px(p.y()) + "\" r=\"2\" fill=\"" + colour +
+           "\"/>\n";
+  }
+  return "<polyline class=\"" + kind + "\" points=\"" + points(pixels) + "\" fill=\"none\" stroke=\"" + colour +
+         "\" stroke-width=\"0.8\" stroke-opacity=\"0.7\"" + (clutter ? " stroke-dasharray=\"2 2\"" : "") + "/>\n";
+}
+
+/// How a track of the tracker of detections is drawn.
+enum class TrackLook { tentative, confirmed, false_track };
+
+/// A track at (x, y): its 95 % ellipse (rx, ry, angle as ellipse_shape's) and a cross, dashed
+/// while tentative; a confirmed track's id beside it; a false one (confirmed, but GOSPA pairs it
+/// with no target) ringed, its id in the ring's red.
+std::string track_shape(double x, double y, double rx, double ry, double angle, const std::string& stroke, TrackLook look,
+                        int id, const std::string& tooltip) {
+  std::string shape = "<g class=\"track " + std::string(look == TrackLook::tentative ? "tentative"
+                                                         : look == TrackLook::confirmed ? "confirmed"
+                                                                                         : "false") + "\">";
+  if (!tooltip.empty()) shape += "<title>" + escape(tooltip) + "</title>";
+  shape += "\n" + ellipse_shape(x, y, rx, ry, angle, stroke, look == TrackLook::tentative ? " stroke-dasharray=\"3 2\"" : "");
+  shape += look == TrackLook::tentative
+               ? "<path class=\"estimate\" d=\"M" + px(x - 3) + " " + px(y - 3) + "l6 6m0 -6l-6 6\" stroke=\"" + stroke +
+                     "\" stroke-width=\"1.2\"/>\n"
+               : estimate_cross(x, y, stroke);
+  if (look == TrackLook::false_track)
+    shape += "<circle class=\"false-ring\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"7.5\" fill=\"none\" stroke=\"" +
+             kFalseTrack + "\" stroke-width=\"1.5\"/>\n";
+  if (look != TrackLook::tentative)
+    shape += "<text class=\"track-id\" x=\"" + px(x + 8) + "\" y=\"" + px(y - 6) + "\" font-size=\"10\" fill=\"" +
+             (look == TrackLook::false_track ? std::string(kFalseTrack) : stroke) +
+             "\" stroke=\"white\" stroke-width=\"2.5\" paint-order=\"stroke\">" + std::to_string(id) + "</text>\n";
+  return shape + "</g>\n";
 }
 
 /// Everything a panel draws, in metres, so every panel can share one view.
@@ -214,6 +271,109 @@ Extent drawn_extent(const SimulationResult& result, const std::vector<std::size_
   return extent;
 }
 
+/// A clip path `id` of the plot's rectangle.
+std::string plot_clip(const std::string& id, const svg::Plot& plot) {
+  return "<clipPath id=\"" + id + "\"><rect x=\"" + px(plot.left) + "\" y=\"" + px(plot.top) + "\" width=\"" +
+         px(plot.width) + "\" height=\"" + px(plot.height) + "\"/></clipPath>\n";
+}
+
+// --- tracking from detections: the step's detections and tracks --------------------------------
+
+/// The step's detections as the world made them, clipped to the plot (clutter may lie past the
+/// world's edge): a target's in its colour, clutter grey.
+std::string detection_layer(const SimulationResult& result, const StepRecord& now, const svg::Plot& plot,
+                            const std::string& clip) {
+  std::string layer = "<g class=\"detections\" clip-path=\"url(#" + clip + ")\">\n";
+  for (const ReportedDetection& z : now.detection->reported) {
+    std::vector<Eigen::Vector2d> pixels;
+    for (const Eigen::Vector2d& p : detection_shape(result.scenario, now.robots, z))
+      pixels.emplace_back(plot.map_x(p.x()), plot.map_y(p.y()));
+    layer += detection_mark(pixels, z.target >= 0 ? colour(z.target) : kClutterColour, z.target < 0);
+  }
+  return layer + "</g>\n";
+}
+
+/// A track's colour: its GOSPA partner's, or a neutral grey (tentative or false).
+std::string track_colour(const TrackRecord& t) { return t.target >= 0 ? colour(t.target) : kUnpairedTrack; }
+
+TrackLook track_look(const TrackRecord& t) {
+  if (t.track.status == TrackStatus::tentative) return TrackLook::tentative;
+  return t.target >= 0 ? TrackLook::confirmed : TrackLook::false_track;
+}
+
+/// The live track of id `id` in the step's record, or null.
+const TrackRecord* live_track(const StepRecord& now, int id) {
+  for (const TrackRecord& t : now.detection->tracks)
+    if (t.track.id == id && t.track.status != TrackStatus::deleted) return &t;
+  return nullptr;
+}
+
+/// Each team member to the track its team was planned for (a false track's team too), in the
+/// track's colour.
+std::string track_team_lines(const StepRecord& now, const svg::Plot& plot) {
+  std::string lines;
+  for (const RobotRecord& robot : now.robots) {
+    const TrackRecord* t = robot.track >= 0 ? live_track(now, robot.track) : nullptr;
+    if (t == nullptr) continue;
+    lines += "<path class=\"team-line\" d=\"M" + px(plot.map_x(robot.pose.x)) + " " + px(plot.map_y(robot.pose.y)) + "L" +
+             px(plot.map_x(t->track.estimate.mean.x())) + " " + px(plot.map_y(t->track.estimate.mean.y())) +
+             "\" stroke=\"" + track_colour(*t) + "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
+  }
+  return lines;
+}
+
+/// The step's live tracks, tentative under confirmed, clipped to the plot.
+std::string track_layer(const StepRecord& now, const svg::Plot& plot, const std::string& clip) {
+  const double scale = plot.width / (plot.x.hi - plot.x.lo);
+  std::string layer = "<g class=\"tracks\" clip-path=\"url(#" + clip + ")\">\n";
+  for (const bool confirmed : {false, true}) {
+    for (const TrackRecord& t : now.detection->tracks) {
+      if (t.track.status == TrackStatus::deleted || (t.track.status == TrackStatus::confirmed) != confirmed) continue;
+      const ConfidenceEllipse ellipse = confidence_ellipse(t.track.estimate.covariance);
+      const TrackLook look = track_look(t);
+      const std::string tooltip = "track " + std::to_string(t.track.id) + ": " +
+                                  (look == TrackLook::tentative ? std::string("tentative")
+                                   : look == TrackLook::confirmed ? "confirmed, paired with target " + std::to_string(t.target)
+                                                                  : std::string("confirmed, no target near (false)"));
+      layer += track_shape(plot.map_x(t.track.estimate.mean.x()), plot.map_y(t.track.estimate.mean.y()),
+                           ellipse.major * scale, ellipse.minor * scale, -ellipse.angle * 180.0 / std::numbers::pi,
+                           track_colour(t), look, t.track.id, tooltip);
+    }
+  }
+  return layer + "</g>\n";
+}
+
+/// Labelled measurements: each target's estimate (a cross and its 95 % ellipse) and the lines of
+/// its team, in its colour.
+std::string estimate_layer(const StepRecord& now, const svg::Plot& plot) {
+  const double scale = plot.width / (plot.x.hi - plot.x.lo);
+  const auto at = [&](double x, double y) { return Eigen::Vector2d(plot.map_x(x), plot.map_y(y)); };
+  std::ostringstream out;
+  // Team lines under the markers they join: member to the estimate it plans on.
+  for (std::size_t j = 0; j < now.targets.size(); ++j) {
+    const TargetRecord& target = now.targets[j];
+    if (!target.alive || !target.estimated) continue;
+    const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
+    for (const int member : target.robots) {
+      const Pose& pose = now.robots[static_cast<std::size_t>(member)].pose;
+      out << "<path class=\"team-line\" d=\"M" << px(plot.map_x(pose.x)) << " " << px(plot.map_y(pose.y)) << "L"
+          << px(e.x()) << " " << px(e.y()) << "\" stroke=\"" << colour(static_cast<int>(j))
+          << "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
+    }
+  }
+  for (std::size_t j = 0; j < now.targets.size(); ++j) {
+    const TargetRecord& target = now.targets[j];
+    if (!target.alive || !target.estimated) continue;
+    const ConfidenceEllipse ellipse = confidence_ellipse(target.estimate.covariance);
+    const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
+    // The page's y axis points down, so a counter-clockwise angle in the world is clockwise-negative.
+    out << ellipse_shape(e.x(), e.y(), ellipse.major * scale, ellipse.minor * scale,
+                         -ellipse.angle * 180.0 / std::numbers::pi, colour(static_cast<int>(j)))
+        << estimate_cross(e.x(), e.y(), colour(static_cast<int>(j)));
+  }
+  return out.str();
+}
+
 /// One top view: the state at step `last` and the trails since `first`.
 std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot, std::size_t first, std::size_t last) {
   const StepRecord& now = result.steps[last];
@@ -235,8 +395,7 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
   if (any_sensing_limit(scenario)) {
     const std::string clip = "regions-" + std::to_string(last);
     const double unlimited_reach = std::hypot(plot.width, plot.height);
-    out << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(plot.left) << "\" y=\"" << px(plot.top)
-        << "\" width=\"" << px(plot.width) << "\" height=\"" << px(plot.height) << "\"/></clipPath>\n";
+    out << plot_clip(clip, plot);
     for (std::size_t i = 0; i < now.robots.size() && i < scenario.fleet.robots.size(); ++i) {
       const RobotRecord& robot = now.robots[i];
       const SensingRegion region = sensing_region(scenario, static_cast<int>(i));
@@ -292,27 +451,16 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
     flush();
   }
 
-  // Team lines under the markers they join: member to the estimate it plans on.
-  for (std::size_t j = 0; j < now.targets.size(); ++j) {
-    const TargetRecord& target = now.targets[j];
-    if (!target.alive || !target.estimated) continue;  // targets come and go with a tracker of detections
-    const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
-    for (const int member : target.robots) {
-      const Pose& pose = now.robots[static_cast<std::size_t>(member)].pose;
-      out << "<path class=\"team-line\" d=\"M" << px(plot.map_x(pose.x)) << " " << px(plot.map_y(pose.y)) << "L"
-          << px(e.x()) << " " << px(e.y()) << "\" stroke=\"" << colour(static_cast<int>(j))
-          << "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
-    }
-  }
-  for (std::size_t j = 0; j < now.targets.size(); ++j) {
-    const TargetRecord& target = now.targets[j];
-    if (!target.alive || !target.estimated) continue;
-    const ConfidenceEllipse ellipse = confidence_ellipse(target.estimate.covariance);
-    const Eigen::Vector2d e = at(target.estimate.mean.x(), target.estimate.mean.y());
-    // The page's y axis points down, so a counter-clockwise angle in the world is clockwise-negative.
-    out << ellipse_shape(e.x(), e.y(), ellipse.major * scale, ellipse.minor * scale,
-                         -ellipse.angle * 180.0 / std::numbers::pi, colour(static_cast<int>(j)))
-        << estimate_cross(e.x(), e.y(), colour(static_cast<int>(j)));
+  // The estimates: with labelled measurements each target's, with its team's lines; tracking from
+  // detections, the step's detections over the trails, then the tracks (the estimates) and the
+  // lines of the teams planned on them; clipped to the plot, as clutter and its tracks may lie
+  // past the world's edge.
+  if (now.detection) {
+    const std::string clip = "detections-" + std::to_string(last);
+    out << plot_clip(clip, plot) << detection_layer(result, now, plot, clip) << track_team_lines(now, plot)
+        << track_layer(now, plot, clip);
+  } else {
+    out << estimate_layer(now, plot);
   }
   for (std::size_t j = 0; j < now.targets.size(); ++j) {
     const TargetRecord& target = now.targets[j];
@@ -330,10 +478,43 @@ std::string snapshot_panel(const SimulationResult& result, const svg::Plot& plot
     const RobotStyle style = robot_style(robot);
     std::string tooltip = "robot " + std::to_string(i) + ": " + style.status;
     if (robot.target >= 0) tooltip += " to target " + std::to_string(robot.target);
+    if (robot.track >= 0) tooltip += ", planned for track " + std::to_string(robot.track);
     out << robot_shape(plot.map_x(robot.pose.x), plot.map_y(robot.pose.y), -robot.pose.theta, style, tooltip);
   }
   out << "</g>\n";
   return out.str();
+}
+
+/// A legend entry of snapshots.svg: its label and a sample, drawn at its centre in a colour.
+struct LegendEntry {
+  std::string label{};
+  std::string (*sample)(double, double, const std::string&) = nullptr;
+};
+
+/// Tracking from detections: the tracks (as track_layer draws them) and the detections.
+void add_track_entries(std::vector<LegendEntry>& entries, const Scenario& scenario) {
+  entries.push_back({"confirmed track, its id, 95 % ellipse", [](double x, double y, const std::string& c) {
+                       return track_shape(x - 4, y + 1, 11.0, 5.5, 0.0, c, TrackLook::confirmed, 7, "");
+                     }});
+  entries.push_back({"tentative track", [](double x, double y, const std::string&) {
+                       return track_shape(x, y, 11.0, 5.5, 0.0, kUnpairedTrack, TrackLook::tentative, 0, "");
+                     }});
+  entries.push_back({"false track (confirmed, no target near)", [](double x, double y, const std::string&) {
+                       return track_shape(x - 4, y + 1, 11.0, 5.5, 0.0, kUnpairedTrack, TrackLook::false_track, 9, "");
+                     }});
+  entries.push_back({"detection of a target", [](double x, double y, const std::string& c) {
+                       return detection_mark({{x - 6, y + 2}}, c, false) + detection_mark({{x + 5, y - 2}}, c, false);
+                     }});
+  entries.push_back({"clutter (false detection)", [](double x, double y, const std::string&) {
+                       return detection_mark({{x - 6, y + 2}}, kClutterColour, true) +
+                              detection_mark({{x + 5, y - 2}}, kClutterColour, true);
+                     }});
+  const auto unpointed = [](const RobotSpec& robot) { return robot.sensor != SensorKind::range_bearing; };
+  if (std::ranges::any_of(scenario.fleet.robots, unpointed))
+    entries.push_back({"bearing: ray, range: arc", [](double x, double y, const std::string& c) {
+                         return detection_mark({{x - 14, y + 4}, {x + 2, y - 6}}, c, false) +
+                                detection_mark({{x - 2, y + 6}, {x + 6, y + 3}, {x + 12, y - 3}, {x + 14, y - 7}}, c, false);
+                       }});
 }
 
 }  // namespace
@@ -359,23 +540,24 @@ std::string render_snapshots_svg(const SimulationResult& result, const FigureSet
   const double width = std::max(static_cast<double>(columns) * cell_w, 360.0);
 
   // Legend below the panels, wrapped to the figure's width; samples are 28 px wide.
-  bool any_failed = false, any_idle = false;
+  bool any_failed = false, any_idle = false, any_untargeted = false;
   for (const std::size_t k : shown) {
     for (const RobotRecord& robot : result.steps[k].robots) {
       any_failed = any_failed || robot.status == RobotStatus::failed;
       any_idle = any_idle || std::string_view(robot_style(robot).status) == "idle";
+      any_untargeted = any_untargeted || robot_style(robot).fill == kTrackTeamFill;
     }
   }
   const std::string c0 = colour(0);
-  struct Entry {
-    std::string label{};
-    std::string (*sample)(double, double, const std::string&) = nullptr;  // draws at the sample's centre
-  };
-  std::vector<Entry> entries;
+  std::vector<LegendEntry> entries;
   // Plain functions: the legend samples reuse the panels' shapes.
   entries.push_back({"robot in a team (its target's colour)", [](double x, double y, const std::string& c) {
                        return robot_shape(x, y, 0.0, RobotStyle{c, "#1a1a1a", "assigned"}, "");
                      }});
+  if (any_untargeted)
+    entries.push_back({"robot in a team of a track with no target", [](double x, double y, const std::string&) {
+                         return robot_shape(x, y, 0.0, RobotStyle{kTrackTeamFill, "#1a1a1a", "assigned"}, "");
+                       }});
   if (any_idle)
     entries.push_back({"idle robot", [](double x, double y, const std::string&) {
                          return robot_shape(x, y, 0.0, RobotStyle{"white", kIdleStroke, "idle"}, "");
@@ -385,14 +567,18 @@ std::string render_snapshots_svg(const SimulationResult& result, const FigureSet
                          return robot_shape(x, y, 0.0, RobotStyle{kFailedFill, kFailedStroke, "failed"}, "");
                        }});
   entries.push_back({"true target position", [](double x, double y, const std::string& c) { return target_dot(x, y, c, ""); }});
-  entries.push_back({"estimate, 95 % ellipse", [](double x, double y, const std::string& c) {
-                       return ellipse_shape(x, y, 12.0, 6.0, 0.0, c) + estimate_cross(x, y, c);
-                     }});
+  const bool tracked = std::ranges::any_of(shown, [&](std::size_t k) { return result.steps[k].detection.has_value(); });
+  if (tracked)
+    add_track_entries(entries, result.scenario);
+  else
+    entries.push_back({"estimate, 95 % ellipse", [](double x, double y, const std::string& c) {
+                         return ellipse_shape(x, y, 12.0, 6.0, 0.0, c) + estimate_cross(x, y, c);
+                       }});
   entries.push_back({"trail, last " + general(trail) + " s", [](double x, double y, const std::string& c) {
                        return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
                               "\" stroke-width=\"1.6\"/>\n";
                      }});
-  entries.push_back({"team member to estimate", [](double x, double y, const std::string& c) {
+  entries.push_back({tracked ? "team member to its track" : "team member to estimate", [](double x, double y, const std::string& c) {
                        return "<path class=\"legend-line\" d=\"M" + px(x - 14) + " " + px(y) + "h28\" stroke=\"" + c +
                               "\" stroke-width=\"0.9\" stroke-dasharray=\"4 3\"/>\n";
                      }});
@@ -416,7 +602,7 @@ std::string render_snapshots_svg(const SimulationResult& result, const FigureSet
     lx += w + 18.0;
     return x;
   };
-  for (const Entry& entry : entries) {
+  for (const LegendEntry& entry : entries) {
     const double x = place(entry.label, 0.0);
     legend += entry.sample(x + 14.0, ly, c0) + svg::legend_text(x + 36.0, ly, entry.label);
   }
@@ -446,60 +632,127 @@ std::string render_snapshots_svg(const SimulationResult& result, const FigureSet
 
 // --- tracking -----------------------------------------------------------------------------------
 
+namespace {
+
+/// One line of a tracking.svg panel: its value at each step (NaN: a gap), and how it is drawn.
+struct PanelLine {
+  std::vector<double> values{};
+  std::string name{}, colour{};
+  const char* kind = "target-line";  ///< the polyline's class
+  bool thick = false;                ///< a mean or a total
+};
+
+/// A legend entry of a panel: a line sample and its label.
+struct PanelKey {
+  std::string label{}, colour{};
+  bool thick = false;
+};
+
+/// A panel over time: its lines, their legend, and its y axis.
+struct TimePanel {
+  std::string y_label{};
+  std::vector<PanelLine> lines{};
+  std::vector<PanelKey> keys{};
+  bool may_be_logarithmic = false;  ///< a trace that falls by decades
+  std::string context{};            ///< the values drawn, for an InvalidInput on a range too wide
+};
+
+/// The panels of a target-wise quantity: a thin line per target (`value` of its record; gaps where
+/// it is not there or has no estimate), and a thick one of `mean` over the step's targets.
+TimePanel target_panel(const SimulationResult& result, std::size_t targets, std::string y_label, std::string mean_name,
+                       double (*value)(const TargetRecord&), const std::function<double(const StepRecord&)>& mean) {
+  constexpr double absent = std::numeric_limits<double>::quiet_NaN();
+  TimePanel panel{.y_label = std::move(y_label), .context = "steps[].targets[]"};
+  for (std::size_t j = 0; j < targets; ++j) {
+    PanelLine line{.name = "target " + std::to_string(j), .colour = colour(static_cast<int>(j))};
+    for (const StepRecord& step : result.steps) {
+      const bool shown = j < step.targets.size() && step.targets[j].alive && step.targets[j].estimated;
+      line.values.push_back(shown ? value(step.targets[j]) : absent);
+    }
+    panel.lines.push_back(std::move(line));
+  }
+  if (targets > 0) {
+    PanelLine line{.name = mean_name, .colour = kMeanColour, .kind = "mean-line", .thick = true};
+    for (const StepRecord& step : result.steps) line.values.push_back(mean(step));
+    panel.lines.push_back(std::move(line));
+  }
+  // A line sample per target (one for all once colours repeat) and the mean.
+  if (name_targets(targets))
+    for (std::size_t j = 0; j < targets; ++j) panel.keys.push_back({"target " + std::to_string(j), colour(static_cast<int>(j))});
+  else
+    panel.keys.push_back({"each target", colour(0)});
+  if (targets > 0) panel.keys.push_back({std::move(mean_name), kMeanColour, true});
+  return panel;
+}
+
+/// Tracking from detections: GOSPA² (DESIGN.md §9) and its three parts, which sum to it, per step.
+TimePanel gospa_panel(const SimulationResult& result) {
+  constexpr double absent = std::numeric_limits<double>::quiet_NaN();
+  TimePanel panel{.y_label = "GOSPA\u00B2 (m\u00B2)", .context = "steps[].detection.gospa"};
+  panel.lines = {{.name = "total d\u00B2", .colour = kMeanColour, .kind = "gospa-line", .thick = true},
+                 {.name = "localisation", .colour = svg::kPalette[0], .kind = "gospa-part"},
+                 {.name = "missed targets", .colour = svg::kPalette[2], .kind = "gospa-part"},
+                 {.name = "false tracks", .colour = kFalseTrack, .kind = "gospa-part"}};
+  for (const StepRecord& step : result.steps) {
+    const std::optional<DetectionRecord>& d = step.detection;
+    const std::array<double, 4> values = d ? std::array{d->gospa * d->gospa, d->gospa_localisation, d->gospa_missed,
+                                                        d->gospa_false}
+                                           : std::array{absent, absent, absent, absent};
+    for (std::size_t n = 0; n < values.size(); ++n) panel.lines[n].values.push_back(values[n]);
+  }
+  for (const PanelLine& line : panel.lines) panel.keys.push_back({line.name, line.colour, line.thick});
+  return panel;
+}
+
+}  // namespace
+
 std::string render_tracking_svg(const SimulationResult& result) {
   validate(result);
   // Targets may come and go (tracking from detections): a target's lines have gaps at the steps
   // where it is not there or has no estimate.
   std::size_t targets = 0;
   for (const StepRecord& step : result.steps) targets = std::max(targets, step.targets.size());
-  constexpr double absent = std::numeric_limits<double>::quiet_NaN();
+  const bool tracked = std::ranges::any_of(result.steps, [](const StepRecord& step) { return step.detection.has_value(); });
 
-  // values[panel][series][k]: series 0..M-1 the targets, M their mean (none without targets); the
-  // decentralized loop adds a third panel, the belief spread, whose last series is the worst target's.
-  const std::size_t panels = result.scenario.fleet.communication ? 3 : 2;
-  const std::size_t series_count = targets > 0 ? targets + 1 : 0;
-  std::vector<std::vector<std::vector<double>>> values(panels, std::vector<std::vector<double>>(series_count));
-  for (const StepRecord& step : result.steps) {
-    for (std::size_t j = 0; j < targets; ++j) {
-      const bool shown = j < step.targets.size() && step.targets[j].alive && step.targets[j].estimated;
-      const TargetRecord& target = shown ? step.targets[j] : TargetRecord{};
-      values[0][j].push_back(shown ? target.estimate.covariance.trace() : absent);
-      values[1][j].push_back(shown ? (target.estimate.mean - target.truth).norm() : absent);
-      if (panels == 3) values[2][j].push_back(shown ? target.spread : absent);
-    }
-    if (targets > 0) {
-      values[0][targets].push_back(mean_covariance_trace(step));
-      values[1][targets].push_back(mean_estimation_error(step));
-      if (panels == 3)
-        values[2][targets].push_back(std::ranges::max(step.targets, {}, &TargetRecord::spread).spread);
-    }
-  }
+  // tr(P) and the error per target; the decentralized loop adds the belief spread, whose thick
+  // line is the worst target's; tracking from detections, GOSPA.
+  std::vector<TimePanel> panels;
+  panels.push_back(target_panel(result, targets, "tr(P) (m\u00B2)", "mean over targets",
+                                [](const TargetRecord& t) { return t.estimate.covariance.trace(); }, mean_covariance_trace));
+  panels.back().may_be_logarithmic = true;
+  panels.push_back(target_panel(result, targets, "error (m)", "err_T (mean)",
+                                [](const TargetRecord& t) { return (t.estimate.mean - t.truth).norm(); }, mean_estimation_error));
+  if (result.scenario.fleet.communication)
+    panels.push_back(target_panel(result, targets, "belief spread (m)", "worst target",
+                                  [](const TargetRecord& t) { return t.spread; }, [](const StepRecord& step) {
+                                    return std::ranges::max(step.targets, {}, &TargetRecord::spread).spread;
+                                  }));
+  if (tracked) panels.push_back(gospa_panel(result));
 
   // Layout: title, panels of equal height sharing the time axis, legends right of each.
   const double width = 760.0, title_h = 40.0, panel_h = 190.0, gap = 22.0, bottom = 54.0;
-  const double height = title_h + static_cast<double>(panels) * panel_h + static_cast<double>(panels - 1) * gap + bottom;
-  const std::vector<std::string> means = {"mean over targets", "err_T (mean)", "worst target"};
+  const auto count = static_cast<double>(panels.size());
+  const double height = title_h + count * panel_h + (count - 1.0) * gap + bottom;
   std::size_t name_chars = 0;
-  for (std::size_t panel = 0; panel < panels; ++panel) name_chars = std::max(name_chars, svg::text_length(means[panel]));
-  if (!name_targets(targets)) name_chars = std::max(name_chars, svg::text_length("each target"));
+  for (const TimePanel& panel : panels)
+    for (const PanelKey& key : panel.keys) name_chars = std::max(name_chars, svg::text_length(key.label));
   const double legend_w = 56.0 + svg::kCharWidth * static_cast<double>(name_chars);
 
-  std::vector<svg::Plot> plots(panels);
-  for (std::size_t panel = 0; panel < panels; ++panel) {
+  std::vector<svg::Plot> plots(panels.size());
+  for (std::size_t p = 0; p < panels.size(); ++p) {
     double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-    for (const auto& series : values[panel])
-      for (const double v : series)
+    for (const PanelLine& line : panels[p].lines)
+      for (const double v : line.values)
         if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    svg::Plot& plot = plots[panel];
-    plot.top = title_h + static_cast<double>(panel) * (panel_h + gap);
+    svg::Plot& plot = plots[p];
+    plot.top = title_h + static_cast<double>(p) * (panel_h + gap);
     plot.height = panel_h;
     plot.inset = 4.0;
     // A trace that starts decades above where it settles is unreadable on a linear axis.
-    if (panel == 0 && lo > 0.0 && hi / lo > 100.0)
+    if (panels[p].may_be_logarithmic && lo > 0.0 && hi / lo > 100.0)
       plot.y = svg::log_scale(lo, hi, static_cast<int>(panel_h / 28.0));
     else
-      plot.y = svg::nice_scale(0.0, hi > 0.0 ? hi : 1.0, static_cast<int>(panel_h / 40.0), false, true,
-                               "steps[].targets[]");
+      plot.y = svg::nice_scale(0.0, hi > 0.0 ? hi : 1.0, static_cast<int>(panel_h / 40.0), false, true, panels[p].context);
   }
   std::size_t label_chars = 0;
   for (const svg::Plot& plot : plots) label_chars = std::max(label_chars, plot.y.label_chars());
@@ -512,43 +765,33 @@ std::string render_tracking_svg(const SimulationResult& result) {
   out << svg::open_document(width, height) << svg::kBackground << "<text class=\"title\" x=\"" << px(left + plot_w / 2)
       << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">" << escape(title(result))
       << "</text>\n";
-  const std::vector<std::string> y_labels = {"tr(P) (m\u00B2)", "error (m)", "belief spread (m)"};
-  for (std::size_t panel = 0; panel < panels; ++panel) {
-    svg::Plot& plot = plots[panel];
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    svg::Plot& plot = plots[p];
     plot.left = left;
     plot.width = plot_w;
     plot.x = time;
-    out << "<g class=\"panel\">\n"
-        << svg::axes(plot, panel + 1 == panels ? "time (s)" : "", y_labels[panel], panel + 1 == panels);
-    for (std::size_t s = 0; s < values[panel].size(); ++s) {
-      const bool mean = s == targets;
+    const bool last = p + 1 == panels.size();
+    out << "<g class=\"panel\">\n" << svg::axes(plot, last ? "time (s)" : "", panels[p].y_label, last);
+    for (const PanelLine& series : panels[p].lines) {
       // One polyline per run of steps with a value.
       for (std::size_t k = 0; k < result.steps.size();) {
         std::vector<Eigen::Vector2d> line;
-        for (; k < result.steps.size() && !std::isnan(values[panel][s][k]); ++k)
-          line.emplace_back(plot.map_x(result.steps[k].time), plot.map_y(values[panel][s][k]));
-        for (; k < result.steps.size() && std::isnan(values[panel][s][k]); ++k) {
+        for (; k < result.steps.size() && !std::isnan(series.values[k]); ++k)
+          line.emplace_back(plot.map_x(result.steps[k].time), plot.map_y(series.values[k]));
+        for (; k < result.steps.size() && std::isnan(series.values[k]); ++k) {
         }
         if (line.empty()) continue;
-        out << "<polyline class=\"" << (mean ? "mean-line" : "target-line") << "\" points=\"" << points(line)
-            << "\" fill=\"none\" stroke=\"" << (mean ? kMeanColour : colour(static_cast<int>(s)))
-            << "\" stroke-width=\"" << (mean ? "2.6" : "1.1") << "\" stroke-linejoin=\"round\"><title>"
-            << escape(mean ? means[panel] : "target " + std::to_string(s)) << "</title></polyline>\n";
+        out << "<polyline class=\"" << series.kind << "\" points=\"" << points(line) << "\" fill=\"none\" stroke=\""
+            << series.colour << "\" stroke-width=\"" << (series.thick ? "2.6" : "1.1")
+            << "\" stroke-linejoin=\"round\"><title>" << escape(series.name) << "</title></polyline>\n";
       }
     }
-    // Legend: a line sample per target (one for all once colours repeat) and the mean.
-    std::vector<std::pair<std::string, std::string>> entries;  // label, colour
-    if (name_targets(targets))
-      for (std::size_t j = 0; j < targets; ++j) entries.emplace_back("target " + std::to_string(j), colour(static_cast<int>(j)));
-    else
-      entries.emplace_back("each target", colour(0));
-    if (targets > 0) entries.emplace_back(means[panel], kMeanColour);
-    for (std::size_t e = 0; e < entries.size(); ++e) {
+    for (std::size_t e = 0; e < panels[p].keys.size(); ++e) {
+      const PanelKey& key = panels[p].keys[e];
       const double ly = plot.top + 10.0 + 18.0 * static_cast<double>(e), lx = plot.right() + 14.0;
-      const bool mean = e + 1 == entries.size() && targets > 0;
-      out << "<path class=\"legend-line\" d=\"M" << px(lx) << " " << px(ly) << "h28\" stroke=\"" << entries[e].second
-          << "\" stroke-width=\"" << (mean ? "2.6" : "1.1") << "\"/>\n"
-          << svg::legend_text(lx + 36, ly, entries[e].first);
+      out << "<path class=\"legend-line\" d=\"M" << px(lx) << " " << px(ly) << "h28\" stroke=\"" << key.colour
+          << "\" stroke-width=\"" << (key.thick ? "2.6" : "1.1") << "\"/>\n"
+          << svg::legend_text(lx + 36, ly, key.label);
     }
     out << "</g>\n";
   }

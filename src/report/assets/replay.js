@@ -156,7 +156,7 @@ function drawLegend(ctx) {
   entry((cx, cy) => cross(ctx, cx, cy, 5, COLOUR.estimate, 2, false), 'target, estimate');
   entry((cx, cy) => { ctx.beginPath(); ctx.ellipse(cx, cy, 11, 6, 0.3, 0, 2 * Math.PI); ctx.fillStyle = 'rgba(213, 94, 0, 0.08)'; ctx.fill();
                       ctx.strokeStyle = COLOUR.estimate; ctx.lineWidth = 1.2; ctx.stroke(); }, '95% covariance');
-{{regions_legend}}{{links_legend}}  if (trailSteps > 0) {
+{{regions_legend}}{{links_legend}}{{tracks_legend}}  if (trailSteps > 0) {
     entry(line('rgba(0, 114, 178, 0.45)', [], 1.5), 'robot trail (' + num(data.trail_seconds) + ' s)');
     entry(line('rgba(0, 0, 0, 0.4)', [], 1.5), 'target trail');
   }
@@ -178,7 +178,7 @@ function trail(ctx, k, pick, colour) {
   }
 }
 
-{{regions}}{{links}}function drawWorld(k) {
+{{regions}}{{links}}{{tracks}}function drawWorld(k) {
   const ctx = wctx;
   drawAxes(ctx);
   drawLegend(ctx);
@@ -190,7 +190,7 @@ function trail(ctx, k, pick, colour) {
     trail(ctx, k, 'targets', 'rgba(0, 0, 0, 0.4)');
     trail(ctx, k, 'robots', 'rgba(0, 114, 178, 0.45)');
   }
-  for (const g of s.targets) if (finite(g[2], g[3], g[4], g[5], g[6])) ellipse(ctx, X(g[2]), Y(g[3]), g[4], g[5], g[6], scale);
+{{tracks_draw}}  for (const g of s.targets) if (finite(g[2], g[3], g[4], g[5], g[6])) ellipse(ctx, X(g[2]), Y(g[3]), g[4], g[5], g[6], scale);
   ctx.strokeStyle = COLOUR.team; ctx.lineWidth = 1.2; ctx.setLineDash([5, 3]); ctx.beginPath();
   for (const r of s.robots) {
     const g = r[4] >= 0 ? s.targets[r[4]] : undefined;
@@ -333,7 +333,7 @@ if (selfcheck) {
     const problems = [];
     if (last > 0 && shown === start) problems.push('step did not advance');
     if (drawn <= 500) problems.push('canvas blank (' + drawn + ' drawn pixels)');
-    body.dataset.step = String(shown);
+{{tracks_check}}    body.dataset.step = String(shown);
     report(problems.length ? 'fail: ' + problems.join('; ') : 'ok');
   };
   setTimeout(poll, 25);
