@@ -210,8 +210,8 @@ std::string detection_mark(const std::vector<Eigen::Vector2d>& pixels, const std
 enum class TrackLook { tentative, confirmed, false_track };
 
 /// A track at (x, y): its 95 % ellipse (rx, ry, angle as ellipse_shape's) and a cross, dashed
-/// while tentative; a confirmed track's id beside it; a false one (confirmed, but GOSPA pairs it
-/// with no target) ringed, its id in the ring's red.
+/// while tentative; a confirmed track's id above right; a false one (confirmed, but GOSPA pairs it
+/// with no target) ringed, its id below right in the ring's red.
 std::string track_shape(double x, double y, double rx, double ry, double angle, const std::string& stroke, TrackLook look,
                         int id, const std::string& tooltip) {
   std::string shape = "<g class=\"track " + std::string(look == TrackLook::tentative ? "tentative"
@@ -226,8 +226,10 @@ std::string track_shape(double x, double y, double rx, double ry, double angle, 
   if (look == TrackLook::false_track)
     shape += "<circle class=\"false-ring\" cx=\"" + px(x) + "\" cy=\"" + px(y) + "\" r=\"7.5\" fill=\"none\" stroke=\"" +
              kFalseTrack + "\" stroke-width=\"1.5\"/>\n";
+  // A false track is often a second one on a target's: its id goes below, the other's above.
   if (look != TrackLook::tentative)
-    shape += "<text class=\"track-id\" x=\"" + px(x + 8) + "\" y=\"" + px(y - 6) + "\" font-size=\"10\" fill=\"" +
+    shape += "<text class=\"track-id\" x=\"" + px(x + 8) + "\" y=\"" + px(look == TrackLook::false_track ? y + 14 : y - 6) +
+             "\" font-size=\"10\" fill=\"" +
              (look == TrackLook::false_track ? std::string(kFalseTrack) : stroke) +
              "\" stroke=\"white\" stroke-width=\"2.5\" paint-order=\"stroke\">" + std::to_string(id) + "</text>\n";
   return shape + "</g>\n";
@@ -500,7 +502,7 @@ void add_track_entries(std::vector<LegendEntry>& entries, const Scenario& scenar
                        return track_shape(x, y, 11.0, 5.5, 0.0, kUnpairedTrack, TrackLook::tentative, 0, "");
                      }});
   entries.push_back({"false track (confirmed, no target near)", [](double x, double y, const std::string&) {
-                       return track_shape(x - 4, y + 1, 11.0, 5.5, 0.0, kUnpairedTrack, TrackLook::false_track, 9, "");
+                       return track_shape(x - 4, y - 4, 11.0, 5.5, 0.0, kUnpairedTrack, TrackLook::false_track, 9, "");
                      }});
   entries.push_back({"detection of a target", [](double x, double y, const std::string& c) {
                        return detection_mark({{x - 6, y + 2}}, c, false) + detection_mark({{x + 5, y - 2}}, c, false);

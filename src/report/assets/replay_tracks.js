@@ -54,10 +54,12 @@ function trackMark(ctx, x, y, pxx, pxy, pyy, look, id) {
     ctx.beginPath(); ctx.arc(x, y, 8, 0, 2 * Math.PI);
     ctx.strokeStyle = FALSE_TRACK; ctx.lineWidth = 1.5; ctx.stroke();
   }
+  // A false track is often a second one on a target's: its id goes below, the other's above.
   if (look !== 'tentative') {
-    ctx.font = FONT; ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
-    ctx.strokeStyle = '#ffffff'; ctx.lineWidth = 3; ctx.strokeText(String(id), x + 7, y - 4);
-    ctx.fillStyle = look === 'false' ? FALSE_TRACK : colour; ctx.fillText(String(id), x + 7, y - 4);
+    const below = look === 'false', ty = below ? y + 5 : y - 4;
+    ctx.font = FONT; ctx.textAlign = 'left'; ctx.textBaseline = below ? 'top' : 'bottom';
+    ctx.strokeStyle = '#ffffff'; ctx.lineWidth = 3; ctx.strokeText(String(id), x + 7, ty);
+    ctx.fillStyle = below ? FALSE_TRACK : colour; ctx.fillText(String(id), x + 7, ty);
   }
 }
 
@@ -86,7 +88,7 @@ function trackLegend(ctx, entry) {
   const wide = Math.pow(11 / scale, 2) / CHI2_95, narrow = Math.pow(5 / scale, 2) / CHI2_95;
   entry((cx, cy) => trackMark(ctx, cx - 4, cy + 3, wide, 0, narrow, 'paired', 7), 'track, confirmed (id)');
   entry((cx, cy) => trackMark(ctx, cx, cy, wide, 0, narrow, 'tentative', 0), 'track, tentative');
-  entry((cx, cy) => trackMark(ctx, cx - 4, cy + 3, wide, 0, narrow, 'false', 9), 'track, false (no target)');
+  entry((cx, cy) => trackMark(ctx, cx - 4, cy - 3, wide, 0, narrow, 'false', 9), 'track, false (no target)');
   entry((cx, cy) => { detectionMark(ctx, [cx - 5, cy + 2], false); detectionMark(ctx, [cx + 4, cy - 2], false); },
         'detection, of a target');
   entry((cx, cy) => { detectionMark(ctx, [cx - 5, cy + 2], true); detectionMark(ctx, [cx + 4, cy - 2], true); },
