@@ -15,8 +15,11 @@
 namespace mrtt {
 namespace {
 
-/// The relaxed-Hungarian bound as the paper states it: every (team, joint action) is a row.
-double relaxed_hungarian_by_full_matrix(const Instance& instance) {
+using QualityOf = double (*)(const Instance&, int, std::span<const int>, std::span<const int>);
+
+/// The relaxed-Hungarian bound as the paper states it: every (team, joint action) is a row, of
+/// qualities `quality`.
+double relaxed_hungarian_by_full_matrix(const Instance& instance, QualityOf quality = team_quality) {
   const int N = static_cast<int>(instance.robots.size()), M = static_cast<int>(instance.targets.size());
   const int n = instance.team_size;
   const std::vector<int> members = enumerate_teams(N, n);
@@ -26,7 +29,7 @@ double relaxed_hungarian_by_full_matrix(const Instance& instance) {
     const std::span<const int> team(members.data() + t * static_cast<std::size_t>(n), static_cast<std::size_t>(n));
     std::vector<int> actions(static_cast<std::size_t>(n), 0);
     while (true) {
-      for (int j = 0; j < M; ++j) weight.push_back(team_quality(instance, j, team, actions));
+      for (int j = 0; j < M; ++j) weight.push_back(quality(instance, j, team, actions));
       ++rows;
       std::size_t k = actions.size();
       while (k > 0 && ++actions[k - 1] == static_cast<int>(robot_actions(instance, team[k - 1]).size())) actions[--k] = 0;
@@ -51,6 +54,23 @@ TEST(Bounds, RelaxedHungarianEqualsTheFullRowMatrix) {
       EXPECT_EQ(static_cast<int>(bound.teams.size()), M);
     }
   }
+}
+
+TEST(Bounds, ExpectedInformationBoundsEqualTheDirectFormulaInEveryInstructionSet) {
+  test::for_each_supported_isa([&](VectorIsa isa) {
+    std::mt19937_64 rng(64);
+    for (int trial = 0; trial < 36; ++trial) {
+      const int n = 1 + trial % 3, M = 1 + trial / 3 % 3;
+      Instance instance = test::random_test_instance(rng, n * M + trial % 2, M, n, static_cast<Metric>(trial / 9 % 3));
+      if (trial % 4 != 0) test::add_random_sensing_limits(rng, instance);
+      test::add_random_detection(rng, instance);
+      const double expected = relaxed_hungarian_by_full_matrix(instance, test::direct_expected_quality);
+      const double tolerance = 1e-9 * std::max(1.0, expected);
+      const std::string label = std::string(to_string(isa)) + ", trial " + std::to_string(trial);
+      EXPECT_NEAR(relaxed_hungarian(instance).value, expected, tolerance) << label;
+      EXPECT_NEAR(relaxed_hungarian(instance, reach_lists(instance)).value, expected, tolerance) << label;
+    }
+  });
 }
 
 TEST(Bounds, BothBoundsAreAtLeastTheOptimum) {

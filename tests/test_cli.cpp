@@ -169,6 +169,15 @@ TEST_F(Cli, BadInputExitsWithCode2AndNamesTheField) {
   EXPECT_NE(garbage.err.find("invalid JSON at line 1"), std::string::npos) << garbage.err;
 
   EXPECT_EQ(mrtt("random-instance --robots 1 --targets 1 --team-size 2").exit_code, 2);
+
+  const CommandResult certain = mrtt("solve " + write("p_edge.json", R"({"sensing": {"p_edge": 0.5},
+    "robots": [{"pose": [0, 0, 0]}], "targets": [{"mean": [1, 1], "covariance": [[1, 0], [0, 1]]}]})").string());
+  EXPECT_EQ(certain.exit_code, 2);
+  EXPECT_NE(certain.err.find("p_edge.json: sensing.p_edge: needs a finite max_range"), std::string::npos) << certain.err;
+  const CommandResult never = mrtt("solve " + write("p0.json", R"({"sensing": {"detection_probability": 0},
+    "robots": [{"pose": [0, 0, 0]}], "targets": [{"mean": [1, 1], "covariance": [[1, 0], [0, 1]]}]})").string());
+  EXPECT_EQ(never.exit_code, 2);
+  EXPECT_NE(never.err.find("p0.json: sensing.detection_probability: must be in (0, 1], got 0"), std::string::npos) << never.err;
 }
 
 TEST_F(Cli, ATargetOutOfEveryRobotsReachIsUncoveredWithTheReason) {

@@ -370,6 +370,57 @@ TEST(InstanceJson, SensingLimitsConventionsAndBearingNoiseReadAndRoundTrip) {
   EXPECT_FALSE(plain["robots"][0].contains("max_range"));
 }
 
+TEST(InstanceJson, DetectionProbabilitiesReadAndRoundTripAndAreLeftOutAtOne) {
+  json j = valid_instance();
+  j["sensing"] = {{"max_range", 6.0}, {"detection_probability", 0.9}, {"p_edge", 0.5}};
+  j["robots"][0]["detection_probability"] = 0.7;
+  j["robots"][1]["p_edge"] = 0.2;
+  const Instance instance = parse_instance_file(j.dump()).instance;
+  EXPECT_EQ(instance.sensing.detection.probability, 0.9);
+  EXPECT_EQ(instance.sensing.detection.edge_probability, 0.5);
+  EXPECT_EQ(sensing_region(instance, 0).detection.probability, 0.7);  // its own p0, the shared edge
+  EXPECT_EQ(sensing_region(instance, 0).detection.edge_probability, 0.5);
+  EXPECT_EQ(sensing_region(instance, 1).detection.probability, 0.9);
+  EXPECT_EQ(sensing_region(instance, 1).detection.edge_probability, 0.2);
+  const std::string written = instance_to_json(instance);
+  EXPECT_EQ(instance_to_json(parse_instance_file(written).instance), written);
+  const json back = json::parse(written);
+  EXPECT_EQ(back["sensing"]["detection_probability"], 0.9);
+  EXPECT_EQ(back["sensing"]["p_edge"], 0.5);
+  EXPECT_EQ(back["robots"][0]["detection_probability"], 0.7);
+  EXPECT_FALSE(back["robots"][0].contains("p_edge"));
+  EXPECT_EQ(back["robots"][1]["p_edge"], 0.2);
+  // p_D = 1 (the default, or given) is not written: such files write as before.
+  j = valid_instance();
+  j["sensing"] = {{"detection_probability", 1.0}};
+  const json plain = json::parse(instance_to_json(parse_instance_file(j.dump()).instance));
+  EXPECT_FALSE(plain.contains("sensing"));
+  // Without sensing limits a p_D below 1 still writes the sensing object.
+  j["sensing"]["detection_probability"] = 0.8;
+  EXPECT_EQ(json::parse(instance_to_json(parse_instance_file(j.dump()).instance))["sensing"]["detection_probability"], 0.8);
+}
+
+TEST(InstanceJson, BadDetectionProbabilitiesNameTheirField) {
+  const auto message = [](const json& j) {
+    return test::refusal_message([&] { parse_instance_file(j.dump(), "step.json"); });
+  };
+  for (double p : {0.0, 1.5}) {
+    json j = valid_instance();
+    j["sensing"] = {{"detection_probability", p}};
+    EXPECT_NE(message(j).find("step.json: sensing.detection_probability: must be in (0, 1]"), std::string::npos) << message(j);
+    j = valid_instance();
+    j["robots"][1]["max_range"] = 4.0;
+    j["robots"][1]["p_edge"] = p;
+    EXPECT_NE(message(j).find("step.json: robots[1].p_edge: must be in (0, 1]"), std::string::npos) << message(j);
+  }
+  json j = valid_instance();
+  j["sensing"] = {{"p_edge", 0.5}};
+  EXPECT_NE(message(j).find("step.json: sensing.p_edge: needs a finite max_range"), std::string::npos) << message(j);
+  j = valid_instance();
+  j["robots"][0]["detection_probability"] = "high";
+  EXPECT_NE(message(j).find("step.json: robots[0].detection_probability: expected a number"), std::string::npos) << message(j);
+}
+
 TEST(InstanceJson, BadSensingLimitsNameTheirField) {
   const auto message = [](const json& j) {
     return test::refusal_message([&] { parse_instance_file(j.dump(), "step.json"); });

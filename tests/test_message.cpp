@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -22,6 +24,8 @@ Message random_message(std::mt19937_64& rng) {
     RobotState state{.robot = integer(0, 300), .hops = integer(0, 9), .pose = {number(), number(), number()},
                      .sensor = static_cast<SensorKind>(integer(0, 2))};
     state.region = {integer(0, 1) ? std::numeric_limits<double>::infinity() : 1 + integer(0, 30), 0.5 + integer(0, 5)};
+    if (integer(0, 3) == 0)  // p_D < 1: the message is version 2
+      state.region.detection = {0.05 * integer(1, 20), integer(0, 1) ? std::nan("") : 0.05 * integer(1, 20)};
     for (int a = integer(0, 9); a-- > 0;) state.actions.push_back({number(), number()});
     message.states.push_back(state);
   }
@@ -50,6 +54,9 @@ void expect_equal(const Message& a, const Message& b) {
     EXPECT_EQ(s.sensor, t.sensor);
     EXPECT_EQ(s.region.max_range, t.region.max_range);
     EXPECT_EQ(s.region.fov, t.region.fov);
+    EXPECT_EQ(s.region.detection.probability, t.region.detection.probability);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(s.region.detection.edge_probability),
+              std::bit_cast<std::uint64_t>(t.region.detection.edge_probability));
     ASSERT_EQ(s.actions.size(), t.actions.size());
     for (std::size_t a_ = 0; a_ < s.actions.size(); ++a_)
       EXPECT_TRUE(s.actions[a_].v == t.actions[a_].v && s.actions[a_].omega == t.actions[a_].omega);
@@ -64,10 +71,16 @@ void expect_equal(const Message& a, const Message& b) {
   }
 }
 
+/// Whether some state's p_D is below 1: then the message is version 2, each state 16 bytes longer.
+bool carries_detection(const Message& m) {
+  return std::ranges::any_of(m.states, [](const RobotState& s) { return !s.region.detection.certain(); });
+}
+
 /// The byte count the header of message.hpp documents.
 std::size_t documented_size(const Message& m) {
   std::size_t bytes = 5 * 4 + (m.heard.size() + 7) / 8 + 4 + 4;
-  for (const RobotState& s : m.states) bytes += 4 + 4 + 3 * 8 + 4 + 2 * 8 + 4 + 16 * s.actions.size();
+  const std::size_t detection = carries_detection(m) ? 2 * 8 : 0;
+  for (const RobotState& s : m.states) bytes += 4 + 4 + 3 * 8 + 4 + 2 * 8 + detection + 4 + 16 * s.actions.size();
   return bytes + m.bids.size() * (5 * 4 + 2 * 4 * static_cast<std::size_t>(m.team_size) + 8);
 }
 
@@ -77,6 +90,7 @@ TEST(Message, RandomMessagesRoundTripInTheDocumentedSize) {
     const Message message = random_message(rng);
     const std::vector<std::uint8_t> bytes = encode(message);
     EXPECT_EQ(bytes.size(), documented_size(message));
+    EXPECT_EQ(bytes[0], carries_detection(message) ? 2 : 1) << "the version";
     expect_equal(decode(bytes), message);
   }
 }
@@ -142,8 +156,8 @@ TEST(Message, NamesWhatIsWrong) {
   longer.push_back(0);
   EXPECT_EQ(refusal(longer), "message: 1 bytes past the end");
   std::vector<std::uint8_t> version = bytes;
-  version[0] = 2;
-  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 2");
+  version[0] = 3;  // 1, and 2 with p_D, are known
+  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 3");
   Message wrong_team{.team_size = 2};
   wrong_team.bids.push_back({.team = {1}, .actions = {0}});
   EXPECT_THROW((void)encode(wrong_team), InvalidInput);

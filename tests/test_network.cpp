@@ -81,8 +81,9 @@ void expect_feasible(const Instance& instance, const NetworkRun& run) {
 
 /// On a connected lossless graph without hop limit, `algorithm` returns exactly the centralized
 /// greedy (teams, actions, values: the same doubles) on random instances of every team size,
-/// metric, fleet size below, at and above n·M, and graph shape.
-void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t seed) {
+/// metric, fleet size below, at and above n·M, and graph shape; with `detection`, random p_D < 1
+/// (DESIGN.md §10), which the robots' states carry to each other.
+void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t seed, bool detection = false) {
   std::mt19937_64 rng(seed);
   for (int trial = 0; trial < trials; ++trial) {
     const int n = 1 + trial % 3, M = 1 + (trial / 3) % 5;
@@ -91,6 +92,7 @@ void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t se
     Instance instance = test::random_test_instance(rng, N, M, n, metric);
     if (trial % 5 == 4)  // sensing limits (DESIGN.md §7): zero rows, teams of quality 0
       for (std::size_t i = 0; i < instance.robots.size(); i += 2) instance.robots[i].max_range = 3.0, instance.robots[i].fov = 2.0;
+    if (detection) test::add_random_detection(rng, instance);
     Communication radio;
     radio.links = connected_links(rng, N, static_cast<Shape>(trial % 4));
     const Assignment centralized = greedy(build_quality_table(instance));
@@ -171,6 +173,11 @@ void expect_recount(const NetworkRun& run) {
       EXPECT_EQ(run.decisions[static_cast<std::size_t>(m)].target, plan.teams[k].target);
     }
   }
+}
+
+TEST(Network, GatherAndDistributedGreedyAreTheCentralizedGreedyWithDetectionProbabilities) {
+  expect_centralized_greedy(Algorithm::gather, 90, 18, true);
+  expect_centralized_greedy(Algorithm::distributed_greedy, 90, 19, true);
 }
 
 TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {

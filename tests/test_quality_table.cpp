@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -110,6 +111,62 @@ TEST(QualityTable, MatchesBruteForceWithSensingLimits) {
   }
   EXPECT_GT(zeros, cells / 4);  // the limits matter
   EXPECT_LT(zeros, cells);
+}
+
+/// A random instance of `sensor` robots (none: mixed) with sensing limits and a random p_D < 1.
+Instance random_detection_instance(std::mt19937_64& rng, int robots, int targets, int team_size, Metric metric,
+                                   std::optional<SensorKind> sensor) {
+  Instance instance = test::random_test_instance(rng, robots, targets, team_size, metric);
+  if (rng() % 4 != 0) test::add_random_sensing_limits(rng, instance);  // else unlimited: p0 only
+  test::add_random_detection(rng, instance);
+  if (sensor)
+    for (RobotSpec& robot : instance.robots) robot.sensor = *sensor;
+  return instance;
+}
+
+TEST(QualityTable, ExpectedInformationEqualsTheDirectFormulaInEveryInstructionSet) {
+  const std::optional<SensorKind> sensors[] = {SensorKind::range, SensorKind::bearing, SensorKind::range_bearing, std::nullopt};
+  test::for_each_supported_isa([&](VectorIsa isa) {
+    std::mt19937_64 rng(33);
+    int weighted = 0;
+    for (int trial = 0; trial < 72; ++trial) {
+      const int n = 1 + trial % 3;
+      const Metric metric = static_cast<Metric>(trial / 3 % 3);
+      const std::optional<SensorKind> sensor = sensors[trial / 9 % 4];
+      const Instance instance = random_detection_instance(rng, n + 2, 1 + trial % 11, n, metric, sensor);
+      Instance certain = instance;
+      certain.sensing.detection = {};
+      for (RobotSpec& robot : certain.robots) robot.detection_probability.reset(), robot.edge_probability.reset();
+      const QualityTable table = build_quality_table(instance), unweighted = build_quality_table(certain);
+      const std::string label = std::string(to_string(isa)) + ", trial " + std::to_string(trial);
+      for (int t = 0; t < table.num_teams(); ++t)
+        for (int j = 0; j < table.num_targets; ++j) {
+          const double best = test::direct_best_quality(instance, j, table.team(t));
+          const double tolerance = 1e-9 * std::max(1.0, best);
+          ASSERT_NEAR(table.weight(t, j), best, tolerance) << label << " team " << t << " target " << j;
+          EXPECT_NEAR(test::direct_expected_quality(instance, j, table.team(t), table.actions(t, j)), best, tolerance) << label;
+          EXPECT_NEAR(team_quality(instance, j, table.team(t), table.actions(t, j)), best, tolerance) << label;
+          weighted += table.weight(t, j) < unweighted.weight(t, j) - tolerance;
+        }
+    }
+    EXPECT_GT(weighted, 100) << "p_D < 1 lowers the qualities";
+  });
+}
+
+TEST(QualityTable, CertainDetectionIsTheQualityWithoutDetectionProbabilities) {
+  // p_D = 1 given explicitly (robots' own 1 and an edge of 1) is §2's quality, bit for bit.
+  std::mt19937_64 rng(34);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 1 + trial % 3;
+    Instance instance = test::random_test_instance(rng, n + 3, 1 + trial % 9, n, static_cast<Metric>(trial % 3));
+    test::add_random_sensing_limits(rng, instance);
+    Instance certain = instance;
+    if (std::isfinite(certain.sensing.max_range)) certain.sensing.detection.edge_probability = 1.0;
+    for (RobotSpec& robot : certain.robots) robot.detection_probability = 1.0;
+    const QualityTable expected = build_quality_table(instance), table = build_quality_table(certain);
+    EXPECT_EQ(table.quality, expected.quality) << trial;
+    EXPECT_EQ(table.best_actions, expected.best_actions) << trial;
+  }
 }
 
 TEST(QualityTable, CloseRangeQualityIsAccurateToMachinePrecision) {
@@ -239,6 +296,27 @@ TEST(QualityTable, RejectsBadSensingLimitsNamingTheField) {
   EXPECT_TRUE(names("robots[0].fov", [&](Instance& i) { i.robots[0].fov = inf; }));
   EXPECT_TRUE(names("sensor_noise.bearing.per_radian", [&](Instance& i) { i.sensor_noise.bearing.per_radian = -0.1; }));
   EXPECT_EQ(message([&](Instance& i) { i.robots[0].max_range = inf, i.robots[1].fov = 2 * std::numbers::pi; }), "accepted");
+  // p_D in (0, 1], NaN refused (a shared edge of NaN is DetectionModel's "none"); p_edge only
+  // with a finite max_range.
+  for (double p : {0.0, 1.5, -0.2, std::nan("")}) {
+    EXPECT_TRUE(names("sensing.detection_probability", [&](Instance& i) { i.sensing.detection.probability = p; })) << p;
+    EXPECT_TRUE(names("robots[1].detection_probability", [&](Instance& i) { i.robots[1].detection_probability = p; })) << p;
+    EXPECT_TRUE(names("robots[2].p_edge", [&](Instance& i) { i.robots[2].max_range = 5.0, i.robots[2].edge_probability = p; })) << p;
+    if (std::isnan(p)) continue;
+    EXPECT_TRUE(names("sensing.p_edge", [&](Instance& i) {
+      i.sensing.max_range = 5.0, i.sensing.detection.edge_probability = p;
+    })) << p;
+  }
+  EXPECT_TRUE(names("sensing.p_edge", [&](Instance& i) { i.sensing.detection.edge_probability = 0.5; }));
+  EXPECT_TRUE(names("robots[0].p_edge", [&](Instance& i) { i.robots[0].edge_probability = 0.5; }));
+  EXPECT_TRUE(names("robots[0].p_edge", [&](Instance& i) {
+    i.sensing.max_range = 5.0, i.robots[0].max_range = inf, i.robots[0].edge_probability = 0.5;
+  }));
+  EXPECT_EQ(message([&](Instance& i) {
+    i.sensing.max_range = 5.0, i.sensing.detection = {0.9, 0.4};
+    i.robots[0].max_range = inf;  // a shared p_edge does not reach a robot of unlimited range
+    i.robots[1].detection_probability = 1.0, i.robots[1].edge_probability = 1.0;
+  }), "accepted");
 }
 
 TEST(QualityTable, RejectsNonFiniteFieldsNamingThemWhole) {  // names are spelled out only on error

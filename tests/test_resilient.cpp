@@ -30,8 +30,11 @@ ResilientPlan random_plan(std::mt19937_64& rng, const Instance& instance) {
   return plan;
 }
 
-/// Σ_j q(S_j \ removed, j) by team_quality on each target's surviving robots.
-double recount(const Instance& instance, const ResilientPlan& plan, const std::vector<int>& removed) {
+using QualityOf = double (*)(const Instance&, int, std::span<const int>, std::span<const int>);
+
+/// Σ_j q(S_j \ removed, j) by `quality` (team_quality) on each target's surviving robots.
+double recount(const Instance& instance, const ResilientPlan& plan, const std::vector<int>& removed,
+               QualityOf quality = team_quality) {
   const auto gone = [&](int r) { return std::find(removed.begin(), removed.end(), r) != removed.end(); };
   std::vector<std::vector<int>> robots(instance.targets.size()), actions(instance.targets.size());
   const auto add = [&](int j, int r, int a) {
@@ -44,20 +47,21 @@ double recount(const Instance& instance, const ResilientPlan& plan, const std::v
   for (const Backup& b : plan.backups) add(b.target, b.robot, b.action);
   double value = 0.0;
   for (std::size_t j = 0; j < robots.size(); ++j)
-    value += team_quality(instance, static_cast<int>(j), robots[j], actions[j]);
+    value += robots[j].empty() ? 0.0 : quality(instance, static_cast<int>(j), robots[j], actions[j]);
   return value;
 }
 
 /// The naive worst case: every set of at most α robots of the whole fleet.
-double naive_robust_value(const Instance& instance, const ResilientPlan& plan, int attacks) {
+double naive_robust_value(const Instance& instance, const ResilientPlan& plan, int attacks,
+                          QualityOf quality = team_quality) {
   const int N = static_cast<int>(instance.robots.size());
-  double worst = recount(instance, plan, {});
+  double worst = recount(instance, plan, {}, quality);
   for (int mask = 0; mask < (1 << N); ++mask) {
     if (std::popcount(static_cast<unsigned>(mask)) > attacks) continue;
     std::vector<int> removed;
     for (int r = 0; r < N; ++r)
       if (mask >> r & 1) removed.push_back(r);
-    worst = std::min(worst, recount(instance, plan, removed));
+    worst = std::min(worst, recount(instance, plan, removed, quality));
   }
   return worst;
 }
@@ -76,6 +80,21 @@ TEST(RobustValue, MatchesANaiveRecountOverEveryRemovalSet) {
       EXPECT_LE(static_cast<int>(worst.robots.size()), attacks);
       EXPECT_TRUE(std::is_sorted(worst.robots.begin(), worst.robots.end()));
     }
+  }
+}
+
+TEST(RobustValue, WithDetectionProbabilitiesMatchesTheDirectFormulaOverEveryRemovalSet) {
+  std::mt19937_64 rng(2111);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 1 + trial % 3, M = 1 + trial % 4, N = std::min(9, n * M + trial % 4);
+    Instance instance = test::random_test_instance(rng, std::max(N, n), M, n, static_cast<Metric>(trial % 3));
+    if (trial % 2) test::add_random_sensing_limits(rng, instance);
+    test::add_random_detection(rng, instance);
+    const ResilientPlan plan = random_plan(rng, instance);
+    for (int attacks = 0; attacks <= 2; ++attacks)
+      EXPECT_NEAR(robust_value(instance, plan, attacks).value,
+                  naive_robust_value(instance, plan, attacks, test::direct_expected_quality), 1e-9)
+          << trial << " " << attacks;
   }
 }
 

@@ -372,6 +372,37 @@ TEST(Scenario, LoadScenarioReportsAMissingFile) {
   }
 }
 
+TEST(ScenarioDetections, WithExpectedInformationThePlannerIsGivenTheWorldsDetectionProbability) {
+  const std::string robots = "robots:\n  - {pose: [1, 2, 0.5]}\n  - {pose: [3, 2, 0], max_range: ~}\n"
+                             "  - {pose: [5, 2, 0], max_range: 4}\n";
+  const std::string rest = "targets:\n  - {motion: random_walk, position: [5, 5]}\ntracker: {association: gnn";
+  const std::string world = "world: {detection_probability: 0.95, p_edge: 0.5}\n";
+  for (const char* shared : {"sensing: {max_range: 10}\n", ""}) {
+    const Scenario s = parse_scenario(world + shared + robots + rest + ", expected_information: true}\n", "p.yaml");
+    const Instance instance = planning_instance(s);
+    EXPECT_EQ(to_json(parse_scenario(to_json(s), "resolved.json")), to_json(s));
+    // Each robot's p_D where the world detects: the planner's equals the world's at every point.
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 3; ++i) {
+      const SensingRegion region = sensing_region(instance, i);
+      EXPECT_FALSE(region.detection.certain()) << shared << i;
+      for (int k = 0; k < 200; ++k) {
+        const Pose pose{test::uniform(rng, 0, 20), test::uniform(rng, 0, 20), test::uniform(rng, -3, 3)};
+        const Eigen::Vector2d point(test::uniform(rng, 0, 20), test::uniform(rng, 0, 20));
+        EXPECT_EQ(region.detection.at(pose, region, point), s.world.detection.at(pose, sensing_region(s, i), point))
+            << shared << "robot " << i;
+      }
+    }
+    EXPECT_NO_THROW(validate(instance));
+    // Without it, the planner plans as if every target in a region were detected.
+    const Scenario plain = parse_scenario(world + shared + robots + rest + "}\n", "p.yaml");
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(sensing_region(planning_instance(plain), i).detection.certain());
+    EXPECT_EQ(to_json(plain).find("expected_information"), std::string::npos) << "absent: false, not written";
+  }
+  const std::string bad = error_of("world: {detection_probability: 1.5}\n" + robots + rest + ", expected_information: true}\n");
+  EXPECT_NE(bad.find("world.detection_probability: must be in (0, 1]"), std::string::npos) << bad;
+}
+
 }  // namespace
 }  // namespace mrtt
 

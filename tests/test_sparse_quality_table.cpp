@@ -73,6 +73,33 @@ TEST(SparseQualityTable, EveryDenseCellIsItsSensingMembersEntry) {
   EXPECT_GT(entries, 500);
 }
 
+TEST(SparseQualityTable, ExpectedInformationEntriesEqualTheDirectFormula) {
+  // With p_D < 1 every entry is w(T, j) of the expected information, and the dense table's cells
+  // are still their sensing members' entries (the same doubles).
+  std::mt19937_64 rng(6);
+  int entries = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + trial % 3;
+    Instance instance = test::limited_instance(rng, n + 1 + trial % 5, 1 + trial % 4, n, test::reach_ranges[trial % 6]);
+    test::add_random_detection(rng, instance);
+    const SparseQualityTable sparse = build_sparse_quality_table(instance);
+    const QualityTable dense = build_quality_table(instance);
+    entries += sparse.num_entries();
+    for (int e = 0; e < sparse.num_entries(); ++e) {
+      const int j = sparse.entry_target[static_cast<std::size_t>(e)];
+      const auto members = sparse.sensing(e);
+      const std::vector<int> team(members.begin(), members.end());
+      const double best = test::direct_best_quality(instance, j, team);
+      EXPECT_NEAR(sparse.quality[static_cast<std::size_t>(e)], best, 1e-9 * std::max(1.0, best)) << "trial " << trial;
+      for (int t = 0; t < dense.num_teams(); ++t)
+        if (std::ranges::equal(dense.team(t), team)) {
+          EXPECT_EQ(dense.weight(t, j), sparse.quality[static_cast<std::size_t>(e)]) << "trial " << trial;
+        }
+    }
+  }
+  EXPECT_GT(entries, 200);
+}
+
 TEST(SparseQualityTable, UnlimitedRangeListsEveryTeamUpToTheTeamSize) {
   std::mt19937_64 rng(7);
   const Instance instance = test::limited_instance(rng, 6, 3, 2, inf);

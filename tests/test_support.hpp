@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,6 +29,7 @@
 #include "mrtt/quality/team_quality.hpp"
 #include "mrtt/format/scan_json.hpp"
 #include "mrtt/tracking/gating.hpp"
+#include "mrtt/vector_isa.hpp"
 
 namespace mrtt::test {
 
@@ -202,6 +205,104 @@ inline void add_random_sensing_limits(std::mt19937_64& rng, Instance& instance) 
   }
   if (rng() % 3 == 0) instance.sensor_noise.bearing.per_radian = uniform(rng, 0.0, 0.05);
   if (rng() % 3 == 0) instance.unicycle = UnicycleOrder::turn_then_move;
+}
+
+/// Gives the robots of an instance a random p_D (DESIGN.md §10): a shared detection_probability
+/// and, when the shared range is finite, a p_edge; now and then a robot's own detection_probability,
+/// and its own p_edge where its range is finite.
+inline void add_random_detection(std::mt19937_64& rng, Instance& instance) {
+  instance.sensing.detection.probability = uniform(rng, 0.3, 1.0);
+  if (std::isfinite(instance.sensing.max_range)) instance.sensing.detection.edge_probability = uniform(rng, 0.05, 1.0);
+  for (RobotSpec& robot : instance.robots) {
+    const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+    if (kind == 1 || kind == 3) robot.detection_probability = uniform(rng, 0.05, 1.0);
+    if (kind >= 2 && std::isfinite(robot.max_range.value_or(instance.sensing.max_range)))
+      robot.edge_probability = uniform(rng, 0.05, 1.0);
+  }
+}
+
+/// The expected information p_D(r) Hᵀ R⁻¹ H that `robot`'s measurement after `action` adds about
+/// `target`, spelled out from DESIGN.md §2, §7, §9 and §10 rather than through the library's
+/// sensor model: the robot's own limits and p_D or the shared ones, the region test by angle,
+/// R from the distance and the relative bearing.
+inline Eigen::Matrix2d direct_expected_information(const Instance& instance, int robot, int action, int target) {
+  const RobotSpec& spec = instance.robots[static_cast<std::size_t>(robot)];
+  const Pose pose = pose_after_action(instance, robot, action);
+  const Eigen::Vector2d d = instance.targets[static_cast<std::size_t>(target)].mean - Eigen::Vector2d(pose.x, pose.y);
+  const double r = d.norm();
+  const double max_range = spec.max_range.value_or(instance.sensing.max_range), fov = spec.fov.value_or(instance.sensing.fov);
+  const double bearing = std::abs(std::remainder(std::atan2(d.y(), d.x()) - pose.theta, 2 * std::numbers::pi));
+  if (r == 0.0 || r > max_range || bearing > 0.5 * fov) return Eigen::Matrix2d::Zero();
+  const double p0 = spec.detection_probability.value_or(instance.sensing.detection.probability);
+  const double edge = spec.edge_probability.value_or(instance.sensing.detection.edge_probability);
+  const double p_D = std::isfinite(max_range) && !std::isnan(edge) ? p0 + (edge - p0) * r / max_range : p0;
+  const auto variance = [&](const DistanceNoise& noise) { return noise.base + noise.per_meter * r + noise.per_radian * bearing; };
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  if (spec.sensor != SensorKind::bearing) {
+    const Eigen::RowVector2d H = d.transpose() / r;
+    information += H.transpose() * H / variance(instance.sensor_noise.range);
+  }
+  if (spec.sensor != SensorKind::range) {
+    const Eigen::RowVector2d H(-d.y() / (r * r), d.x() / (r * r));
+    information += H.transpose() * H / variance(instance.sensor_noise.bearing);
+  }
+  return p_D * information;
+}
+
+/// f(P) of DESIGN.md §2, directly: trace, log det or largest eigenvalue.
+inline double direct_metric(Metric metric, const Eigen::Matrix2d& P) {
+  switch (metric) {
+    case Metric::trace: return P.trace();
+    case Metric::logdet: return std::log(P.determinant());
+    case Metric::max_eigenvalue: return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(P).eigenvalues().maxCoeff();
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// q = f(P⁻) − f(Y⁺⁻¹), Y⁺ = (P⁻)⁻¹ + Σ_k p_D,k H_kᵀ R_k⁻¹ H_k (DESIGN.md §10), directly.
+inline double direct_expected_quality(const Instance& instance, int target, std::span<const int> robots,
+                                      std::span<const int> actions) {
+  const Eigen::Matrix2d& prior = instance.targets[static_cast<std::size_t>(target)].covariance;
+  Eigen::Matrix2d information = prior.inverse();
+  for (std::size_t k = 0; k < robots.size(); ++k)
+    information += direct_expected_information(instance, robots[k], actions[k], target);
+  return direct_metric(instance.metric, prior) - direct_metric(instance.metric, information.inverse());
+}
+
+/// Calls visit(actions) for every joint action of `team`, in lexicographic order.
+inline void for_each_joint_action(const Instance& instance, std::span<const int> team,
+                                  const std::function<void(const std::vector<int>&)>& visit) {
+  std::vector<int> actions(team.size(), 0);
+  while (true) {
+    visit(actions);
+    std::size_t k = team.size();
+    while (k > 0 && ++actions[k - 1] == static_cast<int>(robot_actions(instance, team[k - 1]).size())) actions[--k] = 0;
+    if (k == 0) return;
+  }
+}
+
+/// w(S, j) by the direct formula: the best direct_expected_quality over the team's joint actions.
+inline double direct_best_quality(const Instance& instance, int target, std::span<const int> team) {
+  double best = -std::numeric_limits<double>::infinity();
+  for_each_joint_action(instance, team, [&](const std::vector<int>& actions) {
+    best = std::max(best, direct_expected_quality(instance, target, team, actions));
+  });
+  return best;
+}
+
+/// Calls f(isa) with the kernels set to each instruction set this processor runs, then restores
+/// the process-wide choice.
+template <class F>
+void for_each_supported_isa(F&& f) {
+  struct Restore {
+    VectorIsa saved = vector_isa();
+    ~Restore() { set_vector_isa(saved); }
+  } restore;
+  for (VectorIsa isa : {VectorIsa::portable, VectorIsa::avx2, VectorIsa::avx512}) {
+    if (!supported(isa)) continue;
+    set_vector_isa(isa);
+    f(isa);
+  }
 }
 
 /// Calls visit(team_of_target) for every assignment of disjoint teams to targets that covers

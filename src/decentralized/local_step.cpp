@@ -1,6 +1,7 @@
 #include "decentralized/local_step.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mrtt::detail {
 
@@ -36,8 +37,13 @@ LocalStep local_step(const RobotView& view, const std::map<int, RobotState>& sta
   std::vector<int> fleet_index;
   for (const auto& [robot, state] : states) {
     fleet_index.push_back(robot);
+    const DetectionModel& detection = state.region.detection;
     robots.push_back({.pose = state.pose, .sensor = state.sensor, .actions = state.actions,
-                      .max_range = state.region.max_range, .fov = state.region.fov});
+                      .max_range = state.region.max_range, .fov = state.region.fov,
+                      .detection_probability = detection.probability,
+                      .edge_probability = std::isnan(detection.edge_probability)
+                                              ? std::nullopt
+                                              : std::optional<double>(detection.edge_probability)});
   }
   return {step_of(view.settings, std::move(robots), view.targets), std::move(fleet_index)};
 }

@@ -1,5 +1,8 @@
 #include "mrtt/decentralized/message.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "mrtt/error.hpp"
@@ -13,6 +16,14 @@ using detail::Reader;
 using detail::Writer;
 
 constexpr std::int32_t format_version = 1;
+/// Version 2 adds each state's p_D after its fov; a message whose robots all detect with
+/// certainty is written as version 1, byte for byte as before p_D existed.
+constexpr std::int32_t detection_version = 2;
+
+bool carries_detection(const Message& message) {
+  return std::any_of(message.states.begin(), message.states.end(),
+                     [](const RobotState& state) { return !state.region.detection.certain(); });
+}
 constexpr int largest_team = 1 << 16;  // keeps team_size × bids from overflowing the size checks
 
 /// The place of field `field` of element k of `list`, as a callable for Writer and Reader.
@@ -24,7 +35,8 @@ auto in_list(const char* list, std::size_t k, const char* field) {
 
 std::vector<std::uint8_t> encode(const Message& message) {
   Writer out;
-  out.int32(format_version);
+  const bool detection = carries_detection(message);
+  out.int32(detection ? detection_version : format_version);
   out.int32(message.sender);
   out.int32(message.phase);
   out.int32(message.team_size);
@@ -42,6 +54,10 @@ std::vector<std::uint8_t> encode(const Message& message) {
     out.float64(state.pose.x), out.float64(state.pose.y), out.float64(state.pose.theta);
     out.int32(static_cast<std::int32_t>(state.sensor));
     out.float64(state.region.max_range), out.float64(state.region.fov);
+    if (detection) {
+      const double edge = state.region.detection.edge_probability;
+      out.float64(state.region.detection.probability), out.float64(std::isnan(edge) ? 0.0 : edge);
+    }
     out.int32(static_cast<std::int32_t>(state.actions.size()));
     for (const Action& action : state.actions) out.float64(action.v), out.float64(action.omega);
   }
@@ -63,8 +79,10 @@ std::vector<std::uint8_t> encode(const Message& message) {
 Message decode(std::span<const std::uint8_t> bytes) {
   Reader in(bytes);
   Message message;
-  if (const std::int32_t version = in.int32("message.version"); version != format_version)
+  const std::int32_t version = in.int32("message.version");
+  if (version != format_version && version != detection_version)
     throw InvalidInput("message.version", "unknown encoding version " + std::to_string(version));
+  const bool detection = version == detection_version;
   message.sender = in.int32("message.sender");
   message.phase = in.int32("message.phase");
   message.team_size = in.int32("message.team_size");
@@ -81,7 +99,8 @@ Message decode(std::span<const std::uint8_t> bytes) {
     if (used < 8 && (bits >> used) != 0) throw InvalidInput("message.heard", "bits set past heard_count");
     for (std::size_t k = 0; k < used; ++k) message.heard[first + k] = (bits >> k) & 1u;
   }
-  constexpr std::size_t state_bytes = 4 + 4 + 3 * 8 + 4 + 2 * 8 + 4, action_bytes = 16;
+  constexpr std::size_t action_bytes = 16;
+  const std::size_t state_bytes = 4 + 4 + 3 * 8 + 4 + (detection ? 4 : 2) * 8 + 4;
   message.states.resize(static_cast<std::size_t>(in.count("message.state_count", state_bytes)));
   for (std::size_t k = 0; k < message.states.size(); ++k) {
     RobotState& state = message.states[k];
@@ -96,6 +115,11 @@ Message decode(std::span<const std::uint8_t> bytes) {
     state.sensor = static_cast<SensorKind>(sensor);
     state.region.max_range = in.float64(in_list("states", k, ".max_range"), true);
     state.region.fov = in.float64(in_list("states", k, ".fov"));
+    if (detection) {
+      state.region.detection.probability = in.float64(in_list("states", k, ".detection_probability"));
+      const double edge = in.float64(in_list("states", k, ".p_edge"));
+      state.region.detection.edge_probability = edge == 0.0 ? std::numeric_limits<double>::quiet_NaN() : edge;
+    }
     state.actions.resize(static_cast<std::size_t>(in.count(in_list("states", k, ".action_count"), action_bytes)));
     for (std::size_t a = 0; a < state.actions.size(); ++a) {
       const auto field = [&](const char* name) {

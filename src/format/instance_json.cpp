@@ -51,12 +51,12 @@ InstanceFile read_instance(const Reader& root) {
   if (root.has("metric")) instance.metric = root["metric"].choice(parse_metric, "metric", detail::metric_names);
   if (root.has("actions")) instance.actions = detail::read_action_list(root["actions"]);
   if (root.has("sensor_noise")) instance.sensor_noise = detail::read_sensor_noise(root["sensor_noise"], instance.sensor_noise);
-  if (root.has("sensing")) instance.sensing = detail::read_sensing_region(root["sensing"], instance.sensing, is_null);
+  if (root.has("sensing")) instance.sensing = detail::read_sensing_region(root["sensing"], instance.sensing, is_null, detail::DetectionFields::read);
   if (root.has("unicycle"))
     instance.unicycle = root["unicycle"].choice(parse_unicycle_order, "unicycle", "move_then_turn or turn_then_move");
   const Reader robots = root.required("robots");
   for (std::size_t i = 0, n = robots.list(); i < n; ++i)
-    instance.robots.push_back(detail::read_robot(robots[i], detail::read_action_list<JsonTree>, is_null));
+    instance.robots.push_back(detail::read_robot(robots[i], detail::read_action_list<JsonTree>, is_null, detail::DetectionFields::read));
   const Reader targets = root.required("targets");
   for (std::size_t j = 0, n = targets.list(); j < n; ++j) instance.targets.push_back(read_target(targets[j]));
   validate(instance);
@@ -104,7 +104,8 @@ std::string instance_to_json(const Instance& instance, const std::optional<Commu
                        {"robots", std::move(robots)},
                        {"targets", std::move(targets)}};
   // Written only where they differ from the defaults, so files without them read and write as before.
-  if (!instance.sensing.unlimited()) root["sensing"] = detail::sensing_region_json(instance.sensing);
+  if (!instance.sensing.unlimited() || !instance.sensing.detection.certain())
+    root["sensing"] = detail::sensing_region_json(instance.sensing);
   if (instance.unicycle != UnicycleOrder::move_then_turn) root["unicycle"] = to_string(instance.unicycle);
   if (communication) root["communication"] = detail::communication_json(*communication);
   return root.dump(1) + "\n";

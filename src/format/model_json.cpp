@@ -31,7 +31,11 @@ ordered_json max_range_json(double max_range) {
 }
 
 ordered_json sensing_region_json(const SensingRegion& region) {
-  return {{"max_range", max_range_json(region.max_range)}, {"fov", region.fov}};
+  ordered_json out = {{"max_range", max_range_json(region.max_range)}, {"fov", region.fov}};
+  // p_D = 1, the default, is left out: files without it read and write as before.
+  if (region.detection.probability != 1.0) out["detection_probability"] = region.detection.probability;
+  if (!std::isnan(region.detection.edge_probability)) out["p_edge"] = region.detection.edge_probability;
+  return out;
 }
 
 ordered_json sensor_noise_json(const SensorNoise& noise) {
@@ -43,6 +47,8 @@ ordered_json robot_json(const RobotSpec& robot) {
   if (!robot.actions.empty()) out["actions"] = actions_json(robot.actions);
   if (robot.max_range) out["max_range"] = max_range_json(*robot.max_range);
   if (robot.fov) out["fov"] = *robot.fov;
+  if (robot.detection_probability) out["detection_probability"] = *robot.detection_probability;
+  if (robot.edge_probability) out["p_edge"] = *robot.edge_probability;
   return out;
 }
 

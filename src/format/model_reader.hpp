@@ -59,21 +59,41 @@ double read_fov(const PathReader<Tree>& field, IsUnlimited is_unlimited) {
   return is_unlimited(field) ? SensingRegion{}.fov : field.number();
 }
 
-/// {max_range, fov} (DESIGN.md §7), each defaulting to `region`'s.
+/// Whether a format's sensing and robots carry the planner's p_D (`detection_probability`,
+/// `p_edge`: an instance's do, DESIGN.md §10; a scenario's p_D is its world's).
+enum class DetectionFields { absent, read };
+
+/// {max_range, fov} (DESIGN.md §7), with `detection` also {detection_probability, p_edge}, each
+/// defaulting to `region`'s.
 template <typename Tree, typename IsUnlimited>
-SensingRegion read_sensing_region(const PathReader<Tree>& field, SensingRegion region, IsUnlimited is_unlimited) {
-  field.mapping({"max_range", "fov"});
+SensingRegion read_sensing_region(const PathReader<Tree>& field, SensingRegion region, IsUnlimited is_unlimited,
+                                  DetectionFields detection = DetectionFields::absent) {
+  if (detection == DetectionFields::read) {
+    field.mapping({"max_range", "fov", "detection_probability", "p_edge"});
+    if (field.has("detection_probability")) region.detection.probability = field["detection_probability"].number();
+    if (field.has("p_edge")) region.detection.edge_probability = field["p_edge"].number();
+  } else {
+    field.mapping({"max_range", "fov"});
+  }
   if (field.has("max_range")) region.max_range = read_max_range(field["max_range"], is_unlimited);
   if (field.has("fov")) region.fov = read_fov(field["fov"], is_unlimited);
   return region;
 }
 
-/// {pose: [x, y, theta], sensor, actions, max_range, fov}; `read_actions` reads the format's
-/// action sets, `is_unlimited` tells a sensing limit that is the format's "no limit".
+/// {pose: [x, y, theta], sensor, actions, max_range, fov} and with `detection` also
+/// {detection_probability, p_edge}; `read_actions` reads the format's action sets,
+/// `is_unlimited` tells a sensing limit that is the format's "no limit".
 template <typename Tree, typename ReadActions, typename IsUnlimited>
-RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions, IsUnlimited is_unlimited) {
-  field.mapping({"pose", "sensor", "actions", "max_range", "fov"});
+RobotSpec read_robot(const PathReader<Tree>& field, ReadActions read_actions, IsUnlimited is_unlimited,
+                     DetectionFields detection = DetectionFields::absent) {
   RobotSpec robot;
+  if (detection == DetectionFields::read) {
+    field.mapping({"pose", "sensor", "actions", "max_range", "fov", "detection_probability", "p_edge"});
+    if (field.has("detection_probability")) robot.detection_probability = field["detection_probability"].number();
+    if (field.has("p_edge")) robot.edge_probability = field["p_edge"].number();
+  } else {
+    field.mapping({"pose", "sensor", "actions", "max_range", "fov"});
+  }
   const Eigen::Vector3d pose = field.required("pose").template vector<3>();
   robot.pose = {pose.x(), pose.y(), pose.z()};
   if (field.has("sensor")) robot.sensor = field["sensor"].choice(parse_sensor_kind, "sensor", sensor_names);

@@ -74,6 +74,7 @@ std::string to_json(const Scenario& scenario, const FigureSettings& figures) {
   tracker["algorithm"] = to_string(scenario.tracker.algorithm);
   tracker["motion"] = tracker_motion_name(scenario.tracker.motion);
   if (scenario.tracker.process_noise) tracker["process_noise"] = matrix2_json(*scenario.tracker.process_noise);
+  if (scenario.tracker.expected_information) tracker["expected_information"] = true;  // absent: false, as before
   out["failures"] = ordered_json::array();
   for (const RobotFailure& f : scenario.world.failures) {
     ordered_json failure = {{"robot", f.robot}, {"step", f.step}};

@@ -337,7 +337,8 @@ TargetPrior read_prior(const Field& field) {
 
 TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
   field.mapping({"metric", "team_size", "algorithm", "motion", "process_noise", "association", "gate_probability", "confirm",
-                 "miss_limit", "max_trace", "max_joint_events", "birth_covariance", "birth_process_noise", "gospa_cutoff"});
+                 "miss_limit", "max_trace", "max_joint_events", "birth_covariance", "birth_process_noise", "gospa_cutoff",
+                 "expected_information"});
   if (field.has("metric")) tracker.metric = field["metric"].choice(parse_metric, "metric", detail::metric_names);
   if (field.has("team_size")) tracker.team_size = field["team_size"].integer<int>();
   if (field.has("algorithm"))
@@ -359,6 +360,7 @@ TrackerSettings read_tracker(const Field& field, TrackerSettings tracker) {
   if (field.has("birth_covariance")) tracker.birth_covariance = read_matrix2(field["birth_covariance"]);
   if (field.has("birth_process_noise")) tracker.birth_process_noise = read_matrix2(field["birth_process_noise"]);
   if (field.has("gospa_cutoff")) tracker.gospa_cutoff = field["gospa_cutoff"].number();
+  if (field.has("expected_information")) tracker.expected_information = field["expected_information"].boolean();
   return tracker;
 }
 

@@ -55,10 +55,14 @@ struct SensorFrame {
   explicit SensorFrame(double heading, const SensingRegion& region)
       : cos_heading(std::cos(heading)), sin_heading(std::sin(heading)),
         max_range_squared(region.max_range * region.max_range),
-        cos_half_fov(region.fov >= 2.0 * std::numbers::pi ? -2.0 : std::cos(0.5 * region.fov)) {}
+        cos_half_fov(region.fov >= 2.0 * std::numbers::pi ? -2.0 : std::cos(0.5 * region.fov)),
+        max_range(region.max_range), detection(region.detection), weighted(!region.detection.certain()) {}
   double cos_heading, sin_heading;
   double max_range_squared;
   double cos_half_fov;  ///< below -1 when the field of view is the full circle
+  double max_range;
+  DetectionModel detection;
+  bool weighted;  ///< whether p_D < 1 somewhere: the terms are then expected information
 };
 
 /// Whether offset (dx, dy) is inside the region: r² ≤ max_range² and the angle between the offset
@@ -81,13 +85,22 @@ L absolute_bearing(const SensorFrame& frame, L dx, L dy) {
   return dx;
 }
 
-/// Whether a sensor's information depends on its heading: a sensing region, or bearing-dependent noise.
+/// Whether a sensor's information depends on its frame: a sensing region, bearing-dependent
+/// noise, or a detection probability below 1 (which may fall with the range).
 inline bool needs_frame(const SensingRegion& region, const SensorNoise& noise) {
-  return !region.unlimited() || noise.range.per_radian != 0.0 || noise.bearing.per_radian != 0.0;
+  return !region.unlimited() || noise.range.per_radian != 0.0 || noise.bearing.per_radian != 0.0 ||
+         !region.detection.certain();
 }
 
-/// `information_form` of a sensor with a sensing region and possibly bearing-dependent noise:
-/// zero outside the region.
+/// The expected information p·M of a term M detected with probability p (det(pM) = p² det M).
+template <class T>
+Information<T> expected_information(const Information<T>& m, T p) {
+  return {p * m.a, p * m.b, p * m.c, p * p * m.d};
+}
+
+/// `information_form` of a sensor with a sensing region, possibly bearing-dependent noise and
+/// p_D < 1: zero outside the region, the expected information p_D(r)·M inside (DESIGN.md §10).
+/// With p_D = 1 nothing is multiplied, so those terms keep their bits.
 template <class T>
 Information<T> information_form(SensorKind kind, const SensorNoise& noise, const SensorFrame& frame, T dx, T dy) {
   const bool by_bearing = noise.range.per_radian != 0.0 || noise.bearing.per_radian != 0.0;
@@ -95,7 +108,9 @@ Information<T> information_form(SensorKind kind, const SensorNoise& noise, const
       information_form(kind, noise, dx, dy, by_bearing ? absolute_bearing(frame, dx, dy) : T{});
   const auto inside = inside_region(frame, dx, dy);
   const T zero{};
-  return {inside ? y.a : zero, inside ? y.b : zero, inside ? y.c : zero, inside ? y.d : zero};
+  const Information<T> seen{inside ? y.a : zero, inside ? y.b : zero, inside ? y.c : zero, inside ? y.d : zero};
+  if (!frame.weighted) return seen;
+  return expected_information(seen, frame.detection.at_distance(square_root(dx * dx + dy * dy), frame.max_range));
 }
 
 /// The information a measurement from `pose` adds about a target at (x, y), zero outside

@@ -73,6 +73,11 @@ bool SensingRegion::contains(const Pose& pose, const Eigen::Vector2d& point) con
   return detail::inside_region(detail::SensorFrame(pose.theta, *this), point.x() - pose.x, point.y() - pose.y);
 }
 
+double DetectionModel::at(const Pose& pose, const SensingRegion& region, const Eigen::Vector2d& point) const {
+  if (!region.contains(pose, point)) return 0.0;
+  return at_distance(std::hypot(point.x() - pose.x, point.y() - pose.y), region.max_range);
+}
+
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
                                         const Eigen::Vector2d& target, const SensingRegion& region) {
   const detail::Information<> y = detail::pose_information(kind, noise, pose, target.x(), target.y(), region);

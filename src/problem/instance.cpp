@@ -74,6 +74,24 @@ void validate_fov(double fov, const Name& where) {
 }
 
 template <class Name>
+void validate_probability(double p, const Name& where) {  // in (0, 1]; NaN fails
+  if (!(p > 0.0 && p <= 1.0)) throw InvalidInput(spelled(where), "must be in (0, 1], got " + std::to_string(p));
+}
+
+template <class Name>
+void validate_edge_probability(double p, double max_range, const Name& where) {
+  validate_probability(p, where);
+  if (!std::isfinite(max_range))
+    throw InvalidInput(spelled(where), "needs a finite max_range (p_D falls from detection_probability to p_edge over it)");
+}
+
+bool valid_detection(const DetectionModel& detection, double max_range) {
+  const double edge = detection.edge_probability;
+  return detection.probability > 0.0 && detection.probability <= 1.0 &&
+         (std::isnan(edge) || (edge > 0.0 && edge <= 1.0 && std::isfinite(max_range)));
+}
+
+template <class Name>
 void check_covariance(const Eigen::Matrix2d& covariance, const Name& where) {
   for (int r = 0; r < 2; ++r)
     for (int c = 0; c < 2; ++c)
@@ -87,17 +105,26 @@ void check_covariance(const Eigen::Matrix2d& covariance, const Name& where) {
 }  // namespace
 
 SensingRegion sensing_region(const RobotSpec& robot, const SensingRegion& shared) {
-  return {robot.max_range.value_or(shared.max_range), robot.fov.value_or(shared.fov)};
+  const double max_range = robot.max_range.value_or(shared.max_range);
+  // A shared p_edge does not reach a robot of unlimited range (validate refuses its own).
+  const double edge = std::isfinite(max_range) ? robot.edge_probability.value_or(shared.detection.edge_probability)
+                                               : std::numeric_limits<double>::quiet_NaN();
+  return {max_range, robot.fov.value_or(shared.fov),
+          {robot.detection_probability.value_or(shared.detection.probability), edge}};
 }
 
 bool valid_sensing(const SensingRegion& region) {
-  return region.max_range > 0.0 && region.fov > 0.0 && region.fov <= 2.0 * std::numbers::pi;  // false for NaN
+  return region.max_range > 0.0 && region.fov > 0.0 && region.fov <= 2.0 * std::numbers::pi &&  // false for NaN
+         valid_detection(region.detection, region.max_range);
 }
 
 void validate_sensing(const SensingRegion& region, const std::string& where) {
   if (valid_sensing(region)) return;  // no field names spelled out for a valid region
   validate_max_range(region.max_range, where + ".max_range");
   validate_fov(region.fov, where + ".fov");
+  validate_probability(region.detection.probability, where + ".detection_probability");
+  if (!std::isnan(region.detection.edge_probability))
+    validate_edge_probability(region.detection.edge_probability, region.max_range, where + ".p_edge");
 }
 
 void validate_covariance(const Eigen::Matrix2d& covariance, const std::string& where) {
@@ -127,6 +154,10 @@ void validate(const Instance& instance) {
     validate_actions(robot.actions, field(where, ".actions"));
     if (robot.max_range) validate_max_range(*robot.max_range, field(where, ".max_range"));
     if (robot.fov) validate_fov(*robot.fov, field(where, ".fov"));
+    if (robot.detection_probability) validate_probability(*robot.detection_probability, field(where, ".detection_probability"));
+    if (robot.edge_probability)
+      validate_edge_probability(*robot.edge_probability, robot.max_range.value_or(instance.sensing.max_range),
+                                field(where, ".p_edge"));
     if (robot.actions.empty() && instance.actions.empty())
       throw InvalidInput(where(), "empty action set (no own \"actions\" and the shared list is empty)");
   }

@@ -47,6 +47,16 @@ struct ValidateMotion {
   }
 };
 
+/// Gives the instance the world's p_D. The world's p_edge applies to robots of finite range only:
+/// shared when the shared range is finite, else to each robot of its own finite range.
+void plan_with_detection(Instance& instance, const DetectionModel& world) {
+  instance.sensing.detection = world;
+  if (std::isnan(world.edge_probability) || std::isfinite(instance.sensing.max_range)) return;
+  instance.sensing.detection.edge_probability = std::numeric_limits<double>::quiet_NaN();
+  for (RobotSpec& robot : instance.robots)
+    if (robot.max_range && std::isfinite(*robot.max_range)) robot.edge_probability = world.edge_probability;
+}
+
 }  // namespace
 
 Instance planning_instance(const Scenario& scenario) {
@@ -59,6 +69,7 @@ Instance planning_instance(const Scenario& scenario) {
   instance.robots = scenario.fleet.robots;
   instance.sensing = scenario.fleet.sensing;
   instance.unicycle = scenario.fleet.unicycle;
+  if (scenario.tracker.expected_information) plan_with_detection(instance, scenario.world.detection);
   return instance;
 }
 
@@ -255,8 +266,12 @@ void validate(const Scenario& scenario) {
   try {
     validate(planning_instance(scenario));  // dt, actions, sensor noise, robot poses, team size
   } catch (const InvalidInput& e) {
-    if (e.where() != "team_size") throw;
-    throw InvalidInput("tracker.team_size", e.problem());  // where a scenario sets it
+    // Named where a scenario sets them: the team size in the tracker, p_D in the world.
+    const std::string& where = e.where();
+    if (where == "team_size") throw InvalidInput("tracker.team_size", e.problem());
+    for (const char* field : {"detection_probability", "p_edge"})
+      if (where.ends_with(std::string(".") + field)) throw InvalidInput(std::string("world.") + field, e.problem());
+    throw;
   }
 
   if (scenario.world.targets.empty() && !scenario.world.births)

@@ -25,13 +25,6 @@ std::optional<Association> parse_association(std::string_view name) {
   return std::nullopt;
 }
 
-double DetectionModel::at(const Pose& pose, const SensingRegion& region, const Eigen::Vector2d& point) const {
-  if (!region.contains(pose, point)) return 0.0;
-  if (std::isnan(edge_probability) || !std::isfinite(region.max_range)) return probability;
-  const double r = std::hypot(point.x() - pose.x, point.y() - pose.y);
-  return probability + (edge_probability - probability) * (r / region.max_range);
-}
-
 void validate(const AssociationSettings& s) {
   require_probability(s.detection.probability, "detection_probability");
   if (!std::isnan(s.detection.edge_probability)) require_probability(s.detection.edge_probability, "p_edge");

@@ -4,12 +4,13 @@
 ///
 /// Encoding, little-endian, int32 for every index and count, float64 for every number:
 ///
-///     int32 version (= 1), int32 sender, int32 phase, int32 team_size,
+///     int32 version (1, or 2 when some state's p_D is below 1), int32 sender, int32 phase, int32 team_size,
 ///     int32 heard_count, ⌈heard_count / 8⌉ bytes of bits (bit k of byte k / 8 is heard[k]; the
 ///       bits past heard_count are zero),
 ///     int32 state_count, per state: int32 robot, int32 hops, float64 x, y, theta,
 ///       int32 sensor (0 range, 1 bearing, 2 range_bearing), float64 max_range (may be +inf),
-///       float64 fov, int32 action_count,
+///       float64 fov, in version 2 float64 detection_probability, float64 p_edge (0: none),
+///       int32 action_count,
 ///       per action: float64 v, omega,
 ///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim,
 ///       4 release, 5 taken),

@@ -2,6 +2,7 @@
 /// Range, bearing and range-and-bearing sensors: measurement, Jacobian, noise, information.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -46,13 +47,37 @@ struct SensorNoise {
 /// Angle wrapped to (-pi, pi].
 double wrap_angle(double angle);
 
+struct SensingRegion;
+
+/// Probability that a target inside a sensor's region is detected (DESIGN.md §9):
+/// p_D(r) = probability + (edge_probability − probability)·r/max_range; the edge value applies
+/// only to a finite max_range (NaN: the same as `probability`). Outside the region p_D = 0.
+struct DetectionModel {
+  double probability = 1.0;
+  double edge_probability = std::numeric_limits<double>::quiet_NaN();
+
+  /// Whether every target in the region is detected (p_D = 1 throughout).
+  bool certain() const { return probability == 1.0 && (std::isnan(edge_probability) || edge_probability == 1.0); }
+  /// p_D at `distance` from a sensor of range `max_range`, for a point inside its region; T is
+  /// double or a vector of lanes.
+  template <class T>
+  T at_distance(T distance, double max_range) const {
+    if (std::isnan(edge_probability) || !std::isfinite(max_range)) return T{} + probability;
+    return probability + (edge_probability - probability) * (distance / max_range);
+  }
+  /// p_D of a point at `point` for a sensor at `pose` seeing `region` (0 outside it).
+  double at(const Pose& pose, const SensingRegion& region, const Eigen::Vector2d& point) const;
+};
+
 /// Where a sensor sees (DESIGN.md §7): points within `max_range` of its position and inside its
-/// field of view, the wedge of full angle `fov` centred on the heading (boundaries included).
-/// The defaults see everywhere.
+/// field of view, the wedge of full angle `fov` centred on the heading (boundaries included);
+/// and how likely it detects a target there, which the planner's expected information weighs
+/// (DESIGN.md §10). The defaults see everywhere and detect every target.
 struct SensingRegion {
   double max_range = std::numeric_limits<double>::infinity();  ///< m
   double fov = 2.0 * std::numbers::pi;                         ///< rad, in (0, 2π]
-  /// Whether the region is the whole plane (both limits at their defaults).
+  DetectionModel detection{};
+  /// Whether the region is the whole plane (both limits at their defaults; whatever p_D).
   bool unlimited() const { return max_range == std::numeric_limits<double>::infinity() && fov >= 2.0 * std::numbers::pi; }
   /// Whether `point` is inside the region of a sensor at `pose`; a field of view may wrap
   /// through ±π. The sensor's own position is inside.
@@ -78,7 +103,8 @@ Measurement noise_variances(SensorKind kind, const SensorNoise& noise, const Pos
 
 /// Fisher information Hᵀ R⁻¹ H that one measurement adds about the target position,
 /// with H and R evaluated at `target` (the EKF's linearisation point); zero when `target` is
-/// outside the sensing `region`.
+/// outside the sensing `region`. With p_D < 1 in the region it is the expected information
+/// p_D(target) Hᵀ R⁻¹ H (DESIGN.md §10).
 Eigen::Matrix2d measurement_information(SensorKind kind, const SensorNoise& noise, const Pose& pose,
                                         const Eigen::Vector2d& target, const SensingRegion& region = {});
 

@@ -130,6 +130,9 @@ struct TrackerSettings {
   /// How tracks started from detections move: a random walk of this Q per step.
   Eigen::Matrix2d birth_process_noise = 0.1 * Eigen::Matrix2d::Identity();
   double gospa_cutoff = 2.0;  ///< m: c of the GOSPA metric
+  /// Whether the planner scores teams by the expected information of the world's p_D (DESIGN.md
+  /// §10); false: as if every target in a region were detected (§2).
+  bool expected_information = false;
 };
 
 /// A closed-loop run: its clock and seed, and one part per job.
@@ -177,7 +180,8 @@ AssociationSettings association_settings(const Scenario& scenario);
 bool alive(const ScenarioTarget& target, double time);
 
 /// The planning instance of the scenario's robots, without targets: team size, dt, metric,
-/// actions, sensor noise, sensing limits and unicycle order.
+/// actions, sensor noise, sensing limits and unicycle order; with tracker.expected_information
+/// also the world's p_D, as the world applies it to each robot.
 Instance planning_instance(const Scenario& scenario);
 
 /// The tracker's prior of target `target` (the default one when the scenario gives none).

@@ -20,17 +20,6 @@ std::string_view to_string(Association association);
 /// The association of that name, or none.
 std::optional<Association> parse_association(std::string_view name);
 
-/// Probability that a target inside a robot's sensing region is detected:
-/// p_D(r) = probability + (edge_probability − probability)·r/max_range; the edge value applies
-/// only to a finite max_range (NaN: the same as `probability`). Outside the region p_D = 0.
-struct DetectionModel {
-  double probability = 1.0;
-  double edge_probability = std::numeric_limits<double>::quiet_NaN();
-
-  /// p_D of a point at `point` for a sensor at `pose` seeing `region`.
-  double at(const Pose& pose, const SensingRegion& region, const Eigen::Vector2d& point) const;
-};
-
 struct AssociationSettings {
   Association association = Association::gnn;
   DetectionModel detection{};
