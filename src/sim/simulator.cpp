@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -298,8 +299,36 @@ class DetectionTracking final : public Simulator::Tracking {
     predicted_ = tracker_.predicted(time);
     for (std::size_t k = 0; k < predicted_.size(); ++k) check_estimate(predicted_[k], step, tracker_.tracks()[k].id, "predicted");
   }
+  /// The confirmed tracks first; once each has its team, the robots left idle plan over the
+  /// tentative ones. A track that is probably clutter never draws a robot from a target, nor
+  /// from the way to a target no robot reaches yet.
   Plan plan(int step, std::span<const std::optional<Pose>> poses) override {
-    return planner_.plan(step, poses, predicted_);
+    std::vector<int> confirmed, tentative;
+    for (std::size_t k = 0; k < predicted_.size(); ++k)
+      (tracker_.tracks()[k].status == TrackStatus::confirmed ? confirmed : tentative).push_back(static_cast<int>(k));
+    Plan plan = plan_over(step, poses, confirmed);
+    std::vector<std::optional<Pose>> idle(poses.begin(), poses.end());
+    for (std::size_t r = 0; r < idle.size(); ++r)
+      if (plan.robots[r].status != RobotStatus::idle) idle[r].reset();
+    if (tentative.empty() || !plan.result.assignment.uncovered_targets.empty() ||
+        std::ranges::none_of(idle, [](const auto& pose) { return pose.has_value(); }))
+      return plan;
+
+    const Plan second = plan_over(step, idle, tentative);
+    Assignment& a = plan.result.assignment;
+    const Assignment& b = second.result.assignment;
+    for (std::size_t r = 0; r < plan.robots.size(); ++r)
+      if (second.robots[r].status == RobotStatus::assigned) plan.robots[r] = second.robots[r];
+    a.teams.insert(a.teams.end(), b.teams.begin(), b.teams.end());
+    std::ranges::sort(a.teams, {}, &TeamAssignment::target);
+    plan.result.backups.insert(plan.result.backups.end(), second.result.backups.begin(), second.result.backups.end());
+    a.idle_robots = b.idle_robots;
+    a.uncovered_targets.insert(a.uncovered_targets.end(), b.uncovered_targets.begin(), b.uncovered_targets.end());
+    std::ranges::sort(a.uncovered_targets);
+    a.uncovered_reasons.insert(b.uncovered_reasons.begin(), b.uncovered_reasons.end());
+    a.value += b.value;
+    plan.seconds += second.seconds;
+    return plan;
   }
   std::vector<Estimate> planned(std::span<const std::optional<Pose>>) const override { return predicted_; }
 
@@ -384,6 +413,25 @@ class DetectionTracking final : public Simulator::Tracking {
   }
 
  private:
+  /// The planner's plan over the tracks `tracks` (indices into predicted_), its targets named by
+  /// those indices.
+  Plan plan_over(int step, std::span<const std::optional<Pose>> poses, const std::vector<int>& tracks) {
+    std::vector<Estimate> targets;
+    for (const int k : tracks) targets.push_back(predicted_[static_cast<std::size_t>(k)]);
+    Plan plan = planner_.plan(step, poses, targets);
+    const auto track = [&](int target) { return tracks[static_cast<std::size_t>(target)]; };
+    Assignment& a = plan.result.assignment;
+    for (TeamAssignment& team : a.teams) team.target = track(team.target);
+    for (Backup& backup : plan.result.backups) backup.target = track(backup.target);
+    for (RobotCommand& command : plan.robots)
+      if (command.target >= 0) command.target = track(command.target);
+    for (int& target : a.uncovered_targets) target = track(target);
+    std::map<int, UncoveredReason> reasons;
+    for (const auto& [target, reason] : a.uncovered_reasons) reasons.emplace(track(target), reason);
+    a.uncovered_reasons = std::move(reasons);
+    return plan;
+  }
+
   /// A track's filter that has left the representable range stops the run, as a target's does.
   static void check_estimate(const Estimate& estimate, int step, int track, const char* stage) {
     const Eigen::Matrix2d& P = estimate.covariance;
@@ -543,43 +591,29 @@ double mean_covariance_trace(const StepRecord& step) {
 
 namespace {
 
-/// summarize()'s figures of tracking from detections.
-void summarize_detections(const SimulationResult& result, SimulationSummary& summary) {
-  const auto first = result.steps.size() > 1 ? result.steps.begin() + 1 : result.steps.begin();
-  const double count = static_cast<double>(result.steps.end() - first);
-  for (auto it = first; it != result.steps.end(); ++it) {
-    const DetectionRecord& d = *it->detection;
-    summary.mean_gospa += d.gospa / count;
-    summary.mean_gospa_localisation += d.gospa_localisation / count;
-    summary.mean_gospa_missed += d.gospa_missed / count;
-    summary.mean_gospa_false += d.gospa_false / count;
+/// A step's GOSPA: as recorded when tracking from detections; else between the targets alive
+/// and their estimates.
+Gospa step_gospa(const StepRecord& step, double cutoff) {
+  if (const std::optional<DetectionRecord>& d = step.detection) {
+    Gospa g;
+    g.distance = d->gospa;
+    g.localisation = d->gospa_localisation;
+    g.missed = d->gospa_missed;
+    g.false_tracks = d->gospa_false;
+    return g;
   }
-  std::vector<std::vector<int>> partners;
-  std::vector<double> appeared, confirmed;  // per target: the time of the first step alive, of the first paired
-  for (const StepRecord& step : result.steps) {
-    partners.emplace_back();
-    appeared.resize(step.targets.size(), -1.0);
-    confirmed.resize(step.targets.size(), -1.0);
-    for (std::size_t j = 0; j < step.targets.size(); ++j) {
-      const TargetRecord& t = step.targets[j];
-      partners.back().push_back(t.track);
-      if (t.alive && appeared[j] < 0.0) appeared[j] = step.time;
-      if (t.track >= 0 && confirmed[j] < 0.0) confirmed[j] = step.time;
-    }
+  std::vector<Eigen::Vector2d> truths, estimates;
+  for (const TargetRecord& t : step.targets) {
+    if (t.alive) truths.push_back(t.truth);
+    if (t.alive && t.estimated) estimates.push_back(t.estimate.mean);
   }
-  summary.track_switches = count_track_switches(partners);
-  for (std::size_t j = 0; j < appeared.size(); ++j) {
-    if (!(appeared[j] > 0.0)) continue;  // present at the start (its prior is a track), or never alive
-    if (confirmed[j] >= appeared[j])
-      summary.confirmation_delays.push_back(confirmed[j] - appeared[j]);
-    else
-      ++summary.never_confirmed;
-  }
+  return gospa(truths, estimates, cutoff);
 }
 
 }  // namespace
 
-SimulationSummarizer::SimulationSummarizer(int steps) : steps_(std::max(steps, 0)) {
+SimulationSummarizer::SimulationSummarizer(int steps, double gospa_cutoff)
+    : steps_(std::max(steps, 0)), gospa_cutoff_(gospa_cutoff) {
   planning_seconds_.reserve(static_cast<std::size_t>(std::max(steps_, 1)));
 }
 
@@ -587,10 +621,28 @@ void SimulationSummarizer::add(const StepRecord& step) {
   // Steps 1..T are averaged; step 0 only when it is the whole run. "final" is the last step given.
   sums_.final_trace = mean_covariance_trace(step);
   sums_.final_error = mean_estimation_error(step);
+  if (step.detection) {  // GOSPA partners (switches) and when each target appears and is paired
+    last_partner_.resize(step.targets.size(), -1);
+    appeared_.resize(step.targets.size(), -1.0);
+    confirmed_.resize(step.targets.size(), -1.0);
+    for (std::size_t j = 0; j < step.targets.size(); ++j) {
+      const TargetRecord& t = step.targets[j];
+      if (t.alive && appeared_[j] < 0.0) appeared_[j] = step.time;
+      if (t.track < 0) continue;
+      if (confirmed_[j] < 0.0) confirmed_[j] = step.time;
+      if (last_partner_[j] >= 0 && last_partner_[j] != t.track) ++sums_.track_switches;
+      last_partner_[j] = t.track;
+    }
+  }
   if (step.step == 0 && steps_ > 0) return;
   const double count = std::max(steps_, 1);
   sums_.mean_trace += mean_covariance_trace(step) / count;
   sums_.mean_error += mean_estimation_error(step) / count;
+  const Gospa g = step_gospa(step, gospa_cutoff_);
+  sums_.mean_gospa += g.distance / count;
+  sums_.mean_gospa_localisation += g.localisation / count;
+  sums_.mean_gospa_missed += g.missed / count;
+  sums_.mean_gospa_false += g.false_tracks / count;
   planning_seconds_.push_back(step.planning_seconds);
   if (!step.radio) return;
   const auto up = std::ranges::count_if(step.robots, [](const RobotRecord& r) { return r.status != RobotStatus::failed; });
@@ -602,6 +654,13 @@ void SimulationSummarizer::add(const StepRecord& step) {
 
 SimulationSummary SimulationSummarizer::summary() const {
   SimulationSummary summary = sums_;
+  for (std::size_t j = 0; j < appeared_.size(); ++j) {
+    if (!(appeared_[j] > 0.0)) continue;  // present at the start (its prior is a track), or never alive
+    if (confirmed_[j] >= appeared_[j])
+      summary.confirmation_delays.push_back(confirmed_[j] - appeared_[j]);
+    else
+      ++summary.never_confirmed;
+  }
   if (planning_seconds_.empty()) return summary;
   std::vector<double> planning = planning_seconds_;
   std::sort(planning.begin(), planning.end());
@@ -613,11 +672,9 @@ SimulationSummary SimulationSummarizer::summary() const {
 
 SimulationSummary summarize(const SimulationResult& result) {
   if (result.steps.empty()) return {};
-  SimulationSummarizer summarizer(static_cast<int>(result.steps.size()) - 1);
+  SimulationSummarizer summarizer(static_cast<int>(result.steps.size()) - 1, result.scenario.tracker.gospa_cutoff);
   for (const StepRecord& step : result.steps) summarizer.add(step);
-  SimulationSummary summary = summarizer.summary();
-  if (result.steps.front().detection) summarize_detections(result, summary);
-  return summary;
+  return summarizer.summary();
 }
 
 }  // namespace mrtt
