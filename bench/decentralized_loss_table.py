@@ -18,7 +18,7 @@ import tempfile
 from pathlib import Path
 
 ALGORITHMS = ["gather", "auction", "distributed-greedy"]
-DROPS = [0.0, 0.3, 0.5, 0.7, 0.9]
+DROPS = [0.0, 0.1, 0.3, 0.5, 0.7, 0.9]
 SEEDS = range(1, 21)
 
 

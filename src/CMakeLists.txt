@@ -71,6 +71,7 @@ mrtt_library(core
   decentralized/gather.cpp
   decentralized/distributed_greedy.cpp
   decentralized/auction.cpp
+  decentralized/synchronizer.cpp
   decentralized/network.cpp
   solve/solve.cpp
   tracking/target_bank.cpp

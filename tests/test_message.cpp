@@ -31,6 +31,10 @@ Message random_message(std::mt19937_64& rng) {
     for (int m = 0; m < message.team_size; ++m) bid.team.push_back(integer(0, 300)), bid.actions.push_back(integer(0, 8));
     message.bids.push_back(bid);
   }
+  if (integer(0, 1)) {
+    message.epochs = EpochReport{.epoch = integer(1, 500), .content = integer(0, 500), .silent = integer(0, 1) == 1};
+    for (int k = integer(0, 70); k-- > 0;) message.epochs->holds.push_back(integer(0, 1) == 1);
+  }
   return message;
 }
 
@@ -62,13 +66,19 @@ void expect_equal(const Message& a, const Message& b) {
     EXPECT_EQ(s.actions, t.actions);
     EXPECT_EQ(s.quality, t.quality);
   }
+  ASSERT_EQ(a.epochs.has_value(), b.epochs.has_value());
+  if (a.epochs) {
+    EXPECT_TRUE(a.epochs->epoch == b.epochs->epoch && a.epochs->content == b.epochs->content &&
+                a.epochs->silent == b.epochs->silent && a.epochs->holds == b.epochs->holds);
+  }
 }
 
 /// The byte count the header of message.hpp documents.
 std::size_t documented_size(const Message& m) {
   std::size_t bytes = 5 * 4 + (m.heard.size() + 7) / 8 + 4 + 4;
   for (const RobotState& s : m.states) bytes += 4 + 4 + 3 * 8 + 4 + 2 * 8 + 4 + 16 * s.actions.size();
-  return bytes + m.bids.size() * (5 * 4 + 2 * 4 * static_cast<std::size_t>(m.team_size) + 8);
+  bytes += m.bids.size() * (5 * 4 + 2 * 4 * static_cast<std::size_t>(m.team_size) + 8);
+  return m.epochs ? bytes + 4 * 4 + (m.epochs->holds.size() + 7) / 8 : bytes;
 }
 
 TEST(Message, RandomMessagesRoundTripInTheDocumentedSize) {
@@ -142,8 +152,19 @@ TEST(Message, NamesWhatIsWrong) {
   longer.push_back(0);
   EXPECT_EQ(refusal(longer), "message: 1 bytes past the end");
   std::vector<std::uint8_t> version = bytes;
-  version[0] = 2;
-  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 2");
+  version[0] = 3;
+  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 3");
+  version[0] = 2;  // a version-1 body without the epoch report that version 2 adds
+  EXPECT_EQ(refusal(version), "message.epochs.epoch: truncated");
+  message.epochs = EpochReport{.epoch = 4, .content = 3, .silent = true, .holds = {true, false, true}};
+  std::vector<std::uint8_t> report = encode(message);
+  ASSERT_EQ(report.size(), bytes.size() + 4 * 4 + 1);
+  EXPECT_EQ(report[0], 2);
+  report[report.size() - 1 - 4 - 4] = 2;  // silent
+  EXPECT_EQ(refusal(report), "message.epochs.silent: 2 is not 0 or 1");
+  report[report.size() - 1 - 4 - 4] = 1;
+  report.back() = 0x0d;  // bit 3 of three
+  EXPECT_EQ(refusal(report), "message.epochs.holds: bits set past holds_count");
   Message wrong_team{.team_size = 2};
   wrong_team.bids.push_back({.team = {1}, .actions = {0}});
   EXPECT_THROW((void)encode(wrong_team), InvalidInput);

@@ -9,10 +9,13 @@
 // A robot decides on the winning claim that holds it, or idle, once nothing has changed for the
 // longest path a word has travelled to it plus `patience` rounds. Teams of n ≥ 2 first flood the
 // robots' states. Feasible whatever the losses (a team forms only when its members decided alike),
-// not exact: a robot may decide before a far word reaches it. On a lossy radio a robot repeats
-// every word it learned in the last `patience` + loss_wait rounds, so that each crosses a link
-// with probability 1 − 10⁻⁶, and it decides after farthest · ⌈1 / (1 − p)⌉ + patience + loss_wait
-// quiet rounds: the expected time a word takes over the longest path, and the same margin.
+// not exact: a robot may decide before a far word reaches it. Which claims meet first decides what
+// it settles on, so on a lossy radio it runs in epochs (synchronizer.cpp): its lossless run's
+// messages and decisions exactly, later. Given fewer rounds than default_max_rounds, it repairs
+// instead: a robot repeats every word it learned in the last `patience` + loss_wait rounds, so
+// that each crosses a link with probability 1 − 10⁻⁶, and it decides after
+// farthest · ⌈1 / (1 − p)⌉ + patience + loss_wait quiet rounds (the expected time a word takes
+// over the longest path, and the same margin): sooner, but on what met first.
 
 #include <algorithm>
 #include <cstdint>
@@ -186,7 +189,14 @@ class Auction final : public Protocol {
 }  // namespace
 
 std::unique_ptr<Protocol> make_auction(RobotView view, const RobotPlannerSettings& settings) {
-  return std::make_unique<Auction>(std::move(view), settings);
+  auto auction = std::make_unique<Auction>(view, settings);  // which checks the view and settings
+  const int enough = default_max_rounds(view.num_robots, static_cast<int>(view.targets.size()), view.settings.team_size,
+                                        settings.drop_probability);
+  if (!(settings.drop_probability > 0.0) || settings.max_rounds.value_or(enough) < enough) return auction;
+  RobotPlannerSettings lossless = settings;
+  lossless.drop_probability = 0.0;
+  auto replayed = std::make_unique<Auction>(view, lossless);  // before the view moves
+  return make_synchronized(std::move(replayed), std::move(view), settings);
 }
 
 }  // namespace mrtt::detail

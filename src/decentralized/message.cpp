@@ -12,7 +12,7 @@ namespace {
 using detail::Reader;
 using detail::Writer;
 
-constexpr std::int32_t format_version = 1;
+constexpr std::int32_t format_version = 1, epochs_version = 2;
 constexpr int largest_team = 1 << 16;  // keeps team_size × bids from overflowing the size checks
 
 /// The place of field `field` of element k of `list`, as a callable for Writer and Reader.
@@ -20,21 +20,40 @@ auto in_list(const char* list, std::size_t k, const char* field) {
   return [=] { return "message." + std::string(list) + "[" + std::to_string(k) + "]" + field; };
 }
 
+void write_bits(Writer& out, const std::vector<bool>& bits) {
+  out.int32(static_cast<std::int32_t>(bits.size()));
+  for (std::size_t first = 0; first < bits.size(); first += 8) {
+    std::uint8_t byte = 0;
+    for (std::size_t k = first; k < std::min(first + 8, bits.size()); ++k)
+      if (bits[k]) byte |= static_cast<std::uint8_t>(1u << (k - first));
+    out.byte(byte);
+  }
+}
+
+/// `name`_count, then its bits (`name`: "message.heard", ...).
+std::vector<bool> read_bits(Reader& in, const std::string& name) {
+  const std::int32_t count = in.int32(name + "_count");
+  if (count < 0 || static_cast<std::size_t>(count) > 8 * in.remaining())
+    throw InvalidInput(name + "_count", "bit count " + std::to_string(count) + " does not fit in the bytes left");
+  std::vector<bool> bits(static_cast<std::size_t>(count));
+  for (std::size_t first = 0; first < bits.size(); first += 8) {
+    const std::uint8_t byte = in.byte(name);
+    const std::size_t used = std::min<std::size_t>(8, bits.size() - first);
+    if (used < 8 && (byte >> used) != 0) throw InvalidInput(name, "bits set past " + name.substr(name.rfind('.') + 1) + "_count");
+    for (std::size_t k = 0; k < used; ++k) bits[first + k] = (byte >> k) & 1u;
+  }
+  return bits;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode(const Message& message) {
   Writer out;
-  out.int32(format_version);
+  out.int32(message.epochs ? epochs_version : format_version);
   out.int32(message.sender);
   out.int32(message.phase);
   out.int32(message.team_size);
-  out.int32(static_cast<std::int32_t>(message.heard.size()));
-  for (std::size_t first = 0; first < message.heard.size(); first += 8) {
-    std::uint8_t bits = 0;
-    for (std::size_t k = first; k < std::min(first + 8, message.heard.size()); ++k)
-      if (message.heard[k]) bits |= static_cast<std::uint8_t>(1u << (k - first));
-    out.byte(bits);
-  }
+  write_bits(out, message.heard);
   out.int32(static_cast<std::int32_t>(message.states.size()));
   for (const RobotState& state : message.states) {
     out.int32(state.robot);
@@ -57,13 +76,18 @@ std::vector<std::uint8_t> encode(const Message& message) {
     for (int action : bid.actions) out.int32(action);
     out.float64(bid.quality);
   }
+  if (const std::optional<EpochReport>& epochs = message.epochs) {
+    out.int32(epochs->epoch), out.int32(epochs->content), out.int32(epochs->silent ? 1 : 0);
+    write_bits(out, epochs->holds);
+  }
   return out.take();
 }
 
 Message decode(std::span<const std::uint8_t> bytes) {
   Reader in(bytes);
   Message message;
-  if (const std::int32_t version = in.int32("message.version"); version != format_version)
+  const std::int32_t version = in.int32("message.version");
+  if (version != format_version && version != epochs_version)
     throw InvalidInput("message.version", "unknown encoding version " + std::to_string(version));
   message.sender = in.int32("message.sender");
   message.phase = in.int32("message.phase");
@@ -71,16 +95,7 @@ Message decode(std::span<const std::uint8_t> bytes) {
   if (message.team_size < 1 || message.team_size > largest_team)
     throw InvalidInput("message.team_size", "team size " + std::to_string(message.team_size) + " is not in [1, " +
                                                 std::to_string(largest_team) + "]");
-  const std::int32_t heard = in.int32("message.heard_count");
-  if (heard < 0 || static_cast<std::size_t>(heard) > 8 * in.remaining())
-    throw InvalidInput("message.heard_count", "bit count " + std::to_string(heard) + " does not fit in the bytes left");
-  message.heard.resize(static_cast<std::size_t>(heard));
-  for (std::size_t first = 0; first < message.heard.size(); first += 8) {
-    const std::uint8_t bits = in.byte("message.heard");
-    const std::size_t used = std::min<std::size_t>(8, message.heard.size() - first);
-    if (used < 8 && (bits >> used) != 0) throw InvalidInput("message.heard", "bits set past heard_count");
-    for (std::size_t k = 0; k < used; ++k) message.heard[first + k] = (bits >> k) & 1u;
-  }
+  message.heard = read_bits(in, "message.heard");
   constexpr std::size_t state_bytes = 4 + 4 + 3 * 8 + 4 + 2 * 8 + 4, action_bytes = 16;
   message.states.resize(static_cast<std::size_t>(in.count("message.state_count", state_bytes)));
   for (std::size_t k = 0; k < message.states.size(); ++k) {
@@ -121,6 +136,15 @@ Message decode(std::span<const std::uint8_t> bytes) {
     for (int& robot : bid.team) robot = in.int32(in_list("bids", k, ".team"));
     for (int& action : bid.actions) action = in.int32(in_list("bids", k, ".actions"));
     bid.quality = in.float64(in_list("bids", k, ".quality"));
+  }
+  if (version == epochs_version) {
+    EpochReport& epochs = message.epochs.emplace();
+    epochs.epoch = in.int32("message.epochs.epoch");
+    epochs.content = in.int32("message.epochs.content");
+    const std::int32_t silent = in.int32("message.epochs.silent");
+    if (silent != 0 && silent != 1) throw InvalidInput("message.epochs.silent", std::to_string(silent) + " is not 0 or 1");
+    epochs.silent = silent == 1;
+    epochs.holds = read_bits(in, "message.epochs.holds");
   }
   if (in.remaining() != 0) throw InvalidInput("message", std::to_string(in.remaining()) + " bytes past the end");
   return message;

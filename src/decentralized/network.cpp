@@ -118,9 +118,9 @@ double network_bytes(const Instance& instance, Algorithm algorithm, const Compon
   for (const int heard : reach.size_of) {
     total += planner + N * per_robot + M * per_target + heard * per_heard;
     // On a lossy radio distributed-greedy's round message carries all its slots (encoded and
-    // decoded); the auction keeps when it learned each word.
+    // decoded); the auction keeps when it learned each word, or its own messages of two epochs.
     if (lossy && algorithm == Algorithm::distributed_greedy) total += (M + 2.0 * heard) * (bid + 20.0 + 8.0 * n + 8.0);
-    if (lossy && auction) total += heard * node;
+    if (lossy && auction) total += heard * node + 2.0 * (node + sizeof(Message) + 2.0 * bid);
     if (gather)
       largest_table = std::max(largest_table, detail::binomial<double>(heard, n) * row);
     else  // the teams with it among those it hears of, of which it owns about 1/n
@@ -128,8 +128,9 @@ double network_bytes(const Instance& instance, Algorithm algorithm, const Compon
   }
   total += std::min(static_cast<double>(std::max(threads, 1)), N) * largest_table;
   // And per link end, on a lossy radio: what a robot keeps of the neighbour's newest message (its
-  // heard bits, where the state flood runs).
-  if (lossy) total += 2.0 * reach.links * ((gather || n > 1 ? N / 8.0 + 2.0 * node : 0.0) + node);
+  // heard bits, where the state flood runs; the auction's epoch report and two epochs' messages).
+  if (lossy && auction) total += 2.0 * reach.links * (N / 8.0 + 4.0 * node + 2.0 * (sizeof(Message) + 2.0 * bid));
+  else if (lossy) total += 2.0 * reach.links * ((gather || n > 1 ? N / 8.0 + 2.0 * node : 0.0) + node);
   total += N * (sizeof(std::optional<Message>) + N / 8.0);
   return total + 2.0 * reach.links * sizeof(int) + N * sizeof(std::vector<int>);
 }

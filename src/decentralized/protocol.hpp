@@ -19,10 +19,7 @@ class Protocol {
   /// decision (timed_out), so that a caller's "until every robot decided" loop ends.
   std::optional<Message> outbox() {
     if (round_ >= max_rounds_) {
-      if (!decided()) {
-        timed_out_ = true;
-        decide(Decision{});
-      }
+      time_out();
       return std::nullopt;
     }
     ++round_;
@@ -44,6 +41,12 @@ class Protocol {
   virtual void take(const Message& message) = 0;
 
   void decide(Decision decision);
+  /// An undecided robot takes the idle decision and says it ran out of rounds.
+  void time_out() {
+    if (decided()) return;
+    timed_out_ = true;
+    decide(Decision{});
+  }
   /// Whether the radio may lose deliveries: the planner repairs and waits for them.
   bool lossy() const { return settings_.drop_probability > 0.0; }
   /// Whether something that has travelled `hops` deliveries to this robot may be relayed.
@@ -77,5 +80,10 @@ int rounds_per_delivery(double drop_probability);
 std::unique_ptr<Protocol> make_gather(RobotView view, const RobotPlannerSettings& settings);
 std::unique_ptr<Protocol> make_distributed_greedy(RobotView view, const RobotPlannerSettings& settings);
 std::unique_ptr<Protocol> make_auction(RobotView view, const RobotPlannerSettings& settings);
+/// Runs `lossless` (a planner told drop probability 0) over a lossy radio in epochs, one of its
+/// rounds each, so that it sends and decides exactly what it does over a lossless one
+/// (synchronizer.cpp); `settings` are the radio's.
+std::unique_ptr<Protocol> make_synchronized(std::unique_ptr<Protocol> lossless, RobotView view,
+                                            const RobotPlannerSettings& settings);
 
 }  // namespace mrtt::detail

@@ -92,6 +92,15 @@ void Protocol::receive(const Message& message) {
       if (bid.team[m] == view_.robot) check(bid.actions[m], own_actions, ".actions");  // it may become our decision
     }
   }
+  if (const std::optional<EpochReport>& epochs = message.epochs) {
+    if (epochs->epoch < 1) throw InvalidInput("message.epochs.epoch", std::to_string(epochs->epoch) + " is not ≥ 1");
+    if (epochs->content != 0 && epochs->content != epochs->epoch && epochs->content != epochs->epoch - 1)
+      throw InvalidInput("message.epochs.content", std::to_string(epochs->content) + " is not 0, the epoch " +
+                                                       std::to_string(epochs->epoch) + " or the one before");
+    if (epochs->content == 0 && epochs->silent) throw InvalidInput("message.epochs.silent", "set without a content epoch");
+    if (epochs->holds.size() != static_cast<std::size_t>(robots_))
+      throw InvalidInput("message.epochs.holds", std::to_string(epochs->holds.size()) + " bits for " + std::to_string(robots_) + " robots");
+  }
   take(message);
 }
 

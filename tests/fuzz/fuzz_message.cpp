@@ -3,6 +3,7 @@
 // with InvalidInput or takes and keeps planning with; past max_rounds it has decided, idle when
 // the rounds ran out first.
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "fuzz_target.hpp"
@@ -35,12 +36,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   require(mrtt::encode(message) == bytes, "decode then encode does not give the bytes back");
   static const mrtt::Instance step = small_step();
+  // 1 to 12 rounds, so that the rounds often run out before the robot decides (issue 30); a lossy
+  // radio's planner repairs and relays (issue 32), and with the default max_rounds the auction
+  // runs in epochs (a version-2 message's epoch report).
+  const int short_rounds = 1 + static_cast<int>(size % 12);
+  struct Radio {
+    double drop;
+    std::optional<int> max_rounds;
+  };
   for (const mrtt::Algorithm algorithm :
        {mrtt::Algorithm::gather, mrtt::Algorithm::distributed_greedy, mrtt::Algorithm::auction})
-    for (const double drop : {0.0, 0.5}) {  // a lossy radio's planner repairs and relays (issue 32)
-      // 1 to 12 rounds, so that the rounds often run out before the robot decides (issue 30).
-      const int max_rounds = 1 + static_cast<int>(size % 12);
-      mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1), {.max_rounds = max_rounds, .drop_probability = drop});
+    for (const Radio radio : {Radio{0.0, short_rounds}, Radio{0.5, short_rounds}, Radio{0.5, std::nullopt}}) {
+      if (!radio.max_rounds && algorithm != mrtt::Algorithm::auction) continue;
+      const int max_rounds = radio.max_rounds.value_or(mrtt::default_max_rounds(3, 2, 2, radio.drop));
+      mrtt::RobotPlanner planner(algorithm, mrtt::robot_view(step, 1),
+                                 {.max_rounds = radio.max_rounds, .drop_probability = radio.drop});
       bool refused = false;
       for (int round = 0; round < max_rounds; ++round) {
         (void)planner.outbox();

@@ -4,7 +4,7 @@
 ///
 /// Encoding, little-endian, int32 for every index and count, float64 for every number:
 ///
-///     int32 version (= 1), int32 sender, int32 phase, int32 team_size,
+///     int32 version (1, or 2 with an epoch report), int32 sender, int32 phase, int32 team_size,
 ///     int32 heard_count, ⌈heard_count / 8⌉ bytes of bits (bit k of byte k / 8 is heard[k]; the
 ///       bits past heard_count are zero),
 ///     int32 state_count, per state: int32 robot, int32 hops, float64 x, y, theta,
@@ -14,13 +14,17 @@
 ///     int32 bid_count, per bid: int32 kind (0 target_best, 1 robot_best, 2 accept, 3 claim,
 ///       4 release, 5 taken),
 ///       int32 key, int32 target, int32 hops, int32 stamp, team_size × int32 robots,
-///       team_size × int32 actions, float64 quality.
+///       team_size × int32 actions, float64 quality,
+///     and, in version 2 only (a message of the lossy radio's auction, which runs its lossless
+///     protocol in epochs: `epochs` below), int32 epoch, int32 content, int32 silent (0 or 1),
+///       int32 holds_count, ⌈holds_count / 8⌉ bytes of bits (as heard's).
 ///
 /// `decode` accepts exactly this and nothing else: it throws InvalidInput naming the first
 /// field that is wrong (truncated, a negative count, an unknown kind, a number that is not
 /// finite — but max_range, which may be +inf —, bytes left over).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -62,6 +66,16 @@ struct Bid {
   double quality = 0.0;
 };
 
+/// The lossy radio's auction runs its lossless protocol in epochs, one lossless round each
+/// (docs/decentralized.md "Losses"); what a message says of them. The message's other fields are
+/// then the sender's lossless message of epoch `content`.
+struct EpochReport {
+  int epoch = 1;     ///< the sender's epoch (≥ 1)
+  int content = 0;   ///< the epoch whose lossless message this one carries, `epoch` or the one before; 0: none
+  bool silent = false;  ///< the sender's lossless protocol sent nothing in epoch `content`
+  std::vector<bool> holds{};  ///< per robot: the sender holds that robot's message of epoch `epoch`
+};
+
 struct Message {
   int sender = 0;
   int phase = 0;   ///< the protocol's phase this message belongs to
@@ -69,6 +83,7 @@ struct Message {
   std::vector<bool> heard{};  ///< per robot: whose contribution to this phase the sender holds
   std::vector<RobotState> states{};
   std::vector<Bid> bids{};
+  std::optional<EpochReport> epochs{};  ///< none: a lossless protocol's message (encoding version 1)
 };
 
 std::vector<std::uint8_t> encode(const Message& message);
