@@ -279,6 +279,26 @@ TEST(Network, APlannerRefusesAHopCountItCannotAddADeliveryTo) {
     }
 }
 
+// The lossy auction runs in epochs: a message must say its sender's (encoding version 2).
+TEST(Network, ALossyAuctionRefusesAMessageWithoutItsEpochReportOrWithABadOne) {
+  std::mt19937_64 rng(36);
+  const Instance step = test::random_test_instance(rng, 3, 2, 1);
+  RobotPlanner planner(Algorithm::auction, robot_view(step, 1), {.drop_probability = 0.3});
+  (void)planner.outbox();
+  Message message{.sender = 0, .team_size = 1};
+  EXPECT_EQ(test::where_refused([&] { planner.receive(message); }), "message.epochs");
+  message.epochs = EpochReport{.epoch = 2, .content = 3, .holds = std::vector<bool>(3)};
+  EXPECT_EQ(test::where_refused([&] { planner.receive(message); }), "message.epochs.content");
+  message.epochs = EpochReport{.epoch = 0, .holds = std::vector<bool>(3)};
+  EXPECT_EQ(test::where_refused([&] { planner.receive(message); }), "message.epochs.epoch");
+  message.epochs = EpochReport{.epoch = 1, .silent = true, .holds = std::vector<bool>(3)};
+  EXPECT_EQ(test::where_refused([&] { planner.receive(message); }), "message.epochs.silent");
+  message.epochs = EpochReport{.epoch = 1, .content = 1, .holds = std::vector<bool>(4)};
+  EXPECT_EQ(test::where_refused([&] { planner.receive(message); }), "message.epochs.holds");
+  message.epochs->holds.resize(3);
+  EXPECT_NO_THROW(planner.receive(message));
+}
+
 TEST(Network, APlannerPastMaxRoundsDecidesIdleAndSaysSo) {
   // Issue 30: past max_rounds a planner stayed undecided for ever, so a caller's documented
   // "until every robot decided" loop never ended. Five robots all-to-all, and a lone robot of
