@@ -24,7 +24,7 @@ Message random_message(std::mt19937_64& rng) {
     RobotState state{.robot = integer(0, 300), .hops = integer(0, 9), .pose = {number(), number(), number()},
                      .sensor = static_cast<SensorKind>(integer(0, 2))};
     state.region = {integer(0, 1) ? std::numeric_limits<double>::infinity() : 1 + integer(0, 30), 0.5 + integer(0, 5)};
-    if (integer(0, 3) == 0)  // p_D < 1: the message is version 2
+    if (integer(0, 3) == 0)  // p_D < 1: the message carries it (version 3, or 4 with epochs)
       state.region.detection = {0.05 * integer(1, 20), integer(0, 1) ? std::nan("") : 0.05 * integer(1, 20)};
     for (int a = integer(0, 9); a-- > 0;) state.actions.push_back({number(), number()});
     message.states.push_back(state);
@@ -34,6 +34,10 @@ Message random_message(std::mt19937_64& rng) {
             .hops = integer(0, 9), .stamp = integer(0, 500), .quality = number()};
     for (int m = 0; m < message.team_size; ++m) bid.team.push_back(integer(0, 300)), bid.actions.push_back(integer(0, 8));
     message.bids.push_back(bid);
+  }
+  if (integer(0, 1)) {
+    message.epochs = EpochReport{.epoch = integer(1, 500), .content = integer(0, 500), .silent = integer(0, 1) == 1};
+    for (int k = integer(0, 70); k-- > 0;) message.epochs->holds.push_back(integer(0, 1) == 1);
   }
   return message;
 }
@@ -69,9 +73,14 @@ void expect_equal(const Message& a, const Message& b) {
     EXPECT_EQ(s.actions, t.actions);
     EXPECT_EQ(s.quality, t.quality);
   }
+  ASSERT_EQ(a.epochs.has_value(), b.epochs.has_value());
+  if (a.epochs) {
+    EXPECT_TRUE(a.epochs->epoch == b.epochs->epoch && a.epochs->content == b.epochs->content &&
+                a.epochs->silent == b.epochs->silent && a.epochs->holds == b.epochs->holds);
+  }
 }
 
-/// Whether some state's p_D is below 1: then the message is version 2, each state 16 bytes longer.
+/// Whether some state's p_D is below 1: then the message's version has its p_D flag (+2), each state 16 bytes longer.
 bool carries_detection(const Message& m) {
   return std::ranges::any_of(m.states, [](const RobotState& s) { return !s.region.detection.certain(); });
 }
@@ -81,7 +90,8 @@ std::size_t documented_size(const Message& m) {
   std::size_t bytes = 5 * 4 + (m.heard.size() + 7) / 8 + 4 + 4;
   const std::size_t detection = carries_detection(m) ? 2 * 8 : 0;
   for (const RobotState& s : m.states) bytes += 4 + 4 + 3 * 8 + 4 + 2 * 8 + detection + 4 + 16 * s.actions.size();
-  return bytes + m.bids.size() * (5 * 4 + 2 * 4 * static_cast<std::size_t>(m.team_size) + 8);
+  bytes += m.bids.size() * (5 * 4 + 2 * 4 * static_cast<std::size_t>(m.team_size) + 8);
+  return m.epochs ? bytes + 4 * 4 + (m.epochs->holds.size() + 7) / 8 : bytes;
 }
 
 TEST(Message, RandomMessagesRoundTripInTheDocumentedSize) {
@@ -90,7 +100,7 @@ TEST(Message, RandomMessagesRoundTripInTheDocumentedSize) {
     const Message message = random_message(rng);
     const std::vector<std::uint8_t> bytes = encode(message);
     EXPECT_EQ(bytes.size(), documented_size(message));
-    EXPECT_EQ(bytes[0], carries_detection(message) ? 2 : 1) << "the version";
+    EXPECT_EQ(bytes[0], 1 + (message.epochs ? 1 : 0) + (carries_detection(message) ? 2 : 0)) << "the version";
     expect_equal(decode(bytes), message);
   }
 }
@@ -156,8 +166,21 @@ TEST(Message, NamesWhatIsWrong) {
   longer.push_back(0);
   EXPECT_EQ(refusal(longer), "message: 1 bytes past the end");
   std::vector<std::uint8_t> version = bytes;
-  version[0] = 3;  // 1, and 2 with p_D, are known
-  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 3");
+  version[0] = 5;  // 1 to 4 are known: the base, + 1 with an epoch report, + 2 with p_D
+  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 5");
+  version[0] = 0;
+  EXPECT_EQ(refusal(version), "message.version: unknown encoding version 0");
+  version[0] = 2;  // a version-1 body without the epoch report that version 2 adds
+  EXPECT_EQ(refusal(version), "message.epochs.epoch: truncated");
+  message.epochs = EpochReport{.epoch = 4, .content = 3, .silent = true, .holds = {true, false, true}};
+  std::vector<std::uint8_t> report = encode(message);
+  ASSERT_EQ(report.size(), bytes.size() + 4 * 4 + 1);
+  EXPECT_EQ(report[0], 2);
+  report[report.size() - 1 - 4 - 4] = 2;  // silent
+  EXPECT_EQ(refusal(report), "message.epochs.silent: 2 is not 0 or 1");
+  report[report.size() - 1 - 4 - 4] = 1;
+  report.back() = 0x0d;  // bit 3 of three
+  EXPECT_EQ(refusal(report), "message.epochs.holds: bits set past holds_count");
   Message wrong_team{.team_size = 2};
   wrong_team.bids.push_back({.team = {1}, .actions = {0}});
   EXPECT_THROW((void)encode(wrong_team), InvalidInput);
