@@ -25,7 +25,7 @@ Message random_message(std::mt19937_64& rng) {
                      .sensor = static_cast<SensorKind>(integer(0, 2))};
     state.region = {integer(0, 1) ? std::numeric_limits<double>::infinity() : 1 + integer(0, 30), 0.5 + integer(0, 5)};
     if (integer(0, 3) == 0)  // p_D < 1: the message carries it (version 3, or 4 with epochs)
-      state.region.detection = {0.05 * integer(1, 20), integer(0, 1) ? std::nan("") : 0.05 * integer(1, 20)};
+      state.region.detection = {0.05 * integer(1, 19), integer(0, 1) ? std::nan("") : 0.05 * integer(1, 20)};
     for (int a = integer(0, 9); a-- > 0;) state.actions.push_back({number(), number()});
     message.states.push_back(state);
   }
@@ -170,6 +170,8 @@ TEST(Message, NamesWhatIsWrong) {
   EXPECT_EQ(refusal(version), "message.version: unknown encoding version 5");
   version[0] = 0;
   EXPECT_EQ(refusal(version), "message.version: unknown encoding version 0");
+  version[0] = 3;  // the p_D flag on a message with no state below p_D 1: not its one encoding
+  EXPECT_EQ(refusal(version), "message.version: version 3 carries p_D, but every state's is 1");
   version[0] = 2;  // a version-1 body without the epoch report that version 2 adds
   EXPECT_EQ(refusal(version), "message.epochs.epoch: truncated");
   message.epochs = EpochReport{.epoch = 4, .content = 3, .silent = true, .holds = {true, false, true}};

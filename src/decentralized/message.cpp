@@ -132,7 +132,9 @@ Message decode(std::span<const std::uint8_t> bytes) {
     if (detection) {
       state.region.detection.probability = in.float64(in_list("states", k, ".detection_probability"));
       const double edge = in.float64(in_list("states", k, ".p_edge"));
-      state.region.detection.edge_probability = edge == 0.0 ? std::numeric_limits<double>::quiet_NaN() : edge;
+      // +0 is none (p_D without an edge value); −0, like any other number, reads back as written.
+      state.region.detection.edge_probability =
+          edge == 0.0 && !std::signbit(edge) ? std::numeric_limits<double>::quiet_NaN() : edge;
     }
     state.actions.resize(static_cast<std::size_t>(in.count(in_list("states", k, ".action_count"), action_bytes)));
     for (std::size_t a = 0; a < state.actions.size(); ++a) {
@@ -170,6 +172,9 @@ Message decode(std::span<const std::uint8_t> bytes) {
     epochs.holds = read_bits(in, "message.epochs.holds");
   }
   if (in.remaining() != 0) throw InvalidInput("message", std::to_string(in.remaining()) + " bytes past the end");
+  // One encoding per message: the p_D flag only when some state detects with p_D < 1.
+  if (detection && !carries_detection(message))
+    throw InvalidInput("message.version", "version " + std::to_string(version) + " carries p_D, but every state's is 1");
   return message;
 }
 
