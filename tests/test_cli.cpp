@@ -642,6 +642,21 @@ TEST_F(Cli, SimulateBadScenariosExitWithCode2AndSayWhere) {
       {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: orbit, position: [5, 5]}]\n", "orbit"},
       {"robots: [{pose: [1, 2]}]\ntargets: [{motion: random_walk, position: [5, 5]}]\n", "pose"},
       {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: random_walk, position: [5, 5]}\n", "bad.yaml:"},
+      // Detections (DESIGN.md §9): each bad setting named with its line.
+      {"world: {width: 9, height: 9, detection_probability: 0}\nrobots: [{pose: [1, 2, 0]}]\n"
+       "targets: [{motion: random_walk, position: [5, 5]}]\ntracker: {association: gnn}\n",
+       "bad.yaml:1: world.detection_probability"},
+      {"world: {width: 9, height: 9, detection_probability: 1.5}\nrobots: [{pose: [1, 2, 0]}]\n"
+       "targets: [{motion: random_walk, position: [5, 5]}]\ntracker: {association: gnn}\n",
+       "world.detection_probability"},
+      {"world: {width: 9, height: 9, clutter_rate: -1}\nrobots: [{pose: [1, 2, 0]}]\n"
+       "targets: [{motion: random_walk, position: [5, 5]}]\ntracker: {association: gnn}\n",
+       "world.clutter_rate"},
+      {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: random_walk, position: [5, 5]}]\n"
+       "tracker: {association: gnn, confirm: [3, 2]}\n",
+       "tracker.confirm"},
+      {"robots: [{pose: [1, 2, 0]}]\ntargets: [{motion: random_walk, position: [5, 5]}]\ntracker: {association: psychic}\n",
+       "psychic"},
   };
   for (const auto& [yaml, expected] : cases) {
     const fs::path scenario = write("bad.yaml", yaml);
