@@ -52,6 +52,8 @@
 #include "mrtt/tracking/initiation.hpp"
 #include "mrtt/tracking/gospa.hpp"
 #include "mrtt/tracking/tracker.hpp"
+#include "mrtt/tracking/search_map.hpp"
+#include "mrtt/tracking/search_policy.hpp"
 #include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/sim/simulator.hpp"
