@@ -152,7 +152,10 @@ std::vector<int> outside_every_gate(const GatedScan& gated, std::size_t detectio
 /// detections of one newcomer, or a tracked target's detection outside its track's gate).
 class DuplicateFinder {
  public:
-  explicit DuplicateFinder(double gate) : gate_(gate) {}
+  DuplicateFinder(double gate, std::vector<Estimate> entries) : gate_(gate), entries_(std::move(entries)) {
+    std::ranges::sort(entries_, {}, [](const Estimate& e) { return e.mean.x(); });
+    for (const Estimate& e : entries_) widest_ = std::max(widest_, e.covariance.trace());
+  }
 
   void add(const Estimate& estimate) {
     const auto at = std::ranges::upper_bound(entries_, estimate.mean.x(), {}, [](const Estimate& e) { return e.mean.x(); });
@@ -312,9 +315,11 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
 
   // The tracks' new state is built beside the old one, so that a refused step changes nothing.
   // The confirmed tracks, updated, are what a tentative track or a start must not duplicate.
-  DuplicateFinder confirmed(chi_square_quantile(settings_.gate_probability, 2));
+  const double joint_gate = chi_square_quantile(settings_.gate_probability, 2);
+  std::vector<Estimate> confirmed_estimates;
   for (std::size_t j = 0; j < tracks_.size(); ++j)
-    if (tracks_[j].status == TrackStatus::confirmed) confirmed.add(estimates[j]);
+    if (tracks_[j].status == TrackStatus::confirmed) confirmed_estimates.push_back(estimates[j]);
+  const DuplicateFinder confirmed(joint_gate, std::move(confirmed_estimates));
   std::vector<Track> kept;
   std::vector<TargetModel> kept_models;
   for (std::size_t j = 0; j < tracks_.size(); ++j) {
@@ -351,7 +356,7 @@ TrackerStepReport Tracker::step(double stamp, const std::vector<Scan>& scans) {
   tracks_ = std::move(kept);
   models_ = std::move(kept_models);
 
-  DuplicateFinder started(chi_square_quantile(settings_.gate_probability, 2));
+  DuplicateFinder started(joint_gate, {});
   for (const Estimate& start :
        initiate_tracks(ordered, leftover, settings_.noise, settings_.birth_covariance, settings_.min_crossing_angle)) {
     if (confirmed.duplicates(start) || started.duplicates(start)) continue;
