@@ -21,12 +21,14 @@ struct Figure {
   const char* title;
   bool detections_only = false;  ///< shown only when some setting tracks from detections
 };
+constexpr Figure kMeanError{[](const TrialRow& r) { return r.mean_error; }, "mean err_T (m)"};
+constexpr Figure kMeanGospa{[](const TrialRow& r) { return r.mean_gospa; }, "mean GOSPA (m)"};
 constexpr std::array kFigures{
     Figure{[](const TrialRow& r) { return r.mean_trace; }, "mean tr(P) (m²)"},
     Figure{[](const TrialRow& r) { return r.final_trace; }, "final tr(P) (m²)"},
-    Figure{[](const TrialRow& r) { return r.mean_error; }, "mean err_T (m)"},  // kFigures[2]
+    kMeanError,
     Figure{[](const TrialRow& r) { return r.final_error; }, "final err_T (m)"},
-    Figure{[](const TrialRow& r) { return r.mean_gospa; }, "mean GOSPA (m)"},  // kFigures[4]
+    kMeanGospa,
     Figure{[](const TrialRow& r) { return static_cast<double>(r.track_switches); }, "track switches", true},
     Figure{[](const TrialRow& r) { return r.mean_delay; }, "confirmation delay (s)", true},
     Figure{[](const TrialRow& r) { return static_cast<double>(r.never_confirmed); }, "never confirmed", true},
@@ -119,7 +121,7 @@ std::string trials_chart_svg(const StoredTrials& t) {
   constexpr std::size_t max_points = 200;
   // Tracking from detections is judged by GOSPA (misses and false tracks count); otherwise err_T.
   const bool gospa = any_detections(t.options);
-  const Figure& figure = kFigures[gospa ? 4 : 2];
+  const Figure& figure = gospa ? kMeanGospa : kMeanError;
   LineChart chart{.title = gospa ? "Per-trial GOSPA (mean over steps), sorted" : "Per-trial err_T (mean over steps), sorted",
                   .x_label = "quantile over trials",
                   .y_label = figure.title};
