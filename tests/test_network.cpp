@@ -79,6 +79,12 @@ void expect_feasible(const Instance& instance, const NetworkRun& run) {
   EXPECT_LE(report.deliveries, report.broadcasts * static_cast<std::int64_t>(instance.robots.size()));
 }
 
+void expect_settled(const NetworkReport& report) {
+  EXPECT_EQ(report.duplicated_robots, std::vector<int>{});
+  EXPECT_EQ(report.unmatched_robots, std::vector<int>{});
+  EXPECT_EQ(report.undecided_robots, std::vector<int>{});
+}
+
 /// On a connected lossless graph without hop limit, `algorithm` returns exactly the centralized
 /// greedy (teams, actions, values: the same doubles) on random instances of every team size,
 /// metric, fleet size below, at and above n·M, and graph shape; with `detection`, random p_D < 1
@@ -194,7 +200,7 @@ TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     expect_feasible(instance, run);
     expect_recount(run);
-    EXPECT_TRUE(run.network.undecided_robots.empty());  // it settles long before max_rounds
+    expect_settled(run.network);  // long before max_rounds, no robot left out of its partners' team
     const double reference = greedy(build_quality_table(instance)).value;
     const double ratio = reference > 0 ? run.assignment.value / reference : 1.0;
     ratio_sum += ratio, worst = std::min(worst, ratio);
@@ -372,7 +378,7 @@ TEST(Network, ALossyPlannerBehindSettlesOnThePairsANeighbourRelays) {
 
 TEST(Network, DefaultMaxRoundsDoesNotOverflow) {
   EXPECT_EQ(default_max_rounds(10, 5, 2), (5 + 2) * (2 * 10 + 4));
-  EXPECT_EQ(default_max_rounds(10, 5, 2, 0.5), (5 + 2) * ((2 * 10 + 4) * 2 + loss_wait(0.5)));
+  EXPECT_EQ(default_max_rounds(10, 5, 2, 0.5), (5 + 2) * (2 * 10 + 4) * (2 * loss_wait(0.5) + 1));
   EXPECT_EQ(loss_wait(0.5), 20);  // 0.5^20 < 10⁻⁶ < 0.5^19
   EXPECT_EQ(loss_wait(1.0), loss_wait(largest_planned_drop));  // a dead radio's rounds stay bounded
   EXPECT_EQ(default_max_rounds(6, 5, 2), (3 + 2) * (2 * 6 + 4));  // ⌊N/n⌋ targets covered
@@ -405,12 +411,6 @@ void expect_same_plan(const Assignment& plan, const Assignment& reference) {
   }
   EXPECT_EQ(plan.value, reference.value);
   EXPECT_EQ(plan.idle_robots, reference.idle_robots);
-}
-
-void expect_settled(const NetworkReport& report) {
-  EXPECT_EQ(report.duplicated_robots, std::vector<int>{});
-  EXPECT_EQ(report.unmatched_robots, std::vector<int>{});
-  EXPECT_EQ(report.undecided_robots, std::vector<int>{});
 }
 
 /// Random instances of every team size on random connected graphs of every shape, each with a
@@ -458,11 +458,11 @@ TEST(Network, UnderLossGatherAndDistributedGreedyAreTheirLosslessRunBitForBit) {
 // The auction is not exact, and which claims meet first decided what it settled on under loss:
 // at drop 0.5 it left 42 robots unmatched on the issue's 20 seeds, 9 duplicated at drop 0.7 on an
 // all-to-all radio (n = 1, N = 12, M = 6), and with the repairs of issue 32's first part it still
-// landed below its lossless value on 3 to 5 of those seeds. Run in epochs, it is its lossless run
-// (which, on 2 of these 600 graphs, n = 3 chains of diameter 7 and 9, leaves a robot idle whose
-// partners decided on a team with it: a robot decides after its quiet rounds, not on agreement).
+// landed below its lossless value on 3 to 5 of those seeds. Run in epochs, it is its lossless run.
+// And that run settles every robot: when a robot decided after its quiet rounds counted from the
+// farthest word it had heard, 2 of these 600 graphs (n = 3 chains of diameter 7 and 9) left a
+// robot idle whose partners decided on a team with it.
 TEST(Network, UnderLossTheAuctionIsItsLosslessRunBitForBit) {
-  int unsettled = 0;
   double worst_epoch = 0.0;
   for_lossy_connected_graphs(33, 600, [&](const Instance& instance, const Communication& lossless,
                                           const Communication& lossy, int trial) {
@@ -470,10 +470,9 @@ TEST(Network, UnderLossTheAuctionIsItsLosslessRunBitForBit) {
     const NetworkRun run = simulate_network(instance, Algorithm::auction, lossy, {.execution = {.threads = 1 + trial % 2}});
     expect_feasible(instance, run);
     expect_recount(run);
+    expect_settled(reference.network);
+    expect_settled(run.network);
     expect_same_plan(run.assignment, reference.assignment);
-    EXPECT_EQ(run.network.duplicated_robots, reference.network.duplicated_robots);
-    EXPECT_EQ(run.network.unmatched_robots, reference.network.unmatched_robots);
-    EXPECT_EQ(run.network.undecided_robots, reference.network.undecided_robots);
     EXPECT_EQ(run.network.evaluations_total, reference.network.evaluations_total);
     EXPECT_LE(run.network.rounds, default_max_rounds(static_cast<int>(instance.robots.size()),
                                                      static_cast<int>(instance.targets.size()), instance.team_size,
@@ -482,11 +481,9 @@ TEST(Network, UnderLossTheAuctionIsItsLosslessRunBitForBit) {
     const int wait = 3 + loss_wait(lossy.drop_probability), epoch = 2 * loss_wait(lossy.drop_probability) + 1;
     EXPECT_LE(run.network.rounds, wait + reference.network.rounds * epoch);
     worst_epoch = std::max(worst_epoch, double(run.network.rounds - wait) / reference.network.rounds / epoch);
-    unsettled += !run.network.unmatched_robots.empty() || !run.network.duplicated_robots.empty();
   });
-  RecordProperty("auction_lossless_runs_with_unmatched_robots", std::to_string(unsettled));
-  std::cout << "auction runs (lossy = lossless) with unmatched or duplicated robots: " << unsettled << " of 600; "
-            << "rounds per epoch, at most " << worst_epoch << " of the bound\n";
+  RecordProperty("auction_rounds_per_epoch_over_bound_worst", std::to_string(worst_epoch));
+  std::cout << "auction rounds per epoch, at most " << worst_epoch << " of the bound\n";
 }
 
 // A partition that heals (docs/decentralized.md "Partitions"): the rounds [1, h) cut every link

@@ -6,16 +6,24 @@
 // register per owner that merges by sequence, so a claim its owner has moved on from can never
 // come back from a slow path. A claim wins when it is the best on its target and the best holding
 // each of its robots; an owner whose claim stops winning claims its next best pair, or releases.
-// A robot decides on the winning claim that holds it, or idle, once nothing has changed for the
-// longest path a word has travelled to it plus `patience` rounds. Teams of n ≥ 2 first flood the
-// robots' states. Feasible whatever the losses (a team forms only when its members decided alike),
-// not exact: a robot may decide before a far word reaches it. Which claims meet first decides what
-// it settles on, so on a lossy radio it runs in epochs (synchronizer.cpp): its lossless run's
-// messages and decisions exactly, later. Given fewer rounds than default_max_rounds, it repairs
+// A robot decides on the winning claim that holds it, or idle, once nothing has changed for
+// 2d + 1 + `patience` rounds, d the farthest it knows a robot to be (a word's or a state's hops;
+// it knows them all before such a quiet: for n = 1 every robot claims in round 1, and for n ≥ 2
+// the states flood first). Why that is agreement on a connected lossless graph without hop
+// limit: every new word reaches every robot, one at distance d(X, here) after that many rounds,
+// and a change it sets off at a robot Y comes d(X, Y) + 1 rounds later and reaches here at most
+// 2·d(Y, here) + 1 ≤ 2d + 1 rounds after X's word did. After that quiet nothing is on its way:
+// every robot decides on the same words, and no robot is unmatched or duplicated (quiet for
+// d + `patience` left a robot idle whose partners decided on a team with it on 2 of 600 random
+// graphs). Teams of n ≥ 2 first flood the robots' states. Feasible whatever the losses (a team
+// forms only when its members decided alike), not exact: the pairs that survive are not always
+// greedy's. Which claims meet first decides what it settles on, so on a lossy radio it runs in
+// epochs (synchronizer.cpp): its lossless run's messages and decisions exactly, later. Given fewer rounds than default_max_rounds, it repairs
 // instead: a robot repeats every word it learned in the last `patience` + loss_wait rounds, so
 // that each crosses a link with probability 1 − 10⁻⁶, and it decides after
-// farthest · ⌈1 / (1 − p)⌉ + patience + loss_wait quiet rounds (the expected time a word takes
-// over the longest path, and the same margin): sooner, but on what met first.
+// d_w · ⌈1 / (1 − p)⌉ + patience + loss_wait quiet rounds, d_w the farthest a word travelled to
+// it (the expected time a word takes over that path, and the same margin): sooner, but on what
+// met first, so without that agreement.
 
 #include <algorithm>
 #include <cstdint>
@@ -43,11 +51,11 @@ class Auction final : public Protocol {
     if (!bidding_ && (team_size_ == 1 || flood_.complete() || round_ - 1 - flood_.last_news() >= wait_)) {
       owned_ = owned_rows(view_, flood_.states(), team_size_);
       evaluations_ += count_evaluations(owned_.step.instance, owned_.rows);
+      for (const auto& state : flood_.states()) farthest_state_ = std::max(farthest_state_, state.second.hops);
       bidding_ = true, last_change_ = round_;
     }
     if (bidding_ && !decided()) {
-      // In 64 bits: a neighbour's word may say it travelled up to INT_MAX − 1 deliveries.
-      if (round_ - 1 - last_change_ >= std::int64_t{farthest_} * hop_rounds_ + repeat_wait_) decide_on_winners();
+      if (round_ - 1 - last_change_ >= quiet_rounds()) decide_on_winners();
       else update_claim();
     }
     Message message = blank_message();
@@ -89,6 +97,13 @@ class Auction final : public Protocol {
       changed_.insert(bid.key);
       changed_since_search_ = true, last_change_ = round_;
     }
+  }
+
+  /// The rounds without a change after which this robot decides (see the top of the file). In
+  /// 64 bits: a neighbour's word may say it travelled up to INT_MAX − 1 deliveries.
+  std::int64_t quiet_rounds() const {
+    if (lossy()) return std::int64_t{farthest_} * hop_rounds_ + repeat_wait_;  // repairs: sooner, on what met first
+    return 2 * std::int64_t{std::max(farthest_, farthest_state_)} + 1 + repeat_wait_;
   }
 
   /// A live claim of another owner's newest word, or null.
@@ -182,7 +197,9 @@ class Auction final : public Protocol {
   std::vector<const Bid*> best_on_target_;  ///< over the other owners' claims, per target
   std::map<int, const Bid*> best_holding_;  ///< and per robot they hold
   int sequence_ = 0;  ///< this robot's words so far, the stamp of its newest
-  int last_change_ = 0, farthest_ = 1;
+  int last_change_ = 0;
+  int farthest_ = 1;        ///< the most deliveries a word travelled to this robot
+  int farthest_state_ = 0;  ///< and a state, when it started bidding
   bool changed_since_search_ = true;
 };
 

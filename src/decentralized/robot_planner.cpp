@@ -153,8 +153,10 @@ int default_max_rounds(int robots, int targets, int team_size, double drop_proba
   const std::int64_t lossless_phase = 2 * std::max<std::int64_t>(robots, 0) + 4;  // ≥ 4
   std::int64_t rounds_per_phase = lossless_phase;
   if (drop_probability > 0.0) {
-    if (lossless_phase > most / 32) return static_cast<int>(most);  // ⌈1 / (1 − p)⌉ ≤ 20, loss_wait ≤ 270: no overflow below
-    rounds_per_phase = lossless_phase * detail::rounds_per_delivery(drop_probability) + loss_wait(drop_probability);
+    // Each lossless round at most one of the auction's epochs (synchronizer.cpp), the dearest
+    // loss any planner pays. loss_wait ≤ 270: no overflow below.
+    if (lossless_phase > most / 1024) return static_cast<int>(most);
+    rounds_per_phase = lossless_phase * (2 * std::int64_t{loss_wait(drop_probability)} + 1);
   }
   return phases > most / rounds_per_phase ? static_cast<int>(most) : static_cast<int>(phases * rounds_per_phase);
 }

@@ -73,8 +73,9 @@ int loss_wait(double drop_probability);
 inline constexpr double largest_planned_drop = 0.95;
 
 /// (min(M, ⌊N/n⌋) + 2) · (2N + 4): enough for every phase of distributed-greedy (and for gather
-/// and auction) on any connected graph without losses. With losses each phase's 2N + 4 rounds
-/// become (2N + 4) · ⌈1 / (1 − p)⌉ + loss_wait(p) (p capped at largest_planned_drop). INT_MAX
+/// and auction) on any connected graph without losses. With losses each of those rounds becomes
+/// 2 · loss_wait(p) + 1 (p capped at largest_planned_drop): what one of the auction's epochs takes
+/// but with probability 2·10⁻⁶ per link, the dearest any planner pays for a lossless round. INT_MAX
 /// when the product is larger (from about 33 000 robots and targets; no run gets that far).
 int default_max_rounds(int robots, int targets, int team_size, double drop_probability = 0.0);
 
