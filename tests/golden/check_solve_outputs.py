@@ -4,8 +4,9 @@ results with stored digests.
 
 Each instance is solved by every algorithm three ways: alone; with one robot failure to report
 (`--attacks 1`: the resilient algorithms plan for it, every plan reports its worst case); and,
-for the decentralized algorithms, over lossy range-limited radios, connected and partitioned. The digests are taken with
-the wall times ("seconds") masked, the only part of a result that may differ between two runs.
+for the decentralized algorithms, over lossy range-limited radios, connected (with and without a
+round cap) and partitioned. The digests are taken with the wall times ("seconds") masked, the
+only part of a result that may differ between two runs.
 Any other difference means an algorithm, or the result's writer, changed its behaviour.
 
 Usage: check_solve_outputs.py MRTT_CLI INSTANCE_DIR DIGESTS [--update]
@@ -23,8 +24,11 @@ ALGORITHMS = ("greedy", "optimal", "exhaustive", "relaxed-hungarian", "lp-bound"
               "robust-optimal")
 DECENTRALIZED = ("gather", "distributed-greedy", "auction")
 SETTINGS = {"alone": [], "attacks": ["--attacks", "1"]}
-# 10 m: graphs of diameter 1 and 2 on the golden instances; 5 m: most are disconnected.
+# 10 m: graphs of diameter 1 and 2 on the golden instances; 5 m: most are disconnected. "radio"
+# caps the rounds below the default (the auction repairs, sooner, on what met first); "lossy" is
+# the same radio at the default (the auction's epochs: its lossless result).
 RADIOS = {"radio": ["--comm-range", "10", "--drop", "0.2", "--max-rounds", "30"],
+          "lossy": ["--comm-range", "10", "--drop", "0.2"],
           "partitioned": ["--comm-range", "5", "--drop", "0.1"]}
 SECONDS = re.compile(rb'("seconds": *)[-+0-9.eE]+')
 
