@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <set>
 #include <random>
@@ -25,15 +26,19 @@ namespace {
 
 using Bytes = std::vector<std::uint8_t>;
 
-/// The simulator's planning rounds (simulate_network), with the agents as the robots.
-void plan_in_rounds(std::vector<RobotAgent>& agents, const std::vector<std::vector<int>>& graph, int max_rounds) {
+/// The simulator's planning rounds of step `step` (simulate_network), with the agents as the
+/// robots: `radio` loses the deliveries its keyed drop stream loses.
+void plan_in_rounds(std::vector<RobotAgent>& agents, const std::vector<std::vector<int>>& graph, int max_rounds,
+                    const Communication& radio = {}, std::uint64_t step = 0) {
   for (int round = 1; round <= max_rounds; ++round) {
     std::vector<std::optional<Bytes>> sent;
     for (RobotAgent& agent : agents) sent.push_back(agent.planning_outbox());
     if (std::ranges::all_of(agents, [](const RobotAgent& a) { return a.decided(); })) return;
     for (std::size_t receiver = 0; receiver < agents.size(); ++receiver)
       for (const int sender : graph[receiver])
-        if (const auto& bytes = sent[static_cast<std::size_t>(sender)]) agents[receiver].receive_planning(*bytes);
+        if (const auto& bytes = sent[static_cast<std::size_t>(sender)];
+            bytes && !delivery_lost(radio, RadioTraffic::planning, step, round, sender, static_cast<int>(receiver)))
+          agents[receiver].receive_planning(*bytes);
   }
 }
 
@@ -49,43 +54,48 @@ void exchange_in_rounds(std::vector<RobotAgent>& agents, const std::vector<std::
   }
 }
 
+// Over a lossy radio too: an agent told the drop probability (as the nodes take it from the
+// scenario's communication section) runs the drop-aware protocol, as the simulator's planners do.
+// Told nothing, the agents planned otherwise on 15 of these 18 lossy runs (every algorithm).
 TEST(RobotAgent, PlansWhatThePlannerPlansForEveryRobot) {
   std::mt19937_64 rng(5);
-  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
-    for (int trial = 0; trial < 6; ++trial) {
-      const int team_size = 1 + trial % 2;
-      const Instance fleet = random_instance({.robots = 7, .targets = 4, .team_size = team_size, .seed = 40u + static_cast<unsigned>(trial)});
-      const Communication radio{.comm_range = 6.0};
-      const double time = 2.0;
-      // Each robot with beliefs of its own: the fleet's estimates, shifted a little per robot.
-      std::vector<std::vector<Estimate>> beliefs;
-      std::vector<RobotAgent> agents;
-      for (int i = 0; i < 7; ++i) {
-        std::vector<Estimate> own = fleet.targets;
-        for (Estimate& e : own) e.mean += Eigen::Vector2d(std::normal_distribution<double>(0, 0.2)(rng), 0.1 * i);
-        beliefs.push_back(own);
-        // Banks already at time + dt, so that begin_planning's prediction leaves them as they are.
-        TargetBank bank(std::vector<TargetModel>(4), own, fleet.sensor_noise, fleet.dt, time + fleet.dt);
-        agents.emplace_back(fleet, i, std::move(bank), RobotAgentSettings{.algorithm = algorithm});
-      }
-      std::vector<std::optional<Pose>> poses;
-      for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
-      Planner planner(fleet, {.algorithm = algorithm});
-      const Plan plan = plan_over_radio(planner, 1, poses, beliefs, radio).plan;
+  for (const double drop : {0.0, 0.5})
+    for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
+      for (int trial = 0; trial < 6; ++trial) {
+        const int team_size = 1 + trial % 2;
+        const Instance fleet = random_instance({.robots = 7, .targets = 4, .team_size = team_size, .seed = 40u + static_cast<unsigned>(trial)});
+        const Communication radio{.comm_range = 6.0, .drop_probability = drop, .seed = static_cast<std::uint64_t>(trial)};
+        const double time = 2.0;
+        // Each robot with beliefs of its own: the fleet's estimates, shifted a little per robot.
+        std::vector<std::vector<Estimate>> beliefs;
+        std::vector<RobotAgent> agents;
+        for (int i = 0; i < 7; ++i) {
+          std::vector<Estimate> own = fleet.targets;
+          for (Estimate& e : own) e.mean += Eigen::Vector2d(std::normal_distribution<double>(0, 0.2)(rng), 0.1 * i);
+          beliefs.push_back(own);
+          // Banks already at time + dt, so that begin_planning's prediction leaves them as they are.
+          TargetBank bank(std::vector<TargetModel>(4), own, fleet.sensor_noise, fleet.dt, time + fleet.dt);
+          agents.emplace_back(fleet, i, std::move(bank), RobotAgentSettings{.algorithm = algorithm, .drop_probability = drop});
+        }
+        std::vector<std::optional<Pose>> poses;
+        for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
+        Planner planner(fleet, {.algorithm = algorithm});
+        const Plan plan = plan_over_radio(planner, 1, poses, beliefs, radio).plan;
 
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        agents[i].begin_exchange(time, {});
-        agents[i].begin_planning(fleet.robots[i].pose);
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          agents[i].begin_exchange(time, {});
+          agents[i].begin_planning(fleet.robots[i].pose);
+        }
+        plan_in_rounds(agents, communication_graph(fleet, radio), default_max_rounds(7, 4, team_size, drop) + 1, radio, 1);
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          const RobotCommand command = agents[i].command();
+          SCOPED_TRACE(std::string(to_string(algorithm)) + ", trial " + std::to_string(trial) + ", robot " + std::to_string(i) +
+                       ", drop " + std::to_string(drop));
+          EXPECT_EQ(command.status, plan.robots[i].status);
+          EXPECT_EQ(command.action, plan.robots[i].action);
+          EXPECT_EQ(command.target, plan.robots[i].target);
+        }
       }
-      plan_in_rounds(agents, communication_graph(fleet, radio), default_max_rounds(7, 4, team_size));
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        const RobotCommand command = agents[i].command();
-        SCOPED_TRACE(std::string(to_string(algorithm)) + ", trial " + std::to_string(trial) + ", robot " + std::to_string(i));
-        EXPECT_EQ(command.status, plan.robots[i].status);
-        EXPECT_EQ(command.action, plan.robots[i].action);
-        EXPECT_EQ(command.target, plan.robots[i].target);
-      }
-    }
 }
 
 TEST(RobotAgent, BanksStayTheCentralOneWithFullDelivery) {
@@ -170,6 +180,8 @@ TEST(RobotAgent, RefusesWhatCannotBeOneRobotsStep) {
   EXPECT_EQ(where([&] { RobotAgent(fleet, 3, bank); }), "robot");
   EXPECT_EQ(where([&] { RobotAgent(fleet, 0, bank, {.algorithm = Algorithm::greedy}); }), "algorithm");
   EXPECT_EQ(where([&] { RobotAgent(fleet, 0, bank, {.hops = 0}); }), "hops");
+  for (const double drop : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_EQ(where([&] { RobotAgent(fleet, 0, bank, {.drop_probability = drop}); }), "drop_probability");
   EXPECT_EQ(where([&] {
               RobotAgent(fleet, 0, TargetBank(std::vector<TargetModel>(1), {fleet.targets[0]}, fleet.sensor_noise, fleet.dt));
             }),

@@ -29,6 +29,8 @@ RobotAgent::RobotAgent(Instance fleet, int robot, TargetBank bank, RobotAgentSet
     throw InvalidInput("algorithm", std::string(to_string(settings_.algorithm)) + " is not a decentralized algorithm");
   check_hop_or_round_limit(settings_.hops, "hops");
   check_hop_or_round_limit(settings_.max_rounds, "max_rounds");
+  if (!(settings_.drop_probability >= 0.0 && settings_.drop_probability <= 1.0))  // NaN fails too
+    throw InvalidInput("drop_probability", std::to_string(settings_.drop_probability) + " is not in [0, 1]");
 }
 
 void RobotAgent::begin_exchange(double time, std::span<const TargetObservation> own) {
@@ -63,7 +65,10 @@ std::vector<FuseResult> RobotAgent::begin_planning(const Pose& pose) {
   view.self.pose = pose;
   view.targets = tracker_.bank().estimates();
   own_ = step_of(view.settings, {view.self}, view.targets);
-  planner_.emplace(settings_.algorithm, std::move(view), RobotPlannerSettings{settings_.hops, settings_.max_rounds});
+  planner_.emplace(settings_.algorithm, std::move(view),
+                   RobotPlannerSettings{.hops = settings_.hops,
+                                        .max_rounds = settings_.max_rounds,
+                                        .drop_probability = settings_.drop_probability});
   return fused;
 }
 

@@ -28,6 +28,9 @@ struct RobotAgentSettings {
   Algorithm algorithm = Algorithm::distributed_greedy;  ///< gather, distributed_greedy or auction
   std::optional<int> hops{};        ///< deliveries a message or measurement travels (≥ 1); none: unlimited
   std::optional<int> max_rounds{};  ///< planning rounds before the robot goes idle; none: the algorithm's bound
+  /// The radio's drop probability (its communication section's), in [0, 1]: above 0 the planner
+  /// runs the drop-aware protocol (RobotPlannerSettings::drop_probability), as simulate_network's do.
+  double drop_probability = 0.0;
 };
 
 class RobotAgent {
