@@ -13,8 +13,9 @@
 // so a robot resends until it hears the neighbour holds it: what is lost is sent again.
 //
 // Neighbours: the robots heard in the first patience + loss_wait rounds, in which every robot
-// sends its epoch-1 message every round and nobody moves on (a link delivers none of them with
-// probability at most 10⁻⁶, or its cut heals within patience rounds). A robot heard only later
+// speaks every round and nobody moves on (a link delivers none of them with probability at most
+// 10⁻⁶, or its cut heals within patience rounds); its epoch-1 message goes out, as any epoch's
+// does, while a report heard lacks it (not every round: a report alone is enough to be heard). A robot heard only later
 // is answered but not waited for, and a neighbour more than one epoch ahead is not waiting for
 // this robot: it stops waiting for it too. Either costs the exactness, never the feasibility.
 
@@ -101,10 +102,8 @@ class Synchronized final : public Protocol {
   /// one first: a neighbour behind waits for it), or 0. A report is made before the round's
   /// deliveries, so right after a send of the previous epoch's message only a report made after
   /// it asks for it again (otherwise, on a good link, every epoch would cost a round more); the
-  /// current one goes out until every report holds it. In the first rounds every message carries
-  /// epoch 1's, for the neighbours that have not heard of this robot yet.
+  /// current one goes out until every report holds it.
   int content_to_send() const {
-    if (round_ <= repeat_wait_) return epoch_;
     const std::size_t self = static_cast<std::size_t>(view_.robot);
     const auto lacking = [&](int content, int reported_after) {
       return std::ranges::any_of(peers_, [&](const auto& heard) {
