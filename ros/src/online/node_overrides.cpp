@@ -52,7 +52,6 @@ RobotAgentSettings robot_agent_settings(const Scenario& scenario, const std::opt
   if (scenario.fleet.communication) {
     settings.hops = scenario.fleet.communication->radio.hops;
     settings.max_rounds = scenario.fleet.communication->radio.max_rounds;
-    settings.drop_probability = scenario.fleet.communication->radio.drop_probability;
   }
   return settings;
 }
