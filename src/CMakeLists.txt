@@ -76,6 +76,7 @@ mrtt_library(core
   solve/solve.cpp
   tracking/target_bank.cpp
   tracking/planner.cpp
+  tracking/track_planning.cpp
   tracking/search_map.cpp
   tracking/search_policy.cpp
   tracking/robot_tracker.cpp

@@ -44,6 +44,7 @@
 #include "mrtt/tracking/target_bank.hpp"
 #include "mrtt/tracking/scan.hpp"
 #include "mrtt/tracking/track.hpp"
+#include "mrtt/tracking/track_planning.hpp"
 #include "mrtt/tracking/association_settings.hpp"
 #include "mrtt/tracking/gating.hpp"
 #include "mrtt/tracking/cluster.hpp"

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -18,6 +17,7 @@
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/gospa.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
+#include "mrtt/tracking/track_planning.hpp"
 #include "mrtt/tracking/tracker.hpp"
 
 namespace mrtt {
@@ -301,36 +301,9 @@ class DetectionTracking final : public Simulator::Tracking {
     predicted_ = tracker_.predicted(time);
     for (std::size_t k = 0; k < predicted_.size(); ++k) check_estimate(predicted_[k], step, tracker_.tracks()[k].id, "predicted");
   }
-  /// The confirmed tracks first; once each has its team, the robots left idle plan over the
-  /// tentative ones. A track that is probably clutter never draws a robot from a target, nor
-  /// from the way to a target no robot reaches yet. The robots idle in the end search `search`.
+  /// Over the confirmed tracks, then the tentative ones with the robots left idle (plan_tracks).
   Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap* search) override {
-    std::vector<int> confirmed, tentative;
-    for (std::size_t k = 0; k < predicted_.size(); ++k)
-      (tracker_.tracks()[k].status == TrackStatus::confirmed ? confirmed : tentative).push_back(static_cast<int>(k));
-    Plan plan = plan_over(step, poses, confirmed, search);
-    std::vector<std::optional<Pose>> idle(poses.begin(), poses.end());
-    for (std::size_t r = 0; r < idle.size(); ++r)
-      if (plan.robots[r].status != RobotStatus::idle) idle[r].reset();
-    if (tentative.empty() || !plan.result.assignment.uncovered_targets.empty() ||
-        std::ranges::none_of(idle, [](const auto& pose) { return pose.has_value(); }))
-      return plan;
-
-    const Plan second = plan_over(step, idle, tentative, search);
-    Assignment& a = plan.result.assignment;
-    const Assignment& b = second.result.assignment;
-    for (std::size_t r = 0; r < plan.robots.size(); ++r)  // the second plan's idle robots search without those it assigned
-      if (second.robots[r].status == RobotStatus::assigned || (search && idle[r])) plan.robots[r] = second.robots[r];
-    a.teams.insert(a.teams.end(), b.teams.begin(), b.teams.end());
-    std::ranges::sort(a.teams, {}, &TeamAssignment::target);
-    plan.result.backups.insert(plan.result.backups.end(), second.result.backups.begin(), second.result.backups.end());
-    a.idle_robots = b.idle_robots;
-    a.uncovered_targets.insert(a.uncovered_targets.end(), b.uncovered_targets.begin(), b.uncovered_targets.end());
-    std::ranges::sort(a.uncovered_targets);
-    a.uncovered_reasons.insert(b.uncovered_reasons.begin(), b.uncovered_reasons.end());
-    a.value += b.value;
-    plan.seconds += second.seconds;
-    return plan;
+    return plan_tracks(planner_, step, poses, tracker_.tracks(), predicted_, search);
   }
   std::vector<Estimate> planned(std::span<const std::optional<Pose>>) const override { return predicted_; }
 
@@ -420,25 +393,6 @@ class DetectionTracking final : public Simulator::Tracking {
   }
 
  private:
-  /// The planner's plan over the tracks `tracks` (indices into predicted_), its targets named by
-  /// those indices.
-  Plan plan_over(int step, std::span<const std::optional<Pose>> poses, const std::vector<int>& tracks, const SearchMap* search) {
-    std::vector<Estimate> targets;
-    for (const int k : tracks) targets.push_back(predicted_[static_cast<std::size_t>(k)]);
-    Plan plan = planner_.plan(step, poses, targets, search);
-    const auto track = [&](int target) { return tracks[static_cast<std::size_t>(target)]; };
-    Assignment& a = plan.result.assignment;
-    for (TeamAssignment& team : a.teams) team.target = track(team.target);
-    for (Backup& backup : plan.result.backups) backup.target = track(backup.target);
-    for (RobotCommand& command : plan.robots)
-      if (command.target >= 0) command.target = track(command.target);
-    for (int& target : a.uncovered_targets) target = track(target);
-    std::map<int, UncoveredReason> reasons;
-    for (const auto& [target, reason] : a.uncovered_reasons) reasons.emplace(track(target), reason);
-    a.uncovered_reasons = std::move(reasons);
-    return plan;
-  }
-
   /// A track's filter that has left the representable range stops the run, as a target's does.
   static void check_estimate(const Estimate& estimate, int step, int track, const char* stage) {
     const Eigen::Matrix2d& P = estimate.covariance;

@@ -1,0 +1,26 @@
+#pragma once
+/// One planning step over a tracker's tracks (DESIGN.md §9), shared by the simulator and the ROS
+/// planner. The confirmed tracks are planned first; only once each has its team do the robots
+/// left idle plan over the tentative ones. A tentative track is mostly clutter, and its large
+/// covariance promises a large reduction: planned together, clutter would draw robots from the
+/// targets. A false *confirmed* track still draws a team, and a target with no track draws none.
+
+#include <optional>
+#include <span>
+
+#include "mrtt/estimation/ekf.hpp"
+#include "mrtt/model/robot.hpp"
+#include "mrtt/tracking/planner.hpp"
+#include "mrtt/tracking/search_map.hpp"
+#include "mrtt/tracking/track.hpp"
+
+namespace mrtt {
+
+/// Plans step `step` for the robots with a pose (none: down) over `tracks`, whose estimates
+/// predicted to the step's end are `predicted` (one per track). The plan names track k as target
+/// k. The robots idle in the end search `search`, if given. The two plans' values add up.
+/// Throws InvalidInput when `predicted` and `tracks` differ in size.
+Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>> poses, std::span<const Track> tracks,
+                 std::span<const Estimate> predicted, const SearchMap* search = nullptr);
+
+}  // namespace mrtt
