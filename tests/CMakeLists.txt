@@ -11,7 +11,7 @@ set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instan
                scenario target_bank planner world simulator simulation_files edge_cases memory_limit vector_isa
                resilient network message sparse_quality_table sparse_lsap measurement_broadcast robot_tracker robot_agent
                gating cluster gnn jpda initiation gospa tracker scan_json tracks_csv radio_plan
-               trials trials_store trials_report search_map search_policy)
+               trials trials_store trials_report search_map search_policy track_planning)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")
   list(APPEND mrtt_tests reference)
 else()
