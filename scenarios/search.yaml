@@ -2,11 +2,13 @@
 # sensors reach 6 m leave a base in the south-west corner of a 40 x 40 m world. Of its ten targets
 # only three are known at t = 0 (confirmed tracks with their priors); five more are there from the
 # start but undiscovered (birth: 0: to be found, not given) and two appear later. The search map
-# (1 m cells, seven targets expected, spread uniformly) holds where the undiscovered ones may be;
-# the robots the assignment leaves idle search it, each taking the action that expects to detect
-# the most on the map as discounted by the robots before it. Remove the `search` section for the
-# planner's idle policy (each idle robot heads for the nearest track) and compare with
-# `--trials 20` (docs/tracking.md, "Search").
+# (1 m cells, seven targets expected, spread uniformly, and two births a minute) holds where the
+# undiscovered ones may be. The robots the assignment leaves idle search it, each taking the
+# action that expects to detect the most along its next 8 steps on the map as discounted by the
+# robots before it; so does a tracking robot whose share of its team's quality is below
+# find_value (1 m² of covariance trace per expected detection) times that. Remove the `search`
+# section for the planner's idle policy (each idle robot heads for the nearest track) and compare
+# with `--trials 20` (docs/tracking.md, "Search").
 name: search
 world:
   width: 40
@@ -23,7 +25,7 @@ sensor_noise:
   bearing: {base: 0.0001, per_meter: 0.004}
 sensing: {max_range: 6}
 measure: region
-search: {cell: 1.0, expected_targets: 7}
+search: {cell: 1.0, expected_targets: 7, birth_rate: 0.033, find_value: 1, horizon: 8}
 robots:
   - {pose: [2, 2, 0.785], sensor: range_bearing}
   - {pose: [4, 2, 0.785], sensor: range_bearing}

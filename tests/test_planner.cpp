@@ -10,6 +10,7 @@
 #include "mrtt/solve/solve.hpp"
 #include "mrtt/problem/random_instance.hpp"
 #include "mrtt/quality/team_quality.hpp"
+#include "mrtt/tracking/search_policy.hpp"
 #include "test_support.hpp"
 
 namespace mrtt {
@@ -192,6 +193,48 @@ TEST(Planner, ARobotWithNothingInReachLooksForAnUncoveredTarget) {
   }
   EXPECT_LT((targets[1].mean - Eigen::Vector2d(poses[1]->x, poses[1]->y)).norm(), 15.0 - 5 * 0.75)
       << "at least five steps' drive closer to the target it looks for";
+}
+
+TEST(Planner, WithAFindValueTheAssignedRobotsWorthMoreSearchingSearchAfterTheIdleOnes) {
+  std::mt19937_64 rng(6);
+  Instance fleet = test::random_test_instance(rng, 8, 5, 1);
+  fleet.sensing.max_range = 4.0;  // each look sees a part of the map
+  const SearchMap map(10.0, 10.0, {.cell = 0.5, .expected_targets = 3.0, .find_value = 2.0, .horizon = 3}, {0.9, 0.5});
+  std::vector<std::optional<Pose>> poses;
+  for (const RobotSpec& robot : fleet.robots) poses.emplace_back(robot.pose);
+  poses[3].reset();  // down: fleet and instance indices differ
+  Planner planner(fleet);
+  const Plan plan = planner.plan(2, poses, fleet.targets, &map);
+
+  // The plan without a find value, then switch_to_search on its assignment and the idle robots' looks.
+  SearchSettings no_find_value = map.settings();
+  no_find_value.find_value = 0.0;
+  const SearchMap same_map(10.0, 10.0, no_find_value, {0.9, 0.5});
+  Planner plain(fleet);
+  const Plan before = plain.plan(2, poses, fleet.targets, &same_map);
+  const StepInstance at = step_instance(fleet, poses, fleet.targets);
+  SearchMap looked = map;
+  std::vector<int> idle;  // instance indices
+  for (std::size_t r = 0; r < at.fleet_index.size(); ++r) {
+    const RobotCommand& command = before.robots[static_cast<std::size_t>(at.fleet_index[r])];
+    if (command.status != RobotStatus::idle) continue;
+    idle.push_back(static_cast<int>(r));
+    looked.observe(pose_after_action(at.instance, static_cast<int>(r), command.action), sensing_region(at.instance, static_cast<int>(r)));
+  }
+  Assignment expected = solve(at.instance, {.algorithm = Algorithm::greedy}).assignment;
+  const std::vector<SearchSwitch> switched = switch_to_search(at.instance, expected, looked);
+  ASSERT_FALSE(switched.empty());
+  for (const SearchSwitch& s : switched) {
+    const RobotCommand& command = plan.robots[static_cast<std::size_t>(at.fleet_index[static_cast<std::size_t>(s.robot)])];
+    EXPECT_EQ(command.status, RobotStatus::idle);
+    EXPECT_EQ(command.action, s.action);
+  }
+  for (const int r : idle) EXPECT_EQ(plan.robots[static_cast<std::size_t>(at.fleet_index[static_cast<std::size_t>(r)])].action,
+                                     before.robots[static_cast<std::size_t>(at.fleet_index[static_cast<std::size_t>(r)])].action);
+  EXPECT_EQ(plan.result.assignment.teams.size(), expected.teams.size());
+  EXPECT_NEAR(plan.result.assignment.value, expected.value, 1e-12);
+  for (const TeamAssignment& team : plan.result.assignment.teams)
+    for (const int robot : team.robots) EXPECT_EQ(plan.robots[static_cast<std::size_t>(robot)].status, RobotStatus::assigned);
 }
 
 }  // namespace

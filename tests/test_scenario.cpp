@@ -217,10 +217,13 @@ TEST(Scenario, ErrorsNameFileLineFieldAndProblem) {
 
 TEST(Scenario, SearchSectionIsReadAndBadValuesAreRefusedWithTheirLine) {
   const std::string base = std::string(kMinimal) + "tracker: {association: gnn}\n";
-  const Scenario s = parse_scenario(base + "search: {cell: 0.5, expected_targets: 3}\n", "test.yaml");
+  const Scenario s = parse_scenario(base + "search: {cell: 0.5, expected_targets: 3, birth_rate: 0.1, find_value: 2, horizon: 6}\n", "test.yaml");
   ASSERT_TRUE(s.search);
   EXPECT_EQ(s.search->cell, 0.5);
   EXPECT_EQ(s.search->expected_targets, 3.0);
+  EXPECT_EQ(s.search->birth_rate, 0.1);
+  EXPECT_EQ(s.search->find_value, 2.0);
+  EXPECT_EQ(s.search->horizon, 6);
   EXPECT_FALSE(parse_scenario(base, "test.yaml").search);
   EXPECT_EQ(error_of(base + "search: {cell: 0}\n"), "test.yaml:6: search.cell: must be finite and > 0, got 0");
   EXPECT_EQ(error_of(base + "search:\n  cell: 1\n  expected_targets: .nan\n"),
@@ -228,6 +231,10 @@ TEST(Scenario, SearchSectionIsReadAndBadValuesAreRefusedWithTheirLine) {
   EXPECT_EQ(error_of(base + "search:\n  cell: 1\n  expected_targets: -2\n"),
             "test.yaml:8: search.expected_targets: must be finite and >= 0, got -2");
   EXPECT_EQ(error_of(base + "search: {cells: 1}\n"), "test.yaml:6: search.cells: unknown field");
+  EXPECT_EQ(error_of(base + "search:\n  birth_rate: -1\n"), "test.yaml:7: search.birth_rate: must be finite and >= 0, got -1");
+  EXPECT_EQ(error_of(base + "search:\n  find_value: .inf\n"), "test.yaml:7: search.find_value: expected a number, got \".inf\"");
+  EXPECT_EQ(error_of(base + "search:\n  horizon: 0\n"), "test.yaml:7: search.horizon: must be 1 to 1000 steps, got 0");
+  EXPECT_EQ(error_of(base + "search:\n  horizon: 2.5\n").find("test.yaml:7: search.horizon"), 0u);
   EXPECT_EQ(test::refusal_message<LimitExceeded>([&] { parse_scenario(base + "search: {cell: 0.001}\n", "test.yaml"); }),
             "the search map of a 20 × 20 m world in cells of 0.001 m has 4e+08 cells, above the limit of 1000000 (search.max_cells)");
   // A target given a birth, even at 0, is not known at the start; without a tracker of detections it is refused.

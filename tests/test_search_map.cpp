@@ -138,6 +138,25 @@ TEST(SearchMap, SearchValueIsTheMassTimesDetectionProbabilitySummed) {
   EXPECT_GT(expected, 0.0);
 }
 
+TEST(SearchMap, APathsValueIsEachCellsMassTimesTheChanceThatSomeLookDetectsIt) {
+  SearchMap map(8.0, 5.0, {.cell = 0.5, .expected_targets = 3.0}, kFalling);
+  map.add({1.0, 1.0}, {4.0, 2.0}, 2.0);
+  const SensingRegion region{1.5, 2.0 * std::numbers::pi};
+  const std::vector<Pose> path = {{2.2, 1.1, 0.0}, {3.0, 1.4, 0.0}, {3.9, 1.6, 0.0}, {7.5, 4.5, 0.0}};
+  double expected = 0.0;
+  for (int c = 0; c < map.columns() * map.rows(); ++c) {
+    const Eigen::Vector2d centre = map.centre(c);
+    double unseen = 1.0;  // P(no look detects a target there)
+    for (const Pose& pose : path) unseen *= 1.0 - falling_probability(pose, 1.5, centre.x(), centre.y());
+    expected += map.masses()[static_cast<std::size_t>(c)] * (1.0 - unseen);
+  }
+  EXPECT_NEAR(map.path_search_value(path, region), expected, 1e-13);
+  EXPECT_LT(expected, map.search_value(path[0], region) + map.search_value(path[1], region) +
+                          map.search_value(path[2], region) + map.search_value(path[3], region));  // overlaps count once
+  EXPECT_EQ(map.path_search_value(std::span(path).first(1), region), map.search_value(path[0], region));  // bitwise
+  EXPECT_EQ(map.path_search_value({}, region), 0.0);
+}
+
 TEST(SearchMap, BadSettingsAreRefusedByName) {
   const auto where = [](SearchSettings s) { return test::where_refused([&] { SearchMap(10.0, 10.0, s, {}); }); };
   EXPECT_EQ(where({.cell = 0.0}), "search.cell");
@@ -146,6 +165,12 @@ TEST(SearchMap, BadSettingsAreRefusedByName) {
   EXPECT_EQ(where({.cell = INFINITY}), "search.cell");
   EXPECT_EQ(where({.expected_targets = -1.0}), "search.expected_targets");
   EXPECT_EQ(where({.expected_targets = std::nan("")}), "search.expected_targets");
+  EXPECT_EQ(where({.birth_rate = -0.1}), "search.birth_rate");
+  EXPECT_EQ(where({.birth_rate = INFINITY}), "search.birth_rate");
+  EXPECT_EQ(where({.find_value = -1.0}), "search.find_value");
+  EXPECT_EQ(where({.find_value = std::nan("")}), "search.find_value");
+  EXPECT_EQ(where({.horizon = 0}), "search.horizon");
+  EXPECT_EQ(where({.horizon = 1001}), "search.horizon");
   EXPECT_EQ(where({.max_cells = 0}), "search.max_cells");
   EXPECT_EQ(test::where_refused([] { SearchMap(INFINITY, 10.0, {}, {}); }), "world");
 }

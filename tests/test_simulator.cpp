@@ -134,9 +134,12 @@ TEST(Simulator, RobotsWithoutATeamTakeTheirBestSingleRobotAction) {
 TEST(Simulator, IdleRobotsSearchTheMapAndTheMapFollowsEachStep) {
   // Three known targets, seven to find, births: the idle robots take the search policy's actions
   // on the map as it stood, and after the step the map is the previous one with the births'
-  // mass, every robot's look and the newly confirmed tracks' cells emptied, in that order.
+  // mass (the world's process, then the map's own rate), every robot's look and the newly
+  // confirmed tracks' cells emptied, in that order. No find value: only the idle robots search.
   Scenario s = shipped("search", {.steps = 40});
   s.world.births = BirthProcess{.rate = 0.2, .low = {5.0, 5.0}, .high = {35.0, 30.0}};
+  s.search->find_value = 0.0;
+  s.search->birth_rate = 0.05;
   Simulator simulator(s);
   SearchMap map(s.world.width, s.world.height, *s.search, s.world.detection);
   ASSERT_TRUE(simulator.current().search);
@@ -159,6 +162,7 @@ TEST(Simulator, IdleRobotsSearchTheMapAndTheMapFollowsEachStep) {
       searched += static_cast<int>(idle.size());
     }
     map.add(s.world.births->low, s.world.births->high, s.world.births->rate * s.dt);
+    map.add({0.0, 0.0}, {s.world.width, s.world.height}, 0.05 * s.dt);
     for (std::size_t i = 0; i < after.robots.size(); ++i) map.observe(after.robots[i].pose, sensing_region(s, static_cast<int>(i)));
     for (const TrackRecord& t : after.detection->tracks)
       if (t.track.status == TrackStatus::confirmed && confirmed.insert(t.track.id).second) map.remove_found(t.track.estimate);

@@ -92,6 +92,26 @@ TEST(TrackPlanning, TentativeTracksTakeOnlyTheRobotsTheConfirmedOnesLeaveIdle) {
   EXPECT_GT(with_a_confirmed_track_uncovered, 0);
 }
 
+TEST(TrackPlanning, WithASearchMapTheRobotsLeftIdleSearchAndNoneTakesATentativeTrack) {
+  std::mt19937_64 rng(8);
+  Instance fleet = test::random_test_instance(rng, 7, 4, 1);
+  for (std::size_t k = 1; k < 4; ++k) fleet.targets[k].covariance *= 25.0;
+  const SearchMap map(10.0, 10.0, {.cell = 0.5, .expected_targets = 2.0}, {});
+  const std::vector<std::optional<Pose>> poses = poses_of(fleet);
+  Planner planner(fleet), direct(fleet);
+  const Plan plan = plan_tracks(planner, 1, poses, tracks_of(fleet.targets, 1), fleet.targets, &map);
+  const Plan expected = direct.plan(1, poses, std::span(fleet.targets).first(1), &map);  // the confirmed track alone
+  EXPECT_EQ(test::teams_of(plan.result.assignment), test::teams_of(expected.result.assignment));
+  ASSERT_EQ(plan.robots.size(), expected.robots.size());
+  int searching = 0;
+  for (std::size_t r = 0; r < plan.robots.size(); ++r) {
+    EXPECT_EQ(plan.robots[r].status, expected.robots[r].status);
+    EXPECT_EQ(plan.robots[r].action, expected.robots[r].action);
+    searching += plan.robots[r].status == RobotStatus::idle;
+  }
+  EXPECT_EQ(searching, 6);
+}
+
 TEST(TrackPlanning, RefusesEstimatesThatAreNotOnePerTrack) {
   std::mt19937_64 rng(5);
   const Instance fleet = test::random_test_instance(rng, 3, 2, 1);

@@ -113,7 +113,12 @@ std::string to_json(const Scenario& scenario, const FigureSettings& figures) {
     tracker["gospa_cutoff"] = t.gospa_cutoff;
   }
   if (const std::optional<SearchSettings>& search = scenario.search)
-    out["search"] = {{"cell", search->cell}, {"expected_targets", search->expected_targets}, {"max_cells", search->max_cells}};
+    out["search"] = {{"cell", search->cell},
+                     {"expected_targets", search->expected_targets},
+                     {"birth_rate", search->birth_rate},
+                     {"find_value", search->find_value},
+                     {"horizon", search->horizon},
+                     {"max_cells", search->max_cells}};
   if (scenario.fleet.communication) {
     ordered_json communication = detail::communication_json(scenario.fleet.communication->radio);
     communication["partitions"] = ordered_json::array();

@@ -327,12 +327,15 @@ void read_world(const Field& field, ScenarioWorld& world) {
   if (field.has("births")) world.births = read_births(field["births"]);
 }
 
-/// `search: {cell, expected_targets, max_cells}`.
+/// `search: {cell, expected_targets, birth_rate, find_value, horizon, max_cells}`.
 SearchSettings read_search(const Field& field) {
-  field.mapping({"cell", "expected_targets", "max_cells"});
+  field.mapping({"cell", "expected_targets", "birth_rate", "find_value", "horizon", "max_cells"});
   SearchSettings search;
   if (field.has("cell")) search.cell = field["cell"].number();
   if (field.has("expected_targets")) search.expected_targets = field["expected_targets"].number();
+  if (field.has("birth_rate")) search.birth_rate = field["birth_rate"].number();
+  if (field.has("find_value")) search.find_value = field["find_value"].number();
+  if (field.has("horizon")) search.horizon = field["horizon"].integer<int>();
   if (field.has("max_cells")) search.max_cells = field["max_cells"].integer<long long>();
   return search;
 }

@@ -419,11 +419,13 @@ struct Search {
 
   SearchRecord record() const { return {map.total(), {map.masses().begin(), map.masses().end()}}; }
 
-  /// The step's births' expected mass; every robot up's look from its new pose; and the cells of
-  /// each track the step confirmed emptied.
+  /// The step's births' expected mass (the world's birth process and the map's own birth rate);
+  /// every robot up's look from its new pose; and the cells of each track the step confirmed emptied.
   void update(const World& world, const StepRecord& next) {
     const Scenario& scenario = world.scenario();
     if (const std::optional<BirthProcess>& births = scenario.world.births) map.add(births->low, births->high, births->rate * scenario.dt);
+    if (const double rate = map.settings().birth_rate; rate > 0.0)
+      map.add({0.0, 0.0}, {scenario.world.width, scenario.world.height}, rate * scenario.dt);
     for (int i = 0; i < static_cast<int>(world.robots().size()); ++i)
       if (world.up(i)) map.observe(world.robots()[static_cast<std::size_t>(i)], sensing_region(scenario, i));
     if (next.detection) note_confirmed(*next.detection, true);

@@ -143,6 +143,13 @@ Plan Planner::plan(int step, std::span<const std::optional<Pose>> poses, std::sp
   }
   for (std::size_t k = 0; k < idle.size(); ++k)
     plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(idle[k])])] = {RobotStatus::idle, idle_actions[k], -1};
+  if (search && search->settings().find_value > 0.0) {  // assigned robots worth more searching join the search
+    SearchMap looked = *search;
+    for (std::size_t k = 0; k < idle.size(); ++k)
+      looked.observe(pose_after_action(at.instance, idle[k], idle_actions[k]), sensing_region(at.instance, idle[k]));
+    for (const SearchSwitch& s : switch_to_search(at.instance, plan.result.assignment, std::move(looked)))
+      plan.robots[static_cast<std::size_t>(up[static_cast<std::size_t>(s.robot)])] = {RobotStatus::idle, s.action, -1};
+  }
   remap_robots(plan.result, up);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;

@@ -23,8 +23,10 @@ double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0
 
 void validate(const SearchSettings& s, const std::string& where) {
   if (!(s.cell > 0.0 && std::isfinite(s.cell))) throw InvalidInput(where + ".cell", "must be finite and > 0, got " + number(s.cell));
-  if (!(s.expected_targets >= 0.0 && std::isfinite(s.expected_targets)))
-    throw InvalidInput(where + ".expected_targets", "must be finite and >= 0, got " + number(s.expected_targets));
+  for (const auto& [field, value] : {std::pair{".expected_targets", s.expected_targets}, std::pair{".birth_rate", s.birth_rate},
+                                     std::pair{".find_value", s.find_value}})
+    if (!(value >= 0.0 && std::isfinite(value))) throw InvalidInput(where + field, "must be finite and >= 0, got " + number(value));
+  if (!(s.horizon >= 1 && s.horizon <= 1000)) throw InvalidInput(where + ".horizon", "must be 1 to 1000 steps, got " + std::to_string(s.horizon));
   if (s.max_cells < 1) throw InvalidInput(where + ".max_cells", "must be >= 1, got " + std::to_string(s.max_cells));
 }
 
@@ -42,7 +44,7 @@ long long search_cell_count(double width, double height, const SearchSettings& s
 }
 
 SearchMap::SearchMap(double width, double height, const SearchSettings& settings, DetectionModel detection)
-    : width_(width), height_(height), cell_(settings.cell), detection_(detection) {
+    : width_(width), height_(height), cell_(settings.cell), settings_(settings), detection_(detection) {
   search_cell_count(width, height, settings);  // validates, and refuses a grid too large
   columns_ = static_cast<int>(std::ceil(width / cell_));
   rows_ = static_cast<int>(std::ceil(height / cell_));
@@ -87,6 +89,32 @@ double SearchMap::search_value(const Pose& pose, const SensingRegion& region) co
   for (int r = w.first_row; r < w.end_row; ++r)
     for (int c = r * columns_ + w.first_column; c < r * columns_ + w.end_column; ++c)
       value += mass_[static_cast<std::size_t>(c)] * detection_probability(c, pose, region);
+  return value;
+}
+
+double SearchMap::path_search_value(std::span<const Pose> path, const SensingRegion& region) const {
+  if (path.size() == 1) return search_value(path.front(), region);
+  if (path.empty()) return 0.0;
+  Window all = window(path.front(), region);  // the path's windows' bounding box
+  for (const Pose& pose : path.subspan(1)) {
+    const Window w = window(pose, region);
+    all = {std::min(all.first_column, w.first_column), std::max(all.end_column, w.end_column),
+           std::min(all.first_row, w.first_row), std::max(all.end_row, w.end_row)};
+  }
+  const int width = all.end_column - all.first_column;
+  std::vector<double> unseen(static_cast<std::size_t>(width) * static_cast<std::size_t>(std::max(0, all.end_row - all.first_row)), 1.0);
+  for (const Pose& pose : path) {
+    const Window w = window(pose, region);
+    for (int r = w.first_row; r < w.end_row; ++r)
+      for (int c = w.first_column; c < w.end_column; ++c)
+        unseen[static_cast<std::size_t>((r - all.first_row) * width + c - all.first_column)] *=
+            1.0 - detection_probability(r * columns_ + c, pose, region);
+  }
+  double value = 0.0;
+  for (int r = all.first_row; r < all.end_row; ++r)
+    for (int c = all.first_column; c < all.end_column; ++c)
+      value += mass_[static_cast<std::size_t>(r * columns_ + c)] *
+               (1.0 - unseen[static_cast<std::size_t>((r - all.first_row) * width + c - all.first_column)]);
   return value;
 }
 

@@ -45,15 +45,15 @@ Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>
   std::vector<std::optional<Pose>> idle(poses.begin(), poses.end());
   for (std::size_t r = 0; r < idle.size(); ++r)
     if (plan.robots[r].status != RobotStatus::idle) idle[r].reset();
-  if (tentative.empty() || !plan.result.assignment.uncovered_targets.empty() ||
+  if (search || tentative.empty() || !plan.result.assignment.uncovered_targets.empty() ||
       std::ranges::none_of(idle, [](const auto& pose) { return pose.has_value(); }))
     return plan;
 
-  const Plan second = plan_over(planner, step, idle, predicted, tentative, search);
+  const Plan second = plan_over(planner, step, idle, predicted, tentative, nullptr);
   Assignment& a = plan.result.assignment;
   const Assignment& b = second.result.assignment;
-  for (std::size_t r = 0; r < plan.robots.size(); ++r)  // the second plan's idle robots search without those it assigned
-    if (second.robots[r].status == RobotStatus::assigned || (search && idle[r])) plan.robots[r] = second.robots[r];
+  for (std::size_t r = 0; r < plan.robots.size(); ++r)
+    if (second.robots[r].status == RobotStatus::assigned) plan.robots[r] = second.robots[r];
   a.teams.insert(a.teams.end(), b.teams.begin(), b.teams.end());
   std::ranges::sort(a.teams, {}, &TeamAssignment::target);
   plan.result.backups.insert(plan.result.backups.end(), second.result.backups.begin(), second.result.backups.end());

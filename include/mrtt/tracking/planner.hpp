@@ -100,7 +100,8 @@ class Planner {
 
   /// Plans step `step` for the robots with a pose (none: down) and the targets' a priori
   /// estimates. With fewer robots up than one team needs, every robot up is idle. The idle robots
-  /// search `search` (search_actions) when it is given, else each takes its idle_action. The
+  /// search `search` (search_actions) when it is given, else each takes its idle_action; with the
+  /// map's find_value, so do the assigned robots worth more searching (switch_to_search). The
   /// quality table's buffers are reused from call to call.
   Plan plan(int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> targets,
             const SearchMap* search = nullptr);

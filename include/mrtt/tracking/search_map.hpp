@@ -14,15 +14,26 @@
 
 namespace mrtt {
 
-/// A scenario's `search: {cell, expected_targets, max_cells}`.
+/// A scenario's `search: {cell, expected_targets, birth_rate, find_value, horizon, max_cells}`.
 struct SearchSettings {
   double cell = 1.0;              ///< m: the side of a square cell
   double expected_targets = 0.0;  ///< the undetected targets expected at t = 0, spread uniformly
+  /// Targets per second the map expects to be born, spread uniformly over the world: births the
+  /// world's birth process (if any, whose mass the map adds as well) does not describe, such as
+  /// a scenario's targets with a birth time. Without it, ground once searched stays empty.
+  double birth_rate = 0.0;
+  /// What one expected new detection is worth in team quality (the metric's units): an assigned
+  /// robot whose share of its team's quality is below find_value × its search value searches
+  /// instead (search_switches). 0: only the robots the assignment leaves idle search.
+  double find_value = 0.0;
+  /// Steps a search action is valued over: the action, then on straight at its speed, the looks
+  /// of the path together (SearchMap::path_search_value). 1: the action's own look (DESIGN.md §10).
+  int horizon = 1;
   long long max_cells = 1000000;  ///< a map of more cells is refused (LimitExceeded, Limit::search_cells)
 };
 
-/// Throws InvalidInput naming `where`.cell (finite, > 0), .expected_targets (finite, >= 0) or
-/// .max_cells (>= 1).
+/// Throws InvalidInput naming `where`.cell (finite, > 0), .expected_targets, .birth_rate,
+/// .find_value (finite, >= 0), .horizon (1 to 1000) or .max_cells (>= 1).
 void validate(const SearchSettings& settings, const std::string& where = "search");
 
 /// The cells of a map over a world of `width` × `height` m: ceil(width / cell) · ceil(height /
@@ -36,6 +47,7 @@ class SearchMap {
   /// the settings (InvalidInput, LimitExceeded as search_cell_count).
   SearchMap(double width, double height, const SearchSettings& settings, DetectionModel detection);
 
+  const SearchSettings& settings() const { return settings_; }
   int columns() const { return columns_; }
   int rows() const { return rows_; }
   double cell() const { return cell_; }
@@ -50,6 +62,10 @@ class SearchMap {
   double detection_probability(int c, const Pose& pose, const SensingRegion& region) const;
   /// Σ_cells mass · p_D: the new targets a sensor at `pose` is expected to detect.
   double search_value(const Pose& pose, const SensingRegion& region) const;
+
+  /// Σ_cells mass · (1 − Π_k (1 − p_D,k)): the new targets a sensor seeing `region` is expected to
+  /// detect looking from each of `path`'s poses in turn (search_value for a single pose).
+  double path_search_value(std::span<const Pose> path, const SensingRegion& region) const;
 
   /// Adds `mass` spread uniformly over the rectangle [low, high] (a birth process's step): each
   /// cell gets its share of the rectangle's area; a rectangle of no area gives all to the cell
@@ -72,6 +88,7 @@ class SearchMap {
   int cell_of(const Eigen::Vector2d& point) const;
 
   double width_, height_, cell_;
+  SearchSettings settings_;
   int columns_, rows_;
   DetectionModel detection_;
   std::vector<double> mass_;

@@ -4,6 +4,11 @@
 /// left idle plan over the tentative ones. A tentative track is mostly clutter, and its large
 /// covariance promises a large reduction: planned together, clutter would draw robots from the
 /// targets. A false *confirmed* track still draws a team, and a target with no track draws none.
+/// With a search map the robots left idle search it instead, and the tentative tracks draw none:
+/// a searching robot's scans confirm the real tentative tracks it passes, while robots held by
+/// tentative tracks (mostly their own clutter, in their own region) stop searching. On
+/// search.yaml with the one-step search, all targets were found in 1 of 20 runs planning the
+/// tentative tracks, in 4 of 20 without (docs/tracking.md, "Search").
 
 #include <optional>
 #include <span>
@@ -18,7 +23,7 @@ namespace mrtt {
 
 /// Plans step `step` for the robots with a pose (none: down) over `tracks`, whose estimates
 /// predicted to the step's end are `predicted` (one per track). The plan names track k as target
-/// k. The robots idle in the end search `search`, if given. The two plans' values add up.
+/// k. The robots idle in the end search `search`, if given; else the two plans' values add up.
 /// Throws InvalidInput when `predicted` and `tracks` differ in size.
 Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>> poses, std::span<const Track> tracks,
                  std::span<const Estimate> predicted, const SearchMap* search = nullptr);
