@@ -43,7 +43,8 @@ foreach(package std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs
     mrtt_ros_generate(${package} "${msg_file}")
   endforeach()
 endforeach()
-foreach(name Measurement Team Assignment TargetEstimates RadioMessage RobotTeam RobotDiagnostics)
+foreach(name Measurement Team Assignment TargetEstimates RadioMessage RobotTeam RobotDiagnostics Detection Detections
+             Track Tracks)
   mrtt_ros_generate(mrtt_ros "${CMAKE_CURRENT_SOURCE_DIR}/msg/${name}.msg")
 endforeach()
 add_custom_target(mrtt_ros_messages DEPENDS ${mrtt_ros_headers})
@@ -77,5 +78,6 @@ file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/launch" "${CMAKE_CURRENT_BINARY_DI
 file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/rviz" "${CMAKE_CURRENT_BINARY_DIR}/rviz" SYMBOLIC)
 
 if(MRTT_BUILD_TESTS)
+  set(MRTT_ROS_PACKAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}")  # what ROS_PACKAGE_PATH names for roslaunch
   add_subdirectory(test)
 endif()

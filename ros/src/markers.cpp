@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "mrtt/estimation/confidence_ellipse.hpp"
 
@@ -63,6 +64,19 @@ std::vector<geometry_msgs::Point> ellipse(const Estimate& estimate) {
   return points;
 }
 
+// Every other segment of a closed line strip: a dashed outline, as a line list.
+std::vector<geometry_msgs::Point> dashed(const std::vector<geometry_msgs::Point>& strip) {
+  std::vector<geometry_msgs::Point> dashes;
+  for (std::size_t k = 0; k + 1 < strip.size(); k += 2) dashes.insert(dashes.end(), {strip[k], strip[k + 1]});
+  return dashes;
+}
+
+// What names target j of the plan in colours and marker ids: its index, or with detections the
+// id of its track.
+int target_key(const online::TeamPlan& plan, int target) {
+  return plan.tracks.empty() ? target : plan.tracks[static_cast<std::size_t>(target)].id;
+}
+
 /// A sensing region as a fan of triangles about the robot: a disc, or the wedge of its field of
 /// view; an unlimited range reaches `unlimited_reach`.
 std::vector<geometry_msgs::Point> region_fan(const Pose& pose, const SensingRegion& region, double unlimited_reach) {
@@ -99,7 +113,7 @@ visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const onl
     m.scale.x = 0.8;
     m.scale.y = m.scale.z = 0.25;
     const int target = target_of[static_cast<std::size_t>(i)];
-    m.color = roster.up(i, plan.time) ? (target >= 0 ? target_color(target) : color(0.5F, 0.5F, 0.5F))
+    m.color = roster.up(i, plan.time) ? (target >= 0 ? target_color(target_key(plan, target)) : color(0.5F, 0.5F, 0.5F))
                                       : color(0.2F, 0.2F, 0.2F, 0.3F);
     array.markers.push_back(m);
 
@@ -113,19 +127,35 @@ visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const onl
     array.markers.push_back(fan);
   }
 
+  const bool tracks = !plan.tracks.empty();
+  const ros::Duration track_lifetime(2.0 * scenario.dt);
   for (std::size_t j = 0; j < estimates.size(); ++j) {
-    const int id = static_cast<int>(j);
+    const int id = target_key(plan, static_cast<int>(j));
+    const bool tentative = tracks && plan.tracks[j].status != TrackStatus::confirmed;
+    const Eigen::Vector2d& at = estimates[j].mean;
+    Marker outline = marker("ellipses", id, tentative ? Marker::LINE_LIST : Marker::LINE_STRIP, stamp, frame_id);
+    outline.points = tentative ? dashed(ellipse(estimates[j])) : ellipse(estimates[j]);
+    outline.scale.x = tentative ? 0.05 : 0.1;
+    outline.color = target_color(id);
+    if (tracks) outline.lifetime = track_lifetime;
+    array.markers.push_back(outline);
+    if (tentative) continue;
+
     Marker mean = marker("estimates", id, Marker::SPHERE, stamp, frame_id);
-    mean.pose.position = point(estimates[j].mean.x(), estimates[j].mean.y());
+    mean.pose.position = point(at.x(), at.y());
     mean.scale.x = mean.scale.y = mean.scale.z = 0.3;
     mean.color = target_color(id);
+    if (tracks) mean.lifetime = track_lifetime;
     array.markers.push_back(mean);
+    if (!tracks) continue;
 
-    Marker outline = marker("ellipses", id, Marker::LINE_STRIP, stamp, frame_id);
-    outline.points = ellipse(estimates[j]);
-    outline.scale.x = 0.1;
-    outline.color = target_color(id);
-    array.markers.push_back(outline);
+    Marker label = marker("track_ids", id, Marker::TEXT_VIEW_FACING, stamp, frame_id);
+    label.pose.position = point(at.x() + 0.4, at.y() + 0.4);
+    label.scale.z = 0.6;
+    label.color = color(1.0F, 1.0F, 1.0F);
+    label.text = std::to_string(id);
+    label.lifetime = track_lifetime;
+    array.markers.push_back(label);
   }
 
   Marker lines = marker("teams", 0, Marker::LINE_LIST, stamp, frame_id);
@@ -136,12 +166,26 @@ visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const onl
       const Eigen::Vector2d& target = estimates[static_cast<std::size_t>(team.target)].mean;
       lines.points.push_back(point(pose.x, pose.y));
       lines.points.push_back(point(target.x(), target.y()));
-      lines.colors.push_back(target_color(team.target));
-      lines.colors.push_back(target_color(team.target));
+      lines.colors.push_back(target_color(target_key(plan, team.target)));
+      lines.colors.push_back(target_color(target_key(plan, team.target)));
     }
   lines.color = color(1.0F, 1.0F, 1.0F);
   array.markers.push_back(lines);
   return array;
+}
+
+visualization_msgs::Marker scan_marker(const std::vector<Scan>& scans, const ros::Time& stamp, const std::string& frame_id) {
+  visualization_msgs::Marker points = marker("detections", 0, visualization_msgs::Marker::POINTS, stamp, frame_id);
+  points.scale.x = points.scale.y = 0.15;
+  points.color = color(1.0F, 1.0F, 0.2F, 0.9F);
+  for (const Scan& scan : scans) {
+    if (scan.sensor != SensorKind::range_bearing) continue;
+    for (const Detection& z : scan.detections) {
+      const double heading = scan.pose.theta + z(1);
+      points.points.push_back(point(scan.pose.x + z(0) * std::cos(heading), scan.pose.y + z(0) * std::sin(heading)));
+    }
+  }
+  return points;
 }
 
 visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pose& pose, int target,

@@ -2,7 +2,9 @@
 /// The planner's picture for RViz: robots (coloured by the target they track, grey when idle,
 /// faded when down), each target's estimate with its 95 % ellipse, team lines from every
 /// team member to its target's estimate, and the sensing region of every robot up that has
-/// limits (a faint disc, or a wedge for a field of view).
+/// limits (a faint disc, or a wedge for a field of view). With detections the targets are the
+/// plan's tracks, coloured by id: a confirmed one solid with its id, a tentative one dashed; a
+/// track's markers fade out (lifetime 2 dt) when it is gone.
 
 #include <visualization_msgs/MarkerArray.h>
 
@@ -17,6 +19,10 @@ namespace mrtt::ros_io {
 visualization_msgs::MarkerArray plan_markers(const Scenario& scenario, const online::TeamPlan& plan,
                                              const online::RobotRoster& roster, const std::vector<Estimate>& estimates,
                                              const ros::Time& stamp, const std::string& frame_id);
+
+/// The detections of one step's scans as points (namespace `detections`): range-and-bearing ones
+/// where they place the target; a range or a bearing alone places none.
+visualization_msgs::Marker scan_marker(const std::vector<Scan>& scans, const ros::Time& stamp, const std::string& frame_id);
 
 /// One robot's own picture (namespace = its name): its arrow coloured by its target (grey when
 /// idle), a thin 95 % ellipse of its belief of every target in that target's colour, and a line to

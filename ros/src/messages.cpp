@@ -55,21 +55,83 @@ mrtt_ros::Measurement to_message(const TargetObservation& m, const std::string& 
   return message;
 }
 
+mrtt_ros::Detections to_message(const Scan& scan, const std::string& robot_name, const ros::Time& stamp,
+                                const std::string& frame_id) {
+  mrtt_ros::Detections message;
+  message.header.stamp = stamp;
+  message.header.frame_id = frame_id;
+  message.robot = robot_name;
+  message.robot_index = static_cast<std::uint32_t>(scan.robot);
+  message.kind = online::kind_of(scan.sensor);
+  message.sensor_pose.x = scan.pose.x;
+  message.sensor_pose.y = scan.pose.y;
+  message.sensor_pose.theta = scan.pose.theta;
+  message.max_range = scan.region.max_range;
+  message.fov = scan.region.fov;
+  for (const Detection& z : scan.detections) {
+    mrtt_ros::Detection& out = message.detections.emplace_back();
+    if (measures_range(scan.sensor)) out.range = z(0);
+    if (measures_bearing(scan.sensor)) out.bearing = z(z.size() - 1);
+  }
+  return message;
+}
+
+std::optional<Scan> to_scan(const mrtt_ros::Detections& message, const SensingRegion& modelled) {
+  const std::optional<SensorKind> sensor = online::sensor_of_kind(message.kind);
+  if (!sensor) return std::nullopt;
+  Scan scan{.robot = static_cast<int>(message.robot_index),
+            .pose = {message.sensor_pose.x, message.sensor_pose.y, message.sensor_pose.theta},
+            .sensor = *sensor,
+            .region = {.max_range = message.max_range, .fov = message.fov, .detection = modelled.detection},
+            .detections = {}};
+  for (const mrtt_ros::Detection& in : message.detections) {
+    Detection& z = scan.detections.emplace_back(measurement_size(*sensor));
+    if (measures_range(*sensor)) z(0) = in.range;
+    if (measures_bearing(*sensor)) z(z.size() - 1) = in.bearing;
+  }
+  return scan;
+}
+
+namespace {
+
+geometry_msgs::PoseWithCovariance to_pose_with_covariance(const Estimate& estimate) {
+  geometry_msgs::PoseWithCovariance out;
+  out.pose.position.x = estimate.mean.x();
+  out.pose.position.y = estimate.mean.y();
+  out.pose.orientation.w = 1.0;
+  // Row-major 6x6 over (x, y, z, roll, pitch, yaw): the 2x2 position block.
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) out.covariance[static_cast<std::size_t>(6 * r + c)] = estimate.covariance(r, c);
+  return out;
+}
+
+}  // namespace
+
+mrtt_ros::Tracks to_message(const std::vector<Track>& tracks, const online::ScanCounts& counts, int malformed,
+                            const ros::Time& stamp, const std::string& frame_id) {
+  mrtt_ros::Tracks message;
+  message.header.stamp = stamp;
+  message.header.frame_id = frame_id;
+  for (const Track& track : tracks) {
+    mrtt_ros::Track& out = message.tracks.emplace_back();
+    out.id = static_cast<std::uint32_t>(track.id);
+    out.status = track.status == TrackStatus::confirmed ? mrtt_ros::Track::CONFIRMED : mrtt_ros::Track::TENTATIVE;
+    out.estimate = to_pose_with_covariance(track.estimate);
+    out.birth.fromSec(track.birth_time);
+  }
+  message.steps = static_cast<std::uint32_t>(counts.steps);
+  message.scans = static_cast<std::uint32_t>(counts.scans);
+  message.late_scans = static_cast<std::uint32_t>(counts.late);
+  message.malformed_scans = static_cast<std::uint32_t>(malformed);
+  return message;
+}
+
 mrtt_ros::TargetEstimates to_message(const std::vector<Estimate>& estimates, const ros::Time& stamp,
                                      const std::string& frame_id) {
   mrtt_ros::TargetEstimates message;
   message.header.stamp = stamp;
   message.header.frame_id = frame_id;
-  for (const Estimate& estimate : estimates) {
-    geometry_msgs::PoseWithCovariance target;
-    target.pose.position.x = estimate.mean.x();
-    target.pose.position.y = estimate.mean.y();
-    target.pose.orientation.w = 1.0;
-    // Row-major 6x6 over (x, y, z, roll, pitch, yaw): the 2x2 position block.
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 2; ++c) target.covariance[static_cast<std::size_t>(6 * r + c)] = estimate.covariance(r, c);
-    message.targets.push_back(target);
-  }
+  for (const Estimate& estimate : estimates) message.targets.push_back(to_pose_with_covariance(estimate));
   return message;
 }
 
@@ -91,9 +153,12 @@ mrtt_ros::Assignment to_message(const online::TeamPlan& plan, const std::vector<
   message.algorithm = std::string(to_string(plan.assignment.algorithm));
   message.team_size = static_cast<std::uint32_t>(plan.assignment.team_size);
   message.value = plan.assignment.value;
+  const auto target_name = [&](int target) {  // with detections, the track's id
+    return static_cast<std::uint32_t>(plan.tracks.empty() ? target : plan.tracks[static_cast<std::size_t>(target)].id);
+  };
   for (const TeamAssignment& team : plan.assignment.teams) {
     mrtt_ros::Team out;
-    out.target = static_cast<std::uint32_t>(team.target);
+    out.target = target_name(team.target);
     out.quality = team.quality;
     for (int robot : team.robots) {
       out.robots.push_back(robot_names[static_cast<std::size_t>(robot)]);
@@ -103,7 +168,7 @@ mrtt_ros::Assignment to_message(const online::TeamPlan& plan, const std::vector<
   }
   for (int robot : plan.assignment.idle_robots) message.idle_robots.push_back(robot_names[static_cast<std::size_t>(robot)]);
   for (int robot : plan.failed_robots) message.failed_robots.push_back(robot_names[static_cast<std::size_t>(robot)]);
-  for (int target : plan.assignment.uncovered_targets) message.uncovered_targets.push_back(static_cast<std::uint32_t>(target));
+  for (int target : plan.assignment.uncovered_targets) message.uncovered_targets.push_back(target_name(target));
   return message;
 }
 

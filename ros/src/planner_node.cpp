@@ -1,5 +1,7 @@
 /// mrtt_planner: tracks the targets from the robots' measurements and assigns the robots with
-/// actions at a fixed rate (docs/ros.md lists its topics and parameters).
+/// actions at a fixed rate (docs/ros.md lists its topics and parameters). A scenario that tracks
+/// detections gets the robots' scans on /<robot>/detections, runs the library's tracker on them
+/// and publishes its tracks on /mrtt/tracks.
 
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
@@ -51,16 +53,21 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
       : planner_(make_planner(private_nh)),
         names_(robot_names_parameter(private_nh, scenario().fleet.robots.size())),
-        frame_id_(parameter<std::string>(private_nh, "frame_id", "world")) {
+        frame_id_(parameter<std::string>(private_nh, "frame_id", "world")),
+        detections_(tracks_detections(scenario())) {
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.subscribe<nav_msgs::Odometry>(
           names_[i] + "/odom", 10, [this, i](const nav_msgs::Odometry::ConstPtr& m) { on_odometry(static_cast<int>(i), *m); }));
       commands_.push_back(nh.advertise<geometry_msgs::Twist>(names_[i] + "/cmd_vel", 1));
+      if (detections_)
+        scans_.push_back(nh.subscribe<mrtt_ros::Detections>(
+            names_[i] + "/detections", 10, [this, i](const mrtt_ros::Detections::ConstPtr& m) { on_scan(static_cast<int>(i), *m); }));
     }
-    measurements_ = mrtt_nh.subscribe("measurements", 100, &PlannerNode::on_measurement, this);
+    if (detections_) tracks_ = mrtt_nh.advertise<mrtt_ros::Tracks>("tracks", 10);
+    else measurements_ = mrtt_nh.subscribe("measurements", 100, &PlannerNode::on_measurement, this);
     priors_ = mrtt_nh.subscribe("priors", 1, &PlannerNode::on_priors, this);
-    estimates_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("estimates", 10);
+    if (!detections_) estimates_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("estimates", 10);
     assignment_ = mrtt_nh.advertise<mrtt_ros::Assignment>("assignment", 10, /*latch=*/true);
     markers_ = mrtt_nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
     const double rate = parameter(private_nh, "rate", 1.0 / scenario().dt);
@@ -91,6 +98,24 @@ class PlannerNode {
                         message->target, message->robot.c_str(), message->header.stamp.toSec());
   }
 
+  // Robot `robot`'s scan, from its own topic (the message must name the same robot).
+  void on_scan(int robot, const mrtt_ros::Detections& message) {
+    const std::string& name = names_[static_cast<std::size_t>(robot)];
+    std::optional<Scan> scan = to_scan(message, sensing_region(scenario(), robot));
+    try {
+      if (!scan) throw InvalidInput("kind", "unknown sensor kind " + std::to_string(message.kind));
+      if (scan->robot != robot || (!message.robot.empty() && message.robot != name))
+        throw InvalidInput("robot_index", "names robot " + std::to_string(message.robot_index) + " \"" + message.robot +
+                                              "\", on " + name + "'s topic");
+      if (planner_.receive(message.header.stamp.toSec(), std::move(*scan)) == online::ScanResult::duplicate)
+        ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped a second scan of %s for one step (stamp %.3f)", name.c_str(),
+                          message.header.stamp.toSec());
+    } catch (const InvalidInput& error) {
+      ++malformed_scans_;
+      ROS_WARN_THROTTLE(5.0, "mrtt_planner: dropped a malformed scan of %s: %s", name.c_str(), error.what());
+    }
+  }
+
   // The targets' priors, which the bank starts from at the first plan.
   void on_priors(const mrtt_ros::TargetEstimates& message) {
     try {
@@ -109,22 +134,41 @@ class PlannerNode {
     try {
       const online::TeamPlan plan = planner_.plan(now.toSec());
       for (std::size_t i = 0; i < commands_.size(); ++i) commands_[i].publish(to_twist(plan.commands[i]));
+      assignment_.publish(to_message(plan, names_, now));
+      if (detections_) {
+        publish_tracks(plan, now);
+        return;
+      }
       const std::vector<Estimate> estimates = planner_.targets()->predicted(now.toSec());
       estimates_.publish(to_message(estimates, now, frame_id_));
-      assignment_.publish(to_message(plan, names_, now));
       markers_.publish(plan_markers(scenario(), plan, planner_.roster(), estimates, now, frame_id_));
     } catch (const std::exception& error) {
       ROS_ERROR_THROTTLE(5.0, "mrtt_planner: planning failed, robots not commanded this step: %s", error.what());
     }
   }
 
+  // The tracks after each step of scans this plan fused, stamped with the step's stamp, and the
+  // picture: the plan's tracks predicted to its horizon, their status and ids, the last scan.
+  void publish_tracks(const online::TeamPlan& plan, const ros::Time& now) {
+    for (const online::FusedStep& step : plan.fused) {
+      ros::Time stamp;
+      stamp.fromSec(step.stamp);
+      tracks_.publish(to_message(step.tracks, planner_.scan_counts(), malformed_scans_, stamp, frame_id_));
+    }
+    visualization_msgs::MarkerArray markers = plan_markers(scenario(), plan, planner_.roster(), plan.predicted, now, frame_id_);
+    markers.markers.push_back(scan_marker(planner_.last_scans(), now, frame_id_));
+    markers_.publish(markers);
+  }
+
   online::TeamPlanner planner_;
   std::vector<std::string> names_;
   std::string frame_id_;
-  std::vector<ros::Subscriber> odometry_{};
+  bool detections_;  ///< tracks_detections: scans in, tracks out
+  int malformed_scans_ = 0;
+  std::vector<ros::Subscriber> odometry_{}, scans_{};
   std::vector<ros::Publisher> commands_{};
   ros::Subscriber measurements_{}, priors_{};
-  ros::Publisher estimates_{}, assignment_{}, markers_{};
+  ros::Publisher estimates_{}, assignment_{}, markers_{}, tracks_{};
   ros::Timer timer_{};
 };
 

@@ -2,7 +2,8 @@
 /// its command is older than ~command_timeout), targets move, and every robot the planner assigns
 /// measures its target (docs/ros.md). With a scenario `communication` section the team is
 /// decentralized: each robot measures the target its own /<robot>/team claims, on
-/// /<robot>/measurements.
+/// /<robot>/measurements. A scenario that tracks detections (`association: gnn | jpda`) gets
+/// every robot's scan instead, on /<robot>/detections: unlabelled, with misses and clutter.
 
 #include <geometry_msgs/PoseArray.h>
 #include <mrtt_ros/RobotTeam.h>
@@ -17,6 +18,7 @@
 #include "node_parameters.hpp"
 #include "run_node.hpp"
 #include "mrtt/sim/world.hpp"
+#include "online/scan_queue.hpp"
 #include "online/team_claims.hpp"
 
 namespace mrtt::ros_io {
@@ -38,11 +40,14 @@ class WorldNode {
         frame_id_(private_nh.param<std::string>("frame_id", "world")),
         command_timeout_(command_timeout_parameter(private_nh, world_.scenario().dt)),
         decentralized_(world_.scenario().fleet.communication.has_value()),
+        detections_(tracks_detections(world_.scenario())),
         commands_(names_.size()),
         claims_(static_cast<int>(names_.size()), static_cast<int>(world_.targets().size()), command_timeout_) {
+    online::require_region_scans(world_.scenario());
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
+      if (detections_) scans_.push_back(nh.advertise<mrtt_ros::Detections>(names_[i] + "/detections", 10));
       command_subscribers_.push_back(nh.subscribe<geometry_msgs::Twist>(names_[i] + "/cmd_vel", 1, [this, i](const geometry_msgs::Twist::ConstPtr& m) {
         commands_[i] = {to_action(*m), ros::Time::now()};
       }));
@@ -51,8 +56,9 @@ class WorldNode {
           names_[i] + "/team", 10, [this, i](const mrtt_ros::RobotTeam::ConstPtr& m) { on_team(i, *m); }));
       robot_measurements_.push_back(nh.advertise<mrtt_ros::Measurement>(names_[i] + "/measurements", 10));
     }
-    if (decentralized_) world_start_ = mrtt_nh.advertise<std_msgs::Time>("world_start", 1, /*latch=*/true);
-    else assignment_ = mrtt_nh.subscribe("assignment", 10, &WorldNode::on_assignment, this);
+    // When the world starts moving: the radio and the tracks' check count the steps from it.
+    world_start_ = mrtt_nh.advertise<std_msgs::Time>("world_start", 1, /*latch=*/true);
+    if (!decentralized_) assignment_ = mrtt_nh.subscribe("assignment", 10, &WorldNode::on_assignment, this);
     measurements_ = mrtt_nh.advertise<mrtt_ros::Measurement>("measurements", 100);
     // The trackers' priors, as a deployment would supply them: this world's own draw of them.
     priors_ = mrtt_nh.advertise<mrtt_ros::TargetEstimates>("priors", 1, /*latch=*/true);
@@ -96,13 +102,32 @@ class WorldNode {
     start_ = ros::Time::now();
     std_msgs::Time started;
     started.data = *start_;
-    if (decentralized_) world_start_.publish(started);
+    world_start_.publish(started);
     ROS_INFO("mrtt_world: first %s received, the world starts moving", decentralized_ ? "team" : "assignment");
   }
 
   // The world's clock: t = step · dt after the first assignment, so that every stamp is
   // consistent with the motion it describes.
   ros::Time stamp() const { return start_ ? *start_ + ros::Duration(world_.time()) : ros::Time::now(); }
+
+  // The step's labelled measurements (association: known).
+  void publish_measurements(const std::vector<TeamAssignment>& measuring) {
+    for (TargetObservation m : world_.observe(measuring)) {
+      m.stamp = (*start_ + ros::Duration(m.stamp)).toSec();
+      const mrtt_ros::Measurement message = to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_);
+      measurements_.publish(message);
+      if (decentralized_) robot_measurements_[static_cast<std::size_t>(m.robot)].publish(message);
+    }
+  }
+
+  // Every robot up's scan of the step. measure: region (require_region_scans): each scans its
+  // whole region, whatever the teams.
+  void publish_scans(const std::vector<TeamAssignment>& measuring) {
+    for (const Scan& scan : world_.detect(measuring).scans) {
+      const auto robot = static_cast<std::size_t>(scan.robot);
+      scans_[robot].publish(to_message(scan, names_[robot], stamp(), frame_id_));
+    }
+  }
 
   void on_timer(const ros::TimerEvent&) {
     if (start_) {
@@ -111,12 +136,9 @@ class WorldNode {
       for (const auto& [action, received] : commands_)
         actions.push_back((now - received).toSec() <= command_timeout_ ? action : Action{});
       world_.advance(actions);
-      for (TargetObservation m : world_.observe(decentralized_ ? claims_.measuring(now.toSec()) : teams_)) {
-        m.stamp = (*start_ + ros::Duration(m.stamp)).toSec();
-        const mrtt_ros::Measurement message = to_message(m, names_[static_cast<std::size_t>(m.robot)], frame_id_);
-        measurements_.publish(message);
-        if (decentralized_) robot_measurements_[static_cast<std::size_t>(m.robot)].publish(message);
-      }
+      const std::vector<TeamAssignment> measuring = decentralized_ ? claims_.measuring(now.toSec()) : teams_;
+      if (detections_) publish_scans(measuring);
+      else publish_measurements(measuring);
     }
     const ros::Time now = stamp();
     for (std::size_t i = 0; i < names_.size(); ++i)
@@ -125,7 +147,9 @@ class WorldNode {
     geometry_msgs::PoseArray truth;
     truth.header.stamp = now;
     truth.header.frame_id = frame_id_;
-    for (const Eigen::Vector2d& target : world_.targets()) {
+    for (std::size_t j = 0; j < world_.targets().size(); ++j) {
+      if (detections_ && !world_.alive(static_cast<int>(j))) continue;  // the truth GOSPA scores against
+      const Eigen::Vector2d& target = world_.targets()[j];
       geometry_msgs::Pose pose;
       pose.position.x = target.x();
       pose.position.y = target.y();
@@ -140,13 +164,14 @@ class WorldNode {
   std::string frame_id_;
   double command_timeout_;
   bool decentralized_;
+  bool detections_;  ///< tracks_detections: scans on /<robot>/detections, the live targets' truth
   std::vector<std::pair<Action, ros::Time>> commands_;  ///< each robot's last command and when it came
   online::TeamClaims claims_;       ///< decentralized: each robot's claimed team, and when
   std::vector<TeamAssignment> teams_{};
   std::optional<ros::Time> start_{};
   std::vector<ros::Publisher> odometry_{};
   std::vector<ros::Subscriber> command_subscribers_{}, team_subscribers_{};
-  std::vector<ros::Publisher> robot_measurements_{};
+  std::vector<ros::Publisher> robot_measurements_{}, scans_{};
   ros::Subscriber assignment_{};
   ros::Publisher priors_{}, measurements_{}, truth_{}, world_start_{};
   ros::Timer timer_{};

@@ -10,6 +10,8 @@
 #include "mrtt/format/scenario_yaml.hpp"
 #include "mrtt/sim/simulator.hpp"
 #include "mrtt/sim/world.hpp"
+#include "mrtt/tracking/tracker.hpp"
+#include "online/scan_queue.hpp"
 #include "online/team_claims.hpp"
 #include "online/team_planner.hpp"
 #include "online/radio_inbox.hpp"
@@ -182,6 +184,152 @@ TEST(PlannerAndWorld, PlanAndTrackAsTheSimulatorDoes) {
   expect_same_as_simulator("failures");
   expect_same_as_simulator("mixed-sensors");
   expect_same_as_simulator("cameras");  // sensing limits: measured only inside the regions
+}
+
+// The ROS planner path with detections (scans received one robot at a time, in reverse robot
+// order, fused at the next tick; plan_tracks over the tracks) and the simulator, fed the same
+// world, hold the same tracks (ids, status, estimates) and command the same actions, bit for bit.
+void expect_same_tracks_as_simulator(const char* name, int steps) {
+  SCOPED_TRACE(name);
+  const Scenario scenario = shipped(name);
+  Simulator simulator(scenario);
+  TeamPlanner planner(scenario, 0.25 * scenario.dt, std::nullopt);
+  planner.set_priors(initial_estimates(scenario));
+  World world(scenario);
+  const Instance fleet = planning_instance(scenario);
+  const auto robots = static_cast<int>(scenario.fleet.robots.size());
+  int received = 0, last = 0;  // scans; of the last step, which no plan fuses
+  for (int k = 1; k <= steps; ++k) {
+    const double now = world.time();
+    for (int i = 0; i < robots; ++i)
+      if (!is_down(scenario, i, k)) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], now);
+    const TeamPlan plan = planner.plan(now);
+    ASSERT_EQ(plan.fused.size(), k > 1 ? 1U : 0U) << "step " << k;
+    const std::vector<TrackRecord>& sim = simulator.current().detection->tracks;
+    const std::vector<Track>& ros = planner.tracker()->tracks();
+    ASSERT_LE(ros.size(), sim.size()) << "step " << k - 1;  // the simulator's lists the deleted after the live
+    for (std::size_t t = 0; t < ros.size(); ++t) {
+      ASSERT_EQ(ros[t].id, sim[t].track.id) << "step " << k - 1;
+      ASSERT_EQ(ros[t].status, sim[t].track.status) << "step " << k - 1 << ", track " << ros[t].id;
+      ASSERT_EQ(ros[t].estimate.mean, sim[t].track.estimate.mean) << "step " << k - 1 << ", track " << ros[t].id;
+      ASSERT_EQ(ros[t].estimate.covariance, sim[t].track.estimate.covariance) << "step " << k - 1 << ", track " << ros[t].id;
+    }
+    ASSERT_TRUE(ros.size() == sim.size() || sim[ros.size()].track.status == TrackStatus::deleted) << "step " << k - 1;
+
+    const StepRecord& record = simulator.step();
+    for (int i = 0; i < robots; ++i) {
+      const RobotRecord& robot = record.robots[static_cast<std::size_t>(i)];
+      const Action executed = robot.action < 0 ? Action{} : robot_actions(fleet, i)[static_cast<std::size_t>(robot.action)];
+      ASSERT_EQ(plan.commands[static_cast<std::size_t>(i)].v, executed.v) << "step " << k << ", robot " << i;
+      ASSERT_EQ(plan.commands[static_cast<std::size_t>(i)].omega, executed.omega) << "step " << k << ", robot " << i;
+    }
+
+    world.advance(plan.commands);
+    std::vector<Scan> scans = world.detect({}).scans;  // measure: region: every robot up scans its region
+    for (auto scan = scans.rbegin(); scan != scans.rend(); ++scan)
+      ASSERT_EQ(planner.receive(world.time(), *scan), ScanResult::kept);
+    last = static_cast<int>(scans.size());
+    received += last;
+  }
+  EXPECT_EQ(planner.scan_counts().late, 0);
+  EXPECT_EQ(planner.scan_counts().steps, steps - 1);
+  EXPECT_EQ(planner.scan_counts().scans, received - last);
+}
+
+TEST(PlannerAndWorld, TrackDetectionsAsTheSimulatorDoes) {
+  expect_same_tracks_as_simulator("clutter", 60);
+  expect_same_tracks_as_simulator("births", 60);
+}
+
+Scan scan_of(int robot, std::vector<double> ranges) {
+  Scan scan{.robot = robot, .pose = {2.0 * robot, 0.0, 0.0}, .sensor = SensorKind::range, .region = {}, .detections = {}};
+  for (const double r : ranges) scan.detections.push_back(Detection::Constant(1, r));
+  return scan;
+}
+
+TEST(ScanQueue, AStepIsReadyWhenEveryRobotUpReportedOrOnceOverdue) {
+  ScanQueue queue(0.5);
+  queue.start_at(10.0);
+  EXPECT_EQ(queue.receive(10.52, scan_of(2, {3.0})), ScanResult::kept);  // stamps a little apart: one step
+  EXPECT_EQ(queue.receive(10.49, scan_of(0, {1.0, 2.0})), ScanResult::kept);
+  EXPECT_EQ(queue.receive(10.5, scan_of(0, {4.0})), ScanResult::duplicate);
+  const std::vector<int> up{0, 1, 2};
+  EXPECT_TRUE(queue.take_ready(up, 10.6).empty()) << "robot 1 has not reported";
+  EXPECT_EQ(queue.receive(11.0, scan_of(0, {})), ScanResult::kept);
+  EXPECT_EQ(queue.receive(11.0, scan_of(1, {})), ScanResult::kept);
+  EXPECT_EQ(queue.receive(11.0, scan_of(2, {})), ScanResult::kept);
+  // The next step is complete: it is fused, and the one before it with it, in stamp order.
+  const std::vector<ScanStep> ready = queue.take_ready(up, 11.1);
+  ASSERT_EQ(ready.size(), 2U);
+  EXPECT_DOUBLE_EQ(ready[0].stamp, 10.52);  // the latest of the step's stamps
+  ASSERT_EQ(ready[0].scans.size(), 2U);
+  EXPECT_EQ(ready[0].scans[0].robot, 0);  // by robot, whatever the order of arrival
+  EXPECT_EQ(ready[0].scans[1].robot, 2);
+  EXPECT_EQ(ready[1].scans.size(), 3U);
+  // Robot 1's scan of the first step comes after it was fused: late, dropped and counted.
+  EXPECT_EQ(queue.receive(10.5, scan_of(1, {5.0})), ScanResult::late);
+  EXPECT_EQ(queue.late(), 1);
+  // A step that never completes is fused dt after its stamp.
+  EXPECT_EQ(queue.receive(11.5, scan_of(0, {1.0})), ScanResult::kept);
+  EXPECT_TRUE(queue.take_ready(up, 11.99).empty());
+  EXPECT_EQ(queue.take_ready(up, 12.0).size(), 1U);
+  // The tracker's start drops what came before it.
+  ScanQueue early(0.5);
+  EXPECT_EQ(early.receive(1.0, scan_of(0, {1.0})), ScanResult::kept);
+  EXPECT_EQ(early.receive(1.5, scan_of(0, {1.0})), ScanResult::kept);
+  early.start_at(1.0);
+  EXPECT_EQ(early.late(), 1);
+  EXPECT_EQ(early.take_ready(std::vector<int>{0}, 1.5).size(), 1U);
+  EXPECT_THROW(ScanQueue(0.0), InvalidInput);
+}
+
+void expect_same_tracks(const std::vector<Track>& ros, const std::vector<Track>& library) {
+  ASSERT_EQ(ros.size(), library.size());
+  for (std::size_t t = 0; t < ros.size(); ++t) {
+    EXPECT_EQ(ros[t].id, library[t].id);
+    EXPECT_EQ(ros[t].status, library[t].status);
+    EXPECT_EQ(ros[t].estimate.mean, library[t].estimate.mean) << "track " << ros[t].id;
+    EXPECT_EQ(ros[t].estimate.covariance, library[t].estimate.covariance) << "track " << ros[t].id;
+  }
+}
+
+// In sequence the planner's tracker is the library's Tracker stepped on the same scans; a scan of
+// a step fused already is dropped and counted, and the tracks stay what they were.
+TEST(TeamPlanner, FusesScansInSequenceAndDropsALateOne) {
+  const Scenario scenario = shipped("clutter");
+  TeamPlanner planner(scenario, 100.0, std::nullopt);
+  planner.set_priors(initial_estimates(scenario));
+  World world(scenario);
+  Tracker library(association_settings(scenario), known_tracks(scenario, initial_estimates(scenario)));
+  for (int i = 0; i < 8; ++i) planner.roster().report(i, world.robots()[static_cast<std::size_t>(i)], 0.0);
+  planner.plan(0.0);
+
+  world.advance({});  // step 1: every scan in time
+  std::vector<Scan> scans = world.detect({}).scans;
+  for (const Scan& scan : scans) ASSERT_EQ(planner.receive(world.time(), scan), ScanResult::kept);
+  library.step(world.time(), scans);
+  EXPECT_EQ(planner.plan(world.time()).fused.size(), 1U);
+  expect_same_tracks(planner.tracker()->tracks(), library.tracks());
+
+  world.advance({});  // step 2: robot 7's scan comes after the step was fused without it
+  scans = world.detect({}).scans;
+  const Scan late = scans.back();
+  scans.pop_back();
+  for (const Scan& scan : scans) ASSERT_EQ(planner.receive(world.time(), scan), ScanResult::kept);
+  EXPECT_TRUE(planner.plan(world.time()).fused.empty()) << "robot 7 is up and has not reported";
+  EXPECT_EQ(planner.plan(world.time() + scenario.dt).fused.size(), 1U) << "overdue";
+  library.step(world.time(), scans);
+  EXPECT_EQ(planner.receive(world.time(), late), ScanResult::late);
+  expect_same_tracks(planner.tracker()->tracks(), library.tracks());
+  EXPECT_EQ(planner.scan_counts().late, 1);
+  EXPECT_EQ(planner.scan_counts().steps, 2);
+  EXPECT_EQ(planner.scan_counts().scans, 15);
+
+  Scan bad = late;
+  bad.detections.front()(0) = std::nan("");
+  EXPECT_THROW(planner.receive(world.time() + scenario.dt, bad), InvalidInput);
+  bad.robot = 8;
+  EXPECT_THROW(planner.receive(world.time() + scenario.dt, bad), InvalidInput);
 }
 
 TEST(TeamClaims, FormedTeamsMeasureFirstAndStaleClaimsNotAtAll) {

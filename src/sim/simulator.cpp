@@ -274,16 +274,6 @@ class DecentralizedTracking final : public LabelledTracking {
   detail::RoundAccount exchange_{};
 };
 
-/// The targets present at t = 0 as the tracker of detections knows them: confirmed tracks with
-/// their priors' estimates (track j is the j-th of them).
-std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vector<Estimate>& initial) {
-  std::vector<KnownTarget> known;
-  const std::vector<TargetModel> models = tracker_models(scenario);
-  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
-    if (known_at_start(scenario.world.targets[j])) known.push_back({initial[j], models[j]});
-  return known;
-}
-
 /// Tracking from unlabelled detections (DESIGN.md §9): one Tracker for the team. The planner
 /// plans on its confirmed and tentative tracks, a team aims its sensors where its track is (and
 /// finds the true target there, if any), every robot up reports a scan with its clutter, and

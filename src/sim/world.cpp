@@ -42,6 +42,14 @@ std::vector<Estimate> initial_estimates(const Scenario& scenario) {
   return draw_initial_estimates(scenario, random);
 }
 
+std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vector<Estimate>& initial) {
+  std::vector<KnownTarget> known;
+  const std::vector<TargetModel> models = tracker_models(scenario);
+  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
+    if (known_at_start(scenario.world.targets[j])) known.push_back({initial[j], models[j]});
+  return known;
+}
+
 std::vector<TeamAssignment> claiming_teams(std::span<const RobotCommand> commands, std::span<const int> formed) {
   std::vector<int> targets(formed.begin(), formed.end()), others;
   for (const RobotCommand& command : commands)

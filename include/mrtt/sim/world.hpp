@@ -15,6 +15,7 @@
 #include "mrtt/sim/scenario.hpp"
 #include "mrtt/tracking/scan.hpp"
 #include "mrtt/tracking/target_bank.hpp"
+#include "mrtt/tracking/tracker.hpp"
 
 namespace mrtt {
 
@@ -23,6 +24,11 @@ namespace mrtt {
 /// prior's covariance.
 /// Validates the scenario (InvalidInput).
 std::vector<Estimate> initial_estimates(const Scenario& scenario);
+
+/// The targets present at t = 0 as a tracker of detections knows them: confirmed tracks with
+/// their priors' estimates `initial` (one per scenario target; track j is the j-th known one).
+/// The simulator and the ROS planner start their trackers from them.
+std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vector<Estimate>& initial);
 
 /// Decentralized: who measures each target, the robots whose own command claims it (robots
 /// increasing), so that two groups that claimed one target unaware of each other both measure
