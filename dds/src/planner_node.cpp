@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <string>
 
 #include "messages.hpp"
 #include "mrtt/assign/algorithm.hpp"
@@ -88,6 +89,10 @@ class PlannerNode {
   static online::TeamPlanner make_planner(const PlannerOptions& options) {
     Scenario scenario = load_scenario(options.node);
     online::apply(options.tracker, scenario, option_name);
+    // TeamPlanner would track such a scenario's scans, which the DDS nodes do not carry yet.
+    if (tracks_detections(scenario))
+      throw InvalidInput("tracker.association", "the DDS planner fuses labelled measurements only (known), got " +
+                                                    std::string(association_name(scenario.tracker.association)));
     const double pose_timeout = positive(options.pose_timeout, 3.0 * scenario.dt, "--pose-timeout");
     const double time_limit = positive(options.time_limit, 0.5 * scenario.dt, "--time-limit");
     return online::TeamPlanner(std::move(scenario), pose_timeout, time_limit);

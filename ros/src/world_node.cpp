@@ -43,7 +43,7 @@ class WorldNode {
         detections_(tracks_detections(world_.scenario())),
         commands_(names_.size()),
         claims_(static_cast<int>(names_.size()), static_cast<int>(world_.targets().size()), command_timeout_) {
-    online::require_region_scans(world_.scenario());
+    online::require_supported_detections(world_.scenario());
     ros::NodeHandle mrtt_nh(nh, "mrtt");
     for (std::size_t i = 0; i < names_.size(); ++i) {
       odometry_.push_back(nh.advertise<nav_msgs::Odometry>(names_[i] + "/odom", 10));
@@ -120,7 +120,7 @@ class WorldNode {
     }
   }
 
-  // Every robot up's scan of the step. measure: region (require_region_scans): each scans its
+  // Every robot up's scan of the step. measure: region (require_supported_detections): each scans its
   // whole region, whatever the teams.
   void publish_scans(const std::vector<TeamAssignment>& measuring) {
     for (const Scan& scan : world_.detect(measuring).scans) {

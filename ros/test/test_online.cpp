@@ -332,6 +332,17 @@ TEST(TeamPlanner, FusesScansInSequenceAndDropsALateOne) {
   EXPECT_THROW(planner.receive(world.time() + scenario.dt, bad), InvalidInput);
 }
 
+TEST(TeamPlanner, RefusesDetectionsTheNodesDoNotCarry) {
+  Scenario aimed = shipped("clutter");
+  aimed.fleet.measure = Measure::team;  // a scan would need the track its sensor is pointed at
+  EXPECT_THROW(TeamPlanner(aimed, 1.0, std::nullopt), InvalidInput);
+  EXPECT_THROW(require_supported_detections(aimed), InvalidInput);
+  Scenario known = aimed;
+  known.tracker.association.reset();  // labelled measurements: any measure
+  EXPECT_NO_THROW(require_supported_detections(known));
+  EXPECT_NO_THROW(require_supported_detections(shipped("clutter")));
+}
+
 TEST(TeamClaims, FormedTeamsMeasureFirstAndStaleClaimsNotAtAll) {
   TeamClaims claims(4, 2, 1.0);
   claims.claim(3, 1, {}, false, 0.0);           // undecided on target 1

@@ -9,9 +9,12 @@
 
 namespace mrtt::online {
 
-void require_region_scans(const Scenario& scenario) {
-  if (tracks_detections(scenario) && scenario.fleet.measure == Measure::team)
+void require_supported_detections(const Scenario& scenario) {
+  if (!tracks_detections(scenario)) return;
+  if (scenario.fleet.measure == Measure::team)
     throw InvalidInput("measure", "the ROS nodes track detections of `measure: region` only, got `team`");
+  if (scenario.fleet.communication)
+    throw InvalidInput("communication", "the ROS robot nodes do not take detections yet: use association known");
 }
 
 ScanQueue::ScanQueue(double dt) : dt_(dt) {

@@ -16,10 +16,12 @@
 
 namespace mrtt::online {
 
-/// The nodes carry scans of sensors that see their whole region (`measure: region`). A sensor
-/// pointed at a track (`measure: team`) would need the planner's track in its scan, which the
-/// nodes do not yet carry: InvalidInput naming `measure` for such a scenario with detections.
-void require_region_scans(const Scenario& scenario);
+/// What the nodes carry of detections so far: the scans of sensors that see their whole region
+/// (`measure: region`), to the central planner. A sensor pointed at a track (`measure: team`)
+/// would need the planner's track in its scan, and the robot nodes of a decentralized team
+/// (`communication`) do not take scans yet: InvalidInput naming `measure` or `communication`
+/// for such a scenario with detections.
+void require_supported_detections(const Scenario& scenario);
 
 /// One step's scans, ordered by robot, to fuse at `stamp` (the latest of theirs).
 struct ScanStep {

@@ -28,7 +28,7 @@ TeamPlanner::TeamPlanner(Scenario scenario, double pose_timeout, std::optional<d
       planner_(planning_instance(scenario_), settings(scenario_, time_limit_seconds)),
       scans_(scenario_.dt) {
   validate(scenario_);
-  require_region_scans(scenario_);
+  require_supported_detections(scenario_);
 }
 
 void TeamPlanner::set_priors(std::vector<Estimate> priors) {
