@@ -30,10 +30,11 @@ set_tests_properties(ros_decentralized PROPERTIES TIMEOUT 400 LABELS "ros;ros_de
 add_executable(mrtt_ros_check_tracks check_tracks.cpp)
 target_link_libraries(mrtt_ros_check_tracks PRIVATE mrtt_ros_io mrtt_warnings)
 
-# Real time: clutter.launch (world and planner) for 60 steps of scans, about 40 s in all; the
-# library's simulation of the same steps gives the reference GOSPA.
+# Real time: clutter.launch (world and planner) for 30 steps of scans, about 22 s in all; the
+# library's simulation of the same steps gives the reference GOSPA (the ratio is the same over
+# 30, 60 and 200 steps: docs/ros.md).
 add_test(NAME ros_clutter
          COMMAND "${MRTT_ROS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/run_clutter.py"
                  --cli $<TARGET_FILE:mrtt_cli> --package "${MRTT_ROS_PACKAGE_DIR}" --check $<TARGET_FILE:mrtt_ros_check_tracks>
-                 --scenario "${PROJECT_SOURCE_DIR}/scenarios/clutter.yaml")
+                 --scenario "${PROJECT_SOURCE_DIR}/scenarios/clutter.yaml" --steps 30)
 set_tests_properties(ros_clutter PROPERTIES TIMEOUT 400 LABELS ros)

@@ -115,7 +115,7 @@ class Check {
   }
 
   double dt_ = 1.0, cutoff_ = 2.0, ratio_ = 1.5, reference_ = 0.0;
-  int steps_ = 60;
+  int steps_ = 30;
   std::optional<ros::Time> start_{};
   std::map<int, Step> steps_seen_{};
   int newest_tracks_ = 0;

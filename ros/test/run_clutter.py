@@ -20,7 +20,7 @@ def main():
     parser.add_argument("--package", required=True, help="the build's ROS package directory (build/ros)")
     parser.add_argument("--check", required=True)
     parser.add_argument("--scenario", required=True)
-    parser.add_argument("--steps", type=int, default=60)
+    parser.add_argument("--steps", type=int, default=30)
     parser.add_argument("--ratio", type=float, default=1.5)
     parser.add_argument("--timeout", type=float, default=300.0)
     args = parser.parse_args()
