@@ -1,4 +1,4 @@
-# The nodes' state without ROS or DDS: the planner node's roster and team planner, the robot
+# The nodes' state without ROS or DDS: the planner node's roster, team planner and scan queue, the robot
 # node's rounds (unit-tested in ros/test/test_online.cpp); the tracking itself is the library's.
 # The ROS 1 nodes (ros/) and the DDS nodes (dds/) are shells over it.
 add_library(mrtt_online STATIC robot_roster.cpp team_planner.cpp scan_queue.cpp radio_inbox.cpp robot_rounds.cpp priors.cpp message_fields.cpp node_overrides.cpp team_claims.cpp)
