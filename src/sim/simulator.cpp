@@ -274,16 +274,6 @@ class DecentralizedTracking final : public LabelledTracking {
   detail::RoundAccount exchange_{};
 };
 
-/// The targets present at t = 0 as the tracker of detections knows them: confirmed tracks with
-/// their priors' estimates (track j is the j-th of them).
-std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vector<Estimate>& initial) {
-  std::vector<KnownTarget> known;
-  const std::vector<TargetModel> models = tracker_models(scenario);
-  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
-    if (known_at_start(scenario.world.targets[j])) known.push_back({initial[j], models[j]});
-  return known;
-}
-
 /// Tracking from unlabelled detections (DESIGN.md §9): one Tracker for the team. The planner
 /// plans on its confirmed and tentative tracks, a team aims its sensors where its track is (and
 /// finds the true target there, if any), every robot up reports a scan with its clutter, and
@@ -419,11 +409,13 @@ struct Search {
 
   SearchRecord record() const { return {map.total(), {map.masses().begin(), map.masses().end()}}; }
 
-  /// The step's births' expected mass; every robot up's look from its new pose; and the cells of
-  /// each track the step confirmed emptied.
+  /// The step's births' expected mass (the world's birth process and the map's own birth rate);
+  /// every robot up's look from its new pose; and the cells of each track the step confirmed emptied.
   void update(const World& world, const StepRecord& next) {
     const Scenario& scenario = world.scenario();
     if (const std::optional<BirthProcess>& births = scenario.world.births) map.add(births->low, births->high, births->rate * scenario.dt);
+    if (const double rate = map.settings().birth_rate; rate > 0.0)
+      map.add({0.0, 0.0}, {scenario.world.width, scenario.world.height}, rate * scenario.dt);
     for (int i = 0; i < static_cast<int>(world.robots().size()); ++i)
       if (world.up(i)) map.observe(world.robots()[static_cast<std::size_t>(i)], sensing_region(scenario, i));
     if (next.detection) note_confirmed(*next.detection, true);
