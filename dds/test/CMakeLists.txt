@@ -60,4 +60,5 @@ add_test(NAME dds_closed_loop_decentralized
                  --node "$<TARGET_FILE:mrtt_dds_world> --scenario partition --start-time 0"
                  ${mrtt_dds_robot_nodes}
                  --check "$<TARGET_FILE:mrtt_dds_check_closed_loop> partition 40 --robots 6")
-set_tests_properties(dds_closed_loop_decentralized PROPERTIES LABELS dds TIMEOUT 400 RUN_SERIAL TRUE)
+# A serial test runs first (COST), as ros_decentralized does.
+set_tests_properties(dds_closed_loop_decentralized PROPERTIES LABELS dds TIMEOUT 400 RUN_SERIAL TRUE COST 1000)

@@ -25,7 +25,9 @@ add_test(NAME ros_decentralized
          COMMAND "${MRTT_ROS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/run_decentralized.py"
                  --robot $<TARGET_FILE:mrtt_robot> --world $<TARGET_FILE:mrtt_world> --radio $<TARGET_FILE:mrtt_radio>
                  --check $<TARGET_FILE:mrtt_ros_check_decentralized> --scenario "${PROJECT_SOURCE_DIR}/scenarios/decentralized.yaml")
-set_tests_properties(ros_decentralized PROPERTIES TIMEOUT 400 LABELS "ros;ros_decentralized" RUN_SERIAL TRUE)
+# Serial tests first (COST), while nothing else runs: then the pip packaging build, which runs
+# beside the rest.
+set_tests_properties(ros_decentralized PROPERTIES TIMEOUT 400 LABELS "ros;ros_decentralized" RUN_SERIAL TRUE COST 1000)
 
 add_executable(mrtt_ros_check_tracks check_tracks.cpp)
 target_link_libraries(mrtt_ros_check_tracks PRIVATE mrtt_ros_io mrtt_warnings)

@@ -19,7 +19,8 @@ foreach(file IN LISTS test_files)
 endforeach()
 
 # pip install . into a venv, the wheel into another, and their refusals without numpy: each builds
-# the package from a copy of the source, so this test takes minutes.
+# the package from a copy of the source, so this test takes minutes. Its COST has ctest start it
+# as soon as the serial tests (COST 1000) are done, not last (the suite's wall time in CI).
 add_test(NAME python_packaging
          COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_packaging.py" "${PROJECT_SOURCE_DIR}" "${Python3_EXECUTABLE}")
-set_tests_properties(python_packaging PROPERTIES LABELS python_packaging TIMEOUT 1800)
+set_tests_properties(python_packaging PROPERTIES LABELS python_packaging TIMEOUT 1800 COST 900)
