@@ -80,7 +80,9 @@ mrtt_library(core
   tracking/search_map.cpp
   tracking/search_policy.cpp
   tracking/robot_tracker.cpp
+  tracking/robot_scan_tracker.cpp
   tracking/measurement_broadcast.cpp
+  tracking/scan_broadcast.cpp
   tracking/robot_agent.cpp
   tracking/scan.cpp
   tracking/track.cpp

@@ -1,11 +1,12 @@
 # Fuzz targets (libFuzzer, clang: the `fuzz` preset) and, in every test build, a replay of their
 # seed corpus and of every input that once crashed them (regressions/<target>/).
-set(mrtt_fuzz_targets instance_json scenario_yaml solve comparison_store message scans_jsonl trials_store)
+set(mrtt_fuzz_targets instance_json scenario_yaml solve comparison_store message scan_broadcast scans_jsonl trials_store)
 set(mrtt_fuzz_corpus_instance_json corpus/instance_json)
 set(mrtt_fuzz_corpus_scenario_yaml corpus/scenario_yaml)
 set(mrtt_fuzz_corpus_solve corpus/instance_json)
 set(mrtt_fuzz_corpus_comparison_store corpus/comparison_store)
 set(mrtt_fuzz_corpus_message corpus/message)
+set(mrtt_fuzz_corpus_scan_broadcast corpus/scan_broadcast)
 set(mrtt_fuzz_corpus_scans_jsonl corpus/scans_jsonl)
 set(mrtt_fuzz_corpus_trials_store corpus/trials_store)
 

@@ -20,7 +20,7 @@ struct Scan {
   Pose pose{};
   SensorKind sensor = SensorKind::range_bearing;
   SensingRegion region{};
-  std::vector<Detection> detections;
+  std::vector<Detection> detections{};
   /// None: the sensor sees its whole region, and every track in it may take a detection and
   /// expects one. A value (`measure: team`): the sensor is pointed at the track of this id, which
   /// alone may take its detections and expects one (-1: at no track); the others only start tracks.
