@@ -780,11 +780,108 @@ TEST(SimulatorDetections, ATentativeTrackDrawsARobotOnlyOnceEveryConfirmedTrackH
   EXPECT_GT(steps_with_a_robot_on_a_tentative_track, 0);
 }
 
-TEST(SimulatorDetections, ADecentralizedLoopOfDetectionsIsRefused) {
-  Scenario s = shipped("decentralized");
-  s.tracker.association = Association::jpda;
-  const std::string message = test::refusal_message([&] { Simulator simulator(s); });
-  EXPECT_NE(message.find("tracker.association"), std::string::npos) << message;
+TEST(SimulatorDetections, ADecentralizedSearchMapIsRefused) {
+  Scenario s = shipped("search");
+  s.tracker.algorithm = Algorithm::gather;
+  s.fleet.communication = ScenarioCommunication{};
+  EXPECT_EQ(test::where_refused([&] { Simulator simulator(s); }), "search");
+}
+
+/// Every field of two tracks, the estimates bit for bit.
+void expect_same_track(const Track& a, const Track& b, const std::string& where) {
+  EXPECT_EQ(a.id, b.id) << where;
+  EXPECT_EQ(a.status, b.status) << where;
+  EXPECT_EQ(a.hits, b.hits) << where;
+  EXPECT_EQ(a.misses, b.misses) << where;
+  EXPECT_EQ(a.age, b.age) << where;
+  EXPECT_EQ(a.birth_time, b.birth_time) << where;
+  EXPECT_EQ(a.estimate.mean, b.estimate.mean) << where;
+  EXPECT_EQ(a.estimate.covariance, b.estimate.covariance) << where;
+}
+
+TEST(DecentralizedDetections, FullDeliveryGivesEveryRobotTheCentralTracksStepByStep) {
+  // Every robot holds every scan and tracks them in robot order, so it holds the central
+  // tracker's tracks; on tracks that agree, gather is centralized greedy,
+  // so the robots move, and the world detects, as in the central run.
+  for (const auto& [name, algorithm] : {std::pair{"clutter", Algorithm::gather}, {"births", Algorithm::gather}}) {
+    const Scenario s = shipped(name);
+    ASSERT_EQ(s.tracker.algorithm, Algorithm::greedy);
+    const SimulationResult central = simulate(s);
+    const SimulationResult loop = simulate(decentralized(s, algorithm, {}));
+    ASSERT_EQ(loop.steps.size(), central.steps.size());
+    int confirmed = 0, tentative = 0;
+    for (std::size_t k = 0; k < loop.steps.size(); ++k) {
+      const StepRecord &a = loop.steps[k], &b = central.steps[k];
+      ASSERT_TRUE(a.detection && b.detection);
+      const std::size_t live = static_cast<std::size_t>(b.detection->confirmed + b.detection->tentative);
+      ASSERT_EQ(a.detection->robot_tracks.size(), s.fleet.robots.size());
+      for (std::size_t i = 0; i < s.fleet.robots.size(); ++i) {
+        const std::string where = std::string(name) + " step " + std::to_string(k) + ", robot " + std::to_string(i);
+        EXPECT_EQ(a.robots[i].pose.x, b.robots[i].pose.x) << where;
+        EXPECT_EQ(a.robots[i].pose.y, b.robots[i].pose.y) << where;
+        EXPECT_EQ(a.robots[i].pose.theta, b.robots[i].pose.theta) << where;
+        EXPECT_EQ(a.robots[i].track, b.robots[i].track) << where;
+        const std::vector<Track>& tracks = a.detection->robot_tracks[i];
+        ASSERT_EQ(tracks.size(), live) << where;
+        for (std::size_t t = 0; t < live; ++t) expect_same_track(tracks[t], b.detection->tracks[t].track, where);
+      }
+      EXPECT_EQ(a.detection->gospa, b.detection->gospa);
+      EXPECT_EQ(a.detection->belief_gospa_max, 0.0) << name << " step " << k;
+      EXPECT_NEAR(a.planned_value, b.planned_value, 1e-9 * std::max(1.0, b.planned_value));
+      confirmed += b.detection->confirmed, tentative += b.detection->tentative;
+      if (k > 0) {
+        EXPECT_GT(a.radio->exchange_bytes, 0);
+      }
+    }
+    EXPECT_GT(tentative, 0) << name << ": clutter starts tentative tracks, which the robots must agree on";
+    EXPECT_GT(confirmed, 0);
+  }
+}
+
+/// A robot's tracks at the end of the step before (what it planned on) and its command's track.
+struct Belief {
+  const std::vector<Track>* tracks;
+  int track;
+};
+
+TEST(DecentralizedDetections, UnderLossesAndPartitionsTheBeliefsDivergeAndEveryTeamStaysWithinTeamSize) {
+  Scenario s = shipped("clutter", {.steps = 120});
+  s.tracker.team_size = 2;
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
+    Scenario run = decentralized(s, algorithm, {.drop_probability = 0.3});
+    run.fleet.communication->partitions = {{.from_step = 20, .to_step = 60, .groups = {{0, 1, 2, 3}, {4, 5, 6, 7}}}};
+    const SimulationResult result = simulate(run);
+    double spread = 0.0;
+    int assigned = 0;
+    for (std::size_t k = 1; k < result.steps.size(); ++k) {
+      const StepRecord& step = result.steps[k];
+      const std::vector<std::vector<Track>>& before = result.steps[k - 1].detection->robot_tracks;
+      // Robots that planned on the same tracks and aim at the same one are one team: at most n.
+      std::vector<std::vector<int>> teams;
+      for (std::size_t i = 0; i < step.robots.size(); ++i) {
+        if (step.robots[i].status != RobotStatus::assigned) continue;
+        ++assigned;
+        ASSERT_GE(step.robots[i].track, 0);
+        bool joined = false;
+        for (std::vector<int>& team : teams) {
+          const auto j = static_cast<std::size_t>(team.front());
+          if (step.robots[j].track == step.robots[i].track && before[j].size() == before[i].size() &&
+              std::ranges::equal(before[j], before[i], [](const Track& x, const Track& y) {
+                return x.id == y.id && x.status == y.status && x.hits == y.hits && x.misses == y.misses && x.age == y.age &&
+                       x.estimate.mean == y.estimate.mean && x.estimate.covariance == y.estimate.covariance;
+              }))
+            team.push_back(static_cast<int>(i)), joined = true;
+        }
+        if (!joined) teams.push_back({static_cast<int>(i)});
+      }
+      for (const std::vector<int>& team : teams)
+        EXPECT_LE(team.size(), static_cast<std::size_t>(run.tracker.team_size)) << to_string(algorithm) << " step " << k;
+      spread = std::max(spread, step.detection->belief_gospa_max);
+      EXPECT_LE(step.detection->belief_gospa_mean, step.detection->belief_gospa_max);
+    }
+    EXPECT_GT(spread, 0.0) << to_string(algorithm) << ": the robots' tracks diverge";
+    EXPECT_GT(assigned, 0) << to_string(algorithm);
+  }
 }
 
 }  // namespace

@@ -736,6 +736,22 @@ TimePanel gospa_panel(const SimulationResult& result) {
   return panel;
 }
 
+/// The decentralized loop of detections: GOSPA between two robots' confirmed tracks, the max
+/// and the mean over the pairs of robots up, per step.
+TimePanel belief_gospa_panel(const SimulationResult& result) {
+  constexpr double absent = std::numeric_limits<double>::quiet_NaN();
+  TimePanel panel{.y_label = "belief GOSPA (m)", .context = "steps[].detection.belief_gospa_max"};
+  panel.lines = {{.name = "max over robot pairs", .colour = kMeanColour, .kind = "belief-gospa-line", .thick = true},
+                 {.name = "mean over robot pairs", .colour = svg::kPalette[0], .kind = "belief-gospa-mean"}};
+  for (const StepRecord& step : result.steps) {
+    const std::optional<DetectionRecord>& d = step.detection;
+    panel.lines[0].values.push_back(d ? d->belief_gospa_max : absent);
+    panel.lines[1].values.push_back(d ? d->belief_gospa_mean : absent);
+  }
+  for (const PanelLine& line : panel.lines) panel.keys.push_back({line.name, line.colour, line.thick});
+  return panel;
+}
+
 }  // namespace
 
 std::string render_tracking_svg(const SimulationResult& result) {
@@ -747,14 +763,17 @@ std::string render_tracking_svg(const SimulationResult& result) {
   const bool tracked = std::ranges::any_of(result.steps, [](const StepRecord& step) { return step.detection.has_value(); });
 
   // tr(P) and the error per target; the decentralized loop adds the belief spread, whose thick
-  // line is the worst target's; tracking from detections, GOSPA.
+  // line is the worst target's (of detections: the GOSPA between robots' beliefs); tracking from
+  // detections, GOSPA.
   std::vector<TimePanel> panels;
   panels.push_back(target_panel(result, targets, "tr(P) (m\u00B2)", "mean over targets",
                                 [](const TargetRecord& t) { return t.estimate.covariance.trace(); }, mean_covariance_trace));
   panels.back().may_be_logarithmic = true;
   panels.push_back(target_panel(result, targets, "error (m)", "err_T (mean)",
                                 [](const TargetRecord& t) { return (t.estimate.mean - t.truth).norm(); }, mean_estimation_error));
-  if (result.scenario.fleet.communication)
+  if (result.scenario.fleet.communication && tracked)
+    panels.push_back(belief_gospa_panel(result));
+  else if (result.scenario.fleet.communication)
     panels.push_back(target_panel(result, targets, "belief spread (m)", "worst target",
                                   [](const TargetRecord& t) { return t.spread; }, [](const StepRecord& step) {
                                     return std::ranges::max(step.targets, {}, &TargetRecord::spread).spread;

@@ -53,14 +53,14 @@ nlohmann::ordered_json median(std::vector<double> values) {
 
 std::string steps_csv(const SimulationResult& result) {
   // The decentralized loop adds its radio's step (the same on each of the step's rows) and the
-  // target's belief spread; tracking from detections its step's GOSPA, detections and tracks,
+  // target's belief spread (tracking detections: the step's GOSPA between robots' beliefs); tracking from detections its step's GOSPA, detections and tracks,
   // and a row only for each target alive, its estimate (its paired track's) empty when it has none;
   // a search map its total mass after the step.
   const bool decentralized = result.scenario.fleet.communication.has_value();
   const bool detections = tracks_detections(result.scenario);
   const bool search = result.scenario.search.has_value();
   std::string csv = "step,time,target,true_x,true_y,estimate_x,estimate_y,cov_xx,cov_xy,cov_yy,cov_trace,error,robots,actions,measured";
-  if (decentralized) csv += ",rounds,bytes,duplicated,spread";
+  if (decentralized) csv += detections ? ",rounds,bytes,duplicated,belief_gospa_mean,belief_gospa_max" : ",rounds,bytes,duplicated,spread";
   if (detections)
     csv += ",track,gospa,gospa_localisation,gospa_missed,gospa_false,detections,clutter,tracks_confirmed,tracks_tentative";
   if (search) csv += ",search_mass";
@@ -82,7 +82,11 @@ std::string steps_csv(const SimulationResult& result) {
       if (decentralized) {
         const RadioRecord radio = step.radio.value_or(RadioRecord{});
         csv += ',' + std::to_string(radio.planning.rounds) + ',' + std::to_string(radio.bytes()) + ',' +
-               joined(radio.planning.duplicated_robots, [](int r) { return std::to_string(r); }) + ',' + number(t.spread);
+               joined(radio.planning.duplicated_robots, [](int r) { return std::to_string(r); }) + ',';
+        if (const std::optional<DetectionRecord>& d = step.detection)
+          csv += number(d->belief_gospa_mean) + ',' + number(d->belief_gospa_max);
+        else
+          csv += number(t.spread);
       }
       if (detections) {
         const DetectionRecord d = step.detection.value_or(DetectionRecord{});

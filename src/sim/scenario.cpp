@@ -304,9 +304,6 @@ void validate(const Scenario& scenario) {
   validate_presence(scenario);
   if (scenario.fleet.communication) {
     validate(*scenario.fleet.communication, scenario);
-    if (tracks_detections(scenario))
-      throw InvalidInput("tracker.association", "the decentralized loop (a communication section) tracks labelled "
-                                                "measurements only: association known (detections there: issue 34)");
     if (scenario.search)
       throw InvalidInput("search", "the decentralized loop (a communication section) has no shared search map: "
                                    "each robot would need its own");

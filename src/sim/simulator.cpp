@@ -16,6 +16,7 @@
 #include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/gospa.hpp"
+#include "mrtt/tracking/robot_scan_tracker.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
 #include "mrtt/tracking/track_planning.hpp"
 #include "mrtt/tracking/tracker.hpp"
@@ -33,30 +34,53 @@ std::vector<int> worst_attack(const Scenario& scenario, std::span<const std::opt
       .attack;
 }
 
-/// The step's measurements shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up starts
-/// with its own and broadcasts what is new to it each round, until no robot has news or the
-/// radio's max_rounds (default: one per robot).
-detail::RoundAccount exchange_measurements(std::vector<RobotTracker>& trackers, const std::vector<std::vector<int>>& graph,
-                                           std::span<const std::optional<Pose>> poses, const Communication& radio, int step,
-                                           std::span<const TargetObservation> observations) {
-  const std::size_t N = trackers.size();
-  for (std::size_t i = 0; i < N; ++i)
-    if (poses[i]) trackers[i].begin_exchange(observations);
-  using Observations = std::vector<SharedObservation>;
-  return detail::run_rounds<Observations>(
+/// The step's news shared over `graph` (DESIGN.md §6 "Closed loop"): each robot up has begun
+/// the exchange with its own (measurements or a scan) and broadcasts what is new to it each round,
+/// until no robot has news or the radio's max_rounds (default: one per robot).
+template <class Item, class Holder>
+detail::RoundAccount exchange_over(std::vector<Holder>& holders, const std::vector<std::vector<int>>& graph,
+                                   std::span<const std::optional<Pose>> poses, const Communication& radio, int step) {
+  using Items = std::vector<Item>;
+  return detail::run_rounds<Items>(
       radio, graph,
       {.traffic = RadioTraffic::measurements,
        .step = static_cast<std::uint64_t>(step),
-       .last_round = radio.max_rounds.value_or(static_cast<int>(N))},
-      [&](std::size_t i) -> std::optional<detail::Broadcast<Observations>> {
+       .last_round = radio.max_rounds.value_or(static_cast<int>(holders.size()))},
+      [&](std::size_t i) -> std::optional<detail::Broadcast<Items>> {
         if (!poses[i]) return std::nullopt;
-        Observations news = trackers[i].outbox();
+        Items news = holders[i].outbox();
         if (news.empty()) return std::nullopt;
         const std::int64_t bytes = broadcast_bytes(news);
-        return detail::Broadcast<Observations>{std::move(news), bytes};
+        return detail::Broadcast<Items>{std::move(news), bytes};
       },
-      [&](std::size_t receiver, const Observations& news) { trackers[receiver].receive(news); },
+      [&](std::size_t receiver, const Items& news) { holders[receiver].receive(news); },
       [](bool any_sent) { return !any_sent; });
+}
+
+/// The step's measurements shared over `graph`, each robot up starting with its own.
+detail::RoundAccount exchange_measurements(std::vector<RobotTracker>& trackers, const std::vector<std::vector<int>>& graph,
+                                           std::span<const std::optional<Pose>> poses, const Communication& radio, int step,
+                                           std::span<const TargetObservation> observations) {
+  for (std::size_t i = 0; i < trackers.size(); ++i)
+    if (poses[i]) trackers[i].begin_exchange(observations);
+  return exchange_over<SharedObservation>(trackers, graph, poses, radio, step);
+}
+
+/// The radio's record of a step: the planners' accounting, the exchange's, and the links (those
+/// over which a broadcast of either was lost marked).
+RadioRecord radio_record(const NetworkReport& planning, const std::vector<std::array<int, 2>>& planning_dropped,
+                         const detail::RoundAccount& exchange, const std::vector<std::array<int, 2>>& links) {
+  RadioRecord radio{.planning = planning, .exchange_rounds = exchange.rounds, .exchange_bytes = exchange.bytes};
+  for (const std::array<int, 2>& link : links)
+    radio.links.push_back({link[0], link[1], std::ranges::binary_search(planning_dropped, link) ||
+                                                 std::ranges::binary_search(exchange.dropped_links, link)});
+  return radio;
+}
+
+/// The index of the first robot up (0 when none is).
+std::size_t first_up(std::span<const std::optional<Pose>> poses) {
+  const auto first = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
+  return first == poses.end() ? 0 : static_cast<std::size_t>(first - poses.begin());
 }
 
 /// The largest distance between two robots' estimates of `target`, among the robots up.
@@ -244,17 +268,12 @@ class DecentralizedTracking final : public LabelledTracking {
   }
   /// The first robot up's.
   const TargetBank& shown(std::span<const std::optional<Pose>> poses) const override {
-    const auto first = std::ranges::find_if(poses, [](const std::optional<Pose>& pose) { return pose.has_value(); });
-    return trackers_[first == poses.end() ? 0 : static_cast<std::size_t>(first - poses.begin())].bank();
+    return trackers_[first_up(poses)].bank();
   }
   void record(StepRecord& next, std::span<const std::optional<Pose>> poses) const override {
     next.beliefs = beliefs();
     for (std::size_t j = 0; j < next.targets.size(); ++j) next.targets[j].spread = belief_spread(next.beliefs, poses, j);
-    RadioRecord radio{.planning = planning_, .exchange_rounds = exchange_.rounds, .exchange_bytes = exchange_.bytes};
-    for (const std::array<int, 2>& link : links_)
-      radio.links.push_back({link[0], link[1], std::ranges::binary_search(planning_dropped_, link) ||
-                                                   std::ranges::binary_search(exchange_.dropped_links, link)});
-    next.radio = std::move(radio);
+    next.radio = radio_record(planning_, planning_dropped_, exchange_, links_);
   }
 
   std::vector<std::vector<Estimate>> beliefs() const {
@@ -284,6 +303,105 @@ std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vecto
   return known;
 }
 
+/// A track's filter that has left the representable range stops the run, as a target's does.
+void check_track(const Estimate& estimate, int step, int track, const char* stage) {
+  const Eigen::Matrix2d& P = estimate.covariance;
+  if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) return;
+  throw SolverError("step " + std::to_string(step) + ", track " + std::to_string(track) + ": the " + stage +
+                    " estimate is no longer finite and positive definite (covariance trace " + std::to_string(P.trace()) + ")");
+}
+
+/// The record's targets and tracks, paired by GOSPA, from the world and `tracks` as they are.
+void record_tracks(const World& world, std::span<const Track> tracks, double cutoff, StepRecord& next,
+                   const std::vector<Track>& deleted = {}) {
+  std::vector<int> alive_targets;
+  std::vector<Eigen::Vector2d> truths, means;
+  std::vector<const Track*> confirmed;
+  for (std::size_t j = 0; j < world.targets().size(); ++j) {
+    next.targets.push_back({world.targets()[j], Estimate{}, {}});
+    TargetRecord& target = next.targets.back();
+    target.alive = world.alive(static_cast<int>(j));
+    target.estimated = false;
+    if (target.alive) alive_targets.push_back(static_cast<int>(j)), truths.push_back(target.truth);
+  }
+  DetectionRecord d;
+  for (const Track& track : tracks) {
+    d.tracks.push_back({track, -1});
+    if (track.status != TrackStatus::confirmed) {
+      ++d.tentative;
+      continue;
+    }
+    ++d.confirmed;
+    confirmed.push_back(&track);
+    means.push_back(track.estimate.mean);
+  }
+  const Gospa g = gospa(truths, means, cutoff);
+  for (std::size_t r = 0; r < truths.size(); ++r) {
+    const int k = g.track_of_truth[r];
+    if (k < 0) continue;
+    const Track& track = *confirmed[static_cast<std::size_t>(k)];
+    TargetRecord& target = next.targets[static_cast<std::size_t>(alive_targets[r])];
+    target.track = track.id;
+    target.estimate = track.estimate;
+    target.estimated = true;
+    std::ranges::find(d.tracks, track.id, [](const TrackRecord& t) { return t.track.id; })->target = alive_targets[r];
+  }
+  for (const Track& track : deleted) d.tracks.push_back({track, -1});
+  d.gospa = g.distance;
+  d.gospa_localisation = g.localisation;
+  d.gospa_missed = g.missed;
+  d.gospa_false = g.false_tracks;
+  next.detection = std::move(d);
+}
+
+/// The teams that measure, each with the id of the track it planned on (in its members' tracker),
+/// and the true target each finds where its track is predicted (-1: none).
+struct MeasuringTeams {
+  std::vector<TeamAssignment> teams{};  ///< targets: the world's
+  std::vector<int> track_of_team{};
+};
+
+/// The world's scans of the step: with `measure: team`, each sensor pointed at its team's track
+/// (an idle robot's at none).
+WorldDetections detect_aimed(World& world, const MeasuringTeams& measuring, bool aimed) {
+  WorldDetections detections = world.detect(measuring.teams);
+  if (!aimed) return detections;
+  for (Scan& scan : detections.scans) scan.aimed_track = -1;
+  for (std::size_t t = 0; t < measuring.teams.size(); ++t)
+    for (const int robot : measuring.teams[t].robots)
+      for (Scan& scan : detections.scans)
+        if (scan.robot == robot) scan.aimed_track = measuring.track_of_team[t];
+  return detections;
+}
+
+/// Adds to `next` (its tracks recorded) what the step's scans and teams were.
+void record_detections(StepRecord& next, const WorldDetections& detections, const TrackerStepReport& report,
+                       const MeasuringTeams& measuring) {
+  DetectionRecord& d = *next.detection;
+  d.detections = report.detections;
+  d.clutter = detections.clutter;
+  d.gnn_clusters = report.gnn_clusters;
+  for (std::size_t k = 0; k < detections.scans.size(); ++k) {
+    const Scan& scan = detections.scans[k];
+    for (std::size_t n = 0; n < scan.detections.size(); ++n)
+      d.reported.push_back({scan.robot, scan.detections[n], detections.sources[k][n]});
+  }
+  for (const std::vector<int>& sources : detections.sources)
+    for (const int target : sources)
+      if (target >= 0) next.targets[static_cast<std::size_t>(target)].measured = true;
+  const std::vector<TeamAssignment>& teams = measuring.teams;
+  for (std::size_t t = 0; t < teams.size(); ++t) {
+    for (const int robot : teams[t].robots) {
+      next.robots[static_cast<std::size_t>(robot)].target = teams[t].target;
+      next.robots[static_cast<std::size_t>(robot)].track = measuring.track_of_team[t];
+    }
+    if (teams[t].target < 0) continue;
+    std::vector<int>& robots = next.targets[static_cast<std::size_t>(teams[t].target)].robots;
+    robots.insert(robots.end(), teams[t].robots.begin(), teams[t].robots.end());
+    std::ranges::sort(robots);
+  }
+}
+
 /// Tracking from unlabelled detections (DESIGN.md §9): one Tracker for the team. The planner
 /// plans on its confirmed and tentative tracks, a team aims its sensors where its track is (and
 /// finds the true target there, if any), every robot up reports a scan with its clutter, and
@@ -299,7 +417,7 @@ class DetectionTracking final : public Simulator::Tracking {
 
   void predict(int step, double time) override {
     predicted_ = tracker_.predicted(time);
-    for (std::size_t k = 0; k < predicted_.size(); ++k) check_estimate(predicted_[k], step, tracker_.tracks()[k].id, "predicted");
+    for (std::size_t k = 0; k < predicted_.size(); ++k) check_track(predicted_[k], step, tracker_.tracks()[k].id, "predicted");
   }
   /// Over the confirmed tracks, then the tentative ones with the robots left idle (plan_tracks).
   Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap* search) override {
@@ -309,103 +427,195 @@ class DetectionTracking final : public Simulator::Tracking {
 
   void measure(const Plan& plan, std::span<const std::optional<Pose>>, World& world, StepRecord& next) override {
     // The planner's targets are the tracks; each team finds the true target where its track is.
-    std::vector<TeamAssignment> teams = teams_with_backups(plan);
-    std::vector<int> track_of_team;
-    for (TeamAssignment& team : teams) {
-      track_of_team.push_back(tracker_.tracks()[static_cast<std::size_t>(team.target)].id);
+    MeasuringTeams measuring{teams_with_backups(plan)};
+    for (TeamAssignment& team : measuring.teams) {
+      measuring.track_of_team.push_back(tracker_.tracks()[static_cast<std::size_t>(team.target)].id);
       team.target = world.target_near(predicted_[static_cast<std::size_t>(team.target)], gate_probability_);
     }
-    WorldDetections detections = world.detect(teams);
-    if (aimed_) {  // each sensor is pointed at its team's track, an idle robot's at none
-      for (Scan& scan : detections.scans) scan.aimed_track = -1;
-      for (std::size_t t = 0; t < teams.size(); ++t)
-        for (const int robot : teams[t].robots)
-          for (Scan& scan : detections.scans)
-            if (scan.robot == robot) scan.aimed_track = track_of_team[t];
-    }
+    const WorldDetections detections = detect_aimed(world, measuring, aimed_);
     const TrackerStepReport report = tracker_.step(next.time, detections.scans);
-    for (const Track& track : tracker_.tracks()) check_estimate(track.estimate, next.step, track.id, "updated");
-    record(world, next, report.deleted);
-    DetectionRecord& d = *next.detection;
-    d.detections = report.detections;
-    d.clutter = detections.clutter;
-    d.gnn_clusters = report.gnn_clusters;
-    for (std::size_t k = 0; k < detections.scans.size(); ++k) {
-      const Scan& scan = detections.scans[k];
-      for (std::size_t n = 0; n < scan.detections.size(); ++n)
-        d.reported.push_back({scan.robot, scan.detections[n], detections.sources[k][n]});
-    }
-    for (const std::vector<int>& sources : detections.sources)
-      for (const int target : sources)
-        if (target >= 0) next.targets[static_cast<std::size_t>(target)].measured = true;
-    for (std::size_t t = 0; t < teams.size(); ++t) {
-      for (const int robot : teams[t].robots) {
-        next.robots[static_cast<std::size_t>(robot)].target = teams[t].target;
-        next.robots[static_cast<std::size_t>(robot)].track = track_of_team[t];
-      }
-      if (teams[t].target < 0) continue;
-      std::vector<int>& robots = next.targets[static_cast<std::size_t>(teams[t].target)].robots;
-      robots.insert(robots.end(), teams[t].robots.begin(), teams[t].robots.end());
-      std::ranges::sort(robots);
-    }
+    for (const Track& track : tracker_.tracks()) check_track(track.estimate, next.step, track.id, "updated");
+    record_tracks(world, tracker_.tracks(), cutoff_, next, report.deleted);
+    record_detections(next, detections, report, measuring);
   }
 
-  /// The record's targets and tracks, paired by GOSPA, from the world and the tracker as they are.
-  void record(const World& world, StepRecord& next, const std::vector<Track>& deleted = {}) const {
-    std::vector<int> alive_targets;
-    std::vector<Eigen::Vector2d> truths, means;
-    std::vector<const Track*> confirmed;
-    for (std::size_t j = 0; j < world.targets().size(); ++j) {
-      next.targets.push_back({world.targets()[j], Estimate{}, {}});
-      TargetRecord& target = next.targets.back();
-      target.alive = world.alive(static_cast<int>(j));
-      target.estimated = false;
-      if (target.alive) alive_targets.push_back(static_cast<int>(j)), truths.push_back(target.truth);
-    }
-    DetectionRecord d;
-    for (const Track& track : tracker_.tracks()) {
-      d.tracks.push_back({track, -1});
-      if (track.status != TrackStatus::confirmed) {
-        ++d.tentative;
-        continue;
-      }
-      ++d.confirmed;
-      confirmed.push_back(&track);
-      means.push_back(track.estimate.mean);
-    }
-    const Gospa g = gospa(truths, means, cutoff_);
-    for (std::size_t r = 0; r < truths.size(); ++r) {
-      const int k = g.track_of_truth[r];
-      if (k < 0) continue;
-      const Track& track = *confirmed[static_cast<std::size_t>(k)];
-      TargetRecord& target = next.targets[static_cast<std::size_t>(alive_targets[r])];
-      target.track = track.id;
-      target.estimate = track.estimate;
-      target.estimated = true;
-      std::ranges::find(d.tracks, track.id, [](const TrackRecord& t) { return t.track.id; })->target = alive_targets[r];
-    }
-    for (const Track& track : deleted) d.tracks.push_back({track, -1});
-    d.gospa = g.distance;
-    d.gospa_localisation = g.localisation;
-    d.gospa_missed = g.missed;
-    d.gospa_false = g.false_tracks;
-    next.detection = std::move(d);
-  }
+  /// The record's targets and tracks at the start.
+  void record(const World& world, StepRecord& next) const { record_tracks(world, tracker_.tracks(), cutoff_, next); }
 
  private:
-  /// A track's filter that has left the representable range stops the run, as a target's does.
-  static void check_estimate(const Estimate& estimate, int step, int track, const char* stage) {
-    const Eigen::Matrix2d& P = estimate.covariance;
-    if (estimate.mean.allFinite() && P.allFinite() && P(0, 0) > 0.0 && P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0) > 0.0) return;
-    throw SolverError("step " + std::to_string(step) + ", track " + std::to_string(track) + ": the " + stage +
-                      " estimate is no longer finite and positive definite (covariance trace " + std::to_string(P.trace()) + ")");
-  }
-
   Tracker tracker_;
   Planner& planner_;
   bool aimed_;  ///< `measure: team`
   double gate_probability_, cutoff_;
   std::vector<Estimate> predicted_{};  ///< the live tracks', at the step's end
+};
+
+/// Whether two trackers hold the same tracks: ids, life cycle and estimates, bit for bit.
+bool same_tracks(std::span<const Track> a, std::span<const Track> b) {
+  return std::ranges::equal(a, b, [](const Track& x, const Track& y) {
+    return x.id == y.id && x.status == y.status && x.hits == y.hits && x.misses == y.misses && x.age == y.age &&
+           x.estimate.mean == y.estimate.mean && x.estimate.covariance == y.estimate.covariance;
+  });
+}
+
+/// GOSPA between every two robots' confirmed tracks (robots up): mean and max over the pairs.
+std::array<double, 2> belief_gospa(const std::vector<std::vector<Track>>& beliefs, std::span<const std::optional<Pose>> poses,
+                                   double cutoff) {
+  std::vector<std::vector<Eigen::Vector2d>> means(beliefs.size());
+  for (std::size_t i = 0; i < beliefs.size(); ++i)
+    for (const Track& track : beliefs[i])
+      if (track.status == TrackStatus::confirmed) means[i].push_back(track.estimate.mean);
+  double sum = 0.0, max = 0.0, pairs = 0.0;
+  for (std::size_t a = 0; a < beliefs.size(); ++a)
+    for (std::size_t b = a + 1; b < beliefs.size(); ++b)
+      if (poses[a] && poses[b]) {
+        const double d = gospa(means[a], means[b], cutoff).distance;
+        sum += d, max = std::max(max, d), pairs += 1.0;
+      }
+  return {pairs > 0.0 ? sum / pairs : 0.0, max};
+}
+
+/// Tracking from unlabelled detections in the decentralized closed loop (DESIGN.md §6, §9): one
+/// tracker of detections per robot. The robots up that hold the same tracks plan together over
+/// the step's radio, confirmed tracks first (plan_confirmed_first over plan_over_radio), naming a
+/// target by its index in their common track list; robots that disagree do not take each other's
+/// planning messages, so every team is formed among robots of one belief and feasibility holds in
+/// robot space whatever they believe (docs/decentralized.md "Detections"). Each robot aims at its
+/// own track, every robot up reports a scan, the scans travel over the same radio, and each robot
+/// associates the scans it holds.
+class DecentralizedDetectionTracking final : public Simulator::Tracking {
+ public:
+  DecentralizedDetectionTracking(const Scenario& scenario, const World& world, const Planner& planner,
+                                 const ScenarioCommunication& communication)
+      : planner_(planner),
+        communication_(communication),
+        aimed_(scenario.fleet.measure == Measure::team),
+        gate_probability_(scenario.tracker.gate_probability),
+        cutoff_(scenario.tracker.gospa_cutoff) {
+    const Tracker tracker(association_settings(scenario), known_tracks(scenario, world.initial_estimates()));
+    for (std::size_t i = 0; i < scenario.fleet.robots.size(); ++i)
+      robots_.emplace_back(static_cast<int>(i), tracker, communication.radio.hops);
+    predicted_.resize(robots_.size());
+  }
+
+  void predict(int step, double time) override {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      const Tracker& tracker = robots_[i].tracker();
+      predicted_[i] = tracker.predicted(time);
+      for (std::size_t k = 0; k < predicted_[i].size(); ++k) check_track(predicted_[i][k], step, tracker.tracks()[k].id, "predicted");
+    }
+  }
+
+  Plan plan(int step, std::span<const std::optional<Pose>> poses, const SearchMap*) override {  // validate() refuses a map here
+    links_ = links_at(communication_, poses, step);
+    graph_ = neighbours_over(links_, static_cast<int>(poses.size()));
+    Communication radio = communication_.radio;
+    radio.links = links_;
+    group_.assign(robots_.size(), -1);
+    Plan plan;
+    plan.robots.assign(robots_.size(), RobotCommand{});
+    planning_dropped_.clear();
+    for (std::size_t leader = 0; leader < robots_.size(); ++leader) {
+      if (!poses[leader] || group_[leader] >= 0) continue;
+      // The robots up that hold the leader's tracks plan together; the others are not up to them.
+      const std::vector<Track>& tracks = robots_[leader].tracker().tracks();
+      std::vector<std::optional<Pose>> members(poses.size());
+      for (std::size_t i = leader; i < robots_.size(); ++i)
+        if (poses[i] && group_[i] < 0 && same_tracks(robots_[i].tracker().tracks(), tracks))
+          group_[i] = static_cast<int>(leader), members[i] = poses[i];
+      const Plan planned = plan_confirmed_first(members, tracks, false, [&](std::span<const std::optional<Pose>> robots, const std::vector<int>& chosen) {
+        std::vector<Estimate> targets;
+        for (const int k : chosen) targets.push_back(predicted_[leader][static_cast<std::size_t>(k)]);
+        const std::vector<std::vector<Estimate>> beliefs(robots_.size(), targets);  // the members' are all the leader's
+        RadioPlan over = plan_over_radio(planner_, step, robots, beliefs, radio);
+        planning_dropped_.insert(planning_dropped_.end(), over.dropped_links.begin(), over.dropped_links.end());
+        return plan_renamed(std::move(over.plan), chosen);
+      });
+      for (std::size_t i = 0; i < robots_.size(); ++i)
+        if (members[i]) plan.robots[i] = planned.robots[i];
+      Assignment& a = plan.result.assignment;
+      const Assignment& b = planned.result.assignment;
+      a.teams.insert(a.teams.end(), b.teams.begin(), b.teams.end());  // targets: indices into their members' tracks
+      a.idle_robots.insert(a.idle_robots.end(), b.idle_robots.begin(), b.idle_robots.end());
+      a.value += b.value;
+      a.algorithm = b.algorithm, a.team_size = b.team_size;
+      const NetworkReport network = planned.result.network.value_or(NetworkReport{});
+      if (!plan.result.network) plan.result.network = network;
+      else add_report(*plan.result.network, network, false);
+      plan.seconds += planned.seconds;
+    }
+    std::ranges::sort(plan.result.assignment.idle_robots);
+    std::ranges::sort(planning_dropped_);
+    planning_dropped_.erase(std::unique(planning_dropped_.begin(), planning_dropped_.end()), planning_dropped_.end());
+    planning_ = plan.result.network.value_or(NetworkReport{});
+    return plan;
+  }
+  std::vector<Estimate> planned(std::span<const std::optional<Pose>> poses) const override { return predicted_[first_up(poses)]; }
+
+  void measure(const Plan& plan, std::span<const std::optional<Pose>> poses, World& world, StepRecord& next) override {
+    // Each robot's target is its own track; the robots of one belief with one track are a team.
+    MeasuringTeams measuring;
+    std::vector<std::array<int, 2>> keys;  // (group, track index) per team
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      const RobotCommand& command = plan.robots[i];
+      if (!poses[i] || command.status != RobotStatus::assigned || command.target < 0) continue;
+      const std::array<int, 2> key{group_[i], command.target};
+      auto at = std::ranges::find(keys, key);
+      if (at == keys.end()) {
+        const auto k = static_cast<std::size_t>(command.target);
+        keys.push_back(key);
+        measuring.teams.push_back({world.target_near(predicted_[i][k], gate_probability_), {}, {}});
+        measuring.track_of_team.push_back(robots_[i].tracker().tracks()[k].id);
+        at = keys.end() - 1;
+      }
+      TeamAssignment& team = measuring.teams[static_cast<std::size_t>(at - keys.begin())];
+      team.robots.push_back(static_cast<int>(i));
+      team.actions.push_back(command.action);
+    }
+    const WorldDetections detections = detect_aimed(world, measuring, aimed_);
+    for (const Scan& scan : detections.scans) robots_[static_cast<std::size_t>(scan.robot)].begin_exchange(next.time, scan);
+    exchange_ = exchange_over<SharedScan>(robots_, graph_, poses, communication_.radio, next.step);
+    TrackerStepReport shown;
+    const std::size_t first = first_up(poses);
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      if (!poses[i]) continue;
+      TrackerStepReport report = robots_[i].step();
+      for (const Track& track : robots_[i].tracker().tracks()) check_track(track.estimate, next.step, track.id, "updated");
+      if (i == first) shown = std::move(report);
+    }
+    record_tracks(world, robots_[first].tracker().tracks(), cutoff_, next, shown.deleted);
+    record_detections(next, detections, shown, measuring);
+    record(next, poses);
+    next.radio = radio_record(planning_, planning_dropped_, exchange_, links_);
+  }
+
+  /// The robots' tracks and the spread between them.
+  void record(StepRecord& next, std::span<const std::optional<Pose>> poses) const {
+    DetectionRecord& d = *next.detection;
+    for (const RobotScanTracker& robot : robots_) d.robot_tracks.push_back(robot.tracker().tracks());
+    const std::array<double, 2> spread = belief_gospa(d.robot_tracks, poses, cutoff_);
+    d.belief_gospa_mean = spread[0], d.belief_gospa_max = spread[1];
+  }
+  /// The record's targets and tracks at the start: every robot's are the scenario's priors.
+  void record(const World& world, StepRecord& next) const {
+    record_tracks(world, robots_[0].tracker().tracks(), cutoff_, next);
+    for (const RobotScanTracker& robot : robots_) next.detection->robot_tracks.push_back(robot.tracker().tracks());
+  }
+
+ private:
+  const Planner& planner_;
+  const ScenarioCommunication& communication_;
+  bool aimed_;  ///< `measure: team`
+  double gate_probability_, cutoff_;
+  std::vector<RobotScanTracker> robots_{};
+  std::vector<std::vector<Estimate>> predicted_{};  ///< per robot: its live tracks', at the step's end
+  // This step's radio, as planned over, and the belief each robot up planned with (its leader).
+  std::vector<std::array<int, 2>> links_{};
+  std::vector<std::vector<int>> graph_{};
+  std::vector<int> group_{};
+  NetworkReport planning_{};
+  std::vector<std::array<int, 2>> planning_dropped_{};
+  detail::RoundAccount exchange_{};
 };
 
 }  // namespace
@@ -465,6 +675,12 @@ Simulator::Simulator(Scenario scenario, SimulationOptions options) : options_(st
   if (kept.search) {
     loop_->search = Search{SearchMap(kept.world.width, kept.world.height, *kept.search, kept.world.detection)};
     current_.search = loop_->search->record();
+  }
+  if (tracks_detections(kept) && kept.fleet.communication) {
+    auto tracking = std::make_unique<DecentralizedDetectionTracking>(kept, w, loop_->planner, *kept.fleet.communication);
+    tracking->record(w, current_);
+    loop_->tracking = std::move(tracking);
+    return;
   }
   if (tracks_detections(kept)) {
     auto tracking = std::make_unique<DetectionTracking>(kept, w, loop_->planner);
@@ -549,6 +765,7 @@ std::size_t simulation_bytes(const Scenario& scenario) {
                 (targets + births + clutter) * (sizeof(TrackRecord) + 200.0) +
                 // the detections, about one per target, and their marks in the replay page
                 (targets + births + clutter) * (sizeof(ReportedDetection) + 60.0);
+    if (scenario.fleet.communication) per_step += robots * (targets + births + clutter) * sizeof(Track);  // every robot's tracks
   }
   if (const std::optional<SearchSettings>& search = scenario.search; search && search->cell > 0.0) {
     // The map's cells: a record's, and a number in the replay page (validate() refuses a bad cell).

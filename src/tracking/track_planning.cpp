@@ -9,15 +9,7 @@
 
 namespace mrtt {
 
-namespace {
-
-/// The planner's plan over the tracks `chosen` (indices into `predicted`), its targets renamed
-/// from positions in `chosen` to those indices.
-Plan plan_over(Planner& planner, int step, std::span<const std::optional<Pose>> poses, std::span<const Estimate> predicted,
-               const std::vector<int>& chosen, const SearchMap* search) {
-  std::vector<Estimate> targets;
-  for (const int k : chosen) targets.push_back(predicted[static_cast<std::size_t>(k)]);
-  Plan plan = planner.plan(step, poses, targets, search);
+Plan plan_renamed(Plan plan, const std::vector<int>& chosen) {
   const auto track = [&](int target) { return chosen[static_cast<std::size_t>(target)]; };
   Assignment& a = plan.result.assignment;
   for (TeamAssignment& team : a.teams) team.target = track(team.target);
@@ -31,17 +23,12 @@ Plan plan_over(Planner& planner, int step, std::span<const std::optional<Pose>> 
   return plan;
 }
 
-}  // namespace
-
-Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>> poses, std::span<const Track> tracks,
-                 std::span<const Estimate> predicted, const SearchMap* search) {
-  if (predicted.size() != tracks.size())
-    throw InvalidInput("predicted", "one estimate per track: " + std::to_string(tracks.size()) + " tracks, " +
-                                        std::to_string(predicted.size()) + " estimates");
+Plan plan_confirmed_first(std::span<const std::optional<Pose>> poses, std::span<const Track> tracks, bool search,
+                          const TrackSubsetPlanner& plan_subset) {
   std::vector<int> confirmed, tentative;
   for (std::size_t k = 0; k < tracks.size(); ++k)
     (tracks[k].status == TrackStatus::confirmed ? confirmed : tentative).push_back(static_cast<int>(k));
-  Plan plan = plan_over(planner, step, poses, predicted, confirmed, search);
+  Plan plan = plan_subset(poses, confirmed);
   std::vector<std::optional<Pose>> idle(poses.begin(), poses.end());
   for (std::size_t r = 0; r < idle.size(); ++r)
     if (plan.robots[r].status != RobotStatus::idle) idle[r].reset();
@@ -49,7 +36,7 @@ Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>
       std::ranges::none_of(idle, [](const auto& pose) { return pose.has_value(); }))
     return plan;
 
-  const Plan second = plan_over(planner, step, idle, predicted, tentative, search);
+  const Plan second = plan_subset(idle, tentative);
   Assignment& a = plan.result.assignment;
   const Assignment& b = second.result.assignment;
   for (std::size_t r = 0; r < plan.robots.size(); ++r)  // the second plan's idle robots search without those it assigned
@@ -62,8 +49,22 @@ Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>
   std::ranges::sort(a.uncovered_targets);
   a.uncovered_reasons.insert(b.uncovered_reasons.begin(), b.uncovered_reasons.end());
   a.value += b.value;
+  if (plan.result.network && second.result.network) add_report(*plan.result.network, *second.result.network, true);
   plan.seconds += second.seconds;
   return plan;
+}
+
+Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>> poses, std::span<const Track> tracks,
+                 std::span<const Estimate> predicted, const SearchMap* search) {
+  if (predicted.size() != tracks.size())
+    throw InvalidInput("predicted", "one estimate per track: " + std::to_string(tracks.size()) + " tracks, " +
+                                        std::to_string(predicted.size()) + " estimates");
+  return plan_confirmed_first(poses, tracks, search != nullptr,
+                              [&](std::span<const std::optional<Pose>> robots, const std::vector<int>& chosen) {
+                                std::vector<Estimate> targets;
+                                for (const int k : chosen) targets.push_back(predicted[static_cast<std::size_t>(k)]);
+                                return plan_renamed(planner.plan(step, robots, targets, search), chosen);
+                              });
 }
 
 }  // namespace mrtt

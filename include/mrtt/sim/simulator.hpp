@@ -90,6 +90,12 @@ struct DetectionRecord {
   std::vector<ReportedDetection> reported{};
   /// The live tracks after the step (ids increasing), then those the step deleted.
   std::vector<TrackRecord> tracks{};
+  /// Decentralized (one tracker per robot; `tracks` are the first robot up's): each fleet robot's
+  /// live tracks after the step, ids local to the robot; empty otherwise.
+  std::vector<std::vector<Track>> robot_tracks{};
+  /// Decentralized: GOSPA (the same cut-off) between two robots' confirmed tracks' means, mean and
+  /// max over the pairs of robots up (0 with fewer than two up).
+  double belief_gospa_mean = 0.0, belief_gospa_max = 0.0;
 };
 
 /// The search map after a step (DESIGN.md §10).
