@@ -884,5 +884,20 @@ TEST(DecentralizedDetections, UnderLossesAndPartitionsTheBeliefsDivergeAndEveryT
   }
 }
 
+TEST(DecentralizedDetections, PartitionClutterBeliefsDivergeDuringThePartitionAndReconvergeAfterIt) {
+  const Scenario s = shipped("partition-clutter");
+  const CommunicationPartition& cut = s.fleet.communication->partitions.at(0);
+  const SimulationResult result = simulate(s);
+  const auto spread = [&](int step) { return result.steps[static_cast<std::size_t>(step)].detection->belief_gospa_max; };
+  double before = 0.0, during = 0.0, late = 0.0;
+  for (int k = 1; k < cut.from_step; ++k) before = std::max(before, spread(k));
+  for (int k = cut.from_step; k < cut.to_step; ++k) during = std::max(during, spread(k));
+  const int settled = cut.to_step + static_cast<int>(std::lround(10.0 / s.dt));
+  for (int k = settled; k <= s.steps; ++k) late = std::max(late, spread(k));
+  EXPECT_EQ(before, 0.0) << "one radio, no losses: every robot holds every scan";
+  EXPECT_GT(during, 0.2) << "each group tracks only its own scans";
+  EXPECT_LT(late, 0.05) << "from 10 s after the rejoin on";
+}
+
 }  // namespace
 }  // namespace mrtt
