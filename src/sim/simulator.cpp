@@ -293,16 +293,6 @@ class DecentralizedTracking final : public LabelledTracking {
   detail::RoundAccount exchange_{};
 };
 
-/// The targets present at t = 0 as the tracker of detections knows them: confirmed tracks with
-/// their priors' estimates (track j is the j-th of them).
-std::vector<KnownTarget> known_tracks(const Scenario& scenario, const std::vector<Estimate>& initial) {
-  std::vector<KnownTarget> known;
-  const std::vector<TargetModel> models = tracker_models(scenario);
-  for (std::size_t j = 0; j < scenario.world.targets.size(); ++j)
-    if (known_at_start(scenario.world.targets[j])) known.push_back({initial[j], models[j]});
-  return known;
-}
-
 /// A track's filter that has left the representable range stops the run, as a target's does.
 void check_track(const Estimate& estimate, int step, int track, const char* stage) {
   const Eigen::Matrix2d& P = estimate.covariance;
@@ -629,11 +619,13 @@ struct Search {
 
   SearchRecord record() const { return {map.total(), {map.masses().begin(), map.masses().end()}}; }
 
-  /// The step's births' expected mass; every robot up's look from its new pose; and the cells of
-  /// each track the step confirmed emptied.
+  /// The step's births' expected mass (the world's birth process and the map's own birth rate);
+  /// every robot up's look from its new pose; and the cells of each track the step confirmed emptied.
   void update(const World& world, const StepRecord& next) {
     const Scenario& scenario = world.scenario();
     if (const std::optional<BirthProcess>& births = scenario.world.births) map.add(births->low, births->high, births->rate * scenario.dt);
+    if (const double rate = map.settings().birth_rate; rate > 0.0)
+      map.add({0.0, 0.0}, {scenario.world.width, scenario.world.height}, rate * scenario.dt);
     for (int i = 0; i < static_cast<int>(world.robots().size()); ++i)
       if (world.up(i)) map.observe(world.robots()[static_cast<std::size_t>(i)], sensing_region(scenario, i));
     if (next.detection) note_confirmed(*next.detection, true);

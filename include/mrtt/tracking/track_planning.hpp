@@ -4,7 +4,11 @@
 /// its team do the robots left idle plan over the tentative ones. A tentative track is mostly
 /// clutter, and its large covariance promises a large reduction: planned together, clutter would
 /// draw robots from the targets. A false *confirmed* track still draws a team, and a target with
-/// no track draws none.
+/// no track draws none. With a search map the robots left idle search it instead, and the
+/// tentative tracks draw none: a searching robot's scans confirm the real tentative tracks it
+/// passes, while robots held by tentative tracks (mostly their own clutter, in their own region)
+/// stop searching. On search.yaml with the one-step search, all targets were found in 1 of 20 runs
+/// planning the tentative tracks, in 4 of 20 without (docs/tracking.md, "Search").
 
 #include <functional>
 #include <optional>
@@ -29,15 +33,16 @@ using TrackSubsetPlanner = std::function<Plan(std::span<const std::optional<Pose
 Plan plan_renamed(Plan plan, const std::vector<int>& chosen);
 
 /// The confirmed-first step over `tracks` with any planner: `plan_subset` plans the confirmed
-/// tracks with every robot up, then the tentative ones with the robots it left idle (unless a
-/// confirmed track is uncovered). The two plans' values, teams, commands and network accounting
-/// add up; with `search`, the second plan's idle robots' search commands are kept.
+/// tracks with every robot up, then, unless `search` (a search map: the idle robots search) or a
+/// confirmed track is uncovered, the tentative ones with the robots it left idle. The two plans'
+/// values, teams, assigned commands and network accounting add up.
 Plan plan_confirmed_first(std::span<const std::optional<Pose>> poses, std::span<const Track> tracks, bool search,
                           const TrackSubsetPlanner& plan_subset);
 
 /// Plans step `step` for the robots with a pose (none: down) over `tracks`, whose estimates
 /// predicted to the step's end are `predicted` (one per track), with `planner`: the confirmed-first
-/// step. The plan names track k as target k. The robots idle in the end search `search`, if given.
+/// step. The plan names track k as target k. The robots idle in the end search `search`, if given;
+/// else the two plans' values add up.
 /// Throws InvalidInput when `predicted` and `tracks` differ in size.
 Plan plan_tracks(Planner& planner, int step, std::span<const std::optional<Pose>> poses, std::span<const Track> tracks,
                  std::span<const Estimate> predicted, const SearchMap* search = nullptr);
