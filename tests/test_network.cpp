@@ -116,6 +116,12 @@ void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t se
     }
     EXPECT_EQ(plan.value, centralized.value);
     EXPECT_EQ(plan.idle_robots, centralized.idle_robots);
+    for (std::size_t i = 0; i < run.decisions.size(); ++i) {  // a robot's own decision: its team's target, idle outside every team
+      const auto team = std::ranges::find_if(centralized.teams, [&](const TeamAssignment& t) {
+        return std::ranges::count(t.robots, static_cast<int>(i)) > 0;
+      });
+      EXPECT_EQ(run.decisions[i].target, team == centralized.teams.end() ? -1 : team->target) << "robot " << i;
+    }
     EXPECT_TRUE(run.network.duplicated_robots.empty() && run.network.undecided_robots.empty() &&
                 run.network.unmatched_robots.empty());
     if (algorithm == Algorithm::gather) {

@@ -805,9 +805,10 @@ void expect_same_track(const Track& a, const Track& b, const std::string& where)
 
 TEST(DecentralizedDetections, FullDeliveryGivesEveryRobotTheCentralTracksStepByStep) {
   // Every robot holds every scan and tracks them in robot order, so it holds the central
-  // tracker's tracks; on tracks that agree, gather is centralized greedy,
-  // so the robots move, and the world detects, as in the central run.
-  for (const auto& [name, algorithm] : {std::pair{"clutter", Algorithm::gather}, {"births", Algorithm::gather}}) {
+  // tracker's tracks; on tracks that agree, gather and distributed-greedy are centralized
+  // greedy, so the robots move, and the world detects, as in the central run.
+  for (const auto& [name, algorithm] : {std::pair{"clutter", Algorithm::gather}, {"births", Algorithm::gather},
+                                        {"clutter", Algorithm::distributed_greedy}, {"births", Algorithm::distributed_greedy}}) {
     const Scenario s = shipped(name);
     ASSERT_EQ(s.tracker.algorithm, Algorithm::greedy);
     const SimulationResult central = simulate(s);

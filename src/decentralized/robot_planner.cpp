@@ -106,6 +106,9 @@ void Protocol::receive(const Message& message) {
 
 void Protocol::decide(Decision decision) {
   if (decided()) return;
+  // A team worth nothing is no team: the assignment leaves its target uncovered and its robots
+  // idle (assignment_from_teams), and so does the robot's own decision.
+  if (!decision.idle() && decision.quality == 0.0) decision = Decision{};
   decision_ = std::move(decision);
   decided_round_ = round_;
 }
