@@ -85,6 +85,20 @@ void expect_settled(const NetworkReport& report) {
   EXPECT_EQ(report.undecided_robots, std::vector<int>{});
 }
 
+/// On a connected lossless graph without hop limit every robot that decided idle knows every team
+/// of the assignment: what it knows covered is exactly the targets the assignment covers. (A
+/// robot of distributed-greedy that joined a team early may not have seen the later phases' end
+/// when the last robot decides.)
+void expect_idle_robots_know_the_teams(const NetworkRun& run) {
+  std::vector<int> covered;
+  for (const TeamAssignment& team : run.assignment.teams) covered.push_back(team.target);
+  ASSERT_EQ(run.known_covered.size(), run.decisions.size());
+  for (std::size_t i = 0; i < run.known_covered.size(); ++i)
+    if (run.decisions[i].idle()) {
+      EXPECT_EQ(run.known_covered[i], covered) << "robot " << i;
+    }
+}
+
 /// On a connected lossless graph without hop limit, `algorithm` returns exactly the centralized
 /// greedy (teams, actions, values: the same doubles) on random instances of every team size,
 /// metric, fleet size below, at and above n·M, and graph shape; with `detection`, random p_D < 1
@@ -122,6 +136,7 @@ void expect_centralized_greedy(Algorithm algorithm, int trials, std::uint64_t se
       });
       EXPECT_EQ(run.decisions[i].target, team == centralized.teams.end() ? -1 : team->target) << "robot " << i;
     }
+    expect_idle_robots_know_the_teams(run);
     EXPECT_TRUE(run.network.duplicated_robots.empty() && run.network.undecided_robots.empty() &&
                 run.network.unmatched_robots.empty());
     if (algorithm == Algorithm::gather) {
@@ -207,6 +222,7 @@ TEST(Network, AuctionIsFeasibleOnConnectedLosslessGraphsAndItsValueIsReported) {
     expect_feasible(instance, run);
     expect_recount(run);
     expect_settled(run.network);  // long before max_rounds, no robot left out of its partners' team
+    expect_idle_robots_know_the_teams(run);
     const double reference = greedy(build_quality_table(instance)).value;
     const double ratio = reference > 0 ? run.assignment.value / reference : 1.0;
     ratio_sum += ratio, worst = std::min(worst, ratio);

@@ -178,8 +178,13 @@ class Auction final : public Protocol {
     changed_.insert(self), last_change_ = round_;
   }
 
+  std::vector<int> known_covered() const override { return covered_; }
+
   void decide_on_winners() {
     rank_claims();
+    for (const auto& [owner, word] : words_)
+      if (word.kind == BidKind::claim && word.quality > 0.0 && winning(word)) covered_.push_back(word.target);
+    std::ranges::sort(covered_);
     const Bid* holding = claim_of(view_.robot);
     if (const Bid* other = best_holding(view_.robot); other && (!holding || precedes(*other, *holding)))
       holding = other;
@@ -201,6 +206,7 @@ class Auction final : public Protocol {
   int farthest_ = 1;        ///< the most deliveries a word travelled to this robot
   int farthest_state_ = 0;  ///< and a state, when it started bidding
   bool changed_since_search_ = true;
+  std::vector<int> covered_{};  ///< the targets of the winning claims worth something, once decided
 };
 
 }  // namespace

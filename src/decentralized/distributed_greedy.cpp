@@ -102,6 +102,13 @@ class DistributedGreedy final : public Protocol {
     else if (message.phase == phase_) fold_phase(message);
   }
 
+  std::vector<int> known_covered() const override {
+    std::vector<int> covered;
+    for (int j = 0; j < targets_; ++j)
+      if (covered_[static_cast<std::size_t>(j)] && !worthless_.contains(j)) covered.push_back(j);
+    return covered;
+  }
+
   /// Whether something of this phase is still to be relayed: a robot leaves a phase only after
   /// passing on all it learned in it, or the neighbours behind it would wait for it in vain.
   bool unsent_phase_news() const {
@@ -243,6 +250,7 @@ class DistributedGreedy final : public Protocol {
   void settle_phase(const std::vector<Bid>& pairs, bool any) {
     for (const Bid& pair : pairs) {
       covered_[static_cast<std::size_t>(pair.target)] = true;
+      if (pair.quality == 0.0) worthless_.insert(pair.target);
       for (int r : pair.team) used_[static_cast<std::size_t>(r)] = true;
       if (std::ranges::find(pair.team, view_.robot) == pair.team.end()) continue;
       if (team_size_ == 1) {
@@ -283,6 +291,7 @@ class DistributedGreedy final : public Protocol {
     if (!lost && phase_ - accepted_in <= settings_.patience) return;
     used_[static_cast<std::size_t>(view_.robot)] = false;
     covered_[static_cast<std::size_t>(accepted_->target)] = false;
+    worthless_.erase(accepted_->target);
     accepted_.reset();
     if (over_) decide({});
   }
@@ -290,6 +299,7 @@ class DistributedGreedy final : public Protocol {
   StateFlood flood_;
   OwnedRows owned_{};
   std::vector<bool> used_, covered_;  ///< this robot's view of the greedy so far
+  std::set<int> worthless_{};         ///< the covered targets whose pair is worth nothing (no team)
   int phase_ = 0;
   bool phase_sent_ = false, over_ = false;
   int stalled_phases_ = 0;  ///< phases in a row that took no pair

@@ -31,6 +31,7 @@ class Gather final : public Protocol {
   }
 
   void take(const Message& message) override { flood_.take(message, true); }
+  std::vector<int> known_covered() const override { return covered_; }
 
   void decide_on_holdings() {
     const LocalStep step = local_step(view_, flood_.states());
@@ -38,12 +39,17 @@ class Gather final : public Protocol {
     const QualityTable table = build_quality_table(step.instance);
     evaluations_ += count_evaluations(step.instance, table);
     const int self = step.local_index(view_.robot);
-    for (const TeamAssignment& team : greedy(table).teams)
+    const std::vector<TeamAssignment> teams = greedy(table).teams;
+    for (const TeamAssignment& team : teams)
+      if (team.quality > 0.0) covered_.push_back(team.target);
+    std::ranges::sort(covered_);
+    for (const TeamAssignment& team : teams)
       if (std::ranges::find(team.robots, self) != team.robots.end()) return decide(fleet_decision(step, team));
     decide({});
   }
 
   StateFlood flood_;
+  std::vector<int> covered_{};  ///< the targets of the greedy's teams worth something
 };
 
 }  // namespace

@@ -251,6 +251,7 @@ NetworkRun simulate_network(const Instance& instance, Algorithm algorithm, const
   for (const RobotPlanner& planner : planners) {
     run.decisions.push_back(planner.decision());
     run.decided.push_back(!planner.timed_out());
+    run.known_covered.push_back(planner.known_covered());
   }
   return run;
 }

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "mrtt/decentralized/robot_planner.hpp"
 
@@ -33,6 +34,8 @@ class Protocol {
   bool timed_out() const { return timed_out_; }
   std::int64_t evaluations() const { return evaluations_; }
   int robot() const { return view_.robot; }
+  /// RobotPlanner::known_covered.
+  virtual std::vector<int> known_covered() const = 0;
 
  protected:
   /// The message of round `round_` (rounds count from 1), after what arrived before it.

@@ -182,6 +182,7 @@ const Decision& RobotPlanner::decision() const { return protocol_->decision(); }
 int RobotPlanner::decided_round() const { return protocol_->decided_round(); }
 bool RobotPlanner::timed_out() const { return protocol_->timed_out(); }
 std::int64_t RobotPlanner::evaluations() const { return protocol_->evaluations(); }
+std::vector<int> RobotPlanner::known_covered() const { return protocol_->known_covered(); }
 int RobotPlanner::robot() const { return protocol_->robot(); }
 
 }  // namespace mrtt

@@ -54,6 +54,8 @@ class Synchronized final : public Protocol {
     std::map<int, Content> contents;
   };
 
+  std::vector<int> known_covered() const override { return lossless_->known_covered(); }
+
   std::optional<Message> next_message() override {
     if (epoch_ == 0 || (round_ > repeat_wait_ && holds_the_neighbours_epoch())) advance();
     const int content = content_to_send();

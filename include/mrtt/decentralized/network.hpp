@@ -51,6 +51,8 @@ struct NetworkRun {
   std::vector<bool> decided;        ///< per robot: decided within max_rounds
   /// The links (lower robot first, increasing) over which a broadcast was dropped.
   std::vector<std::array<int, 2>> dropped_links{};
+  /// Per robot: the targets it knows a team worth something for (RobotPlanner::known_covered).
+  std::vector<std::vector<int>> known_covered{};
 };
 
 /// Validates the instance and the communication (InvalidInput), refuses a network above

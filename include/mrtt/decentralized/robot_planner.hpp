@@ -123,6 +123,13 @@ class RobotPlanner {
   /// Quality evaluations (joint actions × targets) this robot has computed.
   std::int64_t evaluations() const;
   int robot() const;
+  /// The targets this robot knows a team worth something (w > 0) for, increasing: gather's
+  /// greedy on its holdings, distributed-greedy's pairs taken so far, the auction's winning claims
+  /// once decided. On a connected lossless graph without hop limit a robot that decided idle
+  /// knows every team of the assignment (distributed-greedy decides idle only once its greedy is
+  /// over), so the other targets are exactly the assignment's uncovered ones (test_network.cpp);
+  /// a robot in a team may not have seen the later phases yet; elsewhere, what its view holds.
+  std::vector<int> known_covered() const;
 
  private:
   std::unique_ptr<detail::Protocol> protocol_;
