@@ -84,6 +84,9 @@ mrtt_library(core
   tracking/measurement_broadcast.cpp
   tracking/scan_broadcast.cpp
   tracking/robot_agent.cpp
+  tracking/agent_planning.cpp
+  tracking/planning_envelope.cpp
+  tracking/robot_scan_agent.cpp
   tracking/scan.cpp
   tracking/track.cpp
   tracking/association_settings.cpp

@@ -29,6 +29,7 @@ class Writer {
  public:
   void int32(std::int32_t value) { raw(static_cast<std::uint32_t>(value)); }
   void float64(double value) { raw(std::bit_cast<std::uint64_t>(value)); }
+  void uint64(std::uint64_t value) { raw(value); }
   void byte(std::uint8_t value) { bytes_.push_back(value); }
   std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
@@ -54,6 +55,10 @@ class Reader {
     if (!std::isfinite(value) && !(may_be_infinite && value == std::numeric_limits<double>::infinity()))
       throw InvalidInput(spelled(where), may_be_infinite ? "not a finite number or +inf" : "not a finite number");
     return value;
+  }
+  template <class Where>
+  std::uint64_t uint64(const Where& where) {
+    return raw<std::uint64_t>(where);
   }
   template <class Where>
   std::uint8_t byte(const Where& where) {

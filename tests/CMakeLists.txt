@@ -9,7 +9,7 @@ set(mrtt_tests robot sensor target_motion ekf metric quality_table greedy instan
                output_file lsap set_packing optimal exhaustive bounds random_assignment solve compare comparison_store
                comparison_report replay_html simulation_figures
                scenario target_bank planner world simulator simulation_files edge_cases memory_limit vector_isa
-               resilient network message sparse_quality_table sparse_lsap measurement_broadcast scan_broadcast robot_tracker robot_scan_tracker robot_agent
+               resilient network message sparse_quality_table sparse_lsap measurement_broadcast scan_broadcast robot_tracker robot_scan_tracker robot_agent robot_scan_agent planning_envelope
                gating cluster gnn jpda initiation gospa tracker scan_json tracks_csv radio_plan
                trials trials_store trials_report search_map search_policy track_planning)
 if(EXISTS "${MRTT_REFERENCE_DIR}/expected.json")

@@ -10,7 +10,7 @@
 namespace mrtt {
 
 RadioPlan plan_over_radio(const Planner& planner, int step, std::span<const std::optional<Pose>> poses,
-                          std::span<const std::vector<Estimate>> beliefs, const Communication& radio) {
+                          std::span<const std::vector<Estimate>> beliefs, const Communication& radio, IdleTargets idle) {
   const auto start = std::chrono::steady_clock::now();
   const Instance& fleet = planner.fleet();
   const PlannerSettings& settings = planner.settings();
@@ -32,6 +32,7 @@ RadioPlan plan_over_radio(const Planner& planner, int step, std::span<const std:
   RadioPlan result;
   Plan& plan = result.plan;
   plan.robots.assign(robots, RobotCommand{});
+  result.known_covered.resize(robots);
   if (static_cast<int>(up.size()) >= fleet.team_size) {
     // The radio among the robots up, in their indices.
     std::vector<int> index(robots, -1);
@@ -52,8 +53,10 @@ RadioPlan plan_over_radio(const Planner& planner, int step, std::span<const std:
       result.dropped_links.push_back({up[static_cast<std::size_t>(a)], up[static_cast<std::size_t>(b)]});
     // Each robot carries out its own decision: a team that lost a duplicate claim still goes
     // for its target, since none of its members can know of the tie-break.
-    for (std::size_t r = 0; r < up.size(); ++r)
+    for (std::size_t r = 0; r < up.size(); ++r) {
       plan.robots[static_cast<std::size_t>(up[r])] = command_of(run.decisions[r], static_cast<int>(r));
+      result.known_covered[static_cast<std::size_t>(up[r])] = std::move(run.known_covered[r]);
+    }
   } else {
     plan.result.assignment = no_team(at, settings.algorithm);
   }
@@ -61,7 +64,11 @@ RadioPlan plan_over_radio(const Planner& planner, int step, std::span<const std:
     RobotCommand& command = plan.robots[static_cast<std::size_t>(up[r])];
     if (command.status == RobotStatus::assigned) continue;
     at.instance.targets = beliefs[static_cast<std::size_t>(up[r])];  // what this robot knows
-    command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), plan.result.assignment.uncovered_targets), -1};
+    std::vector<int> unknown;  // the targets it knows no team for
+    for (int j = 0; j < static_cast<int>(at.instance.targets.size()); ++j)
+      if (!std::ranges::binary_search(result.known_covered[static_cast<std::size_t>(up[r])], j)) unknown.push_back(j);
+    const std::vector<int>& uncovered = idle == IdleTargets::known ? unknown : plan.result.assignment.uncovered_targets;
+    command = {RobotStatus::idle, idle_action(at.instance, static_cast<int>(r), uncovered), -1};
   }
   remap_robots(plan.result, up);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

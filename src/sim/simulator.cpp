@@ -16,6 +16,7 @@
 #include "mrtt/sim/radio_plan.hpp"
 #include "mrtt/sim/world.hpp"
 #include "mrtt/tracking/gospa.hpp"
+#include "mrtt/tracking/planning_envelope.hpp"
 #include "mrtt/tracking/robot_scan_tracker.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
 #include "mrtt/tracking/track_planning.hpp"
@@ -440,14 +441,6 @@ class DetectionTracking final : public Simulator::Tracking {
   std::vector<Estimate> predicted_{};  ///< the live tracks', at the step's end
 };
 
-/// Whether two trackers hold the same tracks: ids, life cycle and estimates, bit for bit.
-bool same_tracks(std::span<const Track> a, std::span<const Track> b) {
-  return std::ranges::equal(a, b, [](const Track& x, const Track& y) {
-    return x.id == y.id && x.status == y.status && x.hits == y.hits && x.misses == y.misses && x.age == y.age &&
-           x.estimate.mean == y.estimate.mean && x.estimate.covariance == y.estimate.covariance;
-  });
-}
-
 /// GOSPA between every two robots' confirmed tracks (robots up): mean and max over the pairs.
 std::array<double, 2> belief_gospa(const std::vector<std::vector<Track>>& beliefs, std::span<const std::optional<Pose>> poses,
                                    double cutoff) {
@@ -466,10 +459,10 @@ std::array<double, 2> belief_gospa(const std::vector<std::vector<Track>>& belief
 }
 
 /// Tracking from unlabelled detections in the decentralized closed loop (DESIGN.md §6, §9): one
-/// tracker of detections per robot. The robots up that hold the same tracks plan together over
-/// the step's radio, confirmed tracks first (plan_confirmed_first over plan_over_radio), naming a
-/// target by its index in their common track list; robots that disagree do not take each other's
-/// planning messages, so every team is formed among robots of one belief and feasibility holds in
+/// tracker of detections per robot. The robots up whose tracks have one digest (track_digest: the
+/// same tracks, bit for bit, but with probability 2⁻⁶⁴) plan together over the step's radio, confirmed tracks first (plan_confirmed_first over plan_over_radio), naming a
+/// target by its index in their common track list (exactly what RobotScanAgents do); robots that
+/// disagree do not take each other's planning messages, so every team is formed among robots of one belief and feasibility holds in
 /// robot space whatever they believe (docs/decentralized.md "Detections"). Each robot aims at its
 /// own track, every robot up reports a scan, the scans travel over the same radio, and each robot
 /// associates the scans it holds.
@@ -508,18 +501,29 @@ class DecentralizedDetectionTracking final : public Simulator::Tracking {
     for (std::size_t leader = 0; leader < robots_.size(); ++leader) {
       if (!poses[leader] || group_[leader] >= 0) continue;
       // The robots up that hold the leader's tracks plan together; the others are not up to them.
+      // A robot knows who shares its belief only by the digest of their tracks in their messages.
       const std::vector<Track>& tracks = robots_[leader].tracker().tracks();
+      const std::uint64_t digest = track_digest(tracks);
       std::vector<std::optional<Pose>> members(poses.size());
       for (std::size_t i = leader; i < robots_.size(); ++i)
-        if (poses[i] && group_[i] < 0 && same_tracks(robots_[i].tracker().tracks(), tracks))
+        if (poses[i] && group_[i] < 0 && track_digest(robots_[i].tracker().tracks()) == digest)
           group_[i] = static_cast<int>(leader), members[i] = poses[i];
-      const Plan planned = plan_confirmed_first(members, tracks, false, [&](std::span<const std::optional<Pose>> robots, const std::vector<int>& chosen) {
+      // A robot knows only the teams it heard of: it heads for the confirmed tracks it knows no
+      // team for, and plans the tentative ones once it knows every confirmed one has a team (on a
+      // connected lossless graph, the whole group's facts; across a partition, its side's).
+      std::vector<std::vector<int>> known_covered;  // the first plan's, per fleet robot
+      std::size_t confirmed = 0;
+      const auto plan_subset = [&](std::span<const std::optional<Pose>> robots, const std::vector<int>& chosen) {
         std::vector<Estimate> targets;
         for (const int k : chosen) targets.push_back(predicted_[leader][static_cast<std::size_t>(k)]);
         const std::vector<std::vector<Estimate>> beliefs(robots_.size(), targets);  // the members' are all the leader's
-        RadioPlan over = plan_over_radio(planner_, step, robots, beliefs, radio);
+        RadioPlan over = plan_over_radio(planner_, step, robots, beliefs, radio, IdleTargets::known);
         planning_dropped_.insert(planning_dropped_.end(), over.dropped_links.begin(), over.dropped_links.end());
+        if (known_covered.empty()) known_covered = std::move(over.known_covered), confirmed = chosen.size();
         return plan_renamed(std::move(over.plan), chosen);
+      };
+      const Plan planned = plan_confirmed_first(members, tracks, false, plan_subset, [&](int robot, const Plan&) {
+        return known_covered[static_cast<std::size_t>(robot)].size() == confirmed;
       });
       for (std::size_t i = 0; i < robots_.size(); ++i)
         if (members[i]) plan.robots[i] = planned.robots[i];

@@ -24,16 +24,17 @@ Plan plan_renamed(Plan plan, const std::vector<int>& chosen) {
 }
 
 Plan plan_confirmed_first(std::span<const std::optional<Pose>> poses, std::span<const Track> tracks, bool search,
-                          const TrackSubsetPlanner& plan_subset) {
+                          const TrackSubsetPlanner& plan_subset, const SecondPhaseRule& joins) {
   std::vector<int> confirmed, tentative;
   for (std::size_t k = 0; k < tracks.size(); ++k)
     (tracks[k].status == TrackStatus::confirmed ? confirmed : tentative).push_back(static_cast<int>(k));
   Plan plan = plan_subset(poses, confirmed);
   std::vector<std::optional<Pose>> idle(poses.begin(), poses.end());
   for (std::size_t r = 0; r < idle.size(); ++r)
-    if (plan.robots[r].status != RobotStatus::idle) idle[r].reset();
-  if (search || tentative.empty() || !plan.result.assignment.uncovered_targets.empty() ||
-      std::ranges::none_of(idle, [](const auto& pose) { return pose.has_value(); }))
+    if (plan.robots[r].status != RobotStatus::idle ||
+        (joins ? !joins(static_cast<int>(r), plan) : !plan.result.assignment.uncovered_targets.empty()))
+      idle[r].reset();
+  if (search || tentative.empty() || std::ranges::none_of(idle, [](const auto& pose) { return pose.has_value(); }))
     return plan;
 
   const Plan second = plan_subset(idle, tentative);

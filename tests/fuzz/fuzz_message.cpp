@@ -1,5 +1,6 @@
-// Decode arbitrary bytes as a planner message: either InvalidInput, or a message whose encoding
-// is exactly the input (the encoding is canonical), which a robot's planner then either refuses
+// Decode arbitrary bytes as a planner message, and as a planning envelope around one
+// (planning_envelope.hpp): either InvalidInput, or a message (an envelope) whose encoding is
+// exactly the input (the encodings are canonical), which a robot's planner then either refuses
 // with InvalidInput or takes and keeps planning with; past max_rounds it has decided, idle when
 // the rounds ran out first.
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "mrtt/decentralized/message.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/error.hpp"
+#include "mrtt/tracking/planning_envelope.hpp"
 
 namespace {
 
@@ -30,11 +32,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<std::uint8_t> bytes(data, data + size);
   mrtt::Message message;
   try {
-    message = mrtt::decode(bytes);
+    const mrtt::PlanningEnvelope envelope = mrtt::decode_envelope(bytes);
+    require(mrtt::encode(envelope) == bytes, "an envelope decoded then encoded does not give the bytes back");
+    require(envelope.phase == 1 || envelope.phase == 2, "an envelope of phase other than 1 or 2");
+    message = envelope.message;
   } catch (const mrtt::InvalidInput&) {
-    return 0;
+    try {
+      message = mrtt::decode(bytes);
+    } catch (const mrtt::InvalidInput&) {
+      return 0;
+    }
+    require(mrtt::encode(message) == bytes, "decode then encode does not give the bytes back");
   }
-  require(mrtt::encode(message) == bytes, "decode then encode does not give the bytes back");
   static const mrtt::Instance step = small_step();
   // 1 to 12 rounds, so that the rounds often run out before the robot decides (issue 30); a lossy
   // radio's planner repairs and relays (issue 32), and with the default max_rounds the auction

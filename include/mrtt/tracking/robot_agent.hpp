@@ -19,19 +19,11 @@
 #include "mrtt/assign/algorithm.hpp"
 #include "mrtt/decentralized/robot_planner.hpp"
 #include "mrtt/problem/instance.hpp"
+#include "mrtt/tracking/agent_planning.hpp"
 #include "mrtt/tracking/planner.hpp"
 #include "mrtt/tracking/robot_tracker.hpp"
 
 namespace mrtt {
-
-struct RobotAgentSettings {
-  Algorithm algorithm = Algorithm::distributed_greedy;  ///< gather, distributed_greedy or auction
-  std::optional<int> hops{};        ///< deliveries a message or measurement travels (≥ 1); none: unlimited
-  std::optional<int> max_rounds{};  ///< planning rounds before the robot goes idle; none: the algorithm's bound
-  /// The radio's drop probability (its communication section's), in [0, 1]: above 0 the planner
-  /// runs the drop-aware protocol (RobotPlannerSettings::drop_probability), as simulate_network's do.
-  double drop_probability = 0.0;
-};
 
 class RobotAgent {
  public:
@@ -68,7 +60,7 @@ class RobotAgent {
   /// that are not a message, or name robots or targets this fleet does not have.
   void receive_planning(std::span<const std::uint8_t> bytes);
 
-  bool decided() const { return planner_ && planner_->decided(); }
+  bool decided() const { return planning_ && planning_->planner().decided(); }
   /// The planner's decision; idle before it decided.
   const Decision& decision() const;
   /// What the robot does this step: its decision's action and target, or (idle, or undecided so
@@ -82,7 +74,7 @@ class RobotAgent {
   /// Planning rounds started this step (planning_outbox calls).
   int planning_rounds() const { return planning_rounds_; }
   /// The planning round in which the robot decided; 0 while undecided.
-  int decided_round() const { return planner_ ? planner_->decided_round() : 0; }
+  int decided_round() const { return planning_ ? planning_->planner().decided_round() : 0; }
 
  private:
   Instance fleet_;
@@ -90,8 +82,7 @@ class RobotAgent {
   RobotTracker tracker_;
   double time_ = 0.0;
   std::vector<Estimate> fused_{};
-  Instance own_{};  ///< the step as this robot knows it: itself and its estimates
-  std::optional<RobotPlanner> planner_{};
+  std::optional<AgentPlanning> planning_{};
   int planning_rounds_ = 0;
 };
 

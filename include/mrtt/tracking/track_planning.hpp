@@ -32,12 +32,17 @@ using TrackSubsetPlanner = std::function<Plan(std::span<const std::optional<Pose
 /// renamed to those indices.
 Plan plan_renamed(Plan plan, const std::vector<int>& chosen);
 
+/// Whether fleet robot `robot`, left idle by the first plan `first` (over the confirmed tracks),
+/// plans the tentative ones.
+using SecondPhaseRule = std::function<bool(int robot, const Plan& first)>;
+
 /// The confirmed-first step over `tracks` with any planner: `plan_subset` plans the confirmed
-/// tracks with every robot up, then, unless `search` (a search map: the idle robots search) or a
-/// confirmed track is uncovered, the tentative ones with the robots it left idle. The two plans'
-/// values, teams, assigned commands and network accounting add up.
+/// tracks with every robot up, then, unless `search` (a search map: the idle robots search), the
+/// tentative ones with the robots it left idle that `joins` (none given: every one of them,
+/// unless a confirmed track is uncovered). The two plans' values, teams, assigned commands and
+/// network accounting add up.
 Plan plan_confirmed_first(std::span<const std::optional<Pose>> poses, std::span<const Track> tracks, bool search,
-                          const TrackSubsetPlanner& plan_subset);
+                          const TrackSubsetPlanner& plan_subset, const SecondPhaseRule& joins = {});
 
 /// Plans step `step` for the robots with a pose (none: down) over `tracks`, whose estimates
 /// predicted to the step's end are `predicted` (one per track), with `planner`: the confirmed-first
