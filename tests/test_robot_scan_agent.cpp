@@ -66,6 +66,7 @@ void expect_same_tracks(const std::vector<Track>& a, const std::vector<Track>& b
 
 struct Counts {
   int steps = 0, second_phases = 0, assigned = 0, idle = 0;
+  int rounds[2] = {0, 0};  ///< lockstep planning rounds of each phase, over the steps
 };
 
 /// Runs `s` (measure: region, no robot down) with one agent per robot in lockstep rounds beside
@@ -88,9 +89,9 @@ Counts expect_agents_reproduce_the_simulator(const Scenario& s) {
     std::vector<std::optional<Pose>> poses(world.robots().begin(), world.robots().end());
     const Graph graph = neighbours_over(links_at(communication, poses, step), N);
     for (int i = 0; i < N; ++i) agents[static_cast<std::size_t>(i)].begin_planning(world.robots()[static_cast<std::size_t>(i)], end);
-    plan_in_rounds(agents, graph);
+    counts.rounds[0] += plan_in_rounds(agents, graph);
     for (RobotScanAgent& agent : agents) counts.second_phases += agent.begin_second_phase() ? 1 : 0;
-    plan_in_rounds(agents, graph);
+    counts.rounds[1] += plan_in_rounds(agents, graph);
 
     std::vector<Action> actions;
     for (int i = 0; i < N; ++i) {
@@ -127,16 +128,20 @@ Scenario shipped(std::string_view name) { return parse_scenario(*builtin_scenari
 TEST(RobotScanAgent, AgentsInLockstepRoundsReproduceTheSimulatorStepByStep) {
   for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction}) {
     int second_phases = 0;
-    for (const char* name : {"clutter", "births", "partition-clutter"}) {
-      Scenario s = shipped(name);
+    // partition-clutter with teams of one leaves three of its six robots to the second phase,
+    // across the partition too.
+    for (const std::string name : {"clutter", "births", "partition-clutter", "partition-clutter n = 1"}) {
+      Scenario s = shipped(name.substr(0, name.find(' ')));
       if (!s.fleet.communication) s.fleet.communication = ScenarioCommunication{};  // all-to-all, lossless
+      if (name.ends_with("n = 1")) s.tracker.team_size = 1, s.name = name;
       s.tracker.algorithm = algorithm;
       const Counts counts = expect_agents_reproduce_the_simulator(s);
       ASSERT_EQ(counts.steps, s.steps) << name << ", " << to_string(algorithm);
       EXPECT_GT(counts.assigned, 0);
       second_phases += counts.second_phases;
       std::cout << name << ", " << to_string(algorithm) << ": " << counts.steps << " steps, " << counts.second_phases
-                << " robot steps in phase 2, " << counts.assigned << " assigned, " << counts.idle << " idle\n";
+                << " robot steps in phase 2, " << counts.assigned << " assigned, " << counts.idle << " idle; planning rounds per step "
+                << double(counts.rounds[0]) / counts.steps << " (phase 1), " << double(counts.rounds[1]) / counts.steps << " (phase 2)\n";
     }
     EXPECT_GT(second_phases, 0) << to_string(algorithm) << ": robots plan tentative tracks";
   }
