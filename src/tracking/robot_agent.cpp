@@ -1,6 +1,5 @@
 #include "mrtt/tracking/robot_agent.hpp"
 
-#include <algorithm>
 #include <string>
 #include <utility>
 

@@ -3,7 +3,7 @@
 /// "Closed loop", §9): its tracker of detections and, each step, the confirmed-first planning with
 /// its own planner, for a robot that runs alone on its machine. Like RobotAgent it neither knows
 /// how its broadcasts travel nor when a round ends: the caller carries the bytes and paces the
-/// rounds and the switch to the second phase (ros/'s robot node by its clock; over a lossless
+/// rounds and the switch to the second phase (a robot node by its clock; over a lossless
 /// synchronous radio the agents reproduce the simulator's decentralized detection steps). A step,
 /// planned on the tracks of the last one and ending at `end`:
 ///
