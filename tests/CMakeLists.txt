@@ -18,9 +18,13 @@ else()
   message(WARNING "MRTT_REFERENCE_DIR=${MRTT_REFERENCE_DIR} has no expected.json: golden-value tests are not built")
 endif()
 
+# The helpers every test file shares (test_support.hpp), compiled once.
+add_library(mrtt_test_support STATIC test_support.cpp)
+target_link_libraries(mrtt_test_support PUBLIC mrtt::mrtt GTest::gtest nlohmann_json::nlohmann_json PRIVATE mrtt_warnings)
+
 foreach(name IN LISTS mrtt_tests)
   add_executable(test_${name} test_${name}.cpp)
-  target_link_libraries(test_${name} PRIVATE mrtt::mrtt GTest::gtest_main nlohmann_json::nlohmann_json mrtt_warnings)
+  target_link_libraries(test_${name} PRIVATE mrtt_test_support GTest::gtest_main mrtt_warnings)
   target_compile_definitions(test_${name} PRIVATE MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
@@ -43,7 +47,7 @@ endif()
 
 if(MRTT_BUILD_APPS)
   add_executable(test_cli test_cli.cpp)
-  target_link_libraries(test_cli PRIVATE mrtt::mrtt GTest::gtest_main nlohmann_json::nlohmann_json mrtt_warnings)
+  target_link_libraries(test_cli PRIVATE mrtt_test_support GTest::gtest_main mrtt_warnings)
   target_compile_definitions(test_cli PRIVATE MRTT_CLI="$<TARGET_FILE:mrtt_cli>"
                                               MRTT_REFERENCE_DIR="${MRTT_REFERENCE_DIR}"
                                               MRTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
