@@ -24,6 +24,7 @@ setup(
         "-DMRTT_BUILD_TESTS=OFF",
         "-DMRTT_BUILD_EXAMPLES=OFF",
         "-DMRTT_BUILD_ROS=OFF",
+        "-DMRTT_BUILD_DDS=OFF",
         "-DMRTT_INSTALL_DEVELOPMENT=OFF",
         "-DMRTT_PYTHON_INSTALL_DIR=python",
         "-DMRTT_CLI_INSTALL_DIR=python/mrtt/bin",

@@ -3,7 +3,7 @@
 
 1. `pip install --no-build-isolation .` into a venv with the system's site packages: `import mrtt`
    works from any folder, the example runs, `env/bin/mrtt --version` answers, every installed
-   file lies in the venv, and `pip uninstall mrtt` removes them all;
+   file lies in the venv, `pip uninstall mrtt` removes them all, and no ROS or DDS node was built;
 2. `python3 -m build --wheel --no-isolation` makes a wheel whose binaries need no libmrtt and
    carry no run path; installed into a fresh venv in another folder, the example runs;
 3. a venv without the system's site packages (so without numpy) gets pip's message about numpy,
@@ -86,6 +86,8 @@ def main():
         began = time.monotonic()
         run([env / "bin" / "pip", "install", "--no-build-isolation", "--no-index", src], cwd=scratch)
         print(f"pip install --no-build-isolation . into a venv: {time.monotonic() - began:.0f} s")
+        nodes = [str(d) for d in (src / "_skbuild").glob("*/cmake-build/*") if d.name in ("ros", "dds")]
+        check(not nodes, f"pip install . builds no ROS or DDS node, built: {nodes}")
         version = smoke(env, example, elsewhere, "pip install .")
         shown = run([env / "bin" / "pip", "show", "-f", "mrtt"], cwd=scratch).stdout
         location = pathlib.Path(re.search(r"^Location: (.+)$", shown, re.M).group(1))
