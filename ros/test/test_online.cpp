@@ -16,6 +16,9 @@
 #include "online/team_planner.hpp"
 #include "online/radio_inbox.hpp"
 #include "online/robot_rounds.hpp"
+#include "online/scan_rounds.hpp"
+#include "mrtt/tracking/planning_envelope.hpp"
+#include "mrtt/tracking/robot_scan_agent.hpp"
 #include "mrtt/sim/radio_plan.hpp"
 
 namespace mrtt::online {
@@ -390,12 +393,13 @@ TEST(RadioInbox, DeliversEachPacketInItsRoundOrLaterAndDropsStaleOnes) {
 }
 
 /// What a robot's rounds asked of its node, in order.
-struct RecordingSink final : RobotRounds::Sink {
+template <class Rounds>
+struct RecordingSink final : PacedRounds::Sink {
   std::vector<std::string> events{};
   std::vector<RadioPacket> sent{};  ///< since the test last took them
   std::vector<RobotCommand> commands{};
   std::vector<StepDiagnostics> finished{};
-  const RobotRounds* rounds = nullptr;
+  const Rounds* rounds = nullptr;
   void began() override { events.push_back("began"); }
   void broadcast(const RadioPacket& packet) override { sent.push_back(packet); }
   void act() override { events.push_back("act"), commands.push_back(rounds->agent()->command()); }
@@ -419,7 +423,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   const RoundTiming timing{.round_period = 0.01, .step_deadline = 0.4, .exchange_rounds = 1};
   const RobotAgentSettings settings{.algorithm = scenario.tracker.algorithm};
   const int N = static_cast<int>(scenario.fleet.robots.size());
-  std::vector<RecordingSink> sinks(static_cast<std::size_t>(N));
+  std::vector<RecordingSink<RobotRounds>> sinks(static_cast<std::size_t>(N));
   std::vector<std::unique_ptr<RobotRounds>> robots;
   for (int i = 0; i < N; ++i) {
     robots.push_back(std::make_unique<RobotRounds>(scenario, i, settings, timing, sinks[static_cast<std::size_t>(i)]));
@@ -432,7 +436,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   for (int i = 0; i < N; ++i) robots[static_cast<std::size_t>(i)]->odometry(stamp, scenario.fleet.robots[static_cast<std::size_t>(i)].pose, stamp + 0.003);
   for (double now = stamp + 0.003; now < stamp + 0.003 + timing.step_deadline + 0.02; now += timing.round_period / 4) {
     std::vector<RadioPacket> air;
-    for (RecordingSink& sink : sinks) air.insert(air.end(), sink.sent.begin(), sink.sent.end()), sink.sent.clear();
+    for (RecordingSink<RobotRounds>& sink : sinks) air.insert(air.end(), sink.sent.begin(), sink.sent.end()), sink.sent.clear();
     for (const RadioPacket& packet : air)
       for (auto& robot : robots) robot->arrive(packet);
     for (int i = 0; i < N; ++i) {
@@ -450,7 +454,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
   const std::vector<std::vector<Estimate>> beliefs(static_cast<std::size_t>(N), bank.estimates());
   const Plan plan = plan_over_radio(planner, 1, poses, beliefs, scenario.fleet.communication->radio).plan;
   for (int i = 0; i < N; ++i) {
-    const RecordingSink& sink = sinks[static_cast<std::size_t>(i)];
+    const RecordingSink<RobotRounds>& sink = sinks[static_cast<std::size_t>(i)];
     SCOPED_TRACE("robot " + std::to_string(i));
     EXPECT_EQ(sink.events, (std::vector<std::string>{"began", "act", "finish"})) << "acts once, then finishes at the deadline";
     ASSERT_EQ(sink.commands.size(), 1u);
@@ -473,7 +477,7 @@ TEST(RobotRounds, OverALosslessRadioTheRobotsActOnWhatTheSimulatorsPlannerPlans)
 TEST(RobotRounds, ActsAtTheDeadlineUndecidedAndFinishesAStepALaterOneCutsShort) {
   const Scenario scenario = small_decentralized(4);
   const RoundTiming timing{.round_period = 0.01, .step_deadline = 0.035, .exchange_rounds = 1};
-  RecordingSink sink;
+  RecordingSink<RobotRounds> sink;
   RobotRounds rounds(scenario, 0, {.algorithm = scenario.tracker.algorithm}, timing, sink);
   sink.rounds = &rounds;
   EXPECT_THROW(RobotRounds(scenario, 0, {}, {.exchange_rounds = 0}, sink), InvalidInput);
@@ -502,6 +506,196 @@ TEST(RobotRounds, ActsAtTheDeadlineUndecidedAndFinishesAStepALaterOneCutsShort) 
   rounds.arrive({{2, RadioTraffic::measurements, 1}, 3, {1, 2, 3}});
   ASSERT_EQ(sink.events.size(), 8u);
   EXPECT_EQ(sink.events.back().rfind("refused: ", 0), 0u) << sink.events.back();
+}
+
+/// Per step and robot: its command and its tracks after the step's scans.
+struct ScanStepOutcome {
+  std::vector<std::vector<RobotCommand>> commands{};
+  std::vector<std::vector<std::vector<Track>>> tracks{};
+  std::vector<StepDiagnostics> diagnostics{};  ///< paced robots only, step after step
+};
+
+/// Shipped scenario `name` with a lossless all-to-all radio, its first `steps` steps, planned by
+/// `algorithm`.
+Scenario all_to_all(const char* name, int steps, Algorithm algorithm = Algorithm::gather) {
+  Scenario scenario = shipped(name);
+  scenario.fleet.communication = ScenarioCommunication{};
+  scenario.steps = steps;
+  scenario.tracker.algorithm = algorithm;
+  return scenario;
+}
+
+/// What the robots' agents do in lockstep rounds (tests/test_robot_scan_agent.cpp's oracle of
+/// the simulator), step `stamp` ordered as ScanRounds orders it: the scans of `stamp` exchanged
+/// until no robot has news and tracked, then each phase's rounds until every robot decided.
+void lockstep_scan_step(std::vector<RobotScanAgent>& agents, const std::vector<Scan>& scans, double stamp, double dt) {
+  const auto rounds = [&](auto outbox, auto receive, auto done) {
+    for (int round = 0; round < 1000; ++round) {
+      std::vector<std::optional<std::vector<std::uint8_t>>> sent;
+      for (RobotScanAgent& agent : agents) sent.push_back(outbox(agent));
+      if (done(sent)) return;
+      for (RobotScanAgent& receiver : agents)
+        for (const auto& bytes : sent)
+          if (bytes) receive(receiver, *bytes);
+    }
+    ADD_FAILURE() << "the lockstep rounds did not end";
+  };
+  const auto all_decided = [&](const auto&) { return std::ranges::all_of(agents, [](const RobotScanAgent& a) { return a.decided(); }); };
+  const auto plan = [&] {
+    rounds([](RobotScanAgent& a) { return a.planning_outbox(); }, [](RobotScanAgent& a, const auto& b) { (void)a.receive_planning(b); },
+           all_decided);
+  };
+  for (RobotScanAgent& agent : agents) agent.begin_exchange(stamp, scans[static_cast<std::size_t>(agent.robot())]);
+  rounds([](RobotScanAgent& a) { return a.exchange_outbox(); }, [](RobotScanAgent& a, const auto& b) { a.receive_exchange(b); },
+         [](const auto& sent) { return std::ranges::none_of(sent, [](const auto& s) { return s.has_value(); }); });
+  for (RobotScanAgent& agent : agents) {
+    agent.track();
+    agent.begin_planning(scans[static_cast<std::size_t>(agent.robot())].pose, stamp + dt);
+  }
+  plan();
+  for (RobotScanAgent& agent : agents) (void)agent.begin_second_phase();
+  plan();
+}
+
+/// Runs `scenario`'s world for its steps, the robots' commands moving it, either with lockstep
+/// agents or with one ScanRounds per robot in simulated time, every broadcast reaching every
+/// other robot on the next tick. With `intruder`, robot 0 also gets at step 2 a broadcast of
+/// step 1 and a copy of robot 1's first planning broadcast under another digest.
+ScanStepOutcome run_scans(const Scenario& scenario, bool paced, bool intruder = false) {
+  World world(scenario);
+  const int N = static_cast<int>(scenario.fleet.robots.size());
+  const Instance fleet = planning_instance(scenario);
+  const RobotAgentSettings settings{.algorithm = scenario.tracker.algorithm, .hops = scenario.fleet.communication->radio.hops};
+  const RoundTiming timing{.round_period = 0.01, .step_deadline = 0.4, .exchange_rounds = 1};
+  std::vector<RobotScanAgent> agents;
+  std::vector<RecordingSink<ScanRounds>> sinks(static_cast<std::size_t>(N));
+  std::vector<std::unique_ptr<ScanRounds>> robots;
+  for (int i = 0; i < N; ++i) {
+    if (!paced) {
+      agents.emplace_back(fleet, i, Tracker(association_settings(scenario), known_tracks(scenario, world.initial_estimates())), settings);
+      continue;
+    }
+    robots.push_back(std::make_unique<ScanRounds>(scenario, i, settings, timing, sinks[static_cast<std::size_t>(i)]));
+    robots.back()->set_priors(world.initial_estimates());
+    sinks[static_cast<std::size_t>(i)].rounds = robots.back().get();
+  }
+  ScanStepOutcome outcome;
+  std::optional<RadioPacket> last_step_packet;
+  for (int step = 0; step < scenario.steps; ++step) {
+    const double stamp = step * scenario.dt;
+    const std::vector<Scan> scans = world.detect({}).scans;
+    if (!paced) lockstep_scan_step(agents, scans, stamp, scenario.dt);
+    for (int i = 0; paced && i < N; ++i) robots[static_cast<std::size_t>(i)]->scanned(stamp, scans[static_cast<std::size_t>(i)], stamp + 0.003);
+    if (paced && intruder && step == 2) robots[0]->arrive(*last_step_packet);
+    bool forged = !(intruder && step == 2);
+    for (double now = stamp + 0.003; paced && now < stamp + 0.003 + timing.step_deadline + 0.02; now += timing.round_period / 4) {
+      std::vector<RadioPacket> air;
+      for (RecordingSink<ScanRounds>& sink : sinks) air.insert(air.end(), sink.sent.begin(), sink.sent.end()), sink.sent.clear();
+      for (const RadioPacket& packet : air) {
+        for (auto& robot : robots) robot->arrive(packet);
+        if (packet.sender != 0) last_step_packet = packet;
+        if (forged || packet.sender != 1 || packet.round.traffic != RadioTraffic::planning) continue;
+        PlanningEnvelope other = decode_envelope(packet.data);
+        other.digest ^= 1;
+        robots[0]->arrive({packet.round, 1, encode(other)});
+        forged = true;
+      }
+      for (auto& robot : robots) robot->tick(now);
+    }
+    std::vector<Action> actions;
+    outcome.commands.emplace_back();
+    outcome.tracks.emplace_back();
+    for (int i = 0; i < N; ++i) {
+      const RobotScanAgent& agent = paced ? *robots[static_cast<std::size_t>(i)]->agent() : agents[static_cast<std::size_t>(i)];
+      const RobotCommand command = agent.command();
+      if (paced) {
+        const RecordingSink<ScanRounds>& sink = sinks[static_cast<std::size_t>(i)];
+        EXPECT_EQ(sink.commands.size(), static_cast<std::size_t>(step + 1)) << "robot " << i << " acts once a step";
+        EXPECT_EQ(sink.finished.size(), static_cast<std::size_t>(step + 1)) << "robot " << i << " finishes every step";
+        if (sink.commands.empty() || sink.finished.empty()) return outcome;
+        EXPECT_EQ(sink.commands.back().action, command.action) << "robot " << i << " acted on its final command";
+        outcome.diagnostics.push_back(sink.finished.back());
+      }
+      outcome.commands.back().push_back(command);
+      outcome.tracks.back().push_back(agent.tracker().tracks());
+      actions.push_back(robot_actions(fleet, i)[static_cast<std::size_t>(command.action)]);
+    }
+    world.advance(actions);
+  }
+  return outcome;
+}
+
+/// `phase_two`: some teams form over tentative tracks.
+void expect_paced_as_lockstep(const Scenario& scenario, bool phase_two) {
+  SCOPED_TRACE(scenario.name + ", " + std::string(to_string(scenario.tracker.algorithm)));
+  const ScanStepOutcome lockstep = run_scans(scenario, false);
+  const ScanStepOutcome paced = run_scans(scenario, true);
+  ASSERT_EQ(paced.commands.size(), lockstep.commands.size());
+  const int N = static_cast<int>(scenario.fleet.robots.size());
+  int assigned = 0, confirmed_tracks = 0, tentative_targets = 0;
+  for (std::size_t step = 0; step < lockstep.commands.size(); ++step)
+    for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
+      SCOPED_TRACE("step " + std::to_string(step) + ", robot " + std::to_string(i));
+      const RobotCommand& want = lockstep.commands[step][i];
+      const RobotCommand& got = paced.commands[step][i];
+      EXPECT_EQ(got.status, want.status);
+      EXPECT_EQ(got.action, want.action);
+      EXPECT_EQ(got.target, want.target);
+      assigned += want.status == RobotStatus::assigned ? 1 : 0;
+      if (want.status == RobotStatus::assigned)
+        tentative_targets += lockstep.tracks[step][i][static_cast<std::size_t>(want.target)].status == TrackStatus::tentative ? 1 : 0;
+      expect_same_tracks(paced.tracks[step][i], lockstep.tracks[step][i]);
+      confirmed_tracks += static_cast<int>(std::ranges::count(lockstep.tracks[step][i], TrackStatus::confirmed, &Track::status));
+      const StepDiagnostics& d = paced.diagnostics[step * static_cast<std::size_t>(N) + i];
+      EXPECT_EQ(d.exchange_rounds, 1);
+      EXPECT_EQ(d.late_messages, 0);
+      EXPECT_EQ(d.unfused, 0);
+      EXPECT_TRUE(d.decided);
+      for (int j = 0; j < N; ++j) EXPECT_EQ(d.heard_exchange[static_cast<std::size_t>(j)], j == static_cast<int>(i) ? 0u : 1u) << "scan of robot " << j;
+    }
+  EXPECT_GT(assigned, 0) << "teams form";
+  EXPECT_GT(confirmed_tracks, 0);
+  EXPECT_EQ(tentative_targets > 0, phase_two) << tentative_targets << " teams formed in phase 2";
+}
+
+TEST(ScanRounds, OverALosslessRadioTheRobotsActAsTheLockstepAgentsDo) {
+  for (const Algorithm algorithm : {Algorithm::gather, Algorithm::distributed_greedy, Algorithm::auction})
+    for (const char* name : {"clutter", "births"})
+      expect_paced_as_lockstep(all_to_all(name, 40, algorithm), std::string_view(name) == "births");
+}
+
+TEST(ScanRounds, DropsAndCountsALateOrForeignBroadcast) {
+  const Scenario scenario = all_to_all("clutter", 4);
+  const ScanStepOutcome clean = run_scans(scenario, true);
+  const ScanStepOutcome intruded = run_scans(scenario, true, true);
+  const int N = static_cast<int>(scenario.fleet.robots.size());
+  ASSERT_EQ(intruded.diagnostics.size(), clean.diagnostics.size());
+  for (std::size_t step = 0; step < clean.commands.size(); ++step)
+    for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
+      SCOPED_TRACE("step " + std::to_string(step) + ", robot " + std::to_string(i));
+      EXPECT_EQ(intruded.commands[step][i].action, clean.commands[step][i].action) << "what was dropped changed nothing";
+      expect_same_tracks(intruded.tracks[step][i], clean.tracks[step][i]);
+      const StepDiagnostics& got = intruded.diagnostics[step * static_cast<std::size_t>(N) + i];
+      const StepDiagnostics& want = clean.diagnostics[step * static_cast<std::size_t>(N) + i];
+      const int extra = step == 2 && i == 0 ? 1 : 0;
+      EXPECT_EQ(got.late_messages, want.late_messages + extra) << "the last step's broadcast is stale";
+      EXPECT_EQ(got.ignored_messages, want.ignored_messages + extra) << "another belief's envelope is not taken";
+    }
+}
+
+TEST(ScanRounds, TheSecondPhaseBeginsHalfwayToTheDeadline) {
+  EXPECT_EQ(second_phase_round({.round_period = 0.01, .step_deadline = 0.405, .exchange_rounds = 2}), 20);  // 38 planning rounds
+  EXPECT_EQ(second_phase_round({.round_period = 0.01, .step_deadline = 0.025, .exchange_rounds = 1}), 2) << "at least one round of phase 1";
+  Scenario known = shipped("decentralized");
+  RecordingSink<ScanRounds> sink;
+  EXPECT_THROW(ScanRounds(known, 0, {.algorithm = known.tracker.algorithm}, {}, sink), InvalidInput);
+  const Scenario scenario = all_to_all("clutter", 1);
+  ScanRounds rounds(scenario, 0, {.algorithm = scenario.tracker.algorithm}, {}, sink);
+  const World world(scenario);
+  Scan foreign{.robot = 1, .pose = world.robots()[1]};
+  EXPECT_THROW(rounds.scanned(0.0, foreign, 0.0), InvalidInput);
+  rounds.scanned(0.0, {.robot = 0, .pose = world.robots()[0]}, 0.0);
+  EXPECT_TRUE(sink.events.empty()) << "no step before the priors";
 }
 
 }  // namespace
