@@ -40,3 +40,12 @@ add_test(NAME ros_clutter
                  --cli $<TARGET_FILE:mrtt_cli> --package "${MRTT_ROS_PACKAGE_DIR}" --check $<TARGET_FILE:mrtt_ros_check_tracks>
                  --scenario "${PROJECT_SOURCE_DIR}/scenarios/clutter.yaml" --steps 30)
 set_tests_properties(ros_clutter PROPERTIES TIMEOUT 400 LABELS ros)
+
+# Real time: clutter_decentralized.launch (world, radio, eight robot nodes) for 30 steps of scans
+# on clutter.yaml with a lossless all-to-all radio, robot 0's tracks against the library's
+# decentralized simulation of the same copy. Alone on the machine, as its rounds are clock-paced.
+add_test(NAME ros_clutter_decentralized
+         COMMAND "${MRTT_ROS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/run_clutter.py"
+                 --cli $<TARGET_FILE:mrtt_cli> --package "${MRTT_ROS_PACKAGE_DIR}" --check $<TARGET_FILE:mrtt_ros_check_tracks>
+                 --scenario "${PROJECT_SOURCE_DIR}/scenarios/clutter.yaml" --steps 30 --decentralized distributed-greedy)
+set_tests_properties(ros_clutter_decentralized PROPERTIES TIMEOUT 400 LABELS "ros;ros_decentralized" RUN_SERIAL TRUE COST 900)

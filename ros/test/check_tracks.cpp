@@ -5,8 +5,12 @@
 /// ~reference_gospa, the library simulation's on the same scenario and seed. It judges the steps
 /// by their stamps, not by when their messages came; the latency (truth in, tracks out, as this
 /// node receives them) and the planner's counts are printed, not judged. Exits 0 on success.
+/// ~tracks names the tracks topic (default mrtt/tracks; a robot node's: /robot0/tracks); with
+/// ~teams (robot nodes), it also follows every robot's /<robot>/team and fails when one step's
+/// decided teams put a robot in two different teams.
 
 #include <geometry_msgs/PoseArray.h>
+#include <mrtt_ros/RobotTeam.h>
 #include <mrtt_ros/Tracks.h>
 #include <ros/ros.h>
 #include <std_msgs/Time.h>
@@ -16,6 +20,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mrtt/tracking/gospa.hpp"
@@ -43,7 +48,10 @@ class Check {
     ros::NodeHandle nh("mrtt");
     start_sub_ = nh.subscribe<std_msgs::Time>("world_start", 1, [this](const std_msgs::Time::ConstPtr& m) { start_ = m->data; });
     truth_sub_ = nh.subscribe("ground_truth", 100, &Check::on_truth, this);
-    tracks_sub_ = nh.subscribe("tracks", 100, &Check::on_tracks, this);
+    tracks_sub_ = ros::NodeHandle().subscribe(private_nh.param<std::string>("tracks", "mrtt/tracks"), 100, &Check::on_tracks, this);
+    if (private_nh.param("teams", false))
+      for (const std::string& name : mrtt::ros_io::robot_names_parameter(private_nh, scenario.fleet.robots.size()))
+        team_subs_.push_back(ros::NodeHandle().subscribe(name + "/team", 100, &Check::on_team, this));
   }
 
   std::optional<int> result() const { return result_; }
@@ -83,6 +91,23 @@ class Check {
     judge_when_done();
   }
 
+  // A robot's decided team of a step: every member must be in no other team of that step.
+  void on_team(const mrtt_ros::RobotTeam::ConstPtr& message) {
+    const std::optional<int> k = step_of(message->header.stamp);
+    if (!k || *k > steps_ || !message->decided || message->team.empty()) return;
+    std::vector<std::string> team = message->team;
+    std::ranges::sort(team);
+    for (const std::string& member : team) {
+      const auto [known, fresh] = teams_of_[*k].try_emplace(member, team);
+      if (!fresh && known->second != team) {
+        ROS_ERROR("mrtt_ros_check_tracks: step %d: %s is in two teams (%s's says %zu members, another %zu)", *k, member.c_str(),
+                  message->robot.c_str(), team.size(), known->second.size());
+        ++double_teams_;
+      }
+    }
+    ++teams_heard_;
+  }
+
   // Once the tracks of step ~steps or later came, no earlier step's will (the tracker fuses in
   // order); the world's truth of those steps came before their scans were fused.
   void judge_when_done() {
@@ -105,8 +130,10 @@ class Check {
                1e3 * latencies[latencies.size() / 2], 1e3 * latencies.back());
     ROS_INFO("mrtt_ros_check_tracks: planner: %u steps and %u scans fused, %u late scans, %u malformed", last_counts_.steps,
              last_counts_.scans, last_counts_.late_scans, last_counts_.malformed_scans);
+    if (!team_subs_.empty())
+      ROS_INFO("mrtt_ros_check_tracks: %d decided teams heard, %d robots in two teams", teams_heard_, double_teams_);
     // Half the steps without their tracks would mean the scans were mostly late.
-    if (2 * scored < steps_ || !(mean <= ratio_ * reference_)) {
+    if (2 * scored < steps_ || !(mean <= ratio_ * reference_) || double_teams_ > 0 || (!team_subs_.empty() && teams_heard_ == 0)) {
       ROS_ERROR("mrtt_ros_check_tracks: FAILED");
       result_ = 1;
       return;
@@ -121,7 +148,10 @@ class Check {
   int newest_tracks_ = 0;
   mrtt_ros::Tracks last_counts_{};
   std::optional<int> result_{};
+  std::map<int, std::map<std::string, std::vector<std::string>>> teams_of_{};  ///< per step: each member's team
+  int teams_heard_ = 0, double_teams_ = 0;
   ros::Subscriber start_sub_{}, truth_sub_{}, tracks_sub_{};
+  std::vector<ros::Subscriber> team_subs_{};
 };
 
 }  // namespace

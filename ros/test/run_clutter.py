@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
-"""The ROS clutter test: the library simulation of a detection scenario (`mrtt simulate`, its
+"""The ROS clutter tests: the library simulation of a detection scenario (`mrtt simulate`, its
 mean GOSPA from summary.json), then a private roscore and clutter.launch (world and planner, no
-RViz) on the same scenario and seed, judged by mrtt_ros_check_tracks against that mean. Every
-process started is stopped at the end, also on failure or timeout."""
+RViz) on the same scenario and seed, judged by mrtt_ros_check_tracks against that mean. With
+--decentralized ALGORITHM: the scenario's copy with a lossless all-to-all communication section
+and that algorithm, run by clutter_decentralized.launch (world, radio, a robot node per robot),
+judged on robot 0's /robot0/tracks and on every robot's teams. Every process started is stopped
+at the end, also on failure or timeout."""
 
 import argparse
 import json
@@ -14,6 +17,20 @@ import tempfile
 from run_integration import Processes, ros_environment, start_master
 
 
+def decentralized_copy(scenario, algorithm, directory):
+    """The scenario with `algorithm` and a lossless all-to-all communication section."""
+    with open(scenario) as original:
+        text = original.read()
+    if "\ncommunication:" in text or "\ntracker:\n" not in text:
+        raise SystemExit(f"{scenario}: expected a tracker section and no communication section")
+    text = text.replace("\ntracker:\n", f"\ntracker:\n  algorithm: {algorithm}\n", 1)
+    text += "\ncommunication:\n  comm_range: inf\n  drop_probability: 0\n"
+    copy = os.path.join(directory, "clutter-decentralized.yaml")
+    with open(copy, "w") as out:
+        out.write(text)
+    return copy
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--cli", required=True, help="the mrtt CLI")
@@ -23,9 +40,14 @@ def main():
     parser.add_argument("--steps", type=int, default=30)
     parser.add_argument("--ratio", type=float, default=1.5)
     parser.add_argument("--timeout", type=float, default=300.0)
+    parser.add_argument("--decentralized", metavar="ALGORITHM", help="robot nodes planning with this algorithm")
     args = parser.parse_args()
 
     with tempfile.TemporaryDirectory(prefix="mrtt-ros-") as tmp:
+        launch_file, check_topics = "clutter.launch", []
+        if args.decentralized:
+            args.scenario = decentralized_copy(args.scenario, args.decentralized, tmp)
+            launch_file, check_topics = "clutter_decentralized.launch", ["_tracks:=/robot0/tracks", "_teams:=true"]
         simulated = os.path.join(tmp, "simulate")
         subprocess.run([args.cli, "simulate", args.scenario, "--steps", str(args.steps), "--out", simulated],
                        check=True, stdout=subprocess.DEVNULL)
@@ -42,8 +64,8 @@ def main():
                 print("ros_clutter: roscore did not start", file=sys.stderr)
                 return 1
             check = start("check", [args.check, f"_scenario:={args.scenario}", f"_steps:={args.steps}",
-                                    f"_ratio:={args.ratio}", f"_reference_gospa:={reference}"])
-            launch = start("launch", ["/usr/bin/python3", "/usr/bin/roslaunch", "mrtt_ros", "clutter.launch",
+                                    f"_ratio:={args.ratio}", f"_reference_gospa:={reference}"] + check_topics)
+            launch = start("launch", ["/usr/bin/python3", "/usr/bin/roslaunch", "mrtt_ros", launch_file,
                                       f"scenario:={args.scenario}", "rviz:=false"])
             try:
                 code = check.wait(timeout=args.timeout)

@@ -26,6 +26,16 @@ namespace {
 
 Scenario shipped(const char* name) { return parse_scenario(*builtin_scenario(name), name); }
 
+/// Shipped scenario `name` with a lossless all-to-all radio, its first `steps` steps, planned by
+/// `algorithm`.
+Scenario all_to_all(const char* name, int steps, Algorithm algorithm = Algorithm::gather) {
+  Scenario scenario = shipped(name);
+  scenario.fleet.communication = ScenarioCommunication{};
+  scenario.steps = steps;
+  scenario.tracker.algorithm = algorithm;
+  return scenario;
+}
+
 TargetObservation range_of(const World& world, int robot, int target, double stamp) {
   const Pose pose = world.robots()[static_cast<std::size_t>(robot)];
   Measurement range(1);
@@ -344,6 +354,14 @@ TEST(TeamPlanner, RefusesDetectionsTheNodesDoNotCarry) {
   known.tracker.association.reset();  // labelled measurements: any measure
   EXPECT_NO_THROW(require_supported_detections(known));
   EXPECT_NO_THROW(require_supported_detections(shipped("clutter")));
+  const Scenario decentralized = all_to_all("clutter", 1);  // the robot nodes track its detections
+  EXPECT_NO_THROW(require_supported_detections(decentralized));
+  try {
+    TeamPlanner(decentralized, 1.0, std::nullopt);
+    ADD_FAILURE() << "the planner node took detections with a communication section";
+  } catch (const InvalidInput& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("communication", 0), 0u) << error.what();
+  }
 }
 
 TEST(TeamClaims, FormedTeamsMeasureFirstAndStaleClaimsNotAtAll) {
@@ -515,16 +533,6 @@ struct ScanStepOutcome {
   std::vector<StepDiagnostics> diagnostics{};  ///< paced robots only, step after step
 };
 
-/// Shipped scenario `name` with a lossless all-to-all radio, its first `steps` steps, planned by
-/// `algorithm`.
-Scenario all_to_all(const char* name, int steps, Algorithm algorithm = Algorithm::gather) {
-  Scenario scenario = shipped(name);
-  scenario.fleet.communication = ScenarioCommunication{};
-  scenario.steps = steps;
-  scenario.tracker.algorithm = algorithm;
-  return scenario;
-}
-
 /// What the robots' agents do in lockstep rounds (tests/test_robot_scan_agent.cpp's oracle of
 /// the simulator), step `stamp` ordered as ScanRounds orders it: the scans of `stamp` exchanged
 /// until no robot has news and tracked, then each phase's rounds until every robot decided.
@@ -683,7 +691,7 @@ TEST(ScanRounds, DropsAndCountsALateOrForeignBroadcast) {
     }
 }
 
-TEST(ScanRounds, TheSecondPhaseBeginsHalfwayToTheDeadline) {
+TEST(ScanRounds, TheSecondPhaseBeginsHalfwayAndWhatIsNotItsOwnStepIsRefusedOrCounted) {
   EXPECT_EQ(second_phase_round({.round_period = 0.01, .step_deadline = 0.405, .exchange_rounds = 2}), 20);  // 38 planning rounds
   EXPECT_EQ(second_phase_round({.round_period = 0.01, .step_deadline = 0.025, .exchange_rounds = 1}), 2) << "at least one round of phase 1";
   Scenario known = shipped("decentralized");
@@ -696,6 +704,12 @@ TEST(ScanRounds, TheSecondPhaseBeginsHalfwayToTheDeadline) {
   EXPECT_THROW(rounds.scanned(0.0, foreign, 0.0), InvalidInput);
   rounds.scanned(0.0, {.robot = 0, .pose = world.robots()[0]}, 0.0);
   EXPECT_TRUE(sink.events.empty()) << "no step before the priors";
+  rounds.set_priors(world.initial_estimates());
+  sink.rounds = &rounds;
+  rounds.scanned(scenario.dt, {.robot = 0, .pose = world.robots()[0]}, scenario.dt);
+  rounds.scanned(scenario.dt, {.robot = 0, .pose = world.robots()[0]}, scenario.dt + 0.001);  // its step began already
+  EXPECT_EQ(sink.events, (std::vector<std::string>{"began"}));
+  EXPECT_EQ(rounds.late_scans(), 1);
 }
 
 }  // namespace

@@ -13,8 +13,6 @@ void require_supported_detections(const Scenario& scenario) {
   if (!tracks_detections(scenario)) return;
   if (scenario.fleet.measure == Measure::team)
     throw InvalidInput("measure", "the ROS nodes track detections of `measure: region` only, got `team`");
-  if (scenario.fleet.communication)
-    throw InvalidInput("communication", "the ROS robot nodes do not take detections yet: use association known");
 }
 
 ScanQueue::ScanQueue(double dt) : dt_(dt) {

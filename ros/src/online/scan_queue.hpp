@@ -18,9 +18,8 @@ namespace mrtt::online {
 
 /// What the nodes carry of detections so far: the scans of sensors that see their whole region
 /// (`measure: region`), to the central planner. A sensor pointed at a track (`measure: team`)
-/// would need the planner's track in its scan, and the robot nodes of a decentralized team
-/// (`communication`) do not take scans yet: InvalidInput naming `measure` or `communication`
-/// for such a scenario with detections.
+/// would need the planner's track in its scan: InvalidInput naming `measure` for such a scenario
+/// with detections. With a `communication` section the robot nodes take them (mrtt_robot).
 void require_supported_detections(const Scenario& scenario);
 
 /// One step's scans, ordered by robot, to fuse at `stamp` (the latest of theirs).

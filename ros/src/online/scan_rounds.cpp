@@ -35,7 +35,11 @@ void ScanRounds::scanned(double stamp, Scan own, double now) {
     throw InvalidInput("scan.robot", std::to_string(own.robot) + " is not this robot (" + std::to_string(robot_) + ")");
   if (!std::isfinite(stamp)) throw InvalidInput("scan.stamp", "not finite");
   validate_scans({own});
-  if (!has_priors() || !next_step(stamp, own.pose, now)) return;
+  if (!has_priors()) return;
+  if (!next_step(stamp, own.pose, now)) {
+    ++late_scans_;
+    return;
+  }
   if (!agent_) {  // the tracks' clock starts with the first step this robot sees
     Tracker tracker(association_settings(scenario_), known_tracks(scenario_, priors_), stamp);
     priors_.clear();

@@ -34,10 +34,14 @@ class ScanRounds final : public PacedRounds {
   bool has_priors() const { return !priors_.empty() || agent_.has_value(); }
 
   /// Its own scan taken at `stamp`, received at `now` (s, one clock), the scan's pose the robot's:
-  /// ignored before the priors or when not later than the current step; else the current step
+  /// ignored before the priors or when not later than the current step (counted: late_scans());
+  /// else the current step
   /// finishes (out of time), the tracker starts at the first step, and the scan exchange begins.
   /// InvalidInput naming the field for a scan that is not this robot's or malformed.
   void scanned(double stamp, Scan own, double now);
+
+  /// Own scans dropped since the start: their step had begun already.
+  int late_scans() const { return late_scans_; }
 
   /// None before the first step.
   const RobotScanAgent* agent() const { return agent_ ? &*agent_ : nullptr; }
@@ -60,6 +64,7 @@ class ScanRounds final : public PacedRounds {
   std::vector<Estimate> priors_{};  ///< for the tracker the first step starts
   std::optional<RobotScanAgent> agent_{};
   int planning_rounds_ = 0;  ///< begun this step, over both phases
+  int late_scans_ = 0;
 };
 
 }  // namespace mrtt::online

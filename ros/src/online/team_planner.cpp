@@ -29,6 +29,8 @@ TeamPlanner::TeamPlanner(Scenario scenario, double pose_timeout, std::optional<d
       scans_(scenario_.dt) {
   validate(scenario_);
   require_supported_detections(scenario_);
+  if (tracks_detections(scenario_) && scenario_.fleet.communication)
+    throw InvalidInput("communication", "with detections a decentralized team runs one mrtt_robot per robot, not the planner");
 }
 
 void TeamPlanner::set_priors(std::vector<Estimate> priors) {
