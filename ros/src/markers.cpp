@@ -188,19 +188,41 @@ visualization_msgs::Marker scan_marker(const std::vector<Scan>& scans, const ros
   return points;
 }
 
-visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pose& pose, int target,
-                                              const std::vector<Estimate>& beliefs, const ros::Time& stamp,
-                                              const std::string& frame_id) {
-  using visualization_msgs::Marker;
-  visualization_msgs::MarkerArray array;
-  Marker arrow = marker(name, 0, Marker::ARROW, stamp, frame_id);
+namespace {
+
+// A robot's arrow at `pose` (namespace `name`, id 0).
+visualization_msgs::Marker robot_arrow(const std::string& name, const Pose& pose, const std_msgs::ColorRGBA& colour,
+                                       const ros::Time& stamp, const std::string& frame_id) {
+  visualization_msgs::Marker arrow = marker(name, 0, visualization_msgs::Marker::ARROW, stamp, frame_id);
   arrow.pose.position = point(pose.x, pose.y);
   arrow.pose.orientation.z = std::sin(pose.theta / 2.0);
   arrow.pose.orientation.w = std::cos(pose.theta / 2.0);
   arrow.scale.x = 0.8;
   arrow.scale.y = arrow.scale.z = 0.25;
-  arrow.color = target >= 0 ? target_color(target) : color(0.5F, 0.5F, 0.5F);
-  array.markers.push_back(arrow);
+  arrow.color = colour;
+  return arrow;
+}
+
+// The line from a robot to the estimate it tracks; deleted when it tracks none.
+visualization_msgs::Marker target_line(const std::string& name, int id, const Pose& pose, const Estimate* tracked,
+                                       const std_msgs::ColorRGBA& colour, const ros::Time& stamp, const std::string& frame_id) {
+  visualization_msgs::Marker line = marker(name, id, visualization_msgs::Marker::LINE_LIST, stamp, frame_id);
+  line.scale.x = 0.06;
+  line.color = colour;
+  if (tracked) line.points = {point(pose.x, pose.y), point(tracked->mean.x(), tracked->mean.y())};
+  else line.action = visualization_msgs::Marker::DELETE;
+  return line;
+}
+
+}  // namespace
+
+visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pose& pose, int target,
+                                              const std::vector<Estimate>& beliefs, const ros::Time& stamp,
+                                              const std::string& frame_id) {
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray array;
+  const std_msgs::ColorRGBA colour = target >= 0 ? target_color(target) : color(0.5F, 0.5F, 0.5F);
+  array.markers.push_back(robot_arrow(name, pose, colour, stamp, frame_id));
   for (std::size_t j = 0; j < beliefs.size(); ++j) {
     Marker outline = marker(name, 1 + static_cast<int>(j), Marker::LINE_STRIP, stamp, frame_id);
     outline.points = ellipse(beliefs[j]);
@@ -209,16 +231,42 @@ visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pos
     outline.color.a = 0.7F;
     array.markers.push_back(outline);
   }
-  Marker line = marker(name, 1 + static_cast<int>(beliefs.size()), Marker::LINE_LIST, stamp, frame_id);
-  line.scale.x = 0.06;
-  line.color = arrow.color;
-  if (target >= 0 && target < static_cast<int>(beliefs.size())) {
-    const Eigen::Vector2d& mean = beliefs[static_cast<std::size_t>(target)].mean;
-    line.points = {point(pose.x, pose.y), point(mean.x(), mean.y())};
-  } else {
-    line.action = Marker::DELETE;
+  const bool tracks = target >= 0 && target < static_cast<int>(beliefs.size());
+  array.markers.push_back(target_line(name, 1 + static_cast<int>(beliefs.size()), pose,
+                                      tracks ? &beliefs[static_cast<std::size_t>(target)] : nullptr, colour, stamp, frame_id));
+  return array;
+}
+
+visualization_msgs::MarkerArray robot_track_markers(const std::string& name, const Pose& pose, int target,
+                                                    std::span<const Track> tracks, const std::vector<Estimate>& predicted,
+                                                    const ros::Time& stamp, const std::string& frame_id,
+                                                    const ros::Duration& lifetime) {
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray array;
+  const bool aims = target >= 0 && target < static_cast<int>(tracks.size()) && tracks.size() == predicted.size();
+  const std_msgs::ColorRGBA colour = aims ? target_color(tracks[static_cast<std::size_t>(target)].id) : color(0.5F, 0.5F, 0.5F);
+  array.markers.push_back(robot_arrow(name, pose, colour, stamp, frame_id));
+  for (std::size_t j = 0; j < tracks.size() && j < predicted.size(); ++j) {
+    const int id = tracks[j].id;
+    const bool tentative = tracks[j].status != TrackStatus::confirmed;
+    Marker outline = marker(name + "/tracks", id, tentative ? Marker::LINE_LIST : Marker::LINE_STRIP, stamp, frame_id);
+    outline.points = tentative ? dashed(ellipse(predicted[j])) : ellipse(predicted[j]);
+    outline.scale.x = 0.03;
+    outline.color = target_color(id);
+    outline.color.a = 0.7F;
+    outline.lifetime = lifetime;
+    array.markers.push_back(outline);
+    if (tentative) continue;
+    Marker label = marker(name + "/track_ids", id, Marker::TEXT_VIEW_FACING, stamp, frame_id);
+    label.pose.position = point(predicted[j].mean.x() + 0.3, predicted[j].mean.y() - 0.3);
+    label.scale.z = 0.4;
+    label.color = target_color(id);
+    label.text = std::to_string(id);
+    label.lifetime = lifetime;
+    array.markers.push_back(label);
   }
-  array.markers.push_back(line);
+  array.markers.push_back(
+      target_line(name, 1, pose, aims ? &predicted[static_cast<std::size_t>(target)] : nullptr, colour, stamp, frame_id));
   return array;
 }
 

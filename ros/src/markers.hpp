@@ -9,6 +9,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,15 @@ visualization_msgs::Marker scan_marker(const std::vector<Scan>& scans, const ros
 visualization_msgs::MarkerArray robot_markers(const std::string& name, const Pose& pose, int target,
                                               const std::vector<Estimate>& beliefs, const ros::Time& stamp,
                                               const std::string& frame_id);
+
+/// One robot's own picture of its tracks (detections): its arrow and the line to the track it
+/// aims at as robot_markers draws them, and each track's 95 % ellipse at `predicted` in its id's
+/// colour (namespace `<name>/tracks`, id the track's): tentative ones dashed, confirmed ones with
+/// their id (`<name>/track_ids`); a gone track's markers fade out after `lifetime`.
+visualization_msgs::MarkerArray robot_track_markers(const std::string& name, const Pose& pose, int target,
+                                                    std::span<const Track> tracks, const std::vector<Estimate>& predicted,
+                                                    const ros::Time& stamp, const std::string& frame_id,
+                                                    const ros::Duration& lifetime);
 
 /// The radio's links of one step between the robots' poses: delivered (faint grey) and mostly lost (red).
 visualization_msgs::MarkerArray link_markers(const std::vector<Pose>& poses, const std::vector<std::array<int, 2>>& delivered,

@@ -213,7 +213,8 @@ class RobotNode final : public online::PacedRounds::Sink {
       scans_ += static_cast<int>(agent.held().size());
       tracks_.publish(to_message(agent.tracker().tracks(), {steps_, scans_, rounds_.late_scans()}, malformed_scans_, stamp_, frame_id_));
       visualization_msgs::MarkerArray markers =
-          robot_markers(name_, rounds_.pose(), command.target, agent.predicted(), stamp_, frame_id_);
+          robot_track_markers(name_, rounds_.pose(), command.target, agent.tracker().tracks(), agent.predicted(), stamp_,
+                              frame_id_, ros::Duration(2.0 * scenario_.dt));
       markers.markers.push_back(scan_marker(rounds_.held_scans(), stamp_, frame_id_));
       markers.markers.back().ns = name_ + "/detections";
       markers_.publish(markers);
