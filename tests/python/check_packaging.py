@@ -35,6 +35,11 @@ def check(condition, what):
 def run(command, cwd, expect_ok=True):
     environment = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     environment.update(PIP_DISABLE_PIP_VERSION_CHECK="1", PIP_NO_INPUT="1")  # offline: pip asks nobody
+    # What this test checks is the packaging, not the code generation (the rest of the suite tests
+    # the optimised library): scikit-build passes CMAKE_ARGS on to CMake (split at spaces), and the
+    # package built without -O3 (the compiler's default -O0) takes about a third less time, on the
+    # suite's critical path in CI.
+    environment["CMAKE_ARGS"] = "-DCMAKE_CXX_FLAGS_RELEASE=-DNDEBUG"
     done = subprocess.run([str(c) for c in command], cwd=cwd, env=environment, capture_output=True, text=True)
     if expect_ok and done.returncode != 0:
         print(f"$ {' '.join(map(str, command))}\n{done.stdout[-4000:]}{done.stderr[-4000:]}", file=sys.stderr)
@@ -86,8 +91,9 @@ def main():
         began = time.monotonic()
         run([env / "bin" / "pip", "install", "--no-build-isolation", "--no-index", src], cwd=scratch)
         print(f"pip install --no-build-isolation . into a venv: {time.monotonic() - began:.0f} s")
-        nodes = [str(d) for d in (src / "_skbuild").glob("*/cmake-build/*") if d.name in ("ros", "dds")]
-        check(not nodes, f"pip install . builds no ROS or DDS node, built: {nodes}")
+        built = [d.name for d in (src / "_skbuild").glob("*/cmake-build/*") if d.is_dir()]
+        check("src" in built and "python" in built, f"pip install . built in {src / '_skbuild'}, found {built}")
+        check("ros" not in built and "dds" not in built, f"pip install . builds no ROS or DDS node, built: {built}")
         version = smoke(env, example, elsewhere, "pip install .")
         shown = run([env / "bin" / "pip", "show", "-f", "mrtt"], cwd=scratch).stdout
         location = pathlib.Path(re.search(r"^Location: (.+)$", shown, re.M).group(1))
