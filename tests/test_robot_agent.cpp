@@ -42,17 +42,6 @@ void plan_in_rounds(std::vector<RobotAgent>& agents, const std::vector<std::vect
   }
 }
 
-/// The measurement exchange until no agent has news.
-void exchange_in_rounds(std::vector<RobotAgent>& agents, const std::vector<std::vector<int>>& graph) {
-  for (bool news = true; news;) {
-    std::vector<std::optional<Bytes>> sent;
-    for (RobotAgent& agent : agents) sent.push_back(agent.exchange_outbox());
-    news = std::ranges::any_of(sent, [](const std::optional<Bytes>& s) { return s.has_value(); });
-    for (std::size_t receiver = 0; receiver < agents.size(); ++receiver)
-      for (const int sender : graph[receiver])
-        if (const auto& bytes = sent[static_cast<std::size_t>(sender)]) agents[receiver].receive_exchange(*bytes);
-  }
-}
 
 // Over a lossy radio too: an agent told the drop probability (as the nodes take it from the
 // scenario's communication section) runs the drop-aware protocol, as the simulator's planners do.
@@ -120,7 +109,7 @@ TEST(RobotAgent, BanksStayTheCentralOneWithFullDelivery) {
   for (int step = 0; step < 12; ++step) {
     const double time = world.time();
     for (RobotAgent& agent : agents) agent.begin_exchange(time, observations);
-    exchange_in_rounds(agents, all);
+    test::exchange_in_rounds(agents, all);
     central.fuse(observations);
     central.predict_to(time);
     std::set<std::pair<int, int>> taken;  // (robot, target) of the step's measurements

@@ -39,17 +39,6 @@ int plan_in_rounds(std::vector<RobotScanAgent>& agents, const Graph& graph) {
   return 0;
 }
 
-/// The scan exchange until no agent has news.
-void exchange_in_rounds(std::vector<RobotScanAgent>& agents, const Graph& graph) {
-  for (bool news = true; news;) {
-    std::vector<std::optional<Bytes>> sent;
-    for (RobotScanAgent& agent : agents) sent.push_back(agent.exchange_outbox());
-    news = std::ranges::any_of(sent, [](const std::optional<Bytes>& s) { return s.has_value(); });
-    for (std::size_t receiver = 0; receiver < agents.size(); ++receiver)
-      for (const int sender : graph[receiver])
-        if (const auto& bytes = sent[static_cast<std::size_t>(sender)]) agents[receiver].receive_exchange(*bytes);
-  }
-}
 
 void expect_same_tracks(const std::vector<Track>& a, const std::vector<Track>& b, const std::string& where) {
   ASSERT_EQ(a.size(), b.size()) << where;
@@ -110,7 +99,7 @@ Counts expect_agents_reproduce_the_simulator(const Scenario& s) {
     world.advance(actions);
     const WorldDetections detections = world.detect({});
     for (const Scan& scan : detections.scans) agents[static_cast<std::size_t>(scan.robot)].begin_exchange(end, scan);
-    exchange_in_rounds(agents, graph);
+    test::exchange_in_rounds(agents, graph);
     for (int i = 0; i < N; ++i) {
       RobotScanAgent& agent = agents[static_cast<std::size_t>(i)];
       agent.track();

@@ -152,6 +152,20 @@ void for_each_supported_isa(F&& f) {
   }
 }
 
+/// An exchange of robot agents (RobotAgent, RobotScanAgent) in lockstep rounds over `graph`
+/// (each robot's neighbours), until no agent has news.
+template <class Agent>
+void exchange_in_rounds(std::vector<Agent>& agents, const std::vector<std::vector<int>>& graph) {
+  for (bool news = true; news;) {
+    std::vector<std::optional<std::vector<std::uint8_t>>> sent;
+    for (Agent& agent : agents) sent.push_back(agent.exchange_outbox());
+    news = std::ranges::any_of(sent, [](const auto& s) { return s.has_value(); });
+    for (std::size_t receiver = 0; receiver < agents.size(); ++receiver)
+      for (const int sender : graph[receiver])
+        if (const auto& bytes = sent[static_cast<std::size_t>(sender)]) agents[receiver].receive_exchange(*bytes);
+  }
+}
+
 /// Calls visit(team_of_target) for every assignment of disjoint teams to targets that covers
 /// exactly covered_target_count targets (team index -1: uncovered).
 void for_each_feasible_assignment(const QualityTable& table, const std::function<void(const std::vector<int>&)>& visit);
